@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.18)
+project(antisway VERSION 0.1.0 DESCRIPTION "Real-time anti-sway control for 3D double-pendulum overhead cranes" LANGUAGES CXX)
+
+if(DEFINED SKBUILD)
+  set(_antisway_default_python ON)
+  set(_antisway_default_tests OFF)
+else()
+  set(_antisway_default_python OFF)
+  set(_antisway_default_tests ${PROJECT_IS_TOP_LEVEL})
+endif()
+option(ANTISWAY_BUILD_PYTHON "Build the pybind11 module antisway._core" ${_antisway_default_python})
+option(ANTISWAY_BUILD_TESTS "Build the GoogleTest suite (ctest)" ${_antisway_default_tests})
+option(ANTISWAY_BUILD_EXAMPLES "Build the examples in-tree" OFF)
+option(ANTISWAY_EIGEN_NO_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC: Eigen asserts on any heap allocation it is told to forbid" OFF)
+option(ANTISWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(ANTISWAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(cpp)
+
+if(ANTISWAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+
+if(ANTISWAY_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+
+# ---- installable CMake package: find_package(antisway) -> antisway::antisway ----
+if(NOT ANTISWAY_BUILD_PYTHON)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS antisway EXPORT antiswayTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/antisway DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT antiswayTargets NAMESPACE antisway:: FILE antiswayTargets.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
+  configure_package_config_file(cmake/antiswayConfig.cmake.in
+          ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfig.cmake
+          INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/antiswayConfigVersion.cmake
+          COMPATIBILITY SameMajorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
+endif()

@@ -1,0 +1,55 @@
+# The two set-up commands of the README: `make run` and `make test`. Both install what is
+# missing (Debian packages, a .venv with the Python package) and build before they run.
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+PYTHON   ?= python3
+VENV     := .venv
+VPY      := $(VENV)/bin/python
+BUILD    := build/cpp
+JOBS     ?= $(shell nproc)
+DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
+OUT      ?= out
+
+.PHONY: help deps venv install cpp run test test-cpp test-python clean
+
+help:
+	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
+	@echo "make test  - the same set-up, then ctest and pytest"
+
+# Debian packages, installed only when one is missing (needs root, as on a fresh machine).
+deps:
+	@missing=""; for p in $(DEB_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+	@$(PYTHON) -c "import venv, ensurepip" 2>/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv)
+
+$(VPY):
+	$(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --upgrade pip
+
+venv: deps $(VPY)
+	$(VPY) -m pip install -q -r requirements-dev.txt
+
+install: venv
+	$(VPY) -m pip install -q --no-build-isolation .
+
+cpp: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_TESTS=ON
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: install
+	$(VENV)/bin/antisway demo
+
+test-cpp: cpp
+	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
+
+test-python: install
+	cd tests/python && ../../$(VPY) -m pytest -c ../../pyproject.toml --rootdir ../.. -q .
+
+test: test-cpp test-python
+
+clean:
+	rm -rf build $(VENV) $(OUT)

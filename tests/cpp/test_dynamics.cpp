@@ -1,0 +1,221 @@
+// Plant model: structure of M, energy conservation, dissipation, linearisation, validation.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <array>
+#include <random>
+
+#include "antisway/dynamics.hpp"
+#include "antisway/integrator.hpp"
+#include "antisway/params.hpp"
+
+namespace antisway {
+namespace {
+
+CraneParams lossless() {
+  CraneParams p;
+  p.f_rx = p.f_ry = p.k_rx = p.k_ry = 0.0;
+  p.d_x = p.d_y = p.d_1 = p.d_2 = p.d_3 = p.d_4 = 0.0;
+  return p;
+}
+
+Vec6 random_q(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> pos(-5.0, 5.0), ang(-1.2, 1.2);
+  Vec6 q;
+  q << pos(rng), pos(rng), ang(rng), ang(rng), ang(rng), ang(rng);
+  return q;
+}
+
+TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
+  std::mt19937_64 rng(7);
+  const CraneParams p;
+  for (int i = 0; i < 500; ++i) {
+    const Mat6 M = mass_matrix(p, random_q(rng));
+    EXPECT_LE((M - M.transpose()).cwiseAbs().maxCoeff(), 0.0);
+    Eigen::SelfAdjointEigenSolver<Mat6> es(M);
+    EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+TEST(Dynamics, MassMatrixMatchesPaperEntries) {
+  // The paper's printed M (section 2); every entry was checked against the Lagrangian.
+  std::mt19937_64 rng(11);
+  const CraneParams p;
+  const double mA = p.m1 + p.m2, m2 = p.m2, l1 = p.l1, l2 = p.l2;
+  for (int n = 0; n < 200; ++n) {
+    const Vec6 q = random_q(rng);
+    const double S1 = std::sin(q[2]), C1 = std::cos(q[2]), S2 = std::sin(q[3]), C2 = std::cos(q[3]);
+    const double S3 = std::sin(q[4]), C3 = std::cos(q[4]), S4 = std::sin(q[5]), C4 = std::cos(q[5]);
+    Mat6 P = Mat6::Zero();
+    P(0, 0) = p.M1 + mA;
+    P(0, 2) = mA * l1 * C1 * C2;
+    P(0, 3) = -mA * l1 * S1 * S2;
+    P(0, 4) = m2 * l2 * C3 * C4;
+    P(0, 5) = -m2 * l2 * S3 * S4;
+    P(1, 1) = p.M2 + mA;
+    P(1, 3) = mA * l1 * C2;
+    P(1, 5) = m2 * l2 * C4;
+    P(2, 2) = mA * l1 * l1 * C2 * C2;
+    P(2, 4) = m2 * l1 * l2 * (C1 * C2 * C3 * C4 + S1 * C2 * S3 * C4);
+    P(2, 5) = m2 * l1 * l2 * (S1 * C2 * C3 * S4 - C1 * C2 * S3 * S4);
+    P(3, 3) = mA * l1 * l1;
+    P(3, 4) = m2 * l1 * l2 * (C1 * S2 * S3 * C4 - S1 * S2 * C3 * C4);
+    P(3, 5) = m2 * l1 * l2 * (C2 * C4 + C1 * S2 * C3 * S4 + S1 * S2 * S3 * S4);
+    P(4, 4) = m2 * l2 * l2 * C4 * C4;
+    P(5, 5) = m2 * l2 * l2;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < i; ++j) P(i, j) = P(j, i);
+    EXPECT_LE((mass_matrix(p, q) - P).cwiseAbs().maxCoeff(), 1e-12 * P.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(Dynamics, CoriolisIsQuadraticInVelocityAndDoesNoWork) {
+  // c = C qd with Mdot - 2C skew: qd^T (c - Mdot qd / 2) = 0 for every (q, qd).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> vel(-2.0, 2.0);
+  const CraneParams p;
+  for (int n = 0; n < 200; ++n) {
+    const Vec6 q = random_q(rng);
+    Vec6 qd;
+    for (int i = 0; i < 6; ++i) qd[i] = vel(rng);
+    const double h = 1e-6;
+    const Mat6 Mdot = (mass_matrix(p, q + h * qd) - mass_matrix(p, q - h * qd)) / (2.0 * h);
+    const Vec6 c = coriolis(p, q, qd);
+    EXPECT_NEAR(qd.dot(c - 0.5 * Mdot * qd), 0.0, 1e-6 * (1.0 + c.norm() * qd.norm()));
+    EXPECT_LE((coriolis(p, q, 2.0 * qd) - 4.0 * c).norm(), 1e-12 * (1.0 + c.norm()));
+  }
+}
+
+double relative_energy_drift(const CraneParams& p, State s, double dt, double duration) {
+  const double e0 = total_energy(p, s.q, s.qd);
+  const double scale = e0 - minimum_potential_energy(p);
+  double worst = 0.0;
+  const int steps = static_cast<int>(std::lround(duration / dt));
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_EQ(rk4_step(p, s, dt, Vec2::Zero(), Vec6::Zero()), DynamicsStatus::kOk);
+    worst = std::max(worst, std::abs(total_energy(p, s.q, s.qd) - e0));
+  }
+  return worst / scale;
+}
+
+TEST(Integrator, ConservesEnergyOfALargeFreeSwing) {
+  State s;
+  s.q << 0.0, 0.0, 0.6, -0.5, 0.9, 0.7;
+  s.qd << 0.3, -0.2, 0.0, 0.5, -1.0, 0.4;
+  EXPECT_LT(relative_energy_drift(lossless(), s, 1e-4, 20.0), 1e-9);
+}
+
+TEST(Integrator, DampingNeverIncreasesEnergy) {
+  const CraneParams p;  // defaults: friction and air damping on
+  State s;
+  s.q << 0.0, 0.0, 0.5, 0.4, -0.6, 0.3;
+  s.qd << 0.5, 0.2, 0.0, 0.0, 0.0, 0.0;
+  double e_prev = total_energy(p, s.q, s.qd);
+  const double e0 = e_prev;
+  for (int k = 0; k < 100000; ++k) {
+    ASSERT_EQ(rk4_step(p, s, 1e-4, Vec2::Zero(), Vec6::Zero()), DynamicsStatus::kOk);
+    const double e = total_energy(p, s.q, s.qd);
+    // RK4's own error is ~1e-12 relative here; an increase beyond it would be a sign error.
+    ASSERT_LE(e, e_prev + 1e-10 * std::abs(e0)) << "step " << k;
+    e_prev = e;
+  }
+  EXPECT_LT(e_prev, e0);
+}
+
+TEST(Dynamics, LinearisedFrequenciesMatchSmallSwing) {
+  // Numerical Jacobian of forward dynamics at rest equals -M0^-1 K; its eigenvalues give the
+  // squared pendulum frequencies.
+  const CraneParams p = lossless();
+  Mat6 A;
+  const double h = 1e-7;
+  for (int j = 0; j < 6; ++j) {
+    Vec6 dq = Vec6::Zero();
+    dq[j] = h;
+    Vec6 ap, am;
+    ASSERT_EQ(forward_dynamics(p, dq, Vec6::Zero(), Vec2::Zero(), Vec6::Zero(), ap), DynamicsStatus::kOk);
+    ASSERT_EQ(forward_dynamics(p, -dq, Vec6::Zero(), Vec2::Zero(), Vec6::Zero(), am), DynamicsStatus::kOk);
+    A.col(j) = (ap - am) / (2.0 * h);
+  }
+  const Mat6 M0 = mass_matrix(p, Vec6::Zero());
+  Mat6 K = Mat6::Zero();
+  K(2, 2) = K(3, 3) = (p.m1 + p.m2) * p.g * p.l1;
+  K(4, 4) = K(5, 5) = p.m2 * p.g * p.l2;
+  const Mat6 expected = -M0.llt().solve(K);
+  EXPECT_LE((A - expected).cwiseAbs().maxCoeff(), 1e-6 * expected.cwiseAbs().maxCoeff());
+
+  // Simulate a small swing along the slowest x-mode and measure its period by zero crossings.
+  Eigen::EigenSolver<Mat6> es(M0.llt().solve(K));
+  int slow = -1;
+  double w2 = 1e300;
+  for (int i = 0; i < 6; ++i) {
+    const double ev = es.eigenvalues()[i].real();
+    const Vec6 vec = es.eigenvectors().col(i).real();
+    if (ev > 1e-9 && ev < w2 && std::abs(vec[2]) > 1e-6) { w2 = ev; slow = i; }
+  }
+  ASSERT_GE(slow, 0);
+  State s;
+  s.q = 1e-4 * es.eigenvectors().col(slow).real() / es.eigenvectors().col(slow).real().cwiseAbs().maxCoeff();
+  const int probe = std::abs(s.q[2]) > 1e-9 ? 2 : 4;
+  double t = 0.0, last_cross = -1.0, first_cross = -1.0;
+  int crossings = 0;
+  double prev = s.q[probe];
+  const double dt = 1e-4;
+  while (t < 20.0) {
+    ASSERT_EQ(rk4_step(p, s, dt, Vec2::Zero(), Vec6::Zero()), DynamicsStatus::kOk);
+    t += dt;
+    if ((prev < 0.0) != (s.q[probe] < 0.0)) {
+      const double tc = t - dt * s.q[probe] / (s.q[probe] - prev);
+      if (first_cross < 0.0) first_cross = tc;
+      last_cross = tc;
+      ++crossings;
+    }
+    prev = s.q[probe];
+  }
+  ASSERT_GE(crossings, 4);
+  const double period = 2.0 * (last_cross - first_cross) / (crossings - 1);
+  EXPECT_NEAR(period, 2.0 * M_PI / std::sqrt(w2), 1e-4 * period);
+}
+
+TEST(Params, DefaultsAreValidAndEveryFieldIsChecked) {
+  EXPECT_TRUE(CraneParams{}.validate().ok());
+  for (const ParamField& f : param_fields()) {
+    for (double bad : std::array<double, 3>{-1.0, std::nan(""), INFINITY}) {
+      CraneParams p;
+      p.*(f.member) = bad;
+      const ConfigStatus st = p.validate();
+      ASSERT_FALSE(st.ok()) << f.name << " = " << bad;
+      EXPECT_NE(st.message.find(f.name), std::string::npos) << st.message;
+      EXPECT_THROW(p.throw_if_invalid(), std::invalid_argument);
+    }
+    CraneParams zero;
+    zero.*(f.member) = 0.0;
+    EXPECT_EQ(zero.validate().ok(), f.rule == ParamRule::kNonNegative) << f.name;
+  }
+}
+
+TEST(Plant, RejectsInvalidStepAndKeepsState) {
+  State s;
+  s.q[2] = 0.1;
+  Plant plant(CraneParams{}, s);
+  EXPECT_EQ(plant.step(Vec2::Zero(), Vec6::Zero(), 0.0), DynamicsStatus::kInvalidStep);
+  EXPECT_EQ(plant.step(Vec2::Zero(), Vec6::Zero(), std::nan("")), DynamicsStatus::kInvalidStep);
+  Vec2 bad_force(std::nan(""), 0.0);
+  EXPECT_EQ(plant.step(bad_force, Vec6::Zero(), 1e-3), DynamicsStatus::kNonFinite);
+  EXPECT_EQ(plant.state().q, s.q);
+  EXPECT_EQ(plant.time(), 0.0);
+  EXPECT_EQ(plant.step(Vec2::Zero(), Vec6::Zero(), 1e-3), DynamicsStatus::kOk);
+  EXPECT_DOUBLE_EQ(plant.time(), 1e-3);
+}
+
+TEST(Dynamics, SingularAtVerticalHookChart) {
+  Vec6 q = Vec6::Zero();
+  q[3] = M_PI / 2;
+  Vec6 qdd = Vec6::Constant(42.0);
+  const DynamicsStatus st = forward_dynamics(CraneParams{}, q, Vec6::Zero(), Vec2::Zero(), Vec6::Zero(), qdd);
+  EXPECT_NE(st, DynamicsStatus::kOk);
+  EXPECT_EQ(qdd, Vec6::Constant(42.0));
+}
+
+}  // namespace
+}  // namespace antisway
