@@ -13,3 +13,5 @@ set_target_properties(antisway PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(ANTISWAY_EIGEN_NO_MALLOC)
   target_compile_definitions(antisway PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 endif()
+# The noise generator promises bit-identical numbers everywhere: no fused multiply-add.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/noise.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,0 +1,55 @@
+// The time-delay-estimation buffer: the previous sample's force and state, from which the
+// accelerations the controller cannot measure are estimated.
+#pragma once
+
+#include "antisway/controller.hpp"
+#include "antisway/types.hpp"
+
+namespace antisway {
+
+enum class AccelerationEstimate : int {
+  // (qd_k - qd_{k-1}) / dt: the mean acceleration over the interval on which F_{k-1} acted.
+  kVelocityDifference = 0,
+  // (q_k - 2 q_{k-1} + q_{k-2}) / dt^2: positions only (velocity sensors not trusted).
+  kPositionSecondDifference = 1,
+};
+
+class TdeBuffer {
+ public:
+  explicit TdeBuffer(double period, AccelerationEstimate method = AccelerationEstimate::kVelocityDifference) noexcept
+      : period_(period), method_(method) {}
+
+  // Forget the history; the next estimate() treats its sample as the first one.
+  void reset() noexcept {
+    primed_ = false;
+    gap_ = gap_prev_ = 1;
+    force_prev_ = Vec2::Zero();  // F_{-1} = 0
+  }
+  bool primed() const noexcept { return primed_; }
+
+  // Acceleration estimate at the new sample m. The history spans `gap` periods when samples
+  // were rejected in between (the held force acted over all of them). Zero on the first sample.
+  Vec6 estimate(const Measurement& m) const noexcept;
+
+  // Previous force F_{k-1} (zero before the first commit).
+  const Vec2& previous_force() const noexcept { return force_prev_; }
+
+  // Records the accepted sample m and the force applied from it on.
+  void commit(const Measurement& m, const Vec2& applied_force) noexcept;
+  // A rejected sample: the held force keeps acting, the history ages by one period.
+  void skip() noexcept { ++gap_; }
+
+  double period() const noexcept { return period_; }
+  AccelerationEstimate method() const noexcept { return method_; }
+
+ private:
+  double period_;
+  AccelerationEstimate method_;
+  bool primed_ = false;
+  int gap_ = 1;             // periods between the last committed sample and the next one
+  int gap_prev_ = 1;        // periods between the two last committed samples
+  Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();
+  Vec2 force_prev_ = Vec2::Zero();
+};
+
+}  // namespace antisway

@@ -1,0 +1,44 @@
+#include "antisway/asmc_tde.hpp"
+
+namespace antisway {
+
+AsmcTde::AsmcTde(const SlidingModeConfig& config)
+    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+  config_.throw_if_invalid();
+}
+
+void AsmcTde::reset() noexcept {
+  tde_.reset();
+  guard_.reset();
+}
+
+ControlStatus AsmcTde::update(const Measurement& m, double time, ControlOutput& out) noexcept {
+  const SlidingModeConfig& c = config_;
+  const ReferenceSample r = c.reference.sample(time);
+  out.reference = r;
+  if (!guard_.admit(m, time, out)) {
+    tde_.skip();
+    return out.status;
+  }
+  const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+  const Vec6 qdd = tde_.estimate(m);
+  const Vec2 qdd_a(qdd[kX], qdd[kY]);
+  const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
+  const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
+  const Vec2 f_hat = tde_.previous_force() - c.M_const.cwiseProduct(qdd_a);  // eq. 12
+  const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+  const Vec2 force = f_hat + c.M_const.cwiseProduct(qdd_ac - c.Lambda.cwiseProduct(sw) - c.K.cwiseProduct(st.s));
+  out.s = st.s;
+  out.e = st.e;
+  out.e_a = st.e_a;
+  out.f_hat = f_hat;
+  out.qdd_est = qdd;
+  if (!guard_.accept(force, out)) {
+    tde_.skip();
+    return out.status;
+  }
+  tde_.commit(m, out.force);
+  return out.status;
+}
+
+}  // namespace antisway

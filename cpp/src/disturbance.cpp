@@ -1,0 +1,133 @@
+#include "antisway/disturbance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "antisway/noise.hpp"
+
+namespace antisway {
+namespace {
+
+ConfigStatus check_all(const char* field, const Vec6& v, ParamRule rule) {
+  for (int i = 0; i < 6; ++i)
+    if (!satisfies(v[i], rule)) {
+      const std::string name = std::string(field) + "[" + std::to_string(i) + "]";
+      return {describe_violation("Disturbance", name.c_str(), v[i], rule)};
+    }
+  return {};
+}
+
+ConfigStatus check_finite(const char* field, const Vec6& v) {
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(v[i])) return {"Disturbance." + std::string(field) + "[" + std::to_string(i) + "] must be finite"};
+  return {};
+}
+
+}  // namespace
+
+Disturbance Disturbance::harmonic(const Vec6& amplitude, const Vec6& omega, const Vec6& phase) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kHarmonic;
+  d.amplitude = amplitude;
+  d.omega = omega;
+  d.phase = phase;
+  return d;
+}
+
+Disturbance Disturbance::white_noise(const Vec6& stddev, std::uint64_t seed, double hold_period) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kWhiteNoise;
+  d.stddev = stddev;
+  d.seed = seed;
+  d.hold_period = hold_period;
+  return d;
+}
+
+Disturbance Disturbance::table(std::vector<double> times, std::vector<double> values) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kTable;
+  d.times = std::move(times);
+  d.values = std::move(values);
+  return d;
+}
+
+Disturbance Disturbance::paper_harmonic() {
+  constexpr double pi = 3.14159265358979323846;
+  Vec6 a, w, ph;
+  a << 8.0, 8.0, 0.4, 0.4, 0.4, 0.4;
+  w << 105.0 * pi, 85.0 * pi, 85.0 * pi, 85.0 * pi, 100.0 * pi, 100.0 * pi;
+  ph << pi / 6.0, 2.0 * pi / 3.0, 0.0, 0.0, 0.0, 0.0;
+  return harmonic(a, w, ph);
+}
+
+ConfigStatus Disturbance::validate() const {
+  switch (kind) {
+    case DisturbanceKind::kNone: return {};
+    case DisturbanceKind::kHarmonic:
+      for (auto c : {check_finite("amplitude", amplitude), check_finite("omega", omega), check_finite("phase", phase)})
+        if (!c.ok()) return c;
+      return {};
+    case DisturbanceKind::kWhiteNoise:
+      if (auto c = check_all("stddev", stddev, ParamRule::kNonNegative); !c.ok()) return c;
+      if (!satisfies(hold_period, ParamRule::kPositive))
+        return {describe_violation("Disturbance", "hold_period", hold_period, ParamRule::kPositive)};
+      return {};
+    case DisturbanceKind::kTable: {
+      if (times.empty()) return {"Disturbance.times must hold at least one time"};
+      if (values.size() != 6 * times.size())
+        return {"Disturbance.values must hold 6 values per time (" + std::to_string(6 * times.size()) + "), got " +
+                std::to_string(values.size())};
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        if (!std::isfinite(times[k])) return {"Disturbance.times[" + std::to_string(k) + "] must be finite"};
+        if (k > 0 && !(times[k] > times[k - 1]))
+          return {"Disturbance.times must be strictly increasing (times[" + std::to_string(k) + "])"};
+      }
+      for (std::size_t k = 0; k < values.size(); ++k)
+        if (!std::isfinite(values[k])) return {"Disturbance.values[" + std::to_string(k) + "] must be finite"};
+      return {};
+    }
+  }
+  return {"Disturbance.kind is unknown"};
+}
+
+Vec6 Disturbance::at(double t) const noexcept {
+  const double k = std::floor(t / hold_period + 1e-9);
+  return at(t, std::isfinite(k) ? static_cast<std::int64_t>(k) : 0);
+}
+
+Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {
+  Vec6 d = Vec6::Zero();
+  switch (kind) {
+    case DisturbanceKind::kNone: break;
+    case DisturbanceKind::kHarmonic:
+      for (int i = 0; i < 6; ++i) d[i] = amplitude[i] * std::sin(omega[i] * t + phase[i]);
+      break;
+    case DisturbanceKind::kWhiteNoise: {
+      const std::uint64_t base = static_cast<std::uint64_t>(interval) * 6u;
+      for (int i = 0; i < 6; ++i) d[i] = stddev[i] * noise::gaussian(seed, base + static_cast<std::uint64_t>(i));
+      break;
+    }
+    case DisturbanceKind::kTable: {
+      const std::size_t n = times.size();
+      if (n == 0) break;
+      if (!(t > times.front())) {
+        for (int i = 0; i < 6; ++i) d[i] = values[i];
+        break;
+      }
+      if (t >= times.back()) {
+        for (int i = 0; i < 6; ++i) d[i] = values[6 * (n - 1) + i];
+        break;
+      }
+      const std::size_t hi = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+      const std::size_t lo = hi - 1;
+      const double w = (t - times[lo]) / (times[hi] - times[lo]);
+      for (int i = 0; i < 6; ++i) d[i] = (1.0 - w) * values[6 * lo + i] + w * values[6 * hi + i];
+      break;
+    }
+  }
+  return d;
+}
+
+}  // namespace antisway

@@ -1,0 +1,32 @@
+#include "antisway/tde.hpp"
+
+namespace antisway {
+
+Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
+  if (!primed_) return Vec6::Zero();
+  const double h = period_ * gap_;
+  if (method_ == AccelerationEstimate::kVelocityDifference) return (m.qd - qd_prev_) / h;
+  // Second difference on a possibly uneven grid (h_prev before the last sample, h after it).
+  const double h_prev = period_ * gap_prev_;
+  const Vec6 v_now = (m.q - q_prev_) / h, v_before = (q_prev_ - q_prev2_) / h_prev;
+  return (v_now - v_before) * (2.0 / (h + h_prev));
+}
+
+void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force) noexcept {
+  if (!primed_) {
+    // First sample: the history is the initial measurement itself (zero estimate next time
+    // for the velocity difference; a resting start for the position difference).
+    q_prev2_ = m.q;
+    gap_prev_ = 1;
+  } else {
+    q_prev2_ = q_prev_;
+    gap_prev_ = gap_;
+  }
+  q_prev_ = m.q;
+  qd_prev_ = m.qd;
+  force_prev_ = applied_force;
+  gap_ = 1;
+  primed_ = true;
+}
+
+}  // namespace antisway
