@@ -281,8 +281,8 @@ def _numeric():
         "paper_M": sp.lambdify(_ARGS_Q, m.paper_M.tolist(), modules="math", cse=True),
         "paper_C": sp.lambdify(_ARGS_QQD, m.paper_C.tolist(), modules="math", cse=True),
         "paper_G": sp.lambdify(_ARGS_Q, list(m.paper_G), modules="math", cse=True),
-        "Mdot": sp.lambdify(_ARGS_QQD, sp.Matrix(6, 6, lambda i, j: _time_derivative(m.M[i, j])).tolist(),
-                            modules="math", cse=True),
+        "Mdot": sp.lambdify(_ARGS_QQD,
+                            m.M.applyfunc(_time_derivative).tolist(), modules="math", cse=True),
     }
 
 
@@ -374,10 +374,27 @@ def corrected_paper_C() -> sp.Matrix:
     return Cc
 
 
-def errata_report(verbose: bool = True) -> dict:
-    """Exact comparison of the paper's M, C, G with the derivation. Returns the findings."""
+def velocity_monomials(expr) -> set:
+    """The pairs (j, k), j <= k (0-based), of qd_j qd_k products present in expr."""
+    poly = sp.Poly(sp.expand(expr), *qd)
+    pairs = set()
+    for powers in poly.monoms():
+        idx = [j for j, e in enumerate(powers) for _ in range(e)]
+        assert len(idx) == 2, "not a quadratic form in qd"
+        pairs.add(tuple(idx))
+    return pairs
+
+
+def errata_report(verbose: bool = True, use_simplify: bool = True) -> dict:
+    """Exact comparison of the paper's M, C, G with the derivation. Returns the findings.
+
+    Method: every difference (paper - derived) is reduced to the normal form of
+    ``normal_form`` (exact, canonical); with ``use_simplify`` the C-row differences are also
+    passed through ``sympy.simplify`` and both methods must agree on which rows vanish.
+    """
     m = model()
-    out = {"M": [], "G": [], "C_rows": {}, "C_entries_vs_christoffel": [], "skew": None}
+    out = {"M": [], "G": [], "C_rows": {}, "C_entries_vs_christoffel": [], "skew": None,
+           "C_row_candidates": {}}
     for i in range(6):
         for j in range(6):
             d = normal_form(m.paper_M[i, j] - m.M[i, j])
@@ -394,8 +411,17 @@ def errata_report(verbose: bool = True) -> dict:
         if d != 0:
             out["C_rows"][i + 1] = back_to_trig(d)
         # Second, independent check of the same question with sympy.simplify.
-        out["C_rows_simplify"][i + 1] = sp.simplify(pc[i] - m.c[i])
-        assert (out["C_rows_simplify"][i + 1] == 0) == (d == 0), f"row {i + 1}: methods disagree"
+        if use_simplify:
+            out["C_rows_simplify"][i + 1] = sp.simplify(pc[i] - m.c[i])
+            assert (out["C_rows_simplify"][i + 1] == 0) == (d == 0), f"row {i + 1}: disagree"
+        if d != 0:
+            # A wrong qd_j qd_k term of row i can only sit in C_ij (times qd_j) or C_ik.
+            out["C_row_candidates"][i + 1] = sorted(
+                {(i + 1, a + 1) for pair in velocity_monomials(d) for a in pair})
+    # The printed C11 = F_rx, C22 = F_ry: the row adds F_rx xd (a power, not a force) on top of
+    # the F_rx that U_f already contains.
+    pf = paper_C_matrix(include_friction=True) * qd
+    out["friction_rows"] = [back_to_trig(normal_form(pf[i] - pc[i])) for i in (0, 1)]
     for i in range(6):
         for j in range(6):
             d = normal_form(m.paper_C[i, j] - m.C[i, j])
@@ -426,6 +452,9 @@ def errata_report(verbose: bool = True) -> dict:
         print("C qd: paper row - true c row, nonzero rows:")
         for r, d in out["C_rows"].items():
             print(f"  row {r}: {d}")
+            cands = out["C_row_candidates"][r]
+            print(f"    entries that can carry these velocity products: {cands}")
+        print("rows 1, 2 with the printed C11 = F_rx, C22 = F_ry: extra", out["friction_rows"])
         print("C entries that differ from the Christoffel C:")
         for i, j, d in out["C_entries_vs_christoffel"]:
             print(f"  C{i}{j}: paper - Christoffel = {d}")
@@ -438,5 +467,80 @@ def errata_report(verbose: bool = True) -> dict:
     return out
 
 
+# --------------------------------------------------------------------------------------------
+# Second derivation: point-mass Jacobian form (the form the C++ core uses)
+# --------------------------------------------------------------------------------------------
+def jacobian_form():
+    """M = sum_b m_b J_b^T J_b and c = sum_b m_b J_b^T (Jdot_b qd), b = trolley, hook, payload.
+
+    The trolley is split into a point moving in x (mass M1) and one moving in y (mass M2).
+    """
+    p1, p2 = positions()
+    J1, J2 = p1.jacobian(q), p2.jacobian(q)
+    Jx = sp.Matrix([[1, 0, 0, 0, 0, 0]])
+    Jy = sp.Matrix([[0, 1, 0, 0, 0, 0]])
+    M = M1 * Jx.T * Jx + M2 * Jy.T * Jy + m1 * J1.T * J1 + m2 * J2.T * J2
+    a1 = J1.applyfunc(_time_derivative) * qd  # Jdot qd (Jdot has no qdd terms)
+    a2 = J2.applyfunc(_time_derivative) * qd
+    c = m1 * J1.T * a1 + m2 * J2.T * a2
+    return M, c
+
+
+def jacobian_form_agrees() -> bool:
+    """Exact check that the Jacobian form equals the Euler-Lagrange derivation."""
+    m = model()
+    Mj, cj = jacobian_form()
+    return (all(normal_form(Mj[i, j] - m.M[i, j]) == 0 for i in range(6) for j in range(6))
+            and all(normal_form(cj[i] - m.c[i]) == 0 for i in range(6)))
+
+
+# --------------------------------------------------------------------------------------------
+# Small-angle linearisation at q = 0
+# --------------------------------------------------------------------------------------------
+def linearisation():
+    """(M0, K): M0 = M(0), K = d^2 V / dq^2 at q = 0 (symbolic); c is quadratic in qd, so drops."""
+    m = model()
+    at0 = {a: 0 for a in q}
+    M0 = m.M.subs(at0)
+    K = sp.hessian(m.V, list(q)).subs(at0)
+    return sp.simplify(M0), sp.simplify(K)
+
+
+def linearised_frequencies(params=None) -> dict:
+    """Natural frequencies [rad/s] of the linearised undamped crane, sorted ascending.
+
+    ``free``: square roots of the nonzero eigenvalues of M0^-1 K with the trolley free (F = 0;
+    the two zero rigid-body eigenvalues dropped); ``free_x``/``free_y``: the same for the x
+    block (x, th1, th3) and the y block (y, th2, th4), which decouple at q = 0; ``clamped``:
+    M0_uu^-1 K_uu with the trolley held still (a position-controlled trolley).
+    """
+    params = params or Params()
+    M0, K = linearisation()
+    sub = {sym: getattr(params, n) for sym, n in zip(PARAMS, PARAM_NAMES)}
+    M0n = np.array(M0.subs(sub).tolist(), dtype=float)
+    Kn = np.array(K.subs(sub).tolist(), dtype=float)
+
+    def omegas(idx, drop_zero):
+        ix = np.ix_(idx, idx)
+        lam = np.sort(np.linalg.eigvals(np.linalg.solve(M0n[ix], Kn[ix])).real)
+        if drop_zero:
+            lam = lam[np.abs(lam) > 1e-9 * np.abs(lam).max()]
+        return np.sqrt(lam)
+
+    return {"free": omegas(list(range(6)), True), "free_x": omegas([0, 2, 4], True),
+            "free_y": omegas([1, 3, 5], True), "clamped": omegas([2, 3, 4, 5], False)}
+
+
 if __name__ == "__main__":
-    errata_report()
+    import sys
+
+    if "--linear" in sys.argv:
+        M0, K = linearisation()
+        sp.pprint(M0)
+        sp.pprint(K)
+        np.set_printoptions(precision=6)
+        for key, w in linearised_frequencies().items():
+            print(f"{key:8s} omega [rad/s] = {w}   f [Hz] = {w / (2 * np.pi)}")
+    else:
+        errata_report()
+        print("Jacobian form == Euler-Lagrange:", jacobian_form_agrees())
