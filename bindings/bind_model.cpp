@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "antisway/analysis.hpp"
 #include "antisway/dynamics.hpp"
 #include "antisway/integrator.hpp"
 #include "antisway/params.hpp"
@@ -156,6 +157,15 @@ TypeError
   }, py::arg("params"), py::arg("q"), "Potential energy [J], zero at the trolley plane.");
   m.def("minimum_potential_energy", &minimum_potential_energy, py::arg("params"),
         "Potential energy with both pendulums hanging straight down [J].");
+
+  m.def("zero_dynamics_matrix", [](const CraneParams& p, const py::object& l1n, const py::object& l2n) {
+    const double a = l1n.is_none() ? p.l1 : py::cast<double>(l1n);
+    const double b = l2n.is_none() ? p.l2 : py::cast<double>(l2n);
+    if (!(a > 0.0) || !(b > 0.0)) throw py::value_error("nominal lengths l1n, l2n must be > 0");
+    return to_numpy(zero_dynamics_matrix(p, a, b));
+  }, py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none(),
+     "The 8x8 matrix B of eq. 16-20 (swing dynamics on the sliding surface, linearised at rest); "
+     "l1n, l2n are the controller's nominal lengths in K_u (default: the plant's).");
 
   py::class_<Plant>(m, "Plant", R"doc(
 The simulated crane: parameters, state (q, qd) and time, advanced by fixed-step RK4.

@@ -95,7 +95,7 @@ py::dict run(const CraneParams& plant, const py::object& q0, const py::object& q
   auto t = new_array<double>(n, 1), q = new_array<double>(n, 6), qd = new_array<double>(n, 6),
        q_ref = new_array<double>(n, 2), qd_ref = new_array<double>(n, 2), qdd_ref = new_array<double>(n, 2),
        force = new_array<double>(n, 2), s = new_array<double>(n, 2), e = new_array<double>(n, 2),
-       f_hat = new_array<double>(n, 2), dist = new_array<double>(n, 6);
+       f_hat = new_array<double>(n, 2), dist = new_array<double>(n, 6), qdd = new_array<double>(n, 6);
   auto status = new_array<std::uint8_t>(n, 1), fault = new_array<std::uint8_t>(n, 1);
   LogView v;
   v.capacity = n;
@@ -110,6 +110,7 @@ py::dict run(const CraneParams& plant, const py::object& q0, const py::object& q
   v.e = e.mutable_data();
   v.f_hat = f_hat.mutable_data();
   v.disturbance = dist.mutable_data();
+  v.qdd = qdd.mutable_data();
   v.status = status.mutable_data();
   v.fault = fault.mutable_data();
   if (auto st = check_simulation(cfg, controller, v); !st.ok()) throw py::value_error(st.message);
@@ -130,6 +131,7 @@ py::dict run(const CraneParams& plant, const py::object& q0, const py::object& q
   arrays["e"] = e;
   arrays["f_hat"] = f_hat;
   arrays["disturbance"] = dist;
+  arrays["qdd"] = qdd;
   arrays["status"] = status;
   arrays["fault"] = fault;
   py::dict out;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -60,7 +61,7 @@ std::int64_t SimulationConfig::num_samples() const noexcept {
 SimulationLog::SimulationLog(std::int64_t rows) : rows_(rows) {
   const auto n = static_cast<std::size_t>(rows);
   t.resize(n);
-  for (auto* v : {&q, &qd, &disturbance}) v->resize(6 * n);
+  for (auto* v : {&q, &qd, &disturbance, &qdd}) v->resize(6 * n);
   for (auto* v : {&q_ref, &qd_ref, &qdd_ref, &force, &s, &e, &f_hat}) v->resize(2 * n);
   status.resize(n);
   fault.resize(n);
@@ -80,6 +81,7 @@ LogView SimulationLog::view() noexcept {
   v.e = e.data();
   v.f_hat = f_hat.data();
   v.disturbance = disturbance.data();
+  v.qdd = qdd.data();
   v.status = status.data();
   v.fault = fault.data();
   return v;
@@ -122,7 +124,14 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     put<2>(log.s, k, out.s);
     put<2>(log.e, k, out.e);
     put<2>(log.f_hat, k, out.f_hat);
-    put<6>(log.disturbance, k, config.disturbance.at(t, k));
+    const Vec6 d_now = config.disturbance.at(t, k);
+    put<6>(log.disturbance, k, d_now);
+    if (log.qdd) {
+      // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11).
+      Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+      forward_dynamics(config.plant, state.q, state.qd, out.force, d_now, qdd);
+      put<6>(log.qdd, k, qdd);
+    }
     if (log.status) log.status[k] = static_cast<std::uint8_t>(out.status);
     if (log.fault) log.fault[k] = static_cast<std::uint8_t>(out.fault);
     if (out.status == ControlStatus::kSaturated) ++sum.saturated_samples;

@@ -42,6 +42,7 @@ struct LogView {
   double* e = nullptr;        // [n x 2] combined error q_a - q_r - q_lu
   double* f_hat = nullptr;    // [n x 2] lumped-term estimate
   double* disturbance = nullptr;  // [n x 6] D at t_k
+  double* qdd = nullptr;      // [n x 6] true plant acceleration at t_k under F_k and D(t_k)
   std::uint8_t* status = nullptr; // [n] ControlStatus
   std::uint8_t* fault = nullptr;  // [n] MeasurementFault
 };
@@ -52,7 +53,7 @@ class SimulationLog {
   explicit SimulationLog(std::int64_t rows);
   LogView view() noexcept;
   std::int64_t rows() const noexcept { return rows_; }
-  std::vector<double> t, q, qd, q_ref, qd_ref, qdd_ref, force, s, e, f_hat, disturbance;
+  std::vector<double> t, q, qd, q_ref, qd_ref, qdd_ref, force, s, e, f_hat, disturbance, qdd;
   std::vector<std::uint8_t> status, fault;
 
  private:
