@@ -11,7 +11,7 @@ JOBS     ?= $(shell nproc)
 DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
 OUT      ?= out
 
-.PHONY: help deps venv install cpp run test test-cpp test-python clean
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python clean
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
@@ -46,10 +46,22 @@ run: install
 test-cpp: cpp
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
 
+# The library and tests again with EIGEN_RUNTIME_NO_MALLOC and assertions on.
+cpp-nomalloc: deps
+	cmake -S . -B build/nomalloc -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_EIGEN_NO_MALLOC=ON
+	cmake --build build/nomalloc -j $(JOBS)
+
+test-nomalloc: cpp-nomalloc
+	ctest --test-dir build/nomalloc --output-on-failure --no-tests=error -R EigenNoMalloc
+
+# Install the library to a temporary prefix and build examples/rt_host against it.
+test-install: deps
+	bash .ci/check_install.sh
+
 test-python: install
 	cd tests/python && ../../$(VPY) -m pytest -c ../../pyproject.toml --rootdir ../.. -q .
 
-test: test-cpp test-python
+test: test-cpp test-nomalloc test-install test-python
 
 clean:
 	rm -rf build $(VENV) $(OUT)

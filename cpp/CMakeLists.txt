@@ -11,7 +11,9 @@ target_compile_options(antisway PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 set_target_properties(antisway PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(ANTISWAY_EIGEN_NO_MALLOC)
+  # Eigen's malloc guard is an eigen_assert: keep assertions on in this build (-UNDEBUG).
   target_compile_definitions(antisway PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(antisway PUBLIC -UNDEBUG)
 endif()
 # The noise generator promises bit-identical numbers everywhere: no fused multiply-add.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/noise.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
