@@ -41,6 +41,15 @@ if(ANTISWAY_BUILD_PYTHON)
   add_subdirectory(bindings)
 endif()
 
+if(ANTISWAY_BUILD_EXAMPLES)
+  add_subdirectory(examples/rt_host)
+endif()
+
+option(ANTISWAY_BUILD_BENCHMARKS "Build the benchmarks in benchmarks/ (Google Benchmark; make bench)" OFF)
+if(ANTISWAY_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
 # ---- installable CMake package: find_package(antisway) -> antisway::antisway ----
 if(NOT ANTISWAY_BUILD_PYTHON)
   include(CMakePackageConfigHelpers)
@@ -55,7 +64,7 @@ if(NOT ANTISWAY_BUILD_PYTHON)
           ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfig.cmake
           INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/antiswayConfigVersion.cmake
-          COMPATIBILITY SameMajorVersion)
+          COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/antiswayConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)

@@ -12,6 +12,7 @@
 #include "antisway/controller.hpp"
 #include "antisway/sliding_mode.hpp"
 #include "antisway/smc_sac.hpp"
+#include "antisway/tde_lqr.hpp"
 #include "antisway/trajectory.hpp"
 #include "convert.hpp"
 
@@ -51,69 +52,121 @@ double real_arg(const py::handle& v, const std::string& name) {
   }
 }
 
-// Keyword fields of SlidingModeConfig: one table for the constructor, replace() and to_dict().
+// Keyword fields of a controller configuration: one table per type for the constructor,
+// replace() and to_dict(). The fields every TDE-based controller shares come from
+// add_common_fields().
+template <class Cfg>
 struct ConfigField {
-  std::function<void(SlidingModeConfig&, const py::handle&)> set;
-  std::function<py::object(const SlidingModeConfig&)> get;
+  std::function<void(Cfg&, const py::handle&)> set;
+  std::function<py::object(const Cfg&)> get;
+};
+template <class Cfg>
+using FieldTable = std::vector<std::pair<std::string, ConfigField<Cfg>>>;
+
+template <class Cfg>
+struct ConfigTraits;
+template <>
+struct ConfigTraits<SlidingModeConfig> {
+  static constexpr const char* name = "SlidingModeConfig";
+};
+template <>
+struct ConfigTraits<TdeLqrConfig> {
+  static constexpr const char* name = "TdeLqrConfig";
 };
 
-const std::vector<std::pair<std::string, ConfigField>>& config_fields() {
-  static const std::vector<std::pair<std::string, ConfigField>> fields = [] {
-    std::vector<std::pair<std::string, ConfigField>> f;
-    auto vec2 = [&f](const char* name, Vec2 SlidingModeConfig::*member) {
-      const std::string full = std::string("SlidingModeConfig.") + name;
-      f.push_back({name, {[member, full](SlidingModeConfig& c, const py::handle& v) {
-                            c.*member = vector_arg<2>(v, full.c_str(), false);
-                          },
-                          [member](const SlidingModeConfig& c) -> py::object { return to_numpy(c.*member); }}});
-    };
-    vec2("Gamma", &SlidingModeConfig::Gamma);
-    vec2("M_const", &SlidingModeConfig::M_const);
-    vec2("Lambda", &SlidingModeConfig::Lambda);
-    vec2("K", &SlidingModeConfig::K);
-    vec2("boundary_layer", &SlidingModeConfig::boundary_layer);
-    f.push_back({"T", {[](SlidingModeConfig& c, const py::handle& v) { c.T = real_arg(v, "SlidingModeConfig.T"); },
-                       [](const SlidingModeConfig& c) -> py::object { return py::float_(c.T); }}});
-    f.push_back({"switching", {[](SlidingModeConfig& c, const py::handle& v) { c.switching = parse_switching(v); },
-                               [](const SlidingModeConfig& c) -> py::object { return py::str(switching_name(c.switching)); }}});
-    f.push_back({"acceleration", {[](SlidingModeConfig& c, const py::handle& v) { c.acceleration = parse_accel(v); },
-                                  [](const SlidingModeConfig& c) -> py::object { return py::str(accel_name(c.acceleration)); }}});
-    f.push_back({"max_force", {[](SlidingModeConfig& c, const py::handle& v) {
-                                 c.limit.max_force = vector_arg<2>(v, "SlidingModeConfig.max_force", false);
-                               },
-                               [](const SlidingModeConfig& c) -> py::object { return to_numpy(c.limit.max_force); }}});
-    auto fault_real = [&f](const char* name, double FaultPolicy::*member) {
-      const std::string full = std::string("SlidingModeConfig.") + name;
-      f.push_back({name, {[member, full](SlidingModeConfig& c, const py::handle& v) { c.faults.*member = real_arg(v, full); },
-                          [member](const SlidingModeConfig& c) -> py::object { return py::float_(c.faults.*member); }}});
-    };
-    fault_real("max_abs_position", &FaultPolicy::max_abs_position);
-    fault_real("max_abs_angle", &FaultPolicy::max_abs_angle);
-    fault_real("max_abs_velocity", &FaultPolicy::max_abs_velocity);
-    fault_real("max_abs_rate", &FaultPolicy::max_abs_rate);
-    f.push_back({"max_hold_samples", {[](SlidingModeConfig& c, const py::handle& v) {
-                                        c.faults.max_hold_samples = py::cast<int>(v);
-                                      },
-                                      [](const SlidingModeConfig& c) -> py::object { return py::int_(c.faults.max_hold_samples); }}});
-    f.push_back({"reference", {[](SlidingModeConfig& c, const py::handle& v) { c.reference = py::cast<QuinticReference>(v); },
-                               [](const SlidingModeConfig& c) -> py::object { return py::cast(c.reference); }}});
-    f.push_back({"nominal", {[](SlidingModeConfig& c, const py::handle& v) { c.nominal = py::cast<CraneParams>(v); },
-                             [](const SlidingModeConfig& c) -> py::object { return py::cast(c.nominal); }}});
+template <class Cfg>
+std::string qualified(const char* field) {
+  return std::string(ConfigTraits<Cfg>::name) + "." + field;
+}
+
+template <class Cfg, int N>
+void add_vector(FieldTable<Cfg>& f, const char* name, Eigen::Matrix<double, N, 1> Cfg::*member) {
+  const std::string full = qualified<Cfg>(name);
+  f.push_back({name, {[member, full](Cfg& c, const py::handle& v) { c.*member = vector_arg<N>(v, full.c_str(), false); },
+                      [member](const Cfg& c) -> py::object { return to_numpy(c.*member); }}});
+}
+
+template <class Cfg>
+void add_real(FieldTable<Cfg>& f, const char* name, double Cfg::*member) {
+  const std::string full = qualified<Cfg>(name);
+  f.push_back({name, {[member, full](Cfg& c, const py::handle& v) { c.*member = real_arg(v, full); },
+                      [member](const Cfg& c) -> py::object { return py::float_(c.*member); }}});
+}
+
+template <class Cfg>
+void add_common_fields(FieldTable<Cfg>& f) {
+  add_real<Cfg>(f, "T", &Cfg::T);
+  add_vector<Cfg, 2>(f, "M_const", &Cfg::M_const);
+  f.push_back({"acceleration", {[](Cfg& c, const py::handle& v) { c.acceleration = parse_accel(v); },
+                                [](const Cfg& c) -> py::object { return py::str(accel_name(c.acceleration)); }}});
+  const std::string max_force = qualified<Cfg>("max_force");
+  f.push_back({"max_force", {[max_force](Cfg& c, const py::handle& v) {
+                               c.limit.max_force = vector_arg<2>(v, max_force.c_str(), false);
+                             },
+                             [](const Cfg& c) -> py::object { return to_numpy(c.limit.max_force); }}});
+  auto fault_real = [&f](const char* name, double FaultPolicy::*member) {
+    const std::string full = qualified<Cfg>(name);
+    f.push_back({name, {[member, full](Cfg& c, const py::handle& v) { c.faults.*member = real_arg(v, full); },
+                        [member](const Cfg& c) -> py::object { return py::float_(c.faults.*member); }}});
+  };
+  fault_real("max_abs_position", &FaultPolicy::max_abs_position);
+  fault_real("max_abs_angle", &FaultPolicy::max_abs_angle);
+  fault_real("max_abs_velocity", &FaultPolicy::max_abs_velocity);
+  fault_real("max_abs_rate", &FaultPolicy::max_abs_rate);
+  f.push_back({"max_hold_samples", {[](Cfg& c, const py::handle& v) { c.faults.max_hold_samples = py::cast<int>(v); },
+                                    [](const Cfg& c) -> py::object { return py::int_(c.faults.max_hold_samples); }}});
+  f.push_back({"reference", {[](Cfg& c, const py::handle& v) { c.reference = py::cast<QuinticReference>(v); },
+                             [](const Cfg& c) -> py::object { return py::cast(c.reference); }}});
+  f.push_back({"nominal", {[](Cfg& c, const py::handle& v) { c.nominal = py::cast<CraneParams>(v); },
+                           [](const Cfg& c) -> py::object { return py::cast(c.nominal); }}});
+}
+
+template <class Cfg>
+const FieldTable<Cfg>& config_fields();
+
+template <>
+const FieldTable<SlidingModeConfig>& config_fields<SlidingModeConfig>() {
+  static const FieldTable<SlidingModeConfig> fields = [] {
+    using C = SlidingModeConfig;
+    FieldTable<C> f;
+    add_vector<C, 2>(f, "Gamma", &C::Gamma);
+    add_vector<C, 2>(f, "Lambda", &C::Lambda);
+    add_vector<C, 2>(f, "K", &C::K);
+    add_vector<C, 2>(f, "boundary_layer", &C::boundary_layer);
+    f.push_back({"switching", {[](C& c, const py::handle& v) { c.switching = parse_switching(v); },
+                               [](const C& c) -> py::object { return py::str(switching_name(c.switching)); }}});
+    add_common_fields(f);
     return f;
   }();
   return fields;
 }
 
-SlidingModeConfig config_with(SlidingModeConfig c, const py::kwargs& kw) {
+template <>
+const FieldTable<TdeLqrConfig>& config_fields<TdeLqrConfig>() {
+  static const FieldTable<TdeLqrConfig> fields = [] {
+    using C = TdeLqrConfig;
+    FieldTable<C> f;
+    add_vector<C, 6>(f, "Q", &C::Q);
+    add_real<C>(f, "R", &C::R);
+    add_common_fields(f);
+    return f;
+  }();
+  return fields;
+}
+
+template <class Cfg>
+Cfg config_with(Cfg c, const py::kwargs& kw) {
+  const auto& table = config_fields<Cfg>();
   for (const auto& item : kw) {
     const std::string key = py::str(item.first);
-    const ConfigField* field = nullptr;
-    for (const auto& [name, f] : config_fields())
+    const ConfigField<Cfg>* field = nullptr;
+    for (const auto& [name, f] : table)
       if (name == key) field = &f;
     if (!field) {
       std::string known;
-      for (const auto& nf : config_fields()) known += (known.empty() ? "" : ", ") + nf.first;
-      throw py::type_error("SlidingModeConfig got an unexpected keyword '" + key + "' (known: " + known + ")");
+      for (const auto& nf : table) known += (known.empty() ? "" : ", ") + nf.first;
+      throw py::type_error(std::string(ConfigTraits<Cfg>::name) + " got an unexpected keyword '" + key +
+                           "' (known: " + known + ")");
     }
     field->set(c, item.second);
   }
@@ -121,11 +174,39 @@ SlidingModeConfig config_with(SlidingModeConfig c, const py::kwargs& kw) {
   return c;
 }
 
-py::dict config_dict(const SlidingModeConfig& c) {
+template <class Cfg>
+py::dict config_dict(const Cfg& c) {
   py::dict d;
-  for (const auto& [name, f] : config_fields()) d[name.c_str()] = f.get(c);
+  for (const auto& [name, f] : config_fields<Cfg>()) d[name.c_str()] = f.get(c);
   return d;
 }
+
+// Binds a configuration class: keyword constructor, read-only fields, replace, to_dict, pickle.
+template <class Cfg>
+py::class_<Cfg> bind_config(py::module_& m, const char* doc, Cfg (*defaults)()) {
+  py::class_<Cfg> cls(m, ConfigTraits<Cfg>::name, doc);
+  cls.def(py::init([defaults](const py::kwargs& kw) { return config_with(defaults(), kw); }))
+      .def("replace", [](const Cfg& c, const py::kwargs& kw) { return config_with(c, kw); },
+           "A copy with the given fields changed (validated like the constructor).")
+      .def("to_dict", &config_dict<Cfg>, "All fields as a dict.")
+      .def("__repr__", [](const Cfg& c) {
+        return std::string(ConfigTraits<Cfg>::name) + "(" + std::string(py::str(config_dict(c))) + ")";
+      })
+      .def(py::pickle([](const Cfg& c) { return config_dict(c); },
+                      [defaults](const py::dict& d) {
+                        py::kwargs kw;
+                        for (const auto& it : d) kw[it.first] = it.second;
+                        return config_with(defaults(), kw);
+                      }));
+  for (const auto& [name, f] : config_fields<Cfg>()) {
+    const auto getter = f.get;
+    cls.def_property_readonly(name.c_str(), [getter](const Cfg& c) { return getter(c); });
+  }
+  return cls;
+}
+
+SlidingModeConfig asmc_defaults_fn() { return asmc_tde_defaults(); }
+TdeLqrConfig tde_lqr_defaults_fn() { return TdeLqrConfig{}; }
 
 py::dict output_dict(const ControlOutput& o) {
   py::dict d;
@@ -211,7 +292,7 @@ duration : array_like, shape (2,)
                         return r;
                       }));
 
-  py::class_<SlidingModeConfig> cfg(m, "SlidingModeConfig", R"doc(
+  bind_config<SlidingModeConfig>(m, R"doc(
 Gains and options of the sliding-mode controllers, immutable.
 
 Parameters
@@ -227,28 +308,27 @@ Raises
 ------
 ValueError
     A value out of range; the message names the field.
-)doc");
-  cfg.def(py::init([](const py::kwargs& kw) { return config_with(asmc_tde_defaults(), kw); }))
+)doc", &asmc_defaults_fn)
       .def_static("asmc_tde_defaults", [](const py::kwargs& kw) { return config_with(asmc_tde_defaults(), kw); },
                   "Table 1's ASMC-TDE gains, with overrides.")
       .def_static("smc_sac_defaults", [](const py::kwargs& kw) { return config_with(smc_sac_defaults(), kw); },
-                  "The SMC-SAC baseline's gains (Lambda_s = diag(10, 13), K_s = diag(5, 10)), with overrides.")
-      .def("replace", [](const SlidingModeConfig& c, const py::kwargs& kw) { return config_with(c, kw); },
-           "A copy with the given fields changed.")
-      .def("to_dict", &config_dict, "All fields as a dict.")
-      .def("__repr__", [](const SlidingModeConfig& c) {
-        return "SlidingModeConfig(" + std::string(py::str(config_dict(c))) + ")";
-      })
-      .def(py::pickle([](const SlidingModeConfig& c) { return config_dict(c); },
-                      [](const py::dict& d) {
-                        py::kwargs kw;
-                        for (const auto& it : d) kw[it.first] = it.second;
-                        return config_with(SlidingModeConfig{}, kw);
-                      }));
-  for (const auto& [name, f] : config_fields()) {
-    const auto getter = f.get;
-    cfg.def_property_readonly(name.c_str(), [getter](const SlidingModeConfig& c) { return getter(c); });
-  }
+                  "The SMC-SAC baseline's gains (Lambda_s = diag(10, 13), K_s = diag(5, 10)), with overrides.");
+
+  bind_config<TdeLqrConfig>(m, R"doc(
+Configuration of the TDE-LQR swing-damping controller, immutable.
+
+Parameters
+----------
+**overrides
+    Q (6 weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]), R (weight on the
+    commanded acceleration), T, M_const, acceleration, max_force, the fault-policy fields,
+    reference, nominal: as for SlidingModeConfig.
+
+Raises
+------
+ValueError
+    A value out of range; the message names the field.
+)doc", &tde_lqr_defaults_fn);
 
   py::class_<Controller>(m, "Controller", "Real-time controller interface (noexcept, allocation-free update).")
       .def_property_readonly("name", &Controller::name)
@@ -295,6 +375,36 @@ config : SlidingModeConfig, optional
                         return SmcSac(r == "model" ? SmcSacReading::kModel : SmcSacReading::kPlain,
                                       py::cast<SlidingModeConfig>(t[1]));
                       }));
+  py::class_<TdeLqr, Controller>(m, "TdeLqr", R"doc(
+TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on tracking error and swing.
+
+Parameters
+----------
+config : TdeLqrConfig, optional
+    Weights and options; the gains are computed from the nominal model at construction.
+)doc")
+      .def(py::init<const TdeLqrConfig&>(), py::arg("config") = TdeLqrConfig{})
+      .def_property_readonly("config", &TdeLqr::config)
+      .def_property_readonly("gain", [](const TdeLqr& c) {
+        py::array_t<double> out({2, 6});
+        auto r = out.mutable_unchecked<2>();
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 6; ++j) r(i, j) = c.gain()(i, j);
+        return out;
+      }, "State-feedback gains, shape (2, 6): rows x, y; columns e_a, ed_a, th_hook, th_payload, rates.")
+      .def("update", &py_update<TdeLqr>, py::arg("q"), py::arg("qd"), py::arg("t"),
+           "One control sample; returns a dict with force, s (the outer-loop correction), e, e_a, f_hat, qdd_est, status, fault.")
+      .def(py::pickle([](const TdeLqr& c) { return py::make_tuple(c.config()); },
+                      [](const py::tuple& t) { return TdeLqr(py::cast<TdeLqrConfig>(t[0])); }));
+
+  m.def("pendulum_axis_model", [](const CraneParams& p) {
+    Mat6x6 A;
+    Vec6 B;
+    pendulum_axis_model(p, A, B);
+    return py::make_tuple(to_numpy(A), to_numpy(B));
+  }, py::arg("params"),
+     "Linearised swing of one axis at rest driven by the trolley acceleration: (A (6, 6), B (6,)) "
+     "for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload].");
 }
 
 }  // namespace antisway::bindings

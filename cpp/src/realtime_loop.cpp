@@ -54,8 +54,9 @@ void sleep_until_ns(std::int64_t deadline) noexcept {
 
 // Touch a stack region once so that the loop does not take page faults on it later.
 __attribute__((noinline)) void prefault_stack() noexcept {
-  volatile unsigned char buffer[kPrefaultStackBytes];
-  for (std::size_t i = 0; i < kPrefaultStackBytes; i += 4096) buffer[i] = 0;
+  unsigned char buffer[kPrefaultStackBytes];
+  volatile unsigned char* page = buffer;  // volatile: the writes must happen
+  for (std::size_t i = 0; i < kPrefaultStackBytes; i += 4096) page[i] = 0;
 }
 #else
 std::int64_t now_ns() noexcept {

@@ -1,0 +1,108 @@
+#include "antisway/tde_lqr.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+#include <string>
+
+#include "antisway/lqr.hpp"
+
+namespace antisway {
+
+ConfigStatus TdeLqrConfig::validate() const {
+  if (!satisfies(T, ParamRule::kPositive)) return {describe_violation("TdeLqrConfig", "T", T, ParamRule::kPositive)};
+  for (int i = 0; i < 2; ++i)
+    if (!satisfies(M_const[i], ParamRule::kPositive)) {
+      const std::string f = "M_const[" + std::to_string(i) + "]";
+      return {describe_violation("TdeLqrConfig", f.c_str(), M_const[i], ParamRule::kPositive)};
+    }
+  for (int i = 0; i < 6; ++i)
+    if (!satisfies(Q[i], ParamRule::kPositive)) {
+      const std::string f = "Q[" + std::to_string(i) + "]";
+      return {describe_violation("TdeLqrConfig", f.c_str(), Q[i], ParamRule::kPositive)};
+    }
+  if (!satisfies(R, ParamRule::kPositive)) return {describe_violation("TdeLqrConfig", "R", R, ParamRule::kPositive)};
+  for (auto c : {limit.validate(), faults.validate(), reference.validate(), nominal.validate()})
+    if (!c.ok()) return c;
+  return {};
+}
+
+void TdeLqrConfig::throw_if_invalid() const {
+  const ConfigStatus st = validate();
+  if (!st.ok()) throw std::invalid_argument(st.message);
+}
+
+void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B) {
+  const double mA = p.m1 + p.m2;
+  Mat2 Muu;
+  Muu << mA * p.l1 * p.l1, p.m2 * p.l1 * p.l2, p.m2 * p.l1 * p.l2, p.m2 * p.l2 * p.l2;
+  const Vec2 Mua(mA * p.l1, p.m2 * p.l2);
+  const Mat2 KG = Vec2(mA * p.g * p.l1, p.m2 * p.g * p.l2).asDiagonal();
+  const Mat2 D = Vec2(p.d_1, p.d_3).asDiagonal();  // the y-axis has d_2, d_4; defaults are equal
+  const Mat2 Minv = Muu.inverse();
+  A.setZero();
+  A(0, 1) = 1.0;
+  A.block<2, 2>(2, 4) = Mat2::Identity();
+  A.block<2, 2>(4, 2) = -Minv * KG;
+  A.block<2, 2>(4, 4) = -Minv * D;
+  B.setZero();
+  B[1] = 1.0;
+  B.segment<2>(4) = -Minv * Mua;
+}
+
+TdeLqr::TdeLqr(const TdeLqrConfig& config)
+    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+  config_.throw_if_invalid();
+  for (int axis = 0; axis < 2; ++axis) {
+    CraneParams p = config_.nominal;
+    if (axis == 1) {  // the y-plane's own air damping
+      p.d_1 = p.d_2;
+      p.d_3 = p.d_4;
+    }
+    Mat6x6 A;
+    Vec6 B;
+    pendulum_axis_model(p, A, B);
+    const Eigen::MatrixXd Q = config_.Q.asDiagonal();
+    const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
+    const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
+    K_.row(axis) = K.row(0);
+  }
+}
+
+void TdeLqr::reset() noexcept {
+  tde_.reset();
+  guard_.reset();
+}
+
+ControlStatus TdeLqr::update(const Measurement& m, double time, ControlOutput& out) noexcept {
+  const ReferenceSample r = config_.reference.sample(time);
+  out.reference = r;
+  if (!guard_.admit(m, time, out)) {
+    tde_.skip();
+    return out.status;
+  }
+  const Vec6 qdd = tde_.estimate(m);
+  Vec2 v;
+  for (int axis = 0; axis < 2; ++axis) {
+    const int hook = kTh1 + axis, payload = kTh3 + axis;
+    Vec6 z;
+    z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload], m.qd[hook], m.qd[payload];
+    const double feedback = K_.row(axis).dot(z);
+    out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
+    v[axis] = r.acc[axis] - feedback;
+  }
+  const Vec2 qdd_a(qdd[kX], qdd[kY]);
+  const Vec2 f_hat = tde_.previous_force() - config_.M_const.cwiseProduct(qdd_a);
+  const Vec2 force = f_hat + config_.M_const.cwiseProduct(v);
+  out.e_a = Vec2(m.q[kX] - r.pos[0], m.q[kY] - r.pos[1]);
+  out.e = out.e_a;
+  out.f_hat = f_hat;
+  out.qdd_est = qdd;
+  if (!guard_.accept(force, out)) {
+    tde_.skip();
+    return out.status;
+  }
+  tde_.commit(m, out.force);
+  return out.status;
+}
+
+}  // namespace antisway

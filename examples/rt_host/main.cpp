@@ -1,0 +1,179 @@
+// rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane, paced in real time.
+//
+//   rt_host [--duration S] [--fifo PRIORITY] [--cpu N] [--mlock]
+//
+// Every 2 ms deadline: read the plant state, controller.update(), then integrate the plant over
+// the next period (4 RK4 steps of 0.5 ms, the force held, the paper's harmonic disturbance).
+// Prints what the host granted, the wake-up latency, the controller's update time and the
+// tracking result. Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
+#include <antisway/asmc_tde.hpp>
+#include <antisway/disturbance.hpp>
+#include <antisway/integrator.hpp>
+#include <antisway/realtime_loop.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+
+namespace {
+
+struct Options {
+  double duration = 5.0;  // [s]
+  int fifo = 0;           // SCHED_FIFO priority, 0 = normal scheduling
+  int cpu = -1;           // CPU to pin to, -1 = any
+  bool mlock = false;
+};
+
+void usage() {
+  std::printf("usage: rt_host [--duration S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
+              "  --duration S     run for S seconds of real time (default 5)\n"
+              "  --fifo PRIORITY  ask for SCHED_FIFO at PRIORITY in 1..99 (default 0: do not ask)\n"
+              "  --cpu N          pin the loop to CPU N (default -1: do not pin)\n"
+              "  --mlock          lock all memory (mlockall)\n");
+}
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const char* arg = argv[i];
+    if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) return usage(), false;
+    if (std::strcmp(arg, "--mlock") == 0) {
+      o.mlock = true;
+      continue;
+    }
+    const bool is_duration = std::strcmp(arg, "--duration") == 0;
+    if (!is_duration && std::strcmp(arg, "--fifo") != 0 && std::strcmp(arg, "--cpu") != 0) {
+      std::fprintf(stderr, "rt_host: unknown argument '%s'\n", arg);
+      return usage(), false;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "rt_host: %s needs a value\n", arg);
+      return false;
+    }
+    const char* value = argv[++i];
+    char* end = nullptr;
+    const double v = std::strtod(value, &end);
+    if (end == value || *end != '\0' || !std::isfinite(v) || (!is_duration && v != std::floor(v))) {
+      std::fprintf(stderr, "rt_host: bad value '%s' for %s\n", value, arg);
+      return false;
+    }
+    if (is_duration) {
+      if (!(v > 0.0 && v <= 86400.0)) {
+        std::fprintf(stderr, "rt_host: --duration must be in (0, 86400] s\n");
+        return false;
+      }
+      o.duration = v;
+    } else if (std::strcmp(arg, "--fifo") == 0) {
+      o.fifo = static_cast<int>(std::clamp(v, -1e6, 1e6));  // range checked by RealtimeLoopConfig
+    } else {
+      o.cpu = static_cast<int>(std::clamp(v, -1e6, 1e6));
+    }
+  }
+  return true;
+}
+
+double deg(double rad) { return rad * 57.29577951308232; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parse(argc, argv, opt)) return 2;
+  using namespace antisway;
+  try {
+    // ---- set-up: everything that allocates or may throw happens here ----
+    const CraneParams params;  // Table 1
+    params.throw_if_invalid();
+    const Disturbance disturbance = Disturbance::paper_harmonic();
+    State state;
+    for (int i = kTh1; i <= kTh4; ++i) state.q[i] = 0.052;  // initial swing [rad]
+
+    AsmcTde controller;  // Table 1 gains, T = 2 ms
+    const double T = controller.period();
+    constexpr int kSubsteps = 4;
+    const double h = T / kSubsteps;
+
+    RealtimeLoopConfig rc;
+    rc.period_s = T;
+    rc.fifo_priority = opt.fifo;
+    rc.cpu = opt.cpu;
+    rc.lock_memory = opt.mlock;
+    rc.max_cycles = std::max<std::int64_t>(1, std::llround(opt.duration / T));
+    RealtimeLoop loop(rc);  // throws std::invalid_argument naming a bad field
+    std::printf("rt_host: %s at %.0f Hz for %.3f s (%lld cycles)\nsetup:\n%s", controller.name(), 1.0 / T,
+                opt.duration, static_cast<long long>(rc.max_cycles), loop.setup().to_string().c_str());
+
+    LatencyHistogram update_time(20000, 0.05);  // 50 ns bins up to 1 ms
+    ControlOutput out;
+    Vec2 force = Vec2::Zero();        // zero-order hold between samples
+    std::int64_t plant_periods = 0;   // periods the plant has been integrated over
+    DynamicsStatus plant_status = DynamicsStatus::kOk;
+    double max_swing[4] = {0, 0, 0, 0};
+    double last_t = 0.0;
+    Vec6 last_q = state.q;  // the last measurement
+    bool diverged = false;
+
+    // Integrates the plant up to the start of period `k` with the held force.
+    auto advance_plant_to = [&](std::int64_t k) {
+      for (; plant_periods < k; ++plant_periods) {
+        const double t0 = static_cast<double>(plant_periods) * T;
+        const std::int64_t interval = plant_periods;
+        for (int j = 0; j < kSubsteps && plant_status == DynamicsStatus::kOk; ++j)
+          plant_status = rk4_step(params, state, t0 + j * h, h, force,
+                                  [&](double tau) { return disturbance.at(tau, interval); });
+        if (plant_status != DynamicsStatus::kOk) return false;
+      }
+      return true;
+    };
+
+    // ---- the real-time part: no allocation, no exception ----
+    const LoopStats stats = loop.run([&](std::int64_t, double t) {
+      const std::int64_t k = std::llround(t / T);
+      // The plant keeps moving during missed deadlines (after an overrun): catch up first.
+      if (!advance_plant_to(k)) return false;
+      Measurement m;
+      m.q = state.q;
+      m.qd = state.qd;
+      const auto start = std::chrono::steady_clock::now();
+      controller.update(m, t, out);
+      update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::chrono::steady_clock::now() - start).count());
+      force = out.force;
+      last_t = t;
+      last_q = m.q;
+      for (int i = 0; i < 4; ++i) max_swing[i] = std::max(max_swing[i], std::abs(m.q[kTh1 + i]));
+      diverged = !m.q.allFinite() || m.q.segment<4>(kTh1).cwiseAbs().maxCoeff() > 1.5;
+      return !diverged && advance_plant_to(k + 1);
+    });
+    loop.restore();
+
+    // ---- report ----
+    std::printf("loop: %lld cycles in %.3f s, %lld overruns, %lld missed deadlines\n",
+                static_cast<long long>(stats.cycles), stats.elapsed_s, static_cast<long long>(stats.overruns),
+                static_cast<long long>(stats.missed_deadlines));
+    std::printf("wake-up latency [us]: p50 %.1f  p99 %.1f  max %.1f  (mean %.1f, min %.1f)\n", stats.latency_p50_us,
+                stats.latency_p99_us, stats.latency_max_us, stats.latency_mean_us, stats.latency_min_us);
+    std::printf("loop body [us]:       p50 %.1f  p99 %.1f  max %.1f  (controller + 4 RK4 steps)\n",
+                stats.body_time_p50_us, stats.body_time_p99_us, stats.body_time_max_us);
+    std::printf("controller update [us]: p50 %.2f  p99 %.2f  max %.2f\n", update_time.percentile_us(0.5),
+                update_time.percentile_us(0.99), update_time.max_us());
+    std::printf("at t = %.3f s: trolley (%.4f, %.4f) m, reference (%.4f, %.4f) m, tracking error (%+.2e, %+.2e) m\n",
+                last_t, last_q[kX], last_q[kY], out.reference.pos[0], out.reference.pos[1], out.e_a[0], out.e_a[1]);
+    std::printf("max swing [deg]:   th1 %.3f  th2 %.3f  th3 %.3f  th4 %.3f  (initial %.3f each)\n",
+                deg(max_swing[0]), deg(max_swing[1]), deg(max_swing[2]), deg(max_swing[3]), deg(0.052));
+    std::printf("final swing [deg]: th1 %+.3f  th2 %+.3f  th3 %+.3f  th4 %+.3f\n", deg(last_q[kTh1]),
+                deg(last_q[kTh2]), deg(last_q[kTh3]), deg(last_q[kTh4]));
+    std::printf("controller status at the end: %s\n", to_string(out.status));
+    if (plant_status != DynamicsStatus::kOk || diverged) {
+      std::fprintf(stderr, "rt_host: the plant %s\n", diverged ? "diverged" : to_string(plant_status));
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rt_host: %s\n", e.what());
+    return 2;
+  }
+}

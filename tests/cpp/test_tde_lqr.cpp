@@ -1,0 +1,100 @@
+// The LQR solver and the TDE-LQR swing-damping controller.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "antisway/asmc_tde.hpp"
+#include "antisway/lqr.hpp"
+#include "antisway/simulation.hpp"
+#include "antisway/tde_lqr.hpp"
+
+namespace antisway {
+namespace {
+
+TEST(Lqr, CareResidualAndStability) {
+  const CraneParams p;
+  Mat6x6 A;
+  Vec6 B;
+  pendulum_axis_model(p, A, B);
+  const Eigen::MatrixXd Q = TdeLqrConfig{}.Q.asDiagonal();
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const Eigen::MatrixXd X = solve_care(A, B, Q, R);
+  const Eigen::MatrixXd Ad = A, Bd = B;
+  const Eigen::MatrixXd res = Ad.transpose() * X + X * Ad - X * Bd * Bd.transpose() * X + Q;
+  EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-8 * X.cwiseAbs().maxCoeff());
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(X).eigenvalues().minCoeff(), 0.0);
+  const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
+  const Eigen::MatrixXd Acl = Ad - Bd * K;
+  EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(Acl).eigenvalues().real().maxCoeff(), -0.1);
+}
+
+TEST(Lqr, KnownScalarSolution) {
+  // xdot = u, Q = q, R = r: X = sqrt(q r), K = sqrt(q / r).
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, 1), B = Eigen::MatrixXd::Ones(1, 1);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(1, 1, 4.0), R = Eigen::MatrixXd::Constant(1, 1, 9.0);
+  EXPECT_NEAR(solve_care(A, B, Q, R)(0, 0), 6.0, 1e-12);
+  EXPECT_NEAR(lqr_gain(A, B, Q, R)(0, 0), 2.0 / 3.0, 1e-12);
+}
+
+TEST(Lqr, RejectsUncontrollableWeights) {
+  // An unstable mode the input cannot reach: no stabilising solution.
+  Eigen::MatrixXd A(2, 2);
+  A << 1.0, 0.0, 0.0, 1.0;
+  Eigen::MatrixXd B(2, 1);
+  B << 1.0, 0.0;
+  EXPECT_THROW(solve_care(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1)), std::invalid_argument);
+}
+
+TEST(TdeLqr, ConfigValidationNamesField) {
+  TdeLqrConfig c;
+  c.Q[3] = -1.0;
+  const ConfigStatus st = c.validate();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message.find("Q[3]"), std::string::npos) << st.message;
+  EXPECT_THROW(TdeLqr{c}, std::invalid_argument);
+}
+
+struct RunStats {
+  double max_transport_error = 0, max_late_swing = 0, final_error = 0;
+  Vec2 peak_force = Vec2::Zero();
+};
+
+RunStats run_scenario1(Controller& c) {
+  SimulationConfig cfg;
+  cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  SimulationLog log(cfg.num_samples());
+  const SimulationSummary sum = simulate(cfg, c, log.view());
+  EXPECT_EQ(sum.status, SimulationStatus::kCompleted);
+  RunStats r;
+  for (std::int64_t k = 0; k < sum.samples; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      const double e = std::abs(log.q[k * 6 + j] - log.q_ref[k * 2 + j]);
+      if (log.t[k] <= 30.0) r.max_transport_error = std::max(r.max_transport_error, e);
+      if (log.t[k] > 40.0)
+        r.max_late_swing = std::max({r.max_late_swing, std::abs(log.q[k * 6 + 2 + j]), std::abs(log.q[k * 6 + 4 + j])});
+      r.peak_force[j] = std::max(r.peak_force[j], std::abs(log.force[k * 2 + j]));
+    }
+  }
+  const std::int64_t n = sum.samples - 1;
+  r.final_error = std::max(std::abs(log.q[n * 6] - 3.0), std::abs(log.q[n * 6 + 1] - 3.0));
+  return r;
+}
+
+TEST(TdeLqr, Scenario1MeetsTheSwingTargets) {
+  // Measured (defaults): transport error 0.020 m, swing after 40 s 4e-5 rad, final error < 1e-5 m,
+  // peak force (13.9, 24.9) N against ASMC-TDE's (22.6, 119.0) N.
+  TdeLqr lqr;
+  AsmcTde asmc;
+  const RunStats a = run_scenario1(asmc), l = run_scenario1(lqr);
+  EXPECT_LT(l.max_late_swing, 0.005);
+  EXPECT_LT(l.max_transport_error, 0.04);
+  EXPECT_LT(l.final_error, 0.005);
+  EXPECT_LE(l.peak_force[0], 1.5 * a.peak_force[0]);
+  EXPECT_LE(l.peak_force[1], 1.5 * a.peak_force[1]);
+  EXPECT_GT(a.max_late_swing, 10.0 * l.max_late_swing);  // ASMC-TDE leaves the swing ringing
+}
+
+}  // namespace
+}  // namespace antisway
