@@ -1,0 +1,275 @@
+// Fixed-rate host: configuration checks, pacing on the deadline grid, overrun accounting,
+// histogram statistics, and polite refusal of privileges. No timing thresholds: the machine
+// running the tests is shared, so only properties that hold however late the wake-ups are.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "antisway/realtime_loop.hpp"
+
+namespace antisway {
+namespace {
+
+void expect_rejected(const RealtimeLoopConfig& c, const std::string& field) {
+  const ConfigStatus st = c.validate();
+  ASSERT_FALSE(st.ok()) << field;
+  EXPECT_NE(st.message.find("RealtimeLoopConfig." + field), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("must be"), std::string::npos) << st.message;
+  try {
+    RealtimeLoop loop(c);
+    ADD_FAILURE() << "constructor accepted an invalid " << field;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), st.message);
+  }
+}
+
+void expect_ordered(const LoopStats& s) {
+  for (double v : {s.latency_min_us, s.latency_mean_us, s.latency_p50_us, s.latency_p99_us, s.latency_max_us,
+                   s.body_time_mean_us, s.body_time_p50_us, s.body_time_p99_us, s.body_time_max_us, s.elapsed_s}) {
+    EXPECT_TRUE(std::isfinite(v));
+    EXPECT_GE(v, 0.0);
+  }
+  EXPECT_LE(s.latency_min_us, s.latency_p50_us);
+  EXPECT_LE(s.latency_p50_us, s.latency_p99_us);
+  EXPECT_LE(s.latency_p99_us, s.latency_max_us);
+  EXPECT_LE(s.latency_min_us, s.latency_mean_us);
+  EXPECT_LE(s.latency_mean_us, s.latency_max_us);
+  EXPECT_LE(s.body_time_p50_us, s.body_time_p99_us);
+  EXPECT_LE(s.body_time_p99_us, s.body_time_max_us);
+  EXPECT_LE(s.overruns, s.cycles);
+  EXPECT_GE(s.missed_deadlines, s.overruns);
+}
+
+TEST(RealtimeLoop, DefaultConfigIsValid) {
+  EXPECT_TRUE(RealtimeLoopConfig{}.validate().ok()) << RealtimeLoopConfig{}.validate().message;
+}
+
+TEST(RealtimeLoop, InvalidConfigNamesTheFieldAndRange) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.0;
+  expect_rejected(c, "period_s");
+  c.period_s = std::nan("");
+  expect_rejected(c, "period_s");
+  c.period_s = 100.0;
+  expect_rejected(c, "period_s");
+  EXPECT_NE(c.validate().message.find("[1e-05, 10]"), std::string::npos) << c.validate().message;
+
+  c = {};
+  c.fifo_priority = 100;
+  expect_rejected(c, "fifo_priority");
+  EXPECT_NE(c.validate().message.find("[1, 99]"), std::string::npos);
+  c.fifo_priority = -1;
+  expect_rejected(c, "fifo_priority");
+
+  c = {};
+  c.cpu = -2;
+  expect_rejected(c, "cpu");
+  c.cpu = 4096;
+  expect_rejected(c, "cpu");
+
+  c = {};
+  c.max_cycles = -1;
+  expect_rejected(c, "max_cycles");
+
+  c = {};
+  c.latency_histogram_bins = 0;
+  expect_rejected(c, "latency_histogram_bins");
+
+  c = {};
+  c.latency_bin_us = -1.0;
+  expect_rejected(c, "latency_bin_us");
+  c.latency_bin_us = std::numeric_limits<double>::infinity();
+  expect_rejected(c, "latency_bin_us");
+}
+
+TEST(RealtimeLoop, RunsMaxCyclesOnTheDeadlineGrid) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.001;
+  c.max_cycles = 50;
+  RealtimeLoop loop(c);
+  std::vector<std::int64_t> cycles;
+  std::vector<double> times;
+  cycles.reserve(64);
+  times.reserve(64);
+  const LoopStats s = loop.run([&](std::int64_t k, double t) {
+    cycles.push_back(k);
+    times.push_back(t);
+    return true;
+  });
+  ASSERT_EQ(s.cycles, 50);
+  ASSERT_EQ(cycles.size(), 50u);
+  EXPECT_EQ(times.front(), 0.0);
+  std::int64_t extra_slots = 0;
+  for (std::size_t i = 0; i < cycles.size(); ++i) EXPECT_EQ(cycles[i], static_cast<std::int64_t>(i));
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    // Every step is a whole number of periods; more than one only after an overrun.
+    const double steps = (times[i] - times[i - 1]) / c.period_s;
+    const double whole = std::round(steps);
+    EXPECT_NEAR(steps, whole, 1e-9);
+    EXPECT_GE(whole, 1.0);
+    extra_slots += static_cast<std::int64_t>(whole) - 1;
+    if (s.overruns == 0) EXPECT_NEAR(times[i] - times[i - 1], c.period_s, 1e-12);
+  }
+  // The last call's skipped deadlines are counted but never scheduled.
+  EXPECT_LE(extra_slots, s.missed_deadlines);
+  EXPECT_EQ(loop.latency().count(), 50);
+  EXPECT_EQ(loop.body_time().count(), 50);
+  expect_ordered(s);
+  // The run lasted at least the 49 periods between the first and the last deadline.
+  EXPECT_GE(s.elapsed_s, 49 * c.period_s);
+}
+
+TEST(RealtimeLoop, BodyReturningFalseStops) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.001;  // max_cycles = 0: until the body says stop
+  RealtimeLoop loop(c);
+  int calls = 0;
+  const LoopStats s = loop.run([&](std::int64_t k, double) {
+    ++calls;
+    return k < 9;
+  });
+  EXPECT_EQ(calls, 10);
+  EXPECT_EQ(s.cycles, 10);
+  expect_ordered(s);
+}
+
+TEST(RealtimeLoop, SlowBodyCountsOverrunsAndRephases) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.001;
+  c.max_cycles = 6;
+  RealtimeLoop loop(c);
+  std::vector<double> times;
+  times.reserve(8);
+  // Every body lasts 2.5 periods, so it always ends after the next deadline (sleeps never end early).
+  const LoopStats s = loop.run([&](std::int64_t, double t) {
+    times.push_back(t);
+    std::this_thread::sleep_for(std::chrono::microseconds(2500));
+    return true;
+  });
+  EXPECT_EQ(s.cycles, 6);
+  EXPECT_EQ(s.overruns, 6);
+  EXPECT_GE(s.missed_deadlines, 2 * 6);  // at least two deadlines pass during each body
+  ASSERT_EQ(times.size(), 6u);
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    const double steps = (times[i] - times[i - 1]) / c.period_s;
+    EXPECT_NEAR(steps, std::round(steps), 1e-9);  // still on the grid
+    EXPECT_GE(std::round(steps), 3.0);            // the missed deadlines were skipped
+  }
+  expect_ordered(s);
+  EXPECT_GE(s.body_time_max_us, 2500.0);
+}
+
+TEST(RealtimeLoop, RunCanBeRepeated) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.0005;
+  c.max_cycles = 5;
+  RealtimeLoop loop(c);
+  for (int rep = 0; rep < 2; ++rep) {
+    int calls = 0;
+    const LoopStats s = loop.run([&](std::int64_t, double) { return ++calls > 0; });
+    EXPECT_EQ(calls, 5);
+    EXPECT_EQ(loop.latency().count(), 5);  // the histograms restart with each run
+    expect_ordered(s);
+  }
+}
+
+TEST(RealtimeLoop, HistogramPercentiles) {
+  LatencyHistogram h(100, 1.0);  // 0 .. 100 us
+  EXPECT_EQ(h.percentile_us(0.5), 0.0);
+  for (int i = 1; i <= 100; ++i) h.record_ns(i * 1000 - 500);  // 0.5, 1.5, ..., 99.5 us
+  EXPECT_EQ(h.count(), 100);
+  EXPECT_EQ(h.overflow(), 0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.5), 50.0);  // upper edge of the bin holding the 50th sample
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.99), 99.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0), 99.5);  // capped at the exact maximum
+  EXPECT_DOUBLE_EQ(h.max_us(), 99.5);
+  EXPECT_DOUBLE_EQ(h.min_us(), 0.5);
+  EXPECT_DOUBLE_EQ(h.mean_us(), 50.0);
+  h.record_ns(5'000'000);  // 5 ms: beyond the range
+  EXPECT_EQ(h.overflow(), 1);
+  EXPECT_DOUBLE_EQ(h.max_us(), 5000.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0), 5000.0);
+  h.record_ns(-10);  // counted as zero
+  EXPECT_DOUBLE_EQ(h.min_us(), 0.0);
+  h.clear();
+  EXPECT_EQ(h.count(), 0);
+  EXPECT_THROW(LatencyHistogram(0, 1.0), std::invalid_argument);
+  EXPECT_THROW(LatencyHistogram(10, 0.0), std::invalid_argument);
+}
+
+TEST(RealtimeLoop, NothingRequestedNothingChanged) {
+  RealtimeLoop loop(RealtimeLoopConfig{});
+  const SetupReport r = loop.setup();
+  ASSERT_EQ(r.items.size(), 3u);
+  for (const SetupItem& i : r.items) EXPECT_EQ(i.outcome, SetupOutcome::kNotRequested) << i.feature;
+  EXPECT_TRUE(r.all_granted());
+  EXPECT_FALSE(r.to_string().empty());
+}
+
+// The privileges may be granted (root) or refused (container, user): either way there is an
+// entry per requested feature, nothing throws, and the loop runs. On a thread of its own, so
+// that whatever is granted is given back before the other tests run.
+TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
+  bool ran = false;
+  std::string failure;
+  std::thread worker([&] {
+    try {
+      RealtimeLoopConfig c;
+      c.period_s = 0.001;
+      c.max_cycles = 20;
+      c.fifo_priority = 10;
+      c.cpu = 0;
+      c.lock_memory = true;
+      RealtimeLoop loop(c);
+      const SetupReport r = loop.setup();
+      for (const char* feature : {"mlockall", "SCHED_FIFO", "cpu affinity"}) {
+        const SetupItem* item = r.find(feature);
+        if (!item) {
+          failure += std::string("no entry for ") + feature + "; ";
+          continue;
+        }
+        if (item->outcome == SetupOutcome::kNotRequested) failure += std::string(feature) + " not attempted; ";
+        if (item->outcome == SetupOutcome::kRefused && item->detail.empty())
+          failure += std::string(feature) + " refused without a reason; ";
+      }
+      EXPECT_EQ(loop.setup().items.size(), r.items.size());  // a second call: same report
+      const LoopStats s = loop.run([](std::int64_t, double) { return true; });
+      ran = s.cycles == 20;
+      std::printf("%s", r.to_string().c_str());
+    } catch (const std::exception& e) {
+      failure += std::string("threw: ") + e.what();
+    }
+  });
+  worker.join();
+  EXPECT_TRUE(failure.empty()) << failure;
+  EXPECT_TRUE(ran);
+}
+
+TEST(RealtimeLoop, ImpossibleCpuIsRefusedPolitely) {
+  std::string failure;
+  std::thread worker([&] {
+    RealtimeLoopConfig c;
+    c.cpu = 1023;  // valid index, but no machine running these tests has it
+    c.max_cycles = 3;
+    c.period_s = 0.001;
+    RealtimeLoop loop(c);
+    const SetupReport r = loop.setup();
+    const SetupItem* pin = r.find("cpu affinity");
+    if (!pin || pin->outcome != SetupOutcome::kRefused || pin->detail.empty())
+      failure = "expected a refusal with the errno text, got: " + r.to_string();
+    if (r.all_granted()) failure += " (all_granted despite a refusal)";
+    if (loop.run([](std::int64_t, double) { return true; }).cycles != 3) failure += " (loop did not run)";
+  });
+  worker.join();
+  EXPECT_TRUE(failure.empty()) << failure;
+}
+
+}  // namespace
+}  // namespace antisway
