@@ -11,11 +11,12 @@ JOBS     ?= $(shell nproc)
 DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
 OUT      ?= out
 
-.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python clean
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize fuzz clean
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
 	@echo "make test  - the same set-up, then ctest and pytest"
+	@echo "make test-sanitize - C++ tests under ASan + UBSan;  make fuzz - libFuzzer + atheris (FUZZ_SECONDS=60)"
 
 # Debian packages, installed only when one is missing (needs root, as on a fresh machine).
 deps:
@@ -53,6 +54,24 @@ cpp-nomalloc: deps
 
 test-nomalloc: cpp-nomalloc
 	ctest --test-dir build/nomalloc --output-on-failure --no-tests=error -R EigenNoMalloc
+
+# The C++ tests with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: deps
+	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_SANITIZE=ON
+	cmake --build build/sanitize -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir build/sanitize --output-on-failure --no-tests=error -j $(JOBS)
+
+# libFuzzer (clang) on Controller::update() for FUZZ_SECONDS, then atheris on the TOML loader.
+FUZZ_SECONDS ?= 60
+fuzz: deps install
+	@command -v clang++ >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev)
+	mkdir -p build/fuzz/corpus_update build/fuzz/corpus_toml
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I/usr/include/eigen3 -Icpp/include \
+	  cpp/src/*.cpp fuzz/fuzz_update.cpp -o build/fuzz/fuzz_update
+	./build/fuzz/fuzz_update -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_update
+	$(VPY) -m pip install -q atheris
+	$(VPY) fuzz/fuzz_toml.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_toml
 
 # Install the library to a temporary prefix and build examples/rt_host against it.
 test-install: deps

@@ -1,0 +1,136 @@
+// update() under adversarial measurements: a seeded stream of >= 1e6 samples mixing realistic
+// values with NaN, +-Inf, 1e300, denormals, sudden 1 m / 1 rad jumps, repeated samples and time
+// going backwards. Whatever arrives, the force is finite, a latched fault commands exactly zero,
+// and every rejected sample is visible in the status.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "antisway/asmc_tde.hpp"
+#include "antisway/smc_sac.hpp"
+#include "antisway/tde_lqr.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+class AdversarialStream {
+ public:
+  explicit AdversarialStream(std::uint64_t seed) : rng_(seed) {}
+
+  // Next (measurement, time); `kind` says which corruption was applied (0 = none).
+  int next(Measurement& m, double& t) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    t_ += 0.002;
+    for (int i = 0; i < 6; ++i) {
+      base_q_[i] += 0.002 * base_qd_[i];
+      base_qd_[i] = (i < 2 ? 0.3 : 0.2) * std::sin(0.3 * t_ + i);
+    }
+    base_q_[2] = 0.05 * std::sin(2.0 * t_);
+    m.q = base_q_;
+    m.qd = base_qd_;
+    t = t_;
+    const int kind = std::uniform_int_distribution<int>(0, 19)(rng_);
+    const int idx = std::uniform_int_distribution<int>(0, 11)(rng_);
+    double* slot = idx < 6 ? &m.q[idx] : &m.qd[idx - 6];
+    switch (kind) {
+      case 1: *slot = std::numeric_limits<double>::quiet_NaN(); break;
+      case 2: *slot = kInf; break;
+      case 3: *slot = -kInf; break;
+      case 4: *slot = (u(rng_) > 0 ? 1e300 : -1e300); break;
+      case 5: *slot = std::numeric_limits<double>::denorm_min() * (1 + idx); break;
+      case 6: *slot += u(rng_) > 0 ? 1.0 : -1.0; break;  // a 1 m or 1 rad jump
+      case 7: m = last_; t = last_t_; break;                                          // repeated sample
+      case 8: t = t_ - 0.5; break;                                                    // time backwards
+      case 9: t = std::numeric_limits<double>::quiet_NaN(); break;
+      case 10: for (int i = 0; i < 6; ++i) m.q[i] = std::numeric_limits<double>::denorm_min(); break;
+      case 11: m.q *= 1e150; m.qd *= 1e150; break;                                   // finite, overflow-prone
+      default: break;
+    }
+    last_ = m;
+    last_t_ = t;
+    return kind >= 1 && kind <= 11 ? kind : 0;
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  double t_ = 0.0, last_t_ = 0.0;
+  Vec6 base_q_ = Vec6::Zero(), base_qd_ = Vec6::Zero();
+  Measurement last_;
+};
+
+struct Tally {
+  std::int64_t inputs = 0, non_finite = 0, held = 0, faults = 0, nonzero_in_fault = 0, resets = 0;
+};
+
+void hammer(Controller& c, std::uint64_t seed, std::int64_t n, Tally& tally) {
+  AdversarialStream stream(seed);
+  ControlOutput out;
+  for (std::int64_t k = 0; k < n; ++k) {
+    Measurement m;
+    double t;
+    stream.next(m, t);
+    const ControlStatus st = c.update(m, t, out);
+    ++tally.inputs;
+    if (!out.force.allFinite()) ++tally.non_finite;
+    if (st != out.status) ++tally.non_finite;  // return value and output must agree
+    if (st == ControlStatus::kHoldingForce) ++tally.held;
+    if (st == ControlStatus::kFault) {
+      ++tally.faults;
+      if (out.force != Vec2::Zero()) ++tally.nonzero_in_fault;
+      c.reset();  // an operator acknowledges the fault; the stream goes on
+      ++tally.resets;
+    }
+  }
+}
+
+TEST(Adversarial, MillionSamplesNeverANonFiniteForce) {
+  std::vector<std::unique_ptr<Controller>> controllers;
+  controllers.emplace_back(new AsmcTde());
+  controllers.emplace_back(new SmcSac(SmcSacReading::kModel));
+  controllers.emplace_back(new SmcSac(SmcSacReading::kPlain));
+  controllers.emplace_back(new TdeLqr());
+  Tally total;
+  std::uint64_t seed = 20261212;
+  for (auto& c : controllers) {
+    Tally tally;
+    hammer(*c, seed++, 260000, tally);
+    EXPECT_EQ(tally.non_finite, 0) << c->name();
+    EXPECT_EQ(tally.nonzero_in_fault, 0) << c->name();
+    EXPECT_GT(tally.held, 0) << c->name();    // the policy was exercised...
+    EXPECT_GT(tally.faults, 0) << c->name();  // ...up to the latch
+    total.inputs += tally.inputs;
+    total.non_finite += tally.non_finite;
+  }
+  EXPECT_GE(total.inputs, 1000000);
+  EXPECT_EQ(total.non_finite, 0);
+  std::printf("adversarial inputs: %lld, non-finite outputs: %lld\n", static_cast<long long>(total.inputs),
+              static_cast<long long>(total.non_finite));
+}
+
+TEST(Adversarial, LatchedFaultIsZeroUntilReset) {
+  AsmcTde c;
+  ControlOutput out;
+  Measurement good;
+  good.q[2] = 0.01;
+  ASSERT_EQ(c.update(good, 0.002, out), ControlStatus::kOk);
+  Measurement bad = good;
+  bad.q[0] = std::numeric_limits<double>::quiet_NaN();
+  const int hold = c.config().faults.max_hold_samples;
+  for (int k = 0; k < hold; ++k) EXPECT_EQ(c.update(bad, 0.004 + 0.002 * k, out), ControlStatus::kHoldingForce);
+  EXPECT_EQ(c.update(bad, 1.0, out), ControlStatus::kFault);
+  // Even a perfect sample does not clear the latch.
+  EXPECT_EQ(c.update(good, 1.002, out), ControlStatus::kFault);
+  EXPECT_EQ(out.force, Vec2::Zero());
+  c.reset();
+  EXPECT_EQ(c.update(good, 1.004, out), ControlStatus::kOk);
+}
+
+}  // namespace
+}  // namespace antisway
