@@ -1,6 +1,8 @@
 #include "antisway/params.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,11 +39,20 @@ bool satisfies(double value, ParamRule rule) noexcept {
   return rule == ParamRule::kPositive ? value > 0.0 : value >= 0.0;
 }
 
+std::string format_value(double value) {
+  // The shortest decimal that reads back as the same double: -0.7, not -0.69999999999999996.
+  char buf[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value || std::isnan(value)) break;
+  }
+  return buf;
+}
+
 std::string describe_violation(const char* owner, const char* field, double value, ParamRule rule) {
   std::ostringstream os;
-  os.precision(17);
   os << owner << '.' << field << " must be "
-     << (rule == ParamRule::kPositive ? "> 0" : ">= 0") << " and finite (got " << value << ')';
+     << (rule == ParamRule::kPositive ? "> 0" : ">= 0") << " and finite (got " << format_value(value) << ')';
   return os.str();
 }
 

@@ -78,7 +78,7 @@ LatencyHistogram::LatencyHistogram(std::size_t bins, double bin_us) : bin_ns_(bi
   if (bins < 1 || bins > kMaxBins)
     throw std::invalid_argument("LatencyHistogram.bins must be in [1, 10000000] (got " + std::to_string(bins) + ")");
   if (!(bin_us > 0.0) || !std::isfinite(bin_us))
-    throw std::invalid_argument("LatencyHistogram.bin_us must be > 0 and finite (got " + std::to_string(bin_us) + ")");
+    throw std::invalid_argument("LatencyHistogram.bin_us must be > 0 and finite (got " + format_value(bin_us) + ")");
   counts_.assign(bins, 0);
 }
 

@@ -45,7 +45,7 @@ ConfigStatus SimulationConfig::validate() const {
     return {"SimulationConfig.substeps must be in [1, 100000], got " + std::to_string(substeps)};
   if (duration / T > 1e9) return {"SimulationConfig.duration / T must be <= 1e9 samples"};
   if (!(divergence_angle > 0.0) || divergence_angle > 1.5707963267948966)
-    return {"SimulationConfig.divergence_angle must be in (0, pi/2], got " + std::to_string(divergence_angle)};
+    return {"SimulationConfig.divergence_angle must be in (0, pi/2], got " + format_value(divergence_angle)};
   for (int i = kTh1; i <= kTh4; ++i)
     if (std::abs(initial.q[i]) >= divergence_angle) return {"SimulationConfig.initial angles must be below divergence_angle"};
   if (auto c = disturbance.validate(); !c.ok()) return c;
@@ -90,8 +90,8 @@ LogView SimulationLog::view() noexcept {
 ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log) {
   if (auto c = config.validate(); !c.ok()) return c;
   if (std::abs(controller.period() - config.T) > 1e-12 * config.T)
-    return {"SimulationConfig.T (" + std::to_string(config.T) + ") must equal the controller's period (" +
-            std::to_string(controller.period()) + ")"};
+    return {"SimulationConfig.T (" + format_value(config.T) + ") must equal the controller's period (" +
+            format_value(controller.period()) + ")"};
   if (log.capacity < config.num_samples())
     return {"log capacity " + std::to_string(log.capacity) + " is below the " + std::to_string(config.num_samples()) +
             " samples of the run"};

@@ -47,7 +47,7 @@ ConfigStatus FaultPolicy::validate() const {
   for (const auto& f : fields)
     if (!satisfies(f.v, ParamRule::kPositive)) return {describe_violation("FaultPolicy", f.name, f.v, ParamRule::kPositive)};
   if (max_abs_angle >= 1.5707963267948966)
-    return {"FaultPolicy.max_abs_angle must be < pi/2 (the angle chart is singular there), got " + std::to_string(max_abs_angle)};
+    return {"FaultPolicy.max_abs_angle must be < pi/2 (the angle chart is singular there), got " + format_value(max_abs_angle)};
   if (max_hold_samples < 0 || max_hold_samples > 1000000)
     return {"FaultPolicy.max_hold_samples must be in [0, 1000000], got " + std::to_string(max_hold_samples)};
   return {};
@@ -66,7 +66,7 @@ ConfigStatus ActuatorLimit::validate() const {
   for (int i = 0; i < 2; ++i)
     if (std::isnan(max_force[i]) || !(max_force[i] > 0.0))
       return {"ActuatorLimit.max_force[" + std::to_string(i) + "] must be > 0 (inf disables it), got " +
-              std::to_string(max_force[i])};
+              format_value(max_force[i])};
   return {};
 }
 

@@ -10,28 +10,30 @@
 namespace antisway {
 
 // One classical RK4 step of length dt from time t. The force is held over the step; the
-// disturbance is sampled at each stage time through disturbance_at(t) -> Vec6, so a
-// time-varying disturbance is integrated as accurately as the plant. On failure the state is
-// left unchanged and the status says why.
+// disturbance is sampled at the stage times through disturbance_at(t) -> Vec6 (or const Vec6&),
+// so a time-varying disturbance is integrated as accurately as the plant. disturbance_at must be
+// a function of time only: it is called at t, t + dt/2 (once, for both middle stages, which sit
+// at the same time) and t + dt. On failure the state is left unchanged and the status says why.
 template <class DisturbanceAt>
 DynamicsStatus rk4_step(const CraneParams& p, State& s, double t, double dt, const Vec2& force,
                         DisturbanceAt&& disturbance_at) noexcept {
+  const double h = 0.5 * dt;
   Vec6 k1, k2, k3, k4;
   DynamicsStatus st = forward_dynamics(p, s.q, s.qd, force, disturbance_at(t), k1);
   if (st != DynamicsStatus::kOk) return st;
-  const double h = 0.5 * dt;
-  const Vec6 q2 = s.q + h * s.qd, qd2 = s.qd + h * k1;
-  st = forward_dynamics(p, q2, qd2, force, disturbance_at(t + h), k2);
+  const Vec6& d_mid = disturbance_at(t + h);  // binds a returned value or a reference alike
+  const Vec6 qd2 = s.qd + h * k1;
+  st = forward_dynamics(p, s.q + h * s.qd, qd2, force, d_mid, k2);
   if (st != DynamicsStatus::kOk) return st;
-  const Vec6 q3 = s.q + h * qd2, qd3 = s.qd + h * k2;
-  st = forward_dynamics(p, q3, qd3, force, disturbance_at(t + h), k3);
+  const Vec6 qd3 = s.qd + h * k2;
+  st = forward_dynamics(p, s.q + h * qd2, qd3, force, d_mid, k3);
   if (st != DynamicsStatus::kOk) return st;
-  const Vec6 q4 = s.q + dt * qd3, qd4 = s.qd + dt * k3;
-  st = forward_dynamics(p, q4, qd4, force, disturbance_at(t + dt), k4);
+  const Vec6 qd4 = s.qd + dt * k3;
+  st = forward_dynamics(p, s.q + dt * qd3, qd4, force, disturbance_at(t + dt), k4);
   if (st != DynamicsStatus::kOk) return st;
   const double w = dt / 6.0;
-  s.q += w * (s.qd + 2.0 * qd2 + 2.0 * qd3 + qd4);
-  s.qd += w * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  s.q += w * (s.qd + 2.0 * (qd2 + qd3) + qd4);
+  s.qd += w * (k1 + 2.0 * (k2 + k3) + k4);
   return DynamicsStatus::kOk;
 }
 

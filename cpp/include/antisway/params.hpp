@@ -52,5 +52,7 @@ const std::array<ParamField, kNumParamFields>& param_fields() noexcept;
 // "field must be > 0 and finite (got -1)": shared wording for every configuration check.
 std::string describe_violation(const char* owner, const char* field, double value, ParamRule rule);
 bool satisfies(double value, ParamRule rule) noexcept;
+// The shortest decimal form of value that reads back exactly (for messages).
+std::string format_value(double value);
 
 }  // namespace antisway

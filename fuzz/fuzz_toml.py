@@ -1,0 +1,43 @@
+"""atheris (libFuzzer for Python) target for the TOML scenario loader.
+
+The contract under test: any byte string either loads as a valid Scenario or raises
+ScenarioFileError (a ValueError naming the file, the key and the reason). Any other exception,
+a hang or a crash is a bug. Run through `make fuzz` (FUZZ_SECONDS bounds it).
+"""
+
+import sys
+
+import atheris
+
+with atheris.instrument_imports():
+    from antisway.scenarios import ScenarioFileError, scenario_from_toml
+
+SEED_DOCUMENT = b"""
+name = "fuzz"
+duration = 5.0
+[plant]
+m2 = 6.0
+[disturbance]
+kind = "white_noise"
+stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
+"""
+
+
+def test_one_input(data: bytes) -> None:
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        return
+    try:
+        scenario_from_toml(text, source="<fuzz>")
+    except ScenarioFileError:
+        pass
+
+
+def main() -> None:
+    atheris.Setup(sys.argv, test_one_input)
+    atheris.Fuzz()
+
+
+if __name__ == "__main__":
+    main()
