@@ -1,0 +1,85 @@
+"""Controller names, and building a controller for a scenario.
+
+Names accepted by :func:`antisway.simulate` and ``antisway run --controllers``:
+
+``asmc_tde``
+    The paper's controller (eq. 10-12), ``AsmcTde``.
+``smc_sac_model``
+    The SMC-SAC baseline (eq. 25) with ``f_a`` from the nominal model, ``SmcSac('model')``.
+``smc_sac_plain``
+    The SMC-SAC baseline with ``f_a = 0``, ``SmcSac('plain')``.
+``smc_sac``
+    An alias of one of the two readings, :data:`SMC_SAC_ALIAS`. The paper does not say where
+    the ``f_a`` of eq. 25 comes from; the alias was decided by measurement: the reading whose
+    12 indices (Tables 2-3) lie closer to the paper's baseline rows, by the mean
+    ``|log10(ours / paper)|``, over both scenarios (docs/reproduction.md, "Which SMC-SAC";
+    reproduce with ``antisway analyze alias``).
+"""
+
+from __future__ import annotations
+
+from typing import Dict, Tuple
+
+from antisway._core import AsmcTde, Controller, SmcSac
+
+__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "make_controller", "resolve"]
+
+#: The reading ``"smc_sac"`` stands for. Measured (``antisway analyze alias``, default
+#: scenarios): mean |log10(ours/paper)| over the 12 baseline indices of Tables 2-3 is 0.169
+#: (Scenario 1) and 0.053 (Scenario 2) for the plain reading, 0.288 and 0.362 for the model
+#: reading; the plain reading is closer in both.
+SMC_SAC_ALIAS = "smc_sac_plain"
+
+#: Every accepted controller name.
+CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain")
+#: What ``antisway run`` runs by default: the paper's controller and both baseline readings.
+DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_plain")
+
+_FAMILY: Dict[str, str] = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac"}
+
+
+def resolve(name: str) -> str:
+    """The concrete controller a name stands for (``"smc_sac"`` -> :data:`SMC_SAC_ALIAS`).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`CONTROLLER_NAMES`.
+
+    Returns
+    -------
+    str
+        ``"asmc_tde"``, ``"smc_sac_model"`` or ``"smc_sac_plain"``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name.
+    """
+    if name == "smc_sac":
+        return SMC_SAC_ALIAS
+    if name not in _FAMILY:
+        raise ValueError(f"unknown controller {name!r} (known: {', '.join(CONTROLLER_NAMES)})")
+    return name
+
+
+def make_controller(name: str, scenario: "object") -> Controller:
+    """Build a named controller with a scenario's gains, period, reference and nominal plant.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`CONTROLLER_NAMES`.
+    scenario : Scenario
+        Supplies ``controller_config()``.
+
+    Returns
+    -------
+    Controller
+        A fresh ``AsmcTde`` or ``SmcSac``.
+    """
+    concrete = resolve(name)
+    cfg = scenario.controller_config(_FAMILY[concrete])  # type: ignore[attr-defined]
+    if concrete == "asmc_tde":
+        return AsmcTde(cfg)
+    return SmcSac("model" if concrete == "smc_sac_model" else "plain", cfg)

@@ -1,0 +1,520 @@
+"""Performance indices of a closed-loop run (Tables 2-3 of the paper and a few more).
+
+Every integral is the trapezoidal rule on the control-sample grid ``t_k = k T`` of the run,
+from its first to its last sample; time weights use the simulation time ``t`` (starting at 0):
+
+=====  ====================
+ISE    int e^2 dt
+ITSE   int t e^2 dt
+IAE    int |e| dt
+ITAE   int t |e| dt
+=====  ====================
+
+For a vector output the squares (or absolute values) are summed over its components before
+integrating: the trolley position error ``e_a = q_a - q_r`` sums x and y, the hook swing sums
+``th1`` and ``th2``, the payload swing ``th3`` and ``th4``.
+
+Beyond the tables: the largest tracking error per axis, the largest hook and payload angle
+(over both angles of each), the residual payload swing (the largest payload angle over the
+last ``residual_window`` seconds), peak and RMS force per axis (RMS by the same trapezoidal
+rule), and the chattering measure: total variation of the force per second,
+``sum_k |F_{k+1} - F_k| / (t_end - t_0)`` per axis.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any, Dict, Optional, Sequence, Tuple
+
+import numpy as np
+
+from antisway.paper import INDICES, OUTPUTS
+
+__all__ = [
+    "ConvergenceThresholds",
+    "Metrics",
+    "StabilityCondition",
+    "compute_metrics",
+    "iae",
+    "integral_indices",
+    "ise",
+    "itae",
+    "itse",
+    "stability_condition",
+    "total_variation_rate",
+    "trapezoid",
+]
+
+#: Default length of the window at the end of a run for the residual measures [s].
+RESIDUAL_WINDOW_S = 5.0
+#: A tracking error below this counts as "converged to zero" [m] (an a-priori choice, see
+#: docs/reproduction.md).
+CONVERGED_ERROR_M = 1.0e-3
+
+
+def trapezoid(y: np.ndarray, t: np.ndarray) -> float:
+    """Trapezoidal rule ``sum (y_k + y_{k+1}) / 2 (t_{k+1} - t_k)``.
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (n,)
+        Samples.
+    t : numpy.ndarray, shape (n,)
+        Sample times, increasing.
+
+    Returns
+    -------
+    float
+        The integral; 0 for fewer than two samples.
+    """
+    y = np.asarray(y, dtype=float)
+    t = np.asarray(t, dtype=float)
+    if y.shape != t.shape or y.ndim != 1:
+        raise ValueError(f"y and t must be 1-D of the same length, got {y.shape} and {t.shape}")
+    if y.size < 2:
+        return 0.0
+    return float(0.5 * np.sum((y[1:] + y[:-1]) * np.diff(t)))
+
+
+def _as_2d(err: np.ndarray, t: np.ndarray) -> np.ndarray:
+    e = np.asarray(err, dtype=float)
+    if e.ndim == 1:
+        e = e[:, None]
+    if e.ndim != 2 or e.shape[0] != np.shape(t)[0]:
+        raise ValueError(f"error must have shape (n,) or (n, k) with n = len(t) = {np.shape(t)[0]}, got {np.shape(err)}")
+    return e
+
+
+def ise(t: np.ndarray, err: np.ndarray) -> float:
+    """Integral of the squared error, summed over the columns of ``err``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    err : numpy.ndarray, shape (n,) or (n, k)
+        Error samples.
+
+    Returns
+    -------
+    float
+        ``int sum_j e_j^2 dt``.
+    """
+    e = _as_2d(err, t)
+    return trapezoid(np.sum(e * e, axis=1), t)
+
+
+def itse(t: np.ndarray, err: np.ndarray) -> float:
+    """Integral of time times the squared error, summed over the columns of ``err``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    err : numpy.ndarray, shape (n,) or (n, k)
+        Error samples.
+
+    Returns
+    -------
+    float
+        ``int t sum_j e_j^2 dt``.
+    """
+    e = _as_2d(err, t)
+    return trapezoid(np.asarray(t, dtype=float) * np.sum(e * e, axis=1), t)
+
+
+def iae(t: np.ndarray, err: np.ndarray) -> float:
+    """Integral of the absolute error, summed over the columns of ``err``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    err : numpy.ndarray, shape (n,) or (n, k)
+        Error samples.
+
+    Returns
+    -------
+    float
+        ``int sum_j |e_j| dt``.
+    """
+    e = _as_2d(err, t)
+    return trapezoid(np.sum(np.abs(e), axis=1), t)
+
+
+def itae(t: np.ndarray, err: np.ndarray) -> float:
+    """Integral of time times the absolute error, summed over the columns of ``err``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    err : numpy.ndarray, shape (n,) or (n, k)
+        Error samples.
+
+    Returns
+    -------
+    float
+        ``int t sum_j |e_j| dt``.
+    """
+    e = _as_2d(err, t)
+    return trapezoid(np.asarray(t, dtype=float) * np.sum(np.abs(e), axis=1), t)
+
+
+def integral_indices(t: np.ndarray, err: np.ndarray) -> Dict[str, float]:
+    """ISE, ITSE, IAE and ITAE of one output.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    err : numpy.ndarray, shape (n,) or (n, k)
+        Error samples; the components are summed (squares or absolute values).
+
+    Returns
+    -------
+    dict
+        ``{"ISE": ..., "ITSE": ..., "IAE": ..., "ITAE": ...}``.
+    """
+    return {"ISE": ise(t, err), "ITSE": itse(t, err), "IAE": iae(t, err), "ITAE": itae(t, err)}
+
+
+def total_variation_rate(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
+    """Total variation per second of each column: ``sum |x_{k+1} - x_k| / (t_end - t_0)``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    signal : numpy.ndarray, shape (n,) or (n, k)
+        Samples.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        Per column, in signal units per second; zeros for fewer than two samples.
+    """
+    x = _as_2d(signal, t)
+    t = np.asarray(t, dtype=float)
+    if x.shape[0] < 2 or not t[-1] > t[0]:
+        return np.zeros(x.shape[1])
+    return np.sum(np.abs(np.diff(x, axis=0)), axis=0) / (t[-1] - t[0])
+
+
+def _window(t: np.ndarray, window: float) -> np.ndarray:
+    return t >= t[-1] - window - 1e-12
+
+
+@dataclass(frozen=True)
+class ConvergenceThresholds:
+    """Thresholds used to turn the claims of section 4 into yes/no checks.
+
+    Parameters
+    ----------
+    residual_window : float
+        Length of the final window for the residual measures [s].
+    converged_error : float
+        A tracking error below this counts as converged [m].
+    """
+
+    residual_window: float = RESIDUAL_WINDOW_S
+    converged_error: float = CONVERGED_ERROR_M
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """Performance indices of one run.
+
+    ``to_json_dict()`` gives the ``metrics.json`` entry of a controller; the remaining fields
+    (``residual_*``, ``convergence_time_s``, the window and run bounds) support the claim
+    checks of the report.
+
+    Attributes
+    ----------
+    indices : dict
+        ``indices[output][index]`` for the outputs ``trolley_position``, ``hook_swing``,
+        ``payload_swing`` and the indices ISE, ITSE, IAE, ITAE.
+    max_tracking_error_m : tuple of float
+        ``max |e_a|`` per axis (x, y) [m].
+    max_hook_swing_rad, max_payload_swing_rad : float
+        Largest ``|th1|, |th2|`` (resp. ``|th3|, |th4|``) over the run [rad].
+    residual_payload_swing_rad : float
+        Largest ``|th3|, |th4|`` over the last ``residual_window_s`` [rad].
+    force_peak_N, force_rms_N : tuple of float
+        Peak ``|F|`` and RMS force per axis [N].
+    chattering_N_per_s : tuple of float
+        Total variation of the force per second, per axis [N/s].
+    residual_tracking_error_m : tuple of float
+        ``max |e_a|`` per axis over the last ``residual_window_s`` [m].
+    residual_hook_swing_rad : float
+        Largest ``|th1|, |th2|`` over the last ``residual_window_s`` [rad].
+    residual_force_rms_N : tuple of float
+        RMS force per axis over the last ``residual_window_s`` [N].
+    convergence_time_s : tuple of float
+        Per axis, the last sample time at which ``|e_a|`` exceeded ``converged_error_m``
+        (0 if never; ``nan`` if it still exceeds it at the end of the run).
+    converged_error_m, residual_window_s : float
+        The thresholds used.
+    t_start, t_end : float
+        First and last sample time of the run [s].
+    """
+
+    indices: Dict[str, Dict[str, float]]
+    max_tracking_error_m: Tuple[float, float]
+    max_hook_swing_rad: float
+    max_payload_swing_rad: float
+    residual_payload_swing_rad: float
+    force_peak_N: Tuple[float, float]
+    force_rms_N: Tuple[float, float]
+    chattering_N_per_s: Tuple[float, float]
+    residual_tracking_error_m: Tuple[float, float] = (math.nan, math.nan)
+    residual_hook_swing_rad: float = math.nan
+    residual_force_rms_N: Tuple[float, float] = (math.nan, math.nan)
+    convergence_time_s: Tuple[float, float] = (math.nan, math.nan)
+    converged_error_m: float = CONVERGED_ERROR_M
+    residual_window_s: float = RESIDUAL_WINDOW_S
+    t_start: float = 0.0
+    t_end: float = 0.0
+
+    #: Keys of a ``metrics.json`` controller entry, in order.
+    JSON_KEYS = (
+        "indices",
+        "max_tracking_error_m",
+        "max_hook_swing_rad",
+        "max_payload_swing_rad",
+        "residual_payload_swing_rad",
+        "force_peak_N",
+        "force_rms_N",
+        "chattering_N_per_s",
+    )
+
+    def to_json_dict(self) -> Dict[str, Any]:
+        """The ``metrics.json`` entry of one controller (plain floats and lists).
+
+        Returns
+        -------
+        dict
+            Exactly the keys of ``Metrics.JSON_KEYS``.
+        """
+        d = self.to_dict()
+        return {k: d[k] for k in self.JSON_KEYS}
+
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field as plain floats, lists and dicts.
+
+        Returns
+        -------
+        dict
+            Field name to value; tuples become lists.
+        """
+
+        def plain(v: Any) -> Any:
+            if isinstance(v, dict):
+                return {k: plain(x) for k, x in v.items()}
+            if isinstance(v, (tuple, list, np.ndarray)):
+                return [plain(x) for x in v]
+            if isinstance(v, (np.floating, float)):
+                return float(v)
+            if isinstance(v, (np.integer,)):
+                return int(v)
+            return v
+
+        return {k: plain(v) for k, v in asdict(self).items()}
+
+    def index_table(self) -> Dict[str, Dict[str, float]]:
+        """The 12 indices as ``[output][index]``, in the order of Tables 2-3.
+
+        Returns
+        -------
+        dict
+            A copy of ``indices`` with outputs and indices in table order.
+        """
+        return {o: {i: float(self.indices[o][i]) for i in INDICES} for o in OUTPUTS}
+
+
+def _pair(a: np.ndarray) -> Tuple[float, float]:
+    return (float(a[0]), float(a[1]))
+
+
+def compute_metrics(
+    t: np.ndarray,
+    q: np.ndarray,
+    q_ref: np.ndarray,
+    force: np.ndarray,
+    thresholds: Optional[ConvergenceThresholds] = None,
+) -> Metrics:
+    """All metrics of one run from its logged signals.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Control-sample times [s].
+    q : numpy.ndarray, shape (n, 6)
+        Coordinates ``[x, y, th1, th2, th3, th4]``.
+    q_ref : numpy.ndarray, shape (n, 2)
+        Reference trolley position ``q_r``.
+    force : numpy.ndarray, shape (n, 2)
+        Applied force ``[Fx, Fy]``.
+    thresholds : ConvergenceThresholds, optional
+        Residual window and convergence threshold (defaults: 5 s, 1 mm).
+
+    Returns
+    -------
+    Metrics
+        The indices and the additional measures.
+    """
+    th = thresholds or ConvergenceThresholds()
+    t = np.asarray(t, dtype=float)
+    q = np.asarray(q, dtype=float)
+    q_ref = np.asarray(q_ref, dtype=float)
+    force = np.asarray(force, dtype=float)
+    n = t.shape[0]
+    if n < 1:
+        raise ValueError("a run needs at least one sample")
+    if q.shape != (n, 6) or q_ref.shape != (n, 2) or force.shape != (n, 2):
+        raise ValueError(f"shapes must be q (n, 6), q_ref (n, 2), force (n, 2) with n = {n}; "
+                         f"got {q.shape}, {q_ref.shape}, {force.shape}")
+    e_a = q[:, :2] - q_ref
+    hook = q[:, 2:4]
+    payload = q[:, 4:6]
+    indices = {
+        "trolley_position": integral_indices(t, e_a),
+        "hook_swing": integral_indices(t, hook),
+        "payload_swing": integral_indices(t, payload),
+    }
+    span = t[-1] - t[0]
+    if span > 0:
+        rms = np.sqrt(np.array([trapezoid(force[:, j] ** 2, t) for j in range(2)]) / span)
+    else:
+        rms = np.abs(force[0])
+    win = _window(t, th.residual_window)
+    tw = t[win]
+    if tw.size >= 2 and tw[-1] > tw[0]:
+        rrms = np.sqrt(np.array([trapezoid(force[win, j] ** 2, tw) for j in range(2)]) / (tw[-1] - tw[0]))
+    else:
+        rrms = np.abs(force[-1])
+    conv = []
+    for j in range(2):
+        above = np.nonzero(np.abs(e_a[:, j]) > th.converged_error)[0]
+        if above.size == 0:
+            conv.append(0.0)
+        elif above[-1] == n - 1:
+            conv.append(math.nan)
+        else:
+            conv.append(float(t[above[-1]]))
+    return Metrics(
+        indices=indices,
+        max_tracking_error_m=_pair(np.max(np.abs(e_a), axis=0)),
+        max_hook_swing_rad=float(np.max(np.abs(hook))),
+        max_payload_swing_rad=float(np.max(np.abs(payload))),
+        residual_payload_swing_rad=float(np.max(np.abs(payload[win]))),
+        force_peak_N=_pair(np.max(np.abs(force), axis=0)),
+        force_rms_N=_pair(rms),
+        chattering_N_per_s=_pair(total_variation_rate(t, force)),
+        residual_tracking_error_m=_pair(np.max(np.abs(e_a[win]), axis=0)),
+        residual_hook_swing_rad=float(np.max(np.abs(hook[win]))),
+        residual_force_rms_N=_pair(rrms),
+        convergence_time_s=(conv[0], conv[1]),
+        converged_error_m=th.converged_error,
+        residual_window_s=th.residual_window,
+        t_start=float(t[0]),
+        t_end=float(t[-1]),
+    )
+
+
+@dataclass(frozen=True)
+class StabilityCondition:
+    """How often the sufficient condition of the proof, ``Lambda_min > ||M_const^-1 sigma||``
+    (eq. 14), holds along a run.
+
+    ``sigma_k = f_hat_k - f_a,k`` with the true lumped term ``f_a,k = F_k - M_const qdd_a,k``
+    (eq. 6, 11) from the logged plant acceleration; ``xi_k = ||M_const^-1 sigma_k||_2``.
+
+    Attributes
+    ----------
+    lambda_min : float
+        ``min(Lambda_1, Lambda_2)`` of the controller.
+    samples : int
+        Samples evaluated.
+    holds : int
+        Samples with ``xi_k < lambda_min``.
+    fraction : float
+        ``holds / samples``.
+    xi_median, xi_p95, xi_max : float
+        Median, 95th percentile and maximum of ``xi`` [m/s^2].
+    fraction_after_arrival : float
+        The fraction over the samples after the reference has arrived (``t > max(T_x, T_y)``);
+        ``nan`` if there are none.
+    """
+
+    lambda_min: float
+    samples: int
+    holds: int
+    fraction: float
+    xi_median: float
+    xi_p95: float
+    xi_max: float
+    fraction_after_arrival: float
+
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field as a plain number.
+
+        Returns
+        -------
+        dict
+            Field name to value.
+        """
+        return {k: (int(v) if isinstance(v, (int, np.integer)) else float(v)) for k, v in asdict(self).items()}
+
+
+def stability_condition(
+    t: np.ndarray,
+    force: np.ndarray,
+    f_hat: np.ndarray,
+    qdd: np.ndarray,
+    M_const: Sequence[float],
+    Lambda: Sequence[float],
+    arrival_time: float = math.inf,
+) -> StabilityCondition:
+    """Evaluate ``Lambda_min > ||M_const^-1 (f_hat - f_a)||`` at every control sample.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    force : numpy.ndarray, shape (n, 2)
+        Applied force ``F_k`` [N].
+    f_hat : numpy.ndarray, shape (n, 2)
+        The controller's estimate of the lumped term at sample k [N].
+    qdd : numpy.ndarray, shape (n, 6) or (n, 2)
+        True plant acceleration at ``t_k`` under ``F_k`` (only x and y are used).
+    M_const, Lambda : sequence of 2 floats
+        The controller's nominal mass matrix and switching gain (diagonals).
+    arrival_time : float, optional
+        End of the reference motion, for ``fraction_after_arrival``.
+
+    Returns
+    -------
+    StabilityCondition
+        Counts and statistics of ``xi``.
+    """
+    m = np.asarray(M_const, dtype=float).reshape(2)
+    lam = float(np.min(np.asarray(Lambda, dtype=float)))
+    qdd_a = np.asarray(qdd, dtype=float)[:, :2]
+    f_a = np.asarray(force, dtype=float) - m * qdd_a
+    sigma = np.asarray(f_hat, dtype=float) - f_a
+    xi = np.linalg.norm(sigma / m, axis=1)
+    ok = xi < lam
+    after = np.asarray(t) > arrival_time
+    n = int(xi.size)
+    return StabilityCondition(
+        lambda_min=lam,
+        samples=n,
+        holds=int(np.count_nonzero(ok)),
+        fraction=float(np.mean(ok)) if n else math.nan,
+        xi_median=float(np.median(xi)) if n else math.nan,
+        xi_p95=float(np.percentile(xi, 95)) if n else math.nan,
+        xi_max=float(np.max(xi)) if n else math.nan,
+        fraction_after_arrival=float(np.mean(ok[after])) if np.any(after) else math.nan,
+    )

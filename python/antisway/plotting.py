@@ -1,0 +1,211 @@
+"""The paper's figures (Fig. 3-11) from simulation results, headless.
+
+Figures are built as ``matplotlib.figure.Figure`` objects on an Agg canvas: nothing needs a
+display, importing :mod:`antisway` does not import matplotlib, and the global pyplot backend
+and figure registry are left alone (so many figures can be made without leaking).
+
+========================  =========================================  ===================
+name                      content                                    paper
+========================  =========================================  ===================
+``positions``             x, y with references; errors e_x, e_y       Fig. 3 / Fig. 8
+``hook``                  hook angles th1, th2                        Fig. 4 / Fig. 9
+``payload``               payload angles th3, th4                     Fig. 5 / Fig. 10
+``force``                 forces Fx, Fy                               Fig. 6 / Fig. 11
+``disturbance``           the disturbance D(t) (Scenario 2: noise)    Fig. 7
+========================  =========================================  ===================
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from typing import TYPE_CHECKING, Any, Dict, Mapping, Optional, Sequence
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+    from antisway.results import SimulationResult
+
+__all__ = ["FIGURES", "PAPER_FIGURES", "plot_results", "save_figure"]
+
+#: Figure names in the order of the paper.
+FIGURES = ("positions", "hook", "payload", "force", "disturbance")
+#: Paper figure numbers per scenario preset.
+PAPER_FIGURES: Dict[str, Dict[str, int]] = {
+    "scenario1": {"positions": 3, "hook": 4, "payload": 5, "force": 6},
+    "scenario2": {"disturbance": 7, "positions": 8, "hook": 9, "payload": 10, "force": 11},
+}
+_STYLE = {"asmc_tde": ("C0", "-"), "smc_sac_model": ("C3", "--"), "smc_sac_plain": ("C2", ":"),
+          "smc_sac": ("C1", "--")}
+_LABEL = {"asmc_tde": "ASMC-TDE", "smc_sac_model": "SMC-SAC (model f_a)", "smc_sac_plain": "SMC-SAC (f_a = 0)",
+          "smc_sac": "SMC-SAC"}
+
+
+def _new_figure(nrows: int, ncols: int, title: str, height: float) -> "Figure":
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11.0, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    fig.subplots(nrows, ncols, sharex=True, squeeze=False)
+    fig.suptitle(title)
+    return fig
+
+
+def _style(name: str, k: int) -> Dict[str, Any]:
+    color, ls = _STYLE.get(name, (f"C{(k + 4) % 10}", "-"))
+    return {"color": color, "linestyle": ls, "linewidth": 0.9, "label": _LABEL.get(name, name)}
+
+
+def _title(kind: str, text: str, scenario: str) -> str:
+    fig = PAPER_FIGURES.get(scenario, {}).get(kind)
+    ref = f" (cf. paper Fig. {fig})" if fig else ""
+    return f"{text}, {scenario}{ref}"
+
+
+def plot_results(results: Mapping[str, "SimulationResult"], which: Optional[Sequence[str]] = None) -> Dict[str, "Figure"]:
+    """Overlay the runs of several controllers in the paper's figures.
+
+    Parameters
+    ----------
+    results : mapping of str to SimulationResult
+        Runs by controller name, all of the same scenario.
+    which : sequence of str, optional
+        Figure names (see ``FIGURES``); default: positions, hook, payload, force, and
+        disturbance when the scenario's disturbance is white noise.
+
+    Returns
+    -------
+    dict
+        Name to ``matplotlib.figure.Figure`` (Agg canvas attached; save with
+        :func:`save_figure` or ``fig.savefig``).
+    """
+    if not results:
+        raise ValueError("nothing to plot: no results")
+    first = next(iter(results.values()))
+    sc = first.scenario.name
+    if which is None:
+        which = [f for f in FIGURES if f != "disturbance" or first.scenario.disturbance.kind == "white_noise"]
+    unknown = [w for w in which if w not in FIGURES]
+    if unknown:
+        raise ValueError(f"unknown figure {unknown[0]!r} (known: {', '.join(FIGURES)})")
+    figs: Dict[str, "Figure"] = {}
+    for w in which:
+        figs[w] = _BUILDERS[w](results, sc)
+    return figs
+
+
+def _positions(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    fig = _new_figure(2, 2, _title("positions", "Trolley position and tracking error", sc), 7.0)
+    ax = fig.axes
+    first = next(iter(results.values()))
+    for j, c in enumerate(("x", "y")):
+        ax[j].plot(first.time, first.reference[:, j], color="k", linewidth=0.8, label=f"{c}_r (reference)")
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        for j in range(2):
+            ax[j].plot(r.time, r.q[:, j], **st)
+            ax[2 + j].plot(r.time, 100.0 * r.tracking_error[:, j], **st)
+    for j, c in enumerate(("x", "y")):
+        ax[j].set_ylabel(f"{c} [m]")
+        ax[2 + j].set_ylabel(f"e_{c} = {c} - {c}_r [cm]")
+        ax[2 + j].set_xlabel("t [s]")
+        ax[j].legend(loc="lower right", fontsize="small")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+    return fig
+
+
+def _angles(results: Mapping[str, "SimulationResult"], sc: str, cols: Sequence[int], kind: str, what: str) -> "Figure":
+    fig = _new_figure(len(cols), 1, _title(kind, what, sc), 6.0)
+    ax = fig.axes
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        for i, c in enumerate(cols):
+            ax[i].plot(r.time, r.q[:, c], **st)
+    for i, c in enumerate(cols):
+        ax[i].set_ylabel(f"th{c - 1} [rad]")
+        ax[i].axhline(0.052, color="0.5", linewidth=0.6, linestyle="-.")
+        ax[i].axhline(-0.052, color="0.5", linewidth=0.6, linestyle="-.")
+        ax[i].grid(True, alpha=0.3)
+    ax[0].legend(loc="upper right", fontsize="small")
+    ax[-1].set_xlabel("t [s]   (dash-dot: the 0.052 rad bound of the text)")
+    return fig
+
+
+def _hook(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    return _angles(results, sc, (2, 3), "hook", "Hook swing angles")
+
+
+def _payload(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    return _angles(results, sc, (4, 5), "payload", "Payload swing angles")
+
+
+def _force(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    # One row per controller with its own scale: the baselines' forces can be two orders of
+    # magnitude larger than ASMC-TDE's and would hide it in a shared axis.
+    n = len(results)
+    fig = _new_figure(n, 2, _title("force", "Force on the trolley", sc), 2.2 + 2.0 * n)
+    ax = fig.axes
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        st["linestyle"] = "-"
+        st["linewidth"] = 0.6
+        for j, c in enumerate(("x", "y")):
+            a = ax[2 * k + j]
+            a.plot(r.time, r.force[:, j], **st)
+            a.set_ylabel(f"F_{c} [N]")
+            a.set_title(st["label"], fontsize="small", loc="left")
+            a.grid(True, alpha=0.3)
+    ax[-2].set_xlabel("t [s]")
+    ax[-1].set_xlabel("t [s]")
+    return fig
+
+
+def _disturbance(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    r = next(iter(results.values()))  # D(t) does not depend on the controller
+    fig = _new_figure(2, 1, _title("disturbance", f"Disturbance acting on the system ({r.scenario.disturbance.kind})", sc), 6.0)
+    ax = fig.axes
+    for j, lab in enumerate(("D1 (x)", "D2 (y)")):
+        ax[0].plot(r.time, r.disturbance[:, j], linewidth=0.5, label=lab, color=f"C{j}")
+    for j, lab in enumerate(("D3 (th1)", "D4 (th2)", "D5 (th3)", "D6 (th4)")):
+        ax[1].plot(r.time, r.disturbance[:, 2 + j], linewidth=0.5, label=lab, color=f"C{j + 2}", alpha=0.8)
+    ax[0].set_ylabel("force [N]")
+    ax[1].set_ylabel("torque [N m]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(loc="upper right", fontsize="small", ncol=4)
+    ax[-1].set_xlabel("t [s]")
+    return fig
+
+
+_BUILDERS = {"positions": _positions, "hook": _hook, "payload": _payload, "force": _force,
+             "disturbance": _disturbance}
+
+
+def save_figure(fig: "Figure", path: "os.PathLike[str] | str", dpi: int = 110) -> None:
+    """Write a figure as PNG atomically (a temporary file in the same folder, then rename).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or os.PathLike
+        Destination ``.png``.
+    dpi : int, optional
+        Resolution.
+    """
+    path = os.fspath(path)
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".png", dir=d)
+    try:
+        from antisway.report import _umask
+
+        os.chmod(tmp, 0o666 & ~_umask())
+        with os.fdopen(fd, "wb") as fh:
+            fig.savefig(fh, format="png", dpi=dpi)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

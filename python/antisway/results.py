@@ -1,0 +1,383 @@
+"""Running a scenario and what a run returns.
+
+:func:`simulate` runs one scenario with one controller in the C++ simulator (the GIL is
+released while it runs) and wraps the log in a :class:`SimulationResult`. The result's arrays
+*are* the numpy arrays the simulator wrote into: nothing is copied on return (they are made
+read-only so a result cannot be changed by accident).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import TYPE_CHECKING, Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from antisway import _core
+from antisway._core import Controller, SimulationStatus
+from antisway.controllers import make_controller, resolve
+from antisway.metrics import ConvergenceThresholds, Metrics, StabilityCondition, compute_metrics, stability_condition
+from antisway.paper import INDICES, OUTPUT_LABELS, OUTPUTS
+from antisway.scenarios import Scenario, get_scenario
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas
+
+__all__ = ["SimulationResult", "compare", "simulate"]
+
+_COORDS = ("x", "y", "th1", "th2", "th3", "th4")
+
+
+class SimulationResult:
+    """The log of one closed-loop run and its summary.
+
+    Built by :func:`simulate`; not meant to be constructed directly.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario that was run.
+    controller_name : str
+        The name the controller was requested by (``"smc_sac"`` stays ``"smc_sac"``).
+    controller : Controller
+        The controller object that ran.
+    log : dict
+        What ``antisway._core._simulate`` returned.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    controller_name : str
+    controller : Controller
+    log : dict
+        The raw return value of ``_simulate``; ``log["arrays"]`` holds the very arrays the
+        properties below return.
+    """
+
+    def __init__(self, scenario: Scenario, controller_name: str, controller: Controller, log: Dict[str, Any]) -> None:
+        self.scenario = scenario
+        self.controller_name = controller_name
+        self.controller = controller
+        self.log = log
+        n = int(log["samples"])
+        arrays = log["arrays"]
+        for a in arrays.values():
+            a.setflags(write=False)
+        full = all(a.shape[0] == n for a in arrays.values())
+        # A diverged run wrote fewer rows than allocated: views of the written part (no copy).
+        self._arrays: Dict[str, np.ndarray] = arrays if full else {k: v[:n] for k, v in arrays.items()}
+        self._tracking_error: Optional[np.ndarray] = None
+        self._metrics: Dict[Any, Metrics] = {}
+
+    # -- the log ---------------------------------------------------------------------------
+    @property
+    def arrays(self) -> Dict[str, np.ndarray]:
+        """Every logged signal by its ``_simulate`` name (read-only numpy arrays)."""
+        return self._arrays
+
+    @property
+    def time(self) -> np.ndarray:
+        """Control-sample times ``t_k = k T`` [s], shape (n,)."""
+        return self._arrays["t"]
+
+    @property
+    def q(self) -> np.ndarray:
+        """Coordinates ``[x, y, th1, th2, th3, th4]`` at each sample, shape (n, 6)."""
+        return self._arrays["q"]
+
+    @property
+    def qd(self) -> np.ndarray:
+        """Rates of the coordinates, shape (n, 6)."""
+        return self._arrays["qd"]
+
+    @property
+    def qdd(self) -> np.ndarray:
+        """True plant acceleration at each sample under ``F_k`` and ``D(t_k)``, shape (n, 6)."""
+        return self._arrays["qdd"]
+
+    @property
+    def force(self) -> np.ndarray:
+        """Applied force ``[Fx, Fy]`` (held over each period) [N], shape (n, 2)."""
+        return self._arrays["force"]
+
+    @property
+    def reference(self) -> np.ndarray:
+        """Reference trolley position ``q_r`` [m], shape (n, 2)."""
+        return self._arrays["q_ref"]
+
+    @property
+    def reference_velocity(self) -> np.ndarray:
+        """Reference trolley velocity [m/s], shape (n, 2)."""
+        return self._arrays["qd_ref"]
+
+    @property
+    def reference_acceleration(self) -> np.ndarray:
+        """Reference trolley acceleration [m/s^2], shape (n, 2)."""
+        return self._arrays["qdd_ref"]
+
+    @property
+    def tracking_error(self) -> np.ndarray:
+        """Position tracking error ``e_a = q_a - q_r`` [m], shape (n, 2) (computed once)."""
+        if self._tracking_error is None:
+            e = self.q[:, :2] - self.reference
+            e.setflags(write=False)
+            self._tracking_error = e
+        return self._tracking_error
+
+    @property
+    def error(self) -> np.ndarray:
+        """Combined error of eq. 7, ``e = q_a - q_r - q_lu`` [m], shape (n, 2)."""
+        return self._arrays["e"]
+
+    @property
+    def sliding_surface(self) -> np.ndarray:
+        """Sliding surface ``s = ed + Gamma e`` (eq. 8), shape (n, 2)."""
+        return self._arrays["s"]
+
+    @property
+    def f_hat(self) -> np.ndarray:
+        """The controller's estimate of the lumped term ``f_a`` [N], shape (n, 2)."""
+        return self._arrays["f_hat"]
+
+    @property
+    def disturbance(self) -> np.ndarray:
+        """Disturbance ``D(t_k)``, shape (n, 6)."""
+        return self._arrays["disturbance"]
+
+    @property
+    def control_status(self) -> np.ndarray:
+        """``ControlStatus`` value of each sample (uint8), shape (n,)."""
+        return self._arrays["status"]
+
+    # -- the summary -----------------------------------------------------------------------
+    @property
+    def status(self) -> SimulationStatus:
+        """How the run ended (``SimulationStatus``)."""
+        return self.log["status"]
+
+    @property
+    def success(self) -> bool:
+        """True when the run completed its duration without diverging or a plant failure."""
+        return self.status == SimulationStatus.COMPLETED
+
+    @property
+    def message(self) -> str:
+        """``"completed"``, or why the run stopped."""
+        return "completed" if self.success else (self.log["reason"] or str(self.status))
+
+    @property
+    def samples(self) -> int:
+        """Number of control samples written."""
+        return int(self.log["samples"])
+
+    @property
+    def t_end(self) -> float:
+        """Time of the last sample [s]."""
+        return float(self.log["t_end"])
+
+    @property
+    def faulty_samples(self) -> int:
+        """Samples with a controller status other than OK or SATURATED."""
+        return int(self.log["faulty_samples"])
+
+    @property
+    def saturated_samples(self) -> int:
+        """Samples whose command was clipped to the actuator limit."""
+        return int(self.log["saturated_samples"])
+
+    @property
+    def controller_kind(self) -> str:
+        """The concrete controller (``"asmc_tde"``, ``"smc_sac_model"``, ``"smc_sac_plain"``,
+        or the object's own name)."""
+        try:
+            return resolve(self.controller_name)
+        except ValueError:
+            return str(self.controller.name)
+
+    def __repr__(self) -> str:
+        return (f"SimulationResult(scenario={self.scenario.name!r}, controller={self.controller_name!r}, "
+                f"samples={self.samples}, t_end={self.t_end:g}, message={self.message!r})")
+
+    # -- analysis --------------------------------------------------------------------------
+    def metrics(self, residual_window: float = 5.0, converged_error: float = 1.0e-3) -> Metrics:
+        """Performance indices of the run (see :mod:`antisway.metrics`).
+
+        Parameters
+        ----------
+        residual_window : float, optional
+            Length of the final window for the residual measures [s].
+        converged_error : float, optional
+            Threshold for the convergence time [m].
+
+        Returns
+        -------
+        Metrics
+            ISE/ITSE/IAE/ITAE of the three outputs and the additional measures.
+        """
+        key = (residual_window, converged_error)
+        if key not in self._metrics:
+            self._metrics[key] = compute_metrics(self.time, self.q, self.reference, self.force,
+                                                 ConvergenceThresholds(residual_window, converged_error))
+        return self._metrics[key]
+
+    def stability_condition(self) -> Optional[StabilityCondition]:
+        """How often ``Lambda_min > ||M_const^-1 sigma||`` (eq. 14) holds along the run.
+
+        Returns
+        -------
+        StabilityCondition or None
+            None when the controller exposes no sliding-mode ``config`` (no ``Lambda``).
+        """
+        cfg = getattr(self.controller, "config", None)
+        if cfg is None or not hasattr(cfg, "Lambda") or not hasattr(cfg, "M_const"):
+            return None
+        return stability_condition(self.time, self.force, self.f_hat, self.qdd, cfg.M_const, cfg.Lambda,
+                                   arrival_time=self.scenario.arrival_time)
+
+    def to_pandas(self) -> "pandas.DataFrame":
+        """The log as a DataFrame indexed by time.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``x, y, th1..th4``, their rates (``xd``, ..., ``th4d``), accelerations
+            (``xdd``, ...), ``x_ref, y_ref``, ``e_x, e_y`` (tracking error), ``s_x, s_y``,
+            ``F_x, F_y``, ``f_hat_x, f_hat_y``, ``D1..D6`` and ``status``.
+        """
+        import pandas as pd
+
+        cols: Dict[str, np.ndarray] = {}
+        for j, c in enumerate(_COORDS):
+            cols[c] = self.q[:, j]
+        for j, c in enumerate(_COORDS):
+            cols[c + "d"] = self.qd[:, j]
+        for j, c in enumerate(_COORDS):
+            cols[c + "dd"] = self.qdd[:, j]
+        for j, c in enumerate(("x", "y")):
+            cols[f"{c}_ref"] = self.reference[:, j]
+            cols[f"e_{c}"] = self.tracking_error[:, j]
+            cols[f"s_{c}"] = self.sliding_surface[:, j]
+            cols[f"F_{c}"] = self.force[:, j]
+            cols[f"f_hat_{c}"] = self.f_hat[:, j]
+        for j in range(6):
+            cols[f"D{j + 1}"] = self.disturbance[:, j]
+        cols["status"] = self.control_status
+        return pd.DataFrame(cols, index=pd.Index(self.time, name="t"))
+
+    def plot(self, which: Optional[Sequence[str]] = None) -> Dict[str, Any]:
+        """The paper's figures for this run (matplotlib, Agg backend, no display needed).
+
+        Parameters
+        ----------
+        which : sequence of str, optional
+            Any of ``"positions"``, ``"hook"``, ``"payload"``, ``"force"``, ``"disturbance"``
+            (default: the first four, plus ``"disturbance"`` for white noise).
+
+        Returns
+        -------
+        dict
+            Figure name to ``matplotlib.figure.Figure``.
+        """
+        from antisway.plotting import plot_results
+
+        return plot_results({self.controller_name: self}, which=which)
+
+
+ControllerSpec = Union[str, Controller]
+
+
+def simulate(scenario: Union[Scenario, str, "os.PathLike[str]"], controller: ControllerSpec = "asmc_tde") -> SimulationResult:
+    """Run a scenario with a controller.
+
+    Parameters
+    ----------
+    scenario : Scenario, str or path
+        A scenario, a preset name (``"scenario1"``, ``"scenario2"``) or a TOML file.
+    controller : str or Controller, optional
+        ``"asmc_tde"`` (default), ``"smc_sac"`` (alias of :data:`antisway.SMC_SAC_ALIAS`),
+        ``"smc_sac_model"``, ``"smc_sac_plain"``, or a controller object whose period equals
+        the scenario's ``T`` (it is reset first; its own reference and nominal plant apply).
+
+    Returns
+    -------
+    SimulationResult
+        The log (zero-copy) and the summary. A diverged run is returned too; check
+        ``success``.
+
+    Raises
+    ------
+    ValueError
+        An unknown controller name, or a controller whose period differs from ``T``.
+    """
+    sc = get_scenario(scenario)
+    if isinstance(controller, str):
+        name = controller
+        ctrl = make_controller(controller, sc)
+    elif isinstance(controller, Controller):
+        ctrl = controller
+        name = str(controller.name)
+    else:
+        raise TypeError(f"controller must be a name or a Controller, got {type(controller).__name__}")
+    log = _core._simulate(sc.plant, sc.q0, sc.qd0, sc.duration, sc.T, sc.substeps, sc.disturbance, ctrl,
+                          sc.divergence_angle)
+    return SimulationResult(sc, name, ctrl, log)
+
+
+def _named(results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]]) -> Dict[str, SimulationResult]:
+    if isinstance(results, Mapping):
+        return dict(results)
+    out: Dict[str, SimulationResult] = {}
+    for r in results:
+        if r.controller_name in out:
+            raise ValueError(f"two results are named {r.controller_name!r}; pass a dict to name them")
+        out[r.controller_name] = r
+    return out
+
+
+def compare(
+    results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]],
+    proposed: str = "asmc_tde",
+) -> "pandas.DataFrame":
+    """Tables 2-3 of the paper for a set of runs, with the % change of each index.
+
+    Parameters
+    ----------
+    results : dict or iterable of SimulationResult
+        Runs by controller name (an iterable is keyed by ``controller_name``).
+    proposed : str, optional
+        The controller whose change is reported against each other one (the paper: ASMC-TDE
+        against SMC-SAC).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index (output, row), columns ISE, ITSE, IAE, ITAE. Per output one row per controller
+        with its index values, then for each other controller B a row
+        ``"<proposed> vs B [%]"`` holding ``100 (proposed - B) / B`` (negative = reduction;
+        the paper's "reduced by 60.4 %" is -60.4 here). Without ``proposed`` among the
+        results, no % rows.
+    """
+    import pandas as pd
+
+    named = _named(results)
+    rows: List[tuple] = []
+    data: List[List[float]] = []
+    tables = {k: r.metrics().index_table() for k, r in named.items()}
+    for out in OUTPUTS:
+        label = OUTPUT_LABELS[out]
+        for k, tab in tables.items():
+            rows.append((label, k))
+            data.append([tab[out][i] for i in INDICES])
+        if proposed in tables:
+            for k, tab in tables.items():
+                if k == proposed:
+                    continue
+                rows.append((label, f"{proposed} vs {k} [%]"))
+                data.append([_pct(tables[proposed][out][i], tab[out][i]) for i in INDICES])
+    index = pd.MultiIndex.from_tuples(rows, names=["output", "row"])
+    return pd.DataFrame(data, index=index, columns=list(INDICES))
+
+
+def _pct(new: float, base: float) -> float:
+    return 100.0 * (new - base) / base if base != 0 else math.nan

@@ -1,0 +1,138 @@
+"""The command line: ``antisway run`` writes every file (one module-scoped run, figures are
+slow), metrics.json follows the schema, ``antisway analyze`` works, bad input exits with 2."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway.cli import main
+
+INDEX_KEYS = {"ISE", "ITSE", "IAE", "ITAE"}
+OUTPUT_KEYS = {"trolley_position", "hook_swing", "payload_swing"}
+PAIR_KEYS = ("max_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s")
+SCALAR_KEYS = ("max_hook_swing_rad", "max_payload_swing_rad", "residual_payload_swing_rad")
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("scenario2")
+    assert main(["run", "scenario2", "--out", str(out)]) == 0
+    return out
+
+
+def check_schema(doc, scenario, controllers):
+    assert set(doc) == {"scenario", "controllers"}
+    assert doc["scenario"] == scenario
+    assert list(doc["controllers"]) == list(controllers)
+    for entry in doc["controllers"].values():
+        assert set(entry) == {"indices", *PAIR_KEYS, *SCALAR_KEYS}
+        assert set(entry["indices"]) == OUTPUT_KEYS
+        for idx in entry["indices"].values():
+            assert set(idx) == INDEX_KEYS
+            assert all(isinstance(v, float) and math.isfinite(v) and v >= 0 for v in idx.values())
+        for k in PAIR_KEYS:
+            assert isinstance(entry[k], list) and len(entry[k]) == 2
+            assert all(isinstance(v, float) and math.isfinite(v) for v in entry[k])
+        for k in SCALAR_KEYS:
+            assert isinstance(entry[k], float) and math.isfinite(entry[k])
+
+
+def test_run_writes_every_file(run_dir):
+    names = {p.name for p in run_dir.iterdir()}
+    expected = {"metrics.json", "details.json", "report.md", "scenario.toml", "positions.png", "hook.png",
+                "payload.png", "force.png", "disturbance.png"}
+    assert expected <= names
+    assert not [n for n in names if n.startswith(".tmp-")]  # atomic writes left no temporary file
+    for png in ("positions.png", "hook.png", "payload.png", "force.png", "disturbance.png"):
+        data = (run_dir / png).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
+
+
+def test_metrics_json_schema(run_dir):
+    doc = json.loads((run_dir / "metrics.json").read_text())
+    check_schema(doc, "scenario2", antisway.DEFAULT_CONTROLLERS)
+
+
+def test_metrics_json_values_equal_the_api(run_dir):
+    doc = json.loads((run_dir / "metrics.json").read_text())
+    r = antisway.simulate("scenario2", "asmc_tde")
+    assert doc["controllers"]["asmc_tde"] == r.metrics().to_json_dict()
+
+
+def test_report_lists_tables_and_claims(run_dir):
+    text = (run_dir / "report.md").read_text()
+    for needle in ("Tables 2-3", "0.0077089", "0.25214", "smc_sac_model (ours)", "smc_sac_plain (ours)",
+                   "Stability condition", "C1", "C14", "positions.png", "disturbance.png", "antisway run scenario2"):
+        assert needle in text, needle
+    assert "does not say which scenario" in text
+
+
+def test_scenario_toml_reloads_equal(run_dir):
+    assert antisway.load_scenario(run_dir / "scenario.toml") == antisway.scenario2()
+
+
+def test_details_json(run_dir):
+    d = json.loads((run_dir / "details.json").read_text())
+    assert set(d["runs"]) == set(antisway.DEFAULT_CONTROLLERS)
+    assert d["runs"]["asmc_tde"]["stability_condition"]["samples"] == 25001
+    assert [c["id"] for c in d["claims"]] == [f"C{i}" for i in range(1, 15)]
+    for c in d["claims"]:
+        assert c["verdict"] in ("reproduces", "does not reproduce", "partly", "n/a")
+
+
+def test_controller_names_as_given(tmp_path, capsys):
+    assert main(["run", "scenario1", "--controllers", "asmc_tde,smc_sac", "--out", str(tmp_path), "--no-figures",
+                 "--quiet"]) == 0
+    doc = json.loads((tmp_path / "metrics.json").read_text())
+    check_schema(doc, "scenario1", ["asmc_tde", "smc_sac"])
+    assert not list(tmp_path.glob("*.png"))
+    assert capsys.readouterr().err == ""
+
+
+def test_run_shows_progress(tmp_path, capsys):
+    p = tmp_path / "short.toml"
+    p.write_text('base = "scenario1"\nname = "short"\nduration = 2.0\n', encoding="utf-8")
+    assert main(["run", str(p), "--controllers", "asmc_tde", "--out", str(tmp_path / "o"), "--no-figures"]) == 0
+    err = capsys.readouterr().err
+    assert "[1/1] asmc_tde" in err and "wrote report.md" in err
+    assert json.loads((tmp_path / "o" / "metrics.json").read_text())["scenario"] == "short"
+
+
+def test_run_rejects_bad_input(tmp_path, capsys):
+    p = tmp_path / "bad.toml"
+    p.write_text("[plant]\nm2 = -1\n", encoding="utf-8")
+    assert main(["run", str(p), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "bad.toml: plant.m2: must be > 0" in err
+    with pytest.raises(SystemExit) as e:
+        main(["run", "scenario1", "--controllers", "asmc_tde,pid"])
+    assert e.value.code == 2
+    assert main(["run", "nosuchscenario"]) == 2
+
+
+def test_analyze_zero_dynamics(capsys):
+    assert main(["analyze", "zero-dynamics"]) == 0
+    out = capsys.readouterr().out
+    assert "eigenvalues" in out and "open left half-plane: yes" in out
+    assert main(["analyze", "zero-dynamics", "--params", "d_1=0", "d_2=0", "d_3=0", "d_4=0"]) == 0
+    assert "open left half-plane: no" in capsys.readouterr().out
+    assert main(["analyze", "zero-dynamics", "--scenario", "scenario2", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["params"]["m2"] == 6.0 and doc["l1n"] == 1.0
+    B = np.array(doc["B"])
+    assert B.shape == (8, 8)
+    np.testing.assert_allclose(B, antisway.zero_dynamics_matrix(antisway.scenario2().plant, 1.0, 0.2))
+    ev = np.linalg.eigvals(B)
+    assert doc["open_left_half_plane"] == bool(np.all(ev.real < 0))
+    assert main(["analyze", "zero-dynamics", "--params", "m2=-1"]) == 2
+    assert main(["analyze", "zero-dynamics", "--params", "mass=3"]) == 2
+
+
+def test_demo_still_works(capsys):
+    assert main(["demo", "--duration", "0.1", "--dt", "0.001"]) == 0
+    assert "max |E - E0|" in capsys.readouterr().out

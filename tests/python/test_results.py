@@ -1,0 +1,229 @@
+"""antisway.simulate, SimulationResult and compare: zero-copy logs, a GIL-free run, the result API."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway import _core, results as results_mod
+from antisway.controllers import SMC_SAC_ALIAS, resolve
+from antisway.paper import INDICES, OUTPUTS
+
+
+@pytest.fixture(scope="module")
+def short():
+    """Scenario 1 shortened to 6 s (the first seconds carry the whole transient)."""
+    return antisway.scenario1(duration=6.0)
+
+
+@pytest.fixture(scope="module")
+def run(short):
+    return antisway.simulate(short, "asmc_tde")
+
+
+def test_result_shapes_and_summary(run, short):
+    n = short.samples
+    assert run.success and run.message == "completed" and run.status == antisway.SimulationStatus.COMPLETED
+    assert run.samples == n and run.t_end == pytest.approx(6.0)
+    assert run.time.shape == (n,) and run.time[1] == pytest.approx(0.002)
+    for a, cols in ((run.q, 6), (run.qd, 6), (run.qdd, 6), (run.disturbance, 6), (run.force, 2), (run.reference, 2),
+                    (run.reference_velocity, 2), (run.reference_acceleration, 2), (run.tracking_error, 2),
+                    (run.sliding_surface, 2), (run.error, 2), (run.f_hat, 2)):
+        assert a.shape == (n, cols)
+    np.testing.assert_array_equal(run.q[0], short.q0)
+    np.testing.assert_array_equal(run.tracking_error, run.q[:, :2] - run.reference)
+    # the combined error of eq. 7 is the tracking error minus q_lu (nominal lengths)
+    q_lu = np.column_stack([run.q[:, 2] + 0.2 * run.q[:, 4], run.q[:, 3] + 0.2 * run.q[:, 5]])
+    np.testing.assert_allclose(run.error, run.tracking_error - q_lu, atol=1e-12)
+    np.testing.assert_allclose(run.disturbance, short.disturbance.sample(run.time), atol=1e-12)
+    assert run.controller_name == "asmc_tde" and run.controller_kind == "asmc_tde"
+    assert "asmc_tde" in repr(run)
+
+
+def test_zero_copy_arrays_are_the_simulator_arrays(short, monkeypatch):
+    seen = {}
+    real = _core._simulate
+
+    def spy(*args, **kw):
+        out = real(*args, **kw)
+        seen["log"] = out
+        return out
+
+    monkeypatch.setattr(results_mod._core, "_simulate", spy)
+    r = antisway.simulate(short, "smc_sac_plain")
+    arrays = seen["log"]["arrays"]
+    for name, attr in (("t", "time"), ("q", "q"), ("qd", "qd"), ("force", "force"), ("q_ref", "reference"),
+                       ("s", "sliding_surface"), ("qdd", "qdd"), ("f_hat", "f_hat"), ("disturbance", "disturbance")):
+        got = getattr(r, attr)
+        assert got is arrays[name], name
+        assert np.shares_memory(got, arrays[name])
+        assert got.flags.owndata  # the C++ loop wrote straight into these arrays; no view, no copy
+    assert r.log is seen["log"]
+    assert not r.q.flags.writeable  # results are read-only
+
+
+def test_gil_is_released_during_a_run():
+    # Size the run to take about 0.6 s of C++ time on this machine.
+    t0 = time.perf_counter()
+    antisway.simulate(antisway.scenario1(duration=20.0), "asmc_tde")
+    per_second = (time.perf_counter() - t0) / 20.0
+    sc = antisway.scenario1(duration=float(min(5000.0, max(50.0, 0.6 / per_second))))
+    done = threading.Event()
+    out = {}
+
+    def worker():
+        out["r"] = antisway.simulate(sc, "asmc_tde")
+        done.set()
+
+    stamps = []
+    th = threading.Thread(target=worker)
+    start = time.perf_counter()
+    th.start()
+    while not done.is_set():
+        stamps.append(time.perf_counter())
+        sum(range(200))  # pure-Python work: needs the GIL
+    th.join()
+    total = time.perf_counter() - start
+    assert out["r"].success
+    gaps = np.diff([start] + stamps)
+    # With the GIL held by the run, this thread would stall for (nearly) the whole run.
+    assert total > 0.15, f"run too short to tell ({total:.3f} s)"
+    assert gaps.max() < 0.5 * total, (gaps.max(), total)
+    assert len(stamps) > 1000
+
+
+@pytest.mark.parametrize("name", antisway.CONTROLLER_NAMES)
+def test_every_controller_name_runs(short, name):
+    r = antisway.simulate(short, name)
+    assert r.success
+    assert r.controller_name == name
+    assert r.controller_kind == resolve(name)
+    assert r.controller.name == resolve(name)
+
+
+def test_smc_sac_alias_is_a_reading():
+    assert SMC_SAC_ALIAS in ("smc_sac_model", "smc_sac_plain")
+    assert resolve("smc_sac") == SMC_SAC_ALIAS == antisway.SMC_SAC_ALIAS
+
+
+def test_alias_is_the_closest_reading_to_the_paper():
+    """The documented decision (docs/reproduction.md) still holds for the full scenarios."""
+    from antisway.study import alias_distances, choose_alias
+
+    d = alias_distances()
+    assert set(d) == {"scenario1", "scenario2"}
+    assert choose_alias(d) == SMC_SAC_ALIAS
+
+
+def test_controller_object_and_period_check(short):
+    ctrl = antisway.AsmcTde(short.controller_config("asmc_tde"))
+    r = antisway.simulate(short, ctrl)
+    assert r.success and r.controller is ctrl and r.controller_name == "asmc_tde"
+    np.testing.assert_array_equal(r.q, antisway.simulate(short, "asmc_tde").q)  # deterministic, reset first
+    bad = antisway.AsmcTde(short.controller_config("asmc_tde").replace(T=0.001))
+    with pytest.raises(ValueError):
+        antisway.simulate(short, bad)
+    with pytest.raises(ValueError, match="unknown controller"):
+        antisway.simulate(short, "pid")
+    with pytest.raises(TypeError):
+        antisway.simulate(short, 3)  # type: ignore[arg-type]
+
+
+def test_simulate_accepts_names_and_files(tmp_path):
+    r = antisway.simulate("scenario1", "smc_sac")
+    assert r.scenario == antisway.scenario1() and r.samples == 25001
+    p = tmp_path / "s.toml"
+    p.write_text('base = "scenario2"\nduration = 1.0\n', encoding="utf-8")
+    r2 = antisway.simulate(p)
+    assert r2.scenario.name == "scenario2" and r2.t_end == pytest.approx(1.0)
+
+
+def test_diverged_run_returns_views_of_the_written_rows():
+    sc = antisway.scenario1(duration=20.0).replace(
+        disturbance=antisway.Disturbance.harmonic([0, 0, 400, 0, 0, 0], [0, 0, 0.5, 0, 0, 0], [0, 0, 1.5708, 0, 0, 0]),
+        divergence_angle=0.5)
+    r = antisway.simulate(sc, "smc_sac_plain")
+    assert not r.success
+    assert r.status == antisway.SimulationStatus.DIVERGED
+    assert r.message and r.message != "completed"
+    n = r.samples
+    assert n < sc.samples
+    assert r.q.shape == (n, 6) and r.time[-1] == pytest.approx(r.t_end)
+    assert np.shares_memory(r.q, r.log["arrays"]["q"]) and r.q.base is r.log["arrays"]["q"]
+    assert r.metrics().t_end == pytest.approx(r.t_end)
+
+
+def test_metrics_match_the_module_function(run):
+    from antisway.metrics import compute_metrics
+
+    m = run.metrics()
+    assert m is run.metrics()  # cached
+    m2 = compute_metrics(run.time, run.q, run.reference, run.force)
+    assert m.to_dict() == m2.to_dict()
+    assert m.max_hook_swing_rad == pytest.approx(0.052)
+
+
+def test_stability_condition_of_a_run(run):
+    sc = run.stability_condition()
+    assert sc is not None and sc.samples == run.samples and sc.lambda_min == 1.5
+    m_const = np.array([0.7, 0.7])
+    xi = np.linalg.norm((run.f_hat - (run.force - m_const * run.qdd[:, :2])) / m_const, axis=1)
+    assert sc.holds == int(np.count_nonzero(xi < 1.5))
+
+
+def test_to_pandas(run):
+    df = run.to_pandas()
+    assert len(df) == run.samples and df.index.name == "t"
+    for c in ("x", "y", "th1", "th4", "xd", "th4d", "xdd", "x_ref", "e_x", "e_y", "s_x", "F_x", "F_y", "f_hat_y",
+              "D1", "D6", "status"):
+        assert c in df.columns, c
+    np.testing.assert_array_equal(df["th3"].to_numpy(), run.q[:, 4])
+    np.testing.assert_array_equal(df["e_y"].to_numpy(), run.tracking_error[:, 1])
+
+
+def test_compare_layout(short):
+    rs = {k: antisway.simulate(short, k) for k in antisway.DEFAULT_CONTROLLERS}
+    df = antisway.compare(rs)
+    assert list(df.columns) == list(INDICES)
+    labels = df.index.get_level_values(0).unique().tolist()
+    assert labels == ["Trolley position", "Hook swing angle", "Payload swing angle"]
+    rows = df.loc["Trolley position"].index.tolist()
+    assert rows == ["asmc_tde", "smc_sac_model", "smc_sac_plain", "asmc_tde vs smc_sac_model [%]",
+                    "asmc_tde vs smc_sac_plain [%]"]
+    for out, label in zip(OUTPUTS, labels):
+        a = rs["asmc_tde"].metrics().indices[out]
+        b = rs["smc_sac_plain"].metrics().indices[out]
+        for i in INDICES:
+            assert df.loc[(label, "asmc_tde"), i] == a[i]
+            assert df.loc[(label, "asmc_tde vs smc_sac_plain [%]"), i] == pytest.approx(100 * (a[i] - b[i]) / b[i])
+    # an iterable is keyed by controller name
+    df2 = antisway.compare(list(rs.values()))
+    assert df2.equals(df)
+
+
+def test_plot_returns_figures(short):
+    r = antisway.simulate(short.replace(duration=1.0), "asmc_tde")
+    figs = r.plot()
+    assert set(figs) == {"positions", "hook", "payload", "force"}
+    from matplotlib.figure import Figure
+
+    for f in figs.values():
+        assert isinstance(f, Figure)
+        assert len(f.axes) >= 2
+    noise = antisway.simulate(antisway.scenario2(duration=1.0), "asmc_tde").plot(which=["disturbance"])
+    assert list(noise) == ["disturbance"]
+    with pytest.raises(ValueError):
+        r.plot(which=["bode"])
+
+
+def test_importing_antisway_does_not_import_matplotlib_or_pandas():
+    import subprocess
+    import sys
+
+    code = "import sys, antisway; print('matplotlib' in sys.modules, 'pandas' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "False"]

@@ -1,0 +1,311 @@
+"""Scenario presets against Table 1 of the paper, and scenario files (TOML)."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway.scenarios import (
+    Scenario,
+    ScenarioFileError,
+    get_scenario,
+    load_scenario,
+    scenario1,
+    scenario2,
+    scenario_from_toml,
+)
+
+PI = math.pi
+
+
+# -- presets = Table 1 ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("make", [scenario1, scenario2])
+def test_common_table1_conditions(make):
+    sc = make()
+    assert list(sc.q0) == [0.0, 0.0, 0.052, 0.052, 0.052, 0.052]
+    assert list(sc.qd0) == [0.0] * 6
+    assert sc.duration == 50.0
+    assert sc.T == 0.002
+    assert sc.plant_step == pytest.approx(0.0005)
+    assert sc.substeps == 4
+    assert list(sc.reference.start) == [0.0, 0.0]
+    assert list(sc.reference.goal) == [3.0, 3.0]
+    assert list(sc.reference.duration) == [30.0, 20.0]  # T_x, T_y
+    assert sc.arrival_time == 30.0
+    assert sc.samples == 25001
+    # reference is the quintic of eq. 23-24 and at rest at both ends
+    for tt, pos in ((0.0, [0, 0]), (30.0, [3, 3]), (45.0, [3, 3])):
+        p, v, a = sc.reference.sample(tt)
+        np.testing.assert_allclose(p, pos, atol=1e-12)
+        np.testing.assert_allclose(v, 0, atol=1e-12)
+        np.testing.assert_allclose(a, 0, atol=1e-12)
+    tau = 10.0 / 30.0
+    assert sc.reference.sample(10.0)[0][0] == pytest.approx(3 * (6 * tau**5 - 15 * tau**4 + 10 * tau**3))
+    # paper's parameters (section 4) as the controllers' nominal model
+    n = sc.nominal
+    assert (n.M1, n.M2, n.m1, n.m2, n.l1, n.l2, n.g) == (15.0, 35.0, 5.0, 5.0, 1.0, 0.2, 9.8)
+    # Table 1 gains; SMC-SAC's Lambda_s, K_s after eq. 25
+    a = sc.controller_config("asmc_tde")
+    np.testing.assert_array_equal(a.Gamma, [12, 15])
+    np.testing.assert_array_equal(a.M_const, [0.7, 0.7])
+    np.testing.assert_array_equal(a.Lambda, [1.5, 2.5])
+    np.testing.assert_array_equal(a.K, [5, 10])
+    assert a.T == 0.002
+    s = sc.controller_config("smc_sac")
+    np.testing.assert_array_equal(s.Lambda, [10, 13])
+    np.testing.assert_array_equal(s.K, [5, 10])
+    np.testing.assert_array_equal(s.Gamma, [12, 15])
+
+
+def test_scenario1_harmonic_disturbance_of_table1():
+    sc = scenario1()
+    assert sc.plant == sc.nominal == antisway.CraneParams()
+    d = sc.disturbance
+    assert d.kind == "harmonic"
+    np.testing.assert_allclose(d.amplitude, [8, 8, 0.4, 0.4, 0.4, 0.4])
+    np.testing.assert_allclose(d.omega, [105 * PI, 85 * PI, 85 * PI, 85 * PI, 100 * PI, 100 * PI])
+    np.testing.assert_allclose(d.phase, [PI / 6, 2 * PI / 3, 0, 0, 0, 0])
+    t = 0.0123
+    expect = [8 * math.sin(105 * PI * t + PI / 6), 8 * math.sin(85 * PI * t + 2 * PI / 3), 0.4 * math.sin(85 * PI * t),
+              0.4 * math.sin(85 * PI * t), 0.4 * math.sin(100 * PI * t), 0.4 * math.sin(100 * PI * t)]
+    np.testing.assert_allclose(d.at(t), expect, rtol=1e-12, atol=1e-12)
+
+
+def test_scenario2_parameter_change_and_noise():
+    sc = scenario2()
+    assert sc.plant.m2 == 6.0 and sc.plant.l1 == 1.2
+    assert sc.nominal.m2 == 5.0 and sc.nominal.l1 == 1.0
+    assert sc.plant.replace(m2=5.0, l1=1.0) == sc.nominal  # nothing else differs
+    assert sc.controller_config("asmc_tde").nominal == sc.nominal
+    d = sc.disturbance
+    assert d.kind == "white_noise"
+    np.testing.assert_array_equal(d.stddev, [8, 8, 0.4, 0.4, 0.4, 0.4])
+    assert d.hold_period == 0.002
+    assert sc.seed == d.seed == 2026
+    # held per 2 ms sample, zero mean, the documented standard deviation
+    times = np.arange(0, 20000) * 0.002 + 0.0007
+    v = d.sample(times)
+    np.testing.assert_allclose(v.std(axis=0), [8, 8, 0.4, 0.4, 0.4, 0.4], rtol=0.03)
+    np.testing.assert_allclose(v.mean(axis=0) / np.array([8, 8, 0.4, 0.4, 0.4, 0.4]), 0, atol=0.03)
+    np.testing.assert_array_equal(d.at(0.0101), d.at(0.0119))  # same hold interval
+    assert not np.array_equal(d.at(0.0101), d.at(0.0121))
+
+
+def test_scenario2_is_overridable():
+    sc = scenario2(seed=7, noise_stddev=[1, 2, 0, 0, 0, 0.1], m2=7.0, l1=1.5)
+    assert sc.seed == sc.disturbance.seed == 7
+    np.testing.assert_array_equal(sc.disturbance.stddev, [1, 2, 0, 0, 0, 0.1])
+    assert (sc.plant.m2, sc.plant.l1) == (7.0, 1.5)
+    # the scenario seed drives the noise, also through replace()
+    r = scenario2().replace(seed=11)
+    assert r.disturbance.seed == 11
+    assert not np.array_equal(r.disturbance.at(0.5), scenario2().disturbance.at(0.5))
+    assert scenario2() == scenario2() and scenario2() != r
+
+
+def test_replace_T_keeps_substeps_and_noise_hold():
+    sc = scenario2().replace(T=0.001)
+    assert sc.T == 0.001 and sc.substeps == 4 and sc.plant_step == pytest.approx(0.00025)
+    assert sc.disturbance.hold_period == 0.001
+    assert sc.controller_config("asmc_tde").T == 0.001
+
+
+@pytest.mark.parametrize("field,value,match", [
+    ("duration", 0.0, "duration"),
+    ("duration", math.inf, "duration"),
+    ("T", -1.0, "T"),
+    ("plant_step", 0.0003, "plant_step"),
+    ("seed", -1, "seed"),
+    ("seed", 2**64, "seed"),
+    ("seed", 1.5, "seed"),
+    ("divergence_angle", 2.0, "divergence_angle"),
+    ("q0", [0, 0, 0, 0, 0], "q0"),
+    ("q0", [0, 0, 2.0, 0, 0, 0], "q0"),
+    ("qd0", [0, 0, 0, 0, 0, math.nan], "qd0"),
+    ("name", "../x", "name"),
+    ("gains", {"asmc_tde": {"Lambda": [1, -1]}}, "Lambda"),
+    ("gains", {"asmc_tde": {"T": 0.001}}, "T"),
+    ("gains", {"lqr": {}}, "family"),
+])
+def test_scenario_validation_names_the_field(field, value, match):
+    with pytest.raises(ValueError, match=match):
+        scenario1().replace(**{field: value})
+
+
+def test_scenario_is_immutable_and_picklable():
+    sc = scenario2()
+    with pytest.raises(Exception):
+        sc.duration = 3.0  # type: ignore[misc]
+    with pytest.raises(ValueError):
+        sc.q0[0] = 1.0
+    assert pickle.loads(pickle.dumps(sc)) == sc
+    assert "scenario2" in repr(sc)
+
+
+def test_get_scenario():
+    assert get_scenario("scenario1") == scenario1()
+    assert get_scenario(scenario2()) == scenario2()
+    with pytest.raises(ValueError, match="unknown scenario"):
+        get_scenario("scenario3")
+
+
+# -- scenario files ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("make", [scenario1, scenario2])
+def test_toml_round_trip(make, tmp_path):
+    sc = make()
+    p = tmp_path / f"{sc.name}.toml"
+    p.write_text(sc.to_toml(), encoding="utf-8")
+    assert load_scenario(p) == sc
+
+
+def test_minimal_file_defaults_to_table1_without_disturbance(tmp_path):
+    p = tmp_path / "my run.toml"
+    p.write_text("", encoding="utf-8")
+    sc = load_scenario(p)
+    assert sc.name == "my_run"
+    assert sc.disturbance.kind == "none"
+    assert list(sc.q0) == [0, 0, 0.052, 0.052, 0.052, 0.052]
+    assert sc.duration == 50 and sc.T == 0.002 and sc.substeps == 4
+
+
+def test_file_with_base_and_overrides():
+    sc = scenario_from_toml("""
+base = "scenario2"
+name = "noisy"
+duration = 10.0
+seed = 5
+[plant]
+d_1 = 0.3
+[disturbance]
+stddev = [1, 1, 0.1, 0.1, 0.1, 0.1]
+[gains.asmc_tde]
+Lambda = [3, 4]
+switching = "saturation"
+""")
+    assert sc.name == "noisy" and sc.duration == 10.0
+    assert sc.plant.m2 == 6.0 and sc.plant.d_1 == 0.3  # base kept, override applied
+    assert sc.nominal == scenario2().nominal
+    assert sc.disturbance.kind == "white_noise" and sc.disturbance.seed == 5
+    np.testing.assert_array_equal(sc.disturbance.stddev, [1, 1, 0.1, 0.1, 0.1, 0.1])
+    cfg = sc.controller_config("asmc_tde")
+    np.testing.assert_array_equal(cfg.Lambda, [3, 4])
+    assert cfg.switching == "saturation"
+    np.testing.assert_array_equal(cfg.Gamma, [12, 15])
+
+
+def test_file_disturbance_kinds():
+    h = scenario_from_toml('[disturbance]\nkind = "harmonic"\namplitude = [1,0,0,0,0,0]\nomega = [2,0,0,0,0,0]\n')
+    assert h.disturbance.kind == "harmonic"
+    assert h.disturbance.at(0.25)[0] == pytest.approx(math.sin(0.5))
+    p = scenario_from_toml('[disturbance]\nkind = "paper_harmonic"\n')
+    np.testing.assert_allclose(p.disturbance.at(0.01), antisway.Disturbance.paper_harmonic().at(0.01))
+    t = scenario_from_toml('[disturbance]\nkind = "table"\ntimes = [0, 1]\nvalues = [[0,0,0,0,0,0],[2,0,0,0,0,0]]\n')
+    assert t.disturbance.at(0.5)[0] == pytest.approx(1.0)
+
+
+def _err(text: str) -> ScenarioFileError:
+    with pytest.raises(ScenarioFileError) as info:
+        scenario_from_toml(text, source="bad.toml")
+    return info.value
+
+
+@pytest.mark.parametrize("text,key,reason", [
+    ("durration = 5", "durration", "unknown key"),
+    ("[plant]\nmass = 3", "plant.mass", "unknown key"),
+    ("[gains.asmc_tde]\nLamda = [1, 2]", "gains.asmc_tde.Lamda", "unknown key"),
+    ("[gains.tde]\nLambda = [1, 2]", "gains.tde", "unknown key"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\namplitude = [1,1,1,1,1,1]', "disturbance.amplitude",
+     "unknown key"),
+    ('duration = "long"', "duration", "must be a number"),
+    ("duration = true", "duration", "must be a number"),
+    ("seed = 1.5", "seed", "must be an integer"),
+    ("[plant]\nm2 = [6]", "plant.m2", "must be a number"),
+    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 entries"),
+    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q[4]", "must be a number"),
+    ("[gains.smc_sac]\nmax_hold_samples = 2.5", "gains.smc_sac.max_hold_samples", "integer"),
+    ('[gains.smc_sac]\nswitching = "smooth"', "gains.smc_sac.switching", "must be one of"),
+    ("plant = 3", "plant", "must be a table"),
+    ("duration = -1", "duration", "> 0"),
+    ("T = 0", "T", "> 0"),
+    ("seed = -3", "seed", "must be in"),
+    ("divergence_angle = 3.0", "divergence_angle", "pi/2"),
+    ("plant_step = 0.0003", "plant_step", "whole number"),
+    ("[plant]\nm2 = -6", "plant.m2", "must be > 0"),
+    ("[nominal]\nl1 = 0", "nominal.l1", "must be > 0"),
+    ("[plant]\nd_1 = -0.1", "plant.d_1", ">= 0"),
+    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[2]", "divergence_angle"),
+    ("[initial]\nqd = [0, 0, 0, 0, 0, nan]", "initial.qd[5]", "finite"),
+    ("[reference]\nduration = [30, 0]", "reference.duration[1]", "> 0"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
+     "must equal T"),
+    ('[disturbance]\nkind = "harmonic"\namplitude = [1,1,1,1,1,1]', "disturbance.omega", "missing"),
+    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times",
+     "increasing"),
+    ('[disturbance]\nkind = "wind"', "disturbance.kind", "must be one of"),
+    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda", "must be > 0"),
+    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 entries"),
+    ('base = "scenario9"', "base", "must be one of"),
+    ('name = "a/b"', "name", "letters, digits"),
+    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "out of range"),
+    ("duration = [", "-", "not valid TOML"),
+])
+def test_file_errors_name_file_key_and_reason(text, key, reason):
+    e = _err(text)
+    assert e.path == "bad.toml"
+    assert e.key == key, str(e)
+    assert reason in e.reason, str(e)
+    assert str(e).startswith(f"bad.toml: {key}: ")
+    assert isinstance(e, ValueError)
+
+
+def test_unreadable_file(tmp_path):
+    with pytest.raises(ScenarioFileError, match="cannot be read"):
+        load_scenario(tmp_path / "missing.toml")
+    p = tmp_path / "latin1.toml"
+    p.write_bytes(b'name = "\xe9"')
+    with pytest.raises(ScenarioFileError, match="UTF-8"):
+        load_scenario(p)
+
+
+def test_deeply_nested_toml_is_a_file_error():
+    e = _err("x = " + "[" * 5000 + "]" * 5000)
+    assert e.key in ("-", "x")
+
+
+def test_mutated_files_load_or_raise_scenario_file_error():
+    """Seeded random edits of a valid file: every outcome is a Scenario or a ScenarioFileError."""
+    import random
+
+    seed_doc = scenario2().to_toml()
+    rng = random.Random(20261212)
+    tokens = ["-1", "0", "1e999", "nan", "inf", '"x"', "true", "[]", "[1, 2]", "{}", "99999999999999999999999",
+              "1e-320", "[0, 0, 0, 0, 0, 0]", "\n[plant]\n", "\n[gains.smc_sac]\n", "=", "[", "]", ",", "#", "\n"]
+    outcomes = {"ok": 0, "error": 0}
+    for _ in range(400):
+        text = seed_doc
+        for _ in range(rng.randint(1, 4)):
+            pos = rng.randrange(len(text))
+            op = rng.random()
+            if op < 0.4:
+                text = text[:pos] + rng.choice(tokens) + text[pos:]
+            elif op < 0.7:
+                text = text[:pos] + text[pos + rng.randint(1, 12):]
+            else:
+                line_start = text.rfind("\n", 0, pos) + 1
+                eq = text.find("=", line_start)
+                end = text.find("\n", line_start)
+                if 0 <= eq < end:
+                    text = text[:eq + 1] + " " + rng.choice(tokens) + text[end:]
+        try:
+            scenario_from_toml(text, source="<mutant>")
+            outcomes["ok"] += 1
+        except ScenarioFileError:
+            outcomes["error"] += 1
+    assert outcomes["ok"] > 0 and outcomes["error"] > 0
