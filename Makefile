@@ -41,8 +41,10 @@ cpp: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_TESTS=ON
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The main job: both scenarios of the paper with every controller; results in $(OUT)/.
 run: install
-	$(VENV)/bin/antisway demo
+	$(VENV)/bin/antisway run scenario1 --out $(OUT)/scenario1
+	$(VENV)/bin/antisway run scenario2 --out $(OUT)/scenario2
 
 test-cpp: cpp
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)

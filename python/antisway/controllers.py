@@ -8,6 +8,9 @@ Names accepted by :func:`antisway.simulate` and ``antisway run --controllers``:
     The SMC-SAC baseline (eq. 25) with ``f_a`` from the nominal model, ``SmcSac('model')``.
 ``smc_sac_plain``
     The SMC-SAC baseline with ``f_a = 0``, ``SmcSac('plain')``.
+``tde_lqr``
+    This project's swing-damping controller (docs/controllers.md, "TDE-LQR"): the TDE inner
+    loop of ASMC-TDE with an LQR outer loop on tracking error and swing, ``TdeLqr``.
 ``smc_sac``
     An alias of one of the two readings, :data:`SMC_SAC_ALIAS`. The paper does not say where
     the ``f_a`` of eq. 25 comes from; the alias was decided by measurement: the reading whose
@@ -20,7 +23,7 @@ from __future__ import annotations
 
 from typing import Dict, Tuple
 
-from antisway._core import AsmcTde, Controller, SmcSac
+from antisway._core import AsmcTde, Controller, SmcSac, TdeLqr
 
 __all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "make_controller", "resolve"]
 
@@ -31,11 +34,13 @@ __all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "make_con
 SMC_SAC_ALIAS = "smc_sac_plain"
 
 #: Every accepted controller name.
-CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain")
-#: What ``antisway run`` runs by default: the paper's controller and both baseline readings.
-DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_plain")
+CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr")
+#: What ``antisway run`` runs by default: the paper's controller, both baseline readings and
+#: this project's swing-damping controller.
+DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr")
 
-_FAMILY: Dict[str, str] = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac"}
+_FAMILY: Dict[str, str] = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac",
+                           "tde_lqr": "tde_lqr"}
 
 
 def resolve(name: str) -> str:
@@ -49,7 +54,7 @@ def resolve(name: str) -> str:
     Returns
     -------
     str
-        ``"asmc_tde"``, ``"smc_sac_model"`` or ``"smc_sac_plain"``.
+        ``"asmc_tde"``, ``"smc_sac_model"``, ``"smc_sac_plain"`` or ``"tde_lqr"``.
 
     Raises
     ------
@@ -76,10 +81,12 @@ def make_controller(name: str, scenario: "object") -> Controller:
     Returns
     -------
     Controller
-        A fresh ``AsmcTde`` or ``SmcSac``.
+        A fresh ``AsmcTde``, ``SmcSac`` or ``TdeLqr``.
     """
     concrete = resolve(name)
     cfg = scenario.controller_config(_FAMILY[concrete])  # type: ignore[attr-defined]
     if concrete == "asmc_tde":
         return AsmcTde(cfg)
+    if concrete == "tde_lqr":
+        return TdeLqr(cfg)
     return SmcSac("model" if concrete == "smc_sac_model" else "plain", cfg)

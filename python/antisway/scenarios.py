@@ -39,7 +39,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway._core import CraneParams, Disturbance, QuinticReference, SlidingModeConfig
+from antisway._core import CraneParams, Disturbance, QuinticReference, SlidingModeConfig, TdeLqrConfig
 
 if sys.version_info >= (3, 11):  # pragma: no cover - depends on the interpreter
     import tomllib as _toml
@@ -47,6 +47,7 @@ else:  # pragma: no cover
     import tomli as _toml
 
 __all__ = [
+    "DEFAULT_GAINS",
     "DEFAULT_NOISE_SEED",
     "DEFAULT_NOISE_STDDEV",
     "PRESETS",
@@ -54,6 +55,7 @@ __all__ = [
     "ScenarioFileError",
     "TABLE1_GAINS",
     "TABLE1_INITIAL_Q",
+    "TDE_LQR_GAINS",
     "get_scenario",
     "load_scenario",
     "scenario1",
@@ -79,6 +81,11 @@ TABLE1_GAINS: Dict[str, Dict[str, Any]] = {
     "asmc_tde": {"Gamma": [12.0, 15.0], "M_const": [0.7, 0.7], "Lambda": [1.5, 2.5], "K": [5.0, 10.0]},
     "smc_sac": {"Gamma": [12.0, 15.0], "M_const": [0.7, 0.7], "Lambda": [10.0, 13.0], "K": [5.0, 10.0]},
 }
+#: Defaults of this project's swing-damping controller (docs/controllers.md, "TDE-LQR"): LQR
+#: weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on the acceleration.
+TDE_LQR_GAINS: Dict[str, Any] = {"Q": [400.0, 40.0, 200.0, 200.0, 20.0, 20.0], "R": 1.0, "M_const": [0.7, 0.7]}
+#: Default gains of every controller family: Table 1 for the paper's, TDE_LQR_GAINS for ours.
+DEFAULT_GAINS: Dict[str, Dict[str, Any]] = {**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS}
 #: Scenario 2 white-noise standard deviations (the Scenario 1 amplitudes; the paper gives none).
 DEFAULT_NOISE_STDDEV: Tuple[float, ...] = (8.0, 8.0, 0.4, 0.4, 0.4, 0.4)
 #: Default seed of the Scenario 2 noise.
@@ -88,8 +95,9 @@ SCENARIO2_M2 = 6.0
 SCENARIO2_L1 = 1.2
 
 #: Controller families that take gains from a scenario (both SMC-SAC readings share "smc_sac").
-GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac")
-_DEFAULTS_FOR = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults}
+GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr")
+_DEFAULTS_FOR = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults,
+                 "tde_lqr": TdeLqrConfig}
 
 _UINT64_MAX = 2**64 - 1
 _MAX_SUBSTEPS = 10_000
@@ -216,7 +224,7 @@ class Scenario:
     T: float = TABLE1_T
     plant_step: Optional[float] = None
     seed: int = 0
-    gains: Dict[str, Dict[str, Any]] = field(default_factory=lambda: {k: dict(v) for k, v in TABLE1_GAINS.items()})
+    gains: Dict[str, Dict[str, Any]] = field(default_factory=lambda: {k: dict(v) for k, v in DEFAULT_GAINS.items()})
     divergence_angle: float = _HALF_PI
     description: str = ""
 
@@ -278,7 +286,7 @@ class Scenario:
         gains = {} if self.gains is None else self.gains
         if not isinstance(gains, Mapping):
             raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")
-        clean: Dict[str, Dict[str, Any]] = {k: dict(v) for k, v in TABLE1_GAINS.items()}
+        clean: Dict[str, Dict[str, Any]] = {k: dict(v) for k, v in DEFAULT_GAINS.items()}
         for fam, over in gains.items():
             if fam not in GAIN_SETS:
                 raise ValueError(f"Scenario.gains has an unknown controller family {fam!r} (known: {', '.join(GAIN_SETS)})")
@@ -310,17 +318,17 @@ class Scenario:
         """Time at which the reference reaches the goal on both axes, ``max(T_x, T_y)`` [s]."""
         return float(np.max(self.reference.duration))
 
-    def controller_config(self, family: str) -> SlidingModeConfig:
-        """The ``SlidingModeConfig`` of a controller family for this scenario.
+    def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig]:
+        """The configuration of a controller family for this scenario.
 
         Parameters
         ----------
-        family : {'asmc_tde', 'smc_sac'}
+        family : {'asmc_tde', 'smc_sac', 'tde_lqr'}
             Controller family (both SMC-SAC readings use ``'smc_sac'``).
 
         Returns
         -------
-        SlidingModeConfig
+        SlidingModeConfig or TdeLqrConfig
             The family's defaults, this scenario's gains, ``T``, reference and nominal plant.
         """
         if family not in _DEFAULTS_FOR:
@@ -590,10 +598,18 @@ _DIST_KEYS = {
     "table": ("times", "values"),
 }
 # SlidingModeConfig fields a file may set, with their TOML type.
-_GAIN_KEYS: Dict[str, str] = {
-    "Gamma": "vec2", "M_const": "vec2", "Lambda": "vec2", "K": "vec2", "boundary_layer": "vec2",
-    "max_force": "vec2", "switching": "str", "acceleration": "str", "max_abs_position": "real",
+_COMMON_GAIN_KEYS: Dict[str, str] = {
+    "M_const": "vec2", "max_force": "vec2", "acceleration": "str", "max_abs_position": "real",
     "max_abs_angle": "real", "max_abs_velocity": "real", "max_abs_rate": "real", "max_hold_samples": "int",
+}
+_SLIDING_GAIN_KEYS: Dict[str, str] = {
+    "Gamma": "vec2", "Lambda": "vec2", "K": "vec2", "boundary_layer": "vec2", "switching": "str", **_COMMON_GAIN_KEYS,
+}
+#: The keys a scenario file may set under [gains.FAMILY], with their kinds.
+_GAIN_KEYS: Dict[str, Dict[str, str]] = {
+    "asmc_tde": _SLIDING_GAIN_KEYS,
+    "smc_sac": _SLIDING_GAIN_KEYS,
+    "tde_lqr": {"Q": "vec6", "R": "real", **_COMMON_GAIN_KEYS},
 }
 _CHOICES = {"switching": ("sign", "saturation"), "acceleration": ("velocity_difference", "position_second_difference")}
 
@@ -786,12 +802,14 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     g = r.table(doc, "gains", GAIN_SETS)
     gains = {fam: dict(v) for fam, v in base.gains.items()}
     for fam in GAIN_SETS:
-        t = r.table(g, f"gains.{fam}", tuple(_GAIN_KEYS))
+        t = r.table(g, f"gains.{fam}", tuple(_GAIN_KEYS[fam]))
         for k, v in t.items():
             key = f"gains.{fam}.{k}"
-            kind = _GAIN_KEYS[k]
+            kind = _GAIN_KEYS[fam][k]
             if kind == "vec2":
                 val: Any = r.vector(v, key, 2, "any")
+            elif kind == "vec6":
+                val = r.vector(v, key, 6, "any")
             elif kind == "real":
                 val = r.real(v, key)
             elif kind == "int":
@@ -910,6 +928,8 @@ def load_scenario(path: PathLike) -> Scenario:
         Lambda = [1.5, 2.5]           # boundary_layer, max_force (2 numbers each), switching,
         [gains.smc_sac]               # acceleration, max_abs_position, max_abs_angle,
         Lambda = [10, 13]             # max_abs_velocity, max_abs_rate, max_hold_samples
+        [gains.tde_lqr]               # TdeLqrConfig fields: Q (6 numbers), R, M_const,
+        Q = [400, 40, 200, 200, 20, 20]  # max_force, acceleration and the fault-policy fields
 
     With ``base``, every key given replaces the base's value; inside ``[disturbance]`` keys
     merge with the base's when the kind is unchanged (or omitted).
