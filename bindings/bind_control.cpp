@@ -248,7 +248,8 @@ void bind_control(py::module_& m) {
       .value("OUT_OF_RANGE", MeasurementFault::kOutOfRange)
       .value("TIME_NOT_INCREASING", MeasurementFault::kTimeNotIncreasing)
       .value("NON_FINITE_FORCE", MeasurementFault::kNonFiniteForce)
-      .value("MODEL_SINGULAR", MeasurementFault::kModelSingular);
+      .value("MODEL_SINGULAR", MeasurementFault::kModelSingular)
+      .value("LATCHED", MeasurementFault::kLatched);
 
   py::class_<QuinticReference>(m, "QuinticReference", R"doc(
 Quintic rest-to-rest reference per trolley axis (eq. 23-24).

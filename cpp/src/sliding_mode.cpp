@@ -36,6 +36,7 @@ const char* to_string(MeasurementFault f) noexcept {
     case MeasurementFault::kTimeNotIncreasing: return "time not increasing";
     case MeasurementFault::kNonFiniteForce: return "control law produced a non-finite force";
     case MeasurementFault::kModelSingular: return "nominal model singular at this state";
+    case MeasurementFault::kLatched: return "fault latched: sample ignored until reset()";
   }
   return "unknown";
 }
@@ -144,7 +145,7 @@ bool SampleGuard::admit(const Measurement& m, double time, ControlOutput& out) n
   if (latched_) {
     out.force = Vec2::Zero();
     out.status = ControlStatus::kFault;
-    out.fault = MeasurementFault::kNone;
+    out.fault = MeasurementFault::kLatched;
     return false;
   }
   MeasurementFault why = MeasurementFault::kNone;

@@ -6,6 +6,7 @@ Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
   if (!primed_) return Vec6::Zero();
   const double h = period_ * gap_;
   if (method_ == AccelerationEstimate::kVelocityDifference) return (m.qd - qd_prev_) / h;
+  if (history_ < 2) return Vec6::Zero();
   // Second difference on a possibly uneven grid (h_prev before the last sample, h after it).
   const double h_prev = period_ * gap_prev_;
   const Vec6 v_now = (m.q - q_prev_) / h, v_before = (q_prev_ - q_prev2_) / h_prev;
@@ -14,8 +15,8 @@ Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
 
 void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force) noexcept {
   if (!primed_) {
-    // First sample: the history is the initial measurement itself (zero estimate next time
-    // for the velocity difference; a resting start for the position difference).
+    // First sample: the history is the initial measurement itself (a zero estimate next time
+    // for the velocity difference; the position difference waits for a second sample).
     q_prev2_ = m.q;
     gap_prev_ = 1;
   } else {
@@ -27,6 +28,7 @@ void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force) noexcept
   force_prev_ = applied_force;
   gap_ = 1;
   primed_ = true;
+  if (history_ < 2) ++history_;
 }
 
 }  // namespace antisway

@@ -43,6 +43,7 @@ class MeasurementFault(enum.IntEnum):
     TIME_NOT_INCREASING = 3
     NON_FINITE_FORCE = 4
     MODEL_SINGULAR = 5
+    LATCHED = 6
 
 class SimulationStatus(enum.IntEnum):
     """How a closed-loop run ended."""

@@ -34,6 +34,7 @@ enum class MeasurementFault : std::uint8_t {
   kTimeNotIncreasing = 3,
   kNonFiniteForce = 4,   // the control law produced a non-finite force (overflow)
   kModelSingular = 5,    // a model-based law met a singular matrix
+  kLatched = 6,          // a fault is latched: the sample is ignored until reset()
 };
 const char* to_string(MeasurementFault f) noexcept;
 

@@ -15,13 +15,14 @@ constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
   return z ^ (z >> 31);
 }
 
-// Uniform in (-1, 1) from the top 53 bits.
+// Uniform in [-1, 1) from the top 53 bits (the polar method rejects the endpoint).
 inline double symmetric_uniform(std::uint64_t bits) noexcept {
   return static_cast<double>(bits >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-// Natural logarithm of x > 0 from basic operations: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
-// ln m = 2 atanh(z), z = (m - 1) / (m + 1), |z| < 0.172, summed to below 1 ulp.
+// Natural logarithm from basic operations only: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
+// ln m = 2 atanh(s), s = (m - 1) / (m + 1), with the exact part separated (see noise.cpp).
+// Within about 1 ulp of a correctly rounded log (tests/cpp/test_noise.cpp measures it).
 double portable_log(double x) noexcept;
 
 // Standard normal sample number `index` of stream `seed` (Marsaglia's polar method).

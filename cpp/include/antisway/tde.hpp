@@ -22,13 +22,17 @@ class TdeBuffer {
   // Forget the history; the next estimate() treats its sample as the first one.
   void reset() noexcept {
     primed_ = false;
+    history_ = 0;
     gap_ = gap_prev_ = 1;
     force_prev_ = Vec2::Zero();  // F_{-1} = 0
   }
   bool primed() const noexcept { return primed_; }
 
   // Acceleration estimate at the new sample m. The history spans `gap` periods when samples
-  // were rejected in between (the held force acted over all of them). Zero on the first sample.
+  // were rejected in between (the held force acted over all of them). Zero on the first
+  // sample, and for the position second difference also on the second (it needs two past
+  // positions; guessing the one before the first would invent an acceleration v / T when the
+  // history starts in motion, e.g. after reset()).
   Vec6 estimate(const Measurement& m) const noexcept;
 
   // Previous force F_{k-1} (zero before the first commit).
@@ -37,7 +41,9 @@ class TdeBuffer {
   // Records the accepted sample m and the force applied from it on.
   void commit(const Measurement& m, const Vec2& applied_force) noexcept;
   // A rejected sample: the held force keeps acting, the history ages by one period.
-  void skip() noexcept { ++gap_; }
+  void skip() noexcept {
+    if (gap_ < kMaxGap) ++gap_;  // capped: a latched fault may skip forever without overflow
+  }
 
   double period() const noexcept { return period_; }
   AccelerationEstimate method() const noexcept { return method_; }
@@ -45,7 +51,9 @@ class TdeBuffer {
  private:
   double period_;
   AccelerationEstimate method_;
+  static constexpr int kMaxGap = 1 << 30;
   bool primed_ = false;
+  int history_ = 0;         // committed samples since reset, capped at 2
   int gap_ = 1;             // periods between the last committed sample and the next one
   int gap_prev_ = 1;        // periods between the two last committed samples
   Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();

@@ -1,0 +1,443 @@
+// The closed loop (simulation.hpp): ASMC-TDE reaching the goal, SMC-SAC with an exact model
+// holding the sliding surface, divergence handling with a partial log, the precondition checks,
+// and bit-for-bit determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "antisway/asmc_tde.hpp"
+#include "antisway/dynamics.hpp"
+#include "antisway/noise.hpp"
+#include "antisway/simulation.hpp"
+#include "antisway/smc_sac.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double row_max_abs(const std::vector<double>& v, int cols, std::int64_t k0, std::int64_t k1, int c0, int c1) {
+  double m = 0.0;
+  for (std::int64_t k = k0; k < k1; ++k)
+    for (int c = c0; c < c1; ++c) m = std::max(m, std::abs(v[static_cast<std::size_t>(k * cols + c)]));
+  return m;
+}
+
+// ---------------------------------------------------------------- ASMC-TDE reaches the goal
+
+TEST(ClosedLoop, AsmcTdeConvergesToTheGoalWithoutDisturbance) {
+  // Table 1 initial swing (0.052 rad on every angle), no disturbance, default plant, 120 s.
+  // On the surface (s = 0, e = 0) the trolley follows x = x_d + q_lu (eq. 15): it keeps moving
+  // with the swing, which decays only through the weak air damping d_i = 0.05 (the zero
+  // dynamics of eq. 19 are barely damped). So the honest checks are: s and e small, the trolley
+  // within the residual swing of the goal, and the swing decaying.
+  // Measured (this build): over the last 10 s max|s| = 4.99e-3 (the sign-switching band,
+  // Lambda T = 3e-3 / 5e-3), max|e| = 5.3e-5, max|x - 3| = 2.62e-2, max|y - 3| = 2.43e-2,
+  // max|th| = 2.26e-2 (2.95e-2 over 25-35 s); at t = 120 s x = 2.98364, y = 2.98735.
+  SimulationConfig cfg;
+  cfg.duration = 120.0;
+  cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
+  cfg.disturbance = Disturbance::none();
+  SimulationLog log(cfg.num_samples());
+  AsmcTde asmc;
+  const SimulationSummary sum = simulate(cfg, asmc, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  ASSERT_EQ(sum.samples, cfg.num_samples());
+  EXPECT_EQ(sum.faulty_samples, 0);
+  EXPECT_DOUBLE_EQ(sum.t_end, 120.0);
+  const std::int64_t n = sum.samples, last10 = n - 5000;
+  const double s_max = row_max_abs(log.s, 2, last10, n, 0, 2);
+  const double e_max = row_max_abs(log.e, 2, last10, n, 0, 2);
+  double dx = 0.0, dy = 0.0, lu_max = 0.0;
+  for (std::int64_t k = last10; k < n; ++k) {
+    const double* q = &log.q[static_cast<std::size_t>(6 * k)];
+    dx = std::max(dx, std::abs(q[0] - 3.0));
+    dy = std::max(dy, std::abs(q[1] - 3.0));
+    lu_max = std::max({lu_max, std::abs(q[2] + 0.2 * q[4]), std::abs(q[3] + 0.2 * q[5])});
+  }
+  const double th_late = row_max_abs(log.q, 6, last10, n, 2, 6);
+  const double th_mid = row_max_abs(log.q, 6, 12500, 17500, 2, 6);  // 25 .. 35 s
+  std::printf("[ asmc  ] last 10 s: max|s| %.3e, max|e| %.3e, max|x-3| %.3e, max|y-3| %.3e, max|th| %.3e "
+              "(25-35 s: %.3e); x(120) = %.6f, y(120) = %.6f\n",
+              s_max, e_max, dx, dy, th_late, th_mid, log.q[static_cast<std::size_t>(6 * (n - 1))],
+              log.q[static_cast<std::size_t>(6 * (n - 1) + 1)]);
+  EXPECT_LT(s_max, 1e-2);      // ~ the sign-switching band
+  EXPECT_LT(e_max, 5e-4);
+  EXPECT_LT(dx, 0.035);        // the residual swing q_lu is the whole story:
+  EXPECT_LT(dy, 0.035);
+  EXPECT_LE(dx, lu_max + e_max);  // |x - 3| <= |q_lu| + |e| once q_r = 3
+  EXPECT_LE(dy, lu_max + e_max);
+  EXPECT_LT(th_late, 0.9 * th_mid);  // the swing decays
+  EXPECT_LT(th_late, 0.052);
+}
+
+// ---------------------------------------------------------------- SMC-SAC with an exact model
+
+struct ExactModelRun {
+  SimulationSummary sum;
+  SimulationLog log;
+  SlidingModeConfig ctrl;
+  explicit ExactModelRun(std::int64_t rows) : log(rows) {}
+};
+
+ExactModelRun run_exact_model(Switching switching, const CraneParams& plant) {
+  SimulationConfig cfg;
+  cfg.duration = 32.0;
+  cfg.substeps = 8;  // plant step T/8: the RK4 error is far below the effects measured here
+  cfg.plant = plant;
+  cfg.disturbance = Disturbance::none();
+  // All-zero initial state and the reference at rest at t = 0: s(0) = 0.
+  SlidingModeConfig ctrl = smc_sac_defaults();
+  ctrl.switching = switching;
+  ctrl.nominal = CraneParams{};  // the controller's model: the default plant
+  ExactModelRun run(cfg.num_samples());
+  run.ctrl = ctrl;
+  SmcSac c(SmcSacReading::kModel, ctrl);
+  run.sum = simulate(cfg, c, run.log.view());
+  return run;
+}
+
+// Per-period drift of s beyond what the reaching law commands:
+//   delta_k = s_{k+1} - (s_k - T (Lambda sw(s_k) + K s_k)).
+double max_drift(const ExactModelRun& r) {
+  double d = 0.0;
+  const SlidingModeConfig& c = r.ctrl;
+  for (std::int64_t k = 0; k + 1 < r.sum.samples; ++k) {
+    const Vec2 s(r.log.s[static_cast<std::size_t>(2 * k)], r.log.s[static_cast<std::size_t>(2 * k + 1)]);
+    const Vec2 s1(r.log.s[static_cast<std::size_t>(2 * k + 2)], r.log.s[static_cast<std::size_t>(2 * k + 3)]);
+    const Vec2 sw = switching_term(s, c.switching, c.boundary_layer);
+    const Vec2 pred = s - c.T * (c.Lambda.cwiseProduct(sw) + c.K.cwiseProduct(s));
+    d = std::max(d, (s1 - pred).cwiseAbs().maxCoeff());
+  }
+  return d;
+}
+
+TEST(ClosedLoop, SmcSacExactModelFirstPeriodDriftIsTheReferenceOnly) {
+  // At t = 0 the state is zero, the reference at rest, s = 0 and sign(0) = 0: the model's force
+  // is exactly zero, the plant stays exactly at rest, and s(T) = -(qd_r(T) + Gamma q_r(T)) with
+  // qd_r(T) = 30 span T^2/T_r^3 + O(T^3): an O(T^2) drift (1.3e-8, 4.5e-8).
+  const ExactModelRun r = run_exact_model(Switching::kSaturation, CraneParams{});
+  ASSERT_EQ(r.sum.status, SimulationStatus::kCompleted) << r.sum.reason;
+  EXPECT_EQ(r.log.s[0], 0.0);
+  EXPECT_EQ(r.log.s[1], 0.0);
+  EXPECT_EQ(r.log.force[0], 0.0);
+  EXPECT_EQ(r.log.force[1], 0.0);
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(r.log.q[static_cast<std::size_t>(6 + j)], 0.0);
+  const double T = 0.002, span = 3.0, Tr[2] = {30.0, 20.0}, G[2] = {12.0, 15.0};
+  for (int i = 0; i < 2; ++i) {
+    const double tau = T / Tr[i];
+    const double pos = span * (10 * tau * tau * tau - 15 * tau * tau * tau * tau + 6 * std::pow(tau, 5));
+    const double vel = span / Tr[i] * (30 * tau * tau - 60 * tau * tau * tau + 30 * std::pow(tau, 4));
+    EXPECT_NEAR(r.log.s[static_cast<std::size_t>(2 + i)], -(vel + G[i] * pos), 1e-12 * vel);
+    // Leading order: -30 span T^2 / T_r^3; the Gamma q_r part adds Gamma T / 3 (0.8 %, 1 %).
+    EXPECT_NEAR(r.log.s[static_cast<std::size_t>(2 + i)], -30 * span * T * T / std::pow(Tr[i], 3), 0.02 * vel);
+  }
+}
+
+TEST(ClosedLoop, SmcSacExactModelKeepsTheSurfaceWithSaturation) {
+  // With controller nominal == plant and no disturbance, the only error left is the zero-order
+  // hold: the model solves for the accelerations at t_k, the force is then held over T while
+  // the state moves, so s drifts by delta_k = O(T^2) per period beyond what the reaching law
+  // commands. Inside the boundary layer the law is linear, s_{k+1} = (1 - T a) s_k + delta_k with
+  // a = Lambda/phi + K = (205, 270), 0 < T a < 1, so from s(0) = 0:
+  //   |s_k| <= max|delta| / (T a_min).
+  // Measured: max|delta| = 8.53e-7 = 0.213 T^2 (the same 0.213 T^2 at T = 1, 2, 4 ms, and with 1
+  // or 8 substeps: the bound comes from the hold, not from the solver), max|s| = 2.07e-6.
+  // A 20 % wrong payload mass in the plant raises the drift to 1.56 T^2 (checked below).
+  const ExactModelRun r = run_exact_model(Switching::kSaturation, CraneParams{});
+  ASSERT_EQ(r.sum.status, SimulationStatus::kCompleted) << r.sum.reason;
+  const double T = r.ctrl.T;
+  const double a_min = std::min(r.ctrl.Lambda[0] / r.ctrl.boundary_layer[0] + r.ctrl.K[0],
+                                r.ctrl.Lambda[1] / r.ctrl.boundary_layer[1] + r.ctrl.K[1]);
+  const double delta = max_drift(r);
+  const double s_max = row_max_abs(r.log.s, 2, 0, r.sum.samples, 0, 2);
+  std::printf("[ smc   ] exact model, saturation: max drift %.3e = %.3f T^2, max|s| %.3e (bound %.3e)\n", delta,
+              delta / (T * T), s_max, delta / (T * a_min));
+  EXPECT_LT(delta, 0.5 * T * T);
+  EXPECT_LE(s_max, delta / (T * a_min) * (1 + 1e-6));
+  EXPECT_LT(s_max, 5e-6);
+  // And the trolley arrives: |x - 3|, |y - 3| < 2e-3 at the end (measured 1.5e-4, 1.1e-3).
+  const std::size_t last = static_cast<std::size_t>(6 * (r.sum.samples - 1));
+  EXPECT_NEAR(r.log.q[last], 3.0, 2e-3);
+  EXPECT_NEAR(r.log.q[last + 1], 3.0, 2e-3);
+
+  // The bound is sharp enough to see a wrong model: payload 6 kg in the plant, 5 kg nominal.
+  CraneParams heavier;
+  heavier.m2 = 6.0;
+  const ExactModelRun w = run_exact_model(Switching::kSaturation, heavier);
+  ASSERT_EQ(w.sum.status, SimulationStatus::kCompleted) << w.sum.reason;
+  EXPECT_GT(max_drift(w), 1.0 * T * T);
+}
+
+TEST(ClosedLoop, SmcSacExactModelWithSignSwitchingStaysInTheLambdaTBand) {
+  // With sign switching the first non-zero s flips the switching term: each period moves s by
+  // -T Lambda sign(s) (plus -T K s), so s chatters in a band of width Lambda T around zero. The
+  // extra drift within a period is Gamma ed' T^2/2 ~ Gamma Lambda T^2 / 2 (ed changes at rate
+  // ~Lambda while the force is held): |s_i| <= Lambda_i T (1 + Gamma_i T) = (0.0205, 0.0268).
+  // Measured: max|s| = (0.01973, 0.02613), drift 100 T^2 ~ Gamma_y Lambda_y / 2 = 97.5.
+  const ExactModelRun r = run_exact_model(Switching::kSign, CraneParams{});
+  ASSERT_EQ(r.sum.status, SimulationStatus::kCompleted) << r.sum.reason;
+  const SlidingModeConfig& c = r.ctrl;
+  double smax[2] = {0.0, 0.0};
+  for (std::int64_t k = 0; k < r.sum.samples; ++k)
+    for (int i = 0; i < 2; ++i) smax[i] = std::max(smax[i], std::abs(r.log.s[static_cast<std::size_t>(2 * k + i)]));
+  std::printf("[ smc   ] exact model, sign: max|s| = (%.5f, %.5f), Lambda T = (%.4f, %.4f)\n", smax[0], smax[1],
+              c.Lambda[0] * c.T, c.Lambda[1] * c.T);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LE(smax[i], c.Lambda[i] * c.T * (1 + c.Gamma[i] * c.T)) << i;
+    EXPECT_GE(smax[i], 0.9 * c.Lambda[i] * c.T) << i;  // it does chatter across the band
+  }
+  EXPECT_LT(max_drift(r), 0.6 * c.Gamma.cwiseProduct(c.Lambda).maxCoeff() * c.T * c.T);
+}
+
+// ---------------------------------------------------------------- divergence
+
+// Pushes a constant, destabilising force whatever it measures.
+class ConstantForce final : public Controller {
+ public:
+  explicit ConstantForce(const Vec2& f) : f_(f) {}
+  ControlStatus update(const Measurement&, double time, ControlOutput& out) noexcept override {
+    out = ControlOutput{};
+    out.force = f_;
+    out.unclipped = f_;
+    out.reference.pos = Vec2(time, -time);
+    ++calls_;
+    return ControlStatus::kOk;
+  }
+  void reset() noexcept override { calls_ = 0; }
+  double period() const noexcept override { return 0.002; }
+  const char* name() const noexcept override { return "constant_force"; }
+  int calls() const { return calls_; }
+
+ private:
+  Vec2 f_;
+  int calls_ = 0;
+};
+
+void fill(SimulationLog& log, double v) {
+  for (auto* vec : {&log.t, &log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.qdd_ref, &log.force, &log.s, &log.e,
+                    &log.f_hat, &log.disturbance, &log.qdd})
+    std::fill(vec->begin(), vec->end(), v);
+}
+
+TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
+  // 1e5 N on the 25 kg x-axis: ~4000 m/s^2, the hook swings past pi/2 within a few hundredths
+  // of a second.
+  SimulationConfig cfg;
+  cfg.duration = 5.0;
+  SimulationLog log(cfg.num_samples());
+  fill(log, kNaN);
+  ConstantForce push(Vec2(1e5, 0.0));
+  const SimulationSummary sum = simulate(cfg, push, log.view());
+  EXPECT_EQ(sum.status, SimulationStatus::kDiverged);
+  EXPECT_STREQ(to_string(sum.status), "diverged");
+  const std::string reason = sum.reason;
+  std::printf("[ diverge ] %lld samples, t_end %.3f s: %s\n", static_cast<long long>(sum.samples), sum.t_end, sum.reason);
+  EXPECT_NE(reason.find("diverged at t ="), std::string::npos) << reason;
+  EXPECT_NE(reason.find("swing angle"), std::string::npos) << reason;
+  ASSERT_GT(sum.samples, 2);
+  ASSERT_LT(sum.samples, cfg.num_samples());
+  EXPECT_EQ(push.calls(), sum.samples);
+  EXPECT_DOUBLE_EQ(sum.t_end, (sum.samples - 1) * cfg.T);
+  // Every written row is complete and finite; the rows after it are untouched.
+  for (std::int64_t k = 0; k < sum.samples; ++k) {
+    EXPECT_EQ(log.t[static_cast<std::size_t>(k)], k * cfg.T);
+    for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(log.q[static_cast<std::size_t>(6 * k + j)]));
+    EXPECT_EQ(log.force[static_cast<std::size_t>(2 * k)], 1e5);
+    EXPECT_EQ(log.q_ref[static_cast<std::size_t>(2 * k)], k * cfg.T);
+    for (int j = 2; j < 6; ++j) EXPECT_LE(std::abs(log.q[static_cast<std::size_t>(6 * k + j)]), cfg.divergence_angle);
+  }
+  EXPECT_GT(row_max_abs(log.q, 6, sum.samples - 1, sum.samples, 2, 6), 1.0);  // it was on its way out
+  for (std::int64_t k = sum.samples; k < cfg.num_samples(); ++k) {
+    EXPECT_TRUE(std::isnan(log.t[static_cast<std::size_t>(k)]));
+    EXPECT_TRUE(std::isnan(log.q[static_cast<std::size_t>(6 * k)]));
+  }
+}
+
+TEST(ClosedLoop, LargeInitialSwingBeyondTheDivergenceAngle) {
+  // No force at all, a hook started at 1.2 rad spinning at 6 rad/s: it goes over the top.
+  SimulationConfig cfg;
+  cfg.duration = 5.0;
+  cfg.initial.q[kTh1] = 1.2;
+  cfg.initial.qd[kTh1] = 6.0;
+  cfg.divergence_angle = 1.5;
+  SimulationLog log(cfg.num_samples());
+  ConstantForce none(Vec2::Zero());
+  const SimulationSummary sum = simulate(cfg, none, log.view());
+  EXPECT_EQ(sum.status, SimulationStatus::kDiverged) << sum.reason;
+  EXPECT_NE(std::string(sum.reason).find("1.5000 rad"), std::string::npos) << sum.reason;
+  EXPECT_LT(sum.samples, cfg.num_samples());
+}
+
+TEST(ClosedLoop, NonFiniteForceIsAPlantFailure) {
+  SimulationConfig cfg;
+  cfg.duration = 1.0;
+  SimulationLog log(cfg.num_samples());
+  ConstantForce broken(Vec2(kNaN, 0.0));
+  const SimulationSummary sum = simulate(cfg, broken, log.view());
+  EXPECT_EQ(sum.status, SimulationStatus::kPlantFailure);
+  EXPECT_EQ(sum.samples, 1);
+  EXPECT_NE(std::string(sum.reason).find("plant step failed at t = 0.000000 s"), std::string::npos) << sum.reason;
+}
+
+// ---------------------------------------------------------------- preconditions
+
+void expect_refused(const SimulationConfig& cfg, Controller& c, const LogView& v, const char* word) {
+  const ConfigStatus st = check_simulation(cfg, c, v);
+  ASSERT_FALSE(st.ok()) << word;
+  EXPECT_NE(st.message.find(word), std::string::npos) << st.message;
+  try {
+    simulate(cfg, c, v);
+    ADD_FAILURE() << "simulate() ran with: " << st.message;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), st.message);
+  }
+}
+
+TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
+  AsmcTde asmc;
+  SimulationConfig ok;
+  ok.duration = 1.0;
+  EXPECT_EQ(ok.num_samples(), 501);
+  SimulationLog log(ok.num_samples());
+  EXPECT_TRUE(check_simulation(ok, asmc, log.view()).ok()) << check_simulation(ok, asmc, log.view()).message;
+
+  SimulationConfig c = ok;
+  c.T = 0.001;  // the controller runs at 2 ms
+  SimulationLog big(c.num_samples());
+  expect_refused(c, asmc, big.view(), "controller's period");
+
+  SimulationLog small(ok.num_samples() - 1);
+  expect_refused(ok, asmc, small.view(), "log capacity");
+
+  c = ok;
+  c.substeps = 0;
+  expect_refused(c, asmc, log.view(), "substeps");
+
+  for (double d : {0.0, -1.0, kNaN}) {
+    c = ok;
+    c.duration = d;
+    expect_refused(c, asmc, log.view(), "duration");
+  }
+
+  c = ok;
+  c.disturbance = Disturbance::white_noise(Vec6::Constant(0.1), 1, 0.001);  // not T
+  expect_refused(c, asmc, log.view(), "hold_period");
+  c.disturbance.hold_period = 0.002;
+  EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
+
+  c = ok;
+  c.initial.q[kTh2] = 1.6;
+  expect_refused(c, asmc, log.view(), "initial angles");
+  c = ok;
+  c.initial.qd[kY] = kNaN;
+  expect_refused(c, asmc, log.view(), "initial");
+  c = ok;
+  c.plant.l1 = 0.0;
+  expect_refused(c, asmc, log.view(), "l1");
+  c = ok;
+  c.divergence_angle = 2.0;
+  expect_refused(c, asmc, log.view(), "divergence_angle");
+}
+
+// ---------------------------------------------------------------- determinism
+
+SimulationConfig noisy_config(std::uint64_t seed) {
+  SimulationConfig cfg;
+  cfg.duration = 3.0;
+  cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
+  Vec6 sd;
+  sd << 2.0, 2.0, 0.1, 0.1, 0.1, 0.1;
+  cfg.disturbance = Disturbance::white_noise(sd, seed, cfg.T);
+  return cfg;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+bool same_log(const SimulationLog& a, const SimulationLog& b) {
+  return same_bytes(a.t, b.t) && same_bytes(a.q, b.q) && same_bytes(a.qd, b.qd) && same_bytes(a.q_ref, b.q_ref) &&
+         same_bytes(a.qd_ref, b.qd_ref) && same_bytes(a.qdd_ref, b.qdd_ref) && same_bytes(a.force, b.force) &&
+         same_bytes(a.s, b.s) && same_bytes(a.e, b.e) && same_bytes(a.f_hat, b.f_hat) &&
+         same_bytes(a.disturbance, b.disturbance) && same_bytes(a.qdd, b.qdd) && same_bytes(a.status, b.status) &&
+         same_bytes(a.fault, b.fault);
+}
+
+TEST(Simulation, DeterministicBitForBit) {
+  const SimulationConfig cfg = noisy_config(2024);
+  SimulationLog a(cfg.num_samples()), b(cfg.num_samples()), c(cfg.num_samples());
+  fill(a, 0.0);
+  fill(b, 1.0);  // different garbage beforehand: every byte must be written
+  AsmcTde ctrl;
+  simulate(cfg, ctrl, a.view());
+  simulate(cfg, ctrl, b.view());  // the same controller object again: simulate() resets it
+  EXPECT_TRUE(same_log(a, b));
+  AsmcTde other;
+  simulate(cfg, other, c.view());
+  EXPECT_TRUE(same_log(a, c));
+  // The logged disturbance is the seeded generator's, interval k for row k.
+  for (std::int64_t k : {0, 1, 700, 1500}) {
+    const std::size_t row = static_cast<std::size_t>(6 * k);
+    EXPECT_EQ(a.disturbance[row], 2.0 * noise::gaussian(2024, static_cast<std::uint64_t>(6 * k)));
+    EXPECT_EQ(a.disturbance[row + 5], 0.1 * noise::gaussian(2024, static_cast<std::uint64_t>(6 * k + 5)));
+  }
+  // A different seed: a different run.
+  SimulationLog d(cfg.num_samples());
+  AsmcTde third;
+  simulate(noisy_config(2025), third, d.view());
+  EXPECT_FALSE(same_bytes(a.disturbance, d.disturbance));
+  EXPECT_FALSE(same_bytes(a.q, d.q));
+  EXPECT_FALSE(same_bytes(a.force, d.force));
+  EXPECT_TRUE(same_bytes(a.t, d.t));
+  EXPECT_TRUE(same_bytes(a.q_ref, d.q_ref));
+}
+
+TEST(Simulation, LogRowsAreConsistent) {
+  // t_k = k T exactly; the logged reference is the controller's; the logged acceleration is the
+  // plant's under F_k and D(t_k); the logged state is what the controller measured.
+  SimulationConfig cfg;
+  cfg.duration = 1.0;
+  cfg.initial.q << 0.1, -0.2, 0.052, 0.052, 0.052, 0.052;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  SimulationLog log(cfg.num_samples());
+  AsmcTde asmc;
+  const SimulationSummary sum = simulate(cfg, asmc, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
+  const QuinticReference ref;
+  for (std::int64_t k = 0; k < sum.samples; k += 37) {
+    const std::size_t k2 = static_cast<std::size_t>(2 * k), k6 = static_cast<std::size_t>(6 * k);
+    const double t = static_cast<double>(k) * 0.002;
+    EXPECT_EQ(log.t[static_cast<std::size_t>(k)], t);
+    const ReferenceSample r = ref.sample(t);
+    EXPECT_EQ(log.q_ref[k2], r.pos[0]);
+    EXPECT_EQ(log.qd_ref[k2 + 1], r.vel[1]);
+    EXPECT_EQ(log.qdd_ref[k2], r.acc[0]);
+    const Vec6 d = cfg.disturbance.at(t, k);
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(log.disturbance[k6 + static_cast<std::size_t>(j)], d[j]);
+    Vec6 q, qd, qdd;
+    for (int j = 0; j < 6; ++j) {
+      q[j] = log.q[k6 + static_cast<std::size_t>(j)];
+      qd[j] = log.qd[k6 + static_cast<std::size_t>(j)];
+    }
+    ASSERT_EQ(forward_dynamics(cfg.plant, q, qd, Vec2(log.force[k2], log.force[k2 + 1]), d, qdd), DynamicsStatus::kOk);
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(log.qdd[k6 + static_cast<std::size_t>(j)], qdd[j]);
+    // The surface the controller logged is the one of eq. 7-8 for the logged state.
+    const double e0 = q[0] - r.pos[0] - (q[2] + 0.2 * q[4]);
+    EXPECT_NEAR(log.e[k2], e0, 1e-15);
+    EXPECT_EQ(log.status[static_cast<std::size_t>(k)], static_cast<std::uint8_t>(ControlStatus::kOk));
+  }
+  EXPECT_EQ(log.q[0], 0.1);
+  EXPECT_EQ(log.q[2], 0.052);
+}
+
+}  // namespace
+}  // namespace antisway

@@ -1,0 +1,326 @@
+// The time-delay-estimation buffer (tde.hpp, eq. 12 of the paper): first-sample behaviour,
+// exactness on polynomial motion (also across rejected samples), and the lumped-term estimate
+// f_hat = F_{k-1} - M_const qdd_est on a toy plant that is exactly M_const qdd + f(t) = F.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "antisway/tde.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kT = 0.002;
+
+TEST(TdeBuffer, FirstSampleGivesZeroEstimateAndZeroPreviousForce) {
+  for (AccelerationEstimate method :
+       {AccelerationEstimate::kVelocityDifference, AccelerationEstimate::kPositionSecondDifference}) {
+    TdeBuffer tde(kT, method);
+    EXPECT_FALSE(tde.primed());
+    EXPECT_EQ(tde.previous_force(), Vec2::Zero());  // F_{-1} = 0
+    EXPECT_EQ(tde.period(), kT);
+    EXPECT_EQ(tde.method(), method);
+    Measurement m;
+    m.q << 1.0, -2.0, 0.1, 0.2, -0.3, 0.05;
+    m.qd << 0.5, 0.7, -0.1, 0.3, 0.2, -0.4;
+    EXPECT_EQ(tde.estimate(m), Vec6::Zero());
+    tde.commit(m, Vec2(3.0, -4.0));
+    EXPECT_TRUE(tde.primed());
+    EXPECT_EQ(tde.previous_force(), Vec2(3.0, -4.0));
+    // The same sample again: the velocity difference is zero; the position difference assumes a
+    // resting start (q_{-1} = q_0), so it is zero too.
+    EXPECT_EQ(tde.estimate(m), Vec6::Zero());
+    // reset() forgets everything, F_{-1} = 0 again.
+    tde.reset();
+    EXPECT_FALSE(tde.primed());
+    EXPECT_EQ(tde.previous_force(), Vec2::Zero());
+    Measurement m2 = m;
+    m2.qd[kX] += 1.0;
+    m2.q[kX] += 1.0;
+    EXPECT_EQ(tde.estimate(m2), Vec6::Zero());
+    // Skips before the first sample do not matter.
+    tde.skip();
+    tde.skip();
+    tde.commit(m, Vec2::Zero());
+    Measurement m3 = m;
+    m3.qd[kY] += 0.002 * 4.0;  // acceleration 4 over one period
+    if (method == AccelerationEstimate::kVelocityDifference) {
+      EXPECT_NEAR(tde.estimate(m3)[kY], 4.0, 1e-12);
+    }
+  }
+}
+
+// q(t) = q0 + v0 t + a t^2 / 2 per coordinate: both estimates are exact for it (the velocity
+// difference because qd is linear, the three-point second difference because q is quadratic),
+// on the regular grid and across gaps left by skip().
+Measurement quadratic_motion(double t) {
+  Vec6 q0, v0, a;
+  q0 << 1.0, -0.5, 0.02, -0.03, 0.04, 0.01;
+  v0 << 0.3, -0.2, 0.1, 0.05, -0.07, 0.02;
+  a << 0.8, -1.1, 2.5, -0.4, 0.9, -3.0;
+  Measurement m;
+  m.q = q0 + v0 * t + 0.5 * a * t * t;
+  m.qd = v0 + a * t;
+  return m;
+}
+
+Vec6 quadratic_acceleration() { return quadratic_motion(1.0).qd - quadratic_motion(0.0).qd; }
+
+TEST(TdeBuffer, ExactOnQuadraticMotionAlsoAcrossSkippedSamples) {
+  const Vec6 a = quadratic_acceleration();
+  for (AccelerationEstimate method :
+       {AccelerationEstimate::kVelocityDifference, AccelerationEstimate::kPositionSecondDifference}) {
+    TdeBuffer tde(kT, method);
+    // Accepted samples at k = 0, 1, 2, (3, 4, 5 rejected), 6, 7, (8 rejected), 9, 10.
+    const std::vector<int> accepted = {0, 1, 2, 6, 7, 9, 10};
+    int next = 0;
+    for (int k = 0; k <= 10; ++k) {
+      const double t = 10.0 + k * kT;  // t_k = 10 s + k T: the buffer counts periods, not time
+      const Measurement m = quadratic_motion(t);
+      if (k != accepted[static_cast<std::size_t>(next)]) {
+        tde.skip();
+        continue;
+      }
+      const Vec6 est = tde.estimate(m);
+      const bool meaningful = method == AccelerationEstimate::kVelocityDifference ? next >= 1 : next >= 2;
+      if (meaningful) {
+        // Rounding: the differences of q (|q| ~ 30, divided by (gap T)^2 ~ 4e-6) and qd.
+        const double tol = method == AccelerationEstimate::kVelocityDifference ? 1e-9 : 1e-6;
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(est[i], a[i], tol * std::max(1.0, std::abs(a[i]))) << "k " << k << " i " << i;
+      }
+      tde.commit(m, Vec2(k, -k));
+      ++next;
+      if (next == static_cast<int>(accepted.size())) break;
+    }
+  }
+}
+
+TEST(TdeBuffer, UnevenGridSecondDifferenceFormula) {
+  // Accepted samples at t_0, t_1 and (after two skips) t_4: the estimate must be the three-point
+  // second difference with spacings h_prev = T and h = 3T, written out here by hand.
+  TdeBuffer tde(kT, AccelerationEstimate::kPositionSecondDifference);
+  Measurement m0, m1, m4;
+  m0.q << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  m1.q << 1e-3, -2e-3, 3e-4, 0.0, -1e-4, 5e-5;
+  m4.q << 5e-3, -4e-3, 1e-3, 2e-4, -2e-4, 0.0;
+  tde.commit(m0, Vec2::Zero());
+  tde.commit(m1, Vec2::Zero());
+  tde.skip();
+  tde.skip();
+  const Vec6 est = tde.estimate(m4);
+  const double h = 3 * kT, hp = kT;
+  for (int i = 0; i < 6; ++i) {
+    const double expected = ((m4.q[i] - m1.q[i]) / h - (m1.q[i] - m0.q[i]) / hp) * 2.0 / (h + hp);
+    EXPECT_NEAR(est[i], expected, 1e-12 * std::max(1.0, std::abs(expected))) << i;
+  }
+  // The velocity difference over the same gap divides by 3T.
+  TdeBuffer vel(kT, AccelerationEstimate::kVelocityDifference);
+  m1.qd << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
+  m4.qd << 1.6, 1.4, 3.3, 4.0, 4.1, 6.6;
+  vel.commit(m1, Vec2::Zero());
+  vel.skip();
+  vel.skip();
+  const Vec6 ev = vel.estimate(m4);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(ev[i], (m4.qd[i] - m1.qd[i]) / (3 * kT), 1e-10) << i;
+}
+
+// ---------------------------------------------------------------- toy plant
+//
+// Two decoupled axes, M_const qdd_a + f(t) = F with F held over each period (zero-order hold),
+// f_i(t) = c_i + A_i sin(w_i t + p_i) slowly varying. Integrated exactly per period:
+//   qd(b) = qd(a) + (F T - I1) / M,        I1 = int_a^b f
+//   q(b)  = q(a) + qd(a) T + (F T^2/2 - I2) / M,   I2 = int_a^b int_a^t f
+// The measurement has zero angles, so only the actuated part of the estimate matters.
+struct ToyPlant {
+  Vec2 M = Vec2(0.7, 0.7);
+  Vec2 c = Vec2(1.0, -0.5), A = Vec2(2.0, 1.5), w = Vec2(0.8, 1.3), p = Vec2(0.3, -0.7);
+
+  double f(int i, double t) const { return c[i] + A[i] * std::sin(w[i] * t + p[i]); }
+  double max_df(int i) const { return A[i] * w[i]; }
+  double max_d2f(int i) const { return A[i] * w[i] * w[i]; }
+  double I1(int i, double a, double b) const {
+    return c[i] * (b - a) + A[i] / w[i] * (std::cos(w[i] * a + p[i]) - std::cos(w[i] * b + p[i]));
+  }
+  double I2(int i, double a, double b) const {
+    const double h = b - a;
+    return 0.5 * c[i] * h * h +
+           A[i] / w[i] * (h * std::cos(w[i] * a + p[i]) - (std::sin(w[i] * b + p[i]) - std::sin(w[i] * a + p[i])) / w[i]);
+  }
+  // Mean of f over [a, b]: c + A sin(w mid + p) sinc(w h / 2).
+  double mean(int i, double a, double b) const {
+    const double x = 0.5 * w[i] * (b - a);
+    return c[i] + A[i] * std::sin(w[i] * 0.5 * (a + b) + p[i]) * std::sin(x) / x;
+  }
+  // (1/T^2) int_{m-T}^{m+T} (T - |t - m|) f(t) dt = c + A sin(w m + p) sinc^2(w T / 2).
+  double triangle_mean(int i, double m, double h) const {
+    const double x = 0.5 * w[i] * h, sinc = std::sin(x) / x;
+    return c[i] + A[i] * std::sin(w[i] * m + p[i]) * sinc * sinc;
+  }
+  // The applied force: slowly varying too, and close to f so that the velocity stays bounded.
+  static double force(int i, double t) { return (i == 0 ? 1.0 : -0.5) + 1.8 * std::sin(0.9 * t + 0.2 * i) + 0.4 * std::sin(0.5 * t); }
+  static double max_dforce() { return 1.8 * 0.9 + 0.4 * 0.5; }
+
+  void step(Measurement& m, const Vec2& F, double a, double b) const {
+    for (int i = 0; i < 2; ++i) {
+      const double h = b - a;
+      m.q[i] += m.qd[i] * h + (F[i] * h * h / 2 - I2(i, a, b)) / M[i];
+      m.qd[i] += (F[i] * h - I1(i, a, b)) / M[i];
+    }
+  }
+};
+
+TEST(TdeBuffer, VelocityDifferenceRecoversTheLumpedTerm) {
+  // f_hat_k = F_{k-1} - M (qd_k - qd_{k-1}) / T equals the mean of f over [t_{k-1}, t_k] (the
+  // interval on which F_{k-1} acted), i.e. f(t_k) - T/2 f'(t_k) + O(T^2): the tracking error is
+  // bounded by T/2 max|f'| + T^2/6 max|f''|, and after removing the half-period delay by
+  // T^2/6 max|f''|. Every 100 samples three samples are rejected (skip(); the held force keeps
+  // acting): then f_hat is the mean of f over the whole gap.
+  const ToyPlant plant;
+  TdeBuffer tde(kT, AccelerationEstimate::kVelocityDifference);
+  Measurement m;  // q = qd = 0 at t = 0, angles zero throughout
+  Vec2 F_held = Vec2::Zero();
+  double t_last = 0.0;
+  int checked = 0, checked_gap = 0;
+  double worst_track = 0.0;
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = k * kT;
+    if (k > 0) plant.step(m, F_held, (k - 1) * kT, t);
+    const bool rejected = k % 100 >= 97;
+    if (rejected) {
+      tde.skip();
+      continue;  // F_held keeps acting
+    }
+    const Vec6 qdd = tde.estimate(m);
+    for (int i = kTh1; i <= kTh4; ++i) EXPECT_EQ(qdd[i], 0.0);
+    if (k == 0) {
+      EXPECT_EQ(qdd, Vec6::Zero());
+      EXPECT_EQ(tde.previous_force(), Vec2::Zero());
+    } else {
+      EXPECT_EQ(tde.previous_force(), F_held);
+      for (int i = 0; i < 2; ++i) {
+        const double f_hat = tde.previous_force()[i] - plant.M[i] * qdd[i];
+        // Against the exact mean over the interval since the last accepted sample (rounding of
+        // the velocity difference: |qd| < 3, eps |qd| M / T ~ 1e-12).
+        EXPECT_NEAR(f_hat, plant.mean(i, t_last, t), 1e-9) << "k " << k << " axis " << i;
+        const double gap = t - t_last;
+        const double bound = gap / 2 * plant.max_df(i) + gap * gap / 6 * plant.max_d2f(i);
+        const double err = std::abs(f_hat - plant.f(i, t));
+        EXPECT_LE(err, bound) << "k " << k;
+        if (gap < 1.5 * kT) {
+          worst_track = std::max(worst_track, err / (kT * plant.max_df(i)));
+          const double df = plant.A[i] * plant.w[i] * std::cos(plant.w[i] * t + plant.p[i]);
+          EXPECT_NEAR(f_hat, plant.f(i, t) - kT / 2 * df, kT * kT / 6 * plant.max_d2f(i) + 1e-9) << "k " << k;
+          ++checked;
+        } else {
+          ++checked_gap;
+        }
+      }
+    }
+    const Vec2 F(ToyPlant::force(0, t), ToyPlant::force(1, t));
+    tde.commit(m, F);
+    F_held = F;
+    t_last = t;
+  }
+  EXPECT_GT(checked, 9000);
+  EXPECT_GT(checked_gap, 90);
+  // The error is a real half-period delay (0.5 T max|f'| at worst), not a coincidence of zero.
+  EXPECT_GT(worst_track, 0.45);
+  EXPECT_LE(worst_track, 0.5 + 1e-6);
+}
+
+TEST(TdeBuffer, PositionSecondDifferenceRecoversTheLumpedTerm) {
+  // (q_k - 2 q_{k-1} + q_{k-2}) / T^2 = ((F_{k-2} + F_{k-1}) / 2 - tri_{k-1}) / M, with tri the
+  // triangle-weighted mean of f around t_{k-1}; so
+  //   f_hat_k = F_{k-1} - M qdd_est = (F_{k-1} - F_{k-2}) / 2 + tri_{k-1}
+  // exactly: a lag of one period, |f_hat - f(t_k)| <= T max|f'| + T/2 max|F'| + T^2 max|f''|.
+  const ToyPlant plant;
+  TdeBuffer tde(kT, AccelerationEstimate::kPositionSecondDifference);
+  Measurement m;
+  Vec2 F_prev = Vec2::Zero(), F_prev2 = Vec2::Zero();
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = k * kT;
+    if (k > 0) plant.step(m, F_prev, (k - 1) * kT, t);
+    const Vec6 qdd = tde.estimate(m);
+    for (int i = 0; i < 2; ++i) {
+      const double f_hat = tde.previous_force()[i] - plant.M[i] * qdd[i];
+      if (k == 0) {
+        EXPECT_EQ(f_hat, 0.0);
+      } else if (k == 1) {
+        // Startup sample: not checked here (see PositionDifferenceAfterResetInMotion below).
+      } else {
+        // Rounding: |q| < 10, eps |q| M / T^2 ~ 4e-10.
+        EXPECT_NEAR(f_hat, 0.5 * (F_prev[i] - F_prev2[i]) + plant.triangle_mean(i, t - kT, kT), 2e-8)
+            << "k " << k << " axis " << i;
+        const double bound = kT * plant.max_df(i) + kT / 2 * ToyPlant::max_dforce() + kT * kT * plant.max_d2f(i) + 2e-8;
+        EXPECT_LE(std::abs(f_hat - plant.f(i, t)), bound) << "k " << k;
+      }
+    }
+    const Vec2 F(ToyPlant::force(0, t), ToyPlant::force(1, t));
+    tde.commit(m, F);
+    F_prev2 = F_prev;
+    F_prev = F;
+  }
+}
+
+// LIBRARY BUG (exposed by this test, cpp/src/tde.cpp, TdeBuffer::commit, lines ~14-18, and
+// TdeBuffer::estimate): on the first commit the position history is set to q_prev2 = q_prev = q_0
+// ("a resting start"), so the second sample's position second difference is
+// (q_1 - q_0) / T^2 = v / T for a crane moving at speed v: a fabricated acceleration of
+// 0.3 / 0.002 = 150 m/s^2 at 0.3 m/s. Controller::reset() promises that "the next update() is
+// treated as the first sample", and reset() is the only way out of a latched kFault, i.e.
+// typically mid-motion after a sensor glitch. Measured with AsmcTde (kPositionSecondDifference,
+// trolley at 0.3 m/s, reset): f_hat_1 = -146.4 N instead of -41.4 N, F_1 = -187.9 N instead of
+// -82.9 N (the velocity-difference reading): a 105 N kick for one period, which the TDE then
+// carries forward until the plant's response is measured. The velocity difference has no such
+// problem (its first difference is over two real samples). Proposed fix: for
+// kPositionSecondDifference return a zero estimate until two samples have been committed (count
+// the commits; primed for this method after the second one), so that f_hat_1 = F_0 like the
+// velocity method's first estimate; do not guess q_{-1}.
+TEST(TdeBuffer, PositionDifferenceAfterResetInMotion) {
+  TdeBuffer tde(kT, AccelerationEstimate::kPositionSecondDifference);
+  auto moving = [](int k) {  // constant velocity: the true acceleration is zero
+    Measurement m;
+    m.q << 1.0 + 0.3 * kT * k, 2.0 - 0.2 * kT * k, 0.0, 0.0, 0.0, 0.0;
+    m.qd << 0.3, -0.2, 0.0, 0.0, 0.0, 0.0;
+    return m;
+  };
+  for (int k = 0; k < 10; ++k) {
+    if (k >= 2) EXPECT_NEAR(tde.estimate(moving(k))[kX], 0.0, 1e-6) << k;  // in steady use: fine
+    tde.commit(moving(k), Vec2::Zero());
+  }
+  tde.reset();
+  EXPECT_EQ(tde.estimate(moving(10)), Vec6::Zero());
+  tde.commit(moving(10), Vec2::Zero());
+  const Vec6 est = tde.estimate(moving(11));
+  EXPECT_NEAR(est[kX], 0.0, 1e-6) << "invented acceleration after reset() in motion (v / T = 150 m/s^2)";
+  EXPECT_NEAR(est[kY], 0.0, 1e-6) << "invented acceleration after reset() in motion (v / T = -100 m/s^2)";
+}
+
+TEST(TdeBuffer, ErrorShrinksLinearlyWithThePeriod) {
+  // The O(T df/dt) claim: halving T halves the worst tracking error of f_hat against f(t_k).
+  const ToyPlant plant;
+  double worst[2] = {0.0, 0.0};
+  const double periods[2] = {0.004, 0.002};
+  for (int n = 0; n < 2; ++n) {
+    const double T = periods[n];
+    TdeBuffer tde(T, AccelerationEstimate::kVelocityDifference);
+    Measurement m;
+    Vec2 F_held = Vec2::Zero();
+    const int steps = static_cast<int>(std::lround(8.0 / T));
+    for (int k = 0; k <= steps; ++k) {
+      const double t = k * T;
+      if (k > 0) plant.step(m, F_held, (k - 1) * T, t);
+      const Vec6 qdd = tde.estimate(m);
+      if (k > 0)
+        for (int i = 0; i < 2; ++i)
+          worst[n] = std::max(worst[n], std::abs(tde.previous_force()[i] - plant.M[i] * qdd[i] - plant.f(i, t)));
+      F_held = Vec2(ToyPlant::force(0, t), ToyPlant::force(1, t));
+      tde.commit(m, F_held);
+    }
+  }
+  EXPECT_NEAR(worst[0] / worst[1], 2.0, 0.01);
+}
+
+}  // namespace
+}  // namespace antisway
