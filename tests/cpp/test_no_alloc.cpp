@@ -32,6 +32,7 @@
 #include "antisway/noise.hpp"
 #include "antisway/simulation.hpp"
 #include "antisway/smc_sac.hpp"
+#include "antisway/tde_lqr.hpp"
 #include "antisway/tde.hpp"
 #include "antisway/trajectory.hpp"
 
@@ -361,6 +362,12 @@ TEST(NoAlloc, SmcSacModelUpdate) {
 
 TEST(NoAlloc, SmcSacPlainUpdate) {
   SmcSac c(SmcSacReading::kPlain, with_limit(smc_sac_defaults()));
+  expect_update_allocation_free(c);
+}
+
+TEST(NoAlloc, TdeLqrUpdate) {
+  // The gains are computed (with allocation) in the constructor; update() must not allocate.
+  TdeLqr c;
   expect_update_allocation_free(c);
 }
 
