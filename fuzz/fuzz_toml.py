@@ -9,7 +9,7 @@ import sys
 
 import atheris
 
-with atheris.instrument_imports():
+with atheris.instrument_imports(include=["antisway"]):
     from antisway.scenarios import ScenarioFileError, scenario_from_toml
 
 SEED_DOCUMENT = b"""
