@@ -17,6 +17,9 @@ namespace py = pybind11;
 namespace antisway::bindings {
 namespace {
 
+using py_convert::Arg;
+using py_convert::instance_arg;
+using py_convert::real_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
 
@@ -24,6 +27,39 @@ const ParamField* find_field(const std::string& name) {
   for (const ParamField& f : param_fields())
     if (name == f.name) return &f;
   return nullptr;
+}
+
+// What each field means (docs/model.md); the unit and the rule come from param_fields().
+const char* field_meaning(const std::string& name) {
+  static const std::pair<const char*, const char*> meanings[] = {
+      {"M1", "Mass moving in x (the trolley)"},
+      {"M2", "Mass moving in y (trolley and bridge)"},
+      {"m1", "Hook mass"},
+      {"m2", "Payload mass"},
+      {"l1", "Hook cable length (trolley to hook)"},
+      {"l2", "Payload rigging length (hook to payload)"},
+      {"g", "Gravitational acceleration"},
+      {"f_rx", "Static friction level of the x axis, f_rx tanh(xd / eps_x) (eq. 1)"},
+      {"eps_x", "Velocity scale of the tanh friction of the x axis"},
+      {"k_rx", "Quadratic drag of the x axis, k_rx |xd| xd"},
+      {"f_ry", "Static friction level of the y axis, f_ry tanh(yd / eps_y) (eq. 1)"},
+      {"eps_y", "Velocity scale of the tanh friction of the y axis"},
+      {"k_ry", "Quadratic drag of the y axis, k_ry |yd| yd"},
+      {"d_x", "Linear air resistance of the trolley in x"},
+      {"d_y", "Linear air resistance of the trolley in y"},
+      {"d_1", "Linear air resistance of th1 (hook swing in x-z)"},
+      {"d_2", "Linear air resistance of th2 (hook swing out of x-z)"},
+      {"d_3", "Linear air resistance of th3 (payload swing in x-z)"},
+      {"d_4", "Linear air resistance of th4 (payload swing out of x-z)"},
+  };
+  for (const auto& [n, m] : meanings)
+    if (name == n) return m;
+  return "Crane parameter";
+}
+
+std::string field_doc(const ParamField& f) {
+  return std::string(field_meaning(f.name)) + " [" + f.unit + "], " +
+         (f.rule == ParamRule::kPositive ? "> 0." : ">= 0.");
 }
 
 // Applies keyword overrides to base; unknown names raise TypeError, bad values ValueError.
@@ -36,16 +72,10 @@ CraneParams with_overrides(CraneParams base, const py::kwargs& kw) {
       for (const ParamField& g : param_fields()) known += std::string(known.empty() ? "" : ", ") + g.name;
       throw py::type_error("CraneParams got an unexpected keyword '" + key + "' (known: " + known + ")");
     }
-    double v;
-    try {
-      v = py::cast<double>(item.second);
-    } catch (const py::cast_error&) {
-      throw py::value_error("CraneParams." + key + " must be a real number, got " +
-                            std::string(py::str(py::repr(item.second))));
-    }
-    base.*(f->member) = v;
+    base.*(f->member) = real_arg(item.second, "CraneParams." + key);
   }
-  base.throw_if_invalid();
+  const ConfigStatus st = base.validate();
+  if (!st.ok()) throw py::value_error(st.message);
   return base;
 }
 
@@ -73,42 +103,108 @@ void raise_for(DynamicsStatus st, const char* where) {
   throw py::value_error(std::string(where) + ": " + to_string(st));
 }
 
+using ParamsArg = Arg<CraneParams>;
+
+const CraneParams& params_arg(const ParamsArg& p, const char* where) {
+  return instance_arg<CraneParams>(p.obj, std::string(where) + ": params", "a CraneParams");
+}
+
+// The shared Parameters entries of the dynamics functions.
+constexpr const char* kParamsDoc = R"(params : CraneParams
+    The crane.
+)";
+constexpr const char* kQDoc = R"(q : array_like, shape (6,)
+    Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+)";
+constexpr const char* kQdDoc = R"(qd : array_like, shape (6,)
+    Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+)";
+constexpr const char* kRaisesShapeDoc = R"(
+Raises
+------
+ValueError
+    If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+    message names the argument.
+)";
+
+std::string doc(const std::string& summary, const std::string& params, const std::string& returns,
+                const std::string& raises = kRaisesShapeDoc) {
+  return summary + "\n\nParameters\n----------\n" + params + "\nReturns\n-------\n" + returns + raises;
+}
+
 }  // namespace
 
 void bind_model(py::module_& m) {
   py::enum_<DynamicsStatus>(m, "DynamicsStatus", "Outcome of a dynamics evaluation or plant step.")
-      .value("OK", DynamicsStatus::kOk)
-      .value("SINGULAR_MASS_MATRIX", DynamicsStatus::kSingularMassMatrix)
-      .value("NON_FINITE", DynamicsStatus::kNonFinite)
-      .value("INVALID_STEP", DynamicsStatus::kInvalidStep);
+      .value("OK", DynamicsStatus::kOk, "Evaluated.")
+      .value("SINGULAR_MASS_MATRIX", DynamicsStatus::kSingularMassMatrix,
+             "|th2| or |th4| at pi/2, where the angle chart and M(q) are singular.")
+      .value("NON_FINITE", DynamicsStatus::kNonFinite, "A non-finite input or result.")
+      .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.");
 
-  py::class_<CraneParams> params(m, "CraneParams", R"doc(
-Physical parameters of the 6-DOF crane, immutable.
+  py::class_<CraneParams> params(m, "CraneParams", R"doc(Physical parameters of the 6-DOF crane, immutable.
+
+Defaults are Table 1 of the paper plus the friction and damping values it omits (docs/model.md,
+"Assumed values"): M1 = 15, M2 = 35, m1 = m2 = 5 [kg], l1 = 1, l2 = 0.2 [m], g = 9.8 [m/s^2],
+f_rx = f_ry = 4.4 [N], eps_x = eps_y = 0.01 [m/s], k_rx = k_ry = 0.5 [N s^2/m^2],
+d_x = d_y = 0 [N s/m], d_1 = ... = d_4 = 0.05 [N m s/rad].
 
 Parameters
 ----------
-**overrides : float
-    Any of M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x, d_y, d_1, d_2,
-    d_3, d_4. Defaults are Table 1 of the paper plus the assumed friction and damping values of
-    docs/model.md.
+**kwargs : float
+    Fields to set, any of M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x,
+    d_y, d_1, d_2, d_3, d_4 (each a property of the same name; see there for its meaning and
+    unit). The others keep their defaults.
 
 Raises
 ------
 ValueError
-    If a value is out of range (masses, lengths, g and eps must be > 0, coefficients >= 0, all
-    finite); the message names the field.
+    If a value is not a real number or out of range: masses, lengths, g, eps_x and eps_y must be
+    > 0, the friction and resistance coefficients >= 0, all finite. The message names the field,
+    e.g. "CraneParams.m1".
 TypeError
     For an unknown keyword.
 )doc");
   params.def(py::init([](const py::kwargs& kw) { return with_overrides(CraneParams{}, kw); }))
       .def("replace", [](const CraneParams& p, const py::kwargs& kw) { return with_overrides(p, kw); },
-           "Return a copy with the given fields changed (validated like the constructor).")
-      .def("to_dict", &to_dict, "All fields as a dict of floats.")
+           R"doc(Return a copy with the given fields changed.
+
+Parameters
+----------
+**kwargs : float
+    Fields to change, validated like the constructor's.
+
+Returns
+-------
+CraneParams
+    The new parameters; this object is unchanged.
+
+Raises
+------
+ValueError
+    If a value is not a real number or out of range (the message names the field).
+TypeError
+    For an unknown keyword.
+)doc")
+      .def("to_dict", &to_dict, R"doc(Return all fields as a dict.
+
+Returns
+-------
+dict of str to float
+    Field name to value, in declaration order (the order of field_names()).
+)doc")
       .def_static("field_names", []() {
         py::list names;
         for (const ParamField& f : param_fields()) names.append(f.name);
         return names;
-      }, "Names of all fields, in declaration order.")
+      }, R"doc(Return the names of all fields.
+
+Returns
+-------
+list of str
+    M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x, d_y, d_1, d_2, d_3,
+    d_4, in declaration order.
+)doc")
       .def("__repr__", &repr_of)
       .def("__eq__", [](const CraneParams& a, const CraneParams& b) {
         for (const ParamField& f : param_fields())
@@ -124,75 +220,172 @@ TypeError
   params.attr("__hash__") = py::none();
   for (const ParamField& f : param_fields()) {
     const auto member = f.member;
-    params.def_property_readonly(f.name, [member](const CraneParams& p) { return p.*member; },
-                                 (std::string(f.name) + " [" + f.unit + "]").c_str());
+    params.def_property_readonly(f.name, [member](const CraneParams& p) { return p.*member; }, field_doc(f).c_str());
   }
 
-  m.def("mass_matrix", [](const CraneParams& p, const py::object& q) {
-    return to_numpy(mass_matrix(p, vector_arg<6>(q, "q")));
-  }, py::arg("params"), py::arg("q"), "Inertia matrix M(q), shape (6, 6).");
-  m.def("coriolis", [](const CraneParams& p, const py::object& q, const py::object& qd) {
-    return to_numpy(coriolis(p, vector_arg<6>(q, "q"), vector_arg<6>(qd, "qd")));
-  }, py::arg("params"), py::arg("q"), py::arg("qd"), "Coriolis/centrifugal vector C(q, qd) qd, shape (6,).");
-  m.def("gravity", [](const CraneParams& p, const py::object& q) {
-    return to_numpy(gravity(p, vector_arg<6>(q, "q")));
-  }, py::arg("params"), py::arg("q"), "Gravity vector G(q), shape (6,).");
-  m.def("resistance", [](const CraneParams& p, const py::object& qd) {
-    return to_numpy(resistance(p, vector_arg<6>(qd, "qd")));
-  }, py::arg("params"), py::arg("qd"), "Friction and air resistance U_f(qd), shape (6,).");
-  m.def("forward_dynamics", [](const CraneParams& p, const py::object& q, const py::object& qd,
+  m.def("mass_matrix", [](const ParamsArg& p, const py::object& q) {
+    return to_numpy(mass_matrix(params_arg(p, "mass_matrix"), vector_arg<6>(q, "mass_matrix: q")));
+  }, py::arg("params"), py::arg("q"),
+     doc("Inertia matrix M(q) of eq. 2.", std::string(kParamsDoc) + kQDoc, R"(numpy.ndarray, shape (6, 6)
+    M(q) [kg, kg m, kg m^2 by entry], symmetric positive definite for |th2|, |th4| < pi/2.
+)").c_str());
+  m.def("coriolis", [](const ParamsArg& p, const py::object& q, const py::object& qd) {
+    return to_numpy(
+        coriolis(params_arg(p, "coriolis"), vector_arg<6>(q, "coriolis: q"), vector_arg<6>(qd, "coriolis: qd")));
+  }, py::arg("params"), py::arg("q"), py::arg("qd"),
+     doc("Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.", std::string(kParamsDoc) + kQDoc + kQdDoc,
+         R"(numpy.ndarray, shape (6,)
+    c [N, N, N m, N m, N m, N m], quadratic in qd (the matrix C is never formed).
+)").c_str());
+  m.def("gravity", [](const ParamsArg& p, const py::object& q) {
+    return to_numpy(gravity(params_arg(p, "gravity"), vector_arg<6>(q, "gravity: q")));
+  }, py::arg("params"), py::arg("q"), doc("Gravity vector G(q) = dV/dq of eq. 2.", std::string(kParamsDoc) + kQDoc,
+                                         R"(numpy.ndarray, shape (6,)
+    G [N, N, N m, N m, N m, N m]; the first two entries are 0.
+)").c_str());
+  m.def("resistance", [](const ParamsArg& p, const py::object& qd) {
+    return to_numpy(resistance(params_arg(p, "resistance"), vector_arg<6>(qd, "resistance: qd")));
+  }, py::arg("params"), py::arg("qd"),
+     doc("Friction and air resistance U_f(qd) of eq. 1-2.", std::string(kParamsDoc) + kQdDoc, R"(numpy.ndarray, shape (6,)
+    U_f = [F_rx + d_x xd, F_ry + d_y yd, d_1 th1d, d_2 th2d, d_3 th3d, d_4 th4d]
+    [N, N, N m, N m, N m, N m], with F_r = f_r tanh(v / eps) + k_r |v| v.
+)").c_str());
+  m.def("forward_dynamics", [](const ParamsArg& pa, const py::object& q, const py::object& qd,
                                const py::object& force, const py::object& disturbance) {
-    const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "disturbance");
+    const CraneParams& p = params_arg(pa, "forward_dynamics");
+    const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "forward_dynamics: disturbance");
     Vec6 qdd;
-    raise_for(forward_dynamics(p, vector_arg<6>(q, "q"), vector_arg<6>(qd, "qd"), vector_arg<2>(force, "force"), d, qdd),
+    raise_for(forward_dynamics(p, vector_arg<6>(q, "forward_dynamics: q"), vector_arg<6>(qd, "forward_dynamics: qd"),
+                               vector_arg<2>(force, "forward_dynamics: force"), d, qdd),
               "forward_dynamics");
     return to_numpy(qdd);
   }, py::arg("params"), py::arg("q"), py::arg("qd"), py::arg("force"), py::arg("disturbance") = py::none(),
-     "Accelerations qdd = M^-1 (F - c - G - D - U_f); force has 2 entries, disturbance 6.");
-  m.def("total_energy", [](const CraneParams& p, const py::object& q, const py::object& qd) {
-    return total_energy(p, vector_arg<6>(q, "q"), vector_arg<6>(qd, "qd"));
-  }, py::arg("params"), py::arg("q"), py::arg("qd"), "Kinetic plus potential energy [J].");
-  m.def("potential_energy", [](const CraneParams& p, const py::object& q) {
-    return potential_energy(p, vector_arg<6>(q, "q"));
-  }, py::arg("params"), py::arg("q"), "Potential energy [J], zero at the trolley plane.");
-  m.def("minimum_potential_energy", &minimum_potential_energy, py::arg("params"),
-        "Potential energy with both pendulums hanging straight down [J].");
+     doc("Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.",
+         std::string(kParamsDoc) + kQDoc + kQdDoc + R"(force : array_like, shape (2,)
+    Trolley forces [Fx, Fy] [N], finite.
+disturbance : array_like, shape (6,), optional
+    D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
+)", R"(numpy.ndarray, shape (6,)
+    qdd [m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2, rad/s^2].
+)", R"(
+Raises
+------
+ValueError
+    If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
+    message names the argument), or M(q) is singular or the result not finite.
+)").c_str());
+  m.def("total_energy", [](const ParamsArg& p, const py::object& q, const py::object& qd) {
+    return total_energy(params_arg(p, "total_energy"), vector_arg<6>(q, "total_energy: q"),
+                        vector_arg<6>(qd, "total_energy: qd"));
+  }, py::arg("params"), py::arg("q"), py::arg("qd"),
+     doc("Kinetic plus potential energy E = T + V.", std::string(kParamsDoc) + kQDoc + kQdDoc, R"(float
+    E [J], potential energy measured from the trolley plane.
+)").c_str());
+  m.def("potential_energy", [](const ParamsArg& p, const py::object& q) {
+    return potential_energy(params_arg(p, "potential_energy"), vector_arg<6>(q, "potential_energy: q"));
+  }, py::arg("params"), py::arg("q"),
+     doc("Potential energy V, zero at the trolley plane.", std::string(kParamsDoc) + kQDoc, R"(float
+    V = -(m1 + m2) g l1 C1 C2 - m2 g l2 C3 C4 [J], Ci = cos(th_i).
+)").c_str());
+  m.def("minimum_potential_energy", [](const ParamsArg& p) {
+    return minimum_potential_energy(params_arg(p, "minimum_potential_energy"));
+  }, py::arg("params"),
+     doc("Potential energy with both pendulums hanging straight down.", kParamsDoc, R"(float
+    E_min = -(m1 + m2) g l1 - m2 g l2 [J] (-107.8 J for the defaults).
+)", R"(
+Raises
+------
+ValueError
+    If params is not a CraneParams.
+)").c_str());
 
-  m.def("zero_dynamics_matrix", [](const CraneParams& p, const py::object& l1n, const py::object& l2n) {
-    const double a = l1n.is_none() ? p.l1 : py::cast<double>(l1n);
-    const double b = l2n.is_none() ? p.l2 : py::cast<double>(l2n);
-    if (!(a > 0.0) || !(b > 0.0)) throw py::value_error("nominal lengths l1n, l2n must be > 0");
+  m.def("zero_dynamics_matrix", [](const ParamsArg& pa, const py::object& l1n, const py::object& l2n) {
+    const CraneParams& p = params_arg(pa, "zero_dynamics_matrix");
+    const double a = l1n.is_none() ? p.l1 : real_arg(l1n, "zero_dynamics_matrix: l1n");
+    const double b = l2n.is_none() ? p.l2 : real_arg(l2n, "zero_dynamics_matrix: l2n");
+    if (!(a > 0.0) || !std::isfinite(a) || !(b > 0.0) || !std::isfinite(b))
+      throw py::value_error("zero_dynamics_matrix: nominal lengths l1n, l2n must be > 0 and finite, got " +
+                            std::string(py::str(py::float_(a))) + ", " + std::string(py::str(py::float_(b))));
     return to_numpy(zero_dynamics_matrix(p, a, b));
   }, py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none(),
-     "The 8x8 matrix B of eq. 16-20 (swing dynamics on the sliding surface, linearised at rest); "
-     "l1n, l2n are the controller's nominal lengths in K_u (default: the plant's).");
+     doc("Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.",
+         R"(params : CraneParams
+    The true plant.
+l1n, l2n : float, optional
+    The controller's nominal lengths [m] in K_u, > 0; None (the default) takes the plant's l1, l2.
+)", R"(numpy.ndarray, shape (8, 8)
+    B = [[0, I], [-H_a K_G, -H_a d]] for z = [q_u, qd_u] = [th1..th4, th1d..th4d],
+    H_a = (M_ua K_u + M_uu)^-1; its eigenvalues are the zero dynamics of ASMC-TDE.
+)", R"(
+Raises
+------
+ValueError
+    If params is not a CraneParams, or l1n or l2n is not a real number > 0.
+)").c_str());
 
-  py::class_<Plant>(m, "Plant", R"doc(
-The simulated crane: parameters, state (q, qd) and time, advanced by fixed-step RK4.
+  py::class_<Plant>(m, "Plant", R"doc(The simulated crane: parameters, state and time, advanced by fixed-step RK4.
+
+The time starts at 0 and advances with each step().
 
 Parameters
 ----------
 params : CraneParams
-q0, qd0 : array_like, shape (6,)
-    Initial coordinates [x, y, th1, th2, th3, th4] and their rates.
+    The crane.
+q0 : array_like, shape (6,)
+    Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+qd0 : array_like, shape (6,)
+    Initial rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+
+Raises
+------
+ValueError
+    If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry; the
+    message names the argument.
 )doc")
-      .def(py::init([](const CraneParams& p, const py::object& q0, const py::object& qd0) {
+      .def(py::init([](const ParamsArg& p, const py::object& q0, const py::object& qd0) {
+        const CraneParams& params = params_arg(p, "Plant");
         State s;
-        s.q = vector_arg<6>(q0, "q0");
-        s.qd = vector_arg<6>(qd0, "qd0");
-        return Plant(p, s);
+        s.q = vector_arg<6>(q0, "Plant: q0");
+        s.qd = vector_arg<6>(qd0, "Plant: qd0");
+        return Plant(params, s);
       }), py::arg("params"), py::arg("q0"), py::arg("qd0"))
-      .def("step", [](Plant& plant, const py::object& force, const py::object& disturbance, double dt) {
-        if (!(dt > 0.0) || !std::isfinite(dt)) throw py::value_error("dt must be > 0 and finite");
-        const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "disturbance");
-        raise_for(plant.step(vector_arg<2>(force, "force"), d, dt), "Plant.step");
+      .def("step", [](Plant& plant, const py::object& force, const py::object& disturbance, const Arg<double>& dt_arg) {
+        const double dt = real_arg(dt_arg.obj, "Plant.step: dt");
+        if (!(dt > 0.0) || !std::isfinite(dt))
+          throw py::value_error("Plant.step: dt must be > 0 and finite, got " + std::string(py::str(py::float_(dt))));
+        const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "Plant.step: disturbance");
+        raise_for(plant.step(vector_arg<2>(force, "Plant.step: force"), d, dt), "Plant.step");
       }, py::arg("force"), py::arg("disturbance") = py::none(), py::arg("dt") = 1e-4,
-         "Advance by dt with force (2,) and disturbance (6,) held; raises ValueError on failure, state unchanged.")
-      .def_property_readonly("q", [](const Plant& p) { return to_numpy(p.state().q); })
-      .def_property_readonly("qd", [](const Plant& p) { return to_numpy(p.state().qd); })
-      .def_property_readonly("t", &Plant::time)
-      .def_property_readonly("params", &Plant::params)
-      .def("energy", &Plant::energy, "Total mechanical energy of the current state [J].");
+         R"doc(Advance the state and time by one RK4 step with force and disturbance held.
+
+Parameters
+----------
+force : array_like, shape (2,)
+    Trolley forces [Fx, Fy] [N], finite.
+disturbance : array_like, shape (6,), optional
+    D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
+dt : float, optional
+    Step [s], > 0 and finite (default 1e-4).
+
+Raises
+------
+ValueError
+    If an argument is invalid (the message names it) or the step fails (singular mass matrix,
+    non-finite result); the state and time are then unchanged.
+)doc")
+      .def_property_readonly("q", [](const Plant& p) { return to_numpy(p.state().q); },
+                             "Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], shape (6,) (a copy).")
+      .def_property_readonly("qd", [](const Plant& p) { return to_numpy(p.state().qd); },
+                             "Rates of q [m/s, m/s, rad/s, rad/s, rad/s, rad/s], shape (6,) (a copy).")
+      .def_property_readonly("t", &Plant::time, "Time since construction [s].")
+      .def_property_readonly("params", &Plant::params, "The crane's parameters (CraneParams).")
+      .def("energy", &Plant::energy, R"doc(Return the total mechanical energy of the current state.
+
+Returns
+-------
+float
+    E = T + V [J] (see total_energy).
+)doc");
 }
 
 }  // namespace antisway::bindings

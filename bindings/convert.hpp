@@ -1,11 +1,20 @@
-// Argument conversion for the bindings: numpy in, fixed-size Eigen out, with a ValueError that
-// names the argument for a wrong shape or a non-finite entry. Runs with the GIL held.
+// Argument conversion for the bindings: numpy in, fixed-size Eigen out, and checked scalars and
+// objects. Every bad argument value (wrong type, shape, range or a non-finite entry) raises a
+// ValueError that names the argument and says what is allowed; TypeError is left to pybind11
+// for a wrong number of arguments and to the keyword constructors for an unknown keyword.
+// Names: "Owner.field" for the fields of CraneParams, SlidingModeConfig, TdeLqrConfig,
+// QuinticReference and the controllers' config / reading; "callable: argument" otherwise
+// (e.g. "Disturbance.white_noise: seed", "Plant: q0"). tests/python/test_binding_errors.py
+// pins the rule. Runs with the GIL held.
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "antisway/types.hpp"
 
@@ -13,25 +22,112 @@ namespace antisway::py_convert {
 
 namespace py = pybind11;
 
+// A parameter that pybind11 hands over unconverted, so that the binding converts it itself and
+// raises a ValueError naming it instead of pybind11's "incompatible function arguments"
+// TypeError. The signature line still shows T's Python type (see the type_caster below).
+template <class T>
+struct Arg {
+  py::object obj;
+};
+
+// type(obj).__name__, for messages.
+inline std::string type_name(const py::handle& obj) {
+  return py::str(py::type::handle_of(obj).attr("__name__"));
+}
+
+inline std::string repr_of(const py::handle& obj) {
+  std::string r = py::str(py::repr(obj));
+  if (r.size() > 80) r = r.substr(0, 77) + "...";
+  return r;
+}
+
+// bool and numpy.bool_ convert to numbers in Python; as an argument they are a mistake.
+inline bool is_boolean(const py::handle& obj) {
+  if (PyBool_Check(obj.ptr())) return true;
+  const py::handle t = py::type::handle_of(obj);
+  return py::str(t.attr("__module__")).cast<std::string>() == "numpy" &&
+         py::str(t.attr("__name__")).cast<std::string>().rfind("bool", 0) == 0;
+}
+
+// A real number (int, float or a numpy scalar; not bool, not None, not a string). Finiteness is
+// left to the validation of the receiving object.
+inline double real_arg(const py::handle& obj, const std::string& name) {
+  if (!obj.is_none() && !is_boolean(obj)) {
+    try {
+      return py::cast<double>(obj);
+    } catch (const py::cast_error&) {
+    }
+  }
+  throw py::value_error(name + " must be a real number, got " + repr_of(obj));
+}
+
+// An integer (int or a numpy integer; not bool, not a float) in [lo, hi].
+inline long long int_arg(const py::handle& obj, const std::string& name, long long lo, long long hi) {
+  const std::string allowed = " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got ";
+  if (obj.is_none() || is_boolean(obj) || PyFloat_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
+    throw py::value_error(name + allowed + repr_of(obj));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  int overflow = 0;
+  const long long v = index ? PyLong_AsLongLongAndOverflow(index.ptr(), &overflow) : -1;
+  if (PyErr_Occurred()) PyErr_Clear();  // e.g. an array of integers: not one integer
+  if (!index || overflow != 0 || v < lo || v > hi) throw py::value_error(name + allowed + repr_of(obj));
+  return v;
+}
+
+// An unsigned 64-bit integer, [0, 2**64).
+inline std::uint64_t uint64_arg(const py::handle& obj, const std::string& name) {
+  const std::string allowed = " must be an integer in [0, 2**64), got ";
+  if (obj.is_none() || is_boolean(obj) || PyFloat_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
+    throw py::value_error(name + allowed + repr_of(obj));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  const unsigned long long v = index ? PyLong_AsUnsignedLongLong(index.ptr()) : 0;
+  if (!index || PyErr_Occurred()) {
+    PyErr_Clear();  // not one integer, negative or >= 2**64
+    throw py::value_error(name + allowed + repr_of(obj));
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+inline std::string string_arg(const py::handle& obj, const std::string& name, const std::string& allowed) {
+  if (!py::isinstance<py::str>(obj)) throw py::value_error(name + " must be " + allowed + ", got " + repr_of(obj));
+  return obj.cast<std::string>();
+}
+
+// An instance of the bound class T (a subclass is fine); the reference lives as long as obj.
+template <class T>
+T& instance_arg(const py::handle& obj, const std::string& name, const std::string& expected) {
+  if (!py::isinstance<T>(obj))
+    throw py::value_error(name + " must be " + expected + ", got " + (obj.is_none() ? std::string("None") : type_name(obj)));
+  return obj.cast<T&>();
+}
+
+inline std::string shape_of(const py::array& arr) {
+  std::string shape = "(";
+  for (py::ssize_t i = 0; i < arr.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(arr.shape(i));
+  shape += arr.ndim() == 1 ? ",)" : ")";
+  return shape;
+}
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Any array_like of numbers as a C-contiguous float64 array (no shape check).
+inline DoubleArray array_arg(const py::handle& obj, const std::string& name) {
+  DoubleArray arr;
+  if (!obj.is_none()) arr = DoubleArray::ensure(obj);
+  if (!arr) throw py::value_error(name + " must be an array of numbers, got " + repr_of(obj));
+  return arr;
+}
+
 template <int N>
-Eigen::Matrix<double, N, 1> vector_arg(const py::handle& obj, const char* name, bool require_finite = true) {
-  py::array_t<double, py::array::c_style | py::array::forcecast> arr;
-  try {
-    arr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-  } catch (const py::error_already_set&) {
-    arr = py::array_t<double, py::array::c_style | py::array::forcecast>();
-  }
-  if (!arr) throw py::value_error(std::string(name) + " must be a sequence of " + std::to_string(N) + " numbers");
-  if (arr.ndim() != 1 || arr.shape(0) != N) {
-    std::string shape = "(";
-    for (py::ssize_t i = 0; i < arr.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(arr.shape(i));
-    shape += arr.ndim() == 1 ? ",)" : ")";
-    throw py::value_error(std::string(name) + " must have shape (" + std::to_string(N) + ",), got " + shape);
-  }
+Eigen::Matrix<double, N, 1> vector_arg(const py::handle& obj, const std::string& name, bool require_finite = true) {
+  DoubleArray arr;
+  if (!obj.is_none()) arr = DoubleArray::ensure(obj);
+  if (!arr) throw py::value_error(name + " must be a sequence of " + std::to_string(N) + " numbers, got " + repr_of(obj));
+  if (arr.ndim() != 1 || arr.shape(0) != N)
+    throw py::value_error(name + " must have shape (" + std::to_string(N) + ",), got " + shape_of(arr));
   Eigen::Matrix<double, N, 1> v;
   for (int i = 0; i < N; ++i) v[i] = arr.at(i);
-  if (require_finite && !v.allFinite())
-    throw py::value_error(std::string(name) + " must be finite, got a non-finite entry");
+  if (require_finite && !v.allFinite()) throw py::value_error(name + " must be finite, got a non-finite entry");
   return v;
 }
 
@@ -54,3 +150,19 @@ py::array_t<double> to_numpy(const Eigen::Matrix<double, R, C>& m) {
 }
 
 }  // namespace antisway::py_convert
+
+namespace pybind11::detail {
+
+// Arg<T> accepts any object and shows as T in the signature.
+template <class T>
+struct type_caster<antisway::py_convert::Arg<T>> {
+  PYBIND11_TYPE_CASTER(antisway::py_convert::Arg<T>, make_caster<T>::name);
+  bool load(handle src, bool) {
+    if (!src) return false;
+    value.obj = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const antisway::py_convert::Arg<T>& a, return_value_policy, handle) { return a.obj.inc_ref(); }
+};
+
+}  // namespace pybind11::detail

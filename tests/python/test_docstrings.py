@@ -152,12 +152,9 @@ def is_core(obj) -> bool:
     return getattr(obj, "__module__", "") == "antisway._core"
 
 
-# Problems of the pybind11 docstrings (bindings/*.cpp), reported to their owners.
-CORE_GAPS = {
-    "CraneParams", "Disturbance", "Plant", "QuinticReference", "SlidingModeConfig", "AsmcTde", "SmcSac",
-    "Controller", "coriolis", "forward_dynamics", "gravity", "mass_matrix", "minimum_potential_energy",
-    "potential_energy", "resistance", "total_energy", "zero_dynamics_matrix",
-}
+# Problems of the pybind11 docstrings (bindings/*.cpp), reported to their owners. Empty: every
+# name is checked.
+CORE_GAPS: set = set()
 
 NAMES = [n for n, _ in public_objects()]
 

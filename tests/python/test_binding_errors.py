@@ -1,0 +1,255 @@
+"""Argument errors of the pybind11 module ``antisway._core``.
+
+The rule (bindings/convert.hpp): a bad argument *value* -- a wrong type, shape or range, or a
+non-finite entry -- raises ``ValueError`` whose message names the argument (``Owner.field`` for
+the fields of CraneParams, SlidingModeConfig, TdeLqrConfig, QuinticReference and the
+controllers' ``config``/``reading``; ``callable: argument`` otherwise) and says what is allowed.
+An unknown keyword raises ``TypeError``. Never a bare ``RuntimeError`` ("Unable to cast ...").
+
+One table: (call, exception type, substrings the message must contain). The keyword fields of
+the three parameter classes are covered field by field: the wrong-type rows are generated from
+the fields themselves (so a new field is covered automatically), the out-of-range rows are
+listed by hand.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, List, Tuple
+
+import numpy as np
+import pytest
+
+import antisway._core as core
+
+Case = Tuple[str, Callable[[], Any], type, Tuple[str, ...]]
+
+Q6 = np.zeros(6)
+P = core.CraneParams()
+
+
+def _simulate(**changes: Any) -> Any:
+    kw = dict(plant=P, q0=Q6, qd0=Q6, duration=0.01, T=0.002, substeps=4, disturbance=core.Disturbance.none(),
+              controller=core.AsmcTde(), divergence_angle=math.pi / 2)
+    kw.update(changes)
+    return core._simulate(**kw)
+
+
+def _setstate(cls: type, state: Any) -> Any:
+    obj = cls.__new__(cls)
+    obj.__setstate__(state)
+    return obj
+
+
+# -- the keyword fields, one wrong-type row per field ------------------------------------------
+
+def _wrong_type(owner: str, field: str, default: Any) -> Tuple[Any, Tuple[str, ...]]:
+    """A value of the wrong type for a field, and what the message must say is allowed."""
+    if isinstance(default, np.ndarray):
+        return "abc", (f"{len(default)} numbers",)
+    if isinstance(default, bool):
+        raise AssertionError(f"{owner}.{field}: no boolean fields expected")
+    if isinstance(default, int):
+        return 1.5, ("integer",)
+    if isinstance(default, float):
+        return "abc", ("real number",)
+    if isinstance(default, str):
+        return 3, ("must be '",)
+    if isinstance(default, core.QuinticReference):
+        return 5, ("QuinticReference",)
+    if isinstance(default, core.CraneParams):
+        return None, ("CraneParams",)
+    raise AssertionError(f"{owner}.{field}: no wrong-type value for {type(default).__name__}")
+
+
+def _field_cases() -> List[Case]:
+    out: List[Case] = []
+    for field in core.CraneParams.field_names():
+        for bad in ("abc", None, True, [1.0]):
+            out.append((f"CraneParams.{field}={bad!r}", lambda f=field, v=bad: core.CraneParams(**{f: v}), ValueError,
+                        (f"CraneParams.{field}", "real number")))
+    for cls in (core.SlidingModeConfig, core.TdeLqrConfig):
+        owner = cls.__name__
+        for field, default in cls().to_dict().items():
+            bad, allowed = _wrong_type(owner, field, default)
+            out.append((f"{owner}.{field}={bad!r}", lambda c=cls, f=field, v=bad: c(**{f: v}), ValueError,
+                        (f"{owner}.{field}",) + allowed))
+            out.append((f"{owner}().replace({field}={bad!r})", lambda c=cls, f=field, v=bad: c().replace(**{f: v}),
+                        ValueError, (f"{owner}.{field}",) + allowed))
+    return out
+
+
+# -- out-of-range values, unknown keywords and the other callables ------------------------------
+
+SMC = core.SlidingModeConfig
+LQR = core.TdeLqrConfig
+D = core.Disturbance
+REF = core.QuinticReference
+
+LISTED: List[Case] = [
+    # CraneParams
+    ("CraneParams.m1=-1", lambda: core.CraneParams(m1=-1.0), ValueError, ("CraneParams.m1", "> 0")),
+    ("CraneParams.d_1=-1", lambda: core.CraneParams(d_1=-1.0), ValueError, ("CraneParams.d_1", ">= 0")),
+    ("CraneParams.l1=inf", lambda: core.CraneParams(l1=math.inf), ValueError, ("CraneParams.l1", "finite")),
+    ("CraneParams.replace(m1='a')", lambda: P.replace(m1="a"), ValueError, ("CraneParams.m1", "real number")),
+    ("CraneParams(mass=1)", lambda: core.CraneParams(mass=1.0), TypeError, ("CraneParams", "mass")),
+    ("CraneParams setstate", lambda: _setstate(core.CraneParams, {"m1": "a"}), ValueError, ("CraneParams.m1",)),
+    # SlidingModeConfig: ranges
+    ("SMC.max_hold_samples=1.5", lambda: SMC(max_hold_samples=1.5), ValueError,
+     ("SlidingModeConfig.max_hold_samples", "integer in [0, 1000000]")),
+    ("SMC.max_hold_samples=-1", lambda: SMC(max_hold_samples=-1), ValueError,
+     ("SlidingModeConfig.max_hold_samples", "[0, 1000000]")),
+    ("SMC.max_hold_samples=2**40", lambda: SMC(max_hold_samples=2**40), ValueError,
+     ("SlidingModeConfig.max_hold_samples", "[0, 1000000]")),
+    ("SMC.max_hold_samples=True", lambda: SMC(max_hold_samples=True), ValueError,
+     ("SlidingModeConfig.max_hold_samples", "integer")),
+    ("SMC.max_hold_samples=array", lambda: SMC(max_hold_samples=np.array([1, 2])), ValueError,
+     ("SlidingModeConfig.max_hold_samples", "integer")),
+    ("SMC.switching=3", lambda: SMC(switching=3), ValueError, ("SlidingModeConfig.switching", "'sign' or 'saturation'")),
+    ("SMC.switching='x'", lambda: SMC(switching="x"), ValueError, ("SlidingModeConfig.switching", "'saturation'")),
+    ("SMC.acceleration='x'", lambda: SMC(acceleration="x"), ValueError,
+     ("SlidingModeConfig.acceleration", "'velocity_difference' or 'position_second_difference'")),
+    ("SMC.reference=5", lambda: SMC(reference=5), ValueError, ("SlidingModeConfig.reference", "a QuinticReference")),
+    ("SMC.nominal=None", lambda: SMC(nominal=None), ValueError, ("SlidingModeConfig.nominal", "a CraneParams")),
+    ("SMC.nominal=SMC()", lambda: SMC(nominal=SMC()), ValueError, ("SlidingModeConfig.nominal", "SlidingModeConfig")),
+    ("SMC.Gamma=[1,-1]", lambda: SMC(Gamma=[1.0, -1.0]), ValueError, ("SlidingModeConfig.Gamma[1]", "> 0")),
+    ("SMC.Lambda=[0,1]", lambda: SMC(Lambda=[0.0, 1.0]), ValueError, ("SlidingModeConfig.Lambda[0]", "> 0")),
+    ("SMC.K=(3,)", lambda: SMC(K=np.ones(3)), ValueError, ("SlidingModeConfig.K", "shape (2,)")),
+    ("SMC.boundary_layer=[1,nan]", lambda: SMC(boundary_layer=[1.0, math.nan]), ValueError,
+     ("SlidingModeConfig.boundary_layer[1]", "> 0")),
+    ("SMC.M_const=[-1,1]", lambda: SMC(M_const=[-1.0, 1.0]), ValueError, ("SlidingModeConfig.M_const[0]", "> 0")),
+    ("SMC.T=0", lambda: SMC(T=0.0), ValueError, ("SlidingModeConfig.T", "> 0")),
+    ("SMC.max_force=[1,-1]", lambda: SMC(max_force=[1.0, -1.0]), ValueError,
+     ("SlidingModeConfig.max_force[1]", "> 0", "inf")),
+    ("SMC.max_abs_position=-1", lambda: SMC(max_abs_position=-1.0), ValueError,
+     ("SlidingModeConfig.max_abs_position", "> 0")),
+    ("SMC.max_abs_angle=2", lambda: SMC(max_abs_angle=2.0), ValueError, ("SlidingModeConfig.max_abs_angle", "pi/2")),
+    ("SMC.max_abs_velocity=0", lambda: SMC(max_abs_velocity=0.0), ValueError,
+     ("SlidingModeConfig.max_abs_velocity", "> 0")),
+    ("SMC.max_abs_rate=nan", lambda: SMC(max_abs_rate=math.nan), ValueError, ("SlidingModeConfig.max_abs_rate", "> 0")),
+    ("SMC.smc_sac_defaults(switching=3)", lambda: SMC.smc_sac_defaults(switching=3), ValueError,
+     ("SlidingModeConfig.switching",)),
+    ("SMC.asmc_tde_defaults(T='x')", lambda: SMC.asmc_tde_defaults(T="x"), ValueError,
+     ("SlidingModeConfig.T", "real number")),
+    ("SMC(bogus=1)", lambda: SMC(bogus=1), TypeError, ("SlidingModeConfig", "bogus", "known:")),
+    ("SMC().replace(Q=...)", lambda: SMC().replace(Q=np.ones(6)), TypeError, ("SlidingModeConfig", "'Q'")),
+    # TdeLqrConfig
+    ("LQR.R='x'", lambda: LQR(R="x"), ValueError, ("TdeLqrConfig.R", "real number")),
+    ("LQR.R=-1", lambda: LQR(R=-1.0), ValueError, ("TdeLqrConfig.R", "> 0")),
+    ("LQR.Q=(2,)", lambda: LQR(Q=[1.0, 2.0]), ValueError, ("TdeLqrConfig.Q", "shape (6,)")),
+    ("LQR.Q[5]=-6", lambda: LQR(Q=[1, 2, 3, 4, 5, -6]), ValueError, ("TdeLqrConfig.Q[5]", "> 0")),
+    ("LQR.T=-1", lambda: LQR(T=-1.0), ValueError, ("TdeLqrConfig.T", "> 0")),
+    ("LQR.M_const=[1,0]", lambda: LQR(M_const=[1.0, 0.0]), ValueError, ("TdeLqrConfig.M_const[1]", "> 0")),
+    ("LQR.acceleration=1", lambda: LQR(acceleration=1), ValueError, ("TdeLqrConfig.acceleration", "'velocity_difference'")),
+    ("LQR.max_force=[0,1]", lambda: LQR(max_force=[0.0, 1.0]), ValueError, ("TdeLqrConfig.max_force[0]", "> 0")),
+    ("LQR.max_abs_angle=1.6", lambda: LQR(max_abs_angle=1.6), ValueError, ("TdeLqrConfig.max_abs_angle", "pi/2")),
+    ("LQR.max_hold_samples=10**7", lambda: LQR(max_hold_samples=10**7), ValueError,
+     ("TdeLqrConfig.max_hold_samples", "[0, 1000000]")),
+    ("LQR.reference=None", lambda: LQR(reference=None), ValueError, ("TdeLqrConfig.reference", "QuinticReference")),
+    ("LQR.nominal=1", lambda: LQR(nominal=1), ValueError, ("TdeLqrConfig.nominal", "CraneParams")),
+    ("LQR(Gamma=...)", lambda: LQR(Gamma=[1.0, 1.0]), TypeError, ("TdeLqrConfig", "Gamma")),
+    # QuinticReference
+    ("REF start (3,)", lambda: REF([0, 0, 0], [1, 1], [1, 1]), ValueError,
+     ("QuinticReference.start", "shape (2,)", "(3,)")),
+    ("REF goal (1, 2)", lambda: REF([0, 0], [[1, 1]], [1, 1]), ValueError, ("QuinticReference.goal", "(1, 2)")),
+    ("REF duration 'ab'", lambda: REF([0, 0], [1, 1], "ab"), ValueError, ("QuinticReference.duration", "2 numbers")),
+    ("REF duration scalar", lambda: REF([0, 0], [1, 1], 5.0), ValueError, ("QuinticReference.duration", "shape (2,)")),
+    ("REF duration < 0", lambda: REF([0, 0], [1, 1], [1, -1]), ValueError, ("QuinticReference.duration[1]", "> 0")),
+    ("REF start nan", lambda: REF([0, math.nan], [1, 1], [1, 1]), ValueError, ("QuinticReference.start", "finite")),
+    ("REF.sample('x')", lambda: REF().sample("x"), ValueError, ("QuinticReference.sample: t", "real number")),
+    ("REF setstate", lambda: _setstate(REF, ([0, 0], [1, 1], [1, 0])), ValueError, ("QuinticReference.duration[1]",)),
+    # Disturbance
+    ("white_noise seed=-1", lambda: D.white_noise(Q6, seed=-1), ValueError,
+     ("Disturbance.white_noise: seed", "integer in [0, 2**64)")),
+    ("white_noise seed=2**64", lambda: D.white_noise(Q6, seed=2**64), ValueError, ("seed", "[0, 2**64)")),
+    ("white_noise seed=1.5", lambda: D.white_noise(Q6, seed=1.5), ValueError, ("seed", "integer")),
+    ("white_noise seed=True", lambda: D.white_noise(Q6, seed=True), ValueError, ("seed", "integer")),
+    ("white_noise seed=array", lambda: D.white_noise(Q6, seed=np.array([1, 2])), ValueError, ("seed", "integer")),
+    ("white_noise hold_period='x'", lambda: D.white_noise(Q6, 1, "x"), ValueError,
+     ("Disturbance.white_noise: hold_period", "real number")),
+    ("white_noise hold_period=0", lambda: D.white_noise(Q6, 1, 0.0), ValueError, ("hold_period", "> 0")),
+    ("white_noise stddev (5,)", lambda: D.white_noise(np.ones(5), 1), ValueError,
+     ("Disturbance.white_noise: stddev", "shape (6,)")),
+    ("white_noise stddev < 0", lambda: D.white_noise(-np.ones(6), 1), ValueError, ("stddev[0]", ">= 0")),
+    ("harmonic omega (2, 3)", lambda: D.harmonic(Q6, np.zeros((2, 3)), Q6), ValueError,
+     ("Disturbance.harmonic: omega", "shape (6,)")),
+    ("harmonic phase nan", lambda: D.harmonic(Q6, Q6, [0, 0, math.nan, 0, 0, 0]), ValueError, ("phase", "finite")),
+    ("table values (2, 6) for 3 times", lambda: D.table([0.0, 1.0, 2.0], np.zeros((2, 6))), ValueError,
+     ("Disturbance.table: values", "(len(times), 6)", "(3, 6)", "(2, 6)")),
+    ("table values (2, 5)", lambda: D.table([0.0, 1.0], np.zeros((2, 5))), ValueError, ("values", "(2, 5)")),
+    ("table values flat", lambda: D.table([0.0, 1.0], np.zeros(12)), ValueError, ("values", "(12,)")),
+    ("table times (2, 1)", lambda: D.table([[0.0], [1.0]], np.zeros((2, 6))), ValueError,
+     ("Disturbance.table: times", "shape (n,)")),
+    ("table times 'ab'", lambda: D.table("ab", np.zeros((2, 6))), ValueError, ("Disturbance.table: times", "numbers")),
+    ("table values 'x'", lambda: D.table([0.0], "x"), ValueError, ("Disturbance.table: values", "numbers")),
+    ("table empty", lambda: D.table([], np.zeros((0, 6))), ValueError, ("times", "at least one")),
+    ("table not increasing", lambda: D.table([0.0, 0.0], np.zeros((2, 6))), ValueError, ("times", "increasing")),
+    ("Disturbance.at('x')", lambda: D.none().at("x"), ValueError, ("Disturbance.at: t", "real number")),
+    ("Disturbance.sample('x')", lambda: D.none().sample("x"), ValueError, ("Disturbance.sample: times", "numbers")),
+    ("Disturbance setstate", lambda: _setstate(D, dict(D.none().to_dict(), kind="bogus")), ValueError,
+     ("Disturbance.kind", "'white_noise'")),
+    # controllers
+    ("AsmcTde(config=TdeLqrConfig())", lambda: core.AsmcTde(config=LQR()), ValueError,
+     ("AsmcTde.config", "a SlidingModeConfig", "TdeLqrConfig")),
+    ("AsmcTde(config=5)", lambda: core.AsmcTde(config=5), ValueError, ("AsmcTde.config", "SlidingModeConfig")),
+    ("AsmcTde(None)", lambda: core.AsmcTde(None), ValueError, ("AsmcTde.config", "None")),
+    ("SmcSac(reading=5)", lambda: core.SmcSac(reading=5), ValueError, ("SmcSac.reading", "'model' or 'plain'")),
+    ("SmcSac('other')", lambda: core.SmcSac("other"), ValueError, ("SmcSac.reading", "'other'")),
+    ("SmcSac(config=LQR)", lambda: core.SmcSac("model", LQR()), ValueError, ("SmcSac.config", "SlidingModeConfig")),
+    ("TdeLqr(config=SMC)", lambda: core.TdeLqr(config=SMC()), ValueError, ("TdeLqr.config", "a TdeLqrConfig")),
+    ("AsmcTde.update t='x'", lambda: core.AsmcTde().update(Q6, Q6, "x"), ValueError, ("AsmcTde.update: t", "real number")),
+    ("SmcSac.update q (5,)", lambda: core.SmcSac().update(np.zeros(5), Q6, 0.0), ValueError,
+     ("SmcSac.update: q", "shape (6,)")),
+    ("TdeLqr.update qd 'x'", lambda: core.TdeLqr().update(Q6, "x", 0.0), ValueError, ("TdeLqr.update: qd", "6 numbers")),
+    ("AsmcTde(bogus=1)", lambda: core.AsmcTde(bogus=1), TypeError, ("bogus",)),  # pybind11's own TypeError
+    # _simulate
+    ("_simulate controller='asmc_tde'", lambda: _simulate(controller="asmc_tde"), ValueError,
+     ("_simulate: controller", "a Controller", "str")),
+    ("_simulate controller=SMC()", lambda: _simulate(controller=SMC()), ValueError,
+     ("_simulate: controller", "SlidingModeConfig")),
+    ("_simulate plant=None", lambda: _simulate(plant=None), ValueError, ("_simulate: plant", "a CraneParams")),
+    ("_simulate disturbance=0", lambda: _simulate(disturbance=0), ValueError, ("_simulate: disturbance", "a Disturbance")),
+    ("_simulate substeps=1.5", lambda: _simulate(substeps=1.5), ValueError, ("_simulate: substeps", "[1, 100000]")),
+    ("_simulate substeps=0", lambda: _simulate(substeps=0), ValueError, ("_simulate: substeps", "[1, 100000]")),
+    ("_simulate duration='x'", lambda: _simulate(duration="x"), ValueError, ("_simulate: duration", "real number")),
+    ("_simulate T=None", lambda: _simulate(T=None), ValueError, ("_simulate: T", "real number")),
+    ("_simulate T mismatch", lambda: _simulate(T=0.001), ValueError, ("T", "controller's period")),
+    ("_simulate q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("_simulate: q0", "shape (6,)")),
+    ("_simulate divergence_angle='x'", lambda: _simulate(divergence_angle="x"), ValueError,
+     ("_simulate: divergence_angle", "real number")),
+    # the plant functions and Plant
+    ("mass_matrix(None, q)", lambda: core.mass_matrix(None, Q6), ValueError, ("mass_matrix: params", "a CraneParams")),
+    ("forward_dynamics(SMC(), ...)", lambda: core.forward_dynamics(SMC(), Q6, Q6, [0, 0]), ValueError,
+     ("forward_dynamics: params", "CraneParams")),
+    ("forward_dynamics force (3,)", lambda: core.forward_dynamics(P, Q6, Q6, [0, 0, 0]), ValueError,
+     ("forward_dynamics: force", "shape (2,)")),
+    ("total_energy qd nan", lambda: core.total_energy(P, Q6, [math.nan] * 6), ValueError, ("total_energy: qd", "finite")),
+    ("minimum_potential_energy(1)", lambda: core.minimum_potential_energy(1), ValueError,
+     ("minimum_potential_energy: params", "CraneParams")),
+    ("zero_dynamics_matrix l1n='x'", lambda: core.zero_dynamics_matrix(P, "x"), ValueError,
+     ("zero_dynamics_matrix: l1n", "real number")),
+    ("zero_dynamics_matrix l2n=-1", lambda: core.zero_dynamics_matrix(P, None, -1.0), ValueError, ("l2n", "> 0")),
+    ("pendulum_axis_model(None)", lambda: core.pendulum_axis_model(None), ValueError,
+     ("pendulum_axis_model: params", "CraneParams")),
+    ("Plant(None, ...)", lambda: core.Plant(None, Q6, Q6), ValueError, ("Plant: params", "a CraneParams")),
+    ("Plant q0 'abc'", lambda: core.Plant(P, "abc", Q6), ValueError, ("Plant: q0", "6 numbers")),
+    ("Plant.step dt='x'", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, "x"), ValueError,
+     ("Plant.step: dt", "real number")),
+    ("Plant.step dt=0", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, 0.0), ValueError, ("Plant.step: dt", "> 0")),
+]
+
+CASES: List[Case] = _field_cases() + LISTED
+
+
+@pytest.mark.parametrize("call, exc, substrings", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+def test_bad_argument_raises_a_clear_error(call, exc, substrings):
+    with pytest.raises(Exception) as info:
+        call()
+    err = info.value
+    assert type(err) is exc, f"{type(err).__name__}: {err}"
+    message = str(err)
+    for s in substrings:
+        assert s in message, f"{s!r} not in {message!r}"
+    assert "Unable to cast" not in message, message
+    if exc is ValueError:  # not pybind11's "incompatible function arguments" in disguise
+        assert "incompatible" not in message, message
