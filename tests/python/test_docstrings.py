@@ -178,6 +178,18 @@ def test_public_docstrings_follow_the_rule(name, request):
     assert not problems, "\n".join(problems)
 
 
+CORE_NAMES = sorted(n for n in dir(antisway._core) if not n.startswith("_")
+                    and (inspect.isclass(getattr(antisway._core, n)) or callable(getattr(antisway._core, n))))
+
+
+@pytest.mark.parametrize("name", CORE_NAMES)
+def test_every_core_name_follows_the_rule(name):
+    """Also the names antisway.__all__ does not re-export (e.g. pendulum_axis_model)."""
+    obj = getattr(antisway._core, name)
+    problems = class_problems(name, obj) if inspect.isclass(obj) else callable_problems(name, obj)
+    assert not problems, "\n".join(problems)
+
+
 def test_core_gaps_only_name_core_objects():
     for name in CORE_GAPS:
         assert is_core(getattr(antisway, name)), name
