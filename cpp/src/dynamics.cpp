@@ -4,6 +4,21 @@
 #include <cstdint>
 #include <cstring>
 
+// How this file is fast (docs/performance.md has the measurements and profiles):
+//  * Each sine and cosine is evaluated once per evaluation, the four angles together by inline
+//    polynomial kernels (a libm sincos call is ~100 instructions, many of them saving and
+//    restoring the floating-point environment), with shorter polynomials for the small angles a
+//    crane under anti-sway control keeps; likewise the friction tanh of both trolley axes. All
+//    stay within 3 ulp of the correctly rounded values (benchmarks/check_accuracy.cpp).
+//  * The two links (hook: th1, th2; payload: th3, th4) have the same kinematics, so they are
+//    computed side by side in the two lanes of one 128-bit vector (SSE2, part of every x86-64;
+//    GCC/Clang vector extensions, with a portable two-element fallback for other compilers).
+//    The hook-payload couplings of M are dot products of those link columns: the same numbers as
+//    the angle-difference closed forms of docs/model.md, from products already at hand.
+//  * M is never formed for the forward dynamics: only its 16 structurally non-zero upper-triangle
+//    entries are computed (M12 = M23 = M25 = M34 = M56 = 0 identically), the constant diagonal
+//    trolley block is eliminated (Schur complement) and the remaining 4x4 block is solved by 2x2
+//    blocks in closed form, all in registers, no temporaries of Eigen type.
 namespace antisway {
 namespace {
 
@@ -12,200 +27,326 @@ namespace {
 constexpr double kSingularPivotRatio = 1e-14;
 
 // ---------------------------------------------------------------------------------------------
+// Two-lane vectors. Lane 0 is the hook link, lane 1 the payload link.
+// ---------------------------------------------------------------------------------------------
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(ANTISWAY_NO_VECTOR_EXTENSIONS)
+using D2 = double __attribute__((vector_size(16)));
+using U2 = std::uint64_t __attribute__((vector_size(16)));
+#else
+// Fallback: the same operations lane by lane (compilers without GCC vector extensions).
+template <class T>
+struct Lanes {
+  T v[2];
+  T operator[](int i) const noexcept { return v[i]; }
+  T& operator[](int i) noexcept { return v[i]; }
+};
+#define ANTISWAY_LANES_OP(op)                                                                          \
+  template <class T>                                                                                   \
+  inline Lanes<T> operator op(Lanes<T> a, Lanes<T> b) noexcept { return {{a.v[0] op b.v[0], a.v[1] op b.v[1]}}; } \
+  template <class T>                                                                                   \
+  inline Lanes<T> operator op(Lanes<T> a, T b) noexcept { return {{a.v[0] op b, a.v[1] op b}}; }        \
+  template <class T>                                                                                   \
+  inline Lanes<T> operator op(T a, Lanes<T> b) noexcept { return {{a op b.v[0], a op b.v[1]}}; }
+ANTISWAY_LANES_OP(+)
+ANTISWAY_LANES_OP(-)
+ANTISWAY_LANES_OP(*)
+ANTISWAY_LANES_OP(/)
+ANTISWAY_LANES_OP(&)
+ANTISWAY_LANES_OP(|)
+ANTISWAY_LANES_OP(^)
+#undef ANTISWAY_LANES_OP
+template <class T>
+inline Lanes<T> operator-(Lanes<T> a) noexcept { return {{-a.v[0], -a.v[1]}}; }
+template <class T>
+inline Lanes<T> operator~(Lanes<T> a) noexcept { return {{~a.v[0], ~a.v[1]}}; }
+template <class T>
+inline Lanes<T> operator<<(Lanes<T> a, int n) noexcept { return {{a.v[0] << n, a.v[1] << n}}; }
+using D2 = Lanes<double>;
+using U2 = Lanes<std::uint64_t>;
+#endif
+
+inline D2 d2(double a, double b) noexcept { return D2{a, b}; }
+inline U2 bits_of(D2 v) noexcept {
+  U2 u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+inline D2 from_bits(U2 u) noexcept {
+  D2 v;
+  std::memcpy(&v, &u, sizeof v);
+  return v;
+}
+inline D2 abs2(D2 v) noexcept { return from_bits(bits_of(v) & ~bits_of(d2(-0.0, -0.0))); }  // clear the sign bits
+inline D2 sign_bits(D2 v) noexcept { return from_bits(bits_of(v) & bits_of(d2(-0.0, -0.0))); }
+inline D2 min2(D2 v, double m) noexcept { return d2(v[0] > m ? m : v[0], v[1] > m ? m : v[1]); }  // NaN stays
+
+constexpr double kShifter = 6755399441055744.0;  // 1.5 * 2^52: x + kShifter - kShifter rounds x to an integer
+constexpr std::uint64_t kOne = 1, kTwo = 2, kBias = 1023, kExpMask = 0x7ff;
+
+// ---------------------------------------------------------------------------------------------
+// sin and cos of two angles, from basic IEEE operations and without branches:
+//   x = k pi/2 + r,  k = round(x 2/pi),  r by a three-part Cody-Waite reduction (exact for
+//   |k| < 2^20),  sin r = r + r^3 S(r^2),  cos r = 1 - r^2/2 + r^4 C(r^2),  |r| <= pi/4,
+// with the Taylor polynomials to r^17 and r^16 (truncation below 1e-19) by Estrin's scheme;
+// 1 - r^2/2 carries its rounding error along. The quadrant k mod 4 then swaps and negates.
+// Within 1.5 ulp of sinl/cosl on |x| <= 8 (benchmarks/check_accuracy.cpp sweeps it); used for
+// |x| <= 8 rad only (every physically meaningful swing angle: the chart is singular at pi/2),
+// anything else, NaN and infinities included, goes to libm.
+// ---------------------------------------------------------------------------------------------
+constexpr double kTrigFastLimit = 8.0;
+
+inline void sincos2(D2 x, D2& s, D2& c) noexcept {
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+  constexpr double kPio2Hi = 0x1.921fb54400000p+0;  // pi/2 in three parts of 33, 33, 53 bits
+  constexpr double kPio2Mid = 0x1.0b4611a600000p-34;
+  constexpr double kPio2Lo = 0x1.3198a2e037073p-69;
+  const D2 shifted = x * kTwoOverPi + kShifter;
+  const D2 kd = shifted - kShifter;
+  const D2 r = ((x - kd * kPio2Hi) - kd * kPio2Mid) - kd * kPio2Lo;
+  const D2 z = r * r, z2 = z * z, z4 = z2 * z2;
+  // S(z) = sum_{j=0..7} (-1)^(j+1) z^j / (2j+3)!
+  const D2 sa = -1.0 / 6.0 + z * (1.0 / 120.0);
+  const D2 sb = -1.0 / 5040.0 + z * (1.0 / 362880.0);
+  const D2 sc = -1.0 / 39916800.0 + z * (1.0 / 6227020800.0);
+  const D2 sd = -1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0);
+  const D2 S = (sa + z2 * sb) + z4 * (sc + z2 * sd);
+  // C(z) = sum_{j=0..6} (-1)^j z^j / (2j+4)!
+  const D2 ca = 1.0 / 24.0 - z * (1.0 / 720.0);
+  const D2 cb = 1.0 / 40320.0 - z * (1.0 / 3628800.0);
+  const D2 cc = 1.0 / 479001600.0 - z * (1.0 / 87178291200.0);
+  const D2 C = (ca + z2 * cb) + z4 * (cc + z2 * (1.0 / 20922789888000.0));
+  const D2 sin_r = r + r * z * S;
+  const D2 hz = 0.5 * z, w = 1.0 - hz;
+  const D2 cos_r = w + (((1.0 - w) - hz) + z2 * C);  // (1 - w) - hz: the rounding error of w
+  // Quadrant from k's low bits in `shifted`: odd k swaps sin and cos; sin is negated for
+  // k mod 4 in {2, 3}, cos for k mod 4 in {1, 2}.
+  const U2 kb = bits_of(shifted), sb_ = bits_of(sin_r), cb_ = bits_of(cos_r);
+  const U2 swap = U2{0, 0} - (kb & kOne);  // all ones where k is odd
+  const U2 sin_bits = (sb_ & ~swap) | (cb_ & swap);
+  const U2 cos_bits = (cb_ & ~swap) | (sb_ & swap);
+  s = from_bits(sin_bits ^ ((kb & kTwo) << 62));
+  c = from_bits(cos_bits ^ (((kb + kOne) & kTwo) << 62));
+}
+
+// Small angles, where an anti-sway controlled crane spends its life: no reduction (k = 0) and
+// shorter Taylor polynomials. Up to 1/4 rad to x^13 and x^14, up to 1/16 rad to x^9 and x^10
+// (truncation below 1e-19 relative in both tiers).
+constexpr double kTrigSmallLimit = 0.25, kTrigTinyLimit = 0.0625;
+
+inline void sincos2_small(D2 r, D2& s, D2& c) noexcept {
+  const D2 z = r * r, z2 = z * z, z4 = z2 * z2;
+  const D2 S = (-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0)) +
+               z4 * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0));
+  const D2 C = (1.0 / 24.0 - z * (1.0 / 720.0)) + z2 * (1.0 / 40320.0 - z * (1.0 / 3628800.0)) +
+               z4 * (1.0 / 479001600.0 - z * (1.0 / 87178291200.0));
+  s = r + r * z * S;
+  const D2 hz = 0.5 * z, w = 1.0 - hz;
+  c = w + (((1.0 - w) - hz) + z2 * C);
+}
+
+inline void sincos2_tiny(D2 r, D2& s, D2& c) noexcept {
+  const D2 z = r * r, z2 = z * z;
+  const D2 S = (-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0));
+  const D2 C = (1.0 / 24.0 - z * (1.0 / 720.0)) + z2 * (1.0 / 40320.0 - z * (1.0 / 3628800.0));
+  s = r + r * z * S;
+  const D2 hz = 0.5 * z, w = 1.0 - hz;
+  c = w + (((1.0 - w) - hz) + z2 * C);
+}
+
+// The angles in lanes: A = (th1, th3) (in the x-z planes), B = (th2, th4) (out of them).
+struct Trig {
+  D2 sA, cA, sB, cB;
+};
+
+// Beyond 8 rad and for infinities: libm (kept out of line, it is never on the hot path).
+#if defined(__GNUC__) || defined(__clang__)
+#define ANTISWAY_ALWAYS_INLINE inline __attribute__((always_inline))
+#define ANTISWAY_NOINLINE __attribute__((noinline))
+#else
+#define ANTISWAY_ALWAYS_INLINE inline
+#define ANTISWAY_NOINLINE
+#endif
+
+ANTISWAY_NOINLINE Trig trig_libm(const double x[4]) noexcept {
+  Trig t;
+  t.sA = d2(std::sin(x[0]), std::sin(x[1]));
+  t.cA = d2(std::cos(x[0]), std::cos(x[1]));
+  t.sB = d2(std::sin(x[2]), std::sin(x[3]));
+  t.cB = d2(std::cos(x[2]), std::cos(x[3]));
+  return t;
+}
+
+ANTISWAY_ALWAYS_INLINE Trig trig_of(const Vec6& q) noexcept {
+  const double x[4] = {q[kTh1], q[kTh3], q[kTh2], q[kTh4]};
+  auto max2 = [](double u, double v) { return u > v ? u : v; };
+  const double m = max2(max2(std::abs(x[0]), std::abs(x[1])), max2(std::abs(x[2]), std::abs(x[3])));
+  // A NaN may take any branch: it propagates through each of them.
+  if (!(m <= kTrigFastLimit)) return trig_libm(x);
+  Trig t;
+  const D2 xa = d2(x[0], x[1]), xb = d2(x[2], x[3]);
+  if (m <= kTrigTinyLimit) {
+    sincos2_tiny(xa, t.sA, t.cA);
+    sincos2_tiny(xb, t.sB, t.cB);
+  } else if (m <= kTrigSmallLimit) {
+    sincos2_small(xa, t.sA, t.cA);
+    sincos2_small(xb, t.sB, t.cB);
+  } else {
+    sincos2(xa, t.sA, t.cA);
+    sincos2(xb, t.sB, t.cB);
+  }
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Kinematics. The pendulum links, from which M, c and G all follow:
 //   hook    p1 = (x, y, 0) + r1,  r1 = l1 (S1 C2, S2, -C1 C2)
 //   payload p2 = p1 + r2,         r2 = l2 (S3 C4, S4, -C3 C4)
 // u1 = dr1/dth1, u2 = dr1/dth2, v3 = dr2/dth3, v4 = dr2/dth4 are the Jacobian columns;
 // a1 = (d/dt J1) qd and a2 = (d/dt J2) qd the velocity-product accelerations of r1 and r2.
 // For point masses M = sum m J^T J and c = sum m J^T (Jdot qd) (Lagrange's equations).
-//
-// Performance notes (docs/performance.md): each sine and cosine is evaluated once (the
-// compiler pairs std::sin and std::cos of one angle into one sincos call); the two
-// angle-difference terms cos(th1 - th3), sin(th1 - th3) come from the addition theorems; M is
-// built as its 16 structurally non-zero upper-triangle entries (M12 = M23 = M25 = M34 = M56 = 0
-// identically), and the forward dynamics never forms the 6x6 matrix: it eliminates the
-// constant diagonal trolley block (a Schur complement) and factors the remaining 4x4 block with
-// an unrolled LDL^T, all in scalars on the stack.
+// In lanes: UA = (u1, v3) = L (C_A C_B, 0, S_A C_B), UB = (u2, v4) = L (-S_A S_B, C_B, C_A S_B).
 // ---------------------------------------------------------------------------------------------
-
-struct Trig {
-  double s1, c1, s2, c2, s3, c3, s4, c4;
-};
-
-inline Trig trig_of(const Vec6& q) noexcept {
-  Trig t;
-  t.s1 = std::sin(q[kTh1]);
-  t.c1 = std::cos(q[kTh1]);
-  t.s2 = std::sin(q[kTh2]);
-  t.c2 = std::cos(q[kTh2]);
-  t.s3 = std::sin(q[kTh3]);
-  t.c3 = std::cos(q[kTh3]);
-  t.s4 = std::sin(q[kTh4]);
-  t.c4 = std::cos(q[kTh4]);
-  return t;
-}
-
-// The Jacobian columns of the two links (u1.y = v3.y = 0 identically).
 struct Links {
-  double u1x, u1z;        // dr1/dth1 = (u1x, 0, u1z)
-  double u2x, u2y, u2z;   // dr1/dth2
-  double v3x, v3z;        // dr2/dth3 = (v3x, 0, v3z)
-  double v4x, v4y, v4z;   // dr2/dth4
+  D2 Ax, Az;      // (u1, v3): x and z components (y is 0)
+  D2 Bx, By, Bz;  // (u2, v4)
+  D2 LsB;         // (l1 S2, l2 S4)
 };
 
 inline Links links_of(const CraneParams& p, const Trig& t) noexcept {
-  const double a = p.l1, b = p.l2;
+  const D2 L = d2(p.l1, p.l2);
+  const D2 LcB = L * t.cB;
   Links k;
-  k.u1x = a * t.c1 * t.c2;
-  k.u1z = a * t.s1 * t.c2;
-  k.u2x = -a * t.s1 * t.s2;
-  k.u2y = a * t.c2;
-  k.u2z = a * t.c1 * t.s2;
-  k.v3x = b * t.c3 * t.c4;
-  k.v3z = b * t.s3 * t.c4;
-  k.v4x = -b * t.s3 * t.s4;
-  k.v4y = b * t.c4;
-  k.v4z = b * t.c3 * t.s4;
+  k.LsB = L * t.sB;
+  k.Ax = LcB * t.cA;
+  k.Az = LcB * t.sA;
+  k.Bx = -(k.LsB * t.sA);
+  k.By = LcB;
+  k.Bz = k.LsB * t.cA;
   return k;
 }
 
-// The structurally non-zero entries of the upper triangle of M (docs/model.md):
-//   trolley block diag(m11, m22), coupling m13 m14 m15 m16 / m24 m26, swing block m33 .. m66.
+// The structurally non-zero entries of the upper triangle of M (docs/model.md).
 struct Inertia {
   double m11, m22;
-  double m13, m14, m15, m16, m24, m26;
-  double m33, m35, m36, m44, m45, m46, m55, m66;
+  D2 X_A;   // (M13, M15): x row against th1, th3
+  D2 X_B;   // (M14, M16): x row against th2, th4
+  D2 Y_B;   // (M24, M26): y row against th2, th4 (M23 = M25 = 0)
+  D2 D_A;   // (M33, M55)
+  D2 D_B;   // (M44, M66)
+  double m35, m36, m45, m46;  // hook-payload coupling
 };
 
-inline Inertia inertia_of(const CraneParams& p, const Trig& t, const Links& k) noexcept {
+inline Inertia inertia_of(const CraneParams& p, const Links& k) noexcept {
   const double mA = p.m1 + p.m2, m2 = p.m2;
-  const double l12 = p.l1 * p.l2 * m2;
-  // Addition theorems: cos(th1 - th3), sin(th1 - th3) from the sines and cosines at hand.
-  const double c13 = t.c1 * t.c3 + t.s1 * t.s3;
-  const double s13 = t.s1 * t.c3 - t.c1 * t.s3;
+  const D2 mass = d2(mA, m2);  // the mass each link's Jacobian carries into M
   Inertia M;
   M.m11 = p.M1 + mA;
   M.m22 = p.M2 + mA;
-  M.m13 = mA * k.u1x;
-  M.m14 = mA * k.u2x;
-  M.m15 = m2 * k.v3x;
-  M.m16 = m2 * k.v4x;
-  M.m24 = mA * k.u2y;
-  M.m26 = m2 * k.v4y;
-  M.m33 = mA * k.u2y * k.u2y;  // (m1+m2) l1^2 C2^2 = (m1+m2) |u1|^2
-  M.m44 = mA * p.l1 * p.l1;
-  M.m55 = m2 * k.v4y * k.v4y;  // m2 l2^2 C4^2 = m2 |v3|^2
-  M.m66 = m2 * p.l2 * p.l2;
-  M.m35 = l12 * t.c2 * t.c4 * c13;
-  M.m36 = l12 * t.c2 * t.s4 * s13;
-  M.m45 = -l12 * t.s2 * t.c4 * s13;
-  M.m46 = l12 * (t.c2 * t.c4 + t.s2 * t.s4 * c13);
+  M.X_A = mass * k.Ax;
+  M.X_B = mass * k.Bx;
+  M.Y_B = mass * k.By;
+  M.D_A = mass * k.By * k.By;  // (m1+m2) l1^2 C2^2 = (m1+m2) |u1|^2, m2 l2^2 C4^2
+  M.D_B = mass * d2(p.l1 * p.l1, p.l2 * p.l2);
+  // m2 times the dot products of the hook columns (lane 0) with the payload columns (lane 1);
+  // they equal the closed forms of docs/model.md (e.g. M35 = m2 l1 l2 C2 C4 cos(th1 - th3)).
+  M.m35 = m2 * (k.Ax[0] * k.Ax[1] + k.Az[0] * k.Az[1]);
+  M.m36 = m2 * (k.Ax[0] * k.Bx[1] + k.Az[0] * k.Bz[1]);
+  M.m45 = m2 * (k.Bx[0] * k.Ax[1] + k.Bz[0] * k.Az[1]);
+  M.m46 = m2 * (k.Bx[0] * k.Bx[1] + k.By[0] * k.By[1] + k.Bz[0] * k.Bz[1]);
   return M;
 }
 
 inline void fill_mass_matrix(const Inertia& I, Mat6& M) noexcept {
-  M << I.m11, 0.0, I.m13, I.m14, I.m15, I.m16,
-       0.0, I.m22, 0.0, I.m24, 0.0, I.m26,
-       I.m13, 0.0, I.m33, 0.0, I.m35, I.m36,
-       I.m14, I.m24, 0.0, I.m44, I.m45, I.m46,
-       I.m15, 0.0, I.m35, I.m45, I.m55, 0.0,
-       I.m16, I.m26, I.m36, I.m46, 0.0, I.m66;
+  const double m13 = I.X_A[0], m15 = I.X_A[1], m14 = I.X_B[0], m16 = I.X_B[1], m24 = I.Y_B[0], m26 = I.Y_B[1];
+  const double m33 = I.D_A[0], m55 = I.D_A[1], m44 = I.D_B[0], m66 = I.D_B[1];
+  M << I.m11, 0.0, m13, m14, m15, m16,
+       0.0, I.m22, 0.0, m24, 0.0, m26,
+       m13, 0.0, m33, 0.0, I.m35, I.m36,
+       m14, m24, 0.0, m44, I.m45, I.m46,
+       m15, 0.0, I.m35, I.m45, m55, 0.0,
+       m16, m26, I.m36, I.m46, 0.0, m66;
 }
 
-// c = m1 J1^T a1 + m2 J2^T (a1 + a2), written out per coordinate.
-inline void coriolis_of(const CraneParams& p, const Trig& t, const Links& k, const Vec6& qd, double c[6]) noexcept {
-  const double w1 = qd[kTh1], w2 = qd[kTh2], w3 = qd[kTh3], w4 = qd[kTh4];
-  const double a = p.l1, b = p.l2;
-  const double w12 = w1 * w1 + w2 * w2, w34 = w3 * w3 + w4 * w4;
-  const double p12 = 2.0 * w1 * w2, p34 = 2.0 * w3 * w4;
-  const double a1x = a * (-t.s1 * t.c2 * w12 - t.c1 * t.s2 * p12);
-  const double a1y = -a * t.s2 * w2 * w2;
-  const double a1z = a * (t.c1 * t.c2 * w12 - t.s1 * t.s2 * p12);
-  const double a2x = b * (-t.s3 * t.c4 * w34 - t.c3 * t.s4 * p34);
-  const double a2y = -b * t.s4 * w4 * w4;
-  const double a2z = b * (t.c3 * t.c4 * w34 - t.s3 * t.s4 * p34);
+// c = m1 J1^T a1 + m2 J2^T (a1 + a2). In lanes, with (w_A, w_B) the rates of (th1, th2) in
+// lane 0 and of (th3, th4) in lane 1:
+//   a = L (-S_A C_B W - C_A S_B P,  -S_B w_B^2,  C_A C_B W - S_A S_B P),
+//   W = w_A^2 + w_B^2, P = 2 w_A w_B,
+// the payload cable carries p = m2 (a1 + a2), the hook cable h = m1 a1 + p, and
+//   (c_th1, c_th3) = UA . (h, p),  (c_th2, c_th4) = UB . (h, p),  (c_x, c_y) = (h_x, h_y).
+// The generalised-force vectors in lanes: T = (x, y), A = (th1, th3), B = (th2, th4).
+struct Lanes6 {
+  D2 T, A, B;
+};
+
+inline void store(const Lanes6& v, double out[6]) noexcept {
+  out[kX] = v.T[0];
+  out[kY] = v.T[1];
+  out[kTh1] = v.A[0];
+  out[kTh3] = v.A[1];
+  out[kTh2] = v.B[0];
+  out[kTh4] = v.B[1];
+}
+
+inline Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd) noexcept {
+  const D2 wA = d2(qd[kTh1], qd[kTh3]), wB = d2(qd[kTh2], qd[kTh4]);
+  const D2 W = wA * wA + wB * wB, P = 2.0 * wA * wB;
+  const D2 ax = -(k.Az * W + k.Bz * P);
+  const D2 ay = -(k.LsB * wB * wB);
+  const D2 az = k.Ax * W + k.Bx * P;
   const double m1 = p.m1, m2 = p.m2;
-  // What the payload cable carries (payload bias acceleration times m2) and the hook cable.
-  const double px = m2 * (a1x + a2x), py = m2 * (a1y + a2y), pz = m2 * (a1z + a2z);
-  const double hx = m1 * a1x + px, hy = m1 * a1y + py, hz = m1 * a1z + pz;
-  c[kX] = hx;
-  c[kY] = hy;
-  c[kTh1] = k.u1x * hx + k.u1z * hz;
-  c[kTh2] = k.u2x * hx + k.u2y * hy + k.u2z * hz;
-  c[kTh3] = k.v3x * px + k.v3z * pz;
-  c[kTh4] = k.v4x * px + k.v4y * py + k.v4z * pz;
+  const double px = m2 * (ax[0] + ax[1]), py = m2 * (ay[0] + ay[1]), pz = m2 * (az[0] + az[1]);
+  const double hx = m1 * ax[0] + px, hy = m1 * ay[0] + py, hz = m1 * az[0] + pz;
+  const D2 Hx = d2(hx, px), Hy = d2(hy, py), Hz = d2(hz, pz);
+  return Lanes6{d2(hx, hy), k.Ax * Hx + k.Az * Hz, k.Bx * Hx + k.By * Hy + k.Bz * Hz};
 }
 
 // G = dV/dq with V = g sum m z: the z-components of the Jacobian columns.
-inline void gravity_of(const CraneParams& p, const Links& k, double G[6]) noexcept {
-  const double mAg = (p.m1 + p.m2) * p.g, m2g = p.m2 * p.g;
-  G[kX] = 0.0;
-  G[kY] = 0.0;
-  G[kTh1] = mAg * k.u1z;
-  G[kTh2] = mAg * k.u2z;
-  G[kTh3] = m2g * k.v3z;
-  G[kTh4] = m2g * k.v4z;
+inline Lanes6 gravity_of(const CraneParams& p, const Links& k) noexcept {
+  const D2 mg = d2((p.m1 + p.m2) * p.g, p.m2 * p.g);
+  return Lanes6{d2(0.0, 0.0), mg * k.Az, mg * k.Bz};
 }
 
 // ---------------------------------------------------------------------------------------------
-// tanh for the smooth Coulomb friction of both trolley axes, from basic IEEE operations and
-// without branches, so the two axes are evaluated side by side in one SIMD register (libm's
-// tanh goes through expm1 and costs about as much as the rest of the friction law). With
-// a = min(|x|, 20) (tanh rounds to +-1 from 19.1 on):
+// tanh of two arguments (the smooth Coulomb friction of both trolley axes), from basic IEEE
+// operations and without branches (libm's tanh goes through expm1 and costs about as much as the
+// rest of the friction law). With a = min(|x|, 20) (tanh rounds to +-1 from 19.1 on):
 //   tanh(|x|) = -e / (2 + e),  e = expm1(-2a),
 //   expm1(y) = 2^k (1 + p) - 1 = 2^k p + (2^k - 1),  y = k ln2 + r,  |r| <= ln2/2,
-// where p = expm1(r) is the Taylor polynomial to r^13 (truncation error below 1e-17 relative,
-// evaluated by Estrin's scheme);
-// 2^k p and 2^k - 1 are exact, so the result carries a few roundings only. NaN propagates.
-// benchmarks/check_accuracy.cpp sweeps it against libm through resistance().
+// where p = expm1(r) is the Taylor polynomial to r^13 (truncation below 1e-17 relative) by
+// Estrin's scheme; 2^k p and 2^k - 1 are exact, so the result carries a few roundings only:
+// within 3 ulp of tanhl (benchmarks/check_accuracy.cpp sweeps it). NaN propagates.
 // ---------------------------------------------------------------------------------------------
-inline void friction_tanh2(const double x[2], double out[2]) noexcept {
-  constexpr double kInvLn2 = 1.4426950408889634;
-  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln2 rounded to 32 significant bits
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;  // ln2 - kLn2Hi
-  constexpr double kShifter = 6755399441055744.0;          // 1.5 * 2^52: adding it rounds to an integer
-  for (int i = 0; i < 2; ++i) {
-    const double ax = std::abs(x[i]);
-    const double y = -2.0 * (ax > 20.0 ? 20.0 : ax);  // NaN stays NaN
-    const double shifted = y * kInvLn2 + kShifter;
-    const double kd = shifted - kShifter;               // k = round(y / ln2), in [-58, 0]
-    const double r = (y - kd * kLn2Hi) - kd * kLn2Lo;
-    // s(r) = sum_{j=0..11} r^j / (j+2)!, so expm1(r) = r + r^2 s(r); Estrin's scheme keeps the
-    // dependency chain at four multiply-add levels (this sits on the RK4 critical path).
-    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-    const double p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
-    const double p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
-    const double p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
-    const double p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
-    const double p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
-    const double pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
-    const double q03 = p01 + r2 * p23, q47 = p45 + r2 * p67, q8b = p89 + r2 * pab;
-    const double s = q03 + r4 * q47 + r8 * q8b;
-    const double pr = r + r * r * s;                    // expm1(r)
-    // 2^k from k's bits in the low word of `shifted` (no float-to-int conversion of a NaN).
-    std::uint64_t kbits;
-    std::memcpy(&kbits, &shifted, sizeof kbits);
-    const std::uint64_t ebits = ((kbits + 1023u) & 0x7ffu) << 52;
-    double two_k;
-    std::memcpy(&two_k, &ebits, sizeof two_k);
-    const double e = two_k * pr + (two_k - 1.0);        // expm1(y)
-    out[i] = std::copysign(-e / (2.0 + e), x[i]);
-  }
+inline D2 tanh2(D2 x) noexcept {
+  constexpr double kInvLn2 = 0x1.71547652b82fep+0;
+  constexpr double kLn2Hi = 0x1.62e42ff000000p-1;  // ln2 in two parts of 32 and 53 bits
+  constexpr double kLn2Lo = -0x1.718432a1b0e26p-35;
+  const D2 y = -2.0 * min2(abs2(x), 20.0);
+  const D2 shifted = y * kInvLn2 + kShifter;
+  const D2 kd = shifted - kShifter;  // k = round(y / ln2), in [-58, 0]
+  const D2 r = (y - kd * kLn2Hi) - kd * kLn2Lo;
+  // s(r) = sum_{j=0..11} r^j / (j+2)!, so expm1(r) = r + r^2 s(r).
+  const D2 r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const D2 p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
+  const D2 p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
+  const D2 p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
+  const D2 p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+  const D2 p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
+  const D2 pab = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+  const D2 s = (p01 + r2 * p23) + r4 * (p45 + r2 * p67) + r8 * (p89 + r2 * pab);
+  const D2 pr = r + r2 * s;  // expm1(r)
+  // 2^k from k's bits in the low word of `shifted` (no float-to-int conversion, NaN-safe).
+  const D2 two_k = from_bits(((bits_of(shifted) + kBias) & kExpMask) << 52);
+  const D2 e = two_k * pr + (two_k - 1.0);  // expm1(y)
+  return from_bits(bits_of(-e / (2.0 + e)) | bits_of(sign_bits(x)));
 }
 
-inline void resistance_of(const CraneParams& p, const Vec6& qd, double u[6]) noexcept {
-  const double vx = qd[kX], vy = qd[kY];
-  // Multiplying by 1/eps keeps the division off the RK4 critical path (the parameters are known
-  // early); it differs from vx / eps by at most one rounding.
-  const double arg[2] = {vx * (1.0 / p.eps_x), vy * (1.0 / p.eps_y)};
-  double th[2];
-  friction_tanh2(arg, th);
-  u[kX] = p.f_rx * th[0] + p.k_rx * std::abs(vx) * vx + p.d_x * vx;
-  u[kY] = p.f_ry * th[1] + p.k_ry * std::abs(vy) * vy + p.d_y * vy;
-  u[kTh1] = p.d_1 * qd[kTh1];
-  u[kTh2] = p.d_2 * qd[kTh2];
-  u[kTh3] = p.d_3 * qd[kTh3];
-  u[kTh4] = p.d_4 * qd[kTh4];
+inline Lanes6 resistance_of(const CraneParams& p, const Vec6& qd) noexcept {
+  const D2 v = d2(qd[kX], qd[kY]);
+  // Multiplying by 1/eps keeps a division off the RK4 critical path (the parameters are known
+  // early); it differs from v / eps by at most one rounding.
+  const D2 th = tanh2(v * (1.0 / d2(p.eps_x, p.eps_y)));
+  const D2 fT = d2(p.f_rx, p.f_ry) * th + d2(p.k_rx, p.k_ry) * abs2(v) * v + d2(p.d_x, p.d_y) * v;
+  return Lanes6{fT, d2(p.d_1, p.d_3) * d2(qd[kTh1], qd[kTh3]), d2(p.d_2, p.d_4) * d2(qd[kTh2], qd[kTh4])};
 }
 
 // x * 0 is 0 for a finite x and NaN for +-inf and NaN, so a sum of such products is 0 exactly
@@ -230,121 +371,113 @@ const char* to_string(DynamicsStatus s) noexcept {
 
 Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept {
   Vec6 u;
-  resistance_of(p, qd, u.data());
+  store(resistance_of(p, qd), u.data());
   return u;
 }
 
 void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept {
-  const Trig t = trig_of(q);
-  const Links k = links_of(p, t);
-  fill_mass_matrix(inertia_of(p, t, k), out.M);
-  coriolis_of(p, t, k, qd, out.c.data());
-  gravity_of(p, k, out.G.data());
-  resistance_of(p, qd, out.Uf.data());
+  const Links k = links_of(p, trig_of(q));
+  fill_mass_matrix(inertia_of(p, k), out.M);
+  store(coriolis_of(p, k, qd), out.c.data());
+  store(gravity_of(p, k), out.G.data());
+  store(resistance_of(p, qd), out.Uf.data());
 }
 
 Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept {
-  const Trig t = trig_of(q);
   Mat6 M;
-  fill_mass_matrix(inertia_of(p, t, links_of(p, t)), M);
+  fill_mass_matrix(inertia_of(p, links_of(p, trig_of(q))), M);
   return M;
 }
 
 Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
-  const Trig t = trig_of(q);
   Vec6 c;
-  coriolis_of(p, t, links_of(p, t), qd, c.data());
+  store(coriolis_of(p, links_of(p, trig_of(q)), qd), c.data());
   return c;
 }
 
 Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept {
-  const Trig t = trig_of(q);
   Vec6 G;
-  gravity_of(p, links_of(p, t), G.data());
+  store(gravity_of(p, links_of(p, trig_of(q))), G.data());
   return G;
 }
 
 // Solves M qdd = r, r = F - c - G - D - U_f, without forming M.
 //
 // With the trolley block A = diag(m11, m22) (constant) and the coupling B (4x2, rows th1..th4),
-//   S = M_uu - B A^-1 B^T                 (Schur complement, 4x4 SPD)
-//   qdd_u = S^-1 (r_u - B A^-1 r_a),   qdd_a = A^-1 (r_a - B^T qdd_u).
-// This is exactly the Cholesky factorisation of M in its natural order (the first two pivots are
-// m11 and m22), so the pivots tested for singularity are the ones of the 6x6 factorisation:
-// LDL^T of S gives the squared Cholesky pivots d0 .. d3 directly.
+//   S = M_uu - B A^-1 B^T                 (Schur complement of A, 4x4 SPD)
+//   qdd_u = S^-1 (r_u - B A^-1 r_a),   qdd_a = A^-1 r_a - A^-1 B^T qdd_u.
+// S is solved by 2x2 blocks, the x-z-plane angles P = (th1, th3) first, then R = (th2, th4):
+//   K = S_PP^-1 S_PR,  R' = S_RR - S_PR^T K  (2x2 inverses in closed form),
+// which is the block form of the Cholesky factorisation of M in the order (x, y, th1, th3, th2,
+// th4): two divisions on the dependency chain instead of four, and the 2x2 blocks map onto the
+// two SIMD lanes. The squared Cholesky pivots of that order are m11, m22, S_11, det S_PP / S_11,
+// R'_22, det R' / R'_22 (indices of q); they are tested for singularity without dividing.
 DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
                                 const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept {
-  const Trig t = trig_of(q);
-  const Links k = links_of(p, t);
-  const Inertia I = inertia_of(p, t, k);
-  double c[6], G[6], U[6], r[6];
-  coriolis_of(p, t, k, qd, c);
-  gravity_of(p, k, G);
-  resistance_of(p, qd, U);
-  for (int i = 0; i < 6; ++i) r[i] = -(c[i] + G[i] + disturbance[i] + U[i]);
-  r[kX] += force[0];
-  r[kY] += force[1];
+  // The friction tanh first: it depends on qd only and is the longest chain from the previous
+  // RK4 stage's result to this one's; issued first, it overlaps with the trigonometry of q.
+  const Lanes6 U = resistance_of(p, qd);
+  const Links k = links_of(p, trig_of(q));
+  const Inertia I = inertia_of(p, k);
+  const Lanes6 c = coriolis_of(p, k, qd);
+  const Lanes6 G = gravity_of(p, k);
+  // r = F - c - G - D - U_f (G has no trolley rows).
+  const D2 rT = d2(force[0], force[1]) - ((c.T + d2(disturbance[kX], disturbance[kY])) + U.T);
+  const D2 rA = -(((c.A + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
+  const D2 rB = -(((c.B + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
 
-  // Schur complement of the trolley block (a = 1/m11, b = 1/m22), upper triangle, order th1..th4.
-  const double a = 1.0 / I.m11, b = 1.0 / I.m22;
-  const double ax3 = a * I.m13, ax4 = a * I.m14, ax5 = a * I.m15, ax6 = a * I.m16;
-  const double by4 = b * I.m24, by6 = b * I.m26;
-  const double S00 = I.m33 - ax3 * I.m13;
-  const double S01 = -ax3 * I.m14;
-  const double S02 = I.m35 - ax3 * I.m15;
-  const double S03 = I.m36 - ax3 * I.m16;
-  const double S11 = I.m44 - ax4 * I.m14 - by4 * I.m24;
-  const double S12 = I.m45 - ax4 * I.m15;
-  const double S13 = I.m46 - ax4 * I.m16 - by4 * I.m26;
-  const double S22 = I.m55 - ax5 * I.m15;
-  const double S23 = -ax5 * I.m16;
-  const double S33 = I.m66 - ax6 * I.m16 - by6 * I.m26;
+  // Schur complement of the trolley block (a = 1/m11, b = 1/m22). Names: S11 = S(th1, th1),
+  // S13 = S(th1, th3), S12 = S(th1, th2), ...
+  const D2 ab = 1.0 / d2(I.m11, I.m22);
+  const double a = ab[0], b = ab[1];
+  const D2 aXA = a * I.X_A, aXB = a * I.X_B, bYB = b * I.Y_B;  // rows of A^-1 B^T
+  const D2 SdA = I.D_A - aXA * I.X_A;                          // (S11, S33)
+  const D2 SdB = I.D_B - aXB * I.X_B - bYB * I.Y_B;            // (S22, S44)
+  const D2 Sab = -(aXA * I.X_B);                               // (S12, S34)
+  const double S11 = SdA[0], S33 = SdA[1], S22 = SdB[0], S44 = SdB[1], S12 = Sab[0], S34 = Sab[1];
+  const double S13 = I.m35 - aXA[0] * I.X_A[1];
+  const double S14 = I.m36 - aXA[0] * I.X_B[1];
+  const double S23 = I.m45 - aXB[0] * I.X_A[1];
+  const double S24 = I.m46 - aXB[0] * I.X_B[1] - bYB[0] * I.Y_B[1];
 
-  // LDL^T of S, unrolled. e_ij = L_ij d_j is kept next to L_ij to save multiplications.
-  const double d0 = S00;
-  const double i0 = 1.0 / d0;
-  const double L10 = S01 * i0, L20 = S02 * i0, L30 = S03 * i0;
-  const double d1 = S11 - L10 * S01;
-  const double i1 = 1.0 / d1;
-  const double e21 = S12 - L20 * S01, e31 = S13 - L30 * S01;
-  const double L21 = e21 * i1, L31 = e31 * i1;
-  const double d2 = S22 - L20 * S02 - L21 * e21;
-  const double i2 = 1.0 / d2;
-  const double e32 = S23 - L30 * S02 - L31 * e21;
-  const double L32 = e32 * i2;
-  const double d3 = S33 - L30 * S03 - L31 * e31 - L32 * e32;
+  // Block P = (th1, th3): K = adj(S_PP) S_PR / det, by rows: K_1 = (K12, K14), K_3 = (K32, K34).
+  const double detP = S11 * S33 - S13 * S13;
+  const double iP = 1.0 / detP;
+  const D2 Q1 = d2(S12, S14), Q3 = d2(S23, S34);  // rows th1 and th3 of S_PR
+  const D2 K1 = (S33 * Q1 - S13 * Q3) * iP, K3 = (S11 * Q3 - S13 * Q1) * iP;
+  // Block R = (th2, th4): R' = S_RR - S_PR^T K.
+  const D2 R2 = d2(S22, S24) - (S12 * K1 + S23 * K3);  // (R22, R24)
+  const double R22 = R2[0], R24 = R2[1];
+  const double R44 = S44 - (S14 * K1[1] + S34 * K3[1]);
+  const double detR = R22 * R44 - R24 * R24;
 
-  // Singularity: Eigen's LLT refused a pivot <= 0; the size test catches the tiny positive
-  // pivots floating point leaves at exactly pi/2. Same rule as the 6x6 factorisation had.
-  auto max2 = [](double u, double v) { return u > v ? u : v; };  // all finite here
-  const double max_diag = max2(max2(max2(I.m11, I.m22), max2(I.m33, I.m44)), max2(I.m55, I.m66));
+  // Singularity: a pivot <= 0 fails the factorisation (Eigen's LLT refused those); the size test
+  // catches the tiny positive pivots floating point leaves at exactly pi/2.
+  auto max2 = [](double u, double v) { return u > v ? u : v; };
+  const double max_diag = max2(max2(max2(I.m11, I.m22), max2(I.D_A[0], I.D_A[1])), max2(I.D_B[0], I.D_B[1]));
   const double floor = kSingularPivotRatio * max_diag;
-  if (!(d0 >= floor && d1 >= floor && d2 >= floor && d3 >= floor && I.m11 >= floor && I.m22 >= floor)) {
+  if (!(S11 >= floor && detP >= floor * S11 && R22 >= floor && detR >= floor * R22 && I.m11 >= floor &&
+        I.m22 >= floor)) {
     // A non-finite q (or parameter) makes M, hence a pivot, NaN: report that, not a singularity.
-    const double probe[6] = {d0, d1, d2, d3, I.m11, I.m22};
-    return finite_probe(probe, 6) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
+    const double probe[4] = {S11, detP, R22, detR};
+    return finite_probe(probe, 4) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
   }
-  const double i3 = 1.0 / d3;
+  const double iR = 1.0 / detR;
 
-  // Right-hand side of the reduced system, then forward substitution, diagonal, back substitution.
-  const double ra = r[kX] * a, rb = r[kY] * b;
-  const double y0 = r[kTh1] - I.m13 * ra;
-  const double y1 = r[kTh2] - I.m14 * ra - I.m24 * rb - L10 * y0;
-  const double y2 = r[kTh3] - I.m15 * ra - L20 * y0 - L21 * y1;
-  const double y3 = r[kTh4] - I.m16 * ra - I.m26 * rb - L30 * y0 - L31 * y1 - L32 * y2;
-  const double z3 = y3 * i3;
-  const double z2 = y2 * i2 - L32 * z3;
-  const double z1 = y1 * i1 - L21 * z2 - L31 * z3;
-  const double z0 = y0 * i0 - L10 * z1 - L20 * z2 - L30 * z3;
-  double sol[6];
-  sol[kX] = ra - ax3 * z0 - ax4 * z1 - ax5 * z2 - ax6 * z3;
-  sol[kY] = rb - by4 * z1 - by6 * z3;
-  sol[kTh1] = z0;
-  sol[kTh2] = z1;
-  sol[kTh3] = z2;
-  sol[kTh4] = z3;
+  // y = r_u - B A^-1 r_a, then the two block substitutions, in lanes (A: th1, th3; B: th2, th4).
+  const double ra = rT[0] * a, rb = rT[1] * b;
+  const D2 yA = rA - I.X_A * ra;
+  const D2 yB = rB - I.X_B * ra - I.Y_B * rb;
+  const D2 zB = yB - (K1 * yA[0] + K3 * yA[1]);
+  const D2 xB = (d2(R44, R22) * zB - R24 * d2(zB[1], zB[0])) * iR;  // (qdd_th2, qdd_th4)
+  const D2 wA = yA - (d2(S12, S23) * xB[0] + d2(S14, S34) * xB[1]);
+  const D2 xA = (d2(S33, S11) * wA - S13 * d2(wA[1], wA[0])) * iP;  // (qdd_th1, qdd_th3)
+  const D2 pA = aXA * xA, pB = aXB * xB, pY = bYB * xB;
+  const double sx = ra - (pA[0] + pA[1]) - (pB[0] + pB[1]);
+  const double sy = rb - (pY[0] + pY[1]);
   // With M finite and its pivots bounded away from 0, a non-finite F, D, qd (through c and U_f)
-  // or an overflow shows up here: every entry of r reaches the solution with a non-zero factor.
+  // or an overflow shows up in the solution: every entry of r reaches it with a non-zero factor.
+  const double sol[6] = {sx, sy, xA[0], xB[0], xA[1], xB[1]};
   if (finite_probe(sol, 6) != 0.0) return DynamicsStatus::kNonFinite;
   for (int i = 0; i < 6; ++i) qdd[i] = sol[i];
   return DynamicsStatus::kOk;

@@ -1,0 +1,25 @@
+# Benchmarks (configure with -DANTISWAY_BUILD_BENCHMARKS=ON; `make bench` runs them all).
+find_package(benchmark REQUIRED)
+
+# Opt-in: compile the library and the benchmarks for the build machine's CPU. The default build
+# stays portable (no -march); docs/performance.md reports both.
+option(ANTISWAY_BENCH_NATIVE "Benchmarks: build the library and benchmarks with -march=native" OFF)
+if(ANTISWAY_BENCH_NATIVE)
+  target_compile_options(antisway PRIVATE -march=native)
+endif()
+
+add_executable(antisway_bench bench_core.cpp)
+target_link_libraries(antisway_bench PRIVATE antisway::antisway benchmark::benchmark)
+
+add_executable(antisway_latency latency.cpp)
+target_link_libraries(antisway_latency PRIVATE antisway::antisway)
+
+add_executable(antisway_check_accuracy check_accuracy.cpp)
+target_link_libraries(antisway_check_accuracy PRIVATE antisway::antisway)
+
+foreach(t antisway_bench antisway_latency antisway_check_accuracy)
+  target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+  if(ANTISWAY_BENCH_NATIVE)
+    target_compile_options(${t} PRIVATE -march=native)
+  endif()
+endforeach()

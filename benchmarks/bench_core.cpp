@@ -1,0 +1,194 @@
+// Google Benchmark programs for the hot paths: controller updates, one dynamics evaluation,
+// one RK4 plant step and whole closed-loop scenarios. Run through `make bench`, or directly:
+//
+//   build/bench/benchmarks/antisway_bench --benchmark_repetitions=10
+//       --benchmark_report_aggregates_only=true   (one command line)
+//
+// Every benchmark reports mean, median, stddev, cv (the aggregates of Google Benchmark) plus
+// min and max over the repetitions.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "antisway/asmc_tde.hpp"
+#include "antisway/dynamics.hpp"
+#include "antisway/integrator.hpp"
+#include "antisway/simulation.hpp"
+#include "antisway/smc_sac.hpp"
+#include "recorded.hpp"
+#include "scenarios.hpp"
+
+namespace antisway::bench {
+namespace {
+
+double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// Appended to every registration: min and max over the repetitions, next to the aggregates.
+#define SPREAD ComputeStatistics("min", min_of)->ComputeStatistics("max", max_of)
+
+// ---- controllers: one update() per iteration, the inputs of a recorded Scenario 1 run ----
+
+template <class C>
+void run_updates(benchmark::State& state, C& ctrl) {
+  const Recorded& rec = recorded_scenario1();
+  const std::int64_t n = rec.size();
+  ControlOutput out;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    if (k == n) {  // one run replayed: start over (time must increase)
+      ctrl.reset();
+      k = 0;
+    }
+    benchmark::DoNotOptimize(ctrl.update(rec.m[static_cast<std::size_t>(k)], static_cast<double>(k) * rec.T, out));
+    benchmark::DoNotOptimize(out.force.data());
+    ++k;
+  }
+}
+
+void BM_AsmcTdeUpdate(benchmark::State& state) {
+  AsmcTde ctrl;
+  run_updates(state, ctrl);
+}
+BENCHMARK(BM_AsmcTdeUpdate)->SPREAD;
+
+void BM_SmcSacModelUpdate(benchmark::State& state) {
+  SmcSac ctrl(SmcSacReading::kModel);
+  run_updates(state, ctrl);
+}
+BENCHMARK(BM_SmcSacModelUpdate)->SPREAD;
+
+void BM_SmcSacPlainUpdate(benchmark::State& state) {
+  SmcSac ctrl(SmcSacReading::kPlain);
+  run_updates(state, ctrl);
+}
+BENCHMARK(BM_SmcSacPlainUpdate)->SPREAD;
+
+// ---- the plant ----
+
+// One forward-dynamics evaluation qdd = M^-1 (F - c - G - D - U_f) at recorded states.
+void BM_ForwardDynamics(benchmark::State& state) {
+  const Recorded& rec = recorded_scenario1();
+  const CraneParams p;
+  const std::size_t n = rec.m.size();
+  std::size_t k = 0;
+  Vec6 qdd = Vec6::Zero();
+  for (auto _ : state) {
+    if (k == n) k = 0;
+    benchmark::DoNotOptimize(forward_dynamics(p, rec.m[k].q, rec.m[k].qd, rec.force[k], rec.disturbance[k], qdd));
+    benchmark::DoNotOptimize(qdd.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_ForwardDynamics)->SPREAD;
+
+// M, c, G and U_f at recorded states (what SMC-SAC's model reading evaluates).
+void BM_ComputeTerms(benchmark::State& state) {
+  const Recorded& rec = recorded_scenario1();
+  const CraneParams p;
+  const std::size_t n = rec.m.size();
+  std::size_t k = 0;
+  DynamicsTerms t;
+  for (auto _ : state) {
+    if (k == n) k = 0;
+    compute_terms(p, rec.m[k].q, rec.m[k].qd, t);
+    benchmark::DoNotOptimize(t.M.data());
+    benchmark::DoNotOptimize(t.c.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_ComputeTerms)->SPREAD;
+
+// One RK4 step of h = T/4 with force and disturbance held (what Plant.step does), from
+// recorded states.
+void BM_Rk4Step(benchmark::State& state) {
+  const Recorded& rec = recorded_scenario1();
+  const CraneParams p;
+  const std::size_t n = rec.m.size();
+  const double h = rec.T / 4.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == n) k = 0;
+    State s{rec.m[k].q, rec.m[k].qd};
+    benchmark::DoNotOptimize(rk4_step(p, s, h, rec.force[k], rec.disturbance[k]));
+    benchmark::DoNotOptimize(s.q.data());
+    benchmark::DoNotOptimize(s.qd.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_Rk4Step)->SPREAD;
+
+// The same step with the paper's harmonic disturbance evaluated at the stage times, as the
+// Scenario 1 loop runs it.
+void BM_Rk4StepHarmonic(benchmark::State& state) {
+  const Recorded& rec = recorded_scenario1();
+  const CraneParams p;
+  const Disturbance d = Disturbance::paper_harmonic();
+  const std::size_t n = rec.m.size();
+  const double h = rec.T / 4.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == n) k = 0;
+    State s{rec.m[k].q, rec.m[k].qd};
+    const auto kk = static_cast<std::int64_t>(k);
+    benchmark::DoNotOptimize(
+        rk4_step(p, s, static_cast<double>(k) * rec.T, h, rec.force[k], [&](double tau) { return d.at(tau, kk); }));
+    benchmark::DoNotOptimize(s.q.data());
+    benchmark::DoNotOptimize(s.qd.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_Rk4StepHarmonic)->SPREAD;
+
+// One evaluation of the paper's harmonic disturbance (six sines).
+void BM_DisturbanceHarmonic(benchmark::State& state) {
+  const Disturbance d = Disturbance::paper_harmonic();
+  double t = 0.0;
+  for (auto _ : state) {
+    Vec6 v = d.at(t, 0);
+    benchmark::DoNotOptimize(v.data());
+    t += 1.25e-4;
+    if (t > 50.0) t = 0.0;
+  }
+}
+BENCHMARK(BM_DisturbanceHarmonic)->SPREAD;
+
+// One evaluation of the white noise of Scenario 2 (six Gaussians).
+void BM_DisturbanceWhiteNoise(benchmark::State& state) {
+  const Disturbance d = scenario2().disturbance;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    Vec6 v = d.at(static_cast<double>(k) * 0.002, k);
+    benchmark::DoNotOptimize(v.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_DisturbanceWhiteNoise)->SPREAD;
+
+// ---- whole closed loops (50 s, T = 2 ms, ASMC-TDE, every signal logged) ----
+
+void run_scenario(benchmark::State& state, const SimulationConfig& cfg) {
+  AsmcTde ctrl;
+  SimulationLog log(cfg.num_samples());
+  const LogView view = log.view();
+  for (auto _ : state) {
+    const SimulationSummary sum = simulate(cfg, ctrl, view);
+    if (sum.status != SimulationStatus::kCompleted) state.SkipWithError(sum.reason);
+    benchmark::DoNotOptimize(log.q.data());
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(cfg.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Scenario1(benchmark::State& state) { run_scenario(state, scenario1(static_cast<int>(state.range(0)))); }
+BENCHMARK(BM_Scenario1)->Arg(4)->Arg(20)->ArgName("substeps")->Unit(benchmark::kMillisecond)->SPREAD;
+
+void BM_Scenario2(benchmark::State& state) { run_scenario(state, scenario2(static_cast<int>(state.range(0)))); }
+BENCHMARK(BM_Scenario2)->Arg(4)->ArgName("substeps")->Unit(benchmark::kMillisecond)->SPREAD;
+
+}  // namespace
+}  // namespace antisway::bench
+
+BENCHMARK_MAIN();

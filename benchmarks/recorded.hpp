@@ -1,0 +1,49 @@
+// Realistic inputs for the micro-benchmarks: every control sample of one Scenario 1 run
+// (measurements, applied forces, disturbances at the sample times), recorded once.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "antisway/asmc_tde.hpp"
+#include "antisway/simulation.hpp"
+#include "scenarios.hpp"
+
+namespace antisway::bench {
+
+struct Recorded {
+  std::vector<Measurement> m;
+  std::vector<Vec2> force;
+  std::vector<Vec6> disturbance;
+  double T = 0.002;
+  std::int64_t size() const noexcept { return static_cast<std::int64_t>(m.size()); }
+};
+
+inline const Recorded& recorded_scenario1() {
+  static const Recorded rec = [] {
+    const SimulationConfig cfg = scenario1();
+    AsmcTde ctrl;
+    SimulationLog log(cfg.num_samples());
+    const SimulationSummary sum = simulate(cfg, ctrl, log.view());
+    Recorded r;
+    r.T = cfg.T;
+    for (std::int64_t k = 0; k < sum.samples; ++k) {
+      Measurement m;
+      Vec2 f;
+      Vec6 d;
+      for (int i = 0; i < 6; ++i) {
+        m.q[i] = log.q[6 * k + i];
+        m.qd[i] = log.qd[6 * k + i];
+        d[i] = log.disturbance[6 * k + i];
+      }
+      f << log.force[2 * k], log.force[2 * k + 1];
+      r.m.push_back(m);
+      r.force.push_back(f);
+      r.disturbance.push_back(d);
+    }
+    return r;
+  }();
+  return rec;
+}
+
+}  // namespace antisway::bench

@@ -1,0 +1,39 @@
+// The two closed-loop scenarios of the paper's section 4, as the benchmarks run them.
+//
+//   Scenario 1: nominal plant, all four swing angles 0.052 rad at t = 0, the harmonic
+//               disturbance of Table 1 evaluated at every RK4 stage.
+//   Scenario 2: payload mass 6 kg and hook cable 1.2 m in the plant (the controller keeps the
+//               nominal model), white noise held per control period.
+//
+// Both: 50 s, T = 2 ms, 4 RK4 substeps (plant step T/4 = 0.5 ms), ASMC-TDE with Table 1's
+// gains. These mirror python/antisway/scenarios.py (scenario1(), scenario2(): noise standard
+// deviations [8, 8, 0.4, 0.4, 0.4, 0.4], seed 2026), which is the reference for results; they
+// exist so that the C++ benchmarks need no Python.
+#pragma once
+
+#include "antisway/disturbance.hpp"
+#include "antisway/simulation.hpp"
+
+namespace antisway::bench {
+
+inline SimulationConfig scenario1(int substeps = 4, double duration = 50.0) {
+  SimulationConfig c;
+  c.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
+  c.duration = duration;
+  c.T = 0.002;
+  c.substeps = substeps;
+  c.disturbance = Disturbance::paper_harmonic();
+  return c;
+}
+
+inline SimulationConfig scenario2(int substeps = 4, double duration = 50.0) {
+  SimulationConfig c = scenario1(substeps, duration);
+  c.plant.m2 = 6.0;
+  c.plant.l1 = 1.2;
+  Vec6 sd;
+  sd << 8.0, 8.0, 0.4, 0.4, 0.4, 0.4;
+  c.disturbance = Disturbance::white_noise(sd, 2026, c.T);
+  return c;
+}
+
+}  // namespace antisway::bench
