@@ -101,9 +101,18 @@ Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {
   Vec6 d = Vec6::Zero();
   switch (kind) {
     case DisturbanceKind::kNone: break;
-    case DisturbanceKind::kHarmonic:
-      for (int i = 0; i < 6; ++i) d[i] = amplitude[i] * std::sin(omega[i] * t + phase[i]);
+    case DisturbanceKind::kHarmonic: {
+      // Coordinates often share a frequency and phase (Table 1 has 4 distinct pairs for 6
+      // entries): each distinct sine is evaluated once; the values are bit-identical.
+      double sines[6];
+      for (int i = 0; i < 6; ++i) {
+        int j = 0;
+        while (j < i && !(omega[j] == omega[i] && phase[j] == phase[i])) ++j;
+        sines[i] = j < i ? sines[j] : std::sin(omega[i] * t + phase[i]);
+        d[i] = amplitude[i] * sines[i];
+      }
       break;
+    }
     case DisturbanceKind::kWhiteNoise: {
       const std::uint64_t base = static_cast<std::uint64_t>(interval) * 6u;
       for (int i = 0; i < 6; ++i) d[i] = stddev[i] * noise::gaussian(seed, base + static_cast<std::uint64_t>(i));

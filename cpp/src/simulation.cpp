@@ -108,6 +108,9 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
   const std::int64_t n = config.num_samples();
   const double h = config.T / config.substeps;
   ControlOutput out;
+  // Noise is held over the control period: one draw per period serves every RK4 stage.
+  const bool held_disturbance = config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
+                                config.disturbance.kind == DisturbanceKind::kNone;
   for (std::int64_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * config.T;  // no accumulated rounding
     Measurement m;
@@ -142,8 +145,9 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
 
     for (int j = 0; j < config.substeps; ++j) {
       const double tj = t + j * h;
-      const DynamicsStatus ds = rk4_step(config.plant, state, tj, h, out.force,
-                                         [&](double tau) { return config.disturbance.at(tau, k); });
+      const DynamicsStatus ds = rk4_step(config.plant, state, tj, h, out.force, [&](double tau) {
+        return held_disturbance ? d_now : config.disturbance.at(tau, k);
+      });
       if (ds != DynamicsStatus::kOk) {
         sum.status = SimulationStatus::kPlantFailure;
         std::snprintf(sum.reason, sizeof sum.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
