@@ -4,8 +4,10 @@ The dynamics, controllers and simulator live in the C++ core (``antisway._core``
 package re-exports them with numpy in and numpy out, and adds the paper's scenarios
 (:mod:`antisway.scenarios`), runs and their results (:func:`simulate`,
 :class:`SimulationResult`), the performance indices (:mod:`antisway.metrics`), the Tables 2-3
-comparison (:func:`compare`), figures (:mod:`antisway.plotting`) and the command line
-(``antisway run``, ``antisway analyze``).
+comparison (:func:`compare`), figures (:mod:`antisway.plotting`), the measures and
+eigenvalues beyond the paper (:mod:`antisway.analysis`), gain tuning (:func:`tune`),
+Monte-Carlo campaigns (:func:`run_campaign`) and the command line (``antisway run``,
+``antisway analyze``, ``antisway tune``, ``antisway campaign``).
 """
 
 from antisway._core import (
@@ -32,16 +34,23 @@ from antisway._core import (
     total_energy,
     zero_dynamics_matrix,
 )
+from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, measured_swing_decay, run_summary
+from antisway.campaign import CampaignConfig, CampaignResult, draw_scenarios, load_campaign_config, run_campaign
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, make_controller
 from antisway.metrics import Metrics, StabilityCondition
 from antisway.results import SimulationResult, compare, simulate
 from antisway.scenarios import Scenario, ScenarioFileError, get_scenario, load_scenario, scenario1, scenario2
+from antisway.tuning import CostSpec, TuningResult, tune
 
 __all__ = [
     "AsmcTde",
     "CONTROLLER_NAMES",
+    "CampaignConfig",
+    "CampaignResult",
+    "ClosedLoopAnalysis",
     "ControlStatus",
     "Controller",
+    "CostSpec",
     "CraneParams",
     "DEFAULT_CONTROLLERS",
     "Disturbance",
@@ -58,21 +67,29 @@ __all__ = [
     "SlidingModeConfig",
     "SmcSac",
     "StabilityCondition",
+    "TuningResult",
     "__version__",
+    "closed_loop_analysis",
     "compare",
     "coriolis",
+    "draw_scenarios",
     "forward_dynamics",
     "get_scenario",
     "gravity",
+    "load_campaign_config",
     "load_scenario",
     "make_controller",
     "mass_matrix",
+    "measured_swing_decay",
     "minimum_potential_energy",
     "potential_energy",
     "resistance",
+    "run_campaign",
+    "run_summary",
     "scenario1",
     "scenario2",
     "simulate",
     "total_energy",
+    "tune",
     "zero_dynamics_matrix",
 ]

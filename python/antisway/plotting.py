@@ -12,6 +12,7 @@ name                      content                                    paper
 ``payload``               payload angles th3, th4                     Fig. 5 / Fig. 10
 ``force``                 forces Fx, Fy                               Fig. 6 / Fig. 11
 ``disturbance``           the disturbance D(t) (Scenario 2: noise)    Fig. 7
+``swing``                 hook and payload swing envelope, log scale  (none: docs/beyond.md)
 ========================  =========================================  ===================
 """
 
@@ -29,16 +30,16 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["FIGURES", "PAPER_FIGURES", "plot_results", "save_figure"]
 
 #: Figure names in the order of the paper.
-FIGURES = ("positions", "hook", "payload", "force", "disturbance")
+FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing")
 #: Paper figure numbers per scenario preset.
 PAPER_FIGURES: Dict[str, Dict[str, int]] = {
     "scenario1": {"positions": 3, "hook": 4, "payload": 5, "force": 6},
     "scenario2": {"disturbance": 7, "positions": 8, "hook": 9, "payload": 10, "force": 11},
 }
 _STYLE = {"asmc_tde": ("C0", "-"), "smc_sac_model": ("C3", "--"), "smc_sac_plain": ("C2", ":"),
-          "smc_sac": ("C1", "--")}
+          "smc_sac": ("C1", "--"), "tde_lqr": ("C4", "-")}
 _LABEL = {"asmc_tde": "ASMC-TDE", "smc_sac_model": "SMC-SAC (model f_a)", "smc_sac_plain": "SMC-SAC (f_a = 0)",
-          "smc_sac": "SMC-SAC"}
+          "smc_sac": "SMC-SAC", "tde_lqr": "TDE-LQR (this project)"}
 
 
 def _new_figure(nrows: int, ncols: int, title: str, height: float) -> "Figure":
@@ -53,8 +54,12 @@ def _new_figure(nrows: int, ncols: int, title: str, height: float) -> "Figure":
 
 
 def _style(name: str, k: int) -> Dict[str, Any]:
-    color, ls = _STYLE.get(name, (f"C{(k + 4) % 10}", "-"))
-    return {"color": color, "linestyle": ls, "linewidth": 0.9, "label": _LABEL.get(name, name)}
+    color, ls = _STYLE.get(name, (f"C{(k + 5) % 10}", "-"))
+    # The swing-damping controller is drawn on top and a little heavier: its curves settle
+    # to nearly zero and would otherwise vanish under the others.
+    top = name == "tde_lqr"
+    return {"color": color, "linestyle": ls, "linewidth": 1.3 if top else 0.9, "zorder": 3 if top else 2,
+            "label": _LABEL.get(name, name)}
 
 
 def _title(kind: str, text: str, scenario: str) -> str:
@@ -72,7 +77,7 @@ def plot_results(results: Mapping[str, "SimulationResult"], which: Optional[Sequ
         Runs by controller name, all of the same scenario.
     which : sequence of str, optional
         Figure names (see ``FIGURES``); default: positions, hook, payload, force, and
-        disturbance when the scenario's disturbance is white noise.
+        disturbance when the scenario's disturbance is white noise (``swing`` on request).
 
     Returns
     -------
@@ -85,7 +90,9 @@ def plot_results(results: Mapping[str, "SimulationResult"], which: Optional[Sequ
     first = next(iter(results.values()))
     sc = first.scenario.name
     if which is None:
-        which = [f for f in FIGURES if f != "disturbance" or first.scenario.disturbance.kind == "white_noise"]
+        which = [f for f in FIGURES
+                 if f not in ("disturbance", "swing") or (f == "disturbance" and first.scenario.disturbance.kind ==
+                                                          "white_noise")]
     unknown = [w for w in which if w not in FIGURES]
     if unknown:
         raise ValueError(f"unknown figure {unknown[0]!r} (known: {', '.join(FIGURES)})")
@@ -179,8 +186,45 @@ def _disturbance(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure"
     return fig
 
 
+def _envelope(t: Any, x: Any, window: float) -> Any:
+    import numpy as np
+
+    edges = np.arange(t[0], t[-1] + 1e-9, window)  # whole windows only
+    idx = np.searchsorted(t, edges)
+    centres, peaks = [], []
+    for a, b in zip(idx[:-1], idx[1:]):
+        if b > a:
+            centres.append(0.5 * (t[a] + t[b - 1]))
+            peaks.append(float(np.max(x[a:b])))
+    return np.array(centres), np.array(peaks)
+
+
+def _swing(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+    # The largest |angle| of each 1.5 s window (half a period of the slow mode), on a log scale: a decaying swing is a falling
+    # straight line whose slope is the decay rate (the eigenvalues of docs/beyond.md).
+    import numpy as np
+
+    fig = _new_figure(2, 1, f"Swing envelope (max |angle| per 1.5 s, both axes), {sc}", 5.5)
+    ax = fig.axes
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        for i, cols in enumerate(((2, 3), (4, 5))):
+            tc, env = _envelope(r.time, np.max(np.abs(r.q[:, cols]), axis=1), 1.5)
+            ax[i].plot(tc, np.maximum(env, 1e-7), **st)
+    arrival = next(iter(results.values())).scenario.arrival_time
+    for i, what in enumerate(("hook |th1|, |th2|", "payload |th3|, |th4|")):
+        ax[i].set_yscale("log")
+        ax[i].set_ylabel(f"{what} [rad]")
+        ax[i].axhline(0.005, color="0.4", linewidth=0.7, linestyle="--")
+        ax[i].axvline(arrival + 10.0, color="0.6", linewidth=0.7, linestyle=":")
+        ax[i].grid(True, alpha=0.3, which="both")
+    ax[0].legend(loc="lower left", fontsize="small")
+    ax[-1].set_xlabel("t [s]   (dashed: 0.005 rad; dotted: 10 s after the reference arrives)")
+    return fig
+
+
 _BUILDERS = {"positions": _positions, "hook": _hook, "payload": _payload, "force": _force,
-             "disturbance": _disturbance}
+             "disturbance": _disturbance, "swing": _swing}
 
 
 def save_figure(fig: "Figure", path: "os.PathLike[str] | str", dpi: int = 110) -> None:

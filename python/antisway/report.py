@@ -18,6 +18,8 @@ import tempfile
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
+import numpy as np
+
 from antisway.paper import (
     INDICES,
     INITIAL_SWING_RAD,
@@ -31,13 +33,16 @@ from antisway.paper import (
 )
 
 __all__ = [
+    "BEYOND_THRESHOLDS",
     "ClaimCheck",
+    "TargetCheck",
     "REDUCTION_TOLERANCE_PP",
     "TABLE_FACTOR",
     "atomic_write_bytes",
     "atomic_write_text",
     "details_document",
     "evaluate_claims",
+    "evaluate_targets",
     "metrics_document",
     "render_report",
     "write_json",
@@ -347,6 +352,170 @@ def evaluate_claims(results: Mapping[str, Any], proposed: str = "asmc_tde") -> L
     return claims
 
 
+#: Thresholds of the targets of this project's swing-damping controller (docs/beyond.md, the
+#: issue that asked for it), fixed before the runs. Ratios are against ASMC-TDE in the same
+#: scenario.
+BEYOND_THRESHOLDS: Dict[str, float] = {
+    "settled_swing_rad": 0.005,      # hook and payload, for t > arrival + settle_delay_s
+    "settle_delay_s": 10.0,
+    "transport_error_m": 0.04,       # max |e_a| for t <= arrival
+    "final_error_m": 0.005,          # max |e_a| over the last 5 s
+    "residual_payload_ratio": 0.5,   # white noise: residual payload swing <= 0.5 x ASMC-TDE's
+    "peak_force_ratio": 1.5,         # per axis, <= 1.5 x ASMC-TDE's
+    "chattering_ratio": 1.0,         # per axis, no higher than ASMC-TDE's
+    "eigenvalue_ratio": 10.0,        # slowest real part at least 10 x further left
+}
+
+
+@dataclass
+class TargetCheck:
+    """One target of the swing-damping controller, measured, with the other controllers beside.
+
+    Parameters
+    ----------
+    id : str
+        ``"T1"``...
+    target : str
+        What is asked.
+    threshold : str
+        The threshold, as text.
+    measured : str
+        The proposed controller's value.
+    holds : bool or None
+        Whether the target is met (None: not applicable, e.g. ASMC-TDE was not run).
+    beside : dict of str to str
+        The same quantity for each other controller that was run.
+    """
+
+    id: str
+    target: str
+    threshold: str
+    measured: str
+    holds: Optional[bool]
+    beside: Dict[str, str] = field(default_factory=dict)
+
+    @property
+    def verdict(self) -> str:
+        """``"pass"``, ``"fail"`` or ``"n/a"``."""
+        return "n/a" if self.holds is None else ("pass" if self.holds else "fail")
+
+    def to_dict(self) -> Dict[str, Any]:
+        """Plain-data form for ``details.json``.
+
+        Returns
+        -------
+        dict
+            Every field and the verdict.
+        """
+        return {"id": self.id, "target": self.target, "threshold": self.threshold, "measured": self.measured,
+                "holds": self.holds, "verdict": self.verdict, "beside": dict(self.beside)}
+
+
+def _mm(x: float) -> str:
+    return f"{1000 * x:.2f} mm"
+
+
+def _cm(x: float) -> str:
+    return f"{100 * x:.2f} cm"
+
+
+def _rad(x: float) -> str:
+    return "n/a" if x is None or not math.isfinite(x) else f"{x:.3g} rad"
+
+
+def evaluate_targets(scenario: Any, results: Mapping[str, Any], proposed: str = "tde_lqr",
+                     reference: str = "asmc_tde", closed_loop: Any = None) -> List[TargetCheck]:
+    """Check the targets of the swing-damping controller in one scenario (docs/beyond.md).
+
+    A scenario with a white-noise disturbance forces some residual swing: there the swing
+    target is relative (residual payload swing at most half of ASMC-TDE's); otherwise the
+    hook and payload must settle below 0.005 rad from ``arrival + 10 s`` on and the trolley
+    end within 5 mm. In both: tracking error during transport < 4 cm, peak force per axis at
+    most 1.5 x ASMC-TDE's, chattering per axis no higher than ASMC-TDE's, and the slowest
+    closed-loop eigenvalue at least 10 times further left than ASMC-TDE's zero dynamics
+    (:data:`BEYOND_THRESHOLDS`).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario run.
+    results : mapping of str to SimulationResult
+        Runs by name; must contain ``proposed``.
+    proposed : str, optional
+        The controller checked.
+    reference : str, optional
+        The controller the relative targets compare with.
+    closed_loop : ClosedLoopAnalysis, optional
+        Default: :func:`antisway.analysis.closed_loop_analysis` of ``scenario``.
+
+    Returns
+    -------
+    list of TargetCheck
+        One per target that applies to the scenario.
+    """
+    from antisway.analysis import closed_loop_analysis, run_summary
+
+    th = BEYOND_THRESHOLDS
+    if proposed not in results:
+        raise ValueError(f"evaluate_targets: no run named {proposed!r}")
+    rows = {k: run_summary(r, settle_delay=th["settle_delay_s"]) for k, r in results.items()}
+    p = rows[proposed]
+    ref = rows.get(reference)
+    others = [k for k in results if k != proposed]
+    forced = scenario.disturbance.kind == "white_noise"
+    settle_at = scenario.arrival_time + th["settle_delay_s"]
+    out: List[TargetCheck] = []
+
+    def beside(fmt: Any) -> Dict[str, str]:
+        return {k: fmt(rows[k]) for k in others}
+
+    def add(target: str, threshold: str, fmt: Any, holds: Optional[bool]) -> None:
+        out.append(TargetCheck(f"T{len(out) + 1}", target, threshold, fmt(p), holds, beside(fmt)))
+
+    add("runs to the end (no divergence, no controller fault)", "completed, 0 faulty samples",
+        lambda r: f"{r['status'].lower()}, {r['faulty_samples']} faulty", p["completed"] and p["faulty_samples"] == 0)
+    if not forced:
+        applies = scenario.duration > settle_at
+        for what, key in (("hook", "settled_hook_rad"), ("payload", "settled_payload_rad")):
+            add(f"{what} swing amplitude from {th['settle_delay_s']:g} s after arrival (t > {settle_at:g} s)",
+                f"< {th['settled_swing_rad']:g} rad", lambda r, key=key: _rad(r[key]),
+                (p[key] < th["settled_swing_rad"]) if applies and p["completed"] else None)
+    add(f"tracking error during transport (t <= {scenario.arrival_time:g} s), max over x, y",
+        f"< {100 * th['transport_error_m']:g} cm", lambda r: _cm(r["transport_error_m"]),
+        p["transport_error_m"] < th["transport_error_m"])
+    if not forced:
+        add("tracking error at the end (last 5 s), max over x, y", f"< {1000 * th['final_error_m']:g} mm",
+            lambda r: _mm(r["final_error_m"]), p["final_error_m"] < th["final_error_m"])
+    else:
+        lim = None if ref is None else th["residual_payload_ratio"] * ref["residual_payload_rad"]
+        add("residual payload swing (last 5 s), forced by the noise on the payload",
+            f"<= {th['residual_payload_ratio']:g} x {reference}'s" + ("" if lim is None else f" = {lim:.3g} rad"),
+            lambda r: _rad(r["residual_payload_rad"]), None if lim is None else p["residual_payload_rad"] <= lim)
+    for what, key, ratio, unit in (("peak force", "peak_force", "peak_force_ratio", "N"),
+                                   ("chattering (total variation of F per second)", "chattering", "chattering_ratio",
+                                    "N/s")):
+        suffix = "_N" if key == "peak_force" else "_N_per_s"
+        fmt = (lambda r, key=key, suffix=suffix, unit=unit:
+               f"{r[f'{key}_x{suffix}']:.4g} / {r[f'{key}_y{suffix}']:.4g} {unit}")
+        if ref is None:
+            add(f"{what} per axis x / y", f"<= {th[ratio]:g} x {reference}'s", fmt, None)
+            continue
+        lims = [th[ratio] * ref[f"{key}_{a}{suffix}"] for a in "xy"]
+        ok = all(p[f"{key}_{a}{suffix}"] <= lims[j] for j, a in enumerate("xy"))
+        add(f"{what} per axis x / y", f"<= {th[ratio]:g} x {reference}'s = {lims[0]:.4g} / {lims[1]:.4g} {unit}",
+            fmt, ok)
+    cl = closed_loop if closed_loop is not None else closed_loop_analysis(scenario)
+    out.append(TargetCheck(
+        f"T{len(out) + 1}", "slowest closed-loop eigenvalue (A - B K, true plant, gain from the nominal) against "
+        "ASMC-TDE's zero dynamics (eq. 16-20)",
+        f"real part <= {th['eigenvalue_ratio']:g} x {cl.zero_dynamics_slowest:.4g} = "
+        f"{th['eigenvalue_ratio'] * cl.zero_dynamics_slowest:.4g} 1/s",
+        f"{cl.tde_lqr_slowest:.4g} 1/s ({cl.ratio:.0f} x)", cl.ratio >= th["eigenvalue_ratio"],
+        {k: (f"{cl.zero_dynamics_slowest:.4g} 1/s (zero dynamics)" if results[k].controller_kind == "asmc_tde"
+             else "-") for k in others}))
+    return out
+
+
 def _paper_row(kind: str) -> Optional[str]:
     if kind == "asmc_tde":
         return "asmc_tde"
@@ -355,7 +524,8 @@ def _paper_row(kind: str) -> Optional[str]:
     return None
 
 
-def details_document(scenario: Any, results: Mapping[str, Any], claims: Sequence[ClaimCheck]) -> Dict[str, Any]:
+def details_document(scenario: Any, results: Mapping[str, Any], claims: Sequence[ClaimCheck],
+                     targets: Optional[Sequence[TargetCheck]] = None, closed_loop: Any = None) -> Dict[str, Any]:
     """Everything behind the report, as data (``details.json``).
 
     Parameters
@@ -366,12 +536,17 @@ def details_document(scenario: Any, results: Mapping[str, Any], claims: Sequence
         The runs.
     claims : sequence of ClaimCheck
         From :func:`evaluate_claims`.
+    targets : sequence of TargetCheck, optional
+        From :func:`evaluate_targets` (key ``targets``, omitted when None).
+    closed_loop : ClosedLoopAnalysis, optional
+        From :func:`antisway.analysis.closed_loop_analysis` (key ``closed_loop``).
 
     Returns
     -------
     dict
         Scenario definition, per run its status, full metrics, stability condition and
-        distance to the paper's rows, and the claim checks.
+        distance to the paper's rows, and the claim checks (and the targets and eigenvalues
+        when given).
     """
     runs = {}
     for k, r in results.items():
@@ -388,7 +563,12 @@ def details_document(scenario: Any, results: Mapping[str, Any], claims: Sequence
             "paper_row": row,
             "log10_distance_to_paper": None if row is None else log_distance(r.metrics().index_table(), TABLES[row]),
         }
-    return {"scenario": scenario.to_dict(), "runs": runs, "claims": [c.to_dict() for c in claims]}
+    doc: Dict[str, Any] = {"scenario": scenario.to_dict(), "runs": runs, "claims": [c.to_dict() for c in claims]}
+    if targets is not None:
+        doc["targets"] = [t.to_dict() for t in targets]
+    if closed_loop is not None:
+        doc["closed_loop"] = closed_loop.to_dict()
+    return doc
 
 
 def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
@@ -398,7 +578,8 @@ def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 
 
 def render_report(scenario: Any, results: Mapping[str, Any], claims: Sequence[ClaimCheck],
-                  figures: Mapping[str, str], command: str) -> str:
+                  figures: Mapping[str, str], command: str, targets: Optional[Sequence[TargetCheck]] = None,
+                  closed_loop: Any = None) -> str:
     """The ``report.md`` text.
 
     Parameters
@@ -413,6 +594,11 @@ def render_report(scenario: Any, results: Mapping[str, Any], claims: Sequence[Cl
         Figure name to file name (relative to the report).
     command : str
         The command line that produced the report.
+    targets : sequence of TargetCheck, optional
+        From :func:`evaluate_targets`; with ``closed_loop`` they make the section "Beyond the
+        paper: TDE-LQR" (computed here when omitted and a ``tde_lqr`` run is present).
+    closed_loop : ClosedLoopAnalysis, optional
+        The eigenvalues for that section.
 
     Returns
     -------
@@ -535,6 +721,13 @@ def render_report(scenario: Any, results: Mapping[str, Any], claims: Sequence[Cl
     L.append("Thresholds were fixed before looking at the results; why the results differ from the paper's is "
              "discussed in docs/reproduction.md.")
     L.append("")
+    if targets is None and "tde_lqr" in results:
+        from antisway.analysis import closed_loop_analysis
+
+        closed_loop = closed_loop if closed_loop is not None else closed_loop_analysis(scenario)
+        targets = evaluate_targets(scenario, results, closed_loop=closed_loop)
+    if targets is not None:
+        L.extend(_beyond_section(scenario, results, targets, closed_loop))
     if figures:
         L.append("## Figures")
         L.append("")
@@ -545,3 +738,82 @@ def render_report(scenario: Any, results: Mapping[str, Any], claims: Sequence[Cl
             L.append(f"![{name}]({fn})")
             L.append("")
     return "\n".join(L)
+
+
+def _ev_text(e: complex) -> str:
+    return f"{e.real:.4g}" if abs(e.imag) < 1e-12 else f"{e.real:.4g} ± {abs(e.imag):.4g}j"
+
+
+def _pairs(ev: Any) -> List[str]:
+    """Eigenvalues as text, one entry per real value or conjugate pair, repeated ones merged."""
+    seen: List[str] = []
+    for e in ev:
+        if e.imag < -1e-12:
+            continue
+        seen.append(_ev_text(e))
+    out: List[str] = []
+    for txt in seen:
+        n = seen.count(txt)
+        label = txt if n == 1 else f"{txt} (x{n})"
+        if label not in out:
+            out.append(label)
+    return out
+
+
+def _beyond_section(scenario: Any, results: Mapping[str, Any], targets: Sequence[TargetCheck],
+                    closed_loop: Any) -> List[str]:
+    L: List[str] = ["## Beyond the paper: TDE-LQR", ""]
+    forced = scenario.disturbance.kind == "white_noise"
+    L.append("This project's swing-damping controller (docs/controllers.md, \"Beyond the paper: TDE-LQR\"; "
+             "results and the tuning and Monte-Carlo studies: docs/beyond.md) checked against the targets it was "
+             "built for, fixed before the runs. " +
+             ("The white noise of this scenario acts on the payload itself, so some residual swing is forced: "
+              "the swing target is relative to ASMC-TDE." if forced else
+              "The disturbance is deterministic, so the swing must settle."))
+    L.append("")
+    others = [k for k in results if k != "tde_lqr"]
+    hdr = ["#", "target", "threshold", "tde_lqr", "verdict"] + others
+    rows = [[t.id, t.target, t.threshold, t.measured, f"**{t.verdict}**"] + [t.beside.get(k, "-") for k in others]
+            for t in targets]
+    L.append(_md_table(hdr, rows))
+    L.append("")
+    n_ok = sum(t.holds is True for t in targets)
+    n_app = sum(t.holds is not None for t in targets)
+    L.append(f"{n_ok} of {n_app} targets met.")
+    L.append("")
+    if closed_loop is not None:
+        cl = closed_loop
+        L.append("### Closed-loop eigenvalues")
+        L.append("")
+        L.append("TDE-LQR: `A - B K` of the per-axis swing model (`pendulum_axis_model`) of the scenario's true "
+                 "plant, with the gain the controller designed on its nominal plant; this assumes the TDE inner loop "
+                 "delivers the commanded trolley acceleration exactly (`antisway analyze closed-loop` also measures "
+                 "the decay on the full sampled loop). ASMC-TDE: the zero dynamics on its sliding surface "
+                 "(eq. 16-20), which its gains Gamma, Lambda, K do not enter.")
+        L.append("")
+        rows = []
+        for j, ax in enumerate("xy"):
+            rows.append([f"TDE-LQR, {ax} axis, true plant", ", ".join(_pairs(cl.tde_lqr_true[j])),
+                         f"{float(np.max(cl.tde_lqr_true[j].real)):.4g}"])
+        for j, ax in enumerate("xy"):
+            rows.append([f"TDE-LQR, {ax} axis, nominal (design)", ", ".join(_pairs(cl.tde_lqr_nominal[j])),
+                         f"{float(np.max(cl.tde_lqr_nominal[j].real)):.4g}"])
+        rows.append(["ASMC-TDE zero dynamics (both axes)", ", ".join(_pairs(cl.zero_dynamics)),
+                     f"{cl.zero_dynamics_slowest:.4g}"])
+        L.append(_md_table(["system", "eigenvalues [1/s]", "slowest real part [1/s]"], rows))
+        L.append("")
+        tc = (f"{-1 / cl.zero_dynamics_slowest:.0f} s" if cl.zero_dynamics_slowest < 0 else "none (undamped)")
+        L.append(f"Slowest decay time constant: TDE-LQR {-1 / cl.tde_lqr_slowest:.3g} s, ASMC-TDE zero dynamics "
+                 f"{tc}; the slowest mode decays {cl.ratio:.0f} times faster.")
+        L.append("")
+        if cl.measured_decay:
+            pred = {"tde_lqr": cl.tde_lqr_slowest, "asmc_tde": cl.zero_dynamics_slowest}
+            L.append("Slowest decay measured on the full nonlinear, sampled loop (reference held at the start, no "
+                     "disturbance, the initial swing left to decay; fit of the swing envelope over the later half of "
+                     "its decay), beside the prediction above: " +
+                     "; ".join(f"{k} measured {v:.3g} 1/s" + (f", predicted {pred[k]:.3g} 1/s" if k in pred else "")
+                               for k, v in cl.measured_decay.items()) +
+                     ". The eigenvalues assume that the TDE inner loop delivers the commanded trolley acceleration "
+                     "exactly; the measurement includes its one-sample delay and the finite M_const.")
+            L.append("")
+    return L

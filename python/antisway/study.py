@@ -1,5 +1,7 @@
-"""Measurements behind docs/reproduction.md: the ``smc_sac`` alias decision and the sweeps over
-what the paper leaves out (swing and trolley damping, friction, noise level and seed).
+"""Measurements behind docs/reproduction.md and docs/beyond.md: the ``smc_sac`` alias decision,
+the sweeps over what the paper leaves out (swing and trolley damping, friction, noise level and
+seed), and a grid over ASMC-TDE's gains (does any gain set of the paper's form remove the
+residual swing?).
 
 Every function runs full scenarios (about 0.2 s each) and returns plain data;
 ``antisway analyze alias`` and ``antisway analyze sweep`` print it.
@@ -17,7 +19,7 @@ from antisway.paper import TABLES, log_distance
 from antisway.results import simulate
 from antisway.scenarios import Scenario, scenario1, scenario2
 
-__all__ = ["SWEEPS", "alias_distances", "choose_alias", "sweep", "sweep_scenario"]
+__all__ = ["GAIN_GRID", "SWEEPS", "alias_distances", "choose_alias", "gain_grid", "sweep", "sweep_scenario"]
 
 _READINGS = ("smc_sac_model", "smc_sac_plain")
 
@@ -178,3 +180,50 @@ def sweep(
                 "condition_fraction": None if cond is None else cond.fraction,
             })
     return rows
+
+
+#: The ASMC-TDE gain grid of :func:`gain_grid`: the same value on both axes, Table 1's M_const.
+GAIN_GRID: Dict[str, tuple] = {"Gamma": (3.0, 12.0, 30.0, 60.0), "Lambda": (0.5, 1.5, 5.0, 10.0),
+                               "K": (1.0, 5.0, 20.0, 50.0)}
+
+
+def gain_grid(
+    scenario: Optional[Scenario] = None,
+    grid: Optional[Dict[str, Sequence[float]]] = None,
+    controller: str = "asmc_tde",
+    workers: Optional[int] = None,
+) -> List[Dict[str, Any]]:
+    """Run a controller of the paper's form over a grid of ``Gamma``, ``Lambda`` and ``K``.
+
+    Parameters
+    ----------
+    scenario : Scenario, optional
+        Default Scenario 1.
+    grid : dict, optional
+        ``{"Gamma": values, "Lambda": values, "K": values}``, each value used on both axes
+        (default :data:`GAIN_GRID`, 64 gain sets).
+    controller : str, optional
+        ``"asmc_tde"`` (default) or an SMC-SAC reading.
+    workers : int, optional
+        Threads for :func:`antisway.batch.simulate_many` (default one per core).
+
+    Returns
+    -------
+    list of dict
+        Per gain set: ``Gamma``, ``Lambda``, ``K`` and the :func:`antisway.analysis.run_summary`
+        row of the run.
+    """
+    import itertools
+
+    from antisway.batch import simulate_many
+    from antisway.campaign import _summary_run
+    from antisway.tuning import family_of
+
+    base = scenario if scenario is not None else scenario1()
+    g = grid or GAIN_GRID
+    fam = family_of(controller)
+    combos = list(itertools.product(g["Gamma"], g["Lambda"], g["K"]))
+    scs = [base.replace(gains={**base.gains, fam: {**base.gains[fam], "Gamma": [G, G], "Lambda": [L, L],
+                                                   "K": [K, K]}}) for G, L, K in combos]
+    rows = simulate_many(scs, controller, max_workers=workers, run=_summary_run)
+    return [{"Gamma": G, "Lambda": L, "K": K, **r} for (G, L, K), r in zip(combos, rows)]

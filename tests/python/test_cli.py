@@ -136,3 +136,91 @@ def test_analyze_zero_dynamics(capsys):
 def test_demo_still_works(capsys):
     assert main(["demo", "--duration", "0.1", "--dt", "0.001"]) == 0
     assert "max |E - E0|" in capsys.readouterr().out
+
+
+def test_report_has_the_tde_lqr_section(run_dir):
+    text = (run_dir / "report.md").read_text()
+    for needle in ("## Beyond the paper: TDE-LQR", "### Closed-loop eigenvalues", "ASMC-TDE zero dynamics",
+                   "residual payload swing", "tde_lqr (ours)", "Slowest decay measured"):
+        assert needle in text, needle
+    d = json.loads((run_dir / "details.json").read_text())
+    assert [t["verdict"] for t in d["targets"]] == ["pass"] * len(d["targets"])
+    assert d["closed_loop"]["tde_lqr_slowest"] < 10 * d["closed_loop"]["zero_dynamics_slowest"]
+    assert set(d["closed_loop"]["measured_decay"]) == {"asmc_tde", "tde_lqr"}
+
+
+def test_run_shows_target_verdicts(tmp_path, capsys):
+    assert main(["run", "scenario1", "--controllers", "asmc_tde,tde_lqr", "--out", str(tmp_path), "--no-figures"]) == 0
+    err = capsys.readouterr().err
+    assert "TDE-LQR T1 pass" in err and " fail" not in err
+
+
+def test_analyze_closed_loop(capsys):
+    assert main(["analyze", "closed-loop", "--no-measure"]) == 0
+    out = capsys.readouterr().out
+    assert "A - B K" in out and "zero dynamics" in out and "slowest real part: TDE-LQR -0.9295" in out
+    assert main(["analyze", "closed-loop", "--scenario", "scenario2", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["scenario"] == "scenario2" and doc["ratio"] > 10
+    assert [m["controller"] for m in doc["measured_decay"]] == ["asmc_tde", "tde_lqr"]
+    assert main(["analyze", "closed-loop", "--scenario", "nosuch"]) == 2
+
+
+def test_tune_writes_a_file_that_run_accepts(tmp_path, capsys):
+    out = tmp_path / "tuned.toml"
+    assert main(["tune", "tde_lqr", "--scenarios", "scenario1,scenario2", "--duration", "1", "--budget", "3",
+                 "--workers", "1", "--out", str(out)]) == 0
+    cap = capsys.readouterr()
+    assert "best cost" in cap.out and "start (the scenario's gains)" in cap.err
+    assert (tmp_path / "tuned.history.csv").exists() and (tmp_path / "tuned.json").exists()
+    doc = json.loads((tmp_path / "tuned.json").read_text())
+    assert doc["evaluations"] == 3 and doc["scenarios"] == ["scenario1", "scenario2"]
+    assert antisway.load_scenario(out).gains["tde_lqr"]["Q"] == doc["best_gains"]["Q"]
+    assert main(["run", str(out), "--controllers", "tde_lqr", "--out", str(tmp_path / "r"), "--no-figures",
+                 "--quiet"]) == 0
+    assert main(["tune", "tde_lqr", "--budget", "0"]) == 2
+
+
+def test_run_takes_gains_from_a_file(tmp_path):
+    g = tmp_path / "g.toml"
+    g.write_text('base = "scenario1"\n[gains.asmc_tde]\nLambda = [3.0, 4.0]\n', encoding="utf-8")
+    assert main(["run", "scenario2", "--gains", str(g), "--controllers", "asmc_tde", "--out", str(tmp_path / "o"),
+                 "--no-figures", "--quiet"]) == 0
+    d = json.loads((tmp_path / "o" / "details.json").read_text())
+    assert d["scenario"]["name"] == "scenario2" and d["scenario"]["plant"]["m2"] == 6.0
+    assert d["scenario"]["gains"]["asmc_tde"]["Lambda"] == [3.0, 4.0]
+    assert d["scenario"]["gains"]["tde_lqr"] == antisway.scenario2().gains["tde_lqr"]
+    g.write_text('[gains.asmc_tde]\nLambda = [-3.0, 4.0]\n', encoding="utf-8")
+    assert main(["run", "scenario2", "--gains", str(g), "--out", str(tmp_path / "o")]) == 2
+
+
+def test_campaign_cli(tmp_path, capsys):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('n = 2\nseed = 5\ncontrollers = ["asmc_tde", "tde_lqr"]\nbase = "scenario1"\nduration = 1.0\n',
+                   encoding="utf-8")
+    assert main(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--workers", "1", "--no-figures"]) == 0
+    cap = capsys.readouterr()
+    assert "2/4 runs" in cap.err and "4/4 runs" in cap.err and "asmc_tde: 2 runs" in cap.out
+    for n in ("runs.csv", "summary.json", "summary.md", "campaign.toml"):
+        assert (tmp_path / "o" / n).exists()
+    assert main(["campaign", str(tmp_path / "o" / "campaign.toml"), "--n", "1", "--out", str(tmp_path / "p"),
+                 "--workers", "1", "--no-figures", "--quiet"]) == 0
+    assert json.loads((tmp_path / "p" / "summary.json").read_text())["n"] == 1
+    cfg.write_text("n = 2\n[distributions]\nm2 = {uniform = [5, 1]}\n", encoding="utf-8")
+    assert main(["campaign", str(cfg), "--out", str(tmp_path / "q")]) == 2
+    assert "c.toml: distributions.m2.uniform: needs a < b" in capsys.readouterr().err
+
+
+def test_campaign_on_a_dask_scheduler(tmp_path, capsys):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('n = 2\ncontrollers = ["tde_lqr"]\nbase = "scenario2"\nduration = 1.0\n', encoding="utf-8")
+    assert main(["campaign", str(cfg), "--out", str(tmp_path / "d"), "--scheduler", "local:2", "--no-figures",
+                 "--quiet"]) == 0
+    assert "dask.distributed scheduler" in capsys.readouterr().out
+    assert main(["campaign", str(cfg), "--out", str(tmp_path / "s"), "--workers", "1", "--no-figures", "--quiet"]) == 0
+    assert (tmp_path / "d" / "runs.csv").read_text() == (tmp_path / "s" / "runs.csv").read_text()
+
+
+def test_run_writes_the_swing_envelope(run_dir):
+    assert (run_dir / "swing.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "swing.png" in (run_dir / "report.md").read_text()

@@ -1,0 +1,272 @@
+"""Measures beyond the paper: the flat summary of a run, and the closed-loop eigenvalues.
+
+:func:`run_summary`
+    One run as a flat ``{name: number}`` row: the paper's 12 indices, the targets of
+    docs/beyond.md (tracking error during transport and at the end, the swing that is left
+    ``settle_delay`` seconds after the reference has arrived, the residual payload swing), the
+    force and its chattering. Tuning (:mod:`antisway.tuning`) and the Monte-Carlo campaigns
+    (:mod:`antisway.campaign`) compute it inside the worker, so only the row travels back.
+:func:`closed_loop_analysis`
+    Why TDE-LQR damps the swing and ASMC-TDE does not, as eigenvalues: ``A - B K`` of the
+    per-axis swing model (``pendulum_axis_model``) of the scenario's *true* plant with the gain
+    the controller designed on its *nominal* plant, beside the zero dynamics of ASMC-TDE on its
+    sliding surface (eq. 16-20, ``zero_dynamics_matrix``) for the same plant.
+:func:`measured_swing_decay`
+    The same slowest decay rate measured on the full nonlinear, sampled closed loop (the
+    eigenvalues above assume a perfect TDE inner loop, ``qdd_a = v``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Sequence
+
+import numpy as np
+
+from antisway import _core
+from antisway._core import Disturbance, QuinticReference
+from antisway.scenarios import get_scenario
+
+__all__ = [
+    "ClosedLoopAnalysis",
+    "SETTLE_DELAY_S",
+    "closed_loop_analysis",
+    "measured_swing_decay",
+    "run_summary",
+]
+
+#: The swing target starts this long after the reference has arrived [s] (issue: t > 40 s).
+SETTLE_DELAY_S = 10.0
+_OUTS = (("trolley", "trolley_position"), ("hook", "hook_swing"), ("payload", "payload_swing"))
+
+
+def _max_abs(a: np.ndarray) -> float:
+    return float(np.max(np.abs(a))) if a.size else math.nan
+
+
+def run_summary(result: Any, settle_delay: float = SETTLE_DELAY_S, residual_window: float = 5.0) -> Dict[str, Any]:
+    """One run as a flat row of plain numbers (the unit of tuning and campaigns).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run (a diverged one too: its measures cover the samples written).
+    settle_delay : float, optional
+        The settled swing is measured for ``t > arrival + settle_delay`` [s].
+    residual_window : float, optional
+        Length of the final window of the residual measures [s].
+
+    Returns
+    -------
+    dict
+        ``controller``, ``status``, ``completed`` (bool), ``t_end``; ``{trolley,hook,payload}_
+        {ISE,ITSE,IAE,ITAE}``; ``max_error_{x,y}_m``; ``transport_error_m`` (max ``|e_a|``
+        over both axes for ``t <= arrival``); ``final_error_m`` (the same over the last
+        ``residual_window``); ``settled_hook_rad``, ``settled_payload_rad`` (max ``|th|`` for
+        ``t > arrival + settle_delay``; NaN when the run ends before); ``max_hook_rad``,
+        ``max_payload_rad``, ``residual_hook_rad``, ``residual_payload_rad``;
+        ``peak_force_{x,y}_N``, ``rms_force_{x,y}_N``, ``chattering_{x,y}_N_per_s``;
+        ``saturated_samples``, ``faulty_samples``.
+    """
+    m = result.metrics(residual_window=residual_window)
+    t = result.time
+    arrival = float(result.scenario.arrival_time)
+    e = result.tracking_error
+    q = result.q
+    row: Dict[str, Any] = {
+        "controller": str(result.controller_name),
+        "status": str(result.status.name),
+        "completed": bool(result.success),
+        "t_end": float(result.t_end),
+    }
+    for short, key in _OUTS:
+        for idx, v in m.indices[key].items():
+            row[f"{short}_{idx}"] = float(v)
+    row["max_error_x_m"], row["max_error_y_m"] = (float(v) for v in m.max_tracking_error_m)
+    row["transport_error_m"] = _max_abs(e[t <= arrival + 1e-12])
+    row["final_error_m"] = float(max(m.residual_tracking_error_m))
+    settled = t > arrival + settle_delay + 1e-12
+    row["settled_hook_rad"] = _max_abs(q[settled, 2:4]) if result.success else math.nan
+    row["settled_payload_rad"] = _max_abs(q[settled, 4:6]) if result.success else math.nan
+    row["max_hook_rad"] = float(m.max_hook_swing_rad)
+    row["max_payload_rad"] = float(m.max_payload_swing_rad)
+    row["residual_hook_rad"] = float(m.residual_hook_swing_rad)
+    row["residual_payload_rad"] = float(m.residual_payload_swing_rad)
+    for j, ax in enumerate("xy"):
+        row[f"peak_force_{ax}_N"] = float(m.force_peak_N[j])
+        row[f"rms_force_{ax}_N"] = float(m.force_rms_N[j])
+        row[f"chattering_{ax}_N_per_s"] = float(m.chattering_N_per_s[j])
+    row["saturated_samples"] = int(result.saturated_samples)
+    row["faulty_samples"] = int(result.faulty_samples)
+    return row
+
+
+def _sorted(ev: np.ndarray) -> np.ndarray:
+    return ev[np.lexsort((ev.imag, ev.real))]
+
+
+def _ev_list(ev: np.ndarray) -> List[List[float]]:
+    return [[float(e.real), float(e.imag)] for e in ev]
+
+
+@dataclass(frozen=True)
+class ClosedLoopAnalysis:
+    """Closed-loop eigenvalues of TDE-LQR beside the zero dynamics of ASMC-TDE, one plant.
+
+    Attributes
+    ----------
+    scenario : str
+        Name of the scenario whose plant and nominal parameters were used.
+    gain : numpy.ndarray, shape (2, 6)
+        The TDE-LQR gain (rows x, y), designed on the nominal plant.
+    tde_lqr_true : numpy.ndarray, shape (2, 6), complex
+        Eigenvalues of ``A - B K`` per axis (x with ``d_1, d_3``, y with ``d_2, d_4``) for the
+        true plant, sorted by real part.
+    tde_lqr_nominal : numpy.ndarray, shape (2, 6), complex
+        The same for the nominal plant (the design).
+    zero_dynamics : numpy.ndarray, shape (8,), complex
+        Eigenvalues of ASMC-TDE's zero-dynamics matrix B (eq. 19), true plant, nominal lengths
+        in ``K_u``.
+    measured_decay : dict of str to float
+        Controller name to the swing decay rate measured on the full sampled loop
+        (:func:`measured_swing_decay`) [1/s]; empty unless requested.
+    """
+
+    scenario: str
+    gain: np.ndarray
+    tde_lqr_true: np.ndarray
+    tde_lqr_nominal: np.ndarray
+    zero_dynamics: np.ndarray
+    measured_decay: Dict[str, float] = field(default_factory=dict)
+
+    @property
+    def tde_lqr_slowest(self) -> float:
+        """Largest real part of the TDE-LQR closed loop on the true plant (both axes) [1/s]."""
+        return float(np.max(self.tde_lqr_true.real))
+
+    @property
+    def zero_dynamics_slowest(self) -> float:
+        """Largest real part of ASMC-TDE's zero dynamics [1/s]."""
+        return float(np.max(self.zero_dynamics.real))
+
+    @property
+    def ratio(self) -> float:
+        """``tde_lqr_slowest / zero_dynamics_slowest``: how many times faster the slowest mode
+        decays (inf when the zero dynamics do not decay at all)."""
+        z = self.zero_dynamics_slowest
+        if z >= 0:
+            return math.inf if self.tde_lqr_slowest < 0 else math.nan
+        return self.tde_lqr_slowest / z
+
+    def to_dict(self) -> Dict[str, Any]:
+        """Plain-data form (eigenvalues as ``[re, im]`` pairs).
+
+        Returns
+        -------
+        dict
+            Every attribute and the three properties.
+        """
+        return {
+            "scenario": self.scenario,
+            "gain": self.gain.tolist(),
+            "tde_lqr_true": {ax: _ev_list(self.tde_lqr_true[j]) for j, ax in enumerate("xy")},
+            "tde_lqr_nominal": {ax: _ev_list(self.tde_lqr_nominal[j]) for j, ax in enumerate("xy")},
+            "zero_dynamics": _ev_list(self.zero_dynamics),
+            "tde_lqr_slowest": self.tde_lqr_slowest,
+            "zero_dynamics_slowest": self.zero_dynamics_slowest,
+            "ratio": self.ratio,
+            "measured_decay": dict(self.measured_decay),
+        }
+
+
+def _axis_params(p: Any, axis: int) -> Any:
+    # pendulum_axis_model reads d_1 (hook) and d_3 (payload); the y-plane has d_2, d_4.
+    return p if axis == 0 else p.replace(d_1=p.d_2, d_3=p.d_4)
+
+
+def closed_loop_analysis(scenario: Any = "scenario1", measure: Sequence[str] = ()) -> ClosedLoopAnalysis:
+    """Eigenvalues of the TDE-LQR closed loop and of ASMC-TDE's zero dynamics for a scenario.
+
+    Parameters
+    ----------
+    scenario : Scenario, str or path, optional
+        Supplies the true plant, the nominal plant and the ``tde_lqr`` gains.
+    measure : sequence of str, optional
+        Controllers whose swing decay is also measured on the full sampled loop
+        (:func:`measured_swing_decay`, one 50 s run each).
+
+    Returns
+    -------
+    ClosedLoopAnalysis
+        ``A - B K`` of ``pendulum_axis_model`` per axis (true and nominal plant, the gain of
+        ``TdeLqr`` built on the nominal) and the eigenvalues of
+        ``zero_dynamics_matrix(plant, nominal.l1, nominal.l2)``.
+    """
+    sc = get_scenario(scenario)
+    K = np.asarray(_core.TdeLqr(sc.controller_config("tde_lqr")).gain, dtype=float)
+    true = np.empty((2, 6), dtype=complex)
+    nom = np.empty((2, 6), dtype=complex)
+    for j in range(2):
+        for params, out in ((sc.plant, true), (sc.nominal, nom)):
+            A, B = _core.pendulum_axis_model(_axis_params(params, j))
+            out[j] = _sorted(np.linalg.eigvals(np.asarray(A) - np.outer(np.asarray(B), K[j])))
+    zd = _sorted(np.linalg.eigvals(_core.zero_dynamics_matrix(sc.plant, sc.nominal.l1, sc.nominal.l2)))
+    measured = {c: measured_swing_decay(sc, c)["rate"] for c in measure}
+    return ClosedLoopAnalysis(scenario=sc.name, gain=K, tde_lqr_true=true, tde_lqr_nominal=nom, zero_dynamics=zd,
+                              measured_decay=measured)
+
+
+def measured_swing_decay(
+    scenario: Any = "scenario1",
+    controller: str = "tde_lqr",
+    window: float = 3.0,
+    floor: float = 1e-5,
+) -> Dict[str, Any]:
+    """The slowest swing decay rate of the full sampled closed loop, measured.
+
+    The scenario's plant, nominal and initial swing are kept; the reference is held at its
+    start and the disturbance removed, so only the initial swing decays. The envelope (max of
+    ``|th1..th4|`` per window) is fitted by ``log env = a + rate t`` over the later half
+    (at least 3) of the windows above ``floor``, where the faster modes have died out.
+
+    Parameters
+    ----------
+    scenario : Scenario, str or path, optional
+        The plant and the initial swing.
+    controller : str, optional
+        A controller name.
+    window : float, optional
+        Envelope window [s], about one period of the slow swing mode (3.05 s at the defaults).
+    floor : float, optional
+        Envelope values below this [rad] are left out of the fit (noise floor).
+
+    Returns
+    -------
+    dict
+        ``controller``, ``rate`` [1/s] (NaN when fewer than 3 windows lie above ``floor``),
+        ``windows`` (used), ``completed`` (the run did not diverge).
+    """
+    from antisway.results import simulate
+
+    sc = get_scenario(scenario)
+    start = list(map(float, sc.reference.start))
+    free = sc.replace(reference=QuinticReference(start, start, list(map(float, sc.reference.duration))),
+                      disturbance=Disturbance.none())
+    r = simulate(free, controller)
+    t, th = r.time, np.max(np.abs(r.q[:, 2:6]), axis=1)
+    n = int(math.floor((t[-1] - t[0]) / window))
+    centres, env = [], []
+    for k in range(n):
+        sel = (t >= t[0] + k * window) & (t < t[0] + (k + 1) * window)
+        v = float(np.max(th[sel])) if np.any(sel) else 0.0
+        if v <= floor:
+            break
+        centres.append(t[0] + (k + 0.5) * window)
+        env.append(v)
+    # The later half of the decay: the faster modes have died out there and the slowest one,
+    # which the eigenvalues predict, is left.
+    use = max(3, (len(env) + 1) // 2)
+    c, v = centres[-use:], env[-use:]
+    rate = float(np.polyfit(c, np.log(v), 1)[0]) if len(env) >= 3 else math.nan
+    return {"controller": controller, "rate": rate, "windows": min(use, len(env)), "completed": bool(r.success)}

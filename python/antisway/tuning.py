@@ -1,0 +1,519 @@
+"""Gain tuning by CMA-ES: search a controller's gains for the smallest stated cost.
+
+The cost of a gain set is a sum over scenarios (default Scenarios 1 and 2, 50 s each)::
+
+    J = sum_s [ ITAE_trolley + w_h ITAE_hook + w_p ITAE_payload
+                + P_F sum_axis max(0, peak|F_axis| / F_limit,axis - 1)
+                + P_C sum_axis max(0, chattering_axis / C_limit,axis - 1) ]   (if a C limit is set)
+
+with a diverged (or faulted) run costing ``diverged_cost`` instead. The ITAE of the hook and
+payload angles weighs late swing most: it is the residual swing the search is asked to remove.
+
+The search runs in log10 space inside stated bounds (:data:`SPACES`), seeded, starting from the
+scenario's gains of the controller's family (Table 1, or the TDE-LQR defaults), with the
+``cmaes`` package's CMA-ES. ``budget`` is the number of gain sets evaluated (the starting point
+included); each evaluation runs every scenario. A generation's runs go through
+:func:`antisway.batch.simulate_many` together, on any :class:`concurrent.futures.Executor`.
+The result is the same for every executor: the runs are deterministic and come back in order.
+
+Families and what is searched:
+
+``asmc_tde``, ``smc_sac`` (the paper's structure, eq. 10 and 25)
+    ``Gamma``, ``Lambda``, ``K``, ``M_const`` (2 each, 8 in all).
+``tde_lqr``
+    The six ``Q`` weights and ``M_const`` (8 in all). ``R`` stays 1: the LQR gain depends on
+    ``Q / R`` only, so searching both would add a direction that changes nothing.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import time
+from concurrent.futures import Executor, ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from antisway.analysis import run_summary
+from antisway.controllers import resolve
+from antisway.scenarios import PRESETS, Scenario, get_scenario
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas
+
+__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "apply_gains_file", "family_of", "tune"]
+
+_FAMILY = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac", "tde_lqr": "tde_lqr"}
+
+
+@dataclass(frozen=True)
+class Param:
+    """One searched gain: an entry of a scenario-gains field, with its bounds.
+
+    Parameters
+    ----------
+    key : str
+        Field of the family's gains (``"Gamma"``, ``"Q"``...).
+    index : int
+        Entry of that (vector) field.
+    lo, hi : float
+        Bounds, ``0 < lo < hi``; the search runs on ``log10`` of the value.
+    """
+
+    key: str
+    index: int
+    lo: float
+    hi: float
+
+    @property
+    def label(self) -> str:
+        """``"Gamma[0]"``."""
+        return f"{self.key}[{self.index}]"
+
+
+def _pair(key: str, lo: float, hi: float) -> List[Param]:
+    return [Param(key, 0, lo, hi), Param(key, 1, lo, hi)]
+
+
+_Q_NAMES = ("e", "ed", "th_hook", "th_payload", "thd_hook", "thd_payload")
+#: What is searched per controller family, with the bounds.
+SPACES: Dict[str, List[Param]] = {
+    "asmc_tde": _pair("Gamma", 0.5, 100.0) + _pair("Lambda", 0.05, 50.0) + _pair("K", 0.1, 200.0)
+                + _pair("M_const", 0.1, 20.0),
+    "smc_sac": _pair("Gamma", 0.5, 100.0) + _pair("Lambda", 0.05, 100.0) + _pair("K", 0.1, 200.0)
+               + _pair("M_const", 0.1, 20.0),
+    "tde_lqr": [Param("Q", i, lo, hi) for i, (lo, hi) in
+                enumerate(((1.0, 1e5), (0.1, 1e4), (1.0, 1e5), (1.0, 1e5), (0.1, 1e4), (0.1, 1e4)))]
+               + _pair("M_const", 0.1, 20.0),
+}
+
+
+def apply_gains_file(scenario: Scenario, path: str) -> Scenario:
+    """A scenario with the ``[gains.FAMILY]`` tables that a scenario file sets.
+
+    The families the file does not name keep the scenario's gains; everything else in the file
+    (its plant, disturbance, ...) is ignored. This is how the file :func:`tune` writes reaches
+    another scenario (``antisway run scenario2 --gains FILE``, ``gains = FILE`` in a campaign).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario to change.
+    path : str
+        A scenario file (TOML).
+
+    Returns
+    -------
+    Scenario
+        The scenario with those gains.
+
+    Raises
+    ------
+    ScenarioFileError
+        The file is invalid (the message names the file and the key).
+    """
+    from antisway.scenarios import _toml, load_scenario
+
+    source = load_scenario(path)  # validates the whole file
+    with open(path, "rb") as fh:
+        named = list(_toml.load(fh).get("gains", {}))
+    return scenario.replace(gains={**scenario.gains, **{fam: source.gains[fam] for fam in named}})
+
+
+def family_of(controller: str) -> str:
+    """The gains family a controller name is tuned in.
+
+    Parameters
+    ----------
+    controller : str
+        A controller name (``"smc_sac"`` resolves to its reading).
+
+    Returns
+    -------
+    str
+        ``"asmc_tde"``, ``"smc_sac"`` or ``"tde_lqr"``.
+    """
+    return _FAMILY[resolve(controller)]
+
+
+@dataclass(frozen=True)
+class CostSpec:
+    """The cost a tuning minimises (formula in the module docstring).
+
+    Parameters
+    ----------
+    hook_weight, payload_weight : float
+        ``w_h``, ``w_p``: weights of the hook and payload ITAE against the trolley's.
+    force_limit : tuple of 2 floats
+        Peak force per axis above which the penalty starts [N] (default 35 / 180 N, about
+        1.5 x the peak force of ASMC-TDE with Table 1's gains in Scenario 1).
+    force_penalty : float
+        ``P_F``, per unit of relative excess.
+    chattering_limit : tuple of 2 floats, optional
+        Total variation of the force per second per axis above which a penalty starts [N/s];
+        None (default): no chattering term.
+    chattering_penalty : float
+        ``P_C``.
+    diverged_cost : float
+        The cost of a scenario whose run diverges or faults.
+    """
+
+    hook_weight: float = 1.0
+    payload_weight: float = 1.0
+    force_limit: Tuple[float, float] = (35.0, 180.0)
+    force_penalty: float = 100.0
+    chattering_limit: Optional[Tuple[float, float]] = None
+    chattering_penalty: float = 10.0
+    diverged_cost: float = 1.0e6
+
+    def scenario_cost(self, row: Dict[str, Any]) -> Dict[str, float]:
+        """The terms of one scenario's cost from a :func:`run_summary` row.
+
+        Parameters
+        ----------
+        row : dict
+            One run's summary.
+
+        Returns
+        -------
+        dict
+            ``itae`` (the weighted ITAE sum), ``force`` and ``chattering`` (the penalties) and
+            ``total``; ``total = diverged_cost`` for a diverged or faulted run.
+        """
+        if not row["completed"] or row["faulty_samples"] > 0:
+            return {"itae": math.nan, "force": math.nan, "chattering": math.nan, "total": self.diverged_cost}
+        itae = row["trolley_ITAE"] + self.hook_weight * row["hook_ITAE"] + self.payload_weight * row["payload_ITAE"]
+        force = self.force_penalty * sum(max(0.0, row[f"peak_force_{a}_N"] / self.force_limit[j] - 1.0)
+                                         for j, a in enumerate("xy"))
+        chat = 0.0
+        if self.chattering_limit is not None:
+            chat = self.chattering_penalty * sum(
+                max(0.0, row[f"chattering_{a}_N_per_s"] / self.chattering_limit[j] - 1.0) for j, a in enumerate("xy"))
+        total = itae + force + chat
+        return {"itae": itae, "force": force, "chattering": chat,
+                "total": total if math.isfinite(total) else self.diverged_cost}
+
+    def describe(self) -> str:
+        """The formula with this spec's numbers.
+
+        Returns
+        -------
+        str
+            One line.
+        """
+        s = (f"sum over scenarios of ITAE_trolley + {self.hook_weight:g} ITAE_hook + {self.payload_weight:g} "
+             f"ITAE_payload + {self.force_penalty:g} sum_axis max(0, peak|F| / [{self.force_limit[0]:g}, "
+             f"{self.force_limit[1]:g}] N - 1)")
+        if self.chattering_limit is not None:
+            s += (f" + {self.chattering_penalty:g} sum_axis max(0, chattering / [{self.chattering_limit[0]:g}, "
+                  f"{self.chattering_limit[1]:g}] N/s - 1)")
+        return s + f"; a diverged or faulted run costs {self.diverged_cost:g}"
+
+
+def _gains(family: str, base: Dict[str, Any], space: Sequence[Param], x: np.ndarray) -> Dict[str, Any]:
+    g = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in base.items()}
+    for p, xi in zip(space, x):
+        vec = list(g[p.key])
+        vec[p.index] = float(10.0 ** xi)
+        g[p.key] = vec
+    return g
+
+
+def _summary_run(scenario: Scenario, controller: str) -> Dict[str, Any]:
+    from antisway.results import simulate
+
+    return run_summary(simulate(scenario, controller))
+
+
+_KEEP = ("completed", "faulty_samples", "trolley_ITAE", "hook_ITAE", "payload_ITAE", "settled_hook_rad",
+         "settled_payload_rad", "residual_payload_rad", "final_error_m", "transport_error_m", "peak_force_x_N",
+         "peak_force_y_N", "chattering_x_N_per_s", "chattering_y_N_per_s")
+
+
+@dataclass
+class TuningResult:
+    """What :func:`tune` found.
+
+    Attributes
+    ----------
+    controller, family : str
+        The controller tuned and its gains family.
+    scenarios : list of Scenario
+        The scenarios of the cost (with their original gains).
+    cost : CostSpec
+        The cost.
+    space : list of Param
+        What was searched.
+    start_gains, best_gains : dict
+        The family's gains at the start and of the best evaluation (complete dicts).
+    start_cost, best_cost : float
+        Their costs.
+    best_evaluation : int
+        Index of the best evaluation (0 = the start).
+    history : list of dict
+        Per evaluation: ``evaluation``, ``generation`` (-1 for the start), ``cost``, the searched
+        values by label, and per scenario ``<scenario>.<metric>`` for the summary metrics kept.
+    budget, seed : int
+        The settings.
+    wall_time_s : float
+        Time the search took [s].
+    command : str
+        The command line, when run from the CLI.
+    """
+
+    controller: str
+    family: str
+    scenarios: List[Scenario]
+    cost: CostSpec
+    space: List[Param]
+    start_gains: Dict[str, Any]
+    best_gains: Dict[str, Any]
+    start_cost: float
+    best_cost: float
+    best_evaluation: int
+    history: List[Dict[str, Any]] = field(default_factory=list)
+    budget: int = 0
+    seed: int = 0
+    wall_time_s: float = 0.0
+    command: str = ""
+
+    def tuned_gains(self) -> Dict[str, Any]:
+        """Only the searched fields of the best gains.
+
+        Returns
+        -------
+        dict
+            Field name to value (vectors as lists).
+        """
+        keys = []
+        for p in self.space:
+            if p.key not in keys:
+                keys.append(p.key)
+        return {k: [float(v) for v in self.best_gains[k]] for k in keys}
+
+    def history_frame(self) -> "pandas.DataFrame":
+        """The history as a DataFrame.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per evaluation.
+        """
+        import pandas as pd
+
+        return pd.DataFrame.from_records(self.history)
+
+    def best_rows(self) -> Dict[str, Dict[str, Any]]:
+        """Per scenario, the kept summary metrics of the best evaluation.
+
+        Returns
+        -------
+        dict
+            Scenario name to ``{metric: value}``.
+        """
+        h = self.history[self.best_evaluation]
+        return {s.name: {k: h[f"{s.name}.{k}"] for k in _KEEP} for s in self.scenarios}
+
+    def to_toml(self) -> str:
+        """A scenario file with the best gains, which ``antisway run`` accepts.
+
+        The first scenario is the base (``base = "scenario1"`` for a preset, else the whole
+        scenario). ``antisway run FILE`` runs it with the tuned gains;
+        ``antisway run scenario2 --gains FILE`` applies them to another scenario.
+
+        Returns
+        -------
+        str
+            TOML text.
+        """
+        from antisway.scenarios import _toml_value
+
+        first = self.scenarios[0]
+        head = ["# antisway tune: the best gains found (docs/beyond.md, 'Gain tuning')"]
+        if self.command:
+            head.append(f"# command: {self.command}")
+        head += [f"# controller {self.controller} (family {self.family}); scenarios: "
+                 + ", ".join(s.name for s in self.scenarios),
+                 f"# cost: {self.cost.describe()}",
+                 f"# best cost {self.best_cost:.6g} at evaluation {self.best_evaluation} of "
+                 f"{len(self.history)} (start {self.start_cost:.6g}); seed {self.seed}",
+                 "# searched in log10 space: " + ", ".join(f"{p.label} in [{p.lo:g}, {p.hi:g}]" for p in self.space)]
+        for name, row in self.best_rows().items():
+            head.append(f"# {name}: settled hook / payload swing {row['settled_hook_rad']:.3g} / "
+                        f"{row['settled_payload_rad']:.3g} rad, residual payload {row['residual_payload_rad']:.3g} "
+                        f"rad, peak F {row['peak_force_x_N']:.3g} / {row['peak_force_y_N']:.3g} N, chattering "
+                        f"{row['chattering_x_N_per_s']:.4g} / {row['chattering_y_N_per_s']:.4g} N/s")
+        preset = next((k for k, f in PRESETS.items() if f() == first), None)
+        gains = self.tuned_gains()
+        if preset is not None:
+            body = [f"base = {_toml_value(preset)}", f"name = {_toml_value(f'{preset}_tuned_{self.controller}')}",
+                    "", f"[gains.{self.family}]"]
+            body += [f"{k} = {_toml_value(v)}" for k, v in gains.items()]
+            return "\n".join(head + body) + "\n"
+        sc = first.replace(gains={**first.gains, self.family: {**first.gains[self.family], **gains}})
+        return "\n".join(head) + "\n" + sc.to_toml()
+
+    def to_dict(self) -> Dict[str, Any]:
+        """Summary as plain data (no history).
+
+        Returns
+        -------
+        dict
+            Controller, family, scenarios, cost formula, space, start and best gains and costs,
+            the best evaluation's metrics, budget, seed, wall time.
+        """
+        return {"controller": self.controller, "family": self.family,
+                "scenarios": [s.name for s in self.scenarios], "cost": self.cost.describe(),
+                "space": [{"param": p.label, "lo": p.lo, "hi": p.hi} for p in self.space],
+                "start_gains": self.start_gains, "best_gains": self.best_gains, "tuned": self.tuned_gains(),
+                "start_cost": self.start_cost, "best_cost": self.best_cost, "best_evaluation": self.best_evaluation,
+                "evaluations": len(self.history), "start_rows": self._rows(0), "best_rows": self.best_rows(),
+                "budget": self.budget, "seed": self.seed, "wall_time_s": self.wall_time_s, "command": self.command}
+
+    def _rows(self, k: int) -> Dict[str, Dict[str, Any]]:
+        h = self.history[k]
+        return {s.name: {m: h[f"{s.name}.{m}"] for m in _KEEP} for s in self.scenarios}
+
+
+def tune(
+    controller: str,
+    scenarios: Sequence[Any] = ("scenario1", "scenario2"),
+    budget: int = 100,
+    seed: int = 0,
+    cost: Optional[CostSpec] = None,
+    executor: Optional[Executor] = None,
+    workers: Optional[int] = None,
+    progress: Optional[Callable[[str], None]] = None,
+    sigma0: float = 0.3,
+    population_size: Optional[int] = None,
+) -> TuningResult:
+    """Search a controller's gains by CMA-ES for the smallest cost over a set of scenarios.
+
+    Parameters
+    ----------
+    controller : str
+        ``asmc_tde``, ``tde_lqr``, ``smc_sac``, ``smc_sac_model`` or ``smc_sac_plain``.
+    scenarios : sequence, optional
+        Scenarios, preset names or scenario files (default Scenarios 1 and 2). The search starts
+        from the first one's gains of the controller's family.
+    budget : int, optional
+        Number of gain sets evaluated, the starting point included (>= 1).
+    seed : int, optional
+        Seed of the search (the runs themselves are deterministic).
+    cost : CostSpec, optional
+        The cost (default ``CostSpec()``).
+    executor : concurrent.futures.Executor, optional
+        Where the runs go (left running). Default: a local process pool of ``workers``.
+    workers : int, optional
+        Size of the default pool (default ``os.cpu_count()``); 1 runs in this process.
+    progress : callable, optional
+        Receives a text line per generation.
+    sigma0 : float, optional
+        Initial step of CMA-ES in log10 units (0.3 = a factor of 2).
+    population_size : int, optional
+        Gain sets per generation (default: CMA-ES's, 4 + 3 ln(dimension) = 10 for 8).
+
+    Returns
+    -------
+    TuningResult
+        The best gains, their cost and the whole history.
+    """
+    from cmaes import CMA
+
+    from antisway.batch import simulate_many
+
+    if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
+        raise ValueError(f"tune: budget must be an integer >= 1, got {budget!r}")
+    if executor is not None and workers is not None:
+        raise TypeError("tune: pass either executor or workers, not both")
+    fam = family_of(controller)
+    scs = [get_scenario(s) for s in scenarios]
+    if not scs:
+        raise ValueError("tune: no scenario")
+    names = [s.name for s in scs]
+    if len(set(names)) != len(names):
+        raise ValueError(f"tune: two scenarios have the same name ({', '.join(names)})")
+    spec = cost or CostSpec()
+    space = SPACES[fam]
+    start = dict(scs[0].gains[fam])
+    x0 = np.array([math.log10(min(max(float(start[p.key][p.index]), p.lo), p.hi)) for p in space])
+    bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in space])
+    opt = CMA(mean=x0, sigma=sigma0, bounds=bounds, seed=seed, population_size=population_size)
+    say = progress or (lambda msg: None)
+
+    own: Optional[Executor] = None
+    if executor is None and (workers or os.cpu_count() or 1) > 1:
+        method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+        own = ProcessPoolExecutor(max_workers=workers or os.cpu_count(), mp_context=multiprocessing.get_context(method))
+    ex = executor if executor is not None else own
+    history: List[Dict[str, Any]] = []
+    evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
+    t0 = time.perf_counter()
+
+    def evaluate(xs: List[np.ndarray], generation: int, exact: Optional[List[Dict[str, Any]]] = None) -> List[float]:
+        gains = exact if exact is not None else [_gains(fam, start, space, x) for x in xs]
+        evaluated.extend(gains)
+        items = [s.replace(gains={**s.gains, fam: g}) for g in gains for s in scs]
+        rows = (simulate_many(items, controller, executor=ex, run=_summary_run) if ex is not None else
+                simulate_many(items, controller, max_workers=1, run=_summary_run))
+        costs = []
+        for k, (x, g) in enumerate(zip(xs, gains)):
+            rec: Dict[str, Any] = {"evaluation": len(history), "generation": generation}
+            total = 0.0
+            for j, s in enumerate(scs):
+                row = rows[k * len(scs) + j]
+                terms = spec.scenario_cost(row)
+                total += terms["total"]
+                rec[f"{s.name}.cost"] = terms["total"]
+                for m in _KEEP:
+                    rec[f"{s.name}.{m}"] = row[m]
+            rec["cost"] = total
+            for p in space:
+                rec[p.label] = float(g[p.key][p.index])
+            history.append(rec)
+            costs.append(total)
+        return costs
+
+    try:
+        say(f"tuning {controller} (family {fam}): {len(space)} gains in log10 space, budget {budget} evaluations x "
+            f"{len(scs)} scenarios ({', '.join(names)}), population {opt.population_size}, seed {seed}")
+        evaluate([x0], -1, exact=[_plain(start)])  # the start exactly as given (no log10 round trip)
+        say(f"start (the scenario's gains): cost {history[0]['cost']:.6g}")
+        while len(history) < budget:
+            left = budget - len(history)
+            xs = [opt.ask() for _ in range(opt.population_size)]
+            if left < opt.population_size:
+                evaluate(xs[:left], opt.generation)  # the last, partial generation: evaluated, not told
+                break
+            costs = evaluate(xs, opt.generation)
+            opt.tell(list(zip(xs, costs)))
+            best = min(h["cost"] for h in history)
+            say(f"generation {opt.generation}: {len(history)}/{budget} evaluations, best cost {best:.6g} "
+                f"(this generation {min(costs):.6g}), {time.perf_counter() - t0:.1f} s")
+            if opt.should_stop():
+                say("CMA-ES converged (should_stop); stopping before the budget")
+                break
+    finally:
+        if own is not None:
+            own.shutdown(wait=True, cancel_futures=True)
+    k_best = int(np.argmin([h["cost"] for h in history]))
+    return TuningResult(
+        controller=controller, family=fam, scenarios=scs, cost=spec, space=list(space),
+        start_gains=_plain(start), best_gains=_plain(evaluated[k_best]),
+        start_cost=float(history[0]["cost"]), best_cost=float(history[k_best]["cost"]), best_evaluation=k_best,
+        history=history, budget=budget, seed=seed, wall_time_s=time.perf_counter() - t0)
+
+
+def _plain(g: Dict[str, Any]) -> Dict[str, Any]:
+    out: Dict[str, Any] = {}
+    for k, v in g.items():
+        if isinstance(v, (list, tuple, np.ndarray)):
+            out[k] = [float(x) for x in v]
+        elif isinstance(v, (np.floating,)):
+            out[k] = float(v)
+        else:
+            out[k] = v
+    return out

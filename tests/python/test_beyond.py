@@ -1,0 +1,149 @@
+"""Beyond the paper: the TDE-LQR targets (docs/beyond.md), the closed-loop eigenvalues, the
+flat run summary, and the structural reason ASMC-TDE's gains cannot remove the residual swing."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway import _core
+from antisway.analysis import closed_loop_analysis, measured_swing_decay, run_summary
+from antisway.plotting import plot_results
+from antisway.report import BEYOND_THRESHOLDS, evaluate_claims, evaluate_targets, render_report
+
+CONTROLLERS = ("asmc_tde", "smc_sac", "tde_lqr")
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Full 50 s runs of both scenarios (about 0.1 s each)."""
+    return {sc: {c: antisway.simulate(sc, c) for c in CONTROLLERS} for sc in ("scenario1", "scenario2")}
+
+
+def by_target(checks):
+    return {c.target.split(" (")[0].split(" from ")[0]: c for c in checks}
+
+
+def test_scenario1_targets_all_met(runs):
+    sc = antisway.scenario1()
+    checks = evaluate_targets(sc, runs["scenario1"])
+    assert [c.id for c in checks] == [f"T{i}" for i in range(1, len(checks) + 1)]
+    assert all(c.holds is True for c in checks), [(c.id, c.target, c.measured) for c in checks if not c.holds]
+    row = run_summary(runs["scenario1"]["tde_lqr"])
+    assert row["settled_hook_rad"] < 0.005 and row["settled_payload_rad"] < 0.005
+    assert row["transport_error_m"] < 0.04 and row["final_error_m"] < 0.005
+    # every target of the issue for a deterministic disturbance is there
+    names = " | ".join(c.target for c in checks)
+    for needle in ("hook swing", "payload swing", "during transport", "at the end", "peak force", "chattering",
+                   "eigenvalue"):
+        assert needle in names, needle
+
+
+def test_scenario2_targets_all_met_and_relative_to_asmc(runs):
+    sc = antisway.scenario2()
+    checks = evaluate_targets(sc, runs["scenario2"])
+    assert all(c.holds is True for c in checks)
+    names = " | ".join(c.target for c in checks)
+    assert "residual payload swing" in names and "at the end" not in names  # the forced-swing set
+    p = run_summary(runs["scenario2"]["tde_lqr"])
+    a = run_summary(runs["scenario2"]["asmc_tde"])
+    assert p["residual_payload_rad"] <= 0.5 * a["residual_payload_rad"]
+    for ax in "xy":
+        assert p[f"peak_force_{ax}_N"] <= 1.5 * a[f"peak_force_{ax}_N"]
+        assert p[f"chattering_{ax}_N_per_s"] <= a[f"chattering_{ax}_N_per_s"]
+
+
+def test_the_checks_can_fail(runs):
+    # ASMC-TDE itself, checked as if it were the proposed controller: its swing does not settle.
+    checks = evaluate_targets(antisway.scenario1(), runs["scenario1"], proposed="asmc_tde", reference="asmc_tde")
+    failed = {c.target.split(" amplitude")[0] for c in checks if c.holds is False}
+    assert {"hook swing", "payload swing"} <= failed
+    # without the reference run the relative targets are not applicable, not passed
+    only = {"tde_lqr": runs["scenario2"]["tde_lqr"]}
+    rel = [c for c in evaluate_targets(antisway.scenario2(), only) if "asmc_tde's" in c.threshold]
+    assert rel and all(c.holds is None and c.verdict == "n/a" for c in rel)
+
+
+def test_run_summary_matches_the_log(runs):
+    r = runs["scenario1"]["asmc_tde"]
+    row = run_summary(r)
+    t, e, q = r.time, r.tracking_error, r.q
+    assert row["transport_error_m"] == float(np.max(np.abs(e[t <= 30.0])))
+    assert row["settled_payload_rad"] == float(np.max(np.abs(q[t > 40.0, 4:6])))
+    assert row["final_error_m"] == float(np.max(np.abs(e[t >= 45.0 - 1e-12])))
+    assert row["trolley_ITAE"] == r.metrics().indices["trolley_position"]["ITAE"]
+    assert row["completed"] is True and row["status"] == "COMPLETED"
+    assert all(isinstance(v, (bool, int, float, str)) for v in row.values())
+
+
+def test_closed_loop_eigenvalues_are_a_minus_bk():
+    for name in ("scenario1", "scenario2"):
+        sc = antisway.get_scenario(name)
+        cl = closed_loop_analysis(sc)
+        K = _core.TdeLqr(sc.controller_config("tde_lqr")).gain
+        np.testing.assert_array_equal(cl.gain, K)
+        A, B = _core.pendulum_axis_model(sc.plant)
+        ev = np.linalg.eigvals(A - np.outer(B, K[0]))
+        np.testing.assert_allclose(np.sort_complex(cl.tde_lqr_true[0]), np.sort_complex(ev), rtol=1e-10)
+        zd = np.linalg.eigvals(_core.zero_dynamics_matrix(sc.plant, sc.nominal.l1, sc.nominal.l2))
+        assert math.isclose(cl.zero_dynamics_slowest, float(np.max(zd.real)), rel_tol=1e-12)
+        assert cl.tde_lqr_slowest < 0 and cl.ratio >= BEYOND_THRESHOLDS["eigenvalue_ratio"]
+    # Scenario 2's plant differs from the nominal the gain was designed on
+    cl2 = closed_loop_analysis("scenario2")
+    assert not np.allclose(cl2.tde_lqr_true, cl2.tde_lqr_nominal)
+    d = cl2.to_dict()
+    assert set(d["tde_lqr_true"]) == {"x", "y"} and len(d["zero_dynamics"]) == 8
+
+
+def test_measured_decay_agrees_with_the_zero_dynamics_and_is_fast_for_tde_lqr():
+    cl = closed_loop_analysis("scenario1")
+    asmc = measured_swing_decay("scenario1", "asmc_tde")
+    lqr = measured_swing_decay("scenario1", "tde_lqr")
+    assert asmc["completed"] and lqr["completed"]
+    assert asmc["rate"] == pytest.approx(cl.zero_dynamics_slowest, rel=0.25)
+    assert lqr["rate"] < 50 * cl.zero_dynamics_slowest  # at least 50 times faster, measured
+
+
+def test_no_asmc_tde_gain_set_removes_the_residual_swing():
+    # The zero dynamics (eq. 16-20) contain no Gamma, Lambda or K: whatever they are, the swing
+    # that is left after arrival stays at the level of Table 1's gains.
+    base = antisway.scenario1()
+    ref = run_summary(antisway.simulate(base, "asmc_tde"))["settled_payload_rad"]
+    for gains in ({"Gamma": [3.0, 3.0], "Lambda": [0.5, 0.5], "K": [1.0, 1.0]},
+                  {"Gamma": [60.0, 60.0], "Lambda": [10.0, 10.0], "K": [20.0, 20.0]}):
+        sc = base.replace(gains={"asmc_tde": gains})
+        row = run_summary(antisway.simulate(sc, "asmc_tde"))
+        assert row["completed"]
+        assert row["settled_payload_rad"] > 0.5 * ref
+        assert row["settled_payload_rad"] > 2 * BEYOND_THRESHOLDS["settled_swing_rad"]
+
+
+def test_report_has_the_beyond_section(runs):
+    sc = antisway.scenario2()
+    res = runs["scenario2"]
+    text = render_report(sc, res, evaluate_claims(res), {}, "antisway run scenario2")
+    assert "## Beyond the paper: TDE-LQR" in text and "### Closed-loop eigenvalues" in text
+    assert "ASMC-TDE zero dynamics" in text and "**pass**" in text and "**fail**" not in text
+    # without a tde_lqr run there is no such section
+    plain = {k: v for k, v in res.items() if k != "tde_lqr"}
+    assert "Beyond the paper" not in render_report(sc, plain, evaluate_claims(plain), {}, "x")
+
+
+def test_figures_label_tde_lqr(runs):
+    figs = plot_results(runs["scenario1"], which=["hook"])
+    labels = [t.get_text() for t in figs["hook"].axes[0].get_legend().get_texts()]
+    assert "TDE-LQR (this project)" in labels and len(labels) == 3
+
+
+def test_swing_envelope_figure(runs, tmp_path):
+    fig = plot_results(runs["scenario1"], which=["swing"])["swing"]
+    hook, payload = fig.axes
+    assert hook.get_yscale() == "log" and payload.get_yscale() == "log"
+    lines = {ln.get_label(): ln for ln in payload.get_lines() if not ln.get_label().startswith("_")}
+    y = lines["TDE-LQR (this project)"].get_ydata()
+    assert y[0] > 0.04 and y[-1] < 1e-3  # the TDE-LQR envelope falls by orders of magnitude
+    assert lines["ASMC-TDE"].get_ydata()[-1] > 0.02  # ASMC-TDE's does not
+    assert "swing" not in plot_results(runs["scenario1"], which=None)  # only on request (antisway run asks)

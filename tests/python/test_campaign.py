@@ -1,0 +1,142 @@
+"""antisway.campaign: the configuration file, deterministic draws, the same table on a
+dask.distributed LocalCluster, a local process pool and the serial loop, and the files."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import antisway
+from antisway.campaign import (DEFAULT_DISTRIBUTIONS, CampaignConfigError, campaign_config_from_toml, draw_scenarios,
+                               load_campaign_config, run_campaign, write_campaign)
+
+SMALL = """
+n = 6
+seed = 11
+controllers = ["asmc_tde", "tde_lqr"]
+base = "scenario2"
+duration = 2.0
+"""
+
+
+@pytest.fixture(scope="module")
+def small():
+    return campaign_config_from_toml(SMALL, "small.toml")
+
+
+@pytest.fixture(scope="module")
+def serial(small):
+    return run_campaign(small, workers=1)
+
+
+def test_defaults_and_round_trip(small, tmp_path):
+    assert small.n == 6 and small.controllers == ("asmc_tde", "tde_lqr") and small.nominal == "base"
+    assert small.distributions == DEFAULT_DISTRIBUTIONS
+    assert small.base.duration == 2.0 and small.base.disturbance.kind == "white_noise"
+    # white noise on the payload: only the transport error is a failure target by default
+    assert small.targets["settled_swing_rad"] is None and small.targets["final_error_m"] is None
+    assert small.targets["transport_error_m"] == 0.04
+    p = tmp_path / "again.toml"
+    p.write_text(small.to_toml(), encoding="utf-8")
+    again = load_campaign_config(p)
+    assert again.to_toml() == small.to_toml().replace('name = "small"', 'name = "small"')
+    assert [s for _, s in draw_scenarios(again)] == [s for _, s in draw_scenarios(small)]
+    s1 = campaign_config_from_toml('base = "scenario1"\n')
+    assert s1.targets["settled_swing_rad"] == 0.005 and s1.targets["final_error_m"] == 0.005
+
+
+@pytest.mark.parametrize("text, key, reason", [
+    ("bogus = 1\n", "bogus", "unknown key"),
+    ("n = 0\n", "n", "must be an integer"),
+    ("controllers = ['pid']\n", "controllers[0]", "unknown controller"),
+    ("[distributions]\nmass = {uniform = [1, 2]}\n", "distributions.mass", "unknown parameter"),
+    ("[distributions]\nm2 = {uniform = [3, 2]}\n", "distributions.m2.uniform", "a < b"),
+    ("[distributions]\nm2 = {gauss = [3, 2]}\n", "distributions.m2.gauss", "unknown distribution"),
+    ("[distributions]\nl1 = {loguniform = [0, 2]}\n", "distributions.l1.loguniform", "0 < a"),
+    ("[distributions]\nd_1 = 0.1\n", "distributions.d_1", "conflicts with distributions.damping"),
+    ("[distributions]\nm2 = 'big'\n", "distributions.m2", "must be \"base\""),
+    ("[targets]\nfinal = 1\n", "targets.final", "unknown key"),
+    ("base = 'nosuch'\n", "base", "unknown scenario"),
+])
+def test_bad_configs_name_file_key_and_reason(text, key, reason):
+    with pytest.raises(CampaignConfigError) as e:
+        campaign_config_from_toml(text, "bad.toml")
+    assert e.value.path == "bad.toml" and e.value.key == key and reason in e.value.reason
+
+
+def test_draws_are_deterministic_per_scenario_and_in_range(small):
+    a = draw_scenarios(small)
+    b = draw_scenarios(small.replace(n=3))
+    assert [s for _, s in a[:3]] == [s for _, s in b]  # scenario i does not depend on n
+    assert [d for d, _ in a] == [d for d, _ in draw_scenarios(small)]
+    other = draw_scenarios(small.replace(seed=12))
+    assert [d for d, _ in a] != [d for d, _ in other]
+    base = small.base
+    for d, s in a:
+        assert 2 <= s.plant.m2 <= 10 and 0.5 <= s.plant.l1 <= 2 and 0.1 <= s.plant.l2 <= 0.4
+        assert s.plant.d_1 == s.plant.d_4 == d["damping"] and 0.01 <= d["damping"] <= 0.25
+        assert s.plant.f_rx == pytest.approx(d["friction_scale"] * base.plant.f_rx)
+        np.testing.assert_allclose(s.disturbance.stddev, d["disturbance_scale"] * np.asarray(base.disturbance.stddev))
+        assert s.seed == d["noise_seed"] == s.disturbance.seed
+        assert s.nominal == base.nominal  # the controllers do not know the drawn plant
+    t = draw_scenarios(campaign_config_from_toml(SMALL + 'nominal = "true"\n[distributions]\nl2 = "base"\nm2 = 4.5\n'))
+    for d, s in t:
+        assert s.nominal == s.plant and s.plant.m2 == 4.5 and s.plant.l2 == base.plant.l2 and "l2" not in d
+
+
+def test_dask_local_cluster_gives_the_serial_table(small, serial):
+    import dask.distributed as distributed  # a dev requirement: no silent skip
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
+            distributed.Client(cl) as client:
+        res = run_campaign(small, executor=client.get_executor())
+    assert res.table.shape == (12, serial.table.shape[1])
+    pd.testing.assert_frame_equal(res.table, serial.table, check_exact=True)
+    assert res.summary["controllers"] == serial.summary["controllers"]
+
+
+def test_local_process_pool_gives_the_serial_table(small, serial):
+    res = run_campaign(small, workers=2)
+    pd.testing.assert_frame_equal(res.table, serial.table, check_exact=True)
+    assert "process pool" in res.executor and serial.executor == "serial loop"
+
+
+def test_table_and_summary(small, serial):
+    t = serial.table
+    assert list(t["scenario"]) == [0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5]
+    assert list(t["controller"][:2]) == ["asmc_tde", "tde_lqr"]
+    for k in ("m2", "l1", "noise_seed", "transport_error_m", "residual_payload_rad", "peak_force_y_N", "ok_all"):
+        assert k in t.columns
+    # one row equals a direct run of the same drawn scenario
+    _, sc3 = draw_scenarios(small)[3]
+    direct = antisway.run_summary(antisway.simulate(sc3, "tde_lqr"))
+    row = t[(t["scenario"] == 3) & (t["controller"] == "tde_lqr")].iloc[0]
+    assert row["payload_ITAE"] == direct["payload_ITAE"] and row["peak_force_x_N"] == direct["peak_force_x_N"]
+    s = serial.summary
+    for c in small.controllers:
+        d = s["controllers"][c]
+        assert d["runs"] == 6
+        assert d["failures"]["transport"] == int((~t[t["controller"] == c]["ok_transport"].astype(bool)).sum())
+        assert d["failures"]["settled"] is None
+        p = d["percentiles"]["transport_error_m"]
+        assert p["p5"] <= p["p50"] <= p["p95"] <= p["max"]
+    assert s["paired"]["tde_lqr"]["scenarios"] == 6
+
+
+def test_write_campaign(serial, tmp_path):
+    names = write_campaign(serial, tmp_path / "c", command="antisway campaign small.toml --out c")
+    for n in ("runs.csv", "summary.json", "summary.md", "campaign.toml", "boxplots.png",
+              "boxplot_transport_error_m.png"):
+        assert n in names and (tmp_path / "c" / n).exists()
+    back = pd.read_csv(tmp_path / "c" / "runs.csv")
+    assert len(back) == 12
+    np.testing.assert_array_equal(back["payload_ITAE"].to_numpy(), serial.table["payload_ITAE"].to_numpy())
+    doc = json.loads((tmp_path / "c" / "summary.json").read_text())
+    assert doc["n"] == 6 and set(doc["controllers"]) == {"asmc_tde", "tde_lqr"} and doc["wall_time_s"] > 0
+    md = (tmp_path / "c" / "summary.md").read_text()
+    assert "## Failures" in md and "p5 / p50 / p95" in md and "antisway campaign small.toml" in md
+    png = (tmp_path / "c" / "boxplots.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"

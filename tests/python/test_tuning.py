@@ -1,0 +1,105 @@
+"""antisway.tuning: the cost, the search space, a seeded CMA-ES run that is the same on every
+executor, and the TOML file that antisway run accepts."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway.tuning import SPACES, CostSpec, family_of, tune
+
+
+def short(name, duration=2.0):
+    return antisway.get_scenario(name).replace(duration=duration)
+
+
+def row(**over):
+    r = {"completed": True, "faulty_samples": 0, "trolley_ITAE": 1.0, "hook_ITAE": 2.0, "payload_ITAE": 3.0,
+         "peak_force_x_N": 10.0, "peak_force_y_N": 10.0, "chattering_x_N_per_s": 100.0,
+         "chattering_y_N_per_s": 100.0}
+    r.update(over)
+    return r
+
+
+def test_cost_formula():
+    c = CostSpec(hook_weight=2.0, payload_weight=0.5, force_limit=(20.0, 5.0), force_penalty=10.0)
+    t = c.scenario_cost(row())
+    assert t["itae"] == 1.0 + 2.0 * 2.0 + 0.5 * 3.0
+    assert t["force"] == pytest.approx(10.0 * (10.0 / 5.0 - 1.0))  # only y is over its limit
+    assert t["chattering"] == 0.0 and t["total"] == pytest.approx(6.5 + 10.0)
+    c2 = CostSpec(chattering_limit=(50.0, 1000.0), chattering_penalty=3.0)
+    assert c2.scenario_cost(row())["chattering"] == pytest.approx(3.0 * (100.0 / 50.0 - 1.0))
+    assert CostSpec().scenario_cost(row(completed=False))["total"] == 1e6
+    assert CostSpec().scenario_cost(row(faulty_samples=3))["total"] == 1e6
+    assert "ITAE_trolley" in CostSpec().describe()
+
+
+def test_spaces_hold_the_defaults():
+    for fam, space in SPACES.items():
+        defaults = antisway.scenario1().gains[fam]
+        for p in space:
+            assert 0 < p.lo < float(defaults[p.key][p.index]) < p.hi, (fam, p)
+        assert len(space) == 8
+    assert "R" not in {p.key for p in SPACES["tde_lqr"]}  # K depends on Q / R only
+    assert family_of("smc_sac") == "smc_sac" and family_of("smc_sac_model") == "smc_sac"
+    assert family_of("tde_lqr") == "tde_lqr"
+
+
+def test_tune_is_seeded_and_the_same_on_every_executor():
+    scs = [short("scenario1"), short("scenario2")]
+    a = tune("asmc_tde", scs, budget=13, seed=3, workers=1)
+    b = tune("asmc_tde", scs, budget=13, seed=3, workers=2)  # local process pool
+    assert len(a.history) == 13  # 1 start + a generation of 10 + a partial one of 2
+    assert a.history_frame().equals(b.history_frame())
+    assert a.best_gains == b.best_gains and a.best_cost == b.best_cost
+    assert a.best_cost <= a.start_cost
+    assert a.history[0]["generation"] == -1 and a.history[0]["Gamma[0]"] == 12.0
+    c = tune("asmc_tde", scs, budget=13, seed=4, workers=1)
+    assert not a.history_frame().equals(c.history_frame())
+    # every evaluation stays in the bounds
+    h = a.history_frame()
+    for p in a.space:
+        assert h[p.label].between(p.lo * (1 - 1e-12), p.hi * (1 + 1e-12)).all()
+
+
+def test_best_gains_reproduce_the_best_cost_through_toml(tmp_path):
+    scs = [short("scenario1")]
+    res = tune("tde_lqr", scs, budget=11, seed=0, workers=1)
+    p = tmp_path / "tuned.toml"
+    p.write_text(res.to_toml(), encoding="utf-8")
+    sc = antisway.load_scenario(p)
+    assert sc.gains["tde_lqr"]["Q"] == res.best_gains["Q"]
+    assert sc.gains["asmc_tde"] == antisway.scenario1().gains["asmc_tde"]  # other families untouched
+    from antisway.analysis import run_summary
+
+    again = res.cost.scenario_cost(run_summary(antisway.simulate(sc, "tde_lqr")))["total"]
+    assert again == res.best_cost
+
+
+def test_preset_base_is_written_as_base_and_gains(tmp_path):
+    res = tune("smc_sac_plain", ["scenario1"], budget=1, workers=1)
+    text = res.to_toml()
+    assert 'base = "scenario1"' in text and "[gains.smc_sac]" in text and "[plant]" not in text
+    p = tmp_path / "t.toml"
+    p.write_text(text, encoding="utf-8")
+    sc = antisway.load_scenario(p)
+    assert sc.name == "scenario1_tuned_smc_sac_plain"
+    assert sc.replace(name="scenario1") == antisway.scenario1()  # budget 1 = the start itself
+    d = res.to_dict()
+    assert d["evaluations"] == 1 and d["best_evaluation"] == 0 and set(d["best_rows"]) == {"scenario1"}
+
+
+def test_progress_and_bad_input():
+    lines = []
+    tune("asmc_tde", [short("scenario1", 0.5)], budget=2, workers=1, progress=lines.append)
+    assert lines[0].startswith("tuning asmc_tde") and any("start" in m for m in lines)
+    with pytest.raises(ValueError, match="budget"):
+        tune("asmc_tde", ["scenario1"], budget=0)
+    with pytest.raises(ValueError, match="unknown controller"):
+        tune("pid", ["scenario1"], budget=1)
+    with pytest.raises(ValueError, match="same name"):
+        tune("asmc_tde", ["scenario1", "scenario1"], budget=1)
+    assert math.isfinite(np.log10(SPACES["asmc_tde"][0].hi))
