@@ -2,7 +2,7 @@
 
 The dynamics, controllers and simulator live in the C++ core (``antisway._core``); this
 package re-exports them with numpy in and numpy out, and adds the paper's scenarios
-(:mod:`antisway.scenarios`), runs and their results (:func:`simulate`,
+(:mod:`antisway.scenarios`), runs and their results (:func:`simulate`, :func:`simulate_many`,
 :class:`SimulationResult`), the performance indices (:mod:`antisway.metrics`), the Tables 2-3
 comparison (:func:`compare`), figures (:mod:`antisway.plotting`), the measures and
 eigenvalues beyond the paper (:mod:`antisway.analysis`), gain tuning (:func:`tune`),
@@ -23,6 +23,8 @@ from antisway._core import (
     SimulationStatus,
     SlidingModeConfig,
     SmcSac,
+    TdeLqr,
+    TdeLqrConfig,
     __version__,
     coriolis,
     forward_dynamics,
@@ -31,10 +33,12 @@ from antisway._core import (
     minimum_potential_energy,
     potential_energy,
     resistance,
+    pendulum_axis_model,
     total_energy,
     zero_dynamics_matrix,
 )
 from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, measured_swing_decay, run_summary
+from antisway.batch import simulate_many
 from antisway.campaign import CampaignConfig, CampaignResult, draw_scenarios, load_campaign_config, run_campaign
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, make_controller
 from antisway.metrics import Metrics, StabilityCondition
@@ -67,6 +71,8 @@ __all__ = [
     "SlidingModeConfig",
     "SmcSac",
     "StabilityCondition",
+    "TdeLqr",
+    "TdeLqrConfig",
     "TuningResult",
     "__version__",
     "closed_loop_analysis",
@@ -82,6 +88,7 @@ __all__ = [
     "mass_matrix",
     "measured_swing_decay",
     "minimum_potential_energy",
+    "pendulum_axis_model",
     "potential_energy",
     "resistance",
     "run_campaign",
@@ -89,6 +96,7 @@ __all__ = [
     "scenario1",
     "scenario2",
     "simulate",
+    "simulate_many",
     "total_energy",
     "tune",
     "zero_dynamics_matrix",
