@@ -30,10 +30,11 @@ def same_run(a, b) -> bool:
     return all(np.array_equal(a.arrays[k], b.arrays[k]) for k in ("t", "q", "qd", "force", "s", "f_hat"))
 
 
-def test_results_come_back_in_input_order_and_equal_sequential_runs():
+@pytest.mark.parametrize("workers", [1, 2, 3])
+def test_results_come_back_in_input_order_and_equal_sequential_runs(workers):
     items = short_scenarios()
     expected = [antisway.simulate(s) for s in items]
-    got = simulate_many(items, max_workers=2)
+    got = simulate_many(items, max_workers=workers)
     assert len(got) == len(items)
     for e, g in zip(expected, got):
         assert g.samples == e.samples
