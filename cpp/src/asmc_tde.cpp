@@ -14,31 +14,22 @@ void AsmcTde::reset() noexcept {
 
 ControlStatus AsmcTde::update(const Measurement& m, double time, ControlOutput& out) noexcept {
   const SlidingModeConfig& c = config_;
-  const ReferenceSample r = c.reference.sample(time);
-  out.reference = r;
-  if (!guard_.admit(m, time, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
-  const Vec6 qdd = tde_.estimate(m);
-  const Vec2 qdd_a(qdd[kX], qdd[kY]);
-  const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
-  const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
-  const Vec2 f_hat = tde_.previous_force() - c.M_const.cwiseProduct(qdd_a);  // eq. 12
-  const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
-  const Vec2 force = f_hat + c.M_const.cwiseProduct(qdd_ac - c.Lambda.cwiseProduct(sw) - c.K.cwiseProduct(st.s));
-  out.s = st.s;
-  out.e = st.e;
-  out.e_a = st.e_a;
-  out.f_hat = f_hat;
-  out.qdd_est = qdd;
-  if (!guard_.accept(force, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  tde_.commit(m, out.force);
-  return out.status;
+  return guarded_update(c.reference, guard_, tde_, m, time, out,
+                        [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
+                          const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+                          const Vec2 qdd_a(qdd[kX], qdd[kY]);
+                          const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
+                          const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
+                          const Vec2 f_hat = tde_.previous_force() - c.M_const.cwiseProduct(qdd_a);  // eq. 12
+                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          force = f_hat + c.M_const.cwiseProduct(qdd_ac - c.Lambda.cwiseProduct(sw) -
+                                                                 c.K.cwiseProduct(st.s));  // eq. 10
+                          out.s = st.s;
+                          out.e = st.e;
+                          out.e_a = st.e_a;
+                          out.f_hat = f_hat;
+                          return MeasurementFault::kNone;
+                        });
 }
 
 }  // namespace antisway

@@ -50,41 +50,26 @@ bool SmcSac::model_force(const Measurement& m, const Vec2& w, Vec2& force, Vec2&
 
 ControlStatus SmcSac::update(const Measurement& m, double time, ControlOutput& out) noexcept {
   const SlidingModeConfig& c = config_;
-  const ReferenceSample r = c.reference.sample(time);
-  out.reference = r;
-  if (!guard_.admit(m, time, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
-  const Vec6 qdd_est = tde_.estimate(m);
-  const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
-  // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
-  const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) - c.K.cwiseProduct(st.s);
-  Vec2 force;
-  out.s = st.s;
-  out.e = st.e;
-  out.e_a = st.e_a;
-  out.qdd_est = qdd_est;
-  if (reading_ == SmcSacReading::kModel) {
-    Vec2 qdd_a;
-    if (!model_force(m, w, force, qdd_a)) {
-      guard_.reject(MeasurementFault::kModelSingular, out);
-      tde_.skip();
-      return out.status;
-    }
-    out.f_hat = force - c.M_const.cwiseProduct(qdd_a);  // f_a of eq. 6 as the model sees it
-  } else {
-    const Vec2 u = w + lumped_swing(qdd_est, c.nominal.l1, c.nominal.l2);
-    force = c.M_const.cwiseProduct(u);
-    out.f_hat = Vec2::Zero();
-  }
-  if (!guard_.accept(force, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  tde_.commit(m, out.force);
-  return out.status;
+  return guarded_update(c.reference, guard_, tde_, m, time, out,
+                        [&](const ReferenceSample& r, const Vec6& qdd_est, Vec2& force) noexcept {
+                          const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
+                          const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) -
+                                         c.K.cwiseProduct(st.s);
+                          out.s = st.s;
+                          out.e = st.e;
+                          out.e_a = st.e_a;
+                          if (reading_ == SmcSacReading::kModel) {
+                            Vec2 qdd_a;
+                            if (!model_force(m, w, force, qdd_a)) return MeasurementFault::kModelSingular;
+                            out.f_hat = force - c.M_const.cwiseProduct(qdd_a);  // f_a of eq. 6 as the model sees it
+                          } else {
+                            force = c.M_const.cwiseProduct(w + lumped_swing(qdd_est, c.nominal.l1, c.nominal.l2));
+                            out.f_hat = Vec2::Zero();
+                          }
+                          return MeasurementFault::kNone;
+                        });
 }
 
 }  // namespace antisway

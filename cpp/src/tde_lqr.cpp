@@ -74,35 +74,26 @@ void TdeLqr::reset() noexcept {
 }
 
 ControlStatus TdeLqr::update(const Measurement& m, double time, ControlOutput& out) noexcept {
-  const ReferenceSample r = config_.reference.sample(time);
-  out.reference = r;
-  if (!guard_.admit(m, time, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  const Vec6 qdd = tde_.estimate(m);
-  Vec2 v;
-  for (int axis = 0; axis < 2; ++axis) {
-    const int hook = kTh1 + axis, payload = kTh3 + axis;
-    Vec6 z;
-    z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload], m.qd[hook], m.qd[payload];
-    const double feedback = K_.row(axis).dot(z);
-    out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
-    v[axis] = r.acc[axis] - feedback;
-  }
-  const Vec2 qdd_a(qdd[kX], qdd[kY]);
-  const Vec2 f_hat = tde_.previous_force() - config_.M_const.cwiseProduct(qdd_a);
-  const Vec2 force = f_hat + config_.M_const.cwiseProduct(v);
-  out.e_a = Vec2(m.q[kX] - r.pos[0], m.q[kY] - r.pos[1]);
-  out.e = out.e_a;
-  out.f_hat = f_hat;
-  out.qdd_est = qdd;
-  if (!guard_.accept(force, out)) {
-    tde_.skip();
-    return out.status;
-  }
-  tde_.commit(m, out.force);
-  return out.status;
+  return guarded_update(config_.reference, guard_, tde_, m, time, out,
+                        [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
+                          Vec2 v;
+                          for (int axis = 0; axis < 2; ++axis) {
+                            const int hook = kTh1 + axis, payload = kTh3 + axis;
+                            Vec6 z;
+                            z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload],
+                                m.qd[hook], m.qd[payload];
+                            const double feedback = K_.row(axis).dot(z);
+                            out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
+                            v[axis] = r.acc[axis] - feedback;
+                          }
+                          const Vec2 qdd_a(qdd[kX], qdd[kY]);
+                          const Vec2 f_hat = tde_.previous_force() - config_.M_const.cwiseProduct(qdd_a);
+                          force = f_hat + config_.M_const.cwiseProduct(v);
+                          out.e_a = Vec2(m.q[kX] - r.pos[0], m.q[kY] - r.pos[1]);
+                          out.e = out.e_a;
+                          out.f_hat = f_hat;
+                          return MeasurementFault::kNone;
+                        });
 }
 
 }  // namespace antisway

@@ -80,4 +80,28 @@ class SampleGuard {
   Vec2 last_force_ = Vec2::Zero();
 };
 
+// The update skeleton every TDE-based controller shares: sample the reference, apply the fault
+// policy, run the control law, clip, and keep the TDE history in step with the force that was
+// actually applied (a rejected sample only ages it). The law is
+//   MeasurementFault law(const ReferenceSample& r, const Vec6& qdd_est, Vec2& force)
+// returning kNone with the force set, or the reason it refuses the sample.
+template <class Law>
+ControlStatus guarded_update(const QuinticReference& reference, SampleGuard& guard, TdeBuffer& tde,
+                             const Measurement& m, double time, ControlOutput& out, Law&& law) noexcept {
+  out.reference = reference.sample(time);
+  if (guard.admit(m, time, out)) {
+    out.qdd_est = tde.estimate(m);
+    Vec2 force = Vec2::Zero();
+    const MeasurementFault why = law(out.reference, out.qdd_est, force);
+    if (why != MeasurementFault::kNone) {
+      guard.reject(why, out);
+    } else if (guard.accept(force, out)) {
+      tde.commit(m, out.force);
+      return out.status;
+    }
+  }
+  tde.skip();
+  return out.status;
+}
+
 }  // namespace antisway
