@@ -304,6 +304,7 @@ py::dict py_update(C& ctrl, const py::object& q, const py::object& qd, const Arg
   m.q = vector_arg<6>(q, where + ": q", false);
   m.qd = vector_arg<6>(qd, where + ": qd", false);
   const double time = real_arg(t.obj, where + ": t");
+  py_convert::ensure_not_busy(&ctrl, where);
   ControlOutput out;
   ctrl.update(m, time, out);
   return output_dict(out);
@@ -578,7 +579,10 @@ The base class of AsmcTde, SmcSac and TdeLqr; it has no constructor of its own.
       .def_property_readonly("name", &Controller::name,
                              "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain' or 'tde_lqr'.")
       .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
-      .def("reset", &Controller::reset,
+      .def("reset", [](Controller& c) {
+        py_convert::ensure_not_busy(&c, "Controller.reset");
+        c.reset();
+      },
            "Clear the history and a latched fault; the next update() is treated as the first sample.");
 
   py::class_<AsmcTde, Controller>(m, "AsmcTde", R"doc(ASMC-TDE controller of the paper (eq. 7-12).

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -156,8 +157,19 @@ py::dict run(const Arg<CraneParams>& plant, const py::object& q0, const py::obje
 
   SimulationSummary sum;
   {
+    const py_convert::BusyScope busy(&controller, "_simulate");  // GIL held here and at its end
     py::gil_scoped_release release;
     sum = simulate(cfg, controller, v);
+  }
+  // Rows after a divergence were never written: NaN, not uninitialised memory.
+  for (std::int64_t k = sum.samples; k < n; ++k) {
+    for (double* a : {v.t}) a[k] = std::numeric_limits<double>::quiet_NaN();
+    for (double* a : {v.q, v.qd, v.disturbance, v.qdd})
+      for (int i = 0; i < 6; ++i) a[6 * k + i] = std::numeric_limits<double>::quiet_NaN();
+    for (double* a : {v.q_ref, v.qd_ref, v.qdd_ref, v.force, v.s, v.e, v.f_hat})
+      for (int i = 0; i < 2; ++i) a[2 * k + i] = std::numeric_limits<double>::quiet_NaN();
+    v.status[k] = 0;
+    v.fault[k] = 0;
   }
   arrays["t"] = t;
   arrays["q"] = q;

@@ -13,7 +13,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "antisway/types.hpp"
@@ -148,6 +150,35 @@ py::array_t<double> to_numpy(const Eigen::Matrix<double, R, C>& m) {
     for (int j = 0; j < C; ++j) r(i, j) = m(i, j);
   return out;
 }
+
+// Controllers a simulation is running right now with the GIL released. Read and written only
+// with the GIL held, so a plain set is race-free. A controller is not thread-safe: while it
+// runs, any other use from Python (update, reset, a second simulation) is refused.
+inline std::unordered_set<const void*>& busy_controllers() {
+  static std::unordered_set<const void*> busy;
+  return busy;
+}
+
+inline void ensure_not_busy(const void* controller, const std::string& where) {
+  if (busy_controllers().count(controller))
+    throw std::runtime_error(where + ": this controller is running in a simulation on another thread; "
+                             "give each thread its own controller (copy.deepcopy)");
+}
+
+// Marks a controller busy for its lifetime; construct and destroy it with the GIL held.
+class BusyScope {
+ public:
+  BusyScope(const void* controller, const std::string& where) : controller_(controller) {
+    ensure_not_busy(controller, where);
+    busy_controllers().insert(controller);
+  }
+  ~BusyScope() { busy_controllers().erase(controller_); }
+  BusyScope(const BusyScope&) = delete;
+  BusyScope& operator=(const BusyScope&) = delete;
+
+ private:
+  const void* controller_;
+};
 
 }  // namespace antisway::py_convert
 

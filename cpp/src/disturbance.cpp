@@ -94,7 +94,10 @@ ConfigStatus Disturbance::validate() const {
 
 Vec6 Disturbance::at(double t) const noexcept {
   const double k = std::floor(t / hold_period + 1e-9);
-  return at(t, std::isfinite(k) ? static_cast<std::int64_t>(k) : 0);
+  // Clamp before converting: a double beyond the int64 range is undefined behaviour to cast.
+  constexpr double kMaxInterval = 4.611686018427387904e18;  // 2^62
+  const double clamped = std::isfinite(k) ? std::fmax(-kMaxInterval, std::fmin(kMaxInterval, k)) : 0.0;
+  return at(t, static_cast<std::int64_t>(clamped));
 }
 
 Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {

@@ -201,7 +201,17 @@ RealtimeLoop::RealtimeLoop(const RealtimeLoopConfig& config)
       body_time_(config.latency_histogram_bins, config.latency_bin_us),
       saved_(std::make_unique<SavedState>()) {}
 
-RealtimeLoop::~RealtimeLoop() { restore(); }
+RealtimeLoop::~RealtimeLoop() {
+#if ANTISWAY_RT_LINUX
+  // The saved pthread_t may name a thread that has exited by now: only the thread that called
+  // setup() gives its scheduling and affinity back here (memory is unlocked either way).
+  if (saved_ && !pthread_equal(pthread_self(), saved_->thread)) {
+    saved_->affinity_changed = false;
+    saved_->sched_changed = false;
+  }
+#endif
+  restore();
+}
 
 SetupReport RealtimeLoop::setup() {
   if (setup_done_) return report_;

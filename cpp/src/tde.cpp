@@ -1,5 +1,7 @@
 #include "antisway/tde.hpp"
 
+#include <cmath>
+
 namespace antisway {
 
 Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
@@ -13,7 +15,15 @@ Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
   return (v_now - v_before) * (2.0 / (h + h_prev));
 }
 
-void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force) noexcept {
+void TdeBuffer::observe_time(double time) noexcept {
+  if (!primed_) return;
+  const double periods = (time - t_prev_) / period_;  // NaN when a time is unknown
+  if (!(periods > 1.5)) return;
+  const int n = periods < kMaxGap ? static_cast<int>(std::lround(periods)) : kMaxGap;
+  if (n > gap_) gap_ = n;
+}
+
+void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force, double time) noexcept {
   if (!primed_) {
     // First sample: the history is the initial measurement itself (a zero estimate next time
     // for the velocity difference; the position difference waits for a second sample).
@@ -26,6 +36,7 @@ void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force) noexcept
   q_prev_ = m.q;
   qd_prev_ = m.qd;
   force_prev_ = applied_force;
+  t_prev_ = time;
   gap_ = 1;
   primed_ = true;
   if (history_ < 2) ++history_;

@@ -505,6 +505,10 @@ def stability_condition(
     f_a = np.asarray(force, dtype=float) - m * qdd_a
     sigma = np.asarray(f_hat, dtype=float) - f_a
     xi = np.linalg.norm(sigma / m, axis=1)
+    # Rejected samples (held force, fault) log f_hat as NaN: nothing was estimated there.
+    evaluated = np.isfinite(xi)
+    t = np.asarray(t)[evaluated]
+    xi = xi[evaluated]
     ok = xi < lam
     after = np.asarray(t) > arrival_time
     n = int(xi.size)

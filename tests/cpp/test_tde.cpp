@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "antisway/asmc_tde.hpp"
 #include "antisway/tde.hpp"
 
 namespace antisway {
@@ -320,6 +321,57 @@ TEST(TdeBuffer, ErrorShrinksLinearlyWithThePeriod) {
     }
   }
   EXPECT_NEAR(worst[0] / worst[1], 2.0, 0.01);
+}
+
+}  // namespace
+}  // namespace antisway
+
+namespace antisway {
+namespace {
+
+// A host that misses deadlines never delivers some samples: the time stamps, not only the
+// rejected samples, must set the span of the difference (review finding: the estimate was 3x
+// too large for samples at 0, 2 and 8 ms).
+TEST(TdeBuffer, MissedDeadlinesWidenTheDifferenceByTheElapsedTime) {
+  const double T = 0.002, a = 1.0;
+  for (auto method : {AccelerationEstimate::kVelocityDifference, AccelerationEstimate::kPositionSecondDifference}) {
+    TdeBuffer tde(T, method);
+    auto at = [&](double t) {
+      Measurement m;
+      m.q[kX] = 0.5 * a * t * t;
+      m.qd[kX] = a * t;
+      return m;
+    };
+    for (double t : {0.0, 0.002, 0.004}) {
+      tde.observe_time(t);
+      tde.commit(at(t), Vec2::Zero(), t);
+    }
+    tde.observe_time(0.010);  // 0.006 and 0.008 never arrived
+    EXPECT_NEAR(tde.estimate(at(0.010))[kX], a, 1e-9) << static_cast<int>(method);
+    // Less than 1.5 periods of jitter does not change the grid.
+    TdeBuffer jitter(T, method);
+    jitter.commit(at(0.0), Vec2::Zero(), 0.0);
+    jitter.commit(at(0.002), Vec2::Zero(), 0.002);
+    jitter.observe_time(0.0045);
+    const Measurement m = at(0.004);
+    EXPECT_NEAR(jitter.estimate(m)[kX], a, 1e-9);
+  }
+}
+
+TEST(TdeBuffer, ControllerUsesTheTimeStampsAcrossMissedSamples) {
+  // Constant trolley acceleration, samples at 0, 2 and 8 ms: the ASMC-TDE estimate is 1, not 3.
+  AsmcTde c;
+  ControlOutput out;
+  auto at = [](double t) {
+    Measurement m;
+    m.q[kX] = 0.5 * t * t;
+    m.qd[kX] = t;
+    return m;
+  };
+  c.update(at(0.0), 0.0, out);
+  c.update(at(0.002), 0.002, out);
+  c.update(at(0.008), 0.008, out);
+  EXPECT_NEAR(out.qdd_est[kX], 1.0, 1e-9);
 }
 
 }  // namespace

@@ -159,3 +159,37 @@ def test_atomic_write_leaves_the_old_file_when_interrupted(tmp_path, monkeypatch
     monkeypatch.undo()
     assert json.loads(target.read_text()) == {"scenario": "old"}
     assert [p.name for p in tmp_path.iterdir()] == ["metrics.json"], "no temporary file is left behind"
+
+
+def test_a_running_controller_is_refused_to_other_threads():
+    """A controller is not thread-safe: while a simulation runs it (GIL released), update(),
+    reset() and a second simulation from another thread are refused, not raced."""
+    import threading
+
+    ctrl = antisway.AsmcTde()
+    sc = antisway.scenario1().replace(duration=400.0)
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (antisway.simulate(sc, ctrl), done.set()))
+    worker.start()
+    refused = {"update": 0, "reset": 0, "simulate": 0}
+    while not done.is_set():
+        for what, call in (("update", lambda: ctrl.update(np.zeros(6), np.zeros(6), 1.0)),
+                           ("reset", ctrl.reset),
+                           ("simulate", lambda: antisway.simulate(sc.replace(duration=0.01), ctrl))):
+            try:
+                call()
+            except RuntimeError as e:
+                assert "another thread" in str(e)
+                refused[what] += 1
+    worker.join()
+    assert all(n > 0 for n in refused.values()), refused
+    ctrl.update(np.zeros(6), np.zeros(6), 1.0)  # free again afterwards
+
+
+def test_rows_after_a_divergence_are_nan_not_garbage():
+    sc = antisway.scenario1().replace(duration=20.0, q0=[0, 0, 1.5, 1.5, 1.5, 1.5])
+    r = antisway.simulate(sc, "smc_sac_model")
+    if r.success:
+        pytest.skip("this configuration happened to survive")
+    full = r.log["arrays"]["q"]
+    assert np.all(np.isnan(full[r.samples:]))

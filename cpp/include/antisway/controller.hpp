@@ -38,7 +38,9 @@ enum class MeasurementFault : std::uint8_t {
 };
 const char* to_string(MeasurementFault f) noexcept;
 
-// What update() writes; caller-owned so the real-time path never allocates.
+// What update() writes; caller-owned so the real-time path never allocates. On a rejected
+// sample (status kHoldingForce or kFault) only force, status, fault and reference are
+// meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
 struct ControlOutput {
   Vec2 force = Vec2::Zero();      // command to apply, [Fx, Fy] [N]
   Vec2 unclipped = Vec2::Zero();  // the law's command before the actuator limit

@@ -90,16 +90,23 @@ ControlStatus guarded_update(const QuinticReference& reference, SampleGuard& gua
                              const Measurement& m, double time, ControlOutput& out, Law&& law) noexcept {
   out.reference = reference.sample(time);
   if (guard.admit(m, time, out)) {
+    tde.observe_time(time);  // samples the host never delivered still count as elapsed periods
     out.qdd_est = tde.estimate(m);
     Vec2 force = Vec2::Zero();
     const MeasurementFault why = law(out.reference, out.qdd_est, force);
     if (why != MeasurementFault::kNone) {
       guard.reject(why, out);
     } else if (guard.accept(force, out)) {
-      tde.commit(m, out.force);
+      tde.commit(m, out.force, time);
       return out.status;
     }
   }
+  // Nothing of this sample was computed (or it was refused): say so instead of leaving the
+  // previous sample's terms in place; the commanded force is the held or zero one.
+  constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
+  out.unclipped = out.force;
+  out.s = out.e = out.e_a = out.f_hat = Vec2::Constant(kNotComputed);
+  out.qdd_est = Vec6::Constant(kNotComputed);
   tde.skip();
   return out.status;
 }

@@ -2,6 +2,8 @@
 // accelerations the controller cannot measure are estimated.
 #pragma once
 
+#include <limits>
+
 #include "antisway/controller.hpp"
 #include "antisway/types.hpp"
 
@@ -25,6 +27,7 @@ class TdeBuffer {
     history_ = 0;
     gap_ = gap_prev_ = 1;
     force_prev_ = Vec2::Zero();  // F_{-1} = 0
+    t_prev_ = std::numeric_limits<double>::quiet_NaN();
   }
   bool primed() const noexcept { return primed_; }
 
@@ -38,8 +41,14 @@ class TdeBuffer {
   // Previous force F_{k-1} (zero before the first commit).
   const Vec2& previous_force() const noexcept { return force_prev_; }
 
-  // Records the accepted sample m and the force applied from it on.
-  void commit(const Measurement& m, const Vec2& applied_force) noexcept;
+  // Records the accepted sample m, taken at `time` (NaN if unknown), and the force applied
+  // from it on.
+  void commit(const Measurement& m, const Vec2& applied_force,
+              double time = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  // The time of the sample about to be estimated: when more than one period has passed since
+  // the last commit (samples never delivered, e.g. a missed deadline of the host loop), the
+  // history spans round(elapsed / period) periods, whatever skip() counted.
+  void observe_time(double time) noexcept;
   // A rejected sample: the held force keeps acting, the history ages by one period.
   void skip() noexcept {
     if (gap_ < kMaxGap) ++gap_;  // capped: a latched fault may skip forever without overflow
@@ -58,6 +67,7 @@ class TdeBuffer {
   int gap_prev_ = 1;        // periods between the two last committed samples
   Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();
   Vec2 force_prev_ = Vec2::Zero();
+  double t_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace antisway
