@@ -313,8 +313,8 @@ py::dict py_update(C& ctrl, const py::object& q, const py::object& qd, const Arg
 std::string update_doc(const char* s_meaning, const char* e_meaning, const char* f_hat_meaning) {
   return std::string(R"doc(Compute the force of one control sample.
 
-Call it once every period T: the acceleration estimate of the TDE buffer assumes that
-spacing. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
+Call it once every period T with the sample's time; samples that never arrive are
+accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
 is handled by the fault policy (status and fault), never raised.
 
 Parameters

@@ -867,8 +867,8 @@ class AsmcTde(Controller):
     def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
         """Compute the force of one control sample.
 
-        Call it once every period T: the acceleration estimate of the TDE buffer assumes that
-        spacing. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
         is handled by the fault policy (status and fault), never raised.
 
         Parameters
@@ -938,8 +938,8 @@ class SmcSac(Controller):
     def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
         """Compute the force of one control sample.
 
-        Call it once every period T: the acceleration estimate of the TDE buffer assumes that
-        spacing. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
         is handled by the fault policy (status and fault), never raised.
 
         Parameters
@@ -1007,8 +1007,8 @@ class TdeLqr(Controller):
     def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
         """Compute the force of one control sample.
 
-        Call it once every period T: the acceleration estimate of the TDE buffer assumes that
-        spacing. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
         is handled by the fault policy (status and fault), never raised.
 
         Parameters
