@@ -57,7 +57,8 @@ if(NOT ANTISWAY_BUILD_PYTHON)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY cpp/include/antisway DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/antisway DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cpp/include/antisway/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/antisway)
   install(EXPORT antiswayTargets NAMESPACE antisway:: FILE antiswayTargets.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
   configure_package_config_file(cmake/antiswayConfig.cmake.in

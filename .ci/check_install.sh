@@ -20,7 +20,7 @@ cmake --install "$tmp/lib" --prefix "$prefix"
 config="$(find "$prefix" -name antiswayConfig.cmake -print -quit)"
 for f in "$config" "$(dirname "$config")/antiswayConfigVersion.cmake" \
          "$(dirname "$config")/antiswayTargets.cmake" \
-         "$prefix/include/antisway/realtime_loop.hpp" "$prefix/include/antisway/asmc_tde.hpp"; do
+         "$prefix/include/antisway/rt/realtime_loop.hpp" "$prefix/include/antisway/control/asmc_tde.hpp"; do
   [[ -n "$f" && -f "$f" ]] || { echo "check_install: missing installed file: ${f:-antiswayConfig.cmake}" >&2; exit 1; }
 done
 [[ -n "$(find "$prefix" -name 'libantisway.a' -print -quit)" ]] || { echo "check_install: libantisway.a not installed" >&2; exit 1; }

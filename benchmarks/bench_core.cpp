@@ -12,11 +12,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/dynamics.hpp"
-#include "antisway/integrator.hpp"
-#include "antisway/simulation.hpp"
-#include "antisway/smc_sac.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/integrator.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "antisway/control/smc_sac.hpp"
 #include "recorded.hpp"
 #include "scenarios.hpp"
 

@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <random>
 
-#include "antisway/dynamics.hpp"
+#include "antisway/model/dynamics.hpp"
 
 namespace {
 

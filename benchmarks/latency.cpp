@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/smc_sac.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/smc_sac.hpp"
 #include "recorded.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/simulation.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/sim/simulation.hpp"
 #include "scenarios.hpp"
 
 namespace antisway::bench {

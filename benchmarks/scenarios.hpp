@@ -11,8 +11,8 @@
 // exist so that the C++ benchmarks need no Python.
 #pragma once
 
-#include "antisway/disturbance.hpp"
-#include "antisway/simulation.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/sim/simulation.hpp"
 
 namespace antisway::bench {
 

@@ -8,12 +8,12 @@
 #include <sstream>
 #include <string>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/controller.hpp"
-#include "antisway/sliding_mode.hpp"
-#include "antisway/smc_sac.hpp"
-#include "antisway/tde_lqr.hpp"
-#include "antisway/trajectory.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/controller.hpp"
+#include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/control/reference.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "antisway/analysis.hpp"
-#include "antisway/dynamics.hpp"
-#include "antisway/integrator.hpp"
-#include "antisway/params.hpp"
+#include "antisway/model/analysis.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/integrator.hpp"
+#include "antisway/model/params.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "antisway/controller.hpp"
-#include "antisway/disturbance.hpp"
-#include "antisway/simulation.hpp"
+#include "antisway/control/controller.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/sim/simulation.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

@@ -18,7 +18,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "antisway/types.hpp"
+#include "antisway/core/types.hpp"
 
 namespace antisway::py_convert {
 

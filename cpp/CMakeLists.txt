@@ -1,9 +1,13 @@
-# One source file per concept; the list grows with the library.
-file(GLOB ANTISWAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One source file per concept, in the layer directories of the headers (src/<layer>/*.cpp).
+file(GLOB_RECURSE ANTISWAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(antisway STATIC ${ANTISWAY_SOURCES})
 add_library(antisway::antisway ALIAS antisway)
+# The version header is generated from project(VERSION), the one place the version is written.
+set(ANTISWAY_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(include/antisway/version.hpp.in ${ANTISWAY_GENERATED_INCLUDE}/antisway/version.hpp @ONLY)
 target_include_directories(antisway PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${ANTISWAY_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(antisway PUBLIC Eigen3::Eigen Threads::Threads)
@@ -16,4 +20,4 @@ if(ANTISWAY_EIGEN_NO_MALLOC)
   target_compile_options(antisway PUBLIC -UNDEBUG)
 endif()
 # The noise generator promises bit-identical numbers everywhere: no fused multiply-add.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/noise.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/model/noise.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -6,10 +6,10 @@
 // the next period (4 RK4 steps of 0.5 ms, the force held, the paper's harmonic disturbance).
 // Prints what the host granted, the wake-up latency, the controller's update time and the
 // tracking result. Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
-#include <antisway/asmc_tde.hpp>
-#include <antisway/disturbance.hpp>
-#include <antisway/integrator.hpp>
-#include <antisway/realtime_loop.hpp>
+#include <antisway/control/asmc_tde.hpp>
+#include <antisway/model/disturbance.hpp>
+#include <antisway/model/integrator.hpp>
+#include <antisway/rt/realtime_loop.hpp>
 
 #include <algorithm>
 #include <chrono>

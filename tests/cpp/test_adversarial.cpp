@@ -11,9 +11,9 @@
 #include <random>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/smc_sac.hpp"
-#include "antisway/tde_lqr.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
 
 namespace antisway {
 namespace {

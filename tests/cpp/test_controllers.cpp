@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/dynamics.hpp"
-#include "antisway/sliding_mode.hpp"
-#include "antisway/smc_sac.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/smc_sac.hpp"
 
 namespace antisway {
 namespace {

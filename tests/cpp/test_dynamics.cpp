@@ -6,9 +6,9 @@
 #include <array>
 #include <random>
 
-#include "antisway/dynamics.hpp"
-#include "antisway/integrator.hpp"
-#include "antisway/params.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/integrator.hpp"
+#include "antisway/model/params.hpp"
 
 namespace antisway {
 namespace {

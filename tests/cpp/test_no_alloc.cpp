@@ -25,16 +25,16 @@
 #include <Eigen/Core>
 
 #include "alloc_counter.hpp"
-#include "antisway/asmc_tde.hpp"
-#include "antisway/disturbance.hpp"
-#include "antisway/dynamics.hpp"
-#include "antisway/integrator.hpp"
-#include "antisway/noise.hpp"
-#include "antisway/simulation.hpp"
-#include "antisway/smc_sac.hpp"
-#include "antisway/tde_lqr.hpp"
-#include "antisway/tde.hpp"
-#include "antisway/trajectory.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/integrator.hpp"
+#include "antisway/model/noise.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/control/tde.hpp"
+#include "antisway/control/reference.hpp"
 
 // ---------------------------------------------------------------- the replacements
 

@@ -9,8 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "antisway/disturbance.hpp"
-#include "antisway/noise.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/model/noise.hpp"
 
 namespace antisway {
 namespace {

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "antisway/realtime_loop.hpp"
+#include "antisway/rt/realtime_loop.hpp"
 
 namespace antisway {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/tde.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/tde.hpp"
 
 namespace antisway {
 namespace {

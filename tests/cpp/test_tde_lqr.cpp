@@ -4,10 +4,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/lqr.hpp"
-#include "antisway/simulation.hpp"
-#include "antisway/tde_lqr.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/lqr.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "antisway/control/tde_lqr.hpp"
 
 namespace antisway {
 namespace {

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "antisway/trajectory.hpp"
+#include "antisway/control/reference.hpp"
 
 namespace antisway {
 namespace {

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "antisway/asmc_tde.hpp"
-#include "antisway/disturbance.hpp"
-#include "antisway/integrator.hpp"
-#include "antisway/realtime_loop.hpp"
-#include "antisway/simulation.hpp"
-#include "antisway/smc_sac.hpp"
-#include "antisway/tde_lqr.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/model/integrator.hpp"
+#include "antisway/rt/realtime_loop.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
 
 namespace antisway {
 namespace {

@@ -1,0 +1,33 @@
+// The paper's controller: adaptive sliding mode control with time-delay estimation (eq. 7-12).
+//
+//   F_a = f_hat + M_const (qdd_ac - Lambda sw(s) - K s),   f_hat = F_a(t-T) - M_const qdd_a(t-T)
+//   qdd_ac = qdd_r + qdd_lu - Gamma ed
+//
+// The accelerations qdd_a(t-T) and qdd_lu come from the TDE buffer (docs/controllers.md).
+#pragma once
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/tde.hpp"
+
+namespace antisway {
+
+class AsmcTde final : public Controller {
+ public:
+  // Throws ConfigError naming the field if the configuration is invalid.
+  explicit AsmcTde(const SlidingModeConfig& config = asmc_tde_defaults());
+
+  ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
+                       ControlOutput& out) noexcept override;
+  void reset() noexcept override;
+  double period() const noexcept override { return config_.T; }
+  const char* name() const noexcept override { return "asmc_tde"; }
+  const SlidingModeConfig& config() const noexcept { return config_; }
+
+ private:
+  SlidingModeConfig config_;
+  TdeBuffer tde_;
+  SampleGuard guard_;
+};
+
+}  // namespace antisway

@@ -1,0 +1,106 @@
+// What every controller shares: the measurement, the output, the status of an update, the
+// fault policy, and the real-time interface the simulator and the RT host call:
+//   status = controller.update(measurement, reference_sample, t, out);   // every period T
+// The reference sample is an input of each cycle (from an OnlineReference, a planner, an
+// operator): no controller holds a trajectory, so a new goal never needs a new controller.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "antisway/control/reference.hpp"
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// One sample of the sensors: all six coordinates and their rates.
+struct Measurement {
+  Vec6 q = Vec6::Zero();
+  Vec6 qd = Vec6::Zero();
+};
+
+// Result of one update(). Ordered by severity.
+enum class ControlStatus : std::uint8_t {
+  kOk = 0,
+  kSaturated = 1,      // the command was clipped to the actuator limit (see ControlOutput::unclipped)
+  kHoldingForce = 2,   // invalid sample: the last valid force is held (bounded, see FaultPolicy)
+  kFault = 3,          // too many invalid samples: zero force, latched until reset()
+};
+const char* to_string(ControlStatus s) noexcept;
+
+// Why the last sample was rejected (kNone if it was accepted).
+enum class MeasurementFault : std::uint8_t {
+  kNone = 0,
+  kNonFinite = 1,        // NaN or Inf in q, qd or time
+  kOutOfRange = 2,       // beyond FaultPolicy's plausibility bounds
+  kTimeNotIncreasing = 3,
+  kNonFiniteForce = 4,   // the control law produced a non-finite force (overflow)
+  kModelSingular = 5,    // a model-based law met a singular matrix
+  kLatched = 6,          // a fault is latched: the sample is ignored until reset()
+  kNonFiniteReference = 7,  // the reference sample of this cycle holds NaN or Inf
+};
+const char* to_string(MeasurementFault f) noexcept;
+
+// What update() writes; caller-owned so the real-time path never allocates. On a rejected
+// sample (status kHoldingForce or kFault) only force, status, fault and reference are
+// meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
+struct ControlOutput {
+  Vec2 force = Vec2::Zero();      // command to apply, [Fx, Fy] [N]
+  Vec2 unclipped = Vec2::Zero();  // the law's command before the actuator limit
+  Vec2 s = Vec2::Zero();          // sliding surface (eq. 8)
+  Vec2 e = Vec2::Zero();          // combined error e = q_a - q_r - q_lu (eq. 7)
+  Vec2 e_a = Vec2::Zero();        // tracking error q_a - q_r
+  Vec2 f_hat = Vec2::Zero();      // lumped-term estimate (TDE, or the model's for SMC-SAC)
+  Vec6 qdd_est = Vec6::Zero();    // acceleration estimate from the TDE buffer
+  ReferenceSample reference;      // the reference sample this update() was given
+  ControlStatus status = ControlStatus::kOk;
+  MeasurementFault fault = MeasurementFault::kNone;
+};
+
+// Plausibility bounds and the hold-then-latch policy for invalid samples.
+//   An invalid sample (non-finite, out of range, time not increasing, non-finite reference or
+//   law output)
+//   does not enter the TDE history; the last valid force is held for up to max_hold_samples
+//   consecutive invalid samples (status kHoldingForce); one more and the controller commands
+//   zero force and latches kFault until reset().
+struct FaultPolicy {
+  double max_abs_position = 1.0e3;   // |x|, |y| [m]
+  double max_abs_angle = 1.5;        // |th_i| [rad]; the angle chart is singular at pi/2
+  double max_abs_velocity = 1.0e2;   // |xd|, |yd| [m/s]
+  double max_abs_rate = 1.0e2;       // |th_i dot| [rad/s]
+  int max_hold_samples = 5;          // 10 ms at T = 2 ms
+
+  ConfigStatus validate() const;
+  MeasurementFault check(const Measurement& m) const noexcept;
+};
+template <>
+const FieldTable<FaultPolicy>& fields<FaultPolicy>();
+
+// Optional actuator limit per axis; +inf (the default, as in the paper) disables it.
+struct ActuatorLimit {
+  Vec2 max_force = Vec2::Constant(std::numeric_limits<double>::infinity());
+  ConfigStatus validate() const;
+};
+template <>
+const FieldTable<ActuatorLimit>& fields<ActuatorLimit>();
+
+// The real-time interface. update() is noexcept, allocates nothing, takes no lock and runs in
+// bounded time; configuration errors are caught at construction, never here. A user's own
+// controller derives from it and runs in the simulator like the built-in ones
+// (examples/custom_controller/).
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // One control period: the measurement taken at `time` [s] and the reference for that instant.
+  virtual ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
+                               ControlOutput& out) noexcept = 0;
+  // Clears the history and a latched fault; the next update() is treated as the first sample.
+  virtual void reset() noexcept = 0;
+  // Sampling period T the controller was designed for [s].
+  virtual double period() const noexcept = 0;
+  virtual const char* name() const noexcept = 0;
+};
+
+}  // namespace antisway

@@ -1,0 +1,113 @@
+// The online reference generator: what a crane's motion planner does between the operator and
+// the controller. Per trolley axis it holds a position, plans the paper's quintic move
+// (eq. 23-24) to a goal, or follows a jog velocity (an operator's joystick) with acceleration
+// and jerk limits. A new command may come at any time, in the middle of a move or a jog: the
+// new plan starts from the current position, velocity and acceleration, so all three stay
+// continuous across the switch. Every call is noexcept and allocation-free; a refused command
+// leaves the plan as it was and says why.
+//
+//   OnlineReference ref(limits);                     // throws ConfigError on bad limits
+//   ref.reset(start, 0.0);
+//   ref.set_goal(goal, t, duration);                 // or set_goal(goal, t): duration from limits
+//   ReferenceSample r = ref.sample(t);               // once per control period, t increasing
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "antisway/control/reference.hpp"
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// Limits of the generated motion per axis; +inf means unlimited. A move whose duration is
+// derived (not given) needs a finite velocity or acceleration limit; a jog needs finite
+// acceleration and jerk limits.
+struct ReferenceLimits {
+  Vec2 max_velocity = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 max_acceleration = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
+  double jog_step = 1e-3;  // integration step of a jog [s]
+
+  ConfigStatus validate() const;
+};
+template <>
+const FieldTable<ReferenceLimits>& fields<ReferenceLimits>();
+
+enum class ReferenceMode : std::uint8_t { kHold = 0, kMove = 1, kJog = 2 };
+
+// Outcome of a command. Ordered so that kOk and kLimited mean the command took effect.
+enum class ReferenceResult : std::uint8_t {
+  kOk = 0,
+  kLimited = 1,        // took effect, but a limit could not be met (a jog speed beyond max_velocity
+                       // is commanded at max_velocity; a derived move from a state that already
+                       // breaks a limit gets the longest candidate duration)
+  kNonFinite = 2,      // NaN or Inf in the goal, velocity or time: refused
+  kBadDuration = 3,    // a given duration is not > 0 and finite: refused
+  kNoLimits = 4,       // a duration to derive, or a jog, without the finite limits it needs: refused
+};
+const char* to_string(ReferenceResult r) noexcept;
+
+// A command as it travels from another thread (trivially copyable, for SpscMailbox).
+struct ReferenceCommand {
+  enum class Kind : std::uint8_t { kGoal = 0, kVelocity = 1 } kind = Kind::kGoal;
+  double value[2] = {0.0, 0.0};  // goal [m] or jog velocity [m/s]
+  // Duration of a goal's move per axis [s]; NaN = derive from the limits.
+  double duration[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
+class OnlineReference {
+ public:
+  explicit OnlineReference(const ReferenceLimits& limits = ReferenceLimits{});
+
+  // At rest at `position` from time t on.
+  void reset(const Vec2& position, double t) noexcept;
+
+  // Plans a quintic move to `goal` starting at time t from the reference's state at t. Each
+  // axis takes duration[i] [s]; NaN derives the shortest duration that keeps that axis within
+  // max_velocity and max_acceleration.
+  ReferenceResult set_goal(const Vec2& goal, double t, const Vec2& duration) noexcept;
+  ReferenceResult set_goal(const Vec2& goal, double t) noexcept;
+  // Jog: reach `velocity` [m/s] with the acceleration and jerk limits, then hold it.
+  ReferenceResult set_velocity(const Vec2& velocity, double t) noexcept;
+  ReferenceResult apply(const ReferenceCommand& command, double t) noexcept;
+
+  // The reference at time t. Call with non-decreasing t (once per control period); an earlier t
+  // returns the state at the latest time seen.
+  ReferenceSample sample(double t) noexcept;
+
+  ReferenceMode mode(int axis) const noexcept { return axes_[axis].mode; }
+  // When the current move of `axis` ends (the time it was planned plus its duration); -inf
+  // when holding, +inf when jogging.
+  double move_end(int axis) const noexcept;
+  const ReferenceLimits& limits() const noexcept { return limits_; }
+
+ private:
+  struct Axis {
+    ReferenceMode mode = ReferenceMode::kHold;
+    double hold = 0.0;
+    // Move: p(tau) = p0 + V tau + A/2 tau^2 + c3 tau^3 + c4 tau^4 + c5 tau^5, tau = (t - t0) / T,
+    // V = v0 T, A = a0 T^2; from rest (V = A = 0) exactly eq. 23-24 (quintic_rest_to_rest).
+    double t0 = 0.0, T = 1.0, p0 = 0.0, goal = 0.0, V = 0.0, A = 0.0, c3 = 0.0, c4 = 0.0, c5 = 0.0;
+    bool from_rest = true;
+    // Jog: integrated state at time t_jog, and the velocity to reach.
+    double t_jog = 0.0, p = 0.0, v = 0.0, a = 0.0, v_target = 0.0;
+  };
+  void evaluate(int axis, double t, double& pos, double& vel, double& acc) noexcept;
+  void plan_move(int axis, double t, double goal, double duration, double p0, double v0, double a0) noexcept;
+  void advance_jog(int axis, double t) noexcept;
+
+  ReferenceLimits limits_;
+  Axis axes_[2];
+  double t_last_ = -std::numeric_limits<double>::infinity();
+};
+
+// The shortest duration of a quintic move from (p0, v0, a0) to rest at `goal` within the
+// velocity and acceleration limits (either may be +inf, not both), and whether it met them.
+// From rest it is max(15/8 |d| / v_max, sqrt(10 / sqrt(3) |d| / a_max)), the peaks of eq. 23.
+double quintic_duration(double p0, double v0, double a0, double goal, double max_velocity, double max_acceleration,
+                        bool& met) noexcept;
+
+}  // namespace antisway

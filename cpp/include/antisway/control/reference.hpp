@@ -1,0 +1,36 @@
+// The reference of the two trolley axes: one sample (the input of every controller's update)
+// and the paper's quintic rest-to-rest move (eq. 23-24) as a closed form.
+#pragma once
+
+#include "antisway/core/config.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// Reference position, velocity and acceleration of the two trolley axes at one instant.
+struct ReferenceSample {
+  Vec2 pos = Vec2::Zero();
+  Vec2 vel = Vec2::Zero();
+  Vec2 acc = Vec2::Zero();
+
+  bool all_finite() const noexcept { return pos.allFinite() && vel.allFinite() && acc.allFinite(); }
+};
+
+// x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, held at the ends:
+// zero velocity and acceleration at t = 0 and t = T_x, constant start before, goal after.
+// OnlineReference plans the same polynomial, and this closed form is its independent check.
+struct QuinticReference {
+  Vec2 start = Vec2::Zero();
+  Vec2 goal = Vec2(3.0, 3.0);
+  Vec2 duration = Vec2(30.0, 20.0);  // T_x, T_y [s]
+
+  ConfigStatus validate() const;
+  ReferenceSample sample(double t) const noexcept;
+};
+
+// One axis of eq. 23-24 at time t after the start of the move: the single place the paper's
+// polynomial is written.
+void quintic_rest_to_rest(double start, double goal, double duration, double t, double& pos, double& vel,
+                          double& acc) noexcept;
+
+}  // namespace antisway

@@ -1,0 +1,60 @@
+// Pieces shared by the sliding-mode controllers: their configuration, the sliding surface of
+// eq. 7-9 and the switching function.
+#pragma once
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/reference.hpp"
+#include "antisway/control/sample_guard.hpp"
+#include "antisway/control/tde.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+#include "antisway/model/params.hpp"
+
+namespace antisway {
+
+enum class Switching : int {
+  kSign = 0,        // sign(s), as in the paper
+  kSaturation = 1,  // sat(s / phi): a boundary layer of width phi against chattering
+};
+
+// Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25). Defaults are Table 1's ASMC-TDE
+// gains; smc_sac_defaults() returns the baseline's.
+struct SlidingModeConfig {
+  Vec2 Gamma = Vec2(12.0, 15.0);    // sliding surface matrix
+  Vec2 M_const = Vec2(0.7, 0.7);    // nominal mass matrix of the actuated subsystem
+  Vec2 Lambda = Vec2(1.5, 2.5);     // switching gain
+  Vec2 K = Vec2(5.0, 10.0);         // linear gain
+  double T = 0.002;                 // sampling period [s]
+  Switching switching = Switching::kSign;
+  Vec2 boundary_layer = Vec2(0.05, 0.05);  // phi of sat(s / phi), used with kSaturation
+  AccelerationEstimate acceleration = AccelerationEstimate::kVelocityDifference;
+  ActuatorLimit limit;
+  FaultPolicy faults;
+  // Nominal plant: l1, l2 enter q_lu; SMC-SAC's model reading uses all of it (D unknown).
+  CraneParams nominal;
+
+  ConfigStatus validate() const;
+  void throw_if_invalid() const;
+};
+// The gains, T and the choices; limit, faults and nominal have tables of their own.
+template <>
+const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>();
+SlidingModeConfig asmc_tde_defaults();
+SlidingModeConfig smc_sac_defaults();  // Lambda_s = diag(10, 13), K_s = diag(5, 10)
+
+// Errors of eq. 7-9 at one sample.
+struct SurfaceTerms {
+  Vec2 e_a;     // q_a - q_r
+  Vec2 e;       // q_a - q_r - q_lu
+  Vec2 ed;      // its rate
+  Vec2 s;       // ed + Gamma e
+};
+// q_lu = [l1 th1 + l2 th3, l1 th2 + l2 th4].
+inline Vec2 lumped_swing(const Vec6& q, double l1, double l2) noexcept {
+  return Vec2(l1 * q[kTh1] + l2 * q[kTh3], l1 * q[kTh2] + l2 * q[kTh4]);
+}
+SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma,
+                             double l1, double l2) noexcept;
+Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept;
+
+}  // namespace antisway

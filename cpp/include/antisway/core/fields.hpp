@@ -1,0 +1,140 @@
+// Field tables: every configuration of the library is described once, here in C++, as a table
+// of its fields (name, unit, allowed range, one-line doc, and an accessor). Validation, the
+// Python binding (keyword constructors, properties, docstrings), the generated .pyi, the TOML
+// schema, the Python defaults and docs/configuration.md are all derived from these tables; the
+// default of a field is the value of a default-constructed struct, so it too is written once.
+//
+//   const FieldTable<FaultPolicy>& t = fields<FaultPolicy>();
+//   for (const Field<FaultPolicy>& f : t.fields) f.get(policy, 0);
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "antisway/core/config.hpp"
+
+namespace antisway {
+
+enum class FieldKind : std::uint8_t {
+  kReal = 0,     // double, or a fixed-size Eigen vector of doubles (size components)
+  kInteger = 1,  // int / int64 (exact in a double up to 2^53)
+  kChoice = 2,   // an enum; its names are `choices`, in the order of the enum's values 0, 1, ...
+  kFlag = 3,     // bool (0 or 1)
+};
+
+template <class Owner>
+struct Field {
+  const char* name;
+  const char* unit;  // "" when dimensionless
+  const char* doc;   // one line
+  FieldKind kind;
+  int size;          // components: 1, or the length of the vector
+  Range range;       // for every component; for kChoice the index range
+  std::vector<const char*> choices;
+  double (*get)(const Owner&, int component);
+  void (*set)(Owner&, int component, double value);
+};
+
+template <class Owner>
+struct FieldTable {
+  const char* owner;  // the C++ type name, also the Python class name
+  const char* doc;    // one line on what the configuration is for
+  std::vector<Field<Owner>> fields;
+
+  const Field<Owner>* find(const std::string& name) const noexcept {
+    for (const auto& f : fields)
+      if (name == f.name) return &f;
+    return nullptr;
+  }
+};
+
+// The table of a configuration type; specialised (declared here, defined beside the type) for
+// every configuration of the library.
+template <class Owner>
+const FieldTable<Owner>& fields();
+
+// Checks every component of every field of `value` against its range; the first violation.
+template <class Owner>
+ConfigStatus check_fields(const Owner& value) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  for (const auto& f : t.fields)
+    for (int i = 0; i < f.size; ++i) {
+      const double v = f.get(value, i);
+      if (!f.range.contains(v)) {
+        std::string name = f.name;
+        if (f.size > 1) name += "[" + std::to_string(i) + "]";
+        return ConfigStatus::violation(t.owner, name, v, f.range.describe());
+      }
+    }
+  return {};
+}
+
+namespace detail {
+
+template <class M>
+struct MemberOf;
+template <class O, class T>
+struct MemberOf<T O::*> {
+  using Owner = O;
+  using Type = T;
+};
+
+template <class T, class = void>
+struct VectorSize {
+  static constexpr int value = 1;
+};
+template <class T>
+struct VectorSize<T, std::void_t<decltype(T::RowsAtCompileTime)>> {
+  static constexpr int value = T::RowsAtCompileTime;
+};
+
+template <auto M>
+double get_member(const typename MemberOf<decltype(M)>::Owner& o, int i) {
+  using T = typename MemberOf<decltype(M)>::Type;
+  if constexpr (std::is_enum_v<T>) return static_cast<double>(static_cast<int>(o.*M));
+  else if constexpr (std::is_arithmetic_v<T>) return static_cast<double>(o.*M);
+  else return (o.*M)[i];
+}
+
+template <auto M>
+void set_member(typename MemberOf<decltype(M)>::Owner& o, int i, double v) {
+  using T = typename MemberOf<decltype(M)>::Type;
+  if constexpr (std::is_enum_v<T>) o.*M = static_cast<T>(static_cast<int>(v));
+  else if constexpr (std::is_arithmetic_v<T>) o.*M = static_cast<T>(v);
+  else (o.*M)[i] = v;
+}
+
+}  // namespace detail
+
+// A real field (double or a vector of doubles) of member M.
+template <auto M>
+Field<typename detail::MemberOf<decltype(M)>::Owner> real_field(const char* name, const char* unit, Range range,
+                                                               const char* doc) {
+  using T = typename detail::MemberOf<decltype(M)>::Type;
+  return {name, unit, doc, FieldKind::kReal, detail::VectorSize<T>::value, range, {},
+          &detail::get_member<M>, &detail::set_member<M>};
+}
+
+template <auto M>
+Field<typename detail::MemberOf<decltype(M)>::Owner> integer_field(const char* name, const char* unit, Range range,
+                                                                  const char* doc) {
+  return {name, unit, doc, FieldKind::kInteger, 1, range, {}, &detail::get_member<M>, &detail::set_member<M>};
+}
+
+template <auto M>
+Field<typename detail::MemberOf<decltype(M)>::Owner> choice_field(const char* name, std::vector<const char*> choices,
+                                                                 const char* doc) {
+  const double last = static_cast<double>(choices.size()) - 1.0;
+  return {name, "", doc, FieldKind::kChoice, 1, Range::closed(0.0, last), std::move(choices),
+          &detail::get_member<M>, &detail::set_member<M>};
+}
+
+template <auto M>
+Field<typename detail::MemberOf<decltype(M)>::Owner> flag_field(const char* name, const char* doc) {
+  return {name, "", doc, FieldKind::kFlag, 1, Range::closed(0.0, 1.0), {}, &detail::get_member<M>,
+          &detail::set_member<M>};
+}
+
+}  // namespace antisway

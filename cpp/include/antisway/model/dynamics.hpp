@@ -1,0 +1,50 @@
+// Equations of motion of the 6-DOF double-pendulum crane (paper eq. 2), derived from the
+// Lagrangian of three bodies: trolley (x, y), hook point mass m1, payload point mass m2.
+//
+//   M(q) qdd + c(q, qd) + G(q) + D = F - U_f(qd),   c = C(q, qd) qd,   F = [Fx, Fy, 0, 0, 0, 0]
+//
+// All functions are noexcept, allocate nothing and compute each sine and cosine once.
+// Derivation and the paper's errata: docs/model.md.
+#pragma once
+
+#include "antisway/model/params.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// Every term of eq. 2 at one (q, qd), from a single trigonometric evaluation.
+struct DynamicsTerms {
+  Mat6 M;   // inertia matrix, symmetric positive definite for |th2|, |th4| < pi/2
+  Vec6 c;   // Coriolis / centrifugal vector C(q, qd) qd
+  Vec6 G;   // gravity vector
+  Vec6 Uf;  // friction and air resistance
+};
+
+enum class DynamicsStatus : int {
+  kOk = 0,
+  kSingularMassMatrix = 1,  // |th2| or |th4| at pi/2: the angle chart is singular there
+  kNonFinite = 2,           // a non-finite input or result
+  kInvalidStep = 3,         // integration step not > 0 and finite
+};
+const char* to_string(DynamicsStatus s) noexcept;
+
+void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept;
+
+Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept;
+Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept;
+Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept;
+
+// qdd = M^-1 (F - c - G - D - U_f), solved with a fixed-size Cholesky factorisation.
+// On failure qdd is left untouched.
+DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
+                                const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept;
+
+// Mechanical energy; potential measured from the trolley plane (z up).
+double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+double potential_energy(const CraneParams& p, const Vec6& q) noexcept;
+double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+// The lowest potential energy (both pendulums hanging straight down).
+double minimum_potential_energy(const CraneParams& p) noexcept;
+
+}  // namespace antisway

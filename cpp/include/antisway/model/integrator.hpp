@@ -1,0 +1,66 @@
+// Fixed-step RK4 over (q, qd) and a stateful Plant built on it.
+#pragma once
+
+#include <utility>
+
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/params.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// One classical RK4 step of length dt from time t. The force is held over the step; the
+// disturbance is sampled at the stage times through disturbance_at(t) -> Vec6 (or const Vec6&),
+// so a time-varying disturbance is integrated as accurately as the plant. disturbance_at must be
+// a function of time only: it is called at t, t + dt/2 (once, for both middle stages, which sit
+// at the same time) and t + dt. On failure the state is left unchanged and the status says why.
+template <class DisturbanceAt>
+DynamicsStatus rk4_step(const CraneParams& p, State& s, double t, double dt, const Vec2& force,
+                        DisturbanceAt&& disturbance_at) noexcept {
+  const double h = 0.5 * dt;
+  Vec6 k1, k2, k3, k4;
+  DynamicsStatus st = forward_dynamics(p, s.q, s.qd, force, disturbance_at(t), k1);
+  if (st != DynamicsStatus::kOk) return st;
+  const Vec6& d_mid = disturbance_at(t + h);  // binds a returned value or a reference alike
+  const Vec6 qd2 = s.qd + h * k1;
+  st = forward_dynamics(p, s.q + h * s.qd, qd2, force, d_mid, k2);
+  if (st != DynamicsStatus::kOk) return st;
+  const Vec6 qd3 = s.qd + h * k2;
+  st = forward_dynamics(p, s.q + h * qd2, qd3, force, d_mid, k3);
+  if (st != DynamicsStatus::kOk) return st;
+  const Vec6 qd4 = s.qd + dt * k3;
+  st = forward_dynamics(p, s.q + dt * qd3, qd4, force, disturbance_at(t + dt), k4);
+  if (st != DynamicsStatus::kOk) return st;
+  const double w = dt / 6.0;
+  s.q += w * (s.qd + 2.0 * (qd2 + qd3) + qd4);
+  s.qd += w * (k1 + 2.0 * (k2 + k3) + k4);
+  return DynamicsStatus::kOk;
+}
+
+// RK4 with the disturbance held constant over the step.
+inline DynamicsStatus rk4_step(const CraneParams& p, State& s, double dt, const Vec2& force,
+                               const Vec6& disturbance) noexcept {
+  return rk4_step(p, s, 0.0, dt, force, [&disturbance](double) -> const Vec6& { return disturbance; });
+}
+
+// The simulated crane: validated parameters plus state and time.
+class Plant {
+ public:
+  // Throws std::invalid_argument if params are invalid or the initial state is non-finite.
+  Plant(const CraneParams& params, const State& initial);
+
+  // Advances by dt with force and disturbance held. The state and time are unchanged on failure.
+  DynamicsStatus step(const Vec2& force, const Vec6& disturbance, double dt) noexcept;
+
+  const CraneParams& params() const noexcept { return params_; }
+  const State& state() const noexcept { return state_; }
+  double time() const noexcept { return t_; }
+  double energy() const noexcept { return total_energy(params_, state_.q, state_.qd); }
+
+ private:
+  CraneParams params_;
+  State state_;
+  double t_ = 0.0;
+};
+
+}  // namespace antisway

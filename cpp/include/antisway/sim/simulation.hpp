@@ -1,0 +1,111 @@
+// The closed loop: a controller sampled every T (its own period(): the one time base), the
+// reference generator fed the scenario's moves, the plant integrated by RK4 with `substeps`
+// steps per period, the force held (zero-order hold) over each period and the disturbance
+// evaluated at plant time. Every control sample is written into a caller-owned log.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+#include "antisway/model/disturbance.hpp"
+#include "antisway/model/params.hpp"
+
+namespace antisway {
+
+// The caps every layer shares (Python reads them from the binding).
+inline constexpr std::int64_t kMaxSamples = 10'000'000;  // control samples of one run (the log's rows)
+inline constexpr int kMaxMoves = 10'000;                  // moves of one scenario
+
+// A new goal for the reference generator: given at the first control sample t_k >= at, from
+// the reference's state then (continuous position, velocity, acceleration).
+struct Move {
+  double at = 0.0;  // [s]
+  Vec2 goal = Vec2::Zero();  // [m]
+  // Per axis [s]; NaN derives the shortest duration within SimulationConfig::reference_limits.
+  Vec2 duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+struct SimulationConfig {
+  CraneParams plant;             // the true plant (may differ from the controller's nominal one)
+  State initial;
+  double duration = 50.0;        // [s]
+  int substeps = 4;              // RK4 steps per control period: plant step = T / substeps
+  Disturbance disturbance;
+  double divergence_angle = 1.5707963267948966;  // |th_i| beyond this stops the run [rad]
+  Vec2 reference_start = Vec2::Zero();  // the reference holds here until the first move [m]
+  std::vector<Move> moves;              // in order of `at`
+  ReferenceLimits reference_limits;     // for derived move durations
+
+  // Everything that does not depend on the controller; check_simulation() adds the rest.
+  ConfigStatus validate() const;
+  // Control samples t_k = k T, k = 0 .. round(duration / T).
+  std::int64_t num_samples(double T) const noexcept;
+};
+// duration, substeps, divergence_angle (the vectors and the moves are checked by validate()).
+template <>
+const FieldTable<SimulationConfig>& fields<SimulationConfig>();
+
+// Row-major views into preallocated arrays, `capacity` rows each; any pointer may be null to
+// skip that signal. Row k is control sample k.
+struct LogView {
+  std::int64_t capacity = 0;
+  double* t = nullptr;        // [n]
+  double* q = nullptr;        // [n x 6] measured coordinates at t_k
+  double* qd = nullptr;       // [n x 6]
+  double* q_ref = nullptr;    // [n x 2] reference position, velocity, acceleration
+  double* qd_ref = nullptr;   // [n x 2]
+  double* qdd_ref = nullptr;  // [n x 2]
+  double* force = nullptr;    // [n x 2] applied force F_k (held until t_{k+1})
+  double* s = nullptr;        // [n x 2] sliding surface
+  double* e = nullptr;        // [n x 2] combined error q_a - q_r - q_lu
+  double* f_hat = nullptr;    // [n x 2] lumped-term estimate
+  double* disturbance = nullptr;  // [n x 6] D at t_k
+  double* qdd = nullptr;      // [n x 6] true plant acceleration at t_k under F_k and D(t_k)
+  std::uint8_t* status = nullptr; // [n] ControlStatus
+  std::uint8_t* fault = nullptr;  // [n] MeasurementFault
+};
+
+// A log that owns its storage (C++ users); Python passes numpy arrays instead.
+class SimulationLog {
+ public:
+  explicit SimulationLog(std::int64_t rows);
+  LogView view() noexcept;
+  std::int64_t rows() const noexcept { return rows_; }
+  std::vector<double> t, q, qd, q_ref, qd_ref, qdd_ref, force, s, e, f_hat, disturbance, qdd;
+  std::vector<std::uint8_t> status, fault;
+
+ private:
+  std::int64_t rows_;
+};
+
+enum class SimulationStatus : int {
+  kCompleted = 0,
+  kDiverged = 1,      // non-finite state or |angle| > divergence_angle
+  kPlantFailure = 2,  // the dynamics could not be solved (singular mass matrix)
+};
+const char* to_string(SimulationStatus s) noexcept;
+
+struct SimulationSummary {
+  SimulationStatus status = SimulationStatus::kCompleted;
+  std::int64_t samples = 0;   // rows written
+  double t_end = 0.0;         // time of the last row
+  std::int64_t faulty_samples = 0;     // rows with a non-ok controller status other than kSaturated
+  std::int64_t saturated_samples = 0;
+  std::int64_t moves_applied = 0;      // moves given to the reference generator
+  std::int64_t moves_limited = 0;      // of those, derived durations that could not meet a limit
+  char reason[192] = {};      // empty when completed
+};
+
+// Runs the closed loop into `log` at the controller's period. Throws ConfigError (before
+// anything runs) when the configuration is invalid for that period or the log is too small;
+// the loop itself allocates nothing. The controller is reset first.
+SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log);
+
+// Checks simulate()'s preconditions without running; empty message when fine.
+ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
+
+}  // namespace antisway

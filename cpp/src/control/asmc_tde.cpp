@@ -1,0 +1,36 @@
+#include "antisway/control/asmc_tde.hpp"
+
+namespace antisway {
+
+AsmcTde::AsmcTde(const SlidingModeConfig& config)
+    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+  config_.throw_if_invalid();
+}
+
+void AsmcTde::reset() noexcept {
+  tde_.reset();
+  guard_.reset();
+}
+
+ControlStatus AsmcTde::update(const Measurement& m, const ReferenceSample& reference, double time,
+                          ControlOutput& out) noexcept {
+  const SlidingModeConfig& c = config_;
+  return guarded_update(guard_, tde_, m, reference, time, out,
+                        [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
+                          const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+                          const Vec2 qdd_a(qdd[kX], qdd[kY]);
+                          const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
+                          const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
+                          const Vec2 f_hat = tde_.previous_force() - c.M_const.cwiseProduct(qdd_a);  // eq. 12
+                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          force = f_hat + c.M_const.cwiseProduct(qdd_ac - c.Lambda.cwiseProduct(sw) -
+                                                                 c.K.cwiseProduct(st.s));  // eq. 10
+                          out.s = st.s;
+                          out.e = st.e;
+                          out.e_a = st.e_a;
+                          out.f_hat = f_hat;
+                          return MeasurementFault::kNone;
+                        });
+}
+
+}  // namespace antisway

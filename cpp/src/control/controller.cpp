@@ -1,0 +1,72 @@
+#include "antisway/control/controller.hpp"
+
+#include <cmath>
+
+namespace antisway {
+
+const char* to_string(ControlStatus s) noexcept {
+  switch (s) {
+    case ControlStatus::kOk: return "ok";
+    case ControlStatus::kSaturated: return "saturated";
+    case ControlStatus::kHoldingForce: return "holding last force (invalid sample)";
+    case ControlStatus::kFault: return "fault latched (zero force until reset)";
+  }
+  return "unknown";
+}
+
+const char* to_string(MeasurementFault f) noexcept {
+  switch (f) {
+    case MeasurementFault::kNone: return "none";
+    case MeasurementFault::kNonFinite: return "non-finite measurement or time";
+    case MeasurementFault::kOutOfRange: return "measurement outside the plausibility bounds";
+    case MeasurementFault::kTimeNotIncreasing: return "time not increasing";
+    case MeasurementFault::kNonFiniteForce: return "control law produced a non-finite force";
+    case MeasurementFault::kModelSingular: return "nominal model singular at this state";
+    case MeasurementFault::kLatched: return "fault latched: sample ignored until reset()";
+    case MeasurementFault::kNonFiniteReference: return "non-finite reference sample";
+  }
+  return "unknown";
+}
+
+template <>
+const FieldTable<FaultPolicy>& fields<FaultPolicy>() {
+  using F = FaultPolicy;
+  static const FieldTable<FaultPolicy> table{
+      "FaultPolicy",
+      "Plausibility bounds of a measurement and the hold-then-latch policy for invalid samples.",
+      {
+          real_field<&F::max_abs_position>("max_abs_position", "m", Range::positive(), "largest plausible |x|, |y|"),
+          real_field<&F::max_abs_angle>("max_abs_angle", "rad", Range{0.0, 1.5707963267948966, false, false, false},
+                                        "largest plausible |th_i| (the angle chart is singular at pi/2)"),
+          real_field<&F::max_abs_velocity>("max_abs_velocity", "m/s", Range::positive(), "largest plausible |xd|, |yd|"),
+          real_field<&F::max_abs_rate>("max_abs_rate", "rad/s", Range::positive(), "largest plausible |d th_i / dt|"),
+          integer_field<&F::max_hold_samples>("max_hold_samples", "samples", Range::closed(0.0, 1e6),
+                                              "invalid samples in a row that hold the last force before the fault latches"),
+      }};
+  return table;
+}
+
+ConfigStatus FaultPolicy::validate() const { return check_fields(*this); }
+
+MeasurementFault FaultPolicy::check(const Measurement& m) const noexcept {
+  if (!m.q.allFinite() || !m.qd.allFinite()) return MeasurementFault::kNonFinite;
+  if (std::abs(m.q[kX]) > max_abs_position || std::abs(m.q[kY]) > max_abs_position) return MeasurementFault::kOutOfRange;
+  if (std::abs(m.qd[kX]) > max_abs_velocity || std::abs(m.qd[kY]) > max_abs_velocity) return MeasurementFault::kOutOfRange;
+  for (int i = kTh1; i <= kTh4; ++i)
+    if (std::abs(m.q[i]) > max_abs_angle || std::abs(m.qd[i]) > max_abs_rate) return MeasurementFault::kOutOfRange;
+  return MeasurementFault::kNone;
+}
+
+template <>
+const FieldTable<ActuatorLimit>& fields<ActuatorLimit>() {
+  static const FieldTable<ActuatorLimit> table{
+      "ActuatorLimit",
+      "Force limit of the drive per trolley axis; +inf (the paper's case) disables it.",
+      {real_field<&ActuatorLimit::max_force>("max_force", "N", Range::positive_or_inf(),
+                                             "largest |F| the drive applies; the command is clipped and reported")}};
+  return table;
+}
+
+ConfigStatus ActuatorLimit::validate() const { return check_fields(*this); }
+
+}  // namespace antisway

@@ -1,0 +1,308 @@
+#include "antisway/control/online_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace antisway {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Coefficients c3, c4, c5 of the quintic in tau that starts at (p0, V, A) (tau-derivatives) and
+// ends at rest at `goal`: the inverse of [[1,1,1],[3,4,5],[6,12,20]] applied to the end
+// conditions p(1) = goal, p'(1) = 0, p''(1) = 0.
+void quintic_coefficients(double p0, double V, double A, double goal, double& c3, double& c4, double& c5) noexcept {
+  const double D = goal - p0 - V - 0.5 * A, E = -V - A, F = -A;
+  c3 = 10.0 * D - 4.0 * E + 0.5 * F;
+  c4 = -15.0 * D + 7.0 * E - F;
+  c5 = 6.0 * D - 3.0 * E + 0.5 * F;
+}
+
+struct Poly {
+  double V, A, c3, c4, c5;
+  // tau-derivatives of p.
+  double d1(double u) const noexcept { return V + u * (A + u * (3.0 * c3 + u * (4.0 * c4 + u * 5.0 * c5))); }
+  double d2(double u) const noexcept { return A + u * (6.0 * c3 + u * (12.0 * c4 + u * 20.0 * c5)); }
+  double d3(double u) const noexcept { return 6.0 * c3 + u * (24.0 * c4 + u * 60.0 * c5); }
+};
+
+// max |p'(tau)| and max |p''(tau)| over [0, 1], exactly up to rounding: |p''| peaks at the ends
+// or at a root of the quadratic p'''; |p'| at the ends or at a root of the cubic p'', found by
+// bisecting every sign change on a 64-interval grid (a cubic has at most 3 roots; a double root
+// is an extremum of p'' and is caught by the grid only if it changes sign, which a double root
+// of p'' does not: there p' has an inflection, not an extremum).
+void peaks(const Poly& p, double& vpeak, double& apeak) noexcept {
+  apeak = std::max(std::abs(p.d2(0.0)), std::abs(p.d2(1.0)));
+  const double qa = 60.0 * p.c5, qb = 24.0 * p.c4, qc = 6.0 * p.c3;
+  if (qa != 0.0) {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      for (double u : {(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)})
+        if (u > 0.0 && u < 1.0) apeak = std::max(apeak, std::abs(p.d2(u)));
+    }
+  } else if (qb != 0.0) {
+    const double u = -qc / qb;
+    if (u > 0.0 && u < 1.0) apeak = std::max(apeak, std::abs(p.d2(u)));
+  }
+  vpeak = std::max(std::abs(p.d1(0.0)), std::abs(p.d1(1.0)));
+  constexpr int kGrid = 64;
+  double u_prev = 0.0, a_prev = p.d2(0.0);
+  for (int k = 1; k <= kGrid; ++k) {
+    const double u = static_cast<double>(k) / kGrid, a = p.d2(u);
+    vpeak = std::max(vpeak, std::abs(p.d1(u)));
+    if ((a_prev < 0.0) != (a < 0.0)) {
+      double lo = u_prev, hi = u, a_lo = a_prev;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi), a_mid = p.d2(mid);
+        if ((a_mid < 0.0) == (a_lo < 0.0)) {
+          lo = mid;
+          a_lo = a_mid;
+        } else {
+          hi = mid;
+        }
+      }
+      vpeak = std::max(vpeak, std::abs(p.d1(0.5 * (lo + hi))));
+    }
+    u_prev = u;
+    a_prev = a;
+  }
+}
+
+bool within(const Poly& p, double T, double vmax, double amax) noexcept {
+  double vp = 0.0, ap = 0.0;
+  peaks(p, vp, ap);
+  constexpr double kSlack = 1.0 + 1e-9;  // rounding of the peak search
+  return vp / T <= vmax * kSlack && ap / (T * T) <= amax * kSlack;
+}
+
+}  // namespace
+
+const char* to_string(ReferenceResult r) noexcept {
+  switch (r) {
+    case ReferenceResult::kOk: return "ok";
+    case ReferenceResult::kLimited: return "limited (a limit could not be met)";
+    case ReferenceResult::kNonFinite: return "refused: non-finite goal, velocity or time";
+    case ReferenceResult::kBadDuration: return "refused: duration must be > 0 and finite (or NaN to derive it)";
+    case ReferenceResult::kNoLimits: return "refused: needs finite limits (velocity/acceleration for a move, "
+                                            "acceleration and jerk for a jog)";
+  }
+  return "unknown";
+}
+
+template <>
+const FieldTable<ReferenceLimits>& fields<ReferenceLimits>() {
+  using L = ReferenceLimits;
+  static const FieldTable<ReferenceLimits> table{
+      "ReferenceLimits",
+      "Limits of the online reference generator per trolley axis (+inf: unlimited).",
+      {
+          real_field<&L::max_velocity>("max_velocity", "m/s", Range::positive_or_inf(),
+                                       "speed limit of derived moves and of a jog"),
+          real_field<&L::max_acceleration>("max_acceleration", "m/s^2", Range::positive_or_inf(),
+                                           "acceleration limit of derived moves and of a jog"),
+          real_field<&L::max_jerk>("max_jerk", "m/s^3", Range::positive_or_inf(), "jerk limit of a jog"),
+          real_field<&L::jog_step>("jog_step", "s", Range::open_closed(0.0, 1.0), "integration step of a jog"),
+      }};
+  return table;
+}
+
+ConfigStatus ReferenceLimits::validate() const { return check_fields(*this); }
+
+double quintic_duration(double p0, double v0, double a0, double goal, double vmax, double amax, bool& met) noexcept {
+  met = true;
+  const double d = std::abs(goal - p0);
+  // From rest the peaks of eq. 23 are 15/8 d/T and 10/sqrt(3) d/T^2.
+  const double t_rest = std::max(std::isinf(vmax) ? 0.0 : 1.875 * d / vmax,
+                                 std::isinf(amax) ? 0.0 : std::sqrt(5.773502691896258 * d / amax));
+  if (v0 == 0.0 && a0 == 0.0) return t_rest;
+  // In motion: the shortest duration on a geometric grid (ratio 1.02) from well below the rest
+  // duration (a move already under way toward its goal may finish sooner) that meets both
+  // limits. Bounded: 600 candidates span a factor of 1.6e5.
+  const double t_stop = std::max(std::isinf(amax) ? 0.0 : std::abs(v0) / amax + std::abs(a0) / amax,
+                                 std::isinf(vmax) ? 0.0 : 2.0 * std::abs(v0) / vmax);
+  double T = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3});
+  for (int k = 0; k < 600; ++k, T *= 1.02) {
+    Poly p{v0 * T, a0 * T * T, 0.0, 0.0, 0.0};
+    quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
+    if (within(p, T, vmax, amax)) return T;
+  }
+  met = false;
+  return T / 1.02;
+}
+
+OnlineReference::OnlineReference(const ReferenceLimits& limits) : limits_(limits) {
+  throw_if(limits_.validate());
+}
+
+void OnlineReference::reset(const Vec2& position, double t) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    axes_[i] = Axis{};
+    axes_[i].hold = position[i];
+  }
+  t_last_ = t;
+}
+
+double OnlineReference::move_end(int axis) const noexcept {
+  const Axis& a = axes_[axis];
+  if (a.mode == ReferenceMode::kJog) return kInf;
+  if (a.mode == ReferenceMode::kMove) return a.t0 + a.T;
+  return -kInf;
+}
+
+void OnlineReference::advance_jog(int i, double t) noexcept {
+  Axis& s = axes_[i];
+  double remaining = t - s.t_jog;
+  if (!(remaining > 0.0)) return;
+  const double amax = limits_.max_acceleration[i], jmax = limits_.max_jerk[i];
+  // Bounded work whatever the gap: once the target speed is held, the rest is closed form.
+  for (int it = 0; it < 100000 && remaining > 0.0; ++it) {
+    const double dv = s.v_target - s.v;
+    if (dv == 0.0 && s.a == 0.0) break;
+    const double dt = std::min(limits_.jog_step, remaining);
+    // Time-optimal approach under the jerk limit: the acceleration from which a jerk of jmax
+    // brings it to zero just as the speed arrives, a = sqrt(2 jmax |dv|), capped by amax.
+    const double a_des = std::copysign(std::min(amax, std::sqrt(2.0 * jmax * std::abs(dv))), dv);
+    const double j = std::clamp((a_des - s.a) / dt, -jmax, jmax);
+    s.p += dt * (s.v + dt * (0.5 * s.a + dt * j / 6.0));
+    s.v += dt * (s.a + 0.5 * dt * j);
+    s.a += dt * j;
+    remaining -= dt;
+    // Arrived within rounding: snap to the target (a jump below 1e-12 m/s).
+    if (std::abs(s.v_target - s.v) < 1e-12 && std::abs(s.a) < jmax * dt * 1e-9) {
+      s.v = s.v_target;
+      s.a = 0.0;
+    }
+  }
+  if (remaining > 0.0) s.p += s.v * remaining + 0.5 * s.a * remaining * remaining;
+  s.t_jog = t;
+}
+
+void OnlineReference::evaluate(int i, double t, double& pos, double& vel, double& acc) noexcept {
+  Axis& s = axes_[i];
+  switch (s.mode) {
+    case ReferenceMode::kHold:
+      pos = s.hold;
+      vel = acc = 0.0;
+      return;
+    case ReferenceMode::kJog:
+      advance_jog(i, t);
+      pos = s.p;
+      vel = s.v;
+      acc = s.a;
+      return;
+    case ReferenceMode::kMove: {
+      const double elapsed = t - s.t0;
+      if (elapsed >= s.T) {  // arrived: hold the goal from now on
+        s.mode = ReferenceMode::kHold;
+        s.hold = s.goal;
+        pos = s.goal;
+        vel = acc = 0.0;
+        return;
+      }
+      if (s.from_rest) {  // the paper's eq. 23-24, written once
+        quintic_rest_to_rest(s.p0, s.goal, s.T, elapsed, pos, vel, acc);
+        return;
+      }
+      const double u = elapsed > 0.0 ? elapsed / s.T : 0.0;
+      const Poly p{s.V, s.A, s.c3, s.c4, s.c5};
+      pos = s.p0 + u * (s.V + u * (0.5 * s.A + u * (s.c3 + u * (s.c4 + u * s.c5))));
+      vel = p.d1(u) / s.T;
+      acc = p.d2(u) / (s.T * s.T);
+      return;
+    }
+  }
+}
+
+void OnlineReference::plan_move(int i, double t, double goal, double duration, double p0, double v0,
+                                double a0) noexcept {
+  Axis& s = axes_[i];
+  if (v0 == 0.0 && a0 == 0.0 && (goal == p0 || duration <= 0.0)) {
+    s.mode = ReferenceMode::kHold;
+    s.hold = goal == p0 ? p0 : goal;
+    return;
+  }
+  s.mode = ReferenceMode::kMove;
+  s.t0 = t;
+  s.T = duration;
+  s.p0 = p0;
+  s.goal = goal;
+  s.from_rest = v0 == 0.0 && a0 == 0.0;
+  s.V = v0 * duration;
+  s.A = a0 * duration * duration;
+  quintic_coefficients(p0, s.V, s.A, goal, s.c3, s.c4, s.c5);
+}
+
+ReferenceResult OnlineReference::set_goal(const Vec2& goal, double t, const Vec2& duration) noexcept {
+  if (!goal.allFinite() || !std::isfinite(t)) return ReferenceResult::kNonFinite;
+  for (int i = 0; i < 2; ++i) {
+    if (std::isnan(duration[i])) {
+      if (std::isinf(limits_.max_velocity[i]) && std::isinf(limits_.max_acceleration[i]))
+        return ReferenceResult::kNoLimits;
+    } else if (!(duration[i] > 0.0) || std::isinf(duration[i])) {
+      return ReferenceResult::kBadDuration;
+    }
+  }
+  const double when = std::max(t, t_last_);
+  ReferenceResult result = ReferenceResult::kOk;
+  for (int i = 0; i < 2; ++i) {
+    double p = 0.0, v = 0.0, a = 0.0;
+    evaluate(i, when, p, v, a);
+    double T = duration[i];
+    if (std::isnan(T)) {
+      bool met = true;
+      T = quintic_duration(p, v, a, goal[i], limits_.max_velocity[i], limits_.max_acceleration[i], met);
+      if (!met) result = ReferenceResult::kLimited;
+    }
+    plan_move(i, when, goal[i], T, p, v, a);
+  }
+  t_last_ = when;
+  return result;
+}
+
+ReferenceResult OnlineReference::set_goal(const Vec2& goal, double t) noexcept {
+  return set_goal(goal, t, Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+}
+
+ReferenceResult OnlineReference::set_velocity(const Vec2& velocity, double t) noexcept {
+  if (!velocity.allFinite() || !std::isfinite(t)) return ReferenceResult::kNonFinite;
+  for (int i = 0; i < 2; ++i)
+    if (std::isinf(limits_.max_acceleration[i]) || std::isinf(limits_.max_jerk[i])) return ReferenceResult::kNoLimits;
+  const double when = std::max(t, t_last_);
+  ReferenceResult result = ReferenceResult::kOk;
+  for (int i = 0; i < 2; ++i) {
+    double p = 0.0, v = 0.0, a = 0.0;
+    evaluate(i, when, p, v, a);
+    Axis& s = axes_[i];
+    const double vmax = limits_.max_velocity[i];
+    double target = velocity[i];
+    if (std::abs(target) > vmax) {
+      target = std::copysign(vmax, target);
+      result = ReferenceResult::kLimited;
+    }
+    s.mode = ReferenceMode::kJog;
+    s.t_jog = when;
+    s.p = p;
+    s.v = v;
+    s.a = a;
+    s.v_target = target;
+  }
+  t_last_ = when;
+  return result;
+}
+
+ReferenceResult OnlineReference::apply(const ReferenceCommand& c, double t) noexcept {
+  const Vec2 value(c.value[0], c.value[1]);
+  if (c.kind == ReferenceCommand::Kind::kVelocity) return set_velocity(value, t);
+  return set_goal(value, t, Vec2(c.duration[0], c.duration[1]));
+}
+
+ReferenceSample OnlineReference::sample(double t) noexcept {
+  const double when = std::isnan(t) ? t_last_ : std::max(t, t_last_);
+  ReferenceSample r;
+  for (int i = 0; i < 2; ++i) evaluate(i, when, r.pos[i], r.vel[i], r.acc[i]);
+  t_last_ = when;
+  return r;
+}
+
+}  // namespace antisway

@@ -1,0 +1,71 @@
+#include "antisway/control/sliding_mode.hpp"
+
+#include <cmath>
+
+namespace antisway {
+
+template <>
+const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>() {
+  using C = SlidingModeConfig;
+  const Range pos = Range::positive();
+  static const FieldTable<SlidingModeConfig> table{
+      "SlidingModeConfig",
+      "Gains of ASMC-TDE (eq. 10) and of the SMC-SAC baseline (eq. 25); the defaults are Table 1's ASMC-TDE gains.",
+      {
+          real_field<&C::Gamma>("Gamma", "1/s", pos, "sliding surface slope per axis (eq. 8)"),
+          real_field<&C::M_const>("M_const", "kg", pos, "nominal inertia of the actuated subsystem (TDE, eq. 12)"),
+          real_field<&C::Lambda>("Lambda", "m/s^2", pos, "switching gain per axis"),
+          real_field<&C::K>("K", "1/s", pos, "linear gain on s per axis"),
+          real_field<&C::T>("T", "s", Range::closed(1e-5, 1.0), "control period the controller is designed for"),
+          choice_field<&C::switching>("switching", {"sign", "saturation"},
+                                      "switching function: sign(s) as in the paper, or sat(s / phi)"),
+          real_field<&C::boundary_layer>("boundary_layer", "m/s", pos, "phi of sat(s / phi), used with saturation"),
+          choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
+                                         "how the TDE estimates the accelerations it cannot measure"),
+      }};
+  return table;
+}
+
+ConfigStatus SlidingModeConfig::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  for (auto c : {limit.validate(), faults.validate(), nominal.validate()})
+    if (!c.ok()) return c;
+  return {};
+}
+
+void SlidingModeConfig::throw_if_invalid() const { throw_if(validate()); }
+
+SlidingModeConfig asmc_tde_defaults() { return SlidingModeConfig{}; }
+
+SlidingModeConfig smc_sac_defaults() {
+  SlidingModeConfig c;
+  c.Lambda = Vec2(10.0, 13.0);
+  c.K = Vec2(5.0, 10.0);
+  return c;
+}
+
+SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma, double l1,
+                             double l2) noexcept {
+  SurfaceTerms t;
+  const Vec2 qa(m.q[kX], m.q[kY]), qda(m.qd[kX], m.qd[kY]);
+  t.e_a = qa - r.pos;
+  t.e = t.e_a - lumped_swing(m.q, l1, l2);
+  t.ed = qda - r.vel - lumped_swing(m.qd, l1, l2);
+  t.s = t.ed + Gamma.cwiseProduct(t.e);
+  return t;
+}
+
+Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept {
+  Vec2 out;
+  for (int i = 0; i < 2; ++i) {
+    if (kind == Switching::kSign) {
+      out[i] = s[i] > 0.0 ? 1.0 : (s[i] < 0.0 ? -1.0 : 0.0);
+    } else {
+      const double r = s[i] / boundary_layer[i];
+      out[i] = r > 1.0 ? 1.0 : (r < -1.0 ? -1.0 : r);
+    }
+  }
+  return out;
+}
+
+}  // namespace antisway

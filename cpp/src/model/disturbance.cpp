@@ -1,0 +1,130 @@
+#include "antisway/model/disturbance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "antisway/model/noise.hpp"
+
+namespace antisway {
+namespace {
+
+ConfigStatus check_vec(const char* field, const Vec6& v, const Range& range) {
+  for (int i = 0; i < 6; ++i)
+    if (!range.contains(v[i]))
+      return ConfigStatus::violation("Disturbance", std::string(field) + "[" + std::to_string(i) + "]", v[i],
+                                     range.describe());
+  return {};
+}
+
+}  // namespace
+
+Disturbance Disturbance::harmonic(const Vec6& amplitude, const Vec6& omega, const Vec6& phase) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kHarmonic;
+  d.amplitude = amplitude;
+  d.omega = omega;
+  d.phase = phase;
+  return d;
+}
+
+Disturbance Disturbance::white_noise(const Vec6& stddev, std::uint64_t seed) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kWhiteNoise;
+  d.stddev = stddev;
+  d.seed = seed;
+  return d;
+}
+
+Disturbance Disturbance::table(std::vector<double> times, std::vector<double> values) {
+  Disturbance d;
+  d.kind = DisturbanceKind::kTable;
+  d.times = std::move(times);
+  d.values = std::move(values);
+  return d;
+}
+
+Disturbance Disturbance::paper_harmonic() {
+  constexpr double pi = 3.14159265358979323846;
+  Vec6 a, w, ph;
+  a << 8.0, 8.0, 0.4, 0.4, 0.4, 0.4;
+  w << 105.0 * pi, 85.0 * pi, 85.0 * pi, 85.0 * pi, 100.0 * pi, 100.0 * pi;
+  ph << pi / 6.0, 2.0 * pi / 3.0, 0.0, 0.0, 0.0, 0.0;
+  return harmonic(a, w, ph);
+}
+
+ConfigStatus Disturbance::validate() const {
+  switch (kind) {
+    case DisturbanceKind::kNone: return {};
+    case DisturbanceKind::kHarmonic:
+      for (auto c : {check_vec("amplitude", amplitude, Range::finite()), check_vec("omega", omega, Range::finite()),
+                     check_vec("phase", phase, Range::finite())})
+        if (!c.ok()) return c;
+      return {};
+    case DisturbanceKind::kWhiteNoise:
+      return check_vec("stddev", stddev, Range::non_negative());
+    case DisturbanceKind::kTable: {
+      if (times.empty()) return ConfigStatus::sentence("Disturbance", "times", "must hold at least one time");
+      if (values.size() != 6 * times.size())
+        return ConfigStatus::sentence("Disturbance", "values",
+                                      "must hold 6 values per time (" + std::to_string(6 * times.size()) + "), got " +
+                                          std::to_string(values.size()));
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        const std::string name = "times[" + std::to_string(k) + "]";
+        if (!std::isfinite(times[k])) return ConfigStatus::violation("Disturbance", name, times[k], "finite");
+        if (k > 0 && !(times[k] > times[k - 1]))
+          return ConfigStatus::violation("Disturbance", name, times[k], "> times[" + std::to_string(k - 1) + "] (strictly increasing)");
+      }
+      for (std::size_t k = 0; k < values.size(); ++k)
+        if (!std::isfinite(values[k]))
+          return ConfigStatus::violation("Disturbance", "values[" + std::to_string(k) + "]", values[k], "finite");
+      return {};
+    }
+  }
+  return ConfigStatus::violation("Disturbance", "kind", static_cast<double>(kind), "in [0, 3]");
+}
+
+Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {
+  Vec6 d = Vec6::Zero();
+  switch (kind) {
+    case DisturbanceKind::kNone: break;
+    case DisturbanceKind::kHarmonic: {
+      // Coordinates often share a frequency and phase (Table 1 has 4 distinct pairs for 6
+      // entries): each distinct sine is evaluated once; the values are bit-identical.
+      double sines[6];
+      for (int i = 0; i < 6; ++i) {
+        int j = 0;
+        while (j < i && !(omega[j] == omega[i] && phase[j] == phase[i])) ++j;
+        sines[i] = j < i ? sines[j] : std::sin(omega[i] * t + phase[i]);
+        d[i] = amplitude[i] * sines[i];
+      }
+      break;
+    }
+    case DisturbanceKind::kWhiteNoise: {
+      const std::uint64_t base = static_cast<std::uint64_t>(interval) * 6u;
+      for (int i = 0; i < 6; ++i) d[i] = stddev[i] * noise::gaussian(seed, base + static_cast<std::uint64_t>(i));
+      break;
+    }
+    case DisturbanceKind::kTable: {
+      const std::size_t n = times.size();
+      if (n == 0) break;
+      if (!(t > times.front())) {
+        for (int i = 0; i < 6; ++i) d[i] = values[i];
+        break;
+      }
+      if (t >= times.back()) {
+        for (int i = 0; i < 6; ++i) d[i] = values[6 * (n - 1) + i];
+        break;
+      }
+      const std::size_t hi = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+      const std::size_t lo = hi - 1;
+      const double w = (t - times[lo]) / (times[hi] - times[lo]);
+      for (int i = 0; i < 6; ++i) d[i] = (1.0 - w) * values[6 * lo + i] + w * values[6 * hi + i];
+      break;
+    }
+  }
+  return d;
+}
+
+}  // namespace antisway

@@ -1,0 +1,338 @@
+#include "antisway/model/dynamics.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "antisway/detail/fast_math.hpp"
+
+// How this file is fast (docs/performance.md has the measurements and profiles):
+//  * Each sine and cosine is evaluated once per evaluation, the four angles together by inline
+//    polynomial kernels (a libm sincos call is ~100 instructions, many of them saving and
+//    restoring the floating-point environment), with shorter polynomials for the small angles a
+//    crane under anti-sway control keeps; likewise the friction tanh of both trolley axes. All
+//    stay within 3 ulp of the correctly rounded values (benchmarks/check_accuracy.cpp).
+//  * The two links (hook: th1, th2; payload: th3, th4) have the same kinematics, so they are
+//    computed side by side in the two lanes of one 128-bit vector (SSE2, part of every x86-64;
+//    GCC/Clang vector extensions, with a portable two-element fallback for other compilers).
+//    The hook-payload couplings of M are dot products of those link columns: the same numbers as
+//    the angle-difference closed forms of docs/model.md, from products already at hand.
+//  * M is never formed for the forward dynamics: only its 16 structurally non-zero upper-triangle
+//    entries are computed (M12 = M23 = M25 = M34 = M56 = 0 identically), the constant diagonal
+//    trolley block is eliminated (Schur complement) and the remaining 4x4 block is solved by 2x2
+//    blocks in closed form, all in registers, no temporaries of Eigen type.
+namespace antisway {
+namespace {
+
+using namespace detail;  // the two-lane vectors and the sin/cos/tanh kernels
+
+// A squared Cholesky pivot below this fraction of the largest diagonal entry of M means
+// |cos th2| or |cos th4| below ~1e-6: the angle chart is numerically singular there.
+constexpr double kSingularPivotRatio = 1e-14;
+
+// The angles in lanes: A = (th1, th3) (in the x-z planes), B = (th2, th4) (out of them).
+struct Trig {
+  D2 sA, cA, sB, cB;
+};
+
+// Beyond 8 rad and for infinities: libm (kept out of line, it is never on the hot path).
+ANTISWAY_NOINLINE Trig trig_libm(const double x[4]) noexcept {
+  Trig t;
+  t.sA = d2(std::sin(x[0]), std::sin(x[1]));
+  t.cA = d2(std::cos(x[0]), std::cos(x[1]));
+  t.sB = d2(std::sin(x[2]), std::sin(x[3]));
+  t.cB = d2(std::cos(x[2]), std::cos(x[3]));
+  return t;
+}
+
+ANTISWAY_ALWAYS_INLINE Trig trig_of(const Vec6& q) noexcept {
+  const double x[4] = {q[kTh1], q[kTh3], q[kTh2], q[kTh4]};
+  auto max2 = [](double u, double v) { return u > v ? u : v; };
+  const double m = max2(max2(std::abs(x[0]), std::abs(x[1])), max2(std::abs(x[2]), std::abs(x[3])));
+  // A NaN may take any branch: it propagates through each of them.
+  if (!(m <= kTrigFastLimit)) return trig_libm(x);
+  Trig t;
+  const D2 xa = d2(x[0], x[1]), xb = d2(x[2], x[3]);
+  if (m <= kTrigTinyLimit) {
+    sincos2_tiny(xa, t.sA, t.cA);
+    sincos2_tiny(xb, t.sB, t.cB);
+  } else if (m <= kTrigSmallLimit) {
+    sincos2_small(xa, t.sA, t.cA);
+    sincos2_small(xb, t.sB, t.cB);
+  } else {
+    sincos2(xa, t.sA, t.cA);
+    sincos2(xb, t.sB, t.cB);
+  }
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Kinematics. The pendulum links, from which M, c and G all follow:
+//   hook    p1 = (x, y, 0) + r1,  r1 = l1 (S1 C2, S2, -C1 C2)
+//   payload p2 = p1 + r2,         r2 = l2 (S3 C4, S4, -C3 C4)
+// u1 = dr1/dth1, u2 = dr1/dth2, v3 = dr2/dth3, v4 = dr2/dth4 are the Jacobian columns;
+// a1 = (d/dt J1) qd and a2 = (d/dt J2) qd the velocity-product accelerations of r1 and r2.
+// For point masses M = sum m J^T J and c = sum m J^T (Jdot qd) (Lagrange's equations).
+// In lanes: UA = (u1, v3) = L (C_A C_B, 0, S_A C_B), UB = (u2, v4) = L (-S_A S_B, C_B, C_A S_B).
+// ---------------------------------------------------------------------------------------------
+struct Links {
+  D2 Ax, Az;      // (u1, v3): x and z components (y is 0)
+  D2 Bx, By, Bz;  // (u2, v4)
+  D2 LsB;         // (l1 S2, l2 S4)
+};
+
+inline Links links_of(const CraneParams& p, const Trig& t) noexcept {
+  const D2 L = d2(p.l1, p.l2);
+  const D2 LcB = L * t.cB;
+  Links k;
+  k.LsB = L * t.sB;
+  k.Ax = LcB * t.cA;
+  k.Az = LcB * t.sA;
+  k.Bx = -(k.LsB * t.sA);
+  k.By = LcB;
+  k.Bz = k.LsB * t.cA;
+  return k;
+}
+
+// The structurally non-zero entries of the upper triangle of M (docs/model.md).
+struct Inertia {
+  double m11, m22;
+  D2 X_A;   // (M13, M15): x row against th1, th3
+  D2 X_B;   // (M14, M16): x row against th2, th4
+  D2 Y_B;   // (M24, M26): y row against th2, th4 (M23 = M25 = 0)
+  D2 D_A;   // (M33, M55)
+  D2 D_B;   // (M44, M66)
+  double m35, m36, m45, m46;  // hook-payload coupling
+};
+
+inline Inertia inertia_of(const CraneParams& p, const Links& k) noexcept {
+  const double mA = p.m1 + p.m2, m2 = p.m2;
+  const D2 mass = d2(mA, m2);  // the mass each link's Jacobian carries into M
+  Inertia M;
+  M.m11 = p.M1 + mA;
+  M.m22 = p.M2 + mA;
+  M.X_A = mass * k.Ax;
+  M.X_B = mass * k.Bx;
+  M.Y_B = mass * k.By;
+  M.D_A = mass * k.By * k.By;  // (m1+m2) l1^2 C2^2 = (m1+m2) |u1|^2, m2 l2^2 C4^2
+  M.D_B = mass * d2(p.l1 * p.l1, p.l2 * p.l2);
+  // m2 times the dot products of the hook columns (lane 0) with the payload columns (lane 1);
+  // they equal the closed forms of docs/model.md (e.g. M35 = m2 l1 l2 C2 C4 cos(th1 - th3)).
+  M.m35 = m2 * (k.Ax[0] * k.Ax[1] + k.Az[0] * k.Az[1]);
+  M.m36 = m2 * (k.Ax[0] * k.Bx[1] + k.Az[0] * k.Bz[1]);
+  M.m45 = m2 * (k.Bx[0] * k.Ax[1] + k.Bz[0] * k.Az[1]);
+  M.m46 = m2 * (k.Bx[0] * k.Bx[1] + k.By[0] * k.By[1] + k.Bz[0] * k.Bz[1]);
+  return M;
+}
+
+inline void fill_mass_matrix(const Inertia& I, Mat6& M) noexcept {
+  const double m13 = I.X_A[0], m15 = I.X_A[1], m14 = I.X_B[0], m16 = I.X_B[1], m24 = I.Y_B[0], m26 = I.Y_B[1];
+  const double m33 = I.D_A[0], m55 = I.D_A[1], m44 = I.D_B[0], m66 = I.D_B[1];
+  M << I.m11, 0.0, m13, m14, m15, m16,
+       0.0, I.m22, 0.0, m24, 0.0, m26,
+       m13, 0.0, m33, 0.0, I.m35, I.m36,
+       m14, m24, 0.0, m44, I.m45, I.m46,
+       m15, 0.0, I.m35, I.m45, m55, 0.0,
+       m16, m26, I.m36, I.m46, 0.0, m66;
+}
+
+// c = m1 J1^T a1 + m2 J2^T (a1 + a2). In lanes, with (w_A, w_B) the rates of (th1, th2) in
+// lane 0 and of (th3, th4) in lane 1:
+//   a = L (-S_A C_B W - C_A S_B P,  -S_B w_B^2,  C_A C_B W - S_A S_B P),
+//   W = w_A^2 + w_B^2, P = 2 w_A w_B,
+// the payload cable carries p = m2 (a1 + a2), the hook cable h = m1 a1 + p, and
+//   (c_th1, c_th3) = UA . (h, p),  (c_th2, c_th4) = UB . (h, p),  (c_x, c_y) = (h_x, h_y).
+// The generalised-force vectors in lanes: T = (x, y), A = (th1, th3), B = (th2, th4).
+struct Lanes6 {
+  D2 T, A, B;
+};
+
+inline void store(const Lanes6& v, double out[6]) noexcept {
+  out[kX] = v.T[0];
+  out[kY] = v.T[1];
+  out[kTh1] = v.A[0];
+  out[kTh3] = v.A[1];
+  out[kTh2] = v.B[0];
+  out[kTh4] = v.B[1];
+}
+
+inline Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd) noexcept {
+  const D2 wA = d2(qd[kTh1], qd[kTh3]), wB = d2(qd[kTh2], qd[kTh4]);
+  const D2 W = wA * wA + wB * wB, P = 2.0 * wA * wB;
+  const D2 ax = -(k.Az * W + k.Bz * P);
+  const D2 ay = -(k.LsB * wB * wB);
+  const D2 az = k.Ax * W + k.Bx * P;
+  const double m1 = p.m1, m2 = p.m2;
+  const double px = m2 * (ax[0] + ax[1]), py = m2 * (ay[0] + ay[1]), pz = m2 * (az[0] + az[1]);
+  const double hx = m1 * ax[0] + px, hy = m1 * ay[0] + py, hz = m1 * az[0] + pz;
+  const D2 Hx = d2(hx, px), Hy = d2(hy, py), Hz = d2(hz, pz);
+  return Lanes6{d2(hx, hy), k.Ax * Hx + k.Az * Hz, k.Bx * Hx + k.By * Hy + k.Bz * Hz};
+}
+
+// G = dV/dq with V = g sum m z: the z-components of the Jacobian columns.
+inline Lanes6 gravity_of(const CraneParams& p, const Links& k) noexcept {
+  const D2 mg = d2((p.m1 + p.m2) * p.g, p.m2 * p.g);
+  return Lanes6{d2(0.0, 0.0), mg * k.Az, mg * k.Bz};
+}
+
+inline Lanes6 resistance_of(const CraneParams& p, const Vec6& qd) noexcept {
+  const D2 v = d2(qd[kX], qd[kY]);
+  // Multiplying by 1/eps keeps a division off the RK4 critical path (the parameters are known
+  // early); it differs from v / eps by at most one rounding.
+  const D2 th = tanh2(v * (1.0 / d2(p.eps_x, p.eps_y)));
+  const D2 fT = d2(p.f_rx, p.f_ry) * th + d2(p.k_rx, p.k_ry) * abs2(v) * v + d2(p.d_x, p.d_y) * v;
+  return Lanes6{fT, d2(p.d_1, p.d_3) * d2(qd[kTh1], qd[kTh3]), d2(p.d_2, p.d_4) * d2(qd[kTh2], qd[kTh4])};
+}
+
+// x * 0 is 0 for a finite x and NaN for +-inf and NaN, so a sum of such products is 0 exactly
+// when every term is finite (and, unlike a plain sum, it cannot overflow).
+inline double finite_probe(const double* v, int n) noexcept {
+  double acc = 0.0;
+  for (int i = 0; i < n; ++i) acc += v[i] * 0.0;
+  return acc;
+}
+
+}  // namespace
+
+const char* to_string(DynamicsStatus s) noexcept {
+  switch (s) {
+    case DynamicsStatus::kOk: return "ok";
+    case DynamicsStatus::kSingularMassMatrix: return "singular mass matrix (|th2| or |th4| at pi/2)";
+    case DynamicsStatus::kNonFinite: return "non-finite state, input or result";
+    case DynamicsStatus::kInvalidStep: return "integration step must be > 0 and finite";
+  }
+  return "unknown";
+}
+
+Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept {
+  Vec6 u;
+  store(resistance_of(p, qd), u.data());
+  return u;
+}
+
+void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept {
+  const Links k = links_of(p, trig_of(q));
+  fill_mass_matrix(inertia_of(p, k), out.M);
+  store(coriolis_of(p, k, qd), out.c.data());
+  store(gravity_of(p, k), out.G.data());
+  store(resistance_of(p, qd), out.Uf.data());
+}
+
+Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept {
+  Mat6 M;
+  fill_mass_matrix(inertia_of(p, links_of(p, trig_of(q))), M);
+  return M;
+}
+
+Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
+  Vec6 c;
+  store(coriolis_of(p, links_of(p, trig_of(q)), qd), c.data());
+  return c;
+}
+
+Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept {
+  Vec6 G;
+  store(gravity_of(p, links_of(p, trig_of(q))), G.data());
+  return G;
+}
+
+// Solves M qdd = r, r = F - c - G - D - U_f, without forming M.
+//
+// With the trolley block A = diag(m11, m22) (constant) and the coupling B (4x2, rows th1..th4),
+//   S = M_uu - B A^-1 B^T                 (Schur complement of A, 4x4 SPD)
+//   qdd_u = S^-1 (r_u - B A^-1 r_a),   qdd_a = A^-1 r_a - A^-1 B^T qdd_u.
+// S is solved by 2x2 blocks, the x-z-plane angles P = (th1, th3) first, then R = (th2, th4):
+//   K = S_PP^-1 S_PR,  R' = S_RR - S_PR^T K  (2x2 inverses in closed form),
+// which is the block form of the Cholesky factorisation of M in the order (x, y, th1, th3, th2,
+// th4): two divisions on the dependency chain instead of four, and the 2x2 blocks map onto the
+// two SIMD lanes. The squared Cholesky pivots of that order are m11, m22, S_11, det S_PP / S_11,
+// R'_22, det R' / R'_22 (indices of q); they are tested for singularity without dividing.
+DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
+                                const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept {
+  // The friction tanh first: it depends on qd only and is the longest chain from the previous
+  // RK4 stage's result to this one's; issued first, it overlaps with the trigonometry of q.
+  const Lanes6 U = resistance_of(p, qd);
+  const Links k = links_of(p, trig_of(q));
+  const Inertia I = inertia_of(p, k);
+  const Lanes6 c = coriolis_of(p, k, qd);
+  const Lanes6 G = gravity_of(p, k);
+  // r = F - c - G - D - U_f (G has no trolley rows).
+  const D2 rT = d2(force[0], force[1]) - ((c.T + d2(disturbance[kX], disturbance[kY])) + U.T);
+  const D2 rA = -(((c.A + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
+  const D2 rB = -(((c.B + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
+
+  // Schur complement of the trolley block (a = 1/m11, b = 1/m22). Names: S11 = S(th1, th1),
+  // S13 = S(th1, th3), S12 = S(th1, th2), ...
+  const D2 ab = 1.0 / d2(I.m11, I.m22);
+  const double a = ab[0], b = ab[1];
+  const D2 aXA = a * I.X_A, aXB = a * I.X_B, bYB = b * I.Y_B;  // rows of A^-1 B^T
+  const D2 SdA = I.D_A - aXA * I.X_A;                          // (S11, S33)
+  const D2 SdB = I.D_B - aXB * I.X_B - bYB * I.Y_B;            // (S22, S44)
+  const D2 Sab = -(aXA * I.X_B);                               // (S12, S34)
+  const double S11 = SdA[0], S33 = SdA[1], S22 = SdB[0], S44 = SdB[1], S12 = Sab[0], S34 = Sab[1];
+  const double S13 = I.m35 - aXA[0] * I.X_A[1];
+  const double S14 = I.m36 - aXA[0] * I.X_B[1];
+  const double S23 = I.m45 - aXB[0] * I.X_A[1];
+  const double S24 = I.m46 - aXB[0] * I.X_B[1] - bYB[0] * I.Y_B[1];
+
+  // Block P = (th1, th3): K = adj(S_PP) S_PR / det, by rows: K_1 = (K12, K14), K_3 = (K32, K34).
+  const double detP = S11 * S33 - S13 * S13;
+  const double iP = 1.0 / detP;
+  const D2 Q1 = d2(S12, S14), Q3 = d2(S23, S34);  // rows th1 and th3 of S_PR
+  const D2 K1 = (S33 * Q1 - S13 * Q3) * iP, K3 = (S11 * Q3 - S13 * Q1) * iP;
+  // Block R = (th2, th4): R' = S_RR - S_PR^T K.
+  const D2 R2 = d2(S22, S24) - (S12 * K1 + S23 * K3);  // (R22, R24)
+  const double R22 = R2[0], R24 = R2[1];
+  const double R44 = S44 - (S14 * K1[1] + S34 * K3[1]);
+  const double detR = R22 * R44 - R24 * R24;
+
+  // Singularity: a pivot <= 0 fails the factorisation (Eigen's LLT refused those); the size test
+  // catches the tiny positive pivots floating point leaves at exactly pi/2.
+  auto max2 = [](double u, double v) { return u > v ? u : v; };
+  const double max_diag = max2(max2(max2(I.m11, I.m22), max2(I.D_A[0], I.D_A[1])), max2(I.D_B[0], I.D_B[1]));
+  const double floor = kSingularPivotRatio * max_diag;
+  if (!(S11 >= floor && detP >= floor * S11 && R22 >= floor && detR >= floor * R22 && I.m11 >= floor &&
+        I.m22 >= floor)) {
+    // A non-finite q (or parameter) makes M, hence a pivot, NaN: report that, not a singularity.
+    const double probe[4] = {S11, detP, R22, detR};
+    return finite_probe(probe, 4) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
+  }
+  const double iR = 1.0 / detR;
+
+  // y = r_u - B A^-1 r_a, then the two block substitutions, in lanes (A: th1, th3; B: th2, th4).
+  const double ra = rT[0] * a, rb = rT[1] * b;
+  const D2 yA = rA - I.X_A * ra;
+  const D2 yB = rB - I.X_B * ra - I.Y_B * rb;
+  const D2 zB = yB - (K1 * yA[0] + K3 * yA[1]);
+  const D2 xB = (d2(R44, R22) * zB - R24 * d2(zB[1], zB[0])) * iR;  // (qdd_th2, qdd_th4)
+  const D2 wA = yA - (d2(S12, S23) * xB[0] + d2(S14, S34) * xB[1]);
+  const D2 xA = (d2(S33, S11) * wA - S13 * d2(wA[1], wA[0])) * iP;  // (qdd_th1, qdd_th3)
+  const D2 pA = aXA * xA, pB = aXB * xB, pY = bYB * xB;
+  const double sx = ra - (pA[0] + pA[1]) - (pB[0] + pB[1]);
+  const double sy = rb - (pY[0] + pY[1]);
+  // With M finite and its pivots bounded away from 0, a non-finite F, D, qd (through c and U_f)
+  // or an overflow shows up in the solution: every entry of r reaches it with a non-zero factor.
+  const double sol[6] = {sx, sy, xA[0], xB[0], xA[1], xB[1]};
+  if (finite_probe(sol, 6) != 0.0) return DynamicsStatus::kNonFinite;
+  for (int i = 0; i < 6; ++i) qdd[i] = sol[i];
+  return DynamicsStatus::kOk;
+}
+
+double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
+  return 0.5 * qd.dot(mass_matrix(p, q) * qd);
+}
+
+double potential_energy(const CraneParams& p, const Vec6& q) noexcept {
+  const double c1 = std::cos(q[kTh1]), c2 = std::cos(q[kTh2]);
+  const double c3 = std::cos(q[kTh3]), c4 = std::cos(q[kTh4]);
+  return -(p.m1 + p.m2) * p.g * p.l1 * c1 * c2 - p.m2 * p.g * p.l2 * c3 * c4;
+}
+
+double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
+  return kinetic_energy(p, q, qd) + potential_energy(p, q);
+}
+
+double minimum_potential_energy(const CraneParams& p) noexcept {
+  return -(p.m1 + p.m2) * p.g * p.l1 - p.m2 * p.g * p.l2;
+}
+
+}  // namespace antisway

@@ -1,0 +1,348 @@
+#include "antisway/rt/realtime_loop.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+#define ANTISWAY_RT_LINUX 1
+#else
+#include <chrono>
+#include <thread>
+#define ANTISWAY_RT_LINUX 0
+#endif
+
+namespace antisway {
+namespace {
+
+constexpr std::size_t kMaxBins = 10000000;
+constexpr std::size_t kPrefaultStackBytes = 64 * 1024;
+
+[[maybe_unused]] std::string errno_text(int err) {
+  return std::system_category().message(err) + " (errno " + std::to_string(err) + ")";
+}
+
+#if ANTISWAY_RT_LINUX
+std::int64_t now_ns() noexcept {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+void sleep_until_ns(std::int64_t deadline) noexcept {
+  timespec ts;
+  ts.tv_sec = static_cast<time_t>(deadline / 1000000000LL);
+  ts.tv_nsec = static_cast<long>(deadline % 1000000000LL);
+  // Absolute deadline: an interrupted sleep is simply resumed with the same deadline.
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+// Touch a stack region once so that the loop does not take page faults on it later.
+__attribute__((noinline)) void prefault_stack() noexcept {
+  unsigned char buffer[kPrefaultStackBytes];
+  volatile unsigned char* page = buffer;  // volatile: the writes must happen
+  for (std::size_t i = 0; i < kPrefaultStackBytes; i += 4096) page[i] = 0;
+}
+#else
+std::int64_t now_ns() noexcept {
+  using namespace std::chrono;
+  return duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+}
+
+void sleep_until_ns(std::int64_t deadline) noexcept {
+  using namespace std::chrono;
+  std::this_thread::sleep_until(steady_clock::time_point(duration_cast<steady_clock::duration>(nanoseconds(deadline))));
+}
+#endif
+
+}  // namespace
+
+// ---------------------------------------------------------------- LatencyHistogram
+
+LatencyHistogram::LatencyHistogram(std::size_t bins, double bin_us) : bin_ns_(bin_us * 1e3) {
+  if (bins < 1 || bins > kMaxBins)
+    throw ConfigError(ConfigStatus::violation("LatencyHistogram", "bins", static_cast<double>(bins), "in [1, 10000000]"));
+  if (!(bin_us > 0.0) || !std::isfinite(bin_us))
+    throw ConfigError(ConfigStatus::violation("LatencyHistogram", "bin_us", bin_us, Range::positive().describe()));
+  counts_.assign(bins, 0);
+}
+
+void LatencyHistogram::clear() noexcept {
+  std::fill(counts_.begin(), counts_.end(), 0);
+  count_ = overflow_ = 0;
+  min_ns_ = max_ns_ = 0;
+  sum_ns_ = 0.0;
+}
+
+void LatencyHistogram::record_ns(std::int64_t ns) noexcept {
+  if (ns < 0) ns = 0;
+  if (count_ == 0) {
+    min_ns_ = max_ns_ = ns;
+  } else {
+    min_ns_ = std::min(min_ns_, ns);
+    max_ns_ = std::max(max_ns_, ns);
+  }
+  ++count_;
+  sum_ns_ += static_cast<double>(ns);
+  const double index = std::floor(static_cast<double>(ns) / bin_ns_);
+  if (index < static_cast<double>(counts_.size()))
+    ++counts_[static_cast<std::size_t>(index)];
+  else
+    ++overflow_;
+}
+
+double LatencyHistogram::percentile_us(double q) const noexcept {
+  if (count_ == 0) return 0.0;
+  if (!(q >= 0.0)) q = 0.0;  // also NaN
+  if (q > 1.0) q = 1.0;
+  // The rank of the q-quantile among count_ samples, 1-based.
+  auto rank = static_cast<std::int64_t>(std::ceil(q * static_cast<double>(count_)));
+  rank = std::clamp<std::int64_t>(rank, 1, count_);
+  std::int64_t seen = 0;
+  for (std::size_t b = 0; b < counts_.size(); ++b) {
+    seen += counts_[b];
+    if (seen >= rank) return std::min(static_cast<double>(b + 1) * bin_ns_ * 1e-3, max_us());
+  }
+  return max_us();  // in the overflow
+}
+
+double LatencyHistogram::min_us() const noexcept { return static_cast<double>(min_ns_) * 1e-3; }
+double LatencyHistogram::max_us() const noexcept { return static_cast<double>(max_ns_) * 1e-3; }
+double LatencyHistogram::mean_us() const noexcept {
+  return count_ == 0 ? 0.0 : sum_ns_ / static_cast<double>(count_) * 1e-3;
+}
+
+// ---------------------------------------------------------------- configuration
+
+template <>
+const FieldTable<RealtimeLoopConfig>& fields<RealtimeLoopConfig>() {
+  using C = RealtimeLoopConfig;
+  static const FieldTable<RealtimeLoopConfig> table{
+      "RealtimeLoopConfig",
+      "The fixed-rate host loop: period, privileges asked for, and its latency histograms.",
+      {
+          real_field<&C::period_s>("period_s", "s", Range::closed(1e-5, 10.0), "period of the loop"),
+          integer_field<&C::fifo_priority>("fifo_priority", "", Range::closed(0.0, 99.0),
+                                           "SCHED_FIFO priority; 0 = do not ask"),
+          integer_field<&C::cpu>("cpu", "", Range::closed(-1.0, 1023.0), "CPU to pin the loop to; -1 = do not pin"),
+          flag_field<&C::lock_memory>("lock_memory", "mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack"),
+          integer_field<&C::max_cycles>("max_cycles", "", Range::closed(0.0, 9.0e15),
+                                        "body calls before run() returns; 0 = until the body returns false"),
+          integer_field<&C::latency_histogram_bins>("latency_histogram_bins", "", Range::closed(1.0, double(kMaxBins)),
+                                                    "bins of the latency and body-time histograms"),
+          real_field<&C::latency_bin_us>("latency_bin_us", "us", Range::open_closed(0.0, 1e6),
+                                         "width of one histogram bin"),
+      }};
+  return table;
+}
+
+ConfigStatus RealtimeLoopConfig::validate() const { return check_fields(*this); }
+
+void RealtimeLoopConfig::throw_if_invalid() const { throw_if(validate()); }
+
+// ---------------------------------------------------------------- setup report
+
+const char* to_string(SetupOutcome o) noexcept {
+  switch (o) {
+    case SetupOutcome::kNotRequested: return "not requested";
+    case SetupOutcome::kGranted: return "granted";
+    case SetupOutcome::kRefused: return "refused";
+  }
+  return "unknown";
+}
+
+bool SetupReport::all_granted() const noexcept {
+  return std::none_of(items.begin(), items.end(), [](const SetupItem& i) { return i.outcome == SetupOutcome::kRefused; });
+}
+
+const SetupItem* SetupReport::find(const std::string& feature) const noexcept {
+  for (const SetupItem& i : items)
+    if (i.feature == feature) return &i;
+  return nullptr;
+}
+
+std::string SetupReport::to_string() const {
+  std::ostringstream os;
+  for (const SetupItem& i : items) {
+    std::string name = i.feature, outcome = antisway::to_string(i.outcome);
+    name.resize(std::max<std::size_t>(name.size(), 13), ' ');
+    outcome.resize(std::max<std::size_t>(outcome.size(), 14), ' ');
+    os << "  " << name << ' ' << outcome << ' ' << i.detail << '\n';
+  }
+  return os.str();
+}
+
+// ---------------------------------------------------------------- the loop
+
+struct RealtimeLoop::SavedState {
+  bool memory_locked = false;
+#if ANTISWAY_RT_LINUX
+  pthread_t thread{};
+  bool sched_changed = false;
+  int policy = SCHED_OTHER;
+  sched_param param{};
+  bool affinity_changed = false;
+  cpu_set_t affinity{};
+#endif
+};
+
+RealtimeLoop::RealtimeLoop(const RealtimeLoopConfig& config)
+    : config_((config.throw_if_invalid(), config)),
+      latency_(config.latency_histogram_bins, config.latency_bin_us),
+      body_time_(config.latency_histogram_bins, config.latency_bin_us),
+      saved_(std::make_unique<SavedState>()) {}
+
+RealtimeLoop::~RealtimeLoop() {
+#if ANTISWAY_RT_LINUX
+  // The saved pthread_t may name a thread that has exited by now: only the thread that called
+  // setup() gives its scheduling and affinity back here (memory is unlocked either way).
+  if (saved_ && !pthread_equal(pthread_self(), saved_->thread)) {
+    saved_->affinity_changed = false;
+    saved_->sched_changed = false;
+  }
+#endif
+  restore();
+}
+
+SetupReport RealtimeLoop::setup() {
+  if (setup_done_) return report_;
+  setup_done_ = true;
+  SetupItem lock{"mlockall", SetupOutcome::kNotRequested, "lock_memory = false"};
+  SetupItem fifo{"SCHED_FIFO", SetupOutcome::kNotRequested, "fifo_priority = 0"};
+  SetupItem pin{"cpu affinity", SetupOutcome::kNotRequested, "cpu = -1"};
+#if ANTISWAY_RT_LINUX
+  saved_->thread = pthread_self();
+  if (config_.lock_memory) {
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+      saved_->memory_locked = true;
+      prefault_stack();
+      lock = {"mlockall", SetupOutcome::kGranted, "MCL_CURRENT | MCL_FUTURE, stack prefaulted"};
+    } else {
+      const int err = errno;
+      lock = {"mlockall", SetupOutcome::kRefused,
+              errno_text(err) + "; needs CAP_IPC_LOCK or a larger RLIMIT_MEMLOCK (ulimit -l)"};
+    }
+  }
+  if (config_.fifo_priority > 0) {
+    const std::string asked = "priority " + std::to_string(config_.fifo_priority);
+    int old_policy = SCHED_OTHER;
+    sched_param old_param{};
+    int err = pthread_getschedparam(saved_->thread, &old_policy, &old_param);
+    if (err == 0) {
+      sched_param p{};
+      p.sched_priority = config_.fifo_priority;
+      err = pthread_setschedparam(saved_->thread, SCHED_FIFO, &p);
+    }
+    if (err == 0) {
+      saved_->sched_changed = true;
+      saved_->policy = old_policy;
+      saved_->param = old_param;
+      fifo = {"SCHED_FIFO", SetupOutcome::kGranted, asked};
+    } else {
+      fifo = {"SCHED_FIFO", SetupOutcome::kRefused,
+              asked + ": " + errno_text(err) + "; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= the priority (ulimit -r)"};
+    }
+  }
+  if (config_.cpu >= 0) {
+    const std::string asked = "cpu " + std::to_string(config_.cpu);
+    cpu_set_t old_set;
+    CPU_ZERO(&old_set);
+    int err = pthread_getaffinity_np(saved_->thread, sizeof old_set, &old_set);
+    if (err == 0) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(static_cast<std::size_t>(config_.cpu), &set);
+      err = pthread_setaffinity_np(saved_->thread, sizeof set, &set);
+    }
+    if (err == 0) {
+      saved_->affinity_changed = true;
+      saved_->affinity = old_set;
+      pin = {"cpu affinity", SetupOutcome::kGranted, asked};
+    } else {
+      pin = {"cpu affinity", SetupOutcome::kRefused,
+             asked + ": " + errno_text(err) + (err == EINVAL ? "; that CPU is absent or not allowed for this process" : "")};
+    }
+  }
+#else
+  const char* why = "not supported on this platform (Linux only)";
+  if (config_.lock_memory) lock = {"mlockall", SetupOutcome::kRefused, why};
+  if (config_.fifo_priority > 0) fifo = {"SCHED_FIFO", SetupOutcome::kRefused, why};
+  if (config_.cpu >= 0) pin = {"cpu affinity", SetupOutcome::kRefused, why};
+#endif
+  report_.items = {std::move(lock), std::move(fifo), std::move(pin)};
+  return report_;
+}
+
+void RealtimeLoop::restore() noexcept {
+  if (!saved_) return;
+#if ANTISWAY_RT_LINUX
+  if (saved_->affinity_changed) {
+    pthread_setaffinity_np(saved_->thread, sizeof saved_->affinity, &saved_->affinity);
+    saved_->affinity_changed = false;
+  }
+  if (saved_->sched_changed) {
+    pthread_setschedparam(saved_->thread, saved_->policy, &saved_->param);
+    saved_->sched_changed = false;
+  }
+  if (saved_->memory_locked) {
+    munlockall();
+    saved_->memory_locked = false;
+  }
+#endif
+}
+
+LoopStats RealtimeLoop::run_erased(void* body, BodyFn call) {
+  latency_.clear();
+  body_time_.clear();
+  LoopStats stats;
+  const double period_s = config_.period_s;
+  const auto period_ns = static_cast<std::int64_t>(std::llround(period_s * 1e9));
+
+  // ---- from here on: no allocation ----
+  const std::int64_t t0 = now_ns() + period_ns;  // first deadline, one period ahead
+  std::int64_t slot = 0;
+  std::int64_t end = t0;
+  for (std::int64_t cycle = 0;; ++cycle) {
+    const std::int64_t deadline = t0 + slot * period_ns;  // on the grid: no drift
+    sleep_until_ns(deadline);
+    const std::int64_t wake = now_ns();
+    latency_.record_ns(wake - deadline);
+    const bool go_on = call(body, cycle, static_cast<double>(slot) * period_s);
+    end = now_ns();
+    body_time_.record_ns(end - wake);
+    ++stats.cycles;
+    const std::int64_t next = deadline + period_ns;
+    std::int64_t advance = 1;
+    if (end > next) {  // overrun: skip the deadlines already past and stay on the grid
+      ++stats.overruns;
+      const std::int64_t skipped = (end - next) / period_ns + 1;
+      stats.missed_deadlines += skipped;
+      advance += skipped;
+    }
+    if (!go_on || (config_.max_cycles > 0 && stats.cycles >= config_.max_cycles)) break;
+    slot += advance;
+  }
+
+  stats.elapsed_s = static_cast<double>(end - t0) * 1e-9;
+  stats.latency_min_us = latency_.min_us();
+  stats.latency_mean_us = latency_.mean_us();
+  stats.latency_p50_us = latency_.percentile_us(0.50);
+  stats.latency_p99_us = latency_.percentile_us(0.99);
+  stats.latency_max_us = latency_.max_us();
+  stats.latency_overflow = latency_.overflow();
+  stats.body_time_mean_us = body_time_.mean_us();
+  stats.body_time_p50_us = body_time_.percentile_us(0.50);
+  stats.body_time_p99_us = body_time_.percentile_us(0.99);
+  stats.body_time_max_us = body_time_.max_us();
+  return stats;
+}
+
+}  // namespace antisway

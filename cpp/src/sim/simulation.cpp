@@ -1,0 +1,228 @@
+#include "antisway/sim/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "antisway/model/integrator.hpp"
+
+namespace antisway {
+namespace {
+
+template <int N>
+void put(double* dst, std::int64_t row, const Eigen::Matrix<double, N, 1>& v) noexcept {
+  if (!dst) return;
+  for (int i = 0; i < N; ++i) dst[row * N + i] = v[i];
+}
+
+bool diverged(const State& s, double limit) noexcept {
+  if (!s.q.allFinite() || !s.qd.allFinite()) return true;
+  for (int i = kTh1; i <= kTh4; ++i)
+    if (std::abs(s.q[i]) > limit) return true;
+  return false;
+}
+
+}  // namespace
+
+const char* to_string(SimulationStatus s) noexcept {
+  switch (s) {
+    case SimulationStatus::kCompleted: return "completed";
+    case SimulationStatus::kDiverged: return "diverged";
+    case SimulationStatus::kPlantFailure: return "plant failure";
+  }
+  return "unknown";
+}
+
+template <>
+const FieldTable<SimulationConfig>& fields<SimulationConfig>() {
+  using C = SimulationConfig;
+  static const FieldTable<SimulationConfig> table{
+      "SimulationConfig",
+      "The closed-loop run: duration, plant integration and when a run counts as diverged.",
+      {
+          real_field<&C::duration>("duration", "s", Range::positive(), "simulated time"),
+          integer_field<&C::substeps>("substeps", "", Range::closed(1.0, 10000.0),
+                                      "RK4 steps per control period (plant step = T / substeps)"),
+          real_field<&C::divergence_angle>("divergence_angle", "rad", Range::open_closed(0.0, 1.5707963267948966),
+                                           "a swing angle beyond this stops the run as diverged"),
+      }};
+  return table;
+}
+
+ConfigStatus SimulationConfig::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  if (auto c = plant.validate(); !c.ok()) return c;
+  const char* names[6] = {"x", "y", "th1", "th2", "th3", "th4"};
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(initial.q[i]))
+      return ConfigStatus::violation("SimulationConfig", std::string("initial.q[") + names[i] + "]", initial.q[i], "finite");
+    if (!std::isfinite(initial.qd[i]))
+      return ConfigStatus::violation("SimulationConfig", std::string("initial.qd[") + names[i] + "]", initial.qd[i], "finite");
+    if (i >= kTh1 && std::abs(initial.q[i]) >= divergence_angle)
+      return ConfigStatus::violation("SimulationConfig", std::string("initial.q[") + names[i] + "]", initial.q[i],
+                                     "below divergence_angle (" + format_value(divergence_angle) + ") in magnitude");
+  }
+  if (auto c = disturbance.validate(); !c.ok()) return c;
+  if (auto c = reference_limits.validate(); !c.ok()) return c;
+  for (int i = 0; i < 2; ++i)
+    if (!std::isfinite(reference_start[i]))
+      return ConfigStatus::violation("SimulationConfig", "reference_start[" + std::to_string(i) + "]", reference_start[i],
+                                     "finite");
+  if (moves.size() > static_cast<std::size_t>(kMaxMoves))
+    return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
+                                   "at most " + std::to_string(kMaxMoves) + " moves");
+  for (std::size_t k = 0; k < moves.size(); ++k) {
+    const Move& mv = moves[k];
+    const std::string at = "moves[" + std::to_string(k) + "]";
+    if (!(mv.at >= 0.0) || !std::isfinite(mv.at))
+      return ConfigStatus::violation("SimulationConfig", at + ".at", mv.at, ">= 0 and finite");
+    if (k > 0 && mv.at < moves[k - 1].at)
+      return ConfigStatus::violation("SimulationConfig", at + ".at", mv.at,
+                                     ">= moves[" + std::to_string(k - 1) + "].at (moves in order of time)");
+    for (int i = 0; i < 2; ++i) {
+      const std::string axis = "[" + std::to_string(i) + "]";
+      if (!std::isfinite(mv.goal[i]))
+        return ConfigStatus::violation("SimulationConfig", at + ".goal" + axis, mv.goal[i], "finite");
+      if (std::isnan(mv.duration[i])) {
+        if (std::isinf(reference_limits.max_velocity[i]) && std::isinf(reference_limits.max_acceleration[i]))
+          return ConfigStatus::sentence("SimulationConfig", at + ".duration" + axis,
+                                        "is not given, so reference_limits.max_velocity or max_acceleration must be "
+                                        "finite to derive it");
+      } else if (!Range::positive().contains(mv.duration[i])) {
+        return ConfigStatus::violation("SimulationConfig", at + ".duration" + axis, mv.duration[i],
+                                       "> 0 and finite (or NaN: derived from reference_limits)");
+      }
+    }
+  }
+  return {};
+}
+
+std::int64_t SimulationConfig::num_samples(double T) const noexcept {
+  return static_cast<std::int64_t>(std::llround(duration / T)) + 1;
+}
+
+SimulationLog::SimulationLog(std::int64_t rows) : rows_(rows) {
+  const auto n = static_cast<std::size_t>(rows);
+  t.resize(n);
+  for (auto* v : {&q, &qd, &disturbance, &qdd}) v->resize(6 * n);
+  for (auto* v : {&q_ref, &qd_ref, &qdd_ref, &force, &s, &e, &f_hat}) v->resize(2 * n);
+  status.resize(n);
+  fault.resize(n);
+}
+
+LogView SimulationLog::view() noexcept {
+  LogView v;
+  v.capacity = rows_;
+  v.t = t.data();
+  v.q = q.data();
+  v.qd = qd.data();
+  v.q_ref = q_ref.data();
+  v.qd_ref = qd_ref.data();
+  v.qdd_ref = qdd_ref.data();
+  v.force = force.data();
+  v.s = s.data();
+  v.e = e.data();
+  v.f_hat = f_hat.data();
+  v.disturbance = disturbance.data();
+  v.qdd = qdd.data();
+  v.status = status.data();
+  v.fault = fault.data();
+  return v;
+}
+
+ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log) {
+  if (auto c = config.validate(); !c.ok()) return c;
+  const double T = controller.period();
+  if (!Range::positive().contains(T))
+    return ConfigStatus::violation(controller.name(), "period()", T, Range::positive().describe());
+  if (config.duration / T > static_cast<double>(kMaxSamples - 1))
+    return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
+                                   "<= " + std::to_string(kMaxSamples - 1) + " control periods of " + format_value(T) +
+                                       " s (" + format_value(static_cast<double>(kMaxSamples - 1) * T) + " s)");
+  if (log.capacity < config.num_samples(T))
+    return ConfigStatus::violation("LogView", "capacity", static_cast<double>(log.capacity),
+                                   ">= the " + std::to_string(config.num_samples(T)) + " samples of the run");
+  return {};
+}
+
+SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log) {
+  throw_if(check_simulation(config, controller, log));
+  OnlineReference reference(config.reference_limits);
+
+  // ---- from here on: no allocation, no exceptions ----
+  controller.reset();
+  reference.reset(config.reference_start, 0.0);
+  SimulationSummary sum;
+  State state = config.initial;
+  const double T = controller.period();
+  const std::int64_t n = config.num_samples(T);
+  const double h = T / config.substeps;
+  const std::size_t num_moves = config.moves.size();
+  std::size_t next_move = 0;
+  ControlOutput out;
+  // Noise is held over the control period: one draw per period serves every RK4 stage.
+  const bool held_disturbance = config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
+                                config.disturbance.kind == DisturbanceKind::kNone;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * T;  // no accumulated rounding
+    // A move is given at the first sample at or after its time (within rounding of k T).
+    while (next_move < num_moves && config.moves[next_move].at <= t + 1e-9 * T) {
+      const Move& mv = config.moves[next_move++];
+      if (reference.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++sum.moves_limited;
+      ++sum.moves_applied;
+    }
+    const ReferenceSample r = reference.sample(t);
+    Measurement m;
+    m.q = state.q;
+    m.qd = state.qd;
+    controller.update(m, r, t, out);
+    if (log.t) log.t[k] = t;
+    put<6>(log.q, k, state.q);
+    put<6>(log.qd, k, state.qd);
+    put<2>(log.q_ref, k, out.reference.pos);
+    put<2>(log.qd_ref, k, out.reference.vel);
+    put<2>(log.qdd_ref, k, out.reference.acc);
+    put<2>(log.force, k, out.force);
+    put<2>(log.s, k, out.s);
+    put<2>(log.e, k, out.e);
+    put<2>(log.f_hat, k, out.f_hat);
+    const Vec6 d_now = config.disturbance.at(t, k);
+    put<6>(log.disturbance, k, d_now);
+    if (log.qdd) {
+      // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11).
+      Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+      forward_dynamics(config.plant, state.q, state.qd, out.force, d_now, qdd);
+      put<6>(log.qdd, k, qdd);
+    }
+    if (log.status) log.status[k] = static_cast<std::uint8_t>(out.status);
+    if (log.fault) log.fault[k] = static_cast<std::uint8_t>(out.fault);
+    if (out.status == ControlStatus::kSaturated) ++sum.saturated_samples;
+    else if (out.status != ControlStatus::kOk) ++sum.faulty_samples;
+    sum.samples = k + 1;
+    sum.t_end = t;
+    if (k + 1 == n) break;
+
+    for (int j = 0; j < config.substeps; ++j) {
+      const double tj = t + j * h;
+      const DynamicsStatus ds = rk4_step(config.plant, state, tj, h, out.force, [&](double tau) {
+        return held_disturbance ? d_now : config.disturbance.at(tau, k);
+      });
+      if (ds != DynamicsStatus::kOk) {
+        sum.status = SimulationStatus::kPlantFailure;
+        std::snprintf(sum.reason, sizeof sum.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
+        return sum;
+      }
+      if (diverged(state, config.divergence_angle)) {
+        sum.status = SimulationStatus::kDiverged;
+        std::snprintf(sum.reason, sizeof sum.reason,
+                      "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h,
+                      config.divergence_angle);
+        return sum;
+      }
+    }
+  }
+  return sum;
+}
+
+}  // namespace antisway
