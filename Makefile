@@ -11,12 +11,13 @@ JOBS     ?= $(shell nproc)
 DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
 OUT      ?= out
 
-.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize fuzz clean
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
 	@echo "make test  - the same set-up, then ctest and pytest"
 	@echo "make test-sanitize - C++ tests under ASan + UBSan;  make fuzz - libFuzzer + atheris (FUZZ_SECONDS=60)"
+	@echo "make test-tsan - the threaded C++ tests (Mailbox, RealtimeLoop) under ThreadSanitizer"
 
 # Debian packages, installed only when one is missing (needs root, as on a fresh machine).
 deps:
@@ -63,6 +64,15 @@ test-sanitize: deps
 	cmake --build build/sanitize -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build/sanitize --output-on-failure --no-tests=error -j $(JOBS)
+
+# The threaded C++ tests (SpscMailbox, RealtimeLoop) with ThreadSanitizer.
+# No setarch needed here (vm.mmap_rnd_bits = 28); if TSan aborts with "unexpected memory mapping"
+# (more ASLR bits), run the ctest line under `setarch $(uname -m) -R`.
+test-tsan: deps
+	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_TSAN=ON
+	cmake --build build/tsan -j $(JOBS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir build/tsan --output-on-failure --no-tests=error -R 'Mailbox|RealtimeLoop'
 
 # libFuzzer (clang) on Controller::update() for FUZZ_SECONDS, then atheris on the TOML loader.
 FUZZ_SECONDS ?= 60
