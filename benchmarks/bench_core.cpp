@@ -42,7 +42,7 @@ void run_updates(benchmark::State& state, C& ctrl) {
       ctrl.reset();
       k = 0;
     }
-    benchmark::DoNotOptimize(ctrl.update(rec.m[static_cast<std::size_t>(k)], static_cast<double>(k) * rec.T, out));
+    benchmark::DoNotOptimize(ctrl.update(rec.m[static_cast<std::size_t>(k)], paper_ref(static_cast<double>(k) * rec.T), static_cast<double>(k) * rec.T, out));
     benchmark::DoNotOptimize(out.force.data());
     ++k;
   }
@@ -171,7 +171,7 @@ BENCHMARK(BM_DisturbanceWhiteNoise)->SPREAD;
 
 void run_scenario(benchmark::State& state, const SimulationConfig& cfg) {
   AsmcTde ctrl;
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   const LogView view = log.view();
   for (auto _ : state) {
     const SimulationSummary sum = simulate(cfg, ctrl, view);

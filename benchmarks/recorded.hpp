@@ -23,7 +23,7 @@ inline const Recorded& recorded_scenario1() {
   static const Recorded rec = [] {
     const SimulationConfig cfg = scenario1();
     AsmcTde ctrl;
-    SimulationLog log(cfg.num_samples());
+    SimulationLog log(cfg.num_samples(kPeriod));
     const SimulationSummary sum = simulate(cfg, ctrl, log.view());
     Recorded r;
     r.T = cfg.T;

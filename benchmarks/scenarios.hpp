@@ -18,6 +18,7 @@ namespace antisway::bench {
 
 inline SimulationConfig scenario1(int substeps = 4, double duration = 50.0) {
   SimulationConfig c;
+  c.moves = {test_move()};
   c.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   c.duration = duration;
   c.T = 0.002;

@@ -1,9 +1,9 @@
-// Bindings of the plant: CraneParams, the dynamics functions and Plant.
+// Bindings of the plant: the dynamics functions and Plant (CraneParams is bound with the other
+// configurations, bind_config.cpp).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "antisway/model/analysis.hpp"
@@ -22,81 +22,6 @@ using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
-
-const ParamField* find_field(const std::string& name) {
-  for (const ParamField& f : param_fields())
-    if (name == f.name) return &f;
-  return nullptr;
-}
-
-// What each field means (docs/model.md); the unit and the rule come from param_fields().
-const char* field_meaning(const std::string& name) {
-  static const std::pair<const char*, const char*> meanings[] = {
-      {"M1", "Mass moving in x (the trolley)"},
-      {"M2", "Mass moving in y (trolley and bridge)"},
-      {"m1", "Hook mass"},
-      {"m2", "Payload mass"},
-      {"l1", "Hook cable length (trolley to hook)"},
-      {"l2", "Payload rigging length (hook to payload)"},
-      {"g", "Gravitational acceleration"},
-      {"f_rx", "Static friction level of the x axis, f_rx tanh(xd / eps_x) (eq. 1)"},
-      {"eps_x", "Velocity scale of the tanh friction of the x axis"},
-      {"k_rx", "Quadratic drag of the x axis, k_rx |xd| xd"},
-      {"f_ry", "Static friction level of the y axis, f_ry tanh(yd / eps_y) (eq. 1)"},
-      {"eps_y", "Velocity scale of the tanh friction of the y axis"},
-      {"k_ry", "Quadratic drag of the y axis, k_ry |yd| yd"},
-      {"d_x", "Linear air resistance of the trolley in x"},
-      {"d_y", "Linear air resistance of the trolley in y"},
-      {"d_1", "Linear air resistance of th1 (hook swing in x-z)"},
-      {"d_2", "Linear air resistance of th2 (hook swing out of x-z)"},
-      {"d_3", "Linear air resistance of th3 (payload swing in x-z)"},
-      {"d_4", "Linear air resistance of th4 (payload swing out of x-z)"},
-  };
-  for (const auto& [n, m] : meanings)
-    if (name == n) return m;
-  return "Crane parameter";
-}
-
-std::string field_doc(const ParamField& f) {
-  return std::string(field_meaning(f.name)) + " [" + f.unit + "], " +
-         (f.rule == ParamRule::kPositive ? "> 0." : ">= 0.");
-}
-
-// Applies keyword overrides to base; unknown names raise TypeError, bad values ValueError.
-CraneParams with_overrides(CraneParams base, const py::kwargs& kw) {
-  for (const auto& item : kw) {
-    const std::string key = py::str(item.first);
-    const ParamField* f = find_field(key);
-    if (!f) {
-      std::string known;
-      for (const ParamField& g : param_fields()) known += std::string(known.empty() ? "" : ", ") + g.name;
-      throw py::type_error("CraneParams got an unexpected keyword '" + key + "' (known: " + known + ")");
-    }
-    base.*(f->member) = real_arg(item.second, "CraneParams." + key);
-  }
-  const ConfigStatus st = base.validate();
-  if (!st.ok()) throw py::value_error(st.message);
-  return base;
-}
-
-std::string repr_of(const CraneParams& p) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "CraneParams(";
-  bool first = true;
-  for (const ParamField& f : param_fields()) {
-    os << (first ? "" : ", ") << f.name << '=' << p.*(f.member);
-    first = false;
-  }
-  os << ')';
-  return os.str();
-}
-
-py::dict to_dict(const CraneParams& p) {
-  py::dict d;
-  for (const ParamField& f : param_fields()) d[f.name] = p.*(f.member);
-  return d;
-}
 
 void raise_for(DynamicsStatus st, const char* where) {
   if (st == DynamicsStatus::kOk) return;
@@ -141,87 +66,6 @@ void bind_model(py::module_& m) {
              "|th2| or |th4| at pi/2, where the angle chart and M(q) are singular.")
       .value("NON_FINITE", DynamicsStatus::kNonFinite, "A non-finite input or result.")
       .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.");
-
-  py::class_<CraneParams> params(m, "CraneParams", R"doc(Physical parameters of the 6-DOF crane, immutable.
-
-Defaults are Table 1 of the paper plus the friction and damping values it omits (docs/model.md,
-"Assumed values"): M1 = 15, M2 = 35, m1 = m2 = 5 [kg], l1 = 1, l2 = 0.2 [m], g = 9.8 [m/s^2],
-f_rx = f_ry = 4.4 [N], eps_x = eps_y = 0.01 [m/s], k_rx = k_ry = 0.5 [N s^2/m^2],
-d_x = d_y = 0 [N s/m], d_1 = ... = d_4 = 0.05 [N m s/rad].
-
-Parameters
-----------
-**kwargs : float
-    Fields to set, any of M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x,
-    d_y, d_1, d_2, d_3, d_4 (each a property of the same name; see there for its meaning and
-    unit). The others keep their defaults.
-
-Raises
-------
-ValueError
-    If a value is not a real number or out of range: masses, lengths, g, eps_x and eps_y must be
-    > 0, the friction and resistance coefficients >= 0, all finite. The message names the field,
-    e.g. "CraneParams.m1".
-TypeError
-    For an unknown keyword.
-)doc");
-  params.def(py::init([](const py::kwargs& kw) { return with_overrides(CraneParams{}, kw); }))
-      .def("replace", [](const CraneParams& p, const py::kwargs& kw) { return with_overrides(p, kw); },
-           R"doc(Return a copy with the given fields changed.
-
-Parameters
-----------
-**kwargs : float
-    Fields to change, validated like the constructor's.
-
-Returns
--------
-CraneParams
-    The new parameters; this object is unchanged.
-
-Raises
-------
-ValueError
-    If a value is not a real number or out of range (the message names the field).
-TypeError
-    For an unknown keyword.
-)doc")
-      .def("to_dict", &to_dict, R"doc(Return all fields as a dict.
-
-Returns
--------
-dict of str to float
-    Field name to value, in declaration order (the order of field_names()).
-)doc")
-      .def_static("field_names", []() {
-        py::list names;
-        for (const ParamField& f : param_fields()) names.append(f.name);
-        return names;
-      }, R"doc(Return the names of all fields.
-
-Returns
--------
-list of str
-    M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x, d_y, d_1, d_2, d_3,
-    d_4, in declaration order.
-)doc")
-      .def("__repr__", &repr_of)
-      .def("__eq__", [](const CraneParams& a, const CraneParams& b) {
-        for (const ParamField& f : param_fields())
-          if (!(a.*(f.member) == b.*(f.member))) return false;
-        return true;
-      })
-      .def(py::pickle([](const CraneParams& p) { return to_dict(p); },
-                      [](const py::dict& d) {
-                        py::kwargs kw;
-                        for (const auto& it : d) kw[it.first] = it.second;
-                        return with_overrides(CraneParams{}, kw);
-                      }));
-  params.attr("__hash__") = py::none();
-  for (const ParamField& f : param_fields()) {
-    const auto member = f.member;
-    params.def_property_readonly(f.name, [member](const CraneParams& p) { return p.*member; }, field_doc(f).c_str());
-  }
 
   m.def("mass_matrix", [](const ParamsArg& p, const py::object& q) {
     return to_numpy(mass_matrix(params_arg(p, "mass_matrix"), vector_arg<6>(q, "mass_matrix: q")));

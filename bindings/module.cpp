@@ -1,18 +1,125 @@
-// antisway._core: one module, one init function per concept (bind_*.cpp).
+// antisway._core: one module, one init function per concept (bind_*.cpp). This file adds what
+// they share: the version, ConfigError (the Python face of antisway::ConfigError) and limits().
+// The order of the bind_* calls matters: a class is registered before the signatures that name
+// it (configurations, then the model, the reference, the controllers, the simulator).
 #include <pybind11/pybind11.h>
+
+#include <exception>
+
+#include "antisway/core/config.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "antisway/version.hpp"
 
 namespace py = pybind11;
 
 namespace antisway::bindings {
+void bind_configs(py::module_& m);
 void bind_model(py::module_& m);
+void bind_reference(py::module_& m);
 void bind_control(py::module_& m);
 void bind_simulation(py::module_& m);
-}
+
+namespace {
+
+// Defined in Python so that it is an ordinary exception class (pickles, subclasses ValueError,
+// carries its attributes); created once and kept for the life of the process.
+constexpr const char* kConfigErrorSource = R"py(
+class ConfigError(ValueError):
+    """A configuration value out of range, of the wrong type, or an unknown field.
+
+    Raised by the keyword constructors and replace() of every configuration class and by the
+    constructors that take a configuration (the controllers, OnlineReference, _simulate). It is
+    a ValueError whose message states the rule, e.g. "CraneParams.m1 must be > 0 and finite
+    (got -1)".
+
+    Parameters
+    ----------
+    message : str
+        The message.
+    owner : str, optional
+        The configuration type, e.g. 'CraneParams' (default '').
+    field : str, optional
+        The field, with the component for a vector, e.g. 'Gamma[1]' (default '').
+    value : float, optional
+        The offending value; NaN when it is not a number (default NaN).
+    rule : str, optional
+        What the field allows, e.g. '> 0 and finite' (default '').
+
+    Attributes
+    ----------
+    owner, field, value, rule
+        As given.
+    """
+
+    owner: str
+    field: str
+    value: float
+    rule: str
+
+    def __init__(self, message: str, owner: str = "", field: str = "", value: float = float("nan"),
+                 rule: str = "") -> None:
+        super().__init__(message)
+        self.owner = owner
+        self.field = field
+        self.value = value
+        self.rule = rule
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.owner, self.field, self.value, self.rule))
+)py";
+
+PyObject* config_error_type = nullptr;  // a strong reference, never released
+
+}  // namespace
+}  // namespace antisway::bindings
 
 PYBIND11_MODULE(_core, m) {
+  using namespace antisway;
+  using namespace antisway::bindings;
   m.doc() = "C++ core of antisway: crane dynamics, controllers and the closed-loop simulator.";
-  m.attr("__version__") = ANTISWAY_VERSION;
-  antisway::bindings::bind_model(m);
-  antisway::bindings::bind_control(m);
-  antisway::bindings::bind_simulation(m);
+  m.attr("__version__") = ANTISWAY_VERSION_STRING;
+
+  py::dict ns;
+  ns["__name__"] = "antisway._core";
+  py::exec(kConfigErrorSource, ns);
+  py::object error = ns["ConfigError"];
+  config_error_type = error.inc_ref().ptr();
+  m.attr("ConfigError") = error;
+  py::register_local_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ConfigError& e) {
+      const ConfigStatus& s = e.status();
+      const py::object instance = py::reinterpret_borrow<py::object>(config_error_type)(
+          std::string(e.what()), s.owner, s.field, s.value, s.rule);
+      PyErr_SetObject(config_error_type, instance.ptr());
+    }
+  });
+
+  m.def("limits", []() {
+    const Field<SimulationConfig>* substeps = fields<SimulationConfig>().find("substeps");
+    py::dict d;
+    d["max_samples"] = kMaxSamples;
+    d["max_moves"] = kMaxMoves;
+    d["min_substeps"] = static_cast<long long>(substeps->range.lo);
+    d["max_substeps"] = static_cast<long long>(substeps->range.hi);
+    return d;
+  }, R"doc(Return the caps every layer shares (the C++ core, the Python package, the TOML files).
+
+Returns
+-------
+dict
+    max_samples : int
+        Control samples of one run (kMaxSamples): duration / T must stay below it.
+    max_moves : int
+        Moves of one scenario (kMaxMoves).
+    min_substeps, max_substeps : int
+        The allowed range of SimulationConfig.substeps (from its field table).
+)doc");
+
+  bind_configs(m);
+  bind_model(m);
+  bind_reference(m);
+  bind_control(m);
+  bind_simulation(m);
 }

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // Mostly forward time with the fuzzer free to send anything, including NaN or going back.
     t = std::isfinite(v[12]) && std::abs(v[12]) < 1.0 ? t + 0.002 + v[12] : v[12];
-    for (antisway::Controller* c : controllers) check(out, c->update(m, t, out));
+    for (antisway::Controller* c : controllers) check(out, c->update(m, paper_ref(t), t, out));
   }
   return 0;
 }

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       m.q = state.q;
       m.qd = state.qd;
       const auto start = std::chrono::steady_clock::now();
-      controller.update(m, t, out);
+      controller.update(m, paper_ref(t), t, out);
       update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::steady_clock::now() - start).count());
       force = out.force;

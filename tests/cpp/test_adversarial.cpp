@@ -14,9 +14,11 @@
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -76,7 +78,7 @@ void hammer(Controller& c, std::uint64_t seed, std::int64_t n, Tally& tally) {
     Measurement m;
     double t;
     stream.next(m, t);
-    const ControlStatus st = c.update(m, t, out);
+    const ControlStatus st = c.update(m, paper_ref(t), t, out);
     ++tally.inputs;
     if (!out.force.allFinite()) ++tally.non_finite;
     if (st != out.status) ++tally.non_finite;  // return value and output must agree
@@ -119,17 +121,17 @@ TEST(Adversarial, LatchedFaultIsZeroUntilReset) {
   ControlOutput out;
   Measurement good;
   good.q[2] = 0.01;
-  ASSERT_EQ(c.update(good, 0.002, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(good, paper_ref(0.002), 0.002, out), ControlStatus::kOk);
   Measurement bad = good;
   bad.q[0] = std::numeric_limits<double>::quiet_NaN();
   const int hold = c.config().faults.max_hold_samples;
-  for (int k = 0; k < hold; ++k) EXPECT_EQ(c.update(bad, 0.004 + 0.002 * k, out), ControlStatus::kHoldingForce);
-  EXPECT_EQ(c.update(bad, 1.0, out), ControlStatus::kFault);
+  for (int k = 0; k < hold; ++k) EXPECT_EQ(c.update(bad, paper_ref(0.004 + 0.002 * k), 0.004 + 0.002 * k, out), ControlStatus::kHoldingForce);
+  EXPECT_EQ(c.update(bad, paper_ref(1.0), 1.0, out), ControlStatus::kFault);
   // Even a perfect sample does not clear the latch.
-  EXPECT_EQ(c.update(good, 1.002, out), ControlStatus::kFault);
+  EXPECT_EQ(c.update(good, paper_ref(1.002), 1.002, out), ControlStatus::kFault);
   EXPECT_EQ(out.force, Vec2::Zero());
   c.reset();
-  EXPECT_EQ(c.update(good, 1.004, out), ControlStatus::kOk);
+  EXPECT_EQ(c.update(good, paper_ref(1.004), 1.004, out), ControlStatus::kOk);
 }
 
 }  // namespace

@@ -15,9 +15,11 @@
 #include "antisway/model/dynamics.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/smc_sac.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -130,7 +132,7 @@ TEST(SlidingSurface, ControllerReportsTheSameTermsAndPushesTowardsThePayload) {
   ControlOutput out;
   Measurement m;
   m.q << 0.0, 0.0, 0.05, 0.04, 0.06, 0.02;
-  c.update(m, 0.0, out);
+  c.update(m, paper_ref(0.0), 0.0, out);
   EXPECT_LT(out.e[0], 0.0);
   EXPECT_LT(out.e[1], 0.0);
   EXPECT_NEAR(out.e[0], -(kL1 * 0.05 + kL2 * 0.06), 1e-16);
@@ -143,7 +145,7 @@ TEST(SlidingSurface, ControllerReportsTheSameTermsAndPushesTowardsThePayload) {
   c.reset();
   Measurement ahead;
   ahead.q << 0.3, 0.2, 0.0, 0.0, 0.0, 0.0;
-  c.update(ahead, 0.0, out);
+  c.update(ahead, paper_ref(0.0), 0.0, out);
   EXPECT_GT(out.s[0], 0.0);
   EXPECT_GT(out.s[1], 0.0);
   EXPECT_LT(out.force[0], 0.0);
@@ -174,7 +176,7 @@ TEST(AsmcTde, TwoUpdatesMatchEquations10To12ByHand) {
   const HandRef r0 = hand_reference(kT0), r1 = hand_reference(kT1);
 
   // Sample 0: no history, qdd_est = 0, F_{-1} = 0 -> f_hat = 0, qdd_lu = 0.
-  ASSERT_EQ(c.update(m0, kT0, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(m0, paper_ref(kT0), kT0, out), ControlStatus::kOk);
   double F0[2];
   for (int i = 0; i < 2; ++i) {
     const HandSurface h = hand_surface(m0, r0, i);
@@ -193,7 +195,7 @@ TEST(AsmcTde, TwoUpdatesMatchEquations10To12ByHand) {
   EXPECT_EQ(out.qdd_est, Vec6::Zero());
 
   // Sample 1: qdd_est = (qd_1 - qd_0) / T; f_hat = F_0 - M qdd_a; qdd_lu from the angular part.
-  ASSERT_EQ(c.update(m1, kT1, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(m1, paper_ref(kT1), kT1, out), ControlStatus::kOk);
   double qdd[6];
   for (int j = 0; j < 6; ++j) {
     qdd[j] = (m1.qd[j] - m0.qd[j]) / kT;
@@ -223,7 +225,7 @@ TEST(AsmcTde, PositionSecondDifferenceThirdUpdateByHand) {
   double F_prev[2] = {0.0, 0.0};
   for (int k = 0; k < 3; ++k) {
     const double t = kT0 + k * kT;
-    ASSERT_EQ(c.update(ms[k], t, out), ControlStatus::kOk);
+    ASSERT_EQ(c.update(ms[k], paper_ref(t), t, out), ControlStatus::kOk);
     if (k == 1) {
       // The startup estimate is not checked here (see TdeBuffer.PositionDifferenceAfterResetInMotion);
       // sample 2 below uses the force the controller actually applied at sample 1.
@@ -255,7 +257,7 @@ TEST(SmcSac, PlainReadingTwoUpdatesByHand) {
   EXPECT_STREQ(c.name(), "smc_sac_plain");
   ControlOutput out;
   const Measurement m0 = meas0(), m1 = meas1();
-  ASSERT_EQ(c.update(m0, kT0, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(m0, paper_ref(kT0), kT0, out), ControlStatus::kOk);
   const HandRef r0 = hand_reference(kT0), r1 = hand_reference(kT1);
   for (int i = 0; i < 2; ++i) {
     const HandSurface h = hand_surface(m0, r0, i);
@@ -263,7 +265,7 @@ TEST(SmcSac, PlainReadingTwoUpdatesByHand) {
     expect_rel(out.force[i], F0, 1e-12, "plain F0");
     EXPECT_EQ(out.f_hat[i], 0.0);
   }
-  ASSERT_EQ(c.update(m1, kT1, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(m1, paper_ref(kT1), kT1, out), ControlStatus::kOk);
   for (int i = 0; i < 2; ++i) {
     const HandSurface h = hand_surface(m1, r1, i);
     const double qdd_lu = kL1 * (m1.qd[2 + i] - m0.qd[2 + i]) / kT + kL2 * (m1.qd[4 + i] - m0.qd[4 + i]) / kT;
@@ -285,7 +287,7 @@ TEST(SmcSac, ModelReadingEnforcesTheSurfaceDynamicsOfTheNominalModel) {
   const Measurement ms[2] = {meas0(), meas1()};
   for (int k = 0; k < 2; ++k) {
     const double t = kT0 + k * kT;
-    ASSERT_EQ(c.update(ms[k], t, out), ControlStatus::kOk);
+    ASSERT_EQ(c.update(ms[k], paper_ref(t), t, out), ControlStatus::kOk);
     Vec6 qdd;
     ASSERT_EQ(forward_dynamics(nominal, ms[k].q, ms[k].qd, out.force, Vec6::Zero(), qdd), DynamicsStatus::kOk);
     const HandRef r = hand_reference(t);
@@ -334,7 +336,7 @@ TEST(AsmcTde, SaturationSwitchingInsideAndOutsideTheBoundaryLayer) {
     }
     c.reset();
     ControlOutput out;
-    ASSERT_EQ(c.update(m, kT0, out), ControlStatus::kOk);
+    ASSERT_EQ(c.update(m, paper_ref(kT0), kT0, out), ControlStatus::kOk);
     const double phi[2] = {0.05, 0.08};
     for (int i = 0; i < 2; ++i) {
       const HandSurface h = hand_surface(m, r, i);
@@ -367,7 +369,7 @@ TEST(FaultPolicy, HoldThenLatchThenReset) {
   AsmcTde c;  // max_hold_samples = 5
   ASSERT_EQ(c.config().faults.max_hold_samples, 5);
   ControlOutput out;
-  for (int k = 0; k < 5; ++k) ASSERT_EQ(c.update(valid_sample(k), k * kT, out), ControlStatus::kOk);
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(c.update(valid_sample(k), paper_ref(k * kT), k * kT, out), ControlStatus::kOk);
   const Vec2 F_last = out.force;
   const double t_last = 4 * kT;
   ASSERT_NE(F_last, Vec2::Zero());
@@ -390,19 +392,19 @@ TEST(FaultPolicy, HoldThenLatchThenReset) {
       {ok8, t_last, MeasurementFault::kTimeNotIncreasing, "repeated time"},
   };
   for (const Bad& b : bad) {
-    EXPECT_EQ(c.update(b.m, b.t, out), ControlStatus::kHoldingForce) << b.what;
+    EXPECT_EQ(c.update(b.m, paper_ref(b.t), b.t, out), ControlStatus::kHoldingForce) << b.what;
     EXPECT_EQ(out.status, ControlStatus::kHoldingForce) << b.what;
     EXPECT_EQ(out.fault, b.why) << b.what;
     EXPECT_EQ(out.force, F_last) << b.what;  // the last valid force, bit for bit
     expect_finite(out);
   }
   // The sixth consecutive invalid sample (a NaN time) latches the fault: zero force.
-  EXPECT_EQ(c.update(ok8, kNaN, out), ControlStatus::kFault);
+  EXPECT_EQ(c.update(ok8, paper_ref(kNaN), kNaN, out), ControlStatus::kFault);
   EXPECT_EQ(out.force, Vec2::Zero());
   EXPECT_EQ(out.fault, MeasurementFault::kNonFinite);
   // Latched: even valid samples give kFault and zero force until reset().
   for (int k = 9; k < 20; ++k) {
-    EXPECT_EQ(c.update(valid_sample(k), k * kT, out), ControlStatus::kFault) << k;
+    EXPECT_EQ(c.update(valid_sample(k), paper_ref(k * kT), k * kT, out), ControlStatus::kFault) << k;
     EXPECT_EQ(out.force, Vec2::Zero());
   }
   // reset(): the next valid sample is a first sample again (zero estimate, F_{-1} = 0): it gives
@@ -410,31 +412,31 @@ TEST(FaultPolicy, HoldThenLatchThenReset) {
   c.reset();
   AsmcTde fresh;
   ControlOutput ref;
-  EXPECT_EQ(c.update(valid_sample(3), 3 * kT, out), ControlStatus::kOk);
-  fresh.update(valid_sample(3), 3 * kT, ref);
+  EXPECT_EQ(c.update(valid_sample(3), paper_ref(3 * kT), 3 * kT, out), ControlStatus::kOk);
+  fresh.update(valid_sample(3), paper_ref(3 * kT), 3 * kT, ref);
   EXPECT_EQ(out.force, ref.force);
   EXPECT_EQ(out.f_hat, Vec2::Zero());
   EXPECT_EQ(out.fault, MeasurementFault::kNone);
-  EXPECT_EQ(c.update(valid_sample(4), 4 * kT, out), ControlStatus::kOk);
-  fresh.update(valid_sample(4), 4 * kT, ref);
+  EXPECT_EQ(c.update(valid_sample(4), paper_ref(4 * kT), 4 * kT, out), ControlStatus::kOk);
+  fresh.update(valid_sample(4), paper_ref(4 * kT), 4 * kT, ref);
   EXPECT_EQ(out.force, ref.force);
 }
 
 TEST(FaultPolicy, ValidSampleBeforeTheLimitRecoversAndSpansTheGap) {
   AsmcTde c;
   ControlOutput out;
-  for (int k = 0; k < 5; ++k) ASSERT_EQ(c.update(valid_sample(k), k * kT, out), ControlStatus::kOk);
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(c.update(valid_sample(k), paper_ref(k * kT), k * kT, out), ControlStatus::kOk);
   const Vec2 F4 = out.force;
   const Measurement m4 = valid_sample(4);
   // Three invalid samples (k = 5, 6, 7), then a valid one at k = 8.
   for (int k = 5; k < 8; ++k) {
     Measurement m = valid_sample(k);
     m.qd[kTh2] = kNaN;
-    ASSERT_EQ(c.update(m, k * kT, out), ControlStatus::kHoldingForce);
+    ASSERT_EQ(c.update(m, paper_ref(k * kT), k * kT, out), ControlStatus::kHoldingForce);
     EXPECT_EQ(out.force, F4);
   }
   const Measurement m8 = valid_sample(8);
-  ASSERT_EQ(c.update(m8, 8 * kT, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(m8, paper_ref(8 * kT), 8 * kT, out), ControlStatus::kOk);
   EXPECT_EQ(out.fault, MeasurementFault::kNone);
   // The estimate spans the gap of 4 periods during which F4 was held.
   for (int j = 0; j < 6; ++j)
@@ -442,10 +444,10 @@ TEST(FaultPolicy, ValidSampleBeforeTheLimitRecoversAndSpansTheGap) {
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(out.f_hat[i], F4[i] - kM * out.qdd_est[i], 1e-12 * std::max(1.0, std::abs(F4[i])));
   // The hold counter was reset: five more invalid samples are held again, the sixth latches.
   for (int k = 9; k < 14; ++k) {
-    EXPECT_EQ(c.update(valid_sample(k), 7 * kT, out), ControlStatus::kHoldingForce) << k;  // stale time
+    EXPECT_EQ(c.update(valid_sample(k), paper_ref(7 * kT), 7 * kT, out), ControlStatus::kHoldingForce) << k;  // stale time
     expect_finite(out);
   }
-  EXPECT_EQ(c.update(valid_sample(14), 7 * kT, out), ControlStatus::kFault);
+  EXPECT_EQ(c.update(valid_sample(14), paper_ref(7 * kT), 7 * kT, out), ControlStatus::kFault);
   EXPECT_EQ(out.force, Vec2::Zero());
 }
 
@@ -462,11 +464,11 @@ TEST(FaultPolicy, EveryControllerStaysFiniteOnGarbage) {
         Measurement m = valid_sample(k);
         if (j < 6) m.q[j] = g;
         else m.qd[j - 6] = g;
-        c->update(m, k * kT, out);
+        c->update(m, paper_ref(k * kT), k * kT, out);
         expect_finite(out);
         ++k;
         // Interleave a valid sample so that the hold limit is not what decides.
-        EXPECT_NE(c->update(valid_sample(k), k * kT, out), ControlStatus::kHoldingForce) << c->name() << " " << k;
+        EXPECT_NE(c->update(valid_sample(k), paper_ref(k * kT), k * kT, out), ControlStatus::kHoldingForce) << c->name() << " " << k;
         expect_finite(out);
         ++k;
       }
@@ -479,8 +481,8 @@ TEST(FaultPolicy, ZeroHoldSamplesLatchesImmediately) {
   cfg.faults.max_hold_samples = 0;
   AsmcTde c(cfg);
   ControlOutput out;
-  ASSERT_EQ(c.update(valid_sample(0), 0.0, out), ControlStatus::kOk);
-  EXPECT_EQ(c.update(valid_sample(1), 0.0, out), ControlStatus::kFault);
+  ASSERT_EQ(c.update(valid_sample(0), paper_ref(0.0), 0.0, out), ControlStatus::kOk);
+  EXPECT_EQ(c.update(valid_sample(1), paper_ref(0.0), 0.0, out), ControlStatus::kFault);
   EXPECT_EQ(out.force, Vec2::Zero());
 }
 
@@ -491,16 +493,16 @@ TEST(FaultPolicy, NonFiniteLawOutputIsHeld) {
   cfg.faults.max_abs_velocity = 1.7e308;
   AsmcTde c(cfg);
   ControlOutput out;
-  ASSERT_EQ(c.update(valid_sample(0), 0.0, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(valid_sample(0), paper_ref(0.0), 0.0, out), ControlStatus::kOk);
   const Vec2 F0 = out.force;
   Measurement m = valid_sample(1);
   m.qd[kX] = 1e308;
-  EXPECT_EQ(c.update(m, kT, out), ControlStatus::kHoldingForce);
+  EXPECT_EQ(c.update(m, paper_ref(kT), kT, out), ControlStatus::kHoldingForce);
   EXPECT_EQ(out.fault, MeasurementFault::kNonFiniteForce);
   EXPECT_EQ(out.force, F0);
   expect_finite(out);
   // That sample did not enter the history: the next estimate spans two periods from sample 0.
-  ASSERT_EQ(c.update(valid_sample(2), 2 * kT, out), ControlStatus::kOk);
+  ASSERT_EQ(c.update(valid_sample(2), paper_ref(2 * kT), 2 * kT, out), ControlStatus::kOk);
   EXPECT_NEAR(out.qdd_est[kTh1], (valid_sample(2).qd[kTh1] - valid_sample(0).qd[kTh1]) / (2 * kT), 1e-9);
 }
 
@@ -517,8 +519,8 @@ TEST(ActuatorLimit, ClipsReportsAndFeedsTheAppliedForceToTheTde) {
   m1.q[kX] -= 1.0;
   m0.q[kY] += 1.0;
   m1.q[kY] += 1.0;
-  EXPECT_EQ(limited.update(m0, kT0, lo), ControlStatus::kSaturated);
-  EXPECT_EQ(free_law.update(m0, kT0, fo), ControlStatus::kOk);
+  EXPECT_EQ(limited.update(m0, paper_ref(kT0), kT0, lo), ControlStatus::kSaturated);
+  EXPECT_EQ(free_law.update(m0, paper_ref(kT0), kT0, fo), ControlStatus::kOk);
   ASSERT_GT(fo.force[0], 2.0);
   ASSERT_LT(fo.force[1], -3.0);
   EXPECT_EQ(lo.unclipped, fo.force);      // the law's own value
@@ -526,8 +528,8 @@ TEST(ActuatorLimit, ClipsReportsAndFeedsTheAppliedForceToTheTde) {
   EXPECT_EQ(fo.unclipped, fo.force);
   const Vec2 F0_law = fo.force;
   // Second sample: the limited controller's TDE uses the force the plant felt (the clipped one).
-  limited.update(m1, kT1, lo);
-  free_law.update(m1, kT1, fo);
+  limited.update(m1, paper_ref(kT1), kT1, lo);
+  free_law.update(m1, paper_ref(kT1), kT1, fo);
   for (int i = 0; i < 2; ++i) {
     const double qdd_a = (m1.qd[i] - m0.qd[i]) / kT;
     EXPECT_NEAR(lo.f_hat[i], (i == 0 ? 2.0 : -3.0) - kM * qdd_a, 1e-12 * std::abs(lo.f_hat[i]));
@@ -542,7 +544,7 @@ TEST(ActuatorLimit, ClipsReportsAndFeedsTheAppliedForceToTheTde) {
   SlidingModeConfig wide = asmc_tde_defaults();
   wide.limit.max_force = Vec2(1e3, 1e3);
   AsmcTde roomy(wide);
-  EXPECT_EQ(roomy.update(meas0(), kT0, lo), ControlStatus::kOk);
+  EXPECT_EQ(roomy.update(meas0(), paper_ref(kT0), kT0, lo), ControlStatus::kOk);
   EXPECT_EQ(lo.force, lo.unclipped);
 }
 
@@ -563,7 +565,6 @@ TEST(ControllerConfig, InvalidConfigurationIsRefusedAtConstruction) {
       {"max_force", [](SlidingModeConfig& c) { c.limit.max_force[1] = -5.0; }},
       {"max_abs_angle", [](SlidingModeConfig& c) { c.faults.max_abs_angle = 1.6; }},
       {"max_hold_samples", [](SlidingModeConfig& c) { c.faults.max_hold_samples = -1; }},
-      {"duration", [](SlidingModeConfig& c) { c.reference.duration[0] = 0.0; }},
       {"l2", [](SlidingModeConfig& c) { c.nominal.l2 = -0.2; }},
   };
   for (const Case& k : cases) {

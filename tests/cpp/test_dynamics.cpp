@@ -179,18 +179,21 @@ TEST(Dynamics, LinearisedFrequenciesMatchSmallSwing) {
 
 TEST(Params, DefaultsAreValidAndEveryFieldIsChecked) {
   EXPECT_TRUE(CraneParams{}.validate().ok());
-  for (const ParamField& f : param_fields()) {
+  ASSERT_EQ(fields<CraneParams>().fields.size(), 19u);
+  for (const Field<CraneParams>& f : fields<CraneParams>().fields) {
     for (double bad : std::array<double, 3>{-1.0, std::nan(""), INFINITY}) {
       CraneParams p;
-      p.*(f.member) = bad;
+      f.set(p, 0, bad);
       const ConfigStatus st = p.validate();
       ASSERT_FALSE(st.ok()) << f.name << " = " << bad;
-      EXPECT_NE(st.message.find(f.name), std::string::npos) << st.message;
-      EXPECT_THROW(p.throw_if_invalid(), std::invalid_argument);
+      EXPECT_EQ(st.owner, "CraneParams");
+      EXPECT_EQ(st.field, f.name) << st.message;
+      EXPECT_EQ(st.rule, f.range.describe());
+      EXPECT_THROW(p.throw_if_invalid(), ConfigError);
     }
     CraneParams zero;
-    zero.*(f.member) = 0.0;
-    EXPECT_EQ(zero.validate().ok(), f.rule == ParamRule::kNonNegative) << f.name;
+    f.set(zero, 0, 0.0);
+    EXPECT_EQ(zero.validate().ok(), f.range.lo_closed) << f.name;
   }
 }
 

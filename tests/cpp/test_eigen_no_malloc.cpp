@@ -10,9 +10,11 @@
 #include "antisway/model/integrator.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 #ifdef EIGEN_RUNTIME_NO_MALLOC
 struct ForbidEigenMalloc {
@@ -57,9 +59,9 @@ TEST(EigenNoMalloc, ControllersAndDynamics) {
   ForbidEigenMalloc guard;
   for (int k = 0; k < 2000; ++k) {
     const Measurement m = sample_at(k);
-    asmc.update(m, 0.002 * k, out);
-    model.update(m, 0.002 * k, out);
-    plain.update(m, 0.002 * k, out);
+    asmc.update(m, paper_ref(0.002 * k), 0.002 * k, out);
+    model.update(m, paper_ref(0.002 * k), 0.002 * k, out);
+    plain.update(m, paper_ref(0.002 * k), 0.002 * k, out);
     rk4_step(p, s, 5e-4, out.force, Vec6::Zero());
   }
   EXPECT_TRUE(out.force.allFinite());
@@ -68,10 +70,11 @@ TEST(EigenNoMalloc, ControllersAndDynamics) {
 TEST(EigenNoMalloc, SimulationLoop) {
   if (!kGuardActive) GTEST_SKIP() << "build with -DANTISWAY_EIGEN_NO_MALLOC=ON to run";
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 2.0;
   cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   AsmcTde asmc;
   ASSERT_TRUE(check_simulation(cfg, asmc, log.view()).ok());
   // simulate() validates (std::string) before its loop; Eigen never allocates in either part.

@@ -35,6 +35,7 @@
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/control/tde.hpp"
 #include "antisway/control/reference.hpp"
+#include "test_support.hpp"
 
 // ---------------------------------------------------------------- the replacements
 
@@ -57,6 +58,7 @@
 #endif
 
 namespace {
+using namespace antisway::test;
 
 // Constant-initialised (constexpr constructor): usable before any dynamic initialisation.
 std::atomic<std::uint64_t> g_new_calls{0};
@@ -269,10 +271,11 @@ struct Recording {
 const Recording& recording() {
   static const Recording rec = [] {
     SimulationConfig cfg;
+    cfg.moves = {paper_move()};
     cfg.duration = 10.0;
     cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
     cfg.disturbance = Disturbance::paper_harmonic();
-    SimulationLog log(cfg.num_samples());
+    SimulationLog log(cfg.num_samples(kPeriod));
     AsmcTde asmc;
     const SimulationSummary sum = simulate(cfg, asmc, log.view());
     Recording r;
@@ -317,7 +320,7 @@ std::uint64_t count_update_allocations(Controller& c, std::int64_t* status_histo
     // A burst of 8 invalid samples latches the fault (max_hold_samples = 5); then reset().
     if (k % 20011 >= 1000 && k % 20011 < 1008) m.qd[kTh1] = std::numeric_limits<double>::quiet_NaN();
     if (k % 20011 == 1008) c.reset();
-    const ControlStatus st = c.update(m, t, out);
+    const ControlStatus st = c.update(m, paper_ref(t), t, out);
     ++status_histogram[static_cast<int>(st)];
     if (st == ControlStatus::kOk || st == ControlStatus::kSaturated) last_valid_t = t;
     acc += out.force[0] + out.force[1];
@@ -375,7 +378,7 @@ TEST(NoAlloc, BuildingBlocksOfTheLoop) {
   const CraneParams p;
   const QuinticReference ref;
   const Disturbance dist[] = {Disturbance::none(), Disturbance::paper_harmonic(),
-                              Disturbance::white_noise(Vec6::Constant(0.3), 7, 0.002),
+                              Disturbance::white_noise(Vec6::Constant(0.3), 7),
                               Disturbance::table({0.0, 1.0, 2.0}, std::vector<double>(18, 0.5))};
   TdeBuffer tde(0.002, AccelerationEstimate::kPositionSecondDifference);
   const Recording& rec = recording();
@@ -388,7 +391,7 @@ TEST(NoAlloc, BuildingBlocksOfTheLoop) {
     const Measurement& m = rec.samples[static_cast<std::size_t>(k) % rec.samples.size()];
     const ReferenceSample r = ref.sample(t);
     Vec6 d = Vec6::Zero();
-    for (const Disturbance& di : dist) d += di.at(t) + di.at(t, k);
+    for (const Disturbance& di : dist) d += di.at(t, k);
     const Vec6 qdd = tde.estimate(m);
     if (k % 50 == 7) tde.skip();
     else tde.commit(m, Vec2(1.0, -1.0));
@@ -413,12 +416,12 @@ TEST(NoAlloc, BuildingBlocksOfTheLoop) {
 class CountingController final : public Controller {
  public:
   explicit CountingController(Controller& inner) : inner_(inner) {}
-  ControlStatus update(const Measurement& m, double time, ControlOutput& out) noexcept override {
+  ControlStatus update(const Measurement& m, const ReferenceSample& r, double time, ControlOutput& out) noexcept override {
     if (!started_) {
       counter_.restart();
       started_ = true;
     }
-    const ControlStatus st = inner_.update(m, time, out);
+    const ControlStatus st = inner_.update(m, r, time, out);
     last_ = counter_.count();  // read after the update, so the last update is included too
     ++updates_;
     return st;
@@ -444,6 +447,7 @@ class CountingController final : public Controller {
 
 SimulationConfig loop_config(double duration, const Disturbance& d) {
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = duration;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = d;
@@ -452,18 +456,18 @@ SimulationConfig loop_config(double duration, const Disturbance& d) {
 
 TEST(NoAlloc, SimulationInnerLoopAllocatesNothing) {
   const Disturbance dists[] = {Disturbance::none(), Disturbance::paper_harmonic(),
-                               Disturbance::white_noise(Vec6::Constant(0.5), 11, 0.002)};
+                               Disturbance::white_noise(Vec6::Constant(0.5), 11)};
   for (const Disturbance& d : dists) {
     AsmcTde asmc;
     SmcSac model(SmcSacReading::kModel), plain(SmcSacReading::kPlain);
     Controller* inner[] = {&asmc, &model, &plain};
     for (Controller* c : inner) {
       const SimulationConfig cfg = loop_config(5.0, d);
-      SimulationLog log(cfg.num_samples());
+      SimulationLog log(cfg.num_samples(kPeriod));
       CountingController counting(*c);
       const SimulationSummary sum = simulate(cfg, counting, log.view());
       ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
-      EXPECT_EQ(counting.updates(), cfg.num_samples());
+      EXPECT_EQ(counting.updates(), cfg.num_samples(kPeriod));
       std::printf("[ alloc ] simulate() 5 s, %s, disturbance kind %d: %llu allocations in the loop (%lld samples)\n",
                   c->name(), static_cast<int>(d.kind), static_cast<unsigned long long>(counting.allocations()),
                   static_cast<long long>(counting.updates()));
@@ -474,15 +478,17 @@ TEST(NoAlloc, SimulationInnerLoopAllocatesNothing) {
 
 TEST(NoAlloc, SimulateAllocationCountIndependentOfDuration) {
   // simulate() validates the configuration before its loop (std::string messages are only built
-  // on failure); whatever that costs, it does not grow with the number of samples.
+  // on failure); whatever that costs, it does not grow with the number of samples. The field
+  // tables are built once per process on first use: that happens here, before counting.
+  ASSERT_TRUE(loop_config(1.0, Disturbance::none()).validate().ok());
   const Disturbance dists[] = {Disturbance::none(), Disturbance::paper_harmonic(),
-                               Disturbance::white_noise(Vec6::Constant(0.5), 11, 0.002)};
+                               Disturbance::white_noise(Vec6::Constant(0.5), 11)};
   for (const Disturbance& d : dists) {
     std::uint64_t counts[2] = {0, 0};
     const double durations[2] = {1.0, 10.0};
     for (int i = 0; i < 2; ++i) {
       const SimulationConfig cfg = loop_config(durations[i], d);
-      SimulationLog log(cfg.num_samples());
+      SimulationLog log(cfg.num_samples(kPeriod));
       AsmcTde asmc;
       AllocationCounter count;
       const SimulationSummary sum = simulate(cfg, asmc, log.view());

@@ -11,6 +11,7 @@
 
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/noise.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
@@ -189,20 +190,18 @@ TEST(Noise, GaussianIsAPureFunctionOfSeedAndIndex) {
 TEST(Noise, WhiteNoiseDisturbanceUsesSixIndicesPerInterval) {
   Vec6 sd;
   sd << 1.0, 2.0, 0.1, 0.2, 0.3, 0.0;
-  const Disturbance d = Disturbance::white_noise(sd, 1234, 0.002);
+  const Disturbance d = Disturbance::white_noise(sd, 1234);
   ASSERT_TRUE(d.validate().ok()) << d.validate().message;
   for (std::int64_t k : {0, 1, 2, 499, 500, 100000}) {
     const Vec6 v = d.at(0.002 * static_cast<double>(k) + 0.0007, k);
     for (int i = 0; i < 6; ++i)
       EXPECT_EQ(v[i], sd[i] * noise::gaussian(1234, static_cast<std::uint64_t>(6 * k + i))) << k << " " << i;
-    // The time-only overload picks the same interval, also exactly at the interval's start,
-    // where t / hold_period may round just below the integer.
-    EXPECT_EQ(d.at(0.002 * static_cast<double>(k), k), d.at(0.002 * static_cast<double>(k))) << k;
-    EXPECT_EQ(d.at(0.002 * static_cast<double>(k) + 0.0019), d.at(0.0, k)) << k;
+    // A function of the interval only: any time within it gives the same value.
+    EXPECT_EQ(d.at(0.002 * static_cast<double>(k), k), d.at(0.002 * static_cast<double>(k) + 0.0019, k)) << k;
   }
   // Held over each interval, changing between intervals.
-  EXPECT_EQ(d.at(0.0101), d.at(0.0119));
-  EXPECT_NE(d.at(0.0101), d.at(0.0121));
+  EXPECT_EQ(d.at(0.0101, 5), d.at(0.0119, 5));
+  EXPECT_NE(d.at(0.0101, 5), d.at(0.0121, 6));
 }
 
 }  // namespace

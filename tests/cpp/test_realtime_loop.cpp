@@ -64,7 +64,7 @@ TEST(RealtimeLoop, InvalidConfigNamesTheFieldAndRange) {
   c = {};
   c.fifo_priority = 100;
   expect_rejected(c, "fifo_priority");
-  EXPECT_NE(c.validate().message.find("[1, 99]"), std::string::npos);
+  EXPECT_NE(c.validate().message.find("[0, 99]"), std::string::npos);
   c.fifo_priority = -1;
   expect_rejected(c, "fifo_priority");
 

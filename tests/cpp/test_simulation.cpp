@@ -17,9 +17,11 @@
 #include "antisway/model/noise.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -42,14 +44,15 @@ TEST(ClosedLoop, AsmcTdeConvergesToTheGoalWithoutDisturbance) {
   // Lambda T = 3e-3 / 5e-3), max|e| = 5.3e-5, max|x - 3| = 2.62e-2, max|y - 3| = 2.43e-2,
   // max|th| = 2.26e-2 (2.95e-2 over 25-35 s); at t = 120 s x = 2.98364, y = 2.98735.
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 120.0;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::none();
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   AsmcTde asmc;
   const SimulationSummary sum = simulate(cfg, asmc, log.view());
   ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
-  ASSERT_EQ(sum.samples, cfg.num_samples());
+  ASSERT_EQ(sum.samples, cfg.num_samples(kPeriod));
   EXPECT_EQ(sum.faulty_samples, 0);
   EXPECT_DOUBLE_EQ(sum.t_end, 120.0);
   const std::int64_t n = sum.samples, last10 = n - 5000;
@@ -89,6 +92,7 @@ struct ExactModelRun {
 
 ExactModelRun run_exact_model(Switching switching, const CraneParams& plant) {
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 32.0;
   cfg.substeps = 8;  // plant step T/8: the RK4 error is far below the effects measured here
   cfg.plant = plant;
@@ -97,7 +101,7 @@ ExactModelRun run_exact_model(Switching switching, const CraneParams& plant) {
   SlidingModeConfig ctrl = smc_sac_defaults();
   ctrl.switching = switching;
   ctrl.nominal = CraneParams{};  // the controller's model: the default plant
-  ExactModelRun run(cfg.num_samples());
+  ExactModelRun run(cfg.num_samples(kPeriod));
   run.ctrl = ctrl;
   SmcSac c(SmcSacReading::kModel, ctrl);
   run.sum = simulate(cfg, c, run.log.view());
@@ -203,11 +207,11 @@ TEST(ClosedLoop, SmcSacExactModelWithSignSwitchingStaysInTheLambdaTBand) {
 class ConstantForce final : public Controller {
  public:
   explicit ConstantForce(const Vec2& f) : f_(f) {}
-  ControlStatus update(const Measurement&, double time, ControlOutput& out) noexcept override {
+  ControlStatus update(const Measurement&, const ReferenceSample& r, double, ControlOutput& out) noexcept override {
     out = ControlOutput{};
     out.force = f_;
     out.unclipped = f_;
-    out.reference.pos = Vec2(time, -time);
+    out.reference = r;
     ++calls_;
     return ControlStatus::kOk;
   }
@@ -231,8 +235,9 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
   // 1e5 N on the 25 kg x-axis: ~4000 m/s^2, the hook swings past pi/2 within a few hundredths
   // of a second.
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 5.0;
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   fill(log, kNaN);
   ConstantForce push(Vec2(1e5, 0.0));
   const SimulationSummary sum = simulate(cfg, push, log.view());
@@ -243,19 +248,21 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
   EXPECT_NE(reason.find("diverged at t ="), std::string::npos) << reason;
   EXPECT_NE(reason.find("swing angle"), std::string::npos) << reason;
   ASSERT_GT(sum.samples, 2);
-  ASSERT_LT(sum.samples, cfg.num_samples());
+  ASSERT_LT(sum.samples, cfg.num_samples(kPeriod));
   EXPECT_EQ(push.calls(), sum.samples);
-  EXPECT_DOUBLE_EQ(sum.t_end, (sum.samples - 1) * cfg.T);
+  EXPECT_DOUBLE_EQ(sum.t_end, (sum.samples - 1) * kPeriod);
   // Every written row is complete and finite; the rows after it are untouched.
+  const QuinticReference paper;
   for (std::int64_t k = 0; k < sum.samples; ++k) {
-    EXPECT_EQ(log.t[static_cast<std::size_t>(k)], k * cfg.T);
+    EXPECT_EQ(log.t[static_cast<std::size_t>(k)], k * kPeriod);
     for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(log.q[static_cast<std::size_t>(6 * k + j)]));
     EXPECT_EQ(log.force[static_cast<std::size_t>(2 * k)], 1e5);
-    EXPECT_EQ(log.q_ref[static_cast<std::size_t>(2 * k)], k * cfg.T);
+    // The logged reference is the one the generator gave this cycle (the paper's move).
+    EXPECT_EQ(log.q_ref[static_cast<std::size_t>(2 * k)], paper.sample(k * kPeriod).pos[0]);
     for (int j = 2; j < 6; ++j) EXPECT_LE(std::abs(log.q[static_cast<std::size_t>(6 * k + j)]), cfg.divergence_angle);
   }
   EXPECT_GT(row_max_abs(log.q, 6, sum.samples - 1, sum.samples, 2, 6), 1.0);  // it was on its way out
-  for (std::int64_t k = sum.samples; k < cfg.num_samples(); ++k) {
+  for (std::int64_t k = sum.samples; k < cfg.num_samples(kPeriod); ++k) {
     EXPECT_TRUE(std::isnan(log.t[static_cast<std::size_t>(k)]));
     EXPECT_TRUE(std::isnan(log.q[static_cast<std::size_t>(6 * k)]));
   }
@@ -264,22 +271,24 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
 TEST(ClosedLoop, LargeInitialSwingBeyondTheDivergenceAngle) {
   // No force at all, a hook started at 1.2 rad spinning at 6 rad/s: it goes over the top.
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 5.0;
   cfg.initial.q[kTh1] = 1.2;
   cfg.initial.qd[kTh1] = 6.0;
   cfg.divergence_angle = 1.5;
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   ConstantForce none(Vec2::Zero());
   const SimulationSummary sum = simulate(cfg, none, log.view());
   EXPECT_EQ(sum.status, SimulationStatus::kDiverged) << sum.reason;
   EXPECT_NE(std::string(sum.reason).find("1.5000 rad"), std::string::npos) << sum.reason;
-  EXPECT_LT(sum.samples, cfg.num_samples());
+  EXPECT_LT(sum.samples, cfg.num_samples(kPeriod));
 }
 
 TEST(ClosedLoop, NonFiniteForceIsAPlantFailure) {
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 1.0;
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   ConstantForce broken(Vec2(kNaN, 0.0));
   const SimulationSummary sum = simulate(cfg, broken, log.view());
   EXPECT_EQ(sum.status, SimulationStatus::kPlantFailure);
@@ -296,7 +305,7 @@ void expect_refused(const SimulationConfig& cfg, Controller& c, const LogView& v
   try {
     simulate(cfg, c, v);
     ADD_FAILURE() << "simulate() ran with: " << st.message;
-  } catch (const std::invalid_argument& e) {
+  } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), st.message);
   }
 }
@@ -304,18 +313,18 @@ void expect_refused(const SimulationConfig& cfg, Controller& c, const LogView& v
 TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
   AsmcTde asmc;
   SimulationConfig ok;
+  ok.moves = {paper_move()};
   ok.duration = 1.0;
-  EXPECT_EQ(ok.num_samples(), 501);
-  SimulationLog log(ok.num_samples());
+  EXPECT_EQ(ok.num_samples(kPeriod), 501);
+  SimulationLog log(ok.num_samples(kPeriod));
   EXPECT_TRUE(check_simulation(ok, asmc, log.view()).ok()) << check_simulation(ok, asmc, log.view()).message;
 
   SimulationConfig c = ok;
-  c.T = 0.001;  // the controller runs at 2 ms
-  SimulationLog big(c.num_samples());
-  expect_refused(c, asmc, big.view(), "controller's period");
+  c.duration = 1e6;  // 5e8 periods of 2 ms: beyond kMaxSamples
+  expect_refused(c, asmc, log.view(), "control periods");
 
-  SimulationLog small(ok.num_samples() - 1);
-  expect_refused(ok, asmc, small.view(), "log capacity");
+  SimulationLog small(ok.num_samples(kPeriod) - 1);
+  expect_refused(ok, asmc, small.view(), "LogView.capacity");
 
   c = ok;
   c.substeps = 0;
@@ -328,14 +337,30 @@ TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
   }
 
   c = ok;
-  c.disturbance = Disturbance::white_noise(Vec6::Constant(0.1), 1, 0.001);  // not T
-  expect_refused(c, asmc, log.view(), "hold_period");
-  c.disturbance.hold_period = 0.002;
+  c.disturbance = Disturbance::white_noise(Vec6::Constant(0.1), 1);
   EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
+  c.disturbance.stddev[3] = -0.1;
+  expect_refused(c, asmc, log.view(), "Disturbance.stddev[3]");
+
+  c = ok;
+  c.moves = {paper_move(), paper_move()};
+  EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
+  c.moves[1].at = -1.0;
+  expect_refused(c, asmc, log.view(), "moves[1].at");
+  c.moves[1].at = 5.0;
+  c.moves[0].at = 6.0;
+  expect_refused(c, asmc, log.view(), "in order of time");
+  c.moves[0].at = 0.0;
+  c.moves[1].duration[1] = std::numeric_limits<double>::quiet_NaN();
+  expect_refused(c, asmc, log.view(), "reference_limits");
+  c.reference_limits.max_acceleration[1] = 0.5;
+  EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
+  c.moves[1].goal[0] = kNaN;
+  expect_refused(c, asmc, log.view(), "moves[1].goal[0]");
 
   c = ok;
   c.initial.q[kTh2] = 1.6;
-  expect_refused(c, asmc, log.view(), "initial angles");
+  expect_refused(c, asmc, log.view(), "initial.q[th2]");
   c = ok;
   c.initial.qd[kY] = kNaN;
   expect_refused(c, asmc, log.view(), "initial");
@@ -351,11 +376,12 @@ TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
 
 SimulationConfig noisy_config(std::uint64_t seed) {
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 3.0;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   Vec6 sd;
   sd << 2.0, 2.0, 0.1, 0.1, 0.1, 0.1;
-  cfg.disturbance = Disturbance::white_noise(sd, seed, cfg.T);
+  cfg.disturbance = Disturbance::white_noise(sd, seed);
   return cfg;
 }
 
@@ -374,7 +400,7 @@ bool same_log(const SimulationLog& a, const SimulationLog& b) {
 
 TEST(Simulation, DeterministicBitForBit) {
   const SimulationConfig cfg = noisy_config(2024);
-  SimulationLog a(cfg.num_samples()), b(cfg.num_samples()), c(cfg.num_samples());
+  SimulationLog a(cfg.num_samples(kPeriod)), b(cfg.num_samples(kPeriod)), c(cfg.num_samples(kPeriod));
   fill(a, 0.0);
   fill(b, 1.0);  // different garbage beforehand: every byte must be written
   AsmcTde ctrl;
@@ -391,7 +417,7 @@ TEST(Simulation, DeterministicBitForBit) {
     EXPECT_EQ(a.disturbance[row + 5], 0.1 * noise::gaussian(2024, static_cast<std::uint64_t>(6 * k + 5)));
   }
   // A different seed: a different run.
-  SimulationLog d(cfg.num_samples());
+  SimulationLog d(cfg.num_samples(kPeriod));
   AsmcTde third;
   simulate(noisy_config(2025), third, d.view());
   EXPECT_FALSE(same_bytes(a.disturbance, d.disturbance));
@@ -405,10 +431,11 @@ TEST(Simulation, LogRowsAreConsistent) {
   // t_k = k T exactly; the logged reference is the controller's; the logged acceleration is the
   // plant's under F_k and D(t_k); the logged state is what the controller measured.
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.duration = 1.0;
   cfg.initial.q << 0.1, -0.2, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   AsmcTde asmc;
   const SimulationSummary sum = simulate(cfg, asmc, log.view());
   ASSERT_EQ(sum.status, SimulationStatus::kCompleted);

@@ -8,9 +8,11 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/tde.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 constexpr double kT = 0.002;
 
@@ -368,9 +370,9 @@ TEST(TdeBuffer, ControllerUsesTheTimeStampsAcrossMissedSamples) {
     m.qd[kX] = t;
     return m;
   };
-  c.update(at(0.0), 0.0, out);
-  c.update(at(0.002), 0.002, out);
-  c.update(at(0.008), 0.008, out);
+  c.update(at(0.0), paper_ref(0.0), 0.0, out);
+  c.update(at(0.002), paper_ref(0.002), 0.002, out);
+  c.update(at(0.008), paper_ref(0.008), 0.008, out);
   EXPECT_NEAR(out.qdd_est[kX], 1.0, 1e-9);
 }
 

@@ -8,9 +8,11 @@
 #include "antisway/control/lqr.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 TEST(Lqr, CareResidualAndStability) {
   const CraneParams p;
@@ -62,9 +64,10 @@ struct RunStats {
 
 RunStats run_scenario1(Controller& c) {
   SimulationConfig cfg;
+  cfg.moves = {paper_move()};
   cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
-  SimulationLog log(cfg.num_samples());
+  SimulationLog log(cfg.num_samples(kPeriod));
   const SimulationSummary sum = simulate(cfg, c, log.view());
   EXPECT_EQ(sum.status, SimulationStatus::kCompleted);
   RunStats r;

@@ -10,15 +10,18 @@
 #include <vector>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/online_reference.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/rt/realtime_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -31,6 +34,7 @@ struct Case {
 
 SimulationConfig sim() {
   SimulationConfig c;
+  c.moves = {paper_move()};
   c.duration = 1.0;
   return c;
 }
@@ -50,26 +54,26 @@ std::vector<Case> cases() {
   v.push_back({"M_const", [] { SlidingModeConfig c; c.M_const[0] = -0.7; return c.validate(); }, {"M_const[0]", "> 0", "-0.7"}});
   v.push_back({"Lambda", [] { SlidingModeConfig c; c.Lambda[0] = kNaN; return c.validate(); }, {"Lambda[0]", "> 0"}});
   v.push_back({"K", [] { SlidingModeConfig c; c.K[1] = kInf; return c.validate(); }, {"K[1]", "finite"}});
-  v.push_back({"T", [] { SlidingModeConfig c; c.T = 0.0; return c.validate(); }, {"T", "> 0"}});
+  v.push_back({"T", [] { SlidingModeConfig c; c.T = 0.0; return c.validate(); }, {"T", "[1e-05, 1]"}});
   v.push_back({"boundary_layer", [] { SlidingModeConfig c; c.boundary_layer[0] = 0.0; return c.validate(); }, {"boundary_layer[0]", "> 0"}});
   v.push_back({"max_force", [] { SlidingModeConfig c; c.limit.max_force[1] = -5.0; return c.validate(); }, {"max_force[1]", "> 0", "-5"}});
-  v.push_back({"max_abs_angle", [] { SlidingModeConfig c; c.faults.max_abs_angle = 2.0; return c.validate(); }, {"max_abs_angle", "pi/2", "2"}});
-  v.push_back({"max_hold_samples", [] { SlidingModeConfig c; c.faults.max_hold_samples = -1; return c.validate(); }, {"max_hold_samples", "[0, 1000000]", "-1"}});
-  v.push_back({"reference duration", [] { SlidingModeConfig c; c.reference.duration[0] = 0.0; return c.validate(); }, {"T_x", "> 0"}});
-  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "> 0"}});
+  v.push_back({"max_abs_angle", [] { SlidingModeConfig c; c.faults.max_abs_angle = 2.0; return c.validate(); }, {"max_abs_angle", "(0, 1.5707963267948966)", "2"}});
+  v.push_back({"max_hold_samples", [] { SlidingModeConfig c; c.faults.max_hold_samples = -1; return c.validate(); }, {"max_hold_samples", "[0, 1e+06]", "-1"}});
+  v.push_back({"reference duration", [] { QuinticReference r; r.duration[0] = 0.0; return r.validate(); }, {"duration[0]", "> 0"}});
+  v.push_back({"reference limits", [] { ReferenceLimits l; l.max_jerk[1] = -1.0; return l.validate(); }, {"max_jerk[1]", "> 0", "inf allowed"}});
+  v.push_back({"move duration", [] {
+                 SimulationConfig c = sim();
+                 c.moves = {paper_move()};
+                 c.moves[0].duration[0] = 0.0;
+                 return c.validate();
+               }, {"moves[0].duration[0]", "> 0"}});  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "> 0"}});
   v.push_back({"TdeLqr Q", [] { TdeLqrConfig c; c.Q[2] = 0.0; return c.validate(); }, {"Q[2]", "> 0"}});
   v.push_back({"TdeLqr R", [] { TdeLqrConfig c; c.R = -1.0; return c.validate(); }, {"R", "> 0", "-1"}});
   v.push_back({"duration", [] { SimulationConfig c = sim(); c.duration = 0.0; return c.validate(); }, {"duration", "> 0"}});
-  v.push_back({"sim T", [] { SimulationConfig c = sim(); c.T = -0.002; return c.validate(); }, {"T", "> 0"}});
-  v.push_back({"substeps", [] { SimulationConfig c = sim(); c.substeps = 0; return c.validate(); }, {"substeps", "[1, 100000]", "0"}});
+  v.push_back({"substeps", [] { SimulationConfig c = sim(); c.substeps = 0; return c.validate(); }, {"substeps", "[1, 10000]", "0"}});
   v.push_back({"initial state", [] { SimulationConfig c = sim(); c.initial.q[3] = kNaN; return c.validate(); }, {"initial", "finite"}});
-  v.push_back({"initial angle", [] { SimulationConfig c = sim(); c.initial.q[2] = 1.6; return c.validate(); }, {"initial angles", "divergence_angle"}});
-  v.push_back({"noise hold", [] {
-                 SimulationConfig c = sim();
-                 c.disturbance = Disturbance::white_noise(Vec6::Ones(), 1, 0.001);
-                 return c.validate();
-               }, {"hold_period", "T"}});
-  v.push_back({"noise stddev", [] { return Disturbance::white_noise(-Vec6::Ones(), 1, 0.002).validate(); }, {"stddev[0]", ">= 0"}});
+  v.push_back({"initial angle", [] { SimulationConfig c = sim(); c.initial.q[2] = 1.6; return c.validate(); }, {"initial.q[th1]", "divergence_angle"}});
+  v.push_back({"noise stddev", [] { return Disturbance::white_noise(-Vec6::Ones(), 1).validate(); }, {"stddev[0]", ">= 0"}});
   v.push_back({"harmonic amplitude", [] {
                  Vec6 a = Vec6::Ones();
                  a[4] = kInf;
@@ -77,13 +81,13 @@ std::vector<Case> cases() {
                }, {"amplitude[4]", "finite"}});
   v.push_back({"table times", [] { return Disturbance::table({0.0, 0.0}, std::vector<double>(12, 0.0)).validate(); }, {"times", "increasing"}});
   v.push_back({"table values", [] { return Disturbance::table({0.0, 1.0}, std::vector<double>(11, 0.0)).validate(); }, {"values", "6 values", "11"}});
-  v.push_back({"controller period", [] {
+  v.push_back({"run length", [] {
                  SimulationConfig c = sim();
-                 c.T = 0.001;
+                 c.duration = 1e6;
                  AsmcTde a;
-                 SimulationLog log(c.num_samples());
+                 SimulationLog log(10);
                  return check_simulation(c, a, log.view());
-               }, {"T", "controller's period"}});
+               }, {"duration", "control periods", "1e+06"}});
   v.push_back({"log capacity", [] {
                  SimulationConfig c = sim();
                  AsmcTde a;
@@ -91,7 +95,7 @@ std::vector<Case> cases() {
                  return check_simulation(c, a, log.view());
                }, {"capacity", "10"}});
   v.push_back({"rt period", [] { RealtimeLoopConfig c; c.period_s = 0.0; return c.validate(); }, {"period_s"}});
-  v.push_back({"rt priority", [] { RealtimeLoopConfig c; c.fifo_priority = 120; return c.validate(); }, {"fifo_priority", "[1, 99]", "120"}});
+  v.push_back({"rt priority", [] { RealtimeLoopConfig c; c.fifo_priority = 120; return c.validate(); }, {"fifo_priority", "[0, 99]", "120"}});
   return v;
 }
 
@@ -104,22 +108,77 @@ TEST(Validation, EveryEntryPointNamesFieldValueAndRange) {
   }
 }
 
+TEST(Validation, ViolationsAreStructured) {
+  SlidingModeConfig c;
+  c.M_const[1] = -0.5;
+  const ConfigStatus st = c.validate();
+  EXPECT_EQ(st.owner, "SlidingModeConfig");
+  EXPECT_EQ(st.field, "M_const[1]");
+  EXPECT_EQ(st.value, -0.5);
+  EXPECT_EQ(st.rule, "> 0 and finite");
+  EXPECT_EQ(st.message, "SlidingModeConfig.M_const[1] must be > 0 and finite (got -0.5)");
+  try {
+    AsmcTde a(c);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.status().field, "M_const[1]");
+    EXPECT_EQ(std::string(e.what()), st.message);
+  }
+}
+
+// Every field of every table: its default is valid, and a value just outside a finite bound (or
+// NaN) is refused naming that field. Derived from the tables, so a new field cannot be missed.
+template <class Owner>
+void expect_every_field_checked(Owner defaults) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  EXPECT_TRUE(check_fields(defaults).ok()) << t.owner;
+  for (const Field<Owner>& f : t.fields)
+    for (int i = 0; i < f.size; ++i) {
+      std::vector<double> bad = {kNaN};
+      if (std::isfinite(f.range.lo)) bad.push_back(f.range.lo_closed ? std::nextafter(f.range.lo, -kInf) : f.range.lo);
+      if (std::isfinite(f.range.hi)) bad.push_back(f.range.hi_closed ? std::nextafter(f.range.hi, kInf) : f.range.hi);
+      if (f.kind == FieldKind::kReal && !f.range.allow_inf) bad.push_back(kInf);
+      for (double v : bad) {
+        if (f.kind != FieldKind::kReal && !std::isfinite(v)) continue;  // an int cannot hold NaN
+        if (f.kind != FieldKind::kReal) v = v < f.range.lo ? f.range.lo - 1 : f.range.hi + 1;
+        if (f.kind == FieldKind::kFlag || f.kind == FieldKind::kChoice) continue;  // the type holds only valid values
+        Owner o = defaults;
+        f.set(o, i, v);
+        const ConfigStatus st = check_fields(o);
+        ASSERT_FALSE(st.ok()) << t.owner << "." << f.name << "[" << i << "] = " << v;
+        EXPECT_EQ(st.owner, t.owner);
+        EXPECT_EQ(st.field.rfind(f.name, 0), 0u) << st.field;
+      }
+    }
+}
+
+TEST(Validation, EveryFieldOfEveryTableIsChecked) {
+  expect_every_field_checked(CraneParams{});
+  expect_every_field_checked(FaultPolicy{});
+  expect_every_field_checked(ActuatorLimit{});
+  expect_every_field_checked(SlidingModeConfig{});
+  expect_every_field_checked(TdeLqrConfig{});
+  expect_every_field_checked(ReferenceLimits{});
+  expect_every_field_checked(SimulationConfig{});
+  expect_every_field_checked(RealtimeLoopConfig{});
+}
+
 TEST(Validation, ConstructorsThrowBeforeAnythingRuns) {
   SlidingModeConfig bad;
   bad.K[0] = -1.0;
-  EXPECT_THROW(AsmcTde{bad}, std::invalid_argument);
-  EXPECT_THROW(SmcSac(SmcSacReading::kModel, bad), std::invalid_argument);
+  EXPECT_THROW(AsmcTde{bad}, ConfigError);
+  EXPECT_THROW(SmcSac(SmcSacReading::kModel, bad), ConfigError);
   TdeLqrConfig bad_lqr;
   bad_lqr.nominal.m1 = 0.0;
-  EXPECT_THROW(TdeLqr{bad_lqr}, std::invalid_argument);
+  EXPECT_THROW(TdeLqr{bad_lqr}, ConfigError);
   SimulationConfig cfg = sim();
   cfg.duration = -1.0;
   AsmcTde ok;
   SimulationLog log(10);
-  EXPECT_THROW(simulate(cfg, ok, log.view()), std::invalid_argument);
+  EXPECT_THROW(simulate(cfg, ok, log.view()), ConfigError);
   CraneParams p;
   p.M1 = kNaN;
-  EXPECT_THROW(Plant(p, State{}), std::invalid_argument);
+  EXPECT_THROW(Plant(p, State{}), ConfigError);
 }
 
 TEST(Validation, AbsurdButValidParametersRunOrStopWithAReason) {
@@ -133,7 +192,7 @@ TEST(Validation, AbsurdButValidParametersRunOrStopWithAReason) {
     tweak(c.plant);
     c.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
     AsmcTde a;
-    SimulationLog log(c.num_samples());
+    SimulationLog log(c.num_samples(kPeriod));
     const SimulationSummary s = simulate(c, a, log.view());
     EXPECT_GT(s.samples, 0);
     if (s.status != SimulationStatus::kCompleted) EXPECT_GT(std::string(s.reason).size(), 10u);

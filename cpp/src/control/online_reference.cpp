@@ -102,7 +102,6 @@ const FieldTable<ReferenceLimits>& fields<ReferenceLimits>() {
           real_field<&L::max_acceleration>("max_acceleration", "m/s^2", Range::positive_or_inf(),
                                            "acceleration limit of derived moves and of a jog"),
           real_field<&L::max_jerk>("max_jerk", "m/s^3", Range::positive_or_inf(), "jerk limit of a jog"),
-          real_field<&L::jog_step>("jog_step", "s", Range::open_closed(0.0, 1.0), "integration step of a jog"),
       }};
   return table;
 }
@@ -150,32 +149,33 @@ double OnlineReference::move_end(int axis) const noexcept {
   return -kInf;
 }
 
-void OnlineReference::advance_jog(int i, double t) noexcept {
+void OnlineReference::plan_jog(int i, double t, double target, double p0, double v0, double a0) noexcept {
   Axis& s = axes_[i];
-  double remaining = t - s.t_jog;
-  if (!(remaining > 0.0)) return;
-  const double amax = limits_.max_acceleration[i], jmax = limits_.max_jerk[i];
-  // Bounded work whatever the gap: once the target speed is held, the rest is closed form.
-  for (int it = 0; it < 100000 && remaining > 0.0; ++it) {
-    const double dv = s.v_target - s.v;
-    if (dv == 0.0 && s.a == 0.0) break;
-    const double dt = std::min(limits_.jog_step, remaining);
-    // Time-optimal approach under the jerk limit: the acceleration from which a jerk of jmax
-    // brings it to zero just as the speed arrives, a = sqrt(2 jmax |dv|), capped by amax.
-    const double a_des = std::copysign(std::min(amax, std::sqrt(2.0 * jmax * std::abs(dv))), dv);
-    const double j = std::clamp((a_des - s.a) / dt, -jmax, jmax);
-    s.p += dt * (s.v + dt * (0.5 * s.a + dt * j / 6.0));
-    s.v += dt * (s.a + 0.5 * dt * j);
-    s.a += dt * j;
-    remaining -= dt;
-    // Arrived within rounding: snap to the target (a jump below 1e-12 m/s).
-    if (std::abs(s.v_target - s.v) < 1e-12 && std::abs(s.a) < jmax * dt * 1e-9) {
-      s.v = s.v_target;
-      s.a = 0.0;
-    }
-  }
-  if (remaining > 0.0) s.p += s.v * remaining + 0.5 * s.a * remaining * remaining;
+  s.mode = ReferenceMode::kJog;
   s.t_jog = t;
+  s.p = p0;
+  s.v = v0;
+  s.a = a0;
+  s.v_target = target;
+  const double A = limits_.max_acceleration[i], J = limits_.max_jerk[i];
+  // Direction: up if the target lies above the speed reached by ramping the acceleration to
+  // zero at once. Solved for "up"; "down" is its mirror image (negate speeds and accelerations).
+  const double v_stop = v0 + a0 * std::abs(a0) / (2.0 * J);
+  const double sgn = target >= v_stop ? 1.0 : -1.0;
+  const double dv = sgn * (target - v0), a_0 = sgn * a0;  // dv >= a_0 |a_0| / 2J
+  // Peak acceleration ap: without a plateau, (ap^2 - a_0^2) / 2J + ap^2 / 2J = dv (a_0 <= ap);
+  // capped at A, with a plateau at A making up the rest. An a_0 above A first ramps down to A.
+  double ap = std::sqrt(std::max(0.0, J * dv + 0.5 * a_0 * a_0));
+  double plateau = 0.0;
+  if (ap > A) ap = A;
+  const double j1 = ap >= a_0 ? J : -J;
+  if (ap == A) plateau = std::max(0.0, (dv - (ap * ap - a_0 * a_0) / (2.0 * j1) - ap * ap / (2.0 * J)) / A);
+  s.jerk[0] = sgn * j1;
+  s.phase[0] = std::abs(ap - a_0) / J;
+  s.jerk[1] = 0.0;
+  s.phase[1] = plateau;
+  s.jerk[2] = -sgn * J;
+  s.phase[2] = ap / J;
 }
 
 void OnlineReference::evaluate(int i, double t, double& pos, double& vel, double& acc) noexcept {
@@ -185,12 +185,27 @@ void OnlineReference::evaluate(int i, double t, double& pos, double& vel, double
       pos = s.hold;
       vel = acc = 0.0;
       return;
-    case ReferenceMode::kJog:
-      advance_jog(i, t);
-      pos = s.p;
-      vel = s.v;
-      acc = s.a;
+    case ReferenceMode::kJog: {
+      // Walk the three constant-jerk phases, each in closed form, then the held speed.
+      double left = t - s.t_jog > 0.0 ? t - s.t_jog : 0.0;
+      double p = s.p, v = s.v, a = s.a;
+      for (int k = 0; k < 3; ++k) {
+        const double d = left < s.phase[k] ? left : s.phase[k], j = s.jerk[k];
+        p += d * (v + d * (0.5 * a + d * j / 6.0));
+        v += d * (a + 0.5 * d * j);
+        a += d * j;
+        left -= d;
+      }
+      if (left > 0.0) {  // the target speed is held; the phases reach it up to rounding
+        v = s.v_target;
+        a = 0.0;
+        p += v * left;
+      }
+      pos = p;
+      vel = v;
+      acc = left > 0.0 ? 0.0 : a;
       return;
+    }
     case ReferenceMode::kMove: {
       const double elapsed = t - s.t0;
       if (elapsed >= s.T) {  // arrived: hold the goal from now on
@@ -273,19 +288,13 @@ ReferenceResult OnlineReference::set_velocity(const Vec2& velocity, double t) no
   for (int i = 0; i < 2; ++i) {
     double p = 0.0, v = 0.0, a = 0.0;
     evaluate(i, when, p, v, a);
-    Axis& s = axes_[i];
     const double vmax = limits_.max_velocity[i];
     double target = velocity[i];
     if (std::abs(target) > vmax) {
       target = std::copysign(vmax, target);
       result = ReferenceResult::kLimited;
     }
-    s.mode = ReferenceMode::kJog;
-    s.t_jog = when;
-    s.p = p;
-    s.v = v;
-    s.a = a;
-    s.v_target = target;
+    plan_jog(i, when, target, p, v, a);
   }
   t_last_ = when;
   return result;

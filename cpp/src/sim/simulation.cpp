@@ -180,9 +180,9 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     if (log.t) log.t[k] = t;
     put<6>(log.q, k, state.q);
     put<6>(log.qd, k, state.qd);
-    put<2>(log.q_ref, k, out.reference.pos);
-    put<2>(log.qd_ref, k, out.reference.vel);
-    put<2>(log.qdd_ref, k, out.reference.acc);
+    put<2>(log.q_ref, k, r.pos);
+    put<2>(log.qd_ref, k, r.vel);
+    put<2>(log.qdd_ref, k, r.acc);
     put<2>(log.force, k, out.force);
     put<2>(log.s, k, out.s);
     put<2>(log.e, k, out.e);

@@ -29,7 +29,6 @@ struct ReferenceLimits {
   Vec2 max_velocity = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_acceleration = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
-  double jog_step = 1e-3;  // integration step of a jog [s]
 
   ConfigStatus validate() const;
 };
@@ -92,12 +91,15 @@ class OnlineReference {
     // V = v0 T, A = a0 T^2; from rest (V = A = 0) exactly eq. 23-24 (quintic_rest_to_rest).
     double t0 = 0.0, T = 1.0, p0 = 0.0, goal = 0.0, V = 0.0, A = 0.0, c3 = 0.0, c4 = 0.0, c5 = 0.0;
     bool from_rest = true;
-    // Jog: integrated state at time t_jog, and the velocity to reach.
-    double t_jog = 0.0, p = 0.0, v = 0.0, a = 0.0, v_target = 0.0;
+    // Jog: from (p, v, a) at t_jog, three phases of constant jerk (to the peak acceleration, at
+    // it, back to zero), the time-optimal change of speed under the acceleration and jerk
+    // limits; then the target speed is held.
+    double t_jog = 0.0, p = 0.0, v = 0.0, a = 0.0;
+    double jerk[3] = {0.0, 0.0, 0.0}, phase[3] = {0.0, 0.0, 0.0}, v_target = 0.0;
   };
   void evaluate(int axis, double t, double& pos, double& vel, double& acc) noexcept;
   void plan_move(int axis, double t, double goal, double duration, double p0, double v0, double a0) noexcept;
-  void advance_jog(int axis, double t) noexcept;
+  void plan_jog(int axis, double t, double target, double p0, double v0, double a0) noexcept;
 
   ReferenceLimits limits_;
   Axis axes_[2];

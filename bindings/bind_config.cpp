@@ -1,0 +1,109 @@
+// The configurations with a field table, bound by the generic binder (fields.hpp): the crane's
+// parameters, the fault policy and actuator limit, the controllers' configurations (with those
+// three nested), the reference limits and the real-time loop's configuration. SimulationConfig
+// and Move are bound with the simulator (bind_simulation.cpp).
+#include <pybind11/pybind11.h>
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/params.hpp"
+#include "antisway/rt/realtime_loop.hpp"
+#include "fields.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+namespace {
+
+// limit, faults and nominal: the members every controller configuration has beside its table.
+template <class Cfg>
+std::vector<Member<Cfg>> controller_members(const char* nominal_doc) {
+  return {
+      nested_member<Cfg, ActuatorLimit, &Cfg::limit>("limit", "ActuatorLimit", "actuator limit per axis"),
+      nested_member<Cfg, FaultPolicy, &Cfg::faults>("faults", "FaultPolicy",
+                                                    "plausibility bounds and the hold-then-latch policy"),
+      nested_member<Cfg, CraneParams, &Cfg::nominal>("nominal", "CraneParams", nominal_doc),
+  };
+}
+
+constexpr const char* kDefaultsRaises = R"doc(
+Raises
+------
+ConfigError
+    If a value is out of range or of the wrong type, or for an unknown keyword.
+)doc";
+
+}  // namespace
+
+void bind_configs(py::module_& m) {
+  bind_fields<CraneParams>(m, {{}, [] { return CraneParams{}; },
+                               "Defaults are Table 1 of the paper plus the friction and damping values it "
+                               "omits\n(docs/model.md, \"Assumed values\").",
+                               nullptr});
+  bind_fields<FaultPolicy>(m, {{}, [] { return FaultPolicy{}; },
+                               "An invalid sample (non-finite, out of these bounds, time not increasing, a "
+                               "non-finite\nreference or law output) is bridged by holding the last valid force "
+                               "for up to\nmax_hold_samples samples; one more and the controller commands zero "
+                               "force and latches\na fault until reset().",
+                               nullptr});
+  bind_fields<ActuatorLimit>(m, {{}, [] { return ActuatorLimit{}; },
+                                 "inf (the default, as in the paper) disables the limit of that axis.", nullptr});
+  bind_fields<ReferenceLimits>(m, {{}, [] { return ReferenceLimits{}; },
+                                   "inf means unlimited. A move whose duration is derived needs a finite velocity "
+                                   "or\nacceleration limit; a jog needs finite acceleration and jerk limits.",
+                                   nullptr});
+  bind_fields<RealtimeLoopConfig>(m, {{}, [] { return RealtimeLoopConfig{}; },
+                                      "The configuration of the fixed-rate host loop (rt/realtime_loop.hpp).",
+                                      nullptr});
+
+  auto smc = bind_fields<SlidingModeConfig>(
+      m, {controller_members<SlidingModeConfig>(
+              "the controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it"),
+          [] { return SlidingModeConfig{}; },
+          "Used by AsmcTde and SmcSac. The defaults are Table 1's ASMC-TDE gains; smc_sac_defaults()\ngives the "
+          "baseline's.",
+          nullptr});
+  const auto smc_binding = std::make_shared<Binding<SlidingModeConfig>>(
+      Binding<SlidingModeConfig>{controller_members<SlidingModeConfig>(""), nullptr, "", nullptr});
+  smc.def_static("asmc_tde_defaults", [smc_binding](const py::kwargs& kw) {
+    return with_fields(*smc_binding, asmc_tde_defaults(), kw);
+  }, (std::string(R"doc(Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
+
+Parameters
+----------
+**kwargs
+    Fields to change, as for the constructor.
+
+Returns
+-------
+SlidingModeConfig
+    Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
+    the overrides applied.
+)doc") + kDefaultsRaises).c_str())
+      .def_static("smc_sac_defaults", [smc_binding](const py::kwargs& kw) {
+        return with_fields(*smc_binding, smc_sac_defaults(), kw);
+      }, (std::string(R"doc(Return the SMC-SAC baseline's gains (eq. 25), with overrides.
+
+Parameters
+----------
+**kwargs
+    Fields to change, as for the constructor.
+
+Returns
+-------
+SlidingModeConfig
+    Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
+    applied.
+)doc") + kDefaultsRaises).c_str());
+
+  bind_fields<TdeLqrConfig>(
+      m, {controller_members<TdeLqrConfig>("the controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain"),
+          [] { return TdeLqrConfig{}; },
+          "The TDE inner loop of ASMC-TDE with an LQR outer loop on the tracking error and the swing\n"
+          "(docs/controllers.md, \"TDE-LQR\").",
+          nullptr});
+}
+
+}  // namespace antisway::bindings

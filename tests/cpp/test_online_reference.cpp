@@ -1,0 +1,237 @@
+// The online reference generator: the paper's move bit for bit, continuity of position,
+// velocity and acceleration across every kind of switch, the limits of derived moves and of a
+// jog, refused commands, and no allocation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "alloc_counter.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/control/reference.hpp"
+#include "test_support.hpp"
+
+namespace antisway {
+namespace {
+using namespace antisway::test;
+using test_support::AllocationCounter;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+ReferenceLimits limits(double v, double a, double j = kInf) {
+  ReferenceLimits l;
+  l.max_velocity = Vec2::Constant(v);
+  l.max_acceleration = Vec2::Constant(a);
+  l.max_jerk = Vec2::Constant(j);
+  return l;
+}
+
+// The largest jump of position, velocity and acceleration between the state the old plan
+// reaches at t_switch and the state the new plan starts from there.
+struct Jump {
+  double pos = 0.0, vel = 0.0, acc = 0.0;
+};
+Jump jump(const ReferenceSample& before, const ReferenceSample& after) {
+  Jump j;
+  j.pos = (before.pos - after.pos).cwiseAbs().maxCoeff();
+  j.vel = (before.vel - after.vel).cwiseAbs().maxCoeff();
+  j.acc = (before.acc - after.acc).cwiseAbs().maxCoeff();
+  return j;
+}
+
+void expect_continuous(const Jump& j, const char* what) {
+  EXPECT_LE(j.pos, 1e-9) << what;
+  EXPECT_LE(j.vel, 1e-9) << what;
+  EXPECT_LE(j.acc, 1e-9) << what;
+}
+
+TEST(OnlineReference, FromRestIsThePapersMoveBitForBit) {
+  OnlineReference ref;
+  ref.reset(Vec2::Zero(), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(3.0, 3.0), 0.0, Vec2(30.0, 20.0)), ReferenceResult::kOk);
+  const QuinticReference paper;
+  for (int k = 0; k <= 25000; ++k) {
+    const double t = k * kPeriod;
+    const ReferenceSample a = ref.sample(t), b = paper.sample(t);
+    ASSERT_EQ(a.pos, b.pos) << t;
+    ASSERT_EQ(a.vel, b.vel) << t;
+    ASSERT_EQ(a.acc, b.acc) << t;
+  }
+  EXPECT_EQ(ref.mode(0), ReferenceMode::kHold);
+  EXPECT_EQ(ref.mode(1), ReferenceMode::kHold);
+}
+
+TEST(OnlineReference, NewGoalMidMoveIsContinuousAndArrivesAtRest) {
+  OnlineReference ref;
+  ref.reset(Vec2::Zero(), 0.0);
+  ref.set_goal(Vec2(3.0, 3.0), 0.0, Vec2(30.0, 20.0));
+  // The state of the old plan at the switch, computed by the closed form.
+  const double t_switch = 12.0;
+  const ReferenceSample before = QuinticReference{}.sample(t_switch);
+  ref.sample(t_switch - kPeriod);
+  ASSERT_EQ(ref.set_goal(Vec2(1.0, 4.0), t_switch, Vec2(60.0, 60.0)), ReferenceResult::kOk);
+  const ReferenceSample after = ref.sample(t_switch);
+  const Jump j = jump(before, after);
+  std::printf("[ switch ] jump at the new goal: pos %.3g m, vel %.3g m/s, acc %.3g m/s^2\n", j.pos, j.vel, j.acc);
+  expect_continuous(j, "set_goal mid-move");
+  EXPECT_EQ(ref.move_end(0), t_switch + 60.0);
+  // Ends at the goal at rest; position, velocity and acceleration agree with each other
+  // (central differences of the sampled plan, an independent check of the derivatives).
+  const double h = 1e-4;
+  double worst_v = 0.0, worst_a = 0.0;
+  OnlineReference probe = ref;
+  for (double t = t_switch + 0.5; t < t_switch + 59.5; t += 0.731) {
+    OnlineReference a = ref, b = ref, c = ref;
+    const ReferenceSample m = a.sample(t - h), z = b.sample(t), p = c.sample(t + h);
+    worst_v = std::max(worst_v, ((p.pos - m.pos) / (2 * h) - z.vel).cwiseAbs().maxCoeff());
+    worst_a = std::max(worst_a, ((p.vel - m.vel) / (2 * h) - z.acc).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_v, 1e-7);
+  EXPECT_LT(worst_a, 1e-7);
+  const ReferenceSample end = probe.sample(t_switch + 60.0 - 1e-9);
+  EXPECT_NEAR(end.pos[0], 1.0, 1e-9);
+  EXPECT_NEAR(end.pos[1], 4.0, 1e-9);
+  EXPECT_NEAR(end.vel.cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR(end.acc.cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  const ReferenceSample held = probe.sample(t_switch + 100.0);
+  EXPECT_EQ(held.pos, Vec2(1.0, 4.0));
+  EXPECT_EQ(held.vel, Vec2::Zero());
+}
+
+TEST(OnlineReference, DerivedDurationsMeetTheLimitsAndOneIsTight) {
+  const double vmax = 0.5, amax = 0.2;
+  for (double d : {0.01, 0.5, 3.0, -7.0}) {
+    OnlineReference ref(limits(vmax, amax));
+    ref.reset(Vec2::Zero(), 0.0);
+    ASSERT_EQ(ref.set_goal(Vec2(d, 0.5 * d), 0.0), ReferenceResult::kOk);
+    double vpeak = 0.0, apeak = 0.0;
+    const double end = ref.move_end(0);
+    for (double t = 0.0; t <= end; t += end / 20000) {
+      const ReferenceSample r = ref.sample(t);
+      vpeak = std::max(vpeak, std::abs(r.vel[0]));
+      apeak = std::max(apeak, std::abs(r.acc[0]));
+    }
+    EXPECT_LE(vpeak, vmax * (1 + 1e-12)) << d;
+    EXPECT_LE(apeak, amax * (1 + 1e-12)) << d;
+    // The shortest such move: one of the two limits is reached (to the sampling's resolution).
+    EXPECT_GT(std::max(vpeak / vmax, apeak / amax), 1 - 1e-6) << d;
+  }
+}
+
+TEST(OnlineReference, DerivedReplanFromMotionMeetsTheLimits) {
+  const double vmax = 0.5, amax = 0.2;
+  OnlineReference ref(limits(vmax, amax));
+  ref.reset(Vec2::Zero(), 0.0);
+  ref.set_goal(Vec2(5.0, 5.0), 0.0);
+  const double t_switch = 6.0;
+  OnlineReference old = ref;
+  const ReferenceSample before = old.sample(t_switch);
+  ASSERT_GT(before.vel.cwiseAbs().minCoeff(), 0.1);  // in motion
+  // Back behind the start: the plan must brake, reverse and stay within both limits.
+  ASSERT_EQ(ref.set_goal(Vec2(-1.0, 2.0), t_switch), ReferenceResult::kOk);
+  expect_continuous(jump(before, ref.sample(t_switch)), "derived re-plan");
+  double vpeak = 0.0, apeak = 0.0;
+  const double end = std::max(ref.move_end(0), ref.move_end(1));
+  for (double t = t_switch; t <= end + 1.0; t += 1e-3) {
+    const ReferenceSample r = ref.sample(t);
+    vpeak = std::max(vpeak, r.vel.cwiseAbs().maxCoeff());
+    apeak = std::max(apeak, r.acc.cwiseAbs().maxCoeff());
+  }
+  std::printf("[ replan ] from motion: peaks %.6f m/s (limit %.1f), %.6f m/s^2 (limit %.1f), ends at %.2f s\n", vpeak,
+              vmax, apeak, amax, end);
+  EXPECT_LE(vpeak, vmax * (1 + 1e-9));
+  EXPECT_LE(apeak, amax * (1 + 1e-9));
+  EXPECT_EQ(ref.sample(end + 1.0).pos, Vec2(-1.0, 2.0));
+}
+
+TEST(OnlineReference, JogRespectsAccelerationAndJerkAndSwitchesContinuously) {
+  const double vmax = 0.8, amax = 0.4, jmax = 1.0;
+  OnlineReference ref(limits(vmax, amax, jmax));
+  ref.reset(Vec2(1.0, -1.0), 0.0);
+  ASSERT_EQ(ref.set_velocity(Vec2(0.6, -0.3), 0.0), ReferenceResult::kOk);
+  ReferenceSample prev = ref.sample(0.0);
+  double apeak = 0.0, jpeak = 0.0;
+  for (int k = 1; k <= 5000; ++k) {  // 10 s at 2 ms
+    const ReferenceSample r = ref.sample(k * kPeriod);
+    apeak = std::max(apeak, r.acc.cwiseAbs().maxCoeff());
+    jpeak = std::max(jpeak, ((r.acc - prev.acc) / kPeriod).cwiseAbs().maxCoeff());
+    prev = r;
+  }
+  EXPECT_LE(apeak, amax * (1 + 1e-12));
+  EXPECT_LE(jpeak, jmax * (1 + 1e-9));
+  EXPECT_NEAR(prev.vel[0], 0.6, 1e-9);
+  EXPECT_NEAR(prev.vel[1], -0.3, 1e-9);
+  EXPECT_EQ(ref.mode(0), ReferenceMode::kJog);
+
+  // Jog -> goal mid-acceleration, goal -> jog mid-move: continuous both times.
+  ref.set_velocity(Vec2(-0.6, 0.3), 10.0);
+  ref.sample(10.5);
+  OnlineReference copy = ref;
+  const ReferenceSample jogging = copy.sample(10.7);
+  ASSERT_GT(jogging.acc.cwiseAbs().maxCoeff(), 0.1);
+  ASSERT_EQ(ref.set_goal(Vec2(2.0, 2.0), 10.7, Vec2(8.0, 8.0)), ReferenceResult::kOk);
+  expect_continuous(jump(jogging, ref.sample(10.7)), "jog -> goal");
+  copy = ref;
+  const ReferenceSample moving = copy.sample(13.0);
+  ASSERT_EQ(ref.set_velocity(Vec2::Zero(), 13.0), ReferenceResult::kOk);
+  expect_continuous(jump(moving, ref.sample(13.0)), "goal -> jog");
+  ReferenceSample r;
+  for (int k = 1; k <= 5000; ++k) r = ref.sample(13.0 + k * kPeriod);
+  EXPECT_EQ(r.vel, Vec2::Zero());  // stopped, and stays stopped
+  EXPECT_EQ(r.acc, Vec2::Zero());
+}
+
+TEST(OnlineReference, RefusedCommandsLeaveThePlanAndSayWhy) {
+  OnlineReference ref;  // unlimited
+  ref.reset(Vec2::Zero(), 0.0);
+  ref.set_goal(Vec2(3.0, 3.0), 0.0, Vec2(30.0, 20.0));
+  OnlineReference untouched = ref;
+  EXPECT_EQ(ref.set_goal(Vec2(kNaN, 1.0), 1.0, Vec2(5.0, 5.0)), ReferenceResult::kNonFinite);
+  EXPECT_EQ(ref.set_goal(Vec2(1.0, 1.0), kInf, Vec2(5.0, 5.0)), ReferenceResult::kNonFinite);
+  EXPECT_EQ(ref.set_goal(Vec2(1.0, 1.0), 1.0, Vec2(0.0, 5.0)), ReferenceResult::kBadDuration);
+  EXPECT_EQ(ref.set_goal(Vec2(1.0, 1.0), 1.0, Vec2(5.0, -kInf)), ReferenceResult::kBadDuration);
+  EXPECT_EQ(ref.set_goal(Vec2(1.0, 1.0), 1.0), ReferenceResult::kNoLimits);
+  EXPECT_EQ(ref.set_velocity(Vec2(0.1, 0.1), 1.0), ReferenceResult::kNoLimits);
+  for (double t : {2.0, 10.0, 25.0}) {
+    const ReferenceSample a = ref.sample(t), b = untouched.sample(t);
+    EXPECT_EQ(a.pos, b.pos) << t;
+  }
+  EXPECT_STRNE(to_string(ReferenceResult::kNoLimits), "unknown");
+
+  OnlineReference jog(limits(0.5, 1.0, 2.0));
+  jog.reset(Vec2::Zero(), 0.0);
+  EXPECT_EQ(jog.set_velocity(Vec2(2.0, -0.1), 0.0), ReferenceResult::kLimited);  // commanded at 0.5
+  ReferenceSample r;
+  for (int k = 1; k <= 3000; ++k) r = jog.sample(k * kPeriod);
+  EXPECT_NEAR(r.vel[0], 0.5, 1e-12);
+  EXPECT_NEAR(r.vel[1], -0.1, 1e-12);
+
+  ReferenceLimits bad;
+  bad.max_velocity[0] = -1.0;
+  EXPECT_THROW(OnlineReference{bad}, ConfigError);
+}
+
+TEST(OnlineReference, CommandsAndSamplesDoNotAllocate) {
+  OnlineReference ref(limits(0.5, 0.3, 1.0));
+  ref.reset(Vec2::Zero(), 0.0);
+  AllocationCounter count;
+  double acc = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k * kPeriod;
+    if (k % 5000 == 0) ref.set_goal(Vec2(k * 1e-4, -k * 1e-4), t);
+    if (k % 5000 == 2500) ref.set_velocity(Vec2(0.2, -0.1), t);
+    if (k % 7000 == 100) {
+      ReferenceCommand c;
+      c.value[0] = 1.0;
+      ref.apply(c, t);
+    }
+    acc += ref.sample(t).pos.sum();
+  }
+  EXPECT_EQ(count.count(), 0u);
+  EXPECT_TRUE(std::isfinite(acc));
+}
+
+}  // namespace
+}  // namespace antisway
