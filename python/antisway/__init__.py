@@ -1,13 +1,22 @@
 """antisway: real-time anti-sway control of a 3D double-pendulum overhead crane.
 
 The dynamics, controllers and simulator live in the C++ core (``antisway._core``); this
-package re-exports them with numpy in and numpy out, and adds the paper's scenarios
-(:mod:`antisway.scenarios`), runs and their results (:func:`simulate`, :func:`simulate_many`,
-:class:`SimulationResult`), the performance indices (:mod:`antisway.metrics`), the Tables 2-3
-comparison (:func:`compare`), figures (:mod:`antisway.plotting`), the measures and
-eigenvalues beyond the paper (:mod:`antisway.analysis`), gain tuning (:func:`tune`),
-Monte-Carlo campaigns (:func:`run_campaign`) and the command line (``antisway run``,
-``antisway analyze``, ``antisway tune``, ``antisway campaign``).
+package re-exports them with numpy in and numpy out. The Python layer is in two parts, and
+this module re-exports the public names of both.
+
+The library (data flows one way, each module imports only those before it):
+:mod:`antisway.io` (atomic files, JSON, TOML), :mod:`antisway.scenario` (:class:`Scenario`),
+:mod:`antisway.presets` (:func:`scenario1`, :func:`scenario2`), :mod:`antisway.scenario_file`
+(:func:`load_scenario`, :func:`get_scenario`), :mod:`antisway.controllers` (names,
+:func:`make_controller`), :mod:`antisway.metrics` (the indices), :mod:`antisway.plotting`
+(figures), :mod:`antisway.result` (:class:`SimulationResult`), :mod:`antisway.simulation`
+(:func:`simulate`), :mod:`antisway.batch` (:func:`simulate_many`), :mod:`antisway.analysis`
+(:func:`compare`, :func:`run_summary`, eigenvalues).
+
+The applications, which use the library and never the other way round:
+:mod:`antisway.experiments` (the paper's claims and Tables 2-3, the report, the sweeps, gain
+tuning (:func:`tune`), Monte-Carlo campaigns (:func:`run_campaign`)) and :mod:`antisway.cli`
+(the command line: ``antisway run``, ``analyze``, ``tune``, ``campaign``, ``demo``).
 """
 
 from antisway._core import (
@@ -37,14 +46,18 @@ from antisway._core import (
     total_energy,
     zero_dynamics_matrix,
 )
-from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, measured_swing_decay, run_summary
+from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, compare, measured_swing_decay, run_summary
 from antisway.batch import simulate_many
-from antisway.campaign import CampaignConfig, CampaignResult, draw_scenarios, load_campaign_config, run_campaign
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, make_controller
+from antisway.experiments.campaign import CampaignResult, draw_scenarios, run_campaign
+from antisway.experiments.campaign_config import CampaignConfig, load_campaign_config
+from antisway.experiments.tuning import CostSpec, TuningResult, tune
 from antisway.metrics import Metrics, StabilityCondition
-from antisway.results import SimulationResult, compare, simulate
-from antisway.scenarios import Scenario, ScenarioFileError, get_scenario, load_scenario, scenario1, scenario2
-from antisway.tuning import CostSpec, TuningResult, tune
+from antisway.presets import scenario1, scenario2
+from antisway.result import SimulationResult
+from antisway.scenario import Scenario
+from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario
+from antisway.simulation import simulate
 
 __all__ = [
     "AsmcTde",

@@ -1,11 +1,14 @@
-"""Measures beyond the paper: the flat summary of a run, and the closed-loop eigenvalues.
+"""Measures on runs and plants: Tables 2-3 of a set of runs, the flat summary of a run, and the
+closed-loop eigenvalues.
 
+:func:`compare`
+    Tables 2-3 of the paper for a set of runs, with the % change of each index.
 :func:`run_summary`
     One run as a flat ``{name: number}`` row: the paper's 12 indices, the targets of
     docs/beyond.md (tracking error during transport and at the end, the swing that is left
     ``settle_delay`` seconds after the reference has arrived, the residual payload swing), the
-    force and its chattering. Tuning (:mod:`antisway.tuning`) and the Monte-Carlo campaigns
-    (:mod:`antisway.campaign`) compute it inside the worker, so only the row travels back.
+    force and its chattering. Tuning and the Monte-Carlo campaigns (:mod:`antisway.experiments`)
+    compute it inside the worker (:func:`summary_run`), so only the row travels back.
 :func:`closed_loop_analysis`
     Why TDE-LQR damps the swing and ASMC-TDE does not, as eigenvalues: ``A - B K`` of the
     per-axis swing model (``pendulum_axis_model``) of the scenario's *true* plant with the gain
@@ -20,20 +23,30 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Sequence
+from typing import TYPE_CHECKING, Any, Dict, Iterable, List, Mapping, Sequence, Tuple, Union
 
 import numpy as np
 
 from antisway import _core
-from antisway._core import Disturbance, QuinticReference
-from antisway.scenarios import get_scenario
+from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway.io import PathLike
+from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS
+from antisway.result import SimulationResult
+from antisway.scenario import Scenario
+from antisway.scenario_file import get_scenario
+from antisway.simulation import ControllerSpec, simulate
+
+if TYPE_CHECKING:  # pragma: no cover - third-party types only
+    import pandas
 
 __all__ = [
     "ClosedLoopAnalysis",
     "SETTLE_DELAY_S",
     "closed_loop_analysis",
+    "compare",
     "measured_swing_decay",
     "run_summary",
+    "summary_run",
 ]
 
 #: The swing target starts this long after the reference has arrived [s] (issue: t > 40 s).
@@ -45,7 +58,7 @@ def _max_abs(a: np.ndarray) -> float:
     return float(np.max(np.abs(a))) if a.size else math.nan
 
 
-def run_summary(result: Any, settle_delay: float = SETTLE_DELAY_S, residual_window: float = 5.0) -> Dict[str, Any]:
+def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S, residual_window: float = 5.0) -> Dict[str, Any]:
     """One run as a flat row of plain numbers (the unit of tuning and campaigns).
 
     Parameters
@@ -100,6 +113,89 @@ def run_summary(result: Any, settle_delay: float = SETTLE_DELAY_S, residual_wind
     row["saturated_samples"] = int(result.saturated_samples)
     row["faulty_samples"] = int(result.faulty_samples)
     return row
+
+
+def summary_run(scenario: Union[Scenario, PathLike], controller: ControllerSpec,
+                settle_delay: float = SETTLE_DELAY_S) -> Dict[str, Any]:
+    """Simulate and keep only the :func:`run_summary` row: the worker side of batch studies.
+
+    A full 50 s log is about 8 MB; a row is about 1 kB. Module-level, so process pools and
+    ``dask.distributed`` can pickle it.
+
+    Parameters
+    ----------
+    scenario : Scenario, str or path
+        The scenario.
+    controller : str or Controller
+        The controller.
+    settle_delay : float, optional
+        Passed to :func:`run_summary`.
+
+    Returns
+    -------
+    dict
+        The row.
+    """
+    return run_summary(simulate(scenario, controller), settle_delay=settle_delay)
+
+
+def _named(results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]]) -> Dict[str, SimulationResult]:
+    if isinstance(results, Mapping):
+        return dict(results)
+    out: Dict[str, SimulationResult] = {}
+    for r in results:
+        if r.controller_name in out:
+            raise ValueError(f"two results are named {r.controller_name!r}; pass a dict to name them")
+        out[r.controller_name] = r
+    return out
+
+
+def compare(
+    results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]],
+    proposed: str = "asmc_tde",
+) -> "pandas.DataFrame":
+    """Tables 2-3 of the paper for a set of runs, with the % change of each index.
+
+    Parameters
+    ----------
+    results : dict or iterable of SimulationResult
+        Runs by controller name (an iterable is keyed by ``controller_name``).
+    proposed : str, optional
+        The controller whose change is reported against each other one (the paper: ASMC-TDE
+        against SMC-SAC).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index (output, row), columns ISE, ITSE, IAE, ITAE. Per output one row per controller
+        with its index values, then for each other controller B a row
+        ``"<proposed> vs B [%]"`` holding ``100 (proposed - B) / B`` (negative = reduction;
+        the paper's "reduced by 60.4 %" is -60.4 here). Without ``proposed`` among the
+        results, no % rows.
+    """
+    import pandas as pd  # only when asked: importing antisway does not import pandas
+
+    named = _named(results)
+    rows: List[Tuple[str, str]] = []
+    data: List[List[float]] = []
+    tables = {k: r.metrics().index_table() for k, r in named.items()}
+    for out in OUTPUTS:
+        label = OUTPUT_LABELS[out]
+        for k, tab in tables.items():
+            rows.append((label, k))
+            data.append([tab[out][i] for i in INDICES])
+        if proposed in tables:
+            for k, tab in tables.items():
+                if k == proposed:
+                    continue
+                rows.append((label, f"{proposed} vs {k} [%]"))
+                data.append([_pct(tables[proposed][out][i], tab[out][i]) for i in INDICES])
+    index = pd.MultiIndex.from_tuples(rows, names=["output", "row"])
+    return pd.DataFrame(data, index=index, columns=list(INDICES))
+
+
+def _pct(new: float, base: float) -> float:
+    return 100.0 * (new - base) / base if base != 0 else math.nan
 
 
 def _sorted(ev: np.ndarray) -> np.ndarray:
@@ -180,12 +276,12 @@ class ClosedLoopAnalysis:
         }
 
 
-def _axis_params(p: Any, axis: int) -> Any:
+def _axis_params(p: CraneParams, axis: int) -> CraneParams:
     # pendulum_axis_model reads d_1 (hook) and d_3 (payload); the y-plane has d_2, d_4.
     return p if axis == 0 else p.replace(d_1=p.d_2, d_3=p.d_4)
 
 
-def closed_loop_analysis(scenario: Any = "scenario1", measure: Sequence[str] = ()) -> ClosedLoopAnalysis:
+def closed_loop_analysis(scenario: Union[Scenario, PathLike] = "scenario1", measure: Sequence[str] = ()) -> ClosedLoopAnalysis:
     """Eigenvalues of the TDE-LQR closed loop and of ASMC-TDE's zero dynamics for a scenario.
 
     Parameters
@@ -218,7 +314,7 @@ def closed_loop_analysis(scenario: Any = "scenario1", measure: Sequence[str] = (
 
 
 def measured_swing_decay(
-    scenario: Any = "scenario1",
+    scenario: Union[Scenario, PathLike] = "scenario1",
     controller: str = "tde_lqr",
     window: float = 3.0,
     floor: float = 1e-5,
@@ -247,8 +343,6 @@ def measured_swing_decay(
         ``controller``, ``rate`` [1/s] (NaN when fewer than 3 windows lie above ``floor``),
         ``windows`` (used), ``completed`` (the run did not diverge).
     """
-    from antisway.results import simulate
-
     sc = get_scenario(scenario)
     start = list(map(float, sc.reference.start))
     free = sc.replace(reference=QuinticReference(start, start, list(map(float, sc.reference.duration))),

@@ -10,25 +10,26 @@ scenarios, controllers and results pickle). Measured throughput: docs/performanc
 from __future__ import annotations
 
 import copy
-import os
-from concurrent.futures import Executor, ThreadPoolExecutor
-from typing import Any, Callable, Iterable, List, Optional
+from concurrent.futures import Executor, Future
+from typing import Any, Callable, Iterable, List, Optional, TypeVar, Union
+
+from antisway._executor import executor_scope
+from antisway.io import PathLike
+from antisway.scenario import Scenario
+from antisway.simulation import ControllerSpec, simulate
 
 __all__ = ["simulate_many"]
 
-
-def _run_default(scenario: Any, controller: Any) -> Any:
-    from antisway.results import simulate  # lazily: batch.py imports nothing heavy at import time
-
-    return simulate(scenario, controller)
+R = TypeVar("R")
+ScenarioSpec = Union[Scenario, PathLike]
 
 
 def simulate_many(
-    scenarios: Iterable[Any],
-    controller: Any = "asmc_tde",
+    scenarios: Iterable[ScenarioSpec],
+    controller: ControllerSpec = "asmc_tde",
     executor: Optional[Executor] = None,
     max_workers: Optional[int] = None,
-    run: Optional[Callable[[Any, Any], Any]] = None,
+    run: Optional[Callable[[Any, ControllerSpec], Any]] = None,
 ) -> List[Any]:
     """Run independent scenarios in parallel; the results come back in input order.
 
@@ -68,35 +69,23 @@ def simulate_many(
         run has finished.
     """
     items = list(scenarios)
-    fn = _run_default if run is None else run
-    if executor is not None and max_workers is not None:
-        raise TypeError("simulate_many: pass either executor or max_workers, not both")
-    if executor is not None and not isinstance(executor, Executor):
-        raise TypeError(f"simulate_many: executor must be a concurrent.futures.Executor, got {type(executor).__name__}")
-    if max_workers is not None and (isinstance(max_workers, bool) or not isinstance(max_workers, int) or max_workers < 1):
-        raise ValueError(f"simulate_many: max_workers must be an integer >= 1, got {max_workers!r}")
-    controllers = [_own_controller(controller) for _ in items]
-    if not items:
-        return []
-    if executor is not None:
-        return _collect([executor.submit(fn, s, c) for s, c in zip(items, controllers)])
-    workers = min(max_workers or os.cpu_count() or 1, len(items))
-    if workers == 1:
-        return [fn(s, c) for s, c in zip(items, controllers)]
-    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="antisway-sim") as pool:
-        return _collect([pool.submit(fn, s, c) for s, c in zip(items, controllers)])
+    fn: Callable[[Any, ControllerSpec], Any] = simulate if run is None else run
+    with executor_scope(executor, max_workers, processes=False, tasks=len(items), owner="simulate_many",
+                        workers_name="max_workers") as ex:
+        controllers = [_own_controller(controller) for _ in items]
+        return _collect([ex.submit(fn, s, c) for s, c in zip(items, controllers)])
 
 
-def _own_controller(controller: Any) -> Any:
+def _own_controller(controller: ControllerSpec) -> ControllerSpec:
     """A name is shared as is; a controller object is copied so that no two runs share state."""
     if isinstance(controller, str):
         return controller
     return copy.deepcopy(controller)
 
 
-def _collect(futures: List[Any]) -> List[Any]:
+def _collect(futures: List["Future[R]"]) -> List[R]:
     """Results in submission order; waits for all before raising the first error."""
-    results: List[Any] = []
+    results: List[R] = []
     first_error: Optional[Exception] = None
     for f in futures:
         try:
@@ -104,7 +93,7 @@ def _collect(futures: List[Any]) -> List[Any]:
         except Exception as exc:  # re-raised below, once every run has finished
             if first_error is None:
                 first_error = exc
-            results.append(None)
+            results.append(None)  # type: ignore[arg-type] - never returned
     if first_error is not None:
         raise first_error
     return results

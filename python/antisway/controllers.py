@@ -24,8 +24,9 @@ from __future__ import annotations
 from typing import Dict, Tuple
 
 from antisway._core import AsmcTde, Controller, SmcSac, TdeLqr
+from antisway.scenario import Scenario
 
-__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "make_controller", "resolve"]
+__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "family_of", "make_controller", "resolve"]
 
 #: The reading ``"smc_sac"`` stands for. Measured (``antisway analyze alias``, default
 #: scenarios): mean |log10(ours/paper)| over the 12 baseline indices of Tables 2-3 is 0.169
@@ -68,7 +69,28 @@ def resolve(name: str) -> str:
     return name
 
 
-def make_controller(name: str, scenario: "object") -> Controller:
+def family_of(controller: str) -> str:
+    """The gains family of a controller name (the ``[gains.FAMILY]`` table it reads).
+
+    Parameters
+    ----------
+    controller : str
+        One of :data:`CONTROLLER_NAMES` (``"smc_sac"`` resolves to its reading).
+
+    Returns
+    -------
+    str
+        ``"asmc_tde"``, ``"smc_sac"`` or ``"tde_lqr"``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name.
+    """
+    return _FAMILY[resolve(controller)]
+
+
+def make_controller(name: str, scenario: Scenario) -> Controller:
     """Build a named controller with a scenario's gains, period, reference and nominal plant.
 
     Parameters
@@ -84,7 +106,7 @@ def make_controller(name: str, scenario: "object") -> Controller:
         A fresh ``AsmcTde``, ``SmcSac`` or ``TdeLqr``.
     """
     concrete = resolve(name)
-    cfg = scenario.controller_config(_FAMILY[concrete])  # type: ignore[attr-defined]
+    cfg = scenario.controller_config(_FAMILY[concrete])
     if concrete == "asmc_tde":
         return AsmcTde(cfg)
     if concrete == "tde_lqr":

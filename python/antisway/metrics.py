@@ -29,9 +29,10 @@ from typing import Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway.paper import INDICES, OUTPUTS
-
 __all__ = [
+    "INDICES",
+    "OUTPUTS",
+    "OUTPUT_LABELS",
     "ConvergenceThresholds",
     "Metrics",
     "StabilityCondition",
@@ -46,6 +47,16 @@ __all__ = [
     "trapezoid",
 ]
 
+#: Output variables of Tables 2-3, in table order (the keys of ``Metrics.indices``).
+OUTPUTS: Tuple[str, ...] = ("trolley_position", "hook_swing", "payload_swing")
+#: Performance indices of Tables 2-3, in table order.
+INDICES: Tuple[str, ...] = ("ISE", "ITSE", "IAE", "ITAE")
+#: Human-readable names of the outputs, as the tables print them.
+OUTPUT_LABELS: Dict[str, str] = {
+    "trolley_position": "Trolley position",
+    "hook_swing": "Hook swing angle",
+    "payload_swing": "Payload swing angle",
+}
 #: Default length of the window at the end of a run for the residual measures [s].
 RESIDUAL_WINDOW_S = 5.0
 #: A tracking error below this counts as "converged to zero" [m] (an a-priori choice, see

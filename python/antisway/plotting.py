@@ -18,16 +18,61 @@ name                      content                                    paper
 
 from __future__ import annotations
 
-import os
-import tempfile
-from typing import TYPE_CHECKING, Any, Dict, Mapping, Optional, Sequence
+from typing import TYPE_CHECKING, Any, Dict, Mapping, Optional, Protocol, Sequence, Tuple
 
-if TYPE_CHECKING:  # pragma: no cover
+import numpy as np
+
+from antisway.io import PathLike, atomic_writer
+from antisway.scenario import Scenario
+
+if TYPE_CHECKING:  # pragma: no cover - third-party types only
     from matplotlib.figure import Figure
 
-    from antisway.results import SimulationResult
+__all__ = ["FIGURES", "PAPER_FIGURES", "Run", "plot_results", "save_figure"]
 
-__all__ = ["FIGURES", "PAPER_FIGURES", "plot_results", "save_figure"]
+
+class Run(Protocol):
+    """What a figure reads from a run: the signals of a :class:`~antisway.result.SimulationResult`.
+
+    The figures depend on this shape, not on the result class, so that the result can offer
+    :meth:`~antisway.result.SimulationResult.plot` without an import cycle.
+
+    Attributes
+    ----------
+    scenario : Scenario
+        The scenario that was run.
+    time : numpy.ndarray, shape (n,)
+        Sample times [s].
+    q : numpy.ndarray, shape (n, 6)
+        Coordinates.
+    reference, tracking_error, force : numpy.ndarray, shape (n, 2)
+        Reference position, ``q_a - q_r`` and the applied force.
+    disturbance : numpy.ndarray, shape (n, 6)
+        ``D(t_k)``.
+    """
+
+    @property
+    def scenario(self) -> Scenario:
+        """The scenario that was run."""
+    @property
+    def time(self) -> np.ndarray:
+        """Sample times [s], shape (n,)."""
+    @property
+    def q(self) -> np.ndarray:
+        """Coordinates, shape (n, 6)."""
+    @property
+    def reference(self) -> np.ndarray:
+        """Reference trolley position [m], shape (n, 2)."""
+    @property
+    def tracking_error(self) -> np.ndarray:
+        """``q_a - q_r`` [m], shape (n, 2)."""
+    @property
+    def force(self) -> np.ndarray:
+        """Applied force [N], shape (n, 2)."""
+    @property
+    def disturbance(self) -> np.ndarray:
+        """``D(t_k)``, shape (n, 6)."""
+
 
 #: Figure names in the order of the paper.
 FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing")
@@ -68,7 +113,7 @@ def _title(kind: str, text: str, scenario: str) -> str:
     return f"{text}, {scenario}{ref}"
 
 
-def plot_results(results: Mapping[str, "SimulationResult"], which: Optional[Sequence[str]] = None) -> Dict[str, "Figure"]:
+def plot_results(results: Mapping[str, Run], which: Optional[Sequence[str]] = None) -> Dict[str, "Figure"]:
     """Overlay the runs of several controllers in the paper's figures.
 
     Parameters
@@ -102,7 +147,7 @@ def plot_results(results: Mapping[str, "SimulationResult"], which: Optional[Sequ
     return figs
 
 
-def _positions(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _positions(results: Mapping[str, Run], sc: str) -> "Figure":
     fig = _new_figure(2, 2, _title("positions", "Trolley position and tracking error", sc), 7.0)
     ax = fig.axes
     first = next(iter(results.values()))
@@ -123,7 +168,7 @@ def _positions(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
     return fig
 
 
-def _angles(results: Mapping[str, "SimulationResult"], sc: str, cols: Sequence[int], kind: str, what: str) -> "Figure":
+def _angles(results: Mapping[str, Run], sc: str, cols: Sequence[int], kind: str, what: str) -> "Figure":
     fig = _new_figure(len(cols), 1, _title(kind, what, sc), 6.0)
     ax = fig.axes
     for k, (name, r) in enumerate(results.items()):
@@ -140,15 +185,15 @@ def _angles(results: Mapping[str, "SimulationResult"], sc: str, cols: Sequence[i
     return fig
 
 
-def _hook(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _hook(results: Mapping[str, Run], sc: str) -> "Figure":
     return _angles(results, sc, (2, 3), "hook", "Hook swing angles")
 
 
-def _payload(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _payload(results: Mapping[str, Run], sc: str) -> "Figure":
     return _angles(results, sc, (4, 5), "payload", "Payload swing angles")
 
 
-def _force(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _force(results: Mapping[str, Run], sc: str) -> "Figure":
     # One row per controller with its own scale: the baselines' forces can be two orders of
     # magnitude larger than ASMC-TDE's and would hide it in a shared axis.
     n = len(results)
@@ -169,7 +214,7 @@ def _force(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
     return fig
 
 
-def _disturbance(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _disturbance(results: Mapping[str, Run], sc: str) -> "Figure":
     r = next(iter(results.values()))  # D(t) does not depend on the controller
     fig = _new_figure(2, 1, _title("disturbance", f"Disturbance acting on the system ({r.scenario.disturbance.kind})", sc), 6.0)
     ax = fig.axes
@@ -186,9 +231,7 @@ def _disturbance(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure"
     return fig
 
 
-def _envelope(t: Any, x: Any, window: float) -> Any:
-    import numpy as np
-
+def _envelope(t: np.ndarray, x: np.ndarray, window: float) -> Tuple[np.ndarray, np.ndarray]:
     edges = np.arange(t[0], t[-1] + 1e-9, window)  # whole windows only
     idx = np.searchsorted(t, edges)
     centres, peaks = [], []
@@ -199,11 +242,9 @@ def _envelope(t: Any, x: Any, window: float) -> Any:
     return np.array(centres), np.array(peaks)
 
 
-def _swing(results: Mapping[str, "SimulationResult"], sc: str) -> "Figure":
+def _swing(results: Mapping[str, Run], sc: str) -> "Figure":
     # The largest |angle| of each 1.5 s window (half a period of the slow mode), on a log scale: a decaying swing is a falling
     # straight line whose slope is the decay rate (the eigenvalues of docs/beyond.md).
-    import numpy as np
-
     fig = _new_figure(2, 1, f"Swing envelope (max |angle| per 1.5 s, both axes), {sc}", 5.5)
     ax = fig.axes
     for k, (name, r) in enumerate(results.items()):
@@ -227,7 +268,7 @@ _BUILDERS = {"positions": _positions, "hook": _hook, "payload": _payload, "force
              "disturbance": _disturbance, "swing": _swing}
 
 
-def save_figure(fig: "Figure", path: "os.PathLike[str] | str", dpi: int = 110) -> None:
+def save_figure(fig: "Figure", path: PathLike, dpi: int = 110) -> None:
     """Write a figure as PNG atomically (a temporary file in the same folder, then rename).
 
     Parameters
@@ -239,17 +280,5 @@ def save_figure(fig: "Figure", path: "os.PathLike[str] | str", dpi: int = 110) -
     dpi : int, optional
         Resolution.
     """
-    path = os.fspath(path)
-    d = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".png", dir=d)
-    try:
-        from antisway.report import _umask
-
-        os.chmod(tmp, 0o666 & ~_umask())
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png", dpi=dpi)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_writer(path, suffix=".png", fsync=False) as fh:
+        fig.savefig(fh, format="png", dpi=dpi)

@@ -12,7 +12,9 @@ import antisway
 from antisway import _core
 from antisway.analysis import closed_loop_analysis, measured_swing_decay, run_summary
 from antisway.plotting import plot_results
-from antisway.report import BEYOND_THRESHOLDS, evaluate_claims, evaluate_targets, render_report
+from antisway.experiments.claims import evaluate_claims
+from antisway.experiments.report import render_report
+from antisway.experiments.targets import BEYOND_THRESHOLDS, evaluate_targets
 
 CONTROLLERS = ("asmc_tde", "smc_sac", "tde_lqr")
 
@@ -124,7 +126,9 @@ def test_no_asmc_tde_gain_set_removes_the_residual_swing():
 def test_report_has_the_beyond_section(runs):
     sc = antisway.scenario2()
     res = runs["scenario2"]
-    text = render_report(sc, res, evaluate_claims(res), {}, "antisway run scenario2")
+    cl = closed_loop_analysis(sc)  # the renderer renders what it is given: evaluate first
+    targets = evaluate_targets(sc, res, closed_loop=cl)
+    text = render_report(sc, res, evaluate_claims(res), {}, "antisway run scenario2", targets, cl)
     assert "## Beyond the paper: TDE-LQR" in text and "### Closed-loop eigenvalues" in text
     assert "ASMC-TDE zero dynamics" in text and "**pass**" in text and "**fail**" not in text
     # without a tde_lqr run there is no such section

@@ -1,4 +1,4 @@
-"""antisway.campaign: the configuration file, deterministic draws, the same table on a
+"""antisway.experiments.campaign: the configuration file, deterministic draws, the same table on a
 dask.distributed LocalCluster, a local process pool and the serial loop, and the files."""
 
 from __future__ import annotations
@@ -10,8 +10,10 @@ import pandas as pd
 import pytest
 
 import antisway
-from antisway.campaign import (DEFAULT_DISTRIBUTIONS, CampaignConfigError, campaign_config_from_toml, draw_scenarios,
-                               load_campaign_config, run_campaign, write_campaign)
+from antisway.experiments.campaign import draw_scenarios, run_campaign
+from antisway.experiments.campaign_config import (DEFAULT_DISTRIBUTIONS, CampaignConfigError, campaign_config_from_toml,
+                                                  load_campaign_config)
+from antisway.experiments.campaign_report import write_campaign
 
 SMALL = """
 n = 6

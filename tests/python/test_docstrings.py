@@ -195,8 +195,22 @@ def test_core_gaps_only_name_core_objects():
         assert is_core(getattr(antisway, name)), name
 
 
-PY_MODULES = ("antisway.scenarios", "antisway.metrics", "antisway.results", "antisway.controllers",
-              "antisway.paper", "antisway.plotting", "antisway.report", "antisway.study", "antisway.cli")
+def python_modules() -> List[str]:
+    """Every Python module of the package (the library, experiments and cli), found on disk."""
+    import pkgutil
+
+    found = [m.name for m in pkgutil.walk_packages(antisway.__path__, "antisway.")]
+    return sorted({"antisway", *found} - {"antisway._core", "antisway.cli.__main__"})
+
+
+PY_MODULES = python_modules()
+
+
+def test_python_modules_are_all_listed():
+    # the enumeration above finds the layout's modules (so a new module is checked too)
+    for name in ("antisway.scenario", "antisway.simulation", "antisway.result", "antisway.metrics",
+                 "antisway.experiments.report", "antisway.experiments.campaign", "antisway.cli.run"):
+        assert name in PY_MODULES, name
 
 
 @pytest.mark.parametrize("modname", PY_MODULES)

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import antisway
-from antisway import report
+from antisway import io as aio
 
 SIGNALS = ("t", "q", "qd", "q_ref", "force", "s", "e", "f_hat", "disturbance", "qdd", "status", "fault")
 
@@ -148,14 +148,14 @@ def test_cli_refuses_bad_flags_before_running(tmp_path, argv):
 
 def test_atomic_write_leaves_the_old_file_when_interrupted(tmp_path, monkeypatch):
     target = tmp_path / "metrics.json"
-    report.write_json(target, {"scenario": "old"})
+    aio.write_json(target, {"scenario": "old"})
 
     def boom(src, dst):
         raise KeyboardInterrupt  # the run is interrupted between write and rename
 
     monkeypatch.setattr(os, "replace", boom)
     with pytest.raises(KeyboardInterrupt):
-        report.write_json(target, {"scenario": "new", "controllers": {}})
+        aio.write_json(target, {"scenario": "new", "controllers": {}})
     monkeypatch.undo()
     assert json.loads(target.read_text()) == {"scenario": "old"}
     assert [p.name for p in tmp_path.iterdir()] == ["metrics.json"], "no temporary file is left behind"

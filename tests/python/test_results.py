@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import antisway
-from antisway import _core, results as results_mod
+from antisway import _core, simulation as simulation_mod
 from antisway.controllers import SMC_SAC_ALIAS, resolve
-from antisway.paper import INDICES, OUTPUTS
+from antisway.metrics import INDICES, OUTPUTS
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_zero_copy_arrays_are_the_simulator_arrays(short, monkeypatch):
         seen["log"] = out
         return out
 
-    monkeypatch.setattr(results_mod._core, "_simulate", spy)
+    monkeypatch.setattr(simulation_mod._core, "_simulate", spy)
     r = antisway.simulate(short, "smc_sac_plain")
     arrays = seen["log"]["arrays"]
     for name, attr in (("t", "time"), ("q", "q"), ("qd", "qd"), ("force", "force"), ("q_ref", "reference"),
@@ -112,7 +112,7 @@ def test_smc_sac_alias_is_a_reading():
 
 def test_alias_is_the_closest_reading_to_the_paper():
     """The documented decision (docs/reproduction.md) still holds for the full scenarios."""
-    from antisway.study import alias_distances, choose_alias
+    from antisway.experiments.study import alias_distances, choose_alias
 
     d = alias_distances()
     assert set(d) == {"scenario1", "scenario2"}

@@ -9,15 +9,9 @@ import numpy as np
 import pytest
 
 import antisway
-from antisway.scenarios import (
-    Scenario,
-    ScenarioFileError,
-    get_scenario,
-    load_scenario,
-    scenario1,
-    scenario2,
-    scenario_from_toml,
-)
+from antisway.presets import scenario1, scenario2
+from antisway.scenario import Scenario
+from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario, scenario_from_toml
 
 PI = math.pi
 

@@ -1,15 +1,16 @@
-"""antisway.tuning: the cost, the search space, a seeded CMA-ES run that is the same on every
+"""antisway.experiments.tuning: the cost, the search space, a seeded CMA-ES run that is the same on every
 executor, and the TOML file that antisway run accepts."""
 
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
 import pytest
 
 import antisway
-from antisway.tuning import SPACES, CostSpec, family_of, tune
+from antisway.experiments.tuning import SPACES, CostSpec, family_of, tune
 
 
 def short(name, duration=2.0):
@@ -92,10 +93,13 @@ def test_preset_base_is_written_as_base_and_gains(tmp_path):
     assert d["evaluations"] == 1 and d["best_evaluation"] == 0 and set(d["best_rows"]) == {"scenario1"}
 
 
-def test_progress_and_bad_input():
-    lines = []
-    tune("asmc_tde", [short("scenario1", 0.5)], budget=2, workers=1, progress=lines.append)
+def test_progress_and_bad_input(caplog):
+    steps = []
+    with caplog.at_level(logging.INFO, logger="antisway"):
+        tune("asmc_tde", [short("scenario1", 0.5)], budget=2, workers=1, progress=lambda d, t: steps.append((d, t)))
+    lines = caplog.messages  # the messages go to the module's logger
     assert lines[0].startswith("tuning asmc_tde") and any("start" in m for m in lines)
+    assert steps == [(1, 2), (2, 2)]  # the one callback signature: (done, total)
     with pytest.raises(ValueError, match="budget"):
         tune("asmc_tde", ["scenario1"], budget=0)
     with pytest.raises(ValueError, match="unknown controller"):

@@ -9,18 +9,21 @@ Scenario 2 paragraph), so comparisons are made against both scenarios.
 from __future__ import annotations
 
 import math
-from typing import Dict, Tuple
+from typing import Dict
 
-#: Output variables of Tables 2-3, in table order (also the keys of ``Metrics.indices``).
-OUTPUTS: Tuple[str, ...] = ("trolley_position", "hook_swing", "payload_swing")
-#: Performance indices of Tables 2-3, in table order.
-INDICES: Tuple[str, ...] = ("ISE", "ITSE", "IAE", "ITAE")
-#: Human-readable names of the outputs, as the tables print them.
-OUTPUT_LABELS: Dict[str, str] = {
-    "trolley_position": "Trolley position",
-    "hook_swing": "Hook swing angle",
-    "payload_swing": "Payload swing angle",
-}
+from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS
+
+__all__ = [
+    "INDICES",
+    "INITIAL_SWING_RAD",
+    "OUTPUTS",
+    "OUTPUT_LABELS",
+    "STATED_REDUCTIONS_PERCENT",
+    "TABLES",
+    "TRACKING_ERROR_BOUND_M",
+    "log_distance",
+    "table_reduction",
+]
 
 #: Tables 2 (ISE, ITSE) and 3 (IAE, ITAE): ``TABLES[controller][output][index]``.
 #: ``"smc_sac"`` is the row the tables label "ASMC" (the baseline of eq. 25).

@@ -9,15 +9,19 @@ Every function runs full scenarios (about 0.2 s each) and returns plain data;
 
 from __future__ import annotations
 
-from typing import Any, Callable, Dict, List, Optional, Sequence
+import itertools
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from antisway._core import CraneParams, Disturbance
-from antisway.controllers import DEFAULT_CONTROLLERS
-from antisway.paper import TABLES, log_distance
-from antisway.results import simulate
-from antisway.scenarios import Scenario, scenario1, scenario2
+from antisway.analysis import summary_run
+from antisway.batch import simulate_many
+from antisway.controllers import DEFAULT_CONTROLLERS, family_of
+from antisway.experiments.paper import TABLES, log_distance
+from antisway.presets import scenario1, scenario2
+from antisway.scenario import Scenario
+from antisway.simulation import simulate
 
 __all__ = ["GAIN_GRID", "SWEEPS", "alias_distances", "choose_alias", "gain_grid", "sweep", "sweep_scenario"]
 
@@ -92,7 +96,7 @@ def _seed(sc: Scenario, v: float) -> Scenario:
 
 
 #: Sweep name -> (description, default values, how a value changes the scenario).
-SWEEPS: Dict[str, tuple] = {
+SWEEPS: Dict[str, Tuple[str, Tuple[float, ...], Callable[[Scenario, float], Scenario]]] = {
     "damping": ("swing air resistance d_1 = d_2 = d_3 = d_4 [N m s/rad] (plant and nominal)",
                 (0.0, 0.05, 0.2, 0.5, 1.0), _damping),
     "trolley_damping": ("trolley air resistance d_x = d_y [N s/m] (plant and nominal)",
@@ -183,7 +187,7 @@ def sweep(
 
 
 #: The ASMC-TDE gain grid of :func:`gain_grid`: the same value on both axes, Table 1's M_const.
-GAIN_GRID: Dict[str, tuple] = {"Gamma": (3.0, 12.0, 30.0, 60.0), "Lambda": (0.5, 1.5, 5.0, 10.0),
+GAIN_GRID: Dict[str, Tuple[float, ...]] = {"Gamma": (3.0, 12.0, 30.0, 60.0), "Lambda": (0.5, 1.5, 5.0, 10.0),
                                "K": (1.0, 5.0, 20.0, 50.0)}
 
 
@@ -213,17 +217,11 @@ def gain_grid(
         Per gain set: ``Gamma``, ``Lambda``, ``K`` and the :func:`antisway.analysis.run_summary`
         row of the run.
     """
-    import itertools
-
-    from antisway.batch import simulate_many
-    from antisway.campaign import _summary_run
-    from antisway.tuning import family_of
-
     base = scenario if scenario is not None else scenario1()
     g = grid or GAIN_GRID
     fam = family_of(controller)
     combos = list(itertools.product(g["Gamma"], g["Lambda"], g["K"]))
     scs = [base.replace(gains={**base.gains, fam: {**base.gains[fam], "Gamma": [G, G], "Lambda": [L, L],
                                                    "K": [K, K]}}) for G, L, K in combos]
-    rows = simulate_many(scs, controller, max_workers=workers, run=_summary_run)
+    rows = simulate_many(scs, controller, max_workers=workers, run=summary_run)
     return [{"Gamma": G, "Lambda": L, "K": K, **r} for (G, L, K), r in zip(combos, rows)]

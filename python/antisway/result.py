@@ -1,30 +1,28 @@
-"""Running a scenario and what a run returns.
+"""What a closed-loop run returns: :class:`SimulationResult`.
 
-:func:`simulate` runs one scenario with one controller in the C++ simulator (the GIL is
-released while it runs) and wraps the log in a :class:`SimulationResult`. The result's arrays
-*are* the numpy arrays the simulator wrote into: nothing is copied on return (they are made
-read-only so a result cannot be changed by accident).
+:func:`antisway.simulation.simulate` wraps the simulator's log in a :class:`SimulationResult`.
+The result's arrays *are* the numpy arrays the simulator wrote into: nothing is copied on
+return (they are made read-only so a result cannot be changed by accident). The performance
+indices (:meth:`SimulationResult.metrics`) are computed on first use and kept.
 """
 
 from __future__ import annotations
 
-import math
-import os
-from typing import TYPE_CHECKING, Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway import _core
 from antisway._core import Controller, SimulationStatus
-from antisway.controllers import make_controller, resolve
+from antisway.controllers import resolve
 from antisway.metrics import ConvergenceThresholds, Metrics, StabilityCondition, compute_metrics, stability_condition
-from antisway.paper import INDICES, OUTPUT_LABELS, OUTPUTS
-from antisway.scenarios import Scenario, get_scenario
+from antisway.plotting import plot_results
+from antisway.scenario import Scenario
 
-if TYPE_CHECKING:  # pragma: no cover
+if TYPE_CHECKING:  # pragma: no cover - third-party types only
     import pandas
+    from matplotlib.figure import Figure
 
-__all__ = ["SimulationResult", "compare", "simulate"]
+__all__ = ["SimulationResult"]
 
 _COORDS = ("x", "y", "th1", "th2", "th3", "th4")
 
@@ -68,7 +66,7 @@ class SimulationResult:
         # A diverged run wrote fewer rows than allocated: views of the written part (no copy).
         self._arrays: Dict[str, np.ndarray] = arrays if full else {k: v[:n] for k, v in arrays.items()}
         self._tracking_error: Optional[np.ndarray] = None
-        self._metrics: Dict[Any, Metrics] = {}
+        self._metrics: Dict[Tuple[float, float], Metrics] = {}
 
     # -- the log ---------------------------------------------------------------------------
     @property
@@ -265,7 +263,7 @@ class SimulationResult:
         cols["status"] = self.control_status
         return pd.DataFrame(cols, index=pd.Index(self.time, name="t"))
 
-    def plot(self, which: Optional[Sequence[str]] = None) -> Dict[str, Any]:
+    def plot(self, which: Optional[Sequence[str]] = None) -> Dict[str, "Figure"]:
         """The paper's figures for this run (matplotlib, Agg backend, no display needed).
 
         Parameters
@@ -279,105 +277,4 @@ class SimulationResult:
         dict
             Figure name to ``matplotlib.figure.Figure``.
         """
-        from antisway.plotting import plot_results
-
         return plot_results({self.controller_name: self}, which=which)
-
-
-ControllerSpec = Union[str, Controller]
-
-
-def simulate(scenario: Union[Scenario, str, "os.PathLike[str]"], controller: ControllerSpec = "asmc_tde") -> SimulationResult:
-    """Run a scenario with a controller.
-
-    Parameters
-    ----------
-    scenario : Scenario, str or path
-        A scenario, a preset name (``"scenario1"``, ``"scenario2"``) or a TOML file.
-    controller : str or Controller, optional
-        ``"asmc_tde"`` (default), ``"smc_sac"`` (alias of :data:`antisway.SMC_SAC_ALIAS`),
-        ``"smc_sac_model"``, ``"smc_sac_plain"``, or a controller object whose period equals
-        the scenario's ``T`` (it is reset first; its own reference and nominal plant apply).
-
-    Returns
-    -------
-    SimulationResult
-        The log (zero-copy) and the summary. A diverged run is returned too; check
-        ``success``.
-
-    Raises
-    ------
-    ValueError
-        An unknown controller name, or a controller whose period differs from ``T``.
-    """
-    sc = get_scenario(scenario)
-    if isinstance(controller, str):
-        name = controller
-        ctrl = make_controller(controller, sc)
-    elif isinstance(controller, Controller):
-        ctrl = controller
-        name = str(controller.name)
-    else:
-        raise TypeError(f"controller must be a name or a Controller, got {type(controller).__name__}")
-    log = _core._simulate(sc.plant, sc.q0, sc.qd0, sc.duration, sc.T, sc.substeps, sc.disturbance, ctrl,
-                          sc.divergence_angle)
-    return SimulationResult(sc, name, ctrl, log)
-
-
-def _named(results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]]) -> Dict[str, SimulationResult]:
-    if isinstance(results, Mapping):
-        return dict(results)
-    out: Dict[str, SimulationResult] = {}
-    for r in results:
-        if r.controller_name in out:
-            raise ValueError(f"two results are named {r.controller_name!r}; pass a dict to name them")
-        out[r.controller_name] = r
-    return out
-
-
-def compare(
-    results: Union[Mapping[str, SimulationResult], Iterable[SimulationResult]],
-    proposed: str = "asmc_tde",
-) -> "pandas.DataFrame":
-    """Tables 2-3 of the paper for a set of runs, with the % change of each index.
-
-    Parameters
-    ----------
-    results : dict or iterable of SimulationResult
-        Runs by controller name (an iterable is keyed by ``controller_name``).
-    proposed : str, optional
-        The controller whose change is reported against each other one (the paper: ASMC-TDE
-        against SMC-SAC).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index (output, row), columns ISE, ITSE, IAE, ITAE. Per output one row per controller
-        with its index values, then for each other controller B a row
-        ``"<proposed> vs B [%]"`` holding ``100 (proposed - B) / B`` (negative = reduction;
-        the paper's "reduced by 60.4 %" is -60.4 here). Without ``proposed`` among the
-        results, no % rows.
-    """
-    import pandas as pd
-
-    named = _named(results)
-    rows: List[tuple] = []
-    data: List[List[float]] = []
-    tables = {k: r.metrics().index_table() for k, r in named.items()}
-    for out in OUTPUTS:
-        label = OUTPUT_LABELS[out]
-        for k, tab in tables.items():
-            rows.append((label, k))
-            data.append([tab[out][i] for i in INDICES])
-        if proposed in tables:
-            for k, tab in tables.items():
-                if k == proposed:
-                    continue
-                rows.append((label, f"{proposed} vs {k} [%]"))
-                data.append([_pct(tables[proposed][out][i], tab[out][i]) for i in INDICES])
-    index = pd.MultiIndex.from_tuples(rows, names=["output", "row"])
-    return pd.DataFrame(data, index=index, columns=list(INDICES))
-
-
-def _pct(new: float, base: float) -> float:
-    return 100.0 * (new - base) / base if base != 0 else math.nan

@@ -13,7 +13,8 @@ The search runs in log10 space inside stated bounds (:data:`SPACES`), seeded, st
 scenario's gains of the controller's family (Table 1, or the TDE-LQR defaults), with the
 ``cmaes`` package's CMA-ES. ``budget`` is the number of gain sets evaluated (the starting point
 included); each evaluation runs every scenario. A generation's runs go through
-:func:`antisway.batch.simulate_many` together, on any :class:`concurrent.futures.Executor`.
+:func:`antisway.batch.simulate_many` together, on any :class:`concurrent.futures.Executor`
+(:func:`antisway._executor.executor_scope`).
 The result is the same for every executor: the runs are deterministic and come back in order.
 
 Families and what is searched:
@@ -27,26 +28,31 @@ Families and what is searched:
 
 from __future__ import annotations
 
+import logging
 import math
-import multiprocessing
-import os
 import time
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from antisway.analysis import run_summary
-from antisway.controllers import resolve
-from antisway.scenarios import PRESETS, Scenario, get_scenario
+from antisway._executor import executor_scope
+from antisway._progress import ProgressCallback, track
+from antisway.analysis import summary_run
+from antisway.batch import simulate_many
+from antisway.controllers import family_of
+from antisway.io import PathLike, dumps_toml
+from antisway.presets import PRESETS
+from antisway.scenario import Scenario
+from antisway.scenario_file import get_scenario
 
-if TYPE_CHECKING:  # pragma: no cover
+if TYPE_CHECKING:  # pragma: no cover - third-party types only
     import pandas
 
-__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "apply_gains_file", "family_of", "tune"]
+__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "family_of", "tune"]
 
-_FAMILY = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac", "tde_lqr": "tde_lqr"}
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -89,54 +95,6 @@ SPACES: Dict[str, List[Param]] = {
                 enumerate(((1.0, 1e5), (0.1, 1e4), (1.0, 1e5), (1.0, 1e5), (0.1, 1e4), (0.1, 1e4)))]
                + _pair("M_const", 0.1, 20.0),
 }
-
-
-def apply_gains_file(scenario: Scenario, path: str) -> Scenario:
-    """A scenario with the ``[gains.FAMILY]`` tables that a scenario file sets.
-
-    The families the file does not name keep the scenario's gains; everything else in the file
-    (its plant, disturbance, ...) is ignored. This is how the file :func:`tune` writes reaches
-    another scenario (``antisway run scenario2 --gains FILE``, ``gains = FILE`` in a campaign).
-
-    Parameters
-    ----------
-    scenario : Scenario
-        The scenario to change.
-    path : str
-        A scenario file (TOML).
-
-    Returns
-    -------
-    Scenario
-        The scenario with those gains.
-
-    Raises
-    ------
-    ScenarioFileError
-        The file is invalid (the message names the file and the key).
-    """
-    from antisway.scenarios import _toml, load_scenario
-
-    source = load_scenario(path)  # validates the whole file
-    with open(path, "rb") as fh:
-        named = list(_toml.load(fh).get("gains", {}))
-    return scenario.replace(gains={**scenario.gains, **{fam: source.gains[fam] for fam in named}})
-
-
-def family_of(controller: str) -> str:
-    """The gains family a controller name is tuned in.
-
-    Parameters
-    ----------
-    controller : str
-        A controller name (``"smc_sac"`` resolves to its reading).
-
-    Returns
-    -------
-    str
-        ``"asmc_tde"``, ``"smc_sac"`` or ``"tde_lqr"``.
-    """
-    return _FAMILY[resolve(controller)]
 
 
 @dataclass(frozen=True)
@@ -220,12 +178,6 @@ def _gains(family: str, base: Dict[str, Any], space: Sequence[Param], x: np.ndar
         vec[p.index] = float(10.0 ** xi)
         g[p.key] = vec
     return g
-
-
-def _summary_run(scenario: Scenario, controller: str) -> Dict[str, Any]:
-    from antisway.results import simulate
-
-    return run_summary(simulate(scenario, controller))
 
 
 _KEEP = ("completed", "faulty_samples", "trolley_ITAE", "hook_ITAE", "payload_ITAE", "settled_hook_rad",
@@ -329,32 +281,28 @@ class TuningResult:
         str
             TOML text.
         """
-        from antisway.scenarios import _toml_value
-
         first = self.scenarios[0]
-        head = ["# antisway tune: the best gains found (docs/beyond.md, 'Gain tuning')"]
+        head = ["antisway tune: the best gains found (docs/beyond.md, 'Gain tuning')"]
         if self.command:
-            head.append(f"# command: {self.command}")
-        head += [f"# controller {self.controller} (family {self.family}); scenarios: "
+            head.append(f"command: {self.command}")
+        head += [f"controller {self.controller} (family {self.family}); scenarios: "
                  + ", ".join(s.name for s in self.scenarios),
-                 f"# cost: {self.cost.describe()}",
-                 f"# best cost {self.best_cost:.6g} at evaluation {self.best_evaluation} of "
+                 f"cost: {self.cost.describe()}",
+                 f"best cost {self.best_cost:.6g} at evaluation {self.best_evaluation} of "
                  f"{len(self.history)} (start {self.start_cost:.6g}); seed {self.seed}",
-                 "# searched in log10 space: " + ", ".join(f"{p.label} in [{p.lo:g}, {p.hi:g}]" for p in self.space)]
+                 "searched in log10 space: " + ", ".join(f"{p.label} in [{p.lo:g}, {p.hi:g}]" for p in self.space)]
         for name, row in self.best_rows().items():
-            head.append(f"# {name}: settled hook / payload swing {row['settled_hook_rad']:.3g} / "
+            head.append(f"{name}: settled hook / payload swing {row['settled_hook_rad']:.3g} / "
                         f"{row['settled_payload_rad']:.3g} rad, residual payload {row['residual_payload_rad']:.3g} "
                         f"rad, peak F {row['peak_force_x_N']:.3g} / {row['peak_force_y_N']:.3g} N, chattering "
                         f"{row['chattering_x_N_per_s']:.4g} / {row['chattering_y_N_per_s']:.4g} N/s")
         preset = next((k for k, f in PRESETS.items() if f() == first), None)
         gains = self.tuned_gains()
         if preset is not None:
-            body = [f"base = {_toml_value(preset)}", f"name = {_toml_value(f'{preset}_tuned_{self.controller}')}",
-                    "", f"[gains.{self.family}]"]
-            body += [f"{k} = {_toml_value(v)}" for k, v in gains.items()]
-            return "\n".join(head + body) + "\n"
+            return dumps_toml({"base": preset, "name": f"{preset}_tuned_{self.controller}",
+                               "gains": {self.family: gains}}, comments=head)
         sc = first.replace(gains={**first.gains, self.family: {**first.gains[self.family], **gains}})
-        return "\n".join(head) + "\n" + sc.to_toml()
+        return dumps_toml({}, comments=head) + sc.to_toml()
 
     def to_dict(self) -> Dict[str, Any]:
         """Summary as plain data (no history).
@@ -380,13 +328,13 @@ class TuningResult:
 
 def tune(
     controller: str,
-    scenarios: Sequence[Any] = ("scenario1", "scenario2"),
+    scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
     budget: int = 100,
     seed: int = 0,
     cost: Optional[CostSpec] = None,
     executor: Optional[Executor] = None,
     workers: Optional[int] = None,
-    progress: Optional[Callable[[str], None]] = None,
+    progress: Optional[ProgressCallback] = None,
     sigma0: float = 0.3,
     population_size: Optional[int] = None,
 ) -> TuningResult:
@@ -409,8 +357,10 @@ def tune(
         Where the runs go (left running). Default: a local process pool of ``workers``.
     workers : int, optional
         Size of the default pool (default ``os.cpu_count()``); 1 runs in this process.
-    progress : callable, optional
-        Receives a text line per generation.
+    progress : ProgressCallback, optional
+        ``progress(done, budget)`` in evaluations, after the start and after each generation.
+        Messages go to the module's logger; a progress bar is drawn when the application shows
+        progress.
     sigma0 : float, optional
         Initial step of CMA-ES in log10 units (0.3 = a factor of 2).
     population_size : int, optional
@@ -421,14 +371,10 @@ def tune(
     TuningResult
         The best gains, their cost and the whole history.
     """
-    from cmaes import CMA
-
-    from antisway.batch import simulate_many
+    from cmaes import CMA  # imported when tuning: the package does not need it otherwise
 
     if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
         raise ValueError(f"tune: budget must be an integer >= 1, got {budget!r}")
-    if executor is not None and workers is not None:
-        raise TypeError("tune: pass either executor or workers, not both")
     fam = family_of(controller)
     scs = [get_scenario(s) for s in scenarios]
     if not scs:
@@ -442,23 +388,16 @@ def tune(
     x0 = np.array([math.log10(min(max(float(start[p.key][p.index]), p.lo), p.hi)) for p in space])
     bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in space])
     opt = CMA(mean=x0, sigma=sigma0, bounds=bounds, seed=seed, population_size=population_size)
-    say = progress or (lambda msg: None)
-
-    own: Optional[Executor] = None
-    if executor is None and (workers or os.cpu_count() or 1) > 1:
-        method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
-        own = ProcessPoolExecutor(max_workers=workers or os.cpu_count(), mp_context=multiprocessing.get_context(method))
-    ex = executor if executor is not None else own
     history: List[Dict[str, Any]] = []
     evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
     t0 = time.perf_counter()
 
-    def evaluate(xs: List[np.ndarray], generation: int, exact: Optional[List[Dict[str, Any]]] = None) -> List[float]:
+    def evaluate(ex: Executor, xs: List[np.ndarray], generation: int,
+                 exact: Optional[List[Dict[str, Any]]] = None) -> List[float]:
         gains = exact if exact is not None else [_gains(fam, start, space, x) for x in xs]
         evaluated.extend(gains)
         items = [s.replace(gains={**s.gains, fam: g}) for g in gains for s in scs]
-        rows = (simulate_many(items, controller, executor=ex, run=_summary_run) if ex is not None else
-                simulate_many(items, controller, max_workers=1, run=_summary_run))
+        rows = simulate_many(items, controller, executor=ex, run=summary_run)
         costs = []
         for k, (x, g) in enumerate(zip(xs, gains)):
             rec: Dict[str, Any] = {"evaluation": len(history), "generation": generation}
@@ -477,28 +416,29 @@ def tune(
             costs.append(total)
         return costs
 
-    try:
-        say(f"tuning {controller} (family {fam}): {len(space)} gains in log10 space, budget {budget} evaluations x "
-            f"{len(scs)} scenarios ({', '.join(names)}), population {opt.population_size}, seed {seed}")
-        evaluate([x0], -1, exact=[_plain(start)])  # the start exactly as given (no log10 round trip)
-        say(f"start (the scenario's gains): cost {history[0]['cost']:.6g}")
+    with executor_scope(executor, workers, processes=True, owner="tune") as ex, \
+            track(budget, f"tuning {controller}", "evaluations", progress) as advance:
+        log.info(f"tuning {controller} (family {fam}): {len(space)} gains in log10 space, budget {budget} evaluations "
+                 f"x {len(scs)} scenarios ({', '.join(names)}), population {opt.population_size}, seed {seed}")
+        evaluate(ex, [x0], -1, exact=[_plain(start)])  # the start exactly as given (no log10 round trip)
+        log.info(f"start (the scenario's gains): cost {history[0]['cost']:.6g}")
+        advance(1, note=f"best cost {history[0]['cost']:.6g}")
         while len(history) < budget:
             left = budget - len(history)
             xs = [opt.ask() for _ in range(opt.population_size)]
             if left < opt.population_size:
-                evaluate(xs[:left], opt.generation)  # the last, partial generation: evaluated, not told
+                evaluate(ex, xs[:left], opt.generation)  # the last, partial generation: evaluated, not told
+                advance(left, note=f"best cost {min(h['cost'] for h in history):.6g}")
                 break
-            costs = evaluate(xs, opt.generation)
+            costs = evaluate(ex, xs, opt.generation)
             opt.tell(list(zip(xs, costs)))
             best = min(h["cost"] for h in history)
-            say(f"generation {opt.generation}: {len(history)}/{budget} evaluations, best cost {best:.6g} "
-                f"(this generation {min(costs):.6g}), {time.perf_counter() - t0:.1f} s")
+            log.debug(f"generation {opt.generation}: {len(history)}/{budget} evaluations, best cost {best:.6g} "
+                      f"(this generation {min(costs):.6g}), {time.perf_counter() - t0:.1f} s")
+            advance(len(xs), note=f"best cost {best:.6g}")
             if opt.should_stop():
-                say("CMA-ES converged (should_stop); stopping before the budget")
+                log.info("CMA-ES converged (should_stop); stopping before the budget")
                 break
-    finally:
-        if own is not None:
-            own.shutdown(wait=True, cancel_futures=True)
     k_best = int(np.argmin([h["cost"] for h in history]))
     return TuningResult(
         controller=controller, family=fam, scenarios=scs, cost=spec, space=list(space),

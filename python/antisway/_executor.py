@@ -1,0 +1,214 @@
+"""The one place that decides where runs execute: :func:`executor_scope`.
+
+Batch runs (:func:`antisway.batch.simulate_many`), Monte-Carlo campaigns and gain tuning all
+take ``executor=None, workers=N`` and run on what :func:`executor_scope` yields:
+
+* a given :class:`concurrent.futures.Executor`, used as is and left running;
+* with one worker (or one task): a :class:`SerialExecutor`, which runs each call in the calling
+  thread, one after the other;
+* otherwise a pool created here (threads, or processes started by ``forkserver``/``spawn``)
+  and shut down when the block ends, whatever happens in it.
+
+:func:`dask_executor` turns a ``dask.distributed`` scheduler address (or ``"local[:N]"``, a
+LocalCluster started here without a dashboard) into an executor, and closes what it started.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing
+import os
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator, Optional, TypeVar
+
+__all__ = ["DaskExecutor", "SerialExecutor", "check_workers", "dask_executor", "executor_scope", "workers_of"]
+
+T = TypeVar("T")
+
+
+class SerialExecutor(Executor):
+    """An executor that runs every call at once in the calling thread (the serial loop).
+
+    ``submit`` returns a finished :class:`~concurrent.futures.Future` holding the result or
+    the exception (``KeyboardInterrupt`` and other ``BaseException`` propagate at once).
+    """
+
+    _max_workers = 1
+
+    def submit(self, fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> "Future[T]":
+        """Run ``fn(*args, **kwargs)`` now.
+
+        Parameters
+        ----------
+        fn : callable
+            The call.
+        *args, **kwargs
+            Its arguments.
+
+        Returns
+        -------
+        concurrent.futures.Future
+            Already done.
+        """
+        fut: "Future[T]" = Future()
+        try:
+            fut.set_result(fn(*args, **kwargs))
+        except Exception as exc:  # delivered through the future, like a pool does
+            fut.set_exception(exc)
+        return fut
+
+
+def check_workers(workers: Optional[int], name: str = "workers", owner: str = "antisway") -> None:
+    """Refuse a worker count that is not an integer >= 1 (None is allowed).
+
+    Parameters
+    ----------
+    workers : int or None
+        The count.
+    name : str, optional
+        The argument's name, for the message.
+    owner : str, optional
+        The function's name, for the message.
+
+    Raises
+    ------
+    ValueError
+        ``workers`` is not None and not an integer >= 1 (booleans are refused).
+    """
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"{owner}: {name} must be an integer >= 1, got {workers!r}")
+
+
+def workers_of(executor: Executor) -> int:
+    """How many calls an executor runs at once, as far as it says (else the number of cores).
+
+    Parameters
+    ----------
+    executor : concurrent.futures.Executor
+        Any executor.
+
+    Returns
+    -------
+    int
+        Its ``_max_workers`` when it has one, else ``os.cpu_count()``.
+    """
+    return int(getattr(executor, "_max_workers", 0) or os.cpu_count() or 1)
+
+
+@contextlib.contextmanager
+def executor_scope(
+    executor: Optional[Executor] = None,
+    workers: Optional[int] = None,
+    *,
+    processes: bool = True,
+    tasks: Optional[int] = None,
+    owner: str = "antisway",
+    workers_name: str = "workers",
+) -> Iterator[Executor]:
+    """The executor to run on, created and cleaned up here only if it was not given.
+
+    Parameters
+    ----------
+    executor : concurrent.futures.Executor, optional
+        Used as is and left running.
+    workers : int, optional
+        Size of the pool created when no executor is given (default ``os.cpu_count()``).
+        Not allowed together with ``executor``.
+    processes : bool, optional
+        Create a process pool (``forkserver`` where available, else ``spawn``; default) or a
+        thread pool (named ``antisway-sim-*``).
+    tasks : int, optional
+        Number of calls that will be submitted: the pool gets no more workers than that.
+    owner : str, optional
+        Name of the calling function, for error messages.
+    workers_name : str, optional
+        Name of the calling function's worker argument, for error messages.
+
+    Yields
+    ------
+    concurrent.futures.Executor
+        The given executor, a :class:`SerialExecutor` for a single worker or task, or the new
+        pool (shut down on exit, waiting for its calls and cancelling the ones not started).
+
+    Raises
+    ------
+    TypeError
+        Both ``executor`` and ``workers`` given, or ``executor`` is not an Executor.
+    ValueError
+        ``workers`` is not an integer >= 1.
+    """
+    if executor is not None and workers is not None:
+        raise TypeError(f"{owner}: pass either executor or {workers_name}, not both")
+    if executor is not None and not isinstance(executor, Executor):
+        raise TypeError(f"{owner}: executor must be a concurrent.futures.Executor, got {type(executor).__name__}")
+    check_workers(workers, workers_name, owner)
+    if executor is not None:
+        yield executor
+        return
+    n = workers or os.cpu_count() or 1
+    if tasks is not None:
+        n = min(n, max(int(tasks), 1))
+    if n <= 1:
+        yield SerialExecutor()
+        return
+    pool: Executor
+    if processes:
+        method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+        pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context(method))
+    else:
+        pool = ThreadPoolExecutor(max_workers=n, thread_name_prefix="antisway-sim")
+    try:
+        yield pool
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+@dataclass(frozen=True)
+class DaskExecutor:
+    """An executor on a ``dask.distributed`` scheduler, from :func:`dask_executor`.
+
+    Attributes
+    ----------
+    executor : concurrent.futures.Executor
+        ``client.get_executor()``.
+    label : str
+        ``"dask.distributed scheduler ADDRESS (N workers)"``.
+    """
+
+    executor: Executor
+    label: str
+
+
+@contextlib.contextmanager
+def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[DaskExecutor]:
+    """Connect to a ``dask.distributed`` scheduler, or start a local cluster, for the block.
+
+    Parameters
+    ----------
+    scheduler : str
+        ``"tcp://host:port"``, or ``"local"`` / ``"local:N"`` to start a LocalCluster of N
+        single-threaded worker processes here (default N: ``workers``, else the number of
+        cores), without a dashboard (so a busy port 8787 does not matter).
+    workers : int, optional
+        Worker processes of a local cluster when ``scheduler`` does not say.
+
+    Yields
+    ------
+    DaskExecutor
+        The client's executor and a description of the scheduler. The client, and a cluster
+        started here, are closed when the block ends.
+    """
+    from dask.distributed import Client, LocalCluster  # optional dependency (the ``cluster`` extra)
+
+    with contextlib.ExitStack() as stack:
+        if scheduler == "local" or scheduler.startswith("local:"):
+            n = int(scheduler.partition(":")[2] or workers or os.cpu_count() or 1)
+            cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                       dashboard_address=None))
+            client = stack.enter_context(Client(cluster))
+        else:
+            client = stack.enter_context(Client(scheduler))
+        n_workers = len(client.scheduler_info().get("workers", {}))
+        yield DaskExecutor(client.get_executor(),
+                           f"dask.distributed scheduler {client.scheduler.address} ({n_workers} workers)")

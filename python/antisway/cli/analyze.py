@@ -1,0 +1,295 @@
+"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep (printed, or JSON)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Dict, Sequence
+
+import numpy as np
+
+from antisway._core import CraneParams, zero_dynamics_matrix
+from antisway.analysis import closed_loop_analysis, measured_swing_decay
+from antisway.cli._common import controller_list, fail
+from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
+from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
+from antisway.scenario_file import get_scenario
+
+__all__ = ["add_parser", "alias", "closed_loop", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
+
+
+def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """Register the verb and its analyses.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        The subcommands of ``antisway``.
+    """
+    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep")
+    asub = an.add_subparsers(dest="analysis", required=True)
+    zd = asub.add_parser("zero-dynamics", help="eigenvalues of B (eq. 16-20)")
+    zd.add_argument("--scenario", default=None, help="take the true plant and the nominal l1, l2 of a scenario")
+    zd.add_argument("--params", nargs="*", metavar="NAME=VALUE", help="CraneParams overrides, e.g. m2=6 l1=1.2")
+    zd.add_argument("--l1n", type=float, default=None, help="controller's nominal l1 in K_u (default: the plant's)")
+    zd.add_argument("--l2n", type=float, default=None, help="controller's nominal l2 in K_u (default: the plant's)")
+    zd.add_argument("--json", action="store_true", help="print JSON")
+    zd.set_defaults(func=zero_dynamics)
+    cl = asub.add_parser("closed-loop", help="eigenvalues of the TDE-LQR closed loop beside ASMC-TDE's zero dynamics")
+    cl.add_argument("--scenario", default="scenario1",
+                    help="true plant, nominal plant and tde_lqr gains of this scenario (default scenario1)")
+    cl.add_argument("--no-measure", action="store_true", help="skip the decay measured on the full sampled loop")
+    cl.add_argument("--json", action="store_true", help="print JSON")
+    cl.set_defaults(func=closed_loop)
+    gg = asub.add_parser("gain-grid", help="ASMC-TDE over a grid of Gamma, Lambda, K: the swing that is left")
+    gg.add_argument("--scenario", default="scenario1", help="the scenario (default scenario1)")
+    gg.add_argument("--controller", default="asmc_tde", choices=["asmc_tde", "smc_sac", "smc_sac_model",
+                                                                 "smc_sac_plain"])
+    gg.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
+    gg.add_argument("--json", action="store_true", help="print JSON rows")
+    gg.set_defaults(func=gain_grid_verb)
+    al = asub.add_parser("alias", help="which SMC-SAC reading lies closer to the paper's baseline rows")
+    al.add_argument("--json", action="store_true", help="print JSON")
+    al.set_defaults(func=alias)
+    sw = asub.add_parser("sweep", help="indices against a parameter the paper omits")
+    sw.add_argument("kind", choices=["damping", "trolley_damping", "friction", "noise", "seed"])
+    sw.add_argument("--values", default=None, help="comma-separated values (default: the sweep's own)")
+    sw.add_argument("--scenario", default=None, help="base scenario (default scenario1; scenario2 for noise, seed)")
+    sw.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS))
+    sw.add_argument("--json", action="store_true", help="print JSON rows")
+    sw.set_defaults(func=sweep_verb)
+
+
+def _parse_params(items: Sequence[str]) -> Dict[str, float]:
+    out: Dict[str, float] = {}
+    for it in items:
+        key, sep, val = it.partition("=")
+        if not sep:
+            raise ValueError(f"--params entries must be NAME=VALUE, got {it!r}")
+        try:
+            out[key.strip()] = float(val)
+        except ValueError:
+            raise ValueError(f"--params {key.strip()}: {val!r} is not a number") from None
+    return out
+
+
+def zero_dynamics(args: argparse.Namespace) -> int:
+    """The 8x8 matrix B of eq. 16-20, its eigenvalues and whether they lie in the open left half-plane.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze zero-dynamics``.
+
+    Returns
+    -------
+    int
+        0, or 2 for invalid parameters.
+    """
+    try:
+        if args.scenario:
+            sc = get_scenario(args.scenario)
+            params, l1n, l2n = sc.plant, sc.nominal.l1, sc.nominal.l2
+        else:
+            params, l1n, l2n = CraneParams(), None, None
+        over = _parse_params(args.params or [])
+        if over:
+            params = params.replace(**over)
+        if args.l1n is not None:
+            l1n = args.l1n
+        if args.l2n is not None:
+            l2n = args.l2n
+        B = zero_dynamics_matrix(params, l1n, l2n)
+    except (ValueError, TypeError) as exc:
+        return fail("analyze zero-dynamics", exc)
+    ev = np.linalg.eigvals(B)
+    ev = ev[np.lexsort((ev.imag, ev.real))]
+    # Rounding leaves ~1e-17 on eigenvalues that are exactly imaginary (no damping): treat a
+    # real part within 1e-9 of the spectral radius as zero, i.e. not in the open half-plane.
+    tol = 1e-9 * max(1.0, float(np.max(np.abs(ev))))
+    max_re = float(np.max(ev.real))
+    stable = bool(max_re < -tol)
+    marginal = abs(max_re) <= tol
+    if args.json:
+        print(json.dumps({"params": params.to_dict(), "l1n": l1n if l1n is not None else params.l1,
+                          "l2n": l2n if l2n is not None else params.l2, "B": B.tolist(),
+                          "eigenvalues": [[float(e.real), float(e.imag)] for e in ev],
+                          "max_real_part": max_re, "on_imaginary_axis": marginal,
+                          "open_left_half_plane": stable}, indent=2))
+        return 0
+    print("Zero dynamics on the sliding surface (eq. 16-20), linearised at rest: z = [q_u, qd_u], zd = B z")
+    print(f"  plant: {params}")
+    print(f"  K_u lengths (controller nominal): l1n = {l1n if l1n is not None else params.l1:g}, "
+          f"l2n = {l2n if l2n is not None else params.l2:g}")
+    print("B =")
+    with np.printoptions(precision=5, suppress=True, linewidth=140):
+        print(B)
+    print("eigenvalues:")
+    for e in ev:
+        tc = f"time constant {-1 / e.real:.4g} s" if e.real < -tol else "not decaying"
+        print(f"  {e.real:+.6f} {e.imag:+.6f}j   ({tc})")
+    print(f"max real part: {max_re:+.6g}")
+    verdict = "yes" if stable else ("no (on the imaginary axis: undamped)" if marginal else "no")
+    print(f"all eigenvalues in the open left half-plane: {verdict}")
+    return 0
+
+
+def closed_loop(args: argparse.Namespace) -> int:
+    """Eigenvalues of the TDE-LQR closed loop beside ASMC-TDE's zero dynamics, and the measured decay.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze closed-loop``.
+
+    Returns
+    -------
+    int
+        0, or 2 for an unknown scenario.
+    """
+    try:
+        cl = closed_loop_analysis(args.scenario)
+        measured = [] if args.no_measure else [measured_swing_decay(args.scenario, c) for c in ("asmc_tde", "tde_lqr")]
+    except ValueError as exc:
+        return fail("analyze closed-loop", exc)
+    if args.json:
+        print(json.dumps({**cl.to_dict(), "measured_decay": measured}, indent=2, allow_nan=True))
+        return 0
+
+    def show(ev: np.ndarray) -> None:
+        for e in ev:
+            print(f"    {e.real:+.6f} {e.imag:+.6f}j")
+
+    sc = get_scenario(args.scenario)
+    print(f"Closed-loop linearisation at rest, scenario {cl.scenario}")
+    print(f"  plant:   {sc.plant}")
+    print(f"  nominal: {sc.nominal}")
+    print("TDE-LQR gain K (rows x, y; z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]):")
+    with np.printoptions(precision=5, suppress=True, linewidth=140):
+        print(cl.gain)
+    for j, ax in enumerate("xy"):
+        print(f"TDE-LQR, {ax} axis: eigenvalues of A - B K (true plant, gain designed on the nominal):")
+        show(cl.tde_lqr_true[j])
+    for j, ax in enumerate("xy"):
+        print(f"TDE-LQR, {ax} axis, nominal plant (the design): max real part "
+              f"{float(np.max(cl.tde_lqr_nominal[j].real)):+.6f}")
+    print("ASMC-TDE zero dynamics on the sliding surface (eq. 16-20), true plant, nominal lengths in K_u:")
+    show(cl.zero_dynamics)
+    print(f"slowest real part: TDE-LQR {cl.tde_lqr_slowest:+.6g} 1/s, ASMC-TDE zero dynamics "
+          f"{cl.zero_dynamics_slowest:+.6g} 1/s; ratio {cl.ratio:.4g}")
+    for m in measured:
+        print(f"measured on the full sampled loop ({m['controller']}, reference held, no disturbance): swing envelope "
+              f"decays at {m['rate']:+.4g} 1/s (fit over {m['windows']} windows of 3 s)")
+    if measured:
+        print("  (A - B K assumes the TDE inner loop delivers the commanded acceleration exactly; the measured rate "
+              "includes its delay and finite M_const)")
+    return 0
+
+
+def gain_grid_verb(args: argparse.Namespace) -> int:
+    """ASMC-TDE (or an SMC-SAC reading) over a grid of Gamma, Lambda, K: the swing that is left.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze gain-grid``.
+
+    Returns
+    -------
+    int
+        0, or 2 for an unknown scenario.
+    """
+    try:
+        sc = get_scenario(args.scenario)
+    except ValueError as exc:
+        return fail("analyze gain-grid", exc)
+    rows = gain_grid(sc, controller=args.controller, workers=args.workers)
+    if args.json:
+        print(json.dumps(rows, indent=2, allow_nan=True))
+        return 0
+    print(f"{args.controller} on {sc.name} over Gamma x Lambda x K (same value on both axes, M_const as in the "
+          f"scenario): {len(rows)} gain sets")
+    hdr = ("Gamma", "Lambda", "K", "status", "settled hook [rad]", "settled payload [rad]", "residual payload [rad]",
+           "max e transport [cm]", "peak F x/y [N]")
+    print("| " + " | ".join(hdr) + " |")
+    print("|" + "|".join("---" for _ in hdr) + "|")
+    for r in rows:
+        print(f"| {r['Gamma']:g} | {r['Lambda']:g} | {r['K']:g} | {r['status'].lower()} | "
+              f"{r['settled_hook_rad']:.4f} | {r['settled_payload_rad']:.4f} | {r['residual_payload_rad']:.4f} | "
+              f"{100 * r['transport_error_m']:.2f} | {r['peak_force_x_N']:.3g} / {r['peak_force_y_N']:.3g} |")
+    ok = [r for r in rows if r["completed"]]
+    key = "settled_payload_rad" if sc.disturbance.kind != "white_noise" else "residual_payload_rad"
+    if ok:
+        lo = min(ok, key=lambda r: r[key])
+        hi = max(ok, key=lambda r: r[key])
+        print(f"{len(ok)} of {len(rows)} completed; {key.replace('_', ' ')}: smallest {lo[key]:.4f} rad (Gamma "
+              f"{lo['Gamma']:g}, Lambda {lo['Lambda']:g}, K {lo['K']:g}), largest {hi[key]:.4f} rad")
+    return 0
+
+
+def alias(args: argparse.Namespace) -> int:
+    """The measurement behind the ``smc_sac`` alias.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze alias``.
+
+    Returns
+    -------
+    int
+        0.
+    """
+    d = alias_distances()
+    pick = choose_alias(d)
+    if args.json:
+        print(json.dumps({"distances": d, "closest": pick, "SMC_SAC_ALIAS": SMC_SAC_ALIAS}, indent=2))
+        return 0
+    print("mean |log10(ours / paper)| of the 12 indices against the paper's SMC-SAC rows (Tables 2-3, \"ASMC\"):")
+    print(f"  {'scenario':12s} {'smc_sac_model':>14s} {'smc_sac_plain':>14s}")
+    for sc, row in d.items():
+        print(f"  {sc:12s} {row['smc_sac_model']:14.3f} {row['smc_sac_plain']:14.3f}")
+    mean = {r: float(np.mean([row[r] for row in d.values()])) for r in ("smc_sac_model", "smc_sac_plain")}
+    print(f"  {'mean':12s} {mean['smc_sac_model']:14.3f} {mean['smc_sac_plain']:14.3f}")
+    print(f"closest reading: {pick}; SMC_SAC_ALIAS = {SMC_SAC_ALIAS!r}")
+    return 0
+
+
+def sweep_verb(args: argparse.Namespace) -> int:
+    """Indices against a parameter the paper omits.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze sweep``.
+
+    Returns
+    -------
+    int
+        0, or 2 for invalid input.
+    """
+    try:
+        values = None if args.values is None else [float(v) for v in args.values.split(",")]
+        sc = get_scenario(args.scenario) if args.scenario else None
+        rows = sweep(args.kind, values, sc, args.controllers)
+    except ValueError as exc:
+        return fail("analyze sweep", exc)
+    if args.json:
+        print(json.dumps(rows, indent=2, allow_nan=True))
+        return 0
+    print(f"sweep {args.kind}: {SWEEPS[args.kind][0]}; scenario {rows[0]['scenario'] if rows else '-'}")
+    hdr = ("value", "controller", "IAE trolley", "IAE hook", "IAE payload", "ISE trolley", "dist", "max e [cm]",
+           "resid e [mm]", "max payload", "chatter x [N/s]", "cond holds")
+    print("| " + " | ".join(hdr) + " |")
+    print("|" + "|".join("---" for _ in hdr) + "|")
+    for r in rows:
+        ind = r["indices"]
+        cond = r["condition_fraction"]
+        print("| " + " | ".join([
+            f"{r['value']:g}", r["controller"], f"{ind['trolley_position']['IAE']:.3f}",
+            f"{ind['hook_swing']['IAE']:.3f}", f"{ind['payload_swing']['IAE']:.3f}",
+            f"{ind['trolley_position']['ISE']:.4f}", f"{r['distance_to_paper']:.2f}",
+            f"{100 * max(r['max_tracking_error_m']):.2f}", f"{1000 * max(r['residual_tracking_error_m']):.2f}",
+            f"{r['max_payload_swing_rad']:.4f}", f"{r['chattering_N_per_s'][0]:.4g}",
+            "-" if cond is None else f"{100 * cond:.1f} %"]) + " |")
+    return 0

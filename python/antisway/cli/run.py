@@ -1,0 +1,71 @@
+"""``antisway run``: run a scenario with each controller; write metrics, report and figures."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+
+from antisway.cli._common import command_line, controller_list, fail
+from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
+from antisway.experiments.reproduce import evaluate_run, run_controllers, write_run
+from antisway.scenario_file import apply_gains_file, get_scenario
+
+__all__ = ["add_parser", "main"]
+
+log = logging.getLogger(__name__)
+
+
+def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """Register the verb.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        The subcommands of ``antisway``.
+    """
+    run = sub.add_parser("run", help="run a scenario with each controller; write metrics, report and figures")
+    run.add_argument("scenario", help="scenario1, scenario2 or a scenario file (.toml)")
+    run.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS),
+                     help=f"comma-separated, any of {', '.join(CONTROLLER_NAMES)} "
+                          f"(default {','.join(DEFAULT_CONTROLLERS)}; smc_sac = {SMC_SAC_ALIAS})")
+    run.add_argument("--out", default=None, help="output folder (default out/SCENARIO_NAME)")
+    run.add_argument("--gains", default=None, metavar="FILE.toml",
+                     help="take the controllers' gains from the [gains] tables of this scenario file "
+                          "(e.g. written by antisway tune)")
+    run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.add_argument("--quiet", action="store_true", help="no progress messages")
+    run.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    """Run the scenario with each controller, evaluate, and write every file into ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway run``.
+
+    Returns
+    -------
+    int
+        0, or 2 for an invalid scenario or gains file.
+    """
+    try:
+        scenario = get_scenario(args.scenario)
+        if args.gains:
+            scenario = apply_gains_file(scenario, args.gains)
+    except ValueError as exc:  # ScenarioFileError included
+        return fail("run", exc)
+    out = args.out or os.path.join("out", scenario.name)
+    os.makedirs(out, exist_ok=True)
+    log.info(f"scenario {scenario.name}: {scenario.duration:g} s, T = {scenario.T:g} s, "
+             f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
+    results = run_controllers(scenario, args.controllers)
+    evaluation = evaluate_run(scenario, results)
+    write_run(out, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+    for c in evaluation.claims:
+        log.info(f"{c.id}: {c.verdict}")
+    for t in evaluation.targets or ():
+        log.info(f"TDE-LQR {t.id} {t.verdict}: {t.target}: {t.measured} ({t.threshold})")
+    return 0

@@ -1,0 +1,109 @@
+"""``antisway tune``: search a controller's gains by CMA-ES; write them as a scenario file."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import logging
+import os
+from concurrent.futures import Executor
+from typing import Optional
+
+from antisway._executor import dask_executor
+from antisway.cli._common import command_line, fail, pair_arg
+from antisway.controllers import CONTROLLER_NAMES
+from antisway.experiments.tuning import CostSpec, tune
+from antisway.io import atomic_write_text, write_json
+from antisway.scenario_file import get_scenario
+
+__all__ = ["add_parser", "main"]
+
+log = logging.getLogger(__name__)
+
+
+def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """Register the verb.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        The subcommands of ``antisway``.
+    """
+    tu = sub.add_parser("tune", help="search a controller's gains by CMA-ES; write them as a scenario file")
+    tu.add_argument("controller", choices=list(CONTROLLER_NAMES))
+    tu.add_argument("--scenarios", default="scenario1,scenario2",
+                    help="comma-separated presets or scenario files of the cost (default scenario1,scenario2)")
+    tu.add_argument("--budget", type=int, default=100, help="gain sets evaluated, the start included (default 100)")
+    tu.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    tu.add_argument("--out", default=None, help="output scenario file (default out/tuned_CONTROLLER.toml); "
+                                                "FILE.history.csv and FILE.json beside it")
+    tu.add_argument("--weights", type=pair_arg, default=(1.0, 1.0), metavar="W_HOOK,W_PAYLOAD",
+                    help="weights of the hook and payload ITAE (default 1,1)")
+    tu.add_argument("--force-limit", type=pair_arg, default=(35.0, 180.0), metavar="FX,FY",
+                    help="peak force per axis above which the penalty starts [N] (default 35,180)")
+    tu.add_argument("--chattering-limit", type=pair_arg, default=None, metavar="CX,CY",
+                    help="chattering per axis above which a penalty starts [N/s] (default: none)")
+    tu.add_argument("--duration", type=float, default=None, help="override the scenarios' duration [s]")
+    tu.add_argument("--sigma", type=float, default=0.3, help="initial CMA-ES step in log10 units (default 0.3)")
+    tu.add_argument("--popsize", type=int, default=None, help="population per generation (default CMA-ES's)")
+    tu.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+    tu.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="run on a dask.distributed scheduler (tcp://host:port; 'local[:N]' starts a LocalCluster)")
+    tu.add_argument("--quiet", action="store_true", help="no progress messages")
+    tu.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    """Tune, then write the scenario file, its history (CSV) and a JSON summary.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway tune``.
+
+    Returns
+    -------
+    int
+        0, or 2 for invalid input.
+    """
+    try:
+        scenarios = [get_scenario(s.strip()) for s in args.scenarios.split(",") if s.strip()]
+        if args.duration is not None:
+            scenarios = [s.replace(duration=args.duration) for s in scenarios]
+        cost = CostSpec(hook_weight=args.weights[0], payload_weight=args.weights[1], force_limit=args.force_limit,
+                        chattering_limit=args.chattering_limit)
+    except ValueError as exc:
+        return fail("tune", exc)
+    out = args.out or os.path.join("out", f"tuned_{args.controller}.toml")
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    try:
+        with contextlib.ExitStack() as stack:
+            executor: Optional[Executor] = None
+            workers = args.workers
+            if args.scheduler:
+                executor = stack.enter_context(dask_executor(args.scheduler, args.workers)).executor
+                workers = None
+            res = tune(args.controller, scenarios, budget=args.budget, seed=args.seed, cost=cost, executor=executor,
+                       workers=workers, sigma0=args.sigma, population_size=args.popsize)
+    except ValueError as exc:
+        return fail("tune", exc)
+    res.command = command_line(args.argv)
+    stem = out[:-5] if out.endswith(".toml") else out
+    atomic_write_text(out, res.to_toml())
+    atomic_write_text(stem + ".history.csv", res.history_frame().to_csv(index=False))
+    write_json(stem + ".json", res.to_dict())
+    log.info(f"wrote {out}, {stem}.history.csv, {stem}.json")
+    print(f"{args.controller}: best cost {res.best_cost:.6g} (start {res.start_cost:.6g}) at evaluation "
+          f"{res.best_evaluation} of {len(res.history)}, {res.wall_time_s:.1f} s")
+    for k, v in res.tuned_gains().items():
+        print(f"  {k} = [{', '.join(f'{x:.5g}' for x in v)}]   (start {res.start_gains[k]})")
+    start_rows = res.to_dict()["start_rows"]
+    for name, row in res.best_rows().items():
+        s0 = start_rows[name]
+        print(f"  {name}: settled hook/payload {row['settled_hook_rad']:.3g}/{row['settled_payload_rad']:.3g} rad "
+              f"(start {s0['settled_hook_rad']:.3g}/{s0['settled_payload_rad']:.3g}), residual payload "
+              f"{row['residual_payload_rad']:.3g} rad (start {s0['residual_payload_rad']:.3g}), peak F "
+              f"{row['peak_force_x_N']:.3g}/{row['peak_force_y_N']:.3g} N, chattering "
+              f"{row['chattering_x_N_per_s']:.4g}/{row['chattering_y_N_per_s']:.4g} N/s")
+    print(f"run it: antisway run {out}")
+    return 0

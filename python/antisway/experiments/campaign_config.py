@@ -1,0 +1,492 @@
+"""The configuration of a Monte-Carlo campaign: :class:`CampaignConfig` and its TOML file.
+
+A campaign (:mod:`antisway.experiments.campaign`) draws ``n`` scenarios from a base scenario by
+randomising the true plant (payload mass, cable lengths, friction, air damping), the
+disturbance level and the noise seed, and runs every controller on each of them.
+
+The controllers keep the base scenario's *nominal* parameters (they do not know the drawn
+plant) unless the configuration says ``nominal = "true"``.
+
+Configuration file (TOML)::
+
+    name = "robustness"            # default: the file name
+    n = 1000                       # scenarios
+    seed = 1                       # scenario i is drawn from numpy's Generator(SeedSequence([seed, i]))
+    controllers = ["asmc_tde", "smc_sac", "tde_lqr"]
+    base = "scenario2"             # a preset or a scenario file (relative to this file)
+    gains = "tuned.toml"           # optional: the [gains.FAMILY] tables of this scenario file
+                                   # (e.g. written by antisway tune) replace the base's
+    duration = 50.0                # optional: override the base's duration [s]
+    nominal = "base"               # "base": controllers keep the base's nominal; "true": the drawn plant
+
+    [distributions]                # merged over DEFAULT_DISTRIBUTIONS; each value is one of
+    m2 = {uniform = [2, 10]}       #   a number (fixed), "base" (keep the base's value),
+    l1 = {uniform = [0.5, 2]}      #   {uniform = [a, b]}, {loguniform = [a, b]} (0 < a),
+    damping = {loguniform = [0.01, 0.25]}   # {normal = [mean, std]}, {integers = [lo, hi]}
+    noise_seed = {integers = [0, 4294967295]}  # (inclusive), {choice = [v1, v2, ...]}
+
+    [targets]                      # thresholds of the failure counts (defaults: BEYOND_THRESHOLDS)
+    transport_error_m = 0.04
+    final_error_m = 0.005          # these two by default only when the base disturbance is
+    settled_swing_rad = 0.005      # not white noise (false: not checked)
+    settle_delay_s = 10.0
+
+Parameters that can be drawn: every ``CraneParams`` field of the true plant (``m2``, ``l1``,
+``l2``, ``M1``, ``d_1``, ...), and ``friction_scale`` (``f_rx, f_ry, k_rx, k_ry`` of the base
+times the value), ``damping`` (``d_1 = d_2 = d_3 = d_4``), ``disturbance_scale`` (white-noise
+standard deviation or harmonic amplitude of the base times the value) and ``noise_seed`` (the
+scenario seed, which drives the white noise).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, Mapping, Optional, Tuple, Union
+
+import numpy as np
+
+from antisway._core import CraneParams
+from antisway.controllers import CONTROLLER_NAMES, resolve
+from antisway.experiments.targets import BEYOND_THRESHOLDS
+from antisway.io import PathLike, TOMLDecodeError, dumps_toml, parse_toml
+from antisway.presets import PRESETS
+from antisway.scenario import Scenario
+from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario
+
+__all__ = [
+    "CampaignConfig",
+    "CampaignConfigError",
+    "DEFAULT_DISTRIBUTIONS",
+    "Distribution",
+    "PARAMETERS",
+    "PLANT_FIELDS",
+    "campaign_config_from_toml",
+    "fail",
+    "load_campaign_config",
+]
+
+_UINT32_MAX = 2**32 - 1
+_DERIVED = ("friction_scale", "damping", "disturbance_scale", "noise_seed")
+PLANT_FIELDS = tuple(CraneParams.field_names())
+#: Every key [distributions] may hold, in the order in which they are drawn.
+PARAMETERS: Tuple[str, ...] = PLANT_FIELDS + _DERIVED
+_KINDS = ("uniform", "loguniform", "normal", "integers", "choice")
+_TOP_KEYS = ("name", "n", "seed", "controllers", "base", "gains", "duration", "nominal")
+_TARGET_KEYS = ("transport_error_m", "final_error_m", "settled_swing_rad", "settle_delay_s")
+
+class CampaignConfigError(ScenarioFileError):
+    """A campaign configuration that cannot be used; the message names the file, key and reason.
+
+    Parameters
+    ----------
+    path : str
+        The file (or ``"<string>"``).
+    key : str
+        Dotted key of the offending entry, or ``"-"`` for the whole file.
+    reason : str
+        What is wrong.
+    """
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """How one parameter is drawn.
+
+    Parameters
+    ----------
+    kind : str
+        ``"fixed"``, ``"base"`` (keep the base scenario's value), ``"uniform"``,
+        ``"loguniform"``, ``"normal"``, ``"integers"`` (inclusive bounds) or ``"choice"``.
+    args : tuple
+        The value (fixed), ``(a, b)`` (uniform, loguniform, integers), ``(mean, std)``
+        (normal) or the choices.
+    """
+
+    kind: str
+    args: Tuple[Any, ...] = ()
+
+    def draw(self, rng: np.random.Generator) -> Any:
+        """One value.
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+            The scenario's generator.
+
+        Returns
+        -------
+        float or int or None
+            The value (None for ``"base"``).
+        """
+        k, a = self.kind, self.args
+        if k == "base":
+            return None
+        if k == "fixed":
+            return a[0]
+        if k == "uniform":
+            return float(rng.uniform(a[0], a[1]))
+        if k == "loguniform":
+            return float(math.exp(rng.uniform(math.log(a[0]), math.log(a[1]))))
+        if k == "normal":
+            return float(rng.normal(a[0], a[1]))
+        if k == "integers":
+            return int(rng.integers(a[0], a[1], endpoint=True))
+        return a[int(rng.integers(0, len(a)))]
+
+    def to_plain(self) -> Union[str, int, float, Dict[str, list]]:
+        """The value of a ``[distributions]`` entry that reads back as this distribution.
+
+        Returns
+        -------
+        str or number or dict
+            ``{"uniform": [2.0, 10.0]}``, ``"base"``, a number...
+        """
+        if self.kind == "base":
+            return "base"
+        if self.kind == "fixed":
+            return self.args[0]
+        return {self.kind: list(self.args)}
+
+    def describe(self) -> str:
+        """Short text for reports.
+
+        Returns
+        -------
+        str
+            E.g. ``"uniform [2, 10]"``.
+        """
+        if self.kind == "base":
+            return "base value"
+        if self.kind == "fixed":
+            return f"fixed {self.args[0]:g}"
+        return f"{self.kind} [" + ", ".join(f"{x:g}" for x in self.args) + "]"
+
+
+#: What is drawn when [distributions] does not say otherwise.
+DEFAULT_DISTRIBUTIONS: Dict[str, Distribution] = {
+    "m2": Distribution("uniform", (2.0, 10.0)),
+    "l1": Distribution("uniform", (0.5, 2.0)),
+    "l2": Distribution("uniform", (0.1, 0.4)),
+    "friction_scale": Distribution("uniform", (0.5, 2.0)),
+    "damping": Distribution("loguniform", (0.01, 0.25)),
+    "disturbance_scale": Distribution("uniform", (0.5, 2.0)),
+    "noise_seed": Distribution("integers", (0, _UINT32_MAX)),
+}
+
+
+def _default_targets(base: Scenario) -> Dict[str, Optional[float]]:
+    th = BEYOND_THRESHOLDS
+    return {
+        "transport_error_m": th["transport_error_m"],
+        # White noise on the payload forces a residual swing and trolley motion: there, as in
+        # Scenario 2's targets, only the transport error is checked by default.
+        "final_error_m": None if base.disturbance.kind == "white_noise" else th["final_error_m"],
+        "settled_swing_rad": None if base.disturbance.kind == "white_noise" else th["settled_swing_rad"],
+        "settle_delay_s": th["settle_delay_s"],
+    }
+
+
+@dataclass(frozen=True)
+class CampaignConfig:
+    """A Monte-Carlo campaign (see the module docstring for the file format).
+
+    Parameters
+    ----------
+    name : str
+        Campaign name (reports).
+    n : int
+        Number of scenarios.
+    seed : int
+        Seed of the draws.
+    controllers : tuple of str
+        Controller names.
+    base : Scenario
+        The scenario that is randomised.
+    distributions : dict of str to Distribution
+        Per parameter (merged over :data:`DEFAULT_DISTRIBUTIONS`).
+    nominal : str
+        ``"base"`` or ``"true"``.
+    targets : dict
+        ``transport_error_m``, ``final_error_m``, ``settled_swing_rad`` (None: not checked),
+        ``settle_delay_s``.
+    base_spec : str
+        How ``base`` was named (a preset name, or the scenario file's path), for the
+        reproduction file.
+    gains_spec : str, optional
+        The file whose ``[gains.FAMILY]`` tables were applied to the base, if any.
+    """
+
+    name: str
+    n: int
+    seed: int
+    controllers: Tuple[str, ...]
+    base: Scenario
+    distributions: Dict[str, Distribution] = field(default_factory=lambda: dict(DEFAULT_DISTRIBUTIONS))
+    nominal: str = "base"
+    targets: Dict[str, Optional[float]] = field(default_factory=dict)
+    base_spec: str = "scenario2"
+    gains_spec: Optional[str] = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.n, int) or isinstance(self.n, bool) or self.n < 1:
+            raise ValueError(f"CampaignConfig.n must be an integer >= 1, got {self.n!r}")
+        for c in self.controllers:
+            resolve(c)
+        if len(set(self.controllers)) != len(self.controllers) or not self.controllers:
+            raise ValueError("CampaignConfig.controllers must name each controller once, at least one")
+        if self.nominal not in ("base", "true"):
+            raise ValueError(f"CampaignConfig.nominal must be 'base' or 'true', got {self.nominal!r}")
+        unknown = [k for k in self.distributions if k not in PARAMETERS]
+        if unknown:
+            raise ValueError(f"CampaignConfig.distributions: unknown parameter {unknown[0]!r}")
+        object.__setattr__(self, "targets", {**_default_targets(self.base), **dict(self.targets)})
+
+    def replace(self, **changes: Any) -> "CampaignConfig":
+        """A copy with fields changed.
+
+        Parameters
+        ----------
+        **changes
+            Any field.
+
+        Returns
+        -------
+        CampaignConfig
+            The new configuration.
+        """
+        return dataclasses.replace(self, **changes)
+
+    def to_toml(self) -> str:
+        """The configuration as TOML that :func:`load_campaign_config` reads back equal.
+
+        Returns
+        -------
+        str
+            TOML text (the base as given: a preset name or a file path).
+        """
+        doc: Dict[str, Any] = {
+            "name": self.name, "n": self.n, "seed": self.seed, "controllers": list(self.controllers),
+            "base": self.base_spec if self.base_spec in PRESETS else os.path.abspath(self.base_spec),
+            "duration": self.base.duration, "nominal": self.nominal,
+        }
+        if self.gains_spec is not None:
+            doc["gains"] = os.path.abspath(self.gains_spec)
+        doc["distributions"] = {k: self.distributions[k].to_plain() for k in PARAMETERS if k in self.distributions}
+        doc["targets"] = {k: float(v) if v is not None else False
+                          for k in _TARGET_KEYS for v in (self.targets.get(k),)}
+        return dumps_toml(doc, comments=("antisway campaign configuration (python/antisway/experiments/campaign_config.py)",))
+
+
+def fail(path: str, key: str, reason: str) -> CampaignConfigError:
+    """The error for one entry of a campaign file.
+
+    Parameters
+    ----------
+    path : str
+        The file (or ``"<string>"``, or the campaign's name for a drawn value).
+    key : str
+        Dotted key, or ``"-"``.
+    reason : str
+        What is wrong.
+
+    Returns
+    -------
+    CampaignConfigError
+        To be raised.
+    """
+    return CampaignConfigError(path, key, reason)
+
+
+def _number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _distribution(path: str, key: str, v: Any) -> Distribution:
+    if isinstance(v, str):
+        if v != "base":
+            raise fail(path, key, f"a string value must be \"base\", got {v!r}")
+        return Distribution("base")
+    if _number(v):
+        if not math.isfinite(float(v)):
+            raise fail(path, key, f"must be finite (got {v!r})")
+        return Distribution("fixed", (v,))
+    if not isinstance(v, dict):
+        raise fail(path, key, "must be a number, \"base\" or a table {uniform|loguniform|normal|integers|choice = [...]}")
+    if len(v) != 1:
+        raise fail(path, key, f"must hold exactly one of {', '.join(_KINDS)} (got {', '.join(v) or 'none'})")
+    kind, args = next(iter(v.items()))
+    k = f"{key}.{kind}"
+    if kind not in _KINDS:
+        raise fail(path, k, f"unknown distribution (known: {', '.join(_KINDS)})")
+    if not isinstance(args, list) or not args:
+        raise fail(path, k, "must be a non-empty array")
+    if kind == "choice":
+        if not all(_number(x) and math.isfinite(float(x)) for x in args):
+            raise fail(path, k, "must be an array of finite numbers")
+        return Distribution("choice", tuple(args))
+    if len(args) != 2 or not all(_number(x) and math.isfinite(float(x)) for x in args):
+        raise fail(path, k, "must be an array of two finite numbers")
+    a, b = args
+    if kind == "integers":
+        if not all(isinstance(x, int) for x in args) or not 0 <= a <= b <= 2**63 - 1:
+            raise fail(path, k, f"must be two integers 0 <= lo <= hi < 2**63 (got {args})")
+        return Distribution("integers", (a, b))
+    if kind == "normal":
+        if not b >= 0:
+            raise fail(path, k, f"the standard deviation must be >= 0 (got {b!r})")
+        return Distribution("normal", (float(a), float(b)))
+    if not a < b:
+        raise fail(path, k, f"needs a < b (got {args})")
+    if kind == "loguniform" and not a > 0:
+        raise fail(path, k, f"needs 0 < a (got {args})")
+    return Distribution(kind, (float(a), float(b)))
+
+
+def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
+    for k, v in doc.items():
+        if k not in _TOP_KEYS + ("distributions", "targets"):
+            raise fail(path, k, f"unknown key (known: {', '.join(_TOP_KEYS + ('distributions', 'targets'))})")
+        if k in ("distributions", "targets") and not isinstance(v, dict):
+            raise fail(path, k, "must be a table")
+    folder = os.path.dirname(os.path.abspath(path)) if path != "<string>" else os.getcwd()
+    if "name" in doc:
+        if not isinstance(doc["name"], str) or not doc["name"]:
+            raise fail(path, "name", "must be a non-empty string")
+        name = doc["name"]
+    else:
+        name = os.path.splitext(os.path.basename(path))[0] if path != "<string>" else "campaign"
+    n = doc.get("n", 100)
+    if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= 10_000_000:
+        raise fail(path, "n", f"must be an integer in [1, 10000000] (got {n!r})")
+    seed = doc.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
+        raise fail(path, "seed", f"must be an integer in [0, 2**63) (got {seed!r})")
+    ctrl = doc.get("controllers", ["asmc_tde", "smc_sac", "tde_lqr"])
+    if not isinstance(ctrl, list) or not ctrl or not all(isinstance(c, str) for c in ctrl):
+        raise fail(path, "controllers", "must be a non-empty array of controller names")
+    for i, c in enumerate(ctrl):
+        if c not in CONTROLLER_NAMES:
+            raise fail(path, f"controllers[{i}]", f"unknown controller {c!r} (known: {', '.join(CONTROLLER_NAMES)})")
+    if len(set(ctrl)) != len(ctrl):
+        raise fail(path, "controllers", "a controller is listed twice")
+    spec = doc.get("base", "scenario2")
+    if not isinstance(spec, str):
+        raise fail(path, "base", "must be a string: a preset name or a scenario file")
+    if spec not in PRESETS and not os.path.isabs(spec):
+        spec = os.path.join(folder, spec)
+    try:
+        base = get_scenario(spec)
+    except ScenarioFileError:
+        raise
+    except ValueError as exc:
+        raise fail(path, "base", str(exc)) from None
+    gains_spec = None
+    if "gains" in doc:
+        g = doc["gains"]
+        if not isinstance(g, str):
+            raise fail(path, "gains", "must be a string: a scenario file whose [gains] tables apply")
+        gains_spec = os.path.normpath(g if os.path.isabs(g) else os.path.join(folder, g))
+        if not os.path.isfile(gains_spec):
+            raise fail(path, "gains", f"no such file {gains_spec!r}")
+        base = apply_gains_file(base, gains_spec)
+    if "duration" in doc:
+        d = doc["duration"]
+        if not _number(d) or not (math.isfinite(float(d)) and d > 0):
+            raise fail(path, "duration", f"must be > 0 and finite (got {d!r})")
+        try:
+            base = base.replace(duration=float(d))
+        except ValueError as exc:
+            raise fail(path, "duration", str(exc)) from None
+    nominal = doc.get("nominal", "base")
+    if nominal not in ("base", "true"):
+        raise fail(path, "nominal", f"must be \"base\" or \"true\" (got {nominal!r})")
+    dists = dict(DEFAULT_DISTRIBUTIONS)
+    for k, v in doc.get("distributions", {}).items():
+        if k not in PARAMETERS:
+            raise fail(path, f"distributions.{k}", f"unknown parameter (known: {', '.join(PARAMETERS)})")
+        dists[k] = _distribution(path, f"distributions.{k}", v)
+    for derived, fields in (("damping", ("d_1", "d_2", "d_3", "d_4")),
+                            ("friction_scale", ("f_rx", "f_ry", "k_rx", "k_ry"))):
+        clash = [f for f in fields if f in dists and dists[f].kind != "base"]
+        if clash and derived in dists and dists[derived].kind != "base":
+            raise fail(path, f"distributions.{clash[0]}",
+                        f"conflicts with distributions.{derived} (set {derived} = \"base\" to draw the fields one by one)")
+    if dists.get("disturbance_scale", Distribution("base")).kind != "base" and \
+            base.disturbance.kind not in ("white_noise", "harmonic", "none"):
+        raise fail(path, "distributions.disturbance_scale",
+                    f"scales a white-noise or harmonic disturbance, the base has {base.disturbance.kind!r}")
+    targets = _default_targets(base)
+    for k, v in doc.get("targets", {}).items():
+        if k not in _TARGET_KEYS:
+            raise fail(path, f"targets.{k}", f"unknown key (known: {', '.join(_TARGET_KEYS)})")
+        if v is False and k != "settle_delay_s":
+            targets[k] = None
+            continue
+        if not _number(v) or not (math.isfinite(float(v)) and v >= 0):
+            raise fail(path, f"targets.{k}", f"must be a number >= 0{'' if k == 'settle_delay_s' else ' or false'} "
+                                              f"(got {v!r})")
+        targets[k] = float(v)
+    try:
+        return CampaignConfig(name=name, n=n, seed=seed, controllers=tuple(ctrl), base=base, distributions=dists,
+                              nominal=nominal, targets=targets, base_spec=spec, gains_spec=gains_spec)
+    except ValueError as exc:
+        raise fail(path, "-", str(exc)) from None
+
+
+def load_campaign_config(path: PathLike) -> CampaignConfig:
+    """Read a campaign configuration (TOML; keys in the module docstring).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file. A relative ``base`` file is looked up next to it.
+
+    Returns
+    -------
+    CampaignConfig
+        The configuration.
+
+    Raises
+    ------
+    CampaignConfigError
+        The file cannot be read or holds an unknown key, a wrong type or an out-of-range
+        value; the message names the file, the key and the reason.
+    """
+    p = os.fspath(path)
+    try:
+        with open(p, "rb") as fh:
+            raw = fh.read()
+    except OSError as exc:
+        raise fail(p, "-", f"cannot be read: {exc.strerror or exc}") from None
+    try:
+        doc = parse_toml(raw.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise fail(p, "-", f"not UTF-8: {exc}") from None
+    except TOMLDecodeError as exc:
+        raise fail(p, "-", f"not valid TOML: {exc}") from None
+    return _config_from_doc(doc, p)
+
+
+def campaign_config_from_toml(text: str, source: str = "<string>") -> CampaignConfig:
+    """Build a campaign configuration from TOML text.
+
+    Parameters
+    ----------
+    text : str
+        The document.
+    source : str, optional
+        Name for error messages (and the folder of a relative ``base``).
+
+    Returns
+    -------
+    CampaignConfig
+        The configuration.
+    """
+    try:
+        doc = parse_toml(text)
+    except TOMLDecodeError as exc:
+        raise fail(source, "-", f"not valid TOML: {exc}") from None
+    return _config_from_doc(doc, source)

@@ -1,0 +1,341 @@
+"""Rendering what ``antisway run`` writes: ``metrics.json``, ``details.json`` and ``report.md``.
+
+The renderers take runs and their evaluation (claims, targets, eigenvalues) already computed and
+turn them into documents; they run nothing themselves (:mod:`antisway.experiments.reproduce`
+runs, evaluates and then renders).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Dict, List, Mapping, Optional, Sequence
+
+import numpy as np
+
+from antisway.analysis import ClosedLoopAnalysis
+from antisway.controllers import SMC_SAC_ALIAS
+from antisway.experiments.claims import ClaimCheck, fmt, paper_row, pct
+from antisway.experiments.paper import (
+    INDICES,
+    OUTPUT_LABELS,
+    OUTPUTS,
+    STATED_REDUCTIONS_PERCENT,
+    TABLES,
+    log_distance,
+    table_reduction,
+)
+from antisway.experiments.targets import TargetCheck
+from antisway.result import SimulationResult
+from antisway.scenario import Scenario
+
+__all__ = ["details_document", "metrics_document", "render_report"]
+
+
+def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]) -> Dict[str, Any]:
+    """The ``metrics.json`` document.
+
+    Parameters
+    ----------
+    scenario_name : str
+        Scenario name.
+    results : mapping of str to SimulationResult
+        Runs keyed as requested (``--controllers`` names).
+
+    Returns
+    -------
+    dict
+        ``{"scenario": name, "controllers": {name: Metrics.to_json_dict(), ...}}``.
+    """
+    return {"scenario": scenario_name,
+            "controllers": {k: r.metrics().to_json_dict() for k, r in results.items()}}
+
+
+def details_document(scenario: Scenario, results: Mapping[str, SimulationResult], claims: Sequence[ClaimCheck],
+                     targets: Optional[Sequence[TargetCheck]] = None,
+                     closed_loop: Optional[ClosedLoopAnalysis] = None) -> Dict[str, Any]:
+    """Everything behind the report, as data (``details.json``).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario run.
+    results : mapping of str to SimulationResult
+        The runs.
+    claims : sequence of ClaimCheck
+        From :func:`~antisway.experiments.claims.evaluate_claims`.
+    targets : sequence of TargetCheck, optional
+        From :func:`~antisway.experiments.targets.evaluate_targets` (key ``targets``, omitted
+        when None).
+    closed_loop : ClosedLoopAnalysis, optional
+        From :func:`antisway.analysis.closed_loop_analysis` (key ``closed_loop``).
+
+    Returns
+    -------
+    dict
+        Scenario definition, per run its status, full metrics, stability condition and
+        distance to the paper's rows, and the claim checks (and the targets and eigenvalues
+        when given).
+    """
+    runs = {}
+    for k, r in results.items():
+        sc = r.stability_condition()
+        row = paper_row(r.controller_kind)
+        runs[k] = {
+            "controller": r.controller_kind,
+            "status": r.status.name,
+            "message": r.message,
+            "samples": r.samples,
+            "t_end": r.t_end,
+            "metrics": r.metrics().to_dict(),
+            "stability_condition": None if sc is None else sc.to_dict(),
+            "paper_row": row,
+            "log10_distance_to_paper": None if row is None else log_distance(r.metrics().index_table(), TABLES[row]),
+        }
+    doc: Dict[str, Any] = {"scenario": scenario.to_dict(), "runs": runs, "claims": [c.to_dict() for c in claims]}
+    if targets is not None:
+        doc["targets"] = [t.to_dict() for t in targets]
+    if closed_loop is not None:
+        doc["closed_loop"] = closed_loop.to_dict()
+    return doc
+
+
+def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], claims: Sequence[ClaimCheck],
+                  figures: Mapping[str, str], command: str, targets: Optional[Sequence[TargetCheck]] = None,
+                  closed_loop: Optional[ClosedLoopAnalysis] = None) -> str:
+    """The ``report.md`` text.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario run.
+    results : mapping of str to SimulationResult
+        The runs by name.
+    claims : sequence of ClaimCheck
+        From :func:`~antisway.experiments.claims.evaluate_claims`.
+    figures : mapping of str to str
+        Figure name to file name (relative to the report).
+    command : str
+        The command line that produced the report.
+    targets : sequence of TargetCheck, optional
+        From :func:`~antisway.experiments.targets.evaluate_targets`; with ``closed_loop`` they
+        make the section "Beyond the paper: TDE-LQR" (absent when None: nothing is computed
+        here; :func:`antisway.experiments.reproduce.evaluate_run` computes both).
+    closed_loop : ClosedLoopAnalysis, optional
+        The eigenvalues for that section.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
+    m = {k: r.metrics() for k, r in results.items()}
+    L: List[str] = []
+    L.append(f"# antisway run: {scenario.name}")
+    L.append("")
+    L.append(f"Reproduce: `{command}`")
+    L.append("")
+    L.append(scenario.description or "(no description)")
+    L.append("")
+    diff = {k: (scenario.nominal.to_dict()[k], v) for k, v in scenario.plant.to_dict().items()
+            if scenario.nominal.to_dict()[k] != v}
+    dist = scenario.disturbance
+    dtext = dist.kind
+    if dist.kind == "white_noise":
+        dtext += (f", stddev {list(map(float, dist.stddev))}, new value every {dist.hold_period:g} s, "
+                  f"seed {dist.seed}")
+    L.append(_md_table(["setting", "value"], [
+        ["duration / T / plant step", f"{scenario.duration:g} s / {scenario.T:g} s / {scenario.plant_step:g} s (RK4)"],
+        ["initial q", str([float(x) for x in scenario.q0])],
+        ["reference", f"{list(map(float, scenario.reference.start))} -> {list(map(float, scenario.reference.goal))} m in "
+                      f"T_x, T_y = {list(map(float, scenario.reference.duration))} s"],
+        ["disturbance", dtext],
+        ["plant vs controllers' nominal", ", ".join(f"{k}: true {v[1]:g}, nominal {v[0]:g}" for k, v in diff.items())
+         or "identical"],
+        ["friction / damping (assumed, docs/model.md)",
+         ", ".join(f"{k}={scenario.plant.to_dict()[k]:g}" for k in ("f_rx", "eps_x", "k_rx", "d_x", "d_y", "d_1", "d_3"))],
+    ]))
+    L.append("")
+    L.append(f"`smc_sac` is an alias of `{SMC_SAC_ALIAS}` (decided by measurement, docs/reproduction.md).")
+    L.append("")
+    L.append("## Runs")
+    L.append("")
+    L.append(_md_table(["name", "controller", "status", "samples", "t_end [s]", "saturated", "faulty"],
+                       [[k, r.controller_kind, r.message, str(r.samples), f"{r.t_end:g}", str(r.saturated_samples),
+                         str(r.faulty_samples)] for k, r in results.items()]))
+    L.append("")
+    L.append("## Tables 2-3: our indices beside the paper's")
+    L.append("")
+    L.append("Trapezoidal rule on the 2 ms control grid over the whole run; trolley: e_a = q_a - q_r summed over "
+             "x, y; hook: th1 + th2; payload: th3 + th4. The paper's baseline rows are labelled \"ASMC\" in its "
+             "tables, and the paper does not say which scenario Tables 2-3 belong to: the same paper values are "
+             "shown in both scenarios' reports.")
+    L.append("")
+    rows = []
+    for o in OUTPUTS:
+        for k in results:
+            rows.append([OUTPUT_LABELS[o], f"{k} (ours)"] + [fmt(m[k].indices[o][i], 5) for i in INDICES])
+        rows.append([OUTPUT_LABELS[o], "ASMC-TDE (paper)"] + [fmt(TABLES["asmc_tde"][o][i], 5) for i in INDICES])
+        rows.append([OUTPUT_LABELS[o], "SMC-SAC (paper, \"ASMC\")"] + [fmt(TABLES["smc_sac"][o][i], 5) for i in INDICES])
+    L.append(_md_table(["output", "controller"] + list(INDICES), rows))
+    L.append("")
+    if "asmc_tde" in results and len(results) > 1:
+        L.append("### Reduction of ASMC-TDE relative to each baseline, 100 (B - A) / B [%]")
+        L.append("")
+        rows = []
+        for o in OUTPUTS:
+            for b in results:
+                if b == "asmc_tde":
+                    continue
+                rows.append([OUTPUT_LABELS[o], f"vs {b} (ours)"] +
+                            [f"{-pct(m['asmc_tde'].indices[o][i], m[b].indices[o][i]):+.1f}" for i in INDICES])
+            rows.append([OUTPUT_LABELS[o], "paper (tables)"] + [f"{table_reduction(o, i):+.1f}" for i in INDICES])
+            stated = STATED_REDUCTIONS_PERCENT.get(o, {})
+            rows.append([OUTPUT_LABELS[o], "paper (text)"] + [f"{stated[i]:+.1f}" if i in stated else "-" for i in INDICES])
+        L.append(_md_table(["output", "row"] + list(INDICES), rows))
+        L.append("")
+        L.append("Positive = ASMC-TDE smaller (a reduction, as the paper reports it); negative = ASMC-TDE larger.")
+        L.append("")
+    L.append("## Other measures")
+    L.append("")
+    rows = []
+    for k, mk in m.items():
+        rows.append([k,
+                     f"{100 * mk.max_tracking_error_m[0]:.2f} / {100 * mk.max_tracking_error_m[1]:.2f}",
+                     f"{1000 * mk.residual_tracking_error_m[0]:.2f} / {1000 * mk.residual_tracking_error_m[1]:.2f}",
+                     f"{mk.max_hook_swing_rad:.4f}", f"{mk.max_payload_swing_rad:.4f}",
+                     f"{mk.residual_hook_swing_rad:.4f}", f"{mk.residual_payload_swing_rad:.4f}",
+                     f"{mk.force_peak_N[0]:.3g} / {mk.force_peak_N[1]:.3g}",
+                     f"{mk.force_rms_N[0]:.3g} / {mk.force_rms_N[1]:.3g}",
+                     f"{mk.residual_force_rms_N[0]:.3g} / {mk.residual_force_rms_N[1]:.3g}",
+                     f"{mk.chattering_N_per_s[0]:.4g} / {mk.chattering_N_per_s[1]:.4g}"])
+    L.append(_md_table(["controller", "max e_a x/y [cm]", "residual e_a x/y [mm]", "max hook [rad]",
+                        "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
+                        "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]"], rows))
+    L.append("")
+    L.append("Residual = over the last 5 s of the run. Chattering = total variation of F per second.")
+    L.append("")
+    L.append("## Stability condition of the proof (eq. 14)")
+    L.append("")
+    L.append("xi_k = ||M_const^-1 (f_hat_k - f_a,k)||_2 with f_a,k = F_k - M_const qdd_a,k, qdd_a the true plant "
+             "acceleration logged at t_k; the proof needs Lambda_min > xi at all times. For SMC-SAC the same "
+             "quantity with its own f_hat (the model's f_a, or 0) and Lambda_s.")
+    L.append("")
+    rows = []
+    for k, r in results.items():
+        sc = r.stability_condition()
+        if sc is None:
+            rows.append([k, "-", "-", "-", "-", "-", "-"])
+            continue
+        rows.append([k, f"{sc.lambda_min:g}", f"{100 * sc.fraction:.2f} %", f"{100 * sc.fraction_after_arrival:.2f} %",
+                     f"{sc.xi_median:.3g}", f"{sc.xi_p95:.3g}", f"{sc.xi_max:.3g}"])
+    L.append(_md_table(["controller", "Lambda_min", "holds (all samples)", "holds (after arrival)", "median xi",
+                        "95 % xi", "max xi"], rows))
+    L.append("")
+    L.append("## Claims of section 4")
+    L.append("")
+    rows = []
+    for c in claims:
+        measured = "; ".join(f"{s}: {mm} ({'yes' if v else 'no' if v is not None else 'n/a'})" for s, mm, v in c.rows)
+        rows.append([c.id, c.claim, c.interpretation, measured or "-", f"**{c.verdict}**"])
+    L.append(_md_table(["#", "claim", "measured as", "measured", "verdict"], rows))
+    L.append("")
+    L.append("Thresholds were fixed before looking at the results; why the results differ from the paper's is "
+             "discussed in docs/reproduction.md.")
+    L.append("")
+    if targets is not None:
+        L.extend(_beyond_section(scenario, results, targets, closed_loop))
+    if figures:
+        L.append("## Figures")
+        L.append("")
+        for name, fn in figures.items():
+            L.append(f"- {name}: [{fn}]({fn})")
+        L.append("")
+        for name, fn in figures.items():
+            L.append(f"![{name}]({fn})")
+            L.append("")
+    return "\n".join(L)
+
+
+def _ev_text(e: complex) -> str:
+    return f"{e.real:.4g}" if abs(e.imag) < 1e-12 else f"{e.real:.4g} ± {abs(e.imag):.4g}j"
+
+
+def _pairs(ev: np.ndarray) -> List[str]:
+    """Eigenvalues as text, one entry per real value or conjugate pair, repeated ones merged."""
+    seen: List[str] = []
+    for e in ev:
+        if e.imag < -1e-12:
+            continue
+        seen.append(_ev_text(e))
+    out: List[str] = []
+    for txt in seen:
+        n = seen.count(txt)
+        label = txt if n == 1 else f"{txt} (x{n})"
+        if label not in out:
+            out.append(label)
+    return out
+
+
+def _beyond_section(scenario: Scenario, results: Mapping[str, SimulationResult], targets: Sequence[TargetCheck],
+                    closed_loop: Optional[ClosedLoopAnalysis]) -> List[str]:
+    L: List[str] = ["## Beyond the paper: TDE-LQR", ""]
+    forced = scenario.disturbance.kind == "white_noise"
+    L.append("This project's swing-damping controller (docs/controllers.md, \"Beyond the paper: TDE-LQR\"; "
+             "results and the tuning and Monte-Carlo studies: docs/beyond.md) checked against the targets it was "
+             "built for, fixed before the runs. " +
+             ("The white noise of this scenario acts on the payload itself, so some residual swing is forced: "
+              "the swing target is relative to ASMC-TDE." if forced else
+              "The disturbance is deterministic, so the swing must settle."))
+    L.append("")
+    others = [k for k in results if k != "tde_lqr"]
+    hdr = ["#", "target", "threshold", "tde_lqr", "verdict"] + others
+    rows = [[t.id, t.target, t.threshold, t.measured, f"**{t.verdict}**"] + [t.beside.get(k, "-") for k in others]
+            for t in targets]
+    L.append(_md_table(hdr, rows))
+    L.append("")
+    n_ok = sum(t.holds is True for t in targets)
+    n_app = sum(t.holds is not None for t in targets)
+    L.append(f"{n_ok} of {n_app} targets met.")
+    L.append("")
+    if closed_loop is not None:
+        cl = closed_loop
+        L.append("### Closed-loop eigenvalues")
+        L.append("")
+        L.append("TDE-LQR: `A - B K` of the per-axis swing model (`pendulum_axis_model`) of the scenario's true "
+                 "plant, with the gain the controller designed on its nominal plant; this assumes the TDE inner loop "
+                 "delivers the commanded trolley acceleration exactly (`antisway analyze closed-loop` also measures "
+                 "the decay on the full sampled loop). ASMC-TDE: the zero dynamics on its sliding surface "
+                 "(eq. 16-20), which its gains Gamma, Lambda, K do not enter.")
+        L.append("")
+        rows = []
+        for j, ax in enumerate("xy"):
+            rows.append([f"TDE-LQR, {ax} axis, true plant", ", ".join(_pairs(cl.tde_lqr_true[j])),
+                         f"{float(np.max(cl.tde_lqr_true[j].real)):.4g}"])
+        for j, ax in enumerate("xy"):
+            rows.append([f"TDE-LQR, {ax} axis, nominal (design)", ", ".join(_pairs(cl.tde_lqr_nominal[j])),
+                         f"{float(np.max(cl.tde_lqr_nominal[j].real)):.4g}"])
+        rows.append(["ASMC-TDE zero dynamics (both axes)", ", ".join(_pairs(cl.zero_dynamics)),
+                     f"{cl.zero_dynamics_slowest:.4g}"])
+        L.append(_md_table(["system", "eigenvalues [1/s]", "slowest real part [1/s]"], rows))
+        L.append("")
+        tc = (f"{-1 / cl.zero_dynamics_slowest:.0f} s" if cl.zero_dynamics_slowest < 0 else "none (undamped)")
+        L.append(f"Slowest decay time constant: TDE-LQR {-1 / cl.tde_lqr_slowest:.3g} s, ASMC-TDE zero dynamics "
+                 f"{tc}; the slowest mode decays {cl.ratio:.0f} times faster.")
+        L.append("")
+        if cl.measured_decay:
+            pred = {"tde_lqr": cl.tde_lqr_slowest, "asmc_tde": cl.zero_dynamics_slowest}
+            L.append("Slowest decay measured on the full nonlinear, sampled loop (reference held at the start, no "
+                     "disturbance, the initial swing left to decay; fit of the swing envelope over the later half of "
+                     "its decay), beside the prediction above: " +
+                     "; ".join(f"{k} measured {v:.3g} 1/s" + (f", predicted {pred[k]:.3g} 1/s" if k in pred else "")
+                               for k, v in cl.measured_decay.items()) +
+                     ". The eigenvalues assume that the TDE inner loop delivers the commanded trolley acceleration "
+                     "exactly; the measurement includes its one-sample delay and the finite M_const.")
+            L.append("")
+    return L

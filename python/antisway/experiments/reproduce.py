@@ -1,0 +1,153 @@
+"""``antisway run``: run a scenario with each controller, evaluate the runs, write every file.
+
+The three steps are separate so that each is usable alone: :func:`run_controllers` simulates,
+:func:`evaluate_run` checks the claims and targets (and measures the swing decay, which runs two
+more simulations), :func:`write_run` renders and writes what was computed.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence
+
+from antisway._progress import ProgressCallback, track
+from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis
+from antisway.experiments.claims import ClaimCheck, evaluate_claims
+from antisway.experiments.report import details_document, metrics_document, render_report
+from antisway.experiments.targets import TargetCheck, evaluate_targets
+from antisway.io import PathLike, atomic_write_text, write_json
+from antisway.plotting import FIGURES, plot_results, save_figure
+from antisway.result import SimulationResult
+from antisway.scenario import Scenario
+from antisway.simulation import simulate
+
+__all__ = ["RunEvaluation", "evaluate_run", "run_controllers", "write_run"]
+
+log = logging.getLogger(__name__)
+
+
+def run_controllers(scenario: Scenario, controllers: Sequence[str],
+                    progress: Optional[ProgressCallback] = None) -> Dict[str, SimulationResult]:
+    """Run a scenario with each controller, one after the other.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    controllers : sequence of str
+        Controller names; the results are keyed by them, in this order.
+    progress : ProgressCallback, optional
+        ``progress(done, total)`` after each run.
+
+    Returns
+    -------
+    dict of str to SimulationResult
+        The runs.
+    """
+    results: Dict[str, SimulationResult] = {}
+    with track(len(controllers), f"run {scenario.name}", "runs", progress) as advance:
+        for k, name in enumerate(controllers, 1):
+            t0 = time.perf_counter()
+            r = simulate(scenario, name)
+            results[name] = r
+            log.info(f"[{k}/{len(controllers)}] {name}: {r.samples} samples in {time.perf_counter() - t0:.2f} s "
+                     f"({r.message})")
+            advance()
+    return results
+
+
+@dataclass(frozen=True)
+class RunEvaluation:
+    """The claim checks of a set of runs, and the TDE-LQR targets and eigenvalues when it ran.
+
+    Attributes
+    ----------
+    claims : list of ClaimCheck
+        From :func:`~antisway.experiments.claims.evaluate_claims`.
+    targets : list of TargetCheck or None
+        From :func:`~antisway.experiments.targets.evaluate_targets`; None without a ``tde_lqr``
+        run.
+    closed_loop : ClosedLoopAnalysis or None
+        The eigenvalues and the measured swing decay; None without a ``tde_lqr`` run.
+    """
+
+    claims: List[ClaimCheck]
+    targets: Optional[List[TargetCheck]] = None
+    closed_loop: Optional[ClosedLoopAnalysis] = None
+
+
+def evaluate_run(scenario: Scenario, results: Dict[str, SimulationResult]) -> RunEvaluation:
+    """Check the claims, and with a ``tde_lqr`` run the targets of the swing-damping controller.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario run.
+    results : dict of str to SimulationResult
+        The runs by name.
+
+    Returns
+    -------
+    RunEvaluation
+        The checks. With ``tde_lqr`` among the runs, the closed-loop eigenvalues include the
+        swing decay measured on the full loop for ``asmc_tde`` and ``tde_lqr`` (one extra run of
+        each that was run).
+    """
+    claims = evaluate_claims(results)
+    if "tde_lqr" not in results:
+        return RunEvaluation(claims)
+    closed_loop = closed_loop_analysis(scenario, measure=[c for c in ("asmc_tde", "tde_lqr") if c in results])
+    return RunEvaluation(claims, evaluate_targets(scenario, results, closed_loop=closed_loop), closed_loop)
+
+
+def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationResult], evaluation: RunEvaluation,
+              command: str, figures: bool = True) -> List[str]:
+    """Write ``metrics.json``, ``details.json``, ``scenario.toml``, the figures and ``report.md``.
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The folder (created).
+    scenario : Scenario
+        The scenario run.
+    results : dict of str to SimulationResult
+        The runs by name.
+    evaluation : RunEvaluation
+        From :func:`evaluate_run`.
+    command : str
+        The command line, quoted in the report.
+    figures : bool, optional
+        Also draw and write the PNG figures (the disturbance only for white noise).
+
+    Returns
+    -------
+    list of str
+        The file names written, in order.
+    """
+    d = os.fspath(out)
+    os.makedirs(d, exist_ok=True)
+    ev = evaluation
+    write_json(os.path.join(d, "metrics.json"), metrics_document(scenario.name, results))
+    write_json(os.path.join(d, "details.json"),
+               details_document(scenario, results, ev.claims, ev.targets, ev.closed_loop))
+    atomic_write_text(os.path.join(d, "scenario.toml"), scenario.to_toml())
+    names = ["metrics.json", "details.json", "scenario.toml"]
+    log.info("wrote metrics.json, details.json, scenario.toml")
+    written: Dict[str, str] = {}
+    if figures:
+        which = [f for f in FIGURES if f != "disturbance" or scenario.disturbance.kind == "white_noise"]
+        for k, f in enumerate(which, 1):
+            fig = plot_results(results, which=[f])[f]
+            fn = f"{f}.png"
+            save_figure(fig, os.path.join(d, fn))
+            written[f] = fn
+            names.append(fn)
+            log.info(f"figure {k}/{len(which)}: {fn}")
+    atomic_write_text(os.path.join(d, "report.md"),
+                      render_report(scenario, results, ev.claims, written, command, ev.targets, ev.closed_loop))
+    names.append("report.md")
+    log.info("wrote report.md")
+    return names

@@ -1,0 +1,151 @@
+"""The paper's two scenarios (Table 1, section 4) and the table of presets by name.
+
+``scenario1()``
+    Table 1: initial angles ``th1..th4 = 0.052 rad``, ``q(0) = [0, 0, ...]``, ``qd(0) = 0``,
+    50 s, quintic reference from (0, 0) to (3, 3) m in ``T_x = 30 s``, ``T_y = 20 s``, the
+    harmonic disturbance of Table 1, plant = nominal = the paper's parameters (plus the
+    friction and damping values the paper omits, docs/model.md).
+``scenario2()``
+    Scenario 1 with the true payload ``m2 = 6 kg`` and hook cable ``l1 = 1.2 m`` while the
+    controllers keep the nominal ``m2 = 5 kg``, ``l1 = 1 m``, and white noise instead of the
+    harmonic disturbance. The paper does not give the noise level; this project's
+    interpretation: Gaussian, a new value every control sample (2 ms), standard deviation per
+    coordinate equal to the Scenario 1 amplitudes ``[8, 8, 0.4, 0.4, 0.4, 0.4]``, seed 2026.
+    Every part is an argument of ``scenario2()``.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Dict, Optional, Sequence
+
+import numpy as np
+
+from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway.scenario import (
+    DEFAULT_NOISE_SEED,
+    DEFAULT_NOISE_STDDEV,
+    SCENARIO2_L1,
+    SCENARIO2_M2,
+    TABLE1_DURATION,
+    TABLE1_GOAL,
+    TABLE1_INITIAL_Q,
+    TABLE1_START,
+    TABLE1_T,
+    TABLE1_TRAVEL_TIMES,
+    Scenario,
+)
+
+__all__ = ["PRESETS", "scenario1", "scenario2"]
+
+def scenario1(
+    plant: Optional[CraneParams] = None,
+    nominal: Optional[CraneParams] = None,
+    duration: float = TABLE1_DURATION,
+    T: float = TABLE1_T,
+    plant_step: Optional[float] = None,
+) -> Scenario:
+    """Scenario 1 of the paper: harmonic disturbance of Table 1, nominal plant.
+
+    Parameters
+    ----------
+    plant : CraneParams, optional
+        The true plant (default: ``CraneParams()``, the paper's parameters plus the assumed
+        friction and damping of docs/model.md).
+    nominal : CraneParams, optional
+        The controllers' parameters (default: equal to the plant).
+    duration : float, optional
+        Simulated time [s] (Table 1: 50).
+    T : float, optional
+        Control period [s] (Table 1: 0.002).
+    plant_step : float, optional
+        RK4 step [s] (default ``T / 4``).
+
+    Returns
+    -------
+    Scenario
+        ``D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t) (x2),
+        0.4 sin(100 pi t) (x2)]``, ``q(0) = [0, 0, 0.052 x 4]``, goal (3, 3) m in
+        ``T_x = 30 s``, ``T_y = 20 s``.
+    """
+    p = CraneParams() if plant is None else plant
+    return Scenario(
+        name="scenario1",
+        plant=p,
+        nominal=p if nominal is None else nominal,
+        q0=np.array(TABLE1_INITIAL_Q),
+        qd0=np.zeros(6),
+        reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
+        disturbance=Disturbance.paper_harmonic(),
+        duration=duration,
+        T=T,
+        plant_step=plant_step,
+        seed=0,
+        description="Paper, Scenario 1: harmonic disturbance of Table 1, nominal parameters, "
+                    "initial swing 0.052 rad on all four angles.",
+    )
+
+
+def scenario2(
+    seed: int = DEFAULT_NOISE_SEED,
+    noise_stddev: Sequence[float] = DEFAULT_NOISE_STDDEV,
+    hold_period: Optional[float] = None,
+    m2: float = SCENARIO2_M2,
+    l1: float = SCENARIO2_L1,
+    plant: Optional[CraneParams] = None,
+    nominal: Optional[CraneParams] = None,
+    duration: float = TABLE1_DURATION,
+    T: float = TABLE1_T,
+    plant_step: Optional[float] = None,
+) -> Scenario:
+    """Scenario 2 of the paper: changed payload and cable, white-noise disturbance.
+
+    The paper gives neither the noise level nor its spectrum; the defaults are this project's
+    documented interpretation (docs/reproduction.md).
+
+    Parameters
+    ----------
+    seed : int, optional
+        Seed of the noise (default 2026).
+    noise_stddev : sequence of 6 floats, optional
+        Standard deviation per coordinate, N for x, y and N m for the angles (default: the
+        Scenario 1 amplitudes ``[8, 8, 0.4, 0.4, 0.4, 0.4]``).
+    hold_period : float, optional
+        A new noise value every ``hold_period`` seconds; the simulator requires ``T`` (the
+        default, one value per control sample).
+    m2, l1 : float, optional
+        True payload mass [kg] and hook cable length [m] (paper: 6 kg and 1.2 m).
+    plant : CraneParams, optional
+        Base of the true plant before ``m2`` and ``l1`` are applied (default ``CraneParams()``).
+    nominal : CraneParams, optional
+        The controllers' parameters (default ``CraneParams()``, i.e. ``m2 = 5``, ``l1 = 1``).
+    duration, T, plant_step : float, optional
+        As in :func:`scenario1`.
+
+    Returns
+    -------
+    Scenario
+        The scenario; its ``seed`` drives the noise.
+    """
+    base = CraneParams() if plant is None else plant
+    hp = T if hold_period is None else hold_period
+    return Scenario(
+        name="scenario2",
+        plant=base.replace(m2=m2, l1=l1),
+        nominal=CraneParams() if nominal is None else nominal,
+        q0=np.array(TABLE1_INITIAL_Q),
+        qd0=np.zeros(6),
+        reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
+        disturbance=Disturbance.white_noise(list(noise_stddev), seed, hp),
+        duration=duration,
+        T=T,
+        plant_step=plant_step,
+        seed=seed,
+        description="Paper, Scenario 2: true m2 = 6 kg and l1 = 1.2 m (controllers keep 5 kg, 1 m); "
+                    "Gaussian white noise held per 2 ms sample, standard deviation [8, 8, 0.4, 0.4, "
+                    "0.4, 0.4] (level not given by the paper), seed 2026.",
+    )
+
+
+#: Preset scenarios by name.
+PRESETS: Dict[str, Callable[[], Scenario]] = {"scenario1": scenario1, "scenario2": scenario2}
+

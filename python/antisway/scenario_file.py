@@ -1,0 +1,495 @@
+"""Scenario files (TOML): reading them, resolving a scenario by name or path, gains from a file.
+
+A TOML file describes any scenario; see :func:`load_scenario` for the keys. Unknown keys,
+wrong types and out-of-range values raise :class:`ScenarioFileError` naming the file, the key
+and the reason. :func:`get_scenario` turns a preset name, a file path or a :class:`Scenario`
+into a scenario; :func:`apply_gains_file` takes only the ``[gains.FAMILY]`` tables of a file.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway.io import PathLike, TOMLDecodeError, parse_toml
+from antisway.presets import PRESETS
+from antisway.scenario import (
+    CONFIG_FACTORIES,
+    GAIN_SETS,
+    HALF_PI,
+    MAX_SAMPLES,
+    MAX_SUBSTEPS,
+    NAME_RE,
+    TABLE1_GOAL,
+    TABLE1_INITIAL_Q,
+    TABLE1_START,
+    TABLE1_TRAVEL_TIMES,
+    UINT64_MAX,
+    Scenario,
+    disturbance_dict,
+)
+
+__all__ = ["ScenarioFileError", "apply_gains_file", "get_scenario", "load_scenario", "scenario_from_toml"]
+
+
+class ScenarioFileError(ValueError):
+    """A scenario file that cannot be used.
+
+    Parameters
+    ----------
+    path : str
+        The file (or ``"<string>"``).
+    key : str
+        Dotted key of the offending entry (``"plant.m2"``), or ``"-"`` for the whole file.
+    reason : str
+        What is wrong.
+    """
+
+    def __init__(self, path: str, key: str, reason: str) -> None:
+        self.path = str(path)
+        self.key = key
+        self.reason = reason
+        super().__init__(f"{self.path}: {key}: {reason}")
+
+
+_TOP_KEYS = ("base", "name", "description", "duration", "T", "plant_step", "seed", "divergence_angle")
+_TABLES = ("plant", "nominal", "initial", "reference", "disturbance", "gains")
+_DIST_KEYS = {
+    "none": (),
+    "paper_harmonic": (),
+    "harmonic": ("amplitude", "omega", "phase"),
+    "white_noise": ("stddev", "hold_period"),
+    "table": ("times", "values"),
+}
+# SlidingModeConfig fields a file may set, with their TOML type.
+_COMMON_GAIN_KEYS: Dict[str, str] = {
+    "M_const": "vec2", "max_force": "vec2", "acceleration": "str", "max_abs_position": "real",
+    "max_abs_angle": "real", "max_abs_velocity": "real", "max_abs_rate": "real", "max_hold_samples": "int",
+}
+_SLIDING_GAIN_KEYS: Dict[str, str] = {
+    "Gamma": "vec2", "Lambda": "vec2", "K": "vec2", "boundary_layer": "vec2", "switching": "str", **_COMMON_GAIN_KEYS,
+}
+#: The keys a scenario file may set under [gains.FAMILY], with their kinds.
+_GAIN_KEYS: Dict[str, Dict[str, str]] = {
+    "asmc_tde": _SLIDING_GAIN_KEYS,
+    "smc_sac": _SLIDING_GAIN_KEYS,
+    "tde_lqr": {"Q": "vec6", "R": "real", **_COMMON_GAIN_KEYS},
+}
+_CHOICES = {"switching": ("sign", "saturation"), "acceleration": ("velocity_difference", "position_second_difference")}
+
+
+class _Reader:
+    """Walks a parsed TOML document; every error names the file and the dotted key."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+
+    def fail(self, key: str, reason: str) -> "ScenarioFileError":
+        return ScenarioFileError(self.path, key, reason)
+
+    def table(self, doc: Mapping[str, Any], key: str, allowed: Sequence[str]) -> Dict[str, Any]:
+        v = doc.get(key.rsplit(".", 1)[-1], {})
+        if not isinstance(v, dict):
+            raise self.fail(key, f"must be a table, got {_tname(v)}")
+        for k in v:
+            if k not in allowed:
+                raise self.fail(f"{key}.{k}", f"unknown key (known: {', '.join(allowed)})")
+        return v
+
+    def real(self, v: Any, key: str, rule: str = "any") -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise self.fail(key, f"must be a number, got {_tname(v)}")
+        try:
+            x = float(v)
+        except OverflowError:
+            raise self.fail(key, f"is out of range (got an integer of {len(str(abs(v)))} digits)") from None
+        if rule == "finite" and not math.isfinite(x):
+            raise self.fail(key, f"must be finite (got {x!r})")
+        if rule == "positive" and not (math.isfinite(x) and x > 0):
+            raise self.fail(key, f"must be > 0 and finite (got {x!r})")
+        if rule == "nonnegative" and not (math.isfinite(x) and x >= 0):
+            raise self.fail(key, f"must be >= 0 and finite (got {x!r})")
+        return x
+
+    def integer(self, v: Any, key: str, lo: int, hi: int) -> int:
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise self.fail(key, f"must be an integer, got {_tname(v)}")
+        if not lo <= v <= hi:
+            raise self.fail(key, f"must be in [{lo}, {hi}] (got {v})")
+        return v
+
+    def string(self, v: Any, key: str, choices: Optional[Sequence[str]] = None) -> str:
+        if not isinstance(v, str):
+            raise self.fail(key, f"must be a string, got {_tname(v)}")
+        if choices is not None and v not in choices:
+            raise self.fail(key, f"must be one of {', '.join(repr(c) for c in choices)} (got {v!r})")
+        return v
+
+    def vector(self, v: Any, key: str, n: Optional[int], rule: str = "finite") -> List[float]:
+        if not isinstance(v, list):
+            raise self.fail(key, f"must be an array of {n if n else 'some'} numbers, got {_tname(v)}")
+        if n is not None and len(v) != n:
+            raise self.fail(key, f"must have {n} entries, got {len(v)}")
+        return [self.real(x, f"{key}[{i}]", rule) for i, x in enumerate(v)]
+
+
+def _tname(v: Any) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string", list: "an array",
+            dict: "a table"}.get(type(v), type(v).__name__)
+
+
+def _core_reason(exc: Exception) -> str:
+    msg = str(exc)
+    # "CraneParams.m2 must be > 0 and finite (got -1)" -> "must be > 0 and finite (got -1)"
+    head, sep, tail = msg.partition(" must ")
+    return ("must " + tail) if sep and " " not in head else msg
+
+
+def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
+    """Build a scenario from TOML text.
+
+    Parameters
+    ----------
+    text : str
+        The document (keys as in :func:`load_scenario`).
+    source : str, optional
+        Name used in error messages (the file path).
+
+    Returns
+    -------
+    Scenario
+        The scenario.
+
+    Raises
+    ------
+    ScenarioFileError
+        Invalid TOML, an unknown key, a wrong type or an out-of-range value.
+    """
+    r = _Reader(source)
+    try:
+        doc = parse_toml(text)
+    except TOMLDecodeError as exc:
+        raise r.fail("-", f"not valid TOML: {exc}") from None
+    except RecursionError:
+        raise r.fail("-", "not usable TOML: nested too deeply") from None
+    for k in doc:
+        if k not in _TOP_KEYS and k not in _TABLES:
+            raise r.fail(k, f"unknown key (known: {', '.join(_TOP_KEYS + _TABLES)})")
+        if k in _TABLES and not isinstance(doc[k], dict):
+            raise r.fail(k, f"must be a table, got {_tname(doc[k])}")
+        if k in _TOP_KEYS and isinstance(doc[k], dict):
+            raise r.fail(k, "must be a value, not a table")
+
+    if "base" in doc:
+        name = r.string(doc["base"], "base", tuple(PRESETS))
+        base = PRESETS[name]()
+    else:
+        base = Scenario(
+            name="scenario", plant=CraneParams(), nominal=CraneParams(), q0=np.array(TABLE1_INITIAL_Q),
+            qd0=np.zeros(6), reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
+            disturbance=Disturbance.none())
+    kw: Dict[str, Any] = {}
+    if "name" in doc:
+        kw["name"] = r.string(doc["name"], "name")
+        if not NAME_RE.match(kw["name"]) or len(kw["name"]) > 100:
+            raise r.fail("name", "must be 1-100 characters of letters, digits, '_', '.', '-' starting with a "
+                                 f"letter or digit (it names output files), got {kw['name']!r}")
+    elif "base" not in doc and source != "<string>":
+        stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(source))[0]).lstrip("._-")
+        kw["name"] = stem[:100] or "scenario"
+    if "description" in doc:
+        kw["description"] = r.string(doc["description"], "description")
+    for k in ("duration", "T", "plant_step"):
+        if k in doc:
+            kw[k] = r.real(doc[k], k, "positive")
+    T = kw.get("T", base.T)
+    if "plant_step" not in kw:
+        kw["plant_step"] = T / base.substeps
+    ratio = T / kw["plant_step"]
+    if not math.isfinite(ratio) or ratio > MAX_SUBSTEPS:
+        raise r.fail("plant_step", f"must be at least T / {MAX_SUBSTEPS} (T / plant_step = {ratio!r})")
+    if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
+        raise r.fail("plant_step", f"must divide T = {T!r} into a whole number of steps (T / plant_step = {ratio!r})")
+    if kw.get("duration", base.duration) < T:
+        raise r.fail("duration", f"must be >= T = {T!r}")
+    if kw.get("duration", base.duration) / T > MAX_SAMPLES:
+        raise r.fail("duration", f"duration / T must be <= {MAX_SAMPLES:g} samples")
+    if "seed" in doc:
+        kw["seed"] = r.integer(doc["seed"], "seed", 0, UINT64_MAX)
+    if "divergence_angle" in doc:
+        a = r.real(doc["divergence_angle"], "divergence_angle", "positive")
+        if a > HALF_PI:
+            raise r.fail("divergence_angle", f"must be <= pi/2 (got {a!r})")
+        kw["divergence_angle"] = a
+
+    names = tuple(CraneParams.field_names())
+    for table in ("plant", "nominal"):
+        t = r.table(doc, table, names)
+        p = getattr(base, table)
+        for k, v in t.items():
+            x = r.real(v, f"{table}.{k}")
+            try:
+                p = p.replace(**{k: x})
+            except ValueError as exc:
+                raise r.fail(f"{table}.{k}", _core_reason(exc)) from None
+        kw[table] = p
+
+    t = r.table(doc, "initial", ("q", "qd"))
+    divergence = kw.get("divergence_angle", base.divergence_angle)
+    if "q" in t:
+        q = r.vector(t["q"], "initial.q", 6)
+        for i in range(2, 6):
+            if not abs(q[i]) < divergence:
+                raise r.fail(f"initial.q[{i}]", f"angle must be smaller in magnitude than divergence_angle = "
+                                               f"{divergence!r} (got {q[i]!r})")
+        kw["q0"] = np.array(q)
+    if "qd" in t:
+        kw["qd0"] = np.array(r.vector(t["qd"], "initial.qd", 6))
+
+    t = r.table(doc, "reference", ("start", "goal", "duration"))
+    ref = base.reference
+    start = r.vector(t["start"], "reference.start", 2) if "start" in t else list(ref.start)
+    goal = r.vector(t["goal"], "reference.goal", 2) if "goal" in t else list(ref.goal)
+    dur = r.vector(t["duration"], "reference.duration", 2, "positive") if "duration" in t else list(ref.duration)
+    try:
+        kw["reference"] = QuinticReference(start, goal, dur)
+    except ValueError as exc:
+        raise r.fail("reference", str(exc)) from None
+
+    try:
+        kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed), T)
+    except ScenarioFileError:
+        raise
+    except ValueError as exc:
+        raise r.fail("disturbance", str(exc)) from None
+
+    g = r.table(doc, "gains", GAIN_SETS)
+    gains = {fam: dict(v) for fam, v in base.gains.items()}
+    for fam in GAIN_SETS:
+        t = r.table(g, f"gains.{fam}", tuple(_GAIN_KEYS[fam]))
+        for k, v in t.items():
+            key = f"gains.{fam}.{k}"
+            kind = _GAIN_KEYS[fam][k]
+            if kind == "vec2":
+                val: Any = r.vector(v, key, 2, "any")
+            elif kind == "vec6":
+                val = r.vector(v, key, 6, "any")
+            elif kind == "real":
+                val = r.real(v, key)
+            elif kind == "int":
+                val = r.integer(v, key, 0, 2**31 - 1)
+            else:
+                val = r.string(v, key, _CHOICES[k])
+            try:
+                CONFIG_FACTORIES[fam](**{k: val})
+            except ValueError as exc:
+                raise r.fail(key, _core_reason(exc)) from None
+            gains[fam][k] = val
+    kw["gains"] = gains
+    try:
+        return base.replace(**kw)
+    except ValueError as exc:  # a combination no single key explains
+        raise r.fail("-", str(exc)) from None
+
+
+def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: int, T: float) -> Disturbance:
+    if "disturbance" not in doc:
+        return base.disturbance
+    t = doc["disturbance"]
+    base_d = disturbance_dict(base.disturbance)
+    if "kind" in t:
+        kind = r.string(t["kind"], "disturbance.kind", tuple(_DIST_KEYS))
+    else:
+        kind = base_d["kind"]
+    allowed = ("kind",) + _DIST_KEYS[kind]
+    for k in t:
+        if k not in allowed:
+            raise r.fail(f"disturbance.{k}", f"unknown key for kind {kind!r} (known: {', '.join(allowed)})")
+    inherit = base_d if base_d["kind"] == kind else {}
+    vals = {k: t[k] for k in _DIST_KEYS[kind] if k in t}
+    if kind == "none":
+        return Disturbance.none()
+    if kind == "paper_harmonic":
+        return Disturbance.paper_harmonic()
+    if kind == "harmonic":
+        out = {}
+        for k in ("amplitude", "omega", "phase"):
+            if k in vals:
+                out[k] = r.vector(vals[k], f"disturbance.{k}", 6)
+            elif k in inherit:
+                out[k] = inherit[k]
+            elif k == "phase":
+                out[k] = [0.0] * 6
+            else:
+                raise r.fail(f"disturbance.{k}", "missing (required for kind 'harmonic')")
+        return Disturbance.harmonic(out["amplitude"], out["omega"], out["phase"])
+    if kind == "white_noise":
+        if "stddev" in vals:
+            sd = r.vector(vals["stddev"], "disturbance.stddev", 6, "nonnegative")
+        elif "stddev" in inherit:
+            sd = inherit["stddev"]
+        else:
+            raise r.fail("disturbance.stddev", "missing (required for kind 'white_noise')")
+        if "hold_period" in vals:
+            hp = r.real(vals["hold_period"], "disturbance.hold_period", "positive")
+            if abs(hp - T) > 1e-12 * T:
+                raise r.fail("disturbance.hold_period", f"must equal T = {T!r} (one noise value per control period), "
+                                                        f"got {hp!r}")
+        else:
+            hp = T
+        return Disturbance.white_noise(sd, seed, hp)
+    # table
+    if "times" not in vals and "times" in inherit and "values" not in vals:
+        return base.disturbance
+    for k in ("times", "values"):
+        if k not in vals:
+            raise r.fail(f"disturbance.{k}", "missing (required for kind 'table')")
+    times = r.vector(vals["times"], "disturbance.times", None)
+    if not times:
+        raise r.fail("disturbance.times", "must hold at least one time")
+    if any(b <= a for a, b in zip(times, times[1:])):
+        raise r.fail("disturbance.times", "must be strictly increasing")
+    rows = vals["values"]
+    if not isinstance(rows, list) or len(rows) != len(times):
+        raise r.fail("disturbance.values", f"must be an array of {len(times)} rows (one per time) of 6 numbers")
+    values = [r.vector(row, f"disturbance.values[{i}]", 6) for i, row in enumerate(rows)]
+    return Disturbance.table(times, np.array(values, dtype=float))
+
+
+def load_scenario(path: PathLike) -> Scenario:
+    """Read a scenario file (TOML).
+
+    Keys (all optional; without ``base`` the defaults are the Table 1 conditions with no
+    disturbance and seed 0)::
+
+        base = "scenario2"            # start from a preset, then override
+        name = "my_run"               # default: the base's name, else the file name
+        description = "..."
+        duration = 50.0               # [s], > 0
+        T = 0.002                     # control period [s], > 0
+        plant_step = 0.0005           # RK4 step [s]; T / plant_step a whole number
+        seed = 2026                   # 0 <= seed < 2**64, drives the white noise
+        divergence_angle = 1.5707963  # (0, pi/2]
+
+        [plant]                       # true plant: any CraneParams field
+        m2 = 6.0
+        [nominal]                     # the controllers' parameters
+        l1 = 1.0
+        [initial]
+        q = [0, 0, 0.052, 0.052, 0.052, 0.052]
+        qd = [0, 0, 0, 0, 0, 0]
+        [reference]
+        start = [0, 0]
+        goal = [3, 3]
+        duration = [30, 20]           # T_x, T_y [s]
+        [disturbance]
+        kind = "white_noise"          # none | paper_harmonic | harmonic | white_noise | table
+        stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
+        hold_period = 0.002           # must equal T (the default)
+        # harmonic: amplitude, omega [rad/s], phase [rad] (6 each; phase default 0)
+        # table: times = [...], values = [[6 numbers], ...] (one row per time)
+        [gains.asmc_tde]              # SlidingModeConfig fields: Gamma, M_const, Lambda, K,
+        Lambda = [1.5, 2.5]           # boundary_layer, max_force (2 numbers each), switching,
+        [gains.smc_sac]               # acceleration, max_abs_position, max_abs_angle,
+        Lambda = [10, 13]             # max_abs_velocity, max_abs_rate, max_hold_samples
+        [gains.tde_lqr]               # TdeLqrConfig fields: Q (6 numbers), R, M_const,
+        Q = [400, 40, 200, 200, 20, 20]  # max_force, acceleration and the fault-policy fields
+
+    With ``base``, every key given replaces the base's value; inside ``[disturbance]`` keys
+    merge with the base's when the kind is unchanged (or omitted).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+
+    Returns
+    -------
+    Scenario
+        The scenario.
+
+    Raises
+    ------
+    ScenarioFileError
+        The file cannot be read or parsed, or holds an unknown key, a wrong type or an
+        out-of-range value; the message names the file, the key and the reason.
+    """
+    p = os.fspath(path)
+    try:
+        with open(p, "rb") as fh:
+            raw = fh.read()
+    except OSError as exc:
+        raise ScenarioFileError(p, "-", f"cannot be read: {exc.strerror or exc}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioFileError(p, "-", f"not UTF-8: {exc}") from None
+    return scenario_from_toml(text, source=p)
+
+
+def get_scenario(spec: Union[PathLike, Scenario]) -> Scenario:
+    """A scenario from a preset name, a TOML file path or a :class:`Scenario`.
+
+    Parameters
+    ----------
+    spec : str, path or Scenario
+        ``"scenario1"``, ``"scenario2"``, a path to a ``.toml`` file, or a scenario (returned
+        as is).
+
+    Returns
+    -------
+    Scenario
+        The scenario.
+
+    Raises
+    ------
+    ScenarioFileError
+        The file is invalid.
+    ValueError
+        Neither a preset nor an existing file.
+    """
+    if isinstance(spec, Scenario):
+        return spec
+    s = os.fspath(spec)
+    if s in PRESETS:
+        return PRESETS[s]()
+    if os.path.isfile(s):
+        return load_scenario(s)
+    raise ValueError(f"unknown scenario {s!r}: not a preset ({', '.join(PRESETS)}) and not a file")
+
+
+
+def apply_gains_file(scenario: Scenario, path: PathLike) -> Scenario:
+    """A scenario with the ``[gains.FAMILY]`` tables that a scenario file sets.
+
+    The families the file does not name keep the scenario's gains; everything else in the file
+    (its plant, disturbance, ...) is ignored. This is how the file ``antisway tune`` writes
+    reaches another scenario (``antisway run scenario2 --gains FILE``, ``gains = FILE`` in a
+    campaign).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario to change.
+    path : str or os.PathLike
+        A scenario file (TOML).
+
+    Returns
+    -------
+    Scenario
+        The scenario with those gains.
+
+    Raises
+    ------
+    ScenarioFileError
+        The file is invalid (the message names the file and the key).
+    """
+    source = load_scenario(path)  # validates the whole file
+    with open(path, "rb") as fh:
+        named = list(parse_toml(fh.read().decode("utf-8")).get("gains", {}))
+    return scenario.replace(gains={**scenario.gains, **{fam: source.gains[fam] for fam in named}})
