@@ -158,6 +158,22 @@ def test_toml_round_trip(make, tmp_path):
     assert load_scenario(p) == sc
 
 
+def test_to_toml_is_written_by_tomli_w_and_parses_back_to_to_dict():
+    import tomli_w
+
+    from antisway.io import parse_toml
+
+    table = scenario1().replace(name="tab", disturbance=antisway.Disturbance.table([0.0, 1.0], np.array(
+        [[0, 0, 0, 0, 0, 0], [2.5, 0, 0, 0, 0, -1e-3]], dtype=float)))
+    for sc in (scenario1(), scenario2(), table):
+        text = sc.to_toml()
+        assert text.startswith("# antisway scenario file")
+        body = "".join(line + "\n" for line in text.splitlines() if not line.startswith("#"))
+        assert body == tomli_w.dumps(sc.to_dict())  # the serialiser is tomli_w, nothing hand-written
+        assert parse_toml(text) == sc.to_dict()
+        assert scenario_from_toml(text) == sc
+
+
 def test_minimal_file_defaults_to_table1_without_disturbance(tmp_path):
     p = tmp_path / "my run.toml"
     p.write_text("", encoding="utf-8")

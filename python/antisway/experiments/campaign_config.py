@@ -108,7 +108,7 @@ class Distribution:
     kind: str
     args: Tuple[Any, ...] = ()
 
-    def draw(self, rng: np.random.Generator) -> Any:
+    def draw(self, rng: np.random.Generator) -> Optional[Union[int, float]]:
         """One value.
 
         Parameters

@@ -65,7 +65,7 @@ def choose_alias(distances: Dict[str, Dict[str, float]]) -> str:
     return min(_READINGS, key=lambda r: mean[r])
 
 
-def _both(sc: Scenario, **kw: Any) -> Scenario:
+def _both(sc: Scenario, **kw: float) -> Scenario:
     return sc.replace(plant=sc.plant.replace(**kw), nominal=sc.nominal.replace(**kw))
 
 

@@ -1,0 +1,83 @@
+"""antisway._executor.executor_scope: one helper decides where batch, campaign and tuning runs go,
+and cleans up only what it created; antisway._progress.track: the one progress mechanism."""
+
+from __future__ import annotations
+
+import logging
+import threading
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+import pytest
+
+from antisway._executor import SerialExecutor, dask_executor, executor_scope, workers_of
+from antisway._progress import track
+
+
+def test_given_executor_is_used_and_left_running():
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        with executor_scope(pool, processes=True) as ex:
+            assert ex is pool
+        assert pool.submit(lambda: 7).result() == 7  # not shut down
+
+
+def test_one_worker_or_one_task_is_the_serial_loop_in_the_calling_thread():
+    for kw in ({"workers": 1}, {"workers": 4, "tasks": 1}, {"workers": 3, "tasks": 0}):
+        with executor_scope(**kw) as ex:
+            assert isinstance(ex, SerialExecutor) and workers_of(ex) == 1
+            assert ex.submit(lambda: threading.current_thread().name).result() == threading.current_thread().name
+    fut = SerialExecutor().submit(lambda: 1 / 0)
+    assert isinstance(fut.exception(), ZeroDivisionError)  # delivered through the future, like a pool
+
+
+def test_own_pools_are_created_and_shut_down():
+    with executor_scope(workers=2, processes=False) as ex:
+        assert isinstance(ex, ThreadPoolExecutor) and workers_of(ex) == 2
+        assert ex.submit(lambda: threading.current_thread().name).result().startswith("antisway-sim")
+    with pytest.raises(RuntimeError):
+        ex.submit(lambda: 1)  # shut down on exit
+    with executor_scope(workers=2, tasks=5) as px:
+        assert isinstance(px, ProcessPoolExecutor)
+        assert px.submit(abs, -3).result() == 3
+    with pytest.raises(RuntimeError):
+        px.submit(abs, -3)
+
+
+def test_own_pool_is_shut_down_when_the_block_fails():
+    with pytest.raises(KeyError):
+        with executor_scope(workers=2, processes=False) as ex:
+            raise KeyError("boom")
+    with pytest.raises(RuntimeError):
+        ex.submit(lambda: 1)
+
+
+def test_bad_arguments():
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        with pytest.raises(TypeError, match="either executor or workers"):
+            with executor_scope(pool, 2, owner="f"):
+                pass
+    with pytest.raises(TypeError, match="Executor"):
+        with executor_scope(object()):  # type: ignore[arg-type]
+            pass
+    for bad in (0, -1, True, 1.5):
+        with pytest.raises(ValueError, match="workers"):
+            with executor_scope(workers=bad):  # type: ignore[arg-type]
+                pass
+
+
+def test_dask_local_cluster_without_dashboard():
+    with dask_executor("local:1") as d:
+        assert d.executor.submit(abs, -2).result() == 2
+        assert d.label.startswith("dask.distributed scheduler") and "(1 workers)" in d.label
+
+
+def test_track_calls_the_callback_and_draws_only_when_progress_is_shown(capsys, caplog):
+    seen = []
+    with track(3, "work", "steps", lambda d, t: seen.append((d, t))) as advance:
+        advance()
+        advance(2, note="x")
+    assert seen == [(1, 3), (3, 3)]
+    assert capsys.readouterr().err == ""  # logging not configured for INFO: no bar
+    with caplog.at_level(logging.INFO, logger="antisway"):
+        with track(2, "work", "steps") as advance:
+            advance(2)
+    assert "work: 2/2 steps" in capsys.readouterr().err
