@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(antisway VERSION 0.1.0 DESCRIPTION "Real-time anti-sway control for 3D double-pendulum overhead cranes" LANGUAGES CXX)
+project(antisway VERSION 0.2.0 DESCRIPTION "Real-time anti-sway control for 3D double-pendulum overhead cranes" LANGUAGES CXX)
 
 if(DEFINED SKBUILD)
   set(_antisway_default_python ON)
@@ -51,6 +51,7 @@ endif()
 
 if(ANTISWAY_BUILD_EXAMPLES)
   add_subdirectory(examples/rt_host)
+  add_subdirectory(examples/custom_controller)
 endif()
 
 option(ANTISWAY_BUILD_BENCHMARKS "Build the benchmarks in benchmarks/ (Google Benchmark; make bench)" OFF)

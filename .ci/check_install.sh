@@ -20,7 +20,8 @@ cmake --install "$tmp/lib" --prefix "$prefix"
 config="$(find "$prefix" -name antiswayConfig.cmake -print -quit)"
 for f in "$config" "$(dirname "$config")/antiswayConfigVersion.cmake" \
          "$(dirname "$config")/antiswayTargets.cmake" \
-         "$prefix/include/antisway/rt/realtime_loop.hpp" "$prefix/include/antisway/control/asmc_tde.hpp"; do
+         "$prefix/include/antisway/rt/realtime_loop.hpp" "$prefix/include/antisway/control/asmc_tde.hpp" \
+         "$prefix/include/antisway/antisway.hpp" "$prefix/include/antisway/version.hpp"; do
   [[ -n "$f" && -f "$f" ]] || { echo "check_install: missing installed file: ${f:-antiswayConfig.cmake}" >&2; exit 1; }
 done
 [[ -n "$(find "$prefix" -name 'libantisway.a' -print -quit)" ]] || { echo "check_install: libantisway.a not installed" >&2; exit 1; }
@@ -35,5 +36,12 @@ grep -q "antisway_DIR:PATH=$prefix/" "$tmp/example/CMakeCache.txt" \
 cmake --build "$tmp/example" -j "$jobs"
 
 echo "== run it for 1 s"
-"$tmp/example/rt_host" --duration 1
+"$tmp/example/rt_host" --duration 1 --second-goal-at 0.5
+
+echo "== build and run examples/custom_controller against the installed package"
+cmake -S examples/custom_controller -B "$tmp/custom" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+cmake --build "$tmp/custom" -j "$jobs"
+"$tmp/custom/custom_controller"
 echo "check_install: OK"

@@ -21,6 +21,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "antisway/core/config.hpp"
@@ -156,6 +158,18 @@ void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::han
   for (int i = 0; i < f.size; ++i) f.set(o, i, x[i]);
 }
 
+template <class T, class = void>
+struct HasValidate : std::false_type {};
+template <class T>
+struct HasValidate<T, std::void_t<decltype(std::declval<const T&>().validate())>> : std::true_type {};
+
+// Owner::validate() (cross-field checks included) where it exists, else the table's ranges.
+template <class Owner>
+ConfigStatus validate_of(const Owner& o) {
+  if constexpr (HasValidate<Owner>::value) return o.validate();
+  else return check_fields(o);
+}
+
 template <class Owner>
 bool same_fields(const Owner& a, const Owner& b) {
   for (const auto& f : fields<Owner>().fields)
@@ -178,17 +192,19 @@ struct Member {
 };
 
 // A nested configuration member (a bound class of its own): accepts an instance or a dict of
-// its fields (its keyword constructor's arguments).
+// its fields (its keyword constructor's arguments, or what from_dict reads).
 template <class Owner, class T, T Owner::*M>
 Member<Owner> nested_member(const char* name, const char* type, const char* doc,
-                            bool (*equal)(const T&, const T&) = &same_fields<T>) {
+                            bool (*equal)(const T&, const T&) = &same_fields<T>,
+                            T (*from_dict)(const py::dict&) = nullptr) {
   Member<Owner> m;
   m.name = name;
   m.type = type;
   m.doc = doc;
   const std::string owner = fields<Owner>().owner;
-  m.set = [owner, name = std::string(name), type = std::string(type)](Owner& o, const py::handle& v) {
+  m.set = [owner, name = std::string(name), type = std::string(type), from_dict](Owner& o, const py::handle& v) {
     if (py::isinstance<T>(v)) o.*M = v.cast<T>();
+    else if (py::isinstance<py::dict>(v) && from_dict) o.*M = from_dict(py::reinterpret_borrow<py::dict>(v));
     else if (py::isinstance<py::dict>(v)) o.*M = py::type::of<T>()(**py::reinterpret_borrow<py::dict>(v)).template cast<T>();
     else wrong_type(owner, name, "a " + type + " (or a dict of its fields)", v);
   };
@@ -267,7 +283,7 @@ Owner with_fields(const Binding<Owner>& b, Owner o, const py::dict& kw) {
                                                                  " (the fields are " + known + ")"));
     }
   }
-  ConfigStatus st = o.validate();
+  ConfigStatus st = validate_of(o);
   if (!st.ok() && b.rename) st = b.rename(st);
   throw_if(st);
   return o;

@@ -15,6 +15,7 @@ namespace py = pybind11;
 namespace antisway::bindings {
 void bind_configs(py::module_& m);
 void bind_model(py::module_& m);
+void bind_disturbance(py::module_& m);
 void bind_reference(py::module_& m);
 void bind_control(py::module_& m);
 void bind_simulation(py::module_& m);
@@ -119,6 +120,7 @@ dict
 
   bind_configs(m);
   bind_model(m);
+  bind_disturbance(m);
   bind_reference(m);
   bind_control(m);
   bind_simulation(m);

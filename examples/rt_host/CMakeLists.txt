@@ -12,7 +12,7 @@ endif()
 
 # Inside the antisway source tree (ANTISWAY_BUILD_EXAMPLES) the target already exists.
 if(NOT TARGET antisway::antisway)
-  find_package(antisway 0.1 REQUIRED)
+  find_package(antisway 0.2 REQUIRED)
 endif()
 
 add_executable(rt_host main.cpp)

@@ -1,15 +1,19 @@
-// rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane, paced in real time.
+// rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane, paced in real time,
+// with goals sent by an operator thread while the crane moves.
 //
-//   rt_host [--duration S] [--fifo PRIORITY] [--cpu N] [--mlock]
+//   rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
 //
-// Every 2 ms deadline: read the plant state, controller.update(), then integrate the plant over
-// the next period (4 RK4 steps of 0.5 ms, the force held, the paper's harmonic disturbance).
-// Prints what the host granted, the wake-up latency, the controller's update time and the
-// tracking result. Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
-#include <antisway/control/asmc_tde.hpp>
-#include <antisway/model/disturbance.hpp>
-#include <antisway/model/integrator.hpp>
-#include <antisway/rt/realtime_loop.hpp>
+// An operator thread sends a first goal, (1.5, 1.0) m, at once and a second one, (0.5, 2.0) m,
+// at --second-goal-at seconds, in the middle of the first move, through a lock-free
+// single-producer/single-consumer mailbox. Every 2 ms deadline the RT thread takes what arrived
+// (no lock, no allocation), hands it to the online reference generator (which re-plans from
+// its current position, velocity and acceleration), reads the plant state, controller.update()
+// with this cycle's reference sample, then integrates the plant over the next period (4 RK4
+// steps of 0.5 ms, the force held, the paper's harmonic disturbance). Prints what the host
+// granted, the wake-up latency, the controller's update time, the goals and the tracking
+// result. Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
+#include <antisway/antisway.hpp>
+#include <antisway/rt/mailbox.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -18,19 +22,22 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <thread>
 
 namespace {
 
 struct Options {
-  double duration = 5.0;  // [s]
+  double duration = 12.0;        // [s]
+  double second_goal_at = 4.0;   // [s] after the start
   int fifo = 0;           // SCHED_FIFO priority, 0 = normal scheduling
   int cpu = -1;           // CPU to pin to, -1 = any
   bool mlock = false;
 };
 
 void usage() {
-  std::printf("usage: rt_host [--duration S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
-              "  --duration S     run for S seconds of real time (default 5)\n"
+  std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
+              "  --duration S        run for S seconds of real time (default 12)\n"
+              "  --second-goal-at S  when the operator sends the second goal (default 4)\n"
               "  --fifo PRIORITY  ask for SCHED_FIFO at PRIORITY in 1..99 (default 0: do not ask)\n"
               "  --cpu N          pin the loop to CPU N (default -1: do not pin)\n"
               "  --mlock          lock all memory (mlockall)\n");
@@ -44,7 +51,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.mlock = true;
       continue;
     }
-    const bool is_duration = std::strcmp(arg, "--duration") == 0;
+    const bool is_second = std::strcmp(arg, "--second-goal-at") == 0;
+    const bool is_duration = std::strcmp(arg, "--duration") == 0 || is_second;
     if (!is_duration && std::strcmp(arg, "--fifo") != 0 && std::strcmp(arg, "--cpu") != 0) {
       std::fprintf(stderr, "rt_host: unknown argument '%s'\n", arg);
       return usage(), false;
@@ -62,10 +70,10 @@ bool parse(int argc, char** argv, Options& o) {
     }
     if (is_duration) {
       if (!(v > 0.0 && v <= 86400.0)) {
-        std::fprintf(stderr, "rt_host: --duration must be in (0, 86400] s\n");
+        std::fprintf(stderr, "rt_host: %s must be in (0, 86400] s\n", arg);
         return false;
       }
-      o.duration = v;
+      (is_second ? o.second_goal_at : o.duration) = v;
     } else if (std::strcmp(arg, "--fifo") == 0) {
       o.fifo = static_cast<int>(std::clamp(v, -1e6, 1e6));  // range checked by RealtimeLoopConfig
     } else {
@@ -93,6 +101,12 @@ int main(int argc, char** argv) {
 
     AsmcTde controller;  // Table 1 gains, T = 2 ms
     const double T = controller.period();
+    ReferenceLimits limits;  // move durations derived from these
+    limits.max_velocity = Vec2(0.4, 0.4);
+    limits.max_acceleration = Vec2(0.3, 0.3);
+    OnlineReference reference(limits);
+    reference.reset(Vec2::Zero(), 0.0);
+    rt::SpscMailbox<ReferenceCommand, 16> mailbox;  // operator thread -> RT thread
     constexpr int kSubsteps = 4;
     const double h = T / kSubsteps;
 
@@ -102,11 +116,20 @@ int main(int argc, char** argv) {
     rc.cpu = opt.cpu;
     rc.lock_memory = opt.mlock;
     rc.max_cycles = std::max<std::int64_t>(1, std::llround(opt.duration / T));
-    RealtimeLoop loop(rc);  // throws std::invalid_argument naming a bad field
+    RealtimeLoop loop(rc);  // throws ConfigError naming a bad field
     std::printf("rt_host: %s at %.0f Hz for %.3f s (%lld cycles)\nsetup:\n%s", controller.name(), 1.0 / T,
                 opt.duration, static_cast<long long>(rc.max_cycles), loop.setup().to_string().c_str());
 
     LatencyHistogram update_time(20000, 0.05);  // 50 ns bins up to 1 ms
+    struct Received {
+      double t = 0.0;
+      ReferenceResult result = ReferenceResult::kOk;
+      double goal[2] = {0.0, 0.0};
+      double ends = 0.0;  // when the move it started ends [s]
+    };
+    Received received[4];
+    int num_received = 0;
+    std::int64_t refused_or_extra = 0;
     ControlOutput out;
     Vec2 force = Vec2::Zero();        // zero-order hold between samples
     std::int64_t plant_periods = 0;   // periods the plant has been integrated over
@@ -129,16 +152,39 @@ int main(int argc, char** argv) {
       return true;
     };
 
-    // ---- the real-time part: no allocation, no exception ----
+    // The operator: two goals, the second in the middle of the first move.
+    const auto t_start = std::chrono::steady_clock::now();
+    std::thread operator_thread([&] {
+      ReferenceCommand first;
+      first.value[0] = 1.5;
+      first.value[1] = 1.0;
+      mailbox.push(first);
+      std::this_thread::sleep_until(t_start + std::chrono::duration<double>(opt.second_goal_at));
+      ReferenceCommand second;
+      second.value[0] = 0.5;
+      second.value[1] = 2.0;
+      mailbox.push(second);  // a full mailbox is counted in dropped()
+    });
+
+    // ---- the real-time part: no allocation, no lock, no exception ----
     const LoopStats stats = loop.run([&](std::int64_t, double t) {
       const std::int64_t k = std::llround(t / T);
       // The plant keeps moving during missed deadlines (after an overrun): catch up first.
       if (!advance_plant_to(k)) return false;
+      ReferenceCommand command;
+      while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
+        const ReferenceResult res = reference.apply(command, t);
+        if (num_received < 4)
+          received[num_received++] = {t, res, {command.value[0], command.value[1]},
+                                      std::max(reference.move_end(0), reference.move_end(1))};
+        else ++refused_or_extra;
+      }
+      const ReferenceSample r = reference.sample(t);
       Measurement m;
       m.q = state.q;
       m.qd = state.qd;
       const auto start = std::chrono::steady_clock::now();
-      controller.update(m, paper_ref(t), t, out);
+      controller.update(m, r, t, out);
       update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::steady_clock::now() - start).count());
       force = out.force;
@@ -149,6 +195,7 @@ int main(int argc, char** argv) {
       return !diverged && advance_plant_to(k + 1);
     });
     loop.restore();
+    operator_thread.join();
 
     // ---- report ----
     std::printf("loop: %lld cycles in %.3f s, %lld overruns, %lld missed deadlines\n",
@@ -160,6 +207,11 @@ int main(int argc, char** argv) {
                 stats.body_time_p50_us, stats.body_time_p99_us, stats.body_time_max_us);
     std::printf("controller update [us]: p50 %.2f  p99 %.2f  max %.2f\n", update_time.percentile_us(0.5),
                 update_time.percentile_us(0.99), update_time.max_us());
+    for (int i = 0; i < num_received; ++i)
+      std::printf("goal %d (%.2f, %.2f) m received at t = %.3f s: %s; planned to arrive at t = %.3f s\n", i + 1,
+                  received[i].goal[0], received[i].goal[1], received[i].t, to_string(received[i].result), received[i].ends);
+    std::printf("mailbox: %d goals received, %lld more, %zu dropped (full)\n", num_received,
+                static_cast<long long>(refused_or_extra), mailbox.dropped());
     std::printf("at t = %.3f s: trolley (%.4f, %.4f) m, reference (%.4f, %.4f) m, tracking error (%+.2e, %+.2e) m\n",
                 last_t, last_q[kX], last_q[kY], out.reference.pos[0], out.reference.pos[1], out.e_a[0], out.e_a[1]);
     std::printf("max swing [deg]:   th1 %.3f  th2 %.3f  th3 %.3f  th4 %.3f  (initial %.3f each)\n",

@@ -3,6 +3,7 @@
 // running the tests is shared, so only properties that hold however late the wake-ups are.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include <thread>
 #include <vector>
 
+#include "antisway/control/online_reference.hpp"
+#include "antisway/rt/mailbox.hpp"
 #include "antisway/rt/realtime_loop.hpp"
 
 namespace antisway {
@@ -269,6 +272,64 @@ TEST(RealtimeLoop, ImpossibleCpuIsRefusedPolitely) {
   });
   worker.join();
   EXPECT_TRUE(failure.empty()) << failure;
+}
+
+// Goals from another thread while the loop runs (rt_host's pattern, and the case the TSan build
+// checks): the producer sends a first goal at once and a second while the first move is under
+// way; the loop takes them through the mailbox without a lock, and the reference it samples
+// stays continuous across the switch.
+TEST(RealtimeLoop, GoalsFromAnotherThreadReachTheReferenceMidMove) {
+  RealtimeLoopConfig cfg;
+  cfg.period_s = 0.001;
+  cfg.max_cycles = 400;
+  RealtimeLoop loop(cfg);
+  ReferenceLimits limits;
+  limits.max_velocity = Vec2(2.0, 2.0);
+  limits.max_acceleration = Vec2(5.0, 5.0);
+  OnlineReference reference(limits);
+  reference.reset(Vec2::Zero(), 0.0);
+  rt::SpscMailbox<ReferenceCommand, 8> mailbox;
+  std::atomic<bool> first_applied{false};
+  std::thread producer([&] {
+    ReferenceCommand c;
+    c.value[0] = 0.2;
+    c.value[1] = -0.1;
+    mailbox.push(c);
+    // The second goal once the first is being followed (bounded wait: 5 s).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!first_applied.load(std::memory_order_acquire) && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    c.value[0] = -0.1;
+    c.value[1] = 0.3;
+    mailbox.push(c);
+  });
+  int applied = 0;
+  double t_second = -1.0, max_dacc = 0.0;
+  ReferenceSample prev;
+  bool have_prev = false;
+  const LoopStats stats = loop.run([&](std::int64_t, double t) {
+    ReferenceCommand c;
+    while (mailbox.pop(c)) {
+      EXPECT_EQ(reference.apply(c, t), ReferenceResult::kOk);
+      if (++applied == 1) first_applied.store(true, std::memory_order_release);
+      else t_second = t;
+    }
+    const ReferenceSample r = reference.sample(t);
+    if (have_prev) max_dacc = std::max(max_dacc, (r.acc - prev.acc).cwiseAbs().maxCoeff());
+    prev = r;
+    have_prev = true;
+    return true;
+  });
+  producer.join();
+  std::printf("[ mailbox ] %lld cycles, second goal at t = %.3f s, largest acceleration step %.3g m/s^2\n",
+              static_cast<long long>(stats.cycles), t_second, max_dacc);
+  EXPECT_EQ(applied, 2);
+  EXPECT_GT(t_second, 0.0);
+  EXPECT_EQ(mailbox.dropped(), 0u);
+  // Continuous acceleration: per 1 ms cycle it changes by far less than the 5 m/s^2 limit a
+  // jump to a new plan from rest would show.
+  EXPECT_LT(max_dacc, 0.5);
 }
 
 }  // namespace

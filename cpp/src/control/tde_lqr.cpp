@@ -1,6 +1,8 @@
 #include "antisway/control/tde_lqr.hpp"
 
 #include <Eigen/LU>
+#include <stdexcept>
+#include <string>
 
 #include "antisway/control/lqr.hpp"
 
@@ -65,8 +67,15 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     pendulum_axis_model(p, A, B);
     const Eigen::MatrixXd Q = config_.Q.asDiagonal();
     const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
-    const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
-    K_.row(axis) = K.row(0);
+    // A weight set for which the Riccati equation has no stabilising solution is a
+    // configuration error of those weights, reported as such.
+    try {
+      const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
+      K_.row(axis) = K.row(0);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
+                                               std::string("admit no stabilising LQR solution (") + e.what() + ")"));
+    }
   }
 }
 

@@ -1,14 +1,16 @@
 #include "antisway/model/integrator.hpp"
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
 
 namespace antisway {
 
 Plant::Plant(const CraneParams& params, const State& initial) : params_(params), state_(initial) {
   params_.throw_if_invalid();
-  if (!initial.q.allFinite()) throw std::invalid_argument("Plant: q0 must be finite");
-  if (!initial.qd.allFinite()) throw std::invalid_argument("Plant: qd0 must be finite");
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(initial.q[i])) throw ConfigError(ConfigStatus::violation("Plant", "q0[" + std::to_string(i) + "]", initial.q[i], "finite"));
+    if (!std::isfinite(initial.qd[i])) throw ConfigError(ConfigStatus::violation("Plant", "qd0[" + std::to_string(i) + "]", initial.qd[i], "finite"));
+  }
 }
 
 DynamicsStatus Plant::step(const Vec2& force, const Vec6& disturbance, double dt) noexcept {

@@ -46,7 +46,7 @@ inline DynamicsStatus rk4_step(const CraneParams& p, State& s, double dt, const 
 // The simulated crane: validated parameters plus state and time.
 class Plant {
  public:
-  // Throws std::invalid_argument if params are invalid or the initial state is non-finite.
+  // Throws ConfigError if params are invalid or the initial state is non-finite.
   Plant(const CraneParams& params, const State& initial);
 
   // Advances by dt with force and disturbance held. The state and time are unchanged on failure.

@@ -1,0 +1,325 @@
+// Binding of the external disturbance D(t) of eq. 2 (model/disturbance.hpp).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "antisway/model/disturbance.hpp"
+#include "convert.hpp"
+#include "fields.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+
+bool same_disturbance(const Disturbance& a, const Disturbance& b) {
+  if (a.kind != b.kind || a.seed != b.seed || a.times.size() != b.times.size() || a.values.size() != b.values.size())
+    return false;
+  if (!same_vector<6>(a.amplitude, b.amplitude) || !same_vector<6>(a.omega, b.omega) ||
+      !same_vector<6>(a.phase, b.phase) || !same_vector<6>(a.stddev, b.stddev))
+    return false;
+  for (std::size_t k = 0; k < a.times.size(); ++k)
+    if (!same_value(a.times[k], b.times[k])) return false;
+  for (std::size_t k = 0; k < a.values.size(); ++k)
+    if (!same_value(a.values[k], b.values[k])) return false;
+  return true;
+}
+
+namespace {
+
+using py_convert::Arg;
+using py_convert::array_arg;
+using py_convert::DoubleArray;
+using py_convert::int_arg;
+using py_convert::real_arg;
+using py_convert::repr_of;
+using py_convert::shape_of;
+using py_convert::string_arg;
+using py_convert::to_numpy;
+using py_convert::uint64_arg;
+using py_convert::vector_arg;
+
+constexpr long long kMaxInterval = 1LL << 62;
+
+// The control period of an evaluation: required for white noise, ignored otherwise.
+std::int64_t interval_arg(const Disturbance& d, const py::object& interval, const std::string& name) {
+  if (interval.is_none()) {
+    if (d.kind == DisturbanceKind::kWhiteNoise)
+      throw py::value_error(name + " is required for white noise (one value per control period: pass the sample "
+                                   "index k of t in [k T, (k + 1) T))");
+    return 0;
+  }
+  return int_arg(interval, name, 0, kMaxInterval);
+}
+
+// times (n,) and values (n, 6) of a table disturbance, checked against each other.
+Disturbance table_from(const py::handle& times_obj, const py::handle& values_obj, const std::string& where) {
+  const DoubleArray times = array_arg(times_obj, where + "times");
+  if (times.ndim() != 1) throw py::value_error(where + "times must have shape (n,), got " + shape_of(times));
+  const DoubleArray values = array_arg(values_obj, where + "values");
+  const py::ssize_t n = times.shape(0);
+  if (values.ndim() != 2 || values.shape(0) != n || values.shape(1) != 6)
+    throw py::value_error(where + "values must have shape (len(times), 6) = (" + std::to_string(n) + ", 6), got " +
+                          shape_of(values));
+  return Disturbance::table(std::vector<double>(times.data(), times.data() + n),
+                            std::vector<double>(values.data(), values.data() + values.size()));
+}
+
+const char* kind_name(DisturbanceKind k) {
+  switch (k) {
+    case DisturbanceKind::kNone: return "none";
+    case DisturbanceKind::kHarmonic: return "harmonic";
+    case DisturbanceKind::kWhiteNoise: return "white_noise";
+    case DisturbanceKind::kTable: return "table";
+  }
+  return "unknown";
+}
+
+Disturbance checked(Disturbance d) {
+  throw_if(d.validate());  // ConfigError naming the field
+  return d;
+}
+
+py::dict disturbance_state(const Disturbance& d) {
+  py::dict s;
+  s["kind"] = kind_name(d.kind);
+  s["amplitude"] = to_numpy(d.amplitude);
+  s["omega"] = to_numpy(d.omega);
+  s["phase"] = to_numpy(d.phase);
+  s["stddev"] = to_numpy(d.stddev);
+  s["seed"] = d.seed;
+  s["times"] = d.times;
+  s["values"] = d.values;
+  return s;
+}
+
+std::vector<double> flat_arg(const py::handle& obj, const std::string& name) {
+  const DoubleArray a = array_arg(obj, name);
+  if (a.ndim() != 1) throw py::value_error(name + " must have shape (n,), got " + shape_of(a));
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+Disturbance disturbance_from_state(const py::dict& s) {
+  for (const char* k : {"kind", "amplitude", "omega", "phase", "stddev", "seed", "times", "values"})
+    if (!s.contains(k)) throw py::value_error(std::string("Disturbance: pickle state lacks '") + k + "'");
+  Disturbance d;
+  const char* kinds = "'none', 'harmonic', 'white_noise' or 'table'";
+  const std::string kind = string_arg(s["kind"], "Disturbance.kind", kinds);
+  if (kind == "none") d.kind = DisturbanceKind::kNone;
+  else if (kind == "harmonic") d.kind = DisturbanceKind::kHarmonic;
+  else if (kind == "white_noise") d.kind = DisturbanceKind::kWhiteNoise;
+  else if (kind == "table") d.kind = DisturbanceKind::kTable;
+  else throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
+  d.amplitude = vector_arg<6>(s["amplitude"], "Disturbance.amplitude");
+  d.omega = vector_arg<6>(s["omega"], "Disturbance.omega");
+  d.phase = vector_arg<6>(s["phase"], "Disturbance.phase");
+  d.stddev = vector_arg<6>(s["stddev"], "Disturbance.stddev");
+  d.seed = uint64_arg(s["seed"], "Disturbance.seed");
+  d.times = flat_arg(s["times"], "Disturbance.times");
+  d.values = flat_arg(s["values"], "Disturbance.values");
+  return checked(d);
+}
+
+}  // namespace
+
+void bind_disturbance(py::module_& m) {
+  py::class_<Disturbance> dist(m, "Disturbance", R"doc(External disturbance D(t) of eq. 2, immutable.
+
+D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
+one with the static constructors none(), harmonic(), white_noise(), table() or
+paper_harmonic() (Table 1); there is no public constructor.
+)doc");
+  dist.def_static("none", &Disturbance::none, R"doc(Return the zero disturbance.
+
+Returns
+-------
+Disturbance
+    D(t) = 0, kind 'none'.
+)doc")
+      .def_static("harmonic", [](const py::object& a, const py::object& w, const py::object& ph) {
+        return checked(Disturbance::harmonic(vector_arg<6>(a, "Disturbance.harmonic: amplitude"),
+                                             vector_arg<6>(w, "Disturbance.harmonic: omega"),
+                                             vector_arg<6>(ph, "Disturbance.harmonic: phase")));
+      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), R"doc(Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
+
+Parameters
+----------
+amplitude : array_like, shape (6,)
+    Amplitudes [N, N, N m, N m, N m, N m], finite.
+omega : array_like, shape (6,)
+    Angular frequencies [rad/s], finite.
+phase : array_like, shape (6,)
+    Phases [rad], finite.
+
+Returns
+-------
+Disturbance
+    Kind 'harmonic'.
+
+Raises
+------
+ValueError
+    If an argument does not have shape (6,) or has a non-finite entry (the message names it).
+)doc")
+      .def_static("white_noise", [](const py::object& sd, const Arg<std::uint64_t>& seed) {
+        return checked(Disturbance::white_noise(vector_arg<6>(sd, "Disturbance.white_noise: stddev", false),
+                                                uint64_arg(seed.obj, "Disturbance.white_noise: seed")));
+      }, py::arg("stddev"), py::arg("seed"),
+         R"doc(Return Gaussian white noise, one value per control period.
+
+The value of control period k (the simulator's sample index: t in [k T, (k + 1) T)) is
+N(0, stddev_i^2) from a seeded counter-based generator: the same seed gives the same numbers
+on every platform, whatever T. Evaluate it with at(t, interval) or sample(times, intervals).
+
+Parameters
+----------
+stddev : array_like, shape (6,)
+    Standard deviation per coordinate [N, N, N m, N m, N m, N m], each >= 0 and finite.
+seed : int
+    Seed of the generator, in [0, 2**64).
+
+Returns
+-------
+Disturbance
+    Kind 'white_noise'.
+
+Raises
+------
+ValueError
+    If an argument has the wrong type or shape (the message names it).
+ConfigError
+    If a standard deviation is negative or not finite.
+)doc")
+      .def_static("table", [](const Arg<std::vector<double>>& times, const Arg<DoubleArray>& values) {
+        return checked(table_from(times.obj, values.obj, "Disturbance.table: "));
+      }, py::arg("times"), py::arg("values"), R"doc(Return a sampled disturbance, linearly interpolated and held beyond the ends.
+
+Parameters
+----------
+times : sequence of float, shape (n,)
+    Sample times [s], strictly increasing and finite, n >= 1.
+values : array_like, shape (n, 6)
+    D at those times [N, N, N m, N m, N m, N m], finite.
+
+Returns
+-------
+Disturbance
+    Kind 'table'.
+
+Raises
+------
+ValueError
+    If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
+    increasing, or an entry is not finite (the message names the argument).
+)doc")
+      .def_static("paper_harmonic", &Disturbance::paper_harmonic, R"doc(Return the harmonic disturbance of Table 1 of the paper.
+
+Returns
+-------
+Disturbance
+    D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
+    0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
+)doc")
+      .def_property_readonly("kind", [](const Disturbance& d) { return kind_name(d.kind); },
+                             "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
+      .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
+                             "Seed of the white noise (0 for other kinds).")
+      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
+                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
+      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
+                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
+      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
+                             "Harmonic angular frequencies [rad/s], shape (6,).")
+      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
+                             "Harmonic phases [rad], shape (6,).")
+      .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
+        const double time = real_arg(t.obj, "Disturbance.at: t");
+        return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
+      }, py::arg("t"), py::arg("interval") = py::none(), R"doc(Evaluate D at one time.
+
+Parameters
+----------
+t : float
+    Time [s].
+interval : int, optional
+    The control period the time falls in (the simulator's sample index k, t in
+    [k T, (k + 1) T)), in [0, 2**62]. Required for white noise, which is a function of it
+    only; the other kinds ignore it (default None).
+
+Returns
+-------
+numpy.ndarray, shape (6,)
+    D [N, N, N m, N m, N m, N m].
+
+Raises
+------
+ValueError
+    If t is not a real number, or interval is missing (white noise) or not an integer in range.
+)doc")
+      .def("sample", [](const Disturbance& d, const Arg<DoubleArray>& times_arg, const py::object& intervals_arg) {
+        const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
+        const py::ssize_t n = times.size();
+        py::array_t<long long, py::array::c_style | py::array::forcecast> intervals;
+        if (!intervals_arg.is_none()) {
+          const DoubleArray raw = array_arg(intervals_arg, "Disturbance.sample: intervals");
+          if (raw.size() != n)
+            throw py::value_error("Disturbance.sample: intervals must have the length of times (" + std::to_string(n) +
+                                  "), got " + shape_of(raw));
+          for (py::ssize_t k = 0; k < n; ++k)
+            if (!(raw.data()[k] >= 0.0 && raw.data()[k] <= kMaxInterval) || std::floor(raw.data()[k]) != raw.data()[k])
+              throw py::value_error("Disturbance.sample: intervals must be integers in [0, 2**62], got " +
+                                    std::to_string(raw.data()[k]) + " at index " + std::to_string(k));
+          intervals = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(raw);
+        } else if (d.kind == DisturbanceKind::kWhiteNoise) {
+          throw py::value_error("Disturbance.sample: intervals is required for white noise (one value per control "
+                                "period: pass the sample index of each time)");
+        }
+        py::array_t<double> out({n, static_cast<py::ssize_t>(6)});
+        auto r = out.mutable_unchecked<2>();
+        for (py::ssize_t k = 0; k < n; ++k) {
+          const Vec6 v = d.at(times.data()[k], intervals ? intervals.data()[k] : 0);
+          for (int i = 0; i < 6; ++i) r(k, i) = v[i];
+        }
+        return out;
+      }, py::arg("times"), py::arg("intervals") = py::none(), R"doc(Evaluate D at many times.
+
+Parameters
+----------
+times : array_like, shape (n,)
+    Times [s] (an array of another shape is read in C order).
+intervals : array_like of int, shape (n,), optional
+    The control period of each time (see at()); required for white noise (default None).
+
+Returns
+-------
+numpy.ndarray, shape (n, 6)
+    D at each time [N, N, N m, N m, N m, N m].
+
+Raises
+------
+ValueError
+    If times is not an array of numbers, or intervals is missing (white noise), of another
+    length or not integers in [0, 2**62].
+)doc")
+      .def("__eq__", [](const Disturbance& a, const py::object& other) -> py::object {
+        if (!py::isinstance<Disturbance>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        return py::bool_(same_disturbance(a, other.cast<const Disturbance&>()));
+      })
+      .def("to_dict", &disturbance_state, R"doc(Return all fields as a dict (also the pickle state).
+
+Returns
+-------
+dict
+    kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
+    times (list of float, n) and values (list of float, 6 n, row by row).
+)doc")
+      .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
+      .def(py::pickle(&disturbance_state, &disturbance_from_state));
+  dist.attr("__hash__") = py::none();
+
+}
+
+}  // namespace antisway::bindings
