@@ -76,11 +76,11 @@ test-tsan: deps
 
 # libFuzzer (clang) on Controller::update() for FUZZ_SECONDS, then atheris on the TOML loader.
 FUZZ_SECONDS ?= 60
-fuzz: deps install
+fuzz: deps install cpp
 	@command -v clang++ >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev)
 	mkdir -p build/fuzz/corpus_update build/fuzz/corpus_toml
-	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I/usr/include/eigen3 -Icpp/include \
-	  cpp/src/*.cpp fuzz/fuzz_update.cpp -o build/fuzz/fuzz_update
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I/usr/include/eigen3 -Icpp/include -I$(BUILD)/cpp/include \
+	  $$(find cpp/src -name '*.cpp' | sort) fuzz/fuzz_update.cpp -o build/fuzz/fuzz_update
 	./build/fuzz/fuzz_update -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_update
 	$(VPY) -m pip install -q atheris
 	$(VPY) fuzz/fuzz_toml.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_toml

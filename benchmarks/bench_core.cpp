@@ -42,7 +42,7 @@ void run_updates(benchmark::State& state, C& ctrl) {
       ctrl.reset();
       k = 0;
     }
-    benchmark::DoNotOptimize(ctrl.update(rec.m[static_cast<std::size_t>(k)], paper_ref(static_cast<double>(k) * rec.T), static_cast<double>(k) * rec.T, out));
+    benchmark::DoNotOptimize(ctrl.update(rec.m[static_cast<std::size_t>(k)], rec.reference[static_cast<std::size_t>(k)], static_cast<double>(k) * rec.T, out));
     benchmark::DoNotOptimize(out.force.data());
     ++k;
   }

@@ -48,7 +48,7 @@ Percentiles time_updates(const char* name, Controller& ctrl, std::int64_t calls,
   std::vector<std::int64_t> ns(static_cast<std::size_t>(calls));
   ControlOutput out;
   // Warm-up: one replay untimed.
-  for (std::int64_t k = 0; k < n; ++k) ctrl.update(rec.m[static_cast<std::size_t>(k)], paper_ref(static_cast<double>(k) * rec.T), static_cast<double>(k) * rec.T, out);
+  for (std::int64_t k = 0; k < n; ++k) ctrl.update(rec.m[static_cast<std::size_t>(k)], rec.reference[static_cast<std::size_t>(k)], static_cast<double>(k) * rec.T, out);
   ctrl.reset();
   std::int64_t k = 0;
   for (std::int64_t i = 0; i < calls; ++i) {
@@ -59,7 +59,7 @@ Percentiles time_updates(const char* name, Controller& ctrl, std::int64_t calls,
     const auto& m = rec.m[static_cast<std::size_t>(k)];
     const double t = static_cast<double>(k) * rec.T;
     const auto t0 = Clock::now();
-    ctrl.update(m, paper_ref(t), t, out);
+    ctrl.update(m, rec.reference[static_cast<std::size_t>(k)], t, out);
     const auto t1 = Clock::now();
     sink = sink + out.force[0];
     ns[static_cast<std::size_t>(i)] = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();

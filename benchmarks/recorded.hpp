@@ -15,7 +15,8 @@ struct Recorded {
   std::vector<Measurement> m;
   std::vector<Vec2> force;
   std::vector<Vec6> disturbance;
-  double T = 0.002;
+  std::vector<ReferenceSample> reference;  // what the simulator's reference generator gave
+  double T = kPeriod;
   std::int64_t size() const noexcept { return static_cast<std::int64_t>(m.size()); }
 };
 
@@ -26,7 +27,6 @@ inline const Recorded& recorded_scenario1() {
     SimulationLog log(cfg.num_samples(kPeriod));
     const SimulationSummary sum = simulate(cfg, ctrl, log.view());
     Recorded r;
-    r.T = cfg.T;
     for (std::int64_t k = 0; k < sum.samples; ++k) {
       Measurement m;
       Vec2 f;
@@ -37,6 +37,11 @@ inline const Recorded& recorded_scenario1() {
         d[i] = log.disturbance[6 * k + i];
       }
       f << log.force[2 * k], log.force[2 * k + 1];
+      ReferenceSample ref;
+      ref.pos << log.q_ref[2 * k], log.q_ref[2 * k + 1];
+      ref.vel << log.qd_ref[2 * k], log.qd_ref[2 * k + 1];
+      ref.acc << log.qdd_ref[2 * k], log.qdd_ref[2 * k + 1];
+      r.reference.push_back(ref);
       r.m.push_back(m);
       r.force.push_back(f);
       r.disturbance.push_back(d);

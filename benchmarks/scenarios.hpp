@@ -16,12 +16,21 @@
 
 namespace antisway::bench {
 
+inline constexpr double kPeriod = 0.002;  // T of both scenarios [s]
+
+// Table 1's move: (0, 0) -> (3, 3) m in T_x = 30 s, T_y = 20 s.
+inline Move paper_move() {
+  Move m;
+  m.goal = Vec2(3.0, 3.0);
+  m.duration = Vec2(30.0, 20.0);
+  return m;
+}
+
 inline SimulationConfig scenario1(int substeps = 4, double duration = 50.0) {
   SimulationConfig c;
-  c.moves = {test_move()};
+  c.moves = {paper_move()};
   c.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   c.duration = duration;
-  c.T = 0.002;
   c.substeps = substeps;
   c.disturbance = Disturbance::paper_harmonic();
   return c;
@@ -33,7 +42,7 @@ inline SimulationConfig scenario2(int substeps = 4, double duration = 50.0) {
   c.plant.l1 = 1.2;
   Vec6 sd;
   sd << 8.0, 8.0, 0.4, 0.4, 0.4, 0.4;
-  c.disturbance = Disturbance::white_noise(sd, 2026, c.T);
+  c.disturbance = Disturbance::white_noise(sd, 2026);
   return c;
 }
 

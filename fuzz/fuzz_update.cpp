@@ -29,11 +29,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   antisway::Controller* controllers[] = {&asmc, &model, &plain, &lqr};
   for (antisway::Controller* c : controllers) c->reset();
 
-  constexpr std::size_t kSample = 13 * sizeof(double);
+  // One sample: q (6), qd (6), a time step, and the reference's position, velocity and
+  // acceleration (2 each): the reference is an input of every cycle, so it is fuzzed too.
+  constexpr std::size_t kSample = 19 * sizeof(double);
   double t = 0.0;
   antisway::ControlOutput out;
   for (std::size_t off = 0; off + kSample <= size; off += kSample) {
-    double v[13];
+    double v[19];
     std::memcpy(v, data + off, kSample);
     antisway::Measurement m;
     for (int i = 0; i < 6; ++i) {
@@ -42,7 +44,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // Mostly forward time with the fuzzer free to send anything, including NaN or going back.
     t = std::isfinite(v[12]) && std::abs(v[12]) < 1.0 ? t + 0.002 + v[12] : v[12];
-    for (antisway::Controller* c : controllers) check(out, c->update(m, paper_ref(t), t, out));
+    antisway::ReferenceSample r;
+    for (int i = 0; i < 2; ++i) {
+      r.pos[i] = v[13 + i];
+      r.vel[i] = v[15 + i];
+      r.acc[i] = v[17 + i];
+    }
+    for (antisway::Controller* c : controllers) check(out, c->update(m, r, t, out));
   }
   return 0;
 }
