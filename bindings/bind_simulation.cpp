@@ -1,11 +1,13 @@
-// Bindings of the disturbances and the closed-loop simulator. The log is a set of numpy arrays
-// allocated here with the GIL held; the loop then runs in C++ with the GIL released and writes
-// straight into them, so the result is never copied.
+// Bindings of the closed-loop simulator: Move, SimulationConfig and _simulate. The log is a set
+// of numpy arrays allocated here with the GIL held; the loop then runs in C++ and writes straight
+// into them, so the result is never copied. For the built-in controllers the GIL is released
+// around the loop; a controller written in Python (python_controller.hpp) runs with it held.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,98 +15,130 @@
 #include "antisway/model/disturbance.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
+#include "python_controller.hpp"
 
 namespace py = pybind11;
 
+namespace antisway {
+// Move has no table in the core (yet); this one belongs beside Move in sim/simulation.cpp.
+template <>
+const FieldTable<Move>& fields<Move>() {
+  static const FieldTable<Move> table{
+      "Move",
+      "a new goal for the reference generator, given at the first control sample t_k >= at.",
+      {
+          real_field<&Move::at>("at", "s", Range::non_negative(), "time the goal is given"),
+          real_field<&Move::goal>("goal", "m", Range::finite(), "goal position [x, y]"),
+      }};
+  return table;
+}
+}  // namespace antisway
+
 namespace antisway::bindings {
+
+bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
+
 namespace {
 
-using py_convert::Arg;
-using py_convert::array_arg;
-using py_convert::DoubleArray;
 using py_convert::instance_arg;
-using py_convert::int_arg;
 using py_convert::real_arg;
-using py_convert::repr_of;
-using py_convert::shape_of;
-using py_convert::string_arg;
-using py_convert::to_numpy;
-using py_convert::uint64_arg;
-using py_convert::vector_arg;
 
-// SimulationConfig::validate() accepts substeps in [1, kMaxSubsteps]; checked here too so that
-// an integer beyond the range of int gets the same message.
-constexpr long long kMaxSubsteps = 100000;
+bool same_move(const Move& a, const Move& b) { return same_fields(a, b) && same_vector<2>(a.duration, b.duration); }
 
-// times (n,) and values (n, 6) of a table disturbance, checked against each other.
-Disturbance table_from(const py::handle& times_obj, const py::handle& values_obj, const std::string& where) {
-  const DoubleArray times = array_arg(times_obj, where + "times");
-  if (times.ndim() != 1) throw py::value_error(where + "times must have shape (n,), got " + shape_of(times));
-  const DoubleArray values = array_arg(values_obj, where + "values");
-  const py::ssize_t n = times.shape(0);
-  if (values.ndim() != 2 || values.shape(0) != n || values.shape(1) != 6)
-    throw py::value_error(where + "values must have shape (len(times), 6) = (" + std::to_string(n) + ", 6), got " +
-                          shape_of(values));
-  return Disturbance::table(std::vector<double>(times.data(), times.data() + n),
-                            std::vector<double>(values.data(), values.data() + values.size()));
+// Move.duration: per axis > 0 and finite, or NaN (None for both) to derive it.
+Member<Move> duration_member() {
+  Member<Move> m;
+  m.name = "duration";
+  m.type = "array_like, shape (2,)";
+  m.doc = "duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the shortest one "
+          "within SimulationConfig.reference_limits";
+  m.set = [](Move& o, const py::handle& v) {
+    if (v.is_none()) {
+      o.duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    py_convert::DoubleArray a;
+    if (!py::isinstance<py::str>(v)) a = py_convert::DoubleArray::ensure(v);
+    if (!a) PyErr_Clear();
+    if (!a || a.ndim() != 1 || a.shape(0) != 2) wrong_type("Move", "duration", "None or a sequence of 2 numbers", v);
+    for (int i = 0; i < 2; ++i) {
+      const double x = a.at(i);
+      if (!std::isnan(x) && !Range::positive().contains(x))
+        throw ConfigError(ConfigStatus::violation("Move", "duration[" + std::to_string(i) + "]", x,
+                                                  "> 0 and finite (or NaN: derived)"));
+      o.duration[i] = x;
+    }
+  };
+  m.get = [](const Move& o) -> py::object { return py_convert::to_numpy(o.duration); };
+  m.equal = [](const Move& a, const Move& b) { return same_vector<2>(a.duration, b.duration); };
+  m.property = [](py::class_<Move>& c, const std::string& d) {
+    c.def_property_readonly("duration", [](const Move& o) { return py_convert::to_numpy(o.duration); }, d.c_str());
+  };
+  return m;
 }
 
-const char* kind_name(DisturbanceKind k) {
-  switch (k) {
-    case DisturbanceKind::kNone: return "none";
-    case DisturbanceKind::kHarmonic: return "harmonic";
-    case DisturbanceKind::kWhiteNoise: return "white_noise";
-    case DisturbanceKind::kTable: return "table";
-  }
-  return "unknown";
+Member<SimulationConfig> moves_member() {
+  Member<SimulationConfig> m;
+  m.name = "moves";
+  m.type = "sequence of Move";
+  m.doc = "goals for the reference generator, in order of their time (Move, or a dict of its fields)";
+  m.set = [](SimulationConfig& c, const py::handle& v) {
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+      wrong_type("SimulationConfig", "moves", "a sequence of Move", v);
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+    const std::size_t n = seq.size();
+    if (n > static_cast<std::size_t>(kMaxMoves))  // before converting anything
+      throw ConfigError(ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(n),
+                                                "at most " + std::to_string(kMaxMoves) + " moves"));
+    std::vector<Move> moves;
+    moves.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const py::object item = seq[k];
+      if (py::isinstance<Move>(item)) moves.push_back(item.cast<Move>());
+      else if (py::isinstance<py::dict>(item)) moves.push_back(py::type::of<Move>()(**item).cast<Move>());
+      else wrong_type("SimulationConfig", "moves[" + std::to_string(k) + "]", "a Move (or a dict of its fields)", item);
+    }
+    c.moves = std::move(moves);
+  };
+  m.get = [](const SimulationConfig& c) -> py::object {
+    py::list l;
+    for (const Move& mv : c.moves) l.append(py::cast(mv));
+    return std::move(l);
+  };
+  m.equal = [](const SimulationConfig& a, const SimulationConfig& b) {
+    if (a.moves.size() != b.moves.size()) return false;
+    for (std::size_t k = 0; k < a.moves.size(); ++k)
+      if (!same_move(a.moves[k], b.moves[k])) return false;
+    return true;
+  };
+  m.property = [](py::class_<SimulationConfig>& c, const std::string& d) {
+    c.def_property_readonly("moves", [](const SimulationConfig& s) { return s.moves; }, d.c_str());
+  };
+  return m;
 }
 
-Disturbance checked(Disturbance d) {
-  const ConfigStatus st = d.validate();
-  if (!st.ok()) throw py::value_error(st.message);
-  return d;
+Vec6& initial_q(SimulationConfig& c) { return c.initial.q; }
+Vec6& initial_qd(SimulationConfig& c) { return c.initial.qd; }
+Vec2& reference_start(SimulationConfig& c) { return c.reference_start; }
+
+Disturbance disturbance_from_dict(const py::dict& d) {
+  py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
+  obj.attr("__setstate__")(d);
+  return obj.cast<Disturbance>();
 }
 
-py::dict disturbance_state(const Disturbance& d) {
-  py::dict s;
-  s["kind"] = kind_name(d.kind);
-  s["amplitude"] = to_numpy(d.amplitude);
-  s["omega"] = to_numpy(d.omega);
-  s["phase"] = to_numpy(d.phase);
-  s["stddev"] = to_numpy(d.stddev);
-  s["seed"] = d.seed;
-  s["hold_period"] = d.hold_period;
-  s["times"] = d.times;
-  s["values"] = d.values;
+// SimulationConfig's checks name the initial state as C++ has it; Python calls it q0 and qd0.
+ConfigStatus python_names(ConfigStatus s) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"initial.qd", "qd0"}, {"initial.q", "q0"}})
+    if (s.field.rfind(from, 0) == 0) {
+      const std::string field = to + s.field.substr(from.size());
+      const std::string old = s.owner + "." + s.field;
+      if (s.message.rfind(old, 0) == 0) s.message = s.owner + "." + field + s.message.substr(old.size());
+      s.field = field;
+      break;
+    }
   return s;
-}
-
-std::vector<double> flat_arg(const py::handle& obj, const std::string& name) {
-  const DoubleArray a = array_arg(obj, name);
-  if (a.ndim() != 1) throw py::value_error(name + " must have shape (n,), got " + shape_of(a));
-  return std::vector<double>(a.data(), a.data() + a.size());
-}
-
-Disturbance disturbance_from_state(const py::dict& s) {
-  for (const char* k : {"kind", "amplitude", "omega", "phase", "stddev", "seed", "hold_period", "times", "values"})
-    if (!s.contains(k)) throw py::value_error(std::string("Disturbance: pickle state lacks '") + k + "'");
-  Disturbance d;
-  const char* kinds = "'none', 'harmonic', 'white_noise' or 'table'";
-  const std::string kind = string_arg(s["kind"], "Disturbance.kind", kinds);
-  if (kind == "none") d.kind = DisturbanceKind::kNone;
-  else if (kind == "harmonic") d.kind = DisturbanceKind::kHarmonic;
-  else if (kind == "white_noise") d.kind = DisturbanceKind::kWhiteNoise;
-  else if (kind == "table") d.kind = DisturbanceKind::kTable;
-  else throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
-  d.amplitude = vector_arg<6>(s["amplitude"], "Disturbance.amplitude");
-  d.omega = vector_arg<6>(s["omega"], "Disturbance.omega");
-  d.phase = vector_arg<6>(s["phase"], "Disturbance.phase");
-  d.stddev = vector_arg<6>(s["stddev"], "Disturbance.stddev");
-  d.seed = uint64_arg(s["seed"], "Disturbance.seed");
-  d.hold_period = real_arg(s["hold_period"], "Disturbance.hold_period");
-  d.times = flat_arg(s["times"], "Disturbance.times");
-  d.values = flat_arg(s["values"], "Disturbance.values");
-  return checked(d);
 }
 
 template <class T>
@@ -113,25 +147,48 @@ py::array_t<T> new_array(std::int64_t rows, int cols) {
   return py::array_t<T>({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
 }
 
-py::dict run(const Arg<CraneParams>& plant, const py::object& q0, const py::object& qd0, const Arg<double>& duration,
-             const Arg<double>& T, const Arg<int>& substeps, const Arg<Disturbance>& disturbance,
-             const Arg<Controller>& controller_arg, const Arg<double>& divergence_angle) {
-  SimulationConfig cfg;
-  cfg.plant = instance_arg<CraneParams>(plant.obj, "_simulate: plant", "a CraneParams");
-  cfg.initial.q = vector_arg<6>(q0, "_simulate: q0");
-  cfg.initial.qd = vector_arg<6>(qd0, "_simulate: qd0");
-  cfg.duration = real_arg(duration.obj, "_simulate: duration");
-  cfg.T = real_arg(T.obj, "_simulate: T");
-  cfg.substeps = static_cast<int>(int_arg(substeps.obj, "_simulate: substeps", 1, kMaxSubsteps));
-  cfg.disturbance = instance_arg<Disturbance>(disturbance.obj, "_simulate: disturbance", "a Disturbance");
-  cfg.divergence_angle = real_arg(divergence_angle.obj, "_simulate: divergence_angle");
-  Controller& controller = instance_arg<Controller>(controller_arg.obj, "_simulate: controller",
-                                                    "a Controller (AsmcTde, SmcSac or TdeLqr)");
-  // Validate before allocating anything, so a bad duration cannot ask for a huge log.
-  if (auto st = cfg.validate(); !st.ok()) throw py::value_error(st.message);
-  const std::int64_t n = cfg.num_samples();
 
-  py::dict arrays;
+py::dict run(const py::object& config_arg, const py::object& controller_arg, const py::object& period_arg) {
+  const SimulationConfig& cfg =
+      instance_arg<SimulationConfig>(config_arg, "_simulate: config", "a SimulationConfig");
+  Controller* controller = nullptr;
+  PythonLaw* law = nullptr;  // set for a controller written in Python
+  std::unique_ptr<ObjectController> adapter;
+  const void* busy_key = nullptr;
+  if (py::isinstance<Controller>(controller_arg)) {
+    controller = &controller_arg.cast<Controller&>();
+    if (auto* pc = dynamic_cast<PyController*>(controller)) law = &pc->law();
+    if (!period_arg.is_none()) {
+      const double p = real_arg(period_arg, "_simulate: period");
+      if (!(p == controller->period()))
+        throw py::value_error("_simulate: period (" + std::string(py::repr(py::float_(p))) +
+                              ") differs from the controller's own period (" +
+                              std::string(py::repr(py::float_(controller->period()))) + "); leave it None");
+    }
+    busy_key = controller;
+  } else {
+    if (controller_arg.is_none() || !py::hasattr(controller_arg, "update") ||
+        !PyCallable_Check(controller_arg.attr("update").ptr()))
+      throw py::value_error("_simulate: controller must be a Controller (AsmcTde, SmcSac, TdeLqr, a subclass) or an "
+                            "object with a method update(q, qd, reference, t), got " +
+                            (controller_arg.is_none() ? std::string("None") : py_convert::type_name(controller_arg)));
+    py::object p = period_arg;
+    if (p.is_none()) p = py::getattr(controller_arg, "period", py::none());
+    if (p.is_none())
+      throw py::value_error("_simulate: period is required for a controller that is not a Controller (pass "
+                            "period=T or give the object a `period` attribute)");
+    adapter = std::make_unique<ObjectController>(controller_arg, real_arg(p, "_simulate: period"));
+    controller = adapter.get();
+    law = &adapter->law();
+    busy_key = controller_arg.ptr();
+  }
+  // Checked before anything is allocated, so a bad duration cannot ask for a huge log.
+  LogView probe;
+  probe.capacity = kMaxSamples;
+  throw_if(check_simulation(cfg, *controller, probe));
+  const double T = controller->period();
+  const std::int64_t n = cfg.num_samples(T);
+
   auto t = new_array<double>(n, 1), q = new_array<double>(n, 6), qd = new_array<double>(n, 6),
        q_ref = new_array<double>(n, 2), qd_ref = new_array<double>(n, 2), qdd_ref = new_array<double>(n, 2),
        force = new_array<double>(n, 2), s = new_array<double>(n, 2), e = new_array<double>(n, 2),
@@ -153,14 +210,19 @@ py::dict run(const Arg<CraneParams>& plant, const py::object& q0, const py::obje
   v.qdd = qdd.mutable_data();
   v.status = status.mutable_data();
   v.fault = fault.mutable_data();
-  if (auto st = check_simulation(cfg, controller, v); !st.ok()) throw py::value_error(st.message);
+  throw_if(check_simulation(cfg, *controller, v));
 
   SimulationSummary sum;
   {
-    const py_convert::BusyScope busy(&controller, "_simulate");  // GIL held here and at its end
-    py::gil_scoped_release release;
-    sum = simulate(cfg, controller, v);
+    const py_convert::BusyScope busy(busy_key, "_simulate");  // GIL held here and at its end
+    if (law) {
+      sum = simulate(cfg, *controller, v);  // calls back into Python: the GIL stays held
+    } else {
+      py::gil_scoped_release release;
+      sum = simulate(cfg, *controller, v);
+    }
   }
+  if (law) law->rethrow_if_failed();  // the Python update's exception, which ended the run
   // Rows after a divergence were never written: NaN, not uninitialised memory.
   for (std::int64_t k = sum.samples; k < n; ++k) {
     for (double* a : {v.t}) a[k] = std::numeric_limits<double>::quiet_NaN();
@@ -171,6 +233,7 @@ py::dict run(const Arg<CraneParams>& plant, const py::object& q0, const py::obje
     v.status[k] = 0;
     v.fault[k] = 0;
   }
+  py::dict arrays;
   arrays["t"] = t;
   arrays["q"] = q;
   arrays["qd"] = qd;
@@ -193,6 +256,9 @@ py::dict run(const Arg<CraneParams>& plant, const py::object& q0, const py::obje
   out["t_end"] = sum.t_end;
   out["faulty_samples"] = sum.faulty_samples;
   out["saturated_samples"] = sum.saturated_samples;
+  out["moves_applied"] = sum.moves_applied;
+  out["moves_limited"] = sum.moves_limited;
+  out["period"] = T;
   return out;
 }
 
@@ -204,201 +270,73 @@ void bind_simulation(py::module_& m) {
       .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
       .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).");
 
-  py::class_<Disturbance>(m, "Disturbance", R"doc(External disturbance D(t) of eq. 2, immutable.
+  Binding<Move> move;
+  move.members.push_back(duration_member());
+  move.notes = "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
+               "move to goal taking duration per axis.";
+  bind_fields<Move>(m, std::move(move));
 
-D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
-one with the static constructors none(), harmonic(), white_noise(), table() or
-paper_harmonic() (Table 1); there is no public constructor.
-)doc")
-      .def_static("none", &Disturbance::none, R"doc(Return the zero disturbance.
-
-Returns
--------
-Disturbance
-    D(t) = 0, kind 'none'.
-)doc")
-      .def_static("harmonic", [](const py::object& a, const py::object& w, const py::object& ph) {
-        return checked(Disturbance::harmonic(vector_arg<6>(a, "Disturbance.harmonic: amplitude"),
-                                             vector_arg<6>(w, "Disturbance.harmonic: omega"),
-                                             vector_arg<6>(ph, "Disturbance.harmonic: phase")));
-      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), R"doc(Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
-
-Parameters
-----------
-amplitude : array_like, shape (6,)
-    Amplitudes [N, N, N m, N m, N m, N m], finite.
-omega : array_like, shape (6,)
-    Angular frequencies [rad/s], finite.
-phase : array_like, shape (6,)
-    Phases [rad], finite.
-
-Returns
--------
-Disturbance
-    Kind 'harmonic'.
-
-Raises
-------
-ValueError
-    If an argument does not have shape (6,) or has a non-finite entry (the message names it).
-)doc")
-      .def_static("white_noise", [](const py::object& sd, const Arg<std::uint64_t>& seed, const Arg<double>& hold) {
-        return checked(Disturbance::white_noise(vector_arg<6>(sd, "Disturbance.white_noise: stddev", false),
-                                                uint64_arg(seed.obj, "Disturbance.white_noise: seed"),
-                                                real_arg(hold.obj, "Disturbance.white_noise: hold_period")));
-      }, py::arg("stddev"), py::arg("seed"), py::arg("hold_period") = 0.002,
-         R"doc(Return Gaussian white noise, a new value every hold_period.
-
-The value of hold interval k = floor(t / hold_period) is N(0, stddev_i^2) from a seeded
-counter-based generator: the same seed gives the same numbers on every platform.
+  Binding<SimulationConfig> sim;
+  sim.members = {
+      nested_member<SimulationConfig, CraneParams, &SimulationConfig::plant>(
+          "plant", "CraneParams", "the true plant (may differ from the controller's nominal one)"),
+      vector_member<SimulationConfig, 6>("q0", "initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, "
+                                         "angles below divergence_angle", &initial_q),
+      vector_member<SimulationConfig, 6>("qd0", "initial rates [m/s, m/s, rad/s x 4], finite", &initial_qd),
+      nested_member<SimulationConfig, Disturbance, &SimulationConfig::disturbance>(
+          "disturbance", "Disturbance", "external disturbance D(t) (a dict is read as Disturbance.to_dict() gives it)",
+          &same_disturbance, &disturbance_from_dict),
+      vector_member<SimulationConfig, 2>("reference_start", "the reference holds here until the first move [m], finite",
+                                         &reference_start),
+      moves_member(),
+      nested_member<SimulationConfig, ReferenceLimits, &SimulationConfig::reference_limits>(
+          "reference_limits", "ReferenceLimits", "limits for the moves whose duration is derived"),
+  };
+  sim.rename = &python_names;
+  sim.notes = "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
+              "samples it at t_k = k T, k = 0 .. round(duration / T).";
+  bind_fields<SimulationConfig>(m, std::move(sim))
+      .def("num_samples", [](const SimulationConfig& c, double T) {
+        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
+        return c.num_samples(T);
+      }, py::arg("T"), R"doc(Return the number of control samples of a run at period T.
 
 Parameters
 ----------
-stddev : array_like, shape (6,)
-    Standard deviation per coordinate [N, N, N m, N m, N m, N m], each >= 0 and finite.
-seed : int
-    Seed of the generator, in [0, 2**64).
-hold_period : float, optional
-    Hold time [s], > 0 (default 0.002); the simulator requires it to equal the control period T.
-
-Returns
--------
-Disturbance
-    Kind 'white_noise'.
-
-Raises
-------
-ValueError
-    If an argument has the wrong type, shape or range (the message names it).
-)doc")
-      .def_static("table", [](const Arg<std::vector<double>>& times, const Arg<DoubleArray>& values) {
-        return checked(table_from(times.obj, values.obj, "Disturbance.table: "));
-      }, py::arg("times"), py::arg("values"), R"doc(Return a sampled disturbance, linearly interpolated and held beyond the ends.
-
-Parameters
-----------
-times : sequence of float, shape (n,)
-    Sample times [s], strictly increasing and finite, n >= 1.
-values : array_like, shape (n, 6)
-    D at those times [N, N, N m, N m, N m, N m], finite.
-
-Returns
--------
-Disturbance
-    Kind 'table'.
-
-Raises
-------
-ValueError
-    If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
-    increasing, or an entry is not finite (the message names the argument).
-)doc")
-      .def_static("paper_harmonic", &Disturbance::paper_harmonic, R"doc(Return the harmonic disturbance of Table 1 of the paper.
-
-Returns
--------
-Disturbance
-    D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
-    0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
-)doc")
-      .def_property_readonly("kind", [](const Disturbance& d) { return kind_name(d.kind); },
-                             "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
-      .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
-                             "Seed of the white noise (0 for other kinds).")
-      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
-                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
-                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
-                             "Harmonic angular frequencies [rad/s], shape (6,).")
-      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
-                             "Harmonic phases [rad], shape (6,).")
-      .def_property_readonly("hold_period", [](const Disturbance& d) { return d.hold_period; },
-                             "Hold time of the white noise [s].")
-      .def("at", [](const Disturbance& d, const Arg<double>& t) {
-        return to_numpy(d.at(real_arg(t.obj, "Disturbance.at: t")));
-      }, py::arg("t"), R"doc(Evaluate D at one time.
-
-Parameters
-----------
-t : float
-    Time [s].
-
-Returns
--------
-numpy.ndarray, shape (6,)
-    D(t) [N, N, N m, N m, N m, N m].
-
-Raises
-------
-ValueError
-    If t is not a real number.
-)doc")
-      .def("sample", [](const Disturbance& d, const Arg<DoubleArray>& times_arg) {
-        const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
-        const py::ssize_t n = times.size();
-        py::array_t<double> out({n, static_cast<py::ssize_t>(6)});
-        auto r = out.mutable_unchecked<2>();
-        for (py::ssize_t k = 0; k < n; ++k) {
-          const Vec6 v = d.at(times.data()[k]);
-          for (int i = 0; i < 6; ++i) r(k, i) = v[i];
-        }
-        return out;
-      }, py::arg("times"), R"doc(Evaluate D at many times.
-
-Parameters
-----------
-times : array_like, shape (n,)
-    Times [s] (an array of another shape is read in C order).
-
-Returns
--------
-numpy.ndarray, shape (n, 6)
-    D at each time [N, N, N m, N m, N m, N m].
-
-Raises
-------
-ValueError
-    If times is not an array of numbers.
-)doc")
-      .def("to_dict", &disturbance_state, R"doc(Return all fields as a dict (also the pickle state).
-
-Returns
--------
-dict
-    kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
-    hold_period (float), times (list of float, n) and values (list of float, 6 n, row by row).
-)doc")
-      .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
-      .def(py::pickle(&disturbance_state, &disturbance_from_state));
-
-  m.def("_simulate", &run, py::arg("plant"), py::arg("q0"), py::arg("qd0"), py::arg("duration"), py::arg("T"),
-        py::arg("substeps"), py::arg("disturbance"), py::arg("controller"), py::arg("divergence_angle") = 1.5707963267948966,
-        R"doc(Run the closed loop in C++ (GIL released); use antisway.simulate() instead.
-
-The controller is reset and then sampled at t_k = k T; the plant is integrated by RK4 with
-substeps steps per period, the force held over each period.
-
-Parameters
-----------
-plant : CraneParams
-    The true plant (may differ from the controller's nominal one).
-q0 : array_like, shape (6,)
-    Initial coordinates [m, m, rad, rad, rad, rad], finite; angles below divergence_angle.
-qd0 : array_like, shape (6,)
-    Initial rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-duration : float
-    Simulated time [s], > 0, at most 1e9 T.
 T : float
-    Control period [s], > 0; must equal the controller's period.
-substeps : int
-    RK4 steps per control period, in [1, 100000].
-disturbance : Disturbance
-    D(t); white noise must have hold_period equal to T.
-controller : Controller
-    AsmcTde, SmcSac or TdeLqr.
-divergence_angle : float, optional
-    The run stops when an angle exceeds this [rad], in (0, pi/2] (default pi/2).
+    Control period [s], > 0 and finite.
+
+Returns
+-------
+int
+    round(duration / T) + 1.
+
+Raises
+------
+ValueError
+    If T is not > 0 and finite.
+)doc");
+
+  m.def("_simulate", &run, py::arg("config"), py::arg("controller"), py::arg("period") = py::none(),
+        R"doc(Run the closed loop in C++; use antisway.simulate() instead.
+
+The controller is reset and then sampled at t_k = k T, T its period; the reference generator
+is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
+force held over each period. The GIL is released for the built-in controllers.
+
+Parameters
+----------
+config : SimulationConfig
+    The run.
+controller : Controller or object
+    AsmcTde, SmcSac, TdeLqr, a Python subclass of Controller, or any object with a method
+    update(q, qd, reference, t) returning the force [Fx, Fy] [N] (a length-2 sequence, or a
+    dict with key "force") and optionally reset(). Python controllers run with the GIL held,
+    behind the fault policy of the built-in ones (FaultPolicy() for a plain object): a
+    non-finite or wrongly shaped force holds the last force, then latches zero force.
+period : float, optional
+    The control period [s] of a plain object (else its `period` attribute is used); for a
+    Controller it must be None or equal to controller.period (default None).
 
 Returns
 -------
@@ -419,12 +357,22 @@ dict
         Rows whose controller status was neither OK nor SATURATED.
     saturated_samples : int
         Rows whose force was clipped.
+    moves_applied : int
+        Moves given to the reference generator.
+    moves_limited : int
+        Of those, derived durations that could not meet a limit.
+    period : float
+        The control period T of the run [s].
 
 Raises
 ------
+ConfigError
+    If the configuration does not fit the controller's period (e.g. more than
+    limits()['max_samples'] samples) or the controller's period is not > 0 and finite.
 ValueError
-    If an argument has the wrong type or value (the message names it) or the configuration is
-    inconsistent (T differs from the controller's period, noise hold period, initial angles).
+    If an argument has the wrong type, or period is missing for a plain object.
+Exception
+    Whatever the update (or reset) of a Python controller raised: the run ends at that sample.
 )doc");
 }
 

@@ -2,6 +2,7 @@
 // they share: the version, ConfigError (the Python face of antisway::ConfigError) and limits().
 // The order of the bind_* calls matters: a class is registered before the signatures that name
 // it (configurations, then the model, the reference, the controllers, the simulator).
+#include <pybind11/eval.h>
 #include <pybind11/pybind11.h>
 
 #include <exception>
