@@ -116,3 +116,27 @@ bench: install
 	$(VPY) benchmarks/batch_throughput.py --json $(BENCH_OUT)/batch.json
 	@echo
 	@$(VPY) benchmarks/summary.py $(BENCH_OUT)
+
+# ---- generated files: the _core stub and docs/configuration.md (tests/python/test_generated.py) ----
+# The module is built in its own tree and put alone into a scratch package: the stub and the
+# page describe the _core of these sources, whatever is installed in the venv.
+BIND_BUILD := build/bind
+BIND_PKG   := $(BIND_BUILD)/pkg
+
+.PHONY: bind-module stubs docs-config
+bind-module: venv
+	cmake -S . -B $(BIND_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_PYTHON=ON -DANTISWAY_BUILD_TESTS=OFF \
+	  -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
+	cmake --build $(BIND_BUILD) -j $(JOBS) --target _core
+	rm -rf $(BIND_PKG) && mkdir -p $(BIND_PKG)/antisway
+	cp $(BIND_BUILD)/bindings/_core*.so $(BIND_PKG)/antisway/ && touch $(BIND_PKG)/antisway/__init__.py
+
+# pybind11-stubgen's output is used as it is (no post-processing is needed): the typed keyword
+# signatures of the configuration classes come from their docstrings' first line.
+stubs: bind-module
+	rm -rf $(BIND_BUILD)/stubs
+	PYTHONPATH=$(BIND_PKG) $(VENV)/bin/pybind11-stubgen antisway._core --exit-code -o $(BIND_BUILD)/stubs
+	cp $(BIND_BUILD)/stubs/antisway/_core.pyi python/antisway/_core.pyi
+
+docs-config: bind-module
+	PYTHONPATH=$(BIND_PKG) $(VPY) docs/gen_configuration.py --out docs/configuration.md

@@ -62,8 +62,7 @@ void bind_configs(py::module_& m) {
       m, {controller_members<SlidingModeConfig>(
               "the controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it"),
           [] { return SlidingModeConfig{}; },
-          "Used by AsmcTde and SmcSac. The defaults are Table 1's ASMC-TDE gains; smc_sac_defaults()\ngives the "
-          "baseline's.",
+          "Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains.",
           nullptr});
   const auto smc_binding = std::make_shared<Binding<SlidingModeConfig>>(
       Binding<SlidingModeConfig>{controller_members<SlidingModeConfig>(""), nullptr, "", nullptr});

@@ -28,6 +28,7 @@ using py_convert::repr_of;
 using py_convert::string_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
+using ArrayArg = Arg<py_convert::DoubleArray>;
 
 py::dict output_dict(const ControlOutput& o) {
   py::dict d;
@@ -182,8 +183,8 @@ ValueError
       .def_property_readonly("name", &Controller::name,
                              "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.")
       .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
-      .def("update", [](Controller& c, const py::object& q, const py::object& qd, const py::object& r,
-                        const Arg<double>& t) { return py_update(c, q, qd, r, t, "Controller.update"); },
+      .def("update", [](Controller& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
+                        const Arg<double>& t) { return py_update(c, q.obj, qd.obj, r.obj, t, "Controller.update"); },
            py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
            update_doc("Sliding surface (NaN for a controller without one).", "Combined error (NaN if not computed).",
                       "Lumped-term estimate (NaN if not computed).").c_str())
@@ -213,8 +214,8 @@ ConfigError
       .def(py::init([](const Arg<SlidingModeConfig>& c) { return AsmcTde(config_arg(c, "AsmcTde", "SlidingModeConfig")); }),
            py::arg("config") = asmc_tde_defaults())
       .def_property_readonly("config", &AsmcTde::config, "The configuration (SlidingModeConfig).")
-      .def("update", [](AsmcTde& c, const py::object& q, const py::object& qd, const py::object& r, const Arg<double>& t) {
-        return py_update(c, q, qd, r, t, "AsmcTde.update");
+      .def("update", [](AsmcTde& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
+        return py_update(c, q.obj, qd.obj, r.obj, t, "AsmcTde.update");
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), update_doc(kSurface, kCombined, kTdeEstimate).c_str())
       .def(py::pickle([](const AsmcTde& c) { return py::make_tuple(c.config()); },
                       [](const py::tuple& t) {
@@ -247,8 +248,8 @@ ValueError
       .def_property_readonly("config", &SmcSac::config, "The configuration (SlidingModeConfig).")
       .def_property_readonly("reading", [](const SmcSac& c) { return reading_name(c.reading()); },
                              "The reading of f_a: 'model' or 'plain'.")
-      .def("update", [](SmcSac& c, const py::object& q, const py::object& qd, const py::object& r, const Arg<double>& t) {
-        return py_update(c, q, qd, r, t, "SmcSac.update");
+      .def("update", [](SmcSac& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
+        return py_update(c, q.obj, qd.obj, r.obj, t, "SmcSac.update");
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
          update_doc(kSurface, kCombined,
                     "f_a as the nominal model sees it ('model'), zero ('plain') [N].").c_str())
@@ -286,8 +287,8 @@ ConfigError
           for (int j = 0; j < 6; ++j) r(i, j) = c.gain()(i, j);
         return out;
       }, "State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q).")
-      .def("update", [](TdeLqr& c, const py::object& q, const py::object& qd, const py::object& r, const Arg<double>& t) {
-        return py_update(c, q, qd, r, t, "TdeLqr.update");
+      .def("update", [](TdeLqr& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
+        return py_update(c, q.obj, qd.obj, r.obj, t, "TdeLqr.update");
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
          update_doc("The outer loop's correction K z, logged in place of a surface [m/s^2].",
                     "Tracking error q_a - q_r, as e_a [m].", kTdeEstimate).c_str())

@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,9 +149,11 @@ py::array_t<T> new_array(std::int64_t rows, int cols) {
 }
 
 
-py::dict run(const py::object& config_arg, const py::object& controller_arg, const py::object& period_arg) {
+py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
+             const py_convert::Arg<std::optional<double>>& period) {
+  const py::object& period_arg = period.obj;
   const SimulationConfig& cfg =
-      instance_arg<SimulationConfig>(config_arg, "_simulate: config", "a SimulationConfig");
+      instance_arg<SimulationConfig>(config_arg.obj, "_simulate: config", "a SimulationConfig");
   Controller* controller = nullptr;
   PythonLaw* law = nullptr;  // set for a controller written in Python
   std::unique_ptr<ObjectController> adapter;

@@ -350,6 +350,25 @@ std::string python_type(const Field<Owner>& f, bool for_signature) {
   return for_signature ? "numpy.typing.ArrayLike" : "array_like, shape (" + std::to_string(f.size) + ",)";
 }
 
+// Wraps a paragraph at `width` columns, each line starting with `indent`.
+inline std::string wrapped(const std::string& text, const std::string& indent, std::size_t width = 96) {
+  std::string out, line;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
+      out += indent + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) out += indent + line + "\n";
+  return out;
+}
+
 inline std::string capitalised(std::string s) {
   if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
   return s;
@@ -395,8 +414,8 @@ std::string parameters_doc(const Binding<Owner>& b) {
   const Owner o = b.defaults();
   std::string s = "Parameters\n----------\n";
   for (const auto& f : fields<Owner>().fields)
-    s += std::string(f.name) + " : " + python_type(f, false) + ", optional\n    " + field_doc(f, o) + "\n";
-  for (const auto& m : b.members) s += m.name + " : " + m.type + ", optional\n    " + member_doc(m, o) + "\n";
+    s += std::string(f.name) + " : " + python_type(f, false) + ", optional\n" + wrapped(field_doc(f, o), "    ");
+  for (const auto& m : b.members) s += m.name + " : " + m.type + ", optional\n" + wrapped(member_doc(m, o), "    ");
   return s;
 }
 
@@ -415,8 +434,9 @@ py::class_<Owner> bind_fields(py::module_& mod, Binding<Owner> binding) {
   const auto b = std::make_shared<const Binding<Owner>>(std::move(binding));
   const FieldTable<Owner>& t = fields<Owner>();
   const std::string owner = t.owner;
-  const std::string doc = capitalised(t.doc) + " Immutable: replace() returns a changed copy.\n\n" +
-                          (b->notes.empty() ? "" : b->notes + "\n\n") + parameters_doc(*b) + kConfigRaises;
+  const std::string doc = capitalised(t.doc) + "\n\n" + (b->notes.empty() ? "" : b->notes + "\n\n") +
+                          "An immutable value: replace() returns a changed copy; every field is also a read-only\n"
+                          "property (see there for its unit and range).\n\n" + parameters_doc(*b) + kConfigRaises;
   py::class_<Owner> cls(mod, t.owner, doc.c_str());
   {
     // The constructor and replace() take **kwargs in C++; their docstrings carry the typed

@@ -66,8 +66,11 @@ class ConfigError(ValueError):
         self.value = value
         self.rule = rule
 
-    def __reduce__(self):
+    def __reduce__(self):  # keep the attributes through pickle (multiprocessing, dask)
         return (type(self), (str(self), self.owner, self.field, self.value, self.rule))
+
+
+ConfigError.__doc__ = __import__("inspect").cleandoc(ConfigError.__doc__)
 )py";
 
 PyObject* config_error_type = nullptr;  // a strong reference, never released

@@ -1,465 +1,1275 @@
-"""Type stubs of ``antisway._core``, the pybind11 module of the C++ core.
-
-Hand-written against bindings/*.cpp; the docstrings are those of the runtime module (without
-pybind11's signature line). tests/python/test_docstrings.py checks that every public name of the
-runtime module is declared here (and nothing else), and that the docstrings follow the numpydoc
-rule of the package.
 """
-
+C++ core of antisway: crane dynamics, controllers and the closed-loop simulator.
+"""
 from __future__ import annotations
-
-import enum
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, overload
-
-import numpy as np
-import numpy.typing as npt
-
-ArrayLike = npt.ArrayLike
-FloatArray = npt.NDArray[np.float64]
-
-__version__: str
-
-class DynamicsStatus(enum.IntEnum):
-    """Outcome of a dynamics evaluation or plant step.
-
-    Members:
-
-      OK : Evaluated.
-
-      SINGULAR_MASS_MATRIX : |th2| or |th4| at pi/2, where the angle chart and M(q) are singular.
-
-      NON_FINITE : A non-finite input or result.
-
-      INVALID_STEP : The integration step is not > 0 and finite.
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'coriolis', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'resistance', 'total_energy', 'zero_dynamics_matrix']
+class ConfigError(ValueError):
     """
-
-    OK = 0
-    SINGULAR_MASS_MATRIX = 1
-    NON_FINITE = 2
-    INVALID_STEP = 3
-
-class ControlStatus(enum.IntEnum):
-    """Result of one controller update (ordered by severity).
-
-    Members:
-
-      OK : The law's force is applied.
-
-      SATURATED : The force was clipped to max_force (see 'unclipped').
-
-      HOLDING_FORCE : Invalid sample: the last valid force is held.
-
-      FAULT : Too many invalid samples: zero force, latched until reset().
-    """
-
-    OK = 0
-    SATURATED = 1
-    HOLDING_FORCE = 2
-    FAULT = 3
-
-class MeasurementFault(enum.IntEnum):
-    """Why a sample was rejected (NONE if it was accepted).
-
-    Members:
-
-      NONE : Accepted.
-
-      NON_FINITE : NaN or infinity in q, qd or the time.
-
-      OUT_OF_RANGE : Outside the plausibility bounds (max_abs_*).
-
-      TIME_NOT_INCREASING : The time did not increase.
-
-      NON_FINITE_FORCE : The control law produced a non-finite force.
-
-      MODEL_SINGULAR : A model-based law met a singular matrix.
-
-      LATCHED : A fault is latched: the sample is ignored until reset().
-    """
-
-    NONE = 0
-    NON_FINITE = 1
-    OUT_OF_RANGE = 2
-    TIME_NOT_INCREASING = 3
-    NON_FINITE_FORCE = 4
-    MODEL_SINGULAR = 5
-    LATCHED = 6
-
-class SimulationStatus(enum.IntEnum):
-    """How a closed-loop run ended.
-
-    Members:
-
-      COMPLETED : The whole duration was simulated.
-
-      DIVERGED : A non-finite state or an angle beyond divergence_angle.
-
-      PLANT_FAILURE : The dynamics could not be solved (singular mass matrix).
-    """
-
-    COMPLETED = 0
-    DIVERGED = 1
-    PLANT_FAILURE = 2
-
-class CraneParams:
-    """Physical parameters of the 6-DOF crane, immutable.
-
-    Defaults are Table 1 of the paper plus the friction and damping values it omits (docs/model.md,
-    "Assumed values"): M1 = 15, M2 = 35, m1 = m2 = 5 [kg], l1 = 1, l2 = 0.2 [m], g = 9.8 [m/s^2],
-    f_rx = f_ry = 4.4 [N], eps_x = eps_y = 0.01 [m/s], k_rx = k_ry = 0.5 [N s^2/m^2],
-    d_x = d_y = 0 [N s/m], d_1 = ... = d_4 = 0.05 [N m s/rad].
-
+    A configuration value out of range, of the wrong type, or an unknown field.
+    
+    Raised by the keyword constructors and replace() of every configuration class and by the
+    constructors that take a configuration (the controllers, OnlineReference, _simulate). It is
+    a ValueError whose message states the rule, e.g. "CraneParams.m1 must be > 0 and finite
+    (got -1)".
+    
     Parameters
     ----------
-    **kwargs : float
-        Fields to set, any of M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x,
-        d_y, d_1, d_2, d_3, d_4 (each a property of the same name; see there for its meaning and
-        unit). The others keep their defaults.
-
+    message : str
+        The message.
+    owner : str, optional
+        The configuration type, e.g. 'CraneParams' (default '').
+    field : str, optional
+        The field, with the component for a vector, e.g. 'Gamma[1]' (default '').
+    value : float, optional
+        The offending value; NaN when it is not a number (default NaN).
+    rule : str, optional
+        What the field allows, e.g. '> 0 and finite' (default '').
+    
+    Attributes
+    ----------
+    owner, field, value, rule
+        As given.
+    """
+    def __init__(self, message: str, owner: str = '', field: str = '', value: float = ..., rule: str = '') -> None:
+        ...
+    def __reduce__(self):
+        ...
+class CraneParams:
+    """
+    Physical parameters of the crane (Table 1 plus the friction and damping the paper omits).
+    
+    Defaults are Table 1 of the paper plus the friction and damping values it omits
+    (docs/model.md, "Assumed values").
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    M1 : float, optional
+        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+    M2 : float, optional
+        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+    m1 : float, optional
+        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+    m2 : float, optional
+        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+    l1 : float, optional
+        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+    l2 : float, optional
+        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+    g : float, optional
+        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+    f_rx : float, optional
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default:
+        4.4.
+    eps_x : float, optional
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default:
+        0.01.
+    k_rx : float, optional
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+    f_ry : float, optional
+        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+    eps_y : float, optional
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default:
+        0.01.
+    k_ry : float, optional
+        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+    d_x : float, optional
+        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+    d_y : float, optional
+        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+    d_1 : float, optional
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
+        0.05.
+    d_2 : float, optional
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
+        0.05.
+    d_3 : float, optional
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
+        0.05.
+    d_4 : float, optional
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
+        0.05.
+    
     Raises
     ------
-    ValueError
-        If a value is not a real number or out of range: masses, lengths, g, eps_x and eps_y must be
-        > 0, the friction and resistance coefficients >= 0, all finite. The message names the field,
-        e.g. "CraneParams.m1".
-    TypeError
-        For an unknown keyword.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-    def __init__(self, **kwargs: float) -> None: ...
-    def replace(self, **kwargs: float) -> CraneParams:
-        """Return a copy with the given fields changed.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, M1: float = 15.0, M2: float = 35.0, m1: float = 5.0, m2: float = 5.0, l1: float = 1.0, l2: float = 0.2, g: float = 9.8, f_rx: float = 4.4, eps_x: float = 0.01, k_rx: float = 0.5, f_ry: float = 4.4, eps_y: float = 0.01, k_ry: float = 0.5, d_x: float = 0.0, d_y: float = 0.0, d_1: float = 0.05, d_2: float = 0.05, d_3: float = 0.05, d_4: float = 0.05) -> None:
+        """
+        Build the configuration from keyword fields.
+        
         Parameters
         ----------
-        **kwargs : float
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, M1: float = ..., M2: float = ..., m1: float = ..., m2: float = ..., l1: float = ..., l2: float = ..., g: float = ..., f_rx: float = ..., eps_x: float = ..., k_rx: float = ..., f_ry: float = ..., eps_y: float = ..., k_ry: float = ..., d_x: float = ..., d_y: float = ..., d_1: float = ..., d_2: float = ..., d_3: float = ..., d_4: float = ...) -> CraneParams:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
             Fields to change, validated like the constructor's.
-
+        
         Returns
         -------
         CraneParams
-            The new parameters; this object is unchanged.
-
+            The new configuration; this object is unchanged.
+        
         Raises
         ------
-        ValueError
-            If a value is not a real number or out of range (the message names the field).
-        TypeError
-            For an unknown keyword.
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
         """
-    def to_dict(self) -> Dict[str, float]:
-        """Return all fields as a dict.
-
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
         Returns
         -------
-        dict of str to float
-            Field name to value, in declaration order (the order of field_names()).
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
         """
-    @staticmethod
-    def field_names() -> List[str]:
-        """Return the names of all fields.
-
-        Returns
-        -------
-        list of str
-            M1, M2, m1, m2, l1, l2, g, f_rx, eps_x, k_rx, f_ry, eps_y, k_ry, d_x, d_y, d_1, d_2, d_3,
-            d_4, in declaration order.
-        """
-    def __eq__(self, other: object) -> bool: ...
-    __hash__: None  # type: ignore[assignment]
     @property
     def M1(self) -> float:
-        """Mass moving in x (the trolley) [kg], > 0."""
+        """
+        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+        """
     @property
     def M2(self) -> float:
-        """Mass moving in y (trolley and bridge) [kg], > 0."""
-    @property
-    def m1(self) -> float:
-        """Hook mass [kg], > 0."""
-    @property
-    def m2(self) -> float:
-        """Payload mass [kg], > 0."""
-    @property
-    def l1(self) -> float:
-        """Hook cable length (trolley to hook) [m], > 0."""
-    @property
-    def l2(self) -> float:
-        """Payload rigging length (hook to payload) [m], > 0."""
-    @property
-    def g(self) -> float:
-        """Gravitational acceleration [m/s^2], > 0."""
-    @property
-    def f_rx(self) -> float:
-        """Static friction level of the x axis, f_rx tanh(xd / eps_x) (eq. 1) [N], >= 0."""
-    @property
-    def eps_x(self) -> float:
-        """Velocity scale of the tanh friction of the x axis [m/s], > 0."""
-    @property
-    def k_rx(self) -> float:
-        """Quadratic drag of the x axis, k_rx |xd| xd [N s^2/m^2], >= 0."""
-    @property
-    def f_ry(self) -> float:
-        """Static friction level of the y axis, f_ry tanh(yd / eps_y) (eq. 1) [N], >= 0."""
-    @property
-    def eps_y(self) -> float:
-        """Velocity scale of the tanh friction of the y axis [m/s], > 0."""
-    @property
-    def k_ry(self) -> float:
-        """Quadratic drag of the y axis, k_ry |yd| yd [N s^2/m^2], >= 0."""
-    @property
-    def d_x(self) -> float:
-        """Linear air resistance of the trolley in x [N s/m], >= 0."""
-    @property
-    def d_y(self) -> float:
-        """Linear air resistance of the trolley in y [N s/m], >= 0."""
+        """
+        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+        """
     @property
     def d_1(self) -> float:
-        """Linear air resistance of th1 (hook swing in x-z) [N m s/rad], >= 0."""
+        """
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        """
     @property
     def d_2(self) -> float:
-        """Linear air resistance of th2 (hook swing out of x-z) [N m s/rad], >= 0."""
+        """
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        """
     @property
     def d_3(self) -> float:
-        """Linear air resistance of th3 (payload swing in x-z) [N m s/rad], >= 0."""
+        """
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        """
     @property
     def d_4(self) -> float:
-        """Linear air resistance of th4 (payload swing out of x-z) [N m s/rad], >= 0."""
-
-def mass_matrix(params: CraneParams, q: ArrayLike) -> FloatArray:
-    """Inertia matrix M(q) of eq. 2.
-
+        """
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        """
+    @property
+    def d_x(self) -> float:
+        """
+        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+        """
+    @property
+    def d_y(self) -> float:
+        """
+        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+        """
+    @property
+    def eps_x(self) -> float:
+        """
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default: 0.01.
+        """
+    @property
+    def eps_y(self) -> float:
+        """
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default: 0.01.
+        """
+    @property
+    def f_rx(self) -> float:
+        """
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default: 4.4.
+        """
+    @property
+    def f_ry(self) -> float:
+        """
+        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+        """
+    @property
+    def g(self) -> float:
+        """
+        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+        """
+    @property
+    def k_rx(self) -> float:
+        """
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        """
+    @property
+    def k_ry(self) -> float:
+        """
+        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        """
+    @property
+    def l1(self) -> float:
+        """
+        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+        """
+    @property
+    def l2(self) -> float:
+        """
+        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+        """
+    @property
+    def m1(self) -> float:
+        """
+        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+        """
+    @property
+    def m2(self) -> float:
+        """
+        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+        """
+class FaultPolicy:
+    """
+    Plausibility bounds of a measurement and the hold-then-latch policy for invalid samples.
+    
+    An invalid sample (non-finite, out of these bounds, time not increasing, a non-finite
+    reference or law output) is bridged by holding the last valid force for up to
+    max_hold_samples samples; one more and the controller commands zero force and latches
+    a fault until reset().
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-
-    Returns
-    -------
-    numpy.ndarray, shape (6, 6)
-        M(q) [kg, kg m, kg m^2 by entry], symmetric positive definite for |th2|, |th4| < pi/2.
-
+    max_abs_position : float, optional
+        Largest plausible |x|, |y| [m]; range: > 0 and finite; default: 1000.0.
+    max_abs_angle : float, optional
+        Largest plausible |th_i| (the angle chart is singular at pi/2) [rad]; range: in (0,
+        1.5707963267948966) and finite; default: 1.5.
+    max_abs_velocity : float, optional
+        Largest plausible |xd|, |yd| [m/s]; range: > 0 and finite; default: 100.0.
+    max_abs_rate : float, optional
+        Largest plausible |d th_i / dt| [rad/s]; range: > 0 and finite; default: 100.0.
+    max_hold_samples : int, optional
+        Invalid samples in a row that hold the last force before the fault latches [samples]; range:
+        in [0, 1e+06] and finite; default: 5.
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def coriolis(params: CraneParams, q: ArrayLike, qd: ArrayLike) -> FloatArray:
-    """Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, max_abs_position: float = 1000.0, max_abs_angle: float = 1.5, max_abs_velocity: float = 100.0, max_abs_rate: float = 100.0, max_hold_samples: int = 5) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, max_abs_position: float = ..., max_abs_angle: float = ..., max_abs_velocity: float = ..., max_abs_rate: float = ..., max_hold_samples: int = ...) -> FaultPolicy:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        FaultPolicy
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def max_abs_angle(self) -> float:
+        """
+        Largest plausible |th_i| (the angle chart is singular at pi/2) [rad]; range: in (0, 1.5707963267948966) and finite; default: 1.5.
+        """
+    @property
+    def max_abs_position(self) -> float:
+        """
+        Largest plausible |x|, |y| [m]; range: > 0 and finite; default: 1000.0.
+        """
+    @property
+    def max_abs_rate(self) -> float:
+        """
+        Largest plausible |d th_i / dt| [rad/s]; range: > 0 and finite; default: 100.0.
+        """
+    @property
+    def max_abs_velocity(self) -> float:
+        """
+        Largest plausible |xd|, |yd| [m/s]; range: > 0 and finite; default: 100.0.
+        """
+    @property
+    def max_hold_samples(self) -> int:
+        """
+        Invalid samples in a row that hold the last force before the fault latches [samples]; range: in [0, 1e+06] and finite; default: 5.
+        """
+class ActuatorLimit:
+    """
+    Force limit of the drive per trolley axis; +inf (the paper's case) disables it.
+    
+    inf (the default, as in the paper) disables the limit of that axis.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-    qd : array_like, shape (6,)
-        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-
-    Returns
-    -------
-    numpy.ndarray, shape (6,)
-        c [N, N, N m, N m, N m, N m], quadratic in qd (the matrix C is never formed).
-
+    max_force : array_like, shape (2,), optional
+        Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf
+        allowed); default: [inf, inf].
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def gravity(params: CraneParams, q: ArrayLike) -> FloatArray:
-    """Gravity vector G(q) = dV/dq of eq. 2.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, max_force: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, max_force: numpy.typing.ArrayLike = ...) -> ActuatorLimit:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ActuatorLimit
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+class ReferenceLimits:
+    """
+    Limits of the online reference generator per trolley axis (+inf: unlimited).
+    
+    inf means unlimited. A move whose duration is derived needs a finite velocity or
+    acceleration limit; a jog needs finite acceleration and jerk limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-
-    Returns
-    -------
-    numpy.ndarray, shape (6,)
-        G [N, N, N m, N m, N m, N m]; the first two entries are 0.
-
+    max_velocity : array_like, shape (2,), optional
+        Speed limit of derived moves and of a jog [m/s]; range: each > 0 (inf allowed); default:
+        [inf, inf].
+    max_acceleration : array_like, shape (2,), optional
+        Acceleration limit of derived moves and of a jog [m/s^2]; range: each > 0 (inf allowed);
+        default: [inf, inf].
+    max_jerk : array_like, shape (2,), optional
+        Jerk limit of a jog [m/s^3]; range: each > 0 (inf allowed); default: [inf, inf].
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def resistance(params: CraneParams, qd: ArrayLike) -> FloatArray:
-    """Friction and air resistance U_f(qd) of eq. 1-2.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> ReferenceLimits:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ReferenceLimits
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration limit of derived moves and of a jog [m/s^2]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Jerk limit of a jog [m/s^3]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed limit of derived moves and of a jog [m/s]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+class RealtimeLoopConfig:
+    """
+    The fixed-rate host loop: period, privileges asked for, and its latency histograms.
+    
+    The configuration of the fixed-rate host loop (rt/realtime_loop.hpp).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    qd : array_like, shape (6,)
-        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-
-    Returns
-    -------
-    numpy.ndarray, shape (6,)
-        U_f = [F_rx + d_x xd, F_ry + d_y yd, d_1 th1d, d_2 th2d, d_3 th3d, d_4 th4d]
-        [N, N, N m, N m, N m, N m], with F_r = f_r tanh(v / eps) + k_r |v| v.
-
+    period_s : float, optional
+        Period of the loop [s]; range: in [1e-05, 10] and finite; default: 0.002.
+    fifo_priority : int, optional
+        SCHED_FIFO priority; 0 = do not ask; range: in [0, 99] and finite; default: 0.
+    cpu : int, optional
+        CPU to pin the loop to; -1 = do not pin; range: in [-1, 1023] and finite; default: -1.
+    lock_memory : bool, optional
+        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: True or False; default:
+        False.
+    max_cycles : int, optional
+        Body calls before run() returns; 0 = until the body returns false; range: in [0, 9e+15] and
+        finite; default: 0.
+    latency_histogram_bins : int, optional
+        Bins of the latency and body-time histograms; range: in [1, 1e+07] and finite; default:
+        20000.
+    latency_bin_us : float, optional
+        Width of one histogram bin [us]; range: in (0, 1e+06] and finite; default: 1.0.
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def forward_dynamics(
-    params: CraneParams, q: ArrayLike, qd: ArrayLike, force: ArrayLike, disturbance: Optional[ArrayLike] = None
-) -> FloatArray:
-    """Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, period_s: float = 0.002, fifo_priority: int = 0, cpu: int = -1, lock_memory: bool = False, max_cycles: int = 0, latency_histogram_bins: int = 20000, latency_bin_us: float = 1.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, period_s: float = ..., fifo_priority: int = ..., cpu: int = ..., lock_memory: bool = ..., max_cycles: int = ..., latency_histogram_bins: int = ..., latency_bin_us: float = ...) -> RealtimeLoopConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        RealtimeLoopConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def cpu(self) -> int:
+        """
+        CPU to pin the loop to; -1 = do not pin; range: in [-1, 1023] and finite; default: -1.
+        """
+    @property
+    def fifo_priority(self) -> int:
+        """
+        SCHED_FIFO priority; 0 = do not ask; range: in [0, 99] and finite; default: 0.
+        """
+    @property
+    def latency_bin_us(self) -> float:
+        """
+        Width of one histogram bin [us]; range: in (0, 1e+06] and finite; default: 1.0.
+        """
+    @property
+    def latency_histogram_bins(self) -> int:
+        """
+        Bins of the latency and body-time histograms; range: in [1, 1e+07] and finite; default: 20000.
+        """
+    @property
+    def lock_memory(self) -> bool:
+        """
+        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: True or False; default: False.
+        """
+    @property
+    def max_cycles(self) -> int:
+        """
+        Body calls before run() returns; 0 = until the body returns false; range: in [0, 9e+15] and finite; default: 0.
+        """
+    @property
+    def period_s(self) -> float:
+        """
+        Period of the loop [s]; range: in [1e-05, 10] and finite; default: 0.002.
+        """
+class SlidingModeConfig:
+    """
+    Gains of ASMC-TDE (eq. 10) and of the SMC-SAC baseline (eq. 25); the defaults are Table 1's ASMC-TDE gains.
+    
+    Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-    qd : array_like, shape (6,)
-        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-    force : array_like, shape (2,)
-        Trolley forces [Fx, Fy] [N], finite.
-    disturbance : array_like, shape (6,), optional
-        D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
-
-    Returns
-    -------
-    numpy.ndarray, shape (6,)
-        qdd [m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2, rad/s^2].
-
+    Gamma : array_like, shape (2,), optional
+        Sliding surface slope per axis (eq. 8) [1/s]; range: each > 0 and finite; default: [12.0,
+        15.0].
+    M_const : array_like, shape (2,), optional
+        Nominal inertia of the actuated subsystem (TDE, eq. 12) [kg]; range: each > 0 and finite;
+        default: [0.7, 0.7].
+    Lambda : array_like, shape (2,), optional
+        Switching gain per axis [m/s^2]; range: each > 0 and finite; default: [1.5, 2.5].
+    K : array_like, shape (2,), optional
+        Linear gain on s per axis [1/s]; range: each > 0 and finite; default: [5.0, 10.0].
+    T : float, optional
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default:
+        0.002.
+    switching : {'sign', 'saturation'}, optional
+        Switching function: sign(s) as in the paper, or sat(s / phi); range: one of 'sign',
+        'saturation'; default: 'sign'.
+    boundary_layer : array_like, shape (2,), optional
+        Phi of sat(s / phi), used with saturation [m/s]; range: each > 0 and finite; default: [0.05,
+        0.05].
+    acceleration : {'velocity_difference', 'position_second_difference'}, optional
+        How the TDE estimates the accelerations it cannot measure; range: one of
+        'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
+    limit : ActuatorLimit, optional
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+    faults : FaultPolicy, optional
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+    nominal : CraneParams, optional
+        The controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it; default:
+        CraneParams().
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
-        message names the argument), or M(q) is singular or the result not finite.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def total_energy(params: CraneParams, q: ArrayLike, qd: ArrayLike) -> float:
-    """Kinetic plus potential energy E = T + V.
-
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def asmc_tde_defaults(**kwargs) -> SlidingModeConfig:
+        """
+        Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, as for the constructor.
+        
+        Returns
+        -------
+        SlidingModeConfig
+            Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
+            the overrides applied.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword.
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    @staticmethod
+    def smc_sac_defaults(**kwargs) -> SlidingModeConfig:
+        """
+        Return the SMC-SAC baseline's gains (eq. 25), with overrides.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, as for the constructor.
+        
+        Returns
+        -------
+        SlidingModeConfig
+            Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
+            applied.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, Gamma: numpy.typing.ArrayLike = ..., M_const: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., T: float = 0.002, switching: typing.Literal['sign', 'saturation'] = 'sign', boundary_layer: numpy.typing.ArrayLike = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, Gamma: numpy.typing.ArrayLike = ..., M_const: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., T: float = ..., switching: typing.Literal['sign', 'saturation'] = ..., boundary_layer: numpy.typing.ArrayLike = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> SlidingModeConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SlidingModeConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def Gamma(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sliding surface slope per axis (eq. 8) [1/s]; range: each > 0 and finite; default: [12.0, 15.0].
+        """
+    @property
+    def K(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Linear gain on s per axis [1/s]; range: each > 0 and finite; default: [5.0, 10.0].
+        """
+    @property
+    def Lambda(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Switching gain per axis [m/s^2]; range: each > 0 and finite; default: [1.5, 2.5].
+        """
+    @property
+    def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Nominal inertia of the actuated subsystem (TDE, eq. 12) [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        """
+    @property
+    def T(self) -> float:
+        """
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default: 0.002.
+        """
+    @property
+    def acceleration(self) -> str:
+        """
+        How the TDE estimates the accelerations it cannot measure; range: one of 'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
+        """
+    @property
+    def boundary_layer(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Phi of sat(s / phi), used with saturation [m/s]; range: each > 0 and finite; default: [0.05, 0.05].
+        """
+    @property
+    def faults(self) -> FaultPolicy:
+        """
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+        """
+    @property
+    def limit(self) -> ActuatorLimit:
+        """
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        """
+    @property
+    def nominal(self) -> CraneParams:
+        """
+        The controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it; default: CraneParams().
+        """
+    @property
+    def switching(self) -> str:
+        """
+        Switching function: sign(s) as in the paper, or sat(s / phi); range: one of 'sign', 'saturation'; default: 'sign'.
+        """
+class TdeLqrConfig:
+    """
+    TDE-LQR: the TDE inner loop of ASMC-TDE under an LQR outer loop on the linearised swing.
+    
+    The TDE inner loop of ASMC-TDE with an LQR outer loop on the tracking error and the swing
+    (docs/controllers.md, "TDE-LQR").
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-    qd : array_like, shape (6,)
-        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-
-    Returns
-    -------
-    float
-        E [J], potential energy measured from the trolley plane.
-
+    T : float, optional
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default:
+        0.002.
+    M_const : array_like, shape (2,), optional
+        Nominal inertia of the TDE inner loop [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+    Q : array_like, shape (6,), optional
+        LQR state weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each >
+        0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+    R : float, optional
+        LQR weight on the commanded acceleration; range: > 0 and finite; default: 1.0.
+    acceleration : {'velocity_difference', 'position_second_difference'}, optional
+        How the TDE estimates the accelerations it cannot measure; range: one of
+        'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
+    limit : ActuatorLimit, optional
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+    faults : FaultPolicy, optional
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+    nominal : CraneParams, optional
+        The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default:
+        CraneParams().
+    
     Raises
     ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
     """
-
-def potential_energy(params: CraneParams, q: ArrayLike) -> float:
-    """Potential energy V, zero at the trolley plane.
-
-    Parameters
-    ----------
-    params : CraneParams
-        The crane.
-    q : array_like, shape (6,)
-        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
-
-    Returns
-    -------
-    float
-        V = -(m1 + m2) g l1 C1 C2 - m2 g l2 C3 C4 [J], Ci = cos(th_i).
-
-    Raises
-    ------
-    ValueError
-        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
-        message names the argument.
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, T: float = 0.002, M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = 1.0, acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, T: float = ..., M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> TdeLqrConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        TdeLqrConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Nominal inertia of the TDE inner loop [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        """
+    @property
+    def Q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        LQR state weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        """
+    @property
+    def R(self) -> float:
+        """
+        LQR weight on the commanded acceleration; range: > 0 and finite; default: 1.0.
+        """
+    @property
+    def T(self) -> float:
+        """
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default: 0.002.
+        """
+    @property
+    def acceleration(self) -> str:
+        """
+        How the TDE estimates the accelerations it cannot measure; range: one of 'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
+        """
+    @property
+    def faults(self) -> FaultPolicy:
+        """
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+        """
+    @property
+    def limit(self) -> ActuatorLimit:
+        """
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        """
+    @property
+    def nominal(self) -> CraneParams:
+        """
+        The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default: CraneParams().
+        """
+class DynamicsStatus:
     """
-
-def minimum_potential_energy(params: CraneParams) -> float:
-    """Potential energy with both pendulums hanging straight down.
-
-    Parameters
-    ----------
-    params : CraneParams
-        The crane.
-
-    Returns
-    -------
-    float
-        E_min = -(m1 + m2) g l1 - m2 g l2 [J] (-107.8 J for the defaults).
-
-    Raises
-    ------
-    ValueError
-        If params is not a CraneParams.
+    Outcome of a dynamics evaluation or plant step.
+    
+    Members:
+    
+      OK : Evaluated.
+    
+      SINGULAR_MASS_MATRIX : |th2| or |th4| at pi/2, where the angle chart and M(q) are singular.
+    
+      NON_FINITE : A non-finite input or result.
+    
+      INVALID_STEP : The integration step is not > 0 and finite.
     """
-
-def zero_dynamics_matrix(params: CraneParams, l1n: Optional[float] = None, l2n: Optional[float] = None) -> FloatArray:
-    """Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.
-
-    Parameters
-    ----------
-    params : CraneParams
-        The true plant.
-    l1n, l2n : float, optional
-        The controller's nominal lengths [m] in K_u, > 0; None (the default) takes the plant's l1, l2.
-
-    Returns
-    -------
-    numpy.ndarray, shape (8, 8)
-        B = [[0, I], [-H_a K_G, -H_a d]] for z = [q_u, qd_u] = [th1..th4, th1d..th4d],
-        H_a = (M_ua K_u + M_uu)^-1; its eigenvalues are the zero dynamics of ASMC-TDE.
-
-    Raises
-    ------
-    ValueError
-        If params is not a CraneParams, or l1n or l2n is not a real number > 0.
-    """
-
-def pendulum_axis_model(params: CraneParams) -> Tuple[FloatArray, FloatArray]:
-    """Linearised swing of one axis at rest, driven by the trolley acceleration.
-
-    zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
-    trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3.
-
-    Parameters
-    ----------
-    params : CraneParams
-        The (nominal) crane.
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        (A, B), shapes (6, 6) and (6,).
-
-    Raises
-    ------
-    ValueError
-        If params is not a CraneParams.
-    """
-
+    INVALID_STEP: typing.ClassVar[DynamicsStatus]
+    NON_FINITE: typing.ClassVar[DynamicsStatus]
+    OK: typing.ClassVar[DynamicsStatus]
+    SINGULAR_MASS_MATRIX: typing.ClassVar[DynamicsStatus]
+    __members__: typing.ClassVar[dict[str, DynamicsStatus]]
+    @typing.overload
+    def __eq__(self, other: DynamicsStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: DynamicsStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class Plant:
-    """The simulated crane: parameters, state and time, advanced by fixed-step RK4.
-
+    """
+    The simulated crane: parameters, state and time, advanced by fixed-step RK4.
+    
     The time starts at 0 and advances with each step().
-
+    
     Parameters
     ----------
     params : CraneParams
@@ -468,18 +1278,28 @@ class Plant:
         Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
     qd0 : array_like, shape (6,)
         Initial rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-
+    
     Raises
     ------
     ValueError
         If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry; the
         message names the argument.
     """
-
-    def __init__(self, params: CraneParams, q0: ArrayLike, qd0: ArrayLike) -> None: ...
-    def step(self, force: ArrayLike, disturbance: Optional[ArrayLike] = None, dt: float = 1e-4) -> None:
-        """Advance the state and time by one RK4 step with force and disturbance held.
-
+    def __init__(self, params: CraneParams, q0: typing.Any, qd0: typing.Any) -> None:
+        ...
+    def energy(self) -> float:
+        """
+        Return the total mechanical energy of the current state.
+        
+        Returns
+        -------
+        float
+            E = T + V [J] (see total_energy).
+        """
+    def step(self, force: typing.Any, disturbance: typing.Any = None, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0001) -> None:
+        """
+        Advance the state and time by one RK4 step with force and disturbance held.
+        
         Parameters
         ----------
         force : array_like, shape (2,)
@@ -488,40 +1308,352 @@ class Plant:
             D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
         dt : float, optional
             Step [s], > 0 and finite (default 1e-4).
-
+        
         Raises
         ------
         ValueError
             If an argument is invalid (the message names it) or the step fails (singular mass matrix,
             non-finite result); the state and time are then unchanged.
         """
-    def energy(self) -> float:
-        """Return the total mechanical energy of the current state.
-
-        Returns
-        -------
-        float
-            E = T + V [J] (see total_energy).
-        """
-    @property
-    def q(self) -> FloatArray:
-        """Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], shape (6,) (a copy)."""
-    @property
-    def qd(self) -> FloatArray:
-        """Rates of q [m/s, m/s, rad/s, rad/s, rad/s, rad/s], shape (6,) (a copy)."""
-    @property
-    def t(self) -> float:
-        """Time since construction [s]."""
     @property
     def params(self) -> CraneParams:
-        """The crane's parameters (CraneParams)."""
-
+        """
+        The crane's parameters (CraneParams).
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], shape (6,) (a copy).
+        """
+    @property
+    def qd(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Rates of q [m/s, m/s, rad/s, rad/s, rad/s, rad/s], shape (6,) (a copy).
+        """
+    @property
+    def t(self) -> float:
+        """
+        Time since construction [s].
+        """
+class Disturbance:
+    """
+    External disturbance D(t) of eq. 2, immutable.
+    
+    D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
+    one with the static constructors none(), harmonic(), white_noise(), table() or
+    paper_harmonic() (Table 1); there is no public constructor.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def harmonic(amplitude: typing.Any, omega: typing.Any, phase: typing.Any) -> Disturbance:
+        """
+        Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
+        
+        Parameters
+        ----------
+        amplitude : array_like, shape (6,)
+            Amplitudes [N, N, N m, N m, N m, N m], finite.
+        omega : array_like, shape (6,)
+            Angular frequencies [rad/s], finite.
+        phase : array_like, shape (6,)
+            Phases [rad], finite.
+        
+        Returns
+        -------
+        Disturbance
+            Kind 'harmonic'.
+        
+        Raises
+        ------
+        ValueError
+            If an argument does not have shape (6,) or has a non-finite entry (the message names it).
+        """
+    @staticmethod
+    def none() -> Disturbance:
+        """
+        Return the zero disturbance.
+        
+        Returns
+        -------
+        Disturbance
+            D(t) = 0, kind 'none'.
+        """
+    @staticmethod
+    def paper_harmonic() -> Disturbance:
+        """
+        Return the harmonic disturbance of Table 1 of the paper.
+        
+        Returns
+        -------
+        Disturbance
+            D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
+            0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
+        """
+    @staticmethod
+    def table(times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Disturbance:
+        """
+        Return a sampled disturbance, linearly interpolated and held beyond the ends.
+        
+        Parameters
+        ----------
+        times : sequence of float, shape (n,)
+            Sample times [s], strictly increasing and finite, n >= 1.
+        values : array_like, shape (n, 6)
+            D at those times [N, N, N m, N m, N m, N m], finite.
+        
+        Returns
+        -------
+        Disturbance
+            Kind 'table'.
+        
+        Raises
+        ------
+        ValueError
+            If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
+            increasing, or an entry is not finite (the message names the argument).
+        """
+    @staticmethod
+    def white_noise(stddev: typing.Any, seed: typing.SupportsInt | typing.SupportsIndex) -> Disturbance:
+        """
+        Return Gaussian white noise, one value per control period.
+        
+        The value of control period k (the simulator's sample index: t in [k T, (k + 1) T)) is
+        N(0, stddev_i^2) from a seeded counter-based generator: the same seed gives the same numbers
+        on every platform, whatever T. Evaluate it with at(t, interval) or sample(times, intervals).
+        
+        Parameters
+        ----------
+        stddev : array_like, shape (6,)
+            Standard deviation per coordinate [N, N, N m, N m, N m, N m], each >= 0 and finite.
+        seed : int
+            Seed of the generator, in [0, 2**64).
+        
+        Returns
+        -------
+        Disturbance
+            Kind 'white_noise'.
+        
+        Raises
+        ------
+        ValueError
+            If an argument has the wrong type or shape (the message names it).
+        ConfigError
+            If a standard deviation is negative or not finite.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def at(self, t: typing.SupportsFloat | typing.SupportsIndex, interval: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Evaluate D at one time.
+        
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        interval : int, optional
+            The control period the time falls in (the simulator's sample index k, t in
+            [k T, (k + 1) T)), in [0, 2**62]. Required for white noise, which is a function of it
+            only; the other kinds ignore it (default None).
+        
+        Returns
+        -------
+        numpy.ndarray, shape (6,)
+            D [N, N, N m, N m, N m, N m].
+        
+        Raises
+        ------
+        ValueError
+            If t is not a real number, or interval is missing (white noise) or not an integer in range.
+        """
+    def sample(self, times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], intervals: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Evaluate D at many times.
+        
+        Parameters
+        ----------
+        times : array_like, shape (n,)
+            Times [s] (an array of another shape is read in C order).
+        intervals : array_like of int, shape (n,), optional
+            The control period of each time (see at()); required for white noise (default None).
+        
+        Returns
+        -------
+        numpy.ndarray, shape (n, 6)
+            D at each time [N, N, N m, N m, N m, N m].
+        
+        Raises
+        ------
+        ValueError
+            If times is not an array of numbers, or intervals is missing (white noise), of another
+            length or not integers in [0, 2**62].
+        """
+    def to_dict(self) -> dict:
+        """
+        Return all fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
+            times (list of float, n) and values (list of float, 6 n, row by row).
+        """
+    @property
+    def amplitude(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).
+        """
+    @property
+    def kind(self) -> str:
+        """
+        Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.
+        """
+    @property
+    def omega(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Harmonic angular frequencies [rad/s], shape (6,).
+        """
+    @property
+    def phase(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Harmonic phases [rad], shape (6,).
+        """
+    @property
+    def seed(self) -> int:
+        """
+        Seed of the white noise (0 for other kinds).
+        """
+    @property
+    def stddev(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).
+        """
+class ReferenceResult:
+    """
+    Outcome of an OnlineReference command (OK and LIMITED took effect).
+    
+    Members:
+    
+      OK : Took effect.
+    
+      LIMITED : Took effect, but a limit could not be met (a jog beyond max_velocity, a derived move from a state that already breaks a limit).
+    
+      NON_FINITE : NaN or infinity in the goal, velocity or time: refused.
+    
+      BAD_DURATION : A given duration is not > 0 and finite: refused.
+    
+      NO_LIMITS : A duration to derive, or a jog, without the finite limits it needs: refused.
+    """
+    BAD_DURATION: typing.ClassVar[ReferenceResult]
+    LIMITED: typing.ClassVar[ReferenceResult]
+    NON_FINITE: typing.ClassVar[ReferenceResult]
+    NO_LIMITS: typing.ClassVar[ReferenceResult]
+    OK: typing.ClassVar[ReferenceResult]
+    __members__: typing.ClassVar[dict[str, ReferenceResult]]
+    @typing.overload
+    def __eq__(self, other: ReferenceResult) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ReferenceResult) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ReferenceSample:
+    """
+    The reference of the two trolley axes at one instant, immutable.
+    
+    The input of every controller's update(); OnlineReference.sample() returns one.
+    
+    Parameters
+    ----------
+    pos : array_like, shape (2,), optional
+        Position [x_r, y_r] [m] (default [0, 0]).
+    vel : array_like, shape (2,), optional
+        Velocity [m/s] (default [0, 0]).
+    acc : array_like, shape (2,), optional
+        Acceleration [m/s^2] (default [0, 0]).
+    
+    Non-finite entries are accepted: a controller given one rejects that sample
+    (MeasurementFault.NON_FINITE_REFERENCE).
+    
+    Raises
+    ------
+    ValueError
+        If an argument does not have shape (2,) (the message names it).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, pos: typing.Any = [0.0, 0.0], vel: typing.Any = [0.0, 0.0], acc: typing.Any = [0.0, 0.0]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return pos, vel and acc as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            pos, vel, acc, each shape (2,).
+        """
+    @property
+    def acc(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration [m/s^2], shape (2,) (a copy).
+        """
+    @property
+    def pos(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Position [x_r, y_r] [m], shape (2,) (a copy).
+        """
+    @property
+    def vel(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Velocity [m/s], shape (2,) (a copy).
+        """
 class QuinticReference:
-    """Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
-
+    """
+    Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
+    
     x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, with zero velocity and
     acceleration at both ends; the start is held before t = 0, the goal after t = T_x (likewise y).
-
+    
     Parameters
     ----------
     start : array_like, shape (2,), optional
@@ -530,356 +1662,463 @@ class QuinticReference:
         Goal position [m], finite (default [3, 3]).
     duration : array_like, shape (2,), optional
         Travel times [T_x, T_y] [s], each > 0 and finite (default [30, 20]).
-
+    
     Raises
     ------
     ValueError
-        If an argument has the wrong shape or a value out of range; the message names it, e.g.
-        "QuinticReference.start".
+        If an argument has the wrong shape; the message names it, e.g. "QuinticReference.start".
+    ConfigError
+        If a value is out of range (owner 'QuinticReference').
     """
-
-    def __init__(self, start: ArrayLike = ..., goal: ArrayLike = ..., duration: ArrayLike = ...) -> None: ...
-    def sample(self, t: float) -> Tuple[FloatArray, FloatArray, FloatArray]:
-        """Evaluate the reference at one time.
-
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        ...
+    def __init__(self, start: typing.Any = [0.0, 0.0], goal: typing.Any = [3.0, 3.0], duration: typing.Any = [30.0, 20.0]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        """
+        Evaluate the reference at one time.
+        
         Parameters
         ----------
         t : float
-            Time [s]; before 0 the start is held, after the travel time the goal (NaN: the start).
-
+            Time [s], not NaN; before 0 the start is held, after the travel time the goal.
+        
         Returns
         -------
         tuple of numpy.ndarray
             (position [m], velocity [m/s], acceleration [m/s^2]), each shape (2,).
-
+        
         Raises
         ------
         ValueError
-            If t is not a real number.
+            If t is not a real number or is NaN.
         """
     @property
-    def start(self) -> FloatArray:
-        """Start position [x0, y0] [m], shape (2,)."""
+    def duration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Travel times [T_x, T_y] [s], shape (2,).
+        """
     @property
-    def goal(self) -> FloatArray:
-        """Goal position [m], shape (2,)."""
+    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Goal position [m], shape (2,).
+        """
     @property
-    def duration(self) -> FloatArray:
-        """Travel times [T_x, T_y] [s], shape (2,)."""
-
-class SlidingModeConfig:
-    """Gains and options of the sliding-mode controllers, immutable.
-
-    Used by AsmcTde and SmcSac. The defaults are Table 1's ASMC-TDE gains; smc_sac_defaults()
-    gives the baseline's. Every field is also a read-only property of the same name (see there for
-    its unit).
-
+    def start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Start position [x0, y0] [m], shape (2,).
+        """
+class OnlineReference:
+    """
+    The online reference generator of the two trolley axes.
+    
+    Per axis it holds a position, plans the paper's quintic move (eq. 23-24) to a goal, or follows
+    a jog velocity with acceleration and jerk limits. A new command may come at any time, in the
+    middle of a move or a jog: the new plan starts from the current position, velocity and
+    acceleration, so all three stay continuous. A refused command leaves the plan as it was and
+    says why (ReferenceResult); only a wrong argument type or shape raises.
+    
     Parameters
     ----------
-    **kwargs
-        Fields to set; the others keep their defaults:
-
-        Gamma, Lambda, K, boundary_layer, M_const, max_force : array_like, shape (2,)
-            Per-axis gains and limits, each > 0 (max_force may be inf). Defaults: Gamma (12, 15)
-            [1/s], Lambda (1.5, 2.5) [m/s^2], K (5, 10) [1/s], boundary_layer (0.05, 0.05) [m/s],
-            M_const (0.7, 0.7) [kg], max_force (inf, inf) [N].
-        T : float
-            Sampling period [s], > 0 (default 0.002).
-        switching : {'sign', 'saturation'}
-            Switching function (default 'sign').
-        acceleration : {'velocity_difference', 'position_second_difference'}
-            Acceleration estimate of the TDE buffer (default 'velocity_difference').
-        max_abs_position, max_abs_angle, max_abs_velocity, max_abs_rate : float
-            Plausibility bounds, > 0, max_abs_angle < pi/2. Defaults: 1e3 [m], 1.5 [rad],
-            1e2 [m/s], 1e2 [rad/s].
-        max_hold_samples : int
-            Invalid samples bridged before the fault latches, in [0, 1000000] (default 5).
-        reference : QuinticReference
-            The trolley reference (default QuinticReference()).
-        nominal : CraneParams
-            The controller's nominal plant (default CraneParams()).
-
+    limits : ReferenceLimits, optional
+        Limits of the generated motion (default ReferenceLimits(): unlimited, so every move needs
+        a duration).
+    
     Raises
     ------
     ValueError
-        If a value has the wrong type or is out of range; the message names the field, e.g.
-        "SlidingModeConfig.max_hold_samples", and what it allows.
-    TypeError
-        For an unknown keyword.
+        If limits is not a ReferenceLimits.
     """
-
-    def __init__(self, **kwargs: Any) -> None: ...
-    @staticmethod
-    def asmc_tde_defaults(**kwargs: Any) -> SlidingModeConfig:
-        """Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
-
+    def __init__(self, limits: ReferenceLimits = ...) -> None:
+        ...
+    def mode(self, axis: typing.Any) -> str:
+        """
+        Return what an axis is doing.
+        
         Parameters
         ----------
-        **kwargs
-            Fields to change, as for the constructor.
-
+        axis : int
+            0 (x) or 1 (y).
+        
         Returns
         -------
-        SlidingModeConfig
-            Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
-            the overrides applied.
-
+        str
+            'hold', 'move' or 'jog'.
+        
         Raises
         ------
         ValueError
-            If a value has the wrong type or is out of range (the message names the field).
-        TypeError
-            For an unknown keyword.
+            If axis is not 0 or 1.
         """
-    @staticmethod
-    def smc_sac_defaults(**kwargs: Any) -> SlidingModeConfig:
-        """Return the SMC-SAC baseline's gains (eq. 25), with overrides.
-
+    def move_end(self, axis: typing.Any) -> float:
+        """
+        Return when the current move of an axis ends.
+        
         Parameters
         ----------
-        **kwargs
-            Fields to change, as for the constructor.
-
+        axis : int
+            0 (x) or 1 (y).
+        
         Returns
         -------
-        SlidingModeConfig
-            Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
-            applied.
-
+        float
+            The time the move was planned plus its duration [s]; -inf when holding, +inf when jogging.
+        
         Raises
         ------
         ValueError
-            If a value has the wrong type or is out of range (the message names the field).
-        TypeError
-            For an unknown keyword.
+            If axis is not 0 or 1.
         """
-    def replace(self, **kwargs: Any) -> SlidingModeConfig:
-        """Return a copy with the given fields changed.
-
+    def reset(self, position: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Hold `position` from time t on (both axes at rest).
+        
         Parameters
         ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-
-        Returns
-        -------
-        SlidingModeConfig
-            The new configuration; this object is unchanged.
-
+        position : array_like, shape (2,)
+            [x, y] [m], finite.
+        t : float
+            Time [s], finite.
+        
         Raises
         ------
         ValueError
-            If a value has the wrong type or is out of range (the message names the field).
-        TypeError
-            For an unknown keyword.
+            If position does not have shape (2,) or is not finite, or t is not finite.
         """
-    def to_dict(self) -> Dict[str, Any]:
-        """Return all fields as a dict.
-
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceSample:
+        """
+        Return the reference at time t.
+        
+        Call it with non-decreasing t (once per control period); an earlier t returns the state at
+        the latest time seen.
+        
+        Parameters
+        ----------
+        t : float
+            Time [s], finite.
+        
         Returns
         -------
-        dict
-            Field name to value (numpy arrays for the vectors, str for the options, QuinticReference and
-            CraneParams for reference and nominal), in the order of the properties; also the pickle state.
+        ReferenceSample
+            Position, velocity and acceleration of both axes.
+        
+        Raises
+        ------
+        ValueError
+            If t is not a finite real number.
+        """
+    def set_goal(self, goal: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, duration: typing.Any = None) -> ReferenceResult:
+        """
+        Plan a quintic move to `goal` from the reference's state at time t.
+        
+        Parameters
+        ----------
+        goal : array_like, shape (2,)
+            [x, y] [m].
+        t : float
+            Time the move starts [s] (at or after the latest sample time).
+        duration : float or array_like of shape (2,), optional
+            Duration of each axis' move [s]; a float serves both axes. None (the default) or a NaN
+            entry derives the shortest duration within max_velocity and max_acceleration.
+        
+        Returns
+        -------
+        ReferenceResult
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION or NO_LIMITS when it
+            was refused (the plan is then unchanged).
+        
+        Raises
+        ------
+        ValueError
+            If goal or duration has the wrong shape, or t is not a real number.
+        """
+    def set_velocity(self, velocity: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceResult:
+        """
+        Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
+        
+        Parameters
+        ----------
+        velocity : array_like, shape (2,)
+            [xd, yd] [m/s]; beyond max_velocity it is commanded at max_velocity (LIMITED).
+        t : float
+            Time the jog starts [s].
+        
+        Returns
+        -------
+        ReferenceResult
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION or NO_LIMITS when it
+            was refused (the plan is then unchanged).
+        
+        Raises
+        ------
+        ValueError
+            If velocity does not have shape (2,), or t is not a real number.
         """
     @property
-    def Gamma(self) -> FloatArray:
-        """Sliding surface matrix of s = ed + Gamma e (diagonal) [1/s], shape (2,), each > 0."""
-    @property
-    def M_const(self) -> FloatArray:
-        """Nominal mass matrix of the trolley axes (diagonal) [kg], shape (2,), each > 0."""
-    @property
-    def Lambda(self) -> FloatArray:
-        """Switching gain Lambda (diagonal) [m/s^2], shape (2,), each > 0."""
-    @property
-    def K(self) -> FloatArray:
-        """Linear gain K on s (diagonal) [1/s], shape (2,), each > 0."""
-    @property
-    def boundary_layer(self) -> FloatArray:
-        """Width phi of the 'saturation' switching sat(s / phi) [m/s], shape (2,), each > 0."""
-    @property
-    def T(self) -> float:
-        """Sampling period, also the delay of the time-delay estimation [s], > 0."""
-    @property
-    def switching(self) -> str:
-        """Switching function: 'sign' (the paper's) or 'saturation' (sat(s / boundary_layer))."""
-    @property
-    def acceleration(self) -> str:
-        """Acceleration estimate of the TDE buffer: 'velocity_difference' or 'position_second_difference'."""
-    @property
-    def max_force(self) -> FloatArray:
-        """Actuator limit per axis [N], shape (2,), each > 0; inf (the default) disables it."""
-    @property
-    def max_abs_position(self) -> float:
-        """Plausibility bound on |x|, |y| [m], > 0; a sample beyond it is rejected."""
-    @property
-    def max_abs_angle(self) -> float:
-        """Plausibility bound on |th1| .. |th4| [rad], in (0, pi/2); a sample beyond it is rejected."""
-    @property
-    def max_abs_velocity(self) -> float:
-        """Plausibility bound on |xd|, |yd| [m/s], > 0; a sample beyond it is rejected."""
-    @property
-    def max_abs_rate(self) -> float:
-        """Plausibility bound on the angular rates [rad/s], > 0; a sample beyond it is rejected."""
-    @property
-    def max_hold_samples(self) -> int:
-        """Invalid samples in a row bridged by holding the force before the fault latches, in [0, 1000000]."""
-    @property
-    def reference(self) -> QuinticReference:
-        """The trolley reference the controller tracks (QuinticReference)."""
-    @property
-    def nominal(self) -> CraneParams:
-        """The controller's nominal plant (CraneParams): l1, l2 enter q_lu; SMC-SAC 'model' uses all of it."""
-
-class TdeLqrConfig:
-    """Configuration of the TDE-LQR swing-damping controller, immutable.
-
-    Every field is also a read-only property of the same name (see there for its unit).
-
-    Parameters
-    ----------
-    **kwargs
-        Fields to set; the others keep their defaults:
-
-        Q : array_like, shape (6,)
-            LQR weights on z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload], each > 0
-            (default (400, 40, 200, 200, 20, 20)).
-        R : float
-            LQR weight on the commanded trolley acceleration, > 0 (default 1).
-        T, M_const, acceleration, max_force, max_abs_position, max_abs_angle, max_abs_velocity,
-        max_abs_rate, max_hold_samples, reference, nominal
-            As for SlidingModeConfig, with the same defaults.
-
-    Raises
-    ------
-    ValueError
-        If a value has the wrong type or is out of range; the message names the field, e.g.
-        "TdeLqrConfig.R", and what it allows.
-    TypeError
-        For an unknown keyword.
+    def limits(self) -> ReferenceLimits:
+        """
+        The limits of the generated motion (ReferenceLimits).
+        """
+class ControlStatus:
     """
-
-    def __init__(self, **kwargs: Any) -> None: ...
-    def replace(self, **kwargs: Any) -> TdeLqrConfig:
-        """Return a copy with the given fields changed.
-
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-
-        Returns
-        -------
-        TdeLqrConfig
-            The new configuration; this object is unchanged.
-
-        Raises
-        ------
-        ValueError
-            If a value has the wrong type or is out of range (the message names the field).
-        TypeError
-            For an unknown keyword.
-        """
-    def to_dict(self) -> Dict[str, Any]:
-        """Return all fields as a dict.
-
-        Returns
-        -------
-        dict
-            Field name to value (numpy arrays for the vectors, str for the options, QuinticReference and
-            CraneParams for reference and nominal), in the order of the properties; also the pickle state.
-        """
-    @property
-    def Q(self) -> FloatArray:
-        """LQR weights on z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload], each > 0."""
-    @property
-    def R(self) -> float:
-        """LQR weight on the commanded trolley acceleration v, > 0."""
-    @property
-    def T(self) -> float:
-        """Sampling period, also the delay of the time-delay estimation [s], > 0."""
-    @property
-    def M_const(self) -> FloatArray:
-        """Nominal mass matrix of the trolley axes (diagonal) [kg], shape (2,), each > 0."""
-    @property
-    def acceleration(self) -> str:
-        """Acceleration estimate of the TDE buffer: 'velocity_difference' or 'position_second_difference'."""
-    @property
-    def max_force(self) -> FloatArray:
-        """Actuator limit per axis [N], shape (2,), each > 0; inf (the default) disables it."""
-    @property
-    def max_abs_position(self) -> float:
-        """Plausibility bound on |x|, |y| [m], > 0; a sample beyond it is rejected."""
-    @property
-    def max_abs_angle(self) -> float:
-        """Plausibility bound on |th1| .. |th4| [rad], in (0, pi/2); a sample beyond it is rejected."""
-    @property
-    def max_abs_velocity(self) -> float:
-        """Plausibility bound on |xd|, |yd| [m/s], > 0; a sample beyond it is rejected."""
-    @property
-    def max_abs_rate(self) -> float:
-        """Plausibility bound on the angular rates [rad/s], > 0; a sample beyond it is rejected."""
-    @property
-    def max_hold_samples(self) -> int:
-        """Invalid samples in a row bridged by holding the force before the fault latches, in [0, 1000000]."""
-    @property
-    def reference(self) -> QuinticReference:
-        """The trolley reference the controller tracks (QuinticReference)."""
-    @property
-    def nominal(self) -> CraneParams:
-        """The controller's nominal plant (CraneParams): m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain."""
-
-class Controller:
-    """Real-time controller interface (noexcept, allocation-free update).
-
-    The base class of AsmcTde, SmcSac and TdeLqr; it has no constructor of its own.
+    Result of one controller update (ordered by severity).
+    
+    Members:
+    
+      OK : The law's force is applied.
+    
+      SATURATED : The force was clipped to max_force (see 'unclipped').
+    
+      HOLDING_FORCE : Invalid sample: the last valid force is held.
+    
+      FAULT : Too many invalid samples: zero force, latched until reset().
     """
-
+    FAULT: typing.ClassVar[ControlStatus]
+    HOLDING_FORCE: typing.ClassVar[ControlStatus]
+    OK: typing.ClassVar[ControlStatus]
+    SATURATED: typing.ClassVar[ControlStatus]
+    __members__: typing.ClassVar[dict[str, ControlStatus]]
+    @typing.overload
+    def __eq__(self, other: ControlStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ControlStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
     @property
     def name(self) -> str:
-        """Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain' or 'tde_lqr'."""
+        ...
     @property
-    def period(self) -> float:
-        """Sampling period T the controller was designed for [s]."""
-    def reset(self) -> None:
-        """Clear the history and a latched fault; the next update() is treated as the first sample."""
-
-class AsmcTde(Controller):
-    """ASMC-TDE controller of the paper (eq. 7-12).
-
-    F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).
-
+    def value(self) -> int:
+        ...
+class MeasurementFault:
+    """
+    Why a sample was rejected (NONE if it was accepted).
+    
+    Members:
+    
+      NONE : Accepted.
+    
+      NON_FINITE : NaN or infinity in q, qd or the time.
+    
+      OUT_OF_RANGE : Outside the plausibility bounds (max_abs_*).
+    
+      TIME_NOT_INCREASING : The time did not increase.
+    
+      NON_FINITE_FORCE : The control law produced a non-finite force (or, from Python, not a length-2 force).
+    
+      MODEL_SINGULAR : A model-based law met a singular matrix.
+    
+      LATCHED : A fault is latched: the sample is ignored until reset().
+    
+      NON_FINITE_REFERENCE : The reference sample of this cycle holds NaN or infinity.
+    """
+    LATCHED: typing.ClassVar[MeasurementFault]
+    MODEL_SINGULAR: typing.ClassVar[MeasurementFault]
+    NONE: typing.ClassVar[MeasurementFault]
+    NON_FINITE: typing.ClassVar[MeasurementFault]
+    NON_FINITE_FORCE: typing.ClassVar[MeasurementFault]
+    NON_FINITE_REFERENCE: typing.ClassVar[MeasurementFault]
+    OUT_OF_RANGE: typing.ClassVar[MeasurementFault]
+    TIME_NOT_INCREASING: typing.ClassVar[MeasurementFault]
+    __members__: typing.ClassVar[dict[str, MeasurementFault]]
+    @typing.overload
+    def __eq__(self, other: MeasurementFault) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: MeasurementFault) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Controller:
+    """
+    Real-time controller interface; subclass it to write a controller in Python.
+    
+    The base class of AsmcTde, SmcSac and TdeLqr. A Python subclass defines
+    update(self, q, qd, reference, t) returning the force [Fx, Fy] [N] (a length-2 sequence, or a
+    dict with key "force"), optionally reset(self), and its period (here, or as a class attribute
+    or property `period`); it then runs in _simulate like the built-in controllers, behind the same
+    fault policy: an invalid measurement or a non-finite force holds the last force, then latches
+    zero force; an exception in update stops the run and is raised by _simulate.
+    
     Parameters
     ----------
-    config : SlidingModeConfig, optional
-        Gains and options (default: Table 1's gains, SlidingModeConfig()).
-
+    period : float, optional
+        Sampling period T [s] (default None: the subclass defines `period`).
+    name : str, optional
+        Name of the controller (default 'python'; a subclass may define `name` instead).
+    faults : FaultPolicy, optional
+        Plausibility bounds and the hold-then-latch policy (default FaultPolicy()).
+    limit : ActuatorLimit, optional
+        Actuator limit applied to the force returned by update (default ActuatorLimit(): none).
+    
     Raises
     ------
     ValueError
-        If config is not a SlidingModeConfig.
+        If an argument has the wrong type.
     """
-
-    def __init__(self, config: SlidingModeConfig = ...) -> None: ...
-    @property
-    def config(self) -> SlidingModeConfig:
-        """The configuration (SlidingModeConfig)."""
-    def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
-        """Compute the force of one control sample.
-
+    def __init__(self, period: typing.Any = None, name: str = 'python', faults: FaultPolicy = ..., limit: ActuatorLimit = ...) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Clear the history and a latched fault; the next update() is treated as the first sample.
+        """
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
         Call it once every period T with the sample's time; samples that never arrive are
-        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
-        is handled by the fault policy (status and fault), never raised.
-
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
         Parameters
         ----------
         q : array_like, shape (6,)
             Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
         qd : array_like, shape (6,)
             Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
-
+        
+        Returns
+        -------
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface (NaN for a controller without one).
+            e : numpy.ndarray, shape (2,)
+                Combined error (NaN if not computed).
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate (NaN if not computed).
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
+        
+        Raises
+        ------
+        ValueError
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
+        """
+    @property
+    def name(self) -> str:
+        """
+        Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.
+        """
+    @property
+    def period(self) -> float:
+        """
+        Sampling period T the controller was designed for [s].
+        """
+class AsmcTde(Controller):
+    """
+    ASMC-TDE controller of the paper (eq. 7-12).
+    
+    F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).
+    
+    Parameters
+    ----------
+    config : SlidingModeConfig, optional
+        Gains and options (default: Table 1's gains, SlidingModeConfig()).
+    
+    Raises
+    ------
+    ValueError
+        If config is not a SlidingModeConfig.
+    ConfigError
+        If the configuration is invalid.
+    """
+    def __getstate__(self) -> tuple[SlidingModeConfig]:
+        ...
+    def __init__(self, config: SlidingModeConfig = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
+        Parameters
+        ----------
+        q : array_like, shape (6,)
+            Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
+        qd : array_like, shape (6,)
+            Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
+        t : float
+            Sample time [s].
+        
         Returns
         -------
         dict
@@ -901,19 +2140,25 @@ class AsmcTde(Controller):
                 OK, SATURATED, HOLDING_FORCE or FAULT.
             fault : MeasurementFault
                 Why the sample was rejected (NONE if it was accepted).
-
+        
         Raises
         ------
         ValueError
-            If q or qd does not have shape (6,), or t is not a real number.
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
         """
-
+    @property
+    def config(self) -> SlidingModeConfig:
+        """
+        The configuration (SlidingModeConfig).
+        """
 class SmcSac(Controller):
-    """SMC-SAC baseline (eq. 25) in one of its two readings.
-
+    """
+    SMC-SAC baseline (eq. 25) in one of its two readings.
+    
     F = f_a + M_const (qdd_ac - Lambda_s sw(s) - K_s s); the paper does not say where f_a comes
     from (docs/controllers.md).
-
+    
     Parameters
     ----------
     reading : {'model', 'plain'}, optional
@@ -921,36 +2166,38 @@ class SmcSac(Controller):
         'plain': f_a = 0, F = M_const u.
     config : SlidingModeConfig, optional
         Gains and options (default: the baseline's, SlidingModeConfig.smc_sac_defaults()).
-
+    
     Raises
     ------
     ValueError
         If reading is not 'model' or 'plain', or config is not a SlidingModeConfig.
     """
-
-    def __init__(self, reading: str = "model", config: SlidingModeConfig = ...) -> None: ...
-    @property
-    def config(self) -> SlidingModeConfig:
-        """The configuration (SlidingModeConfig)."""
-    @property
-    def reading(self) -> str:
-        """The reading of f_a: 'model' or 'plain'."""
-    def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
-        """Compute the force of one control sample.
-
+    def __getstate__(self) -> tuple[str, SlidingModeConfig]:
+        ...
+    def __init__(self, reading: str = 'model', config: SlidingModeConfig = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
         Call it once every period T with the sample's time; samples that never arrive are
-        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
-        is handled by the fault policy (status and fault), never raised.
-
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
         Parameters
         ----------
         q : array_like, shape (6,)
             Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
         qd : array_like, shape (6,)
             Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
-
+        
         Returns
         -------
         dict
@@ -972,54 +2219,69 @@ class SmcSac(Controller):
                 OK, SATURATED, HOLDING_FORCE or FAULT.
             fault : MeasurementFault
                 Why the sample was rejected (NONE if it was accepted).
-
+        
         Raises
         ------
         ValueError
-            If q or qd does not have shape (6,), or t is not a real number.
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
         """
-
+    @property
+    def config(self) -> SlidingModeConfig:
+        """
+        The configuration (SlidingModeConfig).
+        """
+    @property
+    def reading(self) -> str:
+        """
+        The reading of f_a: 'model' or 'plain'.
+        """
 class TdeLqr(Controller):
-    """TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on error and swing.
-
+    """
+    TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on error and swing.
+    
     F = f_hat + M_const v, v = qdd_r - K z per axis, z = [e_a, ed_a, th_hook, th_payload,
     thd_hook, thd_payload] (docs/controllers.md, "TDE-LQR").
-
+    
     Parameters
     ----------
     config : TdeLqrConfig, optional
         Weights and options (default TdeLqrConfig()); the gains are computed from the nominal
         model at construction.
-
+    
     Raises
     ------
     ValueError
-        If config is not a TdeLqrConfig, or no stabilising LQR gain exists for it.
+        If config is not a TdeLqrConfig.
+    ConfigError
+        If the configuration is invalid, or no stabilising LQR gain exists for it.
     """
-
-    def __init__(self, config: TdeLqrConfig = ...) -> None: ...
-    @property
-    def config(self) -> TdeLqrConfig:
-        """The configuration (TdeLqrConfig)."""
-    @property
-    def gain(self) -> FloatArray:
-        """State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q)."""
-    def update(self, q: ArrayLike, qd: ArrayLike, t: float) -> Dict[str, Any]:
-        """Compute the force of one control sample.
-
+    def __getstate__(self) -> tuple[TdeLqrConfig]:
+        ...
+    def __init__(self, config: TdeLqrConfig = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
         Call it once every period T with the sample's time; samples that never arrive are
-        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing)
-        is handled by the fault policy (status and fault), never raised.
-
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
         Parameters
         ----------
         q : array_like, shape (6,)
             Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
         qd : array_like, shape (6,)
             Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
-
+        
         Returns
         -------
         dict
@@ -1041,215 +2303,419 @@ class TdeLqr(Controller):
                 OK, SATURATED, HOLDING_FORCE or FAULT.
             fault : MeasurementFault
                 Why the sample was rejected (NONE if it was accepted).
-
+        
         Raises
         ------
         ValueError
-            If q or qd does not have shape (6,), or t is not a real number.
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
         """
-
-class Disturbance:
-    """External disturbance D(t) of eq. 2, immutable.
-
-    D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
-    one with the static constructors none(), harmonic(), white_noise(), table() or
-    paper_harmonic() (Table 1); there is no public constructor.
+    @property
+    def config(self) -> TdeLqrConfig:
+        """
+        The configuration (TdeLqrConfig).
+        """
+    @property
+    def gain(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q).
+        """
+class SimulationStatus:
     """
-
+    How a closed-loop run ended.
+    
+    Members:
+    
+      COMPLETED : The whole duration was simulated.
+    
+      DIVERGED : A non-finite state or an angle beyond divergence_angle.
+    
+      PLANT_FAILURE : The dynamics could not be solved (singular mass matrix).
+    """
+    COMPLETED: typing.ClassVar[SimulationStatus]
+    DIVERGED: typing.ClassVar[SimulationStatus]
+    PLANT_FAILURE: typing.ClassVar[SimulationStatus]
+    __members__: typing.ClassVar[dict[str, SimulationStatus]]
+    @typing.overload
+    def __eq__(self, other: SimulationStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SimulationStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Move:
+    """
+    A new goal for the reference generator, given at the first control sample t_k >= at.
+    
+    From the reference's state then (continuous position, velocity and acceleration), a quintic
+    move to goal taking duration per axis.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    at : float, optional
+        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
+    goal : array_like, shape (2,), optional
+        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+    duration : array_like, shape (2,), optional
+        Duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the
+        shortest one within SimulationConfig.reference_limits; default: [nan, nan].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def none() -> Disturbance:
-        """Return the zero disturbance.
-
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
         Returns
         -------
-        Disturbance
-            D(t) = 0, kind 'none'.
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
         """
     @staticmethod
-    def harmonic(amplitude: ArrayLike, omega: ArrayLike, phase: ArrayLike) -> Disturbance:
-        """Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
-
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, at: float = 0.0, goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
         Parameters
         ----------
-        amplitude : array_like, shape (6,)
-            Amplitudes [N, N, N m, N m, N m, N m], finite.
-        omega : array_like, shape (6,)
-            Angular frequencies [rad/s], finite.
-        phase : array_like, shape (6,)
-            Phases [rad], finite.
-
-        Returns
-        -------
-        Disturbance
-            Kind 'harmonic'.
-
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
         Raises
         ------
-        ValueError
-            If an argument does not have shape (6,) or has a non-finite entry (the message names it).
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
         """
-    @staticmethod
-    def white_noise(stddev: ArrayLike, seed: int, hold_period: float = 0.002) -> Disturbance:
-        """Return Gaussian white noise, a new value every hold_period.
-
-        The value of hold interval k = floor(t / hold_period) is N(0, stddev_i^2) from a seeded
-        counter-based generator: the same seed gives the same numbers on every platform.
-
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, at: float = ..., goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> Move:
+        """
+        Return a copy with the given fields changed.
+        
         Parameters
         ----------
-        stddev : array_like, shape (6,)
-            Standard deviation per coordinate [N, N, N m, N m, N m, N m], each >= 0 and finite.
-        seed : int
-            Seed of the generator, in [0, 2**64).
-        hold_period : float, optional
-            Hold time [s], > 0 (default 0.002); the simulator requires it to equal the control period T.
-
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
         Returns
         -------
-        Disturbance
-            Kind 'white_noise'.
-
+        Move
+            The new configuration; this object is unchanged.
+        
         Raises
         ------
-        ValueError
-            If an argument has the wrong type, shape or range (the message names it).
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
         """
-    @staticmethod
-    def table(times: Sequence[float], values: ArrayLike) -> Disturbance:
-        """Return a sampled disturbance, linearly interpolated and held beyond the ends.
-
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
         Parameters
         ----------
-        times : sequence of float, shape (n,)
-            Sample times [s], strictly increasing and finite, n >= 1.
-        values : array_like, shape (n, 6)
-            D at those times [N, N, N m, N m, N m, N m], finite.
-
-        Returns
-        -------
-        Disturbance
-            Kind 'table'.
-
-        Raises
-        ------
-        ValueError
-            If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
-            increasing, or an entry is not finite (the message names the argument).
-        """
-    @staticmethod
-    def paper_harmonic() -> Disturbance:
-        """Return the harmonic disturbance of Table 1 of the paper.
-
-        Returns
-        -------
-        Disturbance
-            D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
-            0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
-        """
-    def at(self, t: float) -> FloatArray:
-        """Evaluate D at one time.
-
-        Parameters
-        ----------
-        t : float
-            Time [s].
-
-        Returns
-        -------
-        numpy.ndarray, shape (6,)
-            D(t) [N, N, N m, N m, N m, N m].
-
-        Raises
-        ------
-        ValueError
-            If t is not a real number.
-        """
-    def sample(self, times: ArrayLike) -> FloatArray:
-        """Evaluate D at many times.
-
-        Parameters
-        ----------
-        times : array_like, shape (n,)
-            Times [s] (an array of another shape is read in C order).
-
-        Returns
-        -------
-        numpy.ndarray, shape (n, 6)
-            D at each time [N, N, N m, N m, N m, N m].
-
-        Raises
-        ------
-        ValueError
-            If times is not an array of numbers.
-        """
-    def to_dict(self) -> Dict[str, Any]:
-        """Return all fields as a dict (also the pickle state).
-
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
         Returns
         -------
         dict
-            kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
-            hold_period (float), times (list of float, n) and values (list of float, 6 n, row by row).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
         """
     @property
-    def kind(self) -> str:
-        """Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'."""
+    def at(self) -> float:
+        """
+        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
+        """
     @property
-    def seed(self) -> int:
-        """Seed of the white noise (0 for other kinds)."""
+    def duration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the shortest one within SimulationConfig.reference_limits; default: [nan, nan].
+        """
     @property
-    def stddev(self) -> FloatArray:
-        """Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,)."""
-    @property
-    def amplitude(self) -> FloatArray:
-        """Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,)."""
-    @property
-    def omega(self) -> FloatArray:
-        """Harmonic angular frequencies [rad/s], shape (6,)."""
-    @property
-    def phase(self) -> FloatArray:
-        """Harmonic phases [rad], shape (6,)."""
-    @property
-    def hold_period(self) -> float:
-        """Hold time of the white noise [s]."""
-
-def _simulate(
-    plant: CraneParams,
-    q0: ArrayLike,
-    qd0: ArrayLike,
-    duration: float,
-    T: float,
-    substeps: int,
-    disturbance: Disturbance,
-    controller: Controller,
-    divergence_angle: float = 1.5707963267948966,
-) -> Dict[str, Any]:
-    """Run the closed loop in C++ (GIL released); use antisway.simulate() instead.
-
-    The controller is reset and then sampled at t_k = k T; the plant is integrated by RK4 with
-    substeps steps per period, the force held over each period.
-
+    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+        """
+class SimulationConfig:
+    """
+    The closed-loop run: duration, plant integration and when a run counts as diverged.
+    
+    The control period is the controller's own (controller.period): _simulate(config, controller)
+    samples it at t_k = k T, k = 0 .. round(duration / T).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
     Parameters
     ----------
-    plant : CraneParams
-        The true plant (may differ from the controller's nominal one).
-    q0 : array_like, shape (6,)
-        Initial coordinates [m, m, rad, rad, rad, rad], finite; angles below divergence_angle.
-    qd0 : array_like, shape (6,)
-        Initial rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
-    duration : float
-        Simulated time [s], > 0, at most 1e9 T.
-    T : float
-        Control period [s], > 0; must equal the controller's period.
-    substeps : int
-        RK4 steps per control period, in [1, 100000].
-    disturbance : Disturbance
-        D(t); white noise must have hold_period equal to T.
-    controller : Controller
-        AsmcTde, SmcSac or TdeLqr.
+    duration : float, optional
+        Simulated time [s]; range: > 0 and finite; default: 50.0.
+    substeps : int, optional
+        RK4 steps per control period (plant step = T / substeps); range: in [1, 10000] and finite;
+        default: 4.
     divergence_angle : float, optional
-        The run stops when an angle exceeds this [rad], in (0, pi/2] (default pi/2).
-
+        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
+        and finite; default: 1.5707963267948966.
+    plant : CraneParams, optional
+        The true plant (may differ from the controller's nominal one); default: CraneParams().
+    q0 : array_like, shape (6,), optional
+        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below
+        divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    qd0 : array_like, shape (6,), optional
+        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    disturbance : Disturbance, optional
+        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
+        Disturbance().
+    reference_start : array_like, shape (2,), optional
+        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
+    moves : sequence of Move, optional
+        Goals for the reference generator, in order of their time (Move, or a dict of its fields);
+        default: [].
+    reference_limits : ReferenceLimits, optional
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
+        """
+        Return the number of control samples of a run at period T.
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s], > 0 and finite.
+        
+        Returns
+        -------
+        int
+            round(duration / T) + 1.
+        
+        Raises
+        ------
+        ValueError
+            If T is not > 0 and finite.
+        """
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ...) -> SimulationConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SimulationConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def disturbance(self) -> Disturbance:
+        """
+        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default: Disturbance().
+        """
+    @property
+    def divergence_angle(self) -> float:
+        """
+        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966] and finite; default: 1.5707963267948966.
+        """
+    @property
+    def duration(self) -> float:
+        """
+        Simulated time [s]; range: > 0 and finite; default: 50.0.
+        """
+    @property
+    def moves(self) -> list[Move]:
+        """
+        Goals for the reference generator, in order of their time (Move, or a dict of its fields); default: [].
+        """
+    @property
+    def plant(self) -> CraneParams:
+        """
+        The true plant (may differ from the controller's nominal one); default: CraneParams().
+        """
+    @property
+    def q0(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def qd0(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def reference_limits(self) -> ReferenceLimits:
+        """
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+        """
+    @property
+    def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
+        """
+    @property
+    def substeps(self) -> int:
+        """
+        RK4 steps per control period (plant step = T / substeps); range: in [1, 10000] and finite; default: 4.
+        """
+def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
+    """
+    Run the closed loop in C++; use antisway.simulate() instead.
+    
+    The controller is reset and then sampled at t_k = k T, T its period; the reference generator
+    is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
+    force held over each period. The GIL is released for the built-in controllers.
+    
+    Parameters
+    ----------
+    config : SimulationConfig
+        The run.
+    controller : Controller or object
+        AsmcTde, SmcSac, TdeLqr, a Python subclass of Controller, or any object with a method
+        update(q, qd, reference, t) returning the force [Fx, Fy] [N] (a length-2 sequence, or a
+        dict with key "force") and optionally reset(). Python controllers run with the GIL held,
+        behind the fault policy of the built-in ones (FaultPolicy() for a plain object): a
+        non-finite or wrongly shaped force holds the last force, then latches zero force.
+    period : float, optional
+        The control period [s] of a plain object (else its `period` attribute is used); for a
+        Controller it must be None or equal to controller.period (default None).
+    
     Returns
     -------
     dict
@@ -1269,10 +2735,263 @@ def _simulate(
             Rows whose controller status was neither OK nor SATURATED.
         saturated_samples : int
             Rows whose force was clipped.
-
+        moves_applied : int
+            Moves given to the reference generator.
+        moves_limited : int
+            Of those, derived durations that could not meet a limit.
+        period : float
+            The control period T of the run [s].
+    
+    Raises
+    ------
+    ConfigError
+        If the configuration does not fit the controller's period (e.g. more than
+        limits()['max_samples'] samples) or the controller's period is not > 0 and finite.
+    ValueError
+        If an argument has the wrong type, or period is missing for a plain object.
+    Exception
+        Whatever the update (or reset) of a Python controller raised: the run ends at that sample.
+    """
+def coriolis(params: CraneParams, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    qd : array_like, shape (6,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        c [N, N, N m, N m, N m, N m], quadratic in qd (the matrix C is never formed).
+    
     Raises
     ------
     ValueError
-        If an argument has the wrong type or value (the message names it) or the configuration is
-        inconsistent (T differs from the controller's period, noise hold period, initial angles).
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
     """
+def forward_dynamics(params: CraneParams, q: typing.Any, qd: typing.Any, force: typing.Any, disturbance: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    qd : array_like, shape (6,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+    force : array_like, shape (2,)
+        Trolley forces [Fx, Fy] [N], finite.
+    disturbance : array_like, shape (6,), optional
+        D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        qdd [m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2, rad/s^2].
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
+        message names the argument), or M(q) is singular or the result not finite.
+    """
+def gravity(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Gravity vector G(q) = dV/dq of eq. 2.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        G [N, N, N m, N m, N m, N m]; the first two entries are 0.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
+    """
+def limits() -> dict:
+    """
+    Return the caps every layer shares (the C++ core, the Python package, the TOML files).
+    
+    Returns
+    -------
+    dict
+        max_samples : int
+            Control samples of one run (kMaxSamples): duration / T must stay below it.
+        max_moves : int
+            Moves of one scenario (kMaxMoves).
+        min_substeps, max_substeps : int
+            The allowed range of SimulationConfig.substeps (from its field table).
+    """
+def mass_matrix(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Inertia matrix M(q) of eq. 2.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (6, 6)
+        M(q) [kg, kg m, kg m^2 by entry], symmetric positive definite for |th2|, |th4| < pi/2.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
+    """
+def minimum_potential_energy(params: CraneParams) -> float:
+    """
+    Potential energy with both pendulums hanging straight down.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    
+    Returns
+    -------
+    float
+        E_min = -(m1 + m2) g l1 - m2 g l2 [J] (-107.8 J for the defaults).
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams.
+    """
+def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    Linearised swing of one axis at rest, driven by the trolley acceleration.
+    
+    zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
+    trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The (nominal) crane.
+    
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (A, B), shapes (6, 6) and (6,).
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams.
+    """
+def potential_energy(params: CraneParams, q: typing.Any) -> float:
+    """
+    Potential energy V, zero at the trolley plane.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    
+    Returns
+    -------
+    float
+        V = -(m1 + m2) g l1 C1 C2 - m2 g l2 C3 C4 [J], Ci = cos(th_i).
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
+    """
+def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Friction and air resistance U_f(qd) of eq. 1-2.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    qd : array_like, shape (6,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        U_f = [F_rx + d_x xd, F_ry + d_y yd, d_1 th1d, d_2 th2d, d_3 th3d, d_4 th4d]
+        [N, N, N m, N m, N m, N m], with F_r = f_r tanh(v / eps) + k_r |v| v.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
+    """
+def total_energy(params: CraneParams, q: typing.Any, qd: typing.Any) -> float:
+    """
+    Kinetic plus potential energy E = T + V.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    q : array_like, shape (6,)
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+    qd : array_like, shape (6,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+    
+    Returns
+    -------
+    float
+        E [J], potential energy measured from the trolley plane.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+        message names the argument.
+    """
+def zero_dynamics_matrix(params: CraneParams, l1n: typing.Any = None, l2n: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The true plant.
+    l1n, l2n : float, optional
+        The controller's nominal lengths [m] in K_u, > 0; None (the default) takes the plant's l1, l2.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (8, 8)
+        B = [[0, I], [-H_a K_G, -H_a d]] for z = [q_u, qd_u] = [th1..th4, th1d..th4d],
+        H_a = (M_ua K_u + M_uu)^-1; its eigenvalues are the zero dynamics of ASMC-TDE.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, or l1n or l2n is not a real number > 0.
+    """
+__version__: str = '0.2.0'
