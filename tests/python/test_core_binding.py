@@ -1,0 +1,398 @@
+"""The binding of the re-architected core (``antisway._core``), on its own (no antisway.* module).
+
+* Every configuration class bound from a C++ field table: the bad-value cases are derived from
+  ``fields()`` (a value just outside every finite bound, NaN and inf where refused), so a field
+  added to a table is covered without touching this file; every one must raise ``ConfigError``
+  with the right owner, field, value and rule. Round trips (to_dict, replace, pickle, __eq__).
+* ``OnlineReference``: position, velocity and acceleration continuous across a new goal mid-move.
+* Controllers written in Python (a plain object, a ``Controller`` subclass) in ``_simulate``; an
+  exception in their update ends the run and propagates; a bad force is a fault.
+* ``limits()`` agrees with the tables and the simulator enforces it.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+import pickle
+from typing import Any, Dict, List, Tuple
+
+import numpy as np
+import pytest
+
+import antisway._core as core
+
+CONFIGS = [obj for obj in vars(core).values()
+           if inspect.isclass(obj) and callable(getattr(obj, "fields", None)) and callable(getattr(obj, "members", None))]
+CONFIG_IDS = [c.__name__ for c in CONFIGS]
+
+
+def test_every_table_configuration_is_bound():
+    assert set(CONFIG_IDS) >= {"CraneParams", "FaultPolicy", "ActuatorLimit", "SlidingModeConfig", "TdeLqrConfig",
+                               "ReferenceLimits", "SimulationConfig", "Move", "RealtimeLoopConfig"}
+
+
+def _contains(f: Dict[str, Any], v: float) -> bool:
+    if math.isnan(v) or (math.isinf(v) and not f["allow_inf"]):
+        return False
+    above = v >= f["lo"] if f["lo_closed"] else v > f["lo"]
+    below = v <= f["hi"] if f["hi_closed"] else v < f["hi"]
+    return above and below
+
+
+def _outside(f: Dict[str, Any]) -> List[float]:
+    """Values just outside each finite bound, and NaN / inf where they are refused."""
+    out = []
+    integer = f["kind"] == "integer"
+    if math.isfinite(f["lo"]):
+        out.append(f["lo"] - 1 if integer else (np.nextafter(f["lo"], -math.inf) if f["lo_closed"] else f["lo"]))
+    if math.isfinite(f["hi"]):
+        out.append(f["hi"] + 1 if integer else (np.nextafter(f["hi"], math.inf) if f["hi_closed"] else f["hi"]))
+    if not integer:
+        out.append(math.nan)
+        if not f["allow_inf"]:
+            out.append(math.inf)
+    return [int(v) if integer else float(v) for v in out]
+
+
+def _bad_cases() -> List[Tuple[type, Dict[str, Any], Any]]:
+    cases = []
+    for cls in CONFIGS:
+        for f in cls.fields():
+            if f["kind"] not in ("real", "integer"):
+                continue
+            for v in _outside(f):
+                assert not _contains(f, v)
+                cases.append(pytest.param(cls, f, v, id=f"{cls.__name__}.{f['name']}={v!r}"))
+    return cases
+
+
+def _value_for(f: Dict[str, Any], v: Any) -> Any:
+    """v for a scalar field; for a vector, the default with component 0 replaced."""
+    if f["size"] == 1:
+        return v
+    return [v] + list(f["default"][1:])
+
+
+@pytest.mark.parametrize("cls,f,bad", _bad_cases())
+def test_a_value_just_outside_a_bound_raises_config_error(cls, f, bad):
+    for call in (lambda: cls(**{f["name"]: _value_for(f, bad)}), lambda: cls().replace(**{f["name"]: _value_for(f, bad)})):
+        with pytest.raises(core.ConfigError) as info:
+            call()
+        e = info.value
+        assert isinstance(e, ValueError)
+        assert e.owner == cls.__name__
+        assert e.field == (f["name"] if f["size"] == 1 else f"{f['name']}[0]")
+        assert f["rule"].endswith(e.rule), (e.rule, f["rule"])
+        assert (math.isnan(e.value) and math.isnan(bad)) or e.value == bad
+        assert f"{cls.__name__}.{e.field}" in str(e)
+
+
+@pytest.mark.parametrize("cls", CONFIGS, ids=CONFIG_IDS)
+def test_wrong_types_and_unknown_keywords_raise_config_error(cls):
+    for f in cls.fields():
+        wrong = {"real": "abc", "integer": 1.5, "choice": "no-such-choice", "flag": 1}[f["kind"]]
+        if f["size"] > 1:
+            wrong = [1.0] * (f["size"] + 1)
+        with pytest.raises(core.ConfigError) as info:
+            cls(**{f["name"]: wrong})
+        assert info.value.owner == cls.__name__ and info.value.field == f["name"]
+        if f["kind"] == "integer":
+            with pytest.raises(core.ConfigError, match="integer"):
+                cls(**{f["name"]: True})
+            assert getattr(cls(**{f["name"]: float(f["default"])}), f["name"]) == f["default"]  # integral float
+    with pytest.raises(core.ConfigError) as info:
+        cls(no_such_field=1)
+    assert info.value.field == "no_such_field"
+    assert all(f["name"] in str(info.value) for f in cls.fields())
+    with pytest.raises(TypeError):
+        cls(1.0)  # keywords only
+
+
+def _valid_other_value(f: Dict[str, Any]) -> Any:
+    """A value within the range that differs from the default."""
+    if f["kind"] == "choice":
+        return f["choices"][-1] if f["default"] != f["choices"][-1] else f["choices"][0]
+    if f["kind"] == "flag":
+        return not f["default"]
+    d = f["default"][0] if f["size"] > 1 else f["default"]
+    for candidate in ((d * 1.5 if math.isfinite(d) and d != 0 else 2.0), d + 1, d - 1, (f["lo"] + f["hi"]) / 2, 0.5):
+        candidate = int(candidate) if f["kind"] == "integer" else float(candidate)
+        if _contains(f, candidate) and candidate != d:
+            return _value_for(f, candidate)
+    raise AssertionError(f"no other valid value for {f['name']}")
+
+
+@pytest.mark.parametrize("cls", CONFIGS, ids=CONFIG_IDS)
+def test_round_trips(cls):
+    default = cls()
+    assert cls(**default.to_dict()) == default
+    assert pickle.loads(pickle.dumps(default)) == default
+    for f in cls.fields():
+        value = _valid_other_value(f)
+        changed = default.replace(**{f["name"]: value})
+        assert changed != default, f["name"]
+        got = getattr(changed, f["name"])
+        assert np.array_equal(got, value) if f["size"] > 1 else got == value
+        assert cls(**changed.to_dict()) == changed
+        assert cls(**changed.to_dict(deep=True)) == changed
+        assert pickle.loads(pickle.dumps(changed)) == changed
+        assert getattr(default, f["name"]) == pytest.approx(f["default"])  # unchanged: immutable
+    assert repr(default).startswith(cls.__name__ + "(")
+
+
+@pytest.mark.parametrize("cls", CONFIGS, ids=CONFIG_IDS)
+def test_fields_describe_the_properties(cls):
+    keys = {"name", "unit", "doc", "kind", "size", "default", "rule", "lo", "hi", "lo_closed", "hi_closed", "allow_inf",
+            "choices"}
+    obj = cls()
+    for f in cls.fields():
+        assert set(f) == keys
+        prop = getattr(cls, f["name"])
+        assert f["doc"].lower()[:20] in prop.__doc__.lower() and "range: " in prop.__doc__ and "default: " in prop.__doc__
+        v = getattr(obj, f["name"])
+        if f["size"] > 1:
+            assert isinstance(v, np.ndarray) and v.shape == (f["size"],) and v.tolist() == f["default"]
+        else:
+            assert v == f["default"] and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
+        assert f"{f['name']} : " in cls.__doc__
+
+
+def test_nested_members_accept_objects_and_dicts():
+    cfg = core.SlidingModeConfig(faults={"max_hold_samples": 7}, limit=core.ActuatorLimit(max_force=[10, 20]))
+    assert cfg.faults.max_hold_samples == 7 and cfg.limit.max_force.tolist() == [10, 20]
+    with pytest.raises(core.ConfigError) as info:
+        core.TdeLqrConfig(nominal={"l1": -1.0})
+    assert (info.value.owner, info.value.field) == ("CraneParams", "l1")
+    with pytest.raises(core.ConfigError) as info:
+        core.SlidingModeConfig(nominal=5)
+    assert info.value.field == "nominal"
+    assert core.SlidingModeConfig.smc_sac_defaults(T=0.001).Lambda.tolist() == [10.0, 13.0]
+    sim = core.SimulationConfig(q0=[0, 0, 0.1, 0, 0, 0], moves=[{"at": 1.0, "goal": [1, 2]}],
+                                reference_limits={"max_velocity": [0.5, 0.5]},
+                                disturbance=core.Disturbance.paper_harmonic())
+    assert core.SimulationConfig(**sim.to_dict(deep=True)) == sim
+    with pytest.raises(core.ConfigError) as info:
+        core.SimulationConfig(q0=[0, 0, 1.6, 0, 0, 0])
+    assert info.value.field == "q0[th1]" and "SimulationConfig.q0[th1]" in str(info.value)
+
+
+def test_config_error_pickles_with_its_attributes():
+    try:
+        core.CraneParams(m1=-1.0)
+    except core.ConfigError as e:
+        again = pickle.loads(pickle.dumps(e))
+        assert (again.owner, again.field, again.value, again.rule, str(again)) == (e.owner, e.field, e.value, e.rule, str(e))
+    else:
+        raise AssertionError("no ConfigError")
+
+
+# -- the online reference --------------------------------------------------------------------
+
+def test_online_reference_is_continuous_across_a_new_goal_mid_move():
+    ref = core.OnlineReference(core.ReferenceLimits(max_velocity=[0.5, 0.4], max_acceleration=[0.3, 0.3]))
+    ref.reset([0.0, 0.0], 0.0)
+    assert ref.set_goal([3.0, 2.0], 0.0) == core.ReferenceResult.OK
+    assert ref.mode(0) == "move" and ref.move_end(0) > 0
+    dt = 1e-3
+    t = 0.0
+    prev = ref.sample(0.0)
+    switched = False
+    while t < 40.0:
+        t = round(t + dt, 9)
+        if not switched and t >= 4.0:
+            before = ref.sample(t)
+            assert ref.set_goal([-1.0, 1.0], t, duration=None) == core.ReferenceResult.OK
+            after = ref.sample(t)
+            for a, b in ((before.pos, after.pos), (before.vel, after.vel), (before.acc, after.acc)):
+                np.testing.assert_allclose(a, b, atol=1e-12)
+            switched = True
+        cur = ref.sample(t)
+        assert np.all(np.abs(cur.pos - prev.pos) <= 0.5 * dt + 1e-9)  # within the velocity limit
+        assert np.all(np.abs(cur.vel - prev.vel) <= 0.3 * dt + 1e-9)  # within the acceleration limit
+        prev = cur
+    np.testing.assert_allclose(prev.pos, [-1.0, 1.0], atol=1e-9)
+    assert ref.mode(0) in ("hold", "move")
+    assert ref.set_goal([np.nan, 0.0], t) == core.ReferenceResult.NON_FINITE
+    assert ref.set_goal([1.0, 1.0], t, duration=[-1.0, 1.0]) == core.ReferenceResult.BAD_DURATION
+    assert core.OnlineReference().set_goal([1.0, 1.0], 0.0) == core.ReferenceResult.NO_LIMITS
+    with pytest.raises(ValueError, match="OnlineReference.sample: t"):
+        ref.sample(math.nan)
+    with pytest.raises(ValueError, match="axis"):
+        ref.mode(2)
+
+
+def test_quintic_reference_refuses_nan_and_disturbance_needs_intervals():
+    with pytest.raises(ValueError, match="NaN"):
+        core.QuinticReference().sample(math.nan)
+    noise = core.Disturbance.white_noise(np.ones(6), seed=1)
+    with pytest.raises(ValueError, match="interval"):
+        noise.at(0.0)
+    with pytest.raises(ValueError, match="intervals"):
+        noise.sample([0.0, 0.002])
+    np.testing.assert_array_equal(noise.at(0.0, 3), noise.at(5.0, 3))  # a function of the interval only
+    assert noise.sample([0.0, 0.002], [0, 1]).shape == (2, 6)
+    assert pickle.loads(pickle.dumps(noise)) == noise
+
+
+# -- controllers written in Python -----------------------------------------------------------
+
+def _pd(q, qd, ref, kp=200.0, kd=120.0):
+    return [float(-kp * (q[i] - ref.pos[i]) - kd * (qd[i] - ref.vel[i])) for i in range(2)]
+
+
+class PlainPD:
+    period = 0.002
+
+    def __init__(self):
+        self.calls = 0
+        self.resets = 0
+
+    def update(self, q, qd, reference, t):
+        self.calls += 1
+        return _pd(q, qd, reference)
+
+    def reset(self):
+        self.resets += 1
+
+
+class SubclassPD(core.Controller):
+    def __init__(self):
+        super().__init__(period=0.002, name="sub_pd")
+        self.resets = 0
+
+    def update(self, q, qd, reference, t):
+        return {"force": np.array(_pd(q, qd, reference))}
+
+    def reset(self):
+        self.resets += 1
+
+
+MOVE = core.SimulationConfig(duration=30.0, moves=[core.Move(at=0.5, goal=[2.0, 1.0], duration=[20.0, 15.0])])
+
+
+@pytest.mark.parametrize("make", [PlainPD, SubclassPD], ids=["plain", "subclass"])
+def test_a_python_controller_runs_in_the_simulator(make):
+    ctrl = make()
+    out = core._simulate(MOVE, ctrl)
+    assert out["status"] == core.SimulationStatus.COMPLETED and out["samples"] == MOVE.num_samples(0.002)
+    assert out["moves_applied"] == 1 and out["period"] == 0.002
+    np.testing.assert_allclose(out["arrays"]["q"][-1, :2], [2.0, 1.0], atol=0.05)
+    assert ctrl.resets == 1 and out["faulty_samples"] == 0
+    np.testing.assert_allclose(out["arrays"]["q_ref"][-1], [2.0, 1.0])
+
+
+def test_plain_and_subclass_controllers_agree():
+    a = core._simulate(MOVE.replace(duration=2.0), PlainPD())
+    b = core._simulate(MOVE.replace(duration=2.0), SubclassPD())
+    np.testing.assert_array_equal(a["arrays"]["force"], b["arrays"]["force"])
+
+
+def test_the_period_of_a_plain_object():
+    class NoPeriod:
+        def update(self, q, qd, reference, t):
+            return (0.0, 0.0)
+
+    with pytest.raises(ValueError, match="period"):
+        core._simulate(MOVE, NoPeriod())
+    out = core._simulate(MOVE.replace(duration=0.1), NoPeriod(), period=0.01)
+    assert out["samples"] == 11 and out["period"] == 0.01
+    with pytest.raises(core.ConfigError) as info:  # a C++ ConfigError (check_simulation)
+        core._simulate(MOVE, NoPeriod(), period=-1.0)
+    assert info.value.field == "period()"
+    with pytest.raises(ValueError, match="differs"):
+        core._simulate(MOVE, core.TdeLqr(), period=0.001)
+    with pytest.raises(ValueError, match="update"):
+        core._simulate(MOVE, object())
+
+
+def test_subclass_attributes_period_and_name():
+    class Fast(core.Controller):
+        period = 0.001
+        name = "fast"
+
+        def update(self, q, qd, reference, t):
+            return [0.0, 0.0]
+
+    c = Fast()
+    assert (c.period, c.name) == (0.001, "fast")
+    assert core._simulate(MOVE.replace(duration=0.01), c)["samples"] == 11
+    c.reset()  # the run left its last sample time behind: t = 0 would not be increasing
+    out = core.Controller.update(c, np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[1.0, 0.0]), 0.0)
+    assert out["status"] == core.ControlStatus.OK and out["e_a"].tolist() == [-1.0, 0.0]
+
+
+@pytest.mark.parametrize("kind", ["plain", "subclass"])
+def test_an_exception_in_python_update_propagates_and_ends_the_run(kind):
+    calls = []
+
+    def update(self, q, qd, reference, t):
+        calls.append(t)
+        if t >= 1.0:
+            raise KeyError(f"boom at {t}")
+        return [0.0, 0.0]
+
+    base = (object,) if kind == "plain" else (core.Controller,)
+    cls = type("Boom", base, {"update": update, "period": 0.002})
+    with pytest.raises(KeyError, match="boom at 1"):
+        core._simulate(MOVE, cls())
+    assert len(calls) == 501  # samples 0 .. 500: the run ended at the sample that raised
+    with pytest.raises(KeyError):  # and from a direct update of a subclass, through the base method
+        obj = cls()
+        if kind == "subclass":
+            core.Controller.update(obj, np.zeros(6), np.zeros(6), core.ReferenceSample(), 2.0)
+        else:
+            obj.update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 2.0)
+
+
+@pytest.mark.parametrize("bad", [[math.nan, 0.0], [1.0, 2.0, 3.0], None, "ab", {"no_force": 1}])
+def test_a_bad_force_from_python_holds_then_latches(bad):
+    class Bad:
+        period = 0.002
+
+        def update(self, q, qd, reference, t):
+            return bad if t > 0.05 else [1.0, 1.0]
+
+    out = core._simulate(MOVE.replace(duration=0.1), Bad())
+    status, fault, force = out["arrays"]["status"], out["arrays"]["fault"], out["arrays"]["force"]
+    first = int(np.argmax(status != 0))
+    hold = core.FaultPolicy().max_hold_samples
+    assert all(status[first:first + hold] == int(core.ControlStatus.HOLDING_FORCE))
+    assert all(fault[first:first + hold] == int(core.MeasurementFault.NON_FINITE_FORCE))
+    np.testing.assert_array_equal(force[first:first + hold], 1.0)
+    assert status[first + hold] == int(core.ControlStatus.FAULT) and np.all(force[first + hold:] == 0.0)
+    assert np.all(fault[first + hold + 1:] == int(core.MeasurementFault.LATCHED))
+    assert out["status"] == core.SimulationStatus.COMPLETED
+
+
+def test_a_builtin_controller_takes_a_reference_sample():
+    c = core.TdeLqr()
+    out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[0.1, 0.0]), 0.0)
+    assert set(out) >= {"force", "unclipped", "s", "e", "e_a", "f_hat", "qdd_est", "status", "fault"}
+    out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[math.nan, 0.0]), 0.002)
+    assert out["fault"] == core.MeasurementFault.NON_FINITE_REFERENCE
+    with pytest.raises(ValueError, match="TdeLqr.update: reference"):
+        c.update(np.zeros(6), np.zeros(6), (0.0, 0.0), 0.004)
+    with pytest.raises(core.ConfigError):
+        core.AsmcTde(core.SlidingModeConfig(T=2.0))
+
+
+# -- the shared caps -------------------------------------------------------------------------
+
+def test_limits_agree_with_the_tables_and_are_enforced():
+    caps = core.limits()
+    assert set(caps) == {"max_samples", "max_moves", "min_substeps", "max_substeps"}
+    sub = next(f for f in core.SimulationConfig.fields() if f["name"] == "substeps")
+    assert (caps["min_substeps"], caps["max_substeps"]) == (sub["lo"], sub["hi"])
+    core.SimulationConfig(substeps=caps["max_substeps"])
+    with pytest.raises(core.ConfigError):
+        core.SimulationConfig(substeps=caps["max_substeps"] + 1)
+    moves = [core.Move(at=float(k), goal=[0.0, 0.0], duration=[1.0, 1.0]) for k in range(caps["max_moves"])]
+    assert len(core.SimulationConfig(moves=moves).moves) == caps["max_moves"]
+    with pytest.raises(core.ConfigError) as info:
+        core.SimulationConfig(moves=moves + moves[:1])
+    assert info.value.field == "moves"
+    too_long = core.SimulationConfig(duration=caps["max_samples"] * 0.002)
+    with pytest.raises(core.ConfigError) as info:  # before anything is allocated
+        core._simulate(too_long, core.TdeLqr())
+    assert info.value.field == "duration"
