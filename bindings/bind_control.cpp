@@ -2,6 +2,7 @@
 // trampoline of python_controller.hpp), AsmcTde, SmcSac, TdeLqr, and their status enums. Their
 // configurations are bound in bind_config.cpp.
 #include <pybind11/numpy.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -130,12 +131,13 @@ SmcSacReading reading_arg(const py::handle& v) {
 }  // namespace
 
 void bind_control(py::module_& m) {
-  py::enum_<ControlStatus>(m, "ControlStatus", "Result of one controller update (ordered by severity).")
+  py::native_enum<ControlStatus>(m, "ControlStatus", "enum.IntEnum", "Result of one controller update (ordered by severity).")
       .value("OK", ControlStatus::kOk, "The law's force is applied.")
       .value("SATURATED", ControlStatus::kSaturated, "The force was clipped to max_force (see 'unclipped').")
       .value("HOLDING_FORCE", ControlStatus::kHoldingForce, "Invalid sample: the last valid force is held.")
-      .value("FAULT", ControlStatus::kFault, "Too many invalid samples: zero force, latched until reset().");
-  py::enum_<MeasurementFault>(m, "MeasurementFault", "Why a sample was rejected (NONE if it was accepted).")
+      .value("FAULT", ControlStatus::kFault, "Too many invalid samples: zero force, latched until reset().")
+      .finalize();
+  py::native_enum<MeasurementFault>(m, "MeasurementFault", "enum.IntEnum", "Why a sample was rejected (NONE if it was accepted).")
       .value("NONE", MeasurementFault::kNone, "Accepted.")
       .value("NON_FINITE", MeasurementFault::kNonFinite, "NaN or infinity in q, qd or the time.")
       .value("OUT_OF_RANGE", MeasurementFault::kOutOfRange, "Outside the plausibility bounds (max_abs_*).")
@@ -145,7 +147,8 @@ void bind_control(py::module_& m) {
       .value("MODEL_SINGULAR", MeasurementFault::kModelSingular, "A model-based law met a singular matrix.")
       .value("LATCHED", MeasurementFault::kLatched, "A fault is latched: the sample is ignored until reset().")
       .value("NON_FINITE_REFERENCE", MeasurementFault::kNonFiniteReference,
-             "The reference sample of this cycle holds NaN or infinity.");
+             "The reference sample of this cycle holds NaN or infinity.")
+      .finalize();
 
   py::class_<Controller, PyController>(m, "Controller", R"doc(Real-time controller interface; subclass it to write a controller in Python.
 

@@ -1,5 +1,6 @@
 // Bindings of the plant: the dynamics functions and Plant (CraneParams is bound with the other
 // configurations, bind_config.cpp).
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -60,12 +61,13 @@ std::string doc(const std::string& summary, const std::string& params, const std
 }  // namespace
 
 void bind_model(py::module_& m) {
-  py::enum_<DynamicsStatus>(m, "DynamicsStatus", "Outcome of a dynamics evaluation or plant step.")
+  py::native_enum<DynamicsStatus>(m, "DynamicsStatus", "enum.IntEnum", "Outcome of a dynamics evaluation or plant step.")
       .value("OK", DynamicsStatus::kOk, "Evaluated.")
       .value("SINGULAR_MASS_MATRIX", DynamicsStatus::kSingularMassMatrix,
              "|th2| or |th4| at pi/2, where the angle chart and M(q) are singular.")
       .value("NON_FINITE", DynamicsStatus::kNonFinite, "A non-finite input or result.")
-      .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.");
+      .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.")
+      .finalize();
 
   m.def("mass_matrix", [](const ParamsArg& p, const py::object& q) {
     return to_numpy(mass_matrix(params_arg(p, "mass_matrix"), vector_arg<6>(q, "mass_matrix: q")));

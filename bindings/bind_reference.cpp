@@ -1,6 +1,7 @@
 // Bindings of the reference: one sample (the input of every controller's update), the paper's
 // quintic move as a closed form, and the online reference generator.
 #include <pybind11/numpy.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -89,7 +90,7 @@ ReferenceResult
 }  // namespace
 
 void bind_reference(py::module_& m) {
-  py::enum_<ReferenceResult>(m, "ReferenceResult", "Outcome of an OnlineReference command (OK and LIMITED took effect).")
+  py::native_enum<ReferenceResult>(m, "ReferenceResult", "enum.IntEnum", "Outcome of an OnlineReference command (OK and LIMITED took effect).")
       .value("OK", ReferenceResult::kOk, "Took effect.")
       .value("LIMITED", ReferenceResult::kLimited,
              "Took effect, but a limit could not be met (a jog beyond max_velocity, a derived move from a state "
@@ -97,7 +98,8 @@ void bind_reference(py::module_& m) {
       .value("NON_FINITE", ReferenceResult::kNonFinite, "NaN or infinity in the goal, velocity or time: refused.")
       .value("BAD_DURATION", ReferenceResult::kBadDuration, "A given duration is not > 0 and finite: refused.")
       .value("NO_LIMITS", ReferenceResult::kNoLimits,
-             "A duration to derive, or a jog, without the finite limits it needs: refused.");
+             "A duration to derive, or a jog, without the finite limits it needs: refused.")
+      .finalize();
 
   py::class_<ReferenceSample> sample(m, "ReferenceSample", R"doc(The reference of the two trolley axes at one instant, immutable.
 

@@ -3,6 +3,7 @@
 // into them, so the result is never copied. For the built-in controllers the GIL is released
 // around the loop; a controller written in Python (python_controller.hpp) runs with it held.
 #include <pybind11/numpy.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -268,10 +269,11 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
 }  // namespace
 
 void bind_simulation(py::module_& m) {
-  py::enum_<SimulationStatus>(m, "SimulationStatus", "How a closed-loop run ended.")
+  py::native_enum<SimulationStatus>(m, "SimulationStatus", "enum.IntEnum", "How a closed-loop run ended.")
       .value("COMPLETED", SimulationStatus::kCompleted, "The whole duration was simulated.")
       .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
-      .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).");
+      .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).")
+      .finalize();
 
   Binding<Move> move;
   move.members.push_back(duration_member());

@@ -477,6 +477,18 @@ list of dict
     hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
     choice). The members beyond the table are listed by members().
 )doc"))
+      .def_static("field_names", [b]() {
+        py::list out;
+        for (const auto& f : fields<Owner>().fields) out.append(f.name);
+        for (const auto& m : b->members) out.append(m.name);
+        return out;
+      }, R"doc(Return the names of every keyword: the fields of the table, then the other members.
+
+Returns
+-------
+list of str
+    The keywords of the constructor, in the order of to_dict().
+)doc")
       .def_static("members", [b]() {
         py::list out;
         for (const auto& m : b->members) {

@@ -3,6 +3,7 @@ C++ core of antisway: crane dynamics, controllers and the closed-loop simulator.
 """
 from __future__ import annotations
 import collections.abc
+import enum
 import numpy
 import numpy.typing
 import typing
@@ -104,6 +105,16 @@ class CraneParams:
         finite').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
     @staticmethod
     def fields() -> list:
         """
@@ -318,6 +329,16 @@ class FaultPolicy:
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
     def fields() -> list:
         """
         Return the field table of this configuration.
@@ -449,6 +470,16 @@ class ActuatorLimit:
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
     def fields() -> list:
         """
         Return the field table of this configuration.
@@ -565,6 +596,16 @@ class ReferenceLimits:
         finite').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
     @staticmethod
     def fields() -> list:
         """
@@ -700,6 +741,16 @@ class RealtimeLoopConfig:
         finite').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
     @staticmethod
     def fields() -> list:
         """
@@ -887,6 +938,16 @@ class SlidingModeConfig:
         ------
         ConfigError
             If a value is out of range or of the wrong type, or for an unknown keyword.
+        """
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
         """
     @staticmethod
     def fields() -> list:
@@ -1089,6 +1150,16 @@ class TdeLqrConfig:
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
     def fields() -> list:
         """
         Return the field table of this configuration.
@@ -1211,58 +1282,18 @@ class TdeLqrConfig:
         """
         The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default: CraneParams().
         """
-class DynamicsStatus:
+class DynamicsStatus(enum.IntEnum):
     """
     Outcome of a dynamics evaluation or plant step.
-    
-    Members:
-    
-      OK : Evaluated.
-    
-      SINGULAR_MASS_MATRIX : |th2| or |th4| at pi/2, where the angle chart and M(q) are singular.
-    
-      NON_FINITE : A non-finite input or result.
-    
-      INVALID_STEP : The integration step is not > 0 and finite.
     """
     INVALID_STEP: typing.ClassVar[DynamicsStatus]
     NON_FINITE: typing.ClassVar[DynamicsStatus]
     OK: typing.ClassVar[DynamicsStatus]
     SINGULAR_MASS_MATRIX: typing.ClassVar[DynamicsStatus]
-    __members__: typing.ClassVar[dict[str, DynamicsStatus]]
-    @typing.overload
-    def __eq__(self, other: DynamicsStatus) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: DynamicsStatus) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class Plant:
     """
@@ -1533,61 +1564,19 @@ class Disturbance:
         """
         Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).
         """
-class ReferenceResult:
+class ReferenceResult(enum.IntEnum):
     """
     Outcome of an OnlineReference command (OK and LIMITED took effect).
-    
-    Members:
-    
-      OK : Took effect.
-    
-      LIMITED : Took effect, but a limit could not be met (a jog beyond max_velocity, a derived move from a state that already breaks a limit).
-    
-      NON_FINITE : NaN or infinity in the goal, velocity or time: refused.
-    
-      BAD_DURATION : A given duration is not > 0 and finite: refused.
-    
-      NO_LIMITS : A duration to derive, or a jog, without the finite limits it needs: refused.
     """
     BAD_DURATION: typing.ClassVar[ReferenceResult]
     LIMITED: typing.ClassVar[ReferenceResult]
     NON_FINITE: typing.ClassVar[ReferenceResult]
     NO_LIMITS: typing.ClassVar[ReferenceResult]
     OK: typing.ClassVar[ReferenceResult]
-    __members__: typing.ClassVar[dict[str, ReferenceResult]]
-    @typing.overload
-    def __eq__(self, other: ReferenceResult) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: ReferenceResult) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class ReferenceSample:
     """
@@ -1866,80 +1855,22 @@ class OnlineReference:
         """
         The limits of the generated motion (ReferenceLimits).
         """
-class ControlStatus:
+class ControlStatus(enum.IntEnum):
     """
     Result of one controller update (ordered by severity).
-    
-    Members:
-    
-      OK : The law's force is applied.
-    
-      SATURATED : The force was clipped to max_force (see 'unclipped').
-    
-      HOLDING_FORCE : Invalid sample: the last valid force is held.
-    
-      FAULT : Too many invalid samples: zero force, latched until reset().
     """
     FAULT: typing.ClassVar[ControlStatus]
     HOLDING_FORCE: typing.ClassVar[ControlStatus]
     OK: typing.ClassVar[ControlStatus]
     SATURATED: typing.ClassVar[ControlStatus]
-    __members__: typing.ClassVar[dict[str, ControlStatus]]
-    @typing.overload
-    def __eq__(self, other: ControlStatus) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+    def __format__(self, format_spec):
         ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: ControlStatus) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class MeasurementFault:
+class MeasurementFault(enum.IntEnum):
     """
     Why a sample was rejected (NONE if it was accepted).
-    
-    Members:
-    
-      NONE : Accepted.
-    
-      NON_FINITE : NaN or infinity in q, qd or the time.
-    
-      OUT_OF_RANGE : Outside the plausibility bounds (max_abs_*).
-    
-      TIME_NOT_INCREASING : The time did not increase.
-    
-      NON_FINITE_FORCE : The control law produced a non-finite force (or, from Python, not a length-2 force).
-    
-      MODEL_SINGULAR : A model-based law met a singular matrix.
-    
-      LATCHED : A fault is latched: the sample is ignored until reset().
-    
-      NON_FINITE_REFERENCE : The reference sample of this cycle holds NaN or infinity.
     """
     LATCHED: typing.ClassVar[MeasurementFault]
     MODEL_SINGULAR: typing.ClassVar[MeasurementFault]
@@ -1949,40 +1880,10 @@ class MeasurementFault:
     NON_FINITE_REFERENCE: typing.ClassVar[MeasurementFault]
     OUT_OF_RANGE: typing.ClassVar[MeasurementFault]
     TIME_NOT_INCREASING: typing.ClassVar[MeasurementFault]
-    __members__: typing.ClassVar[dict[str, MeasurementFault]]
-    @typing.overload
-    def __eq__(self, other: MeasurementFault) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: MeasurementFault) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class Controller:
     """
@@ -2320,55 +2221,17 @@ class TdeLqr(Controller):
         """
         State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q).
         """
-class SimulationStatus:
+class SimulationStatus(enum.IntEnum):
     """
     How a closed-loop run ended.
-    
-    Members:
-    
-      COMPLETED : The whole duration was simulated.
-    
-      DIVERGED : A non-finite state or an angle beyond divergence_angle.
-    
-      PLANT_FAILURE : The dynamics could not be solved (singular mass matrix).
     """
     COMPLETED: typing.ClassVar[SimulationStatus]
     DIVERGED: typing.ClassVar[SimulationStatus]
     PLANT_FAILURE: typing.ClassVar[SimulationStatus]
-    __members__: typing.ClassVar[dict[str, SimulationStatus]]
-    @typing.overload
-    def __eq__(self, other: SimulationStatus) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: SimulationStatus) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class Move:
     """
@@ -2398,6 +2261,16 @@ class Move:
         finite').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
     @staticmethod
     def fields() -> list:
         """
@@ -2542,6 +2415,16 @@ class SimulationConfig:
         finite').
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
     @staticmethod
     def fields() -> list:
         """
