@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING, Any, Dict, Iterable, List, Mapping, Sequence, 
 import numpy as np
 
 from antisway import _core
-from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway._core import CraneParams, Disturbance
 from antisway.io import PathLike
 from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS
 from antisway.result import SimulationResult
@@ -344,9 +344,7 @@ def measured_swing_decay(
         ``windows`` (used), ``completed`` (the run did not diverge).
     """
     sc = get_scenario(scenario)
-    start = list(map(float, sc.reference.start))
-    free = sc.replace(reference=QuinticReference(start, start, list(map(float, sc.reference.duration))),
-                      disturbance=Disturbance.none())
+    free = sc.replace(moves=(), disturbance=Disturbance.none())  # the reference holds its start
     r = simulate(free, controller)
     t, th = r.time, np.max(np.abs(r.q[:, 2:6]), axis=1)
     n = int(math.floor((t[-1] - t[0]) / window))

@@ -91,7 +91,7 @@ def family_of(controller: str) -> str:
 
 
 def make_controller(name: str, scenario: Scenario) -> Controller:
-    """Build a named controller with a scenario's gains, period, reference and nominal plant.
+    """Build a named controller with a scenario's gains, period and nominal plant.
 
     Parameters
     ----------

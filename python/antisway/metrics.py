@@ -298,6 +298,7 @@ class Metrics:
         "max_hook_swing_rad",
         "max_payload_swing_rad",
         "residual_payload_swing_rad",
+        "residual_tracking_error_m",
         "force_peak_N",
         "force_rms_N",
         "chattering_N_per_s",

@@ -20,7 +20,7 @@ from typing import Callable, Dict, Optional, Sequence
 
 import numpy as np
 
-from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway._core import CraneParams, Disturbance, Move
 from antisway.scenario import (
     DEFAULT_NOISE_SEED,
     DEFAULT_NOISE_STDDEV,
@@ -32,17 +32,29 @@ from antisway.scenario import (
     TABLE1_START,
     TABLE1_T,
     TABLE1_TRAVEL_TIMES,
+    DEFAULT_SUBSTEPS,
     Scenario,
 )
 
-__all__ = ["PRESETS", "scenario1", "scenario2"]
+
+def table1_move() -> Move:
+    """The move of Table 1: to (3, 3) m at ``t = 0`` in ``T_x = 30 s``, ``T_y = 20 s``.
+
+    Returns
+    -------
+    Move
+        A new move.
+    """
+    return Move(at=0.0, goal=TABLE1_GOAL, duration=TABLE1_TRAVEL_TIMES)
+
+__all__ = ["PRESETS", "scenario1", "scenario2", "table1_move"]
 
 def scenario1(
     plant: Optional[CraneParams] = None,
     nominal: Optional[CraneParams] = None,
     duration: float = TABLE1_DURATION,
     T: float = TABLE1_T,
-    plant_step: Optional[float] = None,
+    substeps: int = DEFAULT_SUBSTEPS,
 ) -> Scenario:
     """Scenario 1 of the paper: harmonic disturbance of Table 1, nominal plant.
 
@@ -57,8 +69,8 @@ def scenario1(
         Simulated time [s] (Table 1: 50).
     T : float, optional
         Control period [s] (Table 1: 0.002).
-    plant_step : float, optional
-        RK4 step [s] (default ``T / 4``).
+    substeps : int, optional
+        RK4 steps of the plant per control period (default 4: plant step ``T / 4``).
 
     Returns
     -------
@@ -74,11 +86,12 @@ def scenario1(
         nominal=p if nominal is None else nominal,
         q0=np.array(TABLE1_INITIAL_Q),
         qd0=np.zeros(6),
-        reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
+        start=np.array(TABLE1_START),
+        moves=(table1_move(),),
         disturbance=Disturbance.paper_harmonic(),
         duration=duration,
         T=T,
-        plant_step=plant_step,
+        substeps=substeps,
         seed=0,
         description="Paper, Scenario 1: harmonic disturbance of Table 1, nominal parameters, "
                     "initial swing 0.052 rad on all four angles.",
@@ -88,14 +101,13 @@ def scenario1(
 def scenario2(
     seed: int = DEFAULT_NOISE_SEED,
     noise_stddev: Sequence[float] = DEFAULT_NOISE_STDDEV,
-    hold_period: Optional[float] = None,
     m2: float = SCENARIO2_M2,
     l1: float = SCENARIO2_L1,
     plant: Optional[CraneParams] = None,
     nominal: Optional[CraneParams] = None,
     duration: float = TABLE1_DURATION,
     T: float = TABLE1_T,
-    plant_step: Optional[float] = None,
+    substeps: int = DEFAULT_SUBSTEPS,
 ) -> Scenario:
     """Scenario 2 of the paper: changed payload and cable, white-noise disturbance.
 
@@ -109,16 +121,15 @@ def scenario2(
     noise_stddev : sequence of 6 floats, optional
         Standard deviation per coordinate, N for x, y and N m for the angles (default: the
         Scenario 1 amplitudes ``[8, 8, 0.4, 0.4, 0.4, 0.4]``).
-    hold_period : float, optional
-        A new noise value every ``hold_period`` seconds; the simulator requires ``T`` (the
-        default, one value per control sample).
     m2, l1 : float, optional
         True payload mass [kg] and hook cable length [m] (paper: 6 kg and 1.2 m).
     plant : CraneParams, optional
         Base of the true plant before ``m2`` and ``l1`` are applied (default ``CraneParams()``).
     nominal : CraneParams, optional
         The controllers' parameters (default ``CraneParams()``, i.e. ``m2 = 5``, ``l1 = 1``).
-    duration, T, plant_step : float, optional
+    duration, T : float, optional
+        As in :func:`scenario1`.
+    substeps : int, optional
         As in :func:`scenario1`.
 
     Returns
@@ -127,21 +138,21 @@ def scenario2(
         The scenario; its ``seed`` drives the noise.
     """
     base = CraneParams() if plant is None else plant
-    hp = T if hold_period is None else hold_period
     return Scenario(
         name="scenario2",
         plant=base.replace(m2=m2, l1=l1),
         nominal=CraneParams() if nominal is None else nominal,
         q0=np.array(TABLE1_INITIAL_Q),
         qd0=np.zeros(6),
-        reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
-        disturbance=Disturbance.white_noise(list(noise_stddev), seed, hp),
+        start=np.array(TABLE1_START),
+        moves=(table1_move(),),
+        disturbance=Disturbance.white_noise(list(noise_stddev), seed),
         duration=duration,
         T=T,
-        plant_step=plant_step,
+        substeps=substeps,
         seed=seed,
         description="Paper, Scenario 2: true m2 = 6 kg and l1 = 1.2 m (controllers keep 5 kg, 1 m); "
-                    "Gaussian white noise held per 2 ms sample, standard deviation [8, 8, 0.4, 0.4, "
+                    "Gaussian white noise held per control period, standard deviation [8, 8, 0.4, 0.4, "
                     "0.4, 0.4] (level not given by the paper), seed 2026.",
     )
 

@@ -21,20 +21,36 @@ from typing import Any, Dict, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
-from antisway._core import CraneParams, Disturbance, QuinticReference, SlidingModeConfig, TdeLqrConfig
+from antisway import _core
+from antisway._core import (
+    ActuatorLimit,
+    CraneParams,
+    Disturbance,
+    FaultPolicy,
+    Move,
+    OnlineReference,
+    QuinticReference,
+    ReferenceLimits,
+    SimulationConfig,
+    SlidingModeConfig,
+    TdeLqrConfig,
+)
 from antisway.io import dumps_toml
 
 __all__ = [
     "DEFAULT_GAINS",
     "DEFAULT_NOISE_SEED",
     "DEFAULT_NOISE_STDDEV",
+    "GAIN_FIELDS",
     "GAIN_SETS",
     "MAX_SAMPLES",
+    "MAX_SUBSTEPS",
     "Scenario",
     "TABLE1_GAINS",
     "TABLE1_INITIAL_Q",
     "TDE_LQR_GAINS",
     "disturbance_dict",
+    "move_dict",
     "plain",
 ]
 
@@ -46,19 +62,45 @@ TABLE1_GOAL: Tuple[float, float] = (3.0, 3.0)
 TABLE1_TRAVEL_TIMES: Tuple[float, float] = (30.0, 20.0)
 TABLE1_DURATION = 50.0
 TABLE1_T = 0.002
-#: Plant steps per control period by default (plant step = T / 4).
-DEFAULT_SUBSTEPS = 4
-#: Gains of Table 1 (ASMC-TDE) and of the SMC-SAC baseline (section 4, after eq. 25). The
-#: baseline's Gamma and M_const are not given separately; they are Table 1's.
-TABLE1_GAINS: Dict[str, Dict[str, Any]] = {
-    "asmc_tde": {"Gamma": [12.0, 15.0], "M_const": [0.7, 0.7], "Lambda": [1.5, 2.5], "K": [5.0, 10.0]},
-    "smc_sac": {"Gamma": [12.0, 15.0], "M_const": [0.7, 0.7], "Lambda": [10.0, 13.0], "K": [5.0, 10.0]},
-}
+#: Plant steps per control period by default (plant step = T / 4): the default of SimulationConfig.
+DEFAULT_SUBSTEPS = int(SimulationConfig().substeps)
+
+#: Controller families that take gains from a scenario (both SMC-SAC readings share "smc_sac").
+GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr")
+CONFIG_FACTORIES = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults,
+                    "tde_lqr": TdeLqrConfig}
+
+
+def _gain_fields(family: str) -> Dict[str, Tuple[str, Dict[str, Any]]]:
+    """The keys a ``[gains.FAMILY]`` table may set: every field of the family's configuration
+    table except ``T`` (the scenario's), then the fields of its ActuatorLimit and FaultPolicy,
+    each with the nested member it belongs to ("" for the configuration itself)."""
+    own = TdeLqrConfig if family == "tde_lqr" else SlidingModeConfig
+    out: Dict[str, Tuple[str, Dict[str, Any]]] = {f["name"]: ("", f) for f in own.fields() if f["name"] != "T"}
+    out.update({f["name"]: ("limit", f) for f in ActuatorLimit.fields()})
+    out.update({f["name"]: ("faults", f) for f in FaultPolicy.fields()})
+    return out
+
+
+#: Every key of every ``[gains.FAMILY]`` table with the configuration member it sets and its
+#: field description (unit, range, default), read from the C++ field tables.
+GAIN_FIELDS: Dict[str, Dict[str, Tuple[str, Dict[str, Any]]]] = {fam: _gain_fields(fam) for fam in GAIN_SETS}
+
+
+def _defaults_of(family: str, keys: Tuple[str, ...]) -> Dict[str, Any]:
+    d = CONFIG_FACTORIES[family]().to_dict()
+    return {k: plain(d[k]) for k in keys}
+
+
+#: Gains of Table 1 (ASMC-TDE) and of the SMC-SAC baseline (section 4, after eq. 25), as the
+#: C++ defaults hold them. The baseline's Gamma and M_const are not given separately; they are
+#: Table 1's.
+TABLE1_GAINS: Dict[str, Dict[str, Any]] = {}
 #: Defaults of this project's swing-damping controller (docs/controllers.md, "TDE-LQR"): LQR
 #: weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on the acceleration.
-TDE_LQR_GAINS: Dict[str, Any] = {"Q": [400.0, 40.0, 200.0, 200.0, 20.0, 20.0], "R": 1.0, "M_const": [0.7, 0.7]}
+TDE_LQR_GAINS: Dict[str, Any] = {}
 #: Default gains of every controller family: Table 1 for the paper's, TDE_LQR_GAINS for ours.
-DEFAULT_GAINS: Dict[str, Dict[str, Any]] = {**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS}
+DEFAULT_GAINS: Dict[str, Dict[str, Any]] = {}
 #: Scenario 2 white-noise standard deviations (the Scenario 1 amplitudes; the paper gives none).
 DEFAULT_NOISE_STDDEV: Tuple[float, ...] = (8.0, 8.0, 0.4, 0.4, 0.4, 0.4)
 #: Default seed of the Scenario 2 noise.
@@ -67,15 +109,16 @@ DEFAULT_NOISE_SEED = 2026
 SCENARIO2_M2 = 6.0
 SCENARIO2_L1 = 1.2
 
-#: Controller families that take gains from a scenario (both SMC-SAC readings share "smc_sac").
-GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr")
-CONFIG_FACTORIES = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults,
-                 "tde_lqr": TdeLqrConfig}
-
 UINT64_MAX = 2**64 - 1
-MAX_SUBSTEPS = 10_000
-#: Largest number of control samples a scenario may ask for (the log holds ~330 bytes a sample).
-MAX_SAMPLES = 1e7
+_LIMITS = _core.limits()
+#: Largest number of control samples of one run (the C++ cap, kMaxSamples).
+MAX_SAMPLES = int(_LIMITS["max_samples"])
+#: Largest number of moves of one scenario (the C++ cap, kMaxMoves).
+MAX_MOVES = int(_LIMITS["max_moves"])
+#: Largest number of plant steps per control period (the SimulationConfig table's range).
+MAX_SUBSTEPS = int(next(f for f in SimulationConfig.fields() if f["name"] == "substeps")["hi"])
+#: Longest scenario name (it names output files).
+MAX_NAME_LENGTH = 100
 NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\Z")
 HALF_PI = math.pi / 2
 
@@ -114,9 +157,14 @@ def plain(v: Any) -> Any:
     return v
 
 
+TABLE1_GAINS.update({fam: _defaults_of(fam, ("Gamma", "M_const", "Lambda", "K")) for fam in ("asmc_tde", "smc_sac")})
+TDE_LQR_GAINS.update(_defaults_of("tde_lqr", ("Q", "R", "M_const")))
+DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS})
+
+
 def _with_seed(d: Disturbance, seed: int) -> Disturbance:
     if d.kind == "white_noise" and d.seed != seed:
-        return Disturbance.white_noise(d.stddev, seed, d.hold_period)
+        return Disturbance.white_noise(d.stddev, seed)
     return d
 
 
@@ -141,9 +189,45 @@ def disturbance_dict(d: Disturbance) -> Dict[str, Any]:
         return {"kind": kind, "amplitude": plain(raw["amplitude"]), "omega": plain(raw["omega"]),
                 "phase": plain(raw["phase"])}
     if kind == "white_noise":
-        return {"kind": kind, "stddev": plain(raw["stddev"]), "hold_period": float(raw["hold_period"])}
+        return {"kind": kind, "stddev": plain(raw["stddev"])}
     values = np.asarray(raw["values"], dtype=float).reshape(-1, 6)
     return {"kind": kind, "times": plain(raw["times"]), "values": [plain(r) for r in values]}
+
+
+def move_dict(m: Move) -> Dict[str, Any]:
+    """A move as a ``[[reference.moves]]`` entry of a scenario file.
+
+    Parameters
+    ----------
+    m : Move
+        The move.
+
+    Returns
+    -------
+    dict
+        ``at``, ``goal`` and, unless it is derived from the limits (NaN), ``duration``.
+    """
+    out: Dict[str, Any] = {"at": float(m.at), "goal": plain(m.goal)}
+    if not np.all(np.isnan(m.duration)):
+        out["duration"] = plain(m.duration)
+    return out
+
+
+def _moves(v: Any) -> Tuple[Move, ...]:
+    if isinstance(v, Move):
+        v = (v,)
+    if not isinstance(v, (list, tuple)):
+        raise ValueError(f"Scenario.moves must be a sequence of Move, got {type(v).__name__}")
+    if len(v) > MAX_MOVES:
+        raise ValueError(f"Scenario.moves must hold at most {MAX_MOVES} moves (got {len(v)})")
+    out = []
+    for i, m in enumerate(v):
+        if isinstance(m, dict):
+            m = Move(**m)
+        if not isinstance(m, Move):
+            raise ValueError(f"Scenario.moves[{i}] must be a Move, got {type(m).__name__}")
+        out.append(m)
+    return tuple(out)
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,31 +247,39 @@ class Scenario:
         SMC-SAC model reading uses all of it).
     q0, qd0 : array_like, shape (6,)
         Initial coordinates ``[x, y, th1, th2, th3, th4]`` and rates.
-    reference : QuinticReference
-        The trolley reference (eq. 23-24).
+    start : array_like, shape (2,)
+        Where the reference holds until the first move [m].
+    moves : sequence of Move
+        The goals the reference generator is given, in order of their time ``at``: each
+        re-plans the quintic of eq. 23-24 from the reference's position, velocity and
+        acceleration at that time (continuous), taking ``duration`` per axis, or the shortest
+        duration within ``reference_limits`` when that is NaN.
     disturbance : Disturbance
         ``D(t)`` of eq. 2. A white-noise disturbance is re-seeded with ``seed``.
     duration : float
         Simulated time [s], > 0.
     T : float
-        Control (and TDE) period [s], > 0.
-    plant_step : float, optional
-        RK4 step of the plant [s]; ``T / plant_step`` must be an integer. Default ``T / 4``.
+        Control (and TDE) period [s]: the one time base, stated here once.
+    substeps : int
+        RK4 steps of the plant per control period (plant step ``T / substeps``).
     seed : int
         Seed of every random element (the white noise), 0 <= seed < 2**64.
     gains : dict, optional
-        ``{"asmc_tde": {...}, "smc_sac": {...}}``: ``SlidingModeConfig`` overrides per
-        controller family (default: Table 1). ``T``, ``reference`` and ``nominal`` come from
-        the scenario and may not appear here.
+        ``{"asmc_tde": {...}, "smc_sac": {...}, "tde_lqr": {...}}``: configuration fields per
+        controller family (:data:`GAIN_FIELDS`; default: Table 1 and this project's TDE-LQR
+        weights). ``T`` and ``nominal`` come from the scenario and may not appear here.
     divergence_angle : float
         A run stops as diverged when an angle exceeds this [rad], in (0, pi/2].
     description : str
         Free text for reports.
+    reference_limits : ReferenceLimits
+        Limits of derived move durations (default: unlimited, so every move gives its duration).
 
     Raises
     ------
     ValueError
-        A value out of range; the message names the field.
+        A value out of range; the message names the field (``antisway.ConfigError`` with
+        ``owner``, ``field``, ``value`` and ``rule`` when a C++ check refused it).
     """
 
     name: str
@@ -195,71 +287,53 @@ class Scenario:
     nominal: CraneParams
     q0: np.ndarray
     qd0: np.ndarray
-    reference: QuinticReference
+    start: np.ndarray
+    moves: Tuple[Move, ...]
     disturbance: Disturbance
     duration: float = TABLE1_DURATION
     T: float = TABLE1_T
-    plant_step: Optional[float] = None
+    substeps: int = DEFAULT_SUBSTEPS
     seed: int = 0
     gains: Dict[str, Dict[str, Any]] = field(default_factory=lambda: {k: dict(v) for k, v in DEFAULT_GAINS.items()})
     divergence_angle: float = HALF_PI
     description: str = ""
+    reference_limits: ReferenceLimits = field(default_factory=ReferenceLimits)
 
     def __post_init__(self) -> None:
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 - frozen dataclass
-        if not isinstance(self.name, str) or not NAME_RE.match(self.name) or len(self.name) > 100:
-            raise ValueError("Scenario.name must be 1-100 characters of letters, digits, '_', '.', '-' starting "
-                             f"with a letter or digit (it names output files), got {self.name!r}")
-        for k in ("plant", "nominal"):
-            if not isinstance(getattr(self, k), CraneParams):
-                raise ValueError(f"Scenario.{k} must be a CraneParams, got {type(getattr(self, k)).__name__}")
-        if not isinstance(self.reference, QuinticReference):
-            raise ValueError("Scenario.reference must be a QuinticReference")
-        if not isinstance(self.disturbance, Disturbance):
-            raise ValueError("Scenario.disturbance must be a Disturbance")
+        if not isinstance(self.name, str) or not NAME_RE.match(self.name) or len(self.name) > MAX_NAME_LENGTH:
+            raise ValueError(f"Scenario.name must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' "
+                             f"starting with a letter or digit (it names output files), got {self.name!r}")
+        for k, cls in (("plant", CraneParams), ("nominal", CraneParams), ("disturbance", Disturbance),
+                       ("reference_limits", ReferenceLimits)):
+            if not isinstance(getattr(self, k), cls):
+                raise ValueError(f"Scenario.{k} must be a {cls.__name__}, got {type(getattr(self, k)).__name__}")
         set_("q0", _vec(self.q0, 6, "q0"))
         set_("qd0", _vec(self.qd0, 6, "qd0"))
+        set_("start", _vec(self.start, 2, "start"))
+        set_("moves", _moves(self.moves))
         for k in ("duration", "T", "divergence_angle"):
             v = getattr(self, k)
             if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
                 raise ValueError(f"Scenario.{k} must be a real number, got {v!r}")
             set_(k, float(v))
-        if not (math.isfinite(self.duration) and self.duration > 0):
-            raise ValueError(f"Scenario.duration must be > 0 and finite (got {self.duration!r})")
         if not (math.isfinite(self.T) and self.T > 0):
             raise ValueError(f"Scenario.T must be > 0 and finite (got {self.T!r})")
-        if self.duration < self.T:
+        if math.isfinite(self.duration) and self.duration < self.T:
             raise ValueError(f"Scenario.duration must be >= T (got {self.duration!r} < {self.T!r})")
-        if self.duration / self.T > MAX_SAMPLES:
-            raise ValueError(f"Scenario.duration / T must be <= {MAX_SAMPLES:g} samples (got {self.duration / self.T:g})")
-        if not (0 < self.divergence_angle <= HALF_PI):
-            raise ValueError(f"Scenario.divergence_angle must be in (0, pi/2] (got {self.divergence_angle!r})")
-        step = self.T / DEFAULT_SUBSTEPS if self.plant_step is None else self.plant_step
-        if isinstance(step, bool) or not isinstance(step, (int, float, np.floating, np.integer)):
-            raise ValueError(f"Scenario.plant_step must be a real number, got {step!r}")
-        step = float(step)
-        if not (math.isfinite(step) and step > 0):
-            raise ValueError(f"Scenario.plant_step must be > 0 and finite (got {step!r})")
-        ratio = self.T / step
-        if not math.isfinite(ratio) or ratio > MAX_SUBSTEPS:
-            raise ValueError(f"Scenario.plant_step must be at least T / {MAX_SUBSTEPS} (T / plant_step = {ratio!r})")
-        if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
-            raise ValueError(f"Scenario.plant_step must divide T into a whole number of steps "
-                             f"(T / plant_step = {ratio!r})")
-        set_("plant_step", self.T / round(ratio))
+        if math.isfinite(self.duration) and self.duration / self.T > MAX_SAMPLES - 1:
+            raise ValueError(f"Scenario.duration / T must be <= {MAX_SAMPLES - 1} control periods "
+                             f"(got {self.duration / self.T:g})")
+        if isinstance(self.substeps, bool) or not isinstance(self.substeps, (int, np.integer)):
+            raise ValueError(f"Scenario.substeps must be an integer, got {self.substeps!r}")
+        set_("substeps", int(self.substeps))
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
             raise ValueError(f"Scenario.seed must be an integer, got {self.seed!r}")
         if not (0 <= int(self.seed) <= UINT64_MAX):
             raise ValueError(f"Scenario.seed must be in [0, 2**64) (got {self.seed!r})")
         set_("seed", int(self.seed))
-        bad = [i for i in range(2, 6) if not abs(self.q0[i]) < self.divergence_angle]
-        if bad:
-            raise ValueError(f"Scenario.q0[{bad[0]}] must be smaller in magnitude than divergence_angle "
-                             f"{self.divergence_angle!r} (got {self.q0[bad[0]]!r})")
         set_("disturbance", _with_seed(self.disturbance, self.seed))
-        if self.disturbance.kind == "white_noise" and abs(self.disturbance.hold_period - self.T) > 1e-12 * self.T:
-            raise ValueError(f"Scenario.disturbance.hold_period must equal T = {self.T!r} (the simulator draws one "
-                             f"noise value per control period), got {self.disturbance.hold_period!r}")
+        self.simulation_config()  # the C++ checks: duration, substeps, angles, moves, limits
         gains = {} if self.gains is None else self.gains
         if not isinstance(gains, Mapping):
             raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")
@@ -268,10 +342,13 @@ class Scenario:
             if fam not in GAIN_SETS:
                 raise ValueError(f"Scenario.gains has an unknown controller family {fam!r} (known: {', '.join(GAIN_SETS)})")
             if not isinstance(over, Mapping):
-                raise ValueError(f"Scenario.gains[{fam!r}] must be a mapping of SlidingModeConfig fields")
+                raise ValueError(f"Scenario.gains[{fam!r}] must be a mapping of configuration fields")
             for k in over:
-                if k in ("T", "reference", "nominal"):
+                if k in ("T", "nominal"):
                     raise ValueError(f"Scenario.gains[{fam!r}] may not set {k!r}: it comes from the scenario")
+                if k not in GAIN_FIELDS[fam]:
+                    raise ValueError(f"Scenario.gains[{fam!r}] has an unknown field {k!r} "
+                                     f"(known: {', '.join(GAIN_FIELDS[fam])})")
             clean[fam] = {**clean[fam], **{k: plain(v) for k, v in over.items()}}
         set_("gains", clean)
         for fam in GAIN_SETS:  # validate now, not at the first run
@@ -281,9 +358,9 @@ class Scenario:
 
     # -- derived ---------------------------------------------------------------------------
     @property
-    def substeps(self) -> int:
-        """Plant RK4 steps per control period, ``T / plant_step``."""
-        return int(round(self.T / self.plant_step))
+    def plant_step(self) -> float:
+        """RK4 step of the plant, ``T / substeps`` [s] (derived: the scenario states ``substeps``)."""
+        return self.T / self.substeps
 
     @property
     def samples(self) -> int:
@@ -291,9 +368,54 @@ class Scenario:
         return int(round(self.duration / self.T)) + 1
 
     @property
+    def reference(self) -> QuinticReference:
+        """The single move from rest at ``t = 0`` as the closed form of eq. 23-24.
+
+        Raises
+        ------
+        ValueError
+            When the scenario is not the one-move shorthand (several moves, a move later than
+            0 or a derived duration).
+        """
+        if len(self.moves) != 1 or self.moves[0].at != 0.0 or np.any(np.isnan(self.moves[0].duration)):
+            raise ValueError(f"Scenario {self.name!r} has {len(self.moves)} moves: it is not one quintic from rest at "
+                             "t = 0 (use .moves)")
+        m = self.moves[0]
+        return QuinticReference(self.start, m.goal, m.duration)
+
+    @property
+    def goal(self) -> np.ndarray:
+        """Where the reference ends: the goal of the last move (``start`` without moves) [m]."""
+        return np.array(self.moves[-1].goal if self.moves else self.start)
+
+    @property
     def arrival_time(self) -> float:
-        """Time at which the reference reaches the goal on both axes, ``max(T_x, T_y)`` [s]."""
-        return float(np.max(self.reference.duration))
+        """When the reference arrives at its final goal on both axes [s], as the simulator's
+        reference generator plans it (each move given at the first control sample at or after
+        its time)."""
+        ref = OnlineReference(self.reference_limits)
+        ref.reset(self.start, 0.0)
+        end = 0.0
+        for m in self.moves:
+            t = math.ceil(m.at / self.T - 1e-9) * self.T
+            ref.sample(t)
+            ref.set_goal(m.goal, t, None if np.all(np.isnan(m.duration)) else m.duration)
+            end = max([t] + [e for e in (ref.move_end(0), ref.move_end(1)) if math.isfinite(e)])
+        return float(end)
+
+    def simulation_config(self) -> SimulationConfig:
+        """The C++ simulator's configuration of this scenario (everything but the controller).
+
+        Returns
+        -------
+        SimulationConfig
+            Plant, initial state, duration, substeps, disturbance, divergence angle, reference
+            start, moves and limits.
+        """
+        return SimulationConfig(plant=self.plant, q0=self.q0, qd0=self.qd0, duration=self.duration,
+                                substeps=self.substeps, disturbance=self.disturbance,
+                                divergence_angle=self.divergence_angle, reference_start=self.start,
+                                moves=list(self.moves), reference_limits=self.reference_limits)
 
     def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig]:
         """The configuration of a controller family for this scenario.
@@ -306,12 +428,15 @@ class Scenario:
         Returns
         -------
         SlidingModeConfig or TdeLqrConfig
-            The family's defaults, this scenario's gains, ``T``, reference and nominal plant.
+            The family's defaults, this scenario's gains, ``T`` and nominal plant.
         """
         if family not in CONFIG_FACTORIES:
             raise ValueError(f"unknown controller family {family!r} (known: {', '.join(GAIN_SETS)})")
-        return CONFIG_FACTORIES[family](**self.gains.get(family, {}), T=self.T, reference=self.reference,
-                                     nominal=self.nominal)
+        parts: Dict[str, Dict[str, Any]] = {"": {}, "limit": {}, "faults": {}}
+        for k, v in self.gains.get(family, {}).items():
+            parts[GAIN_FIELDS[family][k][0]][k] = v
+        return CONFIG_FACTORIES[family](**parts[""], T=self.T, nominal=self.nominal,
+                                        limit=ActuatorLimit(**parts["limit"]), faults=FaultPolicy(**parts["faults"]))
 
     def replace(self, **changes: Any) -> "Scenario":
         """A copy with the given fields changed (validated like the constructor).
@@ -319,19 +444,20 @@ class Scenario:
         Parameters
         ----------
         **changes
-            Any field of :class:`Scenario`. Changing ``T`` without ``plant_step`` keeps the
-            number of plant steps per period, and a white noise held per period follows ``T``.
+            Any field of :class:`Scenario`. ``reference=QuinticReference(...)`` is the one-move
+            shorthand: it sets ``start`` and a single move at ``t = 0``.
 
         Returns
         -------
         Scenario
             The new scenario.
         """
-        if "T" in changes and "plant_step" not in changes:
-            changes["plant_step"] = float(changes["T"]) / self.substeps
-        d = changes.get("disturbance", self.disturbance)
-        if "T" in changes and d.kind == "white_noise" and abs(d.hold_period - self.T) <= 1e-12 * self.T:
-            changes["disturbance"] = Disturbance.white_noise(d.stddev, changes.get("seed", self.seed), float(changes["T"]))
+        if "reference" in changes:
+            ref = changes.pop("reference")
+            if not isinstance(ref, QuinticReference):
+                raise ValueError(f"Scenario.reference must be a QuinticReference, got {type(ref).__name__}")
+            changes["start"] = ref.start
+            changes["moves"] = (Move(at=0.0, goal=ref.goal, duration=ref.duration),)
         return dataclasses.replace(self, **changes)
 
     # -- comparison and serialisation -------------------------------------------------------
@@ -341,21 +467,30 @@ class Scenario:
         Returns
         -------
         dict
-            Keys as in :func:`load_scenario`; every value explicit.
+            Keys as in :func:`load_scenario`; every value explicit. One move from rest at
+            ``t = 0`` with its duration is written as the ``[reference]`` shorthand.
         """
-        ref = self.reference
+        reference: Dict[str, Any] = {"start": plain(self.start)}
+        try:
+            ref = self.reference
+            reference.update({"goal": plain(ref.goal), "duration": plain(ref.duration)})
+        except ValueError:
+            reference["moves"] = [move_dict(m) for m in self.moves]
+        limits = {k: plain(v) for k, v in self.reference_limits.to_dict().items()}
+        if limits != {k: plain(v) for k, v in ReferenceLimits().to_dict().items()}:
+            reference["limits"] = limits  # TOML writes +inf as inf
         return {
             "name": self.name,
             "description": self.description,
             "duration": self.duration,
             "T": self.T,
-            "plant_step": self.plant_step,
+            "substeps": self.substeps,
             "seed": self.seed,
             "divergence_angle": self.divergence_angle,
             "plant": dict(self.plant.to_dict()),
             "nominal": dict(self.nominal.to_dict()),
             "initial": {"q": plain(self.q0), "qd": plain(self.qd0)},
-            "reference": {"start": plain(ref.start), "goal": plain(ref.goal), "duration": plain(ref.duration)},
+            "reference": reference,
             "disturbance": disturbance_dict(self.disturbance),
             "gains": {fam: {k: plain(v) for k, v in g.items()} for fam, g in self.gains.items()},
         }
@@ -370,7 +505,7 @@ class Scenario:
     def __repr__(self) -> str:
         d = self.disturbance
         return (f"Scenario(name={self.name!r}, duration={self.duration:g}, T={self.T:g}, "
-                f"plant_step={self.plant_step:g}, seed={self.seed}, disturbance={d.kind!r}, "
+                f"substeps={self.substeps}, moves={len(self.moves)}, seed={self.seed}, disturbance={d.kind!r}, "
                 f"plant_differs_from_nominal={self.plant != self.nominal})")
 
     def to_toml(self) -> str:

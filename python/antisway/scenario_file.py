@@ -15,20 +15,21 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from antisway._core import CraneParams, Disturbance, QuinticReference
+from antisway._core import ConfigError, CraneParams, Disturbance, Move, ReferenceLimits
 from antisway.io import PathLike, TOMLDecodeError, parse_toml
-from antisway.presets import PRESETS
+from antisway.presets import PRESETS, table1_move
 from antisway.scenario import (
     CONFIG_FACTORIES,
+    GAIN_FIELDS,
     GAIN_SETS,
     HALF_PI,
+    MAX_MOVES,
+    MAX_NAME_LENGTH,
     MAX_SAMPLES,
     MAX_SUBSTEPS,
     NAME_RE,
-    TABLE1_GOAL,
     TABLE1_INITIAL_Q,
     TABLE1_START,
-    TABLE1_TRAVEL_TIMES,
     UINT64_MAX,
     Scenario,
     disturbance_dict,
@@ -57,30 +58,21 @@ class ScenarioFileError(ValueError):
         super().__init__(f"{self.path}: {key}: {reason}")
 
 
-_TOP_KEYS = ("base", "name", "description", "duration", "T", "plant_step", "seed", "divergence_angle")
+_TOP_KEYS = ("base", "name", "description", "duration", "T", "substeps", "seed", "divergence_angle")
 _TABLES = ("plant", "nominal", "initial", "reference", "disturbance", "gains")
+#: Keys of [reference]: the one-move shorthand (start, goal, duration), a list of moves, limits.
+_REFERENCE_KEYS = ("start", "goal", "duration", "moves", "limits")
+_MOVE_KEYS = ("at", "goal", "duration")
 _DIST_KEYS = {
     "none": (),
     "paper_harmonic": (),
     "harmonic": ("amplitude", "omega", "phase"),
-    "white_noise": ("stddev", "hold_period"),
+    "white_noise": ("stddev",),
     "table": ("times", "values"),
 }
-# SlidingModeConfig fields a file may set, with their TOML type.
-_COMMON_GAIN_KEYS: Dict[str, str] = {
-    "M_const": "vec2", "max_force": "vec2", "acceleration": "str", "max_abs_position": "real",
-    "max_abs_angle": "real", "max_abs_velocity": "real", "max_abs_rate": "real", "max_hold_samples": "int",
-}
-_SLIDING_GAIN_KEYS: Dict[str, str] = {
-    "Gamma": "vec2", "Lambda": "vec2", "K": "vec2", "boundary_layer": "vec2", "switching": "str", **_COMMON_GAIN_KEYS,
-}
-#: The keys a scenario file may set under [gains.FAMILY], with their kinds.
-_GAIN_KEYS: Dict[str, Dict[str, str]] = {
-    "asmc_tde": _SLIDING_GAIN_KEYS,
-    "smc_sac": _SLIDING_GAIN_KEYS,
-    "tde_lqr": {"Q": "vec6", "R": "real", **_COMMON_GAIN_KEYS},
-}
-_CHOICES = {"switching": ("sign", "saturation"), "acceleration": ("velocity_difference", "position_second_difference")}
+#: Keys that went away, with what replaces them (said instead of "unknown key").
+_RETIRED = {"plant_step": "replaced by substeps, the whole number of RK4 steps per control period",
+            "disturbance.hold_period": "gone: white noise is held per control period T"}
 
 
 class _Reader:
@@ -144,10 +136,10 @@ def _tname(v: Any) -> str:
 
 
 def _core_reason(exc: Exception) -> str:
-    msg = str(exc)
-    # "CraneParams.m2 must be > 0 and finite (got -1)" -> "must be > 0 and finite (got -1)"
-    head, sep, tail = msg.partition(" must ")
-    return ("must " + tail) if sep and " " not in head else msg
+    """The reason of a refused value: a ConfigError's rule and value (no message parsing)."""
+    if isinstance(exc, ConfigError):
+        return f"must be {exc.rule} (got {exc.value!r})" if exc.value == exc.value else f"{exc.rule}"
+    return str(exc)
 
 
 def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
@@ -178,6 +170,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     except RecursionError:
         raise r.fail("-", "not usable TOML: nested too deeply") from None
     for k in doc:
+        if k in _RETIRED:
+            raise r.fail(k, _RETIRED[k])
         if k not in _TOP_KEYS and k not in _TABLES:
             raise r.fail(k, f"unknown key (known: {', '.join(_TOP_KEYS + _TABLES)})")
         if k in _TABLES and not isinstance(doc[k], dict):
@@ -191,34 +185,28 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     else:
         base = Scenario(
             name="scenario", plant=CraneParams(), nominal=CraneParams(), q0=np.array(TABLE1_INITIAL_Q),
-            qd0=np.zeros(6), reference=QuinticReference(TABLE1_START, TABLE1_GOAL, TABLE1_TRAVEL_TIMES),
-            disturbance=Disturbance.none())
+            qd0=np.zeros(6), start=np.array(TABLE1_START), moves=(table1_move(),), disturbance=Disturbance.none())
     kw: Dict[str, Any] = {}
     if "name" in doc:
         kw["name"] = r.string(doc["name"], "name")
-        if not NAME_RE.match(kw["name"]) or len(kw["name"]) > 100:
-            raise r.fail("name", "must be 1-100 characters of letters, digits, '_', '.', '-' starting with a "
-                                 f"letter or digit (it names output files), got {kw['name']!r}")
+        if not NAME_RE.match(kw["name"]) or len(kw["name"]) > MAX_NAME_LENGTH:
+            raise r.fail("name", f"must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' starting "
+                                 f"with a letter or digit (it names output files), got {kw['name']!r}")
     elif "base" not in doc and source != "<string>":
         stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(source))[0]).lstrip("._-")
-        kw["name"] = stem[:100] or "scenario"
+        kw["name"] = stem[:MAX_NAME_LENGTH] or "scenario"
     if "description" in doc:
         kw["description"] = r.string(doc["description"], "description")
-    for k in ("duration", "T", "plant_step"):
+    for k in ("duration", "T"):
         if k in doc:
             kw[k] = r.real(doc[k], k, "positive")
+    if "substeps" in doc:
+        kw["substeps"] = r.integer(doc["substeps"], "substeps", 1, MAX_SUBSTEPS)
     T = kw.get("T", base.T)
-    if "plant_step" not in kw:
-        kw["plant_step"] = T / base.substeps
-    ratio = T / kw["plant_step"]
-    if not math.isfinite(ratio) or ratio > MAX_SUBSTEPS:
-        raise r.fail("plant_step", f"must be at least T / {MAX_SUBSTEPS} (T / plant_step = {ratio!r})")
-    if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
-        raise r.fail("plant_step", f"must divide T = {T!r} into a whole number of steps (T / plant_step = {ratio!r})")
     if kw.get("duration", base.duration) < T:
         raise r.fail("duration", f"must be >= T = {T!r}")
-    if kw.get("duration", base.duration) / T > MAX_SAMPLES:
-        raise r.fail("duration", f"duration / T must be <= {MAX_SAMPLES:g} samples")
+    if kw.get("duration", base.duration) / T > MAX_SAMPLES - 1:
+        raise r.fail("duration", f"duration / T must be <= {MAX_SAMPLES - 1} control periods")
     if "seed" in doc:
         kw["seed"] = r.integer(doc["seed"], "seed", 0, UINT64_MAX)
     if "divergence_angle" in doc:
@@ -251,15 +239,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     if "qd" in t:
         kw["qd0"] = np.array(r.vector(t["qd"], "initial.qd", 6))
 
-    t = r.table(doc, "reference", ("start", "goal", "duration"))
-    ref = base.reference
-    start = r.vector(t["start"], "reference.start", 2) if "start" in t else list(ref.start)
-    goal = r.vector(t["goal"], "reference.goal", 2) if "goal" in t else list(ref.goal)
-    dur = r.vector(t["duration"], "reference.duration", 2, "positive") if "duration" in t else list(ref.duration)
-    try:
-        kw["reference"] = QuinticReference(start, goal, dur)
-    except ValueError as exc:
-        raise r.fail("reference", str(exc)) from None
+    kw.update(_read_reference(r, doc, base))
 
     try:
         kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed), T)
@@ -271,30 +251,101 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     g = r.table(doc, "gains", GAIN_SETS)
     gains = {fam: dict(v) for fam, v in base.gains.items()}
     for fam in GAIN_SETS:
-        t = r.table(g, f"gains.{fam}", tuple(_GAIN_KEYS[fam]))
+        t = r.table(g, f"gains.{fam}", tuple(GAIN_FIELDS[fam]))
         for k, v in t.items():
-            key = f"gains.{fam}.{k}"
-            kind = _GAIN_KEYS[fam][k]
-            if kind == "vec2":
-                val: Any = r.vector(v, key, 2, "any")
-            elif kind == "vec6":
-                val = r.vector(v, key, 6, "any")
-            elif kind == "real":
-                val = r.real(v, key)
-            elif kind == "int":
-                val = r.integer(v, key, 0, 2**31 - 1)
-            else:
-                val = r.string(v, key, _CHOICES[k])
-            try:
-                CONFIG_FACTORIES[fam](**{k: val})
+            member, spec = GAIN_FIELDS[fam][k]
+            val = _field_value(r, v, f"gains.{fam}.{k}", spec)
+            try:  # the C++ range check of that one field, reported as the file's key
+                cfg = CONFIG_FACTORIES[fam]()
+                (getattr(cfg, member).replace(**{k: val}) if member else cfg.replace(**{k: val}))
             except ValueError as exc:
-                raise r.fail(key, _core_reason(exc)) from None
+                raise r.fail(f"gains.{fam}.{k}", _core_reason(exc)) from None
             gains[fam][k] = val
     kw["gains"] = gains
     try:
         return base.replace(**kw)
+    except ConfigError as exc:  # a combination of keys the C++ checks refused: name the file's key
+        raise r.fail(_file_key(exc), str(exc)) from None
     except ValueError as exc:  # a combination no single key explains
         raise r.fail("-", str(exc)) from None
+
+
+#: Where a SimulationConfig field lives in a scenario file.
+_FILE_KEYS = (("moves", "reference.moves"), ("reference_start", "reference.start"), ("reference_limits", "reference.limits"),
+              ("q0", "initial.q"), ("qd0", "initial.qd"))
+
+
+def _file_key(exc: ConfigError) -> str:
+    if exc.owner != "SimulationConfig":
+        return "-"
+    for ours, theirs in _FILE_KEYS:
+        if exc.field.startswith(ours):
+            return theirs + exc.field[len(ours):]
+    return exc.field
+
+
+def _field_value(r: _Reader, v: Any, key: str, spec: Mapping[str, Any]) -> Any:
+    """A TOML value of a field-table field: its kind and size come from the C++ table."""
+    kind, size = spec["kind"], int(spec["size"])
+    if kind == "real":
+        return r.vector(v, key, size, "any") if size > 1 else r.real(v, key)
+    if kind == "integer":
+        return r.integer(v, key, int(spec["lo"]), int(spec["hi"]))
+    if kind == "flag":
+        if not isinstance(v, bool):
+            raise r.fail(key, f"must be a boolean, got {_tname(v)}")
+        return v
+    return r.string(v, key, tuple(spec["choices"]))
+
+
+def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[str, Any]:
+    """``start``, ``moves`` and ``reference_limits`` from [reference] (or the base's)."""
+    t = r.table(doc, "reference", _REFERENCE_KEYS)
+    out: Dict[str, Any] = {}
+    if "start" in t:
+        out["start"] = np.array(r.vector(t["start"], "reference.start", 2))
+    if "limits" in t:
+        names = tuple(f["name"] for f in ReferenceLimits.fields())
+        lt = r.table(t, "reference.limits", names)
+        specs = {f["name"]: f for f in ReferenceLimits.fields()}
+        vals = {k: _field_value(r, v, f"reference.limits.{k}", specs[k]) for k, v in lt.items()}
+        try:
+            out["reference_limits"] = base.reference_limits.replace(**vals)
+        except ValueError as exc:
+            key = f"reference.limits.{exc.field}" if isinstance(exc, ConfigError) else "reference.limits"
+            raise r.fail(key.split("[")[0], _core_reason(exc)) from None
+    shorthand = [k for k in ("goal", "duration") if k in t]
+    if shorthand and "moves" in t:
+        raise r.fail(f"reference.{shorthand[0]}", "the one-move shorthand (goal, duration) and [[reference.moves]] "
+                                                  "exclude each other")
+    if shorthand:
+        old = base.moves[0] if len(base.moves) == 1 else table1_move()
+        goal = r.vector(t["goal"], "reference.goal", 2) if "goal" in t else list(old.goal)
+        dur = r.vector(t["duration"], "reference.duration", 2, "positive") if "duration" in t else list(old.duration)
+        out["moves"] = (Move(at=0.0, goal=goal, duration=dur),)
+    if "moves" in t:
+        rows = t["moves"]
+        if not isinstance(rows, list) or not all(isinstance(m, dict) for m in rows):
+            raise r.fail("reference.moves", "must be an array of tables ([[reference.moves]] with at, goal, duration)")
+        if len(rows) > MAX_MOVES:
+            raise r.fail("reference.moves", f"must hold at most {MAX_MOVES} moves (got {len(rows)})")
+        moves = []
+        for i, m in enumerate(rows):
+            key = f"reference.moves[{i}]"
+            for k in m:
+                if k not in _MOVE_KEYS:
+                    raise r.fail(f"{key}.{k}", f"unknown key (known: {', '.join(_MOVE_KEYS)})")
+            for k in ("at", "goal"):
+                if k not in m:
+                    raise r.fail(f"{key}.{k}", "missing (every move needs at and goal)")
+            at = r.real(m["at"], f"{key}.at", "nonnegative")
+            if moves and at < moves[-1].at:
+                raise r.fail(f"{key}.at", f"must be >= the previous move's at = {moves[-1].at!r} (moves in order of time)")
+            goal = r.vector(m["goal"], f"{key}.goal", 2)
+            dur = r.vector(m["duration"], f"{key}.duration", 2, "positive") if "duration" in m else None
+            moves.append(Move(at=at, goal=goal, duration=dur))
+        out["moves"] = tuple(moves)
+    return out
 
 
 def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: int, T: float) -> Disturbance:
@@ -308,6 +359,8 @@ def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: 
         kind = base_d["kind"]
     allowed = ("kind",) + _DIST_KEYS[kind]
     for k in t:
+        if f"disturbance.{k}" in _RETIRED:
+            raise r.fail(f"disturbance.{k}", _RETIRED[f"disturbance.{k}"])
         if k not in allowed:
             raise r.fail(f"disturbance.{k}", f"unknown key for kind {kind!r} (known: {', '.join(allowed)})")
     inherit = base_d if base_d["kind"] == kind else {}
@@ -335,14 +388,7 @@ def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: 
             sd = inherit["stddev"]
         else:
             raise r.fail("disturbance.stddev", "missing (required for kind 'white_noise')")
-        if "hold_period" in vals:
-            hp = r.real(vals["hold_period"], "disturbance.hold_period", "positive")
-            if abs(hp - T) > 1e-12 * T:
-                raise r.fail("disturbance.hold_period", f"must equal T = {T!r} (one noise value per control period), "
-                                                        f"got {hp!r}")
-        else:
-            hp = T
-        return Disturbance.white_noise(sd, seed, hp)
+        return Disturbance.white_noise(sd, seed)
     # table
     if "times" not in vals and "times" in inherit and "values" not in vals:
         return base.disturbance
@@ -371,8 +417,8 @@ def load_scenario(path: PathLike) -> Scenario:
         name = "my_run"               # default: the base's name, else the file name
         description = "..."
         duration = 50.0               # [s], > 0
-        T = 0.002                     # control period [s], > 0
-        plant_step = 0.0005           # RK4 step [s]; T / plant_step a whole number
+        T = 0.002                     # control period [s], > 0: the one time base
+        substeps = 4                  # RK4 steps of the plant per control period
         seed = 2026                   # 0 <= seed < 2**64, drives the white noise
         divergence_angle = 1.5707963  # (0, pi/2]
 
@@ -383,22 +429,27 @@ def load_scenario(path: PathLike) -> Scenario:
         [initial]
         q = [0, 0, 0.052, 0.052, 0.052, 0.052]
         qd = [0, 0, 0, 0, 0, 0]
-        [reference]
+        [reference]                   # one move at t = 0 (shorthand) ...
         start = [0, 0]
         goal = [3, 3]
         duration = [30, 20]           # T_x, T_y [s]
+        # ... or a list of moves, each from the reference's state at its time:
+        # [[reference.moves]]
+        # at = 12.0                   # [s], in order
+        # goal = [1.0, 4.0]           # [m]
+        # duration = [60.0, 60.0]     # [s]; leave out to derive it from [reference.limits]
+        # [reference.limits]          # max_velocity, max_acceleration, max_jerk (2 numbers each)
         [disturbance]
         kind = "white_noise"          # none | paper_harmonic | harmonic | white_noise | table
-        stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
-        hold_period = 0.002           # must equal T (the default)
+        stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]  # one value per control period T
         # harmonic: amplitude, omega [rad/s], phase [rad] (6 each; phase default 0)
         # table: times = [...], values = [[6 numbers], ...] (one row per time)
-        [gains.asmc_tde]              # SlidingModeConfig fields: Gamma, M_const, Lambda, K,
-        Lambda = [1.5, 2.5]           # boundary_layer, max_force (2 numbers each), switching,
-        [gains.smc_sac]               # acceleration, max_abs_position, max_abs_angle,
-        Lambda = [10, 13]             # max_abs_velocity, max_abs_rate, max_hold_samples
-        [gains.tde_lqr]               # TdeLqrConfig fields: Q (6 numbers), R, M_const,
-        Q = [400, 40, 200, 200, 20, 20]  # max_force, acceleration and the fault-policy fields
+        [gains.asmc_tde]              # SlidingModeConfig fields (docs/configuration.md) but T,
+        Lambda = [1.5, 2.5]           # plus the ActuatorLimit and FaultPolicy fields
+        [gains.smc_sac]
+        Lambda = [10, 13]
+        [gains.tde_lqr]               # TdeLqrConfig fields but T, plus ActuatorLimit, FaultPolicy
+        Q = [400, 40, 200, 200, 20, 20]
 
     With ``base``, every key given replaces the base's value; inside ``[disturbance]`` keys
     merge with the base's when the kind is unchanged (or omitted).

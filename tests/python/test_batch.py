@@ -178,7 +178,7 @@ def test_the_cpp_loop_releases_the_gil():
         time.sleep(0.05)
         rate = (counter[0] - c0) / (time.perf_counter() - t0)  # counts per second, unhindered
         c1, t1 = counter[0], time.perf_counter()
-        _core._simulate(sc.plant, sc.q0, sc.qd0, 200.0, sc.T, sc.substeps, sc.disturbance, antisway.AsmcTde())
+        _core._simulate(sc.replace(duration=200.0).simulation_config(), antisway.AsmcTde())
         elapsed = time.perf_counter() - t1
         moved = counter[0] - c1
     finally:

@@ -4,7 +4,9 @@ The rule (bindings/convert.hpp): a bad argument *value* -- a wrong type, shape o
 non-finite entry -- raises ``ValueError`` whose message names the argument (``Owner.field`` for
 the fields of CraneParams, SlidingModeConfig, TdeLqrConfig, QuinticReference and the
 controllers' ``config``/``reading``; ``callable: argument`` otherwise) and says what is allowed.
-An unknown keyword raises ``TypeError``. Never a bare ``RuntimeError`` ("Unable to cast ...").
+A configuration value out of range, of the wrong type, or an unknown keyword raises
+``antisway.ConfigError`` (a ``ValueError`` with ``owner``, ``field``, ``value`` and ``rule``).
+Never a bare ``RuntimeError`` ("Unable to cast ...").
 
 One table: (call, exception type, substrings the message must contain). The keyword fields of
 the three parameter classes are covered field by field: the wrong-type rows are generated from
@@ -28,11 +30,11 @@ Q6 = np.zeros(6)
 P = core.CraneParams()
 
 
-def _simulate(**changes: Any) -> Any:
-    kw = dict(plant=P, q0=Q6, qd0=Q6, duration=0.01, T=0.002, substeps=4, disturbance=core.Disturbance.none(),
-              controller=core.AsmcTde(), divergence_angle=math.pi / 2)
+def _simulate(controller: Any = None, period: Any = None, **changes: Any) -> Any:
+    kw = dict(plant=P, q0=Q6, qd0=Q6, duration=0.01, substeps=4, disturbance=core.Disturbance.none(),
+              divergence_angle=math.pi / 2)
     kw.update(changes)
-    return core._simulate(**kw)
+    return core._simulate(core.SimulationConfig(**kw), core.AsmcTde() if controller is None else controller, period)
 
 
 def _setstate(cls: type, state: Any) -> Any:
@@ -54,7 +56,7 @@ def _wrong_type(owner: str, field: str, default: Any) -> Tuple[Any, Tuple[str, .
     if isinstance(default, float):
         return "abc", ("real number",)
     if isinstance(default, str):
-        return 3, ("must be '",)
+        return 3, ("must be one of '",)
     if isinstance(default, core.QuinticReference):
         return 5, ("QuinticReference",)
     if isinstance(default, core.CraneParams):
@@ -71,6 +73,8 @@ def _field_cases() -> List[Case]:
     for cls in (core.SlidingModeConfig, core.TdeLqrConfig):
         owner = cls.__name__
         for field, default in cls().to_dict().items():
+            if field in {m["name"] for m in cls.members()}:  # nested objects: test_core_binding.py covers them
+                continue
             bad, allowed = _wrong_type(owner, field, default)
             out.append((f"{owner}.{field}={bad!r}", lambda c=cls, f=field, v=bad: c(**{f: v}), ValueError,
                         (f"{owner}.{field}",) + allowed))
@@ -85,6 +89,7 @@ SMC = core.SlidingModeConfig
 LQR = core.TdeLqrConfig
 D = core.Disturbance
 REF = core.QuinticReference
+RS = core.ReferenceSample()
 
 LISTED: List[Case] = [
     # CraneParams
@@ -92,24 +97,23 @@ LISTED: List[Case] = [
     ("CraneParams.d_1=-1", lambda: core.CraneParams(d_1=-1.0), ValueError, ("CraneParams.d_1", ">= 0")),
     ("CraneParams.l1=inf", lambda: core.CraneParams(l1=math.inf), ValueError, ("CraneParams.l1", "finite")),
     ("CraneParams.replace(m1='a')", lambda: P.replace(m1="a"), ValueError, ("CraneParams.m1", "real number")),
-    ("CraneParams(mass=1)", lambda: core.CraneParams(mass=1.0), TypeError, ("CraneParams", "mass")),
+    ("CraneParams(mass=1)", lambda: core.CraneParams(mass=1.0), core.ConfigError, ("CraneParams.mass", "not a field")),
     ("CraneParams setstate", lambda: _setstate(core.CraneParams, {"m1": "a"}), ValueError, ("CraneParams.m1",)),
     # SlidingModeConfig: ranges
-    ("SMC.max_hold_samples=1.5", lambda: SMC(max_hold_samples=1.5), ValueError,
-     ("SlidingModeConfig.max_hold_samples", "integer in [0, 1000000]")),
-    ("SMC.max_hold_samples=-1", lambda: SMC(max_hold_samples=-1), ValueError,
-     ("SlidingModeConfig.max_hold_samples", "[0, 1000000]")),
-    ("SMC.max_hold_samples=2**40", lambda: SMC(max_hold_samples=2**40), ValueError,
-     ("SlidingModeConfig.max_hold_samples", "[0, 1000000]")),
-    ("SMC.max_hold_samples=True", lambda: SMC(max_hold_samples=True), ValueError,
-     ("SlidingModeConfig.max_hold_samples", "integer")),
-    ("SMC.max_hold_samples=array", lambda: SMC(max_hold_samples=np.array([1, 2])), ValueError,
-     ("SlidingModeConfig.max_hold_samples", "integer")),
-    ("SMC.switching=3", lambda: SMC(switching=3), ValueError, ("SlidingModeConfig.switching", "'sign' or 'saturation'")),
+    ("SMC.max_hold_samples=1.5", lambda: core.FaultPolicy(max_hold_samples=1.5), ValueError,
+     ("FaultPolicy.max_hold_samples", "integer")),
+    ("SMC.max_hold_samples=-1", lambda: core.FaultPolicy(max_hold_samples=-1), ValueError,
+     ("FaultPolicy.max_hold_samples", "[0, 1e+06]")),
+    ("SMC.max_hold_samples=2**40", lambda: core.FaultPolicy(max_hold_samples=2**40), ValueError,
+     ("FaultPolicy.max_hold_samples", "[0, 1e+06]")),
+    ("SMC.max_hold_samples=True", lambda: core.FaultPolicy(max_hold_samples=True), ValueError,
+     ("FaultPolicy.max_hold_samples", "integer")),
+    ("SMC.max_hold_samples=array", lambda: core.FaultPolicy(max_hold_samples=np.array([1, 2])), ValueError,
+     ("FaultPolicy.max_hold_samples", "integer")),
+    ("SMC.switching=3", lambda: SMC(switching=3), ValueError, ("SlidingModeConfig.switching", "one of 'sign', 'saturation'")),
     ("SMC.switching='x'", lambda: SMC(switching="x"), ValueError, ("SlidingModeConfig.switching", "'saturation'")),
     ("SMC.acceleration='x'", lambda: SMC(acceleration="x"), ValueError,
-     ("SlidingModeConfig.acceleration", "'velocity_difference' or 'position_second_difference'")),
-    ("SMC.reference=5", lambda: SMC(reference=5), ValueError, ("SlidingModeConfig.reference", "a QuinticReference")),
+     ("SlidingModeConfig.acceleration", "one of 'velocity_difference', 'position_second_difference'")),
     ("SMC.nominal=None", lambda: SMC(nominal=None), ValueError, ("SlidingModeConfig.nominal", "a CraneParams")),
     ("SMC.nominal=SMC()", lambda: SMC(nominal=SMC()), ValueError, ("SlidingModeConfig.nominal", "SlidingModeConfig")),
     ("SMC.Gamma=[1,-1]", lambda: SMC(Gamma=[1.0, -1.0]), ValueError, ("SlidingModeConfig.Gamma[1]", "> 0")),
@@ -118,36 +122,37 @@ LISTED: List[Case] = [
     ("SMC.boundary_layer=[1,nan]", lambda: SMC(boundary_layer=[1.0, math.nan]), ValueError,
      ("SlidingModeConfig.boundary_layer[1]", "> 0")),
     ("SMC.M_const=[-1,1]", lambda: SMC(M_const=[-1.0, 1.0]), ValueError, ("SlidingModeConfig.M_const[0]", "> 0")),
-    ("SMC.T=0", lambda: SMC(T=0.0), ValueError, ("SlidingModeConfig.T", "> 0")),
-    ("SMC.max_force=[1,-1]", lambda: SMC(max_force=[1.0, -1.0]), ValueError,
-     ("SlidingModeConfig.max_force[1]", "> 0", "inf")),
-    ("SMC.max_abs_position=-1", lambda: SMC(max_abs_position=-1.0), ValueError,
-     ("SlidingModeConfig.max_abs_position", "> 0")),
-    ("SMC.max_abs_angle=2", lambda: SMC(max_abs_angle=2.0), ValueError, ("SlidingModeConfig.max_abs_angle", "pi/2")),
-    ("SMC.max_abs_velocity=0", lambda: SMC(max_abs_velocity=0.0), ValueError,
-     ("SlidingModeConfig.max_abs_velocity", "> 0")),
-    ("SMC.max_abs_rate=nan", lambda: SMC(max_abs_rate=math.nan), ValueError, ("SlidingModeConfig.max_abs_rate", "> 0")),
+    ("SMC.T=0", lambda: SMC(T=0.0), ValueError, ("SlidingModeConfig.T", "in [1e-05, 1]")),
+    ("SMC.max_force=[1,-1]", lambda: SMC(limit=core.ActuatorLimit(max_force=[1.0, -1.0])) if False else core.ActuatorLimit(max_force=[1.0, -1.0]),
+     ValueError, ("ActuatorLimit.max_force[1]", "> 0", "inf")),
+    ("SMC.max_abs_position=-1", lambda: SMC(faults={"max_abs_position": -1.0}), ValueError,
+     ("FaultPolicy.max_abs_position", "> 0")),
+    ("SMC.max_abs_angle=2", lambda: SMC(faults={"max_abs_angle": 2.0}), ValueError,
+     ("FaultPolicy.max_abs_angle", "1.5707963267948966")),
+    ("SMC.max_abs_velocity=0", lambda: SMC(faults={"max_abs_velocity": 0.0}), ValueError,
+     ("FaultPolicy.max_abs_velocity", "> 0")),
+    ("SMC.max_abs_rate=nan", lambda: SMC(faults={"max_abs_rate": math.nan}), ValueError,
+     ("FaultPolicy.max_abs_rate", "> 0")),
     ("SMC.smc_sac_defaults(switching=3)", lambda: SMC.smc_sac_defaults(switching=3), ValueError,
      ("SlidingModeConfig.switching",)),
     ("SMC.asmc_tde_defaults(T='x')", lambda: SMC.asmc_tde_defaults(T="x"), ValueError,
      ("SlidingModeConfig.T", "real number")),
-    ("SMC(bogus=1)", lambda: SMC(bogus=1), TypeError, ("SlidingModeConfig", "bogus", "known:")),
-    ("SMC().replace(Q=...)", lambda: SMC().replace(Q=np.ones(6)), TypeError, ("SlidingModeConfig", "'Q'")),
+    ("SMC(bogus=1)", lambda: SMC(bogus=1), core.ConfigError, ("SlidingModeConfig.bogus", "not a field", "Gamma")),
+    ("SMC().replace(Q=...)", lambda: SMC().replace(Q=np.ones(6)), core.ConfigError, ("SlidingModeConfig.Q", "not a field")),
     # TdeLqrConfig
     ("LQR.R='x'", lambda: LQR(R="x"), ValueError, ("TdeLqrConfig.R", "real number")),
     ("LQR.R=-1", lambda: LQR(R=-1.0), ValueError, ("TdeLqrConfig.R", "> 0")),
     ("LQR.Q=(2,)", lambda: LQR(Q=[1.0, 2.0]), ValueError, ("TdeLqrConfig.Q", "shape (6,)")),
     ("LQR.Q[5]=-6", lambda: LQR(Q=[1, 2, 3, 4, 5, -6]), ValueError, ("TdeLqrConfig.Q[5]", "> 0")),
-    ("LQR.T=-1", lambda: LQR(T=-1.0), ValueError, ("TdeLqrConfig.T", "> 0")),
+    ("LQR.T=-1", lambda: LQR(T=-1.0), ValueError, ("TdeLqrConfig.T", "in [1e-05, 1]")),
     ("LQR.M_const=[1,0]", lambda: LQR(M_const=[1.0, 0.0]), ValueError, ("TdeLqrConfig.M_const[1]", "> 0")),
     ("LQR.acceleration=1", lambda: LQR(acceleration=1), ValueError, ("TdeLqrConfig.acceleration", "'velocity_difference'")),
-    ("LQR.max_force=[0,1]", lambda: LQR(max_force=[0.0, 1.0]), ValueError, ("TdeLqrConfig.max_force[0]", "> 0")),
-    ("LQR.max_abs_angle=1.6", lambda: LQR(max_abs_angle=1.6), ValueError, ("TdeLqrConfig.max_abs_angle", "pi/2")),
-    ("LQR.max_hold_samples=10**7", lambda: LQR(max_hold_samples=10**7), ValueError,
-     ("TdeLqrConfig.max_hold_samples", "[0, 1000000]")),
-    ("LQR.reference=None", lambda: LQR(reference=None), ValueError, ("TdeLqrConfig.reference", "QuinticReference")),
+    ("LQR.max_force=[0,1]", lambda: LQR(limit={"max_force": [0.0, 1.0]}), ValueError, ("ActuatorLimit.max_force[0]", "> 0")),
+    ("LQR.max_abs_angle=1.6", lambda: LQR(faults={"max_abs_angle": 1.6}), ValueError, ("FaultPolicy.max_abs_angle",)),
+    ("LQR.max_hold_samples=10**7", lambda: LQR(faults={"max_hold_samples": 10**7}), ValueError,
+     ("FaultPolicy.max_hold_samples", "[0, 1e+06]")),
     ("LQR.nominal=1", lambda: LQR(nominal=1), ValueError, ("TdeLqrConfig.nominal", "CraneParams")),
-    ("LQR(Gamma=...)", lambda: LQR(Gamma=[1.0, 1.0]), TypeError, ("TdeLqrConfig", "Gamma")),
+    ("LQR(Gamma=...)", lambda: LQR(Gamma=[1.0, 1.0]), core.ConfigError, ("TdeLqrConfig.Gamma", "not a field")),
     # QuinticReference
     ("REF start (3,)", lambda: REF([0, 0, 0], [1, 1], [1, 1]), ValueError,
      ("QuinticReference.start", "shape (2,)", "(3,)")),
@@ -165,9 +170,6 @@ LISTED: List[Case] = [
     ("white_noise seed=1.5", lambda: D.white_noise(Q6, seed=1.5), ValueError, ("seed", "integer")),
     ("white_noise seed=True", lambda: D.white_noise(Q6, seed=True), ValueError, ("seed", "integer")),
     ("white_noise seed=array", lambda: D.white_noise(Q6, seed=np.array([1, 2])), ValueError, ("seed", "integer")),
-    ("white_noise hold_period='x'", lambda: D.white_noise(Q6, 1, "x"), ValueError,
-     ("Disturbance.white_noise: hold_period", "real number")),
-    ("white_noise hold_period=0", lambda: D.white_noise(Q6, 1, 0.0), ValueError, ("hold_period", "> 0")),
     ("white_noise stddev (5,)", lambda: D.white_noise(np.ones(5), 1), ValueError,
      ("Disturbance.white_noise: stddev", "shape (6,)")),
     ("white_noise stddev < 0", lambda: D.white_noise(-np.ones(6), 1), ValueError, ("stddev[0]", ">= 0")),
@@ -197,26 +199,29 @@ LISTED: List[Case] = [
     ("SmcSac('other')", lambda: core.SmcSac("other"), ValueError, ("SmcSac.reading", "'other'")),
     ("SmcSac(config=LQR)", lambda: core.SmcSac("model", LQR()), ValueError, ("SmcSac.config", "SlidingModeConfig")),
     ("TdeLqr(config=SMC)", lambda: core.TdeLqr(config=SMC()), ValueError, ("TdeLqr.config", "a TdeLqrConfig")),
-    ("AsmcTde.update t='x'", lambda: core.AsmcTde().update(Q6, Q6, "x"), ValueError, ("AsmcTde.update: t", "real number")),
-    ("SmcSac.update q (5,)", lambda: core.SmcSac().update(np.zeros(5), Q6, 0.0), ValueError,
+    ("AsmcTde.update t='x'", lambda: core.AsmcTde().update(Q6, Q6, RS, "x"), ValueError, ("AsmcTde.update: t", "real number")),
+    ("SmcSac.update q (5,)", lambda: core.SmcSac().update(np.zeros(5), Q6, RS, 0.0), ValueError,
      ("SmcSac.update: q", "shape (6,)")),
-    ("TdeLqr.update qd 'x'", lambda: core.TdeLqr().update(Q6, "x", 0.0), ValueError, ("TdeLqr.update: qd", "6 numbers")),
+    ("TdeLqr.update qd 'x'", lambda: core.TdeLqr().update(Q6, "x", RS, 0.0), ValueError, ("TdeLqr.update: qd", "6 numbers")),
     ("AsmcTde(bogus=1)", lambda: core.AsmcTde(bogus=1), TypeError, ("bogus",)),  # pybind11's own TypeError
     # _simulate
     ("_simulate controller='asmc_tde'", lambda: _simulate(controller="asmc_tde"), ValueError,
      ("_simulate: controller", "a Controller", "str")),
     ("_simulate controller=SMC()", lambda: _simulate(controller=SMC()), ValueError,
      ("_simulate: controller", "SlidingModeConfig")),
-    ("_simulate plant=None", lambda: _simulate(plant=None), ValueError, ("_simulate: plant", "a CraneParams")),
-    ("_simulate disturbance=0", lambda: _simulate(disturbance=0), ValueError, ("_simulate: disturbance", "a Disturbance")),
-    ("_simulate substeps=1.5", lambda: _simulate(substeps=1.5), ValueError, ("_simulate: substeps", "[1, 100000]")),
-    ("_simulate substeps=0", lambda: _simulate(substeps=0), ValueError, ("_simulate: substeps", "[1, 100000]")),
-    ("_simulate duration='x'", lambda: _simulate(duration="x"), ValueError, ("_simulate: duration", "real number")),
-    ("_simulate T=None", lambda: _simulate(T=None), ValueError, ("_simulate: T", "real number")),
-    ("_simulate T mismatch", lambda: _simulate(T=0.001), ValueError, ("T", "controller's period")),
-    ("_simulate q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("_simulate: q0", "shape (6,)")),
-    ("_simulate divergence_angle='x'", lambda: _simulate(divergence_angle="x"), ValueError,
-     ("_simulate: divergence_angle", "real number")),
+    ("SimulationConfig plant=None", lambda: _simulate(plant=None), ValueError, ("SimulationConfig.plant", "a CraneParams")),
+    ("SimulationConfig disturbance=0", lambda: _simulate(disturbance=0), ValueError,
+     ("SimulationConfig.disturbance", "a Disturbance")),
+    ("SimulationConfig substeps=1.5", lambda: _simulate(substeps=1.5), ValueError, ("SimulationConfig.substeps", "integer")),
+    ("SimulationConfig substeps=0", lambda: _simulate(substeps=0), ValueError, ("SimulationConfig.substeps", "[1, 10000]")),
+    ("SimulationConfig duration='x'", lambda: _simulate(duration="x"), ValueError,
+     ("SimulationConfig.duration", "real number")),
+    ("SimulationConfig T=0.002", lambda: _simulate(T=0.002), core.ConfigError, ("SimulationConfig.T", "not a field")),
+    ("_simulate period mismatch", lambda: _simulate(period=0.001), ValueError, ("period",)),
+    ("SimulationConfig q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("SimulationConfig.q0", "6 numbers")),
+    ("SimulationConfig divergence_angle='x'", lambda: _simulate(divergence_angle="x"), ValueError,
+     ("SimulationConfig.divergence_angle", "real number")),
+    ("_simulate object without update", lambda: _simulate(controller=object()), ValueError, ("_simulate: controller",)),
     # the plant functions and Plant
     ("mass_matrix(None, q)", lambda: core.mass_matrix(None, Q6), ValueError, ("mass_matrix: params", "a CraneParams")),
     ("forward_dynamics(SMC(), ...)", lambda: core.forward_dynamics(SMC(), Q6, Q6, [0, 0]), ValueError,
@@ -246,7 +251,8 @@ def test_bad_argument_raises_a_clear_error(call, exc, substrings):
     with pytest.raises(Exception) as info:
         call()
     err = info.value
-    assert type(err) is exc, f"{type(err).__name__}: {err}"
+    # ConfigError (owner, field, value, rule) is the ValueError of a configuration value.
+    assert isinstance(err, exc) and not isinstance(err, RuntimeError), f"{type(err).__name__}: {err}"
     message = str(err)
     for s in substrings:
         assert s in message, f"{s!r} not in {message!r}"

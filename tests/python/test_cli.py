@@ -14,7 +14,7 @@ from antisway.cli import main
 
 INDEX_KEYS = {"ISE", "ITSE", "IAE", "ITAE"}
 OUTPUT_KEYS = {"trolley_position", "hook_swing", "payload_swing"}
-PAIR_KEYS = ("max_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s")
+PAIR_KEYS = ("max_tracking_error_m", "residual_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s")
 SCALAR_KEYS = ("max_hook_swing_rad", "max_payload_swing_rad", "residual_payload_swing_rad")
 
 

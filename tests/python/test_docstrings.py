@@ -247,7 +247,7 @@ def stub_top_names(tree: ast.Module) -> set:
             names.add(node.name)
         elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
             names.add(node.target.id)
-    return names - {"ArrayLike", "FloatArray"}
+    return names - {"ArrayLike", "FloatArray", "__all__"}  # stubgen writes __all__
 
 
 def runtime_core_names() -> set:

@@ -112,10 +112,11 @@ def test_non_numbers_raise_value_error_naming_the_field(value):
         antisway.CraneParams(m2=value)
 
 
-def test_unknown_keyword_is_a_type_error():
-    with pytest.raises(TypeError, match="mass"):
+def test_unknown_keyword_is_a_config_error_naming_it():
+    with pytest.raises(antisway.ConfigError, match="mass") as e:
         antisway.CraneParams(mass=3.0)
-    with pytest.raises(TypeError, match="l3"):
+    assert e.value.owner == "CraneParams" and e.value.field == "mass"
+    with pytest.raises(antisway.ConfigError, match="l3"):
         P.replace(l3=1.0)
 
 

@@ -58,14 +58,14 @@ def test_different_seeds_give_different_noise(short2):
 
 def test_noise_values_are_pinned():
     """The portable generator's first values for seed 2026: a change of generator is caught."""
-    d = antisway.Disturbance.white_noise([1, 1, 1, 1, 1, 1], 2026, 0.002)
-    first = d.at(0.0)
-    again = antisway.Disturbance.white_noise([1, 1, 1, 1, 1, 1], 2026, 0.002).at(0.0)
+    d = antisway.Disturbance.white_noise([1, 1, 1, 1, 1, 1], 2026)
+    first = d.at(0.0, 0)
+    again = antisway.Disturbance.white_noise([1, 1, 1, 1, 1, 1], 2026).at(0.0, 0)
     assert np.array_equal(first, again)
     assert np.all(np.isfinite(first)) and np.all(np.abs(first) < 6)
-    # interval k is held for [kT, (k+1)T)
-    assert np.array_equal(d.at(0.0021), d.at(0.0039))
-    assert not np.array_equal(d.at(0.0), d.at(0.0021))
+    # a function of the control period k only: held over [kT, (k+1)T)
+    assert np.array_equal(d.at(0.0021, 1), d.at(0.0039, 1))
+    assert not np.array_equal(d.at(0.0, 0), d.at(0.0021, 1))
 
 
 def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
@@ -86,7 +86,8 @@ def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
         (lambda: antisway.scenario1().replace(duration=0.0), "duration"),
         (lambda: antisway.scenario1().replace(duration=-1.0), "duration"),
         (lambda: antisway.scenario1().replace(T=float("nan")), "T"),
-        (lambda: antisway.scenario1().replace(plant_step=0.0007), "plant_step"),
+        (lambda: antisway.scenario1().replace(substeps=0), "substeps"),
+        (lambda: antisway.scenario1().replace(substeps=2.5), "substeps"),
         (lambda: antisway.scenario1().replace(seed=-1), "seed"),
         (lambda: antisway.scenario1().replace(q0=[0, 0, 0, 0, 0]), "q0"),
         (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "q0"),
@@ -173,7 +174,7 @@ def test_a_running_controller_is_refused_to_other_threads():
     worker.start()
     refused = {"update": 0, "reset": 0, "simulate": 0}
     while not done.is_set():
-        for what, call in (("update", lambda: ctrl.update(np.zeros(6), np.zeros(6), 1.0)),
+        for what, call in (("update", lambda: ctrl.update(np.zeros(6), np.zeros(6), antisway.ReferenceSample(), 1.0)),
                            ("reset", ctrl.reset),
                            ("simulate", lambda: antisway.simulate(sc.replace(duration=0.01), ctrl))):
             try:
@@ -183,7 +184,7 @@ def test_a_running_controller_is_refused_to_other_threads():
                 refused[what] += 1
     worker.join()
     assert all(n > 0 for n in refused.values()), refused
-    ctrl.update(np.zeros(6), np.zeros(6), 1.0)  # free again afterwards
+    ctrl.update(np.zeros(6), np.zeros(6), antisway.ReferenceSample(), 1.0)  # free again afterwards
 
 
 def test_rows_after_a_divergence_are_nan_not_garbage():

@@ -79,15 +79,14 @@ def test_scenario2_parameter_change_and_noise():
     d = sc.disturbance
     assert d.kind == "white_noise"
     np.testing.assert_array_equal(d.stddev, [8, 8, 0.4, 0.4, 0.4, 0.4])
-    assert d.hold_period == 0.002
     assert sc.seed == d.seed == 2026
-    # held per 2 ms sample, zero mean, the documented standard deviation
-    times = np.arange(0, 20000) * 0.002 + 0.0007
-    v = d.sample(times)
+    # one value per control period k, zero mean, the documented standard deviation
+    k = np.arange(0, 20000)
+    v = d.sample(k * 0.002 + 0.0007, intervals=k)
     np.testing.assert_allclose(v.std(axis=0), [8, 8, 0.4, 0.4, 0.4, 0.4], rtol=0.03)
     np.testing.assert_allclose(v.mean(axis=0) / np.array([8, 8, 0.4, 0.4, 0.4, 0.4]), 0, atol=0.03)
-    np.testing.assert_array_equal(d.at(0.0101), d.at(0.0119))  # same hold interval
-    assert not np.array_equal(d.at(0.0101), d.at(0.0121))
+    np.testing.assert_array_equal(d.at(0.0101, 5), d.at(0.0119, 5))  # same control period
+    assert not np.array_equal(d.at(0.0101, 5), d.at(0.0121, 6))
 
 
 def test_scenario2_is_overridable():
@@ -98,22 +97,27 @@ def test_scenario2_is_overridable():
     # the scenario seed drives the noise, also through replace()
     r = scenario2().replace(seed=11)
     assert r.disturbance.seed == 11
-    assert not np.array_equal(r.disturbance.at(0.5), scenario2().disturbance.at(0.5))
+    assert not np.array_equal(r.disturbance.at(0.5, 250), scenario2().disturbance.at(0.5, 250))
     assert scenario2() == scenario2() and scenario2() != r
 
 
-def test_replace_T_keeps_substeps_and_noise_hold():
+def test_replace_T_keeps_substeps_and_the_one_time_base():
     sc = scenario2().replace(T=0.001)
     assert sc.T == 0.001 and sc.substeps == 4 and sc.plant_step == pytest.approx(0.00025)
-    assert sc.disturbance.hold_period == 0.001
     assert sc.controller_config("asmc_tde").T == 0.001
+    assert sc.controller_config("tde_lqr").T == 0.001
+    # the simulator takes the period from the controller: the run has round(duration / T) + 1 rows
+    r = antisway.simulate(sc.replace(duration=0.1), "asmc_tde")
+    assert r.samples == 101 and r.log["period"] == 0.001
 
 
 @pytest.mark.parametrize("field,value,match", [
     ("duration", 0.0, "duration"),
     ("duration", math.inf, "duration"),
     ("T", -1.0, "T"),
-    ("plant_step", 0.0003, "plant_step"),
+    ("substeps", 0, "substeps"),
+    ("substeps", 10_001, "substeps"),
+    ("substeps", 2.5, "substeps"),
     ("seed", -1, "seed"),
     ("seed", 2**64, "seed"),
     ("seed", 1.5, "seed"),
@@ -245,7 +249,17 @@ def _err(text: str) -> ScenarioFileError:
     ("T = 0", "T", "> 0"),
     ("seed = -3", "seed", "must be in"),
     ("divergence_angle = 3.0", "divergence_angle", "pi/2"),
-    ("plant_step = 0.0003", "plant_step", "whole number"),
+    ("plant_step = 0.0003", "plant_step", "replaced by substeps"),
+    ("substeps = 0", "substeps", "must be in [1, 10000]"),
+    ("substeps = 2.5", "substeps", "must be an integer"),
+    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "exclude each other"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "reference.moves[0].speed", "unknown key"),
+    ("[[reference.moves]]\ngoal = [2, 2]", "reference.moves[0].at", "missing"),
+    ("[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[reference.moves]]\nat = 4.0\ngoal = [1, 1]"
+     "\nduration = [1, 1]", "reference.moves[1].at", "in order of time"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference_limits"),
+    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk", "> 0"),
+    ("[reference.limits]\nmax_speed = [1, 1]", "reference.limits.max_speed", "unknown key"),
     ("[plant]\nm2 = -6", "plant.m2", "must be > 0"),
     ("[nominal]\nl1 = 0", "nominal.l1", "must be > 0"),
     ("[plant]\nd_1 = -0.1", "plant.d_1", ">= 0"),
@@ -254,7 +268,7 @@ def _err(text: str) -> ScenarioFileError:
     ("[reference]\nduration = [30, 0]", "reference.duration[1]", "> 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
-     "must equal T"),
+     "held per control period"),
     ('[disturbance]\nkind = "harmonic"\namplitude = [1,1,1,1,1,1]', "disturbance.omega", "missing"),
     ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times",
      "increasing"),

@@ -51,7 +51,7 @@ SUMMARY_METRICS: Tuple[str, ...] = (
 
 def _scaled_disturbance(d: Disturbance, scale: float, seed: int) -> Disturbance:
     if d.kind == "white_noise":
-        return Disturbance.white_noise(scale * np.asarray(d.stddev), seed, d.hold_period)
+        return Disturbance.white_noise(scale * np.asarray(d.stddev), seed)
     if d.kind == "harmonic":
         return Disturbance.harmonic(scale * np.asarray(d.amplitude), d.omega, d.phase)
     return d

@@ -31,6 +31,16 @@ from antisway.scenario import Scenario
 __all__ = ["details_document", "metrics_document", "render_report"]
 
 
+def _moves_text(scenario: Scenario) -> str:
+    """The reference's start and moves in words (one move from rest is eq. 23-24)."""
+    parts = [f"from {list(map(float, scenario.start))} m"]
+    for m in scenario.moves:
+        dur = ("derived from the limits" if np.all(np.isnan(m.duration))
+               else f"T_x, T_y = {list(map(float, m.duration))} s")
+        parts.append(f"at t = {m.at:g} s to {list(map(float, m.goal))} m, {dur}")
+    return "; ".join(parts) if scenario.moves else parts[0] + " (held: no moves)"
+
+
 def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]) -> Dict[str, Any]:
     """The ``metrics.json`` document.
 
@@ -147,13 +157,13 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     dist = scenario.disturbance
     dtext = dist.kind
     if dist.kind == "white_noise":
-        dtext += (f", stddev {list(map(float, dist.stddev))}, new value every {dist.hold_period:g} s, "
+        dtext += (f", stddev {list(map(float, dist.stddev))}, new value every control period ({scenario.T:g} s), "
                   f"seed {dist.seed}")
     L.append(_md_table(["setting", "value"], [
-        ["duration / T / plant step", f"{scenario.duration:g} s / {scenario.T:g} s / {scenario.plant_step:g} s (RK4)"],
+        ["duration / T / substeps", f"{scenario.duration:g} s / {scenario.T:g} s / {scenario.substeps} RK4 steps of "
+                                    f"{scenario.plant_step:g} s"],
         ["initial q", str([float(x) for x in scenario.q0])],
-        ["reference", f"{list(map(float, scenario.reference.start))} -> {list(map(float, scenario.reference.goal))} m in "
-                      f"T_x, T_y = {list(map(float, scenario.reference.duration))} s"],
+        ["reference", _moves_text(scenario)],
         ["disturbance", dtext],
         ["plant vs controllers' nominal", ", ".join(f"{k}: true {v[1]:g}, nominal {v[0]:g}" for k, v in diff.items())
          or "identical"],

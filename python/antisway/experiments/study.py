@@ -85,7 +85,7 @@ def _friction(sc: Scenario, v: float) -> Scenario:
 def _noise(sc: Scenario, v: float) -> Scenario:
     d = sc.disturbance
     if d.kind == "white_noise":
-        return sc.replace(disturbance=Disturbance.white_noise(v * np.asarray(d.stddev), sc.seed, d.hold_period))
+        return sc.replace(disturbance=Disturbance.white_noise(v * np.asarray(d.stddev), sc.seed))
     if d.kind == "harmonic":
         return sc.replace(disturbance=Disturbance.harmonic(v * np.asarray(d.amplitude), d.omega, d.phase))
     raise ValueError(f"the noise sweep scales a harmonic or white-noise disturbance, not {d.kind!r}")
