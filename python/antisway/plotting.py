@@ -163,9 +163,23 @@ def _positions(results: Mapping[str, Run], sc: str) -> "Figure":
         ax[2 + j].set_ylabel(f"e_{c} = {c} - {c}_r [cm]")
         ax[2 + j].set_xlabel("t [s]")
         ax[j].legend(loc="lower right", fontsize="small")
+    _mark_moves(ax, first.scenario)
     for a in ax:
         a.grid(True, alpha=0.3)
     return fig
+
+
+def _mark_moves(axes: Sequence[Any], scenario: Scenario, labelled: int = 2) -> None:
+    """A new goal given after the start is marked on every axis, and named on the first `labelled`."""
+    for m in scenario.moves:
+        if m.at <= 0.0:
+            continue
+        for j, a in enumerate(axes):
+            a.axvline(m.at, color="0.4", linestyle=":", linewidth=1.0)
+            if j < labelled:
+                a.annotate(f"goal ({m.goal[0]:g}, {m.goal[1]:g}) m\nat {m.at:g} s", xy=(m.at, 1.0),
+                           xycoords=("data", "axes fraction"), xytext=(3, -3), textcoords="offset points",
+                           va="top", fontsize="small", color="0.3")
 
 
 def _angles(results: Mapping[str, Run], sc: str, cols: Sequence[int], kind: str, what: str) -> "Figure":
@@ -182,6 +196,7 @@ def _angles(results: Mapping[str, Run], sc: str, cols: Sequence[int], kind: str,
         ax[i].grid(True, alpha=0.3)
     ax[0].legend(loc="upper right", fontsize="small")
     ax[-1].set_xlabel("t [s]   (dash-dot: the 0.052 rad bound of the text)")
+    _mark_moves(ax, next(iter(results.values())).scenario, labelled=1)
     return fig
 
 
@@ -211,6 +226,7 @@ def _force(results: Mapping[str, Run], sc: str) -> "Figure":
             a.grid(True, alpha=0.3)
     ax[-2].set_xlabel("t [s]")
     ax[-1].set_xlabel("t [s]")
+    _mark_moves(ax, next(iter(results.values())).scenario, labelled=2)
     return fig
 
 
@@ -261,6 +277,7 @@ def _swing(results: Mapping[str, Run], sc: str) -> "Figure":
         ax[i].grid(True, alpha=0.3, which="both")
     ax[0].legend(loc="lower left", fontsize="small")
     ax[-1].set_xlabel("t [s]   (dashed: 0.005 rad; dotted: 10 s after the reference arrives)")
+    _mark_moves(ax, next(iter(results.values())).scenario, labelled=1)
     return fig
 
 
