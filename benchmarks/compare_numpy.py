@@ -54,7 +54,7 @@ def setup():
         raise SystemExit(f"compare_numpy: expected Scenario 1 with a harmonic disturbance, got {dist.kind}")
     params = nb.Params(**sc.plant.to_dict())
     amp, omega, phase = (np.array(v, dtype=float) for v in (dist.amplitude, dist.omega, dist.phase))
-    ref = cfg.reference
+    ref = sc.reference  # the one move from rest of Scenario 1 as the closed form (eq. 23-24)
     ctrl = nb.AsmcTde(Gamma=np.array(cfg.Gamma), M_const=np.array(cfg.M_const), Lambda=np.array(cfg.Lambda),
                       K=np.array(cfg.K), T=cfg.T, l1=cfg.nominal.l1, l2=cfg.nominal.l2,
                       start=tuple(ref.start), goal=tuple(ref.goal), duration=tuple(ref.duration))
@@ -63,8 +63,7 @@ def setup():
 
 
 def run_cpp(sc, cfg, duration: float):
-    return _core._simulate(sc.plant, sc.q0, sc.qd0, duration, sc.T, sc.substeps, sc.disturbance,
-                           antisway.AsmcTde(cfg))
+    return _core._simulate(sc.replace(duration=duration).simulation_config(), antisway.AsmcTde(cfg))
 
 
 def timed(fn, repeat: int):

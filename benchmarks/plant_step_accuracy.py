@@ -44,7 +44,7 @@ def main(argv=None) -> int:
             base = antisway.get_scenario(scen)
             runs, secs = {}, {}
             for n in sorted(set(SUBSTEPS) | {REFERENCE, CHECK}):
-                sc = base.replace(plant_step=base.T / n)
+                sc = base.replace(substeps=n)
                 t0 = time.perf_counter()
                 runs[n] = table(antisway.simulate(sc, ctrl))
                 secs[n] = time.perf_counter() - t0

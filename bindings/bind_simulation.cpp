@@ -22,20 +22,6 @@
 
 namespace py = pybind11;
 
-namespace antisway {
-// Move has no table in the core (yet); this one belongs beside Move in sim/simulation.cpp.
-template <>
-const FieldTable<Move>& fields<Move>() {
-  static const FieldTable<Move> table{
-      "Move",
-      "a new goal for the reference generator, given at the first control sample t_k >= at.",
-      {
-          real_field<&Move::at>("at", "s", Range::non_negative(), "time the goal is given"),
-          real_field<&Move::goal>("goal", "m", Range::finite(), "goal position [x, y]"),
-      }};
-  return table;
-}
-}  // namespace antisway
 
 namespace antisway::bindings {
 
@@ -46,39 +32,7 @@ namespace {
 using py_convert::instance_arg;
 using py_convert::real_arg;
 
-bool same_move(const Move& a, const Move& b) { return same_fields(a, b) && same_vector<2>(a.duration, b.duration); }
-
-// Move.duration: per axis > 0 and finite, or NaN (None for both) to derive it.
-Member<Move> duration_member() {
-  Member<Move> m;
-  m.name = "duration";
-  m.type = "array_like, shape (2,)";
-  m.doc = "duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the shortest one "
-          "within SimulationConfig.reference_limits";
-  m.set = [](Move& o, const py::handle& v) {
-    if (v.is_none()) {
-      o.duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-      return;
-    }
-    py_convert::DoubleArray a;
-    if (!py::isinstance<py::str>(v)) a = py_convert::DoubleArray::ensure(v);
-    if (!a) PyErr_Clear();
-    if (!a || a.ndim() != 1 || a.shape(0) != 2) wrong_type("Move", "duration", "None or a sequence of 2 numbers", v);
-    for (int i = 0; i < 2; ++i) {
-      const double x = a.at(i);
-      if (!std::isnan(x) && !Range::positive().contains(x))
-        throw ConfigError(ConfigStatus::violation("Move", "duration[" + std::to_string(i) + "]", x,
-                                                  "> 0 and finite (or NaN: derived)"));
-      o.duration[i] = x;
-    }
-  };
-  m.get = [](const Move& o) -> py::object { return py_convert::to_numpy(o.duration); };
-  m.equal = [](const Move& a, const Move& b) { return same_vector<2>(a.duration, b.duration); };
-  m.property = [](py::class_<Move>& c, const std::string& d) {
-    c.def_property_readonly("duration", [](const Move& o) { return py_convert::to_numpy(o.duration); }, d.c_str());
-  };
-  return m;
-}
+bool same_move(const Move& a, const Move& b) { return same_fields(a, b); }
 
 Member<SimulationConfig> moves_member() {
   Member<SimulationConfig> m;
@@ -276,7 +230,6 @@ void bind_simulation(py::module_& m) {
       .finalize();
 
   Binding<Move> move;
-  move.members.push_back(duration_member());
   move.notes = "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
                "move to goal taking duration per axis.";
   bind_fields<Move>(m, std::move(move));

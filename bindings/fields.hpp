@@ -65,13 +65,7 @@ inline const char* kind_name(FieldKind k) {
 // The rule of a field as Python sees it: choices by name, flags as booleans.
 template <class Owner>
 std::string field_rule(const Field<Owner>& f) {
-  if (f.kind == FieldKind::kFlag) return "True or False";
-  if (f.kind == FieldKind::kChoice) {
-    std::string s = "one of ";
-    for (std::size_t i = 0; i < f.choices.size(); ++i) s += (i ? ", '" : "'") + std::string(f.choices[i]) + "'";
-    return s;
-  }
-  return (f.size > 1 ? "each " : "") + f.range.describe();
+  return (f.kind == FieldKind::kReal && f.size > 1 ? "each " : "") + rule_of(f);  // the core's wording
 }
 
 // The value of a field as Python sees it.
@@ -154,7 +148,7 @@ void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::han
   for (int i = 0; i < f.size; ++i)
     if (!f.range.contains(x[i]))
       throw ConfigError(ConfigStatus::violation(owner, f.size > 1 ? std::string(f.name) + "[" + std::to_string(i) + "]" : f.name,
-                                                x[i], f.kind == FieldKind::kReal ? f.range.describe() : field_rule(f)));
+                                                x[i], rule_of(f)));
   for (int i = 0; i < f.size; ++i) f.set(o, i, x[i]);
 }
 
@@ -325,6 +319,7 @@ py::list fields_list() {
     d["lo_closed"] = f.range.lo_closed;
     d["hi_closed"] = f.range.hi_closed;
     d["allow_inf"] = f.range.allow_inf;
+    d["allow_nan"] = f.range.allow_nan;
     py::list choices;
     for (const char* c : f.choices) choices.append(c);
     d["choices"] = choices;

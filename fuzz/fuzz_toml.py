@@ -10,7 +10,7 @@ import sys
 import atheris
 
 with atheris.instrument_imports(include=["antisway"]):
-    from antisway.scenarios import ScenarioFileError, scenario_from_toml
+    from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
 SEED_DOCUMENT = b"""
 name = "fuzz"
@@ -20,6 +20,10 @@ m2 = 6.0
 [disturbance]
 kind = "white_noise"
 stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
+[[reference.moves]]
+at = 1.0
+goal = [1.0, 2.0]
+duration = [3.0, 4.0]
 """
 
 

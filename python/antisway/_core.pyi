@@ -318,7 +318,7 @@ class FaultPolicy:
         Largest plausible |d th_i / dt| [rad/s]; range: > 0 and finite; default: 100.0.
     max_hold_samples : int, optional
         Invalid samples in a row that hold the last force before the fault latches [samples]; range:
-        in [0, 1e+06] and finite; default: 5.
+        an integer in [0, 1000000]; default: 5.
     
     Raises
     ------
@@ -444,7 +444,7 @@ class FaultPolicy:
     @property
     def max_hold_samples(self) -> int:
         """
-        Invalid samples in a row that hold the last force before the fault latches [samples]; range: in [0, 1e+06] and finite; default: 5.
+        Invalid samples in a row that hold the last force before the fault latches [samples]; range: an integer in [0, 1000000]; default: 5.
         """
 class ActuatorLimit:
     """
@@ -718,17 +718,17 @@ class RealtimeLoopConfig:
     period_s : float, optional
         Period of the loop [s]; range: in [1e-05, 10] and finite; default: 0.002.
     fifo_priority : int, optional
-        SCHED_FIFO priority; 0 = do not ask; range: in [0, 99] and finite; default: 0.
+        SCHED_FIFO priority; 0 = do not ask; range: an integer in [0, 99]; default: 0.
     cpu : int, optional
-        CPU to pin the loop to; -1 = do not pin; range: in [-1, 1023] and finite; default: -1.
+        CPU to pin the loop to; -1 = do not pin; range: an integer in [-1, 1023]; default: -1.
     lock_memory : bool, optional
-        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: True or False; default:
+        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: true or false; default:
         False.
     max_cycles : int, optional
-        Body calls before run() returns; 0 = until the body returns false; range: in [0, 9e+15] and
-        finite; default: 0.
+        Body calls before run() returns; 0 = until the body returns false; range: an integer in [0,
+        9000000000000000]; default: 0.
     latency_histogram_bins : int, optional
-        Bins of the latency and body-time histograms; range: in [1, 1e+07] and finite; default:
+        Bins of the latency and body-time histograms; range: an integer in [1, 10000000]; default:
         20000.
     latency_bin_us : float, optional
         Width of one histogram bin [us]; range: in (0, 1e+06] and finite; default: 1.0.
@@ -837,12 +837,12 @@ class RealtimeLoopConfig:
     @property
     def cpu(self) -> int:
         """
-        CPU to pin the loop to; -1 = do not pin; range: in [-1, 1023] and finite; default: -1.
+        CPU to pin the loop to; -1 = do not pin; range: an integer in [-1, 1023]; default: -1.
         """
     @property
     def fifo_priority(self) -> int:
         """
-        SCHED_FIFO priority; 0 = do not ask; range: in [0, 99] and finite; default: 0.
+        SCHED_FIFO priority; 0 = do not ask; range: an integer in [0, 99]; default: 0.
         """
     @property
     def latency_bin_us(self) -> float:
@@ -852,17 +852,17 @@ class RealtimeLoopConfig:
     @property
     def latency_histogram_bins(self) -> int:
         """
-        Bins of the latency and body-time histograms; range: in [1, 1e+07] and finite; default: 20000.
+        Bins of the latency and body-time histograms; range: an integer in [1, 10000000]; default: 20000.
         """
     @property
     def lock_memory(self) -> bool:
         """
-        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: True or False; default: False.
+        Mlockall(MCL_CURRENT | MCL_FUTURE) and prefault the stack; range: true or false; default: False.
         """
     @property
     def max_cycles(self) -> int:
         """
-        Body calls before run() returns; 0 = until the body returns false; range: in [0, 9e+15] and finite; default: 0.
+        Body calls before run() returns; 0 = until the body returns false; range: an integer in [0, 9000000000000000]; default: 0.
         """
     @property
     def period_s(self) -> float:
@@ -2250,8 +2250,9 @@ class Move:
     goal : array_like, shape (2,), optional
         Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
     duration : array_like, shape (2,), optional
-        Duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the
-        shortest one within SimulationConfig.reference_limits; default: [nan, nan].
+        Duration of the move per axis; NaN derives the shortest one within
+        SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given);
+        default: [nan, nan].
     
     Raises
     ------
@@ -2362,7 +2363,7 @@ class Move:
     @property
     def duration(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Duration of the move per axis [s], > 0 and finite; NaN (None for both axes) derives the shortest one within SimulationConfig.reference_limits; default: [nan, nan].
+        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
         """
     @property
     def goal(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2384,7 +2385,7 @@ class SimulationConfig:
     duration : float, optional
         Simulated time [s]; range: > 0 and finite; default: 50.0.
     substeps : int, optional
-        RK4 steps per control period (plant step = T / substeps); range: in [1, 10000] and finite;
+        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000];
         default: 4.
     divergence_angle : float, optional
         A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
@@ -2575,7 +2576,7 @@ class SimulationConfig:
     @property
     def substeps(self) -> int:
         """
-        RK4 steps per control period (plant step = T / substeps); range: in [1, 10000] and finite; default: 4.
+        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000]; default: 4.
         """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """

@@ -399,7 +399,7 @@ class Scenario:
         for m in self.moves:
             t = math.ceil(m.at / self.T - 1e-9) * self.T
             ref.sample(t)
-            ref.set_goal(m.goal, t, None if np.all(np.isnan(m.duration)) else m.duration)
+            ref.set_goal(m.goal, t, m.duration)  # NaN derives it
             end = max([t] + [e for e in (ref.move_end(0), ref.move_end(1)) if math.isfinite(e)])
         return float(end)
 

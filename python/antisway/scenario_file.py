@@ -343,7 +343,7 @@ def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[
                 raise r.fail(f"{key}.at", f"must be >= the previous move's at = {moves[-1].at!r} (moves in order of time)")
             goal = r.vector(m["goal"], f"{key}.goal", 2)
             dur = r.vector(m["duration"], f"{key}.duration", 2, "positive") if "duration" in m else None
-            moves.append(Move(at=at, goal=goal, duration=dur))
+            moves.append(Move(at=at, goal=goal, duration=[math.nan, math.nan] if dur is None else dur))
         out["moves"] = tuple(moves)
     return out
 

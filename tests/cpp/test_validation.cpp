@@ -58,7 +58,7 @@ std::vector<Case> cases() {
   v.push_back({"boundary_layer", [] { SlidingModeConfig c; c.boundary_layer[0] = 0.0; return c.validate(); }, {"boundary_layer[0]", "> 0"}});
   v.push_back({"max_force", [] { SlidingModeConfig c; c.limit.max_force[1] = -5.0; return c.validate(); }, {"max_force[1]", "> 0", "-5"}});
   v.push_back({"max_abs_angle", [] { SlidingModeConfig c; c.faults.max_abs_angle = 2.0; return c.validate(); }, {"max_abs_angle", "(0, 1.5707963267948966)", "2"}});
-  v.push_back({"max_hold_samples", [] { SlidingModeConfig c; c.faults.max_hold_samples = -1; return c.validate(); }, {"max_hold_samples", "[0, 1e+06]", "-1"}});
+  v.push_back({"max_hold_samples", [] { SlidingModeConfig c; c.faults.max_hold_samples = -1; return c.validate(); }, {"max_hold_samples", "an integer in [0, 1000000]", "-1"}});
   v.push_back({"reference duration", [] { QuinticReference r; r.duration[0] = 0.0; return r.validate(); }, {"duration[0]", "> 0"}});
   v.push_back({"reference limits", [] { ReferenceLimits l; l.max_jerk[1] = -1.0; return l.validate(); }, {"max_jerk[1]", "> 0", "inf allowed"}});
   v.push_back({"move duration", [] {

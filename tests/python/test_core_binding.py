@@ -33,7 +33,9 @@ def test_every_table_configuration_is_bound():
 
 
 def _contains(f: Dict[str, Any], v: float) -> bool:
-    if math.isnan(v) or (math.isinf(v) and not f["allow_inf"]):
+    if math.isnan(v):
+        return f["allow_nan"]
+    if math.isinf(v) and not f["allow_inf"]:
         return False
     above = v >= f["lo"] if f["lo_closed"] else v > f["lo"]
     below = v <= f["hi"] if f["hi_closed"] else v < f["hi"]
@@ -49,7 +51,8 @@ def _outside(f: Dict[str, Any]) -> List[float]:
     if math.isfinite(f["hi"]):
         out.append(f["hi"] + 1 if integer else (np.nextafter(f["hi"], math.inf) if f["hi_closed"] else f["hi"]))
     if not integer:
-        out.append(math.nan)
+        if not f["allow_nan"]:
+            out.append(math.nan)
         if not f["allow_inf"]:
             out.append(math.inf)
     return [int(v) if integer else float(v) for v in out]
@@ -116,6 +119,10 @@ def _valid_other_value(f: Dict[str, Any]) -> Any:
     if f["kind"] == "flag":
         return not f["default"]
     d = f["default"][0] if f["size"] > 1 else f["default"]
+    if isinstance(d, float) and math.isnan(d):  # "not given": any value in range differs from it
+        d = 1.0 if _contains(f, 1.0) else f["lo"] + 1
+        if _contains(f, d):
+            return _value_for(f, d)
     for candidate in ((d * 1.5 if math.isfinite(d) and d != 0 else 2.0), d + 1, d - 1, (f["lo"] + f["hi"]) / 2, 0.5):
         candidate = int(candidate) if f["kind"] == "integer" else float(candidate)
         if _contains(f, candidate) and candidate != d:
@@ -133,18 +140,18 @@ def test_round_trips(cls):
         changed = default.replace(**{f["name"]: value})
         assert changed != default, f["name"]
         got = getattr(changed, f["name"])
-        assert np.array_equal(got, value) if f["size"] > 1 else got == value
+        assert np.array_equal(got, value, equal_nan=True) if f["size"] > 1 else got == value
         assert cls(**changed.to_dict()) == changed
         assert cls(**changed.to_dict(deep=True)) == changed
         assert pickle.loads(pickle.dumps(changed)) == changed
-        assert getattr(default, f["name"]) == pytest.approx(f["default"])  # unchanged: immutable
+        assert getattr(default, f["name"]) == pytest.approx(f["default"], nan_ok=True)  # unchanged: immutable
     assert repr(default).startswith(cls.__name__ + "(")
 
 
 @pytest.mark.parametrize("cls", CONFIGS, ids=CONFIG_IDS)
 def test_fields_describe_the_properties(cls):
     keys = {"name", "unit", "doc", "kind", "size", "default", "rule", "lo", "hi", "lo_closed", "hi_closed", "allow_inf",
-            "choices"}
+            "allow_nan", "choices"}
     obj = cls()
     for f in cls.fields():
         assert set(f) == keys
@@ -152,7 +159,8 @@ def test_fields_describe_the_properties(cls):
         assert f["doc"].lower()[:20] in prop.__doc__.lower() and "range: " in prop.__doc__ and "default: " in prop.__doc__
         v = getattr(obj, f["name"])
         if f["size"] > 1:
-            assert isinstance(v, np.ndarray) and v.shape == (f["size"],) and v.tolist() == f["default"]
+            assert isinstance(v, np.ndarray) and v.shape == (f["size"],)
+            assert np.array_equal(v, f["default"], equal_nan=True)  # NaN: "not given" (Move.duration)
         else:
             assert v == f["default"] and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
         assert f"{f['name']} : " in cls.__doc__

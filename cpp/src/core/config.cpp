@@ -9,7 +9,7 @@
 namespace antisway {
 
 bool Range::contains(double v) const noexcept {
-  if (std::isnan(v)) return false;
+  if (std::isnan(v)) return allow_nan;
   if (std::isinf(v) && !allow_inf) return false;
   const bool above = lo_closed ? v >= lo : v > lo;
   const bool below = hi_closed ? v <= hi : v < hi;
@@ -31,6 +31,7 @@ std::string Range::describe() const {
     os << "in " << (lo_closed ? '[' : '(') << format_value(lo) << ", " << format_value(hi) << (hi_closed ? ']' : ')');
   }
   os << (allow_inf ? " (inf allowed)" : " and finite");
+  if (allow_nan) os << ", or NaN (not given)";
   return os.str();
 }
 

@@ -50,6 +50,21 @@ const FieldTable<SimulationConfig>& fields<SimulationConfig>() {
   return table;
 }
 
+template <>
+const FieldTable<Move>& fields<Move>() {
+  static const FieldTable<Move> table{
+      "Move",
+      "A new goal for the reference generator, given at the first control sample t_k >= at.",
+      {
+          real_field<&Move::at>("at", "s", Range::non_negative(), "time the goal is given"),
+          real_field<&Move::goal>("goal", "m", Range::finite(), "goal position [x, y]"),
+          real_field<&Move::duration>("duration", "s", Range::positive_or_nan(),
+                                      "duration of the move per axis; NaN derives the shortest one within "
+                                      "SimulationConfig.reference_limits"),
+      }};
+  return table;
+}
+
 ConfigStatus SimulationConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
   if (auto c = plant.validate(); !c.ok()) return c;
@@ -75,25 +90,17 @@ ConfigStatus SimulationConfig::validate() const {
   for (std::size_t k = 0; k < moves.size(); ++k) {
     const Move& mv = moves[k];
     const std::string at = "moves[" + std::to_string(k) + "]";
-    if (!(mv.at >= 0.0) || !std::isfinite(mv.at))
-      return ConfigStatus::violation("SimulationConfig", at + ".at", mv.at, ">= 0 and finite");
+    if (ConfigStatus c = check_fields(mv); !c.ok())  // the Move table, reported as this move's field
+      return ConfigStatus::violation("SimulationConfig", at + "." + c.field, c.value, c.rule);
     if (k > 0 && mv.at < moves[k - 1].at)
       return ConfigStatus::violation("SimulationConfig", at + ".at", mv.at,
                                      ">= moves[" + std::to_string(k - 1) + "].at (moves in order of time)");
-    for (int i = 0; i < 2; ++i) {
-      const std::string axis = "[" + std::to_string(i) + "]";
-      if (!std::isfinite(mv.goal[i]))
-        return ConfigStatus::violation("SimulationConfig", at + ".goal" + axis, mv.goal[i], "finite");
-      if (std::isnan(mv.duration[i])) {
-        if (std::isinf(reference_limits.max_velocity[i]) && std::isinf(reference_limits.max_acceleration[i]))
-          return ConfigStatus::sentence("SimulationConfig", at + ".duration" + axis,
-                                        "is not given, so reference_limits.max_velocity or max_acceleration must be "
-                                        "finite to derive it");
-      } else if (!Range::positive().contains(mv.duration[i])) {
-        return ConfigStatus::violation("SimulationConfig", at + ".duration" + axis, mv.duration[i],
-                                       "> 0 and finite (or NaN: derived from reference_limits)");
-      }
-    }
+    for (int i = 0; i < 2; ++i)
+      if (std::isnan(mv.duration[i]) && std::isinf(reference_limits.max_velocity[i]) &&
+          std::isinf(reference_limits.max_acceleration[i]))
+        return ConfigStatus::sentence("SimulationConfig", at + ".duration[" + std::to_string(i) + "]",
+                                      "is not given, so reference_limits.max_velocity or max_acceleration must be "
+                                      "finite to derive it");
   }
   return {};
 }

@@ -10,25 +10,28 @@
 namespace antisway {
 
 // An interval of allowed values. Infinities are refused unless allow_inf says otherwise (an
-// actuator limit of +inf means "no limit"); NaN is always refused.
+// actuator limit of +inf means "no limit"); NaN is refused unless allow_nan says it stands for
+// "not given" (a move's duration left to be derived).
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_closed = true;
   bool hi_closed = true;
   bool allow_inf = false;
+  bool allow_nan = false;
 
   bool contains(double v) const noexcept;
   // "> 0 and finite", "in [1, 100000]", "> 0 (inf allowed)": the rule as an error states it.
   std::string describe() const;
 
-  static Range positive() noexcept { return {0.0, kInf, false, true, false}; }
-  static Range non_negative() noexcept { return {0.0, kInf, true, true, false}; }
+  static Range positive() noexcept { return {0.0, kInf, false, true, false, false}; }
+  static Range non_negative() noexcept { return {0.0, kInf, true, true, false, false}; }
   static Range finite() noexcept { return {}; }
-  static Range positive_or_inf() noexcept { return {0.0, kInf, false, true, true}; }
-  static Range closed(double lo, double hi) noexcept { return {lo, hi, true, true, false}; }
-  static Range open_closed(double lo, double hi) noexcept { return {lo, hi, false, true, false}; }
-  static Range closed_open(double lo, double hi) noexcept { return {lo, hi, true, false, false}; }
+  static Range positive_or_inf() noexcept { return {0.0, kInf, false, true, true, false}; }
+  static Range positive_or_nan() noexcept { return {0.0, kInf, false, true, false, true}; }
+  static Range closed(double lo, double hi) noexcept { return {lo, hi, true, true, false, false}; }
+  static Range open_closed(double lo, double hi) noexcept { return {lo, hi, false, true, false, false}; }
+  static Range closed_open(double lo, double hi) noexcept { return {lo, hi, true, false, false, false}; }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -55,6 +55,25 @@ struct FieldTable {
 template <class Owner>
 const FieldTable<Owner>& fields();
 
+// The rule a field's values obey, as an error states it: "> 0 and finite", "an integer in
+// [1, 10000]", "one of 'sign', 'saturation'", "true or false".
+template <class Owner>
+std::string rule_of(const Field<Owner>& f) {
+  switch (f.kind) {
+    case FieldKind::kFlag: return "true or false";
+    case FieldKind::kChoice: {
+      std::string s = "one of ";
+      for (std::size_t i = 0; i < f.choices.size(); ++i) s += (i ? ", '" : "'") + std::string(f.choices[i]) + "'";
+      return s;
+    }
+    case FieldKind::kInteger:
+      return "an integer in [" + std::to_string(static_cast<long long>(f.range.lo)) + ", " +
+             std::to_string(static_cast<long long>(f.range.hi)) + "]";
+    case FieldKind::kReal: break;
+  }
+  return f.range.describe();
+}
+
 // Checks every component of every field of `value` against its range; the first violation.
 template <class Owner>
 ConfigStatus check_fields(const Owner& value) {
@@ -65,7 +84,7 @@ ConfigStatus check_fields(const Owner& value) {
       if (!f.range.contains(v)) {
         std::string name = f.name;
         if (f.size > 1) name += "[" + std::to_string(i) + "]";
-        return ConfigStatus::violation(t.owner, name, v, f.range.describe());
+        return ConfigStatus::violation(t.owner, name, v, rule_of(f));
       }
     }
   return {};

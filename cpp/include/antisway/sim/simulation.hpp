@@ -28,6 +28,8 @@ struct Move {
   // Per axis [s]; NaN derives the shortest duration within SimulationConfig::reference_limits.
   Vec2 duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+template <>
+const FieldTable<Move>& fields<Move>();
 
 struct SimulationConfig {
   CraneParams plant;             // the true plant (may differ from the controller's nominal one)
