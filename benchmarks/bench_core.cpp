@@ -13,10 +13,12 @@
 #include <vector>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/sim/simulation.hpp"
-#include "antisway/control/smc_sac.hpp"
 #include "recorded.hpp"
 #include "scenarios.hpp"
 
@@ -65,6 +67,45 @@ void BM_SmcSacPlainUpdate(benchmark::State& state) {
   run_updates(state, ctrl);
 }
 BENCHMARK(BM_SmcSacPlainUpdate)->SPREAD;
+
+void BM_TdeLqrUpdate(benchmark::State& state) {
+  TdeLqr ctrl;
+  run_updates(state, ctrl);
+}
+BENCHMARK(BM_TdeLqrUpdate)->SPREAD;
+
+// ---- the reference generator: one sample per iteration, a new goal every 5,000 samples ----
+
+void BM_OnlineReferenceSample(benchmark::State& state) {
+  ReferenceLimits limits;
+  limits.max_velocity = Vec2(0.5, 0.5);
+  limits.max_acceleration = Vec2(0.2, 0.2);
+  OnlineReference ref(limits);
+  ref.reset(Vec2::Zero(), 0.0);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    const double t = static_cast<double>(k) * kPeriod;
+    if (k % 5000 == 0) ref.set_goal(Vec2(k % 10000 == 0 ? 3.0 : 0.0, 1.0), t);  // mid-move re-plans included
+    benchmark::DoNotOptimize(ref.sample(t).pos.data());
+    ++k;
+  }
+}
+BENCHMARK(BM_OnlineReferenceSample)->SPREAD;
+
+void BM_OnlineReferenceReplanDerived(benchmark::State& state) {  // set_goal from motion, duration searched
+  ReferenceLimits limits;
+  limits.max_velocity = Vec2(0.5, 0.5);
+  limits.max_acceleration = Vec2(0.2, 0.2);
+  OnlineReference ref(limits);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    ref.reset(Vec2::Zero(), 0.0);
+    ref.set_goal(Vec2(3.0, 2.0), 0.0);
+    ref.sample(4.0);
+    benchmark::DoNotOptimize(ref.set_goal(Vec2(-1.0, 0.5 + 1e-9 * static_cast<double>(k++)), 4.0));
+  }
+}
+BENCHMARK(BM_OnlineReferenceReplanDerived)->SPREAD;
 
 // ---- the plant ----
 

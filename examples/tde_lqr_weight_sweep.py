@@ -5,9 +5,8 @@ Run: .venv/bin/python examples/tde_lqr_weight_sweep.py
 
 import numpy as np
 
-from antisway import _core
+import antisway
 
-Q0 = np.array([0.0, 0.0, 0.052, 0.052, 0.052, 0.052])
 SWEEP = [
     (400, 40, 200, 20, 20, 2),
     (400, 40, 200, 200, 20, 20),
@@ -16,14 +15,12 @@ SWEEP = [
 ]
 
 
-def run(plant, disturbance, controller):
-    out = _core._simulate(plant, Q0, np.zeros(6), 50.0, 0.002, 4, disturbance, controller)
-    a, n = out["arrays"], out["samples"]
-    t, q, force = a["t"][:n], a["q"][:n], a["force"][:n]
+def summary(result):
+    t, q, force = result.time, result.q, result.force
     late = t > 40.0
     last5 = t > t[-1] - 5.0
     return {
-        "status": str(out["status"]).split(".")[-1],
+        "status": result.status.name,
         "swing_after_40s": float(np.abs(q[late, 2:6]).max()) if late.any() else float("nan"),
         "residual_payload": float(np.abs(q[last5, 4:6]).max()),
         "peak_force": np.abs(force).max(axis=0),
@@ -31,19 +28,20 @@ def run(plant, disturbance, controller):
     }
 
 
+def row(label, r1, r2):
+    print(f"{label:30s} | {r2['residual_payload']:.4f} rad       | {r2['peak_force'][0]:6.1f}, {r2['peak_force'][1]:6.1f} |"
+          f" {r2['tv_per_s'][0]:5.0f}, {r2['tv_per_s'][1]:5.0f} | {r1['swing_after_40s']:.5f} rad     | {r1['status']}")
+
+
 def main():
-    s1 = (_core.CraneParams(), _core.Disturbance.paper_harmonic())
-    s2 = (_core.CraneParams(m2=6.0, l1=1.2), _core.Disturbance.white_noise([8, 8, 0.4, 0.4, 0.4, 0.4], 2026, 0.002))
+    s1, s2 = antisway.scenario1(), antisway.scenario2()
     print("Q                              | S2 resid payload | S2 peak F (x, y) | S2 TV/s (x, y) | S1 swing t>40 s | S1 status")
     for q in SWEEP:
-        ctl = _core.TdeLqr(_core.TdeLqrConfig(Q=list(q)))
-        r1, r2 = run(*s1, ctl), run(*s2, ctl)
-        print(f"{str(q):30s} | {r2['residual_payload']:.4f} rad       | {r2['peak_force'][0]:6.1f}, {r2['peak_force'][1]:6.1f} |"
-              f" {r2['tv_per_s'][0]:5.0f}, {r2['tv_per_s'][1]:5.0f} | {r1['swing_after_40s']:.5f} rad     | {r1['status']}")
-    asmc = _core.AsmcTde()
-    r1, r2 = run(*s1, asmc), run(*s2, asmc)
-    print(f"{'ASMC-TDE (Table 1)':30s} | {r2['residual_payload']:.4f} rad       | {r2['peak_force'][0]:6.1f}, {r2['peak_force'][1]:6.1f} |"
-          f" {r2['tv_per_s'][0]:5.0f}, {r2['tv_per_s'][1]:5.0f} | {r1['swing_after_40s']:.5f} rad     | {r1['status']}")
+        gains = {"tde_lqr": {"Q": list(q)}}
+        r1 = summary(antisway.simulate(s1.replace(gains=gains), "tde_lqr"))
+        r2 = summary(antisway.simulate(s2.replace(gains=gains), "tde_lqr"))
+        row(str(q), r1, r2)
+    row("ASMC-TDE (Table 1)", summary(antisway.simulate(s1, "asmc_tde")), summary(antisway.simulate(s2, "asmc_tde")))
 
 
 if __name__ == "__main__":

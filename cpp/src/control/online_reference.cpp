@@ -26,46 +26,64 @@ struct Poly {
   double d3(double u) const noexcept { return 6.0 * c3 + u * (24.0 * c4 + u * 60.0 * c5); }
 };
 
-// max |p'(tau)| and max |p''(tau)| over [0, 1], exactly up to rounding: |p''| peaks at the ends
-// or at a root of the quadratic p'''; |p'| at the ends or at a root of the cubic p'', found by
-// bisecting every sign change on a 64-interval grid (a cubic has at most 3 roots; a double root
-// is an extremum of p'' and is caught by the grid only if it changes sign, which a double root
-// of p'' does not: there p' has an inflection, not an extremum).
-void peaks(const Poly& p, double& vpeak, double& apeak) noexcept {
-  apeak = std::max(std::abs(p.d2(0.0)), std::abs(p.d2(1.0)));
-  const double qa = 60.0 * p.c5, qb = 24.0 * p.c4, qc = 6.0 * p.c3;
-  if (qa != 0.0) {
-    const double disc = qb * qb - 4.0 * qa * qc;
-    if (disc >= 0.0) {
-      const double r = std::sqrt(disc);
-      for (double u : {(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)})
-        if (u > 0.0 && u < 1.0) apeak = std::max(apeak, std::abs(p.d2(u)));
-    }
-  } else if (qb != 0.0) {
-    const double u = -qc / qb;
-    if (u > 0.0 && u < 1.0) apeak = std::max(apeak, std::abs(p.d2(u)));
+// The roots of the quadratic a u^2 + b u + c inside (0, 1), in increasing order; the count.
+int roots_in_unit(double a, double b, double c, double out[2]) noexcept {
+  int n = 0;
+  auto keep = [&](double u) noexcept {
+    if (u > 0.0 && u < 1.0) out[n++] = u;
+  };
+  if (a == 0.0) {
+    if (b != 0.0) keep(-c / b);
+    return n;
   }
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return 0;
+  const double r = std::sqrt(disc);
+  // The stable pair of formulas (no cancellation between -b and r).
+  const double q = -0.5 * (b + std::copysign(r, b));
+  double u1 = q / a, u2 = q != 0.0 ? c / q : u1;
+  if (u1 > u2) std::swap(u1, u2);
+  keep(u1);
+  if (u2 != u1) keep(u2);
+  return n;
+}
+
+// The largest |p'(tau)| and |p''(tau)| over [0, 1], exactly up to rounding. |p''| peaks at the
+// ends or at a root of the quadratic p'''. |p'| peaks at the ends or at a root of p'', which is
+// monotone between the roots of p''': each such piece holds at most one root, found by Newton
+// steps kept inside the piece's bracket (bisection when a step would leave it).
+void peaks(const Poly& p, double& vpeak, double& apeak) noexcept {
+  double crit[2];
+  const int nc = roots_in_unit(60.0 * p.c5, 24.0 * p.c4, 6.0 * p.c3, crit);
+  apeak = std::max(std::abs(p.d2(0.0)), std::abs(p.d2(1.0)));
   vpeak = std::max(std::abs(p.d1(0.0)), std::abs(p.d1(1.0)));
-  constexpr int kGrid = 64;
-  double u_prev = 0.0, a_prev = p.d2(0.0);
-  for (int k = 1; k <= kGrid; ++k) {
-    const double u = static_cast<double>(k) / kGrid, a = p.d2(u);
-    vpeak = std::max(vpeak, std::abs(p.d1(u)));
-    if ((a_prev < 0.0) != (a < 0.0)) {
-      double lo = u_prev, hi = u, a_lo = a_prev;
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi), a_mid = p.d2(mid);
-        if ((a_mid < 0.0) == (a_lo < 0.0)) {
-          lo = mid;
-          a_lo = a_mid;
-        } else {
-          hi = mid;
-        }
+  double edges[4] = {0.0, 0.0, 0.0, 1.0};
+  int ne = 1;
+  for (int i = 0; i < nc; ++i) {
+    apeak = std::max(apeak, std::abs(p.d2(crit[i])));
+    edges[ne++] = crit[i];
+  }
+  edges[ne++] = 1.0;
+  for (int k = 0; k + 1 < ne; ++k) {
+    double lo = edges[k], hi = edges[k + 1], f_lo = p.d2(lo);
+    if ((f_lo < 0.0) == (p.d2(hi) < 0.0)) continue;  // no root on this monotone piece
+    double u = 0.5 * (lo + hi);
+    for (int it = 0; it < 60; ++it) {
+      const double f = p.d2(u);
+      if ((f < 0.0) == (f_lo < 0.0)) {
+        lo = u;
+        f_lo = f;
+      } else {
+        hi = u;
       }
-      vpeak = std::max(vpeak, std::abs(p.d1(0.5 * (lo + hi))));
+      const double d = p.d3(u);
+      double next = d != 0.0 ? u - f / d : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const bool done = std::abs(next - u) <= 1e-15;
+      u = next;
+      if (done) break;
     }
-    u_prev = u;
-    a_prev = a;
+    vpeak = std::max(vpeak, std::abs(p.d1(u)));
   }
 }
 
@@ -115,19 +133,35 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
   const double t_rest = std::max(std::isinf(vmax) ? 0.0 : 1.875 * d / vmax,
                                  std::isinf(amax) ? 0.0 : std::sqrt(5.773502691896258 * d / amax));
   if (v0 == 0.0 && a0 == 0.0) return t_rest;
-  // In motion: the shortest duration on a geometric grid (ratio 1.02) from well below the rest
+  // In motion: the first duration on a geometric grid (ratio 1.25) from well below the rest
   // duration (a move already under way toward its goal may finish sooner) that meets both
-  // limits. Bounded: 600 candidates span a factor of 1.6e5.
+  // limits, then bisection between it and the grid point before it to 1e-6 relative (20 us
+  // of a 20 s move). Bounded: 60 candidates span a factor of 6.5e5, at most 32 bisections;
+  // benchmarks/bench_core.cpp, BM_OnlineReferenceReplanDerived, measures a re-plan.
   const double t_stop = std::max(std::isinf(amax) ? 0.0 : std::abs(v0) / amax + std::abs(a0) / amax,
                                  std::isinf(vmax) ? 0.0 : 2.0 * std::abs(v0) / vmax);
-  double T = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3});
-  for (int k = 0; k < 600; ++k, T *= 1.02) {
+  auto feasible = [&](double T) noexcept {
     Poly p{v0 * T, a0 * T * T, 0.0, 0.0, 0.0};
     quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
-    if (within(p, T, vmax, amax)) return T;
+    return within(p, T, vmax, amax);
+  };
+  double lo = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3});
+  if (feasible(lo)) return lo;
+  double hi = lo;
+  for (int k = 0; k < 60; ++k) {
+    hi = lo * 1.25;
+    if (feasible(hi)) break;
+    lo = hi;
   }
-  met = false;
-  return T / 1.02;
+  if (!feasible(hi)) {
+    met = false;
+    return hi;
+  }
+  for (int it = 0; it < 32 && hi - lo > 1e-6 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible(mid) ? hi : lo) = mid;
+  }
+  return hi;
 }
 
 OnlineReference::OnlineReference(const ReferenceLimits& limits) : limits_(limits) {
