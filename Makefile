@@ -10,6 +10,8 @@ BUILD    := build/cpp
 JOBS     ?= $(shell nproc)
 DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
 OUT      ?= out
+# ccache, when present, serves every build dir of every worktree (CMake reads this variable).
+export CMAKE_CXX_COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 
 .PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean
 

@@ -7,7 +7,6 @@ runs, evaluates and then renders).
 
 from __future__ import annotations
 
-import math
 from typing import Any, Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
