@@ -3,6 +3,7 @@
 // running the tests is shared, so only properties that hold however late the wake-ups are.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -305,31 +306,37 @@ TEST(RealtimeLoop, GoalsFromAnotherThreadReachTheReferenceMidMove) {
     mailbox.push(c);
   });
   int applied = 0;
-  double t_second = -1.0, max_dacc = 0.0;
-  ReferenceSample prev;
-  bool have_prev = false;
+  double t_second = -1.0, max_jump = 0.0;
+  bool second_mid_move = false;
   const LoopStats stats = loop.run([&](std::int64_t, double t) {
     ReferenceCommand c;
     while (mailbox.pop(c)) {
+      // The reference at t just before and just after the new goal: continuity across the
+      // switch, independent of how many cycles a loaded machine makes the loop skip.
+      const ReferenceSample before = reference.sample(t);
+      if (applied == 1) second_mid_move = reference.mode(0) == ReferenceMode::kMove;
       EXPECT_EQ(reference.apply(c, t), ReferenceResult::kOk);
+      const ReferenceSample after = reference.sample(t);
+      max_jump = std::max({max_jump, (after.pos - before.pos).cwiseAbs().maxCoeff(),
+                           (after.vel - before.vel).cwiseAbs().maxCoeff(),
+                           (after.acc - before.acc).cwiseAbs().maxCoeff()});
       if (++applied == 1) first_applied.store(true, std::memory_order_release);
       else t_second = t;
     }
-    const ReferenceSample r = reference.sample(t);
-    if (have_prev) max_dacc = std::max(max_dacc, (r.acc - prev.acc).cwiseAbs().maxCoeff());
-    prev = r;
-    have_prev = true;
+    reference.sample(t);
     return true;
   });
   producer.join();
-  std::printf("[ mailbox ] %lld cycles, second goal at t = %.3f s, largest acceleration step %.3g m/s^2\n",
-              static_cast<long long>(stats.cycles), t_second, max_dacc);
+  std::printf("[ mailbox ] %lld cycles, second goal at t = %.3f s, largest jump at a switch %.3g\n",
+              static_cast<long long>(stats.cycles), t_second, max_jump);
   EXPECT_EQ(applied, 2);
   EXPECT_GT(t_second, 0.0);
   EXPECT_EQ(mailbox.dropped(), 0u);
-  // Continuous acceleration: per 1 ms cycle it changes by far less than the 5 m/s^2 limit a
-  // jump to a new plan from rest would show.
-  EXPECT_LT(max_dacc, 0.5);
+  // Position, velocity and acceleration continuous at both switches (to rounding); a new plan
+  // from rest would jump the velocity by the first move's speed and the acceleration by up to
+  // its 5 m/s^2 limit.
+  EXPECT_LT(max_jump, 1e-9);
+  EXPECT_TRUE(second_mid_move);  // the second goal came while the first move was under way
 }
 
 }  // namespace
