@@ -228,7 +228,10 @@ TEST(Mailbox, PushAndPopDoNotAllocate) {
 // ---------------------------------------------------------------- two threads
 
 constexpr std::uint64_t kStressN = 200000;
-constexpr auto kTimeLimit = std::chrono::seconds(10);
+// A hang guard, not a speed target: unloaded the stress tests take well under a second, but on a
+// shared 2-core machine at load 17 one had passed only a third of its values after 10 s, and
+// TSan is slower still.
+constexpr auto kTimeLimit = std::chrono::seconds(180);
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
