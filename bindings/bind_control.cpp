@@ -62,6 +62,14 @@ py::dict py_update(Controller& ctrl, const py::object& q, const py::object& qd, 
   return output_dict(out);
 }
 
+// A pickle carries the configuration only; the state of a controller that has run (TDE history,
+// held force, latch) is refused rather than dropped. copy.deepcopy copies the full state.
+void refuse_pickle_if_used(bool pristine, const char* cls) {
+  if (!pristine)
+    throw py::type_error(std::string(cls) + ": cannot pickle a controller that has run (its TDE history and fault "
+                         "state are not picklable); call reset() first, or copy.deepcopy() it in this process");
+}
+
 std::string update_doc(const char* s_meaning, const char* e_meaning, const char* f_hat_meaning) {
   return std::string(R"doc(Compute the force of one control sample.
 
@@ -148,6 +156,8 @@ void bind_control(py::module_& m) {
       .value("LATCHED", MeasurementFault::kLatched, "A fault is latched: the sample is ignored until reset().")
       .value("NON_FINITE_REFERENCE", MeasurementFault::kNonFiniteReference,
              "The reference sample of this cycle holds NaN or infinity.")
+      .value("TIME_JUMP", MeasurementFault::kTimeJump,
+             "The time is ahead of the last accepted sample by more than FaultPolicy.max_time_step periods.")
       .finalize();
 
   py::class_<Controller, PyController>(m, "Controller", R"doc(Real-time controller interface; subclass it to write a controller in Python.
@@ -220,7 +230,10 @@ ConfigError
       .def("update", [](AsmcTde& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
         return py_update(c, q.obj, qd.obj, r.obj, t, "AsmcTde.update");
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), update_doc(kSurface, kCombined, kTdeEstimate).c_str())
-      .def(py::pickle([](const AsmcTde& c) { return py::make_tuple(c.config()); },
+      .def("__copy__", [](const AsmcTde& c) { return AsmcTde(c); }, "A copy with the full state (TDE history, held force, latch).")
+      .def("__deepcopy__", [](const AsmcTde& c, const py::dict&) { return AsmcTde(c); }, py::arg("memo"),
+           "A copy with the full state (TDE history, held force, latch).")
+      .def(py::pickle([](const AsmcTde& c) { refuse_pickle_if_used(c.pristine(), "AsmcTde"); return py::make_tuple(c.config()); },
                       [](const py::tuple& t) {
                         if (t.size() != 1) throw py::value_error("AsmcTde: pickle state must be (config,)");
                         return AsmcTde(instance_arg<SlidingModeConfig>(t[0], "AsmcTde.config", "a SlidingModeConfig"));
@@ -256,7 +269,10 @@ ValueError
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
          update_doc(kSurface, kCombined,
                     "f_a as the nominal model sees it ('model'), zero ('plain') [N].").c_str())
-      .def(py::pickle([](const SmcSac& c) { return py::make_tuple(reading_name(c.reading()), c.config()); },
+      .def("__copy__", [](const SmcSac& c) { return SmcSac(c); }, "A copy with the full state (TDE history, held force, latch).")
+      .def("__deepcopy__", [](const SmcSac& c, const py::dict&) { return SmcSac(c); }, py::arg("memo"),
+           "A copy with the full state (TDE history, held force, latch).")
+      .def(py::pickle([](const SmcSac& c) { refuse_pickle_if_used(c.pristine(), "SmcSac"); return py::make_tuple(reading_name(c.reading()), c.config()); },
                       [](const py::tuple& t) {
                         if (t.size() != 2) throw py::value_error("SmcSac: pickle state must be (reading, config)");
                         return SmcSac(reading_arg(t[0]),
@@ -295,7 +311,10 @@ ConfigError
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
          update_doc("The outer loop's correction K z, logged in place of a surface [m/s^2].",
                     "Tracking error q_a - q_r, as e_a [m].", kTdeEstimate).c_str())
-      .def(py::pickle([](const TdeLqr& c) { return py::make_tuple(c.config()); },
+      .def("__copy__", [](const TdeLqr& c) { return TdeLqr(c); }, "A copy with the full state (TDE history, held force, latch).")
+      .def("__deepcopy__", [](const TdeLqr& c, const py::dict&) { return TdeLqr(c); }, py::arg("memo"),
+           "A copy with the full state (TDE history, held force, latch).")
+      .def(py::pickle([](const TdeLqr& c) { refuse_pickle_if_used(c.pristine(), "TdeLqr"); return py::make_tuple(c.config()); },
                       [](const py::tuple& t) {
                         if (t.size() != 1) throw py::value_error("TdeLqr: pickle state must be (config,)");
                         return TdeLqr(instance_arg<TdeLqrConfig>(t[0], "TdeLqr.config", "a TdeLqrConfig"));

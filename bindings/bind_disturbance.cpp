@@ -237,6 +237,8 @@ Disturbance
                              "Harmonic phases [rad], shape (6,).")
       .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
         const double time = real_arg(t.obj, "Disturbance.at: t");
+        if (!std::isfinite(time))
+          throw py::value_error("Disturbance.at: t must be finite, got " + std::string(py::repr(py::float_(time))));
         return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
       }, py::arg("t"), py::arg("interval") = py::none(), R"doc(Evaluate D at one time.
 
@@ -257,11 +259,16 @@ numpy.ndarray, shape (6,)
 Raises
 ------
 ValueError
-    If t is not a real number, or interval is missing (white noise) or not an integer in range.
+    If t is not a finite real number, or interval is missing (white noise) or not an integer in
+    range.
 )doc")
       .def("sample", [](const Disturbance& d, const Arg<DoubleArray>& times_arg, const py::object& intervals_arg) {
         const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
         const py::ssize_t n = times.size();
+        for (py::ssize_t k = 0; k < n; ++k)
+          if (!std::isfinite(times.data()[k]))
+            throw py::value_error("Disturbance.sample: times must be finite, got " +
+                                  std::string(py::repr(py::float_(times.data()[k]))) + " at index " + std::to_string(k));
         py::array_t<long long, py::array::c_style | py::array::forcecast> intervals;
         if (!intervals_arg.is_none()) {
           const DoubleArray raw = array_arg(intervals_arg, "Disturbance.sample: intervals");

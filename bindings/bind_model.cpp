@@ -185,8 +185,12 @@ qd0 : array_like, shape (6,)
 Raises
 ------
 ValueError
-    If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry; the
-    message names the argument.
+    If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry, or
+    a swing angle of q0 is not below pi/2 in magnitude; the message names the argument.
+
+Notes
+-----
+A Plant pickles and copies with its parameters, state and time.
 )doc")
       .def(py::init([](const ParamsArg& p, const py::object& q0, const py::object& qd0) {
         const CraneParams& params = params_arg(p, "Plant");
@@ -195,10 +199,22 @@ ValueError
         s.qd = vector_arg<6>(qd0, "Plant: qd0");
         return Plant(params, s);
       }), py::arg("params"), py::arg("q0"), py::arg("qd0"))
+      .def(py::pickle([](const Plant& p) { return py::make_tuple(p.params(), to_numpy(p.state().q), to_numpy(p.state().qd), p.time()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 4) throw py::value_error("Plant: pickle state must be (params, q, qd, t)");
+                        State s;
+                        s.q = vector_arg<6>(t[1], "Plant: q");
+                        s.qd = vector_arg<6>(t[2], "Plant: qd");
+                        return Plant(params_arg(ParamsArg{t[0]}, "Plant"), s, real_arg(t[3], "Plant: t"));
+                      }))
+      .def("__copy__", [](const Plant& p) { return Plant(p); }, "A copy (parameters, state, time).")
+      .def("__deepcopy__", [](const Plant& p, const py::dict&) { return Plant(p); }, py::arg("memo"),
+           "A copy (parameters, state, time).")
       .def("step", [](Plant& plant, const py::object& force, const py::object& disturbance, const Arg<double>& dt_arg) {
         const double dt = real_arg(dt_arg.obj, "Plant.step: dt");
-        if (!(dt > 0.0) || !std::isfinite(dt))
-          throw py::value_error("Plant.step: dt must be > 0 and finite, got " + std::string(py::str(py::float_(dt))));
+        if (!(dt > 0.0) || !(dt <= kMaxPlantStep))
+          throw py::value_error("Plant.step: dt must be in (0, " + std::string(py::str(py::float_(kMaxPlantStep))) +
+                                "] s, got " + std::string(py::str(py::float_(dt))));
         const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "Plant.step: disturbance");
         raise_for(plant.step(vector_arg<2>(force, "Plant.step: force"), d, dt), "Plant.step");
       }, py::arg("force"), py::arg("disturbance") = py::none(), py::arg("dt") = 1e-4,
@@ -211,7 +227,7 @@ force : array_like, shape (2,)
 disturbance : array_like, shape (6,), optional
     D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
 dt : float, optional
-    Step [s], > 0 and finite (default 1e-4).
+    Step [s], in (0, 0.01] (default 1e-4; longer steps miss the swing).
 
 Raises
 ------

@@ -97,6 +97,19 @@ ConfigStatus python_names(ConfigStatus s) {
   return s;
 }
 
+// Ctrl-C during a run: every kInterruptPollSamples samples the loop takes the GIL for a moment
+// and lets Python run its signal handlers; an exception they raise (KeyboardInterrupt) stops the
+// run and is raised once the GIL is back.
+struct SignalPoll {
+  std::optional<py::error_already_set> error;
+  static bool poll(void* self) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() == 0) return false;
+    static_cast<SignalPoll*>(self)->error.emplace();  // takes the pending exception
+    return true;
+  }
+};
+
 template <class T>
 py::array_t<T> new_array(std::int64_t rows, int cols) {
   if (cols == 1) return py::array_t<T>(static_cast<py::ssize_t>(rows));
@@ -171,15 +184,18 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   throw_if(check_simulation(cfg, *controller, v));
 
   SimulationSummary sum;
+  SignalPoll signals;
   {
     const py_convert::BusyScope busy(busy_key, "_simulate");  // GIL held here and at its end
+    const InterruptPoll poll{&SignalPoll::poll, &signals};
     if (law) {
-      sum = simulate(cfg, *controller, v);  // calls back into Python: the GIL stays held
+      sum = simulate(cfg, *controller, v, poll);  // calls back into Python: the GIL stays held
     } else {
       py::gil_scoped_release release;
-      sum = simulate(cfg, *controller, v);
+      sum = simulate(cfg, *controller, v, poll);
     }
   }
+  if (signals.error) throw std::move(*signals.error);  // KeyboardInterrupt: the partial log is dropped
   if (law) law->rethrow_if_failed();  // the Python update's exception, which ended the run
   // Rows after a divergence were never written: NaN, not uninitialised memory.
   for (std::int64_t k = sum.samples; k < n; ++k) {
@@ -227,6 +243,7 @@ void bind_simulation(py::module_& m) {
       .value("COMPLETED", SimulationStatus::kCompleted, "The whole duration was simulated.")
       .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
       .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).")
+      .value("INTERRUPTED", SimulationStatus::kInterrupted, "Stopped by the interrupt poll (e.g. Ctrl-C).")
       .finalize();
 
   Binding<Move> move;

@@ -112,19 +112,28 @@ inline std::string shape_of(const py::array& arr) {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// The array_like as float64 when its numbers are real (integers or floats); empty otherwise.
+// forcecast alone would parse strings ("1.5") and drop imaginary parts of complex numbers.
+inline DoubleArray real_array(const py::handle& obj) {
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) return DoubleArray();
+  const py::array raw = py::array::ensure(obj);
+  if (!raw) return DoubleArray();
+  const char kind = raw.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'f') return DoubleArray();
+  return DoubleArray::ensure(raw);
+}
+
 // Any array_like of numbers as a C-contiguous float64 array (no shape check).
 inline DoubleArray array_arg(const py::handle& obj, const std::string& name) {
-  DoubleArray arr;
-  if (!obj.is_none()) arr = DoubleArray::ensure(obj);
-  if (!arr) throw py::value_error(name + " must be an array of numbers, got " + repr_of(obj));
+  DoubleArray arr = real_array(obj);
+  if (!arr) throw py::value_error(name + " must be an array of real numbers, got " + repr_of(obj));
   return arr;
 }
 
 template <int N>
 Eigen::Matrix<double, N, 1> vector_arg(const py::handle& obj, const std::string& name, bool require_finite = true) {
-  DoubleArray arr;
-  if (!obj.is_none()) arr = DoubleArray::ensure(obj);
-  if (!arr) throw py::value_error(name + " must be a sequence of " + std::to_string(N) + " numbers, got " + repr_of(obj));
+  DoubleArray arr = real_array(obj);
+  if (!arr) throw py::value_error(name + " must be a sequence of " + std::to_string(N) + " real numbers, got " + repr_of(obj));
   if (arr.ndim() != 1 || arr.shape(0) != N)
     throw py::value_error(name + " must have shape (" + std::to_string(N) + ",), got " + shape_of(arr));
   Eigen::Matrix<double, N, 1> v;

@@ -108,6 +108,11 @@ PYBIND11_MODULE(_core, m) {
     d["max_moves"] = kMaxMoves;
     d["min_substeps"] = static_cast<long long>(substeps->range.lo);
     d["max_substeps"] = static_cast<long long>(substeps->range.hi);
+    d["max_table_rows"] = kMaxTableRows;
+    d["log_bytes_per_sample"] = kLogBytesPerSample;
+    d["max_log_bytes"] = kMaxLogBytes;
+    d["max_plant_steps"] = kMaxPlantSteps;
+    d["max_plant_step"] = kMaxPlantStep;
     return d;
   }, R"doc(Return the caps every layer shares (the C++ core, the Python package, the TOML files).
 
@@ -120,6 +125,17 @@ dict
         Moves of one scenario (kMaxMoves).
     min_substeps, max_substeps : int
         The allowed range of SimulationConfig.substeps (from its field table).
+    max_table_rows : int
+        Rows of a table disturbance (kMaxTableRows).
+    log_bytes_per_sample : int
+        Bytes of one logged sample with every signal (kLogBytesPerSample).
+    max_log_bytes : int
+        The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
+        the runs of one ``antisway run`` together.
+    max_plant_steps : float
+        RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
+    max_plant_step : float
+        Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
 )doc");
 
   bind_configs(m);

@@ -15,7 +15,7 @@ import numpy as np
 
 from antisway._core import ConfigError, Disturbance, Move, ReferenceLimits
 from antisway.presets import table1_move
-from antisway.scenario import MAX_MOVES, Scenario, disturbance_dict
+from antisway.scenario import MAX_MOVES, MAX_TABLE_ROWS, Scenario, disturbance_dict
 
 __all__ = ["ScenarioFileError"]
 
@@ -130,6 +130,8 @@ _FILE_KEYS = (("moves", "reference.moves"), ("reference_start", "reference.start
 
 
 def _file_key(exc: ConfigError) -> str:
+    if exc.owner == "TdeLqrConfig":  # the LQR design of the weights failed at construction
+        return f"gains.tde_lqr.{exc.field}"
     if exc.owner != "SimulationConfig":
         return "-"
     for ours, theirs in _FILE_KEYS:
@@ -249,6 +251,8 @@ def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: 
     for k in ("times", "values"):
         if k not in vals:
             raise r.fail(f"disturbance.{k}", "missing (required for kind 'table')")
+    if isinstance(vals["times"], list) and len(vals["times"]) > MAX_TABLE_ROWS:
+        raise r.fail("disturbance.times", f"at most {MAX_TABLE_ROWS} times (rows), got {len(vals['times'])}")
     times = r.vector(vals["times"], "disturbance.times", None)
     if not times:
         raise r.fail("disturbance.times", "must hold at least one time")

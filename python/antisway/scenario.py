@@ -33,6 +33,7 @@ from antisway._core import (
     ReferenceLimits,
     SimulationConfig,
     SlidingModeConfig,
+    TdeLqr,
     TdeLqrConfig,
 )
 from antisway.io import dumps_toml
@@ -119,6 +120,12 @@ MAX_MOVES = int(_LIMITS["max_moves"])
 MAX_SUBSTEPS = int(next(f for f in SimulationConfig.fields() if f["name"] == "substeps")["hi"])
 #: Longest scenario name (it names output files).
 MAX_NAME_LENGTH = 100
+#: Longest scenario description (it is copied into every output) [characters].
+MAX_DESCRIPTION_LENGTH = 10_000
+#: Largest scenario or campaign file [bytes]: TOML parsing costs about 60 bytes of memory per byte.
+MAX_FILE_BYTES = 2 * 1024 * 1024
+#: Rows of a table disturbance (the C++ cap, kMaxTableRows).
+MAX_TABLE_ROWS = int(_LIMITS["max_table_rows"])
 NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\Z")
 HALF_PI = math.pi / 2
 
@@ -353,8 +360,14 @@ class Scenario:
         set_("gains", clean)
         for fam in GAIN_SETS:  # validate now, not at the first run
             self.controller_config(fam)
+        # ... and by construction where the configuration's checks cannot tell: the LQR design
+        # of TDE-LQR (weights such as R = 1e-300 pass every range and have no gain).
+        TdeLqr(self.controller_config("tde_lqr"))
         if not isinstance(self.description, str):
             raise ValueError("Scenario.description must be a string")
+        if len(self.description) > MAX_DESCRIPTION_LENGTH:
+            raise ValueError(f"Scenario.description must be at most {MAX_DESCRIPTION_LENGTH} characters, "
+                             f"got {len(self.description)}")
 
     # -- derived ---------------------------------------------------------------------------
     @property

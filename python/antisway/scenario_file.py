@@ -22,6 +22,8 @@ from antisway.scenario import (
     GAIN_FIELDS,
     GAIN_SETS,
     HALF_PI,
+    MAX_DESCRIPTION_LENGTH,
+    MAX_FILE_BYTES,
     MAX_NAME_LENGTH,
     MAX_SAMPLES,
     MAX_SUBSTEPS,
@@ -68,6 +70,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
         Invalid TOML, an unknown key, a wrong type or an out-of-range value.
     """
     r = _Reader(source)
+    if len(text) > MAX_FILE_BYTES:
+        raise r.fail("-", f"too large: at most {MAX_FILE_BYTES} characters, got {len(text)}")
     try:
         doc = parse_toml(text)
     except TOMLDecodeError as exc:
@@ -102,6 +106,9 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
         kw["name"] = stem[:MAX_NAME_LENGTH] or "scenario"
     if "description" in doc:
         kw["description"] = r.string(doc["description"], "description")
+        if len(kw["description"]) > MAX_DESCRIPTION_LENGTH:
+            raise r.fail("description", f"must be at most {MAX_DESCRIPTION_LENGTH} characters, "
+                                        f"got {len(kw['description'])}")
     for k in ("duration", "T"):
         if k in doc:
             kw[k] = r.real(doc[k], k, "positive")
@@ -240,7 +247,9 @@ def load_scenario(path: PathLike) -> Scenario:
     p = os.fspath(path)
     try:
         with open(p, "rb") as fh:
-            raw = fh.read()
+            raw = fh.read(MAX_FILE_BYTES + 1)  # never more: the size is checked before parsing
+        if len(raw) > MAX_FILE_BYTES:
+            raise ScenarioFileError(p, "-", f"too large: at most {MAX_FILE_BYTES} bytes")
     except OSError as exc:
         raise ScenarioFileError(p, "-", f"cannot be read: {exc.strerror or exc}") from None
     try:

@@ -3,7 +3,7 @@
 namespace antisway {
 
 AsmcTde::AsmcTde(const SlidingModeConfig& config)
-    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
 }
 

@@ -24,6 +24,7 @@ const char* to_string(MeasurementFault f) noexcept {
     case MeasurementFault::kModelSingular: return "nominal model singular at this state";
     case MeasurementFault::kLatched: return "fault latched: sample ignored until reset()";
     case MeasurementFault::kNonFiniteReference: return "non-finite reference sample";
+    case MeasurementFault::kTimeJump: return "time ahead of the last accepted sample by more than max_time_step periods";
   }
   return "unknown";
 }
@@ -42,6 +43,9 @@ const FieldTable<FaultPolicy>& fields<FaultPolicy>() {
           real_field<&F::max_abs_rate>("max_abs_rate", "rad/s", Range::positive(), "largest plausible |d th_i / dt|"),
           integer_field<&F::max_hold_samples>("max_hold_samples", "samples", Range::closed(0.0, 1e6),
                                               "invalid samples in a row that hold the last force before the fault latches"),
+          real_field<&F::max_time_step>("max_time_step", "periods", Range::closed(1.0, 1e6),
+                                        "largest forward step of the sample time beyond the samples held since the "
+                                        "last accepted one"),
       }};
   return table;
 }

@@ -9,7 +9,7 @@
 namespace antisway {
 
 SmcSac::SmcSac(SmcSacReading reading, const SlidingModeConfig& config)
-    : reading_(reading), config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+    : reading_(reading), config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
 }
 

@@ -54,7 +54,7 @@ void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B) {
 }
 
 TdeLqr::TdeLqr(const TdeLqrConfig& config)
-    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
+    : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
   for (int axis = 0; axis < 2; ++axis) {
     CraneParams p = config_.nominal;
@@ -72,7 +72,7 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     try {
       const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
       K_.row(axis) = K.row(0);
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::exception& e) {  // invalid_argument, or the eigensolver failing on extreme weights
       throw ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
                                                std::string("admit no stabilising LQR solution (") + e.what() + ")"));
     }

@@ -66,6 +66,9 @@ ConfigStatus Disturbance::validate() const {
       return check_vec("stddev", stddev, Range::non_negative());
     case DisturbanceKind::kTable: {
       if (times.empty()) return ConfigStatus::sentence("Disturbance", "times", "must hold at least one time");
+      if (times.size() > static_cast<std::size_t>(kMaxTableRows))
+        return ConfigStatus::violation("Disturbance", "times", static_cast<double>(times.size()),
+                                       "at most " + std::to_string(kMaxTableRows) + " times (rows)");
       if (values.size() != 6 * times.size())
         return ConfigStatus::sentence("Disturbance", "values",
                                       "must hold 6 values per time (" + std::to_string(6 * times.size()) + "), got " +

@@ -5,16 +5,21 @@
 
 namespace antisway {
 
-Plant::Plant(const CraneParams& params, const State& initial) : params_(params), state_(initial) {
+Plant::Plant(const CraneParams& params, const State& initial, double time)
+    : params_(params), state_(initial), t_(time) {
   params_.throw_if_invalid();
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(initial.q[i])) throw ConfigError(ConfigStatus::violation("Plant", "q0[" + std::to_string(i) + "]", initial.q[i], "finite"));
     if (!std::isfinite(initial.qd[i])) throw ConfigError(ConfigStatus::violation("Plant", "qd0[" + std::to_string(i) + "]", initial.qd[i], "finite"));
+    if (i >= kTh1 && !(std::abs(initial.q[i]) < 1.5707963267948966))
+      throw ConfigError(ConfigStatus::violation("Plant", "q0[" + std::to_string(i) + "]", initial.q[i],
+                                                "below pi/2 in magnitude (the angle chart is singular there)"));
   }
+  if (!std::isfinite(time)) throw ConfigError(ConfigStatus::violation("Plant", "t", time, "finite"));
 }
 
 DynamicsStatus Plant::step(const Vec2& force, const Vec6& disturbance, double dt) noexcept {
-  if (!(dt > 0.0) || !std::isfinite(dt)) return DynamicsStatus::kInvalidStep;
+  if (!(dt > 0.0) || !(dt <= kMaxPlantStep)) return DynamicsStatus::kInvalidStep;
   State next = state_;
   const DynamicsStatus st = rk4_step(params_, next, dt, force, disturbance);
   if (st != DynamicsStatus::kOk) return st;

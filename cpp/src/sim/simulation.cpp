@@ -30,6 +30,7 @@ const char* to_string(SimulationStatus s) noexcept {
     case SimulationStatus::kCompleted: return "completed";
     case SimulationStatus::kDiverged: return "diverged";
     case SimulationStatus::kPlantFailure: return "plant failure";
+    case SimulationStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -57,7 +58,7 @@ const FieldTable<Move>& fields<Move>() {
       "A new goal for the reference generator, given at the first control sample t_k >= at.",
       {
           real_field<&Move::at>("at", "s", Range::non_negative(), "time the goal is given"),
-          real_field<&Move::goal>("goal", "m", Range::finite(), "goal position [x, y]"),
+          real_field<&Move::goal>("goal", "m", Range::closed(-kMaxAbsPosition, kMaxAbsPosition), "goal position [x, y]"),
           real_field<&Move::duration>("duration", "s", Range::positive_or_nan(),
                                       "duration of the move per axis; NaN derives the shortest one within "
                                       "SimulationConfig.reference_limits"),
@@ -74,6 +75,12 @@ ConfigStatus SimulationConfig::validate() const {
       return ConfigStatus::violation("SimulationConfig", std::string("initial.q[") + names[i] + "]", initial.q[i], "finite");
     if (!std::isfinite(initial.qd[i]))
       return ConfigStatus::violation("SimulationConfig", std::string("initial.qd[") + names[i] + "]", initial.qd[i], "finite");
+    if (i < kTh1 && !(std::abs(initial.q[i]) <= kMaxAbsPosition))
+      return ConfigStatus::violation("SimulationConfig", std::string("initial.q[") + names[i] + "]", initial.q[i],
+                                     Range::closed(-kMaxAbsPosition, kMaxAbsPosition).describe());
+    if (!(std::abs(initial.qd[i]) <= kMaxAbsInitialRate))
+      return ConfigStatus::violation("SimulationConfig", std::string("initial.qd[") + names[i] + "]", initial.qd[i],
+                                     Range::closed(-kMaxAbsInitialRate, kMaxAbsInitialRate).describe());
     if (i >= kTh1 && std::abs(initial.q[i]) >= divergence_angle)
       return ConfigStatus::violation("SimulationConfig", std::string("initial.q[") + names[i] + "]", initial.q[i],
                                      "below divergence_angle (" + format_value(divergence_angle) + ") in magnitude");
@@ -81,9 +88,9 @@ ConfigStatus SimulationConfig::validate() const {
   if (auto c = disturbance.validate(); !c.ok()) return c;
   if (auto c = reference_limits.validate(); !c.ok()) return c;
   for (int i = 0; i < 2; ++i)
-    if (!std::isfinite(reference_start[i]))
+    if (!(std::abs(reference_start[i]) <= kMaxAbsPosition))
       return ConfigStatus::violation("SimulationConfig", "reference_start[" + std::to_string(i) + "]", reference_start[i],
-                                     "finite");
+                                     Range::closed(-kMaxAbsPosition, kMaxAbsPosition).describe());
   if (moves.size() > static_cast<std::size_t>(kMaxMoves))
     return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
                                    "at most " + std::to_string(kMaxMoves) + " moves");
@@ -147,13 +154,29 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
                                    "<= " + std::to_string(kMaxSamples - 1) + " control periods of " + format_value(T) +
                                        " s (" + format_value(static_cast<double>(kMaxSamples - 1) * T) + " s)");
+  const std::int64_t n = config.num_samples(T);
+  if (const double steps = static_cast<double>(n - 1) * config.substeps; steps > kMaxPlantSteps)
+    return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
+                                   "at most " + format_value(kMaxPlantSteps) + " RK4 steps in total (duration / T x "
+                                   "substeps; this run needs " + format_value(steps) + ")");
+  if (const double h = T / config.substeps; h > kMaxPlantStep)
+    return ConfigStatus::violation("SimulationConfig", "substeps", config.substeps,
+                                   "large enough for a plant step T / substeps <= " + format_value(kMaxPlantStep) +
+                                       " s (here " + format_value(h) + " s)");
+  if (const double bytes = static_cast<double>(n) * kLogBytesPerSample; bytes > static_cast<double>(kMaxLogBytes))
+    return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
+                                   "short enough for the log's memory budget of " +
+                                       format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
+                                       std::to_string(kLogBytesPerSample) + " bytes per sample; this run needs " +
+                                       format_value(std::round(bytes / (1 << 20))) + " MiB)");
   if (log.capacity < config.num_samples(T))
     return ConfigStatus::violation("LogView", "capacity", static_cast<double>(log.capacity),
                                    ">= the " + std::to_string(config.num_samples(T)) + " samples of the run");
   return {};
 }
 
-SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log) {
+SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log,
+                           InterruptPoll interrupt) {
   throw_if(check_simulation(config, controller, log));
   OnlineReference reference(config.reference_limits);
 
@@ -173,6 +196,11 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
                                 config.disturbance.kind == DisturbanceKind::kNone;
   for (std::int64_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * T;  // no accumulated rounding
+    if (interrupt.poll && k > 0 && k % kInterruptPollSamples == 0 && interrupt.poll(interrupt.context)) {
+      sum.status = SimulationStatus::kInterrupted;
+      std::snprintf(sum.reason, sizeof sum.reason, "interrupted at t = %.6f s", t);
+      return sum;
+    }
     // A move is given at the first sample at or after its time (within rounding of k T).
     while (next_move < num_moves && config.moves[next_move].at <= t + 1e-9 * T) {
       const Move& mv = config.moves[next_move++];

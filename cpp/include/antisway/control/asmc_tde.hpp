@@ -23,6 +23,8 @@ class AsmcTde final : public Controller {
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "asmc_tde"; }
   const SlidingModeConfig& config() const noexcept { return config_; }
+  // No sample since construction or reset(): the configuration is then the whole state.
+  bool pristine() const noexcept { return guard_.untouched(); }
 
  private:
   SlidingModeConfig config_;

@@ -40,6 +40,7 @@ enum class MeasurementFault : std::uint8_t {
   kModelSingular = 5,    // a model-based law met a singular matrix
   kLatched = 6,          // a fault is latched: the sample is ignored until reset()
   kNonFiniteReference = 7,  // the reference sample of this cycle holds NaN or Inf
+  kTimeJump = 8,         // time ahead of the last accepted sample by more than FaultPolicy::max_time_step
 };
 const char* to_string(MeasurementFault f) noexcept;
 
@@ -60,8 +61,8 @@ struct ControlOutput {
 };
 
 // Plausibility bounds and the hold-then-latch policy for invalid samples.
-//   An invalid sample (non-finite, out of range, time not increasing, non-finite reference or
-//   law output)
+//   An invalid sample (non-finite, out of range, time not increasing or jumping ahead, non-finite
+//   reference or law output)
 //   does not enter the TDE history; the last valid force is held for up to max_hold_samples
 //   consecutive invalid samples (status kHoldingForce); one more and the controller commands
 //   zero force and latches kFault until reset().
@@ -71,6 +72,10 @@ struct FaultPolicy {
   double max_abs_velocity = 1.0e2;   // |xd|, |yd| [m/s]
   double max_abs_rate = 1.0e2;       // |th_i dot| [rad/s]
   int max_hold_samples = 5;          // 10 ms at T = 2 ms
+  // Largest forward step of the sample time, in control periods beyond the samples held since
+  // the last accepted one: a time stamp far ahead (1e308, a clock jump) is one bad sample,
+  // bridged like any other, instead of a reference jump that rejects every sample after it.
+  double max_time_step = 10.0;       // [periods]
 
   ConfigStatus validate() const;
   MeasurementFault check(const Measurement& m) const noexcept;

@@ -17,7 +17,9 @@ namespace antisway {
 //   guard.accept(F, out);                             // clip, record, set status
 class SampleGuard {
  public:
-  SampleGuard(const FaultPolicy& policy, const ActuatorLimit& limit) noexcept : policy_(policy), limit_(limit) {}
+  // `period`: the controller's T, the unit of FaultPolicy::max_time_step.
+  SampleGuard(const FaultPolicy& policy, const ActuatorLimit& limit, double period) noexcept
+      : policy_(policy), limit_(limit), period_(period) {}
   void reset() noexcept;
   bool admit(const Measurement& m, const ReferenceSample& reference, double time, ControlOutput& out) noexcept;
   // Returns false (and holds) when F is not finite; otherwise out.force is set.
@@ -25,10 +27,13 @@ class SampleGuard {
   // The law itself refused the sample (e.g. a singular model): hold like an invalid sample.
   void reject(MeasurementFault why, ControlOutput& out) noexcept;
   bool latched() const noexcept { return latched_; }
+  // No sample seen since construction or reset() (every update() passes admit()).
+  bool untouched() const noexcept { return !latched_ && held_ == 0 && last_time_ == -std::numeric_limits<double>::infinity(); }
 
  private:
   FaultPolicy policy_;
   ActuatorLimit limit_;
+  double period_;
   double last_time_ = -std::numeric_limits<double>::infinity();
   int held_ = 0;
   bool latched_ = false;

@@ -28,6 +28,8 @@ class SmcSac final : public Controller {
   }
   SmcSacReading reading() const noexcept { return reading_; }
   const SlidingModeConfig& config() const noexcept { return config_; }
+  // No sample since construction or reset(): the configuration is then the whole state.
+  bool pristine() const noexcept { return guard_.untouched(); }
 
  private:
   bool model_force(const Measurement& m, const Vec2& w, Vec2& force, Vec2& qdd_a) const noexcept;

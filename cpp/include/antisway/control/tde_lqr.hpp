@@ -53,6 +53,8 @@ class TdeLqr final : public Controller {
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "tde_lqr"; }
   const TdeLqrConfig& config() const noexcept { return config_; }
+  // No sample since construction or reset(): the configuration is then the whole state.
+  bool pristine() const noexcept { return guard_.untouched(); }
   // The state-feedback gain of each axis (rows: x, y).
   const Eigen::Matrix<double, 2, 6>& gain() const noexcept { return K_; }
 

@@ -9,6 +9,10 @@
 
 namespace antisway {
 
+// Largest plant (RK4) step [s]: beyond it RK4 misses the swing (the default is 0.5 ms). Plant
+// refuses a longer step; the simulator a T / substeps above it.
+inline constexpr double kMaxPlantStep = 0.01;
+
 // One classical RK4 step of length dt from time t. The force is held over the step; the
 // disturbance is sampled at the stage times through disturbance_at(t) -> Vec6 (or const Vec6&),
 // so a time-varying disturbance is integrated as accurately as the plant. disturbance_at must be
@@ -46,10 +50,12 @@ inline DynamicsStatus rk4_step(const CraneParams& p, State& s, double dt, const 
 // The simulated crane: validated parameters plus state and time.
 class Plant {
  public:
-  // Throws ConfigError if params are invalid or the initial state is non-finite.
-  Plant(const CraneParams& params, const State& initial);
+  // Throws ConfigError if params are invalid, the initial state is non-finite, a swing angle
+  // is not below pi/2 in magnitude (the chart is singular there), or time is not finite.
+  Plant(const CraneParams& params, const State& initial, double time = 0.0);
 
-  // Advances by dt with force and disturbance held. The state and time are unchanged on failure.
+  // Advances by dt in (0, kMaxPlantStep] with force and disturbance held (kInvalidStep
+  // otherwise). The state and time are unchanged on failure.
   DynamicsStatus step(const Vec2& force, const Vec6& disturbance, double dt) noexcept;
 
   const CraneParams& params() const noexcept { return params_; }

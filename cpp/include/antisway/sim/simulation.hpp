@@ -12,6 +12,7 @@
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
 #include "antisway/model/disturbance.hpp"
+#include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
 
 namespace antisway {
@@ -19,6 +20,19 @@ namespace antisway {
 // The caps every layer shares (Python reads them from the binding).
 inline constexpr std::int64_t kMaxSamples = 10'000'000;  // control samples of one run (the log's rows)
 inline constexpr int kMaxMoves = 10'000;                  // moves of one scenario
+// Bytes of one logged sample with every signal of LogView: 39 doubles and 2 status bytes.
+inline constexpr std::int64_t kLogBytesPerSample = 39 * 8 + 2;
+// The memory budget of the logs held at once (one run here; a Python caller holding several
+// runs checks their sum against the same budget): 1 GiB.
+inline constexpr std::int64_t kMaxLogBytes = std::int64_t{1} << 30;
+// RK4 steps of one run ((samples - 1) x substeps): about 8 minutes at 0.5 us a step.
+inline constexpr double kMaxPlantSteps = 1e9;
+// Largest |goal|, |reference_start| and initial |x|, |y| [m]: FaultPolicy's default
+// plausibility bound (a runway is shorter than a kilometre); the largest initial |rate|.
+inline constexpr double kMaxAbsPosition = 1e3;
+inline constexpr double kMaxAbsInitialRate = 1e2;  // [m/s, rad/s]
+// Samples between two calls of the interrupt poll.
+inline constexpr std::int64_t kInterruptPollSamples = 2048;
 
 // A new goal for the reference generator: given at the first control sample t_k >= at, from
 // the reference's state then (continuous position, velocity, acceleration).
@@ -88,6 +102,7 @@ enum class SimulationStatus : int {
   kCompleted = 0,
   kDiverged = 1,      // non-finite state or |angle| > divergence_angle
   kPlantFailure = 2,  // the dynamics could not be solved (singular mass matrix)
+  kInterrupted = 3,   // the interrupt poll asked to stop (e.g. Ctrl-C in Python)
 };
 const char* to_string(SimulationStatus s) noexcept;
 
@@ -102,10 +117,18 @@ struct SimulationSummary {
   char reason[192] = {};      // empty when completed
 };
 
+// Called every kInterruptPollSamples samples when set; returning true stops the run
+// (kInterrupted, the log kept up to there). Python's binding checks for Ctrl-C with it.
+struct InterruptPoll {
+  bool (*poll)(void* context) = nullptr;
+  void* context = nullptr;
+};
+
 // Runs the closed loop into `log` at the controller's period. Throws ConfigError (before
 // anything runs) when the configuration is invalid for that period or the log is too small;
 // the loop itself allocates nothing. The controller is reset first.
-SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log);
+SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log,
+                           InterruptPoll interrupt = {});
 
 // Checks simulate()'s preconditions without running; empty message when fine.
 ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
