@@ -13,7 +13,7 @@ OUT      ?= out
 # ccache, when present, serves every build dir of every worktree (CMake reads this variable).
 export CMAKE_CXX_COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 
-.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz fuzz-ci clean
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
@@ -76,7 +76,8 @@ test-tsan: deps
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --test-dir build/tsan --output-on-failure --no-tests=error -R 'Mailbox|RealtimeLoop'
 
-# libFuzzer (clang) on Controller::update() for FUZZ_SECONDS, then atheris on the TOML loader.
+# libFuzzer (clang) on Controller::update() for FUZZ_SECONDS, then atheris on the TOML scenario
+# loader, the campaign loader and the CLI argument parser.
 FUZZ_SECONDS ?= 60
 fuzz: deps install cpp
 	@command -v clang++ >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev)
@@ -86,6 +87,20 @@ fuzz: deps install cpp
 	./build/fuzz/fuzz_update -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_update
 	$(VPY) -m pip install -q atheris
 	$(VPY) fuzz/fuzz_toml.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_toml
+	mkdir -p build/fuzz/corpus_campaign build/fuzz/corpus_cli
+	$(VPY) fuzz/fuzz_campaign.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_campaign
+	$(VPY) fuzz/fuzz_cli.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus_cli
+
+# CI: the three Python fuzzers (scenario loader, campaign loader, CLI argument parser) for
+# FUZZ_CI_SECONDS each, seeded with the repository's own files (.ci/run calls it).
+FUZZ_CI_SECONDS ?= 10
+fuzz-ci: install
+	$(VPY) -m pip install -q atheris
+	mkdir -p build/fuzz/corpus_toml build/fuzz/corpus_campaign build/fuzz/corpus_cli
+	cp docs/scenarios/*.toml build/fuzz/corpus_toml/ && cp docs/campaigns/*.toml build/fuzz/corpus_campaign/
+	for f in toml campaign cli; do \
+	  $(VPY) fuzz/fuzz_$$f.py -max_total_time=$(FUZZ_CI_SECONDS) -print_final_stats=1 build/fuzz/corpus_$$f || exit 1; \
+	done
 
 # Install the library to a temporary prefix and build examples/rt_host against it.
 test-install: deps

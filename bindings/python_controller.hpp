@@ -30,7 +30,7 @@ namespace py = pybind11;
 // The law part shared by both front ends. All calls with the GIL held.
 class PythonLaw {
  public:
-  PythonLaw(const FaultPolicy& faults, const ActuatorLimit& limit) : guard_(faults, limit) {}
+  PythonLaw(const FaultPolicy& faults, const ActuatorLimit& limit, double period) : guard_(faults, limit, period) {}
 
   ControlStatus run(const py::handle& update, const Measurement& m, const ReferenceSample& r, double t,
                     ControlOutput& out) noexcept {
@@ -134,7 +134,7 @@ class PythonLaw {
 class PyController : public Controller {
  public:
   PyController(double period, std::string name, const FaultPolicy& faults, const ActuatorLimit& limit)
-      : law_(faults, limit), period_(period), name_(std::move(name)) {}
+      : law_(faults, limit, period), period_(period), name_(std::move(name)) {}
 
   ControlStatus update(const Measurement& m, const ReferenceSample& r, double time, ControlOutput& out) noexcept override {
     py::gil_scoped_acquire gil;
@@ -213,7 +213,7 @@ class PyController : public Controller {
 class ObjectController : public Controller {
  public:
   ObjectController(py::object obj, double period)
-      : obj_(std::move(obj)), update_(obj_.attr("update")), law_(FaultPolicy{}, ActuatorLimit{}), period_(period),
+      : obj_(std::move(obj)), update_(obj_.attr("update")), law_(FaultPolicy{}, ActuatorLimit{}, period), period_(period),
         name_(py_convert::type_name(obj_)) {}
 
   ControlStatus update(const Measurement& m, const ReferenceSample& r, double time, ControlOutput& out) noexcept override {

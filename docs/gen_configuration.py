@@ -98,6 +98,12 @@ def generate(core: Any = None) -> str:
         f"| `max_samples` | {caps['max_samples']} | control samples of one run (duration / T) |",
         f"| `max_moves` | {caps['max_moves']} | moves of one scenario |",
         f"| `substeps` | {caps['min_substeps']} .. {caps['max_substeps']} | RK4 steps per control period |",
+        f"| `max_plant_steps` | {caps['max_plant_steps']:g} | RK4 steps of one run ((samples - 1) x substeps) |",
+        f"| `max_plant_step` | {caps['max_plant_step']:g} s | plant step T / substeps, and of Plant.step |",
+        f"| `max_log_bytes` | {caps['max_log_bytes']} ({caps['max_log_bytes'] / 2**20:g} MiB) | memory budget of the "
+        f"logs held at once, at {caps['log_bytes_per_sample']} bytes per sample (one run; the runs of one "
+        f"`antisway run` together) |",
+        f"| `max_table_rows` | {caps['max_table_rows']} | rows of a table disturbance |",
         "",
     ]
     for cls in configuration_classes(core):

@@ -318,6 +318,7 @@ def measured_swing_decay(
     controller: str = "tde_lqr",
     window: float = 3.0,
     floor: float = 1e-5,
+    max_duration: float = 60.0,
 ) -> Dict[str, Any]:
     """The slowest swing decay rate of the full sampled closed loop, measured.
 
@@ -336,6 +337,10 @@ def measured_swing_decay(
         Envelope window [s], about one period of the slow swing mode (3.05 s at the defaults).
     floor : float, optional
         Envelope values below this [rad] are left out of the fit (noise floor).
+    max_duration : float, optional
+        The free-swing run lasts the scenario's duration, at most this [s] (default 60: 20
+        periods of the slow mode; the swing is below ``floor`` long before, and a 2,000 s
+        scenario no longer costs a second 2,000 s run).
 
     Returns
     -------
@@ -344,7 +349,8 @@ def measured_swing_decay(
         ``windows`` (used), ``completed`` (the run did not diverge).
     """
     sc = get_scenario(scenario)
-    free = sc.replace(moves=(), disturbance=Disturbance.none())  # the reference holds its start
+    # the reference holds its start; the duration is bounded (see max_duration)
+    free = sc.replace(moves=(), disturbance=Disturbance.none(), duration=min(sc.duration, float(max_duration)))
     r = simulate(free, controller)
     t, th = r.time, np.max(np.abs(r.q[:, 2:6]), axis=1)
     n = int(math.floor((t[-1] - t[0]) / window))

@@ -529,4 +529,6 @@ class Scenario:
         str
             TOML text with every value explicit.
         """
-        return dumps_toml(self.to_dict(), comments=("antisway scenario file (docs/reproduction.md, 'Scenario files')",))
+        return dumps_toml(self.to_dict(), comments=(
+            "antisway scenario file: the keys in help(antisway.load_scenario), every field's range in "
+            "docs/configuration.md",))

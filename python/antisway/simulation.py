@@ -7,6 +7,7 @@ without copying it. Controllers are named as in :mod:`antisway.controllers`.
 
 from __future__ import annotations
 
+import warnings
 from typing import Any, Union
 
 from antisway import _core
@@ -17,11 +18,61 @@ from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
 
-__all__ = ["ControllerSpec", "simulate"]
+__all__ = ["ControllerSpec", "ScenarioMismatchWarning", "check_log_budget", "log_bytes", "simulate"]
+
+
+class ScenarioMismatchWarning(UserWarning):
+    """A controller object given to :func:`simulate` was designed for another nominal plant."""
+
+_LIMITS = _core.limits()
 
 #: A controller by name (:data:`antisway.controllers.CONTROLLER_NAMES`), a built-in controller
 #: object, or any object with ``update(q, qd, reference, t)`` returning the force ``[Fx, Fy]``.
 ControllerSpec = Union[str, Controller, Any]
+
+
+def log_bytes(scenario: Scenario) -> int:
+    """Memory of one run's log: samples x the C++ ``kLogBytesPerSample``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+
+    Returns
+    -------
+    int
+        Bytes of the log arrays of one run (the Python wrapper adds about 1 kB).
+    """
+    return int(scenario.samples) * int(_LIMITS["log_bytes_per_sample"])
+
+
+def check_log_budget(scenario: Scenario, runs: int) -> None:
+    """Refuse ``runs`` logs of the scenario held at once beyond the memory budget.
+
+    The budget is the C++ ``kMaxLogBytes`` (``_core.limits()["max_log_bytes"]``, 1 GiB), which
+    the simulator also applies to each run alone.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    runs : int
+        Runs whose logs are held together (e.g. the controllers of ``antisway run``).
+
+    Raises
+    ------
+    ValueError
+        Over the budget; the message states the estimate, the budget and the longest duration
+        that fits.
+    """
+    need, budget = runs * log_bytes(scenario), int(_LIMITS["max_log_bytes"])
+    if need > budget:
+        longest = budget // (runs * int(_LIMITS["log_bytes_per_sample"])) * scenario.T
+        raise ValueError(f"{runs} run(s) of {scenario.duration:g} s at T = {scenario.T:g} s need {need / 2**20:.0f} MiB "
+                         f"of logs held at once, over the budget of {budget / 2**20:.0f} MiB "
+                         f"({_LIMITS['log_bytes_per_sample']} bytes per sample); the longest duration that fits is "
+                         f"{longest:g} s (fewer controllers, or a campaign, which keeps one row per run)")
 
 
 def simulate(scenario: Union[Scenario, PathLike], controller: ControllerSpec = "asmc_tde") -> SimulationResult:
@@ -47,6 +98,12 @@ def simulate(scenario: Union[Scenario, PathLike], controller: ControllerSpec = "
         The log (zero-copy) and the summary. A diverged run is returned too; check
         ``success``.
 
+    Warns
+    -----
+    ScenarioMismatchWarning
+        A built-in controller object whose nominal plant differs from the scenario's (its own
+        applies; the result still names the scenario it ran on).
+
     Raises
     ------
     ValueError
@@ -64,6 +121,11 @@ def simulate(scenario: Union[Scenario, PathLike], controller: ControllerSpec = "
     else:
         raise TypeError(f"controller must be a name, a Controller or an object with update(q, qd, reference, t), "
                         f"got {type(controller).__name__}")
+    nominal = getattr(getattr(ctrl, "config", None), "nominal", None)
+    if isinstance(ctrl, Controller) and nominal is not None and nominal != sc.nominal:
+        warnings.warn(f"simulate: the controller's nominal plant differs from scenario {sc.name!r}'s; the "
+                      f"controller's own nominal plant and gains apply (pass the name, e.g. 'asmc_tde', to "
+                      f"use the scenario's)", ScenarioMismatchWarning, stacklevel=2)
     period = getattr(ctrl, "period", sc.T)
     if abs(float(period) - sc.T) > 1e-12 * sc.T:
         raise ValueError(f"the controller's period ({float(period)!r} s) must equal the scenario's T ({sc.T!r} s)")

@@ -169,7 +169,7 @@ def test_analyze_closed_loop(capsys):
 def test_tune_writes_a_file_that_run_accepts(tmp_path, capsys):
     out = tmp_path / "tuned.toml"
     assert main(["tune", "tde_lqr", "--scenarios", "scenario1,scenario2", "--duration", "1", "--budget", "3",
-                 "--workers", "1", "--out", str(out)]) == 0
+                 "--popsize", "2", "--workers", "1", "--out", str(out)]) == 0
     cap = capsys.readouterr()
     assert "best cost" in cap.out and "start (the scenario's gains)" in cap.err
     assert (tmp_path / "tuned.history.csv").exists() and (tmp_path / "tuned.json").exists()

@@ -43,7 +43,9 @@ from typing import Iterator, List, Optional
 
 from tqdm import tqdm
 
+from antisway import __version__
 from antisway.cli import analyze, campaign, demo, run, tune
+from antisway.cli._common import plain_text
 
 __all__ = ["main"]
 
@@ -89,8 +91,9 @@ def _logging_to_stderr(quiet: bool) -> Iterator[None]:
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="antisway", description=__doc__,
+    parser = argparse.ArgumentParser(prog="antisway", description=plain_text(__doc__ or ""),
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"antisway {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     for verb in (demo, run, tune, campaign, analyze):
         verb.add_parser(sub)
@@ -108,10 +111,16 @@ def main(argv: Optional[List[str]] = None) -> int:
     Returns
     -------
     int
-        Exit status: 0 on success, 2 for invalid input.
+        Exit status: 0 on success, 1 when a run failed (``antisway run`` without
+        ``--allow-failures``), 2 for invalid input or an unusable output folder, 130 after
+        Ctrl-C (one line on stderr, no traceback; the output folders are left as they were).
     """
     argv = list(sys.argv[1:] if argv is None else argv)
     args = _build_parser().parse_args(argv)
     args.argv = argv
-    with _logging_to_stderr(bool(getattr(args, "quiet", False))):
-        return int(args.func(args))
+    try:
+        with _logging_to_stderr(bool(getattr(args, "quiet", False))):
+            return int(args.func(args))
+    except KeyboardInterrupt:
+        print(f"antisway {args.command}: interrupted", file=sys.stderr)
+        return 130

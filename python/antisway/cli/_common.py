@@ -4,13 +4,71 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import re
 import shlex
 import sys
-from typing import List, Sequence, Tuple
+import tempfile
+from typing import Callable, List, Sequence, Tuple, Union
 
 from antisway.controllers import CONTROLLER_NAMES
 
-__all__ = ["command_line", "controller_list", "fail", "pair_arg"]
+__all__ = ["MAX_WORKERS", "bounded", "command_line", "controller_list", "fail", "pair_arg", "plain_text",
+           "writable_folder"]
+
+
+#: Most local worker processes of ``--workers`` (tune, campaign, analyze gain-grid).
+MAX_WORKERS = 256
+
+
+def bounded(kind: type, lo: float, hi: float, lo_open: bool = False) -> Callable[[str], Union[int, float]]:
+    """An argparse type: an int or a finite float in ``[lo, hi]`` (``(lo, hi]`` when ``lo_open``).
+
+    Parameters
+    ----------
+    kind : type
+        ``int`` or ``float``.
+    lo, hi : float
+        The allowed range (stated in the error, and by the caller in ``--help``).
+    lo_open : bool, optional
+        Exclude ``lo`` itself.
+
+    Returns
+    -------
+    callable
+        ``str -> int | float``, raising ``argparse.ArgumentTypeError`` outside the range.
+    """
+    what = "an integer" if kind is int else "a number"
+    rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
+
+    def convert(text: str) -> Union[int, float]:
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what} in {rng}, got {text!r}") from None
+        if not (math.isfinite(v) and (v > lo if lo_open else v >= lo) and v <= hi):
+            raise argparse.ArgumentTypeError(f"expected {what} in {rng}, got {text!r}")
+        return v
+
+    convert.__name__ = kind.__name__  # argparse names the type in its own messages
+    return convert
+
+
+def plain_text(text: str) -> str:
+    """Docstring text for ``--help``: reStructuredText roles and literals as plain words.
+
+    Parameters
+    ----------
+    text : str
+        numpydoc/reST text (``code``, :mod:`~antisway.cli.run`, :func:`x`).
+
+    Returns
+    -------
+    str
+        The text without the markup (``:mod:`~a.b``` becomes ``a.b``, a literal loses its quotes).
+    """
+    text = re.sub(r":[a-z]+:`~?([^`]+)`", lambda m: m.group(1), text)
+    return text.replace("``", "")
 
 
 def controller_list(text: str) -> List[str]:
@@ -102,3 +160,21 @@ def fail(verb: str, exc: BaseException) -> int:
     """
     print(f"antisway {verb}: {exc}", file=sys.stderr)
     return 2
+
+
+def writable_folder(path: str) -> None:
+    """Create the folder if needed and prove it writable by creating and removing a file.
+
+    Parameters
+    ----------
+    path : str
+        The folder.
+
+    Raises
+    ------
+    OSError
+        It cannot be created or written (a file in the way, a read-only file system).
+    """
+    os.makedirs(path, exist_ok=True)
+    with tempfile.NamedTemporaryFile(dir=path, prefix=".antisway-probe-"):
+        pass

@@ -7,12 +7,14 @@ import contextlib
 import logging
 import os
 from concurrent.futures import Executor
-from typing import Optional
+from typing import Optional, Tuple
 
 from antisway._executor import dask_executor
-from antisway.cli._common import command_line, fail
-from antisway.experiments.campaign import run_campaign
-from antisway.experiments.campaign_config import load_campaign_config
+from antisway._staging import StagedFolder
+from antisway.cli._common import MAX_WORKERS, bounded, command_line, fail
+from antisway.experiments.campaign import CampaignResult, run_campaign
+from antisway.experiments.campaign_config import MAX_N, CampaignConfig, load_campaign_config
+from antisway.experiments.campaign_journal import CampaignJournal
 from antisway.experiments.campaign_report import write_campaign
 
 __all__ = ["add_parser", "main"]
@@ -29,11 +31,16 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
         The subcommands of ``antisway``.
     """
     ca = sub.add_parser("campaign", help="Monte-Carlo robustness campaign from a configuration file")
-    ca.add_argument("config", help="campaign configuration (TOML; see python/antisway/experiments/campaign_config.py)")
-    ca.add_argument("--out", required=True, help="output folder")
-    ca.add_argument("--n", type=int, default=None, help="override the number of scenarios")
-    ca.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core; "
-                                                              "1 = serial)")
+    ca.add_argument("config", help="campaign configuration (TOML; the keys: docs/beyond.md, section 3, and "
+                                   "help(antisway.experiments.campaign_config); examples in docs/campaigns/)")
+    ca.add_argument("--out", required=True, help="output folder (replaced whole when the campaign is done); the "
+                                                 "finished runs are kept in OUT.journal.jsonl beside it until then")
+    ca.add_argument("--resume", action="store_true",
+                    help="continue an interrupted campaign from OUT.journal.jsonl (same configuration)")
+    ca.add_argument("--n", type=bounded(int, 1, MAX_N), default=None,
+                    help=f"override the number of scenarios, in [1, {MAX_N}]")
+    ca.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
+                    help=f"local worker processes, in [1, {MAX_WORKERS}] (default: one per core; 1 = serial)")
     ca.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="run on a dask.distributed scheduler (tcp://host:port; 'local[:N]' starts a LocalCluster)")
     ca.add_argument("--no-figures", action="store_true", help="skip the box plots")
@@ -52,7 +59,8 @@ def main(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0, or 2 for an invalid configuration.
+        0, or 2 for an invalid configuration, an unusable ``--out`` or an unusable journal
+        (all checked before any run).
     """
     try:
         cfg = load_campaign_config(args.config)
@@ -60,6 +68,26 @@ def main(args: argparse.Namespace) -> int:
             cfg = cfg.replace(n=args.n)
     except ValueError as exc:  # CampaignConfigError included
         return fail("campaign", exc)
+    try:  # before any run: an unusable --out fails now
+        staged = StagedFolder(args.out)
+    except OSError as exc:
+        return fail("campaign", f"--out {args.out}: cannot write there ({exc.strerror or exc})")
+    with staged:
+        try:
+            journal = CampaignJournal(os.path.abspath(args.out) + ".journal.jsonl", cfg, resume=args.resume)
+        except (OSError, ValueError) as exc:  # JournalError included
+            return fail("campaign", exc)
+        res, label = _run(args, cfg, journal)
+        names = write_campaign(res, staged.path, command=command_line(args.argv), figures=not args.no_figures)
+        staged.commit()
+        journal.remove()
+    log.info(f"wrote {', '.join(names)} into {args.out}")
+    _print_summary(res, cfg)
+    return 0
+
+
+def _run(args: argparse.Namespace, cfg: CampaignConfig,
+         journal: CampaignJournal) -> Tuple[CampaignResult, Optional[str]]:
     with contextlib.ExitStack() as stack:
         executor: Optional[Executor] = None
         workers = args.workers
@@ -67,11 +95,13 @@ def main(args: argparse.Namespace) -> int:
         if args.scheduler:
             dask = stack.enter_context(dask_executor(args.scheduler, args.workers))
             executor, workers, label = dask.executor, None, dask.label
-        res = run_campaign(cfg, executor=executor, workers=workers)
+        res = run_campaign(cfg, executor=executor, workers=workers, journal=journal)
     if label is not None:
         res.executor = res.summary["executor"] = label
-    names = write_campaign(res, args.out, command=command_line(args.argv), figures=not args.no_figures)
-    log.info(f"wrote {', '.join(names)} into {args.out}")
+    return res, label
+
+
+def _print_summary(res: CampaignResult, cfg: CampaignConfig) -> None:
     for c, d in res.summary["controllers"].items():
         f = d["failures"]
         p = d["percentiles"]
@@ -79,4 +109,3 @@ def main(args: argparse.Namespace) -> int:
               f"{100 * p['transport_error_m']['p50']:.2f}/{100 * p['transport_error_m']['p95']:.2f} cm, residual "
               f"payload p50/p95 {p['residual_payload_rad']['p50']:.3g}/{p['residual_payload_rad']['p95']:.3g} rad")
     print(f"{res.summary['n'] * len(cfg.controllers)} runs in {res.wall_time_s:.1f} s on {res.executor}")
-    return 0

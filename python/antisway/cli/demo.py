@@ -6,9 +6,14 @@ import argparse
 
 import numpy as np
 
-from antisway._core import CraneParams, Plant, minimum_potential_energy
+from antisway._core import CraneParams, Plant, limits, minimum_potential_energy
+from antisway.cli._common import bounded, fail
 
 __all__ = ["add_parser", "main"]
+
+#: Most RK4 steps of the demo (a Python loop: about 10 s).
+MAX_STEPS = 2_000_000
+_MAX_DT = float(limits()["max_plant_step"])
 
 
 def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
@@ -20,8 +25,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
         The subcommands of ``antisway``.
     """
     demo = sub.add_parser("demo", help="free-swing energy check of the plant model")
-    demo.add_argument("--duration", type=float, default=20.0, help="simulated time [s]")
-    demo.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
+    demo.add_argument("--duration", type=bounded(float, 0.0, 1e5, lo_open=True), default=20.0,
+                      help="simulated time [s], in (0, 1e5] (default 20)")
+    demo.add_argument("--dt", type=bounded(float, 0.0, _MAX_DT, lo_open=True), default=1e-3,
+                      help=f"RK4 step [s], in (0, {_MAX_DT:g}] (default 0.001); duration / dt at most {MAX_STEPS}")
     demo.set_defaults(func=main)
 
 
@@ -36,14 +43,16 @@ def main(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0.
+        0, or 2 when duration / dt exceeds :data:`MAX_STEPS`.
     """
+    steps = int(round(args.duration / args.dt))
+    if steps > MAX_STEPS:
+        return fail("demo", f"--duration / --dt = {steps} RK4 steps, more than {MAX_STEPS} (about 10 s)")
     params = CraneParams(f_rx=0, f_ry=0, k_rx=0, k_ry=0, d_1=0, d_2=0, d_3=0, d_4=0)
     q0 = np.array([0.0, 0.0, 0.3, -0.2, 0.5, 0.4])
     plant = Plant(params, q0, np.zeros(6))
     e0 = plant.energy()
     scale = e0 - minimum_potential_energy(params)
-    steps = int(round(args.duration / args.dt))
     worst = 0.0
     for _ in range(steps):
         plant.step([0.0, 0.0], None, args.dt)

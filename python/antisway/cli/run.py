@@ -5,11 +5,14 @@ from __future__ import annotations
 import argparse
 import logging
 import os
+import sys
 
+from antisway._staging import StagedFolder
 from antisway.cli._common import command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.reproduce import evaluate_run, run_controllers, write_run
 from antisway.scenario_file import apply_gains_file, get_scenario
+from antisway.simulation import check_log_budget
 
 __all__ = ["add_parser", "main"]
 
@@ -34,6 +37,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                      help="take the controllers' gains from the [gains] tables of this scenario file "
                           "(e.g. written by antisway tune)")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.add_argument("--allow-failures", action="store_true",
+                     help="exit 0 even when a run diverged or had faulty samples (default: exit 1 and name them)")
     run.add_argument("--quiet", action="store_true", help="no progress messages")
     run.set_defaults(func=main)
 
@@ -49,23 +54,37 @@ def main(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0, or 2 for an invalid scenario or gains file.
+        0; 1 when a run diverged or had faulty samples (unless ``--allow-failures``; the files
+        are written either way); 2 for an invalid scenario or gains file, a scenario over the
+        memory budget, or an unusable ``--out`` (checked before anything runs).
     """
     try:
         scenario = get_scenario(args.scenario)
         if args.gains:
             scenario = apply_gains_file(scenario, args.gains)
+        check_log_budget(scenario, len(args.controllers))
     except ValueError as exc:  # ScenarioFileError included
         return fail("run", exc)
     out = args.out or os.path.join("out", scenario.name)
-    os.makedirs(out, exist_ok=True)
-    log.info(f"scenario {scenario.name}: {scenario.duration:g} s, T = {scenario.T:g} s, "
-             f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
-    results = run_controllers(scenario, args.controllers)
-    evaluation = evaluate_run(scenario, results)
-    write_run(out, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+    try:  # a staging folder beside --out: an unusable --out fails now, and --out is never mixed
+        staged = StagedFolder(out)
+    except OSError as exc:
+        return fail("run", f"--out {out}: cannot write there ({exc.strerror or exc})")
+    with staged:
+        log.info(f"scenario {scenario.name}: {scenario.duration:g} s, T = {scenario.T:g} s, "
+                 f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
+        results = run_controllers(scenario, args.controllers)
+        evaluation = evaluate_run(scenario, results)
+        write_run(staged.path, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+        staged.commit()
+    if not evaluation.claims:
+        log.info("claims C1-C14: not applicable (the paper ran Scenarios 1 and 2 only)")
     for c in evaluation.claims:
         log.info(f"{c.id}: {c.verdict}")
     for t in evaluation.targets or ():
         log.info(f"TDE-LQR {t.id} {t.verdict}: {t.target}: {t.measured} ({t.threshold})")
-    return 0
+    failed = {name: r for name, r in results.items() if not r.success or r.faulty_samples > 0}
+    for name, r in failed.items():
+        print(f"antisway run: {name} failed: {r.message}" + (f" ({r.faulty_samples} faulty samples)"
+                                                             if r.faulty_samples else ""), file=sys.stderr)
+    return 1 if failed and not args.allow_failures else 0

@@ -10,9 +10,9 @@ from concurrent.futures import Executor
 from typing import Optional
 
 from antisway._executor import dask_executor
-from antisway.cli._common import command_line, fail, pair_arg
+from antisway.cli._common import MAX_WORKERS, bounded, command_line, fail, pair_arg, writable_folder
 from antisway.controllers import CONTROLLER_NAMES
-from antisway.experiments.tuning import CostSpec, tune
+from antisway.experiments.tuning import CostSpec, default_population, tune
 from antisway.io import atomic_write_text, write_json
 from antisway.scenario_file import get_scenario
 
@@ -33,8 +33,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     tu.add_argument("controller", choices=list(CONTROLLER_NAMES))
     tu.add_argument("--scenarios", default="scenario1,scenario2",
                     help="comma-separated presets or scenario files of the cost (default scenario1,scenario2)")
-    tu.add_argument("--budget", type=int, default=100, help="gain sets evaluated, the start included (default 100)")
-    tu.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    tu.add_argument("--budget", type=bounded(int, 2, 1e6), default=100,
+                    help="gain sets evaluated, the start included, in [2, 1e6] and at least 1 + the population "
+                         "(default 100)")
+    tu.add_argument("--seed", type=bounded(int, 0, 2**32 - 1), default=0, help="seed of the search, in [0, 2^32) (default 0)")
     tu.add_argument("--out", default=None, help="output scenario file (default out/tuned_CONTROLLER.toml); "
                                                 "FILE.history.csv and FILE.json beside it")
     tu.add_argument("--weights", type=pair_arg, default=(1.0, 1.0), metavar="W_HOOK,W_PAYLOAD",
@@ -43,10 +45,14 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                     help="peak force per axis above which the penalty starts [N] (default 35,180)")
     tu.add_argument("--chattering-limit", type=pair_arg, default=None, metavar="CX,CY",
                     help="chattering per axis above which a penalty starts [N/s] (default: none)")
-    tu.add_argument("--duration", type=float, default=None, help="override the scenarios' duration [s]")
-    tu.add_argument("--sigma", type=float, default=0.3, help="initial CMA-ES step in log10 units (default 0.3)")
-    tu.add_argument("--popsize", type=int, default=None, help="population per generation (default CMA-ES's)")
-    tu.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+    tu.add_argument("--duration", type=bounded(float, 0.0, 1e5, lo_open=True), default=None,
+                    help="override the scenarios' duration [s], in (0, 1e5]")
+    tu.add_argument("--sigma", type=bounded(float, 0.0, 10.0, lo_open=True), default=0.3,
+                    help="initial CMA-ES step in log10 units, in (0, 10] (default 0.3)")
+    tu.add_argument("--popsize", type=bounded(int, 2, 1000), default=None,
+                    help="population per generation, in [2, 1000] (default CMA-ES's, 4 + 3 ln(dimension))")
+    tu.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
+                    help=f"local worker processes, in [1, {MAX_WORKERS}] (default: one per core)")
     tu.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="run on a dask.distributed scheduler (tcp://host:port; 'local[:N]' starts a LocalCluster)")
     tu.add_argument("--quiet", action="store_true", help="no progress messages")
@@ -66,6 +72,10 @@ def main(args: argparse.Namespace) -> int:
     int
         0, or 2 for invalid input.
     """
+    population = args.popsize or default_population(args.controller)
+    if args.budget < 1 + population:  # below one generation nothing would be searched
+        return fail("tune", f"--budget must be at least 1 + the population ({1 + population}: the start and one "
+                            f"generation), got {args.budget}")
     try:
         scenarios = [get_scenario(s.strip()) for s in args.scenarios.split(",") if s.strip()]
         if args.duration is not None:
@@ -75,7 +85,10 @@ def main(args: argparse.Namespace) -> int:
     except ValueError as exc:
         return fail("tune", exc)
     out = args.out or os.path.join("out", f"tuned_{args.controller}.toml")
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    try:  # before the search: an unusable --out fails now
+        writable_folder(os.path.dirname(os.path.abspath(out)))
+    except OSError as exc:
+        return fail("tune", f"--out {out}: cannot write there ({exc.strerror or exc})")
     try:
         with contextlib.ExitStack() as stack:
             executor: Optional[Executor] = None

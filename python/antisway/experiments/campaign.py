@@ -29,6 +29,7 @@ from antisway._progress import ProgressCallback, track
 from antisway.analysis import SETTLE_DELAY_S, summary_run
 from antisway.batch import simulate_many
 from antisway.experiments.campaign_config import PARAMETERS, PLANT_FIELDS, CampaignConfig, fail
+from antisway.experiments.campaign_journal import CampaignJournal
 from antisway.experiments.targets import BEYOND_THRESHOLDS
 from antisway.scenario import Scenario
 
@@ -129,6 +130,7 @@ def summarise_runs(
     progress: Optional[ProgressCallback] = None,
     settle_delay: float = SETTLE_DELAY_S,
     chunk: Optional[int] = None,
+    journal: Optional[CampaignJournal] = None,
 ) -> Dict[str, List[Dict[str, Any]]]:
     """Run every controller on every scenario and keep each run's summary row.
 
@@ -156,6 +158,9 @@ def summarise_runs(
     chunk : int, optional
         Scenarios per call of ``simulate_many`` (default: 4 % of them, at least 8 per
         worker).
+    journal : CampaignJournal, optional
+        Runs already in it are not run again; every finished chunk is appended to it (so an
+        interrupted campaign keeps its finished runs). The rows returned are the journal's.
 
     Returns
     -------
@@ -164,7 +169,7 @@ def summarise_runs(
     """
     scs = list(scenarios)
     total = len(scs) * len(controllers)
-    rows: Dict[str, List[Dict[str, Any]]] = {c: [] for c in controllers}
+    done: Dict[Tuple[str, int], Dict[str, Any]] = journal.done if journal is not None else {}
     run = functools.partial(summary_run, settle_delay=float(settle_delay))
     with executor_scope(executor, workers, processes=True, tasks=total, owner="summarise_runs") as ex, \
             track(total, "campaign", "runs", progress) as advance:
@@ -173,14 +178,19 @@ def summarise_runs(
         # run per worker; 25 chunks give progress every 4 %.
         step = chunk or max(8 * n_workers, len(scs) // 25, 1)
         for start in range(0, len(scs), step):
-            part = scs[start:start + step]
+            part = range(start, min(start + step, len(scs)))
             for c in controllers:
-                got = simulate_many(part, c, executor=ex, run=run)
-                for g in got:
-                    g["controller"] = c
-                rows[c].extend(got)
+                todo = [i for i in part if (c, i) not in done]
+                if todo:
+                    got = simulate_many([scs[i] for i in todo], c, executor=ex, run=run)
+                    for g in got:
+                        g["controller"] = c
+                    if journal is not None:
+                        journal.append(c, todo, got)  # fills journal.done, which is `done`
+                    else:
+                        done.update({(c, i): g for i, g in zip(todo, got)})
                 advance(len(part))
-    return rows
+    return {c: [done[(c, i)] for i in range(len(scs))] for c in controllers}
 
 
 @dataclass
@@ -228,6 +238,7 @@ def run_campaign(
     executor: Optional[Executor] = None,
     workers: Optional[int] = None,
     progress: Optional[ProgressCallback] = None,
+    journal: Optional[CampaignJournal] = None,
 ) -> CampaignResult:
     """Draw the scenarios, run every controller on each, and summarise.
 
@@ -242,6 +253,9 @@ def run_campaign(
     progress : ProgressCallback, optional
         ``progress(done, total)`` in runs, after each chunk. Messages go to the module's
         logger; a progress bar is drawn when the application shows progress.
+    journal : CampaignJournal, optional
+        Record every finished run there and skip those it holds (``antisway campaign``
+        keeps one beside ``--out``; ``--resume`` continues from it).
 
     Returns
     -------
@@ -259,8 +273,10 @@ def run_campaign(
         f"({config.base.duration:g} s each) on {kind}")
     t0 = time.perf_counter()
 
+    if journal is not None and journal.done:
+        log.info(f"resuming: {len(journal.done)} of {total} runs are in {journal.path}")
     rows = summarise_runs(scs, config.controllers, executor=executor, workers=workers, progress=progress,
-                          settle_delay=float(config.targets.get("settle_delay_s") or SETTLE_DELAY_S))
+                          settle_delay=float(config.targets.get("settle_delay_s") or SETTLE_DELAY_S), journal=journal)
     wall = time.perf_counter() - t0
     records: List[Dict[str, Any]] = []
     for c in config.controllers:

@@ -53,7 +53,7 @@ from antisway.controllers import CONTROLLER_NAMES, resolve
 from antisway.experiments.targets import BEYOND_THRESHOLDS
 from antisway.io import PathLike, TOMLDecodeError, dumps_toml, parse_toml
 from antisway.presets import PRESETS
-from antisway.scenario import Scenario
+from antisway.scenario import MAX_FILE_BYTES, Scenario
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario
 
 __all__ = [
@@ -69,6 +69,9 @@ __all__ = [
 ]
 
 _UINT32_MAX = 2**32 - 1
+#: Most scenarios of one campaign: the drawn scenarios are held in memory (a few kB each), and
+#: 100,000 x 4 controllers of 50 s take about an hour at the measured hundred runs a second.
+MAX_N = 100_000
 _DERIVED = ("friction_scale", "damping", "disturbance_scale", "noise_seed")
 PLANT_FIELDS = tuple(CraneParams.field_names())
 #: Every key [distributions] may hold, in the order in which they are drawn.
@@ -231,8 +234,8 @@ class CampaignConfig:
     gains_spec: Optional[str] = None
 
     def __post_init__(self) -> None:
-        if not isinstance(self.n, int) or isinstance(self.n, bool) or self.n < 1:
-            raise ValueError(f"CampaignConfig.n must be an integer >= 1, got {self.n!r}")
+        if not isinstance(self.n, int) or isinstance(self.n, bool) or not 1 <= self.n <= MAX_N:
+            raise ValueError(f"CampaignConfig.n must be an integer in [1, {MAX_N}], got {self.n!r}")
         for c in self.controllers:
             resolve(c)
         if len(set(self.controllers)) != len(self.controllers) or not self.controllers:
@@ -359,8 +362,8 @@ def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
     else:
         name = os.path.splitext(os.path.basename(path))[0] if path != "<string>" else "campaign"
     n = doc.get("n", 100)
-    if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= 10_000_000:
-        raise fail(path, "n", f"must be an integer in [1, 10000000] (got {n!r})")
+    if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= MAX_N:
+        raise fail(path, "n", f"must be an integer in [1, {MAX_N}] (got {n!r})")
     seed = doc.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
         raise fail(path, "seed", f"must be an integer in [0, 2**63) (got {seed!r})")
@@ -458,15 +461,19 @@ def load_campaign_config(path: PathLike) -> CampaignConfig:
     p = os.fspath(path)
     try:
         with open(p, "rb") as fh:
-            raw = fh.read()
+            raw = fh.read(MAX_FILE_BYTES + 1)  # the size is checked before parsing
     except OSError as exc:
         raise fail(p, "-", f"cannot be read: {exc.strerror or exc}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise fail(p, "-", f"too large: at most {MAX_FILE_BYTES} bytes")
     try:
         doc = parse_toml(raw.decode("utf-8"))
     except UnicodeDecodeError as exc:
         raise fail(p, "-", f"not UTF-8: {exc}") from None
     except TOMLDecodeError as exc:
         raise fail(p, "-", f"not valid TOML: {exc}") from None
+    except RecursionError:
+        raise fail(p, "-", "not usable TOML: nested too deeply") from None
     return _config_from_doc(doc, p)
 
 
@@ -484,9 +491,19 @@ def campaign_config_from_toml(text: str, source: str = "<string>") -> CampaignCo
     -------
     CampaignConfig
         The configuration.
+
+    Raises
+    ------
+    CampaignConfigError
+        Invalid TOML (or too large, or nested too deeply), an unknown key, a wrong type or an
+        out-of-range value.
     """
+    if len(text) > MAX_FILE_BYTES:
+        raise fail(source, "-", f"too large: at most {MAX_FILE_BYTES} characters, got {len(text)}")
     try:
         doc = parse_toml(text)
     except TOMLDecodeError as exc:
         raise fail(source, "-", f"not valid TOML: {exc}") from None
+    except RecursionError:
+        raise fail(source, "-", "not usable TOML: nested too deeply") from None
     return _config_from_doc(doc, source)

@@ -252,10 +252,14 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     for c in claims:
         measured = "; ".join(f"{s}: {mm} ({'yes' if v else 'no' if v is not None else 'n/a'})" for s, mm, v in c.rows)
         rows.append([c.id, c.claim, c.interpretation, measured or "-", f"**{c.verdict}**"])
-    L.append(_md_table(["#", "claim", "measured as", "measured", "verdict"], rows))
-    L.append("")
-    L.append("Thresholds were fixed before looking at the results; why the results differ from the paper's is "
-             "discussed in docs/reproduction.md.")
+    if claims:
+        L.append(_md_table(["#", "claim", "measured as", "measured", "verdict"], rows))
+        L.append("")
+        L.append("Thresholds were fixed before looking at the results; why the results differ from the paper's is "
+                 "discussed in docs/reproduction.md.")
+    else:
+        L.append("Not applicable: the claims C1-C14 are the paper's about its Scenarios 1 and 2, and this scenario "
+                 "is neither (docs/reproduction.md).")
     L.append("")
     if targets is not None:
         L.extend(_beyond_section(scenario, results, targets, closed_loop))

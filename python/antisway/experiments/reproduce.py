@@ -20,11 +20,12 @@ from antisway.experiments.report import details_document, metrics_document, rend
 from antisway.experiments.targets import TargetCheck, evaluate_targets
 from antisway.io import PathLike, atomic_write_text, write_json
 from antisway.plotting import FIGURES, plot_results, save_figure
+from antisway.presets import PRESETS
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
-from antisway.simulation import simulate
+from antisway.simulation import check_log_budget, simulate
 
-__all__ = ["RunEvaluation", "evaluate_run", "run_controllers", "write_run"]
+__all__ = ["RunEvaluation", "evaluate_run", "is_paper_scenario", "run_controllers", "write_run"]
 
 log = logging.getLogger(__name__)
 
@@ -46,7 +47,14 @@ def run_controllers(scenario: Scenario, controllers: Sequence[str],
     -------
     dict of str to SimulationResult
         The runs.
+
+    Raises
+    ------
+    ValueError
+        The logs of all the runs together exceed the memory budget
+        (:func:`antisway.simulation.check_log_budget`); checked before the first run.
     """
+    check_log_budget(scenario, len(controllers))
     results: Dict[str, SimulationResult] = {}
     with track(len(controllers), f"run {scenario.name}", "runs", progress) as advance:
         for k, name in enumerate(controllers, 1):
@@ -57,6 +65,22 @@ def run_controllers(scenario: Scenario, controllers: Sequence[str],
                      f"({r.message})")
             advance()
     return results
+
+
+def is_paper_scenario(scenario: Scenario) -> bool:
+    """Whether the scenario is one the paper ran: Scenario 1 or 2 exactly as the presets build it.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+
+    Returns
+    -------
+    bool
+        True when its TOML form equals that of the preset of its name (gains included).
+    """
+    return scenario.name in PRESETS and scenario.to_toml() == PRESETS[scenario.name]().to_toml()
 
 
 @dataclass(frozen=True)
@@ -92,11 +116,13 @@ def evaluate_run(scenario: Scenario, results: Dict[str, SimulationResult]) -> Ru
     Returns
     -------
     RunEvaluation
-        The checks. With ``tde_lqr`` among the runs, the closed-loop eigenvalues include the
+        The checks: the claims only for a paper scenario (:func:`is_paper_scenario`). With ``tde_lqr`` among the runs, the closed-loop eigenvalues include the
         swing decay measured on the full loop for ``asmc_tde`` and ``tde_lqr`` (one extra run of
         each that was run).
     """
-    claims = evaluate_claims(results)
+    # The claims C1-C14 are the paper's about its two scenarios: for any other scenario they are
+    # not applicable (an empty list; the report says so).
+    claims = evaluate_claims(results) if is_paper_scenario(scenario) else []
     if "tde_lqr" not in results:
         return RunEvaluation(claims)
     closed_loop = closed_loop_analysis(scenario, measure=[c for c in ("asmc_tde", "tde_lqr") if c in results])

@@ -50,7 +50,7 @@ from antisway.scenario_file import get_scenario
 if TYPE_CHECKING:  # pragma: no cover - third-party types only
     import pandas
 
-__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "family_of", "tune"]
+__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "default_population", "family_of", "tune"]
 
 log = logging.getLogger(__name__)
 
@@ -326,6 +326,22 @@ class TuningResult:
         return {s.name: {m: h[f"{s.name}.{m}"] for m in _KEEP} for s in self.scenarios}
 
 
+def default_population(controller: str) -> int:
+    """CMA-ES's default population for a controller's search space: ``4 + floor(3 ln n)``.
+
+    Parameters
+    ----------
+    controller : str
+        A controller name.
+
+    Returns
+    -------
+    int
+        Gain sets per generation (10 for the 8 gains of ASMC-TDE or TDE-LQR).
+    """
+    return 4 + int(math.floor(3 * math.log(len(SPACES[family_of(controller)]))))
+
+
 def tune(
     controller: str,
     scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
@@ -375,6 +391,11 @@ def tune(
 
     if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
         raise ValueError(f"tune: budget must be an integer >= 1, got {budget!r}")
+    if not (isinstance(sigma0, (int, float)) and math.isfinite(sigma0) and sigma0 > 0):
+        raise ValueError(f"tune: sigma0 must be a number > 0 and finite, got {sigma0!r}")
+    if population_size is not None and (isinstance(population_size, bool) or not isinstance(population_size, int)
+                                        or population_size < 2):
+        raise ValueError(f"tune: population_size must be an integer >= 2 (CMA-ES needs two), got {population_size!r}")
     fam = family_of(controller)
     scs = [get_scenario(s) for s in scenarios]
     if not scs:
@@ -388,6 +409,9 @@ def tune(
     x0 = np.array([math.log10(min(max(float(start[p.key][p.index]), p.lo), p.hi)) for p in space])
     bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in space])
     opt = CMA(mean=x0, sigma=sigma0, bounds=bounds, seed=seed, population_size=population_size)
+    if budget < 1 + opt.population_size:  # allowed (budget 1 = the start itself), but said
+        log.warning(f"budget {budget} is below one generation (1 + population {opt.population_size}): the start and "
+                    f"{budget - 1} draws around it are evaluated, CMA-ES never adapts")
     history: List[Dict[str, Any]] = []
     evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
     t0 = time.perf_counter()
