@@ -112,14 +112,16 @@ inline std::string shape_of(const py::array& arr) {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// The array_like as float64 when its numbers are real (integers or floats); empty otherwise.
-// forcecast alone would parse strings ("1.5") and drop imaginary parts of complex numbers.
+// The array_like as float64 when its numbers are real (integers or floats); a null handle
+// otherwise. forcecast alone would parse strings ("1.5") and drop imaginary parts of complex
+// numbers.
 inline DoubleArray real_array(const py::handle& obj) {
-  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) return DoubleArray();
+  const DoubleArray none = py::reinterpret_steal<DoubleArray>(py::handle());
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) return none;
   const py::array raw = py::array::ensure(obj);
-  if (!raw) return DoubleArray();
+  if (!raw) return none;
   const char kind = raw.dtype().kind();
-  if (kind != 'i' && kind != 'u' && kind != 'f') return DoubleArray();
+  if (kind != 'i' && kind != 'u' && kind != 'f') return none;
   return DoubleArray::ensure(raw);
 }
 

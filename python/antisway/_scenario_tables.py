@@ -178,7 +178,7 @@ def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[
         old = base.moves[0] if len(base.moves) == 1 else table1_move()
         goal = r.vector(t["goal"], "reference.goal", 2) if "goal" in t else list(old.goal)
         dur = r.vector(t["duration"], "reference.duration", 2, "positive") if "duration" in t else list(old.duration)
-        out["moves"] = (Move(at=0.0, goal=goal, duration=dur),)
+        out["moves"] = (_move(r, "reference", 0.0, goal, dur),)
     if "moves" in t:
         rows = t["moves"]
         if not isinstance(rows, list) or not all(isinstance(m, dict) for m in rows):
@@ -199,9 +199,17 @@ def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[
                 raise r.fail(f"{key}.at", f"must be >= the previous move's at = {moves[-1].at!r} (moves in order of time)")
             goal = r.vector(m["goal"], f"{key}.goal", 2)
             dur = r.vector(m["duration"], f"{key}.duration", 2, "positive") if "duration" in m else None
-            moves.append(Move(at=at, goal=goal, duration=[math.nan, math.nan] if dur is None else dur))
+            moves.append(_move(r, key, at, goal, [math.nan, math.nan] if dur is None else dur))
         out["moves"] = tuple(moves)
     return out
+
+
+def _move(r: _Reader, key: str, at: float, goal: List[float], duration: List[float]) -> Move:
+    """A Move; a value outside the Move table's range (e.g. a goal beyond 1 km) names the file's key."""
+    try:
+        return Move(at=at, goal=goal, duration=duration)
+    except ConfigError as exc:
+        raise r.fail(f"{key}.{exc.field.split('[')[0]}", _core_reason(exc)) from None
 
 
 def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: int, T: float) -> Disturbance:

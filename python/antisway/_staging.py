@@ -28,19 +28,28 @@ class StagedFolder:
     ----------
     target : str or os.PathLike
         The output folder; it may exist (a folder: replaced whole at commit) or not.
+    marker : str
+        A file every output of this kind holds (``metrics.json``, ``summary.json``): an
+        existing non-empty folder without it is not a previous output and is refused, so that
+        ``--out ~/Documents`` cannot replace a folder of other files.
 
     Raises
     ------
     OSError
-        ``target`` exists and is not a folder, or its parent folder cannot be created or
-        written (a read-only file system, no permission); the message names the path.
+        ``target`` exists and is not a folder, or is a non-empty folder without ``marker``,
+        or its parent folder cannot be created or written (a read-only file system, no
+        permission); the message names the path.
     """
 
-    def __init__(self, target: PathLike) -> None:
+    def __init__(self, target: PathLike, marker: str) -> None:
         self.target = os.path.abspath(os.fspath(target))
         parent, base = os.path.split(self.target)
         if os.path.lexists(self.target) and not os.path.isdir(self.target):
             raise NotADirectoryError(f"{self.target} exists and is not a folder")
+        if os.path.isdir(self.target) and os.listdir(self.target) and \
+                not os.path.exists(os.path.join(self.target, marker)):
+            raise FileExistsError(f"{self.target} is not empty and holds no previous output (no {marker}); it "
+                                  f"would be replaced whole: choose another folder")
         os.makedirs(parent, exist_ok=True)
         self._parent, self._base = parent, base
         #: The staging folder: write every file here.

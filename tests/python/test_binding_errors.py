@@ -48,7 +48,7 @@ def _setstate(cls: type, state: Any) -> Any:
 def _wrong_type(owner: str, field: str, default: Any) -> Tuple[Any, Tuple[str, ...]]:
     """A value of the wrong type for a field, and what the message must say is allowed."""
     if isinstance(default, np.ndarray):
-        return "abc", (f"{len(default)} numbers",)
+        return "abc", (f"{len(default)} real numbers",)
     if isinstance(default, bool):
         raise AssertionError(f"{owner}.{field}: no boolean fields expected")
     if isinstance(default, int):
@@ -93,8 +93,8 @@ RS = core.ReferenceSample()
 
 LISTED: List[Case] = [
     # CraneParams
-    ("CraneParams.m1=-1", lambda: core.CraneParams(m1=-1.0), ValueError, ("CraneParams.m1", "> 0")),
-    ("CraneParams.d_1=-1", lambda: core.CraneParams(d_1=-1.0), ValueError, ("CraneParams.d_1", ">= 0")),
+    ("CraneParams.m1=-1", lambda: core.CraneParams(m1=-1.0), ValueError, ("CraneParams.m1", "(0, 1e+06]")),
+    ("CraneParams.d_1=-1", lambda: core.CraneParams(d_1=-1.0), ValueError, ("CraneParams.d_1", "[0, 1e+07]")),
     ("CraneParams.l1=inf", lambda: core.CraneParams(l1=math.inf), ValueError, ("CraneParams.l1", "finite")),
     ("CraneParams.replace(m1='a')", lambda: P.replace(m1="a"), ValueError, ("CraneParams.m1", "real number")),
     ("CraneParams(mass=1)", lambda: core.CraneParams(mass=1.0), core.ConfigError, ("CraneParams.mass", "not a field")),
@@ -157,7 +157,7 @@ LISTED: List[Case] = [
     ("REF start (3,)", lambda: REF([0, 0, 0], [1, 1], [1, 1]), ValueError,
      ("QuinticReference.start", "shape (2,)", "(3,)")),
     ("REF goal (1, 2)", lambda: REF([0, 0], [[1, 1]], [1, 1]), ValueError, ("QuinticReference.goal", "(1, 2)")),
-    ("REF duration 'ab'", lambda: REF([0, 0], [1, 1], "ab"), ValueError, ("QuinticReference.duration", "2 numbers")),
+    ("REF duration 'ab'", lambda: REF([0, 0], [1, 1], "ab"), ValueError, ("QuinticReference.duration", "2 real numbers")),
     ("REF duration scalar", lambda: REF([0, 0], [1, 1], 5.0), ValueError, ("QuinticReference.duration", "shape (2,)")),
     ("REF duration < 0", lambda: REF([0, 0], [1, 1], [1, -1]), ValueError, ("QuinticReference.duration[1]", "> 0")),
     ("REF start nan", lambda: REF([0, math.nan], [1, 1], [1, 1]), ValueError, ("QuinticReference.start", "finite")),
@@ -202,7 +202,7 @@ LISTED: List[Case] = [
     ("AsmcTde.update t='x'", lambda: core.AsmcTde().update(Q6, Q6, RS, "x"), ValueError, ("AsmcTde.update: t", "real number")),
     ("SmcSac.update q (5,)", lambda: core.SmcSac().update(np.zeros(5), Q6, RS, 0.0), ValueError,
      ("SmcSac.update: q", "shape (6,)")),
-    ("TdeLqr.update qd 'x'", lambda: core.TdeLqr().update(Q6, "x", RS, 0.0), ValueError, ("TdeLqr.update: qd", "6 numbers")),
+    ("TdeLqr.update qd 'x'", lambda: core.TdeLqr().update(Q6, "x", RS, 0.0), ValueError, ("TdeLqr.update: qd", "6 real numbers")),
     ("AsmcTde(bogus=1)", lambda: core.AsmcTde(bogus=1), TypeError, ("bogus",)),  # pybind11's own TypeError
     # _simulate
     ("_simulate controller='asmc_tde'", lambda: _simulate(controller="asmc_tde"), ValueError,
@@ -237,10 +237,10 @@ LISTED: List[Case] = [
     ("pendulum_axis_model(None)", lambda: core.pendulum_axis_model(None), ValueError,
      ("pendulum_axis_model: params", "CraneParams")),
     ("Plant(None, ...)", lambda: core.Plant(None, Q6, Q6), ValueError, ("Plant: params", "a CraneParams")),
-    ("Plant q0 'abc'", lambda: core.Plant(P, "abc", Q6), ValueError, ("Plant: q0", "6 numbers")),
+    ("Plant q0 'abc'", lambda: core.Plant(P, "abc", Q6), ValueError, ("Plant: q0", "6 real numbers")),
     ("Plant.step dt='x'", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, "x"), ValueError,
      ("Plant.step: dt", "real number")),
-    ("Plant.step dt=0", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, 0.0), ValueError, ("Plant.step: dt", "> 0")),
+    ("Plant.step dt=0", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, 0.0), ValueError, ("Plant.step: dt", "(0, 0.01]")),
 ]
 
 CASES: List[Case] = _field_cases() + LISTED

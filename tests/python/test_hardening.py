@@ -48,6 +48,11 @@ def test_a_plant_step_above_the_cap_is_refused():
         antisway.simulate(antisway.scenario1().replace(T=0.1, substeps=1), "asmc_tde")
 
 
+def _sample(ref, t):
+    pos, vel, acc = ref.sample(t)
+    return antisway.ReferenceSample(pos=pos, vel=vel, acc=acc)
+
+
 # -- 3. a time stamp far ahead ------------------------------------------------------------------
 
 @pytest.mark.parametrize("ahead", [1e308, 10.0])
@@ -57,15 +62,15 @@ def test_one_time_stamp_far_ahead_is_bridged_like_any_bad_sample(ahead):
     q = np.zeros(6)
     t = 0.0
     for _ in range(50):
-        out = ctrl.update(q, q, antisway.ReferenceSample(*ref.sample(t)), t)
+        out = ctrl.update(q, q, _sample(ref, t), t)
         t += 0.002
     held = out["force"]
-    bad = ctrl.update(q, q, antisway.ReferenceSample(*ref.sample(t)), t + ahead)
+    bad = ctrl.update(q, q, _sample(ref, t), t + ahead)
     assert bad["fault"] == core.MeasurementFault.TIME_JUMP and bad["status"] == core.ControlStatus.HOLDING_FORCE
     assert np.array_equal(bad["force"], held)
     for _ in range(10):
         t += 0.002
-        assert ctrl.update(q, q, antisway.ReferenceSample(*ref.sample(t)), t)["status"] == core.ControlStatus.OK
+        assert ctrl.update(q, q, _sample(ref, t), t)["status"] == core.ControlStatus.OK
 
 
 def test_max_time_step_is_a_fault_policy_field():
@@ -156,21 +161,23 @@ def _ran(ctrl, n=40):
     rng = np.random.default_rng(1)
     for k in range(n):
         q = np.r_[ref.sample(k * 0.002)[0], 0.01 * rng.standard_normal(4)]
-        ctrl.update(q, 0.1 * rng.standard_normal(6), antisway.ReferenceSample(*ref.sample(k * 0.002)), k * 0.002)
+        ctrl.update(q, 0.1 * rng.standard_normal(6), _sample(ref, k * 0.002), k * 0.002)
     return ctrl
 
 
-@pytest.mark.parametrize("make", [antisway.AsmcTde, lambda: antisway.SmcSac("model"), antisway.TdeLqr])
-def test_copies_keep_the_full_state_and_pickle_refuses_a_used_controller(make):
+@pytest.mark.parametrize("make, tde", [(antisway.AsmcTde, True), (lambda: antisway.SmcSac("model"), False),
+                                       (antisway.TdeLqr, True)])
+def test_copies_keep_the_full_state_and_pickle_refuses_a_used_controller(make, tde):
     a = _ran(make())
     b, c, fresh = copy.deepcopy(a), copy.copy(a), make()
     q, qd = np.full(6, 0.02), np.full(6, -0.3)
-    r = antisway.ReferenceSample([0.1, 0.1], [0.0, 0.0], [0.0, 0.0])
+    r = antisway.ReferenceSample(pos=[0.1, 0.1])
     t = 40 * 0.002
     want = a.update(q, qd, r, t)["force"]
     assert np.array_equal(b.update(q, qd, r, t)["force"], want)  # the TDE history came along
     assert np.array_equal(c.update(q, qd, r, t)["force"], want)
-    assert not np.array_equal(fresh.update(q, qd, r, t)["force"], want)  # what a config-only copy gives
+    if tde:  # SMC-SAC has no history to lose: only its fault state
+        assert not np.array_equal(fresh.update(q, qd, r, t)["force"], want)  # what a config-only copy gives
     with pytest.raises(TypeError, match="cannot pickle a controller that has run"):
         pickle.dumps(a)
     a.reset()

@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -71,14 +72,21 @@ def test_an_interrupted_run_leaves_the_previous_output_whole(tmp_path, monkeypat
     assert not [p for p in os.listdir(tmp_path) if "staging" in p or ".old-" in p]  # nothing half-written left
 
 
-def test_a_finished_run_replaces_the_folder_whole(tmp_path):
+def test_a_finished_run_replaces_the_folder_whole(tmp_path, capsys):
     out = tmp_path / "o"
-    out.mkdir()
+    argv = ["run", short_file(tmp_path), "--controllers", "asmc_tde", "--out", str(out), "--no-figures", "--quiet"]
+    assert main(argv) == 0
     (out / "stale.png").write_text("from an older run")
-    assert main(["run", short_file(tmp_path), "--controllers", "asmc_tde", "--out", str(out), "--no-figures",
-                 "--quiet"]) == 0
+    assert main(argv) == 0
     assert not (out / "stale.png").exists() and (out / "report.md").exists()
     assert oct(out.stat().st_mode & 0o777) != oct(0o700)  # the staging folder's mode did not survive
+    # a folder of other files is never replaced: refused before any work
+    docs = tmp_path / "documents"
+    docs.mkdir()
+    (docs / "letter.txt").write_text("mine")
+    assert main(argv[:5] + [str(docs), "--quiet"]) == 2
+    assert "holds no previous output (no metrics.json)" in capsys.readouterr().err
+    assert os.listdir(docs) == ["letter.txt"]
 
 
 # -- 10. campaigns keep every finished run and resume ----------------------------------------------
@@ -114,7 +122,7 @@ def test_an_interrupted_campaign_resumes_to_the_same_table(tmp_path, monkeypatch
     monkeypatch.setattr(camp, "simulate_many", stop_at_the_second)
     assert main(["campaign", str(cfg), "--out", str(out), "--workers", "1", "--no-figures", "--quiet"]) == 130
     journal = str(out) + ".journal.jsonl"
-    lines = open(journal).read().splitlines()
+    lines = Path(journal).read_text().splitlines()
     assert len(lines) == 1 + 3 and all(json.loads(x)["controller"] == "asmc_tde" for x in lines[1:])
     assert not out.exists()
     monkeypatch.undo()
@@ -180,6 +188,7 @@ def test_a_diverged_run_exits_1_and_names_it_unless_allowed(tmp_path, capsys):
     ["campaign", "c.toml", "--out", "o", "--workers", "100000"], ["campaign", "c.toml", "--out", "o", "--n", "100000000"],
     ["tune", "asmc_tde", "--sigma", "0"], ["tune", "asmc_tde", "--popsize", "1"], ["tune", "asmc_tde", "--seed", "-1"],
     ["tune", "asmc_tde", "--duration", "-1"], ["tune", "asmc_tde", "--workers", "0"],
+    ["analyze", "gain-grid", "--workers", "0"],
 ])
 def test_out_of_range_arguments_are_refused_by_the_parser(argv, capsys):
     with pytest.raises(SystemExit) as e:
@@ -191,6 +200,9 @@ def test_out_of_range_arguments_are_refused_by_the_parser(argv, capsys):
 def test_work_that_the_arguments_make_too_long_is_refused(capsys):
     assert main(["demo", "--duration", "1e5", "--dt", "1e-9"]) == 2
     assert "RK4 steps, more than" in capsys.readouterr().err
+    assert main(["analyze", "sweep", "damping", "--values", "0.1,nan"]) == 2
+    assert main(["analyze", "sweep", "damping", "--values", ",".join(["0.1"] * 101)]) == 2
+    assert "at most 100 finite numbers" in capsys.readouterr().err
     assert main(["tune", "asmc_tde", "--budget", "8"]) == 2  # below one generation (1 + 10)
     assert "at least 1 + the population (11" in capsys.readouterr().err
     with pytest.raises(ValueError, match="sigma0"):

@@ -43,7 +43,7 @@ from typing import Iterator, List, Optional
 
 from tqdm import tqdm
 
-from antisway import __version__
+from antisway._core import __version__
 from antisway.cli import analyze, campaign, demo, run, tune
 from antisway.cli._common import plain_text
 

@@ -4,18 +4,22 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from typing import Dict, Sequence
 
 import numpy as np
 
 from antisway._core import CraneParams, zero_dynamics_matrix
 from antisway.analysis import closed_loop_analysis, measured_swing_decay
-from antisway.cli._common import controller_list, fail
+from antisway.cli._common import MAX_WORKERS, bounded, controller_list, fail
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
 from antisway.scenario_file import get_scenario
 
-__all__ = ["add_parser", "alias", "closed_loop", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
+__all__ = ["MAX_SWEEP_VALUES", "add_parser", "alias", "closed_loop", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
+
+#: Most values of ``analyze sweep --values`` (each runs every controller once).
+MAX_SWEEP_VALUES = 100
 
 
 def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
@@ -45,7 +49,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     gg.add_argument("--scenario", default="scenario1", help="the scenario (default scenario1)")
     gg.add_argument("--controller", default="asmc_tde", choices=["asmc_tde", "smc_sac", "smc_sac_model",
                                                                  "smc_sac_plain"])
-    gg.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
+    gg.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
+                    help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
     gg.add_argument("--json", action="store_true", help="print JSON rows")
     gg.set_defaults(func=gain_grid_verb)
     al = asub.add_parser("alias", help="which SMC-SAC reading lies closer to the paper's baseline rows")
@@ -53,7 +58,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     al.set_defaults(func=alias)
     sw = asub.add_parser("sweep", help="indices against a parameter the paper omits")
     sw.add_argument("kind", choices=["damping", "trolley_damping", "friction", "noise", "seed"])
-    sw.add_argument("--values", default=None, help="comma-separated values (default: the sweep's own)")
+    sw.add_argument("--values", default=None,
+                    help=f"comma-separated finite values, at most {MAX_SWEEP_VALUES} (default: the sweep's own)")
     sw.add_argument("--scenario", default=None, help="base scenario (default scenario1; scenario2 for noise, seed)")
     sw.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS))
     sw.add_argument("--json", action="store_true", help="print JSON rows")
@@ -270,6 +276,8 @@ def sweep_verb(args: argparse.Namespace) -> int:
     """
     try:
         values = None if args.values is None else [float(v) for v in args.values.split(",")]
+        if values is not None and (len(values) > MAX_SWEEP_VALUES or not all(math.isfinite(v) for v in values)):
+            raise ValueError(f"--values must be at most {MAX_SWEEP_VALUES} finite numbers, got {args.values!r}")
         sc = get_scenario(args.scenario) if args.scenario else None
         rows = sweep(args.kind, values, sc, args.controllers)
     except ValueError as exc:

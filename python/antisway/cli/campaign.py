@@ -69,9 +69,9 @@ def main(args: argparse.Namespace) -> int:
     except ValueError as exc:  # CampaignConfigError included
         return fail("campaign", exc)
     try:  # before any run: an unusable --out fails now
-        staged = StagedFolder(args.out)
+        staged = StagedFolder(args.out, marker="summary.json")
     except OSError as exc:
-        return fail("campaign", f"--out {args.out}: cannot write there ({exc.strerror or exc})")
+        return fail("campaign", f"--out {args.out}: cannot write there ({exc})")
     with staged:
         try:
             journal = CampaignJournal(os.path.abspath(args.out) + ".journal.jsonl", cfg, resume=args.resume)

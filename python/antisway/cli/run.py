@@ -67,9 +67,9 @@ def main(args: argparse.Namespace) -> int:
         return fail("run", exc)
     out = args.out or os.path.join("out", scenario.name)
     try:  # a staging folder beside --out: an unusable --out fails now, and --out is never mixed
-        staged = StagedFolder(out)
+        staged = StagedFolder(out, marker="metrics.json")
     except OSError as exc:
-        return fail("run", f"--out {out}: cannot write there ({exc.strerror or exc})")
+        return fail("run", f"--out {out}: cannot write there ({exc})")
     with staged:
         log.info(f"scenario {scenario.name}: {scenario.duration:g} s, T = {scenario.T:g} s, "
                  f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
