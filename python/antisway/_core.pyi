@@ -52,50 +52,50 @@ class CraneParams:
     Parameters
     ----------
     M1 : float, optional
-        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+        Trolley mass moved along x [kg]; range: in (0, 1e+06] and finite; default: 15.0.
     M2 : float, optional
-        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+        Trolley + bridge mass moved along y [kg]; range: in (0, 1e+06] and finite; default: 35.0.
     m1 : float, optional
-        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+        Hook mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
     m2 : float, optional
-        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+        Payload mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
     l1 : float, optional
-        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+        Hook cable length [m]; range: in (0, 1000] and finite; default: 1.0.
     l2 : float, optional
-        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+        Payload rigging length [m]; range: in (0, 1000] and finite; default: 0.2.
     g : float, optional
-        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+        Gravitational acceleration [m/s^2]; range: in (0, 100] and finite; default: 9.8.
     f_rx : float, optional
-        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default:
-        4.4.
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: in [0, 1e+07] and finite;
+        default: 4.4.
     eps_x : float, optional
-        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default:
-        0.01.
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
     k_rx : float, optional
-        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
     f_ry : float, optional
-        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the y trolley [N]; range: in [0, 1e+07] and finite; default: 4.4.
     eps_y : float, optional
-        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default:
-        0.01.
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
     k_ry : float, optional
-        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction, y [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
     d_x : float, optional
-        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of x [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
     d_y : float, optional
-        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of y [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
     d_1 : float, optional
-        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_2 : float, optional
-        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_3 : float, optional
-        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_4 : float, optional
-        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     
     Raises
     ------
@@ -201,97 +201,97 @@ class CraneParams:
     @property
     def M1(self) -> float:
         """
-        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+        Trolley mass moved along x [kg]; range: in (0, 1e+06] and finite; default: 15.0.
         """
     @property
     def M2(self) -> float:
         """
-        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+        Trolley + bridge mass moved along y [kg]; range: in (0, 1e+06] and finite; default: 35.0.
         """
     @property
     def d_1(self) -> float:
         """
-        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_2(self) -> float:
         """
-        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_3(self) -> float:
         """
-        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_4(self) -> float:
         """
-        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_x(self) -> float:
         """
-        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of x [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
         """
     @property
     def d_y(self) -> float:
         """
-        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of y [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
         """
     @property
     def eps_x(self) -> float:
         """
-        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default: 0.01.
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: in (0, 1000] and finite; default: 0.01.
         """
     @property
     def eps_y(self) -> float:
         """
-        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default: 0.01.
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: in (0, 1000] and finite; default: 0.01.
         """
     @property
     def f_rx(self) -> float:
         """
-        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: in [0, 1e+07] and finite; default: 4.4.
         """
     @property
     def f_ry(self) -> float:
         """
-        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the y trolley [N]; range: in [0, 1e+07] and finite; default: 4.4.
         """
     @property
     def g(self) -> float:
         """
-        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+        Gravitational acceleration [m/s^2]; range: in (0, 100] and finite; default: 9.8.
         """
     @property
     def k_rx(self) -> float:
         """
-        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
         """
     @property
     def k_ry(self) -> float:
         """
-        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction, y [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
         """
     @property
     def l1(self) -> float:
         """
-        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+        Hook cable length [m]; range: in (0, 1000] and finite; default: 1.0.
         """
     @property
     def l2(self) -> float:
         """
-        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+        Payload rigging length [m]; range: in (0, 1000] and finite; default: 0.2.
         """
     @property
     def m1(self) -> float:
         """
-        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+        Hook mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
         """
     @property
     def m2(self) -> float:
         """
-        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+        Payload mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
         """
 class FaultPolicy:
     """
@@ -319,6 +319,9 @@ class FaultPolicy:
     max_hold_samples : int, optional
         Invalid samples in a row that hold the last force before the fault latches [samples]; range:
         an integer in [0, 1000000]; default: 5.
+    max_time_step : float, optional
+        Largest forward step of the sample time beyond the samples held since the last accepted one
+        [periods]; range: in [1, 1e+06] and finite; default: 10.0.
     
     Raises
     ------
@@ -365,7 +368,7 @@ class FaultPolicy:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_abs_position: float = 1000.0, max_abs_angle: float = 1.5, max_abs_velocity: float = 100.0, max_abs_rate: float = 100.0, max_hold_samples: int = 5) -> None:
+    def __init__(self, *, max_abs_position: float = 1000.0, max_abs_angle: float = 1.5, max_abs_velocity: float = 100.0, max_abs_rate: float = 100.0, max_hold_samples: int = 5, max_time_step: float = 10.0) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -385,7 +388,7 @@ class FaultPolicy:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_abs_position: float = ..., max_abs_angle: float = ..., max_abs_velocity: float = ..., max_abs_rate: float = ..., max_hold_samples: int = ...) -> FaultPolicy:
+    def replace(self, *, max_abs_position: float = ..., max_abs_angle: float = ..., max_abs_velocity: float = ..., max_abs_rate: float = ..., max_hold_samples: int = ..., max_time_step: float = ...) -> FaultPolicy:
         """
         Return a copy with the given fields changed.
         
@@ -445,6 +448,11 @@ class FaultPolicy:
     def max_hold_samples(self) -> int:
         """
         Invalid samples in a row that hold the last force before the fault latches [samples]; range: an integer in [0, 1000000]; default: 5.
+        """
+    @property
+    def max_time_step(self) -> float:
+        """
+        Largest forward step of the sample time beyond the samples held since the last accepted one [periods]; range: in [1, 1e+06] and finite; default: 10.0.
         """
 class ActuatorLimit:
     """
@@ -1313,10 +1321,26 @@ class Plant:
     Raises
     ------
     ValueError
-        If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry; the
-        message names the argument.
+        If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry, or
+        a swing angle of q0 is not below pi/2 in magnitude; the message names the argument.
+    
+    Notes
+    -----
+    A Plant pickles and copies with its parameters, state and time.
     """
+    def __copy__(self) -> Plant:
+        """
+        A copy (parameters, state, time).
+        """
+    def __deepcopy__(self, memo: dict) -> Plant:
+        """
+        A copy (parameters, state, time).
+        """
+    def __getstate__(self) -> tuple[CraneParams, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float]:
+        ...
     def __init__(self, params: CraneParams, q0: typing.Any, qd0: typing.Any) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def energy(self) -> float:
         """
@@ -1338,7 +1362,7 @@ class Plant:
         disturbance : array_like, shape (6,), optional
             D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
         dt : float, optional
-            Step [s], > 0 and finite (default 1e-4).
+            Step [s], in (0, 0.01] (default 1e-4; longer steps miss the swing).
         
         Raises
         ------
@@ -1500,7 +1524,8 @@ class Disturbance:
         Raises
         ------
         ValueError
-            If t is not a real number, or interval is missing (white noise) or not an integer in range.
+            If t is not a finite real number, or interval is missing (white noise) or not an integer in
+            range.
         """
     def sample(self, times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], intervals: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1879,6 +1904,7 @@ class MeasurementFault(enum.IntEnum):
     NON_FINITE_FORCE: typing.ClassVar[MeasurementFault]
     NON_FINITE_REFERENCE: typing.ClassVar[MeasurementFault]
     OUT_OF_RANGE: typing.ClassVar[MeasurementFault]
+    TIME_JUMP: typing.ClassVar[MeasurementFault]
     TIME_NOT_INCREASING: typing.ClassVar[MeasurementFault]
     @classmethod
     def __new__(cls, value):
@@ -1994,6 +2020,14 @@ class AsmcTde(Controller):
     ConfigError
         If the configuration is invalid.
     """
+    def __copy__(self) -> AsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> AsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[SlidingModeConfig]:
         ...
     def __init__(self, config: SlidingModeConfig = ...) -> None:
@@ -2073,6 +2107,14 @@ class SmcSac(Controller):
     ValueError
         If reading is not 'model' or 'plain', or config is not a SlidingModeConfig.
     """
+    def __copy__(self) -> SmcSac:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> SmcSac:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[str, SlidingModeConfig]:
         ...
     def __init__(self, reading: str = 'model', config: SlidingModeConfig = ...) -> None:
@@ -2157,6 +2199,14 @@ class TdeLqr(Controller):
     ConfigError
         If the configuration is invalid, or no stabilising LQR gain exists for it.
     """
+    def __copy__(self) -> TdeLqr:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> TdeLqr:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[TdeLqrConfig]:
         ...
     def __init__(self, config: TdeLqrConfig = ...) -> None:
@@ -2227,6 +2277,7 @@ class SimulationStatus(enum.IntEnum):
     """
     COMPLETED: typing.ClassVar[SimulationStatus]
     DIVERGED: typing.ClassVar[SimulationStatus]
+    INTERRUPTED: typing.ClassVar[SimulationStatus]
     PLANT_FAILURE: typing.ClassVar[SimulationStatus]
     @classmethod
     def __new__(cls, value):
@@ -2248,7 +2299,7 @@ class Move:
     at : float, optional
         Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
     goal : array_like, shape (2,), optional
-        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
     duration : array_like, shape (2,), optional
         Duration of the move per axis; NaN derives the shortest one within
         SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given);
@@ -2368,7 +2419,7 @@ class Move:
     @property
     def goal(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
 class SimulationConfig:
     """
@@ -2723,6 +2774,17 @@ def limits() -> dict:
             Moves of one scenario (kMaxMoves).
         min_substeps, max_substeps : int
             The allowed range of SimulationConfig.substeps (from its field table).
+        max_table_rows : int
+            Rows of a table disturbance (kMaxTableRows).
+        log_bytes_per_sample : int
+            Bytes of one logged sample with every signal (kLogBytesPerSample).
+        max_log_bytes : int
+            The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
+            the runs of one ``antisway run`` together.
+        max_plant_steps : float
+            RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
+        max_plant_step : float
+            Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
     """
 def mass_matrix(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
