@@ -135,9 +135,9 @@ void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::han
       wrong_type(owner, f.name, "a real number", v);
     }
   } else {
-    const std::string rule = "a sequence of " + std::to_string(f.size) + " numbers";
+    const std::string rule = "a sequence of " + std::to_string(f.size) + " real numbers";
     py_convert::DoubleArray a;
-    if (!v.is_none() && !py::isinstance<py::str>(v) && !is_boolean(v)) a = py_convert::DoubleArray::ensure(v);
+    if (!is_boolean(v)) a = py_convert::real_array(v);  // no strings, no complex numbers
     if (!a) {
       PyErr_Clear();
       wrong_type(owner, f.name, rule, v);
@@ -220,9 +220,8 @@ Member<Owner> vector_member(const char* name, const char* doc, Eigen::Matrix<dou
   m.doc = doc;
   const std::string owner = fields<Owner>().owner;
   m.set = [owner, name = std::string(name), ref, allow_nan](Owner& o, const py::handle& v) {
-    const std::string rule = "a sequence of " + std::to_string(N) + " numbers";
-    py_convert::DoubleArray a;
-    if (!v.is_none() && !py::isinstance<py::str>(v)) a = py_convert::DoubleArray::ensure(v);
+    const std::string rule = "a sequence of " + std::to_string(N) + " real numbers";
+    py_convert::DoubleArray a = py_convert::real_array(v);  // no strings, no complex numbers
     if (!a) PyErr_Clear();
     if (!a || a.ndim() != 1 || a.shape(0) != N) wrong_type(owner, name, rule, v);
     for (int i = 0; i < N; ++i) {

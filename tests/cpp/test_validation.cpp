@@ -44,12 +44,12 @@ std::vector<Case> cases() {
   auto param = [&v](const char* field, double CraneParams::*m, double bad, const char* range) {
     v.push_back({field, [m, bad] { CraneParams p; p.*m = bad; return p.validate(); }, {field, range}});
   };
-  param("m2", &CraneParams::m2, 0.0, "> 0");
-  param("l1", &CraneParams::l1, -1.0, "> 0");
-  param("g", &CraneParams::g, kNaN, "> 0");
-  param("eps_x", &CraneParams::eps_x, 0.0, "> 0");
-  param("d_3", &CraneParams::d_3, -0.1, ">= 0");
-  param("k_ry", &CraneParams::k_ry, kInf, ">= 0");
+  param("m2", &CraneParams::m2, 0.0, "(0, 1e+06]");
+  param("l1", &CraneParams::l1, -1.0, "(0, 1000]");
+  param("g", &CraneParams::g, kNaN, "(0, 100]");
+  param("eps_x", &CraneParams::eps_x, 0.0, "(0, 1000]");
+  param("d_3", &CraneParams::d_3, -0.1, "[0, 1e+07]");
+  param("k_ry", &CraneParams::k_ry, kInf, "[0, 1e+07]");
   v.push_back({"Gamma", [] { SlidingModeConfig c; c.Gamma[1] = 0.0; return c.validate(); }, {"Gamma[1]", "> 0", "got 0"}});
   v.push_back({"M_const", [] { SlidingModeConfig c; c.M_const[0] = -0.7; return c.validate(); }, {"M_const[0]", "> 0", "-0.7"}});
   v.push_back({"Lambda", [] { SlidingModeConfig c; c.Lambda[0] = kNaN; return c.validate(); }, {"Lambda[0]", "> 0"}});
@@ -66,7 +66,7 @@ std::vector<Case> cases() {
                  c.moves = {paper_move()};
                  c.moves[0].duration[0] = 0.0;
                  return c.validate();
-               }, {"moves[0].duration[0]", "> 0"}});  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "> 0"}});
+               }, {"moves[0].duration[0]", "> 0"}});  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "(0, 1000]"}});
   v.push_back({"TdeLqr Q", [] { TdeLqrConfig c; c.Q[2] = 0.0; return c.validate(); }, {"Q[2]", "> 0"}});
   v.push_back({"TdeLqr R", [] { TdeLqrConfig c; c.R = -1.0; return c.validate(); }, {"R", "> 0", "-1"}});
   v.push_back({"duration", [] { SimulationConfig c = sim(); c.duration = 0.0; return c.validate(); }, {"duration", "> 0"}});

@@ -218,7 +218,7 @@ LISTED: List[Case] = [
      ("SimulationConfig.duration", "real number")),
     ("SimulationConfig T=0.002", lambda: _simulate(T=0.002), core.ConfigError, ("SimulationConfig.T", "not a field")),
     ("_simulate period mismatch", lambda: _simulate(period=0.001), ValueError, ("period",)),
-    ("SimulationConfig q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("SimulationConfig.q0", "6 numbers")),
+    ("SimulationConfig q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("SimulationConfig.q0", "6 real numbers")),
     ("SimulationConfig divergence_angle='x'", lambda: _simulate(divergence_angle="x"), ValueError,
      ("SimulationConfig.divergence_angle", "real number")),
     ("_simulate object without update", lambda: _simulate(controller=object()), ValueError, ("_simulate: controller",)),

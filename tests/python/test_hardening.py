@@ -145,6 +145,13 @@ def test_arrays_must_hold_real_numbers(bad):
         antisway.forward_dynamics(antisway.CraneParams(), bad, np.zeros(6), [0, 0])
 
 
+def test_configuration_vectors_must_hold_real_numbers():
+    with pytest.raises(ValueError, match=r"SlidingModeConfig\.Gamma must be a sequence of 2 real numbers"):
+        antisway.SlidingModeConfig(Gamma=np.array([1 + 1j, 1.0]))
+    with pytest.raises(ValueError, match=r"SimulationConfig\.q0 must be a sequence of 6 real numbers"):
+        core.SimulationConfig(q0=["0"] * 6)
+
+
 def test_nan_times_are_refused_everywhere():
     with pytest.raises(ValueError, match=r"Disturbance\.at: t must be finite"):
         antisway.Disturbance.paper_harmonic().at(float("nan"))
