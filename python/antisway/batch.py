@@ -13,6 +13,7 @@ import copy
 from concurrent.futures import Executor, Future
 from typing import Any, Callable, Iterable, List, Optional, TypeVar, Union
 
+from antisway._core import Controller
 from antisway._executor import executor_scope
 from antisway.io import PathLike
 from antisway.scenario import Scenario
@@ -77,10 +78,17 @@ def simulate_many(
 
 
 def _own_controller(controller: ControllerSpec) -> ControllerSpec:
-    """A name is shared as is; a controller object is copied so that no two runs share state."""
+    """A name is shared as is; a controller object is copied so that no two runs share state.
+
+    The copy is reset (simulate() resets it anyway), so that a built-in controller that has run
+    still pickles to a process pool (a pickle carries the configuration only).
+    """
     if isinstance(controller, str):
         return controller
-    return copy.deepcopy(controller)
+    own = copy.deepcopy(controller)
+    if isinstance(own, Controller):
+        own.reset()
+    return own
 
 
 def _collect(futures: List["Future[R]"]) -> List[R]:

@@ -8,6 +8,7 @@ indices (:meth:`SimulationResult.metrics`) are computed on first use and kept.
 
 from __future__ import annotations
 
+import copy
 from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
@@ -68,7 +69,27 @@ class SimulationResult:
         self._tracking_error: Optional[np.ndarray] = None
         self._metrics: Dict[Tuple[float, float], Metrics] = {}
 
+    def __getstate__(self) -> Dict[str, Any]:
+        """Pickle state (a process pool returns results so): the controller travels reset.
+
+        A built-in controller that has run refuses to pickle (its TDE history would be lost
+        silently); the result's controller is there for its configuration, so a reset copy of
+        it is pickled instead.
+
+        Returns
+        -------
+        dict
+            The attributes, the controller replaced by a reset copy.
+        """
+        state = dict(self.__dict__)
+        if isinstance(self.controller, Controller):
+            own = copy.deepcopy(self.controller)
+            own.reset()
+            state["controller"] = own
+        return state
+
     # -- the log ---------------------------------------------------------------------------
+
     @property
     def arrays(self) -> Dict[str, np.ndarray]:
         """Every logged signal by its ``_simulate`` name (read-only numpy arrays)."""

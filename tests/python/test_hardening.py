@@ -209,3 +209,13 @@ def test_a_controller_for_another_nominal_plant_warns():
     with pytest.warns(ScenarioMismatchWarning, match="nominal plant differs"):
         antisway.simulate(other, antisway.AsmcTde())
     antisway.simulate(sc, antisway.AsmcTde(sc.controller_config("asmc_tde")))  # the same plant: no warning
+
+
+def test_a_used_controller_still_runs_in_a_process_pool():
+    from concurrent.futures import ProcessPoolExecutor
+
+    used = _ran(antisway.AsmcTde())
+    sc = antisway.scenario1().replace(duration=0.2)
+    with ProcessPoolExecutor(1) as ex:  # simulate_many hands each run a reset copy, which pickles
+        got = antisway.simulate_many([sc], used, executor=ex)
+    assert got[0].samples == antisway.simulate(sc, antisway.AsmcTde()).samples
