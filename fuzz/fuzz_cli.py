@@ -13,8 +13,11 @@ import sys
 
 import atheris
 
-with atheris.instrument_imports(include=["antisway"]):
+with atheris.instrument_imports(include=["antisway", "argparse"]):
+    import argparse  # noqa: F401 - instrumented with the package: the parser's paths are the coverage
     from antisway.cli import _build_parser
+
+PARSER = _build_parser()  # built once: parse_args does not change it
 
 TOKENS = [
     "run", "demo", "tune", "campaign", "analyze", "zero-dynamics", "closed-loop", "gain-grid", "alias", "sweep",
@@ -34,10 +37,9 @@ def test_one_input(data: bytes) -> None:
             argv.append(TOKENS[fdp.ConsumeIntInRange(0, len(TOKENS) - 1)])
         else:
             argv.append(fdp.ConsumeUnicodeNoSurrogates(12))
-    parser = _build_parser()
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         try:
-            parser.parse_args(argv)
+            PARSER.parse_args(argv)
         except SystemExit as exc:
             if exc.code not in (0, 2):
                 raise
