@@ -108,7 +108,7 @@ def test_run_rejects_bad_input(tmp_path, capsys):
     p.write_text("[plant]\nm2 = -1\n", encoding="utf-8")
     assert main(["run", str(p), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
-    assert "bad.toml: plant.m2: must be > 0" in err
+    assert "bad.toml: plant.m2: must be in (0, 1e+06]" in err
     with pytest.raises(SystemExit) as e:
         main(["run", "scenario1", "--controllers", "asmc_tde,pid"])
     assert e.value.code == 2
@@ -168,17 +168,19 @@ def test_analyze_closed_loop(capsys):
 
 def test_tune_writes_a_file_that_run_accepts(tmp_path, capsys):
     out = tmp_path / "tuned.toml"
-    assert main(["tune", "tde_lqr", "--scenarios", "scenario1,scenario2", "--duration", "1", "--budget", "3",
-                 "--popsize", "2", "--workers", "1", "--out", str(out)]) == 0
+    assert main(["tune", "tde_lqr", "--scenarios", "scenario1,scenario2", "--duration", "1", "--budget", "5",
+                 "--popsize", "4", "--workers", "1", "--out", str(out)]) == 0
     cap = capsys.readouterr()
     assert "best cost" in cap.out and "start (the scenario's gains)" in cap.err
     assert (tmp_path / "tuned.history.csv").exists() and (tmp_path / "tuned.json").exists()
     doc = json.loads((tmp_path / "tuned.json").read_text())
-    assert doc["evaluations"] == 3 and doc["scenarios"] == ["scenario1", "scenario2"]
+    assert doc["evaluations"] == 5 and doc["scenarios"] == ["scenario1", "scenario2"]
     assert antisway.load_scenario(out).gains["tde_lqr"]["Q"] == doc["best_gains"]["Q"]
     assert main(["run", str(out), "--controllers", "tde_lqr", "--out", str(tmp_path / "r"), "--no-figures",
                  "--quiet"]) == 0
-    assert main(["tune", "tde_lqr", "--budget", "0"]) == 2
+    with pytest.raises(SystemExit) as e:  # the parser checks the range now
+        main(["tune", "tde_lqr", "--budget", "0"])
+    assert e.value.code == 2
 
 
 def test_run_takes_gains_from_a_file(tmp_path):

@@ -186,7 +186,7 @@ def test_a_diverged_run_exits_1_and_names_it_unless_allowed(tmp_path, capsys):
     ["demo", "--dt", "0"], ["demo", "--dt", "nan"], ["demo", "--dt", "-0.001"], ["demo", "--dt", "1"],
     ["demo", "--duration", "inf"], ["campaign", "c.toml", "--out", "o", "--workers", "-3"],
     ["campaign", "c.toml", "--out", "o", "--workers", "100000"], ["campaign", "c.toml", "--out", "o", "--n", "100000000"],
-    ["tune", "asmc_tde", "--sigma", "0"], ["tune", "asmc_tde", "--popsize", "1"], ["tune", "asmc_tde", "--seed", "-1"],
+    ["tune", "asmc_tde", "--sigma", "0"], ["tune", "asmc_tde", "--popsize", "3"], ["tune", "asmc_tde", "--seed", "-1"],
     ["tune", "asmc_tde", "--duration", "-1"], ["tune", "asmc_tde", "--workers", "0"],
     ["analyze", "gain-grid", "--workers", "0"],
 ])
@@ -208,12 +208,12 @@ def test_work_that_the_arguments_make_too_long_is_refused(capsys):
     with pytest.raises(ValueError, match="sigma0"):
         antisway.experiments.tuning.tune("asmc_tde", ["scenario1"], budget=2, sigma0=0.0)
     with pytest.raises(ValueError, match="population_size"):
-        antisway.experiments.tuning.tune("asmc_tde", ["scenario1"], budget=2, population_size=1)
+        antisway.experiments.tuning.tune("asmc_tde", ["scenario1"], budget=2, population_size=3)
 
 
 def test_help_states_the_ranges(capsys):
     for argv, want in ((["demo"], "(0, 0.01]"), (["campaign"], "[1, 256]"), (["campaign"], "[1, 100000]"),
-                       (["tune"], "(0, 10]"), (["tune"], "[2, 1000]")):
+                       (["tune"], "(0, 10]"), (["tune"], "[4, 1000]")):
         with pytest.raises(SystemExit):
             main(argv + ["--help"])
         assert want in capsys.readouterr().out, (argv, want)

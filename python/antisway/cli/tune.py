@@ -49,8 +49,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                     help="override the scenarios' duration [s], in (0, 1e5]")
     tu.add_argument("--sigma", type=bounded(float, 0.0, 10.0, lo_open=True), default=0.3,
                     help="initial CMA-ES step in log10 units, in (0, 10] (default 0.3)")
-    tu.add_argument("--popsize", type=bounded(int, 2, 1000), default=None,
-                    help="population per generation, in [2, 1000] (default CMA-ES's, 4 + 3 ln(dimension))")
+    tu.add_argument("--popsize", type=bounded(int, 4, 1000), default=None,
+                    help="population per generation, in [4, 1000] (default CMA-ES's, 4 + 3 ln(dimension))")
     tu.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
                     help=f"local worker processes, in [1, {MAX_WORKERS}] (default: one per core)")
     tu.add_argument("--scheduler", default=None, metavar="ADDRESS",

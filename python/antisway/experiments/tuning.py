@@ -394,8 +394,9 @@ def tune(
     if not (isinstance(sigma0, (int, float)) and math.isfinite(sigma0) and sigma0 > 0):
         raise ValueError(f"tune: sigma0 must be a number > 0 and finite, got {sigma0!r}")
     if population_size is not None and (isinstance(population_size, bool) or not isinstance(population_size, int)
-                                        or population_size < 2):
-        raise ValueError(f"tune: population_size must be an integer >= 2 (CMA-ES needs two), got {population_size!r}")
+                                        or population_size < 4):
+        raise ValueError(f"tune: population_size must be an integer >= 4 (below, CMA-ES's recombination weights "
+                         f"divide by zero), got {population_size!r}")
     fam = family_of(controller)
     scs = [get_scenario(s) for s in scenarios]
     if not scs:
@@ -409,9 +410,6 @@ def tune(
     x0 = np.array([math.log10(min(max(float(start[p.key][p.index]), p.lo), p.hi)) for p in space])
     bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in space])
     opt = CMA(mean=x0, sigma=sigma0, bounds=bounds, seed=seed, population_size=population_size)
-    if budget < 1 + opt.population_size:  # allowed (budget 1 = the start itself), but said
-        log.warning(f"budget {budget} is below one generation (1 + population {opt.population_size}): the start and "
-                    f"{budget - 1} draws around it are evaluated, CMA-ES never adapts")
     history: List[Dict[str, Any]] = []
     evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
     t0 = time.perf_counter()
@@ -444,6 +442,9 @@ def tune(
             track(budget, f"tuning {controller}", "evaluations", progress) as advance:
         log.info(f"tuning {controller} (family {fam}): {len(space)} gains in log10 space, budget {budget} evaluations "
                  f"x {len(scs)} scenarios ({', '.join(names)}), population {opt.population_size}, seed {seed}")
+        if budget < 1 + opt.population_size:  # allowed (budget 1 = the start itself), but said
+            log.warning(f"budget {budget} is below one generation (1 + population {opt.population_size}): the start "
+                        f"and {budget - 1} draws around it are evaluated, CMA-ES never adapts")
         evaluate(ex, [x0], -1, exact=[_plain(start)])  # the start exactly as given (no log10 round trip)
         log.info(f"start (the scenario's gains): cost {history[0]['cost']:.6g}")
         advance(1, note=f"best cost {history[0]['cost']:.6g}")
