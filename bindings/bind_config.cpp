@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 
 #include "antisway/control/controller.hpp"
+#include "antisway/control/input_shaper.hpp"
 #include "antisway/control/online_reference.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/params.hpp"
@@ -102,6 +104,22 @@ SlidingModeConfig
           [] { return TdeLqrConfig{}; },
           "The TDE inner loop of ASMC-TDE with an LQR outer loop on the tracking error and the swing\n"
           "(docs/controllers.md, \"TDE-LQR\").",
+          nullptr});
+
+  bind_fields<ShaperConfig>(m, {{}, [] { return ShaperConfig{}; },
+                                "Designed on the two swing modes of the nominal double pendulum at construction\n"
+                                "(docs/input_shaping.md).",
+                                nullptr});
+  std::vector<Member<ShapedPdConfig>> pd_members{nested_member<ShapedPdConfig, ShaperConfig, &ShapedPdConfig::shaper>(
+      "shaper", "ShaperConfig", "the input shaper on the reference")};
+  for (auto& mb : controller_members<ShapedPdConfig>(
+           "the controller's nominal plant: l1, l2, m1, m2, d_1 .. d_4 set the shaper, the masses and friction the "
+           "feed-forward"))
+    pd_members.push_back(std::move(mb));
+  bind_fields<ShapedPdConfig>(
+      m, {std::move(pd_members), [] { return ShapedPdConfig{}; },
+          "The industrial baseline: the shaped reference tracked by a PID trolley loop with friction and\n"
+          "inertia feed-forward (docs/input_shaping.md).",
           nullptr});
 }
 

@@ -11,6 +11,8 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
+#include "antisway/control/input_shaper.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
@@ -127,6 +129,38 @@ SmcSacReading reading_arg(const py::handle& v) {
   if (r != "model" && r != "plain") throw py::value_error("SmcSac.reading must be 'model' or 'plain', got " + repr_of(v));
   return r == "model" ? SmcSacReading::kModel : SmcSacReading::kPlain;
 }
+
+py::dict impulses_dict(const InputShaper& s) {
+  py::dict d;
+  for (int axis = 0; axis < 2; ++axis) {
+    const ImpulseSequence& q = s.impulses(axis);
+    py::array_t<double> t(q.count), a(q.count);
+    for (int i = 0; i < q.count; ++i) {
+      t.mutable_at(i) = q.time[i];
+      a.mutable_at(i) = q.amplitude[i];
+    }
+    d[axis == 0 ? "x" : "y"] = py::make_tuple(t, a);
+  }
+  return d;
+}
+
+py::array_t<double> modes_array(const std::array<SwingMode, 2>& x, const std::array<SwingMode, 2>& y) {
+  py::array_t<double> out({2, 2, 2});
+  auto r = out.mutable_unchecked<3>();
+  for (int i = 0; i < 2; ++i) {
+    r(0, i, 0) = x[i].omega;
+    r(0, i, 1) = x[i].zeta;
+    r(1, i, 0) = y[i].omega;
+    r(1, i, 1) = y[i].zeta;
+  }
+  return out;
+}
+
+constexpr const char* kImpulsesDoc =
+    "The impulse sequence of each axis: {'x': (times [s], amplitudes), 'y': ...}, the two modes' shapers convolved.";
+constexpr const char* kModesDoc =
+    "The swing modes the shaper was designed on, shape (2, 2, 2): [axis x/y][mode slow/fast][omega rad/s, zeta].";
+constexpr const char* kShapedError = "Tracking error against the shaped reference, q_a - q_s [m].";
 
 }  // namespace
 
@@ -300,6 +334,155 @@ ConfigError
                         if (t.size() != 1) throw py::value_error("TdeLqr: pickle state must be (config,)");
                         return TdeLqr(instance_arg<TdeLqrConfig>(t[0], "TdeLqr.config", "a TdeLqrConfig"));
                       }));
+
+  py::class_<ShapedPd, Controller>(m, "ShapedPd", R"doc(Input-shaping baseline: the shaped reference tracked by a PID trolley loop.
+
+F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
+(x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
+swing modes of the nominal double pendulum (docs/input_shaping.md).
+
+Parameters
+----------
+config : ShapedPdConfig, optional
+    Gains, the shaper and options (default ShapedPdConfig()); the shaper is designed at
+    construction.
+
+Raises
+------
+ValueError
+    If config is not a ShapedPdConfig.
+ConfigError
+    If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
+)doc")
+      .def(py::init([](const Arg<ShapedPdConfig>& c) { return ShapedPd(config_arg(c, "ShapedPd", "ShapedPdConfig")); }),
+           py::arg("config") = ShapedPdConfig{})
+      .def_property_readonly("config", &ShapedPd::config, "The configuration (ShapedPdConfig).")
+      .def_property_readonly("impulses", [](const ShapedPd& c) { return impulses_dict(c.shaper()); }, kImpulsesDoc)
+      .def_property_readonly("modes", [](const ShapedPd& c) {
+        return modes_array(c.shaper().modes(0), c.shaper().modes(1));
+      }, kModesDoc)
+      .def_property_readonly("delay", [](const ShapedPd& c) { return c.shaper().delay(); },
+                             "The shaper's delay, its last impulse time over both axes [s].")
+      .def("update", [](ShapedPd& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
+        return py_update(c, q.obj, qd.obj, r.obj, t, "ShapedPd.update");
+      }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
+         update_doc("NaN (no sliding surface).", kShapedError, "NaN (no estimate).").c_str())
+      .def(py::pickle([](const ShapedPd& c) { return py::make_tuple(c.config()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 1) throw py::value_error("ShapedPd: pickle state must be (config,)");
+                        return ShapedPd(instance_arg<ShapedPdConfig>(t[0], "ShapedPd.config", "a ShapedPdConfig"));
+                      }));
+
+  py::class_<ShapedAsmcTde, Controller>(m, "ShapedAsmcTde", R"doc(ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
+
+The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
+the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.
+
+Parameters
+----------
+config : SlidingModeConfig, optional
+    ASMC-TDE's gains (default: Table 1's, SlidingModeConfig.asmc_tde_defaults()).
+shaper : ShaperConfig, optional
+    The shaper (default ShaperConfig(): ZVD).
+
+Raises
+------
+ValueError
+    If config is not a SlidingModeConfig or shaper not a ShaperConfig.
+ConfigError
+    If a configuration is invalid.
+)doc")
+      .def(py::init([](const Arg<SlidingModeConfig>& c, const Arg<ShaperConfig>& sh) {
+        return ShapedAsmcTde(config_arg(c, "ShapedAsmcTde", "SlidingModeConfig"),
+                             instance_arg<ShaperConfig>(sh.obj, "ShapedAsmcTde.shaper", "a ShaperConfig"));
+      }), py::arg("config") = asmc_tde_defaults(), py::arg("shaper") = ShaperConfig{})
+      .def_property_readonly("config", &ShapedAsmcTde::config, "ASMC-TDE's configuration (SlidingModeConfig).")
+      .def_property_readonly("shaper", [](const ShapedAsmcTde& c) { return c.shaper().config(); },
+                             "The shaper's configuration (ShaperConfig).")
+      .def_property_readonly("impulses", [](const ShapedAsmcTde& c) { return impulses_dict(c.shaper()); }, kImpulsesDoc)
+      .def_property_readonly("modes", [](const ShapedAsmcTde& c) {
+        return modes_array(c.shaper().modes(0), c.shaper().modes(1));
+      }, kModesDoc)
+      .def_property_readonly("delay", [](const ShapedAsmcTde& c) { return c.shaper().delay(); },
+                             "The shaper's delay, its last impulse time over both axes [s].")
+      .def("update", [](ShapedAsmcTde& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
+                        const Arg<double>& t) { return py_update(c, q.obj, qd.obj, r.obj, t, "ShapedAsmcTde.update"); },
+           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
+           update_doc(kSurface, kCombined, kTdeEstimate).c_str())
+      .def(py::pickle([](const ShapedAsmcTde& c) { return py::make_tuple(c.config(), c.shaper().config()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("ShapedAsmcTde: pickle state must be (config, shaper)");
+                        return ShapedAsmcTde(
+                            instance_arg<SlidingModeConfig>(t[0], "ShapedAsmcTde.config", "a SlidingModeConfig"),
+                            instance_arg<ShaperConfig>(t[1], "ShapedAsmcTde.shaper", "a ShaperConfig"));
+                      }));
+
+  m.def("swing_modes", [](const Arg<CraneParams>& pa) {
+    const CraneParams& p = instance_arg<CraneParams>(pa.obj, "swing_modes: params", "a CraneParams");
+    return modes_array(swing_modes(p, 0), swing_modes(p, 1));
+  }, py::arg("params"), R"doc(The two swing modes of each axis of the linearised double pendulum at rest.
+
+The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
+with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on.
+
+Parameters
+----------
+params : CraneParams
+    The (nominal) crane.
+
+Returns
+-------
+numpy.ndarray, shape (2, 2, 2)
+    [axis x/y][mode slow/fast][natural frequency omega rad/s, damping ratio zeta].
+
+Raises
+------
+ValueError
+    If params is not a CraneParams.
+ConfigError
+    If the parameters give no two under-damped swing modes.
+)doc");
+
+  m.def("residual_vibration", [](const ArrayArg& times, const ArrayArg& amplitudes, const Arg<double>& omega,
+                                 const Arg<double>& zeta) {
+    using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+    const Doubles t = Doubles::ensure(times.obj), a = Doubles::ensure(amplitudes.obj);
+    if (!t || !a) PyErr_Clear();
+    if (!t || !a || t.ndim() != 1 || a.ndim() != 1 || t.shape(0) != a.shape(0) || t.shape(0) < 1 || t.shape(0) > kMaxImpulses)
+      throw py::value_error("residual_vibration: times and amplitudes must be 1-D of the same length, 1 to 9");
+    ImpulseSequence s;
+    s.count = static_cast<int>(t.shape(0));
+    for (int i = 0; i < s.count; ++i) {
+      s.time[i] = t.at(i);
+      s.amplitude[i] = a.at(i);
+    }
+    return residual_vibration(s, SwingMode{real_arg(omega.obj, "residual_vibration: omega"),
+                                           real_arg(zeta.obj, "residual_vibration: zeta")});
+  }, py::arg("times"), py::arg("amplitudes"), py::arg("omega"), py::arg("zeta"),
+        R"doc(Residual vibration of a damped mode after an impulse sequence, relative to one unit impulse.
+
+exp(-zeta omega t_N) |sum_i A_i exp(zeta omega t_i) exp(j omega_d t_i)|, omega_d =
+omega sqrt(1 - zeta^2): 0 for a ZV or ZVD shaper at its design frequency.
+
+Parameters
+----------
+times, amplitudes : array_like, shape (n,)
+    Impulse times [s] (increasing, the last t_N) and amplitudes, 1 <= n <= 9.
+omega : float
+    Natural frequency of the mode [rad/s].
+zeta : float
+    Damping ratio of the mode, in [0, 1).
+
+Returns
+-------
+float
+    The residual vibration (1 for a single unit impulse).
+
+Raises
+------
+ValueError
+    If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
+)doc");
 
   m.def("pendulum_axis_model", [](const Arg<CraneParams>& pa) {
     const CraneParams& p = instance_arg<CraneParams>(pa.obj, "pendulum_axis_model: params", "a CraneParams");

@@ -33,6 +33,7 @@
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/tde.hpp"
 #include "antisway/control/reference.hpp"
 #include "test_support.hpp"
@@ -372,6 +373,21 @@ TEST(NoAlloc, TdeLqrUpdate) {
   // The gains are computed (with allocation) in the constructor; update() must not allocate.
   TdeLqr c;
   expect_update_allocation_free(c);
+}
+
+TEST(NoAlloc, ShapedControllersUpdate) {
+  // The shaper's ring buffer is sized in the constructor; update() only writes into it.
+  for (ShaperKind k : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+    ShapedPdConfig cfg;
+    cfg.shaper.kind = k;
+    cfg.limit.max_force = Vec2(40.0, 40.0);
+    ShapedPd pd(cfg);
+    expect_update_allocation_free(pd);
+    ShaperConfig sh;
+    sh.kind = k;
+    ShapedAsmcTde tde(with_limit(asmc_tde_defaults()), sh);
+    expect_update_allocation_free(tde);
+  }
 }
 
 TEST(NoAlloc, BuildingBlocksOfTheLoop) {

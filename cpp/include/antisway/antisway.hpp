@@ -22,10 +22,12 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
+#include "antisway/control/input_shaper.hpp"
 #include "antisway/control/lqr.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/reference.hpp"
 #include "antisway/control/sample_guard.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde.hpp"

@@ -1,0 +1,107 @@
+// Input shaping, the anti-sway technique of industrial cranes (docs/input_shaping.md): the
+// reference is convolved with a short sequence of impulses whose times and amplitudes cancel
+// the residual swing of the pendulum modes it was designed for.
+//
+//   modes   = swing_modes(nominal, axis)          the two swing modes of the linearised double
+//                                                  pendulum at rest (trolley motion as input)
+//   per mode: ZV (2 impulses), ZVD (3) or EI (3)  designed on that mode's frequency and damping
+//   shaper  = convolution of the two mode shapers  (up to 9 impulses per axis)
+//   r_s(t)  = sum_i A_i r(t - t_i)                 on position, velocity and acceleration alike
+//
+// InputShaper applies it to the per-cycle ReferenceSample: a ring buffer of past samples, sized
+// at construction from the longest delay, holds what the convolution needs; shape() is
+// noexcept, allocates nothing and runs in bounded time.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "antisway/control/reference.hpp"
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/model/params.hpp"
+
+namespace antisway {
+
+enum class ShaperKind : int {
+  kZv = 0,   // zero vibration: 2 impulses, half a damped period long
+  kZvd = 1,  // zero vibration and derivative: 3 impulses, one damped period
+  kEi = 2,   // extra insensitive: 3 impulses, one period, residual = tolerance at the nominal frequency
+};
+const char* to_string(ShaperKind k) noexcept;
+
+struct ShaperConfig {
+  ShaperKind kind = ShaperKind::kZvd;
+  double ei_tolerance = 0.05;  // V of the EI shaper: the residual vibration it accepts at the nominal frequency
+
+  ConfigStatus validate() const;
+};
+template <>
+const FieldTable<ShaperConfig>& fields<ShaperConfig>();
+
+// A damped swing mode: natural frequency omega [rad/s] and damping ratio zeta.
+struct SwingMode {
+  double omega = 0.0;
+  double zeta = 0.0;
+};
+// The two swing modes of one axis (0 = x: th1, th3 with d_1, d_3; 1 = y: th2, th4 with d_2,
+// d_4), slow first: the eigenvalues of the linearised swing at rest with the trolley
+// acceleration as input (the pendulum part of pendulum_axis_model()). Throws ConfigError when
+// the parameters give no pair of under-damped modes.
+std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis);
+
+constexpr int kMaxImpulses = 9;  // 3 x 3: two convolved three-impulse shapers
+
+// An impulse sequence, times increasing from 0, amplitudes summing to 1.
+struct ImpulseSequence {
+  int count = 0;
+  std::array<double, kMaxImpulses> time{};
+  std::array<double, kMaxImpulses> amplitude{};
+
+  double duration() const noexcept { return count > 0 ? time[count - 1] : 0.0; }
+};
+// The shaper of one mode.
+ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double ei_tolerance);
+// The convolution of two sequences (count a.count * b.count, at most kMaxImpulses), sorted by time.
+ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b);
+// Percentage residual vibration of a mode after the sequence, relative to one unit impulse:
+// exp(-zeta w t_N) |sum_i A_i exp(zeta w t_i) exp(j w_d t_i)|, w_d = w sqrt(1 - zeta^2).
+double residual_vibration(const ImpulseSequence& s, const SwingMode& mode) noexcept;
+
+class InputShaper {
+ public:
+  // Designs the sequences of both axes from `nominal` and sizes the ring buffer for `period`
+  // (allocates, may throw ConfigError); shape() does neither.
+  InputShaper(const ShaperConfig& config, const CraneParams& nominal, double period);
+
+  // The shaped reference at `time`, the raw sample `raw` being the reference of this cycle.
+  // Samples are placed on the grid t_first + n T; a cycle the host skipped repeats the last
+  // sample, a time that does not advance is not stored (the last output is recomputed). Before
+  // the first sample the reference is taken to have rested at it.
+  ReferenceSample shape(const ReferenceSample& raw, double time) noexcept;
+  void reset() noexcept;
+
+  const ShaperConfig& config() const noexcept { return config_; }
+  const ImpulseSequence& impulses(int axis) const noexcept { return seq_[axis]; }
+  const std::array<SwingMode, 2>& modes(int axis) const noexcept { return modes_[axis]; }
+  // The longest delay of the two axes [s] (the shaped move ends this much later).
+  double delay() const noexcept;
+  std::size_t capacity() const noexcept { return ring_.size(); }
+
+ private:
+  const ReferenceSample& at(long long n) const noexcept;  // sample n (clamped to [0, last])
+  void store(const ReferenceSample& r) noexcept;
+
+  ShaperConfig config_;
+  double period_;
+  std::array<std::array<SwingMode, 2>, 2> modes_;
+  std::array<ImpulseSequence, 2> seq_;
+  // Per axis and impulse: the delay in periods as whole + fraction (linear interpolation).
+  std::array<std::array<long long, kMaxImpulses>, 2> whole_{};
+  std::array<std::array<double, kMaxImpulses>, 2> frac_{};
+  std::vector<ReferenceSample> ring_;
+  long long last_ = -1;  // index of the newest stored sample, -1 before the first
+  double t_first_ = 0.0;
+};
+
+}  // namespace antisway

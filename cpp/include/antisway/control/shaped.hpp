@@ -1,0 +1,84 @@
+// The input-shaping baselines (docs/input_shaping.md): the per-cycle reference goes through an
+// InputShaper designed on the nominal double pendulum, and an ordinary loop tracks it.
+//
+//   ShapedPd       a PID trolley loop with friction and inertia feed-forward, per axis:
+//                  F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt
+//                  with m_a = M + m1 + m2 (the whole crane moves with the trolley at rest swing)
+//                  and F_r the nominal friction of eq. 1; the industrial baseline.
+//   ShapedAsmcTde  the paper's ASMC-TDE fed the shaped reference instead of the raw one.
+// Both keep the real-time contract: update() is noexcept, allocates nothing, applies the fault
+// policy and the actuator limit through a SampleGuard (the TDE variant through AsmcTde's).
+#pragma once
+
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/controller.hpp"
+#include "antisway/control/input_shaper.hpp"
+#include "antisway/control/sample_guard.hpp"
+#include "antisway/control/sliding_mode.hpp"
+
+namespace antisway {
+
+struct ShapedPdConfig {
+  double T = 0.002;
+  // PID gains per axis: the loop of each axis is m_a s^2 + Kd s + Kp with m_a = 25 kg (x) and
+  // 45 kg (y): 5 rad/s, damping 0.9; the integral Ki = 0.8 Kp (a 1.25 s time constant).
+  Vec2 Kp = Vec2(625.0, 1125.0);
+  Vec2 Kd = Vec2(225.0, 405.0);
+  Vec2 Ki = Vec2(500.0, 900.0);
+  bool friction_feedforward = true;
+  bool inertia_feedforward = true;
+  ShaperConfig shaper;
+  ActuatorLimit limit;
+  FaultPolicy faults;
+  CraneParams nominal;  // the shaper's modes (l1, l2, m1, m2, d_1 .. d_4) and the feed-forward
+
+  ConfigStatus validate() const;
+  void throw_if_invalid() const;
+};
+// T, the gains and the two feed-forward switches; shaper, limit, faults and nominal have tables
+// of their own.
+template <>
+const FieldTable<ShapedPdConfig>& fields<ShapedPdConfig>();
+
+class ShapedPd final : public Controller {
+ public:
+  explicit ShapedPd(const ShapedPdConfig& config = ShapedPdConfig{});
+
+  ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
+                       ControlOutput& out) noexcept override;
+  void reset() noexcept override;
+  double period() const noexcept override { return config_.T; }
+  // "zv_pd", "zvd_pd" or "ei_pd".
+  const char* name() const noexcept override;
+  const ShapedPdConfig& config() const noexcept { return config_; }
+  const InputShaper& shaper() const noexcept { return shaper_; }
+
+ private:
+  ShapedPdConfig config_;
+  InputShaper shaper_;
+  SampleGuard guard_;
+  Vec2 integral_ = Vec2::Zero();
+  double t_prev_ = 0.0;
+  bool started_ = false;
+};
+
+class ShapedAsmcTde final : public Controller {
+ public:
+  explicit ShapedAsmcTde(const SlidingModeConfig& config = asmc_tde_defaults(),
+                         const ShaperConfig& shaper = ShaperConfig{});
+
+  ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
+                       ControlOutput& out) noexcept override;
+  void reset() noexcept override;
+  double period() const noexcept override { return inner_.period(); }
+  // "zv_asmc_tde", "zvd_asmc_tde" or "ei_asmc_tde".
+  const char* name() const noexcept override;
+  const SlidingModeConfig& config() const noexcept { return inner_.config(); }
+  const InputShaper& shaper() const noexcept { return shaper_; }
+
+ private:
+  AsmcTde inner_;
+  InputShaper shaper_;
+};
+
+}  // namespace antisway

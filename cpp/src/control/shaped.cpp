@@ -1,0 +1,117 @@
+#include "antisway/control/shaped.hpp"
+
+#include <cmath>
+
+namespace antisway {
+
+template <>
+const FieldTable<ShapedPdConfig>& fields<ShapedPdConfig>() {
+  using C = ShapedPdConfig;
+  static const FieldTable<ShapedPdConfig> table{
+      "ShapedPdConfig",
+      "Input-shaping baseline: the shaped reference tracked by a PID trolley loop with feed-forward.",
+      {
+          real_field<&C::T>("T", "s", Range::closed(1e-5, 1.0), "control period the controller is designed for"),
+          real_field<&C::Kp>("Kp", "N/m", Range::non_negative(), "proportional gain on the shaped position error"),
+          real_field<&C::Kd>("Kd", "N s/m", Range::non_negative(), "derivative gain on the shaped velocity error"),
+          real_field<&C::Ki>("Ki", "N/(m s)", Range::non_negative(), "integral gain on the shaped position error"),
+          flag_field<&C::friction_feedforward>("friction_feedforward",
+                                               "add the nominal friction of eq. 1 at the shaped velocity"),
+          flag_field<&C::inertia_feedforward>("inertia_feedforward",
+                                              "add (M + m1 + m2) times the shaped acceleration"),
+      }};
+  return table;
+}
+
+ConfigStatus ShapedPdConfig::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  for (auto c : {shaper.validate(), limit.validate(), faults.validate(), nominal.validate()})
+    if (!c.ok()) return c;
+  return {};
+}
+
+void ShapedPdConfig::throw_if_invalid() const { throw_if(validate()); }
+
+namespace {
+const char* shaped_name(ShaperKind k, bool pd) noexcept {
+  switch (k) {
+    case ShaperKind::kZv: return pd ? "zv_pd" : "zv_asmc_tde";
+    case ShaperKind::kZvd: return pd ? "zvd_pd" : "zvd_asmc_tde";
+    case ShaperKind::kEi: return pd ? "ei_pd" : "ei_asmc_tde";
+  }
+  return pd ? "zvd_pd" : "zvd_asmc_tde";
+}
+
+const ShapedPdConfig& checked(const ShapedPdConfig& c) {
+  c.throw_if_invalid();
+  return c;
+}
+}  // namespace
+
+ShapedPd::ShapedPd(const ShapedPdConfig& config)
+    : config_(checked(config)), shaper_(config.shaper, config.nominal, config.T), guard_(config.faults, config.limit) {}
+
+const char* ShapedPd::name() const noexcept { return shaped_name(config_.shaper.kind, true); }
+
+void ShapedPd::reset() noexcept {
+  shaper_.reset();
+  guard_.reset();
+  integral_.setZero();
+  started_ = false;
+}
+
+ControlStatus ShapedPd::update(const Measurement& m, const ReferenceSample& reference, double time,
+                               ControlOutput& out) noexcept {
+  constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
+  // Only a finite sample enters the shaper's history; the guard rejects the others.
+  const bool usable = reference.all_finite() && std::isfinite(time);
+  out.reference = usable ? shaper_.shape(reference, time) : reference;
+  out.qdd_est = Vec6::Constant(kNotComputed);  // no acceleration estimate in this loop
+  out.f_hat = out.s = Vec2::Constant(kNotComputed);
+  if (!guard_.admit(m, out.reference, time, out)) {
+    out.unclipped = out.force;
+    out.e = out.e_a = Vec2::Constant(kNotComputed);
+    return out.status;
+  }
+  const ShapedPdConfig& c = config_;
+  const CraneParams& p = c.nominal;
+  const ReferenceSample& r = out.reference;
+  const double dt = started_ ? time - t_prev_ : 0.0;
+  const Vec2 e(r.pos[0] - m.q[kX], r.pos[1] - m.q[kY]);
+  const Vec2 ed(r.vel[0] - m.qd[kX], r.vel[1] - m.qd[kY]);
+  const Vec2 integral = integral_ + dt * e;
+  const Vec2 mass(p.M1 + p.m1 + p.m2, p.M2 + p.m1 + p.m2);
+  const Vec2 f_r(p.f_rx, p.f_ry), eps(p.eps_x, p.eps_y), k_r(p.k_rx, p.k_ry);
+  Vec2 ff = Vec2::Zero();
+  for (int j = 0; j < 2; ++j) {
+    if (c.inertia_feedforward) ff[j] += mass[j] * r.acc[j];
+    if (c.friction_feedforward) ff[j] += f_r[j] * std::tanh(r.vel[j] / eps[j]) + k_r[j] * std::abs(r.vel[j]) * r.vel[j];
+  }
+  const Vec2 force = ff + c.Kp.cwiseProduct(e) + c.Kd.cwiseProduct(ed) + c.Ki.cwiseProduct(integral);
+  out.e_a = out.e = -e;  // q_a - q_s: the loop's own error (against the shaped reference)
+  if (guard_.accept(force, out)) {
+    // Conditional integration: a clipped command does not wind the integral up.
+    if (out.status == ControlStatus::kOk) integral_ = integral;
+    t_prev_ = time;
+    started_ = true;
+  }
+  return out.status;
+}
+
+ShapedAsmcTde::ShapedAsmcTde(const SlidingModeConfig& config, const ShaperConfig& shaper)
+    : inner_(config), shaper_(shaper, config.nominal, config.T) {}
+
+const char* ShapedAsmcTde::name() const noexcept { return shaped_name(shaper_.config().kind, false); }
+
+void ShapedAsmcTde::reset() noexcept {
+  inner_.reset();
+  shaper_.reset();
+}
+
+ControlStatus ShapedAsmcTde::update(const Measurement& m, const ReferenceSample& reference, double time,
+                                    ControlOutput& out) noexcept {
+  const bool usable = reference.all_finite() && std::isfinite(time);
+  return inner_.update(m, usable ? shaper_.shape(reference, time) : reference, time, out);
+}
+
+}  // namespace antisway

@@ -1,0 +1,215 @@
+// The input shapers and the shaped controllers: the design against its defining properties
+// (zero residual vibration of ZV/ZVD at the design frequency, ZVD's zero derivative, EI's
+// tolerance at the design frequency and its wider band), the modes against the closed form of
+// the undamped double pendulum, the ring buffer against a direct convolution, and the
+// controllers' real-time contract (fault policy, reset, saturation).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "antisway/control/input_shaper.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/control/shaped.hpp"
+#include "antisway/sim/simulation.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+SwingMode scaled(const SwingMode& m, double f) { return SwingMode{m.omega * f, m.zeta}; }
+
+TEST(SwingModes, MatchTheUndampedDoublePendulumClosedForm) {
+  CraneParams p;
+  p.d_1 = p.d_2 = p.d_3 = p.d_4 = 0.0;
+  // Undamped double pendulum driven at the pivot: w^2 are the roots of
+  // m1 l1 l2 w^4 - (m1 + m2) g (l1 + l2) w^2 + (m1 + m2) g^2 = 0 (the classical result).
+  const double a = p.m1 * p.l1 * p.l2, b = -(p.m1 + p.m2) * p.g * (p.l1 + p.l2), c = (p.m1 + p.m2) * p.g * p.g;
+  const double disc = std::sqrt(b * b - 4 * a * c);
+  const double w_slow = std::sqrt((-b - disc) / (2 * a)), w_fast = std::sqrt((-b + disc) / (2 * a));
+  for (int axis = 0; axis < 2; ++axis) {
+    const auto m = swing_modes(p, axis);
+    EXPECT_NEAR(m[0].omega, w_slow, 1e-10);
+    EXPECT_NEAR(m[1].omega, w_fast, 1e-10);
+    EXPECT_NEAR(m[0].zeta, 0.0, 1e-12);
+    EXPECT_NEAR(m[1].zeta, 0.0, 1e-12);
+  }
+  const auto damped = swing_modes(CraneParams{}, 0);
+  EXPECT_GT(damped[0].zeta, 0.0);
+  EXPECT_LT(damped[0].zeta, 0.01);  // the air damping of docs/model.md is light
+}
+
+TEST(InputShaperDesign, ZvAndZvdCancelTheirModeExactly) {
+  const auto modes = swing_modes(CraneParams{}, 0);
+  for (const SwingMode& m : modes) {
+    for (ShaperKind k : {ShaperKind::kZv, ShaperKind::kZvd}) {
+      const ImpulseSequence s = mode_shaper(k, m, 0.05);
+      double sum = 0.0;
+      for (int i = 0; i < s.count; ++i) sum += s.amplitude[i];
+      EXPECT_NEAR(sum, 1.0, 1e-15);
+      EXPECT_NEAR(residual_vibration(s, m), 0.0, 1e-14) << to_string(k);
+      // Duration: half a damped period (ZV), one period (ZVD).
+      const double Td = 2 * kPi / (m.omega * std::sqrt(1 - m.zeta * m.zeta));
+      EXPECT_NEAR(s.duration(), k == ShaperKind::kZv ? Td / 2 : Td, 1e-12);
+    }
+    // ZVD also has zero slope: at +-1 % the residual is second order (below 1e-3).
+    const ImpulseSequence zvd = mode_shaper(ShaperKind::kZvd, m, 0.05);
+    const ImpulseSequence zv = mode_shaper(ShaperKind::kZv, m, 0.05);
+    EXPECT_LT(residual_vibration(zvd, scaled(m, 1.01)), 1e-3);
+    EXPECT_GT(residual_vibration(zv, scaled(m, 1.01)), 1e-2);
+  }
+}
+
+TEST(InputShaperDesign, EiKeepsItsToleranceOverTheWidestBand) {
+  const auto modes = swing_modes(CraneParams{}, 0);
+  const double V = 0.05;
+  for (const SwingMode& m : modes) {
+    const ImpulseSequence ei = mode_shaper(ShaperKind::kEi, m, V);
+    EXPECT_NEAR(residual_vibration(ei, m), V, 1e-12);
+    // The band where the residual stays <= V: scan the frequency ratio on a fine grid.
+    auto band = [&](const ImpulseSequence& s) {
+      double lo = 1.0, hi = 1.0;
+      for (double f = 1.0; f > 0.3 && residual_vibration(s, scaled(m, f)) <= V + 1e-12; f -= 1e-4) lo = f;
+      for (double f = 1.0; f < 1.7 && residual_vibration(s, scaled(m, f)) <= V + 1e-12; f += 1e-4) hi = f;
+      return hi - lo;
+    };
+    const double w_ei = band(ei), w_zvd = band(mode_shaper(ShaperKind::kZvd, m, V)),
+                 w_zv = band(mode_shaper(ShaperKind::kZv, m, V));
+    // The known insensitivities at 5 %: ZV ~0.06, ZVD ~0.29, EI ~0.40 (two zeros near +-0.17).
+    EXPECT_NEAR(w_zv, 0.064, 0.01);
+    EXPECT_NEAR(w_zvd, 0.29, 0.02);
+    EXPECT_NEAR(w_ei, 0.40, 0.03);
+    EXPECT_GT(w_ei, w_zvd);
+  }
+}
+
+TEST(InputShaperDesign, ConvolutionCancelsBothModes) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const auto modes = swing_modes(CraneParams{}, axis);
+    for (ShaperKind k : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+      const ImpulseSequence s = convolve(mode_shaper(k, modes[0], 0.05), mode_shaper(k, modes[1], 0.05));
+      EXPECT_EQ(s.count, k == ShaperKind::kZv ? 4 : 9);
+      for (int i = 1; i < s.count; ++i) EXPECT_GE(s.time[i], s.time[i - 1]);
+      // A convolution's residual is the product of its factors' residuals.
+      for (const SwingMode& m : modes) {
+        if (k == ShaperKind::kEi) EXPECT_LT(residual_vibration(s, m), 0.05);
+        else EXPECT_NEAR(residual_vibration(s, m), 0.0, 1e-13);
+      }
+    }
+  }
+}
+
+TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
+  const double T = 0.002;
+  ShaperConfig cfg;
+  cfg.kind = ShaperKind::kZvd;
+  InputShaper shaper(cfg, CraneParams{}, T);
+  EXPECT_GE(static_cast<double>(shaper.capacity()), shaper.delay() / T);
+  const QuinticReference ref;  // 3 m in 30 s (x), 20 s (y)
+  for (int k = 0; k <= 20000; ++k) {
+    const double t = k * T;
+    const ReferenceSample s = shaper.shape(ref.sample(t), t);
+    if (k % 997 != 0) continue;
+    for (int axis = 0; axis < 2; ++axis) {
+      double pos = 0.0, vel = 0.0;
+      const ImpulseSequence& q = shaper.impulses(axis);
+      for (int i = 0; i < q.count; ++i) {
+        const ReferenceSample r = ref.sample(std::max(0.0, t - q.time[i]));
+        pos += q.amplitude[i] * r.pos[axis];
+        vel += q.amplitude[i] * r.vel[axis];
+      }
+      // Linear interpolation between samples 2 ms apart: error ~ T^2 / 8 * max |xdd|.
+      EXPECT_NEAR(s.pos[axis], pos, 1e-6) << t;
+      EXPECT_NEAR(s.vel[axis], vel, 1e-6) << t;
+    }
+  }
+}
+
+TEST(InputShaper, HoldsSkippedCyclesAndIgnoresTimeGoingBack) {
+  InputShaper a(ShaperConfig{}, CraneParams{}, 0.01), b(ShaperConfig{}, CraneParams{}, 0.01);
+  ReferenceSample r;
+  r.pos = Vec2(1.0, 2.0);
+  a.shape(ReferenceSample{}, 0.0);
+  b.shape(ReferenceSample{}, 0.0);
+  // a gets every cycle, b misses cycles 1..9: b's history repeats the cycle-0 sample there.
+  for (int k = 1; k < 10; ++k) a.shape(ReferenceSample{}, 0.01 * k);
+  const ReferenceSample sa = a.shape(r, 0.1), sb = b.shape(r, 0.1);
+  EXPECT_EQ(sa.pos, sb.pos);
+  const ReferenceSample again = b.shape(ReferenceSample{}, 0.05);  // time going back: not stored
+  EXPECT_EQ(again.pos, sb.pos);
+  b.reset();
+  const ReferenceSample fresh = b.shape(r, 7.0);  // after reset the first sample is the rest before it
+  EXPECT_NEAR(fresh.pos[0], 1.0, 1e-15);
+  EXPECT_NEAR(fresh.pos[1], 2.0, 1e-15);
+}
+
+TEST(InputShaper, RefusesBadConfigurationAtConstruction) {
+  ShaperConfig bad;
+  bad.ei_tolerance = 0.0;
+  EXPECT_THROW(InputShaper(bad, CraneParams{}, 0.002), ConfigError);
+  try {
+    InputShaper(bad, CraneParams{}, 0.002);
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.status().owner, "ShaperConfig");
+    EXPECT_EQ(e.status().field, "ei_tolerance");
+  }
+  EXPECT_THROW(InputShaper(ShaperConfig{}, CraneParams{}, 1e-9), ConfigError);  // a 1e9-sample buffer
+  ShapedPdConfig pd;
+  pd.Kp[1] = -1.0;
+  EXPECT_THROW(ShapedPd{pd}, ConfigError);
+}
+
+TEST(ShapedControllers, FaultPolicyAndResetLikeTheOthers) {
+  ShapedPd pd;
+  ShapedAsmcTde tde;
+  for (Controller* c : {static_cast<Controller*>(&pd), static_cast<Controller*>(&tde)}) {
+    ControlOutput out;
+    Measurement m;
+    ReferenceSample r;
+    EXPECT_EQ(c->update(m, r, 0.0, out), ControlStatus::kOk);
+    m.q[kTh1] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(c->update(m, r, 0.002, out), ControlStatus::kHoldingForce);
+    EXPECT_EQ(out.fault, MeasurementFault::kNonFinite);
+    m.q[kTh1] = 0.0;
+    r.pos[0] = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(c->update(m, r, 0.004, out), ControlStatus::kHoldingForce);
+    EXPECT_EQ(out.fault, MeasurementFault::kNonFiniteReference);
+    r.pos[0] = 0.0;
+    for (int k = 0; k < 10; ++k) m.q[kX] = 1e300, c->update(m, r, 0.006 + 0.002 * k, out);
+    EXPECT_EQ(out.status, ControlStatus::kFault);
+    c->reset();
+    m.q[kX] = 0.0;
+    EXPECT_EQ(c->update(m, r, 0.0, out), ControlStatus::kOk);
+    EXPECT_TRUE(out.force.allFinite());
+  }
+  EXPECT_STREQ(pd.name(), "zvd_pd");
+  EXPECT_STREQ(tde.name(), "zvd_asmc_tde");
+}
+
+TEST(ShapedControllers, PidTracksTheShapedMoveAndLeavesLittleSwing) {
+  // The whole loop on the nominal plant from rest: the shaped move arrives and the swing the
+  // move itself excites stays small (no initial swing here, unlike Table 1).
+  SimulationConfig sim;
+  sim.initial = State{};
+  sim.duration = 45.0;
+  sim.moves = {Move{0.0, Vec2(3.0, 3.0), Vec2(10.0, 8.0)}};
+  for (ShaperKind k : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+    ShapedPdConfig cfg;
+    cfg.shaper.kind = k;
+    ShapedPd pd(cfg);
+    SimulationLog log(sim.num_samples(cfg.T));
+    const SimulationSummary sum = simulate(sim, pd, log.view());
+    ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+    const std::size_t n = static_cast<std::size_t>(sum.samples);
+    double late = 0.0;
+    for (std::size_t i = n - 2500; i < n; ++i)  // the last 5 s
+      for (int j = 2; j < 6; ++j) late = std::max(late, std::abs(log.q[6 * i + j]));
+    EXPECT_NEAR(log.q[6 * (n - 1) + 0], 3.0, 2e-3) << to_string(k);
+    EXPECT_NEAR(log.q[6 * (n - 1) + 1], 3.0, 2e-3) << to_string(k);
+    EXPECT_LT(late, 5e-3) << to_string(k);
+  }
+}
+
+}  // namespace
+}  // namespace antisway
