@@ -39,6 +39,10 @@ from antisway._core import (
     MeasurementFault,
     Plant,
     QuinticReference,
+    ShapedAsmcTde,
+    ShapedPd,
+    ShapedPdConfig,
+    ShaperConfig,
     SimulationStatus,
     SlidingModeConfig,
     SmcSac,
@@ -53,6 +57,8 @@ from antisway._core import (
     potential_energy,
     resistance,
     pendulum_axis_model,
+    residual_vibration,
+    swing_modes,
     total_energy,
     zero_dynamics_matrix,
 )
@@ -65,6 +71,7 @@ from antisway.experiments.tuning import CostSpec, TuningResult, tune
 from antisway.metrics import Metrics, StabilityCondition
 from antisway.presets import scenario1, scenario2
 from antisway.result import SimulationResult
+from antisway.saved import ResultFileError, load_result
 from antisway.scenario import Scenario
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario
 from antisway.simulation import simulate
@@ -95,11 +102,16 @@ __all__ = [
     "ReferenceLimits",
     "ReferenceResult",
     "ReferenceSample",
+    "ResultFileError",
     "SMC_SAC_ALIAS",
     "Scenario",
     "ScenarioFileError",
     "SimulationConfig",
     "SimulationResult",
+    "ShapedAsmcTde",
+    "ShapedPd",
+    "ShapedPdConfig",
+    "ShaperConfig",
     "SimulationStatus",
     "SlidingModeConfig",
     "SmcSac",
@@ -116,6 +128,7 @@ __all__ = [
     "get_scenario",
     "gravity",
     "load_campaign_config",
+    "load_result",
     "load_scenario",
     "make_controller",
     "mass_matrix",
@@ -123,6 +136,7 @@ __all__ = [
     "minimum_potential_energy",
     "pendulum_axis_model",
     "potential_energy",
+    "residual_vibration",
     "resistance",
     "run_campaign",
     "run_summary",
@@ -130,6 +144,7 @@ __all__ = [
     "scenario2",
     "simulate",
     "simulate_many",
+    "swing_modes",
     "total_energy",
     "tune",
     "zero_dynamics_matrix",

@@ -11,6 +11,14 @@ Names accepted by :func:`antisway.simulate` and ``antisway run --controllers``:
 ``tde_lqr``
     This project's swing-damping controller (docs/controllers.md, "TDE-LQR"): the TDE inner
     loop of ASMC-TDE with an LQR outer loop on tracking error and swing, ``TdeLqr``.
+``zv_pd``, ``zvd_pd``, ``ei_pd``
+    The input-shaping baselines of industry (docs/input_shaping.md): the reference through a
+    ZV, ZVD or EI shaper designed on the nominal double pendulum's two swing modes, tracked by
+    a PID trolley loop with friction and inertia feed-forward, ``ShapedPd``.
+``pd``
+    The same PID loop on the raw reference (no shaper): what the shapers are measured against.
+``zv_asmc_tde``, ``zvd_asmc_tde``, ``ei_asmc_tde``
+    The paper's ASMC-TDE fed the shaped reference, ``ShapedAsmcTde``.
 ``smc_sac``
     An alias of one of the two readings, :data:`SMC_SAC_ALIAS`. The paper does not say where
     the ``f_a`` of eq. 25 comes from; the alias was decided by measurement: the reading whose
@@ -23,10 +31,11 @@ from __future__ import annotations
 
 from typing import Dict, Tuple
 
-from antisway._core import AsmcTde, Controller, SmcSac, TdeLqr
+from antisway._core import AsmcTde, Controller, ShapedAsmcTde, ShapedPd, ShaperConfig, SmcSac, TdeLqr
 from antisway.scenario import Scenario
 
-__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "family_of", "make_controller", "resolve"]
+__all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SHAPED_CONTROLLERS", "SHAPERS", "SMC_SAC_ALIAS", "family_of",
+           "make_controller", "resolve"]
 
 #: The reading ``"smc_sac"`` stands for. Measured (``antisway analyze alias``, default
 #: scenarios): mean |log10(ours/paper)| over the 12 baseline indices of Tables 2-3 is 0.169
@@ -35,13 +44,20 @@ __all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SMC_SAC_ALIAS", "family_o
 SMC_SAC_ALIAS = "smc_sac_plain"
 
 #: Every accepted controller name.
-CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr")
-#: What ``antisway run`` runs by default: the paper's controller, both baseline readings and
-#: this project's swing-damping controller.
-DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr")
+#: The input shapers, by the prefix of a shaped controller's name.
+SHAPERS: Tuple[str, ...] = ("zv", "zvd", "ei")
+#: The input-shaping baselines (PID loop) and ASMC-TDE with a shaped reference.
+SHAPED_CONTROLLERS: Tuple[str, ...] = tuple(f"{k}_pd" for k in SHAPERS) + tuple(f"{k}_asmc_tde" for k in SHAPERS)
+CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr", "pd"
+                                     ) + SHAPED_CONTROLLERS
+#: What ``antisway run`` runs by default: the paper's controller, both baseline readings,
+#: this project's swing-damping controller and the best input-shaping baseline (ZVD with the
+#: PID loop: docs/input_shaping.md, "Which shaper").
+DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "zvd_pd")
 
 _FAMILY: Dict[str, str] = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac",
-                           "tde_lqr": "tde_lqr"}
+                           "tde_lqr": "tde_lqr", "pd": "shaped_pd", **{f"{k}_pd": "shaped_pd" for k in SHAPERS},
+                           **{f"{k}_asmc_tde": "asmc_tde" for k in SHAPERS}}
 
 
 def resolve(name: str) -> str:
@@ -55,7 +71,8 @@ def resolve(name: str) -> str:
     Returns
     -------
     str
-        ``"asmc_tde"``, ``"smc_sac_model"``, ``"smc_sac_plain"`` or ``"tde_lqr"``.
+        ``"asmc_tde"``, ``"smc_sac_model"``, ``"smc_sac_plain"``, ``"tde_lqr"`` or a shaped
+        controller (:data:`SHAPED_CONTROLLERS`).
 
     Raises
     ------
@@ -80,7 +97,7 @@ def family_of(controller: str) -> str:
     Returns
     -------
     str
-        ``"asmc_tde"``, ``"smc_sac"`` or ``"tde_lqr"``.
+        ``"asmc_tde"``, ``"smc_sac"``, ``"tde_lqr"`` or ``"shaped_pd"``.
 
     Raises
     ------
@@ -103,7 +120,8 @@ def make_controller(name: str, scenario: Scenario) -> Controller:
     Returns
     -------
     Controller
-        A fresh ``AsmcTde``, ``SmcSac`` or ``TdeLqr``.
+        A fresh ``AsmcTde``, ``SmcSac``, ``TdeLqr``, ``ShapedPd`` or ``ShapedAsmcTde`` (the
+        shaper's kind from the name's prefix, its design from the scenario's nominal plant).
     """
     concrete = resolve(name)
     cfg = scenario.controller_config(_FAMILY[concrete])
@@ -111,4 +129,11 @@ def make_controller(name: str, scenario: Scenario) -> Controller:
         return AsmcTde(cfg)
     if concrete == "tde_lqr":
         return TdeLqr(cfg)
+    if concrete == "pd":
+        return ShapedPd(cfg.replace(shaper=cfg.shaper.replace(kind="none")))
+    if concrete in SHAPED_CONTROLLERS:
+        kind, loop = concrete.split("_", 1)
+        if loop == "pd":
+            return ShapedPd(cfg.replace(shaper=cfg.shaper.replace(kind=kind)))
+        return ShapedAsmcTde(cfg, ShaperConfig(kind=kind))
     return SmcSac("model" if concrete == "smc_sac_model" else "plain", cfg)

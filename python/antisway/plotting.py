@@ -13,6 +13,9 @@ name                      content                                    paper
 ``force``                 forces Fx, Fy                               Fig. 6 / Fig. 11
 ``disturbance``           the disturbance D(t) (Scenario 2: noise)    Fig. 7
 ``swing``                 hook and payload swing envelope, log scale  (none: docs/beyond.md)
+``path``                  payload path seen from above, and its      (none)
+                          offset from the trolley
+``spectrum``              amplitude spectra of Fx, Fy (chattering)   (none)
 ========================  =========================================  ===================
 """
 
@@ -23,12 +26,13 @@ from typing import TYPE_CHECKING, Any, Dict, Mapping, Optional, Protocol, Sequen
 import numpy as np
 
 from antisway.io import PathLike, atomic_writer
+from antisway.kinematics import crane_points
 from antisway.scenario import Scenario
 
 if TYPE_CHECKING:  # pragma: no cover - third-party types only
     from matplotlib.figure import Figure
 
-__all__ = ["FIGURES", "PAPER_FIGURES", "Run", "plot_results", "save_figure"]
+__all__ = ["FIGURES", "PAPER_FIGURES", "Run", "force_spectrum", "label_of", "plot_results", "save_figure"]
 
 
 class Run(Protocol):
@@ -75,16 +79,37 @@ class Run(Protocol):
 
 
 #: Figure names in the order of the paper.
-FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing")
+FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing", "path", "spectrum")
 #: Paper figure numbers per scenario preset.
 PAPER_FIGURES: Dict[str, Dict[str, int]] = {
     "scenario1": {"positions": 3, "hook": 4, "payload": 5, "force": 6},
     "scenario2": {"disturbance": 7, "positions": 8, "hook": 9, "payload": 10, "force": 11},
 }
 _STYLE = {"asmc_tde": ("C0", "-"), "smc_sac_model": ("C3", "--"), "smc_sac_plain": ("C2", ":"),
-          "smc_sac": ("C1", "--"), "tde_lqr": ("C4", "-")}
+          "smc_sac": ("C1", "--"), "tde_lqr": ("C4", "-"), "zv_pd": ("C5", "-."), "zvd_pd": ("C6", "-."),
+          "ei_pd": ("C7", "-."), "zv_asmc_tde": ("C8", "--"), "zvd_asmc_tde": ("C9", "--"),
+          "ei_asmc_tde": ("C1", "-."), "pd": ("0.5", "-.")}
 _LABEL = {"asmc_tde": "ASMC-TDE", "smc_sac_model": "SMC-SAC (model f_a)", "smc_sac_plain": "SMC-SAC (f_a = 0)",
-          "smc_sac": "SMC-SAC", "tde_lqr": "TDE-LQR (this project)"}
+          "smc_sac": "SMC-SAC", "tde_lqr": "TDE-LQR (this project)", "zv_pd": "ZV shaper + PID",
+          "zvd_pd": "ZVD shaper + PID", "ei_pd": "EI shaper + PID", "zv_asmc_tde": "ZV shaper + ASMC-TDE",
+          "zvd_asmc_tde": "ZVD shaper + ASMC-TDE", "ei_asmc_tde": "EI shaper + ASMC-TDE",
+          "pd": "PID, unshaped"}
+
+
+def label_of(name: str) -> str:
+    """The label a controller name is drawn with ("TDE-LQR (this project)", ...).
+
+    Parameters
+    ----------
+    name : str
+        A controller name (any other string is its own label).
+
+    Returns
+    -------
+    str
+        The label.
+    """
+    return _LABEL.get(name, name)
 
 
 def _new_figure(nrows: int, ncols: int, title: str, height: float) -> "Figure":
@@ -122,7 +147,8 @@ def plot_results(results: Mapping[str, Run], which: Optional[Sequence[str]] = No
         Runs by controller name, all of the same scenario.
     which : sequence of str, optional
         Figure names (see ``FIGURES``); default: positions, hook, payload, force, and
-        disturbance when the scenario's disturbance is white noise (``swing`` on request).
+        disturbance when the scenario's disturbance is white noise (``swing``, ``path`` and
+        ``spectrum`` on request).
 
     Returns
     -------
@@ -136,8 +162,8 @@ def plot_results(results: Mapping[str, Run], which: Optional[Sequence[str]] = No
     sc = first.scenario.name
     if which is None:
         which = [f for f in FIGURES
-                 if f not in ("disturbance", "swing") or (f == "disturbance" and first.scenario.disturbance.kind ==
-                                                          "white_noise")]
+                 if f not in ("disturbance", "swing", "path", "spectrum") or
+                 (f == "disturbance" and first.scenario.disturbance.kind == "white_noise")]
     unknown = [w for w in which if w not in FIGURES]
     if unknown:
         raise ValueError(f"unknown figure {unknown[0]!r} (known: {', '.join(FIGURES)})")
@@ -281,8 +307,90 @@ def _swing(results: Mapping[str, Run], sc: str) -> "Figure":
     return fig
 
 
+def _path(results: Mapping[str, Run], sc: str) -> "Figure":
+    # Seen from above: where the payload went (left), and where it hung relative to the
+    # trolley (right, cm): the swing at a scale where it is visible.
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11.0, 5.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots(1, 2)
+    fig.suptitle(f"Payload seen from above, {sc}")
+    first = next(iter(results.values()))
+    ax[0].plot(first.reference[:, 0], first.reference[:, 1], color="k", linewidth=0.8, label="reference")
+    g = first.scenario.goal
+    ax[0].plot([g[0]], [g[1]], marker="x", color="k", markersize=9, linestyle="none", label="goal")
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        tr, _, pl = crane_points(r.q, r.scenario.plant.l1, r.scenario.plant.l2)
+        ax[0].plot(pl[:, 0], pl[:, 1], **st)
+        st["label"] = None
+        ax[1].plot(100.0 * (pl[:, 0] - tr[:, 0]), 100.0 * (pl[:, 1] - tr[:, 1]), **st)
+    ax[0].set_xlabel("x [m]")
+    ax[0].set_ylabel("y [m]")
+    ax[0].set_title("payload path", fontsize="medium")
+    ax[0].legend(loc="lower right", fontsize="small")
+    ax[1].set_xlabel("payload x - trolley x [cm]")
+    ax[1].set_ylabel("payload y - trolley y [cm]")
+    ax[1].set_title("payload relative to the trolley", fontsize="medium")
+    for a in ax:
+        a.set_aspect("equal", adjustable="datalim")
+        a.grid(True, alpha=0.3)
+    return fig
+
+
+def force_spectrum(t: np.ndarray, force: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """One-sided amplitude spectrum of each force axis (Hann window, mean removed).
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times on a uniform grid [s].
+    force : numpy.ndarray, shape (n, 2)
+        The force [N].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Frequencies [Hz], shape (m,), and amplitudes [N], shape (m, 2): a sine of amplitude A
+        at a bin frequency reads A.
+    """
+    f = np.asarray(force, dtype=float)
+    n = f.shape[0]
+    if n < 4:
+        raise ValueError("a spectrum needs at least 4 samples")
+    dt = float(t[1] - t[0])
+    w = np.hanning(n)
+    spec = np.abs(np.fft.rfft((f - f.mean(axis=0)) * w[:, None], axis=0)) * 2.0 / w.sum()
+    return np.fft.rfftfreq(n, dt), spec
+
+
+def _spectrum(results: Mapping[str, Run], sc: str) -> "Figure":
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11.0, 6.0), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots(2, 1, sharex=True)
+    fig.suptitle(f"Force spectra (Hann window), {sc}: chattering is the high-frequency floor")
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        st["linestyle"] = "-"
+        st["linewidth"] = 0.7
+        freq, amp = force_spectrum(r.time, r.force)
+        for j in range(2):
+            ax[j].loglog(freq[1:], np.maximum(amp[1:, j], 1e-9), **st)
+    for j, c in enumerate(("x", "y")):
+        ax[j].set_ylabel(f"|F_{c}| [N]")
+        ax[j].grid(True, alpha=0.3, which="both")
+    ax[0].legend(loc="lower left", fontsize="small")
+    ax[-1].set_xlabel("frequency [Hz]   (the swing modes: 0.4-0.5 Hz and 2-2.5 Hz; Nyquist 1 / 2T)")
+    return fig
+
+
 _BUILDERS = {"positions": _positions, "hook": _hook, "payload": _payload, "force": _force,
-             "disturbance": _disturbance, "swing": _swing}
+             "disturbance": _disturbance, "swing": _swing, "path": _path, "spectrum": _spectrum}
 
 
 def save_figure(fig: "Figure", path: PathLike, dpi: int = 110) -> None:

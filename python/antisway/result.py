@@ -12,8 +12,11 @@ from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway._core import Controller, SimulationStatus
+from antisway._core import Controller, SimulationStatus, __version__
+from antisway._result_file import write_result_file
+from antisway.animation import animate_results
 from antisway.controllers import resolve
+from antisway.io import PathLike, atomic_writer
 from antisway.metrics import ConvergenceThresholds, Metrics, StabilityCondition, compute_metrics, stability_condition
 from antisway.plotting import plot_results
 from antisway.scenario import Scenario
@@ -25,6 +28,21 @@ if TYPE_CHECKING:  # pragma: no cover - third-party types only
 __all__ = ["SimulationResult"]
 
 _COORDS = ("x", "y", "th1", "th2", "th3", "th4")
+
+
+def _plain(v: Any) -> Any:
+    """numpy values as lists and floats, recursively (a configuration's to_dict())."""
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    if isinstance(v, np.generic):
+        return v.item()
+    if hasattr(v, "to_dict"):  # a nested configuration (limit, faults, nominal, shaper)
+        return _plain(v.to_dict())
+    return v
 
 
 class SimulationResult:
@@ -262,6 +280,93 @@ class SimulationResult:
             cols[f"D{j + 1}"] = self.disturbance[:, j]
         cols["status"] = self.control_status
         return pd.DataFrame(cols, index=pd.Index(self.time, name="t"))
+
+    def controller_description(self) -> Dict[str, Any]:
+        """The controller as data: its class and configuration (what a result file keeps).
+
+        Returns
+        -------
+        dict
+            ``class`` (the ``_core`` class name, or the Python type's), ``config`` (the
+            configuration's ``to_dict()``, or None for a controller without one) and, for
+            ``ShapedAsmcTde``, ``shaper``.
+        """
+        c = self.controller
+        cfg = getattr(c, "config", None)
+        out: Dict[str, Any] = {"class": type(c).__name__ if c is not None else None,
+                               "config": _plain(cfg.to_dict()) if hasattr(cfg, "to_dict") else None}
+        if isinstance(getattr(c, "reading", None), str):
+            out["reading"] = c.reading
+        shaper = getattr(c, "shaper", None)
+        if hasattr(shaper, "to_dict"):
+            out["shaper"] = _plain(shaper.to_dict())
+        return out
+
+    def save(self, path: PathLike) -> None:
+        """Write the run to one ``.npz`` file (read back by :func:`antisway.load_result`).
+
+        The file holds the scenario (TOML), the controller's class and configuration, the
+        package version, the summary and every logged signal; reading it back gives the same
+        arrays bit for bit. It is written to a temporary file and renamed, so a failed write
+        leaves no half file.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            Destination ending in ``.npz``; its folder must exist.
+
+        Raises
+        ------
+        ValueError
+            If the name does not end in ``.npz``.
+        FileNotFoundError
+            If the folder does not exist.
+        """
+        summary = {k: v for k, v in self.log.items() if k != "arrays"}
+        summary["status"] = int(summary["status"])
+        meta = {"package_version": __version__, "controller_name": self.controller_name,
+                "controller": self.controller_description(), "log": _plain(summary)}
+        write_result_file(path, meta, self.scenario.to_toml(), self._arrays)
+
+    def to_parquet(self, path: PathLike) -> None:
+        """Write :meth:`to_pandas` as a Parquet file (needs pyarrow), atomically.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            Destination, e.g. ``run.parquet``; its folder must exist.
+
+        Raises
+        ------
+        ImportError
+            Without pyarrow (``pip install pyarrow``).
+        """
+        try:
+            import pyarrow  # noqa: F401 - pandas' Parquet engine
+        except ImportError:
+            raise ImportError(f"cannot write {path}: Parquet needs pyarrow (pip install pyarrow); "
+                              "SimulationResult.save() writes an .npz without it") from None
+        df = self.to_pandas()
+        with atomic_writer(path, suffix=".parquet") as fh:
+            df.to_parquet(fh, engine="pyarrow")
+
+    def animate(self, path: PathLike, **options: Any) -> float:
+        """Write an animation of the crane in this run (MP4 or GIF, by the suffix of ``path``).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            ``.mp4`` (imageio-ffmpeg) or ``.gif`` (Pillow); its folder must exist.
+        **options
+            Passed to :func:`antisway.animation.animate_results` (``fps``, ``speed``,
+            ``trail``, ``dpi``).
+
+        Returns
+        -------
+        float
+            Seconds the rendering took.
+        """
+        return animate_results({self.controller_name: self}, path, **options)
 
     def plot(self, which: Optional[Sequence[str]] = None) -> Dict[str, "Figure"]:
         """The paper's figures for this run (matplotlib, Agg backend, no display needed).

@@ -31,6 +31,7 @@ from antisway._core import (
     OnlineReference,
     QuinticReference,
     ReferenceLimits,
+    ShapedPdConfig,
     SimulationConfig,
     SlidingModeConfig,
     TdeLqrConfig,
@@ -48,6 +49,7 @@ __all__ = [
     "Scenario",
     "TABLE1_GAINS",
     "TABLE1_INITIAL_Q",
+    "SHAPED_PD_GAINS",
     "TDE_LQR_GAINS",
     "disturbance_dict",
     "move_dict",
@@ -66,16 +68,21 @@ TABLE1_T = 0.002
 DEFAULT_SUBSTEPS = int(SimulationConfig().substeps)
 
 #: Controller families that take gains from a scenario (both SMC-SAC readings share "smc_sac").
-GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr")
+#: The input-shaping baselines' PID loop reads "shaped_pd"; ASMC-TDE fed the shaped reference
+#: reads "asmc_tde" (the shaper itself is designed from the nominal plant, its kind set by the
+#: controller name).
+GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr", "shaped_pd")
 CONFIG_FACTORIES = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults,
-                    "tde_lqr": TdeLqrConfig}
+                    "tde_lqr": TdeLqrConfig, "shaped_pd": ShapedPdConfig}
+_OWN_CONFIG = {"asmc_tde": SlidingModeConfig, "smc_sac": SlidingModeConfig, "tde_lqr": TdeLqrConfig,
+               "shaped_pd": ShapedPdConfig}
 
 
 def _gain_fields(family: str) -> Dict[str, Tuple[str, Dict[str, Any]]]:
     """The keys a ``[gains.FAMILY]`` table may set: every field of the family's configuration
     table except ``T`` (the scenario's), then the fields of its ActuatorLimit and FaultPolicy,
     each with the nested member it belongs to ("" for the configuration itself)."""
-    own = TdeLqrConfig if family == "tde_lqr" else SlidingModeConfig
+    own = _OWN_CONFIG[family]
     out: Dict[str, Tuple[str, Dict[str, Any]]] = {f["name"]: ("", f) for f in own.fields() if f["name"] != "T"}
     out.update({f["name"]: ("limit", f) for f in ActuatorLimit.fields()})
     out.update({f["name"]: ("faults", f) for f in FaultPolicy.fields()})
@@ -99,6 +106,8 @@ TABLE1_GAINS: Dict[str, Dict[str, Any]] = {}
 #: Defaults of this project's swing-damping controller (docs/controllers.md, "TDE-LQR"): LQR
 #: weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on the acceleration.
 TDE_LQR_GAINS: Dict[str, Any] = {}
+#: Defaults of the input-shaping baselines' PID trolley loop (docs/input_shaping.md).
+SHAPED_PD_GAINS: Dict[str, Any] = {}
 #: Default gains of every controller family: Table 1 for the paper's, TDE_LQR_GAINS for ours.
 DEFAULT_GAINS: Dict[str, Dict[str, Any]] = {}
 #: Scenario 2 white-noise standard deviations (the Scenario 1 amplitudes; the paper gives none).
@@ -159,7 +168,8 @@ def plain(v: Any) -> Any:
 
 TABLE1_GAINS.update({fam: _defaults_of(fam, ("Gamma", "M_const", "Lambda", "K")) for fam in ("asmc_tde", "smc_sac")})
 TDE_LQR_GAINS.update(_defaults_of("tde_lqr", ("Q", "R", "M_const")))
-DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS})
+SHAPED_PD_GAINS.update(_defaults_of("shaped_pd", ("Kp", "Kd", "Ki")))
+DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS, "shaped_pd": SHAPED_PD_GAINS})
 
 
 def _with_seed(d: Disturbance, seed: int) -> Disturbance:
@@ -265,9 +275,9 @@ class Scenario:
     seed : int
         Seed of every random element (the white noise), 0 <= seed < 2**64.
     gains : dict, optional
-        ``{"asmc_tde": {...}, "smc_sac": {...}, "tde_lqr": {...}}``: configuration fields per
-        controller family (:data:`GAIN_FIELDS`; default: Table 1 and this project's TDE-LQR
-        weights). ``T`` and ``nominal`` come from the scenario and may not appear here.
+        ``{"asmc_tde": {...}, "smc_sac": {...}, "tde_lqr": {...}, "shaped_pd": {...}}``:
+        configuration fields per controller family (:data:`GAIN_FIELDS`; default: Table 1,
+        this project's TDE-LQR weights and the input-shaping baselines' PID gains). ``T`` and ``nominal`` come from the scenario and may not appear here.
     divergence_angle : float
         A run stops as diverged when an angle exceeds this [rad], in (0, pi/2].
     description : str
@@ -417,17 +427,18 @@ class Scenario:
                                 divergence_angle=self.divergence_angle, reference_start=self.start,
                                 moves=list(self.moves), reference_limits=self.reference_limits)
 
-    def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig]:
+    def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]:
         """The configuration of a controller family for this scenario.
 
         Parameters
         ----------
-        family : {'asmc_tde', 'smc_sac', 'tde_lqr'}
-            Controller family (both SMC-SAC readings use ``'smc_sac'``).
+        family : {'asmc_tde', 'smc_sac', 'tde_lqr', 'shaped_pd'}
+            Controller family (both SMC-SAC readings use ``'smc_sac'``, the shaped PID loops
+            ``'shaped_pd'``, ASMC-TDE with a shaped reference ``'asmc_tde'``).
 
         Returns
         -------
-        SlidingModeConfig or TdeLqrConfig
+        SlidingModeConfig, TdeLqrConfig or ShapedPdConfig
             The family's defaults, this scenario's gains, ``T`` and nominal plant.
         """
         if family not in CONFIG_FACTORIES:

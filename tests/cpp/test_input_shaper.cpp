@@ -100,6 +100,20 @@ TEST(InputShaperDesign, ConvolutionCancelsBothModes) {
   }
 }
 
+TEST(InputShaperDesign, NoneIsTheIdentity) {
+  InputShaper s(ShaperConfig{ShaperKind::kNone, 0.05}, CraneParams{}, 0.002);
+  EXPECT_EQ(s.delay(), 0.0);
+  EXPECT_EQ(s.impulses(0).count, 1);
+  ReferenceSample r;
+  r.pos = Vec2(0.3, -0.7);
+  r.vel = Vec2(0.1, 0.2);
+  r.acc = Vec2(-1.0, 2.0);
+  const ReferenceSample out = s.shape(r, 0.0);
+  EXPECT_EQ(out.pos, r.pos);
+  EXPECT_EQ(out.vel, r.vel);
+  EXPECT_EQ(out.acc, r.acc);
+}
+
 TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
   const double T = 0.002;
   ShaperConfig cfg;

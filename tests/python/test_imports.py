@@ -17,8 +17,9 @@ from typing import Dict, List, Optional, Set
 import antisway
 
 ROOT = pathlib.Path(antisway.__file__).parent
-#: Function-local imports are allowed only for these optional or heavy third-party packages.
-LAZY_OK = {"matplotlib", "pandas", "dask", "cmaes"}
+#: Function-local imports are allowed only for these optional or heavy third-party packages (the
+#: animation encoders, Parquet and python-control are optional features).
+LAZY_OK = {"matplotlib", "pandas", "dask", "cmaes", "PIL", "imageio_ffmpeg", "pyarrow", "control"}
 
 
 def module_name(path: pathlib.Path) -> str:

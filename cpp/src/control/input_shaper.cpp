@@ -22,6 +22,7 @@ const char* to_string(ShaperKind k) noexcept {
     case ShaperKind::kZv: return "zv";
     case ShaperKind::kZvd: return "zvd";
     case ShaperKind::kEi: return "ei";
+    case ShaperKind::kNone: return "none";
   }
   return "zvd";
 }
@@ -33,8 +34,9 @@ const FieldTable<ShaperConfig>& fields<ShaperConfig>() {
       "ShaperConfig",
       "Input shaper on the reference: ZV, ZVD or EI per swing mode, the two modes convolved.",
       {
-          choice_field<&C::kind>("kind", {"zv", "zvd", "ei"},
-                                 "the shaper of each swing mode (zero vibration, and derivative, extra insensitive)"),
+          choice_field<&C::kind>("kind", {"zv", "zvd", "ei", "none"},
+                                 "the shaper of each swing mode (zero vibration, and derivative, extra insensitive, "
+                                 "or none)"),
           real_field<&C::ei_tolerance>("ei_tolerance", "", Range::open_closed(0.0, 0.5),
                                        "residual vibration the EI shaper accepts at the nominal frequency (fraction)"),
       }};
@@ -86,10 +88,15 @@ ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double V) {
       s.count = 3;
       s.amplitude = {1.0, 2.0 * K, K * K};
       break;
+    case ShaperKind::kNone:
+      s.count = 1;
+      s.amplitude = {1.0};
+      break;
     case ShaperKind::kEi: {
       // The EI shaper [a, 1 - 2a, a] of the undamped mode, each impulse weighted by K^i as for
-      // ZV and ZVD; a is chosen so that the residual at the nominal frequency is exactly V.
-      const double a = (1.0 + V * K) / (4.0 - V * (1.0 - K) * (1.0 - K));
+      // ZV and ZVD; a is chosen so that the residual at the nominal frequency is exactly V:
+      // K^2 (4a - 1) / (a (1 + K^2) + (1 - 2a) K) = V (a = (1 + V) / 4 when undamped).
+      const double a = (K * K + V * K) / (4.0 * K * K - V * (1.0 - K) * (1.0 - K));
       s.count = 3;
       s.amplitude = {a, (1.0 - 2.0 * a) * K, a * K * K};
       break;

@@ -38,6 +38,7 @@ const char* shaped_name(ShaperKind k, bool pd) noexcept {
     case ShaperKind::kZv: return pd ? "zv_pd" : "zv_asmc_tde";
     case ShaperKind::kZvd: return pd ? "zvd_pd" : "zvd_asmc_tde";
     case ShaperKind::kEi: return pd ? "ei_pd" : "ei_asmc_tde";
+    case ShaperKind::kNone: return pd ? "pd" : "unshaped_asmc_tde";
   }
   return pd ? "zvd_pd" : "zvd_asmc_tde";
 }

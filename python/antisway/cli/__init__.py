@@ -3,6 +3,11 @@
 ``antisway run scenario1|scenario2|FILE.toml [--controllers ...] [--gains FILE.toml] [--out DIR]``
     Runs the scenario with each controller and writes ``metrics.json``, ``details.json``,
     ``report.md``, ``scenario.toml``, the paper's figures and the swing envelope (PNG) into DIR.
+    With ``--save`` it keeps each run's time series (``CONTROLLER.npz``, ``.parquet``); with
+    ``--animate [FILE]`` it writes an animation of the crane (MP4 or GIF).
+``antisway compare DIR1 DIR2 [--out DIR]``
+    The numbers of two run folders' ``metrics.json`` side by side with the relative change,
+    and overlay figures of the runs both saved.
 ``antisway analyze zero-dynamics [--scenario S] [--params k=v ...]``
     The 8x8 matrix B of eq. 16-20, its eigenvalues and whether they lie in the open left
     half-plane.
@@ -24,7 +29,7 @@
 ``antisway demo``
     Free-swing energy check of the plant model.
 
-Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.analyze`,
+Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.compare`, :mod:`~antisway.cli.analyze`,
 :mod:`~antisway.cli.tune`, :mod:`~antisway.cli.campaign`, :mod:`~antisway.cli.demo`) with an
 ``add_parser`` and a ``main``. Progress messages go to stderr through :mod:`logging` (and tqdm
 bars for long work); ``--quiet`` shows warnings only. Results go to stdout.
@@ -43,7 +48,7 @@ from typing import Iterator, List, Optional
 
 from tqdm import tqdm
 
-from antisway.cli import analyze, campaign, demo, run, tune
+from antisway.cli import analyze, campaign, compare, demo, run, tune
 
 __all__ = ["main"]
 
@@ -92,7 +97,7 @@ def _build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="antisway", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
-    for verb in (demo, run, tune, campaign, analyze):
+    for verb in (demo, run, compare, tune, campaign, analyze):
         verb.add_parser(sub)
     return parser
 

@@ -1,4 +1,4 @@
-"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep (printed, or JSON)."""
+"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping (printed, or JSON)."""
 
 from __future__ import annotations
 
@@ -12,10 +12,11 @@ from antisway._core import CraneParams, zero_dynamics_matrix
 from antisway.analysis import closed_loop_analysis, measured_swing_decay
 from antisway.cli._common import controller_list, fail
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
+from antisway.experiments.shaping import delay_robustness, rows_as_dicts, shaping_table
 from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
 from antisway.scenario_file import get_scenario
 
-__all__ = ["add_parser", "alias", "closed_loop", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
+__all__ = ["add_parser", "alias", "closed_loop", "gain_grid_verb", "shaping_verb", "sweep_verb", "zero_dynamics"]
 
 
 def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
@@ -58,6 +59,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sw.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS))
     sw.add_argument("--json", action="store_true", help="print JSON rows")
     sw.set_defaults(func=sweep_verb)
+    sh = asub.add_parser("shaping", help="input-shaping baselines beside the others, and delay against robustness")
+    sh.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
+    sh.add_argument("--json", action="store_true", help="print JSON")
+    sh.set_defaults(func=shaping_verb)
 
 
 def _parse_params(items: Sequence[str]) -> Dict[str, float]:
@@ -292,4 +297,40 @@ def sweep_verb(args: argparse.Namespace) -> int:
             f"{100 * max(r['max_tracking_error_m']):.2f}", f"{1000 * max(r['residual_tracking_error_m']):.2f}",
             f"{r['max_payload_swing_rad']:.4f}", f"{r['chattering_N_per_s'][0]:.4g}",
             "-" if cond is None else f"{100 * cond:.1f} %"]) + " |")
+    return 0
+
+
+def shaping_verb(args: argparse.Namespace) -> int:
+    """The input-shaping study of docs/input_shaping.md, as two Markdown tables (or JSON).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments.
+
+    Returns
+    -------
+    int
+        0.
+    """
+    table = shaping_table(max_workers=args.workers)
+    delay = delay_robustness(max_workers=args.workers)
+    if args.json:
+        print(json.dumps({"table": rows_as_dicts(table), "delay": rows_as_dicts(delay)}, indent=1))
+        return 0
+    print("| scenario | true l1 | controller | transport time [s] | residual payload swing [rad] | "
+          "max tracking error [m] | residual tracking error [m] | peak force [N] | RMS force [N] | "
+          "chattering [N/s] |")
+    print("| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for r in table:
+        print(f"| {r.scenario} | {1 + r.cable_error:.1f} m | {r.controller} | {r.transport_time_s:.2f} | "
+              f"{r.residual_payload_swing_rad:.2e} | {r.max_tracking_error_m:.3f} | {r.residual_tracking_error_m:.1e} | "
+              f"{r.force_peak_N:.1f} | {r.force_rms_N:.2f} | {r.chattering_N_per_s:.3g} |")
+    print()
+    print("| shaper | true l1 | delay [s] | predicted residual (slow mode) | residual payload swing [rad] | "
+          "residual hook swing [rad] | transport time [s] |")
+    print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
+    for d in delay:
+        print(f"| {d.shaper} | {1 + d.cable_error:.1f} m | {d.delay_s:.3f} | {d.predicted_residual:.3f} | "
+              f"{d.residual_payload_swing_rad:.2e} | {d.residual_hook_swing_rad:.2e} | {d.transport_time_s:.2f} |")
     return 0

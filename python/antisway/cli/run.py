@@ -6,9 +6,10 @@ import argparse
 import logging
 import os
 
+from antisway.animation import AnimationError, animate_results
 from antisway.cli._common import command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
-from antisway.experiments.reproduce import evaluate_run, run_controllers, write_run
+from antisway.experiments.reproduce import evaluate_run, run_controllers, save_series, write_run
 from antisway.scenario_file import apply_gains_file, get_scenario
 
 __all__ = ["add_parser", "main"]
@@ -34,6 +35,12 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                      help="take the controllers' gains from the [gains] tables of this scenario file "
                           "(e.g. written by antisway tune)")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.add_argument("--save", action="store_true",
+                     help="keep each run's time series beside metrics.json: CONTROLLER.npz (antisway.load_result) "
+                          "and, with pyarrow, CONTROLLER.parquet")
+    run.add_argument("--animate", nargs="?", const="animation.mp4", default=None, metavar="FILE",
+                     help="also write an animation of the crane, every controller side by side (.mp4 or .gif; "
+                          "default animation.mp4 in the output folder)")
     run.add_argument("--quiet", action="store_true", help="no progress messages")
     run.set_defaults(func=main)
 
@@ -49,7 +56,7 @@ def main(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0, or 2 for an invalid scenario or gains file.
+        0, or 2 for an invalid scenario or gains file, or an animation that cannot be written.
     """
     try:
         scenario = get_scenario(args.scenario)
@@ -59,11 +66,27 @@ def main(args: argparse.Namespace) -> int:
         return fail("run", exc)
     out = args.out or os.path.join("out", scenario.name)
     os.makedirs(out, exist_ok=True)
+    video = None
+    if args.animate:
+        video = args.animate if os.path.dirname(args.animate) else os.path.join(out, args.animate)
+        if os.path.splitext(video)[1].lower() not in (".mp4", ".gif"):
+            return fail("run", ValueError(f"--animate {args.animate}: the animation is written as .mp4 or .gif"))
+        if not os.path.isdir(os.path.dirname(os.path.abspath(video))):
+            return fail("run", ValueError(f"--animate {args.animate}: the folder {os.path.dirname(video)} does not "
+                                          "exist (create it first)"))
     log.info(f"scenario {scenario.name}: {scenario.duration:g} s, T = {scenario.T:g} s, "
              f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
     results = run_controllers(scenario, args.controllers)
     evaluation = evaluate_run(scenario, results)
     write_run(out, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+    if args.save:
+        save_series(out, results)
+    if video:
+        try:
+            seconds = animate_results(results, video)
+        except AnimationError as exc:
+            return fail("run", exc)
+        log.info(f"wrote {video} in {seconds:.1f} s")
     for c in evaluation.claims:
         log.info(f"{c.id}: {c.verdict}")
     for t in evaluation.targets or ():

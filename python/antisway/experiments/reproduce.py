@@ -19,12 +19,13 @@ from antisway.experiments.claims import ClaimCheck, evaluate_claims
 from antisway.experiments.report import details_document, metrics_document, render_report
 from antisway.experiments.targets import TargetCheck, evaluate_targets
 from antisway.io import PathLike, atomic_write_text, write_json
+from antisway.loop import plot_loop
 from antisway.plotting import FIGURES, plot_results, save_figure
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.simulation import simulate
 
-__all__ = ["RunEvaluation", "evaluate_run", "run_controllers", "write_run"]
+__all__ = ["RunEvaluation", "evaluate_run", "run_controllers", "save_series", "write_run"]
 
 log = logging.getLogger(__name__)
 
@@ -146,8 +147,54 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
             written[f] = fn
             names.append(fn)
             log.info(f"figure {k}/{len(which)}: {fn}")
+        if "tde_lqr" in results:
+            try:
+                save_figure(plot_loop(scenario), os.path.join(d, "loop.png"))
+            except ImportError as exc:  # python-control is optional
+                log.info(f"no loop.png: {exc}")
+            else:
+                written["loop"] = "loop.png"
+                names.append("loop.png")
+                log.info("figure: loop.png (Bode and Nyquist of the TDE-LQR loop)")
     atomic_write_text(os.path.join(d, "report.md"),
                       render_report(scenario, results, ev.claims, written, command, ev.targets, ev.closed_loop))
     names.append("report.md")
     log.info("wrote report.md")
+    return names
+
+
+def save_series(out: PathLike, results: Dict[str, SimulationResult], parquet: Optional[bool] = None) -> List[str]:
+    """Keep every run's time series beside ``metrics.json``: ``CONTROLLER.npz`` (read back by
+    :func:`antisway.load_result`) and, with pyarrow, ``CONTROLLER.parquet`` (:meth:`to_pandas`).
+
+    Parameters
+    ----------
+    out : str or os.PathLike
+        The run folder (created).
+    results : dict of str to SimulationResult
+        The runs by name.
+    parquet : bool, optional
+        Also write Parquet; default: when pyarrow is installed.
+
+    Returns
+    -------
+    list of str
+        The file names written.
+    """
+    d = os.fspath(out)
+    os.makedirs(d, exist_ok=True)
+    if parquet is None:
+        try:
+            import pyarrow  # noqa: F401
+            parquet = True
+        except ImportError:
+            parquet = False
+    names: List[str] = []
+    for name, r in results.items():
+        r.save(os.path.join(d, f"{name}.npz"))
+        names.append(f"{name}.npz")
+        if parquet:
+            r.to_parquet(os.path.join(d, f"{name}.parquet"))
+            names.append(f"{name}.parquet")
+    log.info(f"saved the time series: {', '.join(names)}")
     return names

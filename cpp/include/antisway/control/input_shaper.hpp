@@ -27,6 +27,7 @@ enum class ShaperKind : int {
   kZv = 0,   // zero vibration: 2 impulses, half a damped period long
   kZvd = 1,  // zero vibration and derivative: 3 impulses, one damped period
   kEi = 2,   // extra insensitive: 3 impulses, one period, residual = tolerance at the nominal frequency
+  kNone = 3,  // no shaping: one unit impulse (the unshaped baseline the others are measured against)
 };
 const char* to_string(ShaperKind k) noexcept;
 

@@ -48,7 +48,7 @@ class ShapedPd final : public Controller {
                        ControlOutput& out) noexcept override;
   void reset() noexcept override;
   double period() const noexcept override { return config_.T; }
-  // "zv_pd", "zvd_pd" or "ei_pd".
+  // "zv_pd", "zvd_pd", "ei_pd", or "pd" without shaping.
   const char* name() const noexcept override;
   const ShapedPdConfig& config() const noexcept { return config_; }
   const InputShaper& shaper() const noexcept { return shaper_; }
@@ -71,7 +71,7 @@ class ShapedAsmcTde final : public Controller {
                        ControlOutput& out) noexcept override;
   void reset() noexcept override;
   double period() const noexcept override { return inner_.period(); }
-  // "zv_asmc_tde", "zvd_asmc_tde" or "ei_asmc_tde".
+  // "zv_asmc_tde", "zvd_asmc_tde", "ei_asmc_tde", or "unshaped_asmc_tde" (AsmcTde's law and numbers).
   const char* name() const noexcept override;
   const SlidingModeConfig& config() const noexcept { return inner_.config(); }
   const InputShaper& shaper() const noexcept { return shaper_; }

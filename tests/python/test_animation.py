@@ -1,0 +1,108 @@
+"""The animation: MP4 through imageio-ffmpeg's own binary, GIF through Pillow, frames that
+show the crane where the log says it is, and no half-written file on any failure."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway import animation
+from antisway.animation import AnimationError, animate_results
+from antisway.cli import main
+
+
+@pytest.fixture(scope="module")
+def runs():
+    sc = antisway.scenario1().replace(duration=3.0, name="anim")
+    return {c: antisway.simulate(sc, c) for c in ("asmc_tde", "zvd_pd")}
+
+
+def test_mp4_has_the_frames_asked_for(tmp_path, runs):
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
+    path = tmp_path / "a.mp4"
+    seconds = animate_results(runs, path, fps=10)
+    assert seconds > 0
+    frames, secs = imageio_ffmpeg.count_frames_and_secs(str(path))
+    assert frames == 31  # t = 0, 0.1, ..., 3.0 s
+    assert secs == pytest.approx(3.1, abs=0.05)
+    assert os.listdir(tmp_path) == ["a.mp4"]
+
+
+def test_gif_and_result_animate(tmp_path, runs):
+    from PIL import Image
+
+    r = runs["zvd_pd"]
+    r.animate(tmp_path / "b.gif", fps=5, speed=2.0)
+    with Image.open(tmp_path / "b.gif") as im:
+        assert im.n_frames == 8  # t = 0, 0.4, ..., 2.8 s
+        assert im.size == (800, 288 + 32)
+
+
+def test_frames_follow_the_log(runs):
+    # The payload marker of the top view is drawn where the kinematics put the payload.
+    scene = animation._Scene({"asmc_tde": runs["asmc_tde"]}, trail=1.0, swing_scale=1.0)
+    scene.frame(2.0)
+    r = runs["asmc_tde"]
+    i = int(np.searchsorted(r.time, 2.0, side="right")) - 1
+    _, _, pl = antisway.kinematics.crane_points(r.q, r.scenario.plant.l1, r.scenario.plant.l2)
+    x, y = scene.artists[0]["load2"].get_data()
+    assert (x[0], y[0]) == (pl[i, 0], pl[i, 1])
+    assert r.time[i] <= 2.0 < r.time[i] + r.scenario.T
+
+
+def test_missing_folder_and_bad_suffix(tmp_path, runs):
+    with pytest.raises(AnimationError, match="does not exist"):
+        animate_results(runs, tmp_path / "no" / "a.mp4")
+    with pytest.raises(AnimationError, match=".mp4 or .gif"):
+        animate_results(runs, tmp_path / "a.avi")
+    assert os.listdir(tmp_path) == []
+
+
+def test_missing_ffmpeg_is_a_clear_message(tmp_path, runs, monkeypatch):
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
+
+    def none():
+        raise RuntimeError("No ffmpeg exe could be found")
+
+    monkeypatch.setattr(imageio_ffmpeg, "get_ffmpeg_exe", none)
+    with pytest.raises(AnimationError, match="no ffmpeg found.*IMAGEIO_FFMPEG_EXE.*gif"):
+        animate_results(runs, tmp_path / "a.mp4")
+    monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)
+    with pytest.raises(AnimationError, match="pip install imageio-ffmpeg"):
+        animate_results(runs, tmp_path / "a.mp4")
+    assert os.listdir(tmp_path) == []
+
+
+def test_failure_while_rendering_leaves_no_file(tmp_path, runs, monkeypatch):
+    pytest.importorskip("imageio_ffmpeg")
+    calls = {"n": 0}
+    real = animation._Scene.frame
+
+    def flaky(self, t):
+        calls["n"] += 1
+        if calls["n"] > 5:
+            raise RuntimeError("renderer died")
+        return real(self, t)
+
+    monkeypatch.setattr(animation._Scene, "frame", flaky)
+    for name in ("a.mp4", "a.gif"):
+        calls["n"] = 0
+        with pytest.raises(RuntimeError, match="renderer died"):
+            animate_results(runs, tmp_path / name, fps=10)
+    assert os.listdir(tmp_path) == []
+
+
+def test_cli_animate(tmp_path, monkeypatch):
+    sc = antisway.scenario1().replace(duration=2.0, name="cli_anim")
+    f = tmp_path / "s.toml"
+    f.write_text(sc.to_toml())
+    out = tmp_path / "out"
+    assert main(["run", str(f), "--controllers", "tde_lqr,zvd_pd", "--out", str(out), "--no-figures", "--quiet",
+                 "--animate", "crane.gif"]) == 0
+    assert (out / "crane.gif").is_file()
+    assert main(["run", str(f), "--controllers", "tde_lqr", "--out", str(out), "--no-figures", "--quiet",
+                 "--animate", str(tmp_path / "missing" / "x.mp4")]) == 2
