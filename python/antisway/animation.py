@@ -100,7 +100,7 @@ class _Scene:
         lo = np.minimum(allp[:, :2].min(axis=0), goals.min(axis=0)) - 0.3
         hi = np.maximum(allp[:, :2].max(axis=0), goals.max(axis=0)) + 0.3
         depth = float(-allp[:, 2].min()) + 0.2
-        head = 0.92 * _ROW_IN * n / (_ROW_IN * n + _TOP_IN)
+        head = _ROW_IN * n / (_ROW_IN * n + _TOP_IN)
         scale = "" if swing_scale == 1.0 else f", angles x{swing_scale:g}"
         # The time stamp is drawn by Pillow into the frame's pixels: matplotlib's text layout
         # per frame would cost more than all the moving artists together.
@@ -113,7 +113,7 @@ class _Scene:
         for k, (name, r) in enumerate(self.runs):
             bottom = head * (n - 1 - k) / n
             h = head / n
-            ax3 = self.fig.add_axes((-0.03, bottom - 0.04 * h, 0.64, 1.08 * h), projection="3d")
+            ax3 = self.fig.add_axes((-0.03, bottom, 0.64, h), projection="3d")
             ax2 = self.fig.add_axes((0.62, bottom + 0.12 * h, 0.35, 0.76 * h))
             g = r.scenario.goal
             ax3.set_xlim(lo[0], hi[0])
@@ -125,7 +125,7 @@ class _Scene:
             ax3.set_ylabel("y [m]", labelpad=-6, fontsize=8)
             ax3.set_zlabel("z [m]", labelpad=-8, fontsize=8)
             ax3.tick_params(labelsize=6, pad=-2)
-            ax3.set_title(f"{label_of(name)}: 3D view{scale}", fontsize=9)
+            ax3.text2D(0.06, 0.92, f"{label_of(name)}: 3D view{scale}", transform=ax3.transAxes, fontsize=9)
             ax3.plot([g[0]], [g[1]], [0.0], marker="x", color="C3", markersize=8, linestyle="none")
             ax3.plot([g[0], g[0]], [g[1], g[1]], [0.0, -depth], color="C3", linestyle=":", linewidth=0.8)
             ax2.set_xlim(lo[0], hi[0])
@@ -244,7 +244,8 @@ def animate_results(results: Mapping[str, Run], path: PathLike, fps: float = 15.
     try:
         if suffix == ".mp4":
             writer = encoder.write_frames(tmp, (scene.width, scene.height), pix_fmt_in="rgba", fps=float(fps),
-                                          codec="libx264", quality=6, macro_block_size=16, ffmpeg_log_level="error")
+                                          codec="libx264", quality=6, macro_block_size=16, ffmpeg_log_level="error",
+                                          output_params=["-preset", "veryfast"])
             writer.send(None)
             try:
                 for t in times:

@@ -67,13 +67,18 @@ TEST(InputShaperDesign, EiKeepsItsToleranceOverTheWidestBand) {
   for (const SwingMode& m : modes) {
     const ImpulseSequence ei = mode_shaper(ShaperKind::kEi, m, V);
     EXPECT_NEAR(residual_vibration(ei, m), V, 1e-12);
-    // The band where the residual stays <= V: scan the frequency ratio on a fine grid.
+    // The band where the residual stays <= V (+ 1e-3: EI's hump tops out at V at the design
+    // frequency, with the light damping only to within ~1e-5): scan the frequency ratio.
+    const double Vs = V + 1e-3;
     auto band = [&](const ImpulseSequence& s) {
       double lo = 1.0, hi = 1.0;
-      for (double f = 1.0; f > 0.3 && residual_vibration(s, scaled(m, f)) <= V + 1e-12; f -= 1e-4) lo = f;
-      for (double f = 1.0; f < 1.7 && residual_vibration(s, scaled(m, f)) <= V + 1e-12; f += 1e-4) hi = f;
+      for (double f = 1.0; f > 0.3 && residual_vibration(s, scaled(m, f)) <= Vs; f -= 1e-4) lo = f;
+      for (double f = 1.0; f < 1.7 && residual_vibration(s, scaled(m, f)) <= Vs; f += 1e-4) hi = f;
       return hi - lo;
     };
+    double hump = 0.0;  // the largest residual within +-2 % of the design frequency
+    for (double f = 0.98; f <= 1.02; f += 1e-4) hump = std::max(hump, residual_vibration(ei, scaled(m, f)));
+    EXPECT_LT(hump, V + 1e-4);
     const double w_ei = band(ei), w_zvd = band(mode_shaper(ShaperKind::kZvd, m, V)),
                  w_zv = band(mode_shaper(ShaperKind::kZv, m, V));
     // The known insensitivities at 5 %: ZV ~0.06, ZVD ~0.29, EI ~0.40 (two zeros near +-0.17).

@@ -224,3 +224,11 @@ def test_campaign_on_a_dask_scheduler(tmp_path, capsys):
 def test_run_writes_the_swing_envelope(run_dir):
     assert (run_dir / "swing.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "swing.png" in (run_dir / "report.md").read_text()
+
+
+def test_run_writes_the_path_spectrum_and_loop_figures(run_dir):
+    # The payload seen from above, the force spectra and (TDE-LQR ran) its Bode/Nyquist figure.
+    report = (run_dir / "report.md").read_text()
+    for png in ("path.png", "spectrum.png", "loop.png"):
+        assert (run_dir / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert png in report

@@ -1,0 +1,74 @@
+"""The figures beyond the paper's: the force spectrum against a known sine, the payload path
+against the kinematics, and the TDE-LQR loop against a direct evaluation of K (sI - A)^-1 B."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway.kinematics import crane_points
+from antisway.plotting import force_spectrum, plot_results
+
+
+def test_force_spectrum_reads_a_sine_amplitude():
+    t = np.arange(0, 20.0, 0.002)
+    f0 = 12.5  # on a bin: 20 s gives 0.05 Hz bins
+    force = np.column_stack([3.0 * np.sin(2 * np.pi * f0 * t) + 7.0, 0.5 * np.cos(2 * np.pi * 1.0 * t)])
+    freq, amp = force_spectrum(t, force)
+    assert freq[-1] == pytest.approx(250.0)
+    k = int(np.argmax(amp[:, 0]))
+    assert freq[k] == pytest.approx(f0)
+    assert amp[k, 0] == pytest.approx(3.0, rel=1e-3)  # the Hann window's coherent gain removed
+    assert amp[0, 0] < 1e-9  # the mean is removed
+    assert amp[int(np.argmax(amp[:, 1])), 1] == pytest.approx(0.5, rel=1e-3)
+
+
+def test_crane_points_match_the_documented_kinematics():
+    rng = np.random.default_rng(5)
+    q = rng.uniform(-1.0, 1.0, size=(50, 6))
+    tr, hk, pl = crane_points(q, 1.3, 0.4)
+    s, c = np.sin(q[:, 2:]), np.cos(q[:, 2:])
+    np.testing.assert_allclose(hk[:, 2], -1.3 * c[:, 0] * c[:, 1])
+    # The cable and rigging keep their lengths.
+    np.testing.assert_allclose(np.linalg.norm(hk - tr, axis=1), 1.3)
+    np.testing.assert_allclose(np.linalg.norm(pl - hk, axis=1), 0.4)
+    np.testing.assert_allclose(pl[:, 1] - hk[:, 1], 0.4 * s[:, 3])
+
+
+def test_path_and_spectrum_figures_draw_every_run():
+    sc = antisway.scenario1().replace(duration=5.0, name="figs")
+    rs = {c: antisway.simulate(sc, c) for c in ("asmc_tde", "zvd_pd")}
+    figs = plot_results(rs, which=["path", "spectrum"])
+    assert len(figs["path"].axes) == 2 and len(figs["spectrum"].axes) == 2
+    # The payload path drawn is the kinematics of the log.
+    line = figs["path"].axes[0].lines[2]  # after the reference and the goal
+    _, _, pl = crane_points(rs["asmc_tde"].q, sc.plant.l1, sc.plant.l2)
+    np.testing.assert_array_equal(line.get_xdata(), pl[:, 0])
+
+
+def test_loop_transfer_is_K_sI_minus_A_inverse_B():
+    control = pytest.importorskip("control")
+    from antisway.loop import loop_margins, loop_transfer, plot_loop
+
+    sc = antisway.scenario2()
+    K = antisway.TdeLqr(sc.controller_config("tde_lqr")).gain[0]
+    A, B = antisway.pendulum_axis_model(sc.plant)
+    sys = loop_transfer(sc, 0)
+    for w in (0.1, 2.97, 10.0, 100.0):
+        direct = K @ np.linalg.solve(1j * w * np.eye(6) - A, B)
+        assert complex(np.asarray(sys(1j * w)).reshape(-1)[0]) == pytest.approx(direct, rel=1e-9)
+    m = loop_margins(sc, 0)
+    # At the gain crossover |L| = 1 and the phase margin is 180 deg + the phase there.
+    L = complex(np.asarray(sys(1j * m.crossover_rad_s)).reshape(-1)[0])
+    assert abs(L) == pytest.approx(1.0, rel=1e-6)
+    assert m.phase_margin_deg == pytest.approx(180.0 + math.degrees(np.angle(L)), abs=1e-6)
+    assert m.delay_margin_s == pytest.approx(math.radians(m.phase_margin_deg) / m.crossover_rad_s)
+    # The closed loop of the Nyquist plot is the one whose eigenvalues docs/beyond.md reports.
+    assert np.all(np.linalg.eigvals(A - np.outer(B, K)).real < 0)
+    assert len(plot_loop(sc).axes) == 3
+    with pytest.raises(ValueError, match="axis"):
+        loop_transfer(sc, 2)
+    assert isinstance(sys, control.StateSpace)
