@@ -217,6 +217,8 @@ def load_scenario(path: PathLike) -> Scenario:
         Lambda = [10, 13]
         [gains.tde_lqr]               # TdeLqrConfig fields but T, plus ActuatorLimit, FaultPolicy
         Q = [400, 40, 200, 200, 20, 20]
+        [gains.shaped_pd]             # ShapedPdConfig fields but T (the PID of zv_pd, zvd_pd, ei_pd, pd)
+        Kp = [625, 1125]
 
     With ``base``, every key given replaces the base's value; inside ``[disturbance]`` keys
     merge with the base's when the kind is unchanged (or omitted).

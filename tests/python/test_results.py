@@ -192,8 +192,9 @@ def test_compare_layout(short):
     labels = df.index.get_level_values(0).unique().tolist()
     assert labels == ["Trolley position", "Hook swing angle", "Payload swing angle"]
     rows = df.loc["Trolley position"].index.tolist()
-    assert rows == ["asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "asmc_tde vs smc_sac_model [%]",
-                    "asmc_tde vs smc_sac_plain [%]", "asmc_tde vs tde_lqr [%]"]
+    # The default set: the paper's three rows, TDE-LQR, and the input-shaping baseline zvd_pd.
+    assert rows == ["asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "zvd_pd", "asmc_tde vs smc_sac_model [%]",
+                    "asmc_tde vs smc_sac_plain [%]", "asmc_tde vs tde_lqr [%]", "asmc_tde vs zvd_pd [%]"]
     for out, label in zip(OUTPUTS, labels):
         a = rs["asmc_tde"].metrics().indices[out]
         b = rs["smc_sac_plain"].metrics().indices[out]
