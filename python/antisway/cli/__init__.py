@@ -3,6 +3,11 @@
 ``antisway run scenario1|scenario2|FILE.toml [--controllers ...] [--gains FILE.toml] [--out DIR]``
     Runs the scenario with each controller and writes ``metrics.json``, ``details.json``,
     ``report.md``, ``scenario.toml``, the paper's figures and the swing envelope (PNG) into DIR.
+    With ``--save`` it keeps each run's time series (``CONTROLLER.npz``, ``.parquet``); with
+    ``--animate [FILE]`` it writes an animation of the crane (MP4 or GIF).
+``antisway compare DIR1 DIR2 [--out DIR]``
+    The numbers of two run folders' ``metrics.json`` side by side with the relative change,
+    and overlay figures of the runs both saved.
 ``antisway analyze zero-dynamics [--scenario S] [--params k=v ...]``
     The 8x8 matrix B of eq. 16-20, its eigenvalues and whether they lie in the open left
     half-plane.
@@ -24,7 +29,7 @@
 ``antisway demo``
     Free-swing energy check of the plant model.
 
-Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.analyze`,
+Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.compare`, :mod:`~antisway.cli.analyze`,
 :mod:`~antisway.cli.tune`, :mod:`~antisway.cli.campaign`, :mod:`~antisway.cli.demo`) with an
 ``add_parser`` and a ``main``. Progress messages go to stderr through :mod:`logging` (and tqdm
 bars for long work); ``--quiet`` shows warnings only. Results go to stdout.
@@ -44,7 +49,7 @@ from typing import Iterator, List, Optional
 from tqdm import tqdm
 
 from antisway._core import __version__
-from antisway.cli import analyze, campaign, demo, run, tune
+from antisway.cli import analyze, campaign, compare, demo, run, tune
 from antisway.cli._common import plain_text
 
 __all__ = ["main"]
@@ -95,7 +100,7 @@ def _build_parser() -> argparse.ArgumentParser:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"antisway {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    for verb in (demo, run, tune, campaign, analyze):
+    for verb in (demo, run, compare, tune, campaign, analyze):
         verb.add_parser(sub)
     return parser
 

@@ -8,9 +8,10 @@ import os
 import sys
 
 from antisway._staging import StagedFolder
+from antisway.animation import AnimationError, animate_results
 from antisway.cli._common import command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
-from antisway.experiments.reproduce import evaluate_run, run_controllers, write_run
+from antisway.experiments.reproduce import evaluate_run, run_controllers, save_series, write_run
 from antisway.scenario_file import apply_gains_file, get_scenario
 from antisway.simulation import check_log_budget
 
@@ -39,6 +40,12 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     run.add_argument("--allow-failures", action="store_true",
                      help="exit 0 even when a run diverged or had faulty samples (default: exit 1 and name them)")
+    run.add_argument("--save", action="store_true",
+                     help="keep each run's time series beside metrics.json: CONTROLLER.npz (antisway.load_result) "
+                          "and, with pyarrow, CONTROLLER.parquet")
+    run.add_argument("--animate", nargs="?", const="animation.mp4", default=None, metavar="FILE",
+                     help="also write an animation of the crane, every controller side by side (.mp4 or .gif; "
+                          "default animation.mp4 in the output folder)")
     run.add_argument("--quiet", action="store_true", help="no progress messages")
     run.set_defaults(func=main)
 
@@ -56,7 +63,8 @@ def main(args: argparse.Namespace) -> int:
     int
         0; 1 when a run diverged or had faulty samples (unless ``--allow-failures``; the files
         are written either way); 2 for an invalid scenario or gains file, a scenario over the
-        memory budget, or an unusable ``--out`` (checked before anything runs).
+        memory budget, an unusable ``--out`` (checked before anything runs), or an animation
+        that cannot be written.
     """
     try:
         scenario = get_scenario(args.scenario)
@@ -66,6 +74,15 @@ def main(args: argparse.Namespace) -> int:
     except ValueError as exc:  # ScenarioFileError included
         return fail("run", exc)
     out = args.out or os.path.join("out", scenario.name)
+    video = None
+    if args.animate:
+        video = args.animate if os.path.dirname(args.animate) else os.path.join(out, args.animate)
+        if os.path.splitext(video)[1].lower() not in (".mp4", ".gif"):
+            return fail("run", ValueError(f"--animate {args.animate}: the animation is written as .mp4 or .gif"))
+        folder = os.path.dirname(os.path.abspath(video))
+        if os.path.abspath(folder) != os.path.abspath(out) and not os.path.isdir(folder):
+            return fail("run", ValueError(f"--animate {args.animate}: the folder {os.path.dirname(video)} does not "
+                                          "exist (create it first)"))
     try:  # a staging folder beside --out: an unusable --out fails now, and --out is never mixed
         staged = StagedFolder(out, marker="metrics.json")
     except OSError as exc:
@@ -76,7 +93,15 @@ def main(args: argparse.Namespace) -> int:
         results = run_controllers(scenario, args.controllers)
         evaluation = evaluate_run(scenario, results)
         write_run(staged.path, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+        if args.save:
+            save_series(staged.path, results)
         staged.commit()
+    if video:  # after the swap: a failed animation (no ffmpeg, say) never costs the run's files
+        try:
+            seconds = animate_results(results, video)
+        except AnimationError as exc:
+            return fail("run", exc)
+        log.info(f"wrote {video} in {seconds:.1f} s")
     if not evaluation.claims:
         log.info("claims C1-C14: not applicable (the paper ran Scenarios 1 and 2 only)")
     for c in evaluation.claims:
