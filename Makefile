@@ -13,13 +13,14 @@ OUT      ?= out
 # ccache, when present, serves every build dir of every worktree (CMake reads this variable).
 export CMAKE_CXX_COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 
-.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean mutation mutation-py mutation-cpp
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
 	@echo "make test  - the same set-up, then ctest and pytest"
 	@echo "make test-sanitize - C++ tests under ASan + UBSan;  make fuzz - libFuzzer + atheris (FUZZ_SECONDS=60)"
 	@echo "make test-tsan - the threaded C++ tests (Mailbox, RealtimeLoop) under ThreadSanitizer"
+	@echo "make mutation - mutation testing of the C++ core and of the Python metrics/claims/scenario-file/controller modules ($(OUT)/mutation/)"
 
 # Debian packages, installed only when one is missing (needs root, as on a fresh machine).
 deps:
@@ -95,6 +96,21 @@ test-python: install
 	cd tests/python && ../../$(VPY) -m pytest -c ../../pyproject.toml --rootdir ../.. -q .
 
 test: test-cpp test-nomalloc test-install test-python
+
+# Mutation testing (docs/reliability.md, "Mutation testing"); slow, not part of `make test`.
+# mull is not packaged for Debian 12: the C++ mutants are a seeded sample of one-token
+# mutations of cpp/src (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation.
+CPP_MUTANTS ?= 40
+MUTATION_SEED ?= 16
+mutation: mutation-py mutation-cpp
+	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
+
+mutation-py: install
+	$(VPY) -m pip install -q -r requirements-mutation.txt
+	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation
+
+mutation-cpp: deps venv
+	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --jobs $(JOBS)
 
 clean:
 	rm -rf build $(VENV) $(OUT)

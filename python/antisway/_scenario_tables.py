@@ -9,15 +9,15 @@ structure is written here once. :mod:`antisway.scenario_file` assembles a scenar
 from __future__ import annotations
 
 import math
-from typing import Any, Dict, List, Mapping, Optional, Sequence
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway._core import ConfigError, Disturbance, Move, ReferenceLimits
+from antisway._core import ConfigError, CraneParams, Disturbance, Move, ReferenceLimits
 from antisway.presets import table1_move
-from antisway.scenario import MAX_MOVES, Scenario, disturbance_dict
+from antisway.scenario import GAIN_FIELDS, GAIN_SETS, MAX_MOVES, Scenario, disturbance_dict
 
-__all__ = ["ScenarioFileError"]
+__all__ = ["FILE_TABLES", "ScenarioFileError"]
 
 
 class ScenarioFileError(ValueError):
@@ -51,6 +51,23 @@ _DIST_KEYS = {
     "harmonic": ("amplitude", "omega", "phase"),
     "white_noise": ("stddev",),
     "table": ("times", "values"),
+}
+_INITIAL_KEYS = ("q", "qd")
+#: Every table of a scenario file by dotted path ("" is the top level, "reference.moves[]" each
+#: table of that array), with the keys it accepts. The readers take their keys from here, and the
+#: tests derive their unknown-key cases from it. [disturbance] accepts the keys of its kind only
+#: (_DIST_KEYS); listed here is the union.
+FILE_TABLES: Dict[str, Tuple[str, ...]] = {
+    "": _TOP_KEYS + _TABLES,
+    "plant": tuple(CraneParams.field_names()),
+    "nominal": tuple(CraneParams.field_names()),
+    "initial": _INITIAL_KEYS,
+    "reference": _REFERENCE_KEYS,
+    "reference.limits": tuple(f["name"] for f in ReferenceLimits.fields()),
+    "reference.moves[]": _MOVE_KEYS,
+    "disturbance": ("kind",) + tuple(k for keys in _DIST_KEYS.values() for k in keys),
+    "gains": tuple(GAIN_SETS),
+    **{f"gains.{fam}": tuple(GAIN_FIELDS[fam]) for fam in GAIN_SETS},
 }
 #: Keys that went away, with what replaces them (said instead of "unknown key").
 _RETIRED = {"plant_step": "replaced by substeps, the whole number of RK4 steps per control period",
@@ -154,13 +171,12 @@ def _field_value(r: _Reader, v: Any, key: str, spec: Mapping[str, Any]) -> Any:
 
 def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[str, Any]:
     """``start``, ``moves`` and ``reference_limits`` from [reference] (or the base's)."""
-    t = r.table(doc, "reference", _REFERENCE_KEYS)
+    t = r.table(doc, "reference", FILE_TABLES["reference"])
     out: Dict[str, Any] = {}
     if "start" in t:
         out["start"] = np.array(r.vector(t["start"], "reference.start", 2))
     if "limits" in t:
-        names = tuple(f["name"] for f in ReferenceLimits.fields())
-        lt = r.table(t, "reference.limits", names)
+        lt = r.table(t, "reference.limits", FILE_TABLES["reference.limits"])
         specs = {f["name"]: f for f in ReferenceLimits.fields()}
         vals = {k: _field_value(r, v, f"reference.limits.{k}", specs[k]) for k, v in lt.items()}
         try:
@@ -186,9 +202,10 @@ def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[
         moves = []
         for i, m in enumerate(rows):
             key = f"reference.moves[{i}]"
+            known = FILE_TABLES["reference.moves[]"]
             for k in m:
-                if k not in _MOVE_KEYS:
-                    raise r.fail(f"{key}.{k}", f"unknown key (known: {', '.join(_MOVE_KEYS)})")
+                if k not in known:
+                    raise r.fail(f"{key}.{k}", f"unknown key (known: {', '.join(known)})")
             for k in ("at", "goal"):
                 if k not in m:
                     raise r.fail(f"{key}.{k}", "missing (every move needs at and goal)")

@@ -30,7 +30,7 @@ import numpy as np
 from antisway import _core
 from antisway._core import CraneParams, Disturbance
 from antisway.io import PathLike
-from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS
+from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS, RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
@@ -58,7 +58,8 @@ def _max_abs(a: np.ndarray) -> float:
     return float(np.max(np.abs(a))) if a.size else math.nan
 
 
-def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S, residual_window: float = 5.0) -> Dict[str, Any]:
+def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
+                residual_window: float = RESIDUAL_WINDOW_S) -> Dict[str, Any]:
     """One run as a flat row of plain numbers (the unit of tuning and campaigns).
 
     Parameters
@@ -68,7 +69,8 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S, 
     settle_delay : float, optional
         The settled swing is measured for ``t > arrival + settle_delay`` [s].
     residual_window : float, optional
-        Length of the final window of the residual measures [s].
+        Length of the final window of the residual measures [s]
+        (:data:`antisway.metrics.RESIDUAL_WINDOW_S`, 5 s).
 
     Returns
     -------

@@ -35,7 +35,9 @@ from antisway.stability import StabilityCondition, stability_condition
 __all__ = [
     "INDICES",
     "OUTPUTS",
+    "CONVERGED_ERROR_M",
     "OUTPUT_LABELS",
+    "RESIDUAL_WINDOW_S",
     "ConvergenceThresholds",
     "Metrics",
     "StabilityCondition",

@@ -14,7 +14,8 @@ import numpy as np
 
 from antisway._core import Controller, SimulationStatus
 from antisway.controllers import resolve
-from antisway.metrics import ConvergenceThresholds, Metrics, StabilityCondition, compute_metrics, stability_condition
+from antisway.metrics import (CONVERGED_ERROR_M, RESIDUAL_WINDOW_S, ConvergenceThresholds, Metrics, StabilityCondition,
+                              compute_metrics, stability_condition)
 from antisway.plotting import plot_results
 from antisway.scenario import Scenario
 
@@ -198,15 +199,16 @@ class SimulationResult:
                 f"samples={self.samples}, t_end={self.t_end:g}, message={self.message!r})")
 
     # -- analysis --------------------------------------------------------------------------
-    def metrics(self, residual_window: float = 5.0, converged_error: float = 1.0e-3) -> Metrics:
+    def metrics(self, residual_window: float = RESIDUAL_WINDOW_S, converged_error: float = CONVERGED_ERROR_M) -> Metrics:
         """Performance indices of the run (see :mod:`antisway.metrics`).
 
         Parameters
         ----------
         residual_window : float, optional
-            Length of the final window for the residual measures [s].
+            Length of the final window for the residual measures [s]
+            (:data:`antisway.metrics.RESIDUAL_WINDOW_S`, 5 s).
         converged_error : float, optional
-            Threshold for the convergence time [m].
+            Threshold for the convergence time [m] (:data:`antisway.metrics.CONVERGED_ERROR_M`).
 
         Returns
         -------

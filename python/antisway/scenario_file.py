@@ -35,6 +35,7 @@ from antisway._scenario_tables import (
     _RETIRED,
     _TABLES,
     _TOP_KEYS,
+    FILE_TABLES,
     ScenarioFileError,
     _core_reason,
     _field_value,
@@ -77,8 +78,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     for k in doc:
         if k in _RETIRED:
             raise r.fail(k, _RETIRED[k])
-        if k not in _TOP_KEYS and k not in _TABLES:
-            raise r.fail(k, f"unknown key (known: {', '.join(_TOP_KEYS + _TABLES)})")
+        if k not in FILE_TABLES[""]:
+            raise r.fail(k, f"unknown key (known: {', '.join(FILE_TABLES[''])})")
         if k in _TABLES and not isinstance(doc[k], dict):
             raise r.fail(k, f"must be a table, got {_tname(doc[k])}")
         if k in _TOP_KEYS and isinstance(doc[k], dict):
@@ -120,9 +121,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
             raise r.fail("divergence_angle", f"must be <= pi/2 (got {a!r})")
         kw["divergence_angle"] = a
 
-    names = tuple(CraneParams.field_names())
     for table in ("plant", "nominal"):
-        t = r.table(doc, table, names)
+        t = r.table(doc, table, FILE_TABLES[table])
         p = getattr(base, table)
         for k, v in t.items():
             x = r.real(v, f"{table}.{k}")
@@ -132,7 +132,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
                 raise r.fail(f"{table}.{k}", _core_reason(exc)) from None
         kw[table] = p
 
-    t = r.table(doc, "initial", ("q", "qd"))
+    t = r.table(doc, "initial", FILE_TABLES["initial"])
     divergence = kw.get("divergence_angle", base.divergence_angle)
     if "q" in t:
         q = r.vector(t["q"], "initial.q", 6)
@@ -153,10 +153,10 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     except ValueError as exc:
         raise r.fail("disturbance", str(exc)) from None
 
-    g = r.table(doc, "gains", GAIN_SETS)
+    g = r.table(doc, "gains", FILE_TABLES["gains"])
     gains = {fam: dict(v) for fam, v in base.gains.items()}
     for fam in GAIN_SETS:
-        t = r.table(g, f"gains.{fam}", tuple(GAIN_FIELDS[fam]))
+        t = r.table(g, f"gains.{fam}", FILE_TABLES[f"gains.{fam}"])
         for k, v in t.items():
             member, spec = GAIN_FIELDS[fam][k]
             val = _field_value(r, v, f"gains.{fam}.{k}", spec)

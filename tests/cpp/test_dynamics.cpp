@@ -220,5 +220,46 @@ TEST(Dynamics, SingularAtVerticalHookChart) {
   EXPECT_EQ(qdd, Vec6::Constant(42.0));
 }
 
+
+// resistance() (U_f): the friction of eq. 1 on the trolley axes, F_r = f_r tanh(v / eps) + k_r |v| v
+// (+ d v), and linear air damping d_i on the angles, against the formula in long double with the
+// library's tanh (libm). Every coefficient differs so a swapped axis or coefficient shows. The
+// library's tanh is within 3 ulp and 1/eps is multiplied instead of divided: each term carries a
+// few roundings, so the stated tolerance is 1e-14 relative to the sum of the terms' magnitudes.
+TEST(Dynamics, ResistanceMatchesFrictionLawAndAirDamping) {
+  CraneParams p;
+  p.f_rx = 4.4, p.eps_x = 0.01, p.k_rx = 0.5, p.d_x = 0.3;
+  p.f_ry = 6.1, p.eps_y = 0.025, p.k_ry = 0.9, p.d_y = 0.7;
+  p.d_1 = 0.05, p.d_2 = 0.11, p.d_3 = 0.17, p.d_4 = 0.23;
+  const long double f[2] = {p.f_rx, p.f_ry}, eps[2] = {p.eps_x, p.eps_y}, k[2] = {p.k_rx, p.k_ry},
+                    d[2] = {p.d_x, p.d_y}, da[4] = {p.d_1, p.d_2, p.d_3, p.d_4};
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> logv(-6.0, 1.0), sign(-1.0, 1.0), w(-3.0, 3.0);
+  for (int n = 0; n < 20000; ++n) {
+    Vec6 qd;
+    for (int j = 0; j < 2; ++j) qd[j] = std::copysign(std::pow(10.0, logv(rng)), sign(rng));  // 1 um/s .. 10 m/s
+    for (int j = 2; j < 6; ++j) qd[j] = w(rng);
+    if (n == 0) qd.head<2>().setZero();
+    const Vec6 u = resistance(p, qd);
+    for (int j = 0; j < 2; ++j) {
+      const long double v = qd[j], a = f[j] * std::tanh(v / eps[j]), b = k[j] * std::fabs(v) * v, c = d[j] * v;
+      const long double scale = std::fabs(a) + std::fabs(b) + std::fabs(c);
+      EXPECT_NEAR(u[j], static_cast<double>(a + b + c), static_cast<double>(1e-14L * scale) + 1e-300)
+          << "axis " << j << " v = " << qd[j];
+    }
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(u[2 + j], static_cast<double>(da[j] * qd[2 + j]), 1e-15 * std::fabs(u[2 + j]))
+        << "angle " << j;
+  }
+  // Exact facts: no velocity, no resistance; odd in the velocity; saturated Coulomb term.
+  EXPECT_EQ(resistance(p, Vec6::Zero()), Vec6::Zero());
+  Vec6 qd;
+  qd << 0.004, -0.03, 0.2, -0.1, 0.3, 0.05;
+  EXPECT_EQ(resistance(p, -qd), -resistance(p, qd));
+  qd << 2.0, -3.0, 0.0, 0.0, 0.0, 0.0;  // v / eps = 200, 120: tanh is 1 to double precision
+  const Vec6 u = resistance(p, qd);
+  EXPECT_DOUBLE_EQ(u[0], p.f_rx + p.k_rx * 4.0 + p.d_x * 2.0);
+  EXPECT_DOUBLE_EQ(u[1], -(p.f_ry + p.k_ry * 9.0 + p.d_y * 3.0));
+}
+
 }  // namespace
 }  // namespace antisway

@@ -89,7 +89,7 @@ def test_draws_are_deterministic_per_scenario_and_in_range(small):
         assert s.nominal == s.plant and s.plant.m2 == 4.5 and s.plant.l2 == base.plant.l2 and "l2" not in d
 
 
-def test_dask_local_cluster_gives_the_serial_table(small, serial):
+def test_dask_local_cluster_gives_the_serial_table(small, serial, dashboard_port_taken):
     import dask.distributed as distributed  # a dev requirement: no silent skip
 
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \

@@ -211,7 +211,7 @@ def test_campaign_cli(tmp_path, capsys):
     assert "c.toml: distributions.m2.uniform: needs a < b" in capsys.readouterr().err
 
 
-def test_campaign_on_a_dask_scheduler(tmp_path, capsys):
+def test_campaign_on_a_dask_scheduler(tmp_path, capsys, dashboard_port_taken):
     cfg = tmp_path / "c.toml"
     cfg.write_text('n = 2\ncontrollers = ["tde_lqr"]\nbase = "scenario2"\nduration = 1.0\n', encoding="utf-8")
     assert main(["campaign", str(cfg), "--out", str(tmp_path / "d"), "--scheduler", "local:2", "--no-figures",

@@ -64,7 +64,7 @@ def test_bad_arguments():
                 pass
 
 
-def test_dask_local_cluster_without_dashboard():
+def test_dask_local_cluster_without_dashboard(dashboard_port_taken):
     with dask_executor("local:1") as d:
         assert d.executor.submit(abs, -2).result() == 2
         assert d.label.startswith("dask.distributed scheduler") and "(1 workers)" in d.label

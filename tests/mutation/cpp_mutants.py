@@ -1,0 +1,234 @@
+#!/usr/bin/env python3
+"""Mutation testing of the C++ core (cpp/src) without mull: a seeded sample of one-token source
+mutations, each applied alone to a scratch copy of the sources, rebuilt incrementally in its own
+build directory and tested with ctest.
+
+Run by ``make mutation`` (docs/reliability.md, "Mutation testing"). A mutant is *killed* when
+ctest fails or times out, *survives* when every test passes, and is *invalid* when it does not
+compile (left out of the score). The real sources are never touched: the copy lives under
+``build/mutation/cpp-src`` and every mutated file is written back (even on Ctrl-C or SIGTERM)
+before the next one is applied.
+
+Writes ``OUT/cpp.json`` (every mutant and its outcome, the score and the run time) and
+``OUT/cpp_survivors.txt``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Iterator, List, Optional
+
+ROOT = Path(__file__).resolve().parents[2]
+#: What the scratch copy needs to configure the library and its C++ tests.
+COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp")
+
+#: One alternative per token, as mutmut does for Python: (regex, replacement). The binary
+#: operators need a space on both sides (the code is clang-formatted), so template brackets,
+#: unary minus, pointers and stream operators are not matched.
+OPERATORS = (
+    (r"(?<= )<(?= )", "<="), (r"(?<= )<=(?= )", "<"), (r"(?<= )>(?= )", ">="), (r"(?<= )>=(?= )", ">"),
+    (r"(?<= )==(?= )", "!="), (r"(?<= )!=(?= )", "=="),
+    (r"(?<= )\+(?= )", "-"), (r"(?<= )-(?= )", "+"), (r"(?<= )\*(?= )", "/"), (r"(?<= )/(?= )", "*"),
+    (r"(?<= )&&(?= )", "||"), (r"(?<= )\|\|(?= )", "&&"),
+    (r"(?<= )\+=(?= )", "-="), (r"(?<= )-=(?= )", "+="),
+    (r"\btrue\b", "false"), (r"\bfalse\b", "true"),
+    (r"(?<![\w.])!(?=[\w(])", ""),  # drop a logical not
+    (r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?|\d+e[-+]?\d+)(?![\w.])", lambda x: "1.0" if float(x) == 0 else f"({x} * 1.5)"),  # a real constant
+    (r"(?<![\w.])([1-9]\d*)(?![\w.'])", r"(\1 + 1)"),  # an integer constant
+)
+
+
+@dataclass
+class Mutant:
+    """One mutation: where, what, and (after the run) the outcome."""
+
+    id: int
+    file: str
+    line: int
+    col: int
+    old: str
+    new: str
+    outcome: str = "pending"  # killed | survived | invalid | timeout
+    seconds: float = 0.0
+    detail: str = ""
+
+
+def _code_lines(text: str) -> Iterator[tuple]:
+    """(line number, line, the mutable span end) with comments and preprocessor lines left out."""
+    in_block = False
+    for n, line in enumerate(text.splitlines(), 1):
+        s = line
+        if in_block:
+            if "*/" not in s:
+                continue
+            s = " " * (s.index("*/") + 2) + s[s.index("*/") + 2:]
+            in_block = False
+        if s.lstrip().startswith("#"):
+            continue
+        if "/*" in s and "*/" not in s[s.index("/*"):]:
+            in_block = True
+            s = s[:s.index("/*")]
+        cut = s.find("//")
+        code = s if cut < 0 else s[:cut]
+        # string and char literals are not mutated: blank them (same length)
+        code = re.sub(r'"(?:[^"\\]|\\.)*"', lambda m: " " * len(m.group()), code)
+        code = re.sub(r"'(?:[^'\\]|\\.)*'", lambda m: " " * len(m.group()), code)
+        yield n, line, code
+
+
+def candidates(src: Path) -> List[Mutant]:
+    """Every mutation site of every .cpp under ``src`` (sorted, so the seeded sample is stable)."""
+    out: List[Mutant] = []
+    for f in sorted(src.rglob("*.cpp")):
+        rel = f.relative_to(src.parent.parent).as_posix()
+        for n, line, code in _code_lines(f.read_text()):
+            if re.match(r"\s*(static_assert|namespace|template|using|case )", code):
+                continue
+            for pat, rep in OPERATORS:
+                for m in re.finditer(pat, code):
+                    new = rep(m.group()) if callable(rep) else (m.expand(rep) if "\\" in rep else rep)
+                    out.append(Mutant(len(out), rel, n, m.start(), m.group(), new))
+    return out
+
+
+def apply(text: str, m: Mutant) -> str:
+    lines = text.splitlines(keepends=True)
+    ln = lines[m.line - 1]
+    assert ln[m.col:m.col + len(m.old)] == m.old, (m, ln)
+    lines[m.line - 1] = ln[:m.col] + m.new + ln[m.col + len(m.old):]
+    return "".join(lines)
+
+
+def sync_copy(dest: Path) -> None:
+    for part in COPY:
+        s, d = ROOT / part, dest / part
+        if s.is_dir():
+            shutil.copytree(s, d, dirs_exist_ok=True, copy_function=_copy_if_changed)
+        else:
+            d.parent.mkdir(parents=True, exist_ok=True)
+            _copy_if_changed(str(s), str(d))
+
+
+def _copy_if_changed(s: str, d: str) -> None:
+    # Unchanged files keep their mtime, so the incremental build stays incremental.
+    if os.path.exists(d) and Path(d).read_bytes() == Path(s).read_bytes():
+        return
+    shutil.copy2(s, d)
+
+
+def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
+    t0 = time.monotonic()
+    with open(log, "w") as fh:
+        try:
+            p = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, start_new_session=True)
+            rc = p.returncode
+        except subprocess.TimeoutExpired:
+            rc = None
+    return rc, time.monotonic() - t0
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--count", type=int, default=40, help="mutants in the sample (default 40)")
+    ap.add_argument("--seed", type=int, default=16, help="seed of the sample (default 16)")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--timeout", type=float, default=300.0, help="ctest timeout per mutant [s]")
+    ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
+    ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
+    ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    args = ap.parse_args(argv)
+
+    src, build = args.work / "cpp-src", args.work / "cpp-build"
+    every = candidates(ROOT / "cpp" / "src")
+    sample = sorted(random.Random(args.seed).sample(every, min(args.count, len(every))), key=lambda m: m.id)
+    if args.list:
+        for m in sample:
+            print(f"{m.id:5d} {m.file}:{m.line}:{m.col + 1}  {m.old!r} -> {m.new!r}")
+        print(f"{len(sample)} of {len(every)} sites")
+        return 0
+    args.out.mkdir(parents=True, exist_ok=True)
+    logs = args.out / "cpp_logs"
+    logs.mkdir(exist_ok=True)
+    sync_copy(src)
+    configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                 "-DANTISWAY_BUILD_TESTS=ON"]
+    compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
+    ctest = ["ctest", "--test-dir", str(build), "--no-tests=error", "-j", str(args.jobs), "--stop-on-failure",
+             "--timeout", str(args.timeout)]
+    t_start = time.monotonic()
+    for cmd, name in ((configure, "configure"), (compile_, "build"), (ctest, "baseline")):
+        rc, _ = run(cmd, None, logs / f"{name}.log")
+        if rc != 0:
+            print(f"the unmutated {name} failed (see {logs / name}.log)", file=sys.stderr)
+            return 2
+
+    current: dict = {}
+
+    def restore(*_: object) -> None:
+        for path, text in current.items():
+            path.write_text(text)
+        current.clear()
+
+    def on_signal(signum: int, _frame: object) -> None:
+        restore()
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    old_int, old_term = signal.signal(signal.SIGINT, on_signal), signal.signal(signal.SIGTERM, on_signal)
+    try:
+        for i, m in enumerate(sample, 1):
+            path = src / m.file
+            original = path.read_text()
+            current[path] = original
+            path.write_text(apply(original, m))
+            t0 = time.monotonic()
+            rc, _ = run(compile_, None, logs / f"m{m.id}_build.log")
+            if rc != 0:
+                m.outcome, m.detail = "invalid", "does not compile"
+            else:
+                rc, _ = run(ctest, args.timeout * 2, logs / f"m{m.id}_ctest.log")
+                if rc is None:
+                    m.outcome = "timeout"
+                else:
+                    m.outcome = "killed" if rc != 0 else "survived"
+                    if rc != 0:
+                        failed = re.findall(r"\d+ - (\S+) \(", (logs / f"m{m.id}_ctest.log").read_text())
+                        m.detail = ", ".join(failed[:3])
+            m.seconds = round(time.monotonic() - t0, 1)
+            restore()
+            print(f"[{i}/{len(sample)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
+                  flush=True)
+    finally:
+        restore()
+        signal.signal(signal.SIGINT, old_int)
+        signal.signal(signal.SIGTERM, old_term)
+    run(compile_, None, logs / "rebuild.log")  # leave the build dir matching the sources
+
+    valid = [m for m in sample if m.outcome != "invalid"]
+    killed = [m for m in valid if m.outcome in ("killed", "timeout")]
+    survivors = [m for m in valid if m.outcome == "survived"]
+    score = 100.0 * len(killed) / len(valid) if valid else 0.0
+    report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every),
+              "sample": len(sample), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
+              "invalid": len(sample) - len(valid), "score_percent": round(score, 1),
+              "seconds": round(time.monotonic() - t_start, 1), "mutants": [asdict(m) for m in sample]}
+    (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
+    (args.out / "cpp_survivors.txt").write_text(
+        "".join(f"{m.id} {m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}\n" for m in survivors))
+    print(f"C++: {len(killed)} of {len(valid)} valid mutants killed ({score:.1f} %), {len(survivors)} survived, "
+          f"{report['invalid']} did not compile; {report['seconds']:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

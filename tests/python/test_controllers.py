@@ -1,0 +1,59 @@
+"""Controller selection (antisway.controllers): the names, the alias, the gains family of each name,
+and that make_controller builds the named law with the scenario's own gains, period and nominal
+plant."""
+
+from __future__ import annotations
+
+import pytest
+
+import antisway
+from antisway import _core
+from antisway.controllers import (CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, family_of, make_controller,
+                                  resolve)
+
+
+def test_names_and_alias():
+    assert CONTROLLER_NAMES == ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr")
+    assert DEFAULT_CONTROLLERS == ("asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr")
+    # decided by measurement (docs/reproduction.md, "Which SMC-SAC")
+    assert SMC_SAC_ALIAS == "smc_sac_plain"
+    assert resolve("smc_sac") == "smc_sac_plain"
+    for name in DEFAULT_CONTROLLERS:
+        assert resolve(name) == name
+
+
+@pytest.mark.parametrize("name, family", [("asmc_tde", "asmc_tde"), ("smc_sac", "smc_sac"),
+                                          ("smc_sac_model", "smc_sac"), ("smc_sac_plain", "smc_sac"),
+                                          ("tde_lqr", "tde_lqr")])
+def test_family_of(name, family):
+    assert family_of(name) == family
+
+
+@pytest.mark.parametrize("bad", ["", "smc", "ASMC_TDE", "smc_sac_", "lqr"])
+def test_unknown_names_are_refused_with_the_known_ones(bad):
+    for f in (resolve, family_of):
+        with pytest.raises(ValueError) as info:
+            f(bad)
+        assert str(info.value) == (f"unknown controller {bad!r} (known: asmc_tde, smc_sac, smc_sac_model, "
+                                   "smc_sac_plain, tde_lqr)")
+    with pytest.raises(ValueError, match="unknown controller"):
+        make_controller(bad, antisway.scenario1())
+
+
+@pytest.mark.parametrize("name, cls, reading", [("asmc_tde", _core.AsmcTde, None), ("tde_lqr", _core.TdeLqr, None),
+                                                ("smc_sac_model", _core.SmcSac, "model"),
+                                                ("smc_sac_plain", _core.SmcSac, "plain"),
+                                                ("smc_sac", _core.SmcSac, "plain")])
+def test_make_controller_builds_the_named_law_with_the_scenarios_config(name, cls, reading):
+    sc = antisway.scenario1().replace(T=0.004, gains={"asmc_tde": {"Lambda": [2.0, 3.0]},
+                                                      "smc_sac": {"Lambda": [11.0, 12.0]},
+                                                      "tde_lqr": {"Q": [401.0, 40.0, 200.0, 200.0, 20.0, 20.0]}})
+    c = make_controller(name, sc)
+    assert type(c) is cls
+    if reading is not None:
+        assert c.reading == reading
+    cfg = c.config
+    assert cfg == sc.controller_config(family_of(name))
+    assert cfg.T == 0.004 and cfg.nominal == sc.nominal
+    assert (list(cfg.Q)[0] == 401.0) if cls is _core.TdeLqr else (list(cfg.Lambda) == ([2.0, 3.0] if cls is _core.AsmcTde
+                                                                                       else [11.0, 12.0]))
