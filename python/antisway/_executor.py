@@ -205,7 +205,7 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
         if scheduler == "local" or scheduler.startswith("local:"):
             n = int(scheduler.partition(":")[2] or workers or os.cpu_count() or 1)
             cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                       dashboard_address=None))
+                                                       dashboard_address=":0"))
             client = stack.enter_context(Client(cluster))
         else:
             client = stack.enter_context(Client(scheduler))

@@ -92,7 +92,7 @@ def test_draws_are_deterministic_per_scenario_and_in_range(small):
 def test_dask_local_cluster_gives_the_serial_table(small, serial, dashboard_port_taken):
     import dask.distributed as distributed  # a dev requirement: no silent skip
 
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl, \
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cl, \
             distributed.Client(cl) as client:
         res = run_campaign(small, executor=client.get_executor())
     assert res.table.shape == (12, serial.table.shape[1])

@@ -222,3 +222,35 @@ def test_pct_and_fmt():
     assert pct(3.0, 2.0) == 50.0 and pct(1.0, 4.0) == -75.0 and math.isnan(pct(1.0, 0.0))
     assert fmt(None) == "n/a" and fmt(math.nan) == "n/a"
     assert fmt(1.234567) == "1.235" and fmt(1.234567, 2) == "1.2" and fmt(3) == "3"
+
+
+# -- the verdicts of Scenarios 1 and 2 (every default controller), pinned -----------------------
+# Rows in the order asmc_tde, smc_sac_model, smc_sac_plain, tde_lqr (per controller) or
+# "asmc_tde vs" each other (comparisons). A change here changes report.md: deliberate only.
+PINNED = {
+    "scenario1": {"C1": [True, True, True, True], "C2": [False, False, False, True], "C3": [False, False, False],
+                  "C4": [True, True, True, True], "C5": [False, False, False], "C6": [True, True, True, True],
+                  "C7": [False, False, False], "C8": [False, False, False], "C9": [True, False, False],
+                  "C10": [True, False, False], "C11": [True, True, False], "C12": [True, True, True, True],
+                  "C13": [False, True, False, None], "C14": [False, True, True, None]},
+    "scenario2": {"C1": [True, True, True, True], "C2": [False, False, False, False], "C3": [False, False, False],
+                  "C4": [True, True, True, True], "C5": [False, False, False], "C6": [False, False, False, False],
+                  "C7": [False, False, False], "C8": [False, False, False], "C9": [True, False, False],
+                  "C10": [True, False, False], "C11": [True, True, False], "C12": [True, True, True, True],
+                  "C13": [False, True, False, None], "C14": [False, False, True, None]},
+}
+
+
+@pytest.mark.parametrize("scenario", sorted(PINNED))
+def test_paper_scenario_verdicts_are_pinned(paper_runs, scenario):
+    claims = {c.id: c for c in evaluate_claims(paper_runs[scenario])}
+    assert {cid: _holds(claims, cid) for cid in claims} == PINNED[scenario]
+
+
+@pytest.mark.parametrize("scenario, n", [("scenario1", 8), ("scenario2", 6)])
+def test_paper_scenario_targets_are_pinned(paper_runs, scenario, n):
+    import antisway
+    from antisway.experiments.targets import evaluate_targets
+
+    checks = evaluate_targets(antisway.get_scenario(scenario), paper_runs[scenario])
+    assert [(c.id, c.holds) for c in checks] == [(f"T{i}", True) for i in range(1, n + 1)]

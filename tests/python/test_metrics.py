@@ -162,3 +162,42 @@ def test_bad_shapes_raise():
         M.ise(t, np.zeros(4))
     with pytest.raises(ValueError):
         M.compute_metrics(t, np.zeros((5, 5)), np.zeros((5, 2)), np.zeros((5, 2)))
+
+
+def test_residual_window_is_5_s_through_the_public_result(paper_runs):
+    # One constant (RESIDUAL_WINDOW_S) behind every default: the metrics, the result's
+    # metrics(), run_summary() and the report texts. Pinned through what a user reads: the
+    # residual RMS force over the last 5 s (computed here independently) changes with any other
+    # window length.
+    import inspect
+
+    from antisway.analysis import run_summary
+    from antisway.experiments.claims import evaluate_claims
+    from antisway.result import SimulationResult
+
+    assert M.RESIDUAL_WINDOW_S == 5.0
+    assert inspect.signature(run_summary).parameters["residual_window"].default == 5.0
+    assert inspect.signature(SimulationResult.metrics).parameters["residual_window"].default == 5.0
+    for sc in ("scenario1", "scenario2"):
+        r = paper_runs[sc]["asmc_tde"]
+        m = r.metrics()
+        assert m.residual_window_s == 5.0 and M.ConvergenceThresholds().residual_window == 5.0
+        t, f = r.time, r.force
+
+        def rms(w):
+            sel = t >= t[-1] - w - 1e-12
+            ts = t[sel]
+            sq = f[sel] ** 2
+            area = 0.5 * np.sum((sq[1:] + sq[:-1]) * np.diff(ts)[:, None], axis=0)
+            return tuple(float(v) for v in np.sqrt(area / (ts[-1] - ts[0])))
+
+        assert m.residual_force_rms_N == pytest.approx(rms(5.0), rel=1e-13, abs=0)
+        for w in (4.9, 5.1):  # the measure is sensitive to the window's length
+            assert rms(w) != pytest.approx(rms(5.0), rel=1e-9), (sc, w)
+        last5 = t >= t[-1] - 5.0 - 1e-12
+        assert m.residual_tracking_error_m == tuple(float(v) for v in np.max(np.abs(r.tracking_error[last5]), axis=0))
+        row = run_summary(r)
+        assert row["final_error_m"] == max(m.residual_tracking_error_m)
+        assert row["residual_payload_rad"] == m.residual_payload_swing_rad == float(np.max(np.abs(r.q[last5, 4:6])))
+    c2 = {c.id: c for c in evaluate_claims(paper_runs["scenario1"])}["C2"]
+    assert "over the last 5 s of the run" in c2.interpretation

@@ -32,7 +32,7 @@ def _row(**over):
 
 
 def _evaluate(monkeypatch, p=None, ref=None, kind="none", duration=50.0, ratio=20.0, with_ref=True):
-    rows = {"tde_lqr": _row(**(p or {})), "asmc_tde": _row(**(ref or {}))}
+    rows = {"tde_lqr": _row(**{"residual_payload_rad": 0.004, **(p or {})}), "asmc_tde": _row(**(ref or {}))}
     seen = []
 
     def fake_summary(r, settle_delay):

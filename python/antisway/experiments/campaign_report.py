@@ -14,6 +14,7 @@ import numpy as np
 
 from antisway.experiments.campaign import SUMMARY_METRICS, CampaignResult
 from antisway.io import PathLike, atomic_write_text, write_json
+from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.plotting import save_figure
 
 if TYPE_CHECKING:  # pragma: no cover - third-party types only
@@ -29,10 +30,10 @@ BOX_METRICS: Tuple[str, ...] = (
 )
 #: Axis and table labels of the summary metrics.
 LABELS: Dict[str, str] = {
-    "transport_error_m": "max |e_a| during transport [m]", "final_error_m": "max |e_a| over the last 5 s [m]",
+    "transport_error_m": "max |e_a| during transport [m]", "final_error_m": f"max |e_a| over the last {RESIDUAL_WINDOW_S:g} s [m]",
     "settled_hook_rad": "hook swing after arrival + 10 s [rad]",
     "settled_payload_rad": "payload swing after arrival + 10 s [rad]",
-    "residual_payload_rad": "payload swing over the last 5 s [rad]", "max_payload_rad": "max payload swing [rad]",
+    "residual_payload_rad": f"payload swing over the last {RESIDUAL_WINDOW_S:g} s [rad]", "max_payload_rad": "max payload swing [rad]",
     "trolley_ITAE": "ITAE trolley", "hook_ITAE": "ITAE hook", "payload_ITAE": "ITAE payload",
     "peak_force_x_N": "peak |F_x| [N]", "peak_force_y_N": "peak |F_y| [N]",
     "chattering_x_N_per_s": "chattering x [N/s]", "chattering_y_N_per_s": "chattering y [N/s]",
@@ -79,7 +80,7 @@ def summary_markdown(result: CampaignResult, command: str = "") -> str:
     t = cfg.targets
     checks = ["completed without divergence or controller fault",
               f"transport error < {t['transport_error_m']:g} m" if t.get("transport_error_m") is not None else None,
-              f"final error (last 5 s) < {t['final_error_m']:g} m" if t.get("final_error_m") is not None else None,
+              f"final error (last {RESIDUAL_WINDOW_S:g} s) < {t['final_error_m']:g} m" if t.get("final_error_m") is not None else None,
               (f"hook and payload swing < {t['settled_swing_rad']:g} rad from arrival + {t['settle_delay_s']:g} s"
                if t.get("settled_swing_rad") is not None else None)]
     L.append("Targets of the failure counts: " + "; ".join(c for c in checks if c) + ".")

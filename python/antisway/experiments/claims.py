@@ -20,6 +20,7 @@ from antisway.experiments.paper import (
     log_distance,
     table_reduction,
 )
+from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 
 __all__ = ["REDUCTION_TOLERANCE_PP", "TABLE_FACTOR", "ClaimCheck", "evaluate_claims", "fmt", "paper_row", "pct"]
@@ -142,7 +143,7 @@ def evaluate_claims(results: Mapping[str, SimulationResult], proposed: str = "as
     claims.append(c)
 
     c = ClaimCheck("C2", "The errors converge to zero once the payload reaches the goal.",
-                   "max |e_a| per axis over the last 5 s of the run (t >= 45 s; the reference arrives at "
+                   f"max |e_a| per axis over the last {RESIDUAL_WINDOW_S:g} s of the run (the reference arrives at "
                    "30 s) below 1 mm, per controller.")
     for k, mk in m.items():
         e = mk.residual_tracking_error_m
@@ -150,7 +151,7 @@ def evaluate_claims(results: Mapping[str, SimulationResult], proposed: str = "as
     claims.append(c)
 
     c = ClaimCheck("C3", "ASMC-TDE has a smaller steady-state error and faster convergence than SMC-SAC.",
-                   "residual max |e_a| (last 5 s) of ASMC-TDE smaller than the baseline's on both axes.")
+                   f"residual max |e_a| (last {RESIDUAL_WINDOW_S:g} s) of ASMC-TDE smaller than the baseline's on both axes.")
     if has_p:
         for b in base:
             ep, eb = m[proposed].residual_tracking_error_m, m[b].residual_tracking_error_m
@@ -216,7 +217,7 @@ def evaluate_claims(results: Mapping[str, SimulationResult], proposed: str = "as
     claims.append(c)
 
     c = ClaimCheck("C10", "In steady state the ASMC-TDE force decays towards zero while SMC-SAC keeps a large amplitude.",
-                   "RMS force over the last 5 s of ASMC-TDE below the baseline's, on both axes.")
+                   f"RMS force over the last {RESIDUAL_WINDOW_S:g} s of ASMC-TDE below the baseline's, on both axes.")
     if has_p:
         for b in base:
             p, q = m[proposed].residual_force_rms_N, m[b].residual_force_rms_N

@@ -24,6 +24,7 @@ from antisway.experiments.paper import (
     table_reduction,
 )
 from antisway.experiments.targets import TargetCheck
+from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 
@@ -227,7 +228,7 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
                         "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
                         "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]"], rows))
     L.append("")
-    L.append("Residual = over the last 5 s of the run. Chattering = total variation of F per second.")
+    L.append(f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second.")
     L.append("")
     L.append("## Stability condition of the proof (eq. 14)")
     L.append("")

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Mapping, Optional
 
 from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, run_summary
+from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 
@@ -23,7 +24,7 @@ BEYOND_THRESHOLDS: Dict[str, float] = {
     "settled_swing_rad": 0.005,      # hook and payload, for t > arrival + settle_delay_s
     "settle_delay_s": 10.0,
     "transport_error_m": 0.04,       # max |e_a| for t <= arrival
-    "final_error_m": 0.005,          # max |e_a| over the last 5 s
+    "final_error_m": 0.005,          # max |e_a| over the last RESIDUAL_WINDOW_S
     "residual_payload_ratio": 0.5,   # white noise: residual payload swing <= 0.5 x ASMC-TDE's
     "peak_force_ratio": 1.5,         # per axis, <= 1.5 x ASMC-TDE's
     "chattering_ratio": 1.0,         # per axis, no higher than ASMC-TDE's
@@ -147,11 +148,11 @@ def evaluate_targets(scenario: Scenario, results: Mapping[str, SimulationResult]
         f"< {100 * th['transport_error_m']:g} cm", lambda r: _cm(r["transport_error_m"]),
         p["transport_error_m"] < th["transport_error_m"])
     if not forced:
-        add("tracking error at the end (last 5 s), max over x, y", f"< {1000 * th['final_error_m']:g} mm",
+        add(f"tracking error at the end (last {RESIDUAL_WINDOW_S:g} s), max over x, y", f"< {1000 * th['final_error_m']:g} mm",
             lambda r: _mm(r["final_error_m"]), p["final_error_m"] < th["final_error_m"])
     else:
         lim = None if ref is None else th["residual_payload_ratio"] * ref["residual_payload_rad"]
-        add("residual payload swing (last 5 s), forced by the noise on the payload",
+        add(f"residual payload swing (last {RESIDUAL_WINDOW_S:g} s), forced by the noise on the payload",
             f"<= {th['residual_payload_ratio']:g} x {reference}'s" + ("" if lim is None else f" = {lim:.3g} rad"),
             lambda r: _rad(r["residual_payload_rad"]), None if lim is None else p["residual_payload_rad"] <= lim)
     for what, key, ratio, unit in (("peak force", "peak_force", "peak_force_ratio", "N"),
