@@ -138,6 +138,22 @@ def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
     return rc, time.monotonic() - t0
 
 
+def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mutant], seconds: float) -> dict:
+    done = [m for m in sample if m.outcome != "pending"]
+    valid = [m for m in done if m.outcome != "invalid"]
+    killed = [m for m in valid if m.outcome in ("killed", "timeout")]
+    survivors = [m for m in valid if m.outcome == "survived"]
+    report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every), "sample": len(sample),
+              "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
+              "invalid": len(done) - len(valid),
+              "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
+              "seconds": round(seconds, 1), "mutants": [asdict(m) for m in sample]}
+    (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
+    (args.out / "cpp_survivors.txt").write_text(
+        "".join(f"{m.id} {m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}\n" for m in survivors))
+    return report
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=40, help="mutants in the sample (default 40)")
@@ -208,25 +224,16 @@ def main(argv: Optional[List[str]] = None) -> int:
             restore()
             print(f"[{i}/{len(sample)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
                   flush=True)
+            write_report(args, every, sample, time.monotonic() - t_start)  # a partial run leaves its numbers
     finally:
         restore()
         signal.signal(signal.SIGINT, old_int)
         signal.signal(signal.SIGTERM, old_term)
     run(compile_, None, logs / "rebuild.log")  # leave the build dir matching the sources
+    r = write_report(args, every, sample, time.monotonic() - t_start)
+    print(f"C++: {r['killed']} of {r['valid']} valid mutants killed ({r['score_percent']:.1f} %), {r['survived']} "
+          f"survived, {r['invalid']} did not compile; {r['seconds']:.0f} s")
 
-    valid = [m for m in sample if m.outcome != "invalid"]
-    killed = [m for m in valid if m.outcome in ("killed", "timeout")]
-    survivors = [m for m in valid if m.outcome == "survived"]
-    score = 100.0 * len(killed) / len(valid) if valid else 0.0
-    report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every),
-              "sample": len(sample), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
-              "invalid": len(sample) - len(valid), "score_percent": round(score, 1),
-              "seconds": round(time.monotonic() - t_start, 1), "mutants": [asdict(m) for m in sample]}
-    (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
-    (args.out / "cpp_survivors.txt").write_text(
-        "".join(f"{m.id} {m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}\n" for m in survivors))
-    print(f"C++: {len(killed)} of {len(valid)} valid mutants killed ({score:.1f} %), {len(survivors)} survived, "
-          f"{report['invalid']} did not compile; {report['seconds']:.0f} s")
     return 0
 
 

@@ -3,10 +3,11 @@
 the scenario-file reader and controller selection, with mutmut (requirements-mutation.txt).
 
 Run by ``make mutation`` (docs/reliability.md, "Mutation testing"). Each group below is
-mutated in its own scratch copy of the package (``build/mutation/py/GROUP``, the installed
-``_core`` extension copied beside the sources, found first through ``PYTHONPATH``) and tested
-with its own fast subset of the suite; the real sources are never touched. A full run starts
-from an empty mutmut cache.
+mutated in its own scratch copy of the package (``build/mutation/py/GROUP/src/antisway``, the
+installed ``_core`` extension copied beside the sources) and tested with its own fast subset of
+the suite; the real sources are never touched, and a full run starts from an empty scratch.
+mutmut 3 runs each mutant in a fork of one pytest process, only the tests that reach the
+mutated function; a mutant no test reaches counts as survived.
 
 Writes ``OUT/python.json`` (per group and in total: killed, survived, timeouts, the score and
 the run time) and ``OUT/python_survivors.txt`` (the diff of every survivor).
@@ -19,7 +20,6 @@ import glob
 import json
 import os
 import shutil
-import sqlite3
 import subprocess
 import sys
 import sysconfig
@@ -38,9 +38,8 @@ GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
                       ("test_scenarios.py", "test_scenario_schema.py", "test_reliability.py")),
     "controllers": (("python/antisway/controllers.py",), ("test_controllers.py",)),
 }
-#: mutmut's statuses: killed by a failing test, or by the timeout (an endless loop).
-KILLED = ("ok_killed", "bad_timeout")
-SURVIVED = ("bad_survived", "ok_suspicious")
+#: mutmut's statuses that count as killed: a failing test, pytest's internal error, a timeout.
+KILLED = ("killed", "timeout", "segfault")
 
 
 def _core_extension() -> Path:
@@ -51,47 +50,66 @@ def _core_extension() -> Path:
     return Path(found[0])
 
 
-def _scratch(work: Path) -> None:
+def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...]) -> None:
+    """The package as ``src/antisway`` (mutmut's layout) with ``_core`` beside it, the tests, and a
+    pyproject.toml with the project's pytest options and this group's mutmut section."""
     if work.exists():
         shutil.rmtree(work)
-    shutil.copytree(ROOT / "python", work / "python", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copy2(_core_extension(), work / "python" / "antisway")
+    shutil.copytree(ROOT / "python" / "antisway", work / "src" / "antisway", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy2(_core_extension(), work / "src" / "antisway")
     shutil.copytree(ROOT / "tests" / "python", work / "tests" / "python", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copy2(ROOT / "pyproject.toml", work / "pyproject.toml")
-    for extra in ("docs", "examples", "README.md"):
-        (work / extra).symlink_to(ROOT / extra)
+    shutil.copytree(ROOT / "docs", work / "docs")
+    only = [m.replace("python/antisway/", "src/antisway/") for m in modules]
+    py = ROOT / "pyproject.toml"
+    pytest_section = py.read_text().split("[tool.pytest.ini_options]", 1)[1].split("\n[", 1)[0]
+    (work / "pyproject.toml").write_text(
+        "[tool.pytest.ini_options]" + pytest_section.replace('testpaths = ["tests/python"]', "") + "\n"
+        "[tool.mutmut]\n"
+        'source_paths = ["src/"]\n'
+        f"only_mutate = {json.dumps(only)}\n"
+        'also_copy = ["docs/"]\n'
+        f"pytest_add_cli_args_test_selection = {json.dumps([f'tests/python/{t}' for t in tests])}\n")
 
 
-def _statuses(cache: Path) -> List[Tuple[int, str]]:
-    with sqlite3.connect(cache) as db:
-        return [(int(i), str(s)) for i, s in db.execute("SELECT id, status FROM Mutant ORDER BY id")]
+def _results(work: Path) -> Dict[str, str]:
+    """mutant name -> status, from mutmut's own bookkeeping (the .meta file of each module)."""
+    from mutmut.stats import status_by_exit_code
+
+    out: Dict[str, str] = {}
+    for meta in sorted((work / "mutants").rglob("*.meta")):
+        for key, code in json.loads(meta.read_text())["exit_code_by_key"].items():
+            out[key] = status_by_exit_code.get(code, f"exit code {code}")
+    return out
+
+
+def _mutmut(python: str) -> str:
+    return str(Path(python).parent / "mutmut")
 
 
 def run_group(name: str, work_root: Path, python: str) -> Dict[str, object]:
     modules, tests = GROUPS[name]
     work = work_root / name
-    _scratch(work)
-    runner = " ".join([python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-c", "pyproject.toml",
-                       "--rootdir", "."] + [f"tests/python/{t}" for t in tests])
-    env = dict(os.environ, PYTHONPATH=str(work / "python"), PYTHONDONTWRITEBYTECODE="1")
+    _scratch(work, modules, tests)
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    env.pop("PYTHONPATH", None)
     t0 = time.monotonic()
-    cmd = [python, "-m", "mutmut", "run", "--paths-to-mutate", ",".join(modules), "--tests-dir", "tests/python",
-           "--runner", runner, "--no-progress", "--simple-output"]
     with open(work_root / f"{name}.log", "w") as log:
-        subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
+        # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
+        # which must be the module already running (else it sets the start method twice)
+        subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2)], cwd=work, env=env,
+                       stdout=log, stderr=subprocess.STDOUT, check=False)
     seconds = time.monotonic() - t0
-    st = _statuses(work / ".mutmut-cache")
-    killed = [i for i, s in st if s in KILLED]
-    survived = [i for i, s in st if s in SURVIVED]
-    other = [(i, s) for i, s in st if s not in KILLED + SURVIVED]
+    st = _results(work)
+    killed = sorted(k for k, s in st.items() if s in KILLED)
+    survived = sorted(k for k, s in st.items() if s not in KILLED)
     diffs = []
-    for i in survived:
-        show = subprocess.run([python, "-m", "mutmut", "show", str(i)], cwd=work, env=env, capture_output=True, text=True)
-        diffs.append(f"## {name} mutant {i}\n{show.stdout.strip()}\n")
+    for key in survived:
+        show = subprocess.run([_mutmut(python), "show", key], cwd=work, env=env, capture_output=True, text=True)
+        diffs.append(f"## {name}: {key} ({st[key]})\n{show.stdout.strip()}\n")
     return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
-            "survived": len(survived), "not_run": [f"{i}:{s}" for i, s in other],
-            "score_percent": round(100.0 * len(killed) / max(1, len(killed) + len(survived)), 1),
-            "seconds": round(seconds, 1), "survivor_ids": survived, "_diffs": diffs}
+            "survived": len(survived),
+            "score_percent": round(100.0 * len(killed) / max(1, len(st)), 1),
+            "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived}, "_diffs": diffs}
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -113,8 +131,8 @@ def main(argv: Optional[List[str]] = None) -> int:
               f"{g['seconds']:.0f} s", flush=True)
     killed = sum(g["killed"] for g in groups.values())
     survived = sum(g["survived"] for g in groups.values())
-    report = {"tool": "mutmut " + subprocess.run([sys.executable, "-m", "mutmut", "version"], capture_output=True,
-                                                 text=True).stdout.strip(),
+    report = {"tool": subprocess.run([sys.executable, "-m", "mutmut", "--version"], capture_output=True,
+                                     text=True).stdout.strip(),
               "killed": killed, "survived": survived,
               "score_percent": round(100.0 * killed / max(1, killed + survived), 1),
               "seconds": round(time.monotonic() - t0, 1), "groups": groups}
