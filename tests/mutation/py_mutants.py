@@ -86,29 +86,31 @@ def _mutmut(python: str) -> str:
     return str(Path(python).parent / "mutmut")
 
 
-def run_group(name: str, work_root: Path, python: str) -> Dict[str, object]:
+def run_group(name: str, work_root: Path, python: str, collect: bool = False, diffs_too: bool = True) -> Dict[str, object]:
     modules, tests = GROUPS[name]
     work = work_root / name
-    _scratch(work, modules, tests)
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     env.pop("PYTHONPATH", None)
     t0 = time.monotonic()
-    with open(work_root / f"{name}.log", "w") as log:
-        # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
-        # which must be the module already running (else it sets the start method twice)
-        subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2)], cwd=work, env=env,
-                       stdout=log, stderr=subprocess.STDOUT, check=False)
+    if not collect:
+        _scratch(work, modules, tests)
+        with open(work_root / f"{name}.log", "w") as log:
+            # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
+            # which must be the module already running (else it sets the start method twice)
+            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2)], cwd=work, env=env,
+                           stdout=log, stderr=subprocess.STDOUT, check=False)
     seconds = time.monotonic() - t0
     st = _results(work)
     killed = sorted(k for k, s in st.items() if s in KILLED)
-    survived = sorted(k for k, s in st.items() if s not in KILLED)
+    pending = sorted(k for k, s in st.items() if s == "not checked")
+    survived = sorted(k for k, s in st.items() if s not in KILLED and s != "not checked")
     diffs = []
-    for key in survived:
+    for key in survived if diffs_too else ():
         show = subprocess.run([_mutmut(python), "show", key], cwd=work, env=env, capture_output=True, text=True)
         diffs.append(f"## {name}: {key} ({st[key]})\n{show.stdout.strip()}\n")
     return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
-            "survived": len(survived),
-            "score_percent": round(100.0 * len(killed) / max(1, len(st)), 1),
+            "survived": len(survived), "not_checked": len(pending),
+            "score_percent": round(100.0 * len(killed) / max(1, len(killed) + len(survived)), 1),
             "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived}, "_diffs": diffs}
 
 
@@ -117,6 +119,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation" / "py")
     ap.add_argument("--groups", default=",".join(GROUPS), help=f"comma-separated, of {', '.join(GROUPS)}")
+    ap.add_argument("--collect", action="store_true", help="only read the results of an earlier (or interrupted) run")
+    ap.add_argument("--no-diffs", action="store_true", help="list the survivors without their diffs")
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     args.work.mkdir(parents=True, exist_ok=True)
@@ -124,7 +128,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     groups = {}
     diffs: List[str] = []
     for name in args.groups.split(","):
-        g = run_group(name, args.work, sys.executable)
+        g = run_group(name, args.work, sys.executable, args.collect, not args.no_diffs)
         diffs += g.pop("_diffs")
         groups[name] = g
         print(f"{name}: {g['killed']} of {g['killed'] + g['survived']} killed ({g['score_percent']} %), "
