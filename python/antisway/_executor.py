@@ -10,7 +10,7 @@ take ``executor=None, workers=N`` and run on what :func:`executor_scope` yields:
   and shut down when the block ends, whatever happens in it.
 
 :func:`dask_executor` turns a ``dask.distributed`` scheduler address (or ``"local[:N]"``, a
-LocalCluster started here without a dashboard) into an executor, and closes what it started.
+LocalCluster started here with its HTTP server on a free port) into an executor, and closes what it started.
 """
 
 from __future__ import annotations
@@ -189,7 +189,8 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
     scheduler : str
         ``"tcp://host:port"``, or ``"local"`` / ``"local:N"`` to start a LocalCluster of N
         single-threaded worker processes here (default N: ``workers``, else the number of
-        cores), without a dashboard (so a busy port 8787 does not matter).
+        cores), its HTTP server (dashboard) on a free port: ``dashboard_address=None``
+        still binds 8787, and a busy 8787 then fails the start.
     workers : int, optional
         Worker processes of a local cluster when ``scheduler`` does not say.
 
@@ -205,7 +206,7 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
         if scheduler == "local" or scheduler.startswith("local:"):
             n = int(scheduler.partition(":")[2] or workers or os.cpu_count() or 1)
             cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                       dashboard_address=":0"))
+                                                       dashboard_address=":0"))  # any free port, never 8787
             client = stack.enter_context(Client(cluster))
         else:
             client = stack.enter_context(Client(scheduler))
