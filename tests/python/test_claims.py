@@ -254,3 +254,14 @@ def test_paper_scenario_targets_are_pinned(paper_runs, scenario, n):
 
     checks = evaluate_targets(antisway.get_scenario(scenario), paper_runs[scenario])
     assert [(c.id, c.holds) for c in checks] == [(f"T{i}", True) for i in range(1, n + 1)]
+
+
+@pytest.mark.parametrize("cid, field", [("C3", "residual_tracking_error_m"), ("C10", "residual_force_rms_N"),
+                                        ("C11", "chattering_N_per_s")])
+def test_per_axis_comparisons_compare_the_same_axis(cid, field):
+    # x worse, y better, and y of ASMC-TDE below x of the baseline: only an axis mix-up holds
+    # (mutants that compared p[1] with q[0], or p[0] with q[1], survived the symmetric cases).
+    claims = _claims(p=_good_proposed(**{field: (3.0, 1.0)}), b=_good_baseline(**{field: (2.0, 4.0)}))
+    assert _holds(claims, cid) == [False]
+    claims = _claims(p=_good_proposed(**{field: (1.0, 3.0)}), b=_good_baseline(**{field: (4.0, 2.0)}))
+    assert _holds(claims, cid) == [False]
