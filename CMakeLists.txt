@@ -1,16 +1,20 @@
 cmake_minimum_required(VERSION 3.18)
-project(antisway VERSION 0.2.0 DESCRIPTION "Real-time anti-sway control for 3D double-pendulum overhead cranes" LANGUAGES CXX)
+project(antisway VERSION 0.2.0 DESCRIPTION "Real-time anti-sway control for 3D double-pendulum overhead cranes" LANGUAGES C CXX)
 
 if(DEFINED SKBUILD)
   set(_antisway_default_python ON)
   set(_antisway_default_tests OFF)
 else()
   set(_antisway_default_python OFF)
-  set(_antisway_default_tests ${PROJECT_IS_TOP_LEVEL})
+  # A consumer's build needs neither GoogleTest nor Google Benchmark: the Makefile and CI turn
+  # the tests on.
+  set(_antisway_default_tests OFF)
 endif()
 option(ANTISWAY_BUILD_PYTHON "Build the pybind11 module antisway._core" ${_antisway_default_python})
 option(ANTISWAY_BUILD_TESTS "Build the GoogleTest suite (ctest)" ${_antisway_default_tests})
 option(ANTISWAY_BUILD_EXAMPLES "Build the examples in-tree" OFF)
+option(ANTISWAY_BUILD_FMU "Build the FMI 2.0 Co-Simulation FMUs (controller and crane); needs FMPy's FMI headers" ${_antisway_default_python})
+option(BUILD_SHARED_LIBS "Build libantisway as a shared library (default: static)" OFF)
 option(ANTISWAY_EIGEN_NO_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC: Eigen asserts on any heap allocation it is told to forbid" OFF)
 option(ANTISWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTISWAY_TSAN "Build with ThreadSanitizer" OFF)
@@ -49,6 +53,10 @@ if(ANTISWAY_BUILD_PYTHON)
   add_subdirectory(bindings)
 endif()
 
+if(ANTISWAY_BUILD_FMU)
+  add_subdirectory(fmu)
+endif()
+
 if(ANTISWAY_BUILD_EXAMPLES)
   add_subdirectory(examples/rt_host)
   add_subdirectory(examples/custom_controller)
@@ -67,7 +75,15 @@ if(NOT ANTISWAY_BUILD_PYTHON)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(DIRECTORY cpp/include/antisway DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cpp/include/antisway/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/antisway)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cpp/include/antisway/version.hpp
+                ${CMAKE_CURRENT_BINARY_DIR}/cpp/include/antisway/export.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/antisway)
+  # pkg-config: cflags and libs of the installed library (Eigen's through its own .pc file).
+  if(NOT BUILD_SHARED_LIBS)
+    set(ANTISWAY_PC_DEFINES "-DANTISWAY_STATIC_DEFINE")
+  endif()
+  configure_file(cmake/antisway.pc.in ${CMAKE_CURRENT_BINARY_DIR}/antisway.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/antisway.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   install(EXPORT antiswayTargets NAMESPACE antisway:: FILE antiswayTargets.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/antisway)
   configure_package_config_file(cmake/antiswayConfig.cmake.in

@@ -8,11 +8,13 @@ VENV     := .venv
 VPY      := $(VENV)/bin/python
 BUILD    := build/cpp
 JOBS     ?= $(shell nproc)
-DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
+DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ gcc make pkg-config
 OUT      ?= out
 # ccache, when present, serves every build dir of every worktree (CMake reads this variable).
 export CMAKE_CXX_COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
 
+
+.PHONY: docs-fmu
 .PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz clean
 
 help:
@@ -142,3 +144,9 @@ stubs: bind-module
 
 docs-config: bind-module
 	PYTHONPATH=$(BIND_PKG) $(VPY) docs/gen_configuration.py --out docs/configuration.md
+
+# docs/fmu_variables.md from the FMU models (the same definitions the FMU binaries run on).
+docs-fmu: venv
+	cmake -S . -B build/fmu -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_FMU=ON -DPython3_EXECUTABLE=$(abspath $(VPY))
+	cmake --build build/fmu -j $(JOBS) --target antisway_fmu_describe
+	build/fmu/fmu/antisway_fmu_describe markdown docs/fmu_variables.md

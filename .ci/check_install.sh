@@ -44,4 +44,36 @@ cmake -S examples/custom_controller -B "$tmp/custom" -G Ninja -DCMAKE_BUILD_TYPE
       -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
 cmake --build "$tmp/custom" -j "$jobs"
 "$tmp/custom/custom_controller"
+
+echo "== build examples/c_host (C99, the C ABI only) against the installed package with CMake"
+cmake -S examples/c_host -B "$tmp/c_host" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+cmake --build "$tmp/c_host" -j "$jobs"
+"$tmp/c_host/c_host" asmc_tde 20
+"$tmp/c_host/c_host" tde_lqr 20
+
+echo "== the same program by gcc and pkg-config alone (static library)"
+pc="$(dirname "$(find "$prefix" -name antisway.pc -print -quit)")"
+[[ -n "$pc" && "$pc" != "." ]] || { echo "check_install: antisway.pc not installed" >&2; exit 1; }
+PKG_CONFIG_PATH="$pc" pkg-config --exists 'antisway >= 0.2' || { echo "check_install: pkg-config does not find antisway >= 0.2" >&2; exit 1; }
+# shellcheck disable=SC2046
+gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2 examples/c_host/main.c -o "$tmp/c_host_gcc" \
+    $(PKG_CONFIG_PATH="$pc" pkg-config --cflags --libs antisway) -lstdc++ -lm
+"$tmp/c_host_gcc" asmc_tde 20
+
+echo "== a shared build (BUILD_SHARED_LIBS=ON): only the marked symbols are exported"
+cmake -S . -B "$tmp/shared" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON \
+      -DANTISWAY_BUILD_TESTS=OFF -DANTISWAY_BUILD_PYTHON=OFF -DANTISWAY_BUILD_EXAMPLES=OFF
+cmake --build "$tmp/shared" -j "$jobs"
+cmake --install "$tmp/shared" --prefix "$tmp/shared_prefix"
+so="$(find "$tmp/shared_prefix" -name 'libantisway.so.0.2' -print -quit)"
+[[ -n "$so" ]] || { echo "check_install: libantisway.so.0.2 (SONAME) not installed" >&2; exit 1; }
+nm -D --defined-only "$so" | grep -q ' T as_controller_update$' || { echo "check_install: as_controller_update not exported" >&2; exit 1; }
+if nm -DC --defined-only "$so" | grep -q 'AnyConfig'; then echo "check_install: internal symbols are exported" >&2; exit 1; fi
+spc="$(dirname "$(find "$tmp/shared_prefix" -name antisway.pc -print -quit)")"
+# shellcheck disable=SC2046
+gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2 examples/c_host/main.c -o "$tmp/c_host_shared" \
+    $(PKG_CONFIG_PATH="$spc" pkg-config --cflags --libs antisway) -lm -Wl,-rpath,"$(dirname "$so")"
+"$tmp/c_host_shared" tde_lqr 20
 echo "check_install: OK"

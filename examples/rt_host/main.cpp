@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <atomic>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -87,7 +89,15 @@ double deg(double rad) { return rad * 57.29577951308232; }
 
 }  // namespace
 
+// SIGINT / SIGTERM end the loop at the next cycle; the statistics are printed as after a full run.
+// A lock-free atomic is what a signal handler may touch.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag must be lock-free for the signal handler");
+extern "C" void request_stop(int) { g_stop.store(true, std::memory_order_relaxed); }
+
 int main(int argc, char** argv) {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   Options opt;
   if (!parse(argc, argv, opt)) return 2;
   using namespace antisway;
@@ -159,7 +169,11 @@ int main(int argc, char** argv) {
       first.value[0] = 1.5;
       first.value[1] = 1.0;
       mailbox.push(first);
-      std::this_thread::sleep_until(t_start + std::chrono::duration<double>(opt.second_goal_at));
+      // Sleeps in short steps so that a stop request does not wait for the second goal.
+      const auto second_at = t_start + std::chrono::duration<double>(opt.second_goal_at);
+      while (!g_stop.load(std::memory_order_relaxed) && std::chrono::steady_clock::now() < second_at)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (g_stop.load(std::memory_order_relaxed)) return;
       ReferenceCommand second;
       second.value[0] = 0.5;
       second.value[1] = 2.0;
@@ -168,6 +182,7 @@ int main(int argc, char** argv) {
 
     // ---- the real-time part: no allocation, no lock, no exception ----
     const LoopStats stats = loop.run([&](std::int64_t, double t) {
+      if (g_stop.load(std::memory_order_relaxed)) return false;
       const std::int64_t k = std::llround(t / T);
       // The plant keeps moving during missed deadlines (after an overrun): catch up first.
       if (!advance_plant_to(k)) return false;
@@ -198,6 +213,7 @@ int main(int argc, char** argv) {
     operator_thread.join();
 
     // ---- report ----
+    if (g_stop.load(std::memory_order_relaxed)) std::printf("rt_host: stopped by a signal; statistics so far\n");
     std::printf("loop: %lld cycles in %.3f s, %lld overruns, %lld missed deadlines\n",
                 static_cast<long long>(stats.cycles), stats.elapsed_s, static_cast<long long>(stats.overruns),
                 static_cast<long long>(stats.missed_deadlines));

@@ -23,8 +23,11 @@
     run, a summary with percentiles and failure counts, box plots.
 ``antisway demo``
     Free-swing energy check of the plant model.
+``antisway export fmu controller|crane --out FILE.fmu``
+    The FMI 2.0 Co-Simulation FMU of the controller (with its reference generator) or of the
+    crane, for FMPy, Simulink, OpenModelica or Dymola (docs/integration.md).
 
-Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.analyze`,
+Each verb is a module of this package (:mod:`~antisway.cli.run`, :mod:`~antisway.cli.analyze`, :mod:`~antisway.cli.export`,
 :mod:`~antisway.cli.tune`, :mod:`~antisway.cli.campaign`, :mod:`~antisway.cli.demo`) with an
 ``add_parser`` and a ``main``. Progress messages go to stderr through :mod:`logging` (and tqdm
 bars for long work); ``--quiet`` shows warnings only. Results go to stdout.
@@ -43,7 +46,7 @@ from typing import Iterator, List, Optional
 
 from tqdm import tqdm
 
-from antisway.cli import analyze, campaign, demo, run, tune
+from antisway.cli import analyze, campaign, demo, export, run, tune
 
 __all__ = ["main"]
 
@@ -92,7 +95,7 @@ def _build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="antisway", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
-    for verb in (demo, run, tune, campaign, analyze):
+    for verb in (demo, run, tune, campaign, analyze, export):
         verb.add_parser(sub)
     return parser
 

@@ -41,6 +41,14 @@ DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6&
                                 const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept;
 
 // Mechanical energy; potential measured from the trolley plane (z up).
+// Positions of the hook and the payload in the crane frame (z up, 0 at the trolley) [m]:
+// hook = (x, y, 0) + l1 (S1 C2, S2, -C1 C2), payload = hook + l2 (S3 C4, S4, -C3 C4).
+struct BodyPositions {
+  Eigen::Vector3d hook;
+  Eigen::Vector3d payload;
+};
+BodyPositions body_positions(const CraneParams& p, const Vec6& q) noexcept;
+
 double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
 double potential_energy(const CraneParams& p, const Vec6& q) noexcept;
 double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;

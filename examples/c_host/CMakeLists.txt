@@ -1,0 +1,17 @@
+# A C program (compiled by a C compiler) running a PLC-style fixed-cycle task through the C ABI
+# only, against the installed package:
+#   cmake -S examples/c_host -B build/c_host -DCMAKE_PREFIX_PATH=/where/antisway/is/installed
+#   cmake --build build/c_host && build/c_host/c_host
+cmake_minimum_required(VERSION 3.18)
+project(antisway_c_host LANGUAGES C CXX)  # CXX: the static library needs the C++ runtime to link
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT TARGET antisway::antisway)
+  find_package(antisway 0.2 REQUIRED)
+endif()
+add_executable(c_host main.c)
+target_link_libraries(c_host PRIVATE antisway::antisway m)
+set_target_properties(c_host PROPERTIES LINKER_LANGUAGE CXX)
+target_compile_options(c_host PRIVATE -Wall -Wextra -pedantic -Werror)

@@ -1,0 +1,50 @@
+"""``antisway export fmu controller|crane --out FILE.fmu``: the FMI 2.0 Co-Simulation FMUs."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+from antisway.fmu import FMU_NAMES, export_fmu
+
+__all__ = ["add_parser", "main"]
+
+_log = logging.getLogger("antisway.cli")
+
+
+def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """Register the verb.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        The subcommands of ``antisway``.
+    """
+    export = sub.add_parser("export", help="write an FMU of the controller or the crane (FMI 2.0 Co-Simulation)")
+    what = export.add_subparsers(dest="what", required=True)
+    fmu = what.add_parser("fmu", help="an FMU file (variables: docs/fmu_variables.md)")
+    fmu.add_argument("which", choices=FMU_NAMES, help="the controller (with its reference) or the crane")
+    fmu.add_argument("--out", required=True, help="the .fmu file to write (its folder must exist)")
+    fmu.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    """Write the FMU.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``which`` and ``out``.
+
+    Returns
+    -------
+    int
+        0, or 2 when the file cannot be written.
+    """
+    try:
+        path = export_fmu(args.which, args.out)
+    except (FileNotFoundError, PermissionError, IsADirectoryError) as e:
+        _log.error("antisway export: %s", e)
+        return 2
+    print(path)
+    return 0

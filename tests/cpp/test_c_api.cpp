@@ -1,0 +1,215 @@
+// The C ABI: every bad input returns a status and a message and none crashes (these run under
+// ASan/UBSan in make test-sanitize too); a controller driven through the ABI matches the C++ one
+// bit for bit; body positions agree with the potential energy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "antisway/antisway.h"
+#include "antisway/antisway.hpp"
+#include "antisway/version.hpp"
+
+namespace {
+
+TEST(CApi, VersionAndStatusStrings) {
+  EXPECT_EQ(as_abi_version(), ANTISWAY_ABI_VERSION);
+  EXPECT_STREQ(as_version(), ANTISWAY_VERSION_STRING);
+  EXPECT_STREQ(as_status_string(AS_OK), "ok");
+  EXPECT_STREQ(as_status_string(static_cast<as_status>(99)), "unknown");
+}
+
+TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
+  as_config* c = as_config_create(AS_CONFIG_SLIDING_MODE);
+  ASSERT_NE(c, nullptr);
+  int32_t n = 0;
+  ASSERT_EQ(as_config_field_count(c, &n), AS_OK);
+  EXPECT_EQ(n, static_cast<int32_t>(antisway::fields<antisway::SlidingModeConfig>().fields.size()));
+  as_field_info info;
+  ASSERT_EQ(as_config_field(c, 0, &info), AS_OK);
+  EXPECT_STREQ(info.name, antisway::fields<antisway::SlidingModeConfig>().fields[0].name);
+  EXPECT_EQ(as_config_field(c, n, &info), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(as_config_field(c, -1, &info), AS_UNKNOWN_FIELD);
+  double v = 0;
+  ASSERT_EQ(as_config_get(c, "Gamma", 1, &v), AS_OK);
+  EXPECT_EQ(v, 15.0);
+  as_config_destroy(c);
+  EXPECT_EQ(as_config_create(static_cast<as_config_kind>(42)), nullptr);
+  as_config_destroy(nullptr);  // allowed
+}
+
+TEST(CApi, BadValuesNameTheFieldAndTheRule) {
+  as_config* c = as_config_create(AS_CONFIG_SLIDING_MODE);
+  char msg[256];
+  EXPECT_EQ(as_config_set(c, "Gamma", 0, -1.0, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("SlidingModeConfig.Gamma[0] must be > 0"), std::string::npos) << msg;
+  EXPECT_EQ(as_config_set(c, "Gamma", 0, NAN, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_config_set(c, "Gamma", 2, 1.0, msg, sizeof msg), AS_UNKNOWN_FIELD);
+  EXPECT_NE(std::string(msg).find("components 0 .. 1"), std::string::npos) << msg;
+  EXPECT_EQ(as_config_set(c, "gamma", 0, 1.0, msg, sizeof msg), AS_UNKNOWN_FIELD);
+  EXPECT_NE(std::string(msg).find("no field 'gamma'"), std::string::npos) << msg;
+  EXPECT_EQ(as_config_set(c, "switching", 0, 0.5, msg, sizeof msg), AS_CONFIG_ERROR);  // a choice is whole
+  double v = 0;
+  ASSERT_EQ(as_config_get(c, "Gamma", 0, &v), AS_OK);
+  EXPECT_EQ(v, 12.0);  // unchanged by the refused sets
+  as_config_destroy(c);
+}
+
+TEST(CApi, NullArgumentsAreRefused) {
+  char msg[64];
+  as_config* c = as_config_create(AS_CONFIG_TDE_LQR);
+  double v;
+  int32_t n;
+  as_field_info info;
+  EXPECT_EQ(as_config_set(nullptr, "T", 0, 1.0, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_set(c, nullptr, 0, 1.0, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_get(c, "T", 0, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_get(nullptr, "T", 0, &v), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_field_count(nullptr, &n), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_field(c, 0, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_validate(nullptr, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_create(AS_CONTROLLER_TDE_LQR, c, nullptr, nullptr, nullptr, nullptr, msg, sizeof msg),
+            AS_NULL_ARGUMENT);
+  as_controller* ctl = reinterpret_cast<as_controller*>(0x1);
+  EXPECT_EQ(as_controller_create(AS_CONTROLLER_TDE_LQR, nullptr, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg),
+            AS_NULL_ARGUMENT);
+  EXPECT_EQ(ctl, nullptr);  // an out handle is cleared on failure
+  as_measurement m{};
+  as_reference_sample r{};
+  as_output o{};
+  EXPECT_EQ(as_controller_update(nullptr, &m, &r, 0.0, &o), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_reset(nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_period(nullptr, &v), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_sample_at(nullptr, 0.0, &r), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_set_goal(nullptr, r.pos, 0.0, nullptr, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_plant_step(nullptr, r.pos, nullptr, 0.001), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_plant_state(nullptr, &m, nullptr), AS_NULL_ARGUMENT);
+  as_controller_destroy(nullptr);
+  as_reference_destroy(nullptr);
+  as_plant_destroy(nullptr);
+  as_config_destroy(c);
+}
+
+TEST(CApi, WrongKindsAndTooSmallBuffers) {
+  as_config* law = as_config_create(AS_CONFIG_TDE_LQR);
+  as_config* crane = as_config_create(AS_CONFIG_CRANE);
+  as_controller* ctl = nullptr;
+  char msg[256];
+  EXPECT_EQ(as_controller_create(AS_CONTROLLER_ASMC_TDE, law, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg),
+            AS_WRONG_KIND);
+  EXPECT_NE(std::string(msg).find("AS_CONFIG_SLIDING_MODE"), std::string::npos) << msg;
+  EXPECT_EQ(as_controller_create(AS_CONTROLLER_TDE_LQR, law, law, nullptr, nullptr, &ctl, msg, sizeof msg),
+            AS_WRONG_KIND);
+  EXPECT_EQ(as_controller_create(static_cast<as_controller_kind>(9), law, nullptr, nullptr, nullptr, &ctl, msg,
+                                 sizeof msg),
+            AS_CONFIG_ERROR);
+  // A message that does not fit is truncated and terminated; the error status is kept.
+  char tiny[8];
+  std::memset(tiny, 'x', sizeof tiny);
+  EXPECT_EQ(as_config_set(crane, "l1", 0, -1.0, tiny, sizeof tiny), AS_CONFIG_ERROR);
+  EXPECT_EQ(std::strlen(tiny), 7u);
+  EXPECT_EQ(as_config_set(crane, "l1", 0, -1.0, nullptr, 0), AS_CONFIG_ERROR);
+  // Success with no buffer at all is plain success.
+  EXPECT_EQ(as_config_set(crane, "l1", 0, 1.1, nullptr, 0), AS_OK);
+  as_config_destroy(law);
+  as_config_destroy(crane);
+}
+
+TEST(CApi, ConstructionErrorsAreStatusesWithTheConstructorsMessage) {
+  as_config* law = as_config_create(AS_CONFIG_TDE_LQR);
+  char msg[256];
+  // R = 1e-300 passes the field's range but makes the Riccati solve fail at construction.
+  ASSERT_EQ(as_config_set(law, "R", 0, 1e-300, msg, sizeof msg), AS_OK);
+  as_controller* ctl = nullptr;
+  const as_status s = as_controller_create(AS_CONTROLLER_TDE_LQR, law, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg);
+  if (s != AS_OK) {
+    EXPECT_EQ(s, AS_CONFIG_ERROR);
+    EXPECT_NE(std::string(msg).find("TdeLqrConfig"), std::string::npos) << msg;
+    EXPECT_EQ(ctl, nullptr);
+  }
+  as_controller_destroy(ctl);
+  const double start[2] = {NAN, 0.0};
+  as_reference* ref = nullptr;
+  EXPECT_EQ(as_reference_create(nullptr, start, 0.0, &ref, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("start[0] must be finite"), std::string::npos) << msg;
+  as_plant* plant = nullptr;
+  const double q0[6] = {0, 0, NAN, 0, 0, 0}, qd0[6] = {0};
+  EXPECT_EQ(as_plant_create(nullptr, q0, qd0, &plant, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_EQ(plant, nullptr);
+  as_config_destroy(law);
+}
+
+TEST(CApi, ControllerThroughTheAbiEqualsTheCppOneBitForBit) {
+  as_config* law = as_config_create(AS_CONFIG_SLIDING_MODE);
+  char msg[256];
+  as_controller* ctl = nullptr;
+  ASSERT_EQ(as_controller_create(AS_CONTROLLER_ASMC_TDE, law, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg), AS_OK)
+      << msg;
+  antisway::AsmcTde native(antisway::asmc_tde_defaults());
+  antisway::ControlOutput no;
+  as_output o{};
+  for (int k = 0; k < 200; ++k) {
+    const double t = k * 0.002;
+    antisway::Measurement m;
+    as_measurement cm;
+    for (int i = 0; i < 6; ++i) {
+      m.q[i] = cm.q[i] = 0.01 * std::sin(0.3 * k + i);
+      m.qd[i] = cm.qd[i] = 0.02 * std::cos(0.2 * k + i);
+    }
+    antisway::ReferenceSample r;
+    r.pos = antisway::Vec2(0.001 * k, 0.002 * k);
+    as_reference_sample cr = {{r.pos[0], r.pos[1]}, {0, 0}, {0, 0}};
+    native.update(m, r, t, no);
+    ASSERT_EQ(as_controller_update(ctl, &cm, &cr, t, &o), AS_OK);
+    ASSERT_EQ(o.force[0], no.force[0]);
+    ASSERT_EQ(o.force[1], no.force[1]);
+    ASSERT_EQ(o.status, static_cast<int32_t>(no.status));
+  }
+  // A NaN measurement is a fault sample, reported through the status, never a NaN force.
+  as_measurement bad{};
+  bad.q[2] = NAN;
+  as_reference_sample cr{};
+  ASSERT_EQ(as_controller_update(ctl, &bad, &cr, 1.0, &o), AS_OK);
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.fault, 1);
+  EXPECT_TRUE(std::isfinite(o.force[0]));
+  double T = 0;
+  ASSERT_EQ(as_controller_period(ctl, &T), AS_OK);
+  EXPECT_EQ(T, 0.002);
+  as_controller_destroy(ctl);
+  as_config_destroy(law);
+}
+
+TEST(CApi, PlantStepChecksItsArguments) {
+  const double q0[6] = {0, 0, 0.05, 0, 0, 0}, qd0[6] = {0};
+  as_plant* plant = nullptr;
+  char msg[128];
+  ASSERT_EQ(as_plant_create(nullptr, q0, qd0, &plant, msg, sizeof msg), AS_OK);
+  const double f[2] = {0, 0};
+  EXPECT_EQ(as_plant_step(plant, f, nullptr, 0.0), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_plant_step(plant, f, nullptr, NAN), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_plant_step(plant, f, nullptr, 0.001), AS_OK);
+  as_measurement s;
+  double t = 0;
+  ASSERT_EQ(as_plant_state(plant, &s, &t), AS_OK);
+  EXPECT_EQ(t, 0.001);
+  antisway::Plant native(antisway::CraneParams{}, antisway::State{});
+  as_plant_destroy(plant);
+}
+
+TEST(BodyPositions, AgreeWithThePotentialEnergyAndTheCableLengths) {
+  const antisway::CraneParams p;
+  for (int k = 0; k < 50; ++k) {
+    antisway::Vec6 q;
+    for (int i = 0; i < 6; ++i) q[i] = 0.6 * std::sin(1.7 * k + 2.3 * i);
+    const antisway::BodyPositions b = antisway::body_positions(p, q);
+    const Eigen::Vector3d trolley(q[0], q[1], 0.0);
+    EXPECT_NEAR((b.hook - trolley).norm(), p.l1, 1e-14);
+    EXPECT_NEAR((b.payload - b.hook).norm(), p.l2, 1e-14);
+    // V = g (m1 z_hook + m2 z_payload): an independent reading of the heights.
+    EXPECT_NEAR(antisway::potential_energy(p, q), p.g * (p.m1 * b.hook.z() + p.m2 * b.payload.z()), 1e-12);
+  }
+}
+
+}  // namespace
