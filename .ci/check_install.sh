@@ -10,6 +10,9 @@ trap 'rm -rf "$tmp"' EXIT
 prefix="$tmp/prefix"
 jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
+echo "== every public declaration is exported from a shared build (ANTISWAY_API)"
+python3 .ci/check_exports.py
+
 echo "== configure and build the library"
 cmake -S . -B "$tmp/lib" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DANTISWAY_BUILD_TESTS=OFF -DANTISWAY_BUILD_PYTHON=OFF -DANTISWAY_BUILD_EXAMPLES=OFF
@@ -37,6 +40,18 @@ cmake --build "$tmp/example" -j "$jobs"
 
 echo "== run it for 1 s"
 "$tmp/example/rt_host" --duration 1 --second-goal-at 0.5
+
+echo "== SIGINT and SIGTERM end rt_host with its statistics and exit code 0"
+for sig in INT TERM; do
+  "$tmp/example/rt_host" --duration 60 > "$tmp/rt_host_$sig.txt" 2>&1 &
+  pid=$!
+  sleep 1
+  kill -s "$sig" "$pid"
+  rc=0; wait "$pid" || rc=$?
+  [[ $rc -eq 0 ]] || { echo "check_install: rt_host exited $rc on SIG$sig" >&2; cat "$tmp/rt_host_$sig.txt" >&2; exit 1; }
+  grep -q "stopped by a signal" "$tmp/rt_host_$sig.txt" && grep -q "wake-up latency" "$tmp/rt_host_$sig.txt" \
+    || { echo "check_install: rt_host printed no statistics on SIG$sig" >&2; cat "$tmp/rt_host_$sig.txt" >&2; exit 1; }
+done
 
 echo "== build and run examples/custom_controller against the installed package"
 cmake -S examples/custom_controller -B "$tmp/custom" -G Ninja -DCMAKE_BUILD_TYPE=Release \
@@ -76,4 +91,11 @@ spc="$(dirname "$(find "$tmp/shared_prefix" -name antisway.pc -print -quit)")"
 gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2 examples/c_host/main.c -o "$tmp/c_host_shared" \
     $(PKG_CONFIG_PATH="$spc" pkg-config --cflags --libs antisway) -lm -Wl,-rpath,"$(dirname "$so")"
 "$tmp/c_host_shared" tde_lqr 20
+echo "== the C++ example against the shared library"
+cmake -S examples/rt_host -B "$tmp/rt_shared" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$tmp/shared_prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+cmake --build "$tmp/rt_shared" -j "$jobs"
+ldd "$tmp/rt_shared/rt_host" | grep -q "libantisway.so.0.2" || { echo "check_install: rt_host is not linked to the shared library" >&2; exit 1; }
+"$tmp/rt_shared/rt_host" --duration 1 --second-goal-at 0.5
 echo "check_install: OK"

@@ -32,9 +32,7 @@ std::string escape(const std::string& s) {
 std::string number(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "INF" : "-INF";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return antisway::format_value(v);  // the shortest decimal that reads back exactly
 }
 
 std::string start_of(const Variable& v) {

@@ -18,6 +18,7 @@ from fmpy.validation import validate_fmu  # noqa: E402
 
 import antisway  # noqa: E402
 from antisway import CraneParams, Plant  # noqa: E402
+from antisway.cli import main as cli_main  # noqa: E402
 from antisway.fmu import export_fmu, fmu_path  # noqa: E402
 from antisway.metrics import compute_metrics  # noqa: E402
 
@@ -32,6 +33,7 @@ class _Fmu:
         path = fmu_path(which)
         self.md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
         self.unzipped = extract(str(path), unzipdir=str(tmp_path / f"{which}_{name}"))
         self.messages: list = []
 
@@ -55,7 +57,10 @@ class _Fmu:
     def set(self, name: str, value) -> None:
         values = np.atleast_1d(np.asarray(value, dtype=float))
         names = [name] if values.size == 1 and name in self.vr else [f"{name}[{i}]" for i in range(values.size)]
-        self.slave.setReal([self.vr[n] for n in names], list(values))
+        if self.types[names[0]] == "Integer":
+            self.slave.setInteger([self.vr[n] for n in names], [int(v) for v in values])
+        else:
+            self.slave.setReal([self.vr[n] for n in names], list(values))
 
     def get(self, name: str, n: int) -> np.ndarray:
         return np.array(self.slave.getReal([self.vr[f"{name}[{i}]"] for i in range(n)]))
@@ -212,8 +217,8 @@ def test_export_writes_the_fmu_and_refuses_a_missing_folder(tmp_path):
     out = export_fmu("crane", tmp_path / "crane.fmu")
     with zipfile.ZipFile(out) as z:
         assert "modelDescription.xml" in z.namelist()
-    assert antisway.cli.main(["export", "fmu", "controller", "--out", str(tmp_path / "c.fmu")]) == 0
-    assert antisway.cli.main(["export", "fmu", "controller", "--out", str(tmp_path / "no" / "c.fmu")]) == 2
+    assert cli_main(["export", "fmu", "controller", "--out", str(tmp_path / "c.fmu")]) == 0
+    assert cli_main(["export", "fmu", "controller", "--out", str(tmp_path / "no" / "c.fmu")]) == 2
     assert not (tmp_path / "no").exists()
     with pytest.raises(ValueError, match="one of controller, crane"):
         fmu_path("plant")

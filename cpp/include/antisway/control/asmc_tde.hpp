@@ -6,13 +6,15 @@
 // The accelerations qdd_a(t-T) and qdd_lu come from the TDE buffer (docs/controllers.md).
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde.hpp"
 
 namespace antisway {
 
-class AsmcTde final : public Controller {
+class ANTISWAY_API AsmcTde final : public Controller {
  public:
   // Throws ConfigError naming the field if the configuration is invalid.
   explicit AsmcTde(const SlidingModeConfig& config = asmc_tde_defaults());

@@ -5,6 +5,8 @@
 // operator): no controller holds a trajectory, so a new goal never needs a new controller.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 #include <limits>
 
@@ -16,7 +18,7 @@
 namespace antisway {
 
 // One sample of the sensors: all six coordinates and their rates.
-struct Measurement {
+struct ANTISWAY_API Measurement {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();
 };
@@ -28,7 +30,7 @@ enum class ControlStatus : std::uint8_t {
   kHoldingForce = 2,   // invalid sample: the last valid force is held (bounded, see FaultPolicy)
   kFault = 3,          // too many invalid samples: zero force, latched until reset()
 };
-const char* to_string(ControlStatus s) noexcept;
+ANTISWAY_API const char* to_string(ControlStatus s) noexcept;
 
 // Why the last sample was rejected (kNone if it was accepted).
 enum class MeasurementFault : std::uint8_t {
@@ -41,12 +43,12 @@ enum class MeasurementFault : std::uint8_t {
   kLatched = 6,          // a fault is latched: the sample is ignored until reset()
   kNonFiniteReference = 7,  // the reference sample of this cycle holds NaN or Inf
 };
-const char* to_string(MeasurementFault f) noexcept;
+ANTISWAY_API const char* to_string(MeasurementFault f) noexcept;
 
 // What update() writes; caller-owned so the real-time path never allocates. On a rejected
 // sample (status kHoldingForce or kFault) only force, status, fault and reference are
 // meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
-struct ControlOutput {
+struct ANTISWAY_API ControlOutput {
   Vec2 force = Vec2::Zero();      // command to apply, [Fx, Fy] [N]
   Vec2 unclipped = Vec2::Zero();  // the law's command before the actuator limit
   Vec2 s = Vec2::Zero();          // sliding surface (eq. 8)
@@ -65,7 +67,7 @@ struct ControlOutput {
 //   does not enter the TDE history; the last valid force is held for up to max_hold_samples
 //   consecutive invalid samples (status kHoldingForce); one more and the controller commands
 //   zero force and latches kFault until reset().
-struct FaultPolicy {
+struct ANTISWAY_API FaultPolicy {
   double max_abs_position = 1.0e3;   // |x|, |y| [m]
   double max_abs_angle = 1.5;        // |th_i| [rad]; the angle chart is singular at pi/2
   double max_abs_velocity = 1.0e2;   // |xd|, |yd| [m/s]
@@ -76,21 +78,21 @@ struct FaultPolicy {
   MeasurementFault check(const Measurement& m) const noexcept;
 };
 template <>
-const FieldTable<FaultPolicy>& fields<FaultPolicy>();
+ANTISWAY_API const FieldTable<FaultPolicy>& fields<FaultPolicy>();
 
 // Optional actuator limit per axis; +inf (the default, as in the paper) disables it.
-struct ActuatorLimit {
+struct ANTISWAY_API ActuatorLimit {
   Vec2 max_force = Vec2::Constant(std::numeric_limits<double>::infinity());
   ConfigStatus validate() const;
 };
 template <>
-const FieldTable<ActuatorLimit>& fields<ActuatorLimit>();
+ANTISWAY_API const FieldTable<ActuatorLimit>& fields<ActuatorLimit>();
 
 // The real-time interface. update() is noexcept, allocates nothing, takes no lock and runs in
 // bounded time; configuration errors are caught at construction, never here. A user's own
 // controller derives from it and runs in the simulator like the built-in ones
 // (examples/custom_controller/).
-class Controller {
+class ANTISWAY_API Controller {
  public:
   virtual ~Controller() = default;
   // One control period: the measurement taken at `time` [s] and the reference for that instant.

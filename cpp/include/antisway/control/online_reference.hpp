@@ -12,6 +12,8 @@
 //   ReferenceSample r = ref.sample(t);               // once per control period, t increasing
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 #include <limits>
 
@@ -25,7 +27,7 @@ namespace antisway {
 // Limits of the generated motion per axis; +inf means unlimited. A move whose duration is
 // derived (not given) needs a finite velocity or acceleration limit; a jog needs finite
 // acceleration and jerk limits.
-struct ReferenceLimits {
+struct ANTISWAY_API ReferenceLimits {
   Vec2 max_velocity = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_acceleration = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
@@ -33,7 +35,7 @@ struct ReferenceLimits {
   ConfigStatus validate() const;
 };
 template <>
-const FieldTable<ReferenceLimits>& fields<ReferenceLimits>();
+ANTISWAY_API const FieldTable<ReferenceLimits>& fields<ReferenceLimits>();
 
 enum class ReferenceMode : std::uint8_t { kHold = 0, kMove = 1, kJog = 2 };
 
@@ -47,17 +49,17 @@ enum class ReferenceResult : std::uint8_t {
   kBadDuration = 3,    // a given duration is not > 0 and finite: refused
   kNoLimits = 4,       // a duration to derive, or a jog, without the finite limits it needs: refused
 };
-const char* to_string(ReferenceResult r) noexcept;
+ANTISWAY_API const char* to_string(ReferenceResult r) noexcept;
 
 // A command as it travels from another thread (trivially copyable, for SpscMailbox).
-struct ReferenceCommand {
+struct ANTISWAY_API ReferenceCommand {
   enum class Kind : std::uint8_t { kGoal = 0, kVelocity = 1 } kind = Kind::kGoal;
   double value[2] = {0.0, 0.0};  // goal [m] or jog velocity [m/s]
   // Duration of a goal's move per axis [s]; NaN = derive from the limits.
   double duration[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
-class OnlineReference {
+class ANTISWAY_API OnlineReference {
  public:
   explicit OnlineReference(const ReferenceLimits& limits = ReferenceLimits{});
 
@@ -109,7 +111,7 @@ class OnlineReference {
 // The shortest duration of a quintic move from (p0, v0, a0) to rest at `goal` within the
 // velocity and acceleration limits (either may be +inf, not both), and whether it met them.
 // From rest it is max(15/8 |d| / v_max, sqrt(10 / sqrt(3) |d| / a_max)), the peaks of eq. 23.
-double quintic_duration(double p0, double v0, double a0, double goal, double max_velocity, double max_acceleration,
+ANTISWAY_API double quintic_duration(double p0, double v0, double a0, double goal, double max_velocity, double max_acceleration,
                         bool& met) noexcept;
 
 }  // namespace antisway

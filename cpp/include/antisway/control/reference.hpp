@@ -2,13 +2,15 @@
 // and the paper's quintic rest-to-rest move (eq. 23-24) as a closed form.
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/core/config.hpp"
 #include "antisway/core/types.hpp"
 
 namespace antisway {
 
 // Reference position, velocity and acceleration of the two trolley axes at one instant.
-struct ReferenceSample {
+struct ANTISWAY_API ReferenceSample {
   Vec2 pos = Vec2::Zero();
   Vec2 vel = Vec2::Zero();
   Vec2 acc = Vec2::Zero();
@@ -19,7 +21,7 @@ struct ReferenceSample {
 // x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, held at the ends:
 // zero velocity and acceleration at t = 0 and t = T_x, constant start before, goal after.
 // OnlineReference plans the same polynomial, and this closed form is its independent check.
-struct QuinticReference {
+struct ANTISWAY_API QuinticReference {
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2(3.0, 3.0);
   Vec2 duration = Vec2(30.0, 20.0);  // T_x, T_y [s]
@@ -30,7 +32,7 @@ struct QuinticReference {
 
 // One axis of eq. 23-24 at time t after the start of the move: the single place the paper's
 // polynomial is written.
-void quintic_rest_to_rest(double start, double goal, double duration, double t, double& pos, double& vel,
+ANTISWAY_API void quintic_rest_to_rest(double start, double goal, double duration, double t, double& pos, double& vel,
                           double& acc) noexcept;
 
 }  // namespace antisway

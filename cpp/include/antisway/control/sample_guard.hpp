@@ -2,6 +2,8 @@
 // the update skeleton of the TDE-based controllers built on it.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <limits>
 
 #include "antisway/control/controller.hpp"
@@ -15,7 +17,7 @@ namespace antisway {
 //   if (!guard.admit(m, r, t, out)) return out.status;   // invalid sample: force held or zero
 //   ... law computes F ...
 //   guard.accept(F, out);                             // clip, record, set status
-class SampleGuard {
+class ANTISWAY_API SampleGuard {
  public:
   SampleGuard(const FaultPolicy& policy, const ActuatorLimit& limit) noexcept : policy_(policy), limit_(limit) {}
   void reset() noexcept;

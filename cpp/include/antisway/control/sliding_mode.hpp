@@ -2,6 +2,8 @@
 // eq. 7-9 and the switching function.
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/control/controller.hpp"
 #include "antisway/control/reference.hpp"
 #include "antisway/control/sample_guard.hpp"
@@ -19,7 +21,7 @@ enum class Switching : int {
 
 // Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25). Defaults are Table 1's ASMC-TDE
 // gains; smc_sac_defaults() returns the baseline's.
-struct SlidingModeConfig {
+struct ANTISWAY_API SlidingModeConfig {
   Vec2 Gamma = Vec2(12.0, 15.0);    // sliding surface matrix
   Vec2 M_const = Vec2(0.7, 0.7);    // nominal mass matrix of the actuated subsystem
   Vec2 Lambda = Vec2(1.5, 2.5);     // switching gain
@@ -38,12 +40,12 @@ struct SlidingModeConfig {
 };
 // The gains, T and the choices; limit, faults and nominal have tables of their own.
 template <>
-const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>();
-SlidingModeConfig asmc_tde_defaults();
+ANTISWAY_API const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>();
+ANTISWAY_API SlidingModeConfig asmc_tde_defaults();
 SlidingModeConfig smc_sac_defaults();  // Lambda_s = diag(10, 13), K_s = diag(5, 10)
 
 // Errors of eq. 7-9 at one sample.
-struct SurfaceTerms {
+struct ANTISWAY_API SurfaceTerms {
   Vec2 e_a;     // q_a - q_r
   Vec2 e;       // q_a - q_r - q_lu
   Vec2 ed;      // its rate
@@ -53,8 +55,8 @@ struct SurfaceTerms {
 inline Vec2 lumped_swing(const Vec6& q, double l1, double l2) noexcept {
   return Vec2(l1 * q[kTh1] + l2 * q[kTh3], l1 * q[kTh2] + l2 * q[kTh4]);
 }
-SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma,
+ANTISWAY_API SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma,
                              double l1, double l2) noexcept;
-Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept;
+ANTISWAY_API Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept;
 
 }  // namespace antisway

@@ -7,6 +7,8 @@
 //   kPlain: no model compensation, f_a = 0: F = M_const u, with qdd_lu from the TDE buffer.
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde.hpp"
@@ -15,7 +17,7 @@ namespace antisway {
 
 enum class SmcSacReading : int { kModel = 0, kPlain = 1 };
 
-class SmcSac final : public Controller {
+class ANTISWAY_API SmcSac final : public Controller {
  public:
   explicit SmcSac(SmcSacReading reading = SmcSacReading::kModel, const SlidingModeConfig& config = smc_sac_defaults());
 

@@ -2,6 +2,8 @@
 // accelerations the controller cannot measure are estimated.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <limits>
 
 #include "antisway/control/controller.hpp"
@@ -16,7 +18,7 @@ enum class AccelerationEstimate : int {
   kPositionSecondDifference = 1,
 };
 
-class TdeBuffer {
+class ANTISWAY_API TdeBuffer {
  public:
   explicit TdeBuffer(double period, AccelerationEstimate method = AccelerationEstimate::kVelocityDifference) noexcept
       : period_(period), method_(method) {}

@@ -10,6 +10,8 @@
 // only through the pendulum lengths and masses; the trolley masses do not enter at all.
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde.hpp"
@@ -19,7 +21,7 @@ namespace antisway {
 using Mat6x6 = Eigen::Matrix<double, 6, 6>;
 using Row6 = Eigen::Matrix<double, 1, 6>;
 
-struct TdeLqrConfig {
+struct ANTISWAY_API TdeLqrConfig {
   double T = 0.002;
   Vec2 M_const = Vec2(0.7, 0.7);
   // LQR weights on z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on v.
@@ -35,14 +37,14 @@ struct TdeLqrConfig {
 };
 // T, M_const, the weights and the choice; limit, faults and nominal have tables of their own.
 template <>
-const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>();
+ANTISWAY_API const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>();
 
 // Linearised swing of one axis at rest with the trolley acceleration as input:
 // zdot = A z + B a, z as above. axis 0 = x (th1, th3), axis 1 = y (th2, th4); at rest the two
 // axes have the same model.
-void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B);
+ANTISWAY_API void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B);
 
-class TdeLqr final : public Controller {
+class ANTISWAY_API TdeLqr final : public Controller {
  public:
   // Computes the gains (allocates, may throw ConfigError); update() does neither.
   explicit TdeLqr(const TdeLqrConfig& config = TdeLqrConfig{});

@@ -3,6 +3,8 @@
 // real-time path.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -12,7 +14,7 @@ namespace antisway {
 // An interval of allowed values. Infinities are refused unless allow_inf says otherwise (an
 // actuator limit of +inf means "no limit"); NaN is refused unless allow_nan says it stands for
 // "not given" (a move's duration left to be derived).
-struct Range {
+struct ANTISWAY_API Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_closed = true;
@@ -39,7 +41,7 @@ struct Range {
 
 // Outcome of a configuration-time check; ok() when nothing is wrong. A violation names the
 // configuration type (owner), the field ("M_const[1]"), the value and the rule it breaks.
-struct ConfigStatus {
+struct ANTISWAY_API ConfigStatus {
   std::string owner;
   std::string field;
   std::string rule;
@@ -54,7 +56,7 @@ struct ConfigStatus {
 };
 
 // Thrown by every constructor that takes a configuration (and by throw_if_invalid()).
-class ConfigError : public std::invalid_argument {
+class ANTISWAY_API ConfigError : public std::invalid_argument {
  public:
   explicit ConfigError(ConfigStatus status);
   const ConfigStatus& status() const noexcept { return status_; }
@@ -68,6 +70,6 @@ inline void throw_if(const ConfigStatus& s) {
 }
 
 // The shortest decimal form of value that reads back exactly (for messages).
-std::string format_value(double value);
+ANTISWAY_API std::string format_value(double value);
 
 }  // namespace antisway

@@ -1,6 +1,8 @@
 // Fixed-size Eigen aliases shared by the whole library.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <Eigen/Core>
 
 namespace antisway {
@@ -17,7 +19,7 @@ using Mat8 = Eigen::Matrix<double, 8, 8>;
 enum Coord : int { kX = 0, kY = 1, kTh1 = 2, kTh2 = 3, kTh3 = 4, kTh4 = 5 };
 
 // Position and velocity of the 6-DOF crane.
-struct State {
+struct ANTISWAY_API State {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();
 };

@@ -2,6 +2,8 @@
 // Gaussian white noise held per control period, or a sampled table.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -12,7 +14,7 @@ namespace antisway {
 
 enum class DisturbanceKind : int { kNone = 0, kHarmonic = 1, kWhiteNoise = 2, kTable = 3 };
 
-struct Disturbance {
+struct ANTISWAY_API Disturbance {
   DisturbanceKind kind = DisturbanceKind::kNone;
   // Harmonic: D_i(t) = amplitude_i sin(omega_i t + phase_i).
   Vec6 amplitude = Vec6::Zero();

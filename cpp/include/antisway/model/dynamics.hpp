@@ -7,13 +7,15 @@
 // Derivation and the paper's errata: docs/model.md.
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/model/params.hpp"
 #include "antisway/core/types.hpp"
 
 namespace antisway {
 
 // Every term of eq. 2 at one (q, qd), from a single trigonometric evaluation.
-struct DynamicsTerms {
+struct ANTISWAY_API DynamicsTerms {
   Mat6 M;   // inertia matrix, symmetric positive definite for |th2|, |th4| < pi/2
   Vec6 c;   // Coriolis / centrifugal vector C(q, qd) qd
   Vec6 G;   // gravity vector
@@ -26,33 +28,33 @@ enum class DynamicsStatus : int {
   kNonFinite = 2,           // a non-finite input or result
   kInvalidStep = 3,         // integration step not > 0 and finite
 };
-const char* to_string(DynamicsStatus s) noexcept;
+ANTISWAY_API const char* to_string(DynamicsStatus s) noexcept;
 
-void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept;
+ANTISWAY_API void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept;
 
-Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept;
-Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
-Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept;
-Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept;
+ANTISWAY_API Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept;
+ANTISWAY_API Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+ANTISWAY_API Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept;
+ANTISWAY_API Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept;
 
 // qdd = M^-1 (F - c - G - D - U_f), solved with a fixed-size Cholesky factorisation.
 // On failure qdd is left untouched.
-DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
+ANTISWAY_API DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
                                 const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept;
 
 // Mechanical energy; potential measured from the trolley plane (z up).
 // Positions of the hook and the payload in the crane frame (z up, 0 at the trolley) [m]:
 // hook = (x, y, 0) + l1 (S1 C2, S2, -C1 C2), payload = hook + l2 (S3 C4, S4, -C3 C4).
-struct BodyPositions {
+struct ANTISWAY_API BodyPositions {
   Eigen::Vector3d hook;
   Eigen::Vector3d payload;
 };
-BodyPositions body_positions(const CraneParams& p, const Vec6& q) noexcept;
+ANTISWAY_API BodyPositions body_positions(const CraneParams& p, const Vec6& q) noexcept;
 
-double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
-double potential_energy(const CraneParams& p, const Vec6& q) noexcept;
-double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+ANTISWAY_API double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+ANTISWAY_API double potential_energy(const CraneParams& p, const Vec6& q) noexcept;
+ANTISWAY_API double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
 // The lowest potential energy (both pendulums hanging straight down).
-double minimum_potential_energy(const CraneParams& p) noexcept;
+ANTISWAY_API double minimum_potential_energy(const CraneParams& p) noexcept;
 
 }  // namespace antisway

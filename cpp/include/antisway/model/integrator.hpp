@@ -1,6 +1,8 @@
 // Fixed-step RK4 over (q, qd) and a stateful Plant built on it.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <utility>
 
 #include "antisway/model/dynamics.hpp"
@@ -44,7 +46,7 @@ inline DynamicsStatus rk4_step(const CraneParams& p, State& s, double dt, const 
 }
 
 // The simulated crane: validated parameters plus state and time.
-class Plant {
+class ANTISWAY_API Plant {
  public:
   // Throws ConfigError if params are invalid or the initial state is non-finite.
   Plant(const CraneParams& params, const State& initial);

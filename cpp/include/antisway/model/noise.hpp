@@ -3,6 +3,8 @@
 // bit-identical on every platform and standard library (no std::normal_distribution, no libm).
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 
 namespace antisway::noise {
@@ -23,9 +25,9 @@ inline double symmetric_uniform(std::uint64_t bits) noexcept {
 // Natural logarithm from basic operations only: x = m 2^e with m in [sqrt(1/2), sqrt(2)),
 // ln m = 2 atanh(s), s = (m - 1) / (m + 1), with the exact part separated (see noise.cpp).
 // Within about 1 ulp of a correctly rounded log (tests/cpp/test_noise.cpp measures it).
-double portable_log(double x) noexcept;
+ANTISWAY_API double portable_log(double x) noexcept;
 
 // Standard normal sample number `index` of stream `seed` (Marsaglia's polar method).
-double gaussian(std::uint64_t seed, std::uint64_t index) noexcept;
+ANTISWAY_API double gaussian(std::uint64_t seed, std::uint64_t index) noexcept;
 
 }  // namespace antisway::noise

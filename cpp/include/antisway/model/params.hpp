@@ -2,6 +2,8 @@
 // docs are the field table fields<CraneParams>() (params.cpp).
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
 
@@ -9,7 +11,7 @@ namespace antisway {
 
 // Plant parameters. Defaults are Table 1 of the paper plus the values it omits
 // (friction and air damping, see docs/model.md, "Assumed values").
-struct CraneParams {
+struct ANTISWAY_API CraneParams {
   double M1 = 15.0;   // trolley (x-motion) mass [kg]
   double M2 = 35.0;   // trolley + bridge (y-motion) mass [kg]
   double m1 = 5.0;    // hook mass [kg]
@@ -31,6 +33,6 @@ struct CraneParams {
 };
 
 template <>
-const FieldTable<CraneParams>& fields<CraneParams>();
+ANTISWAY_API const FieldTable<CraneParams>& fields<CraneParams>();
 
 }  // namespace antisway

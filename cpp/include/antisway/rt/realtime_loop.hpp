@@ -12,6 +12,8 @@
 // with std::chrono::steady_clock.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -26,7 +28,7 @@ namespace antisway {
 
 // Fixed-size histogram of durations: `bins` linear bins of `bin_us` each, plus an overflow count
 // and the exact minimum, maximum and mean. Storage is allocated by the constructor only.
-class LatencyHistogram {
+class ANTISWAY_API LatencyHistogram {
  public:
   // Throws ConfigError unless bins in [1, 1e7] and bin_us > 0 and finite.
   LatencyHistogram(std::size_t bins, double bin_us);
@@ -55,7 +57,7 @@ class LatencyHistogram {
   double sum_ns_ = 0.0;
 };
 
-struct RealtimeLoopConfig {
+struct ANTISWAY_API RealtimeLoopConfig {
   double period_s = 0.002;        // [1e-5, 10] s
   int fifo_priority = 0;          // 0 = do not ask; otherwise SCHED_FIFO priority in [1, 99]
   int cpu = -1;                   // -1 = do not pin; otherwise the CPU index in [0, 1023]
@@ -69,19 +71,19 @@ struct RealtimeLoopConfig {
   void throw_if_invalid() const;
 };
 template <>
-const FieldTable<RealtimeLoopConfig>& fields<RealtimeLoopConfig>();
+ANTISWAY_API const FieldTable<RealtimeLoopConfig>& fields<RealtimeLoopConfig>();
 
 // What setup() obtained, one entry per privilege (requested or not).
 enum class SetupOutcome : int { kNotRequested = 0, kGranted = 1, kRefused = 2 };
-const char* to_string(SetupOutcome o) noexcept;
+ANTISWAY_API const char* to_string(SetupOutcome o) noexcept;
 
-struct SetupItem {
+struct ANTISWAY_API SetupItem {
   std::string feature;   // "mlockall", "SCHED_FIFO", "cpu affinity"
   SetupOutcome outcome = SetupOutcome::kNotRequested;
   std::string detail;    // what was asked, and for a refusal the errno text and a hint
 };
 
-struct SetupReport {
+struct ANTISWAY_API SetupReport {
   std::vector<SetupItem> items;  // always the three features, in the order above
   // True when nothing requested was refused.
   bool all_granted() const noexcept;
@@ -90,7 +92,7 @@ struct SetupReport {
   std::string to_string() const;
 };
 
-struct LoopStats {
+struct ANTISWAY_API LoopStats {
   std::int64_t cycles = 0;             // body calls
   std::int64_t overruns = 0;           // calls whose body ended after the next deadline
   std::int64_t missed_deadlines = 0;   // deadlines skipped to re-phase after the overruns
@@ -104,7 +106,7 @@ struct LoopStats {
   double body_time_p50_us = 0.0, body_time_p99_us = 0.0, body_time_max_us = 0.0;
 };
 
-class RealtimeLoop {
+class ANTISWAY_API RealtimeLoop {
  public:
   // Throws ConfigError with validate()'s message. Allocates the histograms.
   explicit RealtimeLoop(const RealtimeLoopConfig& config);

@@ -4,6 +4,8 @@
 // evaluated at plant time. Every control sample is written into a caller-owned log.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -22,16 +24,16 @@ inline constexpr int kMaxMoves = 10'000;                  // moves of one scenar
 
 // A new goal for the reference generator: given at the first control sample t_k >= at, from
 // the reference's state then (continuous position, velocity, acceleration).
-struct Move {
+struct ANTISWAY_API Move {
   double at = 0.0;  // [s]
   Vec2 goal = Vec2::Zero();  // [m]
   // Per axis [s]; NaN derives the shortest duration within SimulationConfig::reference_limits.
   Vec2 duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 template <>
-const FieldTable<Move>& fields<Move>();
+ANTISWAY_API const FieldTable<Move>& fields<Move>();
 
-struct SimulationConfig {
+struct ANTISWAY_API SimulationConfig {
   CraneParams plant;             // the true plant (may differ from the controller's nominal one)
   State initial;
   double duration = 50.0;        // [s]
@@ -49,11 +51,11 @@ struct SimulationConfig {
 };
 // duration, substeps, divergence_angle (the vectors and the moves are checked by validate()).
 template <>
-const FieldTable<SimulationConfig>& fields<SimulationConfig>();
+ANTISWAY_API const FieldTable<SimulationConfig>& fields<SimulationConfig>();
 
 // Row-major views into preallocated arrays, `capacity` rows each; any pointer may be null to
 // skip that signal. Row k is control sample k.
-struct LogView {
+struct ANTISWAY_API LogView {
   std::int64_t capacity = 0;
   double* t = nullptr;        // [n]
   double* q = nullptr;        // [n x 6] measured coordinates at t_k
@@ -72,7 +74,7 @@ struct LogView {
 };
 
 // A log that owns its storage (C++ users); Python passes numpy arrays instead.
-class SimulationLog {
+class ANTISWAY_API SimulationLog {
  public:
   explicit SimulationLog(std::int64_t rows);
   LogView view() noexcept;
@@ -89,9 +91,9 @@ enum class SimulationStatus : int {
   kDiverged = 1,      // non-finite state or |angle| > divergence_angle
   kPlantFailure = 2,  // the dynamics could not be solved (singular mass matrix)
 };
-const char* to_string(SimulationStatus s) noexcept;
+ANTISWAY_API const char* to_string(SimulationStatus s) noexcept;
 
-struct SimulationSummary {
+struct ANTISWAY_API SimulationSummary {
   SimulationStatus status = SimulationStatus::kCompleted;
   std::int64_t samples = 0;   // rows written
   double t_end = 0.0;         // time of the last row
@@ -105,9 +107,9 @@ struct SimulationSummary {
 // Runs the closed loop into `log` at the controller's period. Throws ConfigError (before
 // anything runs) when the configuration is invalid for that period or the log is too small;
 // the loop itself allocates nothing. The controller is reset first.
-SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log);
+ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log);
 
 // Checks simulate()'s preconditions without running; empty message when fine.
-ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
+ANTISWAY_API ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
 
 }  // namespace antisway
