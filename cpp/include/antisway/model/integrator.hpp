@@ -1,6 +1,8 @@
 // Fixed-step RK4 over (q, qd) and a stateful Plant built on it.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <utility>
 
 #include "antisway/model/dynamics.hpp"
@@ -48,7 +50,7 @@ inline DynamicsStatus rk4_step(const CraneParams& p, State& s, double dt, const 
 }
 
 // The simulated crane: validated parameters plus state and time.
-class Plant {
+class ANTISWAY_API Plant {
  public:
   // Throws ConfigError if params are invalid, the initial state is non-finite, a swing angle
   // is not below pi/2 in magnitude (the chart is singular there), or time is not finite.
