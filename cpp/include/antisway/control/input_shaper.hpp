@@ -13,6 +13,8 @@
 // noexcept, allocates nothing and runs in bounded time.
 #pragma once
 
+#include "antisway/export.h"
+
 #include <array>
 #include <vector>
 
@@ -29,19 +31,19 @@ enum class ShaperKind : int {
   kEi = 2,   // extra insensitive: 3 impulses, one period, residual = tolerance at the nominal frequency
   kNone = 3,  // no shaping: one unit impulse (the unshaped baseline the others are measured against)
 };
-const char* to_string(ShaperKind k) noexcept;
+ANTISWAY_API const char* to_string(ShaperKind k) noexcept;
 
-struct ShaperConfig {
+struct ANTISWAY_API ShaperConfig {
   ShaperKind kind = ShaperKind::kZvd;
   double ei_tolerance = 0.05;  // V of the EI shaper: the residual vibration it accepts at the nominal frequency
 
   ConfigStatus validate() const;
 };
 template <>
-const FieldTable<ShaperConfig>& fields<ShaperConfig>();
+ANTISWAY_API const FieldTable<ShaperConfig>& fields<ShaperConfig>();
 
 // A damped swing mode: natural frequency omega [rad/s] and damping ratio zeta.
-struct SwingMode {
+struct ANTISWAY_API SwingMode {
   double omega = 0.0;
   double zeta = 0.0;
 };
@@ -49,12 +51,12 @@ struct SwingMode {
 // d_4), slow first: the eigenvalues of the linearised swing at rest with the trolley
 // acceleration as input (the pendulum part of pendulum_axis_model()). Throws ConfigError when
 // the parameters give no pair of under-damped modes.
-std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis);
+ANTISWAY_API std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis);
 
 constexpr int kMaxImpulses = 9;  // 3 x 3: two convolved three-impulse shapers
 
 // An impulse sequence, times increasing from 0, amplitudes summing to 1.
-struct ImpulseSequence {
+struct ANTISWAY_API ImpulseSequence {
   int count = 0;
   std::array<double, kMaxImpulses> time{};
   std::array<double, kMaxImpulses> amplitude{};
@@ -62,14 +64,14 @@ struct ImpulseSequence {
   double duration() const noexcept { return count > 0 ? time[count - 1] : 0.0; }
 };
 // The shaper of one mode.
-ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double ei_tolerance);
+ANTISWAY_API ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double ei_tolerance);
 // The convolution of two sequences (count a.count * b.count, at most kMaxImpulses), sorted by time.
-ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b);
+ANTISWAY_API ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b);
 // Percentage residual vibration of a mode after the sequence, relative to one unit impulse:
 // exp(-zeta w t_N) |sum_i A_i exp(zeta w t_i) exp(j w_d t_i)|, w_d = w sqrt(1 - zeta^2).
-double residual_vibration(const ImpulseSequence& s, const SwingMode& mode) noexcept;
+ANTISWAY_API double residual_vibration(const ImpulseSequence& s, const SwingMode& mode) noexcept;
 
-class InputShaper {
+class ANTISWAY_API InputShaper {
  public:
   // Designs the sequences of both axes from `nominal` and sizes the ring buffer for `period`
   // (allocates, may throw ConfigError); shape() does neither.

@@ -10,6 +10,8 @@
 // policy and the actuator limit through a SampleGuard (the TDE variant through AsmcTde's).
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
 #include "antisway/control/input_shaper.hpp"
@@ -18,7 +20,7 @@
 
 namespace antisway {
 
-struct ShapedPdConfig {
+struct ANTISWAY_API ShapedPdConfig {
   double T = 0.002;
   // PID gains per axis: the loop of each axis is m_a s^2 + Kd s + Kp with m_a = 25 kg (x) and
   // 45 kg (y): 5 rad/s, damping 0.9; the integral Ki = 0.8 Kp (a 1.25 s time constant).
@@ -38,9 +40,9 @@ struct ShapedPdConfig {
 // T, the gains and the two feed-forward switches; shaper, limit, faults and nominal have tables
 // of their own.
 template <>
-const FieldTable<ShapedPdConfig>& fields<ShapedPdConfig>();
+ANTISWAY_API const FieldTable<ShapedPdConfig>& fields<ShapedPdConfig>();
 
-class ShapedPd final : public Controller {
+class ANTISWAY_API ShapedPd final : public Controller {
  public:
   explicit ShapedPd(const ShapedPdConfig& config = ShapedPdConfig{});
 
@@ -62,7 +64,7 @@ class ShapedPd final : public Controller {
   bool started_ = false;
 };
 
-class ShapedAsmcTde final : public Controller {
+class ANTISWAY_API ShapedAsmcTde final : public Controller {
  public:
   explicit ShapedAsmcTde(const SlidingModeConfig& config = asmc_tde_defaults(),
                          const ShaperConfig& shaper = ShaperConfig{});

@@ -121,7 +121,7 @@ struct ANTISWAY_API SimulationSummary {
 
 // Called every kInterruptPollSamples samples when set; returning true stops the run
 // (kInterrupted, the log kept up to there). Python's binding checks for Ctrl-C with it.
-struct InterruptPoll {
+struct ANTISWAY_API InterruptPoll {
   bool (*poll)(void* context) = nullptr;
   void* context = nullptr;
 };
