@@ -23,3 +23,8 @@ foreach(t antisway_bench antisway_latency antisway_check_accuracy)
     target_compile_options(${t} PRIVATE -march=native)
   endif()
 endforeach()
+
+# RealtimeLoop wake-up latency under load (benchmarks/rt_load.sh; docs/performance.md).
+add_executable(antisway_rt_load rt_load.cpp)
+target_link_libraries(antisway_rt_load PRIVATE antisway::antisway)
+target_compile_options(antisway_rt_load PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

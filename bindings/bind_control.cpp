@@ -284,12 +284,19 @@ ConfigError
            py::arg("config") = TdeLqrConfig{})
       .def_property_readonly("config", &TdeLqr::config, "The configuration (TdeLqrConfig).")
       .def_property_readonly("gain", [](const TdeLqr& c) {
-        py::array_t<double> out({2, 6});
+        py::array_t<double> out({2, 7});
         auto r = out.mutable_unchecked<2>();
         for (int i = 0; i < 2; ++i)
-          for (int j = 0; j < 6; ++j) r(i, j) = c.gain()(i, j);
+          for (int j = 0; j < 7; ++j) r(i, j) = c.gain()(i, j);
         return out;
-      }, "State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q).")
+      }, "Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see "
+         "TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.")
+      .def_property_readonly("inertia", [](const TdeLqr& c) { return to_numpy(c.inertia()); },
+                             "The TDE's nominal inertia at T, M_const T / 2 ms [kg], shape (2,).")
+      .def_property_readonly("lag_gain", [](const TdeLqr& c) { return to_numpy(c.lag_gain()); },
+                             "Lag gain gamma = inertia / moving mass of the inner-loop model, shape (2,).")
+      .def_property_readonly("riccati_residual", [](const TdeLqr& c) { return to_numpy(c.riccati_residual()); },
+                             "Relative DARE residual of each axis' solve (checked <= 1e-9 at construction), shape (2,).")
       .def("update", [](TdeLqr& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r, const Arg<double>& t) {
         return py_update(c, q.obj, qd.obj, r.obj, t, "TdeLqr.update");
       }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),

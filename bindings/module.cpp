@@ -19,6 +19,7 @@ void bind_model(py::module_& m);
 void bind_disturbance(py::module_& m);
 void bind_reference(py::module_& m);
 void bind_control(py::module_& m);
+void bind_lqr(py::module_& m);
 void bind_simulation(py::module_& m);
 
 namespace {
@@ -127,5 +128,6 @@ dict
   bind_disturbance(m);
   bind_reference(m);
   bind_control(m);
+  bind_lqr(m);
   bind_simulation(m);
 }

@@ -1,6 +1,8 @@
 #include "antisway/control/tde_lqr.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/Eigenvalues>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -15,11 +17,13 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
       "TdeLqrConfig",
       "TDE-LQR: the TDE inner loop of ASMC-TDE under an LQR outer loop on the linearised swing.",
       {
-          real_field<&C::T>("T", "s", Range::closed(1e-5, 1.0), "control period the controller is designed for"),
-          real_field<&C::M_const>("M_const", "kg", Range::positive(), "nominal inertia of the TDE inner loop"),
+          real_field<&C::T>("T", "s", Range::closed(kTdeLqrMinPeriod, kTdeLqrMaxPeriod),
+                            "control period the controller is designed for (DARE at this T)"),
+          real_field<&C::M_const>("M_const", "kg", Range::positive(),
+                                  "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms"),
           real_field<&C::Q>("Q", "", Range::positive(),
-                            "LQR state weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]"),
-          real_field<&C::R>("R", "", Range::positive(), "LQR weight on the commanded acceleration"),
+                            "LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]"),
+          real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
           choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
                                          "how the TDE estimates the accelerations it cannot measure"),
       }};
@@ -53,29 +57,74 @@ void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B) {
   B.segment<2>(4) = -Minv * Mua;
 }
 
+double moving_mass(const CraneParams& p, int axis) noexcept { return (axis == 0 ? p.M1 : p.M2) + p.m1 + p.m2; }
+
+void tde_lqr_axis_model(const CraneParams& p, double T, double gamma, Mat7x7& Phi, Vec7& G) {
+  Mat6x6 A;
+  Vec6 B;
+  pendulum_axis_model(p, A, B);
+  Eigen::MatrixXd Ad, Bd;
+  zero_order_hold(A, B, T, Ad, Bd);
+  // a_k = (1 - gamma) a_{k-1} + gamma v_k drives the sampled swing; x_7 = a_{k-1}.
+  Phi.setZero();
+  Phi.topLeftCorner<6, 6>() = Ad;
+  Phi.block<6, 1>(0, 6) = (1.0 - gamma) * Bd.col(0);
+  Phi(6, 6) = 1.0 - gamma;
+  G.head<6>() = gamma * Bd.col(0);
+  G[6] = gamma;
+}
+
 TdeLqr::TdeLqr(const TdeLqrConfig& config)
     : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit) {
   config_.throw_if_invalid();
+  const double T = config_.T;
+  M_ = config_.M_const * (T / kTdeLqrReferencePeriod);
   for (int axis = 0; axis < 2; ++axis) {
     CraneParams p = config_.nominal;
     if (axis == 1) {  // the y-plane's own air damping
       p.d_1 = p.d_2;
       p.d_3 = p.d_4;
     }
-    Mat6x6 A;
-    Vec6 B;
-    pendulum_axis_model(p, A, B);
-    const Eigen::MatrixXd Q = config_.Q.asDiagonal();
-    const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
-    // A weight set for which the Riccati equation has no stabilising solution is a
-    // configuration error of those weights, reported as such.
-    try {
-      const Eigen::MatrixXd K = lqr_gain(A, B, Q, R);
-      K_.row(axis) = K.row(0);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
-                                               std::string("admit no stabilising LQR solution (") + e.what() + ")"));
+    gamma_[axis] = M_[axis] / moving_mass(p, axis);
+    // The inner loop a_k = (1 - gamma) a_{k-1} + gamma v_k is stable for 0 < gamma < 2 (the
+    // TDE stability condition |1 - M / m| < 1 on the nominal plant).
+    if (!(gamma_[axis] < 2.0)) {
+      char rule[160];
+      std::snprintf(rule, sizeof rule, "< %.6g kg so that M_const T / 2 ms stays below twice the moving mass %.6g kg",
+                    2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / T, moving_mass(p, axis));
+      throw ConfigError(ConfigStatus::violation("TdeLqrConfig", "M_const[" + std::to_string(axis) + "]",
+                                                config_.M_const[axis], rule));
     }
+    Mat7x7 Phi;
+    Vec7 G;
+    tde_lqr_axis_model(p, T, gamma_[axis], Phi, G);
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(7, 7);
+    Q.topLeftCorner(6, 6) = config_.Q.asDiagonal();  // no weight on the delivered acceleration
+    const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
+    const Eigen::MatrixXd Phid = Phi, Gd = G;
+    // A weight set for which the Riccati equation has no stabilising solution, or whose solve is
+    // not accurate, is a configuration error of those weights, reported as such.
+    auto fail = [&](const std::string& why) {
+      char at[64];
+      std::snprintf(at, sizeof at, " at T = %.6g s, axis %c", T, axis == 0 ? 'x' : 'y');
+      return ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
+                                                "admit no stabilising discrete LQR solution" + std::string(at) + " (" +
+                                                    why + ")"));
+    };
+    Eigen::MatrixXd X;
+    try {
+      X = solve_dare(Phid, Gd, Q, R);
+    } catch (const std::invalid_argument& e) {
+      throw fail(e.what());
+    }
+    residual_[axis] = dare_residual(Phid, Gd, Q, R, X);
+    if (!(residual_[axis] <= 1e-9)) throw fail("relative Riccati residual " + format_value(residual_[axis]) + " > 1e-09");
+    const Eigen::MatrixXd GX = Gd.transpose() * X;
+    const Eigen::MatrixXd K = (R + GX * Gd).ldlt().solve(GX * Phid);
+    const Mat7x7 closed = Phi - G * K;
+    const double radius = closed.eigenvalues().cwiseAbs().maxCoeff();
+    if (!K.allFinite() || !(radius < 1.0)) throw fail("closed-loop spectral radius " + format_value(radius));
+    K_.row(axis) = K.row(0);
   }
 }
 
@@ -91,16 +140,16 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                           Vec2 v;
                           for (int axis = 0; axis < 2; ++axis) {
                             const int hook = kTh1 + axis, payload = kTh3 + axis;
-                            Vec6 z;
+                            Vec7 z;
                             z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload],
-                                m.qd[hook], m.qd[payload];
+                                m.qd[hook], m.qd[payload], qdd[axis] - r.acc[axis];
                             const double feedback = K_.row(axis).dot(z);
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;
                           }
                           const Vec2 qdd_a(qdd[kX], qdd[kY]);
-                          const Vec2 f_hat = tde_.previous_force() - config_.M_const.cwiseProduct(qdd_a);
-                          force = f_hat + config_.M_const.cwiseProduct(v);
+                          const Vec2 f_hat = tde_.previous_force() - M_.cwiseProduct(qdd_a);
+                          force = f_hat + M_.cwiseProduct(v);
                           out.e_a = Vec2(m.q[kX] - r.pos[0], m.q[kY] - r.pos[1]);
                           out.e = out.e_a;
                           out.f_hat = f_hat;

@@ -4,10 +4,14 @@
 // Inner loop — the TDE of ASMC-TDE, unchanged: F = f_hat + M_const v with
 // f_hat = F_{k-1} - M_const qdd_est_a. It makes each trolley axis behave as a double integrator
 // qdd_a ~= v whatever the trolley mass, friction and disturbance.
-// Outer loop — per axis, state z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and
-// v = qdd_r - K z, with K the LQR gain of the double pendulum linearised at rest and driven by
-// the trolley acceleration (the model of eq. 16-17 with qdd_a as input). The nominal model enters
-// only through the pendulum lengths and masses; the trolley masses do not enter at all.
+// Outer loop — per axis, state x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]
+// with w = qdd_est_a - qdd_r (the acceleration the inner loop delivered over the last period)
+// and v = qdd_r - K x. K is the discrete LQR gain (DARE) of the double pendulum linearised at
+// rest, driven by the trolley acceleration (eq. 16-17 with qdd_a as input), sampled with a
+// zero-order hold at T, and augmented with the inner loop's one-sample lag
+// a_k = (1 - gamma) a_{k-1} + gamma v_k, gamma = M / m_axis (M the TDE's nominal inertia, m_axis
+// the nominal moving mass of the axis). M follows T by a rule: M = M_const T / 2 ms, so the
+// inner loop keeps its time constant T m_axis / M whatever the period (docs/controllers.md).
 #pragma once
 
 #include "antisway/control/controller.hpp"
@@ -17,7 +21,14 @@
 namespace antisway {
 
 using Mat6x6 = Eigen::Matrix<double, 6, 6>;
+using Mat7x7 = Eigen::Matrix<double, 7, 7>;
+using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Row6 = Eigen::Matrix<double, 1, 6>;
+
+// The period TDE-LQR is designed for must lie in [kTdeLqrMinPeriod, kTdeLqrMaxPeriod].
+inline constexpr double kTdeLqrMinPeriod = 0.001, kTdeLqrMaxPeriod = 0.010;
+// M_const is the TDE's nominal inertia at this period; at T it is M_const T / kTdeLqrReferencePeriod.
+inline constexpr double kTdeLqrReferencePeriod = 0.002;
 
 struct TdeLqrConfig {
   double T = 0.002;
@@ -42,6 +53,14 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>();
 // axes have the same model.
 void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B);
 
+// The discrete design model of one axis: x_{k+1} = Phi x_k + G v_k for the state x above,
+// pendulum_axis_model sampled with a zero-order hold at T and augmented with the inner loop's
+// lag of gain gamma (configuration time: allocates).
+void tde_lqr_axis_model(const CraneParams& p, double T, double gamma, Mat7x7& Phi, Vec7& G);
+
+// The nominal moving mass of an axis: M1 + m1 + m2 (x), M2 + m1 + m2 (y).
+double moving_mass(const CraneParams& p, int axis) noexcept;
+
 class TdeLqr final : public Controller {
  public:
   // Computes the gains (allocates, may throw ConfigError); update() does neither.
@@ -53,12 +72,18 @@ class TdeLqr final : public Controller {
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "tde_lqr"; }
   const TdeLqrConfig& config() const noexcept { return config_; }
-  // The state-feedback gain of each axis (rows: x, y).
-  const Eigen::Matrix<double, 2, 6>& gain() const noexcept { return K_; }
+  // The state-feedback gain of each axis (rows: x, y; columns: the entries of x).
+  const Eigen::Matrix<double, 2, 7>& gain() const noexcept { return K_; }
+  // The TDE's nominal inertia at T (M_const T / 2 ms) and the lag gain gamma of the design.
+  const Vec2& inertia() const noexcept { return M_; }
+  const Vec2& lag_gain() const noexcept { return gamma_; }
+  // The relative DARE residual of each axis' solve (checked at construction against 1e-9).
+  const Vec2& riccati_residual() const noexcept { return residual_; }
 
  private:
   TdeLqrConfig config_;
-  Eigen::Matrix<double, 2, 6> K_;
+  Eigen::Matrix<double, 2, 7> K_;
+  Vec2 M_, gamma_, residual_;
   TdeBuffer tde_;
   SampleGuard guard_;
 };
