@@ -8,7 +8,7 @@ VENV     := .venv
 VPY      := $(VENV)/bin/python
 BUILD    := build/cpp
 JOBS     ?= $(shell nproc)
-DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make
+DEB_PKGS := libeigen3-dev libgtest-dev libbenchmark-dev cmake ninja-build g++ make stress-ng
 OUT      ?= out
 # ccache, when present, serves every build dir of every worktree (CMake reads this variable).
 export CMAKE_CXX_COMPILER_LAUNCHER ?= $(shell command -v ccache 2>/dev/null)
@@ -104,8 +104,27 @@ BENCH_BUILD := build/bench
 BENCH_OUT   := $(OUT)/bench
 BENCH_REPS  ?= 10
 
-.PHONY: bench
-bench: install
+# The package of the commit before issue 11's speed-ups, for benchmarks/before_after.py
+# (built once into build/baseline/pkg; a different BASELINE_REF needs `rm -rf build/baseline`).
+BASELINE_REF ?= 9e39e24
+BASELINE_PKG := build/baseline/pkg
+
+.PHONY: bench bench-baseline rt-load
+bench-baseline: venv
+	@if [ ! -d $(BASELINE_PKG)/antisway ]; then \
+	  rm -rf build/baseline/src && mkdir -p build/baseline/src $(BASELINE_PKG) && \
+	  git archive $(BASELINE_REF) | tar -x -C build/baseline/src && \
+	  $(VPY) -m pip install -q --no-deps --no-build-isolation --target $(BASELINE_PKG) ./build/baseline/src && \
+	  echo $(BASELINE_REF) > $(BASELINE_PKG)/REF; fi
+
+# RealtimeLoop latency under load: 250/500 Hz x stress-ng or not x SCHED_FIFO or not, 60 s each.
+RT_LOAD_SECONDS ?= 60
+rt-load: deps
+	cmake -S . -B $(BENCH_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_BENCHMARKS=ON -DANTISWAY_BUILD_TESTS=OFF
+	cmake --build $(BENCH_BUILD) -j $(JOBS) --target antisway_rt_load
+	benchmarks/rt_load.sh $(BENCH_BUILD)/benchmarks/antisway_rt_load $(RT_LOAD_SECONDS) $(BENCH_OUT)/rt_load.jsonl
+
+bench: install bench-baseline
 	cmake -S . -B $(BENCH_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_BENCHMARKS=ON -DANTISWAY_BUILD_TESTS=OFF
 	cmake --build $(BENCH_BUILD) -j $(JOBS) --target antisway_bench antisway_latency antisway_check_accuracy
 	mkdir -p $(BENCH_OUT)
@@ -116,6 +135,7 @@ bench: install
 	$(VPY) benchmarks/compare_numpy.py --json $(BENCH_OUT)/numpy.json
 	$(VPY) benchmarks/plant_step_accuracy.py --json $(BENCH_OUT)/plant_step.json
 	$(VPY) benchmarks/batch_throughput.py --json $(BENCH_OUT)/batch.json
+	$(VPY) benchmarks/before_after.py --baseline $(BASELINE_PKG) --json $(BENCH_OUT)/before_after.json
 	@echo
 	@$(VPY) benchmarks/summary.py $(BENCH_OUT)
 

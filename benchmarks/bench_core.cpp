@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/core/fp_mode.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -73,6 +75,86 @@ void BM_TdeLqrUpdate(benchmark::State& state) {
   run_updates(state, ctrl);
 }
 BENCHMARK(BM_TdeLqrUpdate)->SPREAD;
+
+// ---- subnormal states (a swing decayed to 1e-310 rad): with and without flush-to-zero ----
+// The crane at rest at its goal, every angle and rate subnormal (or, for the "normal" pair,
+// 1e-3 rad and rad/s); one update() or one RK4 step per iteration. ftz = 1 holds a
+// ScopedFlushToZero, as simulate() and RealtimeLoop::run() do; ftz = 0 is IEEE gradual underflow.
+
+Measurement resting_measurement(double angle) {
+  Measurement m;
+  m.q << 3.0, 3.0, angle, -angle, angle, -angle;
+  m.qd << 0.0, 0.0, -angle, angle, angle, -angle;
+  return m;
+}
+
+constexpr double kSubnormal = 1e-310;
+
+template <class C>
+void run_resting_updates(benchmark::State& state, C& ctrl, double angle) {
+  const bool ftz = state.range(0) != 0;
+  std::unique_ptr<ScopedFlushToZero> guard;
+  if (ftz) guard = std::make_unique<ScopedFlushToZero>();
+  ReferenceSample r;
+  r.pos = Vec2(3.0, 3.0);
+  const Measurement m = resting_measurement(angle);
+  ControlOutput out;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    if (k == 100000) {
+      ctrl.reset();
+      k = 0;
+    }
+    benchmark::DoNotOptimize(ctrl.update(m, r, static_cast<double>(k) * ctrl.period(), out));
+    benchmark::DoNotOptimize(out.force.data());
+    ++k;
+  }
+}
+
+void BM_TdeLqrUpdateResting(benchmark::State& state) {
+  TdeLqr ctrl;
+  run_resting_updates(state, ctrl, 1e-3);
+}
+BENCHMARK(BM_TdeLqrUpdateResting)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
+
+void BM_TdeLqrUpdateSubnormal(benchmark::State& state) {
+  TdeLqr ctrl;
+  run_resting_updates(state, ctrl, kSubnormal);
+}
+BENCHMARK(BM_TdeLqrUpdateSubnormal)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
+
+void BM_AsmcTdeUpdateResting(benchmark::State& state) {
+  AsmcTde ctrl;
+  run_resting_updates(state, ctrl, 1e-3);
+}
+BENCHMARK(BM_AsmcTdeUpdateResting)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
+
+void BM_AsmcTdeUpdateSubnormal(benchmark::State& state) {
+  AsmcTde ctrl;
+  run_resting_updates(state, ctrl, kSubnormal);
+}
+BENCHMARK(BM_AsmcTdeUpdateSubnormal)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
+
+void run_resting_steps(benchmark::State& state, double angle) {
+  const bool ftz = state.range(0) != 0;
+  std::unique_ptr<ScopedFlushToZero> guard;
+  if (ftz) guard = std::make_unique<ScopedFlushToZero>();
+  const CraneParams p;
+  const Measurement m = resting_measurement(angle);
+  const Vec6 d = Vec6::Zero();
+  for (auto _ : state) {
+    State s{m.q, m.qd};
+    benchmark::DoNotOptimize(rk4_step(p, s, 0.0005, Vec2::Zero(), d));
+    benchmark::DoNotOptimize(s.q.data());
+    benchmark::DoNotOptimize(s.qd.data());
+  }
+}
+
+void BM_Rk4StepResting(benchmark::State& state) { run_resting_steps(state, 1e-3); }
+BENCHMARK(BM_Rk4StepResting)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
+
+void BM_Rk4StepSubnormal(benchmark::State& state) { run_resting_steps(state, kSubnormal); }
+BENCHMARK(BM_Rk4StepSubnormal)->Arg(0)->Arg(1)->ArgName("ftz")->SPREAD;
 
 // ---- the reference generator: one sample per iteration, a new goal every 5,000 samples ----
 

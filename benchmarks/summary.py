@@ -78,6 +78,14 @@ def main(argv) -> int:
     bm("BM_ForwardDynamics", "one dynamics evaluation, median")
     bm("BM_Rk4Step", "one RK4 plant step, median", 400)
     bm("BM_Rk4StepHarmonic", "one RK4 step + harmonic D at stages, median")
+    for base, label in (("BM_TdeLqrUpdate", "TDE-LQR update()"), ("BM_AsmcTdeUpdate", "ASMC-TDE update()"),
+                        ("BM_Rk4Step", "one RK4 step")):
+        sub, ok = f"{base}Subnormal/ftz:1", f"{base}Resting/ftz:1"
+        if sub in med and ok in med:
+            ratio = med[sub] / med[ok]
+            raw = med.get(f"{base}Subnormal/ftz:0", float("nan"))
+            row(f"{label}, subnormal / normal state, FTZ", f"{med[sub]:.1f} / {med[ok]:.1f} ns = x{ratio:.2f} "
+                f"(without FTZ {raw:.0f} ns)", "<= x1.2", ratio <= 1.2)
     bm("BM_Scenario1/substeps:4", "Scenario 1, 50 s, step T/4, median", 50e6, unit="ms")
     if "BM_Scenario1/substeps:4" in med:
         rt = 50.0 / (med["BM_Scenario1/substeps:4"] * 1e-9)
@@ -99,6 +107,14 @@ def main(argv) -> int:
             f"{b['threads x2']['cpu_per_wall']:.2f} (load {batch.get('load_average', float('nan')):.1f})")
     row("  2 processes", f"{b['processes x2']['scenarios_per_s']:.1f}")
 
+    speed_path = os.path.join(d, "before_after.json")
+    if os.path.exists(speed_path):
+        sp = load(speed_path)
+        for key, label in (("scenario1_s", "Scenario 1, 50 s (Python), before / after"),
+                           ("campaign_s", "campaign 1000 x 3 wall time, before / after")):
+            if key in sp["after"] and key in sp["before"]:
+                b, a = sp["before"][key], sp["after"][key]
+                row(label, f"{b:.3f} / {a:.3f} s = x{a / b:.2f} (baseline {sp['baseline']})", "<= x0.7", a / b <= 0.7)
     w = [max(len(r[i]) for r in rows) for i in range(4)]
     head = ("measure", "measured", "target", "")
     line = "+-" + "-+-".join("-" * x for x in w) + "-+"

@@ -10,13 +10,14 @@ closed-loop eigenvalues.
     force and its chattering. Tuning and the Monte-Carlo campaigns (:mod:`antisway.experiments`)
     compute it inside the worker (:func:`summary_run`), so only the row travels back.
 :func:`closed_loop_analysis`
-    Why TDE-LQR damps the swing and ASMC-TDE does not, as eigenvalues: ``A - B K`` of the
-    per-axis swing model (``pendulum_axis_model``) of the scenario's *true* plant with the gain
-    the controller designed on its *nominal* plant, beside the zero dynamics of ASMC-TDE on its
-    sliding surface (eq. 16-20, ``zero_dynamics_matrix``) for the same plant.
+    Why TDE-LQR damps the swing and ASMC-TDE does not, as eigenvalues: ``Phi - G K`` of the
+    per-axis discrete design model (``tde_lqr_axis_model``: the swing sampled at ``T`` with the
+    inner loop's one-sample lag) of the scenario's *true* plant with the gain the controller
+    designed on its *nominal* plant, as ``log(z) / T`` [1/s], beside the zero dynamics of
+    ASMC-TDE on its sliding surface (eq. 16-20, ``zero_dynamics_matrix``) for the same plant.
 :func:`measured_swing_decay`
     The same slowest decay rate measured on the full nonlinear, sampled closed loop (the
-    eigenvalues above assume a perfect TDE inner loop, ``qdd_a = v``).
+    eigenvalues above assume the linear inner-loop model).
 """
 
 from __future__ import annotations
@@ -214,12 +215,13 @@ class ClosedLoopAnalysis:
     ----------
     scenario : str
         Name of the scenario whose plant and nominal parameters were used.
-    gain : numpy.ndarray, shape (2, 6)
-        The TDE-LQR gain (rows x, y), designed on the nominal plant.
-    tde_lqr_true : numpy.ndarray, shape (2, 6), complex
-        Eigenvalues of ``A - B K`` per axis (x with ``d_1, d_3``, y with ``d_2, d_4``) for the
-        true plant, sorted by real part.
-    tde_lqr_nominal : numpy.ndarray, shape (2, 6), complex
+    gain : numpy.ndarray, shape (2, 7)
+        The discrete TDE-LQR gain (rows x, y), designed on the nominal plant.
+    tde_lqr_true : numpy.ndarray, shape (2, 7), complex
+        ``log(z) / T`` of the eigenvalues ``z`` of ``Phi - G K`` per axis (x with ``d_1, d_3``,
+        y with ``d_2, d_4``; the lag gain of the true moving mass) for the true plant, sorted
+        by real part [1/s].
+    tde_lqr_nominal : numpy.ndarray, shape (2, 7), complex
         The same for the nominal plant (the design).
     zero_dynamics : numpy.ndarray, shape (8,), complex
         Eigenvalues of ASMC-TDE's zero-dynamics matrix B (eq. 19), true plant, nominal lengths
@@ -276,6 +278,24 @@ class ClosedLoopAnalysis:
         }
 
 
+def moving_mass(p: CraneParams, axis: int) -> float:
+    """The nominal moving mass of an axis, ``M1 + m1 + m2`` (x) or ``M2 + m1 + m2`` (y) [kg].
+
+    Parameters
+    ----------
+    p : CraneParams
+        The crane.
+    axis : int
+        0 for x, 1 for y.
+
+    Returns
+    -------
+    float
+        The mass the trolley force accelerates.
+    """
+    return float((p.M1 if axis == 0 else p.M2) + p.m1 + p.m2)
+
+
 def _axis_params(p: CraneParams, axis: int) -> CraneParams:
     # pendulum_axis_model reads d_1 (hook) and d_3 (payload); the y-plane has d_2, d_4.
     return p if axis == 0 else p.replace(d_1=p.d_2, d_3=p.d_4)
@@ -295,18 +315,23 @@ def closed_loop_analysis(scenario: Union[Scenario, PathLike] = "scenario1", meas
     Returns
     -------
     ClosedLoopAnalysis
-        ``A - B K`` of ``pendulum_axis_model`` per axis (true and nominal plant, the gain of
-        ``TdeLqr`` built on the nominal) and the eigenvalues of
+        ``log(z) / T`` of ``Phi - G K`` of ``tde_lqr_axis_model`` per axis (true and nominal
+        plant, the gain of ``TdeLqr`` built on the nominal) and the eigenvalues of
         ``zero_dynamics_matrix(plant, nominal.l1, nominal.l2)``.
     """
     sc = get_scenario(scenario)
-    K = np.asarray(_core.TdeLqr(sc.controller_config("tde_lqr")).gain, dtype=float)
-    true = np.empty((2, 6), dtype=complex)
-    nom = np.empty((2, 6), dtype=complex)
+    ctrl = _core.TdeLqr(sc.controller_config("tde_lqr"))
+    K = np.asarray(ctrl.gain, dtype=float)
+    inertia = np.asarray(ctrl.inertia, dtype=float)
+    T = float(sc.T)
+    true = np.empty((2, 7), dtype=complex)
+    nom = np.empty((2, 7), dtype=complex)
     for j in range(2):
         for params, out in ((sc.plant, true), (sc.nominal, nom)):
-            A, B = _core.pendulum_axis_model(_axis_params(params, j))
-            out[j] = _sorted(np.linalg.eigvals(np.asarray(A) - np.outer(np.asarray(B), K[j])))
+            gamma = inertia[j] / moving_mass(params, j)
+            Phi, G = _core.tde_lqr_axis_model(_axis_params(params, j), T, gamma)
+            z = np.linalg.eigvals(np.asarray(Phi) - np.outer(np.asarray(G)[:, 0], K[j]))
+            out[j] = _sorted(np.log(z.astype(complex)) / T)
     zd = _sorted(np.linalg.eigvals(_core.zero_dynamics_matrix(sc.plant, sc.nominal.l1, sc.nominal.l2)))
     measured = {c: measured_swing_decay(sc, c)["rate"] for c in measure}
     return ClosedLoopAnalysis(scenario=sc.name, gain=K, tde_lqr_true=true, tde_lqr_nominal=nom, zero_dynamics=zd,

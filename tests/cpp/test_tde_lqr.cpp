@@ -48,6 +48,83 @@ TEST(Lqr, RejectsUncontrollableWeights) {
   EXPECT_THROW(solve_care(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1)), std::invalid_argument);
 }
 
+TEST(Lqr, DareKnownScalarSolution) {
+  // x+ = 2x + u, Q = R = 1: X = 4X - 4X^2/(1 + X) + 1 -> X^2 - 4X - 1 = 0, X = 2 + sqrt(5);
+  // K = 2X / (1 + X).
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Constant(1, 1, 2.0), B = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(1, 1, 1.0), R = Q;
+  const double X = 2.0 + std::sqrt(5.0);
+  EXPECT_NEAR(solve_dare(A, B, Q, R)(0, 0), X, 1e-12 * X);
+  EXPECT_NEAR(dlqr_gain(A, B, Q, R)(0, 0), 2.0 * X / (1.0 + X), 1e-12);
+}
+
+TEST(Lqr, DareOnTheAugmentedModelsAcrossPeriods) {
+  // The real 7-state design models: residual to rounding, closed loop inside the unit circle,
+  // and the gain the controller holds is the gain of that solve.
+  for (double T : {0.001, 0.002, 0.004, 0.006, 0.008, 0.010}) {
+    TdeLqrConfig c;
+    c.T = T;
+    const TdeLqr lqr(c);
+    for (int axis = 0; axis < 2; ++axis) {
+      EXPECT_LT(lqr.riccati_residual()[axis], 1e-12) << "T = " << T;
+      Mat7x7 Phi;
+      Vec7 G;
+      CraneParams p = c.nominal;
+      tde_lqr_axis_model(p, T, lqr.lag_gain()[axis], Phi, G);
+      if (axis == 0) {
+        const Mat7x7 closed = Phi - G * lqr.gain().row(0);
+        EXPECT_LT(closed.eigenvalues().cwiseAbs().maxCoeff(), 1.0) << "T = " << T;
+      }
+      EXPECT_NEAR(lqr.inertia()[axis], 0.7 * T / 0.002, 1e-15);
+      EXPECT_NEAR(lqr.lag_gain()[axis], lqr.inertia()[axis] / moving_mass(c.nominal, axis), 1e-15);
+    }
+  }
+}
+
+TEST(Lqr, ZeroOrderHoldOfADoubleIntegrator) {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2, 2), B = Eigen::MatrixXd::Zero(2, 1), Ad, Bd;
+  A(0, 1) = 1.0;
+  B(1, 0) = 1.0;
+  const double T = 0.01;
+  zero_order_hold(A, B, T, Ad, Bd);
+  EXPECT_NEAR(Ad(0, 1), T, 1e-16);
+  EXPECT_NEAR(Bd(0, 0), 0.5 * T * T, 1e-17);
+  EXPECT_NEAR(Bd(1, 0), T, 1e-16);
+}
+
+TEST(TdeLqr, PeriodOutsideTheSupportedRangeIsAConfigError) {
+  for (double T : {0.0005, 0.011, 0.1}) {
+    TdeLqrConfig c;
+    c.T = T;
+    const ConfigStatus st = c.validate();
+    ASSERT_FALSE(st.ok()) << T;
+    EXPECT_NE(st.message.find("TdeLqrConfig.T"), std::string::npos) << st.message;
+    EXPECT_NE(st.message.find("in [0.001, 0.01]"), std::string::npos) << st.message;
+    EXPECT_THROW(TdeLqr{c}, ConfigError);
+  }
+}
+
+TEST(TdeLqr, FailedRiccatiSolveNamesTheWeights) {
+  TdeLqrConfig c;
+  c.Q = Vec6::Constant(1e300);  // in range, but the doubling overflows
+  try {
+    TdeLqr lqr(c);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("TdeLqrConfig.Q, R"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("T = 0.002"), std::string::npos) << msg;
+  }
+  TdeLqrConfig heavy;
+  heavy.M_const = Vec2(30.0, 1.0);  // 30 kg at 2 ms > twice the 25 kg moving mass of x
+  try {
+    TdeLqr lqr(heavy);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("TdeLqrConfig.M_const[0]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TdeLqr, ConfigValidationNamesField) {
   TdeLqrConfig c;
   c.Q[3] = -1.0;
@@ -63,13 +140,14 @@ struct RunStats {
 };
 
 RunStats run_scenario1(Controller& c) {
+  const double T = c.period();
   SimulationConfig cfg;
   cfg.moves = {paper_move()};
   cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
-  SimulationLog log(cfg.num_samples(kPeriod));
+  SimulationLog log(cfg.num_samples(T));
   const SimulationSummary sum = simulate(cfg, c, log.view());
-  EXPECT_EQ(sum.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(sum.status, SimulationStatus::kCompleted) << c.name() << " at T = " << T;
   RunStats r;
   for (std::int64_t k = 0; k < sum.samples; ++k) {
     for (int j = 0; j < 2; ++j) {
@@ -97,6 +175,25 @@ TEST(TdeLqr, Scenario1MeetsTheSwingTargets) {
   EXPECT_LE(l.peak_force[0], 1.5 * a.peak_force[0]);
   EXPECT_LE(l.peak_force[1], 1.5 * a.peak_force[1]);
   EXPECT_GT(a.max_late_swing, 10.0 * l.max_late_swing);  // ASMC-TDE leaves the swing ringing
+}
+
+TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
+  // The targets of issue 11 at T = 1 ... 10 ms, plant step T/4, the same weights, M_const by
+  // the rule: measured transport error 0.022 m, swing after 40 s <= 5e-5 rad, end error
+  // <= 4e-6 m, peak force (8.6-8.8, 12.2-13.0) N; ASMC-TDE at 2 ms peaks at (22.6, 119) N.
+  AsmcTde asmc;
+  const RunStats a = run_scenario1(asmc);
+  for (double T : {0.001, 0.002, 0.004, 0.006, 0.008, 0.010}) {
+    TdeLqrConfig c;
+    c.T = T;
+    TdeLqr lqr(c);
+    const RunStats l = run_scenario1(lqr);
+    EXPECT_LT(l.max_late_swing, 0.005) << "T = " << T;
+    EXPECT_LT(l.max_transport_error, 0.04) << "T = " << T;
+    EXPECT_LT(l.final_error, 0.005) << "T = " << T;
+    EXPECT_LE(l.peak_force[0], 1.5 * a.peak_force[0]) << "T = " << T;
+    EXPECT_LE(l.peak_force[1], 1.5 * a.peak_force[1]) << "T = " << T;
+  }
 }
 
 }  // namespace

@@ -81,14 +81,16 @@ def test_run_summary_matches_the_log(runs):
     assert all(isinstance(v, (bool, int, float, str)) for v in row.values())
 
 
-def test_closed_loop_eigenvalues_are_a_minus_bk():
+def test_closed_loop_eigenvalues_are_phi_minus_gk():
     for name in ("scenario1", "scenario2"):
         sc = antisway.get_scenario(name)
         cl = closed_loop_analysis(sc)
         K = _core.TdeLqr(sc.controller_config("tde_lqr")).gain
         np.testing.assert_array_equal(cl.gain, K)
-        A, B = _core.pendulum_axis_model(sc.plant)
-        ev = np.linalg.eigvals(A - np.outer(B, K[0]))
+        ctrl = _core.TdeLqr(sc.controller_config("tde_lqr"))
+        gamma = ctrl.inertia[0] / (sc.plant.M1 + sc.plant.m1 + sc.plant.m2)
+        Phi, G = _core.tde_lqr_axis_model(sc.plant, sc.T, gamma)
+        ev = np.log(np.linalg.eigvals(Phi - np.outer(G[:, 0], K[0])).astype(complex)) / sc.T
         np.testing.assert_allclose(np.sort_complex(cl.tde_lqr_true[0]), np.sort_complex(ev), rtol=1e-10)
         zd = np.linalg.eigvals(_core.zero_dynamics_matrix(sc.plant, sc.nominal.l1, sc.nominal.l2))
         assert math.isclose(cl.zero_dynamics_slowest, float(np.max(zd.real)), rel_tol=1e-12)

@@ -144,7 +144,7 @@ LISTED: List[Case] = [
     ("LQR.R=-1", lambda: LQR(R=-1.0), ValueError, ("TdeLqrConfig.R", "> 0")),
     ("LQR.Q=(2,)", lambda: LQR(Q=[1.0, 2.0]), ValueError, ("TdeLqrConfig.Q", "shape (6,)")),
     ("LQR.Q[5]=-6", lambda: LQR(Q=[1, 2, 3, 4, 5, -6]), ValueError, ("TdeLqrConfig.Q[5]", "> 0")),
-    ("LQR.T=-1", lambda: LQR(T=-1.0), ValueError, ("TdeLqrConfig.T", "in [1e-05, 1]")),
+    ("LQR.T=-1", lambda: LQR(T=-1.0), ValueError, ("TdeLqrConfig.T", "in [0.001, 0.01]")),
     ("LQR.M_const=[1,0]", lambda: LQR(M_const=[1.0, 0.0]), ValueError, ("TdeLqrConfig.M_const[1]", "> 0")),
     ("LQR.acceleration=1", lambda: LQR(acceleration=1), ValueError, ("TdeLqrConfig.acceleration", "'velocity_difference'")),
     ("LQR.max_force=[0,1]", lambda: LQR(limit={"max_force": [0.0, 1.0]}), ValueError, ("ActuatorLimit.max_force[0]", "> 0")),

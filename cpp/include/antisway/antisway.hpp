@@ -11,6 +11,7 @@
 
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
+#include "antisway/core/fp_mode.hpp"
 #include "antisway/core/types.hpp"
 
 #include "antisway/model/analysis.hpp"

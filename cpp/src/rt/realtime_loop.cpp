@@ -1,5 +1,7 @@
 #include "antisway/rt/realtime_loop.hpp"
 
+#include "antisway/core/fp_mode.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -306,7 +308,8 @@ LoopStats RealtimeLoop::run_erased(void* body, BodyFn call) {
   const double period_s = config_.period_s;
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_s * 1e9));
 
-  // ---- from here on: no allocation ----
+  // ---- from here on: no allocation; subnormals flushed (the caller's mode comes back) ----
+  const ScopedFlushToZero ftz;
   const std::int64_t t0 = now_ns() + period_ns;  // first deadline, one period ahead
   std::int64_t slot = 0;
   std::int64_t end = t0;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "antisway/core/fp_mode.hpp"
 #include "antisway/model/integrator.hpp"
 
 namespace antisway {
@@ -157,7 +158,8 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
   throw_if(check_simulation(config, controller, log));
   OnlineReference reference(config.reference_limits);
 
-  // ---- from here on: no allocation, no exceptions ----
+  // ---- from here on: no allocation, no exceptions; subnormals flushed (fp_mode.hpp) ----
+  const ScopedFlushToZero ftz;
   controller.reset();
   reference.reset(config.reference_start, 0.0);
   SimulationSummary sum;
@@ -196,12 +198,12 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     put<2>(log.f_hat, k, out.f_hat);
     const Vec6 d_now = config.disturbance.at(t, k);
     put<6>(log.disturbance, k, d_now);
-    if (log.qdd) {
-      // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11).
-      Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
-      forward_dynamics(config.plant, state.q, state.qd, out.force, d_now, qdd);
-      put<6>(log.qdd, k, qdd);
-    }
+    // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11); it
+    // is also the first RK4 stage of the period (same state, force and D(t)), so it is reused.
+    Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+    const bool have_qdd =
+        log.qdd && forward_dynamics(config.plant, state.q, state.qd, out.force, d_now, qdd) == DynamicsStatus::kOk;
+    if (log.qdd) put<6>(log.qdd, k, qdd);
     if (log.status) log.status[k] = static_cast<std::uint8_t>(out.status);
     if (log.fault) log.fault[k] = static_cast<std::uint8_t>(out.fault);
     if (out.status == ControlStatus::kSaturated) ++sum.saturated_samples;
@@ -210,11 +212,27 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     sum.t_end = t;
     if (k + 1 == n) break;
 
+    // Per-sample exact values: D is a function of time, and the end of one RK4 step is usually
+    // the start of the next (and t itself the first stage), so each distinct stage time is
+    // evaluated once (the same call on the same double, hence bit-identical values). Two slots:
+    // rk4_step keeps a reference to the midpoint value while it asks for the end value.
+    double cached_tau[2] = {t, std::numeric_limits<double>::quiet_NaN()};
+    Vec6 cached[2] = {d_now, d_now};
+    int slot = 0;
+    auto disturbance_at = [&](double tau) -> const Vec6& {
+      if (held_disturbance) return d_now;
+      for (int i = 0; i < 2; ++i)
+        if (cached_tau[i] == tau) return cached[i];
+      slot ^= 1;
+      cached_tau[slot] = tau;
+      cached[slot] = config.disturbance.at(tau, k);
+      return cached[slot];
+    };
     for (int j = 0; j < config.substeps; ++j) {
       const double tj = t + j * h;
-      const DynamicsStatus ds = rk4_step(config.plant, state, tj, h, out.force, [&](double tau) {
-        return held_disturbance ? d_now : config.disturbance.at(tau, k);
-      });
+      const DynamicsStatus ds = j == 0 && have_qdd
+                                    ? rk4_step_from(config.plant, state, tj, h, out.force, qdd, disturbance_at)
+                                    : rk4_step(config.plant, state, tj, h, out.force, disturbance_at);
       if (ds != DynamicsStatus::kOk) {
         sum.status = SimulationStatus::kPlantFailure;
         std::snprintf(sum.reason, sizeof sum.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));

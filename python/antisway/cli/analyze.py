@@ -1,4 +1,4 @@
-"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep (printed, or JSON)."""
+"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, cycle-time (printed, or JSON)."""
 
 from __future__ import annotations
 
@@ -12,10 +12,11 @@ from antisway._core import CraneParams, zero_dynamics_matrix
 from antisway.analysis import closed_loop_analysis, measured_swing_decay
 from antisway.cli._common import controller_list, fail
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
+from antisway.experiments.cycle_time import DEFAULT_PERIODS_MS, cycle_time_sweep, plot_cycle_time
 from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
 from antisway.scenario_file import get_scenario
 
-__all__ = ["add_parser", "alias", "closed_loop", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
+__all__ = ["add_parser", "alias", "closed_loop", "cycle_time", "gain_grid_verb", "sweep_verb", "zero_dynamics"]
 
 
 def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
@@ -26,7 +27,7 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sub : argparse subparsers
         The subcommands of ``antisway``.
     """
-    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep")
+    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep, cycle-time")
     asub = an.add_subparsers(dest="analysis", required=True)
     zd = asub.add_parser("zero-dynamics", help="eigenvalues of B (eq. 16-20)")
     zd.add_argument("--scenario", default=None, help="take the true plant and the nominal l1, l2 of a scenario")
@@ -58,6 +59,17 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sw.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS))
     sw.add_argument("--json", action="store_true", help="print JSON rows")
     sw.set_defaults(func=sweep_verb)
+    ct = asub.add_parser("cycle-time", help="every controller across control periods (the paper's section 5.1)")
+    ct.add_argument("--scenario", default="scenario1", help="base scenario (default scenario1)")
+    ct.add_argument("--controllers", type=controller_list, default=["asmc_tde", "tde_lqr"])
+    ct.add_argument("--periods", default=",".join(f"{p:g}" for p in DEFAULT_PERIODS_MS),
+                    help="comma-separated control periods in ms (default 1,2,4,6,8,10)")
+    ct.add_argument("--substeps", type=int, default=4, help="RK4 steps per period (default 4: plant step T/4)")
+    ct.add_argument("--scaled-asmc", action="store_true", help="also ASMC-TDE with M_const x T / 2 ms")
+    ct.add_argument("--out", default=None, help="directory for cycle_time.json and cycle_time.png")
+    ct.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
+    ct.add_argument("--json", action="store_true", help="print JSON rows")
+    ct.set_defaults(func=cycle_time)
 
 
 def _parse_params(items: Sequence[str]) -> Dict[str, float]:
@@ -292,4 +304,44 @@ def sweep_verb(args: argparse.Namespace) -> int:
             f"{100 * max(r['max_tracking_error_m']):.2f}", f"{1000 * max(r['residual_tracking_error_m']):.2f}",
             f"{r['max_payload_swing_rad']:.4f}", f"{r['chattering_N_per_s'][0]:.4g}",
             "-" if cond is None else f"{100 * cond:.1f} %"]) + " |")
+    return 0
+
+
+def cycle_time(args: argparse.Namespace) -> int:
+    """The table of the controllers across control periods, and its figure.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze cycle-time``.
+
+    Returns
+    -------
+    int
+        0, or 2 for invalid arguments (a period outside a controller's range included).
+    """
+    import os
+
+    from antisway.io import atomic_write_text, json_safe
+
+    try:
+        periods = [float(p) for p in args.periods.split(",") if p.strip()]
+        if not periods:
+            raise ValueError("--periods: give at least one period in ms")
+        res = cycle_time_sweep(args.scenario, args.controllers, periods, substeps=args.substeps,
+                               scaled_asmc=args.scaled_asmc, workers=args.workers)
+    except (ValueError, TypeError) as exc:
+        return fail("analyze cycle-time", exc)
+    if args.json:
+        print(json.dumps(json_safe(res.to_dict()), indent=2))
+    else:
+        print(f"{res.scenario}: plant step T/{args.substeps}; targets ({res.kind}) against ASMC-TDE at 2 ms")
+        print(res.table_markdown())
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        atomic_write_text(os.path.join(args.out, "cycle_time.json"), json.dumps(json_safe(res.to_dict()), indent=2) + "\n")
+        atomic_write_text(os.path.join(args.out, "cycle_time.md"), res.table_markdown() + "\n")
+        fig = plot_cycle_time(res)
+        fig.savefig(os.path.join(args.out, "cycle_time.png"), dpi=120)
+        print(f"wrote {args.out}/cycle_time.json, cycle_time.md, cycle_time.png")
     return 0

@@ -10,6 +10,8 @@
     ``antisway run``: run the controllers, evaluate, write every file.
 :mod:`~antisway.experiments.study`
     The ``smc_sac`` alias decision, the sweeps and the gain grid.
+:mod:`~antisway.experiments.cycle_time`
+    Every controller across control periods (section 5.1, ``antisway analyze cycle-time``).
 :mod:`~antisway.experiments.tuning`
     Gain tuning by CMA-ES.
 :mod:`~antisway.experiments.campaign_config`, :mod:`~antisway.experiments.campaign`,

@@ -316,11 +316,11 @@ def _beyond_section(scenario: Scenario, results: Mapping[str, SimulationResult],
         cl = closed_loop
         L.append("### Closed-loop eigenvalues")
         L.append("")
-        L.append("TDE-LQR: `A - B K` of the per-axis swing model (`pendulum_axis_model`) of the scenario's true "
-                 "plant, with the gain the controller designed on its nominal plant; this assumes the TDE inner loop "
-                 "delivers the commanded trolley acceleration exactly (`antisway analyze closed-loop` also measures "
-                 "the decay on the full sampled loop). ASMC-TDE: the zero dynamics on its sliding surface "
-                 "(eq. 16-20), which its gains Gamma, Lambda, K do not enter.")
+        L.append("TDE-LQR: `log(z) / T` of the eigenvalues z of `Phi - G K`, the per-axis discrete design model "
+                 "(`tde_lqr_axis_model`: the swing sampled at T with the TDE inner loop's one-sample lag) of the "
+                 "scenario's true plant, with the gain the controller designed on its nominal plant (`antisway "
+                 "analyze closed-loop` also measures the decay on the full sampled loop). ASMC-TDE: the zero "
+                 "dynamics on its sliding surface (eq. 16-20), which its gains Gamma, Lambda, K do not enter.")
         L.append("")
         rows = []
         for j, ax in enumerate("xy"):

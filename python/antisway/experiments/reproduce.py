@@ -16,6 +16,7 @@ from typing import Dict, List, Optional, Sequence
 from antisway._progress import ProgressCallback, track
 from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis
 from antisway.experiments.claims import ClaimCheck, evaluate_claims
+from antisway.experiments.cycle_time import DEFAULT_PERIODS_MS, cycle_time_sweep, section_5_1_claim
 from antisway.experiments.report import details_document, metrics_document, render_report
 from antisway.experiments.targets import TargetCheck, evaluate_targets
 from antisway.io import PathLike, atomic_write_text, write_json
@@ -97,6 +98,9 @@ def evaluate_run(scenario: Scenario, results: Dict[str, SimulationResult]) -> Ru
         each that was run).
     """
     claims = evaluate_claims(results)
+    if "asmc_tde" in results:  # section 5.1: the same scenario across control periods
+        swept = [c for c in ("asmc_tde", "tde_lqr") if c in results]
+        claims.append(section_5_1_claim(cycle_time_sweep(scenario, swept, DEFAULT_PERIODS_MS)))
     if "tde_lqr" not in results:
         return RunEvaluation(claims)
     closed_loop = closed_loop_analysis(scenario, measure=[c for c in ("asmc_tde", "tde_lqr") if c in results])

@@ -14,13 +14,14 @@ namespace antisway {
 // so a time-varying disturbance is integrated as accurately as the plant. disturbance_at must be
 // a function of time only: it is called at t, t + dt/2 (once, for both middle stages, which sit
 // at the same time) and t + dt. On failure the state is left unchanged and the status says why.
+// The rest of the step when the first stage k1 = qdd(t, q, qd) is already known (the simulator
+// logs it): the same arithmetic, so the result is bit-identical to rk4_step's.
 template <class DisturbanceAt>
-DynamicsStatus rk4_step(const CraneParams& p, State& s, double t, double dt, const Vec2& force,
-                        DisturbanceAt&& disturbance_at) noexcept {
+DynamicsStatus rk4_step_from(const CraneParams& p, State& s, double t, double dt, const Vec2& force,
+                             const Vec6& k1, DisturbanceAt&& disturbance_at) noexcept {
   const double h = 0.5 * dt;
-  Vec6 k1, k2, k3, k4;
-  DynamicsStatus st = forward_dynamics(p, s.q, s.qd, force, disturbance_at(t), k1);
-  if (st != DynamicsStatus::kOk) return st;
+  Vec6 k2, k3, k4;
+  DynamicsStatus st;
   const Vec6& d_mid = disturbance_at(t + h);  // binds a returned value or a reference alike
   const Vec6 qd2 = s.qd + h * k1;
   st = forward_dynamics(p, s.q + h * s.qd, qd2, force, d_mid, k2);
@@ -35,6 +36,15 @@ DynamicsStatus rk4_step(const CraneParams& p, State& s, double t, double dt, con
   s.q += w * (s.qd + 2.0 * (qd2 + qd3) + qd4);
   s.qd += w * (k1 + 2.0 * (k2 + k3) + k4);
   return DynamicsStatus::kOk;
+}
+
+template <class DisturbanceAt>
+DynamicsStatus rk4_step(const CraneParams& p, State& s, double t, double dt, const Vec2& force,
+                        DisturbanceAt&& disturbance_at) noexcept {
+  Vec6 k1;
+  const DynamicsStatus st = forward_dynamics(p, s.q, s.qd, force, disturbance_at(t), k1);
+  if (st != DynamicsStatus::kOk) return st;
+  return rk4_step_from(p, s, t, dt, force, k1, disturbance_at);
 }
 
 // RK4 with the disturbance held constant over the step.

@@ -1,0 +1,71 @@
+"""Controllers across control periods (issue 11): the sweep, its claim row and the command."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import antisway
+from antisway.cli import main as cli_main
+from antisway.experiments.cycle_time import SCALED_ASMC, cycle_time_sweep, section_5_1_claim
+
+
+@pytest.fixture(scope="module")
+def sweep1():
+    return cycle_time_sweep("scenario1", ("asmc_tde", "tde_lqr"), (1, 2, 4, 6, 8, 10), scaled_asmc=True)
+
+
+def rows(sweep, label):
+    return {r["T_ms"]: r for r in sweep.rows if r["label"] == label}
+
+
+def test_tde_lqr_meets_the_scenario1_targets_at_every_period(sweep1):
+    lqr = rows(sweep1, "tde_lqr")
+    assert sorted(lqr) == [1, 2, 4, 6, 8, 10]
+    for T, r in lqr.items():
+        assert r["meets_targets"] is True, (T, r)
+        assert r["transport_error_m"] < 0.04 and r["settled_payload_rad"] < 0.005 and r["final_error_m"] < 0.005
+        for a in "xy":
+            assert r[f"peak_force_{a}_N"] <= 1.5 * sweep1.reference[f"peak_force_{a}_N"]
+
+
+def test_asmc_tde_with_the_papers_gains_is_told_as_measured(sweep1):
+    asmc = rows(sweep1, "asmc_tde")
+    assert all(asmc[T]["completed"] for T in (1, 2, 4, 6))
+    assert not asmc[10]["completed"]  # the paper's gains do not reach 10 ms
+    assert 0.0 <= asmc[2]["tde_condition_fraction"] <= 1.0
+    claim = section_5_1_claim(sweep1)
+    assert claim.id == "C15" and claim.verdict in ("partly", "does not reproduce")
+    judged = [r for r in claim.rows if r[2] is not None]
+    assert len(judged) == 6 and all(s.startswith("asmc_tde, T =") for s, _, _ in judged)
+    assert len(rows(sweep1, SCALED_ASMC)) == 6  # shown beside, never judged
+    assert "| 10 ms |" in sweep1.table_markdown()
+
+
+def test_scenario2_residual_swing_target():
+    sw = cycle_time_sweep("scenario2", ("tde_lqr",), (1, 4, 10))
+    assert sw.kind == "noise"
+    for r in sw.rows:
+        assert r["completed"] and r["meets_targets"] is True, r
+        assert r["residual_payload_rad"] <= 0.5 * sw.reference["residual_payload_rad"]
+
+
+def test_command_prints_the_table_and_writes_the_figure(tmp_path, capsys):
+    code = cli_main(["analyze", "cycle-time", "--scenario", "scenario1", "--controllers", "asmc_tde,tde_lqr",
+                     "--periods", "4,10", "--out", str(tmp_path)])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "| 4 ms | tde_lqr | completes" in out and "| 10 ms | asmc_tde |" in out
+    doc = json.loads((tmp_path / "cycle_time.json").read_text())
+    assert {r["T_ms"] for r in doc["rows"]} == {4, 10}
+    assert (tmp_path / "cycle_time.png").stat().st_size > 10000
+
+
+def test_a_period_outside_the_range_is_refused_before_any_run(capsys):
+    code = cli_main(["analyze", "cycle-time", "--controllers", "tde_lqr", "--periods", "2,12"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "TdeLqrConfig.T" in err and "[0.001, 0.01]" in err
+    with pytest.raises(antisway.ConfigError):
+        cycle_time_sweep("scenario1", ("tde_lqr",), (0.5,))
