@@ -4,9 +4,14 @@
 ``build/baseline/pkg``, from ``BASELINE_REF``); "after" is the installed package. Each measure
 runs in a fresh interpreter of either, alternating before / after, so both see the same load:
 
-* a 50 s Scenario 1 run with ASMC-TDE through ``antisway.simulate`` (median of ``--repeat``);
+* a 50 s Scenario 1 run with ASMC-TDE through ``antisway.simulate`` (median of ``--repeat``),
+  wall clock and CPU time of the process;
 * the 1,000 x 3 Scenario 1 campaign of ``docs/campaigns/scenario1_robustness.toml`` (its wall
-  time, the runs and the summary, no files), once each unless ``--campaign-repeat``.
+  time, the runs and the summary, no files; CPU time of the process and its workers), once
+  each unless ``--campaign-repeat``.
+
+On a machine shared with other jobs the wall clock measures the load as much as the code; the
+CPU times are the comparison that holds there.
 
     .venv/bin/python benchmarks/before_after.py [--baseline build/baseline/pkg] [--json FILE]
 """
@@ -27,11 +32,13 @@ SCENARIO = r"""
 import time, antisway
 sc = antisway.scenario1()
 antisway.simulate(sc, "asmc_tde")
-ts = []
+ts, cs = [], []
 for _ in range({repeat}):
-    t0 = time.perf_counter(); r = antisway.simulate(sc, "asmc_tde"); ts.append(time.perf_counter() - t0)
+    t0, c0 = time.perf_counter(), time.process_time()
+    r = antisway.simulate(sc, "asmc_tde")
+    ts.append(time.perf_counter() - t0); cs.append(time.process_time() - c0)
     assert r.success
-ts.sort(); print(ts[len(ts) // 2])
+ts.sort(); cs.sort(); print(ts[len(ts) // 2], cs[len(cs) // 2])
 """
 
 CAMPAIGN = r"""
@@ -41,18 +48,23 @@ from antisway.experiments.campaign_config import load_campaign_config
 cfg = load_campaign_config({path!r})
 if {n} != cfg.n:
     cfg = cfg.replace(n={n}) if hasattr(cfg, "replace") else cfg
-t0 = time.perf_counter(); res = run_campaign(cfg); print(time.perf_counter() - t0)
+import resource
+def cpu():
+    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
+t0, c0 = time.perf_counter(), cpu(); res = run_campaign(cfg); print(time.perf_counter() - t0, cpu() - c0)
 """
 
 
-def run(code: str, pythonpath: str | None) -> float:
+def run(code: str, pythonpath: str | None) -> tuple:
     env = dict(os.environ)
     if pythonpath:
         env["PYTHONPATH"] = pythonpath
     else:
         env.pop("PYTHONPATH", None)
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True, cwd="/")
-    return float(out.stdout.strip().splitlines()[-1])
+    wall, cpu = (float(v) for v in out.stdout.strip().splitlines()[-1].split())
+    return wall, cpu
 
 
 def main(argv=None) -> int:
@@ -76,19 +88,21 @@ def main(argv=None) -> int:
         for side, path in (("before", args.baseline), ("after", None)):
             sc[side].append(run(SCENARIO.format(repeat=args.repeat), path))
     for side in sc:
-        res[side]["scenario1_s"] = statistics.median(sc[side])
-        res[side]["scenario1_rounds_s"] = sc[side]
+        res[side]["scenario1_s"] = statistics.median(w for w, _ in sc[side])
+        res[side]["scenario1_cpu_s"] = statistics.median(c for _, c in sc[side])
+        res[side]["scenario1_rounds"] = sc[side]
     if not args.skip_campaign:
         cp = {"before": [], "after": []}
         for _ in range(args.campaign_repeat):
             for side, path in (("before", args.baseline), ("after", None)):
                 cp[side].append(run(CAMPAIGN.format(path=args.campaign, n=args.campaign_n), path))
         for side in cp:
-            res[side]["campaign_s"] = min(cp[side])
-            res[side]["campaign_rounds_s"] = cp[side]
+            res[side]["campaign_s"] = min(w for w, _ in cp[side])
+            res[side]["campaign_cpu_s"] = min(c for _, c in cp[side])
+            res[side]["campaign_rounds"] = cp[side]
         res["campaign_n"] = args.campaign_n
     res["load_average_end"] = os.getloadavg()[0]
-    for key in ("scenario1_s", "campaign_s"):
+    for key in ("scenario1_s", "scenario1_cpu_s", "campaign_s", "campaign_cpu_s"):
         if key in res["after"]:
             b, a = res["before"][key], res["after"][key]
             print(f"{key}: before {b:.4f} s, after {a:.4f} s, after / before = {a / b:.3f}")

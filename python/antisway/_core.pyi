@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'coriolis', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'resistance', 'total_energy', 'zero_dynamics_matrix']
+__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'resistance', 'solve_care', 'solve_dare', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -1121,15 +1121,16 @@ class TdeLqrConfig:
     Parameters
     ----------
     T : float, optional
-        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default:
-        0.002.
+        Control period the controller is designed for (DARE at this T) [s]; range: in [0.001, 0.01]
+        and finite; default: 0.002.
     M_const : array_like, shape (2,), optional
-        Nominal inertia of the TDE inner loop [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms [kg]; range:
+        each > 0 and finite; default: [0.7, 0.7].
     Q : array_like, shape (6,), optional
-        LQR state weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each >
-        0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range:
+        each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
     R : float, optional
-        LQR weight on the commanded acceleration; range: > 0 and finite; default: 1.0.
+        LQR weight per sample on the commanded acceleration; range: > 0 and finite; default: 1.0.
     acceleration : {'velocity_difference', 'position_second_difference'}, optional
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
@@ -1245,22 +1246,22 @@ class TdeLqrConfig:
     @property
     def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Nominal inertia of the TDE inner loop [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms [kg]; range: each > 0 and finite; default: [0.7, 0.7].
         """
     @property
     def Q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        LQR state weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
         """
     @property
     def R(self) -> float:
         """
-        LQR weight on the commanded acceleration; range: > 0 and finite; default: 1.0.
+        LQR weight per sample on the commanded acceleration; range: > 0 and finite; default: 1.0.
         """
     @property
     def T(self) -> float:
         """
-        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default: 0.002.
+        Control period the controller is designed for (DARE at this T) [s]; range: in [0.001, 0.01] and finite; default: 0.002.
         """
     @property
     def acceleration(self) -> str:
@@ -2219,7 +2220,22 @@ class TdeLqr(Controller):
     @property
     def gain(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        State-feedback gains K, shape (2, 6): rows x, y; columns the entries of z (see TdeLqrConfig.Q).
+        Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.
+        """
+    @property
+    def inertia(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The TDE's nominal inertia at T, M_const T / 2 ms [kg], shape (2,).
+        """
+    @property
+    def lag_gain(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Lag gain gamma = inertia / moving mass of the inner-loop model, shape (2,).
+        """
+    @property
+    def riccati_residual(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Relative DARE residual of each axis' solve (checked <= 1e-9 at construction), shape (2,).
         """
 class SimulationStatus(enum.IntEnum):
     """
@@ -2636,6 +2652,28 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     Exception
         Whatever the update (or reset) of a Python controller raised: the run ends at that sample.
     """
+def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
+    """
+    Relative residual of a CARE solution: ||res||_F over the sum of its terms' norms.
+    
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix, shape (n, n).
+    B : numpy.ndarray
+        Input matrix, shape (n, m).
+    Q : numpy.ndarray
+        State weight, shape (n, n), symmetric positive semi-definite.
+    R : numpy.ndarray
+        Input weight, shape (m, m), symmetric positive definite.
+    X : numpy.ndarray
+        The solution, shape (n, n).
+    
+    Returns
+    -------
+    float
+        The relative residual.
+    """
 def coriolis(params: CraneParams, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
@@ -2659,6 +2697,28 @@ def coriolis(params: CraneParams, q: typing.Any, qd: typing.Any) -> numpy.typing
     ValueError
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
+    """
+def dare_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
+    """
+    Relative residual of a DARE solution: ||res||_F over the sum of its terms' norms.
+    
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix, shape (n, n).
+    B : numpy.ndarray
+        Input matrix, shape (n, m).
+    Q : numpy.ndarray
+        State weight, shape (n, n), symmetric positive semi-definite.
+    R : numpy.ndarray
+        Input weight, shape (m, m), symmetric positive definite.
+    X : numpy.ndarray
+        The solution, shape (n, n).
+    
+    Returns
+    -------
+    float
+        The relative residual.
     """
 def forward_dynamics(params: CraneParams, q: typing.Any, qd: typing.Any, force: typing.Any, disturbance: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -2832,6 +2892,83 @@ def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[nump
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
     """
+def solve_care(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Stabilising solution X of A'X + XA - X B R^-1 B'X + Q = 0 (Hamiltonian eigenvectors).
+    
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix, shape (n, n).
+    B : numpy.ndarray
+        Input matrix, shape (n, m).
+    Q : numpy.ndarray
+        State weight, shape (n, n), symmetric positive semi-definite.
+    R : numpy.ndarray
+        Input weight, shape (m, m), symmetric positive definite.
+    
+    Returns
+    -------
+    numpy.ndarray
+        X, shape (n, n).
+    
+    Raises
+    ------
+    ValueError
+        If the shapes disagree or no stabilising solution exists.
+    """
+def solve_dare(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q (doubling algorithm).
+    
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix, shape (n, n).
+    B : numpy.ndarray
+        Input matrix, shape (n, m).
+    Q : numpy.ndarray
+        State weight, shape (n, n), symmetric positive semi-definite.
+    R : numpy.ndarray
+        Input weight, shape (m, m), symmetric positive definite.
+    
+    Returns
+    -------
+    numpy.ndarray
+        X, shape (n, n).
+    
+    Raises
+    ------
+    ValueError
+        If the shapes disagree or the doubling does not converge.
+    """
+def tde_lqr_axis_model(params: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex, gamma: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
+    """
+    The discrete 7-state design model of one TDE-LQR axis.
+    
+    x_{k+1} = Phi x_k + G v_k for x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]:
+    pendulum_axis_model sampled with a zero-order hold at T, augmented with the inner loop's lag
+    a_k = (1 - gamma) a_{k-1} + gamma v_k. It uses the x-plane damping d_1, d_3.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The (nominal) crane.
+    T : float
+        Sample period [s].
+    gamma : float
+        Lag gain of the TDE inner loop, M / m_axis.
+    
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (Phi, G), shapes (7, 7) and (7, 1).
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams or T is not positive.
+    """
 def total_energy(params: CraneParams, q: typing.Any, qd: typing.Any) -> float:
     """
     Kinetic plus potential energy E = T + V.
@@ -2877,5 +3014,28 @@ def zero_dynamics_matrix(params: CraneParams, l1n: typing.Any = None, l2n: typin
     ------
     ValueError
         If params is not a CraneParams, or l1n or l2n is not a real number > 0.
+    """
+def zero_order_hold(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], T: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
+    """
+    Zero-order-hold discretisation of xdot = A x + B u.
+    
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix, shape (n, n).
+    B : numpy.ndarray
+        Input matrix, shape (n, m).
+    T : float
+        Sample period [s], > 0.
+    
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (Ad, Bd) with x_{k+1} = Ad x_k + Bd u_k.
+    
+    Raises
+    ------
+    ValueError
+        If the shapes disagree or T is not positive.
     """
 __version__: str = '0.2.0'

@@ -106,7 +106,8 @@ TEST(TdeLqr, PeriodOutsideTheSupportedRangeIsAConfigError) {
 
 TEST(TdeLqr, FailedRiccatiSolveNamesTheWeights) {
   TdeLqrConfig c;
-  c.Q = Vec6::Constant(1e300);  // in range, but the doubling overflows
+  c.Q = Vec6::Constant(1e300);  // in range, but the doubling overflows (G H = 1e600)
+  c.R = 1e-300;
   try {
     TdeLqr lqr(c);
     FAIL() << "expected ConfigError";

@@ -4,6 +4,11 @@
 scenarios, as version 0.1 (commit e292eaa, reference frozen into each controller's
 configuration) computed them on this machine class. Version 0.2 feeds the same quintic move
 through the online reference generator; the numbers must not change by a single bit.
+
+Exception, deliberate: the ``tde_lqr`` entries were regenerated for issue 11, whose discrete-time
+design (DARE on the sampled swing model with the inner loop's lag) changes TDE-LQR's gain and so
+its logs. The ASMC-TDE and SMC-SAC entries are still those of version 0.1, and stay
+bit-identical through issue 11's flush-to-zero guard and per-sample disturbance values.
 """
 
 from __future__ import annotations

@@ -66,6 +66,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                     help="comma-separated control periods in ms (default 1,2,4,6,8,10)")
     ct.add_argument("--substeps", type=int, default=4, help="RK4 steps per period (default 4: plant step T/4)")
     ct.add_argument("--scaled-asmc", action="store_true", help="also ASMC-TDE with M_const x T / 2 ms")
+    ct.add_argument("--noise-as-given", action="store_true",
+                    help="keep white noise's per-sample deviation at every T (default: scaled by sqrt(T0 / T))")
     ct.add_argument("--out", default=None, help="directory for cycle_time.json and cycle_time.png")
     ct.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
     ct.add_argument("--json", action="store_true", help="print JSON rows")
@@ -329,7 +331,8 @@ def cycle_time(args: argparse.Namespace) -> int:
         if not periods:
             raise ValueError("--periods: give at least one period in ms")
         res = cycle_time_sweep(args.scenario, args.controllers, periods, substeps=args.substeps,
-                               scaled_asmc=args.scaled_asmc, workers=args.workers)
+                               scaled_asmc=args.scaled_asmc, workers=args.workers,
+                               noise_as_given=args.noise_as_given)
     except (ValueError, TypeError) as exc:
         return fail("analyze cycle-time", exc)
     if args.json:

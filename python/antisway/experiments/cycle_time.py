@@ -19,6 +19,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from antisway._core import Disturbance
 from antisway.analysis import run_summary
 from antisway.controllers import make_controller
 from antisway.experiments.claims import ClaimCheck
@@ -102,8 +103,16 @@ class CycleTimeSweep:
                 "rows": [dict(r) for r in self.rows]}
 
 
-def _at_period(sc: Scenario, T: float, substeps: int, scaled_asmc: bool = False) -> Scenario:
+def _at_period(sc: Scenario, T: float, substeps: int, scaled_asmc: bool = False,
+               noise_as_given: bool = False) -> Scenario:
+    T0 = float(sc.T)
     sc = sc.replace(T=T, substeps=substeps)
+    d = sc.disturbance
+    if d.kind == "white_noise" and not noise_as_given and T != T0:
+        # Noise is held per control period: the same per-sample deviation at a longer period
+        # is a stronger process (its spectral density is stddev^2 T). The same process at
+        # every T keeps stddev^2 T, i.e. scales the deviation by sqrt(T0 / T).
+        sc = sc.replace(disturbance=Disturbance.white_noise(np.asarray(d.stddev) * math.sqrt(T0 / T), int(d.seed)))
     if scaled_asmc:
         gains = {fam: dict(v) for fam, v in sc.gains.items()}
         m = np.asarray(gains["asmc_tde"]["M_const"], dtype=float) * (T / _REFERENCE_T)
@@ -141,6 +150,7 @@ def cycle_time_sweep(
     substeps: int = 4,
     scaled_asmc: bool = False,
     workers: Optional[int] = None,
+    noise_as_given: bool = False,
 ) -> CycleTimeSweep:
     """Run a scenario with each controller at each control period.
 
@@ -159,6 +169,10 @@ def cycle_time_sweep(
         Also run ASMC-TDE with ``M_const`` scaled by ``T / 2 ms`` (label :data:`SCALED_ASMC`).
     workers : int, optional
         Threads (the C++ loop releases the GIL); default one per core.
+    noise_as_given : bool, optional
+        Keep a white-noise disturbance's per-sample deviation at every ``T``. By default it is
+        scaled by ``sqrt(T_scenario / T)`` so that the held noise keeps its spectral density
+        (``stddev^2 T``): the same disturbance process at every period.
 
     Returns
     -------
@@ -175,9 +189,9 @@ def cycle_time_sweep(
     jobs: List[Tuple[Scenario, str, str, float]] = []
     for T in periods:
         for c in controllers:
-            jobs.append((_at_period(base, T, substeps), c, c, T))
+            jobs.append((_at_period(base, T, substeps, noise_as_given=noise_as_given), c, c, T))
         if scaled_asmc:
-            jobs.append((_at_period(base, T, substeps, scaled_asmc=True), SCALED_ASMC, "asmc_tde", T))
+            jobs.append((_at_period(base, T, substeps, True, noise_as_given), SCALED_ASMC, "asmc_tde", T))
     # Every configuration is built (and checked) before the first run.
     for sc, _, c, _ in jobs:
         make_controller(c, sc)
@@ -186,8 +200,7 @@ def cycle_time_sweep(
         futures = [pool.submit(_row, sc, label, c, T) for sc, label, c, T in jobs + [ref_job]]
         rows = [f.result() for f in futures]
     ref = rows.pop()
-    dk = base.disturbance.kind
-    kind = "noise" if "white" in str(getattr(dk, "name", dk)).lower() else "tracking"
+    kind = "noise" if base.disturbance.kind == "white_noise" else "tracking"
     for row in rows:
         row["meets_targets"] = _meets(row, ref, kind) if row["controller"] == "tde_lqr" else None
     return CycleTimeSweep(scenario=base.name, kind=kind, rows=rows, reference=ref)
