@@ -84,7 +84,7 @@ BENCHMARK(BM_TdeLqrUpdate)->SPREAD;
 Measurement resting_measurement(double angle) {
   Measurement m;
   m.q << 3.0, 3.0, angle, -angle, angle, -angle;
-  m.qd << 0.0, 0.0, -angle, angle, angle, -angle;
+  m.qd << angle, -angle, -angle, angle, angle, -angle;
   return m;
 }
 

@@ -81,11 +81,11 @@ def main(argv) -> int:
     for base, label in (("BM_TdeLqrUpdate", "TDE-LQR update()"), ("BM_AsmcTdeUpdate", "ASMC-TDE update()"),
                         ("BM_Rk4Step", "one RK4 step")):
         sub, ok = f"{base}Subnormal/ftz:1", f"{base}Resting/ftz:1"
-        if sub in med and ok in med:
-            ratio = med[sub] / med[ok]
-            raw = med.get(f"{base}Subnormal/ftz:0", float("nan"))
-            row(f"{label}, subnormal / normal state, FTZ", f"{med[sub]:.1f} / {med[ok]:.1f} ns = x{ratio:.2f} "
-                f"(without FTZ {raw:.0f} ns)", "<= x1.2", ratio <= 1.2)
+        if sub in cpu and ok in cpu:  # CPU time: the wall clock of a loaded machine is noise here
+            ratio = cpu[sub] / cpu[ok]
+            raw = cpu.get(f"{base}Subnormal/ftz:0", float("nan")) / cpu.get(f"{base}Resting/ftz:0", float("nan"))
+            row(f"{label}, subnormal / normal state, FTZ (CPU)", f"{cpu[sub]:.1f} / {cpu[ok]:.1f} ns = x{ratio:.2f} "
+                f"(without FTZ x{raw:.2f})", "<= x1.2", ratio <= 1.2)
     bm("BM_Scenario1/substeps:4", "Scenario 1, 50 s, step T/4, median", 50e6, unit="ms")
     if "BM_Scenario1/substeps:4" in med:
         rt = 50.0 / (med["BM_Scenario1/substeps:4"] * 1e-9)

@@ -7,7 +7,7 @@
     The 8x8 matrix B of eq. 16-20, its eigenvalues and whether they lie in the open left
     half-plane.
 ``antisway analyze closed-loop [--scenario S]``
-    Eigenvalues of the TDE-LQR closed loop (``A - B K``, true plant) beside ASMC-TDE's zero
+    Eigenvalues of the TDE-LQR closed loop (``Phi - G K``, true plant) beside ASMC-TDE's zero
     dynamics, the slowest real part of each, and the decay measured on the full loop.
 ``antisway analyze gain-grid [--scenario S]``
     ASMC-TDE over a grid of Gamma, Lambda, K: the swing left after arrival for each gain set.

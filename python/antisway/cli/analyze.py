@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from typing import Dict, Sequence
 
 import numpy as np
@@ -13,6 +14,7 @@ from antisway.analysis import closed_loop_analysis, measured_swing_decay
 from antisway.cli._common import controller_list, fail
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.cycle_time import DEFAULT_PERIODS_MS, cycle_time_sweep, plot_cycle_time
+from antisway.io import atomic_write_text, json_safe
 from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
 from antisway.scenario_file import get_scenario
 
@@ -182,7 +184,7 @@ def closed_loop(args: argparse.Namespace) -> int:
     with np.printoptions(precision=5, suppress=True, linewidth=140):
         print(cl.gain)
     for j, ax in enumerate("xy"):
-        print(f"TDE-LQR, {ax} axis: eigenvalues of A - B K (true plant, gain designed on the nominal):")
+        print(f"TDE-LQR, {ax} axis: log(z) / T of the eigenvalues z of Phi - G K (true plant, gain designed on the nominal):")
         show(cl.tde_lqr_true[j])
     for j, ax in enumerate("xy"):
         print(f"TDE-LQR, {ax} axis, nominal plant (the design): max real part "
@@ -195,7 +197,7 @@ def closed_loop(args: argparse.Namespace) -> int:
         print(f"measured on the full sampled loop ({m['controller']}, reference held, no disturbance): swing envelope "
               f"decays at {m['rate']:+.4g} 1/s (fit over {m['windows']} windows of 3 s)")
     if measured:
-        print("  (A - B K assumes the TDE inner loop delivers the commanded acceleration exactly; the measured rate "
+        print("  (Phi - G K assumes the linear inner-loop model (one-sample lag); the measured rate "
               "includes its delay and finite M_const)")
     return 0
 
@@ -322,10 +324,6 @@ def cycle_time(args: argparse.Namespace) -> int:
     int
         0, or 2 for invalid arguments (a period outside a controller's range included).
     """
-    import os
-
-    from antisway.io import atomic_write_text, json_safe
-
     try:
         periods = [float(p) for p in args.periods.split(",") if p.strip()]
         if not periods:

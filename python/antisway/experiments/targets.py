@@ -169,7 +169,7 @@ def evaluate_targets(scenario: Scenario, results: Mapping[str, SimulationResult]
             fmt, ok)
     cl = closed_loop if closed_loop is not None else closed_loop_analysis(scenario)
     out.append(TargetCheck(
-        f"T{len(out) + 1}", "slowest closed-loop eigenvalue (A - B K, true plant, gain from the nominal) against "
+        f"T{len(out) + 1}", "slowest closed-loop eigenvalue (log(z) / T of Phi - G K, true plant, gain from the nominal) against "
         "ASMC-TDE's zero dynamics (eq. 16-20)",
         f"real part <= {th['eigenvalue_ratio']:g} x {cl.zero_dynamics_slowest:.4g} = "
         f"{th['eigenvalue_ratio'] * cl.zero_dynamics_slowest:.4g} 1/s",
