@@ -7,8 +7,8 @@ runs in a fresh interpreter of either, alternating before / after, so both see t
 * a 50 s Scenario 1 run with ASMC-TDE through ``antisway.simulate`` (median of ``--repeat``),
   wall clock and CPU time of the process;
 * the 1,000 x 3 Scenario 1 campaign of ``docs/campaigns/scenario1_robustness.toml`` (its wall
-  time, the runs and the summary, no files; CPU time of the process and its workers), once
-  each unless ``--campaign-repeat``.
+  time, the runs and the summary, no files; its workers are processes, whose CPU time the
+  parent cannot see, so only the wall clock), once each unless ``--campaign-repeat``.
 
 On a machine shared with other jobs the wall clock measures the load as much as the code; the
 CPU times are the comparison that holds there.
@@ -48,11 +48,7 @@ from antisway.experiments.campaign_config import load_campaign_config
 cfg = load_campaign_config({path!r})
 if {n} != cfg.n:
     cfg = cfg.replace(n={n}) if hasattr(cfg, "replace") else cfg
-import resource
-def cpu():
-    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
-t0, c0 = time.perf_counter(), cpu(); res = run_campaign(cfg); print(time.perf_counter() - t0, cpu() - c0)
+t0 = time.perf_counter(); res = run_campaign(cfg); print(time.perf_counter() - t0, "nan")
 """
 
 
@@ -98,11 +94,10 @@ def main(argv=None) -> int:
                 cp[side].append(run(CAMPAIGN.format(path=args.campaign, n=args.campaign_n), path))
         for side in cp:
             res[side]["campaign_s"] = min(w for w, _ in cp[side])
-            res[side]["campaign_cpu_s"] = min(c for _, c in cp[side])
             res[side]["campaign_rounds"] = cp[side]
         res["campaign_n"] = args.campaign_n
     res["load_average_end"] = os.getloadavg()[0]
-    for key in ("scenario1_s", "scenario1_cpu_s", "campaign_s", "campaign_cpu_s"):
+    for key in ("scenario1_s", "scenario1_cpu_s", "campaign_s"):
         if key in res["after"]:
             b, a = res["before"][key], res["after"][key]
             print(f"{key}: before {b:.4f} s, after {a:.4f} s, after / before = {a / b:.3f}")

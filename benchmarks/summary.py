@@ -112,8 +112,7 @@ def main(argv) -> int:
         sp = load(speed_path)
         for key, label in (("scenario1_s", "Scenario 1, 50 s (Python), wall, before / after"),
                            ("scenario1_cpu_s", "Scenario 1, 50 s (Python), CPU, before / after"),
-                           ("campaign_s", "campaign 1000 x 3, wall, before / after"),
-                           ("campaign_cpu_s", "campaign 1000 x 3, CPU, before / after")):
+                           ("campaign_s", f"campaign {sp.get('campaign_n', 1000)} x 3, wall, before / after")):
             if key in sp["after"] and key in sp["before"]:
                 b, a = sp["before"][key], sp["after"][key]
                 row(label, f"{b:.3f} / {a:.3f} s = x{a / b:.2f} (baseline {sp['baseline']})", "<= x0.7", a / b <= 0.7)
