@@ -117,7 +117,7 @@ TEST(TdeLqr, FailedRiccatiSolveNamesTheWeights) {
     EXPECT_NE(msg.find("T = 0.002"), std::string::npos) << msg;
   }
   TdeLqrConfig heavy;
-  heavy.M_const = Vec2(30.0, 1.0);  // 30 kg at 2 ms > twice the 25 kg moving mass of x
+  heavy.M_const = Vec2(60.0, 1.0);  // 60 kg at 2 ms > twice the 25 kg moving mass of x
   try {
     TdeLqr lqr(heavy);
     FAIL() << "expected ConfigError";
