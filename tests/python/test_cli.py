@@ -80,7 +80,7 @@ def test_details_json(run_dir):
     d = json.loads((run_dir / "details.json").read_text())
     assert set(d["runs"]) == set(antisway.DEFAULT_CONTROLLERS)
     assert d["runs"]["asmc_tde"]["stability_condition"]["samples"] == 25001
-    assert [c["id"] for c in d["claims"]] == [f"C{i}" for i in range(1, 15)]
+    assert [c["id"] for c in d["claims"]] == [f"C{i}" for i in range(1, 16)]  # C15: section 5.1
     for c in d["claims"]:
         assert c["verdict"] in ("reproduces", "does not reproduce", "partly", "n/a")
 
@@ -158,7 +158,7 @@ def test_run_shows_target_verdicts(tmp_path, capsys):
 def test_analyze_closed_loop(capsys):
     assert main(["analyze", "closed-loop", "--no-measure"]) == 0
     out = capsys.readouterr().out
-    assert "A - B K" in out and "zero dynamics" in out and "slowest real part: TDE-LQR -0.9295" in out
+    assert "Phi - G K" in out and "zero dynamics" in out and "slowest real part: TDE-LQR -0.9304" in out
     assert main(["analyze", "closed-loop", "--scenario", "scenario2", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["scenario"] == "scenario2" and doc["ratio"] > 10
