@@ -1,10 +1,11 @@
-"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping (printed, or JSON)."""
+"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time (printed, or JSON)."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
 from typing import Dict, Sequence
 
 import numpy as np
@@ -13,12 +14,14 @@ from antisway._core import CraneParams, zero_dynamics_matrix
 from antisway.analysis import closed_loop_analysis, measured_swing_decay
 from antisway.cli._common import MAX_WORKERS, bounded, controller_list, fail
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
+from antisway.experiments.cycle_time import DEFAULT_PERIODS_MS, cycle_time_sweep, plot_cycle_time
 from antisway.experiments.shaping import delay_robustness, rows_as_dicts, shaping_table
 from antisway.experiments.study import SWEEPS, alias_distances, choose_alias, gain_grid, sweep
+from antisway.io import atomic_write_text, json_safe
 from antisway.scenario_file import get_scenario
 
-__all__ = ["MAX_SWEEP_VALUES", "add_parser", "alias", "closed_loop", "gain_grid_verb", "shaping_verb", "sweep_verb",
-           "zero_dynamics"]
+__all__ = ["MAX_SWEEP_VALUES", "add_parser", "alias", "closed_loop", "cycle_time", "gain_grid_verb", "shaping_verb",
+           "sweep_verb", "zero_dynamics"]
 
 #: Most values of ``analyze sweep --values`` (each runs every controller once).
 MAX_SWEEP_VALUES = 100
@@ -67,9 +70,25 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sw.add_argument("--json", action="store_true", help="print JSON rows")
     sw.set_defaults(func=sweep_verb)
     sh = asub.add_parser("shaping", help="input-shaping baselines beside the others, and delay against robustness")
-    sh.add_argument("--workers", type=int, default=None, help="threads (default one per core)")
+    sh.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
+                    help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
     sh.add_argument("--json", action="store_true", help="print JSON")
     sh.set_defaults(func=shaping_verb)
+    ct = asub.add_parser("cycle-time", help="every controller across control periods (the paper's section 5.1)")
+    ct.add_argument("--scenario", default="scenario1", help="base scenario (default scenario1)")
+    ct.add_argument("--controllers", type=controller_list, default=["asmc_tde", "tde_lqr"])
+    ct.add_argument("--periods", default=",".join(f"{p:g}" for p in DEFAULT_PERIODS_MS),
+                    help="comma-separated control periods in ms (default 1,2,4,6,8,10)")
+    ct.add_argument("--substeps", type=bounded(int, 1, 10000), default=4,
+                    help="RK4 steps per period, in [1, 10000] (default 4: plant step T/4)")
+    ct.add_argument("--scaled-asmc", action="store_true", help="also ASMC-TDE with M_const x T / 2 ms")
+    ct.add_argument("--noise-as-given", action="store_true",
+                    help="keep white noise's per-sample deviation at every T (default: scaled by sqrt(T0 / T))")
+    ct.add_argument("--out", default=None, help="directory for cycle_time.json and cycle_time.png")
+    ct.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
+                    help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
+    ct.add_argument("--json", action="store_true", help="print JSON rows")
+    ct.set_defaults(func=cycle_time)
 
 
 def _parse_params(items: Sequence[str]) -> Dict[str, float]:
@@ -342,4 +361,40 @@ def shaping_verb(args: argparse.Namespace) -> int:
     for d in delay:
         print(f"| {d.shaper} | {1 + d.cable_error:.1f} m | {d.delay_s:.3f} | {d.predicted_residual:.3f} | "
               f"{d.residual_payload_swing_rad:.2e} | {d.residual_hook_swing_rad:.2e} | {d.transport_time_s:.2f} |")
+    return 0
+
+def cycle_time(args: argparse.Namespace) -> int:
+    """The table of the controllers across control periods, and its figure.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``antisway analyze cycle-time``.
+
+    Returns
+    -------
+    int
+        0, or 2 for invalid arguments (a period outside a controller's range included).
+    """
+    try:
+        periods = [float(p) for p in args.periods.split(",") if p.strip()]
+        if not periods:
+            raise ValueError("--periods: give at least one period in ms")
+        res = cycle_time_sweep(args.scenario, args.controllers, periods, substeps=args.substeps,
+                               scaled_asmc=args.scaled_asmc, workers=args.workers,
+                               noise_as_given=args.noise_as_given)
+    except (ValueError, TypeError) as exc:
+        return fail("analyze cycle-time", exc)
+    if args.json:
+        print(json.dumps(json_safe(res.to_dict()), indent=2))
+    else:
+        print(f"{res.scenario}: plant step T/{args.substeps}; targets ({res.kind}) against ASMC-TDE at 2 ms")
+        print(res.table_markdown())
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        atomic_write_text(os.path.join(args.out, "cycle_time.json"), json.dumps(json_safe(res.to_dict()), indent=2) + "\n")
+        atomic_write_text(os.path.join(args.out, "cycle_time.md"), res.table_markdown() + "\n")
+        fig = plot_cycle_time(res)
+        fig.savefig(os.path.join(args.out, "cycle_time.png"), dpi=120)
+        print(f"wrote {args.out}/cycle_time.json, cycle_time.md, cycle_time.png")
     return 0
