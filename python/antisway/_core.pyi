@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'resistance', 'solve_care', 'solve_dare', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -52,50 +52,50 @@ class CraneParams:
     Parameters
     ----------
     M1 : float, optional
-        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+        Trolley mass moved along x [kg]; range: in (0, 1e+06] and finite; default: 15.0.
     M2 : float, optional
-        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+        Trolley + bridge mass moved along y [kg]; range: in (0, 1e+06] and finite; default: 35.0.
     m1 : float, optional
-        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+        Hook mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
     m2 : float, optional
-        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+        Payload mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
     l1 : float, optional
-        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+        Hook cable length [m]; range: in (0, 1000] and finite; default: 1.0.
     l2 : float, optional
-        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+        Payload rigging length [m]; range: in (0, 1000] and finite; default: 0.2.
     g : float, optional
-        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+        Gravitational acceleration [m/s^2]; range: in (0, 100] and finite; default: 9.8.
     f_rx : float, optional
-        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default:
-        4.4.
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: in [0, 1e+07] and finite;
+        default: 4.4.
     eps_x : float, optional
-        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default:
-        0.01.
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
     k_rx : float, optional
-        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
     f_ry : float, optional
-        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the y trolley [N]; range: in [0, 1e+07] and finite; default: 4.4.
     eps_y : float, optional
-        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default:
-        0.01.
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
     k_ry : float, optional
-        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction, y [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
     d_x : float, optional
-        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of x [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
     d_y : float, optional
-        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of y [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
     d_1 : float, optional
-        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_2 : float, optional
-        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_3 : float, optional
-        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     d_4 : float, optional
-        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default:
-        0.05.
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite;
+        default: 0.05.
     
     Raises
     ------
@@ -201,97 +201,97 @@ class CraneParams:
     @property
     def M1(self) -> float:
         """
-        Trolley mass moved along x [kg]; range: > 0 and finite; default: 15.0.
+        Trolley mass moved along x [kg]; range: in (0, 1e+06] and finite; default: 15.0.
         """
     @property
     def M2(self) -> float:
         """
-        Trolley + bridge mass moved along y [kg]; range: > 0 and finite; default: 35.0.
+        Trolley + bridge mass moved along y [kg]; range: in (0, 1e+06] and finite; default: 35.0.
         """
     @property
     def d_1(self) -> float:
         """
-        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th1 (hook, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_2(self) -> float:
         """
-        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th2 (hook, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_3(self) -> float:
         """
-        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th3 (payload, in the x-z plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_4(self) -> float:
         """
-        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: >= 0 and finite; default: 0.05.
+        Air damping of th4 (payload, out of the plane) [N m s/rad]; range: in [0, 1e+07] and finite; default: 0.05.
         """
     @property
     def d_x(self) -> float:
         """
-        Viscous damping of x [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of x [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
         """
     @property
     def d_y(self) -> float:
         """
-        Viscous damping of y [N s/m]; range: >= 0 and finite; default: 0.0.
+        Viscous damping of y [N s/m]; range: in [0, 1e+07] and finite; default: 0.0.
         """
     @property
     def eps_x(self) -> float:
         """
-        Velocity scale of the smooth Coulomb friction, x [m/s]; range: > 0 and finite; default: 0.01.
+        Velocity scale of the smooth Coulomb friction, x [m/s]; range: in (0, 1000] and finite; default: 0.01.
         """
     @property
     def eps_y(self) -> float:
         """
-        Velocity scale of the smooth Coulomb friction, y [m/s]; range: > 0 and finite; default: 0.01.
+        Velocity scale of the smooth Coulomb friction, y [m/s]; range: in (0, 1000] and finite; default: 0.01.
         """
     @property
     def f_rx(self) -> float:
         """
-        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the x trolley (f_r tanh(v / eps)) [N]; range: in [0, 1e+07] and finite; default: 4.4.
         """
     @property
     def f_ry(self) -> float:
         """
-        Coulomb friction of the y trolley [N]; range: >= 0 and finite; default: 4.4.
+        Coulomb friction of the y trolley [N]; range: in [0, 1e+07] and finite; default: 4.4.
         """
     @property
     def g(self) -> float:
         """
-        Gravitational acceleration [m/s^2]; range: > 0 and finite; default: 9.8.
+        Gravitational acceleration [m/s^2]; range: in (0, 100] and finite; default: 9.8.
         """
     @property
     def k_rx(self) -> float:
         """
-        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction k_r |v| v, x [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
         """
     @property
     def k_ry(self) -> float:
         """
-        Quadratic friction, y [N s^2/m^2]; range: >= 0 and finite; default: 0.5.
+        Quadratic friction, y [N s^2/m^2]; range: in [0, 1e+07] and finite; default: 0.5.
         """
     @property
     def l1(self) -> float:
         """
-        Hook cable length [m]; range: > 0 and finite; default: 1.0.
+        Hook cable length [m]; range: in (0, 1000] and finite; default: 1.0.
         """
     @property
     def l2(self) -> float:
         """
-        Payload rigging length [m]; range: > 0 and finite; default: 0.2.
+        Payload rigging length [m]; range: in (0, 1000] and finite; default: 0.2.
         """
     @property
     def m1(self) -> float:
         """
-        Hook mass [kg]; range: > 0 and finite; default: 5.0.
+        Hook mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
         """
     @property
     def m2(self) -> float:
         """
-        Payload mass [kg]; range: > 0 and finite; default: 5.0.
+        Payload mass [kg]; range: in (0, 1e+06] and finite; default: 5.0.
         """
 class FaultPolicy:
     """
@@ -319,6 +319,9 @@ class FaultPolicy:
     max_hold_samples : int, optional
         Invalid samples in a row that hold the last force before the fault latches [samples]; range:
         an integer in [0, 1000000]; default: 5.
+    max_time_step : float, optional
+        Largest forward step of the sample time beyond the samples held since the last accepted one
+        [periods]; range: in [1, 1e+06] and finite; default: 10.0.
     
     Raises
     ------
@@ -365,7 +368,7 @@ class FaultPolicy:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_abs_position: float = 1000.0, max_abs_angle: float = 1.5, max_abs_velocity: float = 100.0, max_abs_rate: float = 100.0, max_hold_samples: int = 5) -> None:
+    def __init__(self, *, max_abs_position: float = 1000.0, max_abs_angle: float = 1.5, max_abs_velocity: float = 100.0, max_abs_rate: float = 100.0, max_hold_samples: int = 5, max_time_step: float = 10.0) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -385,7 +388,7 @@ class FaultPolicy:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_abs_position: float = ..., max_abs_angle: float = ..., max_abs_velocity: float = ..., max_abs_rate: float = ..., max_hold_samples: int = ...) -> FaultPolicy:
+    def replace(self, *, max_abs_position: float = ..., max_abs_angle: float = ..., max_abs_velocity: float = ..., max_abs_rate: float = ..., max_hold_samples: int = ..., max_time_step: float = ...) -> FaultPolicy:
         """
         Return a copy with the given fields changed.
         
@@ -445,6 +448,11 @@ class FaultPolicy:
     def max_hold_samples(self) -> int:
         """
         Invalid samples in a row that hold the last force before the fault latches [samples]; range: an integer in [0, 1000000]; default: 5.
+        """
+    @property
+    def max_time_step(self) -> float:
+        """
+        Largest forward step of the sample time beyond the samples held since the last accepted one [periods]; range: in [1, 1e+06] and finite; default: 10.0.
         """
 class ActuatorLimit:
     """
@@ -1283,6 +1291,326 @@ class TdeLqrConfig:
         """
         The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default: CraneParams().
         """
+class ShaperConfig:
+    """
+    Input shaper on the reference: ZV, ZVD or EI per swing mode, the two modes convolved.
+    
+    Designed on the two swing modes of the nominal double pendulum at construction
+    (docs/input_shaping.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    kind : {'zv', 'zvd', 'ei', 'none'}, optional
+        The shaper of each swing mode (zero vibration, and derivative, extra insensitive, or none);
+        range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+    ei_tolerance : float, optional
+        Residual vibration the EI shaper accepts at the nominal frequency (fraction); range: in (0,
+        0.5] and finite; default: 0.05.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ...) -> ShaperConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ShaperConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def ei_tolerance(self) -> float:
+        """
+        Residual vibration the EI shaper accepts at the nominal frequency (fraction); range: in (0, 0.5] and finite; default: 0.05.
+        """
+    @property
+    def kind(self) -> str:
+        """
+        The shaper of each swing mode (zero vibration, and derivative, extra insensitive, or none); range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+        """
+class ShapedPdConfig:
+    """
+    Input-shaping baseline: the shaped reference tracked by a PID trolley loop with feed-forward.
+    
+    The industrial baseline: the shaped reference tracked by a PID trolley loop with friction and
+    inertia feed-forward (docs/input_shaping.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    T : float, optional
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default:
+        0.002.
+    Kp : array_like, shape (2,), optional
+        Proportional gain on the shaped position error [N/m]; range: each >= 0 and finite; default:
+        [625.0, 1125.0].
+    Kd : array_like, shape (2,), optional
+        Derivative gain on the shaped velocity error [N s/m]; range: each >= 0 and finite; default:
+        [225.0, 405.0].
+    Ki : array_like, shape (2,), optional
+        Integral gain on the shaped position error [N/(m s)]; range: each >= 0 and finite; default:
+        [500.0, 900.0].
+    friction_feedforward : bool, optional
+        Add the nominal friction of eq. 1 at the shaped velocity; range: true or false; default:
+        True.
+    inertia_feedforward : bool, optional
+        Add (M + m1 + m2) times the shaped acceleration; range: true or false; default: True.
+    shaper : ShaperConfig, optional
+        The input shaper on the reference; default: ShaperConfig(kind='zvd', ei_tolerance=0.05).
+    limit : ActuatorLimit, optional
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+    faults : FaultPolicy, optional
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+    nominal : CraneParams, optional
+        The controller's nominal plant: l1, l2, m1, m2, d_1 .. d_4 set the shaper, the masses and
+        friction the feed-forward; default: CraneParams().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, T: float = 0.002, Kp: numpy.typing.ArrayLike = ..., Kd: numpy.typing.ArrayLike = ..., Ki: numpy.typing.ArrayLike = ..., friction_feedforward: bool = True, inertia_feedforward: bool = True, shaper: ShaperConfig | dict = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, T: float = ..., Kp: numpy.typing.ArrayLike = ..., Kd: numpy.typing.ArrayLike = ..., Ki: numpy.typing.ArrayLike = ..., friction_feedforward: bool = ..., inertia_feedforward: bool = ..., shaper: ShaperConfig | dict = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> ShapedPdConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ShapedPdConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def Kd(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Derivative gain on the shaped velocity error [N s/m]; range: each >= 0 and finite; default: [225.0, 405.0].
+        """
+    @property
+    def Ki(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Integral gain on the shaped position error [N/(m s)]; range: each >= 0 and finite; default: [500.0, 900.0].
+        """
+    @property
+    def Kp(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Proportional gain on the shaped position error [N/m]; range: each >= 0 and finite; default: [625.0, 1125.0].
+        """
+    @property
+    def T(self) -> float:
+        """
+        Control period the controller is designed for [s]; range: in [1e-05, 1] and finite; default: 0.002.
+        """
+    @property
+    def faults(self) -> FaultPolicy:
+        """
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+        """
+    @property
+    def friction_feedforward(self) -> bool:
+        """
+        Add the nominal friction of eq. 1 at the shaped velocity; range: true or false; default: True.
+        """
+    @property
+    def inertia_feedforward(self) -> bool:
+        """
+        Add (M + m1 + m2) times the shaped acceleration; range: true or false; default: True.
+        """
+    @property
+    def limit(self) -> ActuatorLimit:
+        """
+        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        """
+    @property
+    def nominal(self) -> CraneParams:
+        """
+        The controller's nominal plant: l1, l2, m1, m2, d_1 .. d_4 set the shaper, the masses and friction the feed-forward; default: CraneParams().
+        """
+    @property
+    def shaper(self) -> ShaperConfig:
+        """
+        The input shaper on the reference; default: ShaperConfig(kind='zvd', ei_tolerance=0.05).
+        """
 class DynamicsStatus(enum.IntEnum):
     """
     Outcome of a dynamics evaluation or plant step.
@@ -1314,10 +1642,26 @@ class Plant:
     Raises
     ------
     ValueError
-        If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry; the
-        message names the argument.
+        If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry, or
+        a swing angle of q0 is not below pi/2 in magnitude; the message names the argument.
+    
+    Notes
+    -----
+    A Plant pickles and copies with its parameters, state and time.
     """
+    def __copy__(self) -> Plant:
+        """
+        A copy (parameters, state, time).
+        """
+    def __deepcopy__(self, memo: dict) -> Plant:
+        """
+        A copy (parameters, state, time).
+        """
+    def __getstate__(self) -> tuple[CraneParams, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float]:
+        ...
     def __init__(self, params: CraneParams, q0: typing.Any, qd0: typing.Any) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def energy(self) -> float:
         """
@@ -1339,7 +1683,7 @@ class Plant:
         disturbance : array_like, shape (6,), optional
             D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
         dt : float, optional
-            Step [s], > 0 and finite (default 1e-4).
+            Step [s], in (0, 0.01] (default 1e-4; longer steps miss the swing).
         
         Raises
         ------
@@ -1501,7 +1845,8 @@ class Disturbance:
         Raises
         ------
         ValueError
-            If t is not a real number, or interval is missing (white noise) or not an integer in range.
+            If t is not a finite real number, or interval is missing (white noise) or not an integer in
+            range.
         """
     def sample(self, times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], intervals: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -1880,6 +2225,7 @@ class MeasurementFault(enum.IntEnum):
     NON_FINITE_FORCE: typing.ClassVar[MeasurementFault]
     NON_FINITE_REFERENCE: typing.ClassVar[MeasurementFault]
     OUT_OF_RANGE: typing.ClassVar[MeasurementFault]
+    TIME_JUMP: typing.ClassVar[MeasurementFault]
     TIME_NOT_INCREASING: typing.ClassVar[MeasurementFault]
     @classmethod
     def __new__(cls, value):
@@ -1995,6 +2341,14 @@ class AsmcTde(Controller):
     ConfigError
         If the configuration is invalid.
     """
+    def __copy__(self) -> AsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> AsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[SlidingModeConfig]:
         ...
     def __init__(self, config: SlidingModeConfig = ...) -> None:
@@ -2074,6 +2428,14 @@ class SmcSac(Controller):
     ValueError
         If reading is not 'model' or 'plain', or config is not a SlidingModeConfig.
     """
+    def __copy__(self) -> SmcSac:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> SmcSac:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[str, SlidingModeConfig]:
         ...
     def __init__(self, reading: str = 'model', config: SlidingModeConfig = ...) -> None:
@@ -2158,6 +2520,14 @@ class TdeLqr(Controller):
     ConfigError
         If the configuration is invalid, or no stabilising LQR gain exists for it.
     """
+    def __copy__(self) -> TdeLqr:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> TdeLqr:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
     def __getstate__(self) -> tuple[TdeLqrConfig]:
         ...
     def __init__(self, config: TdeLqrConfig = ...) -> None:
@@ -2237,12 +2607,208 @@ class TdeLqr(Controller):
         """
         Relative DARE residual of each axis' solve (checked <= 1e-9 at construction), shape (2,).
         """
+class ShapedPd(Controller):
+    """
+    Input-shaping baseline: the shaped reference tracked by a PID trolley loop.
+    
+    F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
+    (x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
+    swing modes of the nominal double pendulum (docs/input_shaping.md).
+    
+    Parameters
+    ----------
+    config : ShapedPdConfig, optional
+        Gains, the shaper and options (default ShapedPdConfig()); the shaper is designed at
+        construction.
+    
+    Raises
+    ------
+    ValueError
+        If config is not a ShapedPdConfig.
+    ConfigError
+        If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
+    """
+    def __getstate__(self) -> tuple[ShapedPdConfig]:
+        ...
+    def __init__(self, config: ShapedPdConfig = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
+        Parameters
+        ----------
+        q : array_like, shape (6,)
+            Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
+        qd : array_like, shape (6,)
+            Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
+        t : float
+            Sample time [s].
+        
+        Returns
+        -------
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                NaN (no sliding surface).
+            e : numpy.ndarray, shape (2,)
+                Tracking error against the shaped reference, q_a - q_s [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                NaN (no estimate).
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
+        
+        Raises
+        ------
+        ValueError
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
+        """
+    @property
+    def config(self) -> ShapedPdConfig:
+        """
+        The configuration (ShapedPdConfig).
+        """
+    @property
+    def delay(self) -> float:
+        """
+        The shaper's delay, its last impulse time over both axes [s].
+        """
+    @property
+    def impulses(self) -> dict:
+        """
+        The impulse sequence of each axis: {'x': (times [s], amplitudes), 'y': ...}, the two modes' shapers convolved.
+        """
+    @property
+    def modes(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The swing modes the shaper was designed on, shape (2, 2, 2): [axis x/y][mode slow/fast][omega rad/s, zeta].
+        """
+class ShapedAsmcTde(Controller):
+    """
+    ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
+    
+    The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
+    the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.
+    
+    Parameters
+    ----------
+    config : SlidingModeConfig, optional
+        ASMC-TDE's gains (default: Table 1's, SlidingModeConfig.asmc_tde_defaults()).
+    shaper : ShaperConfig, optional
+        The shaper (default ShaperConfig(): ZVD).
+    
+    Raises
+    ------
+    ValueError
+        If config is not a SlidingModeConfig or shaper not a ShaperConfig.
+    ConfigError
+        If a configuration is invalid.
+    """
+    def __getstate__(self) -> tuple[SlidingModeConfig, ShaperConfig]:
+        ...
+    def __init__(self, config: SlidingModeConfig = ..., shaper: ShaperConfig = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Compute the force of one control sample.
+        
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
+        Parameters
+        ----------
+        q : array_like, shape (6,)
+            Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
+        qd : array_like, shape (6,)
+            Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
+        t : float
+            Sample time [s].
+        
+        Returns
+        -------
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e : numpy.ndarray, shape (2,)
+                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
+        
+        Raises
+        ------
+        ValueError
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
+        """
+    @property
+    def config(self) -> SlidingModeConfig:
+        """
+        ASMC-TDE's configuration (SlidingModeConfig).
+        """
+    @property
+    def delay(self) -> float:
+        """
+        The shaper's delay, its last impulse time over both axes [s].
+        """
+    @property
+    def impulses(self) -> dict:
+        """
+        The impulse sequence of each axis: {'x': (times [s], amplitudes), 'y': ...}, the two modes' shapers convolved.
+        """
+    @property
+    def modes(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The swing modes the shaper was designed on, shape (2, 2, 2): [axis x/y][mode slow/fast][omega rad/s, zeta].
+        """
+    @property
+    def shaper(self) -> ShaperConfig:
+        """
+        The shaper's configuration (ShaperConfig).
+        """
 class SimulationStatus(enum.IntEnum):
     """
     How a closed-loop run ended.
     """
     COMPLETED: typing.ClassVar[SimulationStatus]
     DIVERGED: typing.ClassVar[SimulationStatus]
+    INTERRUPTED: typing.ClassVar[SimulationStatus]
     PLANT_FAILURE: typing.ClassVar[SimulationStatus]
     @classmethod
     def __new__(cls, value):
@@ -2264,7 +2830,7 @@ class Move:
     at : float, optional
         Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
     goal : array_like, shape (2,), optional
-        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
     duration : array_like, shape (2,), optional
         Duration of the move per axis; NaN derives the shortest one within
         SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given);
@@ -2384,7 +2950,7 @@ class Move:
     @property
     def goal(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Goal position [x, y] [m]; range: each finite; default: [0.0, 0.0].
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
 class SimulationConfig:
     """
@@ -2783,6 +3349,17 @@ def limits() -> dict:
             Moves of one scenario (kMaxMoves).
         min_substeps, max_substeps : int
             The allowed range of SimulationConfig.substeps (from its field table).
+        max_table_rows : int
+            Rows of a table disturbance (kMaxTableRows).
+        log_bytes_per_sample : int
+            Bytes of one logged sample with every signal (kLogBytesPerSample).
+        max_log_bytes : int
+            The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
+            the runs of one ``antisway run`` together.
+        max_plant_steps : float
+            RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
+        max_plant_step : float
+            Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
     """
 def mass_matrix(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -2869,6 +3446,32 @@ def potential_energy(params: CraneParams, q: typing.Any) -> float:
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
     """
+def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], amplitudes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], omega: typing.SupportsFloat | typing.SupportsIndex, zeta: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Residual vibration of a damped mode after an impulse sequence, relative to one unit impulse.
+    
+    exp(-zeta omega t_N) |sum_i A_i exp(zeta omega t_i) exp(j omega_d t_i)|, omega_d =
+    omega sqrt(1 - zeta^2): 0 for a ZV or ZVD shaper at its design frequency.
+    
+    Parameters
+    ----------
+    times, amplitudes : array_like, shape (n,)
+        Impulse times [s] (increasing, the last t_N) and amplitudes, 1 <= n <= 9.
+    omega : float
+        Natural frequency of the mode [rad/s].
+    zeta : float
+        Damping ratio of the mode, in [0, 1).
+    
+    Returns
+    -------
+    float
+        The residual vibration (1 for a single unit impulse).
+    
+    Raises
+    ------
+    ValueError
+        If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
+    """
 def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Friction and air resistance U_f(qd) of eq. 1-2.
@@ -2941,6 +3544,30 @@ def solve_dare(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n
     ------
     ValueError
         If the shapes disagree or the doubling does not converge.
+    """
+def swing_modes(params: CraneParams) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The two swing modes of each axis of the linearised double pendulum at rest.
+    
+    The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
+    with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The (nominal) crane.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (2, 2, 2)
+        [axis x/y][mode slow/fast][natural frequency omega rad/s, damping ratio zeta].
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams.
+    ConfigError
+        If the parameters give no two under-damped swing modes.
     """
 def tde_lqr_axis_model(params: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex, gamma: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
     """

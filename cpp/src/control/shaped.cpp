@@ -50,7 +50,7 @@ const ShapedPdConfig& checked(const ShapedPdConfig& c) {
 }  // namespace
 
 ShapedPd::ShapedPd(const ShapedPdConfig& config)
-    : config_(checked(config)), shaper_(config.shaper, config.nominal, config.T), guard_(config.faults, config.limit) {}
+    : config_(checked(config)), shaper_(config.shaper, config.nominal, config.T), guard_(config.faults, config.limit, config.T) {}
 
 const char* ShapedPd::name() const noexcept { return shaped_name(config_.shaper.kind, true); }
 
