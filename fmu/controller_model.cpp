@@ -61,7 +61,7 @@ Model build() {
     v.causality = Causality::kOutput;
     v.description = name[0] == 's' ? "0 ok, 1 saturated, 2 holding force, 3 fault (latched)"
                                    : "0 none, 1 non-finite, 2 out of range, 3 time, 4 force, 5 singular, 6 latched, "
-                                     "7 reference";
+                                     "7 reference, 8 time jump";
     m.variables.push_back(v);
   }
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below

@@ -170,7 +170,7 @@ TEST(CApi, ControllerThroughTheAbiEqualsTheCppOneBitForBit) {
   as_measurement bad{};
   bad.q[2] = NAN;
   as_reference_sample cr{};
-  ASSERT_EQ(as_controller_update(ctl, &bad, &cr, 1.0, &o), AS_OK);
+  ASSERT_EQ(as_controller_update(ctl, &bad, &cr, 0.4, &o), AS_OK);  // the next period
   EXPECT_EQ(o.status, 2);
   EXPECT_EQ(o.fault, 1);
   EXPECT_TRUE(std::isfinite(o.force[0]));

@@ -86,7 +86,8 @@ typedef struct as_output {
   double f_hat[2];     /* lumped-term estimate [N] */
   int32_t status;      /* 0 ok, 1 saturated, 2 holding force, 3 fault (latched until reset) */
   int32_t fault;       /* 0 none, 1 non-finite, 2 out of range, 3 time not increasing, 4 non-finite
-                          force, 5 model singular, 6 latched, 7 non-finite reference */
+                          force, 5 model singular, 6 latched, 7 non-finite reference, 8 time jump
+                          (beyond faults.max_time_step) */
 } as_output;
 
 /* What a field is: from the library's field table. Strings are static. */
