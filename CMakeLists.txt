@@ -82,6 +82,9 @@ if(NOT ANTISWAY_BUILD_PYTHON)
   if(NOT BUILD_SHARED_LIBS)
     set(ANTISWAY_PC_DEFINES "-DANTISWAY_STATIC_DEFINE")
   endif()
+  # Relocatable: the prefix is found from the .pc file's own folder (an install with --prefix
+  # anywhere works, as the CMake package does).
+  file(RELATIVE_PATH ANTISWAY_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
   configure_file(cmake/antisway.pc.in ${CMAKE_CURRENT_BINARY_DIR}/antisway.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/antisway.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   install(EXPORT antiswayTargets NAMESPACE antisway:: FILE antiswayTargets.cmake
