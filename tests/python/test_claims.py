@@ -225,19 +225,23 @@ def test_pct_and_fmt():
 
 
 # -- the verdicts of Scenarios 1 and 2 (every default controller), pinned -----------------------
-# Rows in the order asmc_tde, smc_sac_model, smc_sac_plain, tde_lqr (per controller) or
+# Rows in the order asmc_tde, smc_sac_model, smc_sac_plain, tde_lqr, zvd_pd (per controller) or
 # "asmc_tde vs" each other (comparisons). A change here changes report.md: deliberate only.
 PINNED = {
-    "scenario1": {"C1": [True, True, True, True], "C2": [False, False, False, True], "C3": [False, False, False],
-                  "C4": [True, True, True, True], "C5": [False, False, False], "C6": [True, True, True, True],
-                  "C7": [False, False, False], "C8": [False, False, False], "C9": [True, False, False],
-                  "C10": [True, False, False], "C11": [True, True, False], "C12": [True, True, True, True],
-                  "C13": [False, True, False, None], "C14": [False, True, True, None]},
-    "scenario2": {"C1": [True, True, True, True], "C2": [False, False, False, False], "C3": [False, False, False],
-                  "C4": [True, True, True, True], "C5": [False, False, False], "C6": [False, False, False, False],
-                  "C7": [False, False, False], "C8": [False, False, False], "C9": [True, False, False],
-                  "C10": [True, False, False], "C11": [True, True, False], "C12": [True, True, True, True],
-                  "C13": [False, True, False, None], "C14": [False, False, True, None]},
+    "scenario1": {"C1": [True, True, True, True, False], "C2": [False, False, False, True, True],
+                  "C3": [False, False, False, False], "C4": [True, True, True, True, True],
+                  "C5": [False, False, False, False], "C6": [True, True, True, True, False],
+                  "C7": [False, False, False, False], "C8": [False, False, False, False],
+                  "C9": [True, False, False, False], "C10": [True, False, False, False],
+                  "C11": [True, True, False, False], "C12": [True, True, True, True, True],
+                  "C13": [False, True, False, None, None], "C14": [False, True, True, None, None]},
+    "scenario2": {"C1": [True, True, True, True, False], "C2": [False, False, False, False, True],
+                  "C3": [False, False, False, False], "C4": [True, True, True, True, True],
+                  "C5": [False, False, False, False], "C6": [False, False, False, False, False],
+                  "C7": [False, False, False, False], "C8": [False, False, False, False],
+                  "C9": [True, False, False, False], "C10": [True, False, False, False],
+                  "C11": [True, True, False, False], "C12": [True, True, True, True, True],
+                  "C13": [False, True, False, None, None], "C14": [False, False, True, None, None]},
 }
 
 

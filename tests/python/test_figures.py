@@ -49,25 +49,30 @@ def test_path_and_spectrum_figures_draw_every_run():
     np.testing.assert_array_equal(line.get_xdata(), pl[:, 0])
 
 
-def test_loop_transfer_is_K_sI_minus_A_inverse_B():
+def test_loop_transfer_is_K_zI_minus_Phi_inverse_G():
     control = pytest.importorskip("control")
-    from antisway.loop import loop_margins, loop_transfer, plot_loop
+    from antisway.loop import frequency_response, loop_margins, loop_transfer, plot_loop
 
     sc = antisway.scenario2()
-    K = antisway.TdeLqr(sc.controller_config("tde_lqr")).gain[0]
-    A, B = antisway.pendulum_axis_model(sc.plant)
+    ctl = antisway.TdeLqr(sc.controller_config("tde_lqr"))
+    K = np.asarray(ctl.gain)[0]
+    p = sc.plant
+    gamma = float(np.asarray(ctl.inertia)[0]) / (p.M1 + p.m1 + p.m2)
+    Phi, G = (np.asarray(a) for a in antisway._core.tde_lqr_axis_model(p, sc.T, gamma))
     sys = loop_transfer(sc, 0)
+    assert sys.dt == sc.T
     for w in (0.1, 2.97, 10.0, 100.0):
-        direct = K @ np.linalg.solve(1j * w * np.eye(6) - A, B)
-        assert complex(np.asarray(sys(1j * w)).reshape(-1)[0]) == pytest.approx(direct, rel=1e-9)
+        z = np.exp(1j * w * sc.T)
+        direct = K @ np.linalg.solve(z * np.eye(7) - Phi, G.reshape(7))
+        assert frequency_response(sys, np.array([w]))[0] == pytest.approx(direct, rel=1e-9)
     m = loop_margins(sc, 0)
     # At the gain crossover |L| = 1 and the phase margin is 180 deg + the phase there.
-    L = complex(np.asarray(sys(1j * m.crossover_rad_s)).reshape(-1)[0])
+    L = frequency_response(sys, np.array([m.crossover_rad_s]))[0]
     assert abs(L) == pytest.approx(1.0, rel=1e-6)
     assert m.phase_margin_deg == pytest.approx(180.0 + math.degrees(np.angle(L)), abs=1e-6)
     assert m.delay_margin_s == pytest.approx(math.radians(m.phase_margin_deg) / m.crossover_rad_s)
-    # The closed loop of the Nyquist plot is the one whose eigenvalues docs/beyond.md reports.
-    assert np.all(np.linalg.eigvals(A - np.outer(B, K)).real < 0)
+    # The closed loop of the Nyquist plot is stable: inside the unit circle.
+    assert np.all(np.abs(np.linalg.eigvals(Phi - np.outer(G, K))) < 1.0)
     assert len(plot_loop(sc).axes) == 3
     with pytest.raises(ValueError, match="axis"):
         loop_transfer(sc, 2)

@@ -44,7 +44,10 @@ def test_total_rk4_steps_are_limited_and_the_error_states_the_estimate():
 
 
 def test_a_plant_step_above_the_cap_is_refused():
-    with pytest.raises(antisway.ConfigError, match="substeps"):
+    # Since TDE-LQR is designed for T in [1, 10] ms (issue 11), a scenario's period is refused
+    # above 10 ms before anything runs, so its plant step T / substeps cannot pass the 0.01 s
+    # cap either; the C++ cap itself is held by Hardening.PlantStepIsCapped (ctest).
+    with pytest.raises(antisway.ConfigError, match=r"TdeLqrConfig\.T must be in \[0\.001, 0\.01\]"):
         antisway.simulate(antisway.scenario1().replace(T=0.1, substeps=1), "asmc_tde")
 
 
@@ -84,7 +87,7 @@ def test_max_time_step_is_a_fault_policy_field():
 # -- 4. gains validated by construction ---------------------------------------------------------
 
 def test_lqr_weights_without_a_gain_fail_when_the_scenario_is_built_naming_the_key():
-    with pytest.raises(ScenarioFileError, match=r"gains\.tde_lqr\.Q, R.*no stabilising LQR solution"):
+    with pytest.raises(ScenarioFileError, match=r"gains\.tde_lqr\.Q, R.*no stabilising (discrete )?LQR solution"):
         scenario_from_toml('base = "scenario1"\n[gains.tde_lqr]\nR = 1e-300\n')
     with pytest.raises(antisway.ConfigError, match="stabilising"):
         antisway.scenario1().replace(gains={"tde_lqr": {"R": 1e-300}})

@@ -199,7 +199,7 @@ def closed_loop(args: argparse.Namespace) -> int:
     with np.printoptions(precision=5, suppress=True, linewidth=140):
         print(cl.gain)
     for j, ax in enumerate("xy"):
-        print(f"TDE-LQR, {ax} axis: eigenvalues of A - B K (true plant, gain designed on the nominal):")
+        print(f"TDE-LQR, {ax} axis: log(z) / T of the eigenvalues z of Phi - G K (true plant, gain designed on the nominal):")
         show(cl.tde_lqr_true[j])
     for j, ax in enumerate("xy"):
         print(f"TDE-LQR, {ax} axis, nominal plant (the design): max real part "
@@ -212,7 +212,7 @@ def closed_loop(args: argparse.Namespace) -> int:
         print(f"measured on the full sampled loop ({m['controller']}, reference held, no disturbance): swing envelope "
               f"decays at {m['rate']:+.4g} 1/s (fit over {m['windows']} windows of 3 s)")
     if measured:
-        print("  (A - B K assumes the TDE inner loop delivers the commanded acceleration exactly; the measured rate "
+        print("  (Phi - G K assumes the linear inner-loop model (one-sample lag); the measured rate "
               "includes its delay and finite M_const)")
     return 0
 
