@@ -35,7 +35,7 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sub : argparse subparsers
         The subcommands of ``antisway``.
     """
-    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep")
+    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time")
     asub = an.add_subparsers(dest="analysis", required=True)
     zd = asub.add_parser("zero-dynamics", help="eigenvalues of B (eq. 16-20)")
     zd.add_argument("--scenario", default=None, help="take the true plant and the nominal l1, l2 of a scenario")
