@@ -17,7 +17,7 @@ TEST(CApi, VersionAndStatusStrings) {
   EXPECT_EQ(as_abi_version(), ANTISWAY_ABI_VERSION);
   EXPECT_STREQ(as_version(), ANTISWAY_VERSION_STRING);
   EXPECT_STREQ(as_status_string(AS_OK), "ok");
-  EXPECT_STREQ(as_status_string(static_cast<as_status>(99)), "unknown");
+  EXPECT_STREQ(as_status_string(99), "unknown");
 }
 
 TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
@@ -35,7 +35,8 @@ TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
   ASSERT_EQ(as_config_get(c, "Gamma", 1, &v), AS_OK);
   EXPECT_EQ(v, 15.0);
   as_config_destroy(c);
-  EXPECT_EQ(as_config_create(static_cast<as_config_kind>(42)), nullptr);
+  EXPECT_EQ(as_config_create(42), nullptr);
+  EXPECT_EQ(as_config_create(-1), nullptr);
   as_config_destroy(nullptr);  // allowed
 }
 
@@ -101,7 +102,7 @@ TEST(CApi, WrongKindsAndTooSmallBuffers) {
   EXPECT_NE(std::string(msg).find("AS_CONFIG_SLIDING_MODE"), std::string::npos) << msg;
   EXPECT_EQ(as_controller_create(AS_CONTROLLER_TDE_LQR, law, law, nullptr, nullptr, &ctl, msg, sizeof msg),
             AS_WRONG_KIND);
-  EXPECT_EQ(as_controller_create(static_cast<as_controller_kind>(9), law, nullptr, nullptr, nullptr, &ctl, msg,
+  EXPECT_EQ(as_controller_create(9, law, nullptr, nullptr, nullptr, &ctl, msg,
                                  sizeof msg),
             AS_CONFIG_ERROR);
   // A message that does not fit is truncated and terminated; the error status is kept.

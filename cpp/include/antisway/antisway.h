@@ -103,11 +103,13 @@ typedef struct as_field_info {
 /* ---- the library ---- */
 ANTISWAY_C_API int32_t as_abi_version(void);
 ANTISWAY_C_API const char* as_version(void);             /* "0.2.0" */
-ANTISWAY_C_API const char* as_status_string(as_status s); /* static text; "unknown" if out of range */
+/* Kinds and statuses cross the ABI as int32_t (any value a caller passes is defined behaviour;
+ * one outside its enum is refused): the enums name the values. */
+ANTISWAY_C_API const char* as_status_string(int32_t status); /* static text; "unknown" if out of range */
 
 /* ---- configurations ---- */
 /* NULL for an unknown kind or when out of memory. */
-ANTISWAY_C_API as_config* as_config_create(as_config_kind kind);
+ANTISWAY_C_API as_config* as_config_create(int32_t kind); /* an as_config_kind */
 ANTISWAY_C_API void as_config_destroy(as_config* config); /* NULL is allowed */
 ANTISWAY_C_API as_status as_config_kind_of(const as_config* config, as_config_kind* kind);
 ANTISWAY_C_API as_status as_config_field_count(const as_config* config, int32_t* count);
@@ -124,7 +126,7 @@ ANTISWAY_C_API as_status as_config_validate(const as_config* config, char* messa
 /* ---- controllers ---- */
 /* `law` as the kind needs; `nominal` (AS_CONFIG_CRANE), `faults` (AS_CONFIG_FAULT_POLICY) and
  * `actuator` (AS_CONFIG_ACTUATOR) may each be NULL for the defaults. */
-ANTISWAY_C_API as_status as_controller_create(as_controller_kind kind, const as_config* law, const as_config* nominal,
+ANTISWAY_C_API as_status as_controller_create(int32_t kind /* an as_controller_kind */, const as_config* law, const as_config* nominal,
                                               const as_config* faults, const as_config* actuator,
                                               as_controller** controller, char* message, size_t message_size);
 ANTISWAY_C_API void as_controller_destroy(as_controller* controller);

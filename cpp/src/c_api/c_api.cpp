@@ -96,8 +96,8 @@ extern "C" {
 int32_t as_abi_version(void) { return ANTISWAY_ABI_VERSION; }
 const char* as_version(void) { return antisway::version(); }
 
-const char* as_status_string(as_status s) {
-  switch (s) {
+const char* as_status_string(int32_t status) {
+  switch (status) {
     case AS_OK: return "ok";
     case AS_NULL_ARGUMENT: return "a handle or pointer argument is NULL";
     case AS_CONFIG_ERROR: return "a value or configuration is out of its range";
@@ -109,8 +109,8 @@ const char* as_status_string(as_status s) {
   return "unknown";
 }
 
-as_config* as_config_create(as_config_kind kind) {
-  if (static_cast<int>(kind) < 0 || static_cast<int>(kind) >= antisway::detail::kNumConfigKinds) return nullptr;
+as_config* as_config_create(int32_t kind) {
+  if (kind < 0 || kind >= antisway::detail::kNumConfigKinds) return nullptr;
   try {
     return new as_config{AnyConfig(static_cast<ConfigKind>(kind))};
   } catch (...) {
@@ -189,7 +189,7 @@ as_status as_config_validate(const as_config* config, char* message, size_t mess
   });
 }
 
-as_status as_controller_create(as_controller_kind kind, const as_config* law, const as_config* nominal,
+as_status as_controller_create(int32_t kind, const as_config* law, const as_config* nominal,
                                const as_config* faults, const as_config* actuator, as_controller** controller,
                                char* message, size_t message_size) {
   if (controller == nullptr) return fail("controller must not be NULL", message, message_size, AS_NULL_ARGUMENT);
@@ -231,7 +231,7 @@ as_status as_controller_create(as_controller_kind kind, const as_config* law, co
         break;
       default:
         return fail("kind must be one of AS_CONTROLLER_ASMC_TDE .. AS_CONTROLLER_TDE_LQR (0 .. 3), got " +
-                        std::to_string(static_cast<int>(kind)),
+                        std::to_string(kind),
                     message, message_size, AS_CONFIG_ERROR);
     }
     *controller = c.release();
