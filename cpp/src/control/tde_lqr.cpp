@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -129,13 +130,14 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
 }
 
 void TdeLqr::reset() noexcept {
+  speed_.setConstant(std::numeric_limits<double>::quiet_NaN());
   tde_.reset();
   guard_.reset();
 }
 
 ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& reference, double time,
                           ControlOutput& out) noexcept {
-  return guarded_update(guard_, tde_, m, reference, time, out,
+  const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
                           Vec2 v;
                           for (int axis = 0; axis < 2; ++axis) {
@@ -147,6 +149,8 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;
                           }
+                          if (!speed_.allFinite()) speed_ = Vec2(m.qd[kX], m.qd[kY]);
+                          speed_ += config_.T * v;
                           const Vec2 qdd_a(qdd[kX], qdd[kY]);
                           const Vec2 f_hat = tde_.previous_force() - M_.cwiseProduct(qdd_a);
                           force = f_hat + M_.cwiseProduct(v);
@@ -155,6 +159,9 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                           out.f_hat = f_hat;
                           return MeasurementFault::kNone;
                         });
+  // Held over a rejected sample, as the drive holds its last reference; a latched fault stops.
+  out.speed = status == ControlStatus::kFault ? Vec2::Zero() : speed_;
+  return status;
 }
 
 }  // namespace antisway

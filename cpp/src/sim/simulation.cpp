@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "antisway/core/fp_mode.hpp"
@@ -88,6 +89,17 @@ ConfigStatus SimulationConfig::validate() const {
   }
   if (auto c = disturbance.validate(); !c.ok()) return c;
   if (auto c = reference_limits.validate(); !c.ok()) return c;
+  for (auto c : {sensors.validate(), estimator.validate(), actuator.validate()})
+    if (!c.ok()) return c;
+  if (!estimated() && !sensors.ideal())
+    return ConfigStatus::sentence("EstimatorConfig", "kind",
+                                  "is 'truth' (the controller is given the exact state), which ignores the sensors: "
+                                  "with sensors that are not ideal choose 'difference' or 'kalman'");
+  if (actuator.mode == DriveMode::kSpeed && estimated() && estimator.kind == EstimatorKind::kKalman &&
+      estimator.input == EstimatorInput::kForce)
+    return ConfigStatus::sentence("EstimatorConfig", "input",
+                                  "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed'): the "
+                                  "controller's force is not what the drive applies");
   for (int i = 0; i < 2; ++i)
     if (!(std::abs(reference_start[i]) <= kMaxAbsPosition))
       return ConfigStatus::violation("SimulationConfig", "reference_start[" + std::to_string(i) + "]", reference_start[i],
@@ -124,6 +136,9 @@ SimulationLog::SimulationLog(std::int64_t rows) : rows_(rows) {
   for (auto* v : {&q_ref, &qd_ref, &qdd_ref, &force, &s, &e, &f_hat}) v->resize(2 * n);
   status.resize(n);
   fault.resize(n);
+  for (auto* v : {&reading, &q_est, &qd_est}) v->resize(6 * n);
+  applied.resize(2 * n);
+  estimator_status.resize(n);
 }
 
 LogView SimulationLog::view() noexcept {
@@ -143,6 +158,11 @@ LogView SimulationLog::view() noexcept {
   v.qdd = qdd.data();
   v.status = status.data();
   v.fault = fault.data();
+  v.reading = reading.data();
+  v.q_est = q_est.data();
+  v.qd_est = qd_est.data();
+  v.applied = applied.data();
+  v.estimator_status = estimator_status.data();
   return v;
 }
 
@@ -170,6 +190,20 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
                                        std::to_string(kLogBytesPerSample) + " bytes per sample; this run needs " +
                                        format_value(std::round(bytes / (1 << 20))) + " MiB)");
+  if (auto c = config.sensors.check_period(T); !c.ok()) return c;
+  if (auto c = config.actuator.check_period(T); !c.ok()) return c;
+  if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
+    return ConfigStatus::sentence("ActuatorConfig", "mode",
+                                  std::string("is 'speed', but ") + controller.name() +
+                                      " commands a force only (a speed-commanded drive needs a controller that "
+                                      "commands speed, e.g. tde_lqr)");
+  if (config.estimated()) {
+    try {
+      const StateEstimator probe(config.estimator, config.sensors, T);
+    } catch (const ConfigError& e) {
+      return e.status();
+    }
+  }
   if (log.capacity < config.num_samples(T))
     return ConfigStatus::violation("LogView", "capacity", static_cast<double>(log.capacity),
                                    ">= the " + std::to_string(config.num_samples(T)) + " samples of the run");
@@ -180,6 +214,17 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
                            InterruptPoll interrupt) {
   throw_if(check_simulation(config, controller, log));
   OnlineReference reference(config.reference_limits);
+  const double T = controller.period();
+  // The chain between plant and controller, built before the loop (they allocate).
+  const bool estimated = config.estimated(), driven = !config.actuator.ideal();
+  std::optional<SensorChain> sensors;
+  std::optional<StateEstimator> estimator;
+  std::optional<Actuator> drive;
+  if (estimated) {
+    sensors.emplace(config.sensors, T);
+    estimator.emplace(config.estimator, config.sensors, T);
+  }
+  if (driven) drive.emplace(config.actuator, T, config.substeps);
 
   // ---- from here on: no allocation, no exceptions; subnormals flushed (fp_mode.hpp) ----
   const ScopedFlushToZero ftz;
@@ -187,7 +232,17 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
   reference.reset(config.reference_start, 0.0);
   SimulationSummary sum;
   State state = config.initial;
-  const double T = controller.period();
+  if (sensors) sensors->reset(state.q);
+  if (estimator) estimator->reset();
+  if (drive) drive->reset(state.qd.head<2>());
+  SensorReading reading;
+  Estimate estimate;
+  Vec2 last_command = Vec2::Zero();  // the force commanded over the last period (the estimator's input)
+  auto done = [&]() -> SimulationSummary {
+    for (int i = 0; sensors && i < 6; ++i) sum.dropped_readings += sensors->dropped(i);
+    if (drive) sum.actuator_limited = drive->limited_steps();
+    return sum;
+  };
   const std::int64_t n = config.num_samples(T);
   const double h = T / config.substeps;
   const std::size_t num_moves = config.moves.size();
@@ -201,7 +256,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     if (interrupt.poll && k > 0 && k % kInterruptPollSamples == 0 && interrupt.poll(interrupt.context)) {
       sum.status = SimulationStatus::kInterrupted;
       std::snprintf(sum.reason, sizeof sum.reason, "interrupted at t = %.6f s", t);
-      return sum;
+      return done();
     }
     // A move is given at the first sample at or after its time (within rounding of k T).
     while (next_move < num_moves && config.moves[next_move].at <= t + 1e-9 * T) {
@@ -211,9 +266,30 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     }
     const ReferenceSample r = reference.sample(t);
     Measurement m;
-    m.q = state.q;
-    m.qd = state.qd;
+    if (estimated) {
+      sensors->sample(k, state.q, reading);
+      const EstimatorStatus es = estimator->update(reading, last_command, estimate);
+      if (es == EstimatorStatus::kCoasting) ++sum.estimator_coasting;
+      else if (es == EstimatorStatus::kFault) ++sum.estimator_faults;
+      m.q = estimate.q;
+      m.qd = estimate.qd;
+      put<6>(log.reading, k, reading.value);
+      put<6>(log.q_est, k, m.q);
+      put<6>(log.qd_est, k, m.qd);
+      if (log.estimator_status) log.estimator_status[k] = static_cast<std::uint8_t>(es);
+    } else {
+      m.q = state.q;
+      m.qd = state.qd;
+    }
     controller.update(m, r, t, out);
+    last_command = out.force;
+    // The force over the first RK4 step: the drive's response to this period's command.
+    Vec2 applied = out.force;
+    if (drive) {
+      drive->command(out.force, out.speed);
+      applied = drive->step(state.qd.head<2>());
+    }
+    if (estimated || driven) put<2>(log.applied, k, applied);
     if (log.t) log.t[k] = t;
     put<6>(log.q, k, state.q);
     put<6>(log.qd, k, state.qd);
@@ -230,7 +306,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     // is also the first RK4 stage of the period (same state, force and D(t)), so it is reused.
     Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
     const bool have_qdd =
-        log.qdd && forward_dynamics(config.plant, state.q, state.qd, out.force, d_now, qdd) == DynamicsStatus::kOk;
+        log.qdd && forward_dynamics(config.plant, state.q, state.qd, applied, d_now, qdd) == DynamicsStatus::kOk;
     if (log.qdd) put<6>(log.qdd, k, qdd);
     if (log.status) log.status[k] = static_cast<std::uint8_t>(out.status);
     if (log.fault) log.fault[k] = static_cast<std::uint8_t>(out.fault);
@@ -258,24 +334,25 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     };
     for (int j = 0; j < config.substeps; ++j) {
       const double tj = t + j * h;
+      if (drive && j > 0) applied = drive->step(state.qd.head<2>());
       const DynamicsStatus ds = j == 0 && have_qdd
-                                    ? rk4_step_from(config.plant, state, tj, h, out.force, qdd, disturbance_at)
-                                    : rk4_step(config.plant, state, tj, h, out.force, disturbance_at);
+                                    ? rk4_step_from(config.plant, state, tj, h, applied, qdd, disturbance_at)
+                                    : rk4_step(config.plant, state, tj, h, applied, disturbance_at);
       if (ds != DynamicsStatus::kOk) {
         sum.status = SimulationStatus::kPlantFailure;
         std::snprintf(sum.reason, sizeof sum.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
-        return sum;
+        return done();
       }
       if (diverged(state, config.divergence_angle)) {
         sum.status = SimulationStatus::kDiverged;
         std::snprintf(sum.reason, sizeof sum.reason,
                       "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h,
                       config.divergence_angle);
-        return sum;
+        return done();
       }
     }
   }
-  return sum;
+  return done();
 }
 
 }  // namespace antisway

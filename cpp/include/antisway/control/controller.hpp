@@ -58,6 +58,9 @@ struct ANTISWAY_API ControlOutput {
   Vec2 f_hat = Vec2::Zero();      // lumped-term estimate (TDE, or the model's for SMC-SAC)
   Vec6 qdd_est = Vec6::Zero();    // acceleration estimate from the TDE buffer
   ReferenceSample reference;      // the reference sample this update() was given
+  // Trolley speed command for a speed-commanded drive (ActuatorConfig::mode speed) [m/s]; NaN
+  // from a controller that commands force only (Controller::commands_speed() false).
+  Vec2 speed = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   ControlStatus status = ControlStatus::kOk;
   MeasurementFault fault = MeasurementFault::kNone;
 };
@@ -108,6 +111,8 @@ class ANTISWAY_API Controller {
   // Sampling period T the controller was designed for [s].
   virtual double period() const noexcept = 0;
   virtual const char* name() const noexcept = 0;
+  // Whether ControlOutput::speed is set, so the controller can run on a speed-commanded drive.
+  virtual bool commands_speed() const noexcept { return false; }
 };
 
 }  // namespace antisway

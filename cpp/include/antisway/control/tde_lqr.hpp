@@ -73,6 +73,9 @@ class ANTISWAY_API TdeLqr final : public Controller {
   void reset() noexcept override;
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "tde_lqr"; }
+  // The speed command integrates the outer loop's acceleration v from the first accepted
+  // sample's trolley speed: a VFD's speed reference (docs/sensing.md).
+  bool commands_speed() const noexcept override { return true; }
   const TdeLqrConfig& config() const noexcept { return config_; }
   // No sample since construction or reset(): the configuration is then the whole state.
   bool pristine() const noexcept { return guard_.untouched(); }
@@ -88,6 +91,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
   TdeLqrConfig config_;
   Eigen::Matrix<double, 2, 7> K_;
   Vec2 M_, gamma_, residual_;
+  Vec2 speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   TdeBuffer tde_;
   SampleGuard guard_;
 };

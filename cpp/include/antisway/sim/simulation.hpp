@@ -10,20 +10,25 @@
 #include <vector>
 
 #include "antisway/control/controller.hpp"
+#include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
+#include "antisway/model/actuator.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
+#include "antisway/model/sensors.hpp"
 
 namespace antisway {
 
 // The caps every layer shares (Python reads them from the binding).
 inline constexpr std::int64_t kMaxSamples = 10'000'000;  // control samples of one run (the log's rows)
 inline constexpr int kMaxMoves = 10'000;                  // moves of one scenario
-// Bytes of one logged sample with every signal of LogView: 39 doubles and 2 status bytes.
+// Bytes of one logged sample with every signal of LogView but the sensing ones: 39 doubles and
+// 2 status bytes; a run whose sensing is not ideal logs 20 doubles and 1 byte more.
 inline constexpr std::int64_t kLogBytesPerSample = 39 * 8 + 2;
+inline constexpr std::int64_t kSensingLogBytesPerSample = 20 * 8 + 1;
 // The memory budget of the logs held at once (one run here; a Python caller holding several
 // runs checks their sum against the same budget): 1 GiB.
 inline constexpr std::int64_t kMaxLogBytes = std::int64_t{1} << 30;
@@ -57,11 +62,18 @@ struct ANTISWAY_API SimulationConfig {
   Vec2 reference_start = Vec2::Zero();  // the reference holds here until the first move [m]
   std::vector<Move> moves;              // in order of `at`
   ReferenceLimits reference_limits;     // for derived move durations
+  // Between the plant and the controller (docs/sensing.md). The defaults are the ideal chain:
+  // the controller is given the exact state and its force reaches the plant unchanged.
+  SensorConfig sensors;
+  EstimatorConfig estimator;
+  ActuatorConfig actuator;
 
   // Everything that does not depend on the controller; check_simulation() adds the rest.
   ConfigStatus validate() const;
   // Control samples t_k = k T, k = 0 .. round(duration / T).
   std::int64_t num_samples(double T) const noexcept;
+  // The controller is given something else than the exact state (estimator kind not truth).
+  bool estimated() const noexcept { return estimator.kind != EstimatorKind::kTruth; }
 };
 // duration, substeps, divergence_angle (the vectors and the moves are checked by validate()).
 template <>
@@ -72,7 +84,7 @@ ANTISWAY_API const FieldTable<SimulationConfig>& fields<SimulationConfig>();
 struct ANTISWAY_API LogView {
   std::int64_t capacity = 0;
   double* t = nullptr;        // [n]
-  double* q = nullptr;        // [n x 6] measured coordinates at t_k
+  double* q = nullptr;        // [n x 6] true plant coordinates at t_k
   double* qd = nullptr;       // [n x 6]
   double* q_ref = nullptr;    // [n x 2] reference position, velocity, acceleration
   double* qd_ref = nullptr;   // [n x 2]
@@ -85,6 +97,12 @@ struct ANTISWAY_API LogView {
   double* qdd = nullptr;      // [n x 6] true plant acceleration at t_k under F_k and D(t_k)
   std::uint8_t* status = nullptr; // [n] ControlStatus
   std::uint8_t* fault = nullptr;  // [n] MeasurementFault
+  // Sensing (written when config.estimated() or the actuator is not ideal; else skipped):
+  double* reading = nullptr;  // [n x 6] the sensors' readings (NaN: dropped, not measured)
+  double* q_est = nullptr;    // [n x 6] the coordinates the controller was given
+  double* qd_est = nullptr;   // [n x 6]
+  double* applied = nullptr;  // [n x 2] the drive's force over the first RK4 step of period k
+  std::uint8_t* estimator_status = nullptr;  // [n] EstimatorStatus
 };
 
 // A log that owns its storage (C++ users); Python passes numpy arrays instead.
@@ -95,6 +113,8 @@ class ANTISWAY_API SimulationLog {
   std::int64_t rows() const noexcept { return rows_; }
   std::vector<double> t, q, qd, q_ref, qd_ref, qdd_ref, force, s, e, f_hat, disturbance, qdd;
   std::vector<std::uint8_t> status, fault;
+  std::vector<double> reading, q_est, qd_est, applied;
+  std::vector<std::uint8_t> estimator_status;
 
  private:
   std::int64_t rows_;
@@ -116,6 +136,10 @@ struct ANTISWAY_API SimulationSummary {
   std::int64_t saturated_samples = 0;
   std::int64_t moves_applied = 0;      // moves given to the reference generator
   std::int64_t moves_limited = 0;      // of those, derived durations that could not meet a limit
+  std::int64_t dropped_readings = 0;   // sensor samples that read NaN (all channels)
+  std::int64_t estimator_coasting = 0; // rows with EstimatorStatus kCoasting
+  std::int64_t estimator_faults = 0;   // rows with EstimatorStatus kFault
+  std::int64_t actuator_limited = 0;   // RK4 steps in which a drive limit acted
   char reason[192] = {};      // empty when completed
 };
 

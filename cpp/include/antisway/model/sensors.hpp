@@ -1,0 +1,91 @@
+// The measurement chain of the simulated crane: what its sensors report of the true plant
+// state. Per channel (x, y, th1 .. th4): bias, Gaussian noise and quantisation, its own sample
+// period (the reading is held between samples), a latency of whole control periods, and dropouts
+// (the channel reads NaN). Velocities are never measured. Deterministic: noise and dropouts come
+// from the portable counter-based generator (noise.hpp), one stream per channel and seed.
+//
+//   SensorChain chain(config, T);        // configuration time: checks and allocates
+//   chain.reset(q0);                     // the sensors have watched the crane at rest at q0
+//   chain.sample(k, q_true, reading);    // every control sample k = 0, 1, 2, ...
+#pragma once
+
+#include "antisway/export.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+// Longest latency and sample period of a channel [s]: a crane sensor slower than this is broken.
+inline constexpr double kMaxSensorDelay = 1.0;
+
+struct ANTISWAY_API SensorConfig {
+  Vec6 measured = Vec6::Ones();           // 1: the channel exists; 0: not measured
+  Vec6 resolution = Vec6::Zero();         // quantisation step [m, rad]; 0: none
+  Vec6 noise_std = Vec6::Zero();          // Gaussian noise, standard deviation [m, rad]
+  Vec6 bias = Vec6::Zero();               // constant offset [m, rad]
+  Vec6 latency = Vec6::Zero();            // [s], whole control periods
+  Vec6 period = Vec6::Zero();             // sample period [s]; 0: every control period
+  Vec6 dropout_fraction = Vec6::Zero();   // expected fraction of the channel's samples that read NaN
+  int dropout_length = 1;                 // sensor samples per dropout burst
+  std::int64_t seed = 1;                  // noise and dropout streams
+
+  // Field ranges and measured in {0, 1}.
+  ConfigStatus validate() const;
+  // validate() plus what depends on the control period: latency and period whole multiples of T.
+  ConfigStatus check_period(double T) const;
+  // Every field at its default: the controller may be fed the exact state.
+  bool ideal() const noexcept;
+  bool is_measured(int channel) const noexcept { return measured[channel] == 1.0; }
+};
+template <>
+ANTISWAY_API const FieldTable<SensorConfig>& fields<SensorConfig>();
+
+// A named set of sensors: "ideal" (the default), "lab", "industrial" (docs/sensing.md gives each
+// number's reason). Throws ConfigError naming the preset otherwise.
+ANTISWAY_API SensorConfig sensor_preset(const std::string& name);
+ANTISWAY_API const std::vector<std::string>& sensor_preset_names();
+
+// One control sample of the sensors, as a controller's host receives it.
+struct ANTISWAY_API SensorReading {
+  Vec6 value = Vec6::Zero();  // held readings; NaN: dropped, not measured, or nothing yet
+  std::uint8_t fresh = 0;     // bit i: channel i delivers a new sample at this control sample
+};
+
+// Control periods of a duration that must be whole ones (latency, sample period); -1 if it is not.
+ANTISWAY_API int whole_periods(double duration, double T) noexcept;
+
+class ANTISWAY_API SensorChain {
+ public:
+  // Throws ConfigError (config.check_period(T)); allocates the delay lines.
+  SensorChain(const SensorConfig& config, double T);
+
+  // Fills the delay lines with readings of the crane at rest at q0 before t = 0.
+  void reset(const Vec6& q0) noexcept;
+  // The reading at control sample k (called for k = 0, 1, 2, ... in order) of the true q.
+  void sample(std::int64_t k, const Vec6& q_true, SensorReading& out) noexcept;
+
+  const SensorConfig& config() const noexcept { return config_; }
+  int latency_samples(int channel) const noexcept { return latency_[channel]; }
+  int period_samples(int channel) const noexcept { return period_[channel]; }
+  // Sensor samples dropped since reset() (per channel).
+  std::int64_t dropped(int channel) const noexcept { return dropped_[channel]; }
+
+ private:
+  double read(int channel, std::int64_t sensor_sample, double q) noexcept;
+
+  SensorConfig config_;
+  int latency_[6] = {}, period_[6] = {};
+  double burst_start_[6] = {};            // probability that a burst starts at a good sample
+  std::vector<double> line_[6];           // held readings of the last latency + 1 control samples
+  double held_[6] = {};
+  int burst_left_[6] = {};
+  std::int64_t dropped_[6] = {};
+};
+
+}  // namespace antisway

@@ -1,0 +1,180 @@
+#include "antisway/model/sensors.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "antisway/model/noise.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr const char* kChannel[6] = {"x", "y", "th1", "th2", "th3", "th4"};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Stream keys: one Gaussian and one uniform stream per channel and seed.
+std::uint64_t stream(std::int64_t seed, int channel, std::uint64_t kind) noexcept {
+  return noise::mix64(static_cast<std::uint64_t>(seed) * 16u + static_cast<std::uint64_t>(channel) * 2u + kind);
+}
+
+// Uniform in [0, 1) from the top 53 bits.
+double uniform(std::uint64_t key, std::uint64_t index) noexcept {
+  return static_cast<double>(noise::mix64(key ^ noise::mix64(index)) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+}  // namespace
+
+template <>
+const FieldTable<SensorConfig>& fields<SensorConfig>() {
+  using C = SensorConfig;
+  static const FieldTable<SensorConfig> table{
+      "SensorConfig",
+      "The measurement chain per channel [x, y, th1, th2, th3, th4]: what the controller's host reads of the plant.",
+      {
+          real_field<&C::measured>("measured", "", Range::closed(0.0, 1.0), "1 if the channel is measured, 0 if not"),
+          real_field<&C::resolution>("resolution", "m, rad", Range::closed(0.0, 1.0),
+                                     "quantisation step (0: none)"),
+          real_field<&C::noise_std>("noise_std", "m, rad", Range::closed(0.0, 1.0),
+                                    "standard deviation of the Gaussian noise of each sample"),
+          real_field<&C::bias>("bias", "m, rad", Range::closed(-1.0, 1.0), "constant offset of the reading"),
+          real_field<&C::latency>("latency", "s", Range::closed(0.0, kMaxSensorDelay),
+                                  "delay of the reading, whole control periods"),
+          real_field<&C::period>("period", "s", Range::closed(0.0, kMaxSensorDelay),
+                                 "sample period, a whole number of control periods (0: every control period)"),
+          real_field<&C::dropout_fraction>("dropout_fraction", "", Range::closed(0.0, 0.5),
+                                           "expected fraction of the channel's samples that read NaN"),
+          integer_field<&C::dropout_length>("dropout_length", "", Range::closed(1.0, 1000.0),
+                                            "sensor samples per dropout burst"),
+          integer_field<&C::seed>("seed", "", Range::closed(0.0, 9007199254740992.0),
+                                  "seed of the noise and dropout streams"),
+      }};
+  return table;
+}
+
+ConfigStatus SensorConfig::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  for (int i = 0; i < 6; ++i)
+    if (measured[i] != 0.0 && measured[i] != 1.0)
+      return ConfigStatus::violation("SensorConfig", std::string("measured[") + kChannel[i] + "]", measured[i],
+                                     "0 (not measured) or 1 (measured)");
+  return {};
+}
+
+int whole_periods(double duration, double T) noexcept {
+  if (!(T > 0.0) || !std::isfinite(duration)) return -1;
+  const double n = duration / T, r = std::nearbyint(n);
+  return std::abs(n - r) <= 1e-9 * std::max(1.0, r) ? static_cast<int>(r) : -1;
+}
+
+ConfigStatus SensorConfig::check_period(double T) const {
+  if (auto c = validate(); !c.ok()) return c;
+  for (int i = 0; i < 6; ++i) {
+    const std::string at = std::string("[") + kChannel[i] + "]";
+    if (whole_periods(latency[i], T) < 0)
+      return ConfigStatus::violation("SensorConfig", "latency" + at, latency[i],
+                                     "a whole number of control periods (T = " + format_value(T) + " s)");
+    if (period[i] != 0.0 && whole_periods(period[i], T) < 1)
+      return ConfigStatus::violation("SensorConfig", "period" + at, period[i],
+                                     "0 or a whole number of control periods (T = " + format_value(T) + " s)");
+  }
+  return {};
+}
+
+bool SensorConfig::ideal() const noexcept {
+  const SensorConfig d;
+  return measured == d.measured && resolution == d.resolution && noise_std == d.noise_std && bias == d.bias &&
+         latency == d.latency && period == d.period && dropout_fraction == d.dropout_fraction;
+}
+
+const std::vector<std::string>& sensor_preset_names() {
+  static const std::vector<std::string> names{"ideal", "lab", "industrial"};
+  return names;
+}
+
+SensorConfig sensor_preset(const std::string& name) {
+  SensorConfig s;
+  if (name == "ideal") return s;
+  const Vec6 trolley = (Vec6() << 1, 1, 0, 0, 0, 0).finished(), angles = Vec6::Ones() - trolley;
+  if (name == "lab") {  // a laboratory rig: fine encoders, a good angle sensor read at the loop rate
+    s.resolution = 1e-5 * trolley;
+    s.noise_std = 0.5e-3 * angles;
+    return s;
+  }
+  if (name == "industrial") {  // a production crane: coarse encoders, a camera or IMU on the hook
+    s.resolution = 1e-4 * trolley + 1e-3 * angles;
+    s.noise_std = 2e-3 * angles;
+    s.period = 0.01 * angles;
+    s.latency = 0.02 * angles;
+    s.dropout_fraction = 0.01 * angles;
+    return s;
+  }
+  std::string all;
+  for (const auto& n : sensor_preset_names()) all += (all.empty() ? "'" : ", '") + n + "'";
+  throw ConfigError(ConfigStatus::sentence("SensorConfig", "preset", "must be one of " + all + " (got '" + name + "')"));
+}
+
+SensorChain::SensorChain(const SensorConfig& config, double T) : config_(config) {
+  throw_if(config_.check_period(T));
+  for (int i = 0; i < 6; ++i) {
+    latency_[i] = whole_periods(config_.latency[i], T);
+    period_[i] = config_.period[i] == 0.0 ? 1 : whole_periods(config_.period[i], T);
+    // A burst of L samples starts at a good sample with probability p: the long-run dropped
+    // fraction is p L / (p L + 1 - p), solved for p.
+    const double f = config_.dropout_fraction[i], L = config_.dropout_length;
+    burst_start_[i] = f / (L * (1.0 - f) + f);
+    line_[i].assign(static_cast<std::size_t>(latency_[i]) + 1, kNaN);
+  }
+  reset(Vec6::Zero());
+}
+
+double SensorChain::read(int i, std::int64_t n, double q) noexcept {
+  const std::uint64_t index = static_cast<std::uint64_t>(n);  // n < 0 (before t = 0) wraps: its own draws
+  if (burst_left_[i] > 0) {
+    --burst_left_[i];
+    ++dropped_[i];
+    return kNaN;
+  }
+  if (burst_start_[i] > 0.0 && uniform(stream(config_.seed, i, 1), index) < burst_start_[i]) {
+    burst_left_[i] = config_.dropout_length - 1;
+    ++dropped_[i];
+    return kNaN;
+  }
+  double v = q + config_.bias[i];
+  if (config_.noise_std[i] > 0.0) v += config_.noise_std[i] * noise::gaussian(stream(config_.seed, i, 0), index);
+  const double step = config_.resolution[i];
+  return step > 0.0 ? step * std::nearbyint(v / step) : v;
+}
+
+void SensorChain::reset(const Vec6& q0) noexcept {
+  for (int i = 0; i < 6; ++i) {
+    burst_left_[i] = 0;
+    dropped_[i] = 0;
+    std::vector<double>& line = line_[i];
+    const int L = latency_[i], P = period_[i];
+    // Slot j holds the reading of control sample j - L (j = 0 .. L - 1 before t = 0): taken at
+    // the last sensor sample at or before it, of the crane at rest at q0.
+    for (int j = 0; j < L; ++j) {
+      const std::int64_t k = j - L;
+      const std::int64_t n = (k - (((k % P) + P) % P)) / P;  // floor(k / P)
+      if (j == 0 || (((k % P) + P) % P) == 0)
+        line[j] = config_.is_measured(i) ? read(i, n, q0[i]) : kNaN;
+      else
+        line[j] = line[j - 1];
+    }
+    held_[i] = L > 0 ? line[L - 1] : kNaN;
+    dropped_[i] = 0;  // draws before t = 0 are not the run's dropouts
+  }
+}
+
+void SensorChain::sample(std::int64_t k, const Vec6& q_true, SensorReading& out) noexcept {
+  out.fresh = 0;
+  for (int i = 0; i < 6; ++i) {
+    const int L = latency_[i], P = period_[i];
+    const std::size_t size = static_cast<std::size_t>(L) + 1;
+    if (k % P == 0) held_[i] = config_.is_measured(i) ? read(i, k / P, q_true[i]) : kNaN;
+    line_[i][static_cast<std::size_t>((k + L) % static_cast<std::int64_t>(size))] = held_[i];
+    out.value[i] = line_[i][static_cast<std::size_t>(k % static_cast<std::int64_t>(size))];
+    if (config_.is_measured(i) && ((k - L) % P + P) % P == 0) out.fresh |= static_cast<std::uint8_t>(1u << i);
+  }
+}
+
+}  // namespace antisway

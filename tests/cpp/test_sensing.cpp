@@ -1,0 +1,398 @@
+// The measurement and actuation chains and the state estimator (issue 12, docs/sensing.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+
+#include "alloc_counter.hpp"
+#include "antisway/control/estimator.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/model/sensors.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "test_support.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kT = 0.002;
+
+Vec6 wave(std::int64_t k) {  // a smooth signal per channel
+  Vec6 q;
+  for (int i = 0; i < 6; ++i) q[i] = 0.1 * std::sin(0.01 * static_cast<double>(k) * (i + 1)) + 0.01 * i;
+  return q;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------- sensors
+
+TEST(Sensors, IdealChainReadsTheExactCoordinatesAtEverySample) {
+  SensorChain chain(SensorConfig{}, kT);
+  SensorReading r;
+  for (std::int64_t k = 0; k < 100; ++k) {
+    chain.sample(k, wave(k), r);
+    EXPECT_EQ(r.value, wave(k));
+    EXPECT_EQ(r.fresh, 0x3F);
+  }
+}
+
+TEST(Sensors, LatencyPeriodAndQuantisationAreExact) {
+  SensorConfig c;
+  c.latency[kTh1] = 0.02;   // 10 periods
+  c.period[kTh1] = 0.01;    // every 5 periods
+  c.resolution[kX] = 1e-3;
+  SensorChain chain(c, kT);
+  const Vec6 q0 = wave(0);
+  chain.reset(q0);
+  SensorReading r;
+  for (std::int64_t k = 0; k < 200; ++k) {
+    chain.sample(k, wave(k), r);
+    EXPECT_EQ(r.value[kX], 1e-3 * std::nearbyint(wave(k)[kX] / 1e-3)) << k;
+    // The angle read at k is the sample taken at the last multiple of 5 at or before k - 10
+    // (the crane at rest at q0 before t = 0).
+    const std::int64_t taken = k - 10 >= 0 ? ((k - 10) / 5) * 5 : -1;
+    EXPECT_EQ(r.value[kTh1], taken >= 0 ? wave(taken)[kTh1] : q0[kTh1]) << k;
+    EXPECT_EQ(((r.fresh >> kTh1) & 1u) != 0, (k - 10) % 5 == 0 || (k < 10 && (k - 10) % 5 == 0)) << k;
+  }
+}
+
+TEST(Sensors, NoiseBiasAndDropoutsMatchTheirConfiguration) {
+  SensorConfig c;
+  c.noise_std[kTh2] = 2e-3;
+  c.bias[kTh2] = 1e-3;
+  c.dropout_fraction[kTh2] = 0.05;
+  c.dropout_length = 4;
+  c.seed = 7;
+  SensorChain chain(c, kT);
+  chain.reset(Vec6::Zero());
+  SensorReading r;
+  const int n = 200000;
+  double sum = 0, sum2 = 0;
+  int good = 0, dropped = 0;
+  for (int k = 0; k < n; ++k) {
+    chain.sample(k, Vec6::Zero(), r);
+    if (std::isnan(r.value[kTh2])) {
+      ++dropped;
+      continue;
+    }
+    ++good;
+    sum += r.value[kTh2];
+    sum2 += r.value[kTh2] * r.value[kTh2];
+  }
+  const double mean = sum / good, sd = std::sqrt(sum2 / good - mean * mean);
+  EXPECT_NEAR(mean, 1e-3, 4 * 2e-3 / std::sqrt(good));
+  EXPECT_NEAR(sd, 2e-3, 0.02 * 2e-3);
+  // Bursts of 4: the count of bursts is ~ n f / 4, so the fraction's sd is about sqrt(4 f / n).
+  EXPECT_NEAR(static_cast<double>(dropped) / n, 0.05, 4 * std::sqrt(4 * 0.05 / n));
+  EXPECT_EQ(chain.dropped(kTh2), dropped);
+  // Deterministic: the same seed gives the same readings, another seed others.
+  SensorChain again(c, kT), other(c, kT);
+  SensorConfig c2 = c;
+  c2.seed = 8;
+  SensorChain third(c2, kT);
+  again.reset(Vec6::Zero());
+  third.reset(Vec6::Zero());
+  chain.reset(Vec6::Zero());
+  SensorReading a, b, d;
+  int differ = 0;
+  for (int k = 0; k < 1000; ++k) {
+    chain.sample(k, Vec6::Zero(), a);
+    again.sample(k, Vec6::Zero(), b);
+    third.sample(k, Vec6::Zero(), d);
+    EXPECT_TRUE(a.value[kTh2] == b.value[kTh2] || (std::isnan(a.value[kTh2]) && std::isnan(b.value[kTh2])));
+    differ += a.value[kTh2] != d.value[kTh2];
+  }
+  EXPECT_GT(differ, 900);
+}
+
+TEST(Sensors, BadConfigurationNamesTheFieldAndTheRule) {
+  SensorConfig c;
+  c.latency[kTh3] = 0.003;
+  EXPECT_NE(error_of([&] { SensorChain(c, kT); }).find("SensorConfig.latency[th3] must be a whole number of control periods"),
+            std::string::npos);
+  c = SensorConfig{};
+  c.period[kY] = 0.005;
+  EXPECT_NE(error_of([&] { SensorChain(c, kT); }).find("SensorConfig.period[y]"), std::string::npos);
+  c = SensorConfig{};
+  c.measured[kTh4] = 0.5;
+  EXPECT_NE(error_of([&] { SensorChain(c, kT); }).find("0 (not measured) or 1 (measured)"), std::string::npos);
+  c = SensorConfig{};
+  c.noise_std[kX] = -1e-3;
+  EXPECT_NE(error_of([&] { SensorChain(c, kT); }).find("SensorConfig.noise_std"), std::string::npos);
+  c.noise_std[kX] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(error_of([&] { SensorChain(c, kT); }).find("SensorConfig.noise_std"), std::string::npos);
+  EXPECT_NE(error_of([] { sensor_preset("factory"); }).find("'ideal', 'lab', 'industrial'"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- actuator
+
+TEST(Actuator, IdealDriveAppliesTheCommandUnchanged) {
+  ASSERT_TRUE(ActuatorConfig{}.ideal());
+  Actuator a(ActuatorConfig{}, kT, 4);
+  a.command(Vec2(3.5, -2.0), Vec2::Zero());
+  for (int j = 0; j < 4; ++j) EXPECT_EQ(a.step(Vec2::Zero()), Vec2(3.5, -2.0));
+}
+
+TEST(Actuator, LagRateLimitAndDeadTimeFollowTheirLaws) {
+  ActuatorConfig c;
+  c.lag = Vec2(0.02, 0.0);
+  c.rate_limit = Vec2(1e12, 2000.0);
+  c.dead_time = 0.004;  // two periods
+  Actuator a(c, kT, 4);
+  const double h = kT / 4;
+  for (int k = 0; k < 50; ++k) {
+    a.command(Vec2(10.0, 10.0), Vec2::Zero());
+    for (int j = 0; j < 4; ++j) {
+      const Vec2 f = a.step(Vec2::Zero());
+      const int steps = (k - 2) * 4 + j + 1;  // RK4 steps since the command arrived
+      const double lagged = k < 2 ? 0.0 : 10.0 * -std::expm1(-steps * h / 0.02);
+      const double ramped = k < 2 ? 0.0 : std::min(10.0, 2000.0 * h * steps);
+      EXPECT_NEAR(f[0], lagged, 1e-12) << k << " " << j;
+      EXPECT_NEAR(f[1], ramped, 1e-12) << k << " " << j;
+    }
+  }
+  EXPECT_GT(a.limited_steps(), 0);  // the ramp of y was limited until it reached 10 N
+}
+
+TEST(Actuator, SpeedModeTracksTheSpeedReferenceWithItsGain) {
+  ActuatorConfig c;
+  c.mode = DriveMode::kSpeed;
+  c.speed_gain = Vec2(100.0, 200.0);
+  c.max_speed = Vec2(0.5, 0.5);
+  Actuator a(c, kT, 1);
+  a.reset(Vec2::Zero());
+  a.command(Vec2(1e9, 1e9), Vec2(0.2, 0.9));  // the force argument is ignored
+  const Vec2 f = a.step(Vec2(0.1, 0.1));
+  EXPECT_DOUBLE_EQ(f[0], 100.0 * (0.2 - 0.1));
+  EXPECT_DOUBLE_EQ(f[1], 200.0 * (0.5 - 0.1));  // the reference clipped to max_speed, and counted
+  EXPECT_EQ(a.limited_steps(), 1);
+}
+
+// ---------------------------------------------------------------- estimator model
+
+TEST(Estimator, AxisModelIsTheLinearisationOfTheDynamicsAtRest) {
+  EstimatorConfig c;
+  c.nominal.f_rx = c.nominal.f_ry = 0.0;  // Coulomb friction is the unknown force's job
+  c.nominal.k_rx = c.nominal.k_ry = 0.0;
+  c.nominal.d_x = 0.3;
+  c.nominal.d_y = 0.4;
+  c.nominal.d_2 = 0.07;
+  c.nominal.d_4 = 0.09;
+  for (int axis = 0; axis < 2; ++axis) {
+    const AxisModel m = estimator_axis_model(c, axis, kT);
+    const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
+    // Central differences of the nonlinear forward dynamics at rest.
+    for (int j = 0; j < 7; ++j) {
+      const double e = 1e-6;
+      Vec6 q = Vec6::Zero(), qd = Vec6::Zero();
+      Vec2 F = Vec2::Zero();
+      auto acc = [&](double s) {
+        Vec6 qq = q, vv = qd, a;
+        Vec2 ff = F;
+        if (j < 3) qq[coord[j]] += s;
+        else if (j < 6) vv[coord[j - 3]] += s;
+        else ff[axis] += s;
+        EXPECT_EQ(forward_dynamics(c.nominal, qq, vv, ff, Vec6::Zero(), a), DynamicsStatus::kOk);
+        return a;
+      };
+      const Vec6 d = (acc(e) - acc(-e)) / (2 * e);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(m.A(3 + i, j), d[coord[i]], 1e-6 * (1 + std::abs(d[coord[i]])))
+          << "axis " << axis << " row " << i << " col " << j;
+      // The other axis' coordinates do not move at rest (the axes decouple).
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(d[i == 0 ? 1 - axis : (i == 1 ? kTh2 - axis : kTh4 - axis)], 0.0, 1e-6);
+    }
+    EXPECT_EQ((m.B.segment<3>(3)), (m.A.block<3, 1>(3, 6)));  // the force and the unknown force enter alike
+  }
+}
+
+EstimatorConfig kalman() {
+  EstimatorConfig c;
+  c.kind = EstimatorKind::kKalman;
+  return c;
+}
+
+TEST(Estimator, BadConfigurationNamesTheFieldAndTheRule) {
+  SensorConfig s;
+  s.measured[kY] = 0.0;
+  EXPECT_NE(error_of([&] { StateEstimator(kalman(), s, kT); }).find("SensorConfig.measured[y]"), std::string::npos);
+  s = SensorConfig{};
+  s.measured[kTh1] = s.measured[kTh3] = 0.0;
+  EXPECT_NE(error_of([&] { StateEstimator(kalman(), s, kT); }).find("measured[th1, th3] must not both be 0"),
+            std::string::npos);
+  s = SensorConfig{};
+  s.measured[kTh4] = 0.0;
+  EXPECT_EQ(error_of([&] { StateEstimator(kalman(), s, kT); }), "");  // the payload angle may be missing
+  EstimatorConfig d;
+  d.kind = EstimatorKind::kDifference;
+  EXPECT_NE(error_of([&] { StateEstimator(d, s, kT); }).find("measured[th4]"), std::string::npos);
+  EXPECT_NE(error_of([&] { StateEstimator(EstimatorConfig{}, SensorConfig{}, kT); }).find("EstimatorConfig.kind"),
+            std::string::npos);
+  EstimatorConfig c = kalman();
+  c.max_coast = 0.004;
+  EXPECT_NE(error_of([&] { StateEstimator(c, sensor_preset("industrial"), kT); }).find("EstimatorConfig.max_coast"),
+            std::string::npos);
+  c = kalman();
+  c.force_noise = -1;
+  EXPECT_NE(error_of([&] { StateEstimator(c, SensorConfig{}, kT); }).find("EstimatorConfig.force_noise"),
+            std::string::npos);
+}
+
+// Runs the estimator on the exact linear model of one axis, driven by its own process noise and
+// read through the industrial sensors: the measured error covariance must match the filter's
+// periodic steady-state covariance. Both axes, every phase averaged.
+TEST(Estimator, ErrorCovarianceMatchesTheDesignOnItsOwnModel) {
+  const SensorConfig s = sensor_preset("industrial");
+  SensorConfig noisy = s;
+  noisy.resolution.setZero();  // quantisation as Gaussian noise of the same variance, for the model
+  for (int i = 0; i < 6; ++i)
+    noisy.noise_std[i] = std::sqrt(s.noise_std[i] * s.noise_std[i] + s.resolution[i] * s.resolution[i] / 12.0);
+  noisy.dropout_fraction.setZero();
+  const EstimatorConfig c = kalman();
+  StateEstimator est(c, noisy, kT);
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> N01;
+  for (int axis = 0; axis < 2; ++axis) {
+    const AxisModel m = estimator_axis_model(c, axis, kT);
+    // A square root of the (semi-definite) process noise covariance.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig(m.Qd);
+    const Eigen::Matrix<double, 7, 7> L =
+        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    SensorChain chain(noisy, kT);
+    chain.reset(Vec6::Zero());
+    est.reset();
+    Eigen::Matrix<double, 7, 1> x = Eigen::Matrix<double, 7, 1>::Zero();
+    Eigen::Matrix<double, 7, 7> sum = Eigen::Matrix<double, 7, 7>::Zero(), design = sum;
+    const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
+    const int n = 400000, skip = 20000;
+    Estimate e;
+    for (int k = 0; k < n; ++k) {
+      Vec6 q = Vec6::Zero();
+      for (int i = 0; i < 3; ++i) q[coord[i]] = x[i];
+      SensorReading r;
+      chain.sample(k, q, r);
+      const Vec2 F(0.0, 0.0);
+      est.update(r, F, e);
+      if (k >= skip) {
+        Eigen::Matrix<double, 7, 1> err;
+        for (int i = 0; i < 3; ++i) {
+          err[i] = e.q[coord[i]] - x[i];
+          err[3 + i] = e.qd[coord[i]] - x[3 + i];
+        }
+        err[6] = e.force[axis] - x[6];
+        sum += err * err.transpose();
+        design += est.covariance(axis, k % est.schedule_length());
+      }
+      Eigen::Matrix<double, 7, 1> w;
+      for (int i = 0; i < 7; ++i) w[i] = N01(rng);
+      x = m.Phi * x + L * w;
+    }
+    for (int i = 0; i < 7; ++i) {
+      const double measured = sum(i, i) / (n - skip), predicted = design(i, i) / (n - skip);
+      std::printf("[ kalman ] axis %d state %d: error sd measured %.4g, design %.4g (ratio %.3f)\n", axis, i,
+                  std::sqrt(measured), std::sqrt(predicted), measured / predicted);
+      EXPECT_NEAR(measured / predicted, 1.0, 0.2) << "axis " << axis << " state " << i;
+    }
+  }
+}
+
+// Noise-free readings of the real (nonlinear) plant through latency and slow sampling: the
+// estimate converges to the true state, with no bias.
+TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
+  SensorConfig s = sensor_preset("industrial");
+  s.noise_std.setZero();
+  s.resolution.setZero();
+  s.dropout_fraction.setZero();
+  SimulationConfig cfg;
+  cfg.duration = 30.0;
+  cfg.initial.q << 0, 0, 0.03, -0.02, 0.03, -0.02;
+  cfg.moves = {test::paper_move()};
+  cfg.sensors = s;
+  cfg.estimator = kalman();
+  TdeLqr ctl;
+  SimulationLog log(cfg.num_samples(kT));
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  const std::int64_t n = sum.samples, from = n / 3;
+  for (int i = 0; i < 6; ++i) {
+    double mean = 0, peak = 0, mean_rate = 0;
+    for (std::int64_t k = from; k < n; ++k) {
+      const double e = log.q_est[6 * k + i] - log.q[6 * k + i], er = log.qd_est[6 * k + i] - log.qd[6 * k + i];
+      mean += e;
+      mean_rate += er;
+      peak = std::max(peak, std::abs(e));
+    }
+    mean /= static_cast<double>(n - from);
+    mean_rate /= static_cast<double>(n - from);
+    std::printf("[ kalman ] noise-free channel %d: mean error %.3g, peak %.3g, mean rate error %.3g\n", i, mean, peak,
+                mean_rate);
+    EXPECT_LT(std::abs(mean), 2e-5) << i;
+    EXPECT_LT(std::abs(mean_rate), 2e-4) << i;
+    EXPECT_LT(peak, 2e-3) << i;
+  }
+}
+
+TEST(Simulation, SpeedDriveNeedsAControllerThatCommandsSpeed) {
+  SimulationConfig cfg;
+  cfg.duration = 1.0;
+  cfg.actuator = actuator_preset("industrial_speed");
+  AsmcTde asmc;
+  SimulationLog log(cfg.num_samples(kT));
+  EXPECT_NE(error_of([&] { simulate(cfg, asmc, log.view()); }).find("ActuatorConfig.mode"), std::string::npos);
+  TdeLqr lqr;
+  EXPECT_EQ(simulate(cfg, lqr, log.view()).status, SimulationStatus::kCompleted);
+  cfg.sensors = sensor_preset("lab");
+  cfg.estimator = kalman();
+  EXPECT_NE(error_of([&] { simulate(cfg, lqr, log.view()); }).find("EstimatorConfig.input"), std::string::npos);
+  cfg.estimator.input = EstimatorInput::kNone;
+  EXPECT_EQ(simulate(cfg, lqr, log.view()).status, SimulationStatus::kCompleted);
+}
+
+TEST(Simulation, TruthNeedsIdealSensors) {
+  SimulationConfig cfg;
+  cfg.sensors = sensor_preset("lab");
+  TdeLqr lqr;
+  SimulationLog log(cfg.num_samples(kT));
+  EXPECT_NE(error_of([&] { simulate(cfg, lqr, log.view()); }).find("EstimatorConfig.kind is 'truth'"), std::string::npos);
+}
+
+// The estimator's update, the sensors' sample and the drive's step allocate nothing.
+TEST(NoAlloc, SensingChainAllocatesNothing) {
+  const SensorConfig s = sensor_preset("industrial");
+  SensorChain chain(s, kT);
+  StateEstimator est(kalman(), s, kT);
+  EstimatorConfig dc;
+  dc.kind = EstimatorKind::kDifference;
+  StateEstimator diff(dc, s, kT);
+  Actuator drive(actuator_preset("industrial"), kT, 4);
+  SensorReading r;
+  Estimate e;
+  test_support::AllocationCounter count;
+  for (std::int64_t k = 0; k < 100000; ++k) {
+    chain.sample(k, wave(k), r);
+    est.update(r, Vec2(1.0, -1.0), e);
+    diff.update(r, Vec2(1.0, -1.0), e);
+    drive.command(Vec2(1.0, 2.0), Vec2::Zero());
+    for (int j = 0; j < 4; ++j) drive.step(Vec2::Zero());
+  }
+  est.reset();
+  chain.reset(Vec6::Zero());
+  drive.reset();
+  EXPECT_EQ(count.count(), 0u);
+}
+
+}  // namespace
+}  // namespace antisway
