@@ -51,6 +51,7 @@ cpp: deps
 run: install
 	$(VENV)/bin/antisway run scenario1 --out $(OUT)/scenario1
 	$(VENV)/bin/antisway run scenario2 --out $(OUT)/scenario2
+	$(VENV)/bin/antisway run scenario1 --sensors industrial --out $(OUT)/scenario1_industrial --allow-failures
 
 test-cpp: cpp
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)

@@ -165,6 +165,12 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
        force = new_array<double>(n, 2), s = new_array<double>(n, 2), e = new_array<double>(n, 2),
        f_hat = new_array<double>(n, 2), dist = new_array<double>(n, 6), qdd = new_array<double>(n, 6);
   auto status = new_array<std::uint8_t>(n, 1), fault = new_array<std::uint8_t>(n, 1);
+  // The sensing signals only when there is sensing to log (the ideal chain would copy q, qd, force).
+  const bool sensing = cfg.estimated() || !cfg.actuator.ideal();
+  const std::int64_t ns = sensing ? n : 0;
+  auto reading = new_array<double>(ns, 6), q_est = new_array<double>(ns, 6), qd_est = new_array<double>(ns, 6),
+       applied = new_array<double>(ns, 2);
+  auto est_status = new_array<std::uint8_t>(ns, 1);
   LogView v;
   v.capacity = n;
   v.t = t.mutable_data();
@@ -181,6 +187,13 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   v.qdd = qdd.mutable_data();
   v.status = status.mutable_data();
   v.fault = fault.mutable_data();
+  if (sensing) {
+    v.reading = reading.mutable_data();
+    v.q_est = q_est.mutable_data();
+    v.qd_est = qd_est.mutable_data();
+    v.applied = applied.mutable_data();
+    v.estimator_status = est_status.mutable_data();
+  }
   throw_if(check_simulation(cfg, *controller, v));
 
   SimulationSummary sum;
@@ -206,6 +219,11 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
       for (int i = 0; i < 2; ++i) a[2 * k + i] = std::numeric_limits<double>::quiet_NaN();
     v.status[k] = 0;
     v.fault[k] = 0;
+    if (!sensing) continue;
+    for (double* a : {v.reading, v.q_est, v.qd_est})
+      for (int i = 0; i < 6; ++i) a[6 * k + i] = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < 2; ++i) v.applied[2 * k + i] = std::numeric_limits<double>::quiet_NaN();
+    v.estimator_status[k] = 0;
   }
   py::dict arrays;
   arrays["t"] = t;
@@ -222,6 +240,13 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   arrays["qdd"] = qdd;
   arrays["status"] = status;
   arrays["fault"] = fault;
+  if (sensing) {
+    arrays["reading"] = reading;
+    arrays["q_est"] = q_est;
+    arrays["qd_est"] = qd_est;
+    arrays["applied"] = applied;
+    arrays["estimator_status"] = est_status;
+  }
   py::dict out;
   out["arrays"] = arrays;
   out["samples"] = sum.samples;
@@ -232,6 +257,10 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   out["saturated_samples"] = sum.saturated_samples;
   out["moves_applied"] = sum.moves_applied;
   out["moves_limited"] = sum.moves_limited;
+  out["dropped_readings"] = sum.dropped_readings;
+  out["estimator_coasting"] = sum.estimator_coasting;
+  out["estimator_faults"] = sum.estimator_faults;
+  out["actuator_limited"] = sum.actuator_limited;
   out["period"] = T;
   return out;
 }
@@ -266,6 +295,12 @@ void bind_simulation(py::module_& m) {
       moves_member(),
       nested_member<SimulationConfig, ReferenceLimits, &SimulationConfig::reference_limits>(
           "reference_limits", "ReferenceLimits", "limits for the moves whose duration is derived"),
+      nested_member<SimulationConfig, SensorConfig, &SimulationConfig::sensors>(
+          "sensors", "SensorConfig", "what the sensors read of the plant (default: ideal)"),
+      nested_member<SimulationConfig, EstimatorConfig, &SimulationConfig::estimator>(
+          "estimator", "EstimatorConfig", "what turns the readings into the controller's q, qd (default: truth)"),
+      nested_member<SimulationConfig, ActuatorConfig, &SimulationConfig::actuator>(
+          "actuator", "ActuatorConfig", "what the drives make of the command (default: ideal)"),
   };
   sim.rename = &python_names;
   sim.notes = "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
@@ -319,7 +354,12 @@ dict
     arrays : dict of numpy.ndarray
         One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
         s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
-        under F_k; status, fault (n,), uint8 codes of ControlStatus and MeasurementFault.
+        under the applied force; status, fault (n,), uint8 codes of ControlStatus and
+        MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
+        (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
+        the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
+        controller was given; applied (n, 2), the drive's force over the first RK4 step;
+        estimator_status (n,), uint8 EstimatorStatus codes.
     samples : int
         Rows written (fewer than the arrays hold if the run stopped early).
     status : SimulationStatus
@@ -336,6 +376,12 @@ dict
         Moves given to the reference generator.
     moves_limited : int
         Of those, derived durations that could not meet a limit.
+    dropped_readings : int
+        Sensor samples that read NaN (all channels).
+    estimator_coasting, estimator_faults : int
+        Rows whose EstimatorStatus was COASTING, FAULT.
+    actuator_limited : int
+        RK4 steps in which a drive limit (force, rate, speed) acted.
     period : float
         The control period T of the run [s].
 

@@ -20,6 +20,7 @@ void bind_disturbance(py::module_& m);
 void bind_reference(py::module_& m);
 void bind_control(py::module_& m);
 void bind_lqr(py::module_& m);
+void bind_sensing(py::module_& m);
 void bind_simulation(py::module_& m);
 
 namespace {
@@ -111,6 +112,7 @@ PYBIND11_MODULE(_core, m) {
     d["max_substeps"] = static_cast<long long>(substeps->range.hi);
     d["max_table_rows"] = kMaxTableRows;
     d["log_bytes_per_sample"] = kLogBytesPerSample;
+    d["sensing_log_bytes_per_sample"] = kSensingLogBytesPerSample;
     d["max_log_bytes"] = kMaxLogBytes;
     d["max_plant_steps"] = kMaxPlantSteps;
     d["max_plant_step"] = kMaxPlantStep;
@@ -129,7 +131,9 @@ dict
     max_table_rows : int
         Rows of a table disturbance (kMaxTableRows).
     log_bytes_per_sample : int
-        Bytes of one logged sample with every signal (kLogBytesPerSample).
+        Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
+    sensing_log_bytes_per_sample : int
+        Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
     max_log_bytes : int
         The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
         the runs of one ``antisway run`` together.
@@ -145,5 +149,6 @@ dict
   bind_reference(m);
   bind_control(m);
   bind_lqr(m);
+  bind_sensing(m);
   bind_simulation(m);
 }

@@ -20,7 +20,14 @@ tuning (:func:`tune`), Monte-Carlo campaigns (:func:`run_campaign`)) and :mod:`a
 """
 
 from antisway._core import (
+    ActuatorConfig,
     ActuatorLimit,
+    EstimatorConfig,
+    EstimatorStatus,
+    SensorConfig,
+    StateEstimator,
+    actuator_preset,
+    sensor_preset,
     AsmcTde,
     ConfigError,
     FaultPolicy,
@@ -73,10 +80,20 @@ from antisway.presets import scenario1, scenario2
 from antisway.result import SimulationResult
 from antisway.saved import ResultFileError, load_result
 from antisway.scenario import Scenario
+from antisway.sensing import estimation_error, sensing_chain
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario
 from antisway.simulation import simulate
 
 __all__ = [
+    "sensing_chain",
+    "estimation_error",
+    "sensor_preset",
+    "actuator_preset",
+    "StateEstimator",
+    "SensorConfig",
+    "EstimatorStatus",
+    "EstimatorConfig",
+    "ActuatorConfig",
     "ActuatorLimit",
     "AsmcTde",
     "CONTROLLER_NAMES",

@@ -14,6 +14,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 import numpy as np
 
 from antisway._core import ConfigError, CraneParams, Disturbance, Move, ReferenceLimits
+from antisway._sensing_tables import SENSING_TABLES
 from antisway.presets import table1_move
 from antisway.scenario import GAIN_FIELDS, GAIN_SETS, MAX_MOVES, MAX_TABLE_ROWS, Scenario, disturbance_dict
 
@@ -41,7 +42,7 @@ class ScenarioFileError(ValueError):
 
 
 _TOP_KEYS = ("base", "name", "description", "duration", "T", "substeps", "seed", "divergence_angle")
-_TABLES = ("plant", "nominal", "initial", "reference", "disturbance", "gains")
+_TABLES = ("plant", "nominal", "initial", "reference", "disturbance", "gains", "sensors", "estimator", "actuator")
 #: Keys of [reference]: the one-move shorthand (start, goal, duration), a list of moves, limits.
 _REFERENCE_KEYS = ("start", "goal", "duration", "moves", "limits")
 _MOVE_KEYS = ("at", "goal", "duration")
@@ -68,6 +69,7 @@ FILE_TABLES: Dict[str, Tuple[str, ...]] = {
     "disturbance": ("kind",) + tuple(k for keys in _DIST_KEYS.values() for k in keys),
     "gains": tuple(GAIN_SETS),
     **{f"gains.{fam}": tuple(GAIN_FIELDS[fam]) for fam in GAIN_SETS},
+    **SENSING_TABLES,
 }
 #: Keys that went away, with what replaces them (said instead of "unknown key").
 _RETIRED = {"plant_step": "replaced by substeps, the whole number of RK4 steps per control period",
@@ -146,9 +148,14 @@ _FILE_KEYS = (("moves", "reference.moves"), ("reference_start", "reference.start
               ("q0", "initial.q"), ("qd0", "initial.qd"))
 
 
+_SENSING_OWNERS = {"SensorConfig": "sensors", "EstimatorConfig": "estimator", "ActuatorConfig": "actuator"}
+
+
 def _file_key(exc: ConfigError) -> str:
     if exc.owner == "TdeLqrConfig":  # the LQR design of the weights failed at construction
         return f"gains.tde_lqr.{exc.field}"
+    if exc.owner in _SENSING_OWNERS:
+        return f"{_SENSING_OWNERS[exc.owner]}.{exc.field}"
     if exc.owner != "SimulationConfig":
         return "-"
     for ours, theirs in _FILE_KEYS:

@@ -35,6 +35,7 @@ from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS, RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
+from antisway.sensing import sensing_row, uses_sensing
 from antisway.simulation import ControllerSpec, simulate
 
 if TYPE_CHECKING:  # pragma: no cover - third-party types only
@@ -83,7 +84,9 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
         ``t > arrival + settle_delay``; NaN when the run ends before); ``max_hook_rad``,
         ``max_payload_rad``, ``residual_hook_rad``, ``residual_payload_rad``;
         ``peak_force_{x,y}_N``, ``rms_force_{x,y}_N``, ``chattering_{x,y}_N_per_s``;
-        ``saturated_samples``, ``faulty_samples``.
+        ``saturated_samples``, ``faulty_samples``; with a sensing chain
+        (:func:`antisway.sensing.uses_sensing`) also :func:`antisway.sensing.sensing_row`.
+        Every measure is of the true plant state.
     """
     m = result.metrics(residual_window=residual_window)
     t = result.time
@@ -115,6 +118,8 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
         row[f"chattering_{ax}_N_per_s"] = float(m.chattering_N_per_s[j])
     row["saturated_samples"] = int(result.saturated_samples)
     row["faulty_samples"] = int(result.faulty_samples)
+    if uses_sensing(result.scenario):
+        row.update(sensing_row(result))
     return row
 
 

@@ -184,6 +184,27 @@ class SimulationResult:
         return self._arrays["disturbance"]
 
     @property
+    def estimated_q(self) -> np.ndarray:
+        """(n, 6) coordinates the controller was given (``q`` itself with the ideal chain)."""
+        return self._arrays.get("q_est", self._arrays["q"])
+
+    @property
+    def estimated_qd(self) -> np.ndarray:
+        """(n, 6) rates the controller was given (``qd`` itself with the ideal chain)."""
+        return self._arrays.get("qd_est", self._arrays["qd"])
+
+    @property
+    def readings(self) -> np.ndarray:
+        """(n, 6) what the sensors read (NaN: dropped, not measured); ``q`` with the ideal chain."""
+        return self._arrays.get("reading", self._arrays["q"])
+
+    @property
+    def applied_force(self) -> np.ndarray:
+        """(n, 2) the drive's force over the first RK4 step of each period [N] (``force`` with
+        the ideal drive)."""
+        return self._arrays.get("applied", self._arrays["force"])
+
+    @property
     def control_status(self) -> np.ndarray:
         """``ControlStatus`` value of each sample (uint8), shape (n,)."""
         return self._arrays["status"]

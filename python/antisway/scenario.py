@@ -23,6 +23,9 @@ import numpy as np
 
 from antisway import _core
 from antisway._core import (
+    ActuatorConfig,
+    EstimatorConfig,
+    SensorConfig,
     ActuatorLimit,
     CraneParams,
     Disturbance,
@@ -53,6 +56,7 @@ __all__ = [
     "SHAPED_PD_GAINS",
     "TDE_LQR_GAINS",
     "disturbance_dict",
+    "sensing_tables",
     "move_dict",
     "plain",
 ]
@@ -179,6 +183,37 @@ SHAPED_PD_GAINS.update(_defaults_of("shaped_pd", ("Kp", "Kd", "Ki")))
 DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS, "shaped_pd": SHAPED_PD_GAINS})
 
 
+#: SensorConfig.seed is an integer field (exact in a double): the scenario's seed modulo 2**53.
+SENSOR_SEED_MODULUS = 2**53
+
+
+def sensing_tables(sensors: SensorConfig, estimator: EstimatorConfig, actuator: ActuatorConfig) -> Dict[str, Any]:
+    """The ``[sensors]``, ``[estimator]`` and ``[actuator]`` tables of a scenario file.
+
+    Each table is written only when it differs from the ideal default, every field explicit
+    (the sensors' seed and the estimator's model come from the scenario's seed and nominal).
+
+    Parameters
+    ----------
+    sensors : SensorConfig
+    estimator : EstimatorConfig
+    actuator : ActuatorConfig
+
+    Returns
+    -------
+    dict
+        Zero to three tables by name.
+    """
+    out: Dict[str, Any] = {}
+    for key, cfg, default, skip in (("sensors", sensors, SensorConfig(), ("seed",)),
+                                    ("estimator", estimator, EstimatorConfig(), ("nominal",)),
+                                    ("actuator", actuator, ActuatorConfig(), ())):
+        mine = {k: plain(v) for k, v in cfg.to_dict().items() if k not in skip}
+        if mine != {k: plain(v) for k, v in default.to_dict().items() if k not in skip}:
+            out[key] = mine
+    return out
+
+
 def _with_seed(d: Disturbance, seed: int) -> Disturbance:
     if d.kind == "white_noise" and d.seed != seed:
         return Disturbance.white_noise(d.stddev, seed)
@@ -291,6 +326,13 @@ class Scenario:
         Free text for reports.
     reference_limits : ReferenceLimits
         Limits of derived move durations (default: unlimited, so every move gives its duration).
+    sensors : SensorConfig
+        What the sensors read of the plant (default: ideal). Re-seeded with ``seed``.
+    estimator : EstimatorConfig
+        What turns the readings into the controllers' ``q, qd`` (default: ``kind='truth'``, the
+        exact state); its model is always the scenario's ``nominal`` plant.
+    actuator : ActuatorConfig
+        What the drives make of the command (default: ideal). docs/sensing.md.
 
     Raises
     ------
@@ -315,6 +357,9 @@ class Scenario:
     divergence_angle: float = HALF_PI
     description: str = ""
     reference_limits: ReferenceLimits = field(default_factory=ReferenceLimits)
+    sensors: SensorConfig = field(default_factory=SensorConfig)
+    estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
+    actuator: ActuatorConfig = field(default_factory=ActuatorConfig)
 
     def __post_init__(self) -> None:
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 - frozen dataclass
@@ -322,7 +367,8 @@ class Scenario:
             raise ValueError(f"Scenario.name must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' "
                              f"starting with a letter or digit (it names output files), got {self.name!r}")
         for k, cls in (("plant", CraneParams), ("nominal", CraneParams), ("disturbance", Disturbance),
-                       ("reference_limits", ReferenceLimits)):
+                       ("reference_limits", ReferenceLimits), ("sensors", SensorConfig),
+                       ("estimator", EstimatorConfig), ("actuator", ActuatorConfig)):
             if not isinstance(getattr(self, k), cls):
                 raise ValueError(f"Scenario.{k} must be a {cls.__name__}, got {type(getattr(self, k)).__name__}")
         set_("q0", _vec(self.q0, 6, "q0"))
@@ -350,6 +396,8 @@ class Scenario:
             raise ValueError(f"Scenario.seed must be in [0, 2**64) (got {self.seed!r})")
         set_("seed", int(self.seed))
         set_("disturbance", _with_seed(self.disturbance, self.seed))
+        set_("sensors", self.sensors.replace(seed=self.seed % SENSOR_SEED_MODULUS))
+        set_("estimator", self.estimator.replace(nominal=self.nominal))
         self.simulation_config()  # the C++ checks: duration, substeps, angles, moves, limits
         gains = {} if self.gains is None else self.gains
         if not isinstance(gains, Mapping):
@@ -438,7 +486,8 @@ class Scenario:
         return SimulationConfig(plant=self.plant, q0=self.q0, qd0=self.qd0, duration=self.duration,
                                 substeps=self.substeps, disturbance=self.disturbance,
                                 divergence_angle=self.divergence_angle, reference_start=self.start,
-                                moves=list(self.moves), reference_limits=self.reference_limits)
+                                moves=list(self.moves), reference_limits=self.reference_limits,
+                                sensors=self.sensors, estimator=self.estimator, actuator=self.actuator)
 
     def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]:
         """The configuration of a controller family for this scenario.
@@ -517,6 +566,7 @@ class Scenario:
             "reference": reference,
             "disturbance": disturbance_dict(self.disturbance),
             "gains": {fam: {k: plain(v) for k, v in g.items()} for fam, g in self.gains.items()},
+            **sensing_tables(self.sensors, self.estimator, self.actuator),
         }
 
     def __eq__(self, other: object) -> bool:

@@ -33,6 +33,7 @@ from antisway.scenario import (
     UINT64_MAX,
     Scenario,
 )
+from antisway._sensing_tables import read_sensing
 from antisway._scenario_tables import (
     _RETIRED,
     _TABLES,
@@ -174,6 +175,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
                 raise r.fail(f"gains.{fam}.{k}", _core_reason(exc)) from None
             gains[fam][k] = val
     kw["gains"] = gains
+    kw.update(read_sensing(r, doc, base, _field_value, _core_reason))
     try:
         return base.replace(**kw)
     except ConfigError as exc:  # a combination of keys the C++ checks refused: name the file's key

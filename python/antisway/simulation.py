@@ -17,6 +17,7 @@ from antisway.io import PathLike
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
+from antisway.sensing import uses_sensing
 
 __all__ = ["ControllerSpec", "ScenarioMismatchWarning", "check_log_budget", "log_bytes", "simulate"]
 
@@ -44,7 +45,10 @@ def log_bytes(scenario: Scenario) -> int:
     int
         Bytes of the log arrays of one run (the Python wrapper adds about 1 kB).
     """
-    return int(scenario.samples) * int(_LIMITS["log_bytes_per_sample"])
+    per_sample = int(_LIMITS["log_bytes_per_sample"])
+    if uses_sensing(scenario):
+        per_sample += int(_LIMITS["sensing_log_bytes_per_sample"])
+    return int(scenario.samples) * per_sample
 
 
 def check_log_budget(scenario: Scenario, runs: int) -> None:
@@ -68,7 +72,7 @@ def check_log_budget(scenario: Scenario, runs: int) -> None:
     """
     need, budget = runs * log_bytes(scenario), int(_LIMITS["max_log_bytes"])
     if need > budget:
-        longest = budget // (runs * int(_LIMITS["log_bytes_per_sample"])) * scenario.T
+        longest = budget // (runs * (log_bytes(scenario) // max(int(scenario.samples), 1))) * scenario.T
         raise ValueError(f"{runs} run(s) of {scenario.duration:g} s at T = {scenario.T:g} s need {need / 2**20:.0f} MiB "
                          f"of logs held at once, over the budget of {budget / 2**20:.0f} MiB "
                          f"({_LIMITS['log_bytes_per_sample']} bytes per sample); the longest duration that fits is "

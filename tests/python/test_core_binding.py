@@ -390,7 +390,7 @@ def test_a_builtin_controller_takes_a_reference_sample():
 def test_limits_agree_with_the_tables_and_are_enforced():
     caps = core.limits()
     assert set(caps) == {"max_samples", "max_moves", "min_substeps", "max_substeps", "max_table_rows",
-                         "log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
+                         "log_bytes_per_sample", "sensing_log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
     sub = next(f for f in core.SimulationConfig.fields() if f["name"] == "substeps")
     assert (caps["min_substeps"], caps["max_substeps"]) == (sub["lo"], sub["hi"])
     core.SimulationConfig(substeps=caps["max_substeps"])

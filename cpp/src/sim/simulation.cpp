@@ -184,11 +184,13 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
     return ConfigStatus::violation("SimulationConfig", "substeps", config.substeps,
                                    "large enough for a plant step T / substeps <= " + format_value(kMaxPlantStep) +
                                        " s (here " + format_value(h) + " s)");
-  if (const double bytes = static_cast<double>(n) * kLogBytesPerSample; bytes > static_cast<double>(kMaxLogBytes))
+  const std::int64_t per_sample =
+      kLogBytesPerSample + (config.estimated() || !config.actuator.ideal() ? kSensingLogBytesPerSample : 0);
+  if (const double bytes = static_cast<double>(n) * per_sample; bytes > static_cast<double>(kMaxLogBytes))
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
                                    "short enough for the log's memory budget of " +
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
-                                       std::to_string(kLogBytesPerSample) + " bytes per sample; this run needs " +
+                                       std::to_string(per_sample) + " bytes per sample; this run needs " +
                                        format_value(std::round(bytes / (1 << 20))) + " MiB)");
   if (auto c = config.sensors.check_period(T); !c.ok()) return c;
   if (auto c = config.actuator.check_period(T); !c.ok()) return c;

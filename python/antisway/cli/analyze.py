@@ -1,4 +1,4 @@
-"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time (printed, or JSON)."""
+"""``antisway analyze``: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time, sensing (printed, or JSON)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import numpy as np
 from antisway._core import CraneParams, zero_dynamics_matrix
 from antisway.analysis import closed_loop_analysis, measured_swing_decay
 from antisway.cli._common import MAX_WORKERS, bounded, controller_list, fail
+from antisway.cli.analyze_sensing import add_parser as add_sensing_parser
 from antisway.controllers import DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.cycle_time import DEFAULT_PERIODS_MS, cycle_time_sweep, plot_cycle_time
 from antisway.experiments.shaping import delay_robustness, rows_as_dicts, shaping_table
@@ -35,7 +36,7 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sub : argparse subparsers
         The subcommands of ``antisway``.
     """
-    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time")
+    an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time, sensing")
     asub = an.add_subparsers(dest="analysis", required=True)
     zd = asub.add_parser("zero-dynamics", help="eigenvalues of B (eq. 16-20)")
     zd.add_argument("--scenario", default=None, help="take the true plant and the nominal l1, l2 of a scenario")
@@ -89,6 +90,7 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                     help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
     ct.add_argument("--json", action="store_true", help="print JSON rows")
     ct.set_defaults(func=cycle_time)
+    add_sensing_parser(asub)
 
 
 def _parse_params(items: Sequence[str]) -> Dict[str, float]:

@@ -13,6 +13,7 @@ from antisway.cli._common import command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.reproduce import evaluate_run, run_controllers, save_series, write_run
 from antisway.scenario_file import apply_gains_file, get_scenario
+from antisway.sensing import ACTUATOR_PRESETS, SENSOR_PRESETS, sensing_chain, sensing_row, uses_sensing
 from antisway.simulation import check_log_budget
 
 __all__ = ["add_parser", "main"]
@@ -37,6 +38,12 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     run.add_argument("--gains", default=None, metavar="FILE.toml",
                      help="take the controllers' gains from the [gains] tables of this scenario file "
                           "(e.g. written by antisway tune)")
+    run.add_argument("--sensors", choices=SENSOR_PRESETS, default=None,
+                     help="run under this sensor preset instead of the scenario's sensors (docs/sensing.md)")
+    run.add_argument("--actuator", choices=ACTUATOR_PRESETS, default=None,
+                     help="the drive preset (default with --sensors: its namesake, else ideal)")
+    run.add_argument("--estimator", choices=("truth", "difference", "kalman"), default=None,
+                     help="the estimator (default with --sensors: kalman, or truth for ideal sensors)")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     run.add_argument("--allow-failures", action="store_true",
                      help="exit 0 even when a run diverged or had faulty samples (default: exit 1 and name them)")
@@ -70,6 +77,15 @@ def main(args: argparse.Namespace) -> int:
         scenario = get_scenario(args.scenario)
         if args.gains:
             scenario = apply_gains_file(scenario, args.gains)
+        if args.sensors or args.actuator or args.estimator:
+            chain = sensing_chain(args.sensors or "ideal", args.actuator, args.estimator)
+            if not args.sensors:  # keep the scenario's sensors, change only what was asked
+                chain["sensors"] = scenario.sensors
+                if not args.estimator:
+                    chain["estimator"] = scenario.estimator
+            if not args.actuator and not args.sensors:
+                chain["actuator"] = scenario.actuator
+            scenario = scenario.replace(**chain)
         check_log_budget(scenario, len(args.controllers))
     except ValueError as exc:  # ScenarioFileError included
         return fail("run", exc)
@@ -106,6 +122,12 @@ def main(args: argparse.Namespace) -> int:
         log.info("claims C1-C14: not applicable (the paper ran Scenarios 1 and 2 only)")
     for c in evaluation.claims:
         log.info(f"{c.id}: {c.verdict}")
+    for name, r in results.items():
+        if uses_sensing(scenario):
+            row = sensing_row(r)
+            log.info(f"{name}: estimator RMS error th3/th4 {row['estimator_rms_th3']:.3g}/{row['estimator_rms_th4']:.3g} "
+                     f"rad, {row['dropped_readings']} dropped readings, {row['estimator_faults']} estimator faults, "
+                     f"latched: {row['latched']}")
     for t in evaluation.targets or ():
         log.info(f"TDE-LQR {t.id} {t.verdict}: {t.target}: {t.measured} ({t.threshold})")
     failed = {name: r for name, r in results.items() if not r.success or r.faulty_samples > 0}

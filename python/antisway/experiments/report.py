@@ -23,6 +23,7 @@ from antisway.experiments.paper import (
     log_distance,
     table_reduction,
 )
+from antisway.experiments.sensing import sensing_section
 from antisway.experiments.targets import TargetCheck
 from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
@@ -262,6 +263,7 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
         L.append("Not applicable: the claims C1-C14 are the paper's about its Scenarios 1 and 2, and this scenario "
                  "is neither (docs/reproduction.md).")
     L.append("")
+    L.extend(sensing_section(scenario, results))
     if targets is not None:
         L.extend(_beyond_section(scenario, results, targets, closed_loop))
     if figures:

@@ -50,7 +50,7 @@ struct ANTISWAY_API EstimatorConfig {
   // force [N/s/sqrt(Hz)]; and the floor of a channel's measurement variance [m^2, rad^2].
   double acceleration_noise = 0.05;
   double angular_noise = 0.05;
-  double force_noise = 200.0;
+  double force_noise = 50.0;
   double min_variance = 1e-12;
   // Longest time a measured channel may go without a valid sample before the estimate is a
   // fault (NaN) [s].

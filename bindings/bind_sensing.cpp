@@ -1,0 +1,227 @@
+// Bindings of the sensing chain: SensorConfig, ActuatorConfig, EstimatorConfig (from their field
+// tables), the presets, and StateEstimator for Python hosts: update() one sample, or run() over
+// arrays of readings with the GIL released.
+#include <pybind11/native_enum.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "antisway/control/estimator.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/model/sensors.hpp"
+#include "convert.hpp"
+#include "fields.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+namespace {
+
+using py_convert::instance_arg;
+
+py::dict estimate_dict(const Estimate& e) {
+  py::dict d;
+  d["q"] = py_convert::to_numpy(e.q);
+  d["qd"] = py_convert::to_numpy(e.qd);
+  d["force"] = py_convert::to_numpy(e.force);
+  d["status"] = e.status;
+  d["stale"] = static_cast<int>(e.stale);
+  return d;
+}
+
+py::dict run_estimator(StateEstimator& est, const py::handle& readings_arg, const py::handle& fresh_arg,
+                       const py::handle& forces_arg) {
+  const py_convert::DoubleArray readings = py_convert::array_arg(readings_arg, "StateEstimator.run: readings");
+  const py_convert::DoubleArray forces = py_convert::array_arg(forces_arg, "StateEstimator.run: forces");
+  const auto fresh = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(fresh_arg);
+  if (readings.ndim() != 2 || readings.shape(1) != 6)
+    throw py::value_error("StateEstimator.run: readings must have shape (n, 6), got " + py_convert::shape_of(readings));
+  const py::ssize_t n = readings.shape(0);
+  if (!fresh || fresh.ndim() != 1 || fresh.shape(0) != n)
+    throw py::value_error("StateEstimator.run: fresh must be an array of n = " + std::to_string(n) + " uint8 bit masks");
+  if (forces.ndim() != 2 || forces.shape(0) != n || forces.shape(1) != 2)
+    throw py::value_error("StateEstimator.run: forces must have shape (" + std::to_string(n) + ", 2), got " +
+                          py_convert::shape_of(forces));
+  py::array_t<double> q({n, py::ssize_t{6}}), qd({n, py::ssize_t{6}}), force({n, py::ssize_t{2}});
+  py::array_t<std::uint8_t> status(n);
+  const double* r = readings.data();
+  const double* f = forces.data();
+  const std::uint8_t* fr = fresh.data();
+  double *qo = q.mutable_data(), *qdo = qd.mutable_data(), *fo = force.mutable_data();
+  std::uint8_t* so = status.mutable_data();
+  {
+    py::gil_scoped_release release;
+    SensorReading reading;
+    Estimate e;
+    for (py::ssize_t k = 0; k < n; ++k) {
+      for (int i = 0; i < 6; ++i) reading.value[i] = r[6 * k + i];
+      reading.fresh = fr[k];
+      so[k] = static_cast<std::uint8_t>(est.update(reading, Vec2(f[2 * k], f[2 * k + 1]), e));
+      for (int i = 0; i < 6; ++i) {
+        qo[6 * k + i] = e.q[i];
+        qdo[6 * k + i] = e.qd[i];
+      }
+      fo[2 * k] = e.force[0];
+      fo[2 * k + 1] = e.force[1];
+    }
+  }
+  py::dict out;
+  out["q"] = q;
+  out["qd"] = qd;
+  out["force"] = force;
+  out["status"] = status;
+  return out;
+}
+
+}  // namespace
+
+void bind_sensing(py::module_& m) {
+  bind_fields<SensorConfig>(m, {{}, [] { return SensorConfig{}; },
+                                "Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults\n"
+                                "are the ideal sensors (docs/sensing.md).",
+                                nullptr});
+  bind_fields<ActuatorConfig>(m, {{}, [] { return ActuatorConfig{}; },
+                                  "The defaults are the ideal drive: the command reaches the plant unchanged\n"
+                                  "(docs/sensing.md).",
+                                  nullptr});
+  bind_fields<EstimatorConfig>(
+      m, {{nested_member<EstimatorConfig, CraneParams, &EstimatorConfig::nominal>(
+              "nominal", "CraneParams", "the plant model the Kalman filter is built on")},
+          [] { return EstimatorConfig{}; },
+          "kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator\n"
+          "(docs/sensing.md).",
+          nullptr});
+
+  m.def("sensor_preset", &sensor_preset, py::arg("name"), R"doc(Return a named set of sensors.
+
+Parameters
+----------
+name : str
+    'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
+
+Returns
+-------
+SensorConfig
+
+Raises
+------
+ConfigError
+    If the name is not a preset.
+)doc");
+  m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
+  m.def("actuator_preset", &actuator_preset, py::arg("name"), R"doc(Return a named drive.
+
+Parameters
+----------
+name : str
+    'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
+    drive commanded by speed).
+
+Returns
+-------
+ActuatorConfig
+
+Raises
+------
+ConfigError
+    If the name is not a preset.
+)doc");
+  m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
+
+  py::native_enum<EstimatorStatus>(m, "EstimatorStatus", "enum.IntEnum", "Result of one estimator update.")
+      .value("OK", EstimatorStatus::kOk, "Every expected sample arrived.")
+      .value("COASTING", EstimatorStatus::kCoasting, "An expected sample was missing: predicted without it.")
+      .value("FAULT", EstimatorStatus::kFault, "A channel is stale beyond max_coast: the estimate is NaN.")
+      .finalize();
+
+  py::class_<StateEstimator>(m, "StateEstimator", R"doc(The real-time state estimator (docs/sensing.md).
+
+Parameters
+----------
+config : EstimatorConfig
+    kind 'difference' or 'kalman'.
+sensors : SensorConfig
+    What is measured, how often, how late and how noisy.
+T : float
+    The control period [s].
+
+Raises
+------
+ConfigError
+    A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
+    its trolley channel or any angle (kalman), a channel not measured (difference).
+)doc")
+      .def(py::init([](const py::object& config, const py::object& sensors, double T) {
+             return StateEstimator(instance_arg<EstimatorConfig>(config, "StateEstimator: config", "an EstimatorConfig"),
+                                   instance_arg<SensorConfig>(sensors, "StateEstimator: sensors", "a SensorConfig"), T);
+           }),
+           py::arg("config"), py::arg("sensors"), py::arg("T"))
+      .def("update",
+           [](StateEstimator& est, const py::handle& value, int fresh, const py::handle& force) {
+             if (fresh < 0 || fresh > 63) throw py::value_error("StateEstimator.update: fresh must be a bit mask in [0, 63]");
+             SensorReading r;
+             r.value = py_convert::vector_arg<6>(value, "StateEstimator.update: value", false);
+             r.fresh = static_cast<std::uint8_t>(fresh);
+             Estimate e;
+             est.update(r, py_convert::vector_arg<2>(force, "StateEstimator.update: force"), e);
+             return estimate_dict(e);
+           },
+           py::arg("value"), py::arg("fresh"), py::arg("force"), R"doc(Estimate the state from one control sample.
+
+Parameters
+----------
+value : array_like, shape (6,)
+    The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
+fresh : int
+    Bit i set when channel i delivers a new sample now.
+force : array_like, shape (2,)
+    The force commanded over the last period [N].
+
+Returns
+-------
+dict
+    q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
+    stale (bit mask of the stale channels).
+)doc")
+      .def("run", &run_estimator, py::arg("readings"), py::arg("fresh"), py::arg("forces"),
+           R"doc(Run update() over arrays of samples (the GIL released).
+
+Parameters
+----------
+readings : array_like, shape (n, 6)
+    Held readings per control sample.
+fresh : array_like of uint8, shape (n,)
+    Fresh-sample bit masks.
+forces : array_like, shape (n, 2)
+    The force commanded over the period before each sample [N].
+
+Returns
+-------
+dict
+    q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
+)doc")
+      .def("reset", &StateEstimator::reset, "Forget the history; the next update() starts again.")
+      .def("covariance", &StateEstimator::covariance, py::arg("axis"), py::arg("phase"),
+           R"doc(Return the Kalman filter's steady-state error covariance after an update.
+
+Parameters
+----------
+axis : int
+    0 (x, th1, th3) or 1 (y, th2, th4).
+phase : int
+    Phase in the sampling schedule, 0 .. schedule_length - 1.
+
+Returns
+-------
+numpy.ndarray
+    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; empty for
+    kind 'difference'.
+)doc")
+      .def_property_readonly("schedule_length", &StateEstimator::schedule_length,
+                             "Control periods of the sensors' sampling schedule (the gains' period).")
+      .def_property_readonly("period", &StateEstimator::period, "The control period T [s].");
+}
+
+}  // namespace antisway::bindings
