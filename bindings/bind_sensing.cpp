@@ -203,7 +203,20 @@ dict
     q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
 )doc")
       .def("reset", &StateEstimator::reset, "Forget the history; the next update() starts again.")
-      .def("covariance", &StateEstimator::covariance, py::arg("axis"), py::arg("phase"),
+      .def("covariance",
+           [](const StateEstimator& est, int axis, int phase) {
+             if (axis < 0 || axis > 1) throw py::value_error("StateEstimator.covariance: axis must be 0 or 1");
+             if (phase < 0 || phase >= est.schedule_length())
+               throw py::value_error("StateEstimator.covariance: phase must be in [0, " +
+                                     std::to_string(est.schedule_length() - 1) + "]");
+             const Eigen::MatrixXd P = est.covariance(axis, phase);
+             py::array_t<double> out({static_cast<py::ssize_t>(P.rows()), static_cast<py::ssize_t>(P.cols())});
+             auto r = out.mutable_unchecked<2>();
+             for (Eigen::Index i = 0; i < P.rows(); ++i)
+               for (Eigen::Index j = 0; j < P.cols(); ++j) r(i, j) = P(i, j);
+             return out;
+           },
+           py::arg("axis"), py::arg("phase"),
            R"doc(Return the Kalman filter's steady-state error covariance after an update.
 
 Parameters
@@ -216,8 +229,13 @@ phase : int
 Returns
 -------
 numpy.ndarray
-    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; empty for
-    kind 'difference'.
+    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
+    for kind 'difference'.
+
+Raises
+------
+ValueError
+    An axis other than 0 or 1, or a phase outside the schedule.
 )doc")
       .def_property_readonly("schedule_length", &StateEstimator::schedule_length,
                              "Control periods of the sensors' sampling schedule (the gains' period).")

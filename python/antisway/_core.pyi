@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'TdeLqr', 'TdeLqrConfig', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -2802,6 +2802,649 @@ class ShapedAsmcTde(Controller):
         """
         The shaper's configuration (ShaperConfig).
         """
+class SensorConfig:
+    """
+    The measurement chain per channel [x, y, th1, th2, th3, th4]: what the controller's host reads of the plant.
+    
+    Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults
+    are the ideal sensors (docs/sensing.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    measured : array_like, shape (6,), optional
+        1 if the channel is measured, 0 if not; range: each in [0, 1] and finite; default: [1.0,
+        1.0, 1.0, 1.0, 1.0, 1.0].
+    resolution : array_like, shape (6,), optional
+        Quantisation step (0: none) [m, rad]; range: each in [0, 1] and finite; default: [0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0].
+    noise_std : array_like, shape (6,), optional
+        Standard deviation of the Gaussian noise of each sample [m, rad]; range: each in [0, 1] and
+        finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    bias : array_like, shape (6,), optional
+        Constant offset of the reading [m, rad]; range: each in [-1, 1] and finite; default: [0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0].
+    latency : array_like, shape (6,), optional
+        Delay of the reading, whole control periods [s]; range: each in [0, 1] and finite; default:
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    period : array_like, shape (6,), optional
+        Sample period, a whole number of control periods (0: every control period) [s]; range: each
+        in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    dropout_fraction : array_like, shape (6,), optional
+        Expected fraction of the channel's samples that read NaN; range: each in [0, 0.5] and
+        finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    dropout_length : int, optional
+        Sensor samples per dropout burst; range: an integer in [1, 1000]; default: 1.
+    seed : int, optional
+        Seed of the noise and dropout streams; range: an integer in [0, 4294967295]; default: 1.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ...) -> SensorConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SensorConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def bias(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Constant offset of the reading [m, rad]; range: each in [-1, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def dropout_fraction(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Expected fraction of the channel's samples that read NaN; range: each in [0, 0.5] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def dropout_length(self) -> int:
+        """
+        Sensor samples per dropout burst; range: an integer in [1, 1000]; default: 1.
+        """
+    @property
+    def latency(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Delay of the reading, whole control periods [s]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def measured(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        1 if the channel is measured, 0 if not; range: each in [0, 1] and finite; default: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0].
+        """
+    @property
+    def noise_std(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Standard deviation of the Gaussian noise of each sample [m, rad]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def period(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sample period, a whole number of control periods (0: every control period) [s]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def resolution(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Quantisation step (0: none) [m, rad]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def seed(self) -> int:
+        """
+        Seed of the noise and dropout streams; range: an integer in [0, 4294967295]; default: 1.
+        """
+class ActuatorConfig:
+    """
+    The drives per axis [x, y]: dead time, force or speed command, force limit, lag and rate limit.
+    
+    The defaults are the ideal drive: the command reaches the plant unchanged
+    (docs/sensing.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    mode : {'force', 'speed'}, optional
+        What the controller commands: a force, or a trolley speed for the drive's speed loop; range:
+        one of 'force', 'speed'; default: 'force'.
+    max_force : array_like, shape (2,), optional
+        The drive's force limit [N]; range: each > 0 (inf allowed); default: [inf, inf].
+    rate_limit : array_like, shape (2,), optional
+        Largest rate of change of the force [N/s]; range: each > 0 (inf allowed); default: [inf,
+        inf].
+    lag : array_like, shape (2,), optional
+        Time constant of the force response (0: none) [s]; range: each in [0, 1] and finite;
+        default: [0.0, 0.0].
+    dead_time : float, optional
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+    speed_gain : array_like, shape (2,), optional
+        Speed mode: gain of the drive's proportional speed loop [N s/m]; range: each > 0 and finite;
+        default: [1250.0, 2250.0].
+    max_speed : array_like, shape (2,), optional
+        Speed mode: speed reference limit [m/s]; range: each > 0 (inf allowed); default: [inf, inf].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, mode: typing.Literal['force', 'speed'] = 'force', max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ..., dead_time: float = 0.0, speed_gain: numpy.typing.ArrayLike = ..., max_speed: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, mode: typing.Literal['force', 'speed'] = ..., max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ..., dead_time: float = ..., speed_gain: numpy.typing.ArrayLike = ..., max_speed: numpy.typing.ArrayLike = ...) -> ActuatorConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ActuatorConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def dead_time(self) -> float:
+        """
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def lag(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Time constant of the force response (0: none) [s]; range: each in [0, 1] and finite; default: [0.0, 0.0].
+        """
+    @property
+    def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's force limit [N]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def max_speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed mode: speed reference limit [m/s]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def mode(self) -> str:
+        """
+        What the controller commands: a force, or a trolley speed for the drive's speed loop; range: one of 'force', 'speed'; default: 'force'.
+        """
+    @property
+    def rate_limit(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Largest rate of change of the force [N/s]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def speed_gain(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed mode: gain of the drive's proportional speed loop [N s/m]; range: each > 0 and finite; default: [1250.0, 2250.0].
+        """
+class EstimatorConfig:
+    """
+    The state estimator between the sensors and the controller: q and qd from what is measured.
+    
+    kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator
+    (docs/sensing.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    kind : {'truth', 'difference', 'kalman'}, optional
+        Truth: the exact state (ideal sensors only); difference: held readings and filtered
+        differences; kalman: the steady-state Kalman filter per axis; range: one of 'truth',
+        'difference', 'kalman'; default: 'truth'.
+    input : {'force', 'none'}, optional
+        Kalman: what drives the model: the commanded force, or none (speed drives); range: one of
+        'force', 'none'; default: 'force'.
+    filter_time_constant : float, optional
+        Difference: time constant of the low-pass on the differences [s]; range: in [0, 1] and
+        finite; default: 0.01.
+    acceleration_noise : float, optional
+        Kalman: process noise density on the trolley acceleration [m/s^2/sqrt(Hz)]; range: > 0 and
+        finite; default: 0.05.
+    angular_noise : float, optional
+        Kalman: process noise density on the angular accelerations [rad/s^2/sqrt(Hz)]; range: > 0
+        and finite; default: 0.05.
+    force_noise : float, optional
+        Kalman: density of the rate of the unknown force (its random walk) [N/s/sqrt(Hz)]; range: >
+        0 and finite; default: 50.0.
+    min_variance : float, optional
+        Kalman: floor of a channel's measurement variance [m^2, rad^2]; range: > 0 and finite;
+        default: 1e-12.
+    max_coast : float, optional
+        Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite;
+        default: 0.1.
+    nominal : CraneParams, optional
+        The plant model the Kalman filter is built on; default: CraneParams().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.05, angular_noise: float = 0.05, force_noise: float = 50.0, min_variance: float = 1e-12, max_coast: float = 0.1, nominal: CraneParams | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = ..., input: typing.Literal['force', 'none'] = ..., filter_time_constant: float = ..., acceleration_noise: float = ..., angular_noise: float = ..., force_noise: float = ..., min_variance: float = ..., max_coast: float = ..., nominal: CraneParams | dict = ...) -> EstimatorConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        EstimatorConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Also turn the nested configurations (and lists of them) into dicts (default False).
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
+            other members (nested configurations, or their dicts when deep).
+        """
+    @property
+    def acceleration_noise(self) -> float:
+        """
+        Kalman: process noise density on the trolley acceleration [m/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.05.
+        """
+    @property
+    def angular_noise(self) -> float:
+        """
+        Kalman: process noise density on the angular accelerations [rad/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.05.
+        """
+    @property
+    def filter_time_constant(self) -> float:
+        """
+        Difference: time constant of the low-pass on the differences [s]; range: in [0, 1] and finite; default: 0.01.
+        """
+    @property
+    def force_noise(self) -> float:
+        """
+        Kalman: density of the rate of the unknown force (its random walk) [N/s/sqrt(Hz)]; range: > 0 and finite; default: 50.0.
+        """
+    @property
+    def input(self) -> str:
+        """
+        Kalman: what drives the model: the commanded force, or none (speed drives); range: one of 'force', 'none'; default: 'force'.
+        """
+    @property
+    def kind(self) -> str:
+        """
+        Truth: the exact state (ideal sensors only); difference: held readings and filtered differences; kalman: the steady-state Kalman filter per axis; range: one of 'truth', 'difference', 'kalman'; default: 'truth'.
+        """
+    @property
+    def max_coast(self) -> float:
+        """
+        Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite; default: 0.1.
+        """
+    @property
+    def min_variance(self) -> float:
+        """
+        Kalman: floor of a channel's measurement variance [m^2, rad^2]; range: > 0 and finite; default: 1e-12.
+        """
+    @property
+    def nominal(self) -> CraneParams:
+        """
+        The plant model the Kalman filter is built on; default: CraneParams().
+        """
+class EstimatorStatus(enum.IntEnum):
+    """
+    Result of one estimator update.
+    """
+    COASTING: typing.ClassVar[EstimatorStatus]
+    FAULT: typing.ClassVar[EstimatorStatus]
+    OK: typing.ClassVar[EstimatorStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class StateEstimator:
+    """
+    The real-time state estimator (docs/sensing.md).
+    
+    Parameters
+    ----------
+    config : EstimatorConfig
+        kind 'difference' or 'kalman'.
+    sensors : SensorConfig
+        What is measured, how often, how late and how noisy.
+    T : float
+        The control period [s].
+    
+    Raises
+    ------
+    ConfigError
+        A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
+        its trolley channel or any angle (kalman), a channel not measured (difference).
+    """
+    def __init__(self, config: typing.Any, sensors: typing.Any, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def covariance(self, axis: typing.SupportsInt | typing.SupportsIndex, phase: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Return the Kalman filter's steady-state error covariance after an update.
+        
+        Parameters
+        ----------
+        axis : int
+            0 (x, th1, th3) or 1 (y, th2, th4).
+        phase : int
+            Phase in the sampling schedule, 0 .. schedule_length - 1.
+        
+        Returns
+        -------
+        numpy.ndarray
+            (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
+            for kind 'difference'.
+        
+        Raises
+        ------
+        ValueError
+            An axis other than 0 or 1, or a phase outside the schedule.
+        """
+    def reset(self) -> None:
+        """
+        Forget the history; the next update() starts again.
+        """
+    def run(self, readings: typing.Any, fresh: typing.Any, forces: typing.Any) -> dict:
+        """
+        Run update() over arrays of samples (the GIL released).
+        
+        Parameters
+        ----------
+        readings : array_like, shape (n, 6)
+            Held readings per control sample.
+        fresh : array_like of uint8, shape (n,)
+            Fresh-sample bit masks.
+        forces : array_like, shape (n, 2)
+            The force commanded over the period before each sample [N].
+        
+        Returns
+        -------
+        dict
+            q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
+        """
+    def update(self, value: typing.Any, fresh: typing.SupportsInt | typing.SupportsIndex, force: typing.Any) -> dict:
+        """
+        Estimate the state from one control sample.
+        
+        Parameters
+        ----------
+        value : array_like, shape (6,)
+            The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
+        fresh : int
+            Bit i set when channel i delivers a new sample now.
+        force : array_like, shape (2,)
+            The force commanded over the last period [N].
+        
+        Returns
+        -------
+        dict
+            q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
+            stale (bit mask of the stale channels).
+        """
+    @property
+    def period(self) -> float:
+        """
+        The control period T [s].
+        """
+    @property
+    def schedule_length(self) -> int:
+        """
+        Control periods of the sensors' sampling schedule (the gains' period).
+        """
 class SimulationStatus(enum.IntEnum):
     """
     How a closed-loop run ended.
@@ -2989,6 +3632,13 @@ class SimulationConfig:
         default: [].
     reference_limits : ReferenceLimits, optional
         Limits for the moves whose duration is derived; default: ReferenceLimits().
+    sensors : SensorConfig, optional
+        What the sensors read of the plant (default: ideal); default: SensorConfig().
+    estimator : EstimatorConfig, optional
+        What turns the readings into the controller's q, qd (default: truth); default:
+        EstimatorConfig().
+    actuator : ActuatorConfig, optional
+        What the drives make of the command (default: ideal); default: ActuatorConfig().
     
     Raises
     ------
@@ -3035,7 +3685,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3074,7 +3724,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3111,6 +3761,11 @@ class SimulationConfig:
             other members (nested configurations, or their dicts when deep).
         """
     @property
+    def actuator(self) -> ActuatorConfig:
+        """
+        What the drives make of the command (default: ideal); default: ActuatorConfig().
+        """
+    @property
     def disturbance(self) -> Disturbance:
         """
         External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default: Disturbance().
@@ -3124,6 +3779,11 @@ class SimulationConfig:
     def duration(self) -> float:
         """
         Simulated time [s]; range: > 0 and finite; default: 50.0.
+        """
+    @property
+    def estimator(self) -> EstimatorConfig:
+        """
+        What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
         """
     @property
     def moves(self) -> list[Move]:
@@ -3154,6 +3814,11 @@ class SimulationConfig:
     def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         The reference holds here until the first move [m], finite; default: [0.0, 0.0].
+        """
+    @property
+    def sensors(self) -> SensorConfig:
+        """
+        What the sensors read of the plant (default: ideal); default: SensorConfig().
         """
     @property
     def substeps(self) -> int:
@@ -3188,7 +3853,12 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
         arrays : dict of numpy.ndarray
             One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
             s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
-            under F_k; status, fault (n,), uint8 codes of ControlStatus and MeasurementFault.
+            under the applied force; status, fault (n,), uint8 codes of ControlStatus and
+            MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
+            (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
+            the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
+            controller was given; applied (n, 2), the drive's force over the first RK4 step;
+            estimator_status (n,), uint8 EstimatorStatus codes.
         samples : int
             Rows written (fewer than the arrays hold if the run stopped early).
         status : SimulationStatus
@@ -3205,6 +3875,12 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
             Moves given to the reference generator.
         moves_limited : int
             Of those, derived durations that could not meet a limit.
+        dropped_readings : int
+            Sensor samples that read NaN (all channels).
+        estimator_coasting, estimator_faults : int
+            Rows whose EstimatorStatus was COASTING, FAULT.
+        actuator_limited : int
+            RK4 steps in which a drive limit (force, rate, speed) acted.
         period : float
             The control period T of the run [s].
     
@@ -3217,6 +3893,33 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
         If an argument has the wrong type, or period is missing for a plain object.
     Exception
         Whatever the update (or reset) of a Python controller raised: the run ends at that sample.
+    """
+def actuator_preset(name: str) -> ActuatorConfig:
+    """
+    Return a named drive.
+    
+    Parameters
+    ----------
+    name : str
+        'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
+        drive commanded by speed).
+    
+    Returns
+    -------
+    ActuatorConfig
+    
+    Raises
+    ------
+    ConfigError
+        If the name is not a preset.
+    """
+def actuator_preset_names() -> list[str]:
+    """
+    Return the names of the drive presets.
+    
+    Returns
+    -------
+    list of str
     """
 def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
@@ -3352,7 +4055,9 @@ def limits() -> dict:
         max_table_rows : int
             Rows of a table disturbance (kMaxTableRows).
         log_bytes_per_sample : int
-            Bytes of one logged sample with every signal (kLogBytesPerSample).
+            Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
+        sensing_log_bytes_per_sample : int
+            Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
         max_log_bytes : int
             The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
             the runs of one ``antisway run`` together.
@@ -3494,6 +4199,32 @@ def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[nump
     ValueError
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
+    """
+def sensor_preset(name: str) -> SensorConfig:
+    """
+    Return a named set of sensors.
+    
+    Parameters
+    ----------
+    name : str
+        'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
+    
+    Returns
+    -------
+    SensorConfig
+    
+    Raises
+    ------
+    ConfigError
+        If the name is not a preset.
+    """
+def sensor_preset_names() -> list[str]:
+    """
+    Return the names of the sensor presets.
+    
+    Returns
+    -------
+    list of str
     """
 def solve_care(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

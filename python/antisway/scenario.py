@@ -183,8 +183,8 @@ SHAPED_PD_GAINS.update(_defaults_of("shaped_pd", ("Kp", "Kd", "Ki")))
 DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS, "shaped_pd": SHAPED_PD_GAINS})
 
 
-#: SensorConfig.seed is an integer field (exact in a double): the scenario's seed modulo 2**53.
-SENSOR_SEED_MODULUS = 2**53
+#: SensorConfig.seed is a 32-bit integer field: the scenario's seed modulo 2**32.
+SENSOR_SEED_MODULUS = 2**32
 
 
 def sensing_tables(sensors: SensorConfig, estimator: EstimatorConfig, actuator: ActuatorConfig) -> Dict[str, Any]:

@@ -44,7 +44,7 @@ const FieldTable<SensorConfig>& fields<SensorConfig>() {
                                            "expected fraction of the channel's samples that read NaN"),
           integer_field<&C::dropout_length>("dropout_length", "", Range::closed(1.0, 1000.0),
                                             "sensor samples per dropout burst"),
-          integer_field<&C::seed>("seed", "", Range::closed(0.0, 9007199254740992.0),
+          integer_field<&C::seed>("seed", "", Range::closed(0.0, 4294967295.0),
                                   "seed of the noise and dropout streams"),
       }};
   return table;
