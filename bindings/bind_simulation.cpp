@@ -306,6 +306,24 @@ void bind_simulation(py::module_& m) {
   sim.notes = "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
               "samples it at t_k = k T, k = 0 .. round(duration / T).";
   bind_fields<SimulationConfig>(m, std::move(sim))
+      .def("check_sensing", [](const SimulationConfig& c, double T) {
+        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
+        throw_if(check_sensing(c, T));
+      }, py::arg("T"), R"doc(Check the sensing chain at control period T (the simulator checks it again).
+
+Parameters
+----------
+T : float
+    Control period [s], > 0 and finite.
+
+Raises
+------
+ConfigError
+    A sensor latency or period, or the drive's dead time, that is not whole control periods, or
+    an estimator that cannot be built on these sensors (naming the field and the rule).
+ValueError
+    If T is not > 0 and finite.
+)doc")
       .def("num_samples", [](const SimulationConfig& c, double T) {
         if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
         return c.num_samples(T);

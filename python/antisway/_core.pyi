@@ -3705,6 +3705,23 @@ class SimulationConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
+    def check_sensing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Check the sensing chain at control period T (the simulator checks it again).
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s], > 0 and finite.
+        
+        Raises
+        ------
+        ConfigError
+            A sensor latency or period, or the drive's dead time, that is not whole control periods, or
+            an estimator that cannot be built on these sensors (naming the field and the rule).
+        ValueError
+            If T is not > 0 and finite.
+        """
     def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
         Return the number of control samples of a run at period T.

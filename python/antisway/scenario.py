@@ -398,7 +398,8 @@ class Scenario:
         set_("disturbance", _with_seed(self.disturbance, self.seed))
         set_("sensors", self.sensors.replace(seed=self.seed % SENSOR_SEED_MODULUS))
         set_("estimator", self.estimator.replace(nominal=self.nominal))
-        self.simulation_config()  # the C++ checks: duration, substeps, angles, moves, limits
+        # The C++ checks: duration, substeps, angles, moves, limits; the sensing chain at T.
+        self.simulation_config().check_sensing(self.T)
         gains = {} if self.gains is None else self.gains
         if not isinstance(gains, Mapping):
             raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")

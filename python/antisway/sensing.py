@@ -82,7 +82,7 @@ def uses_sensing(scenario: Any) -> bool:
     -------
     bool
     """
-    return str(scenario.estimator.kind) != "truth" or scenario.actuator.to_dict() != ActuatorConfig().to_dict()
+    return str(scenario.estimator.kind) != "truth" or scenario.actuator != ActuatorConfig()
 
 
 def _rms(a: np.ndarray) -> np.ndarray:

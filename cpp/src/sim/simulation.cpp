@@ -166,6 +166,19 @@ LogView SimulationLog::view() noexcept {
   return v;
 }
 
+ConfigStatus check_sensing(const SimulationConfig& config, double T) {
+  if (auto c = config.sensors.check_period(T); !c.ok()) return c;
+  if (auto c = config.actuator.check_period(T); !c.ok()) return c;
+  if (config.estimated()) {
+    try {  // the estimator's own checks (channels per axis, its Riccati iteration)
+      const StateEstimator probe(config.estimator, config.sensors, T);
+    } catch (const ConfigError& e) {
+      return e.status();
+    }
+  }
+  return {};
+}
+
 ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log) {
   if (auto c = config.validate(); !c.ok()) return c;
   const double T = controller.period();
@@ -192,20 +205,12 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
                                        std::to_string(per_sample) + " bytes per sample; this run needs " +
                                        format_value(std::round(bytes / (1 << 20))) + " MiB)");
-  if (auto c = config.sensors.check_period(T); !c.ok()) return c;
-  if (auto c = config.actuator.check_period(T); !c.ok()) return c;
+  if (auto c = check_sensing(config, T); !c.ok()) return c;
   if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
     return ConfigStatus::sentence("ActuatorConfig", "mode",
                                   std::string("is 'speed', but ") + controller.name() +
                                       " commands a force only (a speed-commanded drive needs a controller that "
                                       "commands speed, e.g. tde_lqr)");
-  if (config.estimated()) {
-    try {
-      const StateEstimator probe(config.estimator, config.sensors, T);
-    } catch (const ConfigError& e) {
-      return e.status();
-    }
-  }
   if (log.capacity < config.num_samples(T))
     return ConfigStatus::violation("LogView", "capacity", static_cast<double>(log.capacity),
                                    ">= the " + std::to_string(config.num_samples(T)) + " samples of the run");
@@ -282,6 +287,10 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     } else {
       m.q = state.q;
       m.qd = state.qd;
+      put<6>(log.reading, k, state.q);  // a run with a drive but exact sensing logs the exact state
+      put<6>(log.q_est, k, m.q);
+      put<6>(log.qd_est, k, m.qd);
+      if (log.estimator_status) log.estimator_status[k] = 0;
     }
     controller.update(m, r, t, out);
     last_command = out.force;

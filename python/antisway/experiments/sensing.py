@@ -49,7 +49,8 @@ class SensingSweep:
         The estimator kind the controllers were fed by.
     rows : list of dict
         Each with ``controller``, ``sweep`` (``"noise"`` or ``"latency"``), ``noise_scale``,
-        ``latency_ms``, ``chattering_N_per_s`` (mean of the axes) and the summary's measures.
+        ``latency_ms``, ``chattering_N_per_s`` (mean of the axes) and the summary's measures;
+        the ``"chain"`` rows also ``chain``, the label of the chain's variant.
     """
 
     scenario: str
@@ -73,13 +74,15 @@ class SensingSweep:
         -------
         str
         """
-        hdr = ["controller", "sweep", "noise x", "latency [ms]", "status", "residual payload [rad]",
+        hdr = ["controller", "sweep", "noise x", "latency [ms]", "status", "t_end [s]", "residual payload [rad]",
                "chattering [N/s]", "estimator RMS th3/th4 [mrad]", "latched"]
         lines = ["| " + " | ".join(hdr) + " |", "|" + "---|" * len(hdr)]
         for r in self.rows:
             est = f"{1e3 * r.get('estimator_rms_th3', math.nan):.3g} / {1e3 * r.get('estimator_rms_th4', math.nan):.3g}"
-            lines.append(f"| {r['controller']} | {r['sweep']} | {r['noise_scale']:g} | {r['latency_ms']:g} | {r['status']} "
-                         f"| {r['residual_payload_rad']:.3g} | {r['chattering_N_per_s']:.4g} | {est} | {r.get('latched')} |")
+            sweep = r["sweep"] if r["sweep"] != "chain" else r["chain"]
+            lines.append(f"| {r['controller']} | {sweep} | {r['noise_scale']:g} | {r['latency_ms']:g} | {r['status']} "
+                         f"| {r['t_end']:g} | {r['residual_payload_rad']:.3g} | {r['chattering_N_per_s']:.4g} | {est} "
+                         f"| {r.get('latched', '-')} |")
         return "\n".join(lines)
 
 
@@ -94,6 +97,25 @@ def _variant(base: Scenario, chain: str, estimator: str, noise_scale: float, lat
     return base.replace(**c)
 
 
+#: The chain taken apart (the ``"chain"`` rows of a sweep): which element degrades a controller.
+#: Each entry: label -> (sensors preset or None for the exact state, drive changes).
+_BREAKDOWN: Dict[str, Tuple[Optional[str], Dict[str, Any]]] = {
+    "exact state, ideal drive": (None, {}),
+    "sensors + estimator, ideal drive": ("industrial", {}),
+    "exact state, drive lag only": (None, {"lag": [0.02, 0.02]}),
+    "exact state, rate limit only": (None, {"rate_limit": [2000.0, 2000.0]}),
+    "exact state, industrial drive": (None, {"lag": [0.02, 0.02], "rate_limit": [2000.0, 2000.0]}),
+    "the whole industrial chain": ("industrial", {"lag": [0.02, 0.02], "rate_limit": [2000.0, 2000.0]}),
+}
+
+
+def _breakdown(base: Scenario, label: str, estimator: str) -> Scenario:
+    sensors, drive = _BREAKDOWN[label]
+    c = sensing_chain(sensors or "ideal", actuator="ideal", estimator=None if sensors is None else estimator)
+    c["actuator"] = c["actuator"].replace(**drive)
+    return base.replace(**c)
+
+
 def _run(sc: Scenario, controller: str) -> Dict[str, Any]:
     r = simulate(sc, controller)
     row = run_summary(r)
@@ -103,7 +125,8 @@ def _run(sc: Scenario, controller: str) -> Dict[str, Any]:
 
 def sensing_sweep(scenario: PathLike | Scenario, controllers: Sequence[str], chain: str = "industrial",
                   estimator: str = "kalman", noise_scales: Sequence[float] = DEFAULT_NOISE_SCALES,
-                  latencies_ms: Sequence[float] = DEFAULT_LATENCIES_MS, workers: Optional[int] = None) -> SensingSweep:
+                  latencies_ms: Sequence[float] = DEFAULT_LATENCIES_MS, workers: Optional[int] = None,
+                  breakdown: bool = True) -> SensingSweep:
     """Sweep the angle noise and the angle latency of a chain for every controller.
 
     Parameters
@@ -122,6 +145,10 @@ def sensing_sweep(scenario: PathLike | Scenario, controllers: Sequence[str], cha
         Angle latencies [ms], whole control periods (noise at the preset's).
     workers : int, optional
         Threads (the C++ loop runs without the GIL); default the CPU count.
+    breakdown : bool, optional
+        Also the ``"chain"`` rows: the chain taken apart (exact state or the sensors with the
+        estimator; ideal drive, lag only, rate limit only, both), which shows the element that
+        degrades a controller (default True).
 
     Returns
     -------
@@ -146,6 +173,11 @@ def sensing_sweep(scenario: PathLike | Scenario, controllers: Sequence[str], cha
         for c in controllers:
             jobs.append(({"controller": c, "sweep": "latency", "noise_scale": 1.0, "latency_ms": float(lat)},
                          _variant(base, chain, estimator, 1.0, lat), c))
+    if breakdown:
+        for label in _BREAKDOWN:
+            for c in controllers:
+                jobs.append(({"controller": c, "sweep": "chain", "chain": label, "noise_scale": math.nan,
+                              "latency_ms": math.nan}, _breakdown(base, label, estimator), c))
     with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool:
         rows = list(pool.map(lambda j: {**j[0], **_run(j[1], j[2])}, jobs))
     return SensingSweep(scenario=base.name, chain=chain, estimator=estimator, rows=rows)
@@ -218,8 +250,14 @@ def industrial_targets(results: Mapping[str, SimulationResult]) -> List[Tuple[st
         theirs = max(a["chattering_x_N_per_s"], a["chattering_y_N_per_s"])
         out.append(("chattering at most ASMC-TDE's", f"{mine:.4g} vs {theirs:.4g} N/s ({a['status']})",
                     mine <= theirs))
-    latched = [k for k, r in rows.items() if r.get("latched")]
-    out.append(("no controller latches a fault from 1 % dropouts", ", ".join(latched) or "none latched", not latched))
+    # A run that diverged latches its fault policy on the out-of-range samples of the divergence;
+    # the dropouts' question is asked of the runs that stayed stable.
+    stable = {k: r for k, r in rows.items() if r["completed"]}
+    latched = [k for k, r in stable.items() if r.get("latched")]
+    diverged = sorted(set(rows) - set(stable))
+    out.append(("no controller latches a fault from 1 % dropouts",
+                (", ".join(latched) or "none of the stable runs latched") +
+                (f" (diverged for another cause: {', '.join(diverged)})" if diverged else ""), not latched))
     return out
 
 

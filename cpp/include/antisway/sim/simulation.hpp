@@ -156,6 +156,10 @@ struct ANTISWAY_API InterruptPoll {
 ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log,
                            InterruptPoll interrupt = {});
 
+// The sensing chain at control period T: sensor latencies and periods, the drive's dead time as
+// whole periods, and the estimator's construction (config.validate() is assumed).
+ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T);
+
 // Checks simulate()'s preconditions without running; empty message when fine.
 ANTISWAY_API ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
 
