@@ -199,7 +199,7 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                        " s (here " + format_value(h) + " s)");
   const std::int64_t per_sample =
       kLogBytesPerSample + (config.estimated() || !config.actuator.ideal() ? kSensingLogBytesPerSample : 0);
-  if (const double bytes = static_cast<double>(n) * per_sample; bytes > static_cast<double>(kMaxLogBytes))
+  if (const double bytes = static_cast<double>(n) * static_cast<double>(per_sample); bytes > static_cast<double>(kMaxLogBytes))
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
                                    "short enough for the log's memory budget of " +
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
