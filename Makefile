@@ -160,11 +160,13 @@ rt-load: deps
 
 bench: install bench-baseline
 	cmake -S . -B $(BENCH_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_BENCHMARKS=ON -DANTISWAY_BUILD_TESTS=OFF
-	cmake --build $(BENCH_BUILD) -j $(JOBS) --target antisway_bench antisway_latency antisway_check_accuracy
+	cmake --build $(BENCH_BUILD) -j $(JOBS) --target antisway_bench antisway_bench_sensing antisway_latency antisway_check_accuracy
 	mkdir -p $(BENCH_OUT)
 	$(BENCH_BUILD)/benchmarks/antisway_check_accuracy
 	$(BENCH_BUILD)/benchmarks/antisway_bench --benchmark_repetitions=$(BENCH_REPS) \
 	  --benchmark_report_aggregates_only=true --benchmark_out=$(BENCH_OUT)/core.json --benchmark_out_format=json
+	$(BENCH_BUILD)/benchmarks/antisway_bench_sensing --benchmark_repetitions=$(BENCH_REPS) \
+	  --benchmark_report_aggregates_only=true --benchmark_out=$(BENCH_OUT)/sensing.json --benchmark_out_format=json
 	$(BENCH_BUILD)/benchmarks/antisway_latency --calls 1000000 --json $(BENCH_OUT)/latency.json
 	$(VPY) benchmarks/compare_numpy.py --json $(BENCH_OUT)/numpy.json
 	$(VPY) benchmarks/plant_step_accuracy.py --json $(BENCH_OUT)/plant_step.json

@@ -11,13 +11,16 @@ endif()
 add_executable(antisway_bench bench_core.cpp)
 target_link_libraries(antisway_bench PRIVATE antisway::antisway benchmark::benchmark)
 
+add_executable(antisway_bench_sensing bench_sensing.cpp)
+target_link_libraries(antisway_bench_sensing PRIVATE antisway::antisway benchmark::benchmark)
+
 add_executable(antisway_latency latency.cpp)
 target_link_libraries(antisway_latency PRIVATE antisway::antisway)
 
 add_executable(antisway_check_accuracy check_accuracy.cpp)
 target_link_libraries(antisway_check_accuracy PRIVATE antisway::antisway)
 
-foreach(t antisway_bench antisway_latency antisway_check_accuracy)
+foreach(t antisway_bench antisway_bench_sensing antisway_latency antisway_check_accuracy)
   target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
   if(ANTISWAY_BENCH_NATIVE)
     target_compile_options(${t} PRIVATE -march=native)

@@ -2,6 +2,7 @@
 // with goals sent by an operator thread while the crane moves.
 //
 //   rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
+//           [--sensors ideal|lab|industrial]
 //
 // An operator thread sends a first goal, (1.5, 1.0) m, at once and a second one, (0.5, 2.0) m,
 // at --second-goal-at seconds, in the middle of the first move, through a lock-free
@@ -11,7 +12,10 @@
 // with this cycle's reference sample, then integrates the plant over the next period (4 RK4
 // steps of 0.5 ms, the force held, the paper's harmonic disturbance). Prints what the host
 // granted, the wake-up latency, the controller's update time, the goals and the tracking
-// result. Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
+// result. With --sensors lab or industrial the controller is given the estimate of the Kalman
+// state estimator (StateEstimator) from that sensor preset's readings (SensorChain) instead of
+// the exact state, as a real host would: sensors and estimator run in the same RT cycle.
+// Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
 #include <antisway/antisway.hpp>
 #include <antisway/rt/mailbox.hpp>
 
@@ -34,15 +38,18 @@ struct Options {
   int fifo = 0;           // SCHED_FIFO priority, 0 = normal scheduling
   int cpu = -1;           // CPU to pin to, -1 = any
   bool mlock = false;
+  const char* sensors = "ideal";  // a SensorConfig preset
 };
 
 void usage() {
   std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
+              "               [--sensors ideal|lab|industrial]\n"
               "  --duration S        run for S seconds of real time (default 12)\n"
               "  --second-goal-at S  when the operator sends the second goal (default 4)\n"
               "  --fifo PRIORITY  ask for SCHED_FIFO at PRIORITY in 1..99 (default 0: do not ask)\n"
               "  --cpu N          pin the loop to CPU N (default -1: do not pin)\n"
-              "  --mlock          lock all memory (mlockall)\n");
+              "  --mlock          lock all memory (mlockall)\n"
+              "  --sensors NAME   feed the controller the Kalman estimate from this sensor preset (default ideal)\n");
 }
 
 bool parse(int argc, char** argv, Options& o) {
@@ -51,6 +58,14 @@ bool parse(int argc, char** argv, Options& o) {
     if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) return usage(), false;
     if (std::strcmp(arg, "--mlock") == 0) {
       o.mlock = true;
+      continue;
+    }
+    if (std::strcmp(arg, "--sensors") == 0) {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "rt_host: --sensors needs a value\n");
+        return false;
+      }
+      o.sensors = argv[++i];  // checked by sensor_preset() at set-up
       continue;
     }
     const bool is_second = std::strcmp(arg, "--second-goal-at") == 0;
@@ -111,6 +126,16 @@ int main(int argc, char** argv) {
 
     AsmcTde controller;  // Table 1 gains, T = 2 ms
     const double T = controller.period();
+    const SensorConfig sensor_config = sensor_preset(opt.sensors);  // throws ConfigError naming the preset
+    const bool sensed = !sensor_config.ideal();
+    SensorChain sensors(sensor_config, T);
+    sensors.reset(state.q);
+    EstimatorConfig estimator_config;
+    estimator_config.kind = EstimatorKind::kKalman;
+    StateEstimator estimator(estimator_config, sensor_config, T);  // gains computed here
+    SensorReading reading;
+    Estimate estimate;
+    std::int64_t sensed_until = 0;  // control samples the sensors and the estimator have seen
     ReferenceLimits limits;  // move durations derived from these
     limits.max_velocity = Vec2(0.4, 0.4);
     limits.max_acceleration = Vec2(0.3, 0.3);
@@ -127,8 +152,9 @@ int main(int argc, char** argv) {
     rc.lock_memory = opt.mlock;
     rc.max_cycles = std::max<std::int64_t>(1, std::llround(opt.duration / T));
     RealtimeLoop loop(rc);  // throws ConfigError naming a bad field
-    std::printf("rt_host: %s at %.0f Hz for %.3f s (%lld cycles)\nsetup:\n%s", controller.name(), 1.0 / T,
-                opt.duration, static_cast<long long>(rc.max_cycles), loop.setup().to_string().c_str());
+    std::printf("rt_host: %s at %.0f Hz for %.3f s (%lld cycles), sensors '%s'%s\nsetup:\n%s", controller.name(),
+                1.0 / T, opt.duration, static_cast<long long>(rc.max_cycles), opt.sensors,
+                sensed ? " through the Kalman estimator" : " (the exact state)", loop.setup().to_string().c_str());
 
     LatencyHistogram update_time(20000, 0.05);  // 50 ns bins up to 1 ms
     struct Received {
@@ -146,7 +172,7 @@ int main(int argc, char** argv) {
     DynamicsStatus plant_status = DynamicsStatus::kOk;
     double max_swing[4] = {0, 0, 0, 0};
     double last_t = 0.0;
-    Vec6 last_q = state.q;  // the last measurement
+    Vec6 last_q = state.q;  // the plant's state at the last sample
     bool diverged = false;
 
     // Integrates the plant up to the start of period `k` with the held force.
@@ -198,15 +224,23 @@ int main(int argc, char** argv) {
       Measurement m;
       m.q = state.q;
       m.qd = state.qd;
+      if (sensed) {  // the sensors sampled every period, missed deadlines included
+        for (; sensed_until <= k; ++sensed_until) {
+          sensors.sample(sensed_until, state.q, reading);
+          estimator.update(reading, force, estimate);
+        }
+        m.q = estimate.q;
+        m.qd = estimate.qd;
+      }
       const auto start = std::chrono::steady_clock::now();
       controller.update(m, r, t, out);
       update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::steady_clock::now() - start).count());
       force = out.force;
       last_t = t;
-      last_q = m.q;
-      for (int i = 0; i < 4; ++i) max_swing[i] = std::max(max_swing[i], std::abs(m.q[kTh1 + i]));
-      diverged = !m.q.allFinite() || m.q.segment<4>(kTh1).cwiseAbs().maxCoeff() > 1.5;
+      last_q = state.q;  // the true state, whatever the controller was given
+      for (int i = 0; i < 4; ++i) max_swing[i] = std::max(max_swing[i], std::abs(state.q[kTh1 + i]));
+      diverged = !state.q.allFinite() || state.q.segment<4>(kTh1).cwiseAbs().maxCoeff() > 1.5;
       return !diverged && advance_plant_to(k + 1);
     });
     loop.restore();

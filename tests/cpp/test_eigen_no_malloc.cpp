@@ -6,6 +6,9 @@
 #include <cstdio>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/estimator.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -65,6 +68,29 @@ TEST(EigenNoMalloc, ControllersAndDynamics) {
     rk4_step(p, s, 5e-4, out.force, Vec6::Zero());
   }
   EXPECT_TRUE(out.force.allFinite());
+}
+
+// The sensing chain's real-time calls: sensor sample, Kalman and difference updates, drive step.
+TEST(EigenNoMalloc, SensingChain) {
+  if (!kGuardActive) GTEST_SKIP() << "build with -DANTISWAY_EIGEN_NO_MALLOC=ON to run";
+  const SensorConfig s = sensor_preset("industrial");
+  SensorChain chain(s, kPeriod);
+  EstimatorConfig kc, dc;
+  kc.kind = EstimatorKind::kKalman;
+  dc.kind = EstimatorKind::kDifference;
+  StateEstimator kalman(kc, s, kPeriod), diff(dc, s, kPeriod);
+  Actuator drive(actuator_preset("industrial"), kPeriod, 4);
+  SensorReading r;
+  Estimate e;
+  ForbidEigenMalloc guard;
+  for (int k = 0; k < 2000; ++k) {
+    chain.sample(k, sample_at(k).q, r);
+    kalman.update(r, Vec2(1.0, -1.0), e);
+    diff.update(r, Vec2(1.0, -1.0), e);
+    drive.command(Vec2(2.0, 1.0), Vec2::Zero());
+    for (int j = 0; j < 4; ++j) drive.step(Vec2::Zero());
+  }
+  EXPECT_TRUE(e.q.allFinite());
 }
 
 TEST(EigenNoMalloc, SimulationLoop) {
