@@ -339,9 +339,9 @@ TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
     mean_rate /= static_cast<double>(n - from);
     std::printf("[ kalman ] noise-free channel %d: mean error %.3g, peak %.3g, mean rate error %.3g\n", i, mean, peak,
                 mean_rate);
-    EXPECT_LT(std::abs(mean), 1e-6) << i;
+    EXPECT_LT(std::abs(mean), 1e-6) << i;  // measured: 5e-8 at most
     EXPECT_LT(std::abs(mean_rate), 1e-5) << i;
-    EXPECT_LT(peak, 1e-5) << i;  // measured: 1e-7 at most
+    EXPECT_LT(peak, 1e-5) << i;  // measured: 1.6e-6 at most
   }
 }
 

@@ -86,7 +86,7 @@ def test_kalman_beats_the_plain_differentiator_on_the_rates():
     kal = a.simulate(base.replace(**a.sensing_chain("lab", actuator="ideal")), "tde_lqr")
     dif = a.simulate(base.replace(**a.sensing_chain("lab", actuator="ideal", estimator="difference")), "tde_lqr")
     ek, ed = estimation_error(kal)["qd_rms"], estimation_error(dif)["qd_rms"]
-    # Measured: the angle rates 4-9x closer with the filter (a factor 2 is asserted).
+    # Measured (50 s): the angle rates 5-16x closer with the filter (a factor 2 is asserted).
     assert np.all(ek[2:] * 2 < ed[2:]), (ek, ed)
 
 

@@ -48,9 +48,9 @@ struct ANTISWAY_API EstimatorConfig {
   // kalman: process noise densities (continuous white noise) on the trolley acceleration
   // [m/s^2/sqrt(Hz)], the angular accelerations [rad/s^2/sqrt(Hz)] and the rate of the unknown
   // force [N/s/sqrt(Hz)]; and the floor of a channel's measurement variance [m^2, rad^2].
-  double acceleration_noise = 0.05;
-  double angular_noise = 0.05;
-  double force_noise = 50.0;
+  double acceleration_noise = 0.01;
+  double angular_noise = 0.02;
+  double force_noise = 10.0;
   double min_variance = 1e-12;
   // Longest time a measured channel may go without a valid sample before the estimate is a
   // fault (NaN) [s].
