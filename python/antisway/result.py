@@ -303,7 +303,9 @@ class SimulationResult:
         pandas.DataFrame
             Columns ``x, y, th1..th4``, their rates (``xd``, ..., ``th4d``), accelerations
             (``xdd``, ...), ``x_ref, y_ref``, ``e_x, e_y`` (tracking error), ``s_x, s_y``,
-            ``F_x, F_y``, ``f_hat_x, f_hat_y``, ``D1..D6`` and ``status``.
+            ``F_x, F_y``, ``f_hat_x, f_hat_y``, ``D1..D6`` and ``status``; with a sensing chain
+            also the readings (``x_meas``, ...), the estimate the controller was given
+            (``x_est``, ..., ``xd_est``, ...) and the applied force (``F_x_applied``, ...).
         """
         import pandas as pd
 
@@ -323,6 +325,13 @@ class SimulationResult:
         for j in range(6):
             cols[f"D{j + 1}"] = self.disturbance[:, j]
         cols["status"] = self.control_status
+        if "q_est" in self._arrays:
+            for j, c in enumerate(_COORDS):
+                cols[f"{c}_meas"] = self.readings[:, j]
+                cols[f"{c}_est"] = self.estimated_q[:, j]
+                cols[f"{c}d_est"] = self.estimated_qd[:, j]
+            for j, c in enumerate(("x", "y")):
+                cols[f"F_{c}_applied"] = self.applied_force[:, j]
         return pd.DataFrame(cols, index=pd.Index(self.time, name="t"))
 
     def controller_description(self) -> Dict[str, Any]:

@@ -66,6 +66,17 @@ def test_measures_are_of_the_true_state_and_the_estimate_is_logged_beside_it(ind
     assert np.all(np.isfinite(r.force)) and r.log["estimator_faults"] == 0
 
 
+def test_sensing_signals_reach_pandas_and_metrics_json(industrial_runs):
+    from antisway.experiments.report import metrics_document
+
+    _, runs = industrial_runs
+    df = runs["tde_lqr"].to_pandas()
+    assert np.array_equal(df["th3_est"].to_numpy(), runs["tde_lqr"].estimated_q[:, 4])
+    assert {"x_meas", "th4d_est", "F_y_applied"} <= set(df.columns)
+    doc = metrics_document("scenario1", runs)
+    assert doc["controllers"]["tde_lqr"]["sensing"]["dropped_readings"] > 0
+
+
 def test_ideal_chain_logs_nothing_extra_and_gives_the_exact_state():
     r = a.simulate(a.scenario1().replace(duration=1.0), "tde_lqr")
     assert "q_est" not in r.arrays and r.estimated_q is r.q and r.applied_force is r.force

@@ -28,6 +28,7 @@ from antisway.experiments.targets import TargetCheck
 from antisway.metrics import RESIDUAL_WINDOW_S
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
+from antisway.sensing import sensing_row, uses_sensing
 
 __all__ = ["details_document", "metrics_document", "render_report"]
 
@@ -55,10 +56,17 @@ def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]
     Returns
     -------
     dict
-        ``{"scenario": name, "controllers": {name: Metrics.to_json_dict(), ...}}``.
+        ``{"scenario": name, "controllers": {name: Metrics.to_json_dict(), ...}}``; with a
+        sensing chain each controller's entry also has ``"sensing"``:
+        :func:`antisway.sensing.sensing_row` (the estimator's error, dropped readings, faults).
     """
-    return {"scenario": scenario_name,
-            "controllers": {k: r.metrics().to_json_dict() for k, r in results.items()}}
+    doc: Dict[str, Any] = {"scenario": scenario_name, "controllers": {}}
+    for k, r in results.items():
+        entry = r.metrics().to_json_dict()
+        if uses_sensing(r.scenario):
+            entry["sensing"] = sensing_row(r)
+        doc["controllers"][k] = entry
+    return doc
 
 
 def details_document(scenario: Scenario, results: Mapping[str, SimulationResult], claims: Sequence[ClaimCheck],
