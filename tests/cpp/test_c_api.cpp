@@ -182,6 +182,63 @@ TEST(CApi, ControllerThroughTheAbiEqualsTheCppOneBitForBit) {
   as_config_destroy(law);
 }
 
+// The estimator through the ABI: configured by field name, bit-identical to the C++ one on the
+// industrial sensors' readings, and its bad inputs are statuses with the library's message.
+TEST(CApi, EstimatorThroughTheAbiEqualsTheCppOneBitForBit) {
+  as_config* est = as_config_create(AS_CONFIG_ESTIMATOR);
+  as_config* sensors = as_config_create(AS_CONFIG_SENSORS);
+  ASSERT_NE(est, nullptr);
+  ASSERT_NE(sensors, nullptr);
+  char msg[256];
+  const antisway::SensorConfig ind = antisway::sensor_preset("industrial");
+  for (int i = 0; i < 6; ++i) {  // the industrial preset, set field by field
+    ASSERT_EQ(as_config_set(sensors, "resolution", i, ind.resolution[i], msg, sizeof msg), AS_OK) << msg;
+    ASSERT_EQ(as_config_set(sensors, "noise_std", i, ind.noise_std[i], msg, sizeof msg), AS_OK) << msg;
+    ASSERT_EQ(as_config_set(sensors, "latency", i, ind.latency[i], msg, sizeof msg), AS_OK) << msg;
+    ASSERT_EQ(as_config_set(sensors, "period", i, ind.period[i], msg, sizeof msg), AS_OK) << msg;
+  }
+  as_estimator* e = nullptr;
+  ASSERT_EQ(as_estimator_create(est, sensors, nullptr, 0.002, &e, msg, sizeof msg), AS_OK) << msg;
+  antisway::SensorConfig same = ind;
+  same.dropout_fraction.setZero();
+  antisway::EstimatorConfig kc;
+  kc.kind = antisway::EstimatorKind::kKalman;
+  antisway::StateEstimator native(kc, same, 0.002);
+  antisway::SensorChain chain(same, 0.002);
+  antisway::SensorReading r;
+  antisway::Estimate ne;
+  as_estimate ce{};
+  for (int k = 0; k < 500; ++k) {
+    antisway::Vec6 q;
+    for (int i = 0; i < 6; ++i) q[i] = 0.02 * std::sin(0.01 * k + i);
+    chain.sample(k, q, r);
+    const double value[6] = {r.value[0], r.value[1], r.value[2], r.value[3], r.value[4], r.value[5]};
+    const double force[2] = {1.0, -2.0};
+    native.update(r, antisway::Vec2(1.0, -2.0), ne);
+    ASSERT_EQ(as_estimator_update(e, value, r.fresh, force, &ce), AS_OK);
+    for (int i = 0; i < 6; ++i) {
+      ASSERT_EQ(ce.q[i], ne.q[i]) << k;
+      ASSERT_EQ(ce.qd[i], ne.qd[i]) << k;
+    }
+    ASSERT_EQ(ce.status, static_cast<int32_t>(ne.status));
+  }
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(as_estimator_update(e, zero, 64, zero, &ce), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_estimator_update(nullptr, zero, 0, zero, &ce), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_reset(e), AS_OK);
+  as_estimator_destroy(e);
+  // A latency that is not whole periods, and a missing trolley channel: the library's message.
+  ASSERT_EQ(as_config_set(sensors, "latency", 2, 0.003, msg, sizeof msg), AS_OK);
+  EXPECT_EQ(as_estimator_create(est, sensors, nullptr, 0.002, &e, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("SensorConfig.latency[th1] must be a whole number of control periods"),
+            std::string::npos) << msg;
+  EXPECT_EQ(e, nullptr);
+  EXPECT_EQ(as_estimator_create(sensors, sensors, nullptr, 0.002, &e, msg, sizeof msg), AS_WRONG_KIND);
+  as_estimator_destroy(nullptr);  // allowed
+  as_config_destroy(est);
+  as_config_destroy(sensors);
+}
+
 TEST(CApi, PlantStepChecksItsArguments) {
   const double q0[6] = {0, 0, 0.05, 0, 0, 0}, qd0[6] = {0};
   as_plant* plant = nullptr;

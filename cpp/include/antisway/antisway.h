@@ -51,7 +51,9 @@ typedef enum as_config_kind {
   AS_CONFIG_TDE_LQR = 3,       /* TdeLqrConfig */
   AS_CONFIG_FAULT_POLICY = 4,  /* FaultPolicy */
   AS_CONFIG_ACTUATOR = 5,      /* ActuatorLimit */
-  AS_CONFIG_REFERENCE = 6      /* ReferenceLimits */
+  AS_CONFIG_REFERENCE = 6,     /* ReferenceLimits */
+  AS_CONFIG_SENSORS = 7,       /* SensorConfig: what is measured, how often, how late, how noisy */
+  AS_CONFIG_ESTIMATOR = 8      /* EstimatorConfig, kind 'kalman' by default (docs/sensing.md) */
 } as_config_kind;
 
 typedef enum as_controller_kind {
@@ -65,6 +67,7 @@ typedef struct as_config as_config;
 typedef struct as_controller as_controller;
 typedef struct as_reference as_reference;
 typedef struct as_plant as_plant;
+typedef struct as_estimator as_estimator;
 
 /* Coordinates q = [x, y, th1, th2, th3, th4] (m, rad) and their rates. */
 typedef struct as_measurement {
@@ -89,6 +92,15 @@ typedef struct as_output {
                           force, 5 model singular, 6 latched, 7 non-finite reference, 8 time jump
                           (beyond faults.max_time_step) */
 } as_output;
+
+/* One estimate of the state estimator (docs/sensing.md). */
+typedef struct as_estimate {
+  double q[6];      /* NaN while a channel is stale (status 2) */
+  double qd[6];
+  double force[2];  /* kalman: the unknown force per axis [N]; difference: NaN */
+  int32_t status;   /* 0 ok, 1 coasting (an expected sample was missing), 2 fault (a channel stale) */
+  int32_t stale;    /* bit i: channel i had no valid sample within max_coast */
+} as_estimate;
 
 /* What a field is: from the library's field table. Strings are static. */
 typedef struct as_field_info {
@@ -162,6 +174,24 @@ ANTISWAY_C_API void as_plant_destroy(as_plant* plant);
 ANTISWAY_C_API as_status as_plant_step(as_plant* plant, const double force[2], const double disturbance[6],
                                        double dt);
 ANTISWAY_C_API as_status as_plant_state(const as_plant* plant, as_measurement* state, double* time);
+
+/* ---- the state estimator (StateEstimator: Kalman filter or filtered differences) ---- */
+/* `config` AS_CONFIG_ESTIMATOR (kind 'kalman' or 'difference'), `sensors` AS_CONFIG_SENSORS
+ * (what the host's sensors deliver), `nominal` AS_CONFIG_CRANE (the filter's model; NULL: the
+ * paper's crane), T the control period [s]. The Kalman gains are computed here; a sensor
+ * schedule that does not fit T or an axis without its channels is AS_CONFIG_ERROR naming the
+ * field. */
+ANTISWAY_C_API as_status as_estimator_create(const as_config* config, const as_config* sensors,
+                                             const as_config* nominal, double T, as_estimator** estimator,
+                                             char* message, size_t message_size);
+ANTISWAY_C_API void as_estimator_destroy(as_estimator* estimator);
+/* One control period: value[6] the held readings [x, y, th1..th4] (NaN: dropped or not
+ * measured), fresh the bit mask of the channels with a new sample now (bit i: channel i; 0..63),
+ * force[2] the force commanded over the last period [N]. Allocates nothing. AS_CONFIG_ERROR
+ * (nothing done) for a mask beyond 63. */
+ANTISWAY_C_API as_status as_estimator_update(as_estimator* estimator, const double value[6], int32_t fresh,
+                                             const double force[2], as_estimate* out);
+ANTISWAY_C_API as_status as_estimator_reset(as_estimator* estimator);
 
 #ifdef __cplusplus
 }

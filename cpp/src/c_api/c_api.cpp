@@ -9,6 +9,7 @@
 #include <new>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
@@ -31,6 +32,10 @@ struct as_reference {
 };
 struct as_plant {
   antisway::Plant value;
+};
+struct as_estimator {
+  antisway::StateEstimator value;
+  antisway::Estimate out;  // reused every cycle
 };
 
 namespace {
@@ -56,7 +61,7 @@ bool kind_is(const as_config* c, ConfigKind k) { return c->value.kind() == k; }
 const char* config_kind_name(ConfigKind k) {
   static const char* const names[] = {"AS_CONFIG_CRANE",        "AS_CONFIG_SLIDING_MODE", "AS_CONFIG_SMC_SAC",
                                       "AS_CONFIG_TDE_LQR",      "AS_CONFIG_FAULT_POLICY", "AS_CONFIG_ACTUATOR",
-                                      "AS_CONFIG_REFERENCE"};
+                                      "AS_CONFIG_REFERENCE",    "AS_CONFIG_SENSORS",      "AS_CONFIG_ESTIMATOR"};
   return names[static_cast<int>(k)];
 }
 
@@ -369,6 +374,52 @@ as_status as_plant_state(const as_plant* plant, as_measurement* state, double* t
     state->qd[i] = s.qd[i];
   }
   if (time) *time = plant->value.time();
+  return AS_OK;
+}
+
+as_status as_estimator_create(const as_config* config, const as_config* sensors, const as_config* nominal, double T,
+                              as_estimator** estimator, char* message, size_t message_size) {
+  if (estimator == nullptr || config == nullptr || sensors == nullptr)
+    return fail("estimator, config and sensors must not be NULL", message, message_size, AS_NULL_ARGUMENT);
+  *estimator = nullptr;
+  if (!kind_is(config, ConfigKind::kEstimator))
+    return fail("config must be AS_CONFIG_ESTIMATOR", message, message_size, AS_WRONG_KIND);
+  if (!kind_is(sensors, ConfigKind::kSensors))
+    return fail("sensors must be AS_CONFIG_SENSORS", message, message_size, AS_WRONG_KIND);
+  if (!optional_of_kind(nominal, ConfigKind::kCrane, "nominal", message, message_size)) return AS_WRONG_KIND;
+  return guarded(message, message_size, [&]() -> as_status {
+    antisway::EstimatorConfig c = config->value.as<antisway::EstimatorConfig>();
+    if (nominal) c.nominal = nominal->value.as<antisway::CraneParams>();
+    *estimator = new as_estimator{antisway::StateEstimator(c, sensors->value.as<antisway::SensorConfig>(), T),
+                                  antisway::Estimate{}};
+    return write_message("", message, message_size, AS_OK);
+  });
+}
+
+void as_estimator_destroy(as_estimator* estimator) { delete estimator; }
+
+as_status as_estimator_update(as_estimator* estimator, const double value[6], int32_t fresh, const double force[2],
+                              as_estimate* out) {
+  if (estimator == nullptr || value == nullptr || force == nullptr || out == nullptr) return AS_NULL_ARGUMENT;
+  if (fresh < 0 || fresh > 63) return AS_CONFIG_ERROR;
+  antisway::SensorReading r;
+  for (int i = 0; i < 6; ++i) r.value[i] = value[i];
+  r.fresh = static_cast<std::uint8_t>(fresh);
+  antisway::Estimate& e = estimator->out;
+  estimator->value.update(r, antisway::Vec2(force[0], force[1]), e);  // noexcept
+  for (int i = 0; i < 6; ++i) {
+    out->q[i] = e.q[i];
+    out->qd[i] = e.qd[i];
+  }
+  copy2(e.force, out->force);
+  out->status = static_cast<int32_t>(e.status);
+  out->stale = static_cast<int32_t>(e.stale);
+  return AS_OK;
+}
+
+as_status as_estimator_reset(as_estimator* estimator) {
+  if (estimator == nullptr) return AS_NULL_ARGUMENT;
+  estimator->value.reset();
   return AS_OK;
 }
 

@@ -34,6 +34,13 @@ AnyConfig::AnyConfig(ConfigKind kind) : kind_(kind) {
     case ConfigKind::kFaultPolicy: value_ = FaultPolicy{}; break;
     case ConfigKind::kActuator: value_ = ActuatorLimit{}; break;
     case ConfigKind::kReference: value_ = ReferenceLimits{}; break;
+    case ConfigKind::kSensors: value_ = SensorConfig{}; break;
+    case ConfigKind::kEstimator: {  // a C host estimates: the Kalman filter, not the simulator's truth
+      EstimatorConfig e;
+      e.kind = EstimatorKind::kKalman;
+      value_ = e;
+      break;
+    }
   }
 }
 

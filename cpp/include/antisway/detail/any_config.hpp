@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "antisway/control/controller.hpp"
+#include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde_lqr.hpp"
@@ -23,8 +24,10 @@ enum class ConfigKind : int {
   kFaultPolicy = 4,
   kActuator = 5,
   kReference = 6,
+  kSensors = 7,
+  kEstimator = 8,
 };
-inline constexpr int kNumConfigKinds = 7;
+inline constexpr int kNumConfigKinds = 9;
 
 // What a field is, independent of its owner type.
 struct FieldInfo {
@@ -60,7 +63,9 @@ class AnyConfig {
 
  private:
   ConfigKind kind_;
-  std::variant<CraneParams, SlidingModeConfig, TdeLqrConfig, FaultPolicy, ActuatorLimit, ReferenceLimits> value_;
+  std::variant<CraneParams, SlidingModeConfig, TdeLqrConfig, FaultPolicy, ActuatorLimit, ReferenceLimits, SensorConfig,
+               EstimatorConfig>
+      value_;
 };
 
 // "owner.field" or "owner.field[i]" for a vector field.
