@@ -3177,13 +3177,13 @@ class EstimatorConfig:
         finite; default: 0.01.
     acceleration_noise : float, optional
         Kalman: process noise density on the trolley acceleration [m/s^2/sqrt(Hz)]; range: > 0 and
-        finite; default: 0.05.
+        finite; default: 0.01.
     angular_noise : float, optional
         Kalman: process noise density on the angular accelerations [rad/s^2/sqrt(Hz)]; range: > 0
-        and finite; default: 0.05.
+        and finite; default: 0.02.
     force_noise : float, optional
         Kalman: density of the rate of the unknown force (its random walk) [N/s/sqrt(Hz)]; range: >
-        0 and finite; default: 50.0.
+        0 and finite; default: 10.0.
     min_variance : float, optional
         Kalman: floor of a channel's measurement variance [m^2, rad^2]; range: > 0 and finite;
         default: 1e-12.
@@ -3238,7 +3238,7 @@ class EstimatorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.05, angular_noise: float = 0.05, force_noise: float = 50.0, min_variance: float = 1e-12, max_coast: float = 0.1, nominal: CraneParams | dict = ...) -> None:
+    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.01, angular_noise: float = 0.02, force_noise: float = 10.0, min_variance: float = 1e-12, max_coast: float = 0.1, nominal: CraneParams | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3297,12 +3297,12 @@ class EstimatorConfig:
     @property
     def acceleration_noise(self) -> float:
         """
-        Kalman: process noise density on the trolley acceleration [m/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.05.
+        Kalman: process noise density on the trolley acceleration [m/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.01.
         """
     @property
     def angular_noise(self) -> float:
         """
-        Kalman: process noise density on the angular accelerations [rad/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.05.
+        Kalman: process noise density on the angular accelerations [rad/s^2/sqrt(Hz)]; range: > 0 and finite; default: 0.02.
         """
     @property
     def filter_time_constant(self) -> float:
@@ -3312,7 +3312,7 @@ class EstimatorConfig:
     @property
     def force_noise(self) -> float:
         """
-        Kalman: density of the rate of the unknown force (its random walk) [N/s/sqrt(Hz)]; range: > 0 and finite; default: 50.0.
+        Kalman: density of the rate of the unknown force (its random walk) [N/s/sqrt(Hz)]; range: > 0 and finite; default: 10.0.
         """
     @property
     def input(self) -> str:

@@ -100,7 +100,7 @@ TEST(Sensors, NoiseBiasAndDropoutsMatchTheirConfiguration) {
   EXPECT_NEAR(static_cast<double>(dropped) / n, 0.05, 4 * std::sqrt(4 * 0.05 / n));
   EXPECT_EQ(chain.dropped(kTh2), dropped);
   // Deterministic: the same seed gives the same readings, another seed others.
-  SensorChain again(c, kT), other(c, kT);
+  SensorChain again(c, kT);
   SensorConfig c2 = c;
   c2.seed = 8;
   SensorChain third(c2, kT);
