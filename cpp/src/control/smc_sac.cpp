@@ -1,6 +1,5 @@
 #include "antisway/control/smc_sac.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 
@@ -18,32 +17,23 @@ void SmcSac::reset() noexcept {
   guard_.reset();
 }
 
-// Finds F with P qdd(F) = w, P = [I_2, -L], L qdd_u = qdd_lu, qdd(F) = M^-1 (B F - n),
-// n = c + G + U_f of the nominal model: (P M^-1 B) F = w + P M^-1 n.
+// Finds F with P qdd(F) = w, P = [I_2, -L], L qdd_u = qdd_lu, for the nominal model's
+// qdd(F) = X_F F + qdd_0 (force_response: M's structured factorisation, three solves):
+// (P X_F) F = w - P qdd_0.
 bool SmcSac::model_force(const Measurement& m, const Vec2& w, Vec2& force, Vec2& qdd_a) const noexcept {
   const CraneParams& p = config_.nominal;
-  DynamicsTerms t;
-  compute_terms(p, m.q, m.qd, t);
-  Eigen::Matrix<double, 6, 3> rhs = Eigen::Matrix<double, 6, 3>::Zero();
-  rhs(kX, 0) = 1.0;
-  rhs(kY, 1) = 1.0;
-  rhs.col(2) = t.c + t.G + t.Uf;
-  const Eigen::LLT<Mat6> llt(t.M);
-  if (llt.info() != Eigen::Success) return false;
-  const Eigen::Matrix<double, 6, 3> X = llt.solve(rhs);
-  Eigen::Matrix<double, 2, 6> P = Eigen::Matrix<double, 2, 6>::Zero();
-  P(0, kX) = 1.0;
-  P(1, kY) = 1.0;
-  P(0, kTh1) = -p.l1;
-  P(0, kTh3) = -p.l2;
-  P(1, kTh2) = -p.l1;
-  P(1, kTh4) = -p.l2;
-  const Eigen::Matrix<double, 2, 3> PX = P * X;
-  const Mat2 A = PX.leftCols<2>();
+  Eigen::Matrix<double, 6, 2> X_F;
+  Vec6 qdd_0;
+  if (force_response(p, m.q, m.qd, X_F, qdd_0) != DynamicsStatus::kOk) return false;
+  // P x = (x_x - l1 x_th1 - l2 x_th3, x_y - l1 x_th2 - l2 x_th4) for a column x.
+  auto P = [&p](const auto& x) { return Vec2(x[kX] - p.l1 * x[kTh1] - p.l2 * x[kTh3], x[kY] - p.l1 * x[kTh2] - p.l2 * x[kTh4]); };
+  Mat2 A;
+  A.col(0) = P(X_F.col(0));
+  A.col(1) = P(X_F.col(1));
   const double scale = A.cwiseAbs().maxCoeff();
   if (!(std::abs(A.determinant()) > 1e-12 * scale * scale)) return false;
-  force = A.inverse() * (w + PX.col(2));  // 2x2 closed form, no allocation
-  const Vec6 qdd = X.leftCols<2>() * force - X.col(2);
+  force = A.inverse() * (w - P(qdd_0));  // 2x2 closed form, no allocation
+  const Vec6 qdd = X_F * force + qdd_0;
   qdd_a = Vec2(qdd[kX], qdd[kY]);
   return true;
 }

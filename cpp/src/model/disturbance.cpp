@@ -131,3 +131,80 @@ Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {
 }
 
 }  // namespace antisway
+
+namespace antisway {
+
+DisturbanceEvaluator::DisturbanceEvaluator(const Disturbance& disturbance, double T, int substeps)
+    : d_(&disturbance), harmonic_(disturbance.kind == DisturbanceKind::kHarmonic) {
+  if (!(T > 0.0) || !std::isfinite(T))
+    throw ConfigError(ConfigStatus::violation("DisturbanceEvaluator", "T", T, Range::positive().describe()));
+  if (substeps < 1)
+    throw ConfigError(ConfigStatus::violation("DisturbanceEvaluator", "substeps", substeps, ">= 1"));
+  T_ = T;
+  stages_ = 2 * substeps + 1;
+  half_h_ = T / (2.0 * substeps);
+  inv_half_h_ = (2.0 * substeps) / T;
+  if (!harmonic_) return;
+  const Disturbance& d = disturbance;
+  int freqs = 0;
+  double freq_omega[6] = {};
+  for (int i = 0; i < 6; ++i) {
+    int g = 0;
+    while (g < groups_ && !(omega_[g] == d.omega[i] && phase_[g] == d.phase[i])) ++g;
+    if (g == groups_) {
+      omega_[g] = d.omega[i];
+      phase_[g] = d.phase[i];
+      int f = 0;
+      while (f < freqs && !(freq_omega[f] == d.omega[i])) ++f;
+      if (f == freqs) freq_omega[freqs++] = d.omega[i];
+      freq_of_[g] = f;
+      ++groups_;
+    }
+    group_of_[i] = g;
+  }
+  sin_off_.resize(static_cast<std::size_t>(freqs * stages_));
+  cos_off_.resize(sin_off_.size());
+  for (int f = 0; f < freqs; ++f)
+    for (int i = 0; i < stages_; ++i) {
+      // omega i h / 2 from the exact rational offset i T / (2 substeps), one rounding each.
+      const double b = freq_omega[f] * (static_cast<double>(i) * T / (2.0 * substeps));
+      sin_off_[static_cast<std::size_t>(f * stages_ + i)] = std::sin(b);
+      cos_off_[static_cast<std::size_t>(f * stages_ + i)] = std::cos(b);
+    }
+}
+
+void DisturbanceEvaluator::begin_period(std::int64_t k) noexcept {
+  const double t = static_cast<double>(k) * T_;  // the simulator's t_k, the same expression
+  for (int g = 0; g < groups_; ++g) {
+    const double a = omega_[g] * t + phase_[g];  // Disturbance::at's argument at t_k
+    s0_[g] = std::sin(a);
+    c0_[g] = std::cos(a);
+  }
+  k_ = k;
+}
+
+Vec6 DisturbanceEvaluator::at(double tau, std::int64_t k) noexcept {
+  if (!harmonic_) return d_->at(tau, k);
+  const double off = tau - static_cast<double>(k) * T_;
+  const double r = off * inv_half_h_;
+  // A stage time of period k: within 1e-6 of a half step of t_k + i h / 2 (rounding of the
+  // stage times is ~1e-16 relative); anything else is evaluated directly.
+  if (!(r > -0.5 && r < static_cast<double>(stages_) - 0.5)) return d_->at(tau, k);
+  const int i = static_cast<int>(r + 0.5);
+  if (!(std::abs(off - static_cast<double>(i) * half_h_) <= 1e-6 * half_h_)) return d_->at(tau, k);
+  if (k != k_) begin_period(k);
+  Vec6 v;
+  if (i == 0) {
+    for (int c = 0; c < 6; ++c) v[c] = d_->amplitude[c] * s0_[group_of_[c]];
+    return v;
+  }
+  double sines[6];
+  for (int g = 0; g < groups_; ++g) {
+    const std::size_t at = static_cast<std::size_t>(freq_of_[g] * stages_ + i);
+    sines[g] = s0_[g] * cos_off_[at] + c0_[g] * sin_off_[at];
+  }
+  for (int c = 0; c < 6; ++c) v[c] = d_->amplitude[c] * sines[group_of_[c]];
+  return v;
+}
+
+}  // namespace antisway

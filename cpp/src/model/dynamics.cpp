@@ -235,7 +235,7 @@ Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept {
   return G;
 }
 
-// Solves M qdd = r, r = F - c - G - D - U_f, without forming M.
+// The block factorisation of M used by the solves below, without forming M.
 //
 // With the trolley block A = diag(m11, m22) (constant) and the coupling B (4x2, rows th1..th4),
 //   S = M_uu - B A^-1 B^T                 (Schur complement of A, 4x4 SPD)
@@ -246,33 +246,34 @@ Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept {
 // th4): two divisions on the dependency chain instead of four, and the 2x2 blocks map onto the
 // two SIMD lanes. The squared Cholesky pivots of that order are m11, m22, S_11, det S_PP / S_11,
 // R'_22, det R' / R'_22 (indices of q); they are tested for singularity without dividing.
-DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
-                                const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept {
-  // The friction tanh first: it depends on qd only and is the longest chain from the previous
-  // RK4 stage's result to this one's; issued first, it overlaps with the trigonometry of q.
-  const Lanes6 U = resistance_of(p, qd);
-  const Links k = links_of(p, trig_of(q));
-  const Inertia I = inertia_of(p, k);
-  const Lanes6 c = coriolis_of(p, k, qd);
-  const Lanes6 G = gravity_of(p, k);
-  // r = F - c - G - D - U_f (G has no trolley rows).
-  const D2 rT = d2(force[0], force[1]) - ((c.T + d2(disturbance[kX], disturbance[kY])) + U.T);
-  const D2 rA = -(((c.A + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
-  const D2 rB = -(((c.B + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
+namespace {
 
+struct MassFactor {
+  double a, b;          // 1 / m11, 1 / m22
+  D2 aXA, aXB, bYB;     // rows of A^-1 B^T
+  double S11, S13, S33, S12, S14, S23, S34;
+  D2 K1, K3;
+  double R22, R24, R44, iP, iR;
+};
+
+ANTISWAY_ALWAYS_INLINE DynamicsStatus factor_mass(const Inertia& I, MassFactor& f) noexcept {
   // Schur complement of the trolley block (a = 1/m11, b = 1/m22). Names: S11 = S(th1, th1),
   // S13 = S(th1, th3), S12 = S(th1, th2), ...
   const D2 ab = 1.0 / d2(I.m11, I.m22);
-  const double a = ab[0], b = ab[1];
-  const D2 aXA = a * I.X_A, aXB = a * I.X_B, bYB = b * I.Y_B;  // rows of A^-1 B^T
-  const D2 SdA = I.D_A - aXA * I.X_A;                          // (S11, S33)
-  const D2 SdB = I.D_B - aXB * I.X_B - bYB * I.Y_B;            // (S22, S44)
-  const D2 Sab = -(aXA * I.X_B);                               // (S12, S34)
+  f.a = ab[0];
+  f.b = ab[1];
+  const double a = f.a, b = f.b;
+  f.aXA = a * I.X_A;
+  f.aXB = a * I.X_B;
+  f.bYB = b * I.Y_B;
+  const D2 SdA = I.D_A - f.aXA * I.X_A;                    // (S11, S33)
+  const D2 SdB = I.D_B - f.aXB * I.X_B - f.bYB * I.Y_B;    // (S22, S44)
+  const D2 Sab = -(f.aXA * I.X_B);                         // (S12, S34)
   const double S11 = SdA[0], S33 = SdA[1], S22 = SdB[0], S44 = SdB[1], S12 = Sab[0], S34 = Sab[1];
-  const double S13 = I.m35 - aXA[0] * I.X_A[1];
-  const double S14 = I.m36 - aXA[0] * I.X_B[1];
-  const double S23 = I.m45 - aXB[0] * I.X_A[1];
-  const double S24 = I.m46 - aXB[0] * I.X_B[1] - bYB[0] * I.Y_B[1];
+  const double S13 = I.m35 - f.aXA[0] * I.X_A[1];
+  const double S14 = I.m36 - f.aXA[0] * I.X_B[1];
+  const double S23 = I.m45 - f.aXB[0] * I.X_A[1];
+  const double S24 = I.m46 - f.aXB[0] * I.X_B[1] - f.bYB[0] * I.Y_B[1];
 
   // Block P = (th1, th3): K = adj(S_PP) S_PR / det, by rows: K_1 = (K12, K14), K_3 = (K32, K34).
   const double detP = S11 * S33 - S13 * S13;
@@ -296,24 +297,91 @@ DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6&
     const double probe[4] = {S11, detP, R22, detR};
     return finite_probe(probe, 4) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
   }
-  const double iR = 1.0 / detR;
+  f.S11 = S11;
+  f.S13 = S13;
+  f.S33 = S33;
+  f.S12 = S12;
+  f.S14 = S14;
+  f.S23 = S23;
+  f.S34 = S34;
+  f.K1 = K1;
+  f.K3 = K3;
+  f.R22 = R22;
+  f.R24 = R24;
+  f.R44 = R44;
+  f.iP = iP;
+  f.iR = 1.0 / detR;
+  return DynamicsStatus::kOk;
+}
 
+// M x = r for r in lanes (T: x, y; A: th1, th3; B: th2, th4); x in the order of q.
+ANTISWAY_ALWAYS_INLINE void solve_mass(const Inertia& I, const MassFactor& f, D2 rT, D2 rA, D2 rB,
+                                       double sol[6]) noexcept {
   // y = r_u - B A^-1 r_a, then the two block substitutions, in lanes (A: th1, th3; B: th2, th4).
-  const double ra = rT[0] * a, rb = rT[1] * b;
+  const double ra = rT[0] * f.a, rb = rT[1] * f.b;
   const D2 yA = rA - I.X_A * ra;
   const D2 yB = rB - I.X_B * ra - I.Y_B * rb;
-  const D2 zB = yB - (K1 * yA[0] + K3 * yA[1]);
-  const D2 xB = (d2(R44, R22) * zB - R24 * d2(zB[1], zB[0])) * iR;  // (qdd_th2, qdd_th4)
-  const D2 wA = yA - (d2(S12, S23) * xB[0] + d2(S14, S34) * xB[1]);
-  const D2 xA = (d2(S33, S11) * wA - S13 * d2(wA[1], wA[0])) * iP;  // (qdd_th1, qdd_th3)
-  const D2 pA = aXA * xA, pB = aXB * xB, pY = bYB * xB;
-  const double sx = ra - (pA[0] + pA[1]) - (pB[0] + pB[1]);
-  const double sy = rb - (pY[0] + pY[1]);
+  const D2 zB = yB - (f.K1 * yA[0] + f.K3 * yA[1]);
+  const D2 xB = (d2(f.R44, f.R22) * zB - f.R24 * d2(zB[1], zB[0])) * f.iR;  // (qdd_th2, qdd_th4)
+  const D2 wA = yA - (d2(f.S12, f.S23) * xB[0] + d2(f.S14, f.S34) * xB[1]);
+  const D2 xA = (d2(f.S33, f.S11) * wA - f.S13 * d2(wA[1], wA[0])) * f.iP;  // (qdd_th1, qdd_th3)
+  const D2 pA = f.aXA * xA, pB = f.aXB * xB, pY = f.bYB * xB;
+  sol[kX] = ra - (pA[0] + pA[1]) - (pB[0] + pB[1]);
+  sol[kY] = rb - (pY[0] + pY[1]);
+  sol[kTh1] = xA[0];
+  sol[kTh2] = xB[0];
+  sol[kTh3] = xA[1];
+  sol[kTh4] = xB[1];
+}
+
+}  // namespace
+
+// Solves M qdd = r, r = F - c - G - D - U_f, by the block factorisation above.
+DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
+                                const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept {
+  // The friction tanh first: it depends on qd only and is the longest chain from the previous
+  // RK4 stage's result to this one's; issued first, it overlaps with the trigonometry of q.
+  const Lanes6 U = resistance_of(p, qd);
+  const Links k = links_of(p, trig_of(q));
+  const Inertia I = inertia_of(p, k);
+  const Lanes6 c = coriolis_of(p, k, qd);
+  const Lanes6 G = gravity_of(p, k);
+  // r = F - c - G - D - U_f (G has no trolley rows).
+  const D2 rT = d2(force[0], force[1]) - ((c.T + d2(disturbance[kX], disturbance[kY])) + U.T);
+  const D2 rA = -(((c.A + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
+  const D2 rB = -(((c.B + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
+  MassFactor f;
+  if (const DynamicsStatus st = factor_mass(I, f); st != DynamicsStatus::kOk) return st;
+  double sol[6];
+  solve_mass(I, f, rT, rA, rB, sol);
   // With M finite and its pivots bounded away from 0, a non-finite F, D, qd (through c and U_f)
   // or an overflow shows up in the solution: every entry of r reaches it with a non-zero factor.
-  const double sol[6] = {sx, sy, xA[0], xB[0], xA[1], xB[1]};
   if (finite_probe(sol, 6) != 0.0) return DynamicsStatus::kNonFinite;
   for (int i = 0; i < 6; ++i) qdd[i] = sol[i];
+  return DynamicsStatus::kOk;
+}
+
+DynamicsStatus force_response(const CraneParams& p, const Vec6& q, const Vec6& qd, Eigen::Matrix<double, 6, 2>& X_F,
+                              Vec6& qdd_0) noexcept {
+  const Lanes6 U = resistance_of(p, qd);
+  const Links k = links_of(p, trig_of(q));
+  const Inertia I = inertia_of(p, k);
+  const Lanes6 c = coriolis_of(p, k, qd);
+  const Lanes6 G = gravity_of(p, k);
+  MassFactor f;
+  if (const DynamicsStatus st = factor_mass(I, f); st != DynamicsStatus::kOk) return st;
+  const D2 zero = d2(0.0, 0.0);
+  double x0[6], ex[6], ey[6];
+  solve_mass(I, f, -(c.T + U.T), -((c.A + G.A) + U.A), -((c.B + G.B) + U.B), x0);
+  solve_mass(I, f, d2(1.0, 0.0), zero, zero, ex);
+  solve_mass(I, f, d2(0.0, 1.0), zero, zero, ey);
+  if (finite_probe(x0, 6) != 0.0 || finite_probe(ex, 6) != 0.0 || finite_probe(ey, 6) != 0.0)
+    return DynamicsStatus::kNonFinite;
+  for (int i = 0; i < 6; ++i) {
+    qdd_0[i] = x0[i];
+    X_F(i, 0) = ex[i];
+    X_F(i, 1) = ey[i];
+  }
   return DynamicsStatus::kOk;
 }
 

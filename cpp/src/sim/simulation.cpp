@@ -180,6 +180,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
                            InterruptPoll interrupt) {
   throw_if(check_simulation(config, controller, log));
   OnlineReference reference(config.reference_limits);
+  DisturbanceEvaluator disturbance(config.disturbance, controller.period(), config.substeps);  // allocates
 
   // ---- from here on: no allocation, no exceptions; subnormals flushed (fp_mode.hpp) ----
   const ScopedFlushToZero ftz;
@@ -224,7 +225,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
     put<2>(log.s, k, out.s);
     put<2>(log.e, k, out.e);
     put<2>(log.f_hat, k, out.f_hat);
-    const Vec6 d_now = config.disturbance.at(t, k);
+    const Vec6 d_now = disturbance.at(t, k);
     put<6>(log.disturbance, k, d_now);
     // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11); it
     // is also the first RK4 stage of the period (same state, force and D(t)), so it is reused.
@@ -253,7 +254,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
         if (cached_tau[i] == tau) return cached[i];
       slot ^= 1;
       cached_tau[slot] = tau;
-      cached[slot] = config.disturbance.at(tau, k);
+      cached[slot] = disturbance.at(tau, k);
       return cached[slot];
     };
     for (int j = 0; j < config.substeps; ++j) {

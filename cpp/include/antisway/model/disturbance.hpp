@@ -48,4 +48,38 @@ struct ANTISWAY_API Disturbance {
   Vec6 at(double t, std::int64_t interval) const noexcept;
 };
 
+// D at the RK4 stage times of a simulation with control period T and `substeps` RK4 steps per
+// period: t_k + i h / 2, i = 0 .. 2 substeps, h = T / substeps, t_k = k T. A harmonic
+// disturbance costs one libm sin and cos per distinct (omega, phase) and control period, at
+// t_k exactly as Disturbance::at computes them; the stage offsets follow by the angle-addition
+// formula sin(a + b) = sin a cos b + cos a sin b with sin, cos of omega i h / 2 tabulated at
+// construction. The value at t_k is bit-identical to Disturbance::at; at the other stages it
+// differs by a few ulp of the phase (docs/performance.md, tests/cpp/test_disturbance_eval.cpp).
+// A time that is not a stage time of its period falls back to Disturbance::at. The other kinds
+// are Disturbance::at. The disturbance must outlive the evaluator.
+class ANTISWAY_API DisturbanceEvaluator {
+ public:
+  // Allocates the tables (2 (2 substeps + 1) doubles per distinct omega); T > 0, substeps >= 1.
+  DisturbanceEvaluator(const Disturbance& disturbance, double T, int substeps);
+
+  // D(tau) in control period k (tau in [k T, (k + 1) T]); no allocation, no libm in the loop
+  // beyond the first call of a period.
+  Vec6 at(double tau, std::int64_t k) noexcept;
+
+ private:
+  void begin_period(std::int64_t k) noexcept;
+
+  const Disturbance* d_;
+  double T_ = 0.0, half_h_ = 0.0, inv_half_h_ = 0.0;
+  int stages_ = 0;                    // 2 substeps + 1 offsets
+  bool harmonic_ = false;
+  int groups_ = 0;                    // distinct (omega, phase) pairs
+  int group_of_[6] = {0, 0, 0, 0, 0, 0};
+  int freq_of_[6] = {0, 0, 0, 0, 0, 0};  // per group: its row of the offset tables
+  double omega_[6] = {}, phase_[6] = {};
+  std::vector<double> sin_off_, cos_off_;  // [freq * stages_ + i]
+  std::int64_t k_ = -1;               // period of s0_, c0_
+  double s0_[6] = {}, c0_[6] = {};     // sin, cos of omega t_k + phase per group
+};
+
 }  // namespace antisway

@@ -42,6 +42,13 @@ ANTISWAY_API Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept;
 ANTISWAY_API DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
                                 const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept;
 
+// The accelerations as an affine function of the trolley force with D = 0:
+// qdd(F) = X_F F + qdd_0, X_F = M^-1 [e_x, e_y], qdd_0 = -M^-1 (c + G + U_f), by the same
+// structured factorisation of M as forward_dynamics (one factorisation, three solves). For a
+// controller's model of the plant (SMC-SAC's model reading). On failure the outputs are untouched.
+ANTISWAY_API DynamicsStatus force_response(const CraneParams& p, const Vec6& q, const Vec6& qd,
+                                           Eigen::Matrix<double, 6, 2>& X_F, Vec6& qdd_0) noexcept;
+
 // Mechanical energy; potential measured from the trolley plane (z up).
 // Positions of the hook and the payload in the crane frame (z up, 0 at the trolley) [m]:
 // hook = (x, y, 0) + l1 (S1 C2, S2, -C1 C2), payload = hook + l2 (S3 C4, S4, -C3 C4).
