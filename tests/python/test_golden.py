@@ -5,10 +5,22 @@ scenarios, as version 0.1 (commit e292eaa, reference frozen into each controller
 configuration) computed them on this machine class. Version 0.2 feeds the same quintic move
 through the online reference generator; the numbers must not change by a single bit.
 
-Exception, deliberate: the ``tde_lqr`` entries were regenerated for issue 11, whose discrete-time
-design (DARE on the sampled swing model with the inner loop's lag) changes TDE-LQR's gain and so
-its logs. The ASMC-TDE and SMC-SAC entries are still those of version 0.1, and stay
-bit-identical through issue 11's flush-to-zero guard and per-sample disturbance values.
+Exceptions, deliberate, both for issue 11:
+
+* the ``tde_lqr`` entries were regenerated for its discrete-time design (DARE on the sampled
+  swing model with the inner loop's lag), which changes TDE-LQR's gain and so its logs;
+* the Scenario 1 entries (harmonic disturbance) were regenerated for its item 7: the disturbance
+  at the RK4 stage times comes from one libm sin/cos per control period and the angle-addition
+  formula (``DisturbanceEvaluator``), which differs from ``std::sin`` at each stage time in the
+  last bits of the phase; and ``scenario2/smc_sac_model`` for the model reading moved onto the
+  structured solve of the mass matrix (``force_response``). The other Scenario 2 entries stay
+  those of version 0.1 (the flush-to-zero guard and the split of ``forward_dynamics`` into a
+  factorisation and a solve are bit-identical).
+
+How far those changes moved the results is bounded by :func:`test_indices_match_before_item7`:
+the ISE, ITSE, IAE and ITAE of every output against ``data/indices_before_angle_addition.json``,
+computed by the package of the commit before them (c09d4d4), to 1e-12 relative (measured: at
+most 1.1e-13, in Scenario 1's SMC-SAC model reading).
 """
 
 from __future__ import annotations
@@ -34,3 +46,16 @@ def test_log_is_bit_identical_to_v01(key):
     for name, digest in GOLDEN[key].items():
         got = hashlib.sha256(np.ascontiguousarray(arrays[name]).tobytes()).hexdigest()
         assert got == digest, f"{key}: {name} differs from version 0.1"
+
+
+INDICES_BEFORE = json.loads((Path(__file__).parent / "data" / "indices_before_angle_addition.json").read_text())
+
+
+@pytest.mark.parametrize("key", sorted(INDICES_BEFORE))
+def test_indices_match_before_item7(key):
+    scenario, controller = key.split("/")
+    table = antisway.simulate(scenario, controller).metrics().index_table()
+    assert set(table) == set(INDICES_BEFORE[key])
+    for output, indices in INDICES_BEFORE[key].items():
+        for name, before in indices.items():
+            assert table[output][name] == pytest.approx(before, rel=1e-12, abs=0.0), f"{key}: {output} {name}"
