@@ -29,20 +29,29 @@ void for_each_stage(double T, int substeps, std::int64_t k, F&& f) {
   }
 }
 
-TEST(DisturbanceEvaluator, FirstStageIsBitIdenticalToAt) {
+TEST(DisturbanceEvaluator, FirstStageOfAnAnchorPeriodIsBitIdenticalToAt) {
   const Disturbance d = Disturbance::paper_harmonic();
   DisturbanceEvaluator e(d, 0.002, 4);
-  for (std::int64_t k = 0; k < 30000; k += 7) {
+  for (std::int64_t k = 0; k < 30000; k += 7) {  // skipped periods re-anchor too
     const double t = static_cast<double>(k) * 0.002;
     const Vec6 a = e.at(t, k), b = d.at(t, k);
     for (int c = 0; c < 6; ++c) ASSERT_EQ(a[c], b[c]) << "k = " << k << ", coordinate " << c;
   }
+  DisturbanceEvaluator f(d, 0.002, 4);
+  for (std::int64_t k = 0; k < 3 * DisturbanceEvaluator::kReanchorPeriods; ++k) {
+    const double t = static_cast<double>(k) * 0.002;
+    const Vec6 a = f.at(t, k), b = d.at(t, k);
+    if (k % DisturbanceEvaluator::kReanchorPeriods == 0)
+      for (int c = 0; c < 6; ++c) ASSERT_EQ(a[c], b[c]) << "k = " << k << ", coordinate " << c;
+  }
 }
 
-// Bound: the evaluator's phase is libm's argument omega t_k + phase (rounded once, like
-// Disturbance::at's at every stage) plus an offset accurate to a few ulp of 1; libm at a stage
-// time tau rounds omega tau + phase and tau itself. Both errors are a few ulp of the phase, so
-// the difference is bounded by A (2 ulp(|omega| tau + |phase|) + |omega| ulp(tau) + 8 eps).
+// Bound: the evaluator's phase is libm's argument omega t_k0 + phase at the last anchor period k0
+// (rounded like Disturbance::at's), advanced by the exact (k - k0) T + i h / 2 through rotations
+// accurate to ~1 ulp of the phasor each; libm at a stage time tau rounds omega tau + phase and
+// sees tau itself rounded (t_k0 was too). So the difference is bounded by
+// A (2 ulp(|omega| tau + |phase|) + 2 |omega| ulp(tau) + 8 eps) (eps terms: the products, sums
+// and up to kReanchorPeriods rotations, measured below 2 ulp of 1 here).
 // Measured at T = 2 ms, 4 substeps, over 0-50 s and 10^4 s: the largest ratio |difference| / bound
 // is printed; the test asserts it is at most 1.
 TEST(DisturbanceEvaluator, EveryStageAgreesWithLibmSinWithinTheRoundingOfThePhase) {
@@ -51,16 +60,17 @@ TEST(DisturbanceEvaluator, EveryStageAgreesWithLibmSinWithinTheRoundingOfThePhas
   for (double T : {0.001, 0.002, 0.004, 0.01}) {
     for (int substeps : {1, 4, 7}) {
       DisturbanceEvaluator e(d, T, substeps);
-      double worst = 0.0, worst_rel = 0.0;
+      double worst = 0.0, worst_rel = 0.0, worst_rel_50 = 0.0;
       auto check = [&](std::int64_t k) {
         for_each_stage(T, substeps, k, [&](double tau, int) {
           const Vec6 got = e.at(tau, k), ref = d.at(tau, k);
           for (int c = 0; c < 6; ++c) {
             const double A = std::abs(d.amplitude[c]), w = std::abs(d.omega[c]);
-            const double bound = A * (2.0 * ulp(w * tau + std::abs(d.phase[c])) + w * ulp(tau) + 8.0 * eps);
+            const double bound = A * (2.0 * ulp(w * tau + std::abs(d.phase[c])) + 2.0 * w * ulp(tau) + 8.0 * eps);
             const double diff = std::abs(got[c] - ref[c]);
             worst = std::max(worst, diff / bound);
             worst_rel = std::max(worst_rel, diff / A);
+            if (tau <= 50.0) worst_rel_50 = std::max(worst_rel_50, diff / A);
             ASSERT_LE(diff, bound) << "T " << T << " substeps " << substeps << " k " << k << " tau " << tau << " c " << c;
           }
         });
@@ -69,14 +79,15 @@ TEST(DisturbanceEvaluator, EveryStageAgreesWithLibmSinWithinTheRoundingOfThePhas
       for (std::int64_t k = 0; k <= n50; ++k) check(k);
       const std::int64_t k_far = static_cast<std::int64_t>(std::llround(1e4 / T));
       for (std::int64_t k = k_far; k < k_far + 500; ++k) check(k);
-      std::printf("T %g s, %d substeps: max |eval - libm| / bound %.3f, / amplitude %.3g\n", T, substeps, worst, worst_rel);
+      std::printf("T %g s, %d substeps: max |eval - libm| / bound %.3f, / amplitude %.3g (%.3g up to 50 s)\n", T, substeps,
+                  worst, worst_rel, worst_rel_50);
     }
   }
 }
 
-// Against the phase in long double (the intended stage time t_k + i h / 2, t_k the simulator's
-// double k T): the evaluator is as accurate as libm's argument rounding at t_k allows,
-// A (ulp(|omega| t_k + |phase|) + 8 eps), while libm at the stage time adds tau's rounding.
+// Against the phase in long double at the intended stage time k T + i h / 2 (T the double
+// period): the evaluator is as accurate as the rounding of its anchor's libm argument allows,
+// A (ulp(|omega| t_k + |phase|) + |omega| ulp(t_k) + 8 eps); libm at the stage time is printed beside.
 TEST(DisturbanceEvaluator, EveryStageAgreesWithALongDoubleReference) {
   if (std::numeric_limits<long double>::digits <= std::numeric_limits<double>::digits)
     GTEST_SKIP() << "long double is double here";
@@ -86,17 +97,18 @@ TEST(DisturbanceEvaluator, EveryStageAgreesWithALongDoubleReference) {
   const int substeps = 4;
   DisturbanceEvaluator e(d, T, substeps);
   double worst = 0.0, worst_libm = 0.0;
-  for (std::int64_t k : {0L, 1L, 2L, 1000L, 12345L, 25000L, 5000000L}) {
+  for (std::int64_t k0 : {0L, 1000L, 12345L, 25000L, 5000000L})
+   for (std::int64_t k = k0; k < k0 + 2 * DisturbanceEvaluator::kReanchorPeriods; ++k) {
     const double t = static_cast<double>(k) * T;
     for_each_stage(T, substeps, k, [&](double tau, int i) {
       const Vec6 got = e.at(tau, k), libm = d.at(tau, k);
       for (int c = 0; c < 6; ++c) {
         const long double phase = static_cast<long double>(d.omega[c]) *
-                                      (static_cast<long double>(t) + static_cast<long double>(i) * T / (2.0L * substeps)) +
+                                      (static_cast<long double>(k) * T + static_cast<long double>(i) * T / (2.0L * substeps)) +
                                   static_cast<long double>(d.phase[c]);
         const double ref = static_cast<double>(d.amplitude[c] * std::sin(phase));
         const double A = std::abs(d.amplitude[c]);
-        const double bound = A * (ulp(std::abs(d.omega[c]) * t + std::abs(d.phase[c])) + 8.0 * eps);
+        const double bound = A * (ulp(std::abs(d.omega[c]) * t + std::abs(d.phase[c])) + std::abs(d.omega[c]) * ulp(t) + 8.0 * eps);
         worst = std::max(worst, std::abs(got[c] - ref) / bound);
         worst_libm = std::max(worst_libm, std::abs(libm[c] - ref) / bound);
         ASSERT_LE(std::abs(got[c] - ref), bound) << "k " << k << " stage " << i << " coordinate " << c;

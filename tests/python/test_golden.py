@@ -20,7 +20,7 @@ Exceptions, deliberate, both for issue 11:
 How far those changes moved the results is bounded by :func:`test_indices_match_before_item7`:
 the ISE, ITSE, IAE and ITAE of every output against ``data/indices_before_angle_addition.json``,
 computed by the package of the commit before them (c09d4d4), to 1e-12 relative (measured: at
-most 1.1e-13, in Scenario 1's SMC-SAC model reading).
+most 1.1e-13).
 """
 
 from __future__ import annotations

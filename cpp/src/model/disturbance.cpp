@@ -162,6 +162,11 @@ DisturbanceEvaluator::DisturbanceEvaluator(const Disturbance& disturbance, doubl
     }
     group_of_[i] = g;
   }
+  for (int g = 0; g < groups_; ++g) {
+    sin_T_[g] = std::sin(omega_[g] * T);
+    cos_T_[g] = std::cos(omega_[g] * T);
+  }
+  stage_.resize(static_cast<std::size_t>(stages_));
   sin_off_.resize(static_cast<std::size_t>(freqs * stages_));
   cos_off_.resize(sin_off_.size());
   for (int f = 0; f < freqs; ++f)
@@ -174,13 +179,32 @@ DisturbanceEvaluator::DisturbanceEvaluator(const Disturbance& disturbance, doubl
 }
 
 void DisturbanceEvaluator::begin_period(std::int64_t k) noexcept {
-  const double t = static_cast<double>(k) * T_;  // the simulator's t_k, the same expression
-  for (int g = 0; g < groups_; ++g) {
-    const double a = omega_[g] * t + phase_[g];  // Disturbance::at's argument at t_k
-    s0_[g] = std::sin(a);
-    c0_[g] = std::cos(a);
+  if (k == k_ + 1 && k % kReanchorPeriods != 0) {
+    for (int g = 0; g < groups_; ++g) {  // rotation through omega T
+      const double s = s0_[g], c = c0_[g];
+      s0_[g] = s * cos_T_[g] + c * sin_T_[g];
+      c0_[g] = c * cos_T_[g] - s * sin_T_[g];
+    }
+  } else {
+    const double t = static_cast<double>(k) * T_;  // the simulator's t_k, the same expression
+    for (int g = 0; g < groups_; ++g) {
+      const double a = omega_[g] * t + phase_[g];  // Disturbance::at's argument at t_k
+      s0_[g] = std::sin(a);
+      c0_[g] = std::cos(a);
+    }
   }
   k_ = k;
+  const Vec6& A = d_->amplitude;
+  for (int c = 0; c < 6; ++c) stage_[0][c] = A[c] * s0_[group_of_[c]];
+  for (int i = 1; i < stages_; ++i) {
+    double sines[6];
+    for (int g = 0; g < groups_; ++g) {
+      const std::size_t at = static_cast<std::size_t>(freq_of_[g] * stages_ + i);
+      sines[g] = s0_[g] * cos_off_[at] + c0_[g] * sin_off_[at];
+    }
+    Vec6& v = stage_[static_cast<std::size_t>(i)];
+    for (int c = 0; c < 6; ++c) v[c] = A[c] * sines[group_of_[c]];
+  }
 }
 
 Vec6 DisturbanceEvaluator::at(double tau, std::int64_t k) noexcept {
@@ -193,18 +217,7 @@ Vec6 DisturbanceEvaluator::at(double tau, std::int64_t k) noexcept {
   const int i = static_cast<int>(r + 0.5);
   if (!(std::abs(off - static_cast<double>(i) * half_h_) <= 1e-6 * half_h_)) return d_->at(tau, k);
   if (k != k_) begin_period(k);
-  Vec6 v;
-  if (i == 0) {
-    for (int c = 0; c < 6; ++c) v[c] = d_->amplitude[c] * s0_[group_of_[c]];
-    return v;
-  }
-  double sines[6];
-  for (int g = 0; g < groups_; ++g) {
-    const std::size_t at = static_cast<std::size_t>(freq_of_[g] * stages_ + i);
-    sines[g] = s0_[g] * cos_off_[at] + c0_[g] * sin_off_[at];
-  }
-  for (int c = 0; c < 6; ++c) v[c] = d_->amplitude[c] * sines[group_of_[c]];
-  return v;
+  return stage_[static_cast<std::size_t>(i)];
 }
 
 }  // namespace antisway

@@ -50,13 +50,16 @@ struct ANTISWAY_API Disturbance {
 
 // D at the RK4 stage times of a simulation with control period T and `substeps` RK4 steps per
 // period: t_k + i h / 2, i = 0 .. 2 substeps, h = T / substeps, t_k = k T. A harmonic
-// disturbance costs one libm sin and cos per distinct (omega, phase) and control period, at
-// t_k exactly as Disturbance::at computes them; the stage offsets follow by the angle-addition
-// formula sin(a + b) = sin a cos b + cos a sin b with sin, cos of omega i h / 2 tabulated at
-// construction. The value at t_k is bit-identical to Disturbance::at; at the other stages it
-// differs by a few ulp of the phase (docs/performance.md, tests/cpp/test_disturbance_eval.cpp).
-// A time that is not a stage time of its period falls back to Disturbance::at. The other kinds
-// are Disturbance::at. The disturbance must outlive the evaluator.
+// disturbance needs no libm in the loop: at the start of each period the phase of every distinct
+// (omega, phase) is carried from the last period by a rotation through omega T (sin, cos of
+// omega T tabulated at construction) and re-anchored to libm's sin, cos of omega t_k + phase (the
+// argument Disturbance::at uses) every kReanchorPeriods periods and whenever periods are skipped;
+// the stage values of the period follow by the angle-addition formula
+// sin(a + b) = sin a cos b + cos a sin b with sin, cos of omega i h / 2 tabulated too. The values
+// differ from std::sin at the stage times by a few ulp of the phase (docs/performance.md,
+// tests/cpp/test_disturbance_eval.cpp); at an anchor period the first stage is bit-identical to
+// Disturbance::at. A time that is not a stage time of its period falls back to Disturbance::at,
+// as do the other kinds. The disturbance must outlive the evaluator.
 class ANTISWAY_API DisturbanceEvaluator {
  public:
   // Allocates the tables (2 (2 substeps + 1) doubles per distinct omega); T > 0, substeps >= 1.
@@ -65,6 +68,11 @@ class ANTISWAY_API DisturbanceEvaluator {
   // D(tau) in control period k (tau in [k T, (k + 1) T]); no allocation, no libm in the loop
   // beyond the first call of a period.
   Vec6 at(double tau, std::int64_t k) noexcept;
+
+  // Rotations between anchors: the phasor's error grows by ~1 ulp per period, so 32 periods
+  // keep it within a few 1e-15 (measured in the test), and the anchor's libm sin and cos cost
+  // 1/32 of what they would per period.
+  static constexpr std::int64_t kReanchorPeriods = 32;
 
  private:
   void begin_period(std::int64_t k) noexcept;
@@ -78,8 +86,10 @@ class ANTISWAY_API DisturbanceEvaluator {
   int freq_of_[6] = {0, 0, 0, 0, 0, 0};  // per group: its row of the offset tables
   double omega_[6] = {}, phase_[6] = {};
   std::vector<double> sin_off_, cos_off_;  // [freq * stages_ + i]
-  std::int64_t k_ = -1;               // period of s0_, c0_
+  double sin_T_[6] = {}, cos_T_[6] = {};   // per group: sin, cos of omega T
+  std::int64_t k_ = -1;               // period of s0_, c0_ and of stage_
   double s0_[6] = {}, c0_[6] = {};     // sin, cos of omega t_k + phase per group
+  std::vector<Vec6> stage_;           // D at the stage times of period k_
 };
 
 }  // namespace antisway
