@@ -178,8 +178,22 @@ def itae(t: np.ndarray, err: np.ndarray) -> float:
     return trapezoid(np.asarray(t, dtype=float) * np.sum(np.abs(e), axis=1), t)
 
 
+def _row_sum(x: np.ndarray) -> np.ndarray:
+    # The same numbers as np.sum(x, axis=1) (for two columns that is x0 + x1, for one x0),
+    # without numpy's reduction over a short strided axis, which costs more than the arithmetic.
+    if x.shape[1] == 1:
+        return x[:, 0].copy()
+    if x.shape[1] == 2:
+        return x[:, 0] + x[:, 1]
+    return np.sum(x, axis=1)
+
+
 def integral_indices(t: np.ndarray, err: np.ndarray) -> Dict[str, float]:
     """ISE, ITSE, IAE and ITAE of one output.
+
+    The same numbers as :func:`ise`, :func:`itse`, :func:`iae` and :func:`itae` (the same
+    operations in the same order), with the squares, absolute values and time steps computed
+    once for the four.
 
     Parameters
     ----------
@@ -193,7 +207,20 @@ def integral_indices(t: np.ndarray, err: np.ndarray) -> Dict[str, float]:
     dict
         ``{"ISE": ..., "ITSE": ..., "IAE": ..., "ITAE": ...}``.
     """
-    return {"ISE": ise(t, err), "ITSE": itse(t, err), "IAE": iae(t, err), "ITAE": itae(t, err)}
+    e = _as_2d(err, t)
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1:
+        raise ValueError(f"y and t must be 1-D of the same length, got {e.shape[:1]} and {t.shape}")
+    if t.size < 2:
+        return {"ISE": 0.0, "ITSE": 0.0, "IAE": 0.0, "ITAE": 0.0}
+    dt = np.diff(t)
+
+    def trap(y: np.ndarray) -> float:  # trapezoid() with dt computed once
+        return float(0.5 * np.sum((y[1:] + y[:-1]) * dt))
+
+    sq = _row_sum(e * e)
+    ab = _row_sum(np.abs(e))
+    return {"ISE": trap(sq), "ITSE": trap(t * sq), "IAE": trap(ab), "ITAE": trap(t * ab)}
 
 
 def total_variation_rate(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
