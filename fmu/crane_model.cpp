@@ -3,6 +3,8 @@
 // the harmonic D(t) of the parameters (evaluated at the RK4 stage times, as in the simulator)
 // plus the disturbance input (held over the step).
 #include <cmath>
+#include <cstdint>
+#include <optional>
 
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/dynamics.hpp"
@@ -65,6 +67,7 @@ class CraneInstance final : public Instance {
       p[i] = v[ph + i];
     }
     harmonic_ = Disturbance::harmonic(a, w, p);
+    evaluator_.reset();
     if (ConfigStatus s = harmonic_.validate(); !s.ok()) return s.message;
     substeps_ = static_cast<int>(v[vr_of(m, "substeps")]);
     vr_force_ = vr_of(m, "force[0]");
@@ -96,10 +99,17 @@ class CraneInstance final : public Instance {
     Vec6 extra;
     for (int i = 0; i < 6; ++i) extra[i] = v[vr_dist_ + i];
     const double dt = h / substeps_;
+    // The harmonic at the stage times as the native simulator evaluates it (DisturbanceEvaluator
+    // for period h, communication point t = k h), so a co-simulation reproduces its logs.
+    if (!evaluator_ || evaluator_h_ != h) {
+      evaluator_.emplace(harmonic_, h, substeps_);
+      evaluator_h_ = h;
+    }
+    const std::int64_t k = std::llround(t / h);
     for (int j = 0; j < substeps_; ++j) {
       const double tj = t + j * dt;
       const DynamicsStatus s = rk4_step(params_, state_, tj, dt, force, [&](double tau) -> Vec6 {
-        return harmonic_.at(tau, 0) + extra;
+        return evaluator_->at(tau, k) + extra;
       });
       if (s != DynamicsStatus::kOk)
         return "plant step failed at t = " + format_value(tj) + " s: " + to_string(s);
@@ -112,6 +122,8 @@ class CraneInstance final : public Instance {
   CraneParams params_;
   State state_;
   Disturbance harmonic_;
+  std::optional<DisturbanceEvaluator> evaluator_;  // made at the first step, for its step size
+  double evaluator_h_ = 0.0;
   int substeps_ = 4;
   std::size_t vr_force_ = 0, vr_dist_ = 0, vr_q_ = 0, vr_qd_ = 0, vr_hook_ = 0, vr_payload_ = 0;
 };
