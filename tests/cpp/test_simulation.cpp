@@ -440,7 +440,7 @@ TEST(Simulation, LogRowsAreConsistent) {
   const SimulationSummary sum = simulate(cfg, asmc, log.view());
   ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
   const QuinticReference ref;
-  for (std::int64_t k = 0; k < sum.samples; k += 37) {
+  for (std::int64_t k = 0; k < sum.samples; k += 16) {
     const std::size_t k2 = static_cast<std::size_t>(2 * k), k6 = static_cast<std::size_t>(6 * k);
     const double t = static_cast<double>(k) * 0.002;
     EXPECT_EQ(log.t[static_cast<std::size_t>(k)], t);
@@ -448,8 +448,16 @@ TEST(Simulation, LogRowsAreConsistent) {
     EXPECT_EQ(log.q_ref[k2], r.pos[0]);
     EXPECT_EQ(log.qd_ref[k2 + 1], r.vel[1]);
     EXPECT_EQ(log.qdd_ref[k2], r.acc[0]);
-    const Vec6 d = cfg.disturbance.at(t, k);
-    for (int j = 0; j < 6; ++j) EXPECT_EQ(log.disturbance[k6 + static_cast<std::size_t>(j)], d[j]);
+    // D(t_k) is the DisturbanceEvaluator's: Disturbance::at to a few ulp of the phase (1e-11 of
+    // the amplitude here, t <= 1 s; tests/cpp/test_disturbance_eval.cpp), the same bits at an
+    // anchor period.
+    const Vec6 d_at = cfg.disturbance.at(t, k);
+    Vec6 d;
+    for (int j = 0; j < 6; ++j) {
+      d[j] = log.disturbance[k6 + static_cast<std::size_t>(j)];
+      EXPECT_NEAR(d[j], d_at[j], 1e-11 * std::abs(cfg.disturbance.amplitude[j]));
+      if (k % DisturbanceEvaluator::kReanchorPeriods == 0) EXPECT_EQ(d[j], d_at[j]);
+    }
     Vec6 q, qd, qdd;
     for (int j = 0; j < 6; ++j) {
       q[j] = log.q[k6 + static_cast<std::size_t>(j)];
