@@ -146,64 +146,62 @@ DisturbanceEvaluator::DisturbanceEvaluator(const Disturbance& disturbance, doubl
   inv_half_h_ = (2.0 * substeps) / T;
   if (!harmonic_) return;
   const Disturbance& d = disturbance;
-  int freqs = 0;
-  double freq_omega[6] = {};
+  // Distinct (omega, phase) pairs: libm's sin and cos run once per pair at an anchor.
   for (int i = 0; i < 6; ++i) {
     int g = 0;
     while (g < groups_ && !(omega_[g] == d.omega[i] && phase_[g] == d.phase[i])) ++g;
     if (g == groups_) {
       omega_[g] = d.omega[i];
       phase_[g] = d.phase[i];
-      int f = 0;
-      while (f < freqs && !(freq_omega[f] == d.omega[i])) ++f;
-      if (f == freqs) freq_omega[freqs++] = d.omega[i];
-      freq_of_[g] = f;
       ++groups_;
     }
     group_of_[i] = g;
   }
-  for (int g = 0; g < groups_; ++g) {
-    sin_T_[g] = std::sin(omega_[g] * T);
-    cos_T_[g] = std::cos(omega_[g] * T);
+  for (int c = 0; c < 6; ++c) {
+    sin_T_[c] = std::sin(d.omega[c] * T);
+    cos_T_[c] = std::cos(d.omega[c] * T);
   }
   stage_.resize(static_cast<std::size_t>(stages_));
-  sin_off_.resize(static_cast<std::size_t>(freqs * stages_));
+  sin_off_.resize(static_cast<std::size_t>(6 * stages_));
   cos_off_.resize(sin_off_.size());
-  for (int f = 0; f < freqs; ++f)
-    for (int i = 0; i < stages_; ++i) {
+  for (int i = 0; i < stages_; ++i)
+    for (int c = 0; c < 6; ++c) {
       // omega i h / 2 from the exact rational offset i T / (2 substeps), one rounding each.
-      const double b = freq_omega[f] * (static_cast<double>(i) * T / (2.0 * substeps));
-      sin_off_[static_cast<std::size_t>(f * stages_ + i)] = std::sin(b);
-      cos_off_[static_cast<std::size_t>(f * stages_ + i)] = std::cos(b);
+      const double b = d.omega[c] * (static_cast<double>(i) * T / (2.0 * substeps));
+      sin_off_[static_cast<std::size_t>(6 * i + c)] = std::sin(b);
+      cos_off_[static_cast<std::size_t>(6 * i + c)] = std::cos(b);
     }
 }
 
 void DisturbanceEvaluator::begin_period(std::int64_t k) noexcept {
   if (k == k_ + 1 && k % kReanchorPeriods != 0) {
-    for (int g = 0; g < groups_; ++g) {  // rotation through omega T
-      const double s = s0_[g], c = c0_[g];
-      s0_[g] = s * cos_T_[g] + c * sin_T_[g];
-      c0_[g] = c * cos_T_[g] - s * sin_T_[g];
+    for (int c = 0; c < 6; ++c) {  // rotation through omega T
+      const double s = s0_[c], co = c0_[c];
+      s0_[c] = s * cos_T_[c] + co * sin_T_[c];
+      c0_[c] = co * cos_T_[c] - s * sin_T_[c];
     }
   } else {
     const double t = static_cast<double>(k) * T_;  // the simulator's t_k, the same expression
+    double sg[6], cg[6];
     for (int g = 0; g < groups_; ++g) {
       const double a = omega_[g] * t + phase_[g];  // Disturbance::at's argument at t_k
-      s0_[g] = std::sin(a);
-      c0_[g] = std::cos(a);
+      sg[g] = std::sin(a);
+      cg[g] = std::cos(a);
+    }
+    for (int c = 0; c < 6; ++c) {
+      s0_[c] = sg[group_of_[c]];
+      c0_[c] = cg[group_of_[c]];
     }
   }
   k_ = k;
-  const Vec6& A = d_->amplitude;
-  for (int c = 0; c < 6; ++c) stage_[0][c] = A[c] * s0_[group_of_[c]];
+  const double* A = d_->amplitude.data();
+  double* v0 = stage_[0].data();
+  for (int c = 0; c < 6; ++c) v0[c] = A[c] * s0_[c];
   for (int i = 1; i < stages_; ++i) {
-    double sines[6];
-    for (int g = 0; g < groups_; ++g) {
-      const std::size_t at = static_cast<std::size_t>(freq_of_[g] * stages_ + i);
-      sines[g] = s0_[g] * cos_off_[at] + c0_[g] * sin_off_[at];
-    }
-    Vec6& v = stage_[static_cast<std::size_t>(i)];
-    for (int c = 0; c < 6; ++c) v[c] = A[c] * sines[group_of_[c]];
+    const double* co = cos_off_.data() + 6 * i;
+    const double* so = sin_off_.data() + 6 * i;
+    double* v = stage_[static_cast<std::size_t>(i)].data();
+    for (int c = 0; c < 6; ++c) v[c] = A[c] * (s0_[c] * co[c] + c0_[c] * so[c]);
   }
 }
 

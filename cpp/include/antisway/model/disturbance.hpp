@@ -62,7 +62,7 @@ struct ANTISWAY_API Disturbance {
 // as do the other kinds. The disturbance must outlive the evaluator.
 class ANTISWAY_API DisturbanceEvaluator {
  public:
-  // Allocates the tables (2 (2 substeps + 1) doubles per distinct omega); T > 0, substeps >= 1.
+  // Allocates the tables (18 (2 substeps + 1) doubles); T > 0, substeps >= 1.
   DisturbanceEvaluator(const Disturbance& disturbance, double T, int substeps);
 
   // D(tau) in control period k (tau in [k T, (k + 1) T]); no allocation, no libm in the loop
@@ -83,12 +83,13 @@ class ANTISWAY_API DisturbanceEvaluator {
   bool harmonic_ = false;
   int groups_ = 0;                    // distinct (omega, phase) pairs
   int group_of_[6] = {0, 0, 0, 0, 0, 0};
-  int freq_of_[6] = {0, 0, 0, 0, 0, 0};  // per group: its row of the offset tables
   double omega_[6] = {}, phase_[6] = {};
-  std::vector<double> sin_off_, cos_off_;  // [freq * stages_ + i]
-  double sin_T_[6] = {}, cos_T_[6] = {};   // per group: sin, cos of omega T
+  // Per coordinate c (coordinates of one group carry the same numbers, so the loops over c
+  // run without gathers and vectorise): offsets [6 i + c], rotation and phasor.
+  std::vector<double> sin_off_, cos_off_;
+  double sin_T_[6] = {}, cos_T_[6] = {};   // sin, cos of omega_c T
   std::int64_t k_ = -1;               // period of s0_, c0_ and of stage_
-  double s0_[6] = {}, c0_[6] = {};     // sin, cos of omega t_k + phase per group
+  double s0_[6] = {}, c0_[6] = {};     // sin, cos of omega_c t_k + phase_c
   std::vector<Vec6> stage_;           // D at the stage times of period k_
 };
 
