@@ -131,3 +131,91 @@ Vec6 Disturbance::at(double t, std::int64_t interval) const noexcept {
 }
 
 }  // namespace antisway
+
+namespace antisway {
+
+DisturbanceEvaluator::DisturbanceEvaluator(const Disturbance& disturbance, double T, int substeps)
+    : d_(&disturbance), harmonic_(disturbance.kind == DisturbanceKind::kHarmonic) {
+  if (!(T > 0.0) || !std::isfinite(T))
+    throw ConfigError(ConfigStatus::violation("DisturbanceEvaluator", "T", T, Range::positive().describe()));
+  if (substeps < 1)
+    throw ConfigError(ConfigStatus::violation("DisturbanceEvaluator", "substeps", substeps, ">= 1"));
+  T_ = T;
+  stages_ = 2 * substeps + 1;
+  half_h_ = T / (2.0 * substeps);
+  inv_half_h_ = (2.0 * substeps) / T;
+  if (!harmonic_) return;
+  const Disturbance& d = disturbance;
+  // Distinct (omega, phase) pairs: libm's sin and cos run once per pair at an anchor.
+  for (int i = 0; i < 6; ++i) {
+    int g = 0;
+    while (g < groups_ && !(omega_[g] == d.omega[i] && phase_[g] == d.phase[i])) ++g;
+    if (g == groups_) {
+      omega_[g] = d.omega[i];
+      phase_[g] = d.phase[i];
+      ++groups_;
+    }
+    group_of_[i] = g;
+  }
+  for (int c = 0; c < 6; ++c) {
+    sin_T_[c] = std::sin(d.omega[c] * T);
+    cos_T_[c] = std::cos(d.omega[c] * T);
+  }
+  stage_.resize(static_cast<std::size_t>(stages_));
+  sin_off_.resize(static_cast<std::size_t>(6 * stages_));
+  cos_off_.resize(sin_off_.size());
+  for (int i = 0; i < stages_; ++i)
+    for (int c = 0; c < 6; ++c) {
+      // omega i h / 2 from the exact rational offset i T / (2 substeps), one rounding each.
+      const double b = d.omega[c] * (static_cast<double>(i) * T / (2.0 * substeps));
+      sin_off_[static_cast<std::size_t>(6 * i + c)] = std::sin(b);
+      cos_off_[static_cast<std::size_t>(6 * i + c)] = std::cos(b);
+    }
+}
+
+void DisturbanceEvaluator::begin_period(std::int64_t k) noexcept {
+  if (k == k_ + 1 && k % kReanchorPeriods != 0) {
+    for (int c = 0; c < 6; ++c) {  // rotation through omega T
+      const double s = s0_[c], co = c0_[c];
+      s0_[c] = s * cos_T_[c] + co * sin_T_[c];
+      c0_[c] = co * cos_T_[c] - s * sin_T_[c];
+    }
+  } else {
+    const double t = static_cast<double>(k) * T_;  // the simulator's t_k, the same expression
+    double sg[6], cg[6];
+    for (int g = 0; g < groups_; ++g) {
+      const double a = omega_[g] * t + phase_[g];  // Disturbance::at's argument at t_k
+      sg[g] = std::sin(a);
+      cg[g] = std::cos(a);
+    }
+    for (int c = 0; c < 6; ++c) {
+      s0_[c] = sg[group_of_[c]];
+      c0_[c] = cg[group_of_[c]];
+    }
+  }
+  k_ = k;
+  const double* A = d_->amplitude.data();
+  double* v0 = stage_[0].data();
+  for (int c = 0; c < 6; ++c) v0[c] = A[c] * s0_[c];
+  for (int i = 1; i < stages_; ++i) {
+    const double* co = cos_off_.data() + 6 * i;
+    const double* so = sin_off_.data() + 6 * i;
+    double* v = stage_[static_cast<std::size_t>(i)].data();
+    for (int c = 0; c < 6; ++c) v[c] = A[c] * (s0_[c] * co[c] + c0_[c] * so[c]);
+  }
+}
+
+Vec6 DisturbanceEvaluator::at(double tau, std::int64_t k) noexcept {
+  if (!harmonic_) return d_->at(tau, k);
+  const double off = tau - static_cast<double>(k) * T_;
+  const double r = off * inv_half_h_;
+  // A stage time of period k: within 1e-6 of a half step of t_k + i h / 2 (rounding of the
+  // stage times is ~1e-16 relative); anything else is evaluated directly.
+  if (!(r > -0.5 && r < static_cast<double>(stages_) - 0.5)) return d_->at(tau, k);
+  const int i = static_cast<int>(r + 0.5);
+  if (!(std::abs(off - static_cast<double>(i) * half_h_) <= 1e-6 * half_h_)) return d_->at(tau, k);
+  if (k != k_) begin_period(k);
+  return stage_[static_cast<std::size_t>(i)];
+}
+
+}  // namespace antisway

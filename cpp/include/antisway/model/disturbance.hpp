@@ -48,4 +48,49 @@ struct ANTISWAY_API Disturbance {
   Vec6 at(double t, std::int64_t interval) const noexcept;
 };
 
+// D at the RK4 stage times of a simulation with control period T and `substeps` RK4 steps per
+// period: t_k + i h / 2, i = 0 .. 2 substeps, h = T / substeps, t_k = k T. A harmonic
+// disturbance needs no libm in the loop: at the start of each period the phase of every distinct
+// (omega, phase) is carried from the last period by a rotation through omega T (sin, cos of
+// omega T tabulated at construction) and re-anchored to libm's sin, cos of omega t_k + phase (the
+// argument Disturbance::at uses) every kReanchorPeriods periods and whenever periods are skipped;
+// the stage values of the period follow by the angle-addition formula
+// sin(a + b) = sin a cos b + cos a sin b with sin, cos of omega i h / 2 tabulated too. The values
+// differ from std::sin at the stage times by a few ulp of the phase (docs/performance.md,
+// tests/cpp/test_disturbance_eval.cpp); at an anchor period the first stage is bit-identical to
+// Disturbance::at. A time that is not a stage time of its period falls back to Disturbance::at,
+// as do the other kinds. The disturbance must outlive the evaluator.
+class ANTISWAY_API DisturbanceEvaluator {
+ public:
+  // Allocates the tables (18 (2 substeps + 1) doubles); T > 0, substeps >= 1.
+  DisturbanceEvaluator(const Disturbance& disturbance, double T, int substeps);
+
+  // D(tau) in control period k (tau in [k T, (k + 1) T]); no allocation, no libm in the loop
+  // beyond the first call of a period.
+  Vec6 at(double tau, std::int64_t k) noexcept;
+
+  // Rotations between anchors: the phasor's error grows by ~1 ulp per period, so 32 periods
+  // keep it within a few 1e-15 (measured in the test), and the anchor's libm sin and cos cost
+  // 1/32 of what they would per period.
+  static constexpr std::int64_t kReanchorPeriods = 32;
+
+ private:
+  void begin_period(std::int64_t k) noexcept;
+
+  const Disturbance* d_;
+  double T_ = 0.0, half_h_ = 0.0, inv_half_h_ = 0.0;
+  int stages_ = 0;                    // 2 substeps + 1 offsets
+  bool harmonic_ = false;
+  int groups_ = 0;                    // distinct (omega, phase) pairs
+  int group_of_[6] = {0, 0, 0, 0, 0, 0};
+  double omega_[6] = {}, phase_[6] = {};
+  // Per coordinate c (coordinates of one group carry the same numbers, so the loops over c
+  // run without gathers and vectorise): offsets [6 i + c], rotation and phasor.
+  std::vector<double> sin_off_, cos_off_;
+  double sin_T_[6] = {}, cos_T_[6] = {};   // sin, cos of omega_c T
+  std::int64_t k_ = -1;               // period of s0_, c0_ and of stage_
+  double s0_[6] = {}, c0_[6] = {};     // sin, cos of omega_c t_k + phase_c
+  std::vector<Vec6> stage_;           // D at the stage times of period k_
+};
+
 }  // namespace antisway
