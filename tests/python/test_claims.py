@@ -10,7 +10,10 @@ left out: each changes a row's ``holds`` here.
 from __future__ import annotations
 
 import copy
+import json
 import math
+import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -269,3 +272,34 @@ def test_per_axis_comparisons_compare_the_same_axis(cid, field):
     assert _holds(claims, cid) == [False]
     claims = _claims(p=_good_proposed(**{field: (1.0, 3.0)}), b=_good_baseline(**{field: (4.0, 2.0)}))
     assert _holds(claims, cid) == [False]
+
+
+# -- the texts that reach report.md and details.json, pinned --------------------------------------
+# Claim, interpretation and every row's measured text of made-up runs with a distinct value per
+# axis and per run: a changed wording, unit, number format or a swapped axis changes the golden.
+# Regenerate deliberately (after checking the report reads right) with
+#   .venv/bin/python tests/python/test_claims.py --update
+GOLDEN = Path(__file__).parent / "data" / "claims_golden.json"
+
+
+def _golden_cases():
+    p = _good_proposed(max_tracking_error_m=(0.0123, 0.0456), residual_tracking_error_m=(1.5e-4, 2.5e-4),
+                       max_hook_swing_rad=0.04321, max_payload_swing_rad=0.05432, force_peak_N=(11.5, 12.5),
+                       force_rms_N=(1.25, 1.75), residual_force_rms_N=(0.125, 0.175), chattering_N_per_s=(1.234, 1.567))
+    b = _good_baseline(max_tracking_error_m=(0.0234, 0.0567), residual_tracking_error_m=(3.5e-4, 4.5e-4),
+                       force_peak_N=(21.5, 22.5), force_rms_N=(2.25, 2.75), chattering_N_per_s=(2.345, 2.678))
+    both = {"asmc_tde": FakeRun(p, "asmc_tde"), "smc_sac_plain": FakeRun(b, "smc_sac_plain", success=False, holds=97)}
+    other = {"tde_lqr": FakeRun(p, "tde_lqr", gains_known=False), "smc_sac_model": FakeRun(b, "smc_sac_model")}
+    return {"both": evaluate_claims(both), "tde_lqr_first": evaluate_claims(other, proposed="tde_lqr")}
+
+
+def _golden_text():
+    return json.dumps({k: [c.to_dict() for c in v] for k, v in _golden_cases().items()}, indent=1) + "\n"
+
+
+def test_claim_texts_are_pinned():
+    assert _golden_text() == GOLDEN.read_text()
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--update"]:
+    GOLDEN.write_text(_golden_text())
