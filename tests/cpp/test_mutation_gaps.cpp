@@ -2,13 +2,25 @@
 // kills a mutant that survived the rest of the suite.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <vector>
 
+#include <Eigen/LU>
+
+#include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/disturbance.hpp"
+#include "antisway/model/dynamics.hpp"
+#include "antisway/rt/realtime_loop.hpp"
+#include "antisway/sim/simulation.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
+using namespace antisway::test;
 
 // FaultPolicy::check: every coordinate alone beyond its bound is out of range (a check that
 // needed both axes at once, `||` -> `&&`, survived: the tests moved x and y together).
@@ -43,6 +55,179 @@ TEST(MutationGaps, TableDisturbanceInterpolatesLinearly) {
     EXPECT_DOUBLE_EQ(d.at(2.0, 0)[i], 0.5 * v1 + 0.5 * v2);
     EXPECT_EQ(d.at(5.0, 0)[i], v2);
   }
+}
+
+// The swing model of TDE-LQR's design against the plant's own terms at rest, with l1 != 1 and
+// every mass, length and damping distinct (`mA l1 l1` -> `mA l1 / l1` survived: all tests had
+// l1 = 1). Independent computation: M0 th'' + M_ua a + K th + D th' = 0 with M0, M_ua from
+// mass_matrix(), K and D central differences of gravity() and resistance() (exact up to
+// rounding for D, O(h^2) for K: tolerance 1e-7 relative).
+TEST(MutationGaps, TdeLqrSwingModelMatchesThePlantLinearisedAtRest) {
+  CraneParams p;
+  p.l1 = 2.5;
+  p.l2 = 0.7;
+  p.m1 = 4.0;
+  p.m2 = 6.0;
+  p.g = 9.81;
+  p.d_1 = 0.03;
+  p.d_3 = 0.07;
+  Mat6x6 A;
+  Vec6 B;
+  pendulum_axis_model(p, A, B);
+  const int u[2] = {2, 4};  // th1, th3: the swing of the x-axis
+  const Mat6 M0 = mass_matrix(p, Vec6::Zero());
+  Mat2 Muu, K, D;
+  Vec2 Mua;
+  const double h = 1e-6;
+  for (int r = 0; r < 2; ++r) {
+    Mua[r] = M0(u[r], 0);
+    for (int c = 0; c < 2; ++c) {
+      Muu(r, c) = M0(u[r], u[c]);
+      Vec6 dq = Vec6::Zero();
+      dq[u[c]] = h;
+      K(r, c) = (gravity(p, dq)[u[r]] - gravity(p, -dq)[u[r]]) / (2 * h);
+      D(r, c) = (resistance(p, dq)[u[r]] - resistance(p, -dq)[u[r]]) / (2 * h);
+    }
+  }
+  const Mat2 Minv = Muu.inverse();
+  const Mat2 AK = -Minv * K, AD = -Minv * D;
+  const Vec2 BA = -Minv * Mua;
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_NEAR(B[4 + r], BA[r], 1e-7 * BA.cwiseAbs().maxCoeff()) << r;
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(A(4 + r, 2 + c), AK(r, c), 1e-7 * AK.cwiseAbs().maxCoeff()) << r << c;
+      EXPECT_NEAR(A(4 + r, 4 + c), AD(r, c), 1e-7 * AD.cwiseAbs().maxCoeff()) << r << c;
+    }
+  }
+}
+
+// Beyond 8 rad the dynamics take libm's sin/cos: the same accelerations as 4 pi lower (fast
+// path), with four different angles (`sin(x[1])` -> `sin(x[2])` survived: equal angles only).
+TEST(MutationGaps, LibmPathBeyondEightRadiansGivesTheSameDynamics) {
+  const CraneParams p;
+  Vec6 q, qd, up;
+  q << 0.3, -0.2, 0.1, -0.25, 0.35, -0.4;
+  qd << 0.2, -0.1, 0.3, 0.5, -0.7, 0.4;
+  up = q;
+  for (int i = 2; i < 6; ++i) up[i] += 4 * M_PI;  // 12.1 .. 12.9 rad
+  const Vec2 F(3.0, -2.0);
+  const Vec6 d = Vec6::Constant(0.1);
+  Vec6 a_low, a_high;
+  ASSERT_EQ(forward_dynamics(p, q, qd, F, d, a_low), DynamicsStatus::kOk);
+  ASSERT_EQ(forward_dynamics(p, up, qd, F, d, a_high), DynamicsStatus::kOk);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(a_high[i], a_low[i], 1e-12 * a_low.cwiseAbs().maxCoeff()) << i;
+}
+
+// A jog short enough that the peak acceleration sqrt(J dv) stays below A: J dv = 0.1 (the
+// floor `max(0, ..)` -> `max(1, ..)` survived: every test planned J dv + a0^2/2 > 1). From rest
+// to 0.1 m/s with J = 1 m/s^3: ramps of sqrt(0.1) s up and down, peak sqrt(0.1) m/s^2.
+TEST(MutationGaps, ShortJogPeaksAtTheSquareRootOfJerkTimesSpeedChange) {
+  ReferenceLimits l;
+  l.max_velocity = Vec2::Constant(1.0);
+  l.max_acceleration = Vec2::Constant(0.4);
+  l.max_jerk = Vec2::Constant(1.0);
+  auto at = [&](double t) {  // sample() never goes back in time: a fresh generator per instant
+    OnlineReference ref(l);
+    ref.reset(Vec2::Zero(), 0.0);
+    EXPECT_EQ(ref.set_velocity(Vec2(0.1, -0.05), 0.0), ReferenceResult::kOk);
+    return ref.sample(t);
+  };
+  const double tp[2] = {std::sqrt(0.1), std::sqrt(0.05)};
+  for (int i = 0; i < 2; ++i) {
+    const double sgn = i == 0 ? 1.0 : -1.0;
+    EXPECT_NEAR(at(tp[i]).acc[i], sgn * tp[i], 1e-12) << i;  // the peak, at t = sqrt(dv / J)
+    EXPECT_NEAR(at(0.5 * tp[i]).acc[i], sgn * 0.5 * tp[i], 1e-12) << i;
+    EXPECT_NEAR(at(2 * tp[i]).vel[i], sgn * tp[i] * tp[i], 1e-12) << i;  // arrived
+    EXPECT_NEAR(at(2 * tp[i]).acc[i], 0.0, 1e-12) << i;
+    EXPECT_NEAR(at(5.0).vel[i], sgn * tp[i] * tp[i], 1e-12) << i;
+  }
+}
+
+// The 0-quantile is the bin of the smallest sample (a rank clamped to [2, n] survived: no test
+// asked for q = 0 with the two smallest samples in different bins).
+TEST(MutationGaps, ZeroQuantileIsTheBinOfTheSmallestSample) {
+  LatencyHistogram h(10, 1.0);
+  for (std::int64_t ns : {7200, 500, 3500}) h.record_ns(ns);
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(std::nan("")), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0 / 3.0), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.34), 4.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(2.0), 7.2);
+}
+
+// Wall-clock timing of the loop, as bounds that load cannot break (a loaded machine only wakes
+// later): the first call comes at least one period after run() starts (the first deadline),
+// and call k ends before deadline k+1 (an overrun skips the deadlines already past), so
+// w_k - w_0 < t_{k+1} for the scheduled times t_k the body receives. A period paced 1.5x
+// longer than scheduled, or a first deadline in the past, breaks one of them (both survived).
+TEST(MutationGaps, LoopWakesOnTheScheduledGrid) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.005;
+  c.max_cycles = 40;
+  RealtimeLoop loop(c);
+  std::vector<std::int64_t> wall;
+  std::vector<double> sched;
+  wall.reserve(64);
+  sched.reserve(64);
+  auto now = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  const std::int64_t before = now();
+  loop.run([&](std::int64_t, double t) {
+    wall.push_back(now());
+    sched.push_back(t);
+    return true;
+  });
+  ASSERT_EQ(wall.size(), 40u);
+  EXPECT_GE(wall[0] - before, 5'000'000);
+  for (std::size_t k = 0; k + 1 < wall.size(); ++k)
+    EXPECT_LT(static_cast<double>(wall[k] - wall[0]), sched[k + 1] * 1e9 + 1.0) << k;
+}
+
+// One control period of a run with the paper's harmonic disturbance, integrated here by an
+// RK4 of its own (the logged force held, D evaluated at t_k + j h, + h/2, + h of each sub-step)
+// from the logged state, against the logged next state (a sub-step time `t + j h` -> `t + j / h`
+// survived the ctest run: no C++ test had a time-varying disturbance in a simulation).
+TEST(MutationGaps, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 0.4;
+  cfg.substeps = 4;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double h = kPeriod / cfg.substeps;
+  auto f = [&](double t, const Vec6& q, const Vec6& qd, const Vec2& F, Vec6& qdd) {
+    ASSERT_EQ(forward_dynamics(cfg.plant, q, qd, F, cfg.disturbance.at(t, 0), qdd), DynamicsStatus::kOk);
+  };
+  auto row = [](const std::vector<double>& v, std::int64_t k, int w) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data() + k * w, w);
+  };
+  double worst_q = 0.0, worst_qd = 0.0;
+  for (std::int64_t k = 0; k + 1 < n; ++k) {
+    Vec6 q = row(log.q, k, 6), qd = row(log.qd, k, 6);
+    const Vec2 F = row(log.force, k, 2);
+    for (int j = 0; j < cfg.substeps; ++j) {
+      const double t = k * kPeriod + j * h;
+      Vec6 a1, a2, a3, a4;
+      f(t, q, qd, F, a1);
+      const Vec6 q2 = q + 0.5 * h * qd, qd2 = qd + 0.5 * h * a1;
+      f(t + 0.5 * h, q2, qd2, F, a2);
+      const Vec6 q3 = q + 0.5 * h * qd2, qd3 = qd + 0.5 * h * a2;
+      f(t + 0.5 * h, q3, qd3, F, a3);
+      const Vec6 q4 = q + h * qd3, qd4 = qd + h * a3;
+      f(t + h, q4, qd4, F, a4);
+      q += h / 6 * (qd + 2 * qd2 + 2 * qd3 + qd4);
+      qd += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    }
+    worst_q = std::max(worst_q, (q - row(log.q, k + 1, 6)).cwiseAbs().maxCoeff());
+    worst_qd = std::max(worst_qd, (qd - row(log.qd, k + 1, 6)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_q, 1e-13);
+  EXPECT_LT(worst_qd, 1e-11);
 }
 
 }  // namespace

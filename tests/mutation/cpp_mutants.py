@@ -33,10 +33,6 @@ ROOT = Path(__file__).resolve().parents[2]
 #: What the scratch copy needs to configure the library and its C++ tests.
 COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp")
 
-#: Fails on a loaded machine without any mutation (measured: largest acceleration step 0.71-1.01
-#: against its bound 0.5, load average 16 on 2 cores), so it says nothing about a mutant.
-LOAD_SENSITIVE = "RealtimeLoop.GoalsFromAnotherThreadReachTheReferenceMidMove"
-
 #: One alternative per token, as mutmut does for Python: (regex, replacement). The binary
 #: operators need a space on both sides (the code is clang-formatted), so template brackets,
 #: unary minus, pointers and stream operators are not matched.
@@ -181,15 +177,16 @@ def main(argv: Optional[List[str]] = None) -> int:
     logs = args.out / "cpp_logs"
     logs.mkdir(exist_ok=True)
     sync_copy(src)
+    # Release with assertions on (the nomalloc build's -UNDEBUG): Eigen's bounds checks abort on an
+    # index one past a fixed-size vector, which a plain Release build reads silently.
     configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                 "-DANTISWAY_BUILD_TESTS=ON"]
+                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON"]
     compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
     # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop tests
-    # have timing margins a loaded machine can exceed once. One of them fails on every try on a
-    # loaded machine without any mutation (the operator thread's goal lands later than its bound
-    # assumes, docs/reliability.md): it is left out of the mutant runs.
+    # have timing margins a loaded machine can exceed once. Every test is run (the RealtimeLoop
+    # goals test, once left out, no longer depends on load: docs/reliability.md).
     ctest = ["ctest", "--test-dir", str(build), "--no-tests=error", "-j", str(args.jobs), "--stop-on-failure",
-             "--timeout", str(args.timeout), "--repeat", "until-pass:3", "-E", "^" + re.escape(LOAD_SENSITIVE) + "$"]
+             "--timeout", str(args.timeout), "--repeat", "until-pass:3"]
     t_start = time.monotonic()
     for cmd, name in ((configure, "configure"), (compile_, "build"), (ctest, "baseline")):
         rc, _ = run(cmd, None, logs / f"{name}.log")
