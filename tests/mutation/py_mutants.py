@@ -83,6 +83,10 @@ def _results(work: Path) -> Dict[str, str]:
     return out
 
 
+_DIFFS = ("import json, sys\nfrom mutmut.mutation.diff_apply import get_diff_for_mutant\n"
+          "print(json.dumps({k: get_diff_for_mutant(k) for k in sys.argv[1:]}))")
+
+
 def _mutmut(python: str) -> str:
     return str(Path(python).parent / "mutmut")
 
@@ -106,9 +110,11 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
     pending = sorted(k for k, s in st.items() if s == "not checked")
     survived = sorted(k for k, s in st.items() if s not in KILLED and s != "not checked")
     diffs = []
-    for key in survived if diffs_too else ():
-        show = subprocess.run([_mutmut(python), "show", key], cwd=work, env=env, capture_output=True, text=True)
-        diffs.append(f"## {name}: {key} ({st[key]})\n{show.stdout.strip()}\n")
+    if diffs_too and survived:
+        # one process for every diff (``mutmut show`` per survivor takes a second each)
+        shown = subprocess.run([python, "-c", _DIFFS, *survived], cwd=work, env=env, capture_output=True, text=True)
+        got = json.loads(shown.stdout or "{}")
+        diffs = [f"## {name}: {key} ({st[key]})\n{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
     return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
             "survived": len(survived), "not_checked": len(pending),
             "score_percent": round(100.0 * len(killed) / max(1, len(killed) + len(survived)), 1),
