@@ -229,7 +229,7 @@ def _move(r: _Reader, key: str, at: float, goal: List[float], duration: List[flo
         raise r.fail(f"{key}.{exc.field.split('[')[0]}", _core_reason(exc)) from None
 
 
-def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: int, T: float) -> Disturbance:
+def _read_disturbance(r: _Reader, doc: Mapping[str, Any], base: Scenario, seed: int) -> Disturbance:
     if "disturbance" not in doc:
         return base.disturbance
     t = doc["disturbance"]

@@ -154,7 +154,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     kw.update(_read_reference(r, doc, base))
 
     try:
-        kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed), T)
+        kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed))
     except ScenarioFileError:
         raise
     except ValueError as exc:

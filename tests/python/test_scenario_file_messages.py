@@ -72,8 +72,13 @@ CASES = [
     "[gains.smc_sac]\nmax_hold_samples = 2.5", "[gains.smc_sac]\nmax_hold_samples = -1",
     '[gains.smc_sac]\nswitching = "smooth"', "[gains.smc_sac]\nswitching = 1",
     "[gains.tde_lqr]\nR = 0", "[gains.tde_lqr]\nQ = [0, 0, 0, 0, 0, 0]",
+    "[gains.asmc_tde]\nmax_force = [-1, 1.0]", "[gains.asmc_tde]\nmax_abs_position = -1",
+    "[gains.shaped_pd]\ninertia_feedforward = 1", '[gains.shaped_pd]\nfriction_feedforward = "yes"',
     # combinations only the whole configuration refuses
     "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\n[reference.limits]\nmax_velocity = [1, inf]",
+    "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "[reference]\nstart = [2000, 0]",
+    "[nominal]\nm1 = 1e-300", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0.5, 0, 0]",
+    "[initial]\nqd = [0, 0, 0, 0, 0]", '[disturbance]\nkind = "table"',
 ]
 
 

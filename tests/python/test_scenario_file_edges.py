@@ -1,0 +1,137 @@
+"""antisway.scenario_file at its edges: limits that are allowed exactly, what a file inherits from
+its base, the name taken from the file, the file-level errors of load_scenario (size, reading,
+encoding), get_scenario and apply_gains_file. The mutation run (docs/reliability.md, section 8)
+found each of these unpinned; the refusal messages are in test_scenario_file_messages.py.
+"""
+
+from __future__ import annotations
+
+import datetime
+import math
+import os
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway._scenario_tables import _tname
+from antisway.scenario import MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_NAME_LENGTH, UINT64_MAX
+from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
+
+
+def test_type_names_in_messages():
+    assert [_tname(v) for v in (True, 1, 1.5, "s", [1], {"a": 1})] == [
+        "a boolean", "an integer", "a number", "a string", "an array", "a table"]
+    assert _tname(datetime.date(2026, 12, 17)) == "date" and _tname(None) == "NoneType"
+
+
+def test_limits_are_allowed_exactly():
+    assert scenario_from_toml('name = "' + "n" * MAX_NAME_LENGTH + '"').name == "n" * MAX_NAME_LENGTH
+    d = scenario_from_toml('description = "' + "d" * MAX_DESCRIPTION_LENGTH + '"').description
+    assert len(d) == MAX_DESCRIPTION_LENGTH
+    assert scenario_from_toml("duration = 0.002").samples == 2  # duration = T
+    # 9 999 999 periods of 2^-7 s (exact in binary) is the most a run may have
+    assert scenario_from_toml("T = 0.0078125\nduration = 78124.9921875").samples == 10_000_000
+    assert scenario_from_toml(f"seed = {UINT64_MAX}").seed == UINT64_MAX
+    assert scenario_from_toml("substeps = 10000\nduration = 1.0").substeps == 10000
+    text = "#" * (MAX_FILE_BYTES - 9) + "\nseed = 3"
+    assert len(text) == MAX_FILE_BYTES and scenario_from_toml(text).seed == 3
+
+
+def test_only_the_angles_are_held_to_the_divergence_angle():
+    sc = scenario_from_toml("divergence_angle = 0.5\n[initial]\nq = [2.0, -3.0, 0.49, -0.49, 0.0, 0.0]\n"
+                            "qd = [1, 2, 3, 4, 5, 6]")
+    assert list(sc.q0) == [2.0, -3.0, 0.49, -0.49, 0.0, 0.0] and list(sc.qd0) == [1, 2, 3, 4, 5, 6]
+    assert sc.divergence_angle == 0.5
+
+
+def test_moves_at_the_same_time_and_limits_with_infinity():
+    sc = scenario_from_toml("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
+                            "[[reference.moves]]\nat = 1.0\ngoal = [1, 3]\nduration = [4, 6]\n"
+                            "[reference.limits]\nmax_velocity = [inf, 1.5]")
+    assert [(m.at, list(m.goal), list(m.duration)) for m in sc.moves] == [(1.0, [2, 2], [5, 5]), (1.0, [1, 3], [4, 6])]
+    assert math.isinf(sc.reference_limits.max_velocity[0]) and sc.reference_limits.max_velocity[1] == 1.5
+
+
+def test_the_shorthand_keeps_what_it_does_not_give():
+    goal_only = scenario_from_toml('base = "scenario2"\n[reference]\ngoal = [1, 2]')
+    assert list(goal_only.moves[0].goal) == [1, 2] and list(goal_only.moves[0].duration) == [30, 20]
+    dur_only = scenario_from_toml("[reference]\nduration = [10, 12]")
+    assert list(dur_only.moves[0].goal) == [3, 3] and list(dur_only.moves[0].duration) == [10, 12]
+    assert len(dur_only.moves) == 1 and dur_only.moves[0].at == 0.0
+
+
+def test_disturbance_inherits_from_a_base_of_the_same_kind_only():
+    noise = scenario_from_toml('base = "scenario2"\nseed = 7\n[disturbance]\nkind = "white_noise"')
+    assert noise.disturbance.seed == 7 and list(noise.disturbance.stddev) == [8, 8, 0.4, 0.4, 0.4, 0.4]
+    h = scenario_from_toml('base = "scenario1"\n[disturbance]\nphase = [0, 0, 0, 0, 0, 1]')
+    want = antisway.get_scenario("scenario1").disturbance
+    assert h.disturbance.kind == "harmonic" and list(h.disturbance.phase) == [0, 0, 0, 0, 0, 1]
+    assert list(h.disturbance.amplitude) == list(want.amplitude) and list(h.disturbance.omega) == list(want.omega)
+    with pytest.raises(ScenarioFileError, match=r"^<string>: disturbance.amplitude: missing \(required for kind "
+                                                r"'harmonic'\)$"):
+        scenario_from_toml('base = "scenario2"\n[disturbance]\nkind = "harmonic"\nomega = [1, 1, 1, 1, 1, 1]')
+    no_phase = scenario_from_toml('[disturbance]\nkind = "harmonic"\namplitude = [1, 0, 0, 0, 0, 0]\n'
+                                  'omega = [2, 0, 0, 0, 0, 0]')
+    assert list(no_phase.disturbance.phase) == [0.0] * 6
+
+
+def test_gain_fields_of_the_actuator_limit_and_flags():
+    sc = scenario_from_toml("[gains.asmc_tde]\nmax_force = [inf, 50]\n[gains.shaped_pd]\ninertia_feedforward = false")
+    assert list(sc.controller_config("asmc_tde").limit.max_force)[1] == 50.0
+    assert sc.gains["shaped_pd"]["inertia_feedforward"] is False
+
+
+@pytest.mark.parametrize("source, name", [
+    ("runs/.my run!.toml", "my_run_"), ("A-b.9_c.toml", "A-b.9_c"), ("___.toml", "scenario"),
+    ("x" * 150 + ".toml", "x" * MAX_NAME_LENGTH), ("<string>", "scenario")])
+def test_name_from_the_file(source, name):
+    assert scenario_from_toml("", source=source).name == name
+
+
+def test_name_defaults():
+    assert scenario_from_toml("").name == "scenario"  # the default source is "<string>"
+    assert scenario_from_toml('base = "scenario2"', source="other.toml").name == "scenario2"
+    assert scenario_from_toml('name = "given"', source="other.toml").name == "given"
+
+
+def test_load_scenario_file_errors(tmp_path):
+    big = tmp_path / "big.toml"
+    big.write_bytes(b"#" * (MAX_FILE_BYTES + 1))
+    with pytest.raises(ScenarioFileError, match=rf"^{big}: -: too large: at most {MAX_FILE_BYTES} bytes$"):
+        load_scenario(big)
+    fits = tmp_path / "fits.toml"
+    fits.write_bytes(b"#" * (MAX_FILE_BYTES - 9) + b"\nseed = 3")
+    assert load_scenario(fits).seed == 3 and load_scenario(fits).name == "fits"
+    missing = tmp_path / "missing.toml"
+    with pytest.raises(ScenarioFileError, match=rf"^{missing}: -: cannot be read: No such file or directory$"):
+        load_scenario(missing)
+    latin1 = tmp_path / "latin1.toml"
+    latin1.write_bytes(b'name = "\xe9"')
+    with pytest.raises(ScenarioFileError, match=rf"^{latin1}: -: not UTF-8: 'utf-8' codec can't decode byte 0xe9"):
+        load_scenario(latin1)
+
+
+def test_get_scenario(tmp_path):
+    p = tmp_path / "mine.toml"
+    p.write_text("seed = 11\n")
+    assert get_scenario(p).seed == 11 and get_scenario(os.fspath(p)).name == "mine"
+    with pytest.raises(ValueError, match=r"^unknown scenario 'nope': not a preset \(scenario1, scenario2\) and not a "
+                                         r"file$"):
+        get_scenario("nope")
+
+
+def test_apply_gains_file_takes_only_the_gains_tables_it_names(tmp_path):
+    p = tmp_path / "tuned.toml"
+    p.write_text('duration = 3.0\n[gains.asmc_tde]\nLambda = [2, 3]\n[plant]\nm2 = 9.0\n')
+    base = antisway.get_scenario("scenario2").replace(gains={"smc_sac": {"K": [1.0, 2.0]}})
+    out = apply_gains_file(base, p)
+    assert base.gains["smc_sac"]["K"] == [1.0, 2.0]
+    assert out.gains["asmc_tde"]["Lambda"] == [2.0, 3.0] and out.gains["smc_sac"] == base.gains["smc_sac"]
+    assert out.duration == base.duration and out.plant == base.plant  # the rest of the file is ignored
+    np.testing.assert_array_equal(out.controller_config("asmc_tde").Lambda, [2, 3])
+    assert apply_gains_file(base, tmp_path / "tuned.toml").gains == out.gains
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[gains.asmc_tde]\nLambda = [2, -3]\n")
+    with pytest.raises(ScenarioFileError, match=r"gains.asmc_tde.Lambda\[1\]|gains.asmc_tde.Lambda: "):
+        apply_gains_file(base, bad)
