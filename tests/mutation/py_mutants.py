@@ -9,8 +9,13 @@ the suite; the real sources are never touched, and a full run starts from an emp
 mutmut 3 runs each mutant in a fork of one pytest process, only the tests that reach the
 mutated function; a mutant no test reaches counts as survived.
 
-Writes ``OUT/python.json`` (per group and in total: killed, survived, timeouts, the score and
-the run time) and ``OUT/python_survivors.txt`` (the diff of every survivor).
+Survivors classified as equivalent (the mutant cannot change any result) are listed, each with
+its reason, in ``docs/mutation_equivalent.toml``; the score is given both over every mutant and
+over the mutants that are not equivalent.
+
+Writes ``OUT/python.json`` (per group and in total: killed, survived, equivalent, the scores and
+the run time) and ``OUT/python_survivors.txt`` (the diff of every survivor, marked equivalent or
+open).
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ import subprocess
 import sys
 import sysconfig
 import time
+import tomllib
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
@@ -39,6 +45,8 @@ GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
                        "test_scenario_file_edges.py", "test_reliability.py")),
     "controllers": (("python/antisway/controllers.py",), ("test_controllers.py",)),
 }
+#: mutant name -> {"change": ..., "reason": ...}: the survivors that are equivalent.
+EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
 #: mutmut's statuses that count as killed: a failing test, pytest's internal error, a timeout.
 KILLED = ("killed", "timeout", "segfault")
 
@@ -109,16 +117,25 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
     killed = sorted(k for k, s in st.items() if s in KILLED)
     pending = sorted(k for k, s in st.items() if s == "not checked")
     survived = sorted(k for k, s in st.items() if s not in KILLED and s != "not checked")
+    listed = tomllib.loads(EQUIVALENT_FILE.read_text()) if EQUIVALENT_FILE.exists() else {}
+    equivalent = [k for k in survived if k in listed]
     diffs = []
     if diffs_too and survived:
         # one process for every diff (``mutmut show`` per survivor takes a second each)
         shown = subprocess.run([python, "-c", _DIFFS, *survived], cwd=work, env=env, capture_output=True, text=True)
         got = json.loads(shown.stdout or "{}")
-        diffs = [f"## {name}: {key} ({st[key]})\n{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
+        diffs = [f"## {name}: {key} ({st[key]}, {'equivalent' if key in listed else 'open'})\n"
+                 f"{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
     return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
-            "survived": len(survived), "not_checked": len(pending),
-            "score_percent": round(100.0 * len(killed) / max(1, len(killed) + len(survived)), 1),
-            "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived}, "_diffs": diffs}
+            "survived": len(survived), "equivalent": len(equivalent), "not_checked": len(pending),
+            "score_percent": _score(len(killed), len(survived)),
+            "score_without_equivalent_percent": _score(len(killed), len(survived) - len(equivalent)),
+            "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived},
+            "open": [k for k in survived if k not in listed], "_diffs": diffs}
+
+
+def _score(killed: int, survived: int) -> float:
+    return round(100.0 * killed / max(1, killed + survived), 1)
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -138,14 +155,17 @@ def main(argv: Optional[List[str]] = None) -> int:
         g = run_group(name, args.work, sys.executable, args.collect, not args.no_diffs)
         diffs += g.pop("_diffs")
         groups[name] = g
-        print(f"{name}: {g['killed']} of {g['killed'] + g['survived']} killed ({g['score_percent']} %), "
+        print(f"{name}: {g['killed']} of {g['killed'] + g['survived']} killed ({g['score_percent']} %; "
+              f"{g['equivalent']} survivors equivalent, {g['score_without_equivalent_percent']} % of the rest), "
               f"{g['seconds']:.0f} s", flush=True)
     killed = sum(g["killed"] for g in groups.values())
     survived = sum(g["survived"] for g in groups.values())
+    equivalent = sum(g["equivalent"] for g in groups.values())
     report = {"tool": subprocess.run([sys.executable, "-m", "mutmut", "--version"], capture_output=True,
                                      text=True).stdout.strip(),
-              "killed": killed, "survived": survived,
-              "score_percent": round(100.0 * killed / max(1, killed + survived), 1),
+              "killed": killed, "survived": survived, "equivalent": equivalent,
+              "score_percent": _score(killed, survived),
+              "score_without_equivalent_percent": _score(killed, survived - equivalent),
               "seconds": round(time.monotonic() - t0, 1), "groups": groups}
     (args.out / "python.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "python_survivors.txt").write_text("\n".join(diffs))

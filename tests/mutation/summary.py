@@ -8,16 +8,24 @@ import sys
 from pathlib import Path
 
 
+def _row(name: str, r: dict) -> str:
+    eq = r.get("equivalent", 0)
+    rest = r.get("score_without_equivalent_percent", r["score_percent"])
+    return (f"| {name} | {r['killed'] + r['survived']} | {r['killed']} | {r['survived']} | {eq} | "
+            f"{r['score_percent']} % | {rest} % | {r['seconds'] / 60:.1f} min |")
+
+
 def main(out: Path) -> int:
-    lines = ["| part | mutants (valid) | killed | survived | score | run time |", "| --- | --- | --- | --- | --- | --- |"]
-    for name, f in (("Python", "python.json"), ("C++ (cpp/src)", "cpp.json")):
-        p = out / f
-        if not p.exists():
-            lines.append(f"| {name} | not run | | | | |")
-            continue
-        r = json.loads(p.read_text())
-        lines.append(f"| {name} | {r['killed'] + r['survived']} | {r['killed']} | {r['survived']} | "
-                     f"{r['score_percent']} % | {r['seconds'] / 60:.1f} min |")
+    lines = ["| part | mutants (valid) | killed | survived | of them equivalent | score | score without the "
+             "equivalent | run time |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    py = out / "python.json"
+    if py.exists():
+        r = json.loads(py.read_text())
+        lines += [_row(f"Python, {g}", v) for g, v in r["groups"].items()]
+    else:
+        lines.append("| Python | not run | | | | | | |")
+    cpp = out / "cpp.json"
+    lines.append(_row("C++ (cpp/src)", json.loads(cpp.read_text())) if cpp.exists() else "| C++ | not run | | | | | | |")
     text = "\n".join(lines) + "\n"
     (out / "summary.md").write_text(text)
     print(text, end="")
