@@ -303,3 +303,20 @@ def test_claim_texts_are_pinned():
 
 if __name__ == "__main__" and sys.argv[1:] == ["--update"]:
     GOLDEN.write_text(_golden_text())
+
+
+def test_c8_bound_of_10_pp_is_inclusive():
+    # a reduction exactly 10 pp off the paper's holds (found among the doubles next to the
+    # nominal value), one ulp further does not
+    o, i = "trolley_position", "ISE"
+    b = TABLES["smc_sac"][o][i]
+    off = lambda x: abs(-pct(x, b) - table_reduction(o, i))  # noqa: E731
+    p = b * (1.0 - (table_reduction(o, i) + 10.0) / 100.0)
+    for _ in range(50):
+        p = math.nextafter(p, -math.inf if off(p) <= 10.0 else math.inf)
+    while off(p) > 10.0:  # back to the last double that is at most 10 pp off
+        p = math.nextafter(p, math.inf)
+    assert off(p) == 10.0 and off(math.nextafter(p, -math.inf)) > 10.0
+    assert _holds(_claims(p=_metrics(_with_index(TABLES["asmc_tde"], o, i, p))), "C8") == [True]
+    beyond = math.nextafter(p, -math.inf)
+    assert _holds(_claims(p=_metrics(_with_index(TABLES["asmc_tde"], o, i, beyond))), "C8") == [False]
