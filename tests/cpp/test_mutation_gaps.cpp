@@ -37,6 +37,11 @@ TEST(MutationGaps, EachCoordinateAloneIsCheckedAgainstItsBound) {
     qd.qd[i] *= 0.98;
     EXPECT_EQ(p.check(q), MeasurementFault::kNone) << "q[" << i << "] inside";
     EXPECT_EQ(p.check(qd), MeasurementFault::kNone) << "qd[" << i << "] inside";
+    // exactly at the bound is inside (a `>` -> `>=` survived)
+    q.q[i] = -(i < 2 ? p.max_abs_position : p.max_abs_angle);
+    qd.qd[i] = -(i < 2 ? p.max_abs_velocity : p.max_abs_rate);
+    EXPECT_EQ(p.check(q), MeasurementFault::kNone) << "q[" << i << "] at the bound";
+    EXPECT_EQ(p.check(qd), MeasurementFault::kNone) << "qd[" << i << "] at the bound";
   }
 }
 

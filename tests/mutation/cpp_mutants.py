@@ -163,11 +163,24 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    ap.add_argument("--recheck", type=Path, help="an earlier cpp.json of the same sample: run only its survivors "
+                    "(after new tests) and keep its other outcomes")
     args = ap.parse_args(argv)
 
     src, build = args.work / "cpp-src", args.work / "cpp-build"
     every = candidates(ROOT / "cpp" / "src")
     sample = sorted(random.Random(args.seed).sample(every, min(args.count, len(every))), key=lambda m: m.id)
+    earlier = 0.0
+    if args.recheck:
+        old = json.loads(args.recheck.read_text())
+        earlier = float(old["seconds"])
+        prev = {m["id"]: m for m in old["mutants"]}
+        for m in sample:  # the same site, the same mutation: its outcome stands unless it survived
+            p = prev.get(m.id)
+            if p and (p["file"], p["line"], p["old"], p["new"]) == (m.file, m.line, m.old, m.new) and \
+                    p["outcome"] not in ("survived", "pending"):
+                m.outcome, m.seconds, m.detail = p["outcome"], p["seconds"], p["detail"] + " (earlier run)"
+    todo = [m for m in sample if m.outcome == "pending"]
     if args.list:
         for m in sample:
             print(f"{m.id:5d} {m.file}:{m.line}:{m.col + 1}  {m.old!r} -> {m.new!r}")
@@ -177,10 +190,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     logs = args.out / "cpp_logs"
     logs.mkdir(exist_ok=True)
     sync_copy(src)
-    # Release with assertions on (the nomalloc build's -UNDEBUG): Eigen's bounds checks abort on an
-    # index one past a fixed-size vector, which a plain Release build reads silently.
+    # Release with assertions on (the nomalloc build's -UNDEBUG) and libstdc++'s checked operator[]:
+    # an index one past a fixed-size Eigen vector or std::array aborts instead of being read silently.
     configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON"]
+                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON", "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS"]
     compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
     # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop tests
     # have timing margins a loaded machine can exceed once. Every test is run (the RealtimeLoop
@@ -207,7 +220,7 @@ def main(argv: Optional[List[str]] = None) -> int:
 
     old_int, old_term = signal.signal(signal.SIGINT, on_signal), signal.signal(signal.SIGTERM, on_signal)
     try:
-        for i, m in enumerate(sample, 1):
+        for i, m in enumerate(todo, 1):
             path = src / m.file
             original = path.read_text()
             current[path] = original
@@ -227,15 +240,15 @@ def main(argv: Optional[List[str]] = None) -> int:
                         m.detail = ", ".join(failed[:3])
             m.seconds = round(time.monotonic() - t0, 1)
             restore()
-            print(f"[{i}/{len(sample)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
+            print(f"[{i}/{len(todo)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
                   flush=True)
-            write_report(args, every, sample, time.monotonic() - t_start)  # a partial run leaves its numbers
+            write_report(args, every, sample, earlier + time.monotonic() - t_start)  # a partial run leaves its numbers
     finally:
         restore()
         signal.signal(signal.SIGINT, old_int)
         signal.signal(signal.SIGTERM, old_term)
     run(compile_, None, logs / "rebuild.log")  # leave the build dir matching the sources
-    r = write_report(args, every, sample, time.monotonic() - t_start)
+    r = write_report(args, every, sample, earlier + time.monotonic() - t_start)
     print(f"C++: {r['killed']} of {r['valid']} valid mutants killed ({r['score_percent']:.1f} %), {r['survived']} "
           f"survived, {r['invalid']} did not compile; {r['seconds']:.0f} s")
 
