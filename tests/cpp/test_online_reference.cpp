@@ -143,6 +143,8 @@ TEST(OnlineReference, DerivedReplanFromMotionMeetsTheLimits) {
               vmax, apeak, amax, end);
   EXPECT_LE(vpeak, vmax * (1 + 1e-9));
   EXPECT_LE(apeak, amax * (1 + 1e-9));
+  // and the shortest such plan: a limit is reached (to the search's 1e-6 and the 1 ms sampling)
+  EXPECT_GT(std::max(vpeak / vmax, apeak / amax), 1 - 1e-5);
   EXPECT_EQ(ref.sample(end + 1.0).pos, Vec2(-1.0, 2.0));
 }
 
