@@ -106,6 +106,33 @@ TEST(MutationGaps, TdeLqrSwingModelMatchesThePlantLinearisedAtRest) {
   }
 }
 
+// TDE-LQR's gain is the limit of the Riccati difference equation on its design model, iterated
+// here from X = Q with nothing but products and a scalar division (a gain from
+// `(R - G'XG)^-1` survived: no test compared the gain with anything but a stable loop).
+TEST(MutationGaps, TdeLqrGainIsTheLimitOfTheRiccatiIteration) {
+  const TdeLqrConfig c;
+  const TdeLqr ctrl(c);
+  for (int axis = 0; axis < 2; ++axis) {
+    Mat7x7 Phi;
+    Vec7 G;
+    tde_lqr_axis_model(c.nominal, c.T, ctrl.lag_gain()[axis], Phi, G);
+    Mat7x7 Q = Mat7x7::Zero(), X;
+    Q.topLeftCorner<6, 6>() = c.Q.asDiagonal();
+    X = Q;
+    Eigen::Matrix<double, 1, 7> K;
+    for (int it = 0; it < 2'000'000; ++it) {
+      const Vec7 XG = X * G;
+      K = (XG.transpose() * Phi) / (c.R + G.dot(XG));
+      const Mat7x7 next = Q + Phi.transpose() * X * (Phi - G * K);
+      const double change = (next - X).cwiseAbs().maxCoeff() / next.cwiseAbs().maxCoeff();
+      X = 0.5 * (next + next.transpose());
+      if (change < 1e-15) break;
+    }
+    for (int j = 0; j < 7; ++j)
+      EXPECT_NEAR(ctrl.gain()(axis, j), K[j], 1e-7 * K.cwiseAbs().maxCoeff()) << axis << " " << j;
+  }
+}
+
 // Beyond 8 rad the dynamics take libm's sin/cos: the same accelerations as 4 pi lower (fast
 // path), with four different angles (`sin(x[1])` -> `sin(x[2])` survived: equal angles only).
 TEST(MutationGaps, LibmPathBeyondEightRadiansGivesTheSameDynamics) {
@@ -188,6 +215,19 @@ TEST(MutationGaps, LoopWakesOnTheScheduledGrid) {
   EXPECT_GE(wall[0] - before, 5'000'000);
   for (std::size_t k = 0; k + 1 < wall.size(); ++k)
     EXPECT_LT(static_cast<double>(wall[k] - wall[0]), sched[k + 1] * 1e9 + 1.0) << k;
+}
+
+// The paper's harmonic disturbance is Table 1's, written out here from the paper (a changed
+// frequency survived: only the Python logs of Scenario 1 depended on it).
+TEST(MutationGaps, PaperHarmonicIsTableOne) {
+  const Disturbance d = Disturbance::paper_harmonic();
+  for (double t : {0.0, 0.0123, 0.5, 1.777, 29.9}) {
+    const Vec6 v = d.at(t, 0);
+    const double want[6] = {8 * std::sin(105 * M_PI * t + M_PI / 6), 8 * std::sin(85 * M_PI * t + 2 * M_PI / 3),
+                            0.4 * std::sin(85 * M_PI * t), 0.4 * std::sin(85 * M_PI * t),
+                            0.4 * std::sin(100 * M_PI * t), 0.4 * std::sin(100 * M_PI * t)};
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(v[i], want[i], 1e-12) << t << " " << i;
+  }
 }
 
 // One control period of a run with the paper's harmonic disturbance, integrated here by an
