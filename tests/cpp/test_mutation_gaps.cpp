@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <Eigen/LU>
@@ -228,6 +230,75 @@ TEST(MutationGaps, PaperHarmonicIsTableOne) {
                             0.4 * std::sin(100 * M_PI * t), 0.4 * std::sin(100 * M_PI * t)};
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(v[i], want[i], 1e-12) << t << " " << i;
   }
+}
+
+// The lowest potential energy is that of the crane hanging at rest (a product turned into a
+// quotient survived: nothing compared the two).
+TEST(MutationGaps, MinimumPotentialEnergyIsThatOfTheRestState) {
+  CraneParams p;
+  p.m1 = 3.0;
+  p.m2 = 7.0;
+  p.l1 = 1.7;
+  p.l2 = 0.45;
+  p.g = 9.81;
+  EXPECT_NEAR(minimum_potential_energy(p), potential_energy(p, Vec6::Zero()), 1e-12);
+  EXPECT_NEAR(minimum_potential_energy(p), -(10.0 * 9.81 * 1.7 + 7.0 * 9.81 * 0.45), 1e-12);
+  Vec6 q = Vec6::Zero();
+  q[kTh3] = 0.3;
+  EXPECT_GT(potential_energy(p, q), minimum_potential_energy(p));
+}
+
+// A loop that asked for nothing gives nothing back: its restore() leaves another loop's memory
+// lock in place (a "locked" default in the saved state survived: the mlockall test restores a
+// lock it took itself). Needs the right to lock memory; skipped where it is refused.
+TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
+  auto locked_kb = [] {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+      if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6));
+    return -1L;
+  };
+  RealtimeLoopConfig with_lock;
+  with_lock.lock_memory = true;
+  RealtimeLoop a(with_lock);
+  const SetupItem* item = a.setup().find("mlockall");
+  ASSERT_NE(item, nullptr);
+  if (item->outcome != SetupOutcome::kGranted || locked_kb() <= 0) GTEST_SKIP() << "mlockall refused here";
+  {
+    RealtimeLoop b{RealtimeLoopConfig{}};
+    b.setup();
+    b.restore();
+  }  // and b's destructor
+  EXPECT_GT(locked_kb(), 0) << "another loop's restore() unlocked memory it never locked";
+  a.restore();
+  EXPECT_EQ(locked_kb(), 0);
+}
+
+// Overruns are the calls that end after the next deadline. A body that returns at once
+// overruns only when its thread is held off the CPU for a whole period after waking; that all
+// 30 wakes of a 20 ms loop are held that long does not happen, so some scheduled times are one
+// period apart (counting every call as an overrun, `deadline + period` -> `deadline - period`,
+// survived: the loop tests check the steps only when no overrun was counted).
+TEST(MutationGaps, AQuickBodyDoesNotOverrunEveryCycle) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.02;
+  c.max_cycles = 30;
+  RealtimeLoop loop(c);
+  std::vector<double> sched;
+  sched.reserve(32);
+  const LoopStats s = loop.run([&](std::int64_t, double t) {
+    sched.push_back(t);
+    return true;
+  });
+  int single_steps = 0;
+  for (std::size_t k = 1; k < sched.size(); ++k) single_steps += std::abs(sched[k] - sched[k - 1] - c.period_s) < 1e-9;
+  EXPECT_GT(single_steps, 0);
+  EXPECT_LT(s.overruns, s.cycles);
+  // every longer step follows an overrun; the last call's overrun schedules nothing
+  const std::int64_t longer = static_cast<std::int64_t>(sched.size()) - 1 - single_steps;
+  EXPECT_LE(longer, s.overruns);
+  EXPECT_LE(s.overruns, longer + 1);
 }
 
 // One control period of a run with the paper's harmonic disturbance, integrated here by an
