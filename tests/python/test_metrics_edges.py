@@ -151,6 +151,7 @@ def test_convergence_time_per_axis():
     e[:, 0] = [0.5, 0.002, 1e-3, 0.0, 0.0, 0.0]  # last above 1 mm at t = 1 (exactly 1 mm is not above)
     e[:, 1] = [0.0, 0.0, 0.0, 0.0, 0.0, -0.0011]  # above on the last sample: not converged
     q, q_ref, f = _run(t, e=e)
+    q[:, :2], q_ref[:] = e, 0.0  # the error exactly as written (1e-3 is not above 1 mm)
     m = M.compute_metrics(t, q, q_ref, f)
     assert m.convergence_time_s[0] == 1.0 and math.isnan(m.convergence_time_s[1])
     m = M.compute_metrics(t, q, q_ref, f, M.ConvergenceThresholds(converged_error=0.01))
@@ -199,3 +200,49 @@ def test_index_table_is_in_table_order_and_plain():
     table = m.index_table()
     assert list(table) == list(M.OUTPUTS) and all(list(r) == list(M.INDICES) for r in table.values())
     assert table["trolley_position"]["ISE"] == 23.0 and type(table["trolley_position"]["ISE"]) is float
+
+
+def test_run_shorter_than_a_second_and_repeated_time_stamps():
+    # 0.5 s: the RMS is the trapezoid's, sqrt(((9 + 25) / 2 * 0.5 + 0) / 0.5) and sqrt(16 / 2)
+    t = np.array([10.0, 10.5])
+    q, q_ref, _ = _run(t)
+    m = M.compute_metrics(t, q, q_ref, np.array([[3.0, 4.0], [5.0, 0.0]]))
+    assert m.force_rms_N == (math.sqrt(17.0), math.sqrt(8.0))
+    # the first two samples of the window at the same time: still the trapezoid over the window
+    t = np.array([0.0, 10.0, 10.0, 11.0])
+    q, q_ref, _ = _run(t)
+    f = np.array([[9.0, 9.0], [1.0, 2.0], [1.0, 2.0], [1.0, 2.0]])
+    assert M.compute_metrics(t, q, q_ref, f).residual_force_rms_N == (1.0, 2.0)
+    f[-1] = [3.0, 6.0]
+    rr = M.compute_metrics(t, q, q_ref, f).residual_force_rms_N  # int_10^11 F^2 over 1 s: (1 + 9) / 2
+    assert rr == (math.sqrt(5.0), math.sqrt(20.0))
+    tv = M.total_variation_rate(np.array([0.0, 0.0, 1.0]), np.array([1.0, 2.0, 4.0]))
+    assert tv.tolist() == [3.0]
+
+
+def test_window_starts_exactly_at_t_end_minus_the_window_minus_1e_12():
+    t_end = 7.0
+    edge = t_end - 5.0 - 1e-12  # the first time the window holds, to the double
+    t = np.array([0.0, np.nextafter(edge, -np.inf), edge, t_end])
+    swing = np.zeros((4, 4))
+    swing[1, 2] = 0.5   # just before the window
+    swing[2, 2] = 0.03  # its first sample
+    q, q_ref, f = _run(t, swing=swing)
+    assert M.compute_metrics(t, q, q_ref, f).residual_payload_swing_rad == 0.03
+
+
+def test_narrow_integer_types_do_not_wrap():
+    # uint8 q below q_ref, and int8 times from -100 to 100 (t_end - t_start = 200 wraps in int8)
+    t = np.array([-100, 0, 100], dtype=np.int8)
+    q = np.zeros((3, 6), dtype=np.uint8)
+    q[:, 0] = [100, 50, 0]
+    q_ref = np.zeros((3, 2), dtype=np.uint8)
+    q_ref[:, 0] = 200
+    force = np.array([[1, 0], [2, 0], [4, 0]], dtype=np.int8)
+    m = M.compute_metrics(t, q, q_ref, force)
+    assert m.max_tracking_error_m == (200.0, 0.0)
+    assert m.indices["trolley_position"]["IAE"] == 100 * (100 + 150) / 2 + 100 * (150 + 200) / 2
+    assert m.force_rms_N[0] == math.sqrt((100 * (1 + 4) / 2 + 100 * (4 + 16) / 2) / 200)
+    assert m.chattering_N_per_s == (3 / 200, 0.0) and (m.t_start, m.t_end) == (-100.0, 100.0)
+    assert M.trapezoid(np.array([1, 1, 1], dtype=np.int8), t) == 200.0
+    assert M.total_variation_rate(t, np.array([0, 2, 0], dtype=np.int8)).tolist() == [4 / 200]
