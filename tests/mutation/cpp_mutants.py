@@ -25,11 +25,14 @@ import signal
 import subprocess
 import sys
 import time
+import tomllib
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Iterator, List, Optional
 
 ROOT = Path(__file__).resolve().parents[2]
+#: Survivors classified as equivalent, each with its reason (shared with py_mutants.py).
+EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
 #: What the scratch copy needs to configure the library and its C++ tests.
 COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp")
 
@@ -138,19 +141,28 @@ def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
     return rc, time.monotonic() - t0
 
 
+def _key(m: Mutant) -> str:
+    """The mutant as docs/mutation_equivalent.toml names it: ``file:line:column 'old' -> 'new'``."""
+    return f"{m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}"
+
+
 def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mutant], seconds: float) -> dict:
     done = [m for m in sample if m.outcome != "pending"]
     valid = [m for m in done if m.outcome != "invalid"]
     killed = [m for m in valid if m.outcome in ("killed", "timeout")]
     survivors = [m for m in valid if m.outcome == "survived"]
+    listed = tomllib.loads(EQUIVALENT_FILE.read_text()) if EQUIVALENT_FILE.exists() else {}
+    equivalent = [m for m in survivors if _key(m) in listed]
     report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
-              "invalid": len(done) - len(valid),
+              "invalid": len(done) - len(valid), "equivalent": len(equivalent),
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
+              "score_without_equivalent_percent":
+                  round(100.0 * len(killed) / (len(valid) - len(equivalent)), 1) if len(valid) > len(equivalent) else 0.0,
               "seconds": round(seconds, 1), "mutants": [asdict(m) for m in sample]}
     (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "cpp_survivors.txt").write_text(
-        "".join(f"{m.id} {m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}\n" for m in survivors))
+        "".join(f"{m.id} {_key(m)} ({'equivalent' if _key(m) in listed else 'open'})\n" for m in survivors))
     return report
 
 
