@@ -106,9 +106,11 @@ CASES = [
     ("C2", "p", {"residual_tracking_error_m": (0.0, 1e-3)}, [False, True]),
     # C4 / C6: the swing at most 0.052 rad + 1e-9.
     ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 0.5e-9}, [True, True]),
+    ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 1e-9}, [True, True]),  # the bound itself
     ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 2e-9}, [False, True]),
     ("C4", "b", {"max_hook_swing_rad": 0.06}, [True, False]),
     ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 0.5e-9}, [True, True]),
+    ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 1e-9}, [True, True]),
     ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 2e-9}, [False, True]),
     ("C6", "b", {"max_payload_swing_rad": 0.06}, [True, False]),
     # C3: residual error of ASMC-TDE smaller than the baseline's on both axes (strict).
@@ -183,7 +185,8 @@ def test_c12_c13_per_controller():
     assert claims["C13"].verdict == "does not reproduce"
 
 
-@pytest.mark.parametrize("factor, holds", [(1.999, True), (1 / 1.999, True), (2.001, False), (1 / 2.001, False)])
+@pytest.mark.parametrize("factor, holds", [(1.999, True), (1 / 1.999, True), (2.001, False), (1 / 2.001, False),
+                                           (2.0, False)])  # a factor 2 exactly (log10 2 to the double) is not within
 def test_c14_within_a_factor_2_of_the_tables(factor, holds):
     scaled = {row: {o: {i: v * factor for i, v in t[o].items()} for o in t} for row, t in TABLES.items()}
     claims = _claims(p=_metrics(scaled["asmc_tde"]), b=_metrics(scaled["smc_sac"]))
@@ -283,11 +286,12 @@ GOLDEN = Path(__file__).parent / "data" / "claims_golden.json"
 
 
 def _golden_cases():
-    p = _good_proposed(max_tracking_error_m=(0.0123, 0.0456), residual_tracking_error_m=(1.5e-4, 2.5e-4),
+    p = _good_proposed(max_tracking_error_m=(0.0123, 0.0456), residual_tracking_error_m=(5.67e-3, 7.89e-3),
                        max_hook_swing_rad=0.04321, max_payload_swing_rad=0.05432, force_peak_N=(11.5, 12.5),
                        force_rms_N=(1.25, 1.75), residual_force_rms_N=(0.125, 0.175), chattering_N_per_s=(1.234, 1.567))
-    b = _good_baseline(max_tracking_error_m=(0.0234, 0.0567), residual_tracking_error_m=(3.5e-4, 4.5e-4),
-                       force_peak_N=(21.5, 22.5), force_rms_N=(2.25, 2.75), chattering_N_per_s=(2.345, 2.678))
+    b = _good_baseline(max_tracking_error_m=(0.0234, 0.0567), residual_tracking_error_m=(9.12e-3, 8.34e-3),
+                       force_peak_N=(21.5, 22.5), force_rms_N=(2.25, 2.75), chattering_N_per_s=(2.345, 2.678),
+                       residual_force_rms_N=(0.225, 0.275))
     both = {"asmc_tde": FakeRun(p, "asmc_tde"), "smc_sac_plain": FakeRun(b, "smc_sac_plain", success=False, holds=97)}
     other = {"tde_lqr": FakeRun(p, "tde_lqr", gains_known=False), "smc_sac_model": FakeRun(b, "smc_sac_model")}
     return {"both": evaluate_claims(both), "tde_lqr_first": evaluate_claims(other, proposed="tde_lqr")}
