@@ -60,3 +60,25 @@ def test_make_controller_builds_the_named_law_with_the_scenarios_config(name, cl
     assert cfg.T == 0.004 and cfg.nominal == sc.nominal
     assert (list(cfg.Q)[0] == 401.0) if cls is _core.TdeLqr else (list(cfg.Lambda) == ([2.0, 3.0] if cls is _core.AsmcTde
                                                                                        else [11.0, 12.0]))
+
+
+@pytest.mark.parametrize("name, cls, kind", [("pd", _core.ShapedPd, "none"), ("zv_pd", _core.ShapedPd, "zv"),
+                                             ("zvd_pd", _core.ShapedPd, "zvd"), ("ei_pd", _core.ShapedPd, "ei"),
+                                             ("zv_asmc_tde", _core.ShapedAsmcTde, "zv"),
+                                             ("zvd_asmc_tde", _core.ShapedAsmcTde, "zvd"),
+                                             ("ei_asmc_tde", _core.ShapedAsmcTde, "ei")])
+def test_make_controller_builds_the_shaped_loops(name, cls, kind):
+    # the shaper's kind from the name's prefix, the loop's gains and period from the scenario
+    sc = antisway.scenario1().replace(T=0.004, gains={"asmc_tde": {"Lambda": [2.0, 3.0]},
+                                                      "shaped_pd": {"Kp": [600.0, 1100.0]}})
+    c = make_controller(name, sc)
+    assert type(c) is cls and c.name == name
+    if cls is _core.ShapedPd:
+        assert c.config.shaper.kind == kind and list(c.config.Kp) == [600.0, 1100.0]
+        unshaped = lambda cfg: cfg.replace(shaper=cfg.shaper.replace(kind="none"))  # noqa: E731
+        assert unshaped(c.config) == unshaped(sc.controller_config("shaped_pd"))  # all but the kind
+    else:
+        assert c.shaper.kind == kind and c.config == sc.controller_config("asmc_tde")
+        assert list(c.config.Lambda) == [2.0, 3.0]
+    assert c.period == 0.004
+    assert (len(c.impulses["x"][0]) > 1) == (kind != "none")

@@ -85,7 +85,9 @@ def _tables_in(doc: dict, path: str = ""):
 
 
 def test_the_shipped_scenario_files_use_only_tables_of_the_schema():
-    files = [f for f in sorted((ROOT / "docs").rglob("*.toml")) if f.parent.name != "campaigns"]
+    # every TOML file under docs/ is a scenario file but the campaigns and the list of equivalent mutants
+    files = [f for f in sorted((ROOT / "docs").rglob("*.toml"))
+             if f.parent.name != "campaigns" and f.name != "mutation_equivalent.toml"]
     seen = set()
     for f in files:
         _load(parse_toml(f.read_text()))  # a scenario file indeed
