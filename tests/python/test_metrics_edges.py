@@ -245,4 +245,8 @@ def test_narrow_integer_types_do_not_wrap():
     assert m.force_rms_N[0] == math.sqrt((100 * (1 + 4) / 2 + 100 * (4 + 16) / 2) / 200)
     assert m.chattering_N_per_s == (3 / 200, 0.0) and (m.t_start, m.t_end) == (-100.0, 100.0)
     assert M.trapezoid(np.array([1, 1, 1], dtype=np.int8), t) == 200.0
+    assert M.trapezoid(np.array([1, 1], dtype=np.int8), np.array([-100, 100], dtype=np.int8)) == 200.0
+    swing = np.zeros((3, 6), dtype=np.int8)
+    swing[1, 3] = -128  # |-128| is -128 in int8
+    assert M.compute_metrics(t, swing, np.zeros((3, 2)), np.zeros((3, 2))).max_hook_swing_rad == 128.0
     assert M.total_variation_rate(t, np.array([0, 2, 0], dtype=np.int8)).tolist() == [4 / 200]
