@@ -11,6 +11,7 @@ the new messages, with ``.venv/bin/python tests/python/test_scenario_file_messag
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -103,7 +104,11 @@ def test_cases_are_distinct():
     assert len({_label(t) for t in CASES}) == len(CASES)
 
 
-@pytest.mark.parametrize("text", CASES, ids=[_label(t)[:60] for t in CASES])
+#: test ids: plain characters only (mutmut hands them back to pytest on a command line)
+IDS = [f"{i:03d}-" + re.sub(r"[^A-Za-z0-9_.=-]+", "_", t)[:40] for i, t in enumerate(CASES)]
+
+
+@pytest.mark.parametrize("text", CASES, ids=IDS)
 def test_refusal_message_is_pinned(text):
     assert _message(text) == json.loads(GOLDEN.read_text())[_label(text)]
 
