@@ -76,6 +76,10 @@ def test_disturbance_inherits_from_a_base_of_the_same_kind_only():
     assert list(no_phase.disturbance.phase) == [0.0] * 6
 
 
+def test_kind_none_replaces_the_base_disturbance():
+    assert scenario_from_toml('base = "scenario2"\n[disturbance]\nkind = "none"').disturbance.kind == "none"
+
+
 def test_gain_fields_of_the_actuator_limit_and_flags():
     sc = scenario_from_toml("[gains.asmc_tde]\nmax_force = [inf, 50]\n[gains.shaped_pd]\ninertia_feedforward = false")
     assert list(sc.controller_config("asmc_tde").limit.max_force)[1] == 50.0
@@ -131,6 +135,9 @@ def test_apply_gains_file_takes_only_the_gains_tables_it_names(tmp_path):
     assert out.duration == base.duration and out.plant == base.plant  # the rest of the file is ignored
     np.testing.assert_array_equal(out.controller_config("asmc_tde").Lambda, [2, 3])
     assert apply_gains_file(base, tmp_path / "tuned.toml").gains == out.gains
+    no_gains = tmp_path / "no_gains.toml"
+    no_gains.write_text("duration = 3.0\n")
+    assert apply_gains_file(base, no_gains).gains == base.gains
     bad = tmp_path / "bad.toml"
     bad.write_text("[gains.asmc_tde]\nLambda = [2, -3]\n")
     with pytest.raises(ScenarioFileError, match=r"gains.asmc_tde.Lambda\[1\]|gains.asmc_tde.Lambda: "):
