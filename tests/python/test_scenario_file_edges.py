@@ -87,7 +87,7 @@ def test_gain_fields_of_the_actuator_limit_and_flags():
 
 
 @pytest.mark.parametrize("source, name", [
-    ("runs/.my run!.toml", "my_run_"), ("A-b.9_c.toml", "A-b.9_c"), ("___.toml", "scenario"),
+    ("runs/.my run!.toml", "my_run_"), ("A-b.9_c.toml", "A-b.9_c"), ("XX.toml", "XX"), ("___.toml", "scenario"),
     ("x" * 150 + ".toml", "x" * MAX_NAME_LENGTH), ("<string>", "scenario")])
 def test_name_from_the_file(source, name):
     assert scenario_from_toml("", source=source).name == name
