@@ -25,17 +25,16 @@ import signal
 import subprocess
 import sys
 import time
+import tomllib
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Iterator, List, Optional
 
 ROOT = Path(__file__).resolve().parents[2]
+#: Survivors classified as equivalent, each with its reason (shared with py_mutants.py).
+EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
 #: What the scratch copy needs to configure the library and its C++ tests.
 COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp")
-
-#: Fails on a loaded machine without any mutation (measured: largest acceleration step 0.71-1.01
-#: against its bound 0.5, load average 16 on 2 cores), so it says nothing about a mutant.
-LOAD_SENSITIVE = "RealtimeLoop.GoalsFromAnotherThreadReachTheReferenceMidMove"
 
 #: One alternative per token, as mutmut does for Python: (regex, replacement). The binary
 #: operators need a space on both sides (the code is clang-formatted), so template brackets,
@@ -142,36 +141,58 @@ def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
     return rc, time.monotonic() - t0
 
 
+def _key(m: Mutant) -> str:
+    """The mutant as docs/mutation_equivalent.toml names it: ``file:line:column 'old' -> 'new'``."""
+    return f"{m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}"
+
+
 def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mutant], seconds: float) -> dict:
     done = [m for m in sample if m.outcome != "pending"]
     valid = [m for m in done if m.outcome != "invalid"]
     killed = [m for m in valid if m.outcome in ("killed", "timeout")]
     survivors = [m for m in valid if m.outcome == "survived"]
+    listed = tomllib.loads(EQUIVALENT_FILE.read_text()) if EQUIVALENT_FILE.exists() else {}
+    equivalent = [m for m in survivors if _key(m) in listed]
     report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
-              "invalid": len(done) - len(valid),
+              "invalid": len(done) - len(valid), "equivalent": len(equivalent),
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
+              "score_without_equivalent_percent":
+                  round(100.0 * len(killed) / (len(valid) - len(equivalent)), 1) if len(valid) > len(equivalent) else 0.0,
               "seconds": round(seconds, 1), "mutants": [asdict(m) for m in sample]}
     (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "cpp_survivors.txt").write_text(
-        "".join(f"{m.id} {m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}\n" for m in survivors))
+        "".join(f"{m.id} {_key(m)} ({'equivalent' if _key(m) in listed else 'open'})\n" for m in survivors))
     return report
 
 
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--count", type=int, default=40, help="mutants in the sample (default 40)")
+    ap.add_argument("--count", type=int, default=70, help="mutants in the sample (default 70)")
     ap.add_argument("--seed", type=int, default=16, help="seed of the sample (default 16)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--timeout", type=float, default=300.0, help="ctest timeout per mutant [s]")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    ap.add_argument("--recheck", type=Path, help="an earlier cpp.json of the same sample: run only its survivors "
+                    "(after new tests) and keep its other outcomes")
     args = ap.parse_args(argv)
 
     src, build = args.work / "cpp-src", args.work / "cpp-build"
     every = candidates(ROOT / "cpp" / "src")
     sample = sorted(random.Random(args.seed).sample(every, min(args.count, len(every))), key=lambda m: m.id)
+    earlier = 0.0
+    if args.recheck:
+        old = json.loads(args.recheck.read_text())
+        earlier = float(old["seconds"])
+        prev = {m["id"]: m for m in old["mutants"]}
+        for m in sample:  # the same site, the same mutation: its outcome stands unless it survived
+            p = prev.get(m.id)
+            if p and (p["file"], p["line"], p["old"], p["new"]) == (m.file, m.line, m.old, m.new) and \
+                    p["outcome"] not in ("survived", "pending"):
+                m.outcome, m.seconds, m.detail = p["outcome"], p["seconds"], p["detail"] + " (earlier run)"
+    todo = [m for m in sample if m.outcome == "pending"]
     if args.list:
         for m in sample:
             print(f"{m.id:5d} {m.file}:{m.line}:{m.col + 1}  {m.old!r} -> {m.new!r}")
@@ -181,15 +202,16 @@ def main(argv: Optional[List[str]] = None) -> int:
     logs = args.out / "cpp_logs"
     logs.mkdir(exist_ok=True)
     sync_copy(src)
+    # Release with assertions on (the nomalloc build's -UNDEBUG) and libstdc++'s checked operator[]:
+    # an index one past a fixed-size Eigen vector or std::array aborts instead of being read silently.
     configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                 "-DANTISWAY_BUILD_TESTS=ON"]
+                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON", "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS"]
     compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
     # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop tests
-    # have timing margins a loaded machine can exceed once. One of them fails on every try on a
-    # loaded machine without any mutation (the operator thread's goal lands later than its bound
-    # assumes, docs/reliability.md): it is left out of the mutant runs.
+    # have timing margins a loaded machine can exceed once. Every test is run (the RealtimeLoop
+    # goals test, once left out, no longer depends on load: docs/reliability.md).
     ctest = ["ctest", "--test-dir", str(build), "--no-tests=error", "-j", str(args.jobs), "--stop-on-failure",
-             "--timeout", str(args.timeout), "--repeat", "until-pass:3", "-E", "^" + re.escape(LOAD_SENSITIVE) + "$"]
+             "--timeout", str(args.timeout), "--repeat", "until-pass:3"]
     t_start = time.monotonic()
     for cmd, name in ((configure, "configure"), (compile_, "build"), (ctest, "baseline")):
         rc, _ = run(cmd, None, logs / f"{name}.log")
@@ -210,7 +232,7 @@ def main(argv: Optional[List[str]] = None) -> int:
 
     old_int, old_term = signal.signal(signal.SIGINT, on_signal), signal.signal(signal.SIGTERM, on_signal)
     try:
-        for i, m in enumerate(sample, 1):
+        for i, m in enumerate(todo, 1):
             path = src / m.file
             original = path.read_text()
             current[path] = original
@@ -230,15 +252,15 @@ def main(argv: Optional[List[str]] = None) -> int:
                         m.detail = ", ".join(failed[:3])
             m.seconds = round(time.monotonic() - t0, 1)
             restore()
-            print(f"[{i}/{len(sample)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
+            print(f"[{i}/{len(todo)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
                   flush=True)
-            write_report(args, every, sample, time.monotonic() - t_start)  # a partial run leaves its numbers
+            write_report(args, every, sample, earlier + time.monotonic() - t_start)  # a partial run leaves its numbers
     finally:
         restore()
         signal.signal(signal.SIGINT, old_int)
         signal.signal(signal.SIGTERM, old_term)
     run(compile_, None, logs / "rebuild.log")  # leave the build dir matching the sources
-    r = write_report(args, every, sample, time.monotonic() - t_start)
+    r = write_report(args, every, sample, earlier + time.monotonic() - t_start)
     print(f"C++: {r['killed']} of {r['valid']} valid mutants killed ({r['score_percent']:.1f} %), {r['survived']} "
           f"survived, {r['invalid']} did not compile; {r['seconds']:.0f} s")
 

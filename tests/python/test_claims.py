@@ -10,7 +10,10 @@ left out: each changes a row's ``holds`` here.
 from __future__ import annotations
 
 import copy
+import json
 import math
+import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -103,9 +106,11 @@ CASES = [
     ("C2", "p", {"residual_tracking_error_m": (0.0, 1e-3)}, [False, True]),
     # C4 / C6: the swing at most 0.052 rad + 1e-9.
     ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 0.5e-9}, [True, True]),
+    ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 1e-9}, [True, True]),  # the bound itself
     ("C4", "p", {"max_hook_swing_rad": INITIAL_SWING_RAD + 2e-9}, [False, True]),
     ("C4", "b", {"max_hook_swing_rad": 0.06}, [True, False]),
     ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 0.5e-9}, [True, True]),
+    ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 1e-9}, [True, True]),
     ("C6", "p", {"max_payload_swing_rad": INITIAL_SWING_RAD + 2e-9}, [False, True]),
     ("C6", "b", {"max_payload_swing_rad": 0.06}, [True, False]),
     # C3: residual error of ASMC-TDE smaller than the baseline's on both axes (strict).
@@ -180,7 +185,8 @@ def test_c12_c13_per_controller():
     assert claims["C13"].verdict == "does not reproduce"
 
 
-@pytest.mark.parametrize("factor, holds", [(1.999, True), (1 / 1.999, True), (2.001, False), (1 / 2.001, False)])
+@pytest.mark.parametrize("factor, holds", [(1.999, True), (1 / 1.999, True), (2.001, False), (1 / 2.001, False),
+                                           (2.0, False)])  # a factor 2 exactly (log10 2 to the double) is not within
 def test_c14_within_a_factor_2_of_the_tables(factor, holds):
     scaled = {row: {o: {i: v * factor for i, v in t[o].items()} for o in t} for row, t in TABLES.items()}
     claims = _claims(p=_metrics(scaled["asmc_tde"]), b=_metrics(scaled["smc_sac"]))
@@ -269,3 +275,52 @@ def test_per_axis_comparisons_compare_the_same_axis(cid, field):
     assert _holds(claims, cid) == [False]
     claims = _claims(p=_good_proposed(**{field: (1.0, 3.0)}), b=_good_baseline(**{field: (4.0, 2.0)}))
     assert _holds(claims, cid) == [False]
+
+
+# -- the texts that reach report.md and details.json, pinned --------------------------------------
+# Claim, interpretation and every row's measured text of made-up runs with a distinct value per
+# axis and per run: a changed wording, unit, number format or a swapped axis changes the golden.
+# Regenerate deliberately (after checking the report reads right) with
+#   .venv/bin/python tests/python/test_claims.py --update
+GOLDEN = Path(__file__).parent / "data" / "claims_golden.json"
+
+
+def _golden_cases():
+    p = _good_proposed(max_tracking_error_m=(0.0123, 0.0456), residual_tracking_error_m=(5.67e-3, 7.89e-3),
+                       max_hook_swing_rad=0.04321, max_payload_swing_rad=0.05432, force_peak_N=(11.5, 12.5),
+                       force_rms_N=(1.25, 1.75), residual_force_rms_N=(0.125, 0.175), chattering_N_per_s=(1.234, 1.567))
+    b = _good_baseline(max_tracking_error_m=(0.0234, 0.0567), residual_tracking_error_m=(9.12e-3, 8.34e-3),
+                       force_peak_N=(21.5, 22.5), force_rms_N=(2.25, 2.75), chattering_N_per_s=(2.345, 2.678),
+                       residual_force_rms_N=(0.225, 0.275))
+    both = {"asmc_tde": FakeRun(p, "asmc_tde"), "smc_sac_plain": FakeRun(b, "smc_sac_plain", success=False, holds=97)}
+    other = {"tde_lqr": FakeRun(p, "tde_lqr", gains_known=False), "smc_sac_model": FakeRun(b, "smc_sac_model")}
+    return {"both": evaluate_claims(both), "tde_lqr_first": evaluate_claims(other, proposed="tde_lqr")}
+
+
+def _golden_text():
+    return json.dumps({k: [c.to_dict() for c in v] for k, v in _golden_cases().items()}, indent=1) + "\n"
+
+
+def test_claim_texts_are_pinned():
+    assert _golden_text() == GOLDEN.read_text()
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--update"]:
+    GOLDEN.write_text(_golden_text())
+
+
+def test_c8_bound_of_10_pp_is_inclusive():
+    # a reduction exactly 10 pp off the paper's holds (found among the doubles next to the
+    # nominal value), one ulp further does not
+    o, i = "trolley_position", "ISE"
+    b = TABLES["smc_sac"][o][i]
+    off = lambda x: abs(-pct(x, b) - table_reduction(o, i))  # noqa: E731
+    p = b * (1.0 - (table_reduction(o, i) + 10.0) / 100.0)
+    for _ in range(50):
+        p = math.nextafter(p, -math.inf if off(p) <= 10.0 else math.inf)
+    while off(p) > 10.0:  # back to the last double that is at most 10 pp off
+        p = math.nextafter(p, math.inf)
+    assert off(p) == 10.0 and off(math.nextafter(p, -math.inf)) > 10.0
+    assert _holds(_claims(p=_metrics(_with_index(TABLES["asmc_tde"], o, i, p))), "C8") == [True]
+    beyond = math.nextafter(p, -math.inf)
+    assert _holds(_claims(p=_metrics(_with_index(TABLES["asmc_tde"], o, i, beyond))), "C8") == [False]
