@@ -345,6 +345,31 @@ TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
   }
 }
 
+// A dropped sample is coasted through; a channel silent beyond max_coast makes the estimate NaN
+// (a fault sample for the controller's policy) until it returns, and then it recovers.
+TEST(Estimator, CoastsThroughDropoutsAndFaultsOnAStaleChannel) {
+  const SensorConfig s = sensor_preset("lab");
+  EstimatorConfig c = kalman();
+  c.max_coast = 0.02;  // 10 periods
+  StateEstimator est(c, s, kT);
+  SensorReading r;
+  r.value = Vec6::Constant(0.01);
+  r.fresh = 0x3F;
+  Estimate e;
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk);
+  r.value[kTh3] = std::numeric_limits<double>::quiet_NaN();  // th3 drops out
+  EXPECT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kCoasting);
+  EXPECT_TRUE(e.q.allFinite());
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kCoasting) << k;
+  EXPECT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kFault);  // the 11th period without th3
+  EXPECT_EQ(e.stale, 1u << kTh3);
+  EXPECT_TRUE(e.q.array().isNaN().all() && e.qd.array().isNaN().all());
+  r.value[kTh3] = 0.01;  // back
+  EXPECT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk);
+  EXPECT_TRUE(e.q.allFinite());
+  EXPECT_NEAR(e.q[kTh3], 0.01, 1e-3);
+}
+
 TEST(Simulation, SpeedDriveNeedsAControllerThatCommandsSpeed) {
   SimulationConfig cfg;
   cfg.duration = 1.0;
