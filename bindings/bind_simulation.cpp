@@ -156,7 +156,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   // Checked before anything is allocated, so a bad duration cannot ask for a huge log.
   LogView probe;
   probe.capacity = kMaxSamples;
-  throw_if(check_simulation(cfg, *controller, probe));
+  throw_if(check_simulation(cfg, *controller, probe, false));  // simulate() builds the estimator
   const double T = controller->period();
   const std::int64_t n = cfg.num_samples(T);
 
@@ -194,7 +194,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
     v.applied = applied.mutable_data();
     v.estimator_status = est_status.mutable_data();
   }
-  throw_if(check_simulation(cfg, *controller, v));
+  throw_if(check_simulation(cfg, *controller, v, false));
 
   SimulationSummary sum;
   SignalPoll signals;

@@ -34,8 +34,12 @@ def short_file(tmp_path, duration=1.0, name="short", extra=""):
 def test_ctrl_c_stops_the_c_loop_promptly_with_one_line_and_130(tmp_path):
     sc = short_file(tmp_path, duration=2000.0, name="long")
     out = tmp_path / "o"
+    # The child gets the default SIGINT disposition whatever the test runner inherited: a shell
+    # without job control starts background jobs (`make test &`) with SIGINT ignored, and an
+    # ignored SIGINT is inherited, so Python would install no KeyboardInterrupt handler.
     proc = subprocess.Popen([sys.executable, "-m", "antisway.cli", "run", sc, "--controllers", "asmc_tde",
-                             "--out", str(out), "--no-figures"], stderr=subprocess.PIPE, text=True)
+                             "--out", str(out), "--no-figures"], stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     line = ""
     while "output" not in line:  # the run's first message: the loop starts right after it
         line = proc.stderr.readline()

@@ -166,10 +166,10 @@ LogView SimulationLog::view() noexcept {
   return v;
 }
 
-ConfigStatus check_sensing(const SimulationConfig& config, double T) {
+ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator) {
   if (auto c = config.sensors.check_period(T); !c.ok()) return c;
   if (auto c = config.actuator.check_period(T); !c.ok()) return c;
-  if (config.estimated()) {
+  if (config.estimated() && build_estimator) {
     try {  // the estimator's own checks (channels per axis, its Riccati iteration)
       const StateEstimator probe(config.estimator, config.sensors, T);
     } catch (const ConfigError& e) {
@@ -179,7 +179,8 @@ ConfigStatus check_sensing(const SimulationConfig& config, double T) {
   return {};
 }
 
-ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log) {
+ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log,
+                              bool build_estimator) {
   if (auto c = config.validate(); !c.ok()) return c;
   const double T = controller.period();
   if (!Range::positive().contains(T))
@@ -205,7 +206,7 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
                                        std::to_string(per_sample) + " bytes per sample; this run needs " +
                                        format_value(std::round(bytes / (1 << 20))) + " MiB)");
-  if (auto c = check_sensing(config, T); !c.ok()) return c;
+  if (auto c = check_sensing(config, T, build_estimator); !c.ok()) return c;
   if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
     return ConfigStatus::sentence("ActuatorConfig", "mode",
                                   std::string("is 'speed', but ") + controller.name() +
@@ -219,7 +220,8 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
 
 SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log,
                            InterruptPoll interrupt) {
-  throw_if(check_simulation(config, controller, log));
+  // The estimator is not built twice: its construction below runs its own checks (ConfigError).
+  throw_if(check_simulation(config, controller, log, false));
   OnlineReference reference(config.reference_limits);
   DisturbanceEvaluator disturbance(config.disturbance, controller.period(), config.substeps);  // allocates
   const double T = controller.period();

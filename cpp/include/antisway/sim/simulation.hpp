@@ -157,10 +157,13 @@ ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controll
                            InterruptPoll interrupt = {});
 
 // The sensing chain at control period T: sensor latencies and periods, the drive's dead time as
-// whole periods, and the estimator's construction (config.validate() is assumed).
-ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T);
+// whole periods, and (build_estimator) the estimator's construction, whose Riccati design is the
+// costly part (about 50 ms for the industrial sensors). config.validate() is assumed.
+ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator = true);
 
-// Checks simulate()'s preconditions without running; empty message when fine.
-ANTISWAY_API ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log);
+// Checks simulate()'s preconditions without running; empty message when fine. With
+// build_estimator false the estimator's own checks are left to its construction in simulate().
+ANTISWAY_API ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log,
+                                           bool build_estimator = true);
 
 }  // namespace antisway
