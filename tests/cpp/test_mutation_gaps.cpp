@@ -262,7 +262,8 @@ TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
   RealtimeLoopConfig with_lock;
   with_lock.lock_memory = true;
   RealtimeLoop a(with_lock);
-  const SetupItem* item = a.setup().find("mlockall");
+  const SetupReport report = a.setup();  // find() points into the report: keep it alive
+  const SetupItem* item = report.find("mlockall");
   ASSERT_NE(item, nullptr);
   if (item->outcome != SetupOutcome::kGranted || locked_kb() <= 0) GTEST_SKIP() << "mlockall refused here";
   {
