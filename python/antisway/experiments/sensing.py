@@ -277,13 +277,16 @@ def sensing_section(scenario: Scenario, results: Mapping[str, SimulationResult])
     if not uses_sensing(scenario):
         return []
     s, a = scenario.sensors, scenario.actuator
+
+    def v(x: Any) -> str:  # a field's components as "[0, 0.002, ...]"
+        return "[" + ", ".join(f"{float(c):g}" for c in np.atleast_1d(np.asarray(x, dtype=float))) + "]"
+
     L = ["## Sensors, drives and the estimator", "",
          f"The controllers were given the estimate of a `{scenario.estimator.kind}` estimator (input "
-         f"`{scenario.estimator.input}`) from sensors with noise {list(np.round(np.array(s.noise_std), 6))}, "
-         f"quantisation {list(np.round(np.array(s.resolution), 6))}, latency {list(np.array(s.latency))} s, "
-         f"periods {list(np.array(s.period))} s, dropouts {list(np.array(s.dropout_fraction))}; the drive: mode "
-         f"`{a.mode}`, lag {list(np.array(a.lag))} s, rate limit {list(np.array(a.rate_limit))} N/s, dead time "
-         f"{a.dead_time} s. Every measure is of the true plant state (docs/sensing.md).", ""]
+         f"`{scenario.estimator.input}`) from sensors with noise {v(s.noise_std)}, quantisation {v(s.resolution)}, "
+         f"latency {v(s.latency)} s, periods {v(s.period)} s, dropouts {v(s.dropout_fraction)}; the drive: mode "
+         f"`{a.mode}`, lag {v(a.lag)} s, rate limit {v(a.rate_limit)} N/s, dead time {float(a.dead_time):g} s. "
+         "Every measure is of the true plant state (docs/sensing.md).", ""]
     hdr = ["controller", "status", "transport error [m]", "payload after arrival+10 s [rad]", "residual payload [rad]",
            "chattering x/y [N/s]", "estimator RMS th1..th4 [mrad]", "dropped", "coasting", "latched"]
     lines = ["| " + " | ".join(hdr) + " |", "|" + "---|" * len(hdr)]
