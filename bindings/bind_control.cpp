@@ -342,7 +342,10 @@ ConfigError
       }, "Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see "
          "TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.")
       .def_property_readonly("inertia", [](const TdeLqr& c) { return to_numpy(c.inertia()); },
-                             "The TDE's nominal inertia at T, M_const T / 2 ms [kg], shape (2,).")
+                             "The TDE's nominal inertia at T, M_const (T / 2 ms) tde_lqr_period_scale(T) [kg], shape (2,).")
+      .def_property_readonly("design_weights", [](const TdeLqr& c) { return to_numpy(c.design_weights()); },
+                             "The weights on z the DARE was solved with at T: TdeLqrConfig.Q with its four swing "
+                             "entries times tde_lqr_period_scale(T), shape (6,).")
       .def_property_readonly("lag_gain", [](const TdeLqr& c) { return to_numpy(c.lag_gain()); },
                              "Lag gain gamma = inertia / moving mass of the inner-loop model, shape (2,).")
       .def_property_readonly("riccati_residual", [](const TdeLqr& c) { return to_numpy(c.riccati_residual()); },

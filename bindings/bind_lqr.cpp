@@ -5,6 +5,7 @@
 
 #include "antisway/control/lqr.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/core/config.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
@@ -68,6 +69,27 @@ Raises
 ValueError
     If the shapes disagree or T is not positive.
 )doc");
+  // The exponent is written into the docstring from its constant, not restated.
+  static const std::string period_scale_doc =
+      "TDE-LQR's stiffening at period T: s(T) = max(1, T / 2 ms)^" + format_value(kTdeLqrStiffeningExponent) +
+      R"doc(.
+
+At T the TDE's nominal inertia is M_const (T / 2 ms) s(T) and the four swing weights of
+TdeLqrConfig.Q are multiplied by s(T); at 1-2 ms s is exactly 1 (docs/beyond.md, "Across
+control periods").
+
+Parameters
+----------
+T : float
+    Control period [s].
+
+Returns
+-------
+float
+    s(T), at least 1.
+)doc";
+  m.def("tde_lqr_period_scale", [](double T) { return tde_lqr_period_scale(T); }, py::arg("T"),
+        period_scale_doc.c_str());
   m.def("tde_lqr_axis_model", [](const Arg<CraneParams>& pa, double T, double gamma) {
     const CraneParams& p = instance_arg<CraneParams>(pa.obj, "tde_lqr_axis_model: params", "a CraneParams");
     Mat7x7 Phi;

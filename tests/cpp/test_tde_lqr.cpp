@@ -75,7 +75,8 @@ TEST(Lqr, DareOnTheAugmentedModelsAcrossPeriods) {
         const Mat7x7 closed = Phi - G * lqr.gain().row(0);
         EXPECT_LT(closed.eigenvalues().cwiseAbs().maxCoeff(), 1.0) << "T = " << T;
       }
-      EXPECT_NEAR(lqr.inertia()[axis], 0.7 * T / 0.002, 1e-15);
+      const double s = T <= 0.002 ? 1.0 : std::pow(T / 0.002, 0.75);  // the rule in T
+      EXPECT_NEAR(lqr.inertia()[axis], 0.7 * T / 0.002 * s, 1e-14);
       EXPECT_NEAR(lqr.lag_gain()[axis], lqr.inertia()[axis] / moving_mass(c.nominal, axis), 1e-15);
     }
   }
@@ -179,9 +180,10 @@ TEST(TdeLqr, Scenario1MeetsTheSwingTargets) {
 }
 
 TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
-  // The targets of issue 11 at T = 1 ... 10 ms, plant step T/4, the same weights, M_const by
-  // the rule: measured transport error 0.022 m, swing after 40 s <= 5e-5 rad, end error
-  // <= 4e-6 m, peak force (8.6-8.8, 12.2-13.0) N; ASMC-TDE at 2 ms peaks at (22.6, 119) N.
+  // The targets of issue 11 at T = 1 ... 10 ms, plant step T/4, the same weights, stiffened by
+  // the rule above 2 ms: measured transport error 0.022-0.026 m, swing after 40 s <= 5e-5 rad,
+  // end error <= 6e-6 m, peak force (8.5-32.1, 12.2-46.1) N; ASMC-TDE at 2 ms peaks at
+  // (22.6, 119) N, so the 10 ms x peak is 5 % inside its bound.
   AsmcTde asmc;
   const RunStats a = run_scenario1(asmc);
   for (double T : {0.001, 0.002, 0.004, 0.006, 0.008, 0.010}) {
@@ -194,6 +196,40 @@ TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
     EXPECT_LT(l.final_error, 0.005) << "T = " << T;
     EXPECT_LE(l.peak_force[0], 1.5 * a.peak_force[0]) << "T = " << T;
     EXPECT_LE(l.peak_force[1], 1.5 * a.peak_force[1]) << "T = " << T;
+  }
+}
+
+TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
+  // s(T) = max(1, T / 2 ms)^0.75 scales the inner loop's inertia and the four swing weights;
+  // at 1-2 ms the design is that of the weights as given, bit for bit.
+  for (double T : {0.001, 0.0015, 0.002, 0.004, 0.006, 0.008, 0.010}) {
+    TdeLqrConfig c;
+    c.T = T;
+    const TdeLqr lqr(c);
+    const double s = T <= 0.002 ? 1.0 : std::pow(T / 0.002, 0.75);
+    EXPECT_EQ(tde_lqr_period_scale(T) == 1.0, T <= 0.002) << "T = " << T;
+    EXPECT_NEAR(tde_lqr_period_scale(T), s, 1e-15 * s) << "T = " << T;
+    for (int i = 0; i < 2; ++i) EXPECT_EQ(lqr.design_weights()[i], c.Q[i]) << "T = " << T;
+    for (int i = 2; i < 6; ++i) EXPECT_NEAR(lqr.design_weights()[i], c.Q[i] * s, 1e-13 * c.Q[i] * s) << "T = " << T;
+    for (int a = 0; a < 2; ++a) EXPECT_NEAR(lqr.inertia()[a], c.M_const[a] * T / 0.002 * s, 1e-14 * s) << "T = " << T;
+  }
+  TdeLqrConfig at2;
+  EXPECT_EQ(TdeLqr(at2).inertia(), at2.M_const);
+  EXPECT_EQ(TdeLqr(at2).design_weights(), at2.Q);
+}
+
+TEST(TdeLqr, InertiaBoundNamesTheStiffenedRule) {
+  // At 10 ms the inertia is M_const x 5 x 3.34: M_const = 3.5 kg puts it past twice the 25 kg
+  // moving mass, which is refused with the bound on M_const that the rule implies.
+  TdeLqrConfig c;
+  c.T = 0.010;
+  c.M_const = Vec2(3.5, 0.7);
+  try {
+    TdeLqr lqr(c);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("M_const[0]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s(T)"), std::string::npos) << e.what();
   }
 }
 

@@ -43,15 +43,16 @@ def test_asmc_tde_with_the_papers_gains_is_told_as_measured(sweep1):
     assert "| 10 ms |" in sweep1.table_markdown()
 
 
-def test_scenario2_completes_everywhere_and_meets_the_residual_target_where_measured():
-    # Measured (noise scaled to the same spectral density at every T): residual payload swing
-    # 0.020, 0.025, 0.024, 0.035, 0.034, 0.027 rad at 1, 2, 4, 6, 8, 10 ms against the target
-    # 0.5 x 0.0597 = 0.030 rad: met at 1, 2, 4 and 10 ms, not at 6 and 8 ms (docs/beyond.md).
+def test_scenario2_completes_everywhere_and_meets_the_residual_target_at_every_period():
+    # Measured (noise scaled to the same spectral density at every T; the design stiffened by
+    # tde_lqr_period_scale above 2 ms): residual payload swing 0.0202, 0.0245, 0.0209, 0.0273,
+    # 0.0293, 0.0191 rad at 1, 2, 4, 6, 8, 10 ms against the target 0.5 x 0.0597 = 0.0298 rad
+    # (docs/beyond.md, "Across control periods").
     sw = cycle_time_sweep("scenario2", ("tde_lqr",), (1, 2, 4, 6, 8, 10))
     assert sw.kind == "noise"
     lqr = rows(sw, "tde_lqr")
     assert all(r["completed"] for r in lqr.values())
-    for T in (1, 2, 4, 10):
+    for T in (1, 2, 4, 6, 8, 10):
         assert lqr[T]["meets_targets"] is True, (T, lqr[T]["residual_payload_rad"])
         assert lqr[T]["residual_payload_rad"] <= 0.5 * sw.reference["residual_payload_rad"]
     as_given = cycle_time_sweep("scenario2", ("tde_lqr",), (10,), noise_as_given=True)

@@ -82,13 +82,33 @@ def test_the_controller_holds_the_scipy_gain(T):
         p = axis_params(sc.nominal, axis)
         Phi, G = _core.tde_lqr_axis_model(p, T, float(ctrl.lag_gain[axis]))
         Q = np.zeros((7, 7))
-        Q[:6, :6] = np.diag(np.asarray(cfg.Q))
+        Q[:6, :6] = np.diag(design_weights(np.asarray(cfg.Q), T))
         R = np.array([[float(cfg.R)]])
         X = scipy_linalg.solve_discrete_are(Phi, G, Q, R)
         K = np.linalg.solve(R + G.T @ X @ G, G.T @ X @ Phi)[0]
         assert rel(np.asarray(ctrl.gain)[axis], K) < REL
         assert float(ctrl.lag_gain[axis]) == pytest.approx(float(ctrl.inertia[axis]) / moving_mass(sc.nominal, axis),
                                                            rel=1e-15)
+    assert np.asarray(ctrl.inertia) == pytest.approx(np.asarray(cfg.M_const) * T / 0.002 * stiffening(T), rel=1e-15)
+    assert np.asarray(ctrl.design_weights) == pytest.approx(design_weights(np.asarray(cfg.Q), T), rel=1e-15)
+
+
+def stiffening(T):
+    """The design rule of TDE-LQR in T, written out here: 1 up to 2 ms, (T / 2 ms)^0.75 above."""
+    return max(1.0, T / 0.002) ** 0.75
+
+
+def design_weights(q, T):
+    w = np.array(q, dtype=float)
+    w[2:] *= stiffening(T)
+    return w
+
+
+@pytest.mark.parametrize("T", [0.0005, 0.001, 0.0015, 0.002, 0.003, 0.004, 0.006, 0.008, 0.01])
+def test_the_period_scale_is_the_documented_rule(T):
+    assert _core.tde_lqr_period_scale(T) == pytest.approx(stiffening(T), rel=1e-15)
+    if T <= 0.002:
+        assert _core.tde_lqr_period_scale(T) == 1.0  # exactly: the 1-2 ms designs are the weights as given
 
 
 @pytest.mark.parametrize("T", PERIODS)

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -21,9 +22,9 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
           real_field<&C::T>("T", "s", Range::closed(kTdeLqrMinPeriod, kTdeLqrMaxPeriod),
                             "control period the controller is designed for (DARE at this T)"),
           real_field<&C::M_const>("M_const", "kg", Range::positive(),
-                                  "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms"),
+                                  "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s = tde_lqr_period_scale"),
           real_field<&C::Q>("Q", "", Range::positive(),
-                            "LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]"),
+                            "LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T)"),
           real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
           choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
                                          "how the TDE estimates the accelerations it cannot measure"),
@@ -58,6 +59,11 @@ void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B) {
   B.segment<2>(4) = -Minv * Mua;
 }
 
+double tde_lqr_period_scale(double T) noexcept {
+  const double ratio = T / kTdeLqrReferencePeriod;
+  return ratio <= 1.0 ? 1.0 : std::pow(ratio, kTdeLqrStiffeningExponent);
+}
+
 double moving_mass(const CraneParams& p, int axis) noexcept { return (axis == 0 ? p.M1 : p.M2) + p.m1 + p.m2; }
 
 void tde_lqr_axis_model(const CraneParams& p, double T, double gamma, Mat7x7& Phi, Vec7& G) {
@@ -79,7 +85,10 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
   const double T = config_.T;
-  M_ = config_.M_const * (T / kTdeLqrReferencePeriod);
+  const double stiffening = tde_lqr_period_scale(T);
+  M_ = config_.M_const * (T / kTdeLqrReferencePeriod * stiffening);
+  Q_ = config_.Q;
+  Q_.tail<4>() *= stiffening;
   for (int axis = 0; axis < 2; ++axis) {
     CraneParams p = config_.nominal;
     if (axis == 1) {  // the y-plane's own air damping
@@ -91,8 +100,9 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     // TDE stability condition |1 - M / m| < 1 on the nominal plant).
     if (!(gamma_[axis] < 2.0)) {
       char rule[160];
-      std::snprintf(rule, sizeof rule, "< %.6g kg so that M_const T / 2 ms stays below twice the moving mass %.6g kg",
-                    2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / T, moving_mass(p, axis));
+      std::snprintf(rule, sizeof rule,
+                    "< %.6g kg so that M_const (T / 2 ms) s(T) stays below twice the moving mass %.6g kg",
+                    2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / (T * stiffening), moving_mass(p, axis));
       throw ConfigError(ConfigStatus::violation("TdeLqrConfig", "M_const[" + std::to_string(axis) + "]",
                                                 config_.M_const[axis], rule));
     }
@@ -100,7 +110,7 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     Vec7 G;
     tde_lqr_axis_model(p, T, gamma_[axis], Phi, G);
     Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(7, 7);
-    Q.topLeftCorner(6, 6) = config_.Q.asDiagonal();  // no weight on the delivered acceleration
+    Q.topLeftCorner(6, 6) = Q_.asDiagonal();  // no weight on the delivered acceleration
     const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
     const Eigen::MatrixXd Phid = Phi, Gd = G;
     // A weight set for which the Riccati equation has no stabilising solution, or whose solve is

@@ -10,8 +10,10 @@
 // rest, driven by the trolley acceleration (eq. 16-17 with qdd_a as input), sampled with a
 // zero-order hold at T, and augmented with the inner loop's one-sample lag
 // a_k = (1 - gamma) a_{k-1} + gamma v_k, gamma = M / m_axis (M the TDE's nominal inertia, m_axis
-// the nominal moving mass of the axis). M follows T by a rule: M = M_const T / 2 ms, so the
-// inner loop keeps its time constant T m_axis / M whatever the period (docs/controllers.md).
+// the nominal moving mass of the axis). M follows T by a rule: M = M_const (T / 2 ms) s(T), so the
+// inner loop keeps at least its time constant T m_axis / M whatever the period, and above 2 ms the
+// design stiffens by s(T) = (T / 2 ms)^0.75, which also multiplies the swing weights
+// (docs/controllers.md; docs/beyond.md, "Across control periods", for the search behind it).
 #pragma once
 
 #include "antisway/export.h"
@@ -29,8 +31,14 @@ using Row6 = Eigen::Matrix<double, 1, 6>;
 
 // The period TDE-LQR is designed for must lie in [kTdeLqrMinPeriod, kTdeLqrMaxPeriod].
 inline constexpr double kTdeLqrMinPeriod = 0.001, kTdeLqrMaxPeriod = 0.010;
-// M_const is the TDE's nominal inertia at this period; at T it is M_const T / kTdeLqrReferencePeriod.
+// M_const and Q are given for this period; at T the TDE's nominal inertia is
+// M_const (T / kTdeLqrReferencePeriod) tde_lqr_period_scale(T) and the swing weights (Q[2..5])
+// are Q tde_lqr_period_scale(T).
 inline constexpr double kTdeLqrReferencePeriod = 0.002;
+// Exponent of the stiffening above the reference period: s(T) = max(1, T / 2 ms)^this. Chosen so
+// that Scenario 2's residual swing meets its target at 4-10 ms for 12 of 12 noise draws while
+// Scenario 1's peak force stays within 1.5x ASMC-TDE's (docs/beyond.md, "Across control periods").
+inline constexpr double kTdeLqrStiffeningExponent = 0.75;
 
 struct ANTISWAY_API TdeLqrConfig {
   double T = 0.002;
@@ -60,6 +68,11 @@ ANTISWAY_API void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B);
 // lag of gain gamma (configuration time: allocates).
 ANTISWAY_API void tde_lqr_axis_model(const CraneParams& p, double T, double gamma, Mat7x7& Phi, Vec7& G);
 
+// The design's stiffening at period T: 1 up to kTdeLqrReferencePeriod (exactly, so that designs at
+// 1-2 ms are those of the weights as given), (T / kTdeLqrReferencePeriod)^kTdeLqrStiffeningExponent
+// above it.
+ANTISWAY_API double tde_lqr_period_scale(double T) noexcept;
+
 // The nominal moving mass of an axis: M1 + m1 + m2 (x), M2 + m1 + m2 (y).
 ANTISWAY_API double moving_mass(const CraneParams& p, int axis) noexcept;
 
@@ -81,7 +94,10 @@ class ANTISWAY_API TdeLqr final : public Controller {
   bool pristine() const noexcept { return guard_.untouched(); }
   // The state-feedback gain of each axis (rows: x, y; columns: the entries of x).
   const Eigen::Matrix<double, 2, 7>& gain() const noexcept { return K_; }
-  // The TDE's nominal inertia at T (M_const T / 2 ms) and the lag gain gamma of the design.
+  // The weights on z the DARE was solved with at T: Q with its swing entries times
+  // tde_lqr_period_scale(T).
+  const Vec6& design_weights() const noexcept { return Q_; }
+  // The TDE's nominal inertia at T (M_const (T / 2 ms) s(T)) and the lag gain gamma of the design.
   const Vec2& inertia() const noexcept { return M_; }
   const Vec2& lag_gain() const noexcept { return gamma_; }
   // The relative DARE residual of each axis' solve (checked at construction against 1e-9).
@@ -90,6 +106,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
  private:
   TdeLqrConfig config_;
   Eigen::Matrix<double, 2, 7> K_;
+  Vec6 Q_;
   Vec2 M_, gamma_, residual_;
   Vec2 speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   TdeBuffer tde_;
