@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'CraneParams', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'dare_residual', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -1132,11 +1132,12 @@ class TdeLqrConfig:
         Control period the controller is designed for (DARE at this T) [s]; range: in [0.001, 0.01]
         and finite; default: 0.002.
     M_const : array_like, shape (2,), optional
-        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms [kg]; range:
-        each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s =
+        tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
     Q : array_like, shape (6,), optional
-        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range:
-        each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2
+        ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T); range: each > 0
+        and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
     R : float, optional
         LQR weight per sample on the commanded acceleration; range: > 0 and finite; default: 1.0.
     acceleration : {'velocity_difference', 'position_second_difference'}, optional
@@ -1254,12 +1255,12 @@ class TdeLqrConfig:
     @property
     def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const T / 2 ms [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s = tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
         """
     @property
     def Q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload]; range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T); range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
         """
     @property
     def R(self) -> float:
@@ -2588,6 +2589,11 @@ class TdeLqr(Controller):
         The configuration (TdeLqrConfig).
         """
     @property
+    def design_weights(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The weights on z the DARE was solved with at T: TdeLqrConfig.Q with its four swing entries times tde_lqr_period_scale(T), shape (6,).
+        """
+    @property
     def gain(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.
@@ -2595,7 +2601,7 @@ class TdeLqr(Controller):
     @property
     def inertia(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        The TDE's nominal inertia at T, M_const T / 2 ms [kg], shape (2,).
+        The TDE's nominal inertia at T, M_const (T / 2 ms) tde_lqr_period_scale(T) [kg], shape (2,).
         """
     @property
     def lag_gain(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -4343,6 +4349,24 @@ def tde_lqr_axis_model(params: CraneParams, T: typing.SupportsFloat | typing.Sup
     ------
     ValueError
         If params is not a CraneParams or T is not positive.
+    """
+def tde_lqr_period_scale(T: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    TDE-LQR's stiffening at period T: s(T) = max(1, T / 2 ms)^0.75.
+    
+    At T the TDE's nominal inertia is M_const (T / 2 ms) s(T) and the four swing weights of
+    TdeLqrConfig.Q are multiplied by s(T); at 1-2 ms s is exactly 1 (docs/beyond.md, "Across
+    control periods").
+    
+    Parameters
+    ----------
+    T : float
+        Control period [s].
+    
+    Returns
+    -------
+    float
+        s(T), at least 1.
     """
 def total_energy(params: CraneParams, q: typing.Any, qd: typing.Any) -> float:
     """
