@@ -136,11 +136,9 @@ def _tname(v: Any) -> str:
             dict: "a table"}.get(type(v), type(v).__name__)
 
 
-def _core_reason(exc: Exception) -> str:
+def _core_reason(exc: ConfigError) -> str:
     """The reason of a refused value: a ConfigError's rule and value (no message parsing)."""
-    if isinstance(exc, ConfigError):
-        return f"must be {exc.rule} (got {exc.value!r})" if exc.value == exc.value else f"{exc.rule}"
-    return str(exc)
+    return f"must be {exc.rule} (got {exc.value!r})" if exc.value == exc.value else f"{exc.rule}"
 
 
 #: Where a SimulationConfig field lives in a scenario file.
@@ -152,12 +150,13 @@ _SENSING_OWNERS = {"SensorConfig": "sensors", "EstimatorConfig": "estimator", "A
 
 
 def _file_key(exc: ConfigError) -> str:
-    if exc.owner == "TdeLqrConfig":  # the LQR design of the weights failed at construction
+    """The file's key of a combination Scenario's C++ checks refused."""
+    if exc.owner == "TdeLqrConfig" and exc.field != "T":  # the LQR design of the weights failed
         return f"gains.tde_lqr.{exc.field}"
     if exc.owner in _SENSING_OWNERS:
         return f"{_SENSING_OWNERS[exc.owner]}.{exc.field}"
-    if exc.owner != "SimulationConfig":
-        return "-"
+    # the rest: a SimulationConfig field, or the T of a controller's configuration (the file's T;
+    # every other controller field is checked alone when it is read)
     for ours, theirs in _FILE_KEYS:
         if exc.field.startswith(ours):
             return theirs + exc.field[len(ours):]
@@ -188,11 +187,10 @@ def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[
         lt = r.table(t, "reference.limits", FILE_TABLES["reference.limits"])
         specs = {f["name"]: f for f in ReferenceLimits.fields()}
         vals = {k: _field_value(r, v, f"reference.limits.{k}", specs[k]) for k, v in lt.items()}
-        try:
+        try:  # _field_value gave each value its type and size: only a range can be refused
             out["reference_limits"] = base.reference_limits.replace(**vals)
-        except ValueError as exc:
-            key = f"reference.limits.{exc.field}" if isinstance(exc, ConfigError) else "reference.limits"
-            raise r.fail(key.split("[")[0], _core_reason(exc)) from None
+        except ConfigError as exc:
+            raise r.fail(f"reference.limits.{exc.field.split('[')[0]}", _core_reason(exc)) from None
     shorthand = [k for k in ("goal", "duration") if k in t]
     if shorthand and "moves" in t:
         raise r.fail(f"reference.{shorthand[0]}", "the one-move shorthand (goal, duration) and [[reference.moves]] "

@@ -136,7 +136,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
             x = r.real(v, f"{table}.{k}")
             try:
                 p = p.replace(**{k: x})
-            except ValueError as exc:
+            except ConfigError as exc:
                 raise r.fail(f"{table}.{k}", _core_reason(exc)) from None
         kw[table] = p
 
@@ -154,12 +154,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
 
     kw.update(_read_reference(r, doc, base))
 
-    try:
-        kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed))
-    except ScenarioFileError:
-        raise
-    except ValueError as exc:
-        raise r.fail("disturbance", str(exc)) from None
+    # no handler: the reader refuses every value Disturbance's C++ checks would (docs/mutation.md)
+    kw["disturbance"] = _read_disturbance(r, doc, base, kw.get("seed", base.seed))
 
     g = r.table(doc, "gains", FILE_TABLES["gains"])
     gains = {fam: dict(v) for fam, v in base.gains.items()}
@@ -171,17 +167,15 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
             try:  # the C++ range check of that one field, reported as the file's key
                 cfg = CONFIG_FACTORIES[fam]()
                 (getattr(cfg, member).replace(**{k: val}) if member else cfg.replace(**{k: val}))
-            except ValueError as exc:
+            except ConfigError as exc:
                 raise r.fail(f"gains.{fam}.{k}", _core_reason(exc)) from None
             gains[fam][k] = val
     kw["gains"] = gains
     kw.update(read_sensing(r, doc, base, _field_value, _core_reason))
-    try:
+    try:  # Scenario's own Python checks repeat the reader's; only the C++ ones can refuse here
         return base.replace(**kw)
     except ConfigError as exc:  # a combination of keys the C++ checks refused: name the file's key
         raise r.fail(_file_key(exc), str(exc)) from None
-    except ValueError as exc:  # a combination no single key explains
-        raise r.fail("-", str(exc)) from None
 
 def load_scenario(path: PathLike) -> Scenario:
     """Read a scenario file (TOML).

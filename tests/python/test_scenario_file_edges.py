@@ -15,7 +15,8 @@ import pytest
 
 import antisway
 from antisway._scenario_tables import _tname
-from antisway.scenario import MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_NAME_LENGTH, UINT64_MAX
+from antisway.scenario import (MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES, MAX_NAME_LENGTH, MAX_TABLE_ROWS,
+                               UINT64_MAX)
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
 
 
@@ -142,3 +143,25 @@ def test_apply_gains_file_takes_only_the_gains_tables_it_names(tmp_path):
     bad.write_text("[gains.asmc_tde]\nLambda = [2, -3]\n")
     with pytest.raises(ScenarioFileError, match=r"gains.asmc_tde.Lambda\[1\]|gains.asmc_tde.Lambda: "):
         apply_gains_file(base, bad)
+
+
+def test_the_most_moves_a_file_may_hold(tmp_path):
+    # exactly MAX_MOVES moves are read (one more is refused: test_scenario_file_messages.py)
+    p = tmp_path / "many_moves.toml"
+    p.write_text("[[reference.moves]]\nat = 0\ngoal = [1, 2]\nduration = [3, 4]\n" * MAX_MOVES)
+    sc = load_scenario(p)
+    assert len(sc.moves) == MAX_MOVES
+    assert (sc.moves[-1].at, list(sc.moves[-1].goal), list(sc.moves[-1].duration)) == (0.0, [1, 2], [3, 4])
+
+
+def test_the_most_rows_a_table_disturbance_may_hold(tmp_path):
+    # exactly MAX_TABLE_ROWS rows are read (one more is refused: test_scenario_file_messages.py);
+    # written compactly, since the file must stay within MAX_FILE_BYTES
+    p = tmp_path / "long_table.toml"
+    p.write_text('[disturbance]\nkind = "table"\ntimes = [' + ",".join(map(str, range(MAX_TABLE_ROWS))) + "]\n"
+                 "values = [" + ",".join(["[0,0,0,0,0,0]"] * (MAX_TABLE_ROWS - 1) + ["[1,2,3,4,5,6]"]) + "]\n")
+    assert p.stat().st_size <= MAX_FILE_BYTES
+    d = load_scenario(p).disturbance
+    assert d.kind == "table"
+    np.testing.assert_array_equal(d.at(MAX_TABLE_ROWS - 1.0), [1, 2, 3, 4, 5, 6])
+    np.testing.assert_array_equal(d.at(MAX_TABLE_ROWS - 1.5), [0.5, 1, 1.5, 2, 2.5, 3])
