@@ -82,6 +82,8 @@ CASES = [
     '[disturbance]\nkind = "white_noise"\nstddev = [1, 1, 1, 1, 1]',
     "[gains.asmc_tde]\nmax_force = [-1, 1.0]", "[gains.asmc_tde]\nmax_abs_position = -1",
     "[gains.shaped_pd]\ninertia_feedforward = 1", '[gains.shaped_pd]\nfriction_feedforward = "yes"',
+    # [sensors], [estimator], [actuator]: a range the C++ field check refuses (names the file's key)
+    "[sensors]\nlatency = [0, 0, 0, 0, 0, 2]", "[estimator]\nmax_coast = 11.0", "[actuator]\nlag = [0, -1]",
     # combinations only the whole configuration refuses
     "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\n[reference.limits]\nmax_velocity = [1, inf]",
     "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "T = 2.0",
