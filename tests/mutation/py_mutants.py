@@ -112,8 +112,16 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
             # which must be the module already running (else it sets the start method twice)
             subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2)], cwd=work, env=env,
                            stdout=log, stderr=subprocess.STDOUT, check=False)
-    seconds = time.monotonic() - t0
     st = _results(work)
+    again = [] if collect else sorted(k for k, s in st.items() if s == "suspicious")
+    if again:
+        # "suspicious": mutmut's worker raised outside the tests (seen under load, 6 of 1299 once,
+        # each killed when run again): neither a kill nor a survivor, so run those once more
+        with open(work_root / f"{name}.log", "a") as log:
+            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
+                           env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
+        st = _results(work)
+    seconds = time.monotonic() - t0
     killed = sorted(k for k, s in st.items() if s in KILLED)
     pending = sorted(k for k, s in st.items() if s == "not checked")
     survived = sorted(k for k, s in st.items() if s not in KILLED and s != "not checked")
@@ -128,6 +136,7 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
                  f"{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
     return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
             "survived": len(survived), "equivalent": len(equivalent), "not_checked": len(pending),
+            "run_again": again,
             "score_percent": _score(len(killed), len(survived)),
             "score_without_equivalent_percent": _score(len(killed), len(survived) - len(equivalent)),
             "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived},
