@@ -250,3 +250,27 @@ def test_narrow_integer_types_do_not_wrap():
     swing[1, 3] = -128  # |-128| is -128 in int8
     assert M.compute_metrics(t, swing, np.zeros((3, 2)), np.zeros((3, 2))).max_hook_swing_rad == 128.0
     assert M.total_variation_rate(t, np.array([0, 2, 0], dtype=np.int8)).tolist() == [4 / 200]
+
+
+def test_integral_indices_of_one_three_and_one_column_outputs():
+    # integral_indices against the one-index functions and an independent sum: one sample,
+    # two samples, one column (1-D), three columns (the general row sum)
+    assert M.integral_indices(np.array([4.0]), np.array([2.0])) == {"ISE": 0.0, "ITSE": 0.0, "IAE": 0.0, "ITAE": 0.0}
+    assert M.integral_indices(np.array([1.0, 2.0]), np.array([1.0, -3.0])) == {
+        "ISE": 5.0, "ITSE": 0.5 * (1.0 + 2.0 * 9.0), "IAE": 2.0, "ITAE": 0.5 * (1.0 + 2.0 * 3.0)}
+    t = np.array([0.0, 0.5, 1.5, 2.0])
+    e3 = np.array([[1.0, -2.0, 0.5], [0.0, 1.0, -1.0], [2.0, 0.0, 3.0], [-1.0, 1.0, 1.0]])
+    sq, ab = (e3 * e3).sum(axis=1), np.abs(e3).sum(axis=1)
+    trap = lambda y: float(sum(0.5 * (y[i] + y[i + 1]) * (t[i + 1] - t[i]) for i in range(3)))  # noqa: E731
+    got = M.integral_indices(t, e3)
+    assert got == pytest.approx({"ISE": trap(sq), "ITSE": trap(t * sq), "IAE": trap(ab), "ITAE": trap(t * ab)},
+                                rel=1e-15)
+    assert got == {"ISE": M.ise(t, e3), "ITSE": M.itse(t, e3), "IAE": M.iae(t, e3), "ITAE": M.itae(t, e3)}
+    with pytest.raises(ValueError, match=r"^y and t must be 1-D of the same length, got \(3,\) and \(3, 1\)$"):
+        M.integral_indices(np.zeros((3, 1)), np.zeros(3))
+
+
+def test_integral_indices_take_narrow_integer_times_as_float():
+    # int8 times 200 apart: an int8 difference would wrap to -56
+    t = np.array([-100, 100], dtype=np.int8)
+    assert M.integral_indices(t, np.array([1.0, 1.0])) == {"ISE": 200.0, "ITSE": 0.0, "IAE": 200.0, "ITAE": 0.0}
