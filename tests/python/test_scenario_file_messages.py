@@ -41,12 +41,18 @@ CASES = [
     # [reference]
     "[reference]\nspeed = 1", "[reference]\nstart = [0, 0, 0]", "[reference]\nstart = [0, inf]",
     "[reference]\ngoal = [1]", "[reference]\nduration = [30, 0]", "[reference]\nduration = [30, -1]",
+    "[reference]\nduration = [30]",
     "[reference]\ngoal = [1, 1]\n" + MOVE, "[reference]\nduration = [1, 1]\n" + MOVE, "[reference]\nmoves = 3",
     "[reference]\nmoves = [1, 2]", "[reference]\ngoal = [2000, 0]", "[reference]\nlimits = 2",
     "[reference.limits]\nmax_speed = [1, 1]", "[reference.limits]\nmax_jerk = [1, -1]",
     "[reference.limits]\nmax_velocity = [1]", "[reference.limits]\nmax_velocity = 1",
     MOVE * (MAX_MOVES + 1), MOVE + "speed = 3", "[[reference.moves]]\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0",
-    "[[reference.moves]]\nat = -1.0\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]",
+    "[[reference.moves]]\nat = -1.0\ngoal = [2, 2]",
+    '[[reference.moves]]\nat = "soon"\ngoal = [2, 2]', "[[reference.moves]]\nat = -1.0\ngoal = [2]",
+    "[[reference.moves]]\nat = inf\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]",
+    '[[reference.moves]]\nat = 1.0\ngoal = "far"', "[[reference.moves]]\nat = 1.0\ngoal = [2]",
+    "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5]",
+    '[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = "long"',
     "[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n" + MOVE,
     "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [1, 0]",
     "[[reference.moves]]\nat = 1.0\ngoal = [5000, 2]\nduration = [1, 1]",
@@ -76,9 +82,12 @@ CASES = [
     '[disturbance]\nkind = "white_noise"\nstddev = [1, 1, 1, 1, 1]',
     "[gains.asmc_tde]\nmax_force = [-1, 1.0]", "[gains.asmc_tde]\nmax_abs_position = -1",
     "[gains.shaped_pd]\ninertia_feedforward = 1", '[gains.shaped_pd]\nfriction_feedforward = "yes"',
+    # [sensors], [estimator], [actuator]: a range the C++ field check refuses (names the file's key)
+    "[sensors]\nlatency = [0, 0, 0, 0, 0, 2]", "[estimator]\nmax_coast = 11.0", "[actuator]\nlag = [0, -1]",
     # combinations only the whole configuration refuses
     "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\n[reference.limits]\nmax_velocity = [1, inf]",
-    "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "[reference]\nstart = [2000, 0]",
+    "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "T = 2.0",
+    "T = 5e-6\nduration = 1.0", "[reference]\nstart = [2000, 0]",
     "[nominal]\nm1 = 1e-300", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0.5, 0, 0]",
     "[initial]\nqd = [0, 0, 0, 0, 0]", '[disturbance]\nkind = "table"',
 ]
