@@ -239,6 +239,76 @@ TEST(CApi, EstimatorThroughTheAbiEqualsTheCppOneBitForBit) {
   as_config_destroy(sensors);
 }
 
+// The reference generator through the ABI: a derived move, a re-plan in motion and a jog give
+// the C++ generator's samples bit for bit (as_reference_sample_at was reached by no test with a
+// valid `out`: a mutant refusing every non-NULL `out` survived), and a NULL `out` is refused.
+TEST(CApi, ReferenceThroughTheAbiEqualsTheCppOneBitForBit) {
+  as_config* limits = as_config_create(AS_CONFIG_REFERENCE);
+  ASSERT_NE(limits, nullptr);
+  char msg[256];
+  antisway::ReferenceLimits lim;
+  const double v[2] = {0.4, 0.3}, a[2] = {0.2, 0.25}, j[2] = {0.5, 0.6};
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(as_config_set(limits, "max_velocity", i, v[i], msg, sizeof msg), AS_OK) << msg;
+    ASSERT_EQ(as_config_set(limits, "max_acceleration", i, a[i], msg, sizeof msg), AS_OK) << msg;
+    ASSERT_EQ(as_config_set(limits, "max_jerk", i, j[i], msg, sizeof msg), AS_OK) << msg;
+    lim.max_velocity[i] = v[i];
+    lim.max_acceleration[i] = a[i];
+    lim.max_jerk[i] = j[i];
+  }
+  const double start[2] = {0.5, -0.25};
+  as_reference* ref = nullptr;
+  ASSERT_EQ(as_reference_create(limits, start, 1.0, &ref, msg, sizeof msg), AS_OK) << msg;
+  antisway::OnlineReference native(lim);
+  native.reset(antisway::Vec2(start[0], start[1]), 1.0);
+  const double goal[2] = {2.0, 1.0}, regoal[2] = {1.0, 1.5}, speed[2] = {-0.2, 0.1};
+  int32_t res = -1;
+  as_reference_sample s{};
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = 1.0 + 0.01 * k;
+    if (k == 0 || k == 400 || k == 1500) {  // a move from rest, a re-plan under way, a jog
+      antisway::ReferenceResult want;
+      if (k == 1500) {
+        want = native.set_velocity(antisway::Vec2(speed[0], speed[1]), t);
+        ASSERT_EQ(as_reference_set_velocity(ref, speed, t, &res), AS_OK);
+      } else {
+        const double* g = k == 0 ? goal : regoal;
+        want = native.set_goal(antisway::Vec2(g[0], g[1]), t);
+        ASSERT_EQ(as_reference_set_goal(ref, g, t, nullptr, &res), AS_OK);
+      }
+      ASSERT_EQ(res, static_cast<int32_t>(want)) << k;
+    }
+    const antisway::ReferenceSample r = native.sample(t);
+    ASSERT_EQ(as_reference_sample_at(ref, t, &s), AS_OK) << k;
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_EQ(s.pos[i], r.pos[i]) << k;
+      ASSERT_EQ(s.vel[i], r.vel[i]) << k;
+      ASSERT_EQ(s.acc[i], r.acc[i]) << k;
+    }
+  }
+  EXPECT_NE(s.vel[0], 0.0);  // still jogging at the end
+  EXPECT_EQ(as_reference_sample_at(ref, 40.0, nullptr), AS_NULL_ARGUMENT);
+  as_reference_destroy(ref);
+  as_config_destroy(limits);
+}
+
+// as_estimator_create refuses each NULL argument alone (a check needing two of them NULL at once,
+// `||` -> `&&`, survived), with the out handle cleared where there is one.
+TEST(CApi, EstimatorCreateRefusesEachNullArgumentAlone) {
+  as_config* est = as_config_create(AS_CONFIG_ESTIMATOR);
+  as_config* sensors = as_config_create(AS_CONFIG_SENSORS);
+  char msg[256];
+  as_estimator* e = reinterpret_cast<as_estimator*>(0x1);
+  EXPECT_EQ(as_estimator_create(nullptr, sensors, nullptr, 0.002, &e, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_create(est, nullptr, nullptr, 0.002, &e, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_create(est, sensors, nullptr, 0.002, nullptr, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_NE(std::string(msg).find("must not be NULL"), std::string::npos) << msg;
+  ASSERT_EQ(as_estimator_create(est, sensors, nullptr, 0.002, &e, msg, sizeof msg), AS_OK) << msg;
+  as_estimator_destroy(e);
+  as_config_destroy(est);
+  as_config_destroy(sensors);
+}
+
 TEST(CApi, PlantStepChecksItsArguments) {
   const double q0[6] = {0, 0, 0.05, 0, 0, 0}, qd0[6] = {0};
   as_plant* plant = nullptr;

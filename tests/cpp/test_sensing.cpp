@@ -370,6 +370,42 @@ TEST(Estimator, CoastsThroughDropoutsAndFaultsOnAStaleChannel) {
   EXPECT_NEAR(e.q[kTh3], 0.01, 1e-3);
 }
 
+// The difference estimator on ramps of six different slopes: q is the reading, qd the slope
+// through the first-order low-pass, r_n = s (1 - (1 - beta)^n) after n differences with
+// beta = 1 - exp(-T / tau) (no rate value was checked before: a rate of (y - y_last) times the
+// time span survived); a channel fresh every third period differences over its three periods;
+// tau = 0 gives the slope at the second sample.
+TEST(Estimator, DifferenceRatesAreTheFilteredSlopeOfEachChannel) {
+  for (const double tau : {0.01, 0.0}) {
+    EstimatorConfig c;
+    c.kind = EstimatorKind::kDifference;
+    c.filter_time_constant = tau;
+    StateEstimator est(c, SensorConfig{}, kT);
+    const double beta = tau > 0.0 ? 1.0 - std::exp(-kT / tau) : 1.0;
+    const Vec6 slope = (Vec6() << 0.3, -0.2, 0.05, -0.07, 0.11, 0.013).finished();
+    SensorReading r;
+    Estimate e;
+    int n[6] = {0, 0, 0, 0, 0, 0};  // differences taken so far per channel
+    for (int k = 0; k < 60; ++k) {
+      r.fresh = 0;
+      for (int i = 0; i < 6; ++i) {
+        if (i == 1 && k % 3 != 0) continue;  // y: a sample every third period, held between
+        r.value[i] = 0.1 * (i + 1) + slope[i] * k * kT;
+        r.fresh |= static_cast<std::uint8_t>(1u << i);
+        if (k > 0) ++n[i];
+      }
+      ASSERT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk) << k;
+      for (int i = 0; i < 6; ++i) {
+        ASSERT_EQ(e.q[i], r.value[i]) << k;
+        const double want = slope[i] * (1.0 - std::pow(1.0 - beta, n[i]));
+        ASSERT_NEAR(e.qd[i], want, 1e-9 * std::abs(slope[i])) << "k " << k << " channel " << i;
+      }
+      ASSERT_TRUE(e.force.array().isNaN().all());
+    }
+    EXPECT_NEAR(e.qd[0], 0.3, tau > 0.0 ? 1e-3 : 1e-12);
+  }
+}
+
 TEST(Simulation, SpeedDriveNeedsAControllerThatCommandsSpeed) {
   SimulationConfig cfg;
   cfg.duration = 1.0;
