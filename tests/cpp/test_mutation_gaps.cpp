@@ -12,10 +12,12 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
+#include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/dynamics.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/rt/realtime_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "test_support.hpp"
@@ -345,6 +347,40 @@ TEST(MutationGaps, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
   }
   EXPECT_LT(worst_q, 1e-13);
   EXPECT_LT(worst_qd, 1e-11);
+}
+
+// The Kalman estimator's design: each axis needs its trolley channel and one of its two angles,
+// either one (a check reading the axis' third channel past its end survived: only both angles
+// missing was tried); the augmented state is the 7 physical states plus one register per period
+// of each measured channel's latency (a state count starting at 8 survived); the max_coast
+// refusal names the longest sensor period in seconds (the number was not checked).
+TEST(MutationGaps, KalmanDesignTakesEitherAngleAndCountsItsRegisters) {
+  constexpr double T = 0.002;
+  EstimatorConfig c;
+  c.kind = EstimatorKind::kKalman;
+  const SensorConfig industrial = sensor_preset("industrial");  // angles 10 periods late
+  {
+    const StateEstimator est(c, industrial, T);
+    EXPECT_EQ(est.state_size(0), 7 + 10 + 10);
+    EXPECT_EQ(est.state_size(1), 7 + 10 + 10);
+  }
+  for (const int hook : {kTh1, kTh2}) {
+    SensorConfig s = industrial;
+    s.measured[hook] = 0.0;  // that axis reads only its payload angle
+    const StateEstimator est(c, s, T);
+    EXPECT_EQ(est.state_size(hook - kTh1), 7 + 10);
+    EXPECT_EQ(est.state_size(1 - (hook - kTh1)), 7 + 10 + 10);
+  }
+  SensorConfig slow = industrial;
+  slow.period[kTh3] = 0.014;  // 7 periods, the longest
+  c.max_coast = 0.012;
+  std::string message;
+  try {
+    const StateEstimator est(c, slow, T);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, "EstimatorConfig.max_coast must be >= the longest sensor period (0.014 s) (got 0.012)");
 }
 
 }  // namespace
