@@ -173,6 +173,13 @@ TEST(InputShaper, RefusesBadConfigurationAtConstruction) {
     EXPECT_EQ(e.status().owner, "ShaperConfig");
     EXPECT_EQ(e.status().field, "ei_tolerance");
   }
+  // The tolerance's range is (0, 0.5]: both ends exactly (a bound of 0.75 survived the tests).
+  bad.ei_tolerance = std::nextafter(0.5, 1.0);
+  EXPECT_EQ(bad.validate().message, "ShaperConfig.ei_tolerance must be in (0, 0.5] and finite (got 0.5000000000000001)");
+  bad.ei_tolerance = 0.5;
+  EXPECT_TRUE(bad.validate().ok());
+  bad.ei_tolerance = std::nextafter(0.0, 1.0);
+  EXPECT_TRUE(bad.validate().ok());
   EXPECT_THROW(InputShaper(ShaperConfig{}, CraneParams{}, 1e-9), ConfigError);  // a 1e9-sample buffer
   ShapedPdConfig pd;
   pd.Kp[1] = -1.0;
