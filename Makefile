@@ -118,7 +118,7 @@ test: test-cpp test-nomalloc test-install test-python
 # Mutation testing (docs/reliability.md, "Mutation testing"); slow, not part of `make test`.
 # mull is not packaged for Debian 12: the C++ mutants are a seeded sample of one-token
 # mutations of cpp/src (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation.
-CPP_MUTANTS ?= 70
+CPP_MUTANTS ?= 100
 MUTATION_SEED ?= 16
 mutation: mutation-py mutation-cpp
 	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
