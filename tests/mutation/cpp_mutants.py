@@ -146,6 +146,16 @@ def _key(m: Mutant) -> str:
     return f"{m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}"
 
 
+def wilson(k: int, n: int, z: float = 1.959964) -> List[float]:
+    """The 95 % Wilson score interval of a proportion k / n, in percent (the sample's score as an
+    estimate of the score over every mutation site)."""
+    if n == 0:
+        return [0.0, 100.0]
+    p, d = k / n, 1.0 + z * z / n
+    c, h = (p + z * z / (2 * n)) / d, z * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5) / d
+    return [round(100.0 * (c - h), 1), round(100.0 * (c + h), 1)]
+
+
 def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mutant], seconds: float) -> dict:
     done = [m for m in sample if m.outcome != "pending"]
     valid = [m for m in done if m.outcome != "invalid"]
@@ -159,6 +169,7 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
               "score_without_equivalent_percent":
                   round(100.0 * len(killed) / (len(valid) - len(equivalent)), 1) if len(valid) > len(equivalent) else 0.0,
+              "wilson_95_percent": wilson(len(killed), len(valid)),
               "seconds": round(seconds, 1), "mutants": [asdict(m) for m in sample]}
     (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "cpp_survivors.txt").write_text(
