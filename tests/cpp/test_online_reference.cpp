@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 
+#include <Eigen/LU>
+
 #include "alloc_counter.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/reference.hpp"
@@ -233,6 +235,84 @@ TEST(OnlineReference, CommandsAndSamplesDoNotAllocate) {
   }
   EXPECT_EQ(count.count(), 0u);
   EXPECT_TRUE(std::isfinite(acc));
+}
+
+// The peaks of the quintic from (v0, a0) (per second) to rest at p0 + delta in T, computed apart
+// from the library: the coefficients c3..c5 from the end conditions by an LU solve, and |p'| and
+// |p''| sampled at 2e5 + 1 points (the peaks are flat: the sampling error is ~1e-10 relative).
+void sampled_peaks(double v0, double a0, double delta, double T, double& vpeak, double& apeak) {
+  const double V = v0 * T, A = a0 * T * T;
+  Eigen::Matrix3d M;
+  M << 1, 1, 1, 3, 4, 5, 6, 12, 20;
+  const Eigen::Vector3d c = M.partialPivLu().solve(Eigen::Vector3d(delta - V - 0.5 * A, -V - A, -A));
+  vpeak = apeak = 0.0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double u = k / 200000.0;
+    const double d1 = V + A * u + 3 * c[0] * u * u + 4 * c[1] * u * u * u + 5 * c[2] * u * u * u * u;
+    const double d2 = A + 6 * c[0] * u + 12 * c[1] * u * u + 20 * c[2] * u * u * u;
+    vpeak = std::max(vpeak, std::abs(d1) / T);
+    apeak = std::max(apeak, std::abs(d2) / (T * T));
+  }
+}
+
+// quintic_duration in motion: the plan meets both limits and is the shortest (a limit reached to
+// the search's 1e-6). Cases the mutation run found: a slow start toward a far goal (a grid that
+// starts at 0.25 / t_stop instead of 0.25 t_stop returned 50 s here) and a re-plan where a wrong
+// Newton derivative in the peak search stopped early (the plan was 1.4e-6 over v_max).
+TEST(OnlineReference, QuinticDurationFromMotionIsTheShortestWithinTheLimits) {
+  struct Case {
+    double v0, a0, delta, vmax, amax;
+  };
+  const Case cases[] = {
+      {0.001, 0.0, 4.0, 0.4, 0.5},
+      {-0.6515085101037812, 0.0, -0.2881018031584208, 1.0336026828461065, kInf},
+      {0.3, -0.1, -1.0, 0.5, 0.2},
+      {-0.2, 0.05, 2.0, kInf, 0.3},
+  };
+  for (const Case& k : cases) {
+    bool met = false;
+    const double T = quintic_duration(0.0, k.v0, k.a0, k.delta, k.vmax, k.amax, met);
+    ASSERT_TRUE(met) << k.v0;
+    double vpeak = 0.0, apeak = 0.0;
+    sampled_peaks(k.v0, k.a0, k.delta, T, vpeak, apeak);
+    EXPECT_LE(vpeak, k.vmax * (1 + 1e-9)) << k.v0;
+    EXPECT_LE(apeak, k.amax * (1 + 1e-9)) << k.v0;
+    EXPECT_GT(std::max(vpeak / k.vmax, apeak / k.amax), 1 - 1e-5) << k.v0 << " T " << T;
+  }
+}
+
+// A derived move with only one limit: the other one is unlimited, not missing (kNoLimits only
+// when both are infinite), and the duration from rest is the peak formula of that limit alone.
+TEST(OnlineReference, DerivedMoveWithOneLimitUsesThatLimitAlone) {
+  ReferenceLimits l;
+  l.max_velocity = Vec2(0.5, kInf);
+  l.max_acceleration = Vec2(kInf, 0.2);
+  OnlineReference ref(l);
+  ref.reset(Vec2::Zero(), 1.0);
+  ASSERT_EQ(ref.set_goal(Vec2(0.1, 0.1), 1.0), ReferenceResult::kOk);
+  EXPECT_DOUBLE_EQ(ref.move_end(0) - 1.0, 15.0 / 8.0 * 0.1 / 0.5);                // 0.375 s
+  EXPECT_DOUBLE_EQ(ref.move_end(1) - 1.0, std::sqrt(10.0 / std::sqrt(3.0) * 0.1 / 0.2));  // 1.70 s
+  EXPECT_EQ(ref.sample(5.0).pos, Vec2(0.1, 0.1));
+}
+
+// A jog commanded at exactly the speed limit is not limited; just above it is, and runs at it.
+TEST(OnlineReference, JogAtExactlyTheSpeedLimitIsNotLimited) {
+  OnlineReference jog(limits(0.5, 1.0, 2.0));
+  jog.reset(Vec2::Zero(), 0.0);
+  EXPECT_EQ(jog.set_velocity(Vec2(0.5, -0.5), 0.0), ReferenceResult::kOk);
+  EXPECT_EQ(jog.set_velocity(Vec2(std::nextafter(0.5, 1.0), 0.0), 0.0), ReferenceResult::kLimited);
+}
+
+// From rest, a move whose derived duration underflows to 0 (a 1e-300 m step under 1e300 limits)
+// holds the goal at once, not the start.
+TEST(OnlineReference, MoveWithAZeroDerivedDurationHoldsTheGoal) {
+  OnlineReference ref(limits(1e300, 1e300));
+  ref.reset(Vec2::Zero(), 0.0);
+  bool met = false;
+  ASSERT_EQ(quintic_duration(0.0, 0.0, 0.0, 1e-300, 1e300, 1e300, met), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(1e-300, -1e-300), 0.0), ReferenceResult::kOk);
+  EXPECT_EQ(ref.mode(0), ReferenceMode::kHold);
+  EXPECT_EQ(ref.sample(0.0).pos, Vec2(1e-300, -1e-300));
 }
 
 }  // namespace
