@@ -147,6 +147,21 @@ TEST(Actuator, IdealDriveAppliesTheCommandUnchanged) {
   for (int j = 0; j < 4; ++j) EXPECT_EQ(a.step(Vec2::Zero()), Vec2(3.5, -2.0));
 }
 
+// The drive presets are the ones docs/sensing.md describes (lag 20 ms, 2,000 N/s, force or
+// speed command, nothing else limited); a lag of 30 ms passed every other test.
+TEST(Actuator, PresetsAreTheDocumentedDrives) {
+  EXPECT_TRUE(actuator_preset("ideal").ideal());
+  for (const char* name : {"industrial", "industrial_speed"}) {
+    const ActuatorConfig a = actuator_preset(name);
+    EXPECT_EQ(a.lag, Vec2::Constant(0.02)) << name;
+    EXPECT_EQ(a.rate_limit, Vec2::Constant(2000.0)) << name;
+    EXPECT_TRUE(a.max_force.array().isInf().all()) << name;
+    EXPECT_EQ(a.dead_time, 0.0) << name;
+    EXPECT_EQ(a.mode, std::string(name) == "industrial" ? DriveMode::kForce : DriveMode::kSpeed) << name;
+  }
+  EXPECT_THROW(actuator_preset("fast"), ConfigError);
+}
+
 TEST(Actuator, LagRateLimitAndDeadTimeFollowTheirLaws) {
   ActuatorConfig c;
   c.lag = Vec2(0.02, 0.0);
