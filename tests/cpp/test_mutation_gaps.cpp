@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -381,6 +382,31 @@ TEST(MutationGaps, KalmanDesignTakesEitherAngleAndCountsItsRegisters) {
     message = e.what();
   }
   EXPECT_EQ(message, "EstimatorConfig.max_coast must be >= the longest sensor period (0.014 s) (got 0.012)");
+}
+
+// The run above, bit for bit: the state at 0.4 s as recorded from this build (the determinism
+// the Python golden test pins through whole logs, checked here in the C++ suite). Rounding-level
+// changes passed every tolerance: the disturbance's cached stage values replaced by direct
+// evaluation (a wrong stage index), the fast sin/cos of small angles replaced by libm.
+// Regenerate deliberately (print with %a) only when a change of results is intended.
+TEST(MutationGaps, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 0.4;
+  cfg.substeps = 4;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double want[12] = {0x1.02d80676547f7p-17, 0x1.9461af7b0666ap-14, -0x1.a69015b14723p-13,
+                           -0x1.28c4a3963620bp-12, 0x1.a254753767397p-11, 0x1.83cc45ec74721p-11,
+                           0x1.6566de084b416p-10, -0x1.a10e2ee815909p-11, -0x1.8728548cfe4bbp-9,
+                           -0x1.696427229b18p-11, 0x1.f48c8d47ed0ffp-7, 0x1.df8f705601d8ep-7};  // q, then qd
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(log.q[static_cast<std::size_t>((n - 1) * 6 + i)], want[i]) << "q " << i;
+    EXPECT_EQ(log.qd[static_cast<std::size_t>((n - 1) * 6 + i)], want[6 + i]) << "qd " << i;
+  }
 }
 
 }  // namespace

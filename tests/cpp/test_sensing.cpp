@@ -140,6 +140,16 @@ TEST(Sensors, BadConfigurationNamesTheFieldAndTheRule) {
 
 // ---------------------------------------------------------------- actuator
 
+// A sensor period of exactly one control period is allowed (the bound is >= 1 whole period),
+// half a period is not.
+TEST(Sensors, PeriodOfOneControlPeriodIsAllowed) {
+  SensorConfig s;
+  s.period[kTh1] = kT;
+  EXPECT_TRUE(s.check_period(kT).ok()) << s.check_period(kT).message;
+  s.period[kTh1] = 0.5 * kT;
+  EXPECT_NE(s.check_period(kT).message.find("SensorConfig.period[th1]"), std::string::npos) << s.check_period(kT).message;
+}
+
 TEST(Actuator, IdealDriveAppliesTheCommandUnchanged) {
   ASSERT_TRUE(ActuatorConfig{}.ideal());
   Actuator a(ActuatorConfig{}, kT, 4);
