@@ -409,5 +409,30 @@ TEST(MutationGaps, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
   }
 }
 
+// SimulationConfig.substeps is 1 .. 10000 inclusive (a lower bound of 1.5 refused one RK4 step per
+// period and passed every other test).
+TEST(MutationGaps, OneSubstepPerPeriodIsAllowed) {
+  SimulationConfig cfg;
+  cfg.substeps = 1;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 0;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+  cfg.substeps = 10000;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 10001;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+}
+
+// The log's memory refusal states the budget and the need in MiB (a MiB of 2^21 bytes passed).
+TEST(MutationGaps, LogBudgetRefusalCountsMebibytes) {
+  SimulationConfig cfg;
+  cfg.duration = 8000.0;  // 4e6 samples of 314 bytes: 1198 MiB > 1024 MiB
+  AsmcTde ctrl;
+  const ConfigStatus s = check_simulation(cfg, ctrl, LogView{});
+  EXPECT_EQ(s.message,
+            "SimulationConfig.duration must be short enough for the log's memory budget of 1024 MiB (314 bytes per "
+            "sample; this run needs 1198 MiB) (got 8000)");
+}
+
 }  // namespace
 }  // namespace antisway
