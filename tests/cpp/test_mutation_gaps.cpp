@@ -434,5 +434,36 @@ TEST(MutationGaps, LogBudgetRefusalCountsMebibytes) {
             "sample; this run needs 1198 MiB) (got 8000)");
 }
 
+// whole_periods accepts a duration within 1e-9 relative of a whole number of periods, no more
+// (a tolerance of 1.5e-9 passed every other test).
+TEST(MutationGaps, WholePeriodsToleranceIsOneInOneBillion) {
+  EXPECT_EQ(whole_periods(0.02 * (1 + 0.9e-9), 0.002), 10);
+  EXPECT_EQ(whole_periods(0.02 * (1 + 1.1e-9), 0.002), -1);
+  EXPECT_EQ(whole_periods(0.002 * (1 - 1.1e-9), 0.002), -1);  // below one period: 1e-9 of 1
+}
+
+// A swing angle exactly at divergence_angle is not beyond it: the run goes on (stopping there,
+// `>` -> `>=`, passed every other test). A one-period run from a swing rate: the angle it ends
+// at is read from a first run and made the bound of a second, which must complete as well.
+TEST(MutationGaps, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
+  SimulationConfig cfg;
+  cfg.moves = {};
+  cfg.duration = kPeriod;
+  cfg.substeps = 1;
+  cfg.initial.qd[kTh1] = 0.5;
+  AsmcTde ctrl;
+  ASSERT_EQ(cfg.num_samples(kPeriod), 2);  // the start and the end of the one period
+  SimulationLog first(cfg.num_samples(kPeriod));
+  ASSERT_EQ(simulate(cfg, ctrl, first.view()).status, SimulationStatus::kCompleted);
+  double reached = 0.0;
+  for (int i = kTh1; i <= kTh4; ++i) reached = std::max(reached, std::abs(first.q[6 + i]));
+  ASSERT_GT(reached, 5e-4);
+  cfg.divergence_angle = reached;
+  AsmcTde again;
+  SimulationLog second(cfg.num_samples(kPeriod));
+  const SimulationSummary s = simulate(cfg, again, second.view());
+  EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+}
+
 }  // namespace
 }  // namespace antisway
