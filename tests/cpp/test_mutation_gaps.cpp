@@ -268,6 +268,9 @@ TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
   const SetupReport report = a.setup();  // find() points into the report: keep it alive
   const SetupItem* item = report.find("mlockall");
   ASSERT_NE(item, nullptr);
+  // The report says what happened: granted exactly when memory is locked now (an inverted test
+  // of mlockall's result, reporting a lock as refused, only skipped here before).
+  EXPECT_EQ(item->outcome == SetupOutcome::kGranted, locked_kb() > 0) << to_string(item->outcome);
   if (item->outcome != SetupOutcome::kGranted || locked_kb() <= 0) GTEST_SKIP() << "mlockall refused here";
   {
     RealtimeLoop b{RealtimeLoopConfig{}};
