@@ -468,5 +468,19 @@ TEST(MutationGaps, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
   EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
 }
 
+// Beyond 8 rad the angles go to libm (the fast reduction is exact only for |k| < 2^20 quarter
+// turns): at 1e9 rad the mass matrix' M33 = (m1 + m2) (l1 cos th2)^2 and M55 = m2 (l2 cos th4)^2
+// agree with std::cos to 1e-12 (the fast path there, the branch test inverted, fails this).
+TEST(MutationGaps, HugeAnglesUseLibm) {
+  const CraneParams p;
+  Vec6 q;
+  q << 0.0, 0.0, 0.2, 1e9 + 0.3, -0.1, 2e9 - 0.4;
+  const Mat6 M = mass_matrix(p, q);
+  const double c2 = std::cos(q[kTh2]), c4 = std::cos(q[kTh4]);
+  const double m33 = (p.m1 + p.m2) * p.l1 * p.l1 * c2 * c2, m55 = p.m2 * p.l2 * p.l2 * c4 * c4;
+  EXPECT_NEAR(M(kTh1, kTh1), m33, 1e-12 * m33);
+  EXPECT_NEAR(M(kTh3, kTh3), m55, 1e-12 * m55);
+}
+
 }  // namespace
 }  // namespace antisway
