@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -12,10 +13,12 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
+#include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/dynamics.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/rt/realtime_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "test_support.hpp"
@@ -265,6 +268,9 @@ TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
   const SetupReport report = a.setup();  // find() points into the report: keep it alive
   const SetupItem* item = report.find("mlockall");
   ASSERT_NE(item, nullptr);
+  // The report says what happened: granted exactly when memory is locked now (an inverted test
+  // of mlockall's result, reporting a lock as refused, only skipped here before).
+  EXPECT_EQ(item->outcome == SetupOutcome::kGranted, locked_kb() > 0) << to_string(item->outcome);
   if (item->outcome != SetupOutcome::kGranted || locked_kb() <= 0) GTEST_SKIP() << "mlockall refused here";
   {
     RealtimeLoop b{RealtimeLoopConfig{}};
@@ -345,6 +351,135 @@ TEST(MutationGaps, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
   }
   EXPECT_LT(worst_q, 1e-13);
   EXPECT_LT(worst_qd, 1e-11);
+}
+
+// The Kalman estimator's design: each axis needs its trolley channel and one of its two angles,
+// either one (a check reading the axis' third channel past its end survived: only both angles
+// missing was tried); the augmented state is the 7 physical states plus one register per period
+// of each measured channel's latency (a state count starting at 8 survived); the max_coast
+// refusal names the longest sensor period in seconds (the number was not checked).
+TEST(MutationGaps, KalmanDesignTakesEitherAngleAndCountsItsRegisters) {
+  constexpr double T = 0.002;
+  EstimatorConfig c;
+  c.kind = EstimatorKind::kKalman;
+  const SensorConfig industrial = sensor_preset("industrial");  // angles 10 periods late
+  {
+    const StateEstimator est(c, industrial, T);
+    EXPECT_EQ(est.state_size(0), 7 + 10 + 10);
+    EXPECT_EQ(est.state_size(1), 7 + 10 + 10);
+  }
+  for (const int hook : {kTh1, kTh2}) {
+    SensorConfig s = industrial;
+    s.measured[hook] = 0.0;  // that axis reads only its payload angle
+    const StateEstimator est(c, s, T);
+    EXPECT_EQ(est.state_size(hook - kTh1), 7 + 10);
+    EXPECT_EQ(est.state_size(1 - (hook - kTh1)), 7 + 10 + 10);
+  }
+  SensorConfig slow = industrial;
+  slow.period[kTh3] = 0.014;  // 7 periods, the longest
+  c.max_coast = 0.012;
+  std::string message;
+  try {
+    const StateEstimator est(c, slow, T);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, "EstimatorConfig.max_coast must be >= the longest sensor period (0.014 s) (got 0.012)");
+}
+
+// The run above, bit for bit: the state at 0.4 s as recorded from this build (the determinism
+// the Python golden test pins through whole logs, checked here in the C++ suite). Rounding-level
+// changes passed every tolerance: the disturbance's cached stage values replaced by direct
+// evaluation (a wrong stage index), the fast sin/cos of small angles replaced by libm.
+// Regenerate deliberately (print with %a) only when a change of results is intended.
+TEST(MutationGaps, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 0.4;
+  cfg.substeps = 4;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double want[12] = {0x1.02d80676547f7p-17, 0x1.9461af7b0666ap-14, -0x1.a69015b14723p-13,
+                           -0x1.28c4a3963620bp-12, 0x1.a254753767397p-11, 0x1.83cc45ec74721p-11,
+                           0x1.6566de084b416p-10, -0x1.a10e2ee815909p-11, -0x1.8728548cfe4bbp-9,
+                           -0x1.696427229b18p-11, 0x1.f48c8d47ed0ffp-7, 0x1.df8f705601d8ep-7};  // q, then qd
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(log.q[static_cast<std::size_t>((n - 1) * 6 + i)], want[i]) << "q " << i;
+    EXPECT_EQ(log.qd[static_cast<std::size_t>((n - 1) * 6 + i)], want[6 + i]) << "qd " << i;
+  }
+}
+
+// SimulationConfig.substeps is 1 .. 10000 inclusive (a lower bound of 1.5 refused one RK4 step per
+// period and passed every other test).
+TEST(MutationGaps, OneSubstepPerPeriodIsAllowed) {
+  SimulationConfig cfg;
+  cfg.substeps = 1;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 0;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+  cfg.substeps = 10000;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 10001;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+}
+
+// The log's memory refusal states the budget and the need in MiB (a MiB of 2^21 bytes passed).
+TEST(MutationGaps, LogBudgetRefusalCountsMebibytes) {
+  SimulationConfig cfg;
+  cfg.duration = 8000.0;  // 4e6 samples of 314 bytes: 1198 MiB > 1024 MiB
+  AsmcTde ctrl;
+  const ConfigStatus s = check_simulation(cfg, ctrl, LogView{});
+  EXPECT_EQ(s.message,
+            "SimulationConfig.duration must be short enough for the log's memory budget of 1024 MiB (314 bytes per "
+            "sample; this run needs 1198 MiB) (got 8000)");
+}
+
+// whole_periods accepts a duration within 1e-9 relative of a whole number of periods, no more
+// (a tolerance of 1.5e-9 passed every other test).
+TEST(MutationGaps, WholePeriodsToleranceIsOneInOneBillion) {
+  EXPECT_EQ(whole_periods(0.02 * (1 + 0.9e-9), 0.002), 10);
+  EXPECT_EQ(whole_periods(0.02 * (1 + 1.1e-9), 0.002), -1);
+  EXPECT_EQ(whole_periods(0.002 * (1 - 1.1e-9), 0.002), -1);  // below one period: 1e-9 of 1
+}
+
+// A swing angle exactly at divergence_angle is not beyond it: the run goes on (stopping there,
+// `>` -> `>=`, passed every other test). A one-period run from a swing rate: the angle it ends
+// at is read from a first run and made the bound of a second, which must complete as well.
+TEST(MutationGaps, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
+  SimulationConfig cfg;
+  cfg.moves = {};
+  cfg.duration = kPeriod;
+  cfg.substeps = 1;
+  cfg.initial.qd[kTh1] = 0.5;
+  AsmcTde ctrl;
+  ASSERT_EQ(cfg.num_samples(kPeriod), 2);  // the start and the end of the one period
+  SimulationLog first(cfg.num_samples(kPeriod));
+  ASSERT_EQ(simulate(cfg, ctrl, first.view()).status, SimulationStatus::kCompleted);
+  double reached = 0.0;
+  for (int i = kTh1; i <= kTh4; ++i) reached = std::max(reached, std::abs(first.q[6 + i]));
+  ASSERT_GT(reached, 5e-4);
+  cfg.divergence_angle = reached;
+  AsmcTde again;
+  SimulationLog second(cfg.num_samples(kPeriod));
+  const SimulationSummary s = simulate(cfg, again, second.view());
+  EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+}
+
+// Beyond 8 rad the angles go to libm (the fast reduction is exact only for |k| < 2^20 quarter
+// turns): at 1e9 rad the mass matrix' M33 = (m1 + m2) (l1 cos th2)^2 and M55 = m2 (l2 cos th4)^2
+// agree with std::cos to 1e-12 (the fast path there, the branch test inverted, fails this).
+TEST(MutationGaps, HugeAnglesUseLibm) {
+  const CraneParams p;
+  Vec6 q;
+  q << 0.0, 0.0, 0.2, 1e9 + 0.3, -0.1, 2e9 - 0.4;
+  const Mat6 M = mass_matrix(p, q);
+  const double c2 = std::cos(q[kTh2]), c4 = std::cos(q[kTh4]);
+  const double m33 = (p.m1 + p.m2) * p.l1 * p.l1 * c2 * c2, m55 = p.m2 * p.l2 * p.l2 * c4 * c4;
+  EXPECT_NEAR(M(kTh1, kTh1), m33, 1e-12 * m33);
+  EXPECT_NEAR(M(kTh3, kTh3), m55, 1e-12 * m55);
 }
 
 }  // namespace
