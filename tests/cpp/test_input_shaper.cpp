@@ -145,6 +145,39 @@ TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
   }
 }
 
+TEST(InputShaper, ANonFiniteSampleLeavesTheOutputWithTheShapersSupport) {
+  // A NaN sample reaches the output only while an impulse with a non-zero weight reads it: one
+  // cycle for the identity shaper (its one impulse at 0 s: the sample before has weight 0 and
+  // was read as 0 x NaN = NaN, a cycle too long), at most ceil(delay / T) + 1 cycles for ZVD.
+  // Afterwards the output is bit for bit that of a shaper that never saw it.
+  const double T = 0.002;
+  for (ShaperKind kind : {ShaperKind::kNone, ShaperKind::kZvd}) {
+    InputShaper faulted(ShaperConfig{kind, 0.05}, CraneParams{}, T), clean(ShaperConfig{kind, 0.05}, CraneParams{}, T);
+    const long long support = static_cast<long long>(std::ceil(faulted.delay() / T)) + 1;
+    const QuinticReference ref;
+    const long long k_nan = 3000;
+    long long last_nan = -1;
+    for (long long k = 0; k < k_nan + support + 50; ++k) {
+      const double t = static_cast<double>(k) * T;
+      ReferenceSample r = ref.sample(t);
+      const ReferenceSample c = clean.shape(r, t);
+      if (k == k_nan) r.pos[0] = r.vel[0] = r.acc[0] = std::numeric_limits<double>::quiet_NaN();
+      const ReferenceSample f = faulted.shape(r, t);
+      if (!std::isfinite(f.pos[0]) || !std::isfinite(f.vel[0]) || !std::isfinite(f.acc[0])) {
+        last_nan = k;
+      } else if (k > k_nan) {
+        EXPECT_EQ(f.pos, c.pos) << "k = " << k;
+        EXPECT_EQ(f.vel, c.vel) << "k = " << k;
+        EXPECT_EQ(f.acc, c.acc) << "k = " << k;
+      }
+      EXPECT_EQ(f.pos[1], c.pos[1]) << "k = " << k;  // the other axis never sees it
+    }
+    if (kind == ShaperKind::kNone) EXPECT_EQ(last_nan, k_nan);
+    else EXPECT_GE(last_nan, k_nan + support - 2);
+    EXPECT_LT(last_nan, k_nan + support) << static_cast<int>(kind);
+  }
+}
+
 TEST(InputShaper, HoldsSkippedCyclesAndIgnoresTimeGoingBack) {
   InputShaper a(ShaperConfig{}, CraneParams{}, 0.01), b(ShaperConfig{}, CraneParams{}, 0.01);
   ReferenceSample r;

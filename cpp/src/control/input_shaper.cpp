@@ -204,8 +204,18 @@ ReferenceSample InputShaper::shape(const ReferenceSample& raw, double time) noex
       const long long w = whole_[axis][i];
       const double f = frac_[axis][i];
       const ReferenceSample& a = at(last_ - w);
-      const ReferenceSample& b = at(last_ - w - 1);
       const double A = s.amplitude[i];
+      if (f == 0.0) {
+        // An impulse a whole number of periods back reads one sample: the one before it has
+        // weight 0, and 0 x NaN would let a non-finite sample outside the shaper's support
+        // reach the output. For finite samples this is the same sum bit for bit (the
+        // accumulators start at +0, so a -0 term changes nothing).
+        out.pos[axis] += A * a.pos[axis];
+        out.vel[axis] += A * a.vel[axis];
+        out.acc[axis] += A * a.acc[axis];
+        continue;
+      }
+      const ReferenceSample& b = at(last_ - w - 1);
       out.pos[axis] += A * ((1.0 - f) * a.pos[axis] + f * b.pos[axis]);
       out.vel[axis] += A * ((1.0 - f) * a.vel[axis] + f * b.vel[axis]);
       out.acc[axis] += A * ((1.0 - f) * a.acc[axis] + f * b.acc[axis]);
