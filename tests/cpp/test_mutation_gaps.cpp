@@ -255,6 +255,11 @@ TEST(MutationGaps, MinimumPotentialEnergyIsThatOfTheRestState) {
 // lock in place (a "locked" default in the saved state survived: the mlockall test restores a
 // lock it took itself). Needs the right to lock memory; skipped where it is refused.
 TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers' runtimes intercept mlockall as a no-op that returns 0: "granted" with
+  // nothing locked, so VmLck cannot tell the report's truth under them.
+  GTEST_SKIP() << "mlockall is a no-op under AddressSanitizer / ThreadSanitizer";
+#endif
   auto locked_kb = [] {
     std::ifstream status("/proc/self/status");
     std::string line;
