@@ -313,16 +313,23 @@ TEST(MutationGaps, AQuickBodyDoesNotOverrunEveryCycle) {
   EXPECT_LE(s.overruns, longer + 1);
 }
 
-// One control period of a run with the paper's harmonic disturbance, integrated here by an
-// RK4 of its own (the logged force held, D evaluated at t_k + j h, + h/2, + h of each sub-step)
-// from the logged state, against the logged next state (a sub-step time `t + j h` -> `t + j / h`
-// survived the ctest run: no C++ test had a time-varying disturbance in a simulation).
-TEST(MutationGaps, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
+// 0.4 s of the paper's move under its harmonic disturbance, plant step T/4: the run of the two
+// tests below.
+SimulationConfig short_harmonic_run() {
   SimulationConfig cfg;
   cfg.moves = {paper_move()};
   cfg.duration = 0.4;
   cfg.substeps = 4;
   cfg.disturbance = Disturbance::paper_harmonic();
+  return cfg;
+}
+
+// One control period of a run with the paper's harmonic disturbance, integrated here by an
+// RK4 of its own (the logged force held, D evaluated at t_k + j h, + h/2, + h of each sub-step)
+// from the logged state, against the logged next state (a sub-step time `t + j h` -> `t + j / h`
+// survived the ctest run: no C++ test had a time-varying disturbance in a simulation).
+TEST(MutationGaps, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
+  const SimulationConfig cfg = short_harmonic_run();
   const std::int64_t n = cfg.num_samples(kPeriod);
   SimulationLog log(n);
   AsmcTde ctrl;
@@ -398,11 +405,7 @@ TEST(MutationGaps, KalmanDesignTakesEitherAngleAndCountsItsRegisters) {
 // evaluation (a wrong stage index), the fast sin/cos of small angles replaced by libm.
 // Regenerate deliberately (print with %a) only when a change of results is intended.
 TEST(MutationGaps, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
-  SimulationConfig cfg;
-  cfg.moves = {paper_move()};
-  cfg.duration = 0.4;
-  cfg.substeps = 4;
-  cfg.disturbance = Disturbance::paper_harmonic();
+  const SimulationConfig cfg = short_harmonic_run();
   const std::int64_t n = cfg.num_samples(kPeriod);
   SimulationLog log(n);
   AsmcTde ctrl;
