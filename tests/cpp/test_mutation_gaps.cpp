@@ -109,6 +109,14 @@ TEST(MutationGaps, TdeLqrSwingModelMatchesThePlantLinearisedAtRest) {
       EXPECT_NEAR(A(4 + r, 4 + c), AD(r, c), 1e-7 * AD.cwiseAbs().maxCoeff()) << r << c;
     }
   }
+  // The rest is kinematics, exactly: e_a' = ed_a, ed_a' = a (the input), th' = thd. (A(0, 1)
+  // = 1.5 survived: the gain is compared with scipy on the same model, and Scenario 1 met its
+  // targets with the wrong design.)
+  Mat6x6 kinematics = Mat6x6::Zero();
+  kinematics(0, 1) = 1.0;
+  kinematics(2, 4) = kinematics(3, 5) = 1.0;
+  EXPECT_EQ(A.topRows<4>(), kinematics.topRows<4>());
+  EXPECT_EQ(B.head<4>(), (Vec4() << 0.0, 1.0, 0.0, 0.0).finished());
 }
 
 // TDE-LQR's gain is the limit of the Riccati difference equation on its design model, iterated
