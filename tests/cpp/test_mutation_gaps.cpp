@@ -1,6 +1,8 @@
 // Gaps the C++ mutation run (tests/mutation/cpp_mutants.py, docs/reliability.md) found: each test
 // kills a mutant that survived the rest of the suite.
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <chrono>
 #include <cstdio>
@@ -295,6 +297,35 @@ TEST(MutationGaps, RestoreUndoesOnlyWhatThisLoopObtained) {
   EXPECT_EQ(locked_kb(), 0);
 }
 
+// restore() gives the thread back the CPU set it had (pinning without remembering it
+// survived: the mlockall test above needs no affinity, and no test read the set back).
+TEST(MutationGaps, RestoreGivesBackTheCpuSet) {
+  cpu_set_t before;
+  CPU_ZERO(&before);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof before, &before), 0);
+  int cpu = -1;
+  for (int c = 0; c < CPU_SETSIZE && cpu < 0; ++c)
+    if (CPU_ISSET(c, &before)) cpu = c;
+  ASSERT_GE(cpu, 0);
+  if (CPU_COUNT(&before) < 2) GTEST_SKIP() << "one CPU allowed: pinning cannot be told from restoring";
+  RealtimeLoopConfig pinned;
+  pinned.cpu = cpu;
+  RealtimeLoop loop(pinned);
+  const SetupReport report = loop.setup();
+  const SetupItem* item = report.find("cpu affinity");
+  ASSERT_NE(item, nullptr);
+  ASSERT_EQ(item->outcome, SetupOutcome::kGranted) << item->detail;
+  cpu_set_t during;
+  CPU_ZERO(&during);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof during, &during), 0);
+  EXPECT_EQ(CPU_COUNT(&during), 1);
+  loop.restore();
+  cpu_set_t after;
+  CPU_ZERO(&after);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof after, &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&after, &before)) << CPU_COUNT(&after) << " CPUs after restore, " << CPU_COUNT(&before) << " before";
+}
+
 // Overruns are the calls that end after the next deadline. A body that returns at once
 // overruns only when its thread is held off the CPU for a whole period after waking; that all
 // 30 wakes of a 20 ms loop are held that long does not happen, so some scheduled times are one
@@ -330,6 +361,18 @@ SimulationConfig short_harmonic_run() {
   cfg.substeps = 4;
   cfg.disturbance = Disturbance::paper_harmonic();
   return cfg;
+}
+
+// The summary counts the moves given and, of those, the limited ones: the paper's move has
+// its durations and meets no limit (counting the moves that were *not* limited survived).
+TEST(MutationGaps, SummaryCountsAMoveThatMeetsItsLimitsAsNotLimited) {
+  const SimulationConfig cfg = short_harmonic_run();
+  SimulationLog log(cfg.num_samples(kPeriod));
+  AsmcTde ctrl;
+  const SimulationSummary sum = simulate(cfg, ctrl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(sum.moves_applied, 1);
+  EXPECT_EQ(sum.moves_limited, 0);
 }
 
 // One control period of a run with the paper's harmonic disturbance, integrated here by an

@@ -187,6 +187,27 @@ TEST(OnlineReference, JogRespectsAccelerationAndJerkAndSwitchesContinuously) {
   EXPECT_EQ(r.acc, Vec2::Zero());
 }
 
+TEST(OnlineReference, JogPositionIsTheIntegralOfItsVelocity) {
+  // The jog's closed-form position against Simpson's rule over its own velocity (exact for the
+  // cubic of a constant-jerk phase; the phase boundaries fall on the 1 ms grid only by chance,
+  // hence the tolerance). A jerk term of d^3 j / 9 instead of / 6 survived the other jog tests:
+  // they check the velocity, acceleration and jerk, not where the trolley is.
+  OnlineReference ref(limits(0.8, 0.4, 1.0));
+  ref.reset(Vec2(1.0, -1.0), 0.0);
+  ASSERT_EQ(ref.set_velocity(Vec2(0.6, -0.3), 0.0), ReferenceResult::kOk);
+  const double h = 1e-3;
+  Vec2 integral(1.0, -1.0);
+  ReferenceSample a = ref.sample(0.0);
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {  // 3 s: ramp-up and the held speed
+    const ReferenceSample mid = ref.sample((k + 0.5) * h), b = ref.sample((k + 1) * h);
+    integral += h / 6.0 * (a.vel + 4.0 * mid.vel + b.vel);
+    worst = std::max(worst, (b.pos - integral).cwiseAbs().maxCoeff());
+    a = b;
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(OnlineReference, RefusedCommandsLeaveThePlanAndSayWhy) {
   OnlineReference ref;  // unlimited
   ref.reset(Vec2::Zero(), 0.0);
