@@ -16,9 +16,9 @@ Writes ``OUT/cpp.json`` (every mutant and its outcome, the score and the run tim
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
-import random
 import re
 import shutil
 import signal
@@ -62,6 +62,7 @@ class Mutant:
     col: int
     old: str
     new: str
+    site: str = ""  # stable name of the site: see site_name()
     outcome: str = "pending"  # killed | survived | invalid | timeout
     seconds: float = 0.0
     detail: str = ""
@@ -90,19 +91,42 @@ def _code_lines(text: str) -> Iterator[tuple]:
         yield n, line, code
 
 
+def site_name(file: str, line: str, col: int, old: str, new: str, repeat: int) -> str:
+    """A name for a mutation site that edits elsewhere do not change: the file, the line's text
+    without its indentation, the column in that text, the mutation, and how many identical
+    (text, column, mutation) sites come earlier in the file. Line numbers are left out, so a
+    line added above a site keeps the site's name and its place in every seeded sample."""
+    text = line.strip()
+    offset = col - (len(line) - len(line.lstrip()))
+    key = "\0".join((file, text, str(offset), old, new, str(repeat)))
+    return hashlib.sha256(key.encode()).hexdigest()[:16]
+
+
 def candidates(src: Path) -> List[Mutant]:
-    """Every mutation site of every .cpp under ``src`` (sorted, so the seeded sample is stable)."""
+    """Every mutation site of every .cpp under ``src``, in file and line order."""
     out: List[Mutant] = []
     for f in sorted(src.rglob("*.cpp")):
         rel = f.relative_to(src.parent.parent).as_posix()
+        seen: dict = {}
         for n, line, code in _code_lines(f.read_text()):
             if re.match(r"\s*(static_assert|namespace|template|using|case )", code):
                 continue
             for pat, rep in OPERATORS:
                 for m in re.finditer(pat, code):
                     new = rep(m.group()) if callable(rep) else (m.expand(rep) if "\\" in rep else rep)
-                    out.append(Mutant(len(out), rel, n, m.start(), m.group(), new))
+                    ident = (line.strip(), m.start() - (len(line) - len(line.lstrip())), m.group(), new)
+                    repeat = seen[ident] = seen.get(ident, -1) + 1
+                    out.append(Mutant(len(out), rel, n, m.start(), m.group(), new,
+                                      site_name(rel, line, m.start(), m.group(), new, repeat)))
     return out
+
+
+def draw(every: List[Mutant], seed: int, count: int) -> List[Mutant]:
+    """The seeded sample: the ``count`` sites whose sha256(seed, site name) is smallest. A site's
+    rank depends only on its own name, so a site added or removed elsewhere changes the sample by
+    at most that one site (an index-based draw renumbers every later site of every later file)."""
+    rank = sorted(every, key=lambda m: hashlib.sha256(f"{seed}:{m.site}".encode()).digest())
+    return sorted(rank[:count], key=lambda m: m.id)
 
 
 def apply(text: str, m: Mutant) -> str:
@@ -142,8 +166,15 @@ def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
 
 
 def _key(m: Mutant) -> str:
-    """The mutant as docs/mutation_equivalent.toml names it: ``file:line:column 'old' -> 'new'``."""
+    """The mutant as docs/mutation_equivalent.toml names it: ``file:line:column 'old' -> 'new'``
+    (where it was when it was classified; the entry's ``site`` is what is matched)."""
     return f"{m.file}:{m.line}:{m.col + 1} {m.old!r} -> {m.new!r}"
+
+
+def equivalent_sites() -> dict:
+    """Site name -> table name of every C++ mutant docs/mutation_equivalent.toml lists."""
+    listed = tomllib.loads(EQUIVALENT_FILE.read_text()) if EQUIVALENT_FILE.exists() else {}
+    return {v["site"]: k for k, v in listed.items() if isinstance(v, dict) and "site" in v}
 
 
 def wilson(k: int, n: int, z: float = 1.959964) -> List[float]:
@@ -161,8 +192,8 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
     valid = [m for m in done if m.outcome != "invalid"]
     killed = [m for m in valid if m.outcome in ("killed", "timeout")]
     survivors = [m for m in valid if m.outcome == "survived"]
-    listed = tomllib.loads(EQUIVALENT_FILE.read_text()) if EQUIVALENT_FILE.exists() else {}
-    equivalent = [m for m in survivors if _key(m) in listed]
+    listed = equivalent_sites()
+    equivalent = [m for m in survivors if m.site in listed]
     report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
               "invalid": len(done) - len(valid), "equivalent": len(equivalent),
@@ -173,7 +204,7 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
               "seconds": round(seconds, 1), "mutants": [asdict(m) for m in sample]}
     (args.out / "cpp.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "cpp_survivors.txt").write_text(
-        "".join(f"{m.id} {_key(m)} ({'equivalent' if _key(m) in listed else 'open'})\n" for m in survivors))
+        "".join(f"{m.site} {_key(m)} ({'equivalent' if m.site in listed else 'open'})\n" for m in survivors))
     return report
 
 
@@ -192,21 +223,20 @@ def main(argv: Optional[List[str]] = None) -> int:
 
     src, build = args.work / "cpp-src", args.work / "cpp-build"
     every = candidates(ROOT / "cpp" / "src")
-    sample = sorted(random.Random(args.seed).sample(every, min(args.count, len(every))), key=lambda m: m.id)
+    sample = draw(every, args.seed, args.count)
     earlier = 0.0
     if args.recheck:
         old = json.loads(args.recheck.read_text())
         earlier = float(old["seconds"])
-        prev = {m["id"]: m for m in old["mutants"]}
+        prev = {m["site"]: m for m in old["mutants"]}
         for m in sample:  # the same site, the same mutation: its outcome stands unless it survived
-            p = prev.get(m.id)
-            if p and (p["file"], p["line"], p["old"], p["new"]) == (m.file, m.line, m.old, m.new) and \
-                    p["outcome"] not in ("survived", "pending"):
+            p = prev.get(m.site)
+            if p and p["outcome"] not in ("survived", "pending"):
                 m.outcome, m.seconds, m.detail = p["outcome"], p["seconds"], p["detail"] + " (earlier run)"
     todo = [m for m in sample if m.outcome == "pending"]
     if args.list:
         for m in sample:
-            print(f"{m.id:5d} {m.file}:{m.line}:{m.col + 1}  {m.old!r} -> {m.new!r}")
+            print(f"{m.site} {m.file}:{m.line}:{m.col + 1}  {m.old!r} -> {m.new!r}")
         print(f"{len(sample)} of {len(every)} sites")
         return 0
     args.out.mkdir(parents=True, exist_ok=True)
@@ -217,6 +247,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     # an index one past a fixed-size Eigen vector or std::array aborts instead of being read silently.
     configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                  "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON", "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS"]
+    if shutil.which("ccache"):  # the restored file of the previous mutant is then a cache hit, not a compile
+        configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
     compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
     # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop tests
     # have timing margins a loaded machine can exceed once. Every test is run (the RealtimeLoop
