@@ -336,5 +336,22 @@ TEST(OnlineReference, MoveWithAZeroDerivedDurationHoldsTheGoal) {
   EXPECT_EQ(ref.sample(0.0).pos, Vec2(1e-300, -1e-300));
 }
 
+// A move given its own short duration may exceed the limits; a goal without a duration set
+// during it starts from that acceleration, which no duration can lower: the re-plan is
+// limited, not reported as meeting the limit (the start of the quintic is part of its peak).
+TEST(OnlineReference, ReplanFromAboveTheAccelerationLimitIsLimited) {
+  OnlineReference ref(limits(kInf, 0.5));
+  ref.reset(Vec2::Zero(), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(1.0, 1.0), 0.0, Vec2(1.0, 1.0)), ReferenceResult::kOk);  // peak 5.77 m/s^2
+  const ReferenceSample at = ref.sample(0.05);
+  ASSERT_GT(at.acc[0], 1.0);  // twice the limit
+  EXPECT_EQ(ref.set_goal(Vec2(2.0, 2.0), 0.05), ReferenceResult::kLimited);
+  bool met = true;
+  quintic_duration(0.0, 0.0, 1.0, 1.0, kInf, 0.5, met);
+  EXPECT_FALSE(met);
+  quintic_duration(0.0, 0.0, 0.5, 1.0, kInf, 0.5, met);  // at the limit: met
+  EXPECT_TRUE(met);
+}
+
 }  // namespace
 }  // namespace antisway

@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[2]
 #: Survivors classified as equivalent, each with its reason (shared with py_mutants.py).
 EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
 #: What the scratch copy needs to configure the library and its C++ tests.
-COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp")
+COPY = ("CMakeLists.txt", "cmake", "cpp", "tests/cpp", "docs/configuration.md")
 
 #: One alternative per token, as mutmut does for Python: (regex, replacement). The binary
 #: operators need a space on both sides (the code is clang-formatted), so template brackets,

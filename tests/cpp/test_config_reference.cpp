@@ -1,0 +1,136 @@
+// The field tables against the committed docs/configuration.md. That page is generated from the
+// tables through the Python binding (docs/gen_configuration.py, checked by pytest's
+// test_generated.py); this is the same check from ctest alone, so that a changed unit, range or
+// doc of any field fails the C++ suite too (a C++ user who never builds the binding, and the C++
+// mutation run, see it). When it fails after an intended change: make docs-config, and commit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "antisway/antisway.hpp"
+
+namespace antisway {
+namespace {
+
+#ifndef ANTISWAY_DOCS_DIR
+#error "tests/cpp/CMakeLists.txt defines ANTISWAY_DOCS_DIR"
+#endif
+
+struct Row {
+  std::string unit, rule, doc;
+};
+using Owners = std::map<std::string, std::map<std::string, Row>>;  // owner -> field cell -> row
+
+// The cells of a Markdown table row, split at the '|' not escaped as "\|" (kept escaped).
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (line[i] == '|' && line[i - 1] != '\\') {
+      const auto b = cur.find_first_not_of(' '), e = cur.find_last_not_of(' ');
+      out.push_back(b == std::string::npos ? "" : cur.substr(b, e - b + 1));
+      cur.clear();
+    } else {
+      cur += line[i];
+    }
+  }
+  return out;
+}
+
+// Every "| `field` | unit | default | rule | doc |" row under each "## Owner" heading.
+Owners read_reference() {
+  std::ifstream in(std::string(ANTISWAY_DOCS_DIR) + "/configuration.md");
+  EXPECT_TRUE(in.good()) << ANTISWAY_DOCS_DIR "/configuration.md";
+  Owners out;
+  std::string line, owner;
+  bool field_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) {
+      owner = line.substr(3);
+      field_table = false;
+    } else if (line.rfind("| field |", 0) == 0) {
+      field_table = true;
+    } else if (line.empty()) {
+      field_table = false;
+    } else if (field_table && line.rfind("| `", 0) == 0) {
+      const std::vector<std::string> c = cells(line);
+      if (c.size() == 5) out[owner][c[0]] = Row{c[1], c[3], c[4]};
+    }
+  }
+  return out;
+}
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+// What the page says of a field, from the table alone (the wording of bindings/fields.hpp's
+// field_rule and of gen_configuration.py's section()).
+template <class Owner>
+void expect_owner_matches(const Owners& reference, std::set<std::string>& seen) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  seen.insert(t.owner);
+  const auto it = reference.find(t.owner);
+  ASSERT_NE(it, reference.end()) << t.owner << " has no section in docs/configuration.md";
+  std::set<std::string> cells_of_table;
+  for (const Field<Owner>& f : t.fields) {
+    std::string cell = std::string("`") + f.name + (f.size > 1 ? " (" + std::to_string(f.size) + ")" : "") + "`";
+    cells_of_table.insert(cell);
+    const auto row = it->second.find(cell);
+    ASSERT_NE(row, it->second.end()) << t.owner << "." << f.name << " is missing from docs/configuration.md";
+    const std::string rule = (f.kind == FieldKind::kReal && f.size > 1 ? "each " : "") + rule_of(f);
+    EXPECT_EQ(row->second.unit, *f.unit ? escaped(f.unit) : "-") << t.owner << "." << f.name;
+    EXPECT_EQ(row->second.rule, escaped(rule)) << t.owner << "." << f.name;
+    EXPECT_EQ(row->second.doc, escaped(f.doc)) << t.owner << "." << f.name;
+    if (f.kind == FieldKind::kInteger || f.kind == FieldKind::kChoice) {
+      // The rule prints integer bounds: a fractional bound would be a rule the text does not state.
+      EXPECT_EQ(f.range.lo, std::floor(f.range.lo)) << t.owner << "." << f.name;
+      EXPECT_EQ(f.range.hi, std::floor(f.range.hi)) << t.owner << "." << f.name;
+    }
+  }
+  for (const auto& [cell, row] : it->second)
+    EXPECT_TRUE(cells_of_table.count(cell)) << t.owner << ": docs/configuration.md lists " << cell << ", the table does not";
+}
+
+TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
+  const Owners reference = read_reference();
+  std::set<std::string> seen;
+  expect_owner_matches<CraneParams>(reference, seen);
+  expect_owner_matches<FaultPolicy>(reference, seen);
+  expect_owner_matches<ActuatorLimit>(reference, seen);
+  expect_owner_matches<ReferenceLimits>(reference, seen);
+  expect_owner_matches<RealtimeLoopConfig>(reference, seen);
+  expect_owner_matches<SlidingModeConfig>(reference, seen);
+  expect_owner_matches<TdeLqrConfig>(reference, seen);
+  expect_owner_matches<ShaperConfig>(reference, seen);
+  expect_owner_matches<ShapedPdConfig>(reference, seen);
+  expect_owner_matches<SensorConfig>(reference, seen);
+  expect_owner_matches<ActuatorConfig>(reference, seen);
+  expect_owner_matches<EstimatorConfig>(reference, seen);
+  expect_owner_matches<Move>(reference, seen);
+  expect_owner_matches<SimulationConfig>(reference, seen);
+  // Every section of the page with a field table is checked above: a new configuration type
+  // must be added here.
+  for (const auto& [owner, rows] : reference)
+    EXPECT_TRUE(seen.count(owner)) << "docs/configuration.md has " << owner << ", which this test does not check";
+}
+
+// The reader itself, on the rows it must take apart: an escaped '|' stays in its cell.
+TEST(ConfigurationReference, RowsSplitOnlyAtUnescapedBars) {
+  const std::vector<std::string> c = cells("| `a (2)` | m | `1.0` | > 0 and finite | largest \\|x\\| |");
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0], "`a (2)`");
+  EXPECT_EQ(c[3], "> 0 and finite");
+  EXPECT_EQ(c[4], "largest \\|x\\|");
+}
+
+}  // namespace
+}  // namespace antisway
