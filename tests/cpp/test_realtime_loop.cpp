@@ -170,6 +170,24 @@ TEST(RealtimeLoop, SlowBodyCountsOverrunsAndRephases) {
   EXPECT_GE(s.body_time_max_us, 2500.0);
 }
 
+// The body-time percentiles are those of the body times: 7 of every 10 bodies return at once,
+// 3 sleep 3 ms, so the median is a fast body and the 99th percentile a slow one.
+TEST(RealtimeLoop, BodyTimePercentilesSplitFastAndSlowBodies) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.005;
+  c.max_cycles = 20;
+  RealtimeLoop loop(c);
+  const LoopStats s = loop.run([&](std::int64_t n, double) {
+    if (n % 10 >= 7) std::this_thread::sleep_for(std::chrono::microseconds(3000));
+    return true;
+  });
+  ASSERT_EQ(s.cycles, 20);
+  EXPECT_LT(s.body_time_p50_us, 1000.0);  // a body that returns at once (75th percentile: a slow one)
+  EXPECT_GE(s.body_time_p99_us, 3000.0);
+  EXPECT_GE(s.body_time_max_us, 3000.0);
+  expect_ordered(s);
+}
+
 TEST(RealtimeLoop, RunCanBeRepeated) {
   RealtimeLoopConfig c;
   c.period_s = 0.0005;

@@ -70,6 +70,35 @@ TEST(Sensors, LatencyPeriodAndQuantisationAreExact) {
   }
 }
 
+// Before t = 0 the delay line holds readings of sensor samples too: with a latency of 5 and a
+// sample period of 2 control periods, control samples 0..4 read sensor samples -3, -2, -2, -1,
+// -1 (floor((k - 5) / 2)), each with its own noise draw, and sample k >= 5 reads sensor sample
+// (k - 5) / 2: the draws before the start are none of those after it.
+TEST(Sensors, ReadingsBeforeTheStartAreTheSensorSamplesTheyHold) {
+  SensorConfig c;
+  c.latency[kTh3] = 5 * kT;
+  c.period[kTh3] = 2 * kT;
+  c.noise_std[kTh3] = 1e-3;
+  c.seed = 3;
+  SensorChain chain(c, kT);
+  chain.reset(Vec6::Zero());
+  SensorReading r;
+  double v[25];
+  for (int k = 0; k < 25; ++k) {
+    chain.sample(k, Vec6::Zero(), r);
+    v[k] = r.value[kTh3];
+    ASSERT_TRUE(std::isfinite(v[k])) << k;
+  }
+  EXPECT_NE(v[0], v[1]);  // samples -3 and -2
+  EXPECT_EQ(v[1], v[2]);
+  EXPECT_NE(v[2], v[3]);  // -2 and -1
+  EXPECT_EQ(v[3], v[4]);
+  for (int k = 5; k < 25; ++k) {
+    if (k % 2 == 0) EXPECT_EQ(v[k], v[k - 1]) << k;  // held for 2 periods
+    for (int j = 0; j < 5; ++j) EXPECT_NE(v[j], v[k]) << j << " " << k;  // sample 0, 1, ... are other draws
+  }
+}
+
 TEST(Sensors, NoiseBiasAndDropoutsMatchTheirConfiguration) {
   SensorConfig c;
   c.noise_std[kTh2] = 2e-3;
