@@ -6,6 +6,7 @@
 #include <array>
 #include <random>
 
+#include "antisway/detail/fast_math.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
@@ -38,36 +39,133 @@ TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
   }
 }
 
+// The paper's printed M (section 2), with libm's sin and cos; every entry was checked against the
+// Lagrangian.
+Mat6 paper_mass_matrix(const CraneParams& p, const Vec6& q) {
+  const double mA = p.m1 + p.m2, m2 = p.m2, l1 = p.l1, l2 = p.l2;
+  const double S1 = std::sin(q[2]), C1 = std::cos(q[2]), S2 = std::sin(q[3]), C2 = std::cos(q[3]);
+  const double S3 = std::sin(q[4]), C3 = std::cos(q[4]), S4 = std::sin(q[5]), C4 = std::cos(q[5]);
+  Mat6 P = Mat6::Zero();
+  P(0, 0) = p.M1 + mA;
+  P(0, 2) = mA * l1 * C1 * C2;
+  P(0, 3) = -mA * l1 * S1 * S2;
+  P(0, 4) = m2 * l2 * C3 * C4;
+  P(0, 5) = -m2 * l2 * S3 * S4;
+  P(1, 1) = p.M2 + mA;
+  P(1, 3) = mA * l1 * C2;
+  P(1, 5) = m2 * l2 * C4;
+  P(2, 2) = mA * l1 * l1 * C2 * C2;
+  P(2, 4) = m2 * l1 * l2 * (C1 * C2 * C3 * C4 + S1 * C2 * S3 * C4);
+  P(2, 5) = m2 * l1 * l2 * (S1 * C2 * C3 * S4 - C1 * C2 * S3 * S4);
+  P(3, 3) = mA * l1 * l1;
+  P(3, 4) = m2 * l1 * l2 * (C1 * S2 * S3 * C4 - S1 * S2 * C3 * C4);
+  P(3, 5) = m2 * l1 * l2 * (C2 * C4 + C1 * S2 * C3 * S4 + S1 * S2 * S3 * S4);
+  P(4, 4) = m2 * l2 * l2 * C4 * C4;
+  P(5, 5) = m2 * l2 * l2;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < i; ++j) P(i, j) = P(j, i);
+  return P;
+}
+
 TEST(Dynamics, MassMatrixMatchesPaperEntries) {
-  // The paper's printed M (section 2); every entry was checked against the Lagrangian.
   std::mt19937_64 rng(11);
   const CraneParams p;
-  const double mA = p.m1 + p.m2, m2 = p.m2, l1 = p.l1, l2 = p.l2;
   for (int n = 0; n < 200; ++n) {
     const Vec6 q = random_q(rng);
-    const double S1 = std::sin(q[2]), C1 = std::cos(q[2]), S2 = std::sin(q[3]), C2 = std::cos(q[3]);
-    const double S3 = std::sin(q[4]), C3 = std::cos(q[4]), S4 = std::sin(q[5]), C4 = std::cos(q[5]);
-    Mat6 P = Mat6::Zero();
-    P(0, 0) = p.M1 + mA;
-    P(0, 2) = mA * l1 * C1 * C2;
-    P(0, 3) = -mA * l1 * S1 * S2;
-    P(0, 4) = m2 * l2 * C3 * C4;
-    P(0, 5) = -m2 * l2 * S3 * S4;
-    P(1, 1) = p.M2 + mA;
-    P(1, 3) = mA * l1 * C2;
-    P(1, 5) = m2 * l2 * C4;
-    P(2, 2) = mA * l1 * l1 * C2 * C2;
-    P(2, 4) = m2 * l1 * l2 * (C1 * C2 * C3 * C4 + S1 * C2 * S3 * C4);
-    P(2, 5) = m2 * l1 * l2 * (S1 * C2 * C3 * S4 - C1 * C2 * S3 * S4);
-    P(3, 3) = mA * l1 * l1;
-    P(3, 4) = m2 * l1 * l2 * (C1 * S2 * S3 * C4 - S1 * S2 * C3 * C4);
-    P(3, 5) = m2 * l1 * l2 * (C2 * C4 + C1 * S2 * C3 * S4 + S1 * S2 * S3 * S4);
-    P(4, 4) = m2 * l2 * l2 * C4 * C4;
-    P(5, 5) = m2 * l2 * l2;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < i; ++j) P(i, j) = P(j, i);
+    const Mat6 P = paper_mass_matrix(p, q);
     EXPECT_LE((mass_matrix(p, q) - P).cwiseAbs().maxCoeff(), 1e-12 * P.cwiseAbs().maxCoeff());
   }
+}
+
+// The sin/cos kernel is chosen by the largest of the four angles (tiny up to 1/16 rad, small up
+// to 1/4, the reduced one up to 8, libm beyond). Random states rarely have one angle far above
+// the others; here each angle in turn is the only large one, at and around every boundary, so a
+// range decided without that angle computes it with a kernel outside its range.
+TEST(Dynamics, MassMatrixIsRightWhenOneAngleAloneIsLarge) {
+  const CraneParams p;
+  for (int j = 2; j < 6; ++j)
+    for (double a : {0.05, 0.0625, 0.07, 0.2, 0.25, 0.3, 1.0, 1.5, 7.9, 8.0, 8.1, 20.0, -1.0, -8.0}) {
+      Vec6 q = Vec6::Zero();
+      q[0] = 0.3;
+      q[j] = a;
+      for (int k = 2; k < 6; ++k)
+        if (k != j) q[k] = 1e-3 * (k - 1);  // small, not zero: every term is exercised
+      const Mat6 P = paper_mass_matrix(p, q);
+      EXPECT_LE((mass_matrix(p, q) - P).cwiseAbs().maxCoeff(), 1e-13 * P.cwiseAbs().maxCoeff())
+          << "angle " << j << " = " << a;
+    }
+}
+
+// The kernel ranges are closed on the right: a state whose largest angle is exactly 1/4 computes
+// every lane with the small kernel, as one whose largest angle is 0.2 does. At th3 below, the
+// small and the reduced kernel differ in the last bit (a search of 2e8 arguments in [0, 1/4]
+// found 341 such), so entries of th3 and th4 alone are bit-identical between the two states
+// only if the same kernel computed them.
+TEST(Dynamics, LargestAngleOfExactlyAQuarterUsesTheSmallKernel) {
+  const CraneParams p;
+  Vec6 q = Vec6::Zero();
+  q[4] = 0x1.c02616bf4d1e5p-3;  // th3 ~ 0.219
+  q[5] = 0.1;                   // th4
+  Vec6 inside = q, edge = q;
+  inside[2] = 0.2;
+  edge[2] = 0.25;
+  const Mat6 A = mass_matrix(p, inside), B = mass_matrix(p, edge);
+  EXPECT_EQ(A(0, 4), B(0, 4));  // m2 l2 C3 C4
+  EXPECT_EQ(A(0, 5), B(0, 5));  // -m2 l2 S3 S4
+  EXPECT_EQ(A(4, 4), B(4, 4));
+}
+
+// Up to 8 rad the angles go through the library's own reduced kernel, not libm, so that M has the
+// same bits on every platform. At th2 below, that kernel's cos and glibc's differ in the last bit;
+// M(1, 3) = (m1 + m2) l1 cos th2 = 10 cos th2 is one rounding of the kernel's cos in any order.
+TEST(Dynamics, AnglesUpToEightRadiansUseTheLibrarysOwnKernel) {
+  const CraneParams p;  // m1 + m2 = 10 kg, l1 = 1 m
+  const double th2 = 0x1.77ced916872f4p-2;  // ~0.367 rad
+  detail::D2 s, c;
+  detail::sincos2(detail::d2(th2, 0.0), s, c);
+  for (double th4 : {0.0, 0.5, -7.5, 8.0}) {
+    Vec6 q = Vec6::Zero();
+    q[3] = th2;
+    q[5] = th4;
+    EXPECT_EQ(mass_matrix(p, q)(1, 3), 10.0 * c[0]) << "th4 = " << th4;
+  }
+}
+
+// The pivot floor (kSingularPivotRatio, dynamics.cpp): forward_dynamics refuses a state when a
+// pivot of M's LDL^T in its elimination order (x, y, th1, th3, th2, th4) falls below 1e-14 of M's
+// largest diagonal entry, and solves it otherwise. Computed here by an unpivoted LDL^T in long
+// double of mass_matrix, on states approaching th2 = pi/2, where the th1 pivot goes as cos^2 th2.
+TEST(Dynamics, SingularityFloorIsAFixedFractionOfTheLargestDiagonalEntry) {
+  const CraneParams p;
+  const int order[6] = {0, 1, 2, 4, 3, 5};
+  int ok = 0, singular = 0, between = 0;
+  for (int n = 0; n <= 400; ++n) {
+    const double delta = 1e-7 * std::pow(10.0, n / 400.0);  // pi/2 - th2 in [1e-7, 1e-6]
+    Vec6 q = Vec6::Zero();
+    q[2] = 0.1, q[3] = M_PI / 2 - delta, q[4] = -0.05, q[5] = 0.02;
+    const Mat6 M = mass_matrix(p, q);
+    long double A[6][6], smallest = 1e300L;
+    for (int i = 0; i < 6; ++i)
+      for (int k = 0; k < 6; ++k) A[i][k] = M(order[i], order[k]);
+    for (int i = 0; i < 6; ++i) {  // A = L D L^T, D[i] = A[i][i] after the elimination of 0..i-1
+      smallest = std::min(smallest, A[i][i]);
+      for (int r = i + 1; r < 6; ++r) {
+        const long double l = A[r][i] / A[i][i];
+        for (int c = i + 1; c < 6; ++c) A[r][c] -= l * A[i][c];
+      }
+    }
+    const double ratio = static_cast<double>(smallest / M.diagonal().maxCoeff());
+    if (std::abs(ratio / 1e-14 - 1.0) < 0.02) continue;  // the library's own rounding decides there
+    Vec6 qdd;
+    const DynamicsStatus st = forward_dynamics(p, q, Vec6::Zero(), Vec2::Zero(), Vec6::Zero(), qdd);
+    EXPECT_EQ(st, ratio >= 1e-14 ? DynamicsStatus::kOk : DynamicsStatus::kSingularMassMatrix)
+        << "pi/2 - th2 = " << delta << ", smallest pivot / max diagonal = " << ratio;
+    (st == DynamicsStatus::kOk ? ok : singular) += 1;
+    between += ratio >= 1.05e-14 && ratio < 1.5e-14;
+  }
+  EXPECT_GT(ok, 10);
+  EXPECT_GT(singular, 10);
+  EXPECT_GT(between, 10);  // a floor 1.5 times higher would refuse these
 }
 
 TEST(Dynamics, CoriolisIsQuadraticInVelocityAndDoesNoWork) {

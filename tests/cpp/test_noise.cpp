@@ -38,21 +38,8 @@ TEST(Noise, SymmetricUniformRange) {
 
 // Accuracy target: within 4e-16 relative of glibc's std::log (which is itself within ~0.5 ulp),
 // i.e. "1 ulp-ish" for results in the upper half of their binade and 2 ulp in the lower half.
-//
-// LIBRARY BUG (exposed by this test, cpp/src/noise.cpp, portable_log, lines ~17-22): the series
-// is summed largest term first (sum = z, then += z^3/3, += z^5/5, ...), so every one of the 20
-// additions rounds at the magnitude of the full sum; together with the rounding of
-// z = (m - 1) / (m + 1) the error reaches 3-4.5 ulp. Measured over this test's 600012 samples:
-// worst relative error 6.6e-16 (at x = 0x1.22269c9475397p+0), 1751 samples above 4e-16; over
-// 2e6 samples with other seeds up to 8.5e-16 (x = 0x1.4c5780177cfb9p+0, 4.5 ulp). The header
-// promises "summed to below 1 ulp". Proposed fix: evaluate the tail first in
-// Horner form, tail = z^3 (1/3 + z2 (1/5 + z2 (... + z2/41))), and return
-// (2 z + 2 tail) + e ln2, plus a correction for the rounding of z (r = (f - z d) / d computed
-// exactly with a Veltkamp/Dekker product, f = m - 1 exact, d = m + 1, added as 2 r) and ln2 split
-// into a high and a low part; a prototype of that measured 2.2e-16 (tail first alone: 4.0e-16).
-// The generator's determinism is not affected (the operations stay IEEE basic operations), only
-// the accuracy claim. Fixing it changes the last bits of gaussian(): regenerate the golden
-// values of Noise.GaussianGoldenValues in the same change (that test exists to flag it).
+// (noise.cpp sums the atanh series smallest term first and splits ln 2 in two parts; an earlier
+// version that summed largest term first reached 4.5 ulp and failed this test.)
 TEST(Noise, PortableLogMatchesStdLog) {
   std::mt19937_64 rng(20240601);
   double worst = 0.0, worst_x = 0.0;
@@ -89,8 +76,20 @@ TEST(Noise, PortableLogMatchesStdLog) {
                           << std::defaultfloat << above << " of " << total << " samples above 4e-16";
 }
 
+// portable_log exists so that the noise streams are the same bits on every platform and in every
+// version: its operations are pinned, not only its accuracy. At these inputs (found by a search of
+// 4e8 arguments near the ends of the reduced range [sqrt(1/2), sqrt(2)), where the truncated
+// series' first omitted term, 2/29 w^14, is largest) the 13-term series rounds to the neighbour of
+// the correctly rounded log (0.48-0.62 ulp off) and one more term would round correctly: a change
+// of the series' length changes these results, hence some Gaussian draws, hence Scenario 2.
+TEST(Noise, PortableLogKeepsItsBitsWhereTheSeriesLengthShows) {
+  EXPECT_EQ(noise::portable_log(0x1.6b4122e7410d0p-1), -0x1.5f755a50d8c76p-2);  // correctly rounded: ...c77
+  EXPECT_EQ(noise::portable_log(0x1.6b3079f4af1acp-1), -0x1.5fa4521ccf515p-2);  // ...516
+  EXPECT_EQ(noise::portable_log(0x1.68ede0ec11b97p+0), 0x1.5fbf9eb44b40bp-2);   // correctly rounded
+}
+
 TEST(Noise, PortableLogIsNeverGrosslyWrong) {
-  // A looser bound that the current implementation meets (see the bug note above): 8 ulp-ish.
+  // A looser bound over other inputs: 8 ulp-ish.
   std::mt19937_64 rng(77);
   for (int i = 0; i < 200000; ++i) {
     const double x = from_bits(rng() % 0x7FEFFFFFFFFFFFFFULL + 1);
