@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <string>
 
 #include "antisway/antisway.h"
@@ -338,6 +339,96 @@ TEST(BodyPositions, AgreeWithThePotentialEnergyAndTheCableLengths) {
     // V = g (m1 z_hook + m2 z_payload): an independent reading of the heights.
     EXPECT_NEAR(antisway::potential_energy(p, q), p.g * (p.m1 * b.hook.z() + p.m2 * b.payload.z()), 1e-12);
   }
+}
+
+// as_config_kind_of names the kind each configuration was created as.
+TEST(CApi, ConfigKindOfIsTheKindCreated) {
+  for (int k = AS_CONFIG_CRANE; k <= AS_CONFIG_ESTIMATOR; ++k) {
+    as_config* c = as_config_create(k);
+    ASSERT_NE(c, nullptr) << k;
+    as_config_kind kind = static_cast<as_config_kind>(-1);
+    ASSERT_EQ(as_config_kind_of(c, &kind), AS_OK) << k;
+    EXPECT_EQ(kind, k);
+    EXPECT_EQ(as_config_kind_of(c, nullptr), AS_NULL_ARGUMENT);
+    as_config_destroy(c);
+  }
+  as_config_kind kind;
+  EXPECT_EQ(as_config_kind_of(nullptr, &kind), AS_NULL_ARGUMENT);
+}
+
+// SMC-SAC's two readings through the ABI are the C++ controllers of the same reading, bit for
+// bit, and differ from each other (the model reading uses the plant model's coupling).
+TEST(CApi, SmcSacReadingsThroughTheAbiAreTheirCppControllers) {
+  as_config* law = as_config_create(AS_CONFIG_SMC_SAC);
+  char msg[256];
+  for (const auto& [kind, reading] : {std::pair{AS_CONTROLLER_SMC_SAC_MODEL, antisway::SmcSacReading::kModel},
+                                      std::pair{AS_CONTROLLER_SMC_SAC_PLAIN, antisway::SmcSacReading::kPlain}}) {
+    as_controller* ctl = nullptr;
+    ASSERT_EQ(as_controller_create(kind, law, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg), AS_OK) << msg;
+    antisway::SmcSac native(reading, antisway::smc_sac_defaults());
+    antisway::SmcSac other(reading == antisway::SmcSacReading::kModel ? antisway::SmcSacReading::kPlain
+                                                                      : antisway::SmcSacReading::kModel,
+                           antisway::smc_sac_defaults());
+    antisway::ControlOutput no, oo;
+    as_output o{};
+    int differ = 0;
+    for (int k = 0; k < 50; ++k) {
+      const double t = k * 0.002;
+      antisway::Measurement m;
+      as_measurement cm;
+      for (int i = 0; i < 6; ++i) {
+        m.q[i] = cm.q[i] = 0.05 * std::sin(0.3 * k + i);
+        m.qd[i] = cm.qd[i] = 0.1 * std::cos(0.2 * k + i);
+      }
+      antisway::ReferenceSample r;
+      r.pos = antisway::Vec2(0.01 * k, 0.02 * k);
+      as_reference_sample cr = {{r.pos[0], r.pos[1]}, {0, 0}, {0, 0}};
+      native.update(m, r, t, no);
+      other.update(m, r, t, oo);
+      ASSERT_EQ(as_controller_update(ctl, &cm, &cr, t, &o), AS_OK);
+      ASSERT_EQ(o.force[0], no.force[0]) << k;
+      ASSERT_EQ(o.force[1], no.force[1]) << k;
+      differ += o.force[0] != oo.force[0];
+    }
+    EXPECT_GT(differ, 0);
+    as_controller_destroy(ctl);
+  }
+  as_config_destroy(law);
+}
+
+// as_reference_create reads start[0] and start[1] and nothing beyond; as_plant_step applies all
+// six disturbance components, as Plant::step does with the same ones.
+TEST(CApi, ArraysAreReadToTheirDeclaredLength) {
+  char msg[256];
+  const double start[3] = {0.5, -0.25, NAN};  // the third is not the ABI's
+  as_reference* ref = nullptr;
+  ASSERT_EQ(as_reference_create(nullptr, start, 0.0, &ref, msg, sizeof msg), AS_OK) << msg;
+  as_reference_sample rs{};
+  ASSERT_EQ(as_reference_sample_at(ref, 0.0, &rs), AS_OK);
+  EXPECT_EQ(rs.pos[0], 0.5);
+  EXPECT_EQ(rs.pos[1], -0.25);
+  as_reference_destroy(ref);
+
+  const double q0[6] = {0, 0, 0.02, -0.01, 0.03, 0.01}, qd0[6] = {0};
+  as_plant* plant = nullptr;
+  ASSERT_EQ(as_plant_create(nullptr, q0, qd0, &plant, msg, sizeof msg), AS_OK) << msg;
+  antisway::State s0;
+  for (int i = 0; i < 6; ++i) s0.q[i] = q0[i], s0.qd[i] = qd0[i];
+  antisway::Plant native(antisway::CraneParams{}, s0);
+  const double force[2] = {3.0, -2.0}, disturbance[6] = {1.0, -1.5, 0.2, -0.3, 0.4, -0.5};
+  const antisway::Vec6 d = antisway::Vec6(disturbance);
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_EQ(as_plant_step(plant, force, disturbance, 0.001), AS_OK);
+    ASSERT_EQ(native.step(antisway::Vec2(force[0], force[1]), d, 0.001), antisway::DynamicsStatus::kOk);
+  }
+  as_measurement st{};
+  double t = 0;
+  ASSERT_EQ(as_plant_state(plant, &st, &t), AS_OK);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(st.q[i], native.state().q[i]) << i;
+    EXPECT_EQ(st.qd[i], native.state().qd[i]) << i;
+  }
+  as_plant_destroy(plant);
 }
 
 }  // namespace

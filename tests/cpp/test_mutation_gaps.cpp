@@ -18,6 +18,7 @@
 #include "antisway/control/estimator.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/actuator.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/sensors.hpp"
@@ -468,6 +469,32 @@ TEST(MutationGaps, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(log.q[static_cast<std::size_t>((n - 1) * 6 + i)], want[i]) << "q " << i;
     EXPECT_EQ(log.qd[static_cast<std::size_t>((n - 1) * 6 + i)], want[6 + i]) << "qd " << i;
+  }
+}
+
+// The same, through the whole sensing chain: the industrial sensors (latency, sample periods,
+// quantisation, noise, dropouts), the Kalman estimator and the industrial drive under TDE-LQR,
+// 1 s of the paper's move. Pins what no tolerance sees: the estimator's periodic Riccati solution
+// (its stopping rule), the noise and dropout draws, the drive's rounding. Regenerate deliberately.
+TEST(MutationGaps, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 1.0;
+  cfg.sensors = sensor_preset("industrial");
+  cfg.estimator.kind = EstimatorKind::kKalman;
+  cfg.actuator = actuator_preset("industrial");
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  TdeLqr ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double want[12] = {0x1.e89041a9a7f61p-11,  0x1.4e800b7a39179p-9,  -0x1.679792a0593f1p-13,
+                           -0x1.46a9c3e304de7p-10, -0x1.1dd1e32624924p-14, -0x1.73edf5293c7edp-10,
+                           0x1.f0da1504d1c8ep-10,  0x1.a8d36b55b6716p-8,  0x1.3de28db713137p-11,
+                           -0x1.b3ec2f94010ep-10,  -0x1.5633f30aef6c8p-9,  -0x1.74c1adeaf37f3p-10};  // q, then qd
+  for (int i = 0; i < 12; ++i) {
+    const double got = i < 6 ? log.q[static_cast<std::size_t>((n - 1) * 6 + i)]
+                             : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];
+    EXPECT_EQ(got, want[i]) << (i < 6 ? "q " : "qd ") << i % 6 << ": " << std::hexfloat << got;
   }
 }
 

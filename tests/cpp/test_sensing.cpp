@@ -401,6 +401,68 @@ TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
 
 // A dropped sample is coasted through; a channel silent beyond max_coast makes the estimate NaN
 // (a fault sample for the controller's policy) until it returns, and then it recovers.
+// The design's covariance is the steady state of the Riccati recursion, to better than its
+// 1e-13 stopping rule: the same recursion written out here (every channel read every period
+// without latency, so one phase and the 7 physical states), run from another start until a step
+// changes it by at most 1e-15 relative, agrees with it to 1e-9 relative.
+TEST(Estimator, CovarianceIsTheConvergedRiccatiSolution) {
+  SensorConfig s;
+  s.noise_std << 2e-4, 3e-4, 1e-3, 2e-3, 1.5e-3, 2.5e-3;
+  const EstimatorConfig c = kalman();
+  const StateEstimator est(c, s, kT);
+  ASSERT_EQ(est.schedule_length(), 1);
+  for (int axis = 0; axis < 2; ++axis) {
+    const AxisModel m = estimator_axis_model(c, axis, kT);
+    Eigen::Matrix<double, 3, 7> H = Eigen::Matrix<double, 3, 7>::Zero();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+    const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
+    for (int j = 0; j < 3; ++j) {
+      H(j, j) = 1.0;  // the axis' states: positions (x or y, th1 or th2, th3 or th4), then rates
+      R(j, j) = std::max(s.noise_std[coord[j]] * s.noise_std[coord[j]], c.min_variance);
+    }
+    Eigen::Matrix<double, 7, 7> P = Eigen::Matrix<double, 7, 7>::Identity(), post;
+    const Eigen::Matrix<double, 7, 7> I = Eigen::Matrix<double, 7, 7>::Identity();
+    for (int k = 0; k < 1000000; ++k) {
+      const Eigen::Matrix3d S = H * P * H.transpose() + R;
+      const Eigen::Matrix<double, 7, 3> K = P * H.transpose() * S.inverse();
+      post = (I - K * H) * P * (I - K * H).transpose() + K * R * K.transpose();
+      const Eigen::Matrix<double, 7, 7> next = m.Phi * post * m.Phi.transpose() + m.Qd;
+      const double change = (next - P).cwiseAbs().maxCoeff();
+      P = 0.5 * (next + next.transpose());
+      if (k > 100 && change <= 1e-15 * P.cwiseAbs().maxCoeff()) break;
+    }
+    const Eigen::MatrixXd design = est.covariance(axis, 0);
+    ASSERT_EQ(design.rows(), 7);
+    EXPECT_LE((design - post).cwiseAbs().maxCoeff(), 1e-9 * post.cwiseAbs().maxCoeff()) << "axis " << axis;
+  }
+}
+
+// reset() is a fresh start: the same readings after a reset give the estimates of a new estimator.
+TEST(Estimator, ResetIsAFreshStart) {
+  const SensorConfig s = sensor_preset("industrial");
+  for (EstimatorKind kind : {EstimatorKind::kKalman, EstimatorKind::kDifference}) {
+    EstimatorConfig c;
+    c.kind = kind;
+    StateEstimator fresh(c, s, kT), used(c, s, kT);
+    SensorChain chain(s, kT);
+    std::vector<SensorReading> readings(300);
+    chain.reset(Vec6::Zero());
+    for (int k = 0; k < 300; ++k) chain.sample(k, wave(k), readings[k]);
+    Estimate a, b;
+    for (int k = 0; k < 300; ++k) used.update(readings[(k * 7) % 300], Vec2(1.0, -1.0), b);  // other data
+    used.reset();
+    for (int k = 0; k < 300; ++k) {
+      const EstimatorStatus sa = fresh.update(readings[k], Vec2(0.5, 0.25), a);
+      const EstimatorStatus sb = used.update(readings[k], Vec2(0.5, 0.25), b);
+      ASSERT_EQ(sa, sb) << k;
+      for (int i = 0; i < 6; ++i) {
+        ASSERT_TRUE(a.q[i] == b.q[i] || (std::isnan(a.q[i]) && std::isnan(b.q[i]))) << k << " " << i;
+        ASSERT_TRUE(a.qd[i] == b.qd[i] || (std::isnan(a.qd[i]) && std::isnan(b.qd[i]))) << k << " " << i;
+      }
+    }
+  }
+}
+
 TEST(Estimator, CoastsThroughDropoutsAndFaultsOnAStaleChannel) {
   const SensorConfig s = sensor_preset("lab");
   EstimatorConfig c = kalman();
