@@ -437,6 +437,52 @@ TEST(Estimator, CovarianceIsTheConvergedRiccatiSolution) {
   }
 }
 
+// The periodic Riccati iteration checks its stopping rule once per schedule cycle, from the end
+// of the second cycle on. With sample periods of 5, 7 and 9 control periods (a 315-period
+// schedule) and low noise it stops at that first check, at step 630: its covariances are those
+// of that cycle, bit for bit (a rule that checked from the third cycle on returned the next
+// cycle's, within the 1e-13 tolerance: a difference only the bits show). Regenerate deliberately.
+TEST(Estimator, LongScheduleDesignIsBitIdenticalToItsRecordedCovariances) {
+  SensorConfig s;
+  s.period << 5 * kT, 5 * kT, 7 * kT, 7 * kT, 9 * kT, 9 * kT;
+  s.noise_std.setConstant(1e-5);
+  EstimatorConfig c = kalman();
+  c.max_coast = 0.5;
+  const StateEstimator est(c, s, kT);
+  ASSERT_EQ(est.schedule_length(), 315);
+  double sum[2] = {0.0, 0.0};
+  for (int axis = 0; axis < 2; ++axis)
+    for (int phase = 0; phase < 315; ++phase) {
+      const Eigen::MatrixXd P = est.covariance(axis, phase);
+      for (int i = 0; i < 7; ++i)
+        for (int j = 0; j < 7; ++j) sum[axis] += P(i, j) * (1 + i + 7 * j);
+    }
+  EXPECT_EQ(sum[0], 0x1.46c3d269832cbp+15) << std::hexfloat << sum[0];
+  EXPECT_EQ(sum[1], 0x1.1152185af39a1p+16) << std::hexfloat << sum[1];
+}
+
+// The Kalman filter starts from its first readings (at rest, no unknown force), not from zero:
+// the first estimate of a crane at rest 2 m out with a swing is the reading, exactly, since the
+// correction then has nothing to correct; after reset() again.
+TEST(Estimator, FirstEstimateIsTheFirstReading) {
+  SensorConfig s;  // exact readings, every period
+  StateEstimator est(kalman(), s, kT);
+  SensorChain chain(s, kT);
+  Vec6 q;
+  q << 2.0, -1.0, 0.05, -0.03, 0.02, 0.01;
+  for (int round = 0; round < 2; ++round) {
+    chain.reset(q);
+    est.reset();
+    SensorReading r;
+    chain.sample(0, q, r);
+    Estimate e;
+    ASSERT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(e.q[i], q[i]) << "round " << round << " channel " << i;
+    EXPECT_EQ(e.qd, Vec6::Zero());
+    EXPECT_EQ(e.force, Vec2::Zero());
+  }
+}
+
 // reset() is a fresh start: the same readings after a reset give the estimates of a new estimator.
 TEST(Estimator, ResetIsAFreshStart) {
   const SensorConfig s = sensor_preset("industrial");
