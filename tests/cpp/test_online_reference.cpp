@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <limits>
 
@@ -300,6 +301,29 @@ TEST(OnlineReference, QuinticDurationFromMotionIsTheShortestWithinTheLimits) {
     EXPECT_LE(apeak, k.amax * (1 + 1e-9)) << k.v0;
     EXPECT_GT(std::max(vpeak / k.vmax, apeak / k.amax), 1 - 1e-5) << k.v0 << " T " << T;
   }
+}
+
+// The same over 300 random re-plans from motion (speeds and accelerations within the limits,
+// goals either side): the peak search must find the true extremes wherever the cubic's and the
+// quadratic's roots fall, inside [0, 1] or outside it (where they must be ignored).
+TEST(OnlineReference, QuinticDurationIsTheShortestWithinTheLimitsOverRandomReplans) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), pos(0.1, 1.0);
+  int met_count = 0;
+  for (int n = 0; n < 300; ++n) {
+    const double vmax = 2.0 * pos(rng), amax = pos(rng);
+    const double v0 = 0.95 * vmax * U(rng), a0 = 0.95 * amax * U(rng), delta = 5.0 * U(rng);
+    bool met = false;
+    const double T = quintic_duration(0.0, v0, a0, delta, vmax, amax, met);
+    if (!met) continue;  // e.g. near v_max and still accelerating: no quintic stays within v_max
+    ++met_count;
+    double vpeak = 0.0, apeak = 0.0;
+    sampled_peaks(v0, a0, delta, T, vpeak, apeak);
+    EXPECT_LE(vpeak, vmax * (1 + 1e-9)) << n;
+    EXPECT_LE(apeak, amax * (1 + 1e-9)) << n;
+    EXPECT_GT(std::max(vpeak / vmax, apeak / amax), 1 - 1e-5) << n << " T " << T;
+  }
+  EXPECT_GT(met_count, 200);
 }
 
 // A derived move with only one limit: the other one is unlimited, not missing (kNoLimits only

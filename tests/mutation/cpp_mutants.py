@@ -243,10 +243,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     logs = args.out / "cpp_logs"
     logs.mkdir(exist_ok=True)
     sync_copy(src)
-    # Release with assertions on (the nomalloc build's -UNDEBUG) and libstdc++'s checked operator[]:
-    # an index one past a fixed-size Eigen vector or std::array aborts instead of being read silently.
+    # Release with assertions on (the nomalloc build's -UNDEBUG), libstdc++'s checked operator[] and
+    # UBSan's bounds check: an index one past a fixed-size Eigen vector, a std::array or a C array
+    # of known size aborts instead of reading whatever lies beyond it (an uninitialised stack slot
+    # that happens to leave the result unchanged made such mutants survive).
     configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON", "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS"]
+                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON",
+                 "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS -fsanitize=bounds -fno-sanitize-recover=bounds"]
     if shutil.which("ccache"):  # the restored file of the previous mutant is then a cache hit, not a compile
         configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
     compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
