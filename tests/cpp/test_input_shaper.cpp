@@ -131,17 +131,50 @@ TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
     const ReferenceSample s = shaper.shape(ref.sample(t), t);
     if (k % 997 != 0) continue;
     for (int axis = 0; axis < 2; ++axis) {
-      double pos = 0.0, vel = 0.0;
+      double pos = 0.0, vel = 0.0, acc = 0.0;
       const ImpulseSequence& q = shaper.impulses(axis);
       for (int i = 0; i < q.count; ++i) {
         const ReferenceSample r = ref.sample(std::max(0.0, t - q.time[i]));
         pos += q.amplitude[i] * r.pos[axis];
         vel += q.amplitude[i] * r.vel[axis];
+        acc += q.amplitude[i] * r.acc[axis];
       }
       // Linear interpolation between samples 2 ms apart: error ~ T^2 / 8 * max |xdd|.
       EXPECT_NEAR(s.pos[axis], pos, 1e-6) << t;
       EXPECT_NEAR(s.vel[axis], vel, 1e-6) << t;
+      EXPECT_NEAR(s.acc[axis], acc, 1e-6) << t;
     }
+  }
+}
+
+// The ring holds exactly the samples the longest impulse reaches back to, plus the two that
+// bracket it: ceil(delay / T) + 2, for the paper's crane (delay ~1.6 s) and a short one (~0.5 s).
+TEST(InputShaper, RingHoldsTheLongestDelayAndTwoSamples) {
+  CraneParams short_crane;
+  short_crane.l1 = 0.15;
+  short_crane.l2 = 0.05;
+  for (const CraneParams& p : {CraneParams{}, short_crane})
+    for (ShaperKind kind : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+      ShaperConfig cfg;
+      cfg.kind = kind;
+      const InputShaper shaper(cfg, p, 0.002);
+      EXPECT_EQ(static_cast<double>(shaper.capacity()), std::ceil(shaper.delay() / 0.002) + 2.0)
+          << "l1 " << p.l1 << " delay " << shaper.delay();
+    }
+}
+
+// An impulse sequence's entries past `count` stay zero (value-initialised), for every kind and
+// for the convolution of two: a copy compares, hashes and prints the same as the design.
+TEST(InputShaperDesign, EntriesPastTheCountAreZero) {
+  const std::array<SwingMode, 2> modes = swing_modes(CraneParams{}, 0);
+  for (ShaperKind kind : {ShaperKind::kNone, ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+    const ImpulseSequence a = mode_shaper(kind, modes[0], 0.05), b = mode_shaper(kind, modes[1], 0.05);
+    const ImpulseSequence c = convolve(a, b);
+    for (const ImpulseSequence* s : {&a, &b, &c})
+      for (int i = s->count; i < kMaxImpulses; ++i) {
+        EXPECT_EQ(s->time[i], 0.0) << static_cast<int>(kind) << " " << i;
+        EXPECT_EQ(s->amplitude[i], 0.0) << static_cast<int>(kind) << " " << i;
+      }
   }
 }
 

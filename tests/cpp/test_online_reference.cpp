@@ -375,6 +375,46 @@ TEST(OnlineReference, ReplanFromAboveTheAccelerationLimitIsLimited) {
   EXPECT_FALSE(met);
   quintic_duration(0.0, 0.0, 0.5, 1.0, kInf, 0.5, met);  // at the limit: met
   EXPECT_TRUE(met);
+  // Likewise for speed: a start above v_max cannot be planned within it.
+  quintic_duration(0.0, 1.0, 0.0, 5.0, 0.5, kInf, met);
+  EXPECT_FALSE(met);
+  quintic_duration(0.0, 0.5, 0.0, 5.0, 0.5, kInf, met);
+  EXPECT_TRUE(met);
+}
+
+// A re-plan from motion never gets a duration below 1 ms, however small the step and however
+// generous the limits (the quintic's jerk grows as 1 / T^3).
+TEST(OnlineReference, DerivedDurationFromMotionHasAFloorOfOneMillisecond) {
+  bool met = false;
+  EXPECT_EQ(quintic_duration(0.0, 1e-6, 0.0, 1e-6, 1e3, 1e3, met), 1e-3);
+  EXPECT_TRUE(met);
+}
+
+// A jog started while the acceleration is not zero (a move under way) reaches exactly the
+// commanded speed and ends at zero acceleration, within the jerk and acceleration limits; the
+// ramp's peak acceleration accounts for the acceleration it started with.
+TEST(OnlineReference, JogFromAnAcceleratingMoveReachesItsSpeed) {
+  OnlineReference ref(limits(2.0, 1.0, 4.0));
+  ref.reset(Vec2::Zero(), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(3.0, -3.0), 0.0, Vec2(6.0, 6.0)), ReferenceResult::kOk);
+  const ReferenceSample at = ref.sample(0.5);
+  ASSERT_GT(std::abs(at.acc[0]), 0.05);
+  const Vec2 target(at.vel[0] + 0.05, at.vel[1] + 0.3);  // small and larger steps up from the current speeds
+  ASSERT_EQ(ref.set_velocity(target, 0.5), ReferenceResult::kOk);
+  ReferenceSample last = at;
+  for (int k = 1; k <= 3000; ++k) {
+    const double t = 0.5 + k * 0.001;
+    const ReferenceSample s = ref.sample(t);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LE(std::abs(s.acc[i]), 1.0 + 1e-12) << t;
+      EXPECT_LE(std::abs(s.acc[i] - last.acc[i]), 4.0 * 0.001 + 1e-12) << t;  // jerk
+    }
+    last = s;
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(last.vel[i], target[i], 1e-12) << i;
+    EXPECT_EQ(last.acc[i], 0.0) << i;
+  }
 }
 
 }  // namespace

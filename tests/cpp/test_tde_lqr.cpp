@@ -31,6 +31,17 @@ TEST(Lqr, CareResidualAndStability) {
   EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(Acl).eigenvalues().real().maxCoeff(), -0.1);
 }
 
+// care_residual measures the equation: rounding-small at the solution, large away from it
+// (the scalar xdot = u, q = 4, r = 9 of the next test: X = 6 exactly; at X = 5 the residual
+// is (0 - 25/9 + 4) / (0 + 25/9 + 4) = 0.18).
+TEST(Lqr, CareResidualMeasuresTheEquation) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, 1), B = Eigen::MatrixXd::Ones(1, 1);
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(1, 1, 4.0), R = Eigen::MatrixXd::Constant(1, 1, 9.0);
+  EXPECT_EQ(care_residual(A, B, Q, R, Eigen::MatrixXd::Constant(1, 1, 6.0)), 0.0);
+  EXPECT_NEAR(care_residual(A, B, Q, R, Eigen::MatrixXd::Constant(1, 1, 5.0)), (4.0 - 25.0 / 9.0) / (4.0 + 25.0 / 9.0),
+              1e-15);
+}
+
 TEST(Lqr, KnownScalarSolution) {
   // xdot = u, Q = q, R = r: X = sqrt(q r), K = sqrt(q / r).
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, 1), B = Eigen::MatrixXd::Ones(1, 1);
