@@ -363,7 +363,7 @@ TEST(OnlineReference, MoveWithAZeroDerivedDurationHoldsTheGoal) {
 // A move given its own short duration may exceed the limits; a goal without a duration set
 // during it starts from that acceleration, which no duration can lower: the re-plan is
 // limited, not reported as meeting the limit (the start of the quintic is part of its peak).
-TEST(OnlineReference, ReplanFromAboveTheAccelerationLimitIsLimited) {
+TEST(OnlineReference, ReplanFromAboveALimitIsLimited) {
   OnlineReference ref(limits(kInf, 0.5));
   ref.reset(Vec2::Zero(), 0.0);
   ASSERT_EQ(ref.set_goal(Vec2(1.0, 1.0), 0.0, Vec2(1.0, 1.0)), ReferenceResult::kOk);  // peak 5.77 m/s^2
@@ -375,9 +375,12 @@ TEST(OnlineReference, ReplanFromAboveTheAccelerationLimitIsLimited) {
   EXPECT_FALSE(met);
   quintic_duration(0.0, 0.0, 0.5, 1.0, kInf, 0.5, met);  // at the limit: met
   EXPECT_TRUE(met);
-  // Likewise for speed: a start above v_max cannot be planned within it.
-  quintic_duration(0.0, 1.0, 0.0, 5.0, 0.5, kInf, met);
-  EXPECT_FALSE(met);
+  // Likewise for speed: a start above v_max cannot be planned within it (here 1 m/s, already
+  // braking, toward a goal 1 m ahead: the speed falls from the start on, which is its only peak).
+  for (const double d : {0.5, 1.0, 2.0}) {
+    quintic_duration(0.0, 1.0, -0.1, d, 0.5, kInf, met);
+    EXPECT_FALSE(met) << d;
+  }
   quintic_duration(0.0, 0.5, 0.0, 5.0, 0.5, kInf, met);
   EXPECT_TRUE(met);
 }
@@ -408,6 +411,7 @@ TEST(OnlineReference, JogFromAnAcceleratingMoveReachesItsSpeed) {
     for (int i = 0; i < 2; ++i) {
       EXPECT_LE(std::abs(s.acc[i]), 1.0 + 1e-12) << t;
       EXPECT_LE(std::abs(s.acc[i] - last.acc[i]), 4.0 * 0.001 + 1e-12) << t;  // jerk
+      EXPECT_LE(std::abs(s.vel[i] - last.vel[i]), 1.0 * 0.001 + 1e-12) << t;  // no jump in speed
     }
     last = s;
   }
