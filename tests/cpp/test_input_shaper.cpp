@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "antisway/control/input_shaper.hpp"
+#include "antisway/control/reference.hpp"
+#include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/shaped.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -250,6 +252,43 @@ TEST(InputShaper, RefusesBadConfigurationAtConstruction) {
   ShapedPdConfig pd;
   pd.Kp[1] = -1.0;
   EXPECT_THROW(ShapedPd{pd}, ConfigError);
+}
+
+// The PD's inertia feed-forward is the moving mass times the reference acceleration: with the
+// trolleys on the reference (no error) and no friction feed-forward, that is the whole force.
+TEST(ShapedControllers, PdInertiaFeedForwardIsMassTimesAcceleration) {
+  ShapedPdConfig c;
+  c.shaper.kind = ShaperKind::kNone;
+  c.friction_feedforward = false;
+  ShapedPd pd(c);
+  Measurement m;
+  m.q[kX] = 1.0, m.q[kY] = -0.5, m.qd[kX] = 0.2, m.qd[kY] = 0.1;
+  ReferenceSample r;
+  r.pos = Vec2(1.0, -0.5), r.vel = Vec2(0.2, 0.1), r.acc = Vec2(0.4, -0.2);
+  ControlOutput out;
+  ASSERT_EQ(pd.update(m, r, 0.0, out), ControlStatus::kOk);
+  EXPECT_DOUBLE_EQ(out.force[0], (15.0 + 5.0 + 5.0) * 0.4);
+  EXPECT_DOUBLE_EQ(out.force[1], (35.0 + 5.0 + 5.0) * -0.2);
+}
+
+// A non-finite reference is not fed to the shaper: held over as a fault sample by the inner law,
+// it leaves no NaN in the shaper's memory, so the cycles after it are ordinary again.
+TEST(ShapedControllers, ANonFiniteReferenceDoesNotEnterTheShaper) {
+  ShaperConfig zv;
+  zv.kind = ShaperKind::kZv;
+  ShapedAsmcTde ctl(asmc_tde_defaults(), zv);
+  Measurement m;
+  ControlOutput out;
+  const QuinticReference ref;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * 0.002;
+    ReferenceSample r = ref.sample(t);
+    if (k == 50) r.pos[0] = std::numeric_limits<double>::quiet_NaN();
+    const ControlStatus st = ctl.update(m, r, t, out);
+    if (k == 50) EXPECT_EQ(st, ControlStatus::kHoldingForce);
+    else EXPECT_EQ(st, ControlStatus::kOk) << k;
+    EXPECT_TRUE(out.force.allFinite()) << k;
+  }
 }
 
 TEST(ShapedControllers, FaultPolicyAndResetLikeTheOthers) {

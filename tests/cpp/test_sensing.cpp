@@ -188,6 +188,27 @@ TEST(Actuator, IdealDriveAppliesTheCommandUnchanged) {
 
 // The drive presets are the ones docs/sensing.md describes (lag 20 ms, 2,000 N/s, force or
 // speed command, nothing else limited); a lag of 30 ms passed every other test.
+// ideal() only when nothing stands between command and plant: any one limit, lag, dead time or
+// the speed mode alone makes the drive non-ideal.
+TEST(Actuator, IdealMeansNoLimitLagOrDeadTime) {
+  EXPECT_TRUE(ActuatorConfig{}.ideal());
+  ActuatorConfig a;
+  a.max_force = Vec2(100.0, std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(a.ideal());
+  a = ActuatorConfig{};
+  a.rate_limit = Vec2(std::numeric_limits<double>::infinity(), 1e4);
+  EXPECT_FALSE(a.ideal());
+  a = ActuatorConfig{};
+  a.lag = Vec2(0.0, 0.01);
+  EXPECT_FALSE(a.ideal());
+  a = ActuatorConfig{};
+  a.dead_time = 2 * kT;
+  EXPECT_FALSE(a.ideal());
+  a = ActuatorConfig{};
+  a.mode = DriveMode::kSpeed;
+  EXPECT_FALSE(a.ideal());
+}
+
 TEST(Actuator, PresetsAreTheDocumentedDrives) {
   EXPECT_TRUE(actuator_preset("ideal").ideal());
   for (const char* name : {"industrial", "industrial_speed"}) {

@@ -1,6 +1,8 @@
 // The LQR solver and the TDE-LQR swing-damping controller.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -241,7 +243,25 @@ TEST(TdeLqr, InertiaBoundNamesTheStiffenedRule) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("M_const[0]"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("s(T)"), std::string::npos) << e.what();
+    // The bound: 2 x 25 kg x (2 ms / 10 ms) / 5^0.75, written out here.
+    char bound[64];
+    std::snprintf(bound, sizeof bound, "< %.6g kg", 2.0 * 25.0 * 0.2 / std::pow(5.0, 0.75));
+    EXPECT_NE(std::string(e.what()).find(bound), std::string::npos) << e.what() << " / " << bound;
   }
+}
+
+// The logged tracking error of TDE-LQR is q_a - r.pos on both axes.
+TEST(TdeLqr, LoggedErrorIsPositionMinusReference) {
+  TdeLqr lqr;
+  Measurement m;
+  m.q[kX] = 0.3, m.q[kY] = -0.4;
+  ReferenceSample r;
+  r.pos = Vec2(0.1, 0.25);
+  ControlOutput out;
+  ASSERT_EQ(lqr.update(m, r, 0.0, out), ControlStatus::kOk);
+  EXPECT_DOUBLE_EQ(out.e_a[0], 0.3 - 0.1);
+  EXPECT_DOUBLE_EQ(out.e_a[1], -0.4 - 0.25);
+  EXPECT_EQ(out.e, out.e_a);
 }
 
 }  // namespace

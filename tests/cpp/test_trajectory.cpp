@@ -17,7 +17,7 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<QuinticReference> references() {
-  std::vector<QuinticReference> refs(4);
+  std::vector<QuinticReference> refs(5);
   // refs[0]: the paper's (0, 0) -> (3, 3), T_x = 30 s, T_y = 20 s (the defaults).
   refs[1].start = Vec2(1.0, -2.0);  // non-zero start, one axis moving backwards
   refs[1].goal = Vec2(4.0, -5.0);
@@ -27,6 +27,11 @@ std::vector<QuinticReference> references() {
   refs[2].duration = Vec2(1.0, 100.0);
   refs[3].start = Vec2(1e3, -1e3);  // large coordinates, short move
   refs[3].goal = Vec2(1e3 + 0.01, -1e3 - 0.02);
+  // start + (goal - start) is not goal in floating point (-3.656 + 7.13 = 3.4740000000000002):
+  // arrival must hold the goal itself, not the polynomial at tau = 1.
+  refs[4].start = Vec2(-3.656, 3.358);
+  refs[4].goal = Vec2(3.474, -0.672);
+  refs[4].duration = Vec2(2.0, 3.0);
   refs[3].duration = Vec2(0.3, 0.05);
   return refs;
 }
