@@ -117,9 +117,10 @@ TEST(Dynamics, LargestAngleOfExactlyAQuarterUsesTheSmallKernel) {
 
 // Up to 8 rad the angles go through the library's own reduced kernel, not libm, so that M has the
 // same bits on every platform. At th2 below, that kernel's cos and glibc's differ in the last bit;
-// M(1, 3) = (m1 + m2) l1 cos th2 = 10 cos th2 is one rounding of the kernel's cos in any order.
+// with m1 + m2 = 1 kg and l1 = 1 m, M(1, 3) = (m1 + m2) l1 cos th2 is that cos itself.
 TEST(Dynamics, AnglesUpToEightRadiansUseTheLibrarysOwnKernel) {
-  const CraneParams p;  // m1 + m2 = 10 kg, l1 = 1 m
+  CraneParams p;
+  p.m1 = p.m2 = 0.5;
   const double th2 = 0x1.77ced916872f4p-2;  // ~0.367 rad
   detail::D2 s, c;
   detail::sincos2(detail::d2(th2, 0.0), s, c);
@@ -127,7 +128,7 @@ TEST(Dynamics, AnglesUpToEightRadiansUseTheLibrarysOwnKernel) {
     Vec6 q = Vec6::Zero();
     q[3] = th2;
     q[5] = th4;
-    EXPECT_EQ(mass_matrix(p, q)(1, 3), 10.0 * c[0]) << "th4 = " << th4;
+    EXPECT_EQ(mass_matrix(p, q)(1, 3), c[0]) << "th4 = " << th4;
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -529,6 +530,12 @@ TEST(MutationGaps, WholePeriodsToleranceIsOneInOneBillion) {
   EXPECT_EQ(whole_periods(0.02 * (1 + 0.9e-9), 0.002), 10);
   EXPECT_EQ(whole_periods(0.02 * (1 + 1.1e-9), 0.002), -1);
   EXPECT_EQ(whole_periods(0.002 * (1 - 1.1e-9), 0.002), -1);  // below one period: 1e-9 of 1
+  // Neither a non-finite duration nor a period that is not positive has whole periods.
+  EXPECT_EQ(whole_periods(std::numeric_limits<double>::infinity(), 0.002), -1);
+  EXPECT_EQ(whole_periods(std::numeric_limits<double>::quiet_NaN(), 0.002), -1);
+  EXPECT_EQ(whole_periods(0.02, 0.0), -1);
+  EXPECT_EQ(whole_periods(0.02, -0.002), -1);  // not -10
+  EXPECT_EQ(whole_periods(0.02, std::numeric_limits<double>::quiet_NaN()), -1);
 }
 
 // A swing angle exactly at divergence_angle is not beyond it: the run goes on (stopping there,

@@ -222,6 +222,11 @@ TEST(RealtimeLoop, HistogramPercentiles) {
   EXPECT_DOUBLE_EQ(h.min_us(), 0.0);
   h.clear();
   EXPECT_EQ(h.count(), 0);
+  h.record_ns(2000);  // after clear() the statistics are those of the new samples alone
+  EXPECT_EQ(h.mean_us(), 2.0);
+  EXPECT_EQ(h.min_us(), 2.0);
+  EXPECT_EQ(h.max_us(), 2.0);
+  EXPECT_EQ(h.overflow(), 0);
   EXPECT_THROW(LatencyHistogram(0, 1.0), std::invalid_argument);
   EXPECT_THROW(LatencyHistogram(10, 0.0), std::invalid_argument);
 }
