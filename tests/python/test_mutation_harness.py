@@ -1,0 +1,75 @@
+"""The C++ mutation driver's sampling (tests/mutation/cpp_mutants.py, docs/mutation.md): site names
+that edits elsewhere do not change, a seeded draw that such an edit changes by at most the sites it
+adds, and equivalent survivors in docs/mutation_equivalent.toml that name sites of today's sources."""
+
+from __future__ import annotations
+
+import importlib.util
+import shutil
+import sys
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _driver():
+    spec = importlib.util.spec_from_file_location("cpp_mutants", ROOT / "tests" / "mutation" / "cpp_mutants.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["cpp_mutants"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _copy_sources(tmp_path: Path) -> Path:
+    src = tmp_path / "cpp" / "src"
+    shutil.copytree(ROOT / "cpp" / "src", src)
+    return src
+
+
+def test_site_names_are_unique_and_survive_a_line_added_above(tmp_path):
+    cm = _driver()
+    src = _copy_sources(tmp_path)
+    before = cm.candidates(src)
+    names = [m.site for m in before]
+    assert len(names) == len(set(names)) > 2000
+    # A new mutable line at the top of one file: every old site keeps its name, and the
+    # file's old sites move down one line.
+    target = src / "model" / "noise.cpp"
+    text = target.read_text()
+    target.write_text("static const int kExtraSite = 3 + 4;\n" + text)
+    after = cm.candidates(src)
+    added = {m.site for m in after} - set(names)
+    assert set(names) <= {m.site for m in after}
+    assert len(added) == 3  # '+' -> '-', 3 -> 4, 4 -> 5
+    old_lines = {m.site: m.line for m in before if m.file.endswith("model/noise.cpp")}
+    for m in after:
+        if m.site in old_lines:
+            assert m.line == old_lines[m.site] + 1
+
+
+def test_a_draw_changes_by_at_most_the_sites_an_edit_adds(tmp_path):
+    cm = _driver()
+    src = _copy_sources(tmp_path)
+    first = {m.site for m in cm.draw(cm.candidates(src), 7, 150)}
+    assert len(first) == 150
+    assert first == {m.site for m in cm.draw(cm.candidates(src), 7, 150)}  # deterministic
+    assert first != {m.site for m in cm.draw(cm.candidates(src), 8, 150)}  # the seed matters
+    target = src / "control" / "lqr.cpp"
+    target.write_text("static const int kExtraSite = 3 + 4;\n" + target.read_text())
+    second = {m.site for m in cm.draw(cm.candidates(src), 7, 150)}
+    assert len(first - second) <= 3 and len(second - first) <= 3
+
+
+def test_equivalent_cpp_mutants_name_sites_of_todays_sources():
+    cm = _driver()
+    every = {m.site: m for m in cm.candidates(ROOT / "cpp" / "src")}
+    listed = tomllib.loads((ROOT / "docs" / "mutation_equivalent.toml").read_text())
+    cpp = {k: v for k, v in listed.items() if k.startswith("cpp/")}
+    assert cpp, "no C++ entries"
+    for key, entry in cpp.items():
+        assert set(entry) == {"site", "change", "reason"}, key
+        m = every.get(entry["site"])
+        assert m is not None, f"{key}: site {entry['site']} is not a mutation site of cpp/src any more"
+        file, old_new = key.split(":", 1)[0], key.split(" ", 1)[1]
+        assert m.file == file and f"{m.old!r} -> {m.new!r}" == old_new, (key, m)
