@@ -115,11 +115,13 @@ test-python: install
 
 test: test-cpp test-nomalloc test-install test-python
 
-# Mutation testing (docs/reliability.md, "Mutation testing"); slow, not part of `make test`.
-# mull is not packaged for Debian 12: the C++ mutants are a seeded sample of one-token
-# mutations of cpp/src (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation.
-CPP_MUTANTS ?= 100
-MUTATION_SEED ?= 16
+# Mutation testing (docs/mutation.md); slow, not part of `make test`. mull is not packaged for
+# Debian 12: the C++ mutants are a seeded sample of one-token mutations of cpp/src
+# (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation. The defaults are the sample
+# measured on 18 Dec 2026 (docs/mutation.md, "18 Dec"); a ctest timeout of 60 s per test is 90
+# times the slowest test's time, and bounds a mutant that makes the RT loop hang.
+CPP_MUTANTS ?= 240
+MUTATION_SEED ?= 2026
 mutation: mutation-py mutation-cpp
 	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
 
@@ -128,7 +130,7 @@ mutation-py: install
 	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation
 
 mutation-cpp: deps venv
-	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --jobs $(JOBS)
+	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS)
 
 clean:
 	rm -rf build $(VENV) $(OUT)

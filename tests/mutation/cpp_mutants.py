@@ -210,10 +210,10 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
 
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--count", type=int, default=100, help="mutants in the sample (default 100, as make mutation)")
-    ap.add_argument("--seed", type=int, default=16, help="seed of the sample (default 16)")
+    ap.add_argument("--count", type=int, default=240, help="mutants in the sample (default 240, as make mutation)")
+    ap.add_argument("--seed", type=int, default=2026, help="seed of the sample (default 2026, as make mutation)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--timeout", type=float, default=300.0, help="ctest timeout per mutant [s]")
+    ap.add_argument("--timeout", type=float, default=60.0, help="ctest timeout per test [s] (the slowest takes under 1 s)")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
