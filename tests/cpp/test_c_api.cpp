@@ -346,7 +346,7 @@ TEST(CApi, ConfigKindOfIsTheKindCreated) {
   for (int k = AS_CONFIG_CRANE; k <= AS_CONFIG_ESTIMATOR; ++k) {
     as_config* c = as_config_create(k);
     ASSERT_NE(c, nullptr) << k;
-    as_config_kind kind = static_cast<as_config_kind>(-1);
+    as_config_kind kind = k == AS_CONFIG_CRANE ? AS_CONFIG_ESTIMATOR : AS_CONFIG_CRANE;  // not k
     ASSERT_EQ(as_config_kind_of(c, &kind), AS_OK) << k;
     EXPECT_EQ(kind, k);
     EXPECT_EQ(as_config_kind_of(c, nullptr), AS_NULL_ARGUMENT);
@@ -429,6 +429,84 @@ TEST(CApi, ArraysAreReadToTheirDeclaredLength) {
     EXPECT_EQ(st.qd[i], native.state().qd[i]) << i;
   }
   as_plant_destroy(plant);
+}
+
+// Every pointer an entry point requires, set to NULL alone with every other argument valid, is
+// AS_NULL_ARGUMENT (and an out handle is left NULL): a check of one pointer cannot stand in for
+// another's. The optional pointers (documented as "may be NULL") are left out.
+TEST(CApi, EachRequiredPointerAloneIsRefused) {
+  char msg[128];
+  as_config* crane = as_config_create(AS_CONFIG_CRANE);
+  as_config* law = as_config_create(AS_CONFIG_SLIDING_MODE);
+  as_config* est_cfg = as_config_create(AS_CONFIG_ESTIMATOR);
+  as_config* sensors = as_config_create(AS_CONFIG_SENSORS);
+  ASSERT_EQ(as_config_set(est_cfg, "kind", 0, 2.0, msg, sizeof msg), AS_OK) << msg;  // kalman
+  as_config_kind kind;
+  int32_t n = 0;
+  as_field_info info;
+  double v = 0;
+  EXPECT_EQ(as_config_kind_of(crane, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_kind_of(nullptr, &kind), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_field_count(crane, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_field(nullptr, 0, &info), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_get(nullptr, "l1", 0, &v), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_get(crane, nullptr, 0, &v), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_config_set(nullptr, "l1", 0, 1.0, msg, sizeof msg), AS_NULL_ARGUMENT);
+
+  as_controller* ctl = nullptr;
+  ASSERT_EQ(as_controller_create(AS_CONTROLLER_ASMC_TDE, law, nullptr, nullptr, nullptr, &ctl, msg, sizeof msg), AS_OK);
+  as_measurement m{};
+  as_reference_sample r{};
+  as_output o{};
+  EXPECT_EQ(as_controller_update(nullptr, &m, &r, 0.0, &o), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_update(ctl, nullptr, &r, 0.0, &o), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_update(ctl, &m, nullptr, 0.0, &o), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_update(ctl, &m, &r, 0.0, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_period(ctl, nullptr), AS_NULL_ARGUMENT);
+
+  const double two[2] = {0.0, 0.0};
+  as_reference* ref = reinterpret_cast<as_reference*>(0x1);
+  EXPECT_EQ(as_reference_create(nullptr, nullptr, 0.0, &ref, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(ref, nullptr);
+  EXPECT_EQ(as_reference_create(nullptr, two, 0.0, nullptr, msg, sizeof msg), AS_NULL_ARGUMENT);
+  ASSERT_EQ(as_reference_create(nullptr, two, 0.0, &ref, msg, sizeof msg), AS_OK) << msg;
+  int32_t result = 0;
+  EXPECT_EQ(as_reference_set_goal(nullptr, two, 0.0, nullptr, &result), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_set_goal(ref, nullptr, 0.0, nullptr, &result), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_set_velocity(nullptr, two, 0.0, &result), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_set_velocity(ref, nullptr, 0.0, &result), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_reference_sample_at(ref, 0.0, nullptr), AS_NULL_ARGUMENT);
+
+  const double six[6] = {0, 0, 0, 0, 0, 0};
+  as_plant* plant = reinterpret_cast<as_plant*>(0x1);
+  EXPECT_EQ(as_plant_create(crane, nullptr, six, &plant, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(plant, nullptr);
+  EXPECT_EQ(as_plant_create(crane, six, nullptr, &plant, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_plant_create(crane, six, six, nullptr, msg, sizeof msg), AS_NULL_ARGUMENT);
+  ASSERT_EQ(as_plant_create(crane, six, six, &plant, msg, sizeof msg), AS_OK) << msg;
+  double t = 0;
+  EXPECT_EQ(as_plant_step(plant, nullptr, nullptr, 0.001), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_plant_state(plant, nullptr, &t), AS_NULL_ARGUMENT);
+
+  as_estimator* est = reinterpret_cast<as_estimator*>(0x1);
+  EXPECT_EQ(as_estimator_create(nullptr, sensors, nullptr, 0.002, &est, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(est, nullptr);
+  EXPECT_EQ(as_estimator_create(est_cfg, nullptr, nullptr, 0.002, &est, msg, sizeof msg), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_create(est_cfg, sensors, nullptr, 0.002, nullptr, msg, sizeof msg), AS_NULL_ARGUMENT);
+  ASSERT_EQ(as_estimator_create(est_cfg, sensors, nullptr, 0.002, &est, msg, sizeof msg), AS_OK) << msg;
+  as_estimate e{};
+  EXPECT_EQ(as_estimator_update(nullptr, six, 0x3F, two, &e), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_update(est, nullptr, 0x3F, two, &e), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_update(est, six, 0x3F, nullptr, &e), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_update(est, six, 0x3F, two, nullptr), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_estimator_update(est, six, 0x3F, two, &e), AS_OK);  // the valid call, for contrast
+  EXPECT_EQ(as_estimator_reset(nullptr), AS_NULL_ARGUMENT);
+
+  as_estimator_destroy(est);
+  as_plant_destroy(plant);
+  as_reference_destroy(ref);
+  as_controller_destroy(ctl);
+  for (as_config* c : {crane, law, est_cfg, sensors}) as_config_destroy(c);
 }
 
 }  // namespace

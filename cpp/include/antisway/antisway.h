@@ -5,13 +5,14 @@
  * defaults, set field by field by name, validated when a controller or plant is created from it.
  * Every call returns an as_status; those that can fail on a configuration write a message naming
  * the field and its allowed range into a caller-owned buffer (truncated to fit, always
- * NUL-terminated; AS_BUFFER_TOO_SMALL says it was truncated). Only the create and config calls
- * allocate; update, sample, step, reset and every getter never allocate, lock or block.
+ * NUL-terminated; AS_BUFFER_TOO_SMALL says it was truncated). A create call that fails leaves
+ * its out handle NULL (unless the handle's address is itself NULL). Only the create and config
+ * calls allocate; update, sample, step, reset and every getter never allocate, lock or block.
  *
  *   as_config* law = as_config_create(AS_CONFIG_SLIDING_MODE);
  *   as_config_set(law, "Gamma", 0, 12.0, msg, sizeof msg);
  *   as_controller* c = NULL;
- *   if (as_controller_create(AS_CONTROLLER_ASMC_TDE, law, NULL, &c, msg, sizeof msg) != AS_OK) ...
+ *   if (as_controller_create(AS_CONTROLLER_ASMC_TDE, law, NULL, NULL, NULL, &c, msg, sizeof msg) != AS_OK) ...
  *   as_controller_update(c, &measurement, &reference, t, &output);   // each cycle
  *   as_controller_destroy(c); as_config_destroy(law);
  *

@@ -288,9 +288,9 @@ as_status as_controller_period(const as_controller* controller, double* period) 
 
 as_status as_reference_create(const as_config* limits, const double start[2], double t0, as_reference** reference,
                               char* message, size_t message_size) {
+  if (reference != nullptr) *reference = nullptr;  // cleared on every failure, a NULL input included
   if (reference == nullptr || start == nullptr)
     return fail("reference and start must not be NULL", message, message_size, AS_NULL_ARGUMENT);
-  *reference = nullptr;
   if (!optional_of_kind(limits, ConfigKind::kReference, "limits", message, message_size)) return AS_WRONG_KIND;
   for (int i = 0; i < 2; ++i)
     if (!std::isfinite(start[i]))
@@ -338,9 +338,9 @@ as_status as_reference_sample_at(as_reference* reference, double t, as_reference
 
 as_status as_plant_create(const as_config* crane, const double q0[6], const double qd0[6], as_plant** plant,
                           char* message, size_t message_size) {
+  if (plant != nullptr) *plant = nullptr;  // cleared on every failure, a NULL input included
   if (plant == nullptr || q0 == nullptr || qd0 == nullptr)
     return fail("plant, q0 and qd0 must not be NULL", message, message_size, AS_NULL_ARGUMENT);
-  *plant = nullptr;
   if (!optional_of_kind(crane, ConfigKind::kCrane, "crane", message, message_size)) return AS_WRONG_KIND;
   return guarded(message, message_size, [&]() -> as_status {
     antisway::State s;
@@ -379,9 +379,9 @@ as_status as_plant_state(const as_plant* plant, as_measurement* state, double* t
 
 as_status as_estimator_create(const as_config* config, const as_config* sensors, const as_config* nominal, double T,
                               as_estimator** estimator, char* message, size_t message_size) {
+  if (estimator != nullptr) *estimator = nullptr;  // cleared on every failure, a NULL input included
   if (estimator == nullptr || config == nullptr || sensors == nullptr)
     return fail("estimator, config and sensors must not be NULL", message, message_size, AS_NULL_ARGUMENT);
-  *estimator = nullptr;
   if (!kind_is(config, ConfigKind::kEstimator))
     return fail("config must be AS_CONFIG_ESTIMATOR", message, message_size, AS_WRONG_KIND);
   if (!kind_is(sensors, ConfigKind::kSensors))
