@@ -46,6 +46,24 @@ TEST(DisturbanceEvaluator, FirstStageOfAnAnchorPeriodIsBitIdenticalToAt) {
   }
 }
 
+// Six coordinates, six distinct (omega, phase) pairs: the most groups the evaluator has; at every
+// anchor period it is Disturbance::at bit for bit, as with the paper's two groups.
+TEST(DisturbanceEvaluator, SixDistinctHarmonicsAreSixGroups) {
+  Vec6 amplitude, omega, phase;
+  amplitude << 1.0, 2.0, 0.1, 0.2, 0.3, 0.4;
+  omega << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
+  phase << 0.0, 0.1, 0.2, 0.3, 0.4, 0.5;
+  const Disturbance d = Disturbance::harmonic(amplitude, omega, phase);
+  DisturbanceEvaluator e(d, 0.002, 4);
+  for (std::int64_t k = 0; k < 3 * DisturbanceEvaluator::kReanchorPeriods; ++k) {
+    const double t = static_cast<double>(k) * 0.002;
+    const Vec6 a = e.at(t, k), b = d.at(t, k);
+    if (k % DisturbanceEvaluator::kReanchorPeriods == 0)
+      for (int c = 0; c < 6; ++c) ASSERT_EQ(a[c], b[c]) << "k = " << k << ", coordinate " << c;
+    for (int c = 0; c < 6; ++c) ASSERT_NEAR(a[c], b[c], 1e-12) << "k = " << k << ", coordinate " << c;
+  }
+}
+
 // Bound: the evaluator's phase is libm's argument omega t_k0 + phase at the last anchor period k0
 // (rounded like Disturbance::at's), advanced by the exact (k - k0) T + i h / 2 through rotations
 // accurate to ~1 ulp of the phasor each; libm at a stage time tau rounds omega tau + phase and

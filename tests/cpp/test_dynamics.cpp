@@ -69,12 +69,14 @@ Mat6 paper_mass_matrix(const CraneParams& p, const Vec6& q) {
 
 TEST(Dynamics, MassMatrixMatchesPaperEntries) {
   std::mt19937_64 rng(11);
-  const CraneParams p;
-  for (int n = 0; n < 200; ++n) {
-    const Vec6 q = random_q(rng);
-    const Mat6 P = paper_mass_matrix(p, q);
-    EXPECT_LE((mass_matrix(p, q) - P).cwiseAbs().maxCoeff(), 1e-12 * P.cwiseAbs().maxCoeff());
-  }
+  CraneParams other;  // every parameter away from 1, so that l1 * l1 and l1 / l1 differ
+  other.M1 = 12.0, other.M2 = 31.0, other.m1 = 3.0, other.m2 = 7.0, other.l1 = 2.5, other.l2 = 0.35;
+  for (const CraneParams& p : {CraneParams{}, other})
+    for (int n = 0; n < 200; ++n) {
+      const Vec6 q = random_q(rng);
+      const Mat6 P = paper_mass_matrix(p, q);
+      EXPECT_LE((mass_matrix(p, q) - P).cwiseAbs().maxCoeff(), 1e-12 * P.cwiseAbs().maxCoeff()) << "l1 " << p.l1;
+    }
 }
 
 // The sin/cos kernel is chosen by the largest of the four angles (tiny up to 1/16 rad, small up

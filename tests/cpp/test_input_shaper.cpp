@@ -271,6 +271,20 @@ TEST(ShapedControllers, PdInertiaFeedForwardIsMassTimesAcceleration) {
   EXPECT_DOUBLE_EQ(out.force[1], (35.0 + 5.0 + 5.0) * -0.2);
 }
 
+// The PD's first cycle has no integral yet (no time has passed): its force is Kp e + Kd e'.
+TEST(ShapedControllers, PdFirstCycleHasNoIntegral) {
+  ShapedPdConfig c;
+  c.shaper.kind = ShaperKind::kNone;
+  c.friction_feedforward = false;
+  ShapedPd pd(c);
+  Measurement m;  // at rest at 0
+  ReferenceSample r;
+  r.pos = Vec2(0.01, -0.02), r.vel = Vec2(0.001, 0.002);
+  ControlOutput out;
+  ASSERT_EQ(pd.update(m, r, 5.0, out), ControlStatus::kOk);
+  for (int i = 0; i < 2; ++i) EXPECT_DOUBLE_EQ(out.force[i], c.Kp[i] * r.pos[i] + c.Kd[i] * r.vel[i]) << i;
+}
+
 // A non-finite reference is not fed to the shaper: held over as a fault sample by the inner law,
 // it leaves no NaN in the shaper's memory, so the cycles after it are ordinary again.
 TEST(ShapedControllers, ANonFiniteReferenceDoesNotEnterTheShaper) {

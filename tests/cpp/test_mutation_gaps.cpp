@@ -317,6 +317,7 @@ TEST(MutationGaps, RestoreGivesBackTheCpuSet) {
   const SetupItem* item = report.find("cpu affinity");
   ASSERT_NE(item, nullptr);
   ASSERT_EQ(item->outcome, SetupOutcome::kGranted) << item->detail;
+  loop.setup();  // a second call is a no-op: it must not save the pinned set as the one to restore
   cpu_set_t during;
   CPU_ZERO(&during);
   ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof during, &during), 0);
@@ -497,6 +498,31 @@ TEST(MutationGaps, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
                              : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];
     EXPECT_EQ(got, want[i]) << (i < 6 ? "q " : "qd ") << i % 6 << ": " << std::hexfloat << got;
   }
+}
+
+// simulate() writes exactly num_samples rows: in a log with one row more, that row is untouched.
+TEST(MutationGaps, SimulateWritesExactlyItsSamples) {
+  SimulationConfig cfg;
+  cfg.duration = 0.1;
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n + 1);
+  log.t[static_cast<std::size_t>(n)] = -1.0;
+  log.force[static_cast<std::size_t>(2 * n)] = -1.0;
+  AsmcTde ctrl;
+  const SimulationSummary sum = simulate(cfg, ctrl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(log.t[static_cast<std::size_t>(n - 1)], static_cast<double>(n - 1) * kPeriod);
+  EXPECT_EQ(log.t[static_cast<std::size_t>(n)], -1.0);
+  EXPECT_EQ(log.force[static_cast<std::size_t>(2 * n)], -1.0);
+}
+
+// The reference's start may lie exactly at the position bound (|x| <= 1000 m), not beyond it.
+TEST(MutationGaps, ReferenceStartAtThePositionBoundIsAllowed) {
+  SimulationConfig cfg;
+  cfg.reference_start = Vec2(kMaxAbsPosition, -kMaxAbsPosition);
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.reference_start = Vec2(std::nextafter(kMaxAbsPosition, 2e3), 0.0);
+  EXPECT_EQ(cfg.validate().field, "reference_start[0]");
 }
 
 // SimulationConfig.substeps is 1 .. 10000 inclusive (a lower bound of 1.5 refused one RK4 step per

@@ -304,15 +304,17 @@ TEST(OnlineReference, QuinticDurationFromMotionIsTheShortestWithinTheLimits) {
 }
 
 // The same over 300 random re-plans from motion (speeds and accelerations within the limits,
-// goals either side): the peak search must find the true extremes wherever the cubic's and the
+// goals either side; a third with the speed limit alone, a third with the acceleration limit alone): the peak search must find the true extremes wherever the cubic's and the
 // quadratic's roots fall, inside [0, 1] or outside it (where they must be ignored).
 TEST(OnlineReference, QuinticDurationIsTheShortestWithinTheLimitsOverRandomReplans) {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> U(-1.0, 1.0), pos(0.1, 1.0);
   int met_count = 0;
   for (int n = 0; n < 300; ++n) {
-    const double vmax = 2.0 * pos(rng), amax = pos(rng);
-    const double v0 = 0.95 * vmax * U(rng), a0 = 0.95 * amax * U(rng), delta = 5.0 * U(rng);
+    // Both limits, then the speed limit alone, then the acceleration limit alone.
+    const double vmax = n % 3 == 2 ? kInf : 2.0 * pos(rng), amax = n % 3 == 1 ? kInf : pos(rng);
+    const double v0 = (n % 3 == 2 ? 1.0 : 0.95 * vmax) * U(rng), a0 = (n % 3 == 1 ? 0.3 : 0.95 * amax) * U(rng);
+    const double delta = 5.0 * U(rng);
     bool met = false;
     const double T = quintic_duration(0.0, v0, a0, delta, vmax, amax, met);
     if (!met) continue;  // e.g. near v_max and still accelerating: no quintic stays within v_max

@@ -209,6 +209,21 @@ TEST(Actuator, IdealMeansNoLimitLagOrDeadTime) {
   EXPECT_FALSE(a.ideal());
 }
 
+// A force-mode drive's dead-time line starts with zero commands whatever speed reset() is given
+// (the speed is the idle command of a speed-mode drive only): the first periods apply no force.
+TEST(Actuator, ForceModeStartsIdleAtZeroForce) {
+  ActuatorConfig c;
+  c.dead_time = 2 * kT;
+  Actuator a(c, kT, 1);
+  a.reset(Vec2(0.3, -0.2));
+  for (int k = 0; k < 2; ++k) {
+    a.command(Vec2(10.0, 10.0), Vec2::Zero());
+    EXPECT_EQ(a.step(Vec2::Zero()), Vec2::Zero()) << k;
+  }
+  a.command(Vec2(10.0, 10.0), Vec2::Zero());
+  EXPECT_EQ(a.step(Vec2::Zero()), Vec2(10.0, 10.0));
+}
+
 TEST(Actuator, PresetsAreTheDocumentedDrives) {
   EXPECT_TRUE(actuator_preset("ideal").ideal());
   for (const char* name : {"industrial", "industrial_speed"}) {

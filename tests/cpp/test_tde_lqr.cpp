@@ -264,5 +264,21 @@ TEST(TdeLqr, LoggedErrorIsPositionMinusReference) {
   EXPECT_EQ(out.e, out.e_a);
 }
 
+// TdeLqrConfig::validate() checks its own fields and then each nested configuration: an
+// invalid limit, fault policy or nominal model alone is refused, naming that owner's field.
+TEST(TdeLqr, EachNestedConfigurationIsValidated) {
+  EXPECT_TRUE(TdeLqrConfig{}.validate().ok());
+  TdeLqrConfig c;
+  c.limit.max_force = Vec2(-1.0, 10.0);
+  EXPECT_EQ(c.validate().owner, "ActuatorLimit");
+  c = TdeLqrConfig{};
+  c.faults.max_abs_angle = -1.0;
+  EXPECT_EQ(c.validate().owner, "FaultPolicy");
+  c = TdeLqrConfig{};
+  c.nominal.l1 = -1.0;
+  EXPECT_EQ(c.validate().owner, "CraneParams");
+  EXPECT_EQ(c.validate().field, "l1");
+}
+
 }  // namespace
 }  // namespace antisway

@@ -135,8 +135,9 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
   if (v0 == 0.0 && a0 == 0.0) return t_rest;
   // In motion: the first duration on a geometric grid (ratio 1.25) from well below the rest
   // duration (a move already under way toward its goal may finish sooner) that meets both
-  // limits, then bisection between it and the grid point before it to 1e-6 relative (20 us
-  // of a 20 s move). Bounded: 60 candidates span a factor of 6.5e5, at most 32 bisections;
+  // limits, walked down instead when its start already does, then bisection between it and the
+  // grid point before it to 1e-6 relative (20 us of a 20 s move). Bounded: 60 candidates span
+  // a factor of 6.5e5 either way, at most 32 bisections;
   // benchmarks/bench_core.cpp, BM_OnlineReferenceReplanDerived, measures a re-plan.
   const double t_stop = std::max(std::isinf(amax) ? 0.0 : std::abs(v0) / amax + std::abs(a0) / amax,
                                  std::isinf(vmax) ? 0.0 : 2.0 * std::abs(v0) / vmax);
@@ -145,17 +146,27 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
     quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
     return within(p, T, vmax, amax);
   };
-  double lo = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3});
-  if (feasible(lo)) return lo;
-  double hi = lo;
-  for (int k = 0; k < 60; ++k) {
-    hi = lo * 1.25;
-    if (feasible(hi)) break;
-    lo = hi;
-  }
-  if (!feasible(hi)) {
-    met = false;
-    return hi;
+  double lo = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3}), hi = lo;
+  if (feasible(lo)) {
+    // The grid's start already meets both limits (a move under way that can end sooner than
+    // even that): walk the grid down to its first point that does not, or to the 1 ms floor.
+    bool lo_feasible = true;
+    for (int k = 0; k < 60 && lo_feasible && lo > 1e-3; ++k) {
+      hi = lo;
+      lo = std::max(1e-3, lo / 1.25);
+      lo_feasible = feasible(lo);
+    }
+    if (lo_feasible) return lo;
+  } else {
+    for (int k = 0; k < 60; ++k) {
+      hi = lo * 1.25;
+      if (feasible(hi)) break;
+      lo = hi;
+    }
+    if (!feasible(hi)) {
+      met = false;
+      return hi;
+    }
   }
   for (int it = 0; it < 32 && hi - lo > 1e-6 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
