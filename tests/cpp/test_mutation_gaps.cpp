@@ -329,6 +329,22 @@ TEST(MutationGaps, RestoreGivesBackTheCpuSet) {
   EXPECT_TRUE(CPU_EQUAL(&after, &before)) << CPU_COUNT(&after) << " CPUs after restore, " << CPU_COUNT(&before) << " before";
 }
 
+// restore() gives back only what setup() obtained: before any setup(), and after one that pinned
+// nothing, it leaves the thread's CPU set as it is (and does not touch a thread it never saw).
+TEST(MutationGaps, RestoreWithoutPinningLeavesTheCpuSet) {
+  cpu_set_t before, after;
+  CPU_ZERO(&before);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof before, &before), 0);
+  RealtimeLoop never_set_up{RealtimeLoopConfig{}};
+  never_set_up.restore();
+  RealtimeLoop unpinned{RealtimeLoopConfig{}};
+  unpinned.setup();
+  unpinned.restore();
+  CPU_ZERO(&after);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof after, &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&after, &before));
+}
+
 // Overruns are the calls that end after the next deadline. A body that returns at once
 // overruns only when its thread is held off the CPU for a whole period after waking; that all
 // 30 wakes of a 20 ms loop are held that long does not happen, so some scheduled times are one

@@ -393,6 +393,10 @@ TEST(OnlineReference, DerivedDurationFromMotionHasAFloorOfOneMillisecond) {
   bool met = false;
   EXPECT_EQ(quintic_duration(0.0, 1e-6, 0.0, 1e-6, 1e3, 1e3, met), 1e-3);
   EXPECT_TRUE(met);
+  // At 0.5 m/s 0.1 mm before the goal (speed limit 1 m/s alone) the grid starts at 0.25 s, which
+  // meets the limit: the walk down reaches the floor, where the plan still meets it.
+  EXPECT_EQ(quintic_duration(0.0, 0.5, 0.0, 1e-4, 1.0, kInf, met), 1e-3);
+  EXPECT_TRUE(met);
 }
 
 // A jog started while the acceleration is not zero (a move under way) reaches exactly the
