@@ -194,7 +194,8 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
     survivors = [m for m in valid if m.outcome == "survived"]
     listed = equivalent_sites()
     equivalent = [m for m in survivors if m.site in listed]
-    report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed, "sites": len(every), "sample": len(sample),
+    report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed,
+              "files": args.file or "all of cpp/src", "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
               "invalid": len(done) - len(valid), "equivalent": len(equivalent),
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
@@ -216,6 +217,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--timeout", type=float, default=60.0, help="ctest timeout per test [s] (the slowest takes under 1 s)")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
+    ap.add_argument("--file", action="append", default=[], metavar="PATH",
+                    help="draw only from the sites of this file (cpp/src/...; repeatable): a training run "
+                    "over one weak file, never the measured sample")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
     ap.add_argument("--recheck", type=Path, help="an earlier cpp.json of the same sample: run only its survivors "
                     "(after new tests) and keep its other outcomes")
@@ -223,7 +227,10 @@ def main(argv: Optional[List[str]] = None) -> int:
 
     src, build = args.work / "cpp-src", args.work / "cpp-build"
     every = candidates(ROOT / "cpp" / "src")
-    sample = draw(every, args.seed, args.count)
+    unknown = set(args.file) - {m.file for m in every}
+    if unknown:
+        ap.error(f"--file: no mutation site in {sorted(unknown)} (a path like cpp/src/control/tde.cpp)")
+    sample = draw([m for m in every if not args.file or m.file in args.file], args.seed, args.count)
     earlier = 0.0
     if args.recheck:
         old = json.loads(args.recheck.read_text())
