@@ -387,6 +387,40 @@ TEST(OnlineReference, ReplanFromAboveALimitIsLimited) {
   EXPECT_TRUE(met);
 }
 
+// A re-plan from above a limit that no duration can meet gets the shortest duration whose plan
+// breaks the limits least (here its peak is the start's own speed, 1.87 x v_max: it brakes at
+// once). It used to get the grid's longest candidate, 1.26e6 s, a plan that ran on at the
+// start's speed for days (found by test_online_reference_oracle.cpp, a state a short given
+// duration had left above v_max).
+TEST(OnlineReference, ReplanFromAboveTheSpeedLimitBreaksItLeastAndBrakesAtOnce) {
+  const double v0 = 0.59338708017391772, a0 = -0.35814181296355907, delta = 1.3043034699750528;
+  const double vmax = 0.31717027692669497, amax = 1.2761271517500343;
+  auto excess = [&](double T) {
+    double vp = 0.0, ap = 0.0;
+    sampled_peaks(v0, a0, delta, T, vp, ap);
+    return std::max(vp / vmax, ap / amax);
+  };
+  bool met = true;
+  const double T = quintic_duration(0.0, v0, a0, delta, vmax, amax, met);
+  EXPECT_FALSE(met);
+  EXPECT_NEAR(excess(T), v0 / vmax, 1e-9);
+  // The least excess over 600 durations from 10 ms to 10^4 s, and the shortest that reaches it:
+  // the grid's answer is at most one grid ratio (1.25) longer.
+  double least = kInf, shortest = 0.0;
+  for (int k = 0; k <= 600; ++k) {
+    const double t = 0.01 * std::pow(10.0, k / 100.0), e = excess(t);
+    if (e < least * (1 - 1e-9)) {
+      least = e;
+      shortest = t;
+    }
+  }
+  std::printf("[ limited ] duration %.4f s, excess %.6f; least over a scan %.6f, first at %.4f s\n", T, excess(T),
+              least, shortest);
+  EXPECT_LE(excess(T), least * (1 + 1e-9));
+  EXPECT_LE(T, 1.25 * shortest);
+  EXPECT_GE(T, shortest / 1.25);
+}
+
 // A re-plan from motion never gets a duration below 1 ms, however small the step and however
 // generous the limits (the quintic's jerk grows as 1 / T^3).
 TEST(OnlineReference, DerivedDurationFromMotionHasAFloorOfOneMillisecond) {

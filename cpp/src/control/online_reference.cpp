@@ -87,13 +87,6 @@ void peaks(const Poly& p, double& vpeak, double& apeak) noexcept {
   }
 }
 
-bool within(const Poly& p, double T, double vmax, double amax) noexcept {
-  double vp = 0.0, ap = 0.0;
-  peaks(p, vp, ap);
-  constexpr double kSlack = 1.0 + 1e-9;  // rounding of the peak search
-  return vp / T <= vmax * kSlack && ap / (T * T) <= amax * kSlack;
-}
-
 }  // namespace
 
 const char* to_string(ReferenceResult r) noexcept {
@@ -141,10 +134,22 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
   // benchmarks/bench_core.cpp, BM_OnlineReferenceReplanDerived, measures a re-plan.
   const double t_stop = std::max(std::isinf(amax) ? 0.0 : std::abs(v0) / amax + std::abs(a0) / amax,
                                  std::isinf(vmax) ? 0.0 : 2.0 * std::abs(v0) / vmax);
+  // Whether the plan of duration T meets both limits; on the way, the shortest duration whose
+  // plan exceeds them least (the largest ratio of a peak to its limit), for a start from which
+  // no duration meets them.
+  double least_T = 0.0, least_excess = kInf;
   auto feasible = [&](double T) noexcept {
     Poly p{v0 * T, a0 * T * T, 0.0, 0.0, 0.0};
     quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
-    return within(p, T, vmax, amax);
+    double vp = 0.0, ap = 0.0;
+    peaks(p, vp, ap);
+    const double excess = std::max(vp / T / vmax, ap / (T * T) / amax);
+    if (excess < least_excess * (1.0 - 1e-9)) {  // a longer duration must do clearly better
+      least_excess = excess;
+      least_T = T;
+    }
+    constexpr double kSlack = 1.0 + 1e-9;  // rounding of the peak search
+    return vp / T <= vmax * kSlack && ap / (T * T) <= amax * kSlack;
   };
   double lo = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3}), hi = lo;
   if (feasible(lo)) {
@@ -164,8 +169,10 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
       lo = hi;
     }
     if (!feasible(hi)) {
+      // No duration on the grid meets the limits (a start above one of them): the longest would
+      // run the move out at v0 for days; the plan that breaks them least brakes from the start.
       met = false;
-      return hi;
+      return least_T;
     }
   }
   for (int it = 0; it < 32 && hi - lo > 1e-6 * hi; ++it) {

@@ -44,7 +44,8 @@ enum class ReferenceResult : std::uint8_t {
   kOk = 0,
   kLimited = 1,        // took effect, but a limit could not be met (a jog speed beyond max_velocity
                        // is commanded at max_velocity; a derived move from a state that already
-                       // breaks a limit gets the longest candidate duration)
+                       // breaks a limit gets the shortest duration whose plan exceeds the
+                       // limits least)
   kNonFinite = 2,      // NaN or Inf in the goal, velocity or time: refused
   kBadDuration = 3,    // a given duration is not > 0 and finite: refused
   kNoLimits = 4,       // a duration to derive, or a jog, without the finite limits it needs: refused
@@ -109,7 +110,8 @@ class ANTISWAY_API OnlineReference {
 };
 
 // The shortest duration of a quintic move from (p0, v0, a0) to rest at `goal` within the
-// velocity and acceleration limits (either may be +inf, not both), and whether it met them.
+// velocity and acceleration limits (either may be +inf, not both), and whether it met them;
+// when no duration meets them (a start above a limit), the one that exceeds them least.
 // From rest it is max(15/8 |d| / v_max, sqrt(10 / sqrt(3) |d| / a_max)), the peaks of eq. 23.
 ANTISWAY_API double quintic_duration(double p0, double v0, double a0, double goal, double max_velocity, double max_acceleration,
                         bool& met) noexcept;

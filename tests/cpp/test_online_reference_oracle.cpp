@@ -1,0 +1,255 @@
+// The online reference generator against computations made apart from it, over random command
+// sequences: every move is the quintic of its six end conditions (solved here by a 6x6 LU in
+// long double, in physical time), and every jog is the time-optimal jerk-limited change of
+// speed (checked by the form Pontryagin's principle gives it: bang-bang jerk, a plateau only at
+// the acceleration limit, at most three switches, and the target speed reached without a jump).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "antisway/control/online_reference.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Mat6 = Eigen::Matrix<long double, 6, 6>;
+using Vec6 = Eigen::Matrix<long double, 6, 1>;
+
+// p(s) = sum c_k (s / T)^k, s in seconds since the start, from (p0, v0, a0) to rest at goal at
+// T: the six end conditions solved by a full-pivoting LU in long double. In u = s / T the matrix
+// has entries 1, k and k (k - 1) whatever T is (in s its condition grows as T^5).
+struct Quintic {
+  Vec6 c;
+  long double T;
+  Quintic(double p0, double v0, double a0, double goal, double duration) : T(duration) {
+    Mat6 M = Mat6::Zero();
+    for (int k = 0; k < 6; ++k) {
+      M(3, k) = 1.0L;
+      if (k >= 1) M(4, k) = k;
+      if (k >= 2) M(5, k) = k * (k - 1);
+    }
+    M(0, 0) = 1.0L;
+    M(1, 1) = 1.0L;
+    M(2, 2) = 2.0L;
+    Vec6 rhs;
+    rhs << p0, v0 * T, a0 * T * T, goal, 0.0L, 0.0L;
+    c = M.fullPivLu().solve(rhs);
+  }
+  void eval(double s, double& p, double& v, double& a) const {
+    const long double u = s / T;
+    long double P = 0, V = 0, A = 0, x = 1;
+    for (int k = 0; k < 6; ++k) {
+      P += c[k] * x;
+      if (k + 1 < 6) V += (k + 1) * c[k + 1] * x;
+      if (k + 2 < 6) A += (k + 2) * (k + 1) * c[k + 2] * x;
+      x *= u;
+    }
+    p = static_cast<double>(P);
+    v = static_cast<double>(V / T);
+    a = static_cast<double>(A / (T * T));
+  }
+};
+
+ReferenceLimits random_limits(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> vmax(0.3, 2.0), amax(0.1, 1.5), jmax(0.3, 5.0);
+  ReferenceLimits l;
+  for (int i = 0; i < 2; ++i) {
+    l.max_velocity[i] = vmax(rng);
+    l.max_acceleration[i] = amax(rng);
+    l.max_jerk[i] = jmax(rng);
+  }
+  return l;
+}
+
+// 60 random sequences of 30 commands each (a move of a given duration, a move of a derived
+// duration, or a jog), at random times that fall mid-move, mid-jog or at rest. Between two
+// commands each axis's samples are compared with the oracle of its current plan: a move's
+// quintic (from the state the reference had when the command came) to 1e-9, then the goal held
+// exactly after move_end.
+TEST(OnlineReferenceOracle, EveryMoveIsTheQuinticOfItsSixEndConditions) {
+  std::mt19937_64 rng(1218);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int compared = 0, held = 0, derived = 0, from_motion = 0;
+  double worst = 0.0;
+  for (int run = 0; run < 60; ++run) {
+    const ReferenceLimits lim = random_limits(rng);
+    OnlineReference ref(lim);
+    double t = 10.0 * U(rng);
+    ref.reset(Vec2(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0), t);
+    for (int c = 0; c < 30; ++c) {
+      OnlineReference before = ref;
+      const ReferenceSample s0 = before.sample(t);
+      const double kind = U(rng);
+      const Vec2 goal(8.0 * U(rng) - 4.0, 8.0 * U(rng) - 4.0);
+      bool is_move = true;
+      if (kind < 0.45) {
+        ASSERT_EQ(ref.set_goal(goal, t, Vec2(0.3 + 8.0 * U(rng), 0.3 + 8.0 * U(rng))), ReferenceResult::kOk);
+      } else if (kind < 0.75) {
+        const ReferenceResult r = ref.set_goal(goal, t);
+        ASSERT_TRUE(r == ReferenceResult::kOk || r == ReferenceResult::kLimited);
+        ++derived;
+      } else {
+        ASSERT_LE(ref.set_velocity(Vec2(U(rng) - 0.5, U(rng) - 0.5), t), ReferenceResult::kLimited);
+        is_move = false;
+      }
+      const double next = t + (U(rng) < 0.3 ? 12.0 : 3.0) * U(rng) + 1e-3;
+      if (is_move) {
+        Quintic q[2] = {Quintic(s0.pos[0], s0.vel[0], s0.acc[0], goal[0], ref.move_end(0) - t),
+                        Quintic(s0.pos[1], s0.vel[1], s0.acc[1], goal[1], ref.move_end(1) - t)};
+        from_motion += s0.vel.cwiseAbs().maxCoeff() > 1e-6 || s0.acc.cwiseAbs().maxCoeff() > 1e-6;
+        std::vector<double> times(15);
+        for (double& x : times) x = t + (next - t) * U(rng);
+        std::sort(times.begin(), times.end());
+        for (double x : times) {
+          const ReferenceSample r = ref.sample(x);
+          for (int i = 0; i < 2; ++i) {
+            // A move that ends at once (a zero step from rest) holds its goal from the start.
+            if (x >= ref.move_end(i) || ref.mode(i) == ReferenceMode::kHold) {
+              ASSERT_EQ(r.pos[i], goal[i]) << run << " " << c << " " << i;
+              ASSERT_EQ(r.vel[i], 0.0);
+              ASSERT_EQ(r.acc[i], 0.0);
+              ++held;
+              continue;
+            }
+            double p, v, a;
+            q[i].eval(x - t, p, v, a);
+            const double T = ref.move_end(i) - t;
+            // The scale of the rounding: the polynomial's terms in u = s / T (a chain of short
+            // given durations can reach a state far out, which a derived re-plan then brings back).
+            const double d = std::abs(goal[i] - s0.pos[i]) + std::abs(s0.vel[i]) * T + std::abs(s0.acc[i]) * T * T + 1.0;
+            const double e = std::max({std::abs(r.pos[i] - p) / d, std::abs(r.vel[i] - v) * T / d,
+                                       std::abs(r.acc[i] - a) * T * T / d});
+            worst = std::max(worst, e);
+            ASSERT_LT(e, 1e-11) << "run " << run << " command " << c << " axis " << i << " at " << x - t << " of " << T
+                              << " from " << s0.pos[i] << " " << s0.vel[i] << " " << s0.acc[i] << " to " << goal[i]
+                              << " lim " << lim.max_velocity[i] << " " << lim.max_acceleration[i];
+            ++compared;
+          }
+        }
+      }
+      t = next;
+    }
+  }
+  std::printf("[ oracle ] %d move samples (%d derived moves, %d re-plans from motion), worst scaled error %.2e; "
+              "%d held samples\n",
+              compared, derived, from_motion, worst, held);
+  EXPECT_GT(compared, 10000);
+  EXPECT_GT(from_motion, 500);
+  EXPECT_GT(held, 1000);
+}
+
+// One jog, sampled every 0.1 ms from its command until 1 s after it reaches the target speed:
+// the jerk of each step (the difference of the accelerations) is +J, 0 or -J away from the
+// steps holding a switch; the classes come in the order of the time-optimal profile; zero jerk
+// before the target only on the acceleration limit; the target reached without a jump, then
+// held.
+struct JogCheck {
+  int switches = 0;
+  double t_reach = 0.0;
+  bool plateau = false;
+};
+
+JogCheck check_jog(OnlineReference ref, int i, double t0, double target, double A, double J, double a0) {
+  JogCheck out;
+  const double h = 1e-4;
+  ReferenceSample prev = ref.sample(t0);
+  int last_class = 2, runs = 0;  // runs of one jerk class before the target; 2: none yet
+  bool reached = false;
+  double reached_at = 0.0;
+  for (int k = 1; k < 200000; ++k) {
+    const double t = t0 + k * h;
+    const ReferenceSample r = ref.sample(t);
+    const double j = (r.acc[i] - prev.acc[i]) / h;
+    int cls = 3;  // 3: a step holding a switch
+    if (std::abs(j - J) < 1e-6 * J) cls = 1;
+    else if (std::abs(j + J) < 1e-6 * J) cls = -1;
+    else if (std::abs(j) < 1e-6 * J) cls = 0;
+    EXPECT_LE(std::abs(j), J * (1 + 1e-9)) << "jerk at " << t - t0;
+    if (std::abs(a0) <= A) EXPECT_LE(std::abs(r.acc[i]), A * (1 + 1e-12)) << t - t0;
+    if (!reached && r.acc[i] == 0.0 && r.vel[i] == target) {  // the hold (set exactly) has begun
+      reached = true;
+      reached_at = t - h;  // the last phase ended within the step before
+      // No jump: a step before its end the last phase is J h^2 / 2 below the target.
+      EXPECT_NEAR(prev.vel[i], target, 1e-9 + J * h * h) << "speed jump into the hold";
+    } else if (!reached && cls != 3 && cls != last_class) {
+      ++runs;
+      last_class = cls;
+    }
+    if (!reached && cls == 0 && r.acc[i] != 0.0) {
+      out.plateau = true;
+      EXPECT_NEAR(std::abs(r.acc[i]), A, 1e-12 * A) << "zero jerk off the acceleration limit at " << t - t0;
+    }
+    if (reached) {
+      EXPECT_EQ(r.vel[i], target);
+      if (t - reached_at > 1.0) break;
+    }
+    prev = r;
+  }
+  EXPECT_TRUE(reached) << "never reached " << target;
+  out.switches = runs;
+  out.t_reach = reached_at - t0;
+  return out;
+}
+
+TEST(OnlineReferenceOracle, EveryJogIsTheTimeOptimalJerkLimitedProfile) {
+  std::mt19937_64 rng(1812);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int plateaus = 0, from_accel = 0, above = 0, n = 0;
+  double worst_time = 0.0;
+  for (int run = 0; run < 80; ++run) {
+    ReferenceLimits lim = random_limits(rng);
+    lim.max_velocity = Vec2::Constant(5.0);
+    OnlineReference ref(lim);
+    ref.reset(Vec2::Zero(), 0.0);
+    // A start from rest, from a jog under way, or from a move of a given short duration (whose
+    // acceleration may exceed the jog's limit: the jog first ramps it down).
+    const int start = run % 3;
+    double t0 = 0.0;
+    if (start == 1) {
+      ref.set_velocity(Vec2(2.0 * U(rng) - 1.0, 2.0 * U(rng) - 1.0), 0.0);
+      t0 = 3.0 * U(rng);
+    } else if (start == 2) {
+      ref.set_goal(Vec2(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0), 0.0, Vec2(1.0 + 4.0 * U(rng), 1.0 + 4.0 * U(rng)));
+      t0 = 0.9 * U(rng);
+    }
+    OnlineReference probe = ref;
+    const ReferenceSample s0 = probe.sample(t0);
+    const Vec2 target(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0);
+    ASSERT_EQ(ref.set_velocity(target, t0), ReferenceResult::kOk);
+    for (int i = 0; i < 2; ++i) {
+      const double A = lim.max_acceleration[i], J = lim.max_jerk[i];
+      SCOPED_TRACE(testing::Message() << "run " << run << " axis " << i << " v0 " << s0.vel[i] << " a0 " << s0.acc[i]
+                                      << " target " << target[i] << " A " << A << " J " << J);
+      const JogCheck c = check_jog(ref, i, t0, target[i], A, J, s0.acc[i]);
+      EXPECT_LE(c.switches, 3);
+      plateaus += c.plateau;
+      above += std::abs(s0.acc[i]) > A;
+      from_accel += s0.acc[i] != 0.0;
+      ++n;
+      if (s0.acc[i] == 0.0) {
+        // From zero acceleration the time-optimal duration has a closed form: 2 sqrt(dv / J)
+        // without a plateau, dv / A + A / J with one.
+        const double dv = std::abs(target[i] - s0.vel[i]);
+        const double T = dv >= A * A / J ? dv / A + A / J : 2.0 * std::sqrt(dv / J);
+        worst_time = std::max(worst_time, std::abs(c.t_reach - T));
+        EXPECT_NEAR(c.t_reach, T, 2e-4) << "not the time-optimal duration";
+      }
+    }
+  }
+  std::printf("[ oracle ] %d jogs (%d from a non-zero acceleration, %d of them above the limit, %d with a plateau); "
+              "worst duration error from rest %.1e s (0.1 ms sampling)\n",
+              n, from_accel, above, plateaus, worst_time);
+  EXPECT_GT(plateaus, 20);
+  EXPECT_GT(from_accel, 60);
+  EXPECT_GT(above, 3);
+}
+
+}  // namespace
+}  // namespace antisway
