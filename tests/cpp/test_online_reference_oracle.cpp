@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "antisway/control/online_reference.hpp"
@@ -143,6 +144,89 @@ TEST(OnlineReferenceOracle, EveryMoveIsTheQuinticOfItsSixEndConditions) {
   EXPECT_GT(compared, 10000);
   EXPECT_GT(from_motion, 500);
   EXPECT_GT(held, 1000);
+}
+
+// The peaks of a quintic, found apart from the library: the coefficients in u = s / T from the
+// LU above; the velocity's candidates are the ends and the real parts (in [0, 1]) of the
+// eigenvalues of the companion matrix of the cubic p''(u), each polished by Newton steps in long
+// double; the acceleration's are the ends and the roots of the quadratic p'''(u) by the textbook
+// formula in long double. A candidate that is no root only lowers a maximum it cannot raise, so
+// the maximum over candidates that include every true root is the peak.
+void oracle_peaks(double v0, double a0, double delta, double T, double& vpeak, double& apeak, double& vscale,
+                  double& ascale) {
+  const Quintic q(0.0, v0, a0, delta, T);
+  const Vec6& c = q.c;
+  auto d1 = [&](long double u) { return c[1] + u * (2 * c[2] + u * (3 * c[3] + u * (4 * c[4] + u * 5 * c[5]))); };
+  auto d2 = [&](long double u) { return 2 * c[2] + u * (6 * c[3] + u * (12 * c[4] + u * 20 * c[5])); };
+  auto d3 = [&](long double u) { return 6 * c[3] + u * (24 * c[4] + u * 60 * c[5]); };
+  std::vector<long double> vc = {0.0L, 1.0L}, ac = {0.0L, 1.0L};
+  if (c[5] != 0) {
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();  // companion of u^3 + b2 u^2 + b1 u + b0
+    const long double lead = 20 * c[5];
+    C(1, 0) = C(2, 1) = 1.0;
+    C(0, 2) = static_cast<double>(-(2 * c[2]) / lead);
+    C(1, 2) = static_cast<double>(-(6 * c[3]) / lead);
+    C(2, 2) = static_cast<double>(-(12 * c[4]) / lead);
+    const Eigen::Vector3cd ev = Eigen::EigenSolver<Eigen::Matrix3d>(C).eigenvalues();
+    for (int k = 0; k < 3; ++k) {
+      long double u = ev[k].real();
+      for (int it = 0; it < 8; ++it) {
+        const long double d = d3(u);
+        if (d != 0) u -= d2(u) / d;
+      }
+      if (u > 0 && u < 1) vc.push_back(u);
+    }
+    const long double a = 60 * c[5], b = 24 * c[4], cc = 6 * c[3], disc = b * b - 4 * a * cc;
+    if (disc >= 0) {
+      for (long double sgn : {-1.0L, 1.0L}) {
+        const long double u = (-b + sgn * std::sqrt(disc)) / (2 * a);
+        if (u > 0 && u < 1) ac.push_back(u);
+      }
+    }
+  }
+  long double vp = 0, ap = 0;
+  for (long double u : vc) vp = std::max(vp, std::abs(d1(u)));
+  for (long double u : ac) ap = std::max(ap, std::abs(d2(u)));
+  vpeak = static_cast<double>(vp / q.T);
+  apeak = static_cast<double>(ap / (q.T * q.T));
+  // The size of the terms each peak is a sum of: the scale of its rounding.
+  vscale = static_cast<double>((std::abs(c[1]) + 2 * std::abs(c[2]) + 3 * std::abs(c[3]) + 4 * std::abs(c[4]) +
+                                5 * std::abs(c[5])) / q.T);
+  ascale = static_cast<double>((2 * std::abs(c[2]) + 6 * std::abs(c[3]) + 12 * std::abs(c[4]) + 20 * std::abs(c[5])) /
+                               (q.T * q.T));
+}
+
+// quintic_peaks on 20000 random moves (speeds, accelerations, steps and durations over four
+// decades each, a quarter of them from zero speed or zero acceleration) against oracle_peaks.
+TEST(OnlineReferenceOracle, QuinticPeaksAreTheExtremesOfTheMove) {
+  std::mt19937_64 rng(1219);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto wide = [&](double lo, double hi) {
+    return (U(rng) < 0 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * (0.5 + 0.5 * U(rng)));
+  };
+  double worst_v = 0.0, worst_a = 0.0;
+  int interior = 0;
+  for (int n = 0; n < 20000; ++n) {
+    double v0 = wide(-3, 1), a0 = wide(-3, 1);
+    if (n % 8 == 1) v0 = 0.0;
+    if (n % 8 == 2) a0 = 0.0;
+    const double delta = n % 50 == 3 ? 0.0 : wide(-3, 1), T = std::abs(wide(-2, 2));
+    double vp, ap, ov, oa, sv, sa;
+    quintic_peaks(0.25, v0, a0, 0.25 + delta, T, vp, ap);
+    oracle_peaks(v0, a0, delta, T, ov, oa, sv, sa);
+    interior += ov > std::abs(v0) * (1 + 1e-9);
+    const double ev = std::abs(vp - ov) / sv, ea = std::abs(ap - oa) / sa;
+    worst_v = std::max(worst_v, ev);
+    worst_a = std::max(worst_a, ea);
+    ASSERT_LT(ev, 1e-13) << n << ": v0 " << v0 << " a0 " << a0 << " delta " << delta << " T " << T << " peak " << vp
+                         << " oracle " << ov;
+    ASSERT_LT(ea, 1e-13) << n << ": v0 " << v0 << " a0 " << a0 << " delta " << delta << " T " << T << " peak " << ap
+                         << " oracle " << oa;
+  }
+  std::printf("[ oracle ] 20000 quintic peaks: worst scaled error %.1e (velocity), %.1e (acceleration); %d velocity "
+              "peaks inside the move\n",
+              worst_v, worst_a, interior);
+  EXPECT_GT(interior, 5000);
 }
 
 // One jog, sampled every 0.1 ms from its command until 1 s after it reaches the target speed:

@@ -119,6 +119,15 @@ const FieldTable<ReferenceLimits>& fields<ReferenceLimits>() {
 
 ConfigStatus ReferenceLimits::validate() const { return check_fields(*this); }
 
+void quintic_peaks(double p0, double v0, double a0, double goal, double duration, double& peak_velocity,
+                   double& peak_acceleration) noexcept {
+  Poly p{v0 * duration, a0 * duration * duration, 0.0, 0.0, 0.0};
+  quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
+  peaks(p, peak_velocity, peak_acceleration);
+  peak_velocity /= duration;
+  peak_acceleration /= duration * duration;
+}
+
 double quintic_duration(double p0, double v0, double a0, double goal, double vmax, double amax, bool& met) noexcept {
   met = true;
   const double d = std::abs(goal - p0);
@@ -139,17 +148,15 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
   // no duration meets them.
   double least_T = 0.0, least_excess = kInf;
   auto feasible = [&](double T) noexcept {
-    Poly p{v0 * T, a0 * T * T, 0.0, 0.0, 0.0};
-    quintic_coefficients(p0, p.V, p.A, goal, p.c3, p.c4, p.c5);
     double vp = 0.0, ap = 0.0;
-    peaks(p, vp, ap);
-    const double excess = std::max(vp / T / vmax, ap / (T * T) / amax);
+    quintic_peaks(p0, v0, a0, goal, T, vp, ap);
+    const double excess = std::max(vp / vmax, ap / amax);
     if (excess < least_excess * (1.0 - 1e-9)) {  // a longer duration must do clearly better
       least_excess = excess;
       least_T = T;
     }
     constexpr double kSlack = 1.0 + 1e-9;  // rounding of the peak search
-    return vp / T <= vmax * kSlack && ap / (T * T) <= amax * kSlack;
+    return vp <= vmax * kSlack && ap <= amax * kSlack;
   };
   double lo = std::max({0.25 * t_rest, 0.25 * t_stop, 1e-3}), hi = lo;
   if (feasible(lo)) {

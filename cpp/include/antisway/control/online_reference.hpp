@@ -109,6 +109,13 @@ class ANTISWAY_API OnlineReference {
   double t_last_ = -std::numeric_limits<double>::infinity();
 };
 
+// The largest |velocity| [m/s] and |acceleration| [m/s^2] of the quintic move from (p0, v0, a0)
+// to rest at `goal` in `duration` seconds (the move set_goal plans), exact up to rounding: what a
+// drive's limits are checked against (the velocity peaks at an end or at a root of the
+// acceleration, found by bracketed Newton steps).
+ANTISWAY_API void quintic_peaks(double p0, double v0, double a0, double goal, double duration, double& peak_velocity,
+                                double& peak_acceleration) noexcept;
+
 // The shortest duration of a quintic move from (p0, v0, a0) to rest at `goal` within the
 // velocity and acceleration limits (either may be +inf, not both), and whether it met them;
 // when no duration meets them (a start above a limit), the one that exceeds them least.
