@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -227,6 +229,58 @@ TEST(OnlineReferenceOracle, QuinticPeaksAreTheExtremesOfTheMove) {
               "peaks inside the move\n",
               worst_v, worst_a, interior);
   EXPECT_GT(interior, 5000);
+}
+
+// FNV-1a over the bit patterns of a sequence of doubles.
+struct BitHash {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  void add(double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    for (int k = 0; k < 8; ++k) h = (h ^ ((b >> (8 * k)) & 0xffU)) * 0x100000001b3ULL;
+  }
+};
+
+// The peaks of the 20000 moves above and the derived durations of 2000 re-plans from motion, bit
+// for bit, as a hash recorded from this build. The tolerances above cannot see what a change of
+// the bracketed Newton search does to the last bits (a wrong step sign or derivative still
+// converges, by bisection, to the root within 1e-15); the determinism a re-plan promises (the
+// same command, the same plan) can. Cases added on purpose: a move whose quintic term is exactly
+// zero (p''' linear: v0 = 1 m/s, a0 = 0, 1 m in 2 s), moves from rest and from zero acceleration
+// (p''(0) = 0 exactly). Regenerate deliberately (the hash is printed) only when a change of
+// results is intended.
+TEST(OnlineReferenceOracle, PeaksAndDerivedDurationsAreBitIdenticalToTheirRecordedHash) {
+  BitHash peaks, durations;
+  double vp = 0.0, ap = 0.0;
+  quintic_peaks(0.0, 1.0, 0.0, 1.0, 2.0, vp, ap);  // c5 = 0 exactly
+  EXPECT_EQ(vp, 1.0);                               // the start's speed; p'' = 12 u (u - 1) has no interior root
+  peaks.add(vp);
+  peaks.add(ap);
+  std::mt19937_64 rng(1219);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto wide = [&](double lo, double hi) {
+    return (U(rng) < 0 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * (0.5 + 0.5 * U(rng)));
+  };
+  for (int n = 0; n < 20000; ++n) {
+    double v0 = wide(-3, 1), a0 = wide(-3, 1);
+    if (n % 8 == 1) v0 = 0.0;
+    if (n % 8 == 2) a0 = 0.0;
+    const double delta = n % 50 == 3 ? 0.0 : wide(-3, 1), T = std::abs(wide(-2, 2));
+    quintic_peaks(0.25, v0, a0, 0.25 + delta, T, vp, ap);
+    peaks.add(vp);
+    peaks.add(ap);
+  }
+  for (int n = 0; n < 2000; ++n) {
+    const double vmax = n % 3 == 2 ? kInf : 0.1 + std::abs(U(rng)), amax = n % 3 == 1 ? kInf : 0.1 + std::abs(U(rng));
+    const double v0 = (n % 5 == 0 ? 0.0 : U(rng)), a0 = (n % 7 == 0 ? 0.0 : U(rng)), delta = 5.0 * U(rng);
+    bool met = false;
+    durations.add(quintic_duration(1.0, v0, a0, 1.0 + delta, vmax, amax, met));
+    durations.add(met ? 1.0 : 0.0);
+  }
+  std::printf("[ bits ] peaks %016llx, durations %016llx\n", static_cast<unsigned long long>(peaks.h),
+              static_cast<unsigned long long>(durations.h));
+  EXPECT_EQ(peaks.h, 0xb2a3321fa4e46a01ULL);
+  EXPECT_EQ(durations.h, 0x92dd5a3d354a23efULL);
 }
 
 // One jog, sampled every 0.1 ms from its command until 1 s after it reaches the target speed:
