@@ -241,7 +241,7 @@ struct BitHash {
   }
 };
 
-// The peaks of the 20000 moves above and the derived durations of 2000 re-plans from motion, bit
+// The peaks of the 20000 moves above and the derived durations of 2400 re-plans from motion, bit
 // for bit, as a hash recorded from this build. The tolerances above cannot see what a change of
 // the bracketed Newton search does to the last bits (a wrong step sign or derivative still
 // converges, by bisection, to the root within 1e-15); the determinism a re-plan promises (the
@@ -277,10 +277,21 @@ TEST(OnlineReferenceOracle, PeaksAndDerivedDurationsAreBitIdenticalToTheirRecord
     durations.add(quintic_duration(1.0, v0, a0, 1.0 + delta, vmax, amax, met));
     durations.add(met ? 1.0 : 0.0);
   }
+  // Steps of 0.1-10 um, whose grid starts at the 1 ms floor (where the plan may not yet meet the
+  // limits), and starts beyond the limits (up to twice), where the plan breaks them least.
+  for (int n = 0; n < 400; ++n) {
+    const bool tiny = n % 2 == 0;
+    const double vmax = 0.2 + std::abs(U(rng)), amax = 0.2 + std::abs(U(rng));
+    const double v0 = (tiny ? 1e-3 : 2.0 * vmax) * U(rng), a0 = (tiny ? 1e-3 : 2.0 * amax) * U(rng);
+    const double delta = tiny ? std::pow(10.0, -7.0 + 2.0 * std::abs(U(rng))) : 2.0 * U(rng);
+    bool met = false;
+    durations.add(quintic_duration(1.0, v0, a0, 1.0 + delta, vmax, amax, met));
+    durations.add(met ? 1.0 : 0.0);
+  }
   std::printf("[ bits ] peaks %016llx, durations %016llx\n", static_cast<unsigned long long>(peaks.h),
               static_cast<unsigned long long>(durations.h));
   EXPECT_EQ(peaks.h, 0xb2a3321fa4e46a01ULL);
-  EXPECT_EQ(durations.h, 0x92dd5a3d354a23efULL);
+  EXPECT_EQ(durations.h, 0x176100eba9d52113ULL);
 }
 
 // One jog, sampled every 0.1 ms from its command until 1 s after it reaches the target speed:
