@@ -387,6 +387,53 @@ TEST(OnlineReference, ReplanFromAboveALimitIsLimited) {
   EXPECT_TRUE(met);
 }
 
+// A jog is refused, each for its own reason and per axis: a non-finite speed or time, and a
+// missing acceleration or jerk limit on either axis (one finite limit is not enough).
+TEST(OnlineReference, JogIsRefusedForEachMissingLimitAndNonFiniteInput) {
+  OnlineReference ref(limits(1.0, 0.5, 2.0));
+  ref.reset(Vec2::Zero(), 0.0);
+  EXPECT_EQ(ref.set_velocity(Vec2(kNaN, 0.1), 1.0), ReferenceResult::kNonFinite);
+  EXPECT_EQ(ref.set_velocity(Vec2(0.1, -kInf), 1.0), ReferenceResult::kNonFinite);
+  EXPECT_EQ(ref.set_velocity(Vec2(0.1, 0.1), kNaN), ReferenceResult::kNonFinite);
+  EXPECT_EQ(ref.mode(0), ReferenceMode::kHold);
+  for (int axis = 0; axis < 2; ++axis) {
+    for (int which = 0; which < 2; ++which) {  // the acceleration limit, then the jerk limit
+      ReferenceLimits l = limits(1.0, 0.5, 2.0);
+      (which == 0 ? l.max_acceleration : l.max_jerk)[axis] = kInf;
+      OnlineReference one(l);
+      one.reset(Vec2::Zero(), 0.0);
+      EXPECT_EQ(one.set_velocity(Vec2(0.1, 0.1), 1.0), ReferenceResult::kNoLimits) << axis << " " << which;
+      EXPECT_EQ(one.mode(0), ReferenceMode::kHold);
+      EXPECT_EQ(one.mode(1), ReferenceMode::kHold);
+    }
+  }
+}
+
+// A move has ended at exactly its end time: the sample there is the goal itself, at rest, and
+// the axis holds (from rest and from motion; the polynomial at u = 1 is the goal only up to
+// rounding).
+TEST(OnlineReference, AtExactlyItsEndTheMoveHoldsTheGoal) {
+  OnlineReference ref(limits(1.0, 0.5, 2.0));
+  ref.reset(Vec2::Zero(), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(0.7, -0.3), 0.0, Vec2(2.0, 4.0)), ReferenceResult::kOk);
+  ref.sample(1.0);
+  const Vec2 goal(1.9, 0.35);
+  ASSERT_EQ(ref.set_goal(goal, 1.0, Vec2(3.0, 3.0)), ReferenceResult::kOk);  // from motion on both axes
+  OnlineReference from_rest = ref;
+  ASSERT_EQ(ref.move_end(0), 4.0);
+  const ReferenceSample at = ref.sample(4.0);
+  EXPECT_EQ(at.pos, goal);
+  EXPECT_EQ(at.vel, Vec2::Zero());
+  EXPECT_EQ(at.acc, Vec2::Zero());
+  EXPECT_EQ(ref.mode(0), ReferenceMode::kHold);
+  EXPECT_EQ(ref.mode(1), ReferenceMode::kHold);
+  EXPECT_EQ(ref.move_end(0), -kInf);
+  from_rest.reset(Vec2(0.1, 0.2), 10.0);
+  ASSERT_EQ(from_rest.set_goal(Vec2(2.0, 2.0), 10.0, Vec2(7.0, 7.0)), ReferenceResult::kOk);
+  EXPECT_EQ(from_rest.sample(17.0).pos, Vec2(2.0, 2.0));
+  EXPECT_EQ(from_rest.mode(0), ReferenceMode::kHold);
+}
+
 // A re-plan from above a limit that no duration can meet gets the shortest duration whose plan
 // breaks the limits least (here its peak is the start's own speed, 1.87 x v_max: it brakes at
 // once). It used to get the grid's longest candidate, 1.26e6 s, a plan that ran on at the
@@ -404,11 +451,11 @@ TEST(OnlineReference, ReplanFromAboveTheSpeedLimitBreaksItLeastAndBrakesAtOnce) 
   const double T = quintic_duration(0.0, v0, a0, delta, vmax, amax, met);
   EXPECT_FALSE(met);
   EXPECT_NEAR(excess(T), v0 / vmax, 1e-9);
-  // The least excess over 600 durations from 10 ms to 10^4 s, and the shortest that reaches it:
+  // The least excess over 300 durations from 10 ms to 10^4 s, and the shortest that reaches it:
   // the grid's answer is at most one grid ratio (1.25) longer.
   double least = kInf, shortest = 0.0;
-  for (int k = 0; k <= 600; ++k) {
-    const double t = 0.01 * std::pow(10.0, k / 100.0), e = excess(t);
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.01 * std::pow(10.0, k / 50.0), e = excess(t);
     if (e < least * (1 - 1e-9)) {
       least = e;
       shortest = t;

@@ -312,7 +312,7 @@ JogCheck check_jog(OnlineReference ref, int i, double t0, double target, double 
   int last_class = 2, runs = 0;  // runs of one jerk class before the target; 2: none yet
   bool reached = false;
   double reached_at = 0.0;
-  for (int k = 1; k < 200000; ++k) {
+  for (int k = 1; k < 1000000; ++k) {
     const double t = t0 + k * h;
     const ReferenceSample r = ref.sample(t);
     const double j = (r.acc[i] - prev.acc[i]) / h;
@@ -356,21 +356,31 @@ TEST(OnlineReferenceOracle, EveryJogIsTheTimeOptimalJerkLimitedProfile) {
     ReferenceLimits lim = random_limits(rng);
     lim.max_velocity = Vec2::Constant(5.0);
     OnlineReference ref(lim);
-    ref.reset(Vec2::Zero(), 0.0);
+    const double origin = run % 5 == 4 ? -100.0 : 0.0;  // the clock may start anywhere, below 0 too
+    ref.reset(Vec2::Zero(), origin);
     // A start from rest, from a jog under way, or from a move of a given short duration (whose
     // acceleration may exceed the jog's limit: the jog first ramps it down).
     const int start = run % 3;
-    double t0 = 0.0;
+    double t0 = origin;
     if (start == 1) {
-      ref.set_velocity(Vec2(2.0 * U(rng) - 1.0, 2.0 * U(rng) - 1.0), 0.0);
-      t0 = 3.0 * U(rng);
+      ref.set_velocity(Vec2(2.0 * U(rng) - 1.0, 2.0 * U(rng) - 1.0), origin);
+      t0 = origin + 3.0 * U(rng);
     } else if (start == 2) {
-      ref.set_goal(Vec2(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0), 0.0, Vec2(1.0 + 4.0 * U(rng), 1.0 + 4.0 * U(rng)));
-      t0 = 0.9 * U(rng);
+      ref.set_goal(Vec2(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0), origin,
+                   Vec2(1.0 + 4.0 * U(rng), 1.0 + 4.0 * U(rng)));
+      t0 = origin + 0.9 * U(rng);
     }
     OnlineReference probe = ref;
     const ReferenceSample s0 = probe.sample(t0);
-    const Vec2 target(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0);
+    Vec2 target(4.0 * U(rng) - 2.0, 4.0 * U(rng) - 2.0);
+    if (run % 4 == 3) {
+      // Near the speed reached by ramping the acceleration to zero at once (v0 + a0 |a0| / 2J):
+      // the boundary between ramping up and ramping down first.
+      for (int i = 0; i < 2; ++i) {
+        const double J = lim.max_jerk[i], v_stop = s0.vel[i] + s0.acc[i] * std::abs(s0.acc[i]) / (2.0 * J);
+        target[i] = v_stop + (2.0 * U(rng) - 1.0) * s0.acc[i] * s0.acc[i] / (2.0 * J);
+      }
+    }
     ASSERT_EQ(ref.set_velocity(target, t0), ReferenceResult::kOk);
     for (int i = 0; i < 2; ++i) {
       const double A = lim.max_acceleration[i], J = lim.max_jerk[i];
