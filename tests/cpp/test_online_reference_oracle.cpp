@@ -305,6 +305,11 @@ struct JogCheck {
   bool plateau = false;
 };
 
+JogCheck fail(JogCheck out, const char* what, double t) {
+  ADD_FAILURE() << what << " " << t << " s";
+  return out;
+}
+
 JogCheck check_jog(OnlineReference ref, int i, double t0, double target, double A, double J, double a0) {
   JogCheck out;
   const double h = 1e-4;
@@ -320,23 +325,25 @@ JogCheck check_jog(OnlineReference ref, int i, double t0, double target, double 
     if (std::abs(j - J) < 1e-6 * J) cls = 1;
     else if (std::abs(j + J) < 1e-6 * J) cls = -1;
     else if (std::abs(j) < 1e-6 * J) cls = 0;
-    EXPECT_LE(std::abs(j), J * (1 + 1e-9)) << "jerk at " << t - t0;
-    if (std::abs(a0) <= A) EXPECT_LE(std::abs(r.acc[i]), A * (1 + 1e-12)) << t - t0;
+    // Each check returns at its first failure (a broken jog fails at every step after it).
+    if (!(std::abs(j) <= J * (1 + 1e-9))) return fail(out, "jerk above the limit at", t - t0);
+    if (std::abs(a0) <= A && !(std::abs(r.acc[i]) <= A * (1 + 1e-12)))
+      return fail(out, "acceleration above the limit at", t - t0);
     if (!reached && r.acc[i] == 0.0 && r.vel[i] == target) {  // the hold (set exactly) has begun
       reached = true;
       reached_at = t - h;  // the last phase ended within the step before
       // No jump: a step before its end the last phase is J h^2 / 2 below the target.
-      EXPECT_NEAR(prev.vel[i], target, 1e-9 + J * h * h) << "speed jump into the hold";
+      if (!(std::abs(prev.vel[i] - target) <= 1e-9 + J * h * h)) return fail(out, "speed jump into the hold at", t - t0);
     } else if (!reached && cls != 3 && cls != last_class) {
       ++runs;
       last_class = cls;
     }
     if (!reached && cls == 0 && r.acc[i] != 0.0) {
       out.plateau = true;
-      EXPECT_NEAR(std::abs(r.acc[i]), A, 1e-12 * A) << "zero jerk off the acceleration limit at " << t - t0;
+      if (!(std::abs(std::abs(r.acc[i]) - A) <= 1e-12 * A)) return fail(out, "zero jerk off the acceleration limit at", t - t0);
     }
     if (reached) {
-      EXPECT_EQ(r.vel[i], target);
+      if (r.vel[i] != target) return fail(out, "the held speed left the target at", t - t0);
       if (t - reached_at > 1.0) break;
     }
     prev = r;
@@ -387,6 +394,7 @@ TEST(OnlineReferenceOracle, EveryJogIsTheTimeOptimalJerkLimitedProfile) {
       SCOPED_TRACE(testing::Message() << "run " << run << " axis " << i << " v0 " << s0.vel[i] << " a0 " << s0.acc[i]
                                       << " target " << target[i] << " A " << A << " J " << J);
       const JogCheck c = check_jog(ref, i, t0, target[i], A, J, s0.acc[i]);
+      if (HasFailure()) return;  // one broken jog is enough; the rest would repeat it
       EXPECT_LE(c.switches, 3);
       plateaus += c.plateau;
       above += std::abs(s0.acc[i]) > A;

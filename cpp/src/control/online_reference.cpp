@@ -170,7 +170,7 @@ double quintic_duration(double p0, double v0, double a0, double goal, double vma
     }
     if (lo_feasible) return lo;
   } else {
-    for (int k = 0; k < (60 + 1); ++k) {
+    for (int k = 0; k < 60; ++k) {
       hi = lo * 1.25;
       if (feasible(hi)) break;
       lo = hi;
