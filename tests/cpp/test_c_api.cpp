@@ -35,6 +35,13 @@ TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
   double v = 0;
   ASSERT_EQ(as_config_get(c, "Gamma", 1, &v), AS_OK);
   EXPECT_EQ(v, 15.0);
+  // A component outside 0 .. size - 1 is refused on either side, and the value is left alone.
+  v = -7.0;
+  EXPECT_EQ(as_config_get(c, "Gamma", 2, &v), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(as_config_get(c, "Gamma", -1, &v), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(as_config_get(c, "Gamma", INT32_MIN, &v), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(as_config_get(c, "gamma", 0, &v), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(v, -7.0);
   as_config_destroy(c);
   EXPECT_EQ(as_config_create(42), nullptr);
   EXPECT_EQ(as_config_create(-1), nullptr);

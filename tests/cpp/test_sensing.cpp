@@ -519,6 +519,49 @@ TEST(Estimator, FirstEstimateIsTheFirstReading) {
   }
 }
 
+// A first reading that is already a dropout (NaN) starts its state at 0, not at the NaN: the
+// other channels' states are their readings, and the filter stays finite.
+TEST(Estimator, FirstReadingDroppedStartsThatStateAtZero) {
+  SensorConfig s;
+  StateEstimator est(kalman(), s, kT);
+  SensorChain chain(s, kT);
+  Vec6 q;
+  q << 2.0, -1.0, 0.05, -0.03, 0.02, 0.01;
+  chain.reset(q);
+  SensorReading r;
+  chain.sample(0, q, r);
+  r.value[kTh1] = std::numeric_limits<double>::quiet_NaN();
+  Estimate e;
+  est.update(r, Vec2::Zero(), e);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(e.q[i], i == kTh1 ? 0.0 : q[i]) << "channel " << i;
+  EXPECT_TRUE(e.qd.allFinite());
+}
+
+// A channel sampled every 3 periods and delivered 1 period late is fresh at phases 1, 4, 7, ...
+// of the schedule (the design's gains must sit at those phases: 2 x latency is not a multiple
+// of the period here, so a schedule read backwards, phase + latency, misses every sample). On a
+// moving crane with exact readings the trolley's estimate then stays within 1 mm; with its only
+// sensor never used it would coast on the model.
+TEST(Estimator, ASlowLateChannelIsUsedAtItsFreshPhases) {
+  SensorConfig s;
+  s.period[kX] = 3 * kT;
+  s.latency[kX] = 1 * kT;
+  StateEstimator est(kalman(), s, kT);
+  ASSERT_EQ(est.schedule_length(), 3);
+  SensorChain chain(s, kT);
+  chain.reset(wave(0));
+  double worst = 0.0;
+  Estimate e;
+  for (int k = 0; k < 3000; ++k) {
+    SensorReading r;
+    chain.sample(k, wave(k), r);
+    est.update(r, Vec2::Zero(), e);
+    if (k > 300) worst = std::max(worst, std::abs(e.q[kX] - wave(k)[kX]));
+  }
+  std::printf("[ schedule ] x sampled every 3 periods, 1 late: worst estimate error %.3g m\n", worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
 // reset() is a fresh start: the same readings after a reset give the estimates of a new estimator.
 TEST(Estimator, ResetIsAFreshStart) {
   const SensorConfig s = sensor_preset("industrial");
