@@ -65,6 +65,19 @@ TEST(CApi, BadValuesNameTheFieldAndTheRule) {
   as_config_destroy(c);
 }
 
+// Without a message buffer (NULL, or size 0) an error keeps its own code: only a success whose
+// message did not fit says AS_BUFFER_TOO_SMALL.
+TEST(CApi, AnErrorWithoutAMessageBufferKeepsItsCode) {
+  as_config* c = as_config_create(AS_CONFIG_SLIDING_MODE);
+  EXPECT_EQ(as_config_set(c, "Gamma", 0, -1.0, nullptr, 0), AS_CONFIG_ERROR);
+  char one[1] = {'x'};
+  EXPECT_EQ(as_config_set(c, "Gamma", 0, -1.0, one, 0), AS_CONFIG_ERROR);
+  EXPECT_EQ(one[0], 'x');  // size 0: nothing written
+  EXPECT_EQ(as_config_set(c, "gamma", 0, 1.0, nullptr, 0), AS_UNKNOWN_FIELD);
+  EXPECT_EQ(as_config_set(c, "Gamma", 0, 3.0, nullptr, 0), AS_OK);  // an empty message fits anywhere
+  as_config_destroy(c);
+}
+
 TEST(CApi, NullArgumentsAreRefused) {
   char msg[64];
   as_config* c = as_config_create(AS_CONFIG_TDE_LQR);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "antisway/control/input_shaper.hpp"
 #include "antisway/control/reference.hpp"
@@ -119,6 +120,46 @@ TEST(InputShaperDesign, NoneIsTheIdentity) {
   EXPECT_EQ(out.pos, r.pos);
   EXPECT_EQ(out.vel, r.vel);
   EXPECT_EQ(out.acc, r.acc);
+}
+
+// The y axis' swing modes use the y-plane's own air damping (d_2, d_4), the x axis' d_1, d_3:
+// with the planes damped differently, axis 1 has the modes axis 0 would have with y's damping.
+TEST(InputShaper, EachAxisUsesItsOwnPlanesDamping) {
+  CraneParams p;
+  p.d_1 = 0.02;
+  p.d_3 = 0.01;
+  p.d_2 = 0.3;
+  p.d_4 = 0.2;
+  CraneParams as_x = p;
+  as_x.d_1 = p.d_2;
+  as_x.d_3 = p.d_4;
+  const auto y = swing_modes(p, 1), x = swing_modes(p, 0), want = swing_modes(as_x, 0);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(y[k].omega, want[k].omega) << k;
+    EXPECT_EQ(y[k].zeta, want[k].zeta) << k;
+    EXPECT_LT(x[k].zeta, y[k].zeta) << k;  // the x plane is damped less
+  }
+}
+
+// A crane with an over-damped swing mode (a payload in a viscous bath) has one under-damped
+// mode only: nothing to shape, refused with the fields that decide it.
+TEST(InputShaper, AnOverDampedModeIsRefused) {
+  CraneParams p;
+  p.d_3 = p.d_4 = 1e3;
+  try {
+    swing_modes(p, 0);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("under-damped"), std::string::npos) << e.what();
+  }
+}
+
+// The control period must be > 0 and finite: 0, a negative, an infinite and a NaN one are refused.
+TEST(InputShaper, PeriodMustBePositiveAndFinite) {
+  const ShaperConfig cfg{ShaperKind::kZv, 0.05};
+  for (double T : {0.0, -0.002, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(InputShaper(cfg, CraneParams{}, T), ConfigError) << T;
+  EXPECT_NO_THROW(InputShaper(cfg, CraneParams{}, 0.002));
 }
 
 TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {

@@ -519,6 +519,21 @@ TEST(Estimator, FirstEstimateIsTheFirstReading) {
   }
 }
 
+// The sampling schedule (the least common multiple of the measured channels' periods) may be
+// 1000 control periods long, not more: periods of 8 and 125 periods give exactly 1000; 8, 125 and 3
+// give 3000 and are refused, naming the field.
+TEST(Estimator, ScheduleOfExactlyTheLimitIsAccepted) {
+  SensorConfig s;
+  s.period << 8 * kT, 125 * kT, 8 * kT, 8 * kT, 8 * kT, 8 * kT;
+  EstimatorConfig c = kalman();
+  c.max_coast = 0.5;
+  const StateEstimator est(c, s, kT);
+  EXPECT_EQ(est.schedule_length(), 1000);
+  s.period[kTh1] = 3 * kT;
+  EXPECT_NE(error_of([&] { StateEstimator(c, s, kT); }).find("SensorConfig.period"), std::string::npos)
+      << error_of([&] { StateEstimator(c, s, kT); });
+}
+
 // A first reading that is already a dropout (NaN) starts its state at 0, not at the NaN: the
 // other channels' states are their readings, and the filter stays finite.
 TEST(Estimator, FirstReadingDroppedStartsThatStateAtZero) {

@@ -61,6 +61,27 @@ TEST(Lqr, RejectsUncontrollableWeights) {
   EXPECT_THROW(solve_care(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1)), std::invalid_argument);
 }
 
+// Every inconsistent shape is refused on its own, by the continuous and the discrete solver
+// (each condition of the shape checks is needed: one wrong dimension among right ones).
+TEST(Lqr, EachInconsistentShapeIsRefused) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2), B = Eigen::MatrixXd::Ones(2, 1),
+                        Q = Eigen::MatrixXd::Identity(2, 2), R = Eigen::MatrixXd::Identity(1, 1);
+  const Eigen::MatrixXd A23 = Eigen::MatrixXd::Zero(2, 3), B31 = Eigen::MatrixXd::Ones(3, 1),
+                        Q32 = Eigen::MatrixXd::Identity(3, 2), Q23 = Eigen::MatrixXd::Identity(2, 3),
+                        R21 = Eigen::MatrixXd::Ones(2, 1), R12 = Eigen::MatrixXd::Ones(1, 2);
+  struct Bad {
+    const Eigen::MatrixXd &a, &b, &q, &r;
+    const char* what;
+  };
+  const Bad cases[] = {{A23, B, Q, R, "A not square"}, {A, B31, Q, R, "B rows"}, {A, B, Q32, R, "Q rows"},
+                       {A, B, Q23, R, "Q cols"},       {A, B, Q, R21, "R rows"}, {A, B, Q, R12, "R cols"}};
+  for (const Bad& c : cases) {
+    EXPECT_THROW(solve_care(c.a, c.b, c.q, c.r), std::invalid_argument) << c.what;
+    EXPECT_THROW(solve_dare(c.a, c.b, c.q, c.r), std::invalid_argument) << c.what;
+  }
+  EXPECT_NO_THROW(solve_dare(0.5 * A, B, Q, R));
+}
+
 TEST(Lqr, DareKnownScalarSolution) {
   // x+ = 2x + u, Q = R = 1: X = 4X - 4X^2/(1 + X) + 1 -> X^2 - 4X - 1 = 0, X = 2 + sqrt(5);
   // K = 2X / (1 + X).
