@@ -154,11 +154,18 @@ TEST(InputShaper, AnOverDampedModeIsRefused) {
   }
 }
 
-// The control period must be > 0 and finite: 0, a negative, an infinite and a NaN one are refused.
+// The control period must be > 0 and finite: 0, a negative, an infinite and a NaN one are refused
+// at once, by that rule (a period of 0 would otherwise divide the impulse times by zero).
 TEST(InputShaper, PeriodMustBePositiveAndFinite) {
   const ShaperConfig cfg{ShaperKind::kZv, 0.05};
-  for (double T : {0.0, -0.002, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
-    EXPECT_THROW(InputShaper(cfg, CraneParams{}, T), ConfigError) << T;
+  for (double T : {0.0, -0.002, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    try {
+      InputShaper(cfg, CraneParams{}, T);
+      ADD_FAILURE() << "accepted " << T;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("InputShaper.period must be > 0 and finite"), std::string::npos) << e.what();
+    }
+  }
   EXPECT_NO_THROW(InputShaper(cfg, CraneParams{}, 0.002));
 }
 
