@@ -319,6 +319,29 @@ TEST(ShapedControllers, PdInertiaFeedForwardIsMassTimesAcceleration) {
   EXPECT_DOUBLE_EQ(out.force[1], (35.0 + 5.0 + 5.0) * -0.2);
 }
 
+// The PD's friction feed-forward is the plant's friction law at the reference speed,
+// f_r tanh(v / eps) + k_r |v| v per axis (dynamics.cpp's resistance(), with the nominal
+// coefficients, some made distinct here): on the reference with zero acceleration, the whole force.
+TEST(ShapedControllers, PdFrictionFeedForwardIsTheFrictionLawAtTheReferenceSpeed) {
+  ShapedPdConfig c;
+  c.shaper.kind = ShaperKind::kNone;
+  c.inertia_feedforward = false;
+  c.nominal.f_rx = 4.0, c.nominal.f_ry = 6.0, c.nominal.k_rx = 3.0, c.nominal.k_ry = 5.0;
+  c.nominal.eps_x = 0.01, c.nominal.eps_y = 0.02;
+  ShapedPd pd(c);
+  for (const double v : {0.3, -0.7, 0.004}) {
+    Measurement m;
+    m.q[kX] = 1.0, m.q[kY] = -0.5, m.qd[kX] = v, m.qd[kY] = -v;
+    ReferenceSample r;
+    r.pos = Vec2(1.0, -0.5), r.vel = Vec2(v, -v), r.acc = Vec2::Zero();
+    ControlOutput out;
+    pd.reset();
+    ASSERT_EQ(pd.update(m, r, 0.0, out), ControlStatus::kOk);
+    EXPECT_NEAR(out.force[0], 4.0 * std::tanh(v / 0.01) + 3.0 * std::abs(v) * v, 1e-12) << v;
+    EXPECT_NEAR(out.force[1], 6.0 * std::tanh(-v / 0.02) - 5.0 * std::abs(v) * v, 1e-12) << v;
+  }
+}
+
 // The PD's first cycle has no integral yet (no time has passed): its force is Kp e + Kd e'.
 TEST(ShapedControllers, PdFirstCycleHasNoIntegral) {
   ShapedPdConfig c;
