@@ -65,6 +65,20 @@ TEST(CApi, BadValuesNameTheFieldAndTheRule) {
   as_config_destroy(c);
 }
 
+// A refused value is named as the field is written: a scalar by its name alone, a vector's
+// component with its index.
+TEST(CApi, ARefusedScalarIsNamedWithoutAnIndex) {
+  as_config* c = as_config_create(AS_CONFIG_TDE_LQR);
+  char msg[256];
+  ASSERT_EQ(as_config_set(c, "T", 0, -1.0, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_EQ(std::string(msg).rfind("TdeLqrConfig.T must be", 0), 0u) << msg;
+  as_config_destroy(c);
+  c = as_config_create(AS_CONFIG_SLIDING_MODE);
+  ASSERT_EQ(as_config_set(c, "Gamma", 1, -1.0, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_EQ(std::string(msg).rfind("SlidingModeConfig.Gamma[1] must be", 0), 0u) << msg;
+  as_config_destroy(c);
+}
+
 // Without a message buffer (NULL, or size 0) an error keeps its own code: only a success whose
 // message did not fit says AS_BUFFER_TOO_SMALL.
 TEST(CApi, AnErrorWithoutAMessageBufferKeepsItsCode) {
