@@ -212,7 +212,7 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=240, help="mutants in the sample (default 240, as make mutation)")
-    ap.add_argument("--seed", type=int, default=2026, help="seed of the sample (default 2026, as make mutation)")
+    ap.add_argument("--seed", type=int, default=1218, help="seed of the sample (default 1218, as make mutation)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--timeout", type=float, default=60.0, help="ctest timeout per test [s] (the slowest takes under 1 s)")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
