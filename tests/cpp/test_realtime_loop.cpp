@@ -291,6 +291,8 @@ TEST(RealtimeLoop, ImpossibleCpuIsRefusedPolitely) {
     const SetupItem* pin = r.find("cpu affinity");
     if (!pin || pin->outcome != SetupOutcome::kRefused || pin->detail.empty())
       failure = "expected a refusal with the errno text, got: " + r.to_string();
+    else if (pin->detail.find("that CPU is absent or not allowed") == std::string::npos)  // EINVAL's hint
+      failure = "expected the hint for an absent CPU, got: " + pin->detail;
     if (r.all_granted()) failure += " (all_granted despite a refusal)";
     if (loop.run([](std::int64_t, double) { return true; }).cycles != 3) failure += " (loop did not run)";
   });

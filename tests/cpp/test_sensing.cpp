@@ -99,6 +99,45 @@ TEST(Sensors, ReadingsBeforeTheStartAreTheSensorSamplesTheyHold) {
   }
 }
 
+// ideal() is true for the default sensors only: any one field changed makes them real.
+TEST(Sensors, IdealMeansEveryFieldAtItsDefault) {
+  EXPECT_TRUE(SensorConfig{}.ideal());
+  for (int field = 0; field < 7; ++field) {
+    SensorConfig c;
+    switch (field) {
+      case 0: c.measured[kTh4] = 0.0; break;
+      case 1: c.resolution[kX] = 1e-4; break;
+      case 2: c.noise_std[kY] = 1e-3; break;
+      case 3: c.bias[kTh1] = 1e-3; break;
+      case 4: c.latency[kTh2] = kT; break;
+      case 5: c.period[kTh3] = 2 * kT; break;
+      default: c.dropout_fraction[kX] = 0.1; break;
+    }
+    EXPECT_FALSE(c.ideal()) << "field " << field;
+  }
+}
+
+// The long-run dropped fraction is the configured one with long bursts too (half the samples,
+// in bursts of 10): a burst starts at a good sample with p = f / (L (1 - f) + f).
+TEST(Sensors, DroppedFractionIsTheConfiguredOneWithLongBursts) {
+  SensorConfig c;
+  c.dropout_fraction[kTh2] = 0.5;
+  c.dropout_length = 10;
+  c.seed = 11;
+  SensorChain chain(c, kT);
+  chain.reset(Vec6::Zero());
+  SensorReading r;
+  const int n = 200000;
+  int dropped = 0;
+  for (int k = 0; k < n; ++k) {
+    chain.sample(k, Vec6::Zero(), r);
+    dropped += std::isnan(r.value[kTh2]);
+  }
+  const double fraction = static_cast<double>(dropped) / n;
+  std::printf("[ dropouts ] f = 0.5 in bursts of 10: dropped %.4f of %d samples\n", fraction, n);
+  EXPECT_NEAR(fraction, 0.5, 0.02);  // about 6 standard deviations of the burst process
+}
+
 TEST(Sensors, NoiseBiasAndDropoutsMatchTheirConfiguration) {
   SensorConfig c;
   c.noise_std[kTh2] = 2e-3;

@@ -123,6 +123,50 @@ double max_drift(const ExactModelRun& r) {
   return d;
 }
 
+// The summary counts each sample once by its status: none saturated or faulty in the paper's
+// move; with a force limit of 5 N the first seconds saturate, and a saturated sample is not a
+// faulty one.
+TEST(ClosedLoop, SummaryCountsSaturatedAndFaultySamplesApart) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 4.0;
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde free_run;
+  const SimulationSummary a = simulate(cfg, free_run, log.view());
+  ASSERT_EQ(a.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(a.samples, n);
+  EXPECT_EQ(a.saturated_samples, 0);
+  EXPECT_EQ(a.faulty_samples, 0);
+  SlidingModeConfig c = asmc_tde_defaults();
+  c.limit.max_force = Vec2::Constant(5.0);
+  AsmcTde limited(c);
+  const SimulationSummary b = simulate(cfg, limited, log.view());
+  ASSERT_EQ(b.status, SimulationStatus::kCompleted);
+  std::int64_t saturated = 0;
+  for (std::int64_t k = 0; k < n; ++k) saturated += log.status[static_cast<std::size_t>(k)] == static_cast<std::uint8_t>(ControlStatus::kSaturated);
+  EXPECT_GT(b.saturated_samples, 0);
+  EXPECT_EQ(b.saturated_samples, saturated);
+  EXPECT_EQ(b.faulty_samples, 0);
+}
+
+// A run may be kMaxSamples - 1 control periods long, not longer: at exactly that duration the
+// check passes the duration and stops at the (too small) log; one period more is refused for
+// its duration.
+TEST(ClosedLoop, DurationOfExactlyTheSampleLimitIsAccepted) {
+  AsmcTde asmc;
+  SimulationConfig c;
+  c.duration = static_cast<double>(kMaxSamples - 1) * kPeriod;
+  ASSERT_EQ(c.duration / kPeriod, static_cast<double>(kMaxSamples - 1));  // the division is exact here
+  SimulationLog log(10);
+  const ConfigStatus at = check_simulation(c, asmc, log.view());
+  ASSERT_FALSE(at.ok());
+  EXPECT_EQ(at.message.find("control periods"), std::string::npos) << at.message;
+  c.duration = static_cast<double>(kMaxSamples) * kPeriod;
+  const ConfigStatus above = check_simulation(c, asmc, log.view());
+  EXPECT_NE(above.message.find("control periods"), std::string::npos) << above.message;
+}
+
 TEST(ClosedLoop, SmcSacExactModelFirstPeriodDriftIsTheReferenceOnly) {
   // At t = 0 the state is zero, the reference at rest, s = 0 and sign(0) = 0: the model's force
   // is exactly zero, the plant stays exactly at rest, and s(T) = -(qd_r(T) + Gamma q_r(T)) with
