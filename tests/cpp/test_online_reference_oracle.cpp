@@ -74,8 +74,8 @@ ReferenceLimits random_limits(std::mt19937_64& rng) {
 // 60 random sequences of 30 commands each (a move of a given duration, a move of a derived
 // duration, or a jog), at random times that fall mid-move, mid-jog or at rest. Between two
 // commands each axis's samples are compared with the oracle of its current plan: a move's
-// quintic (from the state the reference had when the command came) to 1e-9, then the goal held
-// exactly after move_end.
+// quintic (from the state the reference had when the command came) to 1e-11 of the scale of its
+// terms, then the goal held exactly after move_end.
 TEST(OnlineReferenceOracle, EveryMoveIsTheQuinticOfItsSixEndConditions) {
   std::mt19937_64 rng(1218);
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -198,21 +198,35 @@ void oracle_peaks(double v0, double a0, double delta, double T, double& vpeak, d
                                (q.T * q.T));
 }
 
-// quintic_peaks on 20000 random moves (speeds, accelerations, steps and durations over four
-// decades each, a quarter of them from zero speed or zero acceleration) against oracle_peaks.
-TEST(OnlineReferenceOracle, QuinticPeaksAreTheExtremesOfTheMove) {
-  std::mt19937_64 rng(1219);
+// The n-th of the random moves both peak tests use, drawn from rng: speed, acceleration, step
+// and duration over four decades each (either sign), a quarter from zero speed or zero
+// acceleration, one in 50 with no step.
+struct RandomMove {
+  double v0, a0, delta, T;
+};
+RandomMove random_move(std::mt19937_64& rng, int n) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   auto wide = [&](double lo, double hi) {
     return (U(rng) < 0 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * (0.5 + 0.5 * U(rng)));
   };
+  RandomMove m;
+  m.v0 = wide(-3, 1);
+  m.a0 = wide(-3, 1);
+  if (n % 8 == 1) m.v0 = 0.0;
+  if (n % 8 == 2) m.a0 = 0.0;
+  m.delta = n % 50 == 3 ? 0.0 : wide(-3, 1);
+  m.T = std::abs(wide(-2, 2));
+  return m;
+}
+
+// quintic_peaks on 20000 random moves (speeds, accelerations, steps and durations over four
+// decades each, a quarter of them from zero speed or zero acceleration) against oracle_peaks.
+TEST(OnlineReferenceOracle, QuinticPeaksAreTheExtremesOfTheMove) {
+  std::mt19937_64 rng(1219);
   double worst_v = 0.0, worst_a = 0.0;
   int interior = 0;
   for (int n = 0; n < 20000; ++n) {
-    double v0 = wide(-3, 1), a0 = wide(-3, 1);
-    if (n % 8 == 1) v0 = 0.0;
-    if (n % 8 == 2) a0 = 0.0;
-    const double delta = n % 50 == 3 ? 0.0 : wide(-3, 1), T = std::abs(wide(-2, 2));
+    const auto [v0, a0, delta, T] = random_move(rng, n);
     double vp, ap, ov, oa, sv, sa;
     quintic_peaks(0.25, v0, a0, 0.25 + delta, T, vp, ap);
     oracle_peaks(v0, a0, delta, T, ov, oa, sv, sa);
@@ -258,14 +272,8 @@ TEST(OnlineReferenceOracle, PeaksAndDerivedDurationsAreBitIdenticalToTheirRecord
   peaks.add(ap);
   std::mt19937_64 rng(1219);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  auto wide = [&](double lo, double hi) {
-    return (U(rng) < 0 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * (0.5 + 0.5 * U(rng)));
-  };
   for (int n = 0; n < 20000; ++n) {
-    double v0 = wide(-3, 1), a0 = wide(-3, 1);
-    if (n % 8 == 1) v0 = 0.0;
-    if (n % 8 == 2) a0 = 0.0;
-    const double delta = n % 50 == 3 ? 0.0 : wide(-3, 1), T = std::abs(wide(-2, 2));
+    const auto [v0, a0, delta, T] = random_move(rng, n);
     quintic_peaks(0.25, v0, a0, 0.25 + delta, T, vp, ap);
     peaks.add(vp);
     peaks.add(ap);
