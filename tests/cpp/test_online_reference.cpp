@@ -468,6 +468,29 @@ TEST(OnlineReference, ReplanFromAboveTheSpeedLimitBreaksItLeastAndBrakesAtOnce) 
   EXPECT_GE(T, shortest / 1.25);
 }
 
+// The same over 3000 random starts up to twice beyond each limit (both limits, speed only,
+// acceleration only): a limited plan is never longer than 100 s (measured: 44 s at most; the
+// grid's longest candidate, which the old rule returned, is 6.5e5 times the grid's start).
+TEST(OnlineReference, LimitedReplansNeverRunAway) {
+  std::mt19937_64 rng(88);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int limited = 0;
+  double longest = 0.0;
+  for (int n = 0; n < 3000; ++n) {
+    const double vmax = n % 3 == 2 ? kInf : 0.2 + std::abs(U(rng)), amax = n % 3 == 1 ? kInf : 0.2 + std::abs(U(rng));
+    const double v0 = 2.0 * (n % 3 == 2 ? 1.0 : vmax) * U(rng), a0 = 2.0 * (n % 3 == 1 ? 1.0 : amax) * U(rng);
+    const double delta = 2.0 * U(rng);
+    bool met = true;
+    const double T = quintic_duration(0.0, v0, a0, delta, vmax, amax, met);
+    if (met) continue;
+    ++limited;
+    longest = std::max(longest, T);
+    EXPECT_LE(T, 100.0) << n << ": v0 " << v0 << " a0 " << a0 << " delta " << delta;
+  }
+  std::printf("[ limited ] %d of 3000 random starts limited; longest plan %.2f s\n", limited, longest);
+  EXPECT_GT(limited, 1500);  // most of them: the test is about limited plans
+}
+
 // A re-plan from motion never gets a duration below 1 ms, however small the step and however
 // generous the limits (the quintic's jerk grows as 1 / T^3).
 TEST(OnlineReference, DerivedDurationFromMotionHasAFloorOfOneMillisecond) {
