@@ -195,7 +195,8 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
     listed = equivalent_sites()
     equivalent = [m for m in survivors if m.site in listed]
     report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed,
-              "files": args.file or "all of cpp/src", "sites": len(every), "sample": len(sample),
+              "files": args.file or "all of cpp/src",
+              "excluded": [str(p) for p in args.exclude], "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
               "invalid": len(done) - len(valid), "equivalent": len(equivalent),
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
@@ -220,6 +221,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--file", action="append", default=[], metavar="PATH",
                     help="draw only from the sites of this file (cpp/src/...; repeatable): a training run "
                     "over one weak file, never the measured sample")
+    ap.add_argument("--exclude", action="append", default=[], type=Path, metavar="JSON",
+                    help="leave out of the draw every site an earlier cpp.json ran (repeatable): a training run "
+                    "over sites no run has seen yet, never the measured sample")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
     ap.add_argument("--recheck", type=Path, help="an earlier cpp.json of the same sample: run only its survivors "
                     "(after new tests) and keep its other outcomes")
@@ -230,7 +234,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     unknown = set(args.file) - {m.file for m in every}
     if unknown:
         ap.error(f"--file: no mutation site in {sorted(unknown)} (a path like cpp/src/control/tde.cpp)")
-    sample = draw([m for m in every if not args.file or m.file in args.file], args.seed, args.count)
+    seen = {m["site"] for path in args.exclude for m in json.loads(path.read_text())["mutants"]
+            if m.get("site") and m["outcome"] != "pending"}
+    pool = [m for m in every if (not args.file or m.file in args.file) and m.site not in seen]
+    sample = draw(pool, args.seed, args.count)
     earlier = 0.0
     if args.recheck:
         old = json.loads(args.recheck.read_text())
