@@ -479,36 +479,47 @@ TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
 // The design's covariance is the steady state of the Riccati recursion, to better than its
 // 1e-13 stopping rule: the same recursion written out here (every channel read every period
 // without latency, so one phase and the 7 physical states), run from another start until a step
-// changes it by at most 1e-15 relative, agrees with it to 1e-9 relative.
+// changes it by at most 1e-15 relative, agrees with it to 1e-9 relative (measured: 2.5e-11 at
+// most). Twice: with the default noise (the covariance's largest entry is 5 to 8) and with every
+// noise a thousand times quieter (7e-6 to 1.1e-5), so that the stopping rule is seen to be
+// relative to the covariance's size on either side of 1: a rule divided by the size instead
+// stopped the quiet design early, 0.9-1.5 % from the steady state.
 TEST(Estimator, CovarianceIsTheConvergedRiccatiSolution) {
-  SensorConfig s;
-  s.noise_std << 2e-4, 3e-4, 1e-3, 2e-3, 1.5e-3, 2.5e-3;
-  const EstimatorConfig c = kalman();
-  const StateEstimator est(c, s, kT);
-  ASSERT_EQ(est.schedule_length(), 1);
-  for (int axis = 0; axis < 2; ++axis) {
-    const AxisModel m = estimator_axis_model(c, axis, kT);
-    Eigen::Matrix<double, 3, 7> H = Eigen::Matrix<double, 3, 7>::Zero();
-    Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
-    const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
-    for (int j = 0; j < 3; ++j) {
-      H(j, j) = 1.0;  // the axis' states: positions (x or y, th1 or th2, th3 or th4), then rates
-      R(j, j) = std::max(s.noise_std[coord[j]] * s.noise_std[coord[j]], c.min_variance);
+  for (const double scale : {1.0, 1e-3}) {
+    SensorConfig s;
+    s.noise_std << 2e-4, 3e-4, 1e-3, 2e-3, 1.5e-3, 2.5e-3;
+    s.noise_std *= scale;
+    EstimatorConfig c = kalman();
+    c.acceleration_noise *= scale;
+    c.angular_noise *= scale;
+    c.force_noise *= scale;
+    const StateEstimator est(c, s, kT);
+    ASSERT_EQ(est.schedule_length(), 1);
+    for (int axis = 0; axis < 2; ++axis) {
+      const AxisModel m = estimator_axis_model(c, axis, kT);
+      Eigen::Matrix<double, 3, 7> H = Eigen::Matrix<double, 3, 7>::Zero();
+      Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+      const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
+      for (int j = 0; j < 3; ++j) {
+        H(j, j) = 1.0;  // the axis' states: positions (x or y, th1 or th2, th3 or th4), then rates
+        R(j, j) = std::max(s.noise_std[coord[j]] * s.noise_std[coord[j]], c.min_variance);
+      }
+      Eigen::Matrix<double, 7, 7> P = Eigen::Matrix<double, 7, 7>::Identity(), post;
+      const Eigen::Matrix<double, 7, 7> I = Eigen::Matrix<double, 7, 7>::Identity();
+      for (int k = 0; k < 1000000; ++k) {
+        const Eigen::Matrix3d S = H * P * H.transpose() + R;
+        const Eigen::Matrix<double, 7, 3> K = P * H.transpose() * S.inverse();
+        post = (I - K * H) * P * (I - K * H).transpose() + K * R * K.transpose();
+        const Eigen::Matrix<double, 7, 7> next = m.Phi * post * m.Phi.transpose() + m.Qd;
+        const double change = (next - P).cwiseAbs().maxCoeff();
+        P = 0.5 * (next + next.transpose());
+        if (k > 100 && change <= 1e-15 * P.cwiseAbs().maxCoeff()) break;
+      }
+      const Eigen::MatrixXd design = est.covariance(axis, 0);
+      ASSERT_EQ(design.rows(), 7);
+      EXPECT_LE((design - post).cwiseAbs().maxCoeff(), 1e-9 * post.cwiseAbs().maxCoeff())
+          << "axis " << axis << ", noise x " << scale << ", largest entry " << post.cwiseAbs().maxCoeff();
     }
-    Eigen::Matrix<double, 7, 7> P = Eigen::Matrix<double, 7, 7>::Identity(), post;
-    const Eigen::Matrix<double, 7, 7> I = Eigen::Matrix<double, 7, 7>::Identity();
-    for (int k = 0; k < 1000000; ++k) {
-      const Eigen::Matrix3d S = H * P * H.transpose() + R;
-      const Eigen::Matrix<double, 7, 3> K = P * H.transpose() * S.inverse();
-      post = (I - K * H) * P * (I - K * H).transpose() + K * R * K.transpose();
-      const Eigen::Matrix<double, 7, 7> next = m.Phi * post * m.Phi.transpose() + m.Qd;
-      const double change = (next - P).cwiseAbs().maxCoeff();
-      P = 0.5 * (next + next.transpose());
-      if (k > 100 && change <= 1e-15 * P.cwiseAbs().maxCoeff()) break;
-    }
-    const Eigen::MatrixXd design = est.covariance(axis, 0);
-    ASSERT_EQ(design.rows(), 7);
-    EXPECT_LE((design - post).cwiseAbs().maxCoeff(), 1e-9 * post.cwiseAbs().maxCoeff()) << "axis " << axis;
   }
 }
 

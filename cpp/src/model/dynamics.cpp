@@ -1,6 +1,7 @@
 #include "antisway/model/dynamics.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "antisway/detail/fast_math.hpp"
@@ -184,10 +185,13 @@ inline Lanes6 resistance_of(const CraneParams& p, const Vec6& qd) noexcept {
 }
 
 // x * 0 is 0 for a finite x and NaN for +-inf and NaN, so a sum of such products is 0 exactly
-// when every term is finite (and, unlike a plain sum, it cannot overflow).
-inline double finite_probe(const double* v, int n) noexcept {
+// when every term is finite (and, unlike a plain sum, it cannot overflow). The array is taken by
+// reference with its size and walked by a range-for: a (pointer, count) pair once let a count one
+// too large read past a stack array, which no test and no bounds sanitizer saw.
+template <std::size_t N>
+inline double finite_probe(const double (&v)[N]) noexcept {
   double acc = 0.0;
-  for (int i = 0; i < n; ++i) acc += v[i] * 0.0;
+  for (const double x : v) acc += x * 0.0;
   return acc;
 }
 
@@ -295,7 +299,7 @@ ANTISWAY_ALWAYS_INLINE DynamicsStatus factor_mass(const Inertia& I, MassFactor& 
         I.m22 >= floor)) {
     // A non-finite q (or parameter) makes M, hence a pivot, NaN: report that, not a singularity.
     const double probe[4] = {S11, detP, R22, detR};
-    return finite_probe(probe, 4) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
+    return finite_probe(probe) != 0.0 ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
   }
   f.S11 = S11;
   f.S13 = S13;
@@ -352,11 +356,11 @@ DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6&
   const D2 rB = -(((c.B + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
   MassFactor f;
   if (const DynamicsStatus st = factor_mass(I, f); st != DynamicsStatus::kOk) return st;
-  double sol[6];
+  double sol[6] = {};  // value-initialised: finite_probe reads the whole array, whatever its size
   solve_mass(I, f, rT, rA, rB, sol);
   // With M finite and its pivots bounded away from 0, a non-finite F, D, qd (through c and U_f)
   // or an overflow shows up in the solution: every entry of r reaches it with a non-zero factor.
-  if (finite_probe(sol, 6) != 0.0) return DynamicsStatus::kNonFinite;
+  if (finite_probe(sol) != 0.0) return DynamicsStatus::kNonFinite;
   for (int i = 0; i < 6; ++i) qdd[i] = sol[i];
   return DynamicsStatus::kOk;
 }
@@ -371,11 +375,11 @@ DynamicsStatus force_response(const CraneParams& p, const Vec6& q, const Vec6& q
   MassFactor f;
   if (const DynamicsStatus st = factor_mass(I, f); st != DynamicsStatus::kOk) return st;
   const D2 zero = d2(0.0, 0.0);
-  double x0[6], ex[6], ey[6];
+  double x0[6] = {}, ex[6] = {}, ey[6] = {};  // value-initialised, as sol above
   solve_mass(I, f, -(c.T + U.T), -((c.A + G.A) + U.A), -((c.B + G.B) + U.B), x0);
   solve_mass(I, f, d2(1.0, 0.0), zero, zero, ex);
   solve_mass(I, f, d2(0.0, 1.0), zero, zero, ey);
-  if (finite_probe(x0, 6) != 0.0 || finite_probe(ex, 6) != 0.0 || finite_probe(ey, 6) != 0.0)
+  if (finite_probe(x0) != 0.0 || finite_probe(ex) != 0.0 || finite_probe(ey) != 0.0)
     return DynamicsStatus::kNonFinite;
   for (int i = 0; i < 6; ++i) {
     qdd_0[i] = x0[i];
