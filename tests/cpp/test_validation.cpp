@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/estimator.hpp"
+#include "antisway/control/input_shaper.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/integrator.hpp"
@@ -126,15 +129,32 @@ TEST(Validation, ViolationsAreStructured) {
   }
 }
 
-// Every field of every table: its default is valid, and a value just outside a finite bound (or
-// NaN) is refused naming that field. Derived from the tables, so a new field cannot be missed.
+// Every field of every table: its default is valid, a value exactly on a closed finite bound is
+// accepted, and a value just outside a finite bound (or NaN, unless NaN means "derive it") is
+// refused naming that field.
+// Derived from the tables, so a new field cannot be missed.
 template <class Owner>
 void expect_every_field_checked(Owner defaults) {
   const FieldTable<Owner>& t = fields<Owner>();
   EXPECT_TRUE(check_fields(defaults).ok()) << t.owner;
   for (const Field<Owner>& f : t.fields)
     for (int i = 0; i < f.size; ++i) {
-      std::vector<double> bad = {kNaN};
+      if (f.kind != FieldKind::kFlag && f.kind != FieldKind::kChoice)
+        for (const double edge : {f.range.lo_closed ? f.range.lo : kNaN, f.range.hi_closed ? f.range.hi : kNaN}) {
+          if (!std::isfinite(edge)) continue;
+          Owner o = defaults;
+          f.set(o, i, edge);
+          EXPECT_TRUE(check_fields(o).ok()) << t.owner << "." << f.name << "[" << i << "] = " << edge
+                                            << " (on its closed bound): " << check_fields(o).message;
+        }
+      std::vector<double> bad;
+      if (f.range.allow_nan) {  // NaN stands for "derive it" (Move.duration): accepted
+        Owner o = defaults;
+        f.set(o, i, kNaN);
+        EXPECT_TRUE(check_fields(o).ok()) << t.owner << "." << f.name << "[" << i << "] = NaN";
+      } else {
+        bad.push_back(kNaN);
+      }
       if (std::isfinite(f.range.lo)) bad.push_back(f.range.lo_closed ? std::nextafter(f.range.lo, -kInf) : f.range.lo);
       if (std::isfinite(f.range.hi)) bad.push_back(f.range.hi_closed ? std::nextafter(f.range.hi, kInf) : f.range.hi);
       if (f.kind == FieldKind::kReal && !f.range.allow_inf) bad.push_back(kInf);
@@ -161,6 +181,12 @@ TEST(Validation, EveryFieldOfEveryTableIsChecked) {
   expect_every_field_checked(ReferenceLimits{});
   expect_every_field_checked(SimulationConfig{});
   expect_every_field_checked(RealtimeLoopConfig{});
+  expect_every_field_checked(ShaperConfig{});
+  expect_every_field_checked(ShapedPdConfig{});
+  expect_every_field_checked(SensorConfig{});
+  expect_every_field_checked(ActuatorConfig{});
+  expect_every_field_checked(EstimatorConfig{});
+  expect_every_field_checked(Move{});
 }
 
 TEST(Validation, ConstructorsThrowBeforeAnythingRuns) {
