@@ -5,9 +5,9 @@ build directory and tested with ctest.
 
 Run by ``make mutation`` (docs/reliability.md, "Mutation testing"). A mutant is *killed* when
 ctest fails or times out, *survives* when every test passes, and is *invalid* when it does not
-compile (left out of the score). The real sources are never touched: the copy lives under
-``build/mutation/cpp-src`` and every mutated file is written back (even on Ctrl-C or SIGTERM)
-before the next one is applied.
+compile (left out of the score). The real sources are never touched: each --parallel slot K has
+its copy under ``build/mutation/cpp-src-K``, and every mutated file is written back (even on
+Ctrl-C or SIGTERM) before that slot takes the next one.
 
 Writes ``OUT/cpp.json`` (every mutant and its outcome, the score and the run time) and
 ``OUT/cpp_survivors.txt``.
@@ -19,13 +19,16 @@ import argparse
 import hashlib
 import json
 import os
+import queue
 import re
 import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 import tomllib
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Iterator, List, Optional
@@ -154,11 +157,12 @@ def _copy_if_changed(s: str, d: str) -> None:
     shutil.copy2(s, d)
 
 
-def run(cmd: List[str], timeout: Optional[float], log: Path) -> tuple:
+def run(cmd: List[str], timeout: Optional[float], log: Path, env: Optional[dict] = None) -> tuple:
     t0 = time.monotonic()
     with open(log, "w") as fh:
         try:
-            p = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, start_new_session=True)
+            p = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, start_new_session=True,
+                               env=env)
             rc = p.returncode
         except subprocess.TimeoutExpired:
             rc = None
@@ -214,7 +218,12 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=240, help="mutants in the sample (default 240, as make mutation)")
     ap.add_argument("--seed", type=int, default=1218, help="seed of the sample (default 1218, as make mutation)")
-    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="cores to use, shared by the --parallel slots")
+    ap.add_argument("--parallel", type=int, default=min(2, os.cpu_count() or 1),
+                    help="mutants built and tested at once, each in its own copy of the sources (default 2)")
+    ap.add_argument("--sanitize", choices=("address", "bounds"), default="address",
+                    help="the mutant build's sanitizers: address (ASan + UBSan, as make test-sanitize; the default) "
+                    "or bounds (UBSan's bounds check alone, as up to the seed 1218 measurement)")
     ap.add_argument("--timeout", type=float, default=60.0, help="ctest timeout per test [s] (the slowest takes under 1 s)")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation")
@@ -229,7 +238,6 @@ def main(argv: Optional[List[str]] = None) -> int:
                     "(after new tests) and keep its other outcomes")
     args = ap.parse_args(argv)
 
-    src, build = args.work / "cpp-src", args.work / "cpp-build"
     every = candidates(ROOT / "cpp" / "src")
     unknown = set(args.file) - {m.file for m in every}
     if unknown:
@@ -256,53 +264,85 @@ def main(argv: Optional[List[str]] = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     logs = args.out / "cpp_logs"
     logs.mkdir(exist_ok=True)
-    sync_copy(src)
-    # Release with assertions on (the nomalloc build's -UNDEBUG), libstdc++'s checked operator[] and
-    # UBSan's bounds check: an index one past a fixed-size Eigen vector, a std::array or a C array
-    # of known size aborts instead of reading whatever lies beyond it (an uninitialised stack slot
-    # that happens to leave the result unchanged made such mutants survive).
-    configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                 "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON",
-                 "-DCMAKE_CXX_FLAGS=-D_GLIBCXX_ASSERTIONS -fsanitize=bounds -fno-sanitize-recover=bounds"]
-    if shutil.which("ccache"):  # the restored file of the previous mutant is then a cache hit, not a compile
-        configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
-    compile_ = ["cmake", "--build", str(build), "-j", str(args.jobs), "--target", "antisway_tests"]
-    # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop tests
-    # have timing margins a loaded machine can exceed once. Every test is run (the RealtimeLoop
-    # goals test, once left out, no longer depends on load: docs/reliability.md).
-    ctest = ["ctest", "--test-dir", str(build), "--no-tests=error", "-j", str(args.jobs), "--stop-on-failure",
-             "--timeout", str(args.timeout), "--repeat", "until-pass:3"]
-    t_start = time.monotonic()
-    for cmd, name in ((configure, "configure"), (compile_, "build"), (ctest, "baseline")):
-        rc, _ = run(cmd, None, logs / f"{name}.log")
-        if rc != 0:
-            print(f"the unmutated {name} failed (see {logs / name}.log)", file=sys.stderr)
-            return 2
+    jobs = max(1, args.jobs // args.parallel)
+    # Each worker slot has its own copy of the sources and its own build directory, so that one
+    # slot compiles its mutant while another runs the tests of its own: with one mutant at a time
+    # a 2-core machine idles a core through every single-file compile (measured: docs/mutation.md).
+    slots = [(args.work / f"cpp-src-{k}", args.work / f"cpp-build-{args.sanitize}-{k}") for k in range(args.parallel)]
+    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1",
+               UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
 
-    current: dict = {}
+    def commands(src: Path, build: Path) -> tuple:
+        # Release with assertions on (the nomalloc build's -UNDEBUG) and libstdc++'s checked
+        # operator[]. `address`: AddressSanitizer and UBSan, as `make test-sanitize` runs the suite
+        # in CI, so a mutant reading past a heap or stack buffer through a pointer aborts;
+        # `bounds`: UBSan's bounds check alone (indices into arrays of known size), the mutant
+        # build up to the seed 1218 measurement.
+        flags = ["-D_GLIBCXX_ASSERTIONS"] + (["-fsanitize=bounds", "-fno-sanitize-recover=bounds"]
+                                              if args.sanitize == "bounds" else [])
+        configure = ["cmake", "-S", str(src), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                     "-DANTISWAY_BUILD_TESTS=ON", "-DANTISWAY_EIGEN_NO_MALLOC=ON",
+                     f"-DANTISWAY_SANITIZE={'ON' if args.sanitize == 'address' else 'OFF'}",
+                     "-DCMAKE_CXX_FLAGS=" + " ".join(flags)]
+        if shutil.which("ccache"):  # the restored file of the previous mutant is then a cache hit, not a compile
+            configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+        compile_ = ["cmake", "--build", str(build), "-j", str(jobs), "--target", "antisway_tests"]
+        # A test fails a mutant only if it fails three times in a row: the threaded RealtimeLoop
+        # tests have timing margins a loaded machine can exceed once. Every test is run (the
+        # RealtimeLoop goals test, once left out, no longer depends on load: docs/reliability.md).
+        ctest = ["ctest", "--test-dir", str(build), "--no-tests=error", "-j", str(jobs), "--stop-on-failure",
+                 "--timeout", str(args.timeout), "--repeat", "until-pass:3"]
+        return configure, compile_, ctest
+
+    def prepare(k: int) -> str:
+        src, build = slots[k]
+        sync_copy(src)
+        for cmd, name in zip(commands(src, build), ("configure", "build", "baseline")):
+            rc, _ = run(cmd, None, logs / f"slot{k}_{name}.log", env)
+            if rc != 0:
+                return f"the unmutated {name} of slot {k} failed (see {logs / f'slot{k}_{name}.log'})"
+        return ""
+
+    t_start = time.monotonic()
+    with ThreadPoolExecutor(max_workers=args.parallel) as pool:
+        failed = [e for e in pool.map(prepare, range(args.parallel)) if e]
+    if failed:
+        print("\n".join(failed), file=sys.stderr)
+        return 2
+
+    free: "queue.Queue[int]" = queue.Queue()
+    for k in range(args.parallel):
+        free.put(k)
+    current: dict = {}  # slot -> (mutated file, its original text)
+    stop = threading.Event()
 
     def restore(*_: object) -> None:
-        for path, text in current.items():
+        for path, text in list(current.values()):
             path.write_text(text)
         current.clear()
 
     def on_signal(signum: int, _frame: object) -> None:
+        stop.set()
         restore()
         raise KeyboardInterrupt(f"signal {signum}")
 
-    old_int, old_term = signal.signal(signal.SIGINT, on_signal), signal.signal(signal.SIGTERM, on_signal)
-    try:
-        for i, m in enumerate(todo, 1):
-            path = src / m.file
-            original = path.read_text()
-            current[path] = original
+    def test_one(m: Mutant) -> Mutant:
+        if stop.is_set():
+            return m
+        k = free.get()
+        src, build = slots[k]
+        _, compile_, ctest = commands(src, build)
+        path = src / m.file
+        original = path.read_text()
+        current[k] = (path, original)
+        try:
             path.write_text(apply(original, m))
             t0 = time.monotonic()
-            rc, _ = run(compile_, None, logs / f"m{m.id}_build.log")
+            rc, _ = run(compile_, None, logs / f"m{m.id}_build.log", env)
             if rc != 0:
                 m.outcome, m.detail = "invalid", "does not compile"
             else:
-                rc, _ = run(ctest, args.timeout * 2, logs / f"m{m.id}_ctest.log")
+                rc, _ = run(ctest, args.timeout * 2, logs / f"m{m.id}_ctest.log", env)
                 if rc is None:
                     m.outcome = "timeout"
                 else:
@@ -311,21 +351,33 @@ def main(argv: Optional[List[str]] = None) -> int:
                         failed = re.findall(r"\d+ - (\S+) \(", (logs / f"m{m.id}_ctest.log").read_text())
                         m.detail = ", ".join(failed[:3])
             m.seconds = round(time.monotonic() - t0, 1)
-            restore()
+        finally:
+            path.write_text(original)
+            current.pop(k, None)
+            free.put(k)
+        return m
+
+    old_int, old_term = signal.signal(signal.SIGINT, on_signal), signal.signal(signal.SIGTERM, on_signal)
+    pool = ThreadPoolExecutor(max_workers=args.parallel)
+    try:
+        futures = [pool.submit(test_one, m) for m in todo]
+        for i, f in enumerate(as_completed(futures), 1):
+            m = f.result()
             print(f"[{i}/{len(todo)}] {m.outcome:8s} {m.file}:{m.line} {m.old!r} -> {m.new!r} ({m.seconds} s)",
                   flush=True)
             write_report(args, every, sample, earlier + time.monotonic() - t_start)  # a partial run leaves its numbers
     finally:
+        stop.set()
+        pool.shutdown(wait=True, cancel_futures=True)
         restore()
         signal.signal(signal.SIGINT, old_int)
         signal.signal(signal.SIGTERM, old_term)
-    run(compile_, None, logs / "rebuild.log")  # leave the build dir matching the sources
+    for k in range(args.parallel):  # leave each build dir matching its sources
+        run(commands(*slots[k])[1], None, logs / f"slot{k}_rebuild.log", env)
     r = write_report(args, every, sample, earlier + time.monotonic() - t_start)
     print(f"C++: {r['killed']} of {r['valid']} valid mutants killed ({r['score_percent']:.1f} %), {r['survived']} "
           f"survived, {r['invalid']} did not compile; {r['seconds']:.0f} s")
-
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())
