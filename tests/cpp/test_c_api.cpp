@@ -543,4 +543,51 @@ TEST(CApi, EachRequiredPointerAloneIsRefused) {
   for (as_config* c : {crane, law, est_cfg, sensors}) as_config_destroy(c);
 }
 
+// as_config_validate runs the cross-field rules as_config_set cannot: a sensor channel's
+// `measured` is in [0, 1] field by field, but only 0 or 1 is a configuration.
+TEST(CApi, ValidateReportsTheWholeConfigurationsRule) {
+  char msg[256] = "untouched";
+  as_config* s = as_config_create(AS_CONFIG_SENSORS);
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(as_config_validate(s, msg, sizeof msg), AS_OK);
+  EXPECT_STREQ(msg, "");
+  ASSERT_EQ(as_config_set(s, "measured", 2, 0.5, msg, sizeof msg), AS_OK) << msg;
+  EXPECT_EQ(as_config_validate(s, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("SensorConfig.measured[th1]"), std::string::npos) << msg;
+  EXPECT_NE(std::string(msg).find("0 (not measured) or 1 (measured)"), std::string::npos) << msg;
+  ASSERT_EQ(as_config_set(s, "measured", 2, 1.0, msg, sizeof msg), AS_OK) << msg;
+  EXPECT_EQ(as_config_validate(s, msg, sizeof msg), AS_OK) << msg;
+  as_config_destroy(s);
+}
+
+// A goal with a duration per axis: each axis arrives in its own time, sample for sample as the
+// native OnlineReference plans it. The array passed has a third element, a sentinel that must
+// not be read (the C signature is duration[2]).
+TEST(CApi, GoalDurationsArePerAxis) {
+  char msg[256];
+  const double start[2] = {0.0, 0.0}, goal[2] = {1.0, -0.5};
+  as_reference* ref = nullptr;
+  ASSERT_EQ(as_reference_create(nullptr, start, 0.0, &ref, msg, sizeof msg), AS_OK) << msg;
+  antisway::OnlineReference native;
+  native.reset(antisway::Vec2(start[0], start[1]), 0.0);
+  const double duration[3] = {2.0, 3.0, 100.0};
+  int32_t res = -1;
+  ASSERT_EQ(as_reference_set_goal(ref, goal, 0.0, duration, &res), AS_OK);
+  ASSERT_EQ(res, static_cast<int32_t>(native.set_goal(antisway::Vec2(goal[0], goal[1]), 0.0,
+                                                       antisway::Vec2(duration[0], duration[1]))));
+  as_reference_sample s{};
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 0.01 * k;
+    const antisway::ReferenceSample r = native.sample(t);
+    ASSERT_EQ(as_reference_sample_at(ref, t, &s), AS_OK);
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(s.pos[i], r.pos[i]) << "t " << t << " axis " << i;
+    if (k == 200) {
+      EXPECT_EQ(s.pos[0], goal[0]);  // x has arrived at 2 s
+      EXPECT_NE(s.pos[1], goal[1]);  // y is still on its way
+    }
+    if (k == 300) EXPECT_EQ(s.pos[1], goal[1]);
+  }
+  as_reference_destroy(ref);
+}
+
 }  // namespace

@@ -83,7 +83,7 @@ std::vector<Case> cases() {
                  return Disturbance::harmonic(a, Vec6::Ones(), Vec6::Zero()).validate();
                }, {"amplitude[4]", "finite"}});
   v.push_back({"table times", [] { return Disturbance::table({0.0, 0.0}, std::vector<double>(12, 0.0)).validate(); }, {"times", "increasing"}});
-  v.push_back({"table values", [] { return Disturbance::table({0.0, 1.0}, std::vector<double>(11, 0.0)).validate(); }, {"values", "6 values", "11"}});
+  v.push_back({"table values", [] { return Disturbance::table({0.0, 1.0}, std::vector<double>(11, 0.0)).validate(); }, {"values", "6 values per time (12), got 11"}});
   v.push_back({"run length", [] {
                  SimulationConfig c = sim();
                  c.duration = 1e6;
