@@ -139,7 +139,9 @@ TEST(DisturbanceEvaluator, EveryStageAgreesWithALongDoubleReference) {
 TEST(DisturbanceEvaluator, OtherTimesAndKindsAreDisturbanceAt) {
   const Disturbance h = Disturbance::paper_harmonic();
   DisturbanceEvaluator e(h, 0.002, 4);
-  for (double tau : {0.0011, 0.00125 + 1e-7, 3.3}) {  // not a half step of period 0
+  // Not a half step of period 0: between two, or past the period's last stage (t_1 = 0.002; the
+  // half steps of period 1, asked for as period 0's, are not in its cache).
+  for (double tau : {0.0011, 0.00125 + 1e-7, 3.3, 0.00225, 0.0025, 0.00275, 0.003}) {
     const Vec6 a = e.at(tau, 0), b = h.at(tau, 0);
     for (int c = 0; c < 6; ++c) EXPECT_EQ(a[c], b[c]) << tau;
   }

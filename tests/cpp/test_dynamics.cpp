@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <array>
 #include <random>
 
@@ -65,6 +66,44 @@ Mat6 paper_mass_matrix(const CraneParams& p, const Vec6& q) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < i; ++j) P(i, j) = P(j, i);
   return P;
+}
+
+// body_positions is the kinematics the Lagrangian is built on: with J_h and J_p the Jacobians
+// of the hook and payload positions (central differences, h = 1e-6), the mass matrix off the
+// trolley's own diagonal entries is m1 J_h^T J_h + m2 J_p^T J_p (the trolley's mass adds only to
+// M_xx and M_yy) and G = grad g (m1 z_h + m2 z_p). The lengths and heights alone do not see a
+// sign of a horizontal term (y of the hook with -l1 S2 keeps |hook - trolley| = l1); this does.
+// Measured: 1.7e-10 of the largest entry at most (the differences' error); tolerance 1e-7.
+TEST(Dynamics, BodyPositionsAreTheKinematicsOfTheMassMatrixAndGravity) {
+  std::mt19937_64 rng(29);
+  const CraneParams p;
+  double worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const Vec6 q = random_q(rng);
+    Eigen::Matrix<double, 3, 6> Jh, Jp;
+    Vec6 grad;
+    for (int j = 0; j < 6; ++j) {
+      const double h = 1e-6;
+      Vec6 up = q, down = q;
+      up[j] += h;
+      down[j] -= h;
+      const BodyPositions bu = body_positions(p, up), bd = body_positions(p, down);
+      Jh.col(j) = (bu.hook - bd.hook) / (2 * h);
+      Jp.col(j) = (bu.payload - bd.payload) / (2 * h);
+      grad[j] = p.g * (p.m1 * (bu.hook.z() - bd.hook.z()) + p.m2 * (bu.payload.z() - bd.payload.z())) / (2 * h);
+    }
+    Mat6 kin = p.m1 * Jh.transpose() * Jh + p.m2 * Jp.transpose() * Jp;
+    Mat6 M = mass_matrix(p, q);
+    kin(kX, kX) = M(kX, kX);  // the trolley's mass (and the bridge's on x) is not in body_positions
+    kin(kY, kY) = M(kY, kY);
+    const double scale = M.cwiseAbs().maxCoeff();
+    const double err = (kin - M).cwiseAbs().maxCoeff() / scale;
+    worst = std::max(worst, err);
+    ASSERT_LE(err, 1e-7) << "q = " << q.transpose() << "\nM =\n" << M << "\nfrom the positions:\n" << kin;
+    ASSERT_LE((grad - gravity(p, q)).cwiseAbs().maxCoeff(), 1e-7 * gravity(p, q).cwiseAbs().maxCoeff())
+        << "q = " << q.transpose();
+  }
+  std::printf("body positions vs M: worst %.2g of the largest entry\n", worst);
 }
 
 TEST(Dynamics, MassMatrixMatchesPaperEntries) {

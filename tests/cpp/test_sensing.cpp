@@ -210,6 +210,31 @@ TEST(Sensors, BadConfigurationNamesTheFieldAndTheRule) {
 
 // A sensor period of exactly one control period is allowed (the bound is >= 1 whole period),
 // half a period is not.
+// The presets are the sensors docs/sensing.md describes ("Presets"), every field of them.
+TEST(Sensors, PresetsAreTheDocumentedSensors) {
+  const SensorConfig ideal, lab = sensor_preset("lab"), ind = sensor_preset("industrial");
+  Vec6 trolley, angles;
+  trolley << 1, 1, 0, 0, 0, 0;
+  angles = Vec6::Ones() - trolley;
+  EXPECT_TRUE(sensor_preset("ideal").ideal());
+  EXPECT_EQ(lab.resolution, 1e-5 * trolley);
+  EXPECT_EQ(lab.noise_std, 0.5e-3 * angles);
+  EXPECT_EQ(ind.resolution, 1e-4 * trolley + 1e-3 * angles);
+  EXPECT_EQ(ind.noise_std, 2e-3 * angles);
+  EXPECT_EQ(ind.period, 0.01 * angles);
+  EXPECT_EQ(ind.latency, 0.02 * angles);
+  EXPECT_EQ(ind.dropout_fraction, 0.01 * angles);
+  for (const SensorConfig* s : {&lab, &ind}) {  // everything else as in the ideal chain
+    EXPECT_EQ(s->measured, ideal.measured);
+    EXPECT_EQ(s->bias, ideal.bias);
+    EXPECT_EQ(s->dropout_length, ideal.dropout_length);
+    EXPECT_EQ(s->seed, ideal.seed);
+  }
+  EXPECT_EQ(lab.period, ideal.period);
+  EXPECT_EQ(lab.latency, ideal.latency);
+  EXPECT_EQ(lab.dropout_fraction, ideal.dropout_fraction);
+}
+
 TEST(Sensors, PeriodOfOneControlPeriodIsAllowed) {
   SensorConfig s;
   s.period[kTh1] = kT;
@@ -362,6 +387,10 @@ TEST(Estimator, BadConfigurationNamesTheFieldAndTheRule) {
   s.measured[kTh1] = s.measured[kTh3] = 0.0;
   EXPECT_NE(error_of([&] { StateEstimator(kalman(), s, kT); }).find("measured[th1, th3] must not both be 0"),
             std::string::npos);
+  s = SensorConfig{};  // the y axis' angles are named as its own
+  s.measured[kTh2] = s.measured[kTh4] = 0.0;
+  EXPECT_NE(error_of([&] { StateEstimator(kalman(), s, kT); }).find("SensorConfig.measured[th2, th4] must not both be 0"),
+            std::string::npos) << error_of([&] { StateEstimator(kalman(), s, kT); });
   s = SensorConfig{};
   s.measured[kTh4] = 0.0;
   EXPECT_EQ(error_of([&] { StateEstimator(kalman(), s, kT); }), "");  // the payload angle may be missing
