@@ -17,6 +17,7 @@
 #include "antisway/model/noise.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
 #include "test_support.hpp"
 
 namespace antisway {
@@ -24,6 +25,7 @@ namespace {
 using namespace antisway::test;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double row_max_abs(const std::vector<double>& v, int cols, std::int64_t k0, std::int64_t k1, int c0, int c1) {
   double m = 0.0;
@@ -165,6 +167,127 @@ TEST(ClosedLoop, DurationOfExactlyTheSampleLimitIsAccepted) {
   c.duration = static_cast<double>(kMaxSamples) * kPeriod;
   const ConfigStatus above = check_simulation(c, asmc, log.view());
   EXPECT_NE(above.message.find("control periods"), std::string::npos) << above.message;
+}
+
+// A run of exactly kMaxPlantSteps RK4 steps is allowed (duration / T x substeps = 1e6 x 1000):
+// the check passes it and stops at the (too small) log; one period more is refused for its steps.
+TEST(ClosedLoop, ExactlyTheRk4StepLimitIsAccepted) {
+  AsmcTde asmc;
+  SimulationConfig c;
+  c.substeps = 1000;
+  c.duration = 1e6 * kPeriod;
+  ASSERT_EQ(static_cast<double>(c.num_samples(kPeriod) - 1) * c.substeps, kMaxPlantSteps);
+  SimulationLog log(10);
+  const ConfigStatus at = check_simulation(c, asmc, log.view());
+  EXPECT_NE(at.message.find("LogView.capacity"), std::string::npos) << at.message;
+  c.duration = (1e6 + 1) * kPeriod;
+  const ConfigStatus above = check_simulation(c, asmc, log.view());
+  EXPECT_NE(above.message.find("RK4 steps in total"), std::string::npos) << above.message;
+}
+
+// The initial state's bounds are inclusive where the table says closed, and each is refused
+// with its own rule: a trolley 1 km out and a rate of 100 m/s or rad/s are allowed, one step
+// beyond is not; an angle is refused from divergence_angle on, and a huge angle is refused for
+// that reason (not for the trolley's position range).
+TEST(Simulation, InitialStateBoundsAreInclusiveAndNamedByTheirOwnRule) {
+  const SimulationConfig ok;
+  auto message = [](const SimulationConfig& c) { return c.validate().message; };
+  SimulationConfig c = ok;
+  c.initial.q[kX] = kMaxAbsPosition;
+  c.initial.q[kY] = -kMaxAbsPosition;
+  EXPECT_EQ(message(c), "");
+  c.initial.q[kY] = std::nextafter(-kMaxAbsPosition, -kInf);
+  EXPECT_NE(message(c).find("initial.q[y]"), std::string::npos) << message(c);
+  EXPECT_NE(message(c).find(Range::closed(-kMaxAbsPosition, kMaxAbsPosition).describe()), std::string::npos);
+  c = ok;
+  c.initial.qd << kMaxAbsInitialRate, -kMaxAbsInitialRate, kMaxAbsInitialRate, 0, 0, -kMaxAbsInitialRate;
+  EXPECT_EQ(message(c), "");
+  c.initial.qd[kTh4] = std::nextafter(-kMaxAbsInitialRate, -kInf);
+  EXPECT_NE(message(c).find("initial.qd[th4]"), std::string::npos) << message(c);
+  c = ok;
+  c.initial.q[kTh1] = std::nextafter(ok.divergence_angle, 0.0);
+  EXPECT_EQ(message(c), "");
+  for (const double angle : {ok.divergence_angle, -ok.divergence_angle, 2.0 * kMaxAbsPosition}) {
+    c.initial.q[kTh1] = angle;
+    EXPECT_NE(message(c).find("initial.q[th1]"), std::string::npos) << angle;
+    EXPECT_NE(message(c).find("below divergence_angle"), std::string::npos) << angle << ": " << message(c);
+  }
+}
+
+// A move is given at the first sample at or after its time, within 1e-9 T of rounding: one at
+// t = 0.1 s + 1e-7 s (50 periods plus 5e-5 T) starts at sample 51, not 50.
+TEST(Simulation, AMoveBetweenSamplesStartsAtTheNextSample) {
+  SimulationConfig cfg;
+  cfg.duration = 0.2;
+  Move mv = paper_move();
+  mv.at = 0.1 + 1e-7;
+  cfg.moves = {mv};
+  AsmcTde asmc;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
+  for (std::int64_t k = 0; k <= 51; ++k)
+    EXPECT_EQ(log.q_ref[static_cast<std::size_t>(2 * k)], cfg.initial.q[kX]) << k;  // planned at t_51: still there
+  EXPECT_NE(log.q_ref[2 * 52], cfg.initial.q[kX]);
+  mv.at = 0.1;  // on a sample: starts there
+  cfg.moves = {mv};
+  ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
+  EXPECT_EQ(log.q_ref[2 * 50], cfg.initial.q[kX]);
+  EXPECT_NE(log.q_ref[2 * 51], cfg.initial.q[kX]);
+}
+
+// The summary's estimator counts are the log's: every coasting sample and every fault sample
+// of a run through dropping, stalling sensors, and nothing else.
+TEST(Simulation, EstimatorCountsAreTheLogsStatuses) {
+  SimulationConfig cfg;
+  cfg.duration = 3.0;
+  cfg.moves = {paper_move()};
+  cfg.sensors.dropout_fraction.setConstant(0.2);
+  cfg.sensors.dropout_length = 30;  // bursts of 60 ms: beyond max_coast = 50 ms below, a fault
+  cfg.estimator.kind = EstimatorKind::kKalman;
+  cfg.estimator.max_coast = 0.05;
+  TdeLqr ctl;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_TRUE(sum.status == SimulationStatus::kCompleted || sum.status == SimulationStatus::kDiverged) << sum.reason;
+  std::int64_t coasting = 0, faults = 0;
+  for (std::int64_t k = 0; k < sum.samples; ++k) {
+    const auto st = static_cast<EstimatorStatus>(log.estimator_status[static_cast<std::size_t>(k)]);
+    coasting += st == EstimatorStatus::kCoasting;
+    faults += st == EstimatorStatus::kFault;
+  }
+  EXPECT_GT(coasting, 0);
+  EXPECT_GT(faults, 0);
+  EXPECT_EQ(sum.estimator_coasting, coasting);
+  EXPECT_EQ(sum.estimator_faults, faults);
+  std::int64_t dropped = 0;  // every channel is read every period here: a NaN reading is a dropped one
+  for (std::int64_t k = 0; k < sum.samples; ++k)
+    for (int i = 0; i < 6; ++i) dropped += std::isnan(log.reading[static_cast<std::size_t>(6 * k + i)]);
+  EXPECT_GT(sum.dropped_readings, 0);
+  EXPECT_EQ(sum.dropped_readings, dropped);
+}
+
+// With a drive between controller and plant, the log holds the force the drive applied, one
+// row per sample: it lags the command and never changes faster than the rate limit.
+TEST(Simulation, TheAppliedForceIsLoggedThroughTheDrive) {
+  SimulationConfig cfg;
+  cfg.duration = 0.5;
+  cfg.moves = {paper_move()};
+  cfg.actuator = actuator_preset("industrial");
+  AsmcTde asmc;
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
+  ASSERT_EQ(log.applied.size(), static_cast<std::size_t>(2 * n));
+  double fastest = 0.0, lag = 0.0;
+  for (std::int64_t k = 1; k < n; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const std::size_t at = static_cast<std::size_t>(2 * k + i);
+      fastest = std::max(fastest, std::abs(log.applied[at] - log.applied[at - 2]));
+      lag = std::max(lag, std::abs(log.applied[at] - log.force[at]));
+    }
+  EXPECT_LE(fastest, cfg.actuator.rate_limit[0] * kPeriod * (1 + 1e-12));
+  EXPECT_GT(fastest, 0.0);
+  EXPECT_GT(lag, 0.0);
 }
 
 TEST(ClosedLoop, SmcSacExactModelFirstPeriodDriftIsTheReferenceOnly) {

@@ -253,7 +253,7 @@ SimulationSummary simulate(const SimulationConfig& config, Controller& controlle
   Estimate estimate;
   Vec2 last_command = Vec2::Zero();  // the force commanded over the last period (the estimator's input)
   auto done = [&]() -> SimulationSummary {
-    for (int i = 0; sensors && i < 6; ++i) sum.dropped_readings += sensors->dropped(i);
+    if (sensors) sum.dropped_readings = sensors->dropped_total();
     if (drive) sum.actuator_limited = drive->limited_steps();
     return sum;
   };

@@ -75,6 +75,12 @@ class ANTISWAY_API SensorChain {
   int period_samples(int channel) const noexcept { return period_[channel]; }
   // Sensor samples dropped since reset() (per channel).
   std::int64_t dropped(int channel) const noexcept { return dropped_[channel]; }
+  // ... and on all channels together.
+  std::int64_t dropped_total() const noexcept {
+    std::int64_t n = 0;
+    for (const std::int64_t d : dropped_) n += d;
+    return n;
+  }
 
  private:
   double read(int channel, std::int64_t sensor_sample, double q) noexcept;
