@@ -92,7 +92,9 @@ class ANTISWAY_API InputShaper {
   std::size_t capacity() const noexcept { return ring_.size(); }
 
  private:
-  const ReferenceSample& at(long long n) const noexcept;  // sample n (clamped to [0, last])
+  // Sample n, clamped to those the ring holds: [max(0, last - capacity + 1), last]. shape() reads
+  // at most capacity - 2 samples back (capacity is ceil(delay / T) + 2), so the oldest is spare.
+  const ReferenceSample& at(long long n) const noexcept;
   void store(const ReferenceSample& r) noexcept;
 
   ShaperConfig config_;
