@@ -129,8 +129,14 @@ mutation-py: install
 	$(VPY) -m pip install -q -r requirements-mutation.txt
 	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation
 
+# Two stages on the same sources: every mutant against the bounds-checked build, then the
+# survivors again against AddressSanitizer + UBSan (as make test-sanitize runs the suite in CI).
+# ASan makes each of the ~280 test processes start slowly (76 s for the suite, against 4 s), so
+# only the survivors pay for it. The first stage's outcomes are kept in cpp_bounds.json.
 mutation-cpp: deps venv
-	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS)
+	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS) --sanitize bounds
+	cp $(OUT)/mutation/cpp.json $(OUT)/mutation/cpp_bounds.json
+	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS) --sanitize address --recheck $(OUT)/mutation/cpp_bounds.json
 
 clean:
 	rm -rf build $(VENV) $(OUT)
