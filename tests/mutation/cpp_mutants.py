@@ -200,7 +200,8 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
     equivalent = [m for m in survivors if m.site in listed]
     report = {"tool": "tests/mutation/cpp_mutants.py", "seed": args.seed,
               "files": args.file or "all of cpp/src",
-              "excluded": [str(p) for p in args.exclude], "sites": len(every), "sample": len(sample),
+              "excluded": [str(p) for p in args.exclude], "sanitize": args.sanitize,
+              "recheck_of": str(args.recheck) if args.recheck else None, "sites": len(every), "sample": len(sample),
               "done": len(done), "valid": len(valid), "killed": len(killed), "survived": len(survivors),
               "invalid": len(done) - len(valid), "equivalent": len(equivalent),
               "score_percent": round(100.0 * len(killed) / len(valid), 1) if valid else 0.0,
