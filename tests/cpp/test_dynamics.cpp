@@ -11,6 +11,7 @@
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
@@ -71,14 +72,14 @@ Mat6 paper_mass_matrix(const CraneParams& p, const Vec6& q) {
 // body_positions is the kinematics the Lagrangian is built on: with J_h and J_p the Jacobians
 // of the hook and payload positions (central differences, h = 1e-6), the mass matrix off the
 // trolley's own diagonal entries is m1 J_h^T J_h + m2 J_p^T J_p (the trolley's mass adds only to
-// M_xx and M_yy) and G = grad g (m1 z_h + m2 z_p). The lengths and heights alone do not see a
+// M_xx and M_yy) and G = grad g (m1 z_h + m2 z_p), on the default and on the generic crane. The lengths and heights alone do not see a
 // sign of a horizontal term (y of the hook with -l1 S2 keeps |hook - trolley| = l1); this does.
 // Measured: 1.7e-10 of the largest entry at most (the differences' error); tolerance 1e-7.
 TEST(Dynamics, BodyPositionsAreTheKinematicsOfTheMassMatrixAndGravity) {
   std::mt19937_64 rng(29);
-  const CraneParams p;
   double worst = 0.0;
-  for (int n = 0; n < 200; ++n) {
+  for (int n = 0; n < 400; ++n) {
+    const CraneParams p = n % 2 ? test::generic_crane() : CraneParams{};
     const Vec6 q = random_q(rng);
     Eigen::Matrix<double, 3, 6> Jh, Jp;
     Vec6 grad;
@@ -108,9 +109,7 @@ TEST(Dynamics, BodyPositionsAreTheKinematicsOfTheMassMatrixAndGravity) {
 
 TEST(Dynamics, MassMatrixMatchesPaperEntries) {
   std::mt19937_64 rng(11);
-  CraneParams other;  // every parameter away from 1, so that l1 * l1 and l1 / l1 differ
-  other.M1 = 12.0, other.M2 = 31.0, other.m1 = 3.0, other.m2 = 7.0, other.l1 = 2.5, other.l2 = 0.35;
-  for (const CraneParams& p : {CraneParams{}, other})
+  for (const CraneParams& p : {CraneParams{}, test::generic_crane()})
     for (int n = 0; n < 200; ++n) {
       const Vec6 q = random_q(rng);
       const Mat6 P = paper_mass_matrix(p, q);
@@ -214,8 +213,8 @@ TEST(Dynamics, CoriolisIsQuadraticInVelocityAndDoesNoWork) {
   // c = C qd with Mdot - 2C skew: qd^T (c - Mdot qd / 2) = 0 for every (q, qd).
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> vel(-2.0, 2.0);
-  const CraneParams p;
-  for (int n = 0; n < 200; ++n) {
+  for (int n = 0; n < 400; ++n) {
+    const CraneParams p = n % 2 ? test::generic_crane() : CraneParams{};
     const Vec6 q = random_q(rng);
     Vec6 qd;
     for (int i = 0; i < 6; ++i) qd[i] = vel(rng);

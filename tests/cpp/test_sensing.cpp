@@ -338,38 +338,42 @@ TEST(Actuator, SpeedModeTracksTheSpeedReferenceWithItsGain) {
 
 // ---------------------------------------------------------------- estimator model
 
+// On the default crane and on one whose masses and lengths tell each other apart.
 TEST(Estimator, AxisModelIsTheLinearisationOfTheDynamicsAtRest) {
-  EstimatorConfig c;
-  c.nominal.f_rx = c.nominal.f_ry = 0.0;  // Coulomb friction is the unknown force's job
-  c.nominal.k_rx = c.nominal.k_ry = 0.0;
-  c.nominal.d_x = 0.3;
-  c.nominal.d_y = 0.4;
-  c.nominal.d_2 = 0.07;
-  c.nominal.d_4 = 0.09;
-  for (int axis = 0; axis < 2; ++axis) {
-    const AxisModel m = estimator_axis_model(c, axis, kT);
-    const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
-    // Central differences of the nonlinear forward dynamics at rest.
-    for (int j = 0; j < 7; ++j) {
-      const double e = 1e-6;
-      Vec6 q = Vec6::Zero(), qd = Vec6::Zero();
-      Vec2 F = Vec2::Zero();
-      auto acc = [&](double s) {
-        Vec6 qq = q, vv = qd, a;
-        Vec2 ff = F;
-        if (j < 3) qq[coord[j]] += s;
-        else if (j < 6) vv[coord[j - 3]] += s;
-        else ff[axis] += s;
-        EXPECT_EQ(forward_dynamics(c.nominal, qq, vv, ff, Vec6::Zero(), a), DynamicsStatus::kOk);
-        return a;
-      };
-      const Vec6 d = (acc(e) - acc(-e)) / (2 * e);
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(m.A(3 + i, j), d[coord[i]], 1e-6 * (1 + std::abs(d[coord[i]])))
-          << "axis " << axis << " row " << i << " col " << j;
-      // The other axis' coordinates do not move at rest (the axes decouple).
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(d[i == 0 ? 1 - axis : (i == 1 ? kTh2 - axis : kTh4 - axis)], 0.0, 1e-6);
+  for (const CraneParams& crane : {CraneParams{}, test::generic_crane()}) {
+    EstimatorConfig c;
+    c.nominal = crane;
+    c.nominal.f_rx = c.nominal.f_ry = 0.0;  // Coulomb friction is the unknown force's job
+    c.nominal.k_rx = c.nominal.k_ry = 0.0;
+    c.nominal.d_x = 0.3;
+    c.nominal.d_y = 0.4;
+    c.nominal.d_2 = 0.07;
+    c.nominal.d_4 = 0.09;
+    for (int axis = 0; axis < 2; ++axis) {
+      const AxisModel m = estimator_axis_model(c, axis, kT);
+      const int coord[3] = {axis, kTh1 + axis, kTh3 + axis};
+      // Central differences of the nonlinear forward dynamics at rest.
+      for (int j = 0; j < 7; ++j) {
+        const double e = 1e-6;
+        Vec6 q = Vec6::Zero(), qd = Vec6::Zero();
+        Vec2 F = Vec2::Zero();
+        auto acc = [&](double s) {
+          Vec6 qq = q, vv = qd, a;
+          Vec2 ff = F;
+          if (j < 3) qq[coord[j]] += s;
+          else if (j < 6) vv[coord[j - 3]] += s;
+          else ff[axis] += s;
+          EXPECT_EQ(forward_dynamics(c.nominal, qq, vv, ff, Vec6::Zero(), a), DynamicsStatus::kOk);
+          return a;
+        };
+        const Vec6 d = (acc(e) - acc(-e)) / (2 * e);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(m.A(3 + i, j), d[coord[i]], 1e-6 * (1 + std::abs(d[coord[i]])))
+            << "axis " << axis << " row " << i << " col " << j;
+        // The other axis' coordinates do not move at rest (the axes decouple).
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(d[i == 0 ? 1 - axis : (i == 1 ? kTh2 - axis : kTh4 - axis)], 0.0, 1e-6);
+      }
+      EXPECT_EQ((m.B.segment<3>(3)), (m.A.block<3, 1>(3, 6)));  // the force and the unknown force enter alike
     }
-    EXPECT_EQ((m.B.segment<3>(3)), (m.A.block<3, 1>(3, 6)));  // the force and the unknown force enter alike
   }
 }
 
@@ -377,6 +381,22 @@ EstimatorConfig kalman() {
   EstimatorConfig c;
   c.kind = EstimatorKind::kKalman;
   return c;
+}
+
+// max_coast must cover the longest sensor period, and exactly that is enough: with every channel
+// read every period, one period of coasting; with a channel read every 5 periods, 5 periods.
+TEST(Estimator, MaxCoastOfExactlyTheLongestSensorPeriodIsAccepted) {
+  SensorConfig s;
+  EstimatorConfig c = kalman();
+  c.max_coast = kT;
+  EXPECT_EQ(error_of([&] { StateEstimator(c, s, kT); }), "");
+  s.period[kTh1] = 5 * kT;
+  c.max_coast = 5 * kT;
+  EXPECT_EQ(error_of([&] { StateEstimator(c, s, kT); }), "");
+  c.max_coast = 5 * kT * (1 - 1e-6);
+  const std::string e = error_of([&] { StateEstimator(c, s, kT); });
+  EXPECT_NE(e.find("EstimatorConfig.max_coast"), std::string::npos) << e;
+  EXPECT_NE(e.find(">= the longest sensor period (0.01 s)"), std::string::npos) << e;
 }
 
 TEST(Estimator, BadConfigurationNamesTheFieldAndTheRule) {

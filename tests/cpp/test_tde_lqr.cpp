@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/lqr.hpp"
@@ -75,11 +76,29 @@ TEST(Lqr, EachInconsistentShapeIsRefused) {
   };
   const Bad cases[] = {{A23, B, Q, R, "A not square"}, {A, B31, Q, R, "B rows"}, {A, B, Q32, R, "Q rows"},
                        {A, B, Q23, R, "Q cols"},       {A, B, Q, R21, "R rows"}, {A, B, Q, R12, "R cols"}};
+  auto message = [](auto&& solve) -> std::string {
+    try {
+      solve();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
   for (const Bad& c : cases) {
-    EXPECT_THROW(solve_care(c.a, c.b, c.q, c.r), std::invalid_argument) << c.what;
-    EXPECT_THROW(solve_dare(c.a, c.b, c.q, c.r), std::invalid_argument) << c.what;
+    EXPECT_NE(message([&] { solve_care(c.a, c.b, c.q, c.r); }).find("inconsistent matrix shapes"), std::string::npos)
+        << c.what;
+    EXPECT_NE(message([&] { solve_dare(c.a, c.b, c.q, c.r); }).find("inconsistent matrix shapes"), std::string::npos)
+        << c.what;
   }
   EXPECT_NO_THROW(solve_dare(0.5 * A, B, Q, R));
+  // A non-finite entry in any one of the four matrices alone, refused by that rule.
+  for (int which = 0; which < 4; ++which) {
+    Eigen::MatrixXd a = 0.5 * A, b = B, q = Q, r = R;
+    Eigen::MatrixXd* bad[4] = {&a, &b, &q, &r};
+    (*bad[which])(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_NE(message([&] { solve_care(a, b, q, r); }).find("non-finite entries"), std::string::npos) << which;
+    EXPECT_NE(message([&] { solve_dare(a, b, q, r); }).find("non-finite entries"), std::string::npos) << which;
+  }
 }
 
 TEST(Lqr, DareKnownScalarSolution) {

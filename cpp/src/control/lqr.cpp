@@ -10,11 +10,24 @@
 
 namespace antisway {
 
-Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                           const Eigen::MatrixXd& R) {
+namespace {
+
+// Both Riccati solvers refuse the same inputs with the same words.
+void check_shapes(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                  const Eigen::MatrixXd& R) {
   const Eigen::Index n = A.rows();
   if (A.cols() != n || B.rows() != n || Q.rows() != n || Q.cols() != n || R.rows() != B.cols() || R.cols() != B.cols())
-    throw std::invalid_argument("solve_care: inconsistent matrix shapes");
+    throw std::invalid_argument(std::string(who) + ": inconsistent matrix shapes");
+  if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite())
+    throw std::invalid_argument(std::string(who) + ": non-finite entries");
+}
+
+}  // namespace
+
+Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                           const Eigen::MatrixXd& R) {
+  check_shapes("solve_care", A, B, Q, R);
+  const Eigen::Index n = A.rows();
   const Eigen::MatrixXd S = B * R.ldlt().solve(B.transpose());
   Eigen::MatrixXd H(2 * n, 2 * n);
   H << A, -S, -Q, -A.transpose();
@@ -42,19 +55,6 @@ Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, con
   const Eigen::MatrixXd X = solve_care(A, B, Q, R);
   return R.ldlt().solve(B.transpose() * X);
 }
-
-namespace {
-
-void check_shapes(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                  const Eigen::MatrixXd& R) {
-  const Eigen::Index n = A.rows();
-  if (A.cols() != n || B.rows() != n || Q.rows() != n || Q.cols() != n || R.rows() != B.cols() || R.cols() != B.cols())
-    throw std::invalid_argument(std::string(who) + ": inconsistent matrix shapes");
-  if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite())
-    throw std::invalid_argument(std::string(who) + ": non-finite entries");
-}
-
-}  // namespace
 
 Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R) {

@@ -11,7 +11,8 @@ namespace antisway {
 
 // Stabilising solution X of A'X + XA - X B R^-1 B' X + Q = 0 (Q >= 0, R > 0, (A, B)
 // stabilisable, (A, Q) detectable), by the Hamiltonian eigenvector method. Throws
-// std::invalid_argument when no such solution exists.
+// std::invalid_argument when no such solution exists, and (as solve_dare) for inconsistent
+// shapes or a non-finite entry.
 ANTISWAY_API Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R);
 
@@ -21,8 +22,8 @@ ANTISWAY_API Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::Mat
 
 // Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q by the structure-preserving
 // doubling algorithm (quadratic convergence; no inverse of A needed, so a singular A, as from
-// an augmented delay state, is fine). Throws std::invalid_argument when it does not converge
-// to a finite solution within 100 doublings.
+// an augmented delay state, is fine). Throws std::invalid_argument for inconsistent shapes or a
+// non-finite entry, and when it does not converge to a finite solution within 100 doublings.
 ANTISWAY_API Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R);
 
