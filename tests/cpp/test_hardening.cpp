@@ -111,6 +111,21 @@ TEST(Hardening, OneTimeStampFarAheadIsBridged) {
   }
 }
 
+// The largest step is max_time_step periods with 1e-9 relative slack for the host's rounding:
+// exactly 10 T, and 10 T (1 + 0.5e-9), are steps; 10 T (1 + 1.2e-9) is a jump.
+TEST(Hardening, TimeStepLimitHasItsStatedSlack) {
+  for (const double stretch : {0.0, 0.5e-9, 1.2e-9}) {
+    AsmcTde ctrl;
+    ControlOutput out;
+    Measurement m;
+    ctrl.update(m, paper_ref(0.0), 0.0, out);
+    ASSERT_EQ(out.status, ControlStatus::kOk);
+    const double t = 10.0 * kPeriod * (1.0 + stretch);
+    ctrl.update(m, paper_ref(t), t, out);
+    EXPECT_EQ(out.fault, stretch > 1e-9 ? MeasurementFault::kTimeJump : MeasurementFault::kNone) << stretch;
+  }
+}
+
 TEST(Hardening, HeldSamplesWidenTheAllowedStep) {
   // After h rejected samples the next good one is h + 1 periods after the last accepted one.
   TdeLqr ctrl;

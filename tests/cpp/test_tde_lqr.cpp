@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/lqr.hpp"
@@ -109,6 +111,35 @@ TEST(Lqr, DareKnownScalarSolution) {
   const double X = 2.0 + std::sqrt(5.0);
   EXPECT_NEAR(solve_dare(A, B, Q, R)(0, 0), X, 1e-12 * X);
   EXPECT_NEAR(dlqr_gain(A, B, Q, R)(0, 0), 2.0 * X / (1.0 + X), 1e-12);
+}
+
+// dare_residual is ||res||_F over the sum of the four terms' norms (lqr.hpp), here on the scalar
+// DARE above with X off its solution, against that formula written out for scalars.
+TEST(Lqr, DareResidualIsTheStatedRelativeNorm) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Constant(1, 1, 2.0), B = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(1, 1, 1.0), R = Q;
+  for (const double x : {0.5, 2.0 + std::sqrt(5.0), 10.0}) {
+    const double axa = 4.0 * x, corr = (2.0 * x) * (2.0 * x) / (1.0 + x), q = 1.0;
+    const double want = std::abs(axa - x - corr + q) / (axa + x + corr + q);
+    EXPECT_NEAR(dare_residual(A, B, Q, R, Eigen::MatrixXd::Constant(1, 1, x)), want, 1e-15) << x;
+  }
+  EXPECT_LE(dare_residual(A, B, Q, R, solve_dare(A, B, Q, R)), 1e-15);
+}
+
+// zero_order_hold refuses an A that is not square and a B of other rows, each alone.
+TEST(Lqr, ZeroOrderHoldRefusesEachInconsistentShape) {
+  Eigen::MatrixXd Ad, Bd;
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2), B = Eigen::MatrixXd::Ones(2, 1);
+  const Eigen::MatrixXd A23 = Eigen::MatrixXd::Zero(2, 3), B31 = Eigen::MatrixXd::Ones(3, 1);
+  for (const auto& [a, b] : {std::pair{A23, B}, std::pair{A, B31}}) {
+    try {
+      zero_order_hold(a, b, 0.002, Ad, Bd);
+      ADD_FAILURE() << "accepted " << a.rows() << "x" << a.cols() << ", " << b.rows() << "x" << b.cols();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("inconsistent matrix shapes"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(zero_order_hold(A, B, 0.002, Ad, Bd));
 }
 
 TEST(Lqr, DareOnTheAugmentedModelsAcrossPeriods) {

@@ -80,6 +80,8 @@ struct ANTISWAY_API FaultPolicy {
   // Largest forward step of the sample time, in control periods beyond the samples held since
   // the last accepted one: a time stamp far ahead (1e308, a clock jump) is one bad sample,
   // bridged like any other, instead of a reference jump that rejects every sample after it.
+  // A step is a jump when it exceeds (held + max_time_step) T by more than 1e-9 relative (the
+  // rounding of sample times summed by the host).
   double max_time_step = 10.0;       // [periods]
 
   ConfigStatus validate() const;
