@@ -2,6 +2,8 @@
 // histogram statistics, and polite refusal of privileges. No timing thresholds: the machine
 // running the tests is shared, so only properties that hold however late the wake-ups are.
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -265,6 +267,15 @@ TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
         if (item->outcome == SetupOutcome::kNotRequested) failure += std::string(feature) + " not attempted; ";
         if (item->outcome == SetupOutcome::kRefused && item->detail.empty())
           failure += std::string(feature) + " refused without a reason; ";
+      }
+      // The report says what the thread now has: SCHED_FIFO at priority 10 exactly when granted.
+      int policy = -1;
+      sched_param param{};
+      if (const SetupItem* fifo = r.find("SCHED_FIFO"); fifo && pthread_getschedparam(pthread_self(), &policy, &param) == 0) {
+        if (fifo->outcome == SetupOutcome::kGranted && !(policy == SCHED_FIFO && param.sched_priority == 10))
+          failure += "SCHED_FIFO reported granted, but the thread's policy is " + std::to_string(policy) + "; ";
+        if (fifo->outcome != SetupOutcome::kGranted && policy == SCHED_FIFO)
+          failure += "SCHED_FIFO reported not granted, but the thread runs under it; ";
       }
       EXPECT_EQ(loop.setup().items.size(), r.items.size());  // a second call: same report
       const LoopStats s = loop.run([](std::int64_t, double) { return true; });
