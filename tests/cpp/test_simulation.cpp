@@ -290,6 +290,47 @@ TEST(Simulation, TheAppliedForceIsLoggedThroughTheDrive) {
   EXPECT_GT(lag, 0.0);
 }
 
+// A run that starts on the singular chart (|th2| one ulp below pi/2, moving away from it) fails
+// at its first step, for that reason: the first stage's failure is reported as it is, not as
+// the non-finite state a stage after it would see.
+TEST(ClosedLoop, AStartOnTheSingularChartIsAPlantFailureForThatReason) {
+  SimulationConfig cfg;
+  cfg.duration = 0.1;
+  cfg.divergence_angle = 1.5707963267948966;
+  cfg.initial.q[kTh2] = std::nextafter(cfg.divergence_angle, 0.0);
+  cfg.initial.qd[kTh2] = -1.0;
+  ASSERT_EQ(cfg.validate().message, "");
+  AsmcTde asmc;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  const SimulationSummary sum = simulate(cfg, asmc, log.view());
+  EXPECT_EQ(sum.status, SimulationStatus::kPlantFailure);
+  EXPECT_NE(std::string(sum.reason).find("singular mass matrix"), std::string::npos) << sum.reason;
+}
+
+// simulate() runs every cheap check before it designs the estimator (a Kalman design can take a
+// while): with a log too small and an estimator that cannot be built, the log is what it reports.
+TEST(Simulation, CheapChecksComeBeforeTheEstimatorDesign) {
+  SimulationConfig cfg;
+  cfg.duration = 1.0;
+  cfg.sensors.measured[kX] = 0.0;  // no trolley position: the Kalman filter refuses
+  cfg.estimator.kind = EstimatorKind::kKalman;
+  TdeLqr ctl;
+  SimulationLog small(10);
+  try {
+    simulate(cfg, ctl, small.view());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("LogView.capacity"), std::string::npos) << e.what();
+  }
+  SimulationLog log(cfg.num_samples(kPeriod));
+  try {
+    simulate(cfg, ctl, log.view());
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("SensorConfig.measured[x]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ClosedLoop, SmcSacExactModelFirstPeriodDriftIsTheReferenceOnly) {
   // At t = 0 the state is zero, the reference at rest, s = 0 and sign(0) = 0: the model's force
   // is exactly zero, the plant stays exactly at rest, and s(T) = -(qd_r(T) + Gamma q_r(T)) with
