@@ -142,6 +142,33 @@ TEST(Lqr, ZeroOrderHoldRefusesEachInconsistentShape) {
   EXPECT_NO_THROW(zero_order_hold(A, B, 0.002, Ad, Bd));
 }
 
+// The spectral radius against eigenvalues known in closed form (a rotation scaled by r has
+// eigenvalues r e^{+-i phi}; a triangular matrix, its diagonal), and stability strictly inside
+// the unit circle: the TDE-LQR design's closed-loop check is this rule.
+TEST(Lqr, SpectralRadiusAndSchurStability) {
+  auto rotation = [](double r, double phi) {
+    Eigen::MatrixXd A(2, 2);
+    A << r * std::cos(phi), -r * std::sin(phi), r * std::sin(phi), r * std::cos(phi);
+    return A;
+  };
+  for (const double r : {0.5, 0.999, 1.0, 1.001, 1.2, 3.0}) {
+    EXPECT_NEAR(spectral_radius(rotation(r, 0.7)), r, 1e-14 * r) << r;
+    EXPECT_EQ(schur_stable(rotation(r, 0.7)), r < 1.0) << r;
+  }
+  Eigen::MatrixXd T(3, 3);
+  T << 0.2, 5.0, -7.0, 0.0, -0.9, 3.0, 0.0, 0.0, 0.4;
+  EXPECT_NEAR(spectral_radius(T), 0.9, 1e-14);
+  EXPECT_TRUE(schur_stable(T));
+  T(1, 1) = -1.0;  // on the unit circle: marginal, not asymptotically stable
+  EXPECT_FALSE(schur_stable(T));
+  EXPECT_EQ(spectral_radius(Eigen::MatrixXd(0, 0)), 0.0);
+  EXPECT_TRUE(schur_stable(Eigen::MatrixXd(0, 0)));
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(2, 2);
+  N(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(schur_stable(N));
+  EXPECT_THROW(spectral_radius(Eigen::MatrixXd::Zero(2, 3)), std::invalid_argument);
+}
+
 TEST(Lqr, DareOnTheAugmentedModelsAcrossPeriods) {
   // The real 7-state design models: residual to rounding, closed loop inside the unit circle,
   // and the gain the controller holds is the gain of that solve.

@@ -121,4 +121,11 @@ void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double 
   Bd = E.topRightCorner(n, m);
 }
 
+double spectral_radius(const Eigen::MatrixXd& A) {
+  if (A.rows() != A.cols()) throw std::invalid_argument("spectral_radius: A must be square");
+  return A.size() == 0 ? 0.0 : A.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+bool schur_stable(const Eigen::MatrixXd& A) { return A.allFinite() && spectral_radius(A) < 1.0; }
+
 }  // namespace antisway

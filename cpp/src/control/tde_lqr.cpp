@@ -1,7 +1,7 @@
 #include "antisway/control/tde_lqr.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -133,8 +133,10 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
     const Eigen::MatrixXd GX = Gd.transpose() * X;
     const Eigen::MatrixXd K = (R + GX * Gd).ldlt().solve(GX * Phid);
     const Mat7x7 closed = Phi - G * K;
-    const double radius = closed.eigenvalues().cwiseAbs().maxCoeff();
-    if (!K.allFinite() || !(radius < 1.0)) throw fail("closed-loop spectral radius " + format_value(radius));
+    // A defensive check: the DARE's stabilising solution (its residual checked above) gives a
+    // stable loop, so no configuration is known to reach it; the rule is tested in lqr.
+    if (!K.allFinite() || !schur_stable(closed))
+      throw fail("closed-loop spectral radius " + format_value(spectral_radius(closed)));
     K_.row(axis) = K.row(0);
   }
 }

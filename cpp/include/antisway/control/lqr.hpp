@@ -43,4 +43,10 @@ ANTISWAY_API double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixX
 ANTISWAY_API void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T, Eigen::MatrixXd& Ad,
                      Eigen::MatrixXd& Bd);
 
+// The largest eigenvalue magnitude of a square A, and whether x_{k+1} = A x_k is asymptotically
+// stable (every eigenvalue strictly inside the unit circle; a finite A). Throws
+// std::invalid_argument for a non-square A.
+ANTISWAY_API double spectral_radius(const Eigen::MatrixXd& A);
+ANTISWAY_API bool schur_stable(const Eigen::MatrixXd& A);
+
 }  // namespace antisway
