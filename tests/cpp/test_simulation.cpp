@@ -185,6 +185,35 @@ TEST(ClosedLoop, ExactlyTheRk4StepLimitIsAccepted) {
   EXPECT_NE(above.message.find("RK4 steps in total"), std::string::npos) << above.message;
 }
 
+// The divergence rule on its own: each coordinate and speed non-finite alone (NaN, +-inf), each
+// swing angle beyond the limit alone (either sign), and an angle exactly at the limit, which is
+// not beyond it. A run reaches the non-finite case only when a step's final RK4 sum overflows
+// (every stage is checked finite before), so the rule is tested here rather than through a run.
+TEST(Simulation, DivergedIsANonFiniteStateOrAnAngleBeyondTheLimit) {
+  constexpr double kLimit = 0.75;
+  const State calm{Vec6::Constant(0.5), Vec6::Constant(-3.0)};
+  EXPECT_FALSE(diverged(calm, kLimit));
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < 6; ++i) {
+    for (const double b : bad) {
+      State s = calm;
+      s.q[i] = b;
+      EXPECT_TRUE(diverged(s, kLimit)) << "q[" << i << "] = " << b;
+      s = calm;
+      s.qd[i] = b;
+      EXPECT_TRUE(diverged(s, kLimit)) << "qd[" << i << "] = " << b;
+    }
+    for (const double sign : {1.0, -1.0}) {
+      State s = calm;
+      s.q[i] = sign * kLimit;
+      EXPECT_FALSE(diverged(s, kLimit)) << "q[" << i << "] at the limit";
+      s.q[i] = sign * std::nextafter(kLimit, 1.0);
+      EXPECT_EQ(diverged(s, kLimit), i >= kTh1) << "q[" << i << "] just beyond the limit";
+    }
+  }
+}
+
 // The initial state's bounds are inclusive where the table says closed, and each is refused
 // with its own rule: a trolley 1 km out and a rate of 100 m/s or rad/s are allowed, one step
 // beyond is not; an angle is refused from divergence_angle on, and a huge angle is refused for

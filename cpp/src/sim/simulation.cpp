@@ -18,14 +18,14 @@ void put(double* dst, std::int64_t row, const Eigen::Matrix<double, N, 1>& v) no
   for (int i = 0; i < N; ++i) dst[row * N + i] = v[i];
 }
 
-bool diverged(const State& s, double limit) noexcept {
+}  // namespace
+
+bool diverged(const State& s, double divergence_angle) noexcept {
   if (!s.q.allFinite() || !s.qd.allFinite()) return true;
   for (int i = kTh1; i <= kTh4; ++i)
-    if (std::abs(s.q[i]) > limit) return true;
+    if (std::abs(s.q[i]) > divergence_angle) return true;
   return false;
 }
-
-}  // namespace
 
 const char* to_string(SimulationStatus s) noexcept {
   switch (s) {

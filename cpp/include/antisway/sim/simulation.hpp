@@ -127,6 +127,9 @@ enum class SimulationStatus : int {
   kInterrupted = 3,   // the interrupt poll asked to stop (e.g. Ctrl-C in Python)
 };
 ANTISWAY_API const char* to_string(SimulationStatus s) noexcept;
+// The kDiverged rule, checked after every plant step: a non-finite coordinate or speed, or a swing
+// angle |th_i| beyond divergence_angle (one exactly at it is not).
+ANTISWAY_API bool diverged(const State& s, double divergence_angle) noexcept;
 
 struct ANTISWAY_API SimulationSummary {
   SimulationStatus status = SimulationStatus::kCompleted;
