@@ -15,6 +15,7 @@
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/shaped.hpp"
 #include "antisway/sim/simulation.hpp"
+#include "test_support.hpp"
 
 namespace antisway {
 namespace {
@@ -23,20 +24,26 @@ constexpr double kPi = 3.14159265358979323846;
 
 SwingMode scaled(const SwingMode& m, double f) { return SwingMode{m.omega * f, m.zeta}; }
 
+// On the default crane, on one whose parameters all differ (test::generic_crane()) and on one
+// with long ropes, whose slow mode is below 1 rad/s (0.5 rad/s here).
 TEST(SwingModes, MatchTheUndampedDoublePendulumClosedForm) {
-  CraneParams p;
-  p.d_1 = p.d_2 = p.d_3 = p.d_4 = 0.0;
-  // Undamped double pendulum driven at the pivot: w^2 are the roots of
-  // m1 l1 l2 w^4 - (m1 + m2) g (l1 + l2) w^2 + (m1 + m2) g^2 = 0 (the classical result).
-  const double a = p.m1 * p.l1 * p.l2, b = -(p.m1 + p.m2) * p.g * (p.l1 + p.l2), c = (p.m1 + p.m2) * p.g * p.g;
-  const double disc = std::sqrt(b * b - 4 * a * c);
-  const double w_slow = std::sqrt((-b - disc) / (2 * a)), w_fast = std::sqrt((-b + disc) / (2 * a));
-  for (int axis = 0; axis < 2; ++axis) {
-    const auto m = swing_modes(p, axis);
-    EXPECT_NEAR(m[0].omega, w_slow, 1e-10);
-    EXPECT_NEAR(m[1].omega, w_fast, 1e-10);
-    EXPECT_NEAR(m[0].zeta, 0.0, 1e-12);
-    EXPECT_NEAR(m[1].zeta, 0.0, 1e-12);
+  CraneParams long_ropes;
+  long_ropes.l1 = 30.0, long_ropes.l2 = 8.0;
+  for (CraneParams p : {CraneParams{}, test::generic_crane(), long_ropes}) {
+    p.d_1 = p.d_2 = p.d_3 = p.d_4 = 0.0;
+    // Undamped double pendulum driven at the pivot: w^2 are the roots of
+    // m1 l1 l2 w^4 - (m1 + m2) g (l1 + l2) w^2 + (m1 + m2) g^2 = 0 (the classical result).
+    const double a = p.m1 * p.l1 * p.l2, b = -(p.m1 + p.m2) * p.g * (p.l1 + p.l2), c = (p.m1 + p.m2) * p.g * p.g;
+    const double disc = std::sqrt(b * b - 4 * a * c);
+    const double w_slow = std::sqrt((-b - disc) / (2 * a)), w_fast = std::sqrt((-b + disc) / (2 * a));
+    for (int axis = 0; axis < 2; ++axis) {
+      const auto m = swing_modes(p, axis);
+      EXPECT_NEAR(m[0].omega, w_slow, 1e-10 * w_fast) << "l1 = " << p.l1;
+      EXPECT_NEAR(m[1].omega, w_fast, 1e-10 * w_fast) << "l1 = " << p.l1;
+      EXPECT_NEAR(m[0].zeta, 0.0, 1e-12);
+      EXPECT_NEAR(m[1].zeta, 0.0, 1e-12);
+    }
+    if (p.l1 == long_ropes.l1) EXPECT_LT(swing_modes(p, 0)[0].omega, 0.6);
   }
   const auto damped = swing_modes(CraneParams{}, 0);
   EXPECT_GT(damped[0].zeta, 0.0);
@@ -167,6 +174,25 @@ TEST(InputShaper, PeriodMustBePositiveAndFinite) {
     }
   }
   EXPECT_NO_THROW(InputShaper(cfg, CraneParams{}, 0.002));
+}
+
+// The ring's cap: a period that makes the shaper one sample longer than 1e6 periods (its
+// longest delay over T, rounded up, plus two) is refused, one that makes it exactly 1e6 is not.
+TEST(InputShaper, AShaperOfAtMostAMillionPeriodsIsAccepted) {
+  const ShaperConfig cfg{ShaperKind::kZvd, 0.05};
+  const double longest = InputShaper(cfg, CraneParams{}, 0.002).delay();
+  auto samples = [&](double T) { return std::ceil(longest / T) + 2.0; };
+  double at_cap = longest / 999997.5, over = longest / 999998.5;
+  ASSERT_EQ(samples(at_cap), 1e6);
+  ASSERT_EQ(samples(over), 1e6 + 1.0);
+  EXPECT_NO_THROW(InputShaper(cfg, CraneParams{}, at_cap));
+  try {
+    InputShaper(cfg, CraneParams{}, over);
+    ADD_FAILURE() << "accepted a shaper of 1e6 + 1 periods";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives a shaper of 1000001 periods (at most 1e+06)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {

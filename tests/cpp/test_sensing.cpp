@@ -138,6 +138,41 @@ TEST(Sensors, DroppedFractionIsTheConfiguredOneWithLongBursts) {
   EXPECT_NEAR(fraction, 0.5, 0.02);  // about 6 standard deviations of the burst process
 }
 
+// With no latency, reset() reads no sensor sample (nothing is in flight at t = 0), so no burst is
+// carried in and every burst is dropout_length samples long, the one starting at sample 0 too:
+// each run of NaN readings is a whole number of bursts. Over 20 seeds and 6 channels a burst
+// starts at sample 0 with probability 1 - 0.8^120.
+TEST(Sensors, WithoutLatencyEveryBurstIsWholeFromSampleZero) {
+  constexpr int kLength = 4, kSamples = 400;
+  int runs_from_zero = 0;
+  for (std::int64_t seed = 1; seed <= 20; ++seed) {
+    SensorConfig c;
+    c.dropout_fraction = Vec6::Constant(0.5);
+    c.dropout_length = kLength;
+    c.seed = seed;
+    SensorChain chain(c, kT);
+    chain.reset(Vec6::Zero());
+    SensorReading r;
+    int run[6] = {}, first[6];
+    for (int i = 0; i < 6; ++i) first[i] = -1;
+    for (int k = 0; k < kSamples; ++k) {
+      chain.sample(k, Vec6::Zero(), r);
+      for (int i = 0; i < 6; ++i) {
+        if (std::isnan(r.value[i])) {
+          if (run[i]++ == 0) first[i] = k;
+          continue;
+        }
+        if (run[i] > 0) {
+          EXPECT_EQ(run[i] % kLength, 0) << "seed " << seed << " channel " << i << " run from " << first[i];
+          runs_from_zero += first[i] == 0;
+        }
+        run[i] = 0;
+      }
+    }
+  }
+  EXPECT_GT(runs_from_zero, 0);  // the case this pins was seen
+}
+
 TEST(Sensors, NoiseBiasAndDropoutsMatchTheirConfiguration) {
   SensorConfig c;
   c.noise_std[kTh2] = 2e-3;

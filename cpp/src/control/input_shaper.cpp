@@ -160,7 +160,8 @@ InputShaper::InputShaper(const ShaperConfig& config, const CraneParams& nominal,
   if (!(samples <= kMaxShaperSamples))
     throw ConfigError(ConfigStatus::sentence(
         "InputShaper", "period",
-        "gives a shaper of " + format_value(samples) + " periods (at most 1e6): the period is too short for "
+        "gives a shaper of " + format_value(samples) + " periods (at most " + format_value(kMaxShaperSamples) +
+            "): the period is too short for "
         "swing modes this slow"));
   ring_.resize(static_cast<std::size_t>(samples));
 }
