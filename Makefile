@@ -134,6 +134,9 @@ mutation-py: install
 # ASan makes each of the ~280 test processes start slowly (76 s for the suite, against 4 s), so
 # only the survivors pay for it. The first stage's outcomes are kept in cpp_bounds.json.
 mutation-cpp: deps venv
+	@# ccache turns the rebuild of the file the previous mutant changed back into a cache hit: on
+	@# a sample spread over many files, that is one compile of two per mutant.
+	@dpkg -s ccache >/dev/null 2>&1 || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ccache)
 	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS) --sanitize bounds
 	cp $(OUT)/mutation/cpp.json $(OUT)/mutation/cpp_bounds.json
 	$(VPY) tests/mutation/cpp_mutants.py --out $(OUT)/mutation --count $(CPP_MUTANTS) --seed $(MUTATION_SEED) --timeout 60 --jobs $(JOBS) --sanitize address --recheck $(OUT)/mutation/cpp_bounds.json

@@ -254,6 +254,25 @@ TEST(InputShaperDesign, EntriesPastTheCountAreZero) {
   }
 }
 
+// convolve() holds at most kMaxImpulses: two ZVD shapers (3 x 3 = 9) fit exactly; the 9 of that
+// convolved again with a ZV (18), or a ZV with it (the other order), are refused, never written
+// past the arrays.
+TEST(InputShaperDesign, ConvolutionOfMoreThanNineImpulsesIsRefused) {
+  const std::array<SwingMode, 2> modes = swing_modes(CraneParams{}, 0);
+  const ImpulseSequence zvd = mode_shaper(ShaperKind::kZvd, modes[0], 0.05);
+  const ImpulseSequence zv = mode_shaper(ShaperKind::kZv, modes[1], 0.05);
+  const ImpulseSequence nine = convolve(zvd, mode_shaper(ShaperKind::kZvd, modes[1], 0.05));
+  EXPECT_EQ(nine.count, kMaxImpulses);
+  for (const auto& [a, b] : {std::pair{nine, zv}, std::pair{zv, nine}}) {
+    try {
+      convolve(a, b);
+      ADD_FAILURE() << "accepted " << a.count << " x " << b.count << " impulses";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("convolves at most 9 impulses"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(InputShaper, ANonFiniteSampleLeavesTheOutputWithTheShapersSupport) {
   // A NaN sample reaches the output only while an impulse with a non-zero weight reads it: one
   // cycle for the identity shaper (its one impulse at 0 s: the sample before has weight 0 and

@@ -113,7 +113,8 @@ ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double V) {
 
 ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b) {
   if (a.count * b.count > kMaxImpulses)
-    throw ConfigError(ConfigStatus::sentence("InputShaper", "kind", "convolves at most 9 impulses"));
+    throw ConfigError(ConfigStatus::sentence("InputShaper", "kind",
+                                             "convolves at most " + std::to_string(kMaxImpulses) + " impulses"));
   ImpulseSequence s;
   std::array<std::pair<double, double>, kMaxImpulses> tmp{};
   for (int i = 0; i < a.count; ++i)
