@@ -195,8 +195,10 @@ TEST(InputShaper, AShaperOfAtMostAMillionPeriodsIsAccepted) {
   }
 }
 
+// The shaper's clock starts at its first sample, whatever that time is: here the controller's
+// time starts at 5 s, and the reference's own time at 0.
 TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
-  const double T = 0.002;
+  const double T = 0.002, t0 = 5.0;
   ShaperConfig cfg;
   cfg.kind = ShaperKind::kZvd;
   InputShaper shaper(cfg, CraneParams{}, T);
@@ -204,7 +206,7 @@ TEST(InputShaper, MatchesADirectConvolutionOfTheReference) {
   const QuinticReference ref;  // 3 m in 30 s (x), 20 s (y)
   for (int k = 0; k <= 20000; ++k) {
     const double t = k * T;
-    const ReferenceSample s = shaper.shape(ref.sample(t), t);
+    const ReferenceSample s = shaper.shape(ref.sample(t), t0 + t);
     if (k % 997 != 0) continue;
     for (int axis = 0; axis < 2; ++axis) {
       double pos = 0.0, vel = 0.0, acc = 0.0;
@@ -318,6 +320,18 @@ TEST(InputShaper, HoldsSkippedCyclesAndIgnoresTimeGoingBack) {
   EXPECT_EQ(sa.pos, sb.pos);
   const ReferenceSample again = b.shape(ReferenceSample{}, 0.05);  // time going back: not stored
   EXPECT_EQ(again.pos, sb.pos);
+  const ReferenceSample same = b.shape(ReferenceSample{}, 0.1);  // the same time again: not stored
+  EXPECT_EQ(same.pos, sb.pos);
+  // After the gap both histories are the same sample for sample: a ramp fed to both for longer
+  // than the shaper's delay gives the same output at every cycle.
+  const int n = static_cast<int>(a.delay() / 0.01) + 10;
+  for (int k = 11; k < 11 + n; ++k) {
+    ReferenceSample ramp;
+    ramp.pos = Vec2(0.01 * k, -0.02 * k);
+    const double t = 0.01 * k;
+    const ReferenceSample oa = a.shape(ramp, t), ob = b.shape(ramp, t);
+    ASSERT_EQ(oa.pos, ob.pos) << "cycle " << k;
+  }
   b.reset();
   const ReferenceSample fresh = b.shape(r, 7.0);  // after reset the first sample is the rest before it
   EXPECT_NEAR(fresh.pos[0], 1.0, 1e-15);
