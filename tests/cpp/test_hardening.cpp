@@ -114,7 +114,9 @@ TEST(Hardening, OneTimeStampFarAheadIsBridged) {
 // The largest step is max_time_step periods with 1e-9 relative slack for the host's rounding:
 // exactly 10 T, and 10 T (1 + 0.5e-9), are steps; 10 T (1 + 1.2e-9) is a jump.
 TEST(Hardening, TimeStepLimitHasItsStatedSlack) {
-  for (const double stretch : {0.0, 0.5e-9, 1.2e-9}) {
+  // 1e-9 exactly: the same product the guard forms, (0 + 10) T (1 + 1e-9), so a step exactly at
+  // the limit (not beyond it) is accepted.
+  for (const double stretch : {0.0, 0.5e-9, 1e-9, 1.2e-9}) {
     AsmcTde ctrl;
     ControlOutput out;
     Measurement m;
