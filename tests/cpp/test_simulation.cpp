@@ -185,6 +185,19 @@ TEST(ClosedLoop, ExactlyTheRk4StepLimitIsAccepted) {
   EXPECT_NE(above.message.find("RK4 steps in total"), std::string::npos) << above.message;
 }
 
+// A scenario holds at most kMaxMoves moves: exactly that many validate, one more is refused by
+// that rule (each move given a duration, one 10 ms after the other).
+TEST(Simulation, AtMostKMaxMovesAreAccepted) {
+  SimulationConfig c;
+  c.duration = 200.0;
+  for (int k = 0; k < kMaxMoves; ++k) c.moves.push_back(Move{0.01 * k, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
+  EXPECT_TRUE(c.validate().ok()) << c.validate().message;
+  c.moves.push_back(Move{0.01 * kMaxMoves, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
+  const ConfigStatus st = c.validate();
+  EXPECT_EQ(st.field, "moves");
+  EXPECT_NE(st.message.find("at most 10000 moves"), std::string::npos) << st.message;
+}
+
 // The divergence rule on its own: each coordinate and speed non-finite alone (NaN, +-inf), each
 // swing angle beyond the limit alone (either sign), and an angle exactly at the limit, which is
 // not beyond it. A run reaches the non-finite case only when a step's final RK4 sum overflows
