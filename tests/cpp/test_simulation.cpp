@@ -198,6 +198,19 @@ TEST(Simulation, AtMostKMaxMovesAreAccepted) {
   EXPECT_NE(st.message.find("at most 10000 moves"), std::string::npos) << st.message;
 }
 
+// Moves in order of time: a third move before the second is refused as that move's time, and
+// the rule names the move it must follow.
+TEST(Simulation, AMoveBeforeThePreviousOneNamesBoth) {
+  SimulationConfig c;
+  c.moves = {Move{0.0, Vec2(1.0, 1.0), Vec2(5.0, 5.0)}, Move{10.0, Vec2(2.0, 2.0), Vec2(5.0, 5.0)},
+             Move{9.0, Vec2(3.0, 3.0), Vec2(5.0, 5.0)}};
+  const ConfigStatus st = c.validate();
+  EXPECT_EQ(st.field, "moves[2].at");
+  EXPECT_NE(st.message.find("must be >= moves[1].at (moves in order of time)"), std::string::npos) << st.message;
+  c.moves[2].at = 10.0;  // at the same time as the previous one: allowed
+  EXPECT_TRUE(c.validate().ok()) << c.validate().message;
+}
+
 // The divergence rule on its own: each coordinate and speed non-finite alone (NaN, +-inf), each
 // swing angle beyond the limit alone (either sign), and an angle exactly at the limit, which is
 // not beyond it. A run reaches the non-finite case only when a step's final RK4 sum overflows
