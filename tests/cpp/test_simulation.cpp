@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/model/actuator.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/noise.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -209,6 +210,63 @@ TEST(Simulation, AMoveBeforeThePreviousOneNamesBoth) {
   EXPECT_NE(st.message.find("must be >= moves[1].at (moves in order of time)"), std::string::npos) << st.message;
   c.moves[2].at = 10.0;  // at the same time as the previous one: allowed
   EXPECT_TRUE(c.validate().ok()) << c.validate().message;
+}
+
+// Every log array has its documented width per row: 6 for the plant's coordinates, the sensor
+// readings and the estimates, 2 for the per-axis signals, 1 for the time and the statuses.
+TEST(Simulation, LogArraysHaveTheirDocumentedWidths) {
+  const std::int64_t rows = 7;
+  const SimulationLog log(rows);
+  const std::size_t n = static_cast<std::size_t>(rows);
+  EXPECT_EQ(log.t.size(), n);
+  for (const auto* v : {&log.q, &log.qd, &log.disturbance, &log.qdd, &log.reading, &log.q_est, &log.qd_est})
+    EXPECT_EQ(v->size(), 6 * n);
+  for (const auto* v : {&log.q_ref, &log.qd_ref, &log.qdd_ref, &log.force, &log.s, &log.e, &log.f_hat, &log.applied})
+    EXPECT_EQ(v->size(), 2 * n);
+  EXPECT_EQ(log.status.size(), n);
+  EXPECT_EQ(log.fault.size(), n);
+  EXPECT_EQ(log.estimator_status.size(), n);
+}
+
+// check_sensing reports the sensors' period rule and the drive's, each when it alone is broken
+// (neither hides the other), before any estimator is designed.
+TEST(Simulation, CheckSensingReportsSensorsAndDriveEachAlone) {
+  SimulationConfig c;
+  c.estimator.kind = EstimatorKind::kDifference;
+  EXPECT_TRUE(check_sensing(c, 0.002, false).ok()) << check_sensing(c, 0.002, false).message;
+  SimulationConfig bad_sensors = c;
+  bad_sensors.sensors.latency[kTh1] = 0.003;  // 1.5 periods
+  EXPECT_EQ(check_sensing(bad_sensors, 0.002, false).field, "latency[th1]") << check_sensing(bad_sensors, 0.002, false).message;
+  SimulationConfig bad_drive = c;
+  bad_drive.actuator.dead_time = 0.003;
+  EXPECT_EQ(check_sensing(bad_drive, 0.002, false).field, "dead_time") << check_sensing(bad_drive, 0.002, false).message;
+}
+
+// The refusal of a run longer than the log's rows names the limit in periods and in seconds.
+TEST(Simulation, TooManySamplesNamesTheLimitInPeriodsAndSeconds) {
+  SimulationConfig c;
+  c.duration = 20000.0;  // 1e7 periods of 2 ms, one more than the log's 1e7 rows allow
+  AsmcTde ctrl;
+  EXPECT_EQ(check_simulation(c, ctrl, LogView{}).message,
+            "SimulationConfig.duration must be <= 9999999 control periods of 0.002 s (19999.998 s) (got 20000)");
+}
+
+// The log's memory budget counts the sensing columns (161 bytes a row more) when the controller
+// is given estimates or the drive is not ideal, and only then: 5000 s at 2 ms (2.5e6 rows) fits
+// at 314 bytes a row (749 MiB), not at 475 (1132 MiB).
+TEST(Simulation, LogBudgetCountsTheSensingColumnsWhenTheyAreLogged) {
+  AsmcTde ctrl;
+  SimulationConfig plain;
+  plain.duration = 5000.0;
+  const ConfigStatus fits = check_simulation(plain, ctrl, LogView{}, false);
+  EXPECT_EQ(fits.message.find("memory budget"), std::string::npos) << fits.message;
+  SimulationConfig estimated = plain, driven = plain;
+  estimated.estimator.kind = EstimatorKind::kDifference;
+  driven.actuator.lag = Vec2::Constant(0.05);
+  for (const SimulationConfig* c : {&estimated, &driven}) {
+    const ConfigStatus s = check_simulation(*c, ctrl, LogView{}, false);
+    EXPECT_NE(s.message.find("(475 bytes per sample; this run needs 1132 MiB)"), std::string::npos) << s.message;
+  }
 }
 
 // The divergence rule on its own: each coordinate and speed non-finite alone (NaN, +-inf), each

@@ -73,3 +73,6 @@ def test_equivalent_cpp_mutants_name_sites_of_todays_sources():
         assert m is not None, f"{key}: site {entry['site']} is not a mutation site of cpp/src any more"
         file, old_new = key.split(":", 1)[0], key.split(" ", 1)[1]
         assert m.file == file and f"{m.old!r} -> {m.new!r}" == old_new, (key, m)
+    sites = [entry["site"] for entry in cpp.values()]
+    twice = sorted({s for s in sites if sites.count(s) > 1})
+    assert not twice, f"sites listed more than once: {twice}"
