@@ -341,11 +341,16 @@ TEST(Simulation, AMoveBetweenSamplesStartsAtTheNextSample) {
   for (std::int64_t k = 0; k <= 51; ++k)
     EXPECT_EQ(log.q_ref[static_cast<std::size_t>(2 * k)], cfg.initial.q[kX]) << k;  // planned at t_51: still there
   EXPECT_NE(log.q_ref[2 * 52], cfg.initial.q[kX]);
-  mv.at = 0.1;  // on a sample: starts there
-  cfg.moves = {mv};
-  ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
-  EXPECT_EQ(log.q_ref[2 * 50], cfg.initial.q[kX]);
-  EXPECT_NE(log.q_ref[2 * 51], cfg.initial.q[kX]);
+  // On a sample, or within 1e-9 T after it (exactly that: the same product the loop forms),
+  // starts there; 1.2e-9 T after it waits for the next sample.
+  for (const double late : {0.0, 1e-9, 1.2e-9}) {
+    mv.at = 50.0 * kPeriod + late * kPeriod;
+    cfg.moves = {mv};
+    ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
+    const std::size_t first = late > 1e-9 ? 52 : 51;  // the first sample the reference has moved
+    EXPECT_EQ(log.q_ref[2 * (first - 1)], cfg.initial.q[kX]) << late;
+    EXPECT_NE(log.q_ref[2 * first], cfg.initial.q[kX]) << late;
+  }
 }
 
 // The summary's estimator counts are the log's: every coasting sample and every fault sample
