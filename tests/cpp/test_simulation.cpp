@@ -594,6 +594,22 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
   }
 }
 
+// The reason's time is the end of the plant step that diverged: with one RK4 step per period,
+// the sample after the last logged one.
+TEST(ClosedLoop, DivergenceReasonGivesTheTimeItsStepEnded) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 5.0;
+  cfg.substeps = 1;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  ConstantForce push(Vec2(1e5, 0.0));
+  const SimulationSummary sum = simulate(cfg, push, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kDiverged) << sum.reason;
+  char want[64];
+  std::snprintf(want, sizeof want, "diverged at t = %.6f s:", sum.t_end + kPeriod);
+  EXPECT_EQ(std::string(sum.reason).rfind(want, 0), 0u) << sum.reason << " (wanted " << want << ")";
+}
+
 TEST(ClosedLoop, LargeInitialSwingBeyondTheDivergenceAngle) {
   // No force at all, a hook started at 1.2 rad spinning at 6 rad/s: it goes over the top.
   SimulationConfig cfg;
