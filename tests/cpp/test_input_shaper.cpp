@@ -5,7 +5,9 @@
 // controllers' real-time contract (fault policy, reset, saturation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -163,6 +165,69 @@ TEST(InputShaper, AnOverDampedModeIsRefused) {
 
 // The control period must be > 0 and finite: 0, a negative, an infinite and a NaN one are refused
 // at once, by that rule (a period of 0 would otherwise divide the impulse times by zero).
+// At the edge of critical damping: d_1 (hook) and d_3 (payload) bisected to two adjacent doubles,
+// one with two under-damped modes and one without. Above the edge the crane is refused; below
+// it the heavily damped mode gets zeta < 1 (the printed 1 - zeta is the margin that keeps the
+// zeta < 1 test from ever deciding alone: 5.6e-16 and 3.3e-16 on the default crane,
+// docs/mutation.md), and every kind refuses to shape it: its later impulses underflow to 0
+// (K = exp(-zeta pi / sqrt(1 - zeta^2)) = 0), which made EI's weights 0 / 0 = NaN before.
+TEST(InputShaper, AtTheEdgeOfCriticalDampingNoShaperIsDesigned) {
+  for (double CraneParams::*d : {&CraneParams::d_1, &CraneParams::d_3}) {
+    CraneParams p;
+    auto modes_exist = [&](double v) {
+      p.*d = v;
+      try {
+        swing_modes(p, 0);
+        return true;
+      } catch (const ConfigError&) {
+        return false;
+      }
+    };
+    double lo = 0.0, hi = 1.0;
+    while (modes_exist(hi)) hi *= 2.0;
+    for (;;) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid == lo || mid == hi) break;
+      (modes_exist(mid) ? lo : hi) = mid;
+    }
+    ASSERT_TRUE(modes_exist(lo));
+    ASSERT_FALSE(modes_exist(hi));
+    p.*d = lo;
+    const auto modes = swing_modes(p, 0);
+    const SwingMode& heavy = modes[0].zeta > modes[1].zeta ? modes[0] : modes[1];
+    std::printf("[ critical ] d = %.17g: largest zeta 1 - %.3g\n", lo, 1.0 - heavy.zeta);
+    EXPECT_LT(heavy.zeta, 1.0);
+    for (ShaperKind kind : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
+      try {
+        mode_shaper(kind, heavy, 0.05);
+        ADD_FAILURE() << to_string(kind) << " shaped zeta = 1 - " << 1.0 - heavy.zeta;
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("has no shaper of positive impulses for a swing mode this damped"),
+                  std::string::npos) << e.what();
+      }
+    }
+    EXPECT_THROW(InputShaper(ShaperConfig{ShaperKind::kZv, 0.05}, p, 0.002), ConfigError);
+  }
+}
+
+// The EI shaper has positive weights [a, (1 - 2a) K, a K^2] / sum only while a < 1/2, i.e.
+// K^2 (2 - V) > V: zeta below zeta* = L / sqrt(pi^2 + L^2), L = -ln sqrt(V / (2 - V)) (0.504 at
+// V = 0.05). Just below zeta* it is designed with every weight positive, just above it is
+// refused; ZV and ZVD stay positive there.
+TEST(InputShaperDesign, EiIsRefusedWhereItsWeightsTurnNegative) {
+  for (const double V : {0.02, 0.05, 0.2}) {
+    const double L = -std::log(std::sqrt(V / (2.0 - V)));
+    const double zeta_star = L / std::sqrt(kPi * kPi + L * L);
+    const ImpulseSequence below = mode_shaper(ShaperKind::kEi, SwingMode{2.0, zeta_star * (1.0 - 1e-6)}, V);
+    for (int i = 0; i < below.count; ++i) EXPECT_GT(below.amplitude[i], 0.0) << "V " << V << " impulse " << i;
+    EXPECT_THROW(mode_shaper(ShaperKind::kEi, SwingMode{2.0, zeta_star * (1.0 + 1e-6)}, V), ConfigError) << V;
+    for (ShaperKind kind : {ShaperKind::kZv, ShaperKind::kZvd})
+      EXPECT_NO_THROW(mode_shaper(kind, SwingMode{2.0, zeta_star * (1.0 + 1e-6)}, V)) << V;
+  }
+  EXPECT_NEAR(-std::log(std::sqrt(0.05 / 1.95)) / std::sqrt(kPi * kPi + std::pow(std::log(std::sqrt(0.05 / 1.95)), 2)),
+              0.504, 5e-4);
+}
+
 TEST(InputShaper, PeriodMustBePositiveAndFinite) {
   const ShaperConfig cfg{ShaperKind::kZv, 0.05};
   for (double T : {0.0, -0.002, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {

@@ -108,6 +108,18 @@ ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double V) {
     sum += s.amplitude[i];
   }
   for (int i = 0; i < s.count; ++i) s.amplitude[i] /= sum;
+  // A mode damped too heavily has no shaper of this kind with positive impulses: the EI weight
+  // a turns negative once K < sqrt(V / (2 - V)) (zeta above 0.504 at V = 0.05, where the sum
+  // of the weights is negative and they grow without bound), and every kind's later impulses
+  // vanish when K underflows (zeta within about 1e-5 of 1), which for EI is 0 / 0.
+  for (int i = 0; i < s.count; ++i)
+    if (!(s.amplitude[i] > 0.0) || !std::isfinite(s.amplitude[i]))
+      throw ConfigError(ConfigStatus::sentence(
+          "ShaperConfig", "kind",
+          std::string("'") + to_string(kind) + "' has no shaper of positive impulses for a swing mode this damped (zeta = " +
+              format_value(mode.zeta) + ", omega = " + format_value(mode.omega) + " rad/s)" +
+              (kind == ShaperKind::kEi ? ": EI needs exp(-zeta pi / sqrt(1 - zeta^2)) > sqrt(V / (2 - V)), V = ei_tolerance"
+                                       : "")));
   return s;
 }
 

@@ -63,7 +63,9 @@ struct ANTISWAY_API ImpulseSequence {
 
   double duration() const noexcept { return count > 0 ? time[count - 1] : 0.0; }
 };
-// The shaper of one mode.
+// The shaper of one mode, its amplitudes summing to 1. Throws ConfigError when the mode is damped
+// too heavily for that kind to have positive impulses (EI: zeta above about 0.5; any kind: zeta
+// within about 1e-5 of 1).
 ANTISWAY_API ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double ei_tolerance);
 // The convolution of two sequences (count a.count * b.count, at most kMaxImpulses), sorted by time.
 ANTISWAY_API ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b);
