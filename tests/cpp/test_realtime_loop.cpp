@@ -206,7 +206,9 @@ TEST(RealtimeLoop, RunCanBeRepeated) {
 
 TEST(RealtimeLoop, HistogramPercentiles) {
   LatencyHistogram h(100, 1.0);  // 0 .. 100 us
-  EXPECT_EQ(h.percentile_us(0.5), 0.0);
+  // Empty (a loop stopped before its first cycle): every statistic is 0, none a placeholder.
+  EXPECT_EQ(h.count(), 0);
+  for (const double v : {h.percentile_us(0.5), h.percentile_us(1.0), h.mean_us(), h.min_us(), h.max_us()}) EXPECT_EQ(v, 0.0);
   for (int i = 1; i <= 100; ++i) h.record_ns(i * 1000 - 500);  // 0.5, 1.5, ..., 99.5 us
   EXPECT_EQ(h.count(), 100);
   EXPECT_EQ(h.overflow(), 0);
@@ -224,6 +226,7 @@ TEST(RealtimeLoop, HistogramPercentiles) {
   EXPECT_DOUBLE_EQ(h.min_us(), 0.0);
   h.clear();
   EXPECT_EQ(h.count(), 0);
+  EXPECT_EQ(h.mean_us(), 0.0);
   h.record_ns(2000);  // after clear() the statistics are those of the new samples alone
   EXPECT_EQ(h.mean_us(), 2.0);
   EXPECT_EQ(h.min_us(), 2.0);

@@ -276,6 +276,23 @@ RunStats run_scenario1(Controller& c) {
   return r;
 }
 
+// TDE-LQR commands speed too (commands_speed()): through a speed-commanded drive, which applies
+// only out.speed, the paper's move still reaches its goal. Measured: final error 9.5e-14 m.
+TEST(TdeLqr, ASpeedCommandedDriveFollowsItsSpeedOutput) {
+  TdeLqr lqr;
+  ASSERT_TRUE(lqr.commands_speed());
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.actuator.mode = DriveMode::kSpeed;
+  SimulationLog log(cfg.num_samples(lqr.period()));
+  const SimulationSummary sum = simulate(cfg, lqr, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  const std::int64_t n = sum.samples - 1;
+  const double err = std::max(std::abs(log.q[n * 6] - 3.0), std::abs(log.q[n * 6 + 1] - 3.0));
+  std::printf("[ speed drive ] final position error %.3g m after %.1f s\n", err, sum.t_end);
+  EXPECT_LT(err, 1e-3);  // 3 m if the drive were given no speed
+}
+
 TEST(TdeLqr, Scenario1MeetsTheSwingTargets) {
   // Measured (defaults): transport error 0.020 m, swing after 40 s 4e-5 rad, final error < 1e-5 m,
   // peak force (13.9, 24.9) N against ASMC-TDE's (22.6, 119.0) N.
