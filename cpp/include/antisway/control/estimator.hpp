@@ -18,6 +18,7 @@
 
 #include "antisway/export.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -116,14 +117,14 @@ class ANTISWAY_API StateEstimator {
   };
   struct Axis {
     int n = 7;
-    Channel ch[3];
+    std::array<Channel, 3> ch;  // std::array: an index past the third aborts in the assertion builds
     Eigen::Matrix<double, 7, 7> Phi;
     Eigen::Matrix<double, 7, 1> G;
     std::vector<double> gain;      // [phase][state][channel], cycle_ x n x 3
     std::vector<double> cov;       // [phase] n x n posteriors (for covariance())
     Eigen::Matrix<double, 7, 1> s;
     std::vector<double> reg;       // registers, ring per channel
-    int head[3] = {0, 0, 0};
+    std::array<int, 3> head = {0, 0, 0};
   };
 
   void design_axis(Axis& a, int axis);
