@@ -302,6 +302,63 @@ TEST(SmcSac, ModelReadingEnforcesTheSurfaceDynamicsOfTheNominalModel) {
   }
 }
 
+// The model reading solves (P X_F) F = w - P qdd_0 only where P X_F is clearly regular:
+// |det| > 1e-12 max|a_ij|^2. P X_F is singular only near the edge of the angle chart; a search
+// over the angles found this attitude (th4 about -85 deg), where det changes sign along th4 (its
+// scale max|a_ij| is 0.15 there, so the scale matters). The test computes the relative
+// determinant itself from force_response and puts the state on either side of the threshold.
+TEST(SmcSac, ModelReadingRefusesANearlySingularForceMapAtItsThreshold) {
+  const CraneParams p;
+  auto state = [](double th4) {
+    Measurement m;
+    m.q << 0.4, 1.6, 0.527992, 0.945224, 1.362191, th4;
+    m.qd = Vec6::Zero();
+    return m;
+  };
+  auto relative_det = [&](double th4) {
+    Eigen::Matrix<double, 6, 2> X_F;
+    Vec6 qdd_0;
+    EXPECT_EQ(force_response(p, state(th4).q, Vec6::Zero(), X_F, qdd_0), DynamicsStatus::kOk);
+    Mat2 A;
+    for (int j = 0; j < 2; ++j)
+      A.col(j) = Vec2(X_F(kX, j) - p.l1 * X_F(kTh1, j) - p.l2 * X_F(kTh3, j),
+                      X_F(kY, j) - p.l1 * X_F(kTh2, j) - p.l2 * X_F(kTh4, j));
+    const double scale = A.cwiseAbs().maxCoeff();
+    return (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) / (scale * scale);
+  };
+  // The relative determinant rises through 0 on [-1.4907, -1.4807] (slope about 5 per rad):
+  // bisect to the th4 where it equals `target`.
+  ASSERT_LT(relative_det(-1.4907), -1e-3);
+  ASSERT_GT(relative_det(-1.4807), 1e-3);
+  auto where = [&](double target) {
+    double lo = -1.4907, hi = -1.4807;
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (relative_det(mid) < target ? lo : hi) = mid;
+    }
+    return hi;
+  };
+  struct Case {
+    double relative_det;
+    bool accepted;
+  };
+  for (const Case& k : {Case{1.3e-12, true}, Case{-1.3e-12, true}, Case{0.7e-12, false}, Case{-0.7e-12, false}}) {
+    const double th4 = where(k.relative_det);
+    EXPECT_NEAR(relative_det(th4), k.relative_det, 0.05e-12);
+    SmcSac c(SmcSacReading::kModel);
+    ControlOutput out;
+    const ControlStatus status = c.update(state(th4), paper_ref(kT0), kT0, out);
+    if (k.accepted) {
+      EXPECT_EQ(out.fault, MeasurementFault::kNone) << "relative det " << k.relative_det;
+      EXPECT_NE(status, ControlStatus::kHoldingForce);
+      EXPECT_TRUE(out.force.allFinite());
+    } else {
+      EXPECT_EQ(out.fault, MeasurementFault::kModelSingular) << "relative det " << k.relative_det;
+      EXPECT_EQ(status, ControlStatus::kHoldingForce);
+    }
+  }
+}
+
 // ---------------------------------------------------------------- switching
 
 TEST(Switching, SignAndSaturation) {

@@ -464,6 +464,17 @@ TEST(Estimator, BadConfigurationNamesTheFieldAndTheRule) {
             std::string::npos);
 }
 
+// A noise density that passes its range check but overflows the process covariance gives a
+// Riccati iteration that never settles: the design is refused at construction, naming the axis
+// it failed on (x, the first designed) and the fields that set the iteration.
+TEST(Estimator, AnOverflowingNoiseDensityIsRefusedNamingTheAxis) {
+  EstimatorConfig c = kalman();
+  c.acceleration_noise = 1e300;
+  const std::string e = error_of([&] { StateEstimator(c, SensorConfig{}, kT); });
+  EXPECT_NE(e.find("EstimatorConfig.acceleration_noise, angular_noise, force_noise"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not converge for axis x with these sensors"), std::string::npos) << e;
+}
+
 // Runs the estimator on the exact linear model of one axis, driven by its own process noise and
 // read through the industrial sensors: the measured error covariance must match the filter's
 // periodic steady-state covariance. Both axes, every phase averaged.
