@@ -128,6 +128,18 @@ TEST(RealtimeLoop, RunsMaxCyclesOnTheDeadlineGrid) {
   EXPECT_EQ(loop.latency().count(), 50);
   EXPECT_EQ(loop.body_time().count(), 50);
   expect_ordered(s);
+  // The stats are the summaries of the two histograms, field by field.
+  const LatencyHistogram::Summary lat = loop.latency().summary(), body = loop.body_time().summary();
+  EXPECT_EQ(s.latency_min_us, lat.min_us);
+  EXPECT_EQ(s.latency_mean_us, lat.mean_us);
+  EXPECT_EQ(s.latency_p50_us, lat.p50_us);
+  EXPECT_EQ(s.latency_p99_us, lat.p99_us);
+  EXPECT_EQ(s.latency_max_us, lat.max_us);
+  EXPECT_EQ(s.latency_overflow, lat.overflow);
+  EXPECT_EQ(s.body_time_mean_us, body.mean_us);
+  EXPECT_EQ(s.body_time_p50_us, body.p50_us);
+  EXPECT_EQ(s.body_time_p99_us, body.p99_us);
+  EXPECT_EQ(s.body_time_max_us, body.max_us);
   // The run lasted at least the 49 periods between the first and the last deadline.
   EXPECT_GE(s.elapsed_s, 49 * c.period_s);
 }
@@ -218,10 +230,22 @@ TEST(RealtimeLoop, HistogramPercentiles) {
   EXPECT_DOUBLE_EQ(h.max_us(), 99.5);
   EXPECT_DOUBLE_EQ(h.min_us(), 0.5);
   EXPECT_DOUBLE_EQ(h.mean_us(), 50.0);
+  // The summary LoopStats reports: the median and the 0.99 quantile, not the maximum.
+  const LatencyHistogram::Summary sum = h.summary();
+  EXPECT_EQ(sum.count, 100);
+  EXPECT_EQ(sum.overflow, 0);
+  EXPECT_EQ(sum.min_us, 0.5);
+  EXPECT_EQ(sum.mean_us, 50.0);
+  EXPECT_EQ(sum.p50_us, 50.0);
+  EXPECT_EQ(sum.p99_us, 99.0);
+  EXPECT_EQ(sum.max_us, 99.5);
   h.record_ns(5'000'000);  // 5 ms: beyond the range
   EXPECT_EQ(h.overflow(), 1);
   EXPECT_DOUBLE_EQ(h.max_us(), 5000.0);
   EXPECT_DOUBLE_EQ(h.percentile_us(1.0), 5000.0);
+  EXPECT_EQ(h.summary().overflow, 1);
+  EXPECT_EQ(h.summary().max_us, 5000.0);
+  EXPECT_EQ(h.summary().p99_us, 100.0);  // rank ceil(0.99 * 101) = 100: the last in range, bin [99, 100) us
   h.record_ns(-10);  // counted as zero
   EXPECT_DOUBLE_EQ(h.min_us(), 0.0);
   h.clear();

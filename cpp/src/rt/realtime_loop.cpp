@@ -116,6 +116,18 @@ double LatencyHistogram::percentile_us(double q) const noexcept {
   return max_us();  // in the overflow
 }
 
+LatencyHistogram::Summary LatencyHistogram::summary() const noexcept {
+  Summary s;
+  s.min_us = min_us();
+  s.mean_us = mean_us();
+  s.p50_us = percentile_us(0.50);
+  s.p99_us = percentile_us(0.99);
+  s.max_us = max_us();
+  s.count = count_;
+  s.overflow = overflow_;
+  return s;
+}
+
 double LatencyHistogram::min_us() const noexcept { return static_cast<double>(min_ns_) * 1e-3; }
 double LatencyHistogram::max_us() const noexcept { return static_cast<double>(max_ns_) * 1e-3; }
 double LatencyHistogram::mean_us() const noexcept {
@@ -335,16 +347,17 @@ LoopStats RealtimeLoop::run_erased(void* body, BodyFn call) {
   }
 
   stats.elapsed_s = static_cast<double>(end - t0) * 1e-9;
-  stats.latency_min_us = latency_.min_us();
-  stats.latency_mean_us = latency_.mean_us();
-  stats.latency_p50_us = latency_.percentile_us(0.50);
-  stats.latency_p99_us = latency_.percentile_us(0.99);
-  stats.latency_max_us = latency_.max_us();
-  stats.latency_overflow = latency_.overflow();
-  stats.body_time_mean_us = body_time_.mean_us();
-  stats.body_time_p50_us = body_time_.percentile_us(0.50);
-  stats.body_time_p99_us = body_time_.percentile_us(0.99);
-  stats.body_time_max_us = body_time_.max_us();
+  const LatencyHistogram::Summary latency = latency_.summary(), body_time = body_time_.summary();
+  stats.latency_min_us = latency.min_us;
+  stats.latency_mean_us = latency.mean_us;
+  stats.latency_p50_us = latency.p50_us;
+  stats.latency_p99_us = latency.p99_us;
+  stats.latency_max_us = latency.max_us;
+  stats.latency_overflow = latency.overflow;
+  stats.body_time_mean_us = body_time.mean_us;
+  stats.body_time_p50_us = body_time.p50_us;
+  stats.body_time_p99_us = body_time.p99_us;
+  stats.body_time_max_us = body_time.max_us;
   return stats;
 }
 

@@ -49,6 +49,14 @@ class ANTISWAY_API LatencyHistogram {
   double bin_us() const noexcept { return bin_ns_ * 1e-3; }
   std::size_t bins() const noexcept { return counts_.size(); }
 
+  // The statistics LoopStats reports of a histogram: the median and the 0.99 quantile as
+  // percentile_us gives them, with the exact minimum, mean and maximum.
+  struct Summary {
+    double min_us = 0.0, mean_us = 0.0, p50_us = 0.0, p99_us = 0.0, max_us = 0.0;
+    std::int64_t count = 0, overflow = 0;
+  };
+  Summary summary() const noexcept;
+
  private:
   std::vector<std::int64_t> counts_;
   double bin_ns_;
