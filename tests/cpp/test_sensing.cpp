@@ -48,6 +48,15 @@ TEST(Sensors, IdealChainReadsTheExactCoordinatesAtEverySample) {
     EXPECT_EQ(r.value, wave(k));
     EXPECT_EQ(r.fresh, 0x3F);
   }
+  // Bit for bit, the sign of a zero too: with the additive identity -0.0 as the bias (+0.0 would
+  // turn -0.0 into +0.0), a channel without noise adds nothing, not 0 x a Gaussian draw.
+  SensorConfig signed_zero;
+  signed_zero.bias = Vec6::Constant(-0.0);
+  SensorChain identity(signed_zero, kT);
+  for (std::int64_t k = 0; k < 100; ++k) {
+    identity.sample(k, Vec6::Constant(-0.0), r);
+    for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::signbit(r.value[i])) << "sample " << k << " channel " << i;
+  }
 }
 
 TEST(Sensors, LatencyPeriodAndQuantisationAreExact) {
