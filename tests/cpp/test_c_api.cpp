@@ -3,6 +3,7 @@
 // bit for bit; body positions agree with the potential energy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -45,7 +46,34 @@ TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
   as_config_destroy(c);
   EXPECT_EQ(as_config_create(42), nullptr);
   EXPECT_EQ(as_config_create(-1), nullptr);
+  EXPECT_EQ(as_config_create(AS_CONFIG_ESTIMATOR + 1), nullptr);  // one past the last kind
+  as_config* last = as_config_create(AS_CONFIG_ESTIMATOR);
+  EXPECT_NE(last, nullptr);
+  as_config_destroy(last);
   as_config_destroy(nullptr);  // allowed
+}
+
+// An error message longer than the buffer is cut to its first size - 1 characters and
+// NUL-terminated; not a byte past the buffer is written, and the error keeps its code.
+TEST(CApi, AnErrorMessageIsCutToTheBufferAndNothingPastItIsWritten) {
+  as_config* c = as_config_create(AS_CONFIG_SLIDING_MODE);
+  char whole[512];
+  ASSERT_EQ(as_config_set(c, "Gamma", 0, -1.0, whole, sizeof whole), AS_CONFIG_ERROR);
+  const std::string full(whole);
+  ASSERT_GT(full.size(), 20u);
+  ASSERT_LT(full.size() + 3, sizeof whole);
+  for (const size_t size : {std::size_t{1}, std::size_t{2}, std::size_t{8}, full.size(), full.size() + 1, full.size() + 2}) {
+    char buf[sizeof whole];
+    std::memset(buf, '#', sizeof buf);
+    EXPECT_EQ(as_config_set(c, "Gamma", 0, -1.0, buf, size), AS_CONFIG_ERROR) << "size " << size;
+    const std::size_t n = std::min(full.size(), size - 1);
+    EXPECT_EQ(std::string(buf, n), full.substr(0, n)) << "size " << size;
+    EXPECT_EQ(buf[n], '\0') << "size " << size;
+    std::size_t touched = 0;
+    for (std::size_t k = size; k < sizeof buf; ++k) touched += buf[k] != '#';
+    EXPECT_EQ(touched, 0u) << "bytes written past a buffer of " << size;
+  }
+  as_config_destroy(c);
 }
 
 TEST(CApi, BadValuesNameTheFieldAndTheRule) {
