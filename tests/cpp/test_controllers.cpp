@@ -359,6 +359,29 @@ TEST(SmcSac, ModelReadingRefusesANearlySingularForceMapAtItsThreshold) {
   }
 }
 
+// Where the nominal mass matrix itself is singular (th2 at the edge of the angle chart, which a
+// FaultPolicy may admit up to just below pi/2), the model reading has no force to solve for:
+// the sample is rejected as kModelSingular, never answered with an unset force.
+TEST(SmcSac, ModelReadingRejectsASampleWhereTheNominalMassMatrixIsSingular) {
+  SlidingModeConfig cfg = smc_sac_defaults();
+  const double edge = std::nextafter(1.5707963267948966, 0.0);
+  cfg.faults.max_abs_angle = edge;
+  Measurement m = meas0();
+  m.q[kTh2] = edge;
+  Eigen::Matrix<double, 6, 2> X_F;
+  Vec6 qdd_0;
+  ASSERT_EQ(force_response(cfg.nominal, m.q, m.qd, X_F, qdd_0), DynamicsStatus::kSingularMassMatrix);
+  SmcSac c(SmcSacReading::kModel, cfg);
+  ControlOutput out;
+  EXPECT_EQ(c.update(m, paper_ref(kT0), kT0, out), ControlStatus::kHoldingForce);
+  EXPECT_EQ(out.fault, MeasurementFault::kModelSingular);
+  EXPECT_EQ(out.force, Vec2::Zero());  // nothing valid to hold yet
+  // The plain reading needs no model: the same sample is a valid one for it.
+  SmcSac plain(SmcSacReading::kPlain, cfg);
+  EXPECT_EQ(plain.update(m, paper_ref(kT0), kT0, out), ControlStatus::kOk);
+  EXPECT_EQ(out.fault, MeasurementFault::kNone);
+}
+
 // ---------------------------------------------------------------- switching
 
 TEST(Switching, SignAndSaturation) {

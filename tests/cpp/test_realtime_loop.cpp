@@ -260,6 +260,22 @@ TEST(RealtimeLoop, HistogramPercentiles) {
   EXPECT_THROW(LatencyHistogram(10, 0.0), std::invalid_argument);
 }
 
+// The bin count's range [1, 1e7] is closed at both ends, and a duration of exactly bins x bin_us
+// is the first beyond the last bin (bin k holds [k, k + 1) bin widths).
+TEST(RealtimeLoop, HistogramRangeEdges) {
+  EXPECT_NO_THROW(LatencyHistogram(1, 1.0));
+  EXPECT_NO_THROW(LatencyHistogram(10000000, 1.0));
+  EXPECT_THROW(LatencyHistogram(10000001, 1.0), std::invalid_argument);
+  LatencyHistogram h(100, 1.0);
+  h.record_ns(99'999);  // the last nanosecond of the last bin
+  EXPECT_EQ(h.overflow(), 0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0), 99.999);  // bin 99's upper edge, capped at the maximum
+  h.record_ns(100'000);  // exactly 100 us: the overflow
+  EXPECT_EQ(h.overflow(), 1);
+  EXPECT_EQ(h.count(), 2);
+  EXPECT_EQ(h.percentile_us(0.5), 100.0);  // the first sample's bin, 99, up to 100 us
+}
+
 TEST(RealtimeLoop, NothingRequestedNothingChanged) {
   RealtimeLoop loop(RealtimeLoopConfig{});
   const SetupReport r = loop.setup();
