@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -282,7 +283,79 @@ TEST(RealtimeLoop, NothingRequestedNothingChanged) {
   ASSERT_EQ(r.items.size(), 3u);
   for (const SetupItem& i : r.items) EXPECT_EQ(i.outcome, SetupOutcome::kNotRequested) << i.feature;
   EXPECT_TRUE(r.all_granted());
-  EXPECT_FALSE(r.to_string().empty());
+  // One line per feature: the name padded to 13 columns, the outcome to 14, then the detail.
+  EXPECT_EQ(r.to_string(),
+            "  mlockall      not requested  lock_memory = false\n"
+            "  SCHED_FIFO    not requested  fifo_priority = 0\n"
+            "  cpu affinity  not requested  cpu = -1\n");
+  SetupReport longer;
+  longer.items = {{"a feature named at length", SetupOutcome::kGranted, "x"}};
+  EXPECT_EQ(longer.to_string(), "  a feature named at length granted        x\n");  // never cut
+}
+
+// What the configuration does not request, setup() and the destructor leave as they found it:
+// a thread that already runs SCHED_FIFO (set by its application) keeps its policy and priority
+// through a loop with fifo_priority = 0. Needs the privilege to set SCHED_FIFO (skipped without).
+TEST(RealtimeLoop, AFifoThreadStaysFifoThroughALoopThatDidNotAskForIt) {
+  std::string skipped, failure;
+  std::thread worker([&] {
+    sched_param p{};
+    p.sched_priority = 5;
+    if (const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p); err != 0) {
+      skipped = "SCHED_FIFO refused (errno " + std::to_string(err) + ")";
+      return;
+    }
+    {
+      RealtimeLoopConfig c;
+      c.period_s = 0.001;
+      c.max_cycles = 3;
+      RealtimeLoop loop(c);
+      loop.setup();
+      loop.run([](std::int64_t, double) { return true; });
+    }
+    int policy = -1;
+    sched_param now{};
+    pthread_getschedparam(pthread_self(), &policy, &now);
+    if (policy != SCHED_FIFO || now.sched_priority != 5)
+      failure = "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority);
+  });
+  worker.join();
+  if (!skipped.empty()) GTEST_SKIP() << skipped;
+  EXPECT_EQ(failure, "");
+}
+
+// A loop destroyed on another thread than the one that called setup() gives nothing back to the
+// setup thread (its pthread_t may name an exited thread by then): that thread keeps the
+// SCHED_FIFO priority it was granted. Needs the privilege (skipped without).
+TEST(RealtimeLoop, DestroyedOnAnotherThreadTheSetupThreadKeepsItsPriority) {
+  auto loop = std::make_unique<RealtimeLoop>([] {
+    RealtimeLoopConfig c;
+    c.fifo_priority = 7;
+    return c;
+  }());
+  std::atomic<int> stage{0};
+  std::string skipped, failure;
+  std::thread worker([&] {
+    const SetupReport r = loop->setup();
+    if (r.find("SCHED_FIFO")->outcome != SetupOutcome::kGranted) {
+      skipped = "SCHED_FIFO refused: " + r.find("SCHED_FIFO")->detail;
+    }
+    stage = 1;
+    while (stage.load() != 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // (FIFO: never spin)
+    int policy = -1;
+    sched_param now{};
+    pthread_getschedparam(pthread_self(), &policy, &now);
+    if (skipped.empty() && (policy != SCHED_FIFO || now.sched_priority != 7))
+      failure = "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority);
+    sched_param normal{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+  });
+  while (stage.load() != 1) std::this_thread::yield();
+  loop.reset();
+  stage = 2;
+  worker.join();
+  if (!skipped.empty()) GTEST_SKIP() << skipped;
+  EXPECT_EQ(failure, "");
 }
 
 // The privileges may be granted (root) or refused (container, user): either way there is an
@@ -292,6 +365,12 @@ TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
   bool ran = false;
   std::string failure;
   std::thread worker([&] {
+    int policy_before = -1;
+    sched_param param_before{};
+    cpu_set_t cpus_before;
+    CPU_ZERO(&cpus_before);
+    pthread_getschedparam(pthread_self(), &policy_before, &param_before);
+    pthread_getaffinity_np(pthread_self(), sizeof cpus_before, &cpus_before);
     try {
       RealtimeLoopConfig c;
       c.period_s = 0.001;
@@ -327,6 +406,16 @@ TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
     } catch (const std::exception& e) {
       failure += std::string("threw: ") + e.what();
     }
+    // Destroyed by the thread that called setup(): what was granted is given back.
+    int policy = -1;
+    sched_param param{};
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    pthread_getschedparam(pthread_self(), &policy, &param);
+    pthread_getaffinity_np(pthread_self(), sizeof cpus, &cpus);
+    if (policy != policy_before || param.sched_priority != param_before.sched_priority)
+      failure += "the scheduling was not given back (policy " + std::to_string(policy) + "); ";
+    if (!CPU_EQUAL(&cpus, &cpus_before)) failure += "the CPU affinity was not given back; ";
   });
   worker.join();
   EXPECT_TRUE(failure.empty()) << failure;
