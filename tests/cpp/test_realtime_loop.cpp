@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <atomic>
@@ -35,6 +36,18 @@ void expect_rejected(const RealtimeLoopConfig& c, const std::string& field) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), st.message);
   }
+}
+
+// VmLck of this process [KiB] (from /proc/self/status; -1 if unreadable).
+long locked_kib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long kib = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmLck: %ld kB", &kib) == 1) break;
+  std::fclose(f);
+  return kib;
 }
 
 void expect_ordered(const LoopStats& s) {
@@ -353,6 +366,58 @@ TEST(RealtimeLoop, DestroyedOnAnotherThreadTheSetupThreadKeepsItsPriority) {
   while (stage.load() != 1) std::this_thread::yield();
   loop.reset();
   stage = 2;
+  worker.join();
+  if (!skipped.empty()) GTEST_SKIP() << skipped;
+  EXPECT_EQ(failure, "");
+}
+
+// restore() gives back what setup() was granted once: what the application sets on the thread
+// after it (here SCHED_FIFO at another priority, and one CPU) the destructor leaves alone.
+// Needs the privileges (skipped without).
+TEST(RealtimeLoop, AfterRestoreTheDestructorGivesNothingBackAgain) {
+  std::string skipped, failure;
+  std::thread worker([&] {
+    RealtimeLoopConfig c;
+    c.fifo_priority = 9;
+    c.cpu = 0;
+    c.lock_memory = true;
+    auto loop = std::make_unique<RealtimeLoop>(c);
+    const SetupReport r = loop->setup();
+    if (!r.all_granted()) {
+      skipped = "privileges refused:\n" + r.to_string();
+      return;
+    }
+    loop->restore();
+    sched_param p{};
+    p.sched_priority = 3;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(0, &one);
+    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) != 0 ||
+        pthread_setaffinity_np(pthread_self(), sizeof one, &one) != 0) {
+      skipped = "the thread's own SCHED_FIFO or affinity was refused";
+      return;
+    }
+    static char page[4096];
+    if (mlock(page, sizeof page) != 0) {
+      skipped = "mlock refused";
+      return;
+    }
+    loop.reset();
+    if (locked_kib() == 0) failure += "memory the application locked after restore() was unlocked; ";
+    munlock(page, sizeof page);
+    int policy = -1;
+    sched_param now{};
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    pthread_getschedparam(pthread_self(), &policy, &now);
+    pthread_getaffinity_np(pthread_self(), sizeof cpus, &cpus);
+    if (policy != SCHED_FIFO || now.sched_priority != 3)
+      failure += "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority) + "; ";
+    if (!CPU_EQUAL(&cpus, &one)) failure += "the affinity was changed again; ";
+    sched_param normal{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+  });
   worker.join();
   if (!skipped.empty()) GTEST_SKIP() << skipped;
   EXPECT_EQ(failure, "");
