@@ -65,6 +65,10 @@ void expect_ordered(const LoopStats& s) {
   EXPECT_LE(s.body_time_p99_us, s.body_time_max_us);
   EXPECT_LE(s.overruns, s.cycles);
   EXPECT_GE(s.missed_deadlines, s.overruns);
+  // Every wake-up and every body lie between the first deadline and the end of the last body,
+  // the span elapsed_s measures (1e-12: the two unit conversions' rounding).
+  EXPECT_LE(s.latency_max_us, s.elapsed_s * 1e6 * (1.0 + 1e-12));
+  EXPECT_LE(s.body_time_max_us, s.elapsed_s * 1e6 * (1.0 + 1e-12));
 }
 
 TEST(RealtimeLoop, DefaultConfigIsValid) {
@@ -156,6 +160,22 @@ TEST(RealtimeLoop, RunsMaxCyclesOnTheDeadlineGrid) {
   EXPECT_EQ(s.body_time_max_us, body.max_us);
   // The run lasted at least the 49 periods between the first and the last deadline.
   EXPECT_GE(s.elapsed_s, 49 * c.period_s);
+}
+
+// The first deadline is one period after run() is called, never in the past: the first body
+// starts no sooner than a period after the call (an absolute sleep never returns early).
+TEST(RealtimeLoop, TheFirstBodyWaitsOnePeriod) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.05;
+  c.max_cycles = 1;
+  RealtimeLoop loop(c);
+  const auto called = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point first{};
+  loop.run([&](std::int64_t, double) {
+    first = std::chrono::steady_clock::now();
+    return true;
+  });
+  EXPECT_GE(first - called, std::chrono::milliseconds(50));
 }
 
 TEST(RealtimeLoop, BodyReturningFalseStops) {
