@@ -287,6 +287,9 @@ TEST(CApi, EstimatorThroughTheAbiEqualsTheCppOneBitForBit) {
   }
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   EXPECT_EQ(as_estimator_update(e, zero, 64, zero, &ce), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_estimator_update(e, zero, -1, zero, &ce), AS_CONFIG_ERROR);
+  EXPECT_EQ(as_estimator_update(e, zero, 0, zero, &ce), AS_OK);  // no fresh channel: the estimator coasts
+  EXPECT_EQ(as_estimator_update(e, zero, 63, zero, &ce), AS_OK);  // every channel fresh
   EXPECT_EQ(as_estimator_update(nullptr, zero, 0, zero, &ce), AS_NULL_ARGUMENT);
   EXPECT_EQ(as_estimator_reset(e), AS_OK);
   as_estimator_destroy(e);

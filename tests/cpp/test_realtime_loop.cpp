@@ -122,6 +122,7 @@ TEST(RealtimeLoop, RunsMaxCyclesOnTheDeadlineGrid) {
   std::vector<double> times;
   cycles.reserve(64);
   times.reserve(64);
+  const auto called = std::chrono::steady_clock::now();
   const LoopStats s = loop.run([&](std::int64_t k, double t) {
     cycles.push_back(k);
     times.push_back(t);
@@ -158,8 +159,11 @@ TEST(RealtimeLoop, RunsMaxCyclesOnTheDeadlineGrid) {
   EXPECT_EQ(s.body_time_p50_us, body.p50_us);
   EXPECT_EQ(s.body_time_p99_us, body.p99_us);
   EXPECT_EQ(s.body_time_max_us, body.max_us);
-  // The run lasted at least the 49 periods between the first and the last deadline.
+  // The run lasted at least the 49 periods between the first and the last deadline, and no
+  // longer than run() took on the same clock.
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - called;
   EXPECT_GE(s.elapsed_s, 49 * c.period_s);
+  EXPECT_LE(s.elapsed_s, wall.count());
 }
 
 // The first deadline is one period after run() is called, never in the past: the first body
