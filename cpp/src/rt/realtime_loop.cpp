@@ -49,9 +49,10 @@ void sleep_until_ns(std::int64_t deadline) noexcept {
 
 // Touch a stack region once so that the loop does not take page faults on it later.
 __attribute__((noinline)) void prefault_stack() noexcept {
-  unsigned char buffer[kPrefaultStackBytes];
-  volatile unsigned char* page = buffer;  // volatile: the writes must happen
-  for (std::size_t i = 0; i < kPrefaultStackBytes; i += 4096) page[i] = 0;
+  // volatile: the writes must happen. Indexed as an array, not through a pointer, so that
+  // -fsanitize=bounds checks every write.
+  [[maybe_unused]] volatile unsigned char buffer[kPrefaultStackBytes];
+  for (std::size_t i = 0; i < kPrefaultStackBytes; i += 4096) buffer[i] = 0;
 }
 #else
 std::int64_t now_ns() noexcept {
