@@ -157,15 +157,34 @@ def _copy_if_changed(s: str, d: str) -> None:
     shutil.copy2(s, d)
 
 
+def _end_session(sid: int) -> None:
+    """SIGKILL every process left in session ``sid``. ctest, killed at the driver's timeout, leaves
+    the test it was running behind: on 22 Dec 2026 a mutant's endless loop held a core for 40 min
+    after its outcome was recorded, and three tests of other mutants slept on."""
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            # Field 6 of /proc/PID/stat is the session id; the name in field 2 may hold spaces.
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            if int(fields[3]) == sid:
+                os.kill(int(entry.name), signal.SIGKILL)
+        except (OSError, ValueError, IndexError):
+            pass  # the process ended meanwhile
+
+
 def run(cmd: List[str], timeout: Optional[float], log: Path, env: Optional[dict] = None) -> tuple:
     t0 = time.monotonic()
     with open(log, "w") as fh:
+        p = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, start_new_session=True, env=env)
         try:
-            p = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, start_new_session=True,
-                               env=env)
-            rc = p.returncode
+            rc = p.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             rc = None
+        # Also after a normal exit: a test ctest's own timeout ended may leave children behind. The
+        # session id stays reserved while any process holds it, so no other process is named.
+        _end_session(p.pid)
+        p.wait()
     return rc, time.monotonic() - t0
 
 

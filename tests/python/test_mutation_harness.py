@@ -1,12 +1,15 @@
 """The C++ mutation driver's sampling (tests/mutation/cpp_mutants.py, docs/mutation.md): site names
 that edits elsewhere do not change, a seeded draw that such an edit changes by at most the sites it
-adds, and equivalent survivors in docs/mutation_equivalent.toml that name sites of today's sources."""
+adds, equivalent survivors in docs/mutation_equivalent.toml that name sites of today's sources, and
+a timed-out command that leaves nothing of its session running."""
 
 from __future__ import annotations
 
 import importlib.util
+import os
 import shutil
 import sys
+import time
 import tomllib
 from pathlib import Path
 
@@ -76,3 +79,43 @@ def test_equivalent_cpp_mutants_name_sites_of_todays_sources():
     sites = [entry["site"] for entry in cpp.values()]
     twice = sorted({s for s in sites if sites.count(s) > 1})
     assert not twice, f"sites listed more than once: {twice}"
+
+
+def _alive_in_session(sid: int) -> list:
+    alive = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[3]) == sid and fields[0] != "Z":
+                alive.append(int(entry.name))
+    return alive
+
+
+def test_a_timed_out_command_leaves_nothing_of_its_session_running(tmp_path):
+    cm = _driver()
+    started = []
+    real_popen = cm.subprocess.Popen
+
+    def recording_popen(*args, **kwargs):
+        p = real_popen(*args, **kwargs)
+        started.append(p.pid)
+        return p
+
+    cm.subprocess.Popen = recording_popen
+    try:
+        # The leader hangs; its child, in the same session, would outlive it (as a test does ctest).
+        rc, seconds = cm.run(["bash", "-c", "(sleep 300 &); sleep 300"], 0.5, tmp_path / "hang.log")
+        assert rc is None and seconds < 30
+        # It exits on its own, but leaves a child behind: that child is ended too.
+        rc, _ = cm.run(["bash", "-c", "(sleep 300 &); exit 3"], 30.0, tmp_path / "exit.log")
+        assert rc == 3
+    finally:
+        cm.subprocess.Popen = real_popen
+    deadline = time.monotonic() + 5.0
+    while any(_alive_in_session(sid) for sid in started) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert [_alive_in_session(sid) for sid in started] == [[], []]
+    assert os.getsid(0) not in started
