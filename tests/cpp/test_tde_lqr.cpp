@@ -113,6 +113,19 @@ TEST(Lqr, DareKnownScalarSolution) {
   EXPECT_NEAR(dlqr_gain(A, B, Q, R)(0, 0), 2.0 * X / (1.0 + X), 1e-12);
 }
 
+// The DARE is homogeneous in (X, Q, R): weights scaled by s give s X and the same gain. The
+// doubling's stopping rule is relative to the size of X, so a solution of size 1e-20 is found as
+// accurately as one of size 1.
+TEST(Lqr, DareIsSolvedAsAccuratelyAtAnyScaleOfTheWeights) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Constant(1, 1, 2.0), B = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const double X = 2.0 + std::sqrt(5.0);
+  for (const double scale : {1e-20, 1e-8, 1.0, 1e8, 1e20}) {
+    const Eigen::MatrixXd W = Eigen::MatrixXd::Constant(1, 1, scale);
+    EXPECT_NEAR(solve_dare(A, B, W, W)(0, 0), scale * X, 1e-12 * scale * X) << scale;
+    EXPECT_NEAR(dlqr_gain(A, B, W, W)(0, 0), 2.0 * X / (1.0 + X), 1e-12) << scale;
+  }
+}
+
 // dare_residual is ||res||_F over the sum of the four terms' norms (lqr.hpp), here on the scalar
 // DARE above with X off its solution, against that formula written out for scalars.
 TEST(Lqr, DareResidualIsTheStatedRelativeNorm) {
