@@ -426,6 +426,54 @@ TEST(InputShaper, RefusesBadConfigurationAtConstruction) {
   EXPECT_THROW(ShapedPd{pd}, ConfigError);
 }
 
+// ShapedPdConfig::validate() checks its own fields, then each of the four configurations it
+// holds: a bad value in any one of them is refused with that configuration's message.
+TEST(ShapedControllers, PdConfigRefusesABadValueInEachConfigurationItHolds) {
+  EXPECT_TRUE(ShapedPdConfig{}.validate().ok());
+  ShapedPdConfig c;
+  c.shaper.ei_tolerance = 0.75;
+  EXPECT_NE(c.validate().message.find("ShaperConfig.ei_tolerance"), std::string::npos) << c.validate().message;
+  c = ShapedPdConfig{};
+  c.limit.max_force[1] = -5.0;
+  EXPECT_NE(c.validate().message.find("ActuatorLimit.max_force[1]"), std::string::npos) << c.validate().message;
+  c = ShapedPdConfig{};
+  c.faults.max_abs_angle = 2.0;
+  EXPECT_NE(c.validate().message.find("FaultPolicy.max_abs_angle"), std::string::npos) << c.validate().message;
+  c = ShapedPdConfig{};
+  c.nominal.l2 = -1.0;
+  EXPECT_NE(c.validate().message.find("CraneParams.l2"), std::string::npos) << c.validate().message;
+  EXPECT_THROW(ShapedPd{c}, ConfigError);
+}
+
+// Conditional integration: the integral of the error advances on every unclipped cycle (the
+// first has none: no time has passed), and stands still on a clipped one (no wind-up).
+TEST(ShapedControllers, PdIntegratesTheErrorOnUnclippedCyclesOnly) {
+  ShapedPdConfig c;
+  c.shaper.kind = ShaperKind::kNone;
+  c.friction_feedforward = c.inertia_feedforward = false;
+  c.Kd = Vec2::Zero();
+  c.limit.max_force = Vec2(100.0, 100.0);
+  ShapedPd pd(c);
+  Measurement m;  // at rest at 0
+  ReferenceSample r;
+  r.pos = Vec2(0.01, -0.02);  // Kp e = (6.25, -22.5) N: inside the limit
+  ControlOutput out;
+  constexpr double dt = 0.002;
+  for (int k = 0; k < 4; ++k) {
+    ASSERT_EQ(pd.update(m, r, k * dt, out), ControlStatus::kOk) << k;
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(out.force[i], c.Kp[i] * r.pos[i] + c.Ki[i] * (k * dt) * r.pos[i], 1e-12) << k << " " << i;
+  }
+  // A clipped cycle: its error does not enter the integral ...
+  ReferenceSample far = r;
+  far.pos = Vec2(1.0, -1.0);
+  ASSERT_EQ(pd.update(m, far, 4 * dt, out), ControlStatus::kSaturated);
+  // ... so the next cycle's integral is that of the three unclipped steps before it and its own.
+  ASSERT_EQ(pd.update(m, r, 5 * dt, out), ControlStatus::kOk);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(out.force[i], c.Kp[i] * r.pos[i] + c.Ki[i] * (4 * dt) * r.pos[i], 1e-12) << i;
+}
+
 // The PD's inertia feed-forward is the moving mass times the reference acceleration: with the
 // trolleys on the reference (no error) and no friction feed-forward, that is the whole force.
 TEST(ShapedControllers, PdInertiaFeedForwardIsMassTimesAcceleration) {
