@@ -188,6 +188,45 @@ TEST(OnlineReference, JogRespectsAccelerationAndJerkAndSwitchesContinuously) {
   EXPECT_EQ(r.acc, Vec2::Zero());
 }
 
+// A jog re-planned mid-ramp to exactly the speed it reaches by ramping its acceleration straight
+// to zero (v + a |a| / 2J, the speed at which "up" and "down" meet) is that ramp: acceleration
+// a - J tau down to 0, then the speed held. At forty points of a ramp up on both axes (a > 0 on
+// x, a < 0 on y), where the rounding of v + a |a| / 2J differs from point to point (from rest,
+// v and a |a| / 2J would be the same double, and the sum exact).
+TEST(OnlineReference, JogToTheSpeedItReachesByRampingDownIsThatRamp) {
+  constexpr double kJerk = 1.3;
+  for (int k = 0; k < 40; ++k) {
+    // From a held 0.3 m/s (reached long before t = 10 s), a ramp up toward 5 m/s; t1 inside it
+    // (acceleration limit 2 reached 1.54 s after t = 10 s).
+    const double t1 = 10.3 + 0.031 * k;
+    OnlineReference ref(limits(10.0, 2.0, kJerk));
+    ref.reset(Vec2::Zero(), 0.0);
+    ASSERT_EQ(ref.set_velocity(Vec2(0.3, -0.3), 0.0), ReferenceResult::kOk);
+    ASSERT_EQ(ref.set_velocity(Vec2(5.0, -5.0), 10.0), ReferenceResult::kOk);
+    const ReferenceSample s = ref.sample(t1);
+    Vec2 v_stop;
+    for (int i = 0; i < 2; ++i) v_stop[i] = s.vel[i] + s.acc[i] * std::abs(s.acc[i]) / (2.0 * kJerk);
+    ASSERT_EQ(ref.set_velocity(v_stop, t1), ReferenceResult::kOk);
+    for (const double f : {0.25, 0.5, 0.75, 0.999}) {
+      const ReferenceSample r = ref.sample(t1 + f * std::abs(s.acc[0]) / kJerk);
+      for (int i = 0; i < 2; ++i) {
+        const double a = s.acc[i], tau = f * std::abs(a) / kJerk, sgn = a > 0 ? 1.0 : -1.0;
+        EXPECT_NEAR(r.acc[i], a - sgn * kJerk * tau, 1e-12) << "t1 " << t1 << " f " << f << " axis " << i;
+        EXPECT_NEAR(r.vel[i], s.vel[i] + a * tau - sgn * 0.5 * kJerk * tau * tau, 1e-12) << "t1 " << t1 << " axis " << i;
+      }
+    }
+    // The ramp ends at |a| / J, within rounding of the phase times (~1e-16 s): a nanosecond
+    // later the speed is held exactly. (Planned as "down", rounding can leave a peak of 1e-8 m/s^2
+    // past zero to undo, and a ramp ~1e-8 s longer.)
+    for (const double after : {1e-9, 3.0}) {
+      OnlineReference at = ref;
+      const ReferenceSample held = at.sample(t1 + std::max(std::abs(s.acc[0]), std::abs(s.acc[1])) / kJerk + after);
+      EXPECT_EQ(held.vel, v_stop) << "t1 " << t1 << " after " << after;
+      EXPECT_EQ(held.acc, Vec2::Zero()) << "t1 " << t1 << " after " << after;
+    }
+  }
+}
+
 TEST(OnlineReference, JogPositionIsTheIntegralOfItsVelocity) {
   // The jog's closed-form position against Simpson's rule over its own velocity (exact for the
   // cubic of a constant-jerk phase; the phase boundaries fall on the 1 ms grid only by chance,

@@ -219,8 +219,11 @@ void OnlineReference::plan_jog(int i, double t, double target, double p0, double
   const double A = limits_.max_acceleration[i], J = limits_.max_jerk[i];
   // Direction: up if the target lies above the speed reached by ramping the acceleration to
   // zero at once. Solved for "up"; "down" is its mirror image (negate speeds and accelerations).
+  // At an exact tie (the target is the speed that ramp reaches) the plan is that ramp: taken in
+  // the direction of a0, so that a0 is its peak. Taken against it, the peak would come out of
+  // sqrt(rounding), a bump of ~1e-8 m/s^2 past zero and a ramp ~1e-8 s too long.
   const double v_stop = v0 + a0 * std::abs(a0) / (2.0 * J);
-  const double sgn = target >= v_stop ? 1.0 : -1.0;
+  const double sgn = target > v_stop ? 1.0 : target < v_stop ? -1.0 : a0 >= 0.0 ? 1.0 : -1.0;
   const double dv = sgn * (target - v0), a_0 = sgn * a0;  // dv >= a_0 |a_0| / 2J
   // Peak acceleration ap: without a plateau, (ap^2 - a_0^2) / 2J + ap^2 / 2J = dv (a_0 <= ap);
   // capped at A, with a plateau at A making up the rest. An a_0 above A first ramps down to A.
