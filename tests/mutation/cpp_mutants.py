@@ -158,9 +158,10 @@ def _copy_if_changed(s: str, d: str) -> None:
 
 
 def _end_session(sid: int) -> None:
-    """SIGKILL every process left in session ``sid``. ctest, killed at the driver's timeout, leaves
-    the test it was running behind: on 22 Dec 2026 a mutant's endless loop held a core for 40 min
-    after its outcome was recorded, and three tests of other mutants slept on."""
+    """SIGKILL every process left in session ``sid``. ctest, killed at the driver's timeout (its
+    ``--repeat until-pass:3`` of a hanging test outlasts it), leaves the test it was running
+    behind: on 22 Dec 2026 a mutant's endless loop held a core for 37 min after its outcome was
+    recorded, and three tests of other mutants slept on."""
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
             continue
