@@ -38,6 +38,23 @@ void expect_rejected(const RealtimeLoopConfig& c, const std::string& field) {
   }
 }
 
+// The calling thread's scheduling policy, priority and CPU set.
+struct ThreadState {
+  int policy = -1, priority = -1;
+  cpu_set_t cpus;
+  bool same_scheduling(int p, int prio) const { return policy == p && priority == prio; }
+  std::string scheduling() const { return "policy " + std::to_string(policy) + " priority " + std::to_string(priority); }
+};
+ThreadState this_thread_state() {
+  ThreadState s;
+  sched_param param{};
+  pthread_getschedparam(pthread_self(), &s.policy, &param);
+  s.priority = param.sched_priority;
+  CPU_ZERO(&s.cpus);
+  pthread_getaffinity_np(pthread_self(), sizeof s.cpus, &s.cpus);
+  return s;
+}
+
 // VmLck of this process [KiB] (from /proc/self/status; -1 if unreadable).
 long locked_kib() {
   std::FILE* f = std::fopen("/proc/self/status", "r");
@@ -350,11 +367,7 @@ TEST(RealtimeLoop, AFifoThreadStaysFifoThroughALoopThatDidNotAskForIt) {
       loop.setup();
       loop.run([](std::int64_t, double) { return true; });
     }
-    int policy = -1;
-    sched_param now{};
-    pthread_getschedparam(pthread_self(), &policy, &now);
-    if (policy != SCHED_FIFO || now.sched_priority != 5)
-      failure = "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority);
+    if (const ThreadState now = this_thread_state(); !now.same_scheduling(SCHED_FIFO, 5)) failure = now.scheduling();
   });
   worker.join();
   if (!skipped.empty()) GTEST_SKIP() << skipped;
@@ -379,11 +392,8 @@ TEST(RealtimeLoop, DestroyedOnAnotherThreadTheSetupThreadKeepsItsPriority) {
     }
     stage = 1;
     while (stage.load() != 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // (FIFO: never spin)
-    int policy = -1;
-    sched_param now{};
-    pthread_getschedparam(pthread_self(), &policy, &now);
-    if (skipped.empty() && (policy != SCHED_FIFO || now.sched_priority != 7))
-      failure = "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority);
+    if (const ThreadState now = this_thread_state(); skipped.empty() && !now.same_scheduling(SCHED_FIFO, 7))
+      failure = now.scheduling();
     sched_param normal{};
     pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
   });
@@ -430,15 +440,9 @@ TEST(RealtimeLoop, AfterRestoreTheDestructorGivesNothingBackAgain) {
     loop.reset();
     if (locked_kib() == 0) failure += "memory the application locked after restore() was unlocked; ";
     munlock(page, sizeof page);
-    int policy = -1;
-    sched_param now{};
-    cpu_set_t cpus;
-    CPU_ZERO(&cpus);
-    pthread_getschedparam(pthread_self(), &policy, &now);
-    pthread_getaffinity_np(pthread_self(), sizeof cpus, &cpus);
-    if (policy != SCHED_FIFO || now.sched_priority != 3)
-      failure += "policy " + std::to_string(policy) + " priority " + std::to_string(now.sched_priority) + "; ";
-    if (!CPU_EQUAL(&cpus, &one)) failure += "the affinity was changed again; ";
+    const ThreadState now = this_thread_state();
+    if (!now.same_scheduling(SCHED_FIFO, 3)) failure += now.scheduling() + "; ";
+    if (!CPU_EQUAL(&now.cpus, &one)) failure += "the affinity was changed again; ";
     sched_param normal{};
     pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
   });
@@ -454,12 +458,7 @@ TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
   bool ran = false;
   std::string failure;
   std::thread worker([&] {
-    int policy_before = -1;
-    sched_param param_before{};
-    cpu_set_t cpus_before;
-    CPU_ZERO(&cpus_before);
-    pthread_getschedparam(pthread_self(), &policy_before, &param_before);
-    pthread_getaffinity_np(pthread_self(), sizeof cpus_before, &cpus_before);
+    const ThreadState before = this_thread_state();
     try {
       RealtimeLoopConfig c;
       c.period_s = 0.001;
@@ -496,15 +495,10 @@ TEST(RealtimeLoop, PrivilegesAreReportedNotThrown) {
       failure += std::string("threw: ") + e.what();
     }
     // Destroyed by the thread that called setup(): what was granted is given back.
-    int policy = -1;
-    sched_param param{};
-    cpu_set_t cpus;
-    CPU_ZERO(&cpus);
-    pthread_getschedparam(pthread_self(), &policy, &param);
-    pthread_getaffinity_np(pthread_self(), sizeof cpus, &cpus);
-    if (policy != policy_before || param.sched_priority != param_before.sched_priority)
-      failure += "the scheduling was not given back (policy " + std::to_string(policy) + "); ";
-    if (!CPU_EQUAL(&cpus, &cpus_before)) failure += "the CPU affinity was not given back; ";
+    const ThreadState after = this_thread_state();
+    if (!after.same_scheduling(before.policy, before.priority))
+      failure += "the scheduling was not given back (" + after.scheduling() + "); ";
+    if (!CPU_EQUAL(&after.cpus, &before.cpus)) failure += "the CPU affinity was not given back; ";
   });
   worker.join();
   EXPECT_TRUE(failure.empty()) << failure;
