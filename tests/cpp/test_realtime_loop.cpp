@@ -437,8 +437,11 @@ TEST(RealtimeLoop, AfterRestoreTheDestructorGivesNothingBackAgain) {
       skipped = "mlock refused";
       return;
     }
+    // The sanitizers intercept mlock and mlockall and do nothing: there no memory is locked,
+    // and only the scheduling and the affinity can be checked.
+    const bool locks = locked_kib() > 0;
     loop.reset();
-    if (locked_kib() == 0) failure += "memory the application locked after restore() was unlocked; ";
+    if (locks && locked_kib() == 0) failure += "memory the application locked after restore() was unlocked; ";
     munlock(page, sizeof page);
     const ThreadState now = this_thread_state();
     if (!now.same_scheduling(SCHED_FIFO, 3)) failure += now.scheduling() + "; ";
