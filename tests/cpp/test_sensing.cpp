@@ -443,6 +443,35 @@ TEST(Estimator, MaxCoastOfExactlyTheLongestSensorPeriodIsAccepted) {
   EXPECT_NE(e.find(">= the longest sensor period (0.01 s)"), std::string::npos) << e;
 }
 
+// max_coast is counted in whole control periods with a tolerance of one in a billion periods
+// (the rounding of max_coast / T): 5 periods less 0.9e-9 of one are still 5, less 1.2e-9 are 4,
+// too few for a channel read every 5 periods.
+TEST(Estimator, MaxCoastIsCountedInWholePeriodsToOneInABillion) {
+  SensorConfig s;
+  s.period[kTh1] = 5 * kT;
+  EstimatorConfig c = kalman();
+  c.max_coast = (5 - 0.9e-9) * kT;
+  EXPECT_EQ(error_of([&] { StateEstimator(c, s, kT); }), "");
+  c.max_coast = (5 - 1.2e-9) * kT;
+  EXPECT_NE(error_of([&] { StateEstimator(c, s, kT); }).find("EstimatorConfig.max_coast"), std::string::npos);
+}
+
+// The refusals of an unmeasured channel quote its value, 0, whole.
+TEST(Estimator, AnUnmeasuredChannelIsRefusedQuotingItsValue) {
+  SensorConfig s;
+  s.measured[kX] = 0.0;
+  EXPECT_EQ(error_of([&] { StateEstimator(kalman(), s, kT); }),
+            "SensorConfig.measured[x] must be 1: the 'kalman' estimator needs the trolley position of each axis "
+            "(got 0)");
+  s = SensorConfig{};
+  s.measured[kTh3] = 0.0;
+  EstimatorConfig d;
+  d.kind = EstimatorKind::kDifference;
+  EXPECT_EQ(error_of([&] { StateEstimator(d, s, kT); }),
+            "SensorConfig.measured[th3] must be 1 for the 'difference' estimator, which differentiates every channel "
+            "(the 'kalman' estimator can do without a payload angle) (got 0)");
+}
+
 TEST(Estimator, BadConfigurationNamesTheFieldAndTheRule) {
   SensorConfig s;
   s.measured[kY] = 0.0;
