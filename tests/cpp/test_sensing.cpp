@@ -513,6 +513,32 @@ TEST(Estimator, AnOverflowingNoiseDensityIsRefusedNamingTheAxis) {
   EXPECT_NE(e.find("does not converge for axis x with these sensors"), std::string::npos) << e;
 }
 
+// The Riccati iteration has a budget of 200 000 steps. With process noise about 1e-7 of the
+// defaults and the x axis' angles read every 8 and 125 periods (a schedule of 1000 periods,
+// checked once a cycle), axis x settles at step 199 000 for a noise scale of 1.052e-7 and at step
+// 200 000 for 1.04975e-7 (found by bisection on an instrumented copy: at step 199 000 the change
+// over a cycle is 0.969 and 1.014 times its tolerance, at step 200 000 the second's is 0.982
+// times it). The first design is accepted; the second is refused, its settling step being one
+// past the budget's last.
+TEST(Estimator, RiccatiBudgetIsTwoHundredThousandSteps) {
+  SensorConfig s;
+  s.period[kTh1] = 8 * kT;
+  s.period[kTh3] = 125 * kT;
+  auto design = [&](double scale) {
+    EstimatorConfig c = kalman();
+    c.max_coast = 1.0;
+    c.acceleration_noise = 0.01 * scale;
+    c.angular_noise = 0.02 * scale;
+    c.force_noise = 10.0 * scale;
+    return error_of([&] {
+      const StateEstimator est(c, s, kT);
+      EXPECT_EQ(est.schedule_length(), 1000);
+    });
+  };
+  EXPECT_EQ(design(1.052e-7), "");
+  EXPECT_NE(design(1.04975e-7).find("does not converge for axis x"), std::string::npos);
+}
+
 // Runs the estimator on the exact linear model of one axis, driven by its own process noise and
 // read through the industrial sensors: the measured error covariance must match the filter's
 // periodic steady-state covariance. Both axes, every phase averaged.
