@@ -533,18 +533,42 @@ TEST(ShapedControllers, PdFirstCycleHasNoIntegral) {
 TEST(ShapedControllers, ANonFiniteReferenceDoesNotEnterTheShaper) {
   ShaperConfig zv;
   zv.kind = ShaperKind::kZv;
-  ShapedAsmcTde ctl(asmc_tde_defaults(), zv);
+  ShapedAsmcTde tde(asmc_tde_defaults(), zv);
+  ShapedPdConfig pd_config;
+  pd_config.shaper = zv;
+  ShapedPd pd(pd_config);
+  for (Controller* ctl : {static_cast<Controller*>(&tde), static_cast<Controller*>(&pd)}) {
+    Measurement m;
+    ControlOutput out;
+    const QuinticReference ref;
+    for (int k = 0; k < 400; ++k) {
+      const double t = k * 0.002;
+      ReferenceSample r = ref.sample(t);
+      if (k == 50) r.pos[0] = std::numeric_limits<double>::quiet_NaN();
+      const ControlStatus st = ctl->update(m, r, t, out);
+      if (k == 50) EXPECT_EQ(st, ControlStatus::kHoldingForce) << ctl->name();
+      else EXPECT_EQ(st, ControlStatus::kOk) << ctl->name() << " " << k;
+      EXPECT_TRUE(out.force.allFinite()) << ctl->name() << " " << k;
+    }
+  }
+}
+
+// After reset() the PD is a fresh controller: its first cycle has no integral whatever time
+// passed since the last cycle before the reset, and its output is a new PD's bit for bit.
+TEST(ShapedControllers, PdAfterResetIsANewPd) {
+  ShapedPd used, fresh;
   Measurement m;
-  ControlOutput out;
-  const QuinticReference ref;
-  for (int k = 0; k < 400; ++k) {
-    const double t = k * 0.002;
-    ReferenceSample r = ref.sample(t);
-    if (k == 50) r.pos[0] = std::numeric_limits<double>::quiet_NaN();
-    const ControlStatus st = ctl.update(m, r, t, out);
-    if (k == 50) EXPECT_EQ(st, ControlStatus::kHoldingForce);
-    else EXPECT_EQ(st, ControlStatus::kOk) << k;
-    EXPECT_TRUE(out.force.allFinite()) << k;
+  ReferenceSample r;
+  r.pos = Vec2(0.3, -0.2);
+  ControlOutput out, expected;
+  for (int k = 0; k < 100; ++k) used.update(m, r, k * 0.002, out);
+  used.reset();
+  m.q[kX] = 0.05;
+  for (int k = 0; k < 3; ++k) {
+    const double t = 5.0 + k * 0.002;
+    ASSERT_EQ(used.update(m, r, t, out), ControlStatus::kOk);
+    ASSERT_EQ(fresh.update(m, r, t, expected), ControlStatus::kOk);
+    EXPECT_EQ(out.force, expected.force) << k;
   }
 }
 

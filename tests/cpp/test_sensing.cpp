@@ -687,6 +687,20 @@ TEST(Estimator, CovarianceIsTheConvergedRiccatiSolution) {
 // schedule) and low noise it stops at that first check, at step 630: its covariances are those
 // of that cycle, bit for bit (a rule that checked from the third cycle on returned the next
 // cycle's, within the 1e-13 tolerance: a difference only the bits show). Regenerate deliberately.
+// covariance() answers for the phases of the schedule only: one before the first and one past
+// the last give an empty matrix, not a read outside the table.
+TEST(Estimator, CovarianceOutsideTheScheduleIsEmpty) {
+  SensorConfig s;
+  s.period[kTh1] = 3 * kT;
+  const StateEstimator est(kalman(), s, kT);
+  ASSERT_EQ(est.schedule_length(), 3);
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_EQ(est.covariance(axis, 2).rows(), 7);
+    EXPECT_EQ(est.covariance(axis, 3).size(), 0);
+    EXPECT_EQ(est.covariance(axis, -1).size(), 0);
+  }
+}
+
 TEST(Estimator, LongScheduleDesignIsBitIdenticalToItsRecordedCovariances) {
   SensorConfig s;
   s.period << 5 * kT, 5 * kT, 7 * kT, 7 * kT, 9 * kT, 9 * kT;

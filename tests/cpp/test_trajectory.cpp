@@ -107,6 +107,26 @@ TEST(Trajectory, HeldBeforeStartAndConstantAfterArrival) {
   }
 }
 
+// At t = 0 the sample is the start itself, not the polynomial at 0 (start + span x 0): the two
+// differ in the sign of a start of -0.0, and for a move of zero duration, which is at its goal
+// only after t = 0.
+TEST(Trajectory, AtTimeZeroTheStartItself) {
+  QuinticReference ref;
+  ref.start = Vec2(-0.0, -0.0);
+  const ReferenceSample s = ref.sample(0.0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(s.pos[i], 0.0) << i;
+    EXPECT_TRUE(std::signbit(s.pos[i])) << i;
+  }
+  double pos = 0.0, vel = 1.0, acc = 1.0;
+  quintic_rest_to_rest(1.0, 2.0, 0.0, 0.0, pos, vel, acc);
+  EXPECT_EQ(pos, 1.0);
+  EXPECT_EQ(vel, 0.0);
+  EXPECT_EQ(acc, 0.0);
+  quintic_rest_to_rest(1.0, 2.0, 0.0, 1e-300, pos, vel, acc);
+  EXPECT_EQ(pos, 2.0);
+}
+
 TEST(Trajectory, MonotoneWithSignedVelocity) {
   for (const QuinticReference& ref : references()) {
     for (int i = 0; i < 2; ++i) {
