@@ -45,6 +45,11 @@ TEST(Lqr, CareResidualMeasuresTheEquation) {
   EXPECT_EQ(care_residual(A, B, Q, R, Eigen::MatrixXd::Constant(1, 1, 6.0)), 0.0);
   EXPECT_NEAR(care_residual(A, B, Q, R, Eigen::MatrixXd::Constant(1, 1, 5.0)), (4.0 - 25.0 / 9.0) / (4.0 + 25.0 / 9.0),
               1e-15);
+  // With A in it: xdot = x + u, q = 3, r = 1 gives 2 X - X^2 + 3 = 0, X = 3; at X = 2 the
+  // residual is (4 - 4 + 3) / (2 * 2 + 4 + 3) = 3 / 11 (A'X and its transpose both count).
+  const Eigen::MatrixXd A1 = Eigen::MatrixXd::Ones(1, 1), Q3 = Eigen::MatrixXd::Constant(1, 1, 3.0);
+  EXPECT_EQ(care_residual(A1, B, Q3, B, Eigen::MatrixXd::Constant(1, 1, 3.0)), 0.0);
+  EXPECT_NEAR(care_residual(A1, B, Q3, B, Eigen::MatrixXd::Constant(1, 1, 2.0)), 3.0 / 11.0, 1e-15);
 }
 
 TEST(Lqr, KnownScalarSolution) {
@@ -124,6 +129,18 @@ TEST(Lqr, DareIsSolvedAsAccuratelyAtAnyScaleOfTheWeights) {
     EXPECT_NEAR(solve_dare(A, B, W, W)(0, 0), scale * X, 1e-12 * scale * X) << scale;
     EXPECT_NEAR(dlqr_gain(A, B, W, W)(0, 0), 2.0 * X / (1.0 + X), 1e-12) << scale;
   }
+}
+
+// With no state weight and a Schur-stable A, doing nothing is optimal: X = 0 and K = 0. The
+// doubling's iterates are then exactly 0 from the start, a change of 0 on a solution of size 0,
+// which is converged (the stopping rule is change <= 1e-15 size, not <).
+TEST(Lqr, DareWithoutStateWeightOnAStableSystemIsZero) {
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 0.5, 0.1, 0.0, -0.3;
+  B << 0.0, 1.0;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(2, 2), R = Eigen::MatrixXd::Identity(1, 1);
+  EXPECT_EQ(solve_dare(A, B, Q, R), Eigen::MatrixXd::Zero(2, 2));
+  EXPECT_EQ(dlqr_gain(A, B, Q, R), Eigen::MatrixXd::Zero(1, 2));
 }
 
 // dare_residual is ||res||_F over the sum of the four terms' norms (lqr.hpp), here on the scalar
