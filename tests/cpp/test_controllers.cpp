@@ -393,6 +393,9 @@ TEST(Switching, SignAndSaturation) {
   EXPECT_NEAR(in[1], -0.75, 1e-15);
   EXPECT_EQ(switching_term(Vec2(0.5, -3.0), Switching::kSaturation, phi), Vec2(1.0, -1.0));
   EXPECT_EQ(switching_term(Vec2(0.05, -0.08), Switching::kSaturation, phi), Vec2(1.0, -1.0));  // at the edge
+  // Just outside the layer (|s| / phi = 1.2 and 1.25) it is already saturated.
+  EXPECT_EQ(switching_term(Vec2(0.06, -0.1), Switching::kSaturation, phi), Vec2(1.0, -1.0));
+  EXPECT_EQ(switching_term(Vec2(-0.06, 0.1), Switching::kSaturation, phi), Vec2(-1.0, 1.0));
 }
 
 TEST(AsmcTde, SaturationSwitchingInsideAndOutsideTheBoundaryLayer) {

@@ -360,6 +360,24 @@ TEST(TdeBuffer, MissedDeadlinesWidenTheDifferenceByTheElapsedTime) {
   }
 }
 
+// The grid's edges: one missed sample (2 periods) is a gap of 2; 1.5 periods exactly is still
+// jitter. A period of 0.25 s makes every time and ratio exact.
+TEST(TdeBuffer, OneMissedSampleIsAGapAndOneAndAHalfPeriodsIsJitter) {
+  const double T = 0.25;
+  auto at = [](double t) {
+    Measurement m;
+    m.qd[kX] = t;  // constant acceleration 1
+    return m;
+  };
+  for (const double elapsed : {2.0, 1.5, 2.75}) {
+    TdeBuffer tde(T, AccelerationEstimate::kVelocityDifference);
+    tde.commit(at(0.0), Vec2::Zero(), 0.0);
+    tde.observe_time(elapsed * T);
+    const double h = elapsed == 1.5 ? T : std::round(elapsed) * T;  // the span the estimate divides by
+    EXPECT_EQ(tde.estimate(at(elapsed * T))[kX], elapsed * T / h) << elapsed;
+  }
+}
+
 TEST(TdeBuffer, ControllerUsesTheTimeStampsAcrossMissedSamples) {
   // Constant trolley acceleration, samples at 0, 2 and 8 ms: the ASMC-TDE estimate is 1, not 3.
   AsmcTde c;
