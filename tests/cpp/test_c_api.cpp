@@ -11,6 +11,7 @@
 
 #include "antisway/antisway.h"
 #include "antisway/antisway.hpp"
+#include "antisway/detail/any_config.hpp"
 #include "antisway/version.hpp"
 
 namespace {
@@ -619,6 +620,22 @@ TEST(CApi, GoalDurationsArePerAxis) {
     if (k == 300) EXPECT_EQ(s.pos[1], goal[1]);
   }
   as_reference_destroy(ref);
+}
+
+// The name lookup behind as_config_set and as_config_get: each field's own index, and -1 (as
+// any_config.hpp states) for a name no configuration has, an empty one and a field's name with
+// one letter more.
+TEST(AnyConfig, FindGivesEachFieldsIndexOrMinusOne) {
+  using antisway::detail::AnyConfig;
+  using antisway::detail::ConfigKind;
+  for (int k = 0; k < antisway::detail::kNumConfigKinds; ++k) {
+    const AnyConfig c(static_cast<ConfigKind>(k));
+    ASSERT_GT(c.field_count(), 0) << k;
+    for (int i = 0; i < c.field_count(); ++i) EXPECT_EQ(c.find(c.field(i).name), i) << c.owner() << " " << i;
+    EXPECT_EQ(c.find("no_such_field"), -1) << c.owner();
+    EXPECT_EQ(c.find(""), -1) << c.owner();
+    EXPECT_EQ(c.find((std::string(c.field(0).name) + "x").c_str()), -1) << c.owner();
+  }
 }
 
 }  // namespace
