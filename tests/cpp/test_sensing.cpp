@@ -366,6 +366,25 @@ TEST(Actuator, LagRateLimitAndDeadTimeFollowTheirLaws) {
   EXPECT_GT(a.limited_steps(), 0);  // the ramp of y was limited until it reached 10 N
 }
 
+// A step is counted as limited only when a limit acted on it: commands inside every limit leave
+// the count at 0, one beyond the force limit counts every step it is held.
+TEST(Actuator, OnlyStepsALimitActedOnAreCounted) {
+  ActuatorConfig c;
+  c.max_force = Vec2(50.0, 50.0);
+  Actuator a(c, kT, 4);
+  for (int k = 0; k < 25; ++k) {
+    a.command(Vec2(0.1 * std::sin(0.1 * k), -0.1), Vec2::Zero());
+    for (int j = 0; j < 4; ++j) a.step(Vec2::Zero());
+  }
+  EXPECT_EQ(a.limited_steps(), 0);
+  a.reset(Vec2::Zero());
+  for (int k = 0; k < 3; ++k) {
+    a.command(Vec2(0.0, 60.0), Vec2::Zero());
+    for (int j = 0; j < 4; ++j) a.step(Vec2::Zero());
+  }
+  EXPECT_EQ(a.limited_steps(), 12);
+}
+
 TEST(Actuator, SpeedModeTracksTheSpeedReferenceWithItsGain) {
   ActuatorConfig c;
   c.mode = DriveMode::kSpeed;
@@ -377,6 +396,9 @@ TEST(Actuator, SpeedModeTracksTheSpeedReferenceWithItsGain) {
   const Vec2 f = a.step(Vec2(0.1, 0.1));
   EXPECT_DOUBLE_EQ(f[0], 100.0 * (0.2 - 0.1));
   EXPECT_DOUBLE_EQ(f[1], 200.0 * (0.5 - 0.1));  // the reference clipped to max_speed, and counted
+  EXPECT_EQ(a.limited_steps(), 1);
+  a.command(Vec2::Zero(), Vec2(0.2, -0.3));  // both inside max_speed: not counted
+  a.step(Vec2(0.1, 0.1));
   EXPECT_EQ(a.limited_steps(), 1);
 }
 
