@@ -746,21 +746,48 @@ TEST(Estimator, LongScheduleDesignIsBitIdenticalToItsRecordedCovariances) {
 // the first estimate of a crane at rest 2 m out with a swing is the reading, exactly, since the
 // correction then has nothing to correct; after reset() again.
 TEST(Estimator, FirstEstimateIsTheFirstReading) {
-  SensorConfig s;  // exact readings, every period
-  StateEstimator est(kalman(), s, kT);
-  SensorChain chain(s, kT);
-  Vec6 q;
-  q << 2.0, -1.0, 0.05, -0.03, 0.02, 0.01;
-  for (int round = 0; round < 2; ++round) {
-    chain.reset(q);
-    est.reset();
-    SensorReading r;
-    chain.sample(0, q, r);
-    Estimate e;
-    ASSERT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk);
-    for (int i = 0; i < 6; ++i) EXPECT_EQ(e.q[i], q[i]) << "round " << round << " channel " << i;
-    EXPECT_EQ(e.qd, Vec6::Zero());
-    EXPECT_EQ(e.force, Vec2::Zero());
+  // Exact readings every period, without latency and with 1 and 2 periods of it: the delay line
+  // starts full of the first reading, so its first innovation is 0.
+  for (const double latency : {0.0, kT, 2 * kT}) {
+    SensorConfig s;
+    s.latency.setConstant(latency);
+    StateEstimator est(kalman(), s, kT);
+    SensorChain chain(s, kT);
+    Vec6 q;
+    q << 2.0, -1.0, 0.05, -0.03, 0.02, 0.01;
+    for (int round = 0; round < 2; ++round) {
+      chain.reset(q);
+      est.reset();
+      SensorReading r;
+      chain.sample(0, q, r);
+      Estimate e;
+      ASSERT_EQ(est.update(r, Vec2::Zero(), e), EstimatorStatus::kOk);
+      for (int i = 0; i < 6; ++i)
+        EXPECT_EQ(e.q[i], q[i]) << "latency " << latency << " round " << round << " channel " << i;
+      EXPECT_EQ(e.qd, Vec6::Zero()) << latency;
+      EXPECT_EQ(e.force, Vec2::Zero()) << latency;
+    }
+  }
+}
+
+// The difference estimator's first rate of a channel whose first readings were lost: no
+// difference with nothing before it (the rate stays 0), then the slope over the periods since
+// that first valid reading.
+TEST(Estimator, DifferenceRateStartsAtTheFirstValidReading) {
+  EstimatorConfig c;
+  c.kind = EstimatorKind::kDifference;
+  c.filter_time_constant = 0.0;  // the raw difference
+  c.max_coast = 0.02;
+  StateEstimator est(c, SensorConfig{}, kT);
+  SensorReading r;
+  Estimate e;
+  for (int k = 0; k < 6; ++k) {
+    r.value.setConstant(0.01 * k);
+    r.fresh = k < 3 ? 0x3eu : 0x3fu;  // x lost in the first three periods
+    est.update(r, Vec2::Zero(), e);
+    if (k <= 3) EXPECT_EQ(e.qd[kX], 0.0) << k;
+    else EXPECT_NEAR(e.qd[kX], 0.01 / kT, 1e-9) << k;
+    EXPECT_NEAR(e.qd[kY], k == 0 ? 0.0 : 0.01 / kT, 1e-9) << k;
   }
 }
 
