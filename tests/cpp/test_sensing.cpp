@@ -770,6 +770,26 @@ TEST(Estimator, FirstEstimateIsTheFirstReading) {
   }
 }
 
+// A dropped sample is left out of the correction, as if it had read exactly what the filter
+// predicted: at rest (trolleys anywhere, angles 0) on exact readings the estimate stays the
+// state whichever channel's sample is lost, and however often.
+TEST(Estimator, ADroppedSampleLeavesAnEstimateAtRestWhereItIs) {
+  Vec6 q;
+  q << 2.0, -1.0, 0.0, 0.0, 0.0, 0.0;
+  for (int lost = 0; lost < 6; ++lost) {
+    StateEstimator est(kalman(), SensorConfig{}, kT);
+    SensorReading r;
+    r.value = q;
+    Estimate e;
+    for (int k = 0; k < 20; ++k) {
+      r.fresh = k % 3 == 1 ? static_cast<std::uint8_t>(0x3fu & ~(1u << lost)) : 0x3fu;
+      est.update(r, Vec2::Zero(), e);
+      EXPECT_EQ(e.q, q) << "lost " << lost << " cycle " << k;
+      EXPECT_EQ(e.qd, Vec6::Zero()) << "lost " << lost << " cycle " << k;
+    }
+  }
+}
+
 // The difference estimator's first rate of a channel whose first readings were lost: no
 // difference with nothing before it (the rate stays 0), then the slope over the periods since
 // that first valid reading.
