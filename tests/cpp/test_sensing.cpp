@@ -790,6 +790,44 @@ TEST(Estimator, ADroppedSampleLeavesAnEstimateAtRestWhereItIs) {
   }
 }
 
+// A sample is left out of the correction when it is flagged not fresh exactly as when it is
+// NaN: in motion, the two estimates are the same bit for bit, whichever channel it is.
+TEST(Estimator, ASampleNotFreshIsLeftOutLikeANaNOne) {
+  for (int lost = 0; lost < 6; ++lost) {
+    StateEstimator flagged(kalman(), SensorConfig{}, kT), nan(kalman(), SensorConfig{}, kT);
+    Estimate a, b;
+    for (int k = 0; k < 40; ++k) {
+      SensorReading r;
+      r.value = wave(k);
+      r.fresh = 0x3fu;
+      SensorReading s = r;
+      if (k % 4 == 2) {
+        r.fresh = static_cast<std::uint8_t>(0x3fu & ~(1u << lost));  // the held value stays in r
+        s.value[lost] = std::numeric_limits<double>::quiet_NaN();
+      }
+      flagged.update(r, Vec2::Zero(), a);
+      nan.update(s, Vec2::Zero(), b);
+      EXPECT_EQ(a.q, b.q) << "lost " << lost << " cycle " << k;
+      EXPECT_EQ(a.qd, b.qd) << "lost " << lost << " cycle " << k;
+    }
+  }
+}
+
+// With no fresh sample in its first cycle the estimator starts from the held readings and makes
+// no correction: they are its estimate bit for bit, the sign of a -0.0 included.
+TEST(Estimator, AFirstCycleWithoutFreshSamplesIsTheHeldReadings) {
+  StateEstimator est(kalman(), SensorConfig{}, kT);
+  SensorReading r;
+  r.value.setConstant(-0.0);
+  r.fresh = 0;
+  Estimate e;
+  est.update(r, Vec2::Zero(), e);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(e.q[i], 0.0) << i;
+    EXPECT_TRUE(std::signbit(e.q[i])) << i;
+  }
+}
+
 // The difference estimator's first rate of a channel whose first readings were lost: no
 // difference with nothing before it (the rate stays 0), then the slope over the periods since
 // that first valid reading.

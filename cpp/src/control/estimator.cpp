@@ -106,9 +106,12 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
       any = true;
     }
     if (any) {
-      const double* K = a.gain.data() + static_cast<std::size_t>(phase) * a.n * 3;
+      // Indexed through the vector, not a pointer, so that a checked build (_GLIBCXX_ASSERTIONS,
+      // the mutant builds') stops a read past the table.
+      const std::size_t base = static_cast<std::size_t>(phase) * a.n * 3;
       for (int i = 0; i < a.n; ++i) {
-        const double dx = K[i * 3] * innovation[0] + K[i * 3 + 1] * innovation[1] + K[i * 3 + 2] * innovation[2];
+        const std::size_t k = base + static_cast<std::size_t>(i) * 3;
+        const double dx = a.gain[k] * innovation[0] + a.gain[k + 1] * innovation[1] + a.gain[k + 2] * innovation[2];
         if (i < 7) {
           a.s[i] += dx;
           continue;
