@@ -49,14 +49,17 @@ Mat8 zero_dynamics_by_differences(const CraneParams& p, double l1n, double l2n) 
 TEST(ZeroDynamics, MatrixIsTheLinearisedSwingOnTheSlidingSurface) {
   CraneParams p;
   p.d_1 = 0.05, p.d_2 = 0.07, p.d_3 = 0.11, p.d_4 = 0.13;  // distinct, so a swapped entry shows
-  // The paper's nominal lengths, then nominal lengths that differ from the plant's and each other.
-  for (const auto& [l1n, l2n] : {std::pair{p.l1, p.l2}, std::pair{0.8, 0.35}}) {
-    const Mat8 B = zero_dynamics_matrix(p, l1n, l2n);
-    const Mat8 ref = zero_dynamics_by_differences(p, l1n, l2n);
-    // Central differences of the smooth swing rows: truncation ~h^2, rounding ~1e-16 / h.
-    EXPECT_LE((B - ref).cwiseAbs().maxCoeff(), 1e-7 * ref.cwiseAbs().maxCoeff()) << "l1n " << l1n << "\n"
-                                                                               << B << "\n\n"
-                                                                               << ref;
+  // The paper's plant, then one whose lengths are not 1 m (where l and 1 / l would agree).
+  for (const auto& [l1, l2] : {std::pair{p.l1, p.l2}, std::pair{0.7, 0.45}}) {
+    p.l1 = l1, p.l2 = l2;
+    // Nominal lengths of the plant's, then ones that differ from the plant's and each other.
+    for (const auto& [l1n, l2n] : {std::pair{p.l1, p.l2}, std::pair{0.8, 0.35}}) {
+      const Mat8 B = zero_dynamics_matrix(p, l1n, l2n);
+      const Mat8 ref = zero_dynamics_by_differences(p, l1n, l2n);
+      // Central differences of the smooth swing rows: truncation ~h^2, rounding ~1e-16 / h.
+      EXPECT_LE((B - ref).cwiseAbs().maxCoeff(), 1e-7 * ref.cwiseAbs().maxCoeff())
+          << "l1 " << l1 << " l1n " << l1n << "\n" << B << "\n\n" << ref;
+    }
   }
 }
 
