@@ -3,6 +3,8 @@
 // disturbance built on it.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -86,6 +88,31 @@ TEST(Noise, PortableLogKeepsItsBitsWhereTheSeriesLengthShows) {
   EXPECT_EQ(noise::portable_log(0x1.6b4122e7410d0p-1), -0x1.5f755a50d8c76p-2);  // correctly rounded: ...c77
   EXPECT_EQ(noise::portable_log(0x1.6b3079f4af1acp-1), -0x1.5fa4521ccf515p-2);  // ...516
   EXPECT_EQ(noise::portable_log(0x1.68ede0ec11b97p+0), 0x1.5fbf9eb44b40bp-2);   // correctly rounded
+}
+
+// The reduction to m 2^e at its edges (the scaling thresholds 2^-1000 and 2^1000, the ends of
+// [sqrt(1/2), sqrt(2)) and their neighbours): every result is pinned to its bits (these are also
+// the correctly rounded logs), so that an edge moved by one double shows.
+TEST(Noise, PortableLogKeepsItsBitsAtTheEdgesOfItsReduction) {
+  const std::pair<double, double> golden[] = {
+      {0x1p-1000, -0x1.5a92d6d005c94p+9},
+      {0x1.fffffffffffffp-1001, -0x1.5a92d6d005c94p+9},
+      {0x1.0000000000001p-1000, -0x1.5a92d6d005c94p+9},
+      {0x1p+1000, 0x1.5a92d6d005c94p+9},
+      {0x1.fffffffffffffp+999, 0x1.5a92d6d005c94p+9},
+      {0x1.6a09e667f3bcdp+0, 0x1.62e42fefa39fp-2},
+      {0x1.6a09e667f3bccp+0, 0x1.62e42fefa39eep-2},
+      {0x1.6a09e667f3bcdp-1, -0x1.62e42fefa39eep-2},
+      {0x1.6a09e667f3bccp-1, -0x1.62e42fefa39f1p-2},
+      {0x1.6a09e667f3bcep-1, -0x1.62e42fefa39ebp-2},
+      {0x1.6a09e667f3bcdp-1000, -0x1.5a667a4a07d4cp+9},
+      {0x1.6a09e667f3bcdp+999, 0x1.5a667a4a07d4cp+9},
+      {0x1.6a09e667f3bccp-1001, -0x1.5abf335603bdbp+9},
+      // Reduced to 0x1.6a09e667f3bcdp-1 x 2^32, the low end of the range; taken as the high end
+      // (0x1.6a09e667f3bcdp+0 x 2^31) it rounds one ulp up (a search of both ends x 2^-1100..1100).
+      {0x1.6a09e667f3bcdp+31, 0x1.5d589f2fe5107p+4},
+  };
+  for (const auto& [x, ln] : golden) EXPECT_EQ(noise::portable_log(x), ln) << std::hexfloat << x;
 }
 
 TEST(Noise, PortableLogIsNeverGrosslyWrong) {

@@ -360,7 +360,7 @@ TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
 TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
   // s(T) = max(1, T / 2 ms)^0.75 scales the inner loop's inertia and the four swing weights;
   // at 1-2 ms the design is that of the weights as given, bit for bit.
-  for (double T : {0.001, 0.0015, 0.002, 0.004, 0.006, 0.008, 0.010}) {
+  for (double T : {0.001, 0.0015, 0.002, 0.0025, 0.003, 0.004, 0.006, 0.008, 0.010}) {
     TdeLqrConfig c;
     c.T = T;
     const TdeLqr lqr(c);
