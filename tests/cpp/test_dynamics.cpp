@@ -350,6 +350,21 @@ TEST(Plant, RejectsInvalidStepAndKeepsState) {
   EXPECT_DOUBLE_EQ(plant.time(), 1e-3);
 }
 
+// A step whose stages are all finite can still overflow in RK4's final sums: at 1e308 m/s with
+// no friction or damping on x, the position's weighted sum of the four stage speeds is inf while
+// the speed stays finite. The step is refused, not taken, though only q is non-finite.
+TEST(Plant, AStepThatOverflowsThePositionAloneIsRefused) {
+  CraneParams p;
+  p.f_rx = p.k_rx = p.d_x = 0.0;
+  State s;
+  s.qd[kX] = 1e308;
+  Plant plant(p, s);
+  EXPECT_EQ(plant.step(Vec2::Zero(), Vec6::Zero(), 1e-3), DynamicsStatus::kNonFinite);
+  EXPECT_EQ(plant.state().q, s.q);
+  EXPECT_EQ(plant.state().qd, s.qd);
+  EXPECT_EQ(plant.time(), 0.0);
+}
+
 TEST(Dynamics, SingularAtVerticalHookChart) {
   Vec6 q = Vec6::Zero();
   q[3] = M_PI / 2;
