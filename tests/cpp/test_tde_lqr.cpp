@@ -376,6 +376,21 @@ TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
   EXPECT_EQ(TdeLqr(at2).design_weights(), at2.Q);
 }
 
+// Each axis is designed on its own plane's air damping: the y gain of a crane whose y-plane
+// damping (d_2, d_4) differs from the x-plane's (d_1, d_3) is the x gain of a crane given the
+// y-plane's damping on x, bit for bit (equal moving masses and inertias, so nothing else differs).
+TEST(TdeLqr, TheYAxisIsDesignedOnTheYPlanesDamping) {
+  TdeLqrConfig c;
+  c.nominal.M2 = c.nominal.M1;
+  c.M_const[1] = c.M_const[0];
+  c.nominal.d_1 = 0.05, c.nominal.d_3 = 0.07, c.nominal.d_2 = 0.3, c.nominal.d_4 = 0.2;
+  TdeLqrConfig x_with_y = c;
+  x_with_y.nominal.d_1 = 0.3, x_with_y.nominal.d_3 = 0.2;
+  const Eigen::Matrix<double, 1, 7> y = TdeLqr(c).gain().row(1), x = TdeLqr(x_with_y).gain().row(0);
+  EXPECT_EQ(y, x);
+  EXPECT_NE(y, TdeLqr(c).gain().row(0));  // and the planes' damping does change the gain
+}
+
 TEST(TdeLqr, InertiaBoundNamesTheStiffenedRule) {
   // At 10 ms the inertia is M_const x 5 x 3.34: M_const = 3.5 kg puts it past twice the 25 kg
   // moving mass, which is refused with the bound on M_const that the rule implies.
