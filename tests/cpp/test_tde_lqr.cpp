@@ -170,6 +170,15 @@ TEST(Lqr, ZeroOrderHoldRefusesEachInconsistentShape) {
     }
   }
   EXPECT_NO_THROW(zero_order_hold(A, B, 0.002, Ad, Bd));
+  // and a period that is not > 0 and finite, each kind alone.
+  for (const double T : {0.0, -0.002, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    try {
+      zero_order_hold(A, B, T, Ad, Bd);
+      ADD_FAILURE() << "accepted T = " << T;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("T must be > 0 and finite"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The spectral radius against eigenvalues known in closed form (a rotation scaled by r has
@@ -379,6 +388,18 @@ TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
 // Each axis is designed on its own plane's air damping: the y gain of a crane whose y-plane
 // damping (d_2, d_4) differs from the x-plane's (d_1, d_3) is the x gain of a crane given the
 // y-plane's damping on x, bit for bit (equal moving masses and inertias, so nothing else differs).
+// The inner loop's lag gain gamma = M / m must be below 2: exactly 2 (M_const twice the moving
+// mass at the reference period) is refused, the double below it accepted.
+TEST(TdeLqr, ALagGainOfExactlyTwoIsRefused) {
+  TdeLqrConfig c;
+  const double m = c.nominal.M1 + c.nominal.m1 + c.nominal.m2;
+  c.M_const[0] = 2.0 * m;
+  EXPECT_THROW(TdeLqr{c}, ConfigError);
+  c.M_const[0] = std::nextafter(2.0 * m, 0.0);
+  const TdeLqr lqr(c);
+  EXPECT_LT(lqr.lag_gain()[0], 2.0);
+}
+
 TEST(TdeLqr, TheYAxisIsDesignedOnTheYPlanesDamping) {
   TdeLqrConfig c;
   c.nominal.M2 = c.nominal.M1;
