@@ -265,7 +265,7 @@ TEST(TdeLqr, FailedRiccatiSolveNamesTheWeights) {
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("TdeLqrConfig.Q, R"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("T = 0.002"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at T = 0.002 s, axis x ("), std::string::npos) << msg;  // x, designed first
   }
   TdeLqrConfig heavy;
   heavy.M_const = Vec2(60.0, 1.0);  // 60 kg at 2 ms > twice the 25 kg moving mass of x
