@@ -118,10 +118,10 @@ test: test-cpp test-nomalloc test-install test-python
 # Mutation testing (docs/mutation.md); slow, not part of `make test`. mull is not packaged for
 # Debian 12: the C++ mutants are a seeded sample of one-token mutations of cpp/src
 # (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation. The defaults are the sample
-# measured last, seed 7373 on 22 Dec 2026 (docs/mutation.md); a ctest timeout of 60 s per test,
-# about 100 times the slowest test (0.6 s), bounds a mutant that makes the RT loop hang.
+# measured last, seed 8484 on 22 Dec 2026 (docs/mutation.md); a ctest timeout of 60 s per test,
+# about 30 times the slowest test (Estimator.RiccatiBudgetIsTwoHundredThousandSteps, 1.6-1.9 s in the mutant build), bounds a mutant that makes the RT loop hang.
 CPP_MUTANTS ?= 240
-MUTATION_SEED ?= 7373
+MUTATION_SEED ?= 8484
 mutation: mutation-py mutation-cpp
 	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
 

@@ -365,6 +365,22 @@ TEST(Plant, AStepThatOverflowsThePositionAloneIsRefused) {
   EXPECT_EQ(plant.time(), 0.0);
 }
 
+// force_response refuses a state whose free accelerations qdd_0 overflow although the force map
+// X_F (the mass matrix alone) is finite: a hook swinging at 1e200 rad/s makes the Coriolis terms
+// inf. Nothing is written on failure, as dynamics.hpp states; a NaN rate is refused the same way.
+TEST(Dynamics, ForceResponseRefusesAFreeAccelerationThatOverflows) {
+  for (const double rate : {1e200, std::numeric_limits<double>::quiet_NaN()}) {
+    Vec6 q = Vec6::Zero(), qd = Vec6::Zero();
+    q[kTh1] = 0.1;
+    qd[kTh1] = rate;
+    Eigen::Matrix<double, 6, 2> X_F = Eigen::Matrix<double, 6, 2>::Constant(42.0);
+    Vec6 qdd_0 = Vec6::Constant(42.0);
+    EXPECT_EQ(force_response(CraneParams{}, q, qd, X_F, qdd_0), DynamicsStatus::kNonFinite) << rate;
+    EXPECT_EQ(X_F, (Eigen::Matrix<double, 6, 2>::Constant(42.0))) << rate;
+    EXPECT_EQ(qdd_0, Vec6::Constant(42.0)) << rate;
+  }
+}
+
 TEST(Dynamics, SingularAtVerticalHookChart) {
   Vec6 q = Vec6::Zero();
   q[3] = M_PI / 2;

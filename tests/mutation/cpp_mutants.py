@@ -238,7 +238,7 @@ def write_report(args: argparse.Namespace, every: List[Mutant], sample: List[Mut
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=240, help="mutants in the sample (default 240, as make mutation)")
-    ap.add_argument("--seed", type=int, default=7373, help="seed of the sample (default 7373, as make mutation)")
+    ap.add_argument("--seed", type=int, default=8484, help="seed of the sample (default 8484, as make mutation)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="cores to use, shared by the --parallel slots")
     ap.add_argument("--parallel", type=int, default=min(2, os.cpu_count() or 1),
                     help="mutants built and tested at once, each in its own copy of the sources (default 2)")
