@@ -119,7 +119,8 @@ test: test-cpp test-nomalloc test-install test-python
 # Debian 12: the C++ mutants are a seeded sample of one-token mutations of cpp/src
 # (tests/mutation/cpp_mutants.py), each rebuilt in build/mutation. The defaults are the sample
 # measured last, seed 8484 on 22 Dec 2026 (docs/mutation.md); a ctest timeout of 60 s per test,
-# about 30 times the slowest test (Estimator.RiccatiBudgetIsTwoHundredThousandSteps, 1.6-1.9 s in the mutant build), bounds a mutant that makes the RT loop hang.
+# about 30 times the slowest test (the Riccati budget's, 1.6-1.9 s in the mutant build), bounds
+# a mutant that makes the RT loop hang.
 CPP_MUTANTS ?= 240
 MUTATION_SEED ?= 8484
 mutation: mutation-py mutation-cpp
