@@ -6,10 +6,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "antisway/control/controller.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -43,6 +45,52 @@ py::array_t<T> new_array(std::int64_t rows, int cols) {
   return py::array_t<T>({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
 }
 
+// One numpy array per signal of the log table (the sensing group only when `sensing`), into
+// `arrays` by the signal's name, and the view the loop writes through.
+LogView allocate_log(std::int64_t n, bool sensing, py::dict& arrays) {
+  LogView v;
+  v.capacity = n;
+#define ANTISWAY_LOG_ALLOCATE(name, type, width, group, ...)      \
+  if (LogGroup::group == LogGroup::kAlways || sensing) {          \
+    auto a = new_array<type>(n, width);                           \
+    v.name = a.mutable_data();                                    \
+    arrays[#name] = std::move(a);                                 \
+  }
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_ALLOCATE)
+#undef ANTISWAY_LOG_ALLOCATE
+  return v;
+}
+
+template <class T>
+void blank(T* a, int width, std::int64_t from, std::int64_t n) {
+  if (!a) return;
+  const T value = std::is_floating_point_v<T> ? std::numeric_limits<T>::quiet_NaN() : T{0};
+  std::fill(a + from * width, a + n * width, value);
+}
+
+// Rows [from, n) of every allocated signal: NaN, and 0 for the status codes.
+void blank_rows(const LogView& v, std::int64_t from, std::int64_t n) {
+#define ANTISWAY_LOG_BLANK(name, type, width, ...) blank<type>(v.name, width, from, n);
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_BLANK)
+#undef ANTISWAY_LOG_BLANK
+}
+
+// The log table as Python sees it: _core.log_signals().
+py::list log_signals() {
+  py::list out;
+  for (const LogSignal& s : kLogSignals) {
+    py::dict d;
+    d["name"] = s.name;
+    d["width"] = s.width;
+    d["dtype"] = s.byte ? py::dtype::of<std::uint8_t>().attr("str") : py::dtype::of<double>().attr("str");
+    d["group"] = s.group == LogGroup::kAlways ? "always" : "sensing";
+    d["unit"] = s.unit;
+    d["columns"] = s.columns;
+    d["doc"] = s.doc;
+    out.append(std::move(d));
+  }
+  return out;
+}
 
 py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
              const py_convert::Arg<std::optional<double>>& period) {
@@ -87,40 +135,10 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   const double T = controller->period();
   const std::int64_t n = cfg.num_samples(T);
 
-  auto t = new_array<double>(n, 1), q = new_array<double>(n, 6), qd = new_array<double>(n, 6),
-       q_ref = new_array<double>(n, 2), qd_ref = new_array<double>(n, 2), qdd_ref = new_array<double>(n, 2),
-       force = new_array<double>(n, 2), s = new_array<double>(n, 2), e = new_array<double>(n, 2),
-       f_hat = new_array<double>(n, 2), dist = new_array<double>(n, 6), qdd = new_array<double>(n, 6);
-  auto status = new_array<std::uint8_t>(n, 1), fault = new_array<std::uint8_t>(n, 1);
   // The sensing signals only when there is sensing to log (the ideal chain would copy q, qd, force).
   const bool sensing = cfg.estimated() || !cfg.actuator.ideal();
-  const std::int64_t ns = sensing ? n : 0;
-  auto reading = new_array<double>(ns, 6), q_est = new_array<double>(ns, 6), qd_est = new_array<double>(ns, 6),
-       applied = new_array<double>(ns, 2);
-  auto est_status = new_array<std::uint8_t>(ns, 1);
-  LogView v;
-  v.capacity = n;
-  v.t = t.mutable_data();
-  v.q = q.mutable_data();
-  v.qd = qd.mutable_data();
-  v.q_ref = q_ref.mutable_data();
-  v.qd_ref = qd_ref.mutable_data();
-  v.qdd_ref = qdd_ref.mutable_data();
-  v.force = force.mutable_data();
-  v.s = s.mutable_data();
-  v.e = e.mutable_data();
-  v.f_hat = f_hat.mutable_data();
-  v.disturbance = dist.mutable_data();
-  v.qdd = qdd.mutable_data();
-  v.status = status.mutable_data();
-  v.fault = fault.mutable_data();
-  if (sensing) {
-    v.reading = reading.mutable_data();
-    v.q_est = q_est.mutable_data();
-    v.qd_est = qd_est.mutable_data();
-    v.applied = applied.mutable_data();
-    v.estimator_status = est_status.mutable_data();
-  }
+  py::dict arrays;
+  const LogView v = allocate_log(n, sensing, arrays);
   throw_if(check_simulation(cfg, *controller, v, false));
 
   SimulationSummary sum;
@@ -137,43 +155,8 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   }
   if (signals.error) throw std::move(*signals.error);  // KeyboardInterrupt: the partial log is dropped
   if (law) law->rethrow_if_failed();  // the Python update's exception, which ended the run
-  // Rows after a divergence were never written: NaN, not uninitialised memory.
-  for (std::int64_t k = sum.samples; k < n; ++k) {
-    for (double* a : {v.t}) a[k] = std::numeric_limits<double>::quiet_NaN();
-    for (double* a : {v.q, v.qd, v.disturbance, v.qdd})
-      for (int i = 0; i < 6; ++i) a[6 * k + i] = std::numeric_limits<double>::quiet_NaN();
-    for (double* a : {v.q_ref, v.qd_ref, v.qdd_ref, v.force, v.s, v.e, v.f_hat})
-      for (int i = 0; i < 2; ++i) a[2 * k + i] = std::numeric_limits<double>::quiet_NaN();
-    v.status[k] = 0;
-    v.fault[k] = 0;
-    if (!sensing) continue;
-    for (double* a : {v.reading, v.q_est, v.qd_est})
-      for (int i = 0; i < 6; ++i) a[6 * k + i] = std::numeric_limits<double>::quiet_NaN();
-    for (int i = 0; i < 2; ++i) v.applied[2 * k + i] = std::numeric_limits<double>::quiet_NaN();
-    v.estimator_status[k] = 0;
-  }
-  py::dict arrays;
-  arrays["t"] = t;
-  arrays["q"] = q;
-  arrays["qd"] = qd;
-  arrays["q_ref"] = q_ref;
-  arrays["qd_ref"] = qd_ref;
-  arrays["qdd_ref"] = qdd_ref;
-  arrays["force"] = force;
-  arrays["s"] = s;
-  arrays["e"] = e;
-  arrays["f_hat"] = f_hat;
-  arrays["disturbance"] = dist;
-  arrays["qdd"] = qdd;
-  arrays["status"] = status;
-  arrays["fault"] = fault;
-  if (sensing) {
-    arrays["reading"] = reading;
-    arrays["q_est"] = q_est;
-    arrays["qd_est"] = qd_est;
-    arrays["applied"] = applied;
-    arrays["estimator_status"] = est_status;
-  }
+  // Rows after a divergence were never written: NaN (status codes 0), not uninitialised memory.
+  blank_rows(v, sum.samples, n);
   py::dict out;
   out["arrays"] = arrays;
   out["samples"] = sum.samples;
@@ -195,6 +178,16 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
 }  // namespace
 
 void bind_run(py::module_& m) {
+  m.def("log_signals", &log_signals, R"doc(The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
+
+Returns
+-------
+list of dict
+    One dict per signal: name (its key in _simulate's arrays), width (values per row),
+    dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
+    with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+    coordinate, '{i}' the 1-based index; empty: not a column) and doc.
+)doc");
   m.def("_simulate", &run, py::arg("config"), py::arg("controller"), py::arg("period") = py::none(),
         R"doc(Run the closed loop in C++; use antisway.simulate() instead.
 
@@ -220,14 +213,10 @@ Returns
 -------
 dict
     arrays : dict of numpy.ndarray
-        One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
-        s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
-        under the applied force; status, fault (n,), uint8 codes of ControlStatus and
-        MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
-        (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
-        the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
-        controller was given; applied (n, 2), the drive's force over the first RK4 step;
-        estimator_status (n,), uint8 EstimatorStatus codes.
+        One entry per signal of log_signals(), by its name: one row per control sample k,
+        shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
+        only when the sensing is not ideal (config.estimator.kind not 'truth', or
+        config.actuator not ideal).
     samples : int
         Rows written (fewer than the arrays hold if the run stopped early).
     status : SimulationStatus

@@ -18,7 +18,7 @@ import numpy as np
 from antisway import _core
 from antisway.io import PathLike, atomic_writer
 
-__all__ = ["FORMAT", "FORMAT_VERSION", "MAX_ARRAY_BYTES", "MAX_RESULT_FILE_BYTES", "SENSING_SIGNALS", "SIGNALS",
+__all__ = ["FORMAT", "FORMAT_VERSION", "LOG_SIGNALS", "MAX_ARRAY_BYTES", "MAX_RESULT_FILE_BYTES", "SENSING_SIGNALS", "SIGNALS",
            "ResultFileError", "read_result_file", "write_result_file"]
 
 #: What ``meta["format"]`` says of an antisway result.
@@ -69,17 +69,15 @@ def write_result_file(path: PathLike, meta: Mapping[str, Any], scenario_toml: st
         np.savez(fh, **entries)  # type: ignore[arg-type]
 
 
+#: The C++ log table (``_core.log_signals()``), in log order: one dict per signal with its name,
+#: width, dtype, group, unit, to_pandas column pattern and doc.
+LOG_SIGNALS: Tuple[Dict[str, Any], ...] = tuple(_core.log_signals())
 #: Every signal a run logs: name -> (columns, dtype); a 1-column signal has shape (n,). The
 #: sensing signals are logged only with a sensing chain (non-ideal sensors, estimator or drive).
-SIGNALS: Dict[str, Tuple[int, str]] = {
-    "t": (1, "<f8"), "q": (6, "<f8"), "qd": (6, "<f8"), "qdd": (6, "<f8"), "q_ref": (2, "<f8"),
-    "qd_ref": (2, "<f8"), "qdd_ref": (2, "<f8"), "force": (2, "<f8"), "s": (2, "<f8"), "e": (2, "<f8"),
-    "f_hat": (2, "<f8"), "disturbance": (6, "<f8"), "status": (1, "|u1"), "fault": (1, "|u1"),
-}
-SENSING_SIGNALS: Dict[str, Tuple[int, str]] = {
-    "reading": (6, "<f8"), "q_est": (6, "<f8"), "qd_est": (6, "<f8"), "applied": (2, "<f8"),
-    "estimator_status": (1, "|u1"),
-}
+SIGNALS: Dict[str, Tuple[int, str]] = {s["name"]: (s["width"], s["dtype"]) for s in LOG_SIGNALS
+                                       if s["group"] == "always"}
+SENSING_SIGNALS: Dict[str, Tuple[int, str]] = {s["name"]: (s["width"], s["dtype"]) for s in LOG_SIGNALS
+                                               if s["group"] == "sensing"}
 _LIMITS = _core.limits()
 #: Most bytes of the signals of one result: a run's log never exceeds the simulator's budget.
 MAX_ARRAY_BYTES = int(_LIMITS["max_log_bytes"])

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from antisway._core import Controller, SimulationStatus, __version__
-from antisway._result_file import write_result_file
+from antisway._result_file import LOG_SIGNALS, write_result_file
 from antisway.animation import animate_results
 from antisway.controllers import resolve
 from antisway.io import PathLike, atomic_writer
@@ -30,6 +30,27 @@ if TYPE_CHECKING:  # pragma: no cover - third-party types only
 __all__ = ["SimulationResult"]
 
 _COORDS = ("x", "y", "th1", "th2", "th3", "th4")
+
+
+def signal_columns(signal: Dict[str, Any]) -> Tuple[str, ...]:
+    """The :meth:`SimulationResult.to_pandas` columns of one signal of the log table.
+
+    Parameters
+    ----------
+    signal : dict
+        One entry of ``_core.log_signals()``.
+
+    Returns
+    -------
+    tuple of str
+        One name per column of the signal (its ``columns`` pattern with ``{c}`` the coordinate
+        and ``{i}`` the 1-based index); empty for a signal kept out of the frame.
+    """
+    pattern, width = signal["columns"], int(signal["width"])
+    if not pattern:
+        return ()
+    coords = _COORDS[:width]
+    return tuple(pattern.format(c=coords[j] if j < len(coords) else "", i=j + 1) for j in range(width))
 
 
 def _plain(v: Any) -> Any:
@@ -301,37 +322,25 @@ class SimulationResult:
         Returns
         -------
         pandas.DataFrame
-            Columns ``x, y, th1..th4``, their rates (``xd``, ..., ``th4d``), accelerations
-            (``xdd``, ...), ``x_ref, y_ref``, ``e_x, e_y`` (tracking error), ``s_x, s_y``,
-            ``F_x, F_y``, ``f_hat_x, f_hat_y``, ``D1..D6`` and ``status``; with a sensing chain
-            also the readings (``x_meas``, ...), the estimate the controller was given
-            (``x_est``, ..., ``xd_est``, ...) and the applied force (``F_x_applied``, ...).
+            The columns of every logged signal, in log order, as the log table names them
+            (``_core.log_signals()``, :func:`signal_columns`): ``x, y, th1..th4``, their rates
+            (``xd``, ..., ``th4d``), ``x_ref, y_ref``, ``F_x, F_y``, ``s_x, s_y``,
+            ``f_hat_x, f_hat_y``, ``D1..D6``, the accelerations (``xdd``, ...) and ``status``;
+            with a sensing chain also the readings (``x_meas``, ...), the estimate the
+            controller was given (``x_est``, ..., ``xd_est``, ...) and the applied force
+            (``F_x_applied``, ...); then ``e_x, e_y``, the tracking error.
         """
         import pandas as pd
 
         cols: Dict[str, np.ndarray] = {}
-        for j, c in enumerate(_COORDS):
-            cols[c] = self.q[:, j]
-        for j, c in enumerate(_COORDS):
-            cols[c + "d"] = self.qd[:, j]
-        for j, c in enumerate(_COORDS):
-            cols[c + "dd"] = self.qdd[:, j]
+        for signal in LOG_SIGNALS:
+            data = self._arrays.get(signal["name"])
+            if data is None:
+                continue
+            for j, c in enumerate(signal_columns(signal)):
+                cols[c] = data if data.ndim == 1 else data[:, j]
         for j, c in enumerate(("x", "y")):
-            cols[f"{c}_ref"] = self.reference[:, j]
             cols[f"e_{c}"] = self.tracking_error[:, j]
-            cols[f"s_{c}"] = self.sliding_surface[:, j]
-            cols[f"F_{c}"] = self.force[:, j]
-            cols[f"f_hat_{c}"] = self.f_hat[:, j]
-        for j in range(6):
-            cols[f"D{j + 1}"] = self.disturbance[:, j]
-        cols["status"] = self.control_status
-        if "q_est" in self._arrays:
-            for j, c in enumerate(_COORDS):
-                cols[f"{c}_meas"] = self.readings[:, j]
-                cols[f"{c}_est"] = self.estimated_q[:, j]
-                cols[f"{c}d_est"] = self.estimated_qd[:, j]
-            for j, c in enumerate(("x", "y")):
-                cols[f"F_{c}_applied"] = self.applied_force[:, j]
         return pd.DataFrame(cols, index=pd.Index(self.time, name="t"))
 
     def controller_description(self) -> Dict[str, Any]:

@@ -15,7 +15,9 @@
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/model/actuator.hpp"
 #include "antisway/model/dynamics.hpp"
+#include "antisway/model/integrator.hpp"
 #include "antisway/model/noise.hpp"
+#include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
@@ -814,6 +816,208 @@ TEST(Simulation, LogRowsAreConsistent) {
   }
   EXPECT_EQ(log.q[0], 0.1);
   EXPECT_EQ(log.q[2], 0.052);
+}
+
+// ---------------------------------------------------------------- the loop's phases (closed_loop.hpp)
+
+// A constant command, for the phases' tests.
+class FixedForce final : public Controller {
+ public:
+  ControlStatus update(const Measurement&, const ReferenceSample& r, double, ControlOutput& out) noexcept override {
+    out = ControlOutput{};
+    out.force = Vec2(10.0, -5.0);
+    out.unclipped = out.force;
+    out.reference = r;
+    return ControlStatus::kOk;
+  }
+  void reset() noexcept override {}
+  double period() const noexcept override { return kPeriod; }
+  const char* name() const noexcept override { return "fixed_force"; }
+};
+
+TEST(ClosedLoopPhases, DueMovesAreGivenAtTheFirstSampleAtOrAfterTheirTime) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  Move a = paper_move(), b = paper_move();
+  a.at = 0.0;
+  b.at = 0.003;
+  cfg.moves = {a, b, b};
+  FixedForce c;
+  ClosedLoop loop(cfg, c);
+  loop.reset();
+  loop.apply_due_moves(0.0);
+  EXPECT_EQ(loop.summary().moves_applied, 1);
+  loop.apply_due_moves(0.002);
+  EXPECT_EQ(loop.summary().moves_applied, 1);
+  loop.apply_due_moves(0.004);
+  EXPECT_EQ(loop.summary().moves_applied, 3);
+  loop.reset();
+  EXPECT_EQ(loop.summary().moves_applied, 0);
+}
+
+TEST(ClosedLoopPhases, MeasureGivesTheExactStateWithoutAnEstimatorAndTheEstimateWithOne) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  cfg.initial.q << 0.1, 0.2, 0.01, 0.02, 0.03, 0.04;
+  FixedForce c;
+  ClosedLoop exact(cfg, c);
+  exact.reset();
+  const Measurement& m = exact.measure(0);
+  EXPECT_EQ(m.q, cfg.initial.q);
+  EXPECT_EQ(m.qd, cfg.initial.qd);
+  EXPECT_EQ(exact.reading(), cfg.initial.q);
+
+  cfg.sensors = sensor_preset("industrial");
+  cfg.estimator.kind = EstimatorKind::kKalman;
+  ClosedLoop sensed(cfg, c);
+  sensed.reset();
+  SensorChain sensors(cfg.sensors, kPeriod);  // the same chain, seed and schedule
+  sensors.reset(cfg.initial.q);
+  SensorReading expected;
+  sensors.sample(0, cfg.initial.q, expected);
+  const Measurement& e = sensed.measure(0);
+  for (int i = 0; i < 6; ++i) {
+    const double got = sensed.reading()[i], want = expected.value[i];
+    EXPECT_TRUE(got == want || (std::isnan(got) && std::isnan(want))) << i;
+  }
+  EXPECT_TRUE(e.q.allFinite());
+  EXPECT_NE(e.q, cfg.initial.q);  // the estimate of noisy readings, not the state
+}
+
+TEST(ClosedLoopPhases, ControlAppliesTheCommandOrTheDrivesResponseToIt) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  FixedForce c;
+  ClosedLoop ideal(cfg, c);
+  ideal.reset();
+  ideal.measure(0);
+  EXPECT_EQ(ideal.control(0.0), Vec2(10.0, -5.0));
+  EXPECT_EQ(ideal.output().force, Vec2(10.0, -5.0));
+
+  cfg.actuator = actuator_preset("industrial");
+  ClosedLoop driven(cfg, c);
+  driven.reset();
+  driven.measure(0);
+  Actuator drive(cfg.actuator, kPeriod, cfg.substeps);
+  drive.reset(cfg.initial.qd.head<2>());
+  drive.command(Vec2(10.0, -5.0), Vec2::Constant(kNaN));
+  const Vec2 want = drive.step(cfg.initial.qd.head<2>());
+  EXPECT_EQ(driven.control(0.0), want);
+  EXPECT_NE(want, Vec2(10.0, -5.0));  // the drive's lag and rate limit act
+}
+
+TEST(ClosedLoopPhases, EvaluatePlantGivesTheDisturbanceAndTheTrueAcceleration) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  cfg.initial.q << 0.0, 0.0, 0.05, 0.05, 0.05, 0.05;
+  FixedForce c;
+  ClosedLoop loop(cfg, c);
+  loop.reset();
+  loop.measure(0);
+  loop.control(0.0);
+  loop.evaluate_plant(0, 0.0, false);
+  DisturbanceEvaluator d(cfg.disturbance, kPeriod, cfg.substeps);
+  const Vec6 d0 = d.at(0.0, 0);
+  EXPECT_EQ(loop.disturbance_now(), d0);
+  EXPECT_TRUE(loop.qdd().array().isNaN().all());  // not asked for
+  loop.evaluate_plant(0, 0.0, true);
+  Vec6 qdd;
+  ASSERT_EQ(forward_dynamics(cfg.plant, cfg.initial.q, cfg.initial.qd, Vec2(10.0, -5.0), d0, qdd), DynamicsStatus::kOk);
+  EXPECT_EQ(loop.qdd(), qdd);
+}
+
+TEST(ClosedLoopPhases, LogWritesEverySignalOfTheTableIntoItsRowAndCountsTheSample) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  cfg.initial.q << 0.1, 0.2, 0.01, 0.02, 0.03, 0.04;
+  FixedForce c;
+  ClosedLoop loop(cfg, c);
+  loop.reset();
+  loop.measure(1);
+  loop.control(0.002);
+  loop.evaluate_plant(1, 0.002, true);
+  SimulationLog log(3);
+  loop.log(log.view(), 1, 0.002);
+  EXPECT_EQ(log.t[1], 0.002);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(log.q[6 + i], cfg.initial.q[i]);
+    EXPECT_EQ(log.q_est[6 + i], cfg.initial.q[i]);
+    EXPECT_EQ(log.reading[6 + i], cfg.initial.q[i]);
+    EXPECT_EQ(log.qdd[6 + i], loop.qdd()[i]);
+    EXPECT_EQ(log.q[i], 0.0);  // the other rows untouched
+    EXPECT_EQ(log.q[12 + i], 0.0);
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(log.force[2 + i], loop.output().force[i]);
+    EXPECT_EQ(log.applied[2 + i], loop.applied()[i]);
+    EXPECT_EQ(log.q_ref[2 + i], loop.reference().pos[i]);
+  }
+  EXPECT_EQ(log.status[1], static_cast<std::uint8_t>(ControlStatus::kOk));
+  EXPECT_EQ(loop.summary().samples, 2);
+  EXPECT_EQ(loop.summary().t_end, 0.002);
+  // Every signal of the table has its row in a SimulationLog and costs its bytes.
+  std::int64_t bytes = 0;
+#define ANTISWAY_TEST_SIGNAL_BYTES(name, type, width, ...) \
+  EXPECT_EQ(log.name.size(), static_cast<std::size_t>(3 * width)) << #name; \
+  bytes += static_cast<std::int64_t>(sizeof(type)) * width;
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_TEST_SIGNAL_BYTES)
+#undef ANTISWAY_TEST_SIGNAL_BYTES
+  EXPECT_EQ(bytes, kLogBytesPerSample + kSensingLogBytesPerSample);
+}
+
+TEST(ClosedLoopPhases, AdvancePlantIsSubstepsRk4StepsUnderTheHeldForce) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  cfg.initial.q << 0.0, 0.0, 0.05, -0.05, 0.05, -0.05;
+  FixedForce c;
+  ClosedLoop loop(cfg, c);
+  loop.reset();
+  loop.measure(0);
+  loop.control(0.0);
+  loop.evaluate_plant(0, 0.0, true);
+  ASSERT_TRUE(loop.advance_plant(0, 0.0));
+  State s = cfg.initial;
+  const double h = kPeriod / cfg.substeps;
+  for (int j = 0; j < cfg.substeps; ++j)
+    ASSERT_EQ(rk4_step(cfg.plant, s, h, Vec2(10.0, -5.0), Vec6::Zero()), DynamicsStatus::kOk);
+  EXPECT_EQ(loop.state().q, s.q);  // bit for bit
+  EXPECT_EQ(loop.state().qd, s.qd);
+}
+
+TEST(ClosedLoopPhases, AdvancePlantStopsAtADivergenceWithItsTime) {
+  SimulationConfig cfg;
+  cfg.duration = 0.01;
+  cfg.divergence_angle = 0.01;
+  cfg.initial.q << 0.0, 0.0, 0.0099, 0.0, 0.0, 0.0;
+  cfg.initial.qd << 0.0, 0.0, 5.0, 0.0, 0.0, 0.0;  // beyond 0.01 rad within the first RK4 step
+  FixedForce c;
+  ClosedLoop loop(cfg, c);
+  loop.reset();
+  loop.measure(0);
+  loop.control(0.0);
+  loop.evaluate_plant(0, 0.0, false);
+  EXPECT_FALSE(loop.advance_plant(0, 0.0));
+  EXPECT_EQ(loop.summary().status, SimulationStatus::kDiverged);
+  EXPECT_NE(std::string(loop.summary().reason).find("diverged at t = 0.000500 s"), std::string::npos)
+      << loop.summary().reason;
+}
+
+TEST(ClosedLoopPhases, RunAsksTheInterruptPollEveryKInterruptPollSamples) {
+  SimulationConfig cfg;
+  cfg.duration = 3.0 * kInterruptPollSamples * kPeriod;
+  FixedForce c;
+  cfg.initial.q.setZero();
+  struct Count {
+    int calls = 0;
+    static bool poll(void* self) { return ++static_cast<Count*>(self)->calls == 2; }
+  } count;
+  ClosedLoop loop(cfg, c);
+  SimulationLog log(loop.samples());
+  const SimulationSummary sum = loop.run(log.view(), InterruptPoll{&Count::poll, &count});
+  EXPECT_EQ(count.calls, 2);
+  EXPECT_EQ(sum.status, SimulationStatus::kInterrupted);
+  EXPECT_EQ(sum.samples, 2 * kInterruptPollSamples);
 }
 
 }  // namespace

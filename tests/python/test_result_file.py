@@ -159,3 +159,11 @@ def test_the_signal_table_is_what_the_simulator_logs():
         for k, a in r.arrays.items():
             cols, dtype = names[k]
             assert a.shape == ((r.samples,) if cols == 1 else (r.samples, cols)) and a.dtype == np.dtype(dtype), k
+
+
+def test_the_files_signals_are_the_log_tables():
+    table = antisway._core.log_signals()
+    assert _result_file.SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table if s["group"] == "always"}
+    assert _result_file.SENSING_SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table
+                                            if s["group"] == "sensing"}
+    assert len(_result_file.SIGNALS) + len(_result_file.SENSING_SIGNALS) == len(table)

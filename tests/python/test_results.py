@@ -228,3 +228,47 @@ def test_importing_antisway_does_not_import_matplotlib_or_pandas():
     code = "import sys, antisway; print('matplotlib' in sys.modules, 'pandas' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert out == ["False", "False"]
+
+
+def test_signal_columns_expand_the_tables_pattern():
+    from antisway.result import signal_columns
+
+    assert signal_columns({"columns": "D{i}", "width": 6}) == ("D1", "D2", "D3", "D4", "D5", "D6")
+    assert signal_columns({"columns": "{c}d", "width": 6})[2:] == ("th1d", "th2d", "th3d", "th4d")
+    assert signal_columns({"columns": "F_{c}_applied", "width": 2}) == ("F_x_applied", "F_y_applied")
+    assert signal_columns({"columns": "status", "width": 1}) == ("status",)
+    assert signal_columns({"columns": "", "width": 2}) == ()
+
+
+def test_the_log_table_describes_the_arrays_the_result_file_and_the_frame(tmp_path):
+    """Every signal is one row of the C++ log table (_core.log_signals()): the run's arrays, the
+    bytes per sample, the result file and to_pandas() follow from it, so a new row reaches all."""
+    from antisway.result import signal_columns
+
+    table = _core.log_signals()
+    sensing = antisway.scenario1().replace(duration=0.2, **antisway.sensing_chain("industrial"))
+    r = antisway.simulate(sensing, "tde_lqr")
+    assert list(r.arrays) == [s["name"] for s in table]
+    ideal = antisway.simulate(antisway.scenario1().replace(duration=0.2), "tde_lqr")
+    assert list(ideal.arrays) == [s["name"] for s in table if s["group"] == "always"]
+    for s in table:
+        a = r.arrays[s["name"]]
+        assert a.dtype == np.dtype(s["dtype"]), s["name"]
+        assert a.shape == ((r.samples,) if s["width"] == 1 else (r.samples, s["width"])), s["name"]
+        assert s["unit"] is not None and s["doc"], s["name"]
+    limits = _core.limits()
+    for group, key in (("always", "log_bytes_per_sample"), ("sensing", "sensing_log_bytes_per_sample")):
+        assert sum(s["width"] * np.dtype(s["dtype"]).itemsize for s in table if s["group"] == group) == limits[key]
+    path = tmp_path / "run.npz"
+    r.save(path)
+    back = antisway.load_result(path)
+    assert list(back.arrays) == [s["name"] for s in table]
+    for name, a in r.arrays.items():
+        np.testing.assert_array_equal(back.arrays[name], a)
+    df = r.to_pandas()
+    expected = [c for s in table for c in signal_columns(s)] + ["e_x", "e_y"]
+    assert list(df.columns) == expected
+    for s in table:
+        a = r.arrays[s["name"]]
+        for j, c in enumerate(signal_columns(s)):
+            np.testing.assert_array_equal(df[c].to_numpy(), a if a.ndim == 1 else a[:, j])

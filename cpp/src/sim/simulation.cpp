@@ -1,5 +1,7 @@
 #include "antisway/sim/simulation.hpp"
 
+#include <type_traits>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -7,16 +9,55 @@
 #include <string>
 
 #include "antisway/core/fp_mode.hpp"
+#include "antisway/sim/closed_loop.hpp"
 #include "antisway/model/integrator.hpp"
 
 namespace antisway {
 namespace {
 
-template <int N>
+// Row `row` of a log signal of width N; a null pointer skips the signal.
+template <int N, class T>
+void put(T* dst, std::int64_t row, T v) noexcept {
+  static_assert(N == 1, "a scalar value fills a signal of width 1");
+  if (dst) dst[row] = v;
+}
+
+template <int N, class T>
 void put(double* dst, std::int64_t row, const Eigen::Matrix<double, N, 1>& v) noexcept {
+  static_assert(std::is_same_v<T, double>, "a vector value fills a signal of doubles");
   if (!dst) return;
   for (int i = 0; i < N; ++i) dst[row * N + i] = v[i];
 }
+
+// D at the RK4 stage times of period k. D is a function of time, and the end of one RK4 step is
+// usually the start of the next (and t_k itself the first stage), so each distinct stage time is
+// evaluated once (the same call on the same double, hence bit-identical values). Two slots:
+// rk4_step keeps a reference to the midpoint value while it asks for the end value.
+class StageDisturbance {
+ public:
+  StageDisturbance(DisturbanceEvaluator& d, std::int64_t k, double t, const Vec6& d_now, bool held) noexcept
+      : d_(d), k_(k), held_(held), d_now_(d_now), tau_{t, std::numeric_limits<double>::quiet_NaN()},
+        value_{d_now, d_now} {}
+
+  const Vec6& operator()(double tau) noexcept {
+    if (held_) return d_now_;
+    for (int i = 0; i < 2; ++i)
+      if (tau_[i] == tau) return value_[i];
+    slot_ ^= 1;
+    tau_[slot_] = tau;
+    value_[slot_] = d_.at(tau, k_);
+    return value_[slot_];
+  }
+
+ private:
+  DisturbanceEvaluator& d_;
+  std::int64_t k_;
+  bool held_;
+  const Vec6& d_now_;
+  double tau_[2];
+  Vec6 value_[2];
+  int slot_ = 0;
+};
 
 }  // namespace
 
@@ -131,38 +172,17 @@ std::int64_t SimulationConfig::num_samples(double T) const noexcept {
 
 SimulationLog::SimulationLog(std::int64_t rows) : rows_(rows) {
   const auto n = static_cast<std::size_t>(rows);
-  t.resize(n);
-  for (auto* v : {&q, &qd, &disturbance, &qdd}) v->resize(6 * n);
-  for (auto* v : {&q_ref, &qd_ref, &qdd_ref, &force, &s, &e, &f_hat}) v->resize(2 * n);
-  status.resize(n);
-  fault.resize(n);
-  for (auto* v : {&reading, &q_est, &qd_est}) v->resize(6 * n);
-  applied.resize(2 * n);
-  estimator_status.resize(n);
+#define ANTISWAY_LOG_RESIZE(name, type, width, ...) name.resize(width * n);
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_RESIZE)
+#undef ANTISWAY_LOG_RESIZE
 }
 
 LogView SimulationLog::view() noexcept {
   LogView v;
   v.capacity = rows_;
-  v.t = t.data();
-  v.q = q.data();
-  v.qd = qd.data();
-  v.q_ref = q_ref.data();
-  v.qd_ref = qd_ref.data();
-  v.qdd_ref = qdd_ref.data();
-  v.force = force.data();
-  v.s = s.data();
-  v.e = e.data();
-  v.f_hat = f_hat.data();
-  v.disturbance = disturbance.data();
-  v.qdd = qdd.data();
-  v.status = status.data();
-  v.fault = fault.data();
-  v.reading = reading.data();
-  v.q_est = q_est.data();
-  v.qd_est = qd_est.data();
-  v.applied = applied.data();
-  v.estimator_status = estimator_status.data();
+#define ANTISWAY_LOG_WIRE(name, ...) v.name = name.data();
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_WIRE)
+#undef ANTISWAY_LOG_WIRE
   return v;
 }
 
@@ -199,7 +219,7 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                    "large enough for a plant step T / substeps <= " + format_value(kMaxPlantStep) +
                                        " s (here " + format_value(h) + " s)");
   // No log is exactly the budget (neither row size divides it), so `>` and `>=` refuse the same
-  // runs: docs/mutation_equivalent.toml counts on that.
+  // runs.
   static_assert(kMaxLogBytes % kLogBytesPerSample != 0 &&
                 kMaxLogBytes % (kLogBytesPerSample + kSensingLogBytesPerSample) != 0);
   const std::int64_t per_sample =
@@ -222,155 +242,159 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
   return {};
 }
 
+ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
+    : config_(config),
+      controller_(controller),
+      T_(controller.period()),
+      h_(T_ / config.substeps),
+      samples_(config.num_samples(T_)),
+      estimated_(config.estimated()),
+      driven_(!config.actuator.ideal()),
+      held_disturbance_(config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
+                        config.disturbance.kind == DisturbanceKind::kNone),
+      reference_(config.reference_limits),
+      disturbance_(config.disturbance, T_, config.substeps),
+      state_(config.initial) {
+  if (estimated_) {
+    sensors_.emplace(config.sensors, T_);
+    estimator_.emplace(config.estimator, config.sensors, T_);
+  }
+  if (driven_) drive_.emplace(config.actuator, T_, config.substeps);
+}
+
+void ClosedLoop::reset() noexcept {
+  controller_.reset();
+  reference_.reset(config_.reference_start, 0.0);
+  summary_ = SimulationSummary{};
+  state_ = config_.initial;
+  next_move_ = 0;
+  last_command_ = Vec2::Zero();
+  if (sensors_) sensors_->reset(state_.q);
+  if (estimator_) estimator_->reset();
+  if (drive_) drive_->reset(state_.qd.head<2>());
+}
+
+// A move is given at the first sample at or after its time (within rounding of k T).
+void ClosedLoop::apply_due_moves(double t) noexcept {
+  const std::size_t num_moves = config_.moves.size();
+  while (next_move_ < num_moves && config_.moves[next_move_].at <= t + 1e-9 * T_) {
+    const Move& mv = config_.moves[next_move_++];
+    if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
+    ++summary_.moves_applied;
+  }
+}
+
+// Without an estimator the controller is given the exact state.
+const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
+  if (!estimated_) {
+    given_.q = state_.q;
+    given_.qd = state_.qd;
+    estimator_status_ = 0;
+    return given_;
+  }
+  sensors_->sample(k, state_.q, reading_);
+  const EstimatorStatus es = estimator_->update(reading_, last_command_, estimate_);
+  if (es == EstimatorStatus::kCoasting) ++summary_.estimator_coasting;
+  else if (es == EstimatorStatus::kFault) ++summary_.estimator_faults;
+  given_.q = estimate_.q;
+  given_.qd = estimate_.qd;
+  estimator_status_ = static_cast<std::uint8_t>(es);
+  return given_;
+}
+
+// The force over the first RK4 step: the command itself, or the drive's response to it.
+const Vec2& ClosedLoop::control(double t) noexcept {
+  reference_sample_ = reference_.sample(t);
+  controller_.update(given_, reference_sample_, t, out_);
+  last_command_ = out_.force;
+  applied_ = out_.force;
+  if (drive_) {
+    drive_->command(out_.force, out_.speed);
+    applied_ = drive_->step(state_.qd.head<2>());
+  }
+  return applied_;
+}
+
+// The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11); it is
+// also the first RK4 stage of the period (same state, force and D(t)), so advance_plant reuses it.
+void ClosedLoop::evaluate_plant(std::int64_t k, double t, bool need_qdd) noexcept {
+  d_now_ = disturbance_.at(t, k);
+  qdd_ = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+  have_qdd_ = need_qdd && forward_dynamics(config_.plant, state_.q, state_.qd, applied_, d_now_, qdd_) ==
+                              DynamicsStatus::kOk;
+}
+
+void ClosedLoop::log(const LogView& view, std::int64_t k, double t) noexcept {
+  const LogRow row{t, state_, reference_sample_, out_, d_now_, qdd_, reading(), given_, applied_, estimator_status_};
+#define ANTISWAY_LOG_WRITE(name, type, width, group, unit, columns, doc, value) \
+  put<width, type>(view.name, k, value);
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_WRITE)
+#undef ANTISWAY_LOG_WRITE
+  if (out_.status == ControlStatus::kSaturated) ++summary_.saturated_samples;
+  else if (out_.status != ControlStatus::kOk) ++summary_.faulty_samples;
+  summary_.samples = k + 1;
+  summary_.t_end = t;
+}
+
+bool ClosedLoop::advance_plant(std::int64_t k, double t) noexcept {
+  StageDisturbance d(disturbance_, k, t, d_now_, held_disturbance_);
+  Vec2 applied = applied_;
+  for (int j = 0; j < config_.substeps; ++j) {
+    const double tj = t + j * h_;
+    if (drive_ && j > 0) applied = drive_->step(state_.qd.head<2>());
+    const DynamicsStatus ds = j == 0 && have_qdd_ ? rk4_step_from(config_.plant, state_, tj, h_, applied, qdd_, d)
+                                                  : rk4_step(config_.plant, state_, tj, h_, applied, d);
+    if (ds != DynamicsStatus::kOk) {
+      summary_.status = SimulationStatus::kPlantFailure;
+      std::snprintf(summary_.reason, sizeof summary_.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
+      return false;
+    }
+    if (diverged(state_, config_.divergence_angle)) {
+      summary_.status = SimulationStatus::kDiverged;
+      std::snprintf(summary_.reason, sizeof summary_.reason,
+                    "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h_,
+                    config_.divergence_angle);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ClosedLoop::interrupted(const InterruptPoll& interrupt, std::int64_t k, double t) noexcept {
+  if (!interrupt.poll || k == 0 || k % kInterruptPollSamples != 0 || !interrupt.poll(interrupt.context)) return false;
+  summary_.status = SimulationStatus::kInterrupted;
+  std::snprintf(summary_.reason, sizeof summary_.reason, "interrupted at t = %.6f s", t);
+  return true;
+}
+
+SimulationSummary ClosedLoop::finish() noexcept {
+  if (sensors_) summary_.dropped_readings = sensors_->dropped_total();
+  if (drive_) summary_.actuator_limited = drive_->limited_steps();
+  return summary_;
+}
+
+SimulationSummary ClosedLoop::run(const LogView& view, InterruptPoll interrupt) noexcept {
+  const ScopedFlushToZero ftz;
+  reset();
+  for (std::int64_t k = 0; k < samples_; ++k) {
+    const double t = static_cast<double>(k) * T_;  // no accumulated rounding
+    if (interrupted(interrupt, k, t)) break;
+    apply_due_moves(t);
+    measure(k);
+    control(t);
+    evaluate_plant(k, t, view.qdd != nullptr);
+    log(view, k, t);
+    if (k + 1 == samples_ || !advance_plant(k, t)) break;
+  }
+  return finish();
+}
+
 SimulationSummary simulate(const SimulationConfig& config, Controller& controller, const LogView& log,
                            InterruptPoll interrupt) {
-  // The estimator is not built twice: its construction below runs its own checks (ConfigError).
+  // The estimator is not built twice: the ClosedLoop's construction runs its own checks (ConfigError).
   throw_if(check_simulation(config, controller, log, false));
-  OnlineReference reference(config.reference_limits);
-  DisturbanceEvaluator disturbance(config.disturbance, controller.period(), config.substeps);  // allocates
-  const double T = controller.period();
-  // The chain between plant and controller, built before the loop (they allocate).
-  const bool estimated = config.estimated(), driven = !config.actuator.ideal();
-  std::optional<SensorChain> sensors;
-  std::optional<StateEstimator> estimator;
-  std::optional<Actuator> drive;
-  if (estimated) {
-    sensors.emplace(config.sensors, T);
-    estimator.emplace(config.estimator, config.sensors, T);
-  }
-  if (driven) drive.emplace(config.actuator, T, config.substeps);
-
-  // ---- from here on: no allocation, no exceptions; subnormals flushed (fp_mode.hpp) ----
-  const ScopedFlushToZero ftz;
-  controller.reset();
-  reference.reset(config.reference_start, 0.0);
-  SimulationSummary sum;
-  State state = config.initial;
-  if (sensors) sensors->reset(state.q);
-  if (estimator) estimator->reset();
-  if (drive) drive->reset(state.qd.head<2>());
-  SensorReading reading;
-  Estimate estimate;
-  Vec2 last_command = Vec2::Zero();  // the force commanded over the last period (the estimator's input)
-  auto done = [&]() -> SimulationSummary {
-    if (sensors) sum.dropped_readings = sensors->dropped_total();
-    if (drive) sum.actuator_limited = drive->limited_steps();
-    return sum;
-  };
-  const std::int64_t n = config.num_samples(T);
-  const double h = T / config.substeps;
-  const std::size_t num_moves = config.moves.size();
-  std::size_t next_move = 0;
-  ControlOutput out;
-  // Noise is held over the control period: one draw per period serves every RK4 stage.
-  const bool held_disturbance = config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
-                                config.disturbance.kind == DisturbanceKind::kNone;
-  for (std::int64_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * T;  // no accumulated rounding
-    if (interrupt.poll && k > 0 && k % kInterruptPollSamples == 0 && interrupt.poll(interrupt.context)) {
-      sum.status = SimulationStatus::kInterrupted;
-      std::snprintf(sum.reason, sizeof sum.reason, "interrupted at t = %.6f s", t);
-      return done();
-    }
-    // A move is given at the first sample at or after its time (within rounding of k T).
-    while (next_move < num_moves && config.moves[next_move].at <= t + 1e-9 * T) {
-      const Move& mv = config.moves[next_move++];
-      if (reference.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++sum.moves_limited;
-      ++sum.moves_applied;
-    }
-    const ReferenceSample r = reference.sample(t);
-    Measurement m;
-    if (estimated) {
-      sensors->sample(k, state.q, reading);
-      const EstimatorStatus es = estimator->update(reading, last_command, estimate);
-      if (es == EstimatorStatus::kCoasting) ++sum.estimator_coasting;
-      else if (es == EstimatorStatus::kFault) ++sum.estimator_faults;
-      m.q = estimate.q;
-      m.qd = estimate.qd;
-      put<6>(log.reading, k, reading.value);
-      put<6>(log.q_est, k, m.q);
-      put<6>(log.qd_est, k, m.qd);
-      if (log.estimator_status) log.estimator_status[k] = static_cast<std::uint8_t>(es);
-    } else {
-      m.q = state.q;
-      m.qd = state.qd;
-      put<6>(log.reading, k, state.q);  // a run with a drive but exact sensing logs the exact state
-      put<6>(log.q_est, k, m.q);
-      put<6>(log.qd_est, k, m.qd);
-      if (log.estimator_status) log.estimator_status[k] = 0;
-    }
-    controller.update(m, r, t, out);
-    last_command = out.force;
-    // The force over the first RK4 step: the drive's response to this period's command.
-    Vec2 applied = out.force;
-    if (drive) {
-      drive->command(out.force, out.speed);
-      applied = drive->step(state.qd.head<2>());
-    }
-    if (estimated || driven) put<2>(log.applied, k, applied);
-    if (log.t) log.t[k] = t;
-    put<6>(log.q, k, state.q);
-    put<6>(log.qd, k, state.qd);
-    put<2>(log.q_ref, k, r.pos);
-    put<2>(log.qd_ref, k, r.vel);
-    put<2>(log.qdd_ref, k, r.acc);
-    put<2>(log.force, k, out.force);
-    put<2>(log.s, k, out.s);
-    put<2>(log.e, k, out.e);
-    put<2>(log.f_hat, k, out.f_hat);
-    const Vec6 d_now = disturbance.at(t, k);
-    put<6>(log.disturbance, k, d_now);
-    // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11); it
-    // is also the first RK4 stage of the period (same state, force and D(t)), so it is reused.
-    Vec6 qdd = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
-    const bool have_qdd =
-        log.qdd && forward_dynamics(config.plant, state.q, state.qd, applied, d_now, qdd) == DynamicsStatus::kOk;
-    if (log.qdd) put<6>(log.qdd, k, qdd);
-    if (log.status) log.status[k] = static_cast<std::uint8_t>(out.status);
-    if (log.fault) log.fault[k] = static_cast<std::uint8_t>(out.fault);
-    if (out.status == ControlStatus::kSaturated) ++sum.saturated_samples;
-    else if (out.status != ControlStatus::kOk) ++sum.faulty_samples;
-    sum.samples = k + 1;
-    sum.t_end = t;
-    if (k + 1 == n) break;
-
-    // Per-sample exact values: D is a function of time, and the end of one RK4 step is usually
-    // the start of the next (and t itself the first stage), so each distinct stage time is
-    // evaluated once (the same call on the same double, hence bit-identical values). Two slots:
-    // rk4_step keeps a reference to the midpoint value while it asks for the end value.
-    double cached_tau[2] = {t, std::numeric_limits<double>::quiet_NaN()};
-    Vec6 cached[2] = {d_now, d_now};
-    int slot = 0;
-    auto disturbance_at = [&](double tau) -> const Vec6& {
-      if (held_disturbance) return d_now;
-      for (int i = 0; i < 2; ++i)
-        if (cached_tau[i] == tau) return cached[i];
-      slot ^= 1;
-      cached_tau[slot] = tau;
-      cached[slot] = disturbance.at(tau, k);
-      return cached[slot];
-    };
-    for (int j = 0; j < config.substeps; ++j) {
-      const double tj = t + j * h;
-      if (drive && j > 0) applied = drive->step(state.qd.head<2>());
-      const DynamicsStatus ds = j == 0 && have_qdd
-                                    ? rk4_step_from(config.plant, state, tj, h, applied, qdd, disturbance_at)
-                                    : rk4_step(config.plant, state, tj, h, applied, disturbance_at);
-      if (ds != DynamicsStatus::kOk) {
-        sum.status = SimulationStatus::kPlantFailure;
-        std::snprintf(sum.reason, sizeof sum.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
-        return done();
-      }
-      if (diverged(state, config.divergence_angle)) {
-        sum.status = SimulationStatus::kDiverged;
-        std::snprintf(sum.reason, sizeof sum.reason,
-                      "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h,
-                      config.divergence_angle);
-        return done();
-      }
-    }
-  }
-  return done();
+  ClosedLoop loop(config, controller);  // allocates; from here on: no allocation, no exceptions
+  return loop.run(log, interrupt);
 }
 
 }  // namespace antisway

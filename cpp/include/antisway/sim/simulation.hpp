@@ -19,16 +19,17 @@
 #include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
 #include "antisway/model/sensors.hpp"
+#include "antisway/sim/log_signals.hpp"
 
 namespace antisway {
 
 // The caps every layer shares (Python reads them from the binding).
 inline constexpr std::int64_t kMaxSamples = 10'000'000;  // control samples of one run (the log's rows)
 inline constexpr int kMaxMoves = 10'000;                  // moves of one scenario
-// Bytes of one logged sample with every signal of LogView but the sensing ones: 39 doubles and
-// 2 status bytes; a run whose sensing is not ideal logs 20 doubles and 1 byte more.
-inline constexpr std::int64_t kLogBytesPerSample = 39 * 8 + 2;
-inline constexpr std::int64_t kSensingLogBytesPerSample = 20 * 8 + 1;
+// Bytes of one logged sample: the signals every run logs, and those a run with a sensing chain
+// adds (the table of sim/log_signals.hpp).
+inline constexpr std::int64_t kLogBytesPerSample = log_bytes_per_sample(LogGroup::kAlways);
+inline constexpr std::int64_t kSensingLogBytesPerSample = log_bytes_per_sample(LogGroup::kSensing);
 // The memory budget of the logs held at once (one run here; a Python caller holding several
 // runs checks their sum against the same budget): 1 GiB.
 inline constexpr std::int64_t kMaxLogBytes = std::int64_t{1} << 30;
@@ -78,42 +79,26 @@ struct ANTISWAY_API SimulationConfig {
 template <>
 ANTISWAY_API const FieldTable<SimulationConfig>& fields<SimulationConfig>();
 
-// Row-major views into preallocated arrays, `capacity` rows each; any pointer may be null to
+// Row-major views into preallocated arrays, `capacity` rows each, one pointer per signal of
+// ANTISWAY_LOG_SIGNALS (sim/log_signals.hpp) with its width per row; any pointer may be null to
 // skip that signal. Row k is control sample k.
 struct ANTISWAY_API LogView {
   std::int64_t capacity = 0;
-  double* t = nullptr;        // [n]
-  double* q = nullptr;        // [n x 6] true plant coordinates at t_k
-  double* qd = nullptr;       // [n x 6]
-  double* q_ref = nullptr;    // [n x 2] reference position, velocity, acceleration
-  double* qd_ref = nullptr;   // [n x 2]
-  double* qdd_ref = nullptr;  // [n x 2]
-  double* force = nullptr;    // [n x 2] applied force F_k (held until t_{k+1})
-  double* s = nullptr;        // [n x 2] sliding surface
-  double* e = nullptr;        // [n x 2] combined error q_a - q_r - q_lu
-  double* f_hat = nullptr;    // [n x 2] lumped-term estimate
-  double* disturbance = nullptr;  // [n x 6] D at t_k
-  double* qdd = nullptr;      // [n x 6] true plant acceleration at t_k under F_k and D(t_k)
-  std::uint8_t* status = nullptr; // [n] ControlStatus
-  std::uint8_t* fault = nullptr;  // [n] MeasurementFault
-  // Sensing (written when config.estimated() or the actuator is not ideal; else skipped):
-  double* reading = nullptr;  // [n x 6] the sensors' readings (NaN: dropped, not measured)
-  double* q_est = nullptr;    // [n x 6] the coordinates the controller was given
-  double* qd_est = nullptr;   // [n x 6]
-  double* applied = nullptr;  // [n x 2] the drive's force over the first RK4 step of period k
-  std::uint8_t* estimator_status = nullptr;  // [n] EstimatorStatus
+#define ANTISWAY_LOG_VIEW_MEMBER(name, type, ...) type* name = nullptr;
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_VIEW_MEMBER)
+#undef ANTISWAY_LOG_VIEW_MEMBER
 };
 
-// A log that owns its storage (C++ users); Python passes numpy arrays instead.
+// A log that owns its storage (C++ users), every signal of the table; Python passes numpy
+// arrays instead.
 class ANTISWAY_API SimulationLog {
  public:
   explicit SimulationLog(std::int64_t rows);
   LogView view() noexcept;
   std::int64_t rows() const noexcept { return rows_; }
-  std::vector<double> t, q, qd, q_ref, qd_ref, qdd_ref, force, s, e, f_hat, disturbance, qdd;
-  std::vector<std::uint8_t> status, fault;
-  std::vector<double> reading, q_est, qd_est, applied;
-  std::vector<std::uint8_t> estimator_status;
+#define ANTISWAY_LOG_STORAGE(name, type, ...) std::vector<type> name;
+  ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_STORAGE)
+#undef ANTISWAY_LOG_STORAGE
 
  private:
   std::int64_t rows_;
