@@ -593,5 +593,60 @@ TEST(RealtimeLoop, GoalsFromAnotherThreadReachTheReferenceMidMove) {
   EXPECT_TRUE(second_mid_move);  // the second goal came while the first move was under way
 }
 
+// ---------------------------------------------------------------- the loop's phases
+
+TEST(RealtimeLoopPhases, PaceAfterAnOnTimeBodyIsOneSlot) {
+  const LoopPacing early = pace_after(1000, 1200, 500);
+  EXPECT_EQ(early.advance, 1);
+  EXPECT_EQ(early.skipped, 0);
+  EXPECT_FALSE(early.overrun);
+  const LoopPacing at_next = pace_after(1000, 1500, 500);  // ending on the next deadline is on time
+  EXPECT_EQ(at_next.advance, 1);
+  EXPECT_FALSE(at_next.overrun);
+}
+
+TEST(RealtimeLoopPhases, PaceAfterAnOverrunSkipsTheDeadlinesAlreadyPast) {
+  const LoopPacing one = pace_after(1000, 1501, 500);  // just past the next deadline
+  EXPECT_TRUE(one.overrun);
+  EXPECT_EQ(one.skipped, 1);
+  EXPECT_EQ(one.advance, 2);
+  const LoopPacing three = pace_after(1000, 2750, 500);  // 1500, 2000 and 2500 gone; 3000 next
+  EXPECT_TRUE(three.overrun);
+  EXPECT_EQ(three.skipped, 3);
+  EXPECT_EQ(three.advance, 4);
+  EXPECT_EQ(1000 + three.advance * 500, 3000);
+}
+
+TEST(RealtimeLoopPhases, WaitForDeadlineRecordsOneLatencyFromTheDeadline) {
+  LatencyHistogram h(100, 1.0);
+  const std::int64_t deadline = monotonic_now_ns() + 100000;  // 0.1 ms ahead
+  const std::int64_t wake = wait_for_deadline(deadline, h);
+  EXPECT_GE(wake, deadline);
+  EXPECT_EQ(h.count(), 1);
+  EXPECT_DOUBLE_EQ(h.max_us(), static_cast<double>(wake - deadline) * 1e-3);
+  const std::int64_t past = monotonic_now_ns() - 1000000;  // a deadline already gone: no sleep
+  EXPECT_GE(wait_for_deadline(past, h), past + 1000000);
+  EXPECT_EQ(h.count(), 2);
+}
+
+TEST(RealtimeLoopPhases, FillStatsCopiesBothHistogramsSummaries) {
+  LatencyHistogram latency(10, 1.0), body(10, 2.0);
+  for (std::int64_t ns : {1000, 3000, 5000, 50000}) latency.record_ns(ns);
+  for (std::int64_t ns : {2000, 4000}) body.record_ns(ns);
+  LoopStats stats;
+  fill_stats(latency, body, stats);
+  const LatencyHistogram::Summary l = latency.summary(), b = body.summary();
+  EXPECT_EQ(stats.latency_min_us, l.min_us);
+  EXPECT_EQ(stats.latency_mean_us, l.mean_us);
+  EXPECT_EQ(stats.latency_p50_us, l.p50_us);
+  EXPECT_EQ(stats.latency_p99_us, l.p99_us);
+  EXPECT_EQ(stats.latency_max_us, 50.0);
+  EXPECT_EQ(stats.latency_overflow, 1);
+  EXPECT_EQ(stats.body_time_mean_us, b.mean_us);
+  EXPECT_EQ(stats.body_time_p50_us, b.p50_us);
+  EXPECT_EQ(stats.body_time_p99_us, b.p99_us);
+  EXPECT_EQ(stats.body_time_max_us, 4.0);
+}
+
 }  // namespace
 }  // namespace antisway

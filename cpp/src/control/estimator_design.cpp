@@ -106,6 +106,34 @@ AxisModel estimator_axis_model(const EstimatorConfig& config, int axis, double T
   return a;
 }
 
+namespace {
+
+// The Kalman measurement update of one schedule phase on the channels `read` then: P becomes the
+// posterior (Joseph form: it stays symmetric and >= 0); the gain is n x 3, its columns zero for
+// the channels not read.
+Eigen::MatrixXd measurement_update(Eigen::MatrixXd& P, const Eigen::MatrixXd& H, const Eigen::Vector3d& R,
+                                   const bool read[3], const Eigen::MatrixXd& I) {
+  const Eigen::Index n = P.rows();
+  int rows[3], m_rows = 0;
+  for (int c = 0; c < 3; ++c)
+    if (read[c]) rows[m_rows++] = c;
+  Eigen::MatrixXd Kfull = Eigen::MatrixXd::Zero(n, 3);
+  if (m_rows == 0) return Kfull;
+  Eigen::MatrixXd Hm(m_rows, n), Rm = Eigen::MatrixXd::Zero(m_rows, m_rows);
+  for (int r = 0; r < m_rows; ++r) {
+    Hm.row(r) = H.row(rows[r]);
+    Rm(r, r) = R[rows[r]];
+  }
+  const Eigen::MatrixXd S = Hm * P * Hm.transpose() + Rm;
+  const Eigen::MatrixXd K = S.ldlt().solve(Hm * P).transpose();
+  const Eigen::MatrixXd IKH = I - K * Hm;
+  P = IKH * P * IKH.transpose() + K * Rm * K.transpose();
+  for (int r = 0; r < m_rows; ++r) Kfull.col(rows[r]) = K.col(r);
+  return Kfull;
+}
+
+}  // namespace
+
 StateEstimator::StateEstimator(const EstimatorConfig& config, const SensorConfig& sensors, double T)
     : config_(config), sensors_(sensors), T_(T) {
   throw_if(config_.validate());
@@ -207,22 +235,8 @@ void StateEstimator::design_axis(Axis& a, int axis) {
       }
       previous = P;
     }
-    int rows[3], m_rows = 0;
-    for (int c = 0; c < 3; ++c)
-      if (fresh(c, phase)) rows[m_rows++] = c;
-    Eigen::MatrixXd Kfull = Eigen::MatrixXd::Zero(n, 3);
-    if (m_rows > 0) {
-      Eigen::MatrixXd Hm(m_rows, n), Rm = Eigen::MatrixXd::Zero(m_rows, m_rows);
-      for (int r = 0; r < m_rows; ++r) {
-        Hm.row(r) = H.row(rows[r]);
-        Rm(r, r) = R[rows[r]];
-      }
-      const Eigen::MatrixXd S = Hm * P * Hm.transpose() + Rm;
-      const Eigen::MatrixXd K = S.ldlt().solve(Hm * P).transpose();
-      const Eigen::MatrixXd IKH = I - K * Hm;
-      P = IKH * P * IKH.transpose() + K * Rm * K.transpose();  // Joseph form: stays symmetric, >= 0
-      for (int r = 0; r < m_rows; ++r) Kfull.col(rows[r]) = K.col(r);
-    }
+    const bool read[3] = {fresh(0, phase), fresh(1, phase), fresh(2, phase)};
+    const Eigen::MatrixXd Kfull = measurement_update(P, H, R, read, I);
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) a.gain[(static_cast<std::size_t>(phase) * n + i) * 3 + c] = Kfull(i, c);
     Eigen::Map<Eigen::MatrixXd>(a.cov.data() + static_cast<std::size_t>(phase) * n * n, n, n) = P;

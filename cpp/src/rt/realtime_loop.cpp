@@ -230,71 +230,85 @@ RealtimeLoop::~RealtimeLoop() {
 SetupReport RealtimeLoop::setup() {
   if (setup_done_) return report_;
   setup_done_ = true;
-  SetupItem lock{"mlockall", SetupOutcome::kNotRequested, "lock_memory = false"};
-  SetupItem fifo{"SCHED_FIFO", SetupOutcome::kNotRequested, "fifo_priority = 0"};
-  SetupItem pin{"cpu affinity", SetupOutcome::kNotRequested, "cpu = -1"};
 #if ANTISWAY_RT_LINUX
   saved_->thread = pthread_self();
-  if (config_.lock_memory) {
-    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
-      saved_->memory_locked = true;
-      prefault_stack();
-      lock = {"mlockall", SetupOutcome::kGranted, "MCL_CURRENT | MCL_FUTURE, stack prefaulted"};
-    } else {
-      const int err = errno;
-      lock = {"mlockall", SetupOutcome::kRefused,
-              errno_text(err) + "; needs CAP_IPC_LOCK or a larger RLIMIT_MEMLOCK (ulimit -l)"};
-    }
-  }
-  if (config_.fifo_priority > 0) {
-    const std::string asked = "priority " + std::to_string(config_.fifo_priority);
-    int old_policy = SCHED_OTHER;
-    sched_param old_param{};
-    int err = pthread_getschedparam(saved_->thread, &old_policy, &old_param);
-    if (err == 0) {
-      sched_param p{};
-      p.sched_priority = config_.fifo_priority;
-      err = pthread_setschedparam(saved_->thread, SCHED_FIFO, &p);
-    }
-    if (err == 0) {
-      saved_->sched_changed = true;
-      saved_->policy = old_policy;
-      saved_->param = old_param;
-      fifo = {"SCHED_FIFO", SetupOutcome::kGranted, asked};
-    } else {
-      fifo = {"SCHED_FIFO", SetupOutcome::kRefused,
-              asked + ": " + errno_text(err) + "; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= the priority (ulimit -r)"};
-    }
-  }
-  if (config_.cpu >= 0) {
-    const std::string asked = "cpu " + std::to_string(config_.cpu);
-    cpu_set_t old_set;
-    CPU_ZERO(&old_set);
-    int err = pthread_getaffinity_np(saved_->thread, sizeof old_set, &old_set);
-    if (err == 0) {
-      cpu_set_t set;
-      CPU_ZERO(&set);
-      CPU_SET(static_cast<std::size_t>(config_.cpu), &set);
-      err = pthread_setaffinity_np(saved_->thread, sizeof set, &set);
-    }
-    if (err == 0) {
-      saved_->affinity_changed = true;
-      saved_->affinity = old_set;
-      pin = {"cpu affinity", SetupOutcome::kGranted, asked};
-    } else {
-      pin = {"cpu affinity", SetupOutcome::kRefused,
-             asked + ": " + errno_text(err) + (err == EINVAL ? "; that CPU is absent or not allowed for this process" : "")};
-    }
-  }
-#else
-  const char* why = "not supported on this platform (Linux only)";
-  if (config_.lock_memory) lock = {"mlockall", SetupOutcome::kRefused, why};
-  if (config_.fifo_priority > 0) fifo = {"SCHED_FIFO", SetupOutcome::kRefused, why};
-  if (config_.cpu >= 0) pin = {"cpu affinity", SetupOutcome::kRefused, why};
 #endif
-  report_.items = {std::move(lock), std::move(fifo), std::move(pin)};
+  report_.items = {setup_memory(), setup_fifo(), setup_affinity()};
   return report_;
 }
+
+#if ANTISWAY_RT_LINUX
+SetupItem RealtimeLoop::setup_memory() {
+  if (!config_.lock_memory) return {"mlockall", SetupOutcome::kNotRequested, "lock_memory = false"};
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    const int err = errno;
+    return {"mlockall", SetupOutcome::kRefused,
+            errno_text(err) + "; needs CAP_IPC_LOCK or a larger RLIMIT_MEMLOCK (ulimit -l)"};
+  }
+  saved_->memory_locked = true;
+  prefault_stack();
+  return {"mlockall", SetupOutcome::kGranted, "MCL_CURRENT | MCL_FUTURE, stack prefaulted"};
+}
+
+SetupItem RealtimeLoop::setup_fifo() {
+  if (config_.fifo_priority <= 0) return {"SCHED_FIFO", SetupOutcome::kNotRequested, "fifo_priority = 0"};
+  const std::string asked = "priority " + std::to_string(config_.fifo_priority);
+  int old_policy = SCHED_OTHER;
+  sched_param old_param{};
+  int err = pthread_getschedparam(saved_->thread, &old_policy, &old_param);
+  if (err == 0) {
+    sched_param p{};
+    p.sched_priority = config_.fifo_priority;
+    err = pthread_setschedparam(saved_->thread, SCHED_FIFO, &p);
+  }
+  if (err != 0)
+    return {"SCHED_FIFO", SetupOutcome::kRefused,
+            asked + ": " + errno_text(err) + "; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= the priority (ulimit -r)"};
+  saved_->sched_changed = true;
+  saved_->policy = old_policy;
+  saved_->param = old_param;
+  return {"SCHED_FIFO", SetupOutcome::kGranted, asked};
+}
+
+SetupItem RealtimeLoop::setup_affinity() {
+  if (config_.cpu < 0) return {"cpu affinity", SetupOutcome::kNotRequested, "cpu = -1"};
+  const std::string asked = "cpu " + std::to_string(config_.cpu);
+  cpu_set_t old_set;
+  CPU_ZERO(&old_set);
+  int err = pthread_getaffinity_np(saved_->thread, sizeof old_set, &old_set);
+  if (err == 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(static_cast<std::size_t>(config_.cpu), &set);
+    err = pthread_setaffinity_np(saved_->thread, sizeof set, &set);
+  }
+  if (err != 0)
+    return {"cpu affinity", SetupOutcome::kRefused,
+            asked + ": " + errno_text(err) + (err == EINVAL ? "; that CPU is absent or not allowed for this process" : "")};
+  saved_->affinity_changed = true;
+  saved_->affinity = old_set;
+  return {"cpu affinity", SetupOutcome::kGranted, asked};
+}
+#else
+namespace {
+const char* const kUnsupported = "not supported on this platform (Linux only)";
+}  // namespace
+
+SetupItem RealtimeLoop::setup_memory() {
+  if (!config_.lock_memory) return {"mlockall", SetupOutcome::kNotRequested, "lock_memory = false"};
+  return {"mlockall", SetupOutcome::kRefused, kUnsupported};
+}
+
+SetupItem RealtimeLoop::setup_fifo() {
+  if (config_.fifo_priority <= 0) return {"SCHED_FIFO", SetupOutcome::kNotRequested, "fifo_priority = 0"};
+  return {"SCHED_FIFO", SetupOutcome::kRefused, kUnsupported};
+}
+
+SetupItem RealtimeLoop::setup_affinity() {
+  if (config_.cpu < 0) return {"cpu affinity", SetupOutcome::kNotRequested, "cpu = -1"};
+  return {"cpu affinity", SetupOutcome::kRefused, kUnsupported};
+}
+#endif
 
 void RealtimeLoop::restore() noexcept {
   if (!saved_) return;
@@ -314,6 +328,42 @@ void RealtimeLoop::restore() noexcept {
 #endif
 }
 
+std::int64_t monotonic_now_ns() noexcept { return now_ns(); }
+
+std::int64_t wait_for_deadline(std::int64_t deadline_ns, LatencyHistogram& latency) noexcept {
+  sleep_until_ns(deadline_ns);
+  const std::int64_t wake = now_ns();
+  latency.record_ns(wake - deadline_ns);
+  return wake;
+}
+
+LoopPacing pace_after(std::int64_t deadline_ns, std::int64_t end_ns, std::int64_t period_ns) noexcept {
+  LoopPacing p;
+  const std::int64_t next = deadline_ns + period_ns;
+  if (end_ns > next) {  // overrun: skip the deadlines already past and stay on the grid
+    p.overrun = true;
+    p.skipped = (end_ns - next) / period_ns + 1;
+    p.advance += p.skipped;
+  }
+  return p;
+}
+
+void fill_stats(const LatencyHistogram& latency_histogram, const LatencyHistogram& body_histogram,
+                LoopStats& stats) noexcept {
+  const LatencyHistogram::Summary latency = latency_histogram.summary(), body_time = body_histogram.summary();
+  stats.latency_min_us = latency.min_us;
+  stats.latency_mean_us = latency.mean_us;
+  stats.latency_p50_us = latency.p50_us;
+  stats.latency_p99_us = latency.p99_us;
+  stats.latency_max_us = latency.max_us;
+  stats.latency_overflow = latency.overflow;
+  stats.body_time_mean_us = body_time.mean_us;
+  stats.body_time_p50_us = body_time.p50_us;
+  stats.body_time_p99_us = body_time.p99_us;
+  stats.body_time_max_us = body_time.max_us;
+}
+
+// Per cycle: wait for the deadline, run the body, account for an overrun, stop or go on.
 LoopStats RealtimeLoop::run_erased(void* body, BodyFn call) {
   latency_.clear();
   body_time_.clear();
@@ -328,37 +378,19 @@ LoopStats RealtimeLoop::run_erased(void* body, BodyFn call) {
   std::int64_t end = t0;
   for (std::int64_t cycle = 0;; ++cycle) {
     const std::int64_t deadline = t0 + slot * period_ns;  // on the grid: no drift
-    sleep_until_ns(deadline);
-    const std::int64_t wake = now_ns();
-    latency_.record_ns(wake - deadline);
+    const std::int64_t wake = wait_for_deadline(deadline, latency_);
     const bool go_on = call(body, cycle, static_cast<double>(slot) * period_s);
     end = now_ns();
     body_time_.record_ns(end - wake);
     ++stats.cycles;
-    const std::int64_t next = deadline + period_ns;
-    std::int64_t advance = 1;
-    if (end > next) {  // overrun: skip the deadlines already past and stay on the grid
-      ++stats.overruns;
-      const std::int64_t skipped = (end - next) / period_ns + 1;
-      stats.missed_deadlines += skipped;
-      advance += skipped;
-    }
+    const LoopPacing pacing = pace_after(deadline, end, period_ns);
+    stats.overruns += pacing.overrun ? 1 : 0;
+    stats.missed_deadlines += pacing.skipped;
     if (!go_on || (config_.max_cycles > 0 && stats.cycles >= config_.max_cycles)) break;
-    slot += advance;
+    slot += pacing.advance;
   }
-
   stats.elapsed_s = static_cast<double>(end - t0) * 1e-9;
-  const LatencyHistogram::Summary latency = latency_.summary(), body_time = body_time_.summary();
-  stats.latency_min_us = latency.min_us;
-  stats.latency_mean_us = latency.mean_us;
-  stats.latency_p50_us = latency.p50_us;
-  stats.latency_p99_us = latency.p99_us;
-  stats.latency_max_us = latency.max_us;
-  stats.latency_overflow = latency.overflow;
-  stats.body_time_mean_us = body_time.mean_us;
-  stats.body_time_p50_us = body_time.p50_us;
-  stats.body_time_p99_us = body_time.p99_us;
-  stats.body_time_max_us = body_time.max_us;
+  fill_stats(latency_, body_time_, stats);
   return stats;
 }
 

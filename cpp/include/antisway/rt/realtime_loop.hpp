@@ -114,6 +114,24 @@ struct ANTISWAY_API LoopStats {
   double body_time_p50_us = 0.0, body_time_p99_us = 0.0, body_time_max_us = 0.0;
 };
 
+// The phases of RealtimeLoop::run(), each usable and tested on its own. Times are nanoseconds of
+// CLOCK_MONOTONIC (steady_clock off Linux).
+ANTISWAY_API std::int64_t monotonic_now_ns() noexcept;
+// Sleeps until the absolute deadline, records the wake-up latency (wake - deadline) and returns
+// the wake-up time.
+ANTISWAY_API std::int64_t wait_for_deadline(std::int64_t deadline_ns, LatencyHistogram& latency) noexcept;
+// Where the next cycle goes after a body that ended at end_ns: one slot on, or, when it ended
+// after the next deadline (an overrun), past every deadline already gone, on the same grid.
+struct LoopPacing {
+  std::int64_t advance = 1;  // slots to the next deadline
+  std::int64_t skipped = 0;  // deadlines missed
+  bool overrun = false;
+};
+ANTISWAY_API LoopPacing pace_after(std::int64_t deadline_ns, std::int64_t end_ns, std::int64_t period_ns) noexcept;
+// The latency and body-time statistics of `stats` from the two histograms.
+ANTISWAY_API void fill_stats(const LatencyHistogram& latency, const LatencyHistogram& body_time,
+                             LoopStats& stats) noexcept;
+
 class ANTISWAY_API RealtimeLoop {
  public:
   // Throws ConfigError with validate()'s message. Allocates the histograms.
@@ -156,6 +174,10 @@ class ANTISWAY_API RealtimeLoop {
  private:
   using BodyFn = bool (*)(void*, std::int64_t, double);
   LoopStats run_erased(void* body, BodyFn call);
+  // setup()'s three requests, each granted, refused or not requested.
+  SetupItem setup_memory();
+  SetupItem setup_fifo();
+  SetupItem setup_affinity();
 
   struct SavedState;
   RealtimeLoopConfig config_;
