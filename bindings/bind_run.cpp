@@ -92,42 +92,56 @@ py::list log_signals() {
   return out;
 }
 
-py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
-             const py_convert::Arg<std::optional<double>>& period) {
-  const py::object& period_arg = period.obj;
-  const SimulationConfig& cfg =
-      instance_arg<SimulationConfig>(config_arg.obj, "_simulate: config", "a SimulationConfig");
+// The controller a run drives: a Controller (built-in or a Python subclass) as it is, or any
+// object with update() behind an ObjectController adapter. `law` is set for a controller
+// written in Python (it runs with the GIL held); busy_key marks the object as in use.
+struct RunController {
   Controller* controller = nullptr;
-  PythonLaw* law = nullptr;  // set for a controller written in Python
+  PythonLaw* law = nullptr;
   std::unique_ptr<ObjectController> adapter;
   const void* busy_key = nullptr;
+};
+
+RunController run_controller(const py::object& controller_arg, const py::object& period_arg) {
+  RunController rc;
   if (py::isinstance<Controller>(controller_arg)) {
-    controller = &controller_arg.cast<Controller&>();
-    if (auto* pc = dynamic_cast<PyController*>(controller)) law = &pc->law();
+    rc.controller = &controller_arg.cast<Controller&>();
+    if (auto* pc = dynamic_cast<PyController*>(rc.controller)) rc.law = &pc->law();
     if (!period_arg.is_none()) {
       const double p = real_arg(period_arg, "_simulate: period");
-      if (!(p == controller->period()))
+      if (!(p == rc.controller->period()))
         throw py::value_error("_simulate: period (" + std::string(py::repr(py::float_(p))) +
                               ") differs from the controller's own period (" +
-                              std::string(py::repr(py::float_(controller->period()))) + "); leave it None");
+                              std::string(py::repr(py::float_(rc.controller->period()))) + "); leave it None");
     }
-    busy_key = controller;
-  } else {
-    if (controller_arg.is_none() || !py::hasattr(controller_arg, "update") ||
-        !PyCallable_Check(controller_arg.attr("update").ptr()))
-      throw py::value_error("_simulate: controller must be a Controller (AsmcTde, SmcSac, TdeLqr, a subclass) or an "
-                            "object with a method update(q, qd, reference, t), got " +
-                            (controller_arg.is_none() ? std::string("None") : py_convert::type_name(controller_arg)));
-    py::object p = period_arg;
-    if (p.is_none()) p = py::getattr(controller_arg, "period", py::none());
-    if (p.is_none())
-      throw py::value_error("_simulate: period is required for a controller that is not a Controller (pass "
-                            "period=T or give the object a `period` attribute)");
-    adapter = std::make_unique<ObjectController>(controller_arg, real_arg(p, "_simulate: period"));
-    controller = adapter.get();
-    law = &adapter->law();
-    busy_key = controller_arg.ptr();
+    rc.busy_key = rc.controller;
+    return rc;
   }
+  if (controller_arg.is_none() || !py::hasattr(controller_arg, "update") ||
+      !PyCallable_Check(controller_arg.attr("update").ptr()))
+    throw py::value_error("_simulate: controller must be a Controller (AsmcTde, SmcSac, TdeLqr, a subclass) or an "
+                          "object with a method update(q, qd, reference, t), got " +
+                          (controller_arg.is_none() ? std::string("None") : py_convert::type_name(controller_arg)));
+  py::object p = period_arg;
+  if (p.is_none()) p = py::getattr(controller_arg, "period", py::none());
+  if (p.is_none())
+    throw py::value_error("_simulate: period is required for a controller that is not a Controller (pass "
+                          "period=T or give the object a `period` attribute)");
+  rc.adapter = std::make_unique<ObjectController>(controller_arg, real_arg(p, "_simulate: period"));
+  rc.controller = rc.adapter.get();
+  rc.law = &rc.adapter->law();
+  rc.busy_key = controller_arg.ptr();
+  return rc;
+}
+
+py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
+             const py_convert::Arg<std::optional<double>>& period) {
+  const SimulationConfig& cfg =
+      instance_arg<SimulationConfig>(config_arg.obj, "_simulate: config", "a SimulationConfig");
+  const RunController rc = run_controller(controller_arg, period.obj);
+  Controller* const controller = rc.controller;
+  PythonLaw* const law = rc.law;
+  const void* const busy_key = rc.busy_key;
   // Checked before anything is allocated, so a bad duration cannot ask for a huge log.
   LogView probe;
   probe.capacity = kMaxSamples;
@@ -175,10 +189,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   return out;
 }
 
-}  // namespace
-
-void bind_run(py::module_& m) {
-  m.def("log_signals", &log_signals, R"doc(The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
+constexpr const char* kLogSignalsDoc = R"doc(The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
 
 Returns
 -------
@@ -187,9 +198,9 @@ list of dict
     dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
     with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
     coordinate, '{i}' the 1-based index; empty: not a column) and doc.
-)doc");
-  m.def("_simulate", &run, py::arg("config"), py::arg("controller"), py::arg("period") = py::none(),
-        R"doc(Run the closed loop in C++; use antisway.simulate() instead.
+)doc";
+
+constexpr const char* kSimulateDoc = R"doc(Run the closed loop in C++; use antisway.simulate() instead.
 
 The controller is reset and then sampled at t_k = k T, T its period; the reference generator
 is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
@@ -251,7 +262,14 @@ ValueError
     If an argument has the wrong type, or period is missing for a plain object.
 Exception
     Whatever the update (or reset) of a Python controller raised: the run ends at that sample.
-)doc");
+)doc";
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("log_signals", &log_signals, kLogSignalsDoc);
+  m.def("_simulate", &run, py::arg("config"), py::arg("controller"), py::arg("period") = py::none(),
+        kSimulateDoc);
 }
 
 }  // namespace antisway::bindings
