@@ -122,7 +122,7 @@ ANTISWAY_API std::int64_t monotonic_now_ns() noexcept;
 ANTISWAY_API std::int64_t wait_for_deadline(std::int64_t deadline_ns, LatencyHistogram& latency) noexcept;
 // Where the next cycle goes after a body that ended at end_ns: one slot on, or, when it ended
 // after the next deadline (an overrun), past every deadline already gone, on the same grid.
-struct LoopPacing {
+struct ANTISWAY_API LoopPacing {
   std::int64_t advance = 1;  // slots to the next deadline
   std::int64_t skipped = 0;  // deadlines missed
   bool overrun = false;

@@ -5,6 +5,8 @@
 // Adding a signal is one row here (plus a member of LogRow when its value is not there yet).
 #pragma once
 
+#include "antisway/export.h"
+
 #include <cstdint>
 
 #include "antisway/control/controller.hpp"
@@ -18,7 +20,7 @@ namespace antisway {
 enum class LogGroup : int { kAlways = 0, kSensing = 1 };
 
 // What one control sample t_k gives the log; the `value` column of the table reads `row`.
-struct LogRow {
+struct ANTISWAY_API LogRow {
   double t;                           // t_k = k T [s]
   const State& plant;                 // the true plant state at t_k
   const ReferenceSample& reference;   // the reference at t_k
@@ -62,7 +64,7 @@ struct LogRow {
   X(estimator_status, std::uint8_t, 1, kSensing, "", "", "EstimatorStatus code", row.estimator_status)
 
 // The table as data (for the binding and the byte count).
-struct LogSignal {
+struct ANTISWAY_API LogSignal {
   const char* name;
   int width;
   LogGroup group;
