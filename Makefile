@@ -18,7 +18,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 
 
 .PHONY: docs-fmu
-.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python test-sanitize test-tsan fuzz fuzz-ci clean mutation mutation-py mutation-cpp
+.PHONY: help deps venv install cpp cpp-nomalloc run test test-cpp test-nomalloc test-install test-python check-length test-sanitize test-tsan fuzz fuzz-ci clean mutation mutation-py mutation-cpp
 
 help:
 	@echo "make run   - install what is missing, build, run the main job (results in $(OUT)/)"
@@ -116,7 +116,12 @@ test-install: deps
 test-python: install
 	cd tests/python && ../../$(VPY) -m pytest -c ../../pyproject.toml --rootdir ../.. -q .
 
-test: test-cpp test-nomalloc test-install test-python
+# No function in cpp/src, bindings/, fmu/ or python/antisway longer than 60 lines, except the
+# ones listed in .ci/long_functions.txt, a list that can only shrink (docs/function_length.md).
+check-length: venv
+	$(VPY) .ci/check_function_length.py
+
+test: check-length test-cpp test-nomalloc test-install test-python
 
 # Mutation testing (docs/mutation.md); slow, not part of `make test`. mull is not packaged for
 # Debian 12: the C++ mutants are a seeded sample of one-token mutations of cpp/src
