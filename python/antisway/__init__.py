@@ -17,7 +17,14 @@ The applications, which use the library and never the other way round:
 :mod:`antisway.experiments` (the paper's claims and Tables 2-3, the report, the sweeps, gain
 tuning (:func:`tune`), Monte-Carlo campaigns (:func:`run_campaign`)) and :mod:`antisway.cli`
 (the command line: ``antisway run``, ``analyze``, ``tune``, ``campaign``, ``demo``).
+
+``import antisway`` loads the library only. The names of the applications re-exported here
+(:func:`tune`, :func:`run_campaign`, :class:`CampaignConfig`, ...) and the two packages
+themselves are loaded on first use, by the module's ``__getattr__`` (PEP 562).
 """
+
+import importlib
+from typing import Any, List
 
 from antisway._core import (
     ActuatorConfig,
@@ -79,9 +86,6 @@ from antisway._core import (
 from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis, compare, measured_swing_decay, run_summary
 from antisway.batch import simulate_many
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, make_controller
-from antisway.experiments.campaign import CampaignResult, draw_scenarios, run_campaign
-from antisway.experiments.campaign_config import CampaignConfig, load_campaign_config
-from antisway.experiments.tuning import CostSpec, TuningResult, tune
 from antisway.metrics import Metrics, StabilityCondition
 from antisway.presets import crane_scenario, scenario1, scenario2
 from antisway.result import SimulationResult
@@ -181,3 +185,33 @@ __all__ = [
     "tune",
     "zero_dynamics_matrix",
 ]
+
+#: The names of the applications that this module serves lazily: name -> the module defining it.
+_LAZY = {
+    "CampaignResult": "antisway.experiments.campaign",
+    "draw_scenarios": "antisway.experiments.campaign",
+    "run_campaign": "antisway.experiments.campaign",
+    "CampaignConfig": "antisway.experiments.campaign_config",
+    "load_campaign_config": "antisway.experiments.campaign_config",
+    "CostSpec": "antisway.experiments.tuning",
+    "TuningResult": "antisway.experiments.tuning",
+    "tune": "antisway.experiments.tuning",
+}
+#: The subpackages of the applications, imported on first access as ``antisway.experiments``.
+_LAZY_PACKAGES = ("experiments", "cli")
+
+
+def __getattr__(name: str) -> Any:
+    """Import an application's name (or package) on its first use and keep it in the module."""
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+    elif name in _LAZY_PACKAGES:
+        value = importlib.import_module(f"{__name__}.{name}")
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> List[str]:
+    return sorted(set(globals()) | set(_LAZY) | set(_LAZY_PACKAGES))

@@ -164,6 +164,8 @@ def test_layers():
         for t in targets:
             if layer(m) == "library" and layer(t) != "library":
                 bad.append(f"library module {m} imports {t}")
+            if layer(m) == "facade" and layer(t) != "library":
+                bad.append(f"the facade antisway/__init__.py imports {t} (serve it lazily through _LAZY)")
             if layer(m) == "experiments" and layer(t) in ("cli", "facade"):
                 bad.append(f"experiments module {m} imports {t}")
             if layer(m) != "facade" and t == "antisway":
@@ -187,3 +189,26 @@ def test_importing_antisway_is_light():
     code = "import sys, antisway, antisway.cli; print(sorted({'matplotlib', 'pandas', 'dask', 'cmaes'} & set(sys.modules)))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_importing_antisway_loads_neither_experiments_nor_cli():
+    import subprocess
+    import sys
+
+    code = ("import sys, antisway; print(sorted(m for m in sys.modules "
+            "if m.split('.')[:2] in (['antisway', 'experiments'], ['antisway', 'cli'])))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+def test_the_lazy_names_of_the_facade_resolve():
+    # every name served by antisway.__getattr__ is exported, lives in experiments, and is the object
+    # its module defines; the packages themselves resolve as attributes too
+    import importlib
+
+    for name, module in antisway._LAZY.items():
+        assert name in antisway.__all__ and name in dir(antisway), name
+        assert layer(module) == "experiments", module
+        assert getattr(antisway, name) is getattr(importlib.import_module(module), name)
+    assert antisway.experiments is importlib.import_module("antisway.experiments")
+    assert antisway.cli is importlib.import_module("antisway.cli")
