@@ -51,7 +51,7 @@ __all__ = [
     "summary_run",
 ]
 
-#: The swing target starts this long after the reference has arrived [s] (issue: t > 40 s).
+#: The swing target starts this long after the reference has arrived [s] (t > 40 s for the 30 s move).
 SETTLE_DELAY_S = 10.0
 _OUTS = (("trolley", "trolley_position"), ("hook", "hook_swing"), ("payload", "payload_swing"))
 

@@ -106,8 +106,8 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
       any = true;
     }
     if (any) {
-      // Indexed through the vector, not a pointer, so that a checked build (_GLIBCXX_ASSERTIONS,
-      // the mutant builds') stops a read past the table.
+      // Indexed through the vector, not a pointer, so that a checked build (_GLIBCXX_ASSERTIONS)
+      // stops a read past the table.
       const std::size_t base = static_cast<std::size_t>(phase) * a.n * 3;
       for (int i = 0; i < a.n; ++i) {
         const std::size_t k = base + static_cast<std::size_t>(i) * 3;

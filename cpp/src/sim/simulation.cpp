@@ -198,8 +198,8 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
     return ConfigStatus::violation("SimulationConfig", "substeps", config.substeps,
                                    "large enough for a plant step T / substeps <= " + format_value(kMaxPlantStep) +
                                        " s (here " + format_value(h) + " s)");
-  // No log is exactly the budget (neither row size divides it), so `>` and `>=` refuse the same
-  // runs: docs/mutation_equivalent.toml counts on that.
+  // No log is exactly the budget (neither row size divides it), so the test below refuses the same
+  // runs whether it is written with `>` or `>=`.
   static_assert(kMaxLogBytes % kLogBytesPerSample != 0 &&
                 kMaxLogBytes % (kLogBytesPerSample + kSensingLogBytesPerSample) != 0);
   const std::int64_t per_sample =

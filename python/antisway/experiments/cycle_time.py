@@ -29,7 +29,7 @@ from antisway.simulation import simulate
 
 __all__ = ["DEFAULT_PERIODS_MS", "SCALED_ASMC", "CycleTimeSweep", "cycle_time_sweep", "plot_cycle_time", "section_5_1_claim"]
 
-#: The periods of the issue and of common PLC tasks [ms].
+#: The control periods swept by default: those of common PLC tasks [ms].
 DEFAULT_PERIODS_MS: Tuple[float, ...] = (1.0, 2.0, 4.0, 6.0, 8.0, 10.0)
 #: Label of ASMC-TDE with ``M_const`` scaled by ``T / 2 ms`` (TDE-LQR's rule), shown beside the
 #: paper's reading, never instead of it.

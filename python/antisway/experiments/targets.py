@@ -17,9 +17,8 @@ from antisway.scenario import Scenario
 
 __all__ = ["BEYOND_THRESHOLDS", "TargetCheck", "evaluate_targets"]
 
-#: Thresholds of the targets of this project's swing-damping controller (docs/beyond.md, the
-#: issue that asked for it), fixed before the runs. Ratios are against ASMC-TDE in the same
-#: scenario.
+#: Thresholds of the targets of this project's swing-damping controller (docs/beyond.md), fixed
+#: before the runs. Ratios are against ASMC-TDE in the same scenario.
 BEYOND_THRESHOLDS: Dict[str, float] = {
     "settled_swing_rad": 0.005,      # hook and payload, for t > arrival + settle_delay_s
     "settle_delay_s": 10.0,

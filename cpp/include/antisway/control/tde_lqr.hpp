@@ -35,9 +35,10 @@ inline constexpr double kTdeLqrMinPeriod = 0.001, kTdeLqrMaxPeriod = 0.010;
 // M_const (T / kTdeLqrReferencePeriod) tde_lqr_period_scale(T) and the swing weights (Q[2..5])
 // are Q tde_lqr_period_scale(T).
 inline constexpr double kTdeLqrReferencePeriod = 0.002;
-// Exponent of the stiffening above the reference period: s(T) = max(1, T / 2 ms)^this. Chosen so
-// that Scenario 2's residual swing meets its target at 4-10 ms for 12 of 12 noise draws while
-// Scenario 1's peak force stays within 1.5x ASMC-TDE's (docs/beyond.md, "Across control periods").
+// Exponent of the stiffening above the reference period: s(T) = max(1, T / 2 ms)^this. Stiff
+// enough that Scenario 2's residual swing meets its target from 4 to 10 ms, soft enough that
+// Scenario 1's peak force stays within 1.5x ASMC-TDE's (the measurements: docs/beyond.md,
+// "Across control periods").
 inline constexpr double kTdeLqrStiffeningExponent = 0.75;
 
 struct ANTISWAY_API TdeLqrConfig {
