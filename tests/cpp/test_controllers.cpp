@@ -705,5 +705,28 @@ TEST(ControllerConfig, InvalidConfigurationIsRefusedAtConstruction) {
   EXPECT_STREQ(a.name(), "asmc_tde");
 }
 
+// FaultPolicy::check: every coordinate alone beyond its bound is out of range (a check that
+// needed both axes at once, `||` -> `&&`, survived: the tests moved x and y together).
+TEST(FaultPolicy, EachCoordinateAloneIsCheckedAgainstItsBound) {
+  const FaultPolicy p;
+  EXPECT_EQ(p.check(Measurement{}), MeasurementFault::kNone);
+  for (int i = 0; i < 6; ++i) {
+    Measurement q, qd;
+    q.q[i] = 1.01 * (i < 2 ? p.max_abs_position : p.max_abs_angle);
+    qd.qd[i] = 1.01 * (i < 2 ? p.max_abs_velocity : p.max_abs_rate);
+    EXPECT_EQ(p.check(q), MeasurementFault::kOutOfRange) << "q[" << i << "]";
+    EXPECT_EQ(p.check(qd), MeasurementFault::kOutOfRange) << "qd[" << i << "]";
+    q.q[i] *= 0.98;
+    qd.qd[i] *= 0.98;
+    EXPECT_EQ(p.check(q), MeasurementFault::kNone) << "q[" << i << "] inside";
+    EXPECT_EQ(p.check(qd), MeasurementFault::kNone) << "qd[" << i << "] inside";
+    // exactly at the bound is inside (a `>` -> `>=` survived)
+    q.q[i] = -(i < 2 ? p.max_abs_position : p.max_abs_angle);
+    qd.qd[i] = -(i < 2 ? p.max_abs_velocity : p.max_abs_rate);
+    EXPECT_EQ(p.check(q), MeasurementFault::kNone) << "q[" << i << "] at the bound";
+    EXPECT_EQ(p.check(qd), MeasurementFault::kNone) << "qd[" << i << "] at the bound";
+  }
+}
+
 }  // namespace
 }  // namespace antisway

@@ -431,5 +431,62 @@ TEST(Dynamics, ResistanceMatchesFrictionLawAndAirDamping) {
   EXPECT_DOUBLE_EQ(u[1], -(p.f_ry + p.k_ry * 9.0 + p.d_y * 3.0));
 }
 
+// Beyond 8 rad the dynamics take libm's sin/cos: the same accelerations as 4 pi lower (fast
+// path), with four different angles (`sin(x[1])` -> `sin(x[2])` survived: equal angles only).
+TEST(Dynamics, LibmPathBeyondEightRadiansGivesTheSameDynamics) {
+  const CraneParams p;
+  Vec6 q, qd, up;
+  q << 0.3, -0.2, 0.1, -0.25, 0.35, -0.4;
+  qd << 0.2, -0.1, 0.3, 0.5, -0.7, 0.4;
+  up = q;
+  for (int i = 2; i < 6; ++i) up[i] += 4 * M_PI;  // 12.1 .. 12.9 rad
+  const Vec2 F(3.0, -2.0);
+  const Vec6 d = Vec6::Constant(0.1);
+  Vec6 a_low, a_high;
+  ASSERT_EQ(forward_dynamics(p, q, qd, F, d, a_low), DynamicsStatus::kOk);
+  ASSERT_EQ(forward_dynamics(p, up, qd, F, d, a_high), DynamicsStatus::kOk);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(a_high[i], a_low[i], 1e-12 * a_low.cwiseAbs().maxCoeff()) << i;
+}
+
+// The lowest potential energy is that of the crane hanging at rest (a product turned into a
+// quotient survived: nothing compared the two).
+TEST(Dynamics, MinimumPotentialEnergyIsThatOfTheRestState) {
+  CraneParams p;
+  p.m1 = 3.0;
+  p.m2 = 7.0;
+  p.l1 = 1.7;
+  p.l2 = 0.45;
+  p.g = 9.81;
+  EXPECT_NEAR(minimum_potential_energy(p), potential_energy(p, Vec6::Zero()), 1e-12);
+  EXPECT_NEAR(minimum_potential_energy(p), -(10.0 * 9.81 * 1.7 + 7.0 * 9.81 * 0.45), 1e-12);
+  Vec6 q = Vec6::Zero();
+  q[kTh3] = 0.3;
+  EXPECT_GT(potential_energy(p, q), minimum_potential_energy(p));
+}
+
+// Beyond 8 rad the angles go to libm (the fast reduction is exact only for |k| < 2^20 quarter
+// turns): at 1e9 rad the mass matrix' M33 = (m1 + m2) (l1 cos th2)^2 and M55 = m2 (l2 cos th4)^2
+// agree with std::cos to 1e-12 (the fast path there, the branch test inverted, fails this).
+TEST(Dynamics, HugeAnglesUseLibm) {
+  const CraneParams p;
+  Vec6 q;
+  q << 0.0, 0.0, 0.2, 1e9 + 0.3, -0.1, 2e9 - 0.4;
+  const Mat6 M = mass_matrix(p, q);
+  const double c2 = std::cos(q[kTh2]), c4 = std::cos(q[kTh4]);
+  const double m33 = (p.m1 + p.m2) * p.l1 * p.l1 * c2 * c2, m55 = p.m2 * p.l2 * p.l2 * c4 * c4;
+  EXPECT_NEAR(M(kTh1, kTh1), m33, 1e-12 * m33);
+  EXPECT_NEAR(M(kTh3, kTh3), m55, 1e-12 * m55);
+}
+
+TEST(Plant, PlantRefusesTheSingularChartAndLongSteps) {
+  State s;
+  s.q[kTh1] = 1.5707963267948966;
+  EXPECT_THROW(Plant(CraneParams{}, s), ConfigError);
+  Plant p(CraneParams{}, State{});
+  EXPECT_EQ(p.step(Vec2::Zero(), Vec6::Zero(), 10.0), DynamicsStatus::kInvalidStep);
+  EXPECT_EQ(p.time(), 0.0);
+  EXPECT_EQ(p.step(Vec2::Zero(), Vec6::Zero(), kMaxPlantStep), DynamicsStatus::kOk);
+}
+
 }  // namespace
 }  // namespace antisway

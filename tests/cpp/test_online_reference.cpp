@@ -598,5 +598,30 @@ TEST(OnlineReference, CommandsBeyondTheScenarioRangesAreRefusedAndThePlanKept) {
   EXPECT_EQ(r.reset(Vec2(-kMaxAbsPosition, kMaxAbsPosition), 3.0), ReferenceResult::kOk);
 }
 
+// A jog short enough that the peak acceleration sqrt(J dv) stays below A: J dv = 0.1 (the
+// floor `max(0, ..)` -> `max(1, ..)` survived: every test planned J dv + a0^2/2 > 1). From rest
+// to 0.1 m/s with J = 1 m/s^3: ramps of sqrt(0.1) s up and down, peak sqrt(0.1) m/s^2.
+TEST(OnlineReference, ShortJogPeaksAtTheSquareRootOfJerkTimesSpeedChange) {
+  ReferenceLimits l;
+  l.max_velocity = Vec2::Constant(1.0);
+  l.max_acceleration = Vec2::Constant(0.4);
+  l.max_jerk = Vec2::Constant(1.0);
+  auto at = [&](double t) {  // sample() never goes back in time: a fresh generator per instant
+    OnlineReference ref(l);
+    ref.reset(Vec2::Zero(), 0.0);
+    EXPECT_EQ(ref.set_velocity(Vec2(0.1, -0.05), 0.0), ReferenceResult::kOk);
+    return ref.sample(t);
+  };
+  const double tp[2] = {std::sqrt(0.1), std::sqrt(0.05)};
+  for (int i = 0; i < 2; ++i) {
+    const double sgn = i == 0 ? 1.0 : -1.0;
+    EXPECT_NEAR(at(tp[i]).acc[i], sgn * tp[i], 1e-12) << i;  // the peak, at t = sqrt(dv / J)
+    EXPECT_NEAR(at(0.5 * tp[i]).acc[i], sgn * 0.5 * tp[i], 1e-12) << i;
+    EXPECT_NEAR(at(2 * tp[i]).vel[i], sgn * tp[i] * tp[i], 1e-12) << i;  // arrived
+    EXPECT_NEAR(at(2 * tp[i]).acc[i], 0.0, 1e-12) << i;
+    EXPECT_NEAR(at(5.0).vel[i], sgn * tp[i] * tp[i], 1e-12) << i;
+  }
+}
+
 }  // namespace
 }  // namespace antisway

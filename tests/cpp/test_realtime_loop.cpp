@@ -595,3 +595,161 @@ TEST(RealtimeLoop, GoalsFromAnotherThreadReachTheReferenceMidMove) {
 
 }  // namespace
 }  // namespace antisway
+
+#include <fstream>
+
+namespace antisway {
+namespace {
+
+// The 0-quantile is the bin of the smallest sample (a rank clamped to [2, n] survived: no test
+// asked for q = 0 with the two smallest samples in different bins).
+TEST(RealtimeLoop, ZeroQuantileIsTheBinOfTheSmallestSample) {
+  LatencyHistogram h(10, 1.0);
+  for (std::int64_t ns : {7200, 500, 3500}) h.record_ns(ns);
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(std::nan("")), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0 / 3.0), 1.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(0.34), 4.0);
+  EXPECT_DOUBLE_EQ(h.percentile_us(2.0), 7.2);
+}
+
+// Wall-clock timing of the loop, as bounds that load cannot break (a loaded machine only wakes
+// later): the first call comes at least one period after run() starts (the first deadline),
+// and call k ends before deadline k+1 (an overrun skips the deadlines already past), so
+// w_k - w_0 < t_{k+1} for the scheduled times t_k the body receives. A period paced 1.5x
+// longer than scheduled, or a first deadline in the past, breaks one of them (both survived).
+TEST(RealtimeLoop, LoopWakesOnTheScheduledGrid) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.005;
+  c.max_cycles = 40;
+  RealtimeLoop loop(c);
+  std::vector<std::int64_t> wall;
+  std::vector<double> sched;
+  wall.reserve(64);
+  sched.reserve(64);
+  auto now = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  const std::int64_t before = now();
+  loop.run([&](std::int64_t, double t) {
+    wall.push_back(now());
+    sched.push_back(t);
+    return true;
+  });
+  ASSERT_EQ(wall.size(), 40u);
+  EXPECT_GE(wall[0] - before, 5'000'000);
+  for (std::size_t k = 0; k + 1 < wall.size(); ++k)
+    EXPECT_LT(static_cast<double>(wall[k] - wall[0]), sched[k + 1] * 1e9 + 1.0) << k;
+}
+
+// A loop that asked for nothing gives nothing back: its restore() leaves another loop's memory
+// lock in place (a "locked" default in the saved state survived: the mlockall test restores a
+// lock it took itself). Needs the right to lock memory; skipped where it is refused.
+TEST(RealtimeLoop, RestoreUndoesOnlyWhatThisLoopObtained) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers' runtimes intercept mlockall as a no-op that returns 0: "granted" with
+  // nothing locked, so VmLck cannot tell the report's truth under them.
+  GTEST_SKIP() << "mlockall is a no-op under AddressSanitizer / ThreadSanitizer";
+#endif
+  auto locked_kb = [] {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+      if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6));
+    return -1L;
+  };
+  RealtimeLoopConfig with_lock;
+  with_lock.lock_memory = true;
+  RealtimeLoop a(with_lock);
+  const SetupReport report = a.setup();  // find() points into the report: keep it alive
+  const SetupItem* item = report.find("mlockall");
+  ASSERT_NE(item, nullptr);
+  // The report says what happened: granted exactly when memory is locked now (an inverted test
+  // of mlockall's result, reporting a lock as refused, only skipped here before).
+  EXPECT_EQ(item->outcome == SetupOutcome::kGranted, locked_kb() > 0) << to_string(item->outcome);
+  if (item->outcome != SetupOutcome::kGranted || locked_kb() <= 0) GTEST_SKIP() << "mlockall refused here";
+  {
+    RealtimeLoop b{RealtimeLoopConfig{}};
+    b.setup();
+    b.restore();
+  }  // and b's destructor
+  EXPECT_GT(locked_kb(), 0) << "another loop's restore() unlocked memory it never locked";
+  a.restore();
+  EXPECT_EQ(locked_kb(), 0);
+}
+
+// restore() gives the thread back the CPU set it had (pinning without remembering it
+// survived: the mlockall test above needs no affinity, and no test read the set back).
+TEST(RealtimeLoop, RestoreGivesBackTheCpuSet) {
+  cpu_set_t before;
+  CPU_ZERO(&before);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof before, &before), 0);
+  int cpu = -1;
+  for (int c = 0; c < CPU_SETSIZE && cpu < 0; ++c)
+    if (CPU_ISSET(c, &before)) cpu = c;
+  ASSERT_GE(cpu, 0);
+  if (CPU_COUNT(&before) < 2) GTEST_SKIP() << "one CPU allowed: pinning cannot be told from restoring";
+  RealtimeLoopConfig pinned;
+  pinned.cpu = cpu;
+  RealtimeLoop loop(pinned);
+  const SetupReport report = loop.setup();
+  const SetupItem* item = report.find("cpu affinity");
+  ASSERT_NE(item, nullptr);
+  ASSERT_EQ(item->outcome, SetupOutcome::kGranted) << item->detail;
+  loop.setup();  // a second call is a no-op: it must not save the pinned set as the one to restore
+  cpu_set_t during;
+  CPU_ZERO(&during);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof during, &during), 0);
+  EXPECT_EQ(CPU_COUNT(&during), 1);
+  loop.restore();
+  cpu_set_t after;
+  CPU_ZERO(&after);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof after, &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&after, &before)) << CPU_COUNT(&after) << " CPUs after restore, " << CPU_COUNT(&before) << " before";
+}
+
+// restore() gives back only what setup() obtained: before any setup(), and after one that pinned
+// nothing, it leaves the thread's CPU set as it is (and does not touch a thread it never saw).
+TEST(RealtimeLoop, RestoreWithoutPinningLeavesTheCpuSet) {
+  cpu_set_t before, after;
+  CPU_ZERO(&before);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof before, &before), 0);
+  RealtimeLoop never_set_up{RealtimeLoopConfig{}};
+  never_set_up.restore();
+  RealtimeLoop unpinned{RealtimeLoopConfig{}};
+  unpinned.setup();
+  unpinned.restore();
+  CPU_ZERO(&after);
+  ASSERT_EQ(pthread_getaffinity_np(pthread_self(), sizeof after, &after), 0);
+  EXPECT_TRUE(CPU_EQUAL(&after, &before));
+}
+
+// Overruns are the calls that end after the next deadline. A body that returns at once
+// overruns only when its thread is held off the CPU for a whole period after waking; that all
+// 30 wakes of a 20 ms loop are held that long does not happen, so some scheduled times are one
+// period apart (counting every call as an overrun, `deadline + period` -> `deadline - period`,
+// survived: the loop tests check the steps only when no overrun was counted).
+TEST(RealtimeLoop, AQuickBodyDoesNotOverrunEveryCycle) {
+  RealtimeLoopConfig c;
+  c.period_s = 0.02;
+  c.max_cycles = 30;
+  RealtimeLoop loop(c);
+  std::vector<double> sched;
+  sched.reserve(32);
+  const LoopStats s = loop.run([&](std::int64_t, double t) {
+    sched.push_back(t);
+    return true;
+  });
+  int single_steps = 0;
+  for (std::size_t k = 1; k < sched.size(); ++k) single_steps += std::abs(sched[k] - sched[k - 1] - c.period_s) < 1e-9;
+  EXPECT_GT(single_steps, 0);
+  EXPECT_LT(s.overruns, s.cycles);
+  // every longer step follows an overrun; the last call's overrun schedules nothing
+  const std::int64_t longer = static_cast<std::int64_t>(sched.size()) - 1 - single_steps;
+  EXPECT_LE(longer, s.overruns);
+  EXPECT_LE(s.overruns, longer + 1);
+}
+
+}  // namespace
+}  // namespace antisway

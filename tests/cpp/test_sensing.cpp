@@ -1048,5 +1048,53 @@ TEST(NoAlloc, SensingChainAllocatesNothing) {
   EXPECT_EQ(count.count(), 0u);
 }
 
+// The Kalman estimator's design: each axis needs its trolley channel and one of its two angles,
+// either one (a check reading the axis' third channel past its end survived: only both angles
+// missing was tried); the augmented state is the 7 physical states plus one register per period
+// of each measured channel's latency (a state count starting at 8 survived); the max_coast
+// refusal names the longest sensor period in seconds (the number was not checked).
+TEST(Estimator, KalmanDesignTakesEitherAngleAndCountsItsRegisters) {
+  constexpr double T = 0.002;
+  EstimatorConfig c;
+  c.kind = EstimatorKind::kKalman;
+  const SensorConfig industrial = sensor_preset("industrial");  // angles 10 periods late
+  {
+    const StateEstimator est(c, industrial, T);
+    EXPECT_EQ(est.state_size(0), 7 + 10 + 10);
+    EXPECT_EQ(est.state_size(1), 7 + 10 + 10);
+  }
+  for (const int hook : {kTh1, kTh2}) {
+    SensorConfig s = industrial;
+    s.measured[hook] = 0.0;  // that axis reads only its payload angle
+    const StateEstimator est(c, s, T);
+    EXPECT_EQ(est.state_size(hook - kTh1), 7 + 10);
+    EXPECT_EQ(est.state_size(1 - (hook - kTh1)), 7 + 10 + 10);
+  }
+  SensorConfig slow = industrial;
+  slow.period[kTh3] = 0.014;  // 7 periods, the longest
+  c.max_coast = 0.012;
+  std::string message;
+  try {
+    const StateEstimator est(c, slow, T);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, "EstimatorConfig.max_coast must be >= the longest sensor period (0.014 s) (got 0.012)");
+}
+
+// whole_periods accepts a duration within 1e-9 relative of a whole number of periods, no more
+// (a tolerance of 1.5e-9 passed every other test).
+TEST(Sensors, WholePeriodsToleranceIsOneInOneBillion) {
+  EXPECT_EQ(whole_periods(0.02 * (1 + 0.9e-9), 0.002), 10);
+  EXPECT_EQ(whole_periods(0.02 * (1 + 1.1e-9), 0.002), -1);
+  EXPECT_EQ(whole_periods(0.002 * (1 - 1.1e-9), 0.002), -1);  // below one period: 1e-9 of 1
+  // Neither a non-finite duration nor a period that is not positive has whole periods.
+  EXPECT_EQ(whole_periods(std::numeric_limits<double>::infinity(), 0.002), -1);
+  EXPECT_EQ(whole_periods(std::numeric_limits<double>::quiet_NaN(), 0.002), -1);
+  EXPECT_EQ(whole_periods(0.02, 0.0), -1);
+  EXPECT_EQ(whole_periods(0.02, -0.002), -1);  // not -10
+  EXPECT_EQ(whole_periods(0.02, std::numeric_limits<double>::quiet_NaN()), -1);
+}
+
 }  // namespace
 }  // namespace antisway

@@ -818,3 +818,290 @@ TEST(Simulation, LogRowsAreConsistent) {
 
 }  // namespace
 }  // namespace antisway
+
+namespace antisway {
+namespace {
+using namespace antisway::test;
+
+// 0.4 s of the paper's move under its harmonic disturbance, plant step T/4: the run of the two
+// tests below.
+SimulationConfig short_harmonic_run() {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 0.4;
+  cfg.substeps = 4;
+  cfg.disturbance = Disturbance::paper_harmonic();
+  return cfg;
+}
+
+// The summary counts the moves given and, of those, the limited ones: the paper's move has
+// its durations and meets no limit (counting the moves that were *not* limited survived).
+TEST(Simulation, SummaryCountsAMoveThatMeetsItsLimitsAsNotLimited) {
+  const SimulationConfig cfg = short_harmonic_run();
+  SimulationLog log(cfg.num_samples(kPeriod));
+  AsmcTde ctrl;
+  const SimulationSummary sum = simulate(cfg, ctrl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(sum.moves_applied, 1);
+  EXPECT_EQ(sum.moves_limited, 0);
+}
+
+// One control period of a run with the paper's harmonic disturbance, integrated here by an
+// RK4 of its own (the logged force held, D evaluated at t_k + j h, + h/2, + h of each sub-step)
+// from the logged state, against the logged next state (a sub-step time `t + j h` -> `t + j / h`
+// survived the ctest run: no C++ test had a time-varying disturbance in a simulation).
+TEST(Simulation, HarmonicDisturbanceRunMatchesAnIndependentRk4) {
+  const SimulationConfig cfg = short_harmonic_run();
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double h = kPeriod / cfg.substeps;
+  auto f = [&](double t, const Vec6& q, const Vec6& qd, const Vec2& F, Vec6& qdd) {
+    ASSERT_EQ(forward_dynamics(cfg.plant, q, qd, F, cfg.disturbance.at(t, 0), qdd), DynamicsStatus::kOk);
+  };
+  auto row = [](const std::vector<double>& v, std::int64_t k, int w) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data() + k * w, w);
+  };
+  double worst_q = 0.0, worst_qd = 0.0;
+  for (std::int64_t k = 0; k + 1 < n; ++k) {
+    Vec6 q = row(log.q, k, 6), qd = row(log.qd, k, 6);
+    const Vec2 F = row(log.force, k, 2);
+    for (int j = 0; j < cfg.substeps; ++j) {
+      const double t = k * kPeriod + j * h;
+      Vec6 a1, a2, a3, a4;
+      f(t, q, qd, F, a1);
+      const Vec6 q2 = q + 0.5 * h * qd, qd2 = qd + 0.5 * h * a1;
+      f(t + 0.5 * h, q2, qd2, F, a2);
+      const Vec6 q3 = q + 0.5 * h * qd2, qd3 = qd + 0.5 * h * a2;
+      f(t + 0.5 * h, q3, qd3, F, a3);
+      const Vec6 q4 = q + h * qd3, qd4 = qd + h * a3;
+      f(t + h, q4, qd4, F, a4);
+      q += h / 6 * (qd + 2 * qd2 + 2 * qd3 + qd4);
+      qd += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    }
+    worst_q = std::max(worst_q, (q - row(log.q, k + 1, 6)).cwiseAbs().maxCoeff());
+    worst_qd = std::max(worst_qd, (qd - row(log.qd, k + 1, 6)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_q, 1e-13);
+  EXPECT_LT(worst_qd, 1e-11);
+}
+
+// The run above, bit for bit: the state at 0.4 s as recorded from this build (the determinism
+// the Python golden test pins through whole logs, checked here in the C++ suite). Rounding-level
+// changes passed every tolerance: the disturbance's cached stage values replaced by direct
+// evaluation (a wrong stage index), the fast sin/cos of small angles replaced by libm.
+// Regenerate deliberately (print with %a) only when a change of results is intended.
+TEST(Simulation, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
+  const SimulationConfig cfg = short_harmonic_run();
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  AsmcTde ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double want[12] = {0x1.02d80676547f7p-17, 0x1.9461af7b0666ap-14, -0x1.a69015b14723p-13,
+                           -0x1.28c4a3963620bp-12, 0x1.a254753767397p-11, 0x1.83cc45ec74721p-11,
+                           0x1.6566de084b416p-10, -0x1.a10e2ee815909p-11, -0x1.8728548cfe4bbp-9,
+                           -0x1.696427229b18p-11, 0x1.f48c8d47ed0ffp-7, 0x1.df8f705601d8ep-7};  // q, then qd
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(log.q[static_cast<std::size_t>((n - 1) * 6 + i)], want[i]) << "q " << i;
+    EXPECT_EQ(log.qd[static_cast<std::size_t>((n - 1) * 6 + i)], want[6 + i]) << "qd " << i;
+  }
+}
+
+// The same, through the whole sensing chain: the industrial sensors (latency, sample periods,
+// quantisation, noise, dropouts), the Kalman estimator and the industrial drive under TDE-LQR,
+// 1 s of the paper's move. Pins what no tolerance sees: the estimator's periodic Riccati solution
+// (its stopping rule), the noise and dropout draws, the drive's rounding. Regenerate deliberately.
+// The bits are x86-64's: on ARM the estimator goes through Eigen's scalar path, not its SSE2
+// packets, and differs in the last bits (docs/platforms.md), so there the state is held to the
+// golden logs' cross-platform bound instead.
+TEST(Simulation, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
+  SimulationConfig cfg;
+  cfg.moves = {paper_move()};
+  cfg.duration = 1.0;
+  cfg.sensors = sensor_preset("industrial");
+  cfg.estimator.kind = EstimatorKind::kKalman;
+  cfg.actuator = actuator_preset("industrial");
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n);
+  TdeLqr ctrl;
+  ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
+  const double want[12] = {0x1.e89041a9a7f61p-11,  0x1.4e800b7a39179p-9,  -0x1.679792a0593f1p-13,
+                           -0x1.46a9c3e304de7p-10, -0x1.1dd1e32624924p-14, -0x1.73edf5293c7edp-10,
+                           0x1.f0da1504d1c8ep-10,  0x1.a8d36b55b6716p-8,  0x1.3de28db713137p-11,
+                           -0x1.b3ec2f94010ep-10,  -0x1.5633f30aef6c8p-9,  -0x1.74c1adeaf37f3p-10};  // q, then qd
+  for (int i = 0; i < 12; ++i) {
+    const double got = i < 6 ? log.q[static_cast<std::size_t>((n - 1) * 6 + i)]
+                             : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];
+#if defined(__x86_64__)
+    EXPECT_EQ(got, want[i]) << (i < 6 ? "q " : "qd ") << i % 6 << ": " << std::hexfloat << got;
+#else
+    EXPECT_NEAR(got, want[i], 1e-9 * std::abs(want[i])) << (i < 6 ? "q " : "qd ") << i % 6;
+#endif
+  }
+}
+
+// simulate() writes exactly num_samples rows: in a log with one row more, that row is untouched.
+TEST(Simulation, SimulateWritesExactlyItsSamples) {
+  SimulationConfig cfg;
+  cfg.duration = 0.1;
+  const std::int64_t n = cfg.num_samples(kPeriod);
+  SimulationLog log(n + 1);
+  log.t[static_cast<std::size_t>(n)] = -1.0;
+  log.force[static_cast<std::size_t>(2 * n)] = -1.0;
+  AsmcTde ctrl;
+  const SimulationSummary sum = simulate(cfg, ctrl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(log.t[static_cast<std::size_t>(n - 1)], static_cast<double>(n - 1) * kPeriod);
+  EXPECT_EQ(log.t[static_cast<std::size_t>(n)], -1.0);
+  EXPECT_EQ(log.force[static_cast<std::size_t>(2 * n)], -1.0);
+}
+
+// The reference's start may lie exactly at the position bound (|x| <= 1000 m), not beyond it.
+TEST(Simulation, ReferenceStartAtThePositionBoundIsAllowed) {
+  SimulationConfig cfg;
+  cfg.reference_start = Vec2(kMaxAbsPosition, -kMaxAbsPosition);
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.reference_start = Vec2(std::nextafter(kMaxAbsPosition, 2e3), 0.0);
+  EXPECT_EQ(cfg.validate().field, "reference_start[0]");
+}
+
+// SimulationConfig.substeps is 1 .. 10000 inclusive (a lower bound of 1.5 refused one RK4 step per
+// period and passed every other test).
+TEST(Simulation, OneSubstepPerPeriodIsAllowed) {
+  SimulationConfig cfg;
+  cfg.substeps = 1;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 0;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+  cfg.substeps = 10000;
+  EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
+  cfg.substeps = 10001;
+  EXPECT_EQ(cfg.validate().field, "substeps");
+}
+
+// The log's memory refusal states the budget and the need in MiB (a MiB of 2^21 bytes passed).
+TEST(Simulation, LogBudgetRefusalCountsMebibytes) {
+  SimulationConfig cfg;
+  cfg.duration = 8000.0;  // 4e6 samples of 314 bytes: 1198 MiB > 1024 MiB
+  AsmcTde ctrl;
+  const ConfigStatus s = check_simulation(cfg, ctrl, LogView{});
+  EXPECT_EQ(s.message,
+            "SimulationConfig.duration must be short enough for the log's memory budget of 1024 MiB (314 bytes per "
+            "sample; this run needs 1198 MiB) (got 8000)");
+}
+
+// A swing angle exactly at divergence_angle is not beyond it: the run goes on (stopping there,
+// `>` -> `>=`, passed every other test). A one-period run from a swing rate: the angle it ends
+// at is read from a first run and made the bound of a second, which must complete as well.
+TEST(Simulation, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
+  SimulationConfig cfg;
+  cfg.moves = {};
+  cfg.duration = kPeriod;
+  cfg.substeps = 1;
+  cfg.initial.qd[kTh1] = 0.5;
+  AsmcTde ctrl;
+  ASSERT_EQ(cfg.num_samples(kPeriod), 2);  // the start and the end of the one period
+  SimulationLog first(cfg.num_samples(kPeriod));
+  ASSERT_EQ(simulate(cfg, ctrl, first.view()).status, SimulationStatus::kCompleted);
+  double reached = 0.0;
+  for (int i = kTh1; i <= kTh4; ++i) reached = std::max(reached, std::abs(first.q[6 + i]));
+  ASSERT_GT(reached, 5e-4);
+  cfg.divergence_angle = reached;
+  AsmcTde again;
+  SimulationLog second(cfg.num_samples(kPeriod));
+  const SimulationSummary s = simulate(cfg, again, second.view());
+  EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+}
+
+SimulationConfig one_move(double duration) {
+  SimulationConfig c;
+  c.duration = duration;
+  c.moves = {paper_move()};
+  return c;
+}
+
+std::string rule_of_check(const SimulationConfig& c) {
+  AsmcTde ctrl;
+  LogView probe;
+  probe.capacity = kMaxSamples;
+  return check_simulation(c, ctrl, probe).message;
+}
+
+TEST(Simulation, TotalRk4StepsAreCappedWithTheEstimate) {
+  SimulationConfig c = one_move(1000.0);  // 5e5 samples x 10000 substeps = 5e9 steps
+  c.substeps = 10000;
+  const std::string m = rule_of_check(c);
+  EXPECT_NE(m.find("SimulationConfig.duration"), std::string::npos) << m;
+  EXPECT_NE(m.find("RK4 steps"), std::string::npos) << m;
+  EXPECT_NE(m.find("5e+09"), std::string::npos) << m;
+  c.substeps = 4;
+  EXPECT_EQ(rule_of_check(c), "");
+}
+
+TEST(Simulation, LogMemoryBudgetIsCheckedWithTheEstimate) {
+  // kMaxLogBytes / kLogBytesPerSample samples fit; 7000 s at T = 2 ms (3.5e6 samples) does not.
+  const std::string m = rule_of_check(one_move(7000.0));
+  EXPECT_NE(m.find("SimulationConfig.duration"), std::string::npos) << m;
+  EXPECT_NE(m.find("MiB"), std::string::npos) << m;
+  EXPECT_EQ(rule_of_check(one_move(6000.0)), "");
+  EXPECT_EQ(kLogBytesPerSample, 314);
+}
+
+TEST(Simulation, PlantStepIsCapped) {
+  SlidingModeConfig cfg;
+  cfg.T = 0.5;  // T / substeps = 0.125 s
+  AsmcTde ctrl(cfg);
+  SimulationConfig c = one_move(50.0);
+  LogView probe;
+  probe.capacity = kMaxSamples;
+  const ConfigStatus s = check_simulation(c, ctrl, probe);
+  EXPECT_EQ(s.field, "substeps") << s.message;
+  c.substeps = 50;  // 0.01 s
+  EXPECT_TRUE(check_simulation(c, ctrl, probe).ok());
+}
+
+TEST(Simulation, GoalsAndInitialStateHavePhysicalRanges) {
+  SimulationConfig c = one_move(50.0);
+  c.moves[0].goal = Vec2(1e300, 1e300);
+  EXPECT_EQ(c.validate().field, "moves[0].goal[0]");
+  c = one_move(50.0);
+  c.initial.q[kX] = 1e308;
+  EXPECT_EQ(c.validate().field, "initial.q[x]");
+  c = one_move(50.0);
+  c.initial.qd[kTh1] = 1e10;
+  EXPECT_EQ(c.validate().field, "initial.qd[th1]");
+  c = one_move(50.0);
+  c.plant.l1 = 1e308;
+  EXPECT_EQ(c.validate().field, "l1");
+}
+
+struct CountingPoll {
+  int calls = 0;
+  int stop_at = 0;
+  static bool poll(void* self) {
+    auto* p = static_cast<CountingPoll*>(self);
+    return ++p->calls >= p->stop_at;
+  }
+};
+
+TEST(Simulation, InterruptPollStopsTheRunAndKeepsTheLog) {
+  SimulationConfig c = one_move(50.0);
+  AsmcTde ctrl;
+  SimulationLog log(c.num_samples(kPeriod));
+  CountingPoll poll;
+  poll.stop_at = 3;
+  const SimulationSummary s = simulate(c, ctrl, log.view(), InterruptPoll{&CountingPoll::poll, &poll});
+  EXPECT_EQ(s.status, SimulationStatus::kInterrupted);
+  EXPECT_EQ(poll.calls, 3);
+  EXPECT_EQ(s.samples, 3 * kInterruptPollSamples);
+  EXPECT_NE(std::string(s.reason).find("interrupted"), std::string::npos);
+  poll = CountingPoll{};
+  poll.stop_at = 1 << 30;
+  EXPECT_EQ(simulate(c, ctrl, log.view(), InterruptPoll{&CountingPoll::poll, &poll}).status,
+            SimulationStatus::kCompleted);
+  EXPECT_EQ(poll.calls, static_cast<int>((c.num_samples(kPeriod) - 1) / kInterruptPollSamples));
+}
+
+}  // namespace
+}  // namespace antisway

@@ -461,5 +461,84 @@ TEST(TdeLqr, EachNestedConfigurationIsValidated) {
   EXPECT_EQ(c.validate().field, "l1");
 }
 
+// The swing model of TDE-LQR's design against the plant's own terms at rest, with l1 != 1 and
+// every mass, length and damping distinct (`mA l1 l1` -> `mA l1 / l1` survived: all tests had
+// l1 = 1). Independent computation: M0 th'' + M_ua a + K th + D th' = 0 with M0, M_ua from
+// mass_matrix(), K and D central differences of gravity() and resistance() (exact up to
+// rounding for D, O(h^2) for K: tolerance 1e-7 relative).
+TEST(TdeLqr, TdeLqrSwingModelMatchesThePlantLinearisedAtRest) {
+  CraneParams p;
+  p.l1 = 2.5;
+  p.l2 = 0.7;
+  p.m1 = 4.0;
+  p.m2 = 6.0;
+  p.g = 9.81;
+  p.d_1 = 0.03;
+  p.d_3 = 0.07;
+  Mat6x6 A;
+  Vec6 B;
+  pendulum_axis_model(p, A, B);
+  const int u[2] = {2, 4};  // th1, th3: the swing of the x-axis
+  const Mat6 M0 = mass_matrix(p, Vec6::Zero());
+  Mat2 Muu, K, D;
+  Vec2 Mua;
+  const double h = 1e-6;
+  for (int r = 0; r < 2; ++r) {
+    Mua[r] = M0(u[r], 0);
+    for (int c = 0; c < 2; ++c) {
+      Muu(r, c) = M0(u[r], u[c]);
+      Vec6 dq = Vec6::Zero();
+      dq[u[c]] = h;
+      K(r, c) = (gravity(p, dq)[u[r]] - gravity(p, -dq)[u[r]]) / (2 * h);
+      D(r, c) = (resistance(p, dq)[u[r]] - resistance(p, -dq)[u[r]]) / (2 * h);
+    }
+  }
+  const Mat2 Minv = Muu.inverse();
+  const Mat2 AK = -Minv * K, AD = -Minv * D;
+  const Vec2 BA = -Minv * Mua;
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_NEAR(B[4 + r], BA[r], 1e-7 * BA.cwiseAbs().maxCoeff()) << r;
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_NEAR(A(4 + r, 2 + c), AK(r, c), 1e-7 * AK.cwiseAbs().maxCoeff()) << r << c;
+      EXPECT_NEAR(A(4 + r, 4 + c), AD(r, c), 1e-7 * AD.cwiseAbs().maxCoeff()) << r << c;
+    }
+  }
+  // The rest is kinematics, exactly: e_a' = ed_a, ed_a' = a (the input), th' = thd. (A(0, 1)
+  // = 1.5 survived: the gain is compared with scipy on the same model, and Scenario 1 met its
+  // targets with the wrong design.)
+  Mat6x6 kinematics = Mat6x6::Zero();
+  kinematics(0, 1) = 1.0;
+  kinematics(2, 4) = kinematics(3, 5) = 1.0;
+  EXPECT_EQ(A.topRows<4>(), kinematics.topRows<4>());
+  EXPECT_EQ(B.head<4>(), (Vec4() << 0.0, 1.0, 0.0, 0.0).finished());
+}
+
+// TDE-LQR's gain is the limit of the Riccati difference equation on its design model, iterated
+// here from X = Q with nothing but products and a scalar division (a gain from
+// `(R - G'XG)^-1` survived: no test compared the gain with anything but a stable loop).
+TEST(TdeLqr, TdeLqrGainIsTheLimitOfTheRiccatiIteration) {
+  const TdeLqrConfig c;
+  const TdeLqr ctrl(c);
+  for (int axis = 0; axis < 2; ++axis) {
+    Mat7x7 Phi;
+    Vec7 G;
+    tde_lqr_axis_model(c.nominal, c.T, ctrl.lag_gain()[axis], Phi, G);
+    Mat7x7 Q = Mat7x7::Zero(), X;
+    Q.topLeftCorner<6, 6>() = c.Q.asDiagonal();
+    X = Q;
+    Eigen::Matrix<double, 1, 7> K;
+    for (int it = 0; it < 2'000'000; ++it) {
+      const Vec7 XG = X * G;
+      K = (XG.transpose() * Phi) / (c.R + G.dot(XG));
+      const Mat7x7 next = Q + Phi.transpose() * X * (Phi - G * K);
+      const double change = (next - X).cwiseAbs().maxCoeff() / next.cwiseAbs().maxCoeff();
+      X = 0.5 * (next + next.transpose());
+      if (change < 1e-15) break;
+    }
+    for (int j = 0; j < 7; ++j)
+      EXPECT_NEAR(ctrl.gain()(axis, j), K[j], 1e-7 * K.cwiseAbs().maxCoeff()) << axis << " " << j;
+  }
+}
+
 }  // namespace
 }  // namespace antisway

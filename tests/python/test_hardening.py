@@ -46,7 +46,7 @@ def test_total_rk4_steps_are_limited_and_the_error_states_the_estimate():
 def test_a_plant_step_above_the_cap_is_refused():
     # Since TDE-LQR is designed for T in [1, 10] ms (issue 11), a scenario's period is refused
     # above 10 ms before anything runs, so its plant step T / substeps cannot pass the 0.01 s
-    # cap either; the C++ cap itself is held by Hardening.PlantStepIsCapped (ctest).
+    # cap either; the C++ cap itself is held by Simulation.PlantStepIsCapped (ctest).
     with pytest.raises(antisway.ConfigError, match=r"TdeLqrConfig\.T must be in \[0\.001, 0\.01\]"):
         antisway.simulate(antisway.scenario1().replace(T=0.1, substeps=1), "asmc_tde")
 

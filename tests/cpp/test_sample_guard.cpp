@@ -1,11 +1,14 @@
-// update() under adversarial measurements: a seeded stream of >= 1e6 samples mixing realistic
-// values with NaN, +-Inf, 1e300, denormals, sudden 1 m / 1 rad jumps, repeated samples and time
-// going backwards. Whatever arrives, the force is finite, a latched fault commands exactly zero,
-// and every rejected sample is visible in the status.
+// SampleGuard (control/sample_guard.cpp): the time rules of a sample (a time stamp far ahead is
+// bridged like any other bad sample, the step's slack, held samples widening it, any time after
+// reset()), and update() of every controller under a seeded stream of >= 1e6 adversarial
+// measurements mixing realistic values with NaN, +-Inf, 1e300, denormals, sudden 1 m / 1 rad
+// jumps, repeated samples and time going backwards: whatever arrives, the force is finite, a
+// latched fault commands exactly zero, and every rejected sample is visible in the status.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <random>
@@ -19,6 +22,69 @@
 namespace antisway {
 namespace {
 using namespace antisway::test;
+
+// One sample with a time far ahead is rejected as kTimeJump and bridged: the next correct
+// sample is accepted (before, the far time was accepted and every correct one after it refused).
+TEST(SampleGuard, OneTimeStampFarAheadIsBridged) {
+  for (double bad : {1e308, 10.0}) {
+    AsmcTde ctrl;
+    ControlOutput out;
+    Measurement m;
+    double t = 0.0;
+    for (int k = 0; k < 50; ++k, t += kPeriod) ctrl.update(m, paper_ref(t), t, out);
+    ASSERT_EQ(out.status, ControlStatus::kOk);
+    const Vec2 held = out.force;
+    ctrl.update(m, paper_ref(t), t + bad, out);
+    EXPECT_EQ(out.fault, MeasurementFault::kTimeJump) << bad;
+    EXPECT_EQ(out.status, ControlStatus::kHoldingForce);
+    EXPECT_EQ(out.force, held);
+    t += kPeriod;
+    for (int k = 0; k < 20; ++k, t += kPeriod) {
+      ctrl.update(m, paper_ref(t), t, out);
+      EXPECT_EQ(out.status, ControlStatus::kOk) << "sample " << k << " after the bad one";
+    }
+  }
+}
+
+// The largest step is max_time_step periods with 1e-9 relative slack for the host's rounding:
+// exactly 10 T, and 10 T (1 + 0.5e-9), are steps; 10 T (1 + 1.2e-9) is a jump.
+TEST(SampleGuard, TimeStepLimitHasItsStatedSlack) {
+  // 1e-9 exactly: the same product the guard forms, (0 + 10) T (1 + 1e-9), so a step exactly at
+  // the limit (not beyond it) is accepted.
+  for (const double stretch : {0.0, 0.5e-9, 1e-9, 1.2e-9}) {
+    AsmcTde ctrl;
+    ControlOutput out;
+    Measurement m;
+    ctrl.update(m, paper_ref(0.0), 0.0, out);
+    ASSERT_EQ(out.status, ControlStatus::kOk);
+    const double t = 10.0 * kPeriod * (1.0 + stretch);
+    ctrl.update(m, paper_ref(t), t, out);
+    EXPECT_EQ(out.fault, stretch > 1e-9 ? MeasurementFault::kTimeJump : MeasurementFault::kNone) << stretch;
+  }
+}
+
+TEST(SampleGuard, HeldSamplesWidenTheAllowedStep) {
+  // After h rejected samples the next good one is h + 1 periods after the last accepted one.
+  TdeLqr ctrl;
+  ControlOutput out;
+  Measurement m, bad;
+  bad.q[kX] = std::numeric_limits<double>::quiet_NaN();
+  ctrl.update(m, paper_ref(0.0), 0.0, out);
+  for (int k = 1; k <= 5; ++k) ctrl.update(bad, paper_ref(k * kPeriod), k * kPeriod, out);
+  EXPECT_EQ(out.status, ControlStatus::kHoldingForce);
+  ctrl.update(m, paper_ref(6 * kPeriod), 6 * kPeriod, out);
+  EXPECT_EQ(out.status, ControlStatus::kOk);
+}
+
+TEST(SampleGuard, FirstSampleAfterResetMayHaveAnyTime) {
+  SmcSac ctrl;
+  ControlOutput out;
+  ctrl.update(Measurement{}, paper_ref(0.0), 1e6, out);
+  EXPECT_EQ(out.status, ControlStatus::kOk);
+  EXPECT_FALSE(ctrl.pristine());
+  ctrl.reset();
+  EXPECT_TRUE(ctrl.pristine());
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -92,7 +158,7 @@ void hammer(Controller& c, std::uint64_t seed, std::int64_t n, Tally& tally) {
   }
 }
 
-TEST(Adversarial, MillionSamplesNeverANonFiniteForce) {
+TEST(SampleGuard, MillionSamplesNeverANonFiniteForce) {
   std::vector<std::unique_ptr<Controller>> controllers;
   controllers.emplace_back(new AsmcTde());
   controllers.emplace_back(new SmcSac(SmcSacReading::kModel));
@@ -116,7 +182,7 @@ TEST(Adversarial, MillionSamplesNeverANonFiniteForce) {
               static_cast<long long>(total.non_finite));
 }
 
-TEST(Adversarial, LatchedFaultIsZeroUntilReset) {
+TEST(SampleGuard, LatchedFaultIsZeroUntilReset) {
   AsmcTde c;
   ControlOutput out;
   Measurement good;
