@@ -103,15 +103,9 @@ def workers_of(executor: Executor) -> int:
 
 
 @contextlib.contextmanager
-def executor_scope(
-    executor: Optional[Executor] = None,
-    workers: Optional[int] = None,
-    *,
-    processes: bool = True,
-    tasks: Optional[int] = None,
-    owner: str = "antisway",
-    workers_name: str = "workers",
-) -> Iterator[Executor]:
+def executor_scope(executor: Optional[Executor] = None, workers: Optional[int] = None, *, processes: bool = True,
+                   tasks: Optional[int] = None, owner: str = "antisway",
+                   workers_name: str = "workers") -> Iterator[Executor]:
     """The executor to run on, created and cleaned up here only if it was not given.
 
     Parameters
@@ -144,11 +138,7 @@ def executor_scope(
     ValueError
         ``workers`` is not an integer >= 1.
     """
-    if executor is not None and workers is not None:
-        raise TypeError(f"{owner}: pass either executor or {workers_name}, not both")
-    if executor is not None and not isinstance(executor, Executor):
-        raise TypeError(f"{owner}: executor must be a concurrent.futures.Executor, got {type(executor).__name__}")
-    check_workers(workers, workers_name, owner)
+    _check_executor_arguments(executor, workers, owner, workers_name)
     if executor is not None:
         yield executor
         return
@@ -158,12 +148,7 @@ def executor_scope(
     if n <= 1:
         yield SerialExecutor()
         return
-    pool: Executor
-    if processes:
-        method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
-        pool = _ProcessPool(max_workers=n, mp_context=multiprocessing.get_context(method))
-    else:
-        pool = ThreadPoolExecutor(max_workers=n, thread_name_prefix="antisway-sim")
+    pool = _new_pool(n, processes)
     try:
         yield pool
     except BaseException as exc:
@@ -172,6 +157,24 @@ def executor_scope(
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _check_executor_arguments(executor: Optional[Executor], workers: Optional[int], owner: str,
+                              workers_name: str) -> None:
+    """executor_scope's arguments: an Executor or a number of workers, not both (TypeError, ValueError)."""
+    if executor is not None and workers is not None:
+        raise TypeError(f"{owner}: pass either executor or {workers_name}, not both")
+    if executor is not None and not isinstance(executor, Executor):
+        raise TypeError(f"{owner}: executor must be a concurrent.futures.Executor, got {type(executor).__name__}")
+    check_workers(workers, workers_name, owner)
+
+
+def _new_pool(n: int, processes: bool) -> Executor:
+    """A pool of ``n`` processes (forkserver where available, else spawn) or of ``n`` threads."""
+    if processes:
+        method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+        return _ProcessPool(max_workers=n, mp_context=multiprocessing.get_context(method))
+    return ThreadPoolExecutor(max_workers=n, thread_name_prefix="antisway-sim")
 
 
 class _ProcessPool(ProcessPoolExecutor):

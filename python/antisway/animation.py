@@ -95,11 +95,7 @@ class _Scene:
             q = np.array(r.q, dtype=float)
             q[:, 2:] *= swing_scale
             self.points.append(crane_points(q, r.scenario.plant.l1, r.scenario.plant.l2))
-        allp = np.concatenate([np.concatenate(p) for p in self.points])
-        goals = np.array([r.scenario.goal for _, r in self.runs])
-        lo = np.minimum(allp[:, :2].min(axis=0), goals.min(axis=0)) - 0.3
-        hi = np.maximum(allp[:, :2].max(axis=0), goals.max(axis=0)) + 0.3
-        depth = float(-allp[:, 2].min()) + 0.2
+        lo, hi, depth = self._extent()
         head = _ROW_IN * n / (_ROW_IN * n + _TOP_IN)
         scale = "" if swing_scale == 1.0 else f", angles x{swing_scale:g}"
         # The time stamp is drawn by Pillow into the frame's pixels: matplotlib's text layout
@@ -115,47 +111,20 @@ class _Scene:
             h = head / n
             ax3 = self.fig.add_axes((-0.03, bottom, 0.64, h), projection="3d")
             ax2 = self.fig.add_axes((0.62, bottom + 0.12 * h, 0.35, 0.76 * h))
-            g = r.scenario.goal
-            ax3.set_xlim(lo[0], hi[0])
-            ax3.set_ylim(lo[1], hi[1])
-            ax3.set_zlim(-depth, 0.15)
-            ax3.set_box_aspect((hi[0] - lo[0], hi[1] - lo[1], depth + 0.15), zoom=1.2)
-            ax3.view_init(elev=22, azim=-60)
-            ax3.set_xlabel("x [m]", labelpad=-6, fontsize=8)
-            ax3.set_ylabel("y [m]", labelpad=-6, fontsize=8)
-            ax3.set_zlabel("z [m]", labelpad=-8, fontsize=8)
-            ax3.tick_params(labelsize=6, pad=-2)
-            ax3.text2D(0.06, 0.92, f"{label_of(name)}: 3D view{scale}", transform=ax3.transAxes, fontsize=9)
-            ax3.plot([g[0]], [g[1]], [0.0], marker="x", color="C3", markersize=8, linestyle="none")
-            ax3.plot([g[0], g[0]], [g[1], g[1]], [0.0, -depth], color="C3", linestyle=":", linewidth=0.8)
-            ax2.set_xlim(lo[0], hi[0])
-            ax2.set_ylim(lo[1], hi[1])
-            ax2.set_aspect("equal")
-            ax2.grid(True, alpha=0.3)
-            ax2.tick_params(labelsize=7)
-            ax2.set_xlabel("x [m]", fontsize=8)
-            ax2.set_ylabel("y [m]", fontsize=8)
-            ax2.set_title(f"top view (x goal, o reference){scale}", fontsize=9)
-            ax2.plot([g[0]], [g[1]], marker="x", color="C3", markersize=9, linestyle="none")
-            a: Dict[str, Any] = {}
-            a["trail3"], = ax3.plot([], [], [], color="C1", linewidth=0.8, alpha=0.8, animated=True)
-            a["cable3"], = ax3.plot([], [], [], color="0.3", linewidth=1.2, animated=True)
-            a["ref3"], = ax3.plot([], [], [], marker="o", markersize=7, markerfacecolor="none", color="C2",
-                                  linestyle="none", animated=True)
-            a["trolley3"], = ax3.plot([], [], [], marker="s", markersize=8, color="k", linestyle="none", animated=True)
-            a["hook3"], = ax3.plot([], [], [], marker="o", markersize=4, color="C0", linestyle="none", animated=True)
-            a["load3"], = ax3.plot([], [], [], marker="o", markersize=9, color="C1", linestyle="none", animated=True)
-            a["trail2"], = ax2.plot([], [], color="C1", linewidth=0.8, alpha=0.8, animated=True)
-            a["cable2"], = ax2.plot([], [], color="0.3", linewidth=1.2, animated=True)
-            a["ref2"], = ax2.plot([], [], marker="o", markersize=8, markerfacecolor="none", color="C2",
-                                  linestyle="none", animated=True)
-            a["trolley2"], = ax2.plot([], [], marker="s", markersize=8, color="k", linestyle="none", animated=True)
-            a["hook2"], = ax2.plot([], [], marker="o", markersize=4, color="C0", linestyle="none", animated=True)
-            a["load2"], = ax2.plot([], [], marker="o", markersize=8, color="C1", linestyle="none", animated=True)
-            self.artists.append(a)
+            _draw_3d_view(ax3, f"{label_of(name)}: 3D view{scale}", r.scenario.goal, lo, hi, depth)
+            _draw_top_view(ax2, f"top view (x goal, o reference){scale}", r.scenario.goal, lo, hi)
+            self.artists.append(_moving_artists(ax3, ax2))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
         self.width, self.height = (int(v) for v in self.canvas.get_width_height())
+
+    def _extent(self) -> Tuple[np.ndarray, np.ndarray, float]:
+        """The x-y box of every point and goal (0.3 m margin) and the depth below the rail."""
+        allp = np.concatenate([np.concatenate(p) for p in self.points])
+        goals = np.array([r.scenario.goal for _, r in self.runs])
+        lo = np.minimum(allp[:, :2].min(axis=0), goals.min(axis=0)) - 0.3
+        hi = np.maximum(allp[:, :2].max(axis=0), goals.max(axis=0)) + 0.3
+        return lo, hi, float(-allp[:, 2].min()) + 0.2
 
     def frame(self, t: float) -> np.ndarray:
         """The RGBA pixels of the scene at simulated time ``t``, shape (height, width, 4)."""
@@ -192,6 +161,55 @@ class _Scene:
         return np.asarray(img)
 
 
+
+def _draw_3d_view(ax3: Any, title: str, g: np.ndarray, lo: np.ndarray, hi: np.ndarray, depth: float) -> None:
+    """The still parts of a run's 3D view: limits, labels, the goal and its plumb line."""
+    ax3.set_xlim(lo[0], hi[0])
+    ax3.set_ylim(lo[1], hi[1])
+    ax3.set_zlim(-depth, 0.15)
+    ax3.set_box_aspect((hi[0] - lo[0], hi[1] - lo[1], depth + 0.15), zoom=1.2)
+    ax3.view_init(elev=22, azim=-60)
+    ax3.set_xlabel("x [m]", labelpad=-6, fontsize=8)
+    ax3.set_ylabel("y [m]", labelpad=-6, fontsize=8)
+    ax3.set_zlabel("z [m]", labelpad=-8, fontsize=8)
+    ax3.tick_params(labelsize=6, pad=-2)
+    ax3.text2D(0.06, 0.92, title, transform=ax3.transAxes, fontsize=9)
+    ax3.plot([g[0]], [g[1]], [0.0], marker="x", color="C3", markersize=8, linestyle="none")
+    ax3.plot([g[0], g[0]], [g[1], g[1]], [0.0, -depth], color="C3", linestyle=":", linewidth=0.8)
+
+
+def _draw_top_view(ax2: Any, title: str, g: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+    """The still parts of a run's top view: limits, grid, labels and the goal."""
+    ax2.set_xlim(lo[0], hi[0])
+    ax2.set_ylim(lo[1], hi[1])
+    ax2.set_aspect("equal")
+    ax2.grid(True, alpha=0.3)
+    ax2.tick_params(labelsize=7)
+    ax2.set_xlabel("x [m]", fontsize=8)
+    ax2.set_ylabel("y [m]", fontsize=8)
+    ax2.set_title(title, fontsize=9)
+    ax2.plot([g[0]], [g[1]], marker="x", color="C3", markersize=9, linestyle="none")
+
+
+def _moving_artists(ax3: Any, ax2: Any) -> Dict[str, Any]:
+    """The animated lines and markers of one run, in both views (empty until a frame sets them)."""
+    a: Dict[str, Any] = {}
+    a["trail3"], = ax3.plot([], [], [], color="C1", linewidth=0.8, alpha=0.8, animated=True)
+    a["cable3"], = ax3.plot([], [], [], color="0.3", linewidth=1.2, animated=True)
+    a["ref3"], = ax3.plot([], [], [], marker="o", markersize=7, markerfacecolor="none", color="C2",
+                          linestyle="none", animated=True)
+    a["trolley3"], = ax3.plot([], [], [], marker="s", markersize=8, color="k", linestyle="none", animated=True)
+    a["hook3"], = ax3.plot([], [], [], marker="o", markersize=4, color="C0", linestyle="none", animated=True)
+    a["load3"], = ax3.plot([], [], [], marker="o", markersize=9, color="C1", linestyle="none", animated=True)
+    a["trail2"], = ax2.plot([], [], color="C1", linewidth=0.8, alpha=0.8, animated=True)
+    a["cable2"], = ax2.plot([], [], color="0.3", linewidth=1.2, animated=True)
+    a["ref2"], = ax2.plot([], [], marker="o", markersize=8, markerfacecolor="none", color="C2",
+                          linestyle="none", animated=True)
+    a["trolley2"], = ax2.plot([], [], marker="s", markersize=8, color="k", linestyle="none", animated=True)
+    a["hook2"], = ax2.plot([], [], marker="o", markersize=4, color="C0", linestyle="none", animated=True)
+    a["load2"], = ax2.plot([], [], marker="o", markersize=8, color="C1", linestyle="none", animated=True)
+    return a
+
 def animate_results(results: Mapping[str, Run], path: PathLike, fps: float = 15.0, speed: float = 1.0,
                     trail: float = 8.0, swing_scale: float = 1.0, max_controllers: int = 6) -> float:
     """Write an animation of one or more runs of the same scenario, side by side.
@@ -227,13 +245,7 @@ def animate_results(results: Mapping[str, Run], path: PathLike, fps: float = 15.
         For fps, speed, trail or swing_scale not > 0, or no runs.
     """
     dest, suffix = _check_destination(path)
-    for name, v in (("fps", fps), ("speed", speed), ("trail", trail), ("swing_scale", swing_scale)):
-        if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
-            raise ValueError(f"animate: {name} must be > 0 and finite, got {v!r}")
-    if not results:
-        raise ValueError("animate: no runs to draw")
-    if len(results) > max_controllers:
-        raise AnimationError(f"cannot write {dest}: {len(results)} controllers, at most {max_controllers} per video")
+    _check_animation_arguments(results, dest, fps, speed, trail, swing_scale, max_controllers)
     encoder = _ffmpeg() if suffix == ".mp4" else _pillow()
     t0 = time.perf_counter()
     scene = _Scene(results, float(trail), float(swing_scale))
@@ -243,20 +255,9 @@ def animate_results(results: Mapping[str, Run], path: PathLike, fps: float = 15.
     os.close(fd)
     try:
         if suffix == ".mp4":
-            writer = encoder.write_frames(tmp, (scene.width, scene.height), pix_fmt_in="rgba", fps=float(fps),
-                                          codec="libx264", quality=6, macro_block_size=16, ffmpeg_log_level="error",
-                                          output_params=["-preset", "veryfast"])
-            writer.send(None)
-            try:
-                for t in times:
-                    writer.send(scene.frame(float(t)))
-            finally:
-                writer.close()
+            _write_mp4(encoder, tmp, scene, times, fps)
         else:
-            frames = [encoder.fromarray(scene.frame(float(t))).convert("RGB").quantize(colors=64, method=2)
-                      for t in times]
-            frames[0].save(tmp, save_all=True, append_images=frames[1:], duration=max(20, int(round(1000 / fps))),
-                           loop=0, optimize=False)
+            _write_gif(encoder, tmp, scene, times, fps)
         os.chmod(tmp, 0o666 & ~current_umask())
         os.replace(tmp, dest)
     except BaseException:
@@ -264,3 +265,35 @@ def animate_results(results: Mapping[str, Run], path: PathLike, fps: float = 15.
             os.unlink(tmp)
         raise
     return time.perf_counter() - t0
+
+
+def _check_animation_arguments(results: Mapping[str, Run], dest: str, fps: float, speed: float, trail: float,
+                               swing_scale: float, max_controllers: int) -> None:
+    for name, v in (("fps", fps), ("speed", speed), ("trail", trail), ("swing_scale", swing_scale)):
+        if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
+            raise ValueError(f"animate: {name} must be > 0 and finite, got {v!r}")
+    if not results:
+        raise ValueError("animate: no runs to draw")
+    if len(results) > max_controllers:
+        raise AnimationError(f"cannot write {dest}: {len(results)} controllers, at most {max_controllers} per video")
+
+
+def _write_mp4(encoder: Any, tmp: str, scene: _Scene, times: np.ndarray, fps: float) -> None:
+    """Encode the frames at ``times`` with imageio-ffmpeg's H.264 writer."""
+    writer = encoder.write_frames(tmp, (scene.width, scene.height), pix_fmt_in="rgba", fps=float(fps),
+                                  codec="libx264", quality=6, macro_block_size=16, ffmpeg_log_level="error",
+                                  output_params=["-preset", "veryfast"])
+    writer.send(None)
+    try:
+        for t in times:
+            writer.send(scene.frame(float(t)))
+    finally:
+        writer.close()
+
+
+def _write_gif(encoder: Any, tmp: str, scene: _Scene, times: np.ndarray, fps: float) -> None:
+    """Quantise the frames at ``times`` to 64 colours and save them as a looping GIF with Pillow."""
+    frames = [encoder.fromarray(scene.frame(float(t))).convert("RGB").quantize(colors=64, method=2)
+              for t in times]
+    frames[0].save(tmp, save_all=True, append_images=frames[1:], duration=max(20, int(round(1000 / fps))),
+                   loop=0, optimize=False)

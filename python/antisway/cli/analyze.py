@@ -39,6 +39,14 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     """
     an = sub.add_parser("analyze", help="analyses: zero-dynamics, closed-loop, gain-grid, alias, sweep, shaping, cycle-time, sensing")
     asub = an.add_subparsers(dest="analysis", required=True)
+    _add_eigenvalue_parsers(asub)
+    _add_gain_and_sweep_parsers(asub)
+    _add_shaping_and_cycle_time_parsers(asub)
+    add_sensing_parser(asub)
+
+
+def _add_eigenvalue_parsers(asub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """``analyze zero-dynamics`` and ``analyze closed-loop``."""
     zd = asub.add_parser("zero-dynamics", help="eigenvalues of B (eq. 16-20)")
     zd.add_argument("--scenario", default=None, help="take the true plant and the nominal l1, l2 of a scenario")
     zd.add_argument("--params", nargs="*", metavar="NAME=VALUE", help="CraneParams overrides, e.g. m2=6 l1=1.2")
@@ -52,6 +60,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     cl.add_argument("--no-measure", action="store_true", help="skip the decay measured on the full sampled loop")
     cl.add_argument("--json", action="store_true", help="print JSON")
     cl.set_defaults(func=closed_loop)
+
+
+def _add_gain_and_sweep_parsers(asub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """``analyze gain-grid``, ``analyze alias`` and ``analyze sweep``."""
     gg = asub.add_parser("gain-grid", help="ASMC-TDE over a grid of Gamma, Lambda, K: the swing that is left")
     gg.add_argument("--scenario", default="scenario1", help="the scenario (default scenario1)")
     gg.add_argument("--controller", default="asmc_tde", choices=["asmc_tde", "smc_sac", "smc_sac_model",
@@ -71,6 +83,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sw.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS))
     sw.add_argument("--json", action="store_true", help="print JSON rows")
     sw.set_defaults(func=sweep_verb)
+
+
+def _add_shaping_and_cycle_time_parsers(asub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """``analyze shaping`` and ``analyze cycle-time``."""
     sh = asub.add_parser("shaping", help="input-shaping baselines beside the others, and delay against robustness")
     sh.add_argument("--workers", type=bounded(int, 1, MAX_WORKERS), default=None,
                     help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
@@ -91,7 +107,6 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                     help=f"threads, in [1, {MAX_WORKERS}] (default one per core)")
     ct.add_argument("--json", action="store_true", help="print JSON rows")
     ct.set_defaults(func=cycle_time)
-    add_sensing_parser(asub)
 
 
 def _parse_params(items: Sequence[str]) -> Dict[str, float]:

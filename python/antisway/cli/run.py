@@ -6,12 +6,15 @@ import argparse
 import logging
 import os
 import sys
+from typing import Dict, Optional
 
 from antisway._staging import OutputChangedError, StagedFolder
 from antisway.animation import AnimationError, animate_results
 from antisway.cli._common import check_output_file, command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
-from antisway.experiments.reproduce import evaluate_run, run_controllers, save_series, write_run
+from antisway.experiments.reproduce import RunEvaluation, evaluate_run, run_controllers, save_series, write_run
+from antisway.result import SimulationResult
+from antisway.scenario import Scenario
 from antisway.scenario_file import apply_gains_file, get_scenario
 from antisway.sensing import ACTUATOR_PRESETS, SENSOR_PRESETS, sensing_chain, sensing_row, uses_sensing
 from antisway.simulation import check_log_budget
@@ -74,33 +77,14 @@ def main(args: argparse.Namespace) -> int:
         that cannot be written.
     """
     try:
-        scenario = get_scenario(args.scenario)
-        if args.gains:
-            scenario = apply_gains_file(scenario, args.gains)
-        if args.sensors or args.actuator or args.estimator:
-            chain = sensing_chain(args.sensors or "ideal", args.actuator, args.estimator)
-            if not args.sensors:  # keep the scenario's sensors, change only what was asked
-                chain["sensors"] = scenario.sensors
-                if not args.estimator:
-                    chain["estimator"] = scenario.estimator
-            if not args.actuator and not args.sensors:
-                chain["actuator"] = scenario.actuator
-            scenario = scenario.replace(**chain)
-        check_log_budget(scenario, len(args.controllers))
+        scenario = _scenario_of(args)
     except ValueError as exc:  # ScenarioFileError included
         return fail("run", exc)
     out = args.out or os.path.join("out", scenario.name)
-    video = None
-    if args.animate:
-        video = args.animate if os.path.dirname(args.animate) else os.path.join(out, args.animate)
-        if os.path.splitext(video)[1].lower() not in (".mp4", ".gif"):
-            return fail("run", ValueError(f"--animate {args.animate}: the animation is written as .mp4 or .gif"))
-        folder = os.path.dirname(os.path.abspath(video))
-        if os.path.abspath(folder) != os.path.abspath(out):  # else written into --out after the swap
-            try:
-                check_output_file(video, f"--animate {args.animate}")
-            except OSError as exc:
-                return fail("run", exc)
+    try:
+        video = _video_path(args, out)
+    except (ValueError, OSError) as exc:
+        return fail("run", exc)
     try:  # a staging folder beside --out: an unusable --out fails now, and --out is never mixed
         staged = StagedFolder(out, marker="metrics.json")
     except OSError as exc:
@@ -123,6 +107,49 @@ def main(args: argparse.Namespace) -> int:
         except AnimationError as exc:
             return fail("run", exc)
         log.info(f"wrote {video} in {seconds:.1f} s")
+    _log_evaluation(scenario, results, evaluation)
+    failed = {name: r for name, r in results.items() if not r.success or r.faulty_samples > 0}
+    for name, r in failed.items():
+        print(f"antisway run: {name} failed: {r.message}" + (f" ({r.faulty_samples} faulty samples)"
+                                                             if r.faulty_samples else ""), file=sys.stderr)
+    return 1 if failed and not args.allow_failures else 0
+
+
+def _scenario_of(args: argparse.Namespace) -> Scenario:
+    """The scenario to run: ``--scenario`` with ``--gains`` and the sensing options applied, its
+    logs checked against the memory budget (ValueError)."""
+    scenario = get_scenario(args.scenario)
+    if args.gains:
+        scenario = apply_gains_file(scenario, args.gains)
+    if args.sensors or args.actuator or args.estimator:
+        chain = sensing_chain(args.sensors or "ideal", args.actuator, args.estimator)
+        if not args.sensors:  # keep the scenario's sensors, change only what was asked
+            chain["sensors"] = scenario.sensors
+            if not args.estimator:
+                chain["estimator"] = scenario.estimator
+        if not args.actuator and not args.sensors:
+            chain["actuator"] = scenario.actuator
+        scenario = scenario.replace(**chain)
+    check_log_budget(scenario, len(args.controllers))
+    return scenario
+
+
+def _video_path(args: argparse.Namespace, out: str) -> Optional[str]:
+    """Where ``--animate`` writes (None without it); a bad suffix is a ValueError, a folder that
+    cannot take the file an OSError (a file inside ``--out`` is checked with the folder)."""
+    if not args.animate:
+        return None
+    video = args.animate if os.path.dirname(args.animate) else os.path.join(out, args.animate)
+    if os.path.splitext(video)[1].lower() not in (".mp4", ".gif"):
+        raise ValueError(f"--animate {args.animate}: the animation is written as .mp4 or .gif")
+    folder = os.path.dirname(os.path.abspath(video))
+    if os.path.abspath(folder) != os.path.abspath(out):  # else written into --out after the swap
+        check_output_file(video, f"--animate {args.animate}")
+    return video
+
+
+def _log_evaluation(scenario: Scenario, results: Dict[str, SimulationResult], evaluation: RunEvaluation) -> None:
+    """The verdicts of the claims and the TDE-LQR targets, and each run's sensing figures."""
     if not evaluation.claims:
         log.info("claims C1-C14: not applicable (the paper ran Scenarios 1 and 2 only)")
     for c in evaluation.claims:
@@ -135,8 +162,3 @@ def main(args: argparse.Namespace) -> int:
                      f"latched: {row['latched']}")
     for t in evaluation.targets or ():
         log.info(f"TDE-LQR {t.id} {t.verdict}: {t.target}: {t.measured} ({t.threshold})")
-    failed = {name: r for name, r in results.items() if not r.success or r.faulty_samples > 0}
-    for name, r in failed.items():
-        print(f"antisway run: {name} failed: {r.message}" + (f" ({r.faulty_samples} faulty samples)"
-                                                             if r.faulty_samples else ""), file=sys.stderr)
-    return 1 if failed and not args.allow_failures else 0

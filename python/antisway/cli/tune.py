@@ -7,13 +7,14 @@ import contextlib
 import logging
 import os
 from concurrent.futures import Executor
-from typing import Optional
+from typing import List, Optional
 
 from antisway._executor import dask_executor
 from antisway.cli._common import MAX_WORKERS, bounded, check_output_file, command_line, fail, pair_arg, writable_folder
 from antisway.controllers import CONTROLLER_NAMES
-from antisway.experiments.tuning import CostSpec, default_population, tune
+from antisway.experiments.tuning import CostSpec, TuningResult, default_population, tune
 from antisway.io import atomic_write_text, write_json
+from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
 from antisway.simulation import check_logs_budget
 
@@ -100,14 +101,7 @@ def main(args: argparse.Namespace) -> int:
     except OSError as exc:
         return fail("tune", exc)
     try:
-        with contextlib.ExitStack() as stack:
-            executor: Optional[Executor] = None
-            workers = args.workers
-            if args.scheduler:
-                executor = stack.enter_context(dask_executor(args.scheduler, args.workers)).executor
-                workers = None
-            res = tune(args.controller, scenarios, budget=args.budget, seed=args.seed, cost=cost, executor=executor,
-                       workers=workers, sigma0=args.sigma, population_size=args.popsize)
+        res = _search(args, scenarios, cost)
     except ValueError as exc:
         return fail("tune", exc)
     res.command = command_line(args.argv)
@@ -115,7 +109,26 @@ def main(args: argparse.Namespace) -> int:
     atomic_write_text(stem + ".history.csv", res.history_frame().to_csv(index=False))
     write_json(stem + ".json", res.to_dict())
     log.info(f"wrote {out}, {stem}.history.csv, {stem}.json")
-    print(f"{args.controller}: best cost {res.best_cost:.6g} (start {res.start_cost:.6g}) at evaluation "
+    _print_result(args.controller, res)
+    print(f"run it: antisway run {out}")
+    return 0
+
+
+def _search(args: argparse.Namespace, scenarios: List[Scenario], cost: CostSpec) -> TuningResult:
+    """The search, on a dask scheduler with ``--scheduler`` (closed after it), else on local workers."""
+    with contextlib.ExitStack() as stack:
+        executor: Optional[Executor] = None
+        workers = args.workers
+        if args.scheduler:
+            executor = stack.enter_context(dask_executor(args.scheduler, args.workers)).executor
+            workers = None
+        return tune(args.controller, scenarios, budget=args.budget, seed=args.seed, cost=cost, executor=executor,
+                    workers=workers, sigma0=args.sigma, population_size=args.popsize)
+
+
+def _print_result(controller: str, res: TuningResult) -> None:
+    """The best cost, the tuned gains and each scenario's measures, beside the start's."""
+    print(f"{controller}: best cost {res.best_cost:.6g} (start {res.start_cost:.6g}) at evaluation "
           f"{res.best_evaluation} of {len(res.history)}, {res.wall_time_s:.1f} s")
     for k, v in res.tuned_gains().items():
         print(f"  {k} = [{', '.join(f'{x:.5g}' for x in v)}]   (start {res.start_gains[k]})")
@@ -127,5 +140,3 @@ def main(args: argparse.Namespace) -> int:
               f"{row['residual_payload_rad']:.3g} rad (start {s0['residual_payload_rad']:.3g}), peak F "
               f"{row['peak_force_x_N']:.3g}/{row['peak_force_y_N']:.3g} N, chattering "
               f"{row['chattering_x_N_per_s']:.4g}/{row['chattering_y_N_per_s']:.4g} N/s")
-    print(f"run it: antisway run {out}")
-    return 0

@@ -19,7 +19,7 @@ import re
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -123,16 +123,10 @@ def _ok_name(name: str) -> bool:
 
 # -- running ------------------------------------------------------------------------------------
 
-def summarise_runs(
-    scenarios: Sequence[Scenario],
-    controllers: Sequence[str],
-    executor: Optional[Executor] = None,
-    workers: Optional[int] = None,
-    progress: Optional[ProgressCallback] = None,
-    settle_delay: float = SETTLE_DELAY_S,
-    chunk: Optional[int] = None,
-    journal: Optional[CampaignJournal] = None,
-) -> Dict[str, List[Dict[str, Any]]]:
+def summarise_runs(scenarios: Sequence[Scenario], controllers: Sequence[str], executor: Optional[Executor] = None,
+                   workers: Optional[int] = None, progress: Optional[ProgressCallback] = None,
+                   settle_delay: float = SETTLE_DELAY_S, chunk: Optional[int] = None,
+                   journal: Optional[CampaignJournal] = None) -> Dict[str, List[Dict[str, Any]]]:
     """Run every controller on every scenario and keep each run's summary row.
 
     The runs go through :func:`antisway.batch.simulate_many` with a worker-side ``run`` that
@@ -182,17 +176,24 @@ def summarise_runs(
         for start in range(0, len(scs), step):
             part = range(start, min(start + step, len(scs)))
             for c in controllers:
-                todo = [i for i in part if (c, i) not in done]
-                if todo:
-                    got = simulate_many([scs[i] for i in todo], c, executor=ex, run=run)
-                    for g in got:
-                        g["controller"] = c
-                    if journal is not None:
-                        journal.append(c, todo, got)  # fills journal.done, which is `done`
-                    else:
-                        done.update({(c, i): g for i, g in zip(todo, got)})
+                _run_part(ex, scs, part, c, run, done, journal)
                 advance(len(part))
     return {c: [done[(c, i)] for i in range(len(scs))] for c in controllers}
+
+
+def _run_part(ex: Executor, scs: List[Scenario], part: range, controller: str, run: Callable[..., Dict[str, Any]],
+              done: Dict[Tuple[str, int], Dict[str, Any]], journal: Optional[CampaignJournal]) -> None:
+    """Run ``controller`` on the scenarios of ``part`` not yet ``done``; their rows go into ``done``."""
+    todo = [i for i in part if (controller, i) not in done]
+    if not todo:
+        return
+    got = simulate_many([scs[i] for i in todo], controller, executor=ex, run=run)
+    for g in got:
+        g["controller"] = controller
+    if journal is not None:
+        journal.append(controller, todo, got)  # fills journal.done, which is `done`
+    else:
+        done.update({(controller, i): g for i, g in zip(todo, got)})
 
 
 @dataclass
@@ -235,14 +236,9 @@ def _flags(row: Dict[str, Any], targets: Mapping[str, Optional[float]]) -> Dict[
     return ok
 
 
-def run_campaign(
-    config: CampaignConfig,
-    executor: Optional[Executor] = None,
-    workers: Optional[int] = None,
-    progress: Optional[ProgressCallback] = None,
-    journal: Optional[CampaignJournal] = None,
-    drawn: Optional[List[Tuple[Dict[str, Any], Scenario]]] = None,
-) -> CampaignResult:
+def run_campaign(config: CampaignConfig, executor: Optional[Executor] = None, workers: Optional[int] = None,
+                 progress: Optional[ProgressCallback] = None, journal: Optional[CampaignJournal] = None,
+                 drawn: Optional[List[Tuple[Dict[str, Any], Scenario]]] = None) -> CampaignResult:
     """Draw the scenarios, run every controller on each, and summarise.
 
     Parameters
@@ -269,8 +265,6 @@ def run_campaign(
     CampaignResult
         The table of every run, the summary and the wall time.
     """
-    import pandas as pd
-
     if drawn is None:
         drawn = draw_scenarios(config)
     elif len(drawn) != config.n:
@@ -288,6 +282,20 @@ def run_campaign(
     rows = summarise_runs(scs, config.controllers, executor=executor, workers=workers, progress=progress,
                           settle_delay=float(config.targets.get("settle_delay_s") or SETTLE_DELAY_S), journal=journal)
     wall = time.perf_counter() - t0
+    table = _campaign_table(config, drawn, rows)
+    summary = campaign_summary(config, table)
+    summary["wall_time_s"] = wall
+    summary["executor"] = kind
+    summary["runs_per_second"] = total / wall if wall > 0 else math.nan
+    log.info(f"{total} runs in {wall:.1f} s ({total / wall:.1f} runs/s)")
+    return CampaignResult(config=config, table=table, summary=summary, wall_time_s=wall, executor=kind)
+
+
+def _campaign_table(config: CampaignConfig, drawn: List[Tuple[Dict[str, Any], Scenario]],
+                    rows: Dict[str, List[Dict[str, Any]]]) -> "pandas.DataFrame":
+    """One row per run: the scenario's index and draws, the controller, the summary and the target flags."""
+    import pandas as pd
+
     records: List[Dict[str, Any]] = []
     for c in config.controllers:
         for i, ((d, _), r) in enumerate(zip(drawn, rows[c])):
@@ -298,15 +306,9 @@ def run_campaign(
             rec.update(_flags(r, config.targets))
             records.append(rec)
     table = pd.DataFrame.from_records(records)
-    table = table.sort_values(["scenario", "controller"], kind="stable",
-                              key=lambda s: s.map({c: j for j, c in enumerate(config.controllers)})
-                              if s.name == "controller" else s).reset_index(drop=True)
-    summary = campaign_summary(config, table)
-    summary["wall_time_s"] = wall
-    summary["executor"] = kind
-    summary["runs_per_second"] = total / wall if wall > 0 else math.nan
-    log.info(f"{total} runs in {wall:.1f} s ({total / wall:.1f} runs/s)")
-    return CampaignResult(config=config, table=table, summary=summary, wall_time_s=wall, executor=kind)
+    return table.sort_values(["scenario", "controller"], kind="stable",
+                             key=lambda s: s.map({c: j for j, c in enumerate(config.controllers)})
+                             if s.name == "controller" else s).reset_index(drop=True)
 
 
 def _drawn_keys(config: CampaignConfig) -> List[str]:
@@ -344,25 +346,38 @@ def campaign_summary(config: CampaignConfig, table: "pandas.DataFrame") -> Dict[
         ``runs``, ``failed`` and ``diverged`` counts in each quartile; plus the configuration
         (distributions as text, targets).
     """
-    th = BEYOND_THRESHOLDS
     out: Dict[str, Any] = {"name": config.name, "n": config.n, "seed": config.seed,
                            "base": config.base_spec, "duration_s": config.base.duration, "nominal": config.nominal,
                            "distributions": {k: d.describe() for k, d in config.distributions.items()},
                            "targets": dict(config.targets), "controllers": {}, "paired": {}}
     for c in config.controllers:
-        t = table[table["controller"] == c]
-        ok_done = t["completed"].to_numpy(dtype=bool)
-        fails: Dict[str, Optional[int]] = {"diverged": int(np.sum(~ok_done)),
-                                           "faulty": int(np.sum(t["faulty_samples"].to_numpy() > 0))}
-        for flag, key in (("ok_transport", "transport"), ("ok_final", "final"), ("ok_settled", "settled")):
-            col = t[flag]
-            fails[key] = None if col.isna().all() else int(np.sum(col.to_numpy() == False))  # noqa: E712
-        fails["any"] = int(np.sum(~t["ok_all"].to_numpy(dtype=bool)))
-        done = t[ok_done]
-        out["controllers"][c] = {"runs": int(len(t)), "failures": fails,
-                                 "percentiles": {m: _pct(done[m].to_numpy(dtype=float)) for m in SUMMARY_METRICS}}
-    # Where the failures are: per drawn parameter, the runs split into quartiles of its value.
-    out["by_parameter"] = {}
+        out["controllers"][c] = _controller_summary(table[table["controller"] == c])
+    out["by_parameter"] = _by_parameter(config, table)
+    if "asmc_tde" in config.controllers:
+        ref = table[table["controller"] == "asmc_tde"].set_index("scenario")
+        for c in config.controllers:
+            if c != "asmc_tde":
+                out["paired"][c] = _paired(table[table["controller"] == c].set_index("scenario"), ref)
+    return out
+
+
+def _controller_summary(t: "pandas.DataFrame") -> Dict[str, Any]:
+    """One controller's runs: their number, the failure counts and the percentiles of the completed ones."""
+    ok_done = t["completed"].to_numpy(dtype=bool)
+    fails: Dict[str, Optional[int]] = {"diverged": int(np.sum(~ok_done)),
+                                       "faulty": int(np.sum(t["faulty_samples"].to_numpy() > 0))}
+    for flag, key in (("ok_transport", "transport"), ("ok_final", "final"), ("ok_settled", "settled")):
+        col = t[flag]
+        fails[key] = None if col.isna().all() else int(np.sum(col.to_numpy() == False))  # noqa: E712
+    fails["any"] = int(np.sum(~t["ok_all"].to_numpy(dtype=bool)))
+    done = t[ok_done]
+    return {"runs": int(len(t)), "failures": fails,
+            "percentiles": {m: _pct(done[m].to_numpy(dtype=float)) for m in SUMMARY_METRICS}}
+
+
+def _by_parameter(config: CampaignConfig, table: "pandas.DataFrame") -> Dict[str, Any]:
+    """Where the failures are: per drawn parameter, the runs split into quartiles of its value."""
+    by: Dict[str, Any] = {}
     for k in _drawn_keys(config):
         if k == "noise_seed" or config.distributions[k].kind == "fixed":
             continue
@@ -379,24 +394,23 @@ def campaign_summary(config: CampaignConfig, table: "pandas.DataFrame") -> Dict[
             entry[c] = {"runs": [int(np.sum(b == j)) for j in range(4)],
                         "failed": [int(np.sum((b == j) & ~ok)) for j in range(4)],
                         "diverged": [int(np.sum((b == j) & div)) for j in range(4)]}
-        out["by_parameter"][k] = entry
-    if "asmc_tde" in config.controllers:
-        ref = table[table["controller"] == "asmc_tde"].set_index("scenario")
-        for c in config.controllers:
-            if c == "asmc_tde":
-                continue
-            t = table[table["controller"] == c].set_index("scenario")
-            both = t["completed"].astype(bool) & ref["completed"].astype(bool)
-            tt, rr = t[both], ref[both]
-            res = tt["residual_payload_rad"] <= th["residual_payload_ratio"] * rr["residual_payload_rad"]
-            peak = ((tt["peak_force_x_N"] <= th["peak_force_ratio"] * rr["peak_force_x_N"]) &
-                    (tt["peak_force_y_N"] <= th["peak_force_ratio"] * rr["peak_force_y_N"]))
-            chat = ((tt["chattering_x_N_per_s"] <= th["chattering_ratio"] * rr["chattering_x_N_per_s"]) &
-                    (tt["chattering_y_N_per_s"] <= th["chattering_ratio"] * rr["chattering_y_N_per_s"]))
-            itae = tt["payload_ITAE"] < rr["payload_ITAE"]
-            ratio = (tt["residual_payload_rad"] / rr["residual_payload_rad"]).to_numpy(dtype=float)
-            out["paired"][c] = {"scenarios": int(both.sum()), "residual_payload_half": int(res.sum()),
-                                "peak_force_1_5x": int(peak.sum()), "chattering_no_higher": int(chat.sum()),
-                                "all_three": int((res & peak & chat).sum()), "smaller_payload_ITAE": int(itae.sum()),
-                                "residual_payload_ratio": _pct(ratio)}
-    return out
+        by[k] = entry
+    return by
+
+
+def _paired(t: "pandas.DataFrame", ref: "pandas.DataFrame") -> Dict[str, Any]:
+    """A controller against ASMC-TDE in the scenarios both completed (both indexed by scenario)."""
+    th = BEYOND_THRESHOLDS
+    both = t["completed"].astype(bool) & ref["completed"].astype(bool)
+    tt, rr = t[both], ref[both]
+    res = tt["residual_payload_rad"] <= th["residual_payload_ratio"] * rr["residual_payload_rad"]
+    peak = ((tt["peak_force_x_N"] <= th["peak_force_ratio"] * rr["peak_force_x_N"]) &
+            (tt["peak_force_y_N"] <= th["peak_force_ratio"] * rr["peak_force_y_N"]))
+    chat = ((tt["chattering_x_N_per_s"] <= th["chattering_ratio"] * rr["chattering_x_N_per_s"]) &
+            (tt["chattering_y_N_per_s"] <= th["chattering_ratio"] * rr["chattering_y_N_per_s"]))
+    itae = tt["payload_ITAE"] < rr["payload_ITAE"]
+    ratio = (tt["residual_payload_rad"] / rr["residual_payload_rad"]).to_numpy(dtype=float)
+    return {"scenarios": int(both.sum()), "residual_payload_half": int(res.sum()),
+            "peak_force_1_5x": int(peak.sum()), "chattering_no_higher": int(chat.sum()),
+            "all_three": int((res & peak & chat).sum()), "smaller_payload_ITAE": int(itae.sum()),
+            "residual_payload_ratio": _pct(ratio)}

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import os
-from typing import TYPE_CHECKING, Dict, List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -63,7 +63,20 @@ def summary_markdown(result: CampaignResult, command: str = "") -> str:
         Markdown.
     """
     s = result.summary
-    cfg = result.config
+    L = _campaign_setting(result, command)
+    L += _failures_table(s)
+    L += _percentiles_table(s)
+    L += _paired_table(s)
+    L += _by_parameter_table(s)
+    L.append("Files: `runs.csv` (every run), `summary.json`, `boxplot_*.png`, `boxplots.png`, `campaign.toml` "
+             "(the configuration, to rerun).")
+    L.append("")
+    return "\n".join(L)
+
+
+def _campaign_setting(result: CampaignResult, command: str) -> List[str]:
+    """The title, the command, the draws, the distributions and the targets of the failure counts."""
+    s, cfg = result.summary, result.config
     L = [f"# Campaign {md_text(cfg.name)}", ""]
     if command:
         L += [f"Reproduce: {md_code(command)}", ""]
@@ -86,18 +99,23 @@ def summary_markdown(result: CampaignResult, command: str = "") -> str:
                if t.get("settled_swing_rad") is not None else None)]
     L.append("Targets of the failure counts: " + "; ".join(c for c in checks if c) + ".")
     L.append("")
-    L.append("## Failures")
-    L.append("")
-    L.append("| controller | runs | diverged | faulty | transport | final | settled | any |")
-    L.append("|---|---|---|---|---|---|---|---|")
+    return L
+
+
+def _failures_table(s: Dict[str, Any]) -> List[str]:
+    L = ["## Failures", "", "| controller | runs | diverged | faulty | transport | final | settled | any |",
+         "|---|---|---|---|---|---|---|---|"]
     for c, d in s["controllers"].items():
         f = d["failures"]
         L.append(f"| {c} | {d['runs']} | {f['diverged']} | {f['faulty']} | "
                  + " | ".join("-" if f[k] is None else str(f[k]) for k in ("transport", "final", "settled"))
                  + f" | {f['any']} |")
     L.append("")
-    L.append("## Percentiles over the completed runs (p5 / p50 / p95, max)")
-    L.append("")
+    return L
+
+
+def _percentiles_table(s: Dict[str, Any]) -> List[str]:
+    L = ["## Percentiles over the completed runs (p5 / p50 / p95, max)", ""]
     names = list(s["controllers"])
     L.append("| metric | " + " | ".join(names) + " |")
     L.append("|---|" + "---|" * len(names))
@@ -108,37 +126,44 @@ def summary_markdown(result: CampaignResult, command: str = "") -> str:
             cells.append(f"{_fmt(p['p5'])} / {_fmt(p['p50'])} / {_fmt(p['p95'])}, {_fmt(p['max'])}")
         L.append(f"| {LABELS.get(m, m)} | " + " | ".join(cells) + " |")
     L.append("")
-    if s["paired"]:
-        L.append("## Paired with ASMC-TDE (same scenario, both completed)")
-        L.append("")
-        L.append("| controller | scenarios | residual payload <= 0.5 x | peak F <= 1.5 x (both axes) | chattering <= "
-                 "(both axes) | all three | smaller payload ITAE | residual payload ratio p5 / p50 / p95 |")
-        L.append("|---|---|---|---|---|---|---|---|")
-        for c, p in s["paired"].items():
-            r = p["residual_payload_ratio"]
-            L.append(f"| {c} | {p['scenarios']} | {p['residual_payload_half']} | {p['peak_force_1_5x']} | "
-                     f"{p['chattering_no_higher']} | {p['all_three']} | {p['smaller_payload_ITAE']} | "
-                     f"{_fmt(r['p5'])} / {_fmt(r['p50'])} / {_fmt(r['p95'])} |")
-        L.append("")
-    if s.get("by_parameter"):
-        L.append("## Failures by drawn parameter (quartiles of its value; failed / runs, diverged in brackets)")
-        L.append("")
-        L.append("| parameter | controller | Q1 | Q2 | Q3 | Q4 |")
-        L.append("|---|---|---|---|---|---|")
-        for k, e in s["by_parameter"].items():
-            ed = e["edges"]
-            rng = [f"{ed[j]:.3g}-{ed[j + 1]:.3g}" for j in range(4)]
-            L.append(f"| {k} | (range) | " + " | ".join(rng) + " |")
-            for c in names:
-                d = e[c]
-                L.append(f"| {k} | {c} | " + " | ".join(
-                    f"{d['failed'][j]}/{d['runs'][j]}" + (f" ({d['diverged'][j]})" if d["diverged"][j] else "")
-                    for j in range(4)) + " |")
-        L.append("")
-    L.append("Files: `runs.csv` (every run), `summary.json`, `boxplot_*.png`, `boxplots.png`, `campaign.toml` "
-             "(the configuration, to rerun).")
+    return L
+
+
+def _paired_table(s: Dict[str, Any]) -> List[str]:
+    """Each controller against ASMC-TDE (empty without the pairs)."""
+    if not s["paired"]:
+        return []
+    L = ["## Paired with ASMC-TDE (same scenario, both completed)", ""]
+    L.append("| controller | scenarios | residual payload <= 0.5 x | peak F <= 1.5 x (both axes) | chattering <= "
+             "(both axes) | all three | smaller payload ITAE | residual payload ratio p5 / p50 / p95 |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for c, p in s["paired"].items():
+        r = p["residual_payload_ratio"]
+        L.append(f"| {c} | {p['scenarios']} | {p['residual_payload_half']} | {p['peak_force_1_5x']} | "
+                 f"{p['chattering_no_higher']} | {p['all_three']} | {p['smaller_payload_ITAE']} | "
+                 f"{_fmt(r['p5'])} / {_fmt(r['p50'])} / {_fmt(r['p95'])} |")
     L.append("")
-    return "\n".join(L)
+    return L
+
+
+def _by_parameter_table(s: Dict[str, Any]) -> List[str]:
+    """The failures per quartile of each drawn parameter (empty when nothing was drawn)."""
+    if not s.get("by_parameter"):
+        return []
+    names = list(s["controllers"])
+    L = ["## Failures by drawn parameter (quartiles of its value; failed / runs, diverged in brackets)", "",
+         "| parameter | controller | Q1 | Q2 | Q3 | Q4 |", "|---|---|---|---|---|---|"]
+    for k, e in s["by_parameter"].items():
+        ed = e["edges"]
+        rng = [f"{ed[j]:.3g}-{ed[j + 1]:.3g}" for j in range(4)]
+        L.append(f"| {k} | (range) | " + " | ".join(rng) + " |")
+        for c in names:
+            d = e[c]
+            L.append(f"| {k} | {c} | " + " | ".join(
+                f"{d['failed'][j]}/{d['runs'][j]}" + (f" ({d['diverged'][j]})" if d["diverged"][j] else "")
+                for j in range(4)) + " |")
+    L.append("")
+    return L
 
 
 def plot_boxplots(result: CampaignResult, metrics: Sequence[str] = BOX_METRICS) -> Dict[str, "Figure"]:

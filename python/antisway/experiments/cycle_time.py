@@ -143,15 +143,9 @@ def _meets(row: Dict[str, Any], ref: Dict[str, Any], kind: str) -> bool:
             and all(row[f"peak_force_{a}_N"] <= _TARGETS["peak_force_ratio"] * ref[f"peak_force_{a}_N"] for a in "xy"))
 
 
-def cycle_time_sweep(
-    scenario: Union[Scenario, PathLike] = "scenario1",
-    controllers: Sequence[str] = ("asmc_tde", "tde_lqr"),
-    periods_ms: Sequence[float] = DEFAULT_PERIODS_MS,
-    substeps: int = 4,
-    scaled_asmc: bool = False,
-    workers: Optional[int] = None,
-    noise_as_given: bool = False,
-) -> CycleTimeSweep:
+def cycle_time_sweep(scenario: Union[Scenario, PathLike] = "scenario1", controllers: Sequence[str] = ("asmc_tde", "tde_lqr"),
+                     periods_ms: Sequence[float] = DEFAULT_PERIODS_MS, substeps: int = 4, scaled_asmc: bool = False,
+                     workers: Optional[int] = None, noise_as_given: bool = False) -> CycleTimeSweep:
     """Run a scenario with each controller at each control period.
 
     Parameters
@@ -185,13 +179,7 @@ def cycle_time_sweep(
         If a period is outside a controller's range, before any run starts.
     """
     base = get_scenario(scenario)
-    periods = [float(p) * 1e-3 for p in periods_ms]
-    jobs: List[Tuple[Scenario, str, str, float]] = []
-    for T in periods:
-        for c in controllers:
-            jobs.append((_at_period(base, T, substeps, noise_as_given=noise_as_given), c, c, T))
-        if scaled_asmc:
-            jobs.append((_at_period(base, T, substeps, True, noise_as_given), SCALED_ASMC, "asmc_tde", T))
+    jobs = _sweep_jobs(base, controllers, periods_ms, substeps, scaled_asmc, noise_as_given)
     # Every configuration is built (and checked) before the first run.
     for sc, _, c, _ in jobs:
         make_controller(c, sc)
@@ -204,6 +192,18 @@ def cycle_time_sweep(
     for row in rows:
         row["meets_targets"] = _meets(row, ref, kind) if row["controller"] == "tde_lqr" else None
     return CycleTimeSweep(scenario=base.name, kind=kind, rows=rows, reference=ref)
+
+
+def _sweep_jobs(base: Scenario, controllers: Sequence[str], periods_ms: Sequence[float], substeps: int,
+                scaled_asmc: bool, noise_as_given: bool) -> List[Tuple[Scenario, str, str, float]]:
+    """(scenario at the period, label, controller, T) of every run of the sweep, period by period."""
+    jobs: List[Tuple[Scenario, str, str, float]] = []
+    for T in [float(p) * 1e-3 for p in periods_ms]:
+        for c in controllers:
+            jobs.append((_at_period(base, T, substeps, noise_as_given=noise_as_given), c, c, T))
+        if scaled_asmc:
+            jobs.append((_at_period(base, T, substeps, True, noise_as_given), SCALED_ASMC, "asmc_tde", T))
+    return jobs
 
 
 def plot_cycle_time(sweep: CycleTimeSweep) -> "Figure":

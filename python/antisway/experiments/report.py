@@ -26,7 +26,7 @@ from antisway.experiments.paper import (
 )
 from antisway.experiments.sensing import sensing_section
 from antisway.experiments.targets import TargetCheck
-from antisway.metrics import RESIDUAL_WINDOW_S
+from antisway.metrics import RESIDUAL_WINDOW_S, Metrics
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.sensing import sensing_row, uses_sensing
@@ -156,25 +156,41 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     """
     m = {k: r.metrics() for k, r in results.items()}
     L: List[str] = []
-    L.append(f"# antisway run: {md_text(scenario.name)}")
-    L.append("")
-    L.append(f"Reproduce: {md_code(command)}")
-    L.append("")
-    L.append(md_text(scenario.description) or "(no description)")
-    L.append("")
-    diff = {k: (scenario.nominal.to_dict()[k], v) for k, v in scenario.plant.to_dict().items()
-            if scenario.nominal.to_dict()[k] != v}
+    L.extend(_setting_section(scenario, command))
+    L.extend(_runs_section(results))
+    L.extend(_indices_section(results, m))
+    L.extend(_reduction_section(results, m))
+    L.extend(_other_measures_section(m))
+    L.extend(_stability_section(results))
+    L.extend(_claims_section(claims))
+    L.extend(sensing_section(scenario, results))
+    if targets is not None:
+        L.extend(_beyond_section(scenario, results, targets, closed_loop))
+    L.extend(_figures_section(figures))
+    return "\n".join(L)
+
+
+def _disturbance_text(scenario: Scenario) -> str:
     dist = scenario.disturbance
     dtext = dist.kind
     if dist.kind == "white_noise":
         dtext += (f", stddev {list(map(float, dist.stddev))}, new value every control period ({scenario.T:g} s), "
                   f"seed {dist.seed}")
+    return dtext
+
+
+def _setting_section(scenario: Scenario, command: str) -> List[str]:
+    """The title, the command, the description and the table of the scenario's settings."""
+    L = [f"# antisway run: {md_text(scenario.name)}", "", f"Reproduce: {md_code(command)}", "",
+         md_text(scenario.description) or "(no description)", ""]
+    diff = {k: (scenario.nominal.to_dict()[k], v) for k, v in scenario.plant.to_dict().items()
+            if scenario.nominal.to_dict()[k] != v}
     L.append(_md_table(["setting", "value"], [
         ["duration / T / substeps", f"{scenario.duration:g} s / {scenario.T:g} s / {scenario.substeps} RK4 steps of "
                                     f"{scenario.plant_step:g} s"],
         ["initial q", str([float(x) for x in scenario.q0])],
         ["reference", _moves_text(scenario)],
-        ["disturbance", dtext],
+        ["disturbance", _disturbance_text(scenario)],
         ["plant vs controllers' nominal", ", ".join(f"{k}: true {v[1]:g}, nominal {v[0]:g}" for k, v in diff.items())
          or "identical"],
         ["friction / damping (assumed, docs/model.md)",
@@ -183,14 +199,20 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     L.append("")
     L.append(f"`smc_sac` is an alias of `{SMC_SAC_ALIAS}` (decided by measurement, docs/reproduction.md).")
     L.append("")
-    L.append("## Runs")
-    L.append("")
-    L.append(_md_table(["name", "controller", "status", "samples", "t_end [s]", "saturated", "faulty"],
-                       [[k, r.controller_kind, r.message, str(r.samples), f"{r.t_end:g}", str(r.saturated_samples),
-                         str(r.faulty_samples)] for k, r in results.items()]))
-    L.append("")
-    L.append("## Tables 2-3: our indices beside the paper's")
-    L.append("")
+    return L
+
+
+def _runs_section(results: Mapping[str, SimulationResult]) -> List[str]:
+    return ["## Runs", "",
+            _md_table(["name", "controller", "status", "samples", "t_end [s]", "saturated", "faulty"],
+                      [[k, r.controller_kind, r.message, str(r.samples), f"{r.t_end:g}", str(r.saturated_samples),
+                        str(r.faulty_samples)] for k, r in results.items()]),
+            ""]
+
+
+def _indices_section(results: Mapping[str, SimulationResult], m: Mapping[str, Metrics]) -> List[str]:
+    """Tables 2-3: each run's indices beside the paper's."""
+    L = ["## Tables 2-3: our indices beside the paper's", ""]
     L.append("Trapezoidal rule on the 2 ms control grid over the whole run; trolley: e_a = q_a - q_r summed over "
              "x, y; hook: th1 + th2; payload: th3 + th4. The paper's baseline rows are labelled \"ASMC\" in its "
              "tables, and the paper does not say which scenario Tables 2-3 belong to: the same paper values are "
@@ -204,25 +226,32 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
         rows.append([OUTPUT_LABELS[o], "SMC-SAC (paper, \"ASMC\")"] + [fmt(TABLES["smc_sac"][o][i], 5) for i in INDICES])
     L.append(_md_table(["output", "controller"] + list(INDICES), rows))
     L.append("")
-    if "asmc_tde" in results and len(results) > 1:
-        L.append("### Reduction of ASMC-TDE relative to each baseline, 100 (B - A) / B [%]")
-        L.append("")
-        rows = []
-        for o in OUTPUTS:
-            for b in results:
-                if b == "asmc_tde":
-                    continue
-                rows.append([OUTPUT_LABELS[o], f"vs {b} (ours)"] +
-                            [f"{-pct(m['asmc_tde'].indices[o][i], m[b].indices[o][i]):+.1f}" for i in INDICES])
-            rows.append([OUTPUT_LABELS[o], "paper (tables)"] + [f"{table_reduction(o, i):+.1f}" for i in INDICES])
-            stated = STATED_REDUCTIONS_PERCENT.get(o, {})
-            rows.append([OUTPUT_LABELS[o], "paper (text)"] + [f"{stated[i]:+.1f}" if i in stated else "-" for i in INDICES])
-        L.append(_md_table(["output", "row"] + list(INDICES), rows))
-        L.append("")
-        L.append("Positive = ASMC-TDE smaller (a reduction, as the paper reports it); negative = ASMC-TDE larger.")
-        L.append("")
-    L.append("## Other measures")
+    return L
+
+
+def _reduction_section(results: Mapping[str, SimulationResult], m: Mapping[str, Metrics]) -> List[str]:
+    """ASMC-TDE's reduction of each index against every other run and the paper's (empty without it)."""
+    if "asmc_tde" not in results or len(results) <= 1:
+        return []
+    L = ["### Reduction of ASMC-TDE relative to each baseline, 100 (B - A) / B [%]", ""]
+    rows = []
+    for o in OUTPUTS:
+        for b in results:
+            if b == "asmc_tde":
+                continue
+            rows.append([OUTPUT_LABELS[o], f"vs {b} (ours)"] +
+                        [f"{-pct(m['asmc_tde'].indices[o][i], m[b].indices[o][i]):+.1f}" for i in INDICES])
+        rows.append([OUTPUT_LABELS[o], "paper (tables)"] + [f"{table_reduction(o, i):+.1f}" for i in INDICES])
+        stated = STATED_REDUCTIONS_PERCENT.get(o, {})
+        rows.append([OUTPUT_LABELS[o], "paper (text)"] + [f"{stated[i]:+.1f}" if i in stated else "-" for i in INDICES])
+    L.append(_md_table(["output", "row"] + list(INDICES), rows))
     L.append("")
+    L.append("Positive = ASMC-TDE smaller (a reduction, as the paper reports it); negative = ASMC-TDE larger.")
+    L.append("")
+    return L
+
+
+def _other_measures_section(m: Mapping[str, Metrics]) -> List[str]:
     rows = []
     for k, mk in m.items():
         rows.append([k,
@@ -234,14 +263,18 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
                      f"{mk.force_rms_N[0]:.3g} / {mk.force_rms_N[1]:.3g}",
                      f"{mk.residual_force_rms_N[0]:.3g} / {mk.residual_force_rms_N[1]:.3g}",
                      f"{mk.chattering_N_per_s[0]:.4g} / {mk.chattering_N_per_s[1]:.4g}"])
-    L.append(_md_table(["controller", "max e_a x/y [cm]", "residual e_a x/y [mm]", "max hook [rad]",
-                        "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
-                        "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]"], rows))
-    L.append("")
-    L.append(f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second.")
-    L.append("")
-    L.append("## Stability condition of the proof (eq. 14)")
-    L.append("")
+    return ["## Other measures", "",
+            _md_table(["controller", "max e_a x/y [cm]", "residual e_a x/y [mm]", "max hook [rad]",
+                       "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
+                       "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]"], rows),
+            "",
+            f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second.",
+            ""]
+
+
+def _stability_section(results: Mapping[str, SimulationResult]) -> List[str]:
+    """The stability condition of the proof (eq. 14), per run."""
+    L = ["## Stability condition of the proof (eq. 14)", ""]
     L.append("xi_k = ||M_const^-1 (f_hat_k - f_a,k)||_2 with f_a,k = F_k - M_const qdd_a,k, qdd_a the true plant "
              "acceleration logged at t_k; the proof needs Lambda_min > xi at all times. For SMC-SAC the same "
              "quantity with its own f_hat (the model's f_a, or 0) and Lambda_s.")
@@ -257,8 +290,11 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     L.append(_md_table(["controller", "Lambda_min", "holds (all samples)", "holds (after arrival)", "median xi",
                         "95 % xi", "max xi"], rows))
     L.append("")
-    L.append("## Claims of section 4")
-    L.append("")
+    return L
+
+
+def _claims_section(claims: Sequence[ClaimCheck]) -> List[str]:
+    L = ["## Claims of section 4", ""]
     rows = []
     for c in claims:
         measured = "; ".join(f"{s}: {mm} ({'yes' if v else 'no' if v is not None else 'n/a'})" for s, mm, v in c.rows)
@@ -272,19 +308,21 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
         L.append("Not applicable: the claims C1-C14 are the paper's about its Scenarios 1 and 2, and this scenario "
                  "is neither (docs/reproduction.md).")
     L.append("")
-    L.extend(sensing_section(scenario, results))
-    if targets is not None:
-        L.extend(_beyond_section(scenario, results, targets, closed_loop))
-    if figures:
-        L.append("## Figures")
+    return L
+
+
+def _figures_section(figures: Mapping[str, str]) -> List[str]:
+    """Links to the figures, then the figures themselves (empty without figures)."""
+    if not figures:
+        return []
+    L = ["## Figures", ""]
+    for name, fn in figures.items():
+        L.append(f"- {name}: [{fn}]({fn})")
+    L.append("")
+    for name, fn in figures.items():
+        L.append(f"![{name}]({fn})")
         L.append("")
-        for name, fn in figures.items():
-            L.append(f"- {name}: [{fn}]({fn})")
-        L.append("")
-        for name, fn in figures.items():
-            L.append(f"![{name}]({fn})")
-            L.append("")
-    return "\n".join(L)
+    return L
 
 
 def _ev_text(e: complex) -> str:

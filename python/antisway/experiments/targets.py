@@ -122,38 +122,64 @@ def evaluate_targets(scenario: Scenario, results: Mapping[str, SimulationResult]
     if proposed not in results:
         raise ValueError(f"evaluate_targets: no run named {proposed!r}")
     rows = {k: run_summary(r, settle_delay=th["settle_delay_s"]) for k, r in results.items()}
-    p = rows[proposed]
-    ref = rows.get(reference)
-    others = [k for k in results if k != proposed]
+    checks = _Checks(rows, proposed, [k for k in results if k != proposed])
+    p = checks.p
     forced = scenario.disturbance.kind == "white_noise"
-    settle_at = scenario.arrival_time + th["settle_delay_s"]
-    out: List[TargetCheck] = []
-
-    def beside(fmt: Callable[[Dict[str, Any]], str]) -> Dict[str, str]:
-        return {k: fmt(rows[k]) for k in others}
-
-    def add(target: str, threshold: str, fmt: Callable[[Dict[str, Any]], str], holds: Optional[bool]) -> None:
-        out.append(TargetCheck(f"T{len(out) + 1}", target, threshold, fmt(p), holds, beside(fmt)))
-
-    add("runs to the end (no divergence, no controller fault)", "completed, 0 faulty samples",
-        lambda r: f"{r['status'].lower()}, {r['faulty_samples']} faulty", p["completed"] and p["faulty_samples"] == 0)
+    checks.add("runs to the end (no divergence, no controller fault)", "completed, 0 faulty samples",
+               lambda r: f"{r['status'].lower()}, {r['faulty_samples']} faulty",
+               p["completed"] and p["faulty_samples"] == 0)
     if not forced:
-        applies = scenario.duration > settle_at
-        for what, key in (("hook", "settled_hook_rad"), ("payload", "settled_payload_rad")):
-            add(f"{what} swing amplitude from {th['settle_delay_s']:g} s after arrival (t > {settle_at:g} s)",
-                f"< {th['settled_swing_rad']:g} rad", lambda r, key=key: _rad(r[key]),
-                (p[key] < th["settled_swing_rad"]) if applies and p["completed"] else None)
-    add(f"tracking error during transport (t <= {scenario.arrival_time:g} s), max over x, y",
-        f"< {100 * th['transport_error_m']:g} cm", lambda r: _cm(r["transport_error_m"]),
-        p["transport_error_m"] < th["transport_error_m"])
+        _settling_targets(checks, scenario)
+    checks.add(f"tracking error during transport (t <= {scenario.arrival_time:g} s), max over x, y",
+               f"< {100 * th['transport_error_m']:g} cm", lambda r: _cm(r["transport_error_m"]),
+               p["transport_error_m"] < th["transport_error_m"])
     if not forced:
-        add(f"tracking error at the end (last {RESIDUAL_WINDOW_S:g} s), max over x, y", f"< {1000 * th['final_error_m']:g} mm",
-            lambda r: _mm(r["final_error_m"]), p["final_error_m"] < th["final_error_m"])
+        checks.add(f"tracking error at the end (last {RESIDUAL_WINDOW_S:g} s), max over x, y",
+                   f"< {1000 * th['final_error_m']:g} mm", lambda r: _mm(r["final_error_m"]),
+                   p["final_error_m"] < th["final_error_m"])
     else:
-        lim = None if ref is None else th["residual_payload_ratio"] * ref["residual_payload_rad"]
-        add(f"residual payload swing (last {RESIDUAL_WINDOW_S:g} s), forced by the noise on the payload",
-            f"<= {th['residual_payload_ratio']:g} x {reference}'s" + ("" if lim is None else f" = {lim:.3g} rad"),
-            lambda r: _rad(r["residual_payload_rad"]), None if lim is None else p["residual_payload_rad"] <= lim)
+        _residual_swing_target(checks, rows.get(reference), reference)
+    _ratio_targets(checks, rows.get(reference), reference)
+    _eigenvalue_target(checks, scenario, results, closed_loop)
+    return checks.out
+
+
+class _Checks:
+    """The targets checked so far, and the run summaries they read (the proposed run's and the others')."""
+
+    def __init__(self, rows: Dict[str, Dict[str, Any]], proposed: str, others: List[str]) -> None:
+        self.rows, self.p, self.others = rows, rows[proposed], others
+        self.out: List[TargetCheck] = []
+
+    def add(self, target: str, threshold: str, fmt: Callable[[Dict[str, Any]], str], holds: Optional[bool]) -> None:
+        """One target: the proposed run's value and verdict, and the other runs' values beside it."""
+        beside = {k: fmt(self.rows[k]) for k in self.others}
+        self.out.append(TargetCheck(f"T{len(self.out) + 1}", target, threshold, fmt(self.p), holds, beside))
+
+
+def _settling_targets(checks: _Checks, scenario: Scenario) -> None:
+    """Hook and payload settled from arrival + settle_delay_s on (n/a when the run ends before)."""
+    th, p = BEYOND_THRESHOLDS, checks.p
+    settle_at = scenario.arrival_time + th["settle_delay_s"]
+    applies = scenario.duration > settle_at
+    for what, key in (("hook", "settled_hook_rad"), ("payload", "settled_payload_rad")):
+        checks.add(f"{what} swing amplitude from {th['settle_delay_s']:g} s after arrival (t > {settle_at:g} s)",
+                   f"< {th['settled_swing_rad']:g} rad", lambda r, key=key: _rad(r[key]),
+                   (p[key] < th["settled_swing_rad"]) if applies and p["completed"] else None)
+
+
+def _residual_swing_target(checks: _Checks, ref: Optional[Dict[str, Any]], reference: str) -> None:
+    """Under white noise: the residual payload swing against the reference run's (n/a without it)."""
+    th, p = BEYOND_THRESHOLDS, checks.p
+    lim = None if ref is None else th["residual_payload_ratio"] * ref["residual_payload_rad"]
+    checks.add(f"residual payload swing (last {RESIDUAL_WINDOW_S:g} s), forced by the noise on the payload",
+               f"<= {th['residual_payload_ratio']:g} x {reference}'s" + ("" if lim is None else f" = {lim:.3g} rad"),
+               lambda r: _rad(r["residual_payload_rad"]), None if lim is None else p["residual_payload_rad"] <= lim)
+
+
+def _ratio_targets(checks: _Checks, ref: Optional[Dict[str, Any]], reference: str) -> None:
+    """Peak force and chattering per axis against the reference run's (n/a without it)."""
+    th, p = BEYOND_THRESHOLDS, checks.p
     for what, key, ratio, unit in (("peak force", "peak_force", "peak_force_ratio", "N"),
                                    ("chattering (total variation of F per second)", "chattering", "chattering_ratio",
                                     "N/s")):
@@ -161,12 +187,18 @@ def evaluate_targets(scenario: Scenario, results: Mapping[str, SimulationResult]
         fmt = (lambda r, key=key, suffix=suffix, unit=unit:
                f"{r[f'{key}_x{suffix}']:.4g} / {r[f'{key}_y{suffix}']:.4g} {unit}")
         if ref is None:
-            add(f"{what} per axis x / y", f"<= {th[ratio]:g} x {reference}'s", fmt, None)
+            checks.add(f"{what} per axis x / y", f"<= {th[ratio]:g} x {reference}'s", fmt, None)
             continue
         lims = [th[ratio] * ref[f"{key}_{a}{suffix}"] for a in "xy"]
         ok = all(p[f"{key}_{a}{suffix}"] <= lims[j] for j, a in enumerate("xy"))
-        add(f"{what} per axis x / y", f"<= {th[ratio]:g} x {reference}'s = {lims[0]:.4g} / {lims[1]:.4g} {unit}",
-            fmt, ok)
+        checks.add(f"{what} per axis x / y",
+                   f"<= {th[ratio]:g} x {reference}'s = {lims[0]:.4g} / {lims[1]:.4g} {unit}", fmt, ok)
+
+
+def _eigenvalue_target(checks: _Checks, scenario: Scenario, results: Mapping[str, SimulationResult],
+                       closed_loop: Optional[ClosedLoopAnalysis]) -> None:
+    """The slowest closed-loop eigenvalue against ASMC-TDE's zero dynamics."""
+    th, out = BEYOND_THRESHOLDS, checks.out
     cl = closed_loop if closed_loop is not None else closed_loop_analysis(scenario)
     out.append(TargetCheck(
         f"T{len(out) + 1}", "slowest closed-loop eigenvalue (log(z) / T of Phi - G K, true plant, gain from the nominal) against "
@@ -175,5 +207,4 @@ def evaluate_targets(scenario: Scenario, results: Mapping[str, SimulationResult]
         f"{th['eigenvalue_ratio'] * cl.zero_dynamics_slowest:.4g} 1/s",
         f"{cl.tde_lqr_slowest:.4g} 1/s ({cl.ratio:.0f} x)", cl.ratio >= th["eigenvalue_ratio"],
         {k: (f"{cl.zero_dynamics_slowest:.4g} 1/s (zero dynamics)" if results[k].controller_kind == "asmc_tde"
-             else "-") for k in others}))
-    return out
+             else "-") for k in checks.others}))

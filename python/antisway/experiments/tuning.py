@@ -33,7 +33,7 @@ import math
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -343,18 +343,10 @@ def default_population(controller: str) -> int:
     return 4 + int(math.floor(3 * math.log(len(SPACES[family_of(controller)]))))
 
 
-def tune(
-    controller: str,
-    scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
-    budget: int = 100,
-    seed: int = 0,
-    cost: Optional[CostSpec] = None,
-    executor: Optional[Executor] = None,
-    workers: Optional[int] = None,
-    progress: Optional[ProgressCallback] = None,
-    sigma0: float = 0.3,
-    population_size: Optional[int] = None,
-) -> TuningResult:
+def tune(controller: str, scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
+         budget: int = 100, seed: int = 0, cost: Optional[CostSpec] = None, executor: Optional[Executor] = None,
+         workers: Optional[int] = None, progress: Optional[ProgressCallback] = None, sigma0: float = 0.3,
+         population_size: Optional[int] = None) -> TuningResult:
     """Search a controller's gains by CMA-ES for the smallest cost over a set of scenarios.
 
     Parameters
@@ -390,6 +382,16 @@ def tune(
     """
     from cmaes import CMA  # imported when tuning: the package does not need it otherwise
 
+    _check_search_arguments(budget, sigma0, population_size)
+    search = _Search(controller, scenarios, cost or CostSpec())
+    opt = CMA(mean=search.x0, sigma=sigma0, bounds=search.bounds, seed=seed, population_size=population_size)
+    with executor_scope(executor, workers, processes=True, owner="tune") as ex, \
+            track(budget, f"tuning {controller}", "evaluations", progress) as advance:
+        search.run(ex, opt, budget, seed, advance)
+    return search.result(budget, seed)
+
+
+def _check_search_arguments(budget: int, sigma0: float, population_size: Optional[int]) -> None:
     if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
         raise ValueError(f"tune: budget must be an integer >= 1, got {budget!r}")
     if not (isinstance(sigma0, (int, float)) and math.isfinite(sigma0) and sigma0 > 0):
@@ -398,81 +400,96 @@ def tune(
                                         or population_size < 4):
         raise ValueError(f"tune: population_size must be an integer >= 4 (below, CMA-ES's recombination weights "
                          f"divide by zero), got {population_size!r}")
-    fam = family_of(controller)
-    scs = [get_scenario(s) for s in scenarios]
-    if not scs:
-        raise ValueError("tune: no scenario")
-    names = [s.name for s in scs]
-    if len(set(names)) != len(names):
-        raise ValueError(f"tune: two scenarios have the same name ({', '.join(names)})")
-    spec = cost or CostSpec()
-    space = SPACES[fam]
-    start = dict(scs[0].gains[fam])
-    x0 = np.array([math.log10(min(max(float(start[p.key][p.index]), p.lo), p.hi)) for p in space])
-    bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in space])
-    opt = CMA(mean=x0, sigma=sigma0, bounds=bounds, seed=seed, population_size=population_size)
-    history: List[Dict[str, Any]] = []
-    evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
-    t0 = time.perf_counter()
 
-    def evaluate(ex: Executor, xs: List[np.ndarray], generation: int,
+
+class _Search:
+    """One CMA-ES search of a family's gains: the scenarios, the start, and every evaluation so far."""
+
+    def __init__(self, controller: str, scenarios: Sequence[Union[Scenario, PathLike]], spec: CostSpec) -> None:
+        self.controller, self.fam, self.spec = controller, family_of(controller), spec
+        self.scs = [get_scenario(s) for s in scenarios]
+        if not self.scs:
+            raise ValueError("tune: no scenario")
+        self.names = [s.name for s in self.scs]
+        if len(set(self.names)) != len(self.names):
+            raise ValueError(f"tune: two scenarios have the same name ({', '.join(self.names)})")
+        self.space = SPACES[self.fam]
+        self.start = dict(self.scs[0].gains[self.fam])
+        self.x0 = np.array([math.log10(min(max(float(self.start[p.key][p.index]), p.lo), p.hi)) for p in self.space])
+        self.bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in self.space])
+        self.history: List[Dict[str, Any]] = []
+        self.evaluated: List[Dict[str, Any]] = []  # the gains of each evaluation, exactly as run
+        self.t0 = time.perf_counter()
+
+    def evaluate(self, ex: Executor, xs: List[np.ndarray], generation: int,
                  exact: Optional[List[Dict[str, Any]]] = None) -> List[float]:
-        gains = exact if exact is not None else [_gains(fam, start, space, x) for x in xs]
-        evaluated.extend(gains)
-        items = [s.replace(gains={**s.gains, fam: g}) for g in gains for s in scs]
-        rows = simulate_many(items, controller, executor=ex, run=summary_run)
-        costs = []
-        for k, (x, g) in enumerate(zip(xs, gains)):
-            rec: Dict[str, Any] = {"evaluation": len(history), "generation": generation}
-            total = 0.0
-            for j, s in enumerate(scs):
-                row = rows[k * len(scs) + j]
-                terms = spec.scenario_cost(row)
-                total += terms["total"]
-                rec[f"{s.name}.cost"] = terms["total"]
-                for m in _KEEP:
-                    rec[f"{s.name}.{m}"] = row[m]
-            rec["cost"] = total
-            for p in space:
-                rec[p.label] = float(g[p.key][p.index])
-            history.append(rec)
-            costs.append(total)
-        return costs
+        """Run every scenario with each gain set (``exact``, else the points ``xs``); their costs."""
+        gains = exact if exact is not None else [_gains(self.fam, self.start, self.space, x) for x in xs]
+        self.evaluated.extend(gains)
+        items = [s.replace(gains={**s.gains, self.fam: g}) for g in gains for s in self.scs]
+        rows = simulate_many(items, self.controller, executor=ex, run=summary_run)
+        return [self._record(g, rows[k * len(self.scs):(k + 1) * len(self.scs)], generation)
+                for k, g in enumerate(gains)]
 
-    with executor_scope(executor, workers, processes=True, owner="tune") as ex, \
-            track(budget, f"tuning {controller}", "evaluations", progress) as advance:
-        log.info(f"tuning {controller} (family {fam}): {len(space)} gains in log10 space, budget {budget} evaluations "
-                 f"x {len(scs)} scenarios ({', '.join(names)}), population {opt.population_size}, seed {seed}")
+    def _record(self, g: Dict[str, Any], rows: List[Dict[str, Any]], generation: int) -> float:
+        """One evaluation's history record (cost per scenario, kept measures, the gains); its cost."""
+        rec: Dict[str, Any] = {"evaluation": len(self.history), "generation": generation}
+        total = 0.0
+        for s, row in zip(self.scs, rows):
+            terms = self.spec.scenario_cost(row)
+            total += terms["total"]
+            rec[f"{s.name}.cost"] = terms["total"]
+            for m in _KEEP:
+                rec[f"{s.name}.{m}"] = row[m]
+        rec["cost"] = total
+        for p in self.space:
+            rec[p.label] = float(g[p.key][p.index])
+        self.history.append(rec)
+        return total
+
+    def run(self, ex: Executor, opt: Any, budget: int, seed: int, advance: Callable[..., None]) -> None:
+        """The start, then generations until the budget is spent or CMA-ES has converged."""
+        log.info(f"tuning {self.controller} (family {self.fam}): {len(self.space)} gains in log10 space, budget "
+                 f"{budget} evaluations x {len(self.scs)} scenarios ({', '.join(self.names)}), population "
+                 f"{opt.population_size}, seed {seed}")
         if budget < 1 + opt.population_size:  # allowed (budget 1 = the start itself), but said
             log.warning(f"budget {budget} is below one generation (1 + population {opt.population_size}): the start "
                         f"and {budget - 1} draws around it are evaluated, CMA-ES never adapts")
         # a generation's runs, one log per worker in flight: checked before the first run
-        check_logs_budget(scs * opt.population_size, workers_of(ex), "tune")
-        evaluate(ex, [x0], -1, exact=[_plain(start)])  # the start exactly as given (no log10 round trip)
-        log.info(f"start (the scenario's gains): cost {history[0]['cost']:.6g}")
-        advance(1, note=f"best cost {history[0]['cost']:.6g}")
-        while len(history) < budget:
-            left = budget - len(history)
-            xs = [opt.ask() for _ in range(opt.population_size)]
-            if left < opt.population_size:
-                evaluate(ex, xs[:left], opt.generation)  # the last, partial generation: evaluated, not told
-                advance(left, note=f"best cost {min(h['cost'] for h in history):.6g}")
-                break
-            costs = evaluate(ex, xs, opt.generation)
-            opt.tell(list(zip(xs, costs)))
-            best = min(h["cost"] for h in history)
-            log.debug(f"generation {opt.generation}: {len(history)}/{budget} evaluations, best cost {best:.6g} "
-                      f"(this generation {min(costs):.6g}), {time.perf_counter() - t0:.1f} s")
-            advance(len(xs), note=f"best cost {best:.6g}")
-            if opt.should_stop():
-                log.info("CMA-ES converged (should_stop); stopping before the budget")
-                break
-    k_best = int(np.argmin([h["cost"] for h in history]))
-    return TuningResult(
-        controller=controller, family=fam, scenarios=scs, cost=spec, space=list(space),
-        start_gains=_plain(start), best_gains=_plain(evaluated[k_best]),
-        start_cost=float(history[0]["cost"]), best_cost=float(history[k_best]["cost"]), best_evaluation=k_best,
-        history=history, budget=budget, seed=seed, wall_time_s=time.perf_counter() - t0)
+        check_logs_budget(self.scs * opt.population_size, workers_of(ex), "tune")
+        self.evaluate(ex, [self.x0], -1, exact=[_plain(self.start)])  # the start exactly as given (no log10 round trip)
+        log.info(f"start (the scenario's gains): cost {self.history[0]['cost']:.6g}")
+        advance(1, note=f"best cost {self.history[0]['cost']:.6g}")
+        while len(self.history) < budget and self._generation(ex, opt, budget, advance):
+            pass
+
+    def _generation(self, ex: Executor, opt: Any, budget: int, advance: Callable[..., None]) -> bool:
+        """One generation (the last one partial, evaluated and not told); whether to go on."""
+        left = budget - len(self.history)
+        xs = [opt.ask() for _ in range(opt.population_size)]
+        if left < opt.population_size:
+            self.evaluate(ex, xs[:left], opt.generation)
+            advance(left, note=f"best cost {min(h['cost'] for h in self.history):.6g}")
+            return False
+        costs = self.evaluate(ex, xs, opt.generation)
+        opt.tell(list(zip(xs, costs)))
+        best = min(h["cost"] for h in self.history)
+        log.debug(f"generation {opt.generation}: {len(self.history)}/{budget} evaluations, best cost {best:.6g} "
+                  f"(this generation {min(costs):.6g}), {time.perf_counter() - self.t0:.1f} s")
+        advance(len(xs), note=f"best cost {best:.6g}")
+        if opt.should_stop():
+            log.info("CMA-ES converged (should_stop); stopping before the budget")
+            return False
+        return True
+
+    def result(self, budget: int, seed: int) -> TuningResult:
+        history = self.history
+        k_best = int(np.argmin([h["cost"] for h in history]))
+        return TuningResult(
+            controller=self.controller, family=self.fam, scenarios=self.scs, cost=self.spec, space=list(self.space),
+            start_gains=_plain(self.start), best_gains=_plain(self.evaluated[k_best]),
+            start_cost=float(history[0]["cost"]), best_cost=float(history[k_best]["cost"]), best_evaluation=k_best,
+            history=history, budget=budget, seed=seed, wall_time_s=time.perf_counter() - self.t0)
 
 
 def _plain(g: Dict[str, Any]) -> Dict[str, Any]:
