@@ -5,16 +5,21 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
 
 import antisway
-from antisway.cli import main
+from _cli_files import TINY_CAMPAIGN, short_file
+from antisway.cli import _build_parser, main
+from antisway.experiments import reproduce
 
 INDEX_KEYS = {"ISE", "ITSE", "IAE", "ITAE"}
 OUTPUT_KEYS = {"trolley_position", "hook_swing", "payload_swing"}
 PAIR_KEYS = ("max_tracking_error_m", "residual_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s")
+VERBS = (["run"], ["demo"], ["tune"], ["campaign"], ["analyze"], ["analyze", "zero-dynamics"],
+         ["analyze", "closed-loop"], ["analyze", "gain-grid"], ["analyze", "alias"], ["analyze", "sweep"])
 SCALAR_KEYS = ("max_hook_swing_rad", "max_payload_swing_rad", "residual_payload_swing_rad")
 
 
@@ -234,3 +239,82 @@ def test_run_writes_the_path_spectrum_and_loop_figures(run_dir):
     for png in ("path.png", "spectrum.png", "loop.png"):
         assert (run_dir / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert png in report
+
+
+@pytest.mark.parametrize("verb", ["run", "campaign", "tune"])
+def test_an_unusable_out_fails_before_any_work_with_one_line(tmp_path, monkeypatch, capsys, verb):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setattr(reproduce, "run_controllers", lambda *a, **k: pytest.fail("ran before checking --out"))
+    from antisway.cli import tune as tune_cli
+    monkeypatch.setattr(tune_cli, "tune", lambda *a, **k: pytest.fail("ran before checking --out"))
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(TINY_CAMPAIGN)
+    for out in (blocker, blocker / "sub"):
+        argv = {"run": ["run", short_file(tmp_path), "--out", str(out)],
+                "campaign": ["campaign", str(cfg), "--out", str(out)],
+                "tune": ["tune", "asmc_tde", "--out", str(out / "t.toml")]}[verb]
+        assert main(argv + ["--quiet"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "cannot write there" in err[0] and "Traceback" not in err[0]
+
+
+@pytest.mark.parametrize("argv", [
+    ["demo", "--dt", "0"], ["demo", "--dt", "nan"], ["demo", "--dt", "-0.001"], ["demo", "--dt", "1"],
+    ["demo", "--duration", "inf"], ["campaign", "c.toml", "--out", "o", "--workers", "-3"],
+    ["campaign", "c.toml", "--out", "o", "--workers", "100000"], ["campaign", "c.toml", "--out", "o", "--n", "100000000"],
+    ["tune", "asmc_tde", "--sigma", "0"], ["tune", "asmc_tde", "--popsize", "3"], ["tune", "asmc_tde", "--seed", "-1"],
+    ["tune", "asmc_tde", "--duration", "-1"], ["tune", "asmc_tde", "--workers", "0"],
+    ["analyze", "gain-grid", "--workers", "0"],
+])
+def test_out_of_range_arguments_are_refused_by_the_parser(argv, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(argv)
+    assert e.value.code == 2
+    assert "expected" in capsys.readouterr().err
+
+
+def test_work_that_the_arguments_make_too_long_is_refused(capsys):
+    assert main(["demo", "--duration", "1e5", "--dt", "1e-9"]) == 2
+    assert "RK4 steps, more than" in capsys.readouterr().err
+    assert main(["analyze", "sweep", "damping", "--values", "0.1,nan"]) == 2
+    assert main(["analyze", "sweep", "damping", "--values", ",".join(["0.1"] * 101)]) == 2
+    assert "at most 100 finite numbers" in capsys.readouterr().err
+    assert main(["tune", "asmc_tde", "--budget", "8"]) == 2  # below one generation (1 + 10)
+    assert "at least 1 + the population (11" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="sigma0"):
+        antisway.experiments.tuning.tune("asmc_tde", ["scenario1"], budget=2, sigma0=0.0)
+    with pytest.raises(ValueError, match="population_size"):
+        antisway.experiments.tuning.tune("asmc_tde", ["scenario1"], budget=2, population_size=3)
+
+
+def test_help_states_the_ranges(capsys):
+    for argv, want in ((["demo"], "(0, 0.01]"), (["campaign"], "[1, 256]"), (["campaign"], "[1, 100000]"),
+                       (["tune"], "(0, 10]"), (["tune"], "[4, 1000]")):
+        with pytest.raises(SystemExit):
+            main(argv + ["--help"])
+        assert want in capsys.readouterr().out, (argv, want)
+
+
+@pytest.mark.parametrize("argv", [[]] + list(VERBS))
+def test_help_has_no_restructuredtext_markup(argv, capsys):
+    with pytest.raises(SystemExit):
+        main(argv + ["--help"])
+    text = capsys.readouterr().out
+    assert "``" not in text and not re.search(r":(mod|func|class|data|meth):", text), text
+    assert "python/antisway" not in text  # no pointer into the source
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["--version"])
+    assert e.value.code == 0 and capsys.readouterr().out.strip() == f"antisway {antisway.__version__}"
+
+
+def test_the_cli_parser_accepts_or_exits_cleanly_on_fuzz_like_input():
+    """What fuzz/fuzz_cli.py checks at length, here on a few hand-picked lists."""
+    for argv in (["run"], ["demo", "--dt", "1e308"], ["tune", "--budget"], ["campaign", "--n", "x"], ["\x00"],
+                 ["analyze", "sweep", "nosuch"], ["demo", "--duration", "-inf"]):
+        with pytest.raises(SystemExit) as e:
+            _build_parser().parse_args(argv)
+        assert e.value.code == 2

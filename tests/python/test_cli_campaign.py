@@ -7,9 +7,11 @@ import json
 import os
 import signal
 import time
+from pathlib import Path
 
 import pytest
 
+from _cli_files import TINY_CAMPAIGN
 from _processes import left_after, session_members, start_in_own_session, wait_for_members
 from antisway.cli import main
 
@@ -151,3 +153,47 @@ def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, dash
         err = proc.stderr.read()
     assert proc.returncode == 143 and err.strip().splitlines()[-1] == "antisway campaign: terminated"
     assert "Traceback" not in err
+
+
+def test_an_interrupted_campaign_resumes_to_the_same_table(tmp_path, monkeypatch, capsys):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(TINY_CAMPAIGN)
+    whole = tmp_path / "whole"
+    assert main(["campaign", str(cfg), "--out", str(whole), "--workers", "1", "--no-figures", "--quiet"]) == 0
+    assert not os.path.exists(str(whole) + ".journal.jsonl")
+
+    from antisway.experiments import campaign as camp
+    real, calls = camp.simulate_many, []
+
+    def stop_at_the_second(*a, **k):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return real(*a, **k)
+
+    out = tmp_path / "part"
+    monkeypatch.setattr(camp, "simulate_many", stop_at_the_second)
+    assert main(["campaign", str(cfg), "--out", str(out), "--workers", "1", "--no-figures", "--quiet"]) == 130
+    journal = str(out) + ".journal.jsonl"
+    lines = Path(journal).read_text().splitlines()
+    assert len(lines) == 1 + 3 and all(json.loads(x)["controller"] == "asmc_tde" for x in lines[1:])
+    assert not out.exists()
+    monkeypatch.undo()
+    # without --resume the journal is not overwritten
+    assert main(["campaign", str(cfg), "--out", str(out), "--workers", "1", "--no-figures", "--quiet"]) == 2
+    assert "--resume" in capsys.readouterr().err
+    ran = []
+    monkeypatch.setattr(camp, "simulate_many", lambda items, c, **k: (ran.append((len(items), c)), real(items, c, **k))[1])
+    assert main(["campaign", str(cfg), "--out", str(out), "--workers", "1", "--no-figures", "--quiet", "--resume"]) == 0
+    assert ran == [(3, "tde_lqr")]  # only the runs the journal did not hold
+    assert (out / "runs.csv").read_text() == (whole / "runs.csv").read_text()
+    assert not os.path.exists(journal)
+
+
+def test_a_journal_of_another_configuration_is_refused(tmp_path, capsys):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(TINY_CAMPAIGN)
+    out = tmp_path / "o"
+    (tmp_path / "o.journal.jsonl").write_text(json.dumps({"journal": "antisway campaign", "fingerprint": "x"}) + "\n")
+    assert main(["campaign", str(cfg), "--out", str(out), "--resume", "--quiet"]) == 2
+    assert "another campaign configuration" in capsys.readouterr().err

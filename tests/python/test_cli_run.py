@@ -11,6 +11,7 @@ import time
 
 import pytest
 
+from _cli_files import short_file
 from antisway.cli import main
 from antisway.experiments import reproduce
 
@@ -140,3 +141,75 @@ def test_a_description_with_markdown_and_html_is_shown_as_text_in_report_md(tmp_
     assert not any(ln.startswith("# pwned") for ln in report.splitlines())
     assert "![x](" not in report and "](javascript" not in report
     assert report.splitlines()[0] == "# antisway run: hostile"
+
+
+def test_ctrl_c_stops_the_c_loop_promptly_with_one_line_and_130(tmp_path):
+    sc = short_file(tmp_path, duration=2000.0, name="long")
+    out = tmp_path / "o"
+    # The child gets the default SIGINT disposition whatever the test runner inherited: a shell
+    # without job control starts background jobs (`make test &`) with SIGINT ignored, and an
+    # ignored SIGINT is inherited, so Python would install no KeyboardInterrupt handler.
+    proc = subprocess.Popen([sys.executable, "-m", "antisway.cli", "run", sc, "--controllers", "asmc_tde",
+                             "--out", str(out), "--no-figures"], stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    line = ""
+    while "output" not in line:  # the run's first message: the loop starts right after it
+        line = proc.stderr.readline()
+        assert line, "the process ended before the run started"
+    time.sleep(0.5)
+    t0 = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    rest = proc.communicate(timeout=30)[1]
+    took = time.monotonic() - t0
+    assert proc.returncode == 130
+    assert rest.strip().splitlines()[-1] == "antisway run: interrupted" and "Traceback" not in rest
+    assert took < 5.0, f"{took:.1f} s from SIGINT to exit"  # the whole run takes about 6 s of C++ alone
+    assert not out.exists() and not [p for p in os.listdir(tmp_path) if "staging" in p]
+
+
+def test_an_interrupted_run_leaves_the_previous_output_whole(tmp_path, monkeypatch):
+    out = tmp_path / "o"
+    sc = short_file(tmp_path)
+    assert main(["run", sc, "--controllers", "asmc_tde", "--out", str(out), "--no-figures", "--quiet"]) == 0
+    before = {p: (out / p).read_bytes() for p in sorted(os.listdir(out))}
+    assert "metrics.json" in before and "report.md" in before
+    real = reproduce.write_json
+
+    def write_then_stop(path, doc):
+        real(path, doc)
+        raise KeyboardInterrupt  # after metrics.json of the new run, before report.md
+
+    monkeypatch.setattr(reproduce, "write_json", write_then_stop)
+    assert main(["run", short_file(tmp_path, duration=2.0), "--controllers", "asmc_tde", "--out", str(out),
+                 "--no-figures", "--quiet"]) == 130
+    assert {p: (out / p).read_bytes() for p in sorted(os.listdir(out))} == before
+    assert not [p for p in os.listdir(tmp_path) if "staging" in p or ".old-" in p]  # nothing half-written left
+
+
+def test_a_finished_run_replaces_the_folder_whole(tmp_path, capsys):
+    out = tmp_path / "o"
+    argv = ["run", short_file(tmp_path), "--controllers", "asmc_tde", "--out", str(out), "--no-figures", "--quiet"]
+    assert main(argv) == 0
+    (out / "stale.png").write_text("from an older run")
+    assert main(argv) == 0
+    assert not (out / "stale.png").exists() and (out / "report.md").exists()
+    assert oct(out.stat().st_mode & 0o777) != oct(0o700)  # the staging folder's mode did not survive
+    # a folder of other files is never replaced: refused before any work
+    docs = tmp_path / "documents"
+    docs.mkdir()
+    (docs / "letter.txt").write_text("mine")
+    assert main(argv[:5] + [str(docs), "--quiet"]) == 2
+    assert "holds no previous output (no metrics.json)" in capsys.readouterr().err
+    assert os.listdir(docs) == ["letter.txt"]
+
+
+def test_a_diverged_run_exits_1_and_names_it_unless_allowed(tmp_path, capsys):
+    # A goal 900 m away in 2 s: the force needed swings the load past the divergence angle.
+    far = short_file(tmp_path, duration=3.0, name="far",
+                     extra="[[reference.moves]]\nat = 0.0\ngoal = [900.0, 900.0]\nduration = [2.0, 2.0]\n")
+    argv = ["run", far, "--controllers", "asmc_tde", "--out", str(tmp_path / "o"), "--no-figures", "--quiet"]
+    assert main(argv) == 1
+    err = capsys.readouterr().err
+    assert "antisway run: asmc_tde failed: diverged" in err
+    assert (tmp_path / "o" / "report.md").exists()  # the files are written either way
+    assert main(argv + ["--allow-failures"]) == 0

@@ -366,3 +366,14 @@ def test_a_fault_bound_at_the_goal_is_accepted():
 def test_initial_vectors_refuse_what_is_not_a_real_number(bad):
     with pytest.raises(ValueError, match="Scenario.qd0 must hold real numbers"):
         scenario1().replace(qd0=bad)
+
+
+def test_scenario_file_header_cites_what_exists():
+    import os
+    import re
+
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    header = antisway.scenario1().to_toml().splitlines()[0]
+    for path in re.findall(r"docs/[\w./-]+\.md", header):
+        assert os.path.exists(os.path.join(repo, path)), path
+    assert "load_scenario" in header and antisway.load_scenario.__doc__
