@@ -372,7 +372,7 @@ def measured_swing_decay(
     max_duration : float, optional
         The free-swing run lasts the scenario's duration, at most this [s] (default 60: 20
         periods of the slow mode; the swing is below ``floor`` long before, and a 2,000 s
-        scenario no longer costs a second 2,000 s run).
+        scenario does not cost a second 2,000 s run).
 
     Returns
     -------
