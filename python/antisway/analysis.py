@@ -51,7 +51,7 @@ __all__ = [
     "summary_run",
 ]
 
-#: The swing target starts this long after the reference has arrived [s] (issue: t > 40 s).
+#: The swing target starts this long after the reference has arrived [s] (t > 40 s for the 30 s move).
 SETTLE_DELAY_S = 10.0
 _OUTS = (("trolley", "trolley_position"), ("hook", "hook_swing"), ("payload", "payload_swing"))
 
@@ -372,7 +372,7 @@ def measured_swing_decay(
     max_duration : float, optional
         The free-swing run lasts the scenario's duration, at most this [s] (default 60: 20
         periods of the slow mode; the swing is below ``floor`` long before, and a 2,000 s
-        scenario no longer costs a second 2,000 s run).
+        scenario does not cost a second 2,000 s run).
 
     Returns
     -------
