@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "antisway/model/analysis.hpp"
@@ -19,6 +20,7 @@ namespace antisway::bindings {
 namespace {
 
 using py_convert::Arg;
+using py_convert::def_checked;
 using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
@@ -69,44 +71,31 @@ void bind_model(py::module_& m) {
       .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.")
       .finalize();
 
-  m.def("mass_matrix", [](const ParamsArg& p, const py::object& q) {
-    return to_numpy(mass_matrix(params_arg(p, "mass_matrix"), vector_arg<6>(q, "mass_matrix: q")));
-  }, py::arg("params"), py::arg("q"),
+  def_checked(m, "mass_matrix", +[](const CraneParams& p, const Vec6& q) { return to_numpy(mass_matrix(p, q)); },
      doc("Inertia matrix M(q) of eq. 2.", std::string(kParamsDoc) + kQDoc, R"(numpy.ndarray, shape (6, 6)
     M(q) [kg, kg m, kg m^2 by entry], symmetric positive definite for |th2|, |th4| < pi/2.
-)").c_str());
-  m.def("coriolis", [](const ParamsArg& p, const py::object& q, const py::object& qd) {
-    return to_numpy(
-        coriolis(params_arg(p, "coriolis"), vector_arg<6>(q, "coriolis: q"), vector_arg<6>(qd, "coriolis: qd")));
-  }, py::arg("params"), py::arg("q"), py::arg("qd"),
+)").c_str(), py::arg("params"), py::arg("q"));
+  def_checked(m, "coriolis", +[](const CraneParams& p, const Vec6& q, const Vec6& qd) { return to_numpy(coriolis(p, q, qd)); },
      doc("Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.", std::string(kParamsDoc) + kQDoc + kQdDoc,
          R"(numpy.ndarray, shape (6,)
     c [N, N, N m, N m, N m, N m], quadratic in qd (the matrix C is never formed).
-)").c_str());
-  m.def("gravity", [](const ParamsArg& p, const py::object& q) {
-    return to_numpy(gravity(params_arg(p, "gravity"), vector_arg<6>(q, "gravity: q")));
-  }, py::arg("params"), py::arg("q"), doc("Gravity vector G(q) = dV/dq of eq. 2.", std::string(kParamsDoc) + kQDoc,
+)").c_str(), py::arg("params"), py::arg("q"), py::arg("qd"));
+  def_checked(m, "gravity", +[](const CraneParams& p, const Vec6& q) { return to_numpy(gravity(p, q)); },
+     doc("Gravity vector G(q) = dV/dq of eq. 2.", std::string(kParamsDoc) + kQDoc,
                                          R"(numpy.ndarray, shape (6,)
     G [N, N, N m, N m, N m, N m]; the first two entries are 0.
-)").c_str());
-  m.def("resistance", [](const ParamsArg& p, const py::object& qd) {
-    return to_numpy(resistance(params_arg(p, "resistance"), vector_arg<6>(qd, "resistance: qd")));
-  }, py::arg("params"), py::arg("qd"),
+)").c_str(), py::arg("params"), py::arg("q"));
+  def_checked(m, "resistance", +[](const CraneParams& p, const Vec6& qd) { return to_numpy(resistance(p, qd)); },
      doc("Friction and air resistance U_f(qd) of eq. 1-2.", std::string(kParamsDoc) + kQdDoc, R"(numpy.ndarray, shape (6,)
     U_f = [F_rx + d_x xd, F_ry + d_y yd, d_1 th1d, d_2 th2d, d_3 th3d, d_4 th4d]
     [N, N, N m, N m, N m, N m], with F_r = f_r tanh(v / eps) + k_r |v| v.
-)").c_str());
-  m.def("forward_dynamics", [](const ParamsArg& pa, const py::object& q, const py::object& qd,
-                               const py::object& force, const py::object& disturbance) {
-    const CraneParams& p = params_arg(pa, "forward_dynamics");
-    const Vec6 d = disturbance.is_none() ? Vec6::Zero() : vector_arg<6>(disturbance, "forward_dynamics: disturbance");
+)").c_str(), py::arg("params"), py::arg("qd"));
+  def_checked(m, "forward_dynamics", +[](const CraneParams& p, const Vec6& q, const Vec6& qd, const Vec2& force,
+                                          const std::optional<Vec6>& disturbance) {
     Vec6 qdd;
-    raise_for(forward_dynamics(p, vector_arg<6>(q, "forward_dynamics: q"), vector_arg<6>(qd, "forward_dynamics: qd"),
-                               vector_arg<2>(force, "forward_dynamics: force"), d, qdd),
-              "forward_dynamics");
+    raise_for(forward_dynamics(p, q, qd, force, disturbance.value_or(Vec6::Zero()), qdd), "forward_dynamics");
     return to_numpy(qdd);
-  }, py::arg("params"), py::arg("q"), py::arg("qd"), py::arg("force"), py::arg("disturbance") = py::none(),
-     doc("Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.",
+  }, doc("Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.",
          std::string(kParamsDoc) + kQDoc + kQdDoc + R"(force : array_like, shape (2,)
     Trolley forces [Fx, Fy] [N], finite.
 disturbance : array_like, shape (6,), optional
@@ -119,23 +108,16 @@ Raises
 ValueError
     If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
     message names the argument), or M(q) is singular or the result not finite.
-)").c_str());
-  m.def("total_energy", [](const ParamsArg& p, const py::object& q, const py::object& qd) {
-    return total_energy(params_arg(p, "total_energy"), vector_arg<6>(q, "total_energy: q"),
-                        vector_arg<6>(qd, "total_energy: qd"));
-  }, py::arg("params"), py::arg("q"), py::arg("qd"),
+)").c_str(), py::arg("params"), py::arg("q"), py::arg("qd"), py::arg("force"), py::arg("disturbance") = py::none());
+  def_checked(m, "total_energy", +[](const CraneParams& p, const Vec6& q, const Vec6& qd) { return total_energy(p, q, qd); },
      doc("Kinetic plus potential energy E = T + V.", std::string(kParamsDoc) + kQDoc + kQdDoc, R"(float
     E [J], potential energy measured from the trolley plane.
-)").c_str());
-  m.def("potential_energy", [](const ParamsArg& p, const py::object& q) {
-    return potential_energy(params_arg(p, "potential_energy"), vector_arg<6>(q, "potential_energy: q"));
-  }, py::arg("params"), py::arg("q"),
+)").c_str(), py::arg("params"), py::arg("q"), py::arg("qd"));
+  def_checked(m, "potential_energy", +[](const CraneParams& p, const Vec6& q) { return potential_energy(p, q); },
      doc("Potential energy V, zero at the trolley plane.", std::string(kParamsDoc) + kQDoc, R"(float
     V = -(m1 + m2) g l1 C1 C2 - m2 g l2 C3 C4 [J], Ci = cos(th_i).
-)").c_str());
-  m.def("minimum_potential_energy", [](const ParamsArg& p) {
-    return minimum_potential_energy(params_arg(p, "minimum_potential_energy"));
-  }, py::arg("params"),
+)").c_str(), py::arg("params"), py::arg("q"));
+  def_checked(m, "minimum_potential_energy", +[](const CraneParams& p) { return minimum_potential_energy(p); },
      doc("Potential energy with both pendulums hanging straight down.", kParamsDoc, R"(float
     E_min = -(m1 + m2) g l1 - m2 g l2 [J] (-107.8 J for the defaults).
 )", R"(
@@ -143,18 +125,16 @@ Raises
 ------
 ValueError
     If params is not a CraneParams.
-)").c_str());
+)").c_str(), py::arg("params"));
 
-  m.def("zero_dynamics_matrix", [](const ParamsArg& pa, const py::object& l1n, const py::object& l2n) {
-    const CraneParams& p = params_arg(pa, "zero_dynamics_matrix");
-    const double a = l1n.is_none() ? p.l1 : real_arg(l1n, "zero_dynamics_matrix: l1n");
-    const double b = l2n.is_none() ? p.l2 : real_arg(l2n, "zero_dynamics_matrix: l2n");
+  def_checked(m, "zero_dynamics_matrix", +[](const CraneParams& p, const std::optional<double>& l1n,
+                                              const std::optional<double>& l2n) {
+    const double a = l1n.value_or(p.l1), b = l2n.value_or(p.l2);
     if (!(a > 0.0) || !std::isfinite(a) || !(b > 0.0) || !std::isfinite(b))
       throw py::value_error("zero_dynamics_matrix: nominal lengths l1n, l2n must be > 0 and finite, got " +
                             std::string(py::str(py::float_(a))) + ", " + std::string(py::str(py::float_(b))));
     return to_numpy(zero_dynamics_matrix(p, a, b));
-  }, py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none(),
-     doc("Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.",
+  }, doc("Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.",
          R"(params : CraneParams
     The true plant.
 l1n, l2n : float, optional
@@ -167,7 +147,7 @@ Raises
 ------
 ValueError
     If params is not a CraneParams, or l1n or l2n is not a real number > 0.
-)").c_str());
+)").c_str(), py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none());
 
   py::class_<Plant>(m, "Plant", R"doc(The simulated crane: parameters, state and time, advanced by fixed-step RK4.
 

@@ -26,6 +26,7 @@ namespace py = pybind11;
 namespace antisway::bindings {
 
 bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
+py::object summary_object(const SimulationSummary& s, double period);  // bind_summary.cpp
 
 namespace {
 
@@ -249,19 +250,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   }
   py::dict out;
   out["arrays"] = arrays;
-  out["samples"] = sum.samples;
-  out["status"] = sum.status;
-  out["reason"] = std::string(sum.reason);
-  out["t_end"] = sum.t_end;
-  out["faulty_samples"] = sum.faulty_samples;
-  out["saturated_samples"] = sum.saturated_samples;
-  out["moves_applied"] = sum.moves_applied;
-  out["moves_limited"] = sum.moves_limited;
-  out["dropped_readings"] = sum.dropped_readings;
-  out["estimator_coasting"] = sum.estimator_coasting;
-  out["estimator_faults"] = sum.estimator_faults;
-  out["actuator_limited"] = sum.actuator_limited;
-  out["period"] = T;
+  out["summary"] = summary_object(sum, T);
   return out;
 }
 
@@ -380,30 +369,8 @@ dict
         the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
         controller was given; applied (n, 2), the drive's force over the first RK4 step;
         estimator_status (n,), uint8 EstimatorStatus codes.
-    samples : int
-        Rows written (fewer than the arrays hold if the run stopped early).
-    status : SimulationStatus
-        How the run ended.
-    reason : str
-        Why it stopped early (empty when completed).
-    t_end : float
-        Time of the last row [s].
-    faulty_samples : int
-        Rows whose controller status was neither OK nor SATURATED.
-    saturated_samples : int
-        Rows whose force was clipped.
-    moves_applied : int
-        Moves given to the reference generator.
-    moves_limited : int
-        Of those, derived durations that could not meet a limit.
-    dropped_readings : int
-        Sensor samples that read NaN (all channels).
-    estimator_coasting, estimator_faults : int
-        Rows whose EstimatorStatus was COASTING, FAULT.
-    actuator_limited : int
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-    period : float
-        The control period T of the run [s].
+    summary : SimulationSummary
+        How the run ended: samples written, status, reason, the fault and limit counts, period.
 
 Raises
 ------

@@ -11,11 +11,16 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "antisway/core/types.hpp"
@@ -197,6 +202,61 @@ inline std::vector<std::int64_t> integer_array_arg(const py::handle& obj, const 
     if (out[k] < lo || out[k] > hi)
       throw py::value_error(name + allowed + std::to_string(out[k]) + " at index " + std::to_string(k));
   return out;
+}
+
+// One argument from Python by its C++ type, named in the message by the rule above: a bound
+// class (by reference), a real number, a finite fixed vector or matrix, or an optional one of
+// these (None: empty). Shown is the Python type the signature line shows for it.
+template <class T>
+struct FromPy {
+  using Shown = T;
+  static const T& get(const py::handle& v, const std::string& name) {
+    const std::string type = py::str(py::type::of<T>().attr("__name__"));
+    return instance_arg<T>(v, name, (std::string("AEIOU").find(type[0]) == std::string::npos ? "a " : "an ") + type);
+  }
+};
+template <>
+struct FromPy<double> {
+  using Shown = double;
+  static double get(const py::handle& v, const std::string& name) { return real_arg(v, name); }
+};
+template <int N>
+struct FromPy<Eigen::Matrix<double, N, 1>> {
+  using Shown = DoubleArray;
+  static Eigen::Matrix<double, N, 1> get(const py::handle& v, const std::string& name) { return vector_arg<N>(v, name); }
+};
+template <>
+struct FromPy<Eigen::MatrixXd> {
+  using Shown = DoubleArray;
+  static Eigen::MatrixXd get(const py::handle& v, const std::string& name) { return matrix_arg(v, name); }
+};
+template <class T>
+struct FromPy<std::optional<T>> {
+  using Shown = std::optional<typename FromPy<T>::Shown>;
+  static std::optional<T> get(const py::handle& v, const std::string& name) {
+    if (v.is_none()) return std::nullopt;
+    return FromPy<T>::get(v, name);
+  }
+};
+
+template <class T>
+using Plain = std::remove_cv_t<std::remove_reference_t<T>>;
+
+template <class R, class... A, std::size_t... I>
+auto checked(std::string where, std::array<const char*, sizeof...(A)> names, R (*f)(A...), std::index_sequence<I...>) {
+  return [where, names, f](const Arg<typename FromPy<Plain<A>>::Shown>&... a) -> R {
+    // Braces: converted left to right, so the first bad argument is the one named.
+    std::tuple<decltype(FromPy<Plain<A>>::get(a.obj, where))...> args{FromPy<Plain<A>>::get(a.obj, where + ": " + names[I])...};
+    return std::apply(f, std::move(args));
+  };
+}
+
+// Defines the function `name` of scope on f, whose arguments are converted by FromPy and named
+// "name: argument" in a message; args are its py::arg()s, one per parameter of f.
+template <class Scope, class R, class... A, class... Args>
+void def_checked(Scope& scope, const char* name, R (*f)(A...), const char* doc, Args... args) {
+  static_assert(sizeof...(Args) == sizeof...(A), "one py::arg per parameter");
+  scope.def(name, checked(name, {args.name...}, f, std::index_sequence_for<A...>{}), args..., doc);
 }
 
 // Column vector -> 1-D numpy array (a copy; these are small).

@@ -23,6 +23,7 @@ void bind_control(py::module_& m);
 void bind_lqr(py::module_& m);
 void bind_sensing(py::module_& m);
 void bind_simulation(py::module_& m);
+void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
 
 namespace {
@@ -153,6 +154,7 @@ dict
   bind_lqr(m);
   bind_sensing(m);
   bind_simulation(m);
+  bind_summary(m);
   bind_design(m);
   refuse_uninitialised(m);
 }

@@ -79,11 +79,16 @@ class PythonLaw {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
   // The force a Python law returned, when it is two real numbers: a length-2 list, tuple or
-  // array of ints or floats (or a dict whose "force" is one). Strings, bytes, booleans, complex
+  // array of ints or floats (or a dict whose "force" is one, or the ControlOutput of a wrapped
+  // controller). Strings, bytes, booleans, complex
   // numbers and objects are refused, never converted (numpy would parse "1e3" and drop an
   // imaginary part).
   static bool parse_force(const py::handle& result, Vec2& f) {
     py::handle v = result;
+    if (py::isinstance<ControlOutput>(v)) {
+      f = v.cast<const ControlOutput&>().force;
+      return true;
+    }
     if (PyDict_Check(v.ptr())) {
       PyObject* x = PyDict_GetItemString(v.ptr(), "force");  // borrowed
       if (!x) return false;

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from antisway._core import Controller, SimulationStatus, __version__
+from antisway._core import Controller, SimulationStatus, SimulationSummary, __version__
 from antisway._result_file import write_result_file
 from antisway.animation import animate_results
 from antisway.controllers import resolve
@@ -61,7 +61,7 @@ class SimulationResult:
     controller : Controller
         The controller object that ran.
     log : dict
-        What ``antisway._core._simulate`` returned.
+        What ``antisway._core._simulate`` returned: ``arrays`` and ``summary``.
 
     Attributes
     ----------
@@ -71,6 +71,8 @@ class SimulationResult:
     log : dict
         The raw return value of ``_simulate``; ``log["arrays"]`` holds the very arrays the
         properties below return.
+    summary : SimulationSummary
+        How the run ended (``log["summary"]``): samples, status, reason, the fault counts.
     """
 
     def __init__(self, scenario: Scenario, controller_name: str, controller: Controller, log: Dict[str, Any]) -> None:
@@ -78,7 +80,8 @@ class SimulationResult:
         self.controller_name = controller_name
         self.controller = controller
         self.log = log
-        n = int(log["samples"])
+        self.summary: SimulationSummary = log["summary"]
+        n = int(self.summary.samples)
         arrays = log["arrays"]
         for a in arrays.values():
             a.setflags(write=False)
@@ -213,7 +216,7 @@ class SimulationResult:
     @property
     def status(self) -> SimulationStatus:
         """How the run ended (``SimulationStatus``)."""
-        return self.log["status"]
+        return self.summary.status
 
     @property
     def success(self) -> bool:
@@ -223,27 +226,27 @@ class SimulationResult:
     @property
     def message(self) -> str:
         """``"completed"``, or why the run stopped."""
-        return "completed" if self.success else (self.log["reason"] or str(self.status))
+        return "completed" if self.success else (self.summary.reason or str(self.status))
 
     @property
     def samples(self) -> int:
         """Number of control samples written."""
-        return int(self.log["samples"])
+        return int(self.summary.samples)
 
     @property
     def t_end(self) -> float:
         """Time of the last sample [s]."""
-        return float(self.log["t_end"])
+        return float(self.summary.t_end)
 
     @property
     def faulty_samples(self) -> int:
         """Samples with a controller status other than OK or SATURATED."""
-        return int(self.log["faulty_samples"])
+        return int(self.summary.faulty_samples)
 
     @property
     def saturated_samples(self) -> int:
         """Samples whose command was clipped to the actuator limit."""
-        return int(self.log["saturated_samples"])
+        return int(self.summary.saturated_samples)
 
     @property
     def controller_kind(self) -> str:
@@ -375,7 +378,7 @@ class SimulationResult:
         FileNotFoundError
             If the folder does not exist.
         """
-        summary = {k: v for k, v in self.log.items() if k != "arrays"}
+        summary = self.summary.to_dict()
         summary["status"] = int(summary["status"])
         meta = {"package_version": __version__, "controller_name": self.controller_name,
                 "controller": self.controller_description(), "log": _plain(summary)}

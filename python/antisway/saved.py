@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Any, Dict, Optional
 
 from antisway import _core
-from antisway._core import Controller, SimulationStatus
+from antisway._core import Controller, SimulationSummary
 from antisway._result_file import SENSING_SIGNALS, ResultFileError, read_result_file
 from antisway.io import PathLike
 from antisway.result import SimulationResult
@@ -64,8 +64,7 @@ def load_result(path: PathLike) -> SimulationResult:
     try:
         scenario = scenario_from_toml(toml_text)
         controller = _rebuild(meta.get("controller", {}))
-        log = dict(meta["log"])
-        log["status"] = SimulationStatus(int(log["status"]))
+        log = {"summary": SimulationSummary.from_dict(meta["log"])}
     except (ValueError, KeyError, TypeError, AttributeError, OverflowError, RecursionError) as exc:
         raise ResultFileError(f"{path}: written by antisway {str(meta.get('package_version', '?'))[:40]}, its "
                               f"scenario or controller cannot be read by this version ({type(exc).__name__}: "

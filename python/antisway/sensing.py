@@ -147,7 +147,7 @@ def sensing_row(result: Any) -> Dict[str, Any]:
         row[f"estimator_rms_{n}"] = float(err["q_rms"][i])
         row[f"estimator_rms_rate_{n}"] = float(err["qd_rms"][i])
     for k in ("dropped_readings", "estimator_coasting", "estimator_faults", "actuator_limited"):
-        row[k] = int(result.log.get(k, 0))
+        row[k] = int(getattr(result.summary, k))
     row["latched"] = bool(np.any(np.asarray(result.control_status) == 3))
     return row
 

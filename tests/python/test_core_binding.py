@@ -8,13 +8,18 @@
 * Controllers written in Python (a plain object, a ``Controller`` subclass) in ``_simulate``; an
   exception in their update ends the run and propagates; a bad force is a fault.
 * ``limits()`` agrees with the tables and the simulator enforces it.
+* Every built-in controller has the same face (one template): its constructor arguments as
+  properties, update() giving a ``ControlOutput`` value, copies with the state, pickles of the
+  arguments; ``ControlOutput`` is an immutable value (repr, ==, pickle).
 """
 
 from __future__ import annotations
 
+import copy
 import inspect
 import math
 import pickle
+import re
 from typing import Any, Dict, List, Tuple
 
 import numpy as np
@@ -283,10 +288,10 @@ MOVE = core.SimulationConfig(duration=30.0, moves=[core.Move(at=0.5, goal=[2.0, 
 def test_a_python_controller_runs_in_the_simulator(make):
     ctrl = make()
     out = core._simulate(MOVE, ctrl)
-    assert out["status"] == core.SimulationStatus.COMPLETED and out["samples"] == MOVE.num_samples(0.002)
-    assert out["moves_applied"] == 1 and out["period"] == 0.002
+    assert out["summary"].status == core.SimulationStatus.COMPLETED and out["summary"].samples == MOVE.num_samples(0.002)
+    assert out["summary"].moves_applied == 1 and out["summary"].period == 0.002
     np.testing.assert_allclose(out["arrays"]["q"][-1, :2], [2.0, 1.0], atol=0.05)
-    assert ctrl.resets == 1 and out["faulty_samples"] == 0
+    assert ctrl.resets == 1 and out["summary"].faulty_samples == 0
     np.testing.assert_allclose(out["arrays"]["q_ref"][-1], [2.0, 1.0])
 
 
@@ -304,7 +309,7 @@ def test_the_period_of_a_plain_object():
     with pytest.raises(ValueError, match="period"):
         core._simulate(MOVE, NoPeriod())
     out = core._simulate(MOVE.replace(duration=0.1), NoPeriod(), period=0.01)
-    assert out["samples"] == 11 and out["period"] == 0.01
+    assert out["summary"].samples == 11 and out["summary"].period == 0.01
     with pytest.raises(core.ConfigError) as info:  # a C++ ConfigError (check_simulation)
         core._simulate(MOVE, NoPeriod(), period=-1.0)
     assert info.value.field == "period()"
@@ -324,10 +329,10 @@ def test_subclass_attributes_period_and_name():
 
     c = Fast()
     assert (c.period, c.name) == (0.001, "fast")
-    assert core._simulate(MOVE.replace(duration=0.01), c)["samples"] == 11
+    assert core._simulate(MOVE.replace(duration=0.01), c)["summary"].samples == 11
     c.reset()  # the run left its last sample time behind: t = 0 would not be increasing
     out = core.Controller.update(c, np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[1.0, 0.0]), 0.0)
-    assert out["status"] == core.ControlStatus.OK and out["e_a"].tolist() == [-1.0, 0.0]
+    assert out.status == core.ControlStatus.OK and out.e_a.tolist() == [-1.0, 0.0]
 
 
 @pytest.mark.parametrize("kind", ["plain", "subclass"])
@@ -370,15 +375,15 @@ def test_a_bad_force_from_python_holds_then_latches(bad):
     np.testing.assert_array_equal(force[first:first + hold], 1.0)
     assert status[first + hold] == int(core.ControlStatus.FAULT) and np.all(force[first + hold:] == 0.0)
     assert np.all(fault[first + hold + 1:] == int(core.MeasurementFault.LATCHED))
-    assert out["status"] == core.SimulationStatus.COMPLETED
+    assert out["summary"].status == core.SimulationStatus.COMPLETED
 
 
 def test_a_builtin_controller_takes_a_reference_sample():
     c = core.TdeLqr()
     out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[0.1, 0.0]), 0.0)
-    assert set(out) >= {"force", "unclipped", "s", "e", "e_a", "f_hat", "qdd_est", "status", "fault"}
+    assert set(out.to_dict()) >= {"force", "unclipped", "s", "e", "e_a", "f_hat", "qdd_est", "status", "fault"}
     out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[math.nan, 0.0]), 0.002)
-    assert out["fault"] == core.MeasurementFault.NON_FINITE_REFERENCE
+    assert out.fault == core.MeasurementFault.NON_FINITE_REFERENCE
     with pytest.raises(ValueError, match="TdeLqr.update: reference"):
         c.update(np.zeros(6), np.zeros(6), (0.0, 0.0), 0.004)
     with pytest.raises(core.ConfigError):
@@ -405,3 +410,83 @@ def test_limits_agree_with_the_tables_and_are_enforced():
     with pytest.raises(core.ConfigError) as info:  # before anything is allocated
         core._simulate(too_long, core.TdeLqr())
     assert info.value.field == "duration"
+
+
+BUILTIN = [(core.AsmcTde, ("config",)), (core.SmcSac, ("reading", "config")), (core.TdeLqr, ("config",)),
+           (core.ShapedPd, ("config",)), (core.ShapedAsmcTde, ("config", "shaper"))]
+
+
+def _run_a_little(ctrl: Any, n: int = 30) -> Any:
+    ref = core.QuinticReference()
+    for k in range(n):
+        t = k * ctrl.period
+        s = ref.sample(t)
+        ctrl.update(np.r_[s[0], 0.01 * math.sin(k), 0.0, 0.0, 0.0], np.full(6, 0.01 * k),
+                    core.ReferenceSample(pos=s[0], vel=s[1], acc=s[2]), t)
+    return ctrl
+
+
+@pytest.mark.parametrize("cls, args", BUILTIN, ids=[c.__name__ for c, _ in BUILTIN])
+def test_every_builtin_controller_has_the_same_face(cls, args):
+    c = cls()
+    assert {a: getattr(c, a) for a in args} == {a: getattr(cls(**{a: getattr(c, a) for a in args}), a) for a in args}
+    assert c.period > 0 and isinstance(c.name, str)
+    _run_a_little(c)
+    q, qd, r, t = np.full(6, 0.02), np.full(6, -0.1), core.ReferenceSample(pos=[0.1, 0.1]), 30 * c.period
+    for twin in (copy.copy(c), copy.deepcopy(c)):  # the full state comes along
+        assert type(twin) is cls and twin.update(q, qd, r, t) == copy.deepcopy(c).update(q, qd, r, t)
+    c.reset()
+    again = pickle.loads(pickle.dumps(c))
+    assert type(again) is cls and all(getattr(again, a) == getattr(c, a) for a in args)
+    with pytest.raises(ValueError, match=re.escape(f"{cls.__name__}: pickle state must be ({', '.join(args)}")):
+        cls.__new__(cls).__setstate__(())
+
+
+def test_control_output_is_an_immutable_value():
+    c = core.TdeLqr()
+    out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[0.1, 0.0]), 0.0)
+    assert isinstance(out, core.ControlOutput) and out.status == core.ControlStatus.OK
+    assert out.force.shape == (2,) and out.qdd_est.shape == (6,) and out.reference == core.ReferenceSample(pos=[0.1, 0.0])
+    assert repr(out).startswith("ControlOutput(force=[") and "status=<ControlStatus.OK: 0>" in repr(out)
+    assert out == pickle.loads(pickle.dumps(out)) == copy.deepcopy(out)
+    rejected = c.update(np.full(6, math.nan), np.zeros(6), core.ReferenceSample(), 0.002)
+    assert np.isnan(rejected.s).all() and rejected == pickle.loads(pickle.dumps(rejected))  # NaN equals NaN here
+    assert rejected != out and out != out.to_dict()
+    with pytest.raises(AttributeError):
+        out.force = np.zeros(2)
+    with pytest.raises(TypeError):
+        hash(out)
+
+
+def test_a_python_controller_may_return_a_wrapped_controllers_output():
+    class Wrapper(core.Controller):
+        def __init__(self):
+            super().__init__(period=0.002)
+            self.inner = core.AsmcTde()
+
+        def update(self, q, qd, reference, t):
+            return self.inner.update(q, qd, reference, t)
+
+    out = core.Controller.update(Wrapper(), np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[0.5, 0.0]), 0.0)
+    want = core.AsmcTde().update(np.zeros(6), np.zeros(6), core.ReferenceSample(pos=[0.5, 0.0]), 0.0)
+    assert out.status == core.ControlStatus.OK and out.force.tolist() == want.force.tolist() != [0.0, 0.0]
+
+
+def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
+    s = core._simulate(MOVE.replace(duration=0.1), core.TdeLqr())["summary"]
+    assert isinstance(s, core.SimulationSummary) and s.status == core.SimulationStatus.COMPLETED
+    assert (s.samples, s.period, s.reason, s.faulty_samples) == (51, 0.002, "", 0) and s.t_end == pytest.approx(0.1)
+    assert list(s.to_dict()) == ["samples", "status", "reason", "t_end", "faulty_samples", "saturated_samples",
+                                 "moves_applied", "moves_limited", "dropped_readings", "estimator_coasting",
+                                 "estimator_faults", "actuator_limited", "period"]
+    plain = dict(s.to_dict(), status=int(s.status))  # as a result file holds it
+    assert core.SimulationSummary.from_dict(plain) == s == pickle.loads(pickle.dumps(s))
+    assert repr(s).startswith("SimulationSummary(samples=51, status=<SimulationStatus.COMPLETED: 0>, reason=''")
+    assert core.SimulationSummary.from_dict({"samples": 3}) != s
+    assert math.isnan(core.SimulationSummary.from_dict({}).period)
+    with pytest.raises(ValueError, match="SimulationSummary: unknown key 'sample'"):
+        core.SimulationSummary.from_dict({"sample": 3})
+    with pytest.raises(ValueError, match=r"SimulationSummary.status must be an integer in \[0, 3\]"):
+        core.SimulationSummary.from_dict({"status": 7})
+    with pytest.raises(AttributeError):
+        s.samples = 2

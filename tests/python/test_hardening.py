@@ -67,13 +67,13 @@ def test_one_time_stamp_far_ahead_is_bridged_like_any_bad_sample(ahead):
     for _ in range(50):
         out = ctrl.update(q, q, _sample(ref, t), t)
         t += 0.002
-    held = out["force"]
+    held = out.force
     bad = ctrl.update(q, q, _sample(ref, t), t + ahead)
-    assert bad["fault"] == core.MeasurementFault.TIME_JUMP and bad["status"] == core.ControlStatus.HOLDING_FORCE
-    assert np.array_equal(bad["force"], held)
+    assert bad.fault == core.MeasurementFault.TIME_JUMP and bad.status == core.ControlStatus.HOLDING_FORCE
+    assert np.array_equal(bad.force, held)
     for _ in range(10):
         t += 0.002
-        assert ctrl.update(q, q, _sample(ref, t), t)["status"] == core.ControlStatus.OK
+        assert ctrl.update(q, q, _sample(ref, t), t).status == core.ControlStatus.OK
 
 
 def test_max_time_step_is_a_fault_policy_field():
@@ -183,11 +183,11 @@ def test_copies_keep_the_full_state_and_pickle_refuses_a_used_controller(make, t
     q, qd = np.full(6, 0.02), np.full(6, -0.3)
     r = antisway.ReferenceSample(pos=[0.1, 0.1])
     t = 40 * 0.002
-    want = a.update(q, qd, r, t)["force"]
-    assert np.array_equal(b.update(q, qd, r, t)["force"], want)  # the TDE history came along
-    assert np.array_equal(c.update(q, qd, r, t)["force"], want)
+    want = a.update(q, qd, r, t).force
+    assert np.array_equal(b.update(q, qd, r, t).force, want)  # the TDE history came along
+    assert np.array_equal(c.update(q, qd, r, t).force, want)
     if tde:  # SMC-SAC has no history to lose: only its fault state
-        assert not np.array_equal(fresh.update(q, qd, r, t)["force"], want)  # what a config-only copy gives
+        assert not np.array_equal(fresh.update(q, qd, r, t).force, want)  # what a config-only copy gives
     with pytest.raises(TypeError, match="cannot pickle a controller that has run"):
         pickle.dumps(a)
     a.reset()

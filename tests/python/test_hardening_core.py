@@ -168,11 +168,11 @@ def test_a_goal_beyond_the_scenario_range_is_refused_and_the_reference_kept():
                                   {"acc": [3e294, 0.0]}])
 def test_a_wild_reference_sample_is_a_fault_not_a_wild_force(make, wild):
     c = make()
-    assert c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0)["status"] == core.ControlStatus.OK
+    assert c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0).status == core.ControlStatus.OK
     out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(**wild), 0.002)
-    assert out["status"] == core.ControlStatus.HOLDING_FORCE
-    assert out["fault"] == core.MeasurementFault.OUT_OF_RANGE
-    assert np.all(np.abs(out["force"]) < 1e3)
+    assert out.status == core.ControlStatus.HOLDING_FORCE
+    assert out.fault == core.MeasurementFault.OUT_OF_RANGE
+    assert np.all(np.abs(out.force) < 1e3)
 
 
 def test_the_reported_sequence_gives_a_bounded_force():
@@ -182,7 +182,7 @@ def test_the_reported_sequence_gives_a_bounded_force():
     c = core.TdeLqr()
     for k in range(10):
         out = c.update(np.zeros(6), np.zeros(6), ref.sample(k * 0.002), k * 0.002)
-        assert out["status"] == core.ControlStatus.OK and np.all(np.abs(out["force"]) < 1e3)
+        assert out.status == core.ControlStatus.OK and np.all(np.abs(out.force) < 1e3)
 
 
 # -- row 11 and deliverable 3: numbers are numbers ----------------------------------------------------
@@ -202,9 +202,9 @@ def test_a_python_controller_returning_what_is_not_two_reals_is_refused(force):
             return force
 
     out = core.Controller.update(Wrong(), np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0)
-    assert out["status"] == core.ControlStatus.HOLDING_FORCE
-    assert out["fault"] == core.MeasurementFault.NON_FINITE_FORCE
-    assert out["force"].tolist() == [0.0, 0.0]
+    assert out.status == core.ControlStatus.HOLDING_FORCE
+    assert out.fault == core.MeasurementFault.NON_FINITE_FORCE
+    assert out.force.tolist() == [0.0, 0.0]
 
 
 @pytest.mark.parametrize("force", [[1000.0, 2], (np.float32(1.5), np.int64(2)), np.array([1, 2], dtype=np.int8),
@@ -218,9 +218,9 @@ def test_a_python_controller_returning_two_reals_is_applied(force):
             return force
 
     out = core.Controller.update(Right(), np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0)
-    assert out["status"] == core.ControlStatus.OK
+    assert out.status == core.ControlStatus.OK
     f = force["force"] if isinstance(force, dict) else force
-    assert out["force"].tolist() == [float(f[0]), float(f[1])]
+    assert out.force.tolist() == [float(f[0]), float(f[1])]
 
 
 NOT_REALS = [True, np.True_, 1 + 0j, np.complex128(0.002), "0.002", b"0.002", None, np.array([0.002])]

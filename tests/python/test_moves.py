@@ -31,7 +31,7 @@ def test_a_second_goal_mid_move_is_followed_continuously():
     with pytest.raises(ValueError, match="2 moves"):
         sc.reference  # noqa: B018 - not the one-move shorthand
     r = antisway.simulate(sc, "tde_lqr")
-    assert r.success and r.log["moves_applied"] == 2
+    assert r.success and r.summary.moves_applied == 2
     ref = r.log["arrays"]
     k = int(round(12.0 / sc.T))
     # The switch at t = 12 s: position, velocity and acceleration of the reference continuous.
@@ -51,7 +51,7 @@ def test_derived_durations_respect_the_limits_in_the_closed_loop():
     sc = antisway.scenario1().replace(moves=(Move(at=0.0, goal=[1.5, -1.0]), Move(at=8.0, goal=[0.5, 0.5])),
                                       reference_limits=limits, duration=40.0)
     r = antisway.simulate(sc, "tde_lqr")
-    assert r.success and r.log["moves_limited"] == 0
+    assert r.success and r.summary.moves_limited == 0
     vel, acc = r.log["arrays"]["qd_ref"], r.log["arrays"]["qdd_ref"]
     assert np.max(np.abs(vel)) <= 0.3 * (1 + 1e-9)
     assert np.max(np.abs(acc)) <= 0.1 * (1 + 1e-9)

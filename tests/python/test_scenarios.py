@@ -108,7 +108,7 @@ def test_replace_T_keeps_substeps_and_the_one_time_base():
     assert sc.controller_config("tde_lqr").T == 0.001
     # the simulator takes the period from the controller: the run has round(duration / T) + 1 rows
     r = antisway.simulate(sc.replace(duration=0.1), "asmc_tde")
-    assert r.samples == 101 and r.log["period"] == 0.001
+    assert r.samples == 101 and r.summary.period == 0.001
 
 
 @pytest.mark.parametrize("field,value,match", [

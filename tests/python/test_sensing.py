@@ -63,7 +63,7 @@ def test_measures_are_of_the_true_state_and_the_estimate_is_logged_beside_it(ind
     assert np.all(err["q_rms"][:2] < 1e-4)
     # NaN readings came through (dropouts) but no NaN force, and no estimator fault.
     assert np.isnan(r.readings[:, 2:]).any()
-    assert np.all(np.isfinite(r.force)) and r.log["estimator_faults"] == 0
+    assert np.all(np.isfinite(r.force)) and r.summary.estimator_faults == 0
 
 
 def test_sensing_signals_reach_pandas_and_metrics_json(industrial_runs):

@@ -1,0 +1,134 @@
+// SimulationSummary: how one closed-loop run ended, an immutable value that _simulate returns
+// beside its log (and a saved result file reads back, from_dict).
+#include <pybind11/pybind11.h>
+
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "antisway/sim/simulation.hpp"
+#include "convert.hpp"
+#include "value_type.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+namespace {
+
+// The C++ summary with the control period of the run.
+struct RunSummary {
+  SimulationSummary summary;
+  double period = std::numeric_limits<double>::quiet_NaN();
+};
+
+constexpr const char* kSummaryDoc = R"doc(How one closed-loop run ended, immutable: what _simulate returns beside the log.
+
+Attributes
+----------
+samples : int
+    Rows written (fewer than the arrays hold if the run stopped early).
+status : SimulationStatus
+    How the run ended.
+reason : str
+    Why it stopped early (empty when completed).
+t_end : float
+    Time of the last row [s].
+faulty_samples, saturated_samples : int
+    Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+moves_applied, moves_limited : int
+    Moves given to the reference generator; of those, derived durations that could not meet a
+    limit.
+dropped_readings : int
+    Sensor samples that read NaN (all channels).
+estimator_coasting, estimator_faults : int
+    Rows whose EstimatorStatus was COASTING, FAULT.
+actuator_limited : int
+    RK4 steps in which a drive limit (force, rate, speed) acted.
+period : float
+    The control period T of the run [s].
+)doc";
+
+using Count = std::int64_t SimulationSummary::*;
+constexpr std::pair<const char*, Count> kCounts[] = {
+    {"faulty_samples", &SimulationSummary::faulty_samples},   {"saturated_samples", &SimulationSummary::saturated_samples},
+    {"moves_applied", &SimulationSummary::moves_applied},     {"moves_limited", &SimulationSummary::moves_limited},
+    {"dropped_readings", &SimulationSummary::dropped_readings},
+    {"estimator_coasting", &SimulationSummary::estimator_coasting},
+    {"estimator_faults", &SimulationSummary::estimator_faults}, {"actuator_limited", &SimulationSummary::actuator_limited},
+};
+constexpr const char* kCountDocs[] = {
+    "Rows whose controller status was neither OK nor SATURATED.", "Rows whose force was clipped.",
+    "Moves given to the reference generator.", "Of the moves, derived durations that could not meet a limit.",
+    "Sensor samples that read NaN (all channels).", "Rows whose EstimatorStatus was COASTING.",
+    "Rows whose EstimatorStatus was FAULT.", "RK4 steps in which a drive limit (force, rate, speed) acted.",
+};
+
+std::vector<ValueField> summary_fields() {
+  std::vector<ValueField> f = {
+      value_field<RunSummary>("samples", "Rows written.", [](const RunSummary& r) { return r.summary.samples; }),
+      value_field<RunSummary>("status", "How the run ended.", [](const RunSummary& r) { return r.summary.status; }),
+      value_field<RunSummary>("reason", "Why the run stopped early (empty when completed).",
+                              [](const RunSummary& r) { return std::string(r.summary.reason); }),
+      value_field<RunSummary>("t_end", "Time of the last row [s].", [](const RunSummary& r) { return r.summary.t_end; }),
+  };
+  for (std::size_t k = 0; k < std::size(kCounts); ++k)
+    f.push_back(value_field<RunSummary>(kCounts[k].first, kCountDocs[k],
+                                        [c = kCounts[k].second](const RunSummary& r) { return r.summary.*c; }));
+  f.push_back(value_field<RunSummary>("period", "The control period T of the run [s].",
+                                      [](const RunSummary& r) { return r.period; }));
+  return f;
+}
+
+// From to_dict()'s keys; a key left out keeps its default (0, COMPLETED, '', NaN period), an
+// unknown one is refused.
+RunSummary summary_from_dict(const py::dict& d) {
+  using py_convert::int_arg;
+  constexpr long long kMax = std::numeric_limits<long long>::max();
+  RunSummary r;
+  SimulationSummary& s = r.summary;
+  for (const auto& [key, value] : d) {
+    const std::string k = py::str(key), name = "SimulationSummary." + k;
+    if (k == "samples") s.samples = int_arg(value, name, 0, kMax);
+    else if (k == "status") s.status = static_cast<SimulationStatus>(int_arg(value, name, 0, 3));
+    else if (k == "t_end") s.t_end = py_convert::real_arg(value, name);
+    else if (k == "period") r.period = py_convert::real_arg(value, name);
+    else if (k == "reason")
+      std::strncpy(s.reason, py_convert::string_arg(value, name, "a str").c_str(), sizeof(s.reason) - 1);
+    else {
+      bool known = false;
+      for (const auto& [count, member] : kCounts)
+        if (k == count) s.*member = int_arg(value, name, 0, kMax), known = true;
+      if (!known) throw py::value_error("SimulationSummary: unknown key " + py_convert::repr_of(key));
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// What _simulate returns as the run's summary.
+py::object summary_object(const SimulationSummary& s, double period) { return py::cast(RunSummary{s, period}); }
+
+void bind_summary(py::module_& m) {
+  bind_value<RunSummary>(m, "SimulationSummary", kSummaryDoc, &summary_fields, &summary_from_dict)
+      .def_static("from_dict", &summary_from_dict, py::arg("d"), R"doc(Build a summary from to_dict()'s keys.
+
+A key left out keeps its default (0, COMPLETED, '', a NaN period).
+
+Parameters
+----------
+d : dict
+    As to_dict() gives it (status as a SimulationStatus or its int).
+
+Returns
+-------
+SimulationSummary
+
+Raises
+------
+ValueError
+    An unknown key, or a value of the wrong type or range (named).
+)doc");
+}
+
+}  // namespace antisway::bindings
