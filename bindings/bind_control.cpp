@@ -44,10 +44,24 @@ struct type_caster<antisway::SmcSacReading> {
 };
 }  // namespace pybind11::detail
 
+namespace antisway::py_convert {
+template <>
+struct FromPy<SmcSacReading> {
+  using Shown = SmcSacReading;
+  static SmcSacReading get(const py::handle& v, const std::string& name) {
+    py::detail::make_caster<SmcSacReading> c;
+    if (!c.load(v, false)) throw py::value_error(name + " must be 'model' or 'plain', got " + repr_of(v));
+    return py::detail::cast_op<SmcSacReading>(c);
+  }
+};
+}  // namespace antisway::py_convert
+
 namespace antisway::bindings {
 namespace {
 
 using py_convert::Arg;
+using py_convert::def_checked;
+using py_convert::FromPy;
 using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::repr_of;
@@ -356,24 +370,6 @@ constexpr const char* kSurface = "the sliding surface s = ed + Gamma e (eq. 8) [
 constexpr const char* kCombined = "the combined error e = q_a - q_r - q_lu (eq. 7) [m].";
 constexpr const char* kTdeEstimate = "the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].";
 
-// An argument of a controller's constructor (or pickle state) from Python, named in the
-// message: "AsmcTde.config must be a SlidingModeConfig, got TdeLqrConfig".
-template <class T>
-struct FromPython {
-  static const T& get(const py::handle& v, const std::string& name) {
-    const std::string type = py::str(py::type::of<T>().attr("__name__"));
-    const bool vowel = std::string("AEIOU").find(type[0]) != std::string::npos;
-    return instance_arg<T>(v, name, (vowel ? "an " : "a ") + type);
-  }
-};
-template <>
-struct FromPython<SmcSacReading> {
-  static SmcSacReading get(const py::handle& v, const std::string& name) {
-    py::detail::make_caster<SmcSacReading> c;
-    if (!c.load(v, false)) throw py::value_error(name + " must be 'model' or 'plain', got " + repr_of(v));
-    return py::detail::cast_op<SmcSacReading>(c);
-  }
-};
 
 // What sets one controller apart: its Python name and docs, and its constructor arguments,
 // which are also its read-only properties and its pickle state.
@@ -406,7 +402,7 @@ template <class C, class... A, std::size_t... I>
 py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C, A...>& s, std::index_sequence<I...>) {
   const std::string owner = s.name;
   const auto args = s.args;
-  const auto make = [owner, args](const auto&... obj) { return C{FromPython<A>::get(obj, owner + "." + args[I])...}; };
+  const auto make = [owner, args](const auto&... obj) { return C{FromPy<A>::get(obj, owner + "." + args[I])...}; };
   std::string names;
   for (const char* a : args) names += (names.empty() ? "" : ", ") + std::string(a);
   const std::string shape = "(" + names + (sizeof...(A) == 1 ? ",)" : ")");
@@ -542,8 +538,8 @@ void bind_controller_base(py::module_& m) {
                        const Arg<ActuatorLimit>& limit) {
         const double T = period.is_none() ? std::numeric_limits<double>::quiet_NaN()
                                           : real_arg(period, "Controller: period");
-        return new PyController(T, name, FromPython<FaultPolicy>::get(faults.obj, "Controller: faults"),
-                                FromPython<ActuatorLimit>::get(limit.obj, "Controller: limit"));
+        return new PyController(T, name, FromPy<FaultPolicy>::get(faults.obj, "Controller: faults"),
+                                FromPy<ActuatorLimit>::get(limit.obj, "Controller: limit"));
       }), py::arg("period") = py::none(), py::arg("name") = "python", py::arg("faults") = FaultPolicy{},
            py::arg("limit") = ActuatorLimit{})
       .def_property_readonly("name", &Controller::name,
@@ -562,10 +558,8 @@ void bind_controller_base(py::module_& m) {
 }
 
 void bind_swing_functions(py::module_& m) {
-  m.def("swing_modes", [](const Arg<CraneParams>& p) {
-    const CraneParams& params = FromPython<CraneParams>::get(p.obj, "swing_modes: params");
-    return modes_array(swing_modes(params, 0), swing_modes(params, 1));
-  }, py::arg("params"), kSwingModesDoc);
+  def_checked(m, "swing_modes", +[](const CraneParams& p) { return modes_array(swing_modes(p, 0), swing_modes(p, 1)); },
+              kSwingModesDoc, py::arg("params"));
   m.def("residual_vibration", [](const ArrayArg& times, const ArrayArg& amplitudes, const Arg<double>& omega,
                                  const Arg<double>& zeta) {
     using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -582,12 +576,12 @@ void bind_swing_functions(py::module_& m) {
     return residual_vibration(s, SwingMode{real_arg(omega.obj, "residual_vibration: omega"),
                                            real_arg(zeta.obj, "residual_vibration: zeta")});
   }, py::arg("times"), py::arg("amplitudes"), py::arg("omega"), py::arg("zeta"), kResidualVibrationDoc);
-  m.def("pendulum_axis_model", [](const Arg<CraneParams>& p) {
+  def_checked(m, "pendulum_axis_model", +[](const CraneParams& p) {
     Mat6x6 A;
     Vec6 B;
-    pendulum_axis_model(FromPython<CraneParams>::get(p.obj, "pendulum_axis_model: params"), A, B);
+    pendulum_axis_model(p, A, B);
     return py::make_tuple(to_numpy(A), to_numpy(B));
-  }, py::arg("params"), kPendulumAxisModelDoc);
+  }, kPendulumAxisModelDoc, py::arg("params"));
 }
 
 }  // namespace

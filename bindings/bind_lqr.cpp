@@ -13,12 +13,8 @@ namespace py = pybind11;
 namespace antisway::bindings {
 
 void bind_lqr(py::module_& m) {
-  using py_convert::Arg;
-  using py_convert::instance_arg;
-  using py_convert::matrix_arg;
-  using py_convert::real_arg;
+  using py_convert::def_checked;
   using Mat = Eigen::MatrixXd;
-  using MatArg = Arg<Mat>;
   constexpr const char* kArgs = R"doc(
 Parameters
 ----------
@@ -31,28 +27,33 @@ Q : numpy.ndarray
 R : numpy.ndarray
     Input weight, shape (m, m), symmetric positive definite.
 )doc";
-  m.def("solve_care", [](const MatArg& A, const MatArg& B, const MatArg& Q, const MatArg& R) { return solve_care(matrix_arg(A.obj, "solve_care: A"), matrix_arg(B.obj, "solve_care: B"), matrix_arg(Q.obj, "solve_care: Q"), matrix_arg(R.obj, "solve_care: R")); }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"),
+  def_checked(m, "solve_care", +[](const Mat& A, const Mat& B, const Mat& Q, const Mat& R) { return solve_care(A, B, Q, R); },
         (std::string("Stabilising solution X of A'X + XA - X B R^-1 B'X + Q = 0 (Hamiltonian eigenvectors).\n") +
          kArgs + "\nReturns\n-------\nnumpy.ndarray\n    X, shape (n, n).\n\nRaises\n------\nValueError\n"
-                 "    If the shapes disagree or no stabilising solution exists.\n").c_str());
-  m.def("solve_dare", [](const MatArg& A, const MatArg& B, const MatArg& Q, const MatArg& R) { return solve_dare(matrix_arg(A.obj, "solve_dare: A"), matrix_arg(B.obj, "solve_dare: B"), matrix_arg(Q.obj, "solve_dare: Q"), matrix_arg(R.obj, "solve_dare: R")); }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"),
+                 "    If the shapes disagree or no stabilising solution exists.\n").c_str(),
+              py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"));
+  def_checked(m, "solve_dare", +[](const Mat& A, const Mat& B, const Mat& Q, const Mat& R) { return solve_dare(A, B, Q, R); },
         (std::string("Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q (doubling algorithm).\n") +
          kArgs + "\nReturns\n-------\nnumpy.ndarray\n    X, shape (n, n).\n\nRaises\n------\nValueError\n"
-                 "    If the shapes disagree or the doubling does not converge.\n").c_str());
-  m.def("care_residual", [](const MatArg& A, const MatArg& B, const MatArg& Q, const MatArg& R, const MatArg& X) { return care_residual(matrix_arg(A.obj, "care_residual: A"), matrix_arg(B.obj, "care_residual: B"), matrix_arg(Q.obj, "care_residual: Q"), matrix_arg(R.obj, "care_residual: R"), matrix_arg(X.obj, "care_residual: X")); }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("X"),
-        (std::string("Relative residual of a CARE solution: ||res||_F over the sum of its terms' norms.\n") + kArgs +
+                 "    If the shapes disagree or the doubling does not converge.\n").c_str(),
+              py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"));
+  def_checked(m, "care_residual", +[](const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat& X) {
+    return care_residual(A, B, Q, R, X);
+  }, (std::string("Relative residual of a CARE solution: ||res||_F over the sum of its terms' norms.\n") + kArgs +
          "X : numpy.ndarray\n    The solution, shape (n, n).\n\nReturns\n-------\nfloat\n    The relative residual.\n")
-            .c_str());
-  m.def("dare_residual", [](const MatArg& A, const MatArg& B, const MatArg& Q, const MatArg& R, const MatArg& X) { return dare_residual(matrix_arg(A.obj, "dare_residual: A"), matrix_arg(B.obj, "dare_residual: B"), matrix_arg(Q.obj, "dare_residual: Q"), matrix_arg(R.obj, "dare_residual: R"), matrix_arg(X.obj, "dare_residual: X")); }, py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("X"),
-        (std::string("Relative residual of a DARE solution: ||res||_F over the sum of its terms' norms.\n") + kArgs +
+            .c_str(),
+              py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("X"));
+  def_checked(m, "dare_residual", +[](const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat& X) {
+    return dare_residual(A, B, Q, R, X);
+  }, (std::string("Relative residual of a DARE solution: ||res||_F over the sum of its terms' norms.\n") + kArgs +
          "X : numpy.ndarray\n    The solution, shape (n, n).\n\nReturns\n-------\nfloat\n    The relative residual.\n")
-            .c_str());
-  m.def("zero_order_hold", [](const MatArg& A, const MatArg& B, const Arg<double>& T) {
+            .c_str(),
+              py::arg("A"), py::arg("B"), py::arg("Q"), py::arg("R"), py::arg("X"));
+  def_checked(m, "zero_order_hold", +[](const Mat& A, const Mat& B, double T) {
     Mat Ad, Bd;
-    zero_order_hold(matrix_arg(A.obj, "zero_order_hold: A"), matrix_arg(B.obj, "zero_order_hold: B"),
-                    real_arg(T.obj, "zero_order_hold: T"), Ad, Bd);
+    zero_order_hold(A, B, T, Ad, Bd);
     return py::make_tuple(Ad, Bd);
-  }, py::arg("A"), py::arg("B"), py::arg("T"), R"doc(Zero-order-hold discretisation of xdot = A x + B u.
+  }, R"doc(Zero-order-hold discretisation of xdot = A x + B u.
 
 Parameters
 ----------
@@ -72,7 +73,7 @@ Raises
 ------
 ValueError
     If the shapes disagree or T is not positive.
-)doc");
+)doc", py::arg("A"), py::arg("B"), py::arg("T"));
   // The exponent is written into the docstring from its constant, not restated.
   static const std::string period_scale_doc =
       "TDE-LQR's stiffening at period T: s(T) = max(1, T / 2 ms)^" + format_value(kTdeLqrStiffeningExponent) +
@@ -92,16 +93,14 @@ Returns
 float
     s(T), at least 1.
 )doc";
-  m.def("tde_lqr_period_scale", [](const Arg<double>& T) { return tde_lqr_period_scale(real_arg(T.obj, "tde_lqr_period_scale: T")); }, py::arg("T"),
-        period_scale_doc.c_str());
-  m.def("tde_lqr_axis_model", [](const Arg<CraneParams>& pa, const Arg<double>& T, const Arg<double>& gamma) {
-    const CraneParams& p = instance_arg<CraneParams>(pa.obj, "tde_lqr_axis_model: params", "a CraneParams");
+  def_checked(m, "tde_lqr_period_scale", +[](double T) { return tde_lqr_period_scale(T); }, period_scale_doc.c_str(),
+              py::arg("T"));
+  def_checked(m, "tde_lqr_axis_model", +[](const CraneParams& p, double T, double gamma) {
     Mat7x7 Phi;
     Vec7 G;
-    tde_lqr_axis_model(p, real_arg(T.obj, "tde_lqr_axis_model: T"), real_arg(gamma.obj, "tde_lqr_axis_model: gamma"),
-                       Phi, G);
+    tde_lqr_axis_model(p, T, gamma, Phi, G);
     return py::make_tuple(Mat(Phi), Mat(G));
-  }, py::arg("params"), py::arg("T"), py::arg("gamma"), R"doc(The discrete 7-state design model of one TDE-LQR axis.
+  }, R"doc(The discrete 7-state design model of one TDE-LQR axis.
 
 x_{k+1} = Phi x_k + G v_k for x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]:
 pendulum_axis_model sampled with a zero-order hold at T, augmented with the inner loop's lag
@@ -125,7 +124,7 @@ Raises
 ------
 ValueError
     If params is not a CraneParams or T is not positive.
-)doc");
+)doc", py::arg("params"), py::arg("T"), py::arg("gamma"));
 }
 
 }  // namespace antisway::bindings

@@ -227,7 +227,7 @@ struct FromPy<Eigen::Matrix<double, N, 1>> {
 };
 template <>
 struct FromPy<Eigen::MatrixXd> {
-  using Shown = DoubleArray;
+  using Shown = Eigen::MatrixXd;  // needs pybind11/eigen.h where it is used
   static Eigen::MatrixXd get(const py::handle& v, const std::string& name) { return matrix_arg(v, name); }
 };
 template <class T>
