@@ -12,9 +12,9 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
-void bind_design(py::module_& m) {
-  using py_convert::to_numpy;
-  py::class_<CranePreset>(m, "CranePreset", R"doc(A named crane with its standard move and reference limits.
+namespace {
+
+constexpr const char* kCranePresetDoc = R"doc(A named crane with its standard move and reference limits.
 
 Attributes
 ----------
@@ -35,22 +35,8 @@ rated_load : float
     [kg].
 rated_force : numpy.ndarray
     The drive's rated force per axis, 1.5 (moving mass x max_acceleration + Coulomb friction) [N].
-)doc")
-      .def_readonly("name", &CranePreset::name, "The preset's name.")
-      .def_readonly("description", &CranePreset::description, "One line on the crane.")
-      .def_readonly("params", &CranePreset::params, "The crane (CraneParams): the plant and, by default, the nominal.")
-      .def_property_readonly("start", [](const CranePreset& c) { return to_numpy(c.start); }, "Start of the standard move [m].")
-      .def_property_readonly("goal", [](const CranePreset& c) { return to_numpy(c.goal); }, "Goal of the standard move [m].")
-      .def_property_readonly("travel_time", [](const CranePreset& c) { return to_numpy(c.travel_time); }, "Durations T_x, T_y of the standard move [s]; NaN: derived from the limits.")
-      .def_property_readonly("q0", [](const CranePreset& c) { return to_numpy(c.q0); }, "Initial coordinates of the standard experiment.")
-      .def_readonly("duration", &CranePreset::duration, "Simulated time of the standard experiment [s].")
-      .def_property_readonly("max_velocity", [](const CranePreset& c) { return to_numpy(c.max_velocity); }, "Reference speed limit per axis [m/s].")
-      .def_property_readonly("max_acceleration", [](const CranePreset& c) { return to_numpy(c.max_acceleration); }, "Reference acceleration limit per axis [m/s^2].")
-      .def_property_readonly("max_jerk", [](const CranePreset& c) { return to_numpy(c.max_jerk); }, "Reference jerk limit per axis [m/s^3].")
-      .def_readonly("rated_load", &CranePreset::rated_load, "Rated load [kg].")
-      .def_property_readonly("rated_force", [](const CranePreset& c) { return to_numpy(c.rated_force); }, "The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).")
-      .def("__repr__", [](const CranePreset& c) { return "CranePreset('" + c.name + "')"; });
-  m.def("crane_preset", &crane_preset, py::arg("name"), R"doc(Return a named crane (docs/cranes.md).
+)doc";
+constexpr const char* kCranePresetFunctionDoc = R"doc(Return a named crane (docs/cranes.md).
 
 Parameters
 ----------
@@ -65,9 +51,8 @@ Raises
 ------
 ConfigError
     If the name is not a preset (the message lists the known ones).
-)doc");
-  m.def("with_scaled_losses", &with_scaled_losses, py::arg("params"), py::arg("friction_fraction_x"),
-        py::arg("friction_fraction_y"), R"doc(Return a crane with the losses of an industrial one, from its masses and lengths.
+)doc";
+constexpr const char* kWithScaledLossesDoc = R"doc(Return a crane with the losses of an industrial one, from its masses and lengths.
 
 Coulomb friction a fraction of each axis' moving weight, the quadratic friction at Table 1's value
 per kg of moving mass, the air damping of each stage at Table 1's ratio d / (I sqrt(g / l))
@@ -82,9 +67,8 @@ friction_fraction_x, friction_fraction_y : float
 Returns
 -------
 CraneParams
-)doc");
-  m.def("crane_actuator_preset", &crane_actuator_preset,
-        py::arg("name"), py::arg("crane"), R"doc(Return a named drive sized for a crane (docs/cranes.md).
+)doc";
+constexpr const char* kCraneActuatorPresetDoc = R"doc(Return a named drive sized for a crane (docs/cranes.md).
 
 The rate limit of each axis is the preset's per kg of Table 1's moving mass times the crane's;
 lag and dead time stay. On the lab crane it equals actuator_preset(name).
@@ -104,10 +88,8 @@ Raises
 ------
 ConfigError
     If the name is not a preset.
-)doc");
-  m.def("crane_preset_names", &crane_preset_names, "Return the names of the crane presets.\n\nReturns\n-------\nlist of str");
-
-  py::class_<DesignRule>(m, "DesignRule", R"doc(One designed gain and the rule behind it.
+)doc";
+constexpr const char* kDesignRuleDoc = R"doc(One designed gain and the rule behind it.
 
 Attributes
 ----------
@@ -118,13 +100,8 @@ field : str
 value : list of float
 rule : str
     The rule, as a sentence with its numbers.
-)doc")
-      .def_readonly("family", &DesignRule::family, "The configuration family: asmc_tde, smc_sac, tde_lqr, shaped_pd or estimator.")
-      .def_readonly("field", &DesignRule::field, "The field it sets.")
-      .def_readonly("value", &DesignRule::value, "The designed value (per axis or per weight).")
-      .def_readonly("rule", &DesignRule::rule, "The rule, as a sentence with its numbers.")
-      .def("__repr__", [](const DesignRule& r) { return "DesignRule('" + r.family + "." + r.field + "')"; });
-  py::class_<ControllerDesign>(m, "ControllerDesign", R"doc(Every controller's configuration designed from a nominal crane.
+)doc";
+constexpr const char* kControllerDesignDoc = R"doc(Every controller's configuration designed from a nominal crane.
 
 Attributes
 ----------
@@ -140,7 +117,62 @@ shaped_pd : ShapedPdConfig
 acceleration_noise, angular_noise, force_noise : float
     The Kalman filter's designed process noise densities.
 rules : list of DesignRule
-)doc")
+)doc";
+constexpr const char* kDesignControllersDoc = R"doc(Design every controller from the nominal crane (docs/controllers.md, "Design from the crane").
+
+Parameters
+----------
+nominal : CraneParams
+    The crane the controllers are built for.
+T : float, optional
+    Control period [s].
+max_force : sequence of 2 floats, optional
+    The drive's force limit per axis [N] (default: none).
+
+Returns
+-------
+ControllerDesign
+    On the lab crane (CraneParams()) the configurations equal Table 1 and this project's defaults.
+
+Raises
+------
+ConfigError
+    A value out of range, or a design a controller refuses.
+)doc";
+
+}  // namespace
+
+void bind_design(py::module_& m) {
+  using py_convert::to_numpy;
+  py::class_<CranePreset>(m, "CranePreset", kCranePresetDoc)
+      .def_readonly("name", &CranePreset::name, "The preset's name.")
+      .def_readonly("description", &CranePreset::description, "One line on the crane.")
+      .def_readonly("params", &CranePreset::params, "The crane (CraneParams): the plant and, by default, the nominal.")
+      .def_property_readonly("start", [](const CranePreset& c) { return to_numpy(c.start); }, "Start of the standard move [m].")
+      .def_property_readonly("goal", [](const CranePreset& c) { return to_numpy(c.goal); }, "Goal of the standard move [m].")
+      .def_property_readonly("travel_time", [](const CranePreset& c) { return to_numpy(c.travel_time); }, "Durations T_x, T_y of the standard move [s]; NaN: derived from the limits.")
+      .def_property_readonly("q0", [](const CranePreset& c) { return to_numpy(c.q0); }, "Initial coordinates of the standard experiment.")
+      .def_readonly("duration", &CranePreset::duration, "Simulated time of the standard experiment [s].")
+      .def_property_readonly("max_velocity", [](const CranePreset& c) { return to_numpy(c.max_velocity); }, "Reference speed limit per axis [m/s].")
+      .def_property_readonly("max_acceleration", [](const CranePreset& c) { return to_numpy(c.max_acceleration); }, "Reference acceleration limit per axis [m/s^2].")
+      .def_property_readonly("max_jerk", [](const CranePreset& c) { return to_numpy(c.max_jerk); }, "Reference jerk limit per axis [m/s^3].")
+      .def_readonly("rated_load", &CranePreset::rated_load, "Rated load [kg].")
+      .def_property_readonly("rated_force", [](const CranePreset& c) { return to_numpy(c.rated_force); }, "The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).")
+      .def("__repr__", [](const CranePreset& c) { return "CranePreset('" + c.name + "')"; });
+  m.def("crane_preset", &crane_preset, py::arg("name"), kCranePresetFunctionDoc);
+  m.def("with_scaled_losses", &with_scaled_losses, py::arg("params"), py::arg("friction_fraction_x"),
+        py::arg("friction_fraction_y"), kWithScaledLossesDoc);
+  m.def("crane_actuator_preset", &crane_actuator_preset,
+        py::arg("name"), py::arg("crane"), kCraneActuatorPresetDoc);
+  m.def("crane_preset_names", &crane_preset_names, "Return the names of the crane presets.\n\nReturns\n-------\nlist of str");
+
+  py::class_<DesignRule>(m, "DesignRule", kDesignRuleDoc)
+      .def_readonly("family", &DesignRule::family, "The configuration family: asmc_tde, smc_sac, tde_lqr, shaped_pd or estimator.")
+      .def_readonly("field", &DesignRule::field, "The field it sets.")
+      .def_readonly("value", &DesignRule::value, "The designed value (per axis or per weight).")
+      .def_readonly("rule", &DesignRule::rule, "The rule, as a sentence with its numbers.")
+      .def("__repr__", [](const DesignRule& r) { return "DesignRule('" + r.family + "." + r.field + "')"; });
+  py::class_<ControllerDesign>(m, "ControllerDesign", kControllerDesignDoc)
       .def_readonly("frequency_ratio", &ControllerDesign::frequency_ratio, "rho = w / w_lab.")
       .def_readonly("mass_ratio", &ControllerDesign::mass_ratio, "mu = min(m_x, m_y) / 25 kg.")
       .def_readonly("slow_frequency", &ControllerDesign::slow_frequency, "w, the slow swing frequency of the undamped nominal pendulum [rad/s].")
@@ -164,27 +196,7 @@ rules : list of DesignRule
         return design_controllers(nominal, T, f);
       },
       py::arg("nominal"), py::arg("T") = 0.002, py::arg("max_force") = py::none(),
-      R"doc(Design every controller from the nominal crane (docs/controllers.md, "Design from the crane").
-
-Parameters
-----------
-nominal : CraneParams
-    The crane the controllers are built for.
-T : float, optional
-    Control period [s].
-max_force : sequence of 2 floats, optional
-    The drive's force limit per axis [N] (default: none).
-
-Returns
--------
-ControllerDesign
-    On the lab crane (CraneParams()) the configurations equal Table 1 and this project's defaults.
-
-Raises
-------
-ConfigError
-    A value out of range, or a design a controller refuses.
-)doc");
+      kDesignControllersDoc);
   m.def("slow_swing_frequency", &slow_swing_frequency, py::arg("nominal"),
         "Return the slow swing mode's natural frequency of the undamped pendulum [rad/s].\n\nParameters\n----------\n"
         "nominal : CraneParams\n\nReturns\n-------\nfloat");

@@ -126,25 +126,22 @@ Disturbance disturbance_from_state(const py::dict& s) {
 
 }  // namespace
 
-void bind_disturbance(py::module_& m) {
-  py::class_<Disturbance> dist(m, "Disturbance", R"doc(External disturbance D(t) of eq. 2, immutable.
+namespace {
+
+constexpr const char* kDisturbanceDoc = R"doc(External disturbance D(t) of eq. 2, immutable.
 
 D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
 one with the static constructors none(), harmonic(), white_noise(), table() or
 paper_harmonic() (Table 1); there is no public constructor.
-)doc");
-  dist.def_static("none", &Disturbance::none, R"doc(Return the zero disturbance.
+)doc";
+constexpr const char* kNoneDoc = R"doc(Return the zero disturbance.
 
 Returns
 -------
 Disturbance
     D(t) = 0, kind 'none'.
-)doc")
-      .def_static("harmonic", [](const py::object& a, const py::object& w, const py::object& ph) {
-        return checked(Disturbance::harmonic(vector_arg<6>(a, "Disturbance.harmonic: amplitude"),
-                                             vector_arg<6>(w, "Disturbance.harmonic: omega"),
-                                             vector_arg<6>(ph, "Disturbance.harmonic: phase")));
-      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), R"doc(Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
+)doc";
+constexpr const char* kHarmonicDoc = R"doc(Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
 
 Parameters
 ----------
@@ -164,12 +161,8 @@ Raises
 ------
 ValueError
     If an argument does not have shape (6,) or has a non-finite entry (the message names it).
-)doc")
-      .def_static("white_noise", [](const py::object& sd, const Arg<std::uint64_t>& seed) {
-        return checked(Disturbance::white_noise(vector_arg<6>(sd, "Disturbance.white_noise: stddev", false),
-                                                uint64_arg(seed.obj, "Disturbance.white_noise: seed")));
-      }, py::arg("stddev"), py::arg("seed"),
-         R"doc(Return Gaussian white noise, one value per control period.
+)doc";
+constexpr const char* kWhiteNoiseDoc = R"doc(Return Gaussian white noise, one value per control period.
 
 The value of control period k (the simulator's sample index: t in [k T, (k + 1) T)) is
 N(0, stddev_i^2) from a seeded counter-based generator: the same seed gives the same numbers
@@ -193,10 +186,8 @@ ValueError
     If an argument has the wrong type or shape (the message names it).
 ConfigError
     If a standard deviation is negative or not finite.
-)doc")
-      .def_static("table", [](const Arg<std::vector<double>>& times, const Arg<DoubleArray>& values) {
-        return checked(table_from(times.obj, values.obj, "Disturbance.table: "));
-      }, py::arg("times"), py::arg("values"), R"doc(Return a sampled disturbance, linearly interpolated and held beyond the ends.
+)doc";
+constexpr const char* kTableDoc = R"doc(Return a sampled disturbance, linearly interpolated and held beyond the ends.
 
 Parameters
 ----------
@@ -215,33 +206,16 @@ Raises
 ValueError
     If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
     increasing, or an entry is not finite (the message names the argument).
-)doc")
-      .def_static("paper_harmonic", &Disturbance::paper_harmonic, R"doc(Return the harmonic disturbance of Table 1 of the paper.
+)doc";
+constexpr const char* kPaperHarmonicDoc = R"doc(Return the harmonic disturbance of Table 1 of the paper.
 
 Returns
 -------
 Disturbance
     D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
     0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
-)doc")
-      .def_property_readonly("kind", [](const Disturbance& d) { return kind_name(d.kind); },
-                             "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
-      .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
-                             "Seed of the white noise (0 for other kinds).")
-      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
-                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
-                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
-                             "Harmonic angular frequencies [rad/s], shape (6,).")
-      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
-                             "Harmonic phases [rad], shape (6,).")
-      .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
-        const double time = real_arg(t.obj, "Disturbance.at: t");
-        if (!std::isfinite(time))
-          throw py::value_error("Disturbance.at: t must be finite, got " + std::string(py::repr(py::float_(time))));
-        return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
-      }, py::arg("t"), py::arg("interval") = py::none(), R"doc(Evaluate D at one time.
+)doc";
+constexpr const char* kAtDoc = R"doc(Evaluate D at one time.
 
 Parameters
 ----------
@@ -262,7 +236,73 @@ Raises
 ValueError
     If t is not a finite real number, or interval is missing (white noise) or not an integer in
     range.
-)doc")
+)doc";
+constexpr const char* kDisturbanceSampleDoc = R"doc(Evaluate D at many times.
+
+Parameters
+----------
+times : array_like, shape (n,)
+    Times [s] (an array of another shape is read in C order).
+intervals : array_like of int, shape (n,), optional
+    The control period of each time (see at()); required for white noise (default None).
+
+Returns
+-------
+numpy.ndarray, shape (n, 6)
+    D at each time [N, N, N m, N m, N m, N m].
+
+Raises
+------
+ValueError
+    If times is not an array of numbers, or intervals is missing (white noise), of another
+    length or not integers in [0, 2**62].
+)doc";
+constexpr const char* kToDictDoc = R"doc(Return all fields as a dict (also the pickle state).
+
+Returns
+-------
+dict
+    kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
+    times (list of float, n) and values (list of float, 6 n, row by row).
+)doc";
+
+}  // namespace
+
+void bind_disturbance(py::module_& m) {
+  py::class_<Disturbance> dist(m, "Disturbance", kDisturbanceDoc);
+  dist.def_static("none", &Disturbance::none, kNoneDoc)
+      .def_static("harmonic", [](const py::object& a, const py::object& w, const py::object& ph) {
+        return checked(Disturbance::harmonic(vector_arg<6>(a, "Disturbance.harmonic: amplitude"),
+                                             vector_arg<6>(w, "Disturbance.harmonic: omega"),
+                                             vector_arg<6>(ph, "Disturbance.harmonic: phase")));
+      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), kHarmonicDoc)
+      .def_static("white_noise", [](const py::object& sd, const Arg<std::uint64_t>& seed) {
+        return checked(Disturbance::white_noise(vector_arg<6>(sd, "Disturbance.white_noise: stddev", false),
+                                                uint64_arg(seed.obj, "Disturbance.white_noise: seed")));
+      }, py::arg("stddev"), py::arg("seed"),
+         kWhiteNoiseDoc)
+      .def_static("table", [](const Arg<std::vector<double>>& times, const Arg<DoubleArray>& values) {
+        return checked(table_from(times.obj, values.obj, "Disturbance.table: "));
+      }, py::arg("times"), py::arg("values"), kTableDoc)
+      .def_static("paper_harmonic", &Disturbance::paper_harmonic, kPaperHarmonicDoc)
+      .def_property_readonly("kind", [](const Disturbance& d) { return kind_name(d.kind); },
+                             "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
+      .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
+                             "Seed of the white noise (0 for other kinds).")
+      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
+                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
+      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
+                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
+      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
+                             "Harmonic angular frequencies [rad/s], shape (6,).")
+      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
+                             "Harmonic phases [rad], shape (6,).")
+      .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
+        const double time = real_arg(t.obj, "Disturbance.at: t");
+        if (!std::isfinite(time))
+          throw py::value_error("Disturbance.at: t must be finite, got " + std::string(py::repr(py::float_(time))));
+        return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
+      }, py::arg("t"), py::arg("interval") = py::none(), kAtDoc)
       .def("sample", [](const Disturbance& d, const Arg<DoubleArray>& times_arg, const py::object& intervals_arg) {
         const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
         const py::ssize_t n = times.size();
@@ -294,38 +334,12 @@ ValueError
           for (int i = 0; i < 6; ++i) r(k, i) = v[i];
         }
         return out;
-      }, py::arg("times"), py::arg("intervals") = py::none(), R"doc(Evaluate D at many times.
-
-Parameters
-----------
-times : array_like, shape (n,)
-    Times [s] (an array of another shape is read in C order).
-intervals : array_like of int, shape (n,), optional
-    The control period of each time (see at()); required for white noise (default None).
-
-Returns
--------
-numpy.ndarray, shape (n, 6)
-    D at each time [N, N, N m, N m, N m, N m].
-
-Raises
-------
-ValueError
-    If times is not an array of numbers, or intervals is missing (white noise), of another
-    length or not integers in [0, 2**62].
-)doc")
+      }, py::arg("times"), py::arg("intervals") = py::none(), kDisturbanceSampleDoc)
       .def("__eq__", [](const Disturbance& a, const py::object& other) -> py::object {
         if (!py::isinstance<Disturbance>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         return py::bool_(same_disturbance(a, other.cast<const Disturbance&>()));
       })
-      .def("to_dict", &disturbance_state, R"doc(Return all fields as a dict (also the pickle state).
-
-Returns
--------
-dict
-    kind (str), amplitude, omega, phase, stddev (numpy.ndarray, shape (6,)), seed (int),
-    times (list of float, n) and values (list of float, 6 n, row by row).
-)doc")
+      .def("to_dict", &disturbance_state, kToDictDoc)
       .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
       .def(py::pickle(&disturbance_state, &disturbance_from_state));
   dist.attr("__hash__") = py::none();

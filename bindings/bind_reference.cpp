@@ -89,21 +89,9 @@ ReferenceResult
 
 }  // namespace
 
-void bind_reference(py::module_& m) {
-  py::native_enum<ReferenceResult>(m, "ReferenceResult", "enum.IntEnum", "Outcome of an OnlineReference command (OK and LIMITED took effect).")
-      .value("OK", ReferenceResult::kOk, "Took effect.")
-      .value("LIMITED", ReferenceResult::kLimited,
-             "Took effect, but a limit could not be met (a jog beyond max_velocity, a derived move from a state "
-             "that already breaks a limit).")
-      .value("NON_FINITE", ReferenceResult::kNonFinite, "NaN or infinity in the goal, velocity or time: refused.")
-      .value("BAD_DURATION", ReferenceResult::kBadDuration, "A given duration is not > 0 and finite: refused.")
-      .value("NO_LIMITS", ReferenceResult::kNoLimits,
-             "A duration to derive, or a jog, without the finite limits it needs: refused.")
-      .value("OUT_OF_RANGE", ReferenceResult::kOutOfRange,
-             "A goal beyond +-1000 m (a scenario's range) or a jog speed beyond 100 m/s: refused.")
-      .finalize();
+namespace {
 
-  py::class_<ReferenceSample> sample(m, "ReferenceSample", R"doc(The reference of the two trolley axes at one instant, immutable.
+constexpr const char* kReferenceSampleDoc = R"doc(The reference of the two trolley axes at one instant, immutable.
 
 The input of every controller's update(); OnlineReference.sample() returns one.
 
@@ -123,38 +111,15 @@ Raises
 ------
 ValueError
     If an argument does not have shape (2,) (the message names it).
-)doc");
-  sample.def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
-             py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0})
-      .def_property_readonly("pos", [](const ReferenceSample& r) { return to_numpy(r.pos); },
-                             "Position [x_r, y_r] [m], shape (2,) (a copy).")
-      .def_property_readonly("vel", [](const ReferenceSample& r) { return to_numpy(r.vel); },
-                             "Velocity [m/s], shape (2,) (a copy).")
-      .def_property_readonly("acc", [](const ReferenceSample& r) { return to_numpy(r.acc); },
-                             "Acceleration [m/s^2], shape (2,) (a copy).")
-      .def("to_dict", &sample_dict, R"doc(Return pos, vel and acc as a dict (also the pickle state).
+)doc";
+constexpr const char* kToDictDoc = R"doc(Return pos, vel and acc as a dict (also the pickle state).
 
 Returns
 -------
 dict of str to numpy.ndarray
     pos, vel, acc, each shape (2,).
-)doc")
-      .def("__repr__", [](const ReferenceSample& r) {
-        return "ReferenceSample(pos=" + list2(r.pos) + ", vel=" + list2(r.vel) + ", acc=" + list2(r.acc) + ")";
-      })
-      .def("__eq__", [](const ReferenceSample& a, const py::object& other) -> py::object {
-        if (!py::isinstance<ReferenceSample>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
-        const ReferenceSample& b = other.cast<const ReferenceSample&>();
-        return py::bool_(same_vector<2>(a.pos, b.pos) && same_vector<2>(a.vel, b.vel) && same_vector<2>(a.acc, b.acc));
-      })
-      .def(py::pickle(&sample_dict, [](const py::dict& d) {
-        for (const char* k : {"pos", "vel", "acc"})
-          if (!d.contains(k)) throw py::value_error(std::string("ReferenceSample: pickle state lacks '") + k + "'");
-        return sample_from(d["pos"], d["vel"], d["acc"]);
-      }));
-  sample.attr("__hash__") = py::none();
-
-  py::class_<QuinticReference> quintic(m, "QuinticReference", R"doc(Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
+)doc";
+constexpr const char* kQuinticReferenceDoc = R"doc(Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
 
 x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, with zero velocity and
 acceleration at both ends; the start is held before t = 0, the goal after t = T_x (likewise y).
@@ -174,21 +139,8 @@ ValueError
     If an argument has the wrong shape; the message names it, e.g. "QuinticReference.start".
 ConfigError
     If a value is out of range (owner 'QuinticReference').
-)doc");
-  quintic.def(py::init([](const py::object& start, const py::object& goal, const py::object& duration) {
-        return checked_reference(start, goal, duration);
-      }), py::arg("start") = std::vector<double>{0.0, 0.0}, py::arg("goal") = std::vector<double>{3.0, 3.0},
-           py::arg("duration") = std::vector<double>{30.0, 20.0})
-      .def_property_readonly("start", [](const QuinticReference& r) { return to_numpy(r.start); },
-                             "Start position [x0, y0] [m], shape (2,).")
-      .def_property_readonly("goal", [](const QuinticReference& r) { return to_numpy(r.goal); },
-                             "Goal position [m], shape (2,).")
-      .def_property_readonly("duration", [](const QuinticReference& r) { return to_numpy(r.duration); },
-                             "Travel times [T_x, T_y] [s], shape (2,).")
-      .def("sample", [](const QuinticReference& r, const Arg<double>& t) {
-        const ReferenceSample s = r.sample(time_arg(t, "QuinticReference.sample: t"));
-        return py::make_tuple(to_numpy(s.pos), to_numpy(s.vel), to_numpy(s.acc));
-      }, py::arg("t"), R"doc(Evaluate the reference at one time.
+)doc";
+constexpr const char* kSampleDoc = R"doc(Evaluate the reference at one time.
 
 Parameters
 ----------
@@ -204,7 +156,186 @@ Raises
 ------
 ValueError
     If t is not a real number or is NaN.
-)doc")
+)doc";
+constexpr const char* kOnlineReferenceDoc = R"doc(The online reference generator of the two trolley axes.
+
+Per axis it holds a position, plans the paper's quintic move (eq. 23-24) to a goal, or follows
+a jog velocity with acceleration and jerk limits. A new command may come at any time, in the
+middle of a move or a jog: the new plan starts from the current position, velocity and
+acceleration, so all three stay continuous. A refused command leaves the plan as it was and
+says why (ReferenceResult); only a wrong argument type or shape raises.
+
+Parameters
+----------
+limits : ReferenceLimits, optional
+    Limits of the generated motion (default ReferenceLimits(): unlimited, so every move needs
+    a duration).
+
+Raises
+------
+ValueError
+    If limits is not a ReferenceLimits.
+)doc";
+constexpr const char* kResetDoc = R"doc(Hold `position` from time t on (both axes at rest).
+
+Parameters
+----------
+position : array_like, shape (2,)
+    [x, y] [m], finite, each in [-1000, 1000] (a scenario's range).
+t : float
+    Time [s], finite.
+
+Raises
+------
+ValueError
+    If position does not have shape (2,), is not finite or out of range, or t is not finite.
+)doc";
+constexpr const char* kSetGoalDoc = R"doc(Plan a quintic move to `goal` from the reference's state at time t.
+
+Parameters
+----------
+goal : array_like, shape (2,)
+    [x, y] [m], each in [-1000, 1000] (a scenario's range; beyond, OUT_OF_RANGE).
+t : float
+    Time the move starts [s] (at or after the latest sample time).
+duration : float or array_like of shape (2,), optional
+    Duration of each axis' move [s]; a float serves both axes. None (the default) or a NaN
+    entry derives the shortest duration within max_velocity and max_acceleration.
+)doc";
+constexpr const char* kSetGoalRaises = R"doc(
+Raises
+------
+ValueError
+    If goal or duration has the wrong shape, or t is not a real number.
+)doc";
+constexpr const char* kSetVelocityDoc = R"doc(Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
+
+Parameters
+----------
+velocity : array_like, shape (2,)
+    [xd, yd] [m/s]; beyond max_velocity it is commanded at max_velocity (LIMITED); beyond
+    100 m/s it is refused (OUT_OF_RANGE).
+t : float
+    Time the jog starts [s].
+)doc";
+constexpr const char* kSetVelocityRaises = R"doc(
+Raises
+------
+ValueError
+    If velocity does not have shape (2,), or t is not a real number.
+)doc";
+constexpr const char* kOnlineSampleDoc = R"doc(Return the reference at time t.
+
+Call it with non-decreasing t (once per control period); an earlier t returns the state at
+the latest time seen.
+
+Parameters
+----------
+t : float
+    Time [s], finite.
+
+Returns
+-------
+ReferenceSample
+    Position, velocity and acceleration of both axes.
+
+Raises
+------
+ValueError
+    If t is not a finite real number.
+)doc";
+constexpr const char* kModeDoc = R"doc(Return what an axis is doing.
+
+Parameters
+----------
+axis : int
+    0 (x) or 1 (y).
+
+Returns
+-------
+str
+    'hold', 'move' or 'jog'.
+
+Raises
+------
+ValueError
+    If axis is not 0 or 1.
+)doc";
+constexpr const char* kMoveEndDoc = R"doc(Return when the current move of an axis ends.
+
+Parameters
+----------
+axis : int
+    0 (x) or 1 (y).
+
+Returns
+-------
+float
+    The time the move was planned plus its duration [s]; -inf when holding, +inf when jogging.
+
+Raises
+------
+ValueError
+    If axis is not 0 or 1.
+)doc";
+
+void bind_reference_result(py::module_& m) {
+  py::native_enum<ReferenceResult>(m, "ReferenceResult", "enum.IntEnum", "Outcome of an OnlineReference command (OK and LIMITED took effect).")
+      .value("OK", ReferenceResult::kOk, "Took effect.")
+      .value("LIMITED", ReferenceResult::kLimited,
+             "Took effect, but a limit could not be met (a jog beyond max_velocity, a derived move from a state "
+             "that already breaks a limit).")
+      .value("NON_FINITE", ReferenceResult::kNonFinite, "NaN or infinity in the goal, velocity or time: refused.")
+      .value("BAD_DURATION", ReferenceResult::kBadDuration, "A given duration is not > 0 and finite: refused.")
+      .value("NO_LIMITS", ReferenceResult::kNoLimits,
+             "A duration to derive, or a jog, without the finite limits it needs: refused.")
+      .value("OUT_OF_RANGE", ReferenceResult::kOutOfRange,
+             "A goal beyond +-1000 m (a scenario's range) or a jog speed beyond 100 m/s: refused.")
+      .finalize();
+
+  py::class_<ReferenceSample> sample(m, "ReferenceSample", kReferenceSampleDoc);
+  sample.def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
+             py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0})
+      .def_property_readonly("pos", [](const ReferenceSample& r) { return to_numpy(r.pos); },
+                             "Position [x_r, y_r] [m], shape (2,) (a copy).")
+      .def_property_readonly("vel", [](const ReferenceSample& r) { return to_numpy(r.vel); },
+                             "Velocity [m/s], shape (2,) (a copy).")
+      .def_property_readonly("acc", [](const ReferenceSample& r) { return to_numpy(r.acc); },
+                             "Acceleration [m/s^2], shape (2,) (a copy).")
+      .def("to_dict", &sample_dict, kToDictDoc)
+      .def("__repr__", [](const ReferenceSample& r) {
+        return "ReferenceSample(pos=" + list2(r.pos) + ", vel=" + list2(r.vel) + ", acc=" + list2(r.acc) + ")";
+      })
+      .def("__eq__", [](const ReferenceSample& a, const py::object& other) -> py::object {
+        if (!py::isinstance<ReferenceSample>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        const ReferenceSample& b = other.cast<const ReferenceSample&>();
+        return py::bool_(same_vector<2>(a.pos, b.pos) && same_vector<2>(a.vel, b.vel) && same_vector<2>(a.acc, b.acc));
+      })
+      .def(py::pickle(&sample_dict, [](const py::dict& d) {
+        for (const char* k : {"pos", "vel", "acc"})
+          if (!d.contains(k)) throw py::value_error(std::string("ReferenceSample: pickle state lacks '") + k + "'");
+        return sample_from(d["pos"], d["vel"], d["acc"]);
+      }));
+  sample.attr("__hash__") = py::none();
+
+}
+
+void bind_quintic_reference(py::module_& m) {
+  py::class_<QuinticReference> quintic(m, "QuinticReference", kQuinticReferenceDoc);
+  quintic.def(py::init([](const py::object& start, const py::object& goal, const py::object& duration) {
+        return checked_reference(start, goal, duration);
+      }), py::arg("start") = std::vector<double>{0.0, 0.0}, py::arg("goal") = std::vector<double>{3.0, 3.0},
+           py::arg("duration") = std::vector<double>{30.0, 20.0})
+      .def_property_readonly("start", [](const QuinticReference& r) { return to_numpy(r.start); },
+                             "Start position [x0, y0] [m], shape (2,).")
+      .def_property_readonly("goal", [](const QuinticReference& r) { return to_numpy(r.goal); },
+                             "Goal position [m], shape (2,).")
+      .def_property_readonly("duration", [](const QuinticReference& r) { return to_numpy(r.duration); },
+                             "Travel times [T_x, T_y] [s], shape (2,).")
+      .def("sample", [](const QuinticReference& r, const Arg<double>& t) {
+        const ReferenceSample s = r.sample(time_arg(t, "QuinticReference.sample: t"));
+        return py::make_tuple(to_numpy(s.pos), to_numpy(s.vel), to_numpy(s.acc));
+      }, py::arg("t"), kSampleDoc)
       .def("__repr__", [](const QuinticReference& r) {
         std::ostringstream os;
         os << "QuinticReference(start=[" << r.start[0] << ", " << r.start[1] << "], goal=[" << r.goal[0] << ", "
@@ -225,25 +356,10 @@ ValueError
                       }));
   quintic.attr("__hash__") = py::none();
 
-  py::class_<OnlineReference>(m, "OnlineReference", R"doc(The online reference generator of the two trolley axes.
+}
 
-Per axis it holds a position, plans the paper's quintic move (eq. 23-24) to a goal, or follows
-a jog velocity with acceleration and jerk limits. A new command may come at any time, in the
-middle of a move or a jog: the new plan starts from the current position, velocity and
-acceleration, so all three stay continuous. A refused command leaves the plan as it was and
-says why (ReferenceResult); only a wrong argument type or shape raises.
-
-Parameters
-----------
-limits : ReferenceLimits, optional
-    Limits of the generated motion (default ReferenceLimits(): unlimited, so every move needs
-    a duration).
-
-Raises
-------
-ValueError
-    If limits is not a ReferenceLimits.
-)doc")
+void bind_online_reference(py::module_& m) {
+  py::class_<OnlineReference>(m, "OnlineReference", kOnlineReferenceDoc)
       .def(py::init([](const Arg<ReferenceLimits>& limits) {
         return OnlineReference(instance_arg<ReferenceLimits>(limits.obj, "OnlineReference: limits", "a ReferenceLimits"));
       }), py::arg("limits") = ReferenceLimits{})
@@ -253,20 +369,7 @@ ValueError
         if (r.reset(p, time) == ReferenceResult::kOutOfRange)
           throw py::value_error("OnlineReference.reset: position must be in [-" + format_value(kMaxAbsPosition) + ", " +
                                 format_value(kMaxAbsPosition) + "] m, got " + list2(p));
-      }, py::arg("position"), py::arg("t"), R"doc(Hold `position` from time t on (both axes at rest).
-
-Parameters
-----------
-position : array_like, shape (2,)
-    [x, y] [m], finite, each in [-1000, 1000] (a scenario's range).
-t : float
-    Time [s], finite.
-
-Raises
-------
-ValueError
-    If position does not have shape (2,), is not finite or out of range, or t is not finite.
-)doc")
+      }, py::arg("position"), py::arg("t"), kResetDoc)
       .def("set_goal", [](OnlineReference& r, const py::object& goal, const Arg<double>& t, const py::object& duration) {
         const Vec2 g = vector_arg<2>(goal, "OnlineReference.set_goal: goal", false);
         const double time = real_arg(t.obj, "OnlineReference.set_goal: t");
@@ -277,102 +380,29 @@ ValueError
                            : vector_arg<2>(duration, "OnlineReference.set_goal: duration", false);
         return r.set_goal(g, time, d);
       }, py::arg("goal"), py::arg("t"), py::arg("duration") = py::none(),
-         (std::string(R"doc(Plan a quintic move to `goal` from the reference's state at time t.
-
-Parameters
-----------
-goal : array_like, shape (2,)
-    [x, y] [m], each in [-1000, 1000] (a scenario's range; beyond, OUT_OF_RANGE).
-t : float
-    Time the move starts [s] (at or after the latest sample time).
-duration : float or array_like of shape (2,), optional
-    Duration of each axis' move [s]; a float serves both axes. None (the default) or a NaN
-    entry derives the shortest duration within max_velocity and max_acceleration.
-)doc") + kResultDoc + R"doc(
-Raises
-------
-ValueError
-    If goal or duration has the wrong shape, or t is not a real number.
-)doc").c_str())
+         (std::string(kSetGoalDoc) + kResultDoc + kSetGoalRaises).c_str())
       .def("set_velocity", [](OnlineReference& r, const py::object& velocity, const Arg<double>& t) {
         return r.set_velocity(vector_arg<2>(velocity, "OnlineReference.set_velocity: velocity", false),
                               real_arg(t.obj, "OnlineReference.set_velocity: t"));
-      }, py::arg("velocity"), py::arg("t"), (std::string(R"doc(Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
-
-Parameters
-----------
-velocity : array_like, shape (2,)
-    [xd, yd] [m/s]; beyond max_velocity it is commanded at max_velocity (LIMITED); beyond
-    100 m/s it is refused (OUT_OF_RANGE).
-t : float
-    Time the jog starts [s].
-)doc") + kResultDoc + R"doc(
-Raises
-------
-ValueError
-    If velocity does not have shape (2,), or t is not a real number.
-)doc").c_str())
+      }, py::arg("velocity"), py::arg("t"), (std::string(kSetVelocityDoc) + kResultDoc + kSetVelocityRaises).c_str())
       .def("sample", [](OnlineReference& r, const Arg<double>& t) {
         return r.sample(finite_time(t, "OnlineReference.sample: t"));
-      }, py::arg("t"), R"doc(Return the reference at time t.
-
-Call it with non-decreasing t (once per control period); an earlier t returns the state at
-the latest time seen.
-
-Parameters
-----------
-t : float
-    Time [s], finite.
-
-Returns
--------
-ReferenceSample
-    Position, velocity and acceleration of both axes.
-
-Raises
-------
-ValueError
-    If t is not a finite real number.
-)doc")
+      }, py::arg("t"), kOnlineSampleDoc)
       .def("mode", [](const OnlineReference& r, const py::object& axis) {
         return std::string(mode_name(r.mode(axis_arg(axis, "OnlineReference.mode"))));
-      }, py::arg("axis"), R"doc(Return what an axis is doing.
-
-Parameters
-----------
-axis : int
-    0 (x) or 1 (y).
-
-Returns
--------
-str
-    'hold', 'move' or 'jog'.
-
-Raises
-------
-ValueError
-    If axis is not 0 or 1.
-)doc")
+      }, py::arg("axis"), kModeDoc)
       .def("move_end", [](const OnlineReference& r, const py::object& axis) {
         return r.move_end(axis_arg(axis, "OnlineReference.move_end"));
-      }, py::arg("axis"), R"doc(Return when the current move of an axis ends.
-
-Parameters
-----------
-axis : int
-    0 (x) or 1 (y).
-
-Returns
--------
-float
-    The time the move was planned plus its duration [s]; -inf when holding, +inf when jogging.
-
-Raises
-------
-ValueError
-    If axis is not 0 or 1.
-)doc")
+      }, py::arg("axis"), kMoveEndDoc)
       .def_property_readonly("limits", &OnlineReference::limits, "The limits of the generated motion (ReferenceLimits).");
+}
+
+}  // namespace
+
+void bind_reference(py::module_& m) {
+  bind_reference_result(m);
+  bind_quintic_reference(m);
+  bind_online_reference(m);
 }
 
 }  // namespace antisway::bindings

@@ -79,6 +79,114 @@ py::dict run_estimator(StateEstimator& est, const py::handle& readings_arg, cons
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kSensorPresetDoc = R"doc(Return a named set of sensors.
+
+Parameters
+----------
+name : str
+    'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
+
+Returns
+-------
+SensorConfig
+
+Raises
+------
+ConfigError
+    If the name is not a preset.
+)doc";
+constexpr const char* kActuatorPresetDoc = R"doc(Return a named drive.
+
+Parameters
+----------
+name : str
+    'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
+    drive commanded by speed).
+
+Returns
+-------
+ActuatorConfig
+
+Raises
+------
+ConfigError
+    If the name is not a preset.
+)doc";
+constexpr const char* kStateEstimatorDoc = R"doc(The real-time state estimator (docs/sensing.md).
+
+Parameters
+----------
+config : EstimatorConfig
+    kind 'difference' or 'kalman'.
+sensors : SensorConfig
+    What is measured, how often, how late and how noisy.
+T : float
+    The control period [s].
+
+Raises
+------
+ConfigError
+    A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
+    its trolley channel or any angle (kalman), a channel not measured (difference).
+)doc";
+constexpr const char* kUpdateDoc = R"doc(Estimate the state from one control sample.
+
+Parameters
+----------
+value : array_like, shape (6,)
+    The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
+fresh : int
+    Bit i set when channel i delivers a new sample now.
+force : array_like, shape (2,)
+    The force commanded over the last period [N].
+
+Returns
+-------
+dict
+    q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
+    stale (bit mask of the stale channels).
+)doc";
+constexpr const char* kRunDoc = R"doc(Run update() over arrays of samples (the GIL released).
+
+Parameters
+----------
+readings : array_like, shape (n, 6)
+    Held readings per control sample.
+fresh : array_like of uint8, shape (n,)
+    Fresh-sample bit masks.
+forces : array_like, shape (n, 2)
+    The force commanded over the period before each sample [N].
+
+Returns
+-------
+dict
+    q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
+)doc";
+constexpr const char* kCovarianceDoc = R"doc(Return the Kalman filter's steady-state error covariance after an update.
+
+Parameters
+----------
+axis : int
+    0 (x, th1, th3) or 1 (y, th2, th4).
+phase : int
+    Phase in the sampling schedule, 0 .. schedule_length - 1.
+
+Returns
+-------
+numpy.ndarray
+    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
+    for kind 'difference'.
+
+Raises
+------
+ValueError
+    An axis other than 0 or 1, or a phase outside the schedule.
+)doc";
+
+}  // namespace
+
 void bind_sensing(py::module_& m) {
   bind_fields<SensorConfig>(m, {{}, [] { return SensorConfig{}; },
                                 "Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults\n"
@@ -96,40 +204,9 @@ void bind_sensing(py::module_& m) {
           "(docs/sensing.md).",
           nullptr});
 
-  m.def("sensor_preset", &sensor_preset, py::arg("name"), R"doc(Return a named set of sensors.
-
-Parameters
-----------
-name : str
-    'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
-
-Returns
--------
-SensorConfig
-
-Raises
-------
-ConfigError
-    If the name is not a preset.
-)doc");
+  m.def("sensor_preset", &sensor_preset, py::arg("name"), kSensorPresetDoc);
   m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
-  m.def("actuator_preset", &actuator_preset, py::arg("name"), R"doc(Return a named drive.
-
-Parameters
-----------
-name : str
-    'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
-    drive commanded by speed).
-
-Returns
--------
-ActuatorConfig
-
-Raises
-------
-ConfigError
-    If the name is not a preset.
-)doc");
+  m.def("actuator_preset", &actuator_preset, py::arg("name"), kActuatorPresetDoc);
   m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
 
   py::native_enum<EstimatorStatus>(m, "EstimatorStatus", "enum.IntEnum", "Result of one estimator update.")
@@ -138,23 +215,7 @@ ConfigError
       .value("FAULT", EstimatorStatus::kFault, "A channel is stale beyond max_coast: the estimate is NaN.")
       .finalize();
 
-  py::class_<StateEstimator>(m, "StateEstimator", R"doc(The real-time state estimator (docs/sensing.md).
-
-Parameters
-----------
-config : EstimatorConfig
-    kind 'difference' or 'kalman'.
-sensors : SensorConfig
-    What is measured, how often, how late and how noisy.
-T : float
-    The control period [s].
-
-Raises
-------
-ConfigError
-    A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
-    its trolley channel or any angle (kalman), a channel not measured (difference).
-)doc")
+  py::class_<StateEstimator>(m, "StateEstimator", kStateEstimatorDoc)
       .def(py::init([](const py::object& config, const py::object& sensors, const py_convert::Arg<double>& T) {
              return StateEstimator(instance_arg<EstimatorConfig>(config, "StateEstimator: config", "an EstimatorConfig"),
                                    instance_arg<SensorConfig>(sensors, "StateEstimator: sensors", "a SensorConfig"),
@@ -177,40 +238,9 @@ ConfigError
              est.update(r, py_convert::vector_arg<2>(force, "StateEstimator.update: force"), e);
              return estimate_dict(e);
            },
-           py::arg("value"), py::arg("fresh"), py::arg("force"), R"doc(Estimate the state from one control sample.
-
-Parameters
-----------
-value : array_like, shape (6,)
-    The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
-fresh : int
-    Bit i set when channel i delivers a new sample now.
-force : array_like, shape (2,)
-    The force commanded over the last period [N].
-
-Returns
--------
-dict
-    q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
-    stale (bit mask of the stale channels).
-)doc")
+           py::arg("value"), py::arg("fresh"), py::arg("force"), kUpdateDoc)
       .def("run", &run_estimator, py::arg("readings"), py::arg("fresh"), py::arg("forces"),
-           R"doc(Run update() over arrays of samples (the GIL released).
-
-Parameters
-----------
-readings : array_like, shape (n, 6)
-    Held readings per control sample.
-fresh : array_like of uint8, shape (n,)
-    Fresh-sample bit masks.
-forces : array_like, shape (n, 2)
-    The force commanded over the period before each sample [N].
-
-Returns
--------
-dict
-    q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
-)doc")
+           kRunDoc)
       .def("reset", &StateEstimator::reset, "Forget the history; the next update() starts again.")
       .def("covariance",
            [](const StateEstimator& est, const py_convert::Arg<int>& axis_arg, const py_convert::Arg<int>& phase_arg) {
@@ -225,26 +255,7 @@ dict
              return out;
            },
            py::arg("axis"), py::arg("phase"),
-           R"doc(Return the Kalman filter's steady-state error covariance after an update.
-
-Parameters
-----------
-axis : int
-    0 (x, th1, th3) or 1 (y, th2, th4).
-phase : int
-    Phase in the sampling schedule, 0 .. schedule_length - 1.
-
-Returns
--------
-numpy.ndarray
-    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
-    for kind 'difference'.
-
-Raises
-------
-ValueError
-    An axis other than 0 or 1, or a phase outside the schedule.
-)doc")
+           kCovarianceDoc)
       .def_property_readonly("schedule_length", &StateEstimator::schedule_length,
                              "Control periods of the sensors' sampling schedule (the gains' period).")
       .def_property_readonly("period", &StateEstimator::period, "The control period T [s].");
