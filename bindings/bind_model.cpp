@@ -182,30 +182,34 @@ void bind_dynamics_status(py::module_& m) {
       .value("INVALID_STEP", DynamicsStatus::kInvalidStep, "The integration step is not > 0 and finite.")
       .finalize();
 
+  const std::string pq = std::string(kParamsDoc) + kQDoc, pqqd = pq + kQdDoc;
   def_checked(m, "mass_matrix", +[](const CraneParams& p, const Vec6& q) { return to_numpy(mass_matrix(p, q)); },
-     doc("Inertia matrix M(q) of eq. 2.", std::string(kParamsDoc) + kQDoc, kMassMatrixReturns).c_str(), py::arg("params"), py::arg("q"));
+              doc("Inertia matrix M(q) of eq. 2.", pq, kMassMatrixReturns).c_str(), py::arg("params"), py::arg("q"));
   def_checked(m, "coriolis", +[](const CraneParams& p, const Vec6& q, const Vec6& qd) { return to_numpy(coriolis(p, q, qd)); },
-     doc("Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.", std::string(kParamsDoc) + kQDoc + kQdDoc,
-         kCoriolisReturns).c_str(), py::arg("params"), py::arg("q"), py::arg("qd"));
+              doc("Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.", pqqd, kCoriolisReturns).c_str(),
+              py::arg("params"), py::arg("q"), py::arg("qd"));
   def_checked(m, "gravity", +[](const CraneParams& p, const Vec6& q) { return to_numpy(gravity(p, q)); },
-     doc("Gravity vector G(q) = dV/dq of eq. 2.", std::string(kParamsDoc) + kQDoc,
-                                         kGravityReturns).c_str(), py::arg("params"), py::arg("q"));
+              doc("Gravity vector G(q) = dV/dq of eq. 2.", pq, kGravityReturns).c_str(), py::arg("params"), py::arg("q"));
   def_checked(m, "resistance", +[](const CraneParams& p, const Vec6& qd) { return to_numpy(resistance(p, qd)); },
-     doc("Friction and air resistance U_f(qd) of eq. 1-2.", std::string(kParamsDoc) + kQdDoc, kResistanceReturns).c_str(), py::arg("params"), py::arg("qd"));
+              doc("Friction and air resistance U_f(qd) of eq. 1-2.", std::string(kParamsDoc) + kQdDoc,
+                  kResistanceReturns).c_str(), py::arg("params"), py::arg("qd"));
   def_checked(m, "forward_dynamics", +[](const CraneParams& p, const Vec6& q, const Vec6& qd, const Vec2& force,
                                           const std::optional<Vec6>& disturbance) {
     Vec6 qdd;
     raise_for(forward_dynamics(p, q, qd, force, disturbance.value_or(Vec6::Zero()), qdd), "forward_dynamics");
     return to_numpy(qdd);
-  }, doc("Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.",
-         std::string(kParamsDoc) + kQDoc + kQdDoc + kForwardDynamicsParams, kForwardDynamicsReturns, kForwardDynamicsRaises).c_str(), py::arg("params"), py::arg("q"), py::arg("qd"), py::arg("force"), py::arg("disturbance") = py::none());
+  }, doc("Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.", pqqd + kForwardDynamicsParams,
+         kForwardDynamicsReturns, kForwardDynamicsRaises).c_str(),
+     py::arg("params"), py::arg("q"), py::arg("qd"), py::arg("force"), py::arg("disturbance") = py::none());
   def_checked(m, "total_energy", +[](const CraneParams& p, const Vec6& q, const Vec6& qd) { return total_energy(p, q, qd); },
-     doc("Kinetic plus potential energy E = T + V.", std::string(kParamsDoc) + kQDoc + kQdDoc, kTotalEnergyReturns).c_str(), py::arg("params"), py::arg("q"), py::arg("qd"));
+              doc("Kinetic plus potential energy E = T + V.", pqqd, kTotalEnergyReturns).c_str(), py::arg("params"),
+              py::arg("q"), py::arg("qd"));
   def_checked(m, "potential_energy", +[](const CraneParams& p, const Vec6& q) { return potential_energy(p, q); },
-     doc("Potential energy V, zero at the trolley plane.", std::string(kParamsDoc) + kQDoc, kPotentialEnergyReturns).c_str(), py::arg("params"), py::arg("q"));
+              doc("Potential energy V, zero at the trolley plane.", pq, kPotentialEnergyReturns).c_str(),
+              py::arg("params"), py::arg("q"));
   def_checked(m, "minimum_potential_energy", +[](const CraneParams& p) { return minimum_potential_energy(p); },
-     doc("Potential energy with both pendulums hanging straight down.", kParamsDoc, kMinimumPotentialEnergyReturns, kMinimumPotentialEnergyRaises).c_str(), py::arg("params"));
-
+              doc("Potential energy with both pendulums hanging straight down.", kParamsDoc,
+                  kMinimumPotentialEnergyReturns, kMinimumPotentialEnergyRaises).c_str(), py::arg("params"));
   def_checked(m, "zero_dynamics_matrix", +[](const CraneParams& p, const std::optional<double>& l1n,
                                               const std::optional<double>& l2n) {
     const double a = l1n.value_or(p.l1), b = l2n.value_or(p.l2);
@@ -214,8 +218,8 @@ void bind_dynamics_status(py::module_& m) {
                             std::string(py::str(py::float_(a))) + ", " + std::string(py::str(py::float_(b))));
     return to_numpy(zero_dynamics_matrix(p, a, b));
   }, doc("Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.",
-         kZeroDynamicsMatrixParams, kZeroDynamicsMatrixReturns, kZeroDynamicsMatrixRaises).c_str(), py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none());
-
+         kZeroDynamicsMatrixParams, kZeroDynamicsMatrixReturns, kZeroDynamicsMatrixRaises).c_str(),
+     py::arg("params"), py::arg("l1n") = py::none(), py::arg("l2n") = py::none());
 }
 
 void bind_plant(py::module_& m) {
