@@ -21,6 +21,9 @@
 namespace py = pybind11;
 
 namespace antisway::bindings {
+
+py::object summary_object(const SimulationSummary& s, double period);  // bind_summary.cpp
+
 namespace {
 
 using py_convert::instance_arg;
@@ -173,19 +176,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   blank_rows(v, sum.samples, n);
   py::dict out;
   out["arrays"] = arrays;
-  out["samples"] = sum.samples;
-  out["status"] = sum.status;
-  out["reason"] = std::string(sum.reason);
-  out["t_end"] = sum.t_end;
-  out["faulty_samples"] = sum.faulty_samples;
-  out["saturated_samples"] = sum.saturated_samples;
-  out["moves_applied"] = sum.moves_applied;
-  out["moves_limited"] = sum.moves_limited;
-  out["dropped_readings"] = sum.dropped_readings;
-  out["estimator_coasting"] = sum.estimator_coasting;
-  out["estimator_faults"] = sum.estimator_faults;
-  out["actuator_limited"] = sum.actuator_limited;
-  out["period"] = T;
+  out["summary"] = summary_object(sum, T);
   return out;
 }
 
@@ -228,30 +219,8 @@ dict
         shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
         only when the sensing is not ideal (config.estimator.kind not 'truth', or
         config.actuator not ideal).
-    samples : int
-        Rows written (fewer than the arrays hold if the run stopped early).
-    status : SimulationStatus
-        How the run ended.
-    reason : str
-        Why it stopped early (empty when completed).
-    t_end : float
-        Time of the last row [s].
-    faulty_samples : int
-        Rows whose controller status was neither OK nor SATURATED.
-    saturated_samples : int
-        Rows whose force was clipped.
-    moves_applied : int
-        Moves given to the reference generator.
-    moves_limited : int
-        Of those, derived durations that could not meet a limit.
-    dropped_readings : int
-        Sensor samples that read NaN (all channels).
-    estimator_coasting, estimator_faults : int
-        Rows whose EstimatorStatus was COASTING, FAULT.
-    actuator_limited : int
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-    period : float
-        The control period T of the run [s].
+    summary : SimulationSummary
+        How the run ended: samples written, status, reason, the fault and limit counts, period.
 
 Raises
 ------
