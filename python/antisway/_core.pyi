@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -4241,14 +4241,10 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     -------
     dict
         arrays : dict of numpy.ndarray
-            One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
-            s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
-            under the applied force; status, fault (n,), uint8 codes of ControlStatus and
-            MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
-            (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
-            the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
-            controller was given; applied (n, 2), the drive's force over the first RK4 step;
-            estimator_status (n,), uint8 EstimatorStatus codes.
+            One entry per signal of log_signals(), by its name: one row per control sample k,
+            shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
+            only when the sensing is not ideal (config.estimator.kind not 'truth', or
+            config.actuator not ideal).
         summary : SimulationSummary
             How the run ended: samples written, status, reason, the fault and limit counts, period.
     
@@ -4505,6 +4501,18 @@ def limits() -> dict:
             RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
         max_plant_step : float
             Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
+    """
+def log_signals() -> list:
+    """
+    The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
+    
+    Returns
+    -------
+    list of dict
+        One dict per signal: name (its key in _simulate's arrays), width (values per row),
+        dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
+        with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+        coordinate, '{i}' the 1-based index; empty: not a column) and doc.
     """
 def mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
