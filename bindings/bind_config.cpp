@@ -1,6 +1,7 @@
-// The configurations with a field table, bound by the generic binder (fields.hpp): the crane's
-// parameters, the fault policy and actuator limit, the controllers' configurations (with those
-// three nested), the reference limits and the real-time loop's configuration. SimulationConfig
+// The configurations with a field table, bound by the generic binder (fields.hpp): the plant's
+// state, the crane's parameters, the fault policy and actuator limit, the controllers'
+// configurations (with those three nested: antisway/config_tree.hpp), the reference limits and
+// the real-time loop's configuration. SimulationConfig
 // and Move are bound with the simulator (bind_simulation.cpp).
 #include <pybind11/pybind11.h>
 
@@ -19,17 +20,6 @@ namespace py = pybind11;
 namespace antisway::bindings {
 namespace {
 
-// limit, faults and nominal: the members every controller configuration has beside its table.
-template <class Cfg>
-std::vector<Member<Cfg>> controller_members(const char* nominal_doc) {
-  return {
-      nested_member<Cfg, ActuatorLimit, &Cfg::limit>("limit", "ActuatorLimit", "actuator limit per axis"),
-      nested_member<Cfg, FaultPolicy, &Cfg::faults>("faults", "FaultPolicy",
-                                                    "plausibility bounds and the hold-then-latch policy"),
-      nested_member<Cfg, CraneParams, &Cfg::nominal>("nominal", "CraneParams", nominal_doc),
-  };
-}
-
 constexpr const char* kDefaultsRaises = R"doc(
 Raises
 ------
@@ -40,34 +30,29 @@ ConfigError
 }  // namespace
 
 void bind_configs(py::module_& m) {
-  bind_fields<CraneParams>(m, {{}, [] { return CraneParams{}; },
+  bind_fields<State>(m, {[] { return State{}; },
+                         "The initial state of a run (SimulationConfig.initial); the simulator checks its\n"
+                         "positions and angles against the run's limits."});
+  bind_fields<CraneParams>(m, {[] { return CraneParams{}; },
                                "Defaults are Table 1 of the paper plus the friction and damping values it "
-                               "omits\n(docs/model.md, \"Assumed values\").",
-                               nullptr});
-  bind_fields<FaultPolicy>(m, {{}, [] { return FaultPolicy{}; },
+                               "omits\n(docs/model.md, \"Assumed values\")."});
+  bind_fields<FaultPolicy>(m, {[] { return FaultPolicy{}; },
                                "An invalid sample (non-finite, out of these bounds, time not increasing, a "
                                "non-finite\nreference or law output) is bridged by holding the last valid force "
                                "for up to\nmax_hold_samples samples; one more and the controller commands zero "
-                               "force and latches\na fault until reset().",
-                               nullptr});
-  bind_fields<ActuatorLimit>(m, {{}, [] { return ActuatorLimit{}; },
-                                 "inf (the default, as in the paper) disables the limit of that axis.", nullptr});
-  bind_fields<ReferenceLimits>(m, {{}, [] { return ReferenceLimits{}; },
+                               "force and latches\na fault until reset()."});
+  bind_fields<ActuatorLimit>(m, {[] { return ActuatorLimit{}; },
+                                 "inf (the default, as in the paper) disables the limit of that axis."});
+  bind_fields<ReferenceLimits>(m, {[] { return ReferenceLimits{}; },
                                    "inf means unlimited. A move whose duration is derived needs a finite velocity "
-                                   "or\nacceleration limit; a jog needs finite acceleration and jerk limits.",
-                                   nullptr});
-  bind_fields<RealtimeLoopConfig>(m, {{}, [] { return RealtimeLoopConfig{}; },
-                                      "The configuration of the fixed-rate host loop (rt/realtime_loop.hpp).",
-                                      nullptr});
+                                   "or\nacceleration limit; a jog needs finite acceleration and jerk limits."});
+  bind_fields<RealtimeLoopConfig>(m, {[] { return RealtimeLoopConfig{}; },
+                                      "The configuration of the fixed-rate host loop (rt/realtime_loop.hpp)."});
 
   auto smc = bind_fields<SlidingModeConfig>(
-      m, {controller_members<SlidingModeConfig>(
-              "the controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it"),
-          [] { return SlidingModeConfig{}; },
-          "Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains.",
-          nullptr});
-  const auto smc_binding = std::make_shared<Binding<SlidingModeConfig>>(
-      Binding<SlidingModeConfig>{controller_members<SlidingModeConfig>(""), nullptr, "", nullptr});
+      m, {[] { return SlidingModeConfig{}; },
+          "Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains."});
+  const auto smc_binding = std::make_shared<Binding<SlidingModeConfig>>();
   smc.def_static("asmc_tde_defaults", [smc_binding](const py::kwargs& kw) {
     return with_fields(*smc_binding, asmc_tde_defaults(), kw);
   }, (std::string(R"doc(Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
@@ -100,27 +85,17 @@ SlidingModeConfig
 )doc") + kDefaultsRaises).c_str());
 
   bind_fields<TdeLqrConfig>(
-      m, {controller_members<TdeLqrConfig>("the controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain"),
-          [] { return TdeLqrConfig{}; },
+      m, {[] { return TdeLqrConfig{}; },
           "The TDE inner loop of ASMC-TDE with an LQR outer loop on the tracking error and the swing\n"
-          "(docs/controllers.md, \"TDE-LQR\").",
-          nullptr});
+          "(docs/controllers.md, \"TDE-LQR\")."});
 
-  bind_fields<ShaperConfig>(m, {{}, [] { return ShaperConfig{}; },
+  bind_fields<ShaperConfig>(m, {[] { return ShaperConfig{}; },
                                 "Designed on the two swing modes of the nominal double pendulum at construction\n"
-                                "(docs/input_shaping.md).",
-                                nullptr});
-  std::vector<Member<ShapedPdConfig>> pd_members{nested_member<ShapedPdConfig, ShaperConfig, &ShapedPdConfig::shaper>(
-      "shaper", "ShaperConfig", "the input shaper on the reference")};
-  for (auto& mb : controller_members<ShapedPdConfig>(
-           "the controller's nominal plant: l1, l2, m1, m2, d_1 .. d_4 set the shaper, the masses and friction the "
-           "feed-forward"))
-    pd_members.push_back(std::move(mb));
+                                "(docs/input_shaping.md)."});
   bind_fields<ShapedPdConfig>(
-      m, {std::move(pd_members), [] { return ShapedPdConfig{}; },
+      m, {[] { return ShapedPdConfig{}; },
           "The industrial baseline: the shaped reference tracked by a PID trolley loop with friction and\n"
-          "inertia feed-forward (docs/input_shaping.md).",
-          nullptr});
+          "inertia feed-forward (docs/input_shaping.md)."});
 }
 
 }  // namespace antisway::bindings

@@ -80,21 +80,16 @@ py::dict run_estimator(StateEstimator& est, const py::handle& readings_arg, cons
 }  // namespace
 
 void bind_sensing(py::module_& m) {
-  bind_fields<SensorConfig>(m, {{}, [] { return SensorConfig{}; },
+  bind_fields<SensorConfig>(m, {[] { return SensorConfig{}; },
                                 "Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults\n"
-                                "are the ideal sensors (docs/sensing.md).",
-                                nullptr});
-  bind_fields<ActuatorConfig>(m, {{}, [] { return ActuatorConfig{}; },
+                                "are the ideal sensors (docs/sensing.md)."});
+  bind_fields<ActuatorConfig>(m, {[] { return ActuatorConfig{}; },
                                   "The defaults are the ideal drive: the command reaches the plant unchanged\n"
-                                  "(docs/sensing.md).",
-                                  nullptr});
+                                  "(docs/sensing.md)."});
   bind_fields<EstimatorConfig>(
-      m, {{nested_member<EstimatorConfig, CraneParams, &EstimatorConfig::nominal>(
-              "nominal", "CraneParams", "the plant model the Kalman filter is built on")},
-          [] { return EstimatorConfig{}; },
+      m, {[] { return EstimatorConfig{}; },
           "kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator\n"
-          "(docs/sensing.md).",
-          nullptr});
+          "(docs/sensing.md)."});
 
   m.def("sensor_preset", &sensor_preset, py::arg("name"), R"doc(Return a named set of sensors.
 

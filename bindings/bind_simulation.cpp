@@ -1,4 +1,5 @@
-// Bindings of the closed-loop simulator: Move, SimulationConfig and _simulate. The log is a set
+// Bindings of the closed-loop simulator: Move, SimulationConfig (their children come from
+// antisway/config_tree.hpp) and _simulate. The log is a set
 // of numpy arrays allocated here with the GIL held; the loop then runs in C++ and writes straight
 // into them, so the result is never copied. For the built-in controllers the GIL is released
 // around the loop; a controller written in Python (python_controller.hpp) runs with it held.
@@ -25,77 +26,10 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
-bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
-
 namespace {
 
 using py_convert::instance_arg;
 using py_convert::real_arg;
-
-bool same_move(const Move& a, const Move& b) { return same_fields(a, b); }
-
-Member<SimulationConfig> moves_member() {
-  Member<SimulationConfig> m;
-  m.name = "moves";
-  m.type = "sequence of Move";
-  m.doc = "goals for the reference generator, in order of their time (Move, or a dict of its fields)";
-  m.set = [](SimulationConfig& c, const py::handle& v) {
-    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
-      wrong_type("SimulationConfig", "moves", "a sequence of Move", v);
-    const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
-    const std::size_t n = seq.size();
-    if (n > static_cast<std::size_t>(kMaxMoves))  // before converting anything
-      throw ConfigError(ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(n),
-                                                "at most " + std::to_string(kMaxMoves) + " moves"));
-    std::vector<Move> moves;
-    moves.reserve(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const py::object item = seq[k];
-      if (py::isinstance<Move>(item)) moves.push_back(item.cast<Move>());
-      else if (py::isinstance<py::dict>(item)) moves.push_back(py::type::of<Move>()(**item).cast<Move>());
-      else wrong_type("SimulationConfig", "moves[" + std::to_string(k) + "]", "a Move (or a dict of its fields)", item);
-    }
-    c.moves = std::move(moves);
-  };
-  m.get = [](const SimulationConfig& c) -> py::object {
-    py::list l;
-    for (const Move& mv : c.moves) l.append(py::cast(mv));
-    return std::move(l);
-  };
-  m.equal = [](const SimulationConfig& a, const SimulationConfig& b) {
-    if (a.moves.size() != b.moves.size()) return false;
-    for (std::size_t k = 0; k < a.moves.size(); ++k)
-      if (!same_move(a.moves[k], b.moves[k])) return false;
-    return true;
-  };
-  m.property = [](py::class_<SimulationConfig>& c, const std::string& d) {
-    c.def_property_readonly("moves", [](const SimulationConfig& s) { return s.moves; }, d.c_str());
-  };
-  return m;
-}
-
-Vec6& initial_q(SimulationConfig& c) { return c.initial.q; }
-Vec6& initial_qd(SimulationConfig& c) { return c.initial.qd; }
-Vec2& reference_start(SimulationConfig& c) { return c.reference_start; }
-
-Disturbance disturbance_from_dict(const py::dict& d) {
-  py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
-  obj.attr("__setstate__")(d);
-  return obj.cast<Disturbance>();
-}
-
-// SimulationConfig's checks name the initial state as C++ has it; Python calls it q0 and qd0.
-ConfigStatus python_names(ConfigStatus s) {
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"initial.qd", "qd0"}, {"initial.q", "q0"}})
-    if (s.field.rfind(from, 0) == 0) {
-      const std::string field = to + s.field.substr(from.size());
-      const std::string old = s.owner + "." + s.field;
-      if (s.message.rfind(old, 0) == 0) s.message = s.owner + "." + field + s.message.substr(old.size());
-      s.field = field;
-      break;
-    }
-  return s;
-}
 
 // Ctrl-C during a run: every kInterruptPollSamples samples the loop takes the GIL for a moment
 // and lets Python run its signal handlers; an exception they raise (KeyboardInterrupt) stops the
@@ -275,37 +209,12 @@ void bind_simulation(py::module_& m) {
       .value("INTERRUPTED", SimulationStatus::kInterrupted, "Stopped by the interrupt poll (e.g. Ctrl-C).")
       .finalize();
 
-  Binding<Move> move;
-  move.notes = "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
-               "move to goal taking duration per axis.";
-  bind_fields<Move>(m, std::move(move));
-
-  Binding<SimulationConfig> sim;
-  sim.members = {
-      nested_member<SimulationConfig, CraneParams, &SimulationConfig::plant>(
-          "plant", "CraneParams", "the true plant (may differ from the controller's nominal one)"),
-      vector_member<SimulationConfig, 6>("q0", "initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, "
-                                         "angles below divergence_angle", &initial_q),
-      vector_member<SimulationConfig, 6>("qd0", "initial rates [m/s, m/s, rad/s x 4], finite", &initial_qd),
-      nested_member<SimulationConfig, Disturbance, &SimulationConfig::disturbance>(
-          "disturbance", "Disturbance", "external disturbance D(t) (a dict is read as Disturbance.to_dict() gives it)",
-          &same_disturbance, &disturbance_from_dict),
-      vector_member<SimulationConfig, 2>("reference_start", "the reference holds here until the first move [m], finite",
-                                         &reference_start),
-      moves_member(),
-      nested_member<SimulationConfig, ReferenceLimits, &SimulationConfig::reference_limits>(
-          "reference_limits", "ReferenceLimits", "limits for the moves whose duration is derived"),
-      nested_member<SimulationConfig, SensorConfig, &SimulationConfig::sensors>(
-          "sensors", "SensorConfig", "what the sensors read of the plant (default: ideal)"),
-      nested_member<SimulationConfig, EstimatorConfig, &SimulationConfig::estimator>(
-          "estimator", "EstimatorConfig", "what turns the readings into the controller's q, qd (default: truth)"),
-      nested_member<SimulationConfig, ActuatorConfig, &SimulationConfig::actuator>(
-          "actuator", "ActuatorConfig", "what the drives make of the command (default: ideal)"),
-  };
-  sim.rename = &python_names;
-  sim.notes = "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
-              "samples it at t_k = k T, k = 0 .. round(duration / T).";
-  bind_fields<SimulationConfig>(m, std::move(sim))
+  bind_fields<Move>(m, {[] { return Move{}; },
+                        "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
+                        "move to goal taking duration per axis."});
+  bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
+                                    "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
+                                    "samples it at t_k = k T, k = 0 .. round(duration / T)."})
       .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
         const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
         if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");

@@ -1,31 +1,32 @@
 // The generic binder of a configuration: any Owner with a field table fields<Owner>()
-// (antisway/core/fields.hpp) becomes an immutable Python value type with
-//   - a keyword constructor over every field of the table and the Owner's other members
-//     (Member<Owner>: the nested limit / faults / nominal objects of the controller configs, the
-//     plant, initial state, moves ... of SimulationConfig), replace(**kw), to_dict(), __repr__,
-//     __eq__ and pickle;
+// (antisway/core/fields.hpp) and its children Children<Owner> (antisway/config_tree.hpp: the
+// nested configurations and lists of records) becomes an immutable Python value type with
+//   - a keyword constructor over every field and child, replace(**kw), to_dict(deep),
+//     from_dict() (the recursive reader of plain dicts and lists), __repr__, __eq__ and pickle;
 //   - read-only typed properties (float / int / bool / str for a choice / numpy array for a
-//     vector) whose docstrings are derived from the table: "doc [unit]; range: RULE; default: X";
-//   - a static fields() that returns the table as a list of dicts (docs/gen_configuration.py
-//     and the tests read it), and the class docstring: the table's doc plus a numpydoc
-//     Parameters section generated from the fields.
-// A bad value raises antisway._core.ConfigError (a ValueError) naming owner and field: out of
-// range (the table's Range), wrong type, a non-integral or boolean value for an integer, an
-// unknown name for a choice, or an unknown keyword (it lists the allowed ones).
+//     vector; the child's class or a list of them) whose docstrings are derived from the
+//     tables: "doc [unit]; range: RULE; default: X";
+//   - a static fields() that returns the table as a list of dicts, members() the children
+//     (docs/gen_configuration.py and the tests read them), and the class docstring: the
+//     table's doc plus a numpydoc Parameters section generated from the fields and children.
+// A bad value raises antisway._core.ConfigError (a ValueError): a keyword names owner and field,
+// a value read from a dict its full path ("moves[1].duration[0]: must be > 0 and finite (got
+// 0)"), an unknown key the closest known one.
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "antisway/core/config.hpp"
+#include "antisway/config_tree.hpp"
 #include "antisway/core/fields.hpp"
 #include "convert.hpp"
 
@@ -169,130 +170,327 @@ bool same_fields(const Owner& a, const Owner& b) {
   return true;
 }
 
-// A member beyond the table: its keyword, the Python type shown in the docs, a docstring and
-// the conversions. `property` defines the typed read-only property on the class.
-template <class Owner>
-struct Member {
-  std::string name;
-  std::string type;  // numpydoc type, e.g. "CraneParams" or "array_like, shape (2,)"
-  std::string doc;   // one line
-  std::function<void(Owner&, const py::handle&)> set;
-  std::function<py::object(const Owner&)> get;
-  std::function<bool(const Owner&, const Owner&)> equal;
-  std::function<void(py::class_<Owner>&, const std::string& doc)> property;
-};
+bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
 
-// A nested configuration member (a bound class of its own): accepts an instance or a dict of
-// its fields (its keyword constructor's arguments, or what from_dict reads).
-template <class Owner, class T, T Owner::*M>
-Member<Owner> nested_member(const char* name, const char* type, const char* doc,
-                            bool (*equal)(const T&, const T&) = &same_fields<T>,
-                            T (*from_dict)(const py::dict&) = nullptr) {
-  Member<Owner> m;
-  m.name = name;
-  m.type = type;
-  m.doc = doc;
-  const std::string owner = fields<Owner>().owner;
-  m.set = [owner, name = std::string(name), type = std::string(type), from_dict](Owner& o, const py::handle& v) {
-    if (py::isinstance<T>(v)) o.*M = v.cast<T>();
-    else if (py::isinstance<py::dict>(v) && from_dict) o.*M = from_dict(py::reinterpret_borrow<py::dict>(v));
-    else if (py::isinstance<py::dict>(v)) o.*M = py::type::of<T>()(**py::reinterpret_borrow<py::dict>(v)).template cast<T>();
-    else wrong_type(owner, name, "a " + type + " (or a dict of its fields)", v);
-  };
-  m.get = [](const Owner& o) { return py::cast(o.*M); };
-  m.equal = [equal](const Owner& a, const Owner& b) { return equal(a.*M, b.*M); };
-  m.property = [name = std::string(name)](py::class_<Owner>& c, const std::string& d) {
-    c.def_property_readonly(name.c_str(), [](const Owner& o) -> T { return o.*M; }, d.c_str());
-  };
-  return m;
+// "a.b" / "b" / "a[1]": the path of a key below `path`.
+inline std::string joined(const std::string& path, const std::string& key) {
+  if (path.empty() || key.empty()) return path + key;
+  return key.rfind('[', 0) == 0 ? path + key : path + "." + key;
 }
 
-// A vector member reached through accessors (e.g. SimulationConfig.initial.q as q0).
-template <class Owner, int N>
-Member<Owner> vector_member(const char* name, const char* doc, Eigen::Matrix<double, N, 1>& (*ref)(Owner&),
-                            bool allow_nan = false) {
-  Member<Owner> m;
-  m.name = name;
-  m.type = "array_like, shape (" + std::to_string(N) + ",)";
-  m.doc = doc;
-  const std::string owner = fields<Owner>().owner;
-  m.set = [owner, name = std::string(name), ref, allow_nan](Owner& o, const py::handle& v) {
-    const std::string rule = "a sequence of " + std::to_string(N) + " real numbers";
-    py_convert::DoubleArray a = py_convert::real_array(v);  // no strings, no complex numbers
-    if (!a) PyErr_Clear();
-    if (!a || a.ndim() != 1 || a.shape(0) != N) wrong_type(owner, name, rule, v);
-    for (int i = 0; i < N; ++i) {
-      const double x = a.at(i);
-      if (!std::isfinite(x) && !(allow_nan && std::isnan(x)))
-        throw ConfigError(ConfigStatus::violation(owner, name + "[" + std::to_string(i) + "]", x,
-                                                  allow_nan ? "finite (or NaN)" : "finite"));
-      ref(o)[i] = x;
+// A ConfigError naming the full path of the bad value: "moves[1].duration[0]: must be > 0 and
+// finite (got 0)". `reason` starts with the verb ("must be ...", "unknown key ...").
+[[noreturn]] inline void path_error(const std::string& root, const std::string& path, const std::string& reason,
+                                    double value = std::nan(""), const std::string& rule = "") {
+  ConfigStatus s;
+  s.owner = root;
+  s.field = path;
+  s.value = value;
+  s.rule = rule.empty() ? reason : rule;
+  s.message = path + ": " + reason;
+  throw ConfigError(s);
+}
+
+// A refusal of Owner (its own field, or a cross-field check of validate()) moved to `path`:
+// the message's "Owner.field " prefix becomes "path.field: ".
+[[noreturn]] inline void rethrow_at(const std::string& root, const std::string& path, const ConfigStatus& s,
+                                    const std::string& child) {
+  const std::string head = s.owner + "." + s.field + " ";
+  const std::string reason = s.message.rfind(head, 0) == 0 ? s.message.substr(head.size()) : s.message;
+  path_error(root, joined(joined(path, child), s.field), reason, s.value, s.rule);
+}
+
+// "plant.m22: unknown key; did you mean m2?" (difflib's closest known key), or the list of the
+// known keys when none is close.
+[[noreturn]] inline void unknown_key(const std::string& root, const std::string& path, const std::string& key,
+                                     const std::vector<std::string>& known) {
+  py::list names;
+  for (const auto& k : known) names.append(k);
+  const py::list close = py::module_::import("difflib").attr("get_close_matches")(key, names, 1, 0.6);
+  std::string reason = "unknown key";
+  if (!close.empty()) {
+    reason += "; did you mean " + std::string(py::str(close[0])) + "?";
+  } else {
+    std::string all;
+    for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+    reason += " (known: " + all + ")";
+  }
+  path_error(root, joined(path, key), reason, std::nan(""), "a known key");
+}
+
+template <class Owner>
+Owner read_tree(const std::string& root, Owner o, const py::handle& v, const std::string& path);
+template <class Owner>
+py::dict tree_dict(const Owner& o, bool deep);
+template <class Owner>
+bool same_tree(const Owner& a, const Owner& b);
+
+// How the binder treats the value of a child: a configuration with a table of its own (the
+// default) or a value type bound elsewhere (Disturbance).
+template <class T>
+struct ChildValue {
+  static std::string type() { return fields<T>().owner; }
+  static bool equal(const T& a, const T& b) { return same_tree(a, b); }
+  static T read(const std::string& root, const py::handle& v, const std::string& path) {
+    if (py::isinstance<T>(v)) return v.cast<T>();
+    return read_tree<T>(root, T{}, v, path);
+  }
+  static py::object plain(const T& o) { return tree_dict(o, true); }
+};
+
+template <>
+struct ChildValue<Disturbance> {
+  static std::string type() { return "Disturbance"; }
+  static bool equal(const Disturbance& a, const Disturbance& b) { return same_disturbance(a, b); }
+  static Disturbance read(const std::string& root, const py::handle& v, const std::string& path) {
+    if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
+    if (!py::isinstance<py::dict>(v))
+      path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
+    py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
+    py::dict state = plain(Disturbance{});  // the keys not given: those of no disturbance
+    for (const auto& item : py::reinterpret_borrow<py::dict>(v)) state[item.first] = item.second;
+    try {
+      obj.attr("__setstate__")(state);
+    } catch (const ConfigError& e) {
+      rethrow_at(root, path, e.status(), "");
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
+      path_error(root, path, std::string(py::str(e.value())));
     }
-  };
-  m.get = [ref](const Owner& o) -> py::object { return py_convert::to_numpy(ref(const_cast<Owner&>(o))); };
-  m.equal = [ref](const Owner& a, const Owner& b) {
-    return same_vector<N>(ref(const_cast<Owner&>(a)), ref(const_cast<Owner&>(b)));
-  };
-  m.property = [name = std::string(name), ref](py::class_<Owner>& c, const std::string& d) {
-    c.def_property_readonly(name.c_str(), [ref](const Owner& o) { return py_convert::to_numpy(ref(const_cast<Owner&>(o))); },
-                            d.c_str());
-  };
-  return m;
+    return obj.cast<Disturbance>();
+  }
+  static py::dict plain(const Disturbance& d) {
+    py::dict out;
+    for (const auto& item : py::cast(d).attr("to_dict")().cast<py::dict>())
+      out[item.first] = py::isinstance<py::array>(item.second) ? item.second.attr("tolist")()
+                                                               : py::reinterpret_borrow<py::object>(item.second);
+    return out;
+  }
+};
+
+// The operations on one child, for a nested value and for a list of records.
+template <class Owner, class T>
+std::string child_type(const Child<Owner, T>&) { return ChildValue<T>::type(); }
+template <class Owner, class T>
+std::string child_type(const ChildList<Owner, T>&) { return "sequence of " + ChildValue<T>::type(); }
+
+template <class Owner, class T>
+py::object child_get(const Child<Owner, T>& c, const Owner& o) { return py::cast(o.*(c.member)); }
+template <class Owner, class T>
+py::object child_get(const ChildList<Owner, T>& c, const Owner& o) {
+  py::list l;
+  for (const T& x : o.*(c.member)) l.append(py::cast(x));
+  return std::move(l);
+}
+
+template <class Owner, class T>
+py::object child_plain(const Child<Owner, T>& c, const Owner& o) { return ChildValue<T>::plain(o.*(c.member)); }
+template <class Owner, class T>
+py::object child_plain(const ChildList<Owner, T>& c, const Owner& o) {
+  py::list l;
+  for (const T& x : o.*(c.member)) l.append(ChildValue<T>::plain(x));
+  return std::move(l);
+}
+
+template <class Owner, class T>
+bool child_equal(const Child<Owner, T>& c, const Owner& a, const Owner& b) {
+  return ChildValue<T>::equal(a.*(c.member), b.*(c.member));
+}
+template <class Owner, class T>
+bool child_equal(const ChildList<Owner, T>& c, const Owner& a, const Owner& b) {
+  const auto &x = a.*(c.member), &y = b.*(c.member);
+  if (x.size() != y.size()) return false;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (!ChildValue<T>::equal(x[k], y[k])) return false;
+  return true;
+}
+
+template <class Owner, class T>
+void child_read(const Child<Owner, T>& c, Owner& o, const std::string& root, const py::handle& v,
+                const std::string& path) {
+  o.*(c.member) = ChildValue<T>::read(root, v, path);
+}
+template <class Owner, class T>
+void child_read(const ChildList<Owner, T>& c, Owner& o, const std::string& root, const py::handle& v,
+                const std::string& path) {
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::isinstance<py::dict>(v))
+    path_error(root, path, "must be a sequence of " + ChildValue<T>::type() + " (or of tables of its fields), got " +
+                               py_convert::repr_of(v));
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  const std::size_t n = seq.size();
+  if (n > c.max)  // before converting anything
+    path_error(root, path, "must hold at most " + std::to_string(c.max) + " " + c.name + " (got " + std::to_string(n) + ")",
+               static_cast<double>(n), "at most " + std::to_string(c.max) + " " + c.name);
+  std::vector<T> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(ChildValue<T>::read(root, seq[k], path + "[" + std::to_string(k) + "]"));
+  o.*(c.member) = std::move(out);
+}
+
+// A child given as a keyword: an instance, or a dict of its type's keywords (a list of them),
+// built by that type's constructor, so an error names that type and field.
+template <class T>
+T keyword_value(const std::string& owner, const std::string& name, const py::handle& v) {
+  if (py::isinstance<T>(v)) return v.cast<T>();
+  if (!py::isinstance<py::dict>(v))
+    wrong_type(owner, name, "a " + ChildValue<T>::type() + " (or a dict of its fields)", v);
+  if constexpr (std::is_same_v<T, Disturbance>) {  // read as Disturbance.to_dict() gives it
+    py::object obj = py::type::of<T>().attr("__new__")(py::type::of<T>());
+    obj.attr("__setstate__")(v);
+    return obj.cast<T>();
+  } else {
+    return py::type::of<T>()(**py::reinterpret_borrow<py::dict>(v)).template cast<T>();
+  }
+}
+
+template <class Owner, class T>
+void child_set(const Child<Owner, T>& c, Owner& o, const py::handle& v) {
+  o.*(c.member) = keyword_value<T>(fields<Owner>().owner, c.name, v);
+}
+template <class Owner, class T>
+void child_set(const ChildList<Owner, T>& c, Owner& o, const py::handle& v) {
+  const std::string owner = fields<Owner>().owner, type = ChildValue<T>::type();
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v)) wrong_type(owner, c.name, "a sequence of " + type, v);
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  const std::size_t n = seq.size();
+  if (n > c.max)  // before converting anything
+    throw ConfigError(ConfigStatus::violation(owner, c.name, static_cast<double>(n),
+                                              "at most " + std::to_string(c.max) + " " + c.name));
+  std::vector<T> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const py::object item = seq[k];
+    if (!py::isinstance<T>(item) && !py::isinstance<py::dict>(item))
+      wrong_type(owner, std::string(c.name) + "[" + std::to_string(k) + "]", "a " + type + " (or a dict of its fields)", item);
+    out.push_back(keyword_value<T>(owner, std::string(c.name) + "[" + std::to_string(k) + "]", item));
+  }
+  o.*(c.member) = std::move(out);
+}
+
+template <class Owner, class T>
+void child_property(const Child<Owner, T>& c, py::class_<Owner>& cls, const std::string& d) {
+  const auto m = c.member;
+  cls.def_property_readonly(c.name, [m](const Owner& o) -> T { return o.*m; }, d.c_str());
+}
+template <class Owner, class T>
+void child_property(const ChildList<Owner, T>& c, py::class_<Owner>& cls, const std::string& d) {
+  const auto m = c.member;
+  cls.def_property_readonly(c.name, [m](const Owner& o) -> std::vector<T> { return o.*m; }, d.c_str());
+}
+
+// Calls f(child) for every child of Owner, in order.
+template <class Owner, class F>
+void for_each_child(F&& f) {
+  std::apply([&](const auto&... c) { (f(c), ...); }, Children<Owner>::list());
+}
+
+template <class Owner>
+std::vector<std::string> known_keys() {
+  std::vector<std::string> known;
+  for (const auto& f : fields<Owner>().fields) known.emplace_back(f.name);
+  for_each_child<Owner>([&](const auto& c) { known.emplace_back(c.name); });
+  return known;
+}
+
+// Sets one key of Owner from a plain value; false when Owner has no such key.
+template <class Owner>
+bool read_key(const std::string& root, Owner& o, const std::string& key, const py::handle& v, const std::string& path) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  if (const Field<Owner>* f = t.find(key)) {
+    try {
+      set_field(t.owner, *f, o, v);
+    } catch (const ConfigError& e) {
+      rethrow_at(root, path, e.status(), "");
+    }
+    return true;
+  }
+  bool found = false;
+  for_each_child<Owner>([&](const auto& c) {
+    if (!found && key == c.name) {
+      child_read(c, o, root, v, joined(path, key));
+      found = true;
+    }
+  });
+  return found;
+}
+
+// The recursive reader: Owner from `o` and a dict of its keys (what tomllib gives), each
+// nested table and list read the same way; then Owner's own checks (validate()). Every error
+// names the full path of the bad value below `root`.
+template <class Owner>
+Owner read_tree(const std::string& root, Owner o, const py::handle& v, const std::string& path) {
+  if (!py::isinstance<py::dict>(v))
+    path_error(root, path.empty() ? std::string(fields<Owner>().owner) : path,
+               "must be a " + std::string(fields<Owner>().owner) + " or a table of its fields, got " +
+                   py_convert::repr_of(v));
+  for (const auto& item : py::reinterpret_borrow<py::dict>(v)) {
+    if (!py::isinstance<py::str>(item.first))
+      path_error(root, path.empty() ? "-" : path, "keys must be strings, got " + py_convert::repr_of(item.first));
+    const std::string key = py::str(item.first);
+    if (!read_key(root, o, key, item.second, path)) unknown_key(root, path, key, known_keys<Owner>());
+  }
+  const ConfigStatus st = validate_of(o);
+  if (!st.ok()) {
+    std::string child;  // a check of a child's type reported by Owner's validate(): under the child's name
+    for_each_child<Owner>([&](const auto& c) {
+      if (child.empty() && st.owner != fields<Owner>().owner && child_type(c) == st.owner) child = c.name;
+    });
+    rethrow_at(root, path, st, child);
+  }
+  return o;
+}
+
+template <class Owner>
+bool same_tree(const Owner& a, const Owner& b) {
+  bool eq = same_fields(a, b);
+  for_each_child<Owner>([&](const auto& c) { eq = eq && child_equal(c, a, b); });
+  return eq;
 }
 
 template <class Owner>
 struct Binding {
-  std::vector<Member<Owner>> members;
   Owner (*defaults)() = [] { return Owner{}; };
   std::string notes;  // appended to the class docstring after the summary
-  // Maps a ConfigStatus of validate() to the names Python uses (e.g. initial.q -> q0).
-  ConfigStatus (*rename)(ConfigStatus) = nullptr;
 };
 
+// The keyword constructor and replace(): the table's fields and children as keywords (errors
+// name Owner.field, or the child's type and field).
 template <class Owner>
-const Member<Owner>* find_member(const Binding<Owner>& b, const std::string& name) {
-  for (const auto& m : b.members)
-    if (m.name == name) return &m;
-  return nullptr;
-}
-
-template <class Owner>
-Owner with_fields(const Binding<Owner>& b, Owner o, const py::dict& kw) {
+Owner with_fields(const Binding<Owner>&, Owner o, const py::dict& kw) {
   const FieldTable<Owner>& t = fields<Owner>();
   for (const auto& item : kw) {
     const std::string key = py::str(item.first);
     if (const Field<Owner>* f = t.find(key)) {
       set_field(t.owner, *f, o, item.second);
-    } else if (const Member<Owner>* m = find_member(b, key)) {
-      m->set(o, item.second);
-    } else {
+      continue;
+    }
+    bool known = false;
+    for_each_child<Owner>([&](const auto& c) {
+      if (!known && key == c.name) {
+        child_set(c, o, item.second);
+        known = true;
+      }
+    });
+    if (!known) {
       std::string known;
-      for (const auto& f : t.fields) known += (known.empty() ? "" : ", ") + std::string(f.name);
-      for (const auto& m : b.members) known += ", " + m.name;
+      for (const auto& k : known_keys<Owner>()) known += (known.empty() ? "" : ", ") + k;
       throw ConfigError(ConfigStatus::sentence(t.owner, key, std::string("is not a field of ") + t.owner +
                                                                  " (the fields are " + known + ")"));
     }
   }
-  ConfigStatus st = validate_of(o);
-  if (!st.ok() && b.rename) st = b.rename(st);
-  throw_if(st);
+  throw_if(validate_of(o));
   return o;
 }
 
 template <class Owner>
-py::dict to_dict(const Binding<Owner>& b, const Owner& o, bool deep) {
+py::dict tree_dict(const Owner& o, bool deep) {
   py::dict d;
-  for (const auto& f : fields<Owner>().fields) d[f.name] = field_value(f, o);
-  for (const auto& m : b.members) {
-    py::object v = m.get(o);
-    if (deep && py::hasattr(v, "to_dict")) v = v.attr("to_dict")();
-    if (deep && py::isinstance<py::list>(v)) {
-      py::list l;
-      for (const auto& x : v) l.append(py::hasattr(x, "to_dict") ? x.attr("to_dict")() : py::reinterpret_borrow<py::object>(x));
-      v = l;
-    }
-    d[m.name.c_str()] = v;
+  for (const auto& f : fields<Owner>().fields) {
+    py::object v = field_value(f, o);
+    if (deep && py::isinstance<py::array>(v)) v = v.attr("tolist")();
+    d[f.name] = v;
   }
+  for_each_child<Owner>([&](const auto& c) { d[c.name] = deep ? child_plain(c, o) : child_get(c, o); });
   return d;
 }
 
@@ -373,12 +571,11 @@ std::string field_doc(const Field<Owner>& f, const Owner& defaults) {
   return d + "; range: " + field_rule(f) + "; default: " + python_repr(field_value(f, defaults)) + ".";
 }
 
-template <class Owner>
-std::string member_doc(const Member<Owner>& m, const Owner& defaults) {
-  const py::object v = m.get(defaults);
-  std::string def = python_repr(v);
-  if (def.size() > 60) def = m.type + "()";
-  return capitalised(m.doc) + "; default: " + def + ".";
+template <class C, class Owner>
+std::string child_doc(const C& c, const Owner& defaults) {
+  std::string def = python_repr(child_get(c, defaults));
+  if (def.size() > 60) def = child_type(c) + "()";
+  return capitalised(c.doc) + "; default: " + def + ".";
 }
 
 // The signature line pybind11-stubgen reads: keyword-only, typed, defaults (or ...).
@@ -390,13 +587,12 @@ std::string signature(const Binding<Owner>& b, const std::string& name, const st
     const std::string def = (f.size == 1 && defaults) ? python_repr(field_value(f, o)) : "...";
     s += ", " + std::string(f.name) + ": " + python_type(f, true) + " = " + def;
   }
-  for (const auto& m : b.members) {
-    std::string type = m.type;
-    if (type.rfind("array_like", 0) == 0) type = "numpy.typing.ArrayLike";
-    else if (type.rfind("sequence of ", 0) == 0) type = "typing.Sequence[" + type.substr(12) + " | dict]";
+  for_each_child<Owner>([&](const auto& c) {
+    std::string type = child_type(c);
+    if (type.rfind("sequence of ", 0) == 0) type = "typing.Sequence[" + type.substr(12) + " | dict]";
     else type += " | dict";
-    s += ", " + m.name + ": " + type + " = ...";
-  }
+    s += ", " + std::string(c.name) + ": " + type + " = ...";
+  });
   return s + ") -> " + ret + "\n\n";
 }
 
@@ -406,7 +602,9 @@ std::string parameters_doc(const Binding<Owner>& b) {
   std::string s = "Parameters\n----------\n";
   for (const auto& f : fields<Owner>().fields)
     s += std::string(f.name) + " : " + python_type(f, false) + ", optional\n" + wrapped(field_doc(f, o), "    ");
-  for (const auto& m : b.members) s += m.name + " : " + m.type + ", optional\n" + wrapped(member_doc(m, o), "    ");
+  for_each_child<Owner>([&](const auto& c) {
+    s += std::string(c.name) + " : " + child_type(c) + ", optional\n" + wrapped(child_doc(c, o), "    ");
+  });
   return s;
 }
 
@@ -444,20 +642,45 @@ py::class_<Owner> bind_fields(py::module_& mod, Binding<Owner> binding) {
                                     "\n    The new configuration; this object is unchanged.\n" + kConfigRaises;
     cls.def("replace", [b](const Owner& o, const py::kwargs& kw) { return with_fields(*b, o, kw); }, replace_doc.c_str());
   }
-  cls.def("to_dict", [b](const Owner& o, bool deep) { return to_dict(*b, o, deep); }, py::arg("deep") = false,
+  cls.def("to_dict", [](const Owner& o, bool deep) { return tree_dict(o, deep); }, py::arg("deep") = false,
           R"doc(Return every field as a dict (the keyword arguments that rebuild this object).
 
 Parameters
 ----------
 deep : bool, optional
-    Also turn the nested configurations (and lists of them) into dicts (default False).
+    Plain data all the way down (default False): the nested configurations and lists of them
+    as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
 
 Returns
 -------
 dict
-    Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-    other members (nested configurations, or their dicts when deep).
+    Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+    when deep), then the children (nested configurations, or their dicts when deep).
 )doc")
+      .def_static("from_dict", [b](const py::handle& d) { return read_tree<Owner>(fields<Owner>().owner, b->defaults(), d, ""); },
+                  py::arg("data"), (std::string(R"doc(Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+
+Every key is a field or a child of this configuration; a nested table or a list of tables is
+read the same way, from the defaults of its type. The keys not given keep the defaults.
+
+Parameters
+----------
+data : dict
+    Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+    a list of records) and dicts (a nested configuration).
+
+Returns
+-------
+)doc") + owner + R"doc(
+    The configuration, checked as the constructor checks it.
+
+Raises
+------
+ConfigError
+    Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+    (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+    did you mean m2?" (its field is the path).
+)doc").c_str())
       .def_static("fields", &fields_list<Owner>, (R"doc(Return the field table of this configuration.
 
 Returns
@@ -471,7 +694,7 @@ list of dict
       .def_static("field_names", [b]() {
         py::list out;
         for (const auto& f : fields<Owner>().fields) out.append(f.name);
-        for (const auto& m : b->members) out.append(m.name);
+        for_each_child<Owner>([&](const auto& c) { out.append(c.name); });
         return out;
       }, R"doc(Return the names of every keyword: the fields of the table, then the other members.
 
@@ -482,13 +705,13 @@ list of str
 )doc")
       .def_static("members", [b]() {
         py::list out;
-        for (const auto& m : b->members) {
+        for_each_child<Owner>([&](const auto& c) {
           py::dict d;
-          d["name"] = m.name;
-          d["type"] = m.type;
-          d["doc"] = m.doc;
+          d["name"] = c.name;
+          d["type"] = child_type(c);
+          d["doc"] = c.doc;
           out.append(d);
-        }
+        });
         return out;
       }, R"doc(Return the members beyond the field table (nested configurations and the like).
 
@@ -500,7 +723,7 @@ list of dict
       .def("__repr__", [b, owner](const Owner& o) {
         std::string s = owner + "(";
         bool first = true;
-        for (const auto& item : to_dict(*b, o, false)) {
+        for (const auto& item : tree_dict(o, false)) {
           s += (first ? "" : ", ") + std::string(py::str(item.first)) + "=" + python_repr(item.second);
           first = false;
         }
@@ -509,11 +732,9 @@ list of dict
       .def("__eq__", [b](const Owner& x, const py::object& other) -> py::object {
         if (!py::isinstance<Owner>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         const Owner& y = other.cast<const Owner&>();
-        bool eq = same_fields(x, y);
-        for (const auto& m : b->members) eq = eq && m.equal(x, y);
-        return py::bool_(eq);
+        return py::bool_(same_tree(x, y));
       })
-      .def(py::pickle([b](const Owner& o) { return to_dict(*b, o, false); },
+      .def(py::pickle([](const Owner& o) { return tree_dict(o, false); },
                       [b](const py::dict& d) { return with_fields(*b, b->defaults(), d); }));
   cls.attr("__hash__") = py::none();
   const Owner defaults = b->defaults();
@@ -536,7 +757,7 @@ list of dict
         return a;
       }, d.c_str());
   }
-  for (const auto& m : b->members) m.property(cls, member_doc(m, defaults));
+  for_each_child<Owner>([&](const auto& c) { child_property(c, cls, child_doc(c, defaults)); });
   return cls;
 }
 

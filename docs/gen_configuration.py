@@ -2,8 +2,7 @@
 
 Every configuration class of the binding (a class with a static ``fields()``) gets a section:
 its one-line doc, a table of its fields (unit, default, allowed range, doc) and, where it has
-them, the members beyond the table (``members()``: nested configurations, the initial state,
-the moves). The caps every layer shares come from ``_core.limits()``. Nothing is written by
+them, its children (``members()``: nested configurations, the initial state, the moves). The caps every layer shares come from ``_core.limits()``. Nothing is written by
 hand here: a field added to a C++ table appears after ``make docs-config``, and
 tests/python/test_generated.py fails until the committed file is regenerated.
 
@@ -90,6 +89,24 @@ def generate(core: Any = None) -> str:
         "Python classes, the stub and this page are derived from it. A value outside its range raises "
         "`antisway._core.ConfigError` (a `ValueError` with `owner`, `field`, `value` and `rule`). A vector "
         "field (size in parentheses) takes a sequence of that many numbers, each within the range.",
+        "",
+        "The members of a configuration (its nested configurations and lists of records) are listed once too, "
+        "in antisway/config_tree.hpp (`Children<Owner>`), so the tables below form one tree from "
+        "`SimulationConfig` down to each number. Every class reads that tree from plain dicts and lists "
+        "(`from_dict()`, what `tomllib` gives) and writes it back (`to_dict(deep=True)`); a bad value is named "
+        "by its full path (`moves[1].duration[0]: must be > 0 and finite, or NaN (not given) (got 0)`), an "
+        "unknown key with the closest known one (`plant.m22: unknown key; did you mean m2?`).",
+        "",
+        "## Renamed keys",
+        "",
+        "One name per quantity: the C++ member is the Python keyword and attribute.",
+        "",
+        "| was | now | where |",
+        "|---|---|---|",
+        "| `SimulationConfig(q0=...)`, `.q0` | `SimulationConfig(initial={'q': ...})`, `.initial.q` | the initial "
+        "coordinates, `SimulationConfig::initial.q` in C++, `[initial] q` in a scenario file |",
+        "| `SimulationConfig(qd0=...)`, `.qd0` | `SimulationConfig(initial={'qd': ...})`, `.initial.qd` | the initial "
+        "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
         "",
         "## Shared caps",
         "",

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -39,6 +39,163 @@ class ConfigError(ValueError):
         ...
     def __reduce__(self):
         ...
+class State:
+    """
+    The state of the plant: coordinates [x, y, th1, th2, th3, th4] and their rates.
+    
+    The initial state of a run (SimulationConfig.initial); the simulator checks its
+    positions and angles against the run's limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    q : array_like, shape (6,), optional
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4]; range: each finite; default: [0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0].
+    qd : array_like, shape (6,), optional
+        Rates of the coordinates [m/s, m/s, rad/s x 4]; range: each finite; default: [0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> State:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        State
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> State:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        State
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def qd(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Rates of the coordinates [m/s, m/s, rad/s x 4]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
 class CraneParams:
     """
     Physical parameters of the crane (Table 1 plus the friction and damping the paper omits).
@@ -129,6 +286,32 @@ class CraneParams:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> CraneParams:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        CraneParams
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -190,13 +373,14 @@ class CraneParams:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def M1(self) -> float:
@@ -357,6 +541,32 @@ class FaultPolicy:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> FaultPolicy:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        FaultPolicy
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -418,13 +628,14 @@ class FaultPolicy:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_abs_angle(self) -> float:
@@ -503,6 +714,32 @@ class ActuatorLimit:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ActuatorLimit:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ActuatorLimit
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -564,13 +801,14 @@ class ActuatorLimit:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -628,6 +866,32 @@ class ReferenceLimits:
             'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
             hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
             choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> ReferenceLimits:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ReferenceLimits
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
         """
     @staticmethod
     def members() -> list:
@@ -691,13 +955,14 @@ class ReferenceLimits:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -775,6 +1040,32 @@ class RealtimeLoopConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> RealtimeLoopConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        RealtimeLoopConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -836,13 +1127,14 @@ class RealtimeLoopConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def cpu(self) -> int:
@@ -973,6 +1265,32 @@ class SlidingModeConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SlidingModeConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SlidingModeConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1055,13 +1373,14 @@ class SlidingModeConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def Gamma(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1185,6 +1504,32 @@ class TdeLqrConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> TdeLqrConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        TdeLqrConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1246,13 +1591,14 @@ class TdeLqrConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1345,6 +1691,32 @@ class ShaperConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ShaperConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ShaperConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1406,13 +1778,14 @@ class ShaperConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def ei_tolerance(self) -> float:
@@ -1495,6 +1868,32 @@ class ShapedPdConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ShapedPdConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ShapedPdConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1556,13 +1955,14 @@ class ShapedPdConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def Kd(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2885,6 +3285,32 @@ class SensorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SensorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SensorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -2946,13 +3372,14 @@ class SensorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def bias(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3062,6 +3489,32 @@ class ActuatorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ActuatorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ActuatorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3123,13 +3576,14 @@ class ActuatorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def dead_time(self) -> float:
@@ -3238,6 +3692,32 @@ class EstimatorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> EstimatorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        EstimatorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3299,13 +3779,14 @@ class EstimatorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def acceleration_noise(self) -> float:
@@ -3524,6 +4005,32 @@ class Move:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> Move:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        Move
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3585,13 +4092,14 @@ class Move:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def at(self) -> float:
@@ -3628,21 +4136,18 @@ class SimulationConfig:
     divergence_angle : float, optional
         A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
         and finite; default: 1.5707963267948966.
+    reference_start : array_like, shape (2,), optional
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
+        default: [0.0, 0.0].
     plant : CraneParams, optional
         The true plant (may differ from the controller's nominal one); default: CraneParams().
-    q0 : array_like, shape (6,), optional
-        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below
-        divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
-    qd0 : array_like, shape (6,), optional
-        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    initial : State, optional
+        The initial state of the plant (angles below divergence_angle); default: State().
     disturbance : Disturbance, optional
         External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
         Disturbance().
-    reference_start : array_like, shape (2,), optional
-        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
     moves : sequence of Move, optional
-        Goals for the reference generator, in order of their time (Move, or a dict of its fields);
-        default: [].
+        Goals for the reference generator, in order of their time; default: [].
     reference_limits : ReferenceLimits, optional
         Limits for the moves whose duration is derived; default: ReferenceLimits().
     sensors : SensorConfig, optional
@@ -3685,6 +4190,32 @@ class SimulationConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SimulationConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SimulationConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3698,7 +4229,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3754,7 +4285,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3782,13 +4313,14 @@ class SimulationConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def actuator(self) -> ActuatorConfig:
@@ -3816,24 +4348,19 @@ class SimulationConfig:
         What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
         """
     @property
+    def initial(self) -> State:
+        """
+        The initial state of the plant (angles below divergence_angle); default: State().
+        """
+    @property
     def moves(self) -> list[Move]:
         """
-        Goals for the reference generator, in order of their time (Move, or a dict of its fields); default: [].
+        Goals for the reference generator, in order of their time; default: [].
         """
     @property
     def plant(self) -> CraneParams:
         """
         The true plant (may differ from the controller's nominal one); default: CraneParams().
-        """
-    @property
-    def q0(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
-        """
-    @property
-    def qd0(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
     def reference_limits(self) -> ReferenceLimits:
@@ -3843,7 +4370,7 @@ class SimulationConfig:
     @property
     def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
     @property
     def sensors(self) -> SensorConfig:

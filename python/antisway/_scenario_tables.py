@@ -142,8 +142,7 @@ def _core_reason(exc: ConfigError) -> str:
 
 
 #: Where a SimulationConfig field lives in a scenario file.
-_FILE_KEYS = (("moves", "reference.moves"), ("reference_start", "reference.start"), ("reference_limits", "reference.limits"),
-              ("q0", "initial.q"), ("qd0", "initial.qd"))
+_FILE_KEYS = (("moves", "reference.moves"), ("reference_start", "reference.start"), ("reference_limits", "reference.limits"))
 
 
 _SENSING_OWNERS = {"SensorConfig": "sensors", "EstimatorConfig": "estimator", "ActuatorConfig": "actuator"}

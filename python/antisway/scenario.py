@@ -523,7 +523,7 @@ class Scenario:
             Plant, initial state, duration, substeps, disturbance, divergence angle, reference
             start, moves and limits.
         """
-        return SimulationConfig(plant=self.plant, q0=self.q0, qd0=self.qd0, duration=self.duration,
+        return SimulationConfig(plant=self.plant, initial={"q": self.q0, "qd": self.qd0}, duration=self.duration,
                                 substeps=self.substeps, disturbance=self.disturbance,
                                 divergence_angle=self.divergence_angle, reference_start=self.start,
                                 moves=list(self.moves), reference_limits=self.reference_limits,

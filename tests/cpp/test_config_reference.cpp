@@ -11,9 +11,11 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "antisway/antisway.hpp"
+#include "antisway/config_tree.hpp"
 
 namespace antisway {
 namespace {
@@ -26,6 +28,8 @@ struct Row {
   std::string unit, rule, doc;
 };
 using Owners = std::map<std::string, std::map<std::string, Row>>;  // owner -> field cell -> row
+// owner -> the "| `child` | type | doc |" rows of its member table, in order
+using Members = std::map<std::string, std::vector<std::vector<std::string>>>;
 
 // The cells of a Markdown table row, split at the '|' not escaped as "\|" (kept escaped).
 std::vector<std::string> cells(const std::string& line) {
@@ -43,24 +47,28 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
-// Every "| `field` | unit | default | rule | doc |" row under each "## Owner" heading.
-Owners read_reference() {
+// Every "| `field` | unit | default | rule | doc |" row under each "## Owner" heading, and
+// every row of its "| member | type | doc |" table.
+Owners read_reference(Members* members = nullptr) {
   std::ifstream in(std::string(ANTISWAY_DOCS_DIR) + "/configuration.md");
   EXPECT_TRUE(in.good()) << ANTISWAY_DOCS_DIR "/configuration.md";
   Owners out;
   std::string line, owner;
-  bool field_table = false;
+  enum { kNone, kFields, kMembers } table = kNone;
   while (std::getline(in, line)) {
     if (line.rfind("## ", 0) == 0) {
       owner = line.substr(3);
-      field_table = false;
+      table = kNone;
     } else if (line.rfind("| field |", 0) == 0) {
-      field_table = true;
+      table = kFields;
+    } else if (line.rfind("| member |", 0) == 0) {
+      table = kMembers;
     } else if (line.empty()) {
-      field_table = false;
-    } else if (field_table && line.rfind("| `", 0) == 0) {
+      table = kNone;
+    } else if (line.rfind("| `", 0) == 0) {
       const std::vector<std::string> c = cells(line);
-      if (c.size() == 5) out[owner][c[0]] = Row{c[1], c[3], c[4]};
+      if (table == kFields && c.size() == 5) out[owner][c[0]] = Row{c[1], c[3], c[4]};
+      if (table == kMembers && c.size() == 3 && members) (*members)[owner].push_back(c);
     }
   }
   return out;
@@ -117,10 +125,40 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<EstimatorConfig>(reference, seen);
   expect_owner_matches<Move>(reference, seen);
   expect_owner_matches<SimulationConfig>(reference, seen);
+  expect_owner_matches<State>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
     EXPECT_TRUE(seen.count(owner)) << "docs/configuration.md has " << owner << ", which this test does not check";
+}
+
+// The children of a configuration (antisway/config_tree.hpp) as the page lists them: name and
+// doc, in order; the type is the binding's name for it.
+template <class Owner>
+void expect_children_match(const Members& members) {
+  const std::string owner = fields<Owner>().owner;
+  std::vector<std::pair<std::string, std::string>> children;
+  std::apply([&](const auto&... c) { (children.emplace_back(c.name, c.doc), ...); }, Children<Owner>::list());
+  const auto it = members.find(owner);
+  const std::size_t listed = it == members.end() ? 0 : it->second.size();
+  ASSERT_EQ(listed, children.size()) << owner << ": the page lists " << listed << " members";
+  for (std::size_t k = 0; k < children.size(); ++k) {
+    EXPECT_EQ(it->second[k][0], "`" + children[k].first + "`") << owner;
+    EXPECT_EQ(it->second[k][2], escaped(children[k].second)) << owner << "." << children[k].first;
+  }
+}
+
+TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
+  Members members;
+  read_reference(&members);
+  expect_children_match<SlidingModeConfig>(members);
+  expect_children_match<TdeLqrConfig>(members);
+  expect_children_match<ShapedPdConfig>(members);
+  expect_children_match<EstimatorConfig>(members);
+  expect_children_match<SimulationConfig>(members);
+  expect_children_match<CraneParams>(members);  // a leaf: no members
+  ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
+  EXPECT_EQ(members.at("SimulationConfig")[3][1], "sequence of Move");
 }
 
 // The reader itself, on the rows it must take apart: an escaped '|' stays in its cell.

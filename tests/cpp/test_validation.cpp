@@ -187,6 +187,7 @@ TEST(Validation, EveryFieldOfEveryTableIsChecked) {
   expect_every_field_checked(ActuatorConfig{});
   expect_every_field_checked(EstimatorConfig{});
   expect_every_field_checked(Move{});
+  expect_every_field_checked(State{});
 }
 
 TEST(Validation, ConstructorsThrowBeforeAnythingRuns) {

@@ -31,7 +31,7 @@ P = core.CraneParams()
 
 
 def _simulate(controller: Any = None, period: Any = None, **changes: Any) -> Any:
-    kw = dict(plant=P, q0=Q6, qd0=Q6, duration=0.01, substeps=4, disturbance=core.Disturbance.none(),
+    kw = dict(plant=P, initial={"q": Q6, "qd": Q6}, duration=0.01, substeps=4, disturbance=core.Disturbance.none(),
               divergence_angle=math.pi / 2)
     kw.update(changes)
     return core._simulate(core.SimulationConfig(**kw), core.AsmcTde() if controller is None else controller, period)
@@ -218,7 +218,7 @@ LISTED: List[Case] = [
      ("SimulationConfig.duration", "real number")),
     ("SimulationConfig T=0.002", lambda: _simulate(T=0.002), core.ConfigError, ("SimulationConfig.T", "not a field")),
     ("_simulate period mismatch", lambda: _simulate(period=0.001), ValueError, ("period",)),
-    ("SimulationConfig q0 (5,)", lambda: _simulate(q0=np.zeros(5)), ValueError, ("SimulationConfig.q0", "6 real numbers")),
+    ("SimulationConfig initial.q (5,)", lambda: _simulate(initial={"q": np.zeros(5)}), ValueError, ("State.q", "6 real numbers")),
     ("SimulationConfig divergence_angle='x'", lambda: _simulate(divergence_angle="x"), ValueError,
      ("SimulationConfig.divergence_angle", "real number")),
     ("_simulate object without update", lambda: _simulate(controller=object()), ValueError, ("_simulate: controller",)),

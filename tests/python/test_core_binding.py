@@ -176,13 +176,13 @@ def test_nested_members_accept_objects_and_dicts():
         core.SlidingModeConfig(nominal=5)
     assert info.value.field == "nominal"
     assert core.SlidingModeConfig.smc_sac_defaults(T=0.001).Lambda.tolist() == [10.0, 13.0]
-    sim = core.SimulationConfig(q0=[0, 0, 0.1, 0, 0, 0], moves=[{"at": 1.0, "goal": [1, 2]}],
+    sim = core.SimulationConfig(initial={"q": [0, 0, 0.1, 0, 0, 0]}, moves=[{"at": 1.0, "goal": [1, 2]}],
                                 reference_limits={"max_velocity": [0.5, 0.5]},
                                 disturbance=core.Disturbance.paper_harmonic())
     assert core.SimulationConfig(**sim.to_dict(deep=True)) == sim
     with pytest.raises(core.ConfigError) as info:
-        core.SimulationConfig(q0=[0, 0, 1.6, 0, 0, 0])
-    assert info.value.field == "q0[th1]" and "SimulationConfig.q0[th1]" in str(info.value)
+        core.SimulationConfig(initial={"q": [0, 0, 1.6, 0, 0, 0]})
+    assert info.value.field == "initial.q[th1]" and "SimulationConfig.initial.q[th1]" in str(info.value)
 
 
 def test_config_error_pickles_with_its_attributes():

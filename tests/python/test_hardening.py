@@ -151,8 +151,8 @@ def test_arrays_must_hold_real_numbers(bad):
 def test_configuration_vectors_must_hold_real_numbers():
     with pytest.raises(ValueError, match=r"SlidingModeConfig\.Gamma must be a sequence of 2 real numbers"):
         antisway.SlidingModeConfig(Gamma=np.array([1 + 1j, 1.0]))
-    with pytest.raises(ValueError, match=r"SimulationConfig\.q0 must be a sequence of 6 real numbers"):
-        core.SimulationConfig(q0=["0"] * 6)
+    with pytest.raises(ValueError, match=r"State\.q must be a sequence of 6 real numbers"):
+        core.SimulationConfig(initial={"q": ["0"] * 6})
 
 
 def test_nan_times_are_refused_everywhere():

@@ -90,7 +90,7 @@ def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
         (lambda: antisway.scenario1().replace(substeps=2.5), "substeps"),
         (lambda: antisway.scenario1().replace(seed=-1), "seed"),
         (lambda: antisway.scenario1().replace(q0=[0, 0, 0, 0, 0]), "q0"),
-        (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "q0"),
+        (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "initial.q"),
         (lambda: antisway.scenario1().replace(gains={"asmc_tde": {"Lambda": [-1, 2]}}), "Lambda"),
         (lambda: antisway.scenario1().replace(gains={"tde_lqr": {"R": 0.0}}), "R"),
         (lambda: antisway.scenario1().replace(gains={"nope": {}}), "nope"),

@@ -123,7 +123,7 @@ def test_replace_T_keeps_substeps_and_the_one_time_base():
     ("seed", 1.5, "seed"),
     ("divergence_angle", 2.0, "divergence_angle"),
     ("q0", [0, 0, 0, 0, 0], "q0"),
-    ("q0", [0, 0, 2.0, 0, 0, 0], "q0"),
+    ("q0", [0, 0, 2.0, 0, 0, 0], r"initial\.q"),
     ("qd0", [0, 0, 0, 0, 0, math.nan], "qd0"),
     ("name", "../x", "name"),
     ("gains", {"asmc_tde": {"Lambda": [1, -1]}}, "Lambda"),

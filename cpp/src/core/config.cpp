@@ -1,5 +1,7 @@
 #include "antisway/core/config.hpp"
 
+#include "antisway/core/fields.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,6 +67,18 @@ std::string format_value(double value) {
     if (std::strtod(buf, nullptr) == value || std::isnan(value)) break;
   }
   return buf;
+}
+
+template <>
+const FieldTable<State>& fields<State>() {
+  static const FieldTable<State> table{
+      "State",
+      "The state of the plant: coordinates [x, y, th1, th2, th3, th4] and their rates.",
+      {
+          real_field<&State::q>("q", "m, m, rad x 4", Range::finite(), "coordinates [x, y, th1, th2, th3, th4]"),
+          real_field<&State::qd>("qd", "m/s, m/s, rad/s x 4", Range::finite(), "rates of the coordinates"),
+      }};
+  return table;
 }
 
 }  // namespace antisway

@@ -49,6 +49,8 @@ const FieldTable<SimulationConfig>& fields<SimulationConfig>() {
                                       "RK4 steps per control period (plant step = T / substeps)"),
           real_field<&C::divergence_angle>("divergence_angle", "rad", Range::open_closed(0.0, 1.5707963267948966),
                                            "a swing angle beyond this stops the run as diverged"),
+          real_field<&C::reference_start>("reference_start", "m", Range::closed(-kMaxAbsPosition, kMaxAbsPosition),
+                                          "the reference holds here until the first move"),
       }};
   return table;
 }
@@ -100,10 +102,6 @@ ConfigStatus SimulationConfig::validate() const {
     return ConfigStatus::sentence("EstimatorConfig", "input",
                                   "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed'): the "
                                   "controller's force is not what the drive applies");
-  for (int i = 0; i < 2; ++i)
-    if (!(std::abs(reference_start[i]) <= kMaxAbsPosition))
-      return ConfigStatus::violation("SimulationConfig", "reference_start[" + std::to_string(i) + "]", reference_start[i],
-                                     Range::closed(-kMaxAbsPosition, kMaxAbsPosition).describe());
   if (moves.size() > static_cast<std::size_t>(kMaxMoves))
     return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
                                    "at most " + std::to_string(kMaxMoves) + " moves");

@@ -63,13 +63,14 @@ def config_lines(section: str, obj: Any) -> Iterator[Line]:
 def simulation_lines(sim: Any) -> Iterator[Line]:
     """The SimulationConfig: its table, nested configurations, the initial state, moves and disturbance."""
     for f in type(sim).fields():
-        yield from ((s, n, i, v) for s, n, i, v in config_lines_of_field(sim, f))
+        if f["size"] == 1:  # the vector field reference_start follows the nested configurations
+            yield from config_lines_of_field(sim, f)
     for name in ("plant", "reference_limits", "sensors", "estimator", "actuator"):
         yield from config_lines(f"sim.{name}", getattr(sim, name))
     for i, x in enumerate(np.asarray(sim.reference_start, dtype=float)):
         yield "sim", "reference_start", i, float(x)
-    for field, attr in (("q", "q0"), ("qd", "qd0")):
-        for i, x in enumerate(np.asarray(getattr(sim, attr), dtype=float)):
+    for field in ("q", "qd"):
+        for i, x in enumerate(np.asarray(getattr(sim.initial, field), dtype=float)):
             yield "sim.initial", field, i, float(x)
     for k, move in enumerate(sim.moves):
         yield from config_lines(f"sim.moves.{k}", move)

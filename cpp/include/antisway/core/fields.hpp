@@ -8,12 +8,15 @@
 //   for (const Field<FaultPolicy>& f : t.fields) f.get(policy, 0);
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
 #include "antisway/core/config.hpp"
+#include "antisway/core/types.hpp"
 
 namespace antisway {
 
@@ -54,6 +57,10 @@ struct FieldTable {
 // every configuration of the library.
 template <class Owner>
 const FieldTable<Owner>& fields();
+
+// The state of the plant (the initial state of a run): its table lives in core/config.cpp.
+template <>
+ANTISWAY_API const FieldTable<State>& fields<State>();
 
 // The rule a field's values obey, as an error states it: "> 0 and finite", "an integer in
 // [1, 10000]", "one of 'sign', 'saturation'", "true or false".
@@ -149,6 +156,30 @@ Field<typename detail::MemberOf<decltype(M)>::Owner> choice_field(const char* na
   return {name, "", doc, FieldKind::kChoice, 1, Range::closed(0.0, last), std::move(choices),
           &detail::get_member<M>, &detail::set_member<M>};
 }
+
+// The branches of the configuration tree beside the leaf fields: a nested configuration (a
+// struct with a table of its own, or a value type such as Disturbance) and a list of records
+// (the moves). children<Owner>() lists them in order; a leaf configuration has none.
+template <class Owner, class T>
+struct Child {
+  const char* name;
+  const char* doc;  // one line
+  T Owner::*member;
+};
+
+template <class Owner, class T>
+struct ChildList {
+  const char* name;
+  const char* doc;  // one line
+  std::vector<T> Owner::*member;
+  std::size_t max;  // the most records the list may hold
+};
+
+// The children of Owner, as a tuple of Child / ChildList; specialised in antisway/config_tree.hpp.
+template <class Owner>
+struct Children {
+  static std::tuple<> list() { return {}; }
+};
 
 template <auto M>
 Field<typename detail::MemberOf<decltype(M)>::Owner> flag_field(const char* name, const char* doc) {

@@ -1,0 +1,90 @@
+// The configuration tree: the children of every configuration beside its leaf fields (the
+// nested configurations and the lists of records), as Drake's Serialize() lists a struct's
+// members. Together with the field tables (fields<Owner>()) this is the whole tree from
+// SimulationConfig down to each number; the Python binding, its dict reader and
+// docs/configuration.md are derived from it.
+//
+//   std::apply([](const auto&... c) { (visit(c), ...); }, Children<SimulationConfig>::list());
+#pragma once
+
+#include <tuple>
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/estimator.hpp"
+#include "antisway/control/shaped.hpp"
+#include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/sim/simulation.hpp"
+
+namespace antisway {
+
+namespace tree_detail {
+
+// limit, faults and nominal: the children every controller configuration has.
+template <class Cfg>
+auto controller_children(const char* nominal_doc) {
+  return std::make_tuple(Child<Cfg, ActuatorLimit>{"limit", "actuator limit per axis", &Cfg::limit},
+                         Child<Cfg, FaultPolicy>{"faults", "plausibility bounds and the hold-then-latch policy",
+                                                 &Cfg::faults},
+                         Child<Cfg, CraneParams>{"nominal", nominal_doc, &Cfg::nominal});
+}
+
+}  // namespace tree_detail
+
+template <>
+struct Children<SlidingModeConfig> {
+  static auto list() {
+    return tree_detail::controller_children<SlidingModeConfig>(
+        "the controller's nominal plant: l1, l2 enter q_lu; SMC-SAC 'model' uses all of it");
+  }
+};
+
+template <>
+struct Children<TdeLqrConfig> {
+  static auto list() {
+    return tree_detail::controller_children<TdeLqrConfig>(
+        "the controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain");
+  }
+};
+
+template <>
+struct Children<ShapedPdConfig> {
+  static auto list() {
+    using C = ShapedPdConfig;
+    return std::tuple_cat(std::make_tuple(Child<C, ShaperConfig>{"shaper", "the input shaper on the reference", &C::shaper}),
+                          tree_detail::controller_children<C>(
+                              "the controller's nominal plant: l1, l2, m1, m2, d_1 .. d_4 set the shaper, the masses "
+                              "and friction the feed-forward"));
+  }
+};
+
+template <>
+struct Children<EstimatorConfig> {
+  static auto list() {
+    return std::make_tuple(Child<EstimatorConfig, CraneParams>{"nominal", "the plant model the Kalman filter is built on",
+                                                               &EstimatorConfig::nominal});
+  }
+};
+
+template <>
+struct Children<SimulationConfig> {
+  static auto list() {
+    using C = SimulationConfig;
+    return std::make_tuple(
+        Child<C, CraneParams>{"plant", "the true plant (may differ from the controller's nominal one)", &C::plant},
+        Child<C, State>{"initial", "the initial state of the plant (angles below divergence_angle)", &C::initial},
+        Child<C, Disturbance>{"disturbance", "external disturbance D(t) (a dict is read as Disturbance.to_dict() gives it)",
+                              &C::disturbance},
+        ChildList<C, Move>{"moves", "goals for the reference generator, in order of their time", &C::moves,
+                           static_cast<std::size_t>(kMaxMoves)},
+        Child<C, ReferenceLimits>{"reference_limits", "limits for the moves whose duration is derived",
+                                  &C::reference_limits},
+        Child<C, SensorConfig>{"sensors", "what the sensors read of the plant (default: ideal)", &C::sensors},
+        Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
+                                  &C::estimator},
+        Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator});
+  }
+};
+
+}  // namespace antisway
