@@ -108,6 +108,11 @@ def generate(core: Any = None) -> str:
         "| `SimulationConfig(qd0=...)`, `.qd0` | `SimulationConfig(initial={'qd': ...})`, `.initial.qd` | the initial "
         "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
         "",
+        "A scenario file with a retired key is refused, the message naming what replaces it "
+        "(`plant_step: replaced by substeps, ...`); `antisway migrate OLD.toml` prints the file in today's "
+        "form, its comments and layout kept (tomlkit edits the document in place; the comment on the line of a "
+        "removed key goes with it).",
+        "",
         "## Shared caps",
         "",
         "| cap | value | meaning |",

@@ -32,6 +32,8 @@
     Every controller's gains designed from the scenario's nominal crane (or a crane preset:
     lab, overhead_10t, gantry_40t), each with the rule behind it; ``--out`` writes them as
     ``[gains.FAMILY]`` tables for ``antisway run --gains``.
+``antisway migrate OLD.toml``
+    Prints the scenario file with its retired keys rewritten in today's form (comments kept).
 ``antisway export fmu controller|crane --out FILE.fmu``
     The FMI 2.0 Co-Simulation FMU of the controller (with its reference generator) or of the
     crane, for FMPy, Simulink, OpenModelica or Dymola (docs/integration.md).
@@ -60,7 +62,7 @@ from tqdm import tqdm
 
 from antisway._core import __version__
 from antisway._interrupt import Terminated, installed
-from antisway.cli import analyze, campaign, compare, demo, design, export, run, tune
+from antisway.cli import analyze, campaign, compare, demo, design, export, migrate, run, tune
 from antisway.cli._common import plain_text
 
 __all__ = ["Terminated", "main"]
@@ -111,7 +113,7 @@ def _build_parser() -> argparse.ArgumentParser:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"antisway {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    for verb in (demo, run, compare, tune, campaign, analyze, export, design):
+    for verb in (demo, run, compare, tune, campaign, analyze, export, design, migrate):
         verb.add_parser(sub)
     return parser
 

@@ -1,0 +1,131 @@
+"""``antisway migrate OLD.toml``: print a scenario file in today's form.
+
+A key that was renamed or retired is refused by :func:`antisway.load_scenario`, with the key
+that replaces it named. This verb rewrites such a file: each retired key (the table
+``_RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says, and
+everything else, comments and layout included, is kept (tomlkit edits the document in place).
+The result is checked by reading it as a scenario before it is printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any, Callable, Dict, List, Tuple
+
+import tomlkit
+
+from antisway.cli._common import fail
+from antisway.scenario import MAX_FILE_BYTES, MAX_SUBSTEPS, TABLE1_T
+from antisway.scenario_file import scenario_from_toml
+
+__all__ = ["MIGRATIONS", "add_parser", "main", "migrate_text"]
+
+
+def _plant_step(doc: Any, notes: List[str]) -> None:
+    """``plant_step = h`` becomes ``substeps = round(T / h)``: the whole number of RK4 steps per period."""
+    h = float(doc["plant_step"])
+    T = float(doc.get("T", TABLE1_T))
+    if not (math.isfinite(h) and h > 0):
+        raise ValueError(f"plant_step = {h!r} is not > 0 and finite: there is no substeps to write")
+    substeps = min(max(1, round(T / h)), MAX_SUBSTEPS)
+    del doc["plant_step"]
+    doc["substeps"] = substeps
+    if not math.isclose(T / substeps, h, rel_tol=1e-12):
+        doc["substeps"].comment(f"was plant_step = {h!r}, not T / a whole number")
+        notes.append(f"plant_step = {h!r}: substeps = {substeps} gives a plant step of {T / substeps!r} s")
+
+
+def _hold_period(doc: Any, notes: List[str]) -> None:
+    """``[disturbance] hold_period`` is dropped: white noise is held per control period ``T``."""
+    table = doc["disturbance"]
+    old = table["hold_period"]
+    del table["hold_period"]
+    notes.append(f"disturbance.hold_period = {old!r} dropped: white noise is held per control period T")
+
+
+#: How each retired key is rewritten (the keys of _RETIRED; a test checks they are the same).
+MIGRATIONS: Dict[str, Callable[[Any, List[str]], None]] = {
+    "plant_step": _plant_step,
+    "disturbance.hold_period": _hold_period,
+}
+
+
+def _present(doc: Any, key: str) -> bool:
+    *tables, last = key.split(".")
+    node = doc
+    for t in tables:
+        if t not in node or not hasattr(node[t], "keys"):
+            return False
+        node = node[t]
+    return last in node
+
+
+def migrate_text(text: str) -> Tuple[str, List[str]]:
+    """A scenario file's text in today's form, and a note per change that is not a plain rename.
+
+    Parameters
+    ----------
+    text : str
+        The old document.
+
+    Returns
+    -------
+    (str, list of str)
+        The new document (comments and layout kept) and the notes.
+
+    Raises
+    ------
+    ValueError
+        Invalid TOML, or a retired key whose value cannot be carried over.
+    """
+    doc = tomlkit.parse(text)
+    notes: List[str] = []
+    for key, rewrite in MIGRATIONS.items():
+        if _present(doc, key):
+            rewrite(doc, notes)
+    return tomlkit.dumps(doc), notes
+
+
+def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> None:
+    """Register the verb.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        The subcommands of ``antisway``.
+    """
+    p = sub.add_parser("migrate", help="print a scenario file with its retired keys rewritten in today's form")
+    p.add_argument("file", help="the old scenario file (TOML)")
+    p.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    """Print the migrated file on stdout (the notes on stderr).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``file``.
+
+    Returns
+    -------
+    int
+        0, or 2 when the file cannot be read or parsed, or the migrated file is still refused.
+    """
+    try:
+        with open(args.file, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
+        if len(raw) > MAX_FILE_BYTES:
+            raise ValueError(f"{args.file}: too large: at most {MAX_FILE_BYTES} bytes")
+        text, notes = migrate_text(raw.decode("utf-8"))
+        scenario_from_toml(text, source=args.file)
+    except tomlkit.exceptions.ParseError as exc:
+        return fail("migrate", f"{args.file}: not valid TOML: {exc}")
+    except (OSError, ValueError) as exc:  # a ScenarioFileError and bad UTF-8 are ValueErrors
+        return fail("migrate", exc)
+    for note in notes:
+        print(f"antisway migrate: {note}", file=sys.stderr)
+    sys.stdout.write(text)
+    return 0

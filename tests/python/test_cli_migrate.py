@@ -1,0 +1,70 @@
+"""``antisway migrate``: an old scenario file in today's form, comments kept, the result read back."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from antisway._scenario_tables import _RETIRED
+from antisway.cli import main
+from antisway.cli.migrate import MIGRATIONS, migrate_text
+from antisway.scenario_file import ScenarioFileError, load_scenario, scenario_from_toml
+
+DOCS = Path(__file__).resolve().parents[2] / "docs"
+OLD = '''# a scenario of an older antisway
+base = "scenario2"
+T = 0.002
+plant_step = 0.0005   # RK4 step [s]
+
+[disturbance]
+kind = "white_noise"
+stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
+hold_period = 0.004   # held for two periods
+'''
+
+
+def test_every_retired_key_has_a_migration():
+    assert set(MIGRATIONS) == set(_RETIRED)
+
+
+def test_an_old_file_is_refused_naming_the_new_key_and_migrates_to_one_that_reads(tmp_path, capsys):
+    with pytest.raises(ScenarioFileError, match="plant_step: replaced by substeps"):
+        scenario_from_toml(OLD)
+    old = tmp_path / "old.toml"
+    old.write_text(OLD)
+    assert main(["migrate", str(old)]) == 0
+    out = capsys.readouterr()
+    assert "# a scenario of an older antisway" in out.out and "# held for two periods" not in out.out
+    assert "substeps = 4" in out.out and "plant_step" not in out.out and "hold_period" not in out.out
+    assert "disturbance.hold_period = 0.004 dropped" in out.err
+    new = tmp_path / "new.toml"
+    new.write_text(out.out)
+    sc = load_scenario(new)
+    assert sc.substeps == 4 and sc.plant_step == 0.0005 and sc.disturbance.kind == "white_noise"
+
+
+def test_a_plant_step_that_is_not_a_whole_fraction_of_T_is_rounded_and_said():
+    text, notes = migrate_text("T = 0.002\nplant_step = 0.0007\n")
+    assert "substeps = 3" in text and "was plant_step = 0.0007" in text
+    assert notes == ["plant_step = 0.0007: substeps = 3 gives a plant step of 0.0006666666666666666 s"]
+
+
+@pytest.mark.parametrize("path", sorted(DOCS.rglob("*.toml")), ids=lambda p: p.name)
+def test_the_scenario_and_campaign_files_in_docs_are_in_todays_form(path):
+    text = path.read_text()
+    assert migrate_text(text) == (text, [])
+
+
+@pytest.mark.parametrize("name, text, message", [
+    ("missing.toml", None, "No such file"),
+    ("negative.toml", "plant_step = -1\n", "plant_step = -1.0 is not > 0 and finite"),
+    ("broken.toml", "plant_step = \n", "broken.toml: not valid TOML: "),
+    ("still_bad.toml", "plant_step = 0.0005\ndurration = 3\n", "durration: unknown key"),
+])
+def test_an_unreadable_or_invalid_file_exits_2_saying_why(tmp_path, capsys, name, text, message):
+    if text is not None:
+        (tmp_path / name).write_text(text)
+    assert main(["migrate", str(tmp_path / name)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("antisway migrate: ") and message in captured.err
