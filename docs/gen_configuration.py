@@ -107,6 +107,10 @@ def generate(core: Any = None) -> str:
         "coordinates, `SimulationConfig::initial.q` in C++, `[initial] q` in a scenario file |",
         "| `SimulationConfig(qd0=...)`, `.qd0` | `SimulationConfig(initial={'qd': ...})`, `.initial.qd` | the initial "
         "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
+        "| `[gains.FAMILY] max_force` (any ActuatorLimit field) | `[gains.FAMILY.limit] max_force` | a controller's "
+        "force limit, `Cfg::limit.max_force`; `Scenario.gains[FAMILY]['limit']` |",
+        "| `[gains.FAMILY] max_hold_samples` (any FaultPolicy field) | `[gains.FAMILY.faults] max_hold_samples` | a "
+        "controller's fault policy, `Cfg::faults`; `Scenario.gains[FAMILY]['faults']` |",
         "",
         "A scenario file with a retired key is refused, the message naming what replaces it "
         "(`plant_step: replaced by substeps, ...`); `antisway migrate OLD.toml` prints the file in today's "

@@ -1,8 +1,8 @@
 """Private to :mod:`antisway.scenario_file`: the tables of a scenario file read one by one (the
 schema of every key, the checks that name the file's dotted key) and :class:`ScenarioFileError`.
 
-The keys of ``[gains.FAMILY]``, ``[reference.limits]`` and the moves come from the C++ field
-tables (through :data:`antisway.scenario.GAIN_FIELDS` and ``fields()``); the rest of the file's
+The keys of ``[gains.FAMILY]`` (and its nested ``limit`` and ``faults``), ``[reference.limits]``
+and the moves come from the C++ field tables and tree (``fields()``, ``members()``); the rest of the file's
 structure is written here once. :mod:`antisway.scenario_file` assembles a scenario from them.
 """
 
@@ -16,7 +16,8 @@ import numpy as np
 from antisway._core import ConfigError, CraneParams, Disturbance, Move, ReferenceLimits
 from antisway._sensing_tables import SENSING_TABLES
 from antisway.presets import table1_move
-from antisway.scenario import GAIN_FIELDS, GAIN_SETS, MAX_MOVES, MAX_TABLE_ROWS, Scenario, disturbance_dict
+from antisway.scenario import _OWN_CONFIG, GAIN_SETS, MAX_MOVES, MAX_TABLE_ROWS, Scenario, disturbance_dict
+from antisway.scenario import _child_classes as _gain_children
 
 __all__ = ["FILE_TABLES", "ScenarioFileError"]
 
@@ -54,6 +55,14 @@ _DIST_KEYS = {
     "table": ("times", "values"),
 }
 _INITIAL_KEYS = ("q", "qd")
+
+
+def _gain_keys(fam: str) -> Tuple[str, ...]:
+    """The keys of ``[gains.FAMILY]``: the configuration's fields but T (the scenario's), then its
+    nested configurations (but nominal, the scenario's)."""
+    return tuple(f["name"] for f in _OWN_CONFIG[fam].fields() if f["name"] != "T") + tuple(_gain_children(fam))
+
+
 #: Every table of a scenario file by dotted path ("" is the top level, "reference.moves[]" each
 #: table of that array), with the keys it accepts. The readers take their keys from here, and the
 #: tests derive their unknown-key cases from it. [disturbance] accepts the keys of its kind only
@@ -68,7 +77,9 @@ FILE_TABLES: Dict[str, Tuple[str, ...]] = {
     "reference.moves[]": _MOVE_KEYS,
     "disturbance": ("kind",) + tuple(k for keys in _DIST_KEYS.values() for k in keys),
     "gains": tuple(GAIN_SETS),
-    **{f"gains.{fam}": tuple(GAIN_FIELDS[fam]) for fam in GAIN_SETS},
+    **{f"gains.{fam}": _gain_keys(fam) for fam in GAIN_SETS},
+    **{f"gains.{fam}.{name}": tuple(f["name"] for f in cls.fields())
+       for fam in GAIN_SETS for name, cls in _gain_children(fam).items()},
     **SENSING_TABLES,
 }
 #: Keys that went away, with what replaces them (said instead of "unknown key").

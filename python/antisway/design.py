@@ -25,7 +25,7 @@ from antisway._core import (
 __all__ = ["DESIGNED_FIELDS", "ESTIMATOR_NOISE_FIELDS", "design", "design_rules", "designed_gains",
            "designed_noise", "format_design"]
 
-#: The fields each family's design sets, beside ``max_force`` (the drive's limit, when it has one).
+#: The fields each family's design sets, beside ``limit.max_force`` (the drive's limit, when it has one).
 DESIGNED_FIELDS: Dict[str, Tuple[str, ...]] = {
     "asmc_tde": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
     "smc_sac": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
@@ -101,7 +101,7 @@ def designed_gains(nominal: CraneParams, T: float = 0.002,
                 continue
             table[k] = v
         if limit is not None:
-            table["max_force"] = list(limit)
+            table["limit"] = {"max_force": list(limit)}
         out[fam] = table
     return out
 

@@ -26,10 +26,8 @@ from antisway._core import (
     ActuatorConfig,
     EstimatorConfig,
     SensorConfig,
-    ActuatorLimit,
     CraneParams,
     Disturbance,
-    FaultPolicy,
     Move,
     OnlineReference,
     QuinticReference,
@@ -47,7 +45,6 @@ __all__ = [
     "DEFAULT_GAINS",
     "DEFAULT_NOISE_SEED",
     "DEFAULT_NOISE_STDDEV",
-    "GAIN_FIELDS",
     "GAIN_SETS",
     "MAX_SAMPLES",
     "MAX_SUBSTEPS",
@@ -84,20 +81,50 @@ _OWN_CONFIG = {"asmc_tde": SlidingModeConfig, "smc_sac": SlidingModeConfig, "tde
                "shaped_pd": ShapedPdConfig}
 
 
-def _gain_fields(family: str) -> Dict[str, Tuple[str, Dict[str, Any]]]:
-    """The keys a ``[gains.FAMILY]`` table may set: every field of the family's configuration
-    table except ``T`` (the scenario's), then the fields of its ActuatorLimit and FaultPolicy,
-    each with the nested member it belongs to ("" for the configuration itself)."""
+def _child_classes(family: str) -> Dict[str, Any]:
+    """The nested configurations a ``[gains.FAMILY]`` table may hold (its limit and faults; the
+    nominal plant is the scenario's), by name, from the C++ configuration tree."""
     own = _OWN_CONFIG[family]
-    out: Dict[str, Tuple[str, Dict[str, Any]]] = {f["name"]: ("", f) for f in own.fields() if f["name"] != "T"}
-    out.update({f["name"]: ("limit", f) for f in ActuatorLimit.fields()})
-    out.update({f["name"]: ("faults", f) for f in FaultPolicy.fields()})
+    return {m["name"]: getattr(_core, m["type"]) for m in own.members() if m["name"] != "nominal"}
+
+
+def moved_gain_key(family: str, key: str) -> Union[str, None]:
+    """Where a key of a flat ``[gains.FAMILY]`` table now lives (``"faults.max_hold_samples"``),
+    or None when it is not a field of one of the family's nested configurations.
+
+    Parameters
+    ----------
+    family : str
+        A controller family of :data:`GAIN_SETS`.
+    key : str
+        The key.
+
+    Returns
+    -------
+    str or None
+    """
+    for name, cls in _child_classes(family).items():
+        if any(f["name"] == key for f in cls.fields()):
+            return f"{name}.{key}"
+    return None
+
+
+def merged(base: Mapping[str, Any], over: Mapping[str, Any]) -> Dict[str, Any]:
+    """``base`` with the keys of ``over``; a nested table merges into the nested table of base.
+
+    Parameters
+    ----------
+    base, over : mapping
+        Plain data.
+
+    Returns
+    -------
+    dict
+    """
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = merged(out[k], v) if isinstance(v, Mapping) and isinstance(out.get(k), Mapping) else v
     return out
-
-
-#: Every key of every ``[gains.FAMILY]`` table with the configuration member it sets and its
-#: field description (unit, range, default), read from the C++ field tables.
-GAIN_FIELDS: Dict[str, Dict[str, Tuple[str, Dict[str, Any]]]] = {fam: _gain_fields(fam) for fam in GAIN_SETS}
 
 
 def _defaults_of(family: str, keys: Tuple[str, ...]) -> Dict[str, Any]:
@@ -175,6 +202,8 @@ def plain(v: Any) -> Any:
         return [float(x) for x in v.tolist()]
     if isinstance(v, (list, tuple)):
         return [plain(x) for x in v]
+    if isinstance(v, Mapping):
+        return {k: plain(x) for k, x in v.items()}
     if isinstance(v, np.floating):
         return float(v)
     if isinstance(v, np.integer):
@@ -323,7 +352,8 @@ class Scenario:
         Seed of every random element (the white noise), 0 <= seed < 2**64.
     gains : dict, optional
         ``{"asmc_tde": {...}, "smc_sac": {...}, "tde_lqr": {...}, "shaped_pd": {...}}``:
-        configuration fields per controller family (:data:`GAIN_FIELDS`). The fields not given
+        configuration fields per controller family, nested as the configuration nests them
+        (``{"Q": [...], "faults": {"max_hold_samples": 3}}``). The fields not given
         are designed from ``nominal``, ``T`` and ``actuator`` (:func:`antisway.design.designed_gains`:
         Table 1, this project's TDE-LQR weights and the PID gains on the lab crane); after
         construction this attribute holds both, :attr:`given_gains` what was given. ``T`` and
@@ -423,14 +453,14 @@ class Scenario:
             for k in over:
                 if k in ("T", "nominal"):
                     raise ValueError(f"Scenario.gains[{fam!r}] may not set {k!r}: it comes from the scenario")
-                if k not in GAIN_FIELDS[fam]:
-                    raise ValueError(f"Scenario.gains[{fam!r}] has an unknown field {k!r} "
-                                     f"(known: {', '.join(GAIN_FIELDS[fam])})")
-            given[fam] = {k: plain(v) for k, v in over.items()}
-            clean[fam] = {**clean[fam], **given[fam]}
+                if moved_gain_key(fam, k):
+                    raise ValueError(f"Scenario.gains[{fam!r}] has {k!r}, a field of its nested configuration: "
+                                     f"write it as {moved_gain_key(fam, k)!r}")
+            given[fam] = plain(over)
+            clean[fam] = merged(clean[fam], given[fam])
         set_("gains", clean)
         set_("_given_gains", given)
-        for fam in GAIN_SETS:  # validate now, not at the first run
+        for fam in GAIN_SETS:  # validate now, not at the first run (the C++ reader names the key)
             self.controller_config(fam)
         # ... and by construction where the configuration's checks cannot tell: the LQR design
         # of TDE-LQR (weights such as R = 1e-300 pass every range and have no gain).
@@ -458,9 +488,9 @@ class Scenario:
             for key, value, bound, unit in where:
                 lim = float(getattr(faults, bound))
                 if value > lim:
-                    raise ValueError(f"gains.{fam}.{bound} = {lim:g} {unit} is below {key} (magnitude {value:g} "
-                                     f"{unit}): the {fam} controller would refuse every sample beyond it and latch a "
-                                     f"fault; raise {bound} or change {key}")
+                    raise ValueError(f"gains.{fam}.faults.{bound} = {lim:g} {unit} is below {key} (magnitude "
+                                     f"{value:g} {unit}): the {fam} controller would refuse every sample beyond it "
+                                     f"and latch a fault; raise {bound} or change {key}")
 
     # -- derived ---------------------------------------------------------------------------
     @property
@@ -545,11 +575,9 @@ class Scenario:
         """
         if family not in CONFIG_FACTORIES:
             raise ValueError(f"unknown controller family {family!r} (known: {', '.join(GAIN_SETS)})")
-        parts: Dict[str, Dict[str, Any]] = {"": {}, "limit": {}, "faults": {}}
-        for k, v in self.gains.get(family, {}).items():
-            parts[GAIN_FIELDS[family][k][0]][k] = v
-        return CONFIG_FACTORIES[family](**parts[""], T=self.T, nominal=self.nominal,
-                                        limit=ActuatorLimit(**parts["limit"]), faults=FaultPolicy(**parts["faults"]))
+        data = merged(CONFIG_FACTORIES[family]().to_dict(deep=True), self.gains.get(family, {}))
+        data.update(T=self.T, nominal=self.nominal)
+        return _OWN_CONFIG[family].from_dict(data)
 
     def replace(self, **changes: Any) -> "Scenario":
         """A copy with the given fields changed (validated like the constructor).
@@ -606,7 +634,7 @@ class Scenario:
             "initial": {"q": plain(self.q0), "qd": plain(self.qd0)},
             "reference": reference,
             "disturbance": disturbance_dict(self.disturbance),
-            "gains": {fam: {k: plain(v) for k, v in g.items()} for fam, g in self.gains.items()},
+            "gains": {fam: plain(g) for fam, g in self.gains.items()},
             **sensing_tables(self.sensors, self.estimator, self.actuator),
         }
 

@@ -20,7 +20,8 @@ from antisway.design import designed_noise
 from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario_fields, table1_move
 from antisway.scenario import (
     CONFIG_FACTORIES,
-    GAIN_FIELDS,
+    merged,
+    moved_gain_key,
     GAIN_SETS,
     HALF_PI,
     MAX_DESCRIPTION_LENGTH,
@@ -44,6 +45,7 @@ from antisway._scenario_tables import (
     _core_reason,
     _field_value,
     _file_key,
+    _gain_children,
     _read_disturbance,
     _read_reference,
     _Reader,
@@ -167,16 +169,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     g = r.table(doc, "gains", FILE_TABLES["gains"])
     gains = base.given_gains  # the rest are designed for the file's nominal crane
     for fam in GAIN_SETS:
-        t = r.table(g, f"gains.{fam}", FILE_TABLES[f"gains.{fam}"])
-        for k, v in t.items():
-            member, spec = GAIN_FIELDS[fam][k]
-            val = _field_value(r, v, f"gains.{fam}.{k}", spec)
-            try:  # the C++ range check of that one field, reported as the file's key
-                cfg = CONFIG_FACTORIES[fam]()
-                (getattr(cfg, member).replace(**{k: val}) if member else cfg.replace(**{k: val}))
-            except ConfigError as exc:
-                raise r.fail(f"gains.{fam}.{k}", _core_reason(exc)) from None
-            gains.setdefault(fam, {})[k] = val
+        if fam in g:
+            gains[fam] = merged(gains.get(fam, {}), _read_gains(r, g, fam))
     kw["gains"] = gains
     kw.update(read_sensing(r, doc, base, _field_value, _core_reason, crane=kw.get("plant", base.plant)))
     if "estimator" in kw or preset is not None:  # the noise densities not given: designed for the nominal
@@ -189,6 +183,38 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
         raise r.fail(_file_key(exc), str(exc)) from None
     except ValueError as exc:  # a combination of keys (a fault bound below a goal): the message names both
         raise r.fail("-", str(exc)) from None
+
+
+def _read_gains(r: _Reader, g: Dict[str, Any], fam: str) -> Dict[str, Any]:
+    """The ``[gains.FAMILY]`` table and its nested ``limit`` and ``faults`` tables: each key a field
+    of the family's configuration (or of the nested one), checked by its C++ range; a key of a
+    nested configuration written flat is refused with the key it moved to."""
+    for k in g[fam] if isinstance(g[fam], dict) else ():
+        moved = moved_gain_key(fam, k)
+        if moved:
+            raise r.fail(f"gains.{fam}.{k}", f"moved to gains.{fam}.{moved} (its own table [gains.{fam}."
+                                             f"{moved.split('.')[0]}]; antisway migrate rewrites the file)")
+    t = r.table(g, f"gains.{fam}", FILE_TABLES[f"gains.{fam}"])
+    out: Dict[str, Any] = {}
+    for k, v in t.items():
+        key = f"gains.{fam}.{k}"
+        child = _gain_children(fam).get(k)
+        if child is None:
+            out[k] = _checked_value(r, v, key, CONFIG_FACTORIES[fam](), k)
+            continue
+        nested = r.table(t, key, FILE_TABLES[key])
+        out[k] = {n: _checked_value(r, x, f"{key}.{n}", child(), n) for n, x in nested.items()}
+    return out
+
+
+def _checked_value(r: _Reader, v: Any, key: str, cfg: Any, field: str) -> Any:
+    """A TOML value of one field of cfg's table, of the field's kind and within its C++ range."""
+    val = _field_value(r, v, key, next(f for f in type(cfg).fields() if f["name"] == field))
+    try:
+        cfg.replace(**{field: val})
+    except ConfigError as exc:
+        raise r.fail(key, _core_reason(exc)) from None
+    return val
 
 
 def _plant_preset(r: _Reader, doc: Dict[str, Any]) -> Optional[str]:
@@ -238,11 +264,15 @@ def load_scenario(path: PathLike) -> Scenario:
         stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]  # one value per control period T
         # harmonic: amplitude, omega [rad/s], phase [rad] (6 each; phase default 0)
         # table: times = [...], values = [[6 numbers], ...] (one row per time)
-        [gains.asmc_tde]              # SlidingModeConfig fields (docs/configuration.md) but T,
-        Lambda = [1.5, 2.5]           # plus the ActuatorLimit and FaultPolicy fields
+        [gains.asmc_tde]              # SlidingModeConfig fields (docs/configuration.md) but T
+        Lambda = [1.5, 2.5]
+        [gains.asmc_tde.limit]        # its ActuatorLimit ...
+        max_force = [800, 800]
+        [gains.asmc_tde.faults]       # ... and FaultPolicy, nested as in C++ (any family)
+        max_hold_samples = 3
         [gains.smc_sac]
         Lambda = [10, 13]
-        [gains.tde_lqr]               # TdeLqrConfig fields but T, plus ActuatorLimit, FaultPolicy
+        [gains.tde_lqr]               # TdeLqrConfig fields but T
         Q = [400, 40, 200, 200, 20, 20]
         [gains.shaped_pd]             # ShapedPdConfig fields but T (the PID of zv_pd, zvd_pd, ei_pd, pd)
         Kp = [625, 1125]

@@ -68,3 +68,15 @@ def test_an_unreadable_or_invalid_file_exits_2_saying_why(tmp_path, capsys, name
     assert main(["migrate", str(tmp_path / name)]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.startswith("antisway migrate: ") and message in captured.err
+
+
+def test_a_flat_limit_or_fault_key_moves_into_its_own_table():
+    old = "[gains.tde_lqr]\nQ = [400, 40, 200, 200, 20, 20]  # LQR weights\nmax_hold_samples = 3\nmax_force = [800.0, 800.0]\n"
+    with pytest.raises(ScenarioFileError, match=r"gains\.tde_lqr\.max_hold_samples: moved to gains\.tde_lqr\.faults\.max_hold_samples"):
+        scenario_from_toml(old)
+    text, notes = migrate_text(old)
+    assert "# LQR weights" in text and "[gains.tde_lqr.faults]" in text and "[gains.tde_lqr.limit]" in text
+    assert notes == ["gains.tde_lqr.max_hold_samples moved to gains.tde_lqr.faults.max_hold_samples",
+                     "gains.tde_lqr.max_force moved to gains.tde_lqr.limit.max_force"]
+    cfg = scenario_from_toml(text).controller_config("tde_lqr")
+    assert cfg.faults.max_hold_samples == 3 and list(cfg.limit.max_force) == [800.0, 800.0]

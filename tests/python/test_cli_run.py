@@ -41,7 +41,7 @@ def test_one_diverged_controller_of_several_exits_1_and_is_named(tmp_path, capsy
 @pytest.mark.parametrize("order", ["tde_lqr,asmc_tde", "asmc_tde,tde_lqr"])
 def test_a_completed_run_with_faulty_samples_exits_1_and_is_named(tmp_path, capsys, order):
     # TDE-LQR calls every swing rate above 0.01 rad/s implausible: it completes, with faulty samples
-    rate = scenario_file(tmp_path, "rate", "[gains.tde_lqr]\nmax_abs_rate = 0.01\n")
+    rate = scenario_file(tmp_path, "rate", "[gains.tde_lqr.faults]\nmax_abs_rate = 0.01\n")
     assert _run([rate, "--controllers", order], tmp_path) == 1
     failed = [ln for ln in capsys.readouterr().err.splitlines() if " failed: " in ln]
     assert len(failed) == 1 and failed[0].startswith("antisway run: tde_lqr failed: completed (")

@@ -45,8 +45,8 @@ def test_the_drives_force_limit_is_designed_into_every_family():
     sc = crane_scenario("gantry_40t")
     drive = antisway.actuator_preset("industrial").replace(max_force=[50e3, 120e3])
     g = sc.replace(actuator=drive).gains
-    assert all(g[fam]["max_force"] == [50e3, 120e3] for fam in g)
-    assert "max_force" not in sc.gains["tde_lqr"]
+    assert all(g[fam]["limit"]["max_force"] == [50e3, 120e3] for fam in g)
+    assert "limit" not in sc.gains["tde_lqr"]
 
 
 def test_plant_preset_in_a_file_brings_the_crane_its_move_and_limits():

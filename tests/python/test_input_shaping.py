@@ -157,7 +157,7 @@ def test_every_shaped_controller_brings_scenario1_home(name):
 
 
 def test_shaped_pd_config_comes_from_the_scenario_gains():
-    sc = antisway.scenario1().replace(gains={"shaped_pd": {"Kp": [900.0, 1500.0], "max_force": [80.0, 80.0]}})
+    sc = antisway.scenario1().replace(gains={"shaped_pd": {"Kp": [900.0, 1500.0], "limit": {"max_force": [80.0, 80.0]}}})
     c = antisway.make_controller("ei_pd", sc)
     assert list(c.config.Kp) == [900.0, 1500.0]
     assert list(c.config.limit.max_force) == [80.0, 80.0]

@@ -82,7 +82,7 @@ def test_kind_none_replaces_the_base_disturbance():
 
 
 def test_gain_fields_of_the_actuator_limit_and_flags():
-    sc = scenario_from_toml("[gains.asmc_tde]\nmax_force = [inf, 50]\n[gains.shaped_pd]\ninertia_feedforward = false")
+    sc = scenario_from_toml("[gains.asmc_tde.limit]\nmax_force = [inf, 50]\n[gains.shaped_pd]\ninertia_feedforward = false")
     assert list(sc.controller_config("asmc_tde").limit.max_force)[1] == 50.0
     assert sc.gains["shaped_pd"]["inertia_feedforward"] is False
 

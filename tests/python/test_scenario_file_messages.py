@@ -76,11 +76,12 @@ CASES = [
     # [gains]
     "gains = 1", "[gains.tde]\nLambda = [1, 2]", "[gains.asmc_tde]\nLamda = [1, 2]",
     "[gains.asmc_tde]\nLambda = [1.5, -2.5]", "[gains.asmc_tde]\nM_const = [0.7]", "[gains.asmc_tde]\nLambda = 2",
-    "[gains.smc_sac]\nmax_hold_samples = 2.5", "[gains.smc_sac]\nmax_hold_samples = -1",
+    "[gains.smc_sac.faults]\nmax_hold_samples = 2.5", "[gains.smc_sac.faults]\nmax_hold_samples = -1",
+    "[gains.smc_sac]\nmax_hold_samples = 2", "[gains.smc_sac]\nfaults = 2", "[gains.smc_sac.faults]\nmax_hold = 2",
     '[gains.smc_sac]\nswitching = "smooth"', "[gains.smc_sac]\nswitching = 1",
     "[gains.tde_lqr]\nR = 0", "[gains.tde_lqr]\nQ = [0, 0, 0, 0, 0, 0]", '[gains.tde_lqr]\nR = "x"',
     '[disturbance]\nkind = "white_noise"\nstddev = [1, 1, 1, 1, 1]',
-    "[gains.asmc_tde]\nmax_force = [-1, 1.0]", "[gains.asmc_tde]\nmax_abs_position = -1",
+    "[gains.asmc_tde.limit]\nmax_force = [-1, 1.0]", "[gains.asmc_tde.faults]\nmax_abs_position = -1",
     "[gains.shaped_pd]\ninertia_feedforward = 1", '[gains.shaped_pd]\nfriction_feedforward = "yes"',
     # [sensors], [estimator], [actuator]: a range the C++ field check refuses (names the file's key)
     "[sensors]\nlatency = [0, 0, 0, 0, 0, 2]", "[estimator]\nmax_coast = 11.0", "[actuator]\nlag = [0, -1]",

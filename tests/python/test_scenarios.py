@@ -242,7 +242,8 @@ def _err(text: str) -> ScenarioFileError:
     ("[plant]\nm2 = [6]", "plant.m2", "must be a number"),
     ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 entries"),
     ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q[4]", "must be a number"),
-    ("[gains.smc_sac]\nmax_hold_samples = 2.5", "gains.smc_sac.max_hold_samples", "integer"),
+    ("[gains.smc_sac.faults]\nmax_hold_samples = 2.5", "gains.smc_sac.faults.max_hold_samples", "integer"),
+    ("[gains.smc_sac]\nmax_hold_samples = 2", "gains.smc_sac.max_hold_samples", "moved to gains.smc_sac.faults.max_hold_samples"),
     ('[gains.smc_sac]\nswitching = "smooth"', "gains.smc_sac.switching", "must be one of"),
     ("plant = 3", "plant", "must be a table"),
     ("duration = -1", "duration", "> 0"),
@@ -338,16 +339,16 @@ def test_mutated_files_load_or_raise_scenario_file_error():
 # -- a fault bound below the scenario's own positions is refused when the file is read ------------
 
 @pytest.mark.parametrize("text, keys", [
-    ('[gains.tde_lqr]\nmax_abs_position = 1\n[reference]\ngoal = [5, 0]\n',
-     ("gains.tde_lqr.max_abs_position", "reference.goal")),
-    ('[gains.asmc_tde]\nmax_abs_position = 2\n[[reference.moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
+    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\ngoal = [5, 0]\n',
+     ("gains.tde_lqr.faults.max_abs_position", "reference.goal")),
+    ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[reference.moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
      '[[reference.moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
-     ("gains.asmc_tde.max_abs_position", "reference.moves[1].goal")),
-    ('[gains.tde_lqr]\nmax_abs_position = 1\n[reference]\nstart = [2, 0]\ngoal = [0.5, 0]\n',
-     ("gains.tde_lqr.max_abs_position", "reference.start")),
-    ('[gains.smc_sac]\nmax_abs_angle = 0.04\n', ("gains.smc_sac.max_abs_angle", "initial.q[2]")),
-    ('[gains.shaped_pd]\nmax_abs_velocity = 0.5\n[initial]\nqd = [1, 0, 0, 0, 0, 0]\n',
-     ("gains.shaped_pd.max_abs_velocity", "initial.qd[0]")),
+     ("gains.asmc_tde.faults.max_abs_position", "reference.moves[1].goal")),
+    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\nstart = [2, 0]\ngoal = [0.5, 0]\n',
+     ("gains.tde_lqr.faults.max_abs_position", "reference.start")),
+    ('[gains.smc_sac.faults]\nmax_abs_angle = 0.04\n', ("gains.smc_sac.faults.max_abs_angle", "initial.q[2]")),
+    ('[gains.shaped_pd.faults]\nmax_abs_velocity = 0.5\n[initial]\nqd = [1, 0, 0, 0, 0, 0]\n',
+     ("gains.shaped_pd.faults.max_abs_velocity", "initial.qd[0]")),
 ])
 def test_a_fault_bound_below_the_scenarios_own_state_is_refused_naming_both_keys(text, keys):
     with pytest.raises(ScenarioFileError) as e:
@@ -356,7 +357,7 @@ def test_a_fault_bound_below_the_scenarios_own_state_is_refused_naming_both_keys
 
 
 def test_a_fault_bound_at_the_goal_is_accepted():
-    sc = scenario_from_toml('base = "scenario1"\n[gains.tde_lqr]\nmax_abs_position = 3\n', "s.toml")
+    sc = scenario_from_toml('base = "scenario1"\n[gains.tde_lqr.faults]\nmax_abs_position = 3\n', "s.toml")
     assert sc.controller_config("tde_lqr").faults.max_abs_position == 3.0
 
 

@@ -2,8 +2,11 @@
 
 A key that was renamed or retired is refused by :func:`antisway.load_scenario`, with the key
 that replaces it named. This verb rewrites such a file: each retired key (the table
-``_RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says, and
-everything else, comments and layout included, is kept (tomlkit edits the document in place).
+``_RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says, and a
+field of a controller's limit or fault policy written flat in ``[gains.FAMILY]`` moves into
+``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where the C++ configuration nests it).
+Everything else, comments and layout included, is kept (tomlkit edits the document in place;
+the comment on the line of a moved or removed key does not follow it).
 The result is checked by reading it as a scenario before it is printed.
 """
 
@@ -17,7 +20,7 @@ from typing import Any, Callable, Dict, List, Tuple
 import tomlkit
 
 from antisway.cli._common import fail
-from antisway.scenario import MAX_FILE_BYTES, MAX_SUBSTEPS, TABLE1_T
+from antisway.scenario import GAIN_SETS, MAX_FILE_BYTES, MAX_SUBSTEPS, TABLE1_T, moved_gain_key
 from antisway.scenario_file import scenario_from_toml
 
 __all__ = ["MIGRATIONS", "add_parser", "main", "migrate_text"]
@@ -43,6 +46,26 @@ def _hold_period(doc: Any, notes: List[str]) -> None:
     old = table["hold_period"]
     del table["hold_period"]
     notes.append(f"disturbance.hold_period = {old!r} dropped: white noise is held per control period T")
+
+
+def _nest_gains(doc: Any, notes: List[str]) -> None:
+    """A field of a controller's nested configuration written flat in ``[gains.FAMILY]``
+    (``max_hold_samples``) moves into the nested table (``[gains.FAMILY.faults]``)."""
+    gains = doc.get("gains")
+    for fam in GAIN_SETS if hasattr(gains, "keys") else ():
+        table = gains.get(fam)
+        if not hasattr(table, "keys"):
+            continue
+        for key in list(table.keys()):
+            moved = moved_gain_key(fam, key)
+            if not moved:
+                continue
+            child, name = moved.split(".")
+            if child not in table:
+                table[child] = tomlkit.table()
+            table[child][name] = table[key]
+            del table[key]
+            notes.append(f"gains.{fam}.{key} moved to gains.{fam}.{moved}")
 
 
 #: How each retired key is rewritten (the keys of _RETIRED; a test checks they are the same).
@@ -85,6 +108,7 @@ def migrate_text(text: str) -> Tuple[str, List[str]]:
     for key, rewrite in MIGRATIONS.items():
         if _present(doc, key):
             rewrite(doc, notes)
+    _nest_gains(doc, notes)
     return tomlkit.dumps(doc), notes
 
 
