@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import math
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import antisway
-from antisway.presets import scenario1, scenario2
+from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario, scenario1, scenario2
 from antisway.scenario import Scenario
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario, scenario_from_toml
 
@@ -160,6 +161,18 @@ def test_toml_round_trip(make, tmp_path):
     p = tmp_path / f"{sc.name}.toml"
     p.write_text(sc.to_toml(), encoding="utf-8")
     assert load_scenario(p) == sc
+
+
+DOCS = Path(__file__).resolve().parents[2] / "docs"
+PRESET_MAKERS = {**PRESETS, **{f"crane_{n}": (lambda n=n: crane_scenario(n)) for n in CRANE_PRESETS}}
+
+
+@pytest.mark.parametrize("make", [*PRESET_MAKERS.values(), *(lambda p=p: load_scenario(p) for p in sorted(
+    [*DOCS.glob("scenarios/*.toml"), *DOCS.glob("tuned/*.toml")]))],
+    ids=[*PRESET_MAKERS, *(p.name for p in sorted([*DOCS.glob("scenarios/*.toml"), *DOCS.glob("tuned/*.toml")]))])
+def test_every_preset_and_scenario_file_in_docs_reads_back_equal_from_its_toml(make):
+    sc = make()
+    assert scenario_from_toml(sc.to_toml()) == sc
 
 
 def test_to_toml_is_written_by_tomli_w_and_parses_back_to_to_dict():
