@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -39,6 +39,163 @@ class ConfigError(ValueError):
         ...
     def __reduce__(self):
         ...
+class State:
+    """
+    The state of the plant: coordinates [x, y, th1, th2, th3, th4] and their rates.
+    
+    The initial state of a run (SimulationConfig.initial); the simulator checks its
+    positions and angles against the run's limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    q : array_like, shape (6,), optional
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4]; range: each finite; default: [0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0].
+    qd : array_like, shape (6,), optional
+        Rates of the coordinates [m/s, m/s, rad/s x 4]; range: each finite; default: [0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> State:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        State
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> State:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        State
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def qd(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Rates of the coordinates [m/s, m/s, rad/s x 4]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
 class CraneParams:
     """
     Physical parameters of the crane (Table 1 plus the friction and damping the paper omits).
@@ -129,6 +286,32 @@ class CraneParams:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> CraneParams:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        CraneParams
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -190,13 +373,14 @@ class CraneParams:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def M1(self) -> float:
@@ -357,6 +541,32 @@ class FaultPolicy:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> FaultPolicy:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        FaultPolicy
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -418,13 +628,14 @@ class FaultPolicy:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_abs_angle(self) -> float:
@@ -503,6 +714,32 @@ class ActuatorLimit:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ActuatorLimit:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ActuatorLimit
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -564,13 +801,14 @@ class ActuatorLimit:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -628,6 +866,32 @@ class ReferenceLimits:
             'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
             hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
             choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> ReferenceLimits:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ReferenceLimits
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
         """
     @staticmethod
     def members() -> list:
@@ -691,13 +955,14 @@ class ReferenceLimits:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -775,6 +1040,32 @@ class RealtimeLoopConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> RealtimeLoopConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        RealtimeLoopConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -836,13 +1127,14 @@ class RealtimeLoopConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def cpu(self) -> int:
@@ -973,6 +1265,32 @@ class SlidingModeConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SlidingModeConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SlidingModeConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1055,13 +1373,14 @@ class SlidingModeConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def Gamma(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1185,6 +1504,32 @@ class TdeLqrConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> TdeLqrConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        TdeLqrConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1246,13 +1591,14 @@ class TdeLqrConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1345,6 +1691,32 @@ class ShaperConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ShaperConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ShaperConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1406,13 +1778,14 @@ class ShaperConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def ei_tolerance(self) -> float:
@@ -1495,6 +1868,32 @@ class ShapedPdConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ShapedPdConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ShapedPdConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -1556,13 +1955,14 @@ class ShapedPdConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def Kd(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2240,101 +2640,6 @@ class MeasurementFault(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
-class ControlOutput:
-    """
-    What one update() of a controller gives, immutable.
-    
-    On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
-    are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
-    What s, e and f_hat hold depends on the controller (see its update()).
-    
-    Attributes
-    ----------
-    force, unclipped, s, e, e_a, f_hat : numpy.ndarray, shape (2,)
-        The command after and before the actuator limit [N], the sliding surface, the combined
-        error, the tracking error q_a - q_r [m] and the lumped-term estimate [N].
-    qdd_est : numpy.ndarray, shape (6,)
-        Acceleration estimate of the TDE buffer.
-    speed : numpy.ndarray, shape (2,)
-        Trolley speed command of a speed-commanded drive [m/s] (NaN from a force-only controller).
-    reference : ReferenceSample
-        The reference sample update() was given.
-    status : ControlStatus
-    fault : MeasurementFault
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def to_dict(self) -> dict:
-        """
-        Return the fields as a dict (also the pickle state).
-        
-        Returns
-        -------
-        dict
-            One entry per field, by name.
-        """
-    @property
-    def e(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Combined error (the controller's update() says what it holds).
-        """
-    @property
-    def e_a(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Tracking error q_a - q_r [m].
-        """
-    @property
-    def f_hat(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Lumped-term estimate [N] (see the controller's update()).
-        """
-    @property
-    def fault(self) -> MeasurementFault:
-        """
-        Why the sample was rejected (NONE if it was accepted).
-        """
-    @property
-    def force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Command to apply, [Fx, Fy] [N] (after the actuator limit).
-        """
-    @property
-    def qdd_est(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Acceleration estimate of the TDE buffer, shape (6,).
-        """
-    @property
-    def reference(self) -> ReferenceSample:
-        """
-        The reference sample update() was given.
-        """
-    @property
-    def s(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Sliding surface (the controller's update() says what it holds).
-        """
-    @property
-    def speed(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Trolley speed command [m/s]; NaN from a force-only controller.
-        """
-    @property
-    def status(self) -> ControlStatus:
-        """
-        OK, SATURATED, HOLDING_FORCE or FAULT.
-        """
-    @property
-    def unclipped(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        The law's command before the actuator limit [N].
-        """
 class Controller:
     """
     Real-time controller interface; subclass it to write a controller in Python.
@@ -2368,7 +2673,7 @@ class Controller:
         """
         Clear the history and a latched fault; the next update() is treated as the first sample.
         """
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2390,11 +2695,25 @@ class Controller:
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is NaN for a controller without a sliding surface.
-            e is NaN if not computed.
-            f_hat is NaN if not computed.
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface (NaN for a controller without one).
+            e : numpy.ndarray, shape (2,)
+                Combined error (NaN if not computed).
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate (NaN if not computed).
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2438,13 +2757,13 @@ class AsmcTde(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[SlidingModeConfig]:
         ...
     def __init__(self, config: SlidingModeConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2466,11 +2785,25 @@ class AsmcTde(Controller):
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e : numpy.ndarray, shape (2,)
+                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2481,7 +2814,7 @@ class AsmcTde(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        The config it was built with.
+        The configuration (SlidingModeConfig).
         """
 class SmcSac(Controller):
     """
@@ -2511,13 +2844,13 @@ class SmcSac(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[str, SlidingModeConfig]:
         ...
     def __init__(self, reading: str = 'model', config: SlidingModeConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2539,11 +2872,25 @@ class SmcSac(Controller):
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            f_hat is f_a as the nominal model sees it ('model'), zero ('plain') [N].
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e : numpy.ndarray, shape (2,)
+                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                f_a as the nominal model sees it ('model'), zero ('plain') [N].
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2554,12 +2901,12 @@ class SmcSac(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        The config it was built with.
+        The configuration (SlidingModeConfig).
         """
     @property
     def reading(self) -> str:
         """
-        The reading it was built with.
+        The reading of f_a: 'model' or 'plain'.
         """
 class TdeLqr(Controller):
     """
@@ -2589,13 +2936,13 @@ class TdeLqr(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[TdeLqrConfig]:
         ...
     def __init__(self, config: TdeLqrConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2617,11 +2964,25 @@ class TdeLqr(Controller):
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is the outer loop's correction K z, logged in place of a surface [m/s^2].
-            e is the tracking error q_a - q_r, as e_a [m].
-            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                The outer loop's correction K z, logged in place of a surface [m/s^2].
+            e : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r, as e_a [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2632,7 +2993,7 @@ class TdeLqr(Controller):
     @property
     def config(self) -> TdeLqrConfig:
         """
-        The config it was built with.
+        The configuration (TdeLqrConfig).
         """
     @property
     def design_weights(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2680,21 +3041,13 @@ class ShapedPd(Controller):
     ConfigError
         If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
     """
-    def __copy__(self) -> ShapedPd:
-        """
-        A copy with the full state (TDE history, held force, latch).
-        """
-    def __deepcopy__(self, memo: dict) -> ShapedPd:
-        """
-        A copy with the full state (TDE history, held force, latch).
-        """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[ShapedPdConfig]:
         ...
     def __init__(self, config: ShapedPdConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2716,11 +3069,25 @@ class ShapedPd(Controller):
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is NaN (no sliding surface).
-            e is the tracking error against the shaped reference, q_a - q_s [m].
-            f_hat is NaN (no estimate).
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                NaN (no sliding surface).
+            e : numpy.ndarray, shape (2,)
+                Tracking error against the shaped reference, q_a - q_s [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                NaN (no estimate).
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2731,7 +3098,7 @@ class ShapedPd(Controller):
     @property
     def config(self) -> ShapedPdConfig:
         """
-        The config it was built with.
+        The configuration (ShapedPdConfig).
         """
     @property
     def delay(self) -> float:
@@ -2769,21 +3136,13 @@ class ShapedAsmcTde(Controller):
     ConfigError
         If a configuration is invalid.
     """
-    def __copy__(self) -> ShapedAsmcTde:
-        """
-        A copy with the full state (TDE history, held force, latch).
-        """
-    def __deepcopy__(self, memo: dict) -> ShapedAsmcTde:
-        """
-        A copy with the full state (TDE history, held force, latch).
-        """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[SlidingModeConfig, ShaperConfig]:
         ...
     def __init__(self, config: SlidingModeConfig = ..., shaper: ShaperConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         Compute the force of one control sample.
         
@@ -2805,11 +3164,25 @@ class ShapedAsmcTde(Controller):
         
         Returns
         -------
-        ControlOutput
-            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+        dict
+            force : numpy.ndarray, shape (2,)
+                Command to apply, [Fx, Fy] [N] (after the actuator limit).
+            unclipped : numpy.ndarray, shape (2,)
+                The law's command before the actuator limit [N].
+            s : numpy.ndarray, shape (2,)
+                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e : numpy.ndarray, shape (2,)
+                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            e_a : numpy.ndarray, shape (2,)
+                Tracking error q_a - q_r [m].
+            f_hat : numpy.ndarray, shape (2,)
+                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
+            qdd_est : numpy.ndarray, shape (6,)
+                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
+            status : ControlStatus
+                OK, SATURATED, HOLDING_FORCE or FAULT.
+            fault : MeasurementFault
+                Why the sample was rejected (NONE if it was accepted).
         
         Raises
         ------
@@ -2820,7 +3193,7 @@ class ShapedAsmcTde(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        The config it was built with.
+        ASMC-TDE's configuration (SlidingModeConfig).
         """
     @property
     def delay(self) -> float:
@@ -2840,7 +3213,7 @@ class ShapedAsmcTde(Controller):
     @property
     def shaper(self) -> ShaperConfig:
         """
-        The shaper it was built with.
+        The shaper's configuration (ShaperConfig).
         """
 class SensorConfig:
     """
@@ -2912,6 +3285,32 @@ class SensorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SensorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SensorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -2973,13 +3372,14 @@ class SensorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def bias(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3089,6 +3489,32 @@ class ActuatorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> ActuatorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ActuatorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3150,13 +3576,14 @@ class ActuatorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def dead_time(self) -> float:
@@ -3265,6 +3692,32 @@ class EstimatorConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> EstimatorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        EstimatorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3326,13 +3779,14 @@ class EstimatorConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def acceleration_noise(self) -> float:
@@ -3551,6 +4005,32 @@ class Move:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> Move:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        Move
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3612,13 +4092,14 @@ class Move:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def at(self) -> float:
@@ -3655,21 +4136,18 @@ class SimulationConfig:
     divergence_angle : float, optional
         A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
         and finite; default: 1.5707963267948966.
+    reference_start : array_like, shape (2,), optional
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
+        default: [0.0, 0.0].
     plant : CraneParams, optional
         The true plant (may differ from the controller's nominal one); default: CraneParams().
-    q0 : array_like, shape (6,), optional
-        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below
-        divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
-    qd0 : array_like, shape (6,), optional
-        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+    initial : State, optional
+        The initial state of the plant (angles below divergence_angle); default: State().
     disturbance : Disturbance, optional
         External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
         Disturbance().
-    reference_start : array_like, shape (2,), optional
-        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
     moves : sequence of Move, optional
-        Goals for the reference generator, in order of their time (Move, or a dict of its fields);
-        default: [].
+        Goals for the reference generator, in order of their time; default: [].
     reference_limits : ReferenceLimits, optional
         Limits for the moves whose duration is derived; default: ReferenceLimits().
     sensors : SensorConfig, optional
@@ -3712,6 +4190,32 @@ class SimulationConfig:
             choice). The members beyond the table are listed by members().
         """
     @staticmethod
+    def from_dict(data: typing.Any) -> SimulationConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SimulationConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
     def members() -> list:
         """
         Return the members beyond the field table (nested configurations and the like).
@@ -3725,7 +4229,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3781,7 +4285,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., disturbance: Disturbance | dict = ..., reference_start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3809,13 +4313,14 @@ class SimulationConfig:
         Parameters
         ----------
         deep : bool, optional
-            Also turn the nested configurations (and lists of them) into dicts (default False).
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
         
         Returns
         -------
         dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector), then the
-            other members (nested configurations, or their dicts when deep).
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
     def actuator(self) -> ActuatorConfig:
@@ -3843,24 +4348,19 @@ class SimulationConfig:
         What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
         """
     @property
+    def initial(self) -> State:
+        """
+        The initial state of the plant (angles below divergence_angle); default: State().
+        """
+    @property
     def moves(self) -> list[Move]:
         """
-        Goals for the reference generator, in order of their time (Move, or a dict of its fields); default: [].
+        Goals for the reference generator, in order of their time; default: [].
         """
     @property
     def plant(self) -> CraneParams:
         """
         The true plant (may differ from the controller's nominal one); default: CraneParams().
-        """
-    @property
-    def q0(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad x 4], finite, angles below divergence_angle; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
-        """
-    @property
-    def qd0(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Initial rates [m/s, m/s, rad/s x 4], finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
     def reference_limits(self) -> ReferenceLimits:
@@ -3870,7 +4370,7 @@ class SimulationConfig:
     @property
     def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        The reference holds here until the first move [m], finite; default: [0.0, 0.0].
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
     @property
     def sensors(self) -> SensorConfig:
@@ -3881,138 +4381,6 @@ class SimulationConfig:
     def substeps(self) -> int:
         """
         RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000]; default: 4.
-        """
-class SimulationSummary:
-    """
-    How one closed-loop run ended, immutable: what _simulate returns beside the log.
-    
-    Attributes
-    ----------
-    samples : int
-        Rows written (fewer than the arrays hold if the run stopped early).
-    status : SimulationStatus
-        How the run ended.
-    reason : str
-        Why it stopped early (empty when completed).
-    t_end : float
-        Time of the last row [s].
-    faulty_samples, saturated_samples : int
-        Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
-    moves_applied, moves_limited : int
-        Moves given to the reference generator; of those, derived durations that could not meet a
-        limit.
-    dropped_readings : int
-        Sensor samples that read NaN (all channels).
-    estimator_coasting, estimator_faults : int
-        Rows whose EstimatorStatus was COASTING, FAULT.
-    actuator_limited : int
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-    period : float
-        The control period T of the run [s].
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def from_dict(d: dict) -> SimulationSummary:
-        """
-        Build a summary from to_dict()'s keys.
-        
-        A key left out keeps its default (0, COMPLETED, '', a NaN period).
-        
-        Parameters
-        ----------
-        d : dict
-            As to_dict() gives it (status as a SimulationStatus or its int).
-        
-        Returns
-        -------
-        SimulationSummary
-        
-        Raises
-        ------
-        ValueError
-            An unknown key, or a value of the wrong type or range (named).
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def to_dict(self) -> dict:
-        """
-        Return the fields as a dict (also the pickle state).
-        
-        Returns
-        -------
-        dict
-            One entry per field, by name.
-        """
-    @property
-    def actuator_limited(self) -> int:
-        """
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-        """
-    @property
-    def dropped_readings(self) -> int:
-        """
-        Sensor samples that read NaN (all channels).
-        """
-    @property
-    def estimator_coasting(self) -> int:
-        """
-        Rows whose EstimatorStatus was COASTING.
-        """
-    @property
-    def estimator_faults(self) -> int:
-        """
-        Rows whose EstimatorStatus was FAULT.
-        """
-    @property
-    def faulty_samples(self) -> int:
-        """
-        Rows whose controller status was neither OK nor SATURATED.
-        """
-    @property
-    def moves_applied(self) -> int:
-        """
-        Moves given to the reference generator.
-        """
-    @property
-    def moves_limited(self) -> int:
-        """
-        Of the moves, derived durations that could not meet a limit.
-        """
-    @property
-    def period(self) -> float:
-        """
-        The control period T of the run [s].
-        """
-    @property
-    def reason(self) -> str:
-        """
-        Why the run stopped early (empty when completed).
-        """
-    @property
-    def samples(self) -> int:
-        """
-        Rows written.
-        """
-    @property
-    def saturated_samples(self) -> int:
-        """
-        Rows whose force was clipped.
-        """
-    @property
-    def status(self) -> SimulationStatus:
-        """
-        How the run ended.
-        """
-    @property
-    def t_end(self) -> float:
-        """
-        Time of the last row [s].
         """
 class CranePreset:
     """
@@ -4241,12 +4609,38 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     -------
     dict
         arrays : dict of numpy.ndarray
-            One entry per signal of log_signals(), by its name: one row per control sample k,
-            shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
-            only when the sensing is not ideal (config.estimator.kind not 'truth', or
-            config.actuator not ideal).
-        summary : SimulationSummary
-            How the run ended: samples written, status, reason, the fault and limit counts, period.
+            One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
+            s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
+            under the applied force; status, fault (n,), uint8 codes of ControlStatus and
+            MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
+            (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
+            the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
+            controller was given; applied (n, 2), the drive's force over the first RK4 step;
+            estimator_status (n,), uint8 EstimatorStatus codes.
+        samples : int
+            Rows written (fewer than the arrays hold if the run stopped early).
+        status : SimulationStatus
+            How the run ended.
+        reason : str
+            Why it stopped early (empty when completed).
+        t_end : float
+            Time of the last row [s].
+        faulty_samples : int
+            Rows whose controller status was neither OK nor SATURATED.
+        saturated_samples : int
+            Rows whose force was clipped.
+        moves_applied : int
+            Moves given to the reference generator.
+        moves_limited : int
+            Of those, derived durations that could not meet a limit.
+        dropped_readings : int
+            Sensor samples that read NaN (all channels).
+        estimator_coasting, estimator_faults : int
+            Rows whose EstimatorStatus was COASTING, FAULT.
+        actuator_limited : int
+            RK4 steps in which a drive limit (force, rate, speed) acted.
+        period : float
+            The control period T of the run [s].
     
     Raises
     ------
@@ -4307,7 +4701,7 @@ def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
     float
         The relative residual.
     """
-def coriolis(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+def coriolis(params: CraneParams, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
     
@@ -4425,7 +4819,7 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
     ConfigError
         A value out of range, or a design a controller refuses.
     """
-def forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None) -> numpy.typing.NDArray[numpy.float64]:
+def forward_dynamics(params: CraneParams, q: typing.Any, qd: typing.Any, force: typing.Any, disturbance: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
     
@@ -4453,7 +4847,7 @@ def forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.Array
         If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
         message names the argument), or M(q) is singular or the result not finite.
     """
-def gravity(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+def gravity(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Gravity vector G(q) = dV/dq of eq. 2.
     
@@ -4502,19 +4896,7 @@ def limits() -> dict:
         max_plant_step : float
             Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
     """
-def log_signals() -> list:
-    """
-    The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
-    
-    Returns
-    -------
-    list of dict
-        One dict per signal: name (its key in _simulate's arrays), width (values per row),
-        dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
-        with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
-        coordinate, '{i}' the 1-based index; empty: not a column) and doc.
-    """
-def mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+def mass_matrix(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Inertia matrix M(q) of eq. 2.
     
@@ -4577,7 +4959,7 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     ValueError
         If params is not a CraneParams.
     """
-def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
+def potential_energy(params: CraneParams, q: typing.Any) -> float:
     """
     Potential energy V, zero at the trolley plane.
     
@@ -4625,7 +5007,7 @@ def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.flo
     ValueError
         If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
     """
-def resistance(params: CraneParams, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Friction and air resistance U_f(qd) of eq. 1-2.
     
@@ -4805,7 +5187,7 @@ def tde_lqr_period_scale(T: typing.SupportsFloat | typing.SupportsIndex) -> floa
     float
         s(T), at least 1.
     """
-def total_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
+def total_energy(params: CraneParams, q: typing.Any, qd: typing.Any) -> float:
     """
     Kinetic plus potential energy E = T + V.
     
@@ -4859,7 +5241,7 @@ def with_scaled_losses(params: CraneParams, friction_fraction_x: typing.Supports
     -------
     CraneParams
     """
-def zero_dynamics_matrix(params: CraneParams, l1n: typing.SupportsFloat | typing.SupportsIndex | None = None, l2n: typing.SupportsFloat | typing.SupportsIndex | None = None) -> numpy.typing.NDArray[numpy.float64]:
+def zero_dynamics_matrix(params: CraneParams, l1n: typing.Any = None, l2n: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.
     
