@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -2640,6 +2640,101 @@ class MeasurementFault(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
+class ControlOutput:
+    """
+    What one update() of a controller gives, immutable.
+    
+    On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
+    are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
+    What s, e and f_hat hold depends on the controller (see its update()).
+    
+    Attributes
+    ----------
+    force, unclipped, s, e, e_a, f_hat : numpy.ndarray, shape (2,)
+        The command after and before the actuator limit [N], the sliding surface, the combined
+        error, the tracking error q_a - q_r [m] and the lumped-term estimate [N].
+    qdd_est : numpy.ndarray, shape (6,)
+        Acceleration estimate of the TDE buffer.
+    speed : numpy.ndarray, shape (2,)
+        Trolley speed command of a speed-commanded drive [m/s] (NaN from a force-only controller).
+    reference : ReferenceSample
+        The reference sample update() was given.
+    status : ControlStatus
+    fault : MeasurementFault
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def e(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Combined error (the controller's update() says what it holds).
+        """
+    @property
+    def e_a(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Tracking error q_a - q_r [m].
+        """
+    @property
+    def f_hat(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Lumped-term estimate [N] (see the controller's update()).
+        """
+    @property
+    def fault(self) -> MeasurementFault:
+        """
+        Why the sample was rejected (NONE if it was accepted).
+        """
+    @property
+    def force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Command to apply, [Fx, Fy] [N] (after the actuator limit).
+        """
+    @property
+    def qdd_est(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration estimate of the TDE buffer, shape (6,).
+        """
+    @property
+    def reference(self) -> ReferenceSample:
+        """
+        The reference sample update() was given.
+        """
+    @property
+    def s(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Sliding surface (the controller's update() says what it holds).
+        """
+    @property
+    def speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Trolley speed command [m/s]; NaN from a force-only controller.
+        """
+    @property
+    def status(self) -> ControlStatus:
+        """
+        OK, SATURATED, HOLDING_FORCE or FAULT.
+        """
+    @property
+    def unclipped(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The law's command before the actuator limit [N].
+        """
 class Controller:
     """
     Real-time controller interface; subclass it to write a controller in Python.
@@ -2673,7 +2768,7 @@ class Controller:
         """
         Clear the history and a latched fault; the next update() is treated as the first sample.
         """
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2695,25 +2790,11 @@ class Controller:
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                Sliding surface (NaN for a controller without one).
-            e : numpy.ndarray, shape (2,)
-                Combined error (NaN if not computed).
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                Lumped-term estimate (NaN if not computed).
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is NaN for a controller without a sliding surface.
+            e is NaN if not computed.
+            f_hat is NaN if not computed.
         
         Raises
         ------
@@ -2757,13 +2838,13 @@ class AsmcTde(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple[SlidingModeConfig]:
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, config: SlidingModeConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2785,25 +2866,11 @@ class AsmcTde(Controller):
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e : numpy.ndarray, shape (2,)
-                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
         
         Raises
         ------
@@ -2814,7 +2881,7 @@ class AsmcTde(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        The configuration (SlidingModeConfig).
+        The config it was built with.
         """
 class SmcSac(Controller):
     """
@@ -2844,13 +2911,13 @@ class SmcSac(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple[str, SlidingModeConfig]:
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, reading: str = 'model', config: SlidingModeConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2872,25 +2939,11 @@ class SmcSac(Controller):
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e : numpy.ndarray, shape (2,)
-                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                f_a as the nominal model sees it ('model'), zero ('plain') [N].
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            f_hat is f_a as the nominal model sees it ('model'), zero ('plain') [N].
         
         Raises
         ------
@@ -2901,12 +2954,12 @@ class SmcSac(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        The configuration (SlidingModeConfig).
+        The config it was built with.
         """
     @property
     def reading(self) -> str:
         """
-        The reading of f_a: 'model' or 'plain'.
+        The reading it was built with.
         """
 class TdeLqr(Controller):
     """
@@ -2936,13 +2989,13 @@ class TdeLqr(Controller):
         """
         A copy with the full state (TDE history, held force, latch).
         """
-    def __getstate__(self) -> tuple[TdeLqrConfig]:
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, config: TdeLqrConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2964,25 +3017,11 @@ class TdeLqr(Controller):
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                The outer loop's correction K z, logged in place of a surface [m/s^2].
-            e : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r, as e_a [m].
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is the outer loop's correction K z, logged in place of a surface [m/s^2].
+            e is the tracking error q_a - q_r, as e_a [m].
+            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
         
         Raises
         ------
@@ -2993,7 +3032,7 @@ class TdeLqr(Controller):
     @property
     def config(self) -> TdeLqrConfig:
         """
-        The configuration (TdeLqrConfig).
+        The config it was built with.
         """
     @property
     def design_weights(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3041,13 +3080,21 @@ class ShapedPd(Controller):
     ConfigError
         If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
     """
-    def __getstate__(self) -> tuple[ShapedPdConfig]:
+    def __copy__(self) -> ShapedPd:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> ShapedPd:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, config: ShapedPdConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -3069,25 +3116,11 @@ class ShapedPd(Controller):
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                NaN (no sliding surface).
-            e : numpy.ndarray, shape (2,)
-                Tracking error against the shaped reference, q_a - q_s [m].
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                NaN (no estimate).
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is NaN (no sliding surface).
+            e is the tracking error against the shaped reference, q_a - q_s [m].
+            f_hat is NaN (no estimate).
         
         Raises
         ------
@@ -3098,7 +3131,7 @@ class ShapedPd(Controller):
     @property
     def config(self) -> ShapedPdConfig:
         """
-        The configuration (ShapedPdConfig).
+        The config it was built with.
         """
     @property
     def delay(self) -> float:
@@ -3136,13 +3169,21 @@ class ShapedAsmcTde(Controller):
     ConfigError
         If a configuration is invalid.
     """
-    def __getstate__(self) -> tuple[SlidingModeConfig, ShaperConfig]:
+    def __copy__(self) -> ShapedAsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> ShapedAsmcTde:
+        """
+        A copy with the full state (TDE history, held force, latch).
+        """
+    def __getstate__(self) -> tuple:
         ...
     def __init__(self, config: SlidingModeConfig = ..., shaper: ShaperConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -3164,25 +3205,11 @@ class ShapedAsmcTde(Controller):
         
         Returns
         -------
-        dict
-            force : numpy.ndarray, shape (2,)
-                Command to apply, [Fx, Fy] [N] (after the actuator limit).
-            unclipped : numpy.ndarray, shape (2,)
-                The law's command before the actuator limit [N].
-            s : numpy.ndarray, shape (2,)
-                Sliding surface s = ed + Gamma e (eq. 8) [m/s].
-            e : numpy.ndarray, shape (2,)
-                Combined error e = q_a - q_r - q_lu (eq. 7) [m].
-            e_a : numpy.ndarray, shape (2,)
-                Tracking error q_a - q_r [m].
-            f_hat : numpy.ndarray, shape (2,)
-                Lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
-            qdd_est : numpy.ndarray, shape (6,)
-                Acceleration estimate of the TDE buffer [m/s^2, m/s^2, rad/s^2 x 4].
-            status : ControlStatus
-                OK, SATURATED, HOLDING_FORCE or FAULT.
-            fault : MeasurementFault
-                Why the sample was rejected (NONE if it was accepted).
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is the sliding surface s = ed + Gamma e (eq. 8) [m/s].
+            e is the combined error e = q_a - q_r - q_lu (eq. 7) [m].
+            f_hat is the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].
         
         Raises
         ------
@@ -3193,7 +3220,7 @@ class ShapedAsmcTde(Controller):
     @property
     def config(self) -> SlidingModeConfig:
         """
-        ASMC-TDE's configuration (SlidingModeConfig).
+        The config it was built with.
         """
     @property
     def delay(self) -> float:
@@ -3213,7 +3240,7 @@ class ShapedAsmcTde(Controller):
     @property
     def shaper(self) -> ShaperConfig:
         """
-        The shaper's configuration (ShaperConfig).
+        The shaper it was built with.
         """
 class SensorConfig:
     """
@@ -4382,6 +4409,138 @@ class SimulationConfig:
         """
         RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000]; default: 4.
         """
+class SimulationSummary:
+    """
+    How one closed-loop run ended, immutable: what _simulate returns beside the log.
+    
+    Attributes
+    ----------
+    samples : int
+        Rows written (fewer than the arrays hold if the run stopped early).
+    status : SimulationStatus
+        How the run ended.
+    reason : str
+        Why it stopped early (empty when completed).
+    t_end : float
+        Time of the last row [s].
+    faulty_samples, saturated_samples : int
+        Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+    moves_applied, moves_limited : int
+        Moves given to the reference generator; of those, derived durations that could not meet a
+        limit.
+    dropped_readings : int
+        Sensor samples that read NaN (all channels).
+    estimator_coasting, estimator_faults : int
+        Rows whose EstimatorStatus was COASTING, FAULT.
+    actuator_limited : int
+        RK4 steps in which a drive limit (force, rate, speed) acted.
+    period : float
+        The control period T of the run [s].
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def from_dict(d: dict) -> SimulationSummary:
+        """
+        Build a summary from to_dict()'s keys.
+        
+        A key left out keeps its default (0, COMPLETED, '', a NaN period).
+        
+        Parameters
+        ----------
+        d : dict
+            As to_dict() gives it (status as a SimulationStatus or its int).
+        
+        Returns
+        -------
+        SimulationSummary
+        
+        Raises
+        ------
+        ValueError
+            An unknown key, or a value of the wrong type or range (named).
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def actuator_limited(self) -> int:
+        """
+        RK4 steps in which a drive limit (force, rate, speed) acted.
+        """
+    @property
+    def dropped_readings(self) -> int:
+        """
+        Sensor samples that read NaN (all channels).
+        """
+    @property
+    def estimator_coasting(self) -> int:
+        """
+        Rows whose EstimatorStatus was COASTING.
+        """
+    @property
+    def estimator_faults(self) -> int:
+        """
+        Rows whose EstimatorStatus was FAULT.
+        """
+    @property
+    def faulty_samples(self) -> int:
+        """
+        Rows whose controller status was neither OK nor SATURATED.
+        """
+    @property
+    def moves_applied(self) -> int:
+        """
+        Moves given to the reference generator.
+        """
+    @property
+    def moves_limited(self) -> int:
+        """
+        Of the moves, derived durations that could not meet a limit.
+        """
+    @property
+    def period(self) -> float:
+        """
+        The control period T of the run [s].
+        """
+    @property
+    def reason(self) -> str:
+        """
+        Why the run stopped early (empty when completed).
+        """
+    @property
+    def samples(self) -> int:
+        """
+        Rows written.
+        """
+    @property
+    def saturated_samples(self) -> int:
+        """
+        Rows whose force was clipped.
+        """
+    @property
+    def status(self) -> SimulationStatus:
+        """
+        How the run ended.
+        """
+    @property
+    def t_end(self) -> float:
+        """
+        Time of the last row [s].
+        """
 class CranePreset:
     """
     A named crane with its standard move and reference limits.
@@ -4609,38 +4768,12 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     -------
     dict
         arrays : dict of numpy.ndarray
-            One row per control sample k: t (n,) [s]; q, qd (n, 6); q_ref, qd_ref, qdd_ref, force,
-            s, e, f_hat (n, 2); disturbance (n, 6), D(t_k); qdd (n, 6), the true plant acceleration
-            under the applied force; status, fault (n,), uint8 codes of ControlStatus and
-            MeasurementFault. q, qd are the true plant state. When the sensing is not ideal
-            (config.estimator.kind not 'truth', or config.actuator not ideal) also: reading (n, 6),
-            the sensors' readings (NaN: dropped or not measured); q_est, qd_est (n, 6), what the
-            controller was given; applied (n, 2), the drive's force over the first RK4 step;
-            estimator_status (n,), uint8 EstimatorStatus codes.
-        samples : int
-            Rows written (fewer than the arrays hold if the run stopped early).
-        status : SimulationStatus
-            How the run ended.
-        reason : str
-            Why it stopped early (empty when completed).
-        t_end : float
-            Time of the last row [s].
-        faulty_samples : int
-            Rows whose controller status was neither OK nor SATURATED.
-        saturated_samples : int
-            Rows whose force was clipped.
-        moves_applied : int
-            Moves given to the reference generator.
-        moves_limited : int
-            Of those, derived durations that could not meet a limit.
-        dropped_readings : int
-            Sensor samples that read NaN (all channels).
-        estimator_coasting, estimator_faults : int
-            Rows whose EstimatorStatus was COASTING, FAULT.
-        actuator_limited : int
-            RK4 steps in which a drive limit (force, rate, speed) acted.
-        period : float
-            The control period T of the run [s].
+            One entry per signal of log_signals(), by its name: one row per control sample k,
+            shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
+            only when the sensing is not ideal (config.estimator.kind not 'truth', or
+            config.actuator not ideal).
+        summary : SimulationSummary
+            How the run ended: samples written, status, reason, the fault and limit counts, period.
     
     Raises
     ------
@@ -4701,7 +4834,7 @@ def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
     float
         The relative residual.
     """
-def coriolis(params: CraneParams, q: typing.Any, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def coriolis(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
     
@@ -4819,7 +4952,7 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
     ConfigError
         A value out of range, or a design a controller refuses.
     """
-def forward_dynamics(params: CraneParams, q: typing.Any, qd: typing.Any, force: typing.Any, disturbance: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+def forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
     
@@ -4847,7 +4980,7 @@ def forward_dynamics(params: CraneParams, q: typing.Any, qd: typing.Any, force: 
         If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
         message names the argument), or M(q) is singular or the result not finite.
     """
-def gravity(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def gravity(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Gravity vector G(q) = dV/dq of eq. 2.
     
@@ -4896,7 +5029,19 @@ def limits() -> dict:
         max_plant_step : float
             Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
     """
-def mass_matrix(params: CraneParams, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def log_signals() -> list:
+    """
+    The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
+    
+    Returns
+    -------
+    list of dict
+        One dict per signal: name (its key in _simulate's arrays), width (values per row),
+        dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
+        with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+        coordinate, '{i}' the 1-based index; empty: not a column) and doc.
+    """
+def mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Inertia matrix M(q) of eq. 2.
     
@@ -4959,7 +5104,7 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     ValueError
         If params is not a CraneParams.
     """
-def potential_energy(params: CraneParams, q: typing.Any) -> float:
+def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
     """
     Potential energy V, zero at the trolley plane.
     
@@ -5007,7 +5152,7 @@ def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.flo
     ValueError
         If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
     """
-def resistance(params: CraneParams, qd: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+def resistance(params: CraneParams, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Friction and air resistance U_f(qd) of eq. 1-2.
     
@@ -5187,7 +5332,7 @@ def tde_lqr_period_scale(T: typing.SupportsFloat | typing.SupportsIndex) -> floa
     float
         s(T), at least 1.
     """
-def total_energy(params: CraneParams, q: typing.Any, qd: typing.Any) -> float:
+def total_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
     """
     Kinetic plus potential energy E = T + V.
     
@@ -5241,7 +5386,7 @@ def with_scaled_losses(params: CraneParams, friction_fraction_x: typing.Supports
     -------
     CraneParams
     """
-def zero_dynamics_matrix(params: CraneParams, l1n: typing.Any = None, l2n: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+def zero_dynamics_matrix(params: CraneParams, l1n: typing.SupportsFloat | typing.SupportsIndex | None = None, l2n: typing.SupportsFloat | typing.SupportsIndex | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.
     
