@@ -246,21 +246,24 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
         The client's executor and a description of the scheduler. The client, and a cluster
         started here, are closed when the block ends.
     """
-    from dask.distributed import Client, LocalCluster  # optional dependency (the ``cluster`` extra)
+    from dask.distributed import Client
 
     with contextlib.ExitStack() as stack:
         quiet = logging.getLogger("distributed")
         stack.callback(quiet.setLevel, quiet.level)  # runs last: after the cluster is closed
         cluster = None
-        if scheduler == "local" or scheduler.startswith("local:"):
-            n = int(scheduler.partition(":")[2] or workers or os.cpu_count() or 1)
-            cluster = stack.enter_context(LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                       dashboard_address=":0"))  # any free port, never 8787
-            client = stack.enter_context(Client(cluster))
-        else:
-            client = stack.enter_context(Client(scheduler))
-        n_workers = len(client.scheduler_info().get("workers", {}))
         try:
+            if scheduler == "local" or scheduler.startswith("local:"):
+                n = int(scheduler.partition(":")[2] or workers or os.cpu_count() or 1)
+                # A start cut off by a signal would leave worker processes that the cluster
+                # neither lists nor can close (its close then fails on an assertion): a signal of
+                # the command line waits for the start to finish, then ends them below.
+                with deferred():
+                    cluster = stack.enter_context(_local_cluster(n))
+                client = stack.enter_context(Client(cluster))
+            else:
+                client = stack.enter_context(Client(scheduler))
+            n_workers = len(client.scheduler_info().get("workers", {}))
             yield DaskExecutor(client.get_executor(),
                                f"dask.distributed scheduler {client.scheduler.address} ({n_workers} workers)")
         except BaseException as exc:
@@ -268,6 +271,14 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
                 quiet.setLevel(logging.CRITICAL)  # until it is closed: its connections closing are expected
                 _stop_local_cluster(cluster)
             raise
+
+
+def _local_cluster(n: int) -> Any:
+    """A LocalCluster of ``n`` single-threaded worker processes, its HTTP server (dashboard) on
+    any free port, never 8787."""
+    from dask.distributed import LocalCluster  # optional dependency (the ``cluster`` extra)
+
+    return LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
 
 
 def _stop_local_cluster(cluster: Any) -> None:

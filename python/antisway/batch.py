@@ -72,6 +72,8 @@ def simulate_many(
     Exception
         The first failing run (in input order) re-raises its exception once every submitted
         run has finished.
+    KeyboardInterrupt
+        Ctrl-C: after the runs in flight (a C++ run cannot stop midway); the rest are cancelled.
     """
     items = list(scenarios)
     if run is None:  # read and checked here, before any run (simulate would read them anyway)
@@ -83,7 +85,22 @@ def simulate_many(
         check_logs_budget([s for s in items if isinstance(s, Scenario)],
                           len(items) if run is None else workers_of(ex), "simulate_many")
         controllers = [_own_controller(controller) for _ in items]
-        return _collect([ex.submit(fn, s, c) for s, c in zip(items, controllers)])
+        return _run_all(ex, fn, items, controllers)
+
+
+def _run_all(ex: Executor, fn: Callable[[Any, ControllerSpec], Any], items: List[Any],
+             controllers: List[ControllerSpec]) -> List[Any]:
+    """Submit every run and collect the results; on an interruption (Ctrl-C) the runs not
+    started are cancelled, on a given executor too, so that only the runs in flight remain."""
+    futures: List["Future[Any]"] = []
+    try:
+        for s, c in zip(items, controllers):
+            futures.append(ex.submit(fn, s, c))
+        return _collect(futures)
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        raise
 
 
 def _own_controller(controller: ControllerSpec) -> ControllerSpec:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import _thread
 import multiprocessing
 import sys
 import threading
@@ -91,6 +92,35 @@ def test_given_thread_pool_is_used_and_left_running():
     assert all(n != threading.main_thread().name for n in names)
     for s, g in zip(items, got):
         assert same_run(antisway.simulate(s), g)
+
+
+def test_an_interruption_cancels_the_runs_not_started_on_a_given_executor():
+    started = []
+    submitted = threading.Event()
+    release = threading.Event()
+
+    class Pool(ThreadPoolExecutor):
+        def submit(self, fn, /, *args, **kwargs):
+            f = super().submit(fn, *args, **kwargs)
+            self.count = getattr(self, "count", 0) + 1
+            if self.count == 8:
+                submitted.set()
+            return f
+
+    def run(s, c):
+        started.append(s)
+        if s == 0:
+            submitted.wait(60)
+            _thread.interrupt_main()  # Ctrl-C while the caller waits for the results
+        elif s == 1:
+            release.wait(60)  # in flight when the interruption is raised
+        return s
+
+    with Pool(max_workers=1) as ex:
+        with pytest.raises(KeyboardInterrupt):
+            simulate_many(range(8), "pd", executor=ex, run=run)
+        release.set()
+    assert set(started) <= {0, 1}, f"runs started after the interruption: {sorted(set(started) - {0, 1})}"
 
 
 def test_process_pool_executor():

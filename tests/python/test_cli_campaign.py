@@ -155,6 +155,26 @@ def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, dash
     assert "Traceback" not in err
 
 
+@pytest.mark.parametrize("sig, rc", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+def test_a_signal_while_a_local_dask_cluster_starts_is_a_clean_interruption(tmp_path, dashboard_port_taken,
+                                                                              sig, rc):
+    cfg = tmp_path / "busy.toml"
+    cfg.write_text(BUSY)
+    proc = start_in_own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--scheduler", "local:2",
+                                 "--no-figures"])
+    # 3: the command and the first worker processes; the cluster up holds 2 nannies and 2 workers
+    wait_for_members(proc.pid, 3, proc)
+    running = len(session_members(proc.pid))
+    left = left_after(proc, sig, within=3.0)
+    assert left == [], f"{len(left)} of {running} processes still alive 3 s after the signal"
+    with proc.stderr:
+        err = proc.stderr.read()
+    assert "runs (" not in err  # the campaign had not started
+    assert "Traceback" not in err and "AssertionError" not in err
+    assert proc.returncode == rc
+    assert err.strip().splitlines()[-1] == f"antisway campaign: {'terminated' if rc == 143 else 'interrupted'}"
+
+
 def test_an_interrupted_campaign_resumes_to_the_same_table(tmp_path, monkeypatch, capsys):
     cfg = tmp_path / "c.toml"
     cfg.write_text(TINY_CAMPAIGN)
