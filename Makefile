@@ -25,7 +25,7 @@ help:
 	@echo "make test  - the same set-up, then ctest and pytest"
 	@echo "make test-sanitize - C++ tests under ASan + UBSan;  make fuzz - libFuzzer + atheris (FUZZ_SECONDS=60)"
 	@echo "make test-tsan - the threaded C++ tests (Mailbox, RealtimeLoop) under ThreadSanitizer"
-	@echo "make mutation - mutation testing of the C++ core and of the Python metrics/claims/scenario-file/controller modules ($(OUT)/mutation/)"
+	@echo "make mutation - mutation testing of the C++ core and of every Python module, seeded samples ($(OUT)/mutation/)"
 
 # Debian packages, installed only when one is missing (needs root, as on a fresh machine).
 deps:
@@ -134,9 +134,13 @@ MUTATION_SEED ?= 8484
 mutation: mutation-py mutation-cpp
 	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
 
+# Python: a seeded draw of PY_MUTANTS mutants from every module of python/antisway, each run
+# against its module's tests (tests/mutation/py_mutants.py --list shows which).
+PY_MUTANTS ?= 300
+PY_MUTATION_SEED ?= 3030
 mutation-py: install
 	$(VPY) -m pip install -q -r requirements-mutation.txt
-	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation
+	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation --sample $(PY_MUTANTS) --seed $(PY_MUTATION_SEED)
 
 # Two stages on the same sources: every mutant against the bounds-checked build, then the
 # survivors again against AddressSanitizer + UBSan (as make test-sanitize runs the suite in CI).

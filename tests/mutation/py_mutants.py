@@ -1,8 +1,17 @@
 #!/usr/bin/env python3
-"""Mutation testing of the Python modules that decide what the report says: metrics, claims,
-the scenario-file reader and controller selection, with mutmut (requirements-mutation.txt).
+"""Mutation testing of the Python package (every module of python/antisway), with mutmut
+(requirements-mutation.txt).
 
-Run by ``make mutation`` (docs/reliability.md, "Mutation testing"). Each group below is
+Two ways to run (docs/mutation.md):
+
+* ``--sample N --seed S`` (what ``make mutation-py`` runs): every mutant of every module is
+  generated once, N of them are drawn (the N whose SHA-256 of ``S:name`` is smallest, so the
+  draw is reproducible and a module's edit changes it by that module's mutants only), and the
+  drawn mutants of each module run against that module's tests (:func:`tests_of`), in that
+  module's own scratch copy. The score is given per module and in total.
+* ``--groups``: the four groups below, every mutant of each (the earlier measurements).
+
+Run by ``make mutation`` (docs/reliability.md, "Mutation testing"). Each group (or module) is
 mutated in its own scratch copy of the package (``build/mutation/py/GROUP/src/antisway``, the
 installed ``_core`` extension copied beside the sources) and tested with its own fast subset of
 the suite; the real sources are never touched, and a full run starts from an empty scratch.
@@ -22,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import glob
+import hashlib
 import json
 import os
 import shutil
@@ -31,7 +41,7 @@ import sysconfig
 import time
 import tomllib
 from pathlib import Path
-from typing import Dict, List, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -44,6 +54,18 @@ GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
                       ("test_scenarios.py", "test_scenario_schema.py", "test_scenario_file_messages.py",
                        "test_scenario_file_edges.py", "test_reliability.py")),
     "controllers": (("python/antisway/controllers.py",), ("test_controllers.py",)),
+}
+#: modules whose tests are not named after them (path below python/antisway -> test files).
+OWN_TESTS: Dict[str, Tuple[str, ...]] = {
+    "__init__.py": ("test_imports.py",),
+    "experiments/__init__.py": ("test_imports.py",),
+    "_interrupt.py": ("test_cli_run.py", "test_cli_campaign.py", "test_cli_tune.py"),
+    "_sensing_tables.py": ("test_sensing.py",),
+    "experiments/compare_runs.py": ("test_cli_compare.py",),
+    "experiments/report.py": ("test_cli_run.py", "test_beyond.py"),
+    "experiments/shaping.py": ("test_input_shaping.py",),
+    "simulation.py": ("test_results.py", "test_hardening.py"),
+    "stability.py": ("test_metrics.py", "test_results.py"),
 }
 #: mutant name -> {"change": ..., "reason": ...}: the survivors that are equivalent.
 EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
@@ -59,6 +81,37 @@ def _core_extension() -> Path:
     return Path(found[0])
 
 
+def modules() -> List[str]:
+    """Every module of the package, as a path from the repository's root."""
+    return sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "python" / "antisway").rglob("*.py"))
+
+
+def tests_of(module: str) -> Tuple[str, ...]:
+    """The test files of a module: ``test_STEM.py`` and ``test_STEM_*.py`` (STEM without a
+    leading underscore), ``test_cli_VERB.py`` for ``cli/VERB.py`` and ``test_cli.py`` for the
+    CLI's shared parts, the tests of its group above; failing all of those, every test file
+    that imports it."""
+    tests_dir = ROOT / "tests" / "python"
+    rel = module.removeprefix("python/antisway/")
+    stem = Path(rel).stem.lstrip("_")
+    if rel.startswith("cli/"):
+        names = [f"test_cli_{stem}.py"] if stem not in ("init__", "main__", "common") else ["test_cli.py"]
+        names += [f"test_cli_{stem.split('_')[0]}.py", "test_cli.py"]
+    else:
+        names = [f"test_{stem}.py", f"test_{stem}s.py"] + sorted(p.name for p in tests_dir.glob(f"test_{stem}_*.py"))
+    for group_modules, group_tests in GROUPS.values():
+        if module in group_modules:
+            names += list(group_tests)
+    names += list(OWN_TESTS.get(rel, ()))
+    found = tuple(dict.fromkeys(n for n in names if (tests_dir / n).exists()))
+    if found:
+        return found
+    dotted = ("antisway." + rel.removesuffix(".py").replace("/", ".")).removesuffix(".__init__")
+    parent, _, leaf = dotted.rpartition(".")
+    needles = (dotted, f"from {parent} import {leaf}")
+    return tuple(sorted(p.name for p in tests_dir.glob("test_*.py") if any(n in p.read_text() for n in needles)))
+
+
 def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...]) -> None:
     """The package as ``src/antisway`` (mutmut's layout) with ``_core`` beside it, the tests, and a
     pyproject.toml with the project's pytest options and this group's mutmut section."""
@@ -66,6 +119,9 @@ def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...]) -> No
         shutil.rmtree(work)
     shutil.copytree(ROOT / "python" / "antisway", work / "src" / "antisway", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy2(_core_extension(), work / "src" / "antisway")
+    fmus = _core_extension().parent / "fmu"  # the built FMUs, installed beside the package's modules
+    if fmus.is_dir():
+        shutil.copytree(fmus, work / "src" / "antisway" / "fmu")
     shutil.copytree(ROOT / "tests" / "python", work / "tests" / "python", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copytree(ROOT / "docs", work / "docs")
     only = [m.replace("python/antisway/", "src/antisway/") for m in modules]
@@ -80,14 +136,16 @@ def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...]) -> No
         f"pytest_add_cli_args_test_selection = {json.dumps([f'tests/python/{t}' for t in tests])}\n")
 
 
-def _results(work: Path) -> Dict[str, str]:
-    """mutant name -> status, from mutmut's own bookkeeping (the .meta file of each module)."""
+def _results(work: Path, names: Tuple[str, ...] | List[str] = ()) -> Dict[str, str]:
+    """mutant name -> status, from mutmut's own bookkeeping (the .meta file of each module); only
+    the mutants ``names`` when given."""
     from mutmut.stats import status_by_exit_code
 
     out: Dict[str, str] = {}
     for meta in sorted((work / "mutants").rglob("*.meta")):
         for key, code in json.loads(meta.read_text())["exit_code_by_key"].items():
-            out[key] = status_by_exit_code.get(code, f"exit code {code}")
+            if not names or key in names:
+                out[key] = status_by_exit_code.get(code, f"exit code {code}")
     return out
 
 
@@ -99,29 +157,89 @@ def _mutmut(python: str) -> str:
     return str(Path(python).parent / "mutmut")
 
 
-def run_group(name: str, work_root: Path, python: str, collect: bool = False, diffs_too: bool = True) -> Dict[str, object]:
-    modules, tests = GROUPS[name]
-    work = work_root / name
+_GENERATE = ("import os\nfrom mutmut.__main__ import create_mutants\n"
+             "from mutmut.configuration import config, get_mutants_dir\n"
+             "from mutmut.utils.file_utils import copy_also_copy_files, copy_src_dir, setup_source_paths\n"
+             "config()\nos.makedirs(get_mutants_dir(), exist_ok=True)\n"
+             "copy_src_dir()\ncopy_also_copy_files()\nsetup_source_paths()\ncreate_mutants(os.cpu_count() or 2)\n")
+
+
+def every_mutant(work_root: Path, python: str) -> Dict[str, List[str]]:
+    """module -> the names of all its mutants, generated (not run) in one scratch of every module."""
+    work = work_root / "all"
+    _scratch(work, tuple(modules()), ())
+    subprocess.run([python, "-c", _GENERATE], cwd=work, env=_env(), check=True, stdout=subprocess.DEVNULL)
+    out: Dict[str, List[str]] = {}
+    for meta in sorted((work / "mutants" / "src").rglob("*.py.meta")):
+        module = "python/" + meta.relative_to(work / "mutants" / "src").as_posix().removesuffix(".meta")
+        out[module] = sorted(json.loads(meta.read_text())["exit_code_by_key"])
+    return out
+
+
+def draw(mutants: Dict[str, List[str]], seed: int, count: int) -> Dict[str, List[str]]:
+    """The ``count`` mutants whose SHA-256 of ``seed:name`` is smallest, by module. A mutant's
+    name is its function's and its number in that function, so an edit of one function changes
+    the draw by that function's mutants only."""
+    rank = sorted((hashlib.sha256(f"{seed}:{name}".encode()).hexdigest(), module, name)
+                  for module, names in mutants.items() for name in names)
+    out: Dict[str, List[str]] = {}
+    for _, module, name in rank[:count]:
+        out.setdefault(module, []).append(name)
+    return {m: sorted(v) for m, v in sorted(out.items())}
+
+
+def _env() -> Dict[str, str]:
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     env.pop("PYTHONPATH", None)
+    return env
+
+
+def run_group(name: str, work_root: Path, python: str, collect: bool = False, diffs_too: bool = True) -> Dict[str, object]:
+    """Every mutant of one of :data:`GROUPS` against its tests."""
+    group_modules, tests = GROUPS[name]
+    return run_set(name, group_modules, tests, work_root / name, python, collect=collect, diffs_too=diffs_too)
+
+
+def run_module(module: str, names: List[str], work_root: Path, python: str, collect: bool = False,
+               diffs_too: bool = True) -> Dict[str, object]:
+    """The drawn mutants of one module against the tests of that module."""
+    tests = tests_of(module)
+    label = module.removeprefix("python/antisway/")
+    if not tests:  # nothing to run: each drawn mutant survives
+        return _outcome(label, (module,), tests, work_root, python, {n: "no tests of its module" for n in names}, [],
+                        0.0, False)
+    return run_set(label, (module,), tests, work_root / "sample" / label.replace("/", "."), python, names,
+                   collect, diffs_too)
+
+
+def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
+            names: Tuple[str, ...] | List[str] = (), collect: bool = False, diffs_too: bool = True) -> Dict[str, object]:
+    """Run mutmut in the scratch ``work`` over ``mutated`` (only the mutants ``names`` when given)."""
+    env = _env()
+    log_path = work.parent / f"{work.name}.log"
     t0 = time.monotonic()
     if not collect:
-        _scratch(work, modules, tests)
-        with open(work_root / f"{name}.log", "w") as log:
+        _scratch(work, mutated, tests)
+        with open(log_path, "w") as log:
             # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
             # which must be the module already running (else it sets the start method twice)
-            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2)], cwd=work, env=env,
-                           stdout=log, stderr=subprocess.STDOUT, check=False)
-    st = _results(work)
+            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *names], cwd=work,
+                           env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
+    st = _results(work, names)
     again = [] if collect else sorted(k for k, s in st.items() if s == "suspicious")
     if again:
         # "suspicious": mutmut's worker raised outside the tests (seen under load, 6 of 1299 once,
         # each killed when run again): neither a kill nor a survivor, so run those once more
-        with open(work_root / f"{name}.log", "a") as log:
+        with open(log_path, "a") as log:
             subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
-        st = _results(work)
-    seconds = time.monotonic() - t0
+        st = _results(work, names)
+    return _outcome(label, mutated, tests, work, python, st, again, time.monotonic() - t0, diffs_too)
+
+
+def _outcome(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
+             st: Dict[str, str], again: List[str], seconds: float, diffs_too: bool) -> Dict[str, object]:
+    """The counts, scores and survivors (with their diffs) of one scratch's results ``st``."""
     killed = sorted(k for k, s in st.items() if s in KILLED)
     pending = sorted(k for k, s in st.items() if s == "not checked")
     survived = sorted(k for k, s in st.items() if s not in KILLED and s != "not checked")
@@ -130,11 +248,11 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
     diffs = []
     if diffs_too and survived:
         # one process for every diff (``mutmut show`` per survivor takes a second each)
-        shown = subprocess.run([python, "-c", _DIFFS, *survived], cwd=work, env=env, capture_output=True, text=True)
+        shown = subprocess.run([python, "-c", _DIFFS, *survived], cwd=work, env=_env(), capture_output=True, text=True)
         got = json.loads(shown.stdout or "{}")
-        diffs = [f"## {name}: {key} ({st[key]}, {'equivalent' if key in listed else 'open'})\n"
+        diffs = [f"## {label}: {key} ({st[key]}, {'equivalent' if key in listed else 'open'})\n"
                  f"{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
-    return {"modules": list(modules), "tests": list(tests), "mutants": len(st), "killed": len(killed),
+    return {"modules": list(mutated), "tests": list(tests), "mutants": len(st), "killed": len(killed),
             "survived": len(survived), "equivalent": len(equivalent), "not_checked": len(pending),
             "run_again": again,
             "score_percent": _score(len(killed), len(survived)),
@@ -151,36 +269,89 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--work", type=Path, default=ROOT / "build" / "mutation" / "py")
+    ap.add_argument("--sample", type=int, metavar="N",
+                    help="draw N mutants from every module of the package (instead of --groups)")
+    ap.add_argument("--seed", type=int, default=1, help="the draw's seed (with --sample)")
     ap.add_argument("--groups", default=",".join(GROUPS), help=f"comma-separated, of {', '.join(GROUPS)}")
+    ap.add_argument("--list", action="store_true", help="print each module's tests (and, with --sample, its "
+                    "drawn mutants) and stop")
     ap.add_argument("--collect", action="store_true", help="only read the results of an earlier (or interrupted) run")
     ap.add_argument("--no-diffs", action="store_true", help="list the survivors without their diffs")
     args = ap.parse_args(argv)
+    if args.sample is not None and args.sample < 1:
+        ap.error(f"--sample must be an integer >= 1, got {args.sample}")
     args.out.mkdir(parents=True, exist_ok=True)
     args.work.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
-    groups = {}
+    if args.sample is None:
+        if args.list:
+            return _list({m: [] for ms, _ in GROUPS.values() for m in ms})
+        jobs = [(name, lambda n=name: run_group(n, args.work, sys.executable, args.collect, not args.no_diffs))
+                for name in args.groups.split(",")]
+    else:
+        drawn = _drawn(args)
+        if args.list:
+            return _list(drawn)
+        jobs = [(m.removeprefix("python/antisway/"),
+                 lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs))
+                for m, n in drawn.items()]
+    parts, diffs = _run_jobs(jobs)
+    report = _report(parts, time.monotonic() - t0)
+    if args.sample is not None:
+        report["sample"] = {"count": args.sample, "seed": args.seed,
+                            "mutants_in_package": json.loads((args.work / "all.json").read_text())["total"]}
+    (args.out / "python.json").write_text(json.dumps(report, indent=1) + "\n")
+    (args.out / "python_survivors.txt").write_text("\n".join(diffs))
+    print(f"Python: {report['killed']} of {report['killed'] + report['survived']} mutants killed "
+          f"({report['score_percent']} %; {report['score_without_equivalent_percent']} % without the equivalent); "
+          f"{report['seconds']:.0f} s")
+    return 0
+
+
+def _drawn(args: argparse.Namespace) -> Dict[str, List[str]]:
+    """The drawn mutants by module. Every mutant's name is kept in WORK/all.json, generated again
+    (a few minutes) only when a module changed since."""
+    listing = args.work / "all.json"
+    newest = max(p.stat().st_mtime for p in (ROOT / "python" / "antisway").rglob("*.py"))
+    if listing.exists() and (args.collect or listing.stat().st_mtime > newest):  # the sources are unchanged
+        every = json.loads(listing.read_text())["mutants"]
+    else:
+        every = every_mutant(args.work, sys.executable)
+        listing.write_text(json.dumps({"total": sum(map(len, every.values())), "mutants": every}, indent=1) + "\n")
+    return draw(every, args.seed, args.sample)
+
+
+def _list(drawn: Dict[str, List[str]]) -> int:
+    for module in sorted(set(modules()) | set(drawn)):
+        print(f"{module}: {', '.join(tests_of(module)) or '(no tests)'}")
+        for name in drawn.get(module, []):
+            print(f"    {name}")
+    return 0
+
+
+def _run_jobs(jobs: List[Tuple[str, Callable[[], Dict[str, object]]]]) -> Tuple[Dict[str, Dict[str, object]], List[str]]:
+    parts: Dict[str, Dict[str, object]] = {}
     diffs: List[str] = []
-    for name in args.groups.split(","):
-        g = run_group(name, args.work, sys.executable, args.collect, not args.no_diffs)
+    for name, job in jobs:
+        g = job()
         diffs += g.pop("_diffs")
-        groups[name] = g
+        parts[name] = g
         print(f"{name}: {g['killed']} of {g['killed'] + g['survived']} killed ({g['score_percent']} %; "
               f"{g['equivalent']} survivors equivalent, {g['score_without_equivalent_percent']} % of the rest), "
               f"{g['seconds']:.0f} s", flush=True)
-    killed = sum(g["killed"] for g in groups.values())
-    survived = sum(g["survived"] for g in groups.values())
-    equivalent = sum(g["equivalent"] for g in groups.values())
-    report = {"tool": subprocess.run([sys.executable, "-m", "mutmut", "--version"], capture_output=True,
-                                     text=True).stdout.strip(),
-              "killed": killed, "survived": survived, "equivalent": equivalent,
-              "score_percent": _score(killed, survived),
-              "score_without_equivalent_percent": _score(killed, survived - equivalent),
-              "seconds": round(time.monotonic() - t0, 1), "groups": groups}
-    (args.out / "python.json").write_text(json.dumps(report, indent=1) + "\n")
-    (args.out / "python_survivors.txt").write_text("\n".join(diffs))
-    print(f"Python: {killed} of {killed + survived} mutants killed ({report['score_percent']} %); "
-          f"{report['seconds']:.0f} s")
-    return 0
+    return parts, diffs
+
+
+def _report(parts: Dict[str, Dict[str, object]], seconds: float) -> Dict[str, object]:
+    killed = sum(int(g["killed"]) for g in parts.values())
+    survived = sum(int(g["survived"]) for g in parts.values())
+    equivalent = sum(int(g["equivalent"]) for g in parts.values())
+    return {"tool": subprocess.run([sys.executable, "-m", "mutmut", "--version"], capture_output=True,
+                                   text=True).stdout.strip(),
+            "killed": killed, "survived": survived, "equivalent": equivalent,
+            "score_percent": _score(killed, survived),
+            "score_without_equivalent_percent": _score(killed, survived - equivalent),
+            "seconds": round(seconds, 1), "groups": parts}
 
 
 if __name__ == "__main__":

@@ -22,6 +22,10 @@ def main(out: Path) -> int:
     if py.exists():
         r = json.loads(py.read_text())
         lines += [_row(f"Python, {g}", v) for g, v in r["groups"].items()]
+        if "sample" in r:
+            s = r["sample"]
+            lines.append(f"| Python, all drawn ({s['count']} of {s['mutants_in_package']}, seed {s['seed']}) | "
+                         + _row("", r).split("| ", 2)[2])
     else:
         lines.append("| Python | not run | | | | | | |")
     cpp = out / "cpp.json"

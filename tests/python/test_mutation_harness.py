@@ -119,3 +119,38 @@ def test_a_timed_out_command_leaves_nothing_of_its_session_running(tmp_path):
         time.sleep(0.05)
     assert [_alive_in_session(sid) for sid in started] == [[], []]
     assert os.getsid(0) not in started
+
+
+def _py_driver():
+    spec = importlib.util.spec_from_file_location("py_mutants", ROOT / "tests" / "mutation" / "py_mutants.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["py_mutants"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_every_python_module_has_test_files_to_run_its_mutants_against():
+    pm = _py_driver()
+    mods = pm.modules()
+    assert "python/antisway/cli/run.py" in mods and "python/antisway/experiments/claims.py" in mods
+    for module in mods:
+        tests = pm.tests_of(module)
+        assert tests, f"{module}: no test file would run against its mutants"
+        assert all((ROOT / "tests" / "python" / t).is_file() for t in tests), (module, tests)
+    assert pm.tests_of("python/antisway/cli/run.py")[0] == "test_cli_run.py"
+    assert pm.tests_of("python/antisway/_result_file.py")[0] == "test_result_file.py"
+
+
+def test_a_python_draw_is_reproducible_and_grows_by_its_prefix():
+    pm = _py_driver()
+    mutants = {f"python/antisway/m{i}.py": [f"antisway.m{i}.x_f__mutmut_{k}" for k in range(1, 60)] for i in range(7)}
+    first = pm.draw(mutants, 7, 40)
+    assert sum(map(len, first.values())) == 40 and len(first) > 1  # drawn across modules
+    assert first == pm.draw(mutants, 7, 40)
+    assert first != pm.draw(mutants, 8, 40)
+    more = pm.draw(mutants, 7, 60)
+    assert all(set(v) <= set(more[m]) for m, v in first.items())
+    # one module lost mutants (an edit): every other module keeps what it had drawn
+    changed = dict(mutants, **{"python/antisway/m0.py": ["antisway.m0.x_g__mutmut_1"]})
+    again = {n for v in pm.draw(changed, 7, 40).values() for n in v}
+    assert {n for m, v in first.items() if m != "python/antisway/m0.py" for n in v} <= again
