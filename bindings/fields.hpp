@@ -617,33 +617,7 @@ ConfigError
     finite').
 )";
 
-// Binds Owner as described at the top of this file; returns the class for further methods.
-template <class Owner>
-py::class_<Owner> bind_fields(py::module_& mod, Binding<Owner> binding) {
-  const auto b = std::make_shared<const Binding<Owner>>(std::move(binding));
-  const FieldTable<Owner>& t = fields<Owner>();
-  const std::string owner = t.owner;
-  const std::string doc = capitalised(t.doc) + "\n\n" + (b->notes.empty() ? "" : b->notes + "\n\n") +
-                          "An immutable value: replace() returns a changed copy; every field is also a read-only\n"
-                          "property (see there for its unit and range).\n\n" + parameters_doc(*b) + kConfigRaises;
-  py::class_<Owner> cls(mod, t.owner, doc.c_str());
-  {
-    // The constructor and replace() take **kwargs in C++; their docstrings carry the typed
-    // keyword-only signature (for help() and pybind11-stubgen) instead of pybind11's.
-    py::options opts;
-    opts.disable_function_signatures();
-    const std::string init_doc = signature(*b, "__init__", "None", true) + "Build the configuration from keyword fields.\n\n" +
-                                 "Parameters\n----------\n**kwargs\n    Any of the fields (see the class docstring); "
-                                 "the others keep their defaults.\n" + kConfigRaises;
-    cls.def(py::init([b](const py::kwargs& kw) { return with_fields(*b, b->defaults(), kw); }), init_doc.c_str());
-    const std::string replace_doc = signature(*b, "replace", owner, false) + "Return a copy with the given fields changed.\n\n" +
-                                    "Parameters\n----------\n**kwargs\n    Fields to change, validated like the "
-                                    "constructor's.\n\nReturns\n-------\n" + owner +
-                                    "\n    The new configuration; this object is unchanged.\n" + kConfigRaises;
-    cls.def("replace", [b](const Owner& o, const py::kwargs& kw) { return with_fields(*b, o, kw); }, replace_doc.c_str());
-  }
-  cls.def("to_dict", [](const Owner& o, bool deep) { return tree_dict(o, deep); }, py::arg("deep") = false,
-          R"doc(Return every field as a dict (the keyword arguments that rebuild this object).
+constexpr const char* kConfigToDictDoc = R"doc(Return every field as a dict (the keyword arguments that rebuild this object).
 
 Parameters
 ----------
@@ -656,9 +630,9 @@ Returns
 dict
     Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
     when deep), then the children (nested configurations, or their dicts when deep).
-)doc")
-      .def_static("from_dict", [b](const py::handle& d) { return read_tree<Owner>(fields<Owner>().owner, b->defaults(), d, ""); },
-                  py::arg("data"), (std::string(R"doc(Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+)doc";
+
+constexpr const char* kConfigFromDictHead = R"doc(Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
 
 Every key is a field or a child of this configuration; a nested table or a list of tables is
 read the same way, from the defaults of its type. The keys not given keep the defaults.
@@ -671,7 +645,9 @@ data : dict
 
 Returns
 -------
-)doc") + owner + R"doc(
+)doc";
+
+constexpr const char* kConfigFromDictTail = R"doc(
     The configuration, checked as the constructor checks it.
 
 Raises
@@ -680,8 +656,9 @@ ConfigError
     Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
     (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
     did you mean m2?" (its field is the path).
-)doc").c_str())
-      .def_static("fields", &fields_list<Owner>, (R"doc(Return the field table of this configuration.
+)doc";
+
+constexpr const char* kConfigFieldsDoc = R"doc(Return the field table of this configuration.
 
 Returns
 -------
@@ -690,20 +667,70 @@ list of dict
     'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
     hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
     choice). The members beyond the table are listed by members().
-)doc"))
-      .def_static("field_names", [b]() {
-        py::list out;
-        for (const auto& f : fields<Owner>().fields) out.append(f.name);
-        for_each_child<Owner>([&](const auto& c) { out.append(c.name); });
-        return out;
-      }, R"doc(Return the names of every keyword: the fields of the table, then the other members.
+)doc";
+
+constexpr const char* kConfigFieldNamesDoc = R"doc(Return the names of every keyword: the fields of the table, then the other members.
 
 Returns
 -------
 list of str
     The keywords of the constructor, in the order of to_dict().
-)doc")
-      .def_static("members", [b]() {
+)doc";
+
+constexpr const char* kConfigMembersDoc = R"doc(Return the members beyond the field table (nested configurations and the like).
+
+Returns
+-------
+list of dict
+    One dict per member: name, type (numpydoc type) and doc.
+)doc";
+
+// The class docstring: the table's doc, the notes, then the Parameters and Raises sections.
+template <class Owner>
+std::string class_doc(const Binding<Owner>& b) {
+  return capitalised(fields<Owner>().doc) + "\n\n" + (b.notes.empty() ? "" : b.notes + "\n\n") +
+         "An immutable value: replace() returns a changed copy; every field is also a read-only\n"
+         "property (see there for its unit and range).\n\n" + parameters_doc(b) + kConfigRaises;
+}
+
+// The keyword constructor and replace(). They take **kwargs in C++; their docstrings carry the
+// typed keyword-only signature (for help() and pybind11-stubgen) instead of pybind11's.
+template <class Owner>
+void bind_constructors(py::class_<Owner>& cls, const std::shared_ptr<const Binding<Owner>>& b) {
+  const std::string owner = fields<Owner>().owner;
+  py::options opts;
+  opts.disable_function_signatures();
+  const std::string init_doc = signature(*b, "__init__", "None", true) + "Build the configuration from keyword fields.\n\n" +
+                               "Parameters\n----------\n**kwargs\n    Any of the fields (see the class docstring); "
+                               "the others keep their defaults.\n" + kConfigRaises;
+  cls.def(py::init([b](const py::kwargs& kw) { return with_fields(*b, b->defaults(), kw); }), init_doc.c_str());
+  const std::string replace_doc = signature(*b, "replace", owner, false) + "Return a copy with the given fields changed.\n\n" +
+                                  "Parameters\n----------\n**kwargs\n    Fields to change, validated like the "
+                                  "constructor's.\n\nReturns\n-------\n" + owner +
+                                  "\n    The new configuration; this object is unchanged.\n" + kConfigRaises;
+  cls.def("replace", [b](const Owner& o, const py::kwargs& kw) { return with_fields(*b, o, kw); }, replace_doc.c_str());
+}
+
+// to_dict() and from_dict(): the conversion to and from plain dicts and lists.
+template <class Owner>
+void bind_dict_conversion(py::class_<Owner>& cls, const std::shared_ptr<const Binding<Owner>>& b) {
+  const std::string from_dict_doc = kConfigFromDictHead + std::string(fields<Owner>().owner) + kConfigFromDictTail;
+  cls.def("to_dict", [](const Owner& o, bool deep) { return tree_dict(o, deep); }, py::arg("deep") = false, kConfigToDictDoc)
+      .def_static("from_dict", [b](const py::handle& d) { return read_tree<Owner>(fields<Owner>().owner, b->defaults(), d, ""); },
+                  py::arg("data"), from_dict_doc.c_str());
+}
+
+// fields(), field_names() and members(): the table and the children as plain data.
+template <class Owner>
+void bind_table_queries(py::class_<Owner>& cls) {
+  cls.def_static("fields", &fields_list<Owner>, kConfigFieldsDoc)
+      .def_static("field_names", []() {
+        py::list out;
+        for (const auto& f : fields<Owner>().fields) out.append(f.name);
+        for_each_child<Owner>([&](const auto& c) { out.append(c.name); });
+        return out;
+      }, kConfigFieldNamesDoc)
+      .def_static("members", []() {
         py::list out;
         for_each_child<Owner>([&](const auto& c) {
           py::dict d;
@@ -713,23 +740,23 @@ list of str
           out.append(d);
         });
         return out;
-      }, R"doc(Return the members beyond the field table (nested configurations and the like).
+      }, kConfigMembersDoc);
+}
 
-Returns
--------
-list of dict
-    One dict per member: name, type (numpydoc type) and doc.
-)doc")
-      .def("__repr__", [b, owner](const Owner& o) {
-        std::string s = owner + "(";
-        bool first = true;
-        for (const auto& item : tree_dict(o, false)) {
-          s += (first ? "" : ", ") + std::string(py::str(item.first)) + "=" + python_repr(item.second);
-          first = false;
-        }
-        return s + ")";
-      })
-      .def("__eq__", [b](const Owner& x, const py::object& other) -> py::object {
+// __repr__, __eq__ (no __hash__: equal values may differ in identity only) and pickle.
+template <class Owner>
+void bind_value_semantics(py::class_<Owner>& cls, const std::shared_ptr<const Binding<Owner>>& b) {
+  const std::string owner = fields<Owner>().owner;
+  cls.def("__repr__", [owner](const Owner& o) {
+       std::string s = owner + "(";
+       bool first = true;
+       for (const auto& item : tree_dict(o, false)) {
+         s += (first ? "" : ", ") + std::string(py::str(item.first)) + "=" + python_repr(item.second);
+         first = false;
+       }
+       return s + ")";
+     })
+      .def("__eq__", [](const Owner& x, const py::object& other) -> py::object {
         if (!py::isinstance<Owner>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         const Owner& y = other.cast<const Owner&>();
         return py::bool_(same_tree(x, y));
@@ -737,27 +764,48 @@ list of dict
       .def(py::pickle([](const Owner& o) { return tree_dict(o, false); },
                       [b](const py::dict& d) { return with_fields(*b, b->defaults(), d); }));
   cls.attr("__hash__") = py::none();
-  const Owner defaults = b->defaults();
-  for (std::size_t k = 0; k < t.fields.size(); ++k) {
-    const Field<Owner>* f = &t.fields[k];
-    const std::string d = field_doc(*f, defaults);
-    if (f->kind == FieldKind::kInteger)
-      cls.def_property_readonly(f->name, [f](const Owner& o) { return static_cast<long long>(f->get(o, 0)); }, d.c_str());
-    else if (f->kind == FieldKind::kFlag)
-      cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0) != 0.0; }, d.c_str());
-    else if (f->kind == FieldKind::kChoice)
-      cls.def_property_readonly(f->name, [f](const Owner& o) { return std::string(f->choices[static_cast<std::size_t>(f->get(o, 0))]); },
-                                d.c_str());
-    else if (f->size == 1)
-      cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0); }, d.c_str());
-    else
-      cls.def_property_readonly(f->name, [f](const Owner& o) {
-        py::array_t<double> a(f->size);
-        for (int i = 0; i < f->size; ++i) a.mutable_at(i) = f->get(o, i);
-        return a;
-      }, d.c_str());
-  }
+}
+
+// One read-only typed property per field of the table.
+template <class Owner>
+void bind_field_property(py::class_<Owner>& cls, const Field<Owner>* f, const std::string& d) {
+  if (f->kind == FieldKind::kInteger)
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return static_cast<long long>(f->get(o, 0)); }, d.c_str());
+  else if (f->kind == FieldKind::kFlag)
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0) != 0.0; }, d.c_str());
+  else if (f->kind == FieldKind::kChoice)
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return std::string(f->choices[static_cast<std::size_t>(f->get(o, 0))]); },
+                              d.c_str());
+  else if (f->size == 1)
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0); }, d.c_str());
+  else
+    cls.def_property_readonly(f->name, [f](const Owner& o) {
+      py::array_t<double> a(f->size);
+      for (int i = 0; i < f->size; ++i) a.mutable_at(i) = f->get(o, i);
+      return a;
+    }, d.c_str());
+}
+
+// The properties: the fields of the table, then the children.
+template <class Owner>
+void bind_properties(py::class_<Owner>& cls, const Binding<Owner>& b) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  const Owner defaults = b.defaults();
+  for (std::size_t k = 0; k < t.fields.size(); ++k) bind_field_property(cls, &t.fields[k], field_doc(t.fields[k], defaults));
   for_each_child<Owner>([&](const auto& c) { child_property(c, cls, child_doc(c, defaults)); });
+}
+
+// Binds Owner as described at the top of this file; returns the class for further methods.
+template <class Owner>
+py::class_<Owner> bind_fields(py::module_& mod, Binding<Owner> binding) {
+  const auto b = std::make_shared<const Binding<Owner>>(std::move(binding));
+  const std::string doc = class_doc(*b);
+  py::class_<Owner> cls(mod, fields<Owner>().owner, doc.c_str());
+  bind_constructors(cls, b);
+  bind_dict_conversion(cls, b);
+  bind_table_queries(cls);
+  bind_value_semantics(cls, b);
+  bind_properties(cls, *b);
   return cls;
 }
 
