@@ -381,6 +381,57 @@ def _pair(a: np.ndarray) -> Tuple[float, float]:
     return (float(a[0]), float(a[1]))
 
 
+def _run_arrays(t, q, q_ref, force):
+    """The logged signals as float arrays, their shapes checked (ValueError naming them)."""
+    t = np.asarray(t, dtype=float)
+    q = np.asarray(q, dtype=float)
+    q_ref = np.asarray(q_ref, dtype=float)
+    force = np.asarray(force, dtype=float)
+    n = t.shape[0]
+    if n < 1:
+        raise ValueError("a run needs at least one sample")
+    if q.shape != (n, 6) or q_ref.shape != (n, 2) or force.shape != (n, 2):
+        raise ValueError(f"shapes must be q (n, 6), q_ref (n, 2), force (n, 2) with n = {n}; "
+                         f"got {q.shape}, {q_ref.shape}, {force.shape}")
+    return t, q, q_ref, force
+
+
+def _force_rms(t: np.ndarray, force: np.ndarray, win: np.ndarray):
+    """RMS force per axis over the whole run and over the residual window ``win``.
+
+    A run (window) without duration takes the magnitude of its first (last) force instead.
+    """
+    span = t[-1] - t[0]
+    if span > 0:
+        rms = np.sqrt(np.array([trapezoid(force[:, j] ** 2, t) for j in range(2)]) / span)
+    else:
+        rms = np.abs(force[0])
+    tw = t[win]
+    if tw.size >= 2 and tw[-1] > tw[0]:
+        rrms = np.sqrt(np.array([trapezoid(force[win, j] ** 2, tw) for j in range(2)]) / (tw[-1] - tw[0]))
+    else:
+        rrms = np.abs(force[-1])
+    return rms, rrms
+
+
+def _convergence_times(t: np.ndarray, e_a: np.ndarray, converged_error: float):
+    """Per axis, the last time the tracking error exceeds ``converged_error``.
+
+    0 when it never does, NaN when it still does at the last sample.
+    """
+    n = t.shape[0]
+    conv = []
+    for j in range(2):
+        above = np.nonzero(np.abs(e_a[:, j]) > converged_error)[0]
+        if above.size == 0:
+            conv.append(0.0)
+        elif above[-1] == n - 1:
+            conv.append(math.nan)
+        else:
+            conv.append(float(t[above[-1]]))
+    return conv
+
+
 def compute_metrics(
     t: np.ndarray,
     q: np.ndarray,
@@ -409,16 +460,7 @@ def compute_metrics(
         The indices and the additional measures.
     """
     th = thresholds or ConvergenceThresholds()
-    t = np.asarray(t, dtype=float)
-    q = np.asarray(q, dtype=float)
-    q_ref = np.asarray(q_ref, dtype=float)
-    force = np.asarray(force, dtype=float)
-    n = t.shape[0]
-    if n < 1:
-        raise ValueError("a run needs at least one sample")
-    if q.shape != (n, 6) or q_ref.shape != (n, 2) or force.shape != (n, 2):
-        raise ValueError(f"shapes must be q (n, 6), q_ref (n, 2), force (n, 2) with n = {n}; "
-                         f"got {q.shape}, {q_ref.shape}, {force.shape}")
+    t, q, q_ref, force = _run_arrays(t, q, q_ref, force)
     e_a = q[:, :2] - q_ref
     hook = q[:, 2:4]
     payload = q[:, 4:6]
@@ -427,26 +469,9 @@ def compute_metrics(
         "hook_swing": integral_indices(t, hook),
         "payload_swing": integral_indices(t, payload),
     }
-    span = t[-1] - t[0]
-    if span > 0:
-        rms = np.sqrt(np.array([trapezoid(force[:, j] ** 2, t) for j in range(2)]) / span)
-    else:
-        rms = np.abs(force[0])
     win = _window(t, th.residual_window)
-    tw = t[win]
-    if tw.size >= 2 and tw[-1] > tw[0]:
-        rrms = np.sqrt(np.array([trapezoid(force[win, j] ** 2, tw) for j in range(2)]) / (tw[-1] - tw[0]))
-    else:
-        rrms = np.abs(force[-1])
-    conv = []
-    for j in range(2):
-        above = np.nonzero(np.abs(e_a[:, j]) > th.converged_error)[0]
-        if above.size == 0:
-            conv.append(0.0)
-        elif above[-1] == n - 1:
-            conv.append(math.nan)
-        else:
-            conv.append(float(t[above[-1]]))
+    rms, rrms = _force_rms(t, force, win)
+    conv = _convergence_times(t, e_a, th.converged_error)
     return Metrics(
         indices=indices,
         max_tracking_error_m=_pair(np.max(np.abs(e_a), axis=0)),
