@@ -60,6 +60,18 @@ def _max_abs(a: np.ndarray) -> float:
     return float(np.max(np.abs(a))) if a.size else math.nan
 
 
+def _force_columns(m, result: SimulationResult) -> Dict[str, Any]:
+    """The force measures of :func:`run_summary` per axis, then the saturated and faulty counts."""
+    row: Dict[str, Any] = {}
+    for j, ax in enumerate("xy"):
+        row[f"peak_force_{ax}_N"] = float(m.force_peak_N[j])
+        row[f"rms_force_{ax}_N"] = float(m.force_rms_N[j])
+        row[f"chattering_{ax}_N_per_s"] = float(m.chattering_N_per_s[j])
+    row["saturated_samples"] = int(result.saturated_samples)
+    row["faulty_samples"] = int(result.faulty_samples)
+    return row
+
+
 def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
                 residual_window: float = RESIDUAL_WINDOW_S) -> Dict[str, Any]:
     """One run as a flat row of plain numbers (the unit of tuning and campaigns).
@@ -112,12 +124,7 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
     row["max_payload_rad"] = float(m.max_payload_swing_rad)
     row["residual_hook_rad"] = float(m.residual_hook_swing_rad)
     row["residual_payload_rad"] = float(m.residual_payload_swing_rad)
-    for j, ax in enumerate("xy"):
-        row[f"peak_force_{ax}_N"] = float(m.force_peak_N[j])
-        row[f"rms_force_{ax}_N"] = float(m.force_rms_N[j])
-        row[f"chattering_{ax}_N_per_s"] = float(m.chattering_N_per_s[j])
-    row["saturated_samples"] = int(result.saturated_samples)
-    row["faulty_samples"] = int(result.faulty_samples)
+    row.update(_force_columns(m, result))
     if uses_sensing(result.scenario):
         row.update(sensing_row(result))
     return row
