@@ -266,6 +266,45 @@ dict
     times (list of float, n) and values (list of float, 6 n, row by row).
 )doc";
 
+// The control period of each of the n times of Disturbance.sample(); none (kind other than white
+// noise, no intervals given) evaluates every time at period 0, which those kinds ignore.
+std::vector<std::int64_t> sample_intervals(const Disturbance& d, const py::object& intervals_arg, py::ssize_t n) {
+  std::vector<std::int64_t> intervals;
+  if (!intervals_arg.is_none()) {
+    const DoubleArray raw = array_arg(intervals_arg, "Disturbance.sample: intervals");
+    if (raw.size() != n)
+      throw py::value_error("Disturbance.sample: intervals must have the length of times (" + std::to_string(n) +
+                            "), got " + shape_of(raw));
+    for (py::ssize_t k = 0; k < n; ++k)
+      if (!(raw.data()[k] >= 0.0 && raw.data()[k] <= kMaxInterval) || std::floor(raw.data()[k]) != raw.data()[k])
+        throw py::value_error("Disturbance.sample: intervals must be integers in [0, 2**62], got " +
+                              std::to_string(raw.data()[k]) + " at index " + std::to_string(k));
+    intervals.assign(raw.data(), raw.data() + n);
+  } else if (d.kind == DisturbanceKind::kWhiteNoise) {
+    throw py::value_error("Disturbance.sample: intervals is required for white noise (one value per control "
+                          "period: pass the sample index of each time)");
+  }
+  return intervals;
+}
+
+// Disturbance.sample(): D at each of many times, shape (n, 6).
+py::array_t<double> sample_many(const Disturbance& d, const Arg<DoubleArray>& times_arg, const py::object& intervals_arg) {
+  const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
+  const py::ssize_t n = times.size();
+  for (py::ssize_t k = 0; k < n; ++k)
+    if (!std::isfinite(times.data()[k]))
+      throw py::value_error("Disturbance.sample: times must be finite, got " +
+                            std::string(py::repr(py::float_(times.data()[k]))) + " at index " + std::to_string(k));
+  const std::vector<std::int64_t> intervals = sample_intervals(d, intervals_arg, n);
+  py::array_t<double> out({n, static_cast<py::ssize_t>(6)});
+  auto r = out.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const Vec6 v = d.at(times.data()[k], intervals.empty() ? 0 : intervals[static_cast<std::size_t>(k)]);
+    for (int i = 0; i < 6; ++i) r(k, i) = v[i];
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_disturbance(py::module_& m) {
@@ -303,38 +342,7 @@ void bind_disturbance(py::module_& m) {
           throw py::value_error("Disturbance.at: t must be finite, got " + std::string(py::repr(py::float_(time))));
         return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
       }, py::arg("t"), py::arg("interval") = py::none(), kAtDoc)
-      .def("sample", [](const Disturbance& d, const Arg<DoubleArray>& times_arg, const py::object& intervals_arg) {
-        const DoubleArray times = array_arg(times_arg.obj, "Disturbance.sample: times");
-        const py::ssize_t n = times.size();
-        for (py::ssize_t k = 0; k < n; ++k)
-          if (!std::isfinite(times.data()[k]))
-            throw py::value_error("Disturbance.sample: times must be finite, got " +
-                                  std::string(py::repr(py::float_(times.data()[k]))) + " at index " + std::to_string(k));
-        // The control period of each time; none (kind other than white noise, no intervals given)
-        // evaluates every time at period 0, which those kinds ignore.
-        std::vector<std::int64_t> intervals;
-        if (!intervals_arg.is_none()) {
-          const DoubleArray raw = array_arg(intervals_arg, "Disturbance.sample: intervals");
-          if (raw.size() != n)
-            throw py::value_error("Disturbance.sample: intervals must have the length of times (" + std::to_string(n) +
-                                  "), got " + shape_of(raw));
-          for (py::ssize_t k = 0; k < n; ++k)
-            if (!(raw.data()[k] >= 0.0 && raw.data()[k] <= kMaxInterval) || std::floor(raw.data()[k]) != raw.data()[k])
-              throw py::value_error("Disturbance.sample: intervals must be integers in [0, 2**62], got " +
-                                    std::to_string(raw.data()[k]) + " at index " + std::to_string(k));
-          intervals.assign(raw.data(), raw.data() + n);
-        } else if (d.kind == DisturbanceKind::kWhiteNoise) {
-          throw py::value_error("Disturbance.sample: intervals is required for white noise (one value per control "
-                                "period: pass the sample index of each time)");
-        }
-        py::array_t<double> out({n, static_cast<py::ssize_t>(6)});
-        auto r = out.mutable_unchecked<2>();
-        for (py::ssize_t k = 0; k < n; ++k) {
-          const Vec6 v = d.at(times.data()[k], intervals.empty() ? 0 : intervals[static_cast<std::size_t>(k)]);
-          for (int i = 0; i < 6; ++i) r(k, i) = v[i];
-        }
-        return out;
-      }, py::arg("times"), py::arg("intervals") = py::none(), kDisturbanceSampleDoc)
+      .def("sample", &sample_many, py::arg("times"), py::arg("intervals") = py::none(), kDisturbanceSampleDoc)
       .def("__eq__", [](const Disturbance& a, const py::object& other) -> py::object {
         if (!py::isinstance<Disturbance>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         return py::bool_(same_disturbance(a, other.cast<const Disturbance&>()));
