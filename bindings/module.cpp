@@ -80,15 +80,9 @@ ConfigError.__doc__ = __import__("inspect").cleandoc(ConfigError.__doc__)
 
 PyObject* config_error_type = nullptr;  // a strong reference, never released
 
-}  // namespace
-}  // namespace antisway::bindings
-
-PYBIND11_MODULE(_core, m) {
-  using namespace antisway;
-  using namespace antisway::bindings;
-  m.doc() = "C++ core of antisway: crane dynamics, controllers and the closed-loop simulator.";
-  m.attr("__version__") = ANTISWAY_VERSION_STRING;
-
+// ConfigError (a ValueError with owner, field, value and rule) made in Python, and the
+// translator that raises it for a C++ ConfigError.
+void bind_config_error(py::module_& m) {
   py::dict ns;
   ns["__name__"] = "antisway._core";
   py::exec(kConfigErrorSource, ns);
@@ -105,22 +99,9 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetObject(config_error_type, instance.ptr());
     }
   });
+}
 
-  m.def("limits", []() {
-    const Field<SimulationConfig>* substeps = fields<SimulationConfig>().find("substeps");
-    py::dict d;
-    d["max_samples"] = kMaxSamples;
-    d["max_moves"] = kMaxMoves;
-    d["min_substeps"] = static_cast<long long>(substeps->range.lo);
-    d["max_substeps"] = static_cast<long long>(substeps->range.hi);
-    d["max_table_rows"] = kMaxTableRows;
-    d["log_bytes_per_sample"] = kLogBytesPerSample;
-    d["sensing_log_bytes_per_sample"] = kSensingLogBytesPerSample;
-    d["max_log_bytes"] = kMaxLogBytes;
-    d["max_plant_steps"] = kMaxPlantSteps;
-    d["max_plant_step"] = kMaxPlantStep;
-    return d;
-  }, R"doc(Return the caps every layer shares (the C++ core, the Python package, the TOML files).
+constexpr const char* kLimitsDoc = R"doc(Return the caps every layer shares (the C++ core, the Python package, the TOML files).
 
 Returns
 -------
@@ -144,7 +125,36 @@ dict
         RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
     max_plant_step : float
         Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
-)doc");
+)doc";
+
+// limits(): the caps every layer shares.
+py::dict shared_limits() {
+  const Field<SimulationConfig>* substeps = fields<SimulationConfig>().find("substeps");
+  py::dict d;
+  d["max_samples"] = kMaxSamples;
+  d["max_moves"] = kMaxMoves;
+  d["min_substeps"] = static_cast<long long>(substeps->range.lo);
+  d["max_substeps"] = static_cast<long long>(substeps->range.hi);
+  d["max_table_rows"] = kMaxTableRows;
+  d["log_bytes_per_sample"] = kLogBytesPerSample;
+  d["sensing_log_bytes_per_sample"] = kSensingLogBytesPerSample;
+  d["max_log_bytes"] = kMaxLogBytes;
+  d["max_plant_steps"] = kMaxPlantSteps;
+  d["max_plant_step"] = kMaxPlantStep;
+  return d;
+}
+
+}  // namespace
+}  // namespace antisway::bindings
+
+PYBIND11_MODULE(_core, m) {
+  using namespace antisway;
+  using namespace antisway::bindings;
+  m.doc() = "C++ core of antisway: crane dynamics, controllers and the closed-loop simulator.";
+  m.attr("__version__") = ANTISWAY_VERSION_STRING;
+
+  bind_config_error(m);
+  m.def("limits", &shared_limits, kLimitsDoc);
 
   bind_configs(m);
   bind_model(m);
