@@ -185,9 +185,8 @@ ValueError
     An axis other than 0 or 1, or a phase outside the schedule.
 )doc";
 
-}  // namespace
-
-void bind_sensing(py::module_& m) {
+// SensorConfig, ActuatorConfig, EstimatorConfig and their presets.
+void bind_sensing_configs(py::module_& m) {
   bind_fields<SensorConfig>(m, {[] { return SensorConfig{}; },
                                 "Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults\n"
                                 "are the ideal sensors (docs/sensing.md)."});
@@ -203,7 +202,10 @@ void bind_sensing(py::module_& m) {
   m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
   m.def("actuator_preset", &actuator_preset, py::arg("name"), kActuatorPresetDoc);
   m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
+}
 
+// EstimatorStatus and StateEstimator.
+void bind_state_estimator(py::module_& m) {
   py::native_enum<EstimatorStatus>(m, "EstimatorStatus", "enum.IntEnum", "Result of one estimator update.")
       .value("OK", EstimatorStatus::kOk, "Every expected sample arrived.")
       .value("COASTING", EstimatorStatus::kCoasting, "An expected sample was missing: predicted without it.")
@@ -254,6 +256,13 @@ void bind_sensing(py::module_& m) {
       .def_property_readonly("schedule_length", &StateEstimator::schedule_length,
                              "Control periods of the sensors' sampling schedule (the gains' period).")
       .def_property_readonly("period", &StateEstimator::period, "The control period T [s].");
+}
+
+}  // namespace
+
+void bind_sensing(py::module_& m) {
+  bind_sensing_configs(m);
+  bind_state_estimator(m);
 }
 
 }  // namespace antisway::bindings
