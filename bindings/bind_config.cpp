@@ -27,28 +27,9 @@ ConfigError
     If a value is out of range or of the wrong type, or for an unknown keyword.
 )doc";
 
-}  // namespace
-
-void bind_configs(py::module_& m) {
-  bind_fields<State>(m, {[] { return State{}; },
-                         "The initial state of a run (SimulationConfig.initial); the simulator checks its\n"
-                         "positions and angles against the run's limits."});
-  bind_fields<CraneParams>(m, {[] { return CraneParams{}; },
-                               "Defaults are Table 1 of the paper plus the friction and damping values it "
-                               "omits\n(docs/model.md, \"Assumed values\")."});
-  bind_fields<FaultPolicy>(m, {[] { return FaultPolicy{}; },
-                               "An invalid sample (non-finite, out of these bounds, time not increasing, a "
-                               "non-finite\nreference or law output) is bridged by holding the last valid force "
-                               "for up to\nmax_hold_samples samples; one more and the controller commands zero "
-                               "force and latches\na fault until reset()."});
-  bind_fields<ActuatorLimit>(m, {[] { return ActuatorLimit{}; },
-                                 "inf (the default, as in the paper) disables the limit of that axis."});
-  bind_fields<ReferenceLimits>(m, {[] { return ReferenceLimits{}; },
-                                   "inf means unlimited. A move whose duration is derived needs a finite velocity "
-                                   "or\nacceleration limit; a jog needs finite acceleration and jerk limits."});
-  bind_fields<RealtimeLoopConfig>(m, {[] { return RealtimeLoopConfig{}; },
-                                      "The configuration of the fixed-rate host loop (rt/realtime_loop.hpp)."});
-
+// SlidingModeConfig with its two sets of published gains, asmc_tde_defaults() and
+// smc_sac_defaults().
+void bind_sliding_mode_config(py::module_& m) {
   auto smc = bind_fields<SlidingModeConfig>(
       m, {[] { return SlidingModeConfig{}; },
           "Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains."});
@@ -83,6 +64,30 @@ SlidingModeConfig
     Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
     applied.
 )doc") + kDefaultsRaises).c_str());
+}
+}  // namespace
+
+void bind_configs(py::module_& m) {
+  bind_fields<State>(m, {[] { return State{}; },
+                         "The initial state of a run (SimulationConfig.initial); the simulator checks its\n"
+                         "positions and angles against the run's limits."});
+  bind_fields<CraneParams>(m, {[] { return CraneParams{}; },
+                               "Defaults are Table 1 of the paper plus the friction and damping values it "
+                               "omits\n(docs/model.md, \"Assumed values\")."});
+  bind_fields<FaultPolicy>(m, {[] { return FaultPolicy{}; },
+                               "An invalid sample (non-finite, out of these bounds, time not increasing, a "
+                               "non-finite\nreference or law output) is bridged by holding the last valid force "
+                               "for up to\nmax_hold_samples samples; one more and the controller commands zero "
+                               "force and latches\na fault until reset()."});
+  bind_fields<ActuatorLimit>(m, {[] { return ActuatorLimit{}; },
+                                 "inf (the default, as in the paper) disables the limit of that axis."});
+  bind_fields<ReferenceLimits>(m, {[] { return ReferenceLimits{}; },
+                                   "inf means unlimited. A move whose duration is derived needs a finite velocity "
+                                   "or\nacceleration limit; a jog needs finite acceleration and jerk limits."});
+  bind_fields<RealtimeLoopConfig>(m, {[] { return RealtimeLoopConfig{}; },
+                                      "The configuration of the fixed-rate host loop (rt/realtime_loop.hpp)."});
+
+  bind_sliding_mode_config(m);
 
   bind_fields<TdeLqrConfig>(
       m, {[] { return TdeLqrConfig{}; },
