@@ -140,9 +140,8 @@ ConfigError
     A value out of range, or a design a controller refuses.
 )doc";
 
-}  // namespace
-
-void bind_design(py::module_& m) {
+// CranePreset and the functions on the crane presets.
+void bind_crane_presets(py::module_& m) {
   using py_convert::to_numpy;
   py::class_<CranePreset>(m, "CranePreset", kCranePresetDoc)
       .def_readonly("name", &CranePreset::name, "The preset's name.")
@@ -166,6 +165,10 @@ void bind_design(py::module_& m) {
         py::arg("name"), py::arg("crane"), kCraneActuatorPresetDoc);
   m.def("crane_preset_names", &crane_preset_names, "Return the names of the crane presets.\n\nReturns\n-------\nlist of str");
 
+}
+
+// DesignRule, ControllerDesign and the design functions.
+void bind_controller_design(py::module_& m) {
   py::class_<DesignRule>(m, "DesignRule", kDesignRuleDoc)
       .def_readonly("family", &DesignRule::family, "The configuration family: asmc_tde, smc_sac, tde_lqr, shaped_pd or estimator.")
       .def_readonly("field", &DesignRule::field, "The field it sets.")
@@ -203,6 +206,13 @@ void bind_design(py::module_& m) {
   m.def("with_designed_noise", &with_designed_noise, py::arg("config"),
         "Return the estimator configuration with the process noise densities designed for its nominal crane.\n\n"
         "Parameters\n----------\nconfig : EstimatorConfig\n\nReturns\n-------\nEstimatorConfig");
+}
+
+}  // namespace
+
+void bind_design(py::module_& m) {
+  bind_crane_presets(m);
+  bind_controller_design(m);
 }
 
 }  // namespace antisway::bindings
