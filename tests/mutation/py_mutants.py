@@ -48,7 +48,7 @@ ROOT = Path(__file__).resolve().parents[2]
 #: group -> (the modules mutated, the tests run against each mutant).
 GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
     "metrics": (("python/antisway/metrics.py",),
-                ("test_metrics.py", "test_metrics_edges.py", "test_claims.py", "test_targets.py")),
+                ("test_metrics.py", "test_claims.py", "test_targets.py")),
     "claims": (("python/antisway/experiments/claims.py",), ("test_claims.py",)),
     "scenario_file": (("python/antisway/scenario_file.py", "python/antisway/_scenario_tables.py"),
                       ("test_scenarios.py", "test_scenario_schema.py", "test_scenario_file_messages.py",
