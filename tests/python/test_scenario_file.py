@@ -1,4 +1,4 @@
-"""antisway.scenario_file at its edges: limits that are allowed exactly, what a file inherits from
+"""antisway.scenario_file: limits that are allowed exactly, what a file inherits from
 its base, the name taken from the file, the file-level errors of load_scenario (size, reading,
 encoding), get_scenario and apply_gains_file. The mutation run (docs/reliability.md, section 8)
 found each of these unpinned; the refusal messages are in test_scenario_file_messages.py.
