@@ -64,7 +64,7 @@ OWN_TESTS: Dict[str, Tuple[str, ...]] = {
     "experiments/compare_runs.py": ("test_cli_compare.py",),
     "experiments/report.py": ("test_cli_run.py", "test_beyond.py"),
     "experiments/shaping.py": ("test_input_shaping.py",),
-    "simulation.py": ("test_results.py", "test_hardening.py"),
+    "simulation.py": ("test_results.py",),
     "stability.py": ("test_metrics.py", "test_results.py"),
 }
 #: mutant name -> {"change": ..., "reason": ...}: the survivors that are equivalent.

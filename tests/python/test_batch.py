@@ -11,6 +11,7 @@ from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
 import pytest
+from _helpers import ran_controller
 
 import antisway
 from antisway import _core
@@ -243,3 +244,13 @@ def test_a_run_that_reduces_its_log_is_counted_once_per_worker(monkeypatch):
     assert simulate_many([long] * 4, run=lambda s, c: s.duration, max_workers=2) == [3000.0] * 4
     with pytest.raises(ValueError, match="3 run log.s. held at once"):
         simulate_many([long] * 4, run=lambda s, c: s.duration, max_workers=3)
+
+
+def test_a_used_controller_still_runs_in_a_process_pool():
+    from concurrent.futures import ProcessPoolExecutor
+
+    used = ran_controller(antisway.AsmcTde())
+    sc = antisway.scenario1().replace(duration=0.2)
+    with ProcessPoolExecutor(1) as ex:  # simulate_many hands each run a reset copy, which pickles
+        got = antisway.simulate_many([sc], used, executor=ex)
+    assert got[0].samples == antisway.simulate(sc, antisway.AsmcTde()).samples

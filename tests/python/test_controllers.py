@@ -4,10 +4,16 @@ plant."""
 
 from __future__ import annotations
 
+import copy
+import pickle
+
+import numpy as np
 import pytest
+from _helpers import ran_controller, reference_sample
 
 import antisway
 from antisway import _core
+from antisway import _core as core
 from antisway.controllers import (CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS, family_of, make_controller,
                                   resolve)
 
@@ -82,3 +88,51 @@ def test_make_controller_builds_the_shaped_loops(name, cls, kind):
         assert list(c.config.Lambda) == [2.0, 3.0]
     assert c.period == 0.004
     assert (len(c.impulses["x"][0]) > 1) == (kind != "none")
+
+
+# -- the bound controllers: a time stamp far ahead, the fault policy's max_time_step, copies and pickles
+
+
+@pytest.mark.parametrize("ahead", [1e308, 10.0])
+def test_one_time_stamp_far_ahead_is_bridged_like_any_bad_sample(ahead):
+    ctrl = antisway.AsmcTde()
+    ref = antisway.QuinticReference()
+    q = np.zeros(6)
+    t = 0.0
+    for _ in range(50):
+        out = ctrl.update(q, q, reference_sample(ref, t), t)
+        t += 0.002
+    held = out.force
+    bad = ctrl.update(q, q, reference_sample(ref, t), t + ahead)
+    assert bad.fault == core.MeasurementFault.TIME_JUMP and bad.status == core.ControlStatus.HOLDING_FORCE
+    assert np.array_equal(bad.force, held)
+    for _ in range(10):
+        t += 0.002
+        assert ctrl.update(q, q, reference_sample(ref, t), t).status == core.ControlStatus.OK
+
+
+def test_max_time_step_is_a_fault_policy_field():
+    f = next(x for x in core.FaultPolicy.fields() if x["name"] == "max_time_step")
+    assert f["unit"] == "periods" and (f["lo"], f["hi"]) == (1.0, 1e6)
+    assert core.FaultPolicy().max_time_step == 10.0
+    with pytest.raises(antisway.ConfigError, match="max_time_step"):
+        core.FaultPolicy(max_time_step=0.5)
+
+
+@pytest.mark.parametrize("make, tde", [(antisway.AsmcTde, True), (lambda: antisway.SmcSac("model"), False),
+                                       (antisway.TdeLqr, True)])
+def test_copies_keep_the_full_state_and_pickle_refuses_a_used_controller(make, tde):
+    a = ran_controller(make())
+    b, c, fresh = copy.deepcopy(a), copy.copy(a), make()
+    q, qd = np.full(6, 0.02), np.full(6, -0.3)
+    r = antisway.ReferenceSample(pos=[0.1, 0.1])
+    t = 40 * 0.002
+    want = a.update(q, qd, r, t).force
+    assert np.array_equal(b.update(q, qd, r, t).force, want)  # the TDE history came along
+    assert np.array_equal(c.update(q, qd, r, t).force, want)
+    if tde:  # SMC-SAC has no history to lose: only its fault state
+        assert not np.array_equal(fresh.update(q, qd, r, t).force, want)  # what a config-only copy gives
+    with pytest.raises(TypeError, match="cannot pickle a controller that has run"):
+        pickle.dumps(a)
+    a.reset()
+    assert type(pickle.loads(pickle.dumps(a))) is type(a)

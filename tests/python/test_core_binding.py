@@ -25,6 +25,7 @@ from typing import Any, Dict, List, Tuple
 import numpy as np
 import pytest
 
+import antisway
 import antisway._core as core
 
 CONFIGS = [obj for obj in vars(core).values()
@@ -490,3 +491,19 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
         core.SimulationSummary.from_dict({"status": 7})
     with pytest.raises(AttributeError):
         s.samples = 2
+
+
+def test_configuration_vectors_must_hold_real_numbers():
+    with pytest.raises(ValueError, match=r"SlidingModeConfig\.Gamma must be a sequence of 2 real numbers"):
+        antisway.SlidingModeConfig(Gamma=np.array([1 + 1j, 1.0]))
+    with pytest.raises(ValueError, match=r"State\.q must be a sequence of 6 real numbers"):
+        core.SimulationConfig(initial={"q": ["0"] * 6})
+
+
+def test_nan_times_are_refused_everywhere():
+    with pytest.raises(ValueError, match=r"Disturbance\.at: t must be finite"):
+        antisway.Disturbance.paper_harmonic().at(float("nan"))
+    with pytest.raises(ValueError, match=r"Disturbance\.sample: times must be finite"):
+        antisway.Disturbance.paper_harmonic().sample([0.0, float("nan")])
+    with pytest.raises(ValueError, match=r"QuinticReference\.sample: t must not be NaN"):
+        antisway.QuinticReference().sample(float("nan"))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 import pickle
 
@@ -168,3 +169,30 @@ def test_plant_step_matches_forward_dynamics_for_a_tiny_step():
     plant.step([2.0, -1.0], None, dt)
     qdd = antisway.forward_dynamics(P, Q, QD, [2.0, -1.0])
     np.testing.assert_allclose((plant.qd - QD) / dt, qdd, rtol=1e-4, atol=1e-6)
+
+
+def test_plant_refuses_the_singular_chart_and_caps_the_step():
+    with pytest.raises(antisway.ConfigError, match=r"Plant\.q0\[2\].*pi/2"):
+        antisway.Plant(antisway.CraneParams(), [0, 0, np.pi / 2, 0, 0, 0], np.zeros(6))
+    p = antisway.Plant(antisway.CraneParams(), [0, 0, 0.1, 0, 0, 0], np.zeros(6))
+    with pytest.raises(ValueError, match=r"Plant\.step: dt must be in \(0, 0\.01\]"):
+        p.step([0, 0], None, 10.0)
+    assert p.t == 0.0 and p.q[2] == 0.1
+    p.step([0, 0], None, 0.01)
+
+
+@pytest.mark.parametrize("bad", [["0"] * 6, "000000", np.zeros(6, dtype=complex), [1j, 0, 0, 0, 0, 0],
+                                 np.array([None] * 6)])
+def test_arrays_must_hold_real_numbers(bad):
+    with pytest.raises(ValueError, match=r"forward_dynamics: q must be a sequence of 6 real numbers"):
+        antisway.forward_dynamics(antisway.CraneParams(), bad, np.zeros(6), [0, 0])
+
+
+def test_plant_pickles_and_copies_with_state_and_time():
+    p = antisway.Plant(antisway.CraneParams(m2=6.0), [0, 0, 0.1, 0, 0.2, 0], np.zeros(6))
+    for _ in range(10):
+        p.step([1.0, 2.0], None, 0.001)
+    for b in (pickle.loads(pickle.dumps(p)), copy.deepcopy(p), copy.copy(p)):
+        assert np.array_equal(b.q, p.q) and np.array_equal(b.qd, p.qd) and b.t == p.t and b.params == p.params
+        b.step([1.0, 2.0], None, 0.001)
+    assert p.t == pytest.approx(0.01)

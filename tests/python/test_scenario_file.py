@@ -14,10 +14,13 @@ import numpy as np
 import pytest
 
 import antisway
+from antisway import _core as core
 from antisway._scenario_tables import _tname
 from antisway.scenario import (MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES, MAX_NAME_LENGTH, MAX_TABLE_ROWS,
                                UINT64_MAX)
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
+
+LIMITS = core.limits()
 
 
 def test_type_names_in_messages():
@@ -165,3 +168,42 @@ def test_the_most_rows_a_table_disturbance_may_hold(tmp_path):
     assert d.kind == "table"
     np.testing.assert_array_equal(d.at(MAX_TABLE_ROWS - 1.0), [1, 2, 3, 4, 5, 6])
     np.testing.assert_array_equal(d.at(MAX_TABLE_ROWS - 1.5), [0.5, 1, 1.5, 2, 2.5, 3])
+
+
+def test_lqr_weights_without_a_gain_fail_when_the_scenario_is_built_naming_the_key():
+    with pytest.raises(ScenarioFileError, match=r"gains\.tde_lqr\.Q, R.*no stabilising (discrete )?LQR solution"):
+        scenario_from_toml('base = "scenario1"\n[gains.tde_lqr]\nR = 1e-300\n')
+    with pytest.raises(antisway.ConfigError, match="stabilising"):
+        antisway.scenario1().replace(gains={"tde_lqr": {"R": 1e-300}})
+
+
+@pytest.mark.parametrize("doc, key", [
+    ("[plant]\nl1 = 1e308\n", "plant.l1"),
+    ("[plant]\nm2 = 1e30\n", "plant.m2"),
+    ("[nominal]\ng = 1e5\n", "nominal.g"),
+    ("[[reference.moves]]\nat = 0.0\ngoal = [1e300, 1e300]\n", "goal"),
+    ("[reference]\nstart = [5e3, 0.0]\n", "reference.start"),
+    ("[initial]\nqd = [1e9, 0, 0, 0, 0, 0]\n", "initial.qd"),
+])
+def test_absurd_values_are_refused_with_the_documented_range(doc, key):
+    with pytest.raises(ScenarioFileError, match=key.replace(".", r"\.")):
+        scenario_from_toml('base = "scenario1"\n' + doc)
+
+
+def test_description_file_and_table_sizes_are_capped(tmp_path):
+    with pytest.raises(ScenarioFileError, match="description.*at most 10000 characters"):
+        scenario_from_toml('description = "' + "x" * 20_000 + '"\n')
+    with pytest.raises(ValueError, match="description must be at most"):
+        antisway.scenario1().replace(description="x" * 20_000)
+    big = tmp_path / "big.toml"
+    big.write_text("# " + "x" * (3 * 2**20) + "\n")
+    with pytest.raises(ScenarioFileError, match="too large: at most 2097152 bytes"):
+        antisway.load_scenario(big)
+    with pytest.raises(ScenarioFileError, match="too large"):
+        scenario_from_toml("#" * (2 * 2**20 + 1))
+    n = LIMITS["max_table_rows"] + 1
+    with pytest.raises(antisway.ConfigError, match=r"Disturbance\.times.*at most 100000"):
+        antisway.Disturbance.table(np.arange(n, dtype=float), np.zeros((n, 6)))
+    doc = "[disturbance]\nkind = 'table'\ntimes = [" + ",".join(["0"] * n) + "]\nvalues = []\n"
+    with pytest.raises(ScenarioFileError, match=r"disturbance\.times.*at most 100000"):
+        scenario_from_toml(doc)
