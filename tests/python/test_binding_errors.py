@@ -259,3 +259,51 @@ def test_bad_argument_raises_a_clear_error(call, exc, substrings):
     assert "Unable to cast" not in message, message
     if exc is ValueError:  # not pybind11's "incompatible function arguments" in disguise
         assert "incompatible" not in message, message
+
+
+# -- numbers are numbers: a real argument refuses booleans, complex numbers, strings and arrays
+
+
+NOT_REALS = [True, np.True_, 1 + 0j, np.complex128(0.002), "0.002", b"0.002", None, np.array([0.002])]
+
+
+@pytest.mark.parametrize("value", NOT_REALS, ids=[repr(v) for v in NOT_REALS])
+@pytest.mark.parametrize("call", [
+    lambda v: core.CraneParams(m1=v),
+    lambda v: core.Disturbance.none().at(v),
+    lambda v: core.AsmcTde().update(np.zeros(6), np.zeros(6), core.ReferenceSample(), v),
+    lambda v: core.OnlineReference().sample(v),
+    lambda v: core.StateEstimator(core.EstimatorConfig(kind="difference"), core.SensorConfig(), v),
+    lambda v: core.SimulationConfig().num_samples(v),
+    lambda v: core.tde_lqr_period_scale(v),
+    lambda v: core.zero_order_hold(np.eye(2), np.ones((2, 1)), v),
+    lambda v: core.Plant(core.CraneParams(), np.zeros(6), np.zeros(6)).step([0.0, 0.0], None, v),
+], ids=["field", "Disturbance.at", "update", "OnlineReference.sample", "StateEstimator", "num_samples",
+        "tde_lqr_period_scale", "zero_order_hold", "Plant.step"])
+def test_a_real_argument_refuses_booleans_complex_strings_and_arrays(call, value):
+    with pytest.raises(ValueError, match="real number"):
+        call(value)
+
+
+@pytest.mark.parametrize("value", [1.0, True, 1.5, "1", None])
+def test_an_integer_argument_refuses_floats_booleans_and_strings(value):
+    est = core.StateEstimator(core.EstimatorConfig(kind="difference"), core.SensorConfig(), 0.002)
+    with pytest.raises(ValueError, match="integer"):
+        est.update(np.zeros(6), value, np.zeros(2))
+    with pytest.raises(ValueError, match="integer"):
+        est.covariance(value, 0)
+
+
+@pytest.mark.parametrize("fresh", [np.full(3, 1.5), np.array([True] * 3), np.array(["1"] * 3), np.full(3, 300),
+                                   np.full(3, -1), np.full(3, 64)])
+def test_the_fresh_masks_of_a_run_are_integers_in_range(fresh):
+    est = core.StateEstimator(core.EstimatorConfig(kind="difference"), core.SensorConfig(), 0.002)
+    with pytest.raises(ValueError, match=r"fresh must be an array of integers in \[0, 63\]"):
+        est.run(np.zeros((3, 6)), fresh, np.zeros((3, 2)))
+
+
+@pytest.mark.parametrize("matrix", [np.array([["1", "0"], ["0", "1"]]), np.eye(2) * (1 + 1j), np.eye(2, dtype=bool),
+                                    np.full((2, 2), np.nan)])
+def test_the_riccati_solvers_refuse_what_is_not_a_real_matrix(matrix):
+    with pytest.raises(ValueError, match="solve_care: A must be"):
+        core.solve_care(matrix, np.ones((2, 1)), np.eye(2), np.eye(1))

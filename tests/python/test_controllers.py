@@ -136,3 +136,25 @@ def test_copies_keep_the_full_state_and_pickle_refuses_a_used_controller(make, t
         pickle.dumps(a)
     a.reset()
     assert type(pickle.loads(pickle.dumps(a))) is type(a)
+
+
+@pytest.mark.parametrize("make", [core.TdeLqr, core.AsmcTde, core.SmcSac, core.ShapedPd, core.ShapedAsmcTde])
+@pytest.mark.parametrize("wild", [{"pos": [1e300, 0.0]}, {"pos": [0.0, 5000.0]}, {"vel": [0.0, 1e200]},
+                                  {"acc": [3e294, 0.0]}])
+def test_a_wild_reference_sample_is_a_fault_not_a_wild_force(make, wild):
+    c = make()
+    assert c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0).status == core.ControlStatus.OK
+    out = c.update(np.zeros(6), np.zeros(6), core.ReferenceSample(**wild), 0.002)
+    assert out.status == core.ControlStatus.HOLDING_FORCE
+    assert out.fault == core.MeasurementFault.OUT_OF_RANGE
+    assert np.all(np.abs(out.force) < 1e3)
+
+
+def test_the_reported_sequence_gives_a_bounded_force():
+    ref = core.OnlineReference()
+    ref.reset([0.0, 0.0], 0.0)
+    ref.set_goal([1e300, 0.0], 0.0, [30.0, 30.0])
+    c = core.TdeLqr()
+    for k in range(10):
+        out = c.update(np.zeros(6), np.zeros(6), ref.sample(k * 0.002), k * 0.002)
+        assert out.status == core.ControlStatus.OK and np.all(np.abs(out.force) < 1e3)
