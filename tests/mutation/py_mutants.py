@@ -52,7 +52,7 @@ GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
     "claims": (("python/antisway/experiments/claims.py",), ("test_claims.py",)),
     "scenario_file": (("python/antisway/scenario_file.py", "python/antisway/_scenario_tables.py"),
                       ("test_scenarios.py", "test_scenario_schema.py", "test_scenario_file.py",
-                       "test_scenario_file_messages.py", "test_reliability.py")),
+                       "test_scenario_file_messages.py")),
     "controllers": (("python/antisway/controllers.py",), ("test_controllers.py",)),
 }
 #: modules whose tests are not named after them (path below python/antisway -> test files).

@@ -6,6 +6,8 @@ from __future__ import annotations
 import json
 import math
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -318,3 +320,21 @@ def test_the_cli_parser_accepts_or_exits_cleanly_on_fuzz_like_input():
         with pytest.raises(SystemExit) as e:
             _build_parser().parse_args(argv)
         assert e.value.code == 2
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["run", "scenario3"],
+        ["run", "scenario1", "--controllers", "asmc_tde,pid"],
+        ["run", "scenario1", "--controllers", ""],
+        ["analyze", "zero-dynamics", "--params", "m2=-1"],
+        ["analyze", "zero-dynamics", "--params", "m2"],
+    ],
+)
+def test_cli_refuses_bad_flags_before_running(tmp_path, argv):
+    out = subprocess.run([sys.executable, "-m", "antisway.cli", *argv, *(["--out", str(tmp_path / "o")] if argv[0] == "run" else [])],
+                         capture_output=True, text=True)
+    assert out.returncode != 0
+    assert out.stderr.strip(), "the refusal must say why"
+    assert not (tmp_path / "o" / "metrics.json").exists()

@@ -158,3 +158,28 @@ def test_the_reported_sequence_gives_a_bounded_force():
     for k in range(10):
         out = c.update(np.zeros(6), np.zeros(6), ref.sample(k * 0.002), k * 0.002)
         assert out.status == core.ControlStatus.OK and np.all(np.abs(out.force) < 1e3)
+
+
+def test_a_running_controller_is_refused_to_other_threads():
+    """A controller is not thread-safe: while a simulation runs it (GIL released), update(),
+    reset() and a second simulation from another thread are refused, not raced."""
+    import threading
+
+    ctrl = antisway.AsmcTde()
+    sc = antisway.scenario1().replace(duration=400.0)
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (antisway.simulate(sc, ctrl), done.set()))
+    worker.start()
+    refused = {"update": 0, "reset": 0, "simulate": 0}
+    while not done.is_set():
+        for what, call in (("update", lambda: ctrl.update(np.zeros(6), np.zeros(6), antisway.ReferenceSample(), 1.0)),
+                           ("reset", ctrl.reset),
+                           ("simulate", lambda: antisway.simulate(sc.replace(duration=0.01), ctrl))):
+            try:
+                call()
+            except RuntimeError as e:
+                assert "another thread" in str(e)
+                refused[what] += 1
+    worker.join()
+    assert all(n > 0 for n in refused.values()), refused
+    ctrl.update(np.zeros(6), np.zeros(6), antisway.ReferenceSample(), 1.0)  # free again afterwards

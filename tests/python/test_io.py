@@ -3,11 +3,13 @@ file's own mode; a link at the path is replaced, never written through."""
 
 from __future__ import annotations
 
+import json
 import os
 import stat
 
 import pytest
 
+from antisway import io as aio
 from antisway.io import atomic_write_text
 
 
@@ -41,3 +43,18 @@ def test_a_link_at_the_path_is_replaced_and_its_target_left_alone(tmp_path):
     atomic_write_text(tmp_path / "link.txt", "ours")
     assert not os.path.islink(tmp_path / "link.txt") and (tmp_path / "link.txt").read_text() == "ours"
     assert target.read_text() == "theirs"
+
+
+def test_atomic_write_leaves_the_old_file_when_interrupted(tmp_path, monkeypatch):
+    target = tmp_path / "metrics.json"
+    aio.write_json(target, {"scenario": "old"})
+
+    def boom(src, dst):
+        raise KeyboardInterrupt  # the run is interrupted between write and rename
+
+    monkeypatch.setattr(os, "replace", boom)
+    with pytest.raises(KeyboardInterrupt):
+        aio.write_json(target, {"scenario": "new", "controllers": {}})
+    monkeypatch.undo()
+    assert json.loads(target.read_text()) == {"scenario": "old"}
+    assert [p.name for p in tmp_path.iterdir()] == ["metrics.json"], "no temporary file is left behind"

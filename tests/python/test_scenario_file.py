@@ -207,3 +207,27 @@ def test_description_file_and_table_sizes_are_capped(tmp_path):
     doc = "[disturbance]\nkind = 'table'\ntimes = [" + ",".join(["0"] * n) + "]\nvalues = []\n"
     with pytest.raises(ScenarioFileError, match=r"disturbance\.times.*at most 100000"):
         scenario_from_toml(doc)
+
+
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ('duration = -5.0\n', "duration"),
+        ('durration = 5.0\n', "durration"),
+        ('duration = "long"\n', "duration"),
+        ('[plant]\nm2 = -6\n', "plant.m2"),
+        ('[plant]\nmass = 6\n', "plant.mass"),
+        ('[gains.asmc_tde]\nLambda = [1.5]\n', "gains.asmc_tde.Lambda"),
+        ('[gains.tde_lqr]\nGamma = [1, 2]\n', "gains.tde_lqr.Gamma"),
+        ('[gains.tde_lqr]\nQ = [1, 2, 3, 4, 5, -6]\n', "gains.tde_lqr.Q"),
+        ('[disturbance]\nkind = "earthquake"\n', "disturbance.kind"),
+        ('plant_step = 0.0007\n', "plant_step"),
+    ],
+)
+def test_toml_files_are_refused_with_file_key_and_reason(tmp_path, text, key):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(antisway.ScenarioFileError) as e:
+        antisway.load_scenario(path)
+    msg = str(e.value)
+    assert "bad.toml" in msg and key in msg

@@ -391,3 +391,28 @@ def test_scenario_file_header_cites_what_exists():
     for path in re.findall(r"docs/[\w./-]+\.md", header):
         assert os.path.exists(os.path.join(repo, path)), path
     assert "load_scenario" in header and antisway.load_scenario.__doc__
+
+
+@pytest.mark.parametrize(
+    "build, field",
+    [
+        (lambda: antisway.scenario1().replace(duration=0.0), "duration"),
+        (lambda: antisway.scenario1().replace(duration=-1.0), "duration"),
+        (lambda: antisway.scenario1().replace(T=float("nan")), "T"),
+        (lambda: antisway.scenario1().replace(substeps=0), "substeps"),
+        (lambda: antisway.scenario1().replace(substeps=2.5), "substeps"),
+        (lambda: antisway.scenario1().replace(seed=-1), "seed"),
+        (lambda: antisway.scenario1().replace(q0=[0, 0, 0, 0, 0]), "q0"),
+        (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "initial.q"),
+        (lambda: antisway.scenario1().replace(gains={"asmc_tde": {"Lambda": [-1, 2]}}), "Lambda"),
+        (lambda: antisway.scenario1().replace(gains={"tde_lqr": {"R": 0.0}}), "R"),
+        (lambda: antisway.scenario1().replace(gains={"nope": {}}), "nope"),
+        (lambda: antisway.scenario1().replace(gains={"asmc_tde": {"T": 0.001}}), "T"),
+        (lambda: antisway.scenario2(noise_stddev=[1, 1, 1, 1, 1, -1]), "stddev"),
+        (lambda: antisway.scenario1().replace(plant=antisway.CraneParams(l1=1.0).replace(l1=0.0)), "l1"),
+    ],
+)
+def test_scenario_layer_refuses_bad_input_naming_the_field(build, field):
+    with pytest.raises(ValueError) as e:
+        build()
+    assert field in str(e.value)

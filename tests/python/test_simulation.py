@@ -1,6 +1,11 @@
 """antisway.simulation: the limits checked before a run (the log's memory budget, the total RK4
 steps, the plant step) and the warning for a controller built for another nominal plant."""
 
+import hashlib
+import subprocess
+import sys
+
+import numpy as np
 import pytest
 
 import antisway
@@ -45,3 +50,68 @@ def test_a_controller_for_another_nominal_plant_warns():
     with pytest.warns(ScenarioMismatchWarning, match="nominal plant differs"):
         antisway.simulate(other, antisway.AsmcTde())
     antisway.simulate(sc, antisway.AsmcTde(sc.controller_config("asmc_tde")))  # the same plant: no warning
+
+
+# -- determinism: the same scenario and seed give bit-identical logs; a divergence keeps the partial log
+
+
+SIGNALS = ("t", "q", "qd", "q_ref", "force", "s", "e", "f_hat", "disturbance", "qdd", "status", "fault")
+
+
+def digest(result: antisway.SimulationResult) -> str:
+    """SHA-256 over the raw bytes of every logged signal."""
+    h = hashlib.sha256()
+    for k in SIGNALS:
+        h.update(np.ascontiguousarray(result.arrays[k]).tobytes())
+    return h.hexdigest()
+
+
+@pytest.fixture(scope="module")
+def short2():
+    return antisway.scenario2().replace(duration=3.0)
+
+
+@pytest.mark.parametrize("controller", ["asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr"])
+def test_same_scenario_and_seed_give_bit_identical_logs(short2, controller):
+    assert digest(antisway.simulate(short2, controller)) == digest(antisway.simulate(short2, controller))
+
+
+def test_bit_identical_across_a_fresh_process(short2):
+    code = (
+        "import antisway, hashlib, numpy as np\n"
+        "r = antisway.simulate(antisway.scenario2().replace(duration=3.0), 'asmc_tde')\n"
+        "h = hashlib.sha256()\n"
+        f"for k in {SIGNALS!r}:\n"
+        "    h.update(np.ascontiguousarray(r.arrays[k]).tobytes())\n"
+        "print(h.hexdigest())\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == digest(antisway.simulate(short2, "asmc_tde"))
+
+
+def test_different_seeds_give_different_noise(short2):
+    a = antisway.simulate(short2, "asmc_tde")
+    b = antisway.simulate(short2.replace(seed=short2.seed + 1), "asmc_tde")
+    assert not np.array_equal(a.arrays["disturbance"], b.arrays["disturbance"])
+    assert digest(a) != digest(b)
+
+
+def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
+    # A cable 100x too light for the gains and a wild initial swing: the run must stop, not hang.
+    sc = antisway.scenario1().replace(duration=20.0, q0=[0, 0, 1.5, 1.5, 1.5, 1.5])
+    r = antisway.simulate(sc, "smc_sac_model")
+    if r.success:
+        pytest.skip("this configuration happened to survive; nothing to check")
+    assert "diverged" in r.message or "failed" in r.message
+    assert 0 < r.samples < sc.samples
+    assert len(r.time) == r.samples and r.q.shape == (r.samples, 6)
+    assert np.all(np.isfinite(r.q)) and np.all(np.isfinite(r.force))
+
+
+def test_rows_after_a_divergence_are_nan_not_garbage():
+    sc = antisway.scenario1().replace(duration=20.0, q0=[0, 0, 1.5, 1.5, 1.5, 1.5])
+    r = antisway.simulate(sc, "smc_sac_model")
+    if r.success:
+        pytest.skip("this configuration happened to survive")
+    full = r.log["arrays"]["q"]
+    assert np.all(np.isnan(full[r.samples:]))
