@@ -62,7 +62,7 @@ OWN_TESTS: Dict[str, Tuple[str, ...]] = {
     "_interrupt.py": ("test_cli_run.py", "test_cli_campaign.py", "test_cli_tune.py"),
     "_sensing_tables.py": ("test_sensing.py",),
     "experiments/compare_runs.py": ("test_cli_compare.py",),
-    "experiments/report.py": ("test_cli_run.py", "test_beyond.py"),
+    "experiments/report.py": ("test_cli_run.py",),
     "experiments/shaping.py": ("test_input_shaping.py",),
     "simulation.py": ("test_results.py",),
     "stability.py": ("test_metrics.py", "test_results.py"),

@@ -34,3 +34,10 @@ def dashboard_port_taken():
         yield 8787
     finally:
         s.close()
+
+
+@pytest.fixture(scope="session")
+def beyond_runs():
+    """Full 50 s runs of both scenarios with ASMC-TDE, SMC-SAC and TDE-LQR (about 0.1 s each)."""
+    return {sc: {c: antisway.simulate(sc, c) for c in ("asmc_tde", "smc_sac", "tde_lqr")}
+            for sc in ("scenario1", "scenario2")}

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
+import pytest
+
 import antisway
+from antisway.analysis import run_summary
 
 
 def test_the_swing_decay_measurement_is_bounded(monkeypatch):
@@ -14,3 +18,21 @@ def test_the_swing_decay_measurement_is_bounded(monkeypatch):
     assert seen == [60.0]
     analysis.measured_swing_decay(antisway.scenario1().replace(duration=20.0), "tde_lqr")
     assert seen == [60.0, 20.0]
+
+
+@pytest.fixture(scope="module")
+def runs(beyond_runs):
+    """Full 50 s runs of both scenarios with ASMC-TDE, SMC-SAC and TDE-LQR (conftest.py)."""
+    return beyond_runs
+
+
+def test_run_summary_matches_the_log(runs):
+    r = runs["scenario1"]["asmc_tde"]
+    row = run_summary(r)
+    t, e, q = r.time, r.tracking_error, r.q
+    assert row["transport_error_m"] == float(np.max(np.abs(e[t <= 30.0])))
+    assert row["settled_payload_rad"] == float(np.max(np.abs(q[t > 40.0, 4:6])))
+    assert row["final_error_m"] == float(np.max(np.abs(e[t >= 45.0 - 1e-12])))
+    assert row["trolley_ITAE"] == r.metrics().indices["trolley_position"]["ITAE"]
+    assert row["completed"] is True and row["status"] == "COMPLETED"
+    assert all(isinstance(v, (bool, int, float, str)) for v in row.values())

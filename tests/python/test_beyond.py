@@ -1,5 +1,7 @@
-"""Beyond the paper: the TDE-LQR targets (docs/beyond.md), the closed-loop eigenvalues, the
-flat run summary, and the structural reason ASMC-TDE's gains cannot remove the residual swing."""
+"""Beyond the paper (docs/beyond.md), on full runs: the TDE-LQR targets met, the closed-loop
+eigenvalues, the measured decay, and the structural reason ASMC-TDE's gains cannot remove the
+residual swing. The run summary is checked in test_analysis.py, the report's section in
+test_report.py, the figures in test_figures.py."""
 
 from __future__ import annotations
 
@@ -11,18 +13,12 @@ import pytest
 import antisway
 from antisway import _core
 from antisway.analysis import closed_loop_analysis, measured_swing_decay, run_summary
-from antisway.plotting import plot_results
-from antisway.experiments.claims import evaluate_claims
-from antisway.experiments.report import render_report
 from antisway.experiments.targets import BEYOND_THRESHOLDS, evaluate_targets
 
-CONTROLLERS = ("asmc_tde", "smc_sac", "tde_lqr")
-
-
 @pytest.fixture(scope="module")
-def runs():
-    """Full 50 s runs of both scenarios (about 0.1 s each)."""
-    return {sc: {c: antisway.simulate(sc, c) for c in CONTROLLERS} for sc in ("scenario1", "scenario2")}
+def runs(beyond_runs):
+    """Full 50 s runs of both scenarios with ASMC-TDE, SMC-SAC and TDE-LQR (conftest.py)."""
+    return beyond_runs
 
 
 def by_target(checks):
@@ -69,18 +65,6 @@ def test_the_checks_can_fail(runs):
     assert rel and all(c.holds is None and c.verdict == "n/a" for c in rel)
 
 
-def test_run_summary_matches_the_log(runs):
-    r = runs["scenario1"]["asmc_tde"]
-    row = run_summary(r)
-    t, e, q = r.time, r.tracking_error, r.q
-    assert row["transport_error_m"] == float(np.max(np.abs(e[t <= 30.0])))
-    assert row["settled_payload_rad"] == float(np.max(np.abs(q[t > 40.0, 4:6])))
-    assert row["final_error_m"] == float(np.max(np.abs(e[t >= 45.0 - 1e-12])))
-    assert row["trolley_ITAE"] == r.metrics().indices["trolley_position"]["ITAE"]
-    assert row["completed"] is True and row["status"] == "COMPLETED"
-    assert all(isinstance(v, (bool, int, float, str)) for v in row.values())
-
-
 def test_closed_loop_eigenvalues_are_phi_minus_gk():
     for name in ("scenario1", "scenario2"):
         sc = antisway.get_scenario(name)
@@ -123,33 +107,3 @@ def test_no_asmc_tde_gain_set_removes_the_residual_swing():
         assert row["completed"]
         assert row["settled_payload_rad"] > 0.5 * ref
         assert row["settled_payload_rad"] > 2 * BEYOND_THRESHOLDS["settled_swing_rad"]
-
-
-def test_report_has_the_beyond_section(runs):
-    sc = antisway.scenario2()
-    res = runs["scenario2"]
-    cl = closed_loop_analysis(sc)  # the renderer renders what it is given: evaluate first
-    targets = evaluate_targets(sc, res, closed_loop=cl)
-    text = render_report(sc, res, evaluate_claims(res), {}, "antisway run scenario2", targets, cl)
-    assert "## Beyond the paper: TDE-LQR" in text and "### Closed-loop eigenvalues" in text
-    assert "ASMC-TDE zero dynamics" in text and "**pass**" in text and "**fail**" not in text
-    # without a tde_lqr run there is no such section
-    plain = {k: v for k, v in res.items() if k != "tde_lqr"}
-    assert "Beyond the paper" not in render_report(sc, plain, evaluate_claims(plain), {}, "x")
-
-
-def test_figures_label_tde_lqr(runs):
-    figs = plot_results(runs["scenario1"], which=["hook"])
-    labels = [t.get_text() for t in figs["hook"].axes[0].get_legend().get_texts()]
-    assert "TDE-LQR (this project)" in labels and len(labels) == 3
-
-
-def test_swing_envelope_figure(runs, tmp_path):
-    fig = plot_results(runs["scenario1"], which=["swing"])["swing"]
-    hook, payload = fig.axes
-    assert hook.get_yscale() == "log" and payload.get_yscale() == "log"
-    lines = {ln.get_label(): ln for ln in payload.get_lines() if not ln.get_label().startswith("_")}
-    y = lines["TDE-LQR (this project)"].get_ydata()
-    assert y[0] > 0.04 and y[-1] < 1e-3  # the TDE-LQR envelope falls by orders of magnitude
-    assert lines["ASMC-TDE"].get_ydata()[-1] > 0.02  # ASMC-TDE's does not
-    assert "swing" not in plot_results(runs["scenario1"], which=None)  # only on request (antisway run asks)

@@ -77,3 +77,26 @@ def test_loop_transfer_is_K_zI_minus_Phi_inverse_G():
     with pytest.raises(ValueError, match="axis"):
         loop_transfer(sc, 2)
     assert isinstance(sys, control.StateSpace)
+
+
+@pytest.fixture(scope="module")
+def runs(beyond_runs):
+    """Full 50 s runs of both scenarios with ASMC-TDE, SMC-SAC and TDE-LQR (conftest.py)."""
+    return beyond_runs
+
+
+def test_figures_label_tde_lqr(runs):
+    figs = plot_results(runs["scenario1"], which=["hook"])
+    labels = [t.get_text() for t in figs["hook"].axes[0].get_legend().get_texts()]
+    assert "TDE-LQR (this project)" in labels and len(labels) == 3
+
+
+def test_swing_envelope_figure(runs, tmp_path):
+    fig = plot_results(runs["scenario1"], which=["swing"])["swing"]
+    hook, payload = fig.axes
+    assert hook.get_yscale() == "log" and payload.get_yscale() == "log"
+    lines = {ln.get_label(): ln for ln in payload.get_lines() if not ln.get_label().startswith("_")}
+    y = lines["TDE-LQR (this project)"].get_ydata()
+    assert y[0] > 0.04 and y[-1] < 1e-3  # the TDE-LQR envelope falls by orders of magnitude
+    assert lines["ASMC-TDE"].get_ydata()[-1] > 0.02  # ASMC-TDE's does not
+    assert "swing" not in plot_results(runs["scenario1"], which=None)  # only on request (antisway run asks)
