@@ -1,6 +1,7 @@
 """Controller selection (antisway.controllers): the names, the alias, the gains family of each name,
 and that make_controller builds the named law with the scenario's own gains, period and nominal
-plant."""
+plant; the bound controllers' faults (a time stamp far ahead, a wild reference sample), their
+copies and pickles, and their refusal of a second thread while a run holds them."""
 
 from __future__ import annotations
 

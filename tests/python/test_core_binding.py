@@ -11,6 +11,10 @@
 * Every built-in controller has the same face (one template): its constructor arguments as
   properties, update() giving a ``ControlOutput`` value, copies with the state, pickles of the
   arguments; ``ControlOutput`` is an immutable value (repr, ==, pickle).
+* An object made by ``Cls.__new__(Cls)`` without ``__init__`` refuses every method with a
+  TypeError (the cases that crashed the interpreter run in a subprocess); ``Disturbance.sample``
+  on a million times; goals beyond the range; what a Python controller may return; configuration
+  vectors and times that must be real numbers.
 """
 
 from __future__ import annotations

@@ -1,5 +1,6 @@
 """antisway.simulation: the limits checked before a run (the log's memory budget, the total RK4
-steps, the plant step) and the warning for a controller built for another nominal plant."""
+steps, the plant step), the warning for a controller built for another nominal plant, bit-identical
+logs for the same scenario and seed, and the partial log of a run that diverges."""
 
 import hashlib
 import subprocess
