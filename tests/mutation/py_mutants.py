@@ -48,11 +48,11 @@ ROOT = Path(__file__).resolve().parents[2]
 #: group -> (the modules mutated, the tests run against each mutant).
 GROUPS: Dict[str, Tuple[Tuple[str, ...], Tuple[str, ...]]] = {
     "metrics": (("python/antisway/metrics.py",),
-                ("test_metrics.py", "test_metrics_edges.py", "test_claims.py", "test_targets.py")),
+                ("test_metrics.py", "test_claims.py", "test_targets.py")),
     "claims": (("python/antisway/experiments/claims.py",), ("test_claims.py",)),
     "scenario_file": (("python/antisway/scenario_file.py", "python/antisway/_scenario_tables.py"),
-                      ("test_scenarios.py", "test_scenario_schema.py", "test_scenario_file_messages.py",
-                       "test_scenario_file_edges.py", "test_reliability.py")),
+                      ("test_scenarios.py", "test_scenario_schema.py", "test_scenario_file.py",
+                       "test_scenario_file_messages.py")),
     "controllers": (("python/antisway/controllers.py",), ("test_controllers.py",)),
 }
 #: modules whose tests are not named after them (path below python/antisway -> test files).
@@ -62,9 +62,9 @@ OWN_TESTS: Dict[str, Tuple[str, ...]] = {
     "_interrupt.py": ("test_cli_run.py", "test_cli_campaign.py", "test_cli_tune.py"),
     "_sensing_tables.py": ("test_sensing.py",),
     "experiments/compare_runs.py": ("test_cli_compare.py",),
-    "experiments/report.py": ("test_cli_run.py", "test_beyond.py"),
+    "experiments/report.py": ("test_cli_run.py",),
     "experiments/shaping.py": ("test_input_shaping.py",),
-    "simulation.py": ("test_results.py", "test_hardening.py"),
+    "simulation.py": ("test_results.py",),
     "stability.py": ("test_metrics.py", "test_results.py"),
 }
 #: mutant name -> {"change": ..., "reason": ...}: the survivors that are equivalent.
