@@ -1,0 +1,309 @@
+// The configuration tree read from and written to plain dicts and lists (what tomllib gives):
+// the children of each configuration (antisway/config_tree.hpp), read_tree with errors naming
+// the full path of a bad value and the closest known key, tree_dict, same_tree.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "antisway/config_tree.hpp"
+#include "convert.hpp"
+#include "field_values.hpp"
+
+namespace antisway::bindings {
+
+namespace py = pybind11;
+
+bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
+
+// "a.b" / "b" / "a[1]": the path of a key below `path`.
+inline std::string joined(const std::string& path, const std::string& key) {
+  if (path.empty() || key.empty()) return path + key;
+  return key.rfind('[', 0) == 0 ? path + key : path + "." + key;
+}
+
+// A ConfigError naming the full path of the bad value: "moves[1].duration[0]: must be > 0 and
+// finite (got 0)". `reason` starts with the verb ("must be ...", "unknown key ...").
+[[noreturn]] inline void path_error(const std::string& root, const std::string& path, const std::string& reason,
+                                    double value = std::nan(""), const std::string& rule = "") {
+  ConfigStatus s;
+  s.owner = root;
+  s.field = path;
+  s.value = value;
+  s.rule = rule.empty() ? reason : rule;
+  s.message = path + ": " + reason;
+  throw ConfigError(s);
+}
+
+// A refusal of Owner (its own field, or a cross-field check of validate()) moved to `path`:
+// the message's "Owner.field " prefix becomes "path.field: ".
+[[noreturn]] inline void rethrow_at(const std::string& root, const std::string& path, const ConfigStatus& s,
+                                    const std::string& child) {
+  const std::string head = s.owner + "." + s.field + " ";
+  const std::string reason = s.message.rfind(head, 0) == 0 ? s.message.substr(head.size()) : s.message;
+  path_error(root, joined(joined(path, child), s.field), reason, s.value, s.rule);
+}
+
+// "plant.m22: unknown key; did you mean m2?" (difflib's closest known key), or the list of the
+// known keys when none is close.
+[[noreturn]] inline void unknown_key(const std::string& root, const std::string& path, const std::string& key,
+                                     const std::vector<std::string>& known) {
+  py::list names;
+  for (const auto& k : known) names.append(k);
+  const py::list close = py::module_::import("difflib").attr("get_close_matches")(key, names, 1, 0.6);
+  std::string reason = "unknown key";
+  if (!close.empty()) {
+    reason += "; did you mean " + std::string(py::str(close[0])) + "?";
+  } else {
+    std::string all;
+    for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+    reason += " (known: " + all + ")";
+  }
+  path_error(root, joined(path, key), reason, std::nan(""), "a known key");
+}
+
+template <class Owner>
+Owner read_tree(const std::string& root, Owner o, const py::handle& v, const std::string& path);
+template <class Owner>
+py::dict tree_dict(const Owner& o, bool deep);
+template <class Owner>
+bool same_tree(const Owner& a, const Owner& b);
+
+// How the binder treats the value of a child: a configuration with a table of its own (the
+// default) or a value type bound elsewhere (Disturbance).
+template <class T>
+struct ChildValue {
+  static std::string type() { return fields<T>().owner; }
+  static bool equal(const T& a, const T& b) { return same_tree(a, b); }
+  static T read(const std::string& root, const py::handle& v, const std::string& path) {
+    if (py::isinstance<T>(v)) return v.cast<T>();
+    return read_tree<T>(root, T{}, v, path);
+  }
+  static py::object plain(const T& o) { return tree_dict(o, true); }
+};
+
+template <>
+struct ChildValue<Disturbance> {
+  static std::string type() { return "Disturbance"; }
+  static bool equal(const Disturbance& a, const Disturbance& b) { return same_disturbance(a, b); }
+  static Disturbance read(const std::string& root, const py::handle& v, const std::string& path) {
+    if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
+    if (!py::isinstance<py::dict>(v))
+      path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
+    py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
+    py::dict state = plain(Disturbance{});  // the keys not given: those of no disturbance
+    for (const auto& item : py::reinterpret_borrow<py::dict>(v)) state[item.first] = item.second;
+    try {
+      obj.attr("__setstate__")(state);
+    } catch (const ConfigError& e) {
+      rethrow_at(root, path, e.status(), "");
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
+      path_error(root, path, std::string(py::str(e.value())));
+    }
+    return obj.cast<Disturbance>();
+  }
+  static py::dict plain(const Disturbance& d) {
+    py::dict out;
+    for (const auto& item : py::cast(d).attr("to_dict")().cast<py::dict>())
+      out[item.first] = py::isinstance<py::array>(item.second) ? item.second.attr("tolist")()
+                                                               : py::reinterpret_borrow<py::object>(item.second);
+    return out;
+  }
+};
+
+// The operations on one child, for a nested value and for a list of records.
+template <class Owner, class T>
+std::string child_type(const Child<Owner, T>&) { return ChildValue<T>::type(); }
+template <class Owner, class T>
+std::string child_type(const ChildList<Owner, T>&) { return "sequence of " + ChildValue<T>::type(); }
+
+template <class Owner, class T>
+py::object child_get(const Child<Owner, T>& c, const Owner& o) { return py::cast(o.*(c.member)); }
+template <class Owner, class T>
+py::object child_get(const ChildList<Owner, T>& c, const Owner& o) {
+  py::list l;
+  for (const T& x : o.*(c.member)) l.append(py::cast(x));
+  return std::move(l);
+}
+
+template <class Owner, class T>
+py::object child_plain(const Child<Owner, T>& c, const Owner& o) { return ChildValue<T>::plain(o.*(c.member)); }
+template <class Owner, class T>
+py::object child_plain(const ChildList<Owner, T>& c, const Owner& o) {
+  py::list l;
+  for (const T& x : o.*(c.member)) l.append(ChildValue<T>::plain(x));
+  return std::move(l);
+}
+
+template <class Owner, class T>
+bool child_equal(const Child<Owner, T>& c, const Owner& a, const Owner& b) {
+  return ChildValue<T>::equal(a.*(c.member), b.*(c.member));
+}
+template <class Owner, class T>
+bool child_equal(const ChildList<Owner, T>& c, const Owner& a, const Owner& b) {
+  const auto &x = a.*(c.member), &y = b.*(c.member);
+  if (x.size() != y.size()) return false;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (!ChildValue<T>::equal(x[k], y[k])) return false;
+  return true;
+}
+
+template <class Owner, class T>
+void child_read(const Child<Owner, T>& c, Owner& o, const std::string& root, const py::handle& v,
+                const std::string& path) {
+  o.*(c.member) = ChildValue<T>::read(root, v, path);
+}
+template <class Owner, class T>
+void child_read(const ChildList<Owner, T>& c, Owner& o, const std::string& root, const py::handle& v,
+                const std::string& path) {
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::isinstance<py::dict>(v))
+    path_error(root, path, "must be a sequence of " + ChildValue<T>::type() + " (or of tables of its fields), got " +
+                               py_convert::repr_of(v));
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  const std::size_t n = seq.size();
+  if (n > c.max)  // before converting anything
+    path_error(root, path, "must hold at most " + std::to_string(c.max) + " " + c.name + " (got " + std::to_string(n) + ")",
+               static_cast<double>(n), "at most " + std::to_string(c.max) + " " + c.name);
+  std::vector<T> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(ChildValue<T>::read(root, seq[k], path + "[" + std::to_string(k) + "]"));
+  o.*(c.member) = std::move(out);
+}
+
+// A child given as a keyword: an instance, or a dict of its type's keywords (a list of them),
+// built by that type's constructor, so an error names that type and field.
+template <class T>
+T keyword_value(const std::string& owner, const std::string& name, const py::handle& v) {
+  if (py::isinstance<T>(v)) return v.cast<T>();
+  if (!py::isinstance<py::dict>(v))
+    wrong_type(owner, name, "a " + ChildValue<T>::type() + " (or a dict of its fields)", v);
+  if constexpr (std::is_same_v<T, Disturbance>) {  // read as Disturbance.to_dict() gives it
+    py::object obj = py::type::of<T>().attr("__new__")(py::type::of<T>());
+    obj.attr("__setstate__")(v);
+    return obj.cast<T>();
+  } else {
+    return py::type::of<T>()(**py::reinterpret_borrow<py::dict>(v)).template cast<T>();
+  }
+}
+
+template <class Owner, class T>
+void child_set(const Child<Owner, T>& c, Owner& o, const py::handle& v) {
+  o.*(c.member) = keyword_value<T>(fields<Owner>().owner, c.name, v);
+}
+template <class Owner, class T>
+void child_set(const ChildList<Owner, T>& c, Owner& o, const py::handle& v) {
+  const std::string owner = fields<Owner>().owner, type = ChildValue<T>::type();
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v)) wrong_type(owner, c.name, "a sequence of " + type, v);
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  const std::size_t n = seq.size();
+  if (n > c.max)  // before converting anything
+    throw ConfigError(ConfigStatus::violation(owner, c.name, static_cast<double>(n),
+                                              "at most " + std::to_string(c.max) + " " + c.name));
+  std::vector<T> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const py::object item = seq[k];
+    if (!py::isinstance<T>(item) && !py::isinstance<py::dict>(item))
+      wrong_type(owner, std::string(c.name) + "[" + std::to_string(k) + "]", "a " + type + " (or a dict of its fields)", item);
+    out.push_back(keyword_value<T>(owner, std::string(c.name) + "[" + std::to_string(k) + "]", item));
+  }
+  o.*(c.member) = std::move(out);
+}
+
+template <class Owner, class T>
+void child_property(const Child<Owner, T>& c, py::class_<Owner>& cls, const std::string& d) {
+  const auto m = c.member;
+  cls.def_property_readonly(c.name, [m](const Owner& o) -> T { return o.*m; }, d.c_str());
+}
+template <class Owner, class T>
+void child_property(const ChildList<Owner, T>& c, py::class_<Owner>& cls, const std::string& d) {
+  const auto m = c.member;
+  cls.def_property_readonly(c.name, [m](const Owner& o) -> std::vector<T> { return o.*m; }, d.c_str());
+}
+
+// Calls f(child) for every child of Owner, in order.
+template <class Owner, class F>
+void for_each_child(F&& f) {
+  std::apply([&](const auto&... c) { (f(c), ...); }, Children<Owner>::list());
+}
+
+template <class Owner>
+std::vector<std::string> known_keys() {
+  std::vector<std::string> known;
+  for (const auto& f : fields<Owner>().fields) known.emplace_back(f.name);
+  for_each_child<Owner>([&](const auto& c) { known.emplace_back(c.name); });
+  return known;
+}
+
+// Sets one key of Owner from a plain value; false when Owner has no such key.
+template <class Owner>
+bool read_key(const std::string& root, Owner& o, const std::string& key, const py::handle& v, const std::string& path) {
+  const FieldTable<Owner>& t = fields<Owner>();
+  if (const Field<Owner>* f = t.find(key)) {
+    try {
+      set_field(t.owner, *f, o, v);
+    } catch (const ConfigError& e) {
+      rethrow_at(root, path, e.status(), "");
+    }
+    return true;
+  }
+  bool found = false;
+  for_each_child<Owner>([&](const auto& c) {
+    if (!found && key == c.name) {
+      child_read(c, o, root, v, joined(path, key));
+      found = true;
+    }
+  });
+  return found;
+}
+
+// The recursive reader: Owner from `o` and a dict of its keys (what tomllib gives), each
+// nested table and list read the same way; then Owner's own checks (validate()). Every error
+// names the full path of the bad value below `root`.
+template <class Owner>
+Owner read_tree(const std::string& root, Owner o, const py::handle& v, const std::string& path) {
+  if (!py::isinstance<py::dict>(v))
+    path_error(root, path.empty() ? std::string(fields<Owner>().owner) : path,
+               "must be a " + std::string(fields<Owner>().owner) + " or a table of its fields, got " +
+                   py_convert::repr_of(v));
+  for (const auto& item : py::reinterpret_borrow<py::dict>(v)) {
+    if (!py::isinstance<py::str>(item.first))
+      path_error(root, path.empty() ? "-" : path, "keys must be strings, got " + py_convert::repr_of(item.first));
+    const std::string key = py::str(item.first);
+    if (!read_key(root, o, key, item.second, path)) unknown_key(root, path, key, known_keys<Owner>());
+  }
+  const ConfigStatus st = validate_of(o);
+  if (!st.ok()) {
+    std::string child;  // a check of a child's type reported by Owner's validate(): under the child's name
+    for_each_child<Owner>([&](const auto& c) {
+      if (child.empty() && st.owner != fields<Owner>().owner && child_type(c) == st.owner) child = c.name;
+    });
+    rethrow_at(root, path, st, child);
+  }
+  return o;
+}
+
+template <class Owner>
+bool same_tree(const Owner& a, const Owner& b) {
+  bool eq = same_fields(a, b);
+  for_each_child<Owner>([&](const auto& c) { eq = eq && child_equal(c, a, b); });
+  return eq;
+}
+
+template <class Owner>
+py::dict tree_dict(const Owner& o, bool deep) {
+  py::dict d;
+  for (const auto& f : fields<Owner>().fields) {
+    py::object v = field_value(f, o);
+    if (deep && py::isinstance<py::array>(v)) v = v.attr("tolist")();
+    d[f.name] = v;
+  }
+  for_each_child<Owner>([&](const auto& c) { d[c.name] = deep ? child_plain(c, o) : child_get(c, o); });
+  return d;
+}
+}  // namespace antisway::bindings
