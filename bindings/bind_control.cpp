@@ -320,10 +320,11 @@ std::vector<ValueField> output_fields() {
 // controller's own fault policy can be exercised from Python. A Python subclass's exception
 // (recorded by its trampoline) is raised here.
 ControlOutput py_update(Controller& ctrl, const py::object& q, const py::object& qd, const py::object& reference,
-                        const Arg<double>& t, const std::string& where) {
+                        const Arg<double>& t, const std::string& where, const py::object& applied_force) {
   Measurement m;
   m.q = vector_arg<6>(q, where + ": q", false);
   m.qd = vector_arg<6>(qd, where + ": qd", false);
+  if (!applied_force.is_none()) m.applied_force = vector_arg<2>(applied_force, where + ": applied_force", false);
   const ReferenceSample& r = instance_arg<ReferenceSample>(reference, where + ": reference", "a ReferenceSample");
   const double time = real_arg(t.obj, where + ": t");
   py_convert::ensure_not_busy(&ctrl, where);
@@ -351,6 +352,9 @@ reference : ReferenceSample
     rejected as NON_FINITE_REFERENCE.
 t : float
     Sample time [s].
+applied_force : array_like, shape (2,), optional
+    The force the drives report they applied, per axis the mean over the last period [N]; NaN
+    (or omitted) where not reported: the TDE-based laws then use the force they commanded.
 
 Returns
 -------
@@ -412,8 +416,11 @@ py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C
                              ("The " + std::string(args[I]) + " it was built with.").c_str()), ...);
   constexpr const char* kCopyDoc = "A copy with the full state (TDE history, held force, latch).";
   cls.def("update", [owner](C& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                            const Arg<double>& t) { return py_update(c, q.obj, qd.obj, r.obj, t, owner + ".update"); },
-          py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), s.update_doc.c_str())
+                            const Arg<double>& t, const py::object& applied_force) {
+            return py_update(c, q.obj, qd.obj, r.obj, t, owner + ".update", applied_force);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
+          s.update_doc.c_str())
       .def("__copy__", [](const C& c) { return C(c); }, kCopyDoc)
       .def("__deepcopy__", [](const C& c, const py::dict&) { return C(c); }, py::arg("memo"), kCopyDoc)
       .def(py::pickle([owner, state = s.state](const C& c) { refuse_pickle_if_used(c, owner); return py::tuple(py::cast(state(c))); },
@@ -546,8 +553,10 @@ void bind_controller_base(py::module_& m) {
                              "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.")
       .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
       .def("update", [](Controller& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                        const Arg<double>& t) { return py_update(c, q.obj, qd.obj, r.obj, t, "Controller.update"); },
-           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"),
+                        const Arg<double>& t, const py::object& applied_force) {
+             return py_update(c, q.obj, qd.obj, r.obj, t, "Controller.update", applied_force);
+           },
+           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
            update_doc("NaN for a controller without a sliding surface.", "NaN if not computed.",
                       "NaN if not computed.").c_str())
       .def("reset", [](Controller& c) {

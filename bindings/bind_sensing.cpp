@@ -185,6 +185,30 @@ ValueError
     An axis other than 0 or 1, or a phase outside the schedule.
 )doc";
 
+constexpr const char* kCraneSensorPresetDoc = R"doc(Return a sensor preset for another crane.
+
+The applied-force report's resolution and noise are the preset's per kg of Table 1's moving
+mass of each axis times the crane's (a drive's torque estimate errs by a fraction of its
+rating, and the drive is sized with the moving mass); the other channels stay. On the lab crane
+it is sensor_preset(name) exactly (docs/sensing.md).
+
+Parameters
+----------
+name : str
+    'ideal', 'lab' or 'industrial'.
+crane : CraneParams
+    The crane.
+
+Returns
+-------
+SensorConfig
+
+Raises
+------
+ConfigError
+    An unknown preset name, or a crane outside its ranges.
+)doc";
+
 // SensorConfig, ActuatorConfig, EstimatorConfig and their presets.
 void bind_sensing_configs(py::module_& m) {
   bind_fields<SensorConfig>(m, {[] { return SensorConfig{}; },
@@ -200,6 +224,7 @@ void bind_sensing_configs(py::module_& m) {
 
   m.def("sensor_preset", &sensor_preset, py::arg("name"), kSensorPresetDoc);
   m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
+  m.def("crane_sensor_preset", &crane_sensor_preset, py::arg("name"), py::arg("crane"), kCraneSensorPresetDoc);
   m.def("actuator_preset", &actuator_preset, py::arg("name"), kActuatorPresetDoc);
   m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
 }

@@ -17,6 +17,7 @@ from antisway._core import (
     actuator_preset,
     actuator_preset_names,
     crane_actuator_preset,
+    crane_sensor_preset,
     sensor_preset,
     sensor_preset_names,
 )
@@ -64,7 +65,8 @@ def read_sensing(r: Any, doc: Mapping[str, Any], base: Any, field_value: Callabl
     core_reason : callable
         ``_core_reason(exc)``: the reason of a value the C++ check refused.
     crane : CraneParams, optional
-        The plant: a drive preset is sized for it (``crane_actuator_preset``; the lab's as is).
+        The plant: a drive preset and the sensors' applied-force report are sized for it
+        (``crane_actuator_preset``, ``crane_sensor_preset``; the lab's as is).
 
     Returns
     -------
@@ -80,7 +82,7 @@ def read_sensing(r: Any, doc: Mapping[str, Any], base: Any, field_value: Callabl
         cfg = getattr(base, table)
         if "preset" in t:
             name = r.string(t["preset"], f"{table}.preset", names)
-            cfg = crane_actuator_preset(name, crane) if table == "actuator" and crane is not None else preset(name)
+            cfg = _crane_preset(table, name, crane) if crane is not None else preset(name)
         specs = {f["name"]: f for f in cls.fields()}
         for k, v in t.items():
             if k == "preset":
@@ -92,3 +94,12 @@ def read_sensing(r: Any, doc: Mapping[str, Any], base: Any, field_value: Callabl
                 raise r.fail(f"{table}.{k}", core_reason(exc)) from None
         out[table] = cfg
     return out
+
+
+def _crane_preset(table: str, name: str, crane: Any) -> Any:
+    """The preset ``name`` of ``table`` sized for ``crane`` (the estimator's has no size)."""
+    if table == "actuator":
+        return crane_actuator_preset(name, crane)
+    if table == "sensors":
+        return crane_sensor_preset(name, crane)
+    return _SPECS[table][1](name)

@@ -26,6 +26,7 @@ from antisway._core import (
     actuator_preset,
     actuator_preset_names,
     crane_actuator_preset,
+    crane_sensor_preset,
     with_designed_noise,
     sensor_preset,
     sensor_preset_names,
@@ -49,14 +50,16 @@ def sensing_chain(sensors: str = "ideal", actuator: Optional[str] = None,
         ``'truth'``, ``'difference'`` or ``'kalman'``; default ``'truth'`` for ideal sensors,
         ``'kalman'`` otherwise.
     crane : CraneParams, optional
-        The crane (the plant and the estimator's model): the drive is sized for it and the
-        Kalman filter's noise densities designed for it (docs/cranes.md); default: the lab's.
+        The crane (the plant and the estimator's model): the drive and the sensors' applied-force
+        report are sized for it and the Kalman filter's noise densities designed for it
+        (docs/cranes.md); default: the lab's.
 
     Returns
     -------
     dict
         ``sensors`` (SensorConfig), ``actuator`` (ActuatorConfig), ``estimator``
-        (EstimatorConfig; its input is ``'none'`` on a speed-commanded drive).
+        (EstimatorConfig; its input is ``'none'`` on a speed-commanded drive whose applied
+        force is not reported).
 
     Raises
     ------
@@ -65,7 +68,7 @@ def sensing_chain(sensors: str = "ideal", actuator: Optional[str] = None,
     ValueError
         An unknown estimator kind.
     """
-    s = sensor_preset(sensors)
+    s = sensor_preset(sensors) if crane is None else crane_sensor_preset(sensors, crane)
     if actuator is None:
         actuator = sensors if sensors in actuator_preset_names() else "ideal"
     a = actuator_preset(actuator) if crane is None else crane_actuator_preset(actuator, crane)
@@ -73,7 +76,7 @@ def sensing_chain(sensors: str = "ideal", actuator: Optional[str] = None,
     kind = estimator or ("truth" if sensors == "ideal" else "kalman")
     if kind not in kinds:
         raise ValueError(f"estimator must be one of {', '.join(repr(k) for k in kinds)}, got {kind!r}")
-    e = EstimatorConfig(kind=kind, input="none" if str(a.mode) == "speed" else "force")
+    e = EstimatorConfig(kind=kind, input="none" if str(a.mode) == "speed" and not _reports_force(s) else "force")
     if crane is not None:
         e = with_designed_noise(e.replace(nominal=crane))
     return {"sensors": s, "actuator": a, "estimator": e}
@@ -154,4 +157,9 @@ def sensing_row(result: Any) -> Dict[str, Any]:
 
 #: The preset names, for the command line (their definitions are C++: sensors.cpp, actuator.cpp).
 SENSOR_PRESETS = tuple(sensor_preset_names())
+
+
+def _reports_force(sensors: Any) -> bool:
+    """Whether the drives of both axes report the force they applied (the estimator's input then)."""
+    return bool(np.all(np.asarray(sensors.force_measured, dtype=float) == 1.0))
 ACTUATOR_PRESETS = tuple(actuator_preset_names())

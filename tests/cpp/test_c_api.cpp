@@ -3,6 +3,8 @@
 // bit for bit; body positions agree with the potential energy.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -703,6 +705,45 @@ TEST(AnyConfig, FindGivesEachFieldsIndexOrMinusOne) {
     EXPECT_EQ(c.find(""), -1) << c.owner();
     EXPECT_EQ(c.find((std::string(c.field(0).name) + "x").c_str()), -1) << c.owner();
   }
+}
+
+}  // namespace
+
+namespace {
+
+// ABI minor version 1: as_controller_update_v2 carries the drive's applied-force report; NaN is
+// no report (the same output as as_controller_update), a report moves f_hat; NULLs are refused.
+TEST(CApi, UpdateV2TakesTheDrivesForceReport) {
+  EXPECT_EQ(as_abi_minor_version(), ANTISWAY_ABI_MINOR_VERSION);
+  EXPECT_GE(ANTISWAY_ABI_MINOR_VERSION, 1);
+  char msg[256];
+  as_config* law = as_config_create(AS_CONFIG_SLIDING_MODE);
+  as_controller *a = nullptr, *b = nullptr;
+  ASSERT_EQ(as_controller_create(AS_CONTROLLER_ASMC_TDE, law, nullptr, nullptr, nullptr, &a, msg, sizeof msg), AS_OK);
+  ASSERT_EQ(as_controller_create(AS_CONTROLLER_ASMC_TDE, law, nullptr, nullptr, nullptr, &b, msg, sizeof msg), AS_OK);
+  as_measurement m{};
+  m.q[2] = 0.05;
+  as_measurement_v2 m2{};
+  m2.q[2] = 0.05;
+  m2.applied_force[0] = m2.applied_force[1] = std::numeric_limits<double>::quiet_NaN();
+  as_reference_sample r{};
+  as_output oa{}, ob{};
+  ASSERT_EQ(as_controller_update(a, &m, &r, 0.0, &oa), AS_OK);
+  ASSERT_EQ(as_controller_update_v2(b, &m2, &r, 0.0, &ob), AS_OK);
+  EXPECT_EQ(oa.force[0], ob.force[0]);
+  EXPECT_EQ(oa.force[1], ob.force[1]);
+  m.qd[0] = m2.qd[0] = 0.01;
+  m2.applied_force[0] = ob.force[0] + 1.0;
+  m2.applied_force[1] = ob.force[1];
+  ASSERT_EQ(as_controller_update(a, &m, &r, 0.002, &oa), AS_OK);
+  ASSERT_EQ(as_controller_update_v2(b, &m2, &r, 0.002, &ob), AS_OK);
+  EXPECT_GT(ob.f_hat[0], oa.f_hat[0]);
+  EXPECT_EQ(ob.f_hat[1], oa.f_hat[1]);
+  EXPECT_EQ(as_controller_update_v2(nullptr, &m2, &r, 0.0, &ob), AS_NULL_ARGUMENT);
+  EXPECT_EQ(as_controller_update_v2(b, nullptr, &r, 0.0, &ob), AS_NULL_ARGUMENT);
+  as_controller_destroy(a);
+  as_controller_destroy(b);
+  as_config_destroy(law);
 }
 
 }  // namespace

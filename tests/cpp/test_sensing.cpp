@@ -12,6 +12,7 @@
 #include "antisway/control/estimator.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/model/actuator.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/model/sensors.hpp"
@@ -124,6 +125,18 @@ TEST(Sensors, IdealMeansEveryFieldAtItsDefault) {
     }
     EXPECT_FALSE(c.ideal()) << "field " << field;
   }
+  for (int field = 0; field < 3; ++field) {  // the drive's force report other than exact
+    SensorConfig c;
+    switch (field) {
+      case 0: c.force_resolution[1] = 0.1; break;
+      case 1: c.force_noise_std[0] = 0.1; break;
+      default: c.force_latency[1] = kT; break;
+    }
+    EXPECT_FALSE(c.ideal()) << "force field " << field;
+  }
+  SensorConfig unreported;  // exact or absent: the exact state may still be given
+  unreported.force_measured = Vec2::Zero();
+  EXPECT_TRUE(unreported.ideal());
 }
 
 // The long-run dropped fraction is the configured one with long bursts too (half the samples,
@@ -277,6 +290,81 @@ TEST(Sensors, PresetsAreTheDocumentedSensors) {
   EXPECT_EQ(lab.period, ideal.period);
   EXPECT_EQ(lab.latency, ideal.latency);
   EXPECT_EQ(lab.dropout_fraction, ideal.dropout_fraction);
+  // The drive's force report, in fractions of 1 m/s^2 times Table 1's moving mass (25 N x, 45 N y).
+  const Vec2 rating(25.0, 45.0);
+  EXPECT_EQ(ideal.force_measured, Vec2::Ones());  // the ideal chain reports it exactly
+  EXPECT_EQ(ideal.force_noise_std, Vec2::Zero());
+  EXPECT_EQ(lab.force_noise_std, 0.002 * rating);
+  EXPECT_EQ(lab.force_resolution, Vec2::Zero());
+  EXPECT_EQ(ind.force_resolution, 0.001 * rating);
+  EXPECT_EQ(ind.force_noise_std, 0.01 * rating);
+  for (const SensorConfig* s : {&lab, &ind}) {
+    EXPECT_EQ(s->force_measured, Vec2::Ones());
+    EXPECT_EQ(s->force_latency, Vec2::Zero());
+  }
+}
+
+// Sized for another crane: the force report's resolution and noise scale with the moving mass of
+// each axis, nothing else changes; on the lab crane it is the preset itself.
+TEST(Sensors, CranePresetScalesTheForceReportWithTheMovingMass) {
+  const CraneParams lab;
+  for (const std::string& name : sensor_preset_names()) {
+    const SensorConfig a = sensor_preset(name), b = crane_sensor_preset(name, lab);
+    EXPECT_EQ(a.force_noise_std, b.force_noise_std) << name;
+    EXPECT_EQ(a.force_resolution, b.force_resolution) << name;
+  }
+  CraneParams big;
+  big.M1 = 2000.0 - 10.0;  // x moving mass 2,000 kg (80 x the lab's)
+  big.M2 = 4500.0 - 10.0;  // y moving mass 4,500 kg (100 x)
+  const SensorConfig ind = sensor_preset("industrial"), s = crane_sensor_preset("industrial", big);
+  EXPECT_NEAR(s.force_noise_std[0], 80.0 * ind.force_noise_std[0], 1e-9);
+  EXPECT_NEAR(s.force_resolution[1], 100.0 * ind.force_resolution[1], 1e-9);
+  EXPECT_EQ(s.noise_std, ind.noise_std);
+  EXPECT_EQ(s.resolution, ind.resolution);
+  EXPECT_EQ(s.latency, ind.latency);
+}
+
+// The force report: exact on the ideal chain, delayed by whole periods, quantised and noisy as
+// configured, NaN where the drive does not report; before t = 0 the drives were idle.
+TEST(Sensors, ForceReportFollowsItsLatencyNoiseAndQuantisation) {
+  SensorConfig c;
+  c.force_latency = Vec2(0.0, 3 * kT);
+  SensorChain exact(c, kT);
+  exact.reset(Vec6::Zero());
+  SensorReading r;
+  for (std::int64_t k = 0; k < 10; ++k) {
+    exact.sample(k, Vec6::Zero(), r);
+    exact.sample_force(k, Vec2(1.0 + k, -2.0 * k), r);
+    EXPECT_EQ(r.force[0], 1.0 + k);
+    EXPECT_EQ(r.force[1], k < 3 ? 0.0 : -2.0 * (k - 3)) << k;
+  }
+  c = SensorConfig{};
+  c.force_resolution = Vec2(0.5, 0.0);
+  c.force_noise_std = Vec2(0.0, 0.2);
+  SensorChain noisy(c, kT);
+  noisy.reset(Vec6::Zero());
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 20000;
+  for (std::int64_t k = 0; k < n; ++k) {
+    noisy.sample_force(k, Vec2(0.3 + 1e-4 * k, 1.0), r);
+    EXPECT_EQ(r.force[0], 0.5 * std::nearbyint((0.3 + 1e-4 * k) / 0.5)) << k;
+    sum += r.force[1] - 1.0;
+    sum2 += (r.force[1] - 1.0) * (r.force[1] - 1.0);
+  }
+  EXPECT_NEAR(sum / n, 0.0, 4.0 * 0.2 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.2, 0.01);
+  c = SensorConfig{};
+  c.force_measured = Vec2(0.0, 1.0);
+  SensorChain half(c, kT);
+  half.reset(Vec6::Zero());
+  half.sample_force(0, Vec2(5.0, 6.0), r);
+  EXPECT_TRUE(std::isnan(r.force[0]));
+  EXPECT_EQ(r.force[1], 6.0);
+  c.force_measured[1] = 0.5;
+  EXPECT_NE(c.validate().message.find("SensorConfig.force_measured[y]"), std::string::npos) << c.validate().message;
+  c = SensorConfig{};
+  c.force_latency[0] = 1.5 * kT;
+  EXPECT_NE(c.check_period(kT).message.find("SensorConfig.force_latency[x]"), std::string::npos);
 }
 
 TEST(Sensors, PeriodOfOneControlPeriodIsAllowed) {
@@ -285,6 +373,26 @@ TEST(Sensors, PeriodOfOneControlPeriodIsAllowed) {
   EXPECT_TRUE(s.check_period(kT).ok()) << s.check_period(kT).message;
   s.period[kTh1] = 0.5 * kT;
   EXPECT_NE(s.check_period(kT).message.find("SensorConfig.period[th1]"), std::string::npos) << s.check_period(kT).message;
+}
+
+// The drive's mean force over a period: exactly the force when it is constant, the mean of the
+// RK4 steps' forces when the lag moves it; zero before the first step.
+TEST(Actuator, MeanForceIsTheMeanOverThePeriodsSteps) {
+  ActuatorConfig cfg;
+  Actuator ideal(cfg, kT, 3);
+  EXPECT_EQ(ideal.mean_force(), Vec2::Zero());
+  ideal.command(Vec2(0.1, -0.7), Vec2::Zero());
+  for (int j = 0; j < 3; ++j) ideal.step(Vec2::Zero());
+  EXPECT_EQ(ideal.mean_force(), Vec2(0.1, -0.7));  // bit for bit
+  cfg.lag = Vec2::Constant(0.01);
+  Actuator lagged(cfg, kT, 4);
+  for (int period = 0; period < 3; ++period) {
+    lagged.command(Vec2(10.0, -5.0), Vec2::Zero());
+    Vec2 sum = Vec2::Zero();
+    for (int j = 0; j < 4; ++j) sum += lagged.step(Vec2::Zero());
+    EXPECT_LT((lagged.mean_force() - sum / 4.0).cwiseAbs().maxCoeff(), 1e-12) << period;
+    EXPECT_LT(lagged.mean_force()[0], lagged.force()[0]);  // rising: the mean lags the last step
+  }
 }
 
 TEST(Actuator, IdealDriveAppliesTheCommandUnchanged) {
@@ -1003,13 +1111,16 @@ TEST(Simulation, SpeedDriveNeedsAControllerThatCommandsSpeed) {
   SimulationConfig cfg;
   cfg.duration = 1.0;
   cfg.actuator = actuator_preset("industrial_speed");
-  AsmcTde asmc;
+  ShapedPd pd;  // a force law: no desired acceleration to integrate
   SimulationLog log(cfg.num_samples(kT));
-  EXPECT_NE(error_of([&] { simulate(cfg, asmc, log.view()); }).find("ActuatorConfig.mode"), std::string::npos);
+  EXPECT_NE(error_of([&] { simulate(cfg, pd, log.view()); }).find("ActuatorConfig.mode"), std::string::npos);
   TdeLqr lqr;
   EXPECT_EQ(simulate(cfg, lqr, log.view()).status, SimulationStatus::kCompleted);
   cfg.sensors = sensor_preset("lab");
   cfg.estimator = kalman();
+  // The drive reports its force (every preset's sensors): the filter takes that as its input.
+  EXPECT_EQ(simulate(cfg, lqr, log.view()).status, SimulationStatus::kCompleted);
+  cfg.sensors.force_measured[kY] = 0.0;  // one axis without the report: the force is unknown there
   EXPECT_NE(error_of([&] { simulate(cfg, lqr, log.view()); }).find("EstimatorConfig.input"), std::string::npos);
   cfg.estimator.input = EstimatorInput::kNone;
   EXPECT_EQ(simulate(cfg, lqr, log.view()).status, SimulationStatus::kCompleted);

@@ -267,7 +267,7 @@ TEST(Simulation, LogBudgetCountsTheSensingColumnsWhenTheyAreLogged) {
   driven.actuator.lag = Vec2::Constant(0.05);
   for (const SimulationConfig* c : {&estimated, &driven}) {
     const ConfigStatus s = check_simulation(*c, ctrl, LogView{}, false);
-    EXPECT_NE(s.message.find("(475 bytes per sample; this run needs 1132 MiB)"), std::string::npos) << s.message;
+    EXPECT_NE(s.message.find("(491 bytes per sample; this run needs 1171 MiB)"), std::string::npos) << s.message;
   }
 }
 
@@ -1130,10 +1130,12 @@ TEST(Simulation, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
   SimulationLog log(n);
   TdeLqr ctrl;
   ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
-  const double want[12] = {0x1.e89041a9a7f61p-11,  0x1.4e800b7a39179p-9,  -0x1.679792a0593f1p-13,
-                           -0x1.46a9c3e304de7p-10, -0x1.1dd1e32624924p-14, -0x1.73edf5293c7edp-10,
-                           0x1.f0da1504d1c8ep-10,  0x1.a8d36b55b6716p-8,  0x1.3de28db713137p-11,
-                           -0x1.b3ec2f94010ep-10,  -0x1.5633f30aef6c8p-9,  -0x1.74c1adeaf37f3p-10};  // q, then qd
+  // Regenerated for the drive's force report (the industrial sensors report it; the TDE and the
+  // Kalman filter take it).
+  const double want[12] = {0x1.d318f97a563e8p-11,  0x1.3ef953821c66ep-9,  -0x1.0da9bcb3d3fb2p-12,
+                           -0x1.449bd59c5866fp-10, -0x1.92ffef4ef6861p-13, -0x1.64e71b3641138p-10,
+                           0x1.aa156409fcddep-10,  0x1.9e6494e363401p-8,  0x1.6a3a621564c3cp-11,
+                           -0x1.cf13ed4d30ba8p-10, -0x1.f9a52f65578ap-10,  -0x1.ca5114f96e80ep-10};  // q, then qd
   for (int i = 0; i < 12; ++i) {
     const double got = i < 6 ? log.q[static_cast<std::size_t>((n - 1) * 6 + i)]
                              : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];

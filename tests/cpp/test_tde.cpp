@@ -4,9 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/shaped.hpp"
+#include "antisway/control/smc_sac.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/sim/simulation.hpp"
 #include "antisway/control/tde.hpp"
 #include "test_support.hpp"
 
@@ -392,6 +399,96 @@ TEST(TdeBuffer, ControllerUsesTheTimeStampsAcrossMissedSamples) {
   c.update(at(0.002), paper_ref(0.002), 0.002, out);
   c.update(at(0.008), paper_ref(0.008), 0.008, out);
   EXPECT_NEAR(out.qdd_est[kX], 1.0, 1e-9);
+}
+
+// The force that acted: the drive's report where it is given (per axis), the commanded F_{k-1}
+// where it is NaN (the paper's eq. 12).
+TEST(TdeBuffer, ActingForceIsTheReportWhereGivenAndTheCommandElsewhere) {
+  TdeBuffer tde(kT);
+  Measurement m;
+  tde.commit(m, Vec2(3.0, -4.0), 0.0);
+  EXPECT_EQ(tde.acting_force(m), Vec2(3.0, -4.0));  // default: not reported
+  m.applied_force = Vec2(1.5, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(tde.acting_force(m), Vec2(1.5, -4.0));
+  m.applied_force = Vec2(-0.25, 2.0);
+  EXPECT_EQ(tde.acting_force(m), Vec2(-0.25, 2.0));
+}
+
+// The weight rule: w = min(1, 3 gamma) per axis; a weight moves the start force that far from the
+// command towards the report.
+TEST(TdeBuffer, ReportWeightIsThreeInnerLoopFractionsCappedAtOne) {
+  EXPECT_EQ(report_weight(Vec2(0.028, 0.5)), Vec2(3.0 * 0.028, 1.0));
+  TdeBuffer tde(kT);
+  tde.set_report_weight(Vec2(0.25, 0.0));
+  Measurement m;
+  tde.commit(m, Vec2(4.0, 4.0), 0.0);
+  m.applied_force = Vec2(0.0, 0.0);
+  EXPECT_EQ(tde.acting_force(m), Vec2(3.0, 4.0));
+}
+
+// Every TDE-based law computes f_hat from the reported force: the same sample with a report
+// differing by dF from the commanded force gives f_hat (and the force) shifted by exactly w dF,
+// w = min(1, 3 M / m_axis) of its inner loop.
+TEST(TdeBuffer, EveryTdeLawTakesTheReportedForceInFHat) {
+  AsmcTde asmc;
+  TdeLqr lqr;
+  ShapedAsmcTde shaped{asmc_tde_defaults(), ShaperConfig{}};
+  const CraneParams p;
+  const Vec2 asmc_gamma = asmc.config().M_const.cwiseQuotient(Vec2(p.M1 + p.m1 + p.m2, p.M2 + p.m1 + p.m2));
+  const std::vector<std::pair<Controller*, Vec2>> laws{
+      {&asmc, report_weight(asmc_gamma)}, {&lqr, report_weight(lqr.lag_gain())}, {&shaped, report_weight(asmc_gamma)}};
+  const Vec2 dF(2.0, -1.0);
+  for (const auto& [c, w] : laws) {
+    ASSERT_GT(w.minCoeff(), 0.0);
+    ReferenceSample r;
+    Measurement m;
+    m.q[kTh1] = 0.05;
+    ControlOutput first, plain, reported;
+    c->reset();
+    c->update(m, r, 0.0, first);
+    m.qd[kX] = 0.01;
+    c->update(m, r, kT, plain);  // the commanded F_0 stands for the applied force
+    c->reset();
+    c->update(Measurement{m.q, Vec6::Zero()}, r, 0.0, first);
+    m.applied_force = first.force + dF;
+    c->update(m, r, kT, reported);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(reported.f_hat[i] - plain.f_hat[i], w[i] * dF[i], 1e-12) << c->name() << " axis " << i;
+      EXPECT_NEAR(reported.unclipped[i] - plain.unclipped[i], w[i] * dF[i], 1e-12) << c->name() << " axis " << i;
+    }
+  }
+}
+
+// An infinite report is a non-finite sample (NaN is "not reported").
+TEST(TdeBuffer, AnInfiniteForceReportIsANonFiniteSample) {
+  AsmcTde asmc;
+  Measurement m;
+  m.applied_force = Vec2(std::numeric_limits<double>::infinity(), 0.0);
+  ControlOutput out;
+  asmc.update(m, ReferenceSample{}, 0.0, out);
+  EXPECT_EQ(out.fault, MeasurementFault::kNonFinite);
+}
+
+// The paper's Scenario 1 (exact state) on a drive whose only imperfection is a 2,000 N/s rate
+// limit: with the commanded force in f_hat (force_measured 0) ASMC-TDE diverges; with the
+// drive's report it completes (docs/controllers.md, "TDE on the applied force").
+TEST(TdeBuffer, AsmcTdeOnTheReportedForceSurvivesARateLimitedDrive) {
+  for (const double reported : {0.0, 1.0}) {
+    AsmcTde asmc;
+    SimulationConfig cfg;
+    cfg.moves = {paper_move()};
+    cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
+    cfg.disturbance = Disturbance::paper_harmonic();
+    cfg.actuator.rate_limit = Vec2::Constant(2000.0);
+    cfg.sensors.force_measured = Vec2::Constant(reported);
+    SimulationLog log(cfg.num_samples(kT));
+    const SimulationSummary sum = simulate(cfg, asmc, log.view());
+    if (reported == 0.0) {
+      EXPECT_EQ(sum.status, SimulationStatus::kDiverged);
+    } else {
+      EXPECT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+    }
+  }
 }
 
 }  // namespace

@@ -116,11 +116,34 @@ def test_the_plain_differentiator_turns_dropouts_into_held_forces_not_nan():
 
 def test_speed_drive_runs_tde_lqr_and_refuses_a_force_only_controller():
     sc = a.scenario1().replace(duration=40.0, **a.sensing_chain("lab", actuator="industrial_speed"))
-    assert sc.estimator.input == "none"
+    assert sc.estimator.input == "force"  # the drive reports the force it applied: the filter's input
     r = a.simulate(sc, "tde_lqr")
     assert r.success and a.run_summary(r)["transport_error_m"] < 0.04
-    with pytest.raises(a.ConfigError, match="ActuatorConfig.mode is 'speed', but asmc_tde commands a force only"):
-        a.simulate(sc, "asmc_tde")
+    with pytest.raises(a.ConfigError, match="ActuatorConfig.mode is 'speed', but zvd_pd commands a force only"):
+        a.simulate(sc, "zvd_pd")
+
+
+def test_sensing_chain_sizes_the_force_report_for_the_crane():
+    crane = a.crane_preset("overhead_10t").params
+    lab, big = a.sensing_chain("industrial")["sensors"], a.sensing_chain("industrial", crane=crane)["sensors"]
+    ratio = (crane.M1 + crane.m1 + crane.m2) / 25.0
+    assert big.force_noise_std[0] == pytest.approx(ratio * lab.force_noise_std[0], rel=1e-12)
+    assert list(big.noise_std) == list(lab.noise_std)
+    sc = scenario_from_toml('base = "scenario1"\n[sensors]\npreset = "industrial"\n[estimator]\nkind = "kalman"\n')
+    assert list(sc.sensors.force_noise_std) == list(lab.force_noise_std)
+
+
+def test_the_simulator_gives_the_controller_the_drives_report():
+    sc = a.scenario1().replace(duration=2.0, actuator=a.ActuatorConfig(rate_limit=[2000.0, 2000.0]))
+    r = a.simulate(sc, "asmc_tde")
+    report = r.log["arrays"]["applied_report"]
+    assert np.array_equal(report[0], [0.0, 0.0])
+    # The report at k is the drive's mean over period k - 1; the first RK4 step's force of that
+    # period is logged as `applied`: they differ where the rate limit acts, and agree in sign.
+    assert not np.array_equal(report[1:], r.log["arrays"]["applied"][:-1])
+    silent = a.simulate(sc.replace(sensors=a.SensorConfig(force_measured=[0.0, 0.0])), "asmc_tde")
+    assert np.isnan(silent.log["arrays"]["applied_report"]).all()
+    assert not np.array_equal(silent.force, r.force)
 
 
 def test_scenario_file_tables_with_presets_and_overrides():
@@ -147,7 +170,8 @@ def test_scenario_file_tables_with_presets_and_overrides():
      "must not both be 0"),
     ('[estimator]\nkind = "kalman"\nmax_coast = -1', "estimator.max_coast", "[0, 10]"),
     ('[actuator]\ndead_time = 0.001', "actuator.dead_time", "whole number of control periods"),
-    ('[actuator]\nmode = "speed"\n[estimator]\nkind = "kalman"', "estimator.input", "must be 'none'"),
+    ('[sensors]\nforce_measured = [0, 0]\n[actuator]\nmode = "speed"\n[estimator]\nkind = "kalman"', "estimator.input",
+     "must be 'none'"),
 ])
 def test_bad_sensing_tables_name_the_key(text, key, match):
     with pytest.raises(ScenarioFileError) as info:
@@ -162,7 +186,7 @@ def test_state_estimator_from_python_matches_the_simulator():
     n = r.samples
     fresh = np.array([sum(1 << i for i in range(6) if (k - round(sc.sensors.latency[i] / sc.T))
                           % max(1, round(sc.sensors.period[i] / sc.T)) == 0) for k in range(n)], dtype=np.uint8)
-    forces = np.vstack([np.zeros((1, 2)), r.force[:-1]])
+    forces = r.log["arrays"]["applied_report"]  # the drive's report is the filter's input
     out = est.run(r.readings, fresh, forces)
     assert np.array_equal(out["q"], r.estimated_q) and np.array_equal(out["qd"], r.estimated_qd)
     est.reset()

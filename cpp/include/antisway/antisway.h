@@ -33,6 +33,9 @@ extern "C" {
 
 /* Incremented on every change that breaks binary compatibility of this header. */
 #define ANTISWAY_ABI_VERSION 1
+/* Incremented on every addition that keeps binary compatibility (a new call or struct).
+ * 1: as_measurement_v2 and as_controller_update_v2 (the drive's applied-force report). */
+#define ANTISWAY_ABI_MINOR_VERSION 1
 
 typedef enum as_status {
   AS_OK = 0,
@@ -76,6 +79,15 @@ typedef struct as_measurement {
   double qd[6];
 } as_measurement;
 
+/* as_measurement and the force the drives report they applied: per axis the mean force over
+ * the last control period [N], NaN where the drive does not report it (the TDE-based laws then
+ * use the force they commanded). For as_controller_update_v2. */
+typedef struct as_measurement_v2 {
+  double q[6];
+  double qd[6];
+  double applied_force[2];
+} as_measurement_v2;
+
 typedef struct as_reference_sample {
   double pos[2]; /* [m] */
   double vel[2]; /* [m/s] */
@@ -115,6 +127,7 @@ typedef struct as_field_info {
 
 /* ---- the library ---- */
 ANTISWAY_C_API int32_t as_abi_version(void);
+ANTISWAY_C_API int32_t as_abi_minor_version(void); /* ANTISWAY_ABI_MINOR_VERSION */
 ANTISWAY_C_API const char* as_version(void);             /* "0.2.0" */
 /* Kinds and statuses cross the ABI as int32_t (any value a caller passes is defined behaviour;
  * one outside its enum is refused): the enums name the values. */
@@ -147,6 +160,9 @@ ANTISWAY_C_API void as_controller_destroy(as_controller* controller);
  * AS_OK whenever the controller ran; its own status and fault are in `out`. */
 ANTISWAY_C_API as_status as_controller_update(as_controller* controller, const as_measurement* measurement,
                                               const as_reference_sample* reference, double time, as_output* out);
+/* The same with the drives' applied-force report (ABI minor version 1). */
+ANTISWAY_C_API as_status as_controller_update_v2(as_controller* controller, const as_measurement_v2* measurement,
+                                                 const as_reference_sample* reference, double time, as_output* out);
 ANTISWAY_C_API as_status as_controller_reset(as_controller* controller);
 ANTISWAY_C_API as_status as_controller_period(const as_controller* controller, double* period);
 

@@ -105,6 +105,7 @@ void copy2(const antisway::Vec2& v, double* out) {
 extern "C" {
 
 int32_t as_abi_version(void) { return ANTISWAY_ABI_VERSION; }
+int32_t as_abi_minor_version(void) { return ANTISWAY_ABI_MINOR_VERSION; }
 const char* as_version(void) { return antisway::version(); }
 
 const char* as_status_string(int32_t status) {
@@ -252,16 +253,10 @@ as_status as_controller_create(int32_t kind, const as_config* law, const as_conf
 
 void as_controller_destroy(as_controller* controller) { delete controller; }
 
-as_status as_controller_update(as_controller* controller, const as_measurement* measurement,
-                               const as_reference_sample* reference, double time, as_output* out) {
-  if (controller == nullptr || measurement == nullptr || reference == nullptr || out == nullptr)
-    return AS_NULL_ARGUMENT;
-  antisway::Measurement m;
+namespace {
+as_status run_update(as_controller* controller, const antisway::Measurement& m, const as_reference_sample* reference,
+                     double time, as_output* out) noexcept {
   antisway::ReferenceSample r;
-  for (int i = 0; i < 6; ++i) {
-    m.q[i] = measurement->q[i];
-    m.qd[i] = measurement->qd[i];
-  }
   for (int i = 0; i < 2; ++i) {
     r.pos[i] = reference->pos[i];
     r.vel[i] = reference->vel[i];
@@ -277,6 +272,32 @@ as_status as_controller_update(as_controller* controller, const as_measurement* 
   out->status = static_cast<int32_t>(o.status);
   out->fault = static_cast<int32_t>(o.fault);
   return AS_OK;
+}
+}  // namespace
+
+as_status as_controller_update(as_controller* controller, const as_measurement* measurement,
+                               const as_reference_sample* reference, double time, as_output* out) {
+  if (controller == nullptr || measurement == nullptr || reference == nullptr || out == nullptr)
+    return AS_NULL_ARGUMENT;
+  antisway::Measurement m;  // applied_force NaN: not reported
+  for (int i = 0; i < 6; ++i) {
+    m.q[i] = measurement->q[i];
+    m.qd[i] = measurement->qd[i];
+  }
+  return run_update(controller, m, reference, time, out);
+}
+
+as_status as_controller_update_v2(as_controller* controller, const as_measurement_v2* measurement,
+                                  const as_reference_sample* reference, double time, as_output* out) {
+  if (controller == nullptr || measurement == nullptr || reference == nullptr || out == nullptr)
+    return AS_NULL_ARGUMENT;
+  antisway::Measurement m;
+  for (int i = 0; i < 6; ++i) {
+    m.q[i] = measurement->q[i];
+    m.qd[i] = measurement->qd[i];
+  }
+  for (int i = 0; i < 2; ++i) m.applied_force[i] = measurement->applied_force[i];
+  return run_update(controller, m, reference, time, out);
 }
 
 as_status as_controller_reset(as_controller* controller) {

@@ -5,9 +5,12 @@ namespace antisway {
 AsmcTde::AsmcTde(const SlidingModeConfig& config)
     : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
+  const CraneParams& p = config_.nominal;
+  tde_.set_report_weight(report_weight(config_.M_const.cwiseQuotient(Vec2(p.M1 + p.m1 + p.m2, p.M2 + p.m1 + p.m2))));
 }
 
 void AsmcTde::reset() noexcept {
+  speed_.reset();
   tde_.reset();
   guard_.reset();
 }
@@ -15,22 +18,25 @@ void AsmcTde::reset() noexcept {
 ControlStatus AsmcTde::update(const Measurement& m, const ReferenceSample& reference, double time,
                           ControlOutput& out) noexcept {
   const SlidingModeConfig& c = config_;
-  return guarded_update(guard_, tde_, m, reference, time, out,
+  const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
                           const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
                           const Vec2 qdd_a(qdd[kX], qdd[kY]);
                           const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
                           const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
-                          const Vec2 f_hat = tde_.previous_force() - c.M_const.cwiseProduct(qdd_a);  // eq. 12
+                          const Vec2 f_hat = tde_.acting_force(m) - c.M_const.cwiseProduct(qdd_a);  // eq. 12
                           const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
-                          force = f_hat + c.M_const.cwiseProduct(qdd_ac - c.Lambda.cwiseProduct(sw) -
-                                                                 c.K.cwiseProduct(st.s));  // eq. 10
+                          const Vec2 u = qdd_ac - c.Lambda.cwiseProduct(sw) - c.K.cwiseProduct(st.s);
+                          force = f_hat + c.M_const.cwiseProduct(u);  // eq. 10
+                          speed_.advance(m, u, c.T);
                           out.s = st.s;
                           out.e = st.e;
                           out.e_a = st.e_a;
                           out.f_hat = f_hat;
                           return MeasurementFault::kNone;
                         });
+  out.speed = speed_.output(status);
+  return status;
 }
 
 }  // namespace antisway

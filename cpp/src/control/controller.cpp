@@ -53,7 +53,7 @@ const FieldTable<FaultPolicy>& fields<FaultPolicy>() {
 ConfigStatus FaultPolicy::validate() const { return check_fields(*this); }
 
 MeasurementFault FaultPolicy::check(const Measurement& m) const noexcept {
-  if (!m.q.allFinite() || !m.qd.allFinite()) return MeasurementFault::kNonFinite;
+  if (!m.q.allFinite() || !m.qd.allFinite() || m.applied_force.array().isInf().any()) return MeasurementFault::kNonFinite;
   if (std::abs(m.q[kX]) > max_abs_position || std::abs(m.q[kY]) > max_abs_position) return MeasurementFault::kOutOfRange;
   if (std::abs(m.qd[kX]) > max_abs_velocity || std::abs(m.qd[kY]) > max_abs_velocity) return MeasurementFault::kOutOfRange;
   for (int i = kTh1; i <= kTh4; ++i)

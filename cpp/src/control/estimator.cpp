@@ -8,6 +8,12 @@
 namespace antisway {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The force that acted over the last period: the drive's report where it gives one, else the
+// force the host says was commanded.
+double acting_force(const SensorReading& r, const Vec2& commanded, int axis) noexcept {
+  return std::isfinite(r.force[axis]) ? r.force[axis] : commanded[axis];
+}
 }  // namespace
 
 double& StateEstimator::reg_at(Axis& a, int c, int j) noexcept {
@@ -92,7 +98,7 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
         a.head[c] = (a.head[c] + ch.latency - 1) % ch.latency;
         reg_at(a, c, 1) = a.s[ch.row];
       }
-      const double u = config_.input == EstimatorInput::kForce ? force[axis] : 0.0;
+      const double u = config_.input == EstimatorInput::kForce ? acting_force(r, force, axis) : 0.0;
       a.s = a.Phi * a.s + a.G * u;
     }
     // Correct with the fresh valid samples; a dropped one is left out (its gain column unused).

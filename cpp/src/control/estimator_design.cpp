@@ -32,7 +32,8 @@ const FieldTable<EstimatorConfig>& fields<EstimatorConfig>() {
                                  "truth: the exact state (ideal sensors only); difference: held readings and "
                                  "filtered differences; kalman: the steady-state Kalman filter per axis"),
           choice_field<&C::input>("input", {"force", "none"},
-                                  "kalman: what drives the model: the commanded force, or none (speed drives)"),
+                                  "kalman: what drives the model: the applied force (the drive's report, else the "
+                                  "command), or none (a speed drive that does not report its force)"),
           real_field<&C::filter_time_constant>("filter_time_constant", "s", Range::closed(0.0, 1.0),
                                                "difference: time constant of the low-pass on the differences"),
           real_field<&C::acceleration_noise>("acceleration_noise", "m/s^2/sqrt(Hz)", Range::positive(),

@@ -13,6 +13,7 @@ SmcSac::SmcSac(SmcSacReading reading, const SlidingModeConfig& config)
 }
 
 void SmcSac::reset() noexcept {
+  speed_.reset();
   tde_.reset();
   guard_.reset();
 }
@@ -41,7 +42,7 @@ bool SmcSac::model_force(const Measurement& m, const Vec2& w, Vec2& force, Vec2&
 ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& reference, double time,
                           ControlOutput& out) noexcept {
   const SlidingModeConfig& c = config_;
-  return guarded_update(guard_, tde_, m, reference, time, out,
+  const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd_est, Vec2& force) noexcept {
                           const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
                           const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
@@ -55,12 +56,17 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
                             Vec2 qdd_a;
                             if (!model_force(m, w, force, qdd_a)) return MeasurementFault::kModelSingular;
                             out.f_hat = force - c.M_const.cwiseProduct(qdd_a);  // f_a of eq. 6 as the model sees it
+                            speed_.advance(m, qdd_a, c.T);
                           } else {
-                            force = c.M_const.cwiseProduct(w + lumped_swing(qdd_est, c.nominal.l1, c.nominal.l2));
+                            const Vec2 u = w + lumped_swing(qdd_est, c.nominal.l1, c.nominal.l2);
+                            force = c.M_const.cwiseProduct(u);
                             out.f_hat = Vec2::Zero();
+                            speed_.advance(m, u, c.T);
                           }
                           return MeasurementFault::kNone;
                         });
+  out.speed = speed_.output(status);
+  return status;
 }
 
 }  // namespace antisway

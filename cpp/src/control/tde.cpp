@@ -2,7 +2,13 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 namespace antisway {
+
+Vec2 report_weight(const Vec2& gamma) noexcept {
+  return Vec2(std::min(1.0, kReportWeightPerLag * gamma[0]), std::min(1.0, kReportWeightPerLag * gamma[1]));
+}
 
 Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
   if (!primed_) return Vec6::Zero();

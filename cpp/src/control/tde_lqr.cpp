@@ -139,10 +139,11 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
       throw fail("closed-loop spectral radius " + format_value(spectral_radius(closed)));
     K_.row(axis) = K.row(0);
   }
+  tde_.set_report_weight(report_weight(gamma_));
 }
 
 void TdeLqr::reset() noexcept {
-  speed_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  speed_.reset();
   tde_.reset();
   guard_.reset();
 }
@@ -161,18 +162,16 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;
                           }
-                          if (!speed_.allFinite()) speed_ = Vec2(m.qd[kX], m.qd[kY]);
-                          speed_ += config_.T * v;
+                          speed_.advance(m, v, config_.T);
                           const Vec2 qdd_a(qdd[kX], qdd[kY]);
-                          const Vec2 f_hat = tde_.previous_force() - M_.cwiseProduct(qdd_a);
+                          const Vec2 f_hat = tde_.acting_force(m) - M_.cwiseProduct(qdd_a);
                           force = f_hat + M_.cwiseProduct(v);
                           out.e_a = Vec2(m.q[kX] - r.pos[0], m.q[kY] - r.pos[1]);
                           out.e = out.e_a;
                           out.f_hat = f_hat;
                           return MeasurementFault::kNone;
                         });
-  // Held over a rejected sample, as the drive holds its last reference; a latched fault stops.
-  out.speed = status == ControlStatus::kFault ? Vec2::Zero() : speed_;
+  out.speed = speed_.output(status);
   return status;
 }
 

@@ -90,8 +90,13 @@ void Actuator::reset(const Vec2& speed) noexcept {
   count_ = 0;
   target_ = idle;
   force_.setZero();
+  first_.setZero();
+  deviation_.setZero();
+  steps_ = 0;
   limited_ = 0;
 }
+
+Vec2 Actuator::mean_force() const noexcept { return steps_ > 0 ? Vec2(first_ + deviation_ / steps_) : Vec2::Zero(); }
 
 void Actuator::command(const Vec2& force, const Vec2& speed) noexcept {
   const std::size_t n = line_.size();
@@ -100,6 +105,8 @@ void Actuator::command(const Vec2& force, const Vec2& speed) noexcept {
   line_[static_cast<std::size_t>((count_ + static_cast<std::int64_t>(n) - 1) % static_cast<std::int64_t>(n))] = c;
   target_ = line_[static_cast<std::size_t>(count_ % static_cast<std::int64_t>(n))];
   ++count_;
+  steps_ = 0;
+  deviation_.setZero();
 }
 
 Vec2 Actuator::step(const Vec2& trolley_speed) noexcept {
@@ -119,6 +126,9 @@ Vec2 Actuator::step(const Vec2& trolley_speed) noexcept {
     force_[i] += applied;
   }
   if (limited) ++limited_;
+  if (steps_ == 0) first_ = force_;
+  else deviation_ += force_ - first_;
+  ++steps_;
   return force_;
 }
 

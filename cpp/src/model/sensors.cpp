@@ -21,6 +21,12 @@ double uniform(std::uint64_t key, std::uint64_t index) noexcept {
   return static_cast<double>(noise::mix64(key ^ noise::mix64(index)) >> 11) * (1.0 / 9007199254740992.0);
 }
 
+// Table 1's moving masses per axis (x: M1 + m1 + m2, y: M2 + m1 + m2) [kg].
+Vec2 lab_moving_mass() noexcept {
+  const CraneParams lab;
+  return Vec2(lab.M1 + lab.m1 + lab.m2, lab.M2 + lab.m1 + lab.m2);
+}
+
 }  // namespace
 
 template <>
@@ -46,6 +52,14 @@ const FieldTable<SensorConfig>& fields<SensorConfig>() {
                                             "sensor samples per dropout burst"),
           integer_field<&C::seed>("seed", "", Range::closed(0.0, 4294967295.0),
                                   "seed of the noise and dropout streams"),
+          real_field<&C::force_measured>("force_measured", "", Range::closed(0.0, 1.0),
+                                         "1 if the drive of the axis [x, y] reports the force it applied, 0 if not"),
+          real_field<&C::force_resolution>("force_resolution", "N", Range::closed(0.0, 1e7),
+                                           "quantisation step of the applied-force report (0: none)"),
+          real_field<&C::force_noise_std>("force_noise_std", "N", Range::closed(0.0, 1e7),
+                                          "standard deviation of the Gaussian noise of the applied-force report"),
+          real_field<&C::force_latency>("force_latency", "s", Range::closed(0.0, kMaxSensorDelay),
+                                        "delay of the applied-force report, whole control periods"),
       }};
   return table;
 }
@@ -56,6 +70,10 @@ ConfigStatus SensorConfig::validate() const {
     if (measured[i] != 0.0 && measured[i] != 1.0)
       return ConfigStatus::violation("SensorConfig", std::string("measured[") + kChannel[i] + "]", measured[i],
                                      "0 (not measured) or 1 (measured)");
+  for (int i = 0; i < 2; ++i)
+    if (force_measured[i] != 0.0 && force_measured[i] != 1.0)
+      return ConfigStatus::violation("SensorConfig", std::string("force_measured[") + kChannel[i] + "]",
+                                     force_measured[i], "0 (not reported) or 1 (reported)");
   return {};
 }
 
@@ -76,13 +94,20 @@ ConfigStatus SensorConfig::check_period(double T) const {
       return ConfigStatus::violation("SensorConfig", "period" + at, period[i],
                                      "0 or a whole number of control periods (T = " + format_value(T) + " s)");
   }
+  for (int i = 0; i < 2; ++i)
+    if (whole_periods(force_latency[i], T) < 0)
+      return ConfigStatus::violation("SensorConfig", std::string("force_latency[") + kChannel[i] + "]",
+                                     force_latency[i],
+                                     "a whole number of control periods (T = " + format_value(T) + " s)");
   return {};
 }
 
 bool SensorConfig::ideal() const noexcept {
   const SensorConfig d;
   return measured == d.measured && resolution == d.resolution && noise_std == d.noise_std && bias == d.bias &&
-         latency == d.latency && period == d.period && dropout_fraction == d.dropout_fraction;
+         latency == d.latency && period == d.period && dropout_fraction == d.dropout_fraction &&
+         force_resolution == d.force_resolution &&
+         force_noise_std == d.force_noise_std && force_latency == d.force_latency;
 }
 
 const std::vector<std::string>& sensor_preset_names() {
@@ -94,9 +119,13 @@ SensorConfig sensor_preset(const std::string& name) {
   SensorConfig s;
   if (name == "ideal") return s;
   const Vec6 trolley = (Vec6() << 1, 1, 0, 0, 0, 0).finished(), angles = Vec6::Ones() - trolley;
+  // Force reports in fractions of a drive rating of 1 m/s^2 times Table 1's moving mass per axis
+  // (docs/sensing.md): 25 N (x), 45 N (y).
+  const Vec2 rating = lab_moving_mass() * 1.0;  // [N] = [kg] x 1 m/s^2
   if (name == "lab") {  // a laboratory rig: fine encoders, a good angle sensor read at the loop rate
     s.resolution = 1e-5 * trolley;
     s.noise_std = 0.5e-3 * angles;
+    s.force_noise_std = 0.002 * rating;  // the servo amplifier's current measurement
     return s;
   }
   if (name == "industrial") {  // a production crane: coarse encoders, a camera or IMU on the hook
@@ -105,11 +134,25 @@ SensorConfig sensor_preset(const std::string& name) {
     s.period = 0.01 * angles;
     s.latency = 0.02 * angles;
     s.dropout_fraction = 0.01 * angles;
+    s.force_resolution = 0.001 * rating;  // a VFD's actual-torque word: 0.1 % of rating
+    s.force_noise_std = 0.01 * rating;    // its torque estimate: 1 % of rating
     return s;
   }
   std::string all;
   for (const auto& n : sensor_preset_names()) all += (all.empty() ? "'" : ", '") + n + "'";
   throw ConfigError(ConfigStatus::sentence("SensorConfig", "preset", "must be one of " + all + " (got '" + name + "')"));
+}
+
+SensorConfig crane_sensor_preset(const std::string& name, const CraneParams& crane) {
+  throw_if(crane.validate());
+  SensorConfig s = sensor_preset(name);
+  const double mass[2] = {crane.M1 + crane.m1 + crane.m2, crane.M2 + crane.m1 + crane.m2};
+  const Vec2 lab_mass = lab_moving_mass();
+  for (int i = 0; i < 2; ++i) {
+    s.force_resolution[i] *= mass[i] / lab_mass[i];
+    s.force_noise_std[i] *= mass[i] / lab_mass[i];
+  }
+  return s;
 }
 
 SensorChain::SensorChain(const SensorConfig& config, double T) : config_(config) {
@@ -122,6 +165,10 @@ SensorChain::SensorChain(const SensorConfig& config, double T) : config_(config)
     const double f = config_.dropout_fraction[i], L = config_.dropout_length;
     burst_start_[i] = f / (L * (1.0 - f) + f);
     line_[i].assign(static_cast<std::size_t>(latency_[i]) + 1, kNaN);
+  }
+  for (int i = 0; i < 2; ++i) {
+    force_latency_[i] = whole_periods(config_.force_latency[i], T);
+    force_line_[i].assign(static_cast<std::size_t>(force_latency_[i]) + 1, kNaN);
   }
   reset(Vec6::Zero());
 }
@@ -144,7 +191,30 @@ double SensorChain::read(int i, std::int64_t n, double q) noexcept {
   return step > 0.0 ? step * std::nearbyint(v / step) : v;
 }
 
+// Streams 6 and 7 (the force of x and y) follow the six coordinate channels' streams.
+double SensorChain::read_force(int axis, std::int64_t k, double f) const noexcept {
+  if (!config_.force_is_measured(axis)) return kNaN;
+  const int channel = 6 + axis;
+  double v = f;
+  if (config_.force_noise_std[axis] > 0.0)
+    v += config_.force_noise_std[axis] * noise::gaussian(stream(config_.seed, channel, 0), static_cast<std::uint64_t>(k));
+  const double step = config_.force_resolution[axis];
+  return step > 0.0 ? step * std::nearbyint(v / step) : v;
+}
+
+void SensorChain::sample_force(std::int64_t k, const Vec2& applied, SensorReading& out) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    std::vector<double>& line = force_line_[i];
+    const std::int64_t size = static_cast<std::int64_t>(line.size());
+    line[static_cast<std::size_t>((k + force_latency_[i]) % size)] = read_force(i, k, applied[i]);
+    out.force[i] = line[static_cast<std::size_t>(k % size)];
+  }
+}
+
 void SensorChain::reset(const Vec6& q0) noexcept {
+  // Before t = 0 the drives were idle: their reports of zero force fill the delay lines.
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < force_latency_[i]; ++j) force_line_[i][static_cast<std::size_t>(j)] = read_force(i, j - force_latency_[i], 0.0);
   for (int i = 0; i < 6; ++i) {
     burst_left_[i] = 0;
     dropped_[i] = 0;

@@ -139,9 +139,10 @@ ConfigStatus SimulationConfig::validate() const {
                                   "is 'truth' (the controller is given the exact state), which ignores the sensors: "
                                   "with sensors that are not ideal choose 'difference' or 'kalman'");
   if (actuator.mode == DriveMode::kSpeed && estimated() && estimator.kind == EstimatorKind::kKalman &&
-      estimator.input == EstimatorInput::kForce)
+      estimator.input == EstimatorInput::kForce && !(sensors.force_measured.array() == 1.0).all())
     return ConfigStatus::sentence("EstimatorConfig", "input",
-                                  "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed'): the "
+                                  "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed') whose "
+                                  "applied force is not reported (SensorConfig.force_measured 0): the "
                                   "controller's force is not what the drive applies");
   if (moves.size() > static_cast<std::size_t>(kMaxMoves))
     return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
@@ -282,20 +283,31 @@ void ClosedLoop::apply_due_moves(double t) noexcept {
   }
 }
 
-// Without an estimator the controller is given the exact state.
+// The mean force the drive applied over the last period [t_{k-1}, t_k]: the command itself
+// without a drive model (zero before the first one), the drive's mean over its RK4 steps.
+Vec2 ClosedLoop::applied_over_last_period() const noexcept { return drive_ ? drive_->mean_force() : last_command_; }
+
+// Without an estimator the controller is given the exact state, and the exact applied force
+// where the sensors say the drive reports it.
 const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
+  const Vec2 applied = applied_over_last_period();
   if (!estimated_) {
     given_.q = state_.q;
     given_.qd = state_.qd;
+    for (int i = 0; i < 2; ++i)
+      given_.applied_force[i] = config_.sensors.force_is_measured(i) ? applied[i] : std::numeric_limits<double>::quiet_NaN();
     estimator_status_ = 0;
     return given_;
   }
   sensors_->sample(k, state_.q, reading_);
+  sensors_->sample_force(k, applied, reading_);
+  // The estimator takes the drive's report where there is one (reading_.force), else the command.
   const EstimatorStatus es = estimator_->update(reading_, last_command_, estimate_);
   if (es == EstimatorStatus::kCoasting) ++summary_.estimator_coasting;
   else if (es == EstimatorStatus::kFault) ++summary_.estimator_faults;
   given_.q = estimate_.q;
   given_.qd = estimate_.qd;
+  given_.applied_force = reading_.force;
   estimator_status_ = static_cast<std::uint8_t>(es);
   return given_;
 }

@@ -160,7 +160,8 @@ void run_case(const fs::path& case_file, const fs::path& out_root) {
   SimulationLog log(n);
   LogView view = log.view();
   const bool sensing = c.sim.estimated() || !c.sim.actuator.ideal();
-  if (!sensing) view.reading = view.q_est = view.qd_est = view.applied = nullptr, view.estimator_status = nullptr;
+  if (!sensing)
+    view.reading = view.q_est = view.qd_est = view.applied = view.applied_report = nullptr, view.estimator_status = nullptr;
   const SimulationSummary sum = simulate(c.sim, *ctrl, view);
   const std::string stem = case_file.stem().string();
   const std::size_t sep = stem.find("__");
@@ -187,6 +188,7 @@ void run_case(const fs::path& case_file, const fs::path& out_root) {
     write_array(dir, "qd_est", log.qd_est, rows, n);
     write_array(dir, "applied", log.applied, rows, n);
     write_array(dir, "estimator_status", log.estimator_status, rows, n);
+    write_array(dir, "applied_report", log.applied_report, rows, n);
   }
   std::cout << stem << ": " << to_string(sum.status) << ", " << rows << " samples" << (sum.reason[0] ? ", " : "") << sum.reason << "\n";
 }

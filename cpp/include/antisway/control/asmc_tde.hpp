@@ -10,6 +10,7 @@
 
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/speed_command.hpp"
 #include "antisway/control/tde.hpp"
 
 namespace antisway {
@@ -24,12 +25,17 @@ class ANTISWAY_API AsmcTde final : public Controller {
   void reset() noexcept override;
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "asmc_tde"; }
+  // The speed command integrates the law's desired trolley acceleration
+  // u = qdd_ac - Lambda sw(s) - K s (the bracket of eq. 10) from the first accepted sample's
+  // trolley speed (SpeedCommand).
+  bool commands_speed() const noexcept override { return true; }
   const SlidingModeConfig& config() const noexcept { return config_; }
   // No sample since construction or reset(): the configuration is then the whole state.
   bool pristine() const noexcept { return guard_.untouched(); }
 
  private:
   SlidingModeConfig config_;
+  SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;
 };

@@ -17,10 +17,14 @@
 
 namespace antisway {
 
-// One sample of the sensors: all six coordinates and their rates.
+// One sample of the sensors: all six coordinates and their rates, and the force the drives
+// report they applied: per axis the mean force over the last control period [t_{k-1}, t_k]
+// [N], as a VFD reports its torque; NaN where the drive does not report it (the TDE-based laws
+// then take the force they commanded, as in the paper).
 struct ANTISWAY_API Measurement {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();
+  Vec2 applied_force = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Result of one update(). Ordered by severity.
@@ -35,7 +39,7 @@ ANTISWAY_API const char* to_string(ControlStatus s) noexcept;
 // Why the last sample was rejected (kNone if it was accepted).
 enum class MeasurementFault : std::uint8_t {
   kNone = 0,
-  kNonFinite = 1,        // NaN or Inf in q, qd or time
+  kNonFinite = 1,        // NaN or Inf in q, qd or time, or Inf in applied_force
   kOutOfRange = 2,       // the measurement or the reference beyond FaultPolicy's plausibility bounds
   kTimeNotIncreasing = 3,
   kNonFiniteForce = 4,   // the control law produced a non-finite force (overflow)

@@ -37,8 +37,9 @@ enum class EstimatorKind : std::uint8_t {
   kDifference = 1,
   kKalman = 2,
 };
-// What drives the Kalman filter's model: the force commanded the period before, or nothing (the
-// whole force is the random-walk state: a speed-commanded drive, whose force the host never sees).
+// What drives the Kalman filter's model: the force applied the period before (the drive's report,
+// or the command where there is none), or nothing (the whole force is the random-walk state: a
+// speed-commanded drive that does not report its force).
 enum class EstimatorInput : std::uint8_t { kForce = 0, kNone = 1 };
 
 struct ANTISWAY_API EstimatorConfig {
@@ -94,7 +95,8 @@ class ANTISWAY_API StateEstimator {
   // measured (difference), or a Riccati iteration that does not converge.
   StateEstimator(const EstimatorConfig& config, const SensorConfig& sensors, double T);
 
-  // `force`: the force commanded over the last period (ignored for EstimatorInput::kNone).
+  // The input over the last period (EstimatorInput::kForce; ignored for kNone): per axis the
+  // drive's report reading.force where it is finite, else `force`, the force commanded.
   EstimatorStatus update(const SensorReading& reading, const Vec2& force, Estimate& out) noexcept;
   void reset() noexcept;
 

@@ -75,6 +75,8 @@ class ANTISWAY_API ShapedAsmcTde final : public Controller {
   double period() const noexcept override { return inner_.period(); }
   // "zv_asmc_tde", "zvd_asmc_tde", "ei_asmc_tde", or "unshaped_asmc_tde" (AsmcTde's law and numbers).
   const char* name() const noexcept override;
+  // The inner ASMC-TDE's speed command, on the shaped reference.
+  bool commands_speed() const noexcept override { return true; }
   const SlidingModeConfig& config() const noexcept { return inner_.config(); }
   const InputShaper& shaper() const noexcept { return shaper_; }
 

@@ -11,6 +11,7 @@
 
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/speed_command.hpp"
 #include "antisway/control/tde.hpp"
 
 namespace antisway {
@@ -28,6 +29,9 @@ class ANTISWAY_API SmcSac final : public Controller {
   const char* name() const noexcept override {
     return reading_ == SmcSacReading::kModel ? "smc_sac_model" : "smc_sac_plain";
   }
+  // The speed command integrates the law's desired trolley acceleration (SpeedCommand): the
+  // model's qdd_a for the force it solved for (model), u = w + qdd_lu (plain).
+  bool commands_speed() const noexcept override { return true; }
   SmcSacReading reading() const noexcept { return reading_; }
   const SlidingModeConfig& config() const noexcept { return config_; }
   // No sample since construction or reset(): the configuration is then the whole state.
@@ -38,6 +42,7 @@ class ANTISWAY_API SmcSac final : public Controller {
 
   SmcSacReading reading_;
   SlidingModeConfig config_;
+  SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;
 };

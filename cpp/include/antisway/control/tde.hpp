@@ -18,6 +18,17 @@ enum class AccelerationEstimate : int {
   kPositionSecondDifference = 1,
 };
 
+// How far the force a TDE law starts from moves from its own last command towards the drive's
+// report, per period: w = min(1, kReportWeightPerLag gamma) per axis, gamma = M / m_axis the TDE
+// inner loop's own fraction per period. The gap between command and report (the force the
+// drive has not delivered yet) then decays three times as fast as the inner loop converges:
+// slow enough that a drive's linear lag (its gap is delivered a few periods later) still
+// finds its command integrated, fast enough that a rate or force limit (its gap is never
+// delivered) cannot wind the command up. The factor is measured, not derived
+// (docs/controllers.md, "TDE on the applied force").
+inline constexpr double kReportWeightPerLag = 3.0;
+ANTISWAY_API Vec2 report_weight(const Vec2& gamma) noexcept;
+
 class ANTISWAY_API TdeBuffer {
  public:
   explicit TdeBuffer(double period, AccelerationEstimate method = AccelerationEstimate::kVelocityDifference) noexcept
@@ -42,6 +53,20 @@ class ANTISWAY_API TdeBuffer {
 
   // Previous force F_{k-1} (zero before the first commit).
   const Vec2& previous_force() const noexcept { return force_prev_; }
+  // The force the lumped-term estimate starts from: per axis the commanded F_{k-1} moved by
+  // `report_weight` towards the drive's report m.applied_force (the mean force it applied over
+  // the last period) where it is given, F_{k-1} where it is NaN (docs/controllers.md, "TDE on the
+  // applied force").
+  Vec2 acting_force(const Measurement& m) const noexcept {
+    Vec2 f;
+    for (int i = 0; i < 2; ++i) {
+      const double report = m.applied_force[i];
+      f[i] = report == report ? force_prev_[i] + report_weight_[i] * (report - force_prev_[i]) : force_prev_[i];
+    }
+    return f;
+  }
+  void set_report_weight(const Vec2& w) noexcept { report_weight_ = w; }
+  const Vec2& report_weight() const noexcept { return report_weight_; }
 
   // Records the accepted sample m, taken at `time` (NaN if unknown), and the force applied
   // from it on.
@@ -69,6 +94,7 @@ class ANTISWAY_API TdeBuffer {
   int gap_prev_ = 1;        // periods between the two last committed samples
   Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();
   Vec2 force_prev_ = Vec2::Zero();
+  Vec2 report_weight_ = Vec2::Ones();
   double t_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -20,6 +20,7 @@
 
 #include "antisway/control/controller.hpp"
 #include "antisway/control/sliding_mode.hpp"
+#include "antisway/control/speed_command.hpp"
 #include "antisway/control/tde.hpp"
 
 namespace antisway {
@@ -109,7 +110,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
   Eigen::Matrix<double, 2, 7> K_;
   Vec6 Q_;
   Vec2 M_, gamma_, residual_;
-  Vec2 speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;
 };

@@ -69,6 +69,9 @@ class ANTISWAY_API Actuator {
   Vec2 step(const Vec2& trolley_speed) noexcept;
 
   const Vec2& force() const noexcept { return force_; }
+  // The mean force applied over the RK4 steps since the last command() (zero before the
+  // first step): after a whole period, what the drive reports it applied over that period.
+  Vec2 mean_force() const noexcept;
   // RK4 steps in which a limit acted (force, rate or speed) since reset().
   std::int64_t limited_steps() const noexcept { return limited_; }
   const ActuatorConfig& config() const noexcept { return config_; }
@@ -80,6 +83,10 @@ class ANTISWAY_API Actuator {
   std::vector<Vec2> line_;     // commands of the last dead-time + 1 periods
   std::int64_t count_ = 0;
   Vec2 target_ = Vec2::Zero(), force_ = Vec2::Zero();
+  // The period's first step's force and the sum of the later steps' deviations from it, so that
+  // a force constant over the period has exactly that force as its mean.
+  Vec2 first_ = Vec2::Zero(), deviation_ = Vec2::Zero();
+  int steps_ = 0;
   std::int64_t limited_ = 0;
 };
 

@@ -12,12 +12,14 @@
 #include "antisway/export.h"
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
+#include "antisway/model/params.hpp"
 
 namespace antisway {
 
@@ -34,14 +36,22 @@ struct ANTISWAY_API SensorConfig {
   Vec6 dropout_fraction = Vec6::Zero();   // expected fraction of the channel's samples that read NaN
   int dropout_length = 1;                 // sensor samples per dropout burst
   std::int64_t seed = 1;                  // noise and dropout streams
+  // The drives' report of the force they applied, per axis [x, y] (a VFD's torque estimate):
+  // the mean force over the last control period, read every period (no dropouts).
+  Vec2 force_measured = Vec2::Ones();     // 1: the drive reports it; 0: not (NaN in the reading)
+  Vec2 force_resolution = Vec2::Zero();   // quantisation step [N]; 0: none
+  Vec2 force_noise_std = Vec2::Zero();    // Gaussian noise, standard deviation [N]
+  Vec2 force_latency = Vec2::Zero();      // [s], whole control periods
 
   // Field ranges and measured in {0, 1}.
   ConfigStatus validate() const;
   // validate() plus what depends on the control period: latency and period whole multiples of T.
   ConfigStatus check_period(double T) const;
-  // Every field at its default: the controller may be fed the exact state.
+  // Every field at its default, force_measured aside (the drive's report exact or absent): the
+  // controller may be fed the exact state.
   bool ideal() const noexcept;
   bool is_measured(int channel) const noexcept { return measured[channel] == 1.0; }
+  bool force_is_measured(int axis) const noexcept { return force_measured[axis] == 1.0; }
 };
 template <>
 ANTISWAY_API const FieldTable<SensorConfig>& fields<SensorConfig>();
@@ -50,11 +60,19 @@ ANTISWAY_API const FieldTable<SensorConfig>& fields<SensorConfig>();
 // number's reason). Throws ConfigError naming the preset otherwise.
 ANTISWAY_API SensorConfig sensor_preset(const std::string& name);
 ANTISWAY_API const std::vector<std::string>& sensor_preset_names();
+// The same class of sensors on another crane: the applied-force channel's resolution and noise
+// are the preset's per kg of Table 1's moving mass of each axis (25 kg x, 45 kg y) times the
+// crane's (a torque estimate resolves and errs by a fraction of the drive's rating, and the
+// drive is sized with the moving mass); the other channels are lengths, angles and times and
+// stay. On the lab crane it is sensor_preset(name) exactly.
+ANTISWAY_API SensorConfig crane_sensor_preset(const std::string& name, const CraneParams& crane);
 
 // One control sample of the sensors, as a controller's host receives it.
 struct ANTISWAY_API SensorReading {
   Vec6 value = Vec6::Zero();  // held readings; NaN: dropped, not measured, or nothing yet
   std::uint8_t fresh = 0;     // bit i: channel i delivers a new sample at this control sample
+  // The drives' report of the mean force applied over the last period [N]; NaN: not reported.
+  Vec2 force = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Control periods of a duration that must be whole ones (latency, sample period); -1 if it is not.
@@ -69,6 +87,10 @@ class ANTISWAY_API SensorChain {
   void reset(const Vec6& q0) noexcept;
   // The reading at control sample k (called for k = 0, 1, 2, ... in order) of the true q.
   void sample(std::int64_t k, const Vec6& q_true, SensorReading& out) noexcept;
+  // The drives' force report at sample k (after sample(k, ...)): `applied` is the true mean
+  // force over [t_{k-1}, t_k]; out.force gets the report delayed by force_latency.
+  void sample_force(std::int64_t k, const Vec2& applied, SensorReading& out) noexcept;
+  int force_latency_samples(int axis) const noexcept { return force_latency_[axis]; }
 
   const SensorConfig& config() const noexcept { return config_; }
   int latency_samples(int channel) const noexcept { return latency_[channel]; }
@@ -84,6 +106,7 @@ class ANTISWAY_API SensorChain {
 
  private:
   double read(int channel, std::int64_t sensor_sample, double q) noexcept;
+  double read_force(int axis, std::int64_t k, double f) const noexcept;
 
   SensorConfig config_;
   int latency_[6] = {}, period_[6] = {};
@@ -92,6 +115,8 @@ class ANTISWAY_API SensorChain {
   double held_[6] = {};
   int burst_left_[6] = {};
   std::int64_t dropped_[6] = {};
+  int force_latency_[2] = {};
+  std::vector<double> force_line_[2];     // force reports of the last force_latency + 1 samples
 };
 
 }  // namespace antisway

@@ -3,7 +3,8 @@
 // control sample k (t = k T) then runs, in order:
 //
 //   apply_due_moves(t)         the moves whose time has come go to the reference generator
-//   measure(k)                 the sensors and the estimator: what the controller is given
+//   measure(k)                 the sensors (the drive's force report among them) and the estimator:
+//                              what the controller is given
 //   control(t)                 the controller's update, then the drive: the force on the plant
 //   evaluate_plant(k, t, ...)  D(t_k) and the plant's acceleration under that force
 //   log(view, k, t)            row k of the log (every signal of sim/log_signals.hpp)
@@ -58,6 +59,7 @@ class ANTISWAY_API ClosedLoop {
 
  private:
   bool interrupted(const InterruptPoll& interrupt, std::int64_t k, double t) noexcept;
+  Vec2 applied_over_last_period() const noexcept;
   SimulationSummary finish() noexcept;
 
   const SimulationConfig& config_;

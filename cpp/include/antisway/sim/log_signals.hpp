@@ -61,7 +61,10 @@ struct ANTISWAY_API LogRow {
   X(qd_est, double, 6, kSensing, "m/s, rad/s", "{c}d_est", "the rates the controller was given", row.given.qd)      \
   X(applied, double, 2, kSensing, "N", "F_{c}_applied", "the drive's force over the first RK4 step of period k",    \
     row.applied)                                                                                                    \
-  X(estimator_status, std::uint8_t, 1, kSensing, "", "", "EstimatorStatus code", row.estimator_status)
+  X(estimator_status, std::uint8_t, 1, kSensing, "", "", "EstimatorStatus code", row.estimator_status)        \
+  X(applied_report, double, 2, kSensing, "N", "F_{c}_report",                                                      \
+    "the drive's report of its mean force over the last period, as the controller was given it (NaN: none)",       \
+    row.given.applied_force)
 
 // The table as data (for the binding and the byte count).
 struct ANTISWAY_API LogSignal {
