@@ -193,21 +193,21 @@ def test_update_takes_the_drives_force_report(name):
     q, qd, r = np.array([0, 0, 0.05, 0.05, 0.05, 0.05]), np.zeros(6), core.ReferenceSample()
     outs = []
     for report in (None, [np.nan, np.nan], [5.0, -5.0]):
-        ctrl = make_controller(name)
+        ctrl = make_controller(name, antisway.scenario1())
         first = ctrl.update(q, qd, r, 0.0)
         applied = None if report is None else np.asarray(report) + (0.0 if np.isnan(report[0]) else first.force)
         outs.append(ctrl.update(q, qd + 0.01, r, 0.002, applied_force=applied))
     assert np.array_equal(outs[0].f_hat, outs[1].f_hat)
     assert np.all(np.sign(outs[2].f_hat - outs[0].f_hat) == [1.0, -1.0])
-    bad = make_controller(name).update(q, qd, r, 0.0, applied_force=[np.inf, 0.0])
+    bad = make_controller(name, antisway.scenario1()).update(q, qd, r, 0.0, applied_force=[np.inf, 0.0])
     assert bad.fault == core.MeasurementFault.NON_FINITE
     with pytest.raises(ValueError, match="applied_force"):
-        make_controller(name).update(q, qd, r, 0.0, applied_force=[1.0, 2.0, 3.0])
+        make_controller(name, antisway.scenario1()).update(q, qd, r, 0.0, applied_force=[1.0, 2.0, 3.0])
 
 
 @pytest.mark.parametrize("name", ["asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "zvd_asmc_tde"])
 def test_every_law_with_a_desired_acceleration_commands_a_speed(name):
-    ctrl = make_controller(name)
+    ctrl = make_controller(name, antisway.scenario1())
     out = ctrl.update(np.array([0, 0, 0.05, 0.05, 0.05, 0.05]), np.zeros(6), core.ReferenceSample(), 0.0)
     assert np.all(np.isfinite(out.speed))
-    assert np.all(np.isnan(make_controller("zvd_pd").update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0).speed))
+    assert np.all(np.isnan(make_controller("zvd_pd", antisway.scenario1()).update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0).speed))
