@@ -11,6 +11,8 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/lqr.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "test_support.hpp"
@@ -537,6 +539,32 @@ TEST(TdeLqr, TdeLqrGainIsTheLimitOfTheRiccatiIteration) {
     }
     for (int j = 0; j < 7; ++j)
       EXPECT_NEAR(ctrl.gain()(axis, j), K[j], 1e-7 * K.cwiseAbs().maxCoeff()) << axis << " " << j;
+  }
+}
+
+// The speed drive with the industrial sensors (quantised encoders, Kalman filter): without the
+// drive's force report the filter has no input and its random-walk force cannot follow the
+// drive, and TDE-LQR diverged at 2 s; with the report as the filter's input it runs through
+// (docs/controllers.md, "Speed drives"). 4 s of Scenario 1's move.
+TEST(TdeLqr, SpeedDriveWithIndustrialSensorsRunsOnTheDrivesForceReport) {
+  for (const bool reported : {false, true}) {
+    SimulationConfig cfg;
+    cfg.moves = {paper_move()};
+    cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
+    cfg.disturbance = Disturbance::paper_harmonic();
+    cfg.duration = 4.0;
+    cfg.sensors = sensor_preset("industrial");
+    cfg.actuator = actuator_preset("industrial_speed");
+    cfg.estimator.kind = EstimatorKind::kKalman;
+    if (!reported) {
+      cfg.sensors.force_measured = Vec2::Zero();
+      cfg.estimator.input = EstimatorInput::kNone;
+    }
+    TdeLqr lqr;
+    SimulationLog log(cfg.num_samples(lqr.period()));
+    const SimulationSummary sum = simulate(cfg, lqr, log.view());
+    EXPECT_EQ(sum.status, reported ? SimulationStatus::kCompleted : SimulationStatus::kDiverged)
+        << (reported ? "with" : "without") << " the report: " << sum.reason;
   }
 }
 

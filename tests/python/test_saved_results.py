@@ -194,7 +194,8 @@ def test_a_file_that_lost_a_sensing_signal_is_refused(tmp_path):
     # every sensing signal gone: the file no longer matches its scenario's sensing chain
     with zipfile.ZipFile(tmp_path / "none.npz", "w") as zf:
         for n, data in entries.items():
-            if not any(n == f"arrays/{k}.npy" for k in ("reading", "q_est", "qd_est", "applied", "estimator_status")):
+            if not any(n == f"arrays/{k}.npy" for k in ("reading", "q_est", "qd_est", "applied", "estimator_status",
+                                                                "applied_report")):
                 zf.writestr(n, data)
     with pytest.raises(ResultFileError, match="sensing chain"):
         load_result(tmp_path / "none.npz")
