@@ -1,12 +1,15 @@
 // The measurement chain of the simulated crane: what its sensors report of the true plant
 // state. Per channel (x, y, th1 .. th4): bias, Gaussian noise and quantisation, its own sample
 // period (the reading is held between samples), a latency of whole control periods, and dropouts
-// (the channel reads NaN). Velocities are never measured. Deterministic: noise and dropouts come
-// from the portable counter-based generator (noise.hpp), one stream per channel and seed.
+// (the channel reads NaN). Velocities are never measured. The drives' report of the force they
+// applied is a channel per axis of its own (noise, quantisation, latency; sample_force()).
+// Deterministic: noise and dropouts come from the portable counter-based generator (noise.hpp),
+// one stream per channel and seed.
 //
 //   SensorChain chain(config, T);        // configuration time: checks and allocates
 //   chain.reset(q0);                     // the sensors have watched the crane at rest at q0
 //   chain.sample(k, q_true, reading);    // every control sample k = 0, 1, 2, ...
+//   chain.sample_force(k, applied, reading);  // the drives' report, the mean over the last period
 #pragma once
 
 #include "antisway/export.h"
