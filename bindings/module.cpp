@@ -25,6 +25,7 @@ void bind_sensing(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
+void bind_hoist(py::module_& m);
 
 namespace {
 
@@ -166,5 +167,6 @@ PYBIND11_MODULE(_core, m) {
   bind_simulation(m);
   bind_summary(m);
   bind_design(m);
+  bind_hoist(m);
   refuse_uninitialised(m);
 }

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistParams', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -4742,6 +4742,541 @@ class ControllerDesign:
         """
         TDE-LQR's configuration (TdeLqrConfig).
         """
+class HoistParams:
+    """
+    The hoist of the crane with a variable rope length: reflected drum inertia, friction, rope-length limits.
+    
+    With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).
+    The defaults are assumptions for the lab crane of Table 1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    drum_inertia : float, optional
+        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite;
+        default: 5.0.
+    f_rh : float, optional
+        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite;
+        default: 2.0.
+    eps_h : float, optional
+        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
+    d_h : float, optional
+        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
+    min_rope_length : float, optional
+        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and
+        finite; default: 0.2.
+    max_rope_length : float, optional
+        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistParams:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistParams
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, drum_inertia: float = 5.0, f_rh: float = 2.0, eps_h: float = 0.01, d_h: float = 5.0, min_rope_length: float = 0.2, max_rope_length: float = 2.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, drum_inertia: float = ..., f_rh: float = ..., eps_h: float = ..., d_h: float = ..., min_rope_length: float = ..., max_rope_length: float = ...) -> HoistParams:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistParams
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def d_h(self) -> float:
+        """
+        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
+        """
+    @property
+    def drum_inertia(self) -> float:
+        """
+        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite; default: 5.0.
+        """
+    @property
+    def eps_h(self) -> float:
+        """
+        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite; default: 0.01.
+        """
+    @property
+    def f_rh(self) -> float:
+        """
+        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite; default: 2.0.
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and finite; default: 0.2.
+        """
+class HoistDriveConfig:
+    """
+    The hoist drive: dead time, force or speed command, force limit, lag, rate limit and the holding brake.
+    
+    The defaults are the ideal drive without a brake (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    mode : {'force', 'speed'}, optional
+        What the controller commands: a hoist force, or a rope speed for the drive's speed loop;
+        range: one of 'force', 'speed'; default: 'force'.
+    max_force : float, optional
+        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
+    rate_limit : float, optional
+        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
+    lag : float, optional
+        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default:
+        0.0.
+    dead_time : float, optional
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+    speed_gain : float, optional
+        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
+    speed_integral_time : float, optional
+        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
+    max_speed : float, optional
+        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
+    brake_force : float, optional
+        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
+    idle_speed : float, optional
+        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite;
+        default: 0.005.
+    brake_delay : float, optional
+        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
+    release_time : float, optional
+        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite;
+        default: 0.1.
+    brake_stiffness : float, optional
+        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default:
+        60000.0.
+    brake_damping : float, optional
+        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistDriveConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistDriveConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, mode: typing.Literal['force', 'speed'] = 'force', max_force: float = ..., rate_limit: float = ..., lag: float = 0.0, dead_time: float = 0.0, speed_gain: float = 750.0, speed_integral_time: float = 0.1, max_speed: float = ..., brake_force: float = 0.0, idle_speed: float = 0.005, brake_delay: float = 0.2, release_time: float = 0.1, brake_stiffness: float = 60000.0, brake_damping: float = 1800.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, mode: typing.Literal['force', 'speed'] = ..., max_force: float = ..., rate_limit: float = ..., lag: float = ..., dead_time: float = ..., speed_gain: float = ..., speed_integral_time: float = ..., max_speed: float = ..., brake_force: float = ..., idle_speed: float = ..., brake_delay: float = ..., release_time: float = ..., brake_stiffness: float = ..., brake_damping: float = ...) -> HoistDriveConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistDriveConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def brake_damping(self) -> float:
+        """
+        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
+        """
+    @property
+    def brake_delay(self) -> float:
+        """
+        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
+        """
+    @property
+    def brake_force(self) -> float:
+        """
+        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
+        """
+    @property
+    def brake_stiffness(self) -> float:
+        """
+        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default: 60000.0.
+        """
+    @property
+    def dead_time(self) -> float:
+        """
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def idle_speed(self) -> float:
+        """
+        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite; default: 0.005.
+        """
+    @property
+    def lag(self) -> float:
+        """
+        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def max_force(self) -> float:
+        """
+        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def max_speed(self) -> float:
+        """
+        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        What the controller commands: a hoist force, or a rope speed for the drive's speed loop; range: one of 'force', 'speed'; default: 'force'.
+        """
+    @property
+    def rate_limit(self) -> float:
+        """
+        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def release_time(self) -> float:
+        """
+        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite; default: 0.1.
+        """
+    @property
+    def speed_gain(self) -> float:
+        """
+        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
+        """
+    @property
+    def speed_integral_time(self) -> float:
+        """
+        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
+        """
+class BrakeState(enum.IntEnum):
+    """
+    The hoist brake's state.
+    """
+    HOLDING: typing.ClassVar[BrakeState]
+    OPEN: typing.ClassVar[BrakeState]
+    RELEASING: typing.ClassVar[BrakeState]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class HoistDrive:
+    """
+    The hoist drive: dead time, force or speed command, lag, rate and force limits, brake.
+    
+    Parameters
+    ----------
+    config : HoistDriveConfig
+        The drive.
+    T : float
+        The control period [s].
+    substeps : int
+        RK4 steps of the plant per control period (step() is called once per RK4 step).
+    
+    Raises
+    ------
+    ConfigError
+        A field out of range, a dead time that is not whole control periods, substeps < 1.
+    """
+    def __init__(self, config: typing.Any, T: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def command(self, force: typing.SupportsFloat | typing.SupportsIndex, speed: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Set this control period's command.
+        
+        Parameters
+        ----------
+        force : float
+            Force mode: the hoist force [N] (positive lengthens the rope).
+        speed : float
+            Speed mode: the rope speed reference [m/s]; force mode: the intended rope speed (0: idle).
+        """
+    def reset(self, rope_length: typing.SupportsFloat | typing.SupportsIndex = 0.0, hold: bool = False) -> None:
+        """
+        Zero force, brake open, counters cleared; with hold and a brake, the brake closed at rope_length.
+        
+        Parameters
+        ----------
+        rope_length : float, optional
+            [m] (default 0).
+        hold : bool, optional
+            Start with the brake holding (default False).
+        """
+    def step(self, rope_length: typing.SupportsFloat | typing.SupportsIndex, rope_speed: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Return the hoist force over the next RK4 step.
+        
+        Parameters
+        ----------
+        rope_length : float
+            [m] at the step's start.
+        rope_speed : float
+            [m/s] at the step's start.
+        
+        Returns
+        -------
+        float
+            Fh = motor + brake [N].
+        """
+    @property
+    def brake_force(self) -> float:
+        """
+        The brake's force [N].
+        """
+    @property
+    def brake_state(self) -> BrakeState:
+        """
+        The brake's state (BrakeState).
+        """
+    @property
+    def config(self) -> HoistDriveConfig:
+        """
+        The drive's configuration (HoistDriveConfig).
+        """
+    @property
+    def force(self) -> float:
+        """
+        Motor plus brake force [N].
+        """
+    @property
+    def limited_steps(self) -> int:
+        """
+        RK4 steps in which a limit acted.
+        """
+    @property
+    def motor_force(self) -> float:
+        """
+        The motor's force [N].
+        """
+    @property
+    def slip_steps(self) -> int:
+        """
+        RK4 steps in which the brake slipped.
+        """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
@@ -4881,6 +5416,31 @@ def crane_actuator_preset(name: str, crane: CraneParams) -> ActuatorConfig:
     ConfigError
         If the name is not a preset.
     """
+def crane_hoist_drive_preset(name: str, crane: typing.Any, hoist: typing.Any = None) -> HoistDriveConfig:
+    """
+    Return a named hoist drive sized for a crane.
+    
+    Forces, the speed gain and the brake's stiffness and damping scale with the hoisted mass
+    m1 + m2 + drum_inertia (force limit 2 and brake 1.6 times the load's weight); times stay.
+    
+    Parameters
+    ----------
+    name : str
+        As for hoist_drive_preset.
+    crane : CraneParams
+        The crane.
+    hoist : HoistParams, optional
+        The hoist; None (the default) means HoistParams().
+    
+    Returns
+    -------
+    HoistDriveConfig
+    
+    Raises
+    ------
+    ConfigError
+        If the name is not a preset, or crane or hoist is invalid.
+    """
 def crane_preset(name: str) -> CranePreset:
     """
     Return a named crane (docs/cranes.md).
@@ -5001,6 +5561,185 @@ def gravity(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, num
     ValueError
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
+    """
+def hoist_coriolis(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Coriolis and centrifugal vector c = C(q, qd) qd, with the rope-speed terms.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane (its l1 is not read: the rope length is q[6]).
+    q : array_like, shape (7,)
+        Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+    qd : array_like, shape (7,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (7,)
+        c [N, N, N m, N m, N m, N m, N].
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+        a non-finite entry; the message names the argument.
+    """
+def hoist_drive_preset(name: str) -> HoistDriveConfig:
+    """
+    Return a named hoist drive for the lab crane (Table 1, default HoistParams).
+    
+    Parameters
+    ----------
+    name : str
+        'ideal' (the command reaches the plant unchanged, no brake), 'industrial' (force command,
+        20 ms lag, 1,200 N/s, 196 N force limit, 157 N holding brake) or 'industrial_speed' (the same
+        drive commanded by rope speed).
+    
+    Returns
+    -------
+    HoistDriveConfig
+    
+    Raises
+    ------
+    ConfigError
+        If the name is not a preset.
+    """
+def hoist_drive_preset_names() -> list[str]:
+    """
+    Return the names of the hoist drive presets.
+    
+    Returns
+    -------
+    list of str
+    """
+def hoist_forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, hoist: HoistParams | None = None) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Accelerations qdd = M^-1 (F - c - G - D - U_f) of the crane with a hoist.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane (its l1 is not read: the rope length is q[6]).
+    q : array_like, shape (7,)
+        Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+    qd : array_like, shape (7,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+    force : array_like, shape (3,)
+        [Fx, Fy, Fh] [N]: the trolley forces and the hoist's force along l1 (positive lengthens
+        the rope; the drum's pull that holds the load is negative), finite.
+    disturbance : array_like, shape (7,), optional
+        D [N, N, N m, N m, N m, N m, N], finite; None (the default) means zero.
+    hoist : HoistParams, optional
+        The hoist; None (the default) means HoistParams().
+    
+    Returns
+    -------
+    numpy.ndarray, shape (7,)
+        qdd.
+    
+    Raises
+    ------
+    ValueError
+        As the other functions, or if M(q) is singular (l1 <= 0, |th2| or |th4| at pi/2) or the
+        result not finite.
+    """
+def hoist_gravity(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Gravity vector G(q) = dV/dq.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane (its l1 is not read: the rope length is q[6]).
+    q : array_like, shape (7,)
+        Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (7,)
+        G; G[6] = -(m1 + m2) g C1 C2.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+        a non-finite entry; the message names the argument.
+    """
+def hoist_mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], hoist: HoistParams | None = None) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Inertia matrix M(q) of the crane with a hoist.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane (its l1 is not read: the rope length is q[6]).
+    q : array_like, shape (7,)
+        Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+    hoist : HoistParams, optional
+        The hoist; None (the default) means HoistParams().
+    
+    Returns
+    -------
+    numpy.ndarray, shape (7, 7)
+        Symmetric positive definite for l1 > 0, |th2|, |th4| < pi/2.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+        a non-finite entry; the message names the argument.
+    """
+def hoist_resistance(params: CraneParams, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], hoist: HoistParams | None = None) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Friction and air resistance U_f(qd): the fixed-length plant's, and the hoist's on row 7.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane.
+    qd : array_like, shape (7,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+    hoist : HoistParams, optional
+        The hoist; None (the default) means HoistParams().
+    
+    Returns
+    -------
+    numpy.ndarray, shape (7,)
+        U_f; U_f[6] = f_rh tanh(l1d / eps_h) + d_h l1d [N].
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+        a non-finite entry; the message names the argument.
+    """
+def hoist_total_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], hoist: HoistParams | None = None) -> float:
+    """
+    Kinetic (with the drum's) plus potential energy E = T + V.
+    
+    Parameters
+    ----------
+    params : CraneParams
+        The crane (its l1 is not read: the rope length is q[6]).
+    q : array_like, shape (7,)
+        Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+    qd : array_like, shape (7,)
+        Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+    hoist : HoistParams, optional
+        The hoist; None (the default) means HoistParams().
+    
+    Returns
+    -------
+    float
+        E [J], potential energy measured from the trolley plane.
+    
+    Raises
+    ------
+    ValueError
+        If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+        a non-finite entry; the message names the argument.
     """
 def limits() -> dict:
     """
