@@ -8,7 +8,9 @@
 #include <cmath>
 #include <random>
 
+#include "alloc_counter.hpp"
 #include "antisway/model/dynamics.hpp"
+#include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_dynamics.hpp"
 #include "test_support.hpp"
 
@@ -234,6 +236,30 @@ TEST(HoistDynamics, ParamsAreChecked) {
   h.eps_h = 0.0;
   EXPECT_EQ(h.validate().field, "eps_h");
   EXPECT_THROW(h.throw_if_invalid(), ConfigError);
+}
+
+// The real-time path allocates nothing: every dynamics function, and the drive's command() and
+// step() (its dead-time line is allocated at construction).
+TEST(HoistDynamics, NothingAllocates) {
+  const CraneParams p;
+  const HoistParams h;
+  HoistDrive drive(hoist_drive_preset("industrial_speed"), 0.002, 4);
+  Vec7 q, qd, qdd = Vec7::Zero();
+  q << 0.1, -0.2, 0.3, -0.1, 0.2, 0.05, 1.2;
+  qd << 0.3, 0.1, -0.2, 0.1, 0.4, -0.3, 0.2;
+  hoist::Terms t;
+  double sink = 0.0;
+  test_support::AllocationCounter count;
+  for (int i = 0; i < 10; ++i) {
+    hoist::compute_terms(p, h, q, qd, t);
+    sink += hoist::mass_matrix(p, h, q)(0, 0) + hoist::coriolis(p, q, qd)[2] + hoist::gravity(p, q)[6];
+    sink += hoist::resistance(p, h, qd)[6] + hoist::total_energy(p, h, q, qd);
+    EXPECT_EQ(hoist::forward_dynamics(p, h, q, qd, Vec3(1.0, 2.0, -98.0), Vec7::Zero(), qdd), DynamicsStatus::kOk);
+    drive.command(0.0, 0.1 * i);
+    sink += drive.step(q[hoist::kL1], qd[hoist::kL1]);
+  }
+  EXPECT_EQ(count.count(), 0u);
+  EXPECT_TRUE(std::isfinite(sink + qdd.sum()));
 }
 
 }  // namespace
