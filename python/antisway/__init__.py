@@ -94,6 +94,7 @@ from antisway.scenario import Scenario
 from antisway.sensing import estimation_error, sensing_chain
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario
 from antisway.simulation import simulate
+from antisway import hoist  # the crane with a hoist: antisway.hoist.mass_matrix(p, q), ... (docs/hoisting.md)
 
 __all__ = [
     "ControllerDesign",

@@ -1,7 +1,8 @@
 #include "antisway/model/hoist_dynamics.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
+
+#include "antisway/detail/fast_math.hpp"
 
 // The point-mass Jacobian form of Lagrange's equations, as for the fixed-length plant
 // (docs/model.md): for a point at p(q) with v = J qd, T = 1/2 m |v|^2 contributes m J^T J to M
@@ -45,9 +46,31 @@ namespace hoist {
 namespace {
 
 using Vec3d = Eigen::Vector3d;
-using Jac = Eigen::Matrix<double, 3, 7>;
 
 constexpr double kSingularPivotRatio = 1e-14;  // as the fixed-length plant's (dynamics.cpp)
+
+// The sines and cosines of the four angles, as the fixed-length plant computes them: the inline
+// two-lane kernels (within 3 ulp, benchmarks/check_accuracy.cpp) up to 8 rad, libm beyond.
+struct Angles {
+  double s[4], c[4];  // th1, th2, th3, th4
+};
+
+Angles angles_of(const Vec7& q) noexcept {
+  const double x[4] = {q[kTh1], q[kTh2], q[kTh3], q[kTh4]};
+  Angles a;
+  const bool fast = std::abs(x[0]) <= detail::kTrigFastLimit && std::abs(x[1]) <= detail::kTrigFastLimit &&
+                    std::abs(x[2]) <= detail::kTrigFastLimit && std::abs(x[3]) <= detail::kTrigFastLimit;
+  if (!fast) {  // also a NaN: libm propagates it
+    for (int i = 0; i < 4; ++i) a.s[i] = std::sin(x[i]), a.c[i] = std::cos(x[i]);
+    return a;
+  }
+  detail::D2 sA, cA, sB, cB;
+  detail::sincos2(detail::d2(x[0], x[2]), sA, cA);
+  detail::sincos2(detail::d2(x[1], x[3]), sB, cB);
+  a.s[0] = sA[0], a.c[0] = cA[0], a.s[2] = sA[1], a.c[2] = cA[1];
+  a.s[1] = sB[0], a.c[1] = cB[0], a.s[3] = sB[1], a.c[3] = cB[1];
+  return a;
+}
 
 // One pendulum link at angles (a, b): its unit direction e = (Sa Cb, Sb, -Ca Cb), the columns
 // ua = de/da, ub = de/db, the rate de/dt and the velocity-product part of d2e/dt2.
@@ -55,8 +78,7 @@ struct Link {
   Vec3d e, ua, ub, rate, acc;
 };
 
-Link link_of(double a, double b, double ad, double bd) noexcept {
-  const double sa = std::sin(a), ca = std::cos(a), sb = std::sin(b), cb = std::cos(b);
+Link link_of(double sa, double ca, double sb, double cb, double ad, double bd) noexcept {
   const double W = ad * ad + bd * bd, P = 2.0 * ad * bd;
   Link k;
   k.e = Vec3d(sa * cb, sb, -ca * cb);
@@ -67,26 +89,33 @@ Link link_of(double a, double b, double ad, double bd) noexcept {
   return k;
 }
 
-// The Jacobians of the hook (J1) and the payload (J2) and their velocity-product accelerations.
+// The columns of the Jacobians: J1 (the hook's) has col[i] for i in {x, y, th1, th2, l1} and 0
+// for th3, th4; J2 (the payload's) is J1 plus col[th3], col[th4]. With them and the
+// velocity-product accelerations a1, a2, for point masses m1 at the hook and m2 at the payload:
+//   M_ij = sum over the bodies whose Jacobian has both columns of m col_i . col_j (+ the diagonal
+//          masses M1, M2, drum_inertia), i.e. (m1 + m2) for two hook columns, m2 otherwise;
+//   c_i  = col_i . (m1 a1 + m2 a2) for a hook column, col_i . (m2 a2) for a payload column;
+//   G_i  = g times the z component of col_i, weighted alike.
 struct Kinematics {
-  Jac J1, J2;
+  Vec3d col[7];
   Vec3d a1, a2;
 };
 
+constexpr bool is_payload_column(int i) noexcept { return i == kTh3 || i == kTh4; }
+
 Kinematics kinematics_of(const CraneParams& p, const Vec7& q, const Vec7& qd) noexcept {
   const double l1 = q[kL1], l1d = qd[kL1];
-  const Link hook = link_of(q[kTh1], q[kTh2], qd[kTh1], qd[kTh2]);
-  const Link load = link_of(q[kTh3], q[kTh4], qd[kTh3], qd[kTh4]);
+  const Angles a = angles_of(q);
+  const Link hook = link_of(a.s[0], a.c[0], a.s[1], a.c[1], qd[kTh1], qd[kTh2]);
+  const Link load = link_of(a.s[2], a.c[2], a.s[3], a.c[3], qd[kTh3], qd[kTh4]);
   Kinematics k;
-  k.J1.setZero();
-  k.J1(0, kX) = 1.0;
-  k.J1(1, kY) = 1.0;
-  k.J1.col(kTh1) = l1 * hook.ua;
-  k.J1.col(kTh2) = l1 * hook.ub;
-  k.J1.col(kL1) = hook.e;
-  k.J2 = k.J1;
-  k.J2.col(kTh3) = p.l2 * load.ua;
-  k.J2.col(kTh4) = p.l2 * load.ub;
+  k.col[kX] = Vec3d(1.0, 0.0, 0.0);
+  k.col[kY] = Vec3d(0.0, 1.0, 0.0);
+  k.col[kTh1] = l1 * hook.ua;
+  k.col[kTh2] = l1 * hook.ub;
+  k.col[kTh3] = p.l2 * load.ua;
+  k.col[kTh4] = p.l2 * load.ub;
+  k.col[kL1] = hook.e;
   // d2/dt2 (l1 e1) = l1dd e1 + 2 l1d de1/dt + l1 d2e1/dt2: its velocity-product part is the
   // fixed-length one, l1 hook.acc, plus 2 l1d de1/dt, the Coriolis acceleration of the rope's
   // length change.
@@ -96,24 +125,29 @@ Kinematics kinematics_of(const CraneParams& p, const Vec7& q, const Vec7& qd) no
 }
 
 void fill_mass_matrix(const CraneParams& p, const HoistParams& h, const Kinematics& k, Mat7& M) noexcept {
-  M.noalias() = p.m1 * k.J1.transpose() * k.J1;
-  M.noalias() += p.m2 * k.J2.transpose() * k.J2;
+  const double mA = p.m1 + p.m2;
+  for (int j = 0; j < 7; ++j)
+    for (int i = 0; i <= j; ++i) {
+      const double m = is_payload_column(i) || is_payload_column(j) ? p.m2 : mA;
+      M(i, j) = M(j, i) = m * k.col[i].dot(k.col[j]);
+    }
   M(kX, kX) += p.M1;
   M(kY, kY) += p.M2;
   M(kL1, kL1) += h.drum_inertia;
-  // The products leave M symmetric only to rounding; mirror the upper triangle so it is exactly.
-  M.triangularView<Eigen::StrictlyLower>() = M.transpose();
 }
 
 Vec7 coriolis_of(const CraneParams& p, const Kinematics& k) noexcept {
+  const Vec3d payload = p.m2 * k.a2, both = p.m1 * k.a1 + payload;
   Vec7 c;
-  c.noalias() = k.J1.transpose() * (p.m1 * k.a1);
-  c.noalias() += k.J2.transpose() * (p.m2 * k.a2);
+  for (int i = 0; i < 7; ++i) c[i] = k.col[i].dot(is_payload_column(i) ? payload : both);
   return c;
 }
 
 Vec7 gravity_of(const CraneParams& p, const Kinematics& k) noexcept {
-  return p.g * (p.m1 * k.J1.row(2).transpose() + p.m2 * k.J2.row(2).transpose());
+  const double mA = p.m1 + p.m2;
+  Vec7 G;
+  for (int i = 0; i < 7; ++i) G[i] = p.g * (is_payload_column(i) ? p.m2 : mA) * k.col[i].z();
+  return G;
 }
 
 Vec7 resistance_of(const CraneParams& p, const HoistParams& h, const Vec7& qd) noexcept {
@@ -122,6 +156,46 @@ Vec7 resistance_of(const CraneParams& p, const HoistParams& h, const Vec7& qd) n
   const double v = qd[kL1];
   u[kL1] = h.f_rh * std::tanh(v / h.eps_h) + h.d_h * v;
   return u;
+}
+
+// M = L D L^T (L unit lower triangular, D diagonal: the squared Cholesky pivots), without a
+// square root and with one division per column; false when a pivot is below `floor` (also for
+// a NaN). Then M x = r by the two triangular substitutions and the diagonal.
+struct Ldlt {
+  double L[7][7];
+  double inv_d[7];
+};
+
+bool factor(const Mat7& M, double floor, Ldlt& f) noexcept {
+  double Ld[7][7];  // L[j][k] d_k
+  for (int j = 0; j < 7; ++j) {
+    double d = M(j, j);
+    for (int k = 0; k < j; ++k) d -= f.L[j][k] * Ld[j][k];
+    if (!(d >= floor)) return false;
+    f.inv_d[j] = 1.0 / d;
+    for (int i = j + 1; i < 7; ++i) {
+      double v = M(i, j);
+      for (int k = 0; k < j; ++k) v -= f.L[i][k] * Ld[j][k];
+      Ld[i][j] = v;
+      f.L[i][j] = v * f.inv_d[j];
+    }
+  }
+  return true;
+}
+
+Vec7 solve(const Ldlt& f, const Vec7& r) noexcept {
+  Vec7 x;
+  for (int i = 0; i < 7; ++i) {
+    double v = r[i];
+    for (int k = 0; k < i; ++k) v -= f.L[i][k] * x[k];
+    x[i] = v;
+  }
+  for (int i = 6; i >= 0; --i) {
+    double v = x[i] * f.inv_d[i];
+    for (int k = i + 1; k < 7; ++k) v -= f.L[k][i] * x[k];
+    x[i] = v;
+  }
+  return x;
 }
 
 }  // namespace
@@ -160,13 +234,11 @@ DynamicsStatus forward_dynamics(const CraneParams& p, const HoistParams& h, cons
   r[kL1] += force[2];
   if (!t.M.allFinite() || !r.allFinite()) return DynamicsStatus::kNonFinite;
   if (!(q[kL1] > 0.0)) return DynamicsStatus::kSingularMassMatrix;
-  const Eigen::LLT<Mat7> llt(t.M);
   // A squared pivot below kSingularPivotRatio of the largest diagonal entry: the angle chart is
   // numerically singular (|th2| or |th4| at pi/2).
-  const double floor = kSingularPivotRatio * t.M.diagonal().maxCoeff();
-  if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().array().square() >= floor).all())
-    return DynamicsStatus::kSingularMassMatrix;
-  const Vec7 sol = llt.solve(r);
+  Ldlt f;
+  if (!factor(t.M, kSingularPivotRatio * t.M.diagonal().maxCoeff(), f)) return DynamicsStatus::kSingularMassMatrix;
+  const Vec7 sol = solve(f, r);
   if (!sol.allFinite()) return DynamicsStatus::kNonFinite;
   qdd = sol;
   return DynamicsStatus::kOk;
