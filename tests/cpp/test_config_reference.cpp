@@ -16,6 +16,7 @@
 
 #include "antisway/antisway.hpp"
 #include "antisway/config_tree.hpp"
+#include "antisway/model/hoist_drive.hpp"
 
 namespace antisway {
 namespace {
@@ -126,6 +127,8 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<Move>(reference, seen);
   expect_owner_matches<SimulationConfig>(reference, seen);
   expect_owner_matches<State>(reference, seen);
+  expect_owner_matches<HoistParams>(reference, seen);
+  expect_owner_matches<HoistDriveConfig>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
