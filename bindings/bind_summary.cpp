@@ -30,11 +30,15 @@ samples : int
 status : SimulationStatus
     How the run ended.
 reason : str
-    Why it stopped early (empty when completed).
+    Why it stopped early, or which faults it had (empty when completed).
 t_end : float
     Time of the last row [s].
 faulty_samples, saturated_samples : int
     Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+holding_samples, fault_latched_samples : int
+    Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
+fault_latched_at : float
+    Time of the first row whose controller status was FAULT [s] (NaN if none).
 moves_applied, moves_limited : int
     Moves given to the reference generator; of those, derived durations that could not meet a
     limit.
@@ -55,31 +59,38 @@ constexpr std::pair<const char*, Count> kCounts[] = {
     {"dropped_readings", &SimulationSummary::dropped_readings},
     {"estimator_coasting", &SimulationSummary::estimator_coasting},
     {"estimator_faults", &SimulationSummary::estimator_faults}, {"actuator_limited", &SimulationSummary::actuator_limited},
+    {"holding_samples", &SimulationSummary::holding_samples},
+    {"fault_latched_samples", &SimulationSummary::fault_latched_samples},
 };
 constexpr const char* kCountDocs[] = {
     "Rows whose controller status was neither OK nor SATURATED.", "Rows whose force was clipped.",
     "Moves given to the reference generator.", "Of the moves, derived durations that could not meet a limit.",
     "Sensor samples that read NaN (all channels).", "Rows whose EstimatorStatus was COASTING.",
     "Rows whose EstimatorStatus was FAULT.", "RK4 steps in which a drive limit (force, rate, speed) acted.",
+    "Of the faulty rows, those whose controller status was HOLDING_FORCE.",
+    "Of the faulty rows, those whose controller status was FAULT.",
 };
 
 std::vector<ValueField> summary_fields() {
   std::vector<ValueField> f = {
       value_field<RunSummary>("samples", "Rows written.", [](const RunSummary& r) { return r.summary.samples; }),
       value_field<RunSummary>("status", "How the run ended.", [](const RunSummary& r) { return r.summary.status; }),
-      value_field<RunSummary>("reason", "Why the run stopped early (empty when completed).",
+      value_field<RunSummary>("reason", "Why the run stopped early, or which faults it had (empty when completed).",
                               [](const RunSummary& r) { return std::string(r.summary.reason); }),
       value_field<RunSummary>("t_end", "Time of the last row [s].", [](const RunSummary& r) { return r.summary.t_end; }),
   };
   for (std::size_t k = 0; k < std::size(kCounts); ++k)
     f.push_back(value_field<RunSummary>(kCounts[k].first, kCountDocs[k],
                                         [c = kCounts[k].second](const RunSummary& r) { return r.summary.*c; }));
+  f.push_back(value_field<RunSummary>("fault_latched_at", "Time of the first row whose controller status was FAULT [s] "
+                                      "(NaN if none).",
+                                      [](const RunSummary& r) { return r.summary.fault_latched_at; }));
   f.push_back(value_field<RunSummary>("period", "The control period T of the run [s].",
                                       [](const RunSummary& r) { return r.period; }));
   return f;
 }
 
-// From to_dict()'s keys; a key left out keeps its default (0, COMPLETED, '', NaN period), an
+// From to_dict()'s keys; a key left out keeps its default (0, COMPLETED, '', NaN times), an
 // unknown one is refused.
 RunSummary summary_from_dict(const py::dict& d) {
   using py_convert::int_arg;
@@ -89,9 +100,11 @@ RunSummary summary_from_dict(const py::dict& d) {
   for (const auto& [key, value] : d) {
     const std::string k = py::str(key), name = "SimulationSummary." + k;
     if (k == "samples") s.samples = int_arg(value, name, 0, kMax);
-    else if (k == "status") s.status = static_cast<SimulationStatus>(int_arg(value, name, 0, 3));
+    else if (k == "status") s.status = static_cast<SimulationStatus>(
+        int_arg(value, name, 0, static_cast<long long>(SimulationStatus::kCompletedWithFaults)));
     else if (k == "t_end") s.t_end = py_convert::real_arg(value, name);
     else if (k == "period") r.period = py_convert::real_arg(value, name);
+    else if (k == "fault_latched_at") s.fault_latched_at = py_convert::real_arg(value, name);
     else if (k == "reason")
       std::strncpy(s.reason, py_convert::string_arg(value, name, "a str").c_str(), sizeof(s.reason) - 1);
     else {
@@ -113,7 +126,7 @@ void bind_summary(py::module_& m) {
   bind_value<RunSummary>(m, "SimulationSummary", kSummaryDoc, &summary_fields, &summary_from_dict)
       .def_static("from_dict", &summary_from_dict, py::arg("d"), R"doc(Build a summary from to_dict()'s keys.
 
-A key left out keeps its default (0, COMPLETED, '', a NaN period).
+A key left out keeps its default (0, COMPLETED, '', a NaN period and fault_latched_at).
 
 Parameters
 ----------

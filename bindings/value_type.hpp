@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,15 @@ inline py::dict value_dict(const std::vector<ValueField>& fields, const py::hand
   return d;
 }
 
-// Equal field by field; arrays entry by entry, NaN equal to NaN (a field not computed).
+// Equal field by field; arrays entry by entry; NaN equal to NaN (a field not computed).
 inline bool same_values(const std::vector<ValueField>& fields, const py::handle& a, const py::handle& b) {
   static const py::handle array_equal = py::object(py::module_::import("numpy").attr("array_equal")).release();
   for (const auto& f : fields) {
     const py::object x = f.get(a), y = f.get(b);
+    const bool both_nan = PyFloat_Check(x.ptr()) && PyFloat_Check(y.ptr()) && std::isnan(PyFloat_AS_DOUBLE(x.ptr())) &&
+                          std::isnan(PyFloat_AS_DOUBLE(y.ptr()));
     const bool same = py::isinstance<py::array>(x) ? array_equal(x, y, py::arg("equal_nan") = true).cast<bool>()
-                                                   : x.equal(y);
+                                                   : both_nan || x.equal(y);
     if (!same) return false;
   }
   return true;

@@ -3971,7 +3971,9 @@ class SimulationStatus(enum.IntEnum):
     How a closed-loop run ended.
     """
     COMPLETED: typing.ClassVar[SimulationStatus]
+    COMPLETED_WITH_FAULTS: typing.ClassVar[SimulationStatus]
     DIVERGED: typing.ClassVar[SimulationStatus]
+    FAULTED: typing.ClassVar[SimulationStatus]
     INTERRUPTED: typing.ClassVar[SimulationStatus]
     PLANT_FAILURE: typing.ClassVar[SimulationStatus]
     @classmethod
@@ -4420,11 +4422,15 @@ class SimulationSummary:
     status : SimulationStatus
         How the run ended.
     reason : str
-        Why it stopped early (empty when completed).
+        Why it stopped early, or which faults it had (empty when completed).
     t_end : float
         Time of the last row [s].
     faulty_samples, saturated_samples : int
         Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+    holding_samples, fault_latched_samples : int
+        Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
+    fault_latched_at : float
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
     moves_applied, moves_limited : int
         Moves given to the reference generator; of those, derived durations that could not meet a
         limit.
@@ -4443,7 +4449,7 @@ class SimulationSummary:
         """
         Build a summary from to_dict()'s keys.
         
-        A key left out keeps its default (0, COMPLETED, '', a NaN period).
+        A key left out keeps its default (0, COMPLETED, '', a NaN period and fault_latched_at).
         
         Parameters
         ----------
@@ -4497,9 +4503,24 @@ class SimulationSummary:
         Rows whose EstimatorStatus was FAULT.
         """
     @property
+    def fault_latched_at(self) -> float:
+        """
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
+        """
+    @property
+    def fault_latched_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was FAULT.
+        """
+    @property
     def faulty_samples(self) -> int:
         """
         Rows whose controller status was neither OK nor SATURATED.
+        """
+    @property
+    def holding_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was HOLDING_FORCE.
         """
     @property
     def moves_applied(self) -> int:
@@ -4519,7 +4540,7 @@ class SimulationSummary:
     @property
     def reason(self) -> str:
         """
-        Why the run stopped early (empty when completed).
+        Why the run stopped early, or which faults it had (empty when completed).
         """
     @property
     def samples(self) -> int:

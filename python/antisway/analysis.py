@@ -31,7 +31,7 @@ import numpy as np
 from antisway import _core
 from antisway._core import CraneParams, Disturbance
 from antisway.io import PathLike
-from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS, RESIDUAL_WINDOW_S
+from antisway.metrics import INDICES, OUTPUT_LABELS, OUTPUTS, RESIDUAL_WINDOW_S, SETTLE_BAND_M
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
@@ -67,13 +67,16 @@ def _force_columns(m, result: SimulationResult) -> Dict[str, Any]:
         row[f"peak_force_{ax}_N"] = float(m.force_peak_N[j])
         row[f"rms_force_{ax}_N"] = float(m.force_rms_N[j])
         row[f"chattering_{ax}_N_per_s"] = float(m.chattering_N_per_s[j])
+    row["max_force_step_x_N"], row["max_force_step_y_N"] = (float(v) for v in m.max_force_step_N)
     row["saturated_samples"] = int(result.saturated_samples)
     row["faulty_samples"] = int(result.faulty_samples)
+    row["holding_samples"] = int(result.holding_samples)
+    row["fault_latched_samples"] = int(result.fault_latched_samples)
     return row
 
 
 def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
-                residual_window: float = RESIDUAL_WINDOW_S) -> Dict[str, Any]:
+                residual_window: float = RESIDUAL_WINDOW_S, settle_band: float = SETTLE_BAND_M) -> Dict[str, Any]:
     """One run as a flat row of plain numbers (the unit of tuning and campaigns).
 
     Parameters
@@ -85,22 +88,28 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
     residual_window : float, optional
         Length of the final window of the residual measures [s]
         (:data:`antisway.metrics.RESIDUAL_WINDOW_S`, 5 s).
+    settle_band : float, optional
+        Band around the goal of ``settle_time_s`` [m] (:data:`antisway.metrics.SETTLE_BAND_M`).
 
     Returns
     -------
     dict
-        ``controller``, ``status``, ``completed`` (bool), ``t_end``; ``{trolley,hook,payload}_
+        ``controller``, ``status`` (the ``SimulationStatus`` name), ``completed`` (the whole
+        duration was simulated), ``success`` (completed with every controller sample valid),
+        ``t_end``; ``{trolley,hook,payload}_
         {ISE,ITSE,IAE,ITAE}``; ``max_error_{x,y}_m``; ``transport_error_m`` (max ``|e_a|``
         over both axes for ``t <= arrival``); ``final_error_m`` (the same over the last
         ``residual_window``); ``settled_hook_rad``, ``settled_payload_rad`` (max ``|th|`` for
         ``t > arrival + settle_delay``; NaN when the run ends before); ``max_hook_rad``,
         ``max_payload_rad``, ``residual_hook_rad``, ``residual_payload_rad``;
-        ``peak_force_{x,y}_N``, ``rms_force_{x,y}_N``, ``chattering_{x,y}_N_per_s``;
-        ``saturated_samples``, ``faulty_samples``; with a sensing chain
+        ``payload_position_error_m``, ``settle_time_s`` (:func:`antisway.metrics.settle_time`);
+        ``peak_force_{x,y}_N``, ``rms_force_{x,y}_N``, ``chattering_{x,y}_N_per_s``,
+        ``max_force_step_{x,y}_N``; ``saturated_samples``, ``faulty_samples`` (of them
+        ``holding_samples`` and ``fault_latched_samples``); with a sensing chain
         (:func:`antisway.sensing.uses_sensing`) also :func:`antisway.sensing.sensing_row`.
         Every measure is of the true plant state.
     """
-    m = result.metrics(residual_window=residual_window)
+    m = result.metrics(residual_window=residual_window, settle_band=settle_band)
     t = result.time
     arrival = float(result.scenario.arrival_time)
     e = result.tracking_error
@@ -108,7 +117,8 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
     row: Dict[str, Any] = {
         "controller": str(result.controller_name),
         "status": str(result.status.name),
-        "completed": bool(result.success),
+        "completed": bool(result.completed),
+        "success": bool(result.success),
         "t_end": float(result.t_end),
     }
     for short, key in _OUTS:
@@ -118,12 +128,14 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
     row["transport_error_m"] = _max_abs(e[t <= arrival + 1e-12])
     row["final_error_m"] = float(max(m.residual_tracking_error_m))
     settled = t > arrival + settle_delay + 1e-12
-    row["settled_hook_rad"] = _max_abs(q[settled, 2:4]) if result.success else math.nan
-    row["settled_payload_rad"] = _max_abs(q[settled, 4:6]) if result.success else math.nan
+    row["settled_hook_rad"] = _max_abs(q[settled, 2:4]) if result.completed else math.nan
+    row["settled_payload_rad"] = _max_abs(q[settled, 4:6]) if result.completed else math.nan
     row["max_hook_rad"] = float(m.max_hook_swing_rad)
     row["max_payload_rad"] = float(m.max_payload_swing_rad)
     row["residual_hook_rad"] = float(m.residual_hook_swing_rad)
     row["residual_payload_rad"] = float(m.residual_payload_swing_rad)
+    row["payload_position_error_m"] = float(m.payload_position_error_m)
+    row["settle_time_s"] = float(m.settle_time_s)
     row.update(_force_columns(m, result))
     if uses_sensing(result.scenario):
         row.update(sensing_row(result))
@@ -406,4 +418,4 @@ def measured_swing_decay(
     use = max(3, (len(env) + 1) // 2)
     c, v = centres[-use:], env[-use:]
     rate = float(np.polyfit(c, np.log(v), 1)[0]) if len(env) >= 3 else math.nan
-    return {"controller": controller, "rate": rate, "windows": min(use, len(env)), "completed": bool(r.success)}
+    return {"controller": controller, "rate": rate, "windows": min(use, len(env)), "completed": bool(r.completed)}

@@ -18,8 +18,15 @@ The sufficient condition of the stability proof is evaluated by :mod:`antisway.s
 (re-exported here). Beyond the tables: the largest tracking error per axis, the largest hook and payload angle
 (over both angles of each), the residual payload swing (the largest payload angle over the
 last ``residual_window`` seconds), peak and RMS force per axis (RMS by the same trapezoidal
-rule), and the chattering measure: total variation of the force per second,
-``sum_k |F_{k+1} - F_k| / (t_end - t_0)`` per axis.
+rule), the chattering measure: total variation of the force per second,
+``sum_k |F_{k+1} - F_k| / (t_end - t_0)`` per axis, and the largest force step
+``max_k |F_k - F_{k-1}|`` per axis.
+
+Where the payload's horizontal position and the goal are given (:meth:`SimulationResult.metrics`
+gives them from the plant's rope lengths and the scenario's last goal), also the payload
+position error (the largest horizontal distance of the payload from the goal over the residual
+window) and the settle time (from the reference's arrival at the goal until the payload stays
+within ``settle_band`` of it).
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ __all__ = [
     "CONVERGED_ERROR_M",
     "OUTPUT_LABELS",
     "RESIDUAL_WINDOW_S",
+    "SETTLE_BAND_M",
     "ConvergenceThresholds",
     "Metrics",
     "StabilityCondition",
@@ -47,6 +55,9 @@ __all__ = [
     "ise",
     "itae",
     "itse",
+    "max_force_step",
+    "payload_position_error",
+    "settle_time",
     "stability_condition",
     "total_variation_rate",
     "trapezoid",
@@ -67,6 +78,9 @@ RESIDUAL_WINDOW_S = 5.0
 #: A tracking error below this counts as "converged to zero" [m] (an a-priori choice, see
 #: docs/reproduction.md).
 CONVERGED_ERROR_M = 1.0e-3
+#: Default band around the goal the payload must stay within for the settle time [m] (a port
+#: tender's acceptance test: the spreader at rest within +-50 mm).
+SETTLE_BAND_M = 0.05
 
 
 def trapezoid(y: np.ndarray, t: np.ndarray) -> float:
@@ -249,6 +263,106 @@ def _window(t: np.ndarray, window: float) -> np.ndarray:
     return t >= t[-1] - window - 1e-12
 
 
+def max_force_step(force: np.ndarray) -> np.ndarray:
+    """The largest step of the force between two samples, per axis: ``max_k |F_k - F_{k-1}|``.
+
+    Parameters
+    ----------
+    force : numpy.ndarray, shape (n,) or (n, k)
+        Force samples [N].
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        Per column [N]; zeros for fewer than two samples.
+    """
+    f = np.asarray(force, dtype=float)
+    if f.ndim == 1:
+        f = f[:, None]
+    if f.ndim != 2:
+        raise ValueError(f"force must have shape (n,) or (n, k), got {np.shape(force)}")
+    if f.shape[0] < 2:
+        return np.zeros(f.shape[1])
+    return np.max(np.abs(np.diff(f, axis=0)), axis=0)
+
+
+def _goal_distance(payload_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    p = np.asarray(payload_xy, dtype=float)
+    g = np.asarray(goal, dtype=float)
+    if p.ndim != 2 or p.shape[1] != 2 or g.shape != (2,):
+        raise ValueError(f"payload_xy must have shape (n, 2) and goal (2,), got {p.shape} and {g.shape}")
+    return np.hypot(p[:, 0] - g[0], p[:, 1] - g[1])
+
+
+def payload_position_error(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray,
+                           window: float = RESIDUAL_WINDOW_S) -> float:
+    """The largest horizontal distance of the payload from the goal over the last ``window``.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    payload_xy : numpy.ndarray, shape (n, 2)
+        The payload's horizontal position ``(x, y)`` [m].
+    goal : numpy.ndarray, shape (2,)
+        Where the reference ends [m].
+    window : float, optional
+        Length of the final window [s] (:data:`RESIDUAL_WINDOW_S`).
+
+    Returns
+    -------
+    float
+        ``max sqrt((x_p - x_g)^2 + (y_p - y_g)^2)`` over ``t >= t_end - window`` [m].
+    """
+    t = np.asarray(t, dtype=float)
+    dist = _goal_distance(payload_xy, goal)
+    if dist.shape != t.shape or t.size == 0:
+        raise ValueError(f"t must have shape ({dist.shape[0]},) and at least one sample, got {t.shape}")
+    return float(np.max(dist[_window(t, window)]))
+
+
+def settle_time(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray, arrival_time: float,
+                band: float = SETTLE_BAND_M) -> float:
+    """Time from the reference's arrival at the goal until the payload stays within ``band`` of it.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Sample times [s].
+    payload_xy : numpy.ndarray, shape (n, 2)
+        The payload's horizontal position ``(x, y)`` [m].
+    goal : numpy.ndarray, shape (2,)
+        Where the reference ends [m].
+    arrival_time : float
+        When the reference arrives at the goal [s].
+    band : float, optional
+        Radius of the band around the goal [m] (:data:`SETTLE_BAND_M`, 0.05 m); positive.
+
+    Returns
+    -------
+    float
+        ``t_s - arrival_time`` [s], where ``t_s`` is the first sample at or after the arrival
+        from which on every horizontal distance from the goal is at most ``band``: 0 when the
+        payload is within the band from the arrival on, NaN when it is outside at the last
+        sample or the run ends before the arrival.
+    """
+    if not band > 0:
+        raise ValueError(f"settle band must be > 0 m, got {band!r}")
+    t = np.asarray(t, dtype=float)
+    dist = _goal_distance(payload_xy, goal)
+    if dist.shape != t.shape:
+        raise ValueError(f"t must have shape ({dist.shape[0]},), got {t.shape}")
+    after = np.nonzero(t >= arrival_time - 1e-12)[0]
+    if after.size == 0:
+        return math.nan
+    outside = after[dist[after] > band]
+    if outside.size == 0:
+        return 0.0
+    if outside[-1] + 1 >= t.size:
+        return math.nan
+    return float(t[outside[-1] + 1] - arrival_time)
+
+
 @dataclass(frozen=True)
 class ConvergenceThresholds:
     """Thresholds used to turn the claims of section 4 into yes/no checks.
@@ -259,10 +373,13 @@ class ConvergenceThresholds:
         Length of the final window for the residual measures [s].
     converged_error : float
         A tracking error below this counts as converged [m].
+    settle_band : float
+        Radius of the band around the goal for the settle time [m].
     """
 
     residual_window: float = RESIDUAL_WINDOW_S
     converged_error: float = CONVERGED_ERROR_M
+    settle_band: float = SETTLE_BAND_M
 
 
 @dataclass(frozen=True)
@@ -297,10 +414,24 @@ class Metrics:
     convergence_time_s : tuple of float
         Per axis, the last sample time at which ``|e_a|`` exceeded ``converged_error_m``
         (0 if never; ``nan`` if it still exceeds it at the end of the run).
-    converged_error_m, residual_window_s : float
+    max_force_step_N : tuple of float
+        ``max_k |F_k - F_{k-1}|`` per axis [N].
+    payload_position_error_m : float
+        Largest horizontal distance of the payload from the goal over the last
+        ``residual_window_s`` [m] (NaN when the payload's position was not given).
+    settle_time_s : float
+        From the reference's arrival at the goal until the payload stays within
+        ``settle_band_m`` of it [s] (NaN when it does not, or the position was not given).
+    converged_error_m, residual_window_s, settle_band_m : float
         The thresholds used.
     t_start, t_end : float
         First and last sample time of the run [s].
+    status : str or None
+        How the run ended, the ``SimulationStatus`` name in lower case (``"completed"``,
+        ``"completed_with_faults"``, ``"faulted"``, ``"diverged"``, ...); None for metrics of
+        bare arrays (:meth:`SimulationResult.metrics` sets it).
+    success : bool or None
+        True only for ``"completed"``: a fault is never a success (None as ``status``).
     """
 
     indices: Dict[str, Dict[str, float]]
@@ -315,13 +446,21 @@ class Metrics:
     residual_hook_swing_rad: float = math.nan
     residual_force_rms_N: Tuple[float, float] = (math.nan, math.nan)
     convergence_time_s: Tuple[float, float] = (math.nan, math.nan)
+    max_force_step_N: Tuple[float, float] = (math.nan, math.nan)
+    payload_position_error_m: float = math.nan
+    settle_time_s: float = math.nan
     converged_error_m: float = CONVERGED_ERROR_M
     residual_window_s: float = RESIDUAL_WINDOW_S
+    settle_band_m: float = SETTLE_BAND_M
     t_start: float = 0.0
     t_end: float = 0.0
+    status: Optional[str] = None
+    success: Optional[bool] = None
 
     #: Keys of a ``metrics.json`` controller entry, in order.
     JSON_KEYS = (
+        "status",
+        "success",
         "indices",
         "max_tracking_error_m",
         "max_hook_swing_rad",
@@ -331,6 +470,9 @@ class Metrics:
         "force_peak_N",
         "force_rms_N",
         "chattering_N_per_s",
+        "max_force_step_N",
+        "payload_position_error_m",
+        "settle_time_s",
     )
 
     def to_json_dict(self) -> Dict[str, Any]:
@@ -438,6 +580,9 @@ def compute_metrics(
     q_ref: np.ndarray,
     force: np.ndarray,
     thresholds: Optional[ConvergenceThresholds] = None,
+    payload_xy: Optional[np.ndarray] = None,
+    goal: Optional[np.ndarray] = None,
+    arrival_time: float = 0.0,
 ) -> Metrics:
     """All metrics of one run from its logged signals.
 
@@ -452,7 +597,14 @@ def compute_metrics(
     force : numpy.ndarray, shape (n, 2)
         Applied force ``[Fx, Fy]``.
     thresholds : ConvergenceThresholds, optional
-        Residual window and convergence threshold (defaults: 5 s, 1 mm).
+        Residual window, convergence threshold and settle band (defaults: 5 s, 1 mm, 0.05 m).
+    payload_xy : numpy.ndarray, shape (n, 2), optional
+        The payload's horizontal position [m]; with ``goal`` it gives
+        ``payload_position_error_m`` and ``settle_time_s`` (NaN without).
+    goal : numpy.ndarray, shape (2,), optional
+        Where the reference ends [m].
+    arrival_time : float, optional
+        When the reference arrives at ``goal`` [s] (the settle time's start).
 
     Returns
     -------
@@ -472,6 +624,10 @@ def compute_metrics(
     win = _window(t, th.residual_window)
     rms, rrms = _force_rms(t, force, win)
     conv = _convergence_times(t, e_a, th.converged_error)
+    error, settle = math.nan, math.nan
+    if payload_xy is not None and goal is not None:
+        error = payload_position_error(t, payload_xy, goal, th.residual_window)
+        settle = settle_time(t, payload_xy, goal, arrival_time, th.settle_band)
     return Metrics(
         indices=indices,
         max_tracking_error_m=_pair(np.max(np.abs(e_a), axis=0)),
@@ -485,8 +641,12 @@ def compute_metrics(
         residual_hook_swing_rad=float(np.max(np.abs(hook[win]))),
         residual_force_rms_N=_pair(rrms),
         convergence_time_s=(conv[0], conv[1]),
+        max_force_step_N=_pair(max_force_step(force)),
+        payload_position_error_m=error,
+        settle_time_s=settle,
         converged_error_m=th.converged_error,
         residual_window_s=th.residual_window,
+        settle_band_m=th.settle_band,
         t_start=float(t[0]),
         t_end=float(t[-1]),
     )

@@ -9,6 +9,7 @@ indices (:meth:`SimulationResult.metrics`) are computed on first use and kept.
 from __future__ import annotations
 
 import copy
+import dataclasses
 from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
@@ -18,8 +19,9 @@ from antisway._result_file import LOG_SIGNALS, write_result_file
 from antisway.animation import animate_results
 from antisway.controllers import resolve
 from antisway.io import PathLike, atomic_writer
-from antisway.metrics import (CONVERGED_ERROR_M, RESIDUAL_WINDOW_S, ConvergenceThresholds, Metrics, StabilityCondition,
-                              compute_metrics, stability_condition)
+from antisway.kinematics import crane_points
+from antisway.metrics import (CONVERGED_ERROR_M, RESIDUAL_WINDOW_S, SETTLE_BAND_M, ConvergenceThresholds, Metrics,
+                              StabilityCondition, compute_metrics, stability_condition)
 from antisway.plotting import plot_results
 from antisway.scenario import Scenario
 
@@ -30,6 +32,8 @@ if TYPE_CHECKING:  # pragma: no cover - third-party types only
 __all__ = ["SimulationResult"]
 
 _COORDS = ("x", "y", "th1", "th2", "th3", "th4")
+_RAN_TO_THE_END = frozenset({SimulationStatus.COMPLETED, SimulationStatus.COMPLETED_WITH_FAULTS,
+                             SimulationStatus.FAULTED})
 
 
 def signal_columns(signal: Dict[str, Any]) -> Tuple[str, ...]:
@@ -240,13 +244,28 @@ class SimulationResult:
         return self.summary.status
 
     @property
+    def status_name(self) -> str:
+        """The status in lower case, as ``metrics.json`` writes it: ``"completed"``,
+        ``"completed_with_faults"``, ``"faulted"``, ``"diverged"``, ``"plant_failure"`` or
+        ``"interrupted"``."""
+        return self.status.name.lower()
+
+    @property
     def success(self) -> bool:
-        """True when the run completed its duration without diverging or a plant failure."""
+        """True only when the run simulated its whole duration with every controller sample
+        valid: a latched fault (``FAULTED``) or held samples (``COMPLETED_WITH_FAULTS``) are
+        never a success, nor a divergence, a plant failure or an interruption."""
         return self.status == SimulationStatus.COMPLETED
 
     @property
+    def completed(self) -> bool:
+        """True when the whole duration was simulated (``COMPLETED``, ``COMPLETED_WITH_FAULTS``
+        or ``FAULTED``): the measures cover the whole run, whatever its faults."""
+        return self.status in _RAN_TO_THE_END
+
+    @property
     def message(self) -> str:
-        """``"completed"``, or why the run stopped."""
+        """``"completed"``, or why the run stopped or which faults it had."""
         return "completed" if self.success else (self.summary.reason or str(self.status))
 
     @property
@@ -263,6 +282,21 @@ class SimulationResult:
     def faulty_samples(self) -> int:
         """Samples with a controller status other than OK or SATURATED."""
         return int(self.summary.faulty_samples)
+
+    @property
+    def holding_samples(self) -> int:
+        """Of the faulty samples, those that held the last valid force (``HOLDING_FORCE``)."""
+        return int(self.summary.holding_samples)
+
+    @property
+    def fault_latched_samples(self) -> int:
+        """Of the faulty samples, those after the controller's fault latched (``FAULT``)."""
+        return int(self.summary.fault_latched_samples)
+
+    @property
+    def fault_latched_at(self) -> float:
+        """When the controller's fault latched [s] (NaN if it did not)."""
+        return float(self.summary.fault_latched_at)
 
     @property
     def saturated_samples(self) -> int:
@@ -283,8 +317,12 @@ class SimulationResult:
                 f"samples={self.samples}, t_end={self.t_end:g}, message={self.message!r})")
 
     # -- analysis --------------------------------------------------------------------------
-    def metrics(self, residual_window: float = RESIDUAL_WINDOW_S, converged_error: float = CONVERGED_ERROR_M) -> Metrics:
-        """Performance indices of the run (see :mod:`antisway.metrics`).
+    def metrics(self, residual_window: float = RESIDUAL_WINDOW_S, converged_error: float = CONVERGED_ERROR_M,
+                settle_band: float = SETTLE_BAND_M) -> Metrics:
+        """Performance indices of the run (see :mod:`antisway.metrics`), with its status.
+
+        The payload's position is of the true plant (its rope lengths ``l1``, ``l2``), the goal
+        the scenario's last one, the settle time's start the reference's arrival there.
 
         Parameters
         ----------
@@ -293,16 +331,23 @@ class SimulationResult:
             (:data:`antisway.metrics.RESIDUAL_WINDOW_S`, 5 s).
         converged_error : float, optional
             Threshold for the convergence time [m] (:data:`antisway.metrics.CONVERGED_ERROR_M`).
+        settle_band : float, optional
+            Band around the goal for the settle time [m] (:data:`antisway.metrics.SETTLE_BAND_M`,
+            0.05 m).
 
         Returns
         -------
         Metrics
             ISE/ITSE/IAE/ITAE of the three outputs and the additional measures.
         """
-        key = (residual_window, converged_error)
+        key = (residual_window, converged_error, settle_band)
         if key not in self._metrics:
-            self._metrics[key] = compute_metrics(self.time, self.q, self.reference, self.force,
-                                                 ConvergenceThresholds(residual_window, converged_error))
+            _, _, payload = crane_points(self.q, self.scenario.plant.l1, self.scenario.plant.l2)
+            m = compute_metrics(self.time, self.q, self.reference, self.force,
+                                ConvergenceThresholds(residual_window, converged_error, settle_band),
+                                payload_xy=payload[:, :2], goal=self.scenario.goal,
+                                arrival_time=self.scenario.arrival_time)
+            self._metrics[key] = dataclasses.replace(m, status=self.status_name, success=self.success)
         return self._metrics[key]
 
     def stability_condition(self) -> Optional[StabilityCondition]:

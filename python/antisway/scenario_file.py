@@ -17,7 +17,7 @@ import numpy as np
 from antisway._core import ConfigError, CraneParams, Disturbance
 from antisway.io import PathLike, TOMLDecodeError, parse_toml
 from antisway.design import designed_noise
-from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario_fields, table1_move
+from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario, crane_scenario_fields, table1_move
 from antisway.scenario import (
     CONFIG_FACTORIES,
     merged,
@@ -317,8 +317,9 @@ def get_scenario(spec: Union[PathLike, Scenario]) -> Scenario:
     Parameters
     ----------
     spec : str, path or Scenario
-        ``"scenario1"``, ``"scenario2"``, a path to a ``.toml`` file, or a scenario (returned
-        as is).
+        ``"scenario1"``, ``"scenario2"``, a crane preset (``"lab"``, ``"overhead_10t"``,
+        ``"gantry_40t"``: :func:`antisway.presets.crane_scenario`), a path to a ``.toml`` file,
+        or a scenario (returned as is).
 
     Returns
     -------
@@ -337,6 +338,8 @@ def get_scenario(spec: Union[PathLike, Scenario]) -> Scenario:
     s = os.fspath(spec)
     if s in PRESETS:
         return PRESETS[s]()
+    if s in CRANE_PRESETS:
+        return crane_scenario(s)
     if os.path.isfile(s):
         return load_scenario(s)
     raise ValueError(f"unknown scenario {s!r}: not a preset ({', '.join(PRESETS)}) and not a file")

@@ -1307,5 +1307,90 @@ TEST(Simulation, InterruptPollStopsTheRunAndKeepsTheLog) {
   EXPECT_EQ(poll.calls, static_cast<int>((c.num_samples(kPeriod) - 1) / kInterruptPollSamples));
 }
 
+
+// ---------------------------------------------------------------- a fault is never a success
+
+// A constant force (zero by default) with a scripted controller status: kHoldingForce on
+// samples [hold_from, hold_to), kFault from latch_from on (negative: never).
+class ScriptedStatus final : public Controller {
+ public:
+  ScriptedStatus(std::int64_t hold_from, std::int64_t hold_to, std::int64_t latch_from, Vec2 force = Vec2::Zero())
+      : hold_from_(hold_from), hold_to_(hold_to), latch_from_(latch_from), force_(force) {}
+  ControlStatus update(const Measurement&, const ReferenceSample& r, double, ControlOutput& out) noexcept override {
+    out = ControlOutput{};
+    out.reference = r;
+    out.force = force_;
+    const std::int64_t k = calls_++;
+    out.status = latch_from_ >= 0 && k >= latch_from_      ? ControlStatus::kFault
+                 : k >= hold_from_ && k < hold_to_ ? ControlStatus::kHoldingForce
+                                                           : ControlStatus::kOk;
+    return out.status;
+  }
+  void reset() noexcept override { calls_ = 0; }
+  double period() const noexcept override { return 0.002; }
+  const char* name() const noexcept override { return "scripted_status"; }
+
+ private:
+  std::int64_t hold_from_, hold_to_, latch_from_;
+  Vec2 force_;
+  std::int64_t calls_ = 0;
+};
+
+SimulationSummary run_scripted(std::int64_t hold_from, std::int64_t hold_to, std::int64_t latch_from) {
+  SimulationConfig cfg;
+  cfg.duration = 1.0;  // 501 samples at 2 ms
+  cfg.disturbance = Disturbance::none();
+  SimulationLog log(cfg.num_samples(kPeriod));
+  ScriptedStatus c(hold_from, hold_to, latch_from);
+  return simulate(cfg, c, log.view());
+}
+
+TEST(ClosedLoop, ARunWithoutFaultySamplesIsCompleted) {
+  const SimulationSummary s = run_scripted(0, 0, -1);
+  EXPECT_EQ(s.status, SimulationStatus::kCompleted);
+  EXPECT_STREQ(s.reason, "");
+  EXPECT_EQ(s.faulty_samples, 0);
+  EXPECT_EQ(s.holding_samples, 0);
+  EXPECT_EQ(s.fault_latched_samples, 0);
+  EXPECT_TRUE(std::isnan(s.fault_latched_at));
+}
+
+TEST(ClosedLoop, HeldSamplesWithoutALatchAreCompletedWithFaultsAndCounted) {
+  const SimulationSummary s = run_scripted(100, 107, -1);
+  EXPECT_EQ(s.status, SimulationStatus::kCompletedWithFaults);
+  EXPECT_STREQ(to_string(s.status), "completed with faults");
+  EXPECT_EQ(s.samples, 501);
+  EXPECT_EQ(s.faulty_samples, 7);
+  EXPECT_EQ(s.holding_samples, 7);
+  EXPECT_EQ(s.fault_latched_samples, 0);
+  EXPECT_STREQ(s.reason, "completed with 7 of 501 samples holding the last valid force");
+}
+
+TEST(ClosedLoop, ALatchedFaultIsFaultedWithItsTimeAndCounts) {
+  // 5 samples held (k = 195..199), then latched from k = 200 (t = 0.4 s) to the end (k = 500).
+  const SimulationSummary s = run_scripted(195, 200, 200);
+  EXPECT_EQ(s.status, SimulationStatus::kFaulted);
+  EXPECT_STREQ(to_string(s.status), "faulted");
+  EXPECT_EQ(s.samples, 501);  // the run goes on to the end with zero force
+  EXPECT_EQ(s.holding_samples, 5);
+  EXPECT_EQ(s.fault_latched_samples, 301);
+  EXPECT_EQ(s.faulty_samples, 306);
+  EXPECT_DOUBLE_EQ(s.fault_latched_at, 200 * 0.002);
+  EXPECT_STREQ(s.reason, "controller fault latched at t = 0.400000 s; 306 of 501 samples faulty");
+}
+
+TEST(ClosedLoop, ALatchedRunThatDivergesStaysDivergedWithItsFaultsCounted) {
+  // A run that stops early keeps the status that stopped it; the faulty samples are counted.
+  SimulationConfig cfg;
+  cfg.duration = 5.0;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  ScriptedStatus push(0, 0, 0, Vec2(1e5, 0.0));  // latched from the first sample, pushing hard
+  const SimulationSummary s = simulate(cfg, push, log.view());
+  EXPECT_EQ(s.status, SimulationStatus::kDiverged);
+  EXPECT_LT(s.samples, cfg.num_samples(kPeriod));
+  EXPECT_EQ(s.fault_latched_samples, s.samples);
+  EXPECT_DOUBLE_EQ(s.fault_latched_at, 0.0);
+}
+
 }  // namespace
 }  // namespace antisway

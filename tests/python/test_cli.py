@@ -19,10 +19,11 @@ from antisway.experiments import reproduce
 
 INDEX_KEYS = {"ISE", "ITSE", "IAE", "ITAE"}
 OUTPUT_KEYS = {"trolley_position", "hook_swing", "payload_swing"}
-PAIR_KEYS = ("max_tracking_error_m", "residual_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s")
+PAIR_KEYS = ("max_tracking_error_m", "residual_tracking_error_m", "force_peak_N", "force_rms_N", "chattering_N_per_s",
+             "max_force_step_N")
 VERBS = (["run"], ["demo"], ["tune"], ["campaign"], ["analyze"], ["analyze", "zero-dynamics"],
          ["analyze", "closed-loop"], ["analyze", "gain-grid"], ["analyze", "alias"], ["analyze", "sweep"])
-SCALAR_KEYS = ("max_hook_swing_rad", "max_payload_swing_rad", "residual_payload_swing_rad")
+SCALAR_KEYS = ("max_hook_swing_rad", "max_payload_swing_rad", "residual_payload_swing_rad", "payload_position_error_m")
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +38,10 @@ def check_schema(doc, scenario, controllers):
     assert doc["scenario"] == scenario
     assert list(doc["controllers"]) == list(controllers)
     for entry in doc["controllers"].values():
-        assert set(entry) == {"indices", *PAIR_KEYS, *SCALAR_KEYS}
+        assert set(entry) == {"status", "success", "indices", "settle_time_s", *PAIR_KEYS, *SCALAR_KEYS}
+        settle = entry["settle_time_s"]  # null (NaN): the payload does not stay within the band
+        assert settle is None or (isinstance(settle, float) and 0.0 <= settle < math.inf)
+        assert entry["status"] == "completed" and entry["success"] is True
         assert set(entry["indices"]) == OUTPUT_KEYS
         for idx in entry["indices"].values():
             assert set(idx) == INDEX_KEYS

@@ -383,7 +383,9 @@ def test_a_bad_force_from_python_holds_then_latches(bad):
     np.testing.assert_array_equal(force[first:first + hold], 1.0)
     assert status[first + hold] == int(core.ControlStatus.FAULT) and np.all(force[first + hold:] == 0.0)
     assert np.all(fault[first + hold + 1:] == int(core.MeasurementFault.LATCHED))
-    assert out["summary"].status == core.SimulationStatus.COMPLETED
+    # the run goes to its end, and a latched fault is never a success
+    assert out["summary"].status == core.SimulationStatus.FAULTED and out["summary"].samples == 51
+    assert out["summary"].holding_samples == hold and out["summary"].fault_latched_samples == 51 - first - hold
 
 
 def test_a_builtin_controller_takes_a_reference_sample():
@@ -486,7 +488,8 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
     assert (s.samples, s.period, s.reason, s.faulty_samples) == (51, 0.002, "", 0) and s.t_end == pytest.approx(0.1)
     assert list(s.to_dict()) == ["samples", "status", "reason", "t_end", "faulty_samples", "saturated_samples",
                                  "moves_applied", "moves_limited", "dropped_readings", "estimator_coasting",
-                                 "estimator_faults", "actuator_limited", "period"]
+                                 "estimator_faults", "actuator_limited", "holding_samples", "fault_latched_samples",
+                                 "fault_latched_at", "period"]
     plain = dict(s.to_dict(), status=int(s.status))  # as a result file holds it
     assert core.SimulationSummary.from_dict(plain) == s == pickle.loads(pickle.dumps(s))
     assert repr(s).startswith("SimulationSummary(samples=51, status=<SimulationStatus.COMPLETED: 0>, reason=''")
@@ -494,7 +497,7 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
     assert math.isnan(core.SimulationSummary.from_dict({}).period)
     with pytest.raises(ValueError, match="SimulationSummary: unknown key 'sample'"):
         core.SimulationSummary.from_dict({"sample": 3})
-    with pytest.raises(ValueError, match=r"SimulationSummary.status must be an integer in \[0, 3\]"):
+    with pytest.raises(ValueError, match=r"SimulationSummary.status must be an integer in \[0, 5\]"):
         core.SimulationSummary.from_dict({"status": 7})
     with pytest.raises(AttributeError):
         s.samples = 2

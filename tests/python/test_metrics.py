@@ -466,3 +466,77 @@ def test_integral_indices_take_narrow_integer_times_as_float():
     # int8 times 200 apart: an int8 difference would wrap to -56
     t = np.array([-100, 100], dtype=np.int8)
     assert M.integral_indices(t, np.array([1.0, 1.0])) == {"ISE": 200.0, "ITSE": 0.0, "IAE": 200.0, "ITAE": 0.0}
+
+
+# -- the payload position error, the settle time and the largest force step -----------------------
+
+def _loop_settle(t, p, goal, arrival, band):
+    """The settle time by a plain backwards scan (independent of numpy's masks)."""
+    last_out = None
+    for k in range(len(t)):
+        if t[k] >= arrival and math.hypot(p[k][0] - goal[0], p[k][1] - goal[1]) > band:
+            last_out = k
+    if not any(tk >= arrival for tk in t):
+        return math.nan
+    if last_out is None:
+        return 0.0
+    return math.nan if last_out == len(t) - 1 else t[last_out + 1] - arrival
+
+
+def test_payload_error_settle_time_and_force_step_against_a_direct_computation():
+    t = np.linspace(0.0, 20.0, 2001)
+    goal = np.array([3.0, 2.0])
+    # the payload approaches the goal along a decaying spiral: 0.3 exp(-0.5 (t - 8)) m away after t = 8
+    r = np.where(t < 8.0, 0.3 + 0.3 * (8.0 - t), 0.3 * np.exp(-0.5 * (t - 8.0)))
+    p = np.column_stack([goal[0] + r * np.cos(t), goal[1] + r * np.sin(t)])
+    err = M.payload_position_error(t, p, goal, window=5.0)
+    assert err == pytest.approx(max(math.hypot(*(p[k] - goal)) for k in range(len(t)) if t[k] >= 15.0 - 1e-12))
+    assert err == pytest.approx(0.3 * math.exp(-0.5 * 7.0), rel=1e-9)
+    for band in (0.05, 0.01, 0.2):
+        want = _loop_settle(t, p, goal, 8.0, band)
+        got = M.settle_time(t, p, goal, 8.0, band)
+        assert got == pytest.approx(want, abs=1e-12)
+        # the closed form: r falls to the band at t = 8 + 2 ln(0.3 / band), the next sample on
+        assert got == pytest.approx(2.0 * math.log(0.3 / band), abs=0.01 + 1e-9)
+    assert math.isnan(M.settle_time(t, p, goal, 8.0, 0.3 * math.exp(-6.0) / 2))  # outside at t_end = 20 s
+    f = np.column_stack([np.sin(t), np.where(t > 10.0, 4.0, 1.0)])
+    step = M.max_force_step(f)
+    assert step[0] == pytest.approx(max(abs(math.sin(t[k]) - math.sin(t[k - 1])) for k in range(1, len(t))))
+    assert step[1] == 3.0
+
+
+def test_settle_time_edge_cases():
+    t = np.arange(6) * 1.0
+    goal = np.zeros(2)
+    inside = np.zeros((6, 2))
+    assert M.settle_time(t, inside, goal, 2.0) == 0.0  # within the band from the arrival on
+    out_at_end = inside.copy()
+    out_at_end[-1] = [0.1, 0.0]
+    assert math.isnan(M.settle_time(t, out_at_end, goal, 2.0))  # still outside at the last sample
+    assert math.isnan(M.settle_time(t, inside, goal, 9.0))  # the run ends before the arrival
+    early = inside.copy()
+    early[1] = [1.0, 0.0]  # outside before the arrival only: not counted
+    assert M.settle_time(t, early, goal, 2.0) == 0.0
+    late = inside.copy()
+    late[3] = [0.0, 0.06]
+    assert M.settle_time(t, late, goal, 2.0) == 2.0  # inside from t = 4 on, 2 s after the arrival
+    assert M.settle_time(t, late, goal, 2.0, band=0.07) == 0.0
+    with pytest.raises(ValueError, match="settle band must be > 0"):
+        M.settle_time(t, inside, goal, 2.0, band=0.0)
+    with pytest.raises(ValueError, match="payload_xy must have shape"):
+        M.settle_time(t, np.zeros((6, 3)), goal, 2.0)
+    assert M.max_force_step(np.array([[1.0, 2.0]])).tolist() == [0.0, 0.0]
+
+
+def test_compute_metrics_carries_the_new_measures_into_metrics_json(t):
+    q, q_ref, force = _log(t)
+    plain = M.compute_metrics(t, q, q_ref, force)
+    assert math.isnan(plain.payload_position_error_m) and math.isnan(plain.settle_time_s)  # no payload given
+    assert plain.max_force_step_N == tuple(float(v) for v in np.max(np.abs(np.diff(force, axis=0)), axis=0))
+    payload = np.column_stack([1.0 + 0.01 * np.cos(t), np.zeros_like(t)])
+    m = M.compute_metrics(t, q, q_ref, force, M.ConvergenceThresholds(settle_band=0.02), payload_xy=payload,
+                          goal=np.array([1.0, 0.0]), arrival_time=1.0)
+    assert m.payload_position_error_m == pytest.approx(0.01) and m.settle_time_s == 0.0 and m.settle_band_m == 0.02
+    d = m.to_json_dict()
+    assert list(d)[:2] == ["status", "success"] and d["status"] is None  # bare arrays: no run status
+    assert d["payload_position_error_m"] == m.payload_position_error_m and len(d["max_force_step_N"]) == 2

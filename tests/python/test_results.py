@@ -162,8 +162,12 @@ def test_metrics_match_the_module_function(run):
 
     m = run.metrics()
     assert m is run.metrics()  # cached
-    m2 = compute_metrics(run.time, run.q, run.reference, run.force)
-    assert m.to_dict() == m2.to_dict()
+    from antisway.kinematics import crane_points
+
+    _, _, payload = crane_points(run.q, run.scenario.plant.l1, run.scenario.plant.l2)
+    m2 = compute_metrics(run.time, run.q, run.reference, run.force, payload_xy=payload[:, :2],
+                         goal=run.scenario.goal, arrival_time=run.scenario.arrival_time)
+    assert m.to_dict() == {**m2.to_dict(), "status": "completed", "success": True}
     assert m.max_hook_swing_rad == pytest.approx(0.052)
 
 
@@ -272,3 +276,43 @@ def test_the_log_table_describes_the_arrays_the_result_file_and_the_frame(tmp_pa
         a = r.arrays[s["name"]]
         for j, c in enumerate(signal_columns(s)):
             np.testing.assert_array_equal(df[c].to_numpy(), a if a.ndim == 1 else a[:, j])
+
+
+# -- a fault is never a success ---------------------------------------------------------------
+
+def _fault_scenario(max_abs_rate, duration=3.0):
+    sc = antisway.scenario1(duration=duration)
+    return sc.replace(gains={**sc.gains, "tde_lqr": {**sc.gains["tde_lqr"], "faults": {"max_abs_rate": max_abs_rate}}})
+
+
+def test_a_run_whose_fault_latched_is_faulted_and_no_success():
+    # TDE-LQR calls every swing rate above 0.01 rad/s implausible: 5 samples held, then latched
+    r = antisway.simulate(_fault_scenario(0.01), "tde_lqr")
+    assert r.status == antisway.SimulationStatus.FAULTED and r.status_name == "faulted"
+    assert not r.success and r.completed and r.samples == r.scenario.samples
+    status = r.control_status
+    latched = np.nonzero(status == int(antisway.ControlStatus.FAULT))[0]
+    held = np.sum(status == int(antisway.ControlStatus.HOLDING_FORCE))
+    assert r.fault_latched_samples == latched.size > 0 and r.holding_samples == held > 0
+    assert r.faulty_samples == latched.size + held
+    assert r.fault_latched_at == pytest.approx(r.time[latched[0]])
+    assert r.message.startswith(f"controller fault latched at t = {r.fault_latched_at:.6f} s; ")
+    m = r.metrics()
+    assert m.status == "faulted" and m.success is False
+    from antisway.analysis import run_summary
+
+    row = run_summary(r)
+    assert row["status"] == "FAULTED" and row["completed"] and not row["success"]
+    assert row["fault_latched_samples"] == latched.size and row["holding_samples"] == held
+
+
+def test_a_run_with_held_samples_only_is_completed_with_faults(monkeypatch):
+    # the summary decides the status; a result read back from a file keeps it
+    r = antisway.simulate(antisway.scenario1(duration=0.1), "tde_lqr")
+    d = dict(r.summary.to_dict(), status=int(antisway.SimulationStatus.COMPLETED_WITH_FAULTS), faulty_samples=3,
+             holding_samples=3, reason="completed with 3 of 51 samples holding the last valid force")
+    held = _core.SimulationSummary.from_dict(d)
+    monkeypatch.setattr(r, "summary", held)
+    assert r.status_name == "completed_with_faults" and not r.success and r.completed
+    assert r.holding_samples == 3 and r.message == d["reason"]
+    assert _core.SimulationSummary.from_dict(held.to_dict()) == held  # NaN fault time equal to itself

@@ -59,6 +59,33 @@ class StageDisturbance {
   int slot_ = 0;
 };
 
+// The summary's controller-status counters for one logged row at time t.
+void count_control_status(SimulationSummary& s, ControlStatus status, double t) noexcept {
+  if (status == ControlStatus::kSaturated) ++s.saturated_samples;
+  if (status == ControlStatus::kOk || status == ControlStatus::kSaturated) return;
+  ++s.faulty_samples;
+  if (status == ControlStatus::kHoldingForce) ++s.holding_samples;
+  if (status != ControlStatus::kFault) return;
+  if (s.fault_latched_samples++ == 0) s.fault_latched_at = t;
+}
+
+// A run that simulated its whole duration is kFaulted when the controller's fault latched and
+// kCompletedWithFaults when some samples held the last valid force; a run that stopped early
+// keeps the status that stopped it.
+void classify_faults(SimulationSummary& s) noexcept {
+  if (s.status != SimulationStatus::kCompleted) return;
+  const long long faulty = s.faulty_samples, rows = s.samples;
+  if (s.fault_latched_samples > 0) {
+    s.status = SimulationStatus::kFaulted;
+    std::snprintf(s.reason, sizeof s.reason, "controller fault latched at t = %.6f s; %lld of %lld samples faulty",
+                  s.fault_latched_at, faulty, rows);
+  } else if (s.holding_samples > 0) {
+    s.status = SimulationStatus::kCompletedWithFaults;
+    std::snprintf(s.reason, sizeof s.reason, "completed with %lld of %lld samples holding the last valid force",
+                  faulty, rows);
+  }
+}
+
 }  // namespace
 
 bool diverged(const State& s, double divergence_angle) noexcept {
@@ -74,6 +101,8 @@ const char* to_string(SimulationStatus s) noexcept {
     case SimulationStatus::kDiverged: return "diverged";
     case SimulationStatus::kPlantFailure: return "plant failure";
     case SimulationStatus::kInterrupted: return "interrupted";
+    case SimulationStatus::kFaulted: return "faulted";
+    case SimulationStatus::kCompletedWithFaults: return "completed with faults";
   }
   return "unknown";
 }
@@ -328,8 +357,7 @@ void ClosedLoop::log(const LogView& view, std::int64_t k, double t) noexcept {
   put<width, type>(view.name, k, value);
   ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_WRITE)
 #undef ANTISWAY_LOG_WRITE
-  if (out_.status == ControlStatus::kSaturated) ++summary_.saturated_samples;
-  else if (out_.status != ControlStatus::kOk) ++summary_.faulty_samples;
+  count_control_status(summary_, out_.status, t);
   summary_.samples = k + 1;
   summary_.t_end = t;
 }
@@ -368,6 +396,7 @@ bool ClosedLoop::interrupted(const InterruptPoll& interrupt, std::int64_t k, dou
 SimulationSummary ClosedLoop::finish() noexcept {
   if (sensors_) summary_.dropped_readings = sensors_->dropped_total();
   if (drive_) summary_.actuator_limited = drive_->limited_steps();
+  classify_faults(summary_);
   return summary_;
 }
 

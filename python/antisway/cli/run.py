@@ -8,11 +8,14 @@ import os
 import sys
 from typing import Dict, Optional
 
+from antisway._core import with_designed_noise
 from antisway._staging import OutputChangedError, StagedFolder
 from antisway.animation import AnimationError, animate_results
-from antisway.cli._common import check_output_file, command_line, controller_list, fail
+from antisway.cli._common import bounded, check_output_file, command_line, controller_list, fail
 from antisway.controllers import CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC_ALIAS
 from antisway.experiments.reproduce import RunEvaluation, evaluate_run, run_controllers, save_series, write_run
+from antisway.metrics import SETTLE_BAND_M
+from antisway.presets import CRANE_PRESETS
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.scenario_file import apply_gains_file, get_scenario
@@ -33,7 +36,8 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
         The subcommands of ``antisway``.
     """
     run = sub.add_parser("run", help="run a scenario with each controller; write metrics, report and figures")
-    run.add_argument("scenario", help="scenario1, scenario2 or a scenario file (.toml)")
+    run.add_argument("scenario", help=f"scenario1, scenario2, a crane preset ({', '.join(CRANE_PRESETS)}: its "
+                                      f"standard experiment) or a scenario file (.toml)")
     run.add_argument("--controllers", type=controller_list, default=list(DEFAULT_CONTROLLERS),
                      help=f"comma-separated, any of {', '.join(CONTROLLER_NAMES)} "
                           f"(default {','.join(DEFAULT_CONTROLLERS)}; smc_sac = {SMC_SAC_ALIAS})")
@@ -47,9 +51,14 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                      help="the drive preset (default with --sensors: its namesake, else ideal)")
     run.add_argument("--estimator", choices=("truth", "difference", "kalman"), default=None,
                      help="the estimator (default with --sensors: kalman, or truth for ideal sensors)")
+    run.add_argument("--settle-band", type=bounded(float, 0.0, 1e3, lo_open=True), default=SETTLE_BAND_M,
+                     metavar="METRES",
+                     help="settle_time_s: from the reference's arrival at the goal until the payload stays within "
+                          f"this horizontal distance of it [m], in (0, 1000] (default {SETTLE_BAND_M:g})")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     run.add_argument("--allow-failures", action="store_true",
-                     help="exit 0 even when a run diverged or had faulty samples (default: exit 1 and name them)")
+                     help="exit 0 even when a run diverged, faulted or had faulty samples (default: exit 1 and "
+                          "name them)")
     run.add_argument("--save", action="store_true",
                      help="keep each run's time series beside metrics.json: CONTROLLER.npz (antisway.load_result) "
                           "and, with pyarrow, CONTROLLER.parquet")
@@ -71,7 +80,8 @@ def main(args: argparse.Namespace) -> int:
     Returns
     -------
     int
-        0; 1 when a run diverged or had faulty samples (unless ``--allow-failures``; the files
+        0; 1 when a run was not a success (diverged, faulted, completed with faulty samples:
+        unless ``--allow-failures``; the files
         are written either way); 2 for an invalid scenario or gains file, a scenario over the
         memory budget, an unusable ``--out`` (checked before anything runs), or an animation
         that cannot be written.
@@ -94,7 +104,8 @@ def main(args: argparse.Namespace) -> int:
                  f"plant step {scenario.plant_step:g} s, disturbance {scenario.disturbance.kind}; output {out}")
         results = run_controllers(scenario, args.controllers)
         evaluation = evaluate_run(scenario, results)
-        write_run(staged.path, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures)
+        write_run(staged.path, scenario, results, evaluation, command_line(args.argv), figures=not args.no_figures,
+                  settle_band=args.settle_band)
         if args.save:
             save_series(staged.path, results)
         try:
@@ -108,11 +119,22 @@ def main(args: argparse.Namespace) -> int:
             return fail("run", exc)
         log.info(f"wrote {video} in {seconds:.1f} s")
     _log_evaluation(scenario, results, evaluation)
-    failed = {name: r for name, r in results.items() if not r.success or r.faulty_samples > 0}
+    failed = {name: r for name, r in results.items() if not r.success}
     for name, r in failed.items():
-        print(f"antisway run: {name} failed: {r.message}" + (f" ({r.faulty_samples} faulty samples)"
-                                                             if r.faulty_samples else ""), file=sys.stderr)
+        print(f"antisway run: {name} failed: {_failure_text(r)}", file=sys.stderr)
     return 1 if failed and not args.allow_failures else 0
+
+
+def _failure_text(r: SimulationResult) -> str:
+    """Why a run is not a success: its message, or for a run that went to the end with faults,
+    ``completed (STATUS: ..., N faulty samples)``."""
+    if not r.completed:
+        return r.message + (f" ({r.faulty_samples} faulty samples)" if r.faulty_samples else "")
+    if r.fault_latched_samples:
+        what = f"the controller's fault latched at t = {r.fault_latched_at:g} s"
+    else:
+        what = f"{r.holding_samples} samples held the last valid force"
+    return f"completed ({r.status_name}: {what}; {r.faulty_samples} of {r.samples} faulty samples)"
 
 
 def _scenario_of(args: argparse.Namespace) -> Scenario:
@@ -122,7 +144,9 @@ def _scenario_of(args: argparse.Namespace) -> Scenario:
     if args.gains:
         scenario = apply_gains_file(scenario, args.gains)
     if args.sensors or args.actuator or args.estimator:
-        chain = sensing_chain(args.sensors or "ideal", args.actuator, args.estimator)
+        # the drive sized for the crane it moves, the estimator's model the controllers' nominal
+        chain = sensing_chain(args.sensors or "ideal", args.actuator, args.estimator, crane=scenario.plant)
+        chain["estimator"] = with_designed_noise(chain["estimator"].replace(nominal=scenario.nominal))
         if not args.sensors:  # keep the scenario's sensors, change only what was asked
             chain["sensors"] = scenario.sensors
             if not args.estimator:

@@ -43,8 +43,9 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                                                 "FILE.history.csv and FILE.json beside it")
     tu.add_argument("--weights", type=pair_arg, default=(1.0, 1.0), metavar="W_HOOK,W_PAYLOAD",
                     help="weights of the hook and payload ITAE (default 1,1)")
-    tu.add_argument("--force-limit", type=pair_arg, default=(35.0, 180.0), metavar="FX,FY",
-                    help="peak force per axis above which the penalty starts [N] (default 35,180)")
+    tu.add_argument("--force-limit", type=pair_arg, default=None, metavar="FX,FY",
+                    help="peak force per axis above which the penalty starts [N] (default: the first scenario's "
+                         "drive limit, else 1.5 x the start's peak force)")
     tu.add_argument("--chattering-limit", type=pair_arg, default=None, metavar="CX,CY",
                     help="chattering per axis above which a penalty starts [N/s] (default: none)")
     tu.add_argument("--duration", type=bounded(float, 0.0, 1e5, lo_open=True), default=None,
@@ -75,12 +76,15 @@ def main(args: argparse.Namespace) -> int:
         0, or 2 for invalid input or an output file that cannot be written (``--out``, its
         ``.history.csv`` and ``.json``: all checked before the search).
     """
-    population = args.popsize or default_population(args.controller)
+    try:
+        scenarios = [get_scenario(s.strip()) for s in args.scenarios.split(",") if s.strip()]
+    except ValueError as exc:
+        return fail("tune", exc)
+    population = args.popsize or default_population(args.controller, scenarios[0] if scenarios else None)
     if args.budget < 1 + population:  # below one generation nothing would be searched
         return fail("tune", f"--budget must be at least 1 + the population ({1 + population}: the start and one "
                             f"generation), got {args.budget}")
     try:
-        scenarios = [get_scenario(s.strip()) for s in args.scenarios.split(",") if s.strip()]
         if args.duration is not None:
             scenarios = [s.replace(duration=args.duration) for s in scenarios]
         cost = CostSpec(hook_weight=args.weights[0], payload_weight=args.weights[1], force_limit=args.force_limit,

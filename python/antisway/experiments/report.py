@@ -26,7 +26,7 @@ from antisway.experiments.paper import (
 )
 from antisway.experiments.sensing import sensing_section
 from antisway.experiments.targets import TargetCheck
-from antisway.metrics import RESIDUAL_WINDOW_S, Metrics
+from antisway.metrics import RESIDUAL_WINDOW_S, SETTLE_BAND_M, Metrics
 from antisway.result import SimulationResult
 from antisway.scenario import Scenario
 from antisway.sensing import sensing_row, uses_sensing
@@ -44,7 +44,8 @@ def _moves_text(scenario: Scenario) -> str:
     return "; ".join(parts) if scenario.moves else parts[0] + " (held: no moves)"
 
 
-def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]) -> Dict[str, Any]:
+def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult],
+                     settle_band: float = SETTLE_BAND_M) -> Dict[str, Any]:
     """The ``metrics.json`` document.
 
     Parameters
@@ -53,17 +54,20 @@ def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]
         Scenario name.
     results : mapping of str to SimulationResult
         Runs keyed as requested (``--controllers`` names).
+    settle_band : float, optional
+        Band around the goal of ``settle_time_s`` [m] (``--settle-band``, 0.05 m).
 
     Returns
     -------
     dict
-        ``{"scenario": name, "controllers": {name: Metrics.to_json_dict(), ...}}``; with a
+        ``{"scenario": name, "controllers": {name: Metrics.to_json_dict(), ...}}`` (each entry
+        beginning with the run's ``status`` and ``success``); with a
         sensing chain each controller's entry also has ``"sensing"``:
         :func:`antisway.sensing.sensing_row` (the estimator's error, dropped readings, faults).
     """
     doc: Dict[str, Any] = {"scenario": scenario_name, "controllers": {}}
     for k, r in results.items():
-        entry = r.metrics().to_json_dict()
+        entry = r.metrics(settle_band=settle_band).to_json_dict()
         if uses_sensing(r.scenario):
             entry["sensing"] = sensing_row(r)
         doc["controllers"][k] = entry
@@ -72,7 +76,8 @@ def metrics_document(scenario_name: str, results: Mapping[str, SimulationResult]
 
 def details_document(scenario: Scenario, results: Mapping[str, SimulationResult], claims: Sequence[ClaimCheck],
                      targets: Optional[Sequence[TargetCheck]] = None,
-                     closed_loop: Optional[ClosedLoopAnalysis] = None) -> Dict[str, Any]:
+                     closed_loop: Optional[ClosedLoopAnalysis] = None,
+                     settle_band: float = SETTLE_BAND_M) -> Dict[str, Any]:
     """Everything behind the report, as data (``details.json``).
 
     Parameters
@@ -88,11 +93,13 @@ def details_document(scenario: Scenario, results: Mapping[str, SimulationResult]
         when None).
     closed_loop : ClosedLoopAnalysis, optional
         From :func:`antisway.analysis.closed_loop_analysis` (key ``closed_loop``).
+    settle_band : float, optional
+        Band around the goal of the settle time [m].
 
     Returns
     -------
     dict
-        Scenario definition, per run its status, full metrics, stability condition and
+        Scenario definition, per run its status, faulty-sample counts, full metrics, stability condition and
         distance to the paper's rows, and the claim checks (and the targets and eigenvalues
         when given).
     """
@@ -103,10 +110,15 @@ def details_document(scenario: Scenario, results: Mapping[str, SimulationResult]
         runs[k] = {
             "controller": r.controller_kind,
             "status": r.status.name,
+            "success": r.success,
             "message": r.message,
             "samples": r.samples,
             "t_end": r.t_end,
-            "metrics": r.metrics().to_dict(),
+            "faulty_samples": r.faulty_samples,
+            "holding_samples": r.holding_samples,
+            "fault_latched_samples": r.fault_latched_samples,
+            "fault_latched_at": r.fault_latched_at,
+            "metrics": r.metrics(settle_band=settle_band).to_dict(),
             "stability_condition": None if sc is None else sc.to_dict(),
             "paper_row": row,
             "log10_distance_to_paper": None if row is None else log_distance(r.metrics().index_table(), TABLES[row]),
@@ -127,7 +139,7 @@ def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 
 def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], claims: Sequence[ClaimCheck],
                   figures: Mapping[str, str], command: str, targets: Optional[Sequence[TargetCheck]] = None,
-                  closed_loop: Optional[ClosedLoopAnalysis] = None) -> str:
+                  closed_loop: Optional[ClosedLoopAnalysis] = None, settle_band: float = SETTLE_BAND_M) -> str:
     """The ``report.md`` text.
 
     Parameters
@@ -148,13 +160,15 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
         here; :func:`antisway.experiments.reproduce.evaluate_run` computes both).
     closed_loop : ClosedLoopAnalysis, optional
         The eigenvalues for that section.
+    settle_band : float, optional
+        Band around the goal of the settle time [m].
 
     Returns
     -------
     str
         Markdown.
     """
-    m = {k: r.metrics() for k, r in results.items()}
+    m = {k: r.metrics(settle_band=settle_band) for k, r in results.items()}
     L: List[str] = []
     L.extend(_setting_section(scenario, command))
     L.extend(_runs_section(results))
@@ -203,10 +217,15 @@ def _setting_section(scenario: Scenario, command: str) -> List[str]:
 
 
 def _runs_section(results: Mapping[str, SimulationResult]) -> List[str]:
+    """Each run's status (a fault is never a success), its message and its sample counts."""
     return ["## Runs", "",
-            _md_table(["name", "controller", "status", "samples", "t_end [s]", "saturated", "faulty"],
-                      [[k, r.controller_kind, r.message, str(r.samples), f"{r.t_end:g}", str(r.saturated_samples),
-                        str(r.faulty_samples)] for k, r in results.items()]),
+            _md_table(["name", "controller", "status", "success", "message", "samples", "t_end [s]", "saturated",
+                       "faulty", "holding force", "fault latched"],
+                      [[k, r.controller_kind, r.status_name, "yes" if r.success else "**no**", r.message,
+                        str(r.samples), f"{r.t_end:g}", str(r.saturated_samples), str(r.faulty_samples),
+                        str(r.holding_samples),
+                        f"at {r.fault_latched_at:g} s ({r.fault_latched_samples} samples)"
+                        if r.fault_latched_samples else "no"] for k, r in results.items()]),
             ""]
 
 
@@ -262,13 +281,20 @@ def _other_measures_section(m: Mapping[str, Metrics]) -> List[str]:
                      f"{mk.force_peak_N[0]:.3g} / {mk.force_peak_N[1]:.3g}",
                      f"{mk.force_rms_N[0]:.3g} / {mk.force_rms_N[1]:.3g}",
                      f"{mk.residual_force_rms_N[0]:.3g} / {mk.residual_force_rms_N[1]:.3g}",
-                     f"{mk.chattering_N_per_s[0]:.4g} / {mk.chattering_N_per_s[1]:.4g}"])
+                     f"{mk.chattering_N_per_s[0]:.4g} / {mk.chattering_N_per_s[1]:.4g}",
+                     f"{mk.max_force_step_N[0]:.3g} / {mk.max_force_step_N[1]:.3g}",
+                     f"{1000 * mk.payload_position_error_m:.3g}", f"{mk.settle_time_s:.2f}"])
+    band = next(iter(m.values())).settle_band_m if m else SETTLE_BAND_M
     return ["## Other measures", "",
             _md_table(["controller", "max e_a x/y [cm]", "residual e_a x/y [mm]", "max hook [rad]",
                        "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
-                       "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]"], rows),
+                       "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]", "max F step x/y [N]",
+                       "payload position error [mm]", "settle time [s]"], rows),
             "",
-            f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second.",
+            f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second. "
+            f"Max F step = largest |F_k - F_k-1|. Payload position error = largest horizontal distance of the payload "
+            f"from the goal over the residual window. Settle time = from the reference's arrival at the goal until the "
+            f"payload stays within {band:g} m of it (nan: it does not).",
             ""]
 
 

@@ -21,6 +21,7 @@ from antisway.experiments.report import details_document, metrics_document, rend
 from antisway.experiments.targets import TargetCheck, evaluate_targets
 from antisway.io import PathLike, atomic_write_text, write_json
 from antisway.loop import plot_loop
+from antisway.metrics import SETTLE_BAND_M
 from antisway.plotting import FIGURES, plot_results, save_figure
 from antisway.presets import PRESETS
 from antisway.result import SimulationResult
@@ -135,7 +136,7 @@ def evaluate_run(scenario: Scenario, results: Dict[str, SimulationResult]) -> Ru
 
 
 def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationResult], evaluation: RunEvaluation,
-              command: str, figures: bool = True) -> List[str]:
+              command: str, figures: bool = True, settle_band: float = SETTLE_BAND_M) -> List[str]:
     """Write ``metrics.json``, ``details.json``, ``scenario.toml``, the figures and ``report.md``.
 
     Parameters
@@ -152,6 +153,8 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
         The command line, quoted in the report.
     figures : bool, optional
         Also draw and write the PNG figures (the disturbance only for white noise).
+    settle_band : float, optional
+        Band around the goal of the settle time [m] (``--settle-band``).
 
     Returns
     -------
@@ -161,9 +164,9 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
     d = os.fspath(out)
     os.makedirs(d, exist_ok=True)
     ev = evaluation
-    write_json(os.path.join(d, "metrics.json"), metrics_document(scenario.name, results))
+    write_json(os.path.join(d, "metrics.json"), metrics_document(scenario.name, results, settle_band))
     write_json(os.path.join(d, "details.json"),
-               details_document(scenario, results, ev.claims, ev.targets, ev.closed_loop))
+               details_document(scenario, results, ev.claims, ev.targets, ev.closed_loop, settle_band))
     atomic_write_text(os.path.join(d, "scenario.toml"), scenario.to_toml())
     names = ["metrics.json", "details.json", "scenario.toml"]
     log.info("wrote metrics.json, details.json, scenario.toml")
@@ -187,7 +190,8 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
                 names.append("loop.png")
                 log.info("figure: loop.png (Bode and Nyquist of the TDE-LQR loop)")
     atomic_write_text(os.path.join(d, "report.md"),
-                      render_report(scenario, results, ev.claims, written, command, ev.targets, ev.closed_loop))
+                      render_report(scenario, results, ev.claims, written, command, ev.targets, ev.closed_loop,
+                                    settle_band))
     names.append("report.md")
     log.info("wrote report.md")
     return names

@@ -8,9 +8,14 @@ The cost of a gain set is a sum over scenarios (default Scenarios 1 and 2, 50 s 
 
 with a diverged (or faulted) run costing ``diverged_cost`` instead. The ITAE of the hook and
 payload angles weighs late swing most: it is the residual swing the search is asked to remove.
+``F_limit`` is the scenario's drive limit (``actuator.max_force``) where it has one, else
+:data:`FORCE_LIMIT_FACTOR` times the peak force of the start on that axis.
 
-The search runs in log10 space inside stated bounds (:data:`SPACES`), seeded, starting from the
-scenario's gains of the controller's family (Table 1, or the TDE-LQR defaults), with the
+The search runs in log10 space inside bounds that follow the crane's scale
+(:func:`search_space`): :data:`SPACES` states them for the lab crane (Table 1), and on any
+other crane each bound moves with the designed gain (:func:`antisway.design.designed_gains`)
+by the ratio of the crane's designed value to the lab's. It is seeded, starts from the
+scenario's gains of the controller's family (Table 1, the designed ones, or those given), with the
 ``cmaes`` package's CMA-ES. ``budget`` is the number of gain sets evaluated (the starting point
 included); each evaluation runs every scenario. A generation's runs go through
 :func:`antisway.batch.simulate_many` together, on any :class:`concurrent.futures.Executor`
@@ -24,10 +29,15 @@ Families and what is searched:
 ``tde_lqr``
     The six ``Q`` weights and ``M_const`` (8 in all). ``R`` stays 1: the LQR gain depends on
     ``Q / R`` only, so searching both would add a direction that changes nothing.
+``shaped_pd`` (``pd`` and the shaped PD loops, ``zv_pd``, ``zvd_pd``, ...)
+    ``Kp``, ``Kd`` and, where the design gives an integral gain, ``Ki``, each within a factor
+    :data:`SHAPED_PD_SPAN` of its designed value. The shaped ASMC-TDE loops read the
+    ``asmc_tde`` gains and search them.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import time
@@ -42,8 +52,9 @@ from antisway._progress import ProgressCallback, track
 from antisway.analysis import summary_run
 from antisway.batch import simulate_many
 from antisway.controllers import family_of
+from antisway.design import designed_gains
 from antisway.io import PathLike, dumps_toml
-from antisway.presets import PRESETS
+from antisway.presets import PRESETS, crane_scenario
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
 from antisway.simulation import check_logs_budget
@@ -51,7 +62,8 @@ from antisway.simulation import check_logs_budget
 if TYPE_CHECKING:  # pragma: no cover - third-party types only
     import pandas
 
-__all__ = ["CostSpec", "Param", "SPACES", "TuningResult", "default_population", "family_of", "tune"]
+__all__ = ["CostSpec", "FORCE_LIMIT_FACTOR", "Param", "SHAPED_PD_SPAN", "SPACES", "TuningResult", "default_population",
+           "family_of", "force_limit_of", "search_space", "tune"]
 
 log = logging.getLogger(__name__)
 
@@ -96,6 +108,75 @@ SPACES: Dict[str, List[Param]] = {
                 enumerate(((1.0, 1e5), (0.1, 1e4), (1.0, 1e5), (1.0, 1e5), (0.1, 1e4), (0.1, 1e4)))]
                + _pair("M_const", 0.1, 20.0),
 }
+#: The shaped PD gains are searched within this factor of their designed values, either way.
+SHAPED_PD_SPAN = 10.0
+#: Without a drive limit, the force penalty starts at this many times the start's peak force.
+FORCE_LIMIT_FACTOR = 1.5
+
+
+def _scaled(p: Param, crane: Dict[str, Any], lab: Dict[str, Any]) -> Param:
+    ratio = float(crane[p.key][p.index]) / float(lab[p.key][p.index])
+    return Param(p.key, p.index, p.lo * ratio, p.hi * ratio)
+
+
+def search_space(family: str, scenario: Scenario) -> List[Param]:
+    """What a family's search runs over on a scenario's crane: bounds that follow its scale.
+
+    Parameters
+    ----------
+    family : str
+        ``"asmc_tde"``, ``"smc_sac"``, ``"tde_lqr"`` or ``"shaped_pd"`` (:func:`family_of`).
+    scenario : Scenario
+        Its nominal crane and period give the designed gains the bounds are relative to.
+
+    Returns
+    -------
+    list of Param
+        For the first three families :data:`SPACES` times, per gain, the ratio of the designed
+        value on this crane to the one on the lab crane (the same period): exactly
+        :data:`SPACES` on the lab crane. For ``shaped_pd``, each designed gain that is > 0
+        divided and multiplied by :data:`SHAPED_PD_SPAN`.
+    """
+    crane = designed_gains(scenario.nominal, scenario.T)[family]
+    if family == "shaped_pd":
+        return [Param(k, i, v / SHAPED_PD_SPAN, v * SHAPED_PD_SPAN) for k in ("Kp", "Kd", "Ki")
+                for i, v in enumerate(float(x) for x in crane[k]) if v > 0]
+    lab = designed_gains(crane_scenario("lab").nominal, scenario.T)[family]
+    return [_scaled(p, crane, lab) for p in SPACES[family]]
+
+
+def force_limit_of(scenario: Scenario, start_row: Optional[Dict[str, Any]] = None) -> Tuple[float, float]:
+    """The force limit of the cost on a scenario: its drive's, else from the start's peak force.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Its ``actuator.max_force`` is the limit on each axis where finite.
+    start_row : dict, optional
+        The start's :func:`antisway.analysis.run_summary` row: an axis the drive does not
+        limit gets :data:`FORCE_LIMIT_FACTOR` times its ``peak_force_{x,y}_N`` (at least 1 %
+        of the other axis', so an axis the move leaves still is not a zero limit).
+
+    Returns
+    -------
+    tuple of 2 floats
+        [N] per axis.
+
+    Raises
+    ------
+    ValueError
+        An axis without a drive limit and no (finite, nonzero) start row to derive it from.
+    """
+    drive = [float(f) for f in scenario.actuator.max_force]
+    if all(math.isfinite(f) for f in drive):
+        return (drive[0], drive[1])
+    peak = [float(start_row[f"peak_force_{a}_N"]) if start_row else math.nan for a in "xy"]
+    floor = 0.01 * max(peak) if all(math.isfinite(v) for v in peak) else math.nan
+    limit = [d if math.isfinite(d) else FORCE_LIMIT_FACTOR * max(v, floor) for d, v in zip(drive, peak)]
+    if not all(math.isfinite(v) and v > 0 for v in limit):
+        raise ValueError(f"tune: no force limit on {scenario.name}: its drive has none and the start's peak force "
+                         f"is {peak} N; give one (--force-limit)")
+    return (limit[0], limit[1])
 
 
 @dataclass(frozen=True)
@@ -106,9 +187,10 @@ class CostSpec:
     ----------
     hook_weight, payload_weight : float
         ``w_h``, ``w_p``: weights of the hook and payload ITAE against the trolley's.
-    force_limit : tuple of 2 floats
-        Peak force per axis above which the penalty starts [N] (default 35 / 180 N, about
-        1.5 x the peak force of ASMC-TDE with Table 1's gains in Scenario 1).
+    force_limit : tuple of 2 floats, optional
+        Peak force per axis above which the penalty starts [N]; None (default): :func:`tune`
+        sets it from the first scenario (:func:`force_limit_of`: its drive's limit, else 1.5 x
+        the start's peak force); a spec used directly with None has no force term.
     force_penalty : float
         ``P_F``, per unit of relative excess.
     chattering_limit : tuple of 2 floats, optional
@@ -122,7 +204,7 @@ class CostSpec:
 
     hook_weight: float = 1.0
     payload_weight: float = 1.0
-    force_limit: Tuple[float, float] = (35.0, 180.0)
+    force_limit: Optional[Tuple[float, float]] = None
     force_penalty: float = 100.0
     chattering_limit: Optional[Tuple[float, float]] = None
     chattering_penalty: float = 10.0
@@ -145,8 +227,8 @@ class CostSpec:
         if not row["completed"] or row["faulty_samples"] > 0:
             return {"itae": math.nan, "force": math.nan, "chattering": math.nan, "total": self.diverged_cost}
         itae = row["trolley_ITAE"] + self.hook_weight * row["hook_ITAE"] + self.payload_weight * row["payload_ITAE"]
-        force = self.force_penalty * sum(max(0.0, row[f"peak_force_{a}_N"] / self.force_limit[j] - 1.0)
-                                         for j, a in enumerate("xy"))
+        force = 0.0 if self.force_limit is None else self.force_penalty * sum(
+            max(0.0, row[f"peak_force_{a}_N"] / self.force_limit[j] - 1.0) for j, a in enumerate("xy"))
         chat = 0.0
         if self.chattering_limit is not None:
             chat = self.chattering_penalty * sum(
@@ -163,9 +245,10 @@ class CostSpec:
         str
             One line.
         """
+        limit = ("F_limit (not set: no force term)" if self.force_limit is None else
+                 f"[{self.force_limit[0]:g}, {self.force_limit[1]:g}] N")
         s = (f"sum over scenarios of ITAE_trolley + {self.hook_weight:g} ITAE_hook + {self.payload_weight:g} "
-             f"ITAE_payload + {self.force_penalty:g} sum_axis max(0, peak|F| / [{self.force_limit[0]:g}, "
-             f"{self.force_limit[1]:g}] N - 1)")
+             f"ITAE_payload + {self.force_penalty:g} sum_axis max(0, peak|F| / {limit} - 1)")
         if self.chattering_limit is not None:
             s += (f" + {self.chattering_penalty:g} sum_axis max(0, chattering / [{self.chattering_limit[0]:g}, "
                   f"{self.chattering_limit[1]:g}] N/s - 1)")
@@ -327,20 +410,24 @@ class TuningResult:
         return {s.name: {m: h[f"{s.name}.{m}"] for m in _KEEP} for s in self.scenarios}
 
 
-def default_population(controller: str) -> int:
+def default_population(controller: str, scenario: Optional[Scenario] = None) -> int:
     """CMA-ES's default population for a controller's search space: ``4 + floor(3 ln n)``.
 
     Parameters
     ----------
     controller : str
         A controller name.
+    scenario : Scenario, optional
+        The first scenario of the cost (its crane decides whether a shaped PD's ``Ki`` is
+        searched); default: the lab crane's standard experiment.
 
     Returns
     -------
     int
         Gain sets per generation (10 for the 8 gains of ASMC-TDE or TDE-LQR).
     """
-    return 4 + int(math.floor(3 * math.log(len(SPACES[family_of(controller)]))))
+    n = len(search_space(family_of(controller), scenario or crane_scenario("lab")))
+    return 4 + int(math.floor(3 * math.log(n)))
 
 
 def tune(controller: str, scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
@@ -413,7 +500,7 @@ class _Search:
         self.names = [s.name for s in self.scs]
         if len(set(self.names)) != len(self.names):
             raise ValueError(f"tune: two scenarios have the same name ({', '.join(self.names)})")
-        self.space = SPACES[self.fam]
+        self.space = search_space(self.fam, self.scs[0])
         self.start = dict(self.scs[0].gains[self.fam])
         self.x0 = np.array([math.log10(min(max(float(self.start[p.key][p.index]), p.lo), p.hi)) for p in self.space])
         self.bounds = np.array([[math.log10(p.lo), math.log10(p.hi)] for p in self.space])
@@ -428,6 +515,9 @@ class _Search:
         self.evaluated.extend(gains)
         items = [s.replace(gains={**s.gains, self.fam: g}) for g in gains for s in self.scs]
         rows = simulate_many(items, self.controller, executor=ex, run=summary_run)
+        if self.spec.force_limit is None:  # the start's run, the first evaluated, gives it
+            self.spec = dataclasses.replace(self.spec, force_limit=force_limit_of(self.scs[0], rows[0]))
+            log.info(f"force limit of the cost: {self.spec.force_limit[0]:.4g} / {self.spec.force_limit[1]:.4g} N")
         return [self._record(g, rows[k * len(self.scs):(k + 1) * len(self.scs)], generation)
                 for k, g in enumerate(gains)]
 

@@ -7,6 +7,7 @@
 #include "antisway/export.h"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "antisway/control/controller.hpp"
@@ -109,6 +110,12 @@ enum class SimulationStatus : int {
   kDiverged = 1,      // non-finite state or |angle| > divergence_angle
   kPlantFailure = 2,  // the dynamics could not be solved (singular mass matrix)
   kInterrupted = 3,   // the interrupt poll asked to stop (e.g. Ctrl-C in Python)
+  // The whole duration was simulated, but the controller's fault latched (ControlStatus kFault:
+  // zero force from then on); a fault is never a success.
+  kFaulted = 4,
+  // The whole duration was simulated with some samples holding the last valid force
+  // (ControlStatus kHoldingForce), none latched.
+  kCompletedWithFaults = 5,
 };
 ANTISWAY_API const char* to_string(SimulationStatus s) noexcept;
 // The kDiverged rule, checked after every plant step: a non-finite coordinate or speed, or a swing
@@ -127,6 +134,9 @@ struct ANTISWAY_API SimulationSummary {
   std::int64_t estimator_coasting = 0; // rows with EstimatorStatus kCoasting
   std::int64_t estimator_faults = 0;   // rows with EstimatorStatus kFault
   std::int64_t actuator_limited = 0;   // RK4 steps in which a drive limit acted
+  std::int64_t holding_samples = 0;    // of the faulty rows, those with ControlStatus kHoldingForce
+  std::int64_t fault_latched_samples = 0;  // of the faulty rows, those with ControlStatus kFault
+  double fault_latched_at = std::numeric_limits<double>::quiet_NaN();  // first kFault row's time
   char reason[192] = {};      // empty when completed
 };
 
