@@ -2,11 +2,12 @@
 """The targets of docs/cranes.md measured: every controller, with the gains designed from the
 crane (none in the scenario), on a crane preset's standard move.
 
-Per run: the status (completed; faulted when a fault latched, completed with N faulty samples
-held, or diverged), the residual payload swing (largest |th3|, |th4| over the last 5 s), the
-payload position error (largest horizontal distance of the payload from the goal over the last
-5 s) and the settle time (from the reference's arrival at the goal until the payload stays
-within 0.05 m of it; nan if it never does).
+Per run, as the library measures them (SimulationResult.metrics, the fields of metrics.json):
+the status (completed; completed_with_faults when samples held the last valid force; faulted
+when the controller's fault latched; diverged), the residual payload swing (largest |th3|,
+|th4| over the last 5 s), payload_position_error_m (largest horizontal distance of the payload
+from the goal over the last 5 s) and settle_time_s (from the reference's arrival at the goal
+until the payload stays within 0.05 m of it; nan if it never does).
 
     python benchmarks/crane_targets.py [--cranes overhead_10t gantry_40t]
                                        [--chains ideal industrial industrial_lab_drive]
@@ -22,7 +23,6 @@ import numpy as np
 
 import antisway
 from antisway import actuator_preset, sensing_chain
-from antisway.kinematics import crane_points
 from antisway.presets import crane_scenario
 from antisway.scenario import DEFAULT_GAINS
 
@@ -47,37 +47,23 @@ def chain(scenario, name: str):
 
 
 def measure(scenario, controller: str) -> Dict[str, object]:
+    """One run's figures, as the library measures them (SimulationResult.metrics, metrics.json)."""
     try:
         r = antisway.simulate(scenario, controller)
     except antisway.ConfigError:  # a force-only controller on the speed drive
         nan = math.nan
         return {"status": "n/a (commands a force only)", "t_end": nan, "swing": nan, "error": nan, "settle": nan,
                 "peak_force": np.array([nan, nan])}
-    t, q = np.asarray(r.time), np.asarray(r.q)
-    goal = np.asarray(scenario.goal)
-    _, _, load = crane_points(q, scenario.plant.l1, scenario.plant.l2)
-    dist = np.hypot(load[:, 0] - goal[0], load[:, 1] - goal[1])
-    last = t >= t[-1] - WINDOW_S
-    status = "completed"
-    if not r.success:
-        status = "diverged" if "diverg" in r.message.lower() else r.message
-    elif r.faulty_samples:
-        status = f"completed, {r.faulty_samples} faulty samples"
-    arrival = scenario.arrival_time
-    outside = np.nonzero((dist > BAND_M) & (t >= arrival))[0]
-    if not r.success:
-        settle = math.nan
-    elif outside.size == 0:
-        settle = 0.0
-    elif outside[-1] + 1 < len(t):
-        settle = float(t[outside[-1] + 1] - arrival)
-    else:
-        settle = math.nan
-    return {"status": status, "t_end": float(t[-1]),
-            "swing": float(np.max(np.abs(q[last, 4:6]))) if r.success else math.nan,
-            "error": float(np.max(dist[last])) if r.success else math.nan,
-            "settle": settle,
-            "peak_force": np.max(np.abs(np.asarray(r.force)), axis=0)}
+    m = r.metrics(residual_window=WINDOW_S, settle_band=BAND_M)
+    status = r.status_name
+    if r.faulty_samples:
+        status += f" ({r.faulty_samples} faulty samples)"
+    measured = r.completed  # a run that stopped early has no residual window
+    return {"status": status, "t_end": float(r.t_end),
+            "swing": m.residual_payload_swing_rad if measured else math.nan,
+            "error": m.payload_position_error_m if measured else math.nan,
+            "settle": m.settle_time_s if measured else math.nan,
+            "peak_force": np.asarray(m.force_peak_N)}
 
 
 def main() -> None:

@@ -213,3 +213,68 @@ def test_a_diverged_run_exits_1_and_names_it_unless_allowed(tmp_path, capsys):
     assert "antisway run: asmc_tde failed: diverged" in err
     assert (tmp_path / "o" / "report.md").exists()  # the files are written either way
     assert main(argv + ["--allow-failures"]) == 0
+
+
+# -- a fault is never a success, the new measures, crane presets as scenarios ---------------------
+
+def test_a_faulted_run_is_named_faulted_in_stderr_and_metrics_json(tmp_path, capsys):
+    import json
+
+    rate = scenario_file(tmp_path, "rate", "[gains.tde_lqr.faults]\nmax_abs_rate = 0.01\n")
+    assert _run([rate, "--controllers", "tde_lqr"], tmp_path) == 1
+    failed = [ln for ln in capsys.readouterr().err.splitlines() if " failed: " in ln]
+    assert failed[0].startswith("antisway run: tde_lqr failed: completed (faulted: the controller's fault latched at t = ")
+    entry = json.loads((tmp_path / "o" / "metrics.json").read_text())["controllers"]["tde_lqr"]
+    assert entry["status"] == "faulted" and entry["success"] is False
+    assert "| tde_lqr | tde_lqr | faulted | **no** |" in (tmp_path / "o" / "report.md").read_text()
+
+
+def test_settle_band_reaches_metrics_json(tmp_path):
+    import json
+
+    import antisway
+
+    fine = scenario_file(tmp_path, "fine", duration=40.0)
+    assert _run([fine, "--controllers", "tde_lqr", "--settle-band", "0.0002"], tmp_path) == 0
+    entry = json.loads((tmp_path / "o" / "metrics.json").read_text())["controllers"]["tde_lqr"]
+    m = antisway.simulate(fine, "tde_lqr").metrics(settle_band=0.0002)
+    assert entry["settle_time_s"] == m.settle_time_s > 0.0 and m.settle_band_m == 0.0002
+    assert entry["settle_time_s"] != antisway.simulate(fine, "tde_lqr").metrics().settle_time_s  # 0.05 m default
+    assert entry["max_force_step_N"] == list(m.max_force_step_N)
+    assert entry["payload_position_error_m"] == m.payload_position_error_m
+
+
+def test_a_settle_band_out_of_range_is_refused(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        _run(["scenario1", "--settle-band", "0"], tmp_path)
+    assert "--settle-band" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("crane", ["overhead_10t", "gantry_40t", "lab"])
+def test_crane_preset_names_are_scenarios(crane):
+    import antisway
+
+    assert antisway.get_scenario(crane) == antisway.crane_scenario(crane)
+
+
+def test_sensors_industrial_sizes_the_drive_for_the_scenarios_crane():
+    import antisway
+    from antisway.cli import _build_parser
+    from antisway.cli import run as run_cli
+
+    args = _build_parser().parse_args(["run", "overhead_10t", "--sensors", "industrial"])
+    sc = run_cli._scenario_of(args)
+    assert sc.actuator == antisway.crane_actuator_preset("industrial", sc.plant)
+    assert sc.actuator != antisway.actuator_preset("industrial")  # not the lab's absolutes
+    assert sc.estimator.nominal == sc.nominal and str(sc.estimator.kind) == "kalman"
+    lab = run_cli._scenario_of(_build_parser().parse_args(["run", "scenario1", "--sensors", "industrial"]))
+    assert lab.actuator == antisway.actuator_preset("industrial")  # the lab's drive is the preset itself
+
+
+def test_a_crane_preset_runs_from_the_command_line(tmp_path):
+    import json
+
+    assert main(["run", "overhead_10t", "--controllers", "tde_lqr", "--out", str(tmp_path / "o"), "--no-figures",
+                 "--quiet"]) == 0
+    doc = json.loads((tmp_path / "o" / "metrics.json").read_text())
+    assert doc["scenario"] == "overhead_10t" and doc["controllers"]["tde_lqr"]["status"] == "completed"

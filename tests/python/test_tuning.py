@@ -118,3 +118,57 @@ def test_logs_over_the_budget_are_refused_before_the_search(monkeypatch):
     with ThreadPoolExecutor(max_workers=3) as pool:
         with pytest.raises(ValueError, match="over the budget"):
             tune("tde_lqr", [long], budget=11, executor=pool)
+
+
+# -- tuning that scales: bounds from the crane, the force limit from its drive, every family -------
+
+def test_the_search_space_follows_the_crane_and_is_the_lab_table_on_the_lab():
+    from antisway.design import designed_gains
+    from antisway.experiments.tuning import search_space
+
+    for fam in SPACES:
+        assert search_space(fam, antisway.scenario1()) == SPACES[fam]
+    big = antisway.get_scenario("overhead_10t")
+    lab = designed_gains(antisway.crane_scenario("lab").nominal, big.T)
+    for fam in ("asmc_tde", "smc_sac", "tde_lqr", "shaped_pd"):
+        designed = designed_gains(big.nominal, big.T)[fam]
+        for p in search_space(fam, big):
+            v = float(designed[p.key][p.index])
+            assert p.lo < v < p.hi, (fam, p, v)  # the designed gain inside, whatever the crane's scale
+            if fam in SPACES:
+                lab_p = next(q for q in SPACES[fam] if q.label == p.label)
+                ratio = v / float(lab[fam][p.key][p.index])
+                assert (p.lo, p.hi) == pytest.approx((lab_p.lo * ratio, lab_p.hi * ratio), rel=1e-12)
+    m_const = next(p for p in search_space("tde_lqr", big) if p.label == "M_const[0]")
+    assert m_const.hi > 20.0 * 100  # not the lab's 20 kg on a 7 t axis
+
+
+def _peak(row, axis):
+    return row[f"peak_force_{axis}_N"]
+
+
+@pytest.mark.parametrize("controller", ["zvd_pd", "tde_lqr", "zv_asmc_tde"])
+def test_tune_runs_every_family_on_an_industrial_crane_with_its_scale(controller):
+    from antisway.analysis import summary_run
+
+    sc = short("overhead_10t", 3.0)
+    res = tune(controller, [sc], budget=3, seed=1, workers=1, population_size=4)  # the start and 2 draws
+    assert len(res.history) == 3 and res.best_cost <= res.start_cost
+    h = res.history_frame()
+    for p in res.space:
+        assert h[p.label].between(p.lo * (1 - 1e-12), p.hi * (1 + 1e-12)).all()
+    # an ideal drive: the force limit is 1.5 x the start's peak force, per axis
+    start = summary_run(sc, controller)
+    assert res.cost.force_limit == pytest.approx((1.5 * _peak(start, "x"), 1.5 * _peak(start, "y")), rel=1e-12)
+    assert res.cost.force_limit[0] > 180.0  # not the lab's 35 / 180 N
+
+
+def test_the_force_limit_is_the_scenario_drives_when_it_has_one():
+    from antisway.experiments.tuning import force_limit_of
+
+    sc = short("overhead_10t", 2.0)
+    driven = sc.replace(actuator=sc.actuator.replace(max_force=[9000.0, 20000.0]))
+    res = tune("tde_lqr", [driven], budget=1, workers=1)
+    assert res.cost.force_limit == (9000.0, 20000.0) == force_limit_of(driven)
+    with pytest.raises(ValueError, match="no force limit on overhead_10t"):
+        force_limit_of(sc)  # an ideal drive and no start to take it from
