@@ -33,10 +33,8 @@ void bind_simulation(py::module_& m) {
       .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
       .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).")
       .value("INTERRUPTED", SimulationStatus::kInterrupted, "Stopped by the interrupt poll (e.g. Ctrl-C).")
-      .value("FAULTED", SimulationStatus::kFaulted,
-             "The whole duration was simulated, but the controller's fault latched (zero force from then on).")
-      .value("COMPLETED_WITH_FAULTS", SimulationStatus::kCompletedWithFaults,
-             "The whole duration was simulated with some samples holding the last valid force, none latched.")
+      .value("FAULTED", SimulationStatus::kFaulted, "Simulated to the end, but the controller's fault latched.")
+      .value("COMPLETED_WITH_FAULTS", SimulationStatus::kCompletedWithFaults, "Simulated to the end, samples held.")
       .finalize();
 
   bind_fields<Move>(m, {[] { return Move{}; },

@@ -60,6 +60,14 @@ def _max_abs(a: np.ndarray) -> float:
     return float(np.max(np.abs(a))) if a.size else math.nan
 
 
+def _swing_columns(m) -> Dict[str, Any]:
+    """The swing and payload measures of :func:`run_summary` over the whole run and its residual window."""
+    return {"max_hook_rad": float(m.max_hook_swing_rad), "max_payload_rad": float(m.max_payload_swing_rad),
+            "residual_hook_rad": float(m.residual_hook_swing_rad),
+            "residual_payload_rad": float(m.residual_payload_swing_rad),
+            "payload_position_error_m": float(m.payload_position_error_m), "settle_time_s": float(m.settle_time_s)}
+
+
 def _force_columns(m, result: SimulationResult) -> Dict[str, Any]:
     """The force measures of :func:`run_summary` per axis, then the saturated and faulty counts."""
     row: Dict[str, Any] = {}
@@ -130,12 +138,7 @@ def run_summary(result: SimulationResult, settle_delay: float = SETTLE_DELAY_S,
     settled = t > arrival + settle_delay + 1e-12
     row["settled_hook_rad"] = _max_abs(q[settled, 2:4]) if result.completed else math.nan
     row["settled_payload_rad"] = _max_abs(q[settled, 4:6]) if result.completed else math.nan
-    row["max_hook_rad"] = float(m.max_hook_swing_rad)
-    row["max_payload_rad"] = float(m.max_payload_swing_rad)
-    row["residual_hook_rad"] = float(m.residual_hook_swing_rad)
-    row["residual_payload_rad"] = float(m.residual_payload_swing_rad)
-    row["payload_position_error_m"] = float(m.payload_position_error_m)
-    row["settle_time_s"] = float(m.settle_time_s)
+    row.update(_swing_columns(m))
     row.update(_force_columns(m, result))
     if uses_sensing(result.scenario):
         row.update(sensing_row(result))

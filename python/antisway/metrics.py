@@ -613,40 +613,32 @@ def compute_metrics(
     """
     th = thresholds or ConvergenceThresholds()
     t, q, q_ref, force = _run_arrays(t, q, q_ref, force)
-    e_a = q[:, :2] - q_ref
-    hook = q[:, 2:4]
-    payload = q[:, 4:6]
-    indices = {
-        "trolley_position": integral_indices(t, e_a),
-        "hook_swing": integral_indices(t, hook),
-        "payload_swing": integral_indices(t, payload),
-    }
+    e_a, hook, payload = q[:, :2] - q_ref, q[:, 2:4], q[:, 4:6]
+    indices = {"trolley_position": integral_indices(t, e_a), "hook_swing": integral_indices(t, hook),
+               "payload_swing": integral_indices(t, payload)}
     win = _window(t, th.residual_window)
     rms, rrms = _force_rms(t, force, win)
     conv = _convergence_times(t, e_a, th.converged_error)
-    error, settle = math.nan, math.nan
-    if payload_xy is not None and goal is not None:
-        error = payload_position_error(t, payload_xy, goal, th.residual_window)
-        settle = settle_time(t, payload_xy, goal, arrival_time, th.settle_band)
     return Metrics(
         indices=indices,
         max_tracking_error_m=_pair(np.max(np.abs(e_a), axis=0)),
-        max_hook_swing_rad=float(np.max(np.abs(hook))),
-        max_payload_swing_rad=float(np.max(np.abs(payload))),
+        max_hook_swing_rad=float(np.max(np.abs(hook))), max_payload_swing_rad=float(np.max(np.abs(payload))),
         residual_payload_swing_rad=float(np.max(np.abs(payload[win]))),
-        force_peak_N=_pair(np.max(np.abs(force), axis=0)),
-        force_rms_N=_pair(rms),
+        force_peak_N=_pair(np.max(np.abs(force), axis=0)), force_rms_N=_pair(rms),
         chattering_N_per_s=_pair(total_variation_rate(t, force)),
         residual_tracking_error_m=_pair(np.max(np.abs(e_a[win]), axis=0)),
-        residual_hook_swing_rad=float(np.max(np.abs(hook[win]))),
-        residual_force_rms_N=_pair(rrms),
-        convergence_time_s=(conv[0], conv[1]),
-        max_force_step_N=_pair(max_force_step(force)),
-        payload_position_error_m=error,
-        settle_time_s=settle,
-        converged_error_m=th.converged_error,
-        residual_window_s=th.residual_window,
-        settle_band_m=th.settle_band,
-        t_start=float(t[0]),
-        t_end=float(t[-1]),
+        residual_hook_swing_rad=float(np.max(np.abs(hook[win]))), residual_force_rms_N=_pair(rrms),
+        convergence_time_s=(conv[0], conv[1]), max_force_step_N=_pair(max_force_step(force)),
+        **_goal_measures(t, payload_xy, goal, arrival_time, th),
+        converged_error_m=th.converged_error, residual_window_s=th.residual_window, settle_band_m=th.settle_band,
+        t_start=float(t[0]), t_end=float(t[-1]),
     )
+
+
+def _goal_measures(t: np.ndarray, payload_xy: Optional[np.ndarray], goal: Optional[np.ndarray], arrival_time: float,
+                   th: ConvergenceThresholds) -> Dict[str, float]:
+    """``payload_position_error_m`` and ``settle_time_s`` of :class:`Metrics` (NaN without a payload and goal)."""
+    if payload_xy is None or goal is None:
+        return {"payload_position_error_m": math.nan, "settle_time_s": math.nan}
+    return {"payload_position_error_m": payload_position_error(t, payload_xy, goal, th.residual_window),
+            "settle_time_s": settle_time(t, payload_xy, goal, arrival_time, th.settle_band)}

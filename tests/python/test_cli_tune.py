@@ -66,3 +66,14 @@ def test_sigterm_ends_the_workers_and_helpers_within_3_s(tmp_path):
         err = proc.stderr.read()
     assert proc.returncode == 143 and err.strip().splitlines()[-1] == "antisway tune: terminated"
     assert sorted(os.listdir(tmp_path)) == ["long.toml"]
+
+
+def test_tune_runs_a_shaped_family_on_an_industrial_crane(tmp_path, capsys):
+    out = tmp_path / "t.toml"
+    assert main(["tune", "zvd_pd", "--scenarios", "overhead_10t", "--duration", "2", "--budget", "5", "--popsize",
+                 "4", "--workers", "1", "--out", str(out), "--quiet"]) == 0
+    assert "zvd_pd: best cost" in capsys.readouterr().out
+    sc = antisway.load_scenario(out)
+    assert sc.plant == antisway.get_scenario("overhead_10t").plant and set(sc.gains["shaped_pd"]) >= {"Kp", "Kd"}
+    text = out.read_text()
+    assert "Kp[0] in [" in text and "35, 180" not in text

@@ -28,3 +28,18 @@ def test_report_has_the_beyond_section(runs):
     # without a tde_lqr run there is no such section
     plain = {k: v for k, v in res.items() if k != "tde_lqr"}
     assert "Beyond the paper" not in render_report(sc, plain, evaluate_claims(plain), {}, "x")
+
+
+def test_the_runs_table_says_faulted_and_the_measures_have_the_new_columns():
+    sc = antisway.scenario1(duration=3.0)
+    rate = sc.replace(gains={**sc.gains, "tde_lqr": {**sc.gains["tde_lqr"], "faults": {"max_abs_rate": 0.01}}})
+    res = {"tde_lqr": antisway.simulate(rate, "tde_lqr"), "asmc_tde": antisway.simulate(sc, "asmc_tde")}
+    text = render_report(sc, res, [], {}, "x", settle_band=0.01)
+    r = res["tde_lqr"]
+    assert (f"| tde_lqr | tde_lqr | faulted | **no** | {r.message} | 1501 | 3 | {r.saturated_samples} | "
+            f"{r.faulty_samples} | {r.holding_samples} | at {r.fault_latched_at:g} s ({r.fault_latched_samples} "
+            f"samples) |") in text
+    assert "| asmc_tde | asmc_tde | completed | yes | completed |" in text
+    m = res["asmc_tde"].metrics(settle_band=0.01)
+    step = f"{m.max_force_step_N[0]:.3g} / {m.max_force_step_N[1]:.3g}"
+    assert step in text and "max F step x/y [N]" in text and "within 0.01 m of it" in text
