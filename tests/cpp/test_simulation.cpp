@@ -368,7 +368,10 @@ TEST(Simulation, EstimatorCountsAreTheLogsStatuses) {
   TdeLqr ctl;
   SimulationLog log(cfg.num_samples(kPeriod));
   const SimulationSummary sum = simulate(cfg, ctl, log.view());
-  ASSERT_TRUE(sum.status == SimulationStatus::kCompleted || sum.status == SimulationStatus::kDiverged) << sum.reason;
+  // simulated to the end (the stale channels may latch the controller's fault) or diverged
+  ASSERT_TRUE(sum.status == SimulationStatus::kCompleted || sum.status == SimulationStatus::kCompletedWithFaults ||
+              sum.status == SimulationStatus::kFaulted || sum.status == SimulationStatus::kDiverged)
+      << sum.reason;
   std::int64_t coasting = 0, faults = 0;
   for (std::int64_t k = 0; k < sum.samples; ++k) {
     const auto st = static_cast<EstimatorStatus>(log.estimator_status[static_cast<std::size_t>(k)]);
