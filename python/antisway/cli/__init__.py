@@ -32,6 +32,10 @@
     Every controller's gains designed from the scenario's nominal crane (or a crane preset:
     lab, overhead_10t, gantry_40t), each with the rule behind it; ``--out`` writes them as
     ``[gains.FAMILY]`` tables for ``antisway run --gains``.
+``antisway identify LOG [--out crane.toml]``
+    The crane of a logged experiment (rope lengths, masses, friction, the drive), each value
+    with its standard deviation, as a scenario file; ``--experiment SCENARIO`` writes the
+    experiment to log (docs/commissioning.md).
 ``antisway migrate OLD.toml``
     Prints the scenario file with its retired keys rewritten in today's form (comments kept).
 ``antisway export fmu controller|crane --out FILE.fmu``
@@ -63,6 +67,7 @@ from tqdm import tqdm
 from antisway._core import __version__
 from antisway._interrupt import Terminated, installed
 from antisway.cli import analyze, campaign, compare, demo, design, export, migrate, run, tune
+from antisway.cli import identify
 from antisway.cli._common import plain_text
 
 __all__ = ["Terminated", "main"]
@@ -113,7 +118,7 @@ def _build_parser() -> argparse.ArgumentParser:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"antisway {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    for verb in (demo, run, compare, tune, campaign, analyze, export, design, migrate):
+    for verb in (demo, run, compare, tune, campaign, analyze, export, design, migrate, identify):
         verb.add_parser(sub)
     return parser
 

@@ -160,6 +160,12 @@ class _Problem:
         return np.column_stack([(s[:, 0] - inputs[:, 0]) / l1, (s[:, 1] - s[:, 0]) / l2])
 
     def residuals(self, theta: np.ndarray) -> np.ndarray:
+        """Model minus readings; a trial parameter set whose model blows up gets large residuals."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            r = self._residuals(theta)
+        return np.where(np.isfinite(r), r, 1e3)
+
+    def _residuals(self, theta: np.ndarray) -> np.ndarray:
         out: List[np.ndarray] = []
         for k, (tm, ym) in enumerate(self.meas):
             model = self.angles(theta, k)
@@ -256,14 +262,25 @@ def fit_pendulum(planes: Sequence[Plane], t: np.ndarray, g: float) -> PendulumFi
         raise ValueError("the pendulum needs both angles of at least one plane (th1 and th3, or th2 and th4)")
     problem = _Problem(planes, t, g)
     theta0 = _start(problem)
-    lo = [1e-3, 1e-3, 1e-3, 0.0] + [0.0, 0.0, -np.inf, -np.inf, -np.inf, -np.inf] * len(planes)
-    hi = [1e3, 1e3, 0.999, 0.5] + [np.inf] * (6 * len(planes))
-    theta0 = np.clip(theta0, np.array(lo) + 1e-9, np.array(hi) - 1e-9)
-    res = optimize.least_squares(problem.residuals, theta0, bounds=(lo, hi), x_scale="jac", method="trf")
+    # l1 = exp(p0), l2 = exp(p1), r = 1 / (1 + exp(-p2)): an unbounded problem for MINPACK's
+    # Levenberg-Marquardt (its QR costs far less than the bounded solvers' SVD at this size)
+    p0 = theta0.copy()
+    p0[0], p0[1] = np.log(theta0[0]), np.log(theta0[1])
+    p0[2] = np.log(theta0[2] / (1.0 - theta0[2]))
+    res = optimize.least_squares(lambda p: problem.residuals(_physical(p)), p0, method="lm", x_scale="jac")
     if not res.success:
         raise ValueError(f"the pendulum fit did not converge: {res.message}")
+    theta = _physical(res.x)
     n, p = res.fun.size, res.x.size
     s2 = float(res.fun @ res.fun) / max(n - p, 1)
-    J = res.jac
-    cov = np.linalg.pinv(J.T @ J) * s2
-    return PendulumFit(problem.names(), res.x, cov, float(np.sqrt(np.mean(res.fun ** 2))), n)
+    D = np.ones(p)
+    D[0], D[1], D[2] = theta[0], theta[1], theta[2] * (1.0 - theta[2])  # d theta / d p
+    cov = np.linalg.pinv(res.jac.T @ res.jac) * s2 * np.outer(D, D)
+    return PendulumFit(problem.names(), theta, cov, float(np.sqrt(np.mean(res.fun ** 2))), n)
+
+
+def _physical(p: np.ndarray) -> np.ndarray:
+    theta = p.copy()
+    theta[0], theta[1] = np.exp(p[0]), np.exp(p[1])
+    theta[2] = 1.0 / (1.0 + np.exp(-p[2]))
+    return theta

@@ -66,6 +66,10 @@ class Identification:
     duration : float
     start, goal : numpy.ndarray
         The trolley's first and last position [m].
+    rate_reached : dict of str to bool
+        Per identified drive, whether its rate limit bound in the log.
+    move_time : numpy.ndarray
+        Per axis, the duration of a quintic move like the logged one [s] (:func:`_move_time`).
     """
 
     estimates: Dict[str, Estimate]
@@ -76,6 +80,7 @@ class Identification:
     start: np.ndarray
     goal: np.ndarray
     rate_reached: Dict[str, bool]
+    move_time: np.ndarray
 
     @classmethod
     def assemble(cls, log: Any, fit: Any, est: Dict[str, Estimate], balance: Mapping[str, Any],
@@ -96,7 +101,7 @@ class Identification:
         if not drives:
             notes.append("the drive is not identified (no command and applied force logged, or a speed drive)")
         return cls(est, notes, float(log.g), log.T, float(log.t[-1] - log.t[0]), log.position[0].copy(),
-                   log.position[-1].copy(), reached)
+                   log.position[-1].copy(), reached, _move_time(log.t, log.position))
 
     def value(self, name: str) -> float:
         return self.estimates[name].value
@@ -124,20 +129,54 @@ class Identification:
         return "\n".join(rows + [f"note: {n}" for n in self.notes])
 
     def scenario_doc(self, name: str = "identified") -> Dict[str, Any]:
-        """The scenario file's document: ``[plant]`` (and ``[actuator]`` when the drive is
-        identified), the log's period, duration and move."""
+        """The scenario file's document: ``[plant]`` and ``[nominal]`` (and ``[actuator]`` when
+        the drive is identified), the log's period, duration and move."""
         travel = self.goal - self.start
-        doc: Dict[str, Any] = {"name": name, "T": self.T, "duration": self.duration,
-                               "plant": {k: float(v) for k, v in self.crane().to_dict().items()},
+        crane = {k: float(v) for k, v in self.crane().to_dict().items()}
+        # the nominal too: the controllers are designed from it
+        doc: Dict[str, Any] = {"name": name, "T": self.T, "duration": self.duration, "plant": crane,
+                               "nominal": dict(crane),
                                "reference": {"start": [float(v) for v in self.start],
                                              "goal": [float(v) for v in self.goal],
-                                             "duration": [max(0.8 * self.duration, 1.0)] * 2}}
+                                             "duration": [float(v) for v in self.move_time]}}
         if not np.any(np.abs(travel) > 0):
             del doc["reference"]
         drive = self.drive()
         if drive:
             doc["actuator"] = drive
         return doc
+
+
+    def scenario_toml(self, name: str = "identified", source: str = "a log") -> str:
+        """The scenario file (:meth:`scenario_doc`), each estimate with its standard deviation in
+        the comments at its head."""
+        from antisway.io import dumps_toml
+
+        head = [f"antisway identify {source}: the crane identified from the log (docs/commissioning.md)",
+                "estimate +- one standard deviation, and how it was computed:"]
+        head += [f"  {k} = {e.value:.6g} +- {e.std:.3g} {e.unit}: {e.method}" for k, e in self.estimates.items()]
+        head += [f"note: {n}" for n in self.notes]
+        return dumps_toml(self.scenario_doc(name), comments=head)
+
+
+def _move_time(t: np.ndarray, position: np.ndarray) -> np.ndarray:
+    """Per axis, from the last sample within 0.5 % of the travel of the start to the first after
+    it within 0.5 % of the end, over 0.84 (a quintic covers 0.5 % .. 99.5 % in 0.84 of its
+    duration); 1 s for an axis that did not travel."""
+    out = np.ones(2)
+    for i in range(2):
+        x = position[:, i]
+        travel = x[-1] - x[0]
+        if abs(travel) == 0.0:
+            continue
+        near_start = np.nonzero(np.abs(x - x[0]) <= 0.005 * abs(travel))[0]
+        depart = near_start[np.searchsorted(near_start, 0):][0]
+        runs = np.nonzero(np.diff(near_start) > 1)[0]
+        depart = near_start[runs[0]] if runs.size else near_start[-1]
+        after = np.nonzero((np.abs(x - x[-1]) <= 0.005 * abs(travel)) & (np.arange(x.size) > depart))[0]
+        if after.size:
+            out[i] = max((t[after[0]] - t[depart]) / 0.84, 1.0)
+    return out
 
 
 def _masses(est: Dict[str, Estimate]) -> None:

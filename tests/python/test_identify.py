@@ -1,0 +1,159 @@
+"""Identification from logged experiments (antisway.identification, docs/commissioning.md):
+simulated identification experiments of each crane preset and of one crane no preset names,
+with the industrial sensors and drive; the issue's tolerances; a TDE-LQR designed from the
+identified crane on the true one; the log readers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway import crane_scenario, sensing_chain
+from antisway._core import CraneParams, swing_modes, with_scaled_losses
+from antisway.identification import LogError, identify, log_from_frame, log_from_result, read_log
+from antisway.identification.experiment import identification_experiment
+from antisway.kinematics import crane_points
+
+
+def _unnamed() -> CraneParams:
+    """The 10 t bridge crane with a 500 kg payload: no preset names it."""
+    p = CraneParams(M1=2000.0, M2=8000.0, m1=200.0, m2=500.0, l1=8.0, l2=1.0)
+    return with_scaled_losses(p, 0.01, 0.01)
+
+
+def _experiment(name: str):
+    sc = crane_scenario("overhead_10t").replace(name=name, plant=_unnamed(), nominal=_unnamed()) \
+        if name == "m2_500kg" else crane_scenario(name)
+    return identification_experiment(sc.replace(**sensing_chain("industrial", crane=sc.plant)))
+
+
+CRANES = ("lab", "overhead_10t", "gantry_40t", "m2_500kg")
+
+
+@pytest.fixture(scope="module")
+def identified():
+    """Each crane's identification experiment run with the pd loop, and what identify found."""
+    out = {}
+    for name in CRANES:
+        sc = _experiment(name)
+        run = antisway.simulate(sc, "pd")
+        assert run.success, run.message
+        out[name] = (sc, run, identify(log_from_result(run)))
+    return out
+
+
+def _rel(got: float, want: float) -> float:
+    return abs(got - want) / abs(want)
+
+
+@pytest.mark.parametrize("name", CRANES)
+def test_rope_lengths_modes_and_friction_within_the_issues_tolerances(identified, name):
+    sc, _, idn = identified[name]
+    true, got = sc.plant, idn.crane()
+    assert _rel(got.l1, true.l1) < 0.02, (got.l1, true.l1)
+    modes_true, modes_got = swing_modes(true)[:, :, 0], swing_modes(got)[:, :, 0]
+    assert np.all(np.abs(modes_got / modes_true - 1.0) < 0.01), (modes_got, modes_true)
+    for k in ("f_rx", "f_ry"):
+        assert _rel(getattr(got, k), getattr(true, k)) < 0.2, (k, getattr(got, k), getattr(true, k))
+
+
+@pytest.mark.parametrize("name", CRANES)
+def test_each_estimate_has_a_finite_uncertainty_and_the_masses_are_close(identified, name):
+    sc, _, idn = identified[name]
+    for key in ("l1", "l2", "payload_share", "mass_ratio", "omega_slow", "omega_fast", "M1", "M2", "m1", "m2",
+                "f_rx", "f_ry", "k_rx", "k_ry", "lag_x", "lag_y"):
+        e = idn.estimates[key]
+        assert math.isfinite(e.value) and math.isfinite(e.std) and e.std >= 0.0 and e.method, (key, e)
+    assert _rel(idn.value("hanging_mass"), sc.plant.m1 + sc.plant.m2) < 0.02
+    assert _rel(idn.value("M2"), sc.plant.M2) < 0.02
+
+
+@pytest.mark.parametrize("name", CRANES)
+def test_the_drives_lag_is_found_and_an_unreached_rate_limit_is_left_unlimited(identified, name):
+    sc, run, idn = identified[name]
+    for i, a in enumerate("xy"):
+        assert _rel(idn.value(f"lag_{a}"), sc.actuator.lag[i]) < 0.05
+        seen = float(np.max(np.abs(np.diff(run.arrays["applied"][:, i])))) / sc.T
+        assert seen < sc.actuator.rate_limit[i]  # the experiment never reaches the industrial drive's limit
+        assert not idn.rate_reached[a]
+    assert idn.drive()["rate_limit"] == [math.inf, math.inf]
+
+
+def test_a_rate_limit_that_binds_is_measured():
+    sc = crane_scenario("lab")
+    sc = sc.replace(**sensing_chain("industrial", crane=sc.plant))
+    sc = sc.replace(actuator=sc.actuator.replace(rate_limit=[40.0, 40.0]), duration=20.0)
+    run = antisway.simulate(sc, "pd")
+    from antisway.identification.trolley import fit_drive
+
+    fit = fit_drive(np.asarray(run.time), run.arrays["force"][:, 0], run.arrays["applied"][:, 0])
+    assert fit is not None and fit.rate_reached
+    assert fit.rate_limit == pytest.approx(40.0, rel=1e-6)
+    assert fit.lag == pytest.approx(0.02, rel=0.05)
+
+
+def _residual(sc, controller: str):
+    r = antisway.simulate(sc, controller)
+    assert r.success, (controller, r.message)
+    t, q = np.asarray(r.time), np.asarray(r.q)
+    last = t >= t[-1] - 5.0
+    _, _, load = crane_points(q, sc.plant.l1, sc.plant.l2)
+    err = np.hypot(load[last, 0] - sc.goal[0], load[last, 1] - sc.goal[1])
+    return float(np.max(np.abs(q[last, 4:6]))), float(np.max(err))
+
+
+@pytest.mark.parametrize("name", ["overhead_10t", "gantry_40t", "m2_500kg"])
+def test_tde_lqr_designed_from_the_identified_crane_meets_the_targets_on_the_true_crane(identified, name):
+    sc_exp, _, idn = identified[name]
+    crane = idn.crane()
+    true = sc_exp.plant
+    base = crane_scenario(name) if name != "m2_500kg" else crane_scenario("overhead_10t").replace(plant=true, nominal=true)
+    model = sensing_chain("industrial", crane=crane)   # the estimator built on the identified crane
+    drive = sensing_chain("industrial", crane=true)["actuator"]  # the drive the crane has
+    sc = base.replace(nominal=crane, sensors=model["sensors"], estimator=model["estimator"], actuator=drive)
+    assert sc.plant == true and sc.nominal == crane
+    swing, err = _residual(sc, "tde_lqr")
+    assert swing < 1e-3 and err < 0.01, (swing, err)
+
+
+def test_csv_and_parquet_logs_give_the_result_files_estimates(identified, tmp_path):
+    _, run, idn = identified["lab"]
+    frame = run.to_pandas()
+    frame.to_csv(tmp_path / "lab.csv")
+    frame.to_parquet(tmp_path / "lab.parquet")
+    for path in (tmp_path / "lab.csv", tmp_path / "lab.parquet"):
+        got = identify(read_log(path))
+        for key in ("l1", "l2", "f_rx", "M1"):
+            assert got.value(key) == pytest.approx(idn.value(key), rel=1e-3), (path, key)
+
+
+def test_a_log_from_the_speed_alone_is_integrated(identified):
+    _, run, _ = identified["lab"]
+    frame = run.to_pandas()[["xd", "yd", "th1", "th3", "F_x"]].iloc[:500]
+    log = log_from_frame(frame, source="speeds")
+    assert log.position[0, 0] == 0.0
+    assert np.allclose(log.position[:, 0], np.asarray(run.q)[:500, 0] - run.q[0, 0], atol=1e-5)
+    assert np.isnan(log.angles[:, 1]).all() and log.applied is None
+
+
+def test_bad_logs_are_refused_with_the_column_named(tmp_path):
+    import pandas as pd
+
+    t = np.arange(200) * 0.01
+    pd.DataFrame({"t": t, "x": t, "y": t}).drop(columns=["y"]).to_csv(tmp_path / "no_y.csv", index=False)
+    with pytest.raises(LogError, match="y_meas or y"):
+        read_log(tmp_path / "no_y.csv")
+    uneven = t.copy()
+    uneven[50] += 0.003
+    pd.DataFrame({"t": uneven, "x": t, "y": t}).to_csv(tmp_path / "uneven.csv", index=False)
+    with pytest.raises(LogError, match="uniformly sampled"):
+        read_log(tmp_path / "uneven.csv")
+    (tmp_path / "log.txt").write_text("x")
+    with pytest.raises(LogError, match="unknown log format"):
+        read_log(tmp_path / "log.txt")
+    pd.DataFrame({"t": t, "x": t, "y": t}).to_csv(tmp_path / "no_angles.csv", index=False)
+    with pytest.raises(ValueError, match="both angles"):
+        identify(read_log(tmp_path / "no_angles.csv"))
