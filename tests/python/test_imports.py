@@ -19,7 +19,7 @@ import antisway
 ROOT = pathlib.Path(antisway.__file__).parent
 #: Function-local imports are allowed only for these optional or heavy third-party packages (the
 #: animation encoders, Parquet and python-control are optional features).
-LAZY_OK = {"matplotlib", "pandas", "dask", "cmaes", "PIL", "imageio_ffmpeg", "pyarrow", "control"}
+LAZY_OK = {"matplotlib", "pandas", "dask", "cmaes", "PIL", "imageio_ffmpeg", "pyarrow", "control", "scipy"}
 
 
 def module_name(path: pathlib.Path) -> str:

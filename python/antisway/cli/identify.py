@@ -9,8 +9,11 @@ import argparse
 
 from antisway._core import ConfigError
 from antisway.cli._common import check_output_file, fail
+from antisway.identification import identify, read_log
+from antisway.identification.experiment import identification_experiment
 from antisway.io import atomic_write_text
 from antisway.presets import CRANE_PRESETS, crane_scenario
+from antisway.saved import ResultFileError
 from antisway.scenario_file import ScenarioFileError, get_scenario
 
 __all__ = ["add_parser", "main"]
@@ -36,8 +39,6 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
 
 
 def _experiment(args: argparse.Namespace) -> int:
-    from antisway.identification.experiment import identification_experiment
-
     try:
         sc = crane_scenario(args.experiment) if args.experiment in CRANE_PRESETS else get_scenario(args.experiment)
         text = identification_experiment(sc).to_toml()
@@ -75,9 +76,6 @@ def main(args: argparse.Namespace) -> int:
         return fail("identify", exc)
     if args.experiment:
         return _experiment(args)
-    from antisway.identification import identify, read_log
-    from antisway.saved import ResultFileError
-
     try:
         idn = identify(read_log(args.log, g=args.g))
     except (FileNotFoundError, ResultFileError, ValueError) as exc:

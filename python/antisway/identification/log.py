@@ -11,6 +11,7 @@ from typing import Any, Dict, Optional
 import numpy as np
 
 from antisway.io import PathLike
+from antisway.saved import load_result
 
 __all__ = ["ExperimentLog", "LogError", "log_from_result", "read_log"]
 
@@ -183,8 +184,6 @@ def read_log(path: PathLike, g: Optional[float] = None) -> ExperimentLog:
         raise FileNotFoundError(f"no log file {p}")
     ext = os.path.splitext(p)[1].lower()
     if ext == ".npz":
-        from antisway.saved import load_result
-
         log = log_from_result(load_result(p))
         return dataclasses.replace(log, source=p, g=log.g if g is None else float(g))
     import pandas as pd

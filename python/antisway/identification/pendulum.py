@@ -14,7 +14,8 @@ fit: the model is driven by the logged position (first-order hold, exact for a p
 input), its angles compared with the readings at their own times (a held reading counted once)
 minus a reading latency that is fitted too. Its start comes from a linear equation-error fit of
 the same equations weighted by smooth test functions (integration by parts moves every
-derivative onto the test function, so no measured signal is differentiated).
+derivative onto the test function, so no measured signal is differentiated). It needs scipy
+(``pip install antisway[identify]``), imported where it is used.
 """
 
 from __future__ import annotations
@@ -23,7 +24,6 @@ import dataclasses
 from typing import List, Sequence, Tuple
 
 import numpy as np
-from scipy import optimize, signal
 
 __all__ = ["PendulumFit", "Plane", "fit_pendulum", "held_modes"]
 
@@ -37,22 +37,41 @@ _WINDOWS = (1.0, 3.0)
 
 @dataclasses.dataclass(frozen=True)
 class Plane:
-    """One swing plane: the trolley axis and the hook's and the payload's angle in it."""
+    """One swing plane: the trolley axis and the hook's and the payload's angle in it.
+
+    Attributes
+    ----------
+    name : str
+        ``"x"`` (th1, th3) or ``"y"`` (th2, th4).
+    position : numpy.ndarray, shape (n,)
+        Trolley position along the axis [m].
+    hook, payload : numpy.ndarray, shape (n,)
+        Hook and payload angle readings [rad] (NaN: none).
+    """
 
     name: str
-    position: np.ndarray  # (n,) trolley position along the axis [m]
-    hook: np.ndarray      # (n,) hook angle readings [rad] (NaN: none)
-    payload: np.ndarray   # (n,) payload angle readings [rad]
+    position: np.ndarray
+    hook: np.ndarray
+    payload: np.ndarray
 
 
 @dataclasses.dataclass(frozen=True)
 class PendulumFit:
     """The identified pendulum: values, their covariance and the fit's quality.
 
-    ``names`` label ``values`` (``l1``, ``l2``, ``r``, ``latency``, then per plane ``b1_P``,
-    ``b3_P`` and the four initial values); ``cov`` is ``s^2 (J^T J)^-1`` with ``J`` the
-    residuals' Jacobian at the optimum and ``s^2`` their variance (sum of squares over
-    samples minus parameters).
+    Attributes
+    ----------
+    names : tuple of str
+        Labels of ``values``: ``l1``, ``l2``, ``r``, ``latency``, then per plane ``b1_P``,
+        ``b3_P`` and the four initial values.
+    values : numpy.ndarray
+    cov : numpy.ndarray
+        ``s^2 (J^T J)^-1``, ``J`` the residuals' Jacobian at the optimum and ``s^2`` their
+        variance (sum of squares over samples minus parameters).
+    rms : float
+        RMS of the residuals [rad].
+    samples : int
+        Residuals (readings) in the fit.
     """
 
     names: Tuple[str, ...]
@@ -62,16 +81,51 @@ class PendulumFit:
     samples: int
 
     def value(self, name: str) -> float:
+        """The value of one parameter.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        float
+        """
         return float(self.values[self.names.index(name)])
 
     def std(self, name: str) -> float:
+        """The standard deviation of one parameter.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        float
+        """
         i = self.names.index(name)
         return float(np.sqrt(self.cov[i, i]))
 
 
 def held_modes(l1: float, l2: float, r: float, g: float) -> np.ndarray:
-    """The undamped swing frequencies with the trolley's motion as the input [rad/s], slow and
-    fast: the roots of ``(1 - r) l1 l2 w^4 - g (l1 + l2) w^2 + g^2 = 0`` (docs/model.md)."""
+    """The undamped swing frequencies with the trolley's motion as the input: the roots of
+    ``(1 - r) l1 l2 w^4 - g (l1 + l2) w^2 + g^2 = 0`` (docs/model.md).
+
+    Parameters
+    ----------
+    l1, l2 : float
+        Rope lengths [m].
+    r : float
+        The payload's share of the hanging mass, m2 / (m1 + m2).
+    g : float
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray, shape (2,)
+        Slow and fast frequency [rad/s].
+    """
     a, b, c = (1.0 - r) * l1 * l2, g * (l1 + l2), g * g
     disc = np.sqrt(b * b - 4 * a * c)
     return np.sqrt(np.array([(b - disc) / (2 * a), (b + disc) / (2 * a)]))
@@ -93,6 +147,8 @@ def _simulate(A: np.ndarray, B: np.ndarray, h: float, inputs: np.ndarray, s0: np
     E = exp(lam h), a mode follows z+ = E z + b (c0 in_k + c1 in_k+1), c1 = (E - 1 - lam h) /
     (lam^2 h), c0 = (E - 1) / lam - c1, the exact integrals of the linear interpolation. Each mode
     is one first-order filter over the samples (no matrix product over them)."""
+    from scipy import signal
+
     lam, V = np.linalg.eig(A)
     Vi = np.linalg.inv(V)
     b = Vi @ B
@@ -114,6 +170,8 @@ def _simulate(A: np.ndarray, B: np.ndarray, h: float, inputs: np.ndarray, s0: np
 
 def _speed(x: np.ndarray, h: float) -> np.ndarray:
     """The trolley speed from its position: a cubic Savitzky-Golay derivative over 41 samples."""
+    from scipy import signal
+
     win = min(41, (x.size // 2) * 2 - 1)
     return signal.savgol_filter(x, win, 3, deriv=1, delta=h)
 
@@ -187,6 +245,8 @@ def _test_functions(window: float, h: float) -> Tuple[np.ndarray, np.ndarray, np
 
 def _weighted(y: np.ndarray, kernel: np.ndarray, h: float, hop: int) -> np.ndarray:
     """The integral of kernel(tau) y(t0 + tau) over each window start t0 (every hop samples)."""
+    from scipy import signal
+
     return signal.fftconvolve(y, kernel[::-1], mode="valid")[::hop] * h
 
 
@@ -260,6 +320,8 @@ def fit_pendulum(planes: Sequence[Plane], t: np.ndarray, g: float) -> PendulumFi
     """
     if not planes:
         raise ValueError("the pendulum needs both angles of at least one plane (th1 and th3, or th2 and th4)")
+    from scipy import optimize
+
     problem = _Problem(planes, t, g)
     theta0 = _start(problem)
     # l1 = exp(p0), l2 = exp(p1), r = 1 / (1 + exp(-p2)): an unbounded problem for MINPACK's

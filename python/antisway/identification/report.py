@@ -10,14 +10,23 @@ from typing import Any, Dict, List, Mapping, Optional
 import numpy as np
 
 from antisway._core import CraneParams
+from antisway.io import dumps_toml
 
 __all__ = ["Estimate", "Identification"]
 
 
 @dataclasses.dataclass(frozen=True)
 class Estimate:
-    """One identified quantity: ``value`` +- ``std`` (one standard deviation) in ``unit``,
-    ``method`` says how both were computed."""
+    """One identified quantity.
+
+    Attributes
+    ----------
+    value, std : float
+        The estimate and one standard deviation.
+    unit : str
+    method : str
+        How both were computed.
+    """
 
     value: float
     std: float
@@ -85,6 +94,23 @@ class Identification:
     @classmethod
     def assemble(cls, log: Any, fit: Any, est: Dict[str, Estimate], balance: Mapping[str, Any],
                  drives: Mapping[str, Any]) -> "Identification":
+        """Gather the fits into estimates (the classmethod :func:`~antisway.identification.identify` calls).
+
+        Parameters
+        ----------
+        log : ExperimentLog
+        fit : PendulumFit
+        est : dict
+            The pendulum's estimates.
+        balance : mapping
+            Axis -> ForceBalance.
+        drives : mapping
+            Axis -> DriveFit.
+
+        Returns
+        -------
+        Identification
+        """
         est = dict(est)
         est.update(_balance_estimates(balance, log.g))
         notes = [f"eps_x, eps_y (the Coulomb friction's velocity scale) are not identified: {0.01} m/s assumed"]
@@ -104,10 +130,27 @@ class Identification:
                    log.position[-1].copy(), reached, _move_time(log.t, log.position))
 
     def value(self, name: str) -> float:
+        """The value of one estimate.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        float
+        """
         return self.estimates[name].value
 
     def crane(self) -> CraneParams:
-        """The identified crane (``eps`` and the viscous ``d_x``, ``d_y`` at their defaults)."""
+        """The identified crane.
+
+        Returns
+        -------
+        CraneParams
+            ``eps`` and the viscous ``d_x``, ``d_y`` at their defaults; negative friction or
+            damping estimates as 0.
+        """
         keys = ("M1", "M2", "m1", "m2", "l1", "l2", "f_rx", "k_rx", "f_ry", "k_ry", "d_1", "d_2", "d_3", "d_4")
         vals = {k: self.value(k) for k in keys}
         for k in ("f_rx", "k_rx", "f_ry", "k_ry", "d_1", "d_2", "d_3", "d_4"):
@@ -115,22 +158,45 @@ class Identification:
         return CraneParams(g=self.g, **vals)
 
     def drive(self) -> Dict[str, List[float]]:
-        """The ``[actuator]`` keys identified: ``lag`` and ``rate_limit`` per axis (inf: not reached)."""
+        """The ``[actuator]`` keys identified.
+
+        Returns
+        -------
+        dict
+            ``lag`` and ``rate_limit`` per axis (inf: not reached); empty without both drives.
+        """
         if "lag_x" not in self.estimates or "lag_y" not in self.estimates:
             return {}
         rate = [self.value(f"rate_limit_{a}") if self.rate_reached.get(a) else math.inf for a in "xy"]
         return {"lag": [max(self.value(f"lag_{a}"), 0.0) for a in "xy"], "rate_limit": rate}
 
     def table(self) -> str:
-        """The estimates as a text table: name, value, standard deviation, unit, method."""
+        """The estimates as a text table.
+
+        Returns
+        -------
+        str
+            Name, value, standard deviation, unit and method per row, then the notes.
+        """
         rows = [f"{'quantity':<14} {'value':>14} {'std':>12}  unit        method"]
         for k, e in self.estimates.items():
             rows.append(f"{k:<14} {e.value:>14.6g} {e.std:>12.3g}  {e.unit:<11} {e.method}")
         return "\n".join(rows + [f"note: {n}" for n in self.notes])
 
     def scenario_doc(self, name: str = "identified") -> Dict[str, Any]:
-        """The scenario file's document: ``[plant]`` and ``[nominal]`` (and ``[actuator]`` when
-        the drive is identified), the log's period, duration and move."""
+        """The scenario file's document.
+
+        Parameters
+        ----------
+        name : str, optional
+            The scenario's name.
+
+        Returns
+        -------
+        dict
+            ``[plant]`` and ``[nominal]`` (and ``[actuator]`` when the drive is identified), the
+            log's period, duration and move.
+        """
         travel = self.goal - self.start
         crane = {k: float(v) for k, v in self.crane().to_dict().items()}
         # the nominal too: the controllers are designed from it
@@ -148,10 +214,20 @@ class Identification:
 
 
     def scenario_toml(self, name: str = "identified", source: str = "a log") -> str:
-        """The scenario file (:meth:`scenario_doc`), each estimate with its standard deviation in
-        the comments at its head."""
-        from antisway.io import dumps_toml
+        """The scenario file, each estimate with its standard deviation in its head's comments.
 
+        Parameters
+        ----------
+        name : str, optional
+            The scenario's name.
+        source : str, optional
+            The log, for the head.
+
+        Returns
+        -------
+        str
+            TOML text (:meth:`scenario_doc`).
+        """
         head = [f"antisway identify {source}: the crane identified from the log (docs/commissioning.md)",
                 "estimate +- one standard deviation, and how it was computed:"]
         head += [f"  {k} = {e.value:.6g} +- {e.std:.3g} {e.unit}: {e.method}" for k, e in self.estimates.items()]

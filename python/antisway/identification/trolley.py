@@ -19,7 +19,6 @@ import dataclasses
 from typing import Optional, Tuple
 
 import numpy as np
-from scipy import optimize, signal
 
 from antisway.identification.pendulum import _readings, _speed, _test_functions, _weighted
 
@@ -35,7 +34,16 @@ _GROUPS = 10
 
 @dataclasses.dataclass(frozen=True)
 class ForceBalance:
-    """``[M, W, f, k]`` of one axis and their jackknife covariance."""
+    """The force balance of one axis.
+
+    Attributes
+    ----------
+    values : numpy.ndarray, shape (4,)
+        ``[M, W, f, k]``: trolley mass [kg], hanging weight [N], Coulomb level [N], quadratic
+        coefficient [N s^2/m^2].
+    cov : numpy.ndarray, shape (4, 4)
+        Their delete-one-group jackknife covariance.
+    """
 
     values: np.ndarray
     cov: np.ndarray
@@ -43,10 +51,17 @@ class ForceBalance:
 
 @dataclasses.dataclass(frozen=True)
 class DriveFit:
-    """The drive of one axis: its lag [s] and rate limit [N/s] with standard deviations.
+    """The drive of one axis.
 
-    ``rate_reached`` says whether the rate limit bound in the log; if not, ``rate_limit`` is
-    the largest rate seen (a lower bound) and the scenario keeps the drive unlimited.
+    Attributes
+    ----------
+    lag, lag_std : float
+        Time constant [s] and its standard deviation.
+    rate_limit, rate_std : float
+        Rate limit [N/s] and its standard deviation; if it did not bind, the largest rate seen
+        (a lower bound) and NaN.
+    rate_reached : bool
+        Whether the rate limit bound in the log.
     """
 
     lag: float
@@ -103,6 +118,8 @@ def fit_force_balance(t: np.ndarray, position: np.ndarray, hook: np.ndarray, for
 
 def lagged(command: np.ndarray, lag: float, h: float) -> np.ndarray:
     """The command through a first-order lag of time constant ``lag`` (exact for a held input)."""
+    from scipy import signal
+
     if lag <= 0.0:
         return command.copy()
     a = np.exp(-h / lag)
@@ -113,6 +130,8 @@ def fit_lag_from_response(t: np.ndarray, position: np.ndarray, hook: np.ndarray,
                           latency: float) -> float:
     """The drive's lag when only its command is logged: the lag whose lagged command best fits
     the force balance (a one-dimensional search over 0 .. 0.5 s)."""
+    from scipy import optimize
+
     h = float(t[1] - t[0])
 
     def cost(lag: float) -> float:
