@@ -15,6 +15,9 @@ from antisway import crane_scenario, sensing_chain
 from antisway._core import CraneParams, swing_modes, with_scaled_losses
 from antisway.identification import LogError, identify, log_from_frame, log_from_result, read_log
 from antisway.identification.experiment import identification_experiment
+from antisway.identification.log import ExperimentLog
+from antisway.identification.pendulum import held_modes
+from antisway.identification.report import Estimate
 from antisway.kinematics import crane_points
 
 
@@ -157,3 +160,17 @@ def test_bad_logs_are_refused_with_the_column_named(tmp_path):
     pd.DataFrame({"t": t, "x": t, "y": t}).to_csv(tmp_path / "no_angles.csv", index=False)
     with pytest.raises(ValueError, match="both angles"):
         identify(read_log(tmp_path / "no_angles.csv"))
+
+
+def test_held_modes_are_the_undamped_swing_modes_of_the_crane():
+    p = CraneParams(m1=200.0, m2=5000.0, l1=8.0, l2=1.0, d_1=0.0, d_2=0.0, d_3=0.0, d_4=0.0)
+    want = swing_modes(p)[0, :, 0]
+    assert held_modes(p.l1, p.l2, p.m2 / (p.m1 + p.m2), p.g) == pytest.approx(want, rel=1e-9)
+
+
+def test_the_log_and_the_estimates_are_plain_records(identified):
+    _, run, idn = identified["lab"]
+    log = log_from_result(run)
+    assert isinstance(log, ExperimentLog) and log.T == pytest.approx(0.002) and log.angles.shape[1] == 4
+    assert all(isinstance(e, Estimate) for e in idn.estimates.values())
+    assert "l1" in idn.table() and "note:" in idn.table()
