@@ -84,8 +84,12 @@ cmake --build "$tmp/shared" -j "$jobs"
 cmake --install "$tmp/shared" --prefix "$tmp/shared_prefix"
 so="$(find "$tmp/shared_prefix" -name 'libantisway.so.0.2' -print -quit)"
 [[ -n "$so" ]] || { echo "check_install: libantisway.so.0.2 (SONAME) not installed" >&2; exit 1; }
-nm -D --defined-only "$so" | grep -q ' T as_controller_update$' || { echo "check_install: as_controller_update not exported" >&2; exit 1; }
-if nm -DC --defined-only "$so" | grep -q 'AnyConfig'; then echo "check_install: internal symbols are exported" >&2; exit 1; fi
+# The symbol lists go through files: `nm | grep -q` under pipefail fails when grep stops reading
+# at its first match and nm, still writing a long table, dies of SIGPIPE.
+nm -D --defined-only "$so" > "$tmp/symbols.txt"
+nm -DC --defined-only "$so" > "$tmp/symbols_demangled.txt"
+grep -q ' T as_controller_update$' "$tmp/symbols.txt" || { echo "check_install: as_controller_update not exported" >&2; exit 1; }
+if grep -q 'AnyConfig' "$tmp/symbols_demangled.txt"; then echo "check_install: internal symbols are exported" >&2; exit 1; fi
 spc="$(dirname "$(find "$tmp/shared_prefix" -name antisway.pc -print -quit)")"
 # shellcheck disable=SC2046
 gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2 examples/c_host/main.c -o "$tmp/c_host_shared" \
@@ -96,6 +100,7 @@ cmake -S examples/rt_host -B "$tmp/rt_shared" -G Ninja -DCMAKE_BUILD_TYPE=Releas
       -DCMAKE_PREFIX_PATH="$tmp/shared_prefix" \
       -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
 cmake --build "$tmp/rt_shared" -j "$jobs"
-ldd "$tmp/rt_shared/rt_host" | grep -q "libantisway.so.0.2" || { echo "check_install: rt_host is not linked to the shared library" >&2; exit 1; }
+ldd "$tmp/rt_shared/rt_host" > "$tmp/rt_host_ldd.txt"
+grep -q "libantisway.so.0.2" "$tmp/rt_host_ldd.txt" || { echo "check_install: rt_host is not linked to the shared library" >&2; exit 1; }
 "$tmp/rt_shared/rt_host" --duration 1 --second-goal-at 0.5
 echo "check_install: OK"
