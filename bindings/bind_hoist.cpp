@@ -1,13 +1,16 @@
 // Bindings of the crane with a hoist: HoistParams, the 7-DOF dynamics functions (hoist_*; the
 // Python module antisway.hoist gives them their short names), HoistDriveConfig, its presets and
-// HoistDrive.
+// HoistDrive, and the rope-length reference (HoistLimits, HoistReference).
 #include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
+#include "antisway/control/hoist_reference.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_dynamics.hpp"
 #include "convert.hpp"
@@ -214,12 +217,144 @@ void bind_hoist_drive(py::module_& m) {
       .def_property_readonly("config", &HoistDrive::config, "The drive's configuration (HoistDriveConfig).");
 }
 
+constexpr const char* kHoistReferenceDoc = R"doc(The rope-length reference: the hoist's motion plan, independent of the trolley's.
+
+It holds a rope length, plans a quintic from the current length, speed and acceleration to a
+goal length at rest (set_goal), or follows a jog speed (set_velocity) that changes with at most
+max_hoist_acceleration and brakes to rest at the rope limit ahead. Every command starts from
+the current motion, so length, speed and acceleration stay continuous; its start time and
+duration are its own, so hoisting may overlap the travel. A refused command leaves the plan as
+it was and says why (HoistReferenceResult); a goal outside [min_rope_length, max_rope_length]
+is refused, never clipped.
+
+Parameters
+----------
+hoist : HoistParams
+    The hoist; its min_rope_length and max_rope_length bound every goal and jog.
+limits : HoistLimits, optional
+    max_hoist_velocity and max_hoist_acceleration (default HoistLimits(): unlimited, so every
+    move needs a duration and a jog is refused).
+
+Raises
+------
+ValueError
+    If hoist is not a HoistParams or limits not a HoistLimits.
+ConfigError
+    If hoist is invalid.
+)doc";
+constexpr const char* kHoistResultDoc = R"doc(
+Returns
+-------
+HoistReferenceResult
+    OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
+    OUT_OF_RANGE when it was refused (the plan is then unchanged).
+)doc";
+constexpr const char* kHoistSetGoalDoc = R"doc(Plan a quintic to rest at `rope_length` from the reference's state at time t.
+
+Parameters
+----------
+rope_length : float
+    Goal [m], in [min_rope_length, max_rope_length] (outside, OUT_OF_RANGE).
+t : float
+    Time the move starts [s] (at or after the latest sample time).
+duration : float, optional
+    [s], > 0; None (the default) derives the shortest within the limits.
+)doc";
+constexpr const char* kHoistJogDoc = R"doc(Jog the hoist at `rate` from time t on.
+
+The speed changes as a cubic in time with the acceleration at most max_hoist_acceleration,
+is held, and brakes to rest at the rope limit ahead. A rate beyond max_hoist_velocity is
+commanded at it (LIMITED); a jog into a limit with no room to reach its speed becomes a move to
+the limit (LIMITED).
+
+Parameters
+----------
+rate : float
+    Rope speed [m/s], positive lowers, |rate| <= 100.
+t : float
+    Time the jog starts [s].
+)doc";
+
+void bind_hoist_reference_types(py::module_& m) {
+  bind_fields<HoistLimits>(m, {[] { return HoistLimits{}; },
+                               "inf means unlimited. A hoist move whose duration is derived needs a finite velocity\n"
+                               "or acceleration limit; a hoist jog needs a finite acceleration limit."});
+  py::native_enum<HoistReferenceResult>(m, "HoistReferenceResult", "enum.IntEnum",
+                                        "Outcome of a HoistReference command (OK and LIMITED took effect).")
+      .value("OK", HoistReferenceResult::kOk, "Took effect.")
+      .value("LIMITED", HoistReferenceResult::kLimited,
+             "Took effect, but a limit is not met (a given duration too short, a jog beyond max_hoist_velocity, a "
+             "jog with no room before the rope limit).")
+      .value("NON_FINITE", HoistReferenceResult::kNonFinite, "NaN or infinity in the length, rate or time: refused.")
+      .value("BAD_DURATION", HoistReferenceResult::kBadDuration, "A given duration is not > 0 and finite: refused.")
+      .value("NO_LIMITS", HoistReferenceResult::kNoLimits,
+             "A duration to derive, or a jog, without the finite limits it needs: refused.")
+      .value("OUT_OF_RANGE", HoistReferenceResult::kOutOfRange,
+             "A rope length outside [min_rope_length, max_rope_length] or a rate beyond 100 m/s: refused.")
+      .finalize();
+  py::class_<HoistSample>(m, "HoistSample", "The rope-length reference at one instant, immutable.")
+      .def_readonly("length", &HoistSample::length, "Rope length [m].")
+      .def_readonly("rate", &HoistSample::rate, "Rope speed [m/s] (positive lowers).")
+      .def_readonly("acc", &HoistSample::acc, "Rope acceleration [m/s^2].")
+      .def("__repr__", [](const HoistSample& r) {
+        return "HoistSample(length=" + format_value(r.length) + ", rate=" + format_value(r.rate) +
+               ", acc=" + format_value(r.acc) + ")";
+      });
+}
+
+double hoist_time(const py::object& t, const std::string& where) {
+  const double v = py_convert::real_arg(t, where);
+  if (!std::isfinite(v)) throw py::value_error(where + " must be finite, got " + std::string(py::repr(t)));
+  return v;
+}
+
+void bind_hoist_reference(py::module_& m) {
+  py::class_<HoistReference>(m, "HoistReference", kHoistReferenceDoc)
+      .def(py::init([](const py::object& hoist, const py::object& limits) {
+        return HoistReference(
+            py_convert::instance_arg<HoistParams>(hoist, "HoistReference: hoist", "a HoistParams"),
+            limits.is_none() ? HoistLimits{}
+                             : py_convert::instance_arg<HoistLimits>(limits, "HoistReference: limits", "a HoistLimits"));
+      }), py::arg("hoist"), py::arg("limits") = py::none())
+      .def("reset", [](HoistReference& r, const py::object& length, const py::object& t) {
+        const double l = py_convert::real_arg(length, "HoistReference.reset: length");
+        if (r.reset(l, hoist_time(t, "HoistReference.reset: t")) != HoistReferenceResult::kOk)
+          throw py::value_error("HoistReference.reset: length must be finite and in [min_rope_length, "
+                                "max_rope_length], got " + std::string(py::repr(length)));
+      }, py::arg("length"), py::arg("t"),
+         "Hold `length` [m] at rest from time t on.\n\nParameters\n----------\nlength : float\n"
+         "    [m], in [min_rope_length, max_rope_length].\nt : float\n    Time [s], finite.\n\n"
+         "Raises\n------\nValueError\n    If length is outside the rope range or not finite, or t not finite.")
+      .def("set_goal", [](HoistReference& r, const py::object& goal, const py::object& t, const py::object& duration) {
+        const double d = duration.is_none() ? std::numeric_limits<double>::quiet_NaN()
+                                            : py_convert::real_arg(duration, "HoistReference.set_goal: duration");
+        return r.set_goal(py_convert::real_arg(goal, "HoistReference.set_goal: rope_length"),
+                          py_convert::real_arg(t, "HoistReference.set_goal: t"), d);
+      }, py::arg("rope_length"), py::arg("t"), py::arg("duration") = py::none(),
+         (std::string(kHoistSetGoalDoc) + kHoistResultDoc).c_str())
+      .def("set_velocity", [](HoistReference& r, const py::object& rate, const py::object& t) {
+        return r.set_velocity(py_convert::real_arg(rate, "HoistReference.set_velocity: rate"),
+                              py_convert::real_arg(t, "HoistReference.set_velocity: t"));
+      }, py::arg("rate"), py::arg("t"), (std::string(kHoistJogDoc) + kHoistResultDoc).c_str())
+      .def("sample", [](HoistReference& r, const py::object& t) { return r.sample(hoist_time(t, "HoistReference.sample: t")); },
+           py::arg("t"), "Return the reference at time t (non-decreasing; an earlier t returns the latest state).\n\n"
+           "Parameters\n----------\nt : float\n    Time [s], finite.\n\nReturns\n-------\nHoistSample")
+      .def_property_readonly("mode", [](const HoistReference& r) {
+        return std::string(r.mode() == ReferenceMode::kMove ? "move" : r.mode() == ReferenceMode::kJog ? "jog" : "hold");
+      }, "'hold', 'move' or 'jog'.")
+      .def_property_readonly("move_end", &HoistReference::move_end,
+                             "When the current move ends [s]; -inf when holding, +inf when jogging.")
+      .def_property_readonly("limits", &HoistReference::limits, "The limits (HoistLimits).");
+}
+
 }  // namespace
 
 void bind_hoist(py::module_& m) {
   bind_hoist_configs(m);
   bind_hoist_dynamics(m);
   bind_hoist_drive(m);
+  bind_hoist_reference_types(m);
+  bind_hoist_reference(m);
 }
 
 }  // namespace antisway::bindings

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistParams', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -5276,6 +5276,313 @@ class HoistDrive:
     def slip_steps(self) -> int:
         """
         RK4 steps in which the brake slipped.
+        """
+class HoistLimits:
+    """
+    Limits of the rope-length reference (+inf: unlimited).
+    
+    inf means unlimited. A hoist move whose duration is derived needs a finite velocity
+    or acceleration limit; a hoist jog needs a finite acceleration limit.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    max_hoist_velocity : float, optional
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed);
+        default: inf.
+    max_hoist_acceleration : float, optional
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf
+        allowed); default: inf.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistLimits:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistLimits
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> HoistLimits:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistLimits
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def max_hoist_acceleration(self) -> float:
+        """
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def max_hoist_velocity(self) -> float:
+        """
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed); default: inf.
+        """
+class HoistReferenceResult(enum.IntEnum):
+    """
+    Outcome of a HoistReference command (OK and LIMITED took effect).
+    """
+    BAD_DURATION: typing.ClassVar[HoistReferenceResult]
+    LIMITED: typing.ClassVar[HoistReferenceResult]
+    NON_FINITE: typing.ClassVar[HoistReferenceResult]
+    NO_LIMITS: typing.ClassVar[HoistReferenceResult]
+    OK: typing.ClassVar[HoistReferenceResult]
+    OUT_OF_RANGE: typing.ClassVar[HoistReferenceResult]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class HoistSample:
+    """
+    The rope-length reference at one instant, immutable.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def acc(self) -> float:
+        """
+        Rope acceleration [m/s^2].
+        """
+    @property
+    def length(self) -> float:
+        """
+        Rope length [m].
+        """
+    @property
+    def rate(self) -> float:
+        """
+        Rope speed [m/s] (positive lowers).
+        """
+class HoistReference:
+    """
+    The rope-length reference: the hoist's motion plan, independent of the trolley's.
+    
+    It holds a rope length, plans a quintic from the current length, speed and acceleration to a
+    goal length at rest (set_goal), or follows a jog speed (set_velocity) that changes with at most
+    max_hoist_acceleration and brakes to rest at the rope limit ahead. Every command starts from
+    the current motion, so length, speed and acceleration stay continuous; its start time and
+    duration are its own, so hoisting may overlap the travel. A refused command leaves the plan as
+    it was and says why (HoistReferenceResult); a goal outside [min_rope_length, max_rope_length]
+    is refused, never clipped.
+    
+    Parameters
+    ----------
+    hoist : HoistParams
+        The hoist; its min_rope_length and max_rope_length bound every goal and jog.
+    limits : HoistLimits, optional
+        max_hoist_velocity and max_hoist_acceleration (default HoistLimits(): unlimited, so every
+        move needs a duration and a jog is refused).
+    
+    Raises
+    ------
+    ValueError
+        If hoist is not a HoistParams or limits not a HoistLimits.
+    ConfigError
+        If hoist is invalid.
+    """
+    def __init__(self, hoist: typing.Any, limits: typing.Any = None) -> None:
+        ...
+    def reset(self, length: typing.Any, t: typing.Any) -> None:
+        """
+        Hold `length` [m] at rest from time t on.
+        
+        Parameters
+        ----------
+        length : float
+            [m], in [min_rope_length, max_rope_length].
+        t : float
+            Time [s], finite.
+        
+        Raises
+        ------
+        ValueError
+            If length is outside the rope range or not finite, or t not finite.
+        """
+    def sample(self, t: typing.Any) -> HoistSample:
+        """
+        Return the reference at time t (non-decreasing; an earlier t returns the latest state).
+        
+        Parameters
+        ----------
+        t : float
+            Time [s], finite.
+        
+        Returns
+        -------
+        HoistSample
+        """
+    def set_goal(self, rope_length: typing.Any, t: typing.Any, duration: typing.Any = None) -> HoistReferenceResult:
+        """
+        Plan a quintic to rest at `rope_length` from the reference's state at time t.
+        
+        Parameters
+        ----------
+        rope_length : float
+            Goal [m], in [min_rope_length, max_rope_length] (outside, OUT_OF_RANGE).
+        t : float
+            Time the move starts [s] (at or after the latest sample time).
+        duration : float, optional
+            [s], > 0; None (the default) derives the shortest within the limits.
+        
+        Returns
+        -------
+        HoistReferenceResult
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
+            OUT_OF_RANGE when it was refused (the plan is then unchanged).
+        """
+    def set_velocity(self, rate: typing.Any, t: typing.Any) -> HoistReferenceResult:
+        """
+        Jog the hoist at `rate` from time t on.
+        
+        The speed changes as a cubic in time with the acceleration at most max_hoist_acceleration,
+        is held, and brakes to rest at the rope limit ahead. A rate beyond max_hoist_velocity is
+        commanded at it (LIMITED); a jog into a limit with no room to reach its speed becomes a move to
+        the limit (LIMITED).
+        
+        Parameters
+        ----------
+        rate : float
+            Rope speed [m/s], positive lowers, |rate| <= 100.
+        t : float
+            Time the jog starts [s].
+        
+        Returns
+        -------
+        HoistReferenceResult
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
+            OUT_OF_RANGE when it was refused (the plan is then unchanged).
+        """
+    @property
+    def limits(self) -> HoistLimits:
+        """
+        The limits (HoistLimits).
+        """
+    @property
+    def mode(self) -> str:
+        """
+        'hold', 'move' or 'jog'.
+        """
+    @property
+    def move_end(self) -> float:
+        """
+        When the current move ends [s]; -inf when holding, +inf when jogging.
         """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """

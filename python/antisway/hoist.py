@@ -17,6 +17,10 @@ docs/hoisting.md.
 The hoist drive: :class:`HoistDriveConfig` (force or speed command, lag, rate and force limits,
 speed limit, the holding brake), its presets :func:`drive_preset` and :func:`crane_drive_preset`,
 and :class:`HoistDrive`, the drive itself, stepped once per RK4 step of the plant.
+
+The rope-length reference: :class:`HoistReference` plans the hoist's motion (a quintic to a goal
+length at rest within :class:`HoistLimits`, or a jog), independent of the trolley's
+:class:`~antisway.OnlineReference`; :func:`profile` samples it over an array of times.
 """
 
 from __future__ import annotations
@@ -31,7 +35,11 @@ from antisway._core import (
     CraneParams,
     HoistDrive,
     HoistDriveConfig,
+    HoistLimits,
     HoistParams,
+    HoistReference,
+    HoistReferenceResult,
+    HoistSample,
     crane_hoist_drive_preset,
     hoist_coriolis,
     hoist_drive_preset,
@@ -47,7 +55,11 @@ __all__ = [
     "BrakeState",
     "HoistDrive",
     "HoistDriveConfig",
+    "HoistLimits",
     "HoistParams",
+    "HoistReference",
+    "HoistReferenceResult",
+    "HoistSample",
     "coriolis",
     "crane_drive_preset",
     "drive_preset",
@@ -55,6 +67,7 @@ __all__ = [
     "forward_dynamics",
     "gravity",
     "mass_matrix",
+    "profile",
     "resistance",
     "total_energy",
 ]
@@ -232,3 +245,35 @@ def drive_preset_names() -> List[str]:
     list of str
     """
     return list(hoist_drive_preset_names())
+
+
+def profile(reference: HoistReference, times: ArrayLike) -> np.ndarray:
+    """Sample a rope-length reference at each of `times`, in order.
+
+    Sampling advances the reference (its time only moves forward), as the control loop would.
+
+    Parameters
+    ----------
+    reference : HoistReference
+        The reference, with its goal or jog already commanded.
+    times : array_like, shape (n,)
+        Non-decreasing, finite times [s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        Per time: rope length [m], rate [m/s] (positive lowers), acceleration [m/s^2].
+
+    Raises
+    ------
+    ValueError
+        If times is not one-dimensional, not finite or decreasing.
+    """
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0.0):
+        raise ValueError("profile: times must be a one-dimensional array of finite, non-decreasing times")
+    out = np.empty((t.size, 3))
+    for k, tk in enumerate(t):
+        r = reference.sample(float(tk))
+        out[k] = (r.length, r.rate, r.acc)
+    return out

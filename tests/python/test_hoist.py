@@ -263,3 +263,45 @@ def test_drive_presets_and_a_step():
         hoist.HoistDriveConfig(lag=5.0)
     with pytest.raises(ValueError, match="HoistDrive: substeps must be an integer"):
         hoist.HoistDrive(lab, 0.002, 0)
+
+
+def _lab_reference():
+    h = hoist.HoistParams(min_rope_length=0.3, max_rope_length=1.6)
+    ref = hoist.HoistReference(h, hoist.HoistLimits(max_hoist_velocity=0.08, max_hoist_acceleration=0.1))
+    ref.reset(0.6, 0.0)
+    return ref
+
+
+def test_hoist_reference_lowers_within_the_limits_and_replans_continuously():
+    ref = _lab_reference()
+    assert ref.set_goal(1.4, 0.0) == hoist.HoistReferenceResult.OK
+    assert ref.move_end == pytest.approx(1.875 * 0.8 / 0.08)  # the speed limit sets the duration
+    first = hoist.profile(ref, np.arange(0.0, 5.0, 1e-3))
+    before = ref.sample(5.0)
+    assert ref.set_goal(0.9, 5.0) in (hoist.HoistReferenceResult.OK, hoist.HoistReferenceResult.LIMITED)
+    after = ref.sample(5.0)
+    assert (after.length, after.rate, after.acc) == pytest.approx((before.length, before.rate, before.acc), abs=1e-12)
+    rest = hoist.profile(ref, np.arange(5.0, 40.0, 1e-3))
+    path = np.vstack([first, rest])
+    assert np.max(np.abs(path[:, 1])) <= 0.08 * (1 + 1e-9)
+    assert np.max(np.abs(path[:, 2])) <= 0.1 * (1 + 1e-9)
+    assert np.max(np.abs(np.diff(path[:, 2]))) < 1e-3  # no step in the acceleration
+    assert rest[-1] == pytest.approx([0.9, 0.0, 0.0], abs=1e-12)
+    assert ref.mode == "hold"
+
+
+def test_hoist_reference_refuses_goals_outside_the_rope_range_and_jogs_to_the_limit():
+    ref = _lab_reference()
+    assert ref.set_goal(1.7, 0.0) == hoist.HoistReferenceResult.OUT_OF_RANGE
+    assert ref.set_goal(0.2, 0.0) == hoist.HoistReferenceResult.OUT_OF_RANGE
+    assert ref.mode == "hold"
+    with pytest.raises(ValueError, match=r"HoistReference.reset: length must be .*\[min_rope_length"):
+        ref.reset(5.0, 0.0)
+    assert ref.set_velocity(0.05, 0.0) == hoist.HoistReferenceResult.OK
+    path = hoist.profile(ref, np.arange(0.0, 40.0, 1e-2))
+    assert path[:, 0].max() <= 1.6 + 1e-12
+    assert path[-1] == pytest.approx([1.6, 0.0, 0.0], abs=1e-12)
+    with pytest.raises(antisway.ConfigError, match="HoistLimits.max_hoist_velocity"):
+        hoist.HoistLimits(max_hoist_velocity=-1.0)
+    unlimited = hoist.HoistReference(hoist.HoistParams())
+    assert unlimited.set_velocity(0.1, 0.0) == hoist.HoistReferenceResult.NO_LIMITS
