@@ -246,8 +246,8 @@ constexpr const char* kHoistResultDoc = R"doc(
 Returns
 -------
 HoistReferenceResult
-    OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
-    OUT_OF_RANGE when it was refused (the plan is then unchanged).
+    OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
+    OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
 )doc";
 constexpr const char* kHoistSetGoalDoc = R"doc(Plan a quintic to rest at `rope_length` from the reference's state at time t.
 
@@ -291,6 +291,8 @@ void bind_hoist_reference_types(py::module_& m) {
              "A duration to derive, or a jog, without the finite limits it needs: refused.")
       .value("OUT_OF_RANGE", HoistReferenceResult::kOutOfRange,
              "A rope length outside [min_rope_length, max_rope_length] or a rate beyond 100 m/s: refused.")
+      .value("LEAVES_RANGE", HoistReferenceResult::kLeavesRange,
+             "From the current motion the plan would pass a rope-length limit on its way: refused.")
       .finalize();
   py::class_<HoistSample>(m, "HoistSample", "The rope-length reference at one instant, immutable.")
       .def_readonly("length", &HoistSample::length, "Rope length [m].")

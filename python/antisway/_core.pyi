@@ -5439,6 +5439,7 @@ class HoistReferenceResult(enum.IntEnum):
     Outcome of a HoistReference command (OK and LIMITED took effect).
     """
     BAD_DURATION: typing.ClassVar[HoistReferenceResult]
+    LEAVES_RANGE: typing.ClassVar[HoistReferenceResult]
     LIMITED: typing.ClassVar[HoistReferenceResult]
     NON_FINITE: typing.ClassVar[HoistReferenceResult]
     NO_LIMITS: typing.ClassVar[HoistReferenceResult]
@@ -5544,8 +5545,8 @@ class HoistReference:
         Returns
         -------
         HoistReferenceResult
-            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
-            OUT_OF_RANGE when it was refused (the plan is then unchanged).
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
+            OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
         """
     def set_velocity(self, rate: typing.Any, t: typing.Any) -> HoistReferenceResult:
         """
@@ -5566,8 +5567,8 @@ class HoistReference:
         Returns
         -------
         HoistReferenceResult
-            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
-            OUT_OF_RANGE when it was refused (the plan is then unchanged).
+            OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
+            OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
         """
     @property
     def limits(self) -> HoistLimits:

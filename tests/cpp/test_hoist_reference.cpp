@@ -186,8 +186,55 @@ TEST(HoistReference, RefusesWhatItCannotDoAndKeepsThePlan) {
   EXPECT_EQ(unlimited.set_goal(1.0, 0.0), HoistReferenceResult::kNoLimits);
   EXPECT_EQ(unlimited.set_velocity(0.1, 0.0), HoistReferenceResult::kNoLimits);
   EXPECT_EQ(unlimited.set_goal(1.0, 0.0, 4.0), HoistReferenceResult::kOk);
+  EXPECT_STREQ(to_string(HoistReferenceResult::kLeavesRange),
+               "refused: from the current motion the plan would pass a rope-length limit");
   EXPECT_STREQ(to_string(HoistReferenceResult::kOutOfRange),
                "refused: rope length outside [min_rope_length, max_rope_length] or hoist speed beyond 100 m/s");
+}
+
+// A command late in a jog toward max_rope_length, given to the reference and to a twin whose
+// rope range is wide: refused as leaving the range exactly when the twin's plan passes 1.6 m,
+// and otherwise the same motion as the twin's.
+TEST(HoistReference, PlansThatWouldPassARopeLimitAreRefusedAndTheJogGoesOn) {
+  HoistParams wide;
+  wide.min_rope_length = 0.05;
+  wide.max_rope_length = 100.0;
+  HoistLimits limits;
+  limits.max_hoist_velocity = kVmax;
+  limits.max_hoist_acceleration = kAmax;
+  int refused = 0, accepted = 0;
+  for (int kind = 0; kind < 4; ++kind) {
+    for (double tc = 10.0; tc < 12.45; tc += 0.1) {
+      HoistReference ref = make_reference(), twin(wide, limits);
+      twin.reset(0.6, 0.0);
+      ref.set_velocity(kVmax, 0.0);
+      twin.set_velocity(kVmax, 0.0);
+      auto command = [&](HoistReference& r) {
+        return kind == 0 ? r.set_goal(1.0, tc) : kind == 1 ? r.set_goal(1.6, tc)
+                         : kind == 2 ? r.set_velocity(-kVmax, tc) : r.set_velocity(0.0, tc);
+      };
+      const HoistReferenceResult result = command(ref);
+      ASSERT_NE(command(twin), HoistReferenceResult::kLeavesRange);
+      double twin_max = 0.0, gap = 0.0;
+      for (double t = tc; t < tc + 12.0; t += kDt) {
+        const double a = ref.sample(t).length, b = twin.sample(t).length;
+        twin_max = std::max(twin_max, b);
+        gap = std::max(gap, std::abs(a - b));
+        EXPECT_LE(a, 1.6 + 1e-12);
+      }
+      if (result == HoistReferenceResult::kLeavesRange) {
+        ++refused;
+        EXPECT_GT(twin_max, 1.6 - 1e-6) << "kind " << kind << ", t " << tc;
+        EXPECT_NEAR(ref.sample(tc + 30.0).length, 1.6, 1e-12);  // the jog braked at the limit
+      } else {
+        ++accepted;
+        EXPECT_LE(twin_max, 1.6 + 1e-9) << "kind " << kind << ", t " << tc;
+        EXPECT_LE(gap, 1e-12) << "kind " << kind << ", t " << tc;
+      }
+    }
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(accepted, 0);
 }
 
 TEST(HoistReference, BadConfigurationThrowsNamingTheField) {

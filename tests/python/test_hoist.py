@@ -305,3 +305,15 @@ def test_hoist_reference_refuses_goals_outside_the_rope_range_and_jogs_to_the_li
         hoist.HoistLimits(max_hoist_velocity=-1.0)
     unlimited = hoist.HoistReference(hoist.HoistParams())
     assert unlimited.set_velocity(0.1, 0.0) == hoist.HoistReferenceResult.NO_LIMITS
+
+
+def test_hoist_reference_refuses_a_reversal_that_would_pass_the_rope_limit():
+    results = []
+    for tc in np.arange(10.0, 12.45, 0.1):
+        ref = _lab_reference()
+        ref.set_velocity(0.08, 0.0)
+        results.append(ref.set_velocity(-0.08, float(tc)))
+        path = hoist.profile(ref, np.arange(float(tc), tc + 30.0, 1e-2))
+        assert path[:, 0].max() <= 1.6 + 1e-12
+    assert hoist.HoistReferenceResult.LEAVES_RANGE in results  # late: refused, the jog brakes at 1.6 m
+    assert results[0] == hoist.HoistReferenceResult.OK  # early enough: reversed

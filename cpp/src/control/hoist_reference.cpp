@@ -22,6 +22,45 @@ double jog_peak_acceleration(double a0, double dv, double T) noexcept {
   return peak;
 }
 
+// The root of f on [lo, hi] where f is monotone and changes sign (bisection to rounding).
+template <class F>
+double monotone_root(const F& f, double lo, double hi) noexcept {
+  const bool lo_negative = f(lo) < 0.0;
+  for (int it = 0; it < 64; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    ((f(mid) < 0.0) == lo_negative ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Splits [0, 1] at the roots of f, given the n `edges` (sorted, 0 to 1) between which f is
+// monotone: out = {0, the roots, 1}; returns its count (at most n + 1).
+template <class F>
+int split_at_roots(const F& f, const double* edges, int n, double* out) noexcept {
+  int m = 0;
+  out[m++] = 0.0;
+  for (int k = 0; k + 1 < n; ++k)
+    if ((f(edges[k]) < 0.0) != (f(edges[k + 1]) < 0.0)) out[m++] = monotone_root(f, edges[k], edges[k + 1]);
+  out[m++] = 1.0;
+  return m;
+}
+
+// out = {0, the roots in (0, 1) of a + b u + c u^2 in increasing order, 1}; returns its count.
+int quadratic_edges(double a, double b, double c, double out[4]) noexcept {
+  int n = 0;
+  out[n++] = 0.0;
+  if (c == 0.0) {
+    if (b != 0.0 && -a / b > 0.0 && -a / b < 1.0) out[n++] = -a / b;
+  } else if (const double disc = b * b - 4.0 * a * c; disc >= 0.0) {
+    const double r = std::sqrt(disc), u1 = (-b - r) / (2.0 * c), u2 = (-b + r) / (2.0 * c);
+    const double lo = std::min(u1, u2), hi = std::max(u1, u2);
+    if (lo > 0.0 && lo < 1.0) out[n++] = lo;
+    if (hi > 0.0 && hi < 1.0 && hi != lo) out[n++] = hi;
+  }
+  out[n++] = 1.0;
+  return n;
+}
+
 }  // namespace
 
 const char* to_string(HoistReferenceResult r) noexcept {
@@ -34,6 +73,8 @@ const char* to_string(HoistReferenceResult r) noexcept {
                                                  "max_hoist_acceleration for a move, max_hoist_acceleration for a jog)";
     case HoistReferenceResult::kOutOfRange: return "refused: rope length outside [min_rope_length, max_rope_length] "
                                                    "or hoist speed beyond 100 m/s";
+    case HoistReferenceResult::kLeavesRange: return "refused: from the current motion the plan would pass a rope-length "
+                                                    "limit";
   }
   return "unknown";
 }
@@ -172,6 +213,44 @@ void HoistReference::evaluate(double t, HoistSample& out) noexcept {
   out.acc = (m.A + u * (6.0 * m.c3 + u * (12.0 * m.c4 + u * 20.0 * m.c5))) / (m.T * m.T);
 }
 
+// Whether the planned move's length stays in the rope range: its extremes lie at the roots of
+// p' (a quartic), monotone between the roots of p'' (a cubic), itself monotone between the
+// roots of the quadratic p'''.
+bool HoistReference::move_in_range() const noexcept {
+  const Move& m = move_;
+  auto d1 = [&](double u) noexcept { return m.V + u * (m.A + u * (3.0 * m.c3 + u * (4.0 * m.c4 + u * 5.0 * m.c5))); };
+  auto d2 = [&](double u) noexcept { return m.A + u * (6.0 * m.c3 + u * (12.0 * m.c4 + u * 20.0 * m.c5)); };
+  double e3[4], e2[5], e1[6];
+  const int n3 = quadratic_edges(6.0 * m.c3, 24.0 * m.c4, 60.0 * m.c5, e3);
+  const int n2 = split_at_roots(d2, e3, n3, e2);
+  const int n1 = split_at_roots(d1, e2, n2, e1);
+  for (int k = 1; k + 1 < n1; ++k) {
+    const double u = e1[k];
+    if (!in_range(m.p0 + u * (m.V + u * (0.5 * m.A + u * (m.c3 + u * (m.c4 + u * m.c5)))))) return false;
+  }
+  return true;
+}
+
+// The same for the jog's speed change: the speed is a cubic in u, monotone between the roots of
+// its quadratic acceleration; the length at each root of the speed and at the end must be in range.
+bool HoistReference::jog_in_range() noexcept {
+  const Jog& j = jog_;
+  if (j.T == 0.0) return true;
+  const double k = 6.0 * j.dv / j.T;
+  auto rate = [&](double u) noexcept {
+    return j.v0 + j.dv * u * u * (3.0 - 2.0 * u) + j.a0 * j.T * u * (1.0 - u) * (1.0 - u);
+  };
+  double ea[4], ev[5];
+  const int na = quadratic_edges(j.a0, k - 4.0 * j.a0, 3.0 * j.a0 - k, ea);
+  const int nv = split_at_roots(rate, ea, na, ev);
+  HoistSample r;
+  for (int i = 1; i < nv; ++i) {  // the roots, then the end (u = 1)
+    evaluate_jog(j.t0 + ev[i] * j.T, r);
+    if (!in_range(r.length)) return false;
+  }
+  return true;
+}
+
 HoistReferenceResult HoistReference::set_goal(double goal, double t, double duration) noexcept {
   if (!std::isfinite(goal) || !std::isfinite(t)) return HoistReferenceResult::kNonFinite;
   if (!in_range(goal)) return HoistReferenceResult::kOutOfRange;
@@ -193,8 +272,13 @@ HoistReferenceResult HoistReference::set_goal(double goal, double t, double dura
     quintic_peaks(from.length, from.rate, from.acc, goal, T, vp, ap);
     met = vp <= vmax * (1.0 + 1e-9) && ap <= amax * (1.0 + 1e-9);
   }
+  const Plan kept = plan();
   plan_move(when, goal, T, from);
   t_last_ = when;
+  if (mode_ == ReferenceMode::kMove && !move_in_range()) {
+    restore(kept);
+    return HoistReferenceResult::kLeavesRange;
+  }
   return met ? HoistReferenceResult::kOk : HoistReferenceResult::kLimited;
 }
 
@@ -212,13 +296,21 @@ HoistReferenceResult HoistReference::set_velocity(double rate, double t) noexcep
     result = HoistReferenceResult::kLimited;
   }
   t_last_ = when;
-  if (plan_jog(when, target, from)) return result;
-  // No room to reach the speed before the limit: a derived move to the limit instead.
-  bool met = true;
-  const double T = quintic_duration(from.length, from.rate, from.acc, jog_.limit, limits_.max_hoist_velocity,
-                                    limits_.max_hoist_acceleration, met);
-  plan_move(when, jog_.limit, T, from);
-  return HoistReferenceResult::kLimited;
+  const Plan kept = plan();
+  bool stays = true;
+  if (plan_jog(when, target, from)) {
+    stays = jog_in_range();
+  } else {  // no room to reach the speed before the limit: a derived move to the limit instead
+    bool met = true;
+    const double T = quintic_duration(from.length, from.rate, from.acc, jog_.limit, limits_.max_hoist_velocity,
+                                      limits_.max_hoist_acceleration, met);
+    plan_move(when, jog_.limit, T, from);
+    stays = mode_ != ReferenceMode::kMove || move_in_range();
+    result = HoistReferenceResult::kLimited;
+  }
+  if (stays) return result;
+  restore(kept);
+  return HoistReferenceResult::kLeavesRange;
 }
 
 HoistSample HoistReference::sample(double t) noexcept {

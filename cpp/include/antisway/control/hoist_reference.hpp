@@ -47,6 +47,8 @@ enum class HoistReferenceResult : std::uint8_t {
   kNoLimits = 4,     // a duration to derive, or a jog, without the finite limits it needs: refused
   kOutOfRange = 5,   // a length outside [min_rope_length, max_rope_length] or a speed beyond
                      // kMaxAbsRate: refused
+  kLeavesRange = 6,  // from the current motion the plan would pass a rope-length limit on its way
+                     // (an overshoot of a re-plan, a reversal of a jog close to a limit): refused
 };
 ANTISWAY_API const char* to_string(HoistReferenceResult r) noexcept;
 
@@ -94,6 +96,21 @@ class ANTISWAY_API HoistReference {
   void evaluate_jog(double t, HoistSample& out) noexcept;
   void plan_move(double t, double goal, double duration, const HoistSample& from) noexcept;
   bool plan_jog(double t, double target, const HoistSample& from) noexcept;
+  struct Plan {  // what a refused command restores
+    ReferenceMode mode;
+    double hold;
+    Move move;
+    Jog jog;
+  };
+  Plan plan() const noexcept { return Plan{mode_, hold_, move_, jog_}; }
+  void restore(const Plan& p) noexcept {
+    mode_ = p.mode;
+    hold_ = p.hold;
+    move_ = p.move;
+    jog_ = p.jog;
+  }
+  bool move_in_range() const noexcept;
+  bool jog_in_range() noexcept;
   bool in_range(double length) const noexcept { return length >= min_length_ && length <= max_length_; }
 
   HoistLimits limits_;
