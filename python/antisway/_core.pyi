@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -2768,7 +2768,7 @@ class Controller:
         """
         Clear the history and a latched fault; the next update() is treated as the first sample.
         """
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2787,6 +2787,9 @@ class Controller:
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -2844,7 +2847,7 @@ class AsmcTde(Controller):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2863,6 +2866,9 @@ class AsmcTde(Controller):
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -2917,7 +2923,7 @@ class SmcSac(Controller):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -2936,6 +2942,9 @@ class SmcSac(Controller):
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -2995,7 +3004,7 @@ class TdeLqr(Controller):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -3014,6 +3023,9 @@ class TdeLqr(Controller):
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -3094,7 +3106,7 @@ class ShapedPd(Controller):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -3113,6 +3125,9 @@ class ShapedPd(Controller):
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -3183,7 +3198,7 @@ class ShapedAsmcTde(Controller):
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
         """
         Compute the force of one control sample.
         
@@ -3202,6 +3217,9 @@ class ShapedAsmcTde(Controller):
             rejected as NON_FINITE_REFERENCE.
         t : float
             Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
         
         Returns
         -------
@@ -3279,6 +3297,18 @@ class SensorConfig:
         Sensor samples per dropout burst; range: an integer in [1, 1000]; default: 1.
     seed : int, optional
         Seed of the noise and dropout streams; range: an integer in [0, 4294967295]; default: 1.
+    force_measured : array_like, shape (2,), optional
+        1 if the drive of the axis [x, y] reports the force it applied, 0 if not; range: each in [0,
+        1] and finite; default: [1.0, 1.0].
+    force_resolution : array_like, shape (2,), optional
+        Quantisation step of the applied-force report (0: none) [N]; range: each in [0, 1e+07] and
+        finite; default: [0.0, 0.0].
+    force_noise_std : array_like, shape (2,), optional
+        Standard deviation of the Gaussian noise of the applied-force report [N]; range: each in [0,
+        1e+07] and finite; default: [0.0, 0.0].
+    force_latency : array_like, shape (2,), optional
+        Delay of the applied-force report, whole control periods [s]; range: each in [0, 1] and
+        finite; default: [0.0, 0.0].
     
     Raises
     ------
@@ -3351,7 +3381,7 @@ class SensorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1) -> None:
+    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1, force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3371,7 +3401,7 @@ class SensorConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ...) -> SensorConfig:
+    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ..., force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> SensorConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3422,6 +3452,26 @@ class SensorConfig:
     def dropout_length(self) -> int:
         """
         Sensor samples per dropout burst; range: an integer in [1, 1000]; default: 1.
+        """
+    @property
+    def force_latency(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Delay of the applied-force report, whole control periods [s]; range: each in [0, 1] and finite; default: [0.0, 0.0].
+        """
+    @property
+    def force_measured(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        1 if the drive of the axis [x, y] reports the force it applied, 0 if not; range: each in [0, 1] and finite; default: [1.0, 1.0].
+        """
+    @property
+    def force_noise_std(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Standard deviation of the Gaussian noise of the applied-force report [N]; range: each in [0, 1e+07] and finite; default: [0.0, 0.0].
+        """
+    @property
+    def force_resolution(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Quantisation step of the applied-force report (0: none) [N]; range: each in [0, 1e+07] and finite; default: [0.0, 0.0].
         """
     @property
     def latency(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3664,8 +3714,9 @@ class EstimatorConfig:
         differences; kalman: the steady-state Kalman filter per axis; range: one of 'truth',
         'difference', 'kalman'; default: 'truth'.
     input : {'force', 'none'}, optional
-        Kalman: what drives the model: the commanded force, or none (speed drives); range: one of
-        'force', 'none'; default: 'force'.
+        Kalman: what drives the model: the applied force (the drive's report, else the command), or
+        none (a speed drive that does not report its force); range: one of 'force', 'none'; default:
+        'force'.
     filter_time_constant : float, optional
         Difference: time constant of the low-pass on the differences [s]; range: in [0, 1] and
         finite; default: 0.01.
@@ -3838,7 +3889,7 @@ class EstimatorConfig:
     @property
     def input(self) -> str:
         """
-        Kalman: what drives the model: the commanded force, or none (speed drives); range: one of 'force', 'none'; default: 'force'.
+        Kalman: what drives the model: the applied force (the drive's report, else the command), or none (a speed drive that does not report its force); range: one of 'force', 'none'; default: 'force'.
         """
     @property
     def kind(self) -> str:
@@ -3971,7 +4022,9 @@ class SimulationStatus(enum.IntEnum):
     How a closed-loop run ended.
     """
     COMPLETED: typing.ClassVar[SimulationStatus]
+    COMPLETED_WITH_FAULTS: typing.ClassVar[SimulationStatus]
     DIVERGED: typing.ClassVar[SimulationStatus]
+    FAULTED: typing.ClassVar[SimulationStatus]
     INTERRUPTED: typing.ClassVar[SimulationStatus]
     PLANT_FAILURE: typing.ClassVar[SimulationStatus]
     @classmethod
@@ -4420,11 +4473,15 @@ class SimulationSummary:
     status : SimulationStatus
         How the run ended.
     reason : str
-        Why it stopped early (empty when completed).
+        Why it stopped early, or which faults it had (empty when completed).
     t_end : float
         Time of the last row [s].
     faulty_samples, saturated_samples : int
         Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+    holding_samples, fault_latched_samples : int
+        Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
+    fault_latched_at : float
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
     moves_applied, moves_limited : int
         Moves given to the reference generator; of those, derived durations that could not meet a
         limit.
@@ -4443,7 +4500,7 @@ class SimulationSummary:
         """
         Build a summary from to_dict()'s keys.
         
-        A key left out keeps its default (0, COMPLETED, '', a NaN period).
+        A key left out keeps its default (0, COMPLETED, '', a NaN period and fault_latched_at).
         
         Parameters
         ----------
@@ -4497,9 +4554,24 @@ class SimulationSummary:
         Rows whose EstimatorStatus was FAULT.
         """
     @property
+    def fault_latched_at(self) -> float:
+        """
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
+        """
+    @property
+    def fault_latched_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was FAULT.
+        """
+    @property
     def faulty_samples(self) -> int:
         """
         Rows whose controller status was neither OK nor SATURATED.
+        """
+    @property
+    def holding_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was HOLDING_FORCE.
         """
     @property
     def moves_applied(self) -> int:
@@ -4519,7 +4591,7 @@ class SimulationSummary:
     @property
     def reason(self) -> str:
         """
-        Why the run stopped early (empty when completed).
+        Why the run stopped early, or which faults it had (empty when completed).
         """
     @property
     def samples(self) -> int:
@@ -5774,6 +5846,31 @@ def crane_preset_names() -> list[str]:
     Returns
     -------
     list of str
+    """
+def crane_sensor_preset(name: str, crane: CraneParams) -> SensorConfig:
+    """
+    Return a sensor preset for another crane.
+    
+    The applied-force report's resolution and noise are the preset's per kg of Table 1's moving
+    mass of each axis times the crane's (a drive's torque estimate errs by a fraction of its
+    rating, and the drive is sized with the moving mass); the other channels stay. On the lab crane
+    it is sensor_preset(name) exactly (docs/sensing.md).
+    
+    Parameters
+    ----------
+    name : str
+        'ideal', 'lab' or 'industrial'.
+    crane : CraneParams
+        The crane.
+    
+    Returns
+    -------
+    SensorConfig
+    
+    Raises
+    ------
+    ConfigError
+        An unknown preset name, or a crane outside its ranges.
     """
 def dare_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
