@@ -147,6 +147,14 @@ def fit_lag_from_response(t: np.ndarray, position: np.ndarray, hook: np.ndarray,
     return float(optimize.minimize_scalar(cost, bounds=(0.0, 0.5), method="bounded", options={"xatol": 1e-4}).x)
 
 
+def _lag_fit(A: np.ndarray, b: np.ndarray, use: np.ndarray):
+    """Least squares ``b = A sol`` over the rows ``use``, with the solution's covariance."""
+    sol, *_ = np.linalg.lstsq(A[use], b[use], rcond=None)
+    resid = b[use] - A[use] @ sol
+    dof = max(int(use.sum()) - A.shape[1], 1)
+    return sol, np.linalg.pinv(A[use].T @ A[use]) * float(resid @ resid) / dof
+
+
 def fit_drive(t: np.ndarray, command: np.ndarray, applied: np.ndarray) -> Optional[DriveFit]:
     """The lag and the rate limit of one axis' drive from its command and applied force.
 
@@ -168,16 +176,17 @@ def fit_drive(t: np.ndarray, command: np.ndarray, applied: np.ndarray) -> Option
     if top == 0.0:
         return None
     plateau = step >= (1.0 - 1e-3) * top
-    reached = int(plateau.sum()) >= 3
-    use = ~plateau if reached else np.ones(step.size, dtype=bool)
-    use &= step < 0.9 * top if reached else True
-    A = np.column_stack([applied[:-1], command[1:], command[:-1]])[use]
-    sol, res, *_ = np.linalg.lstsq(A, applied[1:][use], rcond=None)
-    dof = max(A.shape[0] - 3, 1)
-    resid = applied[1:][use] - A @ sol
-    cov = np.linalg.pinv(A.T @ A) * float(resid @ resid) / dof
+    A = np.column_stack([applied[:-1], command[1:], command[:-1]])
+    sol, cov = _lag_fit(A, applied[1:], ~plateau)
+    # The limit binds where the lag alone would have moved the force further than it moved: a
+    # repeated excitation also repeats its largest step, so recurrence alone proves nothing.
+    unlimited = np.abs(A @ sol - applied[:-1])
+    binds = plateau & (unlimited > (1.0 + 1e-2) * step)
+    reached = int(binds.sum()) >= 3
+    if reached:
+        sol, cov = _lag_fit(A, applied[1:], ~binds & (step < 0.9 * top))
     a, sa = float(sol[0]), float(np.sqrt(max(cov[0, 0], 0.0)))
     lag = -h / np.log(a) if 0.0 < a < 1.0 else 0.0
     lag_std = h * sa / (a * np.log(a) ** 2) if 0.0 < a < 1.0 else float("nan")
-    rate_std = float(np.std(step[plateau]) / h) if reached else float("nan")
+    rate_std = float(np.std(step[binds]) / h) if reached else float("nan")
     return DriveFit(float(lag), float(lag_std), top / h, rate_std, reached)
