@@ -97,6 +97,18 @@ EstimatorStatus StateEstimator::update_difference(const SensorReading& r, Estima
   return EstimatorStatus::kOk;
 }
 
+// Predict through the last period: the newest register takes the state it leaves.
+void StateEstimator::predict(Axis& a, double u, bool scheduled) noexcept {
+  for (int c = 0; c < 3; ++c) {
+    const Channel& ch = a.ch[c];
+    if (!ch.measured || ch.latency == 0) continue;
+    a.head[c] = (a.head[c] + ch.latency - 1) % ch.latency;
+    reg_at(a, c, 1) = a.s[ch.row];
+  }
+  if (scheduled) a.s = a.Phi_now * a.s + a.G_now * u;
+  else a.s = a.Phi * a.s + a.G * u;
+}
+
 EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2& force, Estimate& out,
                                               const RopeGridPoint* rope) noexcept {
   const int phase = static_cast<int>(k_ % cycle_);
@@ -116,16 +128,7 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
       for (int c = 0; c < 3; ++c)
         for (int j = 1; a.ch[c].measured && j <= a.ch[c].latency; ++j) reg_at(a, c, j) = a.s[a.ch[c].row];
     } else {
-      // Predict through the last period: the newest register takes the state it leaves.
-      for (int c = 0; c < 3; ++c) {
-        const Channel& ch = a.ch[c];
-        if (!ch.measured || ch.latency == 0) continue;
-        a.head[c] = (a.head[c] + ch.latency - 1) % ch.latency;
-        reg_at(a, c, 1) = a.s[ch.row];
-      }
-      const double u = config_.input == EstimatorInput::kForce ? acting_force(r, force, axis) : 0.0;
-      if (rope) a.s = a.Phi_now * a.s + a.G_now * u;
-      else a.s = a.Phi * a.s + a.G * u;
+      predict(a, config_.input == EstimatorInput::kForce ? acting_force(r, force, axis) : 0.0, rope != nullptr);
     }
     // Correct with the fresh valid samples; a dropped one is left out (its gain column unused).
     double innovation[3] = {0.0, 0.0, 0.0};

@@ -153,6 +153,7 @@ class ANTISWAY_API StateEstimator {
   void schedule_axis(Axis& a, const RopeGridPoint& at, int phase) noexcept;
   double& reg_at(Axis& a, int c, int j) noexcept;  // register j (1 .. latency) of channel c
   EstimatorStatus update_difference(const SensorReading& r, Estimate& out) noexcept;
+  void predict(Axis& a, double u, bool scheduled) noexcept;
   EstimatorStatus update_kalman(const SensorReading& r, const Vec2& force, Estimate& out,
                                 const RopeGridPoint* rope = nullptr) noexcept;
 
