@@ -31,3 +31,9 @@ endforeach()
 add_executable(antisway_rt_load rt_load.cpp)
 target_link_libraries(antisway_rt_load PRIVATE antisway::antisway)
 target_compile_options(antisway_rt_load PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# Each trolley law on the hoisting plant while the rope is lowered (benchmarks/rope_schedule.sh;
+# docs/controllers.md, "A changing rope length").
+add_executable(antisway_rope_schedule rope_schedule.cpp)
+target_link_libraries(antisway_rope_schedule PRIVATE antisway::antisway)
+target_compile_options(antisway_rope_schedule PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

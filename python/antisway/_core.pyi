@@ -1464,6 +1464,13 @@ class TdeLqrConfig:
     acceleration : {'velocity_difference', 'position_second_difference'}, optional
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
+    min_rope_length : float, optional
+        Shortest hook rope the gain is designed for (a grid of designs up to max_rope_length,
+        interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0
+        and finite, or NaN (not given); default: nan.
+    max_rope_length : float, optional
+        Longest hook rope the gain is designed for; NaN together with min_rope_length [m]; range: >
+        0 and finite, or NaN (not given); default: nan.
     limit : ActuatorLimit, optional
         Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
     faults : FaultPolicy, optional
@@ -1543,7 +1550,7 @@ class TdeLqrConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, T: float = 0.002, M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = 1.0, acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+    def __init__(self, *, T: float = 0.002, M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = 1.0, acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', min_rope_length: float = ..., max_rope_length: float = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -1563,7 +1570,7 @@ class TdeLqrConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, T: float = ..., M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> TdeLqrConfig:
+    def replace(self, *, T: float = ..., M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., min_rope_length: float = ..., max_rope_length: float = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> TdeLqrConfig:
         """
         Return a copy with the given fields changed.
         
@@ -1636,6 +1643,16 @@ class TdeLqrConfig:
         Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
         """
     @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope the gain is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope the gain is designed for (a grid of designs up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+    @property
     def nominal(self) -> CraneParams:
         """
         The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default: CraneParams().
@@ -1658,6 +1675,13 @@ class ShaperConfig:
     ei_tolerance : float, optional
         Residual vibration the EI shaper accepts at the nominal frequency (fraction); range: in (0,
         0.5] and finite; default: 0.05.
+    min_rope_length : float, optional
+        Shortest hook rope the shaper is designed for (impulses re-timed from the measured length up
+        to max_rope_length); NaN: the single shaper at nominal l1 [m]; range: > 0 and finite, or NaN
+        (not given); default: nan.
+    max_rope_length : float, optional
+        Longest hook rope the shaper is designed for; NaN together with min_rope_length [m]; range:
+        > 0 and finite, or NaN (not given); default: nan.
     
     Raises
     ------
@@ -1730,7 +1754,7 @@ class ShaperConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05) -> None:
+    def __init__(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, min_rope_length: float = ..., max_rope_length: float = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -1750,7 +1774,7 @@ class ShaperConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ...) -> ShaperConfig:
+    def replace(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., min_rope_length: float = ..., max_rope_length: float = ...) -> ShaperConfig:
         """
         Return a copy with the given fields changed.
         
@@ -1797,6 +1821,16 @@ class ShaperConfig:
         """
         The shaper of each swing mode (zero vibration, and derivative, extra insensitive, or none); range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
         """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope the shaper is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope the shaper is designed for (impulses re-timed from the measured length up to max_rope_length); NaN: the single shaper at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
 class ShapedPdConfig:
     """
     Input-shaping baseline: the shaped reference tracked by a PID trolley loop with feed-forward.
@@ -1827,7 +1861,7 @@ class ShapedPdConfig:
     inertia_feedforward : bool, optional
         Add (M + m1 + m2) times the shaped acceleration; range: true or false; default: True.
     shaper : ShaperConfig, optional
-        The input shaper on the reference; default: ShaperConfig(kind='zvd', ei_tolerance=0.05).
+        The input shaper on the reference; default: ShaperConfig().
     limit : ActuatorLimit, optional
         Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
     faults : FaultPolicy, optional
@@ -2012,7 +2046,7 @@ class ShapedPdConfig:
     @property
     def shaper(self) -> ShaperConfig:
         """
-        The input shaper on the reference; default: ShaperConfig(kind='zvd', ei_tolerance=0.05).
+        The input shaper on the reference; default: ShaperConfig().
         """
 class DynamicsStatus(enum.IntEnum):
     """
@@ -3735,6 +3769,13 @@ class EstimatorConfig:
     max_coast : float, optional
         Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite;
         default: 0.1.
+    min_rope_length : float, optional
+        Kalman: shortest hook rope the filter is designed for (a grid of models and gains up to
+        max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1
+        [m]; range: > 0 and finite, or NaN (not given); default: nan.
+    max_rope_length : float, optional
+        Kalman: longest hook rope the filter is designed for; NaN together with min_rope_length [m];
+        range: > 0 and finite, or NaN (not given); default: nan.
     nominal : CraneParams, optional
         The plant model the Kalman filter is built on; default: CraneParams().
     
@@ -3809,7 +3850,7 @@ class EstimatorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.01, angular_noise: float = 0.02, force_noise: float = 10.0, min_variance: float = 1e-12, max_coast: float = 0.1, nominal: CraneParams | dict = ...) -> None:
+    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.01, angular_noise: float = 0.02, force_noise: float = 10.0, min_variance: float = 1e-12, max_coast: float = 0.1, min_rope_length: float = ..., max_rope_length: float = ..., nominal: CraneParams | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3829,7 +3870,7 @@ class EstimatorConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = ..., input: typing.Literal['force', 'none'] = ..., filter_time_constant: float = ..., acceleration_noise: float = ..., angular_noise: float = ..., force_noise: float = ..., min_variance: float = ..., max_coast: float = ..., nominal: CraneParams | dict = ...) -> EstimatorConfig:
+    def replace(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = ..., input: typing.Literal['force', 'none'] = ..., filter_time_constant: float = ..., acceleration_noise: float = ..., angular_noise: float = ..., force_noise: float = ..., min_variance: float = ..., max_coast: float = ..., min_rope_length: float = ..., max_rope_length: float = ..., nominal: CraneParams | dict = ...) -> EstimatorConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3900,6 +3941,16 @@ class EstimatorConfig:
     def max_coast(self) -> float:
         """
         Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite; default: 0.1.
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Kalman: longest hook rope the filter is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Kalman: shortest hook rope the filter is designed for (a grid of models and gains up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
         """
     @property
     def min_variance(self) -> float:

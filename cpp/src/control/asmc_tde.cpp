@@ -1,5 +1,7 @@
 #include "antisway/control/asmc_tde.hpp"
 
+#include "antisway/control/rope_schedule.hpp"
+
 namespace antisway {
 
 AsmcTde::AsmcTde(const SlidingModeConfig& config)
@@ -20,9 +22,10 @@ ControlStatus AsmcTde::update(const Measurement& m, const ReferenceSample& refer
   const SlidingModeConfig& c = config_;
   const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
-                          const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+                          const double l1 = rope_length_or(m, c.nominal.l1), l1_rate = rope_rate_or_zero(m);
+                          const SurfaceTerms st = hoisting_surface(m, r, c.Gamma, l1, c.nominal.l2, l1_rate);
                           const Vec2 qdd_a(qdd[kX], qdd[kY]);
-                          const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
+                          const Vec2 qdd_lu = hoisting_lumped_acceleration(m, qdd, l1, c.nominal.l2, l1_rate);
                           const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
                           const Vec2 f_hat = tde_.acting_force(m) - c.M_const.cwiseProduct(qdd_a);  // eq. 12
                           const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);

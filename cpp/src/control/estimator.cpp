@@ -23,6 +23,7 @@ double& StateEstimator::reg_at(Axis& a, int c, int j) noexcept {
 
 void StateEstimator::reset() noexcept {
   k_ = 0;
+  rope_.reset();
   started_ = false;
   last_.setConstant(kNaN);
   rate_.setZero();
@@ -36,6 +37,21 @@ void StateEstimator::reset() noexcept {
 }
 
 EstimatorStatus StateEstimator::update(const SensorReading& r, const Vec2& force, Estimate& out) noexcept {
+  return update(r, force, std::numeric_limits<double>::quiet_NaN(), out);
+}
+
+void StateEstimator::schedule_axis(Axis& a, const RopeGridPoint& at, int phase) noexcept {
+  const double w = at.weight, v = 1.0 - w;
+  const std::size_t lo = static_cast<std::size_t>(at.index), hi = lo + 1;
+  for (std::size_t i = 0; i < 49; ++i) a.Phi_now.data()[i] = v * a.rope_phi[lo * 49 + i] + w * a.rope_phi[hi * 49 + i];
+  for (std::size_t i = 0; i < 7; ++i) a.G_now[static_cast<Eigen::Index>(i)] = v * a.rope_g[lo * 7 + i] + w * a.rope_g[hi * 7 + i];
+  const std::size_t table = static_cast<std::size_t>(cycle_) * a.n * 3, row = static_cast<std::size_t>(phase) * a.n * 3;
+  for (std::size_t i = 0; i < a.gain_now.size(); ++i)
+    a.gain_now[i] = v * a.rope_gain[lo * table + row + i] + w * a.rope_gain[hi * table + row + i];
+}
+
+EstimatorStatus StateEstimator::update(const SensorReading& r, const Vec2& force, double rope_length,
+                                       Estimate& out) noexcept {
   EstimatorStatus status = EstimatorStatus::kOk;
   out.stale = 0;
   for (int i = 0; i < 6; ++i) {
@@ -46,8 +62,11 @@ EstimatorStatus StateEstimator::update(const SensorReading& r, const Vec2& force
     if (fresh && !valid) status = EstimatorStatus::kCoasting;
     if (since_[i] > coast_limit_[i]) out.stale |= static_cast<std::uint8_t>(1u << i);
   }
+  const double l1 = rope_.length(rope_length, config_.nominal.l1);
+  const RopeGridPoint at = locate_rope_length(rope_nodes_, l1);
+  const bool scheduled = !rope_nodes_.empty() && rope_.measured();
   if (config_.kind == EstimatorKind::kDifference) update_difference(r, out);
-  else update_kalman(r, force, out);
+  else update_kalman(r, force, out, scheduled ? &at : nullptr);
   started_ = true;
   ++k_;
   if (out.stale) {
@@ -78,10 +97,28 @@ EstimatorStatus StateEstimator::update_difference(const SensorReading& r, Estima
   return EstimatorStatus::kOk;
 }
 
-EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2& force, Estimate& out) noexcept {
+// Predict through the last period: the newest register takes the state it leaves.
+void StateEstimator::predict(Axis& a, double u, bool scheduled) noexcept {
+  for (int c = 0; c < 3; ++c) {
+    const Channel& ch = a.ch[c];
+    if (!ch.measured || ch.latency == 0) continue;
+    a.head[c] = (a.head[c] + ch.latency - 1) % ch.latency;
+    reg_at(a, c, 1) = a.s[ch.row];
+  }
+  if (scheduled) a.s = a.Phi_now * a.s + a.G_now * u;
+  else a.s = a.Phi * a.s + a.G * u;
+}
+
+EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2& force, Estimate& out,
+                                              const RopeGridPoint* rope) noexcept {
   const int phase = static_cast<int>(k_ % cycle_);
   for (int axis = 0; axis < 2; ++axis) {
     Axis& a = axes_[axis];
+    // On a measured rope the model and gain of its length (the state carried over), else the
+    // nominal design's table.
+    if (rope) schedule_axis(a, *rope, phase);
+    const std::vector<double>& gain = rope ? a.gain_now : a.gain;
+    const std::size_t first = rope ? 0 : static_cast<std::size_t>(phase) * a.n * 3;
     if (!started_) {  // start from the first readings, at rest, with no unknown force
       a.s.setZero();
       for (int c = 0; c < 3; ++c) {
@@ -91,15 +128,7 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
       for (int c = 0; c < 3; ++c)
         for (int j = 1; a.ch[c].measured && j <= a.ch[c].latency; ++j) reg_at(a, c, j) = a.s[a.ch[c].row];
     } else {
-      // Predict through the last period: the newest register takes the state it leaves.
-      for (int c = 0; c < 3; ++c) {
-        const Channel& ch = a.ch[c];
-        if (!ch.measured || ch.latency == 0) continue;
-        a.head[c] = (a.head[c] + ch.latency - 1) % ch.latency;
-        reg_at(a, c, 1) = a.s[ch.row];
-      }
-      const double u = config_.input == EstimatorInput::kForce ? acting_force(r, force, axis) : 0.0;
-      a.s = a.Phi * a.s + a.G * u;
+      predict(a, config_.input == EstimatorInput::kForce ? acting_force(r, force, axis) : 0.0, rope != nullptr);
     }
     // Correct with the fresh valid samples; a dropped one is left out (its gain column unused).
     double innovation[3] = {0.0, 0.0, 0.0};
@@ -114,10 +143,9 @@ EstimatorStatus StateEstimator::update_kalman(const SensorReading& r, const Vec2
     if (any) {
       // Indexed through the vector, not a pointer, so that a checked build (_GLIBCXX_ASSERTIONS)
       // stops a read past the table.
-      const std::size_t base = static_cast<std::size_t>(phase) * a.n * 3;
       for (int i = 0; i < a.n; ++i) {
-        const std::size_t k = base + static_cast<std::size_t>(i) * 3;
-        const double dx = a.gain[k] * innovation[0] + a.gain[k + 1] * innovation[1] + a.gain[k + 2] * innovation[2];
+        const std::size_t k = first + static_cast<std::size_t>(i) * 3;
+        const double dx = gain[k] * innovation[0] + gain[k + 1] * innovation[1] + gain[k + 2] * innovation[2];
         if (i < 7) {
           a.s[i] += dx;
           continue;

@@ -46,13 +46,18 @@ const FieldTable<EstimatorConfig>& fields<EstimatorConfig>() {
                                        "kalman: floor of a channel's measurement variance"),
           real_field<&C::max_coast>("max_coast", "s", Range::closed(0.0, 10.0),
                                     "longest time a channel may go without a valid sample"),
+          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
+                                          "kalman: shortest hook rope the filter is designed for (a grid of models and gains up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1"),
+          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
+                                          "kalman: longest hook rope the filter is designed for; NaN together with min_rope_length"),
       }};
   return table;
 }
 
 ConfigStatus EstimatorConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
-  return nominal.validate();
+  if (auto c = nominal.validate(); !c.ok()) return c;
+  return check_rope_range("EstimatorConfig", min_rope_length, max_rope_length);
 }
 
 const char* to_string(EstimatorStatus s) noexcept {
@@ -184,15 +189,32 @@ StateEstimator::StateEstimator(const EstimatorConfig& config, const SensorConfig
         throw_if(ConfigStatus::sentence("SensorConfig", std::string("measured[") + kChannel[kTh1 + axis] + ", " +
                                                             kChannel[kTh3 + axis] + "]",
                                         "must not both be 0: the 'kalman' estimator needs an angle of each axis"));
-      design_axis(a, axis);
+      design_axis(a, axis, config_);
+      if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) design_rope_grid(a, axis);
     }
     a.reg.assign(static_cast<std::size_t>(a.n - 7), 0.0);
   }
   reset();
 }
 
-void StateEstimator::design_axis(Axis& a, int axis) {
-  const AxisModel m = estimator_axis_model(config_, axis, T_);
+// One design per node of the rope grid, each from the nominal model with l1 at that node; the
+// nominal design (a.Phi, a.G, a.gain, a.cov) is kept as it was.
+void StateEstimator::design_rope_grid(Axis& a, int axis) {
+  if (rope_nodes_.empty()) rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+  Axis node = a;
+  for (double l1 : rope_nodes_) {
+    EstimatorConfig c = config_;
+    c.nominal.l1 = l1;
+    design_axis(node, axis, c);
+    a.rope_phi.insert(a.rope_phi.end(), node.Phi.data(), node.Phi.data() + 49);
+    a.rope_g.insert(a.rope_g.end(), node.G.data(), node.G.data() + 7);
+    a.rope_gain.insert(a.rope_gain.end(), node.gain.begin(), node.gain.end());
+  }
+  a.gain_now.assign(static_cast<std::size_t>(a.n) * 3, 0.0);
+}
+
+void StateEstimator::design_axis(Axis& a, int axis, const EstimatorConfig& config) {
+  const AxisModel m = estimator_axis_model(config, axis, T_);
   a.Phi = m.Phi;
   a.G = m.G;
   a.n = 7;

@@ -12,6 +12,28 @@ namespace antisway {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// The two mode shapers convolved in the order of their impulses (i of a, then j of b), not sorted
+// by time: at every rope length impulse k is the same pair, so its time and amplitude are
+// continuous in the length even where two impulses pass each other.
+ImpulseSequence product(const ImpulseSequence& a, const ImpulseSequence& b) {
+  if (a.count * b.count > kMaxImpulses)
+    throw ConfigError(ConfigStatus::sentence("InputShaper", "kind",
+                                             "convolves at most " + std::to_string(kMaxImpulses) + " impulses"));
+  ImpulseSequence s;
+  for (int i = 0; i < a.count; ++i)
+    for (int j = 0; j < b.count; ++j) {
+      s.time[s.count] = a.time[i] + b.time[j];
+      s.amplitude[s.count++] = a.amplitude[i] * b.amplitude[j];
+    }
+  return s;
+}
+
+double longest_time(const ImpulseSequence& s) noexcept {
+  double t = 0.0;
+  for (int i = 0; i < s.count; ++i) t = std::max(t, s.time[i]);
+  return t;
+}
 // The ring buffer's cap: a shaper longer than this many control periods is a configuration
 // error (at T = 2 ms, 2000 s of delay), not a memory exhaustion.
 constexpr double kMaxShaperSamples = 1.0e6;
@@ -39,11 +61,18 @@ const FieldTable<ShaperConfig>& fields<ShaperConfig>() {
                                  "or none)"),
           real_field<&C::ei_tolerance>("ei_tolerance", "", Range::open_closed(0.0, 0.5),
                                        "residual vibration the EI shaper accepts at the nominal frequency (fraction)"),
+          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
+                                          "shortest hook rope the shaper is designed for (impulses re-timed from the measured length up to max_rope_length); NaN: the single shaper at nominal l1"),
+          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
+                                          "longest hook rope the shaper is designed for; NaN together with min_rope_length"),
       }};
   return table;
 }
 
-ConfigStatus ShaperConfig::validate() const { return check_fields(*this); }
+ConfigStatus ShaperConfig::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  return check_rope_range("ShaperConfig", min_rope_length, max_rope_length);
+}
 
 std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis) {
   throw_if(p.validate());
@@ -169,6 +198,19 @@ InputShaper::InputShaper(const ShaperConfig& config, const CraneParams& nominal,
     }
     longest = std::max(longest, seq_[axis].duration());
   }
+  if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) {
+    rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+    for (int axis = 0; axis < 2; ++axis) {
+      for (double l1 : rope_nodes_) {
+        CraneParams p = nominal;
+        p.l1 = l1;
+        const std::array<SwingMode, 2> modes = swing_modes(p, axis);
+        rope_seq_[axis].push_back(product(mode_shaper(config_.kind, modes[0], config_.ei_tolerance),
+                                          mode_shaper(config_.kind, modes[1], config_.ei_tolerance)));
+        longest = std::max(longest, longest_time(rope_seq_[axis].back()));
+      }
+    }
+  }
   const double samples = std::ceil(longest / period_) + 2.0;
   if (!(samples <= kMaxShaperSamples))
     throw ConfigError(ConfigStatus::sentence(
@@ -181,7 +223,10 @@ InputShaper::InputShaper(const ShaperConfig& config, const CraneParams& nominal,
 
 double InputShaper::delay() const noexcept { return std::max(seq_[0].duration(), seq_[1].duration()); }
 
-void InputShaper::reset() noexcept { last_ = -1; }
+void InputShaper::reset() noexcept {
+  last_ = -1;
+  rope_.reset();
+}
 
 const ReferenceSample& InputShaper::at(long long n) const noexcept {
   n = std::clamp(n, std::max(0LL, last_ - static_cast<long long>(ring_.size()) + 1), last_);
@@ -193,49 +238,110 @@ void InputShaper::store(const ReferenceSample& r) noexcept {
   ring_[static_cast<std::size_t>(last_ % static_cast<long long>(ring_.size()))] = r;
 }
 
-ReferenceSample InputShaper::shape(const ReferenceSample& raw, double time) noexcept {
+void InputShaper::advance(const ReferenceSample& raw, double time) noexcept {
   if (last_ < 0) {
     t_first_ = time;
     store(raw);
-  } else {
-    const double steps = std::round((time - t_first_) / period_);
-    if (std::isfinite(steps) && steps > static_cast<double>(last_)) {
-      // Skipped cycles hold the last sample; more than the buffer holds need not be written.
-      const double gap = std::min(steps - static_cast<double>(last_) - 1.0, static_cast<double>(ring_.size()));
-      const ReferenceSample held = at(last_);
-      for (long long k = 0; k < static_cast<long long>(gap); ++k) store(held);
-      store(raw);
-    }
+    return;
   }
+  const double steps = std::round((time - t_first_) / period_);
+  if (std::isfinite(steps) && steps > static_cast<double>(last_)) {
+    // Skipped cycles hold the last sample; more than the buffer holds need not be written.
+    const double gap = std::min(steps - static_cast<double>(last_) - 1.0, static_cast<double>(ring_.size()));
+    const ReferenceSample held = at(last_);
+    for (long long k = 0; k < static_cast<long long>(gap); ++k) store(held);
+    store(raw);
+  }
+}
+
+Eigen::Vector3d InputShaper::delayed(int axis, long long whole, double frac) const noexcept {
+  // r(t_n - t_i): between samples n - w - 1 (weight f) and n - w (weight 1 - f).
+  const ReferenceSample& a = at(last_ - whole);
+  // An impulse a whole number of periods back reads one sample: the one before it has weight 0,
+  // and 0 x NaN would let a non-finite sample outside the shaper's support reach the output.
+  // For finite samples this is the same sum bit for bit (the accumulators start at +0, so a -0
+  // term changes nothing).
+  if (frac == 0.0) return Eigen::Vector3d(a.pos[axis], a.vel[axis], a.acc[axis]);
+  const ReferenceSample& b = at(last_ - whole - 1);
+  return Eigen::Vector3d((1.0 - frac) * a.pos[axis] + frac * b.pos[axis], (1.0 - frac) * a.vel[axis] + frac * b.vel[axis],
+                         (1.0 - frac) * a.acc[axis] + frac * b.acc[axis]);
+}
+
+namespace {
+ReferenceSample zero_sample() noexcept {
   ReferenceSample out;
   out.pos.setZero();
   out.vel.setZero();
   out.acc.setZero();
+  return out;
+}
+}  // namespace
+
+ReferenceSample InputShaper::fixed_sum() const noexcept {
+  ReferenceSample out = zero_sample();
   for (int axis = 0; axis < 2; ++axis) {
     const ImpulseSequence& s = seq_[axis];
     for (int i = 0; i < s.count; ++i) {
-      // r(t_n - t_i): between samples n - w - 1 (weight f) and n - w (weight 1 - f).
-      const long long w = whole_[axis][i];
-      const double f = frac_[axis][i];
-      const ReferenceSample& a = at(last_ - w);
+      const Eigen::Vector3d r = delayed(axis, whole_[axis][i], frac_[axis][i]);
       const double A = s.amplitude[i];
-      if (f == 0.0) {
-        // An impulse a whole number of periods back reads one sample: the one before it has
-        // weight 0, and 0 x NaN would let a non-finite sample outside the shaper's support
-        // reach the output. For finite samples this is the same sum bit for bit (the
-        // accumulators start at +0, so a -0 term changes nothing).
-        out.pos[axis] += A * a.pos[axis];
-        out.vel[axis] += A * a.vel[axis];
-        out.acc[axis] += A * a.acc[axis];
-        continue;
-      }
-      const ReferenceSample& b = at(last_ - w - 1);
-      out.pos[axis] += A * ((1.0 - f) * a.pos[axis] + f * b.pos[axis]);
-      out.vel[axis] += A * ((1.0 - f) * a.vel[axis] + f * b.vel[axis]);
-      out.acc[axis] += A * ((1.0 - f) * a.acc[axis] + f * b.acc[axis]);
+      out.pos[axis] += A * r[0];
+      out.vel[axis] += A * r[1];
+      out.acc[axis] += A * r[2];
     }
   }
   return out;
+}
+
+ImpulseSequence InputShaper::impulses_at(int axis, double l1) const noexcept {
+  if (rope_nodes_.empty()) return seq_[axis];
+  const RopeGridPoint at = locate_rope_length(rope_nodes_, l1);
+  const ImpulseSequence &lo = rope_seq_[axis][static_cast<std::size_t>(at.index)],
+                        &hi = rope_seq_[axis][static_cast<std::size_t>(at.index) + 1];
+  ImpulseSequence s = lo;
+  for (int i = 0; i < s.count; ++i) {
+    s.time[i] = (1.0 - at.weight) * lo.time[i] + at.weight * hi.time[i];
+    s.amplitude[i] = (1.0 - at.weight) * lo.amplitude[i] + at.weight * hi.amplitude[i];
+  }
+  return s;
+}
+
+// r_s = sum_i A_i(l) r(t - t_i(l)) with l = l(t): its rates carry the impulses' own motion,
+// t_i' = (dt_i / dl) l' and A_i' = (dA_i / dl) l'. The slopes are those of the interpolated
+// sequence over one grid interval centred on l (h = l (r - 1), r the nodes' ratio): the slope of
+// a piecewise linear function averaged over a window is continuous, so the shaped velocity has no
+// step where the length passes a node. The terms in l'' are left out.
+ReferenceSample InputShaper::scheduled_sum(double l1, double rate) const noexcept {
+  ReferenceSample out = zero_sample();
+  const double h = l1 * (rope_nodes_[1] / rope_nodes_[0] - 1.0);
+  for (int axis = 0; axis < 2; ++axis) {
+    const ImpulseSequence s = impulses_at(axis, l1), lo = impulses_at(axis, l1 - 0.5 * h),
+                          hi = impulses_at(axis, l1 + 0.5 * h);
+    for (int i = 0; i < s.count; ++i) {
+      const double td = (hi.time[i] - lo.time[i]) / h * rate, Ad = (hi.amplitude[i] - lo.amplitude[i]) / h * rate;
+      const double d = s.time[i] / period_;
+      const Eigen::Vector3d r = delayed(axis, static_cast<long long>(std::floor(d)), d - std::floor(d));
+      const double A = s.amplitude[i];
+      out.pos[axis] += A * r[0];
+      out.vel[axis] += A * (1.0 - td) * r[1] + Ad * r[0];
+      out.acc[axis] += A * (1.0 - td) * (1.0 - td) * r[2] + 2.0 * Ad * (1.0 - td) * r[1];
+    }
+  }
+  return out;
+}
+
+ReferenceSample InputShaper::shape(const ReferenceSample& raw, double time) noexcept {
+  advance(raw, time);
+  return fixed_sum();
+}
+
+ReferenceSample InputShaper::shape(const ReferenceSample& raw, double time, double rope_length,
+                                   double rope_rate) noexcept {
+  advance(raw, time);
+  if (rope_nodes_.empty()) return fixed_sum();
+  const bool fresh = std::isfinite(rope_length) && rope_length > 0.0;
+  const double l1 = rope_.length(rope_length, 0.0);
+  if (!rope_.measured()) return fixed_sum();
+  return scheduled_sum(l1, fresh && std::isfinite(rope_rate) ? rope_rate : 0.0);
 }
 
 }  // namespace antisway

@@ -67,7 +67,7 @@ ControlStatus ShapedPd::update(const Measurement& m, const ReferenceSample& refe
   // Only a finite, plausible sample enters the shaper's history; the guard rejects the others.
   const bool usable = reference.all_finite() && std::isfinite(time) &&
                       config_.faults.check(reference, config_.T) == MeasurementFault::kNone;
-  out.reference = usable ? shaper_.shape(reference, time) : reference;
+  out.reference = usable ? shaper_.shape(reference, time, m.rope_length, m.rope_rate) : reference;
   out.qdd_est = Vec6::Constant(kNotComputed);  // no acceleration estimate in this loop
   out.f_hat = out.s = Vec2::Constant(kNotComputed);
   if (!guard_.admit(m, out.reference, time, out)) {
@@ -115,7 +115,7 @@ ControlStatus ShapedAsmcTde::update(const Measurement& m, const ReferenceSample&
   // As ShapedPd: an unusable sample goes to the inner controller unshaped, which rejects it.
   const bool usable = reference.all_finite() && std::isfinite(time) &&
                       inner_.config().faults.check(reference, inner_.config().T) == MeasurementFault::kNone;
-  return inner_.update(m, usable ? shaper_.shape(reference, time) : reference, time, out);
+  return inner_.update(m, usable ? shaper_.shape(reference, time, m.rope_length, m.rope_rate) : reference, time, out);
 }
 
 }  // namespace antisway

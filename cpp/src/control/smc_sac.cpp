@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "antisway/control/rope_schedule.hpp"
 #include "antisway/model/dynamics.hpp"
 
 namespace antisway {
@@ -22,7 +23,8 @@ void SmcSac::reset() noexcept {
 // qdd(F) = X_F F + qdd_0 (force_response: M's structured factorisation, three solves):
 // (P X_F) F = w - P qdd_0.
 bool SmcSac::model_force(const Measurement& m, const Vec2& w, Vec2& force, Vec2& qdd_a) const noexcept {
-  const CraneParams& p = config_.nominal;
+  CraneParams p = config_.nominal;
+  p.l1 = rope_length_or(m, p.l1);  // the model on the rope as measured
   Eigen::Matrix<double, 6, 2> X_F;
   Vec6 qdd_0;
   if (force_response(p, m.q, m.qd, X_F, qdd_0) != DynamicsStatus::kOk) return false;
@@ -44,7 +46,8 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
   const SlidingModeConfig& c = config_;
   const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd_est, Vec2& force) noexcept {
-                          const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
+                          const double l1 = rope_length_or(m, c.nominal.l1), l1_rate = rope_rate_or_zero(m);
+                          const SurfaceTerms st = hoisting_surface(m, r, c.Gamma, l1, c.nominal.l2, l1_rate);
                           const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
                           // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
                           const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) -
@@ -54,11 +57,13 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
                           out.e_a = st.e_a;
                           if (reading_ == SmcSacReading::kModel) {
                             Vec2 qdd_a;
-                            if (!model_force(m, w, force, qdd_a)) return MeasurementFault::kModelSingular;
+                            // P qdd = w + the rope-rate part of qdd_lu (zero on a fixed rope).
+                            const Vec2 w_model = l1_rate == 0.0 ? w : Vec2(w + 2.0 * l1_rate * Vec2(m.qd[kTh1], m.qd[kTh2]));
+                            if (!model_force(m, w_model, force, qdd_a)) return MeasurementFault::kModelSingular;
                             out.f_hat = force - c.M_const.cwiseProduct(qdd_a);  // f_a of eq. 6 as the model sees it
                             speed_.advance(m, qdd_a, c.T);
                           } else {
-                            const Vec2 u = w + lumped_swing(qdd_est, c.nominal.l1, c.nominal.l2);
+                            const Vec2 u = w + hoisting_lumped_acceleration(m, qdd_est, l1, c.nominal.l2, l1_rate);
                             force = c.M_const.cwiseProduct(u);
                             out.f_hat = Vec2::Zero();
                             speed_.advance(m, u, c.T);

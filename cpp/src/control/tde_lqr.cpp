@@ -28,6 +28,10 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
           real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
           choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
                                          "how the TDE estimates the accelerations it cannot measure"),
+          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
+                                          "shortest hook rope the gain is designed for (a grid of designs up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1"),
+          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
+                                          "longest hook rope the gain is designed for; NaN together with min_rope_length"),
       }};
   return table;
 }
@@ -36,7 +40,7 @@ ConfigStatus TdeLqrConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
   for (auto c : {limit.validate(), faults.validate(), nominal.validate()})
     if (!c.ok()) return c;
-  return {};
+  return check_rope_range("TdeLqrConfig", min_rope_length, max_rope_length);
 }
 
 void TdeLqrConfig::throw_if_invalid() const { throw_if(validate()); }
@@ -89,60 +93,87 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
   M_ = config_.M_const * (T / kTdeLqrReferencePeriod * stiffening);
   Q_ = config_.Q;
   Q_.tail<4>() *= stiffening;
-  for (int axis = 0; axis < 2; ++axis) {
-    CraneParams p = config_.nominal;
-    if (axis == 1) {  // the y-plane's own air damping
-      p.d_1 = p.d_2;
-      p.d_3 = p.d_4;
+  for (int axis = 0; axis < 2; ++axis) K_.row(axis) = design_gain(config_.nominal, axis);
+  if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) {
+    rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+    rope_gains_.resize(rope_nodes_.size() * 14);
+    for (std::size_t k = 0; k < rope_nodes_.size(); ++k) {
+      CraneParams p = config_.nominal;
+      p.l1 = rope_nodes_[k];
+      Eigen::Map<Eigen::Matrix<double, 2, 7>> Kk(rope_gains_.data() + 14 * k);
+      for (int axis = 0; axis < 2; ++axis) Kk.row(axis) = design_gain(p, axis);
     }
-    gamma_[axis] = M_[axis] / moving_mass(p, axis);
-    // The inner loop a_k = (1 - gamma) a_{k-1} + gamma v_k is stable for 0 < gamma < 2 (the
-    // TDE stability condition |1 - M / m| < 1 on the nominal plant).
-    if (!(gamma_[axis] < 2.0)) {
-      char rule[160];
-      std::snprintf(rule, sizeof rule,
-                    "< %.6g kg so that M_const (T / 2 ms) s(T) stays below twice the moving mass %.6g kg",
-                    2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / (T * stiffening), moving_mass(p, axis));
-      throw ConfigError(ConfigStatus::violation("TdeLqrConfig", "M_const[" + std::to_string(axis) + "]",
-                                                config_.M_const[axis], rule));
-    }
-    Mat7x7 Phi;
-    Vec7 G;
-    tde_lqr_axis_model(p, T, gamma_[axis], Phi, G);
-    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(7, 7);
-    Q.topLeftCorner(6, 6) = Q_.asDiagonal();  // no weight on the delivered acceleration
-    const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
-    const Eigen::MatrixXd Phid = Phi, Gd = G;
-    // A weight set for which the Riccati equation has no stabilising solution, or whose solve is
-    // not accurate, is a configuration error of those weights, reported as such.
-    auto fail = [&](const std::string& why) {
-      char at[64];
-      std::snprintf(at, sizeof at, " at T = %.6g s, axis %c", T, axis == 0 ? 'x' : 'y');
-      return ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
-                                                "admit no stabilising discrete LQR solution" + std::string(at) + " (" +
-                                                    why + ")"));
-    };
-    Eigen::MatrixXd X;
-    try {
-      X = solve_dare(Phid, Gd, Q, R);
-    } catch (const std::exception& e) {  // invalid_argument, or an eigensolver failing on extreme weights
-      throw fail(e.what());
-    }
-    residual_[axis] = dare_residual(Phid, Gd, Q, R, X);
-    if (!(residual_[axis] <= 1e-9)) throw fail("relative Riccati residual " + format_value(residual_[axis]) + " > 1e-09");
-    const Eigen::MatrixXd GX = Gd.transpose() * X;
-    const Eigen::MatrixXd K = (R + GX * Gd).ldlt().solve(GX * Phid);
-    const Mat7x7 closed = Phi - G * K;
-    // A defensive check: the DARE's stabilising solution (its residual checked above) gives a
-    // stable loop, so no configuration is known to reach it; the rule is tested in lqr.
-    if (!K.allFinite() || !schur_stable(closed))
-      throw fail("closed-loop spectral radius " + format_value(spectral_radius(closed)));
-    K_.row(axis) = K.row(0);
   }
   tde_.set_report_weight(report_weight(gamma_));
 }
 
+Eigen::Matrix<double, 1, 7> TdeLqr::design_gain(const CraneParams& nominal, int axis) {
+  const double T = config_.T;
+  CraneParams p = nominal;
+  if (axis == 1) {  // the y-plane's own air damping
+    p.d_1 = p.d_2;
+    p.d_3 = p.d_4;
+  }
+  gamma_[axis] = M_[axis] / moving_mass(p, axis);
+  // The inner loop a_k = (1 - gamma) a_{k-1} + gamma v_k is stable for 0 < gamma < 2 (the
+  // TDE stability condition |1 - M / m| < 1 on the nominal plant).
+  if (!(gamma_[axis] < 2.0)) {
+    char rule[160];
+    std::snprintf(rule, sizeof rule,
+                  "< %.6g kg so that M_const (T / 2 ms) s(T) stays below twice the moving mass %.6g kg",
+                  2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / (T * tde_lqr_period_scale(T)),
+                  moving_mass(p, axis));
+    throw ConfigError(ConfigStatus::violation("TdeLqrConfig", "M_const[" + std::to_string(axis) + "]",
+                                              config_.M_const[axis], rule));
+  }
+  Mat7x7 Phi;
+  Vec7 G;
+  tde_lqr_axis_model(p, T, gamma_[axis], Phi, G);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(7, 7);
+  Q.topLeftCorner(6, 6) = Q_.asDiagonal();  // no weight on the delivered acceleration
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
+  const Eigen::MatrixXd Phid = Phi, Gd = G;
+  // A weight set for which the Riccati equation has no stabilising solution, or whose solve is
+  // not accurate, is a configuration error of those weights, reported as such.
+  auto fail = [&](const std::string& why) {
+    char at[96];
+    if (p.l1 == config_.nominal.l1)
+      std::snprintf(at, sizeof at, " at T = %.6g s, axis %c", T, axis == 0 ? 'x' : 'y');
+    else  // a node of the rope range
+      std::snprintf(at, sizeof at, " at T = %.6g s, axis %c, l1 = %.6g m", T, axis == 0 ? 'x' : 'y', p.l1);
+    return ConfigError(ConfigStatus::sentence("TdeLqrConfig", "Q, R",
+                                              "admit no stabilising discrete LQR solution" + std::string(at) + " (" +
+                                                  why + ")"));
+  };
+  Eigen::MatrixXd X;
+  try {
+    X = solve_dare(Phid, Gd, Q, R);
+  } catch (const std::exception& e) {  // invalid_argument, or an eigensolver failing on extreme weights
+    throw fail(e.what());
+  }
+  const double residual = dare_residual(Phid, Gd, Q, R, X);
+  if (p.l1 == config_.nominal.l1) residual_[axis] = residual;
+  if (!(residual <= 1e-9)) throw fail("relative Riccati residual " + format_value(residual) + " > 1e-09");
+  const Eigen::MatrixXd GX = Gd.transpose() * X;
+  const Eigen::MatrixXd K = (R + GX * Gd).ldlt().solve(GX * Phid);
+  const Mat7x7 closed = Phi - G * K;
+  // A defensive check: the DARE's stabilising solution (its residual checked above) gives a
+  // stable loop, so no configuration is known to reach it; the rule is tested in lqr.
+  if (!K.allFinite() || !schur_stable(closed))
+    throw fail("closed-loop spectral radius " + format_value(spectral_radius(closed)));
+  return K.row(0);
+}
+
+Eigen::Matrix<double, 2, 7> TdeLqr::gain_at(double l1) const noexcept {
+  if (rope_nodes_.empty()) return K_;
+  const RopeGridPoint at = locate_rope_length(rope_nodes_, l1);
+  const Eigen::Map<const Eigen::Matrix<double, 2, 7>> lo(rope_gains_.data() + 14 * at.index),
+      hi(rope_gains_.data() + 14 * (at.index + 1));
+  return (1.0 - at.weight) * lo + at.weight * hi;
+}
+
 void TdeLqr::reset() noexcept {
+  rope_.reset();
   speed_.reset();
   tde_.reset();
   guard_.reset();
@@ -152,13 +183,16 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                           ControlOutput& out) noexcept {
   const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd, Vec2& force) noexcept {
+                          // Today's gain without a measured length (bit for bit), else the scheduled one.
+                          const double l1 = rope_.length(m, config_.nominal.l1);
+                          const Eigen::Matrix<double, 2, 7> K = rope_.measured() ? gain_at(l1) : K_;
                           Vec2 v;
                           for (int axis = 0; axis < 2; ++axis) {
                             const int hook = kTh1 + axis, payload = kTh3 + axis;
                             Vec7 z;
                             z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload],
                                 m.qd[hook], m.qd[payload], qdd[axis] - r.acc[axis];
-                            const double feedback = K_.row(axis).dot(z);
+                            const double feedback = K.row(axis).dot(z);
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;
                           }

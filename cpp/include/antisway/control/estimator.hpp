@@ -20,10 +20,12 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "antisway/control/rope_schedule.hpp"
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
@@ -58,6 +60,11 @@ struct ANTISWAY_API EstimatorConfig {
   // fault (NaN) [s].
   double max_coast = 0.1;
   CraneParams nominal;  // the model the filter is built on
+  // kalman: the hook rope lengths the filter is designed over [m]: one model and periodic
+  // steady-state gain per node of rope_grid(min, max), interpolated at the measured length every
+  // cycle, the state carried over. NaN (both): the single design at nominal.l1.
+  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
+  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
 
   ConfigStatus validate() const;
 };
@@ -98,6 +105,10 @@ class ANTISWAY_API StateEstimator {
   // The input over the last period (EstimatorInput::kForce; ignored for kNone): per axis the
   // drive's report reading.force where it is finite, else `force`, the force commanded.
   EstimatorStatus update(const SensorReading& reading, const Vec2& force, Estimate& out) noexcept;
+  // The same on a rope of measured length rope_length [m] (the hoist encoder's): with a rope range
+  // the model and gain of that length (the last measured one while it is NaN); without one, or
+  // before any length is measured, update(reading, force, out) bit for bit.
+  EstimatorStatus update(const SensorReading& reading, const Vec2& force, double rope_length, Estimate& out) noexcept;
   void reset() noexcept;
 
   double period() const noexcept { return T_; }
@@ -108,6 +119,8 @@ class ANTISWAY_API StateEstimator {
   int schedule_length() const noexcept { return cycle_; }
   // Number of augmented states of an axis (7 plus the registers of the channels' latencies).
   int state_size(int axis) const noexcept { return axes_[axis].n; }
+  // The grid nodes of the rope range (empty without one).
+  const std::vector<double>& rope_nodes() const noexcept { return rope_nodes_; }
 
  private:
   struct Channel {
@@ -123,16 +136,26 @@ class ANTISWAY_API StateEstimator {
     Eigen::Matrix<double, 7, 7> Phi;
     Eigen::Matrix<double, 7, 1> G;
     std::vector<double> gain;      // [phase][state][channel], cycle_ x n x 3
+    // With a rope range, per node: Phi (49, column-major), G (7) and the gain table as above;
+    // gain_now the current phase's gain at the current length (n x 3).
+    std::vector<double> rope_phi, rope_g, rope_gain, gain_now;
+    Eigen::Matrix<double, 7, 7> Phi_now;  // Phi and G at the current length
+    Eigen::Matrix<double, 7, 1> G_now;
     std::vector<double> cov;       // [phase] n x n posteriors (for covariance())
     Eigen::Matrix<double, 7, 1> s;
     std::vector<double> reg;       // registers, ring per channel
     std::array<int, 3> head = {0, 0, 0};
   };
 
-  void design_axis(Axis& a, int axis);
+  void design_axis(Axis& a, int axis, const EstimatorConfig& config);
+  void design_rope_grid(Axis& a, int axis);
+  // Sets Phi_now, G_now and gain_now of the axis to their values at the grid point.
+  void schedule_axis(Axis& a, const RopeGridPoint& at, int phase) noexcept;
   double& reg_at(Axis& a, int c, int j) noexcept;  // register j (1 .. latency) of channel c
   EstimatorStatus update_difference(const SensorReading& r, Estimate& out) noexcept;
-  EstimatorStatus update_kalman(const SensorReading& r, const Vec2& force, Estimate& out) noexcept;
+  void predict(Axis& a, double u, bool scheduled) noexcept;
+  EstimatorStatus update_kalman(const SensorReading& r, const Vec2& force, Estimate& out,
+                                const RopeGridPoint* rope = nullptr) noexcept;
 
   EstimatorConfig config_;
   SensorConfig sensors_;
@@ -140,6 +163,8 @@ class ANTISWAY_API StateEstimator {
   int cycle_ = 1;
   int coast_limit_[6] = {};  // control periods
   Axis axes_[2];
+  std::vector<double> rope_nodes_;
+  RopeLength rope_;
   std::int64_t k_ = 0;
   int since_[6] = {};        // control periods since the last valid sample of each channel
   int elapsed_[6] = {};      // difference: periods since the sample in last_

@@ -16,9 +16,13 @@
 #include "antisway/export.h"
 
 #include <array>
+#include <limits>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "antisway/control/reference.hpp"
+#include "antisway/control/rope_schedule.hpp"
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/model/params.hpp"
@@ -36,6 +40,11 @@ ANTISWAY_API const char* to_string(ShaperKind k) noexcept;
 struct ANTISWAY_API ShaperConfig {
   ShaperKind kind = ShaperKind::kZvd;
   double ei_tolerance = 0.05;  // V of the EI shaper: the residual vibration it accepts at the nominal frequency
+  // The hook rope lengths the shaper is designed over [m]: one impulse sequence per node of
+  // rope_grid(min, max), its times and amplitudes interpolated at the measured length every
+  // cycle (a variable-delay shaper). NaN (both): the single sequence at the nominal l1.
+  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
+  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
 
   ConfigStatus validate() const;
 };
@@ -84,13 +93,24 @@ class ANTISWAY_API InputShaper {
   // sample, a time that does not advance is not stored (the last output is recomputed). Before
   // the first sample the reference is taken to have rested at it.
   ReferenceSample shape(const ReferenceSample& raw, double time) noexcept;
+  // The same on a rope of measured length rope_length [m] changing at rope_rate [m/s]: with a
+  // rope range, the impulses of that length (the last measured one while it is NaN); without a
+  // range, or before any length is measured, shape(raw, time) bit for bit. The shaped velocity
+  // and acceleration are the derivatives of the shaped position with the impulses moving at
+  // rope_rate (docs/input_shaping.md, "A changing rope length").
+  ReferenceSample shape(const ReferenceSample& raw, double time, double rope_length, double rope_rate) noexcept;
   void reset() noexcept;
 
   const ShaperConfig& config() const noexcept { return config_; }
   const ImpulseSequence& impulses(int axis) const noexcept { return seq_[axis]; }
   const std::array<SwingMode, 2>& modes(int axis) const noexcept { return modes_[axis]; }
-  // The longest delay of the two axes [s] (the shaped move ends this much later).
+  // The longest delay of the two axes [s] (the shaped move ends this much later), at nominal l1.
   double delay() const noexcept;
+  // With a rope range: the sequence of an axis at rope length l1, interpolated between the two
+  // grid nodes around it, in the order of the product of the two mode shapers (not sorted by
+  // time); impulses(axis) without one.
+  ImpulseSequence impulses_at(int axis, double l1) const noexcept;
+  const std::vector<double>& rope_nodes() const noexcept { return rope_nodes_; }
   std::size_t capacity() const noexcept { return ring_.size(); }
 
  private:
@@ -98,6 +118,11 @@ class ANTISWAY_API InputShaper {
   // at most capacity - 2 samples back (capacity is ceil(delay / T) + 2), so the oldest is spare.
   const ReferenceSample& at(long long n) const noexcept;
   void store(const ReferenceSample& r) noexcept;
+  void advance(const ReferenceSample& raw, double time) noexcept;
+  // Position, velocity and acceleration of an axis' reference whole + frac periods back.
+  Eigen::Vector3d delayed(int axis, long long whole, double frac) const noexcept;
+  ReferenceSample fixed_sum() const noexcept;
+  ReferenceSample scheduled_sum(double l1, double rate) const noexcept;
 
   ShaperConfig config_;
   double period_;
@@ -106,6 +131,9 @@ class ANTISWAY_API InputShaper {
   // Per axis and impulse: the delay in periods as whole + fraction (linear interpolation).
   std::array<std::array<long long, kMaxImpulses>, 2> whole_{};
   std::array<std::array<double, kMaxImpulses>, 2> frac_{};
+  std::vector<double> rope_nodes_;
+  std::array<std::vector<ImpulseSequence>, 2> rope_seq_;  // per axis and node, unsorted
+  RopeLength rope_;
   std::vector<ReferenceSample> ring_;
   long long last_ = -1;  // index of the newest stored sample, -1 before the first
   double t_first_ = 0.0;

@@ -18,7 +18,10 @@
 
 #include "antisway/export.h"
 
+#include <vector>
+
 #include "antisway/control/controller.hpp"
+#include "antisway/control/rope_schedule.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/speed_command.hpp"
 #include "antisway/control/tde.hpp"
@@ -52,11 +55,16 @@ struct ANTISWAY_API TdeLqrConfig {
   ActuatorLimit limit;
   FaultPolicy faults;
   CraneParams nominal;
+  // The hook rope lengths the gain is designed over [m]: one DARE design per node of
+  // rope_grid(min, max), interpolated at the measured length every cycle. NaN (both): the single
+  // design at nominal.l1.
+  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
+  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
 
   ConfigStatus validate() const;
   void throw_if_invalid() const;
 };
-// T, M_const, the weights and the choice; limit, faults and nominal have tables of their own.
+// T, M_const, the weights, the choice and the rope range; limit, faults and nominal have tables of their own.
 template <>
 ANTISWAY_API const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>();
 
@@ -94,8 +102,13 @@ class ANTISWAY_API TdeLqr final : public Controller {
   const TdeLqrConfig& config() const noexcept { return config_; }
   // No sample since construction or reset(): the configuration is then the whole state.
   bool pristine() const noexcept { return guard_.untouched(); }
-  // The state-feedback gain of each axis (rows: x, y; columns: the entries of x).
+  // The state-feedback gain of each axis (rows: x, y; columns: the entries of x), at nominal.l1.
   const Eigen::Matrix<double, 2, 7>& gain() const noexcept { return K_; }
+  // The gain used at rope length l1: interpolated between the designs of the two grid nodes
+  // around it (the end node's outside the range); gain() without a rope range.
+  Eigen::Matrix<double, 2, 7> gain_at(double l1) const noexcept;
+  // The grid nodes of the rope range (empty without one).
+  const std::vector<double>& rope_nodes() const noexcept { return rope_nodes_; }
   // The weights on z the DARE was solved with at T: Q with its swing entries times
   // tde_lqr_period_scale(T).
   const Vec6& design_weights() const noexcept { return Q_; }
@@ -106,8 +119,14 @@ class ANTISWAY_API TdeLqr final : public Controller {
   const Vec2& riccati_residual() const noexcept { return residual_; }
 
  private:
+  // The discrete LQR gain of one axis for the rope length in p.l1 (throws ConfigError).
+  Eigen::Matrix<double, 1, 7> design_gain(const CraneParams& p, int axis);
+
   TdeLqrConfig config_;
   Eigen::Matrix<double, 2, 7> K_;
+  std::vector<double> rope_nodes_;
+  std::vector<double> rope_gains_;  // per node the 2 x 7 gain, column-major
+  RopeLength rope_;
   Vec6 Q_;
   Vec2 M_, gamma_, residual_;
   SpeedCommand speed_;
