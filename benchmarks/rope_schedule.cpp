@@ -114,24 +114,21 @@ Case overhead_case() {
 // The law designed (design_controllers) for the crane with hook rope l_design; with a range,
 // scheduled over the hoist's rope range.
 std::unique_ptr<Controller> make_law(Law law, const Case& c, const ControllerDesign& d, double l_design, bool ranged) {
-  const double lo = ranged ? c.hoist.min_rope_length : std::numeric_limits<double>::quiet_NaN();
-  const double hi = ranged ? c.hoist.max_rope_length : std::numeric_limits<double>::quiet_NaN();
+  const Vec2 range = ranged ? Vec2(c.hoist.min_rope_length, c.hoist.max_rope_length) : Vec2::Zero();
   CraneParams nominal = c.plant;
   nominal.l1 = l_design;
   switch (law) {
     case Law::kTdeLqr: {
       TdeLqrConfig k = d.tde_lqr;
       k.nominal = nominal;
-      k.min_rope_length = lo;
-      k.max_rope_length = hi;
+      k.rope_range = range;
       return std::make_unique<TdeLqr>(k);
     }
     case Law::kZvdPd: {
       ShapedPdConfig k = d.shaped_pd;
       k.nominal = nominal;
       k.shaper.kind = ShaperKind::kZvd;
-      k.shaper.min_rope_length = lo;
-      k.shaper.max_rope_length = hi;
+      k.shaper.rope_range = range;
       return std::make_unique<ShapedPd>(k);
     }
     case Law::kAsmcTde: {

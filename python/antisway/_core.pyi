@@ -1464,13 +1464,10 @@ class TdeLqrConfig:
     acceleration : {'velocity_difference', 'position_second_difference'}, optional
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
-    min_rope_length : float, optional
-        Shortest hook rope the gain is designed for (a grid of designs up to max_rope_length,
-        interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0
-        and finite, or NaN (not given); default: nan.
-    max_rope_length : float, optional
-        Longest hook rope the gain is designed for; NaN together with min_rope_length [m]; range: >
-        0 and finite, or NaN (not given); default: nan.
+    rope_range : array_like, shape (2,), optional
+        [shortest, longest] hook rope the gain is designed for (a grid of designs, interpolated at
+        the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal
+        l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
     limit : ActuatorLimit, optional
         Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
     faults : FaultPolicy, optional
@@ -1550,7 +1547,7 @@ class TdeLqrConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, T: float = 0.002, M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = 1.0, acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', min_rope_length: float = ..., max_rope_length: float = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+    def __init__(self, *, T: float = 0.002, M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = 1.0, acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = 'velocity_difference', rope_range: numpy.typing.ArrayLike = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -1570,7 +1567,7 @@ class TdeLqrConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, T: float = ..., M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., min_rope_length: float = ..., max_rope_length: float = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> TdeLqrConfig:
+    def replace(self, *, T: float = ..., M_const: numpy.typing.ArrayLike = ..., Q: numpy.typing.ArrayLike = ..., R: float = ..., acceleration: typing.Literal['velocity_difference', 'position_second_difference'] = ..., rope_range: numpy.typing.ArrayLike = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> TdeLqrConfig:
         """
         Return a copy with the given fields changed.
         
@@ -1643,19 +1640,14 @@ class TdeLqrConfig:
         Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
         """
     @property
-    def max_rope_length(self) -> float:
-        """
-        Longest hook rope the gain is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
-        """
-    @property
-    def min_rope_length(self) -> float:
-        """
-        Shortest hook rope the gain is designed for (a grid of designs up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
-        """
-    @property
     def nominal(self) -> CraneParams:
         """
         The controller's nominal plant: m1, m2, l1, l2, g, d_1 .. d_4 set the LQR gain; default: CraneParams().
+        """
+    @property
+    def rope_range(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [shortest, longest] hook rope the gain is designed for (a grid of designs, interpolated at the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
         """
 class ShaperConfig:
     """
@@ -1675,13 +1667,10 @@ class ShaperConfig:
     ei_tolerance : float, optional
         Residual vibration the EI shaper accepts at the nominal frequency (fraction); range: in (0,
         0.5] and finite; default: 0.05.
-    min_rope_length : float, optional
-        Shortest hook rope the shaper is designed for (impulses re-timed from the measured length up
-        to max_rope_length); NaN: the single shaper at nominal l1 [m]; range: > 0 and finite, or NaN
-        (not given); default: nan.
-    max_rope_length : float, optional
-        Longest hook rope the shaper is designed for; NaN together with min_rope_length [m]; range:
-        > 0 and finite, or NaN (not given); default: nan.
+    rope_range : array_like, shape (2,), optional
+        [shortest, longest] hook rope the shaper is designed for (impulses re-timed from the
+        measured length), 0 < shortest < longest; [0, 0]: no range, the single shaper at nominal l1
+        [m]; range: each >= 0 and finite; default: [0.0, 0.0].
     
     Raises
     ------
@@ -1754,7 +1743,7 @@ class ShaperConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, min_rope_length: float = ..., max_rope_length: float = ...) -> None:
+    def __init__(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, rope_range: numpy.typing.ArrayLike = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -1774,7 +1763,7 @@ class ShaperConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., min_rope_length: float = ..., max_rope_length: float = ...) -> ShaperConfig:
+    def replace(self, *, kind: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., rope_range: numpy.typing.ArrayLike = ...) -> ShaperConfig:
         """
         Return a copy with the given fields changed.
         
@@ -1822,14 +1811,9 @@ class ShaperConfig:
         The shaper of each swing mode (zero vibration, and derivative, extra insensitive, or none); range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
         """
     @property
-    def max_rope_length(self) -> float:
+    def rope_range(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Longest hook rope the shaper is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
-        """
-    @property
-    def min_rope_length(self) -> float:
-        """
-        Shortest hook rope the shaper is designed for (impulses re-timed from the measured length up to max_rope_length); NaN: the single shaper at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        [shortest, longest] hook rope the shaper is designed for (impulses re-timed from the measured length), 0 < shortest < longest; [0, 0]: no range, the single shaper at nominal l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
         """
 class ShapedPdConfig:
     """
@@ -3769,13 +3753,10 @@ class EstimatorConfig:
     max_coast : float, optional
         Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite;
         default: 0.1.
-    min_rope_length : float, optional
-        Kalman: shortest hook rope the filter is designed for (a grid of models and gains up to
-        max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1
-        [m]; range: > 0 and finite, or NaN (not given); default: nan.
-    max_rope_length : float, optional
-        Kalman: longest hook rope the filter is designed for; NaN together with min_rope_length [m];
-        range: > 0 and finite, or NaN (not given); default: nan.
+    rope_range : array_like, shape (2,), optional
+        Kalman: [shortest, longest] hook rope the filter is designed for (a grid of models and
+        gains, interpolated at the measured length), 0 < shortest < longest; [0, 0]: no range, the
+        single design at nominal l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
     nominal : CraneParams, optional
         The plant model the Kalman filter is built on; default: CraneParams().
     
@@ -3850,7 +3831,7 @@ class EstimatorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.01, angular_noise: float = 0.02, force_noise: float = 10.0, min_variance: float = 1e-12, max_coast: float = 0.1, min_rope_length: float = ..., max_rope_length: float = ..., nominal: CraneParams | dict = ...) -> None:
+    def __init__(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = 'truth', input: typing.Literal['force', 'none'] = 'force', filter_time_constant: float = 0.01, acceleration_noise: float = 0.01, angular_noise: float = 0.02, force_noise: float = 10.0, min_variance: float = 1e-12, max_coast: float = 0.1, rope_range: numpy.typing.ArrayLike = ..., nominal: CraneParams | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3870,7 +3851,7 @@ class EstimatorConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = ..., input: typing.Literal['force', 'none'] = ..., filter_time_constant: float = ..., acceleration_noise: float = ..., angular_noise: float = ..., force_noise: float = ..., min_variance: float = ..., max_coast: float = ..., min_rope_length: float = ..., max_rope_length: float = ..., nominal: CraneParams | dict = ...) -> EstimatorConfig:
+    def replace(self, *, kind: typing.Literal['truth', 'difference', 'kalman'] = ..., input: typing.Literal['force', 'none'] = ..., filter_time_constant: float = ..., acceleration_noise: float = ..., angular_noise: float = ..., force_noise: float = ..., min_variance: float = ..., max_coast: float = ..., rope_range: numpy.typing.ArrayLike = ..., nominal: CraneParams | dict = ...) -> EstimatorConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3943,16 +3924,6 @@ class EstimatorConfig:
         Longest time a channel may go without a valid sample [s]; range: in [0, 10] and finite; default: 0.1.
         """
     @property
-    def max_rope_length(self) -> float:
-        """
-        Kalman: longest hook rope the filter is designed for; NaN together with min_rope_length [m]; range: > 0 and finite, or NaN (not given); default: nan.
-        """
-    @property
-    def min_rope_length(self) -> float:
-        """
-        Kalman: shortest hook rope the filter is designed for (a grid of models and gains up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1 [m]; range: > 0 and finite, or NaN (not given); default: nan.
-        """
-    @property
     def min_variance(self) -> float:
         """
         Kalman: floor of a channel's measurement variance [m^2, rad^2]; range: > 0 and finite; default: 1e-12.
@@ -3961,6 +3932,11 @@ class EstimatorConfig:
     def nominal(self) -> CraneParams:
         """
         The plant model the Kalman filter is built on; default: CraneParams().
+        """
+    @property
+    def rope_range(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Kalman: [shortest, longest] hook rope the filter is designed for (a grid of models and gains, interpolated at the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
         """
 class EstimatorStatus(enum.IntEnum):
     """

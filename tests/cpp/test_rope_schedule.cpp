@@ -42,8 +42,7 @@ TdeLqrConfig lqr_config(bool ranged) {
   TdeLqrConfig c;
   c.nominal = crane();
   if (ranged) {
-    c.min_rope_length = kMin;
-    c.max_rope_length = kMax;
+    c.rope_range = Vec2(kMin, kMax);
   }
   return c;
 }
@@ -74,18 +73,25 @@ TEST(RopeGrid, LocateClampsAndInterpolates) {
 }
 
 TEST(RopeGrid, BadRangeNamesTheField) {
-  EXPECT_TRUE(check_rope_range("X", kNaN, kNaN).ok());
-  const ConfigStatus half = check_rope_range("TdeLqrConfig", kNaN, 2.0);
+  EXPECT_TRUE(check_rope_range("X", Vec2::Zero()).ok());
+  EXPECT_TRUE(check_rope_range("X", Vec2(0.5, 2.0)).ok());
+  const ConfigStatus half = check_rope_range("TdeLqrConfig", Vec2(0.0, 2.0));
   EXPECT_FALSE(half.ok());
-  EXPECT_NE(half.message.find("min_rope_length"), std::string::npos) << half.message;
-  const ConfigStatus reversed = check_rope_range("TdeLqrConfig", 2.0, 1.0);
-  EXPECT_NE(reversed.message.find("max_rope_length"), std::string::npos) << reversed.message;
+  EXPECT_NE(half.message.find("TdeLqrConfig.rope_range[0]"), std::string::npos) << half.message;
+  const ConfigStatus reversed = check_rope_range("TdeLqrConfig", Vec2(2.0, 1.0));
+  EXPECT_FALSE(reversed.ok());
+  EXPECT_NE(reversed.message.find("TdeLqrConfig.rope_range[1]"), std::string::npos) << reversed.message;
+  EXPECT_FALSE(check_rope_range("X", Vec2(kNaN, kNaN)).ok());
+  EXPECT_FALSE(check_rope_range("X", Vec2(1.0, 1.0e9)).ok());  // more grid nodes than kMaxRopeNodes
   TdeLqrConfig c = lqr_config(true);
-  c.max_rope_length = 0.5;
+  c.rope_range[1] = 0.5 * c.rope_range[0];
   EXPECT_THROW(TdeLqr{c}, ConfigError);
   ShaperConfig s;
-  s.min_rope_length = 1.0;
+  s.rope_range = Vec2(1.0, 0.0);
   EXPECT_FALSE(s.validate().ok());
+  EstimatorConfig e;
+  e.rope_range = Vec2(-1.0, 2.0);
+  EXPECT_FALSE(e.validate().ok());
 }
 
 TEST(TdeLqrRope, NodesAreDirectDesignsAndMidpointsClose) {
@@ -159,8 +165,7 @@ TEST(RopeSchedule, NaNLengthIsTheFixedCraneBitForBit) {
   ShapedPdConfig pd;
   pd.nominal = crane();
   ShapedPd pd_fixed(pd);
-  pd.shaper.min_rope_length = kMin;
-  pd.shaper.max_rope_length = kMax;
+  pd.shaper.rope_range = Vec2(kMin, kMax);
   ShapedPd pd_ranged(pd);
   EXPECT_TRUE(same_bits(run(pd_fixed, without_hoist, n), run(pd_ranged, without_hoist, n)));
   // The sliding laws: a NaN length is the nominal, a measured nominal length at rest too.
@@ -222,8 +227,7 @@ TEST(RopeSchedule, SurfaceHasTheRopeRateTerm) {
 ShaperConfig ranged_shaper(ShaperKind kind) {
   ShaperConfig s;
   s.kind = kind;
-  s.min_rope_length = kMin;
-  s.max_rope_length = kMax;
+  s.rope_range = Vec2(kMin, kMax);
   return s;
 }
 
@@ -294,8 +298,7 @@ EstimatorConfig kalman(bool ranged, double l1) {
   c.nominal = crane();
   c.nominal.l1 = l1;
   if (ranged) {
-    c.min_rope_length = kMin;
-    c.max_rope_length = kMax;
+    c.rope_range = Vec2(kMin, kMax);
   }
   return c;
 }

@@ -150,7 +150,11 @@ def test_round_trips(cls):
     assert pickle.loads(pickle.dumps(default)) == default
     for f in cls.fields():
         value = _valid_other_value(f)
-        changed = default.replace(**{f["name"]: value})
+        try:
+            changed = default.replace(**{f["name"]: value})
+        except core.ConfigError:  # a rule between the components (a range [shortest, longest]): v, 2v, ...
+            value = [value[0] * (i + 1) for i in range(f["size"])]
+            changed = default.replace(**{f["name"]: value})
         assert changed != default, f["name"]
         got = getattr(changed, f["name"])
         assert np.array_equal(got, value, equal_nan=True) if f["size"] > 1 else got == value

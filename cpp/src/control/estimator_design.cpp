@@ -46,10 +46,8 @@ const FieldTable<EstimatorConfig>& fields<EstimatorConfig>() {
                                        "kalman: floor of a channel's measurement variance"),
           real_field<&C::max_coast>("max_coast", "s", Range::closed(0.0, 10.0),
                                     "longest time a channel may go without a valid sample"),
-          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
-                                          "kalman: shortest hook rope the filter is designed for (a grid of models and gains up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1"),
-          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
-                                          "kalman: longest hook rope the filter is designed for; NaN together with min_rope_length"),
+          real_field<&C::rope_range>("rope_range", "m", Range::non_negative(),
+                                     "kalman: [shortest, longest] hook rope the filter is designed for (a grid of models and gains, interpolated at the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal l1"),
       }};
   return table;
 }
@@ -57,7 +55,7 @@ const FieldTable<EstimatorConfig>& fields<EstimatorConfig>() {
 ConfigStatus EstimatorConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
   if (auto c = nominal.validate(); !c.ok()) return c;
-  return check_rope_range("EstimatorConfig", min_rope_length, max_rope_length);
+  return check_rope_range("EstimatorConfig", rope_range);
 }
 
 const char* to_string(EstimatorStatus s) noexcept {
@@ -190,7 +188,7 @@ StateEstimator::StateEstimator(const EstimatorConfig& config, const SensorConfig
                                                             kChannel[kTh3 + axis] + "]",
                                         "must not both be 0: the 'kalman' estimator needs an angle of each axis"));
       design_axis(a, axis, config_);
-      if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) design_rope_grid(a, axis);
+      if (has_rope_range(config_.rope_range)) design_rope_grid(a, axis);
     }
     a.reg.assign(static_cast<std::size_t>(a.n - 7), 0.0);
   }
@@ -200,7 +198,7 @@ StateEstimator::StateEstimator(const EstimatorConfig& config, const SensorConfig
 // One design per node of the rope grid, each from the nominal model with l1 at that node; the
 // nominal design (a.Phi, a.G, a.gain, a.cov) is kept as it was.
 void StateEstimator::design_rope_grid(Axis& a, int axis) {
-  if (rope_nodes_.empty()) rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+  if (rope_nodes_.empty()) rope_nodes_ = rope_grid(config_.rope_range[0], config_.rope_range[1]);
   Axis node = a;
   for (double l1 : rope_nodes_) {
     EstimatorConfig c = config_;

@@ -61,17 +61,15 @@ const FieldTable<ShaperConfig>& fields<ShaperConfig>() {
                                  "or none)"),
           real_field<&C::ei_tolerance>("ei_tolerance", "", Range::open_closed(0.0, 0.5),
                                        "residual vibration the EI shaper accepts at the nominal frequency (fraction)"),
-          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
-                                          "shortest hook rope the shaper is designed for (impulses re-timed from the measured length up to max_rope_length); NaN: the single shaper at nominal l1"),
-          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
-                                          "longest hook rope the shaper is designed for; NaN together with min_rope_length"),
+          real_field<&C::rope_range>("rope_range", "m", Range::non_negative(),
+                                     "[shortest, longest] hook rope the shaper is designed for (impulses re-timed from the measured length), 0 < shortest < longest; [0, 0]: no range, the single shaper at nominal l1"),
       }};
   return table;
 }
 
 ConfigStatus ShaperConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
-  return check_rope_range("ShaperConfig", min_rope_length, max_rope_length);
+  return check_rope_range("ShaperConfig", rope_range);
 }
 
 std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis) {
@@ -198,8 +196,8 @@ InputShaper::InputShaper(const ShaperConfig& config, const CraneParams& nominal,
     }
     longest = std::max(longest, seq_[axis].duration());
   }
-  if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) {
-    rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+  if (has_rope_range(config_.rope_range)) {
+    rope_nodes_ = rope_grid(config_.rope_range[0], config_.rope_range[1]);
     for (int axis = 0; axis < 2; ++axis) {
       for (double l1 : rope_nodes_) {
         CraneParams p = nominal;

@@ -6,26 +6,26 @@
 
 namespace antisway {
 
-ConfigStatus check_rope_range(const char* owner, double min_length, double max_length) {
-  const bool none_min = std::isnan(min_length), none_max = std::isnan(max_length);
-  if (none_min && none_max) return {};
-  if (none_min || !(min_length > 0.0) || !std::isfinite(min_length))
-    return ConfigStatus::violation(owner, "min_rope_length", min_length,
-                                   "> 0 and finite, or NaN together with max_rope_length (no rope range)");
-  if (none_max || !(max_length > min_length) || !std::isfinite(max_length))
-    return ConfigStatus::violation(owner, "max_rope_length", max_length,
-                                   "> min_rope_length (" + format_value(min_length) + ") and finite, or NaN together "
-                                   "with min_rope_length (no rope range)");
+ConfigStatus check_rope_range(const char* owner, const Vec2& range) {
+  if (!has_rope_range(range)) return {};
+  const double min_length = range[0], max_length = range[1];
+  if (!(min_length > 0.0) || !std::isfinite(min_length))
+    return ConfigStatus::violation(owner, "rope_range[0]", min_length,
+                                   "> 0 and finite (the shortest rope [m]), or rope_range = [0, 0] (no rope range)");
+  if (!(max_length > min_length) || !std::isfinite(max_length))
+    return ConfigStatus::violation(owner, "rope_range[1]", max_length,
+                                   "> rope_range[0] (" + format_value(min_length) +
+                                       " m) and finite, or rope_range = [0, 0] (no rope range)");
   const double intervals = std::ceil(std::log(max_length / min_length) / (2.0 * std::log1p(kRopeFrequencyStep)));
   if (!(intervals + 1.0 <= kMaxRopeNodes))
-    return ConfigStatus::violation(owner, "max_rope_length", max_length,
+    return ConfigStatus::violation(owner, "rope_range[1]", max_length,
                                    "<= " + format_value(min_length * std::pow(1.0 + kRopeFrequencyStep, 2.0 * (kMaxRopeNodes - 1))) +
-                                       " m: at most " + std::to_string(kMaxRopeNodes) + " grid nodes from min_rope_length");
+                                       " m: at most " + std::to_string(kMaxRopeNodes) + " grid nodes from rope_range[0]");
   return {};
 }
 
 std::vector<double> rope_grid(double min_length, double max_length) {
-  throw_if(check_rope_range("rope_grid", min_length, max_length));
+  throw_if(check_rope_range("rope_grid", Vec2(min_length, max_length)));
   const double span = std::log(max_length / min_length);
   const int intervals = std::max(1, static_cast<int>(std::ceil(span / (2.0 * std::log1p(kRopeFrequencyStep)))));
   std::vector<double> nodes(static_cast<std::size_t>(intervals) + 1);

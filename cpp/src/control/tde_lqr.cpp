@@ -28,10 +28,8 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
           real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
           choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
                                          "how the TDE estimates the accelerations it cannot measure"),
-          real_field<&C::min_rope_length>("min_rope_length", "m", Range::positive_or_nan(),
-                                          "shortest hook rope the gain is designed for (a grid of designs up to max_rope_length, interpolated at the measured length); NaN: the single design at nominal l1"),
-          real_field<&C::max_rope_length>("max_rope_length", "m", Range::positive_or_nan(),
-                                          "longest hook rope the gain is designed for; NaN together with min_rope_length"),
+          real_field<&C::rope_range>("rope_range", "m", Range::non_negative(),
+                                     "[shortest, longest] hook rope the gain is designed for (a grid of designs, interpolated at the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal l1"),
       }};
   return table;
 }
@@ -40,7 +38,7 @@ ConfigStatus TdeLqrConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
   for (auto c : {limit.validate(), faults.validate(), nominal.validate()})
     if (!c.ok()) return c;
-  return check_rope_range("TdeLqrConfig", min_rope_length, max_rope_length);
+  return check_rope_range("TdeLqrConfig", rope_range);
 }
 
 void TdeLqrConfig::throw_if_invalid() const { throw_if(validate()); }
@@ -94,8 +92,8 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
   Q_ = config_.Q;
   Q_.tail<4>() *= stiffening;
   for (int axis = 0; axis < 2; ++axis) K_.row(axis) = design_gain(config_.nominal, axis);
-  if (has_rope_range(config_.min_rope_length, config_.max_rope_length)) {
-    rope_nodes_ = rope_grid(config_.min_rope_length, config_.max_rope_length);
+  if (has_rope_range(config_.rope_range)) {
+    rope_nodes_ = rope_grid(config_.rope_range[0], config_.rope_range[1]);
     rope_gains_.resize(rope_nodes_.size() * 14);
     for (std::size_t k = 0; k < rope_nodes_.size(); ++k) {
       CraneParams p = config_.nominal;

@@ -62,9 +62,8 @@ struct ANTISWAY_API EstimatorConfig {
   CraneParams nominal;  // the model the filter is built on
   // kalman: the hook rope lengths the filter is designed over [m]: one model and periodic
   // steady-state gain per node of rope_grid(min, max), interpolated at the measured length every
-  // cycle, the state carried over. NaN (both): the single design at nominal.l1.
-  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
-  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
+  // cycle, the state carried over. [0, 0]: no range, the single design at nominal.l1.
+  Vec2 rope_range = Vec2::Zero();
 
   ConfigStatus validate() const;
 };

@@ -42,9 +42,8 @@ struct ANTISWAY_API ShaperConfig {
   double ei_tolerance = 0.05;  // V of the EI shaper: the residual vibration it accepts at the nominal frequency
   // The hook rope lengths the shaper is designed over [m]: one impulse sequence per node of
   // rope_grid(min, max), its times and amplitudes interpolated at the measured length every
-  // cycle (a variable-delay shaper). NaN (both): the single sequence at the nominal l1.
-  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
-  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
+  // cycle (a variable-delay shaper). [0, 0]: no range, the single sequence at the nominal l1.
+  Vec2 rope_range = Vec2::Zero();
 
   ConfigStatus validate() const;
 };

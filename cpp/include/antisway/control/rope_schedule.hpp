@@ -29,12 +29,12 @@ inline constexpr double kRopeFrequencyStep = 0.02;
 // At most this many nodes (r^255 with r = 1.0404 spans a length ratio of 2.4e4).
 inline constexpr int kMaxRopeNodes = 256;
 
-// Whether [min, max] names a range (both finite); both NaN: no range, the single nominal design.
-inline bool has_rope_range(double min_length, double max_length) noexcept {
-  return std::isfinite(min_length) && std::isfinite(max_length);
-}
-// kOk for no range (both NaN) or 0 < min < max; otherwise the violation, naming the owner's fields.
-ANTISWAY_API ConfigStatus check_rope_range(const char* owner, double min_length, double max_length);
+// A configuration's rope_range [min, max] [m]: [0, 0] is no range (the single design at the
+// nominal l1, a fixed rope); any other value a range 0 < min < max.
+inline bool has_rope_range(const Vec2& range) noexcept { return !(range[0] == 0.0 && range[1] == 0.0); }
+// kOk for [0, 0] or 0 < min < max (finite, at most kMaxRopeNodes grid nodes); otherwise the
+// violation, naming the owner's field rope_range and the allowed range.
+ANTISWAY_API ConfigStatus check_rope_range(const char* owner, const Vec2& range);
 
 // The grid of [min, max]: geometric nodes from min to max, neighbours at most a length ratio
 // (1 + kRopeFrequencyStep)^2 apart, at least two nodes (configuration time: allocates).

@@ -56,10 +56,9 @@ struct ANTISWAY_API TdeLqrConfig {
   FaultPolicy faults;
   CraneParams nominal;
   // The hook rope lengths the gain is designed over [m]: one DARE design per node of
-  // rope_grid(min, max), interpolated at the measured length every cycle. NaN (both): the single
-  // design at nominal.l1.
-  double min_rope_length = std::numeric_limits<double>::quiet_NaN();
-  double max_rope_length = std::numeric_limits<double>::quiet_NaN();
+  // rope_grid(min, max), interpolated at the measured length every cycle. [0, 0]: no range, the
+  // single design at nominal.l1.
+  Vec2 rope_range = Vec2::Zero();
 
   ConfigStatus validate() const;
   void throw_if_invalid() const;
