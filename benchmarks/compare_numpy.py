@@ -88,7 +88,7 @@ def main(argv=None) -> int:
     run_cpp(sc, cfg, 1.0)  # warm-up (first call imports, allocates)
     cpp_slice, t_cpp_slice = timed(lambda: run_cpp(sc, cfg, args.slice), args.cpp_repeat)
     cpp_full, t_cpp_full = timed(lambda: run_cpp(sc, cfg, sc.duration), args.cpp_repeat)
-    np_log, t_np = timed(lambda: nb.simulate(params, sc.q0, sc.qd0, args.slice, sc.T, sc.substeps, np_dist, ctrl),
+    np_log, t_np = timed(lambda: nb.simulate(params, sc.initial.q, sc.initial.qd, args.slice, sc.T, sc.substeps, np_dist, ctrl),
                          args.numpy_repeat)
 
     a = cpp_slice["arrays"]

@@ -27,6 +27,55 @@ void bind_run(py::module_& m);  // bind_run.cpp: _simulate
 
 using py_convert::real_arg;
 
+constexpr const char* kCheckSensingDoc = R"doc(Check the sensing chain at control period T (the simulator checks it again).
+
+Parameters
+----------
+T : float
+    Control period [s], > 0 and finite.
+
+Raises
+------
+ConfigError
+    A sensor latency or period, or the drive's dead time, that is not whole control periods, or
+    an estimator that cannot be built on these sensors (naming the field and the rule).
+ValueError
+    If T is not > 0 and finite.
+)doc";
+
+constexpr const char* kCheckTimingDoc = R"doc(Check what a scenario needs of its control period T (the simulator checks it again).
+
+Parameters
+----------
+T : float
+    Control period [s].
+
+Raises
+------
+ConfigError
+    T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
+    or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
+    one log (RK4 steps, plant step, memory) are the simulator's.
+)doc";
+
+constexpr const char* kNumSamplesDoc = R"doc(Return the number of control samples of a run at period T.
+
+Parameters
+----------
+T : float
+    Control period [s], > 0 and finite.
+
+Returns
+-------
+int
+    round(duration / T) + 1.
+
+Raises
+------
+ValueError
+    If T is not > 0 and finite.
+)doc";
+
 void bind_simulation(py::module_& m) {
   py::native_enum<SimulationStatus>(m, "SimulationStatus", "enum.IntEnum", "How a closed-loop run ended.")
       .value("COMPLETED", SimulationStatus::kCompleted, "The whole duration was simulated.")
@@ -45,42 +94,15 @@ void bind_simulation(py::module_& m) {
         const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
         if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
         throw_if(check_sensing(c, T));
-      }, py::arg("T"), R"doc(Check the sensing chain at control period T (the simulator checks it again).
-
-Parameters
-----------
-T : float
-    Control period [s], > 0 and finite.
-
-Raises
-------
-ConfigError
-    A sensor latency or period, or the drive's dead time, that is not whole control periods, or
-    an estimator that cannot be built on these sensors (naming the field and the rule).
-ValueError
-    If T is not > 0 and finite.
-)doc")
+      }, py::arg("T"), kCheckSensingDoc)
+      .def("check_timing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
+        throw_if(check_timing(c, real_arg(T_arg.obj, "SimulationConfig.check_timing: T")));
+      }, py::arg("T"), kCheckTimingDoc)
       .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
         const double T = real_arg(T_arg.obj, "SimulationConfig.num_samples: T");
         if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
         return c.num_samples(T);
-      }, py::arg("T"), R"doc(Return the number of control samples of a run at period T.
-
-Parameters
-----------
-T : float
-    Control period [s], > 0 and finite.
-
-Returns
--------
-int
-    round(duration / T) + 1.
-
-Raises
-------
-ValueError
-    If T is not > 0 and finite.
-)doc");
+      }, py::arg("T"), kNumSamplesDoc);
 
   bind_run(m);
 }

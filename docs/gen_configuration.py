@@ -107,6 +107,10 @@ def generate(core: Any = None) -> str:
         "coordinates, `SimulationConfig::initial.q` in C++, `[initial] q` in a scenario file |",
         "| `SimulationConfig(qd0=...)`, `.qd0` | `SimulationConfig(initial={'qd': ...})`, `.initial.qd` | the initial "
         "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
+        "| `Scenario(q0=..., qd0=...)`, `.q0`, `.qd0` | `Scenario(initial={'q': ..., 'qd': ...})`, `.initial.q`, "
+        "`.initial.qd` | the scenario's initial state, a view of `Scenario.simulation.initial` |",
+        "| `Scenario(start=...)`, `.start` | `Scenario(reference_start=...)`, `.reference_start` | where the reference "
+        "holds until the first move, `SimulationConfig::reference_start` |",
         "| `[gains.FAMILY] max_force` (any ActuatorLimit field) | `[gains.FAMILY.limit] max_force` | a controller's "
         "force limit, `Cfg::limit.max_force`; `Scenario.gains[FAMILY]['limit']` |",
         "| `[gains.FAMILY] max_hold_samples` (any FaultPolicy field) | `[gains.FAMILY.faults] max_hold_samples` | a "

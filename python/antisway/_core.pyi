@@ -4293,6 +4293,22 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
+    def check_timing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Check what a scenario needs of its control period T (the simulator checks it again).
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s].
+        
+        Raises
+        ------
+        ConfigError
+            T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
+            or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
+            one log (RK4 steps, plant step, memory) are the simulator's.
+        """
     def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
         Return the number of control samples of a run at period T.

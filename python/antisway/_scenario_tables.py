@@ -190,11 +190,11 @@ def _field_value(r: _Reader, v: Any, key: str, spec: Mapping[str, Any]) -> Any:
 
 
 def _read_reference(r: _Reader, doc: Mapping[str, Any], base: Scenario) -> Dict[str, Any]:
-    """``start``, ``moves`` and ``reference_limits`` from [reference] (or the base's)."""
+    """``reference_start``, ``moves`` and ``reference_limits`` from [reference] (or the base's)."""
     t = r.table(doc, "reference", FILE_TABLES["reference"])
     out: Dict[str, Any] = {}
     if "start" in t:
-        out["start"] = np.array(r.vector(t["start"], "reference.start", 2))
+        out["reference_start"] = np.array(r.vector(t["start"], "reference.start", 2))
     if "limits" in t:
         lt = r.table(t, "reference.limits", FILE_TABLES["reference.limits"])
         specs = {f["name"]: f for f in ReferenceLimits.fields()}

@@ -18,9 +18,8 @@ from __future__ import annotations
 
 from typing import Callable, Dict, Optional, Sequence
 
-import numpy as np
 
-from antisway._core import CraneParams, Disturbance, Move, ReferenceLimits, crane_preset, crane_preset_names
+from antisway._core import CraneParams, Disturbance, Move, ReferenceLimits, State, crane_preset, crane_preset_names
 from antisway.scenario import (
     DEFAULT_NOISE_SEED,
     DEFAULT_NOISE_STDDEV,
@@ -84,9 +83,8 @@ def scenario1(
         name="scenario1",
         plant=p,
         nominal=p if nominal is None else nominal,
-        q0=np.array(TABLE1_INITIAL_Q),
-        qd0=np.zeros(6),
-        start=np.array(TABLE1_START),
+        initial=State(q=TABLE1_INITIAL_Q),
+        reference_start=TABLE1_START,
         moves=(table1_move(),),
         disturbance=Disturbance.paper_harmonic(),
         duration=duration,
@@ -142,9 +140,8 @@ def scenario2(
         name="scenario2",
         plant=base.replace(m2=m2, l1=l1),
         nominal=CraneParams() if nominal is None else nominal,
-        q0=np.array(TABLE1_INITIAL_Q),
-        qd0=np.zeros(6),
-        start=np.array(TABLE1_START),
+        initial=State(q=TABLE1_INITIAL_Q),
+        reference_start=TABLE1_START,
         moves=(table1_move(),),
         disturbance=Disturbance.white_noise(list(noise_stddev), seed),
         duration=duration,
@@ -170,7 +167,7 @@ def crane_scenario_fields(name: str) -> Dict[str, object]:
     Returns
     -------
     dict
-        Keywords of :class:`Scenario` (``plant``, ``nominal``, ``q0``, ``qd0``, ``start``,
+        Keywords of :class:`Scenario` (``plant``, ``nominal``, ``initial``, ``reference_start``,
         ``moves``, ``reference_limits``, ``duration``, ``description``).
 
     Raises
@@ -179,7 +176,7 @@ def crane_scenario_fields(name: str) -> Dict[str, object]:
         An unknown name (the message lists the known ones).
     """
     c = crane_preset(name)
-    return {"plant": c.params, "nominal": c.params, "q0": c.q0, "qd0": np.zeros(6), "start": c.start,
+    return {"plant": c.params, "nominal": c.params, "initial": State(q=c.q0), "reference_start": c.start,
             "moves": (Move(at=0.0, goal=c.goal, duration=c.travel_time),),
             "reference_limits": ReferenceLimits(max_velocity=c.max_velocity, max_acceleration=c.max_acceleration,
                                                 max_jerk=c.max_jerk),

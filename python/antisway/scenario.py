@@ -13,10 +13,8 @@ The paper's two scenarios are built in :mod:`antisway.presets`; scenario files a
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import re
-from dataclasses import dataclass, field
 from typing import Any, Dict, Mapping, Tuple, Union
 
 import numpy as np
@@ -171,20 +169,6 @@ NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\Z")
 HALF_PI = math.pi / 2
 
 
-def _vec(v: Any, n: int, name: str) -> np.ndarray:
-    raw = np.asarray(v)
-    if raw.dtype.kind not in "iuf":  # no text, bytes, booleans, complex or objects read as numbers
-        raise ValueError(f"Scenario.{name} must hold real numbers, got an array of {raw.dtype} "
-                         f"({'booleans' if raw.dtype.kind == 'b' else 'complex numbers' if raw.dtype.kind == 'c' else 'text or objects'})")
-    a = np.array(raw, dtype=float)
-    if a.shape != (n,):
-        raise ValueError(f"Scenario.{name} must have shape ({n},), got {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"Scenario.{name} must be finite")
-    a.setflags(write=False)
-    return a
-
-
 def plain(v: Any) -> Any:
     """A value as plain Python data (numpy arrays and scalars become lists, floats and ints).
 
@@ -299,78 +283,105 @@ def move_dict(m: Move) -> Dict[str, Any]:
     return out
 
 
-def _moves(v: Any) -> Tuple[Move, ...]:
-    if isinstance(v, Move):
-        v = (v,)
-    if not isinstance(v, (list, tuple)):
-        raise ValueError(f"Scenario.moves must be a sequence of Move, got {type(v).__name__}")
-    if len(v) > MAX_MOVES:
-        raise ValueError(f"Scenario.moves must hold at most {MAX_MOVES} moves (got {len(v)})")
-    out = []
-    for i, m in enumerate(v):
-        if isinstance(m, dict):
-            m = Move(**m)
-        if not isinstance(m, Move):
-            raise ValueError(f"Scenario.moves[{i}] must be a Move, got {type(m).__name__}")
-        out.append(m)
-    return tuple(out)
+#: The keywords of :class:`Scenario` that are fields of its ``simulation`` tree (the C++ names).
+SIMULATION_KEYS: Tuple[str, ...] = tuple(SimulationConfig.field_names())
+#: The scenario's own keywords, beside the simulation tree.
+SCENARIO_KEYS: Tuple[str, ...] = ("name", "description", "seed", "T", "nominal", "gains", "simulation")
+#: Old keywords and the one that replaced each (the C++ member's name).
+RENAMED: Dict[str, str] = {"q0": "initial (a State: initial={'q': [...], 'qd': [...]})",
+                           "qd0": "initial (a State: initial={'q': [...], 'qd': [...]})",
+                           "start": "reference_start"}
 
 
-@dataclass(frozen=True, eq=False)
+def _refuse_renamed(keywords: Mapping[str, Any]) -> None:
+    for old in keywords:
+        if old in RENAMED:
+            raise ValueError(f"Scenario.{old} was renamed: use {RENAMED[old]}, the name of SimulationConfig's member")
+
+
+def _checked_name(name: Any) -> str:
+    if not isinstance(name, str) or not NAME_RE.match(name) or len(name) > MAX_NAME_LENGTH:
+        raise ValueError(f"Scenario.name must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' "
+                         f"starting with a letter or digit (it names output files), got {name!r}")
+    return name
+
+
+def _checked_description(text: Any) -> str:
+    if not isinstance(text, str):
+        raise ValueError("Scenario.description must be a string")
+    if len(text) > MAX_DESCRIPTION_LENGTH:
+        raise ValueError(f"Scenario.description must be at most {MAX_DESCRIPTION_LENGTH} characters, got {len(text)}")
+    return text
+
+
+def _checked_seed(seed: Any) -> int:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise ValueError(f"Scenario.seed must be an integer, got {seed!r}")
+    if not 0 <= int(seed) <= UINT64_MAX:
+        raise ValueError(f"Scenario.seed must be in [0, 2**64) (got {seed!r})")
+    return int(seed)
+
+
+def _seeded(sim: SimulationConfig, seed: int, nominal: CraneParams) -> SimulationConfig:
+    """The tree with what the scenario states once: the seed of the noise and of the sensors, and
+    the estimator's model (the nominal plant)."""
+    return sim.replace(disturbance=_with_seed(sim.disturbance, seed), sensors=sim.sensors.replace(
+        seed=seed % SENSOR_SEED_MODULUS), estimator=sim.estimator.replace(nominal=nominal))
+
+
+def _given(gains: Any) -> Dict[str, Dict[str, Any]]:
+    """The gains given, by family, as plain data (T and nominal are the scenario's)."""
+    if not isinstance(gains, Mapping):
+        raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")
+    given: Dict[str, Dict[str, Any]] = {}
+    for fam, over in gains.items():
+        if fam not in GAIN_SETS:
+            raise ValueError(f"Scenario.gains has an unknown controller family {fam!r} (known: {', '.join(GAIN_SETS)})")
+        if not isinstance(over, Mapping):
+            raise ValueError(f"Scenario.gains[{fam!r}] must be a mapping of configuration fields")
+        for k in over:
+            if k in ("T", "nominal"):
+                raise ValueError(f"Scenario.gains[{fam!r}] may not set {k!r}: it comes from the scenario")
+            if moved_gain_key(fam, k):
+                raise ValueError(f"Scenario.gains[{fam!r}] has {k!r}, a field of its nested configuration: "
+                                 f"write it as {moved_gain_key(fam, k)!r}")
+        given[fam] = plain(over)
+    return given
+
+
 class Scenario:
-    """One closed-loop experiment, without the controller.
+    """One closed-loop experiment, without the controller: a name, a description, a seed, the
+    control period ``T``, the controllers' nominal plant and gains, and ``simulation``, the C++
+    :class:`SimulationConfig` tree (plant, initial state, reference, disturbance, sensing chain).
 
-    Immutable; derive variants with :meth:`replace`. Equality compares :meth:`to_dict`.
+    Immutable; derive variants with :meth:`replace`. Equality compares :meth:`to_dict`. Every
+    value is checked where the C++ tables state its range: by the tree (``SimulationConfig``), by
+    ``simulation.check_timing(T)`` and by each controller's configuration.
 
     Parameters
     ----------
     name : str
         Short name (used for output files and ``metrics.json``).
-    plant : CraneParams
-        The true plant simulated.
-    nominal : CraneParams
-        The parameters the controllers are built with (``q_lu`` uses its ``l1, l2``; the
-        SMC-SAC model reading uses all of it).
-    q0, qd0 : array_like, shape (6,)
-        Initial coordinates ``[x, y, th1, th2, th3, th4]`` and rates.
-    start : array_like, shape (2,)
-        Where the reference holds until the first move [m].
-    moves : sequence of Move
-        The goals the reference generator is given, in order of their time ``at``: each
-        re-plans the quintic of eq. 23-24 from the reference's position, velocity and
-        acceleration at that time (continuous), taking ``duration`` per axis, or the shortest
-        duration within ``reference_limits`` when that is NaN.
-    disturbance : Disturbance
-        ``D(t)`` of eq. 2. A white-noise disturbance is re-seeded with ``seed``.
-    duration : float
-        Simulated time [s], > 0.
+    nominal : CraneParams, optional
+        The parameters the controllers and the estimator are built with (default: the plant).
+    simulation : SimulationConfig, optional
+        The tree; any of its fields may also be given as a keyword (``plant``, ``initial``,
+        ``duration``, ``substeps``, ``divergence_angle``, ``reference_start``, ``moves``,
+        ``reference_limits``, ``disturbance``, ``sensors``, ``estimator``, ``actuator``), which
+        changes it. A white-noise disturbance and the sensors are re-seeded with ``seed``; the
+        estimator's model is ``nominal``.
     T : float
         Control (and TDE) period [s]: the one time base, stated here once.
-    substeps : int
-        RK4 steps of the plant per control period (plant step ``T / substeps``).
     seed : int
-        Seed of every random element (the white noise), 0 <= seed < 2**64.
+        Seed of every random element (the white noise, the sensors), 0 <= seed < 2**64.
     gains : dict, optional
         ``{"asmc_tde": {...}, "smc_sac": {...}, "tde_lqr": {...}, "shaped_pd": {...}}``:
         configuration fields per controller family, nested as the configuration nests them
-        (``{"Q": [...], "faults": {"max_hold_samples": 3}}``). The fields not given
-        are designed from ``nominal``, ``T`` and ``actuator`` (:func:`antisway.design.designed_gains`:
-        Table 1, this project's TDE-LQR weights and the PID gains on the lab crane); after
-        construction this attribute holds both, :attr:`given_gains` what was given. ``T`` and
-        ``nominal`` come from the scenario and may not appear here.
-    divergence_angle : float
-        A run stops as diverged when an angle exceeds this [rad], in (0, pi/2].
+        (``{"Q": [...], "faults": {"max_hold_samples": 3}}``). The fields not given are designed
+        from ``nominal``, ``T`` and ``actuator`` (:func:`antisway.design.designed_gains`); after
+        construction this attribute holds both, :attr:`given_gains` what was given.
     description : str
         Free text for reports.
-    reference_limits : ReferenceLimits
-        Limits of derived move durations (default: unlimited, so every move gives its duration).
-    sensors : SensorConfig
-        What the sensors read of the plant (default: ideal). Re-seeded with ``seed``.
-    estimator : EstimatorConfig
-        What turns the readings into the controllers' ``q, qd`` (default: ``kind='truth'``, the
-        exact state); its model is always the scenario's ``nominal`` plant.
-    actuator : ActuatorConfig
-        What the drives make of the command (default: ideal). docs/sensing.md.
 
     Raises
     ------
@@ -380,108 +391,61 @@ class Scenario:
     """
 
     name: str
-    plant: CraneParams
+    description: str
+    seed: int
+    T: float
     nominal: CraneParams
-    q0: np.ndarray
-    qd0: np.ndarray
-    start: np.ndarray
-    moves: Tuple[Move, ...]
-    disturbance: Disturbance
-    duration: float = TABLE1_DURATION
-    T: float = TABLE1_T
-    substeps: int = DEFAULT_SUBSTEPS
-    seed: int = 0
-    gains: Dict[str, Dict[str, Any]] = field(default_factory=dict)
-    divergence_angle: float = HALF_PI
-    description: str = ""
-    reference_limits: ReferenceLimits = field(default_factory=ReferenceLimits)
-    sensors: SensorConfig = field(default_factory=SensorConfig)
-    estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
-    actuator: ActuatorConfig = field(default_factory=ActuatorConfig)
+    simulation: SimulationConfig
+    gains: Dict[str, Dict[str, Any]]
 
-    def __post_init__(self) -> None:
-        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 - frozen dataclass
-        if not isinstance(self.name, str) or not NAME_RE.match(self.name) or len(self.name) > MAX_NAME_LENGTH:
-            raise ValueError(f"Scenario.name must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' "
-                             f"starting with a letter or digit (it names output files), got {self.name!r}")
-        for k, cls in (("plant", CraneParams), ("nominal", CraneParams), ("disturbance", Disturbance),
-                       ("reference_limits", ReferenceLimits), ("sensors", SensorConfig),
-                       ("estimator", EstimatorConfig), ("actuator", ActuatorConfig)):
-            if not isinstance(getattr(self, k), cls):
-                raise ValueError(f"Scenario.{k} must be a {cls.__name__}, got {type(getattr(self, k)).__name__}")
-        set_("q0", _vec(self.q0, 6, "q0"))
-        set_("qd0", _vec(self.qd0, 6, "qd0"))
-        set_("start", _vec(self.start, 2, "start"))
-        set_("moves", _moves(self.moves))
-        for k in ("duration", "T", "divergence_angle"):
-            v = getattr(self, k)
-            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-                raise ValueError(f"Scenario.{k} must be a real number, got {v!r}")
-            set_(k, float(v))
-        if not (math.isfinite(self.T) and self.T > 0):
-            raise ValueError(f"Scenario.T must be > 0 and finite (got {self.T!r})")
-        if math.isfinite(self.duration) and self.duration < self.T:
-            raise ValueError(f"Scenario.duration must be >= T (got {self.duration!r} < {self.T!r})")
-        if math.isfinite(self.duration) and self.duration / self.T > MAX_SAMPLES - 1:
-            raise ValueError(f"Scenario.duration / T must be <= {MAX_SAMPLES - 1} control periods "
-                             f"(got {self.duration / self.T:g})")
-        if isinstance(self.substeps, bool) or not isinstance(self.substeps, (int, np.integer)):
-            raise ValueError(f"Scenario.substeps must be an integer, got {self.substeps!r}")
-        set_("substeps", int(self.substeps))
-        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
-            raise ValueError(f"Scenario.seed must be an integer, got {self.seed!r}")
-        if not (0 <= int(self.seed) <= UINT64_MAX):
-            raise ValueError(f"Scenario.seed must be in [0, 2**64) (got {self.seed!r})")
-        set_("seed", int(self.seed))
-        set_("disturbance", _with_seed(self.disturbance, self.seed))
-        set_("sensors", self.sensors.replace(seed=self.seed % SENSOR_SEED_MODULUS))
-        set_("estimator", self.estimator.replace(nominal=self.nominal))
-        # The C++ checks: duration, substeps, angles, moves, limits; the sensing chain at T.
-        self.simulation_config().check_sensing(self.T)
-        gains = {} if self.gains is None else self.gains
-        if not isinstance(gains, Mapping):
-            raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")
-        # The gains not given are designed from the nominal crane, the period and the drive
-        # (antisway.design; Table 1's on the lab crane); replace() designs them again.
-        clean: Dict[str, Dict[str, Any]] = designed_gains(self.nominal, self.T, self.actuator)
-        given: Dict[str, Dict[str, Any]] = {}
-        for fam, over in gains.items():
-            if fam not in GAIN_SETS:
-                raise ValueError(f"Scenario.gains has an unknown controller family {fam!r} (known: {', '.join(GAIN_SETS)})")
-            if not isinstance(over, Mapping):
-                raise ValueError(f"Scenario.gains[{fam!r}] must be a mapping of configuration fields")
-            for k in over:
-                if k in ("T", "nominal"):
-                    raise ValueError(f"Scenario.gains[{fam!r}] may not set {k!r}: it comes from the scenario")
-                if moved_gain_key(fam, k):
-                    raise ValueError(f"Scenario.gains[{fam!r}] has {k!r}, a field of its nested configuration: "
-                                     f"write it as {moved_gain_key(fam, k)!r}")
-            given[fam] = plain(over)
-            clean[fam] = merged(clean[fam], given[fam])
-        set_("gains", clean)
-        set_("_given_gains", given)
-        for fam in GAIN_SETS:  # validate now, not at the first run (the C++ reader names the key)
+    def __init__(self, name: str, nominal: Union[CraneParams, None] = None, *,
+                 simulation: Union[SimulationConfig, None] = None, T: float = TABLE1_T, seed: int = 0,
+                 description: str = "", gains: Union[Mapping[str, Any], None] = None, **fields: Any) -> None:
+        _refuse_renamed(fields)
+        for k in fields:
+            if k not in SIMULATION_KEYS:
+                raise TypeError(f"Scenario() got an unknown keyword {k!r} (known: "
+                                f"{', '.join(SCENARIO_KEYS + SIMULATION_KEYS)})")
+        if simulation is not None and not isinstance(simulation, SimulationConfig):
+            raise ValueError(f"Scenario.simulation must be a SimulationConfig, got {type(simulation).__name__}")
+        # the tree's reader: an error names the full path (initial.qd[5])
+        sim = SimulationConfig.from_dict({**({} if simulation is None else simulation.to_dict()), **fields})
+        nominal = sim.plant if nominal is None else nominal
+        if not isinstance(nominal, CraneParams):
+            raise ValueError(f"Scenario.nominal must be a CraneParams, got {type(nominal).__name__}")
+        own = {"name": _checked_name(name), "description": _checked_description(description),
+               "seed": _checked_seed(seed), "nominal": nominal}
+        sim = _seeded(sim, own["seed"], nominal)
+        sim.check_timing(T)  # the C++ checks of T: > 0, duration >= T, the sample and log budgets, sensing
+        own.update(T=float(T), simulation=sim, _given_gains=_given({} if gains is None else gains))
+        self.__dict__.update(own)
+        self.__dict__["gains"] = designed_gains(nominal, own["T"], sim.actuator)
+        self.__dict__["gains"] = {fam: merged(g, own["_given_gains"].get(fam, {})) for fam, g in self.gains.items()}
+        self._check_controllers()
+
+    def __setattr__(self, key: str, value: Any) -> None:
+        raise AttributeError(f"Scenario is immutable: use replace({key}=...)")
+
+    def _check_controllers(self) -> None:
+        """Every family's configuration, built now (the C++ reader names the key), the LQR design of
+        TDE-LQR (weights such as R = 1e-300 pass every range and have no gain), and the fault
+        bounds against the scenario's own positions."""
+        for fam in GAIN_SETS:
             self.controller_config(fam)
-        # ... and by construction where the configuration's checks cannot tell: the LQR design
-        # of TDE-LQR (weights such as R = 1e-300 pass every range and have no gain).
         TdeLqr(self.controller_config("tde_lqr"))
         self._check_fault_bounds()
-        if not isinstance(self.description, str):
-            raise ValueError("Scenario.description must be a string")
-        if len(self.description) > MAX_DESCRIPTION_LENGTH:
-            raise ValueError(f"Scenario.description must be at most {MAX_DESCRIPTION_LENGTH} characters, "
-                             f"got {len(self.description)}")
 
     def _check_fault_bounds(self) -> None:
         """Refuse gains whose fault policy would refuse the scenario's own state: a goal, the
         start or the initial state beyond what ``max_abs_position`` (``_angle``, ``_velocity``,
         ``_rate``) calls plausible would latch a fault in every run."""
-        where = [("reference.start", float(np.max(np.abs(self.start))), "max_abs_position", "m")]
+        q, qd = self.initial.q, self.initial.qd
+        where = [("reference.start", float(np.max(np.abs(self.reference_start))), "max_abs_position", "m")]
         where += [(f"reference.moves[{i}].goal" if len(self.moves) > 1 else "reference.goal",
                    float(np.max(np.abs(m.goal))), "max_abs_position", "m") for i, m in enumerate(self.moves)]
-        where += [(f"initial.q[{i}]", abs(float(self.q0[i])), "max_abs_position" if i < 2 else "max_abs_angle",
+        where += [(f"initial.q[{i}]", abs(float(q[i])), "max_abs_position" if i < 2 else "max_abs_angle",
                    "m" if i < 2 else "rad") for i in range(6)]
-        where += [(f"initial.qd[{i}]", abs(float(self.qd0[i])), "max_abs_velocity" if i < 2 else "max_abs_rate",
+        where += [(f"initial.qd[{i}]", abs(float(qd[i])), "max_abs_velocity" if i < 2 else "max_abs_rate",
                    "m/s" if i < 2 else "rad/s") for i in range(6)]
         for fam in GAIN_SETS:
             faults = self.controller_config(fam).faults
@@ -492,11 +456,33 @@ class Scenario:
                                      f"{value:g} {unit}): the {fam} controller would refuse every sample beyond it "
                                      f"and latch a fault; raise {bound} or change {key}")
 
-    # -- derived ---------------------------------------------------------------------------
+    # -- views of the simulation tree (read-only) --------------------------------------------
+    plant = property(lambda self: self.simulation.plant, doc="The true plant simulated (``simulation.plant``).")
+    initial = property(lambda self: self.simulation.initial,
+                       doc="The initial state ``q = [x, y, th1 .. th4]``, ``qd`` (``simulation.initial``).")
+    duration = property(lambda self: float(self.simulation.duration), doc="Simulated time [s].")
+    substeps = property(lambda self: int(self.simulation.substeps), doc="RK4 steps of the plant per control period.")
+    divergence_angle = property(lambda self: float(self.simulation.divergence_angle),
+                                doc="A run stops as diverged when an angle exceeds this [rad].")
+    reference_start = property(lambda self: self.simulation.reference_start,
+                               doc="Where the reference holds until the first move [m].")
+    moves = property(lambda self: tuple(self.simulation.moves), doc="The goals of the reference generator, in order.")
+    reference_limits = property(lambda self: self.simulation.reference_limits,
+                                doc="Limits of derived move durations.")
+    disturbance = property(lambda self: self.simulation.disturbance, doc="``D(t)`` of eq. 2, seeded with ``seed``.")
+    sensors = property(lambda self: self.simulation.sensors, doc="What the sensors read (seeded with ``seed``).")
+    estimator = property(lambda self: self.simulation.estimator, doc="What turns readings into ``q, qd``.")
+    actuator = property(lambda self: self.simulation.actuator, doc="What the drives make of the command.")
+
     @property
     def given_gains(self) -> Dict[str, Dict[str, Any]]:
         """The gains this scenario was given; :attr:`gains` adds the designed ones to them."""
         return {fam: dict(g) for fam, g in self._given_gains.items()}  # type: ignore[attr-defined]
+
+    @property
+    def controllers(self) -> Dict[str, Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]]:
+        """Every controller family's configuration for this scenario (:meth:`controller_config`)."""
+        return {fam: self.controller_config(fam) for fam in GAIN_SETS}
 
     @property
     def plant_step(self) -> float:
@@ -506,7 +492,7 @@ class Scenario:
     @property
     def samples(self) -> int:
         """Number of control samples of a complete run, ``round(duration / T) + 1``."""
-        return int(round(self.duration / self.T)) + 1
+        return int(self.simulation.num_samples(self.T))
 
     @property
     def reference(self) -> QuinticReference:
@@ -518,16 +504,16 @@ class Scenario:
             When the scenario is not the one-move shorthand (several moves, a move later than
             0 or a derived duration).
         """
-        if len(self.moves) != 1 or self.moves[0].at != 0.0 or np.any(np.isnan(self.moves[0].duration)):
-            raise ValueError(f"Scenario {self.name!r} has {len(self.moves)} moves: it is not one quintic from rest at "
+        moves = self.moves
+        if len(moves) != 1 or moves[0].at != 0.0 or np.any(np.isnan(moves[0].duration)):
+            raise ValueError(f"Scenario {self.name!r} has {len(moves)} moves: it is not one quintic from rest at "
                              "t = 0 (use .moves)")
-        m = self.moves[0]
-        return QuinticReference(self.start, m.goal, m.duration)
+        return QuinticReference(self.reference_start, moves[0].goal, moves[0].duration)
 
     @property
     def goal(self) -> np.ndarray:
-        """Where the reference ends: the goal of the last move (``start`` without moves) [m]."""
-        return np.array(self.moves[-1].goal if self.moves else self.start)
+        """Where the reference ends: the goal of the last move (``reference_start`` without moves) [m]."""
+        return np.array(self.moves[-1].goal if self.moves else self.reference_start)
 
     @property
     def arrival_time(self) -> float:
@@ -535,7 +521,7 @@ class Scenario:
         reference generator plans it (each move given at the first control sample at or after
         its time)."""
         ref = OnlineReference(self.reference_limits)
-        ref.reset(self.start, 0.0)
+        ref.reset(self.reference_start, 0.0)
         end = 0.0
         for m in self.moves:
             t = math.ceil(m.at / self.T - 1e-9) * self.T
@@ -545,19 +531,14 @@ class Scenario:
         return float(end)
 
     def simulation_config(self) -> SimulationConfig:
-        """The C++ simulator's configuration of this scenario (everything but the controller).
+        """The C++ simulator's configuration of this scenario (:attr:`simulation`).
 
         Returns
         -------
         SimulationConfig
-            Plant, initial state, duration, substeps, disturbance, divergence angle, reference
-            start, moves and limits.
+            Everything but the controller.
         """
-        return SimulationConfig(plant=self.plant, initial={"q": self.q0, "qd": self.qd0}, duration=self.duration,
-                                substeps=self.substeps, disturbance=self.disturbance,
-                                divergence_angle=self.divergence_angle, reference_start=self.start,
-                                moves=list(self.moves), reference_limits=self.reference_limits,
-                                sensors=self.sensors, estimator=self.estimator, actuator=self.actuator)
+        return self.simulation
 
     def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]:
         """The configuration of a controller family for this scenario.
@@ -585,22 +566,25 @@ class Scenario:
         Parameters
         ----------
         **changes
-            Any field of :class:`Scenario`. ``reference=QuinticReference(...)`` is the one-move
-            shorthand: it sets ``start`` and a single move at ``t = 0``.
+            Any keyword of :class:`Scenario` (its own fields or a field of the simulation tree).
+            ``reference=QuinticReference(...)`` is the one-move shorthand: it sets
+            ``reference_start`` and a single move at ``t = 0``.
 
         Returns
         -------
         Scenario
-            The new scenario.
+            The new scenario (the gains not given designed again).
         """
         if "reference" in changes:
             ref = changes.pop("reference")
             if not isinstance(ref, QuinticReference):
                 raise ValueError(f"Scenario.reference must be a QuinticReference, got {type(ref).__name__}")
-            changes["start"] = ref.start
-            changes["moves"] = (Move(at=0.0, goal=ref.goal, duration=ref.duration),)
-        changes.setdefault("gains", self.given_gains)
-        return dataclasses.replace(self, **changes)
+            changes.update(reference_start=ref.start, moves=[Move(at=0.0, goal=ref.goal, duration=ref.duration)])
+        _refuse_renamed(changes)
+        own: Dict[str, Any] = {"name": self.name, "description": self.description, "seed": self.seed, "T": self.T,
+                               "nominal": self.nominal, "gains": self.given_gains, "simulation": self.simulation}
+        own.update({k: changes.pop(k) for k in SCENARIO_KEYS if k in changes})
+        return Scenario(**own, **changes)
 
     # -- comparison and serialisation -------------------------------------------------------
     def to_dict(self) -> Dict[str, Any]:
@@ -612,7 +596,7 @@ class Scenario:
             Keys as in :func:`load_scenario`; every value explicit. One move from rest at
             ``t = 0`` with its duration is written as the ``[reference]`` shorthand.
         """
-        reference: Dict[str, Any] = {"start": plain(self.start)}
+        reference: Dict[str, Any] = {"start": plain(self.reference_start)}
         try:
             ref = self.reference
             reference.update({"goal": plain(ref.goal), "duration": plain(ref.duration)})
@@ -631,7 +615,7 @@ class Scenario:
             "divergence_angle": self.divergence_angle,
             "plant": dict(self.plant.to_dict()),
             "nominal": dict(self.nominal.to_dict()),
-            "initial": {"q": plain(self.q0), "qd": plain(self.qd0)},
+            "initial": {"q": plain(self.initial.q), "qd": plain(self.initial.qd)},
             "reference": reference,
             "disturbance": disturbance_dict(self.disturbance),
             "gains": {fam: plain(g) for fam, g in self.gains.items()},
@@ -646,10 +630,9 @@ class Scenario:
     __hash__ = None  # type: ignore[assignment]
 
     def __repr__(self) -> str:
-        d = self.disturbance
         return (f"Scenario(name={self.name!r}, duration={self.duration:g}, T={self.T:g}, "
-                f"substeps={self.substeps}, moves={len(self.moves)}, seed={self.seed}, disturbance={d.kind!r}, "
-                f"plant_differs_from_nominal={self.plant != self.nominal})")
+                f"substeps={self.substeps}, moves={len(self.moves)}, seed={self.seed}, "
+                f"disturbance={self.disturbance.kind!r}, plant_differs_from_nominal={self.plant != self.nominal})")
 
     def to_toml(self) -> str:
         """The scenario as a TOML document that :func:`scenario_from_toml` reads back equal.

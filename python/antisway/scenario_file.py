@@ -14,7 +14,7 @@ from typing import Any, Dict, Optional, Union
 
 import numpy as np
 
-from antisway._core import ConfigError, CraneParams, Disturbance
+from antisway._core import ConfigError, CraneParams, Disturbance, State
 from antisway.io import PathLike, TOMLDecodeError, parse_toml
 from antisway.design import designed_noise
 from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario_fields, table1_move
@@ -98,8 +98,8 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
         base = PRESETS[name]()
     else:
         base = Scenario(
-            name="scenario", plant=CraneParams(), nominal=CraneParams(), q0=np.array(TABLE1_INITIAL_Q),
-            qd0=np.zeros(6), start=np.array(TABLE1_START), moves=(table1_move(),), disturbance=Disturbance.none())
+            name="scenario", plant=CraneParams(), nominal=CraneParams(), initial=State(q=TABLE1_INITIAL_Q),
+            reference_start=TABLE1_START, moves=(table1_move(),), disturbance=Disturbance.none())
     preset = _plant_preset(r, doc)
     if preset is not None:  # the crane, its standard move and limits: the base the file's keys change
         base = base.replace(**crane_scenario_fields(preset))
@@ -157,9 +157,9 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
             if not abs(q[i]) < divergence:
                 raise r.fail(f"initial.q[{i}]", f"angle must be smaller in magnitude than divergence_angle = "
                                                f"{divergence!r} (got {q[i]!r})")
-        kw["q0"] = np.array(q)
+        kw["initial"] = State(q=q, qd=base.initial.qd)
     if "qd" in t:
-        kw["qd0"] = np.array(r.vector(t["qd"], "initial.qd", 6))
+        kw["initial"] = State(q=kw.get("initial", base.initial).q, qd=r.vector(t["qd"], "initial.qd", 6))
 
     kw.update(_read_reference(r, doc, base))
 
@@ -180,7 +180,7 @@ def scenario_from_toml(text: str, source: str = "<string>") -> Scenario:
     try:  # Scenario's own Python checks repeat the reader's; only the C++ ones and the cross-field ones can refuse here
         return base.replace(**kw)
     except ConfigError as exc:  # a combination of keys the C++ checks refused: name the file's key
-        raise r.fail(_file_key(exc), str(exc)) from None
+        raise r.fail(_file_key(exc), str(exc).removeprefix(f"{exc.field}: ")) from None
     except ValueError as exc:  # a combination of keys (a fault bound below a goal): the message names both
         raise r.fail("-", str(exc)) from None
 

@@ -23,7 +23,7 @@ def short_scenarios():
     base = antisway.scenario1()
     return [
         base.replace(duration=0.30),
-        base.replace(duration=0.20, q0=[0.0, 0.0, 0.03, -0.02, 0.01, 0.04]),
+        base.replace(duration=0.20, initial={"q": [0.0, 0.0, 0.03, -0.02, 0.01, 0.04]}),
         antisway.scenario2().replace(duration=0.25),
     ]
 

@@ -103,7 +103,7 @@ def test_antisway_design_checks_its_out_path_before_the_work(tmp_path, capsys):
 
 
 def _standard(plant: CraneParams, goal, v, a, j, duration) -> Scenario:
-    return Scenario(name="unnamed", plant=plant, nominal=plant, q0=np.zeros(6), qd0=np.zeros(6), start=np.zeros(2),
+    return Scenario(name="unnamed", plant=plant, nominal=plant, reference_start=np.zeros(2),
                     moves=(Move(at=0.0, goal=list(goal), duration=[math.nan, math.nan]),),
                     disturbance=Disturbance.none(), duration=duration,
                     reference_limits=ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a], max_jerk=[j, j]))
@@ -218,8 +218,8 @@ def _similar_crane_scenario(lam: float, kap: float) -> Scenario:
                     f_rx=p.f_rx * kap, f_ry=p.f_ry * kap, eps_x=p.eps_x * tau, eps_y=p.eps_y * tau,
                     k_rx=p.k_rx * kap / lam, k_ry=p.k_ry * kap / lam,
                     d_1=p.d_1 * damp, d_2=p.d_2 * damp, d_3=p.d_3 * damp, d_4=p.d_4 * damp)
-    return Scenario(name="similar", plant=img, nominal=img, q0=np.array([0, 0, 0.052, 0.052, 0.052, 0.052]),
-                    qd0=np.zeros(6), start=np.zeros(2),
+    return Scenario(name="similar", plant=img, nominal=img, initial={"q": [0, 0, 0.052, 0.052, 0.052, 0.052]},
+                    reference_start=np.zeros(2),
                     moves=(Move(at=0.0, goal=[3 * lam, 3 * lam], duration=[30 * tau, 20 * tau]),),
                     disturbance=Disturbance.none(), duration=50 * tau)
 

@@ -104,7 +104,7 @@ def _cosimulate(tmp_path, controller: int, scenario) -> dict:
     ctl = _Fmu("controller", tmp_path, name=f"c{controller}")
     crane = _Fmu("crane", tmp_path, name=f"p{controller}")
     d = scenario.disturbance
-    crane.start(q0=scenario.q0, qd0=scenario.qd0, disturbance_amplitude=d.amplitude,
+    crane.start(q0=scenario.initial.q, qd0=scenario.initial.qd, disturbance_amplitude=d.amplitude,
                 disturbance_omega=d.omega, disturbance_phase=d.phase)
     ctl.slave.setupExperiment(startTime=0.0)
     ctl.slave.enterInitializationMode()

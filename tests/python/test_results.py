@@ -34,7 +34,7 @@ def test_result_shapes_and_summary(run, short):
                     (run.reference_velocity, 2), (run.reference_acceleration, 2), (run.tracking_error, 2),
                     (run.sliding_surface, 2), (run.error, 2), (run.f_hat, 2)):
         assert a.shape == (n, cols)
-    np.testing.assert_array_equal(run.q[0], short.q0)
+    np.testing.assert_array_equal(run.q[0], short.initial.q)
     np.testing.assert_array_equal(run.tracking_error, run.q[:, :2] - run.reference)
     # the combined error of eq. 7 is the tracking error minus q_lu (nominal lengths)
     q_lu = np.column_stack([run.q[:, 2] + 0.2 * run.q[:, 4], run.q[:, 3] + 0.2 * run.q[:, 5]])

@@ -45,7 +45,7 @@ def test_limits_are_allowed_exactly():
 def test_only_the_angles_are_held_to_the_divergence_angle():
     sc = scenario_from_toml("divergence_angle = 0.5\n[initial]\nq = [2.0, -3.0, 0.49, -0.49, 0.0, 0.0]\n"
                             "qd = [1, 2, 3, 4, 5, 6]")
-    assert list(sc.q0) == [2.0, -3.0, 0.49, -0.49, 0.0, 0.0] and list(sc.qd0) == [1, 2, 3, 4, 5, 6]
+    assert list(sc.initial.q) == [2.0, -3.0, 0.49, -0.49, 0.0, 0.0] and list(sc.initial.qd) == [1, 2, 3, 4, 5, 6]
     assert sc.divergence_angle == 0.5
 
 

@@ -11,7 +11,8 @@ import pytest
 
 import antisway
 from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario, scenario1, scenario2
-from antisway.scenario import Scenario
+from antisway._core import SimulationConfig
+from antisway.scenario import GAIN_SETS, Scenario
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario, scenario_from_toml
 
 PI = math.pi
@@ -22,8 +23,8 @@ PI = math.pi
 @pytest.mark.parametrize("make", [scenario1, scenario2])
 def test_common_table1_conditions(make):
     sc = make()
-    assert list(sc.q0) == [0.0, 0.0, 0.052, 0.052, 0.052, 0.052]
-    assert list(sc.qd0) == [0.0] * 6
+    assert list(sc.initial.q) == [0.0, 0.0, 0.052, 0.052, 0.052, 0.052]
+    assert list(sc.initial.qd) == [0.0] * 6
     assert sc.duration == 50.0
     assert sc.T == 0.002
     assert sc.plant_step == pytest.approx(0.0005)
@@ -123,9 +124,9 @@ def test_replace_T_keeps_substeps_and_the_one_time_base():
     ("seed", 2**64, "seed"),
     ("seed", 1.5, "seed"),
     ("divergence_angle", 2.0, "divergence_angle"),
-    ("q0", [0, 0, 0, 0, 0], "q0"),
-    ("q0", [0, 0, 2.0, 0, 0, 0], r"initial\.q"),
-    ("qd0", [0, 0, 0, 0, 0, math.nan], "qd0"),
+    ("initial", {"q": [0, 0, 0, 0, 0]}, r"initial\.q"),
+    ("initial", {"q": [0, 0, 2.0, 0, 0, 0]}, r"initial\.q"),
+    ("initial", {"qd": [0, 0, 0, 0, 0, math.nan]}, r"initial\.qd"),
     ("name", "../x", "name"),
     ("gains", {"asmc_tde": {"Lambda": [1, -1]}}, "Lambda"),
     ("gains", {"asmc_tde": {"T": 0.001}}, "T"),
@@ -136,12 +137,31 @@ def test_scenario_validation_names_the_field(field, value, match):
         scenario1().replace(**{field: value})
 
 
+@pytest.mark.parametrize("old, new", [("q0", "initial"), ("qd0", "initial"), ("start", "reference_start")])
+def test_a_renamed_keyword_is_refused_naming_the_new_one(old, new):
+    with pytest.raises(ValueError, match=rf"Scenario\.{old} was renamed: use {new}\b"):
+        scenario1().replace(**{old: [0.0] * 6})
+
+
+def test_the_scenario_is_a_thin_view_of_its_simulation_tree():
+    sc = scenario2()
+    sim = sc.simulation
+    assert isinstance(sim, SimulationConfig) and sc.simulation_config() is sim
+    assert sc.plant == sim.plant and sc.initial == sim.initial and sc.duration == sim.duration
+    assert list(sc.reference_start) == list(sim.reference_start) and sc.moves == tuple(sim.moves)
+    assert sim.estimator.nominal == sc.nominal and sim.sensors.seed == sc.seed and sim.disturbance.seed == sc.seed
+    assert set(sc.controllers) == set(GAIN_SETS) and sc.controllers["tde_lqr"] == sc.controller_config("tde_lqr")
+    changed = sc.replace(duration=7.0, initial={"q": [0, 0, 0.1, 0, 0, 0]})
+    assert changed.simulation == sim.replace(duration=7.0, initial={"q": [0, 0, 0.1, 0, 0, 0]})
+
+
 def test_scenario_is_immutable_and_picklable():
     sc = scenario2()
     with pytest.raises(Exception):
         sc.duration = 3.0  # type: ignore[misc]
-    with pytest.raises(ValueError):
-        sc.q0[0] = 1.0
+    q = sc.initial.q  # a copy: writing it leaves the scenario as it was
+    q[0] = 1.0
+    assert sc.initial.q[0] == 0.0
     assert pickle.loads(pickle.dumps(sc)) == sc
     assert "scenario2" in repr(sc)
 
@@ -197,7 +217,7 @@ def test_minimal_file_defaults_to_table1_without_disturbance(tmp_path):
     sc = load_scenario(p)
     assert sc.name == "my_run"
     assert sc.disturbance.kind == "none"
-    assert list(sc.q0) == [0, 0, 0.052, 0.052, 0.052, 0.052]
+    assert list(sc.initial.q) == [0, 0, 0.052, 0.052, 0.052, 0.052]
     assert sc.duration == 50 and sc.T == 0.002 and sc.substeps == 4
 
 
@@ -378,8 +398,8 @@ def test_a_fault_bound_at_the_goal_is_accepted():
                                  [True, False, True, False, True, False], [1 + 2j, 0, 0, 0, 0, 0],
                                  np.array(["0"] * 6), [None] * 6])
 def test_initial_vectors_refuse_what_is_not_a_real_number(bad):
-    with pytest.raises(ValueError, match="Scenario.qd0 must hold real numbers"):
-        scenario1().replace(qd0=bad)
+    with pytest.raises(ValueError, match=r"initial\.qd"):
+        scenario1().replace(initial={"qd": bad})
 
 
 def test_scenario_file_header_cites_what_exists():
@@ -402,8 +422,8 @@ def test_scenario_file_header_cites_what_exists():
         (lambda: antisway.scenario1().replace(substeps=0), "substeps"),
         (lambda: antisway.scenario1().replace(substeps=2.5), "substeps"),
         (lambda: antisway.scenario1().replace(seed=-1), "seed"),
-        (lambda: antisway.scenario1().replace(q0=[0, 0, 0, 0, 0]), "q0"),
-        (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "initial.q"),
+        (lambda: antisway.scenario1().replace(initial={"q": [0, 0, 0, 0, 0]}), "initial.q"),
+        (lambda: antisway.scenario1().replace(initial={"q": [0, 0, 2.0, 0, 0, 0]}), "initial.q"),
         (lambda: antisway.scenario1().replace(gains={"asmc_tde": {"Lambda": [-1, 2]}}), "Lambda"),
         (lambda: antisway.scenario1().replace(gains={"tde_lqr": {"R": 0.0}}), "R"),
         (lambda: antisway.scenario1().replace(gains={"nope": {}}), "nope"),

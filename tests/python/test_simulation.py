@@ -99,7 +99,7 @@ def test_different_seeds_give_different_noise(short2):
 
 def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
     # A cable 100x too light for the gains and a wild initial swing: the run must stop, not hang.
-    sc = antisway.scenario1().replace(duration=20.0, q0=[0, 0, 1.5, 1.5, 1.5, 1.5])
+    sc = antisway.scenario1().replace(duration=20.0, initial={"q": [0, 0, 1.5, 1.5, 1.5, 1.5]})
     r = antisway.simulate(sc, "smc_sac_model")
     if r.success:
         pytest.skip("this configuration happened to survive; nothing to check")
@@ -110,7 +110,7 @@ def test_divergence_stops_with_a_reason_and_keeps_the_partial_log():
 
 
 def test_rows_after_a_divergence_are_nan_not_garbage():
-    sc = antisway.scenario1().replace(duration=20.0, q0=[0, 0, 1.5, 1.5, 1.5, 1.5])
+    sc = antisway.scenario1().replace(duration=20.0, initial={"q": [0, 0, 1.5, 1.5, 1.5, 1.5]})
     r = antisway.simulate(sc, "smc_sac_model")
     if r.success:
         pytest.skip("this configuration happened to survive")

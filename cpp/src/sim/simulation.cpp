@@ -197,16 +197,27 @@ ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_
   return {};
 }
 
-ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log,
-                              bool build_estimator) {
-  if (auto c = config.validate(); !c.ok()) return c;
-  const double T = controller.period();
-  if (!Range::positive().contains(T))
-    return ConfigStatus::violation(controller.name(), "period()", T, Range::positive().describe());
+// T > 0, duration >= T and the sample cap.
+static ConfigStatus check_periods(const SimulationConfig& config, double T) {
+  if (!Range::positive().contains(T)) return ConfigStatus::violation("SimulationConfig", "T", T, Range::positive().describe());
+  if (!(config.duration >= T))
+    return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
+                                   ">= the control period T = " + format_value(T) + " s");
   if (config.duration / T > static_cast<double>(kMaxSamples - 1))
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
                                    "<= " + std::to_string(kMaxSamples - 1) + " control periods of " + format_value(T) +
                                        " s (" + format_value(static_cast<double>(kMaxSamples - 1) * T) + " s)");
+  return {};
+}
+
+ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator) {
+  if (auto c = check_periods(config, T); !c.ok()) return c;
+  return check_sensing(config, T, build_estimator);
+}
+
+// What one run into one log needs beyond check_timing(): the RK4 budget, the plant step and the
+// log's memory budget.
+static ConfigStatus check_run_budget(const SimulationConfig& config, double T) {
   const std::int64_t n = config.num_samples(T);
   if (const double steps = static_cast<double>(n - 1) * config.substeps; steps > kMaxPlantSteps)
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
@@ -228,6 +239,17 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
                                        format_value(static_cast<double>(kMaxLogBytes) / (1 << 20)) + " MiB (" +
                                        std::to_string(per_sample) + " bytes per sample; this run needs " +
                                        format_value(std::round(bytes / (1 << 20))) + " MiB)");
+  return {};
+}
+
+ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log,
+                              bool build_estimator) {
+  if (auto c = config.validate(); !c.ok()) return c;
+  const double T = controller.period();
+  if (!Range::positive().contains(T))
+    return ConfigStatus::violation(controller.name(), "period()", T, Range::positive().describe());
+  if (auto c = check_periods(config, T); !c.ok()) return c;
+  if (auto c = check_run_budget(config, T); !c.ok()) return c;
   if (auto c = check_sensing(config, T, build_estimator); !c.ok()) return c;
   if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
     return ConfigStatus::sentence("ActuatorConfig", "mode",

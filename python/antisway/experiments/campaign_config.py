@@ -450,13 +450,13 @@ def _check_draws(path: str, key: str, name: str, dist: Distribution, base: Scena
                                          "choice)" if dist.kind == "normal" else ""))
 
 
-def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
+def _read_top(doc: Mapping[str, Any], path: str) -> Tuple[str, int, int, Tuple[str, ...]]:
+    """The known top-level keys, then ``name``, ``n``, ``seed`` and ``controllers``."""
     for k, v in doc.items():
         if k not in _TOP_KEYS + ("distributions", "targets"):
             raise fail(path, k, f"unknown key (known: {', '.join(_TOP_KEYS + ('distributions', 'targets'))})")
         if k in ("distributions", "targets") and not isinstance(v, dict):
             raise fail(path, k, "must be a table")
-    folder = os.path.dirname(os.path.abspath(path)) if path != "<string>" else os.getcwd()
     if "name" in doc:
         if not isinstance(doc["name"], str) or not doc["name"]:
             raise fail(path, "name", "must be a non-empty string")
@@ -477,6 +477,11 @@ def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
             raise fail(path, f"controllers[{i}]", f"unknown controller {c!r} (known: {', '.join(CONTROLLER_NAMES)})")
     if len(set(ctrl)) != len(ctrl):
         raise fail(path, "controllers", "a controller is listed twice")
+    return name, n, seed, tuple(ctrl)
+
+
+def _read_base(doc: Mapping[str, Any], path: str, folder: str) -> Tuple[Scenario, str, Optional[str]]:
+    """The base scenario (``base``, its ``gains`` file and ``duration``), its spec and the gains file."""
     spec = doc.get("base", "scenario2")
     if not isinstance(spec, str):
         raise fail(path, "base", "must be a string: a preset name or a scenario file")
@@ -505,9 +510,11 @@ def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
             base = base.replace(duration=float(d))
         except ValueError as exc:
             raise fail(path, "duration", str(exc)) from None
-    nominal = doc.get("nominal", "base")
-    if nominal not in ("base", "true"):
-        raise fail(path, "nominal", f"must be \"base\" or \"true\" (got {nominal!r})")
+    return base, spec, gains_spec
+
+
+def _read_distributions(doc: Mapping[str, Any], path: str, base: Scenario) -> Dict[str, Distribution]:
+    """The defaults with the file's ``[distributions]``, each checked against the base's fields."""
     dists = dict(DEFAULT_DISTRIBUTIONS)
     for k, v in doc.get("distributions", {}).items():
         if k not in PARAMETERS:
@@ -525,6 +532,11 @@ def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
             base.disturbance.kind not in ("white_noise", "harmonic", "none"):
         raise fail(path, "distributions.disturbance_scale",
                     f"scales a white-noise or harmonic disturbance, the base has {base.disturbance.kind!r}")
+    return dists
+
+
+def _read_targets(doc: Mapping[str, Any], path: str, base: Scenario) -> Dict[str, Optional[float]]:
+    """The base's default targets with the file's ``[targets]`` (false drops one)."""
     targets = _default_targets(base)
     for k, v in doc.get("targets", {}).items():
         if k not in _TARGET_KEYS:
@@ -536,8 +548,20 @@ def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
             raise fail(path, f"targets.{k}", f"must be a number >= 0{'' if k == 'settle_delay_s' else ' or false'} "
                                               f"(got {v!r})")
         targets[k] = float(v)
+    return targets
+
+
+def _config_from_doc(doc: Mapping[str, Any], path: str) -> CampaignConfig:
+    name, n, seed, ctrl = _read_top(doc, path)
+    folder = os.path.dirname(os.path.abspath(path)) if path != "<string>" else os.getcwd()
+    base, spec, gains_spec = _read_base(doc, path, folder)
+    nominal = doc.get("nominal", "base")
+    if nominal not in ("base", "true"):
+        raise fail(path, "nominal", f"must be \"base\" or \"true\" (got {nominal!r})")
+    dists = _read_distributions(doc, path, base)
+    targets = _read_targets(doc, path, base)
     try:
-        return CampaignConfig(name=name, n=n, seed=seed, controllers=tuple(ctrl), base=base, distributions=dists,
+        return CampaignConfig(name=name, n=n, seed=seed, controllers=ctrl, base=base, distributions=dists,
                               nominal=nominal, targets=targets, base_spec=spec, gains_spec=gains_spec)
     except ValueError as exc:
         raise fail(path, "-", str(exc)) from None

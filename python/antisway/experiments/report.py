@@ -36,7 +36,7 @@ __all__ = ["details_document", "metrics_document", "render_report"]
 
 def _moves_text(scenario: Scenario) -> str:
     """The reference's start and moves in words (one move from rest is eq. 23-24)."""
-    parts = [f"from {list(map(float, scenario.start))} m"]
+    parts = [f"from {list(map(float, scenario.reference_start))} m"]
     for m in scenario.moves:
         dur = ("derived from the limits" if np.all(np.isnan(m.duration))
                else f"T_x, T_y = {list(map(float, m.duration))} s")
@@ -188,7 +188,7 @@ def _setting_section(scenario: Scenario, command: str) -> List[str]:
     L.append(_md_table(["setting", "value"], [
         ["duration / T / substeps", f"{scenario.duration:g} s / {scenario.T:g} s / {scenario.substeps} RK4 steps of "
                                     f"{scenario.plant_step:g} s"],
-        ["initial q", str([float(x) for x in scenario.q0])],
+        ["initial q", str([float(x) for x in scenario.initial.q])],
         ["reference", _moves_text(scenario)],
         ["disturbance", _disturbance_text(scenario)],
         ["plant vs controllers' nominal", ", ".join(f"{k}: true {v[1]:g}, nominal {v[0]:g}" for k, v in diff.items())

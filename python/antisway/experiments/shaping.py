@@ -199,7 +199,7 @@ def delay_robustness(errors: Sequence[float] = (-0.2, -0.1, 0.0, 0.1, 0.2), move
     list of DelayRow
         In the order shaper, error.
     """
-    base = scenario1().replace(q0=np.zeros(6), moves=(Move(at=0.0, goal=[3.0, 3.0], duration=[move_time] * 2),),
+    base = scenario1().replace(initial={"q": np.zeros(6)}, moves=(Move(at=0.0, goal=[3.0, 3.0], duration=[move_time] * 2),),
                                duration=40.0, name="shaping_delay")
     scenarios = [base.replace(plant=base.plant.replace(l1=base.nominal.l1 * (1.0 + e)),
                               name=f"shaping_delay_{1 + e:.2f}") for e in errors]

@@ -148,6 +148,11 @@ ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controll
 // costly part (about 50 ms for the industrial sensors). config.validate() is assumed.
 ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator = true);
 
+// What a scenario needs of its control period T: T > 0, duration >= T, at most kMaxSamples - 1
+// periods, and the sensing chain (check_sensing). config.validate() is assumed; check_simulation()
+// adds the budgets of one run into one log.
+ANTISWAY_API ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator = true);
+
 // Checks simulate()'s preconditions without running; empty message when fine. With
 // build_estimator false the estimator's own checks are left to its construction in simulate().
 ANTISWAY_API ConfigStatus check_simulation(const SimulationConfig& config, const Controller& controller, const LogView& log,
