@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,6 +74,16 @@ py::dict tree_dict(const Owner& o, bool deep);
 template <class Owner>
 bool same_tree(const Owner& a, const Owner& b);
 
+// The keys a table of T must give (its defaults mean nothing alone): a move's time and goal.
+template <class T>
+struct RequiredKeys {
+  static std::vector<std::string> list() { return {}; }
+};
+template <>
+struct RequiredKeys<Move> {
+  static std::vector<std::string> list() { return {"at", "goal"}; }
+};
+
 // How the binder treats the value of a child: a configuration with a table of its own (the
 // default) or a value type bound elsewhere (Disturbance).
 template <class T>
@@ -81,10 +92,95 @@ struct ChildValue {
   static bool equal(const T& a, const T& b) { return same_tree(a, b); }
   static T read(const std::string& root, const py::handle& v, const std::string& path) {
     if (py::isinstance<T>(v)) return v.cast<T>();
-    return read_tree<T>(root, T{}, v, path);
+    T out = read_tree<T>(root, T{}, v, path);  // a dict of known keys, each in range
+    const std::vector<std::string> required = RequiredKeys<T>::list();
+    std::string all;
+    for (const auto& k : required) all += (all.empty() ? "" : ", ") + k;
+    for (const auto& k : required)
+      if (!py::reinterpret_borrow<py::dict>(v).contains(k))
+        path_error(root, joined(path, k), "missing (required: " + all + ")", std::nan(""), "given");
+    return out;
   }
   static py::object plain(const T& o) { return tree_dict(o, true); }
 };
+
+// The keys of a disturbance table per kind, the arguments of its factory (Disturbance::harmonic,
+// white_noise, table); the first `required` of them must be given.
+struct DisturbanceKeys {
+  const char* kind;
+  std::vector<std::string> keys;
+  std::size_t required;
+};
+inline const std::vector<DisturbanceKeys>& disturbance_keys() {
+  static const std::vector<DisturbanceKeys> table = {{"none", {}, 0},
+                                                     {"paper_harmonic", {}, 0},
+                                                     {"harmonic", {"amplitude", "omega", "phase"}, 2},
+                                                     {"white_noise", {"stddev", "seed"}, 1},
+                                                     {"table", {"times", "values"}, 2}};
+  return table;
+}
+
+// The kind of a disturbance table ("none" when not given) and its keys.
+inline const DisturbanceKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
+  std::string kind = "none", names;
+  if (given.contains("kind")) {
+    if (!py::isinstance<py::str>(given["kind"]))
+      path_error(root, joined(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
+    kind = py::str(given["kind"]);
+  }
+  for (const DisturbanceKeys& k : disturbance_keys()) {
+    if (kind == k.kind) return k;
+    names += (names.empty() ? "'" : ", '") + std::string(k.kind) + "'";
+  }
+  path_error(root, joined(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
+}
+
+// Every key of the table is one of its kind, the required ones given.
+inline void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKeys& k,
+                                   const std::string& path) {
+  std::string known = "kind";
+  for (const auto& key : k.keys) known += ", " + key;
+  for (const auto& item : given) {
+    const std::string key = py::str(item.first);
+    if (key != "kind" && std::find(k.keys.begin(), k.keys.end(), key) == k.keys.end())
+      path_error(root, joined(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
+                 std::nan(""), "a key of its kind");
+  }
+  for (std::size_t i = 0; i < k.required; ++i)
+    if (!given.contains(k.keys[i]))
+      path_error(root, joined(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
+                 std::nan(""), "given");
+}
+
+// The rows of a table disturbance (one per time, 6 numbers each) as the flat values of its state.
+inline py::list disturbance_rows(const std::string& root, const py::dict& given, const std::string& path) {
+  const py::handle rows = given["values"], times = given["times"];
+  const std::size_t n = py::isinstance<py::sequence>(times) ? py::len(times) : 0;
+  if (n > static_cast<std::size_t>(kMaxTableRows))  // before converting a row
+    path_error(root, joined(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
+                                                std::to_string(n), static_cast<double>(n),
+               "at most " + std::to_string(kMaxTableRows) + " rows");
+  const std::string key = joined(path, "values");
+  if (!py::isinstance<py::list>(rows) || py::len(rows) != n)
+    path_error(root, key, "must be an array of " + std::to_string(n) + " rows (one per time) of 6 numbers");
+  py::list flat;
+  for (std::size_t i = 0; i < n; ++i) {
+    const py::handle row = rows[py::int_(i)];
+    if (!py::isinstance<py::list>(row) || py::len(row) != 6)
+      path_error(root, key + "[" + std::to_string(i) + "]", "must be an array of 6 numbers, got " + py_convert::repr_of(row));
+    for (const auto& x : row) flat.append(x);
+  }
+  return flat;
+}
+
+// A refusal of the Disturbance state ("Disturbance.stddev[5] must be ...") at the table's key.
+[[noreturn]] inline void disturbance_error(const std::string& root, const std::string& path, const std::string& msg) {
+  const std::string head = "Disturbance.";
+  if (msg.rfind(head, 0) != 0) path_error(root, path, msg);
+  const std::size_t space = msg.find(' ', head.size());
+  path_error(root, joined(path, msg.substr(head.size(), space - head.size())),
+             space == std::string::npos ? msg : msg.substr(space + 1));
+}
 
 template <>
 struct ChildValue<Disturbance> {
@@ -94,24 +190,46 @@ struct ChildValue<Disturbance> {
     if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
     if (!py::isinstance<py::dict>(v))
       path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
+    const py::dict given = py::reinterpret_borrow<py::dict>(v);
+    py::dict state = py::cast(Disturbance{}).attr("__getstate__")();  // the keys not given: no disturbance
+    bool whole = true;  // every key of the state: Disturbance.to_dict() as it is
+    for (const auto& item : state) whole = whole && given.contains(item.first);
+    if (!whole) {
+      const DisturbanceKeys& kind = disturbance_kind(root, given, path);
+      check_disturbance_keys(root, given, kind, path);
+      if (std::string(kind.kind) == "paper_harmonic") return Disturbance::paper_harmonic();
+    }
     py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
-    py::dict state = plain(Disturbance{});  // the keys not given: those of no disturbance
-    for (const auto& item : py::reinterpret_borrow<py::dict>(v)) state[item.first] = item.second;
+    for (const auto& item : given) state[item.first] = item.second;
+    if (!whole && given.contains("values")) state["values"] = disturbance_rows(root, given, path);
     try {
       obj.attr("__setstate__")(state);
     } catch (const ConfigError& e) {
       rethrow_at(root, path, e.status(), "");
     } catch (py::error_already_set& e) {
       if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
-      path_error(root, path, std::string(py::str(e.value())));
+      disturbance_error(root, path, std::string(py::str(e.value())));
     }
     return obj.cast<Disturbance>();
   }
+  // The kind and its keys (a table's values as rows of 6), as read().
   static py::dict plain(const Disturbance& d) {
+    const py::dict all = py::cast(d).attr("to_dict")().cast<py::dict>();
+    const std::string kind = py::str(all["kind"]);
     py::dict out;
-    for (const auto& item : py::cast(d).attr("to_dict")().cast<py::dict>())
-      out[item.first] = py::isinstance<py::array>(item.second) ? item.second.attr("tolist")()
-                                                               : py::reinterpret_borrow<py::object>(item.second);
+    out["kind"] = kind;
+    for (const DisturbanceKeys& k : disturbance_keys()) {
+      if (kind != k.kind) continue;
+      for (const auto& key : k.keys) {
+        const py::object x = all[py::str(key)];
+        out[py::str(key)] = py::isinstance<py::array>(x) ? x.attr("tolist")() : x;
+      }
+    }
+    if (kind == "table") {
+      py::list rows, flat = out["values"];
+      for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) rows.append(flat[py::slice(i, i + 6, 1)]);
+      out["values"] = rows;
+    }
     return out;
   }
 };
@@ -182,10 +300,8 @@ T keyword_value(const std::string& owner, const std::string& name, const py::han
   if (py::isinstance<T>(v)) return v.cast<T>();
   if (!py::isinstance<py::dict>(v))
     wrong_type(owner, name, "a " + ChildValue<T>::type() + " (or a dict of its fields)", v);
-  if constexpr (std::is_same_v<T, Disturbance>) {  // read as Disturbance.to_dict() gives it
-    py::object obj = py::type::of<T>().attr("__new__")(py::type::of<T>());
-    obj.attr("__setstate__")(v);
-    return obj.cast<T>();
+  if constexpr (std::is_same_v<T, Disturbance>) {  // its kind and that kind's keys, as from_dict reads it
+    return ChildValue<Disturbance>::read(owner, v, name);
   } else {
     return py::type::of<T>()(**py::reinterpret_borrow<py::dict>(v)).template cast<T>();
   }

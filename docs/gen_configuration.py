@@ -109,12 +109,25 @@ def generate(core: Any = None) -> str:
         "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
         "| `Scenario(q0=..., qd0=...)`, `.q0`, `.qd0` | `Scenario(initial={'q': ..., 'qd': ...})`, `.initial.q`, "
         "`.initial.qd` | the scenario's initial state, a view of `Scenario.simulation.initial` |",
-        "| `Scenario(start=...)`, `.start` | `Scenario(reference_start=...)`, `.reference_start` | where the reference "
-        "holds until the first move, `SimulationConfig::reference_start` |",
+        "| `Scenario(start=...)`, `.start`; `[reference] start` in a file | `Scenario(reference_start=...)`, "
+        "`.reference_start`; `reference_start` (top level) | where the reference holds until the first move, "
+        "`SimulationConfig::reference_start` |",
+        "| `[[reference.moves]]` | `[[moves]]`; `Scenario.moves` | the goals of the reference generator, "
+        "`SimulationConfig::moves` |",
+        "| `[reference.limits]` | `[reference_limits]`; `Scenario.reference_limits` | the limits of derived move "
+        "durations, `SimulationConfig::reference_limits` |",
+        "| `[reference] goal, duration` (one move at t = 0) | a `[[moves]]` table with `at = 0.0`, `goal`, "
+        "`duration` | the one-move shorthand is gone: a file is `Scenario.to_dict()` |",
         "| `[gains.FAMILY] max_force` (any ActuatorLimit field) | `[gains.FAMILY.limit] max_force` | a controller's "
         "force limit, `Cfg::limit.max_force`; `Scenario.gains[FAMILY]['limit']` |",
         "| `[gains.FAMILY] max_hold_samples` (any FaultPolicy field) | `[gains.FAMILY.faults] max_hold_samples` | a "
         "controller's fault policy, `Cfg::faults`; `Scenario.gains[FAMILY]['faults']` |",
+        "",
+        "A scenario file is `Scenario.to_dict()` written with `tomli_w`: the scenario's own keys (`name`, "
+        "`description`, `seed`, `T`, `[nominal]`, `[gains.FAMILY]`) beside the keys of `Scenario.simulation`, "
+        "the SimulationConfig tree above, except what the scenario sets itself (`sensors.seed`, "
+        "`disturbance.seed`: its seed; `estimator.nominal`: its `[nominal]`). `base = \"scenario1\"` and "
+        "`preset = \"...\"` in `[plant]`, `[sensors]`, `[actuator]` are resolved into that data first.",
         "",
         "A scenario file with a retired key is refused, the message naming what replaces it "
         "(`plant_step: replaced by substeps, ...`); `antisway migrate OLD.toml` prints the file in today's "

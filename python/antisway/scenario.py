@@ -22,6 +22,7 @@ import numpy as np
 from antisway import _core
 from antisway._core import (
     ActuatorConfig,
+    ConfigError,
     EstimatorConfig,
     SensorConfig,
     CraneParams,
@@ -283,6 +284,56 @@ def move_dict(m: Move) -> Dict[str, Any]:
     return out
 
 
+def _error(key: str, reason: str, value: Any = math.nan) -> ConfigError:
+    """A refusal of the scenario's key ``key`` (a dotted path, as a file names it)."""
+    return ConfigError(f"{key}: {reason}", "Scenario", key, float(value) if isinstance(value, (int, float)) else math.nan,
+                       reason)
+
+
+def reason_of(exc: ConfigError) -> str:
+    """The reason of a refusal without the key it names: ``"plant.m2: must be ..."`` and
+    ``"CraneParams.m2 must be ..."`` both give ``"must be ..."``.
+
+    Parameters
+    ----------
+    exc : ConfigError
+
+    Returns
+    -------
+    str
+    """
+    text = str(exc)
+    for head in (f"{exc.field}: ", f"{exc.owner}.{exc.field} "):
+        if text.startswith(head):
+            return text[len(head):]
+    return text
+
+
+def _at(path: str, exc: ConfigError, keep_text: bool = False) -> ConfigError:
+    """``exc`` as a refusal of the key below ``path`` (``gains.tde_lqr`` + ``R``)."""
+    key = ".".join(p for p in (path, exc.field) if p and p != "-") or "-"
+    return _error(key, str(exc) if keep_text else reason_of(exc), exc.value)
+
+
+#: The owners of the sensing chain's configurations and their key in the tree.
+_SENSING_KEYS = {"SensorConfig": "sensors", "EstimatorConfig": "estimator", "ActuatorConfig": "actuator"}
+#: The scenario's own keys of a file (or of to_dict()), beside the simulation tree.
+OWN_FILE_KEYS: Tuple[str, ...] = ("name", "description", "seed", "T", "nominal", "gains")
+#: Keys of the tree that the scenario sets from its own (not read from a file).
+DERIVED_KEYS: Dict[str, str] = {"sensors.seed": "the scenario's seed", "disturbance.seed": "the scenario's seed",
+                                "estimator.nominal": "the scenario's [nominal]"}
+
+
+def _controller_error(family: str, exc: ConfigError) -> ConfigError:
+    """A refusal while a controller's configuration is built, at the key of the file: the nominal
+    crane's (the design refused it), T (the configuration's range of it), or the family's gains."""
+    if exc.owner == "CraneParams":
+        return _at("nominal", exc, keep_text=True)
+    if exc.field == "T":
+        return _error("T", str(exc), exc.value)
+    return _at(f"gains.{family}", exc)
+
+
 #: The keywords of :class:`Scenario` that are fields of its ``simulation`` tree (the C++ names).
 SIMULATION_KEYS: Tuple[str, ...] = tuple(SimulationConfig.field_names())
 #: The scenario's own keywords, beside the simulation tree.
@@ -299,27 +350,46 @@ def _refuse_renamed(keywords: Mapping[str, Any]) -> None:
             raise ValueError(f"Scenario.{old} was renamed: use {RENAMED[old]}, the name of SimulationConfig's member")
 
 
+def _tname(v: Any) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string", list: "an array",
+            dict: "a table"}.get(type(v), type(v).__name__)
+
+
 def _checked_name(name: Any) -> str:
-    if not isinstance(name, str) or not NAME_RE.match(name) or len(name) > MAX_NAME_LENGTH:
-        raise ValueError(f"Scenario.name must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' "
-                         f"starting with a letter or digit (it names output files), got {name!r}")
+    if not isinstance(name, str):
+        raise _error("name", f"must be a string, got {_tname(name)}")
+    if not NAME_RE.match(name) or len(name) > MAX_NAME_LENGTH:
+        raise _error("name", f"must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' starting "
+                             f"with a letter or digit (it names output files), got {name!r}")
     return name
 
 
 def _checked_description(text: Any) -> str:
     if not isinstance(text, str):
-        raise ValueError("Scenario.description must be a string")
+        raise _error("description", f"must be a string, got {_tname(text)}")
     if len(text) > MAX_DESCRIPTION_LENGTH:
-        raise ValueError(f"Scenario.description must be at most {MAX_DESCRIPTION_LENGTH} characters, got {len(text)}")
+        raise _error("description", f"must be at most {MAX_DESCRIPTION_LENGTH} characters, got {len(text)}")
     return text
 
 
 def _checked_seed(seed: Any) -> int:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
-        raise ValueError(f"Scenario.seed must be an integer, got {seed!r}")
+        raise _error("seed", f"must be an integer, got {_tname(seed)}")
     if not 0 <= int(seed) <= UINT64_MAX:
-        raise ValueError(f"Scenario.seed must be in [0, 2**64) (got {seed!r})")
+        raise _error("seed", f"must be in [0, {UINT64_MAX}] (got {seed})")
     return int(seed)
+
+
+def _checked_timing(sim: SimulationConfig, T: Any) -> float:
+    """T as the C++ checks it against the tree (> 0, duration >= T, the sample cap, the sensing
+    chain's periods), the refusal at the key of the file."""
+    if isinstance(T, bool) or not isinstance(T, (int, float, np.floating, np.integer)):
+        raise _error("T", f"must be a number, got {_tname(T)}")
+    try:
+        sim.check_timing(T)
+    except ConfigError as exc:
+        raise _at(_SENSING_KEYS.get(exc.owner, ""), exc) from None
+    return float(T)
 
 
 def _seeded(sim: SimulationConfig, seed: int, nominal: CraneParams) -> SimulationConfig:
@@ -332,19 +402,20 @@ def _seeded(sim: SimulationConfig, seed: int, nominal: CraneParams) -> Simulatio
 def _given(gains: Any) -> Dict[str, Dict[str, Any]]:
     """The gains given, by family, as plain data (T and nominal are the scenario's)."""
     if not isinstance(gains, Mapping):
-        raise ValueError("Scenario.gains must be a mapping {family: {field: value}}")
+        raise _error("gains", f"must be a table {{family: {{field: value}}}}, got {_tname(gains)}")
     given: Dict[str, Dict[str, Any]] = {}
     for fam, over in gains.items():
         if fam not in GAIN_SETS:
-            raise ValueError(f"Scenario.gains has an unknown controller family {fam!r} (known: {', '.join(GAIN_SETS)})")
+            raise _error(f"gains.{fam}", f"unknown key: not a controller family (known: {', '.join(GAIN_SETS)})")
         if not isinstance(over, Mapping):
-            raise ValueError(f"Scenario.gains[{fam!r}] must be a mapping of configuration fields")
+            raise _error(f"gains.{fam}", f"must be a table of configuration fields, got {_tname(over)}")
         for k in over:
+            moved = moved_gain_key(fam, k)
             if k in ("T", "nominal"):
-                raise ValueError(f"Scenario.gains[{fam!r}] may not set {k!r}: it comes from the scenario")
-            if moved_gain_key(fam, k):
-                raise ValueError(f"Scenario.gains[{fam!r}] has {k!r}, a field of its nested configuration: "
-                                 f"write it as {moved_gain_key(fam, k)!r}")
+                raise _error(f"gains.{fam}.{k}", f"may not be set here: it is the scenario's {k}")
+            if moved:
+                raise _error(f"gains.{fam}.{k}", f"moved to gains.{fam}.{moved} (its own table "
+                                                 f"[gains.{fam}.{moved.split('.')[0]}]; antisway migrate rewrites the file)")
         given[fam] = plain(over)
     return given
 
@@ -416,11 +487,13 @@ class Scenario:
         own = {"name": _checked_name(name), "description": _checked_description(description),
                "seed": _checked_seed(seed), "nominal": nominal}
         sim = _seeded(sim, own["seed"], nominal)
-        sim.check_timing(T)  # the C++ checks of T: > 0, duration >= T, the sample and log budgets, sensing
-        own.update(T=float(T), simulation=sim, _given_gains=_given({} if gains is None else gains))
+        own.update(T=_checked_timing(sim, T), simulation=sim, _given_gains=_given({} if gains is None else gains))
         self.__dict__.update(own)
-        self.__dict__["gains"] = designed_gains(nominal, own["T"], sim.actuator)
-        self.__dict__["gains"] = {fam: merged(g, own["_given_gains"].get(fam, {})) for fam, g in self.gains.items()}
+        try:  # the gains not given are designed from the nominal crane, the period and the drive
+            designed = designed_gains(nominal, own["T"], sim.actuator)
+        except ConfigError as exc:
+            raise _controller_error("", exc) from None
+        self.__dict__["gains"] = {fam: merged(g, own["_given_gains"].get(fam, {})) for fam, g in designed.items()}
         self._check_controllers()
 
     def __setattr__(self, key: str, value: Any) -> None:
@@ -431,8 +504,12 @@ class Scenario:
         TDE-LQR (weights such as R = 1e-300 pass every range and have no gain), and the fault
         bounds against the scenario's own positions."""
         for fam in GAIN_SETS:
-            self.controller_config(fam)
-        TdeLqr(self.controller_config("tde_lqr"))
+            try:
+                self.controller_config(fam)
+                if fam == "tde_lqr":
+                    TdeLqr(self.controller_config(fam))
+            except ConfigError as exc:
+                raise _controller_error(fam, exc) from None
         self._check_fault_bounds()
 
     def _check_fault_bounds(self) -> None:
@@ -440,9 +517,9 @@ class Scenario:
         start or the initial state beyond what ``max_abs_position`` (``_angle``, ``_velocity``,
         ``_rate``) calls plausible would latch a fault in every run."""
         q, qd = self.initial.q, self.initial.qd
-        where = [("reference.start", float(np.max(np.abs(self.reference_start))), "max_abs_position", "m")]
-        where += [(f"reference.moves[{i}].goal" if len(self.moves) > 1 else "reference.goal",
-                   float(np.max(np.abs(m.goal))), "max_abs_position", "m") for i, m in enumerate(self.moves)]
+        where = [("reference_start", float(np.max(np.abs(self.reference_start))), "max_abs_position", "m")]
+        where += [(f"moves[{i}].goal", float(np.max(np.abs(m.goal))), "max_abs_position", "m")
+                  for i, m in enumerate(self.moves)]
         where += [(f"initial.q[{i}]", abs(float(q[i])), "max_abs_position" if i < 2 else "max_abs_angle",
                    "m" if i < 2 else "rad") for i in range(6)]
         where += [(f"initial.qd[{i}]", abs(float(qd[i])), "max_abs_velocity" if i < 2 else "max_abs_rate",
@@ -588,39 +665,59 @@ class Scenario:
 
     # -- comparison and serialisation -------------------------------------------------------
     def to_dict(self) -> Dict[str, Any]:
-        """All fields as plain Python values (the structure of a scenario file).
+        """All fields as plain Python values: the keys of a scenario file.
 
         Returns
         -------
         dict
-            Keys as in :func:`load_scenario`; every value explicit. One move from rest at
-            ``t = 0`` with its duration is written as the ``[reference]`` shorthand.
+            The scenario's own keys (name, description, seed, T, nominal, gains) and the
+            simulation tree's (``simulation.to_dict(deep=True)``) but those the scenario sets
+            (the seeds, the estimator's model); every value explicit. :meth:`from_dict` reads it
+            back equal, also through TOML.
         """
-        reference: Dict[str, Any] = {"start": plain(self.reference_start)}
+        sim = self.simulation.to_dict(deep=True)
+        del sim["sensors"]["seed"], sim["estimator"]["nominal"]
+        sim.update(disturbance=disturbance_dict(self.disturbance), moves=[move_dict(m) for m in self.moves])
+        own = {"name": self.name, "description": self.description, "seed": self.seed, "T": self.T}
+        return {**own, **sim, "nominal": self.nominal.to_dict(deep=True),
+                "gains": {fam: plain(g) for fam, g in self.gains.items()}}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "Scenario":
+        """A scenario from plain data (what :meth:`to_dict` or ``tomllib`` gives).
+
+        Parameters
+        ----------
+        data : mapping
+            The keys of :meth:`to_dict`, all optional (the defaults are those of
+            :class:`SimulationConfig`, no gains given, name ``"scenario"``).
+
+        Returns
+        -------
+        Scenario
+
+        Raises
+        ------
+        ConfigError
+            Its ``field`` the full path of the bad key (``moves[1].duration[0]``, ``plant.m22``,
+            ``gains.tde_lqr.R``), the message the reason.
+        """
+        if not isinstance(data, Mapping):
+            raise _error("-", f"must be a table of a scenario's keys, got {_tname(data)}")
+        nominal = data.get("nominal")
+        if nominal is not None and not isinstance(nominal, Mapping):
+            raise _error("nominal", f"must be a table of CraneParams fields, got {_tname(nominal)}")
         try:
-            ref = self.reference
-            reference.update({"goal": plain(ref.goal), "duration": plain(ref.duration)})
-        except ValueError:
-            reference["moves"] = [move_dict(m) for m in self.moves]
-        limits = {k: plain(v) for k, v in self.reference_limits.to_dict().items()}
-        if limits != {k: plain(v) for k, v in ReferenceLimits().to_dict().items()}:
-            reference["limits"] = limits  # TOML writes +inf as inf
-        return {
-            "name": self.name,
-            "description": self.description,
-            "duration": self.duration,
-            "T": self.T,
-            "substeps": self.substeps,
-            "seed": self.seed,
-            "divergence_angle": self.divergence_angle,
-            "plant": dict(self.plant.to_dict()),
-            "nominal": dict(self.nominal.to_dict()),
-            "initial": {"q": plain(self.initial.q), "qd": plain(self.initial.qd)},
-            "reference": reference,
-            "disturbance": disturbance_dict(self.disturbance),
-            "gains": {fam: plain(g) for fam, g in self.gains.items()},
-            **sensing_tables(self.sensors, self.estimator, self.actuator),
-        }
+            nominal = None if nominal is None else CraneParams.from_dict(nominal)
+        except ConfigError as exc:
+            raise _at("nominal", exc) from None
+        sim = SimulationConfig.from_dict({k: v for k, v in data.items() if k not in OWN_FILE_KEYS})
+        for key, owner in DERIVED_KEYS.items():  # keys of the tree the scenario sets itself
+            table, name = key.split(".")
+            if isinstance(data.get(table), Mapping) and name in data[table]:
+                raise _error(key, f"unknown key in a scenario: it is {owner}")
+        own = {k: data[k] for k in ("description", "seed", "T", "gains") if k in data}
+        return cls(data.get("name", "scenario"), nominal, simulation=sim, **own)
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Scenario):
@@ -635,7 +732,7 @@ class Scenario:
                 f"disturbance={self.disturbance.kind!r}, plant_differs_from_nominal={self.plant != self.nominal})")
 
     def to_toml(self) -> str:
-        """The scenario as a TOML document that :func:`scenario_from_toml` reads back equal.
+        """The scenario as a TOML document that :func:`load_scenario` reads back equal.
 
         Returns
         -------
@@ -643,5 +740,5 @@ class Scenario:
             TOML text with every value explicit.
         """
         return dumps_toml(self.to_dict(), comments=(
-            "antisway scenario file: the keys in help(antisway.load_scenario), every field's range in "
-            "docs/configuration.md",))
+            "antisway scenario file, read by antisway.load_scenario: the keys in help(antisway.scenario_file), "
+            "every field's range in docs/configuration.md",))

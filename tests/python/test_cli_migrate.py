@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
 
-from antisway._scenario_tables import _RETIRED
+from antisway._scenario_tables import RETIRED
 from antisway.cli import main
 from antisway.cli.migrate import MIGRATIONS, migrate_text
 from antisway.scenario_file import ScenarioFileError, load_scenario, scenario_from_toml
@@ -25,7 +26,7 @@ hold_period = 0.004   # held for two periods
 
 
 def test_every_retired_key_has_a_migration():
-    assert set(MIGRATIONS) == set(_RETIRED)
+    assert set(MIGRATIONS) == set(RETIRED)
 
 
 def test_an_old_file_is_refused_naming_the_new_key_and_migrates_to_one_that_reads(tmp_path, capsys):
@@ -80,3 +81,45 @@ def test_a_flat_limit_or_fault_key_moves_into_its_own_table():
                      "gains.tde_lqr.max_force moved to gains.tde_lqr.limit.max_force"]
     cfg = scenario_from_toml(text).controller_config("tde_lqr")
     assert cfg.faults.max_hold_samples == 3 and list(cfg.limit.max_force) == [800.0, 800.0]
+
+
+OLD_REFERENCE = '''base = "scenario1"
+[reference]
+start = [0.5, 0.0]   # where it holds
+
+[[reference.moves]]
+at = 0.0
+goal = [3.0, 3.0]
+duration = [30.0, 20.0]
+
+[[reference.moves]]
+at = 12.0   # mid-move
+goal = [1.0, 4.0]
+
+[reference.limits]
+max_velocity = [0.5, 0.5]
+max_acceleration = [0.2, 0.2]
+'''
+
+
+@pytest.mark.parametrize("key, new", [("reference.start", "reference_start"), ("reference.goal", "[[moves]]"),
+                                      ("reference.moves", "moves"), ("reference.limits", "reference_limits")])
+def test_a_reference_key_is_refused_naming_the_simulation_config_name(key, new):
+    table, name = key.split(".")
+    text = {"reference.moves": "[[reference.moves]]\nat = 0.0\ngoal = [1, 1]\n",
+            "reference.limits": "[reference.limits]\nmax_jerk = [1, 1]\n"}.get(key, f"[reference]\n{name} = [1, 1]\n")
+    with pytest.raises(ScenarioFileError) as info:
+        scenario_from_toml(text)
+    assert info.value.key == key and new in info.value.reason and "antisway migrate" in info.value.reason
+
+
+def test_the_reference_table_migrates_to_reference_start_moves_and_reference_limits():
+    text, notes = migrate_text(OLD_REFERENCE)
+    assert "[reference]" not in text and "reference." not in text and "# mid-move" in text and "# where it holds" in text
+    sc = scenario_from_toml(text)
+    assert list(sc.reference_start) == [0.5, 0.0] and [m.at for m in sc.moves] == [0.0, 12.0]
+    assert list(sc.reference_limits.max_velocity) == [0.5, 0.5] and math.isnan(sc.moves[1].duration[0])
+    shorthand, notes = migrate_text('base = "scenario1"\n[reference]\ngoal = [2, 1]\n')
+    moved = scenario_from_toml(shorthand)
+    assert [(m.at, list(m.goal), list(m.duration)) for m in moved.moves] == [(0.0, [2, 1], [30, 20])]
+    assert notes == ["reference.goal, reference.duration (the one-move shorthand) became a [[moves]] table at 0.0"]

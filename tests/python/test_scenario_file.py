@@ -15,10 +15,11 @@ import pytest
 
 import antisway
 from antisway import _core as core
-from antisway._scenario_tables import _tname
+from antisway.scenario import _tname
 from antisway.scenario import (MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES, MAX_NAME_LENGTH, MAX_TABLE_ROWS,
                                UINT64_MAX)
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
+from antisway.cli.migrate import migrate_text
 
 LIMITS = core.limits()
 
@@ -50,17 +51,18 @@ def test_only_the_angles_are_held_to_the_divergence_angle():
 
 
 def test_moves_at_the_same_time_and_limits_with_infinity():
-    sc = scenario_from_toml("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
-                            "[[reference.moves]]\nat = 1.0\ngoal = [1, 3]\nduration = [4, 6]\n"
-                            "[reference.limits]\nmax_velocity = [inf, 1.5]")
+    sc = scenario_from_toml("[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
+                            "[[moves]]\nat = 1.0\ngoal = [1, 3]\nduration = [4, 6]\n"
+                            "[reference_limits]\nmax_velocity = [inf, 1.5]")
     assert [(m.at, list(m.goal), list(m.duration)) for m in sc.moves] == [(1.0, [2, 2], [5, 5]), (1.0, [1, 3], [4, 6])]
     assert math.isinf(sc.reference_limits.max_velocity[0]) and sc.reference_limits.max_velocity[1] == 1.5
 
 
 def test_the_shorthand_keeps_what_it_does_not_give():
-    goal_only = scenario_from_toml('base = "scenario2"\n[reference]\ngoal = [1, 2]')
+    # the one-move shorthand is gone from files; antisway migrate writes it as the move it meant
+    goal_only = scenario_from_toml(migrate_text('base = "scenario2"\n[reference]\ngoal = [1, 2]')[0])
     assert list(goal_only.moves[0].goal) == [1, 2] and list(goal_only.moves[0].duration) == [30, 20]
-    dur_only = scenario_from_toml("[reference]\nduration = [10, 12]")
+    dur_only = scenario_from_toml(migrate_text("[reference]\nduration = [10, 12]")[0])
     assert list(dur_only.moves[0].goal) == [3, 3] and list(dur_only.moves[0].duration) == [10, 12]
     assert len(dur_only.moves) == 1 and dur_only.moves[0].at == 0.0
 
@@ -151,7 +153,7 @@ def test_apply_gains_file_takes_only_the_gains_tables_it_names(tmp_path):
 def test_the_most_moves_a_file_may_hold(tmp_path):
     # exactly MAX_MOVES moves are read (one more is refused: test_scenario_file_messages.py)
     p = tmp_path / "many_moves.toml"
-    p.write_text("[[reference.moves]]\nat = 0\ngoal = [1, 2]\nduration = [3, 4]\n" * MAX_MOVES)
+    p.write_text("[[moves]]\nat = 0\ngoal = [1, 2]\nduration = [3, 4]\n" * MAX_MOVES)
     sc = load_scenario(p)
     assert len(sc.moves) == MAX_MOVES
     assert (sc.moves[-1].at, list(sc.moves[-1].goal), list(sc.moves[-1].duration)) == (0.0, [1, 2], [3, 4])
@@ -181,8 +183,8 @@ def test_lqr_weights_without_a_gain_fail_when_the_scenario_is_built_naming_the_k
     ("[plant]\nl1 = 1e308\n", "plant.l1"),
     ("[plant]\nm2 = 1e30\n", "plant.m2"),
     ("[nominal]\ng = 1e5\n", "nominal.g"),
-    ("[[reference.moves]]\nat = 0.0\ngoal = [1e300, 1e300]\n", "goal"),
-    ("[reference]\nstart = [5e3, 0.0]\n", "reference.start"),
+    ("[[moves]]\nat = 0.0\ngoal = [1e300, 1e300]\n", "goal"),
+    ("reference_start = [5e3, 0.0]\n", "reference_start"),
     ("[initial]\nqd = [1e9, 0, 0, 0, 0, 0]\n", "initial.qd"),
 ])
 def test_absurd_values_are_refused_with_the_documented_range(doc, key):
@@ -193,7 +195,7 @@ def test_absurd_values_are_refused_with_the_documented_range(doc, key):
 def test_description_file_and_table_sizes_are_capped(tmp_path):
     with pytest.raises(ScenarioFileError, match="description.*at most 10000 characters"):
         scenario_from_toml('description = "' + "x" * 20_000 + '"\n')
-    with pytest.raises(ValueError, match="description must be at most"):
+    with pytest.raises(ValueError, match="description: must be at most"):
         antisway.scenario1().replace(description="x" * 20_000)
     big = tmp_path / "big.toml"
     big.write_text("# " + "x" * (3 * 2**20) + "\n")

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from antisway._scenario_tables import _DIST_KEYS, FILE_TABLES
+from antisway._scenario_tables import DISTURBANCE_KEYS, FILE_TABLES
 from antisway.io import parse_toml
 from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
@@ -36,9 +36,8 @@ def _error_key(path: str, key: str) -> str:
 
 
 def test_the_schema_lists_every_table():
-    assert set(FILE_TABLES) >= {"", "plant", "nominal", "initial", "reference", "reference.limits",
-                                "reference.moves[]", "disturbance", "gains", "gains.asmc_tde", "gains.smc_sac",
-                                "gains.tde_lqr"}
+    assert set(FILE_TABLES) >= {"", "plant", "nominal", "initial", "reference_limits", "moves[]", "disturbance",
+                                "gains", "gains.asmc_tde", "gains.smc_sac", "gains.tde_lqr"}
     for path in FILE_TABLES:  # every table hangs off a key of its parent
         if path:
             parent, _, name = path.rpartition(".")
@@ -53,9 +52,10 @@ def test_every_table_refuses_an_unknown_key(path):
     assert "unknown key" in info.value.reason
 
 
-@pytest.mark.parametrize("kind", sorted(_DIST_KEYS))
+@pytest.mark.parametrize("kind", sorted(DISTURBANCE_KEYS))
 def test_disturbance_refuses_a_key_of_another_kind_or_none(kind):
-    for key in [UNKNOWN] + sorted({k for ks in _DIST_KEYS.values() for k in ks} - set(_DIST_KEYS[kind])):
+    keys = {k: v[0] for k, v in DISTURBANCE_KEYS.items()}
+    for key in [UNKNOWN] + sorted({k for ks in keys.values() for k in ks} - set(keys[kind])):
         with pytest.raises(ScenarioFileError) as info:
             _load({"disturbance": {"kind": kind, key: 1}})
         assert info.value.key == f"disturbance.{key}" and "unknown key" in info.value.reason, str(info.value)

@@ -269,49 +269,49 @@ def _err(text: str) -> ScenarioFileError:
     ("[gains.tde]\nLambda = [1, 2]", "gains.tde", "unknown key"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\namplitude = [1,1,1,1,1,1]', "disturbance.amplitude",
      "unknown key"),
-    ('duration = "long"', "duration", "must be a number"),
-    ("duration = true", "duration", "must be a number"),
+    ('duration = "long"', "duration", "must be a real number"),
+    ("duration = true", "duration", "must be a real number"),
     ("seed = 1.5", "seed", "must be an integer"),
-    ("[plant]\nm2 = [6]", "plant.m2", "must be a number"),
-    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 entries"),
-    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q[4]", "must be a number"),
+    ("[plant]\nm2 = [6]", "plant.m2", "must be a real number"),
+    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 real numbers"),
+    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q", "6 real numbers"),
     ("[gains.smc_sac.faults]\nmax_hold_samples = 2.5", "gains.smc_sac.faults.max_hold_samples", "integer"),
     ("[gains.smc_sac]\nmax_hold_samples = 2", "gains.smc_sac.max_hold_samples", "moved to gains.smc_sac.faults.max_hold_samples"),
     ('[gains.smc_sac]\nswitching = "smooth"', "gains.smc_sac.switching", "must be one of"),
-    ("plant = 3", "plant", "must be a table"),
+    ("plant = 3", "plant", "or a table of its fields"),
     ("duration = -1", "duration", "> 0"),
     ("T = 0", "T", "> 0"),
     ("seed = -3", "seed", "must be in"),
-    ("divergence_angle = 3.0", "divergence_angle", "pi/2"),
+    ("divergence_angle = 3.0", "divergence_angle", "in (0, 1.5707963267948966]"),
     ("plant_step = 0.0003", "plant_step", "replaced by substeps"),
-    ("substeps = 0", "substeps", "must be in [1, 10000]"),
+    ("substeps = 0", "substeps", "in [1, 10000]"),
     ("substeps = 2.5", "substeps", "must be an integer"),
-    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "exclude each other"),
-    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "reference.moves[0].speed", "unknown key"),
-    ("[[reference.moves]]\ngoal = [2, 2]", "reference.moves[0].at", "missing"),
-    ("[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[reference.moves]]\nat = 4.0\ngoal = [1, 1]"
-     "\nduration = [1, 1]", "reference.moves[1].at", "in order of time"),
-    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference_limits"),
-    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk", "> 0"),
-    ("[reference.limits]\nmax_speed = [1, 1]", "reference.limits.max_speed", "unknown key"),
+    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "shorthand is gone"),
+    ("[[moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "moves[0].speed", "unknown key"),
+    ("[[moves]]\ngoal = [2, 2]", "moves[0].at", "missing"),
+    ("[[moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[moves]]\nat = 4.0\ngoal = [1, 1]"
+     "\nduration = [1, 1]", "moves[1].at", "in order of time"),
+    ("[[moves]]\nat = 1.0\ngoal = [2, 2]", "moves[0].duration[0]", "reference_limits"),
+    ("[reference_limits]\nmax_jerk = [1, -1]", "reference_limits.max_jerk[1]", "> 0"),
+    ("[reference_limits]\nmax_speed = [1, 1]", "reference_limits.max_speed", "unknown key"),
     ("[plant]\nm2 = -6", "plant.m2", "must be in (0, 1e+06]"),
     ("[nominal]\nl1 = 0", "nominal.l1", "must be in (0, 1000]"),
     ("[plant]\nd_1 = -0.1", "plant.d_1", "must be in [0, 1e+07]"),
-    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[2]", "divergence_angle"),
+    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[th1]", "divergence_angle"),
     ("[initial]\nqd = [0, 0, 0, 0, 0, nan]", "initial.qd[5]", "finite"),
-    ("[reference]\nduration = [30, 0]", "reference.duration[1]", "> 0"),
+    ("[[moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]", "moves[0].duration[1]", "> 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
      "held per control period"),
     ('[disturbance]\nkind = "harmonic"\namplitude = [1,1,1,1,1,1]', "disturbance.omega", "missing"),
-    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times",
+    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times[1]",
      "increasing"),
     ('[disturbance]\nkind = "wind"', "disturbance.kind", "must be one of"),
-    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda", "must be > 0"),
-    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 entries"),
+    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda[1]", "must be > 0"),
+    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 real numbers"),
     ('base = "scenario9"', "base", "must be one of"),
     ('name = "a/b"', "name", "letters, digits"),
-    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "out of range"),
+    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "must be a real number"),
     ("duration = [", "-", "not valid TOML"),
 ])
 def test_file_errors_name_file_key_and_reason(text, key, reason):
@@ -372,13 +372,13 @@ def test_mutated_files_load_or_raise_scenario_file_error():
 # -- a fault bound below the scenario's own positions is refused when the file is read ------------
 
 @pytest.mark.parametrize("text, keys", [
-    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\ngoal = [5, 0]\n',
-     ("gains.tde_lqr.faults.max_abs_position", "reference.goal")),
-    ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[reference.moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
-     '[[reference.moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
-     ("gains.asmc_tde.faults.max_abs_position", "reference.moves[1].goal")),
-    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\nstart = [2, 0]\ngoal = [0.5, 0]\n',
-     ("gains.tde_lqr.faults.max_abs_position", "reference.start")),
+    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[moves]]\nat = 0.0\ngoal = [5, 0]\nduration = [30, 20]\n',
+     ("gains.tde_lqr.faults.max_abs_position", "moves[0].goal")),
+    ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
+     '[[moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
+     ("gains.asmc_tde.faults.max_abs_position", "moves[1].goal")),
+    ('reference_start = [2, 0]\n[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[moves]]\nat = 0.0\ngoal = [0.5, 0]\n'
+     'duration = [30, 20]\n', ("gains.tde_lqr.faults.max_abs_position", "reference_start")),
     ('[gains.smc_sac.faults]\nmax_abs_angle = 0.04\n', ("gains.smc_sac.faults.max_abs_angle", "initial.q[2]")),
     ('[gains.shaped_pd.faults]\nmax_abs_velocity = 0.5\n[initial]\nqd = [1, 0, 0, 0, 0, 0]\n',
      ("gains.shaped_pd.faults.max_abs_velocity", "initial.qd[0]")),
@@ -436,3 +436,51 @@ def test_scenario_layer_refuses_bad_input_naming_the_field(build, field):
     with pytest.raises(ValueError) as e:
         build()
     assert field in str(e.value)
+
+
+# -- to_dict() through TOML reads back equal: every preset and every file in docs/ and examples/ ----
+
+ROOT = Path(__file__).resolve().parents[2]
+#: TOML files of docs/ that are not scenario files: the campaigns (their base scenario is checked
+#: instead) and the list of equivalent mutants.
+_NOT_SCENARIOS = ("mutation_equivalent.toml",)
+
+
+def _roundtrip_sources():
+    files = sorted((ROOT / "docs").rglob("*.toml")) + sorted((ROOT / "examples").rglob("*.toml"))
+    return list(PRESETS) + list(CRANE_PRESETS) + [f for f in files if f.name not in _NOT_SCENARIOS]
+
+
+def _scenario_of(source):
+    if isinstance(source, str):
+        return PRESETS[source]() if source in PRESETS else crane_scenario(source)
+    if source.parent.name == "campaigns" and "distributions" in source.read_text():
+        from antisway.experiments.campaign_config import load_campaign_config
+
+        return load_campaign_config(source).base
+    return load_scenario(source)
+
+
+@pytest.mark.parametrize("source", _roundtrip_sources(), ids=lambda s: s if isinstance(s, str) else s.name)
+def test_to_dict_written_with_tomli_w_reads_back_an_equal_scenario(source):
+    import tomli_w
+
+    from antisway.io import parse_toml
+
+    sc = _scenario_of(source)
+    back = Scenario.from_dict(parse_toml(tomli_w.dumps(sc.to_dict())))
+    assert back == sc
+    assert back.simulation == sc.simulation and back.nominal == sc.nominal and back.T == sc.T
+    assert back.controllers == sc.controllers and back.seed == sc.seed and back.name == sc.name
+
+
+def test_from_dict_names_the_full_path_of_a_bad_key():
+    with pytest.raises(antisway.ConfigError) as info:
+        Scenario.from_dict({"moves": [{"at": 0.0, "goal": [1, 1], "duration": [0, 1]}]})
+    assert info.value.field == "moves[0].duration[0]"
+    with pytest.raises(antisway.ConfigError, match=r"^gains\.tde_lqr\.R: must be > 0"):
+        Scenario.from_dict({"gains": {"tde_lqr": {"R": 0.0}}})
+    with pytest.raises(antisway.ConfigError, match=r"^plant\.m22: unknown key; did you mean m2\?$"):
+        Scenario.from_dict({"plant": {"m22": 1.0}})
+    with pytest.raises(antisway.ConfigError, match=r"^sensors\.seed: unknown key in a scenario: it is the scenario's seed$"):
+        Scenario.from_dict({"sensors": {"seed": 3}})

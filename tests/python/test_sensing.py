@@ -135,7 +135,7 @@ def test_scenario_file_tables_with_presets_and_overrides():
 @pytest.mark.parametrize("text,key,match", [
     ('[sensors]\npreset = "camera"', "sensors.preset", "one of"),
     ('[sensors]\nseed = 3', "sensors.seed", "unknown key"),
-    ('[sensors]\nnoise_std = [0, 0, -1, 0, 0, 0]', "sensors.noise_std", "must be in [0, 1]"),
+    ('[sensors]\nnoise_std = [0, 0, -1, 0, 0, 0]', "sensors.noise_std[2]", "must be in [0, 1]"),
     ('[sensors]\nlatency = [0, 0, 0.003, 0, 0, 0]\n[estimator]\nkind = "kalman"', "sensors.latency[th1]",
      "whole number of control periods"),
     ('[sensors]\nperiod = [0, 0, 0.005, 0, 0, 0]\n[estimator]\nkind = "kalman"', "sensors.period[th1]",

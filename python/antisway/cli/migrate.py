@@ -2,9 +2,11 @@
 
 A key that was renamed or retired is refused by :func:`antisway.load_scenario`, with the key
 that replaces it named. This verb rewrites such a file: each retired key (the table
-``_RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says, and a
-field of a controller's limit or fault policy written flat in ``[gains.FAMILY]`` moves into
-``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where the C++ configuration nests it).
+``RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says (the
+``[reference]`` table becomes ``reference_start``, ``[[moves]]`` and ``[reference_limits]``, the
+names of SimulationConfig's members), and a field of a controller's limit or fault policy written
+flat in ``[gains.FAMILY]`` moves into ``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where
+the C++ configuration nests it).
 Everything else, comments and layout included, is kept (tomlkit edits the document in place;
 the comment on the line of a moved or removed key does not follow it).
 The result is checked by reading it as a scenario before it is printed.
@@ -20,6 +22,7 @@ from typing import Any, Callable, Dict, List, Tuple
 import tomlkit
 
 from antisway.cli._common import fail
+from antisway.presets import PRESETS, table1_move
 from antisway.scenario import GAIN_SETS, MAX_FILE_BYTES, MAX_SUBSTEPS, TABLE1_T, moved_gain_key
 from antisway.scenario_file import scenario_from_toml
 
@@ -68,10 +71,46 @@ def _nest_gains(doc: Any, notes: List[str]) -> None:
             notes.append(f"gains.{fam}.{key} moved to gains.{fam}.{moved}")
 
 
-#: How each retired key is rewritten (the keys of _RETIRED; a test checks they are the same).
+def _base_move(doc: Any) -> Tuple[List[float], List[float]]:
+    """The goal and duration of the one move of the file's base (Table 1's without a base)."""
+    base = doc.get("base")
+    moves = PRESETS[base]().moves if isinstance(base, str) and base in PRESETS else (table1_move(),)
+    m = moves[0] if len(moves) == 1 else table1_move()
+    return [float(x) for x in m.goal], [float(x) for x in m.duration]
+
+
+def _reference(doc: Any, notes: List[str]) -> None:
+    """``[reference]`` becomes the keys of SimulationConfig: ``start`` is ``reference_start``,
+    ``[[reference.moves]]`` ``[[moves]]``, ``[reference.limits]`` ``[reference_limits]``, and the
+    one-move shorthand (``goal``, ``duration``) a ``[[moves]]`` table at ``t = 0``."""
+    ref = doc["reference"]
+    if not hasattr(ref, "keys"):
+        raise ValueError("reference is not a table: there is nothing to migrate")
+    if "start" in ref:
+        doc["reference_start"] = ref["start"]
+    moves = tomlkit.aot()
+    if "goal" in ref or "duration" in ref:
+        goal, duration = _base_move(doc)
+        move = tomlkit.table()
+        move.update({"at": 0.0, "goal": ref.get("goal", goal), "duration": ref.get("duration", duration)})
+        moves.append(move)
+        notes.append("reference.goal, reference.duration (the one-move shorthand) became a [[moves]] table at 0.0")
+    for m in ref.get("moves", []):
+        moves.append(m)
+    limits = ref.get("limits")
+    del doc["reference"]
+    if len(moves):
+        doc["moves"] = moves
+    if limits is not None:
+        doc["reference_limits"] = limits
+
+
+#: How each retired key is rewritten (the keys of RETIRED; a test checks they are the same).
 MIGRATIONS: Dict[str, Callable[[Any, List[str]], None]] = {
     "plant_step": _plant_step,
     "disturbance.hold_period": _hold_period,
+    **{key: _reference for key in ("reference", "reference.start", "reference.moves", "reference.limits",
+                                   "reference.goal", "reference.duration")},
 }
 
 
