@@ -48,7 +48,7 @@ CASES = [
     "moves = 3", "moves = [1, 2]", "[[moves]]\nat = 0.0\ngoal = [2000, 0]\nduration = [1, 1]", "reference_limits = 2",
     "[reference_limits]\nmax_speed = [1, 1]", "[reference_limits]\nmax_jerk = [1, -1]",
     "[reference_limits]\nmax_velocity = [1]", "[reference_limits]\nmax_velocity = 1",
-    MOVE * (MAX_MOVES + 1), MOVE + "speed = 3",
+    MOVE * (MAX_MOVES + 1), MOVE + "speed = 3", "[[moves]]\ngoal = [2, 2]", "[[moves]]\nat = 1.0",
     "[[moves]]\nat = -1.0\ngoal = [2, 2]",
     '[[moves]]\nat = "soon"\ngoal = [2, 2]', "[[moves]]\nat = -1.0\ngoal = [2]",
     "[[moves]]\nat = inf\ngoal = [2, 2]", "[[moves]]\nat = 1.0\ngoal = [2, 2]",
