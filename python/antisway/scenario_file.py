@@ -61,12 +61,13 @@ import os
 import re
 from typing import Any, Dict, Mapping, Optional, Tuple, Union
 
-from antisway._core import ConfigError, CraneParams, Disturbance, State, crane_actuator_preset
+from antisway._core import ConfigError, CraneParams, Disturbance, State
 from antisway._sensing_tables import _SPECS as _SENSING_PRESETS
+from antisway._sensing_tables import _crane_preset
 from antisway._scenario_tables import RETIRED, FILE_TABLES, ScenarioFileError, reason_of
 from antisway.design import designed_noise
 from antisway.io import PathLike, TOMLDecodeError, parse_toml
-from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario_fields, table1_move
+from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario, crane_scenario_fields, table1_move
 from antisway.scenario import MAX_FILE_BYTES, MAX_NAME_LENGTH, TABLE1_INITIAL_Q, TABLE1_START, Scenario, _tname, merged
 
 __all__ = ["FILE_TABLES", "ScenarioFileError", "apply_gains_file", "get_scenario", "load_scenario",
@@ -115,14 +116,13 @@ def _base(doc: Mapping[str, Any], source: str) -> Tuple[Scenario, Optional[str]]
 
 def _sensing_presets(data: Dict[str, Any], crane: Any, source: str) -> None:
     """``[sensors]`` and ``[actuator]`` ``preset = "..."``: the preset's fields, then the keys beside
-    it (a drive preset sized for the crane, the lab's as is)."""
+    it (a drive preset and the sensors' applied-force report sized for the crane, the lab's as is)."""
     for table in ("sensors", "actuator"):
         t = data.get(table)
         if not isinstance(t, Mapping) or "preset" not in t:
             continue
-        _cls, preset, names = _SENSING_PRESETS[table]
-        name = _choice(source, t["preset"], f"{table}.preset", names)
-        cfg = crane_actuator_preset(name, crane) if table == "actuator" else preset(name)
+        name = _choice(source, t["preset"], f"{table}.preset", _SENSING_PRESETS[table][2])
+        cfg = _crane_preset(table, name, crane)
         own = {k: v for k, v in cfg.to_dict(deep=True).items() if k != "seed"}
         data[table] = {**own, **{k: v for k, v in t.items() if k != "preset"}}
 
@@ -292,8 +292,9 @@ def get_scenario(spec: Union[PathLike, Scenario]) -> Scenario:
     Parameters
     ----------
     spec : str, path or Scenario
-        ``"scenario1"``, ``"scenario2"``, a path to a ``.toml`` file, or a scenario (returned
-        as is).
+        ``"scenario1"``, ``"scenario2"``, a crane preset (``"lab"``, ``"overhead_10t"``,
+        ``"gantry_40t"``: :func:`antisway.presets.crane_scenario`), a path to a ``.toml`` file,
+        or a scenario (returned as is).
 
     Returns
     -------
@@ -312,6 +313,8 @@ def get_scenario(spec: Union[PathLike, Scenario]) -> Scenario:
     s = os.fspath(spec)
     if s in PRESETS:
         return PRESETS[s]()
+    if s in CRANE_PRESETS:
+        return crane_scenario(s)
     if os.path.isfile(s):
         return load_scenario(s)
     raise ValueError(f"unknown scenario {s!r}: not a preset ({', '.join(PRESETS)}) and not a file")

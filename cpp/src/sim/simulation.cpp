@@ -59,6 +59,33 @@ class StageDisturbance {
   int slot_ = 0;
 };
 
+// The summary's controller-status counters for one logged row at time t.
+void count_control_status(SimulationSummary& s, ControlStatus status, double t) noexcept {
+  if (status == ControlStatus::kSaturated) ++s.saturated_samples;
+  if (status == ControlStatus::kOk || status == ControlStatus::kSaturated) return;
+  ++s.faulty_samples;
+  if (status == ControlStatus::kHoldingForce) ++s.holding_samples;
+  if (status != ControlStatus::kFault) return;
+  if (s.fault_latched_samples++ == 0) s.fault_latched_at = t;
+}
+
+// A run that simulated its whole duration is kFaulted when the controller's fault latched and
+// kCompletedWithFaults when some samples held the last valid force; a run that stopped early
+// keeps the status that stopped it.
+void classify_faults(SimulationSummary& s) noexcept {
+  if (s.status != SimulationStatus::kCompleted) return;
+  const long long faulty = s.faulty_samples, rows = s.samples;
+  if (s.fault_latched_samples > 0) {
+    s.status = SimulationStatus::kFaulted;
+    std::snprintf(s.reason, sizeof s.reason, "controller fault latched at t = %.6f s; %lld of %lld samples faulty",
+                  s.fault_latched_at, faulty, rows);
+  } else if (s.holding_samples > 0) {
+    s.status = SimulationStatus::kCompletedWithFaults;
+    std::snprintf(s.reason, sizeof s.reason, "completed with %lld of %lld samples holding the last valid force",
+                  faulty, rows);
+  }
+}
+
 }  // namespace
 
 bool diverged(const State& s, double divergence_angle) noexcept {
@@ -74,6 +101,8 @@ const char* to_string(SimulationStatus s) noexcept {
     case SimulationStatus::kDiverged: return "diverged";
     case SimulationStatus::kPlantFailure: return "plant failure";
     case SimulationStatus::kInterrupted: return "interrupted";
+    case SimulationStatus::kFaulted: return "faulted";
+    case SimulationStatus::kCompletedWithFaults: return "completed with faults";
   }
   return "unknown";
 }
@@ -139,9 +168,10 @@ ConfigStatus SimulationConfig::validate() const {
                                   "is 'truth' (the controller is given the exact state), which ignores the sensors: "
                                   "with sensors that are not ideal choose 'difference' or 'kalman'");
   if (actuator.mode == DriveMode::kSpeed && estimated() && estimator.kind == EstimatorKind::kKalman &&
-      estimator.input == EstimatorInput::kForce)
+      estimator.input == EstimatorInput::kForce && !(sensors.force_measured.array() == 1.0).all())
     return ConfigStatus::sentence("EstimatorConfig", "input",
-                                  "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed'): the "
+                                  "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed') whose "
+                                  "applied force is not reported (SensorConfig.force_measured 0): the "
                                   "controller's force is not what the drive applies");
   if (moves.size() > static_cast<std::size_t>(kMaxMoves))
     return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
@@ -304,20 +334,31 @@ void ClosedLoop::apply_due_moves(double t) noexcept {
   }
 }
 
-// Without an estimator the controller is given the exact state.
+// The mean force the drive applied over the last period [t_{k-1}, t_k]: the command itself
+// without a drive model (zero before the first one), the drive's mean over its RK4 steps.
+Vec2 ClosedLoop::applied_over_last_period() const noexcept { return drive_ ? drive_->mean_force() : last_command_; }
+
+// Without an estimator the controller is given the exact state, and the exact applied force
+// where the sensors say the drive reports it.
 const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
+  const Vec2 applied = applied_over_last_period();
   if (!estimated_) {
     given_.q = state_.q;
     given_.qd = state_.qd;
+    for (int i = 0; i < 2; ++i)
+      given_.applied_force[i] = config_.sensors.force_is_measured(i) ? applied[i] : std::numeric_limits<double>::quiet_NaN();
     estimator_status_ = 0;
     return given_;
   }
   sensors_->sample(k, state_.q, reading_);
+  sensors_->sample_force(k, applied, reading_);
+  // The estimator takes the drive's report where there is one (reading_.force), else the command.
   const EstimatorStatus es = estimator_->update(reading_, last_command_, estimate_);
   if (es == EstimatorStatus::kCoasting) ++summary_.estimator_coasting;
   else if (es == EstimatorStatus::kFault) ++summary_.estimator_faults;
   given_.q = estimate_.q;
   given_.qd = estimate_.qd;
+  given_.applied_force = reading_.force;
   estimator_status_ = static_cast<std::uint8_t>(es);
   return given_;
 }
@@ -350,8 +391,7 @@ void ClosedLoop::log(const LogView& view, std::int64_t k, double t) noexcept {
   put<width, type>(view.name, k, value);
   ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_WRITE)
 #undef ANTISWAY_LOG_WRITE
-  if (out_.status == ControlStatus::kSaturated) ++summary_.saturated_samples;
-  else if (out_.status != ControlStatus::kOk) ++summary_.faulty_samples;
+  count_control_status(summary_, out_.status, t);
   summary_.samples = k + 1;
   summary_.t_end = t;
 }
@@ -390,6 +430,7 @@ bool ClosedLoop::interrupted(const InterruptPoll& interrupt, std::int64_t k, dou
 SimulationSummary ClosedLoop::finish() noexcept {
   if (sensors_) summary_.dropped_readings = sensors_->dropped_total();
   if (drive_) summary_.actuator_limited = drive_->limited_steps();
+  classify_faults(summary_);
   return summary_;
 }
 
