@@ -28,7 +28,7 @@ inline Move paper_move() {
 
 inline SimulationConfig scenario1(int substeps = 4, double duration = 50.0) {
   SimulationConfig c;
-  c.moves = {paper_move()};
+  c.reference.moves = {paper_move()};
   c.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   c.duration = duration;
   c.substeps = substeps;

@@ -194,7 +194,7 @@ list of dict
 constexpr const char* kSimulateDoc = R"doc(Run the closed loop in C++; use antisway.simulate() instead.
 
 The controller is reset and then sampled at t_k = k T, T its period; the reference generator
-is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
+is fed config.reference.moves; the plant is integrated by RK4 with config.substeps steps per period, the
 force held over each period. The GIL is released for the built-in controllers.
 
 Parameters

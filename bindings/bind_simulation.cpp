@@ -1,4 +1,4 @@
-// Bindings of the closed-loop simulator's configuration: Move and SimulationConfig (their
+// Bindings of the closed-loop simulator's configuration: Move, ReferenceConfig and SimulationConfig (their
 // children come from antisway/config_tree.hpp). The run itself, _simulate, is bound in
 // bind_run.cpp.
 #include <pybind11/numpy.h>
@@ -97,6 +97,9 @@ void bind_simulation(py::module_& m) {
   bind_fields<Move>(m, {[] { return Move{}; },
                         "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
                         "move to goal taking duration per axis."});
+  bind_fields<ReferenceConfig>(m, {[] { return ReferenceConfig{}; },
+                                   "SimulationConfig.reference: the reference holds at start until the first move; a move\n"
+                                   "without a duration derives it within limits."});
   bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
                                     "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
                                     "samples it at t_k = k T, k = 0 .. round(duration / T)."})

@@ -27,7 +27,7 @@ inline std::string joined(const std::string& path, const std::string& key) {
   return key.rfind('[', 0) == 0 ? path + key : path + "." + key;
 }
 
-// A ConfigError naming the full path of the bad value: "moves[1].duration[0]: must be > 0 and
+// A ConfigError naming the full path of the bad value: "reference.moves[1].duration[0]: must be > 0 and
 // finite (got 0)". `reason` starts with the verb ("must be ...", "unknown key ...").
 [[noreturn]] inline void path_error(const std::string& root, const std::string& path, const std::string& reason,
                                     double value = std::nan(""), const std::string& rule = "") {

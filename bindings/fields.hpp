@@ -10,7 +10,7 @@
 //     (docs/gen_configuration.py and the tests read them), and the class docstring: the
 //     table's doc plus a numpydoc Parameters section generated from the fields and children.
 // A bad value raises antisway._core.ConfigError (a ValueError): a keyword names owner and field,
-// a value read from a dict its full path ("moves[1].duration[0]: must be > 0 and finite (got
+// a value read from a dict its full path ("reference.moves[1].duration[0]: must be > 0 and finite (got
 // 0)"), an unknown key the closest known one.
 // The leaf values are in field_values.hpp, the reader of the tree from dicts in config_reader.hpp.
 #pragma once
@@ -219,7 +219,7 @@ constexpr const char* kConfigFromDictTail = R"doc(
 Raises
 ------
 ConfigError
-    Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+    Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
     (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
     did you mean m2?" (its field is the path).
 )doc";

@@ -94,7 +94,7 @@ def generate(core: Any = None) -> str:
         "in antisway/config_tree.hpp (`Children<Owner>`), so the tables below form one tree from "
         "`SimulationConfig` down to each number. Every class reads that tree from plain dicts and lists "
         "(`from_dict()`, what `tomllib` gives) and writes it back (`to_dict(deep=True)`); a bad value is named "
-        "by its full path (`moves[1].duration[0]: must be > 0 and finite, or NaN (not given) (got 0)`), an "
+        "by its full path (`reference.moves[1].duration[0]: must be > 0 and finite, or NaN (not given) (got 0)`), an "
         "unknown key with the closest known one (`plant.m22: unknown key; did you mean m2?`).",
         "",
         "## Renamed keys",
@@ -109,14 +109,17 @@ def generate(core: Any = None) -> str:
         "rates, `SimulationConfig::initial.qd`, `[initial] qd` |",
         "| `Scenario(q0=..., qd0=...)`, `.q0`, `.qd0` | `Scenario(initial={'q': ..., 'qd': ...})`, `.initial.q`, "
         "`.initial.qd` | the scenario's initial state, a view of `Scenario.simulation.initial` |",
-        "| `Scenario(start=...)`, `.start`; `[reference] start` in a file | `Scenario(reference_start=...)`, "
-        "`.reference_start`; `reference_start` (top level) | where the reference holds until the first move, "
-        "`SimulationConfig::reference_start` |",
-        "| `[[reference.moves]]` | `[[moves]]`; `Scenario.moves` | the goals of the reference generator, "
-        "`SimulationConfig::moves` |",
-        "| `[reference.limits]` | `[reference_limits]`; `Scenario.reference_limits` | the limits of derived move "
-        "durations, `SimulationConfig::reference_limits` |",
-        "| `[reference] goal, duration` (one move at t = 0) | a `[[moves]]` table with `at = 0.0`, `goal`, "
+        "| `Scenario(start=...)`, `.start`; `reference_start` (a top-level key) | `Scenario(reference={'start': ...})` "
+        "(or the shorthand "
+        "`reference_start=`), `.simulation.reference.start`; `[reference] start` in a file | where the reference "
+        "holds until the first move, `SimulationConfig::reference.start` |",
+        "| `SimulationConfig(moves=...)`; `[[moves]]` (a top-level array) | `SimulationConfig(reference={'moves': "
+        "...})`, `.reference.moves`; `Scenario.moves` (a view); `[[reference.moves]]` | the goals of the reference "
+        "generator, `SimulationConfig::reference.moves` |",
+        "| `SimulationConfig(reference_limits=...)`; `[reference_limits]` | `reference={'limits': ...}`, "
+        "`.reference.limits`; `Scenario.reference_limits` (a view); `[reference.limits]` | the limits of derived "
+        "move durations, `SimulationConfig::reference.limits` |",
+        "| `[reference] goal, duration` (one move at t = 0) | a `[[reference.moves]]` table with `at = 0.0`, `goal`, "
         "`duration` | the one-move shorthand is gone: a file is `Scenario.to_dict()` |",
         "| `[gains.FAMILY] max_force` (any ActuatorLimit field) | `[gains.FAMILY.limit] max_force` | a controller's "
         "force limit, `Cfg::limit.max_force`; `Scenario.gains[FAMILY]['limit']` |",

@@ -20,7 +20,7 @@ m2 = 6.0
 [disturbance]
 kind = "white_noise"
 stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]
-[[moves]]
+[[reference.moves]]
 at = 1.0
 goal = [1.0, 2.0]
 duration = [3.0, 4.0]

@@ -52,7 +52,7 @@ Summary run(Controller& controller) {
   Move move;
   move.goal = Vec2(3.0, 3.0);
   move.duration = Vec2(30.0, 20.0);
-  cfg.moves = {move};
+  cfg.reference.moves = {move};
   SimulationLog log(cfg.num_samples(controller.period()));
   const SimulationSummary sum = simulate(cfg, controller, log.view());
   Summary s;

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -111,7 +111,7 @@ class State:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -307,7 +307,7 @@ class CraneParams:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -562,7 +562,7 @@ class FaultPolicy:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -735,7 +735,7 @@ class ActuatorLimit:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -889,7 +889,7 @@ class ReferenceLimits:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1061,7 +1061,7 @@ class RealtimeLoopConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1286,7 +1286,7 @@ class SlidingModeConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1525,7 +1525,7 @@ class TdeLqrConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1712,7 +1712,7 @@ class ShaperConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1889,7 +1889,7 @@ class ShapedPdConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -3363,7 +3363,7 @@ class SensorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -3587,7 +3587,7 @@ class ActuatorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -3791,7 +3791,7 @@ class EstimatorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4050,7 +4050,7 @@ class Move:
         Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
     duration : array_like, shape (2,), optional
         Duration of the move per axis; NaN derives the shortest one within
-        SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given);
+        SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given);
         default: [nan, nan].
     
     Raises
@@ -4106,7 +4106,7 @@ class Move:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4189,12 +4189,175 @@ class Move:
     @property
     def duration(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
+        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
         """
     @property
     def goal(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        """
+class ReferenceConfig:
+    """
+    What the reference generator is given: its start, the moves and the limits of derived durations.
+    
+    SimulationConfig.reference: the reference holds at start until the first move; a move
+    without a duration derives it within limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    start : array_like, shape (2,), optional
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
+        default: [0.0, 0.0].
+    moves : sequence of Move, optional
+        Goals for the reference generator, in order of their time; default: [].
+    limits : ReferenceLimits, optional
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> ReferenceConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ReferenceConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> ReferenceConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ReferenceConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def limits(self) -> ReferenceLimits:
+        """
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+        """
+    @property
+    def moves(self) -> list[Move]:
+        """
+        Goals for the reference generator, in order of their time; default: [].
+        """
+    @property
+    def start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
 class SimulationConfig:
     """
@@ -4216,9 +4379,6 @@ class SimulationConfig:
     divergence_angle : float, optional
         A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
         and finite; default: 1.5707963267948966.
-    reference_start : array_like, shape (2,), optional
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
-        default: [0.0, 0.0].
     plant : CraneParams, optional
         The true plant (may differ from the controller's nominal one); default: CraneParams().
     initial : State, optional
@@ -4226,10 +4386,8 @@ class SimulationConfig:
     disturbance : Disturbance, optional
         External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
         Disturbance().
-    moves : sequence of Move, optional
-        Goals for the reference generator, in order of their time; default: [].
-    reference_limits : ReferenceLimits, optional
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    reference : ReferenceConfig, optional
+        The reference generator's start, moves and limits; default: ReferenceConfig().
     sensors : SensorConfig, optional
         What the sensors read of the plant (default: ideal); default: SensorConfig().
     estimator : EstimatorConfig, optional
@@ -4291,7 +4449,7 @@ class SimulationConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4309,7 +4467,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -4381,7 +4539,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -4449,24 +4607,14 @@ class SimulationConfig:
         The initial state of the plant (angles below divergence_angle); default: State().
         """
     @property
-    def moves(self) -> list[Move]:
-        """
-        Goals for the reference generator, in order of their time; default: [].
-        """
-    @property
     def plant(self) -> CraneParams:
         """
         The true plant (may differ from the controller's nominal one); default: CraneParams().
         """
     @property
-    def reference_limits(self) -> ReferenceLimits:
+    def reference(self) -> ReferenceConfig:
         """
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
-        """
-    @property
-    def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        The reference generator's start, moves and limits; default: ReferenceConfig().
         """
     @property
     def sensors(self) -> SensorConfig:
@@ -4912,7 +5060,7 @@ class HoistParams:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -5115,7 +5263,7 @@ class HoistDriveConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -5437,7 +5585,7 @@ class HoistLimits:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -5678,7 +5826,7 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     Run the closed loop in C++; use antisway.simulate() instead.
     
     The controller is reset and then sampled at t_k = k T, T its period; the reference generator
-    is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
+    is fed config.reference.moves; the plant is integrated by RK4 with config.substeps steps per period, the
     force held over each period. The GIL is released for the built-in controllers.
     
     Parameters

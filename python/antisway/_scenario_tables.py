@@ -38,15 +38,13 @@ _MIGRATE = "antisway migrate rewrites the file"
 #: Keys that went away, with what replaces them (said instead of "unknown key").
 RETIRED = {"plant_step": "replaced by substeps, the whole number of RK4 steps per control period",
            "disturbance.hold_period": "gone: white noise is held per control period T",
-           "reference": f"replaced by reference_start, [[moves]] and [reference_limits], the names of "
-                        f"SimulationConfig's members ({_MIGRATE})",
-           "reference.start": f"renamed reference_start, a top-level key ({_MIGRATE})",
-           "reference.moves": f"renamed moves: [[moves]] tables ({_MIGRATE})",
-           "reference.limits": f"renamed reference_limits: a [reference_limits] table ({_MIGRATE})",
-           "reference.goal": f"the one-move shorthand is gone: a [[moves]] table with at = 0.0, goal and "
-                             f"duration ({_MIGRATE})",
-           "reference.duration": f"the one-move shorthand is gone: a [[moves]] table with at = 0.0, goal and "
-                                 f"duration ({_MIGRATE})"}
+           "reference_start": f"renamed reference.start: the key start of the [reference] table ({_MIGRATE})",
+           "moves": f"renamed reference.moves: [[reference.moves]] tables ({_MIGRATE})",
+           "reference_limits": f"renamed reference.limits: a [reference.limits] table ({_MIGRATE})",
+           "reference.goal": f"the one-move shorthand is gone: a [[reference.moves]] table with at = 0.0, goal "
+                             f"and duration ({_MIGRATE})",
+           "reference.duration": f"the one-move shorthand is gone: a [[reference.moves]] table with at = 0.0, "
+                                 f"goal and duration ({_MIGRATE})"}
 
 
 #: The keys of ``[disturbance]`` per kind, and how many of them are required (the C++ reader's).
@@ -55,7 +53,7 @@ DISTURBANCE_KEYS: Dict[str, Tuple[Tuple[str, ...], int]] = {k: (tuple(v[0]), int
 
 
 def _tree(cls: Any, path: str, skip: Tuple[str, ...] = ()) -> Iterator[Tuple[str, Tuple[str, ...]]]:
-    """Every table below ``cls`` by dotted path (``moves[]`` each table of a list), with its keys."""
+    """Every table below ``cls`` by dotted path (``reference.moves[]`` each table of a list), with its keys."""
     members = [m for m in cls.members() if m["name"] not in skip]
     yield path, tuple(f["name"] for f in cls.fields() if f["name"] not in skip) + tuple(m["name"] for m in members)
     for m in members:
@@ -82,7 +80,7 @@ def _file_tables() -> Dict[str, Tuple[str, ...]]:
     return tables
 
 
-#: Every table of a scenario file by dotted path ("" is the top level, "moves[]" each table of
+#: Every table of a scenario file by dotted path ("" is the top level, "reference.moves[]" each table of
 #: that array), with the keys it accepts: the C++ tree's, beside the scenario's own keys and the
 #: named presets.
 FILE_TABLES: Dict[str, Tuple[str, ...]] = _file_tables()

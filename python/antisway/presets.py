@@ -19,7 +19,8 @@ from __future__ import annotations
 from typing import Callable, Dict, Optional, Sequence
 
 
-from antisway._core import CraneParams, Disturbance, Move, ReferenceLimits, State, crane_preset, crane_preset_names
+from antisway._core import (CraneParams, Disturbance, Move, ReferenceConfig, ReferenceLimits, State, crane_preset,
+                            crane_preset_names)
 from antisway.scenario import (
     DEFAULT_NOISE_SEED,
     DEFAULT_NOISE_STDDEV,
@@ -84,8 +85,7 @@ def scenario1(
         plant=p,
         nominal=p if nominal is None else nominal,
         initial=State(q=TABLE1_INITIAL_Q),
-        reference_start=TABLE1_START,
-        moves=(table1_move(),),
+        reference=ReferenceConfig(start=TABLE1_START, moves=[table1_move()]),
         disturbance=Disturbance.paper_harmonic(),
         duration=duration,
         T=T,
@@ -141,8 +141,7 @@ def scenario2(
         plant=base.replace(m2=m2, l1=l1),
         nominal=CraneParams() if nominal is None else nominal,
         initial=State(q=TABLE1_INITIAL_Q),
-        reference_start=TABLE1_START,
-        moves=(table1_move(),),
+        reference=ReferenceConfig(start=TABLE1_START, moves=[table1_move()]),
         disturbance=Disturbance.white_noise(list(noise_stddev), seed),
         duration=duration,
         T=T,
@@ -167,8 +166,8 @@ def crane_scenario_fields(name: str) -> Dict[str, object]:
     Returns
     -------
     dict
-        Keywords of :class:`Scenario` (``plant``, ``nominal``, ``initial``, ``reference_start``,
-        ``moves``, ``reference_limits``, ``duration``, ``description``).
+        Keywords of :class:`Scenario` (``plant``, ``nominal``, ``initial``, ``reference`` (its
+        start, move and limits), ``duration``, ``description``).
 
     Raises
     ------
@@ -176,10 +175,9 @@ def crane_scenario_fields(name: str) -> Dict[str, object]:
         An unknown name (the message lists the known ones).
     """
     c = crane_preset(name)
-    return {"plant": c.params, "nominal": c.params, "initial": State(q=c.q0), "reference_start": c.start,
-            "moves": (Move(at=0.0, goal=c.goal, duration=c.travel_time),),
-            "reference_limits": ReferenceLimits(max_velocity=c.max_velocity, max_acceleration=c.max_acceleration,
-                                                max_jerk=c.max_jerk),
+    limits = ReferenceLimits(max_velocity=c.max_velocity, max_acceleration=c.max_acceleration, max_jerk=c.max_jerk)
+    reference = ReferenceConfig(start=c.start, moves=[Move(at=0.0, goal=c.goal, duration=c.travel_time)], limits=limits)
+    return {"plant": c.params, "nominal": c.params, "initial": State(q=c.q0), "reference": reference,
             "duration": float(c.duration), "description": c.description}
 
 

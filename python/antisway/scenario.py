@@ -30,6 +30,7 @@ from antisway._core import (
     Move,
     OnlineReference,
     QuinticReference,
+    ReferenceConfig,
     ReferenceLimits,
     ShapedPdConfig,
     SimulationConfig,
@@ -338,16 +339,31 @@ def _controller_error(family: str, exc: ConfigError) -> ConfigError:
 SIMULATION_KEYS: Tuple[str, ...] = tuple(SimulationConfig.field_names())
 #: The scenario's own keywords, beside the simulation tree.
 SCENARIO_KEYS: Tuple[str, ...] = ("name", "description", "seed", "T", "nominal", "gains", "simulation")
+#: Keywords of :class:`Scenario` that set one member of ``simulation.reference`` (a
+#: ReferenceConfig): ``moves=[...]`` is ``reference={"moves": [...]}`` with the other members kept.
+REFERENCE_KEYWORDS: Dict[str, str] = {"reference_start": "start", "moves": "moves", "reference_limits": "limits"}
 #: Old keywords and the one that replaced each (the C++ member's name).
 RENAMED: Dict[str, str] = {"q0": "initial (a State: initial={'q': [...], 'qd': [...]})",
                            "qd0": "initial (a State: initial={'q': [...], 'qd': [...]})",
-                           "start": "reference_start"}
+                           "start": "reference_start (reference={'start': [...]}, SimulationConfig::reference.start)"}
 
 
 def _refuse_renamed(keywords: Mapping[str, Any]) -> None:
     for old in keywords:
         if old in RENAMED:
             raise ValueError(f"Scenario.{old} was renamed: use {RENAMED[old]}, the name of SimulationConfig's member")
+
+
+def _tree_keywords(simulation: Union[SimulationConfig, None], fields: Dict[str, Any]) -> Dict[str, Any]:
+    """The keys of the simulation tree a scenario is built from: ``simulation``'s, changed by the
+    keywords (those of :data:`REFERENCE_KEYWORDS` change one member of ``reference``)."""
+    data = {} if simulation is None else simulation.to_dict()
+    members = {REFERENCE_KEYWORDS[k]: fields.pop(k) for k in list(fields) if k in REFERENCE_KEYWORDS}
+    data.update(fields)
+    if members:
+        ref = data.get("reference", SimulationConfig().reference)
+        data["reference"] = {**(ref.to_dict() if isinstance(ref, ReferenceConfig) else dict(ref)), **members}
+    return data
 
 
 def _tname(v: Any) -> str:
@@ -437,9 +453,10 @@ class Scenario:
         The parameters the controllers and the estimator are built with (default: the plant).
     simulation : SimulationConfig, optional
         The tree; any of its fields may also be given as a keyword (``plant``, ``initial``,
-        ``duration``, ``substeps``, ``divergence_angle``, ``reference_start``, ``moves``,
-        ``reference_limits``, ``disturbance``, ``sensors``, ``estimator``, ``actuator``), which
-        changes it. A white-noise disturbance and the sensors are re-seeded with ``seed``; the
+        ``duration``, ``substeps``, ``divergence_angle``, ``reference``, ``disturbance``,
+        ``sensors``, ``estimator``, ``actuator``), which changes it; ``reference_start``,
+        ``moves`` and ``reference_limits`` change one member of ``reference`` (its ``start``,
+        ``moves``, ``limits``). A white-noise disturbance and the sensors are re-seeded with ``seed``; the
         estimator's model is ``nominal``.
     T : float
         Control (and TDE) period [s]: the one time base, stated here once.
@@ -474,13 +491,13 @@ class Scenario:
                  description: str = "", gains: Union[Mapping[str, Any], None] = None, **fields: Any) -> None:
         _refuse_renamed(fields)
         for k in fields:
-            if k not in SIMULATION_KEYS:
+            if k not in SIMULATION_KEYS and k not in REFERENCE_KEYWORDS:
                 raise TypeError(f"Scenario() got an unknown keyword {k!r} (known: "
-                                f"{', '.join(SCENARIO_KEYS + SIMULATION_KEYS)})")
+                                f"{', '.join(SCENARIO_KEYS + SIMULATION_KEYS + tuple(REFERENCE_KEYWORDS))})")
         if simulation is not None and not isinstance(simulation, SimulationConfig):
             raise ValueError(f"Scenario.simulation must be a SimulationConfig, got {type(simulation).__name__}")
         # the tree's reader: an error names the full path (initial.qd[5])
-        sim = SimulationConfig.from_dict({**({} if simulation is None else simulation.to_dict()), **fields})
+        sim = SimulationConfig.from_dict(_tree_keywords(simulation, dict(fields)))
         nominal = sim.plant if nominal is None else nominal
         if not isinstance(nominal, CraneParams):
             raise ValueError(f"Scenario.nominal must be a CraneParams, got {type(nominal).__name__}")
@@ -517,8 +534,8 @@ class Scenario:
         start or the initial state beyond what ``max_abs_position`` (``_angle``, ``_velocity``,
         ``_rate``) calls plausible would latch a fault in every run."""
         q, qd = self.initial.q, self.initial.qd
-        where = [("reference_start", float(np.max(np.abs(self.reference_start))), "max_abs_position", "m")]
-        where += [(f"moves[{i}].goal", float(np.max(np.abs(m.goal))), "max_abs_position", "m")
+        where = [("reference.start", float(np.max(np.abs(self.reference_start))), "max_abs_position", "m")]
+        where += [(f"reference.moves[{i}].goal", float(np.max(np.abs(m.goal))), "max_abs_position", "m")
                   for i, m in enumerate(self.moves)]
         where += [(f"initial.q[{i}]", abs(float(q[i])), "max_abs_position" if i < 2 else "max_abs_angle",
                    "m" if i < 2 else "rad") for i in range(6)]
@@ -541,11 +558,12 @@ class Scenario:
     substeps = property(lambda self: int(self.simulation.substeps), doc="RK4 steps of the plant per control period.")
     divergence_angle = property(lambda self: float(self.simulation.divergence_angle),
                                 doc="A run stops as diverged when an angle exceeds this [rad].")
-    reference_start = property(lambda self: self.simulation.reference_start,
-                               doc="Where the reference holds until the first move [m].")
-    moves = property(lambda self: tuple(self.simulation.moves), doc="The goals of the reference generator, in order.")
-    reference_limits = property(lambda self: self.simulation.reference_limits,
-                                doc="Limits of derived move durations.")
+    reference_start = property(lambda self: self.simulation.reference.start,
+                               doc="Where the reference holds until the first move [m] (``simulation.reference.start``).")
+    moves = property(lambda self: tuple(self.simulation.reference.moves),
+                     doc="The goals of the reference generator, in order (``simulation.reference.moves``).")
+    reference_limits = property(lambda self: self.simulation.reference.limits,
+                                doc="Limits of derived move durations (``simulation.reference.limits``).")
     disturbance = property(lambda self: self.simulation.disturbance, doc="``D(t)`` of eq. 2, seeded with ``seed``.")
     sensors = property(lambda self: self.simulation.sensors, doc="What the sensors read (seeded with ``seed``).")
     estimator = property(lambda self: self.simulation.estimator, doc="What turns readings into ``q, qd``.")
@@ -573,7 +591,8 @@ class Scenario:
 
     @property
     def reference(self) -> QuinticReference:
-        """The single move from rest at ``t = 0`` as the closed form of eq. 23-24.
+        """The single move from rest at ``t = 0`` as the closed form of eq. 23-24 (the tree's
+        record of the reference generator is ``simulation.reference``).
 
         Raises
         ------
@@ -645,17 +664,16 @@ class Scenario:
         **changes
             Any keyword of :class:`Scenario` (its own fields or a field of the simulation tree).
             ``reference=QuinticReference(...)`` is the one-move shorthand: it sets
-            ``reference_start`` and a single move at ``t = 0``.
+            ``reference.start`` and a single move at ``t = 0`` (a ReferenceConfig or a dict
+            of its keys is the tree's ``reference``).
 
         Returns
         -------
         Scenario
             The new scenario (the gains not given designed again).
         """
-        if "reference" in changes:
+        if isinstance(changes.get("reference"), QuinticReference):
             ref = changes.pop("reference")
-            if not isinstance(ref, QuinticReference):
-                raise ValueError(f"Scenario.reference must be a QuinticReference, got {type(ref).__name__}")
             changes.update(reference_start=ref.start, moves=[Move(at=0.0, goal=ref.goal, duration=ref.duration)])
         _refuse_renamed(changes)
         own: Dict[str, Any] = {"name": self.name, "description": self.description, "seed": self.seed, "T": self.T,
@@ -677,7 +695,8 @@ class Scenario:
         """
         sim = self.simulation.to_dict(deep=True)
         del sim["sensors"]["seed"], sim["estimator"]["nominal"]
-        sim.update(disturbance=disturbance_dict(self.disturbance), moves=[move_dict(m) for m in self.moves])
+        sim["disturbance"] = disturbance_dict(self.disturbance)
+        sim["reference"]["moves"] = [move_dict(m) for m in self.moves]
         own = {"name": self.name, "description": self.description, "seed": self.seed, "T": self.T}
         return {**own, **sim, "nominal": self.nominal.to_dict(deep=True),
                 "gains": {fam: plain(g) for fam, g in self.gains.items()}}
@@ -699,7 +718,7 @@ class Scenario:
         Raises
         ------
         ConfigError
-            Its ``field`` the full path of the bad key (``moves[1].duration[0]``, ``plant.m22``,
+            Its ``field`` the full path of the bad key (``reference.moves[1].duration[0]``, ``plant.m22``,
             ``gains.tde_lqr.R``), the message the reason.
         """
         if not isinstance(data, Mapping):

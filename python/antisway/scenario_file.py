@@ -20,7 +20,6 @@ conditions with no disturbance and seed 0::
     duration = 50.0               # [s], >= T
     substeps = 4                  # RK4 steps of the plant per control period
     divergence_angle = 1.5707963  # (0, pi/2]
-    reference_start = [0, 0]      # where the reference holds until the first move [m]
 
     [plant]                       # true plant: any CraneParams field
     preset = "overhead_10t"       # optional, a crane (docs/cranes.md): lab | overhead_10t | gantry_40t;
@@ -31,11 +30,13 @@ conditions with no disturbance and seed 0::
     [initial]                     # the initial state
     q = [0, 0, 0.052, 0.052, 0.052, 0.052]
     qd = [0, 0, 0, 0, 0, 0]
-    [[moves]]                     # each from the reference's state at its time, in order
+    [reference]                   # the reference generator
+    start = [0, 0]                # where the reference holds until the first move [m]
+    [[reference.moves]]           # each from the reference's state at its time, in order
     at = 0.0                      # [s]
     goal = [3, 3]                 # [m]
-    duration = [30, 20]           # T_x, T_y [s]; leave out to derive it from [reference_limits]
-    [reference_limits]            # max_velocity, max_acceleration, max_jerk (2 numbers each)
+    duration = [30, 20]           # T_x, T_y [s]; leave out to derive it from [reference.limits]
+    [reference.limits]            # max_velocity, max_acceleration, max_jerk (2 numbers each)
     [disturbance]
     kind = "white_noise"          # none | paper_harmonic | harmonic | white_noise | table
     stddev = [8, 8, 0.4, 0.4, 0.4, 0.4]  # one value per control period T
@@ -91,12 +92,7 @@ def _choice(source: str, v: Any, key: str, choices: Tuple[str, ...]) -> str:
 
 
 def _refuse_retired(doc: Mapping[str, Any], source: str) -> None:
-    """A key that was renamed or retired, refused with what replaced it (the first key of an old
-    ``[reference]`` table)."""
-    old = doc.get("reference")
-    if isinstance(old, Mapping) and old:
-        key = f"reference.{next(iter(old))}"
-        raise ScenarioFileError(source, key, RETIRED.get(key, RETIRED["reference"]))
+    """A key that was renamed or retired, refused with what replaced it."""
     for key, reason in RETIRED.items():
         table, _, name = key.rpartition(".")
         node = doc.get(table) if table else doc

@@ -126,6 +126,7 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<ActuatorConfig>(reference, seen);
   expect_owner_matches<EstimatorConfig>(reference, seen);
   expect_owner_matches<Move>(reference, seen);
+  expect_owner_matches<ReferenceConfig>(reference, seen);
   expect_owner_matches<SimulationConfig>(reference, seen);
   expect_owner_matches<State>(reference, seen);
   expect_owner_matches<HoistParams>(reference, seen);
@@ -161,9 +162,12 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<ShapedPdConfig>(members);
   expect_children_match<EstimatorConfig>(members);
   expect_children_match<SimulationConfig>(members);
+  expect_children_match<ReferenceConfig>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
-  ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
-  EXPECT_EQ(members.at("SimulationConfig")[3][1], "sequence of Move");
+  ASSERT_EQ(members.at("SimulationConfig").size(), 7u);
+  EXPECT_EQ(members.at("SimulationConfig")[3][1], "ReferenceConfig");
+  ASSERT_EQ(members.at("ReferenceConfig").size(), 2u);
+  EXPECT_EQ(members.at("ReferenceConfig")[0][1], "sequence of Move");
 }
 
 // The reader itself, on the rows it must take apart: an escaped '|' stays in its cell.

@@ -96,7 +96,7 @@ TEST(EigenNoMalloc, SensingChain) {
 TEST(EigenNoMalloc, SimulationLoop) {
   if (!kGuardActive) GTEST_SKIP() << "build with -DANTISWAY_EIGEN_NO_MALLOC=ON to run";
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 2.0;
   cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();

@@ -605,7 +605,7 @@ TEST(ShapedControllers, PidTracksTheShapedMoveAndLeavesLittleSwing) {
   SimulationConfig sim;
   sim.initial = State{};
   sim.duration = 45.0;
-  sim.moves = {Move{0.0, Vec2(3.0, 3.0), Vec2(10.0, 8.0)}};
+  sim.reference.moves = {Move{0.0, Vec2(3.0, 3.0), Vec2(10.0, 8.0)}};
   for (ShaperKind k : {ShaperKind::kZv, ShaperKind::kZvd, ShaperKind::kEi}) {
     ShapedPdConfig cfg;
     cfg.shaper.kind = k;

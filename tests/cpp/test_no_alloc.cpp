@@ -272,7 +272,7 @@ struct Recording {
 const Recording& recording() {
   static const Recording rec = [] {
     SimulationConfig cfg;
-    cfg.moves = {paper_move()};
+    cfg.reference.moves = {paper_move()};
     cfg.duration = 10.0;
     cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
     cfg.disturbance = Disturbance::paper_harmonic();
@@ -463,7 +463,7 @@ class CountingController final : public Controller {
 
 SimulationConfig loop_config(double duration, const Disturbance& d) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = duration;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = d;

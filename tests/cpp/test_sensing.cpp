@@ -737,7 +737,7 @@ TEST(Estimator, UnbiasedOnNoiseFreeDataOfTheNonlinearPlant) {
   SimulationConfig cfg;
   cfg.duration = 30.0;
   cfg.initial.q << 0, 0, 0.03, -0.02, 0.03, -0.02;
-  cfg.moves = {test::paper_move()};
+  cfg.reference.moves = {test::paper_move()};
   cfg.sensors = s;
   cfg.estimator = kalman();
   TdeLqr ctl;

@@ -49,7 +49,7 @@ TEST(ClosedLoop, AsmcTdeConvergesToTheGoalWithoutDisturbance) {
   // Lambda T = 3e-3 / 5e-3), max|e| = 5.3e-5, max|x - 3| = 2.62e-2, max|y - 3| = 2.43e-2,
   // max|th| = 2.26e-2 (2.95e-2 over 25-35 s); at t = 120 s x = 2.98364, y = 2.98735.
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 120.0;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::none();
@@ -97,7 +97,7 @@ struct ExactModelRun {
 
 ExactModelRun run_exact_model(Switching switching, const CraneParams& plant) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 32.0;
   cfg.substeps = 8;  // plant step T/8: the RK4 error is far below the effects measured here
   cfg.plant = plant;
@@ -133,7 +133,7 @@ double max_drift(const ExactModelRun& r) {
 // faulty one.
 TEST(ClosedLoop, SummaryCountsSaturatedAndFaultySamplesApart) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 4.0;
   const std::int64_t n = cfg.num_samples(kPeriod);
   SimulationLog log(n);
@@ -193,11 +193,11 @@ TEST(ClosedLoop, ExactlyTheRk4StepLimitIsAccepted) {
 TEST(Simulation, AtMostKMaxMovesAreAccepted) {
   SimulationConfig c;
   c.duration = 200.0;
-  for (int k = 0; k < kMaxMoves; ++k) c.moves.push_back(Move{0.01 * k, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
+  for (int k = 0; k < kMaxMoves; ++k) c.reference.moves.push_back(Move{0.01 * k, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
   EXPECT_TRUE(c.validate().ok()) << c.validate().message;
-  c.moves.push_back(Move{0.01 * kMaxMoves, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
+  c.reference.moves.push_back(Move{0.01 * kMaxMoves, Vec2(0.1, 0.1), Vec2(1.0, 1.0)});
   const ConfigStatus st = c.validate();
-  EXPECT_EQ(st.field, "moves");
+  EXPECT_EQ(st.field, "reference.moves");
   EXPECT_NE(st.message.find("at most 10000 moves"), std::string::npos) << st.message;
 }
 
@@ -205,12 +205,12 @@ TEST(Simulation, AtMostKMaxMovesAreAccepted) {
 // the rule names the move it must follow.
 TEST(Simulation, AMoveBeforeThePreviousOneNamesBoth) {
   SimulationConfig c;
-  c.moves = {Move{0.0, Vec2(1.0, 1.0), Vec2(5.0, 5.0)}, Move{10.0, Vec2(2.0, 2.0), Vec2(5.0, 5.0)},
+  c.reference.moves = {Move{0.0, Vec2(1.0, 1.0), Vec2(5.0, 5.0)}, Move{10.0, Vec2(2.0, 2.0), Vec2(5.0, 5.0)},
              Move{9.0, Vec2(3.0, 3.0), Vec2(5.0, 5.0)}};
   const ConfigStatus st = c.validate();
-  EXPECT_EQ(st.field, "moves[2].at");
-  EXPECT_NE(st.message.find("must be >= moves[1].at (moves in order of time)"), std::string::npos) << st.message;
-  c.moves[2].at = 10.0;  // at the same time as the previous one: allowed
+  EXPECT_EQ(st.field, "reference.moves[2].at");
+  EXPECT_NE(st.message.find("must be >= reference.moves[1].at (moves in order of time)"), std::string::npos) << st.message;
+  c.reference.moves[2].at = 10.0;  // at the same time as the previous one: allowed
   EXPECT_TRUE(c.validate().ok()) << c.validate().message;
 }
 
@@ -336,7 +336,7 @@ TEST(Simulation, AMoveBetweenSamplesStartsAtTheNextSample) {
   cfg.duration = 0.2;
   Move mv = paper_move();
   mv.at = 0.1 + 1e-7;
-  cfg.moves = {mv};
+  cfg.reference.moves = {mv};
   AsmcTde asmc;
   SimulationLog log(cfg.num_samples(kPeriod));
   ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
@@ -347,7 +347,7 @@ TEST(Simulation, AMoveBetweenSamplesStartsAtTheNextSample) {
   // starts there; 1.2e-9 T after it waits for the next sample.
   for (const double late : {0.0, 1e-9, 1.2e-9}) {
     mv.at = 50.0 * kPeriod + late * kPeriod;
-    cfg.moves = {mv};
+    cfg.reference.moves = {mv};
     ASSERT_EQ(simulate(cfg, asmc, log.view()).status, SimulationStatus::kCompleted);
     const std::size_t first = late > 1e-9 ? 52 : 51;  // the first sample the reference has moved
     EXPECT_EQ(log.q_ref[2 * (first - 1)], cfg.initial.q[kX]) << late;
@@ -360,7 +360,7 @@ TEST(Simulation, AMoveBetweenSamplesStartsAtTheNextSample) {
 TEST(Simulation, EstimatorCountsAreTheLogsStatuses) {
   SimulationConfig cfg;
   cfg.duration = 3.0;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.sensors.dropout_fraction.setConstant(0.2);
   cfg.sensors.dropout_length = 30;  // bursts of 60 ms: beyond max_coast = 50 ms below, a fault
   cfg.estimator.kind = EstimatorKind::kKalman;
@@ -394,7 +394,7 @@ TEST(Simulation, EstimatorCountsAreTheLogsStatuses) {
 TEST(Simulation, TheAppliedForceIsLoggedThroughTheDrive) {
   SimulationConfig cfg;
   cfg.duration = 0.5;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.actuator = actuator_preset("industrial");
   AsmcTde asmc;
   const std::int64_t n = cfg.num_samples(kPeriod);
@@ -566,7 +566,7 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
   // 1e5 N on the 25 kg x-axis: ~4000 m/s^2, the hook swings past pi/2 within a few hundredths
   // of a second.
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 5.0;
   SimulationLog log(cfg.num_samples(kPeriod));
   fill(log, kNaN);
@@ -603,7 +603,7 @@ TEST(ClosedLoop, DivergenceStopsWithAReasonAndKeepsThePartialLog) {
 // the sample after the last logged one.
 TEST(ClosedLoop, DivergenceReasonGivesTheTimeItsStepEnded) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 5.0;
   cfg.substeps = 1;
   SimulationLog log(cfg.num_samples(kPeriod));
@@ -618,7 +618,7 @@ TEST(ClosedLoop, DivergenceReasonGivesTheTimeItsStepEnded) {
 TEST(ClosedLoop, LargeInitialSwingBeyondTheDivergenceAngle) {
   // No force at all, a hook started at 1.2 rad spinning at 6 rad/s: it goes over the top.
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 5.0;
   cfg.initial.q[kTh1] = 1.2;
   cfg.initial.qd[kTh1] = 6.0;
@@ -633,7 +633,7 @@ TEST(ClosedLoop, LargeInitialSwingBeyondTheDivergenceAngle) {
 
 TEST(ClosedLoop, NonFiniteForceIsAPlantFailure) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 1.0;
   SimulationLog log(cfg.num_samples(kPeriod));
   ConstantForce broken(Vec2(kNaN, 0.0));
@@ -660,7 +660,7 @@ void expect_refused(const SimulationConfig& cfg, Controller& c, const LogView& v
 TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
   AsmcTde asmc;
   SimulationConfig ok;
-  ok.moves = {paper_move()};
+  ok.reference.moves = {paper_move()};
   ok.duration = 1.0;
   EXPECT_EQ(ok.num_samples(kPeriod), 501);
   SimulationLog log(ok.num_samples(kPeriod));
@@ -690,20 +690,20 @@ TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
   expect_refused(c, asmc, log.view(), "Disturbance.stddev[3]");
 
   c = ok;
-  c.moves = {paper_move(), paper_move()};
+  c.reference.moves = {paper_move(), paper_move()};
   EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
-  c.moves[1].at = -1.0;
-  expect_refused(c, asmc, log.view(), "moves[1].at");
-  c.moves[1].at = 5.0;
-  c.moves[0].at = 6.0;
+  c.reference.moves[1].at = -1.0;
+  expect_refused(c, asmc, log.view(), "reference.moves[1].at");
+  c.reference.moves[1].at = 5.0;
+  c.reference.moves[0].at = 6.0;
   expect_refused(c, asmc, log.view(), "in order of time");
-  c.moves[0].at = 0.0;
-  c.moves[1].duration[1] = std::numeric_limits<double>::quiet_NaN();
-  expect_refused(c, asmc, log.view(), "reference_limits");
-  c.reference_limits.max_acceleration[1] = 0.5;
+  c.reference.moves[0].at = 0.0;
+  c.reference.moves[1].duration[1] = std::numeric_limits<double>::quiet_NaN();
+  expect_refused(c, asmc, log.view(), "reference.limits");
+  c.reference.limits.max_acceleration[1] = 0.5;
   EXPECT_TRUE(check_simulation(c, asmc, log.view()).ok());
-  c.moves[1].goal[0] = kNaN;
-  expect_refused(c, asmc, log.view(), "moves[1].goal[0]");
+  c.reference.moves[1].goal[0] = kNaN;
+  expect_refused(c, asmc, log.view(), "reference.moves[1].goal[0]");
 
   c = ok;
   c.initial.q[kTh2] = 1.6;
@@ -723,7 +723,7 @@ TEST(Simulation, PreconditionsAreCheckedBeforeRunning) {
 
 SimulationConfig noisy_config(std::uint64_t seed) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 3.0;
   cfg.initial.q << 0.0, 0.0, 0.052, 0.052, 0.052, 0.052;
   Vec6 sd;
@@ -778,7 +778,7 @@ TEST(Simulation, LogRowsAreConsistent) {
   // t_k = k T exactly; the logged reference is the controller's; the logged acceleration is the
   // plant's under F_k and D(t_k); the logged state is what the controller measured.
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 1.0;
   cfg.initial.q << 0.1, -0.2, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
@@ -844,7 +844,7 @@ TEST(ClosedLoopPhases, DueMovesAreGivenAtTheFirstSampleAtOrAfterTheirTime) {
   Move a = paper_move(), b = paper_move();
   a.at = 0.0;
   b.at = 0.003;
-  cfg.moves = {a, b, b};
+  cfg.reference.moves = {a, b, b};
   FixedForce c;
   ClosedLoop loop(cfg, c);
   loop.reset();
@@ -1034,7 +1034,7 @@ using namespace antisway::test;
 // tests below.
 SimulationConfig short_harmonic_run() {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 0.4;
   cfg.substeps = 4;
   cfg.disturbance = Disturbance::paper_harmonic();
@@ -1124,7 +1124,7 @@ TEST(Simulation, ShortHarmonicRunIsBitIdenticalToItsRecordedState) {
 // golden logs' cross-platform bound instead.
 TEST(Simulation, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.duration = 1.0;
   cfg.sensors = sensor_preset("industrial");
   cfg.estimator.kind = EstimatorKind::kKalman;
@@ -1169,10 +1169,10 @@ TEST(Simulation, SimulateWritesExactlyItsSamples) {
 // The reference's start may lie exactly at the position bound (|x| <= 1000 m), not beyond it.
 TEST(Simulation, ReferenceStartAtThePositionBoundIsAllowed) {
   SimulationConfig cfg;
-  cfg.reference_start = Vec2(kMaxAbsPosition, -kMaxAbsPosition);
+  cfg.reference.start = Vec2(kMaxAbsPosition, -kMaxAbsPosition);
   EXPECT_TRUE(cfg.validate().ok()) << cfg.validate().message;
-  cfg.reference_start = Vec2(std::nextafter(kMaxAbsPosition, 2e3), 0.0);
-  EXPECT_EQ(cfg.validate().field, "reference_start[0]");
+  cfg.reference.start = Vec2(std::nextafter(kMaxAbsPosition, 2e3), 0.0);
+  EXPECT_EQ(cfg.validate().field, "reference.start[0]");
 }
 
 // SimulationConfig.substeps is 1 .. 10000 inclusive (a lower bound of 1.5 refused one RK4 step per
@@ -1205,7 +1205,7 @@ TEST(Simulation, LogBudgetRefusalCountsMebibytes) {
 // at is read from a first run and made the bound of a second, which must complete as well.
 TEST(Simulation, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
   SimulationConfig cfg;
-  cfg.moves = {};
+  cfg.reference.moves = {};
   cfg.duration = kPeriod;
   cfg.substeps = 1;
   cfg.initial.qd[kTh1] = 0.5;
@@ -1226,7 +1226,7 @@ TEST(Simulation, AngleExactlyAtTheDivergenceBoundIsNotDiverged) {
 SimulationConfig one_move(double duration) {
   SimulationConfig c;
   c.duration = duration;
-  c.moves = {paper_move()};
+  c.reference.moves = {paper_move()};
   return c;
 }
 
@@ -1272,8 +1272,8 @@ TEST(Simulation, PlantStepIsCapped) {
 
 TEST(Simulation, GoalsAndInitialStateHavePhysicalRanges) {
   SimulationConfig c = one_move(50.0);
-  c.moves[0].goal = Vec2(1e300, 1e300);
-  EXPECT_EQ(c.validate().field, "moves[0].goal[0]");
+  c.reference.moves[0].goal = Vec2(1e300, 1e300);
+  EXPECT_EQ(c.validate().field, "reference.moves[0].goal[0]");
   c = one_move(50.0);
   c.initial.q[kX] = 1e308;
   EXPECT_EQ(c.validate().field, "initial.q[x]");

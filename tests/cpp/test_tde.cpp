@@ -476,7 +476,7 @@ TEST(TdeBuffer, AsmcTdeOnTheReportedForceSurvivesARateLimitedDrive) {
   for (const double reported : {0.0, 1.0}) {
     AsmcTde asmc;
     SimulationConfig cfg;
-    cfg.moves = {paper_move()};
+    cfg.reference.moves = {paper_move()};
     cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
     cfg.disturbance = Disturbance::paper_harmonic();
     cfg.actuator.rate_limit = Vec2::Constant(2000.0);

@@ -296,7 +296,7 @@ struct RunStats {
 RunStats run_scenario1(Controller& c) {
   const double T = c.period();
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
   cfg.disturbance = Disturbance::paper_harmonic();
   SimulationLog log(cfg.num_samples(T));
@@ -323,7 +323,7 @@ TEST(TdeLqr, ASpeedCommandedDriveFollowsItsSpeedOutput) {
   TdeLqr lqr;
   ASSERT_TRUE(lqr.commands_speed());
   SimulationConfig cfg;
-  cfg.moves = {paper_move()};
+  cfg.reference.moves = {paper_move()};
   cfg.actuator.mode = DriveMode::kSpeed;
   SimulationLog log(cfg.num_samples(lqr.period()));
   const SimulationSummary sum = simulate(cfg, lqr, log.view());
@@ -549,7 +549,7 @@ TEST(TdeLqr, TdeLqrGainIsTheLimitOfTheRiccatiIteration) {
 TEST(TdeLqr, SpeedDriveWithIndustrialSensorsRunsOnTheDrivesForceReport) {
   for (const bool reported : {false, true}) {
     SimulationConfig cfg;
-    cfg.moves = {paper_move()};
+    cfg.reference.moves = {paper_move()};
     cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
     cfg.disturbance = Disturbance::paper_harmonic();
     cfg.duration = 4.0;

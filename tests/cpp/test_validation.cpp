@@ -37,7 +37,7 @@ struct Case {
 
 SimulationConfig sim() {
   SimulationConfig c;
-  c.moves = {paper_move()};
+  c.reference.moves = {paper_move()};
   c.duration = 1.0;
   return c;
 }
@@ -66,10 +66,10 @@ std::vector<Case> cases() {
   v.push_back({"reference limits", [] { ReferenceLimits l; l.max_jerk[1] = -1.0; return l.validate(); }, {"max_jerk[1]", "> 0", "inf allowed"}});
   v.push_back({"move duration", [] {
                  SimulationConfig c = sim();
-                 c.moves = {paper_move()};
-                 c.moves[0].duration[0] = 0.0;
+                 c.reference.moves = {paper_move()};
+                 c.reference.moves[0].duration[0] = 0.0;
                  return c.validate();
-               }, {"moves[0].duration[0]", "> 0"}});  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "(0, 1000]"}});
+               }, {"reference.moves[0].duration[0]", "> 0"}});  v.push_back({"nominal params", [] { SlidingModeConfig c; c.nominal.l2 = 0.0; return c.validate(); }, {"l2", "(0, 1000]"}});
   v.push_back({"TdeLqr Q", [] { TdeLqrConfig c; c.Q[2] = 0.0; return c.validate(); }, {"Q[2]", "> 0"}});
   v.push_back({"TdeLqr R", [] { TdeLqrConfig c; c.R = -1.0; return c.validate(); }, {"R", "> 0", "-1"}});
   v.push_back({"duration", [] { SimulationConfig c = sim(); c.duration = 0.0; return c.validate(); }, {"duration", "> 0"}});

@@ -84,42 +84,43 @@ def test_a_flat_limit_or_fault_key_moves_into_its_own_table():
 
 
 OLD_REFERENCE = '''base = "scenario1"
-[reference]
-start = [0.5, 0.0]   # where it holds
+reference_start = [0.5, 0.0]   # where it holds
 
-[[reference.moves]]
+[[moves]]
 at = 0.0
 goal = [3.0, 3.0]
 duration = [30.0, 20.0]
 
-[[reference.moves]]
+[[moves]]
 at = 12.0   # mid-move
 goal = [1.0, 4.0]
 
-[reference.limits]
+[reference_limits]
 max_velocity = [0.5, 0.5]
 max_acceleration = [0.2, 0.2]
 '''
 
 
-@pytest.mark.parametrize("key, new", [("reference.start", "reference_start"), ("reference.goal", "[[moves]]"),
-                                      ("reference.moves", "moves"), ("reference.limits", "reference_limits")])
-def test_a_reference_key_is_refused_naming_the_simulation_config_name(key, new):
-    table, name = key.split(".")
-    text = {"reference.moves": "[[reference.moves]]\nat = 0.0\ngoal = [1, 1]\n",
-            "reference.limits": "[reference.limits]\nmax_jerk = [1, 1]\n"}.get(key, f"[reference]\n{name} = [1, 1]\n")
+@pytest.mark.parametrize("key, new", [("reference_start", "reference.start"), ("reference.goal", "[[reference.moves]]"),
+                                      ("moves", "reference.moves"), ("reference_limits", "reference.limits")])
+def test_a_reference_key_of_an_old_file_is_refused_naming_the_new_key(key, new):
+    text = {"moves": "[[moves]]\nat = 0.0\ngoal = [1, 1]\n", "reference_limits": "[reference_limits]\nmax_jerk = [1, 1]\n",
+            "reference_start": "reference_start = [1, 1]\n"}.get(key, "[reference]\ngoal = [1, 1]\n")
     with pytest.raises(ScenarioFileError) as info:
         scenario_from_toml(text)
     assert info.value.key == key and new in info.value.reason and "antisway migrate" in info.value.reason
 
 
-def test_the_reference_table_migrates_to_reference_start_moves_and_reference_limits():
+def test_the_old_reference_keys_migrate_into_the_reference_table():
     text, notes = migrate_text(OLD_REFERENCE)
-    assert "[reference]" not in text and "reference." not in text and "# mid-move" in text and "# where it holds" in text
+    assert "reference_start" not in text and "[[moves]]" not in text and "reference_limits" not in text
+    assert "[[reference.moves]]" in text and "[reference.limits]" in text and "# mid-move" in text
     sc = scenario_from_toml(text)
     assert list(sc.reference_start) == [0.5, 0.0] and [m.at for m in sc.moves] == [0.0, 12.0]
     assert list(sc.reference_limits.max_velocity) == [0.5, 0.5] and math.isnan(sc.moves[1].duration[0])
+    assert sc.simulation.reference.moves == list(sc.moves)
     shorthand, notes = migrate_text('base = "scenario1"\n[reference]\ngoal = [2, 1]\n')
     moved = scenario_from_toml(shorthand)
     assert [(m.at, list(m.goal), list(m.duration)) for m in moved.moves] == [(0.0, [2, 1], [30, 20])]
-    assert notes == ["reference.goal, reference.duration (the one-move shorthand) became a [[moves]] table at 0.0"]
+    assert notes == ["reference.goal, reference.duration (the one-move shorthand) became a [[reference.moves]] table "
+                     "at 0.0"]

@@ -206,7 +206,7 @@ def test_a_finished_run_replaces_the_folder_whole(tmp_path, capsys):
 def test_a_diverged_run_exits_1_and_names_it_unless_allowed(tmp_path, capsys):
     # A goal 900 m away in 2 s: the force needed swings the load past the divergence angle.
     far = short_file(tmp_path, duration=3.0, name="far",
-                     extra="[[moves]]\nat = 0.0\ngoal = [900.0, 900.0]\nduration = [2.0, 2.0]\n")
+                     extra="[[reference.moves]]\nat = 0.0\ngoal = [900.0, 900.0]\nduration = [2.0, 2.0]\n")
     argv = ["run", far, "--controllers", "asmc_tde", "--out", str(tmp_path / "o"), "--no-figures", "--quiet"]
     assert main(argv) == 1
     err = capsys.readouterr().err

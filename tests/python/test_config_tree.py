@@ -43,23 +43,23 @@ def test_the_whole_simulation_tree_reads_from_plain_data():
         "duration": 12.0,
         "plant": {"m2": 6.0},
         "initial": {"q": [0, 0, 0.1, 0, 0, 0]},
-        "moves": [MOVE, {"at": 2.0, "goal": [2.0, 0.5], "duration": [4.0, 3.0]}],
-        "reference_limits": {"max_velocity": [1.0, 1.0]},
+        "reference": {"moves": [MOVE, {"at": 2.0, "goal": [2.0, 0.5], "duration": [4.0, 3.0]}],
+                      "limits": {"max_velocity": [1.0, 1.0]}},
         "sensors": {"noise_std": [0.001] * 6},
         "estimator": {"kind": "kalman", "nominal": {"l1": 1.1}},
         "disturbance": {"kind": "white_noise", "stddev": [1.0] * 6},
     })
-    assert sim.plant.m2 == 6.0 and sim.initial.q[2] == 0.1 and sim.moves[1].at == 2.0
+    assert sim.plant.m2 == 6.0 and sim.initial.q[2] == 0.1 and sim.reference.moves[1].at == 2.0
     assert sim.estimator.kind == "kalman" and sim.estimator.nominal.l1 == 1.1
-    assert sim.disturbance.kind == "white_noise" and list(sim.reference_limits.max_velocity) == [1.0, 1.0]
+    assert sim.disturbance.kind == "white_noise" and list(sim.reference.limits.max_velocity) == [1.0, 1.0]
     assert core.SimulationConfig.from_dict(sim.to_dict(deep=True)) == sim
     assert pickle.loads(pickle.dumps(sim)) == sim
     assert core.SimulationConfig(**sim.to_dict()) == sim
 
 
 @pytest.mark.parametrize("data, message", [
-    ({"moves": [MOVE, {**MOVE, "at": 1.0, "duration": [0, 1]}]},
-     "moves[1].duration[0]: must be > 0 and finite, or NaN (not given) (got 0)"),
+    ({"reference": {"moves": [MOVE, {**MOVE, "at": 1.0, "duration": [0, 1]}]}},
+     "reference.moves[1].duration[0]: must be > 0 and finite, or NaN (not given) (got 0)"),
     ({"plant": {"m22": 1.0}}, "plant.m22: unknown key; did you mean m2?"),
     ({"estimator": {"nominal": {"l11": 1.0}}}, "estimator.nominal.l11: unknown key; did you mean l1?"),
     ({"durationn": 3.0}, "durationn: unknown key; did you mean duration?"),
@@ -68,8 +68,8 @@ def test_the_whole_simulation_tree_reads_from_plain_data():
     ({"initial": {"qd": [0, 0, 0, 0, 0, math.nan]}}, "initial.qd[5]: must be finite (got nan)"),
     ({"plant": {"m1": -1.0}}, "plant.m1: must be in (0, 1e+06] and finite (got -1)"),
     ({"plant": 3}, "plant: must be a CraneParams or a table of its fields, got 3"),
-    ({"moves": 3}, "moves: must be a sequence of Move (or of tables of its fields), got 3"),
-    ({"moves": [MOVE, 7]}, "moves[1]: must be a Move or a table of its fields, got 7"),
+    ({"reference": {"moves": 3}}, "reference.moves: must be a sequence of Move (or of tables of its fields), got 3"),
+    ({"reference": {"moves": [MOVE, 7]}}, "reference.moves[1]: must be a Move or a table of its fields, got 7"),
     ({"estimator": {"kind": "guess"}}, "estimator.kind: must be one of 'truth', 'difference', 'kalman', got 'guess'"),
     ({"duration": "long"}, "duration: must be a real number, got 'long'"),
     ({"sensors": {"noise_std": [1.0] * 6}},
@@ -92,8 +92,8 @@ def test_an_unknown_key_far_from_every_known_one_lists_them():
 
 def test_the_moves_cap_is_checked_before_any_move_is_read():
     n = core.limits()["max_moves"] + 1
-    with pytest.raises(antisway.ConfigError, match=rf"^moves: must hold at most {n - 1} moves \(got {n}\)$"):
-        core.SimulationConfig.from_dict({"moves": [None] * n})
+    with pytest.raises(antisway.ConfigError, match=rf"^reference.moves: must hold at most {n - 1} moves \(got {n}\)$"):
+        core.SimulationConfig.from_dict({"reference": {"moves": [None] * n}})
 
 
 def test_the_controller_configurations_nest_as_in_cpp():
@@ -110,4 +110,4 @@ def test_the_initial_state_is_a_configuration_of_its_own():
     sim = core.SimulationConfig(initial=core.State(q=[0, 0, 0.1, 0, 0, 0]))
     assert sim.initial == core.State.from_dict({"q": [0, 0, 0.1, 0, 0, 0]})
     assert [m["name"] for m in core.SimulationConfig.members()] == [
-        "plant", "initial", "disturbance", "moves", "reference_limits", "sensors", "estimator", "actuator"]
+        "plant", "initial", "disturbance", "reference", "sensors", "estimator", "actuator"]

@@ -189,8 +189,8 @@ def test_nested_members_accept_objects_and_dicts():
         core.SlidingModeConfig(nominal=5)
     assert info.value.field == "nominal"
     assert core.SlidingModeConfig.smc_sac_defaults(T=0.001).Lambda.tolist() == [10.0, 13.0]
-    sim = core.SimulationConfig(initial={"q": [0, 0, 0.1, 0, 0, 0]}, moves=[{"at": 1.0, "goal": [1, 2]}],
-                                reference_limits={"max_velocity": [0.5, 0.5]},
+    sim = core.SimulationConfig(initial={"q": [0, 0, 0.1, 0, 0, 0]},
+                                reference={"moves": [{"at": 1.0, "goal": [1, 2]}], "limits": {"max_velocity": [0.5, 0.5]}},
                                 disturbance=core.Disturbance.paper_harmonic())
     assert core.SimulationConfig(**sim.to_dict(deep=True)) == sim
     with pytest.raises(core.ConfigError) as info:
@@ -289,7 +289,8 @@ class SubclassPD(core.Controller):
         self.resets += 1
 
 
-MOVE = core.SimulationConfig(duration=30.0, moves=[core.Move(at=0.5, goal=[2.0, 1.0], duration=[20.0, 15.0])])
+MOVE = core.SimulationConfig(duration=30.0,
+                             reference={"moves": [core.Move(at=0.5, goal=[2.0, 1.0], duration=[20.0, 15.0])]})
 
 
 @pytest.mark.parametrize("make", [PlainPD, SubclassPD], ids=["plain", "subclass"])
@@ -412,9 +413,9 @@ def test_limits_agree_with_the_tables_and_are_enforced():
     with pytest.raises(core.ConfigError):
         core.SimulationConfig(substeps=caps["max_substeps"] + 1)
     moves = [core.Move(at=float(k), goal=[0.0, 0.0], duration=[1.0, 1.0]) for k in range(caps["max_moves"])]
-    assert len(core.SimulationConfig(moves=moves).moves) == caps["max_moves"]
+    assert len(core.SimulationConfig(reference={"moves": moves}).reference.moves) == caps["max_moves"]
     with pytest.raises(core.ConfigError) as info:
-        core.SimulationConfig(moves=moves + moves[:1])
+        core.SimulationConfig(reference={"moves": moves + moves[:1]})
     assert info.value.field == "moves"
     too_long = core.SimulationConfig(duration=caps["max_samples"] * 0.002)
     with pytest.raises(core.ConfigError) as info:  # before anything is allocated

@@ -60,7 +60,7 @@ def test_plant_preset_in_a_file_brings_the_crane_its_move_and_limits():
     assert sc.gains == designed_gains(sc.nominal, sc.T, sc.actuator)
     assert sc.estimator.force_noise == pytest.approx(designed_noise(sc.nominal)["force_noise"])
     fixed = scenario_from_toml('[plant]\npreset = "gantry_40t"\n[sensors]\npreset = "industrial"\n[estimator]\nkind = "kalman"\nforce_noise = 5000.0\n'
-                               '[nominal]\nl1 = 10.0\n[[moves]]\nat = 0.0\ngoal = [5.0, 2.0]\nduration = [30.0, 20.0]\n')
+                               '[nominal]\nl1 = 10.0\n[[reference.moves]]\nat = 0.0\ngoal = [5.0, 2.0]\nduration = [30.0, 20.0]\n')
     assert fixed.estimator.force_noise == 5000.0
     assert fixed.nominal.l1 == 10.0 and fixed.plant.l1 == c.params.l1
     assert list(fixed.moves[0].goal) == [5.0, 2.0]

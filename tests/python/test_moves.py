@@ -18,7 +18,7 @@ SECOND_GOAL = Path(__file__).resolve().parents[2] / "docs" / "scenarios" / "seco
 
 def test_the_one_move_shorthand_and_the_list_are_the_same_scenario():
     a = scenario_from_toml(migrate_text('base = "scenario1"\n[reference]\ngoal = [2, 1]\nduration = [10, 12]\n')[0])
-    b = scenario_from_toml('base = "scenario1"\n[[moves]]\nat = 0.0\ngoal = [2, 1]\nduration = [10, 12]\n')
+    b = scenario_from_toml('base = "scenario1"\n[[reference.moves]]\nat = 0.0\ngoal = [2, 1]\nduration = [10, 12]\n')
     assert a == b
     assert list(a.reference.goal) == [2.0, 1.0]
     ra, rb = antisway.simulate(a.replace(duration=2.0), "tde_lqr"), antisway.simulate(b.replace(duration=2.0), "tde_lqr")
@@ -64,7 +64,7 @@ def test_moves_round_trip_through_toml():
         reference_limits=ReferenceLimits(max_velocity=[0.5, 0.4], max_jerk=[math.inf, 2.0]),
         moves=(Move(at=0.0, goal=[3, 3], duration=[30, 20]), Move(at=12.0, goal=[1, 4])))
     text = sc.to_toml()
-    assert "[[moves]]" in text and "[reference_limits]" in text
+    assert "[[reference.moves]]" in text and "[reference.limits]" in text
     back = scenario_from_toml(text)
     assert back == sc
     assert np.all(np.isnan(back.moves[1].duration))

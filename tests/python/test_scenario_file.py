@@ -51,9 +51,9 @@ def test_only_the_angles_are_held_to_the_divergence_angle():
 
 
 def test_moves_at_the_same_time_and_limits_with_infinity():
-    sc = scenario_from_toml("[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
-                            "[[moves]]\nat = 1.0\ngoal = [1, 3]\nduration = [4, 6]\n"
-                            "[reference_limits]\nmax_velocity = [inf, 1.5]")
+    sc = scenario_from_toml("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
+                            "[[reference.moves]]\nat = 1.0\ngoal = [1, 3]\nduration = [4, 6]\n"
+                            "[reference.limits]\nmax_velocity = [inf, 1.5]")
     assert [(m.at, list(m.goal), list(m.duration)) for m in sc.moves] == [(1.0, [2, 2], [5, 5]), (1.0, [1, 3], [4, 6])]
     assert math.isinf(sc.reference_limits.max_velocity[0]) and sc.reference_limits.max_velocity[1] == 1.5
 
@@ -153,7 +153,7 @@ def test_apply_gains_file_takes_only_the_gains_tables_it_names(tmp_path):
 def test_the_most_moves_a_file_may_hold(tmp_path):
     # exactly MAX_MOVES moves are read (one more is refused: test_scenario_file_messages.py)
     p = tmp_path / "many_moves.toml"
-    p.write_text("[[moves]]\nat = 0\ngoal = [1, 2]\nduration = [3, 4]\n" * MAX_MOVES)
+    p.write_text("[[reference.moves]]\nat = 0\ngoal = [1, 2]\nduration = [3, 4]\n" * MAX_MOVES)
     sc = load_scenario(p)
     assert len(sc.moves) == MAX_MOVES
     assert (sc.moves[-1].at, list(sc.moves[-1].goal), list(sc.moves[-1].duration)) == (0.0, [1, 2], [3, 4])
@@ -183,8 +183,8 @@ def test_lqr_weights_without_a_gain_fail_when_the_scenario_is_built_naming_the_k
     ("[plant]\nl1 = 1e308\n", "plant.l1"),
     ("[plant]\nm2 = 1e30\n", "plant.m2"),
     ("[nominal]\ng = 1e5\n", "nominal.g"),
-    ("[[moves]]\nat = 0.0\ngoal = [1e300, 1e300]\n", "goal"),
-    ("reference_start = [5e3, 0.0]\n", "reference_start"),
+    ("[[reference.moves]]\nat = 0.0\ngoal = [1e300, 1e300]\n", "goal"),
+    ("[reference]\nstart = [5e3, 0.0]\n", "reference.start"),
     ("[initial]\nqd = [1e9, 0, 0, 0, 0, 0]\n", "initial.qd"),
 ])
 def test_absurd_values_are_refused_with_the_documented_range(doc, key):

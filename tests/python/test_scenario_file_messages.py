@@ -22,7 +22,7 @@ from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
 GOLDEN = Path(__file__).parent / "data" / "scenario_file_errors.json"
 Z6 = "[0, 0, 0, 0, 0, 0]"
-MOVE = "[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
+MOVE = "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5, 5]\n"
 
 CASES = [
     # top level
@@ -38,26 +38,28 @@ CASES = [
     "[initial]\nspeed = 1", "[initial]\nq = [0, 0, 0.1]", '[initial]\nq = [0, 0, 0, 0, "a", 0]',
     "[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0, 0, -0.5]",
     "[initial]\nqd = [0, 0, 0, 0, 0, nan]", "[initial]\nqd = 3", '[initial]\nq = "up"',
-    # the retired [reference] table: each key refused naming the key that replaced it
-    "[reference]\nspeed = 1", "[reference]\nstart = [0, 0]", "[reference]\ngoal = [1, 1]",
-    "[reference]\nduration = [30, 20]", "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "[reference.limits]\nmax_jerk = [1, 1]",
-    # reference_start, [[moves]], [reference_limits]: SimulationConfig's names
-    "reference_start = [0, 0, 0]", "reference_start = [0, inf]", "reference_start = [2000, 0]",
-    "[[moves]]\nat = 0.0\ngoal = [1]", "[[moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]",
-    "[[moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, -1]", "[[moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30]",
-    "moves = 3", "moves = [1, 2]", "[[moves]]\nat = 0.0\ngoal = [2000, 0]\nduration = [1, 1]", "reference_limits = 2",
-    "[reference_limits]\nmax_speed = [1, 1]", "[reference_limits]\nmax_jerk = [1, -1]",
-    "[reference_limits]\nmax_velocity = [1]", "[reference_limits]\nmax_velocity = 1",
-    MOVE * (MAX_MOVES + 1), MOVE + "speed = 3", "[[moves]]\ngoal = [2, 2]", "[[moves]]\nat = 1.0",
-    "[[moves]]\nat = -1.0\ngoal = [2, 2]",
-    '[[moves]]\nat = "soon"\ngoal = [2, 2]', "[[moves]]\nat = -1.0\ngoal = [2]",
-    "[[moves]]\nat = inf\ngoal = [2, 2]", "[[moves]]\nat = 1.0\ngoal = [2, 2]",
-    '[[moves]]\nat = 1.0\ngoal = "far"', "[[moves]]\nat = 1.0\ngoal = [2]",
-    "[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5]",
-    '[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = "long"',
-    "[[moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n" + MOVE,
-    "[[moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [1, 0]",
-    "[[moves]]\nat = 1.0\ngoal = [5000, 2]\nduration = [1, 1]",
+    # the keys renamed or retired: each refused naming the key that replaced it
+    "[reference]\nspeed = 1", "reference_start = [0, 0]", "[reference]\ngoal = [1, 1]",
+    "[reference]\nduration = [30, 20]", "[[moves]]\nat = 1.0\ngoal = [2, 2]", "[reference_limits]\nmax_jerk = [1, 1]",
+    # [reference] start, [[reference.moves]], [reference.limits]: SimulationConfig::reference
+    "[reference]\nstart = [0, 0, 0]", "[reference]\nstart = [0, inf]", "[reference]\nstart = [2000, 0]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [1]", "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, -1]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30]",
+    "[reference]\nmoves = 3", "[reference]\nmoves = [1, 2]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [2000, 0]\nduration = [1, 1]", "[reference]\nlimits = 2",
+    "[reference.limits]\nmax_speed = [1, 1]", "[reference.limits]\nmax_jerk = [1, -1]",
+    "[reference.limits]\nmax_velocity = [1]", "[reference.limits]\nmax_velocity = 1",
+    MOVE * (MAX_MOVES + 1), MOVE + "speed = 3", "[[reference.moves]]\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0",
+    "[[reference.moves]]\nat = -1.0\ngoal = [2, 2]",
+    '[[reference.moves]]\nat = "soon"\ngoal = [2, 2]', "[[reference.moves]]\nat = -1.0\ngoal = [2]",
+    "[[reference.moves]]\nat = inf\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]",
+    '[[reference.moves]]\nat = 1.0\ngoal = "far"', "[[reference.moves]]\nat = 1.0\ngoal = [2]",
+    "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [5]",
+    '[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = "long"',
+    "[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n" + MOVE,
+    "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nduration = [1, 0]",
+    "[[reference.moves]]\nat = 1.0\ngoal = [5000, 2]\nduration = [1, 1]",
     # [disturbance]
     "disturbance = 1", '[disturbance]\nkind = "wind"', "[disturbance]\nkind = 1",
     '[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004',
@@ -88,7 +90,7 @@ CASES = [
     # [sensors], [estimator], [actuator]: a range the C++ field check refuses (names the file's key)
     "[sensors]\nlatency = [0, 0, 0, 0, 0, 2]", "[estimator]\nmax_coast = 11.0", "[actuator]\nlag = [0, -1]",
     # combinations only the whole configuration refuses
-    "[[moves]]\nat = 1.0\ngoal = [2, 2]\n[reference_limits]\nmax_velocity = [1, inf]",
+    "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\n[reference.limits]\nmax_velocity = [1, inf]",
     "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "T = 2.0",
     "T = 5e-6\nduration = 1.0",
     "[nominal]\nm1 = 1e-300", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0.5, 0, 0]",

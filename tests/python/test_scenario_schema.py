@@ -36,8 +36,8 @@ def _error_key(path: str, key: str) -> str:
 
 
 def test_the_schema_lists_every_table():
-    assert set(FILE_TABLES) >= {"", "plant", "nominal", "initial", "reference_limits", "moves[]", "disturbance",
-                                "gains", "gains.asmc_tde", "gains.smc_sac", "gains.tde_lqr"}
+    assert set(FILE_TABLES) >= {"", "plant", "nominal", "initial", "reference", "reference.limits", "reference.moves[]",
+                                "disturbance", "gains", "gains.asmc_tde", "gains.smc_sac", "gains.tde_lqr"}
     for path in FILE_TABLES:  # every table hangs off a key of its parent
         if path:
             parent, _, name = path.rpartition(".")

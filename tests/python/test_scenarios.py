@@ -148,7 +148,7 @@ def test_the_scenario_is_a_thin_view_of_its_simulation_tree():
     sim = sc.simulation
     assert isinstance(sim, SimulationConfig) and sc.simulation_config() is sim
     assert sc.plant == sim.plant and sc.initial == sim.initial and sc.duration == sim.duration
-    assert list(sc.reference_start) == list(sim.reference_start) and sc.moves == tuple(sim.moves)
+    assert list(sc.reference_start) == list(sim.reference.start) and sc.moves == tuple(sim.reference.moves)
     assert sim.estimator.nominal == sc.nominal and sim.sensors.seed == sc.seed and sim.disturbance.seed == sc.seed
     assert set(sc.controllers) == set(GAIN_SETS) and sc.controllers["tde_lqr"] == sc.controller_config("tde_lqr")
     changed = sc.replace(duration=7.0, initial={"q": [0, 0, 0.1, 0, 0, 0]})
@@ -287,19 +287,19 @@ def _err(text: str) -> ScenarioFileError:
     ("substeps = 0", "substeps", "in [1, 10000]"),
     ("substeps = 2.5", "substeps", "must be an integer"),
     ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "shorthand is gone"),
-    ("[[moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "moves[0].speed", "unknown key"),
-    ("[[moves]]\ngoal = [2, 2]", "moves[0].at", "missing"),
-    ("[[moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[moves]]\nat = 4.0\ngoal = [1, 1]"
-     "\nduration = [1, 1]", "moves[1].at", "in order of time"),
-    ("[[moves]]\nat = 1.0\ngoal = [2, 2]", "moves[0].duration[0]", "reference_limits"),
-    ("[reference_limits]\nmax_jerk = [1, -1]", "reference_limits.max_jerk[1]", "> 0"),
-    ("[reference_limits]\nmax_speed = [1, 1]", "reference_limits.max_speed", "unknown key"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "reference.moves[0].speed", "unknown key"),
+    ("[[reference.moves]]\ngoal = [2, 2]", "reference.moves[0].at", "missing"),
+    ("[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[reference.moves]]\nat = 4.0\ngoal = [1, 1]"
+     "\nduration = [1, 1]", "reference.moves[1].at", "in order of time"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference.limits"),
+    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk[1]", "> 0"),
+    ("[reference.limits]\nmax_speed = [1, 1]", "reference.limits.max_speed", "unknown key"),
     ("[plant]\nm2 = -6", "plant.m2", "must be in (0, 1e+06]"),
     ("[nominal]\nl1 = 0", "nominal.l1", "must be in (0, 1000]"),
     ("[plant]\nd_1 = -0.1", "plant.d_1", "must be in [0, 1e+07]"),
     ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[th1]", "divergence_angle"),
     ("[initial]\nqd = [0, 0, 0, 0, 0, nan]", "initial.qd[5]", "finite"),
-    ("[[moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]", "moves[0].duration[1]", "> 0"),
+    ("[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]", "reference.moves[0].duration[1]", "> 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
      "held per control period"),
@@ -372,13 +372,14 @@ def test_mutated_files_load_or_raise_scenario_file_error():
 # -- a fault bound below the scenario's own positions is refused when the file is read ------------
 
 @pytest.mark.parametrize("text, keys", [
-    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[moves]]\nat = 0.0\ngoal = [5, 0]\nduration = [30, 20]\n',
-     ("gains.tde_lqr.faults.max_abs_position", "moves[0].goal")),
-    ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
-     '[[moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
-     ("gains.asmc_tde.faults.max_abs_position", "moves[1].goal")),
-    ('reference_start = [2, 0]\n[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[moves]]\nat = 0.0\ngoal = [0.5, 0]\n'
-     'duration = [30, 20]\n', ("gains.tde_lqr.faults.max_abs_position", "reference_start")),
+    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[reference.moves]]\nat = 0.0\ngoal = [5, 0]\n'
+     'duration = [30, 20]\n',
+     ("gains.tde_lqr.faults.max_abs_position", "reference.moves[0].goal")),
+    ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[reference.moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
+     '[[reference.moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
+     ("gains.asmc_tde.faults.max_abs_position", "reference.moves[1].goal")),
+    ('[reference]\nstart = [2, 0]\n[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[reference.moves]]\n'
+     'at = 0.0\ngoal = [0.5, 0]\nduration = [30, 20]\n', ("gains.tde_lqr.faults.max_abs_position", "reference.start")),
     ('[gains.smc_sac.faults]\nmax_abs_angle = 0.04\n', ("gains.smc_sac.faults.max_abs_angle", "initial.q[2]")),
     ('[gains.shaped_pd.faults]\nmax_abs_velocity = 0.5\n[initial]\nqd = [1, 0, 0, 0, 0, 0]\n',
      ("gains.shaped_pd.faults.max_abs_velocity", "initial.qd[0]")),
@@ -476,8 +477,8 @@ def test_to_dict_written_with_tomli_w_reads_back_an_equal_scenario(source):
 
 def test_from_dict_names_the_full_path_of_a_bad_key():
     with pytest.raises(antisway.ConfigError) as info:
-        Scenario.from_dict({"moves": [{"at": 0.0, "goal": [1, 1], "duration": [0, 1]}]})
-    assert info.value.field == "moves[0].duration[0]"
+        Scenario.from_dict({"reference": {"moves": [{"at": 0.0, "goal": [1, 1], "duration": [0, 1]}]}})
+    assert info.value.field == "reference.moves[0].duration[0]"
     with pytest.raises(antisway.ConfigError, match=r"^gains\.tde_lqr\.R: must be > 0"):
         Scenario.from_dict({"gains": {"tde_lqr": {"R": 0.0}}})
     with pytest.raises(antisway.ConfigError, match=r"^plant\.m22: unknown key; did you mean m2\?$"):

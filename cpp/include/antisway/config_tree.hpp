@@ -68,6 +68,17 @@ struct Children<EstimatorConfig> {
 };
 
 template <>
+struct Children<ReferenceConfig> {
+  static auto list() {
+    using C = ReferenceConfig;
+    return std::make_tuple(ChildList<C, Move>{"moves", "goals for the reference generator, in order of their time",
+                                              &C::moves, static_cast<std::size_t>(kMaxMoves)},
+                           Child<C, ReferenceLimits>{"limits", "limits for the moves whose duration is derived",
+                                                     &C::limits});
+  }
+};
+
+template <>
 struct Children<SimulationConfig> {
   static auto list() {
     using C = SimulationConfig;
@@ -76,10 +87,7 @@ struct Children<SimulationConfig> {
         Child<C, State>{"initial", "the initial state of the plant (angles below divergence_angle)", &C::initial},
         Child<C, Disturbance>{"disturbance", "external disturbance D(t) (a dict is read as Disturbance.to_dict() gives it)",
                               &C::disturbance},
-        ChildList<C, Move>{"moves", "goals for the reference generator, in order of their time", &C::moves,
-                           static_cast<std::size_t>(kMaxMoves)},
-        Child<C, ReferenceLimits>{"reference_limits", "limits for the moves whose duration is derived",
-                                  &C::reference_limits},
+        Child<C, ReferenceConfig>{"reference", "the reference generator's start, moves and limits", &C::reference},
         Child<C, SensorConfig>{"sensors", "what the sensors read of the plant (default: ideal)", &C::sensors},
         Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
                                   &C::estimator},

@@ -119,8 +119,6 @@ const FieldTable<SimulationConfig>& fields<SimulationConfig>() {
                                       "RK4 steps per control period (plant step = T / substeps)"),
           real_field<&C::divergence_angle>("divergence_angle", "rad", Range::open_closed(0.0, 1.5707963267948966),
                                            "a swing angle beyond this stops the run as diverged"),
-          real_field<&C::reference_start>("reference_start", "m", Range::closed(-kMaxAbsPosition, kMaxAbsPosition),
-                                          "the reference holds here until the first move"),
       }};
   return table;
 }
@@ -135,7 +133,19 @@ const FieldTable<Move>& fields<Move>() {
           real_field<&Move::goal>("goal", "m", Range::closed(-kMaxAbsPosition, kMaxAbsPosition), "goal position [x, y]"),
           real_field<&Move::duration>("duration", "s", Range::positive_or_nan(),
                                       "duration of the move per axis; NaN derives the shortest one within "
-                                      "SimulationConfig.reference_limits"),
+                                      "SimulationConfig.reference.limits"),
+      }};
+  return table;
+}
+
+template <>
+const FieldTable<ReferenceConfig>& fields<ReferenceConfig>() {
+  static const FieldTable<ReferenceConfig> table{
+      "ReferenceConfig",
+      "What the reference generator is given: its start, the moves and the limits of derived durations.",
+      {
+          real_field<&ReferenceConfig::start>("start", "m", Range::closed(-kMaxAbsPosition, kMaxAbsPosition),
+                                              "the reference holds here until the first move"),
       }};
   return table;
 }
@@ -160,7 +170,9 @@ ConfigStatus SimulationConfig::validate() const {
                                      "below divergence_angle (" + format_value(divergence_angle) + ") in magnitude");
   }
   if (auto c = disturbance.validate(); !c.ok()) return c;
-  if (auto c = reference_limits.validate(); !c.ok()) return c;
+  if (ConfigStatus c = check_fields(reference); !c.ok())  // the ReferenceConfig table, as the tree names it
+    return ConfigStatus::violation("SimulationConfig", "reference." + c.field, c.value, c.rule);
+  if (auto c = reference.limits.validate(); !c.ok()) return c;
   for (auto c : {sensors.validate(), estimator.validate(), actuator.validate()})
     if (!c.ok()) return c;
   if (!estimated() && !sensors.ideal())
@@ -173,22 +185,22 @@ ConfigStatus SimulationConfig::validate() const {
                                   "must be 'none' with a speed-commanded drive (ActuatorConfig.mode 'speed') whose "
                                   "applied force is not reported (SensorConfig.force_measured 0): the "
                                   "controller's force is not what the drive applies");
-  if (moves.size() > static_cast<std::size_t>(kMaxMoves))
-    return ConfigStatus::violation("SimulationConfig", "moves", static_cast<double>(moves.size()),
+  if (reference.moves.size() > static_cast<std::size_t>(kMaxMoves))
+    return ConfigStatus::violation("SimulationConfig", "reference.moves", static_cast<double>(reference.moves.size()),
                                    "at most " + std::to_string(kMaxMoves) + " moves");
-  for (std::size_t k = 0; k < moves.size(); ++k) {
-    const Move& mv = moves[k];
-    const std::string at = "moves[" + std::to_string(k) + "]";
+  for (std::size_t k = 0; k < reference.moves.size(); ++k) {
+    const Move& mv = reference.moves[k];
+    const std::string at = "reference.moves[" + std::to_string(k) + "]";
     if (ConfigStatus c = check_fields(mv); !c.ok())  // the Move table, reported as this move's field
       return ConfigStatus::violation("SimulationConfig", at + "." + c.field, c.value, c.rule);
-    if (k > 0 && mv.at < moves[k - 1].at)
+    if (k > 0 && mv.at < reference.moves[k - 1].at)
       return ConfigStatus::violation("SimulationConfig", at + ".at", mv.at,
-                                     ">= moves[" + std::to_string(k - 1) + "].at (moves in order of time)");
+                                     ">= reference.moves[" + std::to_string(k - 1) + "].at (moves in order of time)");
     for (int i = 0; i < 2; ++i)
-      if (std::isnan(mv.duration[i]) && std::isinf(reference_limits.max_velocity[i]) &&
-          std::isinf(reference_limits.max_acceleration[i]))
+      if (std::isnan(mv.duration[i]) && std::isinf(reference.limits.max_velocity[i]) &&
+          std::isinf(reference.limits.max_acceleration[i]))
         return ConfigStatus::sentence("SimulationConfig", at + ".duration[" + std::to_string(i) + "]",
-                                      "is not given, so reference_limits.max_velocity or max_acceleration must be "
+                                      "is not given, so reference.limits.max_velocity or max_acceleration must be "
                                       "finite to derive it");
   }
   return {};
@@ -302,7 +314,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       driven_(!config.actuator.ideal()),
       held_disturbance_(config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
                         config.disturbance.kind == DisturbanceKind::kNone),
-      reference_(config.reference_limits),
+      reference_(config.reference.limits),
       disturbance_(config.disturbance, T_, config.substeps),
       state_(config.initial) {
   if (estimated_) {
@@ -314,7 +326,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
 
 void ClosedLoop::reset() noexcept {
   controller_.reset();
-  reference_.reset(config_.reference_start, 0.0);
+  reference_.reset(config_.reference.start, 0.0);
   summary_ = SimulationSummary{};
   state_ = config_.initial;
   next_move_ = 0;
@@ -326,9 +338,9 @@ void ClosedLoop::reset() noexcept {
 
 // A move is given at the first sample at or after its time (within rounding of k T).
 void ClosedLoop::apply_due_moves(double t) noexcept {
-  const std::size_t num_moves = config_.moves.size();
-  while (next_move_ < num_moves && config_.moves[next_move_].at <= t + 1e-9 * T_) {
-    const Move& mv = config_.moves[next_move_++];
+  const std::size_t num_moves = config_.reference.moves.size();
+  while (next_move_ < num_moves && config_.reference.moves[next_move_].at <= t + 1e-9 * T_) {
+    const Move& mv = config_.reference.moves[next_move_++];
     if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
     ++summary_.moves_applied;
   }

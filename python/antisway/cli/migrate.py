@@ -3,8 +3,10 @@
 A key that was renamed or retired is refused by :func:`antisway.load_scenario`, with the key
 that replaces it named. This verb rewrites such a file: each retired key (the table
 ``RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says (the
-``[reference]`` table becomes ``reference_start``, ``[[moves]]`` and ``[reference_limits]``, the
-names of SimulationConfig's members), and a field of a controller's limit or fault policy written
+top-level ``reference_start``, ``[[moves]]`` and ``[reference_limits]`` move into the
+``[reference]`` table as ``start``, ``[[reference.moves]]`` and ``[reference.limits]``, the members
+of SimulationConfig::reference; the one-move shorthand ``[reference] goal, duration`` becomes a
+``[[reference.moves]]`` table), and a field of a controller's limit or fault policy written
 flat in ``[gains.FAMILY]`` moves into ``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where
 the C++ configuration nests it).
 Everything else, comments and layout included, is kept (tomlkit edits the document in place;
@@ -79,38 +81,62 @@ def _base_move(doc: Any) -> Tuple[List[float], List[float]]:
     return [float(x) for x in m.goal], [float(x) for x in m.duration]
 
 
-def _reference(doc: Any, notes: List[str]) -> None:
-    """``[reference]`` becomes the keys of SimulationConfig: ``start`` is ``reference_start``,
-    ``[[reference.moves]]`` ``[[moves]]``, ``[reference.limits]`` ``[reference_limits]``, and the
-    one-move shorthand (``goal``, ``duration``) a ``[[moves]]`` table at ``t = 0``."""
+def _reference_table(doc: Any) -> Any:
+    """The file's ``[reference]`` table, made when it has none."""
+    if "reference" not in doc:
+        doc["reference"] = tomlkit.table()
     ref = doc["reference"]
     if not hasattr(ref, "keys"):
         raise ValueError("reference is not a table: there is nothing to migrate")
-    if "start" in ref:
-        doc["reference_start"] = ref["start"]
-    moves = tomlkit.aot()
-    if "goal" in ref or "duration" in ref:
-        goal, duration = _base_move(doc)
-        move = tomlkit.table()
-        move.update({"at": 0.0, "goal": ref.get("goal", goal), "duration": ref.get("duration", duration)})
-        moves.append(move)
-        notes.append("reference.goal, reference.duration (the one-move shorthand) became a [[moves]] table at 0.0")
-    for m in ref.get("moves", []):
-        moves.append(m)
-    limits = ref.get("limits")
-    del doc["reference"]
-    if len(moves):
-        doc["moves"] = moves
-    if limits is not None:
-        doc["reference_limits"] = limits
+    return ref
+
+
+def _moves_of(ref: Any) -> Any:
+    """The ``[[reference.moves]]`` array of ``ref``, made when it has none."""
+    if "moves" not in ref:
+        ref["moves"] = tomlkit.aot()
+    return ref["moves"]
+
+
+def _shorthand(doc: Any, notes: List[str]) -> None:
+    """The one-move shorthand ``[reference] goal, duration`` becomes the first
+    ``[[reference.moves]]`` table, at ``t = 0`` (the base's goal or duration where one is left out)."""
+    ref = _reference_table(doc)
+    goal, duration = _base_move(doc)
+    move = tomlkit.table()
+    move.update({"at": 0.0, "goal": ref.get("goal", goal), "duration": ref.get("duration", duration)})
+    for key in ("goal", "duration"):
+        if key in ref:
+            del ref[key]
+    _moves_of(ref).insert(0, move)
+    notes.append("reference.goal, reference.duration (the one-move shorthand) became a [[reference.moves]] table "
+                 "at 0.0")
+
+
+def _into_reference(old: str, new: str) -> Callable[[Any, List[str]], None]:
+    """A top-level key of the reference generator (``reference_start``, ``[[moves]]``,
+    ``[reference_limits]``) moved into ``[reference]`` as ``new``."""
+    def rewrite(doc: Any, notes: List[str]) -> None:
+        value = doc[old]
+        del doc[old]
+        ref = _reference_table(doc)
+        if new == "moves":
+            for m in value:
+                _moves_of(ref).append(m)
+        else:
+            ref[new] = value
+    return rewrite
 
 
 #: How each retired key is rewritten (the keys of RETIRED; a test checks they are the same).
 MIGRATIONS: Dict[str, Callable[[Any, List[str]], None]] = {
     "plant_step": _plant_step,
     "disturbance.hold_period": _hold_period,
-    **{key: _reference for key in ("reference", "reference.start", "reference.moves", "reference.limits",
-                                   "reference.goal", "reference.duration")},
+    "reference_start": _into_reference("reference_start", "start"),
+    "moves": _into_reference("moves", "moves"),
+    "reference_limits": _into_reference("reference_limits", "limits"),
+    "reference.goal": _shorthand,
+    "reference.duration": _shorthand,
 }
 
 

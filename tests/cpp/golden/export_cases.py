@@ -63,16 +63,18 @@ def config_lines(section: str, obj: Any) -> Iterator[Line]:
 def simulation_lines(sim: Any) -> Iterator[Line]:
     """The SimulationConfig: its table, nested configurations, the initial state, moves and disturbance."""
     for f in type(sim).fields():
-        if f["size"] == 1:  # the vector field reference_start follows the nested configurations
+        if f["size"] == 1:
             yield from config_lines_of_field(sim, f)
-    for name in ("plant", "reference_limits", "sensors", "estimator", "actuator"):
-        yield from config_lines(f"sim.{name}", getattr(sim, name))
-    for i, x in enumerate(np.asarray(sim.reference_start, dtype=float)):
+    # the case files' sections: sim.reference_limits, sim.reference_start, sim.moves.K
+    for name, cfg in (("plant", sim.plant), ("reference_limits", sim.reference.limits), ("sensors", sim.sensors),
+                      ("estimator", sim.estimator), ("actuator", sim.actuator)):
+        yield from config_lines(f"sim.{name}", cfg)
+    for i, x in enumerate(np.asarray(sim.reference.start, dtype=float)):
         yield "sim", "reference_start", i, float(x)
     for field in ("q", "qd"):
         for i, x in enumerate(np.asarray(getattr(sim.initial, field), dtype=float)):
             yield "sim.initial", field, i, float(x)
-    for k, move in enumerate(sim.moves):
+    for k, move in enumerate(sim.reference.moves):
         yield from config_lines(f"sim.moves.{k}", move)
     yield from disturbance_lines(sim.disturbance)
 

@@ -78,7 +78,7 @@ bool set_disturbance(Disturbance& d, const std::string& field, int i, double val
 bool apply(Case& c, const std::string& section, const std::string& field, int i, double v) {
   SimulationConfig& s = c.sim;
   if (section == "sim") {
-    if (field == "reference_start" && i >= 0 && i < 2) return s.reference_start[i] = v, true;
+    if (field == "reference_start" && i >= 0 && i < 2) return s.reference.start[i] = v, true;
     return set_field(s, field, i, v);
   }
   if (section == "sim.plant") return set_field(s.plant, field, i, v);
@@ -90,10 +90,10 @@ bool apply(Case& c, const std::string& section, const std::string& field, int i,
   if (section == "sim.disturbance") return set_disturbance(s.disturbance, field, i, v);
   if (section.rfind("sim.moves.", 0) == 0) {
     const std::size_t k = std::stoul(section.substr(10));
-    if (k >= s.moves.size()) s.moves.resize(k + 1);
-    return set_field(s.moves[k], field, i, v);
+    if (k >= s.reference.moves.size()) s.reference.moves.resize(k + 1);
+    return set_field(s.reference.moves[k], field, i, v);
   }
-  if (section == "sim.reference_limits") return set_field(s.reference_limits, field, i, v);
+  if (section == "sim.reference_limits") return set_field(s.reference.limits, field, i, v);
   if (section == "sim.sensors") return set_field(s.sensors, field, i, v);
   if (section == "sim.estimator") return set_field(s.estimator, field, i, v);
   if (section == "sim.estimator.nominal") return set_field(s.estimator.nominal, field, i, v);

@@ -36,7 +36,7 @@ inline constexpr std::int64_t kSensingLogBytesPerSample = log_bytes_per_sample(L
 inline constexpr std::int64_t kMaxLogBytes = std::int64_t{1} << 30;
 // RK4 steps of one run ((samples - 1) x substeps): about 8 minutes at 0.5 us a step.
 inline constexpr double kMaxPlantSteps = 1e9;
-// Largest |goal|, |reference_start| and initial |x|, |y| [m]: kMaxAbsPosition (core/types.hpp);
+// Largest |goal|, |reference.start| and initial |x|, |y| [m]: kMaxAbsPosition (core/types.hpp);
 // the largest initial |rate|:
 inline constexpr double kMaxAbsInitialRate = kMaxAbsRate;  // [m/s, rad/s]
 // Samples between two calls of the interrupt poll.
@@ -47,11 +47,22 @@ inline constexpr std::int64_t kInterruptPollSamples = 2048;
 struct ANTISWAY_API Move {
   double at = 0.0;  // [s]
   Vec2 goal = Vec2::Zero();  // [m]
-  // Per axis [s]; NaN derives the shortest duration within SimulationConfig::reference_limits.
+  // Per axis [s]; NaN derives the shortest duration within ReferenceConfig::limits.
   Vec2 duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 template <>
 ANTISWAY_API const FieldTable<Move>& fields<Move>();
+
+// What the reference generator is given: where it starts, the moves and the limits that derive
+// the durations not given.
+struct ANTISWAY_API ReferenceConfig {
+  Vec2 start = Vec2::Zero();  // the reference holds here until the first move [m]
+  std::vector<Move> moves;    // in order of `at`
+  ReferenceLimits limits;     // for derived move durations
+};
+// start (the moves and the limits are children: antisway/config_tree.hpp).
+template <>
+ANTISWAY_API const FieldTable<ReferenceConfig>& fields<ReferenceConfig>();
 
 struct ANTISWAY_API SimulationConfig {
   CraneParams plant;             // the true plant (may differ from the controller's nominal one)
@@ -60,9 +71,7 @@ struct ANTISWAY_API SimulationConfig {
   int substeps = 4;              // RK4 steps per control period: plant step = T / substeps
   Disturbance disturbance;
   double divergence_angle = 1.5707963267948966;  // |th_i| beyond this stops the run [rad]
-  Vec2 reference_start = Vec2::Zero();  // the reference holds here until the first move [m]
-  std::vector<Move> moves;              // in order of `at`
-  ReferenceLimits reference_limits;     // for derived move durations
+  ReferenceConfig reference;     // start, moves and limits of the reference generator
   // Between the plant and the controller (docs/sensing.md). The defaults are the ideal chain:
   // the controller is given the exact state and its force reaches the plant unchanged.
   SensorConfig sensors;
