@@ -203,8 +203,8 @@ class Identification:
         doc: Dict[str, Any] = {"name": name, "T": self.T, "duration": self.duration, "plant": crane,
                                "nominal": dict(crane),
                                "reference": {"start": [float(v) for v in self.start],
-                                             "goal": [float(v) for v in self.goal],
-                                             "duration": [float(v) for v in self.move_time]}}
+                                             "moves": [{"at": 0.0, "goal": [float(v) for v in self.goal],
+                                                        "duration": [float(v) for v in self.move_time]}]}}
         if not np.any(np.abs(travel) > 0):
             del doc["reference"]
         drive = self.drive()
