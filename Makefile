@@ -67,18 +67,28 @@ cpp-nomalloc: deps
 test-nomalloc: cpp-nomalloc
 	ctest --test-dir build/nomalloc --output-on-failure --no-tests=error -R EigenNoMalloc
 
-# The C++ tests with AddressSanitizer and UndefinedBehaviorSanitizer.
+# The C++ tests with AddressSanitizer and UndefinedBehaviorSanitizer. -Og -g1 instead of
+# RelWithDebInfo's -O2 -g: UBSan's checks inlined through Eigen made this the slowest build of
+# .ci/run (13 of its 38 minutes); test_tde_lqr.cpp compiles in 173 s at -Og -g1 against 422 s at
+# -O2 -g on the same loaded machine; the slowest tests run no slower (43 s against 51 s for the
+# Riccati budget, the million-sample guard, the golden logs and TDE-LQR's Scenario 1, back to back),
+# and -g1 keeps the line tables a sanitizer report needs.
+SANITIZE_OPT ?= -Og -g1 -DNDEBUG
 test-sanitize: deps
-	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_SANITIZE=ON
+	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_SANITIZE=ON \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT)"
 	cmake --build build/sanitize -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build/sanitize --output-on-failure --no-tests=error -j $(JOBS)
 
-# The threaded C++ tests (SpscMailbox, RealtimeLoop) with ThreadSanitizer.
+# The threaded C++ tests (SpscMailbox, RealtimeLoop) with ThreadSanitizer; only their files are
+# compiled (tests/cpp/CMakeLists.txt, ANTISWAY_TEST_FILES).
+TSAN_TEST_FILES ?= test_mailbox.cpp;test_realtime_loop.cpp
 # No setarch needed here (vm.mmap_rnd_bits = 28); if TSan aborts with "unexpected memory mapping"
 # (more ASLR bits), run the ctest line under `setarch $(uname -m) -R`.
 test-tsan: deps
-	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_TSAN=ON
+	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_TSAN=ON \
+	  -DANTISWAY_TEST_FILES="$(TSAN_TEST_FILES)"
 	cmake --build build/tsan -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --test-dir build/tsan --output-on-failure --no-tests=error -R 'Mailbox|RealtimeLoop'
@@ -237,6 +247,9 @@ docs-fmu: venv
 CROSS_DEB_PKGS    := crossbuild-essential-arm64 crossbuild-essential-armhf qemu-user-static googletest libeigen3-dev file
 CROSS_TRIPLES     := aarch64-linux-gnu arm-linux-gnueabihf
 CROSS_ARMHF_TESTS ?= NoAlloc|EigenNoMalloc|FlushToZero|CApi
+# The files that hold those tests: the armhf build compiles only them (the aarch64 one every file);
+# .ci/cross_test.sh fails if the native suite has a test of the subset in another file.
+CROSS_TEST_FILES_arm-linux-gnueabihf ?= test_no_alloc.cpp;test_eigen_no_malloc.cpp;test_fp_mode.cpp;test_c_api.cpp;test_sensing.cpp
 
 .PHONY: cross-deps cross-build test-cross golden-cases deb test-deb
 cross-deps: deps
@@ -258,7 +271,7 @@ build/cross/%/gtest-prefix/.done: | cross-deps
 # The library, the C ABI, the examples and the tests for one target; then the no-malloc build.
 cross-build-%: build/cross/%/gtest-prefix/.done
 	cmake -S . -B build/cross/$*/main -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_BUILD_EXAMPLES=ON \
-	  -DANTISWAY_GOLDEN_REFERENCE=$(CURDIR)/$(BUILD)/tests/cpp/golden_out \
+	  -DANTISWAY_GOLDEN_REFERENCE=$(CURDIR)/$(BUILD)/tests/cpp/golden_out -DANTISWAY_TEST_FILES="$(CROSS_TEST_FILES_$*)" \
 	  -DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/cmake/toolchains/$*.cmake -DGTest_DIR=$(CURDIR)/build/cross/$*/gtest-prefix/lib/cmake/GTest
 	cmake --build build/cross/$*/main -j $(JOBS)
 	cmake -S . -B build/cross/$*/nomalloc -G Ninja -DCMAKE_BUILD_TYPE=Release -DANTISWAY_BUILD_TESTS=ON -DANTISWAY_EIGEN_NO_MALLOC=ON \

@@ -19,6 +19,14 @@ echo "== $triple: ctest under $(basename "$qemu") (${tests})"
 if [[ "$tests" == all ]]; then
   ctest --test-dir "$main" --output-on-failure --no-tests=error -j 2
 else
+  # The subset build compiles only some test files (ANTISWAY_TEST_FILES): it must hold every test of
+  # the subset that the native build of the whole suite finds.
+  listed() { ctest --test-dir "$1" -N -R "$tests|GoldenLog" | sed -n 's/^ *Test *#[0-9]*: //p' | sort; }
+  if ! diff <(listed build/cpp) <(listed "$main") >/dev/null; then
+    echo "cross_test: the $triple build lacks tests of '$tests' that the native suite has (add their files to CROSS_TEST_FILES_$triple in the Makefile):" >&2
+    comm -23 <(listed build/cpp) <(listed "$main") >&2
+    exit 1
+  fi
   ctest --test-dir "$main" --output-on-failure --no-tests=error -j 2 -R "$tests|GoldenLog"
 fi
 echo "== $triple: EIGEN_RUNTIME_NO_MALLOC build"

@@ -1,7 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB ANTISWAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(antisway_tests ${ANTISWAY_TEST_SOURCES})
+# The test files to build: every test_*.cpp, or the list ANTISWAY_TEST_FILES names. The builds of
+# .ci/run that run a subset (TSan: the threaded tests; armhf: the no-allocation, flush-to-zero and
+# C ABI tests) compile only the files that hold it; .ci/cross_test.sh checks that the subset run
+# there is the one the native build finds in the whole suite.
+set(ANTISWAY_TEST_FILES "" CACHE STRING "Test files to build (names in tests/cpp, ;-separated); empty: every test_*.cpp")
+if(ANTISWAY_TEST_FILES)
+  list(TRANSFORM ANTISWAY_TEST_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE ANTISWAY_TEST_SOURCES)
+  foreach(f IN LISTS ANTISWAY_TEST_SOURCES)
+    if(NOT EXISTS ${f})
+      message(FATAL_ERROR "ANTISWAY_TEST_FILES names ${f}, which does not exist")
+    endif()
+  endforeach()
+else()
+  file(GLOB ANTISWAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+endif()
+add_executable(antisway_tests ${ANTISWAY_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cpp)
 target_link_libraries(antisway_tests PRIVATE antisway::antisway GTest::gtest GTest::gtest_main)
 gtest_discover_tests(antisway_tests DISCOVERY_TIMEOUT 60)
 # test_config_reference.cpp reads the committed docs/configuration.md.

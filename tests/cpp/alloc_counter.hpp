@@ -1,10 +1,10 @@
 // Heap-allocation counter for the test executable.
 //
-// tests/cpp/test_no_alloc.cpp replaces the global operator new / operator delete (every variant:
+// tests/cpp/alloc_counter.cpp replaces the global operator new / operator delete (every variant:
 // plain, array, nothrow, aligned, sized) and, on glibc without a sanitizer, also interposes
 // malloc / calloc / realloc / aligned_alloc / memalign / posix_memalign (Eigen's dynamic
 // matrices allocate through std::malloc, not operator new). The replacements apply to the whole
-// antisway_tests executable, so any test file may include this header and use the counter:
+// test executable it is linked into, so any test file may include this header and use the counter:
 //
 //   antisway::test_support::AllocationCounter count;   // starts counting here
 //   ... code under test ...
