@@ -12,6 +12,12 @@ until the payload stays within 0.05 m of it; nan if it never does).
     python benchmarks/crane_targets.py [--cranes overhead_10t gantry_40t]
                                        [--chains ideal industrial industrial_lab_drive]
                                        [--controllers ...] [--markdown] [--lab-gains]
+    python benchmarks/crane_targets.py --paper [--markdown]
+
+``--cranes`` also takes cranes no preset names (``UNNAMED``: a 20 t bridge crane with
+l1 = 15 m, a 3 t crane with l1 = 4 m). ``--paper``: the paper's Scenarios 1 and 2 (Table 1's
+gains) with ASMC-TDE and SMC-SAC on the ideal and on the industrial chain (the industrial sensors
+and drive, the Kalman estimator), with the industrial residual swing over the ideal one.
 """
 from __future__ import annotations
 
@@ -29,6 +35,30 @@ from antisway.scenario import DEFAULT_GAINS
 CONTROLLERS = ["asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "zv_pd", "zvd_pd", "ei_pd", "zvd_asmc_tde"]
 WINDOW_S = 5.0
 BAND_M = 0.05
+
+
+def _unnamed_crane(M1, M2, m1, m2, l1, l2):
+    p = antisway.CraneParams(M1=M1, M2=M2, m1=m1, m2=m2, l1=l1, l2=l2)
+    return antisway._core.with_scaled_losses(p, 0.01, 0.01)  # 1 % travel resistance, Table 1's losses per kg
+
+
+#: Cranes no preset names (the rules are not fitted to the presets): plant, goal, v, a, j, duration.
+UNNAMED = {
+    "bridge_20t": (_unnamed_crane(3000.0, 12000.0, 300.0, 10000.0, 15.0, 1.2), (20.0, 10.0), 1.0, 0.3, 0.5, 90.0),
+    "crane_3t": (_unnamed_crane(500.0, 2000.0, 50.0, 1500.0, 4.0, 0.5), (6.0, 3.0), 0.5, 0.2, 0.4, 50.0),
+}
+
+
+def scenario_of(crane: str):
+    """A preset's standard experiment, or that of a crane no preset names (UNNAMED)."""
+    if crane not in UNNAMED:
+        return crane_scenario(crane)
+    plant, goal, v, a, j, duration = UNNAMED[crane]
+    return antisway.Scenario(name=crane, plant=plant, nominal=plant, q0=np.zeros(6), qd0=np.zeros(6),
+                             start=np.zeros(2), moves=(antisway.Move(at=0.0, goal=list(goal), duration=[math.nan, math.nan]),),
+                             disturbance=antisway.Disturbance.none(), duration=duration,
+                             reference_limits=antisway.ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a],
+                                                                       max_jerk=[j, j]))
 
 
 def chain(scenario, name: str):
@@ -66,21 +96,45 @@ def measure(scenario, controller: str) -> Dict[str, object]:
             "peak_force": np.asarray(m.force_peak_N)}
 
 
+def paper_rows(markdown: bool) -> None:
+    """Scenarios 1 and 2, ASMC-TDE and SMC-SAC: ideal chain, industrial chain, their ratio."""
+    if markdown:
+        print("| scenario | controller | ideal swing [rad] | industrial status | industrial swing [rad] | ratio |")
+        print("|---|---|---|---|---|---|")
+    for name in ("scenario1", "scenario2"):
+        sc = antisway.get_scenario(name)
+        for c in ("asmc_tde", "smc_sac_model", "smc_sac_plain", "zvd_asmc_tde"):
+            ideal = measure(sc, c)
+            ind = measure(sc.replace(**sensing_chain("industrial")), c)
+            ratio = ind["swing"] / ideal["swing"]
+            if markdown:
+                print(f"| {name} | {c} | {ideal['swing']:.4f} | {ind['status']} (t_end {ind['t_end']:.2f} s) | "
+                      f"{ind['swing']:.4f} | {ratio:.2f} |")
+            else:
+                print(f"{name:<10} {c:<14} ideal {ideal['swing']:.4f} rad  industrial {ind['status']:<10} "
+                      f"{ind['swing']:.4f} rad (t_end {ind['t_end']:.2f} s)  ratio {ratio:.2f}", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cranes", nargs="+", default=["overhead_10t", "gantry_40t"])
+    ap.add_argument("--cranes", nargs="+", default=["overhead_10t", "gantry_40t"],
+                    help="crane presets, or cranes no preset names: " + ", ".join(UNNAMED))
     ap.add_argument("--chains", nargs="+", default=["ideal", "industrial"], choices=["ideal", "industrial", "industrial_lab_drive", "industrial_speed"])
     ap.add_argument("--controllers", nargs="+", default=CONTROLLERS)
     ap.add_argument("--markdown", action="store_true", help="one table in Markdown")
     ap.add_argument("--lab-gains", action="store_true",
                     help="give the scenario the lab's gains (Table 1, the defaults before the design) instead")
+    ap.add_argument("--paper", action="store_true", help="the paper's Scenarios 1 and 2 on the industrial chain")
     args = ap.parse_args()
+    if args.paper:
+        paper_rows(args.markdown)
+        return
     rows: List[str] = []
     if args.markdown:
         rows += ["| crane | chain | controller | status | residual payload swing [rad] | payload error [m] | "
                  "settle time [s] | peak force x / y [kN] |", "|---|---|---|---|---|---|---|---|"]
     for crane in args.cranes:
-        base = crane_scenario(crane)
+        base = scenario_of(crane)
         if args.lab_gains:
             base = base.replace(gains=DEFAULT_GAINS)
         for ch in args.chains:

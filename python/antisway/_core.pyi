@@ -669,7 +669,7 @@ class FaultPolicy:
         """
 class ActuatorLimit:
     """
-    Force limit of the drive per trolley axis; +inf (the paper's case) disables it.
+    The drive per trolley axis as the controller knows it: its force limit (the command is clipped), rate limit and lag (modelled); +inf and 0, the paper's case, disable them.
     
     inf (the default, as in the paper) disables the limit of that axis.
     
@@ -681,6 +681,12 @@ class ActuatorLimit:
     max_force : array_like, shape (2,), optional
         Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf
         allowed); default: [inf, inf].
+    rate_limit : array_like, shape (2,), optional
+        The drive's rate limit as the TDE-based laws model it (inf: none) [N/s]; range: each > 0
+        (inf allowed); default: [inf, inf].
+    lag : array_like, shape (2,), optional
+        The drive's lag as the TDE-based laws model it (0: none) [s]; range: each in [0, 1] and
+        finite; default: [0.0, 0.0].
     
     Raises
     ------
@@ -753,7 +759,7 @@ class ActuatorLimit:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_force: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -773,7 +779,7 @@ class ActuatorLimit:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_force: numpy.typing.ArrayLike = ...) -> ActuatorLimit:
+    def replace(self, *, max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ...) -> ActuatorLimit:
         """
         Return a copy with the given fields changed.
         
@@ -811,9 +817,19 @@ class ActuatorLimit:
             when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
+    def lag(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's lag as the TDE-based laws model it (0: none) [s]; range: each in [0, 1] and finite; default: [0.0, 0.0].
+        """
+    @property
     def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def rate_limit(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's rate limit as the TDE-based laws model it (inf: none) [N/s]; range: each > 0 (inf allowed); default: [inf, inf].
         """
 class ReferenceLimits:
     """
@@ -1205,7 +1221,7 @@ class SlidingModeConfig:
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -1425,7 +1441,7 @@ class SlidingModeConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:
@@ -1465,7 +1481,7 @@ class TdeLqrConfig:
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -1633,7 +1649,7 @@ class TdeLqrConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:
@@ -1829,7 +1845,7 @@ class ShapedPdConfig:
     shaper : ShaperConfig, optional
         The input shaper on the reference; default: ShaperConfig(kind='zvd', ei_tolerance=0.05).
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -2002,7 +2018,7 @@ class ShapedPdConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:

@@ -55,6 +55,21 @@ def _max_force(actuator: Optional[ActuatorConfig]) -> Optional[List[float]]:
     return None if all(math.isinf(x) for x in f) else f
 
 
+def _drive_model(actuator: Optional[ActuatorConfig]) -> Dict[str, List[float]]:
+    """The drive's rate limit and lag as the controllers model them (``ActuatorLimit``), where
+    the drive has them."""
+    if actuator is None:
+        return {}
+    out: Dict[str, List[float]] = {}
+    rate = [float(x) for x in actuator.rate_limit]
+    lag = [float(x) for x in actuator.lag]
+    if not all(math.isinf(x) for x in rate):
+        out["rate_limit"] = rate
+    if any(x > 0.0 for x in lag):
+        out["lag"] = lag
+    return out
+
+
 def design(nominal: CraneParams, T: float = 0.002, actuator: Optional[ActuatorConfig] = None) -> ControllerDesign:
     """The C++ design for a nominal crane, period and drive.
 
@@ -100,8 +115,9 @@ def designed_gains(nominal: CraneParams, T: float = 0.002,
             if k in _ONLY_WHEN_CHANGED and v == _plain(getattr(default, k)):
                 continue
             table[k] = v
-        if limit is not None:
-            table["limit"] = {"max_force": list(limit)}
+        drive = _drive_model(actuator)
+        if limit is not None or drive:
+            table["limit"] = ({} if limit is None else {"max_force": list(limit)}) | drive
         out[fam] = table
     return out
 

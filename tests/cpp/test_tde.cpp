@@ -427,16 +427,16 @@ TEST(TdeBuffer, ReportWeightIsThreeInnerLoopFractionsCappedAtOne) {
 }
 
 // Every TDE-based law computes f_hat from the reported force: the same sample with a report
-// differing by dF from the commanded force gives f_hat (and the force) shifted by exactly w dF,
-// w = min(1, 3 M / m_axis) of its inner loop.
+// differing by dF from the commanded force gives f_hat (and the force) shifted by exactly w dF:
+// w = 1 for the laws that model their drive (ASMC-TDE and the shaped ASMC-TDE, here told of an
+// ideal drive, whose prediction is the command: the whole shortfall), w = min(1, 3 M / m_axis)
+// of its inner loop for TDE-LQR, which is given no drive model.
 TEST(TdeBuffer, EveryTdeLawTakesTheReportedForceInFHat) {
   AsmcTde asmc;
   TdeLqr lqr;
   ShapedAsmcTde shaped{asmc_tde_defaults(), ShaperConfig{}};
-  const CraneParams p;
-  const Vec2 asmc_gamma = asmc.config().M_const.cwiseQuotient(Vec2(p.M1 + p.m1 + p.m2, p.M2 + p.m1 + p.m2));
   const std::vector<std::pair<Controller*, Vec2>> laws{
-      {&asmc, report_weight(asmc_gamma)}, {&lqr, report_weight(lqr.lag_gain())}, {&shaped, report_weight(asmc_gamma)}};
+      {&asmc, Vec2::Ones()}, {&lqr, report_weight(lqr.lag_gain())}, {&shaped, Vec2::Ones()}};
   const Vec2 dF(2.0, -1.0);
   for (const auto& [c, w] : laws) {
     ASSERT_GT(w.minCoeff(), 0.0);
@@ -488,6 +488,118 @@ TEST(TdeBuffer, AsmcTdeOnTheReportedForceSurvivesARateLimitedDrive) {
     } else {
       EXPECT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
     }
+  }
+}
+
+// The controller's drive model (drive_response): an ideal drive gives the command exactly; a lag
+// alone the closed form of the exponential; a large step a ramp at the rate limit.
+TEST(DriveResponse, IdealLagAndRampCases) {
+  const DriveResponse ideal = drive_response(3.0, 7.25, 0.0, std::numeric_limits<double>::infinity(), kT);
+  EXPECT_EQ(ideal.mean, 7.25);
+  EXPECT_EQ(ideal.end, 7.25);
+  const double lag = 0.02, decay = 1.0 - std::exp(-kT / lag);
+  const DriveResponse lagged = drive_response(0.0, 10.0, lag, std::numeric_limits<double>::infinity(), kT);
+  EXPECT_NEAR(lagged.end, 10.0 * decay, 1e-12);
+  EXPECT_NEAR(lagged.mean, 10.0 * (1.0 - lag / kT * decay), 1e-12);
+  const DriveResponse ramp = drive_response(1.0, 1000.0, lag, 2000.0, kT);  // gap 999 N >> 2000 N/s x 20 ms
+  EXPECT_NEAR(ramp.end, 1.0 + 2000.0 * kT, 1e-12);
+  EXPECT_NEAR(ramp.mean, 1.0 + 2000.0 * kT / 2.0, 1e-12);
+  EXPECT_EQ(drive_band(lag, 2000.0, kT), 2000.0 * (lag + kT));
+}
+
+// The model is the simulated drive's own response (Actuator, lag then rate limit per RK4 step):
+// the mean over a period and the end force agree to the fine plant step's discretisation, in the
+// linear, the rate-limited and the mixed regime (the ramp ends within the period).
+TEST(DriveResponse, PredictsTheSimulatedDrive) {
+  ActuatorConfig a;
+  a.lag = Vec2(0.02, 0.0);
+  a.rate_limit = Vec2(2000.0, 2000.0);
+  const int substeps = 400;
+  for (const double command : {10.0, 41.0, 43.0, 300.0, -5.0}) {
+    Actuator drive(a, kT, substeps);
+    drive.command(Vec2::Constant(command), Vec2::Zero());
+    for (int k = 0; k < substeps; ++k) drive.step(Vec2::Zero());
+    for (int i = 0; i < 2; ++i) {
+      const DriveResponse r = drive_response(0.0, command, a.lag[i], a.rate_limit[i], kT);
+      EXPECT_NEAR(r.mean, drive.mean_force()[i], 0.01) << "command " << command << " axis " << i;
+      EXPECT_NEAR(r.end, drive.force()[i], 0.01) << "command " << command << " axis " << i;
+    }
+  }
+}
+
+// With a drive model the TDE starts from F_{k-1} + (report - predicted): a report equal to the
+// model's prediction leaves the command (the force in flight is delivered later), a shortfall
+// is taken off whole; without a report, F_{k-1}.
+TEST(TdeBuffer, DriveModelTakesOffWhatTheDriveDidNotDeliverAsPredicted) {
+  TdeBuffer tde(kT);
+  tde.set_drive(Vec2::Constant(2000.0), Vec2::Constant(0.02));
+  Measurement m;
+  tde.commit(m, Vec2(10.0, -300.0), 0.0);
+  const DriveResponse x = drive_response(0.0, 10.0, 0.02, 2000.0, kT), y = drive_response(0.0, -300.0, 0.02, 2000.0, kT);
+  EXPECT_EQ(tde.acting_force(m), Vec2(10.0, -300.0));  // not reported
+  m.applied_force = Vec2(x.mean, y.mean);
+  EXPECT_EQ(tde.acting_force(m), Vec2(10.0, -300.0));
+  m.applied_force = Vec2(x.mean - 1.5, y.mean + 2.0);
+  EXPECT_NEAR(tde.acting_force(m)[0], 10.0 - 1.5, 1e-12);
+  EXPECT_NEAR(tde.acting_force(m)[1], -300.0 + 2.0, 1e-12);
+  // The drive's force the model holds is corrected by the same report.
+  EXPECT_NEAR(tde.drive_force(m)[0], x.end - 1.5, 1e-12);
+}
+
+// admissible() keeps the command within rate (lag + T) of the drive's force, so that the command
+// the TDE integrates is one the drive follows (no windup against its rate limit).
+TEST(TdeBuffer, AdmissibleKeepsTheCommandWithinTheDriveBand) {
+  TdeBuffer tde(kT);
+  Measurement m;
+  EXPECT_EQ(tde.admissible(m, Vec2(1e6, -1e6)), Vec2(1e6, -1e6));  // no drive model
+  tde.set_drive(Vec2(2000.0, std::numeric_limits<double>::infinity()), Vec2(0.02, 0.02));
+  tde.commit(m, Vec2::Zero(), 0.0);
+  const Vec2 f = tde.admissible(m, Vec2(1e6, -1e6));
+  EXPECT_NEAR(f[0], drive_band(0.02, 2000.0, kT), 1e-12);
+  EXPECT_EQ(f[1], -1e6);  // no rate limit on y
+}
+
+// The law's switching on a rate-limited drive: a boundary layer of at least m Lambda^2 / R per
+// axis; on an ideal drive the configuration's switching unchanged (sign on the paper's crane).
+TEST(SlidingMode, DriveSwitchingLayerFollowsTheRateLimit) {
+  SlidingModeConfig c = smc_sac_defaults();
+  SwitchingLaw law = drive_switching(c);
+  EXPECT_EQ(law.kind, Switching::kSign);
+  EXPECT_EQ(law.boundary_layer, c.boundary_layer);
+  c.limit.rate_limit = Vec2(std::numeric_limits<double>::infinity(), 2000.0);
+  law = drive_switching(c);
+  EXPECT_EQ(law.kind, Switching::kSaturation);
+  EXPECT_EQ(law.boundary_layer[0], 0.0);  // sat with a zero layer: sign(s) on x
+  EXPECT_NEAR(law.boundary_layer[1], moving_mass(c.nominal, 1) * 13.0 * 13.0 / 2000.0, 1e-12);
+  EXPECT_EQ(switching_term(Vec2(0.0, 0.0), law.kind, law.boundary_layer), Vec2(0.0, 0.0));
+  EXPECT_EQ(switching_term(Vec2(-1e-9, 0.0), law.kind, law.boundary_layer)[0], -1.0);
+  c.limit.lag = Vec2(0.02, 0.05);  // 1 / (4 lag) = 12.5 and 5 1/s: x gets 10 / (12.5 - 5), y none
+  law = drive_switching(c);
+  EXPECT_NEAR(law.boundary_layer[0], 10.0 / 7.5, 1e-12);
+  EXPECT_EQ(law.boundary_layer[1], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(switching_term(Vec2(1.0, 1.0), law.kind, law.boundary_layer), Vec2(0.75, 0.0));
+}
+
+// The paper's Scenario 1 (exact state) on the industrial drive (20 ms lag and 2,000 N/s): SMC-SAC
+// (model) diverged on it; told its drive, it completes.
+TEST(SlidingMode, SmcSacModelKnowingItsDriveSurvivesTheIndustrialDrive) {
+  for (const bool told : {false, true}) {
+    SlidingModeConfig c = smc_sac_defaults();
+    if (told) {
+      c.limit.rate_limit = Vec2::Constant(2000.0);
+      c.limit.lag = Vec2::Constant(0.02);
+    }
+    SmcSac law(SmcSacReading::kModel, c);
+    SimulationConfig cfg;
+    cfg.moves = {paper_move()};
+    cfg.duration = 6.0;
+    cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
+    cfg.disturbance = Disturbance::paper_harmonic();
+    cfg.actuator.rate_limit = Vec2::Constant(2000.0);
+    cfg.actuator.lag = Vec2::Constant(0.02);
+    SimulationLog log(cfg.num_samples(kT));
+    const SimulationSummary sum = simulate(cfg, law, log.view());
+    EXPECT_EQ(sum.status, told ? SimulationStatus::kCompleted : SimulationStatus::kDiverged) << "told " << told;
   }
 }
 

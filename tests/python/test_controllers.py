@@ -211,3 +211,20 @@ def test_every_law_with_a_desired_acceleration_commands_a_speed(name):
     out = ctrl.update(np.array([0, 0, 0.05, 0.05, 0.05, 0.05]), np.zeros(6), core.ReferenceSample(), 0.0)
     assert np.all(np.isfinite(out.speed))
     assert np.all(np.isnan(make_controller("zvd_pd", antisway.scenario1()).update(np.zeros(6), np.zeros(6), core.ReferenceSample(), 0.0).speed))
+
+
+@pytest.mark.parametrize("name", ["asmc_tde", "smc_sac_model"])
+def test_sliding_modes_told_their_drive_complete_scenario1_on_the_industrial_chain(name):
+    """The paper's Scenario 1 with Table 1's gains on the industrial chain (industrial sensors and
+    drive, Kalman): the scenario tells the laws their drive (limit.rate_limit, limit.lag); they
+    complete with at most 1.3x the ideal chain's residual payload swing (both diverged within
+    2.3 s when the TDE took the report with a fitted weight and the sign function ignored the
+    drive)."""
+    from antisway.sensing import sensing_chain
+    sc = antisway.get_scenario("scenario1")
+    industrial = sc.replace(**sensing_chain("industrial"))
+    assert industrial.controller_config("asmc_tde").limit.lag[1] == 0.02
+    ideal = antisway.simulate(sc, name).metrics().residual_payload_swing_rad
+    r = antisway.simulate(industrial, name)
+    assert r.completed, r.message
+    assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal

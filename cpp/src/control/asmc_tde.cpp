@@ -5,8 +5,8 @@ namespace antisway {
 AsmcTde::AsmcTde(const SlidingModeConfig& config)
     : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
-  const CraneParams& p = config_.nominal;
-  tde_.set_report_weight(report_weight(config_.M_const.cwiseQuotient(Vec2(p.M1 + p.m1 + p.m2, p.M2 + p.m1 + p.m2))));
+  tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
+  switching_ = drive_switching(config_);
 }
 
 void AsmcTde::reset() noexcept {
@@ -25,7 +25,7 @@ ControlStatus AsmcTde::update(const Measurement& m, const ReferenceSample& refer
                           const Vec2 qdd_lu = lumped_swing(qdd, c.nominal.l1, c.nominal.l2);
                           const Vec2 qdd_ac = r.acc + qdd_lu - c.Gamma.cwiseProduct(st.ed);
                           const Vec2 f_hat = tde_.acting_force(m) - c.M_const.cwiseProduct(qdd_a);  // eq. 12
-                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          const Vec2 sw = switching_term(st.s, switching_.kind, switching_.boundary_layer);
                           const Vec2 u = qdd_ac - c.Lambda.cwiseProduct(sw) - c.K.cwiseProduct(st.s);
                           force = f_hat + c.M_const.cwiseProduct(u);  // eq. 10
                           speed_.advance(m, u, c.T);

@@ -74,9 +74,13 @@ template <>
 const FieldTable<ActuatorLimit>& fields<ActuatorLimit>() {
   static const FieldTable<ActuatorLimit> table{
       "ActuatorLimit",
-      "Force limit of the drive per trolley axis; +inf (the paper's case) disables it.",
+      "The drive per trolley axis as the controller knows it: its force limit (the command is clipped), rate limit and lag (modelled); +inf and 0, the paper's case, disable them.",
       {real_field<&ActuatorLimit::max_force>("max_force", "N", Range::positive_or_inf(),
-                                             "largest |F| the drive applies; the command is clipped and reported")}};
+                                             "largest |F| the drive applies; the command is clipped and reported"),
+       real_field<&ActuatorLimit::rate_limit>("rate_limit", "N/s", Range::positive_or_inf(),
+                                              "the drive's rate limit as the TDE-based laws model it (inf: none)"),
+       real_field<&ActuatorLimit::lag>("lag", "s", Range::closed(0.0, 1.0),
+                                       "the drive's lag as the TDE-based laws model it (0: none)")}};
   return table;
 }
 

@@ -1,6 +1,10 @@
 #include "antisway/control/sliding_mode.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "antisway/control/tde_lqr.hpp"  // moving_mass
 
 namespace antisway {
 
@@ -44,6 +48,33 @@ SlidingModeConfig smc_sac_defaults() {
   return c;
 }
 
+namespace {
+
+// The layer phi an axis needs on its drive (0: none, the ideal drive): the larger of
+//   lag:  K + Lambda / phi <= 1 / (4 lag), the surface's loop s' = -(K + Lambda / phi) s behind
+//         the drive's lag critically damped at most (inf when K alone exceeds it: no switching);
+//   rate: m Lambda^2 / phi <= R, the switching force's rate at the layer's edge.
+double drive_layer(const SlidingModeConfig& c, int i) {
+  const double lag = c.limit.lag[i], rate = c.limit.rate_limit[i], L = c.Lambda[i];
+  double layer = 0.0;
+  if (lag > 0.0) {
+    const double room = 1.0 / (4.0 * lag) - c.K[i];
+    layer = room > 0.0 ? L / room : std::numeric_limits<double>::infinity();
+  }
+  if (rate < std::numeric_limits<double>::infinity()) layer = std::max(layer, moving_mass(c.nominal, i) * L * L / rate);
+  return layer;
+}
+
+}  // namespace
+
+SwitchingLaw drive_switching(const SlidingModeConfig& c) {
+  const Vec2 layer(drive_layer(c, 0), drive_layer(c, 1));
+  if (!(layer.maxCoeff() > 0.0)) return {c.switching, c.boundary_layer};
+  // sign(s) is sat(s / phi) with a layer of zero width.
+  const Vec2 configured = c.switching == Switching::kSign ? Vec2::Zero() : c.boundary_layer;
+  return {Switching::kSaturation, configured.cwiseMax(layer)};
+}
+
 SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma, double l1,
                              double l2) noexcept {
   SurfaceTerms t;
@@ -58,7 +89,7 @@ SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, con
 Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept {
   Vec2 out;
   for (int i = 0; i < 2; ++i) {
-    if (kind == Switching::kSign) {
+    if (kind == Switching::kSign || !(boundary_layer[i] > 0.0)) {  // a layer of zero width is sign(s)
       out[i] = s[i] > 0.0 ? 1.0 : (s[i] < 0.0 ? -1.0 : 0.0);
     } else {
       const double r = s[i] / boundary_layer[i];

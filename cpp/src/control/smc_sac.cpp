@@ -10,6 +10,8 @@ namespace antisway {
 SmcSac::SmcSac(SmcSacReading reading, const SlidingModeConfig& config)
     : reading_(reading), config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
+  tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
+  switching_ = drive_switching(config_);
 }
 
 void SmcSac::reset() noexcept {
@@ -45,7 +47,7 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
   const ControlStatus status = guarded_update(guard_, tde_, m, reference, time, out,
                         [&](const ReferenceSample& r, const Vec6& qdd_est, Vec2& force) noexcept {
                           const SurfaceTerms st = sliding_surface(m, r, c.Gamma, c.nominal.l1, c.nominal.l2);
-                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          const Vec2 sw = switching_term(st.s, switching_.kind, switching_.boundary_layer);
                           // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
                           const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) -
                                          c.K.cwiseProduct(st.s);

@@ -3,8 +3,66 @@
 #include <cmath>
 
 #include <algorithm>
+#include <limits>
 
 namespace antisway {
+
+namespace {
+
+// The mean over [0, t] and the value at t of a first-order lag from gap g (command - force) to
+// the command c: force(s) = c - g exp(-s / lag).
+DriveResponse lag_response(double c, double g, double lag, double t) noexcept {
+  const double decay = -std::expm1(-t / lag);  // 1 - exp(-t / lag)
+  return {c - g * (lag / t) * decay, c - g * (1.0 - decay)};
+}
+
+}  // namespace
+
+DriveResponse drive_response(double start, double command, double lag, double rate, double T) noexcept {
+  const double gap = command - start, dir = gap < 0.0 ? -1.0 : 1.0;
+  // The ramp at the rate limit lasts until the gap is rate x lag (from then the lag is slower).
+  const double ramp = rate < std::numeric_limits<double>::infinity() ? (std::abs(gap) - rate * lag) / rate : 0.0;
+  if (!(ramp > 0.0)) {
+    if (lag > 0.0) return lag_response(command, gap, lag, T);
+    return {command, command};
+  }
+  if (ramp >= T) return {start + dir * rate * T / 2.0, start + dir * rate * T};
+  // Ramp for `ramp` seconds, then the lag (or, without one, the command reached) for the rest.
+  const double rest = T - ramp, ramp_area = start * ramp + dir * rate * ramp * ramp / 2.0;
+  const DriveResponse tail = lag > 0.0 ? lag_response(command, dir * rate * lag, lag, rest) : DriveResponse{command, command};
+  return {(ramp_area + tail.mean * rest) / T, tail.end};
+}
+
+double drive_band(double lag, double rate, double T) noexcept { return rate * (lag + T); }
+
+Vec2 TdeBuffer::drive_force(const Measurement& m) const noexcept {
+  Vec2 f = drive_end_;
+  for (int i = 0; i < 2; ++i) {
+    const double report = m.applied_force[i];
+    if (drive_set_ && report == report) f[i] += report - drive_mean_[i];
+  }
+  return f;
+}
+
+Vec2 TdeBuffer::admissible(const Measurement& m, const Vec2& force) const noexcept {
+  if (!drive_set_) return force;
+  const Vec2 at = drive_force(m);
+  Vec2 f = force;
+  for (int i = 0; i < 2; ++i) {
+    const double band = drive_band(drive_lag_[i], drive_rate_[i], period_);
+    if (band < std::numeric_limits<double>::infinity()) f[i] = std::clamp(f[i], at[i] - band, at[i] + band);
+  }
+  return f;
+}
+
+void TdeBuffer::advance_drive(const Vec2& command) noexcept {
+  if (!drive_set_) return;
+  for (int i = 0; i < 2; ++i) {
+    const DriveResponse r = drive_response(drive_end_[i], command[i], drive_lag_[i], drive_rate_[i], period_);
+    drive_mean_[i] = r.mean;
+    drive_end_[i] = r.end;
+  }
+}
 
 Vec2 report_weight(const Vec2& gamma) noexcept {
   return Vec2(std::min(1.0, kReportWeightPerLag * gamma[0]), std::min(1.0, kReportWeightPerLag * gamma[1]));
@@ -41,6 +99,8 @@ void TdeBuffer::commit(const Measurement& m, const Vec2& applied_force, double t
   }
   q_prev_ = m.q;
   qd_prev_ = m.qd;
+  drive_end_ = drive_force(m);  // the model corrected by this sample's report
+  advance_drive(applied_force);
   force_prev_ = applied_force;
   t_prev_ = time;
   gap_ = 1;

@@ -35,6 +35,7 @@ class ANTISWAY_API AsmcTde final : public Controller {
 
  private:
   SlidingModeConfig config_;
+  SwitchingLaw switching_;  // drive_switching(config_)
   SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;

@@ -102,6 +102,11 @@ ANTISWAY_API const FieldTable<FaultPolicy>& fields<FaultPolicy>();
 // Optional actuator limit per axis; +inf (the default, as in the paper) disables it.
 struct ANTISWAY_API ActuatorLimit {
   Vec2 max_force = Vec2::Constant(std::numeric_limits<double>::infinity());
+  // The drive as the controller knows it (ActuatorConfig's rate_limit and lag; defaults: an
+  // ideal drive). The TDE-based laws predict from it the force the drive applied and keep their
+  // command within what the drive can follow (docs/controllers.md, "TDE on the applied force").
+  Vec2 rate_limit = Vec2::Constant(std::numeric_limits<double>::infinity());  // [N/s]
+  Vec2 lag = Vec2::Zero();                                                    // [s]
   ConfigStatus validate() const;
 };
 template <>

@@ -58,7 +58,13 @@ ControlStatus guarded_update(SampleGuard& guard, TdeBuffer& tde, const Measureme
     const MeasurementFault why = law(out.reference, out.qdd_est, force);
     if (why != MeasurementFault::kNone) {
       guard.reject(why, out);
-    } else if (guard.accept(force, out)) {
+    } else if (const Vec2 followed = tde.admissible(m, force); guard.accept(followed, out)) {
+      // A command beyond what the modelled drive follows is limited like one beyond its force
+      // limit: reported as saturated, the law's value in unclipped.
+      if (!(followed == force)) {
+        out.unclipped = force;
+        out.status = ControlStatus::kSaturated;
+      }
       tde.commit(m, out.force, time);
       return out.status;
     }

@@ -59,4 +59,20 @@ ANTISWAY_API SurfaceTerms sliding_surface(const Measurement& m, const ReferenceS
                              double l1, double l2) noexcept;
 ANTISWAY_API Vec2 switching_term(const Vec2& s, Switching kind, const Vec2& boundary_layer) noexcept;
 
+// The switching function a law runs on its drive (config.limit's lag and rate_limit;
+// docs/controllers.md, "TDE on the applied force"). Per axis the boundary layer is at least
+//   lag tau:  phi = Lambda / (1 / (4 tau) - K): inside the layer the surface obeys
+//             s' = -(K + Lambda / phi) s behind the drive's lag, tau s'' + s' + k s = 0, which
+//             is critically damped at k = 1 / (4 tau); a larger k rings at the drive's own
+//             bandwidth, where its rate limit cannot follow (inf: K alone is that fast);
+//   rate R:   phi = m Lambda^2 / R (m the nominal moving mass): at the layer's edge the switching
+//             asks for the acceleration Lambda at the rate ~ Lambda^2 / phi, a force rate the
+//             drive then delivers.
+// On an ideal drive (lag 0, rate inf) the configuration's switching, unchanged.
+struct ANTISWAY_API SwitchingLaw {
+  Switching kind;
+  Vec2 boundary_layer;
+};
+ANTISWAY_API SwitchingLaw drive_switching(const SlidingModeConfig& config);
+
 }  // namespace antisway

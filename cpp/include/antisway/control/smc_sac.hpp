@@ -42,6 +42,7 @@ class ANTISWAY_API SmcSac final : public Controller {
 
   SmcSacReading reading_;
   SlidingModeConfig config_;
+  SwitchingLaw switching_;  // drive_switching(config_)
   SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;

@@ -18,14 +18,25 @@ enum class AccelerationEstimate : int {
   kPositionSecondDifference = 1,
 };
 
+// The force a drive with a first-order lag `lag` [s] and a rate limit `rate` [N/s] applies over
+// one period T when it starts at `start` and is commanded `command` (held over the period): its
+// mean over the period and its value at the end. The lag's rate (command - force) / lag is
+// limited to `rate`; lag 0 is a pure rate limit, and lag 0 with rate inf an ideal drive (mean
+// and end are the command exactly).
+struct ANTISWAY_API DriveResponse {
+  double mean, end;
+};
+ANTISWAY_API DriveResponse drive_response(double start, double command, double lag, double rate, double T) noexcept;
+
+// How far a command may lie from the drive's force for the drive to follow it without its rate
+// limit acting beyond one period: rate (lag + T) (the ramp of one period, then the lag's own
+// gap rate x lag); inf for a drive without a rate limit.
+ANTISWAY_API double drive_band(double lag, double rate, double T) noexcept;
+
 // How far the force a TDE law starts from moves from its own last command towards the drive's
-// report, per period: w = min(1, kReportWeightPerLag gamma) per axis, gamma = M / m_axis the TDE
-// inner loop's own fraction per period. The gap between command and report (the force the
-// drive has not delivered yet) then decays three times as fast as the inner loop converges:
-// slow enough that a drive's linear lag (its gap is delivered a few periods later) still
-// finds its command integrated, fast enough that a rate or force limit (its gap is never
-// delivered) cannot wind the command up. The factor is measured, not derived
-// (docs/controllers.md, "TDE on the applied force").
+// report, per period: w = min(1, kReportWeightPerLag gamma) per axis, for a law that is given no
+// model of its drive (TdeBuffer::set_drive not called; docs/controllers.md, "TDE on the applied
+// force"). A law that is given its drive uses the drive model instead.
 inline constexpr double kReportWeightPerLag = 3.0;
 ANTISWAY_API Vec2 report_weight(const Vec2& gamma) noexcept;
 
@@ -40,6 +51,7 @@ class ANTISWAY_API TdeBuffer {
     history_ = 0;
     gap_ = gap_prev_ = 1;
     force_prev_ = Vec2::Zero();  // F_{-1} = 0
+    drive_end_ = drive_mean_ = Vec2::Zero();  // the drive idle before the first command
     t_prev_ = std::numeric_limits<double>::quiet_NaN();
   }
   bool primed() const noexcept { return primed_; }
@@ -57,16 +69,39 @@ class ANTISWAY_API TdeBuffer {
   // `report_weight` towards the drive's report m.applied_force (the mean force it applied over
   // the last period) where it is given, F_{k-1} where it is NaN (docs/controllers.md, "TDE on the
   // applied force").
+  //
+  // With a drive model (set_drive): F_{k-1} + (report - predicted), the command corrected by
+  // what the drive applied beyond or short of what the model of the drive predicted from the
+  // commands. A drive that behaves as modelled gives F_{k-1} (the paper's F_{k-1}: the force in
+  // flight through the lag is delivered later, so the TDE integrates through it); a shortfall
+  // the model does not know (a limit, a weaker drive) is taken off at once.
   Vec2 acting_force(const Measurement& m) const noexcept {
     Vec2 f;
     for (int i = 0; i < 2; ++i) {
       const double report = m.applied_force[i];
-      f[i] = report == report ? force_prev_[i] + report_weight_[i] * (report - force_prev_[i]) : force_prev_[i];
+      if (!(report == report)) f[i] = force_prev_[i];
+      else if (drive_set_) f[i] = force_prev_[i] + (report - drive_mean_[i]);
+      else f[i] = force_prev_[i] + report_weight_[i] * (report - force_prev_[i]);
     }
     return f;
   }
   void set_report_weight(const Vec2& w) noexcept { report_weight_ = w; }
   const Vec2& report_weight() const noexcept { return report_weight_; }
+
+  // The drive the law commands (rate limit and lag per axis; the force limit is the guard's):
+  // from now on the buffer predicts the force the drive applies from the committed commands,
+  // corrects the prediction with the drive's report, and admissible() keeps a command within
+  // drive_band() of the drive's force.
+  void set_drive(const Vec2& rate_limit, const Vec2& lag) noexcept {
+    drive_rate_ = rate_limit;
+    drive_lag_ = lag;
+    drive_set_ = true;
+  }
+  // The drive's force at the sample m as the model predicts it, corrected by m's report.
+  Vec2 drive_force(const Measurement& m) const noexcept;
+  // `force` clamped per axis to drive_force(m) +- drive_band (unchanged without a drive model
+  // or a rate limit).
+  Vec2 admissible(const Measurement& m, const Vec2& force) const noexcept;
 
   // Records the accepted sample m, taken at `time` (NaN if unknown), and the force applied
   // from it on.
@@ -79,6 +114,7 @@ class ANTISWAY_API TdeBuffer {
   // A rejected sample: the held force keeps acting, the history ages by one period.
   void skip() noexcept {
     if (gap_ < kMaxGap) ++gap_;  // capped: a latched fault may skip forever without overflow
+    advance_drive(force_prev_);  // the drive is given the held force
   }
 
   double period() const noexcept { return period_; }
@@ -95,6 +131,13 @@ class ANTISWAY_API TdeBuffer {
   Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();
   Vec2 force_prev_ = Vec2::Zero();
   Vec2 report_weight_ = Vec2::Ones();
+  void advance_drive(const Vec2& command) noexcept;
+  bool drive_set_ = false;
+  Vec2 drive_rate_ = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 drive_lag_ = Vec2::Zero();
+  // The model's drive force at the last committed sample's end of period, and its mean over
+  // that period (the prediction of the next report).
+  Vec2 drive_end_ = Vec2::Zero(), drive_mean_ = Vec2::Zero();
   double t_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 
