@@ -25,7 +25,8 @@ from antisway._core import (
 __all__ = ["DESIGNED_FIELDS", "ESTIMATOR_NOISE_FIELDS", "design", "design_rules", "designed_gains",
            "designed_noise", "format_design"]
 
-#: The fields each family's design sets, beside ``limit.max_force`` (the drive's limit, when it has one).
+#: The fields each family's design sets, beside ``limit.max_force``, ``limit.rate_limit`` and
+#: ``limit.lag`` (the drive's, where it has them).
 DESIGNED_FIELDS: Dict[str, Tuple[str, ...]] = {
     "asmc_tde": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
     "smc_sac": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
@@ -80,7 +81,9 @@ def design(nominal: CraneParams, T: float = 0.002, actuator: Optional[ActuatorCo
     T : float, optional
         Control period [s].
     actuator : ActuatorConfig, optional
-        The drive; its ``max_force`` becomes every controller's force limit.
+        The drive; its ``max_force`` becomes every controller's force limit (and, in
+        :func:`designed_gains`, its ``rate_limit`` and ``lag`` the drive the controllers model,
+        ``limit.rate_limit`` and ``limit.lag``: docs/controllers.md, "TDE on the applied force").
 
     Returns
     -------
