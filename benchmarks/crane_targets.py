@@ -54,11 +54,16 @@ def scenario_of(crane: str):
     if crane not in UNNAMED:
         return crane_scenario(crane)
     plant, goal, v, a, j, duration = UNNAMED[crane]
-    return antisway.Scenario(name=crane, plant=plant, nominal=plant, q0=np.zeros(6), qd0=np.zeros(6),
-                             start=np.zeros(2), moves=(antisway.Move(at=0.0, goal=list(goal), duration=[math.nan, math.nan]),),
-                             disturbance=antisway.Disturbance.none(), duration=duration,
-                             reference_limits=antisway.ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a],
-                                                                       max_jerk=[j, j]))
+    common = dict(name=crane, plant=plant, nominal=plant,
+                  moves=(antisway.Move(at=0.0, goal=list(goal), duration=[math.nan, math.nan]),),
+                  disturbance=antisway.Disturbance.none(), duration=duration,
+                  reference_limits=antisway.ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a],
+                                                            max_jerk=[j, j]))
+    try:  # the Scenario whose initial state defaults to rest and whose start is reference_start
+        sc = antisway.Scenario(reference_start=np.zeros(2), **common)
+    except (TypeError, ValueError):  # the one before: q0, qd0 and start given
+        sc = antisway.Scenario(q0=np.zeros(6), qd0=np.zeros(6), start=np.zeros(2), **common)
+    return sc
 
 
 def chain(scenario, name: str):

@@ -580,8 +580,8 @@ TEST(SlidingMode, DriveSwitchingLayerFollowsTheRateLimit) {
   EXPECT_EQ(switching_term(Vec2(1.0, 1.0), law.kind, law.boundary_layer), Vec2(0.75, 0.0));
 }
 
-// The paper's Scenario 1 (exact state) on the industrial drive (20 ms lag and 2,000 N/s): SMC-SAC
-// (model) diverged on it; told its drive, it completes.
+// Scenario 1's initial swing and disturbance (exact state, no move) on the industrial drive (20 ms
+// lag and 2,000 N/s): SMC-SAC (model) diverges on it; told its drive, it completes.
 TEST(SlidingMode, SmcSacModelKnowingItsDriveSurvivesTheIndustrialDrive) {
   for (const bool told : {false, true}) {
     SlidingModeConfig c = smc_sac_defaults();
@@ -590,8 +590,7 @@ TEST(SlidingMode, SmcSacModelKnowingItsDriveSurvivesTheIndustrialDrive) {
       c.limit.lag = Vec2::Constant(0.02);
     }
     SmcSac law(SmcSacReading::kModel, c);
-    SimulationConfig cfg;
-    cfg.moves = {paper_move()};
+    SimulationConfig cfg;  // no move: the initial swing damped at the start
     cfg.duration = 6.0;
     cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
     cfg.disturbance = Disturbance::paper_harmonic();
