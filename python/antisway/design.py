@@ -25,7 +25,8 @@ from antisway._core import (
 __all__ = ["DESIGNED_FIELDS", "ESTIMATOR_NOISE_FIELDS", "design", "design_rules", "designed_gains",
            "designed_noise", "format_design"]
 
-#: The fields each family's design sets, beside ``limit.max_force`` (the drive's limit, when it has one).
+#: The fields each family's design sets, beside ``limit.max_force``, ``limit.rate_limit`` and
+#: ``limit.lag`` (the drive's, where it has them).
 DESIGNED_FIELDS: Dict[str, Tuple[str, ...]] = {
     "asmc_tde": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
     "smc_sac": ("Gamma", "M_const", "Lambda", "K", "boundary_layer"),
@@ -55,6 +56,21 @@ def _max_force(actuator: Optional[ActuatorConfig]) -> Optional[List[float]]:
     return None if all(math.isinf(x) for x in f) else f
 
 
+def _drive_model(actuator: Optional[ActuatorConfig]) -> Dict[str, List[float]]:
+    """The drive's rate limit and lag as the controllers model them (``ActuatorLimit``), where
+    the drive has them."""
+    if actuator is None:
+        return {}
+    out: Dict[str, List[float]] = {}
+    rate = [float(x) for x in actuator.rate_limit]
+    lag = [float(x) for x in actuator.lag]
+    if not all(math.isinf(x) for x in rate):
+        out["rate_limit"] = rate
+    if any(x > 0.0 for x in lag):
+        out["lag"] = lag
+    return out
+
+
 def design(nominal: CraneParams, T: float = 0.002, actuator: Optional[ActuatorConfig] = None) -> ControllerDesign:
     """The C++ design for a nominal crane, period and drive.
 
@@ -65,7 +81,9 @@ def design(nominal: CraneParams, T: float = 0.002, actuator: Optional[ActuatorCo
     T : float, optional
         Control period [s].
     actuator : ActuatorConfig, optional
-        The drive; its ``max_force`` becomes every controller's force limit.
+        The drive; its ``max_force`` becomes every controller's force limit (and, in
+        :func:`designed_gains`, its ``rate_limit`` and ``lag`` the drive the controllers model,
+        ``limit.rate_limit`` and ``limit.lag``: docs/controllers.md, "TDE on the applied force").
 
     Returns
     -------
@@ -100,8 +118,9 @@ def designed_gains(nominal: CraneParams, T: float = 0.002,
             if k in _ONLY_WHEN_CHANGED and v == _plain(getattr(default, k)):
                 continue
             table[k] = v
-        if limit is not None:
-            table["limit"] = {"max_force": list(limit)}
+        drive = _drive_model(actuator)
+        if limit is not None or drive:
+            table["limit"] = ({} if limit is None else {"max_force": list(limit)}) | drive
         out[fam] = table
     return out
 
