@@ -25,6 +25,10 @@ struct ANTISWAY_API Measurement {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();
   Vec2 applied_force = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  // Hook rope length l1 and its rate from the hoist encoder [m, m/s]; NaN on a crane without a
+  // hoist (the laws then take the nominal l1 and a zero rate).
+  double rope_length = std::numeric_limits<double>::quiet_NaN();
+  double rope_rate = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Result of one update(). Ordered by severity.
