@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "antisway/config_tree.hpp"
+#include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/hoist_reference.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_dynamics.hpp"
@@ -167,11 +169,6 @@ ConfigError
 )doc";
 
 void bind_hoist_configs(py::module_& m) {
-  bind_fields<HoistParams>(m, {[] { return HoistParams{}; },
-                               "With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).\n"
-                               "The defaults are assumptions for the lab crane of Table 1."});
-  bind_fields<HoistDriveConfig>(m, {[] { return HoistDriveConfig{}; },
-                                    "The defaults are the ideal drive without a brake (docs/hoisting.md)."});
   m.def("hoist_drive_preset", &hoist_drive_preset, py::arg("name"), kPresetDoc);
   m.def("crane_hoist_drive_preset", [](const std::string& name, const py::object& crane, const py::object& hoist) {
     const CraneParams& p = py_convert::instance_arg<CraneParams>(crane, "crane_hoist_drive_preset: crane", "a CraneParams");
@@ -350,6 +347,22 @@ void bind_hoist_reference(py::module_& m) {
 }
 
 }  // namespace
+
+// The hoist's records, before SimulationConfig (whose child `hoist` they are).
+void bind_hoist_records(py::module_& m) {
+  bind_fields<HoistParams>(m, {[] { return HoistParams{}; },
+                               "With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).\n"
+                               "The defaults are assumptions for the lab crane of Table 1."});
+  bind_fields<HoistDriveConfig>(m, {[] { return HoistDriveConfig{}; },
+                                    "The defaults are the ideal drive without a brake (docs/hoisting.md)."});
+  bind_fields<HoistLoopConfig>(m, {[] { return HoistLoopConfig{}; },
+                                   "Force mode: a PID on the rope length with the load's weight and the reference\n"
+                                   "acceleration fed forward; speed mode: the reference rate plus a proportional\n"
+                                   "correction (docs/hoisting.md)."});
+  bind_fields<SimulationHoist>(m, {[] { return SimulationHoist{}; },
+                                   "A run hoists when enabled or when a move carries a rope_length; the rope starts\n"
+                                   "at rest at plant.l1 (docs/hoisting.md)."});
+}
 
 void bind_hoist(py::module_& m) {
   bind_hoist_configs(m);

@@ -48,13 +48,15 @@ py::array_t<T> new_array(std::int64_t rows, int cols) {
   return py::array_t<T>({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
 }
 
-// One numpy array per signal of the log table (the sensing group only when `sensing`), into
-// `arrays` by the signal's name, and the view the loop writes through.
-LogView allocate_log(std::int64_t n, bool sensing, py::dict& arrays) {
+// One numpy array per signal of the log table (the sensing group only when `sensing`, the hoist
+// group only when `hoisting`), into `arrays` by the signal's name, and the view the loop writes
+// through.
+LogView allocate_log(std::int64_t n, bool sensing, bool hoisting, py::dict& arrays) {
   LogView v;
   v.capacity = n;
-#define ANTISWAY_LOG_ALLOCATE(name, type, width, group, ...)      \
-  if (LogGroup::group == LogGroup::kAlways || sensing) {          \
+#define ANTISWAY_LOG_ALLOCATE(name, type, width, group, ...)                                  \
+  if (LogGroup::group == LogGroup::kAlways || (LogGroup::group == LogGroup::kSensing && sensing) || \
+      (LogGroup::group == LogGroup::kHoist && hoisting)) {                                     \
     auto a = new_array<type>(n, width);                           \
     v.name = a.mutable_data();                                    \
     arrays[#name] = std::move(a);                                 \
@@ -86,7 +88,7 @@ py::list log_signals() {
     d["name"] = s.name;
     d["width"] = s.width;
     d["dtype"] = s.byte ? py::dtype::of<std::uint8_t>().attr("str") : py::dtype::of<double>().attr("str");
-    d["group"] = s.group == LogGroup::kAlways ? "always" : "sensing";
+    d["group"] = s.group == LogGroup::kAlways ? "always" : s.group == LogGroup::kSensing ? "sensing" : "hoist";
     d["unit"] = s.unit;
     d["columns"] = s.columns;
     d["doc"] = s.doc;
@@ -155,7 +157,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   // The sensing signals only when there is sensing to log (the ideal chain would copy q, qd, force).
   const bool sensing = cfg.estimated() || !cfg.actuator.ideal();
   py::dict arrays;
-  const LogView v = allocate_log(n, sensing, arrays);
+  const LogView v = allocate_log(n, sensing, cfg.hoists(), arrays);
   throw_if(check_simulation(cfg, *controller, v, false));
 
   SimulationSummary sum;
@@ -186,8 +188,8 @@ Returns
 -------
 list of dict
     One dict per signal: name (its key in _simulate's arrays), width (values per row),
-    dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
-    with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+    dtype (numpy dtype string, '<f8' or '|u1'), group ('always'; 'sensing': logged only
+    with a sensing chain; 'hoist': only by a run with a hoist), unit, columns (the to_pandas() column pattern: '{c}' the
     coordinate, '{i}' the 1-based index; empty: not a column) and doc.
 )doc";
 
@@ -218,7 +220,8 @@ dict
         One entry per signal of log_signals(), by its name: one row per control sample k,
         shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
         only when the sensing is not ideal (config.estimator.kind not 'truth', or
-        config.actuator not ideal).
+        config.actuator not ideal), those of group 'hoist' only when the run hoists
+        (config.hoists()).
     summary : SimulationSummary
         How the run ended: samples written, status, reason, the fault and limit counts, period.
 

@@ -48,6 +48,9 @@ estimator_coasting, estimator_faults : int
     Rows whose EstimatorStatus was COASTING, FAULT.
 actuator_limited : int
     RK4 steps in which a drive limit (force, rate, speed) acted.
+hoist_moves_refused, hoist_limited, brake_slips : int
+    A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
+    RK4 steps in which the brake slipped.
 period : float
     The control period T of the run [s].
 )doc";
@@ -61,6 +64,9 @@ constexpr std::pair<const char*, Count> kCounts[] = {
     {"estimator_faults", &SimulationSummary::estimator_faults}, {"actuator_limited", &SimulationSummary::actuator_limited},
     {"holding_samples", &SimulationSummary::holding_samples},
     {"fault_latched_samples", &SimulationSummary::fault_latched_samples},
+    {"hoist_moves_refused", &SimulationSummary::hoist_moves_refused},
+    {"hoist_limited", &SimulationSummary::hoist_limited},
+    {"brake_slips", &SimulationSummary::brake_slips},
 };
 constexpr const char* kCountDocs[] = {
     "Rows whose controller status was neither OK nor SATURATED.", "Rows whose force was clipped.",
@@ -69,6 +75,9 @@ constexpr const char* kCountDocs[] = {
     "Rows whose EstimatorStatus was FAULT.", "RK4 steps in which a drive limit (force, rate, speed) acted.",
     "Of the faulty rows, those whose controller status was HOLDING_FORCE.",
     "Of the faulty rows, those whose controller status was FAULT.",
+    "Rope-length goals the hoist reference refused (they would leave the rope range).",
+    "RK4 steps in which a hoist drive limit (force, rate, speed) acted.",
+    "RK4 steps in which the hoist's brake slipped.",
 };
 
 std::vector<ValueField> summary_fields() {

@@ -26,6 +26,7 @@ void bind_simulation(py::module_& m);
 void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
+void bind_hoist_records(py::module_& m);
 
 namespace {
 
@@ -119,6 +120,8 @@ dict
         Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
     sensing_log_bytes_per_sample : int
         Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
+    hoist_log_bytes_per_sample : int
+        Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample).
     max_log_bytes : int
         The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
         the runs of one ``antisway run`` together.
@@ -139,6 +142,7 @@ py::dict shared_limits() {
   d["max_table_rows"] = kMaxTableRows;
   d["log_bytes_per_sample"] = kLogBytesPerSample;
   d["sensing_log_bytes_per_sample"] = kSensingLogBytesPerSample;
+  d["hoist_log_bytes_per_sample"] = kHoistLogBytesPerSample;
   d["max_log_bytes"] = kMaxLogBytes;
   d["max_plant_steps"] = kMaxPlantSteps;
   d["max_plant_step"] = kMaxPlantStep;
@@ -164,6 +168,7 @@ PYBIND11_MODULE(_core, m) {
   bind_control(m);
   bind_lqr(m);
   bind_sensing(m);
+  bind_hoist_records(m);
   bind_simulation(m);
   bind_summary(m);
   bind_design(m);

@@ -18,7 +18,7 @@ import numpy as np
 from antisway import _core
 from antisway.io import PathLike, atomic_writer
 
-__all__ = ["FORMAT", "FORMAT_VERSION", "LOG_SIGNALS", "MAX_ARRAY_BYTES", "MAX_RESULT_FILE_BYTES", "SENSING_SIGNALS", "SIGNALS",
+__all__ = ["FORMAT", "FORMAT_VERSION", "HOIST_SIGNALS", "LOG_SIGNALS", "MAX_ARRAY_BYTES", "MAX_RESULT_FILE_BYTES", "SENSING_SIGNALS", "SIGNALS",
            "ResultFileError", "read_result_file", "write_result_file"]
 
 #: What ``meta["format"]`` says of an antisway result.
@@ -78,6 +78,9 @@ SIGNALS: Dict[str, Tuple[int, str]] = {s["name"]: (s["width"], s["dtype"]) for s
                                        if s["group"] == "always"}
 SENSING_SIGNALS: Dict[str, Tuple[int, str]] = {s["name"]: (s["width"], s["dtype"]) for s in LOG_SIGNALS
                                                if s["group"] == "sensing"}
+#: The hoist's signals: logged only by a run with a hoist (a move with a rope_length, or hoist.enabled).
+HOIST_SIGNALS: Dict[str, Tuple[int, str]] = {s["name"]: (s["width"], s["dtype"]) for s in LOG_SIGNALS
+                                             if s["group"] == "hoist"}
 _LIMITS = _core.limits()
 #: Most bytes of the signals of one result: a run's log never exceeds the simulator's budget.
 MAX_ARRAY_BYTES = int(_LIMITS["max_log_bytes"])
@@ -123,9 +126,9 @@ def _read_text(path: str, zf: zipfile.ZipFile, info: zipfile.ZipInfo) -> str:
 
 
 def _check_signal(path: str, name: str, shape: Tuple[int, ...], dtype: np.dtype, samples: int) -> None:
-    spec = SIGNALS.get(name) or SENSING_SIGNALS.get(name)
+    spec = SIGNALS.get(name) or SENSING_SIGNALS.get(name) or HOIST_SIGNALS.get(name)
     if spec is None:
-        raise _bad(path, f"unknown signal {name!r} (known: {', '.join([*SIGNALS, *SENSING_SIGNALS])})")
+        raise _bad(path, f"unknown signal {name!r} (known: {', '.join([*SIGNALS, *SENSING_SIGNALS, *HOIST_SIGNALS])})")
     cols, want = spec
     expect = (samples,) if cols == 1 else (samples, cols)
     if tuple(shape) != expect or dtype != np.dtype(want):
@@ -160,10 +163,11 @@ def _check_meta(path: str, meta: Any) -> int:
 
 
 def _check_complete(path: str, got: set) -> None:
-    """Every signal of a run is there, and the sensing ones all or none."""
+    """Every signal of a run is there, and the sensing ones and the hoist's each all or none."""
     lost = [k for k in SIGNALS if k not in got]
-    if any(k in got for k in SENSING_SIGNALS):
-        lost += [k for k in SENSING_SIGNALS if k not in got]
+    for group in (SENSING_SIGNALS, HOIST_SIGNALS):
+        if any(k in got for k in group):
+            lost += [k for k in group if k not in got]
     if lost:
         raise _bad(path, f"signal(s) {', '.join(lost)} missing")
 

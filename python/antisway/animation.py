@@ -3,7 +3,8 @@
 One row per controller, each with a 3D view and a top view side by side: the trolley on its
 rails, the hook cable and the rigging, hook and payload, the final goal, the reference
 trolley position of the cycle and a trail of the payload; a time stamp above. The geometry is
-the kinematics of docs/model.md with the true plant's cable lengths, at true scale unless
+the kinematics of docs/model.md with the true plant's cable lengths (with a hoist the logged
+rope length, so the hook rope visibly pays out and hauls in), at true scale unless
 ``swing_scale`` magnifies the angles (then the title says so).
 
 Rendering is headless (Agg) and blitted: the axes are drawn once, each frame redraws only the
@@ -78,6 +79,14 @@ def _pillow() -> Any:
     return Image
 
 
+def _rope_lengths(r: Run) -> Any:
+    """The hook rope length per sample, shape (n, 1), of a run with a hoist (the rope is drawn
+    as it pays out or hauls in); the constant plant.l1 otherwise."""
+    if getattr(r, "hoisting", False):
+        return np.asarray(r.rope_length, dtype=float)[:, None]  # type: ignore[attr-defined]
+    return r.scenario.plant.l1
+
+
 class _Scene:
     """The figure and its moving artists for a set of runs."""
 
@@ -94,7 +103,7 @@ class _Scene:
         for _, r in self.runs:
             q = np.array(r.q, dtype=float)
             q[:, 2:] *= swing_scale
-            self.points.append(crane_points(q, r.scenario.plant.l1, r.scenario.plant.l2))
+            self.points.append(crane_points(q, _rope_lengths(r), r.scenario.plant.l2))
         lo, hi, depth = self._extent()
         head = _ROW_IN * n / (_ROW_IN * n + _TOP_IN)
         scale = "" if swing_scale == 1.0 else f", angles x{swing_scale:g}"

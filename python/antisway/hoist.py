@@ -21,11 +21,17 @@ and :class:`HoistDrive`, the drive itself, stepped once per RK4 step of the plan
 The rope-length reference: :class:`HoistReference` plans the hoist's motion (a quintic to a goal
 length at rest within :class:`HoistLimits`, or a jog), independent of the trolley's
 :class:`~antisway.OnlineReference`; :func:`profile` samples it over an array of times.
+
+In the simulator: a run hoists when a move carries a ``rope_length`` (or its
+:class:`SimulationHoist` is ``enabled``): the 7-DOF plant, the rope-length reference planned from
+the moves within ``max_hoist_velocity`` / ``max_hoist_acceleration`` of the reference limits,
+the hoist position loop (:class:`HoistLoopConfig`) into the hoist drive, the hoist encoder in
+the sensor chain. :func:`simulate` runs a scenario with a given hoist.
 """
 
 from __future__ import annotations
 
-from typing import List, Optional
+from typing import TYPE_CHECKING, List, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -39,7 +45,9 @@ from antisway._core import (
     HoistParams,
     HoistReference,
     HoistReferenceResult,
+    HoistLoopConfig,
     HoistSample,
+    SimulationHoist,
     crane_hoist_drive_preset,
     hoist_coriolis,
     hoist_drive_preset,
@@ -51,6 +59,10 @@ from antisway._core import (
     hoist_total_energy,
 )
 
+if TYPE_CHECKING:  # pragma: no cover - import cycle at run time
+    from antisway.result import SimulationResult
+    from antisway.scenario import Scenario
+
 __all__ = [
     "BrakeState",
     "HoistDrive",
@@ -58,8 +70,10 @@ __all__ = [
     "HoistLimits",
     "HoistParams",
     "HoistReference",
+    "HoistLoopConfig",
     "HoistReferenceResult",
     "HoistSample",
+    "SimulationHoist",
     "coriolis",
     "crane_drive_preset",
     "drive_preset",
@@ -69,6 +83,7 @@ __all__ = [
     "mass_matrix",
     "profile",
     "resistance",
+    "simulate",
     "total_energy",
 ]
 
@@ -277,3 +292,33 @@ def profile(reference: HoistReference, times: ArrayLike) -> np.ndarray:
         r = reference.sample(float(tk))
         out[k] = (r.length, r.rate, r.acc)
     return out
+
+
+def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[SimulationHoist] = None) -> "SimulationResult":
+    """Run a scenario with the hoist ``hoist`` (its parameters, drive and loop).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario; its moves may carry a ``rope_length``.
+    controller : str, optional
+        A controller name (:data:`antisway.controllers.CONTROLLER_NAMES`).
+    hoist : SimulationHoist, optional
+        Replaces the scenario's hoist (default: the scenario's own).
+
+    Returns
+    -------
+    SimulationResult
+        The run; its rope length, rope-length reference and hoist force are logged when it
+        hoists (:attr:`~antisway.result.SimulationResult.hoisting`).
+    """
+    from antisway import _core
+    from antisway.controllers import make_controller
+    from antisway.result import SimulationResult
+
+    cfg = scenario.simulation_config()
+    if hoist is not None:
+        cfg = cfg.replace(hoist=hoist)
+    ctrl = make_controller(controller, scenario)
+    log = _core._simulate(cfg, ctrl, period=scenario.T)
+    return SimulationResult(scenario, controller, ctrl, log)

@@ -47,6 +47,7 @@ __all__ = [
     "RESIDUAL_WINDOW_S",
     "SETTLE_BAND_M",
     "ConvergenceThresholds",
+    "HoistTrace",
     "Metrics",
     "StabilityCondition",
     "compute_metrics",
@@ -287,11 +288,15 @@ def max_force_step(force: np.ndarray) -> np.ndarray:
 
 
 def _goal_distance(payload_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Horizontal distance (payload (n, 2), goal (2,)), or in 3D (payload (n, 3), goal (3,))."""
     p = np.asarray(payload_xy, dtype=float)
     g = np.asarray(goal, dtype=float)
-    if p.ndim != 2 or p.shape[1] != 2 or g.shape != (2,):
-        raise ValueError(f"payload_xy must have shape (n, 2) and goal (2,), got {p.shape} and {g.shape}")
-    return np.hypot(p[:, 0] - g[0], p[:, 1] - g[1])
+    if p.ndim != 2 or p.shape[1] not in (2, 3) or g.shape != (p.shape[1],):
+        raise ValueError(f"payload_xy must have shape (n, 2) and goal (2,), or (n, 3) and (3,) in 3D, got {p.shape} "
+                         f"and {g.shape}")
+    if p.shape[1] == 2:
+        return np.hypot(p[:, 0] - g[0], p[:, 1] - g[1])
+    return np.sqrt(np.sum((p - g) ** 2, axis=1))
 
 
 def payload_position_error(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray,
@@ -418,10 +423,16 @@ class Metrics:
         ``max_k |F_k - F_{k-1}|`` per axis [N].
     payload_position_error_m : float
         Largest horizontal distance of the payload from the goal over the last
-        ``residual_window_s`` [m] (NaN when the payload's position was not given).
+        ``residual_window_s`` [m] (NaN when the payload's position was not given); in 3D for
+        a run with a hoist (the goal then hangs at the final rope length below it).
     settle_time_s : float
         From the reference's arrival at the goal until the payload stays within
-        ``settle_band_m`` of it [s] (NaN when it does not, or the position was not given).
+        ``settle_band_m`` of it [s] (NaN when it does not, or the position was not given);
+        in 3D for a run with a hoist.
+    rope_length_error_m : float
+        A run with a hoist: ``|l1 - l1_goal|`` at the last sample [m] (NaN without a hoist).
+    hoist_force_peak_N : float
+        A run with a hoist: the largest ``|F_h|`` of the hoist over the run [N] (NaN without).
     converged_error_m, residual_window_s, settle_band_m : float
         The thresholds used.
     t_start, t_end : float
@@ -449,6 +460,8 @@ class Metrics:
     max_force_step_N: Tuple[float, float] = (math.nan, math.nan)
     payload_position_error_m: float = math.nan
     settle_time_s: float = math.nan
+    rope_length_error_m: float = math.nan
+    hoist_force_peak_N: float = math.nan
     converged_error_m: float = CONVERGED_ERROR_M
     residual_window_s: float = RESIDUAL_WINDOW_S
     settle_band_m: float = SETTLE_BAND_M
@@ -474,6 +487,8 @@ class Metrics:
         "payload_position_error_m",
         "settle_time_s",
     )
+    #: Keys a run with a hoist adds to its ``metrics.json`` entry.
+    HOIST_JSON_KEYS = ("rope_length_error_m", "hoist_force_peak_N")
 
     def to_json_dict(self) -> Dict[str, Any]:
         """The ``metrics.json`` entry of one controller (plain floats and lists).
@@ -481,10 +496,11 @@ class Metrics:
         Returns
         -------
         dict
-            Exactly the keys of ``Metrics.JSON_KEYS``.
+            The keys of ``Metrics.JSON_KEYS``, and ``HOIST_JSON_KEYS`` for a run with a hoist.
         """
         d = self.to_dict()
-        return {k: d[k] for k in self.JSON_KEYS}
+        keys = self.JSON_KEYS + (self.HOIST_JSON_KEYS if math.isfinite(self.rope_length_error_m) else ())
+        return {k: d[k] for k in keys}
 
     def to_dict(self) -> Dict[str, Any]:
         """Every field as plain floats, lists and dicts.
@@ -583,6 +599,7 @@ def compute_metrics(
     payload_xy: Optional[np.ndarray] = None,
     goal: Optional[np.ndarray] = None,
     arrival_time: float = 0.0,
+    hoist: Optional["HoistTrace"] = None,
 ) -> Metrics:
     """All metrics of one run from its logged signals.
 
@@ -598,13 +615,16 @@ def compute_metrics(
         Applied force ``[Fx, Fy]``.
     thresholds : ConvergenceThresholds, optional
         Residual window, convergence threshold and settle band (defaults: 5 s, 1 mm, 0.05 m).
-    payload_xy : numpy.ndarray, shape (n, 2), optional
-        The payload's horizontal position [m]; with ``goal`` it gives
-        ``payload_position_error_m`` and ``settle_time_s`` (NaN without).
-    goal : numpy.ndarray, shape (2,), optional
-        Where the reference ends [m].
+    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3), optional
+        The payload's horizontal position [m], or its 3D position (a run with a hoist); with
+        ``goal`` it gives ``payload_position_error_m`` and ``settle_time_s`` (NaN without).
+    goal : numpy.ndarray, shape (2,) or (3,), optional
+        Where the reference ends [m] (in 3D: where the payload hangs at the final rope length).
     arrival_time : float, optional
         When the reference arrives at ``goal`` [s] (the settle time's start).
+    hoist : HoistTrace, optional
+        A run with a hoist: its rope length, the rope-length goal and the hoist force; gives
+        ``rope_length_error_m`` and ``hoist_force_peak_N`` (NaN without).
 
     Returns
     -------
@@ -630,9 +650,42 @@ def compute_metrics(
         residual_hook_swing_rad=float(np.max(np.abs(hook[win]))), residual_force_rms_N=_pair(rrms),
         convergence_time_s=(conv[0], conv[1]), max_force_step_N=_pair(max_force_step(force)),
         **_goal_measures(t, payload_xy, goal, arrival_time, th),
+        **_hoist_measures(hoist),
         converged_error_m=th.converged_error, residual_window_s=th.residual_window, settle_band_m=th.settle_band,
         t_start=float(t[0]), t_end=float(t[-1]),
     )
+
+
+@dataclass(frozen=True)
+class HoistTrace:
+    """What the hoist metrics read of a run with a hoist.
+
+    Parameters
+    ----------
+    rope_length : numpy.ndarray, shape (n,)
+        The true hook rope length [m].
+    rope_goal : float
+        The rope length the last move asked for [m].
+    hoist_force : numpy.ndarray, shape (n,)
+        The hoist force ``F_h`` [N].
+    """
+
+    rope_length: np.ndarray
+    rope_goal: float
+    hoist_force: np.ndarray
+
+
+def _hoist_measures(hoist: Optional[HoistTrace]) -> Dict[str, float]:
+    """``rope_length_error_m`` and ``hoist_force_peak_N`` of :class:`Metrics` (NaN without a hoist)."""
+    if hoist is None:
+        return {"rope_length_error_m": math.nan, "hoist_force_peak_N": math.nan}
+    rope = np.asarray(hoist.rope_length, dtype=float)
+    force = np.asarray(hoist.hoist_force, dtype=float)
+    if rope.ndim != 1 or rope.size == 0 or force.shape != rope.shape:
+        raise ValueError(f"HoistTrace: rope_length and hoist_force must have the same shape (n,), n >= 1, got "
+                         f"{rope.shape} and {force.shape}")
+    return {"rope_length_error_m": float(abs(rope[-1] - hoist.rope_goal)),
+            "hoist_force_peak_N": float(np.max(np.abs(force)))}
 
 
 def _goal_measures(t: np.ndarray, payload_xy: Optional[np.ndarray], goal: Optional[np.ndarray], arrival_time: float,

@@ -16,6 +16,9 @@ name                      content                                    paper
 ``path``                  payload path seen from above, and its      (none)
                           offset from the trolley
 ``spectrum``              amplitude spectra of Fx, Fy (chattering)   (none)
+``hoist``                 rope length and its reference, payload     (none: docs/hoisting.md)
+                          swing, payload distance from its goal
+                          (3D); a run with a hoist
 ========================  =========================================  ===================
 """
 
@@ -79,7 +82,7 @@ class Run(Protocol):
 
 
 #: Figure names in the order of the paper.
-FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing", "path", "spectrum")
+FIGURES = ("positions", "hook", "payload", "force", "disturbance", "swing", "path", "spectrum", "hoist")
 #: Paper figure numbers per scenario preset.
 PAPER_FIGURES: Dict[str, Dict[str, int]] = {
     "scenario1": {"positions": 3, "hook": 4, "payload": 5, "force": 6},
@@ -147,8 +150,8 @@ def plot_results(results: Mapping[str, Run], which: Optional[Sequence[str]] = No
         Runs by controller name, all of the same scenario.
     which : sequence of str, optional
         Figure names (see ``FIGURES``); default: positions, hook, payload, force, and
-        disturbance when the scenario's disturbance is white noise (``swing``, ``path`` and
-        ``spectrum`` on request).
+        disturbance when the scenario's disturbance is white noise, hoist when the run has a
+        hoist (``swing``, ``path`` and ``spectrum`` on request).
 
     Returns
     -------
@@ -162,8 +165,9 @@ def plot_results(results: Mapping[str, Run], which: Optional[Sequence[str]] = No
     sc = first.scenario.name
     if which is None:
         which = [f for f in FIGURES
-                 if f not in ("disturbance", "swing", "path", "spectrum") or
-                 (f == "disturbance" and first.scenario.disturbance.kind == "white_noise")]
+                 if f not in ("disturbance", "swing", "path", "spectrum", "hoist") or
+                 (f == "disturbance" and first.scenario.disturbance.kind == "white_noise") or
+                 (f == "hoist" and bool(getattr(first, "hoisting", False)))]
     unknown = [w for w in which if w not in FIGURES]
     if unknown:
         raise ValueError(f"unknown figure {unknown[0]!r} (known: {', '.join(FIGURES)})")
@@ -389,8 +393,33 @@ def _spectrum(results: Mapping[str, Run], sc: str) -> "Figure":
     return fig
 
 
+def _hoist(results: Mapping[str, Run], sc: str) -> "Figure":
+    # One move with a hoist: the rope length against its reference, the payload's swing (the
+    # larger of |th3|, |th4|) and its distance from where it comes to rest, in 3D.
+    fig = _new_figure(3, 1, f"Rope length, payload swing and payload error, {sc}", 8.0)
+    ax = fig.axes
+    for k, (name, r) in enumerate(results.items()):
+        st = _style(name, k)
+        ax[0].plot(r.time, r.rope_length, **st)  # type: ignore[attr-defined]
+        if k == 0 and getattr(r, "rope_length_reference", None) is not None:
+            ax[0].plot(r.time, r.rope_length_reference, color="0.3", linewidth=0.8, linestyle=":",  # type: ignore[attr-defined]
+                       label="reference")
+        ax[1].plot(r.time, np.max(np.abs(r.q[:, 4:6]), axis=1), **st)
+        ax[2].plot(r.time, np.maximum(r.payload_goal_distance(), 1e-6), **st)  # type: ignore[attr-defined]
+    ax[0].set_ylabel("rope length l1 [m]")
+    ax[1].set_ylabel("payload max(|th3|, |th4|) [rad]")
+    ax[2].set_ylabel("payload to goal, 3D [m]")
+    ax[2].set_yscale("log")
+    for a in ax:
+        a.grid(True, alpha=0.3, which="both")
+    ax[0].legend(loc="best", fontsize="small")
+    ax[-1].set_xlabel("t [s]")
+    _mark_moves(ax, next(iter(results.values())).scenario, labelled=1)
+    return fig
+
+
 _BUILDERS = {"positions": _positions, "hook": _hook, "payload": _payload, "force": _force,
-             "disturbance": _disturbance, "swing": _swing, "path": _path, "spectrum": _spectrum}
+             "disturbance": _disturbance, "swing": _swing, "path": _path, "spectrum": _spectrum, "hoist": _hoist}
 
 
 def save_figure(fig: "Figure", path: PathLike, dpi: int = 110) -> None:

@@ -20,8 +20,8 @@ from antisway.animation import animate_results
 from antisway.controllers import resolve
 from antisway.io import PathLike, atomic_writer
 from antisway.kinematics import crane_points
-from antisway.metrics import (CONVERGED_ERROR_M, RESIDUAL_WINDOW_S, SETTLE_BAND_M, ConvergenceThresholds, Metrics,
-                              StabilityCondition, compute_metrics, stability_condition)
+from antisway.metrics import (CONVERGED_ERROR_M, RESIDUAL_WINDOW_S, SETTLE_BAND_M, ConvergenceThresholds, HoistTrace,
+                              Metrics, StabilityCondition, compute_metrics, stability_condition)
 from antisway.plotting import plot_results
 from antisway.scenario import Scenario
 
@@ -233,6 +233,61 @@ class SimulationResult:
         return self._arrays.get("applied", self._arrays["force"])
 
     @property
+    def hoisting(self) -> bool:
+        """True for a run with a hoist (the rope length a coordinate; its signals logged)."""
+        return "rope_length" in self._arrays
+
+    @property
+    def rope_length(self) -> np.ndarray:
+        """(n,) the true hook rope length ``l1`` [m] (the constant ``plant.l1`` without a hoist)."""
+        if "rope_length" in self._arrays:
+            return self._arrays["rope_length"]
+        return np.full(self.time.shape, float(self.scenario.plant.l1))
+
+    @property
+    def rope_length_reference(self) -> Optional[np.ndarray]:
+        """(n,) the rope-length reference [m]; None without a hoist."""
+        return self._arrays.get("rope_length_ref")
+
+    @property
+    def hoist_force(self) -> Optional[np.ndarray]:
+        """(n,) the hoist force ``F_h`` over the first RK4 step of each period [N]; None without a hoist."""
+        return self._arrays.get("hoist_force")
+
+    @property
+    def rope_goal(self) -> float:
+        """The rope length the run ends at: the last move's ``rope_length``, else ``plant.l1`` [m]."""
+        goal = float(self.scenario.plant.l1)
+        for mv in self.scenario.moves:
+            if not np.isnan(mv.rope_length):
+                goal = float(mv.rope_length)
+        return goal
+
+    def payload_goal_distance(self) -> np.ndarray:
+        """(n,) the payload's distance from where it comes to rest [m]: horizontal from the goal
+        without a hoist, in 3D with one (the goal hanging ``rope_goal + l2`` below it)."""
+        payload, goal = self._payload_and_goal()
+        return np.sqrt(np.sum((payload - goal) ** 2, axis=1))
+
+    def _arrival_time(self) -> float:
+        """When the reference comes to rest: the trolley's arrival, or the hoist's, whichever is later."""
+        arrival = float(self.scenario.arrival_time)
+        if self.hoisting:
+            moving = np.nonzero(self._arrays["rope_rate_ref"] != 0.0)[0]
+            if moving.size:
+                arrival = max(arrival, float(self.time[min(moving[-1] + 1, self.time.size - 1)]))
+        return arrival
+
+    def _payload_and_goal(self) -> Tuple[np.ndarray, np.ndarray]:
+        l2 = float(self.scenario.plant.l2)
+        goal = np.asarray(self.scenario.goal, dtype=float)
+        if not self.hoisting:
+            _, _, payload = crane_points(self.q, self.scenario.plant.l1, l2)
+            return payload[:, :2], goal
+        _, _, payload = crane_points(self.q, self.rope_length[:, None], l2)
+        return payload, np.array([goal[0], goal[1], -(self.rope_goal + l2)])
+
+    @property
     def control_status(self) -> np.ndarray:
         """``ControlStatus`` value of each sample (uint8), shape (n,)."""
         return self._arrays["status"]
@@ -322,7 +377,9 @@ class SimulationResult:
         """Performance indices of the run (see :mod:`antisway.metrics`), with its status.
 
         The payload's position is of the true plant (its rope lengths ``l1``, ``l2``), the goal
-        the scenario's last one, the settle time's start the reference's arrival there.
+        the scenario's last one, the settle time's start the reference's arrival there. With a
+        hoist the payload is placed with the logged rope length and counted in 3D, its goal
+        ``rope_goal + l2`` below the trolley's goal.
 
         Parameters
         ----------
@@ -342,11 +399,11 @@ class SimulationResult:
         """
         key = (residual_window, converged_error, settle_band)
         if key not in self._metrics:
-            _, _, payload = crane_points(self.q, self.scenario.plant.l1, self.scenario.plant.l2)
+            payload, goal = self._payload_and_goal()
+            hoist = HoistTrace(self.rope_length, self.rope_goal, self._arrays["hoist_force"]) if self.hoisting else None
             m = compute_metrics(self.time, self.q, self.reference, self.force,
                                 ConvergenceThresholds(residual_window, converged_error, settle_band),
-                                payload_xy=payload[:, :2], goal=self.scenario.goal,
-                                arrival_time=self.scenario.arrival_time)
+                                payload_xy=payload, goal=goal, arrival_time=self._arrival_time(), hoist=hoist)
             self._metrics[key] = dataclasses.replace(m, status=self.status_name, success=self.success)
         return self._metrics[key]
 

@@ -48,6 +48,8 @@ def log_bytes(scenario: Scenario) -> int:
     per_sample = int(_LIMITS["log_bytes_per_sample"])
     if uses_sensing(scenario):
         per_sample += int(_LIMITS["sensing_log_bytes_per_sample"])
+    if scenario.simulation_config().hoists():
+        per_sample += int(_LIMITS["hoist_log_bytes_per_sample"])
     return int(scenario.samples) * per_sample
 
 

@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "alloc_counter.hpp"
@@ -194,6 +196,33 @@ TEST(HoistDynamics, LosslessFreeMotionConservesEnergy) {
   }
   EXPECT_GT(q[hoist::kL1], 1.0);  // the rope ran out
   EXPECT_LT(worst, 1e-9 * (std::abs(E0) + std::abs(W)));
+}
+
+// forward_dynamics solves by the structure of M (the fixed-length block factorisation and the
+// rope row's Schur complement); forward_dynamics_dense forms M and factors it in general. Same
+// equations: they agree to rounding at random states, forces, disturbances and parameters.
+TEST(HoistDynamics, StructuredSolveMatchesTheGeneralSolve) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> f(-200.0, 200.0), u(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    CraneParams p = test::generic_crane();
+    HoistParams h;
+    if (i % 2) {
+      p.m1 = 0.5 + 20.0 * u(rng), p.m2 = 0.5 + 20.0 * u(rng), p.l2 = 0.1 + 1.4 * u(rng);
+      h.drum_inertia = 50.0 * u(rng), h.f_rh = 10.0 * u(rng), h.d_h = 20.0 * u(rng);
+    }
+    const Vec7 q = random_q(rng), qd = random_qd(rng);
+    const Vec3 F(f(rng), f(rng), -(p.m1 + p.m2) * p.g + f(rng));
+    Vec7 D;
+    for (int j = 0; j < 7; ++j) D[j] = 0.1 * f(rng);
+    Vec7 a, b;
+    ASSERT_EQ(hoist::forward_dynamics(p, h, q, qd, F, D, a), DynamicsStatus::kOk);
+    ASSERT_EQ(hoist::forward_dynamics_dense(p, h, q, qd, F, D, b), DynamicsStatus::kOk);
+    worst = std::max(worst, max_abs(a - b) / (1.0 + max_abs(b)));
+  }
+  std::printf("[ hoist ] structured against general solve: worst %.2e\n", worst);
+  EXPECT_LE(worst, 1e-11);
 }
 
 TEST(HoistDynamics, SingularStatesAreReportedAndLeaveTheOutputUntouched) {

@@ -966,7 +966,7 @@ TEST(ClosedLoopPhases, LogWritesEverySignalOfTheTableIntoItsRowAndCountsTheSampl
   bytes += static_cast<std::int64_t>(sizeof(type)) * width;
   ANTISWAY_LOG_SIGNALS(ANTISWAY_TEST_SIGNAL_BYTES)
 #undef ANTISWAY_TEST_SIGNAL_BYTES
-  EXPECT_EQ(bytes, kLogBytesPerSample + kSensingLogBytesPerSample);
+  EXPECT_EQ(bytes, kLogBytesPerSample + kSensingLogBytesPerSample + kHoistLogBytesPerSample);
 }
 
 TEST(ClosedLoopPhases, AdvancePlantIsSubstepsRk4StepsUnderTheHeldForce) {

@@ -83,7 +83,19 @@ struct Children<SimulationConfig> {
         Child<C, SensorConfig>{"sensors", "what the sensors read of the plant (default: ideal)", &C::sensors},
         Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
                                   &C::estimator},
-        Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator});
+        Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator},
+        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist});
+  }
+};
+
+template <>
+struct Children<SimulationHoist> {
+  static auto list() {
+    using H = SimulationHoist;
+    return std::make_tuple(
+        Child<H, HoistParams>{"params", "drum inertia, friction and the rope-length range", &H::params},
+        Child<H, HoistDriveConfig>{"drive", "what the hoist drive makes of the loop's command (default: ideal)", &H::drive},
+        Child<H, HoistLoopConfig>{"loop", "the hoist position loop", &H::loop});
   }
 };
 

@@ -109,13 +109,17 @@ const FieldTable<ReferenceLimits>& fields<ReferenceLimits>() {
   using L = ReferenceLimits;
   static const FieldTable<ReferenceLimits> table{
       "ReferenceLimits",
-      "Limits of the online reference generator per trolley axis (+inf: unlimited).",
+      "Limits of the online reference generator per trolley axis and of the hoist's rope length (+inf: unlimited).",
       {
           real_field<&L::max_velocity>("max_velocity", "m/s", Range::positive_or_inf(),
                                        "speed limit of derived moves and of a jog"),
           real_field<&L::max_acceleration>("max_acceleration", "m/s^2", Range::positive_or_inf(),
                                            "acceleration limit of derived moves and of a jog"),
           real_field<&L::max_jerk>("max_jerk", "m/s^3", Range::positive_or_inf(), "jerk limit of a jog"),
+          real_field<&L::max_hoist_velocity>("max_hoist_velocity", "m/s", Range::positive_or_inf(),
+                                             "rope speed limit of derived hoist moves and of a hoist jog"),
+          real_field<&L::max_hoist_acceleration>("max_hoist_acceleration", "m/s^2", Range::positive_or_inf(),
+                                                 "rope acceleration limit of derived hoist moves and of a hoist jog"),
       }};
   return table;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "antisway/detail/fast_math.hpp"
+#include "antisway/detail/hoist_kernel.hpp"
 
 // How this file is fast (docs/performance.md has the measurements and profiles):
 //  * Each sine and cosine is evaluated once per evaluation, the four angles together by inline
@@ -81,8 +82,8 @@ struct Links {
   D2 LsB;         // (l1 S2, l2 S4)
 };
 
-inline Links links_of(const CraneParams& p, const Trig& t) noexcept {
-  const D2 L = d2(p.l1, p.l2);
+inline Links links_at(const Trig& t, double l1, double l2) noexcept {
+  const D2 L = d2(l1, l2);
   const D2 LcB = L * t.cB;
   Links k;
   k.LsB = L * t.sB;
@@ -93,6 +94,8 @@ inline Links links_of(const CraneParams& p, const Trig& t) noexcept {
   k.Bz = k.LsB * t.cA;
   return k;
 }
+
+inline Links links_of(const CraneParams& p, const Trig& t) noexcept { return links_at(t, p.l1, p.l2); }
 
 // The structurally non-zero entries of the upper triangle of M (docs/model.md).
 struct Inertia {
@@ -414,6 +417,91 @@ double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcep
 
 double minimum_potential_energy(const CraneParams& p) noexcept {
   return -(p.m1 + p.m2) * p.g * p.l1 - p.m2 * p.g * p.l2;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The crane with a hoist (detail/hoist_kernel.hpp): the rope length q[6] is CraneParams.l1 of the
+// kernels above, so their M, c (at l1d = 0), G and U_f are rows 1-6 of the 7-DOF plant's
+// (docs/hoisting.md, "Reduction to the fixed-length plant"); what the hoist adds is computed
+// here from the same link columns: the coupling column b = M(0..5, l1), the rope-speed terms
+// of c (2 l1d de1/dt on every body below the hook) and the rope row.
+namespace {
+
+struct RopeTerms {
+  double b[6];    // M(i, l1): mA e1 on x, y; 0 on th1, th2; m2 (payload column . e1) on th3, th4
+  Lanes6 dc;      // c(l1d) - c(0): col_i . (w_i 2 l1d de1/dt)
+  double c7, G7;  // the rope row of c and G
+};
+
+ANTISWAY_ALWAYS_INLINE RopeTerms rope_terms(const CraneParams& p, const Trig& t, const Links& k, const hoist::Vec7& qd) noexcept {
+  const double mA = p.m1 + p.m2, m2 = p.m2;
+  const double s1 = t.sA[0], c1 = t.cA[0], s2 = t.sB[0], c2 = t.cB[0];
+  const double ex = s1 * c2, ey = s2, ez = -c1 * c2;  // e1, the hook rope's direction
+  const double w1 = qd[kTh1], w2 = qd[kTh2], l1d = qd[hoist::kL1];
+  // de1/dt = (C1 C2, 0, S1 C2) th1d + (-S1 S2, C2, C1 S2) th2d; times 2 l1d.
+  const double rx = 2.0 * l1d * (c1 * c2 * w1 - s1 * s2 * w2), ry = 2.0 * l1d * c2 * w2,
+               rz = 2.0 * l1d * (s1 * c2 * w1 + c1 * s2 * w2);
+  RopeTerms r;
+  r.b[kX] = mA * ex;
+  r.b[kY] = mA * ey;
+  r.b[kTh1] = r.b[kTh2] = 0.0;  // the rope is orthogonal to its own swing
+  r.b[kTh3] = m2 * (k.Ax[1] * ex + k.Az[1] * ez);
+  r.b[kTh4] = m2 * (k.Bx[1] * ex + k.By[1] * ey + k.Bz[1] * ez);
+  const D2 mass = d2(mA, m2);
+  r.dc.T = mA * d2(rx, ry);
+  r.dc.A = mass * (k.Ax * rx + k.Az * rz);
+  r.dc.B = mass * (k.Bx * rx + k.By * ry + k.Bz * rz);
+  // The rope row: e1 . (m1 a1 + m2 a2) with the velocity-product accelerations of coriolis_of
+  // (the rope-speed part 2 l1d de1/dt is orthogonal to e1), and G7 = g mA e1_z.
+  const D2 wA = d2(qd[kTh1], qd[kTh3]), wB = d2(qd[kTh2], qd[kTh4]);
+  const D2 W = wA * wA + wB * wB, P = 2.0 * wA * wB;
+  const D2 ax = -(k.Az * W + k.Bz * P), ay = -(k.LsB * wB * wB), az = k.Ax * W + k.Bx * P;
+  const double hx = mA * ax[0] + m2 * ax[1], hy = mA * ay[0] + m2 * ay[1], hz = mA * az[0] + m2 * az[1];
+  r.c7 = ex * hx + ey * hy + ez * hz;
+  r.G7 = p.g * mA * ez;
+  return r;
+}
+
+}  // namespace
+
+DynamicsStatus detail::hoist_forward_dynamics(const CraneParams& crane, const HoistParams& h, const hoist::Vec7& q,
+                                              const hoist::Vec7& qd, const hoist::Vec3& force,
+                                              const hoist::Vec7& disturbance, hoist::Vec7& qdd) noexcept {
+  const double l1 = q[hoist::kL1], l1d = qd[hoist::kL1];
+  if (!(l1 > 0.0)) return std::isnan(l1) ? DynamicsStatus::kNonFinite : DynamicsStatus::kSingularMassMatrix;
+  const CraneParams& p = crane;  // its l1 is not read: the link columns and M44 take q[6]
+  const Vec6 q6 = q.head<6>(), qd6 = qd.head<6>();
+  const Lanes6 U = resistance_of(p, qd6);
+  const double Uh = h.f_rh * tanh2(d2(l1d / h.eps_h, 0.0))[0] + h.d_h * l1d;
+  const Trig t = trig_of(q6);
+  const Links k = links_at(t, l1, p.l2);
+  Inertia I = inertia_of(p, k);
+  I.D_B[0] = (p.m1 + p.m2) * (l1 * l1);  // M44 = (m1 + m2) l1^2 with the rope's length
+  const Lanes6 c = coriolis_of(p, k, qd6);
+  const Lanes6 G = gravity_of(p, k);
+  const RopeTerms rt = rope_terms(p, t, k, qd);
+  const D2 rT = d2(force[0], force[1]) - (((c.T + rt.dc.T) + d2(disturbance[kX], disturbance[kY])) + U.T);
+  const D2 rA = -((((c.A + rt.dc.A) + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
+  const D2 rB = -((((c.B + rt.dc.B) + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
+  const double r7 = force[2] - (((rt.c7 + rt.G7) + disturbance[hoist::kL1]) + Uh);
+  MassFactor f;
+  if (const DynamicsStatus st = factor_mass(I, f); st != DynamicsStatus::kOk) return st;
+  double x[6] = {}, z[6] = {};
+  solve_mass(I, f, rT, rA, rB, x);
+  solve_mass(I, f, d2(rt.b[kX], rt.b[kY]), d2(0.0, rt.b[kTh3]), d2(0.0, rt.b[kTh4]), z);
+  double bx = 0.0, bz = 0.0;
+  for (int i = 0; i < 6; ++i) bx += rt.b[i] * x[i], bz += rt.b[i] * z[i];
+  const double m77 = p.m1 + p.m2 + h.drum_inertia, schur = m77 - bz;
+  // The last squared pivot of the Cholesky factorisation in this order, tested as the others.
+  if (!(schur >= kSingularPivotRatio * m77))
+    return std::isfinite(schur) ? DynamicsStatus::kSingularMassMatrix : DynamicsStatus::kNonFinite;
+  const double l1dd = (r7 - bx) / schur;
+  double sol[7] = {};
+  for (int i = 0; i < 6; ++i) sol[i] = x[i] - z[i] * l1dd;
+  sol[6] = l1dd;
+  if (finite_probe(sol) != 0.0) return DynamicsStatus::kNonFinite;
+  for (int i = 0; i < 7; ++i) qdd[i] = sol[i];
+  return DynamicsStatus::kOk;
 }
 
 }  // namespace antisway

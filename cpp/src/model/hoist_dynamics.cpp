@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "antisway/detail/fast_math.hpp"
+#include "antisway/detail/hoist_kernel.hpp"
 
 // The point-mass Jacobian form of Lagrange's equations, as for the fixed-length plant
 // (docs/model.md): for a point at p(q) with v = J qd, T = 1/2 m |v|^2 contributes m J^T J to M
@@ -226,6 +227,11 @@ Vec7 resistance(const CraneParams& p, const HoistParams& h, const Vec7& qd) noex
 
 DynamicsStatus forward_dynamics(const CraneParams& p, const HoistParams& h, const Vec7& q, const Vec7& qd,
                                 const Vec3& force, const Vec7& disturbance, Vec7& qdd) noexcept {
+  return detail::hoist_forward_dynamics(p, h, q, qd, force, disturbance, qdd);
+}
+
+DynamicsStatus forward_dynamics_dense(const CraneParams& p, const HoistParams& h, const Vec7& q, const Vec7& qd,
+                                      const Vec3& force, const Vec7& disturbance, Vec7& qdd) noexcept {
   Terms t;
   compute_terms(p, h, q, qd, t);
   Vec7 r = -(t.c + t.G + disturbance + t.Uf);

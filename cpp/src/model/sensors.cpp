@@ -60,6 +60,12 @@ const FieldTable<SensorConfig>& fields<SensorConfig>() {
                                           "standard deviation of the Gaussian noise of the applied-force report"),
           real_field<&C::force_latency>("force_latency", "s", Range::closed(0.0, kMaxSensorDelay),
                                         "delay of the applied-force report, whole control periods"),
+          real_field<&C::rope_resolution>("rope_resolution", "m", Range::closed(0.0, 1.0),
+                                          "quantisation step of the hoist encoder's rope length (0: none)"),
+          real_field<&C::rope_latency>("rope_latency", "s", Range::closed(0.0, kMaxSensorDelay),
+                                       "delay of the hoist encoder's reading, whole control periods"),
+          real_field<&C::rope_dropout_fraction>("rope_dropout_fraction", "", Range::closed(0.0, 0.5),
+                                                "expected fraction of the hoist encoder's samples that read NaN"),
       }};
   return table;
 }
@@ -99,6 +105,9 @@ ConfigStatus SensorConfig::check_period(double T) const {
       return ConfigStatus::violation("SensorConfig", std::string("force_latency[") + kChannel[i] + "]",
                                      force_latency[i],
                                      "a whole number of control periods (T = " + format_value(T) + " s)");
+  if (whole_periods(rope_latency, T) < 0)
+    return ConfigStatus::violation("SensorConfig", "rope_latency", rope_latency,
+                                   "a whole number of control periods (T = " + format_value(T) + " s)");
   return {};
 }
 
@@ -107,7 +116,9 @@ bool SensorConfig::ideal() const noexcept {
   return measured == d.measured && resolution == d.resolution && noise_std == d.noise_std && bias == d.bias &&
          latency == d.latency && period == d.period && dropout_fraction == d.dropout_fraction &&
          force_resolution == d.force_resolution &&
-         force_noise_std == d.force_noise_std && force_latency == d.force_latency;
+         force_noise_std == d.force_noise_std && force_latency == d.force_latency &&
+         rope_resolution == d.rope_resolution && rope_latency == d.rope_latency &&
+         rope_dropout_fraction == d.rope_dropout_fraction;
 }
 
 const std::vector<std::string>& sensor_preset_names() {
@@ -126,6 +137,7 @@ SensorConfig sensor_preset(const std::string& name) {
     s.resolution = 1e-5 * trolley;
     s.noise_std = 0.5e-3 * angles;
     s.force_noise_std = 0.002 * rating;  // the servo amplifier's current measurement
+    s.rope_resolution = 1e-5;            // the hoist motor's encoder, as fine as the trolleys'
     return s;
   }
   if (name == "industrial") {  // a production crane: coarse encoders, a camera or IMU on the hook
@@ -136,6 +148,9 @@ SensorConfig sensor_preset(const std::string& name) {
     s.dropout_fraction = 0.01 * angles;
     s.force_resolution = 0.001 * rating;  // a VFD's actual-torque word: 0.1 % of rating
     s.force_noise_std = 0.01 * rating;    // its torque estimate: 1 % of rating
+    s.rope_resolution = 1e-4;             // the drum encoder over the rope's layers: 0.1 mm, as the trolleys'
+    s.rope_latency = 0.01;                // read over the fieldbus from the hoist drive
+    s.rope_dropout_fraction = 0.001;      // a lost fieldbus telegram now and then
     return s;
   }
   std::string all;
@@ -170,6 +185,10 @@ SensorChain::SensorChain(const SensorConfig& config, double T) : config_(config)
     force_latency_[i] = whole_periods(config_.force_latency[i], T);
     force_line_[i].assign(static_cast<std::size_t>(force_latency_[i]) + 1, kNaN);
   }
+  rope_latency_ = whole_periods(config_.rope_latency, T);
+  const double f = config_.rope_dropout_fraction, L = config_.dropout_length;
+  rope_burst_start_ = f / (L * (1.0 - f) + f);
+  rope_line_.assign(static_cast<std::size_t>(rope_latency_) + 1, kNaN);
   reset(Vec6::Zero());
 }
 
@@ -209,6 +228,36 @@ void SensorChain::sample_force(std::int64_t k, const Vec2& applied, SensorReadin
     line[static_cast<std::size_t>((k + force_latency_[i]) % size)] = read_force(i, k, applied[i]);
     out.force[i] = line[static_cast<std::size_t>(k % size)];
   }
+}
+
+// Stream 8 (after the two force channels): the hoist encoder's dropouts.
+double SensorChain::read_rope(std::int64_t k, double l) noexcept {
+  if (rope_burst_left_ > 0) {
+    --rope_burst_left_;
+    ++rope_dropped_;
+    return kNaN;
+  }
+  if (rope_burst_start_ > 0.0 && uniform(stream(config_.seed, 8, 1), static_cast<std::uint64_t>(k)) < rope_burst_start_) {
+    rope_burst_left_ = config_.dropout_length - 1;
+    ++rope_dropped_;
+    return kNaN;
+  }
+  const double step = config_.rope_resolution;
+  return step > 0.0 ? step * std::nearbyint(l / step) : l;
+}
+
+// Before t = 0 the rope stood at rope_length: its readings fill the delay line.
+void SensorChain::reset_rope(double rope_length) noexcept {
+  rope_burst_left_ = 0;
+  for (int j = 0; j < rope_latency_; ++j) rope_line_[static_cast<std::size_t>(j)] = read_rope(j - rope_latency_, rope_length);
+  rope_burst_left_ = 0;
+  rope_dropped_ = 0;
+}
+
+void SensorChain::sample_rope(std::int64_t k, double rope_length, SensorReading& out) noexcept {
+  const std::int64_t size = static_cast<std::int64_t>(rope_line_.size());
+  rope_line_[static_cast<std::size_t>((k + rope_latency_) % size)] = read_rope(k, rope_length);
+  out.rope_length = rope_line_[static_cast<std::size_t>(k % size)];
 }
 
 void SensorChain::reset(const Vec6& q0) noexcept {

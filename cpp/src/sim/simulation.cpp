@@ -136,9 +136,62 @@ const FieldTable<Move>& fields<Move>() {
           real_field<&Move::duration>("duration", "s", Range::positive_or_nan(),
                                       "duration of the move per axis; NaN derives the shortest one within "
                                       "SimulationConfig.reference_limits"),
+          real_field<&Move::rope_length>("rope_length", "m", Range::positive_or_nan(),
+                                         "hook rope length at the end of the hoist's move; NaN: no hoist goal"),
       }};
   return table;
 }
+
+template <>
+const FieldTable<SimulationHoist>& fields<SimulationHoist>() {
+  static const FieldTable<SimulationHoist> table{
+      "SimulationHoist",
+      "The hoist of a run: used when enabled or when a move carries a rope_length (the 7-DOF plant).",
+      {
+          flag_field<&SimulationHoist::enabled>("enabled", "simulate the hoist even without a move's rope_length"),
+      }};
+  return table;
+}
+
+ConfigStatus SimulationHoist::validate() const {
+  if (auto c = check_fields(*this); !c.ok()) return c;
+  for (auto c : {params.validate(), drive.validate(), loop.validate()})
+    if (!c.ok()) return c;
+  return {};
+}
+
+bool SimulationConfig::hoists() const noexcept {
+  if (hoist.enabled) return true;
+  for (const Move& mv : moves)
+    if (!std::isnan(mv.rope_length)) return true;
+  return false;
+}
+
+namespace {
+
+// A hoisting run's own checks: the rope's start (plant.l1) and every goal in the hoist's range,
+// and the limits a derived hoist move needs.
+ConfigStatus check_hoisting(const SimulationConfig& c) {
+  if (auto st = c.hoist.validate(); !st.ok()) return st;
+  const HoistParams& h = c.hoist.params;
+  const std::string range = "within the hoist's rope range [" + format_value(h.min_rope_length) + ", " +
+                            format_value(h.max_rope_length) + "] m (hoist.params)";
+  if (!(c.plant.l1 >= h.min_rope_length && c.plant.l1 <= h.max_rope_length))
+    return ConfigStatus::violation("SimulationConfig", "plant.l1", c.plant.l1, range + ": the rope's initial length");
+  for (std::size_t k = 0; k < c.moves.size(); ++k) {
+    const double l = c.moves[k].rope_length;
+    if (std::isnan(l)) continue;
+    const std::string at = "moves[" + std::to_string(k) + "].rope_length";
+    if (!(l >= h.min_rope_length && l <= h.max_rope_length)) return ConfigStatus::violation("SimulationConfig", at, l, range);
+    if (std::isinf(c.reference_limits.max_hoist_velocity) && std::isinf(c.reference_limits.max_hoist_acceleration))
+      return ConfigStatus::sentence("SimulationConfig", at,
+                                    "is given, so reference_limits.max_hoist_velocity or max_hoist_acceleration must "
+                                    "be finite to derive the hoist's move");
+  }
+  return {};
+}
+
+}  // namespace
 
 ConfigStatus SimulationConfig::validate() const {
   if (auto c = check_fields(*this); !c.ok()) return c;
@@ -161,6 +214,8 @@ ConfigStatus SimulationConfig::validate() const {
   }
   if (auto c = disturbance.validate(); !c.ok()) return c;
   if (auto c = reference_limits.validate(); !c.ok()) return c;
+  if (hoists())
+    if (auto c = check_hoisting(*this); !c.ok()) return c;
   for (auto c : {sensors.validate(), estimator.validate(), actuator.validate()})
     if (!c.ok()) return c;
   if (!estimated() && !sensors.ideal())
@@ -217,6 +272,8 @@ LogView SimulationLog::view() noexcept {
 ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator) {
   if (auto c = config.sensors.check_period(T); !c.ok()) return c;
   if (auto c = config.actuator.check_period(T); !c.ok()) return c;
+  if (config.hoists())
+    if (auto c = config.hoist.drive.check_period(T); !c.ok()) return c;
   if (config.estimated() && build_estimator) {
     try {  // the estimator's own checks (channels per axis, its Riccati iteration)
       const StateEstimator probe(config.estimator, config.sensors, T);
@@ -250,8 +307,9 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
   // runs.
   static_assert(kMaxLogBytes % kLogBytesPerSample != 0 &&
                 kMaxLogBytes % (kLogBytesPerSample + kSensingLogBytesPerSample) != 0);
-  const std::int64_t per_sample =
-      kLogBytesPerSample + (config.estimated() || !config.actuator.ideal() ? kSensingLogBytesPerSample : 0);
+  const std::int64_t per_sample = kLogBytesPerSample +
+                                  (config.estimated() || !config.actuator.ideal() ? kSensingLogBytesPerSample : 0) +
+                                  (config.hoists() ? kHoistLogBytesPerSample : 0);
   if (const double bytes = static_cast<double>(n) * static_cast<double>(per_sample); bytes > static_cast<double>(kMaxLogBytes))
     return ConfigStatus::violation("SimulationConfig", "duration", config.duration,
                                    "short enough for the log's memory budget of " +
@@ -282,12 +340,20 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
                         config.disturbance.kind == DisturbanceKind::kNone),
       reference_(config.reference_limits),
       disturbance_(config.disturbance, T_, config.substeps),
+      hoisting_(config.hoists()),
       state_(config.initial) {
   if (estimated_) {
     sensors_.emplace(config.sensors, T_);
     estimator_.emplace(config.estimator, config.sensors, T_);
   }
   if (driven_) drive_.emplace(config.actuator, T_, config.substeps);
+  if (!hoisting_) return;
+  const SimulationHoist& h = config.hoist;
+  hoist_reference_.emplace(h.params, HoistLimits{config.reference_limits.max_hoist_velocity,
+                                                 config.reference_limits.max_hoist_acceleration});
+  hoist_drive_.emplace(h.drive, T_, config.substeps);
+  // The loop weighs the load as the hoist drive's load measurement does: the true masses.
+  hoist_loop_.emplace(h.loop, config.plant, h.params, h.drive.mode, T_);
 }
 
 void ClosedLoop::reset() noexcept {
@@ -300,6 +366,33 @@ void ClosedLoop::reset() noexcept {
   if (sensors_) sensors_->reset(state_.q);
   if (estimator_) estimator_->reset();
   if (drive_) drive_->reset(state_.qd.head<2>());
+  if (hoisting_) reset_hoist();
+}
+
+// The rope at rest at plant.l1, the reference there, the drive parked on its brake (if any).
+void ClosedLoop::reset_hoist() noexcept {
+  const double l1 = config_.plant.l1;
+  hoist_state_.q << state_.q, l1;
+  hoist_state_.qd << state_.qd, 0.0;
+  hoist_qdd_.setZero();
+  hoist_reference_->reset(l1, 0.0);
+  hoist_drive_->reset(l1, true);
+  hoist_loop_->reset();
+  if (sensors_) sensors_->reset_rope(l1);
+  hoist_row_ = HoistLogRow{};
+  hoist_row_.rope_length = hoist_row_.rope_length_ref = l1;
+  given_.rope_length = l1;
+  given_.rope_rate = 0.0;
+  rope_last_reading_ = l1;
+  rope_last_k_ = -1;
+  rope_rate_filtered_ = 0.0;
+}
+
+void ClosedLoop::apply_hoist_goal(const Move& mv, double t) noexcept {
+  if (!hoisting_ || std::isnan(mv.rope_length)) return;
+  const HoistReferenceResult r = hoist_reference_->set_goal(mv.rope_length, t);
+  if (r == HoistReferenceResult::kLimited) ++summary_.moves_limited;
+  else if (r != HoistReferenceResult::kOk) ++summary_.hoist_moves_refused;
 }
 
 // A move is given at the first sample at or after its time (within rounding of k T).
@@ -308,6 +401,7 @@ void ClosedLoop::apply_due_moves(double t) noexcept {
   while (next_move_ < num_moves && config_.moves[next_move_].at <= t + 1e-9 * T_) {
     const Move& mv = config_.moves[next_move_++];
     if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
+    apply_hoist_goal(mv, t);
     ++summary_.moves_applied;
   }
 }
@@ -326,6 +420,7 @@ const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
     for (int i = 0; i < 2; ++i)
       given_.applied_force[i] = config_.sensors.force_is_measured(i) ? applied[i] : std::numeric_limits<double>::quiet_NaN();
     estimator_status_ = 0;
+    if (hoisting_) measure_rope(k);
     return given_;
   }
   sensors_->sample(k, state_.q, reading_);
@@ -338,7 +433,36 @@ const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
   given_.qd = estimate_.qd;
   given_.applied_force = reading_.force;
   estimator_status_ = static_cast<std::uint8_t>(es);
+  if (hoisting_) measure_rope(k);
   return given_;
+}
+
+// Time constant of the rope rate's low-pass [s]: the encoder's difference quotient is its
+// resolution / T of noise (0.02 m/s at 0.1 mm and 5 ms); 20 ms, the drives' current loop, keeps
+// the rate's lag below the hoist loop's 100 ms.
+constexpr double kRopeRateFilter = 0.02;
+
+// Without an estimator the exact rope length and rate; with a sensing chain the hoist encoder's
+// reading (the last valid one through a dropout) and the low-passed difference quotient of the
+// valid readings.
+void ClosedLoop::measure_rope(std::int64_t k) noexcept {
+  if (!estimated_) {
+    given_.rope_length = hoist_state_.q[hoist::kL1];
+    given_.rope_rate = hoist_state_.qd[hoist::kL1];
+    return;
+  }
+  sensors_->sample_rope(k, hoist_state_.q[hoist::kL1], reading_);
+  const double r = reading_.rope_length;
+  if (!std::isfinite(r)) return;  // a dropout: the last valid length and rate stay
+  if (rope_last_k_ >= 0) {
+    const double dt = static_cast<double>(k - rope_last_k_) * T_;
+    const double raw = (r - rope_last_reading_) / dt;
+    rope_rate_filtered_ += (raw - rope_rate_filtered_) * (dt / (kRopeRateFilter + dt));
+  }
+  rope_last_reading_ = r;
+  rope_last_k_ = k;
+  given_.rope_length = r;
+  given_.rope_rate = rope_rate_filtered_;
 }
 
 // The force over the first RK4 step: the command itself, or the drive's response to it.
@@ -351,7 +475,26 @@ const Vec2& ClosedLoop::control(double t) noexcept {
     drive_->command(out_.force, out_.speed);
     applied_ = drive_->step(state_.qd.head<2>());
   }
+  if (hoisting_) control_hoist(t);
   return applied_;
+}
+
+// The hoist loop's command into the hoist drive, and the drive's force over the first RK4 step.
+void ClosedLoop::control_hoist(double t) noexcept {
+  const HoistSample r = hoist_reference_->sample(t);
+  HoistDrive& drive = *hoist_drive_;
+  const HoistCommand c =
+      hoist_loop_->update(r, given_.rope_length, given_.rope_rate, drive.brake_state() == BrakeState::kOpen);
+  if (hoist_loop_->mode() == DriveMode::kSpeed) drive.command(0.0, c.value);
+  else drive.command(c.value, c.intended_speed);
+  HoistLogRow& row = hoist_row_;
+  row.rope_length = hoist_state_.q[hoist::kL1];
+  row.rope_rate = hoist_state_.qd[hoist::kL1];
+  row.rope_length_ref = r.length;
+  row.rope_rate_ref = r.rate;
+  row.hoist_command = c.value;
+  row.hoist_force = drive.step(row.rope_length, row.rope_rate);
+  row.brake_state = static_cast<std::uint8_t>(drive.brake_state());
 }
 
 // The true acceleration lets analyses compute the TDE error sigma = f_hat - f_a (eq. 11); it is
@@ -359,12 +502,20 @@ const Vec2& ClosedLoop::control(double t) noexcept {
 void ClosedLoop::evaluate_plant(std::int64_t k, double t, bool need_qdd) noexcept {
   d_now_ = disturbance_.at(t, k);
   qdd_ = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (hoisting_) {
+    const hoist::Vec3 F(applied_[0], applied_[1], hoist_row_.hoist_force);
+    have_qdd_ = need_qdd && hoist::forward_dynamics(config_.plant, config_.hoist.params, hoist_state_.q, hoist_state_.qd,
+                                                    F, hoist::widened(d_now_), hoist_qdd_) == DynamicsStatus::kOk;
+    if (have_qdd_) qdd_ = hoist_qdd_.head<6>();
+    return;
+  }
   have_qdd_ = need_qdd && forward_dynamics(config_.plant, state_.q, state_.qd, applied_, d_now_, qdd_) ==
                               DynamicsStatus::kOk;
 }
 
 void ClosedLoop::log(const LogView& view, std::int64_t k, double t) noexcept {
-  const LogRow row{t, state_, reference_sample_, out_, d_now_, qdd_, reading(), given_, applied_, estimator_status_};
+  const LogRow row{t,       state_,  reference_sample_, out_, d_now_, qdd_, reading(), given_,
+                   applied_, estimator_status_, hoist_row_};
 #define ANTISWAY_LOG_WRITE(name, type, width, group, unit, columns, doc, value) \
   put<width, type>(view.name, k, value);
   ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_WRITE)
@@ -374,7 +525,26 @@ void ClosedLoop::log(const LogView& view, std::int64_t k, double t) noexcept {
   summary_.t_end = t;
 }
 
+// After one RK4 step from tj: false (and the summary says why) when the step failed or the
+// state diverged.
+bool ClosedLoop::plant_step_ok(DynamicsStatus ds, double tj) noexcept {
+  if (ds != DynamicsStatus::kOk) {
+    summary_.status = SimulationStatus::kPlantFailure;
+    std::snprintf(summary_.reason, sizeof summary_.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
+    return false;
+  }
+  if (diverged(state_, config_.divergence_angle)) {
+    summary_.status = SimulationStatus::kDiverged;
+    std::snprintf(summary_.reason, sizeof summary_.reason,
+                  "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h_,
+                  config_.divergence_angle);
+    return false;
+  }
+  return true;
+}
+
 bool ClosedLoop::advance_plant(std::int64_t k, double t) noexcept {
+  if (hoisting_) return advance_hoisting(k, t);
   StageDisturbance d(disturbance_, k, t, d_now_, held_disturbance_);
   Vec2 applied = applied_;
   for (int j = 0; j < config_.substeps; ++j) {
@@ -382,18 +552,31 @@ bool ClosedLoop::advance_plant(std::int64_t k, double t) noexcept {
     if (drive_ && j > 0) applied = drive_->step(state_.qd.head<2>());
     const DynamicsStatus ds = j == 0 && have_qdd_ ? rk4_step_from(config_.plant, state_, tj, h_, applied, qdd_, d)
                                                   : rk4_step(config_.plant, state_, tj, h_, applied, d);
-    if (ds != DynamicsStatus::kOk) {
-      summary_.status = SimulationStatus::kPlantFailure;
-      std::snprintf(summary_.reason, sizeof summary_.reason, "plant step failed at t = %.6f s: %s", tj, to_string(ds));
-      return false;
+    if (!plant_step_ok(ds, tj)) return false;
+  }
+  return true;
+}
+
+// The 7-DOF plant over one period: both drives step once per RK4 step; state_ follows the
+// first six coordinates.
+bool ClosedLoop::advance_hoisting(std::int64_t k, double t) noexcept {
+  StageDisturbance d(disturbance_, k, t, d_now_, held_disturbance_);
+  const HoistParams& hp = config_.hoist.params;
+  hoist::HoistState& s = hoist_state_;
+  hoist::Vec3 F(applied_[0], applied_[1], hoist_row_.hoist_force);
+  for (int j = 0; j < config_.substeps; ++j) {
+    const double tj = t + j * h_;
+    if (j > 0) {
+      if (drive_) F.head<2>() = drive_->step(state_.qd.head<2>());
+      F[2] = hoist_drive_->step(s.q[hoist::kL1], s.qd[hoist::kL1]);
     }
-    if (diverged(state_, config_.divergence_angle)) {
-      summary_.status = SimulationStatus::kDiverged;
-      std::snprintf(summary_.reason, sizeof summary_.reason,
-                    "diverged at t = %.6f s: non-finite state or a swing angle beyond %.4f rad", tj + h_,
-                    config_.divergence_angle);
-      return false;
+    const DynamicsStatus ds = j == 0 && have_qdd_ ? hoist::rk4_step_from(config_.plant, hp, s, tj, h_, F, hoist_qdd_, d)
+                                                  : hoist::rk4_step(config_.plant, hp, s, tj, h_, F, d);
+    if (ds == DynamicsStatus::kOk) {
+      state_.q = s.q.head<6>();
+      state_.qd = s.qd.head<6>();
     }
+    if (!plant_step_ok(ds, tj)) return false;
   }
   return true;
 }
@@ -408,6 +591,10 @@ bool ClosedLoop::interrupted(const InterruptPoll& interrupt, std::int64_t k, dou
 SimulationSummary ClosedLoop::finish() noexcept {
   if (sensors_) summary_.dropped_readings = sensors_->dropped_total();
   if (drive_) summary_.actuator_limited = drive_->limited_steps();
+  if (hoist_drive_) {
+    summary_.hoist_limited = hoist_drive_->limited_steps();
+    summary_.brake_slips = hoist_drive_->slip_steps();
+  }
   classify_faults(summary_);
   return summary_;
 }

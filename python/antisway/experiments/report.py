@@ -175,6 +175,7 @@ def render_report(scenario: Scenario, results: Mapping[str, SimulationResult], c
     L.extend(_indices_section(results, m))
     L.extend(_reduction_section(results, m))
     L.extend(_other_measures_section(m))
+    L.extend(_hoist_section(results, m))
     L.extend(_stability_section(results))
     L.extend(_claims_section(claims))
     L.extend(sensing_section(scenario, results))
@@ -295,6 +296,28 @@ def _other_measures_section(m: Mapping[str, Metrics]) -> List[str]:
             f"Max F step = largest |F_k - F_k-1|. Payload position error = largest horizontal distance of the payload "
             f"from the goal over the residual window. Settle time = from the reference's arrival at the goal until the "
             f"payload stays within {band:g} m of it (nan: it does not).",
+            ""]
+
+
+def _hoist_section(results: Mapping[str, SimulationResult], m: Mapping[str, Metrics]) -> List[str]:
+    """The rope length of a run with a hoist (empty without one)."""
+    rows = []
+    for k, r in results.items():
+        if not r.hoisting:
+            continue
+        mk = m[k]
+        rows.append([k, f"{r.rope_length[0]:.4g} -> {r.rope_goal:.4g}", f"{r.rope_length[-1]:.6g}",
+                     f"{1000 * mk.rope_length_error_m:.3g}", f"{mk.hoist_force_peak_N:.4g}",
+                     f"{1000 * mk.payload_position_error_m:.3g}", f"{mk.settle_time_s:.2f}"])
+    if not rows:
+        return []
+    return ["## Hoisting", "",
+            _md_table(["controller", "rope start -> goal [m]", "rope at the end [m]", "rope length error [mm]",
+                       "peak hoist force [N]", "payload position error, 3D [mm]", "settle time, 3D [s]"], rows),
+            "",
+            "The rope length is a coordinate of the plant (docs/hoisting.md). Rope length error = |l1 - goal| at the "
+            "last sample. The payload's position error and settle time are counted in 3D: its goal hangs the final "
+            "rope length plus l2 below the trolley's goal.",
             ""]
 
 

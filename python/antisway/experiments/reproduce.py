@@ -172,7 +172,9 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
     log.info("wrote metrics.json, details.json, scenario.toml")
     written: Dict[str, str] = {}
     if figures:
-        which = [f for f in FIGURES if f != "disturbance" or scenario.disturbance.kind == "white_noise"]
+        hoisting = any(r.hoisting for r in results.values())
+        which = [f for f in FIGURES if (f != "disturbance" or scenario.disturbance.kind == "white_noise") and
+                 (f != "hoist" or hoisting)]
         for k, f in enumerate(which, 1):
             fig = plot_results(results, which=[f])[f]
             fn = f"{f}.png"

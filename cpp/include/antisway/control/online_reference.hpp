@@ -31,6 +31,9 @@ struct ANTISWAY_API ReferenceLimits {
   Vec2 max_velocity = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_acceleration = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
+  // The hoist's rope-length motion (HoistLimits of control/hoist_reference.hpp) [m/s, m/s^2].
+  double max_hoist_velocity = std::numeric_limits<double>::infinity();
+  double max_hoist_acceleration = std::numeric_limits<double>::infinity();
 
   ConfigStatus validate() const;
 };

@@ -68,6 +68,13 @@ ANTISWAY_API Vec7 resistance(const CraneParams& p, const HoistParams& h, const V
 ANTISWAY_API DynamicsStatus forward_dynamics(const CraneParams& p, const HoistParams& h, const Vec7& q,
                                              const Vec7& qd, const Vec3& force, const Vec7& disturbance,
                                              Vec7& qdd) noexcept;
+// The same by the general solve: M formed from the Jacobian columns and factored as L D L^T.
+// forward_dynamics solves the same equations by the structure of M (the fixed-length plant's
+// block factorisation of rows 1-6 and the Schur complement of the rope row; docs/hoisting.md
+// has the cost of each); this one is the reference the tests hold it to.
+ANTISWAY_API DynamicsStatus forward_dynamics_dense(const CraneParams& p, const HoistParams& h, const Vec7& q,
+                                                   const Vec7& qd, const Vec3& force, const Vec7& disturbance,
+                                                   Vec7& qdd) noexcept;
 
 // Mechanical energy T + V, potential measured from the trolley plane (z up); the drum's kinetic
 // energy 1/2 drum_inertia l1d^2 is part of T.

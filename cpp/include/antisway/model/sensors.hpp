@@ -2,7 +2,9 @@
 // state. Per channel (x, y, th1 .. th4): bias, Gaussian noise and quantisation, its own sample
 // period (the reading is held between samples), a latency of whole control periods, and dropouts
 // (the channel reads NaN). Velocities are never measured. The drives' report of the force they
-// applied is a channel per axis of its own (noise, quantisation, latency; sample_force()).
+// applied is a channel per axis of its own (noise, quantisation, latency; sample_force()), and
+// so is the hoist encoder's rope length (quantisation, latency, dropouts; sample_rope()), read on
+// a crane with a hoist.
 // Deterministic: noise and dropouts come from the portable counter-based generator (noise.hpp),
 // one stream per channel and seed.
 //
@@ -45,6 +47,10 @@ struct ANTISWAY_API SensorConfig {
   Vec2 force_resolution = Vec2::Zero();   // quantisation step [N]; 0: none
   Vec2 force_noise_std = Vec2::Zero();    // Gaussian noise, standard deviation [N]
   Vec2 force_latency = Vec2::Zero();      // [s], whole control periods
+  // The hoist encoder: the hook rope length l1 from the drum's angle, read every period.
+  double rope_resolution = 0.0;           // quantisation step [m]; 0: none
+  double rope_latency = 0.0;              // [s], whole control periods
+  double rope_dropout_fraction = 0.0;     // expected fraction of its samples that read NaN (bursts of dropout_length)
 
   // Field ranges and measured in {0, 1}.
   ConfigStatus validate() const;
@@ -76,6 +82,8 @@ struct ANTISWAY_API SensorReading {
   std::uint8_t fresh = 0;     // bit i: channel i delivers a new sample at this control sample
   // The drives' report of the mean force applied over the last period [N]; NaN: not reported.
   Vec2 force = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  // The hoist encoder's rope length [m]; NaN: dropped, or no hoist.
+  double rope_length = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Control periods of a duration that must be whole ones (latency, sample period); -1 if it is not.
@@ -94,6 +102,12 @@ class ANTISWAY_API SensorChain {
   // force over [t_{k-1}, t_k]; out.force gets the report delayed by force_latency.
   void sample_force(std::int64_t k, const Vec2& applied, SensorReading& out) noexcept;
   int force_latency_samples(int axis) const noexcept { return force_latency_[axis]; }
+  // The hoist encoder at sample k (called for k = 0, 1, 2, ... in order; reset_rope() first):
+  // out.rope_length gets the reading of `rope_length` delayed by rope_latency.
+  void reset_rope(double rope_length) noexcept;
+  void sample_rope(std::int64_t k, double rope_length, SensorReading& out) noexcept;
+  int rope_latency_samples() const noexcept { return rope_latency_; }
+  std::int64_t rope_dropped() const noexcept { return rope_dropped_; }
 
   const SensorConfig& config() const noexcept { return config_; }
   int latency_samples(int channel) const noexcept { return latency_[channel]; }
@@ -104,12 +118,13 @@ class ANTISWAY_API SensorChain {
   std::int64_t dropped_total() const noexcept {
     std::int64_t n = 0;
     for (const std::int64_t d : dropped_) n += d;
-    return n;
+    return n + rope_dropped_;
   }
 
  private:
   double read(int channel, std::int64_t sensor_sample, double q) noexcept;
   double read_force(int axis, std::int64_t k, double f) const noexcept;
+  double read_rope(std::int64_t k, double l) noexcept;
 
   SensorConfig config_;
   int latency_[6] = {}, period_[6] = {};
@@ -120,6 +135,11 @@ class ANTISWAY_API SensorChain {
   std::int64_t dropped_[6] = {};
   int force_latency_[2] = {};
   std::vector<double> force_line_[2];     // force reports of the last force_latency + 1 samples
+  int rope_latency_ = 0;
+  double rope_burst_start_ = 0.0;
+  int rope_burst_left_ = 0;
+  std::int64_t rope_dropped_ = 0;
+  std::vector<double> rope_line_;         // rope readings of the last rope_latency + 1 samples
 };
 
 }  // namespace antisway

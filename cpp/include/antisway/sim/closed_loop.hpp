@@ -10,6 +10,13 @@
 //   log(view, k, t)            row k of the log (every signal of sim/log_signals.hpp)
 //   advance_plant(k, t)        RK4 from t_k to t_{k+1}, substeps steps, checking divergence
 //
+// A run that hoists (SimulationConfig::hoists()) integrates the 7-DOF plant with the hook rope
+// length q[6] (model/hoist_integrator.hpp) instead: apply_due_moves gives a move's rope_length to
+// the rope-length reference, measure reads the hoist encoder into Measurement.rope_length and
+// rope_rate, control runs the hoist position loop into the hoist drive, and the plant gets the
+// hoist force. A run without a hoist takes none of these branches: its path and numbers are
+// the fixed-length plant's.
+//
 // The phases are public so that each is tested on its own. None allocates or throws; run()
 // is the loop simulate() uses.
 #pragma once
@@ -19,6 +26,10 @@
 #include <cstdint>
 #include <optional>
 
+#include "antisway/control/hoist_loop.hpp"
+#include "antisway/control/hoist_reference.hpp"
+#include "antisway/model/hoist_drive.hpp"
+#include "antisway/model/hoist_integrator.hpp"
 #include "antisway/sim/simulation.hpp"
 
 namespace antisway {
@@ -56,11 +67,20 @@ class ANTISWAY_API ClosedLoop {
   const Vec6& disturbance_now() const noexcept { return d_now_; }
   const Vec6& qdd() const noexcept { return qdd_; }
   const Vec6& reading() const noexcept { return estimated_ ? reading_.value : state_.q; }
+  // The hoist (zeros without one): the true rope length and rate, the reference, the force.
+  bool hoisting() const noexcept { return hoisting_; }
+  const HoistLogRow& hoist_row() const noexcept { return hoist_row_; }
 
  private:
   bool interrupted(const InterruptPoll& interrupt, std::int64_t k, double t) noexcept;
   Vec2 applied_over_last_period() const noexcept;
   SimulationSummary finish() noexcept;
+  void reset_hoist() noexcept;
+  void apply_hoist_goal(const Move& mv, double t) noexcept;
+  void measure_rope(std::int64_t k) noexcept;
+  void control_hoist(double t) noexcept;
+  bool advance_hoisting(std::int64_t k, double t) noexcept;
+  bool plant_step_ok(DynamicsStatus ds, double tj) noexcept;
 
   const SimulationConfig& config_;
   Controller& controller_;
@@ -75,6 +95,16 @@ class ANTISWAY_API ClosedLoop {
   std::optional<SensorChain> sensors_;
   std::optional<StateEstimator> estimator_;
   std::optional<Actuator> drive_;
+  const bool hoisting_;
+  std::optional<HoistReference> hoist_reference_;
+  std::optional<HoistDrive> hoist_drive_;
+  std::optional<HoistLoop> hoist_loop_;
+  hoist::HoistState hoist_state_;  // the true 7-DOF state; state_ holds its first six coordinates
+  hoist::Vec7 hoist_qdd_ = hoist::Vec7::Zero();
+  HoistLogRow hoist_row_;
+  double rope_last_reading_ = 0.0;  // the encoder's last valid reading and its sample
+  std::int64_t rope_last_k_ = -1;
+  double rope_rate_filtered_ = 0.0;
 
   State state_;
   std::size_t next_move_ = 0;

@@ -17,7 +17,19 @@ namespace antisway {
 
 // kAlways: logged by every run. kSensing: logged when the run has a sensing chain (the
 // estimator is not 'truth' or the actuator is not ideal); the binding then allocates them.
-enum class LogGroup : int { kAlways = 0, kSensing = 1 };
+// kHoist: logged by a run with a hoist (SimulationConfig::hoists()).
+enum class LogGroup : int { kAlways = 0, kSensing = 1, kHoist = 2 };
+
+// The hoist's part of a row (all zero without a hoist).
+struct ANTISWAY_API HoistLogRow {
+  double rope_length = 0.0;      // true l1 [m]
+  double rope_rate = 0.0;        // true l1d [m/s]
+  double rope_length_ref = 0.0;  // the rope-length reference [m]
+  double rope_rate_ref = 0.0;    // its rate [m/s]
+  double hoist_command = 0.0;    // the loop's command: force [N] or rope speed [m/s] (the drive's mode)
+  double hoist_force = 0.0;      // the hoist force Fh over the first RK4 step (motor and brake) [N]
+  std::uint8_t brake_state = 0;  // BrakeState
+};
 
 // What one control sample t_k gives the log; the `value` column of the table reads `row`.
 struct ANTISWAY_API LogRow {
@@ -31,6 +43,7 @@ struct ANTISWAY_API LogRow {
   const Measurement& given;           // what the controller was given
   const Vec2& applied;                // the drive's force over the first RK4 step of the period
   std::uint8_t estimator_status;      // EstimatorStatus (0 without an estimator)
+  const HoistLogRow& hoist;           // the hoist's signals
 };
 
 // X(name, type, width, group, unit, columns, doc, value), one row per signal in log order.
@@ -64,7 +77,19 @@ struct ANTISWAY_API LogRow {
   X(estimator_status, std::uint8_t, 1, kSensing, "", "", "EstimatorStatus code", row.estimator_status)        \
   X(applied_report, double, 2, kSensing, "N", "F_{c}_report",                                                      \
     "the drive's report of its mean force over the last period, as the controller was given it (NaN: none)",       \
-    row.given.applied_force)
+    row.given.applied_force)                                                                                        \
+  X(rope_length, double, 1, kHoist, "m", "l1", "true hook rope length l1", row.hoist.rope_length)                     \
+  X(rope_rate, double, 1, kHoist, "m/s", "l1d", "true rope rate (positive lowers)", row.hoist.rope_rate)              \
+  X(rope_length_ref, double, 1, kHoist, "m", "l1_ref", "rope-length reference", row.hoist.rope_length_ref)           \
+  X(rope_rate_ref, double, 1, kHoist, "m/s", "l1d_ref", "rope-rate reference", row.hoist.rope_rate_ref)               \
+  X(rope_length_meas, double, 1, kHoist, "m", "l1_meas", "the rope length the controller was given (hoist encoder)",  \
+    row.given.rope_length)                                                                                          \
+  X(rope_rate_meas, double, 1, kHoist, "m/s", "l1d_meas", "the rope rate the controller was given", row.given.rope_rate) \
+  X(hoist_command, double, 1, kHoist, "N, m/s", "hoist_command",                                                    \
+    "the hoist loop's command: a force (force mode) or a rope speed (speed mode)", row.hoist.hoist_command)        \
+  X(hoist_force, double, 1, kHoist, "N", "F_h", "the hoist force over the first RK4 step (motor and brake)",         \
+    row.hoist.hoist_force)                                                                                          \
+  X(brake_state, std::uint8_t, 1, kHoist, "", "brake_state", "BrakeState code of the hoist", row.hoist.brake_state)
 
 // The table as data (for the binding and the byte count).
 struct ANTISWAY_API LogSignal {

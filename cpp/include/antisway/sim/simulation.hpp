@@ -12,11 +12,13 @@
 
 #include "antisway/control/controller.hpp"
 #include "antisway/control/estimator.hpp"
+#include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
 #include "antisway/model/actuator.hpp"
 #include "antisway/model/disturbance.hpp"
+#include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/model/params.hpp"
 #include "antisway/model/sensors.hpp"
@@ -31,6 +33,7 @@ inline constexpr int kMaxMoves = 10'000;                  // moves of one scenar
 // adds (the table of sim/log_signals.hpp).
 inline constexpr std::int64_t kLogBytesPerSample = log_bytes_per_sample(LogGroup::kAlways);
 inline constexpr std::int64_t kSensingLogBytesPerSample = log_bytes_per_sample(LogGroup::kSensing);
+inline constexpr std::int64_t kHoistLogBytesPerSample = log_bytes_per_sample(LogGroup::kHoist);
 // The memory budget of the logs held at once (one run here; a Python caller holding several
 // runs checks their sum against the same budget): 1 GiB.
 inline constexpr std::int64_t kMaxLogBytes = std::int64_t{1} << 30;
@@ -49,9 +52,25 @@ struct ANTISWAY_API Move {
   Vec2 goal = Vec2::Zero();  // [m]
   // Per axis [s]; NaN derives the shortest duration within SimulationConfig::reference_limits.
   Vec2 duration = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  // The hook rope length at the end of the hoist's move [m]; NaN: no hoist goal. Its duration
+  // is the shortest within reference_limits.max_hoist_velocity / max_hoist_acceleration.
+  double rope_length = std::numeric_limits<double>::quiet_NaN();
 };
 template <>
 ANTISWAY_API const FieldTable<Move>& fields<Move>();
+
+// The hoist of a run (docs/hoisting.md): its parameters, drive and position loop. A run hoists
+// (the 7-DOF plant, q[6] = l1 from plant.l1 at rest) when `enabled` is set or any move carries a
+// rope_length; otherwise the rope keeps plant.l1 and none of this is read.
+struct ANTISWAY_API SimulationHoist {
+  bool enabled = false;
+  HoistParams params;
+  HoistDriveConfig drive;
+  HoistLoopConfig loop;
+  ConfigStatus validate() const;
+};
+template <>
+ANTISWAY_API const FieldTable<SimulationHoist>& fields<SimulationHoist>();
 
 struct ANTISWAY_API SimulationConfig {
   CraneParams plant;             // the true plant (may differ from the controller's nominal one)
@@ -68,6 +87,7 @@ struct ANTISWAY_API SimulationConfig {
   SensorConfig sensors;
   EstimatorConfig estimator;
   ActuatorConfig actuator;
+  SimulationHoist hoist;
 
   // Everything that does not depend on the controller; check_simulation() adds the rest.
   ConfigStatus validate() const;
@@ -75,6 +95,8 @@ struct ANTISWAY_API SimulationConfig {
   std::int64_t num_samples(double T) const noexcept;
   // The controller is given something else than the exact state (estimator kind not truth).
   bool estimated() const noexcept { return estimator.kind != EstimatorKind::kTruth; }
+  // The run has a hoist: hoist.enabled or a move with a rope_length.
+  bool hoists() const noexcept;
 };
 // duration, substeps, divergence_angle (the vectors and the moves are checked by validate()).
 template <>
@@ -137,6 +159,12 @@ struct ANTISWAY_API SimulationSummary {
   std::int64_t holding_samples = 0;    // of the faulty rows, those with ControlStatus kHoldingForce
   std::int64_t fault_latched_samples = 0;  // of the faulty rows, those with ControlStatus kFault
   double fault_latched_at = std::numeric_limits<double>::quiet_NaN();  // first kFault row's time
+  // A run with a hoist: rope-length goals the hoist reference refused (HoistReferenceResult
+  // beyond kLimited: the goal would leave the rope range on its way), RK4 steps in which a
+  // hoist drive limit acted, and steps in which its brake slipped.
+  std::int64_t hoist_moves_refused = 0;
+  std::int64_t hoist_limited = 0;
+  std::int64_t brake_slips = 0;
   char reason[192] = {};      // empty when completed
 };
 

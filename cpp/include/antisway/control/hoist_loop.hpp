@@ -1,0 +1,63 @@
+// The hoist position loop: the rope-length reference (HoistReference) fed forward and the
+// measured length fed back, into the command of the hoist drive (model/hoist_drive.hpp).
+//
+//   force mode: Fh = m (a_ref + 2 zeta w (v_ref - v) + w^2 (l_ref - l) + w^3 / 3 integral(l_ref - l))
+//                    - (m1 + m2) g
+//   speed mode: v_cmd = v_ref + w (l_ref - l)      (the drive's own PI loop tracks the speed)
+//
+// with m = m1 + m2 + drum_inertia the hoisted mass and w the loop's bandwidth. In force mode the
+// load's weight is fed forward (the drum's pull that holds it), the reference acceleration
+// times the hoisted mass accelerates it, and the PID (poles near -w) corrects the rest: the
+// friction of the hoist, the swing's pull on the rope (c_l1, G7 with inclined ropes) and a
+// mis-weighed load. The integral runs only while `integrate` says so (the simulator: while
+// the brake is open), so a closed brake that carries the load does not wind it up.
+// Real time: update() is noexcept and allocates nothing.
+#pragma once
+
+#include "antisway/export.h"
+
+#include "antisway/control/hoist_reference.hpp"
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/model/hoist_dynamics.hpp"
+#include "antisway/model/params.hpp"
+
+namespace antisway {
+
+struct ANTISWAY_API HoistLoopConfig {
+  double bandwidth = 10.0;  // w [rad/s]: the loop's poles; well below the hoist drive's 50 rad/s speed loop
+  double damping = 1.0;     // zeta of the force mode's PD part
+  ConfigStatus validate() const;
+};
+template <>
+ANTISWAY_API const FieldTable<HoistLoopConfig>& fields<HoistLoopConfig>();
+
+// One control period's command of the hoist drive: a force [N] (force mode) or a rope speed
+// [m/s] (speed mode), and the rope speed it intends (the reference's; the drive's brake reads
+// it to tell an idle hoist).
+struct ANTISWAY_API HoistCommand {
+  double value = 0.0;
+  double intended_speed = 0.0;
+};
+
+class ANTISWAY_API HoistLoop {
+ public:
+  // Throws ConfigError on a bad config or crane (the hoisted mass and weight come from them).
+  HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, const HoistParams& hoist, DriveMode mode,
+            double T);
+  void reset() noexcept { integral_ = 0.0; }
+  // `length`, `rate`: the hoist encoder's rope length and rate; a NaN length holds the last
+  // command (an encoder dropout), a NaN rate is taken as the reference's.
+  HoistCommand update(const HoistSample& reference, double length, double rate, bool integrate) noexcept;
+  DriveMode mode() const noexcept { return mode_; }
+
+ private:
+  HoistLoopConfig config_;
+  DriveMode mode_;
+  double T_, mass_, weight_;
+  double integral_ = 0.0;
+  HoistCommand last_;
+};
+
+}  // namespace antisway
