@@ -66,8 +66,8 @@ TEST(HoistSimulation, LoweringDuringTheMoveReachesTheRopeLength) {
               log.rope_length[n - 1] - 1.4, log.rope_rate[n - 1]);
   EXPECT_LE(vmax, 0.08 + 1e-12);
   EXPECT_GT(vmax, 0.079);
-  // The hoist loop keeps the rope on its reference while it moves (measured 2.3e-4 m) and
-  // brings it to rest at the goal.
+  // The hoist loop keeps the rope on its reference while it moves (measured 2.7e-4 m) and
+  // brings it to rest at the goal (measured within 2e-15 m, 2.2e-13 m/s).
   EXPECT_LT(err, 1e-3);
   EXPECT_NEAR(log.rope_length[n - 1], 1.4, 1e-4);
   EXPECT_NEAR(log.rope_rate[n - 1], 0.0, 1e-4);
@@ -98,10 +98,10 @@ TEST(HoistSimulation, AHeldRopeMovesAsTheFixedLengthPlant) {
   for (std::size_t k = 0; k < a.q.size(); ++k) dq = std::max(dq, std::abs(a.q[k] - b.q[k]));
   for (std::size_t k = 0; k < b.rope_length.size(); ++k) dl = std::max(dl, std::abs(b.rope_length[k] - fixed.plant.l1));
   std::printf("[ hoist ] held rope: max |l1 - l1_0| %.2e m, max |q - q_fixed| %.2e\n", dl, dq);
-  // The rope stretches by the loop's response to the swing's pull on it: measured 1.4e-5 m, and
-  // the coordinates then differ by 2.1e-5 (m, rad).
-  EXPECT_LT(dl, 1e-4);
-  EXPECT_LT(dq, 1e-4);
+  // The rope moves by the loop's response to the swing's pull on it: measured 1.1e-7 m, and the
+  // coordinates then differ by 1.4e-10 (m, rad).
+  EXPECT_LT(dl, 1e-6);
+  EXPECT_LT(dq, 1e-8);
   EXPECT_GT(dl, 0.0);  // the rope is a coordinate here, not a constant
 }
 
@@ -119,7 +119,8 @@ TEST(HoistSimulation, TheHoistDriveWithItsBrakeLowersAndParks) {
   EXPECT_EQ(log.brake_state[n - 1], static_cast<std::uint8_t>(BrakeState::kHolding));
   EXPECT_EQ(sum.brake_slips, 0);
   std::printf("[ hoist ] brake: final l1 - 1.4 = %.2e m\n", log.rope_length[n - 1] - 1.4);
-  // The closed brake holds the rope within its stretch, (m1 + m2) g / brake_stiffness = 1.6 mm.
+  // The closed brake holds the rope within its stretch, (m1 + m2) g / brake_stiffness = 1.6 mm
+  // (measured 0.63 mm).
   const double stretch = (cfg.plant.m1 + cfg.plant.m2) * cfg.plant.g / cfg.hoist.drive.brake_stiffness;
   EXPECT_NEAR(log.rope_length[n - 1], 1.4, stretch + 1e-3);
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -1205,6 +1206,47 @@ TEST(Sensors, WholePeriodsToleranceIsOneInOneBillion) {
   EXPECT_EQ(whole_periods(0.02, 0.0), -1);
   EXPECT_EQ(whole_periods(0.02, -0.002), -1);  // not -10
   EXPECT_EQ(whole_periods(0.02, std::numeric_limits<double>::quiet_NaN()), -1);
+}
+
+// The hoist encoder: quantised, delayed by whole periods (the initial length before t = 0),
+// dropping bursts at its fraction, counted in the chain's dropouts, and not ideal.
+TEST(Sensors, HoistEncoderQuantisesDelaysAndDrops) {
+  SensorConfig c;
+  c.rope_resolution = 1e-3;
+  c.rope_latency = 0.006;  // 3 periods
+  SensorChain chain(c, 0.002);
+  chain.reset_rope(0.6004);
+  EXPECT_EQ(chain.rope_latency_samples(), 3);
+  SensorReading r;
+  std::vector<double> seen;
+  for (int k = 0; k < 10; ++k) {
+    chain.sample_rope(k, 0.6 + 0.01 * k, r);
+    seen.push_back(r.rope_length);
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(seen[k], 0.600);  // 0.6004 quantised, before t = 0
+  for (int k = 3; k < 10; ++k) EXPECT_NEAR(seen[k], 0.6 + 0.01 * (k - 3), 1e-12);
+  EXPECT_FALSE(c.ideal());
+  SensorConfig d;
+  d.rope_dropout_fraction = 0.05;
+  d.dropout_length = 4;
+  SensorChain drops(d, 0.002);
+  drops.reset_rope(1.0);
+  int nan = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    drops.sample_rope(k, 1.0, r);
+    nan += std::isnan(r.rope_length) ? 1 : 0;
+  }
+  EXPECT_EQ(drops.rope_dropped(), nan);
+  EXPECT_EQ(drops.dropped_total(), nan);
+  EXPECT_NEAR(static_cast<double>(nan) / n, 0.05, 0.005);
+  SensorConfig bad;
+  bad.rope_latency = 0.003;
+  EXPECT_EQ(bad.check_period(0.002).field, "rope_latency");
+  // Every preset reads the rope: lab and industrial with an encoder's resolution.
+  EXPECT_GT(sensor_preset("lab").rope_resolution, 0.0);
+  EXPECT_GT(sensor_preset("industrial").rope_resolution, 0.0);
+  EXPECT_GT(sensor_preset("industrial").rope_latency, 0.0);
 }
 
 }  // namespace

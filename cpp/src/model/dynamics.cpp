@@ -159,7 +159,8 @@ inline void store(const Lanes6& v, double out[6]) noexcept {
   out[kTh4] = v.B[1];
 }
 
-inline Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd) noexcept {
+// The same with the hook cable's vector h = m1 a1 + m2 a2 (the hoist's rope row reads it).
+ANTISWAY_ALWAYS_INLINE Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd, double h[3]) noexcept {
   const D2 wA = d2(qd[kTh1], qd[kTh3]), wB = d2(qd[kTh2], qd[kTh4]);
   const D2 W = wA * wA + wB * wB, P = 2.0 * wA * wB;
   const D2 ax = -(k.Az * W + k.Bz * P);
@@ -168,8 +169,14 @@ inline Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd) 
   const double m1 = p.m1, m2 = p.m2;
   const double px = m2 * (ax[0] + ax[1]), py = m2 * (ay[0] + ay[1]), pz = m2 * (az[0] + az[1]);
   const double hx = m1 * ax[0] + px, hy = m1 * ay[0] + py, hz = m1 * az[0] + pz;
+  h[0] = hx, h[1] = hy, h[2] = hz;
   const D2 Hx = d2(hx, px), Hy = d2(hy, py), Hz = d2(hz, pz);
   return Lanes6{d2(hx, hy), k.Ax * Hx + k.Az * Hz, k.Bx * Hx + k.By * Hy + k.Bz * Hz};
+}
+
+inline Lanes6 coriolis_of(const CraneParams& p, const Links& k, const Vec6& qd) noexcept {
+  double h[3];
+  return coriolis_of(p, k, qd, h);
 }
 
 // G = dV/dq with V = g sum m z: the z-components of the Jacobian columns.
@@ -433,7 +440,8 @@ struct RopeTerms {
   double c7, G7;  // the rope row of c and G
 };
 
-ANTISWAY_ALWAYS_INLINE RopeTerms rope_terms(const CraneParams& p, const Trig& t, const Links& k, const hoist::Vec7& qd) noexcept {
+ANTISWAY_ALWAYS_INLINE RopeTerms rope_terms(const CraneParams& p, const Trig& t, const Links& k, const hoist::Vec7& qd,
+                                            const double h[3]) noexcept {
   const double mA = p.m1 + p.m2, m2 = p.m2;
   const double s1 = t.sA[0], c1 = t.cA[0], s2 = t.sB[0], c2 = t.cB[0];
   const double ex = s1 * c2, ey = s2, ez = -c1 * c2;  // e1, the hook rope's direction
@@ -451,13 +459,9 @@ ANTISWAY_ALWAYS_INLINE RopeTerms rope_terms(const CraneParams& p, const Trig& t,
   r.dc.T = mA * d2(rx, ry);
   r.dc.A = mass * (k.Ax * rx + k.Az * rz);
   r.dc.B = mass * (k.Bx * rx + k.By * ry + k.Bz * rz);
-  // The rope row: e1 . (m1 a1 + m2 a2) with the velocity-product accelerations of coriolis_of
-  // (the rope-speed part 2 l1d de1/dt is orthogonal to e1), and G7 = g mA e1_z.
-  const D2 wA = d2(qd[kTh1], qd[kTh3]), wB = d2(qd[kTh2], qd[kTh4]);
-  const D2 W = wA * wA + wB * wB, P = 2.0 * wA * wB;
-  const D2 ax = -(k.Az * W + k.Bz * P), ay = -(k.LsB * wB * wB), az = k.Ax * W + k.Bx * P;
-  const double hx = mA * ax[0] + m2 * ax[1], hy = mA * ay[0] + m2 * ay[1], hz = mA * az[0] + m2 * az[1];
-  r.c7 = ex * hx + ey * hy + ez * hz;
+  // The rope row: e1 . h, h = m1 a1 + m2 a2 with the velocity-product accelerations of
+  // coriolis_of (the rope-speed part 2 l1d de1/dt is orthogonal to e1), and G7 = g mA e1_z.
+  r.c7 = ex * h[0] + ey * h[1] + ez * h[2];
   r.G7 = p.g * mA * ez;
   return r;
 }
@@ -477,9 +481,10 @@ DynamicsStatus detail::hoist_forward_dynamics(const CraneParams& crane, const Ho
   const Links k = links_at(t, l1, p.l2);
   Inertia I = inertia_of(p, k);
   I.D_B[0] = (p.m1 + p.m2) * (l1 * l1);  // M44 = (m1 + m2) l1^2 with the rope's length
-  const Lanes6 c = coriolis_of(p, k, qd6);
+  double hook_cable[3];
+  const Lanes6 c = coriolis_of(p, k, qd6, hook_cable);
   const Lanes6 G = gravity_of(p, k);
-  const RopeTerms rt = rope_terms(p, t, k, qd);
+  const RopeTerms rt = rope_terms(p, t, k, qd, hook_cable);
   const D2 rT = d2(force[0], force[1]) - (((c.T + rt.dc.T) + d2(disturbance[kX], disturbance[kY])) + U.T);
   const D2 rA = -((((c.A + rt.dc.A) + G.A) + d2(disturbance[kTh1], disturbance[kTh3])) + U.A);
   const D2 rB = -((((c.B + rt.dc.B) + G.B) + d2(disturbance[kTh2], disturbance[kTh4])) + U.B);
