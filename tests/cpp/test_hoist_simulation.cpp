@@ -125,6 +125,24 @@ TEST(HoistSimulation, TheHoistDriveWithItsBrakeLowersAndParks) {
   EXPECT_NEAR(log.rope_length[n - 1], 1.4, stretch + 1e-3);
 }
 
+// A speed-commanded hoist parks on its brake and stays parked: the brake's stretch under the
+// load is not an error the loop corrects (that would release the brake and close it again).
+TEST(HoistSimulation, TheSpeedDriveParksOnItsBrakeWithoutCycling) {
+  SimulationConfig cfg = lowering_run();
+  cfg.hoist.drive = crane_hoist_drive_preset("industrial_speed", cfg.plant, cfg.hoist.params);
+  SimulationLog log(cfg.num_samples(kPeriod));
+  TdeLqr ctl;
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  const std::size_t n = static_cast<std::size_t>(sum.samples);
+  int not_holding = 0;
+  for (std::size_t k = n - 2500; k < n; ++k)  // the last 5 s
+    not_holding += log.brake_state[k] != static_cast<std::uint8_t>(BrakeState::kHolding);
+  EXPECT_EQ(not_holding, 0);
+  const double stretch = (cfg.plant.m1 + cfg.plant.m2) * cfg.plant.g / cfg.hoist.drive.brake_stiffness;
+  EXPECT_NEAR(log.rope_length[n - 1], 1.4, stretch + 1e-3);
+}
+
 TEST(HoistSimulation, ChecksNameTheHoistsFields) {
   SimulationConfig cfg = lowering_run();
   cfg.moves[0].rope_length = 2.5;  // beyond max_rope_length 2 m

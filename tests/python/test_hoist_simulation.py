@@ -17,7 +17,7 @@ from antisway.hoist import HoistParams, SimulationHoist, crane_drive_preset, sim
 from antisway.metrics import HoistTrace, compute_metrics
 
 
-def lowering(duration=30.0, goal=1.4):
+def lowering(duration=40.0, goal=1.4):
     """Scenario 1's move with the rope lowered 0.6 m -> goal at 0.08 m/s, 0.1 m/s^2."""
     sc = antisway.scenario1()
     plant = sc.plant.replace(l1=0.6)
@@ -110,7 +110,7 @@ def test_rope_goals_outside_the_hoist_range_name_the_field():
 
 
 def test_a_given_hoist_with_its_speed_drive_and_brake():
-    sc = lowering(duration=30.0, goal=1.9)
+    sc = lowering(goal=1.9)
     params = HoistParams(min_rope_length=0.3, max_rope_length=3.0)
     hoist = SimulationHoist(params=params, drive=crane_drive_preset("industrial_speed", sc.plant, params))
     r = simulate(sc, "tde_lqr", hoist)

@@ -32,7 +32,7 @@ HoistLoop::HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, co
   weight_ = (crane.m1 + crane.m2) * crane.g;
 }
 
-HoistCommand HoistLoop::update(const HoistSample& r, double length, double rate, bool integrate) noexcept {
+HoistCommand HoistLoop::update(const HoistSample& r, double length, double rate, bool brake_open) noexcept {
   if (!std::isfinite(length)) return last_;
   const double e = r.length - length;
   const double ed = std::isfinite(rate) ? r.rate - rate : 0.0;
@@ -40,9 +40,10 @@ HoistCommand HoistLoop::update(const HoistSample& r, double length, double rate,
   HoistCommand c;
   c.intended_speed = r.rate;
   if (mode_ == DriveMode::kSpeed) {
-    c.value = r.rate + w * e;
+    const bool parked = !brake_open && r.rate == 0.0 && r.acc == 0.0;
+    c.value = parked ? 0.0 : r.rate + w * e;
   } else {
-    if (integrate) integral_ += e * T_;
+    if (brake_open) integral_ += e * T_;
     c.value = mass_ * (r.acc + 2.0 * config_.damping * w * ed + w * w * e + w * w * w / 3.0 * integral_) - weight_;
   }
   last_ = c;

@@ -9,8 +9,10 @@
 // load's weight is fed forward (the drum's pull that holds it), the reference acceleration
 // times the hoisted mass accelerates it, and the PID (poles near -w) corrects the rest: the
 // friction of the hoist, the swing's pull on the rope (c_l1, G7 with inclined ropes) and a
-// mis-weighed load. The integral runs only while `integrate` says so (the simulator: while
-// the brake is open), so a closed brake that carries the load does not wind it up.
+// mis-weighed load. The integral runs only while the brake is open, so a closed brake that
+// carries the load does not wind it up. With the brake closed and the reference at rest the
+// speed mode commands zero: the brake holds the rope where it is (its stretch under the load is
+// not an error to correct; correcting it would release the brake and close it again, a cycle).
 // Real time: update() is noexcept and allocates nothing.
 #pragma once
 
@@ -49,7 +51,8 @@ class ANTISWAY_API HoistLoop {
   void reset() noexcept { integral_ = 0.0; }
   // `length`, `rate`: the hoist encoder's rope length and rate; a NaN length holds the last
   // command (an encoder dropout), a NaN rate is taken as the reference's.
-  HoistCommand update(const HoistSample& reference, double length, double rate, bool integrate) noexcept;
+  // brake_open: the hoist's brake is open (no brake: always).
+  HoistCommand update(const HoistSample& reference, double length, double rate, bool brake_open) noexcept;
   DriveMode mode() const noexcept { return mode_; }
 
  private:
