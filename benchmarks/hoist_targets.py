@@ -35,7 +35,8 @@ def with_rope(sc, l1, goal, v, a, duration=None):
     """The scenario with plant and nominal at rope length l1 and its moves lowering to `goal`."""
     plant = sc.plant.replace(l1=l1)
     nominal = sc.nominal.replace(l1=l1)
-    moves = [Move(at=m.at, goal=m.goal, duration=m.duration, rope_length=goal) for m in sc.moves]
+    moves = [Move(at=m.at, goal=m.goal, duration=m.duration, rope_length=math.nan if goal is None else goal)
+             for m in sc.moves]
     limits = sc.reference_limits.replace(max_hoist_velocity=v, max_hoist_acceleration=a)
     kw = {} if duration is None else {"duration": duration}
     return sc.replace(plant=plant, nominal=nominal, moves=moves, reference_limits=limits, **kw)
@@ -62,11 +63,13 @@ def paper_runs():
 
 def industrial_runs():
     base = crane_scenario("overhead_10t")
-    sc = with_rope(base, 2.0, 6.0, 0.2, 0.1)
+    # The scenario's own hoist range ([0.2, 2] m by default) holds the 2 m start; the 6 m goal is
+    # given with the hoist of the run (params up to 12 m).
+    sc = with_rope(base, 2.0, None, 0.2, 0.1)
     sc = sc.replace(**sensing_chain("industrial", crane=sc.plant))
     params = HoistParams(min_rope_length=1.0, max_rope_length=12.0)
     hoist = SimulationHoist(params=params, drive=crane_drive_preset("industrial_speed", sc.plant, params))
-    return [row(f"overhead_10t lowering 2->6 {c}", simulate(sc, c, hoist)) for c in CONTROLLERS]
+    return [row(f"overhead_10t lowering 2->6 {c}", simulate(sc, c, hoist, rope_length=6.0)) for c in CONTROLLERS]
 
 
 def checks(rows):

@@ -294,7 +294,8 @@ def profile(reference: HoistReference, times: ArrayLike) -> np.ndarray:
     return out
 
 
-def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[SimulationHoist] = None) -> "SimulationResult":
+def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[SimulationHoist] = None,
+             rope_length: Optional[float] = None) -> "SimulationResult":
     """Run a scenario with the hoist ``hoist`` (its parameters, drive and loop).
 
     Parameters
@@ -305,6 +306,9 @@ def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[
         A controller name (:data:`antisway.controllers.CONTROLLER_NAMES`).
     hoist : SimulationHoist, optional
         Replaces the scenario's hoist (default: the scenario's own).
+    rope_length : float, optional
+        Gives every move this ``rope_length`` [m] in the run (checked against ``hoist``'s rope
+        range): a goal beyond the scenario's own hoist range.
 
     Returns
     -------
@@ -319,6 +323,8 @@ def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[
     cfg = scenario.simulation_config()
     if hoist is not None:
         cfg = cfg.replace(hoist=hoist)
+    if rope_length is not None:
+        cfg = cfg.replace(moves=[m.replace(rope_length=rope_length) for m in cfg.moves])
     ctrl = make_controller(controller, scenario)
     log = _core._simulate(cfg, ctrl, period=scenario.T)
     return SimulationResult(scenario, controller, ctrl, log)

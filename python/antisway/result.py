@@ -256,12 +256,14 @@ class SimulationResult:
 
     @property
     def rope_goal(self) -> float:
-        """The rope length the run ends at: the last move's ``rope_length``, else ``plant.l1`` [m]."""
-        goal = float(self.scenario.plant.l1)
-        for mv in self.scenario.moves:
+        """The rope length the run ends at: the scenario's last move's ``rope_length``, else the
+        rope-length reference's last value (a run given its hoist goal apart), else ``plant.l1`` [m]."""
+        for mv in reversed(self.scenario.moves):
             if not np.isnan(mv.rope_length):
-                goal = float(mv.rope_length)
-        return goal
+                return float(mv.rope_length)
+        if "rope_length_ref" in self._arrays:
+            return float(self._arrays["rope_length_ref"][-1])
+        return float(self.scenario.plant.l1)
 
     def payload_goal_distance(self) -> np.ndarray:
         """(n,) the payload's distance from where it comes to rest [m]: horizontal from the goal

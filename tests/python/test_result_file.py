@@ -166,4 +166,5 @@ def test_the_files_signals_are_the_log_tables():
     assert _result_file.SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table if s["group"] == "always"}
     assert _result_file.SENSING_SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table
                                             if s["group"] == "sensing"}
-    assert len(_result_file.SIGNALS) + len(_result_file.SENSING_SIGNALS) == len(table)
+    assert _result_file.HOIST_SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table if s["group"] == "hoist"}
+    assert len(_result_file.SIGNALS) + len(_result_file.SENSING_SIGNALS) + len(_result_file.HOIST_SIGNALS) == len(table)

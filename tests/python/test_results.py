@@ -251,7 +251,10 @@ def test_the_log_table_describes_the_arrays_the_result_file_and_the_frame(tmp_pa
 
     table = _core.log_signals()
     sensing = antisway.scenario1().replace(duration=0.2, **antisway.sensing_chain("industrial"))
-    r = antisway.simulate(sensing, "tde_lqr")
+    hoisting = sensing.replace(moves=[m.replace(rope_length=1.2) for m in sensing.moves],
+                               reference_limits=sensing.reference_limits.replace(max_hoist_velocity=0.08,
+                                                                                 max_hoist_acceleration=0.1))
+    r = antisway.simulate(hoisting, "tde_lqr")  # a sensing chain and a hoist: every group
     assert list(r.arrays) == [s["name"] for s in table]
     ideal = antisway.simulate(antisway.scenario1().replace(duration=0.2), "tde_lqr")
     assert list(ideal.arrays) == [s["name"] for s in table if s["group"] == "always"]
