@@ -609,22 +609,17 @@ def compute_metrics(
         Control-sample times [s].
     q : numpy.ndarray, shape (n, 6)
         Coordinates ``[x, y, th1, th2, th3, th4]``.
-    q_ref : numpy.ndarray, shape (n, 2)
-        Reference trolley position ``q_r``.
-    force : numpy.ndarray, shape (n, 2)
-        Applied force ``[Fx, Fy]``.
+    q_ref, force : numpy.ndarray, shape (n, 2)
+        Reference trolley position ``q_r`` and applied force ``[Fx, Fy]``.
     thresholds : ConvergenceThresholds, optional
         Residual window, convergence threshold and settle band (defaults: 5 s, 1 mm, 0.05 m).
-    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3), optional
-        The payload's horizontal position [m], or its 3D position (a run with a hoist); with
-        ``goal`` it gives ``payload_position_error_m`` and ``settle_time_s`` (NaN without).
-    goal : numpy.ndarray, shape (2,) or (3,), optional
-        Where the reference ends [m] (in 3D: where the payload hangs at the final rope length).
+    payload_xy, goal : numpy.ndarray, shapes (n, 2) and (2,), or (n, 3) and (3,), optional
+        Payload position and the reference's end [m], horizontal or 3D (a hoist): they give
+        ``payload_position_error_m``, ``settle_time_s`` (NaN without).
     arrival_time : float, optional
         When the reference arrives at ``goal`` [s] (the settle time's start).
     hoist : HoistTrace, optional
-        A run with a hoist: its rope length, the rope-length goal and the hoist force; gives
-        ``rope_length_error_m`` and ``hoist_force_peak_N`` (NaN without).
+        Gives ``rope_length_error_m``, ``hoist_force_peak_N`` (NaN without).
 
     Returns
     -------

@@ -11,7 +11,7 @@ import logging
 import os
 import time
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Mapping, Optional, Sequence
 
 from antisway._progress import ProgressCallback, track
 from antisway.analysis import ClosedLoopAnalysis, closed_loop_analysis
@@ -135,6 +135,13 @@ def evaluate_run(scenario: Scenario, results: Dict[str, SimulationResult]) -> Ru
     return RunEvaluation(claims, evaluate_targets(scenario, results, closed_loop=closed_loop), closed_loop)
 
 
+def _figure_names(scenario: Scenario, results: Mapping[str, SimulationResult]) -> List[str]:
+    """The figures of a run: disturbance for white noise, hoist for a run with a hoist."""
+    hoisting = any(r.hoisting for r in results.values())
+    return [f for f in FIGURES if (f != "disturbance" or scenario.disturbance.kind == "white_noise") and
+            (f != "hoist" or hoisting)]
+
+
 def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationResult], evaluation: RunEvaluation,
               command: str, figures: bool = True, settle_band: float = SETTLE_BAND_M) -> List[str]:
     """Write ``metrics.json``, ``details.json``, ``scenario.toml``, the figures and ``report.md``.
@@ -172,9 +179,7 @@ def write_run(out: PathLike, scenario: Scenario, results: Dict[str, SimulationRe
     log.info("wrote metrics.json, details.json, scenario.toml")
     written: Dict[str, str] = {}
     if figures:
-        hoisting = any(r.hoisting for r in results.values())
-        which = [f for f in FIGURES if (f != "disturbance" or scenario.disturbance.kind == "white_noise") and
-                 (f != "hoist" or hoisting)]
+        which = _figure_names(scenario, results)
         for k, f in enumerate(which, 1):
             fig = plot_results(results, which=[f])[f]
             fn = f"{f}.png"
