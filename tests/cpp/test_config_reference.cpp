@@ -131,6 +131,8 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<HoistParams>(reference, seen);
   expect_owner_matches<HoistDriveConfig>(reference, seen);
   expect_owner_matches<HoistLimits>(reference, seen);
+  expect_owner_matches<HoistLoopConfig>(reference, seen);
+  expect_owner_matches<SimulationHoist>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
@@ -161,8 +163,9 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<ShapedPdConfig>(members);
   expect_children_match<EstimatorConfig>(members);
   expect_children_match<SimulationConfig>(members);
+  expect_children_match<SimulationHoist>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
-  ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
+  ASSERT_EQ(members.at("SimulationConfig").size(), 9u);
   EXPECT_EQ(members.at("SimulationConfig")[3][1], "sequence of Move");
 }
 
