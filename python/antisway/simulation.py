@@ -7,6 +7,7 @@ without copying it. Controllers are named as in :mod:`antisway.controllers`.
 
 from __future__ import annotations
 
+import math
 import warnings
 from typing import Any, Sequence, Union
 
@@ -48,7 +49,8 @@ def log_bytes(scenario: Scenario) -> int:
     per_sample = int(_LIMITS["log_bytes_per_sample"])
     if uses_sensing(scenario):
         per_sample += int(_LIMITS["sensing_log_bytes_per_sample"])
-    if scenario.simulation_config().hoists():
+    cfg = scenario.simulation_config()
+    if cfg.hoist.enabled or any(not math.isnan(m.rope_length) for m in cfg.moves):  # SimulationConfig::hoists()
         per_sample += int(_LIMITS["hoist_log_bytes_per_sample"])
     return int(scenario.samples) * per_sample
 
