@@ -175,7 +175,8 @@ def test_fields_describe_the_properties(cls):
             assert isinstance(v, np.ndarray) and v.shape == (f["size"],)
             assert np.array_equal(v, f["default"], equal_nan=True)  # NaN: "not given" (Move.duration)
         else:
-            assert v == f["default"] and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
+            same = v == f["default"] or (f["kind"] == "real" and np.isnan(v) and np.isnan(f["default"]))  # NaN: not given
+            assert same and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
         assert f"{f['name']} : " in cls.__doc__
 
 
@@ -405,7 +406,7 @@ def test_a_builtin_controller_takes_a_reference_sample():
 def test_limits_agree_with_the_tables_and_are_enforced():
     caps = core.limits()
     assert set(caps) == {"max_samples", "max_moves", "min_substeps", "max_substeps", "max_table_rows",
-                         "log_bytes_per_sample", "sensing_log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
+                         "log_bytes_per_sample", "sensing_log_bytes_per_sample", "hoist_log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
     sub = next(f for f in core.SimulationConfig.fields() if f["name"] == "substeps")
     assert (caps["min_substeps"], caps["max_substeps"]) == (sub["lo"], sub["hi"])
     core.SimulationConfig(substeps=caps["max_substeps"])
@@ -489,7 +490,7 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
     assert list(s.to_dict()) == ["samples", "status", "reason", "t_end", "faulty_samples", "saturated_samples",
                                  "moves_applied", "moves_limited", "dropped_readings", "estimator_coasting",
                                  "estimator_faults", "actuator_limited", "holding_samples", "fault_latched_samples",
-                                 "fault_latched_at", "period"]
+                                 "hoist_moves_refused", "hoist_limited", "brake_slips", "fault_latched_at", "period"]
     plain = dict(s.to_dict(), status=int(s.status))  # as a result file holds it
     assert core.SimulationSummary.from_dict(plain) == s == pickle.loads(pickle.dumps(s))
     assert repr(s).startswith("SimulationSummary(samples=51, status=<SimulationStatus.COMPLETED: 0>, reason=''")
