@@ -132,6 +132,8 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<HoistParams>(reference, seen);
   expect_owner_matches<HoistDriveConfig>(reference, seen);
   expect_owner_matches<HoistLimits>(reference, seen);
+  expect_owner_matches<HoistLoopConfig>(reference, seen);
+  expect_owner_matches<SimulationHoist>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
@@ -163,9 +165,11 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<EstimatorConfig>(members);
   expect_children_match<SimulationConfig>(members);
   expect_children_match<ReferenceConfig>(members);
+  expect_children_match<SimulationHoist>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
-  ASSERT_EQ(members.at("SimulationConfig").size(), 7u);
+  ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
   EXPECT_EQ(members.at("SimulationConfig")[3][1], "ReferenceConfig");
+  EXPECT_EQ(members.at("SimulationConfig")[7][1], "SimulationHoist");
   ASSERT_EQ(members.at("ReferenceConfig").size(), 2u);
   EXPECT_EQ(members.at("ReferenceConfig")[0][1], "sequence of Move");
 }
