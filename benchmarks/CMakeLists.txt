@@ -31,3 +31,8 @@ endforeach()
 add_executable(antisway_rt_load rt_load.cpp)
 target_link_libraries(antisway_rt_load PRIVATE antisway::antisway)
 target_compile_options(antisway_rt_load PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# The sway filter on the issue's jog in a closed loop, on named and unnamed cranes (docs/operator.md).
+add_executable(antisway_sway_filter_jog sway_filter_jog.cpp)
+target_link_libraries(antisway_sway_filter_jog PRIVATE antisway::antisway)
+target_compile_options(antisway_sway_filter_jog PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
