@@ -1,0 +1,151 @@
+// The envelope of a crane and the planner that keeps the reference inside it: travel limits of
+// the trolley, a rope-length range, and no-go zones the payload must never enter.
+//
+// Geometry: z up, the trolley rail at z = 0. A zone occupies x in [a, b], y in [c, d] and
+// everything below its top z_top. The payload hangs at depth l1 + l2 below the trolley (the hook
+// rope and the rigging), and its swing is allowed for as a disc of radius (l1 + l2)
+// sin(swing_allowance) around the trolley's position; `margin` is the clearance kept from every
+// zone, above its top and beside it.
+//
+// The planner (configuration-time checks, then noexcept commands and a noexcept cycle):
+//   * move_to(goal, rope_length): a straight travel (both axes on one quintic); a path whose
+//     swept payload crosses a zone lifts over it when the hoist can (lift, travel, lower, one
+//     after the other), or is refused before it starts with the reason and the zone;
+//   * jog(velocity): the operator's speed, with the same guard;
+//   * sample(t), once per period: the phases advance, and the guard predicts, from the state one
+//     period ahead, where a controlled stop would take the trolley (predict_stop, the span it
+//     passes); when that span would leave the travel limits or come within the margin of a zone
+//     at the payload's depth, the reference is stopped now. So a stop within the envelope is
+//     always possible (soft approach: the speed near a limit is what a stop allows), and a jog
+//     toward a zone or a limit stops short of it.
+//
+//   EnvelopePlanner planner(envelope, l2, trolley_limits, hoist_limits, T);   // throws ConfigError
+//   planner.reset(start, rope_length, 0.0);
+//   EnvelopePlan p = planner.move_to(goal, NaN, t);                          // p.result, p.zone
+//   EnvelopeSample s = planner.sample(t);                                     // every period
+#pragma once
+
+#include "antisway/export.h"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "antisway/control/hoist_reference.hpp"
+#include "antisway/control/online_reference.hpp"
+#include "antisway/core/config.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/core/types.hpp"
+
+namespace antisway {
+
+inline constexpr int kMaxZones = 16;
+
+struct ANTISWAY_API EnvelopeZone {
+  Vec2 x = Vec2(0.0, 1.0);  // [a, b], a < b [m]
+  Vec2 y = Vec2(0.0, 1.0);  // [c, d], c < d [m]
+  double z_top = -1.0;      // the zone lies below this height (z up, rail at 0) [m]
+
+  ConfigStatus validate() const;
+};
+template <>
+ANTISWAY_API const FieldTable<EnvelopeZone>& fields<EnvelopeZone>();
+
+struct ANTISWAY_API EnvelopeConfig {
+  Vec2 x = Vec2(-kMaxAbsPosition, kMaxAbsPosition);  // travel limits of the trolley [min, max] [m]
+  Vec2 y = Vec2(-kMaxAbsPosition, kMaxAbsPosition);
+  Vec2 rope_length = Vec2(0.5, 30.0);                 // hook rope range [min, max] [m]
+  double margin = 0.3;                                // clearance from every zone [m]
+  double swing_allowance = 0.05;                      // swing angle allowed for [rad]
+  std::vector<EnvelopeZone> zones;                    // at most kMaxZones
+
+  // Every field in range, each [min, max] with min < max, every zone valid ("zones[1].x").
+  ConfigStatus validate() const;
+};
+template <>
+ANTISWAY_API const FieldTable<EnvelopeConfig>& fields<EnvelopeConfig>();
+
+// Outcome of a command. kOk: it took effect; anything else: refused, the plan unchanged.
+enum class EnvelopeResult : std::uint8_t {
+  kOk = 0,
+  kNonFinite = 1,        // NaN or Inf in the goal, speed, rope length or time
+  kOutsideTravel = 2,    // the goal beyond the travel limits
+  kOutsideRope = 3,      // the goal rope length outside the rope range
+  kGoalInZone = 4,       // at the goal (at the lower of the travel and goal lengths) the payload is in a zone's margin
+  kCannotClear = 5,      // the path crosses a zone the hoist cannot lift the payload over
+  kHoistMoving = 6,      // a lift or a lowering is in progress: wait for it
+  kNotAtRest = 7,        // a move that lifts over a zone starts with the trolley at rest
+  kGeneratorRefused = 8, // the reference generator refused the command (its own result)
+};
+ANTISWAY_API const char* to_string(EnvelopeResult r) noexcept;
+
+struct ANTISWAY_API EnvelopePlan {
+  EnvelopeResult result = EnvelopeResult::kOk;
+  int zone = -1;  // the zone behind kGoalInZone or kCannotClear, or the highest one lifted over
+  // The rope length the travel runs at [m] (the lift's length when it lifts; for kCannotClear
+  // the length the zone would need, below the rope range).
+  double rope_length = std::numeric_limits<double>::quiet_NaN();
+};
+
+enum class EnvelopePhase : std::uint8_t { kIdle = 0, kLift = 1, kTravel = 2, kLower = 3, kJog = 4, kStopping = 5 };
+ANTISWAY_API const char* to_string(EnvelopePhase p) noexcept;
+
+struct ANTISWAY_API EnvelopeSample {
+  ReferenceSample trolley;
+  HoistSample hoist;
+  EnvelopePhase phase = EnvelopePhase::kIdle;
+  bool guard_stop = false;  // the guard stopped the reference in this cycle
+};
+
+// Whether the payload, its trolley at `trolley` and hook rope `rope_length`, comes within
+// `clearance` of zone z (its disc of swing beside the zone, its depth below z_top + clearance).
+ANTISWAY_API bool payload_in_zone(const EnvelopeZone& z, const Vec2& trolley, double rope_length, double rigging,
+                                  double swing_allowance, double clearance) noexcept;
+
+class ANTISWAY_API EnvelopePlanner {
+ public:
+  // `rigging`: l2 [m]; `trolley` needs finite velocity, acceleration and jerk limits (the guard
+  // stops with them); `hoist` finite velocity and acceleration limits. Throws ConfigError.
+  EnvelopePlanner(const EnvelopeConfig& envelope, double rigging, const ReferenceLimits& trolley,
+                  const HoistLimits& hoist, double period);
+
+  // At rest at `position` with `rope_length` from t; refused when outside the envelope's ranges.
+  EnvelopeResult reset(const Vec2& position, double rope_length, double t) noexcept;
+  // Plans the move to `goal`, the rope ending at `rope_length` (NaN: as it is now).
+  EnvelopePlan move_to(const Vec2& goal, double rope_length, double t) noexcept;
+  EnvelopeResult jog(const Vec2& velocity, double t) noexcept;
+  // A controlled stop of the trolley (the hoist finishes a lift or lowering in progress).
+  EnvelopeResult stop(double t) noexcept;
+  // Once per period, t increasing by the period.
+  EnvelopeSample sample(double t) noexcept;
+
+  // The first zone whose margin the payload would be in at (trolley, rope_length), or -1.
+  int zone_at(const Vec2& trolley, double rope_length, double clearance) const noexcept;
+  EnvelopePhase phase() const noexcept { return phase_; }
+  std::int64_t guard_stops() const noexcept { return guard_stops_; }
+  const EnvelopeConfig& envelope() const noexcept { return envelope_; }
+
+ private:
+  bool within_travel(const Vec2& low, const Vec2& high) const noexcept;
+  bool span_clear(const Vec2& low, const Vec2& high, double rope_length) const noexcept;
+  int first_crossed(const Vec2& from, const Vec2& to, double rope_length) const noexcept;
+  EnvelopePlan lift_plan(const Vec2& from, const Vec2& goal, double rope_now) const noexcept;
+  EnvelopeResult start_travel(double t) noexcept;
+  void advance_phase(double t) noexcept;
+  bool guard(double t) noexcept;
+
+  EnvelopeConfig envelope_;
+  std::array<EnvelopeZone, kMaxZones> zones_{};
+  int zone_count_ = 0;
+  double rigging_, period_;
+  OnlineReference trolley_;
+  HoistReference hoist_;
+  EnvelopePhase phase_ = EnvelopePhase::kIdle;
+  Vec2 goal_ = Vec2::Zero();
+  double travel_rope_ = 0.0, goal_rope_ = 0.0, rope_now_ = 0.0;
+  bool straight_from_rest_ = false;  // the travel in progress started at rest: its path was checked
+  std::int64_t guard_stops_ = 0;
+};
+
+}  // namespace antisway
