@@ -15,3 +15,9 @@ add_executable(c_host main.c)
 target_link_libraries(c_host PRIVATE antisway::antisway m)
 set_target_properties(c_host PROPERTIES LINKER_LANGUAGE CXX)
 target_compile_options(c_host PRIVATE -Wall -Wextra -pedantic -Werror)
+
+# The PLCopen motion blocks driving a whole cycle, as an IEC 61131-3 program would (docs/operator.md).
+add_executable(c_host_motion motion_blocks.c)
+target_link_libraries(c_host_motion PRIVATE antisway::antisway m)
+set_target_properties(c_host_motion PROPERTIES LINKER_LANGUAGE CXX)
+target_compile_options(c_host_motion PRIVATE -Wall -Wextra -pedantic -Werror)

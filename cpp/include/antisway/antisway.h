@@ -34,8 +34,9 @@ extern "C" {
 /* Incremented on every change that breaks binary compatibility of this header. */
 #define ANTISWAY_ABI_VERSION 1
 /* Incremented on every addition that keeps binary compatibility (a new call or struct).
- * 1: as_measurement_v2 and as_controller_update_v2 (the drive's applied-force report). */
-#define ANTISWAY_ABI_MINOR_VERSION 1
+ * 1: as_measurement_v2 and as_controller_update_v2 (the drive's applied-force report).
+ * 2: the PLCopen motion blocks (as_motion_axis, as_mc_*: the section at the end). */
+#define ANTISWAY_ABI_MINOR_VERSION 2
 
 typedef enum as_status {
   AS_OK = 0,
@@ -216,6 +217,69 @@ ANTISWAY_C_API void as_estimator_destroy(as_estimator* estimator);
 ANTISWAY_C_API as_status as_estimator_update(as_estimator* estimator, const double value[6], int32_t fresh,
                                              const double force[2], as_estimate* out);
 ANTISWAY_C_API as_status as_estimator_reset(as_estimator* estimator);
+
+/* ---- PLCopen motion blocks (ABI minor version 2; docs/operator.md) ----
+ * One axis of motion (a trolley axis of the reference) and the function blocks MC_MoveAbsolute,
+ * MC_MoveVelocity and MC_Stop of PLCopen Part 1, called once per PLC cycle each: a block acts
+ * on the rising edge of `execute`; a later block on the same axis takes it over from the current
+ * motion (buffer mode aborting) and the earlier one reports command_aborted; done, error and
+ * command_aborted stay while execute is TRUE, reset when it is FALSE (one that comes while it
+ * is FALSE is shown for one call). While an MC_Stop holds execute TRUE the axis refuses motion
+ * (AS_MC_ERR_AXIS_STOPPING). Call the blocks, then as_motion_axis_sample for the cycle's
+ * reference. Only the create calls allocate. */
+typedef struct as_motion_axis as_motion_axis;
+typedef struct as_mc_block as_mc_block;
+
+typedef enum as_mc_kind {
+  AS_MC_MOVE_ABSOLUTE = 0,
+  AS_MC_MOVE_VELOCITY = 1,
+  AS_MC_STOP = 2
+} as_mc_kind;
+
+/* ErrorID of a block (McError). */
+typedef enum as_mc_error {
+  AS_MC_ERR_NONE = 0,
+  AS_MC_ERR_INVALID_PARAMETER = 1,  /* non-finite, or a velocity, acceleration or jerk not > 0 */
+  AS_MC_ERR_EXCEEDS_AXIS_LIMIT = 2, /* velocity, acceleration or jerk above the axis' limit */
+  AS_MC_ERR_OUT_OF_RANGE = 3,       /* a position beyond +-1000 m or a speed beyond 100 m/s */
+  AS_MC_ERR_AXIS_STOPPING = 4,      /* an MC_Stop holds the axis */
+  AS_MC_ERR_REFUSED = 5             /* the reference generator refused the command */
+} as_mc_error;
+
+/* The outputs of a block (PLCopen names); in_velocity is MC_MoveVelocity's, in place of done. */
+typedef struct as_mc_status {
+  int32_t done;
+  int32_t busy;
+  int32_t active;
+  int32_t command_aborted;
+  int32_t error;
+  int32_t error_id; /* an as_mc_error */
+  int32_t in_velocity;
+} as_mc_status;
+
+/* The axis' limits (finite, > 0: AS_CONFIG_ERROR naming the field otherwise) [m/s, m/s^2,
+ * m/s^3]; at rest at `start` [m] (within +-1000 m) from t0 [s]. */
+ANTISWAY_C_API as_status as_motion_axis_create(double max_velocity, double max_acceleration, double max_jerk,
+                                               double start, double t0, as_motion_axis** axis, char* message,
+                                               size_t message_size);
+ANTISWAY_C_API void as_motion_axis_destroy(as_motion_axis* axis);
+/* The axis' reference at t (non-decreasing): position, speed, acceleration (any may be NULL). */
+ANTISWAY_C_API as_status as_motion_axis_sample(as_motion_axis* axis, double t, double* position, double* velocity,
+                                               double* acceleration);
+/* A block instance of `kind` (an as_mc_kind; AS_CONFIG_ERROR for another value). */
+ANTISWAY_C_API as_status as_mc_create(int32_t kind, as_mc_block** block);
+ANTISWAY_C_API void as_mc_destroy(as_mc_block* block);
+/* One call of the block in this cycle at time t; `out` gets its outputs. AS_WRONG_KIND when the
+ * block is of another kind; errors of the command itself are out->error and out->error_id. */
+ANTISWAY_C_API as_status as_mc_move_absolute(as_mc_block* block, as_motion_axis* axis, int32_t execute, double position,
+                                             double velocity, double acceleration, double jerk, double t,
+                                             as_mc_status* out);
+ANTISWAY_C_API as_status as_mc_move_velocity(as_mc_block* block, as_motion_axis* axis, int32_t execute,
+                                             double velocity, double t, as_mc_status* out);
+ANTISWAY_C_API as_status as_mc_stop(as_mc_block* block, as_motion_axis* axis, int32_t execute, double t,
+                                    as_mc_status* out);
+/* Static text of an as_mc_error ("unknown" if out of range). */
+ANTISWAY_C_API const char* as_mc_error_string(int32_t error_id);
 
 #ifdef __cplusplus
 }

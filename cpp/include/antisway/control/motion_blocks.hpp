@@ -1,0 +1,123 @@
+// PLCopen motion blocks (Part 1) on the reference generator: an axis (one trolley axis of the
+// reference) and the function blocks a PLC program calls every cycle to command it.
+//
+//   MC_MoveAbsolute  Execute, Position, Velocity, Acceleration, Jerk -> Done, Busy, Active,
+//                    CommandAborted, Error, ErrorID
+//   MC_MoveVelocity  Execute, Velocity -> InVelocity, Busy, Active, CommandAborted, Error, ErrorID
+//   MC_Stop          Execute -> Done, Busy, Active, CommandAborted, Error, ErrorID
+//
+// Semantics of Part 1: a block acts on the rising edge of Execute; a later block that commands
+// the same axis takes it over at once from the current position, speed and acceleration (buffer
+// mode "aborting"), and the block it took over from reports CommandAborted. Done, Error and
+// CommandAborted stay set while Execute stays TRUE and are reset when it is FALSE; one that
+// comes while Execute is already FALSE is shown for one call. A motion goes on when Execute
+// falls. While an MC_Stop holds Execute TRUE the axis refuses every motion block (ErrorID
+// kAxisStopping); once it is at rest and Execute is FALSE the axis accepts them again.
+//
+// Velocity, Acceleration and Jerk of MC_MoveAbsolute set the move's duration (the quintic's
+// peaks within them: quintic_duration, and from rest its jerk 60 d / T^3 within Jerk); above the
+// axis' limits they are refused (kExceedsAxisLimit). MC_MoveVelocity and MC_Stop ramp with the
+// axis' configured acceleration and jerk (OnlineReference's jog; MC_Stop is controlled_stop).
+//
+// Everything after construction is noexcept and allocation-free: blocks are called from the
+// PLC's cyclic task.
+#pragma once
+
+#include "antisway/export.h"
+
+#include <cstdint>
+
+#include "antisway/control/online_reference.hpp"
+
+namespace antisway {
+
+enum class McError : std::int32_t {
+  kNone = 0,
+  kInvalidParameter = 1,   // a non-finite input, or a velocity, acceleration or jerk not > 0
+  kExceedsAxisLimit = 2,   // Velocity, Acceleration or Jerk above the axis' limit
+  kOutOfRange = 3,         // a position beyond kMaxAbsPosition or a speed beyond kMaxAbsRate
+  kAxisStopping = 4,       // an MC_Stop holds the axis
+  kRefused = 5,            // the reference generator refused the command
+};
+ANTISWAY_API const char* to_string(McError e) noexcept;
+
+// One axis of motion: position, speed and acceleration of one trolley axis of the reference.
+class ANTISWAY_API MotionAxis {
+ public:
+  // `limits` component `component` (0: x, 1: y) gives the axis' limits; all three must be
+  // finite and > 0 (throws ConfigError naming the field). At rest at `start` from t0.
+  MotionAxis(const ReferenceLimits& limits, int component, double start, double t0);
+
+  struct Sample {
+    double pos = 0.0, vel = 0.0, acc = 0.0;
+  };
+  // The axis at time t (t non-decreasing, once per cycle after the blocks).
+  Sample sample(double t) noexcept;
+
+  // The commands the blocks issue; each returns the new command's id (0 when refused, `error`
+  // then says why).
+  std::uint64_t move_absolute(double position, double velocity, double acceleration, double jerk, double t,
+                              McError& error) noexcept;
+  std::uint64_t move_velocity(double velocity, double t, McError& error) noexcept;
+  std::uint64_t stop(double t, McError& error) noexcept;
+  void release_stop(std::uint64_t id) noexcept;
+
+  std::uint64_t owner() const noexcept { return owner_; }
+  bool move_done(double t) const noexcept;
+  bool in_velocity(double t) noexcept;
+  bool at_rest(double t) noexcept;
+  double max_velocity() const noexcept { return v_max_; }
+  double max_acceleration() const noexcept { return a_max_; }
+  double max_jerk() const noexcept { return j_max_; }
+
+ private:
+  std::uint64_t take_over() noexcept { return owner_ = ++last_id_; }
+
+  OnlineReference ref_;  // component 0 is the axis; component 1 stays at rest
+  double v_max_, a_max_, j_max_, target_speed_ = 0.0;
+  std::uint64_t owner_ = 0, last_id_ = 0, stop_holder_ = 0;
+};
+
+// The outputs every block has (in_velocity: MC_MoveVelocity's, in place of done).
+struct ANTISWAY_API McOutputs {
+  bool done = false, busy = false, active = false, command_aborted = false, error = false, in_velocity = false;
+  McError error_id = McError::kNone;
+};
+
+// What the three blocks share: the edge of Execute and the life of the outputs.
+class ANTISWAY_API McBlock {
+ public:
+  const McOutputs& outputs() const noexcept { return out_; }
+
+ protected:
+  // Clears the outputs a FALSE Execute resets (once they have been seen), and says whether this
+  // call is the rising edge.
+  bool begin(bool execute) noexcept;
+  void end(bool execute) noexcept;
+  void start(std::uint64_t id, McError error) noexcept;
+  // While busy: taken over by a later block?
+  bool aborted(const MotionAxis& axis) noexcept;
+  void finish() noexcept;
+
+  McOutputs out_;
+  std::uint64_t id_ = 0;
+  bool last_execute_ = false, seen_ = false;
+};
+
+class ANTISWAY_API McMoveAbsolute : public McBlock {
+ public:
+  const McOutputs& call(MotionAxis& axis, bool execute, double position, double velocity, double acceleration,
+                        double jerk, double t) noexcept;
+};
+
+class ANTISWAY_API McMoveVelocity : public McBlock {
+ public:
+  const McOutputs& call(MotionAxis& axis, bool execute, double velocity, double t) noexcept;
+};
+
+class ANTISWAY_API McStop : public McBlock {
+ public:
+  const McOutputs& call(MotionAxis& axis, bool execute, double t) noexcept;
+};
+
+}  // namespace antisway

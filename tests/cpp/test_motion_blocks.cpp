@@ -1,0 +1,189 @@
+// PLCopen motion blocks on the reference generator (control/motion_blocks.hpp) and their C ABI.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "antisway/antisway.h"
+#include "antisway/control/motion_blocks.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kT = 0.002;
+
+ReferenceLimits limits() {  // overhead_10t's
+  ReferenceLimits l;
+  l.max_velocity = Vec2::Constant(1.0);
+  l.max_acceleration = Vec2::Constant(0.3);
+  l.max_jerk = Vec2::Constant(0.5);
+  return l;
+}
+
+TEST(MotionAxis, LimitsMustBeFiniteNamingTheField) {
+  ReferenceLimits l = limits();
+  l.max_jerk[1] = std::numeric_limits<double>::infinity();
+  try {
+    MotionAxis a(l, 1, 0.0, 0.0);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("ReferenceLimits.max_jerk[1]"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(MotionAxis(l, 0, 0.0, 0.0));
+  EXPECT_THROW(MotionAxis(limits(), 2, 0.0, 0.0), ConfigError);
+  EXPECT_THROW(MotionAxis(limits(), 0, 2000.0, 0.0), ConfigError);
+}
+
+// Rising edge, Busy and Active while moving, Done at the goal held while Execute stays TRUE,
+// reset when it falls; Execute held TRUE does not start the move again.
+TEST(McMoveAbsolute, DoneAtTheGoalAndResetWhenExecuteFalls) {
+  MotionAxis axis(limits(), 0, 0.0, 0.0);
+  McMoveAbsolute move;
+  double t = 0.0;
+  McOutputs o = move.call(axis, true, 5.0, 0.8, 0.2, 0.4, t);
+  EXPECT_TRUE(o.busy && o.active && !o.done && !o.error);
+  double peak_v = 0.0, peak_a = 0.0;
+  int k = 1;
+  for (; k < 40000 && !o.done; ++k) {
+    t = k * kT;
+    o = move.call(axis, true, 5.0, 0.8, 0.2, 0.4, t);
+    const MotionAxis::Sample s = axis.sample(t);
+    peak_v = std::max(peak_v, std::abs(s.vel));
+    peak_a = std::max(peak_a, std::abs(s.acc));
+  }
+  ASSERT_TRUE(o.done);
+  EXPECT_FALSE(o.busy || o.active);
+  EXPECT_DOUBLE_EQ(axis.sample(t).pos, 5.0);
+  EXPECT_LE(peak_v, 0.8 + 1e-9);
+  EXPECT_LE(peak_a, 0.2 + 1e-9);
+  o = move.call(axis, true, 5.0, 0.8, 0.2, 0.4, t + kT);  // Execute still TRUE: Done stays, no restart
+  EXPECT_TRUE(o.done && !o.busy);
+  o = move.call(axis, false, 5.0, 0.8, 0.2, 0.4, t + 2 * kT);
+  EXPECT_FALSE(o.done || o.busy || o.error || o.command_aborted);
+}
+
+// Done that comes while Execute is already FALSE is shown for one call.
+TEST(McMoveAbsolute, DoneAfterExecuteFellIsShownForOneCall) {
+  MotionAxis axis(limits(), 0, 0.0, 0.0);
+  McMoveAbsolute move;
+  move.call(axis, true, 0.5, 1.0, 0.3, 0.5, 0.0);
+  McOutputs o;
+  int k = 1;
+  for (; k < 20000; ++k) {
+    o = move.call(axis, false, 0.5, 1.0, 0.3, 0.5, k * kT);  // the move goes on
+    if (o.done) break;
+    EXPECT_TRUE(o.busy);
+  }
+  ASSERT_TRUE(o.done);
+  o = move.call(axis, false, 0.5, 1.0, 0.3, 0.5, (k + 1) * kT);
+  EXPECT_FALSE(o.done);
+}
+
+// A later block takes the axis over (buffer mode aborting): the first reports CommandAborted,
+// and the reference's position, speed and acceleration stay continuous across the switch.
+TEST(McMoveAbsolute, ALaterBlockAbortsTheFirstBumplessly) {
+  MotionAxis axis(limits(), 0, 0.0, 0.0);
+  McMoveAbsolute first, second;
+  MotionAxis::Sample prev = axis.sample(0.0);
+  double largest_acc_step = 0.0, largest_vel_step = 0.0;
+  for (int k = 0; k < 30000; ++k) {
+    const double t = k * kT;
+    const McOutputs& a = first.call(axis, true, 10.0, 1.0, 0.3, 0.5, t);
+    const McOutputs& b = second.call(axis, k >= 3000, -2.0, 1.0, 0.3, 0.5, t);  // at 6 s, at speed
+    if (k == 2999) EXPECT_TRUE(a.busy && !b.busy);
+    if (k == 3000) EXPECT_TRUE(b.busy && b.active);
+    if (k == 3001) EXPECT_TRUE(a.command_aborted && !a.busy && !a.active);  // seen at its next call
+    const MotionAxis::Sample s = axis.sample(t);
+    if (k > 0) {
+      largest_vel_step = std::max(largest_vel_step, std::abs(s.vel - prev.vel));
+      largest_acc_step = std::max(largest_acc_step, std::abs(s.acc - prev.acc));
+    }
+    prev = s;
+  }
+  EXPECT_TRUE(second.outputs().done) << prev.pos << " " << prev.vel << " " << second.outputs().busy;
+  EXPECT_TRUE(first.outputs().command_aborted);  // Execute still TRUE: it stays set
+  EXPECT_NEAR(prev.pos, -2.0, 1e-12);
+  EXPECT_LT(largest_vel_step, 0.3 * kT * 1.01);   // no step in speed: at most a period's acceleration
+  EXPECT_LT(largest_acc_step, 0.05);              // no step in acceleration beyond the quintic's own
+}
+
+TEST(McMoveAbsolute, ErrorsNameTheReasonAndResetWithExecute) {
+  MotionAxis axis(limits(), 0, 0.0, 0.0);
+  McMoveAbsolute move;
+  McOutputs o = move.call(axis, true, 5.0, 2.0, 0.3, 0.5, 0.0);  // above the axis' 1 m/s
+  EXPECT_TRUE(o.error && !o.busy);
+  EXPECT_EQ(o.error_id, McError::kExceedsAxisLimit);
+  o = move.call(axis, false, 5.0, 2.0, 0.3, 0.5, kT);
+  EXPECT_FALSE(o.error);
+  EXPECT_EQ(o.error_id, McError::kNone);
+  o = move.call(axis, true, std::nan(""), 1.0, 0.3, 0.5, 2 * kT);
+  EXPECT_EQ(o.error_id, McError::kInvalidParameter);
+  move.call(axis, false, 0.0, 1.0, 0.3, 0.5, 3 * kT);
+  EXPECT_EQ(move.call(axis, true, 5000.0, 1.0, 0.3, 0.5, 4 * kT).error_id, McError::kOutOfRange);
+  move.call(axis, false, 0.0, 1.0, 0.3, 0.5, 5 * kT);
+  EXPECT_EQ(move.call(axis, true, 1.0, 1.0, 0.0, 0.5, 6 * kT).error_id, McError::kInvalidParameter);
+  EXPECT_EQ(axis.sample(6 * kT).pos, 0.0);  // nothing moved
+}
+
+// MoveVelocity reaches InVelocity; a Stop aborts it, is Done at rest, and while its Execute is
+// TRUE the axis refuses motion; once it falls the axis moves again.
+TEST(McStop, AbortsAJogHoldsTheAxisAndReleasesIt) {
+  MotionAxis axis(limits(), 0, 0.0, 0.0);
+  McMoveVelocity jog;
+  McStop stop;
+  McMoveAbsolute move;
+  double t = 0.0;
+  int k = 0;
+  McOutputs j = jog.call(axis, true, 0.8, t);
+  for (k = 1; !j.in_velocity && k < 10000; ++k) j = jog.call(axis, true, 0.8, t = k * kT);
+  ASSERT_TRUE(j.in_velocity && j.busy);
+  EXPECT_DOUBLE_EQ(axis.sample(t).vel, 0.8);
+  McOutputs s = stop.call(axis, true, t);
+  j = jog.call(axis, true, 0.8, t);
+  EXPECT_TRUE(j.command_aborted && !j.busy && !j.in_velocity);
+  EXPECT_TRUE(s.busy);
+  for (++k; !s.done && k < 20000; ++k) s = stop.call(axis, true, t = k * kT);
+  ASSERT_TRUE(s.done);
+  EXPECT_EQ(axis.sample(t).vel, 0.0);
+  McOutputs m = move.call(axis, true, 3.0, 1.0, 0.3, 0.5, t);
+  EXPECT_TRUE(m.error);
+  EXPECT_EQ(m.error_id, McError::kAxisStopping);
+  move.call(axis, false, 3.0, 1.0, 0.3, 0.5, t += kT);
+  stop.call(axis, false, t += kT);  // Execute falls: the axis is free
+  m = move.call(axis, true, 3.0, 1.0, 0.3, 0.5, t += kT);
+  EXPECT_TRUE(m.busy && !m.error);
+}
+
+// The C ABI's blocks: the same state machine behind opaque handles, errors through as_status.
+TEST(CApiMotion, ACycleOfBlocks) {
+  char msg[256] = "";
+  as_motion_axis* axis = nullptr;
+  EXPECT_EQ(as_motion_axis_create(1.0, 0.3, INFINITY, 0.0, 0.0, &axis, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("max_jerk"), std::string::npos) << msg;
+  EXPECT_EQ(axis, nullptr);
+  ASSERT_EQ(as_motion_axis_create(1.0, 0.3, 0.5, 0.0, 0.0, &axis, msg, sizeof msg), AS_OK) << msg;
+  as_mc_block *move = nullptr, *stop = nullptr;
+  ASSERT_EQ(as_mc_create(AS_MC_MOVE_ABSOLUTE, &move), AS_OK);
+  ASSERT_EQ(as_mc_create(AS_MC_STOP, &stop), AS_OK);
+  as_mc_block* bad = nullptr;
+  EXPECT_EQ(as_mc_create(7, &bad), AS_CONFIG_ERROR);
+  EXPECT_EQ(bad, nullptr);
+  as_mc_status st;
+  EXPECT_EQ(as_mc_stop(move, axis, 1, 0.0, &st), AS_WRONG_KIND);
+  ASSERT_EQ(as_mc_move_absolute(move, axis, 1, 2.0, 1.0, 0.3, 0.5, 0.0, &st), AS_OK);
+  EXPECT_TRUE(st.busy && st.active);
+  double pos = 0.0, vel = 0.0, acc = 0.0;
+  int k = 1;
+  for (; k < 20000 && !st.done; ++k) ASSERT_EQ(as_mc_move_absolute(move, axis, 1, 2.0, 1.0, 0.3, 0.5, k * kT, &st), AS_OK);
+  ASSERT_EQ(as_motion_axis_sample(axis, k * kT, &pos, &vel, &acc), AS_OK);
+  EXPECT_TRUE(st.done);
+  EXPECT_DOUBLE_EQ(pos, 2.0);
+  EXPECT_STREQ(as_mc_error_string(AS_MC_ERR_AXIS_STOPPING), "axis_stopping");
+  EXPECT_EQ(as_mc_move_absolute(nullptr, axis, 1, 2.0, 1.0, 0.3, 0.5, 0.0, &st), AS_NULL_ARGUMENT);
+  EXPECT_GE(as_abi_minor_version(), 2);
+  as_mc_destroy(move);
+  as_mc_destroy(stop);
+  as_motion_axis_destroy(axis);
+}
+
+}  // namespace
+}  // namespace antisway
