@@ -26,6 +26,7 @@ void bind_simulation(py::module_& m);
 void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
+void bind_operator(py::module_& m);
 
 namespace {
 
@@ -168,5 +169,6 @@ PYBIND11_MODULE(_core, m) {
   bind_summary(m);
   bind_design(m);
   bind_hoist(m);
+  bind_operator(m);
   refuse_uninitialised(m);
 }

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -5657,6 +5657,315 @@ class HoistReference:
         """
         When the current move ends [s]; -inf when holding, +inf when jogging.
         """
+class SwayFilterConfig:
+    """
+    Sway filter of a speed-controlled crane: operator speed in, sway-free speed reference out.
+    
+    min_rope_length < max_rope_length, and the range holds the crane's l1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    period : float, optional
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+    mode : {'open_loop', 'closed_loop'}, optional
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop',
+        'closed_loop'; default: 'open_loop'.
+    shaper : {'zv', 'zvd', 'ei', 'none'}, optional
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+    ei_tolerance : float, optional
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and
+        finite; default: 0.05.
+    min_rope_length : float, optional
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+    max_rope_length : float, optional
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite;
+        default: 30.0.
+    feedback_damping : float, optional
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite;
+        default: 0.1.
+    max_velocity : array_like, shape (2,), optional
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+    max_acceleration : array_like, shape (2,), optional
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and
+        finite; default: [0.3, 0.3].
+    max_jerk : array_like, shape (2,), optional
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite;
+        default: [0.5, 0.5].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SwayFilterConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, period: float = 0.002, mode: typing.Literal['open_loop', 'closed_loop'] = 'open_loop', shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, min_rope_length: float = 0.5, max_rope_length: float = 30.0, feedback_damping: float = 0.1, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, period: float = ..., mode: typing.Literal['open_loop', 'closed_loop'] = ..., shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., min_rope_length: float = ..., max_rope_length: float = ..., feedback_damping: float = ..., max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> SwayFilterConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def ei_tolerance(self) -> float:
+        """
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and finite; default: 0.05.
+        """
+    @property
+    def feedback_damping(self) -> float:
+        """
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite; default: 0.1.
+        """
+    @property
+    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and finite; default: [0.3, 0.3].
+        """
+    @property
+    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite; default: [0.5, 0.5].
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite; default: 30.0.
+        """
+    @property
+    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop', 'closed_loop'; default: 'open_loop'.
+        """
+    @property
+    def period(self) -> float:
+        """
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+        """
+    @property
+    def shaper(self) -> str:
+        """
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+        """
+class SwayFilterStatus(enum.IntEnum):
+    """
+    Outcome of one SwayFilter.update(), the most severe condition of the call.
+    """
+    NON_FINITE_SPEED: typing.ClassVar[SwayFilterStatus]
+    NO_ANGLES: typing.ClassVar[SwayFilterStatus]
+    OK: typing.ClassVar[SwayFilterStatus]
+    ROPE_OUT_OF_RANGE: typing.ClassVar[SwayFilterStatus]
+    SPEED_LIMITED: typing.ClassVar[SwayFilterStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class SwayFilter:
+    """
+    The sway filter: the operator's speed in, a sway-free speed reference out.
+    
+    The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
+    current rope length (the impulses re-timed each call from the same buffer), and in closed loop
+    the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
+    
+    Parameters
+    ----------
+    config : SwayFilterConfig
+        Period, mode, shaper, rope range, feedback damping and the speed limits.
+    crane : CraneParams
+        The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
+        its l1 is the rope length when update() is given none.
+    
+    Raises
+    ------
+    ConfigError
+        If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
+    """
+    def __init__(self, config: typing.Any, crane: typing.Any) -> None:
+        ...
+    def delay(self, l1: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The shaper's duration at rope length l1, the longer axis' [s].
+        
+        Parameters
+        ----------
+        l1 : float
+            Hook rope length [m].
+        
+        Returns
+        -------
+        float
+            How long after its ramp the reference still moves [s].
+        """
+    def reset(self, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        At rest: the buffer filled with zero speed, the ramp at rest from time t.
+        
+        Parameters
+        ----------
+        t : float, optional
+            Time [s] (default 0).
+        """
+    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> dict:
+        """
+        One period of the filter at time t (called once per period, t increasing).
+        
+        Parameters
+        ----------
+        speed : array_like, shape (2,)
+            The operator's speed command per trolley axis [m/s].
+        t : float
+            Time [s].
+        rope_length : float, optional
+            The current hook rope length l1 [m]; None: the crane's l1.
+        angles : array_like, shape (4,), optional
+            The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
+            loop for this call and says so in the status).
+        
+        Returns
+        -------
+        dict
+            speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
+            rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
+            status (SwayFilterStatus).
+        """
+    @property
+    def capacity(self) -> int:
+        """
+        Periods the ring buffer holds.
+        """
+    @property
+    def config(self) -> SwayFilterConfig:
+        """
+        The configuration (SwayFilterConfig).
+        """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
@@ -5726,6 +6035,42 @@ def actuator_preset_names() -> list[str]:
     Returns
     -------
     list of str
+    """
+def braking_distance(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, else |v| sqrt(|v|/J).
+    """
+def braking_time(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The duration of that stop.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [s].
     """
 def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
@@ -6247,6 +6592,24 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     ------
     ValueError
         If params is not a CraneParams.
+    """
+def pendulum_modes(l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, g: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+    """
+    The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.
+    
+    Parameters
+    ----------
+    l1, l2 : float
+        Hook rope and rigging lengths [m].
+    m1, m2 : float
+        Hook and payload masses [kg].
+    g : float
+        Gravity [m/s^2].
+    
+    Returns
+    -------
+    tuple of float
+        (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.
     """
 def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
     """

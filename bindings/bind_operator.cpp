@@ -1,0 +1,161 @@
+// Bindings of the operator's pieces: the sway filter of a speed-controlled crane
+// (SwayFilterConfig, SwayFilterStatus, SwayFilter, pendulum_modes) and the braking distance and
+// time of the controlled stop (the Python module antisway.operator re-exports them).
+#include <pybind11/native_enum.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/sway_filter.hpp"
+#include "convert.hpp"
+#include "fields.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+namespace {
+
+using py_convert::Arg;
+using py_convert::instance_arg;
+using py_convert::real_arg;
+using py_convert::to_numpy;
+using py_convert::vector_arg;
+
+constexpr const char* kSwayFilterDoc = R"doc(The sway filter: the operator's speed in, a sway-free speed reference out.
+
+The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
+current rope length (the impulses re-timed each call from the same buffer), and in closed loop
+the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
+
+Parameters
+----------
+config : SwayFilterConfig
+    Period, mode, shaper, rope range, feedback damping and the speed limits.
+crane : CraneParams
+    The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
+    its l1 is the rope length when update() is given none.
+
+Raises
+------
+ConfigError
+    If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
+)doc";
+
+constexpr const char* kUpdateDoc = R"doc(One period of the filter at time t (called once per period, t increasing).
+
+Parameters
+----------
+speed : array_like, shape (2,)
+    The operator's speed command per trolley axis [m/s].
+t : float
+    Time [s].
+rope_length : float, optional
+    The current hook rope length l1 [m]; None: the crane's l1.
+angles : array_like, shape (4,), optional
+    The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
+    loop for this call and says so in the status).
+
+Returns
+-------
+dict
+    speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
+    rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
+    status (SwayFilterStatus).
+)doc";
+
+py::dict update(SwayFilter& f, const py::object& speed, const Arg<double>& t, const std::optional<Arg<double>>& rope_length,
+                const py::object& angles) {
+  SwayFilterInput in;
+  in.speed = vector_arg<2>(speed, "SwayFilter.update: speed", false);
+  if (rope_length && !rope_length->obj.is_none()) in.rope_length = real_arg(rope_length->obj, "SwayFilter.update: rope_length");
+  if (!angles.is_none()) in.angles = vector_arg<4>(angles, "SwayFilter.update: angles", false);
+  SwayFilterOutput out;
+  f.update(in, real_arg(t.obj, "SwayFilter.update: t"), out);
+  py::dict d;
+  d["speed"] = to_numpy(out.speed);
+  d["ramped"] = to_numpy(out.ramped);
+  d["shaped"] = to_numpy(out.shaped);
+  d["correction"] = to_numpy(out.correction);
+  d["rope_length"] = out.rope_length;
+  d["omega"] = py::make_tuple(out.omega[0], out.omega[1]);
+  d["status"] = py::cast(out.status);
+  return d;
+}
+
+void bind_sway_filter_types(py::module_& m) {
+  bind_fields<SwayFilterConfig>(m, {[] { return SwayFilterConfig{}; },
+                                    "min_rope_length < max_rope_length, and the range holds the crane's l1."});
+  py::native_enum<SwayFilterStatus>(m, "SwayFilterStatus", "enum.IntEnum",
+                                    "Outcome of one SwayFilter.update(), the most severe condition of the call.")
+      .value("OK", SwayFilterStatus::kOk, "Nothing to report.")
+      .value("SPEED_LIMITED", SwayFilterStatus::kSpeedLimited,
+             "The operator speed or the output beyond max_velocity: held at it.")
+      .value("NO_ANGLES", SwayFilterStatus::kNoAngles, "Closed loop without finite angles: open loop for this call.")
+      .value("ROPE_OUT_OF_RANGE", SwayFilterStatus::kRopeOutOfRange,
+             "The rope length outside the rope range: timed for the nearest end of it.")
+      .value("NON_FINITE_SPEED", SwayFilterStatus::kNonFiniteSpeed, "NaN or infinity in the speed: the last one kept.")
+      .finalize();
+}
+
+void bind_sway_filter(py::module_& m) {
+  py::class_<SwayFilter>(m, "SwayFilter", kSwayFilterDoc)
+      .def(py::init([](const py::object& config, const py::object& crane) {
+        return SwayFilter(instance_arg<SwayFilterConfig>(config, "SwayFilter: config", "a SwayFilterConfig"),
+                          instance_arg<CraneParams>(crane, "SwayFilter: crane", "a CraneParams"));
+      }), py::arg("config"), py::arg("crane"))
+      .def("update", &update, py::arg("speed"), py::arg("t"), py::arg("rope_length") = py::none(),
+           py::arg("angles") = py::none(), kUpdateDoc)
+      .def("reset", [](SwayFilter& f, const Arg<double>& t) { f.reset(real_arg(t.obj, "SwayFilter.reset: t")); },
+           py::arg("t") = 0.0,
+           "At rest: the buffer filled with zero speed, the ramp at rest from time t.\n\nParameters\n----------\n"
+           "t : float, optional\n    Time [s] (default 0).")
+      .def("delay", [](const SwayFilter& f, const Arg<double>& l1) { return f.delay(real_arg(l1.obj, "SwayFilter.delay: l1")); },
+           py::arg("l1"),
+           "The shaper's duration at rope length l1, the longer axis' [s].\n\nParameters\n----------\nl1 : float\n"
+           "    Hook rope length [m].\n\nReturns\n-------\nfloat\n    How long after its ramp the reference still moves [s].")
+      .def_property_readonly("capacity", &SwayFilter::capacity, "Periods the ring buffer holds.")
+      .def_property_readonly("config", &SwayFilter::config, "The configuration (SwayFilterConfig).");
+}
+
+void bind_stop(py::module_& m) {
+  m.def("pendulum_modes", [](const Arg<double>& l1, const Arg<double>& l2, const Arg<double>& m1, const Arg<double>& m2,
+                             const Arg<double>& g) {
+    const std::array<double, 2> w = pendulum_modes(
+        real_arg(l1.obj, "pendulum_modes: l1"), real_arg(l2.obj, "pendulum_modes: l2"), real_arg(m1.obj, "pendulum_modes: m1"),
+        real_arg(m2.obj, "pendulum_modes: m2"), real_arg(g.obj, "pendulum_modes: g"));
+    return py::make_tuple(w[0], w[1]);
+  }, py::arg("l1"), py::arg("l2"), py::arg("m1"), py::arg("m2"), py::arg("g"),
+        "The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.\n\n"
+        "Parameters\n----------\nl1, l2 : float\n    Hook rope and rigging lengths [m].\nm1, m2 : float\n"
+        "    Hook and payload masses [kg].\ng : float\n    Gravity [m/s^2].\n\nReturns\n-------\ntuple of float\n"
+        "    (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.");
+  m.def("braking_distance", [](const Arg<double>& v, const Arg<double>& a, const Arg<double>& j) {
+    return braking_distance(real_arg(v.obj, "braking_distance: speed"), real_arg(a.obj, "braking_distance: max_acceleration"),
+                            real_arg(j.obj, "braking_distance: max_jerk"));
+  }, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"),
+        "The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.\n\n"
+        "Parameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n    [m/s^2].\n"
+        "max_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, "
+        "else |v| sqrt(|v|/J).");
+  m.def("braking_time", [](const Arg<double>& v, const Arg<double>& a, const Arg<double>& j) {
+    return braking_time(real_arg(v.obj, "braking_time: speed"), real_arg(a.obj, "braking_time: max_acceleration"),
+                        real_arg(j.obj, "braking_time: max_jerk"));
+  }, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"),
+        "The duration of that stop.\n\nParameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n"
+        "    [m/s^2].\nmax_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [s].");
+}
+
+}  // namespace
+
+void bind_operator(py::module_& m) {
+  bind_sway_filter_types(m);
+  bind_sway_filter(m);
+  bind_stop(m);
+}
+
+}  // namespace antisway::bindings
