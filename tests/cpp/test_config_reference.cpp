@@ -17,6 +17,7 @@
 #include "antisway/antisway.hpp"
 #include "antisway/config_tree.hpp"
 #include "antisway/control/hoist_reference.hpp"
+#include "antisway/control/sway_filter.hpp"
 #include "antisway/model/hoist_drive.hpp"
 
 namespace antisway {
@@ -131,6 +132,7 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<HoistParams>(reference, seen);
   expect_owner_matches<HoistDriveConfig>(reference, seen);
   expect_owner_matches<HoistLimits>(reference, seen);
+  expect_owner_matches<SwayFilterConfig>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
