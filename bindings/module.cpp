@@ -27,6 +27,7 @@ void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
 void bind_hoist_records(py::module_& m);
+void bind_operator(py::module_& m);
 
 namespace {
 
@@ -173,5 +174,6 @@ PYBIND11_MODULE(_core, m) {
   bind_summary(m);
   bind_design(m);
   bind_hoist(m);
+  bind_operator(m);
   refuse_uninitialised(m);
 }
