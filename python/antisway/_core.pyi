@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -833,7 +833,7 @@ class ActuatorLimit:
         """
 class ReferenceLimits:
     """
-    Limits of the online reference generator per trolley axis (+inf: unlimited).
+    Limits of the online reference generator per trolley axis and of the hoist's rope length (+inf: unlimited).
     
     inf means unlimited. A move whose duration is derived needs a finite velocity or
     acceleration limit; a jog needs finite acceleration and jerk limits.
@@ -851,6 +851,12 @@ class ReferenceLimits:
         default: [inf, inf].
     max_jerk : array_like, shape (2,), optional
         Jerk limit of a jog [m/s^3]; range: each > 0 (inf allowed); default: [inf, inf].
+    max_hoist_velocity : float, optional
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed);
+        default: inf.
+    max_hoist_acceleration : float, optional
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf
+        allowed); default: inf.
     
     Raises
     ------
@@ -923,7 +929,7 @@ class ReferenceLimits:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ..., max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -943,7 +949,7 @@ class ReferenceLimits:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> ReferenceLimits:
+    def replace(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ..., max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> ReferenceLimits:
         """
         Return a copy with the given fields changed.
         
@@ -984,6 +990,16 @@ class ReferenceLimits:
     def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Acceleration limit of derived moves and of a jog [m/s^2]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def max_hoist_acceleration(self) -> float:
+        """
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def max_hoist_velocity(self) -> float:
+        """
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed); default: inf.
         """
     @property
     def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -3325,6 +3341,15 @@ class SensorConfig:
     force_latency : array_like, shape (2,), optional
         Delay of the applied-force report, whole control periods [s]; range: each in [0, 1] and
         finite; default: [0.0, 0.0].
+    rope_resolution : float, optional
+        Quantisation step of the hoist encoder's rope length (0: none) [m]; range: in [0, 1] and
+        finite; default: 0.0.
+    rope_latency : float, optional
+        Delay of the hoist encoder's reading, whole control periods [s]; range: in [0, 1] and
+        finite; default: 0.0.
+    rope_dropout_fraction : float, optional
+        Expected fraction of the hoist encoder's samples that read NaN; range: in [0, 0.5] and
+        finite; default: 0.0.
     
     Raises
     ------
@@ -3397,7 +3422,7 @@ class SensorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1, force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1, force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ..., rope_resolution: float = 0.0, rope_latency: float = 0.0, rope_dropout_fraction: float = 0.0) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3417,7 +3442,7 @@ class SensorConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ..., force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> SensorConfig:
+    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ..., force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ..., rope_resolution: float = ..., rope_latency: float = ..., rope_dropout_fraction: float = ...) -> SensorConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3513,6 +3538,21 @@ class SensorConfig:
     def resolution(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Quantisation step (0: none) [m, rad]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
+        """
+    @property
+    def rope_dropout_fraction(self) -> float:
+        """
+        Expected fraction of the hoist encoder's samples that read NaN; range: in [0, 0.5] and finite; default: 0.0.
+        """
+    @property
+    def rope_latency(self) -> float:
+        """
+        Delay of the hoist encoder's reading, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def rope_resolution(self) -> float:
+        """
+        Quantisation step of the hoist encoder's rope length (0: none) [m]; range: in [0, 1] and finite; default: 0.0.
         """
     @property
     def seed(self) -> int:
@@ -4033,967 +4073,6 @@ class StateEstimator:
         """
         Control periods of the sensors' sampling schedule (the gains' period).
         """
-class SimulationStatus(enum.IntEnum):
-    """
-    How a closed-loop run ended.
-    """
-    COMPLETED: typing.ClassVar[SimulationStatus]
-    COMPLETED_WITH_FAULTS: typing.ClassVar[SimulationStatus]
-    DIVERGED: typing.ClassVar[SimulationStatus]
-    FAULTED: typing.ClassVar[SimulationStatus]
-    INTERRUPTED: typing.ClassVar[SimulationStatus]
-    PLANT_FAILURE: typing.ClassVar[SimulationStatus]
-    @classmethod
-    def __new__(cls, value):
-        ...
-    def __format__(self, format_spec):
-        ...
-class Move:
-    """
-    A new goal for the reference generator, given at the first control sample t_k >= at.
-    
-    From the reference's state then (continuous position, velocity and acceleration), a quintic
-    move to goal taking duration per axis.
-    
-    An immutable value: replace() returns a changed copy; every field is also a read-only
-    property (see there for its unit and range).
-    
-    Parameters
-    ----------
-    at : float, optional
-        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
-    goal : array_like, shape (2,), optional
-        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
-    duration : array_like, shape (2,), optional
-        Duration of the move per axis; NaN derives the shortest one within
-        SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given);
-        default: [nan, nan].
-    
-    Raises
-    ------
-    ConfigError
-        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-        finite').
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def field_names() -> list:
-        """
-        Return the names of every keyword: the fields of the table, then the other members.
-        
-        Returns
-        -------
-        list of str
-            The keywords of the constructor, in the order of to_dict().
-        """
-    @staticmethod
-    def fields() -> list:
-        """
-        Return the field table of this configuration.
-        
-        Returns
-        -------
-        list of dict
-            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
-            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
-            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
-            choice). The members beyond the table are listed by members().
-        """
-    @staticmethod
-    def from_dict(data: typing.Any) -> Move:
-        """
-        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
-        
-        Every key is a field or a child of this configuration; a nested table or a list of tables is
-        read the same way, from the defaults of its type. The keys not given keep the defaults.
-        
-        Parameters
-        ----------
-        data : dict
-            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
-            a list of records) and dicts (a nested configuration).
-        
-        Returns
-        -------
-        Move
-            The configuration, checked as the constructor checks it.
-        
-        Raises
-        ------
-        ConfigError
-            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
-            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
-            did you mean m2?" (its field is the path).
-        """
-    @staticmethod
-    def members() -> list:
-        """
-        Return the members beyond the field table (nested configurations and the like).
-        
-        Returns
-        -------
-        list of dict
-            One dict per member: name, type (numpydoc type) and doc.
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, *, at: float = 0.0, goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> None:
-        """
-        Build the configuration from keyword fields.
-        
-        Parameters
-        ----------
-        **kwargs
-            Any of the fields (see the class docstring); the others keep their defaults.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def replace(self, *, at: float = ..., goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> Move:
-        """
-        Return a copy with the given fields changed.
-        
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-        
-        Returns
-        -------
-        Move
-            The new configuration; this object is unchanged.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def to_dict(self, deep: bool = False) -> dict:
-        """
-        Return every field as a dict (the keyword arguments that rebuild this object).
-        
-        Parameters
-        ----------
-        deep : bool, optional
-            Plain data all the way down (default False): the nested configurations and lists of them
-            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
-        
-        Returns
-        -------
-        dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
-            when deep), then the children (nested configurations, or their dicts when deep).
-        """
-    @property
-    def at(self) -> float:
-        """
-        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
-        """
-    @property
-    def duration(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
-        """
-    @property
-    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
-        """
-class ReferenceConfig:
-    """
-    What the reference generator is given: its start, the moves and the limits of derived durations.
-    
-    SimulationConfig.reference: the reference holds at start until the first move; a move
-    without a duration derives it within limits.
-    
-    An immutable value: replace() returns a changed copy; every field is also a read-only
-    property (see there for its unit and range).
-    
-    Parameters
-    ----------
-    start : array_like, shape (2,), optional
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
-        default: [0.0, 0.0].
-    moves : sequence of Move, optional
-        Goals for the reference generator, in order of their time; default: [].
-    limits : ReferenceLimits, optional
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
-    
-    Raises
-    ------
-    ConfigError
-        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-        finite').
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def field_names() -> list:
-        """
-        Return the names of every keyword: the fields of the table, then the other members.
-        
-        Returns
-        -------
-        list of str
-            The keywords of the constructor, in the order of to_dict().
-        """
-    @staticmethod
-    def fields() -> list:
-        """
-        Return the field table of this configuration.
-        
-        Returns
-        -------
-        list of dict
-            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
-            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
-            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
-            choice). The members beyond the table are listed by members().
-        """
-    @staticmethod
-    def from_dict(data: typing.Any) -> ReferenceConfig:
-        """
-        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
-        
-        Every key is a field or a child of this configuration; a nested table or a list of tables is
-        read the same way, from the defaults of its type. The keys not given keep the defaults.
-        
-        Parameters
-        ----------
-        data : dict
-            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
-            a list of records) and dicts (a nested configuration).
-        
-        Returns
-        -------
-        ReferenceConfig
-            The configuration, checked as the constructor checks it.
-        
-        Raises
-        ------
-        ConfigError
-            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
-            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
-            did you mean m2?" (its field is the path).
-        """
-    @staticmethod
-    def members() -> list:
-        """
-        Return the members beyond the field table (nested configurations and the like).
-        
-        Returns
-        -------
-        list of dict
-            One dict per member: name, type (numpydoc type) and doc.
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> None:
-        """
-        Build the configuration from keyword fields.
-        
-        Parameters
-        ----------
-        **kwargs
-            Any of the fields (see the class docstring); the others keep their defaults.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def replace(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> ReferenceConfig:
-        """
-        Return a copy with the given fields changed.
-        
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-        
-        Returns
-        -------
-        ReferenceConfig
-            The new configuration; this object is unchanged.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def to_dict(self, deep: bool = False) -> dict:
-        """
-        Return every field as a dict (the keyword arguments that rebuild this object).
-        
-        Parameters
-        ----------
-        deep : bool, optional
-            Plain data all the way down (default False): the nested configurations and lists of them
-            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
-        
-        Returns
-        -------
-        dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
-            when deep), then the children (nested configurations, or their dicts when deep).
-        """
-    @property
-    def limits(self) -> ReferenceLimits:
-        """
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
-        """
-    @property
-    def moves(self) -> list[Move]:
-        """
-        Goals for the reference generator, in order of their time; default: [].
-        """
-    @property
-    def start(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
-        """
-class SimulationConfig:
-    """
-    The closed-loop run: duration, plant integration and when a run counts as diverged.
-    
-    The control period is the controller's own (controller.period): _simulate(config, controller)
-    samples it at t_k = k T, k = 0 .. round(duration / T).
-    
-    An immutable value: replace() returns a changed copy; every field is also a read-only
-    property (see there for its unit and range).
-    
-    Parameters
-    ----------
-    duration : float, optional
-        Simulated time [s]; range: > 0 and finite; default: 50.0.
-    substeps : int, optional
-        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000];
-        default: 4.
-    divergence_angle : float, optional
-        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
-        and finite; default: 1.5707963267948966.
-    plant : CraneParams, optional
-        The true plant (may differ from the controller's nominal one); default: CraneParams().
-    initial : State, optional
-        The initial state of the plant (angles below divergence_angle); default: State().
-    disturbance : Disturbance, optional
-        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
-        Disturbance().
-    reference : ReferenceConfig, optional
-        The reference generator's start, moves and limits; default: ReferenceConfig().
-    sensors : SensorConfig, optional
-        What the sensors read of the plant (default: ideal); default: SensorConfig().
-    estimator : EstimatorConfig, optional
-        What turns the readings into the controller's q, qd (default: truth); default:
-        EstimatorConfig().
-    actuator : ActuatorConfig, optional
-        What the drives make of the command (default: ideal); default: ActuatorConfig().
-    
-    Raises
-    ------
-    ConfigError
-        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-        finite').
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def field_names() -> list:
-        """
-        Return the names of every keyword: the fields of the table, then the other members.
-        
-        Returns
-        -------
-        list of str
-            The keywords of the constructor, in the order of to_dict().
-        """
-    @staticmethod
-    def fields() -> list:
-        """
-        Return the field table of this configuration.
-        
-        Returns
-        -------
-        list of dict
-            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
-            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
-            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
-            choice). The members beyond the table are listed by members().
-        """
-    @staticmethod
-    def from_dict(data: typing.Any) -> SimulationConfig:
-        """
-        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
-        
-        Every key is a field or a child of this configuration; a nested table or a list of tables is
-        read the same way, from the defaults of its type. The keys not given keep the defaults.
-        
-        Parameters
-        ----------
-        data : dict
-            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
-            a list of records) and dicts (a nested configuration).
-        
-        Returns
-        -------
-        SimulationConfig
-            The configuration, checked as the constructor checks it.
-        
-        Raises
-        ------
-        ConfigError
-            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
-            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
-            did you mean m2?" (its field is the path).
-        """
-    @staticmethod
-    def members() -> list:
-        """
-        Return the members beyond the field table (nested configurations and the like).
-        
-        Returns
-        -------
-        list of dict
-            One dict per member: name, type (numpydoc type) and doc.
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
-        """
-        Build the configuration from keyword fields.
-        
-        Parameters
-        ----------
-        **kwargs
-            Any of the fields (see the class docstring); the others keep their defaults.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def check_sensing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Check the sensing chain at control period T (the simulator checks it again).
-        
-        Parameters
-        ----------
-        T : float
-            Control period [s], > 0 and finite.
-        
-        Raises
-        ------
-        ConfigError
-            A sensor latency or period, or the drive's dead time, that is not whole control periods, or
-            an estimator that cannot be built on these sensors (naming the field and the rule).
-        ValueError
-            If T is not > 0 and finite.
-        """
-    def check_timing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        Check what a scenario needs of its control period T (the simulator checks it again).
-        
-        Parameters
-        ----------
-        T : float
-            Control period [s].
-        
-        Raises
-        ------
-        ConfigError
-            T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
-            or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
-            one log (RK4 steps, plant step, memory) are the simulator's.
-        """
-    def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
-        """
-        Return the number of control samples of a run at period T.
-        
-        Parameters
-        ----------
-        T : float
-            Control period [s], > 0 and finite.
-        
-        Returns
-        -------
-        int
-            round(duration / T) + 1.
-        
-        Raises
-        ------
-        ValueError
-            If T is not > 0 and finite.
-        """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
-        """
-        Return a copy with the given fields changed.
-        
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-        
-        Returns
-        -------
-        SimulationConfig
-            The new configuration; this object is unchanged.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def to_dict(self, deep: bool = False) -> dict:
-        """
-        Return every field as a dict (the keyword arguments that rebuild this object).
-        
-        Parameters
-        ----------
-        deep : bool, optional
-            Plain data all the way down (default False): the nested configurations and lists of them
-            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
-        
-        Returns
-        -------
-        dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
-            when deep), then the children (nested configurations, or their dicts when deep).
-        """
-    @property
-    def actuator(self) -> ActuatorConfig:
-        """
-        What the drives make of the command (default: ideal); default: ActuatorConfig().
-        """
-    @property
-    def disturbance(self) -> Disturbance:
-        """
-        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default: Disturbance().
-        """
-    @property
-    def divergence_angle(self) -> float:
-        """
-        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966] and finite; default: 1.5707963267948966.
-        """
-    @property
-    def duration(self) -> float:
-        """
-        Simulated time [s]; range: > 0 and finite; default: 50.0.
-        """
-    @property
-    def estimator(self) -> EstimatorConfig:
-        """
-        What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
-        """
-    @property
-    def initial(self) -> State:
-        """
-        The initial state of the plant (angles below divergence_angle); default: State().
-        """
-    @property
-    def plant(self) -> CraneParams:
-        """
-        The true plant (may differ from the controller's nominal one); default: CraneParams().
-        """
-    @property
-    def reference(self) -> ReferenceConfig:
-        """
-        The reference generator's start, moves and limits; default: ReferenceConfig().
-        """
-    @property
-    def sensors(self) -> SensorConfig:
-        """
-        What the sensors read of the plant (default: ideal); default: SensorConfig().
-        """
-    @property
-    def substeps(self) -> int:
-        """
-        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000]; default: 4.
-        """
-class SimulationSummary:
-    """
-    How one closed-loop run ended, immutable: what _simulate returns beside the log.
-    
-    Attributes
-    ----------
-    samples : int
-        Rows written (fewer than the arrays hold if the run stopped early).
-    status : SimulationStatus
-        How the run ended.
-    reason : str
-        Why it stopped early, or which faults it had (empty when completed).
-    t_end : float
-        Time of the last row [s].
-    faulty_samples, saturated_samples : int
-        Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
-    holding_samples, fault_latched_samples : int
-        Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
-    fault_latched_at : float
-        Time of the first row whose controller status was FAULT [s] (NaN if none).
-    moves_applied, moves_limited : int
-        Moves given to the reference generator; of those, derived durations that could not meet a
-        limit.
-    dropped_readings : int
-        Sensor samples that read NaN (all channels).
-    estimator_coasting, estimator_faults : int
-        Rows whose EstimatorStatus was COASTING, FAULT.
-    actuator_limited : int
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-    period : float
-        The control period T of the run [s].
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def from_dict(d: dict) -> SimulationSummary:
-        """
-        Build a summary from to_dict()'s keys.
-        
-        A key left out keeps its default (0, COMPLETED, '', a NaN period and fault_latched_at).
-        
-        Parameters
-        ----------
-        d : dict
-            As to_dict() gives it (status as a SimulationStatus or its int).
-        
-        Returns
-        -------
-        SimulationSummary
-        
-        Raises
-        ------
-        ValueError
-            An unknown key, or a value of the wrong type or range (named).
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def to_dict(self) -> dict:
-        """
-        Return the fields as a dict (also the pickle state).
-        
-        Returns
-        -------
-        dict
-            One entry per field, by name.
-        """
-    @property
-    def actuator_limited(self) -> int:
-        """
-        RK4 steps in which a drive limit (force, rate, speed) acted.
-        """
-    @property
-    def dropped_readings(self) -> int:
-        """
-        Sensor samples that read NaN (all channels).
-        """
-    @property
-    def estimator_coasting(self) -> int:
-        """
-        Rows whose EstimatorStatus was COASTING.
-        """
-    @property
-    def estimator_faults(self) -> int:
-        """
-        Rows whose EstimatorStatus was FAULT.
-        """
-    @property
-    def fault_latched_at(self) -> float:
-        """
-        Time of the first row whose controller status was FAULT [s] (NaN if none).
-        """
-    @property
-    def fault_latched_samples(self) -> int:
-        """
-        Of the faulty rows, those whose controller status was FAULT.
-        """
-    @property
-    def faulty_samples(self) -> int:
-        """
-        Rows whose controller status was neither OK nor SATURATED.
-        """
-    @property
-    def holding_samples(self) -> int:
-        """
-        Of the faulty rows, those whose controller status was HOLDING_FORCE.
-        """
-    @property
-    def moves_applied(self) -> int:
-        """
-        Moves given to the reference generator.
-        """
-    @property
-    def moves_limited(self) -> int:
-        """
-        Of the moves, derived durations that could not meet a limit.
-        """
-    @property
-    def period(self) -> float:
-        """
-        The control period T of the run [s].
-        """
-    @property
-    def reason(self) -> str:
-        """
-        Why the run stopped early, or which faults it had (empty when completed).
-        """
-    @property
-    def samples(self) -> int:
-        """
-        Rows written.
-        """
-    @property
-    def saturated_samples(self) -> int:
-        """
-        Rows whose force was clipped.
-        """
-    @property
-    def status(self) -> SimulationStatus:
-        """
-        How the run ended.
-        """
-    @property
-    def t_end(self) -> float:
-        """
-        Time of the last row [s].
-        """
-class CranePreset:
-    """
-    A named crane with its standard move and reference limits.
-    
-    Attributes
-    ----------
-    name, description : str
-    params : CraneParams
-        The crane (plant and, by default, nominal).
-    start, goal : numpy.ndarray
-        The standard move [m], from rest at q0 at t = 0.
-    travel_time : numpy.ndarray
-        Its durations T_x, T_y [s]; NaN: derived from the limits.
-    q0 : numpy.ndarray
-        Initial coordinates of the standard experiment.
-    duration : float
-        Simulated time of the standard experiment [s].
-    max_velocity, max_acceleration, max_jerk : numpy.ndarray
-        Reference limits per axis [m/s, m/s^2, m/s^3].
-    rated_load : float
-        [kg].
-    rated_force : numpy.ndarray
-        The drive's rated force per axis, 1.5 (moving mass x max_acceleration + Coulomb friction) [N].
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def description(self) -> str:
-        """
-        One line on the crane.
-        """
-    @property
-    def duration(self) -> float:
-        """
-        Simulated time of the standard experiment [s].
-        """
-    @property
-    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Goal of the standard move [m].
-        """
-    @property
-    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Reference acceleration limit per axis [m/s^2].
-        """
-    @property
-    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Reference jerk limit per axis [m/s^3].
-        """
-    @property
-    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Reference speed limit per axis [m/s].
-        """
-    @property
-    def name(self) -> str:
-        """
-        The preset's name.
-        """
-    @property
-    def params(self) -> CraneParams:
-        """
-        The crane (CraneParams): the plant and, by default, the nominal.
-        """
-    @property
-    def q0(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Initial coordinates of the standard experiment.
-        """
-    @property
-    def rated_force(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).
-        """
-    @property
-    def rated_load(self) -> float:
-        """
-        Rated load [kg].
-        """
-    @property
-    def start(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Start of the standard move [m].
-        """
-    @property
-    def travel_time(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Durations T_x, T_y of the standard move [s]; NaN: derived from the limits.
-        """
-class DesignRule:
-    """
-    One designed gain and the rule behind it.
-    
-    Attributes
-    ----------
-    family : str
-        'asmc_tde', 'smc_sac', 'tde_lqr', 'shaped_pd' or 'estimator'.
-    field : str
-        The configuration field it sets.
-    value : list of float
-    rule : str
-        The rule, as a sentence with its numbers.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def family(self) -> str:
-        """
-        The configuration family: asmc_tde, smc_sac, tde_lqr, shaped_pd or estimator.
-        """
-    @property
-    def field(self) -> str:
-        """
-        The field it sets.
-        """
-    @property
-    def rule(self) -> str:
-        """
-        The rule, as a sentence with its numbers.
-        """
-    @property
-    def value(self) -> list[float]:
-        """
-        The designed value (per axis or per weight).
-        """
-class ControllerDesign:
-    """
-    Every controller's configuration designed from a nominal crane.
-    
-    Attributes
-    ----------
-    frequency_ratio : float
-        rho = w / w_lab, w the slow swing frequency of the undamped nominal pendulum.
-    mass_ratio : float
-        mu = min(m_x, m_y) / 25 kg.
-    slow_frequency : float
-        w [rad/s].
-    asmc_tde, smc_sac : SlidingModeConfig
-    tde_lqr : TdeLqrConfig
-    shaped_pd : ShapedPdConfig
-    acceleration_noise, angular_noise, force_noise : float
-        The Kalman filter's designed process noise densities.
-    rules : list of DesignRule
-    """
-    @property
-    def acceleration_noise(self) -> float:
-        """
-        The Kalman filter's trolley acceleration noise density [m/s^2/sqrt(Hz)].
-        """
-    @property
-    def angular_noise(self) -> float:
-        """
-        The Kalman filter's angular acceleration noise density [rad/s^2/sqrt(Hz)].
-        """
-    @property
-    def asmc_tde(self) -> SlidingModeConfig:
-        """
-        ASMC-TDE's configuration (SlidingModeConfig).
-        """
-    @property
-    def force_noise(self) -> float:
-        """
-        The Kalman filter's force rate noise density [N/s/sqrt(Hz)].
-        """
-    @property
-    def frequency_ratio(self) -> float:
-        """
-        rho = w / w_lab.
-        """
-    @property
-    def mass_ratio(self) -> float:
-        """
-        mu = min(m_x, m_y) / 25 kg.
-        """
-    @property
-    def rules(self) -> list[DesignRule]:
-        """
-        Every designed value with its rule (list of DesignRule).
-        """
-    @property
-    def shaped_pd(self) -> ShapedPdConfig:
-        """
-        The shaped loops' configuration (ShapedPdConfig).
-        """
-    @property
-    def slow_frequency(self) -> float:
-        """
-        w, the slow swing frequency of the undamped nominal pendulum [rad/s].
-        """
-    @property
-    def smc_sac(self) -> SlidingModeConfig:
-        """
-        SMC-SAC's configuration (SlidingModeConfig).
-        """
-    @property
-    def tde_lqr(self) -> TdeLqrConfig:
-        """
-        TDE-LQR's configuration (TdeLqrConfig).
-        """
 class HoistParams:
     """
     The hoist of the crane with a variable rope length: reflected drum inertia, friction, rope-length limits.
@@ -5424,6 +4503,1327 @@ class HoistDriveConfig:
         """
         Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
         """
+class HoistLoopConfig:
+    """
+    The hoist position loop: rope-length reference fed forward, the measured length fed back.
+    
+    Force mode: a PID on the rope length with the load's weight and the reference
+    acceleration fed forward; speed mode: the reference rate plus a proportional
+    correction (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    bandwidth : float, optional
+        The loop's poles (force mode: a triple pole near -bandwidth) [rad/s]; range: in (0, 1000]
+        and finite; default: 10.0.
+    damping : float, optional
+        Damping ratio of the force mode's PD part; range: in (0, 10] and finite; default: 1.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistLoopConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistLoopConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, bandwidth: float = 10.0, damping: float = 1.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, bandwidth: float = ..., damping: float = ...) -> HoistLoopConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistLoopConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def bandwidth(self) -> float:
+        """
+        The loop's poles (force mode: a triple pole near -bandwidth) [rad/s]; range: in (0, 1000] and finite; default: 10.0.
+        """
+    @property
+    def damping(self) -> float:
+        """
+        Damping ratio of the force mode's PD part; range: in (0, 10] and finite; default: 1.0.
+        """
+class SimulationHoist:
+    """
+    The hoist of a run: used when enabled or when a move carries a rope_length (the 7-DOF plant).
+    
+    A run hoists when enabled or when a move carries a rope_length; the rope starts
+    at rest at plant.l1 (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    enabled : bool, optional
+        Simulate the hoist even without a move's rope_length; range: true or false; default: False.
+    params : HoistParams, optional
+        Drum inertia, friction and the rope-length range; default: HoistParams().
+    drive : HoistDriveConfig, optional
+        What the hoist drive makes of the loop's command (default: ideal); default:
+        HoistDriveConfig().
+    loop : HoistLoopConfig, optional
+        The hoist position loop; default: HoistLoopConfig(bandwidth=10.0, damping=1.0).
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SimulationHoist:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SimulationHoist
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, enabled: bool = False, params: HoistParams | dict = ..., drive: HoistDriveConfig | dict = ..., loop: HoistLoopConfig | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, enabled: bool = ..., params: HoistParams | dict = ..., drive: HoistDriveConfig | dict = ..., loop: HoistLoopConfig | dict = ...) -> SimulationHoist:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SimulationHoist
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def drive(self) -> HoistDriveConfig:
+        """
+        What the hoist drive makes of the loop's command (default: ideal); default: HoistDriveConfig().
+        """
+    @property
+    def enabled(self) -> bool:
+        """
+        Simulate the hoist even without a move's rope_length; range: true or false; default: False.
+        """
+    @property
+    def loop(self) -> HoistLoopConfig:
+        """
+        The hoist position loop; default: HoistLoopConfig(bandwidth=10.0, damping=1.0).
+        """
+    @property
+    def params(self) -> HoistParams:
+        """
+        Drum inertia, friction and the rope-length range; default: HoistParams().
+        """
+class SimulationStatus(enum.IntEnum):
+    """
+    How a closed-loop run ended.
+    """
+    COMPLETED: typing.ClassVar[SimulationStatus]
+    COMPLETED_WITH_FAULTS: typing.ClassVar[SimulationStatus]
+    DIVERGED: typing.ClassVar[SimulationStatus]
+    FAULTED: typing.ClassVar[SimulationStatus]
+    INTERRUPTED: typing.ClassVar[SimulationStatus]
+    PLANT_FAILURE: typing.ClassVar[SimulationStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class Move:
+    """
+    A new goal for the reference generator, given at the first control sample t_k >= at.
+    
+    From the reference's state then (continuous position, velocity and acceleration), a quintic
+    move to goal taking duration per axis.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    at : float, optional
+        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
+    goal : array_like, shape (2,), optional
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+    duration : array_like, shape (2,), optional
+        Duration of the move per axis; NaN derives the shortest one within
+        SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given);
+        default: [nan, nan].
+    rope_length : float, optional
+        Hook rope length at the end of the hoist's move; NaN: no hoist goal [m]; range: > 0 and
+        finite, or NaN (not given); default: nan.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> Move:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        Move
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, at: float = 0.0, goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ..., rope_length: float = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, at: float = ..., goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ..., rope_length: float = ...) -> Move:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        Move
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def at(self) -> float:
+        """
+        Time the goal is given [s]; range: >= 0 and finite; default: 0.0.
+        """
+    @property
+    def duration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
+        """
+    @property
+    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        """
+    @property
+    def rope_length(self) -> float:
+        """
+        Hook rope length at the end of the hoist's move; NaN: no hoist goal [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+class ReferenceConfig:
+    """
+    What the reference generator is given: its start, the moves and the limits of derived durations.
+    
+    SimulationConfig.reference: the reference holds at start until the first move; a move
+    without a duration derives it within limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    start : array_like, shape (2,), optional
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
+        default: [0.0, 0.0].
+    moves : sequence of Move, optional
+        Goals for the reference generator, in order of their time; default: [].
+    limits : ReferenceLimits, optional
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> ReferenceConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ReferenceConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> ReferenceConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ReferenceConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def limits(self) -> ReferenceLimits:
+        """
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+        """
+    @property
+    def moves(self) -> list[Move]:
+        """
+        Goals for the reference generator, in order of their time; default: [].
+        """
+    @property
+    def start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        """
+class SimulationConfig:
+    """
+    The closed-loop run: duration, plant integration and when a run counts as diverged.
+    
+    The control period is the controller's own (controller.period): _simulate(config, controller)
+    samples it at t_k = k T, k = 0 .. round(duration / T).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    duration : float, optional
+        Simulated time [s]; range: > 0 and finite; default: 50.0.
+    substeps : int, optional
+        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000];
+        default: 4.
+    divergence_angle : float, optional
+        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
+        and finite; default: 1.5707963267948966.
+    plant : CraneParams, optional
+        The true plant (may differ from the controller's nominal one); default: CraneParams().
+    initial : State, optional
+        The initial state of the plant (angles below divergence_angle); default: State().
+    disturbance : Disturbance, optional
+        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
+        Disturbance().
+    reference : ReferenceConfig, optional
+        The reference generator's start, moves and limits; default: ReferenceConfig().
+    sensors : SensorConfig, optional
+        What the sensors read of the plant (default: ideal); default: SensorConfig().
+    estimator : EstimatorConfig, optional
+        What turns the readings into the controller's q, qd (default: truth); default:
+        EstimatorConfig().
+    actuator : ActuatorConfig, optional
+        What the drives make of the command (default: ideal); default: ActuatorConfig().
+    hoist : SimulationHoist, optional
+        The hoist: its parameters, drive and position loop; default: SimulationHoist().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SimulationConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SimulationConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def check_sensing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Check the sensing chain at control period T (the simulator checks it again).
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s], > 0 and finite.
+        
+        Raises
+        ------
+        ConfigError
+            A sensor latency or period, or the drive's dead time, that is not whole control periods, or
+            an estimator that cannot be built on these sensors (naming the field and the rule).
+        ValueError
+            If T is not > 0 and finite.
+        """
+    def check_timing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Check what a scenario needs of its control period T (the simulator checks it again).
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s].
+        
+        Raises
+        ------
+        ConfigError
+            T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
+            or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
+            one log (RK4 steps, plant step, memory) are the simulator's.
+        """
+    def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
+        """
+        Return the number of control samples of a run at period T.
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s], > 0 and finite.
+        
+        Returns
+        -------
+        int
+            round(duration / T) + 1.
+        
+        Raises
+        ------
+        ValueError
+            If T is not > 0 and finite.
+        """
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> SimulationConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SimulationConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def actuator(self) -> ActuatorConfig:
+        """
+        What the drives make of the command (default: ideal); default: ActuatorConfig().
+        """
+    @property
+    def disturbance(self) -> Disturbance:
+        """
+        External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default: Disturbance().
+        """
+    @property
+    def divergence_angle(self) -> float:
+        """
+        A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966] and finite; default: 1.5707963267948966.
+        """
+    @property
+    def duration(self) -> float:
+        """
+        Simulated time [s]; range: > 0 and finite; default: 50.0.
+        """
+    @property
+    def estimator(self) -> EstimatorConfig:
+        """
+        What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
+        """
+    @property
+    def hoist(self) -> SimulationHoist:
+        """
+        The hoist: its parameters, drive and position loop; default: SimulationHoist().
+        """
+    @property
+    def initial(self) -> State:
+        """
+        The initial state of the plant (angles below divergence_angle); default: State().
+        """
+    @property
+    def plant(self) -> CraneParams:
+        """
+        The true plant (may differ from the controller's nominal one); default: CraneParams().
+        """
+    @property
+    def reference(self) -> ReferenceConfig:
+        """
+        The reference generator's start, moves and limits; default: ReferenceConfig().
+        """
+    @property
+    def sensors(self) -> SensorConfig:
+        """
+        What the sensors read of the plant (default: ideal); default: SensorConfig().
+        """
+    @property
+    def substeps(self) -> int:
+        """
+        RK4 steps per control period (plant step = T / substeps); range: an integer in [1, 10000]; default: 4.
+        """
+class SimulationSummary:
+    """
+    How one closed-loop run ended, immutable: what _simulate returns beside the log.
+    
+    Attributes
+    ----------
+    samples : int
+        Rows written (fewer than the arrays hold if the run stopped early).
+    status : SimulationStatus
+        How the run ended.
+    reason : str
+        Why it stopped early, or which faults it had (empty when completed).
+    t_end : float
+        Time of the last row [s].
+    faulty_samples, saturated_samples : int
+        Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
+    holding_samples, fault_latched_samples : int
+        Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
+    fault_latched_at : float
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
+    moves_applied, moves_limited : int
+        Moves given to the reference generator; of those, derived durations that could not meet a
+        limit.
+    dropped_readings : int
+        Sensor samples that read NaN (all channels).
+    estimator_coasting, estimator_faults : int
+        Rows whose EstimatorStatus was COASTING, FAULT.
+    actuator_limited : int
+        RK4 steps in which a drive limit (force, rate, speed) acted.
+    hoist_moves_refused, hoist_limited, brake_slips : int
+        A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
+        RK4 steps in which the brake slipped.
+    period : float
+        The control period T of the run [s].
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def from_dict(d: dict) -> SimulationSummary:
+        """
+        Build a summary from to_dict()'s keys.
+        
+        A key left out keeps its default (0, COMPLETED, '', a NaN period and fault_latched_at).
+        
+        Parameters
+        ----------
+        d : dict
+            As to_dict() gives it (status as a SimulationStatus or its int).
+        
+        Returns
+        -------
+        SimulationSummary
+        
+        Raises
+        ------
+        ValueError
+            An unknown key, or a value of the wrong type or range (named).
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def actuator_limited(self) -> int:
+        """
+        RK4 steps in which a drive limit (force, rate, speed) acted.
+        """
+    @property
+    def brake_slips(self) -> int:
+        """
+        RK4 steps in which the hoist's brake slipped.
+        """
+    @property
+    def dropped_readings(self) -> int:
+        """
+        Sensor samples that read NaN (all channels).
+        """
+    @property
+    def estimator_coasting(self) -> int:
+        """
+        Rows whose EstimatorStatus was COASTING.
+        """
+    @property
+    def estimator_faults(self) -> int:
+        """
+        Rows whose EstimatorStatus was FAULT.
+        """
+    @property
+    def fault_latched_at(self) -> float:
+        """
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
+        """
+    @property
+    def fault_latched_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was FAULT.
+        """
+    @property
+    def faulty_samples(self) -> int:
+        """
+        Rows whose controller status was neither OK nor SATURATED.
+        """
+    @property
+    def hoist_limited(self) -> int:
+        """
+        RK4 steps in which a hoist drive limit (force, rate, speed) acted.
+        """
+    @property
+    def hoist_moves_refused(self) -> int:
+        """
+        Rope-length goals the hoist reference refused (they would leave the rope range).
+        """
+    @property
+    def holding_samples(self) -> int:
+        """
+        Of the faulty rows, those whose controller status was HOLDING_FORCE.
+        """
+    @property
+    def moves_applied(self) -> int:
+        """
+        Moves given to the reference generator.
+        """
+    @property
+    def moves_limited(self) -> int:
+        """
+        Of the moves, derived durations that could not meet a limit.
+        """
+    @property
+    def period(self) -> float:
+        """
+        The control period T of the run [s].
+        """
+    @property
+    def reason(self) -> str:
+        """
+        Why the run stopped early, or which faults it had (empty when completed).
+        """
+    @property
+    def samples(self) -> int:
+        """
+        Rows written.
+        """
+    @property
+    def saturated_samples(self) -> int:
+        """
+        Rows whose force was clipped.
+        """
+    @property
+    def status(self) -> SimulationStatus:
+        """
+        How the run ended.
+        """
+    @property
+    def t_end(self) -> float:
+        """
+        Time of the last row [s].
+        """
+class CranePreset:
+    """
+    A named crane with its standard move and reference limits.
+    
+    Attributes
+    ----------
+    name, description : str
+    params : CraneParams
+        The crane (plant and, by default, nominal).
+    start, goal : numpy.ndarray
+        The standard move [m], from rest at q0 at t = 0.
+    travel_time : numpy.ndarray
+        Its durations T_x, T_y [s]; NaN: derived from the limits.
+    q0 : numpy.ndarray
+        Initial coordinates of the standard experiment.
+    duration : float
+        Simulated time of the standard experiment [s].
+    max_velocity, max_acceleration, max_jerk : numpy.ndarray
+        Reference limits per axis [m/s, m/s^2, m/s^3].
+    rated_load : float
+        [kg].
+    rated_force : numpy.ndarray
+        The drive's rated force per axis, 1.5 (moving mass x max_acceleration + Coulomb friction) [N].
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def description(self) -> str:
+        """
+        One line on the crane.
+        """
+    @property
+    def duration(self) -> float:
+        """
+        Simulated time of the standard experiment [s].
+        """
+    @property
+    def goal(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Goal of the standard move [m].
+        """
+    @property
+    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Reference acceleration limit per axis [m/s^2].
+        """
+    @property
+    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Reference jerk limit per axis [m/s^3].
+        """
+    @property
+    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Reference speed limit per axis [m/s].
+        """
+    @property
+    def name(self) -> str:
+        """
+        The preset's name.
+        """
+    @property
+    def params(self) -> CraneParams:
+        """
+        The crane (CraneParams): the plant and, by default, the nominal.
+        """
+    @property
+    def q0(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Initial coordinates of the standard experiment.
+        """
+    @property
+    def rated_force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).
+        """
+    @property
+    def rated_load(self) -> float:
+        """
+        Rated load [kg].
+        """
+    @property
+    def start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Start of the standard move [m].
+        """
+    @property
+    def travel_time(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Durations T_x, T_y of the standard move [s]; NaN: derived from the limits.
+        """
+class DesignRule:
+    """
+    One designed gain and the rule behind it.
+    
+    Attributes
+    ----------
+    family : str
+        'asmc_tde', 'smc_sac', 'tde_lqr', 'shaped_pd' or 'estimator'.
+    field : str
+        The configuration field it sets.
+    value : list of float
+    rule : str
+        The rule, as a sentence with its numbers.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def family(self) -> str:
+        """
+        The configuration family: asmc_tde, smc_sac, tde_lqr, shaped_pd or estimator.
+        """
+    @property
+    def field(self) -> str:
+        """
+        The field it sets.
+        """
+    @property
+    def rule(self) -> str:
+        """
+        The rule, as a sentence with its numbers.
+        """
+    @property
+    def value(self) -> list[float]:
+        """
+        The designed value (per axis or per weight).
+        """
+class ControllerDesign:
+    """
+    Every controller's configuration designed from a nominal crane.
+    
+    Attributes
+    ----------
+    frequency_ratio : float
+        rho = w / w_lab, w the slow swing frequency of the undamped nominal pendulum.
+    mass_ratio : float
+        mu = min(m_x, m_y) / 25 kg.
+    slow_frequency : float
+        w [rad/s].
+    asmc_tde, smc_sac : SlidingModeConfig
+    tde_lqr : TdeLqrConfig
+    shaped_pd : ShapedPdConfig
+    acceleration_noise, angular_noise, force_noise : float
+        The Kalman filter's designed process noise densities.
+    rules : list of DesignRule
+    """
+    @property
+    def acceleration_noise(self) -> float:
+        """
+        The Kalman filter's trolley acceleration noise density [m/s^2/sqrt(Hz)].
+        """
+    @property
+    def angular_noise(self) -> float:
+        """
+        The Kalman filter's angular acceleration noise density [rad/s^2/sqrt(Hz)].
+        """
+    @property
+    def asmc_tde(self) -> SlidingModeConfig:
+        """
+        ASMC-TDE's configuration (SlidingModeConfig).
+        """
+    @property
+    def force_noise(self) -> float:
+        """
+        The Kalman filter's force rate noise density [N/s/sqrt(Hz)].
+        """
+    @property
+    def frequency_ratio(self) -> float:
+        """
+        rho = w / w_lab.
+        """
+    @property
+    def mass_ratio(self) -> float:
+        """
+        mu = min(m_x, m_y) / 25 kg.
+        """
+    @property
+    def rules(self) -> list[DesignRule]:
+        """
+        Every designed value with its rule (list of DesignRule).
+        """
+    @property
+    def shaped_pd(self) -> ShapedPdConfig:
+        """
+        The shaped loops' configuration (ShapedPdConfig).
+        """
+    @property
+    def slow_frequency(self) -> float:
+        """
+        w, the slow swing frequency of the undamped nominal pendulum [rad/s].
+        """
+    @property
+    def smc_sac(self) -> SlidingModeConfig:
+        """
+        SMC-SAC's configuration (SlidingModeConfig).
+        """
+    @property
+    def tde_lqr(self) -> TdeLqrConfig:
+        """
+        TDE-LQR's configuration (TdeLqrConfig).
+        """
 class BrakeState(enum.IntEnum):
     """
     The hoist brake's state.
@@ -5837,6 +6237,315 @@ class HoistReference:
         """
         When the current move ends [s]; -inf when holding, +inf when jogging.
         """
+class SwayFilterConfig:
+    """
+    Sway filter of a speed-controlled crane: operator speed in, sway-free speed reference out.
+    
+    min_rope_length < max_rope_length, and the range holds the crane's l1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    period : float, optional
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+    mode : {'open_loop', 'closed_loop'}, optional
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop',
+        'closed_loop'; default: 'open_loop'.
+    shaper : {'zv', 'zvd', 'ei', 'none'}, optional
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+    ei_tolerance : float, optional
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and
+        finite; default: 0.05.
+    min_rope_length : float, optional
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+    max_rope_length : float, optional
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite;
+        default: 30.0.
+    feedback_damping : float, optional
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite;
+        default: 0.1.
+    max_velocity : array_like, shape (2,), optional
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+    max_acceleration : array_like, shape (2,), optional
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and
+        finite; default: [0.3, 0.3].
+    max_jerk : array_like, shape (2,), optional
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite;
+        default: [0.5, 0.5].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SwayFilterConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, period: float = 0.002, mode: typing.Literal['open_loop', 'closed_loop'] = 'open_loop', shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, min_rope_length: float = 0.5, max_rope_length: float = 30.0, feedback_damping: float = 0.1, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, period: float = ..., mode: typing.Literal['open_loop', 'closed_loop'] = ..., shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., min_rope_length: float = ..., max_rope_length: float = ..., feedback_damping: float = ..., max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> SwayFilterConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def ei_tolerance(self) -> float:
+        """
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and finite; default: 0.05.
+        """
+    @property
+    def feedback_damping(self) -> float:
+        """
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite; default: 0.1.
+        """
+    @property
+    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and finite; default: [0.3, 0.3].
+        """
+    @property
+    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite; default: [0.5, 0.5].
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite; default: 30.0.
+        """
+    @property
+    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop', 'closed_loop'; default: 'open_loop'.
+        """
+    @property
+    def period(self) -> float:
+        """
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+        """
+    @property
+    def shaper(self) -> str:
+        """
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+        """
+class SwayFilterStatus(enum.IntEnum):
+    """
+    Outcome of one SwayFilter.update(), the most severe condition of the call.
+    """
+    NON_FINITE_SPEED: typing.ClassVar[SwayFilterStatus]
+    NO_ANGLES: typing.ClassVar[SwayFilterStatus]
+    OK: typing.ClassVar[SwayFilterStatus]
+    ROPE_OUT_OF_RANGE: typing.ClassVar[SwayFilterStatus]
+    SPEED_LIMITED: typing.ClassVar[SwayFilterStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class SwayFilter:
+    """
+    The sway filter: the operator's speed in, a sway-free speed reference out.
+    
+    The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
+    current rope length (the impulses re-timed each call from the same buffer), and in closed loop
+    the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
+    
+    Parameters
+    ----------
+    config : SwayFilterConfig
+        Period, mode, shaper, rope range, feedback damping and the speed limits.
+    crane : CraneParams
+        The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
+        its l1 is the rope length when update() is given none.
+    
+    Raises
+    ------
+    ConfigError
+        If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
+    """
+    def __init__(self, config: typing.Any, crane: typing.Any) -> None:
+        ...
+    def delay(self, l1: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The shaper's duration at rope length l1, the longer axis' [s].
+        
+        Parameters
+        ----------
+        l1 : float
+            Hook rope length [m].
+        
+        Returns
+        -------
+        float
+            How long after its ramp the reference still moves [s].
+        """
+    def reset(self, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        At rest: the buffer filled with zero speed, the ramp at rest from time t.
+        
+        Parameters
+        ----------
+        t : float, optional
+            Time [s] (default 0).
+        """
+    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> dict:
+        """
+        One period of the filter at time t (called once per period, t increasing).
+        
+        Parameters
+        ----------
+        speed : array_like, shape (2,)
+            The operator's speed command per trolley axis [m/s].
+        t : float
+            Time [s].
+        rope_length : float, optional
+            The current hook rope length l1 [m]; None: the crane's l1.
+        angles : array_like, shape (4,), optional
+            The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
+            loop for this call and says so in the status).
+        
+        Returns
+        -------
+        dict
+            speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
+            rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
+            status (SwayFilterStatus).
+        """
+    @property
+    def capacity(self) -> int:
+        """
+        Periods the ring buffer holds.
+        """
+    @property
+    def config(self) -> SwayFilterConfig:
+        """
+        The configuration (SwayFilterConfig).
+        """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
@@ -5866,7 +6575,8 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
             One entry per signal of log_signals(), by its name: one row per control sample k,
             shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
             only when the sensing is not ideal (config.estimator.kind not 'truth', or
-            config.actuator not ideal).
+            config.actuator not ideal), those of group 'hoist' only when the run hoists
+            (config.hoists()).
         summary : SimulationSummary
             How the run ended: samples written, status, reason, the fault and limit counts, period.
     
@@ -5906,6 +6616,42 @@ def actuator_preset_names() -> list[str]:
     Returns
     -------
     list of str
+    """
+def braking_distance(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, else |v| sqrt(|v|/J).
+    """
+def braking_time(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The duration of that stop.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [s].
     """
 def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
@@ -6354,6 +7100,8 @@ def limits() -> dict:
             Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
         sensing_log_bytes_per_sample : int
             Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
+        hoist_log_bytes_per_sample : int
+            Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample).
         max_log_bytes : int
             The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
             the runs of one ``antisway run`` together.
@@ -6370,8 +7118,8 @@ def log_signals() -> list:
     -------
     list of dict
         One dict per signal: name (its key in _simulate's arrays), width (values per row),
-        dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
-        with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+        dtype (numpy dtype string, '<f8' or '|u1'), group ('always'; 'sensing': logged only
+        with a sensing chain; 'hoist': only by a run with a hoist), unit, columns (the to_pandas() column pattern: '{c}' the
         coordinate, '{i}' the 1-based index; empty: not a column) and doc.
     """
 def mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
@@ -6436,6 +7184,24 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     ------
     ValueError
         If params is not a CraneParams.
+    """
+def pendulum_modes(l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, g: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+    """
+    The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.
+    
+    Parameters
+    ----------
+    l1, l2 : float
+        Hook rope and rigging lengths [m].
+    m1, m2 : float
+        Hook and payload masses [kg].
+    g : float
+        Gravity [m/s^2].
+    
+    Returns
+    -------
+    tuple of float
+        (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.
     """
 def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
     """
