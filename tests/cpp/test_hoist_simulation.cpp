@@ -147,7 +147,7 @@ TEST(HoistSimulation, ChecksNameTheHoistsFields) {
   SimulationConfig cfg = lowering_run();
   cfg.reference.moves[0].rope_length = 2.5;  // beyond max_rope_length 2 m
   ConfigStatus st = cfg.validate();
-  EXPECT_EQ(st.field, "moves[0].rope_length");
+  EXPECT_EQ(st.field, "reference.moves[0].rope_length");
   EXPECT_NE(st.rule.find("rope range"), std::string::npos) << st.rule;
   cfg = lowering_run();
   cfg.plant.l1 = 0.1;  // below min_rope_length 0.2 m
@@ -156,7 +156,7 @@ TEST(HoistSimulation, ChecksNameTheHoistsFields) {
   cfg.reference.limits.max_hoist_velocity = std::numeric_limits<double>::infinity();
   cfg.reference.limits.max_hoist_acceleration = std::numeric_limits<double>::infinity();
   st = cfg.validate();
-  EXPECT_EQ(st.field, "moves[0].rope_length");
+  EXPECT_EQ(st.field, "reference.moves[0].rope_length");
   EXPECT_NE(st.rule.find("max_hoist_velocity"), std::string::npos) << st.rule;
   cfg = lowering_run();
   cfg.hoist.params.min_rope_length = 3.0;  // above max_rope_length
