@@ -128,6 +128,9 @@ T : float, optional
     Control period [s].
 max_force : sequence of 2 floats, optional
     The drive's force limit per axis [N] (default: none).
+actuator : ActuatorConfig, optional
+    The drive: every controller's limit is its max_force, rate_limit and lag (the model of the
+    drive the TDE laws predict the applied force from). Not together with ``max_force``.
 
 Returns
 -------
@@ -189,7 +192,11 @@ void bind_controller_design(py::module_& m) {
       .def_readonly("rules", &ControllerDesign::rules, "Every designed value with its rule (list of DesignRule).");
   m.def(
       "design_controllers",
-      [](const CraneParams& nominal, double T, const py::object& max_force) {
+      [](const CraneParams& nominal, double T, const py::object& max_force, const py::object& actuator) {
+        if (!actuator.is_none()) {
+          if (!max_force.is_none()) throw py::value_error("design_controllers: give max_force or actuator, not both");
+          return design_controllers(nominal, T, actuator.cast<ActuatorConfig>());
+        }
         Vec2 f = Vec2::Constant(std::numeric_limits<double>::infinity());
         if (!max_force.is_none()) {
           const auto v = max_force.cast<std::vector<double>>();
@@ -198,7 +205,7 @@ void bind_controller_design(py::module_& m) {
         }
         return design_controllers(nominal, T, f);
       },
-      py::arg("nominal"), py::arg("T") = 0.002, py::arg("max_force") = py::none(),
+      py::arg("nominal"), py::arg("T") = 0.002, py::arg("max_force") = py::none(), py::arg("actuator") = py::none(),
       kDesignControllersDoc);
   m.def("slow_swing_frequency", &slow_swing_frequency, py::arg("nominal"),
         "Return the slow swing mode's natural frequency of the undamped pendulum [rad/s].\n\nParameters\n----------\n"

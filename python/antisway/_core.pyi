@@ -5910,7 +5910,7 @@ def dare_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
     float
         The relative residual.
     """
-def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_force: typing.Any = None) -> ControllerDesign:
+def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_force: typing.Any = None, actuator: typing.Any = None) -> ControllerDesign:
     """
     Design every controller from the nominal crane (docs/controllers.md, "Design from the crane").
     
@@ -5922,6 +5922,9 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
         Control period [s].
     max_force : sequence of 2 floats, optional
         The drive's force limit per axis [N] (default: none).
+    actuator : ActuatorConfig, optional
+        The drive: every controller's limit is its max_force, rate_limit and lag (the model of the
+        drive the TDE laws predict the applied force from). Not together with ``max_force``.
     
     Returns
     -------

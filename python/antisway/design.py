@@ -8,11 +8,11 @@ its nominal crane, period and drive; on the lab crane (Table 1) they are Table 1
 
 from __future__ import annotations
 
-import math
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from antisway._core import (
     ActuatorConfig,
+    ActuatorLimit,
     ControllerDesign,
     CraneParams,
     EstimatorConfig,
@@ -49,25 +49,17 @@ def _plain(v: Any) -> Any:
         return float(v)
 
 
-def _max_force(actuator: Optional[ActuatorConfig]) -> Optional[List[float]]:
-    if actuator is None:
-        return None
-    f = [float(x) for x in actuator.max_force]
-    return None if all(math.isinf(x) for x in f) else f
+_IDEAL_LIMIT = ActuatorLimit()
 
 
-def _drive_model(actuator: Optional[ActuatorConfig]) -> Dict[str, List[float]]:
-    """The drive's rate limit and lag as the controllers model them (``ActuatorLimit``), where
-    the drive has them."""
-    if actuator is None:
-        return {}
+def _limit_table(limit: ActuatorLimit) -> Dict[str, List[float]]:
+    """The designed ``limit`` table: the ``ActuatorLimit`` fields that are not the ideal drive's
+    default (the C++ ``drive_limit`` fills them from the scenario's actuator)."""
     out: Dict[str, List[float]] = {}
-    rate = [float(x) for x in actuator.rate_limit]
-    lag = [float(x) for x in actuator.lag]
-    if not all(math.isinf(x) for x in rate):
-        out["rate_limit"] = rate
-    if any(x > 0.0 for x in lag):
-        out["lag"] = lag
+    for k in ("max_force", "rate_limit", "lag"):
+        v = [float(x) for x in getattr(limit, k)]
+        if v != [float(x) for x in getattr(_IDEAL_LIMIT, k)]:
+            out[k] = v
     return out
 
 
@@ -81,16 +73,18 @@ def design(nominal: CraneParams, T: float = 0.002, actuator: Optional[ActuatorCo
     T : float, optional
         Control period [s].
     actuator : ActuatorConfig, optional
-        The drive; its ``max_force`` becomes every controller's force limit (and, in
-        :func:`designed_gains`, its ``rate_limit`` and ``lag`` the drive the controllers model,
-        ``limit.rate_limit`` and ``limit.lag``: docs/controllers.md, "TDE on the applied force").
+        The drive; every controller's ``limit`` is its ``max_force``, ``rate_limit`` and ``lag``
+        (the C++ ``drive_limit``: the drive the TDE laws model, docs/controllers.md, "TDE on the
+        applied force").
 
     Returns
     -------
     ControllerDesign
         Configurations per family, the estimator's noise densities and the rules.
     """
-    return design_controllers(nominal, T, _max_force(actuator))
+    if actuator is None:
+        return design_controllers(nominal, T)
+    return design_controllers(nominal, T, actuator=actuator)
 
 
 def designed_gains(nominal: CraneParams, T: float = 0.002,
@@ -108,7 +102,6 @@ def designed_gains(nominal: CraneParams, T: float = 0.002,
         ``{family: {field: value}}`` for ``asmc_tde``, ``smc_sac``, ``tde_lqr``, ``shaped_pd``.
     """
     d = design(nominal, T, actuator)
-    limit = _max_force(actuator)
     out: Dict[str, Dict[str, Any]] = {}
     for fam, fields in DESIGNED_FIELDS.items():
         cfg, default = getattr(d, fam), _DEFAULTS[fam]
@@ -118,9 +111,9 @@ def designed_gains(nominal: CraneParams, T: float = 0.002,
             if k in _ONLY_WHEN_CHANGED and v == _plain(getattr(default, k)):
                 continue
             table[k] = v
-        drive = _drive_model(actuator)
-        if limit is not None or drive:
-            table["limit"] = ({} if limit is None else {"max_force": list(limit)}) | drive
+        limit = _limit_table(cfg.limit)
+        if limit:
+            table["limit"] = limit
         out[fam] = table
     return out
 

@@ -90,6 +90,35 @@ TEST(Design, TheDrivesForceLimitIsEveryControllersLimit) {
   EXPECT_THROW(design_controllers(unnamed_crane(), -1.0), ConfigError);
 }
 
+TEST(Design, TheDriveIsEveryControllersModelOfItsDrive) {
+  // an unnamed drive on an unnamed crane: its force limit, rate limit and lag reach every
+  // controller's limit, each with its rule
+  ActuatorConfig a;
+  a.max_force = Vec2(3000.0, 8000.0);
+  a.rate_limit = Vec2(9000.0, 21000.0);
+  a.lag = Vec2(0.015, 0.025);
+  const ControllerDesign d = design_controllers(unnamed_crane(), 0.002, a);
+  for (const ActuatorLimit* l : {&d.asmc_tde.limit, &d.smc_sac.limit, &d.tde_lqr.limit, &d.shaped_pd.limit}) {
+    EXPECT_EQ(l->max_force, a.max_force);
+    EXPECT_EQ(l->rate_limit, a.rate_limit);
+    EXPECT_EQ(l->lag, a.lag);
+  }
+  int rate_rules = 0, lag_rules = 0;
+  for (const DesignRule& r : d.rules) {
+    rate_rules += r.field == "rate_limit";
+    lag_rules += r.field == "lag";
+  }
+  EXPECT_EQ(rate_rules, 4);
+  EXPECT_EQ(lag_rules, 4);
+  // an ideal drive leaves the ideal limit and adds no rule
+  const ControllerDesign ideal = design_controllers(unnamed_crane(), 0.002, ActuatorConfig{});
+  EXPECT_EQ(ideal.tde_lqr.limit.rate_limit, ActuatorLimit{}.rate_limit);
+  EXPECT_EQ(ideal.tde_lqr.limit.lag, ActuatorLimit{}.lag);
+  EXPECT_EQ(ideal.rules.size(), design_controllers(unnamed_crane(), 0.002).rules.size());
+  a.lag[1] = -1.0;
+  EXPECT_THROW(design_controllers(unnamed_crane(), 0.002, a), ConfigError);
+}
+
 TEST(CranePresets, LabIsTable1AndUnknownNamesAreRefusedWithTheKnownOnes) {
   const CranePreset lab = crane_preset("lab");
   const CraneParams t1;

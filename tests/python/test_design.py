@@ -165,6 +165,22 @@ def test_a_drive_preset_in_a_file_is_sized_for_the_plant():
     assert chain["estimator"].force_noise == pytest.approx(designed_noise(sc.plant)["force_noise"])
 
 
+def test_the_designed_limit_is_the_cpp_drive_model_of_the_scenarios_actuator():
+    # an unnamed drive: the tables carry exactly the C++ design's limits, which are the drive's
+    a = antisway.ActuatorConfig(max_force=[3000.0, 8000.0], rate_limit=[9000.0, 21000.0], lag=[0.015, 0.025])
+    nominal = crane_scenario("overhead_10t").nominal
+    d = antisway.design_controllers(nominal, 0.002, actuator=a)
+    gains = designed_gains(nominal, 0.002, a)
+    for fam, table in gains.items():
+        limit = getattr(d, fam).limit
+        assert table["limit"] == {"max_force": list(limit.max_force), "rate_limit": list(limit.rate_limit),
+                                  "lag": list(limit.lag)}
+        assert table["limit"] == {"max_force": [3000.0, 8000.0], "rate_limit": [9000.0, 21000.0],
+                                  "lag": [0.015, 0.025]}
+    # an ideal drive leaves no limit table
+    assert all("limit" not in t for t in designed_gains(nominal, 0.002, antisway.ActuatorConfig()).values())
+
+
 def _industrial(crane: str, drive: str = "industrial") -> Scenario:
     sc = crane_scenario(crane)
     return sc.replace(**antisway.sensing_chain("industrial", drive, crane=sc.plant))

@@ -72,10 +72,34 @@ void design_shaped_pd(ShapedPdConfig& c, const CraneParams& p, const Scales& s, 
   rules.push_back({"shaped_pd", "Ki", values(c.Ki), "0.8 rho Kp: an integral time of 1.25 s / rho"});
 }
 
-template <class Config>
-void set_limit(Config& c, const Vec2& max_force) {
-  c.limit.max_force = max_force;
+bool any_finite(const Vec2& v) { return std::isfinite(v[0]) || std::isfinite(v[1]); }
+
+// Every controller's limit is `limit`, with a rule for each of its fields that is not the ideal
+// drive's default.
+void set_limits(ControllerDesign& d, const ActuatorLimit& limit) {
+  d.asmc_tde.limit = d.smc_sac.limit = d.tde_lqr.limit = d.shaped_pd.limit = limit;
+  for (const char* f : {"asmc_tde", "smc_sac", "tde_lqr", "shaped_pd"}) {
+    if (any_finite(limit.max_force))
+      d.rules.push_back({f, "max_force", values(limit.max_force), "the drive's force limit (ActuatorConfig.max_force)"});
+    if (any_finite(limit.rate_limit))
+      d.rules.push_back({f, "rate_limit", values(limit.rate_limit),
+                         "the drive's rate limit (ActuatorConfig.rate_limit): the model of the drive the force applied is predicted from"});
+    if (limit.lag[0] > 0.0 || limit.lag[1] > 0.0)
+      d.rules.push_back({f, "lag", values(limit.lag),
+                         "the drive's lag (ActuatorConfig.lag): the model of the drive the force applied is predicted from"});
+  }
 }
+
+void check_inputs(const CraneParams& nominal, double T, const Vec2& max_force) {
+  throw_if(nominal.validate());
+  if (!(T > 0.0) || !std::isfinite(T)) throw_if(ConfigStatus::violation("ControllerDesign", "T", T, "> 0 and finite"));
+  for (int i = 0; i < 2; ++i)
+    if (!(max_force[i] > 0.0))
+      throw_if(ConfigStatus::violation("ControllerDesign", std::string("max_force[") + "xy"[i] + "]", max_force[i],
+                                       "> 0 (inf: no limit)"));
+}
+
+ControllerDesign design_for(const CraneParams& nominal, double T, const ActuatorLimit& limit);
 
 }  // namespace
 
@@ -85,13 +109,29 @@ double slow_swing_frequency(const CraneParams& nominal) {
   return swing_modes(undamped, 0)[0].omega;
 }
 
+ActuatorLimit drive_limit(const ActuatorConfig& actuator) noexcept {
+  ActuatorLimit limit;
+  limit.max_force = actuator.max_force;
+  limit.rate_limit = actuator.rate_limit;
+  limit.lag = actuator.lag;
+  return limit;
+}
+
 ControllerDesign design_controllers(const CraneParams& nominal, double T, const Vec2& max_force) {
-  throw_if(nominal.validate());
-  if (!(T > 0.0) || !std::isfinite(T)) throw_if(ConfigStatus::violation("ControllerDesign", "T", T, "> 0 and finite"));
-  for (int i = 0; i < 2; ++i)
-    if (!(max_force[i] > 0.0))
-      throw_if(ConfigStatus::violation("ControllerDesign", std::string("max_force[") + "xy"[i] + "]", max_force[i],
-                                       "> 0 (inf: no limit)"));
+  ActuatorLimit limit;
+  limit.max_force = max_force;
+  return design_for(nominal, T, limit);
+}
+
+ControllerDesign design_controllers(const CraneParams& nominal, double T, const ActuatorConfig& actuator) {
+  throw_if(actuator.validate());
+  return design_for(nominal, T, drive_limit(actuator));
+}
+
+namespace {
+
+ControllerDesign design_for(const CraneParams& nominal, double T, const ActuatorLimit& limit) {
+  check_inputs(nominal, T, limit.max_force);
   ControllerDesign d;
   d.slow_frequency = slow_swing_frequency(nominal);
   // rho and mu are exactly 1 on the lab crane: the same computation on the same numbers.
@@ -113,13 +153,7 @@ ControllerDesign design_controllers(const CraneParams& nominal, double T, const 
   d.rules.push_back({"estimator", "angular_noise", {d.angular_noise}, "0.02 rad/s^2/sqrt(Hz) rho^1.5: angular acceleration w^2 times sqrt(time)"});
   d.rules.push_back({"estimator", "force_noise", {d.force_noise}, "10 N/s/sqrt(Hz) mu sqrt(rho): force rate mu w times sqrt(time)"});
 
-  set_limit(d.asmc_tde, max_force);
-  set_limit(d.smc_sac, max_force);
-  set_limit(d.tde_lqr, max_force);
-  set_limit(d.shaped_pd, max_force);
-  if (std::isfinite(max_force[0]) || std::isfinite(max_force[1]))
-    for (const char* f : {"asmc_tde", "smc_sac", "tde_lqr", "shaped_pd"})
-      d.rules.push_back({f, "max_force", values(max_force), "the drive's force limit (ActuatorConfig.max_force)"});
+  set_limits(d, limit);
 
   d.asmc_tde.T = d.smc_sac.T = d.tde_lqr.T = d.shaped_pd.T = T;
   d.asmc_tde.nominal = d.smc_sac.nominal = d.tde_lqr.nominal = d.shaped_pd.nominal = nominal;
@@ -129,6 +163,8 @@ ControllerDesign design_controllers(const CraneParams& nominal, double T, const 
   d.tde_lqr.throw_if_invalid();
   return d;
 }
+
+}  // namespace
 
 EstimatorConfig with_designed_noise(EstimatorConfig config) {
   const ControllerDesign d = design_controllers(config.nominal, kTdeLqrReferencePeriod);

@@ -11,7 +11,8 @@
 //   TDE-LQR       Q = [400 rho^4, 40 rho^2, 200, 200, 20 / rho^2, 20 / rho^2], R = 1
 //   shaped PID    the loop m_a s^2 + Kd s + Kp at 5 rho rad/s, damping 0.9; Ki = 0.8 rho Kp
 //   estimator     acceleration noise 0.01 / sqrt(rho), angular 0.02 rho^1.5, force 10 mu sqrt(rho)
-//   force limit   every controller's ActuatorLimit is the drive's max_force
+//   drive         every controller's ActuatorLimit is the drive's max_force, rate_limit and lag
+//                 (the TDE laws' model of the drive: docs/controllers.md, "TDE on the applied force")
 // On the lab crane rho = mu = 1 exactly, so the design is Table 1 and this project's defaults to
 // the last bit.
 #pragma once
@@ -26,6 +27,7 @@
 #include "antisway/control/shaped.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/actuator.hpp"
 #include "antisway/model/params.hpp"
 
 namespace antisway {
@@ -60,6 +62,14 @@ ANTISWAY_API double slow_swing_frequency(const CraneParams& nominal);
 ANTISWAY_API ControllerDesign design_controllers(const CraneParams& nominal, double T,
                                                  const Vec2& max_force = Vec2::Constant(
                                                      std::numeric_limits<double>::infinity()));
+
+// Every controller's limit from the drive it commands: the drive's force limit, and its rate limit
+// and lag as the model of the drive from which the TDE-based laws predict the force applied.
+ANTISWAY_API ActuatorLimit drive_limit(const ActuatorConfig& actuator) noexcept;
+
+// The design for the drive `actuator` (e.g. a SimulationConfig's actuator): every controller's
+// limit is drive_limit(actuator). Throws ConfigError as above, and for an invalid actuator.
+ANTISWAY_API ControllerDesign design_controllers(const CraneParams& nominal, double T, const ActuatorConfig& actuator);
 
 // `config` with the designed process noise densities of its nominal plant (the rest kept).
 ANTISWAY_API EstimatorConfig with_designed_noise(EstimatorConfig config);
