@@ -414,29 +414,37 @@ TEST(TdeBuffer, ActingForceIsTheReportWhereGivenAndTheCommandElsewhere) {
   EXPECT_EQ(tde.acting_force(m), Vec2(-0.25, 2.0));
 }
 
-// The weight rule: w = min(1, 3 gamma) per axis; a weight moves the start force that far from the
-// command towards the report.
-TEST(TdeBuffer, ReportWeightIsThreeInnerLoopFractionsCappedAtOne) {
-  EXPECT_EQ(report_weight(Vec2(0.028, 0.5)), Vec2(3.0 * 0.028, 1.0));
-  TdeBuffer tde(kT);
-  tde.set_report_weight(Vec2(0.25, 0.0));
+// TDE-LQR models its drive (ActuatorLimit.rate_limit and lag) as the other TDE laws do: a
+// command far beyond what the drive follows within a period is kept within drive_band of the
+// drive's force (the same law without the drive model commands beyond it).
+TEST(TdeBuffer, TdeLqrKeepsItsCommandWithinTheBandItsDriveFollows) {
+  TdeLqrConfig c;
+  c.limit.rate_limit = Vec2::Constant(100.0);
+  c.limit.lag = Vec2::Constant(0.02);
+  const double band = drive_band(0.02, 100.0, c.T);
+  TdeLqr ideal{TdeLqrConfig{}}, driven{c};
+  ReferenceSample r;
+  r.pos = Vec2(0.5, -0.5);
   Measurement m;
-  tde.commit(m, Vec2(4.0, 4.0), 0.0);
-  m.applied_force = Vec2(0.0, 0.0);
-  EXPECT_EQ(tde.acting_force(m), Vec2(3.0, 4.0));
+  ControlOutput free_out, out;
+  ideal.update(m, r, 0.0, free_out);
+  driven.update(m, r, 0.0, out);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(std::abs(free_out.force[i]), 2.0 * band) << "axis " << i;
+    EXPECT_LE(std::abs(out.force[i]), band + 1e-12) << "axis " << i;
+  }
 }
 
 // Every TDE-based law computes f_hat from the reported force: the same sample with a report
 // differing by dF from the commanded force gives f_hat (and the force) shifted by exactly w dF:
-// w = 1 for the laws that model their drive (ASMC-TDE and the shaped ASMC-TDE, here told of an
-// ideal drive, whose prediction is the command: the whole shortfall), w = min(1, 3 M / m_axis)
-// of its inner loop for TDE-LQR, which is given no drive model.
+// w = 1 for every law, each told of an ideal drive, whose prediction is the command: the whole
+// shortfall.
 TEST(TdeBuffer, EveryTdeLawTakesTheReportedForceInFHat) {
   AsmcTde asmc;
   TdeLqr lqr;
   ShapedAsmcTde shaped{asmc_tde_defaults(), ShaperConfig{}};
   const std::vector<std::pair<Controller*, Vec2>> laws{
-      {&asmc, Vec2::Ones()}, {&lqr, report_weight(lqr.lag_gain())}, {&shaped, Vec2::Ones()}};
+      {&asmc, Vec2::Ones()}, {&lqr, Vec2::Ones()}, {&shaped, Vec2::Ones()}};
   const Vec2 dF(2.0, -1.0);
   for (const auto& [c, w] : laws) {
     ASSERT_GT(w.minCoeff(), 0.0);

@@ -64,10 +64,6 @@ void TdeBuffer::advance_drive(const Vec2& command) noexcept {
   }
 }
 
-Vec2 report_weight(const Vec2& gamma) noexcept {
-  return Vec2(std::min(1.0, kReportWeightPerLag * gamma[0]), std::min(1.0, kReportWeightPerLag * gamma[1]));
-}
-
 Vec6 TdeBuffer::estimate(const Measurement& m) const noexcept {
   if (!primed_) return Vec6::Zero();
   const double h = period_ * gap_;

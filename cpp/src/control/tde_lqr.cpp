@@ -139,7 +139,7 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
       throw fail("closed-loop spectral radius " + format_value(spectral_radius(closed)));
     K_.row(axis) = K.row(0);
   }
-  tde_.set_report_weight(report_weight(gamma_));
+  tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
 }
 
 void TdeLqr::reset() noexcept {

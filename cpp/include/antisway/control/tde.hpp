@@ -33,13 +33,6 @@ ANTISWAY_API DriveResponse drive_response(double start, double command, double l
 // gap rate x lag); inf for a drive without a rate limit.
 ANTISWAY_API double drive_band(double lag, double rate, double T) noexcept;
 
-// How far the force a TDE law starts from moves from its own last command towards the drive's
-// report, per period: w = min(1, kReportWeightPerLag gamma) per axis, for a law that is given no
-// model of its drive (TdeBuffer::set_drive not called; docs/controllers.md, "TDE on the applied
-// force"). A law that is given its drive uses the drive model instead.
-inline constexpr double kReportWeightPerLag = 3.0;
-ANTISWAY_API Vec2 report_weight(const Vec2& gamma) noexcept;
-
 class ANTISWAY_API TdeBuffer {
  public:
   explicit TdeBuffer(double period, AccelerationEstimate method = AccelerationEstimate::kVelocityDifference) noexcept
@@ -65,28 +58,25 @@ class ANTISWAY_API TdeBuffer {
 
   // Previous force F_{k-1} (zero before the first commit).
   const Vec2& previous_force() const noexcept { return force_prev_; }
-  // The force the lumped-term estimate starts from: per axis the commanded F_{k-1} moved by
-  // `report_weight` towards the drive's report m.applied_force (the mean force it applied over
-  // the last period) where it is given, F_{k-1} where it is NaN (docs/controllers.md, "TDE on the
-  // applied force").
-  //
-  // With a drive model (set_drive): F_{k-1} + (report - predicted), the command corrected by
+  // The force the lumped-term estimate starts from: per axis, where the drive's report
+  // m.applied_force (the mean force it applied over the last period) is given,
+  // F_{k-1} + (report - predicted), the command corrected by
   // what the drive applied beyond or short of what the model of the drive predicted from the
   // commands. A drive that behaves as modelled gives F_{k-1} (the paper's F_{k-1}: the force in
   // flight through the lag is delivered later, so the TDE integrates through it); a shortfall
-  // the model does not know (a limit, a weaker drive) is taken off at once.
+  // the model does not know (a limit, a weaker drive) is taken off at once. Without a drive
+  // model (set_drive not called) the drive is taken as ideal: the report itself. F_{k-1} where
+  // the report is NaN (docs/controllers.md, "TDE on the applied force").
   Vec2 acting_force(const Measurement& m) const noexcept {
     Vec2 f;
     for (int i = 0; i < 2; ++i) {
       const double report = m.applied_force[i];
       if (!(report == report)) f[i] = force_prev_[i];
       else if (drive_set_) f[i] = force_prev_[i] + (report - drive_mean_[i]);
-      else f[i] = force_prev_[i] + report_weight_[i] * (report - force_prev_[i]);
+      else f[i] = report;
     }
     return f;
   }
-  void set_report_weight(const Vec2& w) noexcept { report_weight_ = w; }
-  const Vec2& report_weight() const noexcept { return report_weight_; }
 
   // The drive the law commands (rate limit and lag per axis; the force limit is the guard's):
   // from now on the buffer predicts the force the drive applies from the committed commands,
@@ -130,7 +120,6 @@ class ANTISWAY_API TdeBuffer {
   int gap_prev_ = 1;        // periods between the two last committed samples
   Vec6 q_prev_ = Vec6::Zero(), qd_prev_ = Vec6::Zero(), q_prev2_ = Vec6::Zero();
   Vec2 force_prev_ = Vec2::Zero();
-  Vec2 report_weight_ = Vec2::Ones();
   void advance_drive(const Vec2& command) noexcept;
   bool drive_set_ = false;
   Vec2 drive_rate_ = Vec2::Constant(std::numeric_limits<double>::infinity());
