@@ -195,7 +195,7 @@ def _settle_time(sc: Scenario, r) -> float:
 
 
 # Measured with benchmarks/crane_targets.py --chains industrial (docs/cranes.md): TDE-LQR
-# 2.4e-4 / 2.0e-4 rad, 3.1 / 1.2 mm, settled 3.8 / 0 s after arrival; zvd_pd 1.8e-4 / 5.3e-5 rad.
+# 2.6e-4 / 2.1e-4 rad, 3.7 / 1.9 mm, settled 3.8 / 0 s after arrival (its drive modelled); zvd_pd 1.8e-4 / 5.3e-5 rad.
 @pytest.mark.parametrize("crane", ["overhead_10t", "gantry_40t"])
 def test_the_targets_on_the_industrial_chain_with_designed_gains(crane):
     sc = _industrial(crane)
