@@ -1134,11 +1134,11 @@ TEST(Simulation, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
   TdeLqr ctrl;
   ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
   // Regenerated for the drive's force report (the industrial sensors report it; the TDE and the
-  // Kalman filter take it).
-  const double want[12] = {0x1.d318f97a563e8p-11,  0x1.3ef953821c66ep-9,  -0x1.0da9bcb3d3fb2p-12,
-                           -0x1.449bd59c5866fp-10, -0x1.92ffef4ef6861p-13, -0x1.64e71b3641138p-10,
-                           0x1.aa156409fcddep-10,  0x1.9e6494e363401p-8,  0x1.6a3a621564c3cp-11,
-                           -0x1.cf13ed4d30ba8p-10, -0x1.f9a52f65578ap-10,  -0x1.ca5114f96e80ep-10};  // q, then qd
+  // Kalman filter take it) and for TDE-LQR's model of its drive (here the default: ideal).
+  const double want[12] = {0x1.e08f0d3126597p-13,  0x1.514bb30c6600cp-11, -0x1.4797bd801eccp-12,
+                           -0x1.d24da2d43c03dp-12, -0x1.548bfd1f3857ep-12, -0x1.ba9589806c13ep-12,
+                           0x1.2ec53c561cda2p-10,  0x1.94ee33547c1a8p-9,  -0x1.779459a5e0a96p-11,
+                           -0x1.0bb509109e0c8p-9,  -0x1.94c89b844e161p-10, -0x1.aff4f7bc08eb7p-11};  // q, then qd
   for (int i = 0; i < 12; ++i) {
     const double got = i < 6 ? log.q[static_cast<std::size_t>((n - 1) * 6 + i)]
                              : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];
