@@ -165,6 +165,22 @@ def test_a_drive_preset_in_a_file_is_sized_for_the_plant():
     assert chain["estimator"].force_noise == pytest.approx(designed_noise(sc.plant)["force_noise"])
 
 
+def test_the_designed_limit_is_the_cpp_drive_model_of_the_scenarios_actuator():
+    # an unnamed drive: the tables carry exactly the C++ design's limits, which are the drive's
+    a = antisway.ActuatorConfig(max_force=[3000.0, 8000.0], rate_limit=[9000.0, 21000.0], lag=[0.015, 0.025])
+    nominal = crane_scenario("overhead_10t").nominal
+    d = antisway.design_controllers(nominal, 0.002, actuator=a)
+    gains = designed_gains(nominal, 0.002, a)
+    for fam, table in gains.items():
+        limit = getattr(d, fam).limit
+        assert table["limit"] == {"max_force": list(limit.max_force), "rate_limit": list(limit.rate_limit),
+                                  "lag": list(limit.lag)}
+        assert table["limit"] == {"max_force": [3000.0, 8000.0], "rate_limit": [9000.0, 21000.0],
+                                  "lag": [0.015, 0.025]}
+    # an ideal drive leaves no limit table
+    assert all("limit" not in t for t in designed_gains(nominal, 0.002, antisway.ActuatorConfig()).values())
+
+
 def _industrial(crane: str, drive: str = "industrial") -> Scenario:
     sc = crane_scenario(crane)
     return sc.replace(**antisway.sensing_chain("industrial", drive, crane=sc.plant))
@@ -179,7 +195,7 @@ def _settle_time(sc: Scenario, r) -> float:
 
 
 # Measured with benchmarks/crane_targets.py --chains industrial (docs/cranes.md): TDE-LQR
-# 2.4e-4 / 2.0e-4 rad, 3.1 / 1.2 mm, settled 3.8 / 0 s after arrival; zvd_pd 1.8e-4 / 5.3e-5 rad.
+# 2.6e-4 / 2.1e-4 rad, 3.7 / 1.9 mm, settled 3.8 / 0 s after arrival (its drive modelled); zvd_pd 1.8e-4 / 5.3e-5 rad.
 @pytest.mark.parametrize("crane", ["overhead_10t", "gantry_40t"])
 def test_the_targets_on_the_industrial_chain_with_designed_gains(crane):
     sc = _industrial(crane)
