@@ -4,11 +4,13 @@
 // the stage times (the rope row gets none).
 #pragma once
 
+#include "antisway/export.h"
+
 #include "antisway/model/hoist_dynamics.hpp"
 
 namespace antisway::hoist {
 
-struct HoistState {
+struct ANTISWAY_API HoistState {
   Vec7 q = Vec7::Zero();
   Vec7 qd = Vec7::Zero();
 };
