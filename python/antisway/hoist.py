@@ -58,9 +58,11 @@ from antisway._core import (
     hoist_resistance,
     hoist_total_energy,
 )
+from antisway import _core
+from antisway.controllers import make_controller
+from antisway.result import SimulationResult
 
 if TYPE_CHECKING:  # pragma: no cover - import cycle at run time
-    from antisway.result import SimulationResult
     from antisway.scenario import Scenario
 
 __all__ = [
@@ -316,15 +318,12 @@ def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[
         The run; its rope length, rope-length reference and hoist force are logged when it
         hoists (:attr:`~antisway.result.SimulationResult.hoisting`).
     """
-    from antisway import _core
-    from antisway.controllers import make_controller
-    from antisway.result import SimulationResult
-
     cfg = scenario.simulation_config()
     if hoist is not None:
         cfg = cfg.replace(hoist=hoist)
     if rope_length is not None:
-        cfg = cfg.replace(moves=[m.replace(rope_length=rope_length) for m in cfg.moves])
+        moves = [m.replace(rope_length=rope_length) for m in cfg.reference.moves]
+        cfg = cfg.replace(reference=cfg.reference.replace(moves=moves))
     ctrl = make_controller(controller, scenario)
     log = _core._simulate(cfg, ctrl, period=scenario.T)
     return SimulationResult(scenario, controller, ctrl, log)

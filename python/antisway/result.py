@@ -266,8 +266,14 @@ class SimulationResult:
         return float(self.scenario.plant.l1)
 
     def payload_goal_distance(self) -> np.ndarray:
-        """(n,) the payload's distance from where it comes to rest [m]: horizontal from the goal
-        without a hoist, in 3D with one (the goal hanging ``rope_goal + l2`` below it)."""
+        """The payload's distance from where it comes to rest, per sample.
+
+        Returns
+        -------
+        numpy.ndarray
+            (n,) [m]: horizontal from the goal without a hoist, in 3D with one (the goal hanging
+            ``rope_goal + l2`` below it).
+        """
         payload, goal = self._payload_and_goal()
         return np.sqrt(np.sum((payload - goal) ** 2, axis=1))
 

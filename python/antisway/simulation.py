@@ -50,7 +50,7 @@ def log_bytes(scenario: Scenario) -> int:
     if uses_sensing(scenario):
         per_sample += int(_LIMITS["sensing_log_bytes_per_sample"])
     cfg = scenario.simulation_config()
-    if cfg.hoist.enabled or any(not math.isnan(m.rope_length) for m in cfg.moves):  # SimulationConfig::hoists()
+    if cfg.hoist.enabled or any(not math.isnan(m.rope_length) for m in cfg.reference.moves):  # SimulationConfig::hoists()
         per_sample += int(_LIMITS["hoist_log_bytes_per_sample"])
     return int(scenario.samples) * per_sample
 
