@@ -1,4 +1,4 @@
-// Bindings of the closed-loop simulator's configuration: Move and SimulationConfig (their
+// Bindings of the closed-loop simulator's configuration: Move, ReferenceConfig and SimulationConfig (their
 // children come from antisway/config_tree.hpp). The run itself, _simulate, is bound in
 // bind_run.cpp.
 #include <pybind11/numpy.h>
@@ -27,27 +27,7 @@ void bind_run(py::module_& m);  // bind_run.cpp: _simulate
 
 using py_convert::real_arg;
 
-void bind_simulation(py::module_& m) {
-  py::native_enum<SimulationStatus>(m, "SimulationStatus", "enum.IntEnum", "How a closed-loop run ended.")
-      .value("COMPLETED", SimulationStatus::kCompleted, "The whole duration was simulated.")
-      .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
-      .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).")
-      .value("INTERRUPTED", SimulationStatus::kInterrupted, "Stopped by the interrupt poll (e.g. Ctrl-C).")
-      .value("FAULTED", SimulationStatus::kFaulted, "Simulated to the end, but the controller's fault latched.")
-      .value("COMPLETED_WITH_FAULTS", SimulationStatus::kCompletedWithFaults, "Simulated to the end, samples held.")
-      .finalize();
-
-  bind_fields<Move>(m, {[] { return Move{}; },
-                        "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
-                        "move to goal taking duration per axis."});
-  bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
-                                    "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
-                                    "samples it at t_k = k T, k = 0 .. round(duration / T)."})
-      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
-        throw_if(check_sensing(c, T));
-      }, py::arg("T"), R"doc(Check the sensing chain at control period T (the simulator checks it again).
+constexpr const char* kCheckSensingDoc = R"doc(Check the sensing chain at control period T (the simulator checks it again).
 
 Parameters
 ----------
@@ -61,12 +41,32 @@ ConfigError
     an estimator that cannot be built on these sensors (naming the field and the rule).
 ValueError
     If T is not > 0 and finite.
-)doc")
-      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.num_samples: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
-        return c.num_samples(T);
-      }, py::arg("T"), R"doc(Return the number of control samples of a run at period T.
+)doc";
+
+constexpr const char* kCheckTimingDoc = R"doc(Check what a scenario needs of its control period T (the simulator checks it again).
+
+Parameters
+----------
+T : float
+    Control period [s].
+
+Raises
+------
+ConfigError
+    T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
+    or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
+    one log (RK4 steps, plant step, memory) are the simulator's.
+)doc";
+
+constexpr const char* kDisturbanceKeysDoc = R"doc(Return the keys of a disturbance table per kind (what from_dict reads).
+
+Returns
+-------
+dict
+    kind name -> (list of keys, number of them that are required: the first ones).
+)doc";
+
+constexpr const char* kNumSamplesDoc = R"doc(Return the number of control samples of a run at period T.
 
 Parameters
 ----------
@@ -82,8 +82,46 @@ Raises
 ------
 ValueError
     If T is not > 0 and finite.
-)doc");
+)doc";
 
+void bind_simulation(py::module_& m) {
+  py::native_enum<SimulationStatus>(m, "SimulationStatus", "enum.IntEnum", "How a closed-loop run ended.")
+      .value("COMPLETED", SimulationStatus::kCompleted, "The whole duration was simulated.")
+      .value("DIVERGED", SimulationStatus::kDiverged, "A non-finite state or an angle beyond divergence_angle.")
+      .value("PLANT_FAILURE", SimulationStatus::kPlantFailure, "The dynamics could not be solved (singular mass matrix).")
+      .value("INTERRUPTED", SimulationStatus::kInterrupted, "Stopped by the interrupt poll (e.g. Ctrl-C).")
+      .value("FAULTED", SimulationStatus::kFaulted, "Simulated to the end, but the controller's fault latched.")
+      .value("COMPLETED_WITH_FAULTS", SimulationStatus::kCompletedWithFaults, "Simulated to the end, samples held.")
+      .finalize();
+
+  bind_fields<Move>(m, {[] { return Move{}; },
+                        "From the reference's state then (continuous position, velocity and acceleration), a quintic\n"
+                        "move to goal taking duration per axis."});
+  bind_fields<ReferenceConfig>(m, {[] { return ReferenceConfig{}; },
+                                   "SimulationConfig.reference: the reference holds at start until the first move; a move\n"
+                                   "without a duration derives it within limits."});
+  bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
+                                    "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
+                                    "samples it at t_k = k T, k = 0 .. round(duration / T)."})
+      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
+        const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
+        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
+        throw_if(check_sensing(c, T));
+      }, py::arg("T"), kCheckSensingDoc)
+      .def("check_timing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
+        throw_if(check_timing(c, real_arg(T_arg.obj, "SimulationConfig.check_timing: T")));
+      }, py::arg("T"), kCheckTimingDoc)
+      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
+        const double T = real_arg(T_arg.obj, "SimulationConfig.num_samples: T");
+        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
+        return c.num_samples(T);
+      }, py::arg("T"), kNumSamplesDoc);
+
+  m.def("disturbance_keys", [] {
+    py::dict out;
+    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
+    return out;
+  }, kDisturbanceKeysDoc);
   bind_run(m);
 }
 

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -111,7 +111,7 @@ class State:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -307,7 +307,7 @@ class CraneParams:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -562,7 +562,7 @@ class FaultPolicy:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -669,7 +669,7 @@ class FaultPolicy:
         """
 class ActuatorLimit:
     """
-    Force limit of the drive per trolley axis; +inf (the paper's case) disables it.
+    The drive per trolley axis as the controller knows it: its force limit (the command is clipped), rate limit and lag (modelled); +inf and 0, the paper's case, disable them.
     
     inf (the default, as in the paper) disables the limit of that axis.
     
@@ -681,6 +681,12 @@ class ActuatorLimit:
     max_force : array_like, shape (2,), optional
         Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf
         allowed); default: [inf, inf].
+    rate_limit : array_like, shape (2,), optional
+        The drive's rate limit as the TDE-based laws model it (inf: none) [N/s]; range: each > 0
+        (inf allowed); default: [inf, inf].
+    lag : array_like, shape (2,), optional
+        The drive's lag as the TDE-based laws model it (0: none) [s]; range: each in [0, 1] and
+        finite; default: [0.0, 0.0].
     
     Raises
     ------
@@ -735,7 +741,7 @@ class ActuatorLimit:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -753,7 +759,7 @@ class ActuatorLimit:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_force: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -773,7 +779,7 @@ class ActuatorLimit:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_force: numpy.typing.ArrayLike = ...) -> ActuatorLimit:
+    def replace(self, *, max_force: numpy.typing.ArrayLike = ..., rate_limit: numpy.typing.ArrayLike = ..., lag: numpy.typing.ArrayLike = ...) -> ActuatorLimit:
         """
         Return a copy with the given fields changed.
         
@@ -811,13 +817,23 @@ class ActuatorLimit:
             when deep), then the children (nested configurations, or their dicts when deep).
         """
     @property
+    def lag(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's lag as the TDE-based laws model it (0: none) [s]; range: each in [0, 1] and finite; default: [0.0, 0.0].
+        """
+    @property
     def max_force(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Largest |F| the drive applies; the command is clipped and reported [N]; range: each > 0 (inf allowed); default: [inf, inf].
         """
+    @property
+    def rate_limit(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The drive's rate limit as the TDE-based laws model it (inf: none) [N/s]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
 class ReferenceLimits:
     """
-    Limits of the online reference generator per trolley axis (+inf: unlimited).
+    Limits of the online reference generator per trolley axis and of the hoist's rope length (+inf: unlimited).
     
     inf means unlimited. A move whose duration is derived needs a finite velocity or
     acceleration limit; a jog needs finite acceleration and jerk limits.
@@ -835,6 +851,12 @@ class ReferenceLimits:
         default: [inf, inf].
     max_jerk : array_like, shape (2,), optional
         Jerk limit of a jog [m/s^3]; range: each > 0 (inf allowed); default: [inf, inf].
+    max_hoist_velocity : float, optional
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed);
+        default: inf.
+    max_hoist_acceleration : float, optional
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf
+        allowed); default: inf.
     
     Raises
     ------
@@ -889,7 +911,7 @@ class ReferenceLimits:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -907,7 +929,7 @@ class ReferenceLimits:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ..., max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -927,7 +949,7 @@ class ReferenceLimits:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> ReferenceLimits:
+    def replace(self, *, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ..., max_hoist_velocity: float = ..., max_hoist_acceleration: float = ...) -> ReferenceLimits:
         """
         Return a copy with the given fields changed.
         
@@ -968,6 +990,16 @@ class ReferenceLimits:
     def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Acceleration limit of derived moves and of a jog [m/s^2]; range: each > 0 (inf allowed); default: [inf, inf].
+        """
+    @property
+    def max_hoist_acceleration(self) -> float:
+        """
+        Rope acceleration limit of derived hoist moves and of a hoist jog [m/s^2]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def max_hoist_velocity(self) -> float:
+        """
+        Rope speed limit of derived hoist moves and of a hoist jog [m/s]; range: > 0 (inf allowed); default: inf.
         """
     @property
     def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1061,7 +1093,7 @@ class RealtimeLoopConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1205,7 +1237,7 @@ class SlidingModeConfig:
         How the TDE estimates the accelerations it cannot measure; range: one of
         'velocity_difference', 'position_second_difference'; default: 'velocity_difference'.
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -1286,7 +1318,7 @@ class SlidingModeConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1425,7 +1457,7 @@ class SlidingModeConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:
@@ -1469,7 +1501,7 @@ class TdeLqrConfig:
         the measured length), 0 < shortest < longest; [0, 0]: no range, the single design at nominal
         l1 [m]; range: each >= 0 and finite; default: [0.0, 0.0].
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -1529,7 +1561,7 @@ class TdeLqrConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1637,7 +1669,7 @@ class TdeLqrConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:
@@ -1725,7 +1757,7 @@ class ShaperConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -1847,7 +1879,7 @@ class ShapedPdConfig:
     shaper : ShaperConfig, optional
         The input shaper on the reference; default: ShaperConfig().
     limit : ActuatorLimit, optional
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
     faults : FaultPolicy, optional
         Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
     nominal : CraneParams, optional
@@ -1907,7 +1939,7 @@ class ShapedPdConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -2020,7 +2052,7 @@ class ShapedPdConfig:
     @property
     def limit(self) -> ActuatorLimit:
         """
-        Actuator limit per axis; default: ActuatorLimit(max_force=[inf, inf]).
+        Actuator limit per axis; default: ActuatorLimit().
         """
     @property
     def nominal(self) -> CraneParams:
@@ -3327,6 +3359,15 @@ class SensorConfig:
     force_latency : array_like, shape (2,), optional
         Delay of the applied-force report, whole control periods [s]; range: each in [0, 1] and
         finite; default: [0.0, 0.0].
+    rope_resolution : float, optional
+        Quantisation step of the hoist encoder's rope length (0: none) [m]; range: in [0, 1] and
+        finite; default: 0.0.
+    rope_latency : float, optional
+        Delay of the hoist encoder's reading, whole control periods [s]; range: in [0, 1] and
+        finite; default: 0.0.
+    rope_dropout_fraction : float, optional
+        Expected fraction of the hoist encoder's samples that read NaN; range: in [0, 0.5] and
+        finite; default: 0.0.
     
     Raises
     ------
@@ -3381,7 +3422,7 @@ class SensorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -3399,7 +3440,7 @@ class SensorConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1, force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = 1, seed: int = 1, force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ..., rope_resolution: float = 0.0, rope_latency: float = 0.0, rope_dropout_fraction: float = 0.0) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -3419,7 +3460,7 @@ class SensorConfig:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ..., force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ...) -> SensorConfig:
+    def replace(self, *, measured: numpy.typing.ArrayLike = ..., resolution: numpy.typing.ArrayLike = ..., noise_std: numpy.typing.ArrayLike = ..., bias: numpy.typing.ArrayLike = ..., latency: numpy.typing.ArrayLike = ..., period: numpy.typing.ArrayLike = ..., dropout_fraction: numpy.typing.ArrayLike = ..., dropout_length: int = ..., seed: int = ..., force_measured: numpy.typing.ArrayLike = ..., force_resolution: numpy.typing.ArrayLike = ..., force_noise_std: numpy.typing.ArrayLike = ..., force_latency: numpy.typing.ArrayLike = ..., rope_resolution: float = ..., rope_latency: float = ..., rope_dropout_fraction: float = ...) -> SensorConfig:
         """
         Return a copy with the given fields changed.
         
@@ -3517,6 +3558,21 @@ class SensorConfig:
         Quantisation step (0: none) [m, rad]; range: each in [0, 1] and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
+    def rope_dropout_fraction(self) -> float:
+        """
+        Expected fraction of the hoist encoder's samples that read NaN; range: in [0, 0.5] and finite; default: 0.0.
+        """
+    @property
+    def rope_latency(self) -> float:
+        """
+        Delay of the hoist encoder's reading, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def rope_resolution(self) -> float:
+        """
+        Quantisation step of the hoist encoder's rope length (0: none) [m]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
     def seed(self) -> int:
         """
         Seed of the noise and dropout streams; range: an integer in [0, 4294967295]; default: 1.
@@ -3605,7 +3661,7 @@ class ActuatorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -3813,7 +3869,7 @@ class EstimatorConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4044,6 +4100,763 @@ class StateEstimator:
         """
         Control periods of the sensors' sampling schedule (the gains' period).
         """
+class HoistParams:
+    """
+    The hoist of the crane with a variable rope length: reflected drum inertia, friction, rope-length limits.
+    
+    With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).
+    The defaults are assumptions for the lab crane of Table 1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    drum_inertia : float, optional
+        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite;
+        default: 5.0.
+    f_rh : float, optional
+        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite;
+        default: 2.0.
+    eps_h : float, optional
+        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite;
+        default: 0.01.
+    d_h : float, optional
+        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
+    min_rope_length : float, optional
+        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and
+        finite; default: 0.2.
+    max_rope_length : float, optional
+        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistParams:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistParams
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, drum_inertia: float = 5.0, f_rh: float = 2.0, eps_h: float = 0.01, d_h: float = 5.0, min_rope_length: float = 0.2, max_rope_length: float = 2.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, drum_inertia: float = ..., f_rh: float = ..., eps_h: float = ..., d_h: float = ..., min_rope_length: float = ..., max_rope_length: float = ...) -> HoistParams:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistParams
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def d_h(self) -> float:
+        """
+        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
+        """
+    @property
+    def drum_inertia(self) -> float:
+        """
+        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite; default: 5.0.
+        """
+    @property
+    def eps_h(self) -> float:
+        """
+        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite; default: 0.01.
+        """
+    @property
+    def f_rh(self) -> float:
+        """
+        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite; default: 2.0.
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and finite; default: 0.2.
+        """
+class HoistDriveConfig:
+    """
+    The hoist drive: dead time, force or speed command, force limit, lag, rate limit and the holding brake.
+    
+    The defaults are the ideal drive without a brake (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    mode : {'force', 'speed'}, optional
+        What the controller commands: a hoist force, or a rope speed for the drive's speed loop;
+        range: one of 'force', 'speed'; default: 'force'.
+    max_force : float, optional
+        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
+    rate_limit : float, optional
+        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
+    lag : float, optional
+        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default:
+        0.0.
+    dead_time : float, optional
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+    speed_gain : float, optional
+        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
+    speed_integral_time : float, optional
+        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
+    max_speed : float, optional
+        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
+    brake_force : float, optional
+        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
+    idle_speed : float, optional
+        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite;
+        default: 0.005.
+    brake_delay : float, optional
+        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
+    release_time : float, optional
+        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite;
+        default: 0.1.
+    brake_stiffness : float, optional
+        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default:
+        60000.0.
+    brake_damping : float, optional
+        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistDriveConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistDriveConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, mode: typing.Literal['force', 'speed'] = 'force', max_force: float = ..., rate_limit: float = ..., lag: float = 0.0, dead_time: float = 0.0, speed_gain: float = 750.0, speed_integral_time: float = 0.1, max_speed: float = ..., brake_force: float = 0.0, idle_speed: float = 0.005, brake_delay: float = 0.2, release_time: float = 0.1, brake_stiffness: float = 60000.0, brake_damping: float = 1800.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, mode: typing.Literal['force', 'speed'] = ..., max_force: float = ..., rate_limit: float = ..., lag: float = ..., dead_time: float = ..., speed_gain: float = ..., speed_integral_time: float = ..., max_speed: float = ..., brake_force: float = ..., idle_speed: float = ..., brake_delay: float = ..., release_time: float = ..., brake_stiffness: float = ..., brake_damping: float = ...) -> HoistDriveConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistDriveConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def brake_damping(self) -> float:
+        """
+        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
+        """
+    @property
+    def brake_delay(self) -> float:
+        """
+        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
+        """
+    @property
+    def brake_force(self) -> float:
+        """
+        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
+        """
+    @property
+    def brake_stiffness(self) -> float:
+        """
+        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default: 60000.0.
+        """
+    @property
+    def dead_time(self) -> float:
+        """
+        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def idle_speed(self) -> float:
+        """
+        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite; default: 0.005.
+        """
+    @property
+    def lag(self) -> float:
+        """
+        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default: 0.0.
+        """
+    @property
+    def max_force(self) -> float:
+        """
+        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def max_speed(self) -> float:
+        """
+        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        What the controller commands: a hoist force, or a rope speed for the drive's speed loop; range: one of 'force', 'speed'; default: 'force'.
+        """
+    @property
+    def rate_limit(self) -> float:
+        """
+        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
+        """
+    @property
+    def release_time(self) -> float:
+        """
+        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite; default: 0.1.
+        """
+    @property
+    def speed_gain(self) -> float:
+        """
+        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
+        """
+    @property
+    def speed_integral_time(self) -> float:
+        """
+        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
+        """
+class HoistLoopConfig:
+    """
+    The hoist position loop: rope-length reference fed forward, the measured length fed back.
+    
+    Force mode: a PID on the rope length with the load's weight and the reference
+    acceleration fed forward; speed mode: the reference rate plus a proportional
+    correction (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    bandwidth : float, optional
+        The loop's poles (force mode: a triple pole near -bandwidth) [rad/s]; range: in (0, 1000]
+        and finite; default: 10.0.
+    damping : float, optional
+        Damping ratio of the force mode's PD part; range: in (0, 10] and finite; default: 1.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> HoistLoopConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        HoistLoopConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, bandwidth: float = 10.0, damping: float = 1.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, bandwidth: float = ..., damping: float = ...) -> HoistLoopConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        HoistLoopConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def bandwidth(self) -> float:
+        """
+        The loop's poles (force mode: a triple pole near -bandwidth) [rad/s]; range: in (0, 1000] and finite; default: 10.0.
+        """
+    @property
+    def damping(self) -> float:
+        """
+        Damping ratio of the force mode's PD part; range: in (0, 10] and finite; default: 1.0.
+        """
+class SimulationHoist:
+    """
+    The hoist of a run: used when enabled or when a move carries a rope_length (the 7-DOF plant).
+    
+    A run hoists when enabled or when a move carries a rope_length; the rope starts
+    at rest at plant.l1 (docs/hoisting.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    enabled : bool, optional
+        Simulate the hoist even without a move's rope_length; range: true or false; default: False.
+    params : HoistParams, optional
+        Drum inertia, friction and the rope-length range; default: HoistParams().
+    drive : HoistDriveConfig, optional
+        What the hoist drive makes of the loop's command (default: ideal); default:
+        HoistDriveConfig().
+    loop : HoistLoopConfig, optional
+        The hoist position loop; default: HoistLoopConfig(bandwidth=10.0, damping=1.0).
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SimulationHoist:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SimulationHoist
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, enabled: bool = False, params: HoistParams | dict = ..., drive: HoistDriveConfig | dict = ..., loop: HoistLoopConfig | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, enabled: bool = ..., params: HoistParams | dict = ..., drive: HoistDriveConfig | dict = ..., loop: HoistLoopConfig | dict = ...) -> SimulationHoist:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SimulationHoist
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def drive(self) -> HoistDriveConfig:
+        """
+        What the hoist drive makes of the loop's command (default: ideal); default: HoistDriveConfig().
+        """
+    @property
+    def enabled(self) -> bool:
+        """
+        Simulate the hoist even without a move's rope_length; range: true or false; default: False.
+        """
+    @property
+    def loop(self) -> HoistLoopConfig:
+        """
+        The hoist position loop; default: HoistLoopConfig(bandwidth=10.0, damping=1.0).
+        """
+    @property
+    def params(self) -> HoistParams:
+        """
+        Drum inertia, friction and the rope-length range; default: HoistParams().
+        """
 class SimulationStatus(enum.IntEnum):
     """
     How a closed-loop run ended.
@@ -4077,8 +4890,11 @@ class Move:
         Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
     duration : array_like, shape (2,), optional
         Duration of the move per axis; NaN derives the shortest one within
-        SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given);
+        SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given);
         default: [nan, nan].
+    rope_length : float, optional
+        Hook rope length at the end of the hoist's move; NaN: no hoist goal [m]; range: > 0 and
+        finite, or NaN (not given); default: nan.
     
     Raises
     ------
@@ -4133,7 +4949,7 @@ class Move:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4151,7 +4967,7 @@ class Move:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, at: float = 0.0, goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, *, at: float = 0.0, goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ..., rope_length: float = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -4171,7 +4987,7 @@ class Move:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
-    def replace(self, *, at: float = ..., goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ...) -> Move:
+    def replace(self, *, at: float = ..., goal: numpy.typing.ArrayLike = ..., duration: numpy.typing.ArrayLike = ..., rope_length: float = ...) -> Move:
         """
         Return a copy with the given fields changed.
         
@@ -4216,12 +5032,180 @@ class Move:
     @property
     def duration(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference_limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
+        Duration of the move per axis; NaN derives the shortest one within SimulationConfig.reference.limits [s]; range: each > 0 and finite, or NaN (not given); default: [nan, nan].
         """
     @property
     def goal(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Goal position [x, y] [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        """
+    @property
+    def rope_length(self) -> float:
+        """
+        Hook rope length at the end of the hoist's move; NaN: no hoist goal [m]; range: > 0 and finite, or NaN (not given); default: nan.
+        """
+class ReferenceConfig:
+    """
+    What the reference generator is given: its start, the moves and the limits of derived durations.
+    
+    SimulationConfig.reference: the reference holds at start until the first move; a move
+    without a duration derives it within limits.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    start : array_like, shape (2,), optional
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
+        default: [0.0, 0.0].
+    moves : sequence of Move, optional
+        Goals for the reference generator, in order of their time; default: [].
+    limits : ReferenceLimits, optional
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> ReferenceConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        ReferenceConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, start: numpy.typing.ArrayLike = ..., moves: typing.Sequence[Move | dict] = ..., limits: ReferenceLimits | dict = ...) -> ReferenceConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        ReferenceConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def limits(self) -> ReferenceLimits:
+        """
+        Limits for the moves whose duration is derived; default: ReferenceLimits().
+        """
+    @property
+    def moves(self) -> list[Move]:
+        """
+        Goals for the reference generator, in order of their time; default: [].
+        """
+    @property
+    def start(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
 class SimulationConfig:
     """
@@ -4243,9 +5227,6 @@ class SimulationConfig:
     divergence_angle : float, optional
         A swing angle beyond this stops the run as diverged [rad]; range: in (0, 1.5707963267948966]
         and finite; default: 1.5707963267948966.
-    reference_start : array_like, shape (2,), optional
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite;
-        default: [0.0, 0.0].
     plant : CraneParams, optional
         The true plant (may differ from the controller's nominal one); default: CraneParams().
     initial : State, optional
@@ -4253,10 +5234,8 @@ class SimulationConfig:
     disturbance : Disturbance, optional
         External disturbance D(t) (a dict is read as Disturbance.to_dict() gives it); default:
         Disturbance().
-    moves : sequence of Move, optional
-        Goals for the reference generator, in order of their time; default: [].
-    reference_limits : ReferenceLimits, optional
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
+    reference : ReferenceConfig, optional
+        The reference generator's start, moves and limits; default: ReferenceConfig().
     sensors : SensorConfig, optional
         What the sensors read of the plant (default: ideal); default: SensorConfig().
     estimator : EstimatorConfig, optional
@@ -4264,6 +5243,8 @@ class SimulationConfig:
         EstimatorConfig().
     actuator : ActuatorConfig, optional
         What the drives make of the command (default: ideal); default: ActuatorConfig().
+    hoist : SimulationHoist, optional
+        The hoist: its parameters, drive and position loop; default: SimulationHoist().
     
     Raises
     ------
@@ -4318,7 +5299,7 @@ class SimulationConfig:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -4336,7 +5317,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -4373,6 +5354,22 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
+    def check_timing(self, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Check what a scenario needs of its control period T (the simulator checks it again).
+        
+        Parameters
+        ----------
+        T : float
+            Control period [s].
+        
+        Raises
+        ------
+        ConfigError
+            T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
+            or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
+            one log (RK4 steps, plant step, memory) are the simulator's.
+        """
     def num_samples(self, T: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
         Return the number of control samples of a run at period T.
@@ -4392,7 +5389,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., reference_start: numpy.typing.ArrayLike = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., moves: typing.Sequence[Move | dict] = ..., reference_limits: ReferenceLimits | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -4455,14 +5452,14 @@ class SimulationConfig:
         What turns the readings into the controller's q, qd (default: truth); default: EstimatorConfig().
         """
     @property
+    def hoist(self) -> SimulationHoist:
+        """
+        The hoist: its parameters, drive and position loop; default: SimulationHoist().
+        """
+    @property
     def initial(self) -> State:
         """
         The initial state of the plant (angles below divergence_angle); default: State().
-        """
-    @property
-    def moves(self) -> list[Move]:
-        """
-        Goals for the reference generator, in order of their time; default: [].
         """
     @property
     def plant(self) -> CraneParams:
@@ -4470,14 +5467,9 @@ class SimulationConfig:
         The true plant (may differ from the controller's nominal one); default: CraneParams().
         """
     @property
-    def reference_limits(self) -> ReferenceLimits:
+    def reference(self) -> ReferenceConfig:
         """
-        Limits for the moves whose duration is derived; default: ReferenceLimits().
-        """
-    @property
-    def reference_start(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
+        The reference generator's start, moves and limits; default: ReferenceConfig().
         """
     @property
     def sensors(self) -> SensorConfig:
@@ -4518,6 +5510,9 @@ class SimulationSummary:
         Rows whose EstimatorStatus was COASTING, FAULT.
     actuator_limited : int
         RK4 steps in which a drive limit (force, rate, speed) acted.
+    hoist_moves_refused, hoist_limited, brake_slips : int
+        A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
+        RK4 steps in which the brake slipped.
     period : float
         The control period T of the run [s].
     """
@@ -4566,6 +5561,11 @@ class SimulationSummary:
         RK4 steps in which a drive limit (force, rate, speed) acted.
         """
     @property
+    def brake_slips(self) -> int:
+        """
+        RK4 steps in which the hoist's brake slipped.
+        """
+    @property
     def dropped_readings(self) -> int:
         """
         Sensor samples that read NaN (all channels).
@@ -4594,6 +5594,16 @@ class SimulationSummary:
     def faulty_samples(self) -> int:
         """
         Rows whose controller status was neither OK nor SATURATED.
+        """
+    @property
+    def hoist_limited(self) -> int:
+        """
+        RK4 steps in which a hoist drive limit (force, rate, speed) acted.
+        """
+    @property
+    def hoist_moves_refused(self) -> int:
+        """
+        Rope-length goals the hoist reference refused (they would leave the rope range).
         """
     @property
     def holding_samples(self) -> int:
@@ -4841,436 +5851,6 @@ class ControllerDesign:
         """
         TDE-LQR's configuration (TdeLqrConfig).
         """
-class HoistParams:
-    """
-    The hoist of the crane with a variable rope length: reflected drum inertia, friction, rope-length limits.
-    
-    With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).
-    The defaults are assumptions for the lab crane of Table 1.
-    
-    An immutable value: replace() returns a changed copy; every field is also a read-only
-    property (see there for its unit and range).
-    
-    Parameters
-    ----------
-    drum_inertia : float, optional
-        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite;
-        default: 5.0.
-    f_rh : float, optional
-        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite;
-        default: 2.0.
-    eps_h : float, optional
-        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite;
-        default: 0.01.
-    d_h : float, optional
-        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
-    min_rope_length : float, optional
-        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and
-        finite; default: 0.2.
-    max_rope_length : float, optional
-        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
-    
-    Raises
-    ------
-    ConfigError
-        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-        finite').
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def field_names() -> list:
-        """
-        Return the names of every keyword: the fields of the table, then the other members.
-        
-        Returns
-        -------
-        list of str
-            The keywords of the constructor, in the order of to_dict().
-        """
-    @staticmethod
-    def fields() -> list:
-        """
-        Return the field table of this configuration.
-        
-        Returns
-        -------
-        list of dict
-            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
-            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
-            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
-            choice). The members beyond the table are listed by members().
-        """
-    @staticmethod
-    def from_dict(data: typing.Any) -> HoistParams:
-        """
-        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
-        
-        Every key is a field or a child of this configuration; a nested table or a list of tables is
-        read the same way, from the defaults of its type. The keys not given keep the defaults.
-        
-        Parameters
-        ----------
-        data : dict
-            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
-            a list of records) and dicts (a nested configuration).
-        
-        Returns
-        -------
-        HoistParams
-            The configuration, checked as the constructor checks it.
-        
-        Raises
-        ------
-        ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
-            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
-            did you mean m2?" (its field is the path).
-        """
-    @staticmethod
-    def members() -> list:
-        """
-        Return the members beyond the field table (nested configurations and the like).
-        
-        Returns
-        -------
-        list of dict
-            One dict per member: name, type (numpydoc type) and doc.
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, *, drum_inertia: float = 5.0, f_rh: float = 2.0, eps_h: float = 0.01, d_h: float = 5.0, min_rope_length: float = 0.2, max_rope_length: float = 2.0) -> None:
-        """
-        Build the configuration from keyword fields.
-        
-        Parameters
-        ----------
-        **kwargs
-            Any of the fields (see the class docstring); the others keep their defaults.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def replace(self, *, drum_inertia: float = ..., f_rh: float = ..., eps_h: float = ..., d_h: float = ..., min_rope_length: float = ..., max_rope_length: float = ...) -> HoistParams:
-        """
-        Return a copy with the given fields changed.
-        
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-        
-        Returns
-        -------
-        HoistParams
-            The new configuration; this object is unchanged.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def to_dict(self, deep: bool = False) -> dict:
-        """
-        Return every field as a dict (the keyword arguments that rebuild this object).
-        
-        Parameters
-        ----------
-        deep : bool, optional
-            Plain data all the way down (default False): the nested configurations and lists of them
-            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
-        
-        Returns
-        -------
-        dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
-            when deep), then the children (nested configurations, or their dicts when deep).
-        """
-    @property
-    def d_h(self) -> float:
-        """
-        Viscous friction of the hoist [N s/m]; range: in [0, 1e+07] and finite; default: 5.0.
-        """
-    @property
-    def drum_inertia(self) -> float:
-        """
-        Drum, gear and motor inertia reflected onto the rope [kg]; range: in [0, 1e+06] and finite; default: 5.0.
-        """
-    @property
-    def eps_h(self) -> float:
-        """
-        Velocity scale of the hoist's smooth Coulomb friction [m/s]; range: in (0, 1000] and finite; default: 0.01.
-        """
-    @property
-    def f_rh(self) -> float:
-        """
-        Coulomb friction of the hoist (f_rh tanh(l1d / eps_h)) [N]; range: in [0, 1e+07] and finite; default: 2.0.
-        """
-    @property
-    def max_rope_length(self) -> float:
-        """
-        Longest hook rope length (lower limit) [m]; range: in (0, 1000] and finite; default: 2.0.
-        """
-    @property
-    def min_rope_length(self) -> float:
-        """
-        Shortest hook rope length (upper limit), < max_rope_length [m]; range: in (0, 1000] and finite; default: 0.2.
-        """
-class HoistDriveConfig:
-    """
-    The hoist drive: dead time, force or speed command, force limit, lag, rate limit and the holding brake.
-    
-    The defaults are the ideal drive without a brake (docs/hoisting.md).
-    
-    An immutable value: replace() returns a changed copy; every field is also a read-only
-    property (see there for its unit and range).
-    
-    Parameters
-    ----------
-    mode : {'force', 'speed'}, optional
-        What the controller commands: a hoist force, or a rope speed for the drive's speed loop;
-        range: one of 'force', 'speed'; default: 'force'.
-    max_force : float, optional
-        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
-    rate_limit : float, optional
-        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
-    lag : float, optional
-        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default:
-        0.0.
-    dead_time : float, optional
-        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
-    speed_gain : float, optional
-        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
-    speed_integral_time : float, optional
-        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
-    max_speed : float, optional
-        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
-    brake_force : float, optional
-        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
-    idle_speed : float, optional
-        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite;
-        default: 0.005.
-    brake_delay : float, optional
-        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
-    release_time : float, optional
-        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite;
-        default: 0.1.
-    brake_stiffness : float, optional
-        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default:
-        60000.0.
-    brake_damping : float, optional
-        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
-    
-    Raises
-    ------
-    ConfigError
-        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-        finite').
-    """
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def field_names() -> list:
-        """
-        Return the names of every keyword: the fields of the table, then the other members.
-        
-        Returns
-        -------
-        list of str
-            The keywords of the constructor, in the order of to_dict().
-        """
-    @staticmethod
-    def fields() -> list:
-        """
-        Return the field table of this configuration.
-        
-        Returns
-        -------
-        list of dict
-            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
-            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
-            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
-            choice). The members beyond the table are listed by members().
-        """
-    @staticmethod
-    def from_dict(data: typing.Any) -> HoistDriveConfig:
-        """
-        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
-        
-        Every key is a field or a child of this configuration; a nested table or a list of tables is
-        read the same way, from the defaults of its type. The keys not given keep the defaults.
-        
-        Parameters
-        ----------
-        data : dict
-            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
-            a list of records) and dicts (a nested configuration).
-        
-        Returns
-        -------
-        HoistDriveConfig
-            The configuration, checked as the constructor checks it.
-        
-        Raises
-        ------
-        ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
-            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
-            did you mean m2?" (its field is the path).
-        """
-    @staticmethod
-    def members() -> list:
-        """
-        Return the members beyond the field table (nested configurations and the like).
-        
-        Returns
-        -------
-        list of dict
-            One dict per member: name, type (numpydoc type) and doc.
-        """
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, *, mode: typing.Literal['force', 'speed'] = 'force', max_force: float = ..., rate_limit: float = ..., lag: float = 0.0, dead_time: float = 0.0, speed_gain: float = 750.0, speed_integral_time: float = 0.1, max_speed: float = ..., brake_force: float = 0.0, idle_speed: float = 0.005, brake_delay: float = 0.2, release_time: float = 0.1, brake_stiffness: float = 60000.0, brake_damping: float = 1800.0) -> None:
-        """
-        Build the configuration from keyword fields.
-        
-        Parameters
-        ----------
-        **kwargs
-            Any of the fields (see the class docstring); the others keep their defaults.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    def replace(self, *, mode: typing.Literal['force', 'speed'] = ..., max_force: float = ..., rate_limit: float = ..., lag: float = ..., dead_time: float = ..., speed_gain: float = ..., speed_integral_time: float = ..., max_speed: float = ..., brake_force: float = ..., idle_speed: float = ..., brake_delay: float = ..., release_time: float = ..., brake_stiffness: float = ..., brake_damping: float = ...) -> HoistDriveConfig:
-        """
-        Return a copy with the given fields changed.
-        
-        Parameters
-        ----------
-        **kwargs
-            Fields to change, validated like the constructor's.
-        
-        Returns
-        -------
-        HoistDriveConfig
-            The new configuration; this object is unchanged.
-        
-        Raises
-        ------
-        ConfigError
-            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
-            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
-            finite').
-        """
-    def to_dict(self, deep: bool = False) -> dict:
-        """
-        Return every field as a dict (the keyword arguments that rebuild this object).
-        
-        Parameters
-        ----------
-        deep : bool, optional
-            Plain data all the way down (default False): the nested configurations and lists of them
-            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
-        
-        Returns
-        -------
-        dict
-            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
-            when deep), then the children (nested configurations, or their dicts when deep).
-        """
-    @property
-    def brake_damping(self) -> float:
-        """
-        Damping of the closed brake [N s/m]; range: >= 0 and finite; default: 1800.0.
-        """
-    @property
-    def brake_delay(self) -> float:
-        """
-        Idle time before the brake holds [s]; range: in [0, 10] and finite; default: 0.2.
-        """
-    @property
-    def brake_force(self) -> float:
-        """
-        Holding force of the brake (0: no brake) [N]; range: in [0, 1e+09] and finite; default: 0.0.
-        """
-    @property
-    def brake_stiffness(self) -> float:
-        """
-        Stiffness of the closed brake, referred to the rope [N/m]; range: > 0 and finite; default: 60000.0.
-        """
-    @property
-    def dead_time(self) -> float:
-        """
-        Delay of the command, whole control periods [s]; range: in [0, 1] and finite; default: 0.0.
-        """
-    @property
-    def idle_speed(self) -> float:
-        """
-        Commanded and rope speed within which the hoist is idle [m/s]; range: in (0, 1] and finite; default: 0.005.
-        """
-    @property
-    def lag(self) -> float:
-        """
-        Time constant of the force response (0: none) [s]; range: in [0, 1] and finite; default: 0.0.
-        """
-    @property
-    def max_force(self) -> float:
-        """
-        The motor's force limit [N]; range: > 0 (inf allowed); default: inf.
-        """
-    @property
-    def max_speed(self) -> float:
-        """
-        Speed mode: rope speed reference limit [m/s]; range: > 0 (inf allowed); default: inf.
-        """
-    @property
-    def mode(self) -> str:
-        """
-        What the controller commands: a hoist force, or a rope speed for the drive's speed loop; range: one of 'force', 'speed'; default: 'force'.
-        """
-    @property
-    def rate_limit(self) -> float:
-        """
-        Largest rate of change of the force [N/s]; range: > 0 (inf allowed); default: inf.
-        """
-    @property
-    def release_time(self) -> float:
-        """
-        The motor takes the load over before the brake opens [s]; range: in [0, 10] and finite; default: 0.1.
-        """
-    @property
-    def speed_gain(self) -> float:
-        """
-        Speed mode: gain of the PI speed loop [N s/m]; range: > 0 and finite; default: 750.0.
-        """
-    @property
-    def speed_integral_time(self) -> float:
-        """
-        Speed mode: integral time of the speed loop [s]; range: in (0, 10] and finite; default: 0.1.
-        """
 class BrakeState(enum.IntEnum):
     """
     The hoist brake's state.
@@ -5448,7 +6028,7 @@ class HoistLimits:
         Raises
         ------
         ConfigError
-            Naming the full path of the bad value, e.g. "moves[1].duration[0]: must be > 0 and finite
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
             (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
             did you mean m2?" (its field is the path).
         """
@@ -5684,12 +6264,321 @@ class HoistReference:
         """
         When the current move ends [s]; -inf when holding, +inf when jogging.
         """
+class SwayFilterConfig:
+    """
+    Sway filter of a speed-controlled crane: operator speed in, sway-free speed reference out.
+    
+    min_rope_length < max_rope_length, and the range holds the crane's l1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    period : float, optional
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+    mode : {'open_loop', 'closed_loop'}, optional
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop',
+        'closed_loop'; default: 'open_loop'.
+    shaper : {'zv', 'zvd', 'ei', 'none'}, optional
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+    ei_tolerance : float, optional
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and
+        finite; default: 0.05.
+    min_rope_length : float, optional
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+    max_rope_length : float, optional
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite;
+        default: 30.0.
+    feedback_damping : float, optional
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite;
+        default: 0.1.
+    max_velocity : array_like, shape (2,), optional
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+    max_acceleration : array_like, shape (2,), optional
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and
+        finite; default: [0.3, 0.3].
+    max_jerk : array_like, shape (2,), optional
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite;
+        default: [0.5, 0.5].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SwayFilterConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, period: float = 0.002, mode: typing.Literal['open_loop', 'closed_loop'] = 'open_loop', shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = 'zvd', ei_tolerance: float = 0.05, min_rope_length: float = 0.5, max_rope_length: float = 30.0, feedback_damping: float = 0.1, max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, period: float = ..., mode: typing.Literal['open_loop', 'closed_loop'] = ..., shaper: typing.Literal['zv', 'zvd', 'ei', 'none'] = ..., ei_tolerance: float = ..., min_rope_length: float = ..., max_rope_length: float = ..., feedback_damping: float = ..., max_velocity: numpy.typing.ArrayLike = ..., max_acceleration: numpy.typing.ArrayLike = ..., max_jerk: numpy.typing.ArrayLike = ...) -> SwayFilterConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SwayFilterConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def ei_tolerance(self) -> float:
+        """
+        Residual vibration the EI shaper accepts at the nominal frequency; range: in (0, 0.5] and finite; default: 0.05.
+        """
+    @property
+    def feedback_damping(self) -> float:
+        """
+        Damping ratio the closed loop adds to the slow swing mode; range: in [0, 0.45] and finite; default: 0.1.
+        """
+    @property
+    def max_acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Acceleration limit of the ramped operator speed [m/s^2]; range: each in (0, 1000] and finite; default: [0.3, 0.3].
+        """
+    @property
+    def max_jerk(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Jerk limit of the ramped operator speed [m/s^3]; range: each in (0, 10000] and finite; default: [0.5, 0.5].
+        """
+    @property
+    def max_rope_length(self) -> float:
+        """
+        Longest hook rope length served (sizes the buffer) [m]; range: in (0, 1000] and finite; default: 30.0.
+        """
+    @property
+    def max_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Speed limit per axis [m/s]; range: each in (0, 100] and finite; default: [1.0, 1.0].
+        """
+    @property
+    def min_rope_length(self) -> float:
+        """
+        Shortest hook rope length served [m]; range: in (0, 1000] and finite; default: 0.5.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        Shaping alone, or shaping and the measured swing fed back; range: one of 'open_loop', 'closed_loop'; default: 'open_loop'.
+        """
+    @property
+    def period(self) -> float:
+        """
+        The filter's period T [s]; range: in (0, 1] and finite; default: 0.002.
+        """
+    @property
+    def shaper(self) -> str:
+        """
+        The shaper of each swing mode; range: one of 'zv', 'zvd', 'ei', 'none'; default: 'zvd'.
+        """
+class SwayFilterStatus(enum.IntEnum):
+    """
+    Outcome of one SwayFilter.update(), the most severe condition of the call.
+    """
+    NON_FINITE_SPEED: typing.ClassVar[SwayFilterStatus]
+    NO_ANGLES: typing.ClassVar[SwayFilterStatus]
+    OK: typing.ClassVar[SwayFilterStatus]
+    ROPE_OUT_OF_RANGE: typing.ClassVar[SwayFilterStatus]
+    SPEED_LIMITED: typing.ClassVar[SwayFilterStatus]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class SwayFilter:
+    """
+    The sway filter: the operator's speed in, a sway-free speed reference out.
+    
+    The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
+    current rope length (the impulses re-timed each call from the same buffer), and in closed loop
+    the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
+    
+    Parameters
+    ----------
+    config : SwayFilterConfig
+        Period, mode, shaper, rope range, feedback damping and the speed limits.
+    crane : CraneParams
+        The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
+        its l1 is the rope length when update() is given none.
+    
+    Raises
+    ------
+    ConfigError
+        If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
+    """
+    def __init__(self, config: typing.Any, crane: typing.Any) -> None:
+        ...
+    def delay(self, l1: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The shaper's duration at rope length l1, the longer axis' [s].
+        
+        Parameters
+        ----------
+        l1 : float
+            Hook rope length [m].
+        
+        Returns
+        -------
+        float
+            How long after its ramp the reference still moves [s].
+        """
+    def reset(self, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        At rest: the buffer filled with zero speed, the ramp at rest from time t.
+        
+        Parameters
+        ----------
+        t : float, optional
+            Time [s] (default 0).
+        """
+    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> dict:
+        """
+        One period of the filter at time t (called once per period, t increasing).
+        
+        Parameters
+        ----------
+        speed : array_like, shape (2,)
+            The operator's speed command per trolley axis [m/s].
+        t : float
+            Time [s].
+        rope_length : float, optional
+            The current hook rope length l1 [m]; None: the crane's l1.
+        angles : array_like, shape (4,), optional
+            The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
+            loop for this call and says so in the status).
+        
+        Returns
+        -------
+        dict
+            speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
+            rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
+            status (SwayFilterStatus).
+        """
+    @property
+    def capacity(self) -> int:
+        """
+        Periods the ring buffer holds.
+        """
+    @property
+    def config(self) -> SwayFilterConfig:
+        """
+        The configuration (SwayFilterConfig).
+        """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
     
     The controller is reset and then sampled at t_k = k T, T its period; the reference generator
-    is fed config.moves; the plant is integrated by RK4 with config.substeps steps per period, the
+    is fed config.reference.moves; the plant is integrated by RK4 with config.substeps steps per period, the
     force held over each period. The GIL is released for the built-in controllers.
     
     Parameters
@@ -5713,7 +6602,8 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
             One entry per signal of log_signals(), by its name: one row per control sample k,
             shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
             only when the sensing is not ideal (config.estimator.kind not 'truth', or
-            config.actuator not ideal).
+            config.actuator not ideal), those of group 'hoist' only when the run hoists
+            (config.hoists()).
         summary : SimulationSummary
             How the run ended: samples written, status, reason, the fault and limit counts, period.
     
@@ -5753,6 +6643,42 @@ def actuator_preset_names() -> list[str]:
     Returns
     -------
     list of str
+    """
+def braking_distance(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, else |v| sqrt(|v|/J).
+    """
+def braking_time(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceleration: typing.SupportsFloat | typing.SupportsIndex, max_jerk: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    The duration of that stop.
+    
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    max_acceleration : float
+        [m/s^2].
+    max_jerk : float
+        [m/s^3].
+    
+    Returns
+    -------
+    float
+        [s].
     """
 def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
@@ -5921,7 +6847,7 @@ def dare_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
     float
         The relative residual.
     """
-def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_force: typing.Any = None) -> ControllerDesign:
+def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.SupportsIndex = 0.002, max_force: typing.Any = None, actuator: typing.Any = None) -> ControllerDesign:
     """
     Design every controller from the nominal crane (docs/controllers.md, "Design from the crane").
     
@@ -5933,6 +6859,9 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
         Control period [s].
     max_force : sequence of 2 floats, optional
         The drive's force limit per axis [N] (default: none).
+    actuator : ActuatorConfig, optional
+        The drive: every controller's limit is its max_force, rate_limit and lag (the model of the
+        drive the TDE laws predict the applied force from). Not together with ``max_force``.
     
     Returns
     -------
@@ -5943,6 +6872,15 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
     ------
     ConfigError
         A value out of range, or a design a controller refuses.
+    """
+def disturbance_keys() -> dict:
+    """
+    Return the keys of a disturbance table per kind (what from_dict reads).
+    
+    Returns
+    -------
+    dict
+        kind name -> (list of keys, number of them that are required: the first ones).
     """
 def forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -6192,6 +7130,8 @@ def limits() -> dict:
             Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
         sensing_log_bytes_per_sample : int
             Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
+        hoist_log_bytes_per_sample : int
+            Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample).
         max_log_bytes : int
             The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
             the runs of one ``antisway run`` together.
@@ -6208,8 +7148,8 @@ def log_signals() -> list:
     -------
     list of dict
         One dict per signal: name (its key in _simulate's arrays), width (values per row),
-        dtype (numpy dtype string, '<f8' or '|u1'), group ('always', or 'sensing': logged only
-        with a sensing chain), unit, columns (the to_pandas() column pattern: '{c}' the
+        dtype (numpy dtype string, '<f8' or '|u1'), group ('always'; 'sensing': logged only
+        with a sensing chain; 'hoist': only by a run with a hoist), unit, columns (the to_pandas() column pattern: '{c}' the
         coordinate, '{i}' the 1-based index; empty: not a column) and doc.
     """
 def mass_matrix(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
@@ -6274,6 +7214,24 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     ------
     ValueError
         If params is not a CraneParams.
+    """
+def pendulum_modes(l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, g: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+    """
+    The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.
+    
+    Parameters
+    ----------
+    l1, l2 : float
+        Hook rope and rigging lengths [m].
+    m1, m2 : float
+        Hook and payload masses [kg].
+    g : float
+        Gravity [m/s^2].
+    
+    Returns
+    -------
+    tuple of float
+        (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.
     """
 def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
     """

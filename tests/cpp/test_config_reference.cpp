@@ -17,6 +17,7 @@
 #include "antisway/antisway.hpp"
 #include "antisway/config_tree.hpp"
 #include "antisway/control/hoist_reference.hpp"
+#include "antisway/control/sway_filter.hpp"
 #include "antisway/model/hoist_drive.hpp"
 
 namespace antisway {
@@ -126,11 +127,15 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<ActuatorConfig>(reference, seen);
   expect_owner_matches<EstimatorConfig>(reference, seen);
   expect_owner_matches<Move>(reference, seen);
+  expect_owner_matches<ReferenceConfig>(reference, seen);
   expect_owner_matches<SimulationConfig>(reference, seen);
   expect_owner_matches<State>(reference, seen);
   expect_owner_matches<HoistParams>(reference, seen);
   expect_owner_matches<HoistDriveConfig>(reference, seen);
   expect_owner_matches<HoistLimits>(reference, seen);
+  expect_owner_matches<HoistLoopConfig>(reference, seen);
+  expect_owner_matches<SimulationHoist>(reference, seen);
+  expect_owner_matches<SwayFilterConfig>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
@@ -161,9 +166,14 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<ShapedPdConfig>(members);
   expect_children_match<EstimatorConfig>(members);
   expect_children_match<SimulationConfig>(members);
+  expect_children_match<ReferenceConfig>(members);
+  expect_children_match<SimulationHoist>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
   ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
-  EXPECT_EQ(members.at("SimulationConfig")[3][1], "sequence of Move");
+  EXPECT_EQ(members.at("SimulationConfig")[3][1], "ReferenceConfig");
+  EXPECT_EQ(members.at("SimulationConfig")[7][1], "SimulationHoist");
+  ASSERT_EQ(members.at("ReferenceConfig").size(), 2u);
+  EXPECT_EQ(members.at("ReferenceConfig")[0][1], "sequence of Move");
 }
 
 // The reader itself, on the rows it must take apart: an escaped '|' stays in its cell.

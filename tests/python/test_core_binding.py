@@ -179,7 +179,8 @@ def test_fields_describe_the_properties(cls):
             assert isinstance(v, np.ndarray) and v.shape == (f["size"],)
             assert np.array_equal(v, f["default"], equal_nan=True)  # NaN: "not given" (Move.duration)
         else:
-            assert v == f["default"] and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
+            same = v == f["default"] or (f["kind"] == "real" and np.isnan(v) and np.isnan(f["default"]))  # NaN: not given
+            assert same and type(v) is {"real": float, "integer": int, "choice": str, "flag": bool}[f["kind"]]
         assert f"{f['name']} : " in cls.__doc__
 
 
@@ -193,8 +194,8 @@ def test_nested_members_accept_objects_and_dicts():
         core.SlidingModeConfig(nominal=5)
     assert info.value.field == "nominal"
     assert core.SlidingModeConfig.smc_sac_defaults(T=0.001).Lambda.tolist() == [10.0, 13.0]
-    sim = core.SimulationConfig(initial={"q": [0, 0, 0.1, 0, 0, 0]}, moves=[{"at": 1.0, "goal": [1, 2]}],
-                                reference_limits={"max_velocity": [0.5, 0.5]},
+    sim = core.SimulationConfig(initial={"q": [0, 0, 0.1, 0, 0, 0]},
+                                reference={"moves": [{"at": 1.0, "goal": [1, 2]}], "limits": {"max_velocity": [0.5, 0.5]}},
                                 disturbance=core.Disturbance.paper_harmonic())
     assert core.SimulationConfig(**sim.to_dict(deep=True)) == sim
     with pytest.raises(core.ConfigError) as info:
@@ -293,7 +294,8 @@ class SubclassPD(core.Controller):
         self.resets += 1
 
 
-MOVE = core.SimulationConfig(duration=30.0, moves=[core.Move(at=0.5, goal=[2.0, 1.0], duration=[20.0, 15.0])])
+MOVE = core.SimulationConfig(duration=30.0,
+                             reference={"moves": [core.Move(at=0.5, goal=[2.0, 1.0], duration=[20.0, 15.0])]})
 
 
 @pytest.mark.parametrize("make", [PlainPD, SubclassPD], ids=["plain", "subclass"])
@@ -409,16 +411,16 @@ def test_a_builtin_controller_takes_a_reference_sample():
 def test_limits_agree_with_the_tables_and_are_enforced():
     caps = core.limits()
     assert set(caps) == {"max_samples", "max_moves", "min_substeps", "max_substeps", "max_table_rows",
-                         "log_bytes_per_sample", "sensing_log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
+                         "log_bytes_per_sample", "sensing_log_bytes_per_sample", "hoist_log_bytes_per_sample", "max_log_bytes", "max_plant_steps", "max_plant_step"}
     sub = next(f for f in core.SimulationConfig.fields() if f["name"] == "substeps")
     assert (caps["min_substeps"], caps["max_substeps"]) == (sub["lo"], sub["hi"])
     core.SimulationConfig(substeps=caps["max_substeps"])
     with pytest.raises(core.ConfigError):
         core.SimulationConfig(substeps=caps["max_substeps"] + 1)
     moves = [core.Move(at=float(k), goal=[0.0, 0.0], duration=[1.0, 1.0]) for k in range(caps["max_moves"])]
-    assert len(core.SimulationConfig(moves=moves).moves) == caps["max_moves"]
+    assert len(core.SimulationConfig(reference={"moves": moves}).reference.moves) == caps["max_moves"]
     with pytest.raises(core.ConfigError) as info:
-        core.SimulationConfig(moves=moves + moves[:1])
+        core.SimulationConfig(reference={"moves": moves + moves[:1]})
     assert info.value.field == "moves"
     too_long = core.SimulationConfig(duration=caps["max_samples"] * 0.002)
     with pytest.raises(core.ConfigError) as info:  # before anything is allocated
@@ -493,7 +495,7 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
     assert list(s.to_dict()) == ["samples", "status", "reason", "t_end", "faulty_samples", "saturated_samples",
                                  "moves_applied", "moves_limited", "dropped_readings", "estimator_coasting",
                                  "estimator_faults", "actuator_limited", "holding_samples", "fault_latched_samples",
-                                 "fault_latched_at", "period"]
+                                 "hoist_moves_refused", "hoist_limited", "brake_slips", "fault_latched_at", "period"]
     plain = dict(s.to_dict(), status=int(s.status))  # as a result file holds it
     assert core.SimulationSummary.from_dict(plain) == s == pickle.loads(pickle.dumps(s))
     assert repr(s).startswith("SimulationSummary(samples=51, status=<SimulationStatus.COMPLETED: 0>, reason=''")

@@ -60,7 +60,7 @@ def test_plant_preset_in_a_file_brings_the_crane_its_move_and_limits():
     assert sc.gains == designed_gains(sc.nominal, sc.T, sc.actuator)
     assert sc.estimator.force_noise == pytest.approx(designed_noise(sc.nominal)["force_noise"])
     fixed = scenario_from_toml('[plant]\npreset = "gantry_40t"\n[sensors]\npreset = "industrial"\n[estimator]\nkind = "kalman"\nforce_noise = 5000.0\n'
-                               '[nominal]\nl1 = 10.0\n[reference]\ngoal = [5.0, 2.0]\n')
+                               '[nominal]\nl1 = 10.0\n[[reference.moves]]\nat = 0.0\ngoal = [5.0, 2.0]\nduration = [30.0, 20.0]\n')
     assert fixed.estimator.force_noise == 5000.0
     assert fixed.nominal.l1 == 10.0 and fixed.plant.l1 == c.params.l1
     assert list(fixed.moves[0].goal) == [5.0, 2.0]
@@ -103,7 +103,7 @@ def test_antisway_design_checks_its_out_path_before_the_work(tmp_path, capsys):
 
 
 def _standard(plant: CraneParams, goal, v, a, j, duration) -> Scenario:
-    return Scenario(name="unnamed", plant=plant, nominal=plant, q0=np.zeros(6), qd0=np.zeros(6), start=np.zeros(2),
+    return Scenario(name="unnamed", plant=plant, nominal=plant, reference_start=np.zeros(2),
                     moves=(Move(at=0.0, goal=list(goal), duration=[math.nan, math.nan]),),
                     disturbance=Disturbance.none(), duration=duration,
                     reference_limits=ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a], max_jerk=[j, j]))
@@ -165,6 +165,22 @@ def test_a_drive_preset_in_a_file_is_sized_for_the_plant():
     assert chain["estimator"].force_noise == pytest.approx(designed_noise(sc.plant)["force_noise"])
 
 
+def test_the_designed_limit_is_the_cpp_drive_model_of_the_scenarios_actuator():
+    # an unnamed drive: the tables carry exactly the C++ design's limits, which are the drive's
+    a = antisway.ActuatorConfig(max_force=[3000.0, 8000.0], rate_limit=[9000.0, 21000.0], lag=[0.015, 0.025])
+    nominal = crane_scenario("overhead_10t").nominal
+    d = antisway.design_controllers(nominal, 0.002, actuator=a)
+    gains = designed_gains(nominal, 0.002, a)
+    for fam, table in gains.items():
+        limit = getattr(d, fam).limit
+        assert table["limit"] == {"max_force": list(limit.max_force), "rate_limit": list(limit.rate_limit),
+                                  "lag": list(limit.lag)}
+        assert table["limit"] == {"max_force": [3000.0, 8000.0], "rate_limit": [9000.0, 21000.0],
+                                  "lag": [0.015, 0.025]}
+    # an ideal drive leaves no limit table
+    assert all("limit" not in t for t in designed_gains(nominal, 0.002, antisway.ActuatorConfig()).values())
+
+
 def _industrial(crane: str, drive: str = "industrial") -> Scenario:
     sc = crane_scenario(crane)
     return sc.replace(**antisway.sensing_chain("industrial", drive, crane=sc.plant))
@@ -179,7 +195,7 @@ def _settle_time(sc: Scenario, r) -> float:
 
 
 # Measured with benchmarks/crane_targets.py --chains industrial (docs/cranes.md): TDE-LQR
-# 2.4e-4 / 2.0e-4 rad, 3.1 / 1.2 mm, settled 3.8 / 0 s after arrival; zvd_pd 1.8e-4 / 5.3e-5 rad.
+# 2.6e-4 / 2.1e-4 rad, 3.7 / 1.9 mm, settled 3.8 / 0 s after arrival (its drive modelled); zvd_pd 1.8e-4 / 5.3e-5 rad.
 @pytest.mark.parametrize("crane", ["overhead_10t", "gantry_40t"])
 def test_the_targets_on_the_industrial_chain_with_designed_gains(crane):
     sc = _industrial(crane)
@@ -218,8 +234,8 @@ def _similar_crane_scenario(lam: float, kap: float) -> Scenario:
                     f_rx=p.f_rx * kap, f_ry=p.f_ry * kap, eps_x=p.eps_x * tau, eps_y=p.eps_y * tau,
                     k_rx=p.k_rx * kap / lam, k_ry=p.k_ry * kap / lam,
                     d_1=p.d_1 * damp, d_2=p.d_2 * damp, d_3=p.d_3 * damp, d_4=p.d_4 * damp)
-    return Scenario(name="similar", plant=img, nominal=img, q0=np.array([0, 0, 0.052, 0.052, 0.052, 0.052]),
-                    qd0=np.zeros(6), start=np.zeros(2),
+    return Scenario(name="similar", plant=img, nominal=img, initial={"q": [0, 0, 0.052, 0.052, 0.052, 0.052]},
+                    reference_start=np.zeros(2),
                     moves=(Move(at=0.0, goal=[3 * lam, 3 * lam], duration=[30 * tau, 20 * tau]),),
                     disturbance=Disturbance.none(), duration=50 * tau)
 

@@ -11,12 +11,13 @@ import pytest
 import antisway
 from antisway import Move, ReferenceLimits
 from antisway.scenario_file import load_scenario, scenario_from_toml
+from antisway.cli.migrate import migrate_text
 
 SECOND_GOAL = Path(__file__).resolve().parents[2] / "docs" / "scenarios" / "second_goal.toml"
 
 
 def test_the_one_move_shorthand_and_the_list_are_the_same_scenario():
-    a = scenario_from_toml('base = "scenario1"\n[reference]\ngoal = [2, 1]\nduration = [10, 12]\n')
+    a = scenario_from_toml(migrate_text('base = "scenario1"\n[reference]\ngoal = [2, 1]\nduration = [10, 12]\n')[0])
     b = scenario_from_toml('base = "scenario1"\n[[reference.moves]]\nat = 0.0\ngoal = [2, 1]\nduration = [10, 12]\n')
     assert a == b
     assert list(a.reference.goal) == [2.0, 1.0]

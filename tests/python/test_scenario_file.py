@@ -15,10 +15,11 @@ import pytest
 
 import antisway
 from antisway import _core as core
-from antisway._scenario_tables import _tname
+from antisway.scenario import _tname
 from antisway.scenario import (MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES, MAX_NAME_LENGTH, MAX_TABLE_ROWS,
                                UINT64_MAX)
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
+from antisway.cli.migrate import migrate_text
 
 LIMITS = core.limits()
 
@@ -45,7 +46,7 @@ def test_limits_are_allowed_exactly():
 def test_only_the_angles_are_held_to_the_divergence_angle():
     sc = scenario_from_toml("divergence_angle = 0.5\n[initial]\nq = [2.0, -3.0, 0.49, -0.49, 0.0, 0.0]\n"
                             "qd = [1, 2, 3, 4, 5, 6]")
-    assert list(sc.q0) == [2.0, -3.0, 0.49, -0.49, 0.0, 0.0] and list(sc.qd0) == [1, 2, 3, 4, 5, 6]
+    assert list(sc.initial.q) == [2.0, -3.0, 0.49, -0.49, 0.0, 0.0] and list(sc.initial.qd) == [1, 2, 3, 4, 5, 6]
     assert sc.divergence_angle == 0.5
 
 
@@ -58,9 +59,10 @@ def test_moves_at_the_same_time_and_limits_with_infinity():
 
 
 def test_the_shorthand_keeps_what_it_does_not_give():
-    goal_only = scenario_from_toml('base = "scenario2"\n[reference]\ngoal = [1, 2]')
+    # the one-move shorthand is gone from files; antisway migrate writes it as the move it meant
+    goal_only = scenario_from_toml(migrate_text('base = "scenario2"\n[reference]\ngoal = [1, 2]')[0])
     assert list(goal_only.moves[0].goal) == [1, 2] and list(goal_only.moves[0].duration) == [30, 20]
-    dur_only = scenario_from_toml("[reference]\nduration = [10, 12]")
+    dur_only = scenario_from_toml(migrate_text("[reference]\nduration = [10, 12]")[0])
     assert list(dur_only.moves[0].goal) == [3, 3] and list(dur_only.moves[0].duration) == [10, 12]
     assert len(dur_only.moves) == 1 and dur_only.moves[0].at == 0.0
 
@@ -193,7 +195,7 @@ def test_absurd_values_are_refused_with_the_documented_range(doc, key):
 def test_description_file_and_table_sizes_are_capped(tmp_path):
     with pytest.raises(ScenarioFileError, match="description.*at most 10000 characters"):
         scenario_from_toml('description = "' + "x" * 20_000 + '"\n')
-    with pytest.raises(ValueError, match="description must be at most"):
+    with pytest.raises(ValueError, match="description: must be at most"):
         antisway.scenario1().replace(description="x" * 20_000)
     big = tmp_path / "big.toml"
     big.write_text("# " + "x" * (3 * 2**20) + "\n")

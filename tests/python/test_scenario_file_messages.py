@@ -38,12 +38,16 @@ CASES = [
     "[initial]\nspeed = 1", "[initial]\nq = [0, 0, 0.1]", '[initial]\nq = [0, 0, 0, 0, "a", 0]',
     "[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0, 0, -0.5]",
     "[initial]\nqd = [0, 0, 0, 0, 0, nan]", "[initial]\nqd = 3", '[initial]\nq = "up"',
-    # [reference]
-    "[reference]\nspeed = 1", "[reference]\nstart = [0, 0, 0]", "[reference]\nstart = [0, inf]",
-    "[reference]\ngoal = [1]", "[reference]\nduration = [30, 0]", "[reference]\nduration = [30, -1]",
-    "[reference]\nduration = [30]",
-    "[reference]\ngoal = [1, 1]\n" + MOVE, "[reference]\nduration = [1, 1]\n" + MOVE, "[reference]\nmoves = 3",
-    "[reference]\nmoves = [1, 2]", "[reference]\ngoal = [2000, 0]", "[reference]\nlimits = 2",
+    # the keys renamed or retired: each refused naming the key that replaced it
+    "[reference]\nspeed = 1", "reference_start = [0, 0]", "[reference]\ngoal = [1, 1]",
+    "[reference]\nduration = [30, 20]", "[[moves]]\nat = 1.0\ngoal = [2, 2]", "[reference_limits]\nmax_jerk = [1, 1]",
+    # [reference] start, [[reference.moves]], [reference.limits]: SimulationConfig::reference
+    "[reference]\nstart = [0, 0, 0]", "[reference]\nstart = [0, inf]", "[reference]\nstart = [2000, 0]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [1]", "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, -1]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30]",
+    "[reference]\nmoves = 3", "[reference]\nmoves = [1, 2]",
+    "[[reference.moves]]\nat = 0.0\ngoal = [2000, 0]\nduration = [1, 1]", "[reference]\nlimits = 2",
     "[reference.limits]\nmax_speed = [1, 1]", "[reference.limits]\nmax_jerk = [1, -1]",
     "[reference.limits]\nmax_velocity = [1]", "[reference.limits]\nmax_velocity = 1",
     MOVE * (MAX_MOVES + 1), MOVE + "speed = 3", "[[reference.moves]]\ngoal = [2, 2]", "[[reference.moves]]\nat = 1.0",
@@ -88,7 +92,7 @@ CASES = [
     # combinations only the whole configuration refuses
     "[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\n[reference.limits]\nmax_velocity = [1, inf]",
     "T = 0.01\nduration = 0.005", "T = 0.0078125\nduration = 78125.0", "T = 0.02", "T = 2.0",
-    "T = 5e-6\nduration = 1.0", "[reference]\nstart = [2000, 0]",
+    "T = 5e-6\nduration = 1.0",
     "[nominal]\nm1 = 1e-300", "divergence_angle = 0.5\n[initial]\nq = [0, 0, 0, 0.5, 0, 0]",
     "[initial]\nqd = [0, 0, 0, 0, 0]", '[disturbance]\nkind = "table"',
 ]

@@ -11,7 +11,8 @@ import pytest
 
 import antisway
 from antisway.presets import CRANE_PRESETS, PRESETS, crane_scenario, scenario1, scenario2
-from antisway.scenario import Scenario
+from antisway._core import SimulationConfig
+from antisway.scenario import GAIN_SETS, Scenario
 from antisway.scenario_file import ScenarioFileError, get_scenario, load_scenario, scenario_from_toml
 
 PI = math.pi
@@ -22,8 +23,8 @@ PI = math.pi
 @pytest.mark.parametrize("make", [scenario1, scenario2])
 def test_common_table1_conditions(make):
     sc = make()
-    assert list(sc.q0) == [0.0, 0.0, 0.052, 0.052, 0.052, 0.052]
-    assert list(sc.qd0) == [0.0] * 6
+    assert list(sc.initial.q) == [0.0, 0.0, 0.052, 0.052, 0.052, 0.052]
+    assert list(sc.initial.qd) == [0.0] * 6
     assert sc.duration == 50.0
     assert sc.T == 0.002
     assert sc.plant_step == pytest.approx(0.0005)
@@ -123,9 +124,9 @@ def test_replace_T_keeps_substeps_and_the_one_time_base():
     ("seed", 2**64, "seed"),
     ("seed", 1.5, "seed"),
     ("divergence_angle", 2.0, "divergence_angle"),
-    ("q0", [0, 0, 0, 0, 0], "q0"),
-    ("q0", [0, 0, 2.0, 0, 0, 0], r"initial\.q"),
-    ("qd0", [0, 0, 0, 0, 0, math.nan], "qd0"),
+    ("initial", {"q": [0, 0, 0, 0, 0]}, r"initial\.q"),
+    ("initial", {"q": [0, 0, 2.0, 0, 0, 0]}, r"initial\.q"),
+    ("initial", {"qd": [0, 0, 0, 0, 0, math.nan]}, r"initial\.qd"),
     ("name", "../x", "name"),
     ("gains", {"asmc_tde": {"Lambda": [1, -1]}}, "Lambda"),
     ("gains", {"asmc_tde": {"T": 0.001}}, "T"),
@@ -136,12 +137,31 @@ def test_scenario_validation_names_the_field(field, value, match):
         scenario1().replace(**{field: value})
 
 
+@pytest.mark.parametrize("old, new", [("q0", "initial"), ("qd0", "initial"), ("start", "reference_start")])
+def test_a_renamed_keyword_is_refused_naming_the_new_one(old, new):
+    with pytest.raises(ValueError, match=rf"Scenario\.{old} was renamed: use {new}\b"):
+        scenario1().replace(**{old: [0.0] * 6})
+
+
+def test_the_scenario_is_a_thin_view_of_its_simulation_tree():
+    sc = scenario2()
+    sim = sc.simulation
+    assert isinstance(sim, SimulationConfig) and sc.simulation_config() is sim
+    assert sc.plant == sim.plant and sc.initial == sim.initial and sc.duration == sim.duration
+    assert list(sc.reference_start) == list(sim.reference.start) and sc.moves == tuple(sim.reference.moves)
+    assert sim.estimator.nominal == sc.nominal and sim.sensors.seed == sc.seed and sim.disturbance.seed == sc.seed
+    assert set(sc.controllers) == set(GAIN_SETS) and sc.controllers["tde_lqr"] == sc.controller_config("tde_lqr")
+    changed = sc.replace(duration=7.0, initial={"q": [0, 0, 0.1, 0, 0, 0]})
+    assert changed.simulation == sim.replace(duration=7.0, initial={"q": [0, 0, 0.1, 0, 0, 0]})
+
+
 def test_scenario_is_immutable_and_picklable():
     sc = scenario2()
     with pytest.raises(Exception):
         sc.duration = 3.0  # type: ignore[misc]
-    with pytest.raises(ValueError):
-        sc.q0[0] = 1.0
+    q = sc.initial.q  # a copy: writing it leaves the scenario as it was
+    q[0] = 1.0
+    assert sc.initial.q[0] == 0.0
     assert pickle.loads(pickle.dumps(sc)) == sc
     assert "scenario2" in repr(sc)
 
@@ -197,7 +217,7 @@ def test_minimal_file_defaults_to_table1_without_disturbance(tmp_path):
     sc = load_scenario(p)
     assert sc.name == "my_run"
     assert sc.disturbance.kind == "none"
-    assert list(sc.q0) == [0, 0, 0.052, 0.052, 0.052, 0.052]
+    assert list(sc.initial.q) == [0, 0, 0.052, 0.052, 0.052, 0.052]
     assert sc.duration == 50 and sc.T == 0.002 and sc.substeps == 4
 
 
@@ -249,49 +269,49 @@ def _err(text: str) -> ScenarioFileError:
     ("[gains.tde]\nLambda = [1, 2]", "gains.tde", "unknown key"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\namplitude = [1,1,1,1,1,1]', "disturbance.amplitude",
      "unknown key"),
-    ('duration = "long"', "duration", "must be a number"),
-    ("duration = true", "duration", "must be a number"),
+    ('duration = "long"', "duration", "must be a real number"),
+    ("duration = true", "duration", "must be a real number"),
     ("seed = 1.5", "seed", "must be an integer"),
-    ("[plant]\nm2 = [6]", "plant.m2", "must be a number"),
-    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 entries"),
-    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q[4]", "must be a number"),
+    ("[plant]\nm2 = [6]", "plant.m2", "must be a real number"),
+    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 real numbers"),
+    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q", "6 real numbers"),
     ("[gains.smc_sac.faults]\nmax_hold_samples = 2.5", "gains.smc_sac.faults.max_hold_samples", "integer"),
     ("[gains.smc_sac]\nmax_hold_samples = 2", "gains.smc_sac.max_hold_samples", "moved to gains.smc_sac.faults.max_hold_samples"),
     ('[gains.smc_sac]\nswitching = "smooth"', "gains.smc_sac.switching", "must be one of"),
-    ("plant = 3", "plant", "must be a table"),
+    ("plant = 3", "plant", "or a table of its fields"),
     ("duration = -1", "duration", "> 0"),
     ("T = 0", "T", "> 0"),
     ("seed = -3", "seed", "must be in"),
-    ("divergence_angle = 3.0", "divergence_angle", "pi/2"),
+    ("divergence_angle = 3.0", "divergence_angle", "in (0, 1.5707963267948966]"),
     ("plant_step = 0.0003", "plant_step", "replaced by substeps"),
-    ("substeps = 0", "substeps", "must be in [1, 10000]"),
+    ("substeps = 0", "substeps", "in [1, 10000]"),
     ("substeps = 2.5", "substeps", "must be an integer"),
-    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "exclude each other"),
+    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "shorthand is gone"),
     ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "reference.moves[0].speed", "unknown key"),
     ("[[reference.moves]]\ngoal = [2, 2]", "reference.moves[0].at", "missing"),
     ("[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[reference.moves]]\nat = 4.0\ngoal = [1, 1]"
      "\nduration = [1, 1]", "reference.moves[1].at", "in order of time"),
-    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference_limits"),
-    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk", "> 0"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference.limits"),
+    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk[1]", "> 0"),
     ("[reference.limits]\nmax_speed = [1, 1]", "reference.limits.max_speed", "unknown key"),
     ("[plant]\nm2 = -6", "plant.m2", "must be in (0, 1e+06]"),
     ("[nominal]\nl1 = 0", "nominal.l1", "must be in (0, 1000]"),
     ("[plant]\nd_1 = -0.1", "plant.d_1", "must be in [0, 1e+07]"),
-    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[2]", "divergence_angle"),
+    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[th1]", "divergence_angle"),
     ("[initial]\nqd = [0, 0, 0, 0, 0, nan]", "initial.qd[5]", "finite"),
-    ("[reference]\nduration = [30, 0]", "reference.duration[1]", "> 0"),
+    ("[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]", "reference.moves[0].duration[1]", "> 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
     ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
      "held per control period"),
     ('[disturbance]\nkind = "harmonic"\namplitude = [1,1,1,1,1,1]', "disturbance.omega", "missing"),
-    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times",
+    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times[1]",
      "increasing"),
     ('[disturbance]\nkind = "wind"', "disturbance.kind", "must be one of"),
-    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda", "must be > 0"),
-    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 entries"),
+    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda[1]", "must be > 0"),
+    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 real numbers"),
     ('base = "scenario9"', "base", "must be one of"),
     ('name = "a/b"', "name", "letters, digits"),
-    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "out of range"),
+    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "must be a real number"),
     ("duration = [", "-", "not valid TOML"),
 ])
 def test_file_errors_name_file_key_and_reason(text, key, reason):
@@ -352,13 +372,14 @@ def test_mutated_files_load_or_raise_scenario_file_error():
 # -- a fault bound below the scenario's own positions is refused when the file is read ------------
 
 @pytest.mark.parametrize("text, keys", [
-    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\ngoal = [5, 0]\n',
-     ("gains.tde_lqr.faults.max_abs_position", "reference.goal")),
+    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[reference.moves]]\nat = 0.0\ngoal = [5, 0]\n'
+     'duration = [30, 20]\n',
+     ("gains.tde_lqr.faults.max_abs_position", "reference.moves[0].goal")),
     ('[gains.asmc_tde.faults]\nmax_abs_position = 2\n[[reference.moves]]\nat = 0\ngoal = [1, 1]\nduration = [5, 5]\n'
      '[[reference.moves]]\nat = 10\ngoal = [1, 3]\nduration = [5, 5]\n',
      ("gains.asmc_tde.faults.max_abs_position", "reference.moves[1].goal")),
-    ('[gains.tde_lqr.faults]\nmax_abs_position = 1\n[reference]\nstart = [2, 0]\ngoal = [0.5, 0]\n',
-     ("gains.tde_lqr.faults.max_abs_position", "reference.start")),
+    ('[reference]\nstart = [2, 0]\n[gains.tde_lqr.faults]\nmax_abs_position = 1\n[[reference.moves]]\n'
+     'at = 0.0\ngoal = [0.5, 0]\nduration = [30, 20]\n', ("gains.tde_lqr.faults.max_abs_position", "reference.start")),
     ('[gains.smc_sac.faults]\nmax_abs_angle = 0.04\n', ("gains.smc_sac.faults.max_abs_angle", "initial.q[2]")),
     ('[gains.shaped_pd.faults]\nmax_abs_velocity = 0.5\n[initial]\nqd = [1, 0, 0, 0, 0, 0]\n',
      ("gains.shaped_pd.faults.max_abs_velocity", "initial.qd[0]")),
@@ -378,8 +399,8 @@ def test_a_fault_bound_at_the_goal_is_accepted():
                                  [True, False, True, False, True, False], [1 + 2j, 0, 0, 0, 0, 0],
                                  np.array(["0"] * 6), [None] * 6])
 def test_initial_vectors_refuse_what_is_not_a_real_number(bad):
-    with pytest.raises(ValueError, match="Scenario.qd0 must hold real numbers"):
-        scenario1().replace(qd0=bad)
+    with pytest.raises(ValueError, match=r"initial\.qd"):
+        scenario1().replace(initial={"qd": bad})
 
 
 def test_scenario_file_header_cites_what_exists():
@@ -402,8 +423,8 @@ def test_scenario_file_header_cites_what_exists():
         (lambda: antisway.scenario1().replace(substeps=0), "substeps"),
         (lambda: antisway.scenario1().replace(substeps=2.5), "substeps"),
         (lambda: antisway.scenario1().replace(seed=-1), "seed"),
-        (lambda: antisway.scenario1().replace(q0=[0, 0, 0, 0, 0]), "q0"),
-        (lambda: antisway.scenario1().replace(q0=[0, 0, 2.0, 0, 0, 0]), "initial.q"),
+        (lambda: antisway.scenario1().replace(initial={"q": [0, 0, 0, 0, 0]}), "initial.q"),
+        (lambda: antisway.scenario1().replace(initial={"q": [0, 0, 2.0, 0, 0, 0]}), "initial.q"),
         (lambda: antisway.scenario1().replace(gains={"asmc_tde": {"Lambda": [-1, 2]}}), "Lambda"),
         (lambda: antisway.scenario1().replace(gains={"tde_lqr": {"R": 0.0}}), "R"),
         (lambda: antisway.scenario1().replace(gains={"nope": {}}), "nope"),
@@ -416,3 +437,51 @@ def test_scenario_layer_refuses_bad_input_naming_the_field(build, field):
     with pytest.raises(ValueError) as e:
         build()
     assert field in str(e.value)
+
+
+# -- to_dict() through TOML reads back equal: every preset and every file in docs/ and examples/ ----
+
+ROOT = Path(__file__).resolve().parents[2]
+#: TOML files of docs/ that are not scenario files: the campaigns (their base scenario is checked
+#: instead) and the list of equivalent mutants.
+_NOT_SCENARIOS = ("mutation_equivalent.toml",)
+
+
+def _roundtrip_sources():
+    files = sorted((ROOT / "docs").rglob("*.toml")) + sorted((ROOT / "examples").rglob("*.toml"))
+    return list(PRESETS) + list(CRANE_PRESETS) + [f for f in files if f.name not in _NOT_SCENARIOS]
+
+
+def _scenario_of(source):
+    if isinstance(source, str):
+        return PRESETS[source]() if source in PRESETS else crane_scenario(source)
+    if source.parent.name == "campaigns" and "distributions" in source.read_text():
+        from antisway.experiments.campaign_config import load_campaign_config
+
+        return load_campaign_config(source).base
+    return load_scenario(source)
+
+
+@pytest.mark.parametrize("source", _roundtrip_sources(), ids=lambda s: s if isinstance(s, str) else s.name)
+def test_to_dict_written_with_tomli_w_reads_back_an_equal_scenario(source):
+    import tomli_w
+
+    from antisway.io import parse_toml
+
+    sc = _scenario_of(source)
+    back = Scenario.from_dict(parse_toml(tomli_w.dumps(sc.to_dict())))
+    assert back == sc
+    assert back.simulation == sc.simulation and back.nominal == sc.nominal and back.T == sc.T
+    assert back.controllers == sc.controllers and back.seed == sc.seed and back.name == sc.name
+
+
+def test_from_dict_names_the_full_path_of_a_bad_key():
+    with pytest.raises(antisway.ConfigError) as info:
+        Scenario.from_dict({"reference": {"moves": [{"at": 0.0, "goal": [1, 1], "duration": [0, 1]}]}})
+    assert info.value.field == "reference.moves[0].duration[0]"
+    with pytest.raises(antisway.ConfigError, match=r"^gains\.tde_lqr\.R: must be > 0"):
+        Scenario.from_dict({"gains": {"tde_lqr": {"R": 0.0}}})
+    with pytest.raises(antisway.ConfigError, match=r"^plant\.m22: unknown key; did you mean m2\?$"):
+        Scenario.from_dict({"plant": {"m22": 1.0}})
+    with pytest.raises(antisway.ConfigError, match=r"^sensors\.seed: unknown key in a scenario: it is the scenario's seed$"):
+        Scenario.from_dict({"sensors": {"seed": 3}})

@@ -68,6 +68,17 @@ struct Children<EstimatorConfig> {
 };
 
 template <>
+struct Children<ReferenceConfig> {
+  static auto list() {
+    using C = ReferenceConfig;
+    return std::make_tuple(ChildList<C, Move>{"moves", "goals for the reference generator, in order of their time",
+                                              &C::moves, static_cast<std::size_t>(kMaxMoves)},
+                           Child<C, ReferenceLimits>{"limits", "limits for the moves whose duration is derived",
+                                                     &C::limits});
+  }
+};
+
+template <>
 struct Children<SimulationConfig> {
   static auto list() {
     using C = SimulationConfig;
@@ -76,14 +87,23 @@ struct Children<SimulationConfig> {
         Child<C, State>{"initial", "the initial state of the plant (angles below divergence_angle)", &C::initial},
         Child<C, Disturbance>{"disturbance", "external disturbance D(t) (a dict is read as Disturbance.to_dict() gives it)",
                               &C::disturbance},
-        ChildList<C, Move>{"moves", "goals for the reference generator, in order of their time", &C::moves,
-                           static_cast<std::size_t>(kMaxMoves)},
-        Child<C, ReferenceLimits>{"reference_limits", "limits for the moves whose duration is derived",
-                                  &C::reference_limits},
+        Child<C, ReferenceConfig>{"reference", "the reference generator's start, moves and limits", &C::reference},
         Child<C, SensorConfig>{"sensors", "what the sensors read of the plant (default: ideal)", &C::sensors},
         Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
                                   &C::estimator},
-        Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator});
+        Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator},
+        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist});
+  }
+};
+
+template <>
+struct Children<SimulationHoist> {
+  static auto list() {
+    using H = SimulationHoist;
+    return std::make_tuple(
+        Child<H, HoistParams>{"params", "drum inertia, friction and the rope-length range", &H::params},
+        Child<H, HoistDriveConfig>{"drive", "what the hoist drive makes of the loop's command (default: ideal)", &H::drive},
+        Child<H, HoistLoopConfig>{"loop", "the hoist position loop", &H::loop});
   }
 };
 

@@ -11,6 +11,8 @@ namespace antisway {
 SmcSac::SmcSac(SmcSacReading reading, const SlidingModeConfig& config)
     : reading_(reading), config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
+  tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
+  switching_ = drive_switching(config_);
 }
 
 void SmcSac::reset() noexcept {
@@ -48,7 +50,7 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
                         [&](const ReferenceSample& r, const Vec6& qdd_est, Vec2& force) noexcept {
                           const double l1 = rope_length_or(m, c.nominal.l1), l1_rate = rope_rate_or_zero(m);
                           const SurfaceTerms st = hoisting_surface(m, r, c.Gamma, l1, c.nominal.l2, l1_rate);
-                          const Vec2 sw = switching_term(st.s, c.switching, c.boundary_layer);
+                          const Vec2 sw = switching_term(st.s, switching_.kind, switching_.boundary_layer);
                           // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
                           const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) -
                                          c.K.cwiseProduct(st.s);

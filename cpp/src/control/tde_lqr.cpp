@@ -102,7 +102,7 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
       for (int axis = 0; axis < 2; ++axis) Kk.row(axis) = design_gain(p, axis);
     }
   }
-  tde_.set_report_weight(report_weight(gamma_));
+  tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
 }
 
 Eigen::Matrix<double, 1, 7> TdeLqr::design_gain(const CraneParams& nominal, int axis) {

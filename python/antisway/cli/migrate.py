@@ -2,9 +2,13 @@
 
 A key that was renamed or retired is refused by :func:`antisway.load_scenario`, with the key
 that replaces it named. This verb rewrites such a file: each retired key (the table
-``_RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says, and a
-field of a controller's limit or fault policy written flat in ``[gains.FAMILY]`` moves into
-``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where the C++ configuration nests it).
+``RETIRED`` of :mod:`antisway._scenario_tables`) is replaced as :data:`MIGRATIONS` says (the
+top-level ``reference_start``, ``[[moves]]`` and ``[reference_limits]`` move into the
+``[reference]`` table as ``start``, ``[[reference.moves]]`` and ``[reference.limits]``, the members
+of SimulationConfig::reference; the one-move shorthand ``[reference] goal, duration`` becomes a
+``[[reference.moves]]`` table), and a field of a controller's limit or fault policy written
+flat in ``[gains.FAMILY]`` moves into ``[gains.FAMILY.limit]`` / ``[gains.FAMILY.faults]`` (where
+the C++ configuration nests it).
 Everything else, comments and layout included, is kept (tomlkit edits the document in place;
 the comment on the line of a moved or removed key does not follow it).
 The result is checked by reading it as a scenario before it is printed.
@@ -20,6 +24,7 @@ from typing import Any, Callable, Dict, List, Tuple
 import tomlkit
 
 from antisway.cli._common import fail
+from antisway.presets import PRESETS, table1_move
 from antisway.scenario import GAIN_SETS, MAX_FILE_BYTES, MAX_SUBSTEPS, TABLE1_T, moved_gain_key
 from antisway.scenario_file import scenario_from_toml
 
@@ -68,10 +73,70 @@ def _nest_gains(doc: Any, notes: List[str]) -> None:
             notes.append(f"gains.{fam}.{key} moved to gains.{fam}.{moved}")
 
 
-#: How each retired key is rewritten (the keys of _RETIRED; a test checks they are the same).
+def _base_move(doc: Any) -> Tuple[List[float], List[float]]:
+    """The goal and duration of the one move of the file's base (Table 1's without a base)."""
+    base = doc.get("base")
+    moves = PRESETS[base]().moves if isinstance(base, str) and base in PRESETS else (table1_move(),)
+    m = moves[0] if len(moves) == 1 else table1_move()
+    return [float(x) for x in m.goal], [float(x) for x in m.duration]
+
+
+def _reference_table(doc: Any) -> Any:
+    """The file's ``[reference]`` table, made when it has none."""
+    if "reference" not in doc:
+        doc["reference"] = tomlkit.table()
+    ref = doc["reference"]
+    if not hasattr(ref, "keys"):
+        raise ValueError("reference is not a table: there is nothing to migrate")
+    return ref
+
+
+def _moves_of(ref: Any) -> Any:
+    """The ``[[reference.moves]]`` array of ``ref``, made when it has none."""
+    if "moves" not in ref:
+        ref["moves"] = tomlkit.aot()
+    return ref["moves"]
+
+
+def _shorthand(doc: Any, notes: List[str]) -> None:
+    """The one-move shorthand ``[reference] goal, duration`` becomes the first
+    ``[[reference.moves]]`` table, at ``t = 0`` (the base's goal or duration where one is left out)."""
+    ref = _reference_table(doc)
+    goal, duration = _base_move(doc)
+    move = tomlkit.table()
+    move.update({"at": 0.0, "goal": ref.get("goal", goal), "duration": ref.get("duration", duration)})
+    for key in ("goal", "duration"):
+        if key in ref:
+            del ref[key]
+    _moves_of(ref).insert(0, move)
+    notes.append("reference.goal, reference.duration (the one-move shorthand) became a [[reference.moves]] table "
+                 "at 0.0")
+
+
+def _into_reference(old: str, new: str) -> Callable[[Any, List[str]], None]:
+    """A top-level key of the reference generator (``reference_start``, ``[[moves]]``,
+    ``[reference_limits]``) moved into ``[reference]`` as ``new``."""
+    def rewrite(doc: Any, notes: List[str]) -> None:
+        value = doc[old]
+        del doc[old]
+        ref = _reference_table(doc)
+        if new == "moves":
+            for m in value:
+                _moves_of(ref).append(m)
+        else:
+            ref[new] = value
+    return rewrite
+
+
+#: How each retired key is rewritten (the keys of RETIRED; a test checks they are the same).
 MIGRATIONS: Dict[str, Callable[[Any, List[str]], None]] = {
     "plant_step": _plant_step,
     "disturbance.hold_period": _hold_period,
+    "reference_start": _into_reference("reference_start", "start"),
+    "moves": _into_reference("moves", "moves"),
+    "reference_limits": _into_reference("reference_limits", "limits"),
+    "reference.goal": _shorthand,
+    "reference.duration": _shorthand,
 }
 
 
