@@ -1,19 +1,27 @@
-"""The hoisting issue's targets, measured with the controllers as they are.
+"""The hoisting issue's targets, measured with the controllers scheduled on the measured rope length.
 
-Two experiments, each run with TDE-LQR, ZVD-PD and ASMC-TDE:
+A run that hoists designs TDE-LQR, the shapers and the Kalman filter over the hoist's rope range
+(``Scenario.rope_range``) and schedules them on the hoist encoder's length; ASMC-TDE and SMC-SAC
+use the measured length and rate every cycle. Each profile runs TDE-LQR, ZVD-PD and ASMC-TDE:
 
-* the paper's crane: Scenario 1 with the rope lowered from 0.6 m to 1.4 m during the move
-  (plant and nominal l1 = 0.6 m, the move's rope_length 1.4 m, hoist limits 0.08 m/s and
-  0.1 m/s^2; ideal sensors, drives and hoist drive), against the same move at a fixed 1.4 m;
-* overhead_10t: its 10 m x 5 m move with the rope lowered from 2 m to 6 m at up to 0.2 m/s
-  (0.1 m/s^2), the industrial sensors, drives and hoist drive (speed-commanded hoist), the
-  Kalman estimator, every gain designed from the crane at 2 m.
+* the paper's crane, Scenario 1 (ideal sensors, drives and hoist drive; hoist limits 0.08 m/s,
+  0.1 m/s^2): the issue's lowering 0.6 -> 1.4 m during the move, against the same move at a fixed
+  1.4 m; lifting 1.4 -> 0.6 m during the move; lift-travel-lower (1.0 -> 0.5 m at rest, the
+  travel, then 0.5 -> 1.5 m at the goal);
+* overhead_10t, its 10 m x 5 m move, industrial sensors (hoist encoder), drives and hoist drive
+  (speed-commanded, the brake parks the load), the Kalman estimator, no gains given: the issue's
+  lowering 2 -> 6 m at up to 0.2 m/s (0.1 m/s^2), and lift-travel-lower 4 -> 2 -> 8 m;
+* bridge_20t, a crane no preset names (benchmarks/crane_targets.py), the same chain: a long rope
+  lowered 15 -> 30 m during its 20 m x 10 m move.
+
+``--unscheduled`` adds, for the issue's two lowering runs, TDE-LQR and ZVD-PD designed once at
+the start length (no rope range) for comparison.
 
 Prints one row per run: status, residual payload swing, the payload's position error and
 settle time in 3D, the rope's final error, the largest trolley force step and the hoist's peak
 force; then the issue's checks.
 
-    PYTHONPATH=python python benchmarks/hoist_targets.py [--json FILE]
+    PYTHONPATH=python python benchmarks/hoist_targets.py [--unscheduled] [--json FILE]
 """
 
 from __future__ import annotations
@@ -21,25 +29,46 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
+from pathlib import Path
 
 import antisway
-from antisway import Move
-from antisway.hoist import HoistParams, SimulationHoist, crane_drive_preset, simulate
+from antisway import Move, _core
+from antisway.controllers import make_controller
+from antisway.hoist import HoistParams, SimulationHoist, crane_drive_preset
 from antisway.presets import crane_scenario
+from antisway.result import SimulationResult
 from antisway.sensing import sensing_chain
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from crane_targets import scenario_of  # noqa: E402  (the cranes no preset names)
+
 CONTROLLERS = ("tde_lqr", "zvd_pd", "asmc_tde")
+NAN = math.nan
 
 
-def with_rope(sc, l1, goal, v, a, duration=None):
-    """The scenario with plant and nominal at rope length l1 and its moves lowering to `goal`."""
-    plant = sc.plant.replace(l1=l1)
-    nominal = sc.nominal.replace(l1=l1)
-    moves = [Move(at=m.at, goal=m.goal, duration=m.duration, rope_length=math.nan if goal is None else goal)
-             for m in sc.moves]
+def hoisting(sc, l1, moves, v, a, hoist=None, duration=None):
+    """The scenario with plant and nominal at rope length l1, the given moves, hoist limits v, a."""
     limits = sc.reference_limits.replace(max_hoist_velocity=v, max_hoist_acceleration=a)
     kw = {} if duration is None else {"duration": duration}
-    return sc.replace(plant=plant, nominal=nominal, moves=moves, reference_limits=limits, **kw)
+    if hoist is not None:
+        kw["hoist"] = hoist
+    return sc.replace(plant=sc.plant.replace(l1=l1), nominal=sc.nominal.replace(l1=l1), moves=moves,
+                      reference_limits=limits, **kw)
+
+
+def with_rope_goal(sc, goal):
+    """Every move of the scenario with the rope_length goal."""
+    return [Move(at=m.at, goal=m.goal, duration=m.duration, rope_length=goal) for m in sc.moves]
+
+
+def lift_travel_lower(sc, up, down, t_travel, t_lower):
+    """At rest: the rope to `up`; at t_travel the scenario's move; at t_lower the rope to `down`."""
+    start, (move,) = sc.reference_start, sc.moves
+    hold = [1.0, 1.0]
+    return [Move(at=0.0, goal=list(start), duration=hold, rope_length=up),
+            Move(at=t_travel, goal=move.goal, duration=move.duration),
+            Move(at=t_lower, goal=move.goal, duration=hold, rope_length=down)]
 
 
 def row(name, r):
@@ -50,26 +79,49 @@ def row(name, r):
             "hoist_force_peak_N": m.hoist_force_peak_N}
 
 
-def paper_runs():
-    sc = antisway.scenario1()
-    lowering = with_rope(sc, 0.6, 1.4, 0.08, 0.1)
-    fixed = sc.replace(plant=sc.plant.replace(l1=1.4), nominal=sc.nominal.replace(l1=1.4))
-    rows = []
-    for c in CONTROLLERS:
-        rows.append(row(f"paper lowering 0.6->1.4 {c}", simulate(lowering, c)))
-        rows.append(row(f"paper fixed 1.4 {c}", antisway.simulate(fixed, c)))
+def unscheduled(sc, controller):
+    """The run with the controller designed once at the start length (no rope range)."""
+    fixed = sc.replace(moves=[m.replace(rope_length=NAN) for m in sc.moves])
+    ctrl = make_controller(controller, fixed)
+    return SimulationResult(sc, controller, ctrl, _core._simulate(sc.simulation_config(), ctrl, period=sc.T))
+
+
+def runs(label, sc, controllers=CONTROLLERS, extra_unscheduled=False):
+    rows = [row(f"{label} {c}", antisway.simulate(sc, c)) for c in controllers]
+    if extra_unscheduled:
+        rows += [row(f"{label} {c} unscheduled", unscheduled(sc, c)) for c in ("tde_lqr", "zvd_pd")]
     return rows
 
 
-def industrial_runs():
-    base = crane_scenario("overhead_10t")
-    # The scenario's own hoist range ([0.2, 2] m by default) holds the 2 m start; the 6 m goal is
-    # given with the hoist of the run (params up to 12 m).
-    sc = with_rope(base, 2.0, None, 0.2, 0.1)
+def paper_runs(extra):
+    sc = antisway.scenario1()
+    fixed = sc.replace(plant=sc.plant.replace(l1=1.4), nominal=sc.nominal.replace(l1=1.4))
+    rows = runs("paper lowering 0.6->1.4", hoisting(sc, 0.6, with_rope_goal(sc, 1.4), 0.08, 0.1), extra_unscheduled=extra)
+    rows += [row(f"paper fixed 1.4 {c}", antisway.simulate(fixed, c)) for c in CONTROLLERS]
+    rows += runs("paper lifting 1.4->0.6", hoisting(sc, 1.4, with_rope_goal(sc, 0.6), 0.08, 0.1))
+    ltl = hoisting(sc, 1.0, lift_travel_lower(sc, 0.5, 1.5, 8.0, 40.0), 0.08, 0.1, duration=65.0)
+    rows += runs("paper lift-travel-lower 1.0->0.5->1.5", ltl)
+    return rows
+
+
+def industrial(sc, max_rope):
+    """The scenario on the industrial chain with a hoist of rope range [1, max_rope] m and the
+    crane-sized industrial speed-commanded hoist drive."""
     sc = sc.replace(**sensing_chain("industrial", crane=sc.plant))
-    params = HoistParams(min_rope_length=1.0, max_rope_length=12.0)
-    hoist = SimulationHoist(params=params, drive=crane_drive_preset("industrial_speed", sc.plant, params))
-    return [row(f"overhead_10t lowering 2->6 {c}", simulate(sc, c, hoist, rope_length=6.0)) for c in CONTROLLERS]
+    params = HoistParams(min_rope_length=1.0, max_rope_length=max_rope)
+    return sc, SimulationHoist(params=params, drive=crane_drive_preset("industrial_speed", sc.plant, params))
+
+
+def industrial_runs(extra):
+    base, hoist = industrial(crane_scenario("overhead_10t"), 12.0)
+    rows = runs("overhead_10t lowering 2->6", hoisting(base, 2.0, with_rope_goal(base, 6.0), 0.2, 0.1, hoist),
+                extra_unscheduled=extra)
+    ltl = hoisting(base, 4.0, lift_travel_lower(base, 2.0, 8.0, 12.0, 40.0), 0.2, 0.1, hoist, duration=90.0)
+    rows += runs("overhead_10t lift-travel-lower 4->2->8", ltl)
+    bridge, hoist = industrial(scenario_of("bridge_20t"), 40.0)
+    rows += runs("bridge_20t lowering 15->30", hoisting(bridge, 15.0, with_rope_goal(bridge, 30.0), 0.3, 0.1, hoist,
+                                                         duration=120.0))
+    return rows
 
 
 def checks(rows):
@@ -101,9 +153,10 @@ def fmt(v):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--unscheduled", action="store_true", help="add the controllers designed at the start length")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
-    rows = paper_runs() + industrial_runs()
+    rows = paper_runs(args.unscheduled) + industrial_runs(args.unscheduled)
     keys = list(rows[0])
     print(" | ".join(keys))
     for r in rows:

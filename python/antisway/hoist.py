@@ -324,6 +324,7 @@ def simulate(scenario: "Scenario", controller: str = "tde_lqr", hoist: Optional[
     if rope_length is not None:
         moves = [m.replace(rope_length=rope_length) for m in cfg.reference.moves]
         cfg = cfg.replace(reference=cfg.reference.replace(moves=moves))
-    ctrl = make_controller(controller, scenario)
+    # The controllers are designed over the run's hoist (Scenario.rope_range).
+    ctrl = make_controller(controller, scenario.replace(simulation=cfg))
     log = _core._simulate(cfg, ctrl, period=scenario.T)
     return SimulationResult(scenario, controller, ctrl, log)

@@ -79,6 +79,21 @@ CONFIG_FACTORIES = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": 
                     "tde_lqr": TdeLqrConfig, "shaped_pd": ShapedPdConfig}
 _OWN_CONFIG = {"asmc_tde": SlidingModeConfig, "smc_sac": SlidingModeConfig, "tde_lqr": TdeLqrConfig,
                "shaped_pd": ShapedPdConfig}
+#: Where a family's rope range sits in its configuration: the designs scheduled on the measured
+#: rope length (the sliding-mode laws read the measured length directly and have none).
+_ROPE_RANGE_PATH = {"tde_lqr": ("rope_range",), "shaped_pd": ("shaper", "rope_range")}
+
+
+def _schedule_on_rope(family: str, data: Dict[str, Any], rope_range: Tuple[float, float]) -> None:
+    """Give a family's configuration dictionary the rope range where its gains leave none ([0, 0])."""
+    path = _ROPE_RANGE_PATH.get(family)
+    if path is None or rope_range == (0.0, 0.0):
+        return
+    table = data
+    for key in path[:-1]:
+        table = table[key]
+    if list(table[path[-1]]) == [0.0, 0.0]:
+        table[path[-1]] = list(rope_range)
 
 
 def _child_classes(family: str) -> Dict[str, Any]:
@@ -636,6 +651,22 @@ class Scenario:
         """
         return self.simulation
 
+    def rope_range(self) -> Tuple[float, float]:
+        """The hook rope lengths the controllers are designed over [m].
+
+        Returns
+        -------
+        tuple of float
+            The hoist's ``(min_rope_length, max_rope_length)`` when the run hoists (a move
+            carries a ``rope_length`` or ``hoist.enabled``): the rope may be anywhere in it, so
+            TDE-LQR and the shapers are designed over it and scheduled on the measured length;
+            else ``(0, 0)``, no range (the designs at the nominal length, as without a hoist).
+        """
+        sim = self.simulation
+        hoists = sim.hoist.enabled or any(not math.isnan(m.rope_length) for m in sim.reference.moves)
+        params = sim.hoist.params
+        return (float(params.min_rope_length), float(params.max_rope_length)) if hoists else (0.0, 0.0)
+
     def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]:
         """The configuration of a controller family for this scenario.
 
@@ -648,12 +679,14 @@ class Scenario:
         Returns
         -------
         SlidingModeConfig, TdeLqrConfig or ShapedPdConfig
-            The family's defaults, this scenario's gains, ``T`` and nominal plant.
+            The family's defaults, this scenario's gains, ``T`` and nominal plant; TDE-LQR and
+            the shaper of the shaped loops with :meth:`rope_range` where the gains give none.
         """
         if family not in CONFIG_FACTORIES:
             raise ValueError(f"unknown controller family {family!r} (known: {', '.join(GAIN_SETS)})")
         data = merged(CONFIG_FACTORIES[family]().to_dict(deep=True), self.gains.get(family, {}))
         data.update(T=self.T, nominal=self.nominal)
+        _schedule_on_rope(family, data, self.rope_range())
         return _OWN_CONFIG[family].from_dict(data)
 
     def replace(self, **changes: Any) -> "Scenario":

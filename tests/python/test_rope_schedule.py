@@ -1,6 +1,7 @@
 """The rope range of the scheduled designs, as Python sees it: [0, 0] by default (no range, the
 fixed-length design), a grid of designs when given, equal configurations comparing equal, and a
-clear error naming the field when it is not a range."""
+clear error naming the field when it is not a range; in the simulator the Kalman filter given the
+hoist encoder's length."""
 import pickle
 
 import numpy as np
@@ -31,3 +32,27 @@ def test_scheduled_tde_lqr_builds():
 def test_a_half_or_reversed_range_names_the_field(cls, bad, field):
     with pytest.raises(antisway.ConfigError, match=f"{cls.__name__}.{field}"):
         cls(rope_range=bad)
+
+
+
+def _lowering_with_kalman(estimator_range):
+    """4 s of Scenario 1 with the rope lowered 0.6 -> 0.8 m, the industrial sensors (the hoist
+    encoder among them) and the Kalman estimator with the given rope range."""
+    sc = antisway.scenario1()
+    moves = [m.replace(rope_length=0.8) for m in sc.moves]
+    limits = sc.reference_limits.replace(max_hoist_velocity=0.08, max_hoist_acceleration=0.1)
+    sc = sc.replace(plant=sc.plant.replace(l1=0.6), nominal=sc.nominal.replace(l1=0.6), moves=moves,
+                    reference_limits=limits, duration=4.0)
+    sc = sc.replace(**antisway.sensing_chain("industrial", crane=sc.plant))
+    return sc.replace(estimator=sc.estimator.replace(rope_range=estimator_range))
+
+
+def test_the_simulator_gives_the_kalman_filter_the_hoist_encoders_length():
+    # With a rope range the filter's model and gain follow the encoder's length, so its estimates
+    # differ from the fixed-length filter's once the rope moves; before the rope moves (the
+    # first samples, rope at the nominal 0.6 m, a node of both) they are the same.
+    runs = [antisway.simulate(_lowering_with_kalman(rr), "tde_lqr") for rr in ([0.0, 0.0], [0.6, 0.8])]
+    assert all(r.status_name == "completed" for r in runs)
+    fixed, scheduled = (r.arrays["q_est"] for r in runs)
+    assert np.allclose(fixed[:5], scheduled[:5], rtol=0.0, atol=1e-9)
+    assert np.abs(fixed[-500:, 2:] - scheduled[-500:, 2:]).max() > 1e-7

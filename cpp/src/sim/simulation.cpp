@@ -459,15 +459,18 @@ const Measurement& ClosedLoop::measure(std::int64_t k) noexcept {
   }
   sensors_->sample(k, state_.q, reading_);
   sensors_->sample_force(k, applied, reading_);
-  // The estimator takes the drive's report where there is one (reading_.force), else the command.
-  const EstimatorStatus es = estimator_->update(reading_, last_command_, estimate_);
+  // The estimator takes the drive's report where there is one (reading_.force), else the command,
+  // and on a hoisting run the hoist encoder's length (with a rope range, its model and gain are
+  // scheduled on it).
+  if (hoisting_) measure_rope(k);
+  const double rope = hoisting_ ? given_.rope_length : std::numeric_limits<double>::quiet_NaN();
+  const EstimatorStatus es = estimator_->update(reading_, last_command_, rope, estimate_);
   if (es == EstimatorStatus::kCoasting) ++summary_.estimator_coasting;
   else if (es == EstimatorStatus::kFault) ++summary_.estimator_faults;
   given_.q = estimate_.q;
   given_.qd = estimate_.qd;
   given_.applied_force = reading_.force;
   estimator_status_ = static_cast<std::uint8_t>(es);
-  if (hoisting_) measure_rope(k);
   return given_;
 }
 
