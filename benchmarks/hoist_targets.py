@@ -99,7 +99,7 @@ def paper_runs(extra):
     rows = runs("paper lowering 0.6->1.4", hoisting(sc, 0.6, with_rope_goal(sc, 1.4), 0.08, 0.1), extra_unscheduled=extra)
     rows += [row(f"paper fixed 1.4 {c}", antisway.simulate(fixed, c)) for c in CONTROLLERS]
     rows += runs("paper lifting 1.4->0.6", hoisting(sc, 1.4, with_rope_goal(sc, 0.6), 0.08, 0.1))
-    ltl = hoisting(sc, 1.0, lift_travel_lower(sc, 0.5, 1.5, 8.0, 40.0), 0.08, 0.1, duration=65.0)
+    ltl = hoisting(sc, 1.0, lift_travel_lower(sc, 0.5, 1.5, 8.0, 40.0), 0.08, 0.1, duration=80.0)
     rows += runs("paper lift-travel-lower 1.0->0.5->1.5", ltl)
     return rows
 
@@ -116,7 +116,7 @@ def industrial_runs(extra):
     base, hoist = industrial(crane_scenario("overhead_10t"), 12.0)
     rows = runs("overhead_10t lowering 2->6", hoisting(base, 2.0, with_rope_goal(base, 6.0), 0.2, 0.1, hoist),
                 extra_unscheduled=extra)
-    ltl = hoisting(base, 4.0, lift_travel_lower(base, 2.0, 8.0, 12.0, 40.0), 0.2, 0.1, hoist, duration=90.0)
+    ltl = hoisting(base, 4.0, lift_travel_lower(base, 2.0, 8.0, 12.0, 40.0), 0.2, 0.1, hoist, duration=115.0)
     rows += runs("overhead_10t lift-travel-lower 4->2->8", ltl)
     bridge, hoist = industrial(scenario_of("bridge_20t"), 40.0)
     rows += runs("bridge_20t lowering 15->30", hoisting(bridge, 15.0, with_rope_goal(bridge, 30.0), 0.3, 0.1, hoist,
