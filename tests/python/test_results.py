@@ -309,6 +309,25 @@ def test_a_run_whose_fault_latched_is_faulted_and_no_success():
     assert row["fault_latched_samples"] == latched.size and row["holding_samples"] == held
 
 
+def test_a_runaway_without_a_fault_did_not_arrive_and_is_no_success():
+    # The lab's 2,000 N/s drive on a 10 t crane: TDE-LQR's y axis rings up without any fault and
+    # the trolley ends tens of metres off; the trolley farther from the reference than the
+    # pendulum's length l1 + l2 is no swing, so the run is diverged, not completed.
+    from antisway.presets import crane_scenario
+
+    base = crane_scenario("overhead_10t")
+    sc = base.replace(**antisway.sensing_chain("industrial", crane=base.plant))
+    r = antisway.simulate(sc.replace(actuator=antisway.actuator_preset("industrial")), "tde_lqr")
+    assert r.faulty_samples == 0 and r.samples == r.scenario.samples  # the whole duration, no fault
+    gap = float(np.hypot(*(r.q[-1, :2] - r.reference[-1])))
+    reach = sc.plant.l1 + sc.plant.l2
+    assert gap > reach
+    assert r.status == antisway.SimulationStatus.DIVERGED and not r.success and not r.completed
+    assert r.message == (f"did not arrive: the trolley ended {gap:.3f} m from the reference's position, "
+                         f"beyond the pendulum's {reach:.3f} m")
+    assert r.metrics().status == "diverged"
+
+
 def test_a_run_with_held_samples_only_is_completed_with_faults(monkeypatch):
     # the summary decides the status; a result read back from a file keeps it
     r = antisway.simulate(antisway.scenario1(duration=0.1), "tde_lqr")

@@ -86,6 +86,20 @@ void classify_faults(SimulationSummary& s) noexcept {
   }
 }
 
+// A run that simulated its whole duration and ends with the trolley farther from the
+// reference's final position than the pendulum's length `reach` (l1 + l2) did not arrive: the
+// payload swings within that distance of the trolley, so no swing explains the gap; the run
+// ran away (kDiverged, docs/controllers.md, "The closed-loop simulator").
+void classify_arrival(SimulationSummary& s, const State& end, const Vec2& goal, double reach) noexcept {
+  if (s.status != SimulationStatus::kCompleted || !goal.allFinite()) return;
+  const Vec2 gap = end.q.head<2>() - goal;
+  if (!(gap.norm() > reach)) return;
+  s.status = SimulationStatus::kDiverged;
+  std::snprintf(s.reason, sizeof s.reason,
+                "did not arrive: the trolley ended %.3f m from the reference's position, beyond the pendulum's %.3f m",
+                gap.norm(), reach);
+}
+
 }  // namespace
 
 bool diverged(const State& s, double divergence_angle) noexcept {
@@ -630,6 +644,8 @@ SimulationSummary ClosedLoop::finish() noexcept {
     summary_.brake_slips = hoist_drive_->slip_steps();
   }
   classify_faults(summary_);
+  const double rope = hoisting_ ? hoist_state_.q[hoist::kL1] : config_.plant.l1;
+  classify_arrival(summary_, state_, reference_sample_.pos, rope + config_.plant.l2);
   return summary_;
 }
 
