@@ -2,6 +2,8 @@
 
     python benchmarks/tde_rate_limit.py [--scenario scenario1] [--controller asmc_tde]
                                         [--chain exact|industrial] [--report on|off|both]
+    python benchmarks/tde_rate_limit.py --diagnose
+
 
 ``exact``: the exact state and an otherwise ideal drive with only the rate limit (both axes);
 ``industrial``: the industrial sensors, the Kalman filter and the industrial drive with its rate
@@ -12,6 +14,11 @@ its force); ``on`` is the sensor preset's report. A bisection on a log scale bet
 threshold: a run that completes at R completes above it, which the printed probes let one check;
 below a few hundred N/s the drive is too slow to move the crane much and the runs complete
 again, hence the lower end).
+
+``--diagnose``: ASMC-TDE (Table 1's gains) on Scenarios 1 and 2 with the exact state on the
+industrial drive (20 ms lag, 2,000 N/s), against the drive's parts alone, the industrial chain and
+changes of the y axis' surface loop (a wider switching layer, a smaller K, a larger M_const): the
+status, the end time and the residual payload swing over the ideal chain's.
 """
 
 from __future__ import annotations
@@ -65,13 +72,63 @@ def threshold(name: str, controller: str, chain: str, report: bool, lo: float = 
     return hi
 
 
+def _layers(tau_eff: float, K=(5.0, 10.0), Lambda=(1.5, 2.5)):
+    """The lag rule's layer Lambda / (1 / (4 tau_eff) - K) per axis (1e9: no switching)."""
+    return [lam / (0.25 / tau_eff - k) if 0.25 / tau_eff > k else 1e9 for k, lam in zip(K, Lambda)]
+
+
+def _diagnose_run(name: str, parts: dict, gains: dict):
+    sc = antisway.get_scenario(name).replace(**parts)
+    if gains:
+        g = dict(sc.gains)
+        g["asmc_tde"] = {**g["asmc_tde"], **gains}
+        sc = sc.replace(gains=g)
+    r = antisway.simulate(sc, "asmc_tde")
+    return r.status_name, float(r.t_end), r.metrics().residual_payload_swing_rad if r.completed else math.nan
+
+
+def diagnose() -> None:
+    drive = sensing_chain("industrial")["actuator"]
+    exact = {"sensors": antisway.SensorConfig(), "actuator": drive}
+    chains = {
+        "exact state, 20 ms + 2,000 N/s": (exact, {}),
+        "exact state, 20 ms lag alone": ({"sensors": antisway.SensorConfig(),
+                                          "actuator": drive.replace(rate_limit=[math.inf, math.inf])}, {}),
+        "exact state, 2,000 N/s alone": ({"sensors": antisway.SensorConfig(), "actuator": drive.replace(lag=[0.0, 0.0])}, {}),
+        "exact state, 20 ms + 4,000 N/s": ({"sensors": antisway.SensorConfig(),
+                                            "actuator": drive.replace(rate_limit=[4000.0, 4000.0])}, {}),
+        "industrial chain": (sensing_chain("industrial"), {}),
+    }
+    for label, lay in (("layer, lag tau + T/2", _layers(0.021)), ("layer, lag tau + T", _layers(0.022)),
+                       ("no switching on y", [0.2, 1e9])):
+        for ch, parts in (("exact state", exact), ("industrial chain", sensing_chain("industrial"))):
+            chains[f"{ch}, {label} {np.round(lay, 3).tolist()}"] = (parts, {"switching": "saturation", "boundary_layer": lay})
+    ind = sensing_chain("industrial")
+    for ch, field in (("angle latency", "latency"), ("angle noise", "noise_std"), ("force report noise", "force_noise_std")):
+        one = antisway.SensorConfig().replace(**{field: getattr(ind["sensors"], field)})
+        chains[f"industrial {ch} alone, Kalman"] = ({"sensors": one, "actuator": drive, "estimator": ind["estimator"]}, {})
+    for ch, gains in (("K_y = 5", {"K": [5.0, 5.0]}), ("M_const_y = 1.4 kg", {"M_const": [0.7, 1.4]})):
+        chains[f"exact state, {ch}"] = (exact, gains)
+    for name in ("scenario1", "scenario2"):
+        ideal = _diagnose_run(name, {}, {})[2]
+        print(f"{name}: ideal chain residual payload swing {ideal:.4f} rad", flush=True)
+        for label, (parts, gains) in chains.items():
+            status, t_end, swing = _diagnose_run(name, parts, gains)
+            print(f"  {label:<62} {status:<9} t_end {t_end:6.2f} s  swing {swing:.4f} rad  ratio {swing / ideal:.3f}",
+                  flush=True)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
     p.add_argument("--controller", default="asmc_tde")
     p.add_argument("--chain", choices=("exact", "industrial"), default="exact")
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
+    p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
     a = p.parse_args(argv)
+    if a.diagnose:
+        diagnose()
+        return 0
     for report in ([True, False] if a.report == "both" else [a.report == "on"]):
         print(f"{a.scenario} {a.controller} chain={a.chain} force report={'on' if report else 'off'}", flush=True)
         r = threshold(a.scenario, a.controller, a.chain, report)
