@@ -49,8 +49,8 @@ TEST(CApi, ConfigFieldsComeFromTheFieldTables) {
   as_config_destroy(c);
   EXPECT_EQ(as_config_create(42), nullptr);
   EXPECT_EQ(as_config_create(-1), nullptr);
-  EXPECT_EQ(as_config_create(AS_CONFIG_ESTIMATOR + 1), nullptr);  // one past the last kind
-  as_config* last = as_config_create(AS_CONFIG_ESTIMATOR);
+  EXPECT_EQ(as_config_create(AS_CONFIG_HOIST_LOOP + 1), nullptr);  // one past the last kind
+  as_config* last = as_config_create(AS_CONFIG_HOIST_LOOP);
   EXPECT_NE(last, nullptr);
   as_config_destroy(last);
   as_config_destroy(nullptr);  // allowed
@@ -478,7 +478,7 @@ TEST(BodyPositions, AgreeWithThePotentialEnergyAndTheCableLengths) {
 
 // as_config_kind_of names the kind each configuration was created as.
 TEST(CApi, ConfigKindOfIsTheKindCreated) {
-  for (int k = AS_CONFIG_CRANE; k <= AS_CONFIG_ESTIMATOR; ++k) {
+  for (int k = AS_CONFIG_CRANE; k <= AS_CONFIG_HOIST_LOOP; ++k) {
     as_config* c = as_config_create(k);
     ASSERT_NE(c, nullptr) << k;
     as_config_kind kind = k == AS_CONFIG_CRANE ? AS_CONFIG_ESTIMATOR : AS_CONFIG_CRANE;  // not k

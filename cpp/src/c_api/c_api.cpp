@@ -16,13 +16,11 @@
 #include "antisway/detail/any_config.hpp"
 #include "antisway/model/integrator.hpp"
 #include "antisway/version.hpp"
+#include "c_api_config.hpp"
 
 using antisway::detail::AnyConfig;
 using antisway::detail::ConfigKind;
 
-struct as_config {
-  AnyConfig value;
-};
 struct as_controller {
   std::unique_ptr<antisway::Controller> law;
   antisway::ControlOutput out;  // reused every cycle
@@ -67,7 +65,9 @@ bool kind_is(const as_config* c, ConfigKind k) { return c->value.kind() == k; }
 const char* config_kind_name(ConfigKind k) {
   static const char* const names[] = {"AS_CONFIG_CRANE",        "AS_CONFIG_SLIDING_MODE", "AS_CONFIG_SMC_SAC",
                                       "AS_CONFIG_TDE_LQR",      "AS_CONFIG_FAULT_POLICY", "AS_CONFIG_ACTUATOR",
-                                      "AS_CONFIG_REFERENCE",    "AS_CONFIG_SENSORS",      "AS_CONFIG_ESTIMATOR"};
+                                      "AS_CONFIG_REFERENCE",    "AS_CONFIG_SENSORS",      "AS_CONFIG_ESTIMATOR",
+                                      "AS_CONFIG_HOIST",        "AS_CONFIG_HOIST_LIMITS", "AS_CONFIG_HOIST_LOOP"};
+  static_assert(sizeof names / sizeof names[0] == antisway::detail::kNumConfigKinds, "a name per as_config_kind");
   return names[static_cast<int>(k)];
 }
 
@@ -297,6 +297,21 @@ as_status as_controller_update_v2(as_controller* controller, const as_measuremen
     m.qd[i] = measurement->qd[i];
   }
   for (int i = 0; i < 2; ++i) m.applied_force[i] = measurement->applied_force[i];
+  return run_update(controller, m, reference, time, out);
+}
+
+as_status as_controller_update_v3(as_controller* controller, const as_measurement_v3* measurement,
+                                  const as_reference_sample* reference, double time, as_output* out) {
+  if (controller == nullptr || measurement == nullptr || reference == nullptr || out == nullptr)
+    return AS_NULL_ARGUMENT;
+  antisway::Measurement m;
+  for (int i = 0; i < 6; ++i) {
+    m.q[i] = measurement->q[i];
+    m.qd[i] = measurement->qd[i];
+  }
+  for (int i = 0; i < 2; ++i) m.applied_force[i] = measurement->applied_force[i];
+  m.rope_length = measurement->rope_length;
+  m.rope_rate = measurement->rope_rate;
   return run_update(controller, m, reference, time, out);
 }
 

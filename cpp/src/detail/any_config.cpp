@@ -43,6 +43,9 @@ AnyConfig::AnyConfig(ConfigKind kind) : kind_(kind) {
       value_ = e;
       break;
     }
+    case ConfigKind::kHoist: value_ = HoistParams{}; break;
+    case ConfigKind::kHoistLimits: value_ = HoistLimits{}; break;
+    case ConfigKind::kHoistLoop: value_ = HoistLoopConfig{}; break;
   }
 }
 

@@ -8,9 +8,12 @@
 
 #include "antisway/control/controller.hpp"
 #include "antisway/control/estimator.hpp"
+#include "antisway/control/hoist_loop.hpp"
+#include "antisway/control/hoist_reference.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/hoist_dynamics.hpp"
 #include "antisway/model/params.hpp"
 
 namespace antisway::detail {
@@ -26,8 +29,11 @@ enum class ConfigKind : int {
   kReference = 6,
   kSensors = 7,
   kEstimator = 8,
+  kHoist = 9,         // HoistParams
+  kHoistLimits = 10,  // HoistLimits of the rope-length reference
+  kHoistLoop = 11,    // HoistLoopConfig
 };
-inline constexpr int kNumConfigKinds = 9;
+inline constexpr int kNumConfigKinds = 12;
 
 // What a field is, independent of its owner type.
 struct FieldInfo {
@@ -64,7 +70,7 @@ class AnyConfig {
  private:
   ConfigKind kind_;
   std::variant<CraneParams, SlidingModeConfig, TdeLqrConfig, FaultPolicy, ActuatorLimit, ReferenceLimits, SensorConfig,
-               EstimatorConfig>
+               EstimatorConfig, HoistParams, HoistLimits, HoistLoopConfig>
       value_;
 };
 
