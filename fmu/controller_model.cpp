@@ -4,10 +4,20 @@
 // controller's update() turns the measured q, qd into the force held over the step. A goal the
 // reference generator refuses (beyond +-1000 m, not finite) leaves the plan as it was: the step
 // still runs and returns fmi2Warning, as every later one does while the input stays refused.
+//
+// With hoist.enabled the controller is given the measured rope length and rate (the laws that
+// schedule on the length read them), and a hoist position loop (force mode, as the crane FMU
+// takes a hoist force) follows a rope-length reference: it rests at rope_start, a change of the
+// rope_goal input to a finite value starts a move there (a refused one is a warning, as for the
+// trolley goal; NaN asks for none), and hoist_force is the loop's force. The loop is told the
+// brake is open (the crane FMU has none). Without it the rope inputs are not read and hoist_force
+// is 0.
 #include <cmath>
 #include <limits>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/hoist_loop.hpp"
+#include "antisway/control/hoist_reference.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
@@ -20,7 +30,27 @@ using detail::AnyConfig;
 using detail::ConfigKind;
 
 // Configuration slots, in the order add_config_parameters() is called below.
-enum Slot : std::size_t { kAsmc, kSmcSac, kTdeLqr, kNominal, kFaults, kLimit, kRefLimits };
+enum Slot : std::size_t { kAsmc, kSmcSac, kTdeLqr, kNominal, kFaults, kLimit, kRefLimits, kHoist, kHoistLimits,
+                          kHoistLoop };
+
+// The hoist's variables, appended after the fixed-length ones.
+void add_hoist_variables(Model& m) {
+  add_hoist_parameters(m, "a hoist: the rope inputs are read and the hoist loop commands hoist_force");
+  add_config_parameters(m, ConfigKind::kHoistLimits, "hoist_limits");
+  add_config_parameters(m, ConfigKind::kHoistLoop, "hoist_loop");
+  Variable& start = add_scalar(m, "rope_start", VarType::kReal, Causality::kParameter, "m",
+                               "the rope-length reference rests here until the rope_goal input changes", 1.0);
+  start.range = Range::open_closed(0.0, kMaxAbsPosition);
+  start.rule = start.range.describe();
+  add_scalar(m, "rope_length", VarType::kReal, Causality::kInput, "m", "measured hook rope length l1", 1.0);
+  add_scalar(m, "rope_rate", VarType::kReal, Causality::kInput, "m/s", "its rate, positive lowers");
+  add_scalar(m, "rope_goal", VarType::kReal, Causality::kInput, "m",
+             "rope length at the end of a hoist move; a change to a finite value starts one",
+             std::numeric_limits<double>::quiet_NaN());
+  add_scalar(m, "hoist_force", VarType::kReal, Causality::kOutput, "N",
+             "hoist force command Fh (positive lengthens the rope), held over the step");
+  add_scalar(m, "rope_length_reference", VarType::kReal, Causality::kOutput, "m", "rope-length reference of this step");
+}
 
 Model build() {
   Model m{"antisway_controller",
@@ -66,6 +96,7 @@ Model build() {
                                      "7 reference, 8 time jump";
     m.variables.push_back(v);
   }
+  add_hoist_variables(m);
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below
   return m;
 }
@@ -77,7 +108,8 @@ class ControllerInstance final : public Instance {
     AnyConfig cfg[] = {AnyConfig(ConfigKind::kSlidingMode), AnyConfig(ConfigKind::kSmcSac),
                        AnyConfig(ConfigKind::kTdeLqr),      AnyConfig(ConfigKind::kCrane),
                        AnyConfig(ConfigKind::kFaultPolicy), AnyConfig(ConfigKind::kActuator),
-                       AnyConfig(ConfigKind::kReference)};
+                       AnyConfig(ConfigKind::kReference),   AnyConfig(ConfigKind::kHoist),
+                       AnyConfig(ConfigKind::kHoistLimits), AnyConfig(ConfigKind::kHoistLoop)};
     for (std::size_t s = 0; s < m.configs.size(); ++s)
       if (std::string e = load_config(m, s, values, cfg[s]); !e.empty()) return e;
     const int kind = static_cast<int>(values[vr_of(m, "controller")]);
@@ -110,7 +142,45 @@ class ControllerInstance final : public Instance {
     vr_err_ = vr_of(m, "tracking_error[0]");
     vr_status_ = vr_of(m, "status");
     vr_fault_ = vr_of(m, "fault");
+    return initialize_hoist(values, cfg, start_time);
+  }
+
+  // With the hoist: the rope-length reference at rest at rope_start and the force-mode loop.
+  std::string initialize_hoist(const std::vector<double>& values, const AnyConfig* cfg, double start_time) {
+    const Model& m = controller_model();
+    hoist_ref_.reset();
+    hoist_loop_.reset();
+    vr_rope_ = vr_of(m, "rope_length");
+    vr_rope_rate_ = vr_of(m, "rope_rate");
+    vr_rope_goal_ = vr_of(m, "rope_goal");
+    vr_hoist_force_ = vr_of(m, "hoist_force");
+    vr_rope_ref_ = vr_of(m, "rope_length_reference");
+    if (values[vr_of(m, "hoist.enabled")] == 0.0) return {};
+    const HoistParams& hoist = cfg[kHoist].as<HoistParams>();
+    hoist_ref_ = std::make_unique<HoistReference>(hoist, cfg[kHoistLimits].as<HoistLimits>());
+    const double start = values[vr_of(m, "rope_start")];
+    if (hoist_ref_->reset(start, start_time) != HoistReferenceResult::kOk)
+      return "rope_start must be within the hoist's rope range [" + format_value(hoist.min_rope_length) + ", " +
+             format_value(hoist.max_rope_length) + "] m (got " + format_value(start) + ")";
+    hoist_loop_ = std::make_unique<HoistLoop>(cfg[kHoistLoop].as<HoistLoopConfig>(), cfg[kNominal].as<CraneParams>(),
+                                              hoist, DriveMode::kForce, law_->period());
+    rope_goal_ = start;
     return {};
+  }
+
+  // The rope goal input (a change starts a move), the reference and the loop's force.
+  void step_hoist(std::vector<double>& v, double t, std::string& warning) {
+    const double goal = v[vr_rope_goal_];
+    if (std::isfinite(goal) && goal != rope_goal_) {
+      const HoistReferenceResult r = hoist_ref_->set_goal(goal, t);
+      if (r == HoistReferenceResult::kOk || r == HoistReferenceResult::kLimited) rope_goal_ = goal;
+      else warning += (warning.empty() ? "" : "; ") + std::string("rope_goal ") + format_value(goal) + ": " +
+                      to_string(r) + "; the hoist reference keeps its plan";
+    }
+    const HoistSample r = hoist_ref_->sample(t);
+    const HoistCommand c = hoist_loop_->update(r, v[vr_rope_], v[vr_rope_rate_], true);
+    v[vr_hoist_force_] = c.value;
+    v[vr_rope_ref_] = r.length;
   }
 
   std::string do_step(std::vector<double>& v, double t, double h, std::string& warning) override {
@@ -132,6 +202,11 @@ class ControllerInstance final : public Instance {
       m.q[i] = v[vr_q_ + i];
       m.qd[i] = v[vr_qd_ + i];
     }
+    if (hoist_ref_) {
+      m.rope_length = v[vr_rope_];
+      m.rope_rate = v[vr_rope_rate_];
+      step_hoist(v, t, warning);
+    }
     law_->update(m, r, t, out_);
     for (int i = 0; i < 2; ++i) {
       v[vr_force_ + i] = out_.force[i];
@@ -146,6 +221,10 @@ class ControllerInstance final : public Instance {
  private:
   std::unique_ptr<Controller> law_;
   std::unique_ptr<OnlineReference> reference_;
+  std::unique_ptr<HoistReference> hoist_ref_;  // null without the hoist
+  std::unique_ptr<HoistLoop> hoist_loop_;
+  double rope_goal_ = 0.0;
+  std::size_t vr_rope_ = 0, vr_rope_rate_ = 0, vr_rope_goal_ = 0, vr_hoist_force_ = 0, vr_rope_ref_ = 0;
   ControlOutput out_;
   Vec2 goal_ = Vec2::Zero(), duration_ = Vec2::Zero();
   std::size_t vr_q_ = 0, vr_qd_ = 0, vr_goal_ = 0, vr_force_ = 0, vr_ref_ = 0, vr_err_ = 0, vr_status_ = 0,

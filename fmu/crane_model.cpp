@@ -5,12 +5,20 @@
 // disturbance is
 // the harmonic D(t) of the parameters (evaluated at the RK4 stage times, as in the simulator)
 // plus the disturbance input (held over the step).
+//
+// With hoist.enabled the hook rope length is the seventh coordinate (model/hoist_dynamics.hpp):
+// the rope starts at rest at plant.l1, which must lie in the hoist's rope range; the hoist force
+// input Fh (positive lengthens the rope; -(m1 + m2) g holds the load) is held over the step as
+// the trolley force is, and a step after which the rope is outside [min_rope_length,
+// max_rope_length] (past a limit switch) is an error. Without it the fixed-length plant runs,
+// as before, and the rope outputs are plant.l1 and 0.
 #include <cmath>
 #include <cstdint>
 #include <optional>
 
 #include "antisway/model/disturbance.hpp"
 #include "antisway/model/dynamics.hpp"
+#include "antisway/model/hoist_integrator.hpp"
 #include "antisway/model/integrator.hpp"
 #include "model.hpp"
 
@@ -19,6 +27,7 @@ namespace {
 
 using detail::AnyConfig;
 using detail::ConfigKind;
+using hoist::Vec3;
 
 Model build() {
   Model m{"antisway_crane", "antisway crane: 3D overhead crane with a double-pendulum payload (eq. 1-2), RK4",
@@ -51,8 +60,17 @@ Model build() {
   add_vector(m, "qd", 6, Causality::kOutput, "", "rates [m/s, rad/s]");
   add_vector(m, "hook", 3, Causality::kOutput, "m", "hook position (z up, 0 at the trolley)");
   add_vector(m, "payload", 3, Causality::kOutput, "m", "payload position (z up, 0 at the trolley)");
+  add_hoist_parameters(m, "the hook rope length is a coordinate (7-DOF plant, hoist_force input); false: a fixed "
+                          "rope of plant.l1");
+  add_scalar(m, "hoist_force", VarType::kReal, Causality::kInput, "N",
+             "hoist force Fh along the rope, positive lengthens it (-(m1 + m2) g holds the load), held over the step");
+  add_scalar(m, "rope_length", VarType::kReal, Causality::kOutput, "m", "hook rope length l1");
+  add_scalar(m, "rope_rate", VarType::kReal, Causality::kOutput, "m/s", "its rate, positive lowers");
   return m;
 }
+
+// The slot of the HoistParams among the model's configurations (after the crane's).
+constexpr std::size_t kHoistSlot = 1;
 
 class CraneInstance final : public Instance {
  public:
@@ -84,13 +102,40 @@ class CraneInstance final : public Instance {
     vr_qd_ = vr_of(m, "qd[0]");
     vr_hook_ = vr_of(m, "hook[0]");
     vr_payload_ = vr_of(m, "payload[0]");
+    vr_hoist_force_ = vr_of(m, "hoist_force");
+    vr_rope_ = vr_of(m, "rope_length");
+    vr_rope_rate_ = vr_of(m, "rope_rate");
+    if (std::string e = initialize_hoist(v); !e.empty()) return e;
     (void)start_time;
     publish(v);
     return {};
   }
 
+  // With the hoist: its parameters, and the rope at rest at plant.l1, within the rope range.
+  std::string initialize_hoist(const std::vector<double>& v) {
+    const Model& m = crane_model();
+    hoisting_ = v[vr_of(m, "hoist.enabled")] != 0.0;
+    if (!hoisting_) return {};
+    AnyConfig cfg(ConfigKind::kHoist);
+    if (std::string e = load_config(m, kHoistSlot, v, cfg); !e.empty()) return e;
+    hoist_ = cfg.as<HoistParams>();
+    if (!(params_.l1 >= hoist_.min_rope_length && params_.l1 <= hoist_.max_rope_length))
+      return "plant.l1 must be within the hoist's rope range [" + format_value(hoist_.min_rope_length) + ", " +
+             format_value(hoist_.max_rope_length) + "] m (got " + format_value(params_.l1) + ")";
+    state7_.q << state_.q, params_.l1;
+    state7_.qd << state_.qd, 0.0;
+    return {};
+  }
+
   // The outputs at the current state (after initialisation and after every step).
-  void publish(std::vector<double>& v) const {
+  void publish(std::vector<double>& v) {
+    if (hoisting_) {  // the six fixed-length coordinates, and the body positions with the current rope
+      state_.q = state7_.q.head<6>();
+      state_.qd = state7_.qd.head<6>();
+      params_.l1 = state7_.q[hoist::kL1];
+    }
+    v[vr_rope_] = params_.l1;
+    v[vr_rope_rate_] = hoisting_ ? state7_.qd[hoist::kL1] : 0.0;
     const BodyPositions b = body_positions(params_, state_.q);
     for (int i = 0; i < 6; ++i) {
       v[vr_q_ + i] = state_.q[i];
@@ -119,13 +164,17 @@ class CraneInstance final : public Instance {
       evaluator_h_ = h;
     }
     const std::int64_t k = std::llround(t / h);
+    const Vec3 f3(force[0], force[1], v[vr_hoist_force_]);
     for (int j = 0; j < steps; ++j) {
       const double tj = t + j * dt;
-      const DynamicsStatus s = rk4_step(params_, state_, tj, dt, force, [&](double tau) -> Vec6 {
-        return evaluator_->at(tau, k) + extra;
-      });
+      auto disturbance_at = [&](double tau) -> Vec6 { return evaluator_->at(tau, k) + extra; };
+      const DynamicsStatus s = hoisting_ ? hoist::rk4_step(params_, hoist_, state7_, tj, dt, f3, disturbance_at)
+                                         : rk4_step(params_, state_, tj, dt, force, disturbance_at);
       if (s != DynamicsStatus::kOk)
         return "plant step failed at t = " + format_value(tj) + " s: " + to_string(s);
+      if (hoisting_) {
+        if (std::string e = rope_error(tj + dt); !e.empty()) return e;
+      }
     }
     publish(v);
     return {};
@@ -143,8 +192,21 @@ class CraneInstance final : public Instance {
     return h / n <= kMaxPlantStep ? n : -1;
   }
 
+  // A rope past a limit switch of the hoist (or not finite) is an error; "" otherwise.
+  std::string rope_error(double t) const {
+    const double l = state7_.q[hoist::kL1];
+    if (l >= hoist_.min_rope_length && l <= hoist_.max_rope_length) return {};
+    return "the rope length " + format_value(l) + " m left the hoist's rope range [" +
+           format_value(hoist_.min_rope_length) + ", " + format_value(hoist_.max_rope_length) + "] m at t = " +
+           format_value(t) + " s";
+  }
+
   CraneParams params_;
   State state_;
+  bool hoisting_ = false;
+  HoistParams hoist_;
+  hoist::HoistState state7_;
+  std::size_t vr_hoist_force_ = 0, vr_rope_ = 0, vr_rope_rate_ = 0;
   Disturbance harmonic_;
   std::optional<DisturbanceEvaluator> evaluator_;  // made at the first step, for its step size
   double evaluator_h_ = 0.0;

@@ -74,6 +74,27 @@ void add_vector(Model& m, const std::string& name, int n, Causality c, const std
   }
 }
 
+Variable& add_scalar(Model& m, const std::string& name, VarType type, Causality c, const std::string& unit,
+                     const std::string& description, double start) {
+  Variable v;
+  v.name = name;
+  v.type = type;
+  v.causality = c;
+  v.start = start;
+  v.unit = unit;
+  v.description = description;
+  v.rule = "any value";
+  m.variables.push_back(std::move(v));
+  return m.variables.back();
+}
+
+void add_hoist_parameters(Model& m, const std::string& what_it_enables) {
+  Variable& on = add_scalar(m, "hoist.enabled", VarType::kBoolean, Causality::kParameter, "", what_it_enables);
+  on.range = Range::closed(0.0, 1.0);
+  on.rule = "false or true";
+  add_config_parameters(m, detail::ConfigKind::kHoist, "hoist");
+}
+
 std::string load_config(const Model& m, std::size_t index, const std::vector<double>& values, detail::AnyConfig& cfg) {
   for (std::size_t vr = 0; vr < m.variables.size(); ++vr) {
     const Variable& v = m.variables[vr];

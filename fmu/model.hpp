@@ -62,6 +62,12 @@ void add_config_parameters(Model& m, detail::ConfigKind kind, const std::string&
 void add_vector(Model& m, const std::string& name, int n, Causality c, const std::string& unit,
                 const std::string& description, double start = 0.0);
 
+// Adds one variable called name.
+Variable& add_scalar(Model& m, const std::string& name, VarType type, Causality c, const std::string& unit,
+                     const std::string& description, double start = 0.0);
+// Adds the parameter "hoist.enabled" (Boolean, off) and the hoist's HoistParams ("hoist.*").
+void add_hoist_parameters(Model& m, const std::string& what_it_enables);
+
 // Copies the parameters of configuration slot `index` of the model from values into cfg; the
 // first range violation as "variable must be RULE (got VALUE)".
 std::string load_config(const Model& m, std::size_t index, const std::vector<double>& values,

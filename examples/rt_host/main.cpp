@@ -1,22 +1,30 @@
-// rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane, paced in real time,
-// with goals sent by an operator thread while the crane moves.
+// rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane with a hoist, paced in
+// real time, with goals sent by an operator thread while the crane moves and the rope lowers.
 //
 //   rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
 //           [--sensors ideal|lab|industrial]
 //
-// An operator thread sends a first goal, (1.5, 1.0) m, at once and a second one, (0.5, 2.0) m,
-// at --second-goal-at seconds, in the middle of the first move, through a lock-free
-// single-producer/single-consumer mailbox. Every 2 ms deadline the RT thread takes what arrived
-// (no lock, no allocation), hands it to the online reference generator (which re-plans from
-// its current position, velocity and acceleration), reads the plant state, controller.update()
-// with this cycle's reference sample, then integrates the plant over the next period (4 RK4
-// steps of 0.5 ms, the force held, the paper's harmonic disturbance). Prints what the host
+// An operator thread sends a first goal, (1.5, 1.0) m with the rope lowered from 1.0 m to 1.5 m,
+// at once and a second one, (0.5, 2.0) m with the rope lifted to 0.8 m, at --second-goal-at
+// seconds, in the middle of the first move, through a lock-free single-producer/single-consumer
+// mailbox. Every 2 ms deadline the RT thread takes what arrived (no lock, no allocation), hands
+// the trolley goal to the online reference generator and the rope length to the rope-length
+// reference (each re-plans from its current position, velocity and acceleration), reads the
+// plant state, controller.update() with this cycle's reference sample and the rope length and
+// rate, the hoist position loop (force mode) with the rope's reference, then integrates the
+// 7-DOF plant (the rope length a coordinate) over the next period (4 RK4 steps of 0.5 ms, the
+// trolley and hoist forces held, the paper's harmonic disturbance). Prints what the host
 // granted, the wake-up latency, the controller's update time, the goals and the tracking
 // result. With --sensors lab or industrial the controller is given the estimate of the Kalman
 // state estimator (StateEstimator) from that sensor preset's readings (SensorChain) instead of
-// the exact state, as a real host would: sensors and estimator run in the same RT cycle.
+// the exact state, as a real host would: sensors and estimator run in the same RT cycle; the
+// rope length is then the preset's hoist encoder reading and its rate is not measured (NaN: the
+// hoist loop takes the reference's rate, the controller a zero rate).
 // Exit status: 0 on success, 1 if the plant diverged, 2 on bad arguments.
 #include <antisway/antisway.hpp>
+#include <antisway/control/hoist_loop.hpp>
+#include <antisway/control/hoist_reference.hpp>
+#include <antisway/model/hoist_integrator.hpp>
 #include <antisway/rt/mailbox.hpp>
 
 #include <algorithm>
@@ -28,6 +36,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <thread>
 
 namespace {
@@ -102,6 +111,12 @@ bool parse(int argc, char** argv, Options& o) {
 
 double deg(double rad) { return rad * 57.29577951308232; }
 
+// One operator command: a trolley goal and the hook rope length at its end (NaN: the rope stays).
+struct OperatorCommand {
+  antisway::ReferenceCommand trolley;
+  double rope_length = std::numeric_limits<double>::quiet_NaN();
+};
+
 }  // namespace
 
 // SIGINT / SIGTERM end the loop at the next cycle; the statistics are printed as after a full run.
@@ -121,15 +136,18 @@ int main(int argc, char** argv) {
     const CraneParams params;  // Table 1
     params.throw_if_invalid();
     const Disturbance disturbance = Disturbance::paper_harmonic();
-    State state;
+    const HoistParams hoist;  // the rope range [0.2, 2] m, the drum's inertia, the hoist's friction
+    hoist::HoistState state;  // q = [x, y, th1..th4, l1]
     for (int i = kTh1; i <= kTh4; ++i) state.q[i] = 0.052;  // initial swing [rad]
+    state.q[hoist::kL1] = params.l1;                          // the rope at rest at 1 m
 
     AsmcTde controller;  // Table 1 gains, T = 2 ms
     const double T = controller.period();
     const SensorConfig sensor_config = sensor_preset(opt.sensors);  // throws ConfigError naming the preset
     const bool sensed = !sensor_config.ideal();
     SensorChain sensors(sensor_config, T);
-    sensors.reset(state.q);
+    sensors.reset(state.q.head<6>());
+    sensors.reset_rope(params.l1);
     EstimatorConfig estimator_config;
     estimator_config.kind = EstimatorKind::kKalman;
     StateEstimator estimator(estimator_config, sensor_config, T);  // gains computed here
@@ -141,7 +159,13 @@ int main(int argc, char** argv) {
     limits.max_acceleration = Vec2(0.3, 0.3);
     OnlineReference reference(limits);
     reference.reset(Vec2::Zero(), 0.0);
-    rt::SpscMailbox<ReferenceCommand, 16> mailbox;  // operator thread -> RT thread
+    HoistLimits hoist_limits;
+    hoist_limits.max_hoist_velocity = 0.1;
+    hoist_limits.max_hoist_acceleration = 0.1;
+    HoistReference rope_reference(hoist, hoist_limits);
+    rope_reference.reset(params.l1, 0.0);
+    HoistLoop hoist_loop(HoistLoopConfig{}, params, hoist, DriveMode::kForce, T);  // no brake: always open
+    rt::SpscMailbox<OperatorCommand, 16> mailbox;  // operator thread -> RT thread
     constexpr int kSubsteps = 4;
     const double h = T / kSubsteps;
 
@@ -162,17 +186,25 @@ int main(int argc, char** argv) {
       ReferenceResult result = ReferenceResult::kOk;
       double goal[2] = {0.0, 0.0};
       double ends = 0.0;  // when the move it started ends [s]
+      double rope = 0.0;  // its rope length [m], NaN: none
+      HoistReferenceResult rope_result = HoistReferenceResult::kOk;
+      double rope_ends = 0.0;  // when the rope's move ends [s]
     };
     Received received[4];
     int num_received = 0;
     std::int64_t refused_or_extra = 0;
     ControlOutput out;
     Vec2 force = Vec2::Zero();        // zero-order hold between samples
+    double hoist_force = -(params.m1 + params.m2) * params.g;  // holds the load until the first update
+    double max_hoist_force = 0.0;
+    double rope_ref = params.l1;
+    MeasurementFault first_fault = MeasurementFault::kNone;  // the cause of a latched fault
+    double first_fault_t = 0.0;
     std::int64_t plant_periods = 0;   // periods the plant has been integrated over
     DynamicsStatus plant_status = DynamicsStatus::kOk;
     double max_swing[4] = {0, 0, 0, 0};
     double last_t = 0.0;
-    Vec6 last_q = state.q;  // the plant's state at the last sample
+    hoist::Vec7 last_q = state.q;  // the plant's state at the last sample
     bool diverged = false;
 
     // Integrates the plant up to the start of period `k` with the held force.
@@ -181,28 +213,31 @@ int main(int argc, char** argv) {
         const double t0 = static_cast<double>(plant_periods) * T;
         const std::int64_t interval = plant_periods;
         for (int j = 0; j < kSubsteps && plant_status == DynamicsStatus::kOk; ++j)
-          plant_status = rk4_step(params, state, t0 + j * h, h, force,
-                                  [&](double tau) { return disturbance.at(tau, interval); });
+          plant_status = hoist::rk4_step(params, hoist, state, t0 + j * h, h, hoist::Vec3(force[0], force[1], hoist_force),
+                                         [&](double tau) { return disturbance.at(tau, interval); });
         if (plant_status != DynamicsStatus::kOk) return false;
       }
       return true;
     };
 
-    // The operator: two goals, the second in the middle of the first move.
+    // The operator: two goals, the second in the middle of the first move; the first lowers the
+    // rope during its travel, the second lifts it.
     const auto t_start = std::chrono::steady_clock::now();
     std::thread operator_thread([&] {
-      ReferenceCommand first;
-      first.value[0] = 1.5;
-      first.value[1] = 1.0;
+      OperatorCommand first;
+      first.trolley.value[0] = 1.5;
+      first.trolley.value[1] = 1.0;
+      first.rope_length = 1.5;
       mailbox.push(first);
       // Sleeps in short steps so that a stop request does not wait for the second goal.
       const auto second_at = t_start + std::chrono::duration<double>(opt.second_goal_at);
       while (!g_stop.load(std::memory_order_relaxed) && std::chrono::steady_clock::now() < second_at)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       if (g_stop.load(std::memory_order_relaxed)) return;
-      ReferenceCommand second;
-      second.value[0] = 0.5;
-      second.value[1] = 2.0;
+      OperatorCommand second;
+      second.trolley.value[0] = 0.5;
+      second.trolley.value[1] = 2.0;
+      second.rope_length = 0.8;
       mailbox.push(second);  // a full mailbox is counted in dropped()
     });
 
@@ -212,35 +247,57 @@ int main(int argc, char** argv) {
       const std::int64_t k = std::llround(t / T);
       // The plant keeps moving during missed deadlines (after an overrun): catch up first.
       if (!advance_plant_to(k)) return false;
-      ReferenceCommand command;
+      OperatorCommand command;
       while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
-        const ReferenceResult res = reference.apply(command, t);
+        const ReferenceResult res = reference.apply(command.trolley, t);
+        const HoistReferenceResult rope_res = std::isnan(command.rope_length)
+                                                  ? HoistReferenceResult::kOk
+                                                  : rope_reference.set_goal(command.rope_length, t);
         if (num_received < 4)
-          received[num_received++] = {t, res, {command.value[0], command.value[1]},
-                                      std::max(reference.move_end(0), reference.move_end(1))};
+          received[num_received++] = {t,
+                                      res,
+                                      {command.trolley.value[0], command.trolley.value[1]},
+                                      std::max(reference.move_end(0), reference.move_end(1)),
+                                      command.rope_length,
+                                      rope_res,
+                                      rope_reference.move_end()};
         else ++refused_or_extra;
       }
       const ReferenceSample r = reference.sample(t);
+      const HoistSample rope_r = rope_reference.sample(t);
       Measurement m;
-      m.q = state.q;
-      m.qd = state.qd;
+      m.q = state.q.head<6>();
+      m.qd = state.qd.head<6>();
+      m.rope_length = state.q[hoist::kL1];  // the hoist encoder
+      m.rope_rate = state.qd[hoist::kL1];
       if (sensed) {  // the sensors sampled every period, missed deadlines included
         for (; sensed_until <= k; ++sensed_until) {
-          sensors.sample(sensed_until, state.q, reading);
+          sensors.sample(sensed_until, state.q.head<6>(), reading);
+          sensors.sample_rope(sensed_until, state.q[hoist::kL1], reading);
           estimator.update(reading, force, estimate);
         }
         m.q = estimate.q;
         m.qd = estimate.qd;
+        m.rope_length = reading.rope_length;  // NaN while the encoder drops out: the loop holds
+        m.rope_rate = std::numeric_limits<double>::quiet_NaN();
       }
       const auto start = std::chrono::steady_clock::now();
       controller.update(m, r, t, out);
       update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::steady_clock::now() - start).count());
+      if (first_fault == MeasurementFault::kNone && out.fault != MeasurementFault::kNone) {
+        first_fault = out.fault;
+        first_fault_t = t;
+      }
       force = out.force;
+      hoist_force = hoist_loop.update(rope_r, m.rope_length, m.rope_rate, true).value;
+      max_hoist_force = std::max(max_hoist_force, std::abs(hoist_force));
+      rope_ref = rope_r.length;
       last_t = t;
       last_q = state.q;  // the true state, whatever the controller was given
       for (int i = 0; i < 4; ++i) max_swing[i] = std::max(max_swing[i], std::abs(state.q[kTh1 + i]));
-      diverged = !state.q.allFinite() || state.q.segment<4>(kTh1).cwiseAbs().maxCoeff() > 1.5;
+      diverged = !state.q.allFinite() || state.q.segment<4>(kTh1).cwiseAbs().maxCoeff() > 1.5 ||
+                 state.q[hoist::kL1] < hoist.min_rope_length || state.q[hoist::kL1] > hoist.max_rope_length;
       return !diverged && advance_plant_to(k + 1);
     });
     loop.restore();
@@ -257,18 +314,27 @@ int main(int argc, char** argv) {
                 stats.body_time_p50_us, stats.body_time_p99_us, stats.body_time_max_us);
     std::printf("controller update [us]: p50 %.2f  p99 %.2f  max %.2f\n", update_time.percentile_us(0.5),
                 update_time.percentile_us(0.99), update_time.max_us());
-    for (int i = 0; i < num_received; ++i)
+    for (int i = 0; i < num_received; ++i) {
       std::printf("goal %d (%.2f, %.2f) m received at t = %.3f s: %s; planned to arrive at t = %.3f s\n", i + 1,
                   received[i].goal[0], received[i].goal[1], received[i].t, to_string(received[i].result), received[i].ends);
+      if (!std::isnan(received[i].rope))
+        std::printf("  rope to %.2f m: %s; planned to arrive at t = %.3f s\n", received[i].rope,
+                    to_string(received[i].rope_result), received[i].rope_ends);
+    }
     std::printf("mailbox: %d goals received, %lld more, %zu dropped (full)\n", num_received,
                 static_cast<long long>(refused_or_extra), mailbox.dropped());
     std::printf("at t = %.3f s: trolley (%.4f, %.4f) m, reference (%.4f, %.4f) m, tracking error (%+.2e, %+.2e) m\n",
                 last_t, last_q[kX], last_q[kY], out.reference.pos[0], out.reference.pos[1], out.e_a[0], out.e_a[1]);
+    std::printf("rope: %.4f m, reference %.4f m (error %+.2e m); largest hoist force %.1f N (the load's weight %.1f N)\n",
+                last_q[hoist::kL1], rope_ref, last_q[hoist::kL1] - rope_ref, max_hoist_force,
+                (params.m1 + params.m2) * params.g);
     std::printf("max swing [deg]:   th1 %.3f  th2 %.3f  th3 %.3f  th4 %.3f  (initial %.3f each)\n",
                 deg(max_swing[0]), deg(max_swing[1]), deg(max_swing[2]), deg(max_swing[3]), deg(0.052));
     std::printf("final swing [deg]: th1 %+.3f  th2 %+.3f  th3 %+.3f  th4 %+.3f\n", deg(last_q[kTh1]),
                 deg(last_q[kTh2]), deg(last_q[kTh3]), deg(last_q[kTh4]));
     std::printf("controller status at the end: %s\n", to_string(out.status));
+    if (first_fault != MeasurementFault::kNone)
+      std::printf("first fault sample at t = %.3f s: %s\n", first_fault_t, to_string(first_fault));
     if (plant_status != DynamicsStatus::kOk || diverged) {
       std::fprintf(stderr, "rt_host: the plant %s\n", diverged ? "diverged" : to_string(plant_status));
       return 1;
