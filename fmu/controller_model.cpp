@@ -12,6 +12,14 @@
 // trolley goal; NaN asks for none), and hoist_force is the loop's force. The loop is told the
 // brake is open (the crane FMU has none). Without it the rope inputs are not read and hoist_force
 // is 0.
+//
+// The mode input switches the operator's manual mode (1) and automatic positioning (0). In manual
+// mode the velocity input jogs the trolley (OnlineReference::set_velocity within the reference
+// limits' acceleration and jerk) and, with the hoist, hoist_velocity jogs the rope; each change
+// is a new jog. Back in automatic mode the goal input is planned from the current motion (and
+// the rope_goal input, or the rope brought to rest when it is NaN), so both switches are
+// bumpless: the reference re-plans from its position, velocity and acceleration. A mode other
+// than 0 or 1 is a warning and the mode stays.
 #include <cmath>
 #include <limits>
 
@@ -50,6 +58,15 @@ void add_hoist_variables(Model& m) {
   add_scalar(m, "hoist_force", VarType::kReal, Causality::kOutput, "N",
              "hoist force command Fh (positive lengthens the rope), held over the step");
   add_scalar(m, "rope_length_reference", VarType::kReal, Causality::kOutput, "m", "rope-length reference of this step");
+}
+
+// The operator's inputs: the mode and the jog speeds of manual mode.
+void add_operator_variables(Model& m) {
+  add_scalar(m, "mode", VarType::kInteger, Causality::kInput, "",
+             "0 automatic (goal, rope_goal), 1 manual (velocity, hoist_velocity jog); a switch is bumpless");
+  add_vector(m, "velocity", 2, Causality::kInput, "m/s", "manual mode: the trolley's jog speed; a change is a new jog");
+  add_scalar(m, "hoist_velocity", VarType::kReal, Causality::kInput, "m/s",
+             "manual mode with the hoist: the rope's jog speed, positive lowers");
 }
 
 Model build() {
@@ -97,6 +114,7 @@ Model build() {
     m.variables.push_back(v);
   }
   add_hoist_variables(m);
+  add_operator_variables(m);
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below
   return m;
 }
@@ -142,6 +160,10 @@ class ControllerInstance final : public Instance {
     vr_err_ = vr_of(m, "tracking_error[0]");
     vr_status_ = vr_of(m, "status");
     vr_fault_ = vr_of(m, "fault");
+    vr_mode_ = vr_of(m, "mode");
+    vr_velocity_ = vr_of(m, "velocity[0]");
+    vr_hoist_velocity_ = vr_of(m, "hoist_velocity");
+    manual_ = false;
     return initialize_hoist(values, cfg, start_time);
   }
 
@@ -168,15 +190,83 @@ class ControllerInstance final : public Instance {
     return {};
   }
 
-  // The rope goal input (a change starts a move), the reference and the loop's force.
-  void step_hoist(std::vector<double>& v, double t, std::string& warning) {
+  // The mode input; true when it switched the mode at this step.
+  bool read_mode(const std::vector<double>& v, std::string& warning) {
+    const double mode = v[vr_mode_];
+    if (mode != 0.0 && mode != 1.0) {
+      add_warning(warning, "mode " + format_value(mode) + " is neither 0 (automatic) nor 1 (manual); the mode stays");
+      return false;
+    }
+    const bool manual = mode == 1.0;
+    const bool switched = manual != manual_;
+    manual_ = manual;
+    return switched;
+  }
+
+  // Automatic mode: a changed goal (or the goal on a switch from manual) starts a move from the
+  // reference's state now; a refused one is tried again at every step until it is accepted.
+  void plan_goal(const std::vector<double>& v, double t, bool switched, std::string& warning) {
+    const Vec2 goal(v[vr_goal_], v[vr_goal_ + 1]);
+    if (goal == goal_ && !switched) return;
+    const ReferenceResult r = reference_->set_goal(goal, t, duration_);
+    if (r == ReferenceResult::kOk || r == ReferenceResult::kLimited) goal_ = goal;
+    else add_warning(warning, "goal [" + format_value(goal[0]) + ", " + format_value(goal[1]) + "]: " + to_string(r) +
+                                  "; the reference keeps its plan");
+  }
+
+  // Manual mode: a changed velocity input (or the velocity on a switch into manual) is a new jog.
+  void jog(const std::vector<double>& v, double t, bool switched, std::string& warning) {
+    const Vec2 velocity(v[vr_velocity_], v[vr_velocity_ + 1]);
+    if (velocity == jog_ && !switched) return;
+    const bool at_rest = reference_->mode(0) == ReferenceMode::kHold && reference_->mode(1) == ReferenceMode::kHold;
+    if (at_rest && velocity == Vec2::Zero()) {  // a zero jog of a reference at rest: nothing to do
+      jog_ = velocity;
+      return;
+    }
+    const ReferenceResult r = reference_->set_velocity(velocity, t);
+    if (r == ReferenceResult::kOk || r == ReferenceResult::kLimited) jog_ = velocity;
+    else add_warning(warning, "velocity [" + format_value(velocity[0]) + ", " + format_value(velocity[1]) + "]: " +
+                                  to_string(r) + "; the reference keeps its plan");
+  }
+
+  static void add_warning(std::string& warning, const std::string& text) {
+    warning += (warning.empty() ? "" : "; ") + text;
+  }
+
+  // The rope's command of this step: in manual mode the hoist_velocity jog, in automatic mode
+  // the rope_goal (a change, or a switch, starts a move; NaN on a switch brings the rope to rest).
+  void command_rope(const std::vector<double>& v, double t, bool switched, std::string& warning) {
+    if (manual_) {
+      const double rate = v[vr_hoist_velocity_];
+      if (rate == rope_jog_ && !switched) return;
+      if (rate == 0.0 && hoist_ref_->mode() == ReferenceMode::kHold) {  // at rest already
+        rope_jog_ = rate;
+        return;
+      }
+      const HoistReferenceResult r = hoist_ref_->set_velocity(rate, t);
+      if (r == HoistReferenceResult::kOk || r == HoistReferenceResult::kLimited) rope_jog_ = rate;
+      else add_warning(warning, "hoist_velocity " + format_value(rate) + ": " + to_string(r) +
+                                    "; the hoist reference keeps its plan");
+      return;
+    }
+    rope_jog_ = std::numeric_limits<double>::quiet_NaN();
+    if (switched) rope_goal_ = std::numeric_limits<double>::quiet_NaN();  // re-plan from the jog
     const double goal = v[vr_rope_goal_];
+    if (switched && !std::isfinite(goal)) {
+      hoist_ref_->set_velocity(0.0, t);  // to rest within max_hoist_acceleration
+      return;
+    }
     if (std::isfinite(goal) && goal != rope_goal_) {
       const HoistReferenceResult r = hoist_ref_->set_goal(goal, t);
       if (r == HoistReferenceResult::kOk || r == HoistReferenceResult::kLimited) rope_goal_ = goal;
-      else warning += (warning.empty() ? "" : "; ") + std::string("rope_goal ") + format_value(goal) + ": " +
-                      to_string(r) + "; the hoist reference keeps its plan";
+      else add_warning(warning, "rope_goal " + format_value(goal) + ": " + to_string(r) +
+                                    "; the hoist reference keeps its plan");
     }
+  }
+
+  // The rope's command, the reference and the loop's force.
+  void step_hoist(std::vector<double>& v, double t, bool switched, std::string& warning) {
+    command_rope(v, t, switched, warning);
     const HoistSample r = hoist_ref_->sample(t);
     const HoistCommand c = hoist_loop_->update(r, v[vr_rope_], v[vr_rope_rate_], true);
     v[vr_hoist_force_] = c.value;
@@ -187,15 +277,9 @@ class ControllerInstance final : public Instance {
     if (std::abs(h - law_->period()) > 1e-9 * law_->period())
       return "communicationStepSize must equal the controller's period T = " + format_value(law_->period()) +
              " s (got " + format_value(h) + ")";
-    const Vec2 goal(v[vr_goal_], v[vr_goal_ + 1]);
-    // A changed goal starts a move from the reference's state now; a refused one is tried again
-    // at every step until the input changes to one that is accepted.
-    if (goal != goal_) {
-      const ReferenceResult r = reference_->set_goal(goal, t, duration_);
-      if (r == ReferenceResult::kOk || r == ReferenceResult::kLimited) goal_ = goal;
-      else warning = "goal [" + format_value(goal[0]) + ", " + format_value(goal[1]) + "]: " + to_string(r) +
-                     "; the reference keeps its plan";
-    }
+    const bool switched = read_mode(v, warning);
+    if (manual_) jog(v, t, switched, warning);
+    else plan_goal(v, t, switched, warning);
     const ReferenceSample r = reference_->sample(t);
     Measurement m;
     for (int i = 0; i < 6; ++i) {
@@ -205,7 +289,7 @@ class ControllerInstance final : public Instance {
     if (hoist_ref_) {
       m.rope_length = v[vr_rope_];
       m.rope_rate = v[vr_rope_rate_];
-      step_hoist(v, t, warning);
+      step_hoist(v, t, switched, warning);
     }
     law_->update(m, r, t, out_);
     for (int i = 0; i < 2; ++i) {
@@ -224,6 +308,10 @@ class ControllerInstance final : public Instance {
   std::unique_ptr<HoistReference> hoist_ref_;  // null without the hoist
   std::unique_ptr<HoistLoop> hoist_loop_;
   double rope_goal_ = 0.0;
+  bool manual_ = false;
+  Vec2 jog_ = Vec2::Zero();  // the last jog speed commanded in manual mode
+  double rope_jog_ = std::numeric_limits<double>::quiet_NaN();
+  std::size_t vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0;
   std::size_t vr_rope_ = 0, vr_rope_rate_ = 0, vr_rope_goal_ = 0, vr_hoist_force_ = 0, vr_rope_ref_ = 0;
   ControlOutput out_;
   Vec2 goal_ = Vec2::Zero(), duration_ = Vec2::Zero();

@@ -1,7 +1,7 @@
 // rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane with a hoist, paced in
 // real time, with goals sent by an operator thread while the crane moves and the rope lowers.
 //
-//   rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
+//   rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
 //           [--sensors ideal|lab|industrial]
 //
 // An operator thread sends a first goal, (1.5, 1.0) m with the rope lowered from 1.0 m to 1.5 m,
@@ -13,7 +13,10 @@
 // plant state, controller.update() with this cycle's reference sample and the rope length and
 // rate, the hoist position loop (force mode) with the rope's reference, then integrates the
 // 7-DOF plant (the rope length a coordinate) over the next period (4 RK4 steps of 0.5 ms, the
-// trolley and hoist forces held, the paper's harmonic disturbance). Prints what the host
+// trolley and hoist forces held, the paper's harmonic disturbance). With --jog-at S the operator
+// takes over at S seconds as with a joystick: a jog of (0.2, -0.1) m/s with the rope lowering at
+// 0.05 m/s, sent through the same mailbox, and 2 s later a jog of zero that stops both (the
+// reference generators take each from the current motion, within their limits). Prints what the host
 // granted, the wake-up latency, the controller's update time, the goals and the tracking
 // result. With --sensors lab or industrial the controller is given the estimate of the Kalman
 // state estimator (StateEstimator) from that sensor preset's readings (SensorChain) instead of
@@ -44,6 +47,7 @@ namespace {
 struct Options {
   double duration = 12.0;        // [s]
   double second_goal_at = 4.0;   // [s] after the start
+  double jog_at = 0.0;           // [s] after the start; 0: no jog
   int fifo = 0;           // SCHED_FIFO priority, 0 = normal scheduling
   int cpu = -1;           // CPU to pin to, -1 = any
   bool mlock = false;
@@ -51,10 +55,11 @@ struct Options {
 };
 
 void usage() {
-  std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
+  std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
               "               [--sensors ideal|lab|industrial]\n"
               "  --duration S        run for S seconds of real time (default 12)\n"
               "  --second-goal-at S  when the operator sends the second goal (default 4)\n"
+              "  --jog-at S          when the operator jogs for 2 s, then stops (default: no jog)\n"
               "  --fifo PRIORITY  ask for SCHED_FIFO at PRIORITY in 1..99 (default 0: do not ask)\n"
               "  --cpu N          pin the loop to CPU N (default -1: do not pin)\n"
               "  --mlock          lock all memory (mlockall)\n"
@@ -78,7 +83,8 @@ bool parse(int argc, char** argv, Options& o) {
       continue;
     }
     const bool is_second = std::strcmp(arg, "--second-goal-at") == 0;
-    const bool is_duration = std::strcmp(arg, "--duration") == 0 || is_second;
+    const bool is_jog = std::strcmp(arg, "--jog-at") == 0;
+    const bool is_duration = std::strcmp(arg, "--duration") == 0 || is_second || is_jog;
     if (!is_duration && std::strcmp(arg, "--fifo") != 0 && std::strcmp(arg, "--cpu") != 0) {
       std::fprintf(stderr, "rt_host: unknown argument '%s'\n", arg);
       return usage(), false;
@@ -99,7 +105,7 @@ bool parse(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "rt_host: %s must be in (0, 86400] s\n", arg);
         return false;
       }
-      (is_second ? o.second_goal_at : o.duration) = v;
+      (is_jog ? o.jog_at : is_second ? o.second_goal_at : o.duration) = v;
     } else if (std::strcmp(arg, "--fifo") == 0) {
       o.fifo = static_cast<int>(std::clamp(v, -1e6, 1e6));  // range checked by RealtimeLoopConfig
     } else {
@@ -111,11 +117,20 @@ bool parse(int argc, char** argv, Options& o) {
 
 double deg(double rad) { return rad * 57.29577951308232; }
 
-// One operator command: a trolley goal and the hook rope length at its end (NaN: the rope stays).
+// One operator command: a trolley goal or jog, and the hook rope length at the goal's end or the
+// rope's jog speed (NaN: no command for the rope).
 struct OperatorCommand {
   antisway::ReferenceCommand trolley;
   double rope_length = std::numeric_limits<double>::quiet_NaN();
+  double rope_rate = std::numeric_limits<double>::quiet_NaN();  // [m/s], positive lowers
 };
+
+// Sleeps until `at` in short steps, so that a stop request does not wait; false when stopped.
+bool sleep_until(std::chrono::steady_clock::time_point at, const std::atomic<bool>& stop) {
+  while (!stop.load(std::memory_order_relaxed) && std::chrono::steady_clock::now() < at)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return !stop.load(std::memory_order_relaxed);
+}
 
 }  // namespace
 
@@ -157,6 +172,7 @@ int main(int argc, char** argv) {
     ReferenceLimits limits;  // move durations derived from these
     limits.max_velocity = Vec2(0.4, 0.4);
     limits.max_acceleration = Vec2(0.3, 0.3);
+    limits.max_jerk = Vec2(1.0, 1.0);  // a jog's (a goal's quintic is timed by speed and acceleration)
     OnlineReference reference(limits);
     reference.reset(Vec2::Zero(), 0.0);
     HoistLimits hoist_limits;
@@ -186,11 +202,12 @@ int main(int argc, char** argv) {
       ReferenceResult result = ReferenceResult::kOk;
       double goal[2] = {0.0, 0.0};
       double ends = 0.0;  // when the move it started ends [s]
-      double rope = 0.0;  // its rope length [m], NaN: none
+      bool jog = false;   // a jog: goal[] holds its speed [m/s]
+      double rope = 0.0;  // its rope length [m] (a jog: rope speed [m/s]), NaN: none
       HoistReferenceResult rope_result = HoistReferenceResult::kOk;
       double rope_ends = 0.0;  // when the rope's move ends [s]
     };
-    Received received[4];
+    Received received[8];
     int num_received = 0;
     std::int64_t refused_or_extra = 0;
     ControlOutput out;
@@ -221,24 +238,43 @@ int main(int argc, char** argv) {
     };
 
     // The operator: two goals, the second in the middle of the first move; the first lowers the
-    // rope during its travel, the second lifts it.
+    // rope during its travel, the second lifts it; with --jog-at a jog of trolley and rope, and
+    // 2 s later a jog of zero that stops them.
+    struct Timed {
+      double at;  // [s] after the start
+      OperatorCommand command;
+    };
+    Timed plan[4];
+    int planned = 0;
+    auto goal = [](double x, double y, double rope) {
+      OperatorCommand c;
+      c.trolley.value[0] = x;
+      c.trolley.value[1] = y;
+      c.rope_length = rope;
+      return c;
+    };
+    auto jog = [](double vx, double vy, double rope_rate) {
+      OperatorCommand c;
+      c.trolley.kind = ReferenceCommand::Kind::kVelocity;
+      c.trolley.value[0] = vx;
+      c.trolley.value[1] = vy;
+      c.rope_rate = rope_rate;
+      return c;
+    };
+    plan[planned++] = {0.0, goal(1.5, 1.0, 1.5)};
+    plan[planned++] = {opt.second_goal_at, goal(0.5, 2.0, 0.8)};
+    if (opt.jog_at > 0.0) {
+      plan[planned++] = {opt.jog_at, jog(0.2, -0.1, 0.05)};
+      plan[planned++] = {opt.jog_at + 2.0, jog(0.0, 0.0, 0.0)};
+    }
+    std::stable_sort(plan, plan + planned, [](const Timed& a, const Timed& b) { return a.at < b.at; });
     const auto t_start = std::chrono::steady_clock::now();
     std::thread operator_thread([&] {
-      OperatorCommand first;
-      first.trolley.value[0] = 1.5;
-      first.trolley.value[1] = 1.0;
-      first.rope_length = 1.5;
-      mailbox.push(first);
-      // Sleeps in short steps so that a stop request does not wait for the second goal.
-      const auto second_at = t_start + std::chrono::duration<double>(opt.second_goal_at);
-      while (!g_stop.load(std::memory_order_relaxed) && std::chrono::steady_clock::now() < second_at)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (g_stop.load(std::memory_order_relaxed)) return;
-      OperatorCommand second;
-      second.trolley.value[0] = 0.5;
-      second.trolley.value[1] = 2.0;
-      second.rope_length = 0.8;
-      mailbox.push(second);  // a full mailbox is counted in dropped()
+      for (int i = 0; i < planned; ++i) {
+        const auto at = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(plan[i].at));
+        if (!sleep_until(t_start + at, g_stop)) return;
+        mailbox.push(plan[i].command);  // a full mailbox is counted in dropped()
+      }
     });
 
     // ---- the real-time part: no allocation, no lock, no exception ----
@@ -250,15 +286,18 @@ int main(int argc, char** argv) {
       OperatorCommand command;
       while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
         const ReferenceResult res = reference.apply(command.trolley, t);
-        const HoistReferenceResult rope_res = std::isnan(command.rope_length)
-                                                  ? HoistReferenceResult::kOk
-                                                  : rope_reference.set_goal(command.rope_length, t);
-        if (num_received < 4)
+        const bool is_jog = command.trolley.kind == ReferenceCommand::Kind::kVelocity;
+        const double rope = is_jog ? command.rope_rate : command.rope_length;
+        const HoistReferenceResult rope_res = std::isnan(rope) ? HoistReferenceResult::kOk
+                                              : is_jog         ? rope_reference.set_velocity(rope, t)
+                                                               : rope_reference.set_goal(rope, t);
+        if (num_received < 8)
           received[num_received++] = {t,
                                       res,
                                       {command.trolley.value[0], command.trolley.value[1]},
                                       std::max(reference.move_end(0), reference.move_end(1)),
-                                      command.rope_length,
+                                      is_jog,
+                                      rope,
                                       rope_res,
                                       rope_reference.move_end()};
         else ++refused_or_extra;
@@ -315,13 +354,20 @@ int main(int argc, char** argv) {
     std::printf("controller update [us]: p50 %.2f  p99 %.2f  max %.2f\n", update_time.percentile_us(0.5),
                 update_time.percentile_us(0.99), update_time.max_us());
     for (int i = 0; i < num_received; ++i) {
-      std::printf("goal %d (%.2f, %.2f) m received at t = %.3f s: %s; planned to arrive at t = %.3f s\n", i + 1,
-                  received[i].goal[0], received[i].goal[1], received[i].t, to_string(received[i].result), received[i].ends);
-      if (!std::isnan(received[i].rope))
-        std::printf("  rope to %.2f m: %s; planned to arrive at t = %.3f s\n", received[i].rope,
-                    to_string(received[i].rope_result), received[i].rope_ends);
+      const Received& c = received[i];
+      if (c.jog) {
+        std::printf("command %d: jog (%.2f, %.2f) m/s received at t = %.3f s: %s\n", i + 1, c.goal[0], c.goal[1], c.t,
+                    to_string(c.result));
+        if (!std::isnan(c.rope)) std::printf("  rope jog %+.3f m/s: %s\n", c.rope, to_string(c.rope_result));
+        continue;
+      }
+      std::printf("command %d: goal (%.2f, %.2f) m received at t = %.3f s: %s; planned to arrive at t = %.3f s\n",
+                  i + 1, c.goal[0], c.goal[1], c.t, to_string(c.result), c.ends);
+      if (!std::isnan(c.rope))
+        std::printf("  rope to %.2f m: %s; planned to arrive at t = %.3f s\n", c.rope, to_string(c.rope_result),
+                    c.rope_ends);
     }
-    std::printf("mailbox: %d goals received, %lld more, %zu dropped (full)\n", num_received,
+    std::printf("mailbox: %d commands received, %lld more, %zu dropped (full)\n", num_received,
                 static_cast<long long>(refused_or_extra), mailbox.dropped());
     std::printf("at t = %.3f s: trolley (%.4f, %.4f) m, reference (%.4f, %.4f) m, tracking error (%+.2e, %+.2e) m\n",
                 last_t, last_q[kX], last_q[kY], out.reference.pos[0], out.reference.pos[1], out.e_a[0], out.e_a[1]);
