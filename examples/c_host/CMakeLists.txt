@@ -21,3 +21,9 @@ add_executable(c_host_motion motion_blocks.c)
 target_link_libraries(c_host_motion PRIVATE antisway::antisway m)
 set_target_properties(c_host_motion PROPERTIES LINKER_LANGUAGE CXX)
 target_compile_options(c_host_motion PRIVATE -Wall -Wextra -pedantic -Werror)
+
+# Lowering the load during a move: the hoist's calls (ABI minor version 3, docs/c_api.md).
+add_executable(c_host_hoist hoist.c)
+target_link_libraries(c_host_hoist PRIVATE antisway::antisway m)
+set_target_properties(c_host_hoist PROPERTIES LINKER_LANGUAGE CXX)
+target_compile_options(c_host_hoist PRIVATE -Wall -Wextra -pedantic -Werror)
