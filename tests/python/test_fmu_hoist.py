@@ -45,12 +45,24 @@ def _start_crane(crane: _Fmu, sc) -> None:
     crane.slave.exitInitializationMode()
 
 
+def _set_real_parameters(fmu: _Fmu, prefix: str, config) -> None:
+    """Every Real parameter "prefix.field[i]" of the FMU from the field of ``config``."""
+    for v in fmu.md.modelVariables:
+        if v.causality != "parameter" or v.type != "Real" or not v.name.startswith(prefix + "."):
+            continue
+        field, _, index = v.name[len(prefix) + 1:].partition("[")
+        value = getattr(config, field)
+        value = float(np.ravel(value)[int(index[:-1])]) if index else float(value)
+        fmu.slave.setReal([v.valueReference], [value])
+
+
 def _start_controller(ctl: _Fmu, sc) -> None:
     ctl.slave.setupExperiment(startTime=0.0)
     ctl.slave.enterInitializationMode()
     ctl.slave.setInteger([ctl.vr["controller"]], [3])
-    ctl.set("tde_lqr.Q", make_controller("tde_lqr", sc).config.Q)  # the scenario scales Q with the rope
-    ctl.set("nominal.l1", sc.nominal.l1)
+    cfg = make_controller("tde_lqr", sc).config  # the scenario's: its Q is scaled with the rope
+    _set_real_parameters(ctl, "tde_lqr", cfg)
+    _set_real_parameters(ctl, "nominal", cfg.nominal)
     _set_bool(ctl, "hoist.enabled", True)
     ctl.set("rope_start", sc.plant.l1)
     ctl.set("hoist_limits.max_hoist_velocity", sc.reference_limits.max_hoist_velocity)
