@@ -100,6 +100,11 @@ void bind_simulation(py::module_& m) {
   bind_fields<ReferenceConfig>(m, {[] { return ReferenceConfig{}; },
                                    "SimulationConfig.reference: the reference holds at start until the first move; a move\n"
                                    "without a duration derives it within limits."});
+  bind_fields<OperatorCommand>(m, {[] { return OperatorCommand{}; },
+                                   "At the first control sample t_k >= at: a joystick speed, micro-speed, an inching, the\n"
+                                   "mode or a stop; each switch bumpless (from the reference's state then)."});
+  bind_fields<OperatorConfig>(m, {[] { return OperatorConfig{}; },
+                                  "SimulationConfig.operator: the operator's commands and the reaction to a controller fault."});
   bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
                                     "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
                                     "samples it at t_k = k T, k = 0 .. round(duration / T)."})

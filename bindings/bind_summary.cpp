@@ -51,6 +51,12 @@ actuator_limited : int
 hoist_moves_refused, hoist_limited, brake_slips : int
     A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
     RK4 steps in which the brake slipped.
+operator_commands_applied, commands_ignored, controller_rearms : int
+    Operator commands applied; moves and commands ignored after an emergency stop or the fault
+    reaction's stop; times a latched controller was re-armed during that stop.
+stop_at, stop_kind : float, str
+    The run's first stop: its time [s] (NaN if none) and how it came ('none', 'operator stop',
+    'emergency stop', 'fault reaction').
 period : float
     The control period T of the run [s].
 )doc";
@@ -67,6 +73,9 @@ constexpr std::pair<const char*, Count> kCounts[] = {
     {"hoist_moves_refused", &SimulationSummary::hoist_moves_refused},
     {"hoist_limited", &SimulationSummary::hoist_limited},
     {"brake_slips", &SimulationSummary::brake_slips},
+    {"operator_commands_applied", &SimulationSummary::operator_commands_applied},
+    {"commands_ignored", &SimulationSummary::commands_ignored},
+    {"controller_rearms", &SimulationSummary::controller_rearms},
 };
 constexpr const char* kCountDocs[] = {
     "Rows whose controller status was neither OK nor SATURATED.", "Rows whose force was clipped.",
@@ -78,6 +87,9 @@ constexpr const char* kCountDocs[] = {
     "Rope-length goals the hoist reference refused (they would leave the rope range).",
     "RK4 steps in which a hoist drive limit (force, rate, speed) acted.",
     "RK4 steps in which the hoist's brake slipped.",
+    "Operator commands applied.",
+    "Moves and operator commands ignored after an emergency stop or the fault reaction's stop.",
+    "Times a latched controller was re-armed during the fault reaction's stop.",
 };
 
 std::vector<ValueField> summary_fields() {
@@ -94,9 +106,22 @@ std::vector<ValueField> summary_fields() {
   f.push_back(value_field<RunSummary>("fault_latched_at", "Time of the first row whose controller status was FAULT [s] "
                                       "(NaN if none).",
                                       [](const RunSummary& r) { return r.summary.fault_latched_at; }));
+  f.push_back(value_field<RunSummary>("stop_at", "Time of the run's first stop (operator, emergency or fault "
+                                      "reaction) [s] (NaN if none).",
+                                      [](const RunSummary& r) { return r.summary.stop_at; }));
+  f.push_back(value_field<RunSummary>("stop_kind", "How the first stop came: 'none', 'operator stop', 'emergency "
+                                      "stop' or 'fault reaction'.",
+                                      [](const RunSummary& r) { return std::string(to_string(r.summary.stop_kind)); }));
   f.push_back(value_field<RunSummary>("period", "The control period T of the run [s].",
                                       [](const RunSummary& r) { return r.period; }));
   return f;
+}
+
+// A stop kind by its to_string() name.
+StopKind stop_kind_named(const std::string& v, const std::string& name) {
+  for (StopKind k : {StopKind::kNone, StopKind::kOperator, StopKind::kEmergency, StopKind::kFault})
+    if (v == to_string(k)) return k;
+  throw py::value_error(name + " must be 'none', 'operator stop', 'emergency stop' or 'fault reaction', got '" + v + "'");
 }
 
 // From to_dict()'s keys; a key left out keeps its default (0, COMPLETED, '', NaN times), an
@@ -114,6 +139,8 @@ RunSummary summary_from_dict(const py::dict& d) {
     else if (k == "t_end") s.t_end = py_convert::real_arg(value, name);
     else if (k == "period") r.period = py_convert::real_arg(value, name);
     else if (k == "fault_latched_at") s.fault_latched_at = py_convert::real_arg(value, name);
+    else if (k == "stop_at") s.stop_at = py_convert::real_arg(value, name);
+    else if (k == "stop_kind") s.stop_kind = stop_kind_named(py_convert::string_arg(value, name, "a str"), name);
     else if (k == "reason")
       std::strncpy(s.reason, py_convert::string_arg(value, name, "a str").c_str(), sizeof(s.reason) - 1);
     else {

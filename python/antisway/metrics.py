@@ -37,6 +37,7 @@ from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
+from antisway._stop_metrics import StopMetrics, stop_metrics  # noqa: F401 (the stop's measures, re-exported)
 from antisway.stability import StabilityCondition, stability_condition
 
 __all__ = [

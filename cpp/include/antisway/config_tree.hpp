@@ -92,7 +92,17 @@ struct Children<SimulationConfig> {
         Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
                                   &C::estimator},
         Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator},
-        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist});
+        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist},
+        Child<C, OperatorConfig>{"operator", "the operator's commands and the fault reaction", &C::operator_input});
+  }
+};
+
+template <>
+struct Children<OperatorConfig> {
+  static auto list() {
+    return std::make_tuple(ChildList<OperatorConfig, OperatorCommand>{
+        "commands", "joystick speeds, micro-speed, inching, the mode and the stops, in order of their time",
+        &OperatorConfig::commands, static_cast<std::size_t>(kMaxOperatorCommands)});
   }
 };
 

@@ -174,7 +174,7 @@ bool SimulationConfig::hoists() const noexcept {
   if (hoist.enabled) return true;
   for (const Move& mv : reference.moves)
     if (!std::isnan(mv.rope_length)) return true;
-  return false;
+  return operator_hoists(operator_input);
 }
 
 namespace {
@@ -258,7 +258,7 @@ ConfigStatus SimulationConfig::validate() const {
                                       "is not given, so reference.limits.max_velocity or max_acceleration must be "
                                       "finite to derive it");
   }
-  return {};
+  return check_operator(*this);
 }
 
 std::int64_t SimulationConfig::num_samples(double T) const noexcept {
@@ -375,7 +375,8 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       reference_(config.reference.limits),
       disturbance_(config.disturbance, T_, config.substeps),
       hoisting_(config.hoists()),
-      state_(config.initial) {
+      state_(config.initial),
+      stops_on_fault_(stops_on_fault(config)) {
   if (estimated_) {
     sensors_.emplace(config.sensors, T_);
     estimator_.emplace(config.estimator, config.sensors, T_);
@@ -395,7 +396,11 @@ void ClosedLoop::reset() noexcept {
   reference_.reset(config_.reference.start, 0.0);
   summary_ = SimulationSummary{};
   state_ = config_.initial;
-  next_move_ = 0;
+  next_move_ = next_command_ = 0;
+  last_move_ = nullptr;
+  operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  micro_speed_ = 1.0;
+  halted_ = braking_ = rearm_ = false;
   last_command_ = Vec2::Zero();
   if (sensors_) sensors_->reset(state_.q);
   if (estimator_) estimator_->reset();
@@ -427,17 +432,6 @@ void ClosedLoop::apply_hoist_goal(const Move& mv, double t) noexcept {
   const HoistReferenceResult r = hoist_reference_->set_goal(mv.rope_length, t);
   if (r == HoistReferenceResult::kLimited) ++summary_.moves_limited;
   else if (r != HoistReferenceResult::kOk) ++summary_.hoist_moves_refused;
-}
-
-// A move is given at the first sample at or after its time (within rounding of k T).
-void ClosedLoop::apply_due_moves(double t) noexcept {
-  const std::size_t num_moves = config_.reference.moves.size();
-  while (next_move_ < num_moves && config_.reference.moves[next_move_].at <= t + 1e-9 * T_) {
-    const Move& mv = config_.reference.moves[next_move_++];
-    if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
-    apply_hoist_goal(mv, t);
-    ++summary_.moves_applied;
-  }
 }
 
 // The mean force the drive applied over the last period [t_{k-1}, t_k]: the command itself
@@ -502,10 +496,15 @@ void ClosedLoop::measure_rope(std::int64_t k) noexcept {
 // The force over the first RK4 step: the command itself, or the drive's response to it.
 const Vec2& ClosedLoop::control(double t) noexcept {
   reference_sample_ = reference_.sample(t);
+  reference_sample_.operator_speed = operator_speed_;
+  rearm_if_valid();
   controller_.update(given_, reference_sample_, t, out_);
+  react_to_fault(t);
   last_command_ = out_.force;
   applied_ = out_.force;
-  if (drive_) {
+  if (braking_) {
+    applied_ = brake_force();
+  } else if (drive_) {
     drive_->command(out_.force, out_.speed);
     applied_ = drive_->step(state_.qd.head<2>());
   }
@@ -583,7 +582,8 @@ bool ClosedLoop::advance_plant(std::int64_t k, double t) noexcept {
   Vec2 applied = applied_;
   for (int j = 0; j < config_.substeps; ++j) {
     const double tj = t + j * h_;
-    if (drive_ && j > 0) applied = drive_->step(state_.qd.head<2>());
+    if (j > 0 && braking_) applied = brake_force();
+    else if (drive_ && j > 0) applied = drive_->step(state_.qd.head<2>());
     const DynamicsStatus ds = j == 0 && have_qdd_ ? rk4_step_from(config_.plant, state_, tj, h_, applied, qdd_, d)
                                                   : rk4_step(config_.plant, state_, tj, h_, applied, d);
     if (!plant_step_ok(ds, tj)) return false;
@@ -601,7 +601,8 @@ bool ClosedLoop::advance_hoisting(std::int64_t k, double t) noexcept {
   for (int j = 0; j < config_.substeps; ++j) {
     const double tj = t + j * h_;
     if (j > 0) {
-      if (drive_) F.head<2>() = drive_->step(state_.qd.head<2>());
+      if (braking_) F.head<2>() = brake_force();
+      else if (drive_) F.head<2>() = drive_->step(state_.qd.head<2>());
       F[2] = hoist_drive_->step(s.q[hoist::kL1], s.qd[hoist::kL1]);
     }
     const DynamicsStatus ds = j == 0 && have_qdd_ ? hoist::rk4_step_from(config_.plant, hp, s, tj, h_, F, hoist_qdd_, d)

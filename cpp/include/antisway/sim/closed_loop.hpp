@@ -81,6 +81,14 @@ class ANTISWAY_API ClosedLoop {
   void control_hoist(double t) noexcept;
   bool advance_hoisting(std::int64_t k, double t) noexcept;
   bool plant_step_ok(DynamicsStatus ds, double tj) noexcept;
+  // The operator (sim/operator_commands.cpp).
+  void apply_move(const Move& mv, double t) noexcept;
+  void apply_operator_command(const OperatorCommand& c, double t) noexcept;
+  void resume_automatic(double t) noexcept;
+  void begin_stop(StopKind kind, double t) noexcept;
+  void react_to_fault(double t) noexcept;
+  void rearm_if_valid() noexcept;
+  Vec2 brake_force() const noexcept;
 
   const SimulationConfig& config_;
   Controller& controller_;
@@ -108,6 +116,15 @@ class ANTISWAY_API ClosedLoop {
 
   State state_;
   std::size_t next_move_ = 0;
+  std::size_t next_command_ = 0;
+  const bool stops_on_fault_;
+  const Move* last_move_ = nullptr;  // the goal 'automatic' resumes
+  // The operator's speed per trolley axis after micro-speed (NaN in automatic mode).
+  Vec2 operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  double micro_speed_ = 1.0;
+  bool halted_ = false;   // an emergency stop or the fault reaction: later commands are ignored
+  bool braking_ = false;  // an emergency stop: drives off, trolley brakes on
+  bool rearm_ = false;    // a latched controller to re-arm once its input is valid
   Vec2 last_command_ = Vec2::Zero();  // the force commanded over the last period (the estimator's input)
   SensorReading reading_;
   Estimate estimate_;

@@ -23,6 +23,7 @@
 #include "antisway/model/params.hpp"
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/log_signals.hpp"
+#include "antisway/sim/operator_commands.hpp"
 
 namespace antisway {
 
@@ -97,6 +98,8 @@ struct ANTISWAY_API SimulationConfig {
   EstimatorConfig estimator;
   ActuatorConfig actuator;
   SimulationHoist hoist;
+  // The operator's commands and the fault reaction (the TOML table [operator]).
+  OperatorConfig operator_input;
 
   // Everything that does not depend on the controller; check_simulation() adds the rest.
   ConfigStatus validate() const;
@@ -104,7 +107,7 @@ struct ANTISWAY_API SimulationConfig {
   std::int64_t num_samples(double T) const noexcept;
   // The controller is given something else than the exact state (estimator kind not truth).
   bool estimated() const noexcept { return estimator.kind != EstimatorKind::kTruth; }
-  // The run has a hoist: hoist.enabled or a move with a rope_length.
+  // The run has a hoist: hoist.enabled, a move with a rope_length or an operator's hoist jog.
   bool hoists() const noexcept;
 };
 // duration, substeps, divergence_angle (the vectors and the moves are checked by validate()).
@@ -174,6 +177,14 @@ struct ANTISWAY_API SimulationSummary {
   std::int64_t hoist_moves_refused = 0;
   std::int64_t hoist_limited = 0;
   std::int64_t brake_slips = 0;
+  // The operator: commands applied, moves and commands ignored after an emergency stop or a
+  // fault reaction's stop, and the times a latched controller was re-armed during that stop.
+  std::int64_t operator_commands_applied = 0;
+  std::int64_t commands_ignored = 0;
+  std::int64_t controller_rearms = 0;
+  // The first stop of the run (operator, emergency or fault reaction) and its time [s].
+  StopKind stop_kind = StopKind::kNone;
+  double stop_at = std::numeric_limits<double>::quiet_NaN();
   char reason[192] = {};      // empty when completed
 };
 

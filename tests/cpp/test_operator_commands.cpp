@@ -1,0 +1,280 @@
+// The operator in the closed loop (sim/operator_commands.hpp): joystick speeds and the
+// manual/automatic switch (bumpless, the operator's speed in the reference sample), micro-speed
+// and inching, the operator stop and the emergency stop, the fault reaction, and the checks of
+// the commands at configuration time.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/actuator.hpp"
+#include "antisway/sim/closed_loop.hpp"
+#include "antisway/sim/simulation.hpp"
+
+namespace antisway {
+namespace {
+
+constexpr double kT = 0.002;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Records what it is given and commands zero force; reports `fault_status` over [fault_from,
+// fault_to) to stand for an invalid measurement.
+class Recorder final : public Controller {
+ public:
+  ControlStatus update(const Measurement&, const ReferenceSample& r, double t, ControlOutput& out) noexcept override {
+    out = ControlOutput{};
+    out.reference = r;
+    out.status = t >= fault_from && t < fault_to ? fault_status : ControlStatus::kOk;
+    if (static_cast<std::size_t>(calls) < operator_speed.size()) operator_speed[calls] = r.operator_speed;
+    ++calls;
+    return out.status;
+  }
+  void reset() noexcept override { ++resets; }
+  double period() const noexcept override { return kT; }
+  const char* name() const noexcept override { return "recorder"; }
+
+  std::vector<Vec2> operator_speed = std::vector<Vec2>(100000);
+  long calls = 0, resets = 0;
+  double fault_from = 1e9, fault_to = 1e9;
+  ControlStatus fault_status = ControlStatus::kHoldingForce;
+};
+
+// The lab crane with jog limits: 0.5 m/s, 0.5 m/s^2, 1 m/s^3.
+SimulationConfig lab_run(double duration) {
+  SimulationConfig c;
+  c.duration = duration;
+  c.disturbance = Disturbance::none();
+  c.reference.limits.max_velocity = Vec2::Constant(0.5);
+  c.reference.limits.max_acceleration = Vec2::Constant(0.5);
+  c.reference.limits.max_jerk = Vec2::Constant(1.0);
+  return c;
+}
+
+OperatorCommand jog(double at, Vec2 v) {
+  OperatorCommand c;
+  c.at = at;
+  c.velocity = v;
+  return c;
+}
+
+OperatorCommand with_mode(double at, OperatorMode m) {
+  OperatorCommand c;
+  c.at = at;
+  c.mode = m;
+  return c;
+}
+
+Move move_to(double at, Vec2 goal) {
+  Move m;
+  m.at = at;
+  m.goal = goal;
+  return m;
+}
+
+// The largest change of the reference's position, velocity and acceleration between two samples.
+struct Steps {
+  double pos = 0.0, vel = 0.0, acc = 0.0;
+};
+Steps largest_steps(const SimulationLog& log, std::int64_t n) {
+  Steps s;
+  for (std::int64_t k = 1; k < n; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const auto at = [&](const std::vector<double>& v, std::int64_t r) { return v[static_cast<std::size_t>(2 * r + i)]; };
+      s.pos = std::max(s.pos, std::abs(at(log.q_ref, k) - at(log.q_ref, k - 1)));
+      s.vel = std::max(s.vel, std::abs(at(log.qd_ref, k) - at(log.qd_ref, k - 1)));
+      s.acc = std::max(s.acc, std::abs(at(log.qdd_ref, k) - at(log.qdd_ref, k - 1)));
+    }
+  return s;
+}
+
+TEST(OperatorCommands, SwitchesBetweenManualAndAutomaticAreBumpless) {
+  // manual (jog) -> automatic (a move) -> manual (a jog against it) -> automatic (resume), each
+  // during motion: position, velocity and acceleration of the reference stay continuous (steps
+  // of one period within v_max T, a_max T and j_max T).
+  SimulationConfig c = lab_run(30.0);
+  c.reference.moves = {move_to(4.0, Vec2(3.0, 1.0))};
+  c.operator_input.commands = {jog(1.0, Vec2(0.4, -0.3)), jog(6.0, Vec2(-0.3, 0.2)),
+                               with_mode(8.0, OperatorMode::kAutomatic)};
+  Recorder rec;
+  SimulationLog log(c.num_samples(kT));
+  const SimulationSummary s = simulate(c, rec, log.view());
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+  EXPECT_EQ(s.operator_commands_applied, 3);
+  EXPECT_EQ(s.moves_applied, 1);
+  const Steps st = largest_steps(log, s.samples);
+  EXPECT_LE(st.pos, 0.5 * kT * 1.001);
+  // a quintic re-planned from motion may exceed the jog's jerk limit, but not by a step
+  EXPECT_LE(st.vel, 0.5 * kT * 1.5);
+  EXPECT_LE(st.acc, 0.02);
+  // resumed: the goal of the move reached and held
+  const std::size_t last = static_cast<std::size_t>(2 * (s.samples - 1));
+  EXPECT_NEAR(log.q_ref[last], 3.0, 1e-12);
+  EXPECT_NEAR(log.q_ref[last + 1], 1.0, 1e-12);
+}
+
+TEST(OperatorCommands, TheOperatorSpeedReachesTheControllerInManualModeOnly) {
+  SimulationConfig c = lab_run(10.0);
+  c.reference.moves = {move_to(0.0, Vec2(1.0, 0.0)), move_to(6.0, Vec2(2.0, 0.0))};
+  OperatorCommand micro;
+  micro.at = 3.0;
+  micro.micro_speed = 0.25;
+  c.operator_input.commands = {jog(2.0, Vec2(0.4, 0.2)), micro, jog(4.0, Vec2(0.4, 0.2))};
+  Recorder rec;
+  SimulationLog log(c.num_samples(kT));
+  simulate(c, rec, log.view());
+  const auto at = [&](double t) { return rec.operator_speed[static_cast<std::size_t>(std::llround(t / kT))]; };
+  EXPECT_TRUE(at(1.0).array().isNaN().all());  // automatic
+  EXPECT_EQ(at(2.5), Vec2(0.4, 0.2));          // the joystick
+  EXPECT_EQ(at(3.5), Vec2(0.4, 0.2));          // micro-speed acts on the next speed command
+  EXPECT_EQ(at(5.0), Vec2(0.1, 0.05));
+  EXPECT_TRUE(at(7.0).array().isNaN().all());  // a move: automatic again
+  // the jog at micro-speed runs at a quarter of the joystick
+  const std::size_t k5 = static_cast<std::size_t>(2 * std::llround(5.9 / kT));
+  EXPECT_NEAR(log.qd_ref[k5], 0.1, 1e-12);
+}
+
+TEST(OperatorCommands, InchingIsAShortMoveFromTheReferencePosition) {
+  SimulationConfig c = lab_run(10.0);
+  c.reference.moves = {move_to(0.0, Vec2(1.0, 0.5))};
+  OperatorCommand inch;
+  inch.at = 6.0;
+  inch.inching = Vec2(0.02, -0.01);
+  c.operator_input.commands = {inch};
+  Recorder rec;
+  SimulationLog log(c.num_samples(kT));
+  const SimulationSummary s = simulate(c, rec, log.view());
+  const std::size_t last = static_cast<std::size_t>(2 * (s.samples - 1));
+  EXPECT_NEAR(log.q_ref[last], 1.02, 1e-12);
+  EXPECT_NEAR(log.q_ref[last + 1], 0.49, 1e-12);
+  EXPECT_TRUE(rec.operator_speed[static_cast<std::size_t>(std::llround(8.0 / kT))].array().isNaN().all());
+}
+
+TEST(OperatorCommands, AnOperatorStopFromFullSpeedTakesTheBrakingDistance) {
+  SimulationConfig c = lab_run(12.0);
+  OperatorCommand stop;
+  stop.at = 5.0;
+  stop.stop = true;
+  c.operator_input.commands = {jog(0.0, Vec2(1.0, -1.0)), stop};  // beyond v_max: jogs at it
+  Recorder rec;
+  SimulationLog log(c.num_samples(kT));
+  const SimulationSummary s = simulate(c, rec, log.view());
+  EXPECT_EQ(s.stop_kind, StopKind::kOperator);
+  EXPECT_DOUBLE_EQ(s.stop_at, 5.0);
+  EXPECT_EQ(s.moves_limited, 1);
+  const std::size_t k_stop = static_cast<std::size_t>(2 * std::llround(5.0 / kT));
+  const std::size_t last = static_cast<std::size_t>(2 * (s.samples - 1));
+  const double d = braking_distance(0.5, 0.5, 1.0);
+  EXPECT_NEAR(log.q_ref[last] - log.q_ref[k_stop], d, 1e-9);
+  EXPECT_NEAR(log.q_ref[k_stop + 1] - log.q_ref[last + 1], d, 1e-9);
+  EXPECT_EQ(log.qd_ref[last], 0.0);
+}
+
+TEST(OperatorCommands, AnEmergencyStopBrakesTheTrolleyAndIgnoresLaterCommands) {
+  SimulationConfig c = lab_run(12.0);
+  OperatorCommand estop;
+  estop.at = 4.0;
+  estop.emergency_stop = true;
+  c.operator_input.commands = {jog(0.0, Vec2(0.5, 0.0)), estop, jog(6.0, Vec2(0.5, 0.0))};
+  c.reference.moves = {move_to(7.0, Vec2(0.0, 0.0))};
+  TdeLqr ctl;
+  SimulationLog log(c.num_samples(ctl.period()));
+  const SimulationSummary s = simulate(c, ctl, log.view());
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+  EXPECT_EQ(s.stop_kind, StopKind::kEmergency);
+  EXPECT_EQ(s.commands_ignored, 2);
+  // 1 m/s^2 of brake on the whole moving mass: at rest about 0.5 s after the stop, within
+  // v^2 / 2a = 0.125 m, and kept there; near rest the brake is viscous (mass / time constant,
+  // 2,500 N s/m here), so the swinging load's few newtons let it creep by millimetres a second.
+  const auto row = [&](double t) { return static_cast<std::size_t>(6 * std::llround(t / kT)); };
+  EXPECT_GT(log.qd[row(3.9)], 0.4);
+  EXPECT_LT(std::abs(log.qd[row(6.0)]), 0.01);
+  EXPECT_LT(std::abs(log.qd[row(11.9)]), 0.01);
+  EXPECT_LT(log.q[row(6.0)] - log.q[row(4.0)], 0.125 * 1.2);
+}
+
+TEST(OperatorCommands, TheFaultReactionStopsTheReferenceOrLeavesItToTheLatch) {
+  SimulationConfig c = lab_run(20.0);
+  c.reference.moves = {move_to(0.0, Vec2(4.0, 0.0))};
+  Recorder rec;
+  rec.fault_from = 3.0;
+  rec.fault_to = 3.0 + 3 * kT;  // three held samples
+  SimulationLog log(c.num_samples(kT));
+  for (FaultReaction r : {FaultReaction::kHoldThenZero, FaultReaction::kControlledStop}) {
+    c.operator_input.reaction = r;
+    const SimulationSummary s = simulate(c, rec, log.view());
+    const double x_end = log.q_ref[static_cast<std::size_t>(2 * (s.samples - 1))];
+    if (r == FaultReaction::kHoldThenZero) {
+      EXPECT_EQ(s.stop_kind, StopKind::kNone);
+      EXPECT_DOUBLE_EQ(x_end, 4.0);
+    } else {
+      EXPECT_EQ(s.stop_kind, StopKind::kFault);
+      EXPECT_DOUBLE_EQ(s.stop_at, 3.0);
+      EXPECT_LT(x_end, 4.0 - 0.5);  // at rest short of the goal
+      const std::size_t k = static_cast<std::size_t>(2 * std::llround(3.0 / kT));
+      EXPECT_LE(x_end - log.q_ref[k], braking_distance(log.qd_ref[k], 0.5, 1.0) + 1e-9 + 0.5 * 0.5 * 0.5);
+    }
+  }
+}
+
+TEST(OperatorCommands, ALatchedControllerIsReArmedDuringTheFaultStop) {
+  SimulationConfig c = lab_run(10.0);
+  c.reference.moves = {move_to(0.0, Vec2(2.0, 0.0))};
+  c.operator_input.reaction = FaultReaction::kControlledStop;
+  Recorder rec;
+  rec.fault_from = 3.0;
+  rec.fault_to = 3.0 + kT;
+  rec.fault_status = ControlStatus::kFault;
+  SimulationLog log(c.num_samples(kT));
+  const SimulationSummary s = simulate(c, rec, log.view());
+  EXPECT_EQ(s.controller_rearms, 1);
+  EXPECT_EQ(rec.resets, 2);  // simulate()'s own reset, then the re-arm
+  c.operator_input.reaction = FaultReaction::kHoldThenZero;
+  EXPECT_EQ(simulate(c, rec, log.view()).controller_rearms, 0);
+}
+
+TEST(OperatorCommands, TheDefaultReactionIsTheControlledStopForADriveThatIsNotIdeal) {
+  SimulationConfig c = lab_run(10.0);
+  EXPECT_FALSE(stops_on_fault(c));
+  c.actuator = actuator_preset("industrial");
+  EXPECT_TRUE(stops_on_fault(c));
+  c.reference.limits.max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(stops_on_fault(c));  // no jog limits: the stop cannot be planned
+}
+
+std::string refusal(const SimulationConfig& c) { return c.validate().message; }
+
+TEST(OperatorCommands, CommandsAreCheckedAtConfigurationTime) {
+  SimulationConfig c = lab_run(10.0);
+  OperatorCommand bad = jog(1.0, Vec2(0.1, 0.1));
+  bad.mode = OperatorMode::kAutomatic;
+  c.operator_input.commands = {bad};
+  EXPECT_NE(refusal(c).find("operator.commands[0].mode"), std::string::npos) << refusal(c);
+  c.operator_input.commands = {with_mode(1.0, OperatorMode::kAutomatic)};
+  EXPECT_NE(refusal(c).find("a reference.moves entry must come at or before it"), std::string::npos) << refusal(c);
+  c.operator_input.commands = {jog(2.0, Vec2(0.1, 0.1)), jog(1.0, Vec2(0.1, 0.1))};
+  EXPECT_NE(refusal(c).find("operator.commands[1].at"), std::string::npos) << refusal(c);
+  c.operator_input.commands = {jog(1.0, Vec2(0.1, kNaN))};
+  EXPECT_NE(refusal(c).find("both trolley axes"), std::string::npos) << refusal(c);
+  c.operator_input.commands = {jog(1.0, Vec2(200.0, 0.0))};
+  EXPECT_NE(refusal(c).find("operator.commands[0].velocity[0]"), std::string::npos) << refusal(c);
+  OperatorCommand micro;
+  micro.micro_speed = 1.5;
+  c.operator_input.commands = {micro};
+  EXPECT_NE(refusal(c).find("operator.commands[0].micro_speed"), std::string::npos) << refusal(c);
+  c.operator_input.commands = {jog(1.0, Vec2(0.1, 0.1))};
+  c.reference.limits.max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
+  EXPECT_NE(refusal(c).find("max_jerk must be finite"), std::string::npos) << refusal(c);
+  c.operator_input.commands.clear();
+  c.operator_input.reaction = FaultReaction::kControlledStop;
+  EXPECT_NE(refusal(c).find("operator.reaction"), std::string::npos) << refusal(c);
+  c.operator_input.reaction = FaultReaction::kAuto;
+  EXPECT_EQ(refusal(c), "");
+}
+
+}  // namespace
+}  // namespace antisway

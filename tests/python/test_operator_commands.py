@@ -1,0 +1,78 @@
+"""The operator's commands through the Python package: ``[[operator.commands]]`` in a scenario
+file reaches the simulator (read through the C++ tree), a jog and a stop run, the summary says
+which stop came when, the stop metrics measure it, and a bad command is refused naming its key.
+The simulator itself is tested in C++ (tests/cpp/test_operator_commands.cpp)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import antisway
+from antisway.metrics import stop_metrics
+from antisway.scenario_file import ScenarioFileError, scenario_from_toml
+
+JOG_AND_STOP = """
+base = "scenario1"
+duration = 16.0
+[reference.limits]
+max_velocity = [0.3, 0.3]
+max_acceleration = [0.3, 0.3]
+max_jerk = [0.6, 0.6]
+[[reference.moves]]
+at = 0.0
+goal = [0.0, 0.0]
+[[operator.commands]]
+at = 1.0
+velocity = [0.3, -0.2]
+[[operator.commands]]
+at = 5.0
+stop = true
+"""
+
+
+@pytest.fixture(scope="module")
+def stopped():
+    return antisway.simulate(scenario_from_toml(JOG_AND_STOP), "tde_lqr")
+
+
+def test_the_commands_of_a_file_reach_the_simulation_config():
+    sc = scenario_from_toml(JOG_AND_STOP)
+    cmds = sc.simulation.operator.commands
+    assert [c.at for c in cmds] == [1.0, 5.0]
+    assert list(cmds[0].velocity) == [0.3, -0.2]
+    assert cmds[1].stop and not cmds[0].stop
+    assert sc.simulation.operator.reaction == "auto"
+
+
+def test_a_jog_then_a_stop_runs_and_the_summary_names_the_stop(stopped):
+    assert stopped.success, stopped.message
+    s = stopped.summary
+    assert s.operator_commands_applied == 2
+    assert s.stop_kind == "operator stop"
+    assert s.stop_at == pytest.approx(5.0)
+    k = int(round(4.0 / stopped.scenario.T))
+    assert stopped.reference_velocity[k, 0] == pytest.approx(0.3)
+
+
+def test_the_stop_metrics_measure_the_trolley_against_the_reference(stopped):
+    m = stop_metrics(stopped.time, stopped.q, stopped.qd, stopped.reference, stopped.summary.stop_at)
+    # the reference's controlled stop from 0.3 m/s at 0.3 m/s^2, 0.6 m/s^3: 0.3 (1 + 0.5) / 2 m
+    assert m.reference_stop_distance_m[0] == pytest.approx(0.225, abs=1e-9)
+    assert m.stop_distance_m[0] <= 1.1 * m.reference_stop_distance_m[0]
+    assert m.stop_distance_m[0] >= 0.9 * m.reference_stop_distance_m[0]
+    assert 1.5 < m.stop_time_s < 5.0
+    assert m.swing_after_stop_rad < 0.05
+    none = stop_metrics(stopped.time, stopped.q, stopped.qd, stopped.reference, math.nan)
+    assert math.isnan(none.stop_time_s) and np.isnan(none.stop_distance_m).all()
+
+
+def test_a_bad_command_is_refused_naming_its_key():
+    with pytest.raises(ScenarioFileError, match=r"operator\.commands\[0\]\.micro_speed"):
+        scenario_from_toml(JOG_AND_STOP.replace("velocity = [0.3, -0.2]", "velocity = [0.3, -0.2]\nmicro_speed = 2.0"))
+    with pytest.raises(ScenarioFileError, match=r"operator\.commands\[0\]\.mode"):
+        scenario_from_toml(JOG_AND_STOP.replace("velocity = [0.3, -0.2]", "velocity = [0.3, -0.2]\nmode = 'automatic'"))
+    with pytest.raises(ScenarioFileError, match=r"operator\.reaction"):
+        scenario_from_toml(JOG_AND_STOP + "[operator]\nreaction = 'coast'\n")
