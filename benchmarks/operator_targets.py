@@ -11,8 +11,9 @@ given).
   move resumed); per switch the largest commanded force step over the 10 ms from the switch
   against the largest over the second before it (a ratio <= 2 is the target).
 * stop: a jog at the limit speed, then an operator stop at full speed; the trolley's largest
-  travel after the stop against the reference's controlled stop (the braking distance at the
-  limits, a ratio <= 1.1 is the target), and the time until every swing angle stays below
+  travel after the stop and where it comes to rest (speed below 0.01 m/s), each against the
+  reference's controlled stop (the braking distance at the limits, a ratio <= 1.1 is the
+  target), and the time until every swing angle stays below
   5e-3 rad (<= 10 s is the target). The same for an emergency stop (the brakes, no target).
 
     python benchmarks/operator_targets.py [--cranes overhead_10t crane_3t] [--controllers tde_lqr zvd_pd]
@@ -27,7 +28,7 @@ import numpy as np
 
 import antisway
 from antisway import sensing_chain
-from antisway.controllers import CONTROLLERS as REGISTRY
+from antisway.controllers import CONTROLLER_NAMES as REGISTRY
 from antisway.metrics import stop_metrics
 from antisway.presets import crane_scenario
 
@@ -59,7 +60,7 @@ def command(at: float, **kw) -> Dict:
 def with_commands(sc, commands: Sequence[Dict], moves=(), duration: float = 60.0):
     op = antisway._core.OperatorConfig.from_dict({"commands": list(commands)})
     return sc.replace(operator=op, moves=tuple(moves), duration=duration, reference_start=np.zeros(2),
-                      initial=antisway.State(q=np.zeros(6)))
+                      initial=antisway._core.State(q=np.zeros(6)))
 
 
 def swing(r, t0: float, t1: float, cols=slice(4, 6)) -> float:
@@ -103,7 +104,8 @@ def stop_row(sc, name: str, emergency: bool) -> Dict:
     r = antisway.simulate(with_commands(sc, [command(1.0, velocity=vmax), stop], duration=40.0), name)
     m = stop_metrics(r.time, r.q, r.qd, r.reference, r.summary.stop_at)
     ratio = max(m.stop_distance_m[i] / m.reference_stop_distance_m[i] for i in range(2))
-    return {"status": r.status_name, "kind": r.summary.stop_kind, "ratio": ratio, "stop_time": m.stop_time_s,
+    rest = max(m.rest_distance_m[i] / m.reference_stop_distance_m[i] for i in range(2))
+    return {"status": r.status_name, "kind": r.summary.stop_kind, "ratio": ratio, "rest": rest, "stop_time": m.stop_time_s,
             "swing_settle": m.swing_settle_s, "swing_after": m.swing_after_stop_rad}
 
 
@@ -131,7 +133,7 @@ def main(argv=None) -> None:
             for emergency in (False, True):
                 row = stop_row(sc, name, emergency)
                 print(f"{crane:13s} {name:12s} {row['kind']:15s} {row['status']:18s} travel/braking "
-                      f"{row['ratio']:.3f}  at rest after {row['stop_time']:.2f} s  swing < 5e-3 after "
+                      f"{row['ratio']:.3f} (at rest {row['rest']:.3f})  at rest after {row['stop_time']:.2f} s  swing < 5e-3 after "
                       f"{row['swing_settle']:.2f} s  swing 10 s on {row['swing_after']:.2e} rad")
 
 

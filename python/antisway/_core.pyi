@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -5180,6 +5180,383 @@ class ReferenceConfig:
         """
         The reference holds here until the first move [m]; range: each in [-1000, 1000] and finite; default: [0.0, 0.0].
         """
+class OperatorCommand:
+    """
+    One command of the operator, given at the first control sample t_k >= at (after a move due then).
+    
+    At the first control sample t_k >= at: a joystick speed, micro-speed, an inching, the
+    mode or a stop; each switch bumpless (from the reference's state then).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    at : float, optional
+        Time the command is given [s]; range: >= 0 and finite; default: 0.0.
+    velocity : array_like, shape (2,), optional
+        Joystick speed per trolley axis before the micro-speed scale; NaN: none [m/s]; range: each
+        in [-100, 100] and finite, or NaN (not given); default: [nan, nan].
+    hoist_velocity : float, optional
+        Joystick speed of the rope (positive lowers); NaN: none [m/s]; range: in [-100, 100] and
+        finite, or NaN (not given); default: nan.
+    mode : {'implied', 'manual', 'automatic'}, optional
+        Implied: a speed, an inching or a stop switches to manual; automatic resumes the last move's
+        goal from the current motion; range: one of 'implied', 'manual', 'automatic'; default:
+        'implied'.
+    micro_speed : float, optional
+        Scale of the operator's speeds from this command on; NaN: unchanged; range: in (0, 1] and
+        finite, or NaN (not given); default: nan.
+    inching : array_like, shape (2,), optional
+        A short move by this distance per axis from the reference's position; NaN: none [m]; range:
+        each in [-1000, 1000] and finite, or NaN (not given); default: [nan, nan].
+    stop : bool, optional
+        Ramp the reference to rest within its limits (manual mode); range: true or false; default:
+        False.
+    emergency_stop : bool, optional
+        Drives off, trolley brakes on, to the end of the run; range: true or false; default: False.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> OperatorCommand:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        OperatorCommand
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, at: float = 0.0, velocity: numpy.typing.ArrayLike = ..., hoist_velocity: float = ..., mode: typing.Literal['implied', 'manual', 'automatic'] = 'implied', micro_speed: float = ..., inching: numpy.typing.ArrayLike = ..., stop: bool = False, emergency_stop: bool = False) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, at: float = ..., velocity: numpy.typing.ArrayLike = ..., hoist_velocity: float = ..., mode: typing.Literal['implied', 'manual', 'automatic'] = ..., micro_speed: float = ..., inching: numpy.typing.ArrayLike = ..., stop: bool = ..., emergency_stop: bool = ...) -> OperatorCommand:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        OperatorCommand
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def at(self) -> float:
+        """
+        Time the command is given [s]; range: >= 0 and finite; default: 0.0.
+        """
+    @property
+    def emergency_stop(self) -> bool:
+        """
+        Drives off, trolley brakes on, to the end of the run; range: true or false; default: False.
+        """
+    @property
+    def hoist_velocity(self) -> float:
+        """
+        Joystick speed of the rope (positive lowers); NaN: none [m/s]; range: in [-100, 100] and finite, or NaN (not given); default: nan.
+        """
+    @property
+    def inching(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        A short move by this distance per axis from the reference's position; NaN: none [m]; range: each in [-1000, 1000] and finite, or NaN (not given); default: [nan, nan].
+        """
+    @property
+    def micro_speed(self) -> float:
+        """
+        Scale of the operator's speeds from this command on; NaN: unchanged; range: in (0, 1] and finite, or NaN (not given); default: nan.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        Implied: a speed, an inching or a stop switches to manual; automatic resumes the last move's goal from the current motion; range: one of 'implied', 'manual', 'automatic'; default: 'implied'.
+        """
+    @property
+    def stop(self) -> bool:
+        """
+        Ramp the reference to rest within its limits (manual mode); range: true or false; default: False.
+        """
+    @property
+    def velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joystick speed per trolley axis before the micro-speed scale; NaN: none [m/s]; range: each in [-100, 100] and finite, or NaN (not given); default: [nan, nan].
+        """
+class OperatorConfig:
+    """
+    The operator's commands and the crane's reaction to a controller fault.
+    
+    SimulationConfig.operator: the operator's commands and the reaction to a controller fault.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    reaction : {'auto', 'hold_then_zero', 'controlled_stop'}, optional
+        Fault reaction; auto: controlled_stop with a drive that is not ideal and finite reference
+        acceleration and jerk limits, else hold_then_zero; range: one of 'auto', 'hold_then_zero',
+        'controlled_stop'; default: 'auto'.
+    brake_deceleration : float, optional
+        Deceleration the trolley brakes of an emergency stop give the moving mass [m/s^2]; range: >
+        0 and finite; default: 1.0.
+    brake_time_constant : float, optional
+        Speed within which the brakes reach their force, as a time [s]; range: > 0 and finite;
+        default: 0.01.
+    commands : sequence of OperatorCommand, optional
+        Joystick speeds, micro-speed, inching, the mode and the stops, in order of their time;
+        default: [].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> OperatorConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        OperatorConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, reaction: typing.Literal['auto', 'hold_then_zero', 'controlled_stop'] = 'auto', brake_deceleration: float = 1.0, brake_time_constant: float = 0.01, commands: typing.Sequence[OperatorCommand | dict] = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, reaction: typing.Literal['auto', 'hold_then_zero', 'controlled_stop'] = ..., brake_deceleration: float = ..., brake_time_constant: float = ..., commands: typing.Sequence[OperatorCommand | dict] = ...) -> OperatorConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        OperatorConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def brake_deceleration(self) -> float:
+        """
+        Deceleration the trolley brakes of an emergency stop give the moving mass [m/s^2]; range: > 0 and finite; default: 1.0.
+        """
+    @property
+    def brake_time_constant(self) -> float:
+        """
+        Speed within which the brakes reach their force, as a time [s]; range: > 0 and finite; default: 0.01.
+        """
+    @property
+    def commands(self) -> list[OperatorCommand]:
+        """
+        Joystick speeds, micro-speed, inching, the mode and the stops, in order of their time; default: [].
+        """
+    @property
+    def reaction(self) -> str:
+        """
+        Fault reaction; auto: controlled_stop with a drive that is not ideal and finite reference acceleration and jerk limits, else hold_then_zero; range: one of 'auto', 'hold_then_zero', 'controlled_stop'; default: 'auto'.
+        """
 class SimulationConfig:
     """
     The closed-loop run: duration, plant integration and when a run counts as diverged.
@@ -5218,6 +5595,8 @@ class SimulationConfig:
         What the drives make of the command (default: ideal); default: ActuatorConfig().
     hoist : SimulationHoist, optional
         The hoist: its parameters, drive and position loop; default: SimulationHoist().
+    operator : OperatorConfig, optional
+        The operator's commands and the fault reaction; default: OperatorConfig().
     
     Raises
     ------
@@ -5290,7 +5669,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -5362,7 +5741,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -5435,6 +5814,11 @@ class SimulationConfig:
         The initial state of the plant (angles below divergence_angle); default: State().
         """
     @property
+    def operator(self) -> OperatorConfig:
+        """
+        The operator's commands and the fault reaction; default: OperatorConfig().
+        """
+    @property
     def plant(self) -> CraneParams:
         """
         The true plant (may differ from the controller's nominal one); default: CraneParams().
@@ -5486,6 +5870,12 @@ class SimulationSummary:
     hoist_moves_refused, hoist_limited, brake_slips : int
         A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
         RK4 steps in which the brake slipped.
+    operator_commands_applied, commands_ignored, controller_rearms : int
+        Operator commands applied; moves and commands ignored after an emergency stop or the fault
+        reaction's stop; times a latched controller was re-armed during that stop.
+    stop_at, stop_kind : float, str
+        The run's first stop: its time [s] (NaN if none) and how it came ('none', 'operator stop',
+        'emergency stop', 'fault reaction').
     period : float
         The control period T of the run [s].
     """
@@ -5537,6 +5927,16 @@ class SimulationSummary:
     def brake_slips(self) -> int:
         """
         RK4 steps in which the hoist's brake slipped.
+        """
+    @property
+    def commands_ignored(self) -> int:
+        """
+        Moves and operator commands ignored after an emergency stop or the fault reaction's stop.
+        """
+    @property
+    def controller_rearms(self) -> int:
+        """
+        Times a latched controller was re-armed during the fault reaction's stop.
         """
     @property
     def dropped_readings(self) -> int:
@@ -5594,6 +5994,11 @@ class SimulationSummary:
         Of the moves, derived durations that could not meet a limit.
         """
     @property
+    def operator_commands_applied(self) -> int:
+        """
+        Operator commands applied.
+        """
+    @property
     def period(self) -> float:
         """
         The control period T of the run [s].
@@ -5617,6 +6022,16 @@ class SimulationSummary:
     def status(self) -> SimulationStatus:
         """
         How the run ended.
+        """
+    @property
+    def stop_at(self) -> float:
+        """
+        Time of the run's first stop (operator, emergency or fault reaction) [s] (NaN if none).
+        """
+    @property
+    def stop_kind(self) -> str:
+        """
+        How the first stop came: 'none', 'operator stop', 'emergency stop' or 'fault reaction'.
         """
     @property
     def t_end(self) -> float:

@@ -5,6 +5,8 @@ From the stop's time ``t0`` (``SimulationSummary.stop_at``) on:
 
 * ``stop_distance_m``: per axis the farthest the trolley gets from where it was at ``t0``
   (``max |x(t) - x(t0)|``, an overshoot included);
+* ``rest_distance_m``: per axis how far from there the trolley is when it comes to rest (at
+  ``stop_time_s``; NaN when it does not);
 * ``reference_stop_distance_m``: the same of the reference, whose controlled stop is the
   time-optimal one at its acceleration and jerk limits (the braking distance at the limits);
 * ``stop_time_s``: from ``t0`` until the trolley's speed stays below ``rest_speed`` on both axes
@@ -36,6 +38,7 @@ class StopMetrics:
 
     stop_at: float
     stop_distance_m: Tuple[float, float]
+    rest_distance_m: Tuple[float, float]
     reference_stop_distance_m: Tuple[float, float]
     stop_time_s: float
     swing_after_stop_rad: float
@@ -84,7 +87,7 @@ def stop_metrics(t: np.ndarray, q: np.ndarray, qd: np.ndarray, q_ref: np.ndarray
     nan2 = (math.nan, math.nan)
     t = np.asarray(t, dtype=float)
     if not math.isfinite(stop_at) or t.size == 0 or stop_at > t[-1]:
-        return StopMetrics(stop_at, nan2, nan2, math.nan, math.nan, math.nan)
+        return StopMetrics(stop_at, nan2, nan2, nan2, math.nan, math.nan, math.nan)
     q, qd, q_ref = (np.asarray(a, dtype=float) for a in (q, qd, q_ref))
     k0 = int(np.searchsorted(t, stop_at - 1e-12))
     travel = np.max(np.abs(q[k0:, :2] - q[k0, :2]), axis=0)
@@ -92,11 +95,17 @@ def stop_metrics(t: np.ndarray, q: np.ndarray, qd: np.ndarray, q_ref: np.ndarray
     speed = np.max(np.abs(qd[:, :2]), axis=1)
     swing = np.max(np.abs(q[:, 2:6]), axis=1)
     late = t >= stop_at + swing_delay - 1e-12
+    stop_time = _stays_below(t, speed, rest_speed, stop_at)
+    rest = nan2
+    if math.isfinite(stop_time):
+        k_rest = int(np.searchsorted(t, stop_at + stop_time - 1e-12))
+        rest = tuple(float(abs(q[k_rest, i] - q[k0, i])) for i in range(2))
     return StopMetrics(
         stop_at=float(stop_at),
         stop_distance_m=(float(travel[0]), float(travel[1])),
+        rest_distance_m=rest,
         reference_stop_distance_m=(float(ref_travel[0]), float(ref_travel[1])),
-        stop_time_s=_stays_below(t, speed, rest_speed, stop_at),
+        stop_time_s=stop_time,
         swing_after_stop_rad=float(np.max(swing[late])) if late.any() else math.nan,
         swing_settle_s=_stays_below(t, swing, swing_band, stop_at),
     )

@@ -17,6 +17,8 @@ from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 JOG_AND_STOP = """
 base = "scenario1"
 duration = 16.0
+[initial]
+q = [0, 0, 0, 0, 0, 0]
 [reference.limits]
 max_velocity = [0.3, 0.3]
 max_acceleration = [0.3, 0.3]
@@ -61,9 +63,15 @@ def test_the_stop_metrics_measure_the_trolley_against_the_reference(stopped):
     m = stop_metrics(stopped.time, stopped.q, stopped.qd, stopped.reference, stopped.summary.stop_at)
     # the reference's controlled stop from 0.3 m/s at 0.3 m/s^2, 0.6 m/s^3: 0.3 (1 + 0.5) / 2 m
     assert m.reference_stop_distance_m[0] == pytest.approx(0.225, abs=1e-9)
-    assert m.stop_distance_m[0] <= 1.1 * m.reference_stop_distance_m[0]
-    assert m.stop_distance_m[0] >= 0.9 * m.reference_stop_distance_m[0]
+    # the trolley's travel from where it was at the stop: the reference's and the lag it had then
+    k0 = int(round(5.0 / stopped.scenario.T))
+    lag = stopped.reference[k0, 0] - stopped.q[k0, 0]
+    assert m.stop_distance_m[0] == pytest.approx(np.max(np.abs(stopped.q[k0:, 0] - stopped.q[k0, 0])))
+    assert m.stop_distance_m[0] >= m.reference_stop_distance_m[0] + lag - 1e-3
+    assert stopped.q[-1, 0] == pytest.approx(stopped.reference[-1, 0], abs=0.01)  # at the reference's rest
     assert 1.5 < m.stop_time_s < 5.0
+    k_rest = int(round((5.0 + m.stop_time_s) / stopped.scenario.T))
+    assert m.rest_distance_m[0] == pytest.approx(abs(stopped.q[k_rest, 0] - stopped.q[k0, 0]))
     assert m.swing_after_stop_rad < 0.05
     none = stop_metrics(stopped.time, stopped.q, stopped.qd, stopped.reference, math.nan)
     assert math.isnan(none.stop_time_s) and np.isnan(none.stop_distance_m).all()
