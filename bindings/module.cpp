@@ -27,6 +27,7 @@ void bind_summary(py::module_& m);
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
 void bind_hoist_records(py::module_& m);
+void bind_envelope_records(py::module_& m);
 void bind_operator(py::module_& m);
 
 namespace {
@@ -170,6 +171,7 @@ PYBIND11_MODULE(_core, m) {
   bind_lqr(m);
   bind_sensing(m);
   bind_hoist_records(m);
+  bind_envelope_records(m);
   bind_simulation(m);
   bind_summary(m);
   bind_design(m);

@@ -38,6 +38,7 @@ from typing import Any, Dict, Optional, Tuple
 import numpy as np
 
 from antisway.stability import StabilityCondition, stability_condition
+from antisway._envelope_metrics import EnvelopeMetrics, envelope_metrics  # noqa: F401 (docs/operator.md)
 
 __all__ = [
     "INDICES",

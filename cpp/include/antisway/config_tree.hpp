@@ -92,7 +92,17 @@ struct Children<SimulationConfig> {
         Child<C, EstimatorConfig>{"estimator", "what turns the readings into the controller's q, qd (default: truth)",
                                   &C::estimator},
         Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator},
-        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist});
+        Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist},
+        Child<C, EnvelopeConfig>{"envelope", "travel limits, rope range and no-go zones (default: not in use)",
+                                 &C::envelope});
+  }
+};
+
+template <>
+struct Children<EnvelopeConfig> {
+  static auto list() {
+    return std::make_tuple(ChildList<EnvelopeConfig, EnvelopeZone>{
+        "zones", "no-go zones the payload stays above", &EnvelopeConfig::zones, static_cast<std::size_t>(kMaxZones)});
   }
 };
 

@@ -228,6 +228,7 @@ ConfigStatus SimulationConfig::validate() const {
   if (auto c = reference.limits.validate(); !c.ok()) return c;
   if (hoists())
     if (auto c = check_hoisting(*this); !c.ok()) return c;
+  if (auto c = envelope.validate(); !c.ok()) return c;
   for (auto c : {sensors.validate(), estimator.validate(), actuator.validate()})
     if (!c.ok()) return c;
   if (!estimated() && !sensors.ideal())
@@ -311,6 +312,7 @@ static ConfigStatus check_periods(const SimulationConfig& config, double T) {
 
 ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator) {
   if (auto c = check_periods(config, T); !c.ok()) return c;
+  if (auto c = check_envelope_run(config, T); !c.ok()) return c;
   return check_sensing(config, T, build_estimator);
 }
 
@@ -351,6 +353,7 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
   if (auto c = check_periods(config, T); !c.ok()) return c;
   if (auto c = check_run_budget(config, T); !c.ok()) return c;
   if (auto c = check_sensing(config, T, build_estimator); !c.ok()) return c;
+  if (auto c = check_envelope_run(config, T); !c.ok()) return c;
   if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
     return ConfigStatus::sentence("ActuatorConfig", "mode",
                                   std::string("is 'speed', but ") + controller.name() +
@@ -375,6 +378,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       reference_(config.reference.limits),
       disturbance_(config.disturbance, T_, config.substeps),
       hoisting_(config.hoists()),
+      envelope_(config, T_),
       state_(config.initial) {
   if (estimated_) {
     sensors_.emplace(config.sensors, T_);
@@ -401,6 +405,7 @@ void ClosedLoop::reset() noexcept {
   if (estimator_) estimator_->reset();
   if (drive_) drive_->reset(state_.qd.head<2>());
   if (hoisting_) reset_hoist();
+  envelope_.reset();
 }
 
 // The rope at rest at plant.l1, the reference there, the drive parked on its brake (if any).
@@ -434,6 +439,10 @@ void ClosedLoop::apply_due_moves(double t) noexcept {
   const std::size_t num_moves = config_.reference.moves.size();
   while (next_move_ < num_moves && config_.reference.moves[next_move_].at <= t + 1e-9 * T_) {
     const Move& mv = config_.reference.moves[next_move_++];
+    if (envelope_.active()) {
+      envelope_.apply(mv, t, summary_);
+      continue;
+    }
     if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
     apply_hoist_goal(mv, t);
     ++summary_.moves_applied;
@@ -501,7 +510,7 @@ void ClosedLoop::measure_rope(std::int64_t k) noexcept {
 
 // The force over the first RK4 step: the command itself, or the drive's response to it.
 const Vec2& ClosedLoop::control(double t) noexcept {
-  reference_sample_ = reference_.sample(t);
+  reference_sample_ = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
   controller_.update(given_, reference_sample_, t, out_);
   last_command_ = out_.force;
   applied_ = out_.force;
@@ -515,7 +524,7 @@ const Vec2& ClosedLoop::control(double t) noexcept {
 
 // The hoist loop's command into the hoist drive, and the drive's force over the first RK4 step.
 void ClosedLoop::control_hoist(double t) noexcept {
-  const HoistSample r = hoist_reference_->sample(t);
+  const HoistSample r = envelope_.active() ? envelope_.hoist() : hoist_reference_->sample(t);
   HoistDrive& drive = *hoist_drive_;
   const HoistCommand c =
       hoist_loop_->update(r, given_.rope_length, given_.rope_rate, drive.brake_state() == BrakeState::kOpen);

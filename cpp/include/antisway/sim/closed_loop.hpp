@@ -30,6 +30,7 @@
 #include "antisway/control/hoist_reference.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_integrator.hpp"
+#include "antisway/sim/envelope_run.hpp"
 #include "antisway/sim/simulation.hpp"
 
 namespace antisway {
@@ -96,6 +97,7 @@ class ANTISWAY_API ClosedLoop {
   std::optional<StateEstimator> estimator_;
   std::optional<Actuator> drive_;
   const bool hoisting_;
+  EnvelopeRun envelope_;  // the reference through the envelope planner, when in use
   std::optional<HoistReference> hoist_reference_;
   std::optional<HoistDrive> hoist_drive_;
   std::optional<HoistLoop> hoist_loop_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "antisway/control/controller.hpp"
+#include "antisway/control/envelope.hpp"
 #include "antisway/control/estimator.hpp"
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/online_reference.hpp"
@@ -97,6 +98,8 @@ struct ANTISWAY_API SimulationConfig {
   EstimatorConfig estimator;
   ActuatorConfig actuator;
   SimulationHoist hoist;
+  // Travel limits, rope range and no-go zones; the default is not in use (sim/envelope_run.hpp).
+  EnvelopeConfig envelope;
 
   // Everything that does not depend on the controller; check_simulation() adds the rest.
   ConfigStatus validate() const;
@@ -196,7 +199,8 @@ ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controll
 ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator = true);
 
 // What a scenario needs of its control period T: T > 0, duration >= T, at most kMaxSamples - 1
-// periods, and the sensing chain (check_sensing). config.validate() is assumed; check_simulation()
+// periods, the envelope's moves (check_envelope_run) and the sensing chain (check_sensing).
+// config.validate() is assumed; check_simulation()
 // adds the budgets of one run into one log.
 ANTISWAY_API ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator = true);
 
