@@ -1,6 +1,7 @@
 // The envelope's records, SimulationConfig.envelope and its zones (docs/operator.md): bound
 // before SimulationConfig, whose child they are.
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "antisway/control/envelope.hpp"
 #include "fields.hpp"

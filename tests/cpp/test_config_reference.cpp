@@ -136,6 +136,8 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<HoistLoopConfig>(reference, seen);
   expect_owner_matches<SimulationHoist>(reference, seen);
   expect_owner_matches<SwayFilterConfig>(reference, seen);
+  expect_owner_matches<EnvelopeZone>(reference, seen);
+  expect_owner_matches<EnvelopeConfig>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
@@ -168,10 +170,13 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<SimulationConfig>(members);
   expect_children_match<ReferenceConfig>(members);
   expect_children_match<SimulationHoist>(members);
+  expect_children_match<EnvelopeConfig>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
-  ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
+  ASSERT_EQ(members.at("SimulationConfig").size(), 9u);
   EXPECT_EQ(members.at("SimulationConfig")[3][1], "ReferenceConfig");
   EXPECT_EQ(members.at("SimulationConfig")[7][1], "SimulationHoist");
+  EXPECT_EQ(members.at("SimulationConfig")[8][1], "EnvelopeConfig");
+  EXPECT_EQ(members.at("EnvelopeConfig")[0][1], "sequence of EnvelopeZone");
   ASSERT_EQ(members.at("ReferenceConfig").size(), 2u);
   EXPECT_EQ(members.at("ReferenceConfig")[0][1], "sequence of Move");
 }

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "alloc_counter.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/envelope_run.hpp"
 #include "antisway/sim/simulation.hpp"
@@ -157,6 +159,30 @@ TEST(EnvelopeRun, BadStartsAndMovesNameTheirField) {
   cfg = crossing_run();
   cfg.reference.limits.max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
   EXPECT_NE(check_simulation(cfg, ctl, log.view()).message.find("max_jerk"), std::string::npos);
+}
+
+// With sensors that are not ideal the planner widens the margin by the payload's uncertainty
+// (bias, half the resolution and 3 sigma of the noise of each channel, the angles' times their
+// lengths), so the lift goes higher than with the exact state.
+TEST(EnvelopeRun, TheSensorsUncertaintyCountsTowardTheMargin) {
+  SimulationConfig exact = crossing_run();
+  exact.duration = 8.0;  // the lift is over by then
+  SimulationConfig sensed = exact;
+  sensed.sensors = sensor_preset("industrial");
+  sensed.estimator.kind = EstimatorKind::kDifference;
+  double lift[2] = {0.0, 0.0};
+  int i = 0;
+  for (const SimulationConfig* cfg : {&exact, &sensed}) {
+    SimulationLog log(cfg->num_samples(kPeriod));
+    TdeLqr ctl;
+    const SimulationSummary sum = simulate(*cfg, ctl, log.view());
+    ASSERT_EQ(sum.samples, cfg->num_samples(kPeriod)) << sum.reason;  // the plan is the config's, whatever the plant does
+    lift[i++] = *std::min_element(log.rope_length_ref.begin(), log.rope_length_ref.begin() + sum.samples);
+  }
+  std::printf("[ envelope ] lifted to %.4f m with the exact state, %.4f m with the industrial sensors\n", lift[0],
+              lift[1]);
+  EXPECT_NEAR(lift[0], 0.5, 1e-9);  // 0.8 - margin 0.1 - l2 0.2
+  EXPECT_LT(lift[1], lift[0] - 1e-3);
 }
 
 TEST(EnvelopeRun, TheLoopAllocatesNothing) {

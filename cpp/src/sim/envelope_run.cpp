@@ -15,8 +15,34 @@ HoistLimits planner_hoist_limits(const SimulationConfig& c) {
   return HoistLimits{c.reference.limits.max_hoist_velocity, c.reference.limits.max_hoist_acceleration};
 }
 
+// The largest error of one channel's reading: its bias, half its resolution and three standard
+// deviations of its noise (the estimator filters the noise; this bounds it from above).
+double channel_error(const SensorConfig& s, int i) {
+  return std::abs(s.bias[i]) + 0.5 * s.resolution[i] + 3.0 * s.noise_std[i];
+}
+
+// How far the payload the controller believes in may lie from the true one, horizontally: the
+// trolley's position error and each swing angle's error times its length (the longest rope of
+// the envelope). With ideal sensors 0.
+double payload_uncertainty(const SimulationConfig& c) {
+  if (c.sensors.ideal()) return 0.0;
+  const double l1 = c.envelope.rope_length[1], l2 = c.plant.l2;
+  const SensorConfig& s = c.sensors;
+  const double ex = channel_error(s, kX) + l1 * channel_error(s, kTh1) + l2 * channel_error(s, kTh3);
+  const double ey = channel_error(s, kY) + l1 * channel_error(s, kTh2) + l2 * channel_error(s, kTh4);
+  return std::hypot(ex, ey);
+}
+
+// The envelope the planner keeps: the margin grows by the payload's uncertainty, so that the
+// true payload keeps the margin where the estimate does.
+EnvelopeConfig planned_envelope(const SimulationConfig& c) {
+  EnvelopeConfig e = c.envelope;
+  e.margin += payload_uncertainty(c);
+  return e;
+}
+
 EnvelopePlanner make_planner(const SimulationConfig& c, double T) {
-  return EnvelopePlanner(c.envelope, c.plant.l2, c.reference.limits, planner_hoist_limits(c), T);
+  return EnvelopePlanner(planned_envelope(c), c.plant.l2, c.reference.limits, planner_hoist_limits(c), T);
 }
 
 std::string zone_name(int zone) { return "envelope.zones[" + std::to_string(zone) + "]"; }
@@ -27,8 +53,8 @@ std::string refusal(const EnvelopePlan& p, const EnvelopeConfig& e) {
     case EnvelopeResult::kOutsideTravel: return "its goal lies outside the travel limits envelope.x, envelope.y";
     case EnvelopeResult::kOutsideRope: return "its rope_length lies outside envelope.rope_length";
     case EnvelopeResult::kGoalInZone:
-      return "at its goal the payload would be within envelope.margin (" + format_value(e.margin) + " m) of " +
-             zone_name(p.zone);
+      return "at its goal the payload would be within the margin (" + format_value(e.margin) +
+             " m: envelope.margin and the sensors' uncertainty) of " + zone_name(p.zone);
     case EnvelopeResult::kCannotClear:
       return "its path crosses " + zone_name(p.zone) + " and clearing it needs a rope of " +
              format_value(p.rope_length) + " m, below envelope.rope_length's minimum " +
@@ -66,7 +92,7 @@ ConfigStatus check_move(EnvelopePlanner& p, const SimulationConfig& c, std::size
   if (!std::isnan(mv.duration[0]) || !std::isnan(mv.duration[1]))
     return refuse_move(k, "its duration must not be given (NaN): the planner derives it within reference.limits");
   const EnvelopePlan plan = p.move_to(mv.goal, mv.rope_length, t);
-  if (plan.result != EnvelopeResult::kOk) return refuse_move(k, refusal(plan, c.envelope));
+  if (plan.result != EnvelopeResult::kOk) return refuse_move(k, refusal(plan, p.envelope()));
   if (plan.rope_length < rope_now && !c.hoists())
     return refuse_move(k, "its path crosses " + zone_name(plan.zone) + " and must lift the payload to a rope of " +
                               format_value(plan.rope_length) + " m, but the run has no hoist (hoist.enabled)");
