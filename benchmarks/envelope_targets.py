@@ -79,7 +79,7 @@ def crossing_cases():
     workshop = CraneParams(M1=900.0, M2=4000.0, m1=60.0, m2=3000.0, l1=9.0, l2=0.6)
     sc = base.replace(plant=workshop, nominal=workshop)
     env3 = EnvelopeConfig(x=[-1.0, 9.0], y=[-3.0, 3.0], rope_length=[1.0, 12.0],
-                          zones=[zone([2.5, 3.5], wide, -2.0), zone([5.0, 6.0], wide, -4.0)])
+                          zones=[zone([2.5, 3.5], wide, -2.5), zone([5.0, 6.0], wide, -4.0)])
     yield ("workshop 3 t, two zones", industrial(sc, 9.0, [Move(at=0.0, goal=[8.0, 0.0])], env3, 100.0), (8.0, 0.0))
 
 
