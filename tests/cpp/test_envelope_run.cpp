@@ -185,6 +185,29 @@ TEST(EnvelopeRun, TheSensorsUncertaintyCountsTowardTheMargin) {
   EXPECT_LT(lift[1], lift[0] - 1e-3);
 }
 
+// The trolley may run past its reference by the payload's quasi-static offset (l1 + l2) a / g
+// while the controller damps the swing: the planner keeps that much inside the travel limits
+// (here (1.9 + 0.2) 0.5 / 9.8 = 0.107 m, 1.9 m the longest rope of the envelope).
+TEST(EnvelopeRun, TheTrolleysStopAllowanceIsKeptInsideTheTravelLimits) {
+  SimulationConfig cfg = crossing_run();
+  SimulationLog log(cfg.num_samples(kPeriod));
+  TdeLqr ctl;
+  cfg.reference.moves[0].goal = Vec2(3.95, 0.0);  // 5 cm inside x = 4, within the allowance
+  const ConfigStatus s = check_simulation(cfg, ctl, log.view());
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message.find("stop allowance (-0.89"), std::string::npos) << s.message;
+  cfg.reference.moves[0].goal = Vec2(3.89, 0.0);  // just inside 4 - 0.107
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  double x_max = -1e9;
+  for (std::int64_t k = 0; k < sum.samples; ++k) x_max = std::max(x_max, log.q[static_cast<std::size_t>(k * 6)]);
+  std::printf("[ envelope ] goal 3.89 m: the trolley's largest x %.4f m (limit 4)\n", x_max);
+  EXPECT_LE(x_max, cfg.envelope.x[1]);
+  cfg.envelope.x = Vec2(3.0, 3.2);  // narrower than twice the allowance
+  cfg.reference.start = Vec2(3.1, 0.0);
+  EXPECT_NE(check_simulation(cfg, ctl, log.view()).message.find("envelope.x must be wider"), std::string::npos);
+}
+
 TEST(EnvelopeRun, TheLoopAllocatesNothing) {
   SimulationConfig cfg = crossing_run();
   cfg.duration = 8.0;  // into the lift and the start of the travel

@@ -1,5 +1,6 @@
 #include "antisway/sim/envelope_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -33,12 +34,43 @@ double payload_uncertainty(const SimulationConfig& c) {
   return std::hypot(ex, ey);
 }
 
-// The envelope the planner keeps: the margin grows by the payload's uncertainty, so that the
-// true payload keeps the margin where the estimate does.
+// How far the trolley may run past its reference, per axis: a controller that damps the swing
+// moves the trolley under the payload, up to its quasi-static offset (l1 + l2) a / g at the
+// braking deceleration a (the longest rope the run can have), plus the position reading's error.
+// Zero for limits that are not finite (the planner refuses those).
+Vec2 trolley_allowance(const SimulationConfig& c) {
+  double l1 = c.plant.l1;
+  if (c.hoists()) l1 = std::max(l1, std::min(c.envelope.rope_length[1], c.hoist.params.max_rope_length));
+  Vec2 d = Vec2::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double a = c.reference.limits.max_acceleration[i];
+    if (!std::isfinite(a)) continue;
+    d[i] = (l1 + c.plant.l2) * a / c.plant.g + (c.sensors.ideal() ? 0.0 : channel_error(c.sensors, i));
+  }
+  return d;
+}
+
+// The envelope the planner keeps: the travel limits less the trolley's allowance, so that the
+// true trolley stays within them; the margin grown by the payload's uncertainty, so that the true
+// payload keeps the margin where the estimate does.
 EnvelopeConfig planned_envelope(const SimulationConfig& c) {
   EnvelopeConfig e = c.envelope;
+  const Vec2 d = trolley_allowance(c);
+  e.x += Vec2(d[0], -d[0]);
+  e.y += Vec2(d[1], -d[1]);
   e.margin += payload_uncertainty(c);
   return e;
+}
+
+ConfigStatus check_allowance(const SimulationConfig& c) {
+  const Vec2 d = trolley_allowance(c);
+  const Vec2* lim[2] = {&c.envelope.x, &c.envelope.y};
+  for (int i = 0; i < 2; ++i)
+    if (!((*lim[i])[1] - (*lim[i])[0] > 2.0 * d[i]))
+      return ConfigStatus::sentence("SimulationConfig", i == 0 ? "envelope.x" : "envelope.y",
+                                    "must be wider than twice the trolley's stop allowance (" + format_value(d[i]) +
+                                        " m: (l1 + l2) max_acceleration / g and the position reading's error)");
+  return {};
 }
 
 EnvelopePlanner make_planner(const SimulationConfig& c, double T) {
@@ -50,7 +82,10 @@ std::string zone_name(int zone) { return "envelope.zones[" + std::to_string(zone
 // Why the planner refused a move, in words that name the envelope's fields.
 std::string refusal(const EnvelopePlan& p, const EnvelopeConfig& e) {
   switch (p.result) {
-    case EnvelopeResult::kOutsideTravel: return "its goal lies outside the travel limits envelope.x, envelope.y";
+    case EnvelopeResult::kOutsideTravel:
+      return "its goal lies outside the travel limits envelope.x, envelope.y less the trolley's stop allowance (" +
+             format_value(e.x[0]) + " .. " + format_value(e.x[1]) + ", " + format_value(e.y[0]) + " .. " +
+             format_value(e.y[1]) + " m)";
     case EnvelopeResult::kOutsideRope: return "its rope_length lies outside envelope.rope_length";
     case EnvelopeResult::kGoalInZone:
       return "at its goal the payload would be within the margin (" + format_value(e.margin) +
@@ -82,7 +117,8 @@ ConfigStatus check_start(EnvelopePlanner& p, const SimulationConfig& c) {
                                     "puts the payload (rope at plant.l1) within envelope.margin of a zone");
     default:
       return ConfigStatus::sentence("SimulationConfig", "reference.start",
-                                    "must lie within the travel limits envelope.x, envelope.y");
+                                    "must lie within the travel limits envelope.x, envelope.y less the trolley's "
+                                    "stop allowance");
   }
 }
 
@@ -108,6 +144,8 @@ bool envelope_in_use(const EnvelopeConfig& e) noexcept {
 
 ConfigStatus check_envelope_run(const SimulationConfig& config, double T) {
   if (!envelope_in_use(config.envelope)) return {};
+  if (auto s = config.envelope.validate(); !s.ok()) return s;
+  if (auto s = check_allowance(config); !s.ok()) return s;
   std::optional<EnvelopePlanner> planner;
   try {
     planner.emplace(make_planner(config, T));
