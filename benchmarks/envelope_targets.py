@@ -13,6 +13,7 @@
   violations.
 
     PYTHONPATH=python python benchmarks/envelope_targets.py [--moves 100] [--seed 29] [--json FILE] [--figure PNG]
+        [--crossings-only]
 """
 
 from __future__ import annotations
@@ -70,17 +71,17 @@ def crossing_cases():
     wide = [-100.0, 100.0]
     env = EnvelopeConfig(x=[-2.0, 14.0], y=[-3.0, 9.0], rope_length=[1.0, 12.0],
                          zones=[zone([4.0, 6.0], wide, -3.0)])
-    yield ("overhead_10t issue crossing", industrial(base, 6.0, [Move(at=0.0, goal=[10.0, 0.0])], env, 90.0),
+    yield ("overhead_10t issue crossing", industrial(base, 6.0, [Move(at=0.0, goal=[10.0, 0.0])], env, 160.0),
            (10.0, 0.0))
     env2 = EnvelopeConfig(x=[-2.0, 14.0], y=[-3.0, 9.0], rope_length=[1.0, 12.0],
                           zones=[zone([5.0, 7.0], [1.0, 5.0], -4.5)])
     yield ("overhead_10t diagonal over an off-axis zone", industrial(base, 8.0, [Move(at=0.0, goal=[12.0, 6.0])], env2,
-                                                                     100.0), (12.0, 6.0))
+                                                                     160.0), (12.0, 6.0))
     workshop = CraneParams(M1=900.0, M2=4000.0, m1=60.0, m2=3000.0, l1=9.0, l2=0.6)
     sc = base.replace(plant=workshop, nominal=workshop)
     env3 = EnvelopeConfig(x=[-1.0, 9.0], y=[-3.0, 3.0], rope_length=[1.0, 12.0],
                           zones=[zone([2.5, 3.5], wide, -2.5), zone([5.0, 6.0], wide, -4.0)])
-    yield ("workshop 3 t, two zones", industrial(sc, 9.0, [Move(at=0.0, goal=[8.0, 0.0])], env3, 100.0), (8.0, 0.0))
+    yield ("workshop 3 t, two zones", industrial(sc, 9.0, [Move(at=0.0, goal=[8.0, 0.0])], env3, 200.0), (8.0, 0.0))
 
 
 def random_moves(sc, n, rng):
@@ -113,6 +114,15 @@ def random_case(n_moves, seed):
     return random_moves(sc, n_moves, np.random.default_rng(seed))
 
 
+def random_rows(n_moves, seed):
+    t0 = time.perf_counter()
+    sc, redrawn = random_case(n_moves, seed)
+    print(f"random moves: {len(sc.moves)} accepted, {redrawn} redrawn, {sc.duration:.0f} s "
+          f"(built in {time.perf_counter() - t0:.1f} s)")
+    return [row(f"{len(sc.moves)} random moves, two zones, seed {seed}", c, antisway.simulate(sc, c), sc.moves[-1].goal)
+            for c in CONTROLLERS]
+
+
 def fmt(v):
     if isinstance(v, str):
         return v
@@ -127,6 +137,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=29)
     ap.add_argument("--json")
     ap.add_argument("--figure")
+    ap.add_argument("--crossings-only", action="store_true")
     args = ap.parse_args(argv)
     rows, issue_runs = [], {}
     for name, sc, goal in crossing_cases():
@@ -135,13 +146,8 @@ def main(argv=None) -> int:
             rows.append(row(name, c, r, goal))
             if name.endswith("issue crossing"):
                 issue_runs[c] = r
-    t0 = time.perf_counter()
-    sc, redrawn = random_case(args.moves, args.seed)
-    print(f"random moves: {len(sc.moves)} accepted, {redrawn} redrawn, {sc.duration:.0f} s "
-          f"(built in {time.perf_counter() - t0:.1f} s)")
-    for c in CONTROLLERS:
-        r = antisway.simulate(sc, c)
-        rows.append(row(f"{len(sc.moves)} random moves, two zones, seed {args.seed}", c, r, sc.moves[-1].goal))
+    if not args.crossings_only:
+        rows += random_rows(args.moves, args.seed)
     keys = list(rows[0])
     print(" | ".join(keys))
     for r in rows:

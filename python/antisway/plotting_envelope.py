@@ -87,9 +87,13 @@ def plot_envelope_path(results: Mapping[str, Any], envelope: Optional[Any] = Non
         top.plot(p[:, 0], p[:, 1], **st)
         st["label"] = None
         side.plot(p[:, 0], p[:, 2], **st)
+    x, y = env.x, env.y
+    if max(abs(v) for v in (*x, *y)) < 1e3:  # a zone may reach far beyond the travel limits
+        top.set_xlim(x[0] - 1.0, x[1] + 1.0)
+        top.set_ylim(y[0] - 1.0, y[1] + 1.0)
     top.set(xlabel="x [m]", ylabel="y [m]", title="from above")
     side.set(xlabel="x [m]", ylabel="z [m] (rail at 0)", title="from the side")
-    top.set_aspect("equal", adjustable="datalim")
+    top.set_aspect("equal", adjustable="box")
     for a in (top, side):
         a.grid(True, alpha=0.3)
         a.legend(loc="best", fontsize="small")
