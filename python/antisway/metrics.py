@@ -39,6 +39,7 @@ import numpy as np
 
 from antisway._stop_metrics import StopMetrics, stop_metrics  # noqa: F401 (the stop's measures, re-exported)
 from antisway.stability import StabilityCondition, stability_condition
+from antisway._envelope_metrics import EnvelopeMetrics, envelope_metrics  # noqa: F401 (docs/operator.md)
 
 __all__ = [
     "INDICES",

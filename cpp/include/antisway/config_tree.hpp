@@ -93,7 +93,9 @@ struct Children<SimulationConfig> {
                                   &C::estimator},
         Child<C, ActuatorConfig>{"actuator", "what the drives make of the command (default: ideal)", &C::actuator},
         Child<C, SimulationHoist>{"hoist", "the hoist: its parameters, drive and position loop", &C::hoist},
-        Child<C, OperatorConfig>{"operator", "the operator's commands and the fault reaction", &C::operator_input});
+        Child<C, OperatorConfig>{"operator", "the operator's commands and the fault reaction", &C::operator_input},
+        Child<C, EnvelopeConfig>{"envelope", "travel limits, rope range and no-go zones (default: not in use)",
+                                 &C::envelope});
   }
 };
 
@@ -103,6 +105,14 @@ struct Children<OperatorConfig> {
     return std::make_tuple(ChildList<OperatorConfig, OperatorCommand>{
         "commands", "joystick speeds, micro-speed, inching, the mode and the stops, in order of their time",
         &OperatorConfig::commands, static_cast<std::size_t>(kMaxOperatorCommands)});
+  }
+};
+
+template <>
+struct Children<EnvelopeConfig> {
+  static auto list() {
+    return std::make_tuple(ChildList<EnvelopeConfig, EnvelopeZone>{
+        "zones", "no-go zones the payload stays above", &EnvelopeConfig::zones, static_cast<std::size_t>(kMaxZones)});
   }
 };
 

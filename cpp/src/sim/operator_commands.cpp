@@ -133,6 +133,10 @@ ConfigStatus check_command(const SimulationConfig& sc, std::size_t k) {
     return ConfigStatus::sentence("SimulationConfig", at + ".inching",
                                   "is a move whose duration is derived, so reference.limits.max_velocity or "
                                   "max_acceleration must be finite");
+  if (!std::isnan(c.hoist_velocity) && envelope_in_use(sc.envelope))
+    return ConfigStatus::sentence("SimulationConfig", at + ".hoist_velocity",
+                                  "is a hoist jog, but the envelope is in use and its planner plans the rope (jog the "
+                                  "trolley only, or give the rope length in a move)");
   if (!std::isnan(c.hoist_velocity) && !(std::isfinite(sc.reference.limits.max_hoist_acceleration)))
     return ConfigStatus::sentence("SimulationConfig", at + ".hoist_velocity",
                                   "is a hoist jog, so reference.limits.max_hoist_acceleration must be finite");
@@ -182,23 +186,36 @@ void ClosedLoop::apply_due_moves(double t) noexcept {
   }
 }
 
+// A move through the envelope's planner; one it refuses in the run (a path it cannot clear from
+// where a jog left the trolley) is counted as ignored.
+void ClosedLoop::plan_in_envelope(const Move& mv, double t) noexcept {
+  const std::int64_t before = summary_.moves_applied;
+  envelope_.apply(mv, t, summary_);
+  if (summary_.moves_applied == before) ++summary_.commands_ignored;
+}
+
 // A move switches to automatic mode and plans from the current motion; refused while halted.
 void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
   if (halted_) {
     ++summary_.commands_ignored;
     return;
   }
+  last_move_ = &mv;
+  operator_speed_ = Vec2::Constant(kNaN);
+  if (envelope_.active()) {
+    plan_in_envelope(mv, t);
+    return;
+  }
   if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
   apply_hoist_goal(mv, t);
   ++summary_.moves_applied;
-  last_move_ = &mv;
-  operator_speed_ = Vec2::Constant(kNaN);
 }
 
 // The first stop of the run is the one the summary reports.
 void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
-  controlled_stop(reference_, t);
-  if (hoisting_) hoist_reference_->set_velocity(0.0, t);
+  if (envelope_.active()) envelope_.stop(t);
+  else controlled_stop(reference_, t);
+  if (hoisting_ && !envelope_.active()) hoist_reference_->set_velocity(0.0, t);
   if (summary_.stop_kind == StopKind::kNone) {
     summary_.stop_kind = kind;
     summary_.stop_at = t;
@@ -218,12 +235,11 @@ void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noex
   } else if (c.stop) {
     begin_stop(StopKind::kOperator, t);
   } else if (given(c.inching)) {
-    const Vec2 from = reference_.sample(t).pos;
-    if (reference_.set_goal(from + c.inching, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+    inch(c.inching, t);
   } else if (given(c.velocity)) {
-    if (reference_.set_velocity(micro_speed_ * c.velocity, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+    jog(micro_speed_ * c.velocity, t);
   } else if (c.mode == OperatorMode::kManual) {
-    reference_.set_velocity(Vec2::Zero(), t);  // the joystick at rest
+    jog(Vec2::Zero(), t);  // the joystick at rest
   } else if (c.mode == OperatorMode::kAutomatic && last_move_) {
     resume_automatic(t);
     return;
@@ -235,9 +251,35 @@ void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noex
                                       : speed ? Vec2(Vec2::Zero()) : Vec2(Vec2::Constant(kNaN));
 }
 
+// A joystick speed: through the envelope's guard when it is in use (it stops the reference
+// short of a limit or a zone; a refused jog is counted as ignored).
+void ClosedLoop::jog(const Vec2& velocity, double t) noexcept {
+  if (envelope_.active()) {
+    if (envelope_.jog(velocity, t) != EnvelopeResult::kOk) ++summary_.commands_ignored;
+  } else if (reference_.set_velocity(velocity, t) == ReferenceResult::kLimited) {
+    ++summary_.moves_limited;
+  }
+}
+
+// Inching: a short move by `step` from where the reference is now.
+void ClosedLoop::inch(const Vec2& step, double t) noexcept {
+  if (envelope_.active()) {
+    Move mv;
+    mv.goal = envelope_.last().trolley.pos + step;
+    plan_in_envelope(mv, t);
+    return;
+  }
+  if (reference_.set_goal(reference_.sample(t).pos + step, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+}
+
 // Back to automatic: the last move's goal (and rope length), planned from the current motion
 // with the duration derived within the limits.
 void ClosedLoop::resume_automatic(double t) noexcept {
+  if (envelope_.active()) {
+    plan_in_envelope(*last_move_, t);
+    operator_speed_ = Vec2::Constant(kNaN);
+    return;
+  }
   if (reference_.set_goal(last_move_->goal, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
   apply_hoist_goal(*last_move_, t);
   operator_speed_ = Vec2::Constant(kNaN);

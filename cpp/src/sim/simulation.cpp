@@ -242,6 +242,7 @@ ConfigStatus SimulationConfig::validate() const {
   if (auto c = reference.limits.validate(); !c.ok()) return c;
   if (hoists())
     if (auto c = check_hoisting(*this); !c.ok()) return c;
+  if (auto c = envelope.validate(); !c.ok()) return c;
   for (auto c : {sensors.validate(), estimator.validate(), actuator.validate()})
     if (!c.ok()) return c;
   if (!estimated() && !sensors.ideal())
@@ -325,6 +326,7 @@ static ConfigStatus check_periods(const SimulationConfig& config, double T) {
 
 ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator) {
   if (auto c = check_periods(config, T); !c.ok()) return c;
+  if (auto c = check_envelope_run(config, T); !c.ok()) return c;
   return check_sensing(config, T, build_estimator);
 }
 
@@ -365,6 +367,7 @@ ConfigStatus check_simulation(const SimulationConfig& config, const Controller& 
   if (auto c = check_periods(config, T); !c.ok()) return c;
   if (auto c = check_run_budget(config, T); !c.ok()) return c;
   if (auto c = check_sensing(config, T, build_estimator); !c.ok()) return c;
+  if (auto c = check_envelope_run(config, T); !c.ok()) return c;
   if (config.actuator.mode == DriveMode::kSpeed && !controller.commands_speed())
     return ConfigStatus::sentence("ActuatorConfig", "mode",
                                   std::string("is 'speed', but ") + controller.name() +
@@ -389,6 +392,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       reference_(config.reference.limits),
       disturbance_(config.disturbance, T_, config.substeps),
       hoisting_(config.hoists()),
+      envelope_(config, T_),
       state_(config.initial),
       stops_on_fault_(stops_on_fault(config)) {
   if (estimated_) {
@@ -420,6 +424,7 @@ void ClosedLoop::reset() noexcept {
   if (estimator_) estimator_->reset();
   if (drive_) drive_->reset(state_.qd.head<2>());
   if (hoisting_) reset_hoist();
+  envelope_.reset();
 }
 
 // The rope at rest at plant.l1, the reference there, the drive parked on its brake (if any).
@@ -512,7 +517,7 @@ void ClosedLoop::measure_rope(std::int64_t k) noexcept {
 
 // The force over the first RK4 step: the command itself, or the drive's response to it.
 const Vec2& ClosedLoop::control(double t) noexcept {
-  reference_sample_ = reference_.sample(t);
+  reference_sample_ = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
   reference_sample_.operator_speed = operator_speed_;
   rearm_if_valid();
   controller_.update(given_, reference_sample_, t, out_);
@@ -531,7 +536,7 @@ const Vec2& ClosedLoop::control(double t) noexcept {
 
 // The hoist loop's command into the hoist drive, and the drive's force over the first RK4 step.
 void ClosedLoop::control_hoist(double t) noexcept {
-  const HoistSample r = hoist_reference_->sample(t);
+  const HoistSample r = envelope_.active() ? envelope_.hoist() : hoist_reference_->sample(t);
   HoistDrive& drive = *hoist_drive_;
   const HoistCommand c =
       hoist_loop_->update(r, given_.rope_length, given_.rope_rate, drive.brake_state() == BrakeState::kOpen);

@@ -30,6 +30,7 @@
 #include "antisway/control/hoist_reference.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_integrator.hpp"
+#include "antisway/sim/envelope_run.hpp"
 #include "antisway/sim/simulation.hpp"
 
 namespace antisway {
@@ -85,6 +86,9 @@ class ANTISWAY_API ClosedLoop {
   void apply_move(const Move& mv, double t) noexcept;
   void apply_operator_command(const OperatorCommand& c, double t) noexcept;
   void resume_automatic(double t) noexcept;
+  void jog(const Vec2& velocity, double t) noexcept;
+  void inch(const Vec2& step, double t) noexcept;
+  void plan_in_envelope(const Move& mv, double t) noexcept;
   void begin_stop(StopKind kind, double t) noexcept;
   void react_to_fault(double t) noexcept;
   void rearm_if_valid() noexcept;
@@ -104,6 +108,7 @@ class ANTISWAY_API ClosedLoop {
   std::optional<StateEstimator> estimator_;
   std::optional<Actuator> drive_;
   const bool hoisting_;
+  EnvelopeRun envelope_;  // the reference through the envelope planner, when in use
   std::optional<HoistReference> hoist_reference_;
   std::optional<HoistDrive> hoist_drive_;
   std::optional<HoistLoop> hoist_loop_;

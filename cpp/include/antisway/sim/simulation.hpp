@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "antisway/control/controller.hpp"
+#include "antisway/control/envelope.hpp"
 #include "antisway/control/estimator.hpp"
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/online_reference.hpp"
@@ -100,6 +101,8 @@ struct ANTISWAY_API SimulationConfig {
   SimulationHoist hoist;
   // The operator's commands and the fault reaction (the TOML table [operator]).
   OperatorConfig operator_input;
+  // Travel limits, rope range and no-go zones; the default is not in use (sim/envelope_run.hpp).
+  EnvelopeConfig envelope;
 
   // Everything that does not depend on the controller; check_simulation() adds the rest.
   ConfigStatus validate() const;
@@ -177,8 +180,9 @@ struct ANTISWAY_API SimulationSummary {
   std::int64_t hoist_moves_refused = 0;
   std::int64_t hoist_limited = 0;
   std::int64_t brake_slips = 0;
-  // The operator: commands applied, moves and commands ignored after an emergency stop or a
-  // fault reaction's stop, and the times a latched controller was re-armed during that stop.
+  // The operator: commands applied, moves and commands ignored (after an emergency stop or a
+  // fault reaction's stop, or refused by the envelope's planner in the run), and the times a
+  // latched controller was re-armed during that stop.
   std::int64_t operator_commands_applied = 0;
   std::int64_t commands_ignored = 0;
   std::int64_t controller_rearms = 0;
@@ -207,7 +211,8 @@ ANTISWAY_API SimulationSummary simulate(const SimulationConfig& config, Controll
 ANTISWAY_API ConfigStatus check_sensing(const SimulationConfig& config, double T, bool build_estimator = true);
 
 // What a scenario needs of its control period T: T > 0, duration >= T, at most kMaxSamples - 1
-// periods, and the sensing chain (check_sensing). config.validate() is assumed; check_simulation()
+// periods, the envelope's moves (check_envelope_run) and the sensing chain (check_sensing).
+// config.validate() is assumed; check_simulation()
 // adds the budgets of one run into one log.
 ANTISWAY_API ConfigStatus check_timing(const SimulationConfig& config, double T, bool build_estimator = true);
 
