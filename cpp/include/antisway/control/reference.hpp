@@ -3,6 +3,7 @@
 #pragma once
 
 #include "antisway/export.h"
+#include <limits>
 
 #include "antisway/core/config.hpp"
 #include "antisway/core/types.hpp"
@@ -14,6 +15,9 @@ struct ANTISWAY_API ReferenceSample {
   Vec2 pos = Vec2::Zero();
   Vec2 vel = Vec2::Zero();
   Vec2 acc = Vec2::Zero();
+  // The operator's speed command per trolley axis in manual mode, before any ramp [m/s]; NaN in
+  // automatic mode. A sway filter shapes it; the other laws track pos, vel and acc.
+  Vec2 operator_speed = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
 
   bool all_finite() const noexcept { return pos.allFinite() && vel.allFinite() && acc.allFinite(); }
 };
