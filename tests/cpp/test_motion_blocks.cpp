@@ -1,10 +1,13 @@
-// PLCopen motion blocks on the reference generator (control/motion_blocks.hpp) and their C ABI.
+// PLCopen motion blocks on the reference generator (control/motion_blocks.hpp) and their C ABI,
+// and the rest of the C ABI's operator section: the sway filter (CApiSwayFilter).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "antisway/antisway.h"
 #include "antisway/control/motion_blocks.hpp"
+#include "antisway/control/sway_filter.hpp"
+#include "antisway/model/crane_presets.hpp"
 
 namespace antisway {
 namespace {
@@ -183,6 +186,81 @@ TEST(CApiMotion, ACycleOfBlocks) {
   as_mc_destroy(move);
   as_mc_destroy(stop);
   as_motion_axis_destroy(axis);
+}
+
+// The C ABI's sway filter gives what the C++ filter gives for the same crane and inputs; a bad
+// configuration is refused naming the field, the crane is read from its configuration handle.
+TEST(CApiSwayFilter, MatchesTheCppFilterOnTheSameCrane) {
+  const CraneParams crane = crane_preset("overhead_10t").params;
+  as_config* c = as_config_create(AS_CONFIG_CRANE);
+  ASSERT_NE(c, nullptr);
+  char msg[256] = "";
+  for (const auto& field : fields<CraneParams>().fields)
+    for (int i = 0; i < field.size; ++i)
+      ASSERT_EQ(as_config_set(c, field.name, i, field.get(crane, i), msg, sizeof msg), AS_OK) << msg;
+  as_sway_filter_config cfg;
+  as_sway_filter_config_defaults(&cfg);
+  EXPECT_EQ(cfg.period, SwayFilterConfig{}.period);
+  cfg.mode = 1;
+  cfg.max_acceleration[1] = 0.2;
+  as_sway_filter* f = nullptr;
+  ASSERT_EQ(as_sway_filter_create(&cfg, c, &f, msg, sizeof msg), AS_OK) << msg;
+  SwayFilterConfig cpp;
+  cpp.mode = SwayFilterMode::kClosedLoop;
+  cpp.max_acceleration[1] = 0.2;
+  SwayFilter reference(cpp, crane);
+  as_sway_filter_input in{{1.0, -0.5}, 6.0, {0.01, 0.0, 0.012, -0.002}};
+  SwayFilterInput cin;
+  cin.speed = Vec2(1.0, -0.5);
+  cin.rope_length = 6.0;
+  cin.angles = Vec4(0.01, 0.0, 0.012, -0.002);
+  as_sway_filter_output out;
+  SwayFilterOutput expected;
+  for (int k = 0; k < 3000; ++k) {
+    ASSERT_EQ(as_sway_filter_update(f, &in, k * kT, &out), AS_OK);
+    reference.update(cin, k * kT, expected);
+    ASSERT_EQ(out.speed[0], expected.speed[0]);
+    ASSERT_EQ(out.speed[1], expected.speed[1]);
+  }
+  EXPECT_EQ(out.status, 0);
+  EXPECT_EQ(out.rope_length, 6.0);
+  EXPECT_EQ(out.omega[0], expected.omega[0]);
+  double delay = 0.0;
+  ASSERT_EQ(as_sway_filter_delay(f, 6.0, &delay), AS_OK);
+  EXPECT_EQ(delay, reference.delay(6.0));
+  EXPECT_EQ(as_sway_filter_reset(f, 10.0), AS_OK);
+  in.angles[0] = NAN;
+  ASSERT_EQ(as_sway_filter_update(f, &in, 10.0, &out), AS_OK);
+  EXPECT_STREQ(as_sway_filter_status_string(out.status), "no_angles");
+  EXPECT_STREQ(as_sway_filter_status_string(9), "unknown");
+  EXPECT_EQ(as_sway_filter_update(nullptr, &in, 0.0, &out), AS_NULL_ARGUMENT);
+  as_sway_filter_destroy(f);
+  as_config_destroy(c);
+}
+
+TEST(CApiSwayFilter, BadConfigurationIsRefusedNamingTheField) {
+  as_sway_filter_config cfg;
+  as_sway_filter_config_defaults(&cfg);
+  cfg.feedback_damping = 0.9;
+  char msg[256] = "";
+  as_sway_filter* f = nullptr;
+  EXPECT_EQ(as_sway_filter_create(&cfg, nullptr, &f, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("SwayFilterConfig.feedback_damping"), std::string::npos) << msg;
+  EXPECT_EQ(f, nullptr);
+  as_sway_filter_config_defaults(&cfg);
+  cfg.shaper = 7;
+  EXPECT_EQ(as_sway_filter_create(&cfg, nullptr, &f, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("shaper"), std::string::npos) << msg;
+  as_sway_filter_config_defaults(&cfg);
+  cfg.max_rope_length = 0.8;  // the paper's crane hangs on l1 = 1 m
+  EXPECT_EQ(as_sway_filter_create(&cfg, nullptr, &f, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("max_rope_length"), std::string::npos) << msg;
+  as_config* wrong = as_config_create(AS_CONFIG_FAULT_POLICY);
+  as_sway_filter_config_defaults(&cfg);
+  EXPECT_EQ(as_sway_filter_create(&cfg, wrong, &f, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("AS_CONFIG_CRANE"), std::string::npos) << msg;
+  as_config_destroy(wrong);
+  EXPECT_EQ(as_sway_filter_create(nullptr, nullptr, &f, msg, sizeof msg), AS_NULL_ARGUMENT);
 }
 
 }  // namespace

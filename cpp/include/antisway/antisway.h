@@ -281,6 +281,62 @@ ANTISWAY_C_API as_status as_mc_stop(as_mc_block* block, as_motion_axis* axis, in
 /* Static text of an as_mc_error ("unknown" if out of range). */
 ANTISWAY_C_API const char* as_mc_error_string(int32_t error_id);
 
+/* ---- The sway filter (ABI minor version 3; docs/operator.md) ----
+ * The operator's speed command in, a sway-free speed reference for the drives out: the speed
+ * ramped within the limits, shaped for both swing modes at the current rope length, and closed
+ * loop the measured swing fed back. Call as_sway_filter_update once per period, t increasing.
+ * Only the create call allocates. */
+typedef struct as_sway_filter as_sway_filter;
+
+/* SwayFilterConfig; fill it with as_sway_filter_config_defaults, then change what differs. The
+ * ranges are the library's (as_sway_filter_create says which field is out of its range). */
+typedef struct as_sway_filter_config {
+  double period;            /* [s] */
+  int32_t mode;             /* 0 open loop (shaping alone), 1 closed loop (the measured swing fed back) */
+  int32_t shaper;           /* 0 zv, 1 zvd, 2 ei, 3 none */
+  double ei_tolerance;      /* the EI shaper's residual at the nominal frequency */
+  double min_rope_length;   /* the hook rope range served [m]; it must hold the crane's l1 */
+  double max_rope_length;
+  double feedback_damping;  /* the damping ratio closed loop adds to the slow mode, [0, 0.45] */
+  double max_velocity[2];   /* per axis [m/s] */
+  double max_acceleration[2]; /* [m/s^2] */
+  double max_jerk[2];       /* [m/s^3] */
+} as_sway_filter_config;
+
+typedef struct as_sway_filter_input {
+  double speed[2];     /* the operator's speed command [m/s] */
+  double rope_length;  /* the current hook rope length l1 [m]; NaN: the crane's l1 */
+  double angles[4];    /* the measured th1 .. th4 [rad]; NaN where there is no sway sensor */
+} as_sway_filter_input;
+
+typedef struct as_sway_filter_output {
+  double speed[2];       /* the speed reference for the drives [m/s] */
+  double ramped[2];      /* the operator speed after the ramp [m/s] */
+  double shaped[2];      /* the ramped speed after the shaper [m/s] */
+  double correction[2];  /* the swing feedback [m/s] (zero open loop) */
+  double rope_length;    /* the length the filter was timed for [m] */
+  double omega[2];       /* the two swing frequencies at that length, slow first [rad/s] */
+  int32_t status;        /* 0 ok, 1 speed limited, 2 no angles (closed loop ran open loop), 3 rope
+                            out of range (timed for the nearest end), 4 non-finite speed (last kept) */
+} as_sway_filter_output;
+
+/* The library's defaults (SwayFilterConfig{}). Does nothing for NULL. */
+ANTISWAY_C_API void as_sway_filter_config_defaults(as_sway_filter_config* config);
+/* `crane` (AS_CONFIG_CRANE; NULL: the paper's crane) gives the swing modes. AS_CONFIG_ERROR with
+ * the field in `message` for a value out of range or a rope range that does not hold l1. */
+ANTISWAY_C_API as_status as_sway_filter_create(const as_sway_filter_config* config, const as_config* crane,
+                                               as_sway_filter** filter, char* message, size_t message_size);
+ANTISWAY_C_API void as_sway_filter_destroy(as_sway_filter* filter);
+/* One period at time t; AS_OK whenever the filter ran, its own status in out->status. */
+ANTISWAY_C_API as_status as_sway_filter_update(as_sway_filter* filter, const as_sway_filter_input* in, double t,
+                                               as_sway_filter_output* out);
+/* At rest: the ramp at rest from t, the shaper's buffer at zero speed. */
+ANTISWAY_C_API as_status as_sway_filter_reset(as_sway_filter* filter, double t);
+/* The shaper's duration at rope length l1 [s]: how long after its ramp the reference still moves. */
+ANTISWAY_C_API as_status as_sway_filter_delay(const as_sway_filter* filter, double l1, double* delay);
+/* Static text of an as_sway_filter_output status ("unknown" if out of range). */
+ANTISWAY_C_API const char* as_sway_filter_status_string(int32_t status);
+
 #ifdef __cplusplus
 }
 #endif

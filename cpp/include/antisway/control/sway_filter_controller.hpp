@@ -1,0 +1,96 @@
+// The sway filter as a controller ("sway_filter"): the speed-reference path of an industrial
+// anti-sway product, run by the simulator and the RT host like every other law.
+//
+//   speed in  = ReferenceSample::operator_speed per axis (manual mode), or the reference's
+//               velocity where that is NaN (automatic mode: the planned move's speed)
+//   speed out = SwayFilter(speed in, measured rope length, measured angles)  -> ControlOutput::speed
+//   force out = m_a (v_out - v) / speed_loop_time + nominal friction at v_out  -> ControlOutput::force
+//
+// On a speed-commanded drive (ActuatorConfig::mode speed) the drive closes the speed loop on
+// ControlOutput::speed; on a force drive the controller closes it itself, as a VFD's speed loop
+// would (a proportional loop of time constant speed_loop_time on the moving mass m_a, plus the
+// nominal friction of eq. 1 so that a constant speed needs no error). The filter runs closed loop
+// when SwayFilterConfig::mode says so and the measured angles are finite, open loop otherwise.
+//
+// The real-time contract of Controller: update() is noexcept, allocates nothing and applies the
+// fault policy and the actuator limit through a SampleGuard; a rejected sample holds the last
+// speed reference (the filter is not advanced), a latched fault commands zero speed.
+#pragma once
+
+#include "antisway/export.h"
+
+#include <tuple>
+
+#include "antisway/control/controller.hpp"
+#include "antisway/control/sample_guard.hpp"
+#include "antisway/control/sway_filter.hpp"
+#include "antisway/core/fields.hpp"
+#include "antisway/model/params.hpp"
+
+namespace antisway {
+
+struct ANTISWAY_API SwayFilterControllerConfig {
+  // The filter; its period is the controller's.
+  SwayFilterConfig filter;
+  // Time constant of the speed loop closed on a force drive [s]: 20 ms, the speed loop of the
+  // industrial speed drive (crane_actuator_preset("industrial_speed", crane)).
+  double speed_loop_time = 0.02;
+  ActuatorLimit limit;
+  FaultPolicy faults;
+  CraneParams nominal;  // the swing modes (m1, m2, l2, g, d_1 .. d_4; l1 when none is measured) and m_a, friction
+
+  ConfigStatus validate() const;
+  void throw_if_invalid() const;
+};
+// speed_loop_time; filter, limit, faults and nominal have tables of their own.
+template <>
+ANTISWAY_API const FieldTable<SwayFilterControllerConfig>& fields<SwayFilterControllerConfig>();
+
+template <>
+struct Children<SwayFilterControllerConfig> {
+  static auto list() {
+    using C = SwayFilterControllerConfig;
+    return std::make_tuple(
+        Child<C, SwayFilterConfig>{"filter", "the sway filter: its period, mode, shaper, rope range and speed limits",
+                                   &C::filter},
+        Child<C, ActuatorLimit>{"limit", "actuator limit per axis", &C::limit},
+        Child<C, FaultPolicy>{"faults", "plausibility bounds and the hold-then-latch policy", &C::faults},
+        Child<C, CraneParams>{"nominal",
+                              "the filter's crane: m1, m2, l2, g, d_1 .. d_4 set the swing modes, the masses and "
+                              "friction the force-drive speed loop",
+                              &C::nominal});
+  }
+};
+
+class ANTISWAY_API SwayFilterController final : public Controller {
+ public:
+  // Validates the configuration and builds the filter (throws ConfigError).
+  explicit SwayFilterController(const SwayFilterControllerConfig& config = SwayFilterControllerConfig{});
+
+  ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
+                       ControlOutput& out) noexcept override;
+  void reset() noexcept override;
+  double period() const noexcept override { return config_.filter.period; }
+  const char* name() const noexcept override { return "sway_filter"; }
+  bool commands_speed() const noexcept override { return true; }
+
+  const SwayFilterControllerConfig& config() const noexcept { return config_; }
+  const SwayFilter& filter() const noexcept { return filter_; }
+  // The filter's output of the last accepted sample (its status says whether it ran closed loop).
+  const SwayFilterOutput& filter_output() const noexcept { return filtered_; }
+  // No sample seen since construction or reset().
+  bool pristine() const noexcept { return guard_.untouched(); }
+
+ private:
+  SwayFilterInput filter_input(const Measurement& m, const ReferenceSample& reference) const noexcept;
+  Vec2 speed_loop_force(const Measurement& m, const Vec2& speed) const noexcept;
+
+  SwayFilterControllerConfig config_;
+  SwayFilter filter_;
+  SampleGuard guard_;
+  SwayFilterOutput filtered_;
+  Vec2 held_speed_ = Vec2::Zero();
+  bool started_ = false;
+};
+
+}  // namespace antisway
