@@ -1,6 +1,8 @@
 // Bindings of the operator's pieces: the sway filter of a speed-controlled crane
-// (SwayFilterConfig, SwayFilterStatus, SwayFilter, pendulum_modes) and the braking distance and
-// time of the controlled stop (the Python module antisway.operator re-exports them).
+// (SwayFilterConfig, SwayFilterStatus, SwayFilter, pendulum_modes), the filter as a controller
+// (SwayFilterControllerConfig, SwayFilterController) and the braking distance and time of the
+// controlled stop; the envelope planner and the stop of a reference are in bind_envelope.cpp,
+// the motion blocks in bind_motion_blocks.cpp (the Python module antisway.operator re-exports them).
 #include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,6 +14,7 @@
 
 #include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/sway_filter.hpp"
+#include "antisway/control/sway_filter_controller.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
 
@@ -122,6 +125,60 @@ void bind_sway_filter(py::module_& m) {
       .def_property_readonly("config", &SwayFilter::config, "The configuration (SwayFilterConfig).");
 }
 
+constexpr const char* kControllerDoc = R"doc(The sway filter as a controller ("sway_filter"): a speed reference for the drives.
+
+Each update() filters the reference's operator_speed per axis (manual mode), or its velocity
+where that is NaN (automatic mode), with the measured rope length and, closed loop, the measured
+angles; ControlOutput.speed is the filter's output. On a force drive the controller closes the
+speed loop itself: force = m_a (speed - xd) / speed_loop_time plus the nominal friction at that
+speed. A rejected sample holds the last speed, a latched fault commands zero speed.
+
+Parameters
+----------
+config : SwayFilterControllerConfig, optional
+    The filter, the speed loop's time constant, the fault policy, the actuator limit and the
+    crane (default SwayFilterControllerConfig()).
+
+Raises
+------
+ConfigError
+    If the configuration is invalid or the filter's rope range does not hold the crane's l1.
+)doc";
+
+SwayFilterController make_sway_filter_controller(const py::handle& config) {
+  return SwayFilterController(
+      instance_arg<SwayFilterControllerConfig>(config, "SwayFilterController: config", "a SwayFilterControllerConfig"));
+}
+
+void bind_sway_filter_controller(py::module_& m) {
+  bind_fields<SwayFilterControllerConfig>(
+      m, {[] { return SwayFilterControllerConfig{}; },
+          "The filter's period is the controller's; its rope range must hold the nominal crane's l1."});
+  constexpr const char* kCopyDoc = "A copy with the full state (the filter's buffer and ramp, held speed, latch).";
+  py::class_<SwayFilterController, Controller>(m, "SwayFilterController", kControllerDoc)
+      .def(py::init([](const py::object& config) { return make_sway_filter_controller(config); }),
+           py::arg("config") = SwayFilterControllerConfig{})
+      .def_property_readonly("config", &SwayFilterController::config, "The configuration it was built with.")
+      .def_property_readonly("commands_speed", &SwayFilterController::commands_speed,
+                             "True: ControlOutput.speed is the speed reference for a speed drive.")
+      .def_property_readonly("filter_status", [](const SwayFilterController& c) { return c.filter_output().status; },
+                             "The filter's status of the last accepted sample (SwayFilterStatus).")
+      .def("__copy__", [](const SwayFilterController& c) { return SwayFilterController(c); }, kCopyDoc)
+      .def("__deepcopy__", [](const SwayFilterController& c, const py::dict&) { return SwayFilterController(c); },
+           py::arg("memo"), kCopyDoc)
+      .def(py::pickle(
+          [](const SwayFilterController& c) {
+            if (!c.pristine())
+              throw py::type_error("SwayFilterController: cannot pickle a controller that has run (its filter state "
+                                   "is not picklable); call reset() first, or copy.deepcopy() it in this process");
+            return py::make_tuple(c.config());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 1) throw py::value_error("SwayFilterController: pickle state must be (config,)");
+            return make_sway_filter_controller(t[0]);
+          }));
+}
+
 void bind_stop(py::module_& m) {
   m.def("pendulum_modes", [](const Arg<double>& l1, const Arg<double>& l2, const Arg<double>& m1, const Arg<double>& m2,
                              const Arg<double>& g) {
@@ -152,10 +209,16 @@ void bind_stop(py::module_& m) {
 
 }  // namespace
 
+void bind_operator_envelope(py::module_& m);
+void bind_operator_motion_blocks(py::module_& m);
+
 void bind_operator(py::module_& m) {
   bind_sway_filter_types(m);
   bind_sway_filter(m);
+  bind_sway_filter_controller(m);
   bind_stop(m);
+  bind_operator_envelope(m);
+  bind_operator_motion_blocks(m);
 }
 
 }  // namespace antisway::bindings

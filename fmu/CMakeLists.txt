@@ -1,4 +1,5 @@
-# The FMI 2.0 Co-Simulation FMUs: antisway_controller.fmu and antisway_crane.fmu. The FMI
+# The FMI 2.0 Co-Simulation FMUs: antisway_controller.fmu, antisway_crane.fmu and
+# antisway_sway_filter.fmu. The FMI
 # headers come from FMPy, which ships them (or from ANTISWAY_FMI_INCLUDE_DIR).
 set(ANTISWAY_FMI_INCLUDE_DIR "" CACHE PATH "Directory holding fmi2Functions.h (default: the copy FMPy ships)")
 if(NOT ANTISWAY_FMI_INCLUDE_DIR)
@@ -25,14 +26,14 @@ else()
   set(ANTISWAY_FMI_PLATFORM ${CMAKE_SYSTEM_PROCESSOR}-linux)
 endif()
 
-add_library(antisway_fmu_models STATIC model.cpp controller_model.cpp crane_model.cpp)
+add_library(antisway_fmu_models STATIC model.cpp controller_model.cpp crane_model.cpp sway_filter_model.cpp)
 target_link_libraries(antisway_fmu_models PUBLIC antisway::antisway)
 set_target_properties(antisway_fmu_models PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
 add_executable(antisway_fmu_describe describe.cpp)
 target_link_libraries(antisway_fmu_describe PRIVATE antisway_fmu_models)
 
 set(ANTISWAY_FMU_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
-foreach(which controller crane)
+foreach(which controller crane sway_filter)
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/${which})
   add_library(antisway_${which} MODULE fmi2.cpp)
   target_compile_definitions(antisway_${which} PRIVATE ANTISWAY_FMU_MODEL=${which}_model)

@@ -69,5 +69,6 @@ std::string load_config(const Model& m, std::size_t index, const std::vector<dou
 
 const Model& controller_model();
 const Model& crane_model();
+const Model& sway_filter_model();
 
 }  // namespace antisway::fmu

@@ -19,6 +19,11 @@ Names accepted by :func:`antisway.simulate` and ``antisway run --controllers``:
     The same PID loop on the raw reference (no shaper): what the shapers are measured against.
 ``zv_asmc_tde``, ``zvd_asmc_tde``, ``ei_asmc_tde``
     The paper's ASMC-TDE fed the shaped reference, ``ShapedAsmcTde``.
+``sway_filter``
+    The sway filter of a speed-controlled crane as a controller (docs/operator.md): the
+    operator's speed, or the automatic reference's velocity, shaped for both swing modes at the
+    measured rope length, the measured swing fed back; no gains (the crane and the reference
+    limits set it: :func:`antisway.operator.sway_filter_config`), ``SwayFilterController``.
 ``smc_sac``
     An alias of one of the two readings, :data:`SMC_SAC_ALIAS`. The paper does not say where
     the ``f_a`` of eq. 25 comes from; the alias was decided by measurement: the reading whose
@@ -31,7 +36,8 @@ from __future__ import annotations
 
 from typing import Dict, Tuple
 
-from antisway._core import AsmcTde, Controller, ShapedAsmcTde, ShapedPd, ShaperConfig, SmcSac, TdeLqr
+from antisway._core import AsmcTde, Controller, ShapedAsmcTde, ShapedPd, ShaperConfig, SmcSac, SwayFilterController, TdeLqr
+from antisway.operator import sway_filter_config
 from antisway.scenario import Scenario
 
 __all__ = ["CONTROLLER_NAMES", "DEFAULT_CONTROLLERS", "SHAPED_CONTROLLERS", "SHAPERS", "SMC_SAC_ALIAS", "family_of",
@@ -49,7 +55,7 @@ SHAPERS: Tuple[str, ...] = ("zv", "zvd", "ei")
 #: The input-shaping baselines (PID loop) and ASMC-TDE with a shaped reference.
 SHAPED_CONTROLLERS: Tuple[str, ...] = tuple(f"{k}_pd" for k in SHAPERS) + tuple(f"{k}_asmc_tde" for k in SHAPERS)
 CONTROLLER_NAMES: Tuple[str, ...] = ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr", "pd"
-                                     ) + SHAPED_CONTROLLERS
+                                     ) + SHAPED_CONTROLLERS + ("sway_filter",)
 #: What ``antisway run`` runs by default: the paper's controller, both baseline readings,
 #: this project's swing-damping controller and the best input-shaping baseline (ZVD with the
 #: PID loop: docs/input_shaping.md, "Which shaper").
@@ -57,7 +63,7 @@ DEFAULT_CONTROLLERS: Tuple[str, ...] = ("asmc_tde", "smc_sac_model", "smc_sac_pl
 
 _FAMILY: Dict[str, str] = {"asmc_tde": "asmc_tde", "smc_sac_model": "smc_sac", "smc_sac_plain": "smc_sac",
                            "tde_lqr": "tde_lqr", "pd": "shaped_pd", **{f"{k}_pd": "shaped_pd" for k in SHAPERS},
-                           **{f"{k}_asmc_tde": "asmc_tde" for k in SHAPERS}}
+                           **{f"{k}_asmc_tde": "asmc_tde" for k in SHAPERS}, "sway_filter": "sway_filter"}
 
 
 def resolve(name: str) -> str:
@@ -102,9 +108,13 @@ def family_of(controller: str) -> str:
     Raises
     ------
     ValueError
-        For an unknown name.
+        For an unknown name, and for ``"sway_filter"``, which has no gains.
     """
-    return _FAMILY[resolve(controller)]
+    family = _FAMILY[resolve(controller)]
+    if family == "sway_filter":
+        raise ValueError("sway_filter has no gains family: the crane and the reference limits set it "
+                         "(antisway.operator.sway_filter_config)")
+    return family
 
 
 def make_controller(name: str, scenario: Scenario) -> Controller:
@@ -121,9 +131,12 @@ def make_controller(name: str, scenario: Scenario) -> Controller:
     -------
     Controller
         A fresh ``AsmcTde``, ``SmcSac``, ``TdeLqr``, ``ShapedPd`` or ``ShapedAsmcTde`` (the
-        shaper's kind from the name's prefix, its design from the scenario's nominal plant).
+        shaper's kind from the name's prefix, its design from the scenario's nominal plant), or
+        ``SwayFilterController``.
     """
     concrete = resolve(name)
+    if concrete == "sway_filter":
+        return SwayFilterController(sway_filter_config(scenario))
     cfg = scenario.controller_config(_FAMILY[concrete])
     if concrete == "asmc_tde":
         return AsmcTde(cfg)

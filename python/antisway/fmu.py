@@ -1,7 +1,8 @@
 """The FMI 2.0 Co-Simulation FMUs built with the package (``antisway export fmu``).
 
-``antisway_controller.fmu`` holds a controller with its reference generator and
-``antisway_crane.fmu`` the plant; their variables are listed in ``docs/fmu_variables.md``
+``antisway_controller.fmu`` holds a controller with its reference generator,
+``antisway_crane.fmu`` the plant and ``antisway_sway_filter.fmu`` the sway filter of a
+speed-controlled crane (operator speed in, speed reference out); their variables are listed in ``docs/fmu_variables.md``
 (generated from the C++ field tables) and their use in ``docs/integration.md``.
 """
 
@@ -17,7 +18,7 @@ from antisway.io import atomic_writer
 __all__ = ["FMU_NAMES", "fmu_path", "export_fmu"]
 
 #: The FMUs the package ships, by the name ``antisway export fmu`` takes.
-FMU_NAMES = ("controller", "crane")
+FMU_NAMES = ("controller", "crane", "sway_filter")
 
 
 def fmu_path(which: str) -> Path:
@@ -25,7 +26,7 @@ def fmu_path(which: str) -> Path:
 
     Parameters
     ----------
-    which : {"controller", "crane"}
+    which : {"controller", "crane", "sway_filter"}
         Which FMU.
 
     Returns
@@ -56,7 +57,7 @@ def export_fmu(which: str, out: Union[str, os.PathLike]) -> Path:
 
     Parameters
     ----------
-    which : {"controller", "crane"}
+    which : {"controller", "crane", "sway_filter"}
         Which FMU.
     out : path
         The file to write (its folder must exist).

@@ -18,6 +18,7 @@
 #include "antisway/config_tree.hpp"
 #include "antisway/control/hoist_reference.hpp"
 #include "antisway/control/sway_filter.hpp"
+#include "antisway/control/sway_filter_controller.hpp"
 #include "antisway/model/hoist_drive.hpp"
 
 namespace antisway {
@@ -136,6 +137,7 @@ TEST(ConfigurationReference, EveryFieldTableMatchesTheCommittedPage) {
   expect_owner_matches<HoistLoopConfig>(reference, seen);
   expect_owner_matches<SimulationHoist>(reference, seen);
   expect_owner_matches<SwayFilterConfig>(reference, seen);
+  expect_owner_matches<SwayFilterControllerConfig>(reference, seen);
   // Every section of the page with a field table is checked above: a new configuration type
   // must be added here.
   for (const auto& [owner, rows] : reference)
@@ -168,6 +170,7 @@ TEST(ConfigurationReference, EveryChildOfTheTreeMatchesTheCommittedPage) {
   expect_children_match<SimulationConfig>(members);
   expect_children_match<ReferenceConfig>(members);
   expect_children_match<SimulationHoist>(members);
+  expect_children_match<SwayFilterControllerConfig>(members);
   expect_children_match<CraneParams>(members);  // a leaf: no members
   ASSERT_EQ(members.at("SimulationConfig").size(), 8u);
   EXPECT_EQ(members.at("SimulationConfig")[3][1], "ReferenceConfig");

@@ -21,7 +21,7 @@ from antisway.controllers import (CONTROLLER_NAMES, DEFAULT_CONTROLLERS, SMC_SAC
 
 def test_names_and_alias():
     assert CONTROLLER_NAMES == ("asmc_tde", "smc_sac", "smc_sac_model", "smc_sac_plain", "tde_lqr", "pd", "zv_pd",
-                                "zvd_pd", "ei_pd", "zv_asmc_tde", "zvd_asmc_tde", "ei_asmc_tde")
+                                "zvd_pd", "ei_pd", "zv_asmc_tde", "zvd_asmc_tde", "ei_asmc_tde", "sway_filter")
     # zvd_pd, the industrial baseline, joined the default set by measurement (docs/input_shaping.md)
     assert DEFAULT_CONTROLLERS == ("asmc_tde", "smc_sac_model", "smc_sac_plain", "tde_lqr", "zvd_pd")
     # decided by measurement (docs/reproduction.md, "Which SMC-SAC")
@@ -45,7 +45,7 @@ def test_unknown_names_are_refused_with_the_known_ones(bad):
             f(bad)
         assert str(info.value) == (f"unknown controller {bad!r} (known: asmc_tde, smc_sac, smc_sac_model, "
                                    "smc_sac_plain, tde_lqr, pd, zv_pd, zvd_pd, ei_pd, zv_asmc_tde, zvd_asmc_tde, "
-                                   "ei_asmc_tde)")
+                                   "ei_asmc_tde, sway_filter)")
     with pytest.raises(ValueError, match="unknown controller"):
         make_controller(bad, antisway.scenario1())
 

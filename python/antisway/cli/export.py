@@ -17,10 +17,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
     sub : argparse subparsers
         The subcommands of ``antisway``.
     """
-    export = sub.add_parser("export", help="write an FMU of the controller or the crane (FMI 2.0 Co-Simulation)")
+    export = sub.add_parser("export", help="write an FMU of the controller, the crane or the sway filter (FMI 2.0 Co-Simulation)")
     what = export.add_subparsers(dest="what", required=True)
     fmu = what.add_parser("fmu", help="an FMU file (variables: docs/fmu_variables.md)")
-    fmu.add_argument("which", choices=FMU_NAMES, help="the controller (with its reference) or the crane")
+    fmu.add_argument("which", choices=FMU_NAMES, help="the controller (with its reference), the crane or the sway filter")
     fmu.add_argument("--out", required=True, help="the .fmu file to write (its folder must exist)")
     fmu.set_defaults(func=main)
 

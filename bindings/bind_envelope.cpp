@@ -1,0 +1,234 @@
+// Bindings of the operator's envelope pieces: the controlled stop of a reference (controlled_stop,
+// predict_stop) and the envelope planner (EnvelopePlanner with its result and phase enums). The
+// Python module antisway.operator re-exports them.
+#include <pybind11/native_enum.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/envelope.hpp"
+#include "antisway/control/motion_blocks.hpp"
+#include "config_reader.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+
+namespace antisway::bindings {
+namespace {
+
+using py_convert::Arg;
+using py_convert::instance_arg;
+using py_convert::real_arg;
+using py_convert::to_numpy;
+using py_convert::vector_arg;
+
+py::dict stop_dict(const StopPrediction& p) {
+  py::dict d;
+  d["rest"] = to_numpy(p.rest);
+  d["distance"] = to_numpy(p.distance);
+  d["low"] = to_numpy(p.low);
+  d["high"] = to_numpy(p.high);
+  return d;
+}
+
+void bind_controlled_stop(py::module_& m) {
+  m.def("controlled_stop", [](OnlineReference& ref, const Arg<double>& t) {
+    return controlled_stop(ref, real_arg(t.obj, "controlled_stop: t"));
+  }, py::arg("reference"), py::arg("t"),
+        "Start the controlled stop: the reference ramps to rest from its state at t within its limits.\n\n"
+        "Parameters\n----------\nreference : OnlineReference\n    The reference generator (changed).\nt : float\n"
+        "    Time [s].\n\nReturns\n-------\nReferenceResult\n    OK or LIMITED when the stop took effect; NO_LIMITS "
+        "without finite acceleration and jerk limits.");
+  m.def("predict_stop", [](const OnlineReference& ref, const Arg<double>& t) {
+    return stop_dict(predict_stop(ref, real_arg(t.obj, "predict_stop: t")));
+  }, py::arg("reference"), py::arg("t"),
+        "Where a controlled stop at t would bring the reference to rest (the reference is unchanged).\n\n"
+        "Parameters\n----------\nreference : OnlineReference\n    The reference generator.\nt : float\n"
+        "    Time [s].\n\nReturns\n-------\ndict\n    rest, distance (rest minus the position at t), low and high (the "
+        "span of positions passed), each a numpy array per axis [m]; NaN without finite limits.");
+}
+
+// The envelope from a dict of EnvelopeConfig's keys ({'x': [min, max], ..., 'zones': [{'x': ...,
+// 'y': ..., 'z_top': ...}]}) or from an object whose to_dict(deep=True) gives one. Errors name the
+// key below "envelope".
+EnvelopeConfig envelope_arg(const py::handle& obj) {
+  py::object d = py::reinterpret_borrow<py::object>(obj);
+  if (py::hasattr(d, "to_dict") && !py::isinstance<py::dict>(d)) d = d.attr("to_dict")(py::arg("deep") = true);
+  if (!py::isinstance<py::dict>(d))
+    throw py::type_error("EnvelopePlanner: envelope must be a dict of EnvelopeConfig's keys, got " + py_convert::repr_of(d));
+  py::dict rest = py::dict(py::reinterpret_borrow<py::dict>(d));
+  std::vector<EnvelopeZone> zones;
+  if (rest.contains("zones")) {
+    const py::object list = rest.attr("pop")("zones");
+    if (!py::isinstance<py::list>(list) && !py::isinstance<py::tuple>(list))
+      throw py::type_error("EnvelopePlanner: envelope.zones must be a list of zone tables, got " + py_convert::repr_of(list));
+    std::size_t i = 0;
+    for (const py::handle z : list) {
+      const std::string path = "zones[" + std::to_string(i++) + "]";
+      zones.push_back(read_tree<EnvelopeZone>("envelope", EnvelopeZone{}, z, path));
+    }
+  }
+  EnvelopeConfig c;
+  c.zones = zones;  // read with the zones, so that validate() sees them
+  c = read_tree<EnvelopeConfig>("envelope", c, rest, "");
+  return c;
+}
+
+py::dict envelope_dict(const EnvelopeConfig& c) {
+  py::dict d;
+  d["x"] = to_numpy(c.x);
+  d["y"] = to_numpy(c.y);
+  d["rope_length"] = to_numpy(c.rope_length);
+  d["margin"] = c.margin;
+  d["swing_allowance"] = c.swing_allowance;
+  py::list zones;
+  for (const EnvelopeZone& z : c.zones) {
+    py::dict zd;
+    zd["x"] = to_numpy(z.x);
+    zd["y"] = to_numpy(z.y);
+    zd["z_top"] = z.z_top;
+    zones.append(zd);
+  }
+  d["zones"] = zones;
+  return d;
+}
+
+void bind_envelope_enums(py::module_& m) {
+  py::native_enum<EnvelopeResult>(m, "EnvelopeResult", "enum.IntEnum",
+                                  "Outcome of an EnvelopePlanner command: OK took effect, anything else was refused.")
+      .value("OK", EnvelopeResult::kOk, "The command took effect.")
+      .value("NON_FINITE", EnvelopeResult::kNonFinite, "NaN or infinity in the goal, speed, rope length or time.")
+      .value("OUTSIDE_TRAVEL", EnvelopeResult::kOutsideTravel, "The goal beyond the travel limits.")
+      .value("OUTSIDE_ROPE", EnvelopeResult::kOutsideRope, "The rope length outside the rope range.")
+      .value("GOAL_IN_ZONE", EnvelopeResult::kGoalInZone, "At the goal the payload is within a zone's margin.")
+      .value("CANNOT_CLEAR", EnvelopeResult::kCannotClear, "The path crosses a zone the hoist cannot lift over.")
+      .value("HOIST_MOVING", EnvelopeResult::kHoistMoving, "A lift or lowering is in progress.")
+      .value("NOT_AT_REST", EnvelopeResult::kNotAtRest, "A move that lifts over a zone starts with the trolley at rest.")
+      .value("GENERATOR_REFUSED", EnvelopeResult::kGeneratorRefused, "The reference generator refused the command.")
+      .finalize();
+  py::native_enum<EnvelopePhase>(m, "EnvelopePhase", "enum.IntEnum", "What the envelope planner is doing.")
+      .value("IDLE", EnvelopePhase::kIdle, "At rest or holding.")
+      .value("LIFT", EnvelopePhase::kLift, "Lifting the payload before a travel over a zone.")
+      .value("TRAVEL", EnvelopePhase::kTravel, "Travelling to the goal.")
+      .value("LOWER", EnvelopePhase::kLower, "Lowering to the goal's rope length.")
+      .value("JOG", EnvelopePhase::kJog, "Following the operator's speed.")
+      .value("STOPPING", EnvelopePhase::kStopping, "A controlled stop (commanded or by the guard).")
+      .finalize();
+}
+
+constexpr const char* kPlannerDoc = R"doc(The envelope planner: the reference kept inside travel limits, a rope range and no-go zones.
+
+A move lifts over a zone its payload would cross (lift, travel, lower) or is refused with the
+reason before it starts; every sample() the guard stops the reference when a controlled stop
+from one period ahead would leave the travel limits or come within a zone's margin
+(docs/operator.md, "The envelope planner").
+
+Parameters
+----------
+envelope : dict
+    EnvelopeConfig's keys: x, y, rope_length ([min, max] each), margin, swing_allowance and zones
+    (a list of {'x': [a, b], 'y': [c, d], 'z_top': h}); or an object whose to_dict(deep=True) is
+    such a dict.
+rigging : float
+    The rigging length l2 below the hook [m].
+trolley_limits : ReferenceLimits
+    Finite velocity, acceleration and jerk limits of the trolley axes.
+hoist_limits : HoistLimits
+    Finite velocity and acceleration limits of the rope length.
+period : float
+    The sample period [s].
+
+Raises
+------
+ConfigError
+    A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
+)doc";
+
+py::dict plan_dict(const EnvelopePlan& p) {
+  py::dict d;
+  d["result"] = py::cast(p.result);
+  d["zone"] = p.zone;
+  d["rope_length"] = p.rope_length;
+  return d;
+}
+
+py::dict sample_dict(const EnvelopeSample& s) {
+  py::dict d;
+  d["trolley"] = s.trolley;
+  d["hoist"] = s.hoist;
+  d["phase"] = py::cast(s.phase);
+  d["guard_stop"] = s.guard_stop;
+  return d;
+}
+
+double optional_length(const py::object& v, const char* where) {
+  return v.is_none() ? std::nan("") : real_arg(v, where);
+}
+
+void bind_envelope_planner(py::module_& m) {
+  py::class_<EnvelopePlanner>(m, "EnvelopePlanner", kPlannerDoc)
+      .def(py::init([](const py::object& envelope, const Arg<double>& rigging, const py::object& trolley,
+                       const py::object& hoist, const Arg<double>& period) {
+        return EnvelopePlanner(envelope_arg(envelope), real_arg(rigging.obj, "EnvelopePlanner: rigging"),
+                               instance_arg<ReferenceLimits>(trolley, "EnvelopePlanner: trolley_limits", "a ReferenceLimits"),
+                               instance_arg<HoistLimits>(hoist, "EnvelopePlanner: hoist_limits", "a HoistLimits"),
+                               real_arg(period.obj, "EnvelopePlanner: period"));
+      }), py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"))
+      .def("reset", [](EnvelopePlanner& p, const py::object& position, const Arg<double>& rope_length, const Arg<double>& t) {
+        return p.reset(vector_arg<2>(position, "EnvelopePlanner.reset: position", false),
+                       real_arg(rope_length.obj, "EnvelopePlanner.reset: rope_length"), real_arg(t.obj, "EnvelopePlanner.reset: t"));
+      }, py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0,
+           "At rest at position with rope_length from t.\n\nParameters\n----------\nposition : array_like, shape (2,)\n"
+           "    Trolley position [m].\nrope_length : float\n    Hook rope length l1 [m].\nt : float, optional\n    Time [s].\n\n"
+           "Returns\n-------\nEnvelopeResult\n    OK, or why it was refused (outside the ranges, non-finite).")
+      .def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
+        return plan_dict(p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
+                                   optional_length(rope_length, "EnvelopePlanner.move_to: rope_length"),
+                                   real_arg(t.obj, "EnvelopePlanner.move_to: t")));
+      }, py::arg("goal"), py::arg("t"), py::arg("rope_length") = py::none(),
+           "Plan the move to goal, lifting over a zone the payload would cross.\n\nParameters\n----------\n"
+           "goal : array_like, shape (2,)\n    Trolley goal [m].\nt : float\n    Time [s].\nrope_length : float, optional\n"
+           "    The rope length at the goal [m]; None: as it is now.\n\nReturns\n-------\n"
+           "dict\n    result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and "
+           "rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].")
+      .def("jog", [](EnvelopePlanner& p, const py::object& v, const Arg<double>& t) {
+        return p.jog(vector_arg<2>(v, "EnvelopePlanner.jog: velocity", false), real_arg(t.obj, "EnvelopePlanner.jog: t"));
+      }, py::arg("velocity"), py::arg("t"),
+           "Follow the operator's speed under the guard.\n\nParameters\n----------\nvelocity : array_like, shape (2,)\n"
+           "    [m/s].\nt : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.")
+      .def("stop", [](EnvelopePlanner& p, const Arg<double>& t) { return p.stop(real_arg(t.obj, "EnvelopePlanner.stop: t")); },
+           py::arg("t"),
+           "A controlled stop of the trolley (a lift or lowering in progress finishes).\n\nParameters\n----------\n"
+           "t : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.")
+      .def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
+        return sample_dict(p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t")));
+      }, py::arg("t"),
+           "One period: the phases advance and the guard runs.\n\nParameters\n----------\nt : float\n"
+           "    Time [s], increasing by the period.\n\nReturns\n-------\ndict\n    trolley (ReferenceSample), hoist "
+           "(HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).")
+      .def("zone_at", [](const EnvelopePlanner& p, const py::object& trolley, const Arg<double>& l1, const Arg<double>& c) {
+        return p.zone_at(vector_arg<2>(trolley, "EnvelopePlanner.zone_at: trolley", false),
+                         real_arg(l1.obj, "EnvelopePlanner.zone_at: rope_length"), real_arg(c.obj, "EnvelopePlanner.zone_at: clearance"));
+      }, py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"),
+           "The first zone whose clearance the payload would be in.\n\nParameters\n----------\ntrolley : array_like, "
+           "shape (2,)\n    Trolley position [m].\nrope_length : float\n    Hook rope length [m].\nclearance : float\n"
+           "    [m].\n\nReturns\n-------\nint\n    The zone's index, or -1.")
+      .def_property_readonly("phase", &EnvelopePlanner::phase, "What the planner is doing (EnvelopePhase).")
+      .def_property_readonly("guard_stops", &EnvelopePlanner::guard_stops, "Stops the guard made since construction.")
+      .def_property_readonly("envelope", [](const EnvelopePlanner& p) { return envelope_dict(p.envelope()); },
+                             "The envelope it keeps, as a dict of EnvelopeConfig's keys.");
+}
+
+}  // namespace
+
+void bind_operator_envelope(py::module_& m) {
+  bind_controlled_stop(m);
+  bind_envelope_enums(m);
+  bind_envelope_planner(m);
+}
+
+}  // namespace antisway::bindings
