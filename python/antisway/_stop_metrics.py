@@ -34,7 +34,22 @@ SWING_DELAY_S = 10.0
 
 @dataclass(frozen=True)
 class StopMetrics:
-    """The measures of one stop (module docstring); NaN where there was no stop."""
+    """The measures of one stop (the module docstring defines each); NaN where there was no stop.
+
+    Attributes
+    ----------
+    stop_at : float
+        The stop's time [s].
+    stop_distance_m, rest_distance_m, reference_stop_distance_m : tuple of float
+        Per axis the trolley's largest travel after the stop, its distance when at rest, and
+        the reference's travel (the braking distance at the limits) [m].
+    stop_time_s : float
+        Until the trolley stays below the rest speed [s].
+    swing_after_stop_rad : float
+        The largest swing angle from the swing delay after the stop on [rad].
+    swing_settle_s : float
+        Until every swing angle stays below the band [s].
+    """
 
     stop_at: float
     stop_distance_m: Tuple[float, float]
@@ -45,7 +60,13 @@ class StopMetrics:
     swing_settle_s: float
 
     def to_dict(self) -> Dict[str, Any]:
-        """Every field as plain floats and lists."""
+        """Every field as plain floats and lists.
+
+        Returns
+        -------
+        dict
+            Field name to value; tuples become lists.
+        """
         return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
 
 

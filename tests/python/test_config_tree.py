@@ -110,4 +110,4 @@ def test_the_initial_state_is_a_configuration_of_its_own():
     sim = core.SimulationConfig(initial=core.State(q=[0, 0, 0.1, 0, 0, 0]))
     assert sim.initial == core.State.from_dict({"q": [0, 0, 0.1, 0, 0, 0]})
     assert [m["name"] for m in core.SimulationConfig.members()] == [
-        "plant", "initial", "disturbance", "reference", "sensors", "estimator", "actuator", "hoist"]
+        "plant", "initial", "disturbance", "reference", "sensors", "estimator", "actuator", "hoist", "operator"]

@@ -491,7 +491,9 @@ def test_simulation_summary_is_an_immutable_value_read_back_from_its_dict():
     assert list(s.to_dict()) == ["samples", "status", "reason", "t_end", "faulty_samples", "saturated_samples",
                                  "moves_applied", "moves_limited", "dropped_readings", "estimator_coasting",
                                  "estimator_faults", "actuator_limited", "holding_samples", "fault_latched_samples",
-                                 "hoist_moves_refused", "hoist_limited", "brake_slips", "fault_latched_at", "period"]
+                                 "hoist_moves_refused", "hoist_limited", "brake_slips", "operator_commands_applied",
+                                 "commands_ignored", "controller_rearms", "fault_latched_at", "stop_at", "stop_kind",
+                                 "period"]
     plain = dict(s.to_dict(), status=int(s.status))  # as a result file holds it
     assert core.SimulationSummary.from_dict(plain) == s == pickle.loads(pickle.dumps(s))
     assert repr(s).startswith("SimulationSummary(samples=51, status=<SimulationStatus.COMPLETED: 0>, reason=''")
