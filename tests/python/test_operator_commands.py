@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 import antisway
-from antisway.metrics import stop_metrics
+from antisway import metrics
+from antisway._stop_metrics import stop_metrics
 from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
 JOG_AND_STOP = """
@@ -73,6 +74,7 @@ def test_the_stop_metrics_measure_the_trolley_against_the_reference(stopped):
     k_rest = int(round((5.0 + m.stop_time_s) / stopped.scenario.T))
     assert m.rest_distance_m[0] == pytest.approx(abs(stopped.q[k_rest, 0] - stopped.q[k0, 0]))
     assert m.swing_after_stop_rad < 0.05
+    assert metrics.stop_metrics is stop_metrics  # the public name
     none = stop_metrics(stopped.time, stopped.q, stopped.qd, stopped.reference, math.nan)
     assert math.isnan(none.stop_time_s) and np.isnan(none.stop_distance_m).all()
 
