@@ -541,8 +541,9 @@ void bind_status_enums(py::module_& m) {
 
 void bind_controller_base(py::module_& m) {
   py::class_<Controller, PyController>(m, "Controller", kControllerDoc)
-      .def(py::init([](const py::object& period, const std::string& name, const Arg<FaultPolicy>& faults,
+      .def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
                        const Arg<ActuatorLimit>& limit) {
+        const std::string name = py_convert::name_arg(name_obj, "Controller: name");
         const double T = period.is_none() ? std::numeric_limits<double>::quiet_NaN()
                                           : real_arg(period, "Controller: period");
         return new PyController(T, name, FromPy<FaultPolicy>::get(faults.obj, "Controller: faults"),

@@ -161,11 +161,15 @@ void bind_crane_presets(py::module_& m) {
       .def_readonly("rated_load", &CranePreset::rated_load, "Rated load [kg].")
       .def_property_readonly("rated_force", [](const CranePreset& c) { return to_numpy(c.rated_force); }, "The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).")
       .def("__repr__", [](const CranePreset& c) { return "CranePreset('" + c.name + "')"; });
-  m.def("crane_preset", &crane_preset, py::arg("name"), kCranePresetFunctionDoc);
+  using py_convert::Arg;
+  using py_convert::name_arg;
+  m.def("crane_preset", [](const Arg<std::string>& name) { return crane_preset(name_arg(name, "crane_preset: name")); },
+        py::arg("name"), kCranePresetFunctionDoc);
   m.def("with_scaled_losses", &with_scaled_losses, py::arg("params"), py::arg("friction_fraction_x"),
         py::arg("friction_fraction_y"), kWithScaledLossesDoc);
-  m.def("crane_actuator_preset", &crane_actuator_preset,
-        py::arg("name"), py::arg("crane"), kCraneActuatorPresetDoc);
+  m.def("crane_actuator_preset", [](const Arg<std::string>& name, const CraneParams& crane) {
+          return crane_actuator_preset(name_arg(name, "crane_actuator_preset: name"), crane);
+        }, py::arg("name"), py::arg("crane"), kCraneActuatorPresetDoc);
   m.def("crane_preset_names", &crane_preset_names, "Return the names of the crane presets.\n\nReturns\n-------\nlist of str");
 
 }

@@ -169,8 +169,12 @@ ConfigError
 )doc";
 
 void bind_hoist_configs(py::module_& m) {
-  m.def("hoist_drive_preset", &hoist_drive_preset, py::arg("name"), kPresetDoc);
-  m.def("crane_hoist_drive_preset", [](const std::string& name, const py::object& crane, const py::object& hoist) {
+  m.def("hoist_drive_preset", [](const py_convert::Arg<std::string>& name) {
+          return hoist_drive_preset(py_convert::name_arg(name, "hoist_drive_preset: name"));
+        }, py::arg("name"), kPresetDoc);
+  m.def("crane_hoist_drive_preset", [](const py_convert::Arg<std::string>& name_obj, const py::object& crane,
+                                       const py::object& hoist) {
+    const std::string name = py_convert::name_arg(name_obj, "crane_hoist_drive_preset: name");
     const CraneParams& p = py_convert::instance_arg<CraneParams>(crane, "crane_hoist_drive_preset: crane", "a CraneParams");
     const HoistParams h = hoist.is_none() ? HoistParams{}
                                           : py_convert::instance_arg<HoistParams>(hoist, "crane_hoist_drive_preset: hoist",

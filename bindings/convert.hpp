@@ -120,6 +120,12 @@ inline std::string string_arg(const py::handle& obj, const std::string& name, co
   return obj.cast<std::string>();
 }
 
+// A name (of a preset, of a controller): a str only. pybind11's own std::string conversion also
+// takes bytes (decoded as UTF-8), so a name parameter is an Arg<std::string> read through here.
+inline std::string name_arg(const Arg<std::string>& arg, const std::string& name) {
+  return string_arg(arg.obj, name, "a str");
+}
+
 // An instance of the bound class T (a subclass is fine); the reference lives as long as obj.
 template <class T>
 T& instance_arg(const py::handle& obj, const std::string& name, const std::string& expected) {

@@ -20,13 +20,16 @@ The sufficient condition of the stability proof is evaluated by :mod:`antisway.s
 last ``residual_window`` seconds), peak and RMS force per axis (RMS by the same trapezoidal
 rule), the chattering measure: total variation of the force per second,
 ``sum_k |F_{k+1} - F_k| / (t_end - t_0)`` per axis, and the largest force step
-``max_k |F_k - F_{k-1}|`` per axis.
+``max_k |F_k - F_{k-1}|`` per axis. ``F`` is the controller's force command ``F_k`` (after its
+force limit, held over the period): the force the plant receives with the ideal drive. With a
+drive model (lag, rate limit) the applied force differs (``SimulationResult.applied_force``),
+and on a speed-commanded drive ``F_k`` is the law's force, the drive being given a speed.
 
-Where the payload's horizontal position and the goal are given (:meth:`SimulationResult.metrics`
-gives them from the plant's rope lengths and the scenario's last goal), also the payload
-position error (the largest horizontal distance of the payload from the goal over the residual
-window) and the settle time (from the reference's arrival at the goal until the payload stays
-within ``settle_band`` of it).
+Where the payload's position and the goal are given (:meth:`SimulationResult.metrics` gives
+them from the plant's rope lengths and the scenario's last goal), also the payload position
+error (the largest distance of the payload from the goal over the residual window) and the
+settle time (from the reference's arrival at the goal until the payload stays within
+``settle_band`` of it): horizontal distances for a fixed rope, 3D ones for a run with a hoist.
 """
 
 from __future__ import annotations
@@ -301,23 +304,24 @@ def _goal_distance(payload_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
 
 def payload_position_error(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray,
                            window: float = RESIDUAL_WINDOW_S) -> float:
-    """The largest horizontal distance of the payload from the goal over the last ``window``.
+    """The largest distance of the payload from the goal over the last ``window``.
 
     Parameters
     ----------
     t : numpy.ndarray, shape (n,)
         Sample times [s].
-    payload_xy : numpy.ndarray, shape (n, 2)
-        The payload's horizontal position ``(x, y)`` [m].
-    goal : numpy.ndarray, shape (2,)
-        Where the reference ends [m].
+    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3)
+        The payload's horizontal position ``(x, y)``, or ``(x, y, z)`` for a run with a hoist [m].
+    goal : numpy.ndarray, shape (2,) or (3,)
+        Where the reference ends, of the same dimension [m].
     window : float, optional
         Length of the final window [s] (:data:`RESIDUAL_WINDOW_S`).
 
     Returns
     -------
     float
-        ``max sqrt((x_p - x_g)^2 + (y_p - y_g)^2)`` over ``t >= t_end - window`` [m].
+        ``max sqrt((x_p - x_g)^2 + (y_p - y_g)^2)`` over ``t >= t_end - window`` [m], with the
+        ``(z_p - z_g)^2`` term in 3D.
     """
     t = np.asarray(t, dtype=float)
     dist = _goal_distance(payload_xy, goal)
@@ -334,10 +338,10 @@ def settle_time(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray, arrival
     ----------
     t : numpy.ndarray, shape (n,)
         Sample times [s].
-    payload_xy : numpy.ndarray, shape (n, 2)
-        The payload's horizontal position ``(x, y)`` [m].
-    goal : numpy.ndarray, shape (2,)
-        Where the reference ends [m].
+    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3)
+        The payload's horizontal position ``(x, y)``, or ``(x, y, z)`` for a run with a hoist [m].
+    goal : numpy.ndarray, shape (2,) or (3,)
+        Where the reference ends, of the same dimension [m].
     arrival_time : float
         When the reference arrives at the goal [s].
     band : float, optional
@@ -347,7 +351,7 @@ def settle_time(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray, arrival
     -------
     float
         ``t_s - arrival_time`` [s], where ``t_s`` is the first sample at or after the arrival
-        from which on every horizontal distance from the goal is at most ``band``: 0 when the
+        from which on every distance from the goal (horizontal, or 3D) is at most ``band``: 0 when the
         payload is within the band from the arrival on, NaN when it is outside at the last
         sample or the run ends before the arrival.
     """
@@ -407,9 +411,9 @@ class Metrics:
     residual_payload_swing_rad : float
         Largest ``|th3|, |th4|`` over the last ``residual_window_s`` [rad].
     force_peak_N, force_rms_N : tuple of float
-        Peak ``|F|`` and RMS force per axis [N].
+        Peak ``|F|`` and RMS force per axis [N], of the force command ``F_k`` (module docstring).
     chattering_N_per_s : tuple of float
-        Total variation of the force per second, per axis [N/s].
+        Total variation of the force command per second, per axis [N/s].
     residual_tracking_error_m : tuple of float
         ``max |e_a|`` per axis over the last ``residual_window_s`` [m].
     residual_hook_swing_rad : float
@@ -420,7 +424,7 @@ class Metrics:
         Per axis, the last sample time at which ``|e_a|`` exceeded ``converged_error_m``
         (0 if never; ``nan`` if it still exceeds it at the end of the run).
     max_force_step_N : tuple of float
-        ``max_k |F_k - F_{k-1}|`` per axis [N].
+        ``max_k |F_k - F_{k-1}|`` of the force command per axis [N].
     payload_position_error_m : float
         Largest horizontal distance of the payload from the goal over the last
         ``residual_window_s`` [m] (NaN when the payload's position was not given); in 3D for
@@ -610,7 +614,8 @@ def compute_metrics(
     q : numpy.ndarray, shape (n, 6)
         Coordinates ``[x, y, th1, th2, th3, th4]``.
     q_ref, force : numpy.ndarray, shape (n, 2)
-        Reference trolley position ``q_r`` and applied force ``[Fx, Fy]``.
+        Reference trolley position ``q_r`` and the force command ``[Fx, Fy]`` [N] (the force
+        measures are of this signal; pass ``SimulationResult.applied_force`` for the drive's).
     thresholds : ConvergenceThresholds, optional
         Residual window, convergence threshold and settle band (defaults: 5 s, 1 mm, 0.05 m).
     payload_xy, goal : numpy.ndarray, shapes (n, 2) and (2,), or (n, 3) and (3,), optional

@@ -164,7 +164,11 @@ class SimulationResult:
 
     @property
     def force(self) -> np.ndarray:
-        """Applied force ``[Fx, Fy]`` (held over each period) [N], shape (n, 2)."""
+        """The controller's force command ``F_k = [Fx, Fy]`` (held over each period) [N], shape (n, 2).
+
+        The force the plant receives with the ideal drive; with a drive model see
+        :attr:`applied_force` (on a speed-commanded drive, the law's force: the drive is given
+        a speed)."""
         return self._arrays["force"]
 
     @property

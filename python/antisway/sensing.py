@@ -66,8 +66,11 @@ def sensing_chain(sensors: str = "ideal", actuator: Optional[str] = None,
     ConfigError
         An unknown preset name.
     ValueError
-        An unknown estimator kind.
+        An unknown estimator kind, or a name that is not a str (bytes included).
     """
+    for arg, value in (("sensors", sensors), ("actuator", actuator), ("estimator", estimator)):
+        if not isinstance(value, str) and (value is not None or arg == "sensors"):
+            raise ValueError(f"sensing_chain: {arg} must be a name (a str), got {value!r}")
     s = sensor_preset(sensors) if crane is None else crane_sensor_preset(sensors, crane)
     if actuator is None:
         actuator = sensors if sensors in actuator_preset_names() else "ideal"

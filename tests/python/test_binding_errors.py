@@ -307,3 +307,29 @@ def test_the_fresh_masks_of_a_run_are_integers_in_range(fresh):
 def test_the_riccati_solvers_refuse_what_is_not_a_real_matrix(matrix):
     with pytest.raises(ValueError, match="solve_care: A must be"):
         core.solve_care(matrix, np.ones((2, 1)), np.eye(2), np.eye(1))
+
+
+NOT_NAMES = [b"industrial", bytearray(b"industrial"), 1, None, ["industrial"]]
+
+
+@pytest.mark.parametrize("value", NOT_NAMES, ids=[repr(v) for v in NOT_NAMES])
+@pytest.mark.parametrize("call, where", [
+    (lambda v: core.crane_preset(v), "crane_preset: name"),
+    (lambda v: core.crane_actuator_preset(v, core.CraneParams()), "crane_actuator_preset: name"),
+    (lambda v: core.sensor_preset(v), "sensor_preset: name"),
+    (lambda v: core.crane_sensor_preset(v, core.CraneParams()), "crane_sensor_preset: name"),
+    (lambda v: core.actuator_preset(v), "actuator_preset: name"),
+    (lambda v: core.hoist_drive_preset(v), "hoist_drive_preset: name"),
+    (lambda v: core.crane_hoist_drive_preset(v, core.CraneParams()), "crane_hoist_drive_preset: name"),
+    (lambda v: core.Controller(name=v), "Controller: name"),
+], ids=["crane_preset", "crane_actuator_preset", "sensor_preset", "crane_sensor_preset", "actuator_preset",
+        "hoist_drive_preset", "crane_hoist_drive_preset", "Controller"])
+def test_a_name_argument_is_a_str_only(call, where, value):
+    # pybind11's own string conversion takes bytes as UTF-8: b"industrial" was a preset name.
+    with pytest.raises(ValueError, match=f"{where} must be a str, got"):
+        call(value)
+
+
+def test_a_name_argument_still_takes_a_str():
+    assert core.actuator_preset("industrial") == core.actuator_preset(name="industrial")
+    assert core.Controller(name="mine").name == "mine"

@@ -11,7 +11,7 @@ import antisway as a
 from antisway import _core as core
 from antisway.experiments.sensing import industrial_targets, sensing_sweep
 from antisway.scenario_file import ScenarioFileError, scenario_from_toml
-from antisway.sensing import estimation_error, sensing_row
+from antisway.sensing import estimation_error, sensing_chain, sensing_row
 
 
 def test_presets_are_the_numbers_of_the_issue():
@@ -216,3 +216,11 @@ def test_c_level_objects_check_their_arguments():
         core.StateEstimator(a.EstimatorConfig(kind="kalman"), a.SensorConfig(measured=[1, 1, 0.5, 1, 1, 1]), 0.002)
     with pytest.raises(ValueError, match="fresh must be a bit mask"):
         core.StateEstimator(a.EstimatorConfig(kind="kalman"), a.SensorConfig(), 0.002).update(np.zeros(6), 64, [0, 0])
+
+
+@pytest.mark.parametrize("kwargs, arg", [({"sensors": b"industrial"}, "sensors"), ({"sensors": None}, "sensors"),
+                                         ({"actuator": b"industrial"}, "actuator"),
+                                         ({"estimator": b"kalman"}, "estimator")])
+def test_sensing_chain_takes_names_as_str_only(kwargs, arg):
+    with pytest.raises(ValueError, match=f"sensing_chain: {arg} must be a name"):
+        sensing_chain(**kwargs)

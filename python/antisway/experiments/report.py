@@ -285,17 +285,21 @@ def _other_measures_section(m: Mapping[str, Metrics]) -> List[str]:
                      f"{mk.chattering_N_per_s[0]:.4g} / {mk.chattering_N_per_s[1]:.4g}",
                      f"{mk.max_force_step_N[0]:.3g} / {mk.max_force_step_N[1]:.3g}",
                      f"{1000 * mk.payload_position_error_m:.3g}", f"{mk.settle_time_s:.2f}"])
-    band = next(iter(m.values())).settle_band_m if m else SETTLE_BAND_M
+    first = next(iter(m.values()), None)
+    band = first.settle_band_m if first else SETTLE_BAND_M
+    window = first.residual_window_s if first else RESIDUAL_WINDOW_S
     return ["## Other measures", "",
             _md_table(["controller", "max e_a x/y [cm]", "residual e_a x/y [mm]", "max hook [rad]",
                        "max payload [rad]", "residual hook [rad]", "residual payload [rad]", "peak F x/y [N]",
                        "RMS F x/y [N]", "residual RMS F x/y [N]", "chattering x/y [N/s]", "max F step x/y [N]",
                        "payload position error [mm]", "settle time [s]"], rows),
             "",
-            f"Residual = over the last {RESIDUAL_WINDOW_S:g} s of the run. Chattering = total variation of F per second. "
-            f"Max F step = largest |F_k - F_k-1|. Payload position error = largest horizontal distance of the payload "
-            f"from the goal over the residual window. Settle time = from the reference's arrival at the goal until the "
-            f"payload stays within {band:g} m of it (nan: it does not).",
+            f"F = the controller's force command F_k (after its force limit; with a drive model the applied force "
+            f"differs, and on a speed drive the drive is given a speed). Residual = over the last {window:g} s of the "
+            f"run. Chattering = total variation of F per second. Max F step = largest |F_k - F_k-1|. Payload position "
+            f"error = largest distance of the payload from the goal over the residual window (horizontal; in 3D for a "
+            f"run with a hoist). Settle time = from the reference's arrival at the goal until the payload stays within "
+            f"{band:g} m of it (nan: it does not).",
             ""]
 
 
