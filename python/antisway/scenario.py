@@ -292,11 +292,14 @@ def move_dict(m: Move) -> Dict[str, Any]:
     Returns
     -------
     dict
-        ``at``, ``goal`` and, unless it is derived from the limits (NaN), ``duration``.
+        ``at``, ``goal``, unless it is derived from the limits (NaN), ``duration``, and where the
+        move has a hoist goal, ``rope_length``.
     """
     out: Dict[str, Any] = {"at": float(m.at), "goal": plain(m.goal)}
     if not np.all(np.isnan(m.duration)):
         out["duration"] = plain(m.duration)
+    if not math.isnan(m.rope_length):
+        out["rope_length"] = float(m.rope_length)
     return out
 
 

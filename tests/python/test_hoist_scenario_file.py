@@ -1,7 +1,7 @@
 """A scenario file with a hoist (docs/scenarios/scenario1_lowering.toml): its [hoist] tables and
 the move's rope_length reach the run through the tree reader, the designed controllers are
-designed over the hoist's rope range (and the plain scenario's are not), and the file runs to its
-goal with the rope paid out to the move's length."""
+designed over the hoist's rope range (and the plain scenario's are not), the file runs to its goal
+with the rope paid out to the move's length, and the scenario's dictionary keeps the hoist goal."""
 
 from __future__ import annotations
 
@@ -49,3 +49,10 @@ def test_the_file_runs_to_its_goal_with_the_rope_lowered(scenario):
     assert m.rope_length_error_m < 1e-3
     assert m.residual_payload_swing_rad < 1e-3
     assert m.payload_position_error_m < 5e-3
+
+
+def test_the_rope_goal_is_kept_in_the_scenarios_dict(scenario):
+    # to_dict() is what a saved result, a campaign and a written file hold.
+    back = antisway.Scenario.from_dict(scenario.to_dict())
+    assert back.moves[0].rope_length == 1.4 and back.simulation == scenario.simulation
+    assert scenario.replace(moves=[m.replace(rope_length=1.2) for m in scenario.moves]) != scenario
