@@ -144,7 +144,8 @@ class ANTISWAY_API SimulationLog {
 
 enum class SimulationStatus : int {
   kCompleted = 0,
-  kDiverged = 1,      // non-finite state or |angle| > divergence_angle
+  kDiverged = 1,      // non-finite state or |angle| > divergence_angle, or did not arrive: the trolley
+                      // ended beyond the pendulum length l1 + l2 from the reference
   kPlantFailure = 2,  // the dynamics could not be solved (singular mass matrix)
   kInterrupted = 3,   // the interrupt poll asked to stop (e.g. Ctrl-C in Python)
   // The whole duration was simulated, but the controller's fault latched (ControlStatus kFault:
