@@ -28,7 +28,19 @@ __all__ = ["EnvelopeMetrics", "envelope_metrics", "envelope_counts"]
 
 @dataclass(frozen=True)
 class EnvelopeMetrics:
-    """The envelope metrics of one run (module docstring for each count)."""
+    """The envelope metrics of one run.
+
+    Attributes
+    ----------
+    zone_intrusions : int
+        Samples with the hook or the payload inside a zone.
+    envelope_violations : int
+        Samples with the trolley beyond the travel limits or the rope outside its range.
+    payload_outside_travel : int
+        Samples with the payload horizontally beyond the travel limits.
+    min_zone_clearance_m : float
+        The smallest distance of the hook or payload from any zone [m].
+    """
 
     zone_intrusions: int
     envelope_violations: int
@@ -36,7 +48,13 @@ class EnvelopeMetrics:
     min_zone_clearance_m: float
 
     def to_dict(self) -> Dict[str, Any]:
-        """The fields as plain ints and floats."""
+        """The fields as plain data.
+
+        Returns
+        -------
+        dict
+            Field name to int or float.
+        """
         return asdict(self)
 
 
