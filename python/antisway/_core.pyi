@@ -4844,10 +4844,10 @@ class EnvelopeZone:
     ----------
     x : array_like, shape (2,), optional
         [a, b] of the zone along x, a < b [m]; range: each in [-1000, 1000] and finite; default:
-        [0.0, 1.0].
+        [-1.0, 1.0].
     y : array_like, shape (2,), optional
         [c, d] of the zone along y, c < d [m]; range: each in [-1000, 1000] and finite; default:
-        [0.0, 1.0].
+        [-1.0, 1.0].
     z_top : float, optional
         Top of the zone (z up, the rail at 0) [m]; range: in [-1000, 1000] and finite; default:
         -1.0.
@@ -4983,12 +4983,12 @@ class EnvelopeZone:
     @property
     def x(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        [a, b] of the zone along x, a < b [m]; range: each in [-1000, 1000] and finite; default: [0.0, 1.0].
+        [a, b] of the zone along x, a < b [m]; range: each in [-1000, 1000] and finite; default: [-1.0, 1.0].
         """
     @property
     def y(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        [c, d] of the zone along y, c < d [m]; range: each in [-1000, 1000] and finite; default: [0.0, 1.0].
+        [c, d] of the zone along y, c < d [m]; range: each in [-1000, 1000] and finite; default: [-1.0, 1.0].
         """
     @property
     def z_top(self) -> float:

@@ -43,8 +43,8 @@ namespace antisway {
 inline constexpr int kMaxZones = 16;
 
 struct ANTISWAY_API EnvelopeZone {
-  Vec2 x = Vec2(0.0, 1.0);  // [a, b], a < b [m]
-  Vec2 y = Vec2(0.0, 1.0);  // [c, d], c < d [m]
+  Vec2 x = Vec2(-1.0, 1.0);  // [a, b], a < b [m]
+  Vec2 y = Vec2(-1.0, 1.0);  // [c, d], c < d [m]
   double z_top = -1.0;      // the zone lies below this height (z up, rail at 0) [m]
 
   ConfigStatus validate() const;
