@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'MeasurementFault', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeZone', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -4857,6 +4857,357 @@ class SimulationHoist:
         """
         Drum inertia, friction and the rope-length range; default: HoistParams().
         """
+class EnvelopeZone:
+    """
+    A no-go zone: x in [a, b], y in [c, d], everything below z_top (z up, rail at 0).
+    
+    A no-go zone: x in [a, b], y in [c, d] and everything below z_top (z up, the
+    trolley rail at 0); the payload stays above it with the envelope's margin.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    x : array_like, shape (2,), optional
+        [a, b] of the zone along x, a < b [m]; range: each in [-1000, 1000] and finite; default:
+        [-1.0, 1.0].
+    y : array_like, shape (2,), optional
+        [c, d] of the zone along y, c < d [m]; range: each in [-1000, 1000] and finite; default:
+        [-1.0, 1.0].
+    z_top : float, optional
+        Top of the zone (z up, the rail at 0) [m]; range: in [-1000, 1000] and finite; default:
+        -1.0.
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> EnvelopeZone:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        EnvelopeZone
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, x: numpy.typing.ArrayLike = ..., y: numpy.typing.ArrayLike = ..., z_top: float = -1.0) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, x: numpy.typing.ArrayLike = ..., y: numpy.typing.ArrayLike = ..., z_top: float = ...) -> EnvelopeZone:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        EnvelopeZone
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def x(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [a, b] of the zone along x, a < b [m]; range: each in [-1000, 1000] and finite; default: [-1.0, 1.0].
+        """
+    @property
+    def y(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [c, d] of the zone along y, c < d [m]; range: each in [-1000, 1000] and finite; default: [-1.0, 1.0].
+        """
+    @property
+    def z_top(self) -> float:
+        """
+        Top of the zone (z up, the rail at 0) [m]; range: in [-1000, 1000] and finite; default: -1.0.
+        """
+class EnvelopeConfig:
+    """
+    The crane's envelope: travel limits, rope range, clearance and swing allowance of the no-go zones.
+    
+    Travel limits of the trolley, the rope range and up to 16 no-go zones. The default
+    is not in use; with a zone or a narrower range the run's moves go through the
+    envelope planner (docs/operator.md).
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    x : array_like, shape (2,), optional
+        Travel limits [min, max] along x [m]; range: each in [-1000, 1000] and finite; default:
+        [-1000.0, 1000.0].
+    y : array_like, shape (2,), optional
+        Travel limits [min, max] along y [m]; range: each in [-1000, 1000] and finite; default:
+        [-1000.0, 1000.0].
+    rope_length : array_like, shape (2,), optional
+        Hook rope range [min, max] [m]; range: each in (0, 1000] and finite; default: [0.5, 30.0].
+    margin : float, optional
+        Clearance kept from every zone [m]; range: in [0, 100] and finite; default: 0.3.
+    swing_allowance : float, optional
+        Swing angle allowed for beside a zone [rad]; range: in [0, 0.5] and finite; default: 0.05.
+    zones : sequence of EnvelopeZone, optional
+        No-go zones the payload stays above; default: [].
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> EnvelopeConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        EnvelopeConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, x: numpy.typing.ArrayLike = ..., y: numpy.typing.ArrayLike = ..., rope_length: numpy.typing.ArrayLike = ..., margin: float = 0.3, swing_allowance: float = 0.05, zones: typing.Sequence[EnvelopeZone | dict] = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, x: numpy.typing.ArrayLike = ..., y: numpy.typing.ArrayLike = ..., rope_length: numpy.typing.ArrayLike = ..., margin: float = ..., swing_allowance: float = ..., zones: typing.Sequence[EnvelopeZone | dict] = ...) -> EnvelopeConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        EnvelopeConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def margin(self) -> float:
+        """
+        Clearance kept from every zone [m]; range: in [0, 100] and finite; default: 0.3.
+        """
+    @property
+    def rope_length(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Hook rope range [min, max] [m]; range: each in (0, 1000] and finite; default: [0.5, 30.0].
+        """
+    @property
+    def swing_allowance(self) -> float:
+        """
+        Swing angle allowed for beside a zone [rad]; range: in [0, 0.5] and finite; default: 0.05.
+        """
+    @property
+    def x(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Travel limits [min, max] along x [m]; range: each in [-1000, 1000] and finite; default: [-1000.0, 1000.0].
+        """
+    @property
+    def y(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Travel limits [min, max] along y [m]; range: each in [-1000, 1000] and finite; default: [-1000.0, 1000.0].
+        """
+    @property
+    def zones(self) -> list[EnvelopeZone]:
+        """
+        No-go zones the payload stays above; default: [].
+        """
 class SimulationStatus(enum.IntEnum):
     """
     How a closed-loop run ended.
@@ -5624,6 +5975,8 @@ class SimulationConfig:
         The hoist: its parameters, drive and position loop; default: SimulationHoist().
     operator : OperatorConfig, optional
         The operator's commands and the fault reaction; default: OperatorConfig().
+    envelope : EnvelopeConfig, optional
+        Travel limits, rope range and no-go zones (default: not in use); default: EnvelopeConfig().
     
     Raises
     ------
@@ -5696,7 +6049,7 @@ class SimulationConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ...) -> None:
+    def __init__(self, *, duration: float = 50.0, substeps: int = 4, divergence_angle: float = 1.5707963267948966, plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ..., envelope: EnvelopeConfig | dict = ...) -> None:
         """
         Build the configuration from keyword fields.
         
@@ -5768,7 +6121,7 @@ class SimulationConfig:
         ValueError
             If T is not > 0 and finite.
         """
-    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ...) -> SimulationConfig:
+    def replace(self, *, duration: float = ..., substeps: int = ..., divergence_angle: float = ..., plant: CraneParams | dict = ..., initial: State | dict = ..., disturbance: Disturbance | dict = ..., reference: ReferenceConfig | dict = ..., sensors: SensorConfig | dict = ..., estimator: EstimatorConfig | dict = ..., actuator: ActuatorConfig | dict = ..., hoist: SimulationHoist | dict = ..., operator: OperatorConfig | dict = ..., envelope: EnvelopeConfig | dict = ...) -> SimulationConfig:
         """
         Return a copy with the given fields changed.
         
@@ -5824,6 +6177,11 @@ class SimulationConfig:
     def duration(self) -> float:
         """
         Simulated time [s]; range: > 0 and finite; default: 50.0.
+        """
+    @property
+    def envelope(self) -> EnvelopeConfig:
+        """
+        Travel limits, rope range and no-go zones (default: not in use); default: EnvelopeConfig().
         """
     @property
     def estimator(self) -> EstimatorConfig:
@@ -6988,6 +7346,627 @@ class SwayFilter:
         """
         The configuration (SwayFilterConfig).
         """
+class SwayFilterControllerConfig:
+    """
+    The sway filter as a controller: operator speed (or the reference's velocity) in, speed reference out.
+    
+    The filter's period is the controller's; its rope range must hold the nominal crane's l1.
+    
+    An immutable value: replace() returns a changed copy; every field is also a read-only
+    property (see there for its unit and range).
+    
+    Parameters
+    ----------
+    speed_loop_time : float, optional
+        Time constant of the speed loop the controller closes on a force drive [s]; range: in (0,
+        10] and finite; default: 0.02.
+    filter : SwayFilterConfig, optional
+        The sway filter: its period, mode, shaper, rope range and speed limits; default:
+        SwayFilterConfig().
+    limit : ActuatorLimit, optional
+        Actuator limit per axis; default: ActuatorLimit().
+    faults : FaultPolicy, optional
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+    nominal : CraneParams, optional
+        The filter's crane: m1, m2, l2, g, d_1 .. d_4 set the swing modes, the masses and friction
+        the force-drive speed loop; default: CraneParams().
+    
+    Raises
+    ------
+    ConfigError
+        If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+        field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+        finite').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def field_names() -> list:
+        """
+        Return the names of every keyword: the fields of the table, then the other members.
+        
+        Returns
+        -------
+        list of str
+            The keywords of the constructor, in the order of to_dict().
+        """
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of this configuration.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field, in order: name, unit, doc, kind ('real', 'integer', 'choice' or
+            'flag'), size (components), default, rule (as an error states it), lo, hi, lo_closed,
+            hi_closed, allow_inf (the allowed range of every component) and choices (names, for a
+            choice). The members beyond the table are listed by members().
+        """
+    @staticmethod
+    def from_dict(data: typing.Any) -> SwayFilterControllerConfig:
+        """
+        Build the configuration from plain data (what tomllib or to_dict(deep=True) gives).
+        
+        Every key is a field or a child of this configuration; a nested table or a list of tables is
+        read the same way, from the defaults of its type. The keys not given keep the defaults.
+        
+        Parameters
+        ----------
+        data : dict
+            Field and child names to values: numbers, booleans, strings (a choice), lists (a vector,
+            a list of records) and dicts (a nested configuration).
+        
+        Returns
+        -------
+        SwayFilterControllerConfig
+            The configuration, checked as the constructor checks it.
+        
+        Raises
+        ------
+        ConfigError
+            Naming the full path of the bad value, e.g. "reference.moves[1].duration[0]: must be > 0 and finite
+            (got 0)", or of an unknown key with the closest known one, e.g. "plant.m22: unknown key;
+            did you mean m2?" (its field is the path).
+        """
+    @staticmethod
+    def members() -> list:
+        """
+        Return the members beyond the field table (nested configurations and the like).
+        
+        Returns
+        -------
+        list of dict
+            One dict per member: name, type (numpydoc type) and doc.
+        """
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, speed_loop_time: float = 0.02, filter: SwayFilterConfig | dict = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> None:
+        """
+        Build the configuration from keyword fields.
+        
+        Parameters
+        ----------
+        **kwargs
+            Any of the fields (see the class docstring); the others keep their defaults.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def replace(self, *, speed_loop_time: float = ..., filter: SwayFilterConfig | dict = ..., limit: ActuatorLimit | dict = ..., faults: FaultPolicy | dict = ..., nominal: CraneParams | dict = ...) -> SwayFilterControllerConfig:
+        """
+        Return a copy with the given fields changed.
+        
+        Parameters
+        ----------
+        **kwargs
+            Fields to change, validated like the constructor's.
+        
+        Returns
+        -------
+        SwayFilterControllerConfig
+            The new configuration; this object is unchanged.
+        
+        Raises
+        ------
+        ConfigError
+            If a value is out of range or of the wrong type, or for an unknown keyword; its owner,
+            field, value and rule say which (e.g. owner 'CraneParams', field 'm1', rule '> 0 and
+            finite').
+        """
+    def to_dict(self, deep: bool = False) -> dict:
+        """
+        Return every field as a dict (the keyword arguments that rebuild this object).
+        
+        Parameters
+        ----------
+        deep : bool, optional
+            Plain data all the way down (default False): the nested configurations and lists of them
+            as dicts and lists, the vectors as lists; what from_dict() reads and a TOML writer writes.
+        
+        Returns
+        -------
+        dict
+            Field name to value: float, int, bool, str (a choice) or numpy.ndarray (a vector, a list
+            when deep), then the children (nested configurations, or their dicts when deep).
+        """
+    @property
+    def faults(self) -> FaultPolicy:
+        """
+        Plausibility bounds and the hold-then-latch policy; default: FaultPolicy().
+        """
+    @property
+    def filter(self) -> SwayFilterConfig:
+        """
+        The sway filter: its period, mode, shaper, rope range and speed limits; default: SwayFilterConfig().
+        """
+    @property
+    def limit(self) -> ActuatorLimit:
+        """
+        Actuator limit per axis; default: ActuatorLimit().
+        """
+    @property
+    def nominal(self) -> CraneParams:
+        """
+        The filter's crane: m1, m2, l2, g, d_1 .. d_4 set the swing modes, the masses and friction the force-drive speed loop; default: CraneParams().
+        """
+    @property
+    def speed_loop_time(self) -> float:
+        """
+        Time constant of the speed loop the controller closes on a force drive [s]; range: in (0, 10] and finite; default: 0.02.
+        """
+class SwayFilterController(Controller):
+    """
+    The sway filter as a controller ("sway_filter"): a speed reference for the drives.
+    
+    Each update() filters the reference's operator_speed per axis (manual mode), or its velocity
+    where that is NaN (automatic mode), with the measured rope length and, closed loop, the measured
+    angles; ControlOutput.speed is the filter's output. On a force drive the controller closes the
+    speed loop itself: force = m_a (speed - xd) / speed_loop_time plus the nominal friction at that
+    speed. A rejected sample holds the last speed, a latched fault commands zero speed.
+    
+    Parameters
+    ----------
+    config : SwayFilterControllerConfig, optional
+        The filter, the speed loop's time constant, the fault policy, the actuator limit and the
+        crane (default SwayFilterControllerConfig()).
+    
+    Raises
+    ------
+    ConfigError
+        If the configuration is invalid or the filter's rope range does not hold the crane's l1.
+    """
+    def __copy__(self) -> SwayFilterController:
+        """
+        A copy with the full state (the filter's buffer and ramp, held speed, latch).
+        """
+    def __deepcopy__(self, memo: dict) -> SwayFilterController:
+        """
+        A copy with the full state (the filter's buffer and ramp, held speed, latch).
+        """
+    def __getstate__(self) -> tuple[SwayFilterControllerConfig]:
+        ...
+    def __init__(self, config: typing.Any = ...) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def commands_speed(self) -> bool:
+        """
+        True: ControlOutput.speed is the speed reference for a speed drive.
+        """
+    @property
+    def config(self) -> SwayFilterControllerConfig:
+        """
+        The configuration it was built with.
+        """
+    @property
+    def filter_status(self) -> SwayFilterStatus:
+        """
+        The filter's status of the last accepted sample (SwayFilterStatus).
+        """
+class EnvelopeResult(enum.IntEnum):
+    """
+    Outcome of an EnvelopePlanner command: OK took effect, anything else was refused.
+    """
+    CANNOT_CLEAR: typing.ClassVar[EnvelopeResult]
+    GENERATOR_REFUSED: typing.ClassVar[EnvelopeResult]
+    GOAL_IN_ZONE: typing.ClassVar[EnvelopeResult]
+    HOIST_MOVING: typing.ClassVar[EnvelopeResult]
+    NON_FINITE: typing.ClassVar[EnvelopeResult]
+    NOT_AT_REST: typing.ClassVar[EnvelopeResult]
+    OK: typing.ClassVar[EnvelopeResult]
+    OUTSIDE_ROPE: typing.ClassVar[EnvelopeResult]
+    OUTSIDE_TRAVEL: typing.ClassVar[EnvelopeResult]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class EnvelopePhase(enum.IntEnum):
+    """
+    What the envelope planner is doing.
+    """
+    IDLE: typing.ClassVar[EnvelopePhase]
+    JOG: typing.ClassVar[EnvelopePhase]
+    LIFT: typing.ClassVar[EnvelopePhase]
+    LOWER: typing.ClassVar[EnvelopePhase]
+    STOPPING: typing.ClassVar[EnvelopePhase]
+    TRAVEL: typing.ClassVar[EnvelopePhase]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class EnvelopePlanner:
+    """
+    The envelope planner: the reference kept inside travel limits, a rope range and no-go zones.
+    
+    A move lifts over a zone its payload would cross (lift, travel, lower) or is refused with the
+    reason before it starts; every sample() the guard stops the reference when a controlled stop
+    from one period ahead would leave the travel limits or come within a zone's margin
+    (docs/operator.md, "The envelope planner").
+    
+    Parameters
+    ----------
+    envelope : dict
+        EnvelopeConfig's keys: x, y, rope_length ([min, max] each), margin, swing_allowance and zones
+        (a list of {'x': [a, b], 'y': [c, d], 'z_top': h}); or an object whose to_dict(deep=True) is
+        such a dict.
+    rigging : float
+        The rigging length l2 below the hook [m].
+    trolley_limits : ReferenceLimits
+        Finite velocity, acceleration and jerk limits of the trolley axes.
+    hoist_limits : HoistLimits
+        Finite velocity and acceleration limits of the rope length.
+    period : float
+        The sample period [s].
+    
+    Raises
+    ------
+    ConfigError
+        A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
+    """
+    def __init__(self, envelope: typing.Any, rigging: typing.SupportsFloat | typing.SupportsIndex, trolley_limits: typing.Any, hoist_limits: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def jog(self, velocity: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
+        """
+        Follow the operator's speed under the guard.
+        
+        Parameters
+        ----------
+        velocity : array_like, shape (2,)
+            [m/s].
+        t : float
+            Time [s].
+        
+        Returns
+        -------
+        EnvelopeResult
+            OK, or why it was refused.
+        """
+    def move_to(self, goal: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.Any = None) -> dict:
+        """
+        Plan the move to goal, lifting over a zone the payload would cross.
+        
+        Parameters
+        ----------
+        goal : array_like, shape (2,)
+            Trolley goal [m].
+        t : float
+            Time [s].
+        rope_length : float, optional
+            The rope length at the goal [m]; None: as it is now.
+        
+        Returns
+        -------
+        dict
+            result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].
+        """
+    def reset(self, position: typing.Any, rope_length: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> EnvelopeResult:
+        """
+        At rest at position with rope_length from t.
+        
+        Parameters
+        ----------
+        position : array_like, shape (2,)
+            Trolley position [m].
+        rope_length : float
+            Hook rope length l1 [m].
+        t : float, optional
+            Time [s].
+        
+        Returns
+        -------
+        EnvelopeResult
+            OK, or why it was refused (outside the ranges, non-finite).
+        """
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        One period: the phases advance and the guard runs.
+        
+        Parameters
+        ----------
+        t : float
+            Time [s], increasing by the period.
+        
+        Returns
+        -------
+        dict
+            trolley (ReferenceSample), hoist (HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).
+        """
+    def stop(self, t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
+        """
+        A controlled stop of the trolley (a lift or lowering in progress finishes).
+        
+        Parameters
+        ----------
+        t : float
+            Time [s].
+        
+        Returns
+        -------
+        EnvelopeResult
+            OK, or why it was refused.
+        """
+    def zone_at(self, trolley: typing.Any, rope_length: typing.SupportsFloat | typing.SupportsIndex, clearance: typing.SupportsFloat | typing.SupportsIndex) -> int:
+        """
+        The first zone whose clearance the payload would be in.
+        
+        Parameters
+        ----------
+        trolley : array_like, shape (2,)
+            Trolley position [m].
+        rope_length : float
+            Hook rope length [m].
+        clearance : float
+            [m].
+        
+        Returns
+        -------
+        int
+            The zone's index, or -1.
+        """
+    @property
+    def envelope(self) -> dict:
+        """
+        The envelope it keeps, as a dict of EnvelopeConfig's keys.
+        """
+    @property
+    def guard_stops(self) -> int:
+        """
+        Stops the guard made since construction.
+        """
+    @property
+    def phase(self) -> EnvelopePhase:
+        """
+        What the planner is doing (EnvelopePhase).
+        """
+class McError(enum.IntEnum):
+    """
+    ErrorID of a motion block.
+    """
+    AXIS_STOPPING: typing.ClassVar[McError]
+    EXCEEDS_AXIS_LIMIT: typing.ClassVar[McError]
+    INVALID_PARAMETER: typing.ClassVar[McError]
+    NONE: typing.ClassVar[McError]
+    OUT_OF_RANGE: typing.ClassVar[McError]
+    REFUSED: typing.ClassVar[McError]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
+        ...
+class McOutputs:
+    """
+    The outputs of a motion block after a call, immutable.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def active(self) -> bool:
+        """
+        Active: the block has control of the axis.
+        """
+    @property
+    def busy(self) -> bool:
+        """
+        Busy: the block has not finished.
+        """
+    @property
+    def command_aborted(self) -> bool:
+        """
+        CommandAborted: a later block took over.
+        """
+    @property
+    def done(self) -> bool:
+        """
+        Done: the command completed.
+        """
+    @property
+    def error(self) -> bool:
+        """
+        Error: the command was refused (see error_id).
+        """
+    @property
+    def error_id(self) -> McError:
+        """
+        ErrorID (McError).
+        """
+    @property
+    def in_velocity(self) -> bool:
+        """
+        InVelocity (MC_MoveVelocity): at the commanded speed.
+        """
+class MotionAxis:
+    """
+    One trolley axis of the reference, commanded by the motion blocks.
+    
+    Parameters
+    ----------
+    limits : ReferenceLimits
+        Its component `component` gives the axis' velocity, acceleration and jerk limits (finite, > 0).
+    component : int
+        0: x (trolley), 1: y (bridge).
+    start : float, optional
+        The position it rests at from t0 [m] (default 0).
+    t0 : float, optional
+        [s] (default 0).
+    
+    Raises
+    ------
+    ConfigError
+        A limit that is not finite and > 0 (the message names it).
+    """
+    def __init__(self, limits: typing.Any, component: typing.Any, start: typing.SupportsFloat | typing.SupportsIndex = 0.0, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float]:
+        """
+        The axis at time t, once per cycle after its blocks.
+        
+        Parameters
+        ----------
+        t : float
+            [s], non-decreasing.
+        
+        Returns
+        -------
+        tuple of float
+            (position [m], velocity [m/s], acceleration [m/s^2]).
+        """
+    @property
+    def max_acceleration(self) -> float:
+        """
+        The axis' acceleration limit [m/s^2].
+        """
+    @property
+    def max_jerk(self) -> float:
+        """
+        The axis' jerk limit [m/s^3].
+        """
+    @property
+    def max_velocity(self) -> float:
+        """
+        The axis' velocity limit [m/s].
+        """
+class McMoveAbsolute:
+    """
+    MC_MoveAbsolute: automatic positioning of an axis to a goal.
+    """
+    def __call__(self, axis: MotionAxis, execute: bool, position: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.SupportsFloat | typing.SupportsIndex, acceleration: typing.SupportsFloat | typing.SupportsIndex, jerk: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex) -> McOutputs:
+        """
+        One cycle of MC_MoveAbsolute.
+        
+        Parameters
+        ----------
+        axis : MotionAxis
+            The axis it commands.
+        execute : bool
+            Execute.
+        position : float
+            [m].
+        velocity : float
+            [m/s].
+        acceleration : float
+            [m/s^2].
+        jerk : float
+            [m/s^3], the peaks of the move within them.
+        t : float
+            The cycle's time [s].
+        
+        Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+        of execute, and a later block on the same axis takes over (this one then reports
+        command_aborted).
+        
+        Returns
+        -------
+        McOutputs
+            done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def outputs(self) -> McOutputs:
+        """
+        The outputs of the last call (McOutputs).
+        """
+class McMoveVelocity:
+    """
+    MC_MoveVelocity: the axis at a speed (manual assist).
+    """
+    def __call__(self, axis: MotionAxis, execute: bool, velocity: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex) -> McOutputs:
+        """
+        One cycle of MC_MoveVelocity (the axis' acceleration and jerk).
+        
+        Parameters
+        ----------
+        axis : MotionAxis
+            The axis it commands.
+        execute : bool
+            Execute.
+        velocity : float
+            [m/s], signed.
+        t : float
+            The cycle's time [s].
+        
+        Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+        of execute, and a later block on the same axis takes over (this one then reports
+        command_aborted).
+        
+        Returns
+        -------
+        McOutputs
+            done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def outputs(self) -> McOutputs:
+        """
+        The outputs of the last call (McOutputs).
+        """
+class McStop:
+    """
+    MC_Stop: a controlled stop of the axis; it holds the axis while Execute is TRUE.
+    """
+    def __call__(self, axis: MotionAxis, execute: bool, t: typing.SupportsFloat | typing.SupportsIndex) -> McOutputs:
+        """
+        One cycle of MC_Stop.
+        
+        Parameters
+        ----------
+        axis : MotionAxis
+            The axis it commands.
+        execute : bool
+            Execute.
+        t : float
+            The cycle's time [s].
+        
+        Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+        of execute, and a later block on the same axis takes over (this one then reports
+        command_aborted).
+        
+        Returns
+        -------
+        McOutputs
+            done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
+        """
+    def __init__(self) -> None:
+        ...
+    @property
+    def outputs(self) -> McOutputs:
+        """
+        The outputs of the last call (McOutputs).
+        """
 def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
@@ -7116,6 +8095,22 @@ def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
     -------
     float
         The relative residual.
+    """
+def controlled_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceResult:
+    """
+    Start the controlled stop: the reference ramps to rest from its state at t within its limits.
+    
+    Parameters
+    ----------
+    reference : OnlineReference
+        The reference generator (changed).
+    t : float
+        Time [s].
+    
+    Returns
+    -------
+    ReferenceResult
+        OK or LIMITED when the stop took effect; NO_LIMITS without finite acceleration and jerk limits.
     """
 def coriolis(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -7669,6 +8664,22 @@ def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.Array
     ValueError
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
+    """
+def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    """
+    Where a controlled stop at t would bring the reference to rest (the reference is unchanged).
+    
+    Parameters
+    ----------
+    reference : OnlineReference
+        The reference generator.
+    t : float
+        Time [s].
+    
+    Returns
+    -------
+    dict
+        rest, distance (rest minus the position at t), low and high (the span of positions passed), each a numpy array per axis [m]; NaN without finite limits.
     """
 def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], amplitudes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], omega: typing.SupportsFloat | typing.SupportsIndex, zeta: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

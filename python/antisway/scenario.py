@@ -657,18 +657,30 @@ class Scenario:
     def rope_range(self) -> Tuple[float, float]:
         """The hook rope lengths the controllers are designed over [m].
 
+        The rope goes where the run's rope reference takes it: from the plant's ``l1`` through
+        each move's ``rope_length``. An operator's hoist jog, or an envelope in use (it lifts the
+        load over its zones), can take it anywhere between the hoist's limits.
+
         Returns
         -------
         tuple of float
-            The hoist's ``(min_rope_length, max_rope_length)`` when the run hoists (a move
-            carries a ``rope_length`` or ``hoist.enabled``): the rope may be anywhere in it, so
-            TDE-LQR and the shapers are designed over it and scheduled on the measured length;
-            else ``(0, 0)``, no range (the designs at the nominal length, as without a hoist).
+            When the run hoists (a move carries a ``rope_length`` or ``hoist.enabled``): the
+            span of ``l1`` and the moves' rope lengths, or the hoist's ``(min_rope_length,
+            max_rope_length)`` with a hoist jog or an envelope; TDE-LQR and the shapers are
+            designed over it and scheduled on the measured length (a length beyond it takes
+            the nearest end's design). ``(0, 0)``, no range (the designs at the nominal length,
+            as without a hoist), when the run does not hoist or its rope never moves.
         """
         sim = self.simulation
-        hoists = sim.hoist.enabled or any(not math.isnan(m.rope_length) for m in sim.reference.moves)
-        params = sim.hoist.params
-        return (float(params.min_rope_length), float(params.max_rope_length)) if hoists else (0.0, 0.0)
+        goals = [float(m.rope_length) for m in sim.reference.moves if not math.isnan(m.rope_length)]
+        if not (sim.hoist.enabled or goals):
+            return (0.0, 0.0)
+        jogs = any(not math.isnan(c.hoist_velocity) for c in sim.operator.commands)
+        if jogs or sim.envelope != type(sim.envelope)():
+            params = sim.hoist.params
+            return (float(params.min_rope_length), float(params.max_rope_length))
+        lengths = [float(sim.plant.l1)] + goals
+        return (min(lengths), max(lengths)) if max(lengths) > min(lengths) else (0.0, 0.0)
 
     def controller_config(self, family: str) -> Union[SlidingModeConfig, TdeLqrConfig, ShapedPdConfig]:
         """The configuration of a controller family for this scenario.

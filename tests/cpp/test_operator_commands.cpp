@@ -103,7 +103,11 @@ TEST(OperatorCommands, SwitchesBetweenManualAndAutomaticAreBumpless) {
   Recorder rec;
   SimulationLog log(c.num_samples(kT));
   const SimulationSummary s = simulate(c, rec, log.view());
-  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.reason;
+  // The recorder applies no force, so the trolley stays where it was and the run ends "did not
+  // arrive" (diverged) after its whole duration; what is checked here is the reference.
+  ASSERT_EQ(s.samples, c.num_samples(kT)) << s.reason;
+  EXPECT_EQ(s.status, SimulationStatus::kDiverged);
+  EXPECT_NE(std::string(s.reason).find("did not arrive"), std::string::npos) << s.reason;
   EXPECT_EQ(s.operator_commands_applied, 3);
   EXPECT_EQ(s.moves_applied, 1);
   const Steps st = largest_steps(log, s.samples);

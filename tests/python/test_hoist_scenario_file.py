@@ -28,13 +28,22 @@ def test_the_file_gives_the_hoist_and_the_rope_goal(scenario):
     assert scenario.reference_limits.max_hoist_velocity == 0.08
 
 
-def test_the_designs_span_the_hoists_rope_range(scenario):
-    assert scenario.rope_range() == (0.3, 1.8)
-    assert np.array_equal(scenario.controller_config("tde_lqr").rope_range, [0.3, 1.8])
-    assert np.array_equal(scenario.controller_config("shaped_pd").shaper.rope_range, [0.3, 1.8])
+def test_the_designs_span_the_rope_lengths_of_the_run(scenario):
+    assert scenario.rope_range() == (0.6, 1.4)  # from l1 to the move's rope_length
+    assert np.array_equal(scenario.controller_config("tde_lqr").rope_range, [0.6, 1.4])
+    assert np.array_equal(scenario.controller_config("shaped_pd").shaper.rope_range, [0.6, 1.4])
+    lifted = scenario.replace(moves=[scenario.moves[0].replace(rope_length=0.4)])
+    assert lifted.rope_range() == (0.4, 0.6)
     fixed = antisway.scenario1()  # no hoisting: the designs at the nominal length, as before
     assert fixed.rope_range() == (0.0, 0.0)
     assert np.array_equal(fixed.controller_config("tde_lqr").rope_range, [0.0, 0.0])
+
+
+def test_a_hoist_jog_designs_over_the_hoists_limits(scenario):
+    jog = {"commands": [{"at": 5.0, "hoist_velocity": 0.05}]}
+    sim = scenario.simulation
+    jogged = scenario.replace(simulation=sim.replace(operator=sim.operator.from_dict(jog)))
+    assert jogged.rope_range() == (0.3, 1.8)
 
 
 def test_given_rope_range_gains_are_kept(scenario):
