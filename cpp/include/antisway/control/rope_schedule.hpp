@@ -42,13 +42,13 @@ ANTISWAY_API std::vector<double> rope_grid(double min_length, double max_length)
 
 // Where a length falls on a grid: the value there is (1 - weight) v[index] + weight v[index + 1].
 // A length outside the grid takes the end node (weight 0 or 1).
-struct RopeGridPoint {
+struct ANTISWAY_API RopeGridPoint {
   int index = 0;
   double weight = 0.0;
 };
 ANTISWAY_API RopeGridPoint locate_rope_length(const std::vector<double>& nodes, double length) noexcept;
 
-class RopeLength {
+class ANTISWAY_API RopeLength {
  public:
   // The length to use this cycle (see above), and the rope rate: the measurement where finite,
   // else 0 (a held length is taken at rest).
