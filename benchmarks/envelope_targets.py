@@ -10,10 +10,13 @@
 * 100 random moves (random goals, rope lengths and times, many given while the previous travel
   runs) in an envelope with two zones, sensor noise on: every move the planner would refuse is
   redrawn (the scenario refuses it when it is built), then one run counts intrusions and
-  violations.
+  violations. With ``--jogs N``, N operator jogs (a random speed of up to 1 m/s per axis for 2-10
+  s, then the joystick released) are given between the moves, at random times: the envelope's
+  guard must stop each short of a zone or a limit, and the next move plans from wherever the jog
+  left the trolley (one the planner then refuses is counted in ``commands_ignored``).
 
-    PYTHONPATH=python python benchmarks/envelope_targets.py [--moves 100] [--seed 29] [--json FILE] [--figure PNG]
-        [--crossings-only]
+    PYTHONPATH=python python benchmarks/envelope_targets.py [--moves 100] [--jogs 0] [--seed 29] [--json FILE]
+        [--figure PNG] [--crossings-only]
 """
 
 from __future__ import annotations
@@ -27,14 +30,14 @@ import numpy as np
 
 import antisway
 from antisway import Move
-from antisway._core import ConfigError, CraneParams, EnvelopeConfig, EnvelopeZone
-from antisway.controllers import CONTROLLER_NAMES
+from antisway._core import ConfigError, CraneParams, EnvelopeConfig, EnvelopeZone, OperatorCommand, OperatorConfig
 from antisway.hoist import HoistParams, SimulationHoist, crane_drive_preset
 from antisway.metrics import envelope_metrics
 from antisway.presets import crane_scenario
 from antisway.sensing import sensing_chain
 
-CONTROLLERS = tuple(c for c in ("tde_lqr", "zvd_pd", "sway_filter") if c in CONTROLLER_NAMES)
+# The sway filter is refused with an envelope (docs/operator.md, "The sway filter and the envelope").
+CONTROLLERS = ("tde_lqr", "zvd_pd")
 
 
 def industrial(sc, l1, moves, envelope, duration, v_hoist=0.2, a_hoist=0.1):
@@ -105,22 +108,39 @@ def random_moves(sc, n, rng):
     return sc.replace(moves=moves, duration=t + 90.0), redrawn
 
 
-def random_case(n_moves, seed):
+def random_jogs(sc, n, rng):
+    """n jogs at random times within the run, each released 2-10 s later (a zero speed)."""
+    commands = []
+    for t in np.sort(rng.uniform(5.0, sc.duration - 60.0, n)):
+        speed = [float(v) for v in rng.uniform(-1.0, 1.0, 2)]
+        commands.append(OperatorCommand(at=float(t), velocity=speed))
+        commands.append(OperatorCommand(at=float(t + rng.uniform(2.0, 10.0)), velocity=[0.0, 0.0]))
+    commands.sort(key=lambda c: c.at)
+    return sc.replace(operator=OperatorConfig(commands=commands))
+
+
+def random_case(n_moves, seed, n_jogs=0):
     base = crane_scenario("overhead_10t")
     wide = [-100.0, 100.0]
     env = EnvelopeConfig(x=[-2.0, 22.0], y=[-2.0, 12.0], rope_length=[1.5, 11.0],
                          zones=[zone([5.0, 8.0], wide, -4.0), zone([13.0, 16.0], [2.0, 9.0], -6.0)])
     sc = industrial(base, 6.0, [], env, 100.0).replace(seed=seed)
-    return random_moves(sc, n_moves, np.random.default_rng(seed))
+    rng = np.random.default_rng(seed)
+    sc, redrawn = random_moves(sc, n_moves, rng)
+    return (random_jogs(sc, n_jogs, rng) if n_jogs else sc), redrawn
 
 
-def random_rows(n_moves, seed):
+def random_rows(n_moves, seed, n_jogs=0):
     t0 = time.perf_counter()
-    sc, redrawn = random_case(n_moves, seed)
-    print(f"random moves: {len(sc.moves)} accepted, {redrawn} redrawn, {sc.duration:.0f} s "
+    sc, redrawn = random_case(n_moves, seed, n_jogs)
+    print(f"random moves: {len(sc.moves)} accepted, {redrawn} redrawn, {n_jogs} jogs, {sc.duration:.0f} s "
           f"(built in {time.perf_counter() - t0:.1f} s)")
-    return [row(f"{len(sc.moves)} random moves, two zones, seed {seed}", c, antisway.simulate(sc, c), sc.moves[-1].goal)
-            for c in CONTROLLERS]
+    rows = []
+    for c in CONTROLLERS:
+        r = antisway.simulate(sc, c)
+        rows.append(row(f"{len(sc.moves)} random moves, {n_jogs} jogs, two zones, seed {seed}", c, r, sc.moves[-1].goal))
+        rows[-1]["commands_ignored"] = int(r.summary.commands_ignored)
+    return rows
 
 
 def fmt(v):
@@ -134,6 +154,7 @@ def fmt(v):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--moves", type=int, default=100)
+    ap.add_argument("--jogs", type=int, default=0)
     ap.add_argument("--seed", type=int, default=29)
     ap.add_argument("--json")
     ap.add_argument("--figure")
@@ -147,11 +168,11 @@ def main(argv=None) -> int:
             if name.endswith("issue crossing"):
                 issue_runs[c] = r
     if not args.crossings_only:
-        rows += random_rows(args.moves, args.seed)
-    keys = list(rows[0])
+        rows += random_rows(args.moves, args.seed, args.jogs)
+    keys = list(dict.fromkeys(k for r in rows for k in r))
     print(" | ".join(keys))
     for r in rows:
-        print(" | ".join(fmt(r[k]) for k in keys))
+        print(" | ".join(fmt(r.get(k, "")) for k in keys))
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(rows, fh, indent=1)

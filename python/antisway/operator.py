@@ -22,6 +22,7 @@ from typing import Any
 
 from antisway._core import (
     CraneParams,
+    EnvelopeConfig,
     EnvelopePhase,
     EnvelopePlanner,
     EnvelopeResult,
@@ -104,7 +105,18 @@ def sway_filter_config(scenario: Any, mode: str = "closed_loop") -> SwayFilterCo
     -------
     SwayFilterControllerConfig
         With the default fault policy and actuator limit.
+
+    Raises
+    ------
+    ValueError
+        The scenario's envelope is in use: the filter shapes the operator's raw speed (and the
+        reference's velocity) outside the envelope's guard, so it is refused there
+        (docs/operator.md, "The sway filter and the envelope").
     """
+    if scenario.simulation.envelope != EnvelopeConfig():
+        raise ValueError("sway_filter: the scenario's envelope is in use, but the sway filter is not bound by it (it "
+                         "shapes the operator's raw speed outside the envelope's guard); use tde_lqr or zvd_pd there "
+                         "(docs/operator.md, 'The sway filter and the envelope')")
     lim = scenario.reference_limits
     lengths = [float(scenario.nominal.l1)] + [float(m.rope_length) for m in scenario.moves
                                               if math.isfinite(float(m.rope_length))]

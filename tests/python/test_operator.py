@@ -195,3 +195,15 @@ def test_stop_holds_the_axis_and_refusals_carry_an_error_id():
     assert out.error and out.error_id == operator.McError.EXCEEDS_AXIS_LIMIT
     with pytest.raises(antisway.ConfigError, match="max_jerk"):
         operator.MotionAxis(antisway.ReferenceLimits(max_velocity=[1.0, 1.0], max_acceleration=[0.3, 0.3]), 0)
+
+
+def test_the_sway_filter_is_refused_with_an_envelope_in_use():
+    # It shapes the operator's raw speed outside the envelope's guard (100 random moves and 30
+    # jogs: the trolley ran 23 m past its travel limit), so a scenario with an envelope refuses it.
+    sc = antisway.crane_scenario("overhead_10t")
+    fenced = sc.replace(envelope=antisway._core.EnvelopeConfig(x=[-2.0, 14.0], y=[-3.0, 9.0]))
+    with pytest.raises(ValueError, match="sway_filter: the scenario's envelope is in use"):
+        operator.sway_filter_config(fenced)
+    with pytest.raises(ValueError, match="sway_filter: the scenario's envelope is in use"):
+        antisway.simulate(fenced, "sway_filter")
+    assert operator.sway_filter_config(sc).filter.period == sc.T
