@@ -119,7 +119,7 @@ double deg(double rad) { return rad * 57.29577951308232; }
 
 // One operator command: a trolley goal or jog, and the hook rope length at the goal's end or the
 // rope's jog speed (NaN: no command for the rope).
-struct OperatorCommand {
+struct HostCommand {
   antisway::ReferenceCommand trolley;
   double rope_length = std::numeric_limits<double>::quiet_NaN();
   double rope_rate = std::numeric_limits<double>::quiet_NaN();  // [m/s], positive lowers
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
     HoistReference rope_reference(hoist, hoist_limits);
     rope_reference.reset(params.l1, 0.0);
     HoistLoop hoist_loop(HoistLoopConfig{}, params, hoist, DriveMode::kForce, T);  // no brake: always open
-    rt::SpscMailbox<OperatorCommand, 16> mailbox;  // operator thread -> RT thread
+    rt::SpscMailbox<HostCommand, 16> mailbox;  // operator thread -> RT thread
     constexpr int kSubsteps = 4;
     const double h = T / kSubsteps;
 
@@ -242,19 +242,19 @@ int main(int argc, char** argv) {
     // 2 s later a jog of zero that stops them.
     struct Timed {
       double at;  // [s] after the start
-      OperatorCommand command;
+      HostCommand command;
     };
     Timed plan[4];
     int planned = 0;
     auto goal = [](double x, double y, double rope) {
-      OperatorCommand c;
+      HostCommand c;
       c.trolley.value[0] = x;
       c.trolley.value[1] = y;
       c.rope_length = rope;
       return c;
     };
     auto jog = [](double vx, double vy, double rope_rate) {
-      OperatorCommand c;
+      HostCommand c;
       c.trolley.kind = ReferenceCommand::Kind::kVelocity;
       c.trolley.value[0] = vx;
       c.trolley.value[1] = vy;
@@ -283,7 +283,7 @@ int main(int argc, char** argv) {
       const std::int64_t k = std::llround(t / T);
       // The plant keeps moving during missed deadlines (after an overrun): catch up first.
       if (!advance_plant_to(k)) return false;
-      OperatorCommand command;
+      HostCommand command;
       while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
         const ReferenceResult res = reference.apply(command.trolley, t);
         const bool is_jog = command.trolley.kind == ReferenceCommand::Kind::kVelocity;
