@@ -14,30 +14,21 @@ The paper's two scenarios are built in :mod:`antisway.presets`; scenario files a
 from __future__ import annotations
 
 import math
-import re
 from typing import Any, Dict, Mapping, Tuple, Union
 
 import numpy as np
 
-from antisway import _core
-from antisway._core import (
-    ActuatorConfig,
-    ConfigError,
-    EstimatorConfig,
-    SensorConfig,
-    CraneParams,
-    Disturbance,
-    Move,
-    OnlineReference,
-    QuinticReference,
-    ReferenceConfig,
-    ReferenceLimits,
-    ShapedPdConfig,
-    SimulationConfig,
-    SlidingModeConfig,
-    TdeLqr,
-    TdeLqrConfig,
-)
+from antisway._core import (ConfigError, CraneParams, Disturbance, Move, OnlineReference, QuinticReference,
+                            ReferenceConfig, ShapedPdConfig, SimulationConfig, SlidingModeConfig, TdeLqr, TdeLqrConfig)
+# the caps, the gains' tables and the records' tables are this module's public names too
+from antisway._scenario_checks import (HALF_PI, MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES,  # noqa: F401
+                                       MAX_NAME_LENGTH, MAX_SAMPLES, MAX_SUBSTEPS, MAX_TABLE_ROWS, NAME_RE, UINT64_MAX,
+                                       _at, _checked_description, _checked_name, _checked_seed, _checked_timing,
+                                       _controller_error, _error, _tname, reason_of)
+from antisway._scenario_dicts import disturbance_dict, move_dict, plain, sensing_tables
+from antisway._scenario_gains import (_OWN_CONFIG, CONFIG_FACTORIES, DEFAULT_GAINS, GAIN_SETS,  # noqa: F401
+                                      SHAPED_PD_GAINS, TABLE1_GAINS, TDE_LQR_GAINS, _given, _schedule_on_rope,
+                                      merged, moved_gain_key)
 from antisway.design import designed_gains
 from antisway.io import dumps_toml
 
@@ -70,94 +61,6 @@ TABLE1_T = 0.002
 #: Plant steps per control period by default (plant step = T / 4): the default of SimulationConfig.
 DEFAULT_SUBSTEPS = int(SimulationConfig().substeps)
 
-#: Controller families that take gains from a scenario (both SMC-SAC readings share "smc_sac").
-#: The input-shaping baselines' PID loop reads "shaped_pd"; ASMC-TDE fed the shaped reference
-#: reads "asmc_tde" (the shaper itself is designed from the nominal plant, its kind set by the
-#: controller name).
-GAIN_SETS: Tuple[str, ...] = ("asmc_tde", "smc_sac", "tde_lqr", "shaped_pd")
-CONFIG_FACTORIES = {"asmc_tde": SlidingModeConfig.asmc_tde_defaults, "smc_sac": SlidingModeConfig.smc_sac_defaults,
-                    "tde_lqr": TdeLqrConfig, "shaped_pd": ShapedPdConfig}
-_OWN_CONFIG = {"asmc_tde": SlidingModeConfig, "smc_sac": SlidingModeConfig, "tde_lqr": TdeLqrConfig,
-               "shaped_pd": ShapedPdConfig}
-#: Where a family's rope range sits in its configuration: the designs scheduled on the measured
-#: rope length (the sliding-mode laws read the measured length directly and have none).
-_ROPE_RANGE_PATH = {"tde_lqr": ("rope_range",), "shaped_pd": ("shaper", "rope_range")}
-
-
-def _schedule_on_rope(family: str, data: Dict[str, Any], rope_range: Tuple[float, float]) -> None:
-    """Give a family's configuration dictionary the rope range where its gains leave none ([0, 0])."""
-    path = _ROPE_RANGE_PATH.get(family)
-    if path is None or rope_range == (0.0, 0.0):
-        return
-    table = data
-    for key in path[:-1]:
-        table = table[key]
-    if list(table[path[-1]]) == [0.0, 0.0]:
-        table[path[-1]] = list(rope_range)
-
-
-def _child_classes(family: str) -> Dict[str, Any]:
-    """The nested configurations a ``[gains.FAMILY]`` table may hold (its limit and faults; the
-    nominal plant is the scenario's), by name, from the C++ configuration tree."""
-    own = _OWN_CONFIG[family]
-    return {m["name"]: getattr(_core, m["type"]) for m in own.members() if m["name"] != "nominal"}
-
-
-def moved_gain_key(family: str, key: str) -> Union[str, None]:
-    """Where a key of a flat ``[gains.FAMILY]`` table now lives (``"faults.max_hold_samples"``),
-    or None when it is not a field of one of the family's nested configurations.
-
-    Parameters
-    ----------
-    family : str
-        A controller family of :data:`GAIN_SETS`.
-    key : str
-        The key.
-
-    Returns
-    -------
-    str or None
-    """
-    for name, cls in _child_classes(family).items():
-        if any(f["name"] == key for f in cls.fields()):
-            return f"{name}.{key}"
-    return None
-
-
-def merged(base: Mapping[str, Any], over: Mapping[str, Any]) -> Dict[str, Any]:
-    """``base`` with the keys of ``over``; a nested table merges into the nested table of base.
-
-    Parameters
-    ----------
-    base, over : mapping
-        Plain data.
-
-    Returns
-    -------
-    dict
-    """
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = merged(out[k], v) if isinstance(v, Mapping) and isinstance(out.get(k), Mapping) else v
-    return out
-
-
-def _defaults_of(family: str, keys: Tuple[str, ...]) -> Dict[str, Any]:
-    d = CONFIG_FACTORIES[family]().to_dict()
-    return {k: plain(d[k]) for k in keys}
-
-
-#: Gains of Table 1 (ASMC-TDE) and of the SMC-SAC baseline (section 4, after eq. 25), as the
-#: C++ defaults hold them. The baseline's Gamma and M_const are not given separately; they are
-#: Table 1's.
-TABLE1_GAINS: Dict[str, Dict[str, Any]] = {}
-#: Defaults of this project's swing-damping controller (docs/controllers.md, "TDE-LQR"): LQR
-#: weights on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on the acceleration.
-TDE_LQR_GAINS: Dict[str, Any] = {}
-#: Defaults of the input-shaping baselines' PID trolley loop (docs/input_shaping.md).
-SHAPED_PD_GAINS: Dict[str, Any] = {}
-#: Default gains of every controller family: Table 1 for the paper's, TDE_LQR_GAINS for ours.
-DEFAULT_GAINS: Dict[str, Dict[str, Any]] = {}
 #: Scenario 2 white-noise standard deviations (the Scenario 1 amplitudes; the paper gives none).
 DEFAULT_NOISE_STDDEV: Tuple[float, ...] = (8.0, 8.0, 0.4, 0.4, 0.4, 0.4)
 #: Default seed of the Scenario 2 noise.
@@ -166,192 +69,14 @@ DEFAULT_NOISE_SEED = 2026
 SCENARIO2_M2 = 6.0
 SCENARIO2_L1 = 1.2
 
-UINT64_MAX = 2**64 - 1
-_LIMITS = _core.limits()
-#: Largest number of control samples of one run (the C++ cap, kMaxSamples).
-MAX_SAMPLES = int(_LIMITS["max_samples"])
-#: Largest number of moves of one scenario (the C++ cap, kMaxMoves).
-MAX_MOVES = int(_LIMITS["max_moves"])
-#: Largest number of plant steps per control period (the SimulationConfig table's range).
-MAX_SUBSTEPS = int(next(f for f in SimulationConfig.fields() if f["name"] == "substeps")["hi"])
-#: Longest scenario name (it names output files).
-MAX_NAME_LENGTH = 100
-#: Longest scenario description (it is copied into every output) [characters].
-MAX_DESCRIPTION_LENGTH = 10_000
-#: Largest scenario or campaign file [bytes]: TOML parsing costs about 60 bytes of memory per byte.
-MAX_FILE_BYTES = 2 * 1024 * 1024
-#: Rows of a table disturbance (the C++ cap, kMaxTableRows).
-MAX_TABLE_ROWS = int(_LIMITS["max_table_rows"])
-NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\Z")
-HALF_PI = math.pi / 2
-
-
-def plain(v: Any) -> Any:
-    """A value as plain Python data (numpy arrays and scalars become lists, floats and ints).
-
-    Parameters
-    ----------
-    v : object
-        A number, a numpy array or scalar, or a (nested) list or tuple of them.
-
-    Returns
-    -------
-    object
-        ``float``/``int`` scalars and lists; anything else unchanged.
-    """
-    if isinstance(v, np.ndarray):
-        return [float(x) for x in v.tolist()]
-    if isinstance(v, (list, tuple)):
-        return [plain(x) for x in v]
-    if isinstance(v, Mapping):
-        return {k: plain(x) for k, x in v.items()}
-    if isinstance(v, np.floating):
-        return float(v)
-    if isinstance(v, np.integer):
-        return int(v)
-    return v
-
-
-TABLE1_GAINS.update({fam: _defaults_of(fam, ("Gamma", "M_const", "Lambda", "K")) for fam in ("asmc_tde", "smc_sac")})
-TDE_LQR_GAINS.update(_defaults_of("tde_lqr", ("Q", "R", "M_const")))
-SHAPED_PD_GAINS.update(_defaults_of("shaped_pd", ("Kp", "Kd", "Ki")))
-DEFAULT_GAINS.update({**TABLE1_GAINS, "tde_lqr": TDE_LQR_GAINS, "shaped_pd": SHAPED_PD_GAINS})
-
-
 #: SensorConfig.seed is a 32-bit integer field: the scenario's seed modulo 2**32.
 SENSOR_SEED_MODULUS = 2**32
 
-
-def sensing_tables(sensors: SensorConfig, estimator: EstimatorConfig, actuator: ActuatorConfig) -> Dict[str, Any]:
-    """The ``[sensors]``, ``[estimator]`` and ``[actuator]`` tables of a scenario file.
-
-    Each table is written only when it differs from the ideal default, every field explicit
-    (the sensors' seed and the estimator's model come from the scenario's seed and nominal).
-
-    Parameters
-    ----------
-    sensors : SensorConfig
-    estimator : EstimatorConfig
-    actuator : ActuatorConfig
-
-    Returns
-    -------
-    dict
-        Zero to three tables by name.
-    """
-    out: Dict[str, Any] = {}
-    for key, cfg, default, skip in (("sensors", sensors, SensorConfig(), ("seed",)),
-                                    ("estimator", estimator, EstimatorConfig(), ("nominal",)),
-                                    ("actuator", actuator, ActuatorConfig(), ())):
-        mine = {k: plain(v) for k, v in cfg.to_dict().items() if k not in skip}
-        if mine != {k: plain(v) for k, v in default.to_dict().items() if k not in skip}:
-            out[key] = mine
-    return out
-
-
-def _with_seed(d: Disturbance, seed: int) -> Disturbance:
-    if d.kind == "white_noise" and d.seed != seed:
-        return Disturbance.white_noise(d.stddev, seed)
-    return d
-
-
-def disturbance_dict(d: Disturbance) -> Dict[str, Any]:
-    """A disturbance as the ``[disturbance]`` table of a scenario file.
-
-    Parameters
-    ----------
-    d : Disturbance
-        The disturbance.
-
-    Returns
-    -------
-    dict
-        ``kind`` and the keys of that kind (plain lists and floats).
-    """
-    raw = d.to_dict()
-    kind = raw["kind"]
-    if kind == "none":
-        return {"kind": "none"}
-    if kind == "harmonic":
-        return {"kind": kind, "amplitude": plain(raw["amplitude"]), "omega": plain(raw["omega"]),
-                "phase": plain(raw["phase"])}
-    if kind == "white_noise":
-        return {"kind": kind, "stddev": plain(raw["stddev"])}
-    values = np.asarray(raw["values"], dtype=float).reshape(-1, 6)
-    return {"kind": kind, "times": plain(raw["times"]), "values": [plain(r) for r in values]}
-
-
-def move_dict(m: Move) -> Dict[str, Any]:
-    """A move as a ``[[reference.moves]]`` entry of a scenario file.
-
-    Parameters
-    ----------
-    m : Move
-        The move.
-
-    Returns
-    -------
-    dict
-        ``at``, ``goal``, unless it is derived from the limits (NaN), ``duration``, and where the
-        move has a hoist goal, ``rope_length``.
-    """
-    out: Dict[str, Any] = {"at": float(m.at), "goal": plain(m.goal)}
-    if not np.all(np.isnan(m.duration)):
-        out["duration"] = plain(m.duration)
-    if not math.isnan(m.rope_length):
-        out["rope_length"] = float(m.rope_length)
-    return out
-
-
-def _error(key: str, reason: str, value: Any = math.nan) -> ConfigError:
-    """A refusal of the scenario's key ``key`` (a dotted path, as a file names it)."""
-    return ConfigError(f"{key}: {reason}", "Scenario", key, float(value) if isinstance(value, (int, float)) else math.nan,
-                       reason)
-
-
-def reason_of(exc: ConfigError) -> str:
-    """The reason of a refusal without the key it names: ``"plant.m2: must be ..."`` and
-    ``"CraneParams.m2 must be ..."`` both give ``"must be ..."``.
-
-    Parameters
-    ----------
-    exc : ConfigError
-
-    Returns
-    -------
-    str
-    """
-    text = str(exc)
-    for head in (f"{exc.field}: ", f"{exc.owner}.{exc.field} "):
-        if text.startswith(head):
-            return text[len(head):]
-    return text
-
-
-def _at(path: str, exc: ConfigError, keep_text: bool = False) -> ConfigError:
-    """``exc`` as a refusal of the key below ``path`` (``gains.tde_lqr`` + ``R``)."""
-    key = ".".join(p for p in (path, exc.field) if p and p != "-") or "-"
-    return _error(key, str(exc) if keep_text else reason_of(exc), exc.value)
-
-
-#: The owners of the sensing chain's configurations and their key in the tree.
-_SENSING_KEYS = {"SensorConfig": "sensors", "EstimatorConfig": "estimator", "ActuatorConfig": "actuator"}
 #: The scenario's own keys of a file (or of to_dict()), beside the simulation tree.
 OWN_FILE_KEYS: Tuple[str, ...] = ("name", "description", "seed", "T", "nominal", "gains")
 #: Keys of the tree that the scenario sets from its own (not read from a file).
 DERIVED_KEYS: Dict[str, str] = {"sensors.seed": "the scenario's seed", "disturbance.seed": "the scenario's seed",
                                 "estimator.nominal": "the scenario's [nominal]"}
-
-
-def _controller_error(family: str, exc: ConfigError) -> ConfigError:
-    """A refusal while a controller's configuration is built, at the key of the file: the nominal
-    crane's (the design refused it), T (the configuration's range of it), or the family's gains."""
-    if exc.owner == "CraneParams":
-        return _at("nominal", exc, keep_text=True)
-    if exc.field == "T":
-        return _error("T", str(exc), exc.value)
-    return _at(f"gains.{family}", exc)
-
 
 #: The keywords of :class:`Scenario` that are fields of its ``simulation`` tree (the C++ names).
 SIMULATION_KEYS: Tuple[str, ...] = tuple(SimulationConfig.field_names())
@@ -384,46 +109,10 @@ def _tree_keywords(simulation: Union[SimulationConfig, None], fields: Dict[str, 
     return data
 
 
-def _tname(v: Any) -> str:
-    return {bool: "a boolean", int: "an integer", float: "a number", str: "a string", list: "an array",
-            dict: "a table"}.get(type(v), type(v).__name__)
-
-
-def _checked_name(name: Any) -> str:
-    if not isinstance(name, str):
-        raise _error("name", f"must be a string, got {_tname(name)}")
-    if not NAME_RE.match(name) or len(name) > MAX_NAME_LENGTH:
-        raise _error("name", f"must be 1-{MAX_NAME_LENGTH} characters of letters, digits, '_', '.', '-' starting "
-                             f"with a letter or digit (it names output files), got {name!r}")
-    return name
-
-
-def _checked_description(text: Any) -> str:
-    if not isinstance(text, str):
-        raise _error("description", f"must be a string, got {_tname(text)}")
-    if len(text) > MAX_DESCRIPTION_LENGTH:
-        raise _error("description", f"must be at most {MAX_DESCRIPTION_LENGTH} characters, got {len(text)}")
-    return text
-
-
-def _checked_seed(seed: Any) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
-        raise _error("seed", f"must be an integer, got {_tname(seed)}")
-    if not 0 <= int(seed) <= UINT64_MAX:
-        raise _error("seed", f"must be in [0, {UINT64_MAX}] (got {seed})")
-    return int(seed)
-
-
-def _checked_timing(sim: SimulationConfig, T: Any) -> float:
-    """T as the C++ checks it against the tree (> 0, duration >= T, the sample cap, the sensing
-    chain's periods), the refusal at the key of the file."""
-    if isinstance(T, bool) or not isinstance(T, (int, float, np.floating, np.integer)):
-        raise _error("T", f"must be a number, got {_tname(T)}")
-    try:
-        sim.check_timing(T)
-    except ConfigError as exc:
-        raise _at(_SENSING_KEYS.get(exc.owner, ""), exc) from None
-    return float(T)
+def _with_seed(d: Disturbance, seed: int) -> Disturbance:
+    if d.kind == "white_noise" and d.seed != seed:
+        return Disturbance.white_noise(d.stddev, seed)
+    return d
 
 
 def _seeded(sim: SimulationConfig, seed: int, nominal: CraneParams) -> SimulationConfig:
@@ -431,27 +120,6 @@ def _seeded(sim: SimulationConfig, seed: int, nominal: CraneParams) -> Simulatio
     the estimator's model (the nominal plant)."""
     return sim.replace(disturbance=_with_seed(sim.disturbance, seed), sensors=sim.sensors.replace(
         seed=seed % SENSOR_SEED_MODULUS), estimator=sim.estimator.replace(nominal=nominal))
-
-
-def _given(gains: Any) -> Dict[str, Dict[str, Any]]:
-    """The gains given, by family, as plain data (T and nominal are the scenario's)."""
-    if not isinstance(gains, Mapping):
-        raise _error("gains", f"must be a table {{family: {{field: value}}}}, got {_tname(gains)}")
-    given: Dict[str, Dict[str, Any]] = {}
-    for fam, over in gains.items():
-        if fam not in GAIN_SETS:
-            raise _error(f"gains.{fam}", f"unknown key: not a controller family (known: {', '.join(GAIN_SETS)})")
-        if not isinstance(over, Mapping):
-            raise _error(f"gains.{fam}", f"must be a table of configuration fields, got {_tname(over)}")
-        for k in over:
-            moved = moved_gain_key(fam, k)
-            if k in ("T", "nominal"):
-                raise _error(f"gains.{fam}.{k}", f"may not be set here: it is the scenario's {k}")
-            if moved:
-                raise _error(f"gains.{fam}.{k}", f"moved to gains.{fam}.{moved} (its own table "
-                                                 f"[gains.{fam}.{moved.split('.')[0]}]; antisway migrate rewrites the file)")
-        given[fam] = plain(over)
-    return given
 
 
 class Scenario:
