@@ -43,7 +43,7 @@ import math
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -52,9 +52,10 @@ from antisway._progress import ProgressCallback, track
 from antisway.analysis import summary_run
 from antisway.batch import simulate_many
 from antisway.controllers import family_of
-from antisway.design import designed_gains
+from antisway.experiments.tuning_cost import FORCE_LIMIT_FACTOR, CostSpec, force_limit_of
+from antisway.experiments.tuning_space import SHAPED_PD_SPAN, SPACES, Param, _gains, default_population, search_space
 from antisway.io import PathLike, dumps_toml
-from antisway.presets import PRESETS, crane_scenario
+from antisway.presets import PRESETS
 from antisway.scenario import Scenario
 from antisway.scenario_file import get_scenario
 from antisway.simulation import check_logs_budget
@@ -66,202 +67,6 @@ __all__ = ["CostSpec", "FORCE_LIMIT_FACTOR", "Param", "SHAPED_PD_SPAN", "SPACES"
            "family_of", "force_limit_of", "search_space", "tune"]
 
 log = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class Param:
-    """One searched gain: an entry of a scenario-gains field, with its bounds.
-
-    Parameters
-    ----------
-    key : str
-        Field of the family's gains (``"Gamma"``, ``"Q"``...).
-    index : int
-        Entry of that (vector) field.
-    lo, hi : float
-        Bounds, ``0 < lo < hi``; the search runs on ``log10`` of the value.
-    """
-
-    key: str
-    index: int
-    lo: float
-    hi: float
-
-    @property
-    def label(self) -> str:
-        """``"Gamma[0]"``."""
-        return f"{self.key}[{self.index}]"
-
-
-def _pair(key: str, lo: float, hi: float) -> List[Param]:
-    return [Param(key, 0, lo, hi), Param(key, 1, lo, hi)]
-
-
-_Q_NAMES = ("e", "ed", "th_hook", "th_payload", "thd_hook", "thd_payload")
-#: What is searched per controller family, with the bounds.
-SPACES: Dict[str, List[Param]] = {
-    "asmc_tde": _pair("Gamma", 0.5, 100.0) + _pair("Lambda", 0.05, 50.0) + _pair("K", 0.1, 200.0)
-                + _pair("M_const", 0.1, 20.0),
-    "smc_sac": _pair("Gamma", 0.5, 100.0) + _pair("Lambda", 0.05, 100.0) + _pair("K", 0.1, 200.0)
-               + _pair("M_const", 0.1, 20.0),
-    "tde_lqr": [Param("Q", i, lo, hi) for i, (lo, hi) in
-                enumerate(((1.0, 1e5), (0.1, 1e4), (1.0, 1e5), (1.0, 1e5), (0.1, 1e4), (0.1, 1e4)))]
-               + _pair("M_const", 0.1, 20.0),
-}
-#: The shaped PD gains are searched within this factor of their designed values, either way.
-SHAPED_PD_SPAN = 10.0
-#: Without a drive limit, the force penalty starts at this many times the start's peak force.
-FORCE_LIMIT_FACTOR = 1.5
-
-
-def _scaled(p: Param, crane: Dict[str, Any], lab: Dict[str, Any]) -> Param:
-    ratio = float(crane[p.key][p.index]) / float(lab[p.key][p.index])
-    return Param(p.key, p.index, p.lo * ratio, p.hi * ratio)
-
-
-def search_space(family: str, scenario: Scenario) -> List[Param]:
-    """What a family's search runs over on a scenario's crane: bounds that follow its scale.
-
-    Parameters
-    ----------
-    family : str
-        ``"asmc_tde"``, ``"smc_sac"``, ``"tde_lqr"`` or ``"shaped_pd"`` (:func:`family_of`).
-    scenario : Scenario
-        Its nominal crane and period give the designed gains the bounds are relative to.
-
-    Returns
-    -------
-    list of Param
-        For the first three families :data:`SPACES` times, per gain, the ratio of the designed
-        value on this crane to the one on the lab crane (the same period): exactly
-        :data:`SPACES` on the lab crane. For ``shaped_pd``, each designed gain that is > 0
-        divided and multiplied by :data:`SHAPED_PD_SPAN`.
-    """
-    crane = designed_gains(scenario.nominal, scenario.T)[family]
-    if family == "shaped_pd":
-        return [Param(k, i, v / SHAPED_PD_SPAN, v * SHAPED_PD_SPAN) for k in ("Kp", "Kd", "Ki")
-                for i, v in enumerate(float(x) for x in crane[k]) if v > 0]
-    lab = designed_gains(crane_scenario("lab").nominal, scenario.T)[family]
-    return [_scaled(p, crane, lab) for p in SPACES[family]]
-
-
-def force_limit_of(scenario: Scenario, start_row: Optional[Dict[str, Any]] = None) -> Tuple[float, float]:
-    """The force limit of the cost on a scenario: its drive's, else from the start's peak force.
-
-    Parameters
-    ----------
-    scenario : Scenario
-        Its ``actuator.max_force`` is the limit on each axis where finite.
-    start_row : dict, optional
-        The start's :func:`antisway.analysis.run_summary` row: an axis the drive does not
-        limit gets :data:`FORCE_LIMIT_FACTOR` times its ``peak_force_{x,y}_N`` (at least 1 %
-        of the other axis', so an axis the move leaves still is not a zero limit).
-
-    Returns
-    -------
-    tuple of 2 floats
-        [N] per axis.
-
-    Raises
-    ------
-    ValueError
-        An axis without a drive limit and no (finite, nonzero) start row to derive it from.
-    """
-    drive = [float(f) for f in scenario.actuator.max_force]
-    if all(math.isfinite(f) for f in drive):
-        return (drive[0], drive[1])
-    peak = [float(start_row[f"peak_force_{a}_N"]) if start_row else math.nan for a in "xy"]
-    floor = 0.01 * max(peak) if all(math.isfinite(v) for v in peak) else math.nan
-    limit = [d if math.isfinite(d) else FORCE_LIMIT_FACTOR * max(v, floor) for d, v in zip(drive, peak)]
-    if not all(math.isfinite(v) and v > 0 for v in limit):
-        raise ValueError(f"tune: no force limit on {scenario.name}: its drive has none and the start's peak force "
-                         f"is {peak} N; give one (--force-limit)")
-    return (limit[0], limit[1])
-
-
-@dataclass(frozen=True)
-class CostSpec:
-    """The cost a tuning minimises (formula in the module docstring).
-
-    Parameters
-    ----------
-    hook_weight, payload_weight : float
-        ``w_h``, ``w_p``: weights of the hook and payload ITAE against the trolley's.
-    force_limit : tuple of 2 floats, optional
-        Peak force per axis above which the penalty starts [N]; None (default): :func:`tune`
-        sets it from the first scenario (:func:`force_limit_of`: its drive's limit, else 1.5 x
-        the start's peak force); a spec used directly with None has no force term.
-    force_penalty : float
-        ``P_F``, per unit of relative excess.
-    chattering_limit : tuple of 2 floats, optional
-        Total variation of the force per second per axis above which a penalty starts [N/s];
-        None (default): no chattering term.
-    chattering_penalty : float
-        ``P_C``.
-    diverged_cost : float
-        The cost of a scenario whose run diverges or faults.
-    """
-
-    hook_weight: float = 1.0
-    payload_weight: float = 1.0
-    force_limit: Optional[Tuple[float, float]] = None
-    force_penalty: float = 100.0
-    chattering_limit: Optional[Tuple[float, float]] = None
-    chattering_penalty: float = 10.0
-    diverged_cost: float = 1.0e6
-
-    def scenario_cost(self, row: Dict[str, Any]) -> Dict[str, float]:
-        """The terms of one scenario's cost from a :func:`run_summary` row.
-
-        Parameters
-        ----------
-        row : dict
-            One run's summary.
-
-        Returns
-        -------
-        dict
-            ``itae`` (the weighted ITAE sum), ``force`` and ``chattering`` (the penalties) and
-            ``total``; ``total = diverged_cost`` for a diverged or faulted run.
-        """
-        if not row["completed"] or row["faulty_samples"] > 0:
-            return {"itae": math.nan, "force": math.nan, "chattering": math.nan, "total": self.diverged_cost}
-        itae = row["trolley_ITAE"] + self.hook_weight * row["hook_ITAE"] + self.payload_weight * row["payload_ITAE"]
-        force = 0.0 if self.force_limit is None else self.force_penalty * sum(
-            max(0.0, row[f"peak_force_{a}_N"] / self.force_limit[j] - 1.0) for j, a in enumerate("xy"))
-        chat = 0.0
-        if self.chattering_limit is not None:
-            chat = self.chattering_penalty * sum(
-                max(0.0, row[f"chattering_{a}_N_per_s"] / self.chattering_limit[j] - 1.0) for j, a in enumerate("xy"))
-        total = itae + force + chat
-        return {"itae": itae, "force": force, "chattering": chat,
-                "total": total if math.isfinite(total) else self.diverged_cost}
-
-    def describe(self) -> str:
-        """The formula with this spec's numbers.
-
-        Returns
-        -------
-        str
-            One line.
-        """
-        limit = ("F_limit (not set: no force term)" if self.force_limit is None else
-                 f"[{self.force_limit[0]:g}, {self.force_limit[1]:g}] N")
-        s = (f"sum over scenarios of ITAE_trolley + {self.hook_weight:g} ITAE_hook + {self.payload_weight:g} "
-             f"ITAE_payload + {self.force_penalty:g} sum_axis max(0, peak|F| / {limit} - 1)")
-        if self.chattering_limit is not None:
-            s += (f" + {self.chattering_penalty:g} sum_axis max(0, chattering / [{self.chattering_limit[0]:g}, "
-                  f"{self.chattering_limit[1]:g}] N/s - 1)")
-        return s + f"; a diverged or faulted run costs {self.diverged_cost:g}"
-
-
-def _gains(family: str, base: Dict[str, Any], space: Sequence[Param], x: np.ndarray) -> Dict[str, Any]:
-    g = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in base.items()}
-    for p, xi in zip(space, x):
-        vec = list(g[p.key])
-        vec[p.index] = float(10.0 ** xi)
-        g[p.key] = vec
-    return g
 
 
 _KEEP = ("completed", "faulty_samples", "trolley_ITAE", "hook_ITAE", "payload_ITAE", "settled_hook_rad",
@@ -408,26 +213,6 @@ class TuningResult:
     def _rows(self, k: int) -> Dict[str, Dict[str, Any]]:
         h = self.history[k]
         return {s.name: {m: h[f"{s.name}.{m}"] for m in _KEEP} for s in self.scenarios}
-
-
-def default_population(controller: str, scenario: Optional[Scenario] = None) -> int:
-    """CMA-ES's default population for a controller's search space: ``4 + floor(3 ln n)``.
-
-    Parameters
-    ----------
-    controller : str
-        A controller name.
-    scenario : Scenario, optional
-        The first scenario of the cost (its crane decides whether a shaped PD's ``Ki`` is
-        searched); default: the lab crane's standard experiment.
-
-    Returns
-    -------
-    int
-        Gain sets per generation (10 for the 8 gains of ASMC-TDE or TDE-LQR).
-    """
-    n = len(search_space(family_of(controller), scenario or crane_scenario("lab")))
-    return 4 + int(math.floor(3 * math.log(n)))
 
 
 def tune(controller: str, scenarios: Sequence[Union[Scenario, PathLike]] = ("scenario1", "scenario2"),
