@@ -1,12 +1,18 @@
-"""antisway.analysis: the bounded post-processing of a run."""
+"""antisway.analysis: the bounded post-processing of a run, the closed-loop eigenvalues of TDE-LQR
+against the zero dynamics, and the measured swing decay (with why no ASMC-TDE gain set removes the
+residual swing)."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
 
 import antisway
-from antisway.analysis import run_summary
+from antisway import _core
+from antisway.analysis import closed_loop_analysis, measured_swing_decay, run_summary
+from antisway.experiments.targets import BEYOND_THRESHOLDS
 
 
 def test_the_swing_decay_measurement_is_bounded(monkeypatch):
@@ -18,6 +24,50 @@ def test_the_swing_decay_measurement_is_bounded(monkeypatch):
     assert seen == [60.0]
     analysis.measured_swing_decay(antisway.scenario1().replace(duration=20.0), "tde_lqr")
     assert seen == [60.0, 20.0]
+
+
+def test_closed_loop_eigenvalues_are_phi_minus_gk():
+    for name in ("scenario1", "scenario2"):
+        sc = antisway.get_scenario(name)
+        cl = closed_loop_analysis(sc)
+        K = _core.TdeLqr(sc.controller_config("tde_lqr")).gain
+        np.testing.assert_array_equal(cl.gain, K)
+        ctrl = _core.TdeLqr(sc.controller_config("tde_lqr"))
+        gamma = ctrl.inertia[0] / (sc.plant.M1 + sc.plant.m1 + sc.plant.m2)
+        Phi, G = _core.tde_lqr_axis_model(sc.plant, sc.T, gamma)
+        ev = np.log(np.linalg.eigvals(Phi - np.outer(G[:, 0], K[0])).astype(complex)) / sc.T
+        np.testing.assert_allclose(np.sort_complex(cl.tde_lqr_true[0]), np.sort_complex(ev), rtol=1e-10)
+        zd = np.linalg.eigvals(_core.zero_dynamics_matrix(sc.plant, sc.nominal.l1, sc.nominal.l2))
+        assert math.isclose(cl.zero_dynamics_slowest, float(np.max(zd.real)), rel_tol=1e-12)
+        assert cl.tde_lqr_slowest < 0 and cl.ratio >= BEYOND_THRESHOLDS["eigenvalue_ratio"]
+    # Scenario 2's plant differs from the nominal the gain was designed on
+    cl2 = closed_loop_analysis("scenario2")
+    assert not np.allclose(cl2.tde_lqr_true, cl2.tde_lqr_nominal)
+    d = cl2.to_dict()
+    assert set(d["tde_lqr_true"]) == {"x", "y"} and len(d["zero_dynamics"]) == 8
+
+
+def test_measured_decay_agrees_with_the_zero_dynamics_and_is_fast_for_tde_lqr():
+    cl = closed_loop_analysis("scenario1")
+    asmc = measured_swing_decay("scenario1", "asmc_tde")
+    lqr = measured_swing_decay("scenario1", "tde_lqr")
+    assert asmc["completed"] and lqr["completed"]
+    assert asmc["rate"] == pytest.approx(cl.zero_dynamics_slowest, rel=0.25)
+    assert lqr["rate"] < 50 * cl.zero_dynamics_slowest  # at least 50 times faster, measured
+
+
+def test_no_asmc_tde_gain_set_removes_the_residual_swing():
+    # The zero dynamics (eq. 16-20) contain no Gamma, Lambda or K: whatever they are, the swing
+    # that is left after arrival stays at the level of Table 1's gains.
+    base = antisway.scenario1()
+    ref = run_summary(antisway.simulate(base, "asmc_tde"))["settled_payload_rad"]
+    for gains in ({"Gamma": [3.0, 3.0], "Lambda": [0.5, 0.5], "K": [1.0, 1.0]},
+                  {"Gamma": [60.0, 60.0], "Lambda": [10.0, 10.0], "K": [20.0, 20.0]}):
+        sc = base.replace(gains={"asmc_tde": gains})
+        row = run_summary(antisway.simulate(sc, "asmc_tde"))
+        assert row["completed"]
+        assert row["settled_payload_rad"] > 0.5 * ref
+        assert row["settled_payload_rad"] > 2 * BEYOND_THRESHOLDS["settled_swing_rad"]
 
 
 @pytest.fixture(scope="module")
