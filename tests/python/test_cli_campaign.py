@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from _cli_files import TINY_CAMPAIGN
-from _processes import left_after, session_members, start_in_own_session, wait_for_members
+from _processes import left_after, own_session, session_members, wait_for_members  # noqa: F401 (a fixture)
 from antisway.cli import main
 
 BUSY = """n = 16
@@ -29,10 +29,10 @@ def _staging(folder):
 
 @pytest.mark.parametrize("sig, rc", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
 @pytest.mark.parametrize("members", [2, 5], ids=["while-the-workers-start", "while-they-run"])
-def test_a_signal_ends_the_workers_and_helpers_within_3_s(tmp_path, sig, rc, members):
+def test_a_signal_ends_the_workers_and_helpers_within_3_s(tmp_path, own_session, sig, rc, members):
     cfg = tmp_path / "busy.toml"
     cfg.write_text(BUSY)
-    proc = start_in_own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--workers", "2",
+    proc = own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--workers", "2",
                                  "--no-figures"])
     # 2: the command and the forkserver; 5: with the resource tracker and both workers
     wait_for_members(proc.pid, members, proc)
@@ -40,7 +40,7 @@ def test_a_signal_ends_the_workers_and_helpers_within_3_s(tmp_path, sig, rc, mem
         time.sleep(0.5)  # the workers take their first runs (a pool then waited for them to finish)
     running = len(session_members(proc.pid))
     left = left_after(proc, sig, within=3.0)
-    assert left == [], f"{len(left)} of {running} processes still alive 3 s after the signal"
+    assert left == [], f"{len(left)} of {running} processes still alive after 3 s ({left.timing()})"
     assert proc.returncode == rc
     with proc.stderr:
         err = proc.stderr.read()
@@ -136,10 +136,10 @@ def test_a_campaign_name_with_markup_is_shown_as_text_in_summary_md(tmp_path):
     assert "<img" not in md
 
 
-def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, dashboard_port_taken):
+def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, own_session, dashboard_port_taken):
     cfg = tmp_path / "busy.toml"
     cfg.write_text(BUSY)
-    proc = start_in_own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--scheduler", "local:2",
+    proc = own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--scheduler", "local:2",
                                  "--no-figures"])
     line = ""
     while "runs (" not in line:  # the campaign's first message: the cluster is up, the runs go out
@@ -148,7 +148,7 @@ def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, dash
     time.sleep(0.5)  # the workers take their first runs
     running = len(session_members(proc.pid))
     left = left_after(proc, signal.SIGTERM, within=3.0)
-    assert left == [], f"{len(left)} of {running} processes still alive 3 s after the signal"
+    assert left == [], f"{len(left)} of {running} processes still alive after 3 s ({left.timing()})"
     with proc.stderr:
         err = proc.stderr.read()
     assert proc.returncode == 143 and err.strip().splitlines()[-1] == "antisway campaign: terminated"
@@ -156,17 +156,17 @@ def test_a_signal_ends_a_local_dask_clusters_processes_within_3_s(tmp_path, dash
 
 
 @pytest.mark.parametrize("sig, rc", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
-def test_a_signal_while_a_local_dask_cluster_starts_is_a_clean_interruption(tmp_path, dashboard_port_taken,
-                                                                              sig, rc):
+def test_a_signal_while_a_local_dask_cluster_starts_is_a_clean_interruption(tmp_path, own_session,
+                                                                              dashboard_port_taken, sig, rc):
     cfg = tmp_path / "busy.toml"
     cfg.write_text(BUSY)
-    proc = start_in_own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--scheduler", "local:2",
+    proc = own_session(["campaign", str(cfg), "--out", str(tmp_path / "o"), "--scheduler", "local:2",
                                  "--no-figures"])
     # 3: the command and the first worker processes; the cluster up holds 2 nannies and 2 workers
     wait_for_members(proc.pid, 3, proc)
     running = len(session_members(proc.pid))
     left = left_after(proc, sig, within=3.0)
-    assert left == [], f"{len(left)} of {running} processes still alive 3 s after the signal"
+    assert left == [], f"{len(left)} of {running} processes still alive after 3 s ({left.timing()})"
     with proc.stderr:
         err = proc.stderr.read()
     assert "runs (" not in err  # the campaign had not started

@@ -10,7 +10,7 @@ import time
 import pytest
 
 import antisway
-from _processes import left_after, session_members, start_in_own_session, wait_for_members
+from _processes import left_after, own_session, session_members, wait_for_members  # noqa: F401 (a fixture)
 from antisway.cli import main
 from antisway.cli import tune as tune_cli
 from antisway.simulation import check_logs_budget
@@ -52,16 +52,16 @@ def test_logs_over_the_budget_per_worker_are_refused_before_the_search(capsys, n
     assert "over the budget" in capsys.readouterr().err
 
 
-def test_sigterm_ends_the_workers_and_helpers_within_3_s(tmp_path):
+def test_sigterm_ends_the_workers_and_helpers_within_3_s(tmp_path, own_session):
     sc = tmp_path / "long.toml"
     sc.write_text('base = "scenario1"\nname = "long"\nduration = 400.0\n')
-    proc = start_in_own_session(["tune", "tde_lqr", "--scenarios", str(sc), "--budget", "40", "--workers", "2",
+    proc = own_session(["tune", "tde_lqr", "--scenarios", str(sc), "--budget", "40", "--workers", "2",
                                  "--out", str(tmp_path / "t.toml")])
     wait_for_members(proc.pid, 5, proc)
     time.sleep(0.5)  # the workers take their first runs
     running = len(session_members(proc.pid))
     left = left_after(proc, signal.SIGTERM, within=3.0)
-    assert left == [], f"{len(left)} of {running} processes still alive 3 s after SIGTERM"
+    assert left == [], f"{len(left)} of {running} processes still alive after 3 s ({left.timing()})"
     with proc.stderr:
         err = proc.stderr.read()
     assert proc.returncode == 143 and err.strip().splitlines()[-1] == "antisway tune: terminated"
