@@ -1,5 +1,6 @@
-"""antisway.experiments.tuning: the cost, the search space, a seeded CMA-ES run that is the same on every
-executor, and the TOML file that antisway run accepts."""
+"""antisway.experiments.tuning: a seeded CMA-ES run that is the same on every executor, the TOML file
+that antisway run accepts, and tuning on any crane (the cost: test_tuning_cost.py, the search space:
+test_tuning_space.py)."""
 
 from __future__ import annotations
 
@@ -11,43 +12,11 @@ import numpy as np
 import pytest
 
 import antisway
-from antisway.experiments.tuning import SPACES, CostSpec, family_of, tune
+from antisway.experiments.tuning import SPACES, tune
 
 
 def short(name, duration=2.0):
     return antisway.get_scenario(name).replace(duration=duration)
-
-
-def row(**over):
-    r = {"completed": True, "faulty_samples": 0, "trolley_ITAE": 1.0, "hook_ITAE": 2.0, "payload_ITAE": 3.0,
-         "peak_force_x_N": 10.0, "peak_force_y_N": 10.0, "chattering_x_N_per_s": 100.0,
-         "chattering_y_N_per_s": 100.0}
-    r.update(over)
-    return r
-
-
-def test_cost_formula():
-    c = CostSpec(hook_weight=2.0, payload_weight=0.5, force_limit=(20.0, 5.0), force_penalty=10.0)
-    t = c.scenario_cost(row())
-    assert t["itae"] == 1.0 + 2.0 * 2.0 + 0.5 * 3.0
-    assert t["force"] == pytest.approx(10.0 * (10.0 / 5.0 - 1.0))  # only y is over its limit
-    assert t["chattering"] == 0.0 and t["total"] == pytest.approx(6.5 + 10.0)
-    c2 = CostSpec(chattering_limit=(50.0, 1000.0), chattering_penalty=3.0)
-    assert c2.scenario_cost(row())["chattering"] == pytest.approx(3.0 * (100.0 / 50.0 - 1.0))
-    assert CostSpec().scenario_cost(row(completed=False))["total"] == 1e6
-    assert CostSpec().scenario_cost(row(faulty_samples=3))["total"] == 1e6
-    assert "ITAE_trolley" in CostSpec().describe()
-
-
-def test_spaces_hold_the_defaults():
-    for fam, space in SPACES.items():
-        defaults = antisway.scenario1().gains[fam]
-        for p in space:
-            assert 0 < p.lo < float(defaults[p.key][p.index]) < p.hi, (fam, p)
-        assert len(space) == 8
-    assert "R" not in {p.key for p in SPACES["tde_lqr"]}  # K depends on Q / R only
-    assert family_of("smc_sac") == "smc_sac" and family_of("smc_sac_model") == "smc_sac"
-    assert family_of("tde_lqr") == "tde_lqr"
 
 
 def test_tune_is_seeded_and_the_same_on_every_executor():
@@ -120,28 +89,7 @@ def test_logs_over_the_budget_are_refused_before_the_search(monkeypatch):
             tune("tde_lqr", [long], budget=11, executor=pool)
 
 
-# -- tuning that scales: bounds from the crane, the force limit from its drive, every family -------
-
-def test_the_search_space_follows_the_crane_and_is_the_lab_table_on_the_lab():
-    from antisway.design import designed_gains
-    from antisway.experiments.tuning import search_space
-
-    for fam in SPACES:
-        assert search_space(fam, antisway.scenario1()) == SPACES[fam]
-    big = antisway.get_scenario("overhead_10t")
-    lab = designed_gains(antisway.crane_scenario("lab").nominal, big.T)
-    for fam in ("asmc_tde", "smc_sac", "tde_lqr", "shaped_pd"):
-        designed = designed_gains(big.nominal, big.T)[fam]
-        for p in search_space(fam, big):
-            v = float(designed[p.key][p.index])
-            assert p.lo < v < p.hi, (fam, p, v)  # the designed gain inside, whatever the crane's scale
-            if fam in SPACES:
-                lab_p = next(q for q in SPACES[fam] if q.label == p.label)
-                ratio = v / float(lab[fam][p.key][p.index])
-                assert (p.lo, p.hi) == pytest.approx((lab_p.lo * ratio, lab_p.hi * ratio), rel=1e-12)
-    m_const = next(p for p in search_space("tde_lqr", big) if p.label == "M_const[0]")
-    assert m_const.hi > 20.0 * 100  # not the lab's 20 kg on a 7 t axis
-
+# -- tuning that scales: the force limit from its drive, every family (the bounds: test_tuning_space.py)
 
 def _peak(row, axis):
     return row[f"peak_force_{axis}_N"]
