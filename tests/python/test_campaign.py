@@ -1,5 +1,6 @@
-"""antisway.experiments.campaign: the configuration file, deterministic draws, the same table on a
-dask.distributed LocalCluster, a local process pool and the serial loop, and the files."""
+"""antisway.experiments.campaign: deterministic draws, the same table on a dask.distributed
+LocalCluster, a local process pool and the serial loop, and the files (the configuration file:
+test_campaign_config.py)."""
 
 from __future__ import annotations
 
@@ -11,8 +12,7 @@ import pytest
 
 import antisway
 from antisway.experiments.campaign import draw_scenarios, run_campaign
-from antisway.experiments.campaign_config import (DEFAULT_DISTRIBUTIONS, CampaignConfigError, campaign_config_from_toml,
-                                                  load_campaign_config)
+from antisway.experiments.campaign_config import campaign_config_from_toml
 from antisway.experiments.campaign_report import write_campaign
 
 SMALL = """
@@ -32,41 +32,6 @@ def small():
 @pytest.fixture(scope="module")
 def serial(small):
     return run_campaign(small, workers=1)
-
-
-def test_defaults_and_round_trip(small, tmp_path):
-    assert small.n == 6 and small.controllers == ("asmc_tde", "tde_lqr") and small.nominal == "base"
-    assert small.distributions == DEFAULT_DISTRIBUTIONS
-    assert small.base.duration == 2.0 and small.base.disturbance.kind == "white_noise"
-    # white noise on the payload: only the transport error is a failure target by default
-    assert small.targets["settled_swing_rad"] is None and small.targets["final_error_m"] is None
-    assert small.targets["transport_error_m"] == 0.04
-    p = tmp_path / "again.toml"
-    p.write_text(small.to_toml(), encoding="utf-8")
-    again = load_campaign_config(p)
-    assert again.to_toml() == small.to_toml().replace('name = "small"', 'name = "small"')
-    assert [s for _, s in draw_scenarios(again)] == [s for _, s in draw_scenarios(small)]
-    s1 = campaign_config_from_toml('base = "scenario1"\n')
-    assert s1.targets["settled_swing_rad"] == 0.005 and s1.targets["final_error_m"] == 0.005
-
-
-@pytest.mark.parametrize("text, key, reason", [
-    ("bogus = 1\n", "bogus", "unknown key"),
-    ("n = 0\n", "n", "must be an integer"),
-    ("controllers = ['pid']\n", "controllers[0]", "unknown controller"),
-    ("[distributions]\nmass = {uniform = [1, 2]}\n", "distributions.mass", "unknown parameter"),
-    ("[distributions]\nm2 = {uniform = [3, 2]}\n", "distributions.m2.uniform", "a < b"),
-    ("[distributions]\nm2 = {gauss = [3, 2]}\n", "distributions.m2.gauss", "unknown distribution"),
-    ("[distributions]\nl1 = {loguniform = [0, 2]}\n", "distributions.l1.loguniform", "0 < a"),
-    ("[distributions]\nd_1 = 0.1\n", "distributions.d_1", "conflicts with distributions.damping"),
-    ("[distributions]\nm2 = 'big'\n", "distributions.m2", "must be \"base\""),
-    ("[targets]\nfinal = 1\n", "targets.final", "unknown key"),
-    ("base = 'nosuch'\n", "base", "unknown scenario"),
-])
-def test_bad_configs_name_file_key_and_reason(text, key, reason):
-    with pytest.raises(CampaignConfigError) as e:
-        campaign_config_from_toml(text, "bad.toml")
-    assert e.value.path == "bad.toml" and e.value.key == key and reason in e.value.reason
 
 
 def test_draws_are_deterministic_per_scenario_and_in_range(small):
