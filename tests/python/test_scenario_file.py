@@ -1,7 +1,9 @@
-"""antisway.scenario_file: limits that are allowed exactly, what a file inherits from
-its base, the name taken from the file, the file-level errors of load_scenario (size, reading,
-encoding), get_scenario and apply_gains_file. The mutation run (docs/reliability.md, section 8)
-found each of these unpinned; the refusal messages are in test_scenario_file_messages.py.
+"""antisway.scenario_file: reading a file (its defaults, a base with overrides, the disturbance
+kinds, the errors naming file, key and reason, seeded random edits), limits that are allowed
+exactly, what a file inherits from its base, the name taken from the file, the file-level errors
+of load_scenario (size, reading, encoding), get_scenario and apply_gains_file. The mutation run
+(docs/reliability.md, section 8) found each of the latter six unpinned; the refusal messages are
+in test_scenario_file_messages.py.
 """
 
 from __future__ import annotations
@@ -18,11 +20,174 @@ from antisway import _core as core
 from antisway.scenario import _tname
 from antisway.scenario import (MAX_DESCRIPTION_LENGTH, MAX_FILE_BYTES, MAX_MOVES, MAX_NAME_LENGTH, MAX_TABLE_ROWS,
                                UINT64_MAX)
+from antisway.presets import scenario2
 from antisway.scenario_file import ScenarioFileError, apply_gains_file, get_scenario, load_scenario, scenario_from_toml
 from antisway.cli.migrate import migrate_text
 
 LIMITS = core.limits()
 
+
+# -- reading a file: defaults, a base with overrides, the disturbance kinds, errors --------------
+
+def test_minimal_file_defaults_to_table1_without_disturbance(tmp_path):
+    p = tmp_path / "my run.toml"
+    p.write_text("", encoding="utf-8")
+    sc = load_scenario(p)
+    assert sc.name == "my_run"
+    assert sc.disturbance.kind == "none"
+    assert list(sc.initial.q) == [0, 0, 0.052, 0.052, 0.052, 0.052]
+    assert sc.duration == 50 and sc.T == 0.002 and sc.substeps == 4
+
+
+def test_file_with_base_and_overrides():
+    sc = scenario_from_toml("""
+base = "scenario2"
+name = "noisy"
+duration = 10.0
+seed = 5
+[plant]
+d_1 = 0.3
+[disturbance]
+stddev = [1, 1, 0.1, 0.1, 0.1, 0.1]
+[gains.asmc_tde]
+Lambda = [3, 4]
+switching = "saturation"
+""")
+    assert sc.name == "noisy" and sc.duration == 10.0
+    assert sc.plant.m2 == 6.0 and sc.plant.d_1 == 0.3  # base kept, override applied
+    assert sc.nominal == scenario2().nominal
+    assert sc.disturbance.kind == "white_noise" and sc.disturbance.seed == 5
+    np.testing.assert_array_equal(sc.disturbance.stddev, [1, 1, 0.1, 0.1, 0.1, 0.1])
+    cfg = sc.controller_config("asmc_tde")
+    np.testing.assert_array_equal(cfg.Lambda, [3, 4])
+    assert cfg.switching == "saturation"
+    np.testing.assert_array_equal(cfg.Gamma, [12, 15])
+
+
+def test_file_disturbance_kinds():
+    h = scenario_from_toml('[disturbance]\nkind = "harmonic"\namplitude = [1,0,0,0,0,0]\nomega = [2,0,0,0,0,0]\n')
+    assert h.disturbance.kind == "harmonic"
+    assert h.disturbance.at(0.25)[0] == pytest.approx(math.sin(0.5))
+    p = scenario_from_toml('[disturbance]\nkind = "paper_harmonic"\n')
+    np.testing.assert_allclose(p.disturbance.at(0.01), antisway.Disturbance.paper_harmonic().at(0.01))
+    t = scenario_from_toml('[disturbance]\nkind = "table"\ntimes = [0, 1]\nvalues = [[0,0,0,0,0,0],[2,0,0,0,0,0]]\n')
+    assert t.disturbance.at(0.5)[0] == pytest.approx(1.0)
+
+
+def _err(text: str) -> ScenarioFileError:
+    with pytest.raises(ScenarioFileError) as info:
+        scenario_from_toml(text, source="bad.toml")
+    return info.value
+
+
+@pytest.mark.parametrize("text,key,reason", [
+    ("durration = 5", "durration", "unknown key"),
+    ("[plant]\nmass = 3", "plant.mass", "unknown key"),
+    ("[gains.asmc_tde]\nLamda = [1, 2]", "gains.asmc_tde.Lamda", "unknown key"),
+    ("[gains.tde]\nLambda = [1, 2]", "gains.tde", "unknown key"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\namplitude = [1,1,1,1,1,1]', "disturbance.amplitude",
+     "unknown key"),
+    ('duration = "long"', "duration", "must be a real number"),
+    ("duration = true", "duration", "must be a real number"),
+    ("seed = 1.5", "seed", "must be an integer"),
+    ("[plant]\nm2 = [6]", "plant.m2", "must be a real number"),
+    ("[initial]\nq = [0, 0, 0.1]", "initial.q", "6 real numbers"),
+    ('[initial]\nq = [0, 0, 0, 0, "a", 0]', "initial.q", "6 real numbers"),
+    ("[gains.smc_sac.faults]\nmax_hold_samples = 2.5", "gains.smc_sac.faults.max_hold_samples", "integer"),
+    ("[gains.smc_sac]\nmax_hold_samples = 2", "gains.smc_sac.max_hold_samples", "moved to gains.smc_sac.faults.max_hold_samples"),
+    ('[gains.smc_sac]\nswitching = "smooth"', "gains.smc_sac.switching", "must be one of"),
+    ("plant = 3", "plant", "or a table of its fields"),
+    ("duration = -1", "duration", "> 0"),
+    ("T = 0", "T", "> 0"),
+    ("seed = -3", "seed", "must be in"),
+    ("divergence_angle = 3.0", "divergence_angle", "in (0, 1.5707963267948966]"),
+    ("plant_step = 0.0003", "plant_step", "replaced by substeps"),
+    ("substeps = 0", "substeps", "in [1, 10000]"),
+    ("substeps = 2.5", "substeps", "must be an integer"),
+    ("[reference]\ngoal = [1, 1]\n[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.goal", "shorthand is gone"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]\nspeed = 3", "reference.moves[0].speed", "unknown key"),
+    ("[[reference.moves]]\ngoal = [2, 2]", "reference.moves[0].at", "missing"),
+    ("[[reference.moves]]\nat = 5.0\ngoal = [2, 2]\nduration = [1, 1]\n[[reference.moves]]\nat = 4.0\ngoal = [1, 1]"
+     "\nduration = [1, 1]", "reference.moves[1].at", "in order of time"),
+    ("[[reference.moves]]\nat = 1.0\ngoal = [2, 2]", "reference.moves[0].duration[0]", "reference.limits"),
+    ("[reference.limits]\nmax_jerk = [1, -1]", "reference.limits.max_jerk[1]", "> 0"),
+    ("[reference.limits]\nmax_speed = [1, 1]", "reference.limits.max_speed", "unknown key"),
+    ("[plant]\nm2 = -6", "plant.m2", "must be in (0, 1e+06]"),
+    ("[nominal]\nl1 = 0", "nominal.l1", "must be in (0, 1000]"),
+    ("[plant]\nd_1 = -0.1", "plant.d_1", "must be in [0, 1e+07]"),
+    ("[initial]\nq = [0, 0, 1.6, 0, 0, 0]", "initial.q[th1]", "divergence_angle"),
+    ("[initial]\nqd = [0, 0, 0, 0, 0, nan]", "initial.qd[5]", "finite"),
+    ("[[reference.moves]]\nat = 0.0\ngoal = [3, 3]\nduration = [30, 0]", "reference.moves[0].duration[1]", "> 0"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [8, 8, 0.4, 0.4, 0.4, -1]', "disturbance.stddev[5]", ">= 0"),
+    ('[disturbance]\nkind = "white_noise"\nstddev = [1,1,1,1,1,1]\nhold_period = 0.004', "disturbance.hold_period",
+     "held per control period"),
+    ('[disturbance]\nkind = "harmonic"\namplitude = [1,1,1,1,1,1]', "disturbance.omega", "missing"),
+    ('[disturbance]\nkind = "table"\ntimes = [1, 0]\nvalues = [[0,0,0,0,0,0],[0,0,0,0,0,0]]', "disturbance.times[1]",
+     "increasing"),
+    ('[disturbance]\nkind = "wind"', "disturbance.kind", "must be one of"),
+    ("[gains.asmc_tde]\nLambda = [1.5, -2.5]", "gains.asmc_tde.Lambda[1]", "must be > 0"),
+    ("[gains.asmc_tde]\nM_const = [0.7]", "gains.asmc_tde.M_const", "2 real numbers"),
+    ('base = "scenario9"', "base", "must be one of"),
+    ('name = "a/b"', "name", "letters, digits"),
+    ("[plant]\nm2 = 1" + "0" * 400, "plant.m2", "must be a real number"),
+    ("duration = [", "-", "not valid TOML"),
+])
+def test_file_errors_name_file_key_and_reason(text, key, reason):
+    e = _err(text)
+    assert e.path == "bad.toml"
+    assert e.key == key, str(e)
+    assert reason in e.reason, str(e)
+    assert str(e).startswith(f"bad.toml: {key}: ")
+    assert isinstance(e, ValueError)
+
+
+def test_unreadable_file(tmp_path):
+    with pytest.raises(ScenarioFileError, match="cannot be read"):
+        load_scenario(tmp_path / "missing.toml")
+    p = tmp_path / "latin1.toml"
+    p.write_bytes(b'name = "\xe9"')
+    with pytest.raises(ScenarioFileError, match="UTF-8"):
+        load_scenario(p)
+
+
+def test_deeply_nested_toml_is_a_file_error():
+    e = _err("x = " + "[" * 5000 + "]" * 5000)
+    assert e.key in ("-", "x")
+
+
+def test_mutated_files_load_or_raise_scenario_file_error():
+    """Seeded random edits of a valid file: every outcome is a Scenario or a ScenarioFileError."""
+    import random
+
+    seed_doc = scenario2().to_toml()
+    rng = random.Random(20261212)
+    tokens = ["-1", "0", "1e999", "nan", "inf", '"x"', "true", "[]", "[1, 2]", "{}", "99999999999999999999999",
+              "1e-320", "[0, 0, 0, 0, 0, 0]", "\n[plant]\n", "\n[gains.smc_sac]\n", "=", "[", "]", ",", "#", "\n"]
+    outcomes = {"ok": 0, "error": 0}
+    for _ in range(400):
+        text = seed_doc
+        for _ in range(rng.randint(1, 4)):
+            pos = rng.randrange(len(text))
+            op = rng.random()
+            if op < 0.4:
+                text = text[:pos] + rng.choice(tokens) + text[pos:]
+            elif op < 0.7:
+                text = text[:pos] + text[pos + rng.randint(1, 12):]
+            else:
+                line_start = text.rfind("\n", 0, pos) + 1
+                eq = text.find("=", line_start)
+                end = text.find("\n", line_start)
+                if 0 <= eq < end:
+                    text = text[:eq + 1] + " " + rng.choice(tokens) + text[end:]
+        try:
+            scenario_from_toml(text, source="<mutant>")
+            outcomes["ok"] += 1
+        except ScenarioFileError:
+            outcomes["error"] += 1
+    assert outcomes["ok"] > 0 and outcomes["error"] > 0
+
+
+# -- limits, inheritance and the file-level errors ---------------------------------------------
 
 def test_type_names_in_messages():
     assert [_tname(v) for v in (True, 1, 1.5, "s", [1], {"a": 1})] == [
