@@ -3,7 +3,8 @@ kinds, the errors naming file, key and reason, seeded random edits), limits that
 exactly, what a file inherits from its base, the name taken from the file, the file-level errors
 of load_scenario (size, reading, encoding), get_scenario and apply_gains_file. The mutation run
 (docs/reliability.md, section 8) found each of the latter six unpinned; the refusal messages are
-in test_scenario_file_messages.py.
+in test_scenario_file_messages.py. A file's gains go through antisway._scenario_gains, its own
+values through antisway._scenario_checks, and its tables are written by antisway._scenario_dicts.
 """
 
 from __future__ import annotations

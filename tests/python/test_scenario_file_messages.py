@@ -1,7 +1,8 @@
-"""The whole message of every refusal of a scenario file, pinned (antisway.scenario_file).
+"""The whole message of every refusal of a scenario file, pinned (antisway.scenario_file, its
+scenario's refusals in antisway._scenario_checks and antisway._scenario_gains).
 
 The message is the contract of a bad file ("clear error naming the field and the allowed
-range"): ``FILE: KEY: REASON``. test_scenarios.py checks the key and a word of the reason; here
+range"): ``FILE: KEY: REASON``. test_scenario_file.py checks the key and a word of the reason; here
 each case's full text is compared with ``data/scenario_file_errors.json``, so a reworded, cut or
 wrongly formatted reason fails (the mutation run found most of them unpinned). One case per
 refusal branch of the reader, in the order of the code. Regenerate deliberately, after reading

@@ -1,5 +1,8 @@
 """Scenario presets against Table 1 of the paper, the Scenario and its TOML round trip (reading
-scenario files, their defaults, bases and refusals: test_scenario_file.py)."""
+scenario files, their defaults, bases and refusals: test_scenario_file.py). The Scenario is
+antisway.scenario with its parts antisway._scenario_gains (the families' gains),
+antisway._scenario_checks (the refusals of its own values) and antisway._scenario_dicts (its
+records as file tables)."""
 
 from __future__ import annotations
 
