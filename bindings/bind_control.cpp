@@ -15,11 +15,10 @@
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/controller.hpp"
-#include "antisway/control/input_shaper.hpp"
-#include "antisway/control/shaped.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
+#include "controller_binding.hpp"
 #include "convert.hpp"
 #include "python_controller.hpp"
 #include "value_type.hpp"
@@ -150,115 +149,6 @@ ConfigError
     If the configuration is invalid, or no stabilising LQR gain exists for it.
 )doc";
 
-constexpr const char* kShapedPdDoc = R"doc(Input-shaping baseline: the shaped reference tracked by a PID trolley loop.
-
-F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
-(x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
-swing modes of the nominal double pendulum (docs/input_shaping.md).
-
-Parameters
-----------
-config : ShapedPdConfig, optional
-    Gains, the shaper and options (default ShapedPdConfig()); the shaper is designed at
-    construction.
-
-Raises
-------
-ValueError
-    If config is not a ShapedPdConfig.
-ConfigError
-    If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
-)doc";
-
-constexpr const char* kShapedAsmcTdeDoc = R"doc(ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
-
-The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
-the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.
-
-Parameters
-----------
-config : SlidingModeConfig, optional
-    ASMC-TDE's gains (default: Table 1's, SlidingModeConfig.asmc_tde_defaults()).
-shaper : ShaperConfig, optional
-    The shaper (default ShaperConfig(): ZVD).
-
-Raises
-------
-ValueError
-    If config is not a SlidingModeConfig or shaper not a ShaperConfig.
-ConfigError
-    If a configuration is invalid.
-)doc";
-
-constexpr const char* kSwingModesDoc = R"doc(The two swing modes of each axis of the linearised double pendulum at rest.
-
-The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
-with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on.
-
-Parameters
-----------
-params : CraneParams
-    The (nominal) crane.
-
-Returns
--------
-numpy.ndarray, shape (2, 2, 2)
-    [axis x/y][mode slow/fast][natural frequency omega rad/s, damping ratio zeta].
-
-Raises
-------
-ValueError
-    If params is not a CraneParams.
-ConfigError
-    If the parameters give no two under-damped swing modes.
-)doc";
-
-constexpr const char* kResidualVibrationDoc = R"doc(Residual vibration of a damped mode after an impulse sequence, relative to one unit impulse.
-
-exp(-zeta omega t_N) |sum_i A_i exp(zeta omega t_i) exp(j omega_d t_i)|, omega_d =
-omega sqrt(1 - zeta^2): 0 for a ZV or ZVD shaper at its design frequency.
-
-Parameters
-----------
-times, amplitudes : array_like, shape (n,)
-    Impulse times [s] (increasing, the last t_N) and amplitudes, 1 <= n <= 9.
-omega : float
-    Natural frequency of the mode [rad/s].
-zeta : float
-    Damping ratio of the mode, in [0, 1).
-
-Returns
--------
-float
-    The residual vibration (1 for a single unit impulse).
-
-Raises
-------
-ValueError
-    If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
-)doc";
-
-constexpr const char* kPendulumAxisModelDoc = R"doc(Linearised swing of one axis at rest, driven by the trolley acceleration.
-
-zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
-trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3.
-
-Parameters
-----------
-params : CraneParams
-    The (nominal) crane.
-
-Returns
--------
-tuple of numpy.ndarray
-    (A, B), shapes (6, 6) and (6,).
-
-Raises
-------
-ValueError
-    If params is not a CraneParams.
-)doc";
-
 constexpr const char* kControlOutputDoc = R"doc(What one update() of a controller gives, immutable.
 
 On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
@@ -316,17 +206,98 @@ std::vector<ValueField> output_fields() {
   };
 }
 
-// update() for Python: measurements are checked for shape only, never for finiteness, so the
-// controller's own fault policy can be exercised from Python. A Python subclass's exception
-// (recorded by its trampoline) is raised here.
+void bind_tde_lqr(py::module_& m) {
+  bind_controller(m, ControllerSpec<TdeLqr, TdeLqrConfig>{
+      "TdeLqr", kTdeLqrDoc, {"config"}, {TdeLqrConfig{}}, [](const TdeLqr& c) { return std::tuple(c.config()); },
+      update_doc("the outer loop's correction K z, logged in place of a surface [m/s^2].",
+                 "the tracking error q_a - q_r, as e_a [m].", kTdeEstimate)})
+      .def_property_readonly("gain", [](const TdeLqr& c) { return to_numpy(c.gain()); },
+                             "Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see "
+                             "TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.")
+      .def_property_readonly("inertia", [](const TdeLqr& c) { return to_numpy(c.inertia()); },
+                             "The TDE's nominal inertia at T, M_const (T / 2 ms) tde_lqr_period_scale(T) [kg], shape (2,).")
+      .def_property_readonly("design_weights", [](const TdeLqr& c) { return to_numpy(c.design_weights()); },
+                             "The weights on z the DARE was solved with at T: TdeLqrConfig.Q with its four swing "
+                             "entries times tde_lqr_period_scale(T), shape (6,).")
+      .def_property_readonly("lag_gain", [](const TdeLqr& c) { return to_numpy(c.lag_gain()); },
+                             "Lag gain gamma = inertia / moving mass of the inner-loop model, shape (2,).")
+      .def_property_readonly("riccati_residual", [](const TdeLqr& c) { return to_numpy(c.riccati_residual()); },
+                             "Relative DARE residual of each axis' solve (checked <= 1e-9 at construction), shape (2,).");
+}
+
+void bind_builtin_controllers(py::module_& m) {
+  bind_controller(m, ControllerSpec<AsmcTde, SlidingModeConfig>{
+      "AsmcTde", kAsmcTdeDoc, {"config"}, {asmc_tde_defaults()}, [](const AsmcTde& c) { return std::tuple(c.config()); },
+      update_doc(kSurface, kCombined, kTdeEstimate)});
+  bind_controller(m, ControllerSpec<SmcSac, SmcSacReading, SlidingModeConfig>{
+      "SmcSac", kSmcSacDoc, {"reading", "config"}, {SmcSacReading::kModel, smc_sac_defaults()},
+      [](const SmcSac& c) { return std::tuple(c.reading(), c.config()); },
+      update_doc(kSurface, kCombined, "f_a as the nominal model sees it ('model'), zero ('plain') [N].")});
+  bind_tde_lqr(m);
+}
+
+void bind_status_enums(py::module_& m) {
+  py::native_enum<ControlStatus>(m, "ControlStatus", "enum.IntEnum", "Result of one controller update (ordered by severity).")
+      .value("OK", ControlStatus::kOk, "The law's force is applied.")
+      .value("SATURATED", ControlStatus::kSaturated, "The force was clipped to max_force (see 'unclipped').")
+      .value("HOLDING_FORCE", ControlStatus::kHoldingForce, "Invalid sample: the last valid force is held.")
+      .value("FAULT", ControlStatus::kFault, "Too many invalid samples: zero force, latched until reset().")
+      .finalize();
+  py::native_enum<MeasurementFault>(m, "MeasurementFault", "enum.IntEnum", "Why a sample was rejected (NONE if it was accepted).")
+      .value("NONE", MeasurementFault::kNone, "Accepted.")
+      .value("NON_FINITE", MeasurementFault::kNonFinite, "NaN or infinity in q, qd or the time.")
+      .value("OUT_OF_RANGE", MeasurementFault::kOutOfRange,
+             "The measurement or the reference outside the plausibility bounds (max_abs_*).")
+      .value("TIME_NOT_INCREASING", MeasurementFault::kTimeNotIncreasing, "The time did not increase.")
+      .value("NON_FINITE_FORCE", MeasurementFault::kNonFiniteForce,
+             "The control law produced a non-finite force (or, from Python, not a length-2 force).")
+      .value("MODEL_SINGULAR", MeasurementFault::kModelSingular, "A model-based law met a singular matrix.")
+      .value("LATCHED", MeasurementFault::kLatched, "A fault is latched: the sample is ignored until reset().")
+      .value("NON_FINITE_REFERENCE", MeasurementFault::kNonFiniteReference,
+             "The reference sample of this cycle holds NaN or infinity.")
+      .value("TIME_JUMP", MeasurementFault::kTimeJump,
+             "The time is ahead of the last accepted sample by more than FaultPolicy.max_time_step periods.")
+      .finalize();
+}
+
+void bind_controller_base(py::module_& m) {
+  py::class_<Controller, PyController>(m, "Controller", kControllerDoc)
+      .def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
+                       const Arg<ActuatorLimit>& limit) {
+        const std::string name = py_convert::name_arg(name_obj, "Controller: name");
+        const double T = period.is_none() ? std::numeric_limits<double>::quiet_NaN()
+                                          : real_arg(period, "Controller: period");
+        return new PyController(T, name, FromPy<FaultPolicy>::get(faults.obj, "Controller: faults"),
+                                FromPy<ActuatorLimit>::get(limit.obj, "Controller: limit"));
+      }), py::arg("period") = py::none(), py::arg("name") = "python", py::arg("faults") = FaultPolicy{},
+           py::arg("limit") = ActuatorLimit{})
+      .def_property_readonly("name", &Controller::name,
+                             "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.")
+      .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
+      .def("update", [](Controller& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
+                        const Arg<double>& t, const py::object& applied_force) {
+             return py_update(c, q.obj, qd.obj, r.obj, t.obj, "Controller.update", applied_force);
+           },
+           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
+           update_doc("NaN for a controller without a sliding surface.", "NaN if not computed.",
+                      "NaN if not computed.").c_str())
+      .def("reset", [](Controller& c) {
+        py_convert::ensure_not_busy(&c, "Controller.reset");
+        c.reset();
+        if (auto* pc = dynamic_cast<PyController*>(&c)) pc->law().rethrow_if_failed();
+      }, "Clear the history and a latched fault; the next update() is treated as the first sample.");
+}
+
+}  // namespace
+
 ControlOutput py_update(Controller& ctrl, const py::object& q, const py::object& qd, const py::object& reference,
-                        const Arg<double>& t, const std::string& where, const py::object& applied_force) {
+                        const py::object& t, const std::string& where, const py::object& applied_force) {
   Measurement m;
   m.q = vector_arg<6>(q, where + ": q", false);
   m.qd = vector_arg<6>(qd, where + ": qd", false);
   if (!applied_force.is_none()) m.applied_force = vector_arg<2>(applied_force, where + ": applied_force", false);
   const ReferenceSample& r = instance_arg<ReferenceSample>(reference, where + ": reference", "a ReferenceSample");
-  const double time = real_arg(t.obj, where + ": t");
+  const double time = real_arg(t, where + ": t");
   py_convert::ensure_not_busy(&ctrl, where);
   ControlOutput out;
   ctrl.update(m, r, time, out);
@@ -370,238 +341,14 @@ ValueError
 )doc";
 }
 
-constexpr const char* kSurface = "the sliding surface s = ed + Gamma e (eq. 8) [m/s].";
-constexpr const char* kCombined = "the combined error e = q_a - q_r - q_lu (eq. 7) [m].";
-constexpr const char* kTdeEstimate = "the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].";
-
-
-// What sets one controller apart: its Python name and docs, and its constructor arguments,
-// which are also its read-only properties and its pickle state.
-template <class C, class... A>
-struct ControllerSpec {
-  const char* name;
-  const char* doc;
-  std::array<const char*, sizeof...(A)> args;
-  std::tuple<A...> defaults;
-  std::tuple<A...> (*state)(const C&);
-  std::string update_doc;
-};
-
-template <class C, class = void>
-struct HasPristine : std::false_type {};
-template <class C>
-struct HasPristine<C, std::void_t<decltype(std::declval<const C&>().pristine())>> : std::true_type {};
-
-// A pickle carries the constructor arguments only; the state of a controller that has run (TDE
-// history, held force, latch) is refused rather than dropped. copy.deepcopy copies the full state.
-template <class C>
-void refuse_pickle_if_used(const C& c, const std::string& cls) {
-  if constexpr (HasPristine<C>::value)
-    if (!c.pristine())
-      throw py::type_error(cls + ": cannot pickle a controller that has run (its TDE history and fault state are "
-                           "not picklable); call reset() first, or copy.deepcopy() it in this process");
-}
-
-template <class C, class... A, std::size_t... I>
-py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C, A...>& s, std::index_sequence<I...>) {
-  const std::string owner = s.name;
-  const auto args = s.args;
-  const auto make = [owner, args](const auto&... obj) { return C{FromPy<A>::get(obj, owner + "." + args[I])...}; };
-  std::string names;
-  for (const char* a : args) names += (names.empty() ? "" : ", ") + std::string(a);
-  const std::string shape = "(" + names + (sizeof...(A) == 1 ? ",)" : ")");
-  py::class_<C, Controller> cls(m, s.name, s.doc);
-  cls.def(py::init([make](const Arg<A>&... a) { return make(a.obj...); }), py::arg_v(args[I], std::get<I>(s.defaults))...);
-  (cls.def_property_readonly(args[I], [state = s.state](const C& c) { return std::get<I>(state(c)); },
-                             ("The " + std::string(args[I]) + " it was built with.").c_str()), ...);
-  constexpr const char* kCopyDoc = "A copy with the full state (TDE history, held force, latch).";
-  cls.def("update", [owner](C& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                            const Arg<double>& t, const py::object& applied_force) {
-            return py_update(c, q.obj, qd.obj, r.obj, t, owner + ".update", applied_force);
-          },
-          py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
-          s.update_doc.c_str())
-      .def("__copy__", [](const C& c) { return C(c); }, kCopyDoc)
-      .def("__deepcopy__", [](const C& c, const py::dict&) { return C(c); }, py::arg("memo"), kCopyDoc)
-      .def(py::pickle([owner, state = s.state](const C& c) { refuse_pickle_if_used(c, owner); return py::tuple(py::cast(state(c))); },
-                      [owner, shape, make](const py::tuple& t) {
-                        if (t.size() != sizeof...(A)) throw py::value_error(owner + ": pickle state must be " + shape);
-                        return make(t[I]...);
-                      }));
-  return cls;
-}
-
-template <class C, class... A>
-py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C, A...>& s) {
-  return bind_controller(m, s, std::index_sequence_for<A...>{});
-}
-
-py::dict impulses_dict(const InputShaper& s) {
-  py::dict d;
-  for (int axis = 0; axis < 2; ++axis) {
-    const ImpulseSequence& q = s.impulses(axis);
-    py::array_t<double> t(q.count), a(q.count);
-    for (int i = 0; i < q.count; ++i) {
-      t.mutable_at(i) = q.time[i];
-      a.mutable_at(i) = q.amplitude[i];
-    }
-    d[axis == 0 ? "x" : "y"] = py::make_tuple(t, a);
-  }
-  return d;
-}
-
-py::array_t<double> modes_array(const std::array<SwingMode, 2>& x, const std::array<SwingMode, 2>& y) {
-  py::array_t<double> out({2, 2, 2});
-  auto r = out.mutable_unchecked<3>();
-  for (int i = 0; i < 2; ++i) {
-    r(0, i, 0) = x[i].omega;
-    r(0, i, 1) = x[i].zeta;
-    r(1, i, 0) = y[i].omega;
-    r(1, i, 1) = y[i].zeta;
-  }
-  return out;
-}
-
-// The shaper's impulses, modes and delay, properties of both shaped controllers.
-template <class C>
-void add_shaper_properties(py::class_<C, Controller>& cls) {
-  cls.def_property_readonly("impulses", [](const C& c) { return impulses_dict(c.shaper()); },
-                            "The impulse sequence of each axis: {'x': (times [s], amplitudes), 'y': ...}, the two "
-                            "modes' shapers convolved.")
-      .def_property_readonly("modes", [](const C& c) { return modes_array(c.shaper().modes(0), c.shaper().modes(1)); },
-                             "The swing modes the shaper was designed on, shape (2, 2, 2): [axis x/y][mode "
-                             "slow/fast][omega rad/s, zeta].")
-      .def_property_readonly("delay", [](const C& c) { return c.shaper().delay(); },
-                             "The shaper's delay, its last impulse time over both axes [s].");
-}
-
-void bind_tde_lqr(py::module_& m) {
-  bind_controller(m, ControllerSpec<TdeLqr, TdeLqrConfig>{
-      "TdeLqr", kTdeLqrDoc, {"config"}, {TdeLqrConfig{}}, [](const TdeLqr& c) { return std::tuple(c.config()); },
-      update_doc("the outer loop's correction K z, logged in place of a surface [m/s^2].",
-                 "the tracking error q_a - q_r, as e_a [m].", kTdeEstimate)})
-      .def_property_readonly("gain", [](const TdeLqr& c) { return to_numpy(c.gain()); },
-                             "Discrete state-feedback gains K, shape (2, 7): rows x, y; columns the entries of z (see "
-                             "TdeLqrConfig.Q), then w = qdd_est_a - qdd_r.")
-      .def_property_readonly("inertia", [](const TdeLqr& c) { return to_numpy(c.inertia()); },
-                             "The TDE's nominal inertia at T, M_const (T / 2 ms) tde_lqr_period_scale(T) [kg], shape (2,).")
-      .def_property_readonly("design_weights", [](const TdeLqr& c) { return to_numpy(c.design_weights()); },
-                             "The weights on z the DARE was solved with at T: TdeLqrConfig.Q with its four swing "
-                             "entries times tde_lqr_period_scale(T), shape (6,).")
-      .def_property_readonly("lag_gain", [](const TdeLqr& c) { return to_numpy(c.lag_gain()); },
-                             "Lag gain gamma = inertia / moving mass of the inner-loop model, shape (2,).")
-      .def_property_readonly("riccati_residual", [](const TdeLqr& c) { return to_numpy(c.riccati_residual()); },
-                             "Relative DARE residual of each axis' solve (checked <= 1e-9 at construction), shape (2,).");
-}
-
-void bind_builtin_controllers(py::module_& m) {
-  bind_controller(m, ControllerSpec<AsmcTde, SlidingModeConfig>{
-      "AsmcTde", kAsmcTdeDoc, {"config"}, {asmc_tde_defaults()}, [](const AsmcTde& c) { return std::tuple(c.config()); },
-      update_doc(kSurface, kCombined, kTdeEstimate)});
-  bind_controller(m, ControllerSpec<SmcSac, SmcSacReading, SlidingModeConfig>{
-      "SmcSac", kSmcSacDoc, {"reading", "config"}, {SmcSacReading::kModel, smc_sac_defaults()},
-      [](const SmcSac& c) { return std::tuple(c.reading(), c.config()); },
-      update_doc(kSurface, kCombined, "f_a as the nominal model sees it ('model'), zero ('plain') [N].")});
-  bind_tde_lqr(m);
-  auto pd = bind_controller(m, ControllerSpec<ShapedPd, ShapedPdConfig>{
-      "ShapedPd", kShapedPdDoc, {"config"}, {ShapedPdConfig{}}, [](const ShapedPd& c) { return std::tuple(c.config()); },
-      update_doc("NaN (no sliding surface).", "the tracking error against the shaped reference, q_a - q_s [m].",
-                 "NaN (no estimate).")});
-  add_shaper_properties(pd);
-  auto asmc = bind_controller(m, ControllerSpec<ShapedAsmcTde, SlidingModeConfig, ShaperConfig>{
-      "ShapedAsmcTde", kShapedAsmcTdeDoc, {"config", "shaper"}, {asmc_tde_defaults(), ShaperConfig{}},
-      [](const ShapedAsmcTde& c) { return std::tuple(c.config(), c.shaper().config()); },
-      update_doc(kSurface, kCombined, kTdeEstimate)});
-  add_shaper_properties(asmc);
-}
-
-void bind_status_enums(py::module_& m) {
-  py::native_enum<ControlStatus>(m, "ControlStatus", "enum.IntEnum", "Result of one controller update (ordered by severity).")
-      .value("OK", ControlStatus::kOk, "The law's force is applied.")
-      .value("SATURATED", ControlStatus::kSaturated, "The force was clipped to max_force (see 'unclipped').")
-      .value("HOLDING_FORCE", ControlStatus::kHoldingForce, "Invalid sample: the last valid force is held.")
-      .value("FAULT", ControlStatus::kFault, "Too many invalid samples: zero force, latched until reset().")
-      .finalize();
-  py::native_enum<MeasurementFault>(m, "MeasurementFault", "enum.IntEnum", "Why a sample was rejected (NONE if it was accepted).")
-      .value("NONE", MeasurementFault::kNone, "Accepted.")
-      .value("NON_FINITE", MeasurementFault::kNonFinite, "NaN or infinity in q, qd or the time.")
-      .value("OUT_OF_RANGE", MeasurementFault::kOutOfRange,
-             "The measurement or the reference outside the plausibility bounds (max_abs_*).")
-      .value("TIME_NOT_INCREASING", MeasurementFault::kTimeNotIncreasing, "The time did not increase.")
-      .value("NON_FINITE_FORCE", MeasurementFault::kNonFiniteForce,
-             "The control law produced a non-finite force (or, from Python, not a length-2 force).")
-      .value("MODEL_SINGULAR", MeasurementFault::kModelSingular, "A model-based law met a singular matrix.")
-      .value("LATCHED", MeasurementFault::kLatched, "A fault is latched: the sample is ignored until reset().")
-      .value("NON_FINITE_REFERENCE", MeasurementFault::kNonFiniteReference,
-             "The reference sample of this cycle holds NaN or infinity.")
-      .value("TIME_JUMP", MeasurementFault::kTimeJump,
-             "The time is ahead of the last accepted sample by more than FaultPolicy.max_time_step periods.")
-      .finalize();
-}
-
-void bind_controller_base(py::module_& m) {
-  py::class_<Controller, PyController>(m, "Controller", kControllerDoc)
-      .def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
-                       const Arg<ActuatorLimit>& limit) {
-        const std::string name = py_convert::name_arg(name_obj, "Controller: name");
-        const double T = period.is_none() ? std::numeric_limits<double>::quiet_NaN()
-                                          : real_arg(period, "Controller: period");
-        return new PyController(T, name, FromPy<FaultPolicy>::get(faults.obj, "Controller: faults"),
-                                FromPy<ActuatorLimit>::get(limit.obj, "Controller: limit"));
-      }), py::arg("period") = py::none(), py::arg("name") = "python", py::arg("faults") = FaultPolicy{},
-           py::arg("limit") = ActuatorLimit{})
-      .def_property_readonly("name", &Controller::name,
-                             "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.")
-      .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
-      .def("update", [](Controller& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                        const Arg<double>& t, const py::object& applied_force) {
-             return py_update(c, q.obj, qd.obj, r.obj, t, "Controller.update", applied_force);
-           },
-           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
-           update_doc("NaN for a controller without a sliding surface.", "NaN if not computed.",
-                      "NaN if not computed.").c_str())
-      .def("reset", [](Controller& c) {
-        py_convert::ensure_not_busy(&c, "Controller.reset");
-        c.reset();
-        if (auto* pc = dynamic_cast<PyController*>(&c)) pc->law().rethrow_if_failed();
-      }, "Clear the history and a latched fault; the next update() is treated as the first sample.");
-}
-
-void bind_swing_functions(py::module_& m) {
-  def_checked(m, "swing_modes", +[](const CraneParams& p) { return modes_array(swing_modes(p, 0), swing_modes(p, 1)); },
-              kSwingModesDoc, py::arg("params"));
-  m.def("residual_vibration", [](const ArrayArg& times, const ArrayArg& amplitudes, const Arg<double>& omega,
-                                 const Arg<double>& zeta) {
-    using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
-    const Doubles t = Doubles::ensure(times.obj), a = Doubles::ensure(amplitudes.obj);
-    if (!t || !a) PyErr_Clear();
-    if (!t || !a || t.ndim() != 1 || a.ndim() != 1 || t.shape(0) != a.shape(0) || t.shape(0) < 1 || t.shape(0) > kMaxImpulses)
-      throw py::value_error("residual_vibration: times and amplitudes must be 1-D of the same length, 1 to 9");
-    ImpulseSequence s;
-    s.count = static_cast<int>(t.shape(0));
-    for (int i = 0; i < s.count; ++i) {
-      s.time[i] = t.at(i);
-      s.amplitude[i] = a.at(i);
-    }
-    return residual_vibration(s, SwingMode{real_arg(omega.obj, "residual_vibration: omega"),
-                                           real_arg(zeta.obj, "residual_vibration: zeta")});
-  }, py::arg("times"), py::arg("amplitudes"), py::arg("omega"), py::arg("zeta"), kResidualVibrationDoc);
-  def_checked(m, "pendulum_axis_model", +[](const CraneParams& p) {
-    Mat6x6 A;
-    Vec6 B;
-    pendulum_axis_model(p, A, B);
-    return py::make_tuple(to_numpy(A), to_numpy(B));
-  }, kPendulumAxisModelDoc, py::arg("params"));
-}
-
-}  // namespace
+void bind_shaped_controllers(py::module_& m);
 
 void bind_control(py::module_& m) {
   bind_status_enums(m);
   bind_value<ControlOutput>(m, "ControlOutput", kControlOutputDoc, &output_fields, &output_from_dict);
   bind_controller_base(m);
   bind_builtin_controllers(m);
-  bind_swing_functions(m);
+  bind_shaped_controllers(m);
 }
 
 }  // namespace antisway::bindings

@@ -15,6 +15,7 @@
 #include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/sway_filter.hpp"
 #include "antisway/control/sway_filter_controller.hpp"
+#include "controller_binding.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
 
@@ -145,38 +146,19 @@ ConfigError
     If the configuration is invalid or the filter's rope range does not hold the crane's l1.
 )doc";
 
-SwayFilterController make_sway_filter_controller(const py::handle& config) {
-  return SwayFilterController(
-      instance_arg<SwayFilterControllerConfig>(config, "SwayFilterController: config", "a SwayFilterControllerConfig"));
-}
-
 void bind_sway_filter_controller(py::module_& m) {
   bind_fields<SwayFilterControllerConfig>(
       m, {[] { return SwayFilterControllerConfig{}; },
           "The filter's period is the controller's; its rope range must hold the nominal crane's l1."});
-  constexpr const char* kCopyDoc = "A copy with the full state (the filter's buffer and ramp, held speed, latch).";
-  py::class_<SwayFilterController, Controller>(m, "SwayFilterController", kControllerDoc)
-      .def(py::init([](const py::object& config) { return make_sway_filter_controller(config); }),
-           py::arg("config") = SwayFilterControllerConfig{})
-      .def_property_readonly("config", &SwayFilterController::config, "The configuration it was built with.")
+  bind_controller(m, ControllerSpec<SwayFilterController, SwayFilterControllerConfig>{
+      "SwayFilterController", kControllerDoc, {"config"}, {SwayFilterControllerConfig{}},
+      [](const SwayFilterController& c) { return std::tuple(c.config()); },
+      update_doc("NaN (no sliding surface).", "the tracking error q_a - q_r, as e_a [m].", "NaN (no estimate)."),
+      "its filter's buffer and ramp, held speed and latch"})
       .def_property_readonly("commands_speed", &SwayFilterController::commands_speed,
                              "True: ControlOutput.speed is the speed reference for a speed drive.")
       .def_property_readonly("filter_status", [](const SwayFilterController& c) { return c.filter_output().status; },
-                             "The filter's status of the last accepted sample (SwayFilterStatus).")
-      .def("__copy__", [](const SwayFilterController& c) { return SwayFilterController(c); }, kCopyDoc)
-      .def("__deepcopy__", [](const SwayFilterController& c, const py::dict&) { return SwayFilterController(c); },
-           py::arg("memo"), kCopyDoc)
-      .def(py::pickle(
-          [](const SwayFilterController& c) {
-            if (!c.pristine())
-              throw py::type_error("SwayFilterController: cannot pickle a controller that has run (its filter state "
-                                   "is not picklable); call reset() first, or copy.deepcopy() it in this process");
-            return py::make_tuple(c.config());
-          },
-          [](const py::tuple& t) {
-            if (t.size() != 1) throw py::value_error("SwayFilterController: pickle state must be (config,)");
-            return make_sway_filter_controller(t[0]);
-          }));
+                             "The filter's status of the last accepted sample (SwayFilterStatus).");
 }
 
 void bind_stop(py::module_& m) {

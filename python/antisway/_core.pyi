@@ -2885,11 +2885,11 @@ class AsmcTde(Controller):
     """
     def __copy__(self) -> AsmcTde:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __deepcopy__(self, memo: dict) -> AsmcTde:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __getstate__(self) -> tuple:
         ...
@@ -2961,11 +2961,11 @@ class SmcSac(Controller):
     """
     def __copy__(self) -> SmcSac:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __deepcopy__(self, memo: dict) -> SmcSac:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __getstate__(self) -> tuple:
         ...
@@ -3042,11 +3042,11 @@ class TdeLqr(Controller):
     """
     def __copy__(self) -> TdeLqr:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __deepcopy__(self, memo: dict) -> TdeLqr:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __getstate__(self) -> tuple:
         ...
@@ -3144,11 +3144,11 @@ class ShapedPd(Controller):
     """
     def __copy__(self) -> ShapedPd:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __deepcopy__(self, memo: dict) -> ShapedPd:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __getstate__(self) -> tuple:
         ...
@@ -3236,11 +3236,11 @@ class ShapedAsmcTde(Controller):
     """
     def __copy__(self) -> ShapedAsmcTde:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __deepcopy__(self, memo: dict) -> ShapedAsmcTde:
         """
-        A copy with the full state (TDE history, held force, latch).
+        A copy with the full state (its TDE history and fault state).
         """
     def __getstate__(self) -> tuple:
         ...
@@ -7547,18 +7547,55 @@ class SwayFilterController(Controller):
     """
     def __copy__(self) -> SwayFilterController:
         """
-        A copy with the full state (the filter's buffer and ramp, held speed, latch).
+        A copy with the full state (its filter's buffer and ramp, held speed and latch).
         """
     def __deepcopy__(self, memo: dict) -> SwayFilterController:
         """
-        A copy with the full state (the filter's buffer and ramp, held speed, latch).
+        A copy with the full state (its filter's buffer and ramp, held speed and latch).
         """
-    def __getstate__(self) -> tuple[SwayFilterControllerConfig]:
+    def __getstate__(self) -> tuple:
         ...
-    def __init__(self, config: typing.Any = ...) -> None:
+    def __init__(self, config: SwayFilterControllerConfig = ...) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def update(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], reference: ReferenceSample, t: typing.SupportsFloat | typing.SupportsIndex, applied_force: typing.Any = None) -> ControlOutput:
+        """
+        Compute the force of one control sample.
+        
+        Call it once every period T with the sample's time; samples that never arrive are
+        accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+        a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        
+        Parameters
+        ----------
+        q : array_like, shape (6,)
+            Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
+        qd : array_like, shape (6,)
+            Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+        reference : ReferenceSample
+            The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+            rejected as NON_FINITE_REFERENCE.
+        t : float
+            Sample time [s].
+        applied_force : array_like, shape (2,), optional
+            The force the drives report they applied, per axis the mean over the last period [N]; NaN
+            (or omitted) where not reported: the TDE-based laws then use the force they commanded.
+        
+        Returns
+        -------
+        ControlOutput
+            force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+            s is NaN (no sliding surface).
+            e is the tracking error q_a - q_r, as e_a [m].
+            f_hat is NaN (no estimate).
+        
+        Raises
+        ------
+        ValueError
+            If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+            number.
+        """
     @property
     def commands_speed(self) -> bool:
         """
@@ -7567,7 +7604,7 @@ class SwayFilterController(Controller):
     @property
     def config(self) -> SwayFilterControllerConfig:
         """
-        The configuration it was built with.
+        The config it was built with.
         """
     @property
     def filter_status(self) -> SwayFilterStatus:

@@ -429,7 +429,8 @@ def test_limits_agree_with_the_tables_and_are_enforced():
 
 
 BUILTIN = [(core.AsmcTde, ("config",)), (core.SmcSac, ("reading", "config")), (core.TdeLqr, ("config",)),
-           (core.ShapedPd, ("config",)), (core.ShapedAsmcTde, ("config", "shaper"))]
+           (core.ShapedPd, ("config",)), (core.ShapedAsmcTde, ("config", "shaper")),
+           (core.SwayFilterController, ("config",))]
 
 
 def _run_a_little(ctrl: Any, n: int = 30) -> Any:

@@ -1,0 +1,106 @@
+// One template binds every built-in controller: the constructor from its configuration (the
+// arguments are also its read-only properties and its pickle state), update(), copy, deepcopy
+// and pickle. reset(), period and name are bound once, on Controller (bind_control.cpp).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "antisway/control/controller.hpp"
+#include "convert.hpp"
+
+namespace antisway::bindings {
+
+namespace py = pybind11;
+
+// update() for Python: measurements are checked for shape only, never for finiteness, so the
+// controller's own fault policy can be exercised from Python. A Python subclass's exception
+// (recorded by its trampoline) is raised here. `where` names the arguments in a message.
+ControlOutput py_update(Controller& ctrl, const py::object& q, const py::object& qd, const py::object& reference,
+                        const py::object& t, const std::string& where, const py::object& applied_force);
+
+// The docstring of update(), with what s, e and f_hat hold for this controller.
+std::string update_doc(const char* s_meaning, const char* e_meaning, const char* f_hat_meaning);
+
+// What s, e and f_hat hold in the sliding-mode laws (update_doc's arguments).
+inline constexpr const char* kSurface = "the sliding surface s = ed + Gamma e (eq. 8) [m/s].";
+inline constexpr const char* kCombined = "the combined error e = q_a - q_r - q_lu (eq. 7) [m].";
+inline constexpr const char* kTdeEstimate =
+    "the lumped-term estimate f_hat = F(t - T) - M_const qdd_a(t - T) (eq. 12) [N].";
+
+// What sets one controller apart: its Python name and docs, its constructor arguments (also its
+// read-only properties and its pickle state) and what a pickle would lose of a controller that
+// has run.
+template <class C, class... A>
+struct ControllerSpec {
+  const char* name;
+  const char* doc;
+  std::array<const char*, sizeof...(A)> args;
+  std::tuple<A...> defaults;
+  std::tuple<A...> (*state)(const C&);
+  std::string update_doc;
+  const char* run_state = "its TDE history and fault state";
+};
+
+template <class C, class = void>
+struct HasPristine : std::false_type {};
+template <class C>
+struct HasPristine<C, std::void_t<decltype(std::declval<const C&>().pristine())>> : std::true_type {};
+
+// A pickle carries the constructor arguments only; the state of a controller that has run is
+// refused rather than dropped. copy.deepcopy copies the full state.
+template <class C>
+void refuse_pickle_if_used(const C& c, const std::string& cls, const char* run_state) {
+  if constexpr (HasPristine<C>::value)
+    if (!c.pristine())
+      throw py::type_error(cls + ": cannot pickle a controller that has run (" + run_state +
+                           " are not picklable); call reset() first, or copy.deepcopy() it in this process");
+}
+
+template <class C, class... A, std::size_t... I>
+py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C, A...>& s, std::index_sequence<I...>) {
+  using py_convert::Arg;
+  using py_convert::FromPy;
+  const std::string owner = s.name;
+  const auto args = s.args;
+  const auto make = [owner, args](const auto&... obj) { return C{FromPy<A>::get(obj, owner + "." + args[I])...}; };
+  std::string names;
+  for (const char* a : args) names += (names.empty() ? "" : ", ") + std::string(a);
+  const std::string shape = "(" + names + (sizeof...(A) == 1 ? ",)" : ")");
+  py::class_<C, Controller> cls(m, s.name, s.doc);
+  cls.def(py::init([make](const Arg<A>&... a) { return make(a.obj...); }), py::arg_v(args[I], std::get<I>(s.defaults))...);
+  (cls.def_property_readonly(args[I], [state = s.state](const C& c) { return std::get<I>(state(c)); },
+                             ("The " + std::string(args[I]) + " it was built with.").c_str()), ...);
+  const std::string copy_doc = std::string("A copy with the full state (") + s.run_state + ").";
+  using ArrayArg = Arg<py_convert::DoubleArray>;
+  cls.def("update", [owner](C& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
+                            const Arg<double>& t, const py::object& applied_force) {
+            return py_update(c, q.obj, qd.obj, r.obj, t.obj, owner + ".update", applied_force);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
+          s.update_doc.c_str())
+      .def("__copy__", [](const C& c) { return C(c); }, copy_doc.c_str())
+      .def("__deepcopy__", [](const C& c, const py::dict&) { return C(c); }, py::arg("memo"), copy_doc.c_str())
+      .def(py::pickle(
+          [owner, state = s.state, lost = s.run_state](const C& c) {
+            refuse_pickle_if_used(c, owner, lost);
+            return py::tuple(py::cast(state(c)));
+          },
+          [owner, shape, make](const py::tuple& t) {
+            if (t.size() != sizeof...(A)) throw py::value_error(owner + ": pickle state must be " + shape);
+            return make(t[I]...);
+          }));
+  return cls;
+}
+
+template <class C, class... A>
+py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C, A...>& s) {
+  return bind_controller(m, s, std::index_sequence_for<A...>{});
+}
+
+}  // namespace antisway::bindings
