@@ -449,6 +449,8 @@ def test_every_builtin_controller_has_the_same_face(cls, args):
     assert {a: getattr(c, a) for a in args} == {a: getattr(cls(**{a: getattr(c, a) for a in args}), a) for a in args}
     assert c.period > 0 and isinstance(c.name, str)
     _run_a_little(c)
+    with pytest.raises(TypeError, match="cannot pickle a controller that has run"):  # its state would be dropped
+        pickle.dumps(c)
     q, qd, r, t = np.full(6, 0.02), np.full(6, -0.1), core.ReferenceSample(pos=[0.1, 0.1]), 30 * c.period
     for twin in (copy.copy(c), copy.deepcopy(c)):  # the full state comes along
         assert type(twin) is cls and twin.update(q, qd, r, t) == copy.deepcopy(c).update(q, qd, r, t)

@@ -54,6 +54,8 @@ class ANTISWAY_API ShapedPd final : public Controller {
   const char* name() const noexcept override;
   const ShapedPdConfig& config() const noexcept { return config_; }
   const InputShaper& shaper() const noexcept { return shaper_; }
+  // No sample seen since construction or reset().
+  bool pristine() const noexcept { return guard_.untouched(); }
 
  private:
   ShapedPdConfig config_;
@@ -79,6 +81,8 @@ class ANTISWAY_API ShapedAsmcTde final : public Controller {
   bool commands_speed() const noexcept override { return true; }
   const SlidingModeConfig& config() const noexcept { return inner_.config(); }
   const InputShaper& shaper() const noexcept { return shaper_; }
+  // No sample seen since construction or reset().
+  bool pristine() const noexcept { return inner_.pristine(); }
 
  private:
   AsmcTde inner_;
