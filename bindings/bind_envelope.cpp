@@ -21,6 +21,7 @@ namespace antisway::bindings {
 namespace {
 
 using py_convert::Arg;
+using py_convert::def_method;
 using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
@@ -170,22 +171,20 @@ double optional_length(const py::object& v, const char* where) {
 }
 
 void bind_envelope_planner(py::module_& m) {
-  py::class_<EnvelopePlanner>(m, "EnvelopePlanner", kPlannerDoc)
-      .def(py::init([](const py::object& envelope, const Arg<double>& rigging, const py::object& trolley,
+  py::class_<EnvelopePlanner> cls(m, "EnvelopePlanner", kPlannerDoc);
+  cls.def(py::init([](const py::object& envelope, const Arg<double>& rigging, const py::object& trolley,
                        const py::object& hoist, const Arg<double>& period) {
         return EnvelopePlanner(envelope_arg(envelope), real_arg(rigging.obj, "EnvelopePlanner: rigging"),
                                instance_arg<ReferenceLimits>(trolley, "EnvelopePlanner: trolley_limits", "a ReferenceLimits"),
                                instance_arg<HoistLimits>(hoist, "EnvelopePlanner: hoist_limits", "a HoistLimits"),
                                real_arg(period.obj, "EnvelopePlanner: period"));
-      }), py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"))
-      .def("reset", [](EnvelopePlanner& p, const py::object& position, const Arg<double>& rope_length, const Arg<double>& t) {
-        return p.reset(vector_arg<2>(position, "EnvelopePlanner.reset: position", false),
-                       real_arg(rope_length.obj, "EnvelopePlanner.reset: rope_length"), real_arg(t.obj, "EnvelopePlanner.reset: t"));
-      }, py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0,
+      }), py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"));
+  def_method(cls, "reset", &EnvelopePlanner::reset,
            "At rest at position with rope_length from t.\n\nParameters\n----------\nposition : array_like, shape (2,)\n"
            "    Trolley position [m].\nrope_length : float\n    Hook rope length l1 [m].\nt : float, optional\n    Time [s].\n\n"
-           "Returns\n-------\nEnvelopeResult\n    OK, or why it was refused (outside the ranges, non-finite).")
-      .def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
+           "Returns\n-------\nEnvelopeResult\n    OK, or why it was refused (outside the ranges, non-finite).",
+             py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0);
+  cls.def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
         return plan_dict(p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
                                    optional_length(rope_length, "EnvelopePlanner.move_to: rope_length"),
                                    real_arg(t.obj, "EnvelopePlanner.move_to: t")));
@@ -194,30 +193,26 @@ void bind_envelope_planner(py::module_& m) {
            "goal : array_like, shape (2,)\n    Trolley goal [m].\nt : float\n    Time [s].\nrope_length : float, optional\n"
            "    The rope length at the goal [m]; None: as it is now.\n\nReturns\n-------\n"
            "dict\n    result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and "
-           "rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].")
-      .def("jog", [](EnvelopePlanner& p, const py::object& v, const Arg<double>& t) {
-        return p.jog(vector_arg<2>(v, "EnvelopePlanner.jog: velocity", false), real_arg(t.obj, "EnvelopePlanner.jog: t"));
-      }, py::arg("velocity"), py::arg("t"),
+           "rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].");
+  def_method(cls, "jog", &EnvelopePlanner::jog,
            "Follow the operator's speed under the guard.\n\nParameters\n----------\nvelocity : array_like, shape (2,)\n"
-           "    [m/s].\nt : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.")
-      .def("stop", [](EnvelopePlanner& p, const Arg<double>& t) { return p.stop(real_arg(t.obj, "EnvelopePlanner.stop: t")); },
-           py::arg("t"),
+           "    [m/s].\nt : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.",
+             py::arg("velocity"), py::arg("t"));
+  def_method(cls, "stop", &EnvelopePlanner::stop,
            "A controlled stop of the trolley (a lift or lowering in progress finishes).\n\nParameters\n----------\n"
-           "t : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.")
-      .def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
+           "t : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.", py::arg("t"));
+  cls.def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
         return sample_dict(p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t")));
       }, py::arg("t"),
            "One period: the phases advance and the guard runs.\n\nParameters\n----------\nt : float\n"
            "    Time [s], increasing by the period.\n\nReturns\n-------\ndict\n    trolley (ReferenceSample), hoist "
-           "(HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).")
-      .def("zone_at", [](const EnvelopePlanner& p, const py::object& trolley, const Arg<double>& l1, const Arg<double>& c) {
-        return p.zone_at(vector_arg<2>(trolley, "EnvelopePlanner.zone_at: trolley", false),
-                         real_arg(l1.obj, "EnvelopePlanner.zone_at: rope_length"), real_arg(c.obj, "EnvelopePlanner.zone_at: clearance"));
-      }, py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"),
+           "(HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).");
+  def_method(cls, "zone_at", &EnvelopePlanner::zone_at,
            "The first zone whose clearance the payload would be in.\n\nParameters\n----------\ntrolley : array_like, "
            "shape (2,)\n    Trolley position [m].\nrope_length : float\n    Hook rope length [m].\nclearance : float\n"
-           "    [m].\n\nReturns\n-------\nint\n    The zone's index, or -1.")
-      .def_property_readonly("phase", &EnvelopePlanner::phase, "What the planner is doing (EnvelopePhase).")
+           "    [m].\n\nReturns\n-------\nint\n    The zone's index, or -1.",
+             py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"));
+  cls.def_property_readonly("phase", &EnvelopePlanner::phase, "What the planner is doing (EnvelopePhase).")
       .def_property_readonly("guard_stops", &EnvelopePlanner::guard_stops, "Stops the guard made since construction.")
       .def_property_readonly("envelope", [](const EnvelopePlanner& p) { return envelope_dict(p.envelope()); },
                              "The envelope it keeps, as a dict of EnvelopeConfig's keys.");

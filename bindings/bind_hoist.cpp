@@ -169,18 +169,13 @@ ConfigError
 )doc";
 
 void bind_hoist_configs(py::module_& m) {
-  m.def("hoist_drive_preset", [](const py_convert::Arg<std::string>& name) {
-          return hoist_drive_preset(py_convert::name_arg(name, "hoist_drive_preset: name"));
-        }, py::arg("name"), kPresetDoc);
-  m.def("crane_hoist_drive_preset", [](const py_convert::Arg<std::string>& name_obj, const py::object& crane,
-                                       const py::object& hoist) {
-    const std::string name = py_convert::name_arg(name_obj, "crane_hoist_drive_preset: name");
-    const CraneParams& p = py_convert::instance_arg<CraneParams>(crane, "crane_hoist_drive_preset: crane", "a CraneParams");
-    const HoistParams h = hoist.is_none() ? HoistParams{}
-                                          : py_convert::instance_arg<HoistParams>(hoist, "crane_hoist_drive_preset: hoist",
-                                                                                  "a HoistParams");
-    return crane_hoist_drive_preset(name, p, h);
-  }, py::arg("name"), py::arg("crane"), py::arg("hoist") = py::none(), kCranePresetDoc);
+  py_convert::def_checked(m, "hoist_drive_preset", &hoist_drive_preset, kPresetDoc, py::arg("name"));
+  py_convert::def_checked(
+      m, "crane_hoist_drive_preset",
+      +[](const std::string& name, const CraneParams& crane, const std::optional<HoistParams>& hoist) {
+        return crane_hoist_drive_preset(name, crane, hoist.value_or(HoistParams{}));
+      },
+      kCranePresetDoc, py::arg("name"), py::arg("crane"), py::arg("hoist") = py::none());
   m.def("hoist_drive_preset_names", &hoist_drive_preset_names,
         "Return the names of the hoist drive presets.\n\nReturns\n-------\nlist of str");
 }
@@ -312,8 +307,10 @@ double hoist_time(const py::object& t, const std::string& where) {
 }
 
 void bind_hoist_reference(py::module_& m) {
-  py::class_<HoistReference>(m, "HoistReference", kHoistReferenceDoc)
-      .def(py::init([](const py::object& hoist, const py::object& limits) {
+  py::class_<HoistReference> cls(m, "HoistReference", kHoistReferenceDoc);
+  py_convert::def_method(cls, "set_velocity", &HoistReference::set_velocity,
+                         (std::string(kHoistJogDoc) + kHoistResultDoc).c_str(), py::arg("rate"), py::arg("t"));
+  cls.def(py::init([](const py::object& hoist, const py::object& limits) {
         return HoistReference(
             py_convert::instance_arg<HoistParams>(hoist, "HoistReference: hoist", "a HoistParams"),
             limits.is_none() ? HoistLimits{}
@@ -335,10 +332,6 @@ void bind_hoist_reference(py::module_& m) {
                           py_convert::real_arg(t, "HoistReference.set_goal: t"), d);
       }, py::arg("rope_length"), py::arg("t"), py::arg("duration") = py::none(),
          (std::string(kHoistSetGoalDoc) + kHoistResultDoc).c_str())
-      .def("set_velocity", [](HoistReference& r, const py::object& rate, const py::object& t) {
-        return r.set_velocity(py_convert::real_arg(rate, "HoistReference.set_velocity: rate"),
-                              py_convert::real_arg(t, "HoistReference.set_velocity: t"));
-      }, py::arg("rate"), py::arg("t"), (std::string(kHoistJogDoc) + kHoistResultDoc).c_str())
       .def("sample", [](HoistReference& r, const py::object& t) { return r.sample(hoist_time(t, "HoistReference.sample: t")); },
            py::arg("t"), "Return the reference at time t (non-decreasing; an earlier t returns the latest state).\n\n"
            "Parameters\n----------\nt : float\n    Time [s], finite.\n\nReturns\n-------\nHoistSample")

@@ -18,6 +18,7 @@
 #include "controller_binding.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
+#include "value_type.hpp"
 
 namespace py = pybind11;
 
@@ -66,29 +67,52 @@ angles : array_like, shape (4,), optional
 
 Returns
 -------
-dict
+SwayFilterOutput
     speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
     rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
-    status (SwayFilterStatus).
+    status (SwayFilterStatus); out["speed"] reads a field by name, as from a dict.
 )doc";
 
-py::dict update(SwayFilter& f, const py::object& speed, const Arg<double>& t, const std::optional<Arg<double>>& rope_length,
-                const py::object& angles) {
+SwayFilterOutput update(SwayFilter& f, const py::object& speed, const Arg<double>& t,
+                        const std::optional<Arg<double>>& rope_length, const py::object& angles) {
   SwayFilterInput in;
   in.speed = vector_arg<2>(speed, "SwayFilter.update: speed", false);
   if (rope_length && !rope_length->obj.is_none()) in.rope_length = real_arg(rope_length->obj, "SwayFilter.update: rope_length");
   if (!angles.is_none()) in.angles = vector_arg<4>(angles, "SwayFilter.update: angles", false);
   SwayFilterOutput out;
   f.update(in, real_arg(t.obj, "SwayFilter.update: t"), out);
-  py::dict d;
-  d["speed"] = to_numpy(out.speed);
-  d["ramped"] = to_numpy(out.ramped);
-  d["shaped"] = to_numpy(out.shaped);
-  d["correction"] = to_numpy(out.correction);
-  d["rope_length"] = out.rope_length;
-  d["omega"] = py::make_tuple(out.omega[0], out.omega[1]);
-  d["status"] = py::cast(out.status);
-  return d;
+  return out;
+}
+
+template <Vec2 SwayFilterOutput::*member>
+ValueField filter_array(const char* name, const char* doc) {
+  return value_field<SwayFilterOutput>(name, doc, [](const SwayFilterOutput& o) { return to_numpy(o.*member); });
+}
+
+std::vector<ValueField> filter_output_fields() {
+  using O = SwayFilterOutput;
+  return {filter_array<&O::speed>("speed", "The speed reference for the drives [m/s], shape (2,)."),
+          filter_array<&O::ramped>("ramped", "The operator speed after the jog ramp [m/s], shape (2,)."),
+          filter_array<&O::shaped>("shaped", "The ramped speed after the shaper [m/s], shape (2,)."),
+          filter_array<&O::correction>("correction", "The swing feedback [m/s], shape (2,) (zero open loop)."),
+          value_field<O>("rope_length", "The rope length the filter was timed for [m].",
+                         [](const O& o) { return o.rope_length; }),
+          value_field<O>("omega", "The two swing frequencies at that length [rad/s], slow first.",
+                         [](const O& o) { return py::make_tuple(o.omega[0], o.omega[1]); }),
+          value_field<O>("status", "The most severe condition of the call (SwayFilterStatus).",
+                         [](const O& o) { return o.status; })};
+}
+
+SwayFilterOutput filter_output_from_dict(const py::dict& d) {
+  SwayFilterOutput o;
+  for (auto [name, v] : {std::pair{"speed", &o.speed}, {"ramped", &o.ramped}, {"shaped", &o.shaped},
+                         {"correction", &o.correction}})
+    *v = vector_arg<2>(d[name], std::string("SwayFilterOutput.") + name, false);
+  o.rope_length = real_arg(d["rope_length"], "SwayFilterOutput.rope_length");
+  const Vec2 omega = vector_arg<2>(d["omega"], "SwayFilterOutput.omega", false);
+  o.omega = {omega[0], omega[1]};
+  o.status = d["status"].cast<SwayFilterStatus>();
+  return o;
 }
 
 void bind_sway_filter_types(py::module_& m) {
@@ -104,24 +128,27 @@ void bind_sway_filter_types(py::module_& m) {
              "The rope length outside the rope range: timed for the nearest end of it.")
       .value("NON_FINITE_SPEED", SwayFilterStatus::kNonFiniteSpeed, "NaN or infinity in the speed: the last one kept.")
       .finalize();
+  bind_value<SwayFilterOutput>(m, "SwayFilterOutput", "What one SwayFilter.update() gives, immutable.",
+                               &filter_output_fields, &filter_output_from_dict);
 }
 
 void bind_sway_filter(py::module_& m) {
-  py::class_<SwayFilter>(m, "SwayFilter", kSwayFilterDoc)
-      .def(py::init([](const py::object& config, const py::object& crane) {
+  py::class_<SwayFilter> cls(m, "SwayFilter", kSwayFilterDoc);
+  py_convert::def_method(cls, "reset", &SwayFilter::reset,
+                         "At rest: the buffer filled with zero speed, the ramp at rest from time t.\n\nParameters\n"
+                         "----------\nt : float, optional\n    Time [s] (default 0).",
+                         py::arg("t") = 0.0);
+  py_convert::def_method(cls, "delay", &SwayFilter::delay,
+                         "The shaper's duration at rope length l1, the longer axis' [s].\n\nParameters\n----------\n"
+                         "l1 : float\n    Hook rope length [m].\n\nReturns\n-------\nfloat\n    How long after its "
+                         "ramp the reference still moves [s].",
+                         py::arg("l1"));
+  cls.def(py::init([](const py::object& config, const py::object& crane) {
         return SwayFilter(instance_arg<SwayFilterConfig>(config, "SwayFilter: config", "a SwayFilterConfig"),
                           instance_arg<CraneParams>(crane, "SwayFilter: crane", "a CraneParams"));
       }), py::arg("config"), py::arg("crane"))
       .def("update", &update, py::arg("speed"), py::arg("t"), py::arg("rope_length") = py::none(),
            py::arg("angles") = py::none(), kUpdateDoc)
-      .def("reset", [](SwayFilter& f, const Arg<double>& t) { f.reset(real_arg(t.obj, "SwayFilter.reset: t")); },
-           py::arg("t") = 0.0,
-           "At rest: the buffer filled with zero speed, the ramp at rest from time t.\n\nParameters\n----------\n"
-           "t : float, optional\n    Time [s] (default 0).")
-      .def("delay", [](const SwayFilter& f, const Arg<double>& l1) { return f.delay(real_arg(l1.obj, "SwayFilter.delay: l1")); },
-           py::arg("l1"),
-           "The shaper's duration at rope length l1, the longer axis' [s].\n\nParameters\n----------\nl1 : float\n"
-           "    Hook rope length [m].\n\nReturns\n-------\nfloat\n    How long after its ramp the reference still moves [s].")
       .def_property_readonly("capacity", &SwayFilter::capacity, "Periods the ring buffer holds.")
       .def_property_readonly("config", &SwayFilter::config, "The configuration (SwayFilterConfig).");
 }
@@ -162,31 +189,25 @@ void bind_sway_filter_controller(py::module_& m) {
 }
 
 void bind_stop(py::module_& m) {
-  m.def("pendulum_modes", [](const Arg<double>& l1, const Arg<double>& l2, const Arg<double>& m1, const Arg<double>& m2,
-                             const Arg<double>& g) {
-    const std::array<double, 2> w = pendulum_modes(
-        real_arg(l1.obj, "pendulum_modes: l1"), real_arg(l2.obj, "pendulum_modes: l2"), real_arg(m1.obj, "pendulum_modes: m1"),
-        real_arg(m2.obj, "pendulum_modes: m2"), real_arg(g.obj, "pendulum_modes: g"));
+  using py_convert::def_checked;
+  def_checked(m, "pendulum_modes", +[](double l1, double l2, double m1, double m2, double g) {
+    const std::array<double, 2> w = pendulum_modes(l1, l2, m1, m2, g);
     return py::make_tuple(w[0], w[1]);
-  }, py::arg("l1"), py::arg("l2"), py::arg("m1"), py::arg("m2"), py::arg("g"),
-        "The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.\n\n"
-        "Parameters\n----------\nl1, l2 : float\n    Hook rope and rigging lengths [m].\nm1, m2 : float\n"
-        "    Hook and payload masses [kg].\ng : float\n    Gravity [m/s^2].\n\nReturns\n-------\ntuple of float\n"
-        "    (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.");
-  m.def("braking_distance", [](const Arg<double>& v, const Arg<double>& a, const Arg<double>& j) {
-    return braking_distance(real_arg(v.obj, "braking_distance: speed"), real_arg(a.obj, "braking_distance: max_acceleration"),
-                            real_arg(j.obj, "braking_distance: max_jerk"));
-  }, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"),
-        "The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.\n\n"
-        "Parameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n    [m/s^2].\n"
-        "max_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, "
-        "else |v| sqrt(|v|/J).");
-  m.def("braking_time", [](const Arg<double>& v, const Arg<double>& a, const Arg<double>& j) {
-    return braking_time(real_arg(v.obj, "braking_time: speed"), real_arg(a.obj, "braking_time: max_acceleration"),
-                        real_arg(j.obj, "braking_time: max_jerk"));
-  }, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"),
-        "The duration of that stop.\n\nParameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n"
-        "    [m/s^2].\nmax_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [s].");
+  }, "The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.\n\n"
+     "Parameters\n----------\nl1, l2 : float\n    Hook rope and rigging lengths [m].\nm1, m2 : float\n"
+     "    Hook and payload masses [kg].\ng : float\n    Gravity [m/s^2].\n\nReturns\n-------\ntuple of float\n"
+     "    (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.",
+     py::arg("l1"), py::arg("l2"), py::arg("m1"), py::arg("m2"), py::arg("g"));
+  def_checked(m, "braking_distance", &braking_distance,
+              "The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.\n\n"
+              "Parameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n    [m/s^2].\n"
+              "max_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, "
+              "else |v| sqrt(|v|/J).",
+              py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
+  def_checked(m, "braking_time", &braking_time,
+              "The duration of that stop.\n\nParameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n"
+              "    [m/s^2].\nmax_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [s].",
+              py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
 }
 
 }  // namespace

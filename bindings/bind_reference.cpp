@@ -13,6 +13,7 @@
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/reference.hpp"
 #include "convert.hpp"
+#include "value_type.hpp"
 #include "fields.hpp"
 
 namespace py = pybind11;
@@ -56,12 +57,21 @@ ReferenceSample sample_from(const py::handle& pos, const py::handle& vel, const 
   return r;
 }
 
-py::dict sample_dict(const ReferenceSample& r) {
-  py::dict d;
-  d["pos"] = to_numpy(r.pos);
-  d["vel"] = to_numpy(r.vel);
-  d["acc"] = to_numpy(r.acc);
-  return d;
+ReferenceSample sample_from_dict(const py::dict& d) {
+  for (const char* k : {"pos", "vel", "acc"})
+    if (!d.contains(k)) throw py::value_error(std::string("ReferenceSample: pickle state lacks '") + k + "'");
+  return sample_from(d["pos"], d["vel"], d["acc"]);
+}
+
+template <Vec2 ReferenceSample::*member>
+ValueField sample_array(const char* name, const char* doc) {
+  return value_field<ReferenceSample>(name, doc, [](const ReferenceSample& r) { return to_numpy(r.*member); });
+}
+
+std::vector<ValueField> sample_fields() {
+  return {sample_array<&ReferenceSample::pos>("pos", "Position [x_r, y_r] [m], shape (2,) (a copy)."),
+          sample_array<&ReferenceSample::vel>("vel", "Velocity [m/s], shape (2,) (a copy)."),
+          sample_array<&ReferenceSample::acc>("acc", "Acceleration [m/s^2], shape (2,) (a copy).")};
 }
 
 std::string list2(const Vec2& v) { return py::repr(to_numpy(v).attr("tolist")()); }
@@ -111,13 +121,6 @@ Raises
 ------
 ValueError
     If an argument does not have shape (2,) (the message names it).
-)doc";
-constexpr const char* kToDictDoc = R"doc(Return pos, vel and acc as a dict (also the pickle state).
-
-Returns
--------
-dict of str to numpy.ndarray
-    pos, vel, acc, each shape (2,).
 )doc";
 constexpr const char* kQuinticReferenceDoc = R"doc(Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
 
@@ -293,30 +296,9 @@ void bind_reference_result(py::module_& m) {
              "A goal beyond +-1000 m (a scenario's range) or a jog speed beyond 100 m/s: refused.")
       .finalize();
 
-  py::class_<ReferenceSample> sample(m, "ReferenceSample", kReferenceSampleDoc);
-  sample.def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
-             py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0})
-      .def_property_readonly("pos", [](const ReferenceSample& r) { return to_numpy(r.pos); },
-                             "Position [x_r, y_r] [m], shape (2,) (a copy).")
-      .def_property_readonly("vel", [](const ReferenceSample& r) { return to_numpy(r.vel); },
-                             "Velocity [m/s], shape (2,) (a copy).")
-      .def_property_readonly("acc", [](const ReferenceSample& r) { return to_numpy(r.acc); },
-                             "Acceleration [m/s^2], shape (2,) (a copy).")
-      .def("to_dict", &sample_dict, kToDictDoc)
-      .def("__repr__", [](const ReferenceSample& r) {
-        return "ReferenceSample(pos=" + list2(r.pos) + ", vel=" + list2(r.vel) + ", acc=" + list2(r.acc) + ")";
-      })
-      .def("__eq__", [](const ReferenceSample& a, const py::object& other) -> py::object {
-        if (!py::isinstance<ReferenceSample>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
-        const ReferenceSample& b = other.cast<const ReferenceSample&>();
-        return py::bool_(same_vector<2>(a.pos, b.pos) && same_vector<2>(a.vel, b.vel) && same_vector<2>(a.acc, b.acc));
-      })
-      .def(py::pickle(&sample_dict, [](const py::dict& d) {
-        for (const char* k : {"pos", "vel", "acc"})
-          if (!d.contains(k)) throw py::value_error(std::string("ReferenceSample: pickle state lacks '") + k + "'");
-        return sample_from(d["pos"], d["vel"], d["acc"]);
-      }));
-  sample.attr("__hash__") = py::none();
+  bind_value<ReferenceSample>(m, "ReferenceSample", kReferenceSampleDoc, &sample_fields, &sample_from_dict)
+      .def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
+           py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0});
 
 }
 
@@ -359,8 +341,11 @@ void bind_quintic_reference(py::module_& m) {
 }
 
 void bind_online_reference(py::module_& m) {
-  py::class_<OnlineReference>(m, "OnlineReference", kOnlineReferenceDoc)
-      .def(py::init([](const Arg<ReferenceLimits>& limits) {
+  py::class_<OnlineReference> cls(m, "OnlineReference", kOnlineReferenceDoc);
+  py_convert::def_method(cls, "set_velocity", &OnlineReference::set_velocity,
+                         (std::string(kSetVelocityDoc) + kResultDoc + kSetVelocityRaises).c_str(), py::arg("velocity"),
+                         py::arg("t"));
+  cls.def(py::init([](const Arg<ReferenceLimits>& limits) {
         return OnlineReference(instance_arg<ReferenceLimits>(limits.obj, "OnlineReference: limits", "a ReferenceLimits"));
       }), py::arg("limits") = ReferenceLimits{})
       .def("reset", [](OnlineReference& r, const py::object& position, const Arg<double>& t) {
@@ -381,10 +366,6 @@ void bind_online_reference(py::module_& m) {
         return r.set_goal(g, time, d);
       }, py::arg("goal"), py::arg("t"), py::arg("duration") = py::none(),
          (std::string(kSetGoalDoc) + kResultDoc + kSetGoalRaises).c_str())
-      .def("set_velocity", [](OnlineReference& r, const py::object& velocity, const Arg<double>& t) {
-        return r.set_velocity(vector_arg<2>(velocity, "OnlineReference.set_velocity: velocity", false),
-                              real_arg(t.obj, "OnlineReference.set_velocity: t"));
-      }, py::arg("velocity"), py::arg("t"), (std::string(kSetVelocityDoc) + kResultDoc + kSetVelocityRaises).c_str())
       .def("sample", [](OnlineReference& r, const Arg<double>& t) {
         return r.sample(finite_time(t, "OnlineReference.sample: t"));
       }, py::arg("t"), kOnlineSampleDoc)

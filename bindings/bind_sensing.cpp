@@ -222,17 +222,11 @@ void bind_sensing_configs(py::module_& m) {
           "kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator\n"
           "(docs/sensing.md)."});
 
-  using py_convert::Arg;
-  using py_convert::name_arg;
-  m.def("sensor_preset", [](const Arg<std::string>& name) { return sensor_preset(name_arg(name, "sensor_preset: name")); },
-        py::arg("name"), kSensorPresetDoc);
+  using py_convert::def_checked;
+  def_checked(m, "sensor_preset", &sensor_preset, kSensorPresetDoc, py::arg("name"));
   m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
-  m.def("crane_sensor_preset", [](const Arg<std::string>& name, const CraneParams& crane) {
-          return crane_sensor_preset(name_arg(name, "crane_sensor_preset: name"), crane);
-        }, py::arg("name"), py::arg("crane"), kCraneSensorPresetDoc);
-  m.def("actuator_preset", [](const Arg<std::string>& name) {
-          return actuator_preset(name_arg(name, "actuator_preset: name"));
-        }, py::arg("name"), kActuatorPresetDoc);
+  def_checked(m, "crane_sensor_preset", &crane_sensor_preset, kCraneSensorPresetDoc, py::arg("name"), py::arg("crane"));
+  def_checked(m, "actuator_preset", &actuator_preset, kActuatorPresetDoc, py::arg("name"));
   m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
 }
 

@@ -226,6 +226,12 @@ struct FromPy<double> {
   using Shown = double;
   static double get(const py::handle& v, const std::string& name) { return real_arg(v, name); }
 };
+// A name (of a preset): a str only, see name_arg.
+template <>
+struct FromPy<std::string> {
+  using Shown = std::string;
+  static std::string get(const py::handle& v, const std::string& name) { return string_arg(v, name, "a str"); }
+};
 template <int N>
 struct FromPy<Eigen::Matrix<double, N, 1>> {
   using Shown = DoubleArray;
@@ -263,6 +269,52 @@ template <class Scope, class R, class... A, class... Args>
 void def_checked(Scope& scope, const char* name, R (*f)(A...), const char* doc, Args... args) {
   static_assert(sizeof...(Args) == sizeof...(A), "one py::arg per parameter");
   scope.def(name, checked(name, {args.name...}, f, std::index_sequence_for<A...>{}), args..., doc);
+}
+
+// A method's argument: as FromPy, but a vector may hold NaN or infinity (a runtime command
+// reports a non-finite value through its result, never by raising).
+template <class T>
+struct MethodArg : FromPy<T> {};
+template <int N>
+struct MethodArg<Eigen::Matrix<double, N, 1>> {
+  using Shown = DoubleArray;
+  static Eigen::Matrix<double, N, 1> get(const py::handle& v, const std::string& name) {
+    return vector_arg<N>(v, name, false);
+  }
+};
+
+// A member function of Self taking A..., as a Python method whose arguments are converted by
+// MethodArg and named "where: argument" in a message.
+template <class Self, class R, class... A>
+struct Method {
+  static constexpr std::size_t arity = sizeof...(A);
+  template <class F, std::size_t... I>
+  static auto wrap(std::string where, std::array<const char*, arity> names, F f, std::index_sequence<I...>) {
+    return [where, names, f](Self& self, const Arg<typename MethodArg<Plain<A>>::Shown>&... a) -> R {
+      std::tuple<decltype(MethodArg<Plain<A>>::get(a.obj, where))...> args{
+          MethodArg<Plain<A>>::get(a.obj, where + ": " + names[I])...};
+      return std::apply([&self, f](auto&&... x) -> R { return (self.*f)(std::forward<decltype(x)>(x)...); },
+                        std::move(args));
+    };
+  }
+};
+template <class C, class R, class... A>
+Method<C, R, A...> method_of(R (C::*)(A...));
+template <class C, class R, class... A>
+Method<C, R, A...> method_of(R (C::*)(A...) const);
+template <class C, class R, class... A>
+Method<C, R, A...> method_of(R (C::*)(A...) noexcept);
+template <class C, class R, class... A>
+Method<C, R, A...> method_of(R (C::*)(A...) const noexcept);
+
+// Defines the method `name` of cls on the member function f, whose arguments are converted by
+// MethodArg and named "Class.name: argument" in a message; args are its py::arg()s.
+template <class Cls, class F, class... Args>
+void def_method(Cls& cls, const char* name, F f, const char* doc, Args... args) {
+  using M = decltype(method_of(f));
+  static_assert(sizeof...(Args) == M::arity, "one py::arg per parameter");
+  const std::string where = py::str(cls.attr("__name__")).template cast<std::string>() + "." + name;
+  cls.def(name, M::wrap(where, {args.name...}, f, std::make_index_sequence<M::arity>{}), args..., doc);
 }
 
 // Column vector -> 1-D numpy array (a copy; these are small).

@@ -31,6 +31,12 @@ inline py::dict value_dict(const std::vector<ValueField>& fields, const py::hand
   return d;
 }
 
+inline py::object value_item(const std::vector<ValueField>& fields, const py::handle& self, const std::string& key) {
+  for (const auto& f : fields)
+    if (key == f.name) return f.get(self);
+  throw py::key_error(key);
+}
+
 // Equal field by field; arrays entry by entry; NaN equal to NaN (a field not computed).
 inline bool same_values(const std::vector<ValueField>& fields, const py::handle& a, const py::handle& b) {
   static const py::handle array_equal = py::object(py::module_::import("numpy").attr("array_equal")).release();
@@ -70,6 +76,8 @@ py::class_<T> bind_value(py::module_& m, const char* name, const char* doc, std:
           "Return the fields as a dict (also the pickle state).\n\nReturns\n-------\ndict\n    One entry per "
           "field, by name.\n")
       .def("__repr__", [fields, owner](const T& v) { return value_repr(owner, *fields, py::cast(v)); })
+      .def("__getitem__", [fields](const T& v, const std::string& key) { return value_item(*fields, py::cast(v), key); },
+           py::arg("key"), "The field `key`, as to_dict()[key].")
       .def("__eq__", [fields](const T& v, const py::object& other) -> py::object {
         if (!py::isinstance<T>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         return py::bool_(same_values(*fields, py::cast(v), py::cast(other.cast<const T&>())));

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeZone', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeZone', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterOutput', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -2407,6 +2407,10 @@ class ReferenceSample:
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, arg0: typing.Any) -> typing.Any:
         ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
     def __getstate__(self) -> dict:
         ...
     def __init__(self, *, pos: typing.Any = [0.0, 0.0], vel: typing.Any = [0.0, 0.0], acc: typing.Any = [0.0, 0.0]) -> None:
@@ -2417,12 +2421,12 @@ class ReferenceSample:
         ...
     def to_dict(self) -> dict:
         """
-        Return pos, vel and acc as a dict (also the pickle state).
+        Return the fields as a dict (also the pickle state).
         
         Returns
         -------
-        dict of str to numpy.ndarray
-            pos, vel, acc, each shape (2,).
+        dict
+            One entry per field, by name.
         """
     @property
     def acc(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -2631,7 +2635,7 @@ class OnlineReference:
         ValueError
             If goal or duration has the wrong shape, or t is not a real number.
         """
-    def set_velocity(self, velocity: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceResult:
+    def set_velocity(self, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceResult:
         """
         Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
         
@@ -2715,6 +2719,10 @@ class ControlOutput:
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, arg0: typing.Any) -> typing.Any:
         ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
     def __getstate__(self) -> dict:
         ...
     def __repr__(self) -> str:
@@ -6288,6 +6296,10 @@ class SimulationSummary:
         """
     def __eq__(self, arg0: typing.Any) -> typing.Any:
         ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
     def __getstate__(self) -> dict:
         ...
     def __repr__(self) -> str:
@@ -7000,7 +7012,7 @@ class HoistReference:
             OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
             OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
         """
-    def set_velocity(self, rate: typing.Any, t: typing.Any) -> HoistReferenceResult:
+    def set_velocity(self, rate: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex) -> HoistReferenceResult:
         """
         Jog the hoist at `rate` from time t on.
         
@@ -7267,6 +7279,67 @@ class SwayFilterStatus(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
+class SwayFilterOutput:
+    """
+    What one SwayFilter.update() gives, immutable.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def correction(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The swing feedback [m/s], shape (2,) (zero open loop).
+        """
+    @property
+    def omega(self) -> tuple[float, float]:
+        """
+        The two swing frequencies at that length [rad/s], slow first.
+        """
+    @property
+    def ramped(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The operator speed after the jog ramp [m/s], shape (2,).
+        """
+    @property
+    def rope_length(self) -> float:
+        """
+        The rope length the filter was timed for [m].
+        """
+    @property
+    def shaped(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The ramped speed after the shaper [m/s], shape (2,).
+        """
+    @property
+    def speed(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The speed reference for the drives [m/s], shape (2,).
+        """
+    @property
+    def status(self) -> SwayFilterStatus:
+        """
+        The most severe condition of the call (SwayFilterStatus).
+        """
 class SwayFilter:
     """
     The sway filter: the operator's speed in, a sway-free speed reference out.
@@ -7313,7 +7386,7 @@ class SwayFilter:
         t : float, optional
             Time [s] (default 0).
         """
-    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> dict:
+    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> SwayFilterOutput:
         """
         One period of the filter at time t (called once per period, t increasing).
         
@@ -7331,10 +7404,10 @@ class SwayFilter:
         
         Returns
         -------
-        dict
+        SwayFilterOutput
             speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
             rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
-            status (SwayFilterStatus).
+            status (SwayFilterStatus); out["speed"] reads a field by name, as from a dict.
         """
     @property
     def capacity(self) -> int:
@@ -7675,7 +7748,7 @@ class EnvelopePlanner:
     """
     def __init__(self, envelope: typing.Any, rigging: typing.SupportsFloat | typing.SupportsIndex, trolley_limits: typing.Any, hoist_limits: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    def jog(self, velocity: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
+    def jog(self, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
         """
         Follow the operator's speed under the guard.
         
@@ -7709,7 +7782,7 @@ class EnvelopePlanner:
         dict
             result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].
         """
-    def reset(self, position: typing.Any, rope_length: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> EnvelopeResult:
+    def reset(self, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rope_length: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> EnvelopeResult:
         """
         At rest at position with rope_length from t.
         
@@ -7755,7 +7828,7 @@ class EnvelopePlanner:
         EnvelopeResult
             OK, or why it was refused.
         """
-    def zone_at(self, trolley: typing.Any, rope_length: typing.SupportsFloat | typing.SupportsIndex, clearance: typing.SupportsFloat | typing.SupportsIndex) -> int:
+    def zone_at(self, trolley: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rope_length: typing.SupportsFloat | typing.SupportsIndex, clearance: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
         The first zone whose clearance the payload would be in.
         
@@ -8196,7 +8269,7 @@ def crane_actuator_preset(name: str, crane: CraneParams) -> ActuatorConfig:
     ConfigError
         If the name is not a preset.
     """
-def crane_hoist_drive_preset(name: str, crane: typing.Any, hoist: typing.Any = None) -> HoistDriveConfig:
+def crane_hoist_drive_preset(name: str, crane: CraneParams, hoist: HoistParams | None = None) -> HoistDriveConfig:
     """
     Return a named hoist drive sized for a crane.
     

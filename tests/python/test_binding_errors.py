@@ -37,6 +37,18 @@ def _simulate(controller: Any = None, period: Any = None, **changes: Any) -> Any
     return core._simulate(core.SimulationConfig(**kw), core.AsmcTde() if controller is None else controller, period)
 
 
+def _hoist_reference() -> Any:
+    return core.HoistReference(core.HoistParams())
+
+
+def _sway_filter() -> Any:
+    return core.SwayFilter(core.SwayFilterConfig(), core.CraneParams())
+
+
+def _hoist_drive_name() -> str:
+    return core.hoist_drive_preset_names()[0]
+
+
 def _setstate(cls: type, state: Any) -> Any:
     obj = cls.__new__(cls)
     obj.__setstate__(state)
@@ -241,6 +253,25 @@ LISTED: List[Case] = [
     ("Plant.step dt='x'", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, "x"), ValueError,
      ("Plant.step: dt", "real number")),
     ("Plant.step dt=0", lambda: core.Plant(P, Q6, Q6).step([0, 0], None, 0.0), ValueError, ("Plant.step: dt", "(0, 0.01]")),
+    # methods and functions whose arguments are converted from the C++ signature (def_method, def_checked)
+    ("OnlineReference.set_velocity (3,)", lambda: core.OnlineReference().set_velocity([0, 0, 0], 0.0), ValueError,
+     ("OnlineReference.set_velocity: velocity", "shape (2,)")),
+    ("OnlineReference.set_velocity t='x'", lambda: core.OnlineReference().set_velocity([0, 0], "x"), ValueError,
+     ("OnlineReference.set_velocity: t", "real number")),
+    ("HoistReference.set_velocity rate=True", lambda: _hoist_reference().set_velocity(True, 0.0), ValueError,
+     ("HoistReference.set_velocity: rate", "real number")),
+    ("SwayFilter.delay l1='x'", lambda: _sway_filter().delay("x"), ValueError, ("SwayFilter.delay: l1", "real number")),
+    ("SwayFilter.reset t=None", lambda: _sway_filter().reset(None), ValueError, ("SwayFilter.reset: t", "real number")),
+    ("braking_distance speed='x'", lambda: core.braking_distance("x", 1.0, 1.0), ValueError,
+     ("braking_distance: speed", "real number")),
+    ("braking_time max_jerk=None", lambda: core.braking_time(1.0, 1.0, None), ValueError,
+     ("braking_time: max_jerk", "real number")),
+    ("pendulum_modes g='x'", lambda: core.pendulum_modes(8.0, 1.0, 200.0, 5000.0, "x"), ValueError,
+     ("pendulum_modes: g", "real number")),
+    ("crane_sensor_preset crane=1", lambda: core.crane_sensor_preset("industrial", 1), ValueError,
+     ("crane_sensor_preset: crane", "a CraneParams")),
+    ("crane_hoist_drive_preset hoist=P", lambda: core.crane_hoist_drive_preset(_hoist_drive_name(), P, P), ValueError,
+     ("crane_hoist_drive_preset: hoist", "a HoistParams", "CraneParams")),
 ]
 
 CASES: List[Case] = _field_cases() + LISTED

@@ -720,3 +720,18 @@ def test_a_subclass_period_that_is_not_a_real_number_is_refused():
 
     with pytest.raises(core.ConfigError, match="period"):  # the C++ side reads it as not a number
         core._simulate(core.SimulationConfig(duration=0.1), BoolPeriod())
+
+
+def test_the_sway_filter_returns_an_immutable_typed_output():
+    f = core.SwayFilter(core.SwayFilterConfig(), core.CraneParams())
+    out = f.update([0.5, 0.0], 0.0)
+    assert isinstance(out, core.SwayFilterOutput) and out.status == core.SwayFilterStatus.OK
+    assert list(out.to_dict()) == ["speed", "ramped", "shaped", "correction", "rope_length", "omega", "status"]
+    assert out.speed.shape == (2,) and len(out.omega) == 2 and out.rope_length == core.CraneParams().l1
+    assert np.array_equal(out["speed"], out.speed) and out["status"] is out.status  # read by key, as the dict was
+    with pytest.raises(KeyError):
+        out["force"]
+    assert out == pickle.loads(pickle.dumps(out)) == copy.deepcopy(out)
+    assert repr(out).startswith("SwayFilterOutput(speed=[")
+    with pytest.raises(AttributeError):
+        out.speed = np.zeros(2)
