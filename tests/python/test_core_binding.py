@@ -429,7 +429,8 @@ def test_limits_agree_with_the_tables_and_are_enforced():
 
 
 BUILTIN = [(core.AsmcTde, ("config",)), (core.SmcSac, ("reading", "config")), (core.TdeLqr, ("config",)),
-           (core.ShapedPd, ("config",)), (core.ShapedAsmcTde, ("config", "shaper"))]
+           (core.ShapedPd, ("config",)), (core.ShapedAsmcTde, ("config", "shaper")),
+           (core.SwayFilterController, ("config",))]
 
 
 def _run_a_little(ctrl: Any, n: int = 30) -> Any:
@@ -448,6 +449,8 @@ def test_every_builtin_controller_has_the_same_face(cls, args):
     assert {a: getattr(c, a) for a in args} == {a: getattr(cls(**{a: getattr(c, a) for a in args}), a) for a in args}
     assert c.period > 0 and isinstance(c.name, str)
     _run_a_little(c)
+    with pytest.raises(TypeError, match="cannot pickle a controller that has run"):  # its state would be dropped
+        pickle.dumps(c)
     q, qd, r, t = np.full(6, 0.02), np.full(6, -0.1), core.ReferenceSample(pos=[0.1, 0.1]), 30 * c.period
     for twin in (copy.copy(c), copy.deepcopy(c)):  # the full state comes along
         assert type(twin) is cls and twin.update(q, qd, r, t) == copy.deepcopy(c).update(q, qd, r, t)
@@ -717,3 +720,18 @@ def test_a_subclass_period_that_is_not_a_real_number_is_refused():
 
     with pytest.raises(core.ConfigError, match="period"):  # the C++ side reads it as not a number
         core._simulate(core.SimulationConfig(duration=0.1), BoolPeriod())
+
+
+def test_the_sway_filter_returns_an_immutable_typed_output():
+    f = core.SwayFilter(core.SwayFilterConfig(), core.CraneParams())
+    out = f.update([0.5, 0.0], 0.0)
+    assert isinstance(out, core.SwayFilterOutput) and out.status == core.SwayFilterStatus.OK
+    assert list(out.to_dict()) == ["speed", "ramped", "shaped", "correction", "rope_length", "omega", "status"]
+    assert out.speed.shape == (2,) and len(out.omega) == 2 and out.rope_length == core.CraneParams().l1
+    assert np.array_equal(out["speed"], out.speed) and out["status"] is out.status  # read by key, as the dict was
+    with pytest.raises(KeyError):
+        out["force"]
+    assert out == pickle.loads(pickle.dumps(out)) == copy.deepcopy(out)
+    assert repr(out).startswith("SwayFilterOutput(speed=[")
+    with pytest.raises(AttributeError):
+        out.speed = np.zeros(2)
