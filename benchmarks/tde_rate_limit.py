@@ -3,6 +3,8 @@
     python benchmarks/tde_rate_limit.py [--scenario scenario1] [--controller asmc_tde]
                                         [--chain exact|industrial] [--report on|off|both]
     python benchmarks/tde_rate_limit.py --diagnose
+    python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde]
+    python benchmarks/tde_rate_limit.py --seeds 20 [--scenario scenario2] [--controller asmc_tde]
 
 
 ``exact``: the exact state and an otherwise ideal drive with only the rate limit (both axes);
@@ -19,6 +21,16 @@ again, hence the lower end).
 industrial drive (20 ms lag, 2,000 N/s), against the drive's parts alone, the industrial chain and
 changes of the y axis' surface loop (a wider switching layer, a smaller K, a larger M_const): the
 status, the end time and the residual payload swing over the ideal chain's.
+
+``--elements``: each element of the industrial chain alone (the others ideal): the switching
+layer the industrial drive's rule gives (on an ideal drive), the drive's lag and its rate limit
+(exact state), the Kalman filter on exact sensors, each sensor channel of the industrial preset
+with the Kalman filter (on the ideal drive, then on the industrial drive), and the whole chain:
+the residual payload swing over the ideal chain's.
+
+``--seeds N``: the industrial chain's residual payload swing over the ideal chain's for the
+scenario's own seed and seeds 1..N (the seed draws the white-noise disturbance and the sensors'
+noise): the ratio is a random variable, and this prints its draws, mean, spread and extremes.
 """
 
 from __future__ import annotations
@@ -77,13 +89,15 @@ def _layers(tau_eff: float, K=(5.0, 10.0), Lambda=(1.5, 2.5)):
     return [lam / (0.25 / tau_eff - k) if 0.25 / tau_eff > k else 1e9 for k, lam in zip(K, Lambda)]
 
 
-def _diagnose_run(name: str, parts: dict, gains: dict):
-    sc = antisway.get_scenario(name).replace(**parts)
+def _diagnose_run(name, parts: dict, gains: dict, controller: str = "asmc_tde"):
+    """One run of ``name`` (a scenario name or a Scenario) with ``parts`` and the ASMC-TDE gain
+    overrides ``gains``."""
+    sc = (antisway.get_scenario(name) if isinstance(name, str) else name).replace(**parts)
     if gains:
         g = dict(sc.gains)
         g["asmc_tde"] = {**g["asmc_tde"], **gains}
         sc = sc.replace(gains=g)
-    r = antisway.simulate(sc, "asmc_tde")
+    r = antisway.simulate(sc, controller)
     return r.status_name, float(r.t_end), r.metrics().residual_payload_swing_rad if r.completed else math.nan
 
 
@@ -118,6 +132,60 @@ def diagnose() -> None:
                   flush=True)
 
 
+_INDUSTRIAL_CHANNELS = ("resolution", "noise_std", "period", "latency", "dropout_fraction",
+                        "force_resolution", "force_noise_std")
+
+
+def _element_chains() -> dict:
+    """Each element of the industrial chain alone: label -> (scenario parts, gain overrides)."""
+    ind = sensing_chain("industrial")
+    drive, exact_sensors, kalman = ind["actuator"], antisway.SensorConfig(), ind["estimator"]
+    layer = _layers(float(drive.lag[1]))  # the lag rule's layer; the rate rule's is narrower on the lab crane
+    chains = {
+        f"the drive's switching layer {np.round(layer, 3).tolist()} alone (ideal drive)":
+            ({}, {"switching": "saturation", "boundary_layer": layer}),
+        "the drive's 20 ms lag alone (exact state)":
+            ({"sensors": exact_sensors, "actuator": drive.replace(rate_limit=[math.inf, math.inf])}, {}),
+        "the drive's rate limit alone (exact state)":
+            ({"sensors": exact_sensors, "actuator": drive.replace(lag=[0.0, 0.0])}, {}),
+        "the whole drive (exact state)": ({"sensors": exact_sensors, "actuator": drive}, {}),
+        "the Kalman filter on exact sensors (ideal drive)": ({"estimator": kalman}, {}),
+    }
+    for field in _INDUSTRIAL_CHANNELS:
+        one = exact_sensors.replace(**{field: getattr(ind["sensors"], field)})
+        chains[f"sensor {field} alone + Kalman (ideal drive)"] = ({"sensors": one, "estimator": kalman}, {})
+        chains[f"sensor {field} alone + Kalman + the drive"] = ({"sensors": one, "estimator": kalman,
+                                                                 "actuator": drive}, {})
+    chains["the industrial sensors + Kalman (ideal drive)"] = ({"sensors": ind["sensors"], "estimator": kalman}, {})
+    chains["the whole industrial chain"] = (ind, {})
+    return chains
+
+
+def elements(name: str, controller: str) -> None:
+    ideal = _diagnose_run(name, {}, {}, controller)[2]
+    print(f"{name} {controller}: ideal chain residual payload swing {ideal:.4f} rad", flush=True)
+    for label, (parts, gains) in _element_chains().items():
+        status, t_end, swing = _diagnose_run(name, parts, gains, controller)
+        print(f"  {label:<62} {status:<9} t_end {t_end:6.2f} s  swing {swing:.4f} rad  ratio {swing / ideal:.3f}",
+              flush=True)
+
+
+def seeds(name: str, controller: str, n: int) -> None:
+    base = antisway.get_scenario(name)
+    ratios = []
+    for seed in [base.seed] + list(range(1, n + 1)):
+        sc = base.replace(seed=seed)
+        ideal = _diagnose_run(sc, {}, {}, controller)[2]
+        status, t_end, swing = _diagnose_run(sc, sensing_chain("industrial"), {}, controller)
+        ratios.append(swing / ideal)
+        print(f"  seed {seed:>5}: ideal {ideal:.4f} rad, industrial {status} {swing:.4f} rad, ratio {ratios[-1]:.3f}",
+              flush=True)
+    r = np.array(ratios)
+    print(f"{name} {controller}: ratio over {r.size} seeds: mean {np.nanmean(r):.3f}, std {np.nanstd(r):.3f}, "
+          f"min {np.nanmin(r):.3f}, max {np.nanmax(r):.3f}, above 1.3: {int(np.sum(r > 1.3))}, "
+          f"not completed: {int(np.sum(np.isnan(r)))}", flush=True)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
@@ -125,7 +193,15 @@ def main(argv=None) -> int:
     p.add_argument("--chain", choices=("exact", "industrial"), default="exact")
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
     p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
+    p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
+    p.add_argument("--seeds", type=int, default=0, help="the industrial/ideal ratio over this many seeds")
     a = p.parse_args(argv)
+    if a.elements:
+        elements(a.scenario, a.controller)
+        return 0
+    if a.seeds:
+        seeds(a.scenario, a.controller, a.seeds)
+        return 0
     if a.diagnose:
         diagnose()
         return 0

@@ -262,3 +262,32 @@ def test_the_design_gives_the_same_closed_loop_on_a_dynamically_similar_crane(co
     if controller != "tde_lqr":  # TDE-LQR's residual is at the 1e-11 rad of rounding on both
         assert big[1] == pytest.approx(lab[1], rel=rel)
         assert big[2] == pytest.approx(lab[2], rel=rel, abs=1e-6)
+
+
+def _exact_state_on_the_industrial_drive(name: str) -> Scenario:
+    sc = antisway.get_scenario(name)
+    return sc.replace(sensors=antisway.SensorConfig(), actuator=antisway.actuator_preset("industrial"))
+
+
+@pytest.mark.parametrize("name", ["scenario1", "scenario2"])
+def test_asmc_tde_with_the_exact_state_completes_on_the_industrial_drive(name):
+    """Table 1's ASMC-TDE with the exact state on the 20 ms / 2,000 N/s drive: the design makes its
+    TDE loop at least as fast as the surface's loop on the drive (it diverged on y at 3.7 / 3.0 s
+    when the TDE loop, 7.8 rad/s, was slower than the surface's, 12.5 1/s)."""
+    sc = _exact_state_on_the_industrial_drive(name)
+    assert sc.controller_config("asmc_tde").M_const[1] > 0.7
+    ideal = antisway.simulate(antisway.get_scenario(name), "asmc_tde").metrics().residual_payload_swing_rad
+    r = antisway.simulate(sc, "asmc_tde")
+    assert r.completed, r.message
+    assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal
+
+
+def test_scenario2_asmc_tde_on_the_industrial_chain_is_within_1_3_x_its_ideal_chain():
+    """Issue 27's target on Scenario 2's own seed (1.25x measured; 1.304x before the TDE loop was
+    designed from the drive; over seeds 1-20 the ratio is a random draw of mean 1.19, max 1.35:
+    benchmarks/tde_rate_limit.py --seeds 20)."""
+    sc = antisway.get_scenario("scenario2")
+    ideal = antisway.simulate(sc, "asmc_tde").metrics().residual_payload_swing_rad
+    r = antisway.simulate(sc.replace(**antisway.sensing_chain("industrial")), "asmc_tde")
+    assert r.completed, r.message
+    assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal

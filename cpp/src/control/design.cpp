@@ -90,6 +90,35 @@ void set_limits(ControllerDesign& d, const ActuatorLimit& limit) {
   }
 }
 
+// The TDE of eq. 12, F_k = F_{k-1} + M (u - qdd_a), corrects the fraction gamma = M / m of its
+// error per period: an inner loop of bandwidth g = M / (m T). The surface's loop s' = -k s
+// (surface_rate: its rate inside the layer the drive gives the switching) acts through it, and
+// one loop acting through a slower one rings (tau s^3 + s^2 + g s + k g behind the drive's lag
+// tau: damping 0.30 on the lab's y axis at g = 7.8, k = 12.5 rad/s), which the drive's rate limit
+// turns into a growing swing. So on an axis with a drive model the TDE is at least as fast as
+// the surface: M = max(M, m T k), at most m (gamma = 1, a whole period's error corrected in one
+// step: the fastest a one-period estimate goes).
+void design_tde_on_drive(SlidingModeConfig& c, const char* family, std::vector<DesignRule>& rules) {
+  const Vec2 k = surface_rate(c);
+  bool raised = false;
+  for (int i = 0; i < 2; ++i) {
+    const bool drive = c.limit.lag[i] > 0.0 || std::isfinite(c.limit.rate_limit[i]);
+    if (!drive || !std::isfinite(k[i])) continue;
+    const double m = moving_mass(c.nominal, i), needed = std::min(m, m * c.T * k[i]);
+    if (needed > c.M_const[i]) {
+      c.M_const[i] = needed;
+      raised = true;
+    }
+  }
+  if (!raised) return;
+  for (DesignRule& r : rules)
+    if (r.family == family && r.field == "M_const") {
+      r.value = values(c.M_const);
+      r.rule += "; on the drive at least m T k (k = " + num(k[0]) + ", " + num(k[1]) +
+                " 1/s, the surface's rate in its layer, at most m): the TDE's loop M / (m T) as fast as the surface's";
+    }
+}
+
 void check_inputs(const CraneParams& nominal, double T, const Vec2& max_force) {
   throw_if(nominal.validate());
   if (!(T > 0.0) || !std::isfinite(T)) throw_if(ConfigStatus::violation("ControllerDesign", "T", T, "> 0 and finite"));
@@ -157,6 +186,7 @@ ControllerDesign design_for(const CraneParams& nominal, double T, const Actuator
 
   d.asmc_tde.T = d.smc_sac.T = d.tde_lqr.T = d.shaped_pd.T = T;
   d.asmc_tde.nominal = d.smc_sac.nominal = d.tde_lqr.nominal = d.shaped_pd.nominal = nominal;
+  design_tde_on_drive(d.asmc_tde, "asmc_tde", d.rules);
   d.asmc_tde.throw_if_invalid();
   d.smc_sac.throw_if_invalid();
   d.shaped_pd.throw_if_invalid();

@@ -75,6 +75,16 @@ SwitchingLaw drive_switching(const SlidingModeConfig& c) {
   return {Switching::kSaturation, configured.cwiseMax(layer)};
 }
 
+Vec2 surface_rate(const SlidingModeConfig& c) {
+  const SwitchingLaw law = drive_switching(c);
+  Vec2 k;
+  for (int i = 0; i < 2; ++i) {
+    const double layer = law.kind == Switching::kSign ? 0.0 : law.boundary_layer[i];
+    k[i] = layer > 0.0 ? c.K[i] + c.Lambda[i] / layer : std::numeric_limits<double>::infinity();
+  }
+  return k;
+}
+
 SurfaceTerms sliding_surface(const Measurement& m, const ReferenceSample& r, const Vec2& Gamma, double l1,
                              double l2) noexcept {
   SurfaceTerms t;

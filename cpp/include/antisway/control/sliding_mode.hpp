@@ -75,4 +75,9 @@ struct ANTISWAY_API SwitchingLaw {
 };
 ANTISWAY_API SwitchingLaw drive_switching(const SlidingModeConfig& config);
 
+// The rate k of the surface's loop s' = -k s per axis inside the layer drive_switching() gives:
+// K + Lambda / phi (K where the layer is infinite, i.e. no switching term; inf where the law
+// switches with sign(s), a layer of zero width).
+ANTISWAY_API Vec2 surface_rate(const SlidingModeConfig& config);
+
 }  // namespace antisway
