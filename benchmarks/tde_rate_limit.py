@@ -1,13 +1,15 @@
 """The drive rate limit below which a controller fails, with and without the drive's force report.
 
     python benchmarks/tde_rate_limit.py [--scenario scenario1] [--controller asmc_tde]
-                                        [--chain exact|industrial] [--report on|off|both]
+                                        [--chain exact|exact_lag|industrial] [--report on|off|both]
+                                        [--paper-inertia]
     python benchmarks/tde_rate_limit.py --diagnose
     python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde]
     python benchmarks/tde_rate_limit.py --seeds 20 [--scenario scenario2] [--controller asmc_tde]
 
 
 ``exact``: the exact state and an otherwise ideal drive with only the rate limit (both axes);
+``exact_lag``: the exact state on the industrial drive's 20 ms lag with the rate limit swept;
 ``industrial``: the industrial sensors, the Kalman filter and the industrial drive with its rate
 limit replaced. ``--report off`` sets ``SensorConfig.force_measured`` to 0, so the TDE takes the
 force it commanded (eq. 11-12 as the paper writes them: the behaviour before the drive reported
@@ -44,11 +46,12 @@ import antisway
 from antisway.sensing import sensing_chain
 
 
-def scenario_at(name: str, chain: str, rate: float, report: bool):
+def scenario_at(name: str, chain: str, rate: float, report: bool, paper_inertia: bool = False):
     sc = antisway.get_scenario(name)
-    if chain == "exact":
+    if chain in ("exact", "exact_lag"):
         sensors = antisway.SensorConfig()
-        parts = {"sensors": sensors, "actuator": antisway.ActuatorConfig(rate_limit=[rate, rate])}
+        lag = sensing_chain("industrial")["actuator"].lag if chain == "exact_lag" else [0.0, 0.0]
+        parts = {"sensors": sensors, "actuator": antisway.ActuatorConfig(rate_limit=[rate, rate], lag=lag)}
     else:
         parts = sensing_chain("industrial")
         parts["actuator"] = parts["actuator"].replace(rate_limit=[rate, rate])
@@ -56,26 +59,32 @@ def scenario_at(name: str, chain: str, rate: float, report: bool):
     if not report:
         sensors = sensors.replace(force_measured=[0.0, 0.0])
     parts["sensors"] = sensors
-    return sc.replace(**parts)
+    sc = sc.replace(**parts)
+    if paper_inertia:  # Table 1's M_const, as the design gave it before its rule from the drive
+        g = dict(sc.gains)
+        g["asmc_tde"] = {**g["asmc_tde"], "M_const": [0.7, 0.7]}
+        sc = sc.replace(gains=g)
+    return sc
 
 
-def run(name: str, controller: str, chain: str, rate: float, report: bool):
-    r = antisway.simulate(scenario_at(name, chain, rate, report), controller)
+def run(name: str, controller: str, chain: str, rate: float, report: bool, paper_inertia: bool = False):
+    r = antisway.simulate(scenario_at(name, chain, rate, report, paper_inertia), controller)
     done = int(r.status) == int(antisway.SimulationStatus.COMPLETED)
     swing = r.metrics().residual_payload_swing_rad if done else math.nan
     return done, swing, float(r.t_end)
 
 
-def threshold(name: str, controller: str, chain: str, report: bool, lo: float = 500.0, hi: float = 1e6):
-    ok_hi, _, _ = run(name, controller, chain, hi, report)
+def threshold(name: str, controller: str, chain: str, report: bool, lo: float = 500.0, hi: float = 1e6,
+              paper_inertia: bool = False):
+    ok_hi, _, _ = run(name, controller, chain, hi, report, paper_inertia)
     if not ok_hi:
         return math.inf
-    ok_lo, _, _ = run(name, controller, chain, lo, report)
+    ok_lo, _, _ = run(name, controller, chain, lo, report, paper_inertia)
     if ok_lo:
         return lo
     while hi / lo > 1.02:
         mid = math.sqrt(lo * hi)
-        ok, _, t = run(name, controller, chain, mid, report)
+        ok, _, t = run(name, controller, chain, mid, report, paper_inertia)
         print(f"    {mid:10.0f} N/s: {'completes' if ok else f'fails at {t:.2f} s'}", flush=True)
         if ok:
             hi = mid
@@ -190,7 +199,9 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
     p.add_argument("--controller", default="asmc_tde")
-    p.add_argument("--chain", choices=("exact", "industrial"), default="exact")
+    p.add_argument("--chain", choices=("exact", "exact_lag", "industrial"), default="exact")
+    p.add_argument("--paper-inertia", action="store_true",
+                   help="ASMC-TDE with Table 1's M_const (the design before its rule from the drive)")
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
     p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
     p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
@@ -207,7 +218,7 @@ def main(argv=None) -> int:
         return 0
     for report in ([True, False] if a.report == "both" else [a.report == "on"]):
         print(f"{a.scenario} {a.controller} chain={a.chain} force report={'on' if report else 'off'}", flush=True)
-        r = threshold(a.scenario, a.controller, a.chain, report)
+        r = threshold(a.scenario, a.controller, a.chain, report, paper_inertia=a.paper_inertia)
         print(f"  fails below {r:.0f} N/s (completes at and above it, to 2 %)" if np.isfinite(r)
               else "  fails even at 1e6 N/s", flush=True)
     return 0
