@@ -30,6 +30,9 @@ layer the industrial drive's rule gives (on an ideal drive), the drive's lag and
 with the Kalman filter (on the ideal drive, then on the industrial drive), and the whole chain:
 the residual payload swing over the ideal chain's.
 
+``--drives``: ASMC-TDE with the exact state on drives nobody named (lags of 5-40 ms, rate limits
+of 1,000-4,000 N/s), Scenarios 1 and 2, with Table 1's M_const and with the TDE loop from the drive.
+
 ``--seeds N``: the industrial chain's residual payload swing over the ideal chain's for the
 scenario's own seed and seeds 1..N (the seed draws the white-noise disturbance and the sensors'
 noise): the ratio is a random variable, and this prints its draws, mean, spread and extremes.
@@ -195,6 +198,23 @@ def seeds(name: str, controller: str, n: int) -> None:
           f"not completed: {int(np.sum(np.isnan(r)))}", flush=True)
 
 
+def drives(controller: str) -> None:
+    """ASMC-TDE with the exact state on drives nobody named (lag x rate limit), Scenarios 1 and 2:
+    the status with Table 1's M_const and with the TDE loop from the drive."""
+    for lag in (0.005, 0.01, 0.02, 0.04):
+        for rate in (1000.0, 2000.0, 4000.0):
+            row = []
+            for name in ("scenario1", "scenario2"):
+                ideal = _diagnose_run(name, {}, {}, controller)[2]
+                parts = {"sensors": antisway.SensorConfig(),
+                         "actuator": antisway.ActuatorConfig(lag=[lag, lag], rate_limit=[rate, rate])}
+                for label, gains in (("Table 1 M", {"M_const": [0.7, 0.7]}), ("drive rule", {})):
+                    status, t_end, swing = _diagnose_run(name, parts, gains, controller)
+                    row.append(f"{name[-1]} {label}: " + (f"{swing / ideal:.3f}" if status == "completed"
+                                                           else f"{status} {t_end:.2f} s"))
+            print(f"lag {lag * 1e3:4.0f} ms, {rate:6.0f} N/s | " + " | ".join(row), flush=True)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
@@ -205,10 +225,14 @@ def main(argv=None) -> int:
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
     p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
     p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
+    p.add_argument("--drives", action="store_true", help="exact state on drives nobody named, before/after the rule")
     p.add_argument("--seeds", type=int, default=0, help="the industrial/ideal ratio over this many seeds")
     a = p.parse_args(argv)
     if a.elements:
         elements(a.scenario, a.controller)
+        return 0
+    if a.drives:
+        drives(a.controller)
         return 0
     if a.seeds:
         seeds(a.scenario, a.controller, a.seeds)
