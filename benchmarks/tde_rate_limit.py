@@ -1,11 +1,15 @@
 """The drive rate limit below which a controller fails, with and without the drive's force report.
 
     python benchmarks/tde_rate_limit.py [--scenario scenario1] [--controller asmc_tde]
-                                        [--chain exact|industrial] [--report on|off|both]
+                                        [--chain exact|exact_lag|industrial] [--report on|off|both]
+                                        [--paper-inertia]
     python benchmarks/tde_rate_limit.py --diagnose
+    python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde]
+    python benchmarks/tde_rate_limit.py --seeds 20 [--scenario scenario2] [--controller asmc_tde]
 
 
 ``exact``: the exact state and an otherwise ideal drive with only the rate limit (both axes);
+``exact_lag``: the exact state on the industrial drive's 20 ms lag with the rate limit swept;
 ``industrial``: the industrial sensors, the Kalman filter and the industrial drive with its rate
 limit replaced. ``--report off`` sets ``SensorConfig.force_measured`` to 0, so the TDE takes the
 force it commanded (eq. 11-12 as the paper writes them: the behaviour before the drive reported
@@ -19,6 +23,19 @@ again, hence the lower end).
 industrial drive (20 ms lag, 2,000 N/s), against the drive's parts alone, the industrial chain and
 changes of the y axis' surface loop (a wider switching layer, a smaller K, a larger M_const): the
 status, the end time and the residual payload swing over the ideal chain's.
+
+``--elements``: each element of the industrial chain alone (the others ideal): the switching
+layer the industrial drive's rule gives (on an ideal drive), the drive's lag and its rate limit
+(exact state), the Kalman filter on exact sensors, each sensor channel of the industrial preset
+with the Kalman filter (on the ideal drive, then on the industrial drive), and the whole chain:
+the residual payload swing over the ideal chain's.
+
+``--drives``: ASMC-TDE with the exact state on drives nobody named (lags of 5-40 ms, rate limits
+of 1,000-4,000 N/s), Scenarios 1 and 2, with Table 1's M_const and with the TDE loop from the drive.
+
+``--seeds N``: the industrial chain's residual payload swing over the ideal chain's for the
+scenario's own seed and seeds 1..N (the seed draws the white-noise disturbance and the sensors'
+noise): the ratio is a random variable, and this prints its draws, mean, spread and extremes.
 """
 
 from __future__ import annotations
@@ -32,11 +49,12 @@ import antisway
 from antisway.sensing import sensing_chain
 
 
-def scenario_at(name: str, chain: str, rate: float, report: bool):
+def scenario_at(name: str, chain: str, rate: float, report: bool, paper_inertia: bool = False):
     sc = antisway.get_scenario(name)
-    if chain == "exact":
+    if chain in ("exact", "exact_lag"):
         sensors = antisway.SensorConfig()
-        parts = {"sensors": sensors, "actuator": antisway.ActuatorConfig(rate_limit=[rate, rate])}
+        lag = sensing_chain("industrial")["actuator"].lag if chain == "exact_lag" else [0.0, 0.0]
+        parts = {"sensors": sensors, "actuator": antisway.ActuatorConfig(rate_limit=[rate, rate], lag=lag)}
     else:
         parts = sensing_chain("industrial")
         parts["actuator"] = parts["actuator"].replace(rate_limit=[rate, rate])
@@ -44,26 +62,32 @@ def scenario_at(name: str, chain: str, rate: float, report: bool):
     if not report:
         sensors = sensors.replace(force_measured=[0.0, 0.0])
     parts["sensors"] = sensors
-    return sc.replace(**parts)
+    sc = sc.replace(**parts)
+    if paper_inertia:  # Table 1's M_const, as the design gave it before its rule from the drive
+        g = dict(sc.gains)
+        g["asmc_tde"] = {**g["asmc_tde"], "M_const": [0.7, 0.7]}
+        sc = sc.replace(gains=g)
+    return sc
 
 
-def run(name: str, controller: str, chain: str, rate: float, report: bool):
-    r = antisway.simulate(scenario_at(name, chain, rate, report), controller)
+def run(name: str, controller: str, chain: str, rate: float, report: bool, paper_inertia: bool = False):
+    r = antisway.simulate(scenario_at(name, chain, rate, report, paper_inertia), controller)
     done = int(r.status) == int(antisway.SimulationStatus.COMPLETED)
     swing = r.metrics().residual_payload_swing_rad if done else math.nan
     return done, swing, float(r.t_end)
 
 
-def threshold(name: str, controller: str, chain: str, report: bool, lo: float = 500.0, hi: float = 1e6):
-    ok_hi, _, _ = run(name, controller, chain, hi, report)
+def threshold(name: str, controller: str, chain: str, report: bool, lo: float = 500.0, hi: float = 1e6,
+              paper_inertia: bool = False):
+    ok_hi, _, _ = run(name, controller, chain, hi, report, paper_inertia)
     if not ok_hi:
         return math.inf
-    ok_lo, _, _ = run(name, controller, chain, lo, report)
+    ok_lo, _, _ = run(name, controller, chain, lo, report, paper_inertia)
     if ok_lo:
         return lo
     while hi / lo > 1.02:
         mid = math.sqrt(lo * hi)
-        ok, _, t = run(name, controller, chain, mid, report)
+        ok, _, t = run(name, controller, chain, mid, report, paper_inertia)
         print(f"    {mid:10.0f} N/s: {'completes' if ok else f'fails at {t:.2f} s'}", flush=True)
         if ok:
             hi = mid
@@ -77,13 +101,15 @@ def _layers(tau_eff: float, K=(5.0, 10.0), Lambda=(1.5, 2.5)):
     return [lam / (0.25 / tau_eff - k) if 0.25 / tau_eff > k else 1e9 for k, lam in zip(K, Lambda)]
 
 
-def _diagnose_run(name: str, parts: dict, gains: dict):
-    sc = antisway.get_scenario(name).replace(**parts)
+def _diagnose_run(name, parts: dict, gains: dict, controller: str = "asmc_tde"):
+    """One run of ``name`` (a scenario name or a Scenario) with ``parts`` and the ASMC-TDE gain
+    overrides ``gains``."""
+    sc = (antisway.get_scenario(name) if isinstance(name, str) else name).replace(**parts)
     if gains:
         g = dict(sc.gains)
         g["asmc_tde"] = {**g["asmc_tde"], **gains}
         sc = sc.replace(gains=g)
-    r = antisway.simulate(sc, "asmc_tde")
+    r = antisway.simulate(sc, controller)
     return r.status_name, float(r.t_end), r.metrics().residual_payload_swing_rad if r.completed else math.nan
 
 
@@ -118,20 +144,105 @@ def diagnose() -> None:
                   flush=True)
 
 
+_INDUSTRIAL_CHANNELS = ("resolution", "noise_std", "period", "latency", "dropout_fraction",
+                        "force_resolution", "force_noise_std")
+
+
+def _element_chains() -> dict:
+    """Each element of the industrial chain alone: label -> (scenario parts, gain overrides)."""
+    ind = sensing_chain("industrial")
+    drive, exact_sensors, kalman = ind["actuator"], antisway.SensorConfig(), ind["estimator"]
+    layer = _layers(float(drive.lag[1]))  # the lag rule's layer; the rate rule's is narrower on the lab crane
+    chains = {
+        f"the drive's switching layer {np.round(layer, 3).tolist()} alone (ideal drive)":
+            ({}, {"switching": "saturation", "boundary_layer": layer}),
+        "the drive's 20 ms lag alone (exact state)":
+            ({"sensors": exact_sensors, "actuator": drive.replace(rate_limit=[math.inf, math.inf])}, {}),
+        "the drive's rate limit alone (exact state)":
+            ({"sensors": exact_sensors, "actuator": drive.replace(lag=[0.0, 0.0])}, {}),
+        "the whole drive (exact state)": ({"sensors": exact_sensors, "actuator": drive}, {}),
+        "the Kalman filter on exact sensors (ideal drive)": ({"estimator": kalman}, {}),
+    }
+    for field in _INDUSTRIAL_CHANNELS:
+        one = exact_sensors.replace(**{field: getattr(ind["sensors"], field)})
+        chains[f"sensor {field} alone + Kalman (ideal drive)"] = ({"sensors": one, "estimator": kalman}, {})
+        chains[f"sensor {field} alone + Kalman + the drive"] = ({"sensors": one, "estimator": kalman,
+                                                                 "actuator": drive}, {})
+    chains["the industrial sensors + Kalman (ideal drive)"] = ({"sensors": ind["sensors"], "estimator": kalman}, {})
+    chains["the whole industrial chain"] = (ind, {})
+    return chains
+
+
+def elements(name: str, controller: str) -> None:
+    ideal = _diagnose_run(name, {}, {}, controller)[2]
+    print(f"{name} {controller}: ideal chain residual payload swing {ideal:.4f} rad", flush=True)
+    for label, (parts, gains) in _element_chains().items():
+        status, t_end, swing = _diagnose_run(name, parts, gains, controller)
+        print(f"  {label:<62} {status:<9} t_end {t_end:6.2f} s  swing {swing:.4f} rad  ratio {swing / ideal:.3f}",
+              flush=True)
+
+
+def seeds(name: str, controller: str, n: int) -> None:
+    base = antisway.get_scenario(name)
+    ratios = []
+    for seed in [base.seed] + list(range(1, n + 1)):
+        sc = base.replace(seed=seed)
+        ideal = _diagnose_run(sc, {}, {}, controller)[2]
+        status, t_end, swing = _diagnose_run(sc, sensing_chain("industrial"), {}, controller)
+        ratios.append(swing / ideal)
+        print(f"  seed {seed:>5}: ideal {ideal:.4f} rad, industrial {status} {swing:.4f} rad, ratio {ratios[-1]:.3f}",
+              flush=True)
+    r = np.array(ratios)
+    print(f"{name} {controller}: ratio over {r.size} seeds: mean {np.nanmean(r):.3f}, std {np.nanstd(r):.3f}, "
+          f"min {np.nanmin(r):.3f}, max {np.nanmax(r):.3f}, above 1.3: {int(np.sum(r > 1.3))}, "
+          f"not completed: {int(np.sum(np.isnan(r)))}", flush=True)
+
+
+def drives(controller: str) -> None:
+    """ASMC-TDE with the exact state on drives nobody named (lag x rate limit), Scenarios 1 and 2:
+    the status with Table 1's M_const and with the TDE loop from the drive."""
+    for lag in (0.005, 0.01, 0.02, 0.04):
+        for rate in (1000.0, 2000.0, 4000.0):
+            row = []
+            for name in ("scenario1", "scenario2"):
+                ideal = _diagnose_run(name, {}, {}, controller)[2]
+                parts = {"sensors": antisway.SensorConfig(),
+                         "actuator": antisway.ActuatorConfig(lag=[lag, lag], rate_limit=[rate, rate])}
+                for label, gains in (("Table 1 M", {"M_const": [0.7, 0.7]}), ("drive rule", {})):
+                    status, t_end, swing = _diagnose_run(name, parts, gains, controller)
+                    row.append(f"{name[-1]} {label}: " + (f"{swing / ideal:.3f}" if status == "completed"
+                                                           else f"{status} {t_end:.2f} s"))
+            print(f"lag {lag * 1e3:4.0f} ms, {rate:6.0f} N/s | " + " | ".join(row), flush=True)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
     p.add_argument("--controller", default="asmc_tde")
-    p.add_argument("--chain", choices=("exact", "industrial"), default="exact")
+    p.add_argument("--chain", choices=("exact", "exact_lag", "industrial"), default="exact")
+    p.add_argument("--paper-inertia", action="store_true",
+                   help="ASMC-TDE with Table 1's M_const (the design before its rule from the drive)")
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
     p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
+    p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
+    p.add_argument("--drives", action="store_true", help="exact state on drives nobody named, before/after the rule")
+    p.add_argument("--seeds", type=int, default=0, help="the industrial/ideal ratio over this many seeds")
     a = p.parse_args(argv)
+    if a.elements:
+        elements(a.scenario, a.controller)
+        return 0
+    if a.drives:
+        drives(a.controller)
+        return 0
+    if a.seeds:
+        seeds(a.scenario, a.controller, a.seeds)
+        return 0
     if a.diagnose:
         diagnose()
         return 0
     for report in ([True, False] if a.report == "both" else [a.report == "on"]):
         print(f"{a.scenario} {a.controller} chain={a.chain} force report={'on' if report else 'off'}", flush=True)
-        r = threshold(a.scenario, a.controller, a.chain, report)
+        r = threshold(a.scenario, a.controller, a.chain, report, paper_inertia=a.paper_inertia)
         print(f"  fails below {r:.0f} N/s (completes at and above it, to 2 %)" if np.isfinite(r)
               else "  fails even at 1e6 N/s", flush=True)
     return 0
