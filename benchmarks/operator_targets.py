@@ -10,13 +10,13 @@ given).
 * switch: manual -> automatic -> manual -> automatic during motion (a jog, a move, a jog, the
   move resumed); per switch the largest commanded force step over the 10 ms from the switch
   against the largest over the second before it (a ratio <= 2 is the target).
-* stop: a jog at the limit speed, then an operator stop at full speed; the trolley's largest
+* stop: a jog at the limit speed (and at 0.6 of it), then an operator stop at that speed; the trolley's largest
   travel after the stop and where it comes to rest (speed below 0.01 m/s), each against the
   reference's controlled stop (the braking distance at the limits, a ratio <= 1.1 is the
   target), and the time until every swing angle stays below
   5e-3 rad (<= 10 s is the target). The same for an emergency stop (the brakes, no target).
 
-    python benchmarks/operator_targets.py [--cranes overhead_10t crane_3t] [--controllers tde_lqr zvd_pd]
+    python benchmarks/operator_targets.py [--cranes overhead_10t crane_3t crane_20t] [--controllers tde_lqr zvd_pd]
 """
 from __future__ import annotations
 
@@ -35,16 +35,24 @@ from antisway.presets import crane_scenario
 DEFAULT_CONTROLLERS = [c for c in ("sway_filter", "zvd_pd", "tde_lqr") if c in REGISTRY]
 
 
-def _unnamed_crane():
-    p = antisway.CraneParams(M1=500.0, M2=2000.0, m1=50.0, m2=1500.0, l1=4.0, l2=0.5)
+# Cranes no preset names: (masses and ropes, speed, acceleration, jerk limits).
+UNNAMED = {
+    "crane_3t": (dict(M1=500.0, M2=2000.0, m1=50.0, m2=1500.0, l1=4.0, l2=0.5), 0.5, 0.2, 0.4),
+    "crane_20t": (dict(M1=5000.0, M2=15000.0, m1=600.0, m2=12000.0, l1=14.0, l2=1.5), 0.8, 0.25, 0.6),
+}
+
+
+def _unnamed_crane(crane: str):
+    p = antisway.CraneParams(**UNNAMED[crane][0])
     return antisway._core.with_scaled_losses(p, 0.01, 0.01)
 
 
 def base(crane: str):
-    """The crane's standard experiment (or a 3 t crane no preset names), on the industrial chain."""
-    if crane == "crane_3t":
-        plant = _unnamed_crane()
-        limits = antisway.ReferenceLimits(max_velocity=[0.5, 0.5], max_acceleration=[0.2, 0.2], max_jerk=[0.4, 0.4])
+    """The crane's standard experiment (or a crane no preset names), on the industrial chain."""
+    if crane in UNNAMED:
+        plant = _unnamed_crane(crane)
+        _, v, a, j = UNNAMED[crane]
+        limits = antisway.ReferenceLimits(max_velocity=[v, v], max_acceleration=[a, a], max_jerk=[j, j])
         sc = antisway.Scenario(name=crane, plant=plant, nominal=plant, reference_start=np.zeros(2),
                                moves=(), disturbance=antisway.Disturbance.none(), duration=60.0,
                                reference_limits=limits)
@@ -98,10 +106,10 @@ def switch_row(sc, name: str, times) -> Dict:
             "goal_error": float(np.max(np.abs(r.q[-1, :2] - goal)))}
 
 
-def stop_row(sc, name: str, emergency: bool) -> Dict:
-    vmax = list(sc.reference_limits.max_velocity)
+def stop_row(sc, name: str, emergency: bool, fraction: float = 1.0) -> Dict:
+    speed = [fraction * v for v in sc.reference_limits.max_velocity]
     stop = command(14.0, emergency_stop=True) if emergency else command(14.0, stop=True)
-    r = antisway.simulate(with_commands(sc, [command(1.0, velocity=vmax), stop], duration=40.0), name)
+    r = antisway.simulate(with_commands(sc, [command(1.0, velocity=speed), stop], duration=40.0), name)
     m = stop_metrics(r.time, r.q, r.qd, r.reference, r.summary.stop_at)
     ratio = max(m.stop_distance_m[i] / m.reference_stop_distance_m[i] for i in range(2))
     rest = max(m.rest_distance_m[i] / m.reference_stop_distance_m[i] for i in range(2))
@@ -116,7 +124,7 @@ SWITCHES = {"a": (2.0, 8.0, 14.0, 20.0), "b": (3.0, 7.5, 11.2, 16.4)}
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--cranes", nargs="+", default=["overhead_10t", "crane_3t"])
+    ap.add_argument("--cranes", nargs="+", default=["overhead_10t", "crane_3t", "crane_20t"])
     ap.add_argument("--controllers", nargs="+", default=DEFAULT_CONTROLLERS)
     a = ap.parse_args(argv)
     for crane in a.cranes:
@@ -130,9 +138,9 @@ def main(argv=None) -> None:
                 row = switch_row(sc, name, times)
                 print(f"{crane:13s} {name:12s} switches {label} {row['status']:18s} force step ratios "
                       f"{', '.join(f'{x:.2f}' for x in row['ratios'])}  goal error {row['goal_error']:.4f} m")
-            for emergency in (False, True):
-                row = stop_row(sc, name, emergency)
-                print(f"{crane:13s} {name:12s} {row['kind']:15s} {row['status']:18s} travel/braking "
+            for emergency, fraction in ((False, 1.0), (False, 0.6), (True, 1.0)):
+                row = stop_row(sc, name, emergency, fraction)
+                print(f"{crane:13s} {name:12s} {row['kind']:15s} at {fraction:.1f} v_max {row['status']:18s} travel/braking "
                       f"{row['ratio']:.3f} (at rest {row['rest']:.3f})  at rest after {row['stop_time']:.2f} s  swing < 5e-3 after "
                       f"{row['swing_settle']:.2f} s  swing 10 s on {row['swing_after']:.2e} rad")
 

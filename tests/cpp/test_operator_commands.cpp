@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/design.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/actuator.hpp"
+#include "antisway/model/crane_presets.hpp"
+#include "antisway/model/sensors.hpp"
 #include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 
@@ -122,8 +126,8 @@ TEST(OperatorCommands, SwitchesBetweenManualAndAutomaticAreBumpless) {
 }
 
 TEST(OperatorCommands, TheOperatorSpeedReachesTheControllerInManualModeOnly) {
-  SimulationConfig c = lab_run(10.0);
-  c.reference.moves = {move_to(0.0, Vec2(1.0, 0.0)), move_to(6.0, Vec2(2.0, 0.0))};
+  SimulationConfig c = lab_run(12.0);
+  c.reference.moves = {move_to(0.0, Vec2(1.0, 0.0)), move_to(9.0, Vec2(2.0, 0.0))};
   OperatorCommand micro;
   micro.at = 3.0;
   micro.micro_speed = 0.25;
@@ -136,9 +140,10 @@ TEST(OperatorCommands, TheOperatorSpeedReachesTheControllerInManualModeOnly) {
   EXPECT_EQ(at(2.5), Vec2(0.4, 0.2));          // the joystick
   EXPECT_EQ(at(3.5), Vec2(0.4, 0.2));          // micro-speed acts on the next speed command
   EXPECT_EQ(at(5.0), Vec2(0.1, 0.05));
-  EXPECT_TRUE(at(7.0).array().isNaN().all());  // a move: automatic again
-  // the jog at micro-speed runs at a quarter of the joystick
-  const std::size_t k5 = static_cast<std::size_t>(2 * std::llround(5.9 / kT));
+  EXPECT_TRUE(at(10.0).array().isNaN().all());  // a move: automatic again
+  // the jog at micro-speed runs at a quarter of the joystick (once the ramp and the shaper of
+  // the swing modes are through)
+  const std::size_t k5 = static_cast<std::size_t>(2 * std::llround(8.9 / kT));
   EXPECT_NEAR(log.qd_ref[k5], 0.1, 1e-12);
 }
 
@@ -248,6 +253,57 @@ TEST(OperatorCommands, TheDefaultReactionIsTheControlledStopForADriveThatIsNotId
   EXPECT_TRUE(stops_on_fault(c));
   c.reference.limits.max_jerk = Vec2::Constant(std::numeric_limits<double>::infinity());
   EXPECT_FALSE(stops_on_fault(c));  // no jog limits: the stop cannot be planned
+}
+
+// A crane preset on the industrial chain (sensors, drive, the Kalman estimator with its designed
+// noise densities), no disturbance: the operator targets' set-up.
+SimulationConfig industrial_run(const CranePreset& p, double duration) {
+  SimulationConfig c;
+  c.plant = p.params;
+  c.disturbance = Disturbance::none();
+  c.duration = duration;
+  c.substeps = 2;
+  c.sensors = crane_sensor_preset("industrial", p.params);
+  c.actuator = crane_actuator_preset("industrial", p.params);
+  EstimatorConfig e;
+  e.kind = EstimatorKind::kKalman;
+  e.input = c.sensors.force_measured == Vec2::Ones() ? EstimatorInput::kForce : EstimatorInput::kNone;
+  e.nominal = p.params;
+  c.estimator = with_designed_noise(e);
+  c.reference.limits.max_velocity = p.max_velocity;
+  c.reference.limits.max_acceleration = p.max_acceleration;
+  c.reference.limits.max_jerk = p.max_jerk;
+  return c;
+}
+
+double largest_swing(const SimulationLog& log, double from, double to, double T, int first_angle = 2) {
+  double m = 0.0;
+  for (std::int64_t k = std::llround(from / T); k < std::llround(to / T); ++k)
+    for (int i = first_angle; i < 6; ++i) m = std::max(m, std::abs(log.q[static_cast<std::size_t>(6 * k + i)]));
+  return m;
+}
+
+TEST(OperatorCommands, ATrackingLawsJogIsShapedOnTheSwingModes) {
+  // The jog (+1 m/s x, +0.5 m/s y from 4 s, the joystick at zero at 12 s) for TDE-LQR on
+  // overhead_10t: the ramp alone brakes at a = 0.3 m/s^2, which holds the payload at a / g =
+  // 0.031 rad, and the law tracking it swung 0.043 rad between 12 and 20 s. Shaped (ZVD), the
+  // 3.9 s ramp lasts longer than half a swing period, so two consecutive impulses (1/4 and 1/2)
+  // overlap: the shaped acceleration holds the load at most at 3/4 a / g.
+  const CranePreset p = crane_preset("overhead_10t");
+  SimulationConfig c = industrial_run(p, 24.0);
+  c.operator_input.commands = {jog(4.0, Vec2(1.0, 0.5)), jog(12.0, Vec2(0.0, 0.0))};
+  TdeLqr ctl(design_controllers(p.params, 0.002, c.actuator).tde_lqr);
+  SimulationLog log(c.num_samples(ctl.period()));
+  const SimulationSummary s = simulate(c, ctl, log.view());
+  ASSERT_EQ(s.samples, c.num_samples(ctl.period())) << s.reason;
+  const double swing = largest_swing(log, 12.0, 20.0, ctl.period(), 4);
+  std::printf("overhead_10t, TDE-LQR, shaped jog: payload swing 12-20 s %.4f rad\n", swing);
+  EXPECT_LE(swing, 0.75 * p.max_acceleration[0] / p.params.g);
+  // the shaped jog ends where the operator's ramp ends: 8 s at 1 m/s and 0.5 m/s
+  const std::size_t last = static_cast<std::size_t>(2 * (s.samples - 1));
+  EXPECT_NEAR(log.q_ref[last], 8.0, 1e-9);
+  EXPECT_NEAR(log.q_ref[last + 1], 4.0, 1e-9);
+  EXPECT_EQ(log.qd_ref[last], 0.0);
 }
 
 std::string refusal(const SimulationConfig& c) { return c.validate().message; }

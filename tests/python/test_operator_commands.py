@@ -17,7 +17,7 @@ from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
 JOG_AND_STOP = """
 base = "scenario1"
-duration = 16.0
+duration = 19.0
 [initial]
 q = [0, 0, 0, 0, 0, 0]
 [reference.limits]
@@ -31,7 +31,7 @@ goal = [0.0, 0.0]
 at = 1.0
 velocity = [0.3, -0.2]
 [[operator.commands]]
-at = 5.0
+at = 8.0
 stop = true
 """
 
@@ -44,7 +44,7 @@ def stopped():
 def test_the_commands_of_a_file_reach_the_simulation_config():
     sc = scenario_from_toml(JOG_AND_STOP)
     cmds = sc.simulation.operator.commands
-    assert [c.at for c in cmds] == [1.0, 5.0]
+    assert [c.at for c in cmds] == [1.0, 8.0]
     assert list(cmds[0].velocity) == [0.3, -0.2]
     assert cmds[1].stop and not cmds[0].stop
     assert sc.simulation.operator.reaction == "auto"
@@ -55,8 +55,10 @@ def test_a_jog_then_a_stop_runs_and_the_summary_names_the_stop(stopped):
     s = stopped.summary
     assert s.operator_commands_applied == 2
     assert s.stop_kind == "operator stop"
-    assert s.stop_at == pytest.approx(5.0)
-    k = int(round(4.0 / stopped.scenario.T))
+    assert s.stop_at == pytest.approx(8.0)
+    # the jog's speed, reached once the ramp and the shaper of the swing modes are through (the
+    # tracking law's jog is shaped: docs/operator.md)
+    k = int(round(7.0 / stopped.scenario.T))
     assert stopped.reference_velocity[k, 0] == pytest.approx(0.3)
 
 
@@ -65,13 +67,13 @@ def test_the_stop_metrics_measure_the_trolley_against_the_reference(stopped):
     # the reference's controlled stop from 0.3 m/s at 0.3 m/s^2, 0.6 m/s^3: 0.3 (1 + 0.5) / 2 m
     assert m.reference_stop_distance_m[0] == pytest.approx(0.225, abs=1e-9)
     # the trolley's travel from where it was at the stop: the reference's and the lag it had then
-    k0 = int(round(5.0 / stopped.scenario.T))
+    k0 = int(round(8.0 / stopped.scenario.T))
     lag = stopped.reference[k0, 0] - stopped.q[k0, 0]
     assert m.stop_distance_m[0] == pytest.approx(np.max(np.abs(stopped.q[k0:, 0] - stopped.q[k0, 0])))
     assert m.stop_distance_m[0] >= m.reference_stop_distance_m[0] + lag - 1e-3
     assert stopped.q[-1, 0] == pytest.approx(stopped.reference[-1, 0], abs=0.01)  # at the reference's rest
     assert 1.5 < m.stop_time_s < 5.0
-    k_rest = int(round((5.0 + m.stop_time_s) / stopped.scenario.T))
+    k_rest = int(round((8.0 + m.stop_time_s) / stopped.scenario.T))
     assert m.rest_distance_m[0] == pytest.approx(abs(stopped.q[k_rest, 0] - stopped.q[k0, 0]))
     assert m.swing_after_stop_rad < 0.05
     assert metrics.stop_metrics is stop_metrics  # the public name

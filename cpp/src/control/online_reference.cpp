@@ -374,6 +374,21 @@ ReferenceResult OnlineReference::set_velocity(const Vec2& velocity, double t) no
   return result;
 }
 
+ReferenceResult OnlineReference::rebase(const ReferenceSample& state, double t) noexcept {
+  if (!state.all_finite() || !std::isfinite(t)) return ReferenceResult::kNonFinite;
+  if (!(state.pos.cwiseAbs().maxCoeff() <= kMaxAbsPosition) || !(state.vel.cwiseAbs().maxCoeff() <= kMaxAbsRate))
+    return ReferenceResult::kOutOfRange;
+  for (int i = 0; i < 2; ++i)
+    if (std::isinf(limits_.max_acceleration[i]) || std::isinf(limits_.max_jerk[i])) return ReferenceResult::kNoLimits;
+  const double when = std::max(t, t_last_);
+  for (int i = 0; i < 2; ++i) {
+    const double v = state.vel[i], a = state.acc[i];
+    plan_jog(i, when, v + a * std::abs(a) / (2.0 * limits_.max_jerk[i]), state.pos[i], v, a);
+  }
+  t_last_ = when;
+  return ReferenceResult::kOk;
+}
+
 ReferenceResult OnlineReference::apply(const ReferenceCommand& c, double t) noexcept {
   const Vec2 value(c.value[0], c.value[1]);
   if (c.kind == ReferenceCommand::Kind::kVelocity) return set_velocity(value, t);

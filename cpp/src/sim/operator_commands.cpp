@@ -103,6 +103,15 @@ bool stops_on_fault(const SimulationConfig& c) noexcept {
   return false;
 }
 
+bool shapes_jogs(const SimulationConfig& c) noexcept {
+  return !c.operator_input.commands.empty() && jog_limits(c.reference.limits) && !envelope_in_use(c.envelope);
+}
+
+Vec2 jog_rope_range(const SimulationConfig& c) noexcept {
+  if (!c.hoists()) return Vec2::Zero();
+  return Vec2(c.hoist.params.min_rope_length, c.hoist.params.max_rope_length);
+}
+
 namespace {
 
 // One command's own consistency: what it gives and what that needs of the configuration.
@@ -202,6 +211,7 @@ void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
   }
   last_move_ = &mv;
   operator_speed_ = Vec2::Constant(kNaN);
+  leave_jog_shaping(t);
   if (envelope_.active()) {
     plan_in_envelope(mv, t);
     return;
@@ -211,8 +221,28 @@ void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
   ++summary_.moves_applied;
 }
 
-// The first stop of the run is the one the summary reports.
+// The reference the law tracks at t: the envelope's or the generator's, in manual mode the jog
+// shaped on the swing modes at the measured rope length.
+ReferenceSample ClosedLoop::law_reference(double t) noexcept {
+  ReferenceSample r = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
+  r.operator_speed = operator_speed_;
+  if (jog_shaper_ && jog_shaper_->active()) r = jog_shaper_->shape(r, t, given_.rope_length, given_.rope_rate);
+  return r;
+}
+
+// Out of the shaped jog: the generator continues from the shaped motion the law tracked, so that
+// the next plan (a move, a stop, an inching) starts from it.
+void ClosedLoop::leave_jog_shaping(double t) noexcept {
+  if (!jog_shaper_ || !jog_shaper_->active()) return;
+  const ReferenceSample shaped = jog_shaper_->shape(reference_.sample(t), t, given_.rope_length, given_.rope_rate);
+  reference_.rebase(shaped, t);
+  jog_shaper_->end();
+}
+
+// The first stop of the run is the one the summary reports. A stop is not shaped: it brakes at
+// the limits from the motion the law tracks, and the law damps the swing the braking leaves.
 void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
+  leave_jog_shaping(t);
   if (envelope_.active()) envelope_.stop(t);
   else controlled_stop(reference_, t);
   if (hoisting_ && !envelope_.active()) hoist_reference_->set_velocity(0.0, t);
@@ -256,13 +286,15 @@ void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noex
 void ClosedLoop::jog(const Vec2& velocity, double t) noexcept {
   if (envelope_.active()) {
     if (envelope_.jog(velocity, t) != EnvelopeResult::kOk) ++summary_.commands_ignored;
-  } else if (reference_.set_velocity(velocity, t) == ReferenceResult::kLimited) {
-    ++summary_.moves_limited;
+    return;
   }
+  if (jog_shaper_ && !jog_shaper_->active()) jog_shaper_->begin(reference_.sample(t), t);
+  if (reference_.set_velocity(velocity, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
 }
 
 // Inching: a short move by `step` from where the reference is now.
 void ClosedLoop::inch(const Vec2& step, double t) noexcept {
+  leave_jog_shaping(t);
   if (envelope_.active()) {
     Move mv;
     mv.goal = envelope_.last().trolley.pos + step;
@@ -275,6 +307,7 @@ void ClosedLoop::inch(const Vec2& step, double t) noexcept {
 // Back to automatic: the last move's goal (and rope length), planned from the current motion
 // with the duration derived within the limits.
 void ClosedLoop::resume_automatic(double t) noexcept {
+  leave_jog_shaping(t);
   if (envelope_.active()) {
     plan_in_envelope(*last_move_, t);
     operator_speed_ = Vec2::Constant(kNaN);

@@ -400,6 +400,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
     estimator_.emplace(config.estimator, config.sensors, T_);
   }
   if (driven_) drive_.emplace(config.actuator, T_, config.substeps);
+  if (shapes_jogs(config)) jog_shaper_.emplace(config.plant, config.reference.limits, T_, jog_rope_range(config));
   if (!hoisting_) return;
   const SimulationHoist& h = config.hoist;
   hoist_reference_.emplace(h.params, HoistLimits{config.reference.limits.max_hoist_velocity,
@@ -425,6 +426,7 @@ void ClosedLoop::reset() noexcept {
   if (drive_) drive_->reset(state_.qd.head<2>());
   if (hoisting_) reset_hoist();
   envelope_.reset();
+  if (jog_shaper_) jog_shaper_->end();
 }
 
 // The rope at rest at plant.l1, the reference there, the drive parked on its brake (if any).
@@ -517,8 +519,7 @@ void ClosedLoop::measure_rope(std::int64_t k) noexcept {
 
 // The force over the first RK4 step: the command itself, or the drive's response to it.
 const Vec2& ClosedLoop::control(double t) noexcept {
-  reference_sample_ = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
-  reference_sample_.operator_speed = operator_speed_;
+  reference_sample_ = law_reference(t);
   rearm_if_valid();
   controller_.update(given_, reference_sample_, t, out_);
   react_to_fault(t);

@@ -82,6 +82,12 @@ class ANTISWAY_API OnlineReference {
   // beyond kMaxAbsRate is refused; one beyond max_velocity is commanded at it (kLimited).
   ReferenceResult set_velocity(const Vec2& velocity, double t) noexcept;
   ReferenceResult apply(const ReferenceCommand& command, double t) noexcept;
+  // Continues from the motion `state` at t instead of the plan (position, velocity and
+  // acceleration per axis; operator_speed is not read): the acceleration brought to zero at the
+  // jerk limit, then the speed held, so that a command at t plans from exactly that state. For a
+  // host whose law tracked another reference than this one (a shaped jog, JogShaper) and now
+  // hands it back. Refused as set_velocity refuses (kNonFinite, kOutOfRange, kNoLimits).
+  ReferenceResult rebase(const ReferenceSample& state, double t) noexcept;
 
   // The reference at time t. Call with non-decreasing t (once per control period); an earlier t
   // returns the state at the latest time seen.

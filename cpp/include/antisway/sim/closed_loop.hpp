@@ -28,6 +28,7 @@
 
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/hoist_reference.hpp"
+#include "antisway/control/jog_shaper.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_integrator.hpp"
 #include "antisway/sim/envelope_run.hpp"
@@ -90,6 +91,8 @@ class ANTISWAY_API ClosedLoop {
   void inch(const Vec2& step, double t) noexcept;
   void plan_in_envelope(const Move& mv, double t) noexcept;
   void begin_stop(StopKind kind, double t) noexcept;
+  ReferenceSample law_reference(double t) noexcept;
+  void leave_jog_shaping(double t) noexcept;
   void react_to_fault(double t) noexcept;
   void rearm_if_valid() noexcept;
   Vec2 brake_force() const noexcept;
@@ -109,6 +112,8 @@ class ANTISWAY_API ClosedLoop {
   std::optional<Actuator> drive_;
   const bool hoisting_;
   EnvelopeRun envelope_;  // the reference through the envelope planner, when in use
+  // The operator's jogs shaped on the swing modes for the law (sim/operator_commands.cpp).
+  std::optional<JogShaper> jog_shaper_;
   std::optional<HoistReference> hoist_reference_;
   std::optional<HoistDrive> hoist_drive_;
   std::optional<HoistLoop> hoist_loop_;

@@ -71,6 +71,13 @@ ANTISWAY_API bool switches_to_manual(const OperatorCommand& c) noexcept;
 ANTISWAY_API bool operator_hoists(const OperatorConfig& o) noexcept;
 // Whether a controller fault stops the reference (the reaction, kAuto resolved for the run).
 ANTISWAY_API bool stops_on_fault(const SimulationConfig& c) noexcept;
+// Whether the run shapes the operator's jogs for the law (JogShaper): it has operator commands,
+// the reference's jog limits are finite and no envelope is in use (the envelope's guard predicts
+// its stops on the unshaped jog, which a shaped one would trail past a limit).
+ANTISWAY_API bool shapes_jogs(const SimulationConfig& c) noexcept;
+// The rope lengths the jog shaper is designed over: the hoist's range in a run that hoists,
+// [0, 0] (the crane's l1) otherwise.
+ANTISWAY_API Vec2 jog_rope_range(const SimulationConfig& c) noexcept;
 // The commands and the reaction against the rest of the run (order, what each needs of the
 // reference limits, a move for 'automatic' to resume); the first violation, naming the command.
 ANTISWAY_API ConfigStatus check_operator(const SimulationConfig& c);
