@@ -183,6 +183,36 @@ TEST(OperatorCommands, AnOperatorStopFromFullSpeedTakesTheBrakingDistance) {
   EXPECT_EQ(log.qd_ref[last], 0.0);
 }
 
+TEST(OperatorCommands, AStopDuringAShapedJogBrakesAtTheLimitsFromTheShapedMotion) {
+  // The stop comes while the shaped jog is still changing speed: the reference continues from
+  // the shaped motion (steps within the limits) and rests where the controlled stop of that
+  // motion rests, not where the ramp's would (the ramp is ahead of it).
+  SimulationConfig c = lab_run(12.0);
+  OperatorCommand stop;
+  stop.at = 1.5;
+  stop.stop = true;
+  c.operator_input.commands = {jog(0.0, Vec2(0.5, -0.3)), stop};
+  Recorder rec;
+  SimulationLog log(c.num_samples(kT));
+  const SimulationSummary s = simulate(c, rec, log.view());
+  const Steps st = largest_steps(log, s.samples);
+  EXPECT_LE(st.pos, 0.5 * kT * 1.001);
+  EXPECT_LE(st.vel, 0.5 * kT * 1.001);
+  EXPECT_LE(st.acc, 1.0 * kT * 1.001);
+  const std::size_t k = static_cast<std::size_t>(2 * std::llround(1.5 / kT));
+  ReferenceSample shaped;
+  shaped.pos = Vec2(log.q_ref[k], log.q_ref[k + 1]);  // the law's reference at the stop
+  shaped.vel = Vec2(log.qd_ref[k], log.qd_ref[k + 1]);
+  shaped.acc = Vec2(log.qdd_ref[k], log.qdd_ref[k + 1]);
+  ASSERT_LT(shaped.vel[0], 0.45);  // still speeding up
+  OnlineReference from(c.reference.limits);
+  from.rebase(shaped, 1.5);
+  const StopPrediction p = predict_stop(from, 1.5);
+  const std::size_t last = static_cast<std::size_t>(2 * (s.samples - 1));
+  EXPECT_NEAR(log.q_ref[last], p.rest[0], 1e-9);
+  EXPECT_NEAR(log.q_ref[last + 1], p.rest[1], 1e-9);
+}
+
 TEST(OperatorCommands, AnEmergencyStopBrakesTheTrolleyAndIgnoresLaterCommands) {
   SimulationConfig c = lab_run(12.0);
   OperatorCommand estop;
