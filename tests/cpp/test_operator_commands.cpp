@@ -13,6 +13,7 @@
 
 #include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/design.hpp"
+#include "antisway/control/shaped.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/actuator.hpp"
 #include "antisway/model/crane_presets.hpp"
@@ -334,6 +335,27 @@ TEST(OperatorCommands, ATrackingLawsJogIsShapedOnTheSwingModes) {
   EXPECT_NEAR(log.q_ref[last], 8.0, 1e-9);
   EXPECT_NEAR(log.q_ref[last + 1], 4.0, 1e-9);
   EXPECT_EQ(log.qd_ref[last], 0.0);
+}
+
+TEST(OperatorCommands, ALawThatShapesItsReferenceGetsTheJogRampOnce) {
+  // ZVD-PD shapes what it is given: the simulator hands it the ramp (shaped twice, a jog would
+  // end twice the shaper's delay late), and a law that does not shape (TDE-LQR, a plain PD) the
+  // shaped jog. At 2.5 s the ramp is at the joystick's 0.5 m/s, the shaped jog still short of it.
+  SimulationConfig c = lab_run(3.0);
+  c.operator_input.commands = {jog(0.0, Vec2(0.5, 0.0))};
+  const auto speed_at = [&](Controller& ctl, double t) {
+    SimulationLog log(c.num_samples(ctl.period()));
+    simulate(c, ctl, log.view());
+    return log.qd_ref[static_cast<std::size_t>(2 * std::llround(t / ctl.period()))];
+  };
+  ShapedPd zvd;
+  EXPECT_EQ(speed_at(zvd, 2.5), 0.5);
+  ShapedPdConfig plain_cfg;
+  plain_cfg.shaper.kind = ShaperKind::kNone;
+  ShapedPd plain(plain_cfg);
+  EXPECT_LT(speed_at(plain, 2.5), 0.45);
+  TdeLqr tde;
+  EXPECT_LT(speed_at(tde, 2.5), 0.45);
 }
 
 std::string refusal(const SimulationConfig& c) { return c.validate().message; }
