@@ -11,6 +11,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "antisway/control/sway_filter_controller.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/closed_loop.hpp"
@@ -219,6 +220,76 @@ TEST(EnvelopeRun, TheLoopAllocatesNothing) {
   const SimulationSummary sum = loop.run(log.view(), {});
   EXPECT_EQ(count.count(), 0u);
   EXPECT_EQ(sum.samples, cfg.num_samples(kPeriod));
+}
+
+// The sway filter on the run's crane and limits, closed loop (the simulator gives it the angles).
+SwayFilterControllerConfig filter_for(const SimulationConfig& cfg) {
+  SwayFilterControllerConfig c;
+  c.filter.mode = SwayFilterMode::kClosedLoop;
+  c.filter.max_velocity = cfg.reference.limits.max_velocity;
+  c.filter.max_acceleration = cfg.reference.limits.max_acceleration;
+  c.filter.max_jerk = cfg.reference.limits.max_jerk;
+  c.filter.min_rope_length = cfg.envelope.rope_length[0];
+  c.nominal = cfg.plant;
+  return c;
+}
+
+OperatorCommand jog_at(double at, const Vec2& velocity) {
+  OperatorCommand c;
+  c.at = at;
+  c.velocity = velocity;
+  return c;
+}
+
+// The largest x and y the trolley reaches between samples from and to.
+Vec2 trolley_max(const SimulationLog& log, std::int64_t from, std::int64_t to) {
+  Vec2 m = Vec2::Constant(-1e9);
+  for (std::int64_t k = from; k < to; ++k)
+    m = m.cwiseMax(Vec2(log.q[static_cast<std::size_t>(k * 6)], log.q[static_cast<std::size_t>(k * 6 + 1)]));
+  return m;
+}
+
+// The sway filter commands its own speed, so the planner guards its output: a jog held toward
+// a corner of the travel limits stops short of both (at the nearer, y, as the planner's own
+// guard stops its reference), and the jog back is taken at once.
+TEST(EnvelopeRun, TheSwayFiltersJogStopsShortOfTheTravelLimits) {
+  SimulationConfig cfg = crossing_run();
+  cfg.reference.moves.clear();
+  cfg.envelope.zones.clear();
+  cfg.operator_input.commands = {jog_at(1.0, Vec2(0.5, 0.3)), jog_at(20.0, Vec2(-0.5, 0.0))};
+  cfg.duration = 26.0;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  SwayFilterController ctl(filter_for(cfg));
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  const Vec2 held = trolley_max(log, 0, static_cast<std::int64_t>(20.0 / kPeriod));
+  const double end_x = log.q[static_cast<std::size_t>((sum.samples - 1) * 6)];
+  std::printf("[ envelope ] sway filter jog: largest x %.4f m (limit 4), y %.4f m (limit 2), %lld guard stops, "
+              "x %.4f m at the end\n", held[0], held[1], static_cast<long long>(ctl.guard_stops()), end_x);
+  EXPECT_LE(held[0], cfg.envelope.x[1]);
+  EXPECT_LE(held[1], cfg.envelope.y[1]);
+  EXPECT_GT(held[1], cfg.envelope.y[1] - 0.2);  // it went most of the way (y, the nearer limit, stops both axes)
+  EXPECT_GE(ctl.guard_stops(), 1);
+  EXPECT_LT(end_x, held[0] - 1.0);  // the jog away from the limit moved it
+}
+
+// A jog toward a zone the payload hangs below the top of: the filter stops the trolley so that
+// the payload with its swing keeps out of the zone.
+TEST(EnvelopeRun, TheSwayFiltersJogStopsShortOfAZone) {
+  SimulationConfig cfg = crossing_run();
+  cfg.reference.moves.clear();
+  cfg.operator_input.commands = {jog_at(1.0, Vec2(0.5, 0.0))};
+  cfg.duration = 16.0;
+  SimulationLog log(cfg.num_samples(kPeriod));
+  SwayFilterController ctl(filter_for(cfg));
+  const SimulationSummary sum = simulate(cfg, ctl, log.view());
+  ASSERT_EQ(sum.status, SimulationStatus::kCompleted) << sum.reason;
+  const PayloadTrace tr = trace_payload(log, sum.samples, cfg);
+  const Vec2 reached = trolley_max(log, 0, sum.samples);
+  std::printf("[ envelope ] sway filter jog toward the zone at x 1.2: largest x %.4f m\n", reached[0]);
+  EXPECT_EQ(tr.in_zone, 0);
+  EXPECT_LT(reached[0], cfg.envelope.zones[0].x[0]);
+  EXPECT_GT(reached[0], 0.5);
 }
 
 }  // namespace

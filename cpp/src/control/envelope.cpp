@@ -235,6 +235,19 @@ bool EnvelopePlanner::span_clear(const Vec2& low, const Vec2& high, double rope_
   return true;
 }
 
+bool EnvelopePlanner::allows(const Vec2& from, const Vec2& low, const Vec2& high) const noexcept {
+  const Vec2 lo(std::min(envelope_.x[0], from[0]), std::min(envelope_.y[0], from[1]));
+  const Vec2 hi(std::max(envelope_.x[1], from[0]), std::max(envelope_.y[1], from[1]));
+  if (!(low[0] >= lo[0] && low[1] >= lo[1] && high[0] <= hi[0] && high[1] <= hi[1])) return false;
+  const double reach = swing_radius(rope_now_, rigging_, envelope_.swing_allowance) + envelope_.margin;
+  for (int k = 0; k < zone_count_; ++k) {
+    if (!below_top(zones_[k], rope_now_, rigging_, envelope_.margin)) continue;
+    const double gap = box_gap(zones_[k], low, high).norm();
+    if (gap < reach - kTolerance && gap < box_gap(zones_[k], from, from).norm()) return false;
+  }
+  return true;
+}
+
 int EnvelopePlanner::first_crossed(const Vec2& from, const Vec2& to, double rope_length) const noexcept {
   const double reach = swing_radius(rope_length, rigging_, envelope_.swing_allowance) + envelope_.margin;
   for (int k = 0; k < zone_count_; ++k) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "antisway/control/controlled_stop.hpp"
+
 namespace antisway {
 namespace {
 
@@ -105,6 +107,7 @@ SwayFilter::SwayFilter(const SwayFilterConfig& config, const CraneParams& crane)
                                              "give a shaper of " + format_value(samples) + " periods (at most " +
                                                  format_value(kMaxFilterSamples) + ")"));
   ring_.assign(static_cast<std::size_t>(samples), Vec2::Zero());
+  travel_.assign(ring_.size(), Vec4::Zero());
   reset(0.0);
 }
 
@@ -124,28 +127,39 @@ double SwayFilter::delay(double l1) const noexcept {
 
 void SwayFilter::reset(double t) noexcept {
   std::fill(ring_.begin(), ring_.end(), Vec2::Zero());
+  std::fill(travel_.begin(), travel_.end(), Vec4::Zero());
   last_ = static_cast<long long>(ring_.size()) - 1;
   target_.setZero();
   jog_.reset(Vec2::Zero(), std::isfinite(t) ? t : 0.0);
+}
+
+// The operator's speed held at max_velocity per axis.
+Vec2 SwayFilter::clipped(const Vec2& speed) const noexcept {
+  Vec2 target = speed;
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(target[i]) > config_.max_velocity[i]) target[i] = std::copysign(config_.max_velocity[i], target[i]);
+  return target;
 }
 
 Vec2 SwayFilter::ramp(const Vec2& speed, double t, SwayFilterStatus& status) noexcept {
   if (!speed.allFinite()) {
     status = SwayFilterStatus::kNonFiniteSpeed;
   } else {
-    Vec2 target = speed;
-    for (int i = 0; i < 2; ++i) {
-      if (std::abs(target[i]) > config_.max_velocity[i]) {
-        target[i] = std::copysign(config_.max_velocity[i], target[i]);
-        status = std::max(status, SwayFilterStatus::kSpeedLimited);
-      }
-    }
+    const Vec2 target = clipped(speed);
+    if (target != speed) status = std::max(status, SwayFilterStatus::kSpeedLimited);
     if (target != target_) {
       jog_.set_velocity(target, t);
       target_ = target;
     }
   }
   return jog_.sample(t).vel;
+}
+
+// The length the filter is timed for: the given one (NaN: the crane's l1), held within the range.
+double SwayFilter::timed_length(double rope_length) const noexcept {
+  const double l1 = std::isnan(rope_length) ? crane_.l1 : rope_length;
+  if (l1 >= config_.min_rope_length && l1 <= config_.max_rope_length) return l1;
+  return l1 > config_.max_rope_length ? config_.max_rope_length : config_.min_rope_length;
 }
 
 Vec2 SwayFilter::read(double delay_periods) const noexcept {
@@ -188,14 +202,16 @@ Vec2 SwayFilter::feedback(const SwayFilterInput& in, double l1, double omega_slo
 
 SwayFilterStatus SwayFilter::update(const SwayFilterInput& in, double t, SwayFilterOutput& out) noexcept {
   SwayFilterStatus status = SwayFilterStatus::kOk;
-  double l1 = std::isnan(in.rope_length) ? crane_.l1 : in.rope_length;
-  if (!(l1 >= config_.min_rope_length && l1 <= config_.max_rope_length)) {
-    l1 = l1 > config_.max_rope_length ? config_.max_rope_length : config_.min_rope_length;
-    status = SwayFilterStatus::kRopeOutOfRange;
-  }
+  const double l1 = timed_length(in.rope_length);
+  if (!std::isnan(in.rope_length) && l1 != in.rope_length) status = SwayFilterStatus::kRopeOutOfRange;
   const Vec2 ramped = ramp(in.speed, t, status);
+  const std::size_t before = static_cast<std::size_t>(last_ % static_cast<long long>(ring_.size()));
   last_ += 1;
-  ring_[static_cast<std::size_t>(last_ % static_cast<long long>(ring_.size()))] = ramped;
+  const std::size_t at = static_cast<std::size_t>(last_ % static_cast<long long>(ring_.size()));
+  ring_[at] = ramped;
+  const Vec2 step = config_.period * ramped;
+  travel_[at] = travel_[before] + Vec4(std::max(step[0], 0.0), std::max(step[1], 0.0), std::min(step[0], 0.0),
+                                       std::min(step[1], 0.0));
   out.omega = pendulum_modes(l1, crane_.l2, crane_.m1, crane_.m2, crane_.g);
   out.rope_length = l1;
   out.ramped = ramped;
@@ -210,6 +226,59 @@ SwayFilterStatus SwayFilter::update(const SwayFilterInput& in, double t, SwayFil
   }
   out.status = status;
   return status;
+}
+
+// The travel of the ramped speeds already in the ring that the outputs of the next update()
+// and later still read at this delay (with read()'s interpolation): the positive x, y and the
+// negative x, y parts [m].
+Vec4 SwayFilter::waiting(double delay_periods) const noexcept {
+  const long long n = static_cast<long long>(ring_.size());
+  const double d = std::clamp(delay_periods, 0.0, static_cast<double>(n - 2));
+  const long long w = static_cast<long long>(std::floor(d));
+  const double f = d - static_cast<double>(w);
+  const Vec4& now = travel_[static_cast<std::size_t>(last_ % n)];
+  const Vec4& a = travel_[static_cast<std::size_t>((last_ - w + n) % n)];
+  const Vec4& b = travel_[static_cast<std::size_t>((last_ - w - 1 + n) % n)];
+  return (1.0 - f) * (now - a) + f * (now - b);
+}
+
+// The ramp's own path: this period toward `speed`, then its stop at the limits, from its
+// position at t; widened by one period of its speed on the side it moves to (the outputs sum
+// the speeds per period, one more than the integral from t holds).
+SwayFilterSpan SwayFilter::ramp_stop_span(const Vec2& speed, double t) const noexcept {
+  OnlineReference ahead = jog_;
+  const Vec2 target = speed.allFinite() ? clipped(speed) : target_;
+  if (target != target_) ahead.set_velocity(target, t);
+  const ReferenceSample now = ahead.sample(t);
+  const Vec2 next = ahead.sample(t + config_.period).pos - now.pos;
+  const StopPrediction stop = predict_stop(ahead, t + config_.period);
+  const Vec2 slack = config_.period * now.vel;
+  SwayFilterSpan s;
+  s.low = (stop.low - now.pos).cwiseMin(next).cwiseMin(Vec2::Zero()) + slack.cwiseMin(Vec2::Zero());
+  s.high = (stop.high - now.pos).cwiseMax(next).cwiseMax(Vec2::Zero()) + slack.cwiseMax(Vec2::Zero());
+  return s;
+}
+
+SwayFilterSpan SwayFilter::stop_span(const Vec2& speed, double rope_length, double t) const noexcept {
+  SwayFilterSpan s = ramp_stop_span(speed, t);
+  const double l1 = timed_length(rope_length);
+  const std::array<double, 2> omega = pendulum_modes(l1, crane_.l2, crane_.m1, crane_.m2, crane_.g);
+  for (int axis = 0; axis < 2; ++axis) {
+    const ModeShaper& slow = modes_[axis][0];
+    const ModeShaper& fast = modes_[axis][1];
+    const double half_slow = kPi / (omega[0] * std::sqrt(1.0 - slow.zeta * slow.zeta)) / config_.period;
+    const double half_fast = kPi / (omega[1] * std::sqrt(1.0 - fast.zeta * fast.zeta)) / config_.period;
+    double up = 0.0, down = 0.0;
+    for (int i = 0; i < slow.count; ++i)
+      for (int j = 0; j < fast.count; ++j) {
+        const Vec4 w = waiting(i * half_slow + j * half_fast);
+        up += slow.amplitude[i] * fast.amplitude[j] * w[axis];
+        down += slow.amplitude[i] * fast.amplitude[j] * w[2 + axis];
+      }
+    s.low[axis] += down;
+    s.high[axis] += up;
+  }
+  return s;
 }
 
 }  // namespace antisway

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "antisway/control/envelope.hpp"
+
 namespace antisway {
 
 template <>
@@ -45,6 +47,7 @@ void SwayFilterController::reset() noexcept {
   filtered_ = SwayFilterOutput{};
   held_speed_.setZero();
   started_ = false;
+  stopping_ = false;
 }
 
 SwayFilterInput SwayFilterController::filter_input(const Measurement& m, const ReferenceSample& reference) const noexcept {
@@ -70,6 +73,20 @@ Vec2 SwayFilterController::speed_loop_force(const Measurement& m, const Vec2& sp
   return force;
 }
 
+// The envelope's guard on the filter's own output: this period's speed only if the stop after
+// it keeps the trolley (at its measured position) where the planner allows; else zero speed.
+void SwayFilterController::keep_in_envelope(const Measurement& m, double time, SwayFilterInput& in) noexcept {
+  if (!envelope_) return;
+  const SwayFilterSpan span = filter_.stop_span(in.speed, in.rope_length, time);
+  const Vec2 trolley(m.q[kX], m.q[kY]);
+  const bool allowed = envelope_->allows(trolley, trolley + span.low, trolley + span.high);
+  if (!allowed) {
+    in.speed.setZero();
+    if (!stopping_) ++guard_stops_;
+  }
+  stopping_ = !allowed;
+}
+
 ControlStatus SwayFilterController::update(const Measurement& m, const ReferenceSample& reference, double time,
                                            ControlOutput& out) noexcept {
   constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
@@ -80,7 +97,9 @@ ControlStatus SwayFilterController::update(const Measurement& m, const Reference
     if (!started_) filter_.reset(time);  // the ramp starts at rest at the first accepted sample
     started_ = true;
     SwayFilterOutput f;
-    filter_.update(filter_input(m, reference), time, f);
+    SwayFilterInput in = filter_input(m, reference);
+    keep_in_envelope(m, time, in);
+    filter_.update(in, time, f);
     if (guard_.accept(speed_loop_force(m, f.speed), out)) {
       filtered_ = f;
       held_speed_ = f.speed;

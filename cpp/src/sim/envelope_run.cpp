@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "antisway/control/sway_filter_controller.hpp"
 #include "antisway/sim/simulation.hpp"
 
 namespace antisway {
@@ -168,6 +169,21 @@ ConfigStatus check_envelope_run(const SimulationConfig& config, double T) {
 
 EnvelopeRun::EnvelopeRun(const SimulationConfig& config, double T) : config_(config) {
   if (envelope_in_use(config.envelope)) planner_.emplace(make_planner(config, T));
+}
+
+EnvelopeRun::~EnvelopeRun() {
+  if (guarded_) guarded_->guard_with(nullptr);
+}
+
+void EnvelopeRun::bind(Controller& controller) noexcept {
+  if (!planner_) return;
+  guarded_ = dynamic_cast<SwayFilterController*>(&controller);
+  if (guarded_) guarded_->guard_with(&*planner_);
+}
+
+std::int64_t EnvelopeRun::guard_stops() const noexcept {
+  if (!planner_) return 0;
+  return planner_->guard_stops() + (guarded_ ? guarded_->guard_stops() : 0);
 }
 
 void EnvelopeRun::reset() noexcept {

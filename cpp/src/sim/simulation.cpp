@@ -395,6 +395,7 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       envelope_(config, T_),
       state_(config.initial),
       stops_on_fault_(stops_on_fault(config)) {
+  envelope_.bind(controller);
   if (estimated_) {
     sensors_.emplace(config.sensors, T_);
     estimator_.emplace(config.estimator, config.sensors, T_);

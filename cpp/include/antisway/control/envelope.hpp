@@ -120,6 +120,13 @@ class ANTISWAY_API EnvelopePlanner {
   // Once per period, t increasing by the period.
   EnvelopeSample sample(double t) noexcept;
 
+  // Whether a trolley at `from` may sweep the box [low, high] (which holds `from`): the guard's
+  // test for a speed the planner does not plan itself (the sway filter's output,
+  // SwayFilterController::guard_with). The box must keep within the travel limits and its
+  // payload, at the current rope length, outside every zone's margin, except that a trolley
+  // already beyond (a tracking error past the planned limit) may move anywhere that takes it no
+  // further out and no closer to the zone.
+  bool allows(const Vec2& from, const Vec2& low, const Vec2& high) const noexcept;
   // The first zone whose margin the payload would be in at (trolley, rope_length), or -1.
   int zone_at(const Vec2& trolley, double rope_length, double clearance) const noexcept;
   EnvelopePhase phase() const noexcept { return phase_; }

@@ -108,6 +108,12 @@ struct ANTISWAY_API SwayFilterOutput {
   SwayFilterStatus status = SwayFilterStatus::kOk;
 };
 
+// The displacements [m] per axis, from the trolley's position now, that the filter's output
+// would sweep on the way to rest: [low, high] (low <= 0 <= high).
+struct ANTISWAY_API SwayFilterSpan {
+  Vec2 low = Vec2::Zero(), high = Vec2::Zero();
+};
+
 class ANTISWAY_API SwayFilter {
  public:
   // Validates the configuration and the crane, designs the shaper amplitudes from the crane's
@@ -118,6 +124,14 @@ class ANTISWAY_API SwayFilter {
   SwayFilterStatus update(const SwayFilterInput& in, double t, SwayFilterOutput& out) noexcept;
   // At rest: the buffer filled with zero speed, the ramp at rest at time t.
   void reset(double t = 0.0) noexcept;
+
+  // Where the shaped output would take the trolley if the operator's speed were `speed` for the
+  // period update(t) runs and zero from the next one, at this rope length (NaN: the crane's l1):
+  // the ramp's stop from one period ahead (predict_stop) plus the ramped speeds still waiting in
+  // the shaper, their positive and negative parts apart, so the span holds every partial path.
+  // The swing feedback is not in it (a bounded offset). The filter is unchanged; noexcept, no
+  // allocation, one pass over a fixed number of impulses.
+  SwayFilterSpan stop_span(const Vec2& speed, double rope_length, double t) const noexcept;
 
   const SwayFilterConfig& config() const noexcept { return config_; }
   // The shaper's duration at rope length l1 [s] (the longest axis): how long after the ramp the
@@ -137,6 +151,10 @@ class ANTISWAY_API SwayFilter {
   Vec2 ramp(const Vec2& speed, double t, SwayFilterStatus& status) noexcept;
   Vec2 shape(const std::array<double, 2>& omega) const noexcept;
   Vec2 read(double delay_periods) const noexcept;
+  double timed_length(double rope_length) const noexcept;
+  Vec2 clipped(const Vec2& speed) const noexcept;
+  Vec4 waiting(double delay_periods) const noexcept;
+  SwayFilterSpan ramp_stop_span(const Vec2& speed, double t) const noexcept;
   Vec2 feedback(const SwayFilterInput& in, double l1, double omega_slow, SwayFilterStatus& status) const noexcept;
 
   SwayFilterConfig config_;
@@ -145,6 +163,9 @@ class ANTISWAY_API SwayFilter {
   OnlineReference jog_;
   Vec2 target_ = Vec2::Zero();
   std::vector<Vec2> ring_;
+  // Per ring entry: the running sums of T times the positive (x, y) and negative (x, y) parts of
+  // the ramped speeds up to it [m], so the travel still waiting in the shaper is two lookups.
+  std::vector<Vec4> travel_;
   long long last_ = -1;
 };
 

@@ -12,6 +12,13 @@
 // nominal friction of eq. 1 so that a constant speed needs no error). The filter runs closed loop
 // when SwayFilterConfig::mode says so and the measured angles are finite, open loop otherwise.
 //
+// Inside an envelope (guard_with), the filter's output is guarded as the envelope planner guards
+// its own reference: every period the span a stop of the output would sweep from the measured
+// trolley position (SwayFilter::stop_span), with this period's speed and zero after, must be
+// allowed by the planner (EnvelopePlanner::allows); if it is not, the filter is given zero speed
+// this period, the stop that was found allowed a period ago. So a jog or a move toward a limit
+// or a zone stops short of it, and a speed away from it is taken at once.
+//
 // The real-time contract of Controller: update() is noexcept, allocates nothing and applies the
 // fault policy and the actuator limit through a SampleGuard; a rejected sample holds the last
 // speed reference (the filter is not advanced), a latched fault commands zero speed.
@@ -19,6 +26,7 @@
 
 #include "antisway/export.h"
 
+#include <cstdint>
 #include <tuple>
 
 #include "antisway/control/controller.hpp"
@@ -28,6 +36,8 @@
 #include "antisway/model/params.hpp"
 
 namespace antisway {
+
+class EnvelopePlanner;
 
 struct ANTISWAY_API SwayFilterControllerConfig {
   // The filter; its period is the controller's.
@@ -80,10 +90,17 @@ class ANTISWAY_API SwayFilterController final : public Controller {
   const SwayFilterOutput& filter_output() const noexcept { return filtered_; }
   // No sample seen since construction or reset().
   bool pristine() const noexcept { return guard_.untouched(); }
+  // Guards the output with the planner's envelope from the next update() on (nullptr: unguarded).
+  // The planner must outlive the binding; reset() keeps it.
+  void guard_with(const EnvelopePlanner* planner) noexcept { envelope_ = planner; }
+  // How often the envelope turned a speed into a stop (counted when a guarded period follows an
+  // unguarded one), since construction (a reset() re-arming the controller keeps the count).
+  std::int64_t guard_stops() const noexcept { return guard_stops_; }
 
  private:
   SwayFilterInput filter_input(const Measurement& m, const ReferenceSample& reference) const noexcept;
   Vec2 speed_loop_force(const Measurement& m, const Vec2& speed) const noexcept;
+  void keep_in_envelope(const Measurement& m, double time, SwayFilterInput& in) noexcept;
 
   SwayFilterControllerConfig config_;
   SwayFilter filter_;
@@ -91,6 +108,9 @@ class ANTISWAY_API SwayFilterController final : public Controller {
   SwayFilterOutput filtered_;
   Vec2 held_speed_ = Vec2::Zero();
   bool started_ = false;
+  const EnvelopePlanner* envelope_ = nullptr;
+  bool stopping_ = false;  // the envelope gave zero speed last period
+  std::int64_t guard_stops_ = 0;
 };
 
 }  // namespace antisway

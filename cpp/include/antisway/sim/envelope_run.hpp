@@ -20,6 +20,8 @@
 
 namespace antisway {
 
+class Controller;
+class SwayFilterController;
 struct Move;
 struct SimulationConfig;
 struct SimulationSummary;
@@ -37,6 +39,15 @@ class ANTISWAY_API EnvelopeRun {
  public:
   // Builds the planner when the envelope is in use (check_envelope_run() passed).
   EnvelopeRun(const SimulationConfig& config, double T);
+  // Unbinds the controller bind() guarded.
+  ~EnvelopeRun();
+  EnvelopeRun(const EnvelopeRun&) = delete;
+  EnvelopeRun& operator=(const EnvelopeRun&) = delete;
+
+  // A controller that commands its own speed outside the planner's reference (the sway filter)
+  // is guarded by the planner for the life of this run (SwayFilterController::guard_with); any
+  // other controller tracks the planner's reference and needs nothing.
+  void bind(Controller& controller) noexcept;
 
   bool active() const noexcept { return planner_.has_value(); }
   // At rest at reference.start with the rope at plant.l1, t = 0.
@@ -50,11 +61,13 @@ class ANTISWAY_API EnvelopeRun {
   const ReferenceSample& sample(double t) noexcept;
   const HoistSample& hoist() const noexcept { return last_.hoist; }
   const EnvelopeSample& last() const noexcept { return last_; }
-  std::int64_t guard_stops() const noexcept { return planner_ ? planner_->guard_stops() : 0; }
+  // The stops of the planner's guard and of the guarded controller's.
+  std::int64_t guard_stops() const noexcept;
 
  private:
   const SimulationConfig& config_;
   std::optional<EnvelopePlanner> planner_;
+  SwayFilterController* guarded_ = nullptr;
   EnvelopeSample last_;
 };
 
