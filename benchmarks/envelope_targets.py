@@ -16,7 +16,7 @@
   left the trolley (one the planner then refuses is counted in ``commands_ignored``).
 
     PYTHONPATH=python python benchmarks/envelope_targets.py [--moves 100] [--jogs 0] [--seed 29] [--json FILE]
-        [--figure PNG] [--crossings-only]
+        [--figure PNG] [--crossings-only] [--random-only] [--controllers tde_lqr,zvd_pd,sway_filter]
 """
 
 from __future__ import annotations
@@ -36,8 +36,9 @@ from antisway.metrics import envelope_metrics
 from antisway.presets import crane_scenario
 from antisway.sensing import sensing_chain
 
-# The sway filter is refused with an envelope (docs/operator.md, "The sway filter and the envelope").
-CONTROLLERS = ("tde_lqr", "zvd_pd")
+# The sway filter's own output is guarded by the envelope (docs/operator.md, "The sway filter and
+# the envelope").
+CONTROLLERS = ("tde_lqr", "zvd_pd", "sway_filter")
 
 
 def industrial(sc, l1, moves, envelope, duration, v_hoist=0.2, a_hoist=0.1):
@@ -130,13 +131,13 @@ def random_case(n_moves, seed, n_jogs=0):
     return (random_jogs(sc, n_jogs, rng) if n_jogs else sc), redrawn
 
 
-def random_rows(n_moves, seed, n_jogs=0):
+def random_rows(n_moves, seed, n_jogs=0, controllers=CONTROLLERS):
     t0 = time.perf_counter()
     sc, redrawn = random_case(n_moves, seed, n_jogs)
     print(f"random moves: {len(sc.moves)} accepted, {redrawn} redrawn, {n_jogs} jogs, {sc.duration:.0f} s "
           f"(built in {time.perf_counter() - t0:.1f} s)")
     rows = []
-    for c in CONTROLLERS:
+    for c in controllers:
         r = antisway.simulate(sc, c)
         rows.append(row(f"{len(sc.moves)} random moves, {n_jogs} jogs, two zones, seed {seed}", c, r, sc.moves[-1].goal))
         rows[-1]["commands_ignored"] = int(r.summary.commands_ignored)
@@ -159,16 +160,19 @@ def main(argv=None) -> int:
     ap.add_argument("--json")
     ap.add_argument("--figure")
     ap.add_argument("--crossings-only", action="store_true")
+    ap.add_argument("--random-only", action="store_true")
+    ap.add_argument("--controllers", default=",".join(CONTROLLERS), help="comma-separated controller names")
     args = ap.parse_args(argv)
+    controllers = tuple(args.controllers.split(","))
     rows, issue_runs = [], {}
-    for name, sc, goal in crossing_cases():
-        for c in CONTROLLERS:
+    for name, sc, goal in ([] if args.random_only else crossing_cases()):
+        for c in controllers:
             r = antisway.simulate(sc, c)
             rows.append(row(name, c, r, goal))
             if name.endswith("issue crossing"):
                 issue_runs[c] = r
     if not args.crossings_only:
-        rows += random_rows(args.moves, args.seed, args.jogs)
+        rows += random_rows(args.moves, args.seed, args.jogs, controllers)
     keys = list(dict.fromkeys(k for r in rows for k in r))
     print(" | ".join(keys))
     for r in rows:

@@ -22,7 +22,6 @@ from typing import Any
 
 from antisway._core import (
     CraneParams,
-    EnvelopeConfig,
     EnvelopePhase,
     EnvelopePlanner,
     EnvelopeResult,
@@ -96,7 +95,8 @@ def sway_filter_config(scenario: Any, mode: str = "closed_loop") -> SwayFilterCo
         friction of the force-drive speed loop) and ``reference_limits`` (the ramp's velocity,
         acceleration and jerk; a limit it leaves infinite does not limit the filter: the
         largest value the field allows). The rope range is SwayFilterConfig's default widened to
-        hold the nominal l1 and every move's rope_length.
+        hold the nominal l1, every move's rope_length and the shortest rope of the envelope (a lift
+        over a zone).
     mode : str, optional
         ``"closed_loop"`` (the default: the simulator always gives the controller the angles,
         measured or estimated) or ``"open_loop"``.
@@ -106,20 +106,15 @@ def sway_filter_config(scenario: Any, mode: str = "closed_loop") -> SwayFilterCo
     SwayFilterControllerConfig
         With the default fault policy and actuator limit.
 
-    Raises
-    ------
-    ValueError
-        The scenario's envelope is in use: the filter shapes the operator's raw speed (and the
-        reference's velocity) outside the envelope's guard, so it is refused there
-        (docs/operator.md, "The sway filter and the envelope").
+    Notes
+    -----
+    Inside the scenario's envelope the simulator guards the filter's own output with the
+    envelope planner (``SwayFilterController`` in C++, docs/operator.md, "The sway filter and the
+    envelope"): a jog or a move toward a travel limit or a zone stops short of it.
     """
-    if scenario.simulation.envelope != EnvelopeConfig():
-        raise ValueError("sway_filter: the scenario's envelope is in use, but the sway filter is not bound by it (it "
-                         "shapes the operator's raw speed outside the envelope's guard); use tde_lqr or zvd_pd there "
-                         "(docs/operator.md, 'The sway filter and the envelope')")
     lim = scenario.reference_limits
-    lengths = [float(scenario.nominal.l1)] + [float(m.rope_length) for m in scenario.moves
-                                              if math.isfinite(float(m.rope_length))]
+    lengths = [float(scenario.nominal.l1), float(scenario.simulation.envelope.rope_length[0])]
+    lengths += [float(m.rope_length) for m in scenario.moves if math.isfinite(float(m.rope_length))]
     filt = SwayFilterConfig(period=scenario.T, mode=mode, max_velocity=_limit(lim.max_velocity, "max_velocity"),
                             max_acceleration=_limit(lim.max_acceleration, "max_acceleration"),
                             max_jerk=_limit(lim.max_jerk, "max_jerk"), min_rope_length=min([_ROPE_RANGE[0]] + lengths),

@@ -197,13 +197,17 @@ def test_stop_holds_the_axis_and_refusals_carry_an_error_id():
         operator.MotionAxis(antisway.ReferenceLimits(max_velocity=[1.0, 1.0], max_acceleration=[0.3, 0.3]), 0)
 
 
-def test_the_sway_filter_is_refused_with_an_envelope_in_use():
-    # It shapes the operator's raw speed outside the envelope's guard (100 random moves and 30
-    # jogs: the trolley ran 23 m past its travel limit), so a scenario with an envelope refuses it.
+def test_the_sway_filter_is_guarded_by_the_envelope():
+    # The filter commands its own speed; inside an envelope the planner guards that output, so a
+    # jog held toward a travel limit stops short of it (unguarded, the same jog runs past it).
     sc = antisway.crane_scenario("overhead_10t")
-    fenced = sc.replace(envelope=antisway._core.EnvelopeConfig(x=[-2.0, 14.0], y=[-3.0, 9.0]))
-    with pytest.raises(ValueError, match="sway_filter: the scenario's envelope is in use"):
-        operator.sway_filter_config(fenced)
-    with pytest.raises(ValueError, match="sway_filter: the scenario's envelope is in use"):
-        antisway.simulate(fenced, "sway_filter")
-    assert operator.sway_filter_config(sc).filter.period == sc.T
+    jog = antisway._core.OperatorConfig(commands=[antisway._core.OperatorCommand(at=1.0, velocity=[1.0, 0.0])])
+    sc = sc.replace(moves=[], duration=24.0, operator=jog)
+    limit = float(sc.simulation_config().reference.start[0]) + 12.0
+    fenced = sc.replace(envelope=antisway._core.EnvelopeConfig(x=[-50.0, limit], y=[-50.0, 50.0]))
+    assert operator.sway_filter_config(fenced).filter.period == sc.T
+    guarded = antisway.simulate(fenced, "sway_filter")
+    free = antisway.simulate(sc, "sway_filter")
+    assert np.max(guarded.q[:, 0]) <= limit
+    assert np.max(guarded.q[:, 0]) > limit - 3.0  # it went most of the way
+    assert np.max(free.q[:, 0]) > limit + 5.0
