@@ -19,7 +19,10 @@
 // is a new jog. Back in automatic mode the goal input is planned from the current motion (and
 // the rope_goal input, or the rope brought to rest when it is NaN), so both switches are
 // bumpless: the reference re-plans from its position, velocity and acceleration. A mode other
-// than 0 or 1 is a warning and the mode stays.
+// than 0 or 1 is a warning and the mode stays. The micro_speed input scales both jogs (a
+// scenario's micro_speed); in manual mode a change of the inching input to a finite value is a
+// short move by that distance from the reference's position (a scenario's inching), after the
+// step's jog.
 #include <cmath>
 #include <limits>
 
@@ -69,6 +72,16 @@ void add_operator_variables(Model& m) {
              "manual mode with the hoist: the rope's jog speed, positive lowers");
 }
 
+// Micro-speed and inching, after every other variable (their value references are new ones).
+void add_fine_positioning_variables(Model& m) {
+  add_scalar(m, "micro_speed", VarType::kReal, Causality::kInput, "",
+             "manual mode: the scale of the velocity and hoist_velocity jogs, in (0, 1]; a change is a new jog", 1.0);
+  add_vector(m, "inching", 2, Causality::kInput, "m",
+             "manual mode: a change to a finite value is a short move by this distance per axis from the reference's "
+             "position (its duration from reference_limits); NaN: none",
+             std::numeric_limits<double>::quiet_NaN());
+}
+
 Model build() {
   Model m{"antisway_controller",
           "antisway controller (ASMC-TDE, SMC-SAC or TDE-LQR) with its online reference generator",
@@ -115,6 +128,7 @@ Model build() {
   }
   add_hoist_variables(m);
   add_operator_variables(m);
+  add_fine_positioning_variables(m);
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below
   return m;
 }
@@ -163,7 +177,11 @@ class ControllerInstance final : public Instance {
     vr_mode_ = vr_of(m, "mode");
     vr_velocity_ = vr_of(m, "velocity[0]");
     vr_hoist_velocity_ = vr_of(m, "hoist_velocity");
+    vr_micro_speed_ = vr_of(m, "micro_speed");
+    vr_inching_ = vr_of(m, "inching[0]");
     manual_ = false;
+    micro_speed_ = 1.0;
+    inching_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
     return initialize_hoist(values, cfg, start_time);
   }
 
@@ -214,9 +232,31 @@ class ControllerInstance final : public Instance {
                                   "; the reference keeps its plan");
   }
 
+  // The micro_speed input: kept while it is outside (0, 1], with a warning.
+  void read_micro_speed(const std::vector<double>& v, std::string& warning) {
+    const double scale = v[vr_micro_speed_];
+    if (scale > 0.0 && scale <= 1.0) micro_speed_ = scale;
+    else add_warning(warning, "micro_speed " + format_value(scale) + " is outside (0, 1]; the scale stays " +
+                                  format_value(micro_speed_));
+  }
+
+  // Manual mode: a change of the inching input to a finite value is a short move from the
+  // reference's position now, its duration derived within the limits (as a scenario's inching).
+  void inch(const std::vector<double>& v, double t, std::string& warning) {
+    const Vec2 step(v[vr_inching_], v[vr_inching_ + 1]);
+    const bool same = (step.array() == inching_.array() || (step.array().isNaN() && inching_.array().isNaN())).all();
+    if (same) return;
+    inching_ = step;
+    if (!step.allFinite()) return;
+    const ReferenceResult r = reference_->set_goal(reference_->sample(t).pos + step, t);
+    if (r != ReferenceResult::kOk && r != ReferenceResult::kLimited)
+      add_warning(warning, "inching [" + format_value(step[0]) + ", " + format_value(step[1]) + "]: " + to_string(r) +
+                               "; the reference keeps its plan");
+  }
+
   // Manual mode: a changed velocity input (or the velocity on a switch into manual) is a new jog.
   void jog(const std::vector<double>& v, double t, bool switched, std::string& warning) {
-    const Vec2 velocity(v[vr_velocity_], v[vr_velocity_ + 1]);
+    const Vec2 velocity = micro_speed_ * Vec2(v[vr_velocity_], v[vr_velocity_ + 1]);
     if (velocity == jog_ && !switched) return;
     const bool at_rest = reference_->mode(0) == ReferenceMode::kHold && reference_->mode(1) == ReferenceMode::kHold;
     if (at_rest && velocity == Vec2::Zero()) {  // a zero jog of a reference at rest: nothing to do
@@ -237,7 +277,7 @@ class ControllerInstance final : public Instance {
   // the rope_goal (a change, or a switch, starts a move; NaN on a switch brings the rope to rest).
   void command_rope(const std::vector<double>& v, double t, bool switched, std::string& warning) {
     if (manual_) {
-      const double rate = v[vr_hoist_velocity_];
+      const double rate = micro_speed_ * v[vr_hoist_velocity_];
       if (rate == rope_jog_ && !switched) return;
       if (rate == 0.0 && hoist_ref_->mode() == ReferenceMode::kHold) {  // at rest already
         rope_jog_ = rate;
@@ -278,8 +318,13 @@ class ControllerInstance final : public Instance {
       return "communicationStepSize must equal the controller's period T = " + format_value(law_->period()) +
              " s (got " + format_value(h) + ")";
     const bool switched = read_mode(v, warning);
-    if (manual_) jog(v, t, switched, warning);
-    else plan_goal(v, t, switched, warning);
+    read_micro_speed(v, warning);
+    if (manual_) {
+      jog(v, t, switched, warning);
+      inch(v, t, warning);
+    } else {
+      plan_goal(v, t, switched, warning);
+    }
     const ReferenceSample r = reference_->sample(t);
     Measurement m;
     for (int i = 0; i < 6; ++i) {
@@ -311,7 +356,9 @@ class ControllerInstance final : public Instance {
   bool manual_ = false;
   Vec2 jog_ = Vec2::Zero();  // the last jog speed commanded in manual mode
   double rope_jog_ = std::numeric_limits<double>::quiet_NaN();
-  std::size_t vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0;
+  double micro_speed_ = 1.0;
+  Vec2 inching_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // the last inching input seen
+  std::size_t vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0, vr_micro_speed_ = 0, vr_inching_ = 0;
   std::size_t vr_rope_ = 0, vr_rope_rate_ = 0, vr_rope_goal_ = 0, vr_hoist_force_ = 0, vr_rope_ref_ = 0;
   ControlOutput out_;
   Vec2 goal_ = Vec2::Zero(), duration_ = Vec2::Zero();

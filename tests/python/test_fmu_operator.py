@@ -107,3 +107,45 @@ def test_a_jog_without_limits_is_refused_with_a_warning(tmp_path):
     ctl.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=T)
     assert any("velocity [0.3, 0]: refused: needs finite limits" in m for m in ctl.messages), ctl.messages
     ctl.close()
+
+
+def test_micro_speed_and_inching_are_the_simulators_operator_commands(tmp_path):
+    """The same commands as a scenario's [[operator.commands]]: a jog at half micro-speed, the
+    joystick released, an inching; the FMU's reference equals the simulator's, sample by sample."""
+    ctl = _controller(tmp_path)
+    cmd = antisway._core.OperatorCommand
+    commands = [cmd(at=500 * T, velocity=[0.4, -0.2], micro_speed=0.5), cmd(at=2000 * T, velocity=[0.0, 0.0]),
+                cmd(at=3000 * T, inching=[0.1, 0.05])]
+    sc = antisway.crane_scenario("lab").replace(
+        moves=[], duration=4500 * T, reference_limits=antisway.ReferenceLimits(**LIMITS),
+        operator=antisway._core.OperatorConfig(commands=commands))
+    sim = antisway.simulate(sc, "tde_lqr")
+    fmu_ref = []
+    for k in range(4500):
+        if k == 500:
+            _mode(ctl, 1)
+            ctl.set("micro_speed", 0.5)
+            ctl.set("velocity", [0.4, -0.2])
+        elif k == 2000:
+            ctl.set("velocity", [0.0, 0.0])
+        elif k == 3000:
+            ctl.set("inching", [0.1, 0.05])
+        ctl.set("goal", [0.0, 0.0])
+        ctl.slave.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
+        fmu_ref.append(ctl.get("reference", 2))
+    ctl.close()
+    fmu_ref = np.asarray(fmu_ref)
+    assert np.max(np.abs(fmu_ref - sim.reference[:4500])) == 0.0
+    assert np.max(np.abs(np.diff(fmu_ref[:2000, 0]))) == pytest.approx(0.2 * T)  # 0.4 m/s at half scale
+    rest = fmu_ref[2999]
+    assert fmu_ref[-1] == pytest.approx(rest + [0.1, 0.05], abs=1e-12)  # the inching's distance
+
+
+def test_a_micro_speed_outside_0_1_is_a_warning_and_the_scale_stays(tmp_path):
+    ctl = _controller(tmp_path)
+    _mode(ctl, 1)
+    ctl.set("micro_speed", 1.5)
+    ctl.set("velocity", [0.3, 0.0])
+    ctl.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=T)
+    assert any("micro_speed 1.5 is outside (0, 1]; the scale stays 1" in m for m in ctl.messages), ctl.messages
+    ctl.close()
