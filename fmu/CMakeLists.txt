@@ -26,7 +26,8 @@ else()
   set(ANTISWAY_FMI_PLATFORM ${CMAKE_SYSTEM_PROCESSOR}-linux)
 endif()
 
-add_library(antisway_fmu_models STATIC model.cpp controller_model.cpp crane_model.cpp sway_filter_model.cpp)
+add_library(antisway_fmu_models STATIC model.cpp controller_model.cpp crane_model.cpp sway_filter_model.cpp
+                                      value_references.cpp)
 target_link_libraries(antisway_fmu_models PUBLIC antisway::antisway)
 set_target_properties(antisway_fmu_models PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
 add_executable(antisway_fmu_describe describe.cpp)

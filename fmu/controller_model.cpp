@@ -371,6 +371,7 @@ class ControllerInstance final : public Instance {
 const Model& controller_model() {
   static const Model m = [] {
     Model b = build();
+    assign_value_references(b);
     b.make = []() -> std::unique_ptr<Instance> { return std::make_unique<ControllerInstance>(); };
     return b;
   }();

@@ -219,6 +219,7 @@ class CraneInstance final : public Instance {
 const Model& crane_model() {
   static const Model m = [] {
     Model b = build();
+    assign_value_references(b);
     b.make = []() -> std::unique_ptr<Instance> { return std::make_unique<CraneInstance>(); };
     return b;
   }();

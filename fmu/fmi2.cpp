@@ -82,10 +82,11 @@ fmi2Status get_values(fmi2Component comp, const fmi2ValueReference vr[], size_t 
   if (c == nullptr) return fmi2Error;
   const Model& m = model();
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] >= m.variables.size()) return c->error("value reference %s does not exist", std::to_string(vr[i]));
-    const Variable& v = m.variables[vr[i]];
+    const long row = row_of(m, vr[i]);
+    if (row < 0) return c->error("value reference %s does not exist", std::to_string(vr[i]));
+    const Variable& v = m.variables[static_cast<size_t>(row)];
     if (v.type != type) return c->error("%s is not of this type (it is %s)", v.name, type_name(v.type));
-    out[i] = static_cast<T>(c->values[vr[i]]);
+    out[i] = static_cast<T>(c->values[static_cast<size_t>(row)]);
   }
   return fmi2OK;
 }
@@ -98,8 +99,9 @@ fmi2Status set_values(fmi2Component comp, const fmi2ValueReference vr[], size_t 
     return c->error("%s: no value can be set after terminate or an error (call fmi2Reset)%s", c->name);
   const Model& m = model();
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] >= m.variables.size()) return c->error("value reference %s does not exist", std::to_string(vr[i]));
-    const Variable& v = m.variables[vr[i]];
+    const long row = row_of(m, vr[i]);
+    if (row < 0) return c->error("value reference %s does not exist", std::to_string(vr[i]));
+    const Variable& v = m.variables[static_cast<size_t>(row)];
     if (v.type != type) return c->error("%s is not of this type (it is %s)", v.name, type_name(v.type));
     if (v.causality == Causality::kOutput) return c->error("%s is an output and cannot be set%s", v.name);
     const double value = static_cast<double>(in[i]);
@@ -113,7 +115,7 @@ fmi2Status set_values(fmi2Component comp, const fmi2ValueReference vr[], size_t 
         return fmi2Error;
       }
     }
-    c->values[vr[i]] = value;
+    c->values[static_cast<size_t>(row)] = value;
   }
   return fmi2OK;
 }

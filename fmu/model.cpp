@@ -28,6 +28,25 @@ std::string Model::guid() const {
   return buf;
 }
 
+void assign_value_references(Model& m) {
+  const PinnedReferences pinned = pinned_references(m.identifier);
+  m.rows.assign(pinned.count, -1);
+  for (std::size_t row = 0; row < m.variables.size(); ++row) {
+    Variable& v = m.variables[row];
+    std::size_t r = 0;
+    while (r < pinned.count && v.name != pinned.names[r]) ++r;
+    if (r == pinned.count) {
+      std::fprintf(stderr, "antisway fmu: %s of %s has no value reference: append it to its list in "
+                   "fmu/value_references.cpp\n", v.name.c_str(), m.identifier);
+      std::abort();
+    }
+    v.reference = static_cast<unsigned>(r);
+    m.rows[r] = static_cast<long>(row);
+  }
+}
+
+long row_of(const Model& m, unsigned vr) noexcept { return vr < m.rows.size() ? m.rows[vr] : -1; }
+
 std::size_t vr_of(const Model& m, const std::string& name) {
   for (std::size_t vr = 0; vr < m.variables.size(); ++vr)
     if (m.variables[vr].name == name) return vr;

@@ -26,6 +26,9 @@ struct Variable {
   std::string rule;            // the range as an error states it
   // A parameter of a library configuration: which configuration, field and component.
   int config = -1, field = -1, component = 0;
+  // Its FMI valueReference, fixed in fmu/value_references.cpp (the row in `variables` is the
+  // storage index, which a new variable may shift; the reference never changes).
+  unsigned reference = 0;
 };
 
 // The per-instance behaviour; values[vr] holds every variable (vr = index in the model's list).
@@ -47,14 +50,29 @@ struct Model {
   std::vector<detail::ConfigKind> configs;  // the configurations the parameters belong to
   double default_step;                      // the DefaultExperiment's step size [s]
   std::unique_ptr<Instance> (*make)();
+  // The row of each value reference (-1: a retired reference), from assign_value_references().
+  std::vector<long> rows;
 
   // FMI's guid: a hash of the identifier, the library version and every variable, so that a
   // modelDescription.xml and a binary of different builds do not mix.
   std::string guid() const;
 };
 
-// The value reference of the variable called name (the model is built to have it).
+// The storage row of the variable called name (the model is built to have it).
 std::size_t vr_of(const Model& m, const std::string& name);
+
+// A model's pinned value references: names[r] is the variable whose reference is r.
+struct PinnedReferences {
+  const char* const* names;
+  std::size_t count;
+};
+// The list of the model with this identifier (fmu/value_references.cpp); {nullptr, 0} if none.
+PinnedReferences pinned_references(const char* identifier);
+// Gives every variable its pinned reference and fills m.rows; aborts, naming the variable, when
+// one is not in the list (a programming error: append it there).
+void assign_value_references(Model& m);
+// The row of value reference vr, or -1 when the model has no such reference.
+long row_of(const Model& m, unsigned vr) noexcept;
 
 // Adds one parameter per component of every field of `kind`, named "prefix.field[i]".
 void add_config_parameters(Model& m, detail::ConfigKind kind, const std::string& prefix);

@@ -127,6 +127,7 @@ class SwayFilterInstance final : public Instance {
 const Model& sway_filter_model() {
   static const Model m = [] {
     Model b = build();
+    assign_value_references(b);
     b.make = []() -> std::unique_ptr<Instance> { return std::make_unique<SwayFilterInstance>(); };
     return b;
   }();

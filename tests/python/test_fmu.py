@@ -4,6 +4,7 @@ bad parameters and calls out of order answered with fmi2Error and a logged messa
 
 from __future__ import annotations
 
+import json
 import pathlib
 import zipfile
 
@@ -316,3 +317,18 @@ def test_a_wild_goal_input_is_refused_with_a_warning_and_the_plan_kept(tmp_path,
     ctl.set("goal", [1.0, 0.0])  # an accepted goal ends the warnings
     assert ctl.slave.fmi2DoStep(ctl.slave.component, 5 * T, T, 1) == 0
     ctl.close()
+
+
+def test_the_value_references_are_pinned():
+    """Every variable keeps the value reference it was given (data/fmu_value_references.json: the
+    references of all three FMUs when they were fixed); a new variable gets a number of its own,
+    never one in use or retired."""
+    pinned = json.loads((pathlib.Path(__file__).parent / "data" / "fmu_value_references.json").read_text())
+    for which in ("controller", "crane", "sway_filter"):
+        md = read_model_description(str(fmu_path(which)))
+        refs = {v.name: v.valueReference for v in md.modelVariables}
+        old = pinned[f"antisway_{which}.fmu"]
+        assert {n: refs.get(n) for n in old} == old, which
+        new = {n: r for n, r in refs.items() if n not in old}
+        assert all(r > max(old.values()) for r in new.values()), (which, new)
+        assert len(set(refs.values())) == len(refs), which
