@@ -149,12 +149,13 @@ TEST(EigenNoMalloc, OperatorCommandsInTheLoop) {
   const SimulationConfig plain = commanded_run(), fenced = enveloped_run();
   TdeLqr lqr;
   SwayFilterController filter(filter_for(fenced));
-  SimulationLog log(plain.num_samples(kPeriod));
+  SimulationLog log(fenced.num_samples(kPeriod));  // the longer run
   for (const SimulationConfig* cfg : {&plain, &fenced}) {
-    ASSERT_TRUE(check_simulation(*cfg, lqr, log.view()).ok());
+    SimulationLog own(cfg->num_samples(kPeriod));
+    ASSERT_TRUE(check_simulation(*cfg, lqr, own.view()).ok());
     ClosedLoop loop(*cfg, lqr);
     ForbidEigenMalloc guard;
-    EXPECT_EQ(loop.run(log.view(), {}).status, SimulationStatus::kCompleted);
+    EXPECT_EQ(loop.run(own.view(), {}).status, SimulationStatus::kCompleted);
   }
   ASSERT_TRUE(check_simulation(fenced, filter, log.view()).ok());
   ClosedLoop loop(fenced, filter);
