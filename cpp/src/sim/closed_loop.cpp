@@ -6,20 +6,11 @@
 #include <limits>
 #include <type_traits>
 
-#include "antisway/control/shaped.hpp"
 #include "antisway/core/fp_mode.hpp"
 #include "antisway/model/integrator.hpp"
 
 namespace antisway {
 namespace {
-
-// A law that shapes the reference it is given (the input-shaping baselines): the operator's jog
-// reaches it as the ramp, since shaping it again would only add the shaper's delay once more.
-bool shapes_its_reference(const Controller& c) noexcept {
-  if (const auto* pd = dynamic_cast<const ShapedPd*>(&c)) return pd->shaper().config().kind != ShaperKind::kNone;
-  if (const auto* tde = dynamic_cast<const ShapedAsmcTde*>(&c)) return tde->shaper().config().kind != ShaperKind::kNone;
-  return false;
-}
 
 // Row `row` of a log signal of width N; a null pointer skips the signal.
 template <int N, class T>
@@ -129,7 +120,8 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
     estimator_.emplace(config.estimator, config.sensors, T_);
   }
   if (driven_) drive_.emplace(config.actuator, T_, config.substeps);
-  if (shapes_jogs(config) && !shapes_its_reference(controller)) jog_shaper_.emplace(config.plant, config.reference.limits, T_, jog_rope_range(config));
+  if (shapes_jogs(config) && !controller.shapes_reference())
+    jog_shaper_.emplace(config.plant, config.reference.limits, T_, jog_rope_range(config));
   if (!hoisting_) return;
   const SimulationHoist& h = config.hoist;
   hoist_reference_.emplace(h.params, HoistLimits{config.reference.limits.max_hoist_velocity,

@@ -133,6 +133,9 @@ class ANTISWAY_API Controller {
   virtual const char* name() const noexcept = 0;
   // Whether ControlOutput::speed is set, so the controller can run on a speed-commanded drive.
   virtual bool commands_speed() const noexcept { return false; }
+  // Whether the law shapes the reference it is given (an input shaper on it): the simulator then
+  // gives it the operator's jog as the ramp, since shaping it again would add the shaper's delay.
+  virtual bool shapes_reference() const noexcept { return false; }
 };
 
 }  // namespace antisway

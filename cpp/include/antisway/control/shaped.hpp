@@ -54,6 +54,7 @@ class ANTISWAY_API ShapedPd final : public Controller {
   const char* name() const noexcept override;
   const ShapedPdConfig& config() const noexcept { return config_; }
   const InputShaper& shaper() const noexcept { return shaper_; }
+  bool shapes_reference() const noexcept override { return shaper_.config().kind != ShaperKind::kNone; }
   // No sample seen since construction or reset().
   bool pristine() const noexcept { return guard_.untouched(); }
 
@@ -81,6 +82,7 @@ class ANTISWAY_API ShapedAsmcTde final : public Controller {
   bool commands_speed() const noexcept override { return true; }
   const SlidingModeConfig& config() const noexcept { return inner_.config(); }
   const InputShaper& shaper() const noexcept { return shaper_; }
+  bool shapes_reference() const noexcept override { return shaper_.config().kind != ShaperKind::kNone; }
   // No sample seen since construction or reset().
   bool pristine() const noexcept { return inner_.pristine(); }
 
