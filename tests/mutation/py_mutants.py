@@ -94,11 +94,18 @@ def tests_of(module: str) -> Tuple[str, ...]:
     tests_dir = ROOT / "tests" / "python"
     rel = module.removeprefix("python/antisway/")
     stem = Path(rel).stem.lstrip("_")
+    dotted = ("antisway." + rel.removesuffix(".py").replace("/", ".")).removesuffix(".__init__")
+    parent, _, leaf = dotted.rpartition(".")
+    needles = (dotted, f"from {parent} import {leaf}")
     if rel.startswith("cli/"):
         names = [f"test_cli_{stem}.py"] if stem not in ("init__", "main__", "common") else ["test_cli.py"]
         names += [f"test_cli_{stem.split('_')[0]}.py", "test_cli.py"]
     else:
         names = [f"test_{stem}.py", f"test_{stem}s.py"] + sorted(p.name for p in tests_dir.glob(f"test_{stem}_*.py"))
+        if "/" in rel:  # a subpackage's module: a test file named after its stem may be another module's
+            # (test_report.py is experiments/report.py's, not identification/report.py's)
+            names = [n for n in names if (tests_dir / n).exists() and any(k in (tests_dir / n).read_text()
+                                                                          for k in needles)]
     for group_modules, group_tests in GROUPS.values():
         if module in group_modules:
             names += list(group_tests)
@@ -106,24 +113,28 @@ def tests_of(module: str) -> Tuple[str, ...]:
     found = tuple(dict.fromkeys(n for n in names if (tests_dir / n).exists()))
     if found:
         return found
-    dotted = ("antisway." + rel.removesuffix(".py").replace("/", ".")).removesuffix(".__init__")
-    parent, _, leaf = dotted.rpartition(".")
-    needles = (dotted, f"from {parent} import {leaf}")
     return tuple(sorted(p.name for p in tests_dir.glob("test_*.py") if any(n in p.read_text() for n in needles)))
 
 
-def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...]) -> None:
+def _scratch(work: Path, modules: Tuple[str, ...], tests: Tuple[str, ...], reuse: bool = False) -> None:
     """The package as ``src/antisway`` (mutmut's layout) with ``_core`` beside it, the tests, and a
-    pyproject.toml with the project's pytest options and this group's mutmut section."""
-    if work.exists():
+    pyproject.toml with the project's pytest options and this group's mutmut section.
+
+    ``reuse``: an earlier scratch of the same module is refreshed in place instead of made anew, so
+    that mutmut keeps what it measured there (which tests reach which function: its stats run, one
+    run of all the module's tests) and measures again only the test files that changed
+    (mutmut compares their hashes; copies keep the files' times, so an unchanged source is not
+    mutated again)."""
+    if work.exists() and not reuse:
         shutil.rmtree(work)
-    shutil.copytree(ROOT / "python" / "antisway", work / "src" / "antisway", ignore=shutil.ignore_patterns("__pycache__"))
+    keep = dict(dirs_exist_ok=True, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(ROOT / "python" / "antisway", work / "src" / "antisway", **keep)
     shutil.copy2(_core_extension(), work / "src" / "antisway")
     fmus = _core_extension().parent / "fmu"  # the built FMUs, installed beside the package's modules
     if fmus.is_dir():
-        shutil.copytree(fmus, work / "src" / "antisway" / "fmu")
-    shutil.copytree(ROOT / "tests" / "python", work / "tests" / "python", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copytree(ROOT / "docs", work / "docs")
+        shutil.copytree(fmus, work / "src" / "antisway" / "fmu", dirs_exist_ok=True)
+    shutil.copytree(ROOT / "tests" / "python", work / "tests" / "python", **keep)
+    shutil.copytree(ROOT / "docs", work / "docs", dirs_exist_ok=True)
     only = [m.replace("python/antisway/", "src/antisway/") for m in modules]
     py = ROOT / "pyproject.toml"
     pytest_section = py.read_text().split("[tool.pytest.ini_options]", 1)[1].split("\n[", 1)[0]
@@ -201,25 +212,33 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
 
 
 def run_module(module: str, names: List[str], work_root: Path, python: str, collect: bool = False,
-               diffs_too: bool = True) -> Dict[str, object]:
-    """The drawn mutants of one module against the tests of that module."""
+               diffs_too: bool = True, earlier: Optional[Dict[str, str]] = None) -> Dict[str, object]:
+    """The drawn mutants of one module against the tests of that module. ``earlier`` (a recheck):
+    the outcomes of an earlier run of this draw, name -> status; only the mutants it lists as
+    survived run again (in the earlier scratch, reused), the others keep their outcome."""
     tests = tests_of(module)
     label = module.removeprefix("python/antisway/")
+    kept = {n: s for n, s in (earlier or {}).items() if n in names and s in KILLED}
+    names = [n for n in names if n not in kept]
     if not tests:  # nothing to run: each drawn mutant survives
-        return _outcome(label, (module,), tests, work_root, python, {n: "no tests of its module" for n in names}, [],
-                        0.0, False)
+        return _outcome(label, (module,), tests, work_root, python,
+                        {**kept, **{n: "no tests of its module" for n in names}}, [], 0.0, False)
+    if not names:
+        return _outcome(label, (module,), tests, work_root, python, kept, [], 0.0, False)
     return run_set(label, (module,), tests, work_root / "sample" / label.replace("/", "."), python, names,
-                   collect, diffs_too)
+                   collect, diffs_too, kept, reuse=earlier is not None)
 
 
 def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
-            names: Tuple[str, ...] | List[str] = (), collect: bool = False, diffs_too: bool = True) -> Dict[str, object]:
-    """Run mutmut in the scratch ``work`` over ``mutated`` (only the mutants ``names`` when given)."""
+            names: Tuple[str, ...] | List[str] = (), collect: bool = False, diffs_too: bool = True,
+            kept: Optional[Dict[str, str]] = None, reuse: bool = False) -> Dict[str, object]:
+    """Run mutmut in the scratch ``work`` over ``mutated`` (only the mutants ``names`` when given);
+    ``kept``: outcomes of other mutants of the same draw, counted as they are."""
     env = _env()
     log_path = work.parent / f"{work.name}.log"
     t0 = time.monotonic()
     if not collect:
-        _scratch(work, mutated, tests)
+        _scratch(work, mutated, tests, reuse)
         with open(log_path, "w") as log:
             # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
             # which must be the module already running (else it sets the start method twice)
@@ -234,7 +253,8 @@ def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: 
             subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
         st = _results(work, names)
-    return _outcome(label, mutated, tests, work, python, st, again, time.monotonic() - t0, diffs_too)
+    return _outcome(label, mutated, tests, work, python, {**(kept or {}), **st}, again, time.monotonic() - t0,
+                    diffs_too)
 
 
 def _outcome(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
@@ -257,7 +277,7 @@ def _outcome(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work:
             "run_again": again,
             "score_percent": _score(len(killed), len(survived)),
             "score_without_equivalent_percent": _score(len(killed), len(survived) - len(equivalent)),
-            "seconds": round(seconds, 1), "survivors": {k: st[k] for k in survived},
+            "seconds": round(seconds, 1), "outcomes": dict(sorted(st.items())), "survivors": {k: st[k] for k in survived},
             "open": [k for k in survived if k not in listed], "_diffs": diffs}
 
 
@@ -277,29 +297,45 @@ def main(argv: Optional[List[str]] = None) -> int:
                     "drawn mutants) and stop")
     ap.add_argument("--collect", action="store_true", help="only read the results of an earlier (or interrupted) run")
     ap.add_argument("--no-diffs", action="store_true", help="list the survivors without their diffs")
+    ap.add_argument("--only", metavar="NAME,NAME",
+                    help="run only these mutants (mutmut names), each against its module's tests: a training "
+                    "run over an earlier draw's survivors, never a measurement")
+    ap.add_argument("--recheck", type=Path, metavar="PYTHON_JSON",
+                    help="with --sample: run again only the survivors of that earlier run of the same draw (in its "
+                    "scratch copies, whose test statistics mutmut keeps) and keep its other outcomes")
     args = ap.parse_args(argv)
     if args.sample is not None and args.sample < 1:
         ap.error(f"--sample must be an integer >= 1, got {args.sample}")
     args.out.mkdir(parents=True, exist_ok=True)
     args.work.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
-    if args.sample is None:
+    if args.only and (args.sample is not None or args.recheck):
+        ap.error("--only is a run of its own: not with --sample or --recheck")
+    if args.recheck and args.sample is None:
+        ap.error("--recheck needs the --sample and --seed of the run it rechecks")
+    if args.sample is None and not args.only:
         if args.list:
             return _list({m: [] for ms, _ in GROUPS.values() for m in ms})
         jobs = [(name, lambda n=name: run_group(n, args.work, sys.executable, args.collect, not args.no_diffs))
                 for name in args.groups.split(",")]
     else:
-        drawn = _drawn(args)
+        drawn = jobs_drawn = _drawn(args)
         if args.list:
             return _list(drawn)
+        earlier = _earlier_outcomes(args, drawn) if args.recheck else {}
         jobs = [(m.removeprefix("python/antisway/"),
-                 lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs))
+                 lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs,
+                                             earlier.get(m) if args.recheck else None))
                 for m, n in drawn.items()]
     parts, diffs = _run_jobs(jobs)
     report = _report(parts, time.monotonic() - t0)
     if args.sample is not None:
         report["sample"] = {"count": args.sample, "seed": args.seed,
                             "mutants_in_package": json.loads((args.work / "all.json").read_text())["total"]}
+        if args.recheck:
+            report["sample"]["recheck_of"] = str(args.recheck)
+    if args.only:
+        report["only"] = sorted(n for names in jobs_drawn.values() for n in names)
     (args.out / "python.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "python_survivors.txt").write_text("\n".join(diffs))
     print(f"Python: {report['killed']} of {report['killed'] + report['survived']} mutants killed "
@@ -309,8 +345,8 @@ def main(argv: Optional[List[str]] = None) -> int:
 
 
 def _drawn(args: argparse.Namespace) -> Dict[str, List[str]]:
-    """The drawn mutants by module. Every mutant's name is kept in WORK/all.json, generated again
-    (a few minutes) only when a module changed since."""
+    """The drawn mutants by module (or the mutants ``--only`` names). Every mutant's name is kept
+    in WORK/all.json, generated again (a few minutes) only when a module changed since."""
     listing = args.work / "all.json"
     newest = max(p.stat().st_mtime for p in (ROOT / "python" / "antisway").rglob("*.py"))
     if listing.exists() and (args.collect or listing.stat().st_mtime > newest):  # the sources are unchanged
@@ -318,7 +354,32 @@ def _drawn(args: argparse.Namespace) -> Dict[str, List[str]]:
     else:
         every = every_mutant(args.work, sys.executable)
         listing.write_text(json.dumps({"total": sum(map(len, every.values())), "mutants": every}, indent=1) + "\n")
+    if args.only:
+        wanted = [n.strip() for n in args.only.split(",") if n.strip()]
+        unknown = sorted(set(wanted) - {n for names in every.values() for n in names})
+        if unknown:
+            raise SystemExit(f"--only: not a mutant of today's sources: {', '.join(unknown)}")
+        return {m: sorted(n for n in names if n in wanted) for m, names in sorted(every.items())
+                if any(n in wanted for n in names)}
     return draw(every, args.seed, args.sample)
+
+
+def _earlier_outcomes(args: argparse.Namespace, drawn: Dict[str, List[str]]) -> Dict[str, Dict[str, str]]:
+    """module -> name -> status in the earlier run ``args.recheck`` of the same draw (a module it
+    did not run, or ran over other mutants, gets nothing: all its mutants run)."""
+    report = json.loads(args.recheck.read_text())
+    sample = report.get("sample", {})
+    if (sample.get("count"), sample.get("seed")) != (args.sample, args.seed):
+        raise SystemExit(f"--recheck {args.recheck}: that run drew --sample {sample.get('count')} --seed "
+                         f"{sample.get('seed')}, not --sample {args.sample} --seed {args.seed}")
+    out: Dict[str, Dict[str, str]] = {}
+    for module, names in drawn.items():
+        part = report["groups"].get(module.removeprefix("python/antisway/"))
+        if part is None or part["mutants"] != len(names) or part["not_checked"]:
+            continue
+        # runs before the outcomes were kept by name listed only the survivors: the rest were killed
+        out[module] = part.get("outcomes") or {n: part["survivors"].get(n, "killed") for n in names}
+    return out
 
 
 def _list(drawn: Dict[str, List[str]]) -> int:

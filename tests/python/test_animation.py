@@ -106,3 +106,22 @@ def test_cli_animate(tmp_path, monkeypatch):
     assert (out / "crane.gif").is_file()
     assert main(["run", str(f), "--controllers", "tde_lqr", "--out", str(out), "--no-figures", "--quiet",
                  "--animate", str(tmp_path / "missing" / "x.mp4")]) == 2
+
+
+def test_each_body_looks_the_same_in_both_views():
+    # The 3D view and the top view side by side: the viewer matches the trolley, hook, payload
+    # and reference across them by colour, marker and size; the payload is the largest body.
+    from matplotlib.colors import to_rgba
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    a = animation._moving_artists(fig.add_subplot(1, 2, 1, projection="3d"), fig.add_subplot(1, 2, 2))
+    for body in ("trolley", "hook", "load", "ref", "trail", "cable"):
+        three, top = a[f"{body}3"], a[f"{body}2"]
+        assert to_rgba(three.get_color()) == to_rgba(top.get_color()), body
+        assert three.get_marker() == top.get_marker(), body
+        assert abs(three.get_markersize() - top.get_markersize()) <= 1.0, body
+        assert three.get_linewidth() == top.get_linewidth(), body
+    for view in "32":
+        assert a[f"load{view}"].get_markersize() > a[f"hook{view}"].get_markersize()
+        assert to_rgba(a[f"load{view}"].get_color()) != to_rgba(a[f"hook{view}"].get_color())

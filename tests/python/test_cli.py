@@ -342,3 +342,16 @@ def test_cli_refuses_bad_flags_before_running(tmp_path, argv):
     assert out.returncode != 0
     assert out.stderr.strip(), "the refusal must say why"
     assert not (tmp_path / "o" / "metrics.json").exists()
+
+
+@pytest.mark.parametrize("text, message", [
+    ("asmc_tde,asmc_tde", "argument --controllers: a controller is listed twice"),
+    ("asmc_tde,nosuch", "argument --controllers: unknown controller 'nosuch' (known: "),
+    (" , ", "argument --controllers: no controller given"),
+])
+def test_a_bad_controller_list_is_refused_with_what_is_wrong(text, message, capsys):
+    # The user reads the reason on stderr; the run never starts.
+    with pytest.raises(SystemExit) as e:
+        main(["run", "scenario1", "--controllers", text])
+    assert e.value.code == 2
+    assert message in capsys.readouterr().err

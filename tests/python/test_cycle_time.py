@@ -77,3 +77,24 @@ def test_a_period_outside_the_range_is_refused_before_any_run(capsys):
     assert "TdeLqrConfig.T" in err and "[0.001, 0.01]" in err
     with pytest.raises(antisway.ConfigError):
         cycle_time_sweep("scenario1", ("tde_lqr",), (0.5,))
+
+
+def test_a_noise_sweep_is_plotted_as_its_residual_swing_and_transport_error():
+    # Made-up rows (nothing is simulated): the noise sweep's first panel is the residual swing,
+    # a tracking sweep's is the swing after 40 s; a run that did not complete is a cross.
+    from antisway.experiments.cycle_time import CycleTimeSweep, plot_cycle_time
+
+    def row(T, residual, settled, transport, completed=True):
+        return {"label": "tde_lqr", "T_ms": T, "completed": completed, "residual_payload_rad": residual,
+                "settled_payload_rad": settled, "transport_error_m": transport}
+
+    rows = [row(2, 0.02, 0.5, 0.01), row(4, 0.03, 0.6, 0.02), row(10, float("nan"), float("nan"), 9.0, False)]
+    for kind, key, title in (("noise", "residual_payload_rad", "residual payload swing [rad]"),
+                             ("tracking", "settled_payload_rad", "payload swing after 40 s [rad]")):
+        fig = plot_cycle_time(CycleTimeSweep("scenario2", kind, rows))
+        swing, transport = fig.axes[0], fig.axes[1]
+        assert swing.get_title().startswith(title)
+        assert list(swing.lines[0].get_xdata()) == [2, 4]
+        assert list(swing.lines[0].get_ydata()) == [rows[0][key], rows[1][key]]
+        assert list(transport.lines[0].get_ydata()) == [0.01, 0.02]
+        assert list(swing.lines[1].get_xdata()) == [10]  # the cross of the run that diverged

@@ -154,3 +154,31 @@ def test_a_python_draw_is_reproducible_and_grows_by_its_prefix():
     changed = dict(mutants, **{"python/antisway/m0.py": ["antisway.m0.x_g__mutmut_1"]})
     again = {n for v in pm.draw(changed, 7, 40).values() for n in v}
     assert {n for m, v in first.items() if m != "python/antisway/m0.py" for n in v} <= again
+
+
+def test_a_subpackage_module_is_not_given_another_modules_test_file_of_the_same_name():
+    pm = _py_driver()
+    # test_report.py tests experiments/report.py; identification/report.py is tested in test_identify.py
+    assert "test_report.py" in pm.tests_of("python/antisway/experiments/report.py")
+    assert pm.tests_of("python/antisway/identification/report.py") == ("test_identify.py",)
+
+
+def test_a_recheck_keeps_the_earlier_kills_and_refuses_another_draw(tmp_path):
+    import json
+    from types import SimpleNamespace
+
+    import pytest
+
+    pm = _py_driver()
+    drawn = {"python/antisway/a.py": ["antisway.a.x_f__mutmut_1", "antisway.a.x_f__mutmut_2"],
+             "python/antisway/b.py": ["antisway.b.x_g__mutmut_1"]}
+    earlier = {"sample": {"count": 3, "seed": 9}, "groups": {
+        "a.py": {"mutants": 2, "not_checked": 0, "survivors": {"antisway.a.x_f__mutmut_2": "survived"}},
+        "b.py": {"mutants": 5, "not_checked": 0, "survivors": {}}}}  # another draw of b.py: run it all
+    path = tmp_path / "python.json"
+    path.write_text(json.dumps(earlier))
+    args = SimpleNamespace(recheck=path, sample=3, seed=9)
+    assert pm._earlier_outcomes(args, drawn) == {"python/antisway/a.py": {"antisway.a.x_f__mutmut_1": "killed",
+                                                                            "antisway.a.x_f__mutmut_2": "survived"}}
+    with pytest.raises(SystemExit, match="drew --sample 3 --seed 9, not --sample 3 --seed 10"):
+        pm._earlier_outcomes(SimpleNamespace(recheck=path, sample=3, seed=10), drawn)

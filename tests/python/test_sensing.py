@@ -224,3 +224,28 @@ def test_c_level_objects_check_their_arguments():
 def test_sensing_chain_takes_names_as_str_only(kwargs, arg):
     with pytest.raises(ValueError, match=f"sensing_chain: {arg} must be a name"):
         sensing_chain(**kwargs)
+
+
+@pytest.mark.parametrize("workers", [1, 3, None])
+def test_the_sweep_runs_on_as_many_threads_as_asked(monkeypatch, workers):
+    # `workers` bounds the load a sweep puts on the machine (default: the CPU count); the rows
+    # come back in the jobs' order whatever the number. Nothing is simulated here.
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    from antisway.experiments import sensing
+
+    pools = []
+
+    class Recorded(ThreadPoolExecutor):
+        def __init__(self, max_workers=None, **kw):
+            pools.append(max_workers)
+            super().__init__(max_workers=max_workers, **kw)
+
+    monkeypatch.setattr(sensing, "ThreadPoolExecutor", Recorded)
+    monkeypatch.setattr(sensing, "_run", lambda sc, c: {"ran": c})
+    sweep = sensing_sweep("scenario1", ["tde_lqr", "asmc_tde"], noise_scales=(0.0, 2.0), latencies_ms=(),
+                          breakdown=False, workers=workers)
+    assert pools == [workers or os.cpu_count()]
+    assert [(r["ran"], r["noise_scale"]) for r in sweep.rows] == [("tde_lqr", 0.0), ("asmc_tde", 0.0),
+                                                                  ("tde_lqr", 2.0), ("asmc_tde", 2.0)]

@@ -116,3 +116,19 @@ def test_rows_after_a_divergence_are_nan_not_garbage():
         pytest.skip("this configuration happened to survive")
     full = r.log["arrays"]["q"]
     assert np.all(np.isnan(full[r.samples:]))
+
+
+def test_an_object_with_update_is_run_as_a_controller_without_deriving_from_controller():
+    # Duck typing (simulate's docstring): any object with update(q, qd, reference, t) is a controller.
+    class Push:
+        name = "push"
+
+        def update(self, q, qd, reference, t):
+            return [50.0, 0.0]
+
+    r = antisway.simulate(antisway.scenario2().replace(duration=1.0), Push())
+    assert r.success and r.controller_name == "push"
+    assert np.all(r.force[:, 0] == 50.0) and np.all(r.force[:, 1] == 0.0)
+    assert r.q[-1, 0] > r.q[0, 0]  # pushed forward
+    with pytest.raises(TypeError, match="controller must be a name, a Controller or an object with update"):
+        antisway.simulate(antisway.scenario2().replace(duration=1.0), object())

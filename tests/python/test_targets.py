@@ -131,3 +131,16 @@ def test_target_check_plain_data():
     assert c.verdict == "fail" and TargetCheck("T1", "t", "x", "m", True).verdict == "pass"
     assert c.to_dict() == {"id": "T1", "target": "t", "threshold": "< 1", "measured": "0.5", "holds": False,
                            "verdict": "fail", "beside": {"a": "1"}}
+
+
+def test_every_target_is_worded_as_the_report_table_says(monkeypatch):
+    # The table of docs/beyond.md and of report.md: the first words of each row are the target's.
+    starts = ["runs to the end (no divergence, no controller fault)", "hook swing", "payload swing",
+              "tracking error during transport", "tracking error at the end", "peak force", "chattering",
+              "slowest closed-loop eigenvalue"]
+    checks = _evaluate(monkeypatch)
+    assert len(checks) == len(starts)
+    for c, start in zip(checks, starts):
+        assert c.target.startswith(start), (c.id, c.target)
+    forced = _evaluate(monkeypatch, kind="white_noise")
+    assert forced[0].target == starts[0] and forced[2].target.startswith("residual payload swing")
