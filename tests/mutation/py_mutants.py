@@ -71,6 +71,8 @@ OWN_TESTS: Dict[str, Tuple[str, ...]] = {
 EQUIVALENT_FILE = ROOT / "docs" / "mutation_equivalent.toml"
 #: mutmut's statuses that count as killed: a failing test, pytest's internal error, a timeout.
 KILLED = ("killed", "timeout", "segfault")
+#: the longest run of a module's tests against one mutant that only its import reaches
+UNREACHED_TIMEOUT_S = 900
 
 
 def _core_extension() -> Path:
@@ -253,12 +255,48 @@ def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: 
             subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
         st = _results(work, names)
+    unreached = [] if collect else sorted(k for k, s in st.items() if s == "no tests")
+    if unreached:
+        st.update(_run_unreached(work, tests, python, unreached, log_path))
     return _outcome(label, mutated, tests, work, python, {**(kept or {}), **st}, again, time.monotonic() - t0,
-                    diffs_too)
+                    diffs_too, unreached)
+
+
+def _run_unreached(work: Path, tests: Tuple[str, ...], python: str, names: List[str], log_path: Path) -> Dict[str, str]:
+    """Mutants of functions that mutmut saw no test call: those that run only while the module is
+    imported (tables built at import), since mutmut forgets what runs during collection. mutmut
+    does not run them; here each runs against all of its module's tests, in the scratch mutmut
+    made, with the mutant active from the start (MUTANT_UNDER_TEST, which mutmut's trampolines
+    read at import). A failing or erroring test, or a package that no longer imports, kills it."""
+    cwd = work / "mutants"
+    argv = [python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly", "--rootdir=.",
+            *[f"tests/python/{t}" for t in tests]]
+    env = dict(_env(), PYTHONPATH=str(cwd / "src"))
+    out: Dict[str, str] = {}
+    with open(log_path, "a") as log:
+        log.write(f"\nrunning {len(names)} mutant(s) no test reached at test time (import-time code)\n")
+        log.flush()
+        clean = subprocess.run(argv + ["--collect-only"], cwd=cwd, env=dict(env, MUTANT_UNDER_TEST=""), stdout=log,
+                               stderr=subprocess.STDOUT)
+        if clean.returncode != 0:  # the command itself does not work here: leave the mutmut outcome
+            return out
+        for name in names:
+            try:
+                code = subprocess.run(argv, cwd=cwd, env=dict(env, MUTANT_UNDER_TEST=name), stdout=log,
+                                      stderr=subprocess.STDOUT, timeout=UNREACHED_TIMEOUT_S).returncode
+            except subprocess.TimeoutExpired:
+                out[name] = "timeout"
+                continue
+            # 0: every test passed; 5: none collected; anything else is a failure, an error in
+            # collection or a conftest that no longer imports (pytest's 1 to 4)
+            out[name] = "survived" if code in (0, 5) else "killed"
+            log.write(f"{name}: pytest exit {code} -> {out[name]}\n")
+    return out
 
 
 def _outcome(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
-             st: Dict[str, str], again: List[str], seconds: float, diffs_too: bool) -> Dict[str, object]:
+             st: Dict[str, str], again: List[str], seconds: float, diffs_too: bool,
+             unreached: Tuple[str, ...] | List[str] = ()) -> Dict[str, object]:
     """The counts, scores and survivors (with their diffs) of one scratch's results ``st``."""
     killed = sorted(k for k, s in st.items() if s in KILLED)
     pending = sorted(k for k, s in st.items() if s == "not checked")
@@ -274,7 +312,7 @@ def _outcome(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work:
                  f"{got.get(key, shown.stderr[-500:]).strip()}\n" for key in survived]
     return {"modules": list(mutated), "tests": list(tests), "mutants": len(st), "killed": len(killed),
             "survived": len(survived), "equivalent": len(equivalent), "not_checked": len(pending),
-            "run_again": again,
+            "run_again": again, "run_at_import": list(unreached),
             "score_percent": _score(len(killed), len(survived)),
             "score_without_equivalent_percent": _score(len(killed), len(survived) - len(equivalent)),
             "seconds": round(seconds, 1), "outcomes": dict(sorted(st.items())), "survivors": {k: st[k] for k in survived},

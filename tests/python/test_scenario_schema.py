@@ -94,3 +94,16 @@ def test_the_shipped_scenario_files_use_only_tables_of_the_schema():
         seen |= set(_tables_in(parse_toml(f.read_text())))
     assert seen, "no scenario files found"
     assert seen <= set(FILE_TABLES), seen - set(FILE_TABLES)
+
+
+def test_the_schema_of_a_gains_table_lists_only_keys_the_loader_takes_there():
+    # FILE_TABLES is what a user (and antisway migrate) reads as the keys a table takes: a gains
+    # table never takes the scenario's own T and nominal, and takes every key it lists.
+    for fam in FILE_TABLES["gains"]:
+        keys = FILE_TABLES[f"gains.{fam}"]
+        assert "T" not in keys and "nominal" not in keys, fam
+        for key in keys:
+            try:
+                _load({"gains": {fam: {key: 1}}})
+            except ScenarioFileError as e:  # a value of the wrong kind is fine; a refused key is not
+                assert "unknown key" not in e.reason and "may not be set here" not in e.reason, (fam, key, str(e))
