@@ -147,7 +147,7 @@ mutation: mutation-py mutation-cpp
 # Python: a seeded draw of PY_MUTANTS mutants from every module of python/antisway, each run
 # against its module's tests (tests/mutation/py_mutants.py --list shows which).
 PY_MUTANTS ?= 300
-PY_MUTATION_SEED ?= 3030
+PY_MUTATION_SEED ?= 5151
 mutation-py: install
 	$(VPY) -m pip install -q -r requirements-mutation.txt
 	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation --sample $(PY_MUTANTS) --seed $(PY_MUTATION_SEED)

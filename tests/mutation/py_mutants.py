@@ -101,7 +101,12 @@ def tests_of(module: str) -> Tuple[str, ...]:
     needles = (dotted, f"from {parent} import {leaf}")
     if rel.startswith("cli/"):
         names = [f"test_cli_{stem}.py"] if stem not in ("init__", "main__", "common") else ["test_cli.py"]
-        names += [f"test_cli_{stem.split('_')[0]}.py", "test_cli.py"]
+        verb = stem.split("_")[0]
+        names.append(f"test_cli_{verb}.py")
+        # test_cli.py (the shared parts; a full `antisway run` and a dask scheduler: the slowest
+        # file a CLI module is given) only for a verb it runs, or a verb without a file of its own
+        if not (tests_dir / f"test_cli_{verb}.py").exists() or f'"{verb}"' in (tests_dir / "test_cli.py").read_text():
+            names.append("test_cli.py")
     else:
         names = [f"test_{stem}.py", f"test_{stem}s.py"] + sorted(p.name for p in tests_dir.glob(f"test_{stem}_*.py"))
         if "/" in rel:  # a subpackage's module: a test file named after its stem may be another module's
@@ -214,7 +219,7 @@ def run_group(name: str, work_root: Path, python: str, collect: bool = False, di
 
 
 def run_module(module: str, names: List[str], work_root: Path, python: str, collect: bool = False,
-               diffs_too: bool = True, earlier: Optional[Dict[str, str]] = None) -> Dict[str, object]:
+               diffs_too: bool = True, earlier: Optional[Dict[str, str]] = None, reuse: bool = False) -> Dict[str, object]:
     """The drawn mutants of one module against the tests of that module. ``earlier`` (a recheck):
     the outcomes of an earlier run of this draw, name -> status; only the mutants it lists as
     survived run again (in the earlier scratch, reused), the others keep their outcome."""
@@ -228,7 +233,7 @@ def run_module(module: str, names: List[str], work_root: Path, python: str, coll
     if not names:
         return _outcome(label, (module,), tests, work_root, python, kept, [], 0.0, False)
     return run_set(label, (module,), tests, work_root / "sample" / label.replace("/", "."), python, names,
-                   collect, diffs_too, kept, reuse=earlier is not None)
+                   collect, diffs_too, kept, reuse=reuse or earlier is not None)
 
 
 def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
@@ -338,6 +343,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--only", metavar="NAME,NAME",
                     help="run only these mutants (mutmut names), each against its module's tests: a training "
                     "run over an earlier draw's survivors, never a measurement")
+    ap.add_argument("--reuse", action="store_true",
+                    help="refresh each module's scratch copy of an earlier run instead of making it anew: mutmut "
+                    "then runs its test statistics again only for the test files that changed (training runs; a "
+                    "measurement starts from empty scratch copies)")
     ap.add_argument("--recheck", type=Path, metavar="PYTHON_JSON",
                     help="with --sample: run again only the survivors of that earlier run of the same draw (in its "
                     "scratch copies, whose test statistics mutmut keeps) and keep its other outcomes")
@@ -363,7 +372,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         earlier = _earlier_outcomes(args, drawn) if args.recheck else {}
         jobs = [(m.removeprefix("python/antisway/"),
                  lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs,
-                                             earlier.get(m) if args.recheck else None))
+                                             earlier.get(m) if args.recheck else None, args.reuse))
                 for m, n in drawn.items()]
     parts, diffs = _run_jobs(jobs)
     report = _report(parts, time.monotonic() - t0)

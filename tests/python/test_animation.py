@@ -125,3 +125,17 @@ def test_each_body_looks_the_same_in_both_views():
     for view in "32":
         assert a[f"load{view}"].get_markersize() > a[f"hook{view}"].get_markersize()
         assert to_rgba(a[f"load{view}"].get_color()) != to_rgba(a[f"hook{view}"].get_color())
+
+
+def test_the_view_box_holds_every_point_and_goal_with_its_margin():
+    # Made-up points and goals (nothing is drawn): a goal the trolley has not reached yet, below
+    # the path in y, still lies inside the box, 0.3 m from its edge.
+    from types import SimpleNamespace
+
+    pts = np.array([[0.0, 0.0, -1.0], [0.5, 0.2, -1.2]])
+    runs = [(name, SimpleNamespace(scenario=SimpleNamespace(goal=np.array(goal))))
+            for name, goal in (("a", [1.0, -2.0]), ("b", [3.0, 0.5]))]
+    lo, hi, depth = animation._Scene._extent(SimpleNamespace(points=[(pts, pts, pts)] * 2, runs=runs))
+    np.testing.assert_allclose(lo, [0.0 - 0.3, -2.0 - 0.3])
+    np.testing.assert_allclose(hi, [3.0 + 0.3, 0.5 + 0.3])
+    assert depth == pytest.approx(1.2 + 0.2)
