@@ -132,3 +132,17 @@ def test_an_object_with_update_is_run_as_a_controller_without_deriving_from_cont
     assert r.q[-1, 0] > r.q[0, 0]  # pushed forward
     with pytest.raises(TypeError, match="controller must be a name, a Controller or an object with update"):
         antisway.simulate(antisway.scenario2().replace(duration=1.0), object())
+
+
+def test_the_logs_budget_counts_the_largest_logs_held_at_once_and_names_the_bytes_per_sample():
+    # campaigns and tuning hold one log per worker, simulate_many all of them: the `held`
+    # largest logs count, at least one (nothing is simulated)
+    from antisway.simulation import check_logs_budget
+
+    long, short = antisway.scenario1().replace(duration=2000.0), antisway.scenario1().replace(duration=10.0)
+    check_logs_budget([long] * 3 + [short] * 5, 3, "f")  # 3 x 300 MiB: fits
+    check_logs_budget([long] * 8, 0, "f")  # one log at a time
+    with pytest.raises(ValueError) as e:
+        check_logs_budget([short] + [long] * 4, 4, "f")
+    assert str(e.value).startswith("f: 4 run log(s) held at once need 1198 MiB, over the budget of 1024 MiB "
+                                   f"({LIMITS['log_bytes_per_sample']} bytes per sample): shorter scenarios")
