@@ -233,3 +233,11 @@ def test_toml_files_are_refused_with_file_key_and_reason(tmp_path, text, key):
         antisway.load_scenario(path)
     msg = str(e.value)
     assert "bad.toml" in msg and key in msg
+
+
+@pytest.mark.parametrize("value, reason", [('"nosuch"', "must be one of"), ("3", "must be a string, got")])
+def test_a_bad_crane_preset_is_refused_naming_plant_preset(value, reason):
+    with pytest.raises(ScenarioFileError) as e:
+        scenario_from_toml(f"[plant]\npreset = {value}\n", source="s.toml")
+    assert e.value.key == "plant.preset" and reason in e.value.reason, str(e.value)
+    assert str(e.value).startswith("s.toml: plant.preset: ")
