@@ -99,13 +99,16 @@ def tests_of(module: str) -> Tuple[str, ...]:
     dotted = ("antisway." + rel.removesuffix(".py").replace("/", ".")).removesuffix(".__init__")
     parent, _, leaf = dotted.rpartition(".")
     needles = (dotted, f"from {parent} import {leaf}")
-    if rel.startswith("cli/"):
-        names = [f"test_cli_{stem}.py"] if stem not in ("init__", "main__", "common") else ["test_cli.py"]
+    if rel.startswith("cli/") and stem in ("init__", "main__", "common"):
+        names = ["test_cli.py"]
+    elif rel.startswith("cli/"):
         verb = stem.split("_")[0]
-        names.append(f"test_cli_{verb}.py")
+        names = [n for n in (f"test_cli_{stem}.py", f"test_cli_{verb}.py") if (tests_dir / n).exists()]
+        if not names:  # the verb's tests are in the files of what it runs: those whose command lines start with it
+            names = sorted(p.name for p in tests_dir.glob("test_*.py") if f'(["{verb}"' in p.read_text())
         # test_cli.py (the shared parts; a full `antisway run` and a dask scheduler: the slowest
-        # file a CLI module is given) only for a verb it runs, or a verb without a file of its own
-        if not (tests_dir / f"test_cli_{verb}.py").exists() or f'"{verb}"' in (tests_dir / "test_cli.py").read_text():
+        # file a CLI module is given) only for a verb it names
+        if f'"{verb}"' in (tests_dir / "test_cli.py").read_text():
             names.append("test_cli.py")
     else:
         names = [f"test_{stem}.py", f"test_{stem}s.py"] + sorted(p.name for p in tests_dir.glob(f"test_{stem}_*.py"))

@@ -182,3 +182,12 @@ def test_a_recheck_keeps_the_earlier_kills_and_refuses_another_draw(tmp_path):
                                                                             "antisway.a.x_f__mutmut_2": "survived"}}
     with pytest.raises(SystemExit, match="drew --sample 3 --seed 9, not --sample 3 --seed 10"):
         pm._earlier_outcomes(SimpleNamespace(recheck=path, sample=3, seed=10), drawn)
+
+
+def test_a_cli_verb_runs_against_the_files_that_run_it():
+    pm = _py_driver()
+    # `antisway design` has no test_cli_design.py: its command lines are in test_design.py
+    design = pm.tests_of("python/antisway/cli/design.py")
+    assert "test_design.py" in design and "test_cli.py" not in design  # test_cli.py never runs it
+    assert pm.tests_of("python/antisway/cli/migrate.py") == ("test_cli_migrate.py",)
+    assert "test_cli.py" in pm.tests_of("python/antisway/cli/run.py")  # it runs `antisway run`
