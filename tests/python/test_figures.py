@@ -100,3 +100,29 @@ def test_swing_envelope_figure(runs, tmp_path):
     assert y[0] > 0.04 and y[-1] < 1e-3  # the TDE-LQR envelope falls by orders of magnitude
     assert lines["ASMC-TDE"].get_ydata()[-1] > 0.02  # ASMC-TDE's does not
     assert "swing" not in plot_results(runs["scenario1"], which=None)  # only on request (antisway run asks)
+
+
+def test_every_figure_of_a_run_is_laid_out_without_overlaps_and_saved_whole(tmp_path):
+    # constrained layout keeps the panels' labels and titles from overlapping; save_figure
+    # writes the PNG at the path asked, nothing else beside it
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    from antisway.plotting import save_figure
+
+    r = antisway.simulate(antisway.scenario1().replace(duration=2.0), "tde_lqr")
+    figs = plot_results({"tde_lqr": r}, which=["positions", "swing"])
+    assert figs and all(isinstance(f.get_layout_engine(), ConstrainedLayoutEngine) for f in figs.values())
+    save_figure(figs["positions"], tmp_path / "p.png")
+    assert [p.name for p in tmp_path.iterdir()] == ["p.png"]
+    assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_swing_envelope_takes_the_largest_angle_of_each_whole_window():
+    from antisway.plotting import _envelope
+
+    t = np.arange(0.0, 6.0 + 1e-9, 0.5)  # 0, 0.5, ..., 6.0
+    x = np.abs(np.sin(t))
+    centres, peaks = _envelope(t, x, 1.5)
+    assert len(centres) == 4  # [0, 1.5), [1.5, 3), [3, 4.5), [4.5, 6)
+    np.testing.assert_allclose(centres, [0.5, 2.0, 3.5, 5.0])
+    np.testing.assert_allclose(peaks, [max(x[0:3]), max(x[3:6]), max(x[6:9]), max(x[9:12])])

@@ -118,3 +118,14 @@ def test_a_given_hoist_with_its_speed_drive_and_brake():
     assert r.rope_length[-1] == pytest.approx(1.9, abs=5e-3)  # parked on the brake (its stretch)
     assert r.to_pandas()["brake_state"].iloc[-1] == int(antisway.hoist.BrakeState.HOLDING)
     assert int(r.summary.hoist_moves_refused) == 0
+
+
+def test_the_hoist_figure_draws_the_rope_reference_dotted_beside_the_measured_length(run):
+    # The viewer tells the reference from the rope length by its dotted, thin grey line.
+    from antisway.plotting import plot_results
+
+    lines = {ln.get_label(): ln for ln in plot_results({"tde_lqr": run})["hoist"].axes[0].get_lines()}
+    ref = lines["reference"]
+    assert np.allclose(ref.get_ydata(), run.rope_length_reference)
+    assert ref.get_linestyle() == ":" and ref.get_linewidth() == 0.8
+    assert all(ln.get_linestyle() == "-" for name, ln in lines.items() if name != "reference")
