@@ -263,7 +263,8 @@ def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: 
             subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
         st = _results(work, names)
-    unreached = [] if collect else sorted(k for k, s in st.items() if s == "no tests")
+    # "not checked" after mutmut's run: it stopped early, no test of the selection reaching any mutant
+    unreached = [] if collect else sorted(k for k, s in st.items() if s in ("no tests", "not checked"))
     if unreached:
         st.update(_run_unreached(work, tests, python, unreached, log_path))
     return _outcome(label, mutated, tests, work, python, {**(kept or {}), **st}, again, time.monotonic() - t0,
@@ -275,7 +276,8 @@ def _run_unreached(work: Path, tests: Tuple[str, ...], python: str, names: List[
     imported (tables built at import), since mutmut forgets what runs during collection. mutmut
     does not run them; here each runs against all of its module's tests, in the scratch mutmut
     made, with the mutant active from the start (MUTANT_UNDER_TEST, which mutmut's trampolines
-    read at import). A failing or erroring test, or a package that no longer imports, kills it."""
+    read at import), after one clean run that must pass. A failing or erroring test, or a
+    package that no longer imports, kills it."""
     cwd = work / "mutants"
     argv = [python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly", "--rootdir=.",
             *[f"tests/python/{t}" for t in tests]]
@@ -284,9 +286,10 @@ def _run_unreached(work: Path, tests: Tuple[str, ...], python: str, names: List[
     with open(log_path, "a") as log:
         log.write(f"\nrunning {len(names)} mutant(s) no test reached at test time (import-time code)\n")
         log.flush()
-        clean = subprocess.run(argv + ["--collect-only"], cwd=cwd, env=dict(env, MUTANT_UNDER_TEST=""), stdout=log,
-                               stderr=subprocess.STDOUT)
-        if clean.returncode != 0:  # the command itself does not work here: leave the mutmut outcome
+        # the tests pass without a mutant (else a failure would be the load's or the suite's, not a kill)
+        clean = subprocess.run(argv, cwd=cwd, env=dict(env, MUTANT_UNDER_TEST=""), stdout=log, stderr=subprocess.STDOUT)
+        if clean.returncode != 0:
+            log.write(f"the tests fail without a mutant (pytest exit {clean.returncode}): outcomes left as they are\n")
             return out
         for name in names:
             try:
@@ -447,9 +450,10 @@ def _run_jobs(jobs: List[Tuple[str, Callable[[], Dict[str, object]]]]) -> Tuple[
         g = job()
         diffs += g.pop("_diffs")
         parts[name] = g
+        unrun = f", {g['not_checked']} NOT RUN (see its log)" if g["not_checked"] else ""
         print(f"{name}: {g['killed']} of {g['killed'] + g['survived']} killed ({g['score_percent']} %; "
               f"{g['equivalent']} survivors equivalent, {g['score_without_equivalent_percent']} % of the rest), "
-              f"{g['seconds']:.0f} s", flush=True)
+              f"{g['seconds']:.0f} s{unrun}", flush=True)
     return parts, diffs
 
 
@@ -460,6 +464,7 @@ def _report(parts: Dict[str, Dict[str, object]], seconds: float) -> Dict[str, ob
     return {"tool": subprocess.run([sys.executable, "-m", "mutmut", "--version"], capture_output=True,
                                    text=True).stdout.strip(),
             "killed": killed, "survived": survived, "equivalent": equivalent,
+            "not_checked": sum(int(g["not_checked"]) for g in parts.values()),
             "score_percent": _score(killed, survived),
             "score_without_equivalent_percent": _score(killed, survived - equivalent),
             "seconds": round(seconds, 1), "groups": parts}

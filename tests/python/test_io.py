@@ -58,3 +58,13 @@ def test_atomic_write_leaves_the_old_file_when_interrupted(tmp_path, monkeypatch
     monkeypatch.undo()
     assert json.loads(target.read_text()) == {"scenario": "old"}
     assert [p.name for p in tmp_path.iterdir()] == ["metrics.json"], "no temporary file is left behind"
+
+
+def test_dumps_toml_writes_the_comments_first_and_reads_back_equal():
+    from types import MappingProxyType
+
+    doc = {"T": 0.002, "name": "x", "plant": {"m2": 5.0, "l1": 1.0}, "gains": {"tde_lqr": {"Q": [1.0, 2.0]}}}
+    text = aio.dumps_toml(MappingProxyType(doc), comments=("made by a test", "second line"))
+    assert text.startswith("# made by a test\n# second line\n")
+    assert aio.parse_toml(text) == doc
+    assert aio.dumps_toml(doc) == aio.dumps_toml(doc, comments=())  # no header without comments
