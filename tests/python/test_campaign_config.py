@@ -94,3 +94,27 @@ def test_whatever_loads_draws_scenarios_the_plant_accepts():
 def test_an_integer_beyond_the_float_range_is_refused(entry):
     with pytest.raises(CampaignConfigError, match="distributions.m2"):
         campaign_config_from_toml(HEAD + entry + "\n", "c.toml")
+
+
+@pytest.mark.parametrize("entry, key, why", [
+    ("m2 = [1, 2]", "distributions.m2", 'must be a number, "base" or a table {uniform|loguniform|normal|integers|choice'),
+    ("m2 = {gauss = [1, 2]}", "distributions.m2.gauss",
+     "unknown distribution (known: uniform, loguniform, normal, integers, choice)"),
+])
+def test_a_distribution_of_no_known_form_is_refused_saying_the_forms(entry, key, why):
+    with pytest.raises(CampaignConfigError) as e:
+        campaign_config_from_toml(HEAD + entry + "\n", source="c.toml")
+    assert e.value.key == key and why in e.value.reason, str(e.value)
+
+
+def test_a_configuration_saved_as_toml_loads_back_equal_with_its_targets(tmp_path):
+    from antisway.experiments.campaign_config import load_campaign_config
+
+    cfg = campaign_config_from_toml(HEAD + "m2 = {uniform = [4, 6]}\n[targets]\nsettled_swing_rad = 0.01\n"
+                                    "transport_error_m = false\n")
+    assert cfg.targets["settled_swing_rad"] == 0.01 and cfg.targets["transport_error_m"] is None
+    path = tmp_path / "c.toml"
+    path.write_text(cfg.to_toml(), encoding="utf-8")
+    back = load_campaign_config(path)
+    assert back.targets == cfg.targets and back.distributions == cfg.distributions
+    assert (back.n, back.seed, back.controllers, back.base.duration) == (cfg.n, cfg.seed, cfg.controllers, 1.0)
