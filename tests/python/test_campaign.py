@@ -154,3 +154,16 @@ def test_logs_over_the_budget_per_worker_are_refused_before_any_run(monkeypatch)
     with ThreadPoolExecutor(max_workers=3) as pool:  # three logs of 471 MB in flight
         with pytest.raises(ValueError, match="campaign: 3 run log.s. held at once"):
             run_campaign(cfg, executor=pool)
+
+
+def test_the_summary_states_every_target_and_the_paired_ratios_p5_p50_p95(serial):
+    import dataclasses
+
+    from antisway.experiments.campaign_report import _fmt, summary_markdown
+
+    targets = dict(serial.config.targets, settled_swing_rad=0.02, settle_delay_s=10.0)
+    md = summary_markdown(dataclasses.replace(serial, config=serial.config.replace(targets=targets)))
+    assert "hook and payload swing < 0.02 rad from arrival + 10 s" in md
+    r = serial.summary["paired"]["tde_lqr"]["residual_payload_ratio"]
+    assert all(np.isfinite(r[k]) for k in ("p5", "p50", "p95"))
+    assert f"| {_fmt(r['p5'])} / {_fmt(r['p50'])} / {_fmt(r['p95'])} |" in md
