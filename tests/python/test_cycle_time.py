@@ -98,3 +98,16 @@ def test_a_noise_sweep_is_plotted_as_its_residual_swing_and_transport_error():
         assert list(swing.lines[0].get_ydata()) == [rows[0][key], rows[1][key]]
         assert list(transport.lines[0].get_ydata()) == [0.01, 0.02]
         assert list(swing.lines[1].get_xdata()) == [10]  # the cross of the run that diverged
+
+
+def test_a_diverged_row_of_the_table_shows_where_it_stopped_and_no_measure_of_its_partial_log():
+    from antisway.experiments.cycle_time import CycleTimeSweep
+
+    done = {"label": "tde_lqr", "T_ms": 2, "completed": True, "transport_error_m": 0.0123, "settled_payload_rad": 0.001,
+            "final_error_m": 0.0004, "residual_payload_rad": 0.002, "peak_force_x_N": 10.0, "peak_force_y_N": 20.0}
+    bad = dict(done, label="asmc_tde", T_ms=10, completed=False, status="DIVERGED", t_end=12.5)
+    rows = CycleTimeSweep("scenario1", "tracking", [done, bad]).table_markdown().splitlines()[2:]
+    cells = [[c.strip() for c in row.strip("|").split("|")] for row in rows]
+    assert cells[0][:8] == ["2 ms", "tde_lqr", "completes", "1.23 cm", "0.001 rad", "0.400 mm", "0.002 rad",
+                            "10.0, 20.0 N"]
+    assert cells[1][:3] == ["10 ms", "asmc_tde", "**diverged** at 12.50 s"] and cells[1][3:8] == [""] * 5
