@@ -104,7 +104,7 @@ def test_an_integer_beyond_the_float_range_is_refused(entry):
 def test_a_distribution_of_no_known_form_is_refused_saying_the_forms(entry, key, why):
     with pytest.raises(CampaignConfigError) as e:
         campaign_config_from_toml(HEAD + entry + "\n", source="c.toml")
-    assert e.value.key == key and why in e.value.reason, str(e.value)
+    assert e.value.key == key and e.value.reason.startswith(why), str(e.value)
 
 
 def test_a_configuration_saved_as_toml_loads_back_equal_with_its_targets(tmp_path):
