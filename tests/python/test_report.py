@@ -43,3 +43,20 @@ def test_the_runs_table_says_faulted_and_the_measures_have_the_new_columns():
     m = res["asmc_tde"].metrics(settle_band=0.01)
     step = f"{m.max_force_step_N[0]:.3g} / {m.max_force_step_N[1]:.3g}"
     assert step in text and "max F step x/y [N]" in text and "within 0.01 m of it" in text
+
+
+def test_the_hoisting_section_gives_the_rope_and_payload_errors_in_mm():
+    # Made-up run and metrics (nothing is simulated): the metrics are in m, the table in mm.
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from antisway.experiments.report import _hoist_section
+
+    run = SimpleNamespace(hoisting=True, rope_length=np.array([0.6, 1.0, 1.398]), rope_goal=1.4)
+    mk = SimpleNamespace(rope_length_error_m=0.002, hoist_force_peak_N=12.5, payload_position_error_m=0.0035,
+                         settle_time_s=4.25)
+    text = "\n".join(_hoist_section({"tde_lqr": run, "flat": SimpleNamespace(hoisting=False)}, {"tde_lqr": mk}))
+    assert "| tde_lqr | 0.6 -> 1.4 | 1.398 | 2 | 12.5 | 3.5 | 4.25 |" in text
+    assert "flat" not in text
+    assert _hoist_section({"flat": SimpleNamespace(hoisting=False)}, {}) == []
