@@ -249,3 +249,12 @@ def test_the_sweep_runs_on_as_many_threads_as_asked(monkeypatch, workers):
     assert pools == [workers or os.cpu_count()]
     assert [(r["ran"], r["noise_scale"]) for r in sweep.rows] == [("tde_lqr", 0.0), ("asmc_tde", 0.0),
                                                                   ("tde_lqr", 2.0), ("asmc_tde", 2.0)]
+
+
+def test_the_sweep_table_names_its_columns_as_the_documentation_does():
+    from antisway.experiments.sensing import SensingSweep
+
+    head = SensingSweep(scenario="s", chain="industrial", estimator="kalman", rows=[]).table_markdown().splitlines()[0]
+    assert [c.strip() for c in head.strip("|").split("|")] == [
+        "controller", "sweep", "noise x", "latency [ms]", "status", "t_end [s]", "residual payload [rad]",
+        "chattering [N/s]", "estimator RMS th3/th4 [mrad]", "latched"]
