@@ -57,3 +57,15 @@ def test_bad_configs_name_file_key_and_reason(text, key, reason):
     with pytest.raises(CampaignConfigError) as e:
         campaign_config_from_toml(text, "bad.toml")
     assert e.value.path == "bad.toml" and e.value.key == key and reason in e.value.reason
+
+
+def test_a_configuration_saved_as_toml_loads_back_equal_with_its_targets(tmp_path):
+    head = 'n = 3\nseed = 2\ncontrollers = ["tde_lqr"]\nbase = "scenario1"\nduration = 1.0\n[distributions]\n'
+    cfg = campaign_config_from_toml(head + "m2 = {uniform = [4, 6]}\n[targets]\nsettled_swing_rad = 0.01\n"
+                                    "transport_error_m = false\n")
+    assert cfg.targets["settled_swing_rad"] == 0.01 and cfg.targets["transport_error_m"] is None
+    path = tmp_path / "c.toml"
+    path.write_text(cfg.to_toml(), encoding="utf-8")
+    back = load_campaign_config(path)
+    assert back.targets == cfg.targets and back.distributions == cfg.distributions
+    assert (back.n, back.seed, back.controllers, back.base.duration) == (cfg.n, cfg.seed, cfg.controllers, 1.0)

@@ -95,3 +95,14 @@ def test_whatever_loads_draws_scenarios_the_plant_accepts():
 def test_an_integer_beyond_the_float_range_is_refused(entry):
     with pytest.raises(CampaignConfigError, match="distributions.m2"):
         campaign_config_from_toml(HEAD + entry + "\n", "c.toml")
+
+
+@pytest.mark.parametrize("entry, key, why", [
+    ("m2 = [1, 2]", "distributions.m2", 'must be a number, "base" or a table {uniform|loguniform|normal|integers|choice'),
+    ("m2 = {gauss = [1, 2]}", "distributions.m2.gauss",
+     "unknown distribution (known: uniform, loguniform, normal, integers, choice)"),
+])
+def test_a_distribution_of_no_known_form_is_refused_saying_the_forms(entry, key, why):
+    with pytest.raises(CampaignConfigError) as e:
+        campaign_config_from_toml(HEAD + entry + "\n", source="c.toml")
+    assert e.value.key == key and e.value.reason.startswith(why), str(e.value)

@@ -77,3 +77,37 @@ def test_a_period_outside_the_range_is_refused_before_any_run(capsys):
     assert "TdeLqrConfig.T" in err and "[0.001, 0.01]" in err
     with pytest.raises(antisway.ConfigError):
         cycle_time_sweep("scenario1", ("tde_lqr",), (0.5,))
+
+
+def test_a_noise_sweep_is_plotted_as_its_residual_swing_and_transport_error():
+    # Made-up rows (nothing is simulated): the noise sweep's first panel is the residual swing,
+    # a tracking sweep's is the swing after 40 s; a run that did not complete is a cross.
+    from antisway.experiments.cycle_time import CycleTimeSweep, plot_cycle_time
+
+    def row(T, residual, settled, transport, completed=True):
+        return {"label": "tde_lqr", "T_ms": T, "completed": completed, "residual_payload_rad": residual,
+                "settled_payload_rad": settled, "transport_error_m": transport}
+
+    rows = [row(2, 0.02, 0.5, 0.01), row(4, 0.03, 0.6, 0.02), row(10, float("nan"), float("nan"), 9.0, False)]
+    for kind, key, title in (("noise", "residual_payload_rad", "residual payload swing [rad]"),
+                             ("tracking", "settled_payload_rad", "payload swing after 40 s [rad]")):
+        fig = plot_cycle_time(CycleTimeSweep("scenario2", kind, rows))
+        swing, transport = fig.axes[0], fig.axes[1]
+        assert swing.get_title().startswith(title)
+        assert list(swing.lines[0].get_xdata()) == [2, 4]
+        assert list(swing.lines[0].get_ydata()) == [rows[0][key], rows[1][key]]
+        assert list(transport.lines[0].get_ydata()) == [0.01, 0.02]
+        assert list(swing.lines[1].get_xdata()) == [10]  # the cross of the run that diverged
+
+
+def test_a_diverged_row_of_the_table_shows_where_it_stopped_and_no_measure_of_its_partial_log():
+    from antisway.experiments.cycle_time import CycleTimeSweep
+
+    done = {"label": "tde_lqr", "T_ms": 2, "completed": True, "transport_error_m": 0.0123, "settled_payload_rad": 0.001,
+            "final_error_m": 0.0004, "residual_payload_rad": 0.002, "peak_force_x_N": 10.0, "peak_force_y_N": 20.0}
+    bad = dict(done, label="asmc_tde", T_ms=10, completed=False, status="DIVERGED", t_end=12.5)
+    rows = CycleTimeSweep("scenario1", "tracking", [done, bad]).table_markdown().splitlines()[2:]
+    cells = [[c.strip() for c in row.strip("|").split("|")] for row in rows]
+    assert cells[0][:8] == ["2 ms", "tde_lqr", "completes", "1.23 cm", "0.001 rad", "0.400 mm", "0.002 rad",
+                            "10.0, 20.0 N"]
+    assert cells[1][:3] == ["10 ms", "asmc_tde", "**diverged** at 12.50 s"] and cells[1][3:8] == [""] * 5

@@ -116,3 +116,33 @@ def test_rows_after_a_divergence_are_nan_not_garbage():
         pytest.skip("this configuration happened to survive")
     full = r.log["arrays"]["q"]
     assert np.all(np.isnan(full[r.samples:]))
+
+
+def test_an_object_with_update_is_run_as_a_controller_without_deriving_from_controller():
+    # Duck typing (simulate's docstring): any object with update(q, qd, reference, t) is a controller.
+    class Push:
+        name = "push"
+
+        def update(self, q, qd, reference, t):
+            return [50.0, 0.0]
+
+    r = antisway.simulate(antisway.scenario2().replace(duration=1.0), Push())
+    assert r.success and r.controller_name == "push"
+    assert np.all(r.force[:, 0] == 50.0) and np.all(r.force[:, 1] == 0.0)
+    assert r.q[-1, 0] > r.q[0, 0]  # pushed forward
+    with pytest.raises(TypeError, match="controller must be a name, a Controller or an object with update"):
+        antisway.simulate(antisway.scenario2().replace(duration=1.0), object())
+
+
+def test_the_logs_budget_counts_the_largest_logs_held_at_once_and_names_the_bytes_per_sample():
+    # campaigns and tuning hold one log per worker, simulate_many all of them: the `held`
+    # largest logs count, at least one (nothing is simulated)
+    from antisway.simulation import check_logs_budget
+
+    long, short = antisway.scenario1().replace(duration=2000.0), antisway.scenario1().replace(duration=10.0)
+    check_logs_budget([long] * 3 + [short] * 5, 3, "f")  # 3 x 300 MiB: fits
+    check_logs_budget([long] * 8, 0, "f")  # one log at a time
+    with pytest.raises(ValueError) as e:
+        check_logs_budget([short] + [long] * 4, 4, "f")
+    assert str(e.value).startswith("f: 4 run log(s) held at once need 1198 MiB, over the budget of 1024 MiB "
+                                   f"({LIMITS['log_bytes_per_sample']} bytes per sample): shorter scenarios")
