@@ -111,7 +111,9 @@ def test_a_jog_without_limits_is_refused_with_a_warning(tmp_path):
 
 def test_micro_speed_and_inching_are_the_simulators_operator_commands(tmp_path):
     """The same commands as a scenario's [[operator.commands]]: a jog at half micro-speed, the
-    joystick released, an inching; the FMU's reference equals the simulator's, sample by sample."""
+    joystick released, an inching; the FMU's reference equals the simulator's, sample by sample.
+    The simulator's is the jog ramp for a law that shapes its own reference (ZVD-PD); a tracking
+    law such as TDE-LQR gets the ramp shaped on the swing modes there, which the FMU does not do."""
     ctl = _controller(tmp_path)
     cmd = antisway._core.OperatorCommand
     commands = [cmd(at=500 * T, velocity=[0.4, -0.2], micro_speed=0.5), cmd(at=2000 * T, velocity=[0.0, 0.0]),
@@ -119,7 +121,7 @@ def test_micro_speed_and_inching_are_the_simulators_operator_commands(tmp_path):
     sc = antisway.crane_scenario("lab").replace(
         moves=[], duration=4500 * T, reference_limits=antisway.ReferenceLimits(**LIMITS),
         operator=antisway._core.OperatorConfig(commands=commands))
-    sim = antisway.simulate(sc, "tde_lqr")
+    sim = antisway.simulate(sc, "zvd_pd")
     fmu_ref = []
     for k in range(4500):
         if k == 500:
