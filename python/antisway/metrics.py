@@ -43,6 +43,9 @@ import numpy as np
 from antisway._stop_metrics import StopMetrics, stop_metrics  # noqa: F401 (the stop's measures, re-exported)
 from antisway.stability import StabilityCondition, stability_condition
 from antisway._envelope_metrics import EnvelopeMetrics, envelope_metrics  # noqa: F401 (docs/operator.md)
+from antisway._indices import _as_2d, iae, integral_indices, ise, itae, itse, trapezoid  # noqa: F401 (re-exported)
+from antisway._payload_goal import (RESIDUAL_WINDOW_S, SETTLE_BAND_M, HoistTrace, _hoist_measures,  # noqa: F401
+                                    _window, payload_position_error, settle_time)
 
 __all__ = [
     "INDICES",
@@ -79,170 +82,9 @@ OUTPUT_LABELS: Dict[str, str] = {
     "hook_swing": "Hook swing angle",
     "payload_swing": "Payload swing angle",
 }
-#: Default length of the window at the end of a run for the residual measures [s].
-RESIDUAL_WINDOW_S = 5.0
 #: A tracking error below this counts as "converged to zero" [m] (an a-priori choice, see
 #: docs/reproduction.md).
 CONVERGED_ERROR_M = 1.0e-3
-#: Default band around the goal the payload must stay within for the settle time [m] (a port
-#: tender's acceptance test: the spreader at rest within +-50 mm).
-SETTLE_BAND_M = 0.05
-
-
-def trapezoid(y: np.ndarray, t: np.ndarray) -> float:
-    """Trapezoidal rule ``sum (y_k + y_{k+1}) / 2 (t_{k+1} - t_k)``.
-
-    Parameters
-    ----------
-    y : numpy.ndarray, shape (n,)
-        Samples.
-    t : numpy.ndarray, shape (n,)
-        Sample times, increasing.
-
-    Returns
-    -------
-    float
-        The integral; 0 for fewer than two samples.
-    """
-    y = np.asarray(y, dtype=float)
-    t = np.asarray(t, dtype=float)
-    if y.shape != t.shape or y.ndim != 1:
-        raise ValueError(f"y and t must be 1-D of the same length, got {y.shape} and {t.shape}")
-    if y.size < 2:
-        return 0.0
-    return float(0.5 * np.sum((y[1:] + y[:-1]) * np.diff(t)))
-
-
-def _as_2d(err: np.ndarray, t: np.ndarray) -> np.ndarray:
-    e = np.asarray(err, dtype=float)
-    if e.ndim == 1:
-        e = e[:, None]
-    if e.ndim != 2 or e.shape[0] != np.shape(t)[0]:
-        raise ValueError(f"error must have shape (n,) or (n, k) with n = len(t) = {np.shape(t)[0]}, got {np.shape(err)}")
-    return e
-
-
-def ise(t: np.ndarray, err: np.ndarray) -> float:
-    """Integral of the squared error, summed over the columns of ``err``.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    err : numpy.ndarray, shape (n,) or (n, k)
-        Error samples.
-
-    Returns
-    -------
-    float
-        ``int sum_j e_j^2 dt``.
-    """
-    e = _as_2d(err, t)
-    return trapezoid(np.sum(e * e, axis=1), t)
-
-
-def itse(t: np.ndarray, err: np.ndarray) -> float:
-    """Integral of time times the squared error, summed over the columns of ``err``.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    err : numpy.ndarray, shape (n,) or (n, k)
-        Error samples.
-
-    Returns
-    -------
-    float
-        ``int t sum_j e_j^2 dt``.
-    """
-    e = _as_2d(err, t)
-    return trapezoid(np.asarray(t, dtype=float) * np.sum(e * e, axis=1), t)
-
-
-def iae(t: np.ndarray, err: np.ndarray) -> float:
-    """Integral of the absolute error, summed over the columns of ``err``.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    err : numpy.ndarray, shape (n,) or (n, k)
-        Error samples.
-
-    Returns
-    -------
-    float
-        ``int sum_j |e_j| dt``.
-    """
-    e = _as_2d(err, t)
-    return trapezoid(np.sum(np.abs(e), axis=1), t)
-
-
-def itae(t: np.ndarray, err: np.ndarray) -> float:
-    """Integral of time times the absolute error, summed over the columns of ``err``.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    err : numpy.ndarray, shape (n,) or (n, k)
-        Error samples.
-
-    Returns
-    -------
-    float
-        ``int t sum_j |e_j| dt``.
-    """
-    e = _as_2d(err, t)
-    return trapezoid(np.asarray(t, dtype=float) * np.sum(np.abs(e), axis=1), t)
-
-
-def _row_sum(x: np.ndarray) -> np.ndarray:
-    # The same numbers as np.sum(x, axis=1) (for two columns that is x0 + x1, for one x0),
-    # without numpy's reduction over a short strided axis, which costs more than the arithmetic.
-    if x.shape[1] == 1:
-        return x[:, 0].copy()
-    if x.shape[1] == 2:
-        return x[:, 0] + x[:, 1]
-    return np.sum(x, axis=1)
-
-
-def integral_indices(t: np.ndarray, err: np.ndarray) -> Dict[str, float]:
-    """ISE, ITSE, IAE and ITAE of one output.
-
-    The same numbers as :func:`ise`, :func:`itse`, :func:`iae` and :func:`itae` (the same
-    operations in the same order), with the squares, absolute values and time steps computed
-    once for the four.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    err : numpy.ndarray, shape (n,) or (n, k)
-        Error samples; the components are summed (squares or absolute values).
-
-    Returns
-    -------
-    dict
-        ``{"ISE": ..., "ITSE": ..., "IAE": ..., "ITAE": ...}``.
-    """
-    e = _as_2d(err, t)
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1:
-        raise ValueError(f"y and t must be 1-D of the same length, got {e.shape[:1]} and {t.shape}")
-    if t.size < 2:
-        return {"ISE": 0.0, "ITSE": 0.0, "IAE": 0.0, "ITAE": 0.0}
-    dt = np.diff(t)
-
-    def trap(y: np.ndarray) -> float:  # trapezoid() with dt computed once
-        return float(0.5 * np.sum((y[1:] + y[:-1]) * dt))
-
-    sq = _row_sum(e * e)
-    ab = _row_sum(np.abs(e))
-    return {"ISE": trap(sq), "ITSE": trap(t * sq), "IAE": trap(ab), "ITAE": trap(t * ab)}
-
-
 def total_variation_rate(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
     """Total variation per second of each column: ``sum |x_{k+1} - x_k| / (t_end - t_0)``.
 
@@ -263,10 +105,6 @@ def total_variation_rate(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
     if x.shape[0] < 2 or not t[-1] > t[0]:
         return np.zeros(x.shape[1])
     return np.sum(np.abs(np.diff(x, axis=0)), axis=0) / (t[-1] - t[0])
-
-
-def _window(t: np.ndarray, window: float) -> np.ndarray:
-    return t >= t[-1] - window - 1e-12
 
 
 def max_force_step(force: np.ndarray) -> np.ndarray:
@@ -290,88 +128,6 @@ def max_force_step(force: np.ndarray) -> np.ndarray:
     if f.shape[0] < 2:
         return np.zeros(f.shape[1])
     return np.max(np.abs(np.diff(f, axis=0)), axis=0)
-
-
-def _goal_distance(payload_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Horizontal distance (payload (n, 2), goal (2,)), or in 3D (payload (n, 3), goal (3,))."""
-    p = np.asarray(payload_xy, dtype=float)
-    g = np.asarray(goal, dtype=float)
-    if p.ndim != 2 or p.shape[1] not in (2, 3) or g.shape != (p.shape[1],):
-        raise ValueError(f"payload_xy must have shape (n, 2) and goal (2,), or (n, 3) and (3,) in 3D, got {p.shape} "
-                         f"and {g.shape}")
-    if p.shape[1] == 2:
-        return np.hypot(p[:, 0] - g[0], p[:, 1] - g[1])
-    return np.sqrt(np.sum((p - g) ** 2, axis=1))
-
-
-def payload_position_error(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray,
-                           window: float = RESIDUAL_WINDOW_S) -> float:
-    """The largest distance of the payload from the goal over the last ``window``.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3)
-        The payload's horizontal position ``(x, y)``, or ``(x, y, z)`` for a run with a hoist [m].
-    goal : numpy.ndarray, shape (2,) or (3,)
-        Where the reference ends, of the same dimension [m].
-    window : float, optional
-        Length of the final window [s] (:data:`RESIDUAL_WINDOW_S`).
-
-    Returns
-    -------
-    float
-        ``max sqrt((x_p - x_g)^2 + (y_p - y_g)^2)`` over ``t >= t_end - window`` [m], with the
-        ``(z_p - z_g)^2`` term in 3D.
-    """
-    t = np.asarray(t, dtype=float)
-    dist = _goal_distance(payload_xy, goal)
-    if dist.shape != t.shape or t.size == 0:
-        raise ValueError(f"t must have shape ({dist.shape[0]},) and at least one sample, got {t.shape}")
-    return float(np.max(dist[_window(t, window)]))
-
-
-def settle_time(t: np.ndarray, payload_xy: np.ndarray, goal: np.ndarray, arrival_time: float,
-                band: float = SETTLE_BAND_M) -> float:
-    """Time from the reference's arrival at the goal until the payload stays within ``band`` of it.
-
-    Parameters
-    ----------
-    t : numpy.ndarray, shape (n,)
-        Sample times [s].
-    payload_xy : numpy.ndarray, shape (n, 2) or (n, 3)
-        The payload's horizontal position ``(x, y)``, or ``(x, y, z)`` for a run with a hoist [m].
-    goal : numpy.ndarray, shape (2,) or (3,)
-        Where the reference ends, of the same dimension [m].
-    arrival_time : float
-        When the reference arrives at the goal [s].
-    band : float, optional
-        Radius of the band around the goal [m] (:data:`SETTLE_BAND_M`, 0.05 m); positive.
-
-    Returns
-    -------
-    float
-        ``t_s - arrival_time`` [s], where ``t_s`` is the first sample at or after the arrival
-        from which on every distance from the goal (horizontal, or 3D) is at most ``band``: 0 when the
-        payload is within the band from the arrival on, NaN when it is outside at the last
-        sample or the run ends before the arrival.
-    """
-    if not band > 0:
-        raise ValueError(f"settle band must be > 0 m, got {band!r}")
-    t = np.asarray(t, dtype=float)
-    dist = _goal_distance(payload_xy, goal)
-    if dist.shape != t.shape:
-        raise ValueError(f"t must have shape ({dist.shape[0]},), got {t.shape}")
-    after = np.nonzero(t >= arrival_time - 1e-12)[0]
-    if after.size == 0:
-        return math.nan
-    outside = after[dist[after] > band]
-    if outside.size == 0:
-        return 0.0
-    if outside[-1] + 1 >= t.size:
-        return math.nan
-    return float(t[outside[-1] + 1] - arrival_time)
 
 
 @dataclass(frozen=True)
@@ -656,38 +412,6 @@ def compute_metrics(
         converged_error_m=th.converged_error, residual_window_s=th.residual_window, settle_band_m=th.settle_band,
         t_start=float(t[0]), t_end=float(t[-1]),
     )
-
-
-@dataclass(frozen=True)
-class HoistTrace:
-    """What the hoist metrics read of a run with a hoist.
-
-    Parameters
-    ----------
-    rope_length : numpy.ndarray, shape (n,)
-        The true hook rope length [m].
-    rope_goal : float
-        The rope length the last move asked for [m].
-    hoist_force : numpy.ndarray, shape (n,)
-        The hoist force ``F_h`` [N].
-    """
-
-    rope_length: np.ndarray
-    rope_goal: float
-    hoist_force: np.ndarray
-
-
-def _hoist_measures(hoist: Optional[HoistTrace]) -> Dict[str, float]:
-    """``rope_length_error_m`` and ``hoist_force_peak_N`` of :class:`Metrics` (NaN without a hoist)."""
-    if hoist is None:
-        return {"rope_length_error_m": math.nan, "hoist_force_peak_N": math.nan}
-    rope = np.asarray(hoist.rope_length, dtype=float)
-    force = np.asarray(hoist.hoist_force, dtype=float)
-    if rope.ndim != 1 or rope.size == 0 or force.shape != rope.shape:
-        raise ValueError(f"HoistTrace: rope_length and hoist_force must have the same shape (n,), n >= 1, got "
-                         f"{rope.shape} and {force.shape}")
-    return {"rope_length_error_m": float(abs(rope[-1] - hoist.rope_goal)),
-            "hoist_force_peak_N": float(np.max(np.abs(force)))}
 
 
 def _goal_measures(t: np.ndarray, payload_xy: Optional[np.ndarray], goal: Optional[np.ndarray], arrival_time: float,

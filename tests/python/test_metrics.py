@@ -1,4 +1,5 @@
-"""Metrics on analytic signals against their closed forms (antisway.metrics).
+"""Metrics on analytic signals against their closed forms (antisway.metrics, antisway._indices,
+antisway._payload_goal).
 
 Grid: t = k dt on [0, t_end] with t_end a whole number of half periods of sin(w t); the
 trapezoidal rule then has an error O(dt^2), and the tolerances below (relative 1e-6 at
