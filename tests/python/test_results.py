@@ -1,4 +1,5 @@
-"""antisway.simulate, SimulationResult and compare: zero-copy logs, a GIL-free run, the result API."""
+"""antisway.simulate, SimulationResult (antisway.result, antisway._result_signals) and compare: zero-copy
+logs, a GIL-free run, the result API."""
 
 from __future__ import annotations
 
