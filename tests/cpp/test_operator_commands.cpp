@@ -337,6 +337,52 @@ TEST(OperatorCommands, ATrackingLawsJogIsShapedOnTheSwingModes) {
   EXPECT_EQ(log.qd_ref[last], 0.0);
 }
 
+// A stop of TDE-LQR on overhead_10t from a jog at `fraction` of v_max on both axes (the
+// operator targets' stop): the trolley's largest travel past the stop point per axis over the
+// braking distance at the limits, and the largest angle from 10 s after the stop on.
+struct StopOutcome {
+  double travel_ratio = 0.0, swing_after = 0.0;
+};
+
+StopOutcome tde_lqr_stop(double fraction) {
+  const CranePreset p = crane_preset("overhead_10t");
+  SimulationConfig c = industrial_run(p, 30.0);
+  OperatorCommand stop;
+  stop.at = 14.0;
+  stop.stop = true;
+  c.operator_input.commands = {jog(1.0, fraction * p.max_velocity), stop};
+  TdeLqr ctl(design_controllers(p.params, 0.002, c.actuator).tde_lqr);
+  SimulationLog log(c.num_samples(ctl.period()));
+  const SimulationSummary s = simulate(c, ctl, log.view());
+  EXPECT_EQ(s.samples, c.num_samples(ctl.period())) << s.reason;
+  const std::int64_t k_stop = std::llround(s.stop_at / ctl.period());
+  StopOutcome o;
+  for (int i = 0; i < 2; ++i) {
+    const double v = fraction * p.max_velocity[i];
+    const double d = braking_distance(v, p.max_acceleration[i], p.max_jerk[i]);
+    const double x0 = log.q[static_cast<std::size_t>(6 * k_stop + i)];
+    double travel = 0.0;
+    for (std::int64_t k = k_stop; k < s.samples; ++k) travel = std::max(travel, log.q[static_cast<std::size_t>(6 * k + i)] - x0);
+    o.travel_ratio = std::max(o.travel_ratio, travel / d);
+  }
+  o.swing_after = largest_swing(log, s.stop_at + 10.0, c.duration, ctl.period());
+  std::printf("overhead_10t, TDE-LQR, stop at %.1f v_max: largest travel %.3f x the braking distance, swing from "
+              "10 s after %.2e rad\n", fraction, o.travel_ratio, o.swing_after);
+  return o;
+}
+
+TEST(OperatorCommands, AStopFromFullSpeedStaysWithinTheBrakingDistanceAndLeavesNoSwing) {
+  // Braking at the limits leaves the slow mode swinging (0.06 rad at 1 m/s); the law damping it
+  // pulled the trolley 1.19x the braking distance on and the swing lasted 11 s. The move back
+  // cancels it within the limits behind the braking's rest point, and the law follows the swing
+  // of that planned motion instead of chasing the payload.
+  for (double fraction : {1.0, 0.6}) {
+    const StopOutcome o = tde_lqr_stop(fraction);
+    EXPECT_LE(o.travel_ratio, 1.1) << fraction;
+    EXPECT_LT(o.swing_after, 5e-3) << fraction;
+  }
+}
+
 TEST(OperatorCommands, ALawThatShapesItsReferenceGetsTheJogRampOnce) {
   // ZVD-PD shapes what it is given: the simulator hands it the ramp (shaped twice, a jog would
   // end twice the shaper's delay late), and a law that does not shape (TDE-LQR, a plain PD) the

@@ -188,8 +188,9 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                           for (int axis = 0; axis < 2; ++axis) {
                             const int hook = kTh1 + axis, payload = kTh3 + axis;
                             Vec7 z;
-                            z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook], m.q[payload],
-                                m.qd[hook], m.qd[payload], qdd[axis] - r.acc[axis];
+                            z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook] - r.swing_angle[hook - kTh1],
+                                m.q[payload] - r.swing_angle[payload - kTh1], m.qd[hook] - r.swing_rate[hook - kTh1],
+                                m.qd[payload] - r.swing_rate[payload - kTh1], qdd[axis] - r.acc[axis];
                             const double feedback = K.row(axis).dot(z);
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;

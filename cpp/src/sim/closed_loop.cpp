@@ -141,6 +141,8 @@ void ClosedLoop::reset() noexcept {
   operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   micro_speed_ = 1.0;
   halted_ = braking_ = rearm_ = false;
+  stop_back_ = StopBackPlan{};
+  swing_reference_.end();
   last_command_ = Vec2::Zero();
   if (sensors_) sensors_->reset(state_.q);
   if (estimator_) estimator_->reset();

@@ -183,6 +183,7 @@ ConfigStatus check_operator(const SimulationConfig& sc) {
 // Moves and operator commands in the order of their times (a move first at a tie), each at the
 // first sample at or after its time (within rounding of k T).
 void ClosedLoop::apply_due_moves(double t) noexcept {
+  apply_stop_back(t);
   const auto due = [&](double at) { return at <= t + 1e-9 * T_; };
   const std::vector<Move>& moves = config_.reference.moves;
   const std::vector<OperatorCommand>& cmds = config_.operator_input.commands;
@@ -205,6 +206,8 @@ void ClosedLoop::plan_in_envelope(const Move& mv, double t) noexcept {
 
 // A move switches to automatic mode and plans from the current motion; refused while halted.
 void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
+  stop_back_ = StopBackPlan{};
+  swing_reference_.end();
   if (halted_) {
     ++summary_.commands_ignored;
     return;
@@ -226,6 +229,7 @@ void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
 ReferenceSample ClosedLoop::law_reference(double t) noexcept {
   ReferenceSample r = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
   r.operator_speed = operator_speed_;
+  if (swing_reference_.active()) swing_reference_.advance(r.acc, t, r);
   if (jog_shaper_ && jog_shaper_->active()) r = jog_shaper_->shape(r, t, given_.rope_length, given_.rope_rate);
   return r;
 }
@@ -252,18 +256,51 @@ void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
   }
 }
 
+// After an operator stop, a law that follows the reference's swing (and gets a shaped jog) gets the
+// move back that cancels the slow swing the braking leaves, at the measured rope length, and the
+// swing that this planned motion imposes as its swing reference (until the next command).
+void ClosedLoop::plan_stop_back(double t) noexcept {
+  if (!jog_shaper_ || !controller_.follows_swing_reference() || envelope_.active() || hoisting_) return;
+  swing_reference_.begin(config_.plant, given_.rope_length, t);
+  stop_back_ = antisway::plan_stop_back(reference_, t, swing_reference_.frequency());
+  if (!stop_back_.axis[0] && !stop_back_.axis[1]) swing_reference_.end();
+}
+
+// Each axis's move back at its time; the other axis keeps its plan (at rest, or its own move
+// back re-planned to the same goal and end time from its state, the same quintic).
+void ClosedLoop::apply_stop_back(double t) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    if (!stop_back_.axis[i] || t + 1e-9 * T_ < stop_back_.at[i]) continue;
+    const int j = 1 - i;
+    Vec2 goal, duration;
+    goal[i] = stop_back_.goal[i];
+    duration[i] = stop_back_.duration[i];
+    const double left = reference_.move_end(j) - t;
+    const bool moving = reference_.mode(j) == ReferenceMode::kMove && left > 0.0;
+    const ReferenceSample now = reference_.sample(t);
+    goal[j] = moving ? last_goal_back_[j] : now.pos[j];
+    duration[j] = moving ? left : 1.0;
+    reference_.set_goal(goal, t, duration);
+    last_goal_back_[i] = goal[i];
+    stop_back_.axis[i] = false;
+  }
+}
+
 void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noexcept {
   if (halted_) {
     ++summary_.commands_ignored;
     return;
   }
   ++summary_.operator_commands_applied;
+  stop_back_ = StopBackPlan{};
+  swing_reference_.end();
   if (!std::isnan(c.micro_speed)) micro_speed_ = c.micro_speed;
   if (c.emergency_stop) {
     begin_stop(StopKind::kEmergency, t);
     halted_ = braking_ = true;
   } else if (c.stop) {
     begin_stop(StopKind::kOperator, t);
+    plan_stop_back(t);
   } else if (given(c.inching)) {
     inch(c.inching, t);
   } else if (given(c.velocity)) {

@@ -95,6 +95,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
   void reset() noexcept override;
   double period() const noexcept override { return config_.T; }
   const char* name() const noexcept override { return "tde_lqr"; }
+  bool follows_swing_reference() const noexcept override { return true; }
   // The speed command integrates the outer loop's acceleration v from the first accepted
   // sample's trolley speed: a VFD's speed reference (docs/sensing.md).
   bool commands_speed() const noexcept override { return true; }

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/hoist_reference.hpp"
 #include "antisway/control/jog_shaper.hpp"
@@ -91,6 +92,8 @@ class ANTISWAY_API ClosedLoop {
   void inch(const Vec2& step, double t) noexcept;
   void plan_in_envelope(const Move& mv, double t) noexcept;
   void begin_stop(StopKind kind, double t) noexcept;
+  void plan_stop_back(double t) noexcept;
+  void apply_stop_back(double t) noexcept;
   ReferenceSample law_reference(double t) noexcept;
   void leave_jog_shaping(double t) noexcept;
   void react_to_fault(double t) noexcept;
@@ -132,6 +135,11 @@ class ANTISWAY_API ClosedLoop {
   // The operator's speed per trolley axis after micro-speed (NaN in automatic mode).
   Vec2 operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   double micro_speed_ = 1.0;
+  // The move back after an operator stop of a tracking law (control/controlled_stop.hpp); an axis
+  // is cleared once its move starts, all by the next move or command.
+  StopBackPlan stop_back_;
+  Vec2 last_goal_back_ = Vec2::Zero();
+  SlowSwingReference swing_reference_;
   bool halted_ = false;   // an emergency stop or the fault reaction: later commands are ignored
   bool braking_ = false;  // an emergency stop: drives off, trolley brakes on
   bool rearm_ = false;    // a latched controller to re-arm once its input is valid
