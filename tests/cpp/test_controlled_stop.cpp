@@ -2,10 +2,13 @@
 // (control/controlled_stop.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <random>
 
 #include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/sway_filter.hpp"
 
 namespace antisway {
 namespace {
@@ -101,6 +104,51 @@ TEST(ControlledStop, NeedsFiniteLimits) {
   ref.reset(Vec2::Zero(), 0.0);
   EXPECT_TRUE(std::isnan(predict_stop(ref, 0.0).rest[0]));
   EXPECT_EQ(controlled_stop(ref, 0.0), ReferenceResult::kNoLimits);
+}
+
+TEST(ControlledStop, TheMoveBackCancelsTheBrakingsSlowSwingBehindItsRestPoint) {
+  // overhead_10t's limits and pendulum (l1 = 8 m, hook 200 kg, payload 5 t, l2 = 1 m): braking
+  // from 1 m/s leaves the slow mode at (w / g) |S| = 0.059 rad; braking plus the planned move
+  // back, played through the reference generator, leaves a hundredth of it, stays within the
+  // limits, and never passes the braking's rest point.
+  ReferenceLimits l;
+  l.max_velocity = Vec2::Constant(1.0);
+  l.max_acceleration = Vec2::Constant(0.3);
+  l.max_jerk = Vec2::Constant(0.5);
+  const double g = 9.81, w = pendulum_modes(8.0, 1.0, 200.0, 5000.0, g)[0];
+  OnlineReference ref(l);
+  ref.reset(Vec2::Zero(), 0.0);
+  ref.set_velocity(Vec2(1.0, 0.0), 0.0);
+  ref.sample(10.0);
+  controlled_stop(ref, 10.0);
+  const StopBackPlan plan = plan_stop_back(ref, 10.0, w);
+  ASSERT_TRUE(plan.axis[0]);
+  EXPECT_FALSE(plan.axis[1]);  // no travel, no swing: no move
+  EXPECT_LT(plan.goal[0], plan.rest[0]);
+  EXPECT_GE(plan.at[0], plan.rest_time);
+  std::complex<double> braking = 0.0, total = 0.0;
+  bool started = false;
+  double highest = -1e9;
+  constexpr double dt = 1e-3;
+  for (int k = 0; k < 25000; ++k) {
+    const double t = 10.0 + k * dt;
+    if (!started && t >= plan.at[0]) {
+      ref.set_goal(Vec2(plan.goal[0], 0.0), t, Vec2(plan.duration[0], 1.0));
+      started = true;
+    }
+    const ReferenceSample r = ref.sample(t);
+    const std::complex<double> da = r.acc[0] * std::polar(1.0, w * t) * dt;
+    total += da;
+    if (!started) braking += da;
+    highest = std::max(highest, r.pos[0]);
+    EXPECT_LE(std::abs(r.vel[0]), l.max_velocity[0] * (1.0 + 1e-9));
+    EXPECT_LE(std::abs(r.acc[0]), l.max_acceleration[0] * (1.0 + 1e-9));
+  }
+  EXPECT_GT(std::abs(braking) * w / g, 0.05);
+  EXPECT_LT(std::abs(total), 0.01 * std::abs(braking));
+  EXPECT_LE(highest, plan.rest[0] + 1e-9);
+  EXPECT_NEAR(ref.sample(35.0).pos[0], plan.goal[0], 1e-9);
+  EXPECT_LE(60.0 * std::abs(plan.goal[0] - plan.rest[0]) / std::pow(plan.duration[0], 3), l.max_jerk[0] * (1.0 + 1e-9));
 }
 
 }  // namespace
