@@ -6,6 +6,7 @@
     python benchmarks/tde_rate_limit.py --diagnose
     python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde]
     python benchmarks/tde_rate_limit.py --seeds 20 [--scenario scenario2] [--controller asmc_tde]
+    python benchmarks/tde_rate_limit.py --sweep [--controllers ...] [--scenarios ...] [--chains ...]
 
 
 ``exact``: the exact state and an otherwise ideal drive with only the rate limit (both axes);
@@ -32,6 +33,11 @@ the residual payload swing over the ideal chain's.
 
 ``--drives``: ASMC-TDE with the exact state on drives nobody named (lags of 5-40 ms, rate limits
 of 1,000-4,000 N/s), Scenarios 1 and 2, with Table 1's M_const and with the TDE loop from the drive.
+
+``--sweep``: every drive of rate limits 500-20,000 N/s x lags 0-60 ms, for each controller
+(ASMC-TDE and SMC-SAC model), Scenario 1 and 2, the exact state and the industrial chain: the
+residual payload swing over the ideal chain's, or the status and the time the run ended
+("refused": the design refuses the drive at configuration time as too weak for the scenario).
 
 ``--seeds N``: the industrial chain's residual payload swing over the ideal chain's for the
 scenario's own seed and seeds 1..N (the seed draws the white-noise disturbance and the sensors'
@@ -215,6 +221,44 @@ def drives(controller: str) -> None:
             print(f"lag {lag * 1e3:4.0f} ms, {rate:6.0f} N/s | " + " | ".join(row), flush=True)
 
 
+SWEEP_RATES = (500.0, 1000.0, 2000.0, 4000.0, 8000.0, 20000.0)
+SWEEP_LAGS = (0.0, 0.005, 0.01, 0.02, 0.04, 0.06)
+
+
+def sweep_parts(chain: str, lag: float, rate: float) -> dict:
+    """The scenario parts of one drive of the sweep: the exact state or the industrial chain
+    (sensors, Kalman) on a drive of this lag and rate limit on both axes."""
+    drive = antisway.ActuatorConfig(lag=[lag, lag], rate_limit=[rate, rate])
+    if chain == "exact":
+        return {"sensors": antisway.SensorConfig(), "actuator": drive}
+    parts = sensing_chain("industrial")
+    parts["actuator"] = parts["actuator"].replace(lag=[lag, lag], rate_limit=[rate, rate])
+    return parts
+
+
+def sweep_cell(name: str, controller: str, chain: str, lag: float, rate: float, ideal: float) -> str:
+    try:
+        status, t_end, swing = _diagnose_run(name, sweep_parts(chain, lag, rate), {}, controller)
+    except antisway.ConfigError as e:  # the design refuses a drive too weak for the scenario
+        return "refused" if "rate_limit" in str(e) else f"error {e}"
+    return f"{swing / ideal:.3f}" if status == "completed" else f"{status[:4]} {t_end:.2f}"
+
+
+def sweep(controllers, scenarios, chains) -> None:
+    """Every drive of SWEEP_RATES x SWEEP_LAGS: per controller, scenario and chain a table of the
+    residual payload swing over the ideal chain's (or the status and the end time)."""
+    for controller in controllers:
+        for name in scenarios:
+            ideal = _diagnose_run(name, {}, {}, controller)[2]
+            for chain in chains:
+                print(f"\n{controller} {name} chain={chain} (ideal chain {ideal:.4f} rad)", flush=True)
+                print("| lag \\ rate [N/s] | " + " | ".join(f"{r:.0f}" for r in SWEEP_RATES) + " |", flush=True)
+                print("| --- " * (len(SWEEP_RATES) + 1) + "|", flush=True)
+                for lag in SWEEP_LAGS:
+                    cells = [sweep_cell(name, controller, chain, lag, r, ideal) for r in SWEEP_RATES]
+                    print(f"| {lag * 1e3:.0f} ms | " + " | ".join(cells) + " |", flush=True)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="scenario1")
@@ -227,7 +271,15 @@ def main(argv=None) -> int:
     p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
     p.add_argument("--drives", action="store_true", help="exact state on drives nobody named, before/after the rule")
     p.add_argument("--seeds", type=int, default=0, help="the industrial/ideal ratio over this many seeds")
+    p.add_argument("--sweep", action="store_true",
+                   help="every drive of rate limits 500-20,000 N/s x lags 0-60 ms (see SWEEP_RATES, SWEEP_LAGS)")
+    p.add_argument("--controllers", nargs="+", default=["asmc_tde", "smc_sac_model"])
+    p.add_argument("--scenarios", nargs="+", default=["scenario1", "scenario2"])
+    p.add_argument("--chains", nargs="+", default=["exact", "industrial"])
     a = p.parse_args(argv)
+    if a.sweep:
+        sweep(a.controllers, a.scenarios, a.chains)
+        return 0
     if a.elements:
         elements(a.scenario, a.controller)
         return 0

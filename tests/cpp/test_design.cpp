@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "antisway/control/design.hpp"
@@ -145,6 +146,51 @@ TEST(Design, OnADriveTheTdeIsAtLeastAsFastAsTheSurface) {
   }
   // the ideal drive keeps Table 1's
   EXPECT_EQ(design_controllers(CraneParams{}, 0.002, ActuatorConfig{}).asmc_tde.M_const, Vec2(0.7, 0.7));
+}
+
+TEST(Design, OnADriveTheSurfaceLoopIsNoFasterThanTheDriveLetsIt) {
+  // per axis the surface loop of ASMC-TDE (K + Lambda / phi in its layer) is at most
+  // min(1 / (4 lag), R / (m Lambda)); where K alone exceeds it, K is the limit and Gamma is
+  // slowed by the same factor. Lab crane, 1,000 N/s and no lag: the limit is R / (m Lambda)
+  // = 1000 / (25 x 1.5) = 26.7 1/s on x (K_x = 5 kept) and 1000 / (45 x 2.5) = 8.89 1/s on y
+  ActuatorConfig weak;
+  weak.rate_limit = Vec2(1000.0, 1000.0);
+  const ControllerDesign lab = design_controllers(CraneParams{}, 0.002, weak);
+  const Vec2 limit = drive_surface_limit(lab.asmc_tde);
+  EXPECT_NEAR(limit[0], 1000.0 / (25.0 * 1.5), 1e-9);
+  EXPECT_NEAR(limit[1], 1000.0 / (45.0 * 2.5), 1e-9);
+  EXPECT_EQ(lab.asmc_tde.K[0], 5.0);
+  EXPECT_EQ(lab.asmc_tde.Gamma[0], 12.0);
+  EXPECT_EQ(lab.asmc_tde.K[1], limit[1]);
+  EXPECT_NEAR(lab.asmc_tde.Gamma[1], 15.0 * limit[1] / 10.0, 1e-12);
+  const Vec2 k = surface_rate(lab.asmc_tde, SurfaceLoop::kThroughTde);
+  EXPECT_NEAR(k[0], limit[0], 1e-9);
+  EXPECT_NEAR(k[1], limit[1], 1e-9);  // K alone: no switching term on y
+  EXPECT_EQ(drive_switching(lab.asmc_tde, SurfaceLoop::kThroughTde).boundary_layer[1],
+            std::numeric_limits<double>::infinity());
+  // a 40 ms lag: 1 / (4 lag) = 6.25 1/s, below K_y = 10
+  ActuatorConfig slow;
+  slow.lag = Vec2(0.04, 0.04);
+  const ControllerDesign lagged = design_controllers(CraneParams{}, 0.002, slow);
+  EXPECT_EQ(lagged.asmc_tde.K, Vec2(5.0, 6.25));
+  EXPECT_NEAR(lagged.asmc_tde.Gamma[1], 15.0 * 0.625, 1e-12);
+  // the industrial drive (20 ms, 2,000 N/s) keeps Table 1's K and Gamma: its limit is 12.5 1/s
+  ActuatorConfig industrial;
+  industrial.lag = Vec2(0.02, 0.02);
+  industrial.rate_limit = Vec2(2000.0, 2000.0);
+  const ControllerDesign ind = design_controllers(CraneParams{}, 0.002, industrial);
+  EXPECT_EQ(ind.asmc_tde.K, Vec2(5.0, 10.0));
+  EXPECT_EQ(ind.asmc_tde.Gamma, Vec2(12.0, 15.0));
+  // an unnamed crane and drive: the loop within the limit on both axes; SMC-SAC untouched
+  ActuatorConfig a;
+  a.rate_limit = Vec2(3000.0, 700.0);
+  a.lag = Vec2(0.05, 0.01);
+  const ControllerDesign d = design_controllers(unnamed_crane(), 0.002, a);
+  const Vec2 kd = surface_rate(d.asmc_tde, SurfaceLoop::kThroughTde), ld = drive_surface_limit(d.asmc_tde);
+  for (int i = 0; i < 2; ++i) EXPECT_LE(kd[i], ld[i] * (1.0 + 1e-12)) << i;
+  EXPECT_EQ(d.smc_sac.K, design_controllers(unnamed_crane(), 0.002).smc_sac.K);
+  // the ideal drive: no limit, Table 1 exactly
+  EXPECT_TRUE(drive_surface_limit(design_controllers(CraneParams{}, 0.002).asmc_tde).array().isInf().all());
 }
 
 TEST(CranePresets, LabIsTable1AndUnknownNamesAreRefusedWithTheKnownOnes) {

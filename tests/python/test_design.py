@@ -282,6 +282,18 @@ def test_asmc_tde_with_the_exact_state_completes_on_the_industrial_drive(name):
     assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal
 
 
+@pytest.mark.parametrize("lag, rate", [(0.0, 1000.0), (0.02, 1000.0), (0.04, 4000.0), (0.06, math.inf)])
+@pytest.mark.parametrize("name", ["scenario1", "scenario2"])
+def test_asmc_tde_with_the_exact_state_completes_on_drives_nobody_named(name, lag, rate):
+    """ASMC-TDE's surface loop held to what the drive lets it run (min(1 / (4 lag), R / (m
+    Lambda))): it diverged on each of these drives within 1.4-3.4 s (benchmarks/tde_rate_limit.py
+    --sweep, docs/controllers.md "Drives nobody named")."""
+    drive = antisway.ActuatorConfig(lag=[lag, lag], rate_limit=[rate, rate])
+    sc = antisway.get_scenario(name).replace(sensors=antisway.SensorConfig(), actuator=drive)
+    r = antisway.simulate(sc, "asmc_tde")
+    assert r.completed, r.message
+
+
 def test_scenario2_asmc_tde_on_the_industrial_chain_is_within_1_3_x_its_ideal_chain():
     """Issue 27's target on Scenario 2's own seed (1.25x measured; 1.304x before the TDE loop was
     designed from the drive; over seeds 1-20 the ratio is a random draw of mean 1.19, max 1.35:

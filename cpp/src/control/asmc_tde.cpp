@@ -8,7 +8,7 @@ AsmcTde::AsmcTde(const SlidingModeConfig& config)
     : config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
   tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
-  switching_ = drive_switching(config_);
+  switching_ = drive_switching(config_, SurfaceLoop::kThroughTde);
 }
 
 void AsmcTde::reset() noexcept {

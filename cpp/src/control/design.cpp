@@ -90,6 +90,15 @@ void set_limits(ControllerDesign& d, const ActuatorLimit& limit) {
   }
 }
 
+void append_rule(std::vector<DesignRule>& rules, const char* family, const char* field, const Vec2& value,
+                 const std::string& text) {
+  for (DesignRule& r : rules)
+    if (r.family == family && r.field == field) {
+      r.value = values(value);
+      r.rule += text;
+    }
+}
+
 // The TDE of eq. 12, F_k = F_{k-1} + M (u - qdd_a), corrects the fraction gamma = M / m of its
 // error per period: an inner loop of bandwidth g = M / (m T). The surface's loop s' = -k s
 // (surface_rate: its rate inside the layer the drive gives the switching) acts through it, and
@@ -99,7 +108,7 @@ void set_limits(ControllerDesign& d, const ActuatorLimit& limit) {
 // the surface: M = max(M, m T k), at most m (gamma = 1, a whole period's error corrected in one
 // step: the fastest a one-period estimate goes).
 void design_tde_on_drive(SlidingModeConfig& c, const char* family, std::vector<DesignRule>& rules) {
-  const Vec2 k = surface_rate(c);
+  const Vec2 k = surface_rate(c, SurfaceLoop::kThroughTde);
   bool raised = false;
   for (int i = 0; i < 2; ++i) {
     const bool drive = c.limit.lag[i] > 0.0 || std::isfinite(c.limit.rate_limit[i]);
@@ -111,12 +120,31 @@ void design_tde_on_drive(SlidingModeConfig& c, const char* family, std::vector<D
     }
   }
   if (!raised) return;
-  for (DesignRule& r : rules)
-    if (r.family == family && r.field == "M_const") {
-      r.value = values(c.M_const);
-      r.rule += "; on the drive at least m T k (k = " + num(k[0]) + ", " + num(k[1]) +
-                " 1/s, the surface's rate in its layer, at most m): the TDE's loop M / (m T) as fast as the surface's";
-    }
+  append_rule(rules, family, "M_const", c.M_const,
+              "; on the drive at least m T k (k = " + num(k[0]) + ", " + num(k[1]) +
+                  " 1/s, the surface's rate in its layer, at most m): the TDE's loop M / (m T) as fast as the surface's");
+}
+
+// The surface loop of a TDE law runs at most as fast as its drive lets it (drive_surface_limit:
+// the drive's lag critically damped, its rate limit slewing the switching force). The layer gives
+// the rest of the loop's rate to the switching; where K alone is faster than the drive lets the
+// loop run, the sliding design is slowed as a whole: K to the limit and Gamma by the same factor,
+// so that the error loop e' = -Gamma e + s keeps Table 1's ratio to the surface loop it acts
+// through (the same design in a slower time).
+void design_surface_on_drive(SlidingModeConfig& c, const char* family, std::vector<DesignRule>& rules) {
+  const Vec2 limit = drive_surface_limit(c);
+  bool slowed = false;
+  for (int i = 0; i < 2; ++i) {
+    if (!(c.K[i] > limit[i])) continue;
+    c.Gamma[i] *= limit[i] / c.K[i];
+    c.K[i] = limit[i];
+    slowed = true;
+  }
+  if (!slowed) return;
+  const std::string why = "; on the drive at most its surface limit (" + num(limit[0]) + ", " + num(limit[1]) +
+                          " 1/s: min(1 / (4 lag), rate_limit / (m Lambda)))";
+  append_rule(rules, family, "K", c.K, why);
+  append_rule(rules, family, "Gamma", c.Gamma, "; slowed with K by the same factor where K exceeded the drive's surface limit");
 }
 
 void check_inputs(const CraneParams& nominal, double T, const Vec2& max_force) {
@@ -186,6 +214,7 @@ ControllerDesign design_for(const CraneParams& nominal, double T, const Actuator
 
   d.asmc_tde.T = d.smc_sac.T = d.tde_lqr.T = d.shaped_pd.T = T;
   d.asmc_tde.nominal = d.smc_sac.nominal = d.tde_lqr.nominal = d.shaped_pd.nominal = nominal;
+  design_surface_on_drive(d.asmc_tde, "asmc_tde", d.rules);
   design_tde_on_drive(d.asmc_tde, "asmc_tde", d.rules);
   d.asmc_tde.throw_if_invalid();
   d.smc_sac.throw_if_invalid();

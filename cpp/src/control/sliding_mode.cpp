@@ -54,7 +54,13 @@ namespace {
 //   lag:  K + Lambda / phi <= 1 / (4 lag), the surface's loop s' = -(K + Lambda / phi) s behind
 //         the drive's lag critically damped at most (inf when K alone exceeds it: no switching);
 //   rate: m Lambda^2 / phi <= R, the switching force's rate at the layer's edge.
-double drive_layer(const SlidingModeConfig& c, int i) {
+double drive_layer(const SlidingModeConfig& c, int i, SurfaceLoop loop) {
+  if (loop == SurfaceLoop::kThroughTde) {
+    const double limit = drive_surface_limit(c)[i];
+    if (!(limit < std::numeric_limits<double>::infinity())) return 0.0;
+    const double room = limit - c.K[i];
+    return room > 0.0 ? c.Lambda[i] / room : std::numeric_limits<double>::infinity();
+  }
   const double lag = c.limit.lag[i], rate = c.limit.rate_limit[i], L = c.Lambda[i];
   double layer = 0.0;
   if (lag > 0.0) {
@@ -67,16 +73,27 @@ double drive_layer(const SlidingModeConfig& c, int i) {
 
 }  // namespace
 
-SwitchingLaw drive_switching(const SlidingModeConfig& c) {
-  const Vec2 layer(drive_layer(c, 0), drive_layer(c, 1));
+Vec2 drive_surface_limit(const SlidingModeConfig& c) {
+  Vec2 limit = Vec2::Constant(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < 2; ++i) {
+    if (c.limit.lag[i] > 0.0) limit[i] = 1.0 / (4.0 * c.limit.lag[i]);
+    const double rate = c.limit.rate_limit[i];
+    if (rate < std::numeric_limits<double>::infinity())
+      limit[i] = std::min(limit[i], rate / (moving_mass(c.nominal, i) * c.Lambda[i]));
+  }
+  return limit;
+}
+
+SwitchingLaw drive_switching(const SlidingModeConfig& c, SurfaceLoop loop) {
+  const Vec2 layer(drive_layer(c, 0, loop), drive_layer(c, 1, loop));
   if (!(layer.maxCoeff() > 0.0)) return {c.switching, c.boundary_layer};
   // sign(s) is sat(s / phi) with a layer of zero width.
   const Vec2 configured = c.switching == Switching::kSign ? Vec2::Zero() : c.boundary_layer;
   return {Switching::kSaturation, configured.cwiseMax(layer)};
 }
 
-Vec2 surface_rate(const SlidingModeConfig& c) {
-  const SwitchingLaw law = drive_switching(c);
+Vec2 surface_rate(const SlidingModeConfig& c, SurfaceLoop loop) {
+  const SwitchingLaw law = drive_switching(c, loop);
   Vec2 k;
   for (int i = 0; i < 2; ++i) {
     const double layer = law.kind == Switching::kSign ? 0.0 : law.boundary_layer[i];

@@ -73,11 +73,28 @@ struct ANTISWAY_API SwitchingLaw {
   Switching kind;
   Vec2 boundary_layer;
 };
-ANTISWAY_API SwitchingLaw drive_switching(const SlidingModeConfig& config);
+//
+// Through the TDE (ASMC-TDE, whose force is the integrator of eq. 12 acting through the drive)
+// the whole surface loop is held to the drive: K + Lambda / phi <= drive_surface_limit(), i.e.
+// phi = Lambda / (limit - K) (inf where K alone reaches the limit: no switching term).
+enum class SurfaceLoop : int {
+  kDirect = 0,      // the force follows from the surface directly (SMC-SAC)
+  kThroughTde = 1,  // the force is the TDE's integrator acting through the drive (ASMC-TDE)
+};
+ANTISWAY_API SwitchingLaw drive_switching(const SlidingModeConfig& config, SurfaceLoop loop = SurfaceLoop::kDirect);
+
+// The fastest surface loop s' = -k s the drive lets a TDE law run, per axis: the smaller of
+//   lag tau:  1 / (4 tau), the loop behind the lag critically damped;
+//   rate R:   R / (m Lambda), m the nominal moving mass: inside the layer the switching force
+//             m Lambda s / phi changes at m Lambda k at the layer's edge, which the drive delivers
+//             only up to its rate limit (the rate rule above counts only the switching's own
+//             rate Lambda / phi, not the whole loop's k).
+// inf on an ideal drive.
+ANTISWAY_API Vec2 drive_surface_limit(const SlidingModeConfig& config);
 
 // The rate k of the surface's loop s' = -k s per axis inside the layer drive_switching() gives:
 // K + Lambda / phi (K where the layer is infinite, i.e. no switching term; inf where the law
 // switches with sign(s), a layer of zero width).
-ANTISWAY_API Vec2 surface_rate(const SlidingModeConfig& config);
+ANTISWAY_API Vec2 surface_rate(const SlidingModeConfig& config, SurfaceLoop loop = SurfaceLoop::kDirect);
 
 }  // namespace antisway
