@@ -588,6 +588,32 @@ TEST(SlidingMode, DriveSwitchingLayerFollowsTheRateLimit) {
   EXPECT_EQ(switching_term(Vec2(1.0, 1.0), law.kind, law.boundary_layer), Vec2(0.75, 0.0));
 }
 
+// Through the TDE (ASMC-TDE) the whole surface loop K + Lambda / phi is held to the drive's
+// limit min(1 / (4 lag), R / (m Lambda)); the direct rules (SMC-SAC) hold only the switching's
+// own rate Lambda / phi to R / (m Lambda).
+TEST(SlidingMode, ThroughTheTdeTheWholeSurfaceLoopIsHeldToTheDrive) {
+  SlidingModeConfig c = asmc_tde_defaults();
+  c.limit.rate_limit = Vec2(2000.0, 2000.0);
+  const double mx = moving_mass(c.nominal, 0), my = moving_mass(c.nominal, 1);
+  const Vec2 limit = drive_surface_limit(c);
+  EXPECT_NEAR(limit[0], 2000.0 / (mx * 1.5), 1e-12);
+  EXPECT_NEAR(limit[1], 2000.0 / (my * 2.5), 1e-12);
+  const SwitchingLaw law = drive_switching(c, SurfaceLoop::kThroughTde);
+  EXPECT_EQ(law.kind, Switching::kSaturation);
+  EXPECT_NEAR(law.boundary_layer[0], 1.5 / (limit[0] - 5.0), 1e-12);
+  EXPECT_NEAR(law.boundary_layer[1], 2.5 / (limit[1] - 10.0), 1e-12);
+  const Vec2 k = surface_rate(c, SurfaceLoop::kThroughTde), direct = surface_rate(c);
+  EXPECT_NEAR(k[0], limit[0], 1e-9);
+  EXPECT_NEAR(k[1], limit[1], 1e-9);
+  EXPECT_NEAR(direct[1], 10.0 + 2000.0 / (my * 2.5), 1e-9);  // K + R / (m Lambda): above the limit
+  c.limit.lag = Vec2(0.04, 0.04);  // 1 / (4 lag) = 6.25 1/s: K_y = 10 alone exceeds it, no switching
+  const SwitchingLaw lagged = drive_switching(c, SurfaceLoop::kThroughTde);
+  EXPECT_NEAR(lagged.boundary_layer[0], 1.5 / (6.25 - 5.0), 1e-12);
+  EXPECT_EQ(lagged.boundary_layer[1], std::numeric_limits<double>::infinity());
+  // the ideal drive: the configuration's switching (the paper's sign)
+  EXPECT_EQ(drive_switching(asmc_tde_defaults(), SurfaceLoop::kThroughTde).kind, Switching::kSign);
+}
+
 // Scenario 1's initial swing and disturbance (exact state, no move) on the industrial drive (20 ms
 // lag and 2,000 N/s): SMC-SAC (model) diverges on it; told its drive, it completes.
 TEST(SlidingMode, SmcSacModelKnowingItsDriveSurvivesTheIndustrialDrive) {
