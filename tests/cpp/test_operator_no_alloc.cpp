@@ -13,22 +13,12 @@
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/simulation.hpp"
+#include "eigen_malloc_guard.hpp"
 #include "test_support.hpp"
 
 namespace antisway {
 namespace {
 using namespace antisway::test;
-
-#ifdef EIGEN_RUNTIME_NO_MALLOC
-struct ForbidEigenMalloc {
-  ForbidEigenMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~ForbidEigenMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
-};
-constexpr bool kGuardActive = true;
-#else
-struct ForbidEigenMalloc {};
-constexpr bool kGuardActive = false;
-#endif
 
 OperatorCommand command_at(double at) {
   OperatorCommand c;
