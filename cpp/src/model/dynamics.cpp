@@ -399,33 +399,6 @@ DynamicsStatus force_response(const CraneParams& p, const Vec6& q, const Vec6& q
   return DynamicsStatus::kOk;
 }
 
-double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
-  return 0.5 * qd.dot(mass_matrix(p, q) * qd);
-}
-
-BodyPositions body_positions(const CraneParams& p, const Vec6& q) noexcept {
-  const double s1 = std::sin(q[kTh1]), c1 = std::cos(q[kTh1]), s2 = std::sin(q[kTh2]), c2 = std::cos(q[kTh2]);
-  const double s3 = std::sin(q[kTh3]), c3 = std::cos(q[kTh3]), s4 = std::sin(q[kTh4]), c4 = std::cos(q[kTh4]);
-  BodyPositions b;
-  b.hook = Eigen::Vector3d(q[kX] + p.l1 * s1 * c2, q[kY] + p.l1 * s2, -p.l1 * c1 * c2);
-  b.payload = b.hook + Eigen::Vector3d(p.l2 * s3 * c4, p.l2 * s4, -p.l2 * c3 * c4);
-  return b;
-}
-
-double potential_energy(const CraneParams& p, const Vec6& q) noexcept {
-  const double c1 = std::cos(q[kTh1]), c2 = std::cos(q[kTh2]);
-  const double c3 = std::cos(q[kTh3]), c4 = std::cos(q[kTh4]);
-  return -(p.m1 + p.m2) * p.g * p.l1 * c1 * c2 - p.m2 * p.g * p.l2 * c3 * c4;
-}
-
-double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept {
-  return kinetic_energy(p, q, qd) + potential_energy(p, q);
-}
-
-double minimum_potential_energy(const CraneParams& p) noexcept {
-  return -(p.m1 + p.m2) * p.g * p.l1 - p.m2 * p.g * p.l2;
-}
-
 // ---------------------------------------------------------------------------------------------
 // The crane with a hoist (detail/hoist_kernel.hpp): the rope length q[6] is CraneParams.l1 of the
 // kernels above, so their M, c (at l1d = 0), G and U_f are rows 1-6 of the 7-DOF plant's
