@@ -96,119 +96,50 @@ ValueError
 
 constexpr const char* kAsmcTdeDoc = R"doc(ASMC-TDE controller of the paper (eq. 7-12).
 
-F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).
-
-Parameters
-----------
-config : SlidingModeConfig, optional
-    Gains and options (default: Table 1's gains, SlidingModeConfig()).
-
-Raises
-------
-ValueError
-    If config is not a SlidingModeConfig.
-ConfigError
-    If the configuration is invalid.
-)doc";
+F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).)doc";
 
 constexpr const char* kSmcSacDoc = R"doc(SMC-SAC baseline (eq. 25) in one of its two readings.
 
 F = f_a + M_const (qdd_ac - Lambda_s sw(s) - K_s s); the paper does not say where f_a comes
-from (docs/controllers.md).
+from (docs/controllers.md).)doc";
 
-Parameters
-----------
-reading : {'model', 'plain'}, optional
+constexpr const char* kSmcSacReadingDoc = R"doc(reading : {'model', 'plain'}, optional
     'model' (the default): f_a from the nominal model, F = M_a(q) u + h_a(q, qd);
     'plain': f_a = 0, F = M_const u.
-config : SlidingModeConfig, optional
-    Gains and options (default: the baseline's, SlidingModeConfig.smc_sac_defaults()).
-
-Raises
-------
-ValueError
-    If reading is not 'model' or 'plain', or config is not a SlidingModeConfig.
 )doc";
 
 constexpr const char* kTdeLqrDoc = R"doc(TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on error and swing.
 
 F = f_hat + M_const v, v = qdd_r - K z per axis, z = [e_a, ed_a, th_hook, th_payload,
-thd_hook, thd_payload] (docs/controllers.md, "TDE-LQR").
-
-Parameters
-----------
-config : TdeLqrConfig, optional
-    Weights and options (default TdeLqrConfig()); the gains are computed from the nominal
-    model at construction.
-
-Raises
-------
-ValueError
-    If config is not a TdeLqrConfig.
-ConfigError
-    If the configuration is invalid, or no stabilising LQR gain exists for it.
-)doc";
+thd_hook, thd_payload] (docs/controllers.md, "TDE-LQR").)doc";
 
 constexpr const char* kControlOutputDoc = R"doc(What one update() of a controller gives, immutable.
 
 On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
 are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
-What s, e and f_hat hold depends on the controller (see its update()).
-
-Attributes
-----------
-force, unclipped, s, e, e_a, f_hat : numpy.ndarray, shape (2,)
-    The command after and before the actuator limit [N], the sliding surface, the combined
-    error, the tracking error q_a - q_r [m] and the lumped-term estimate [N].
-qdd_est : numpy.ndarray, shape (6,)
-    Acceleration estimate of the TDE buffer.
-speed : numpy.ndarray, shape (2,)
-    Trolley speed command of a speed-commanded drive [m/s] (NaN from a force-only controller).
-reference : ReferenceSample
-    The reference sample update() was given.
-status : ControlStatus
-fault : MeasurementFault
-)doc";
-
-template <class V, V ControlOutput::*member>
-ValueField output_array(const char* name, const char* doc) {
-  return value_field<ControlOutput>(name, doc, [](const ControlOutput& o) { return to_numpy(o.*member); });
-}
-
-ControlOutput output_from_dict(const py::dict& d) {
-  ControlOutput o;
-  for (auto [name, v] : {std::pair{"force", &o.force}, {"unclipped", &o.unclipped}, {"s", &o.s}, {"e", &o.e},
-                         {"e_a", &o.e_a}, {"f_hat", &o.f_hat}, {"speed", &o.speed}})
-    *v = vector_arg<2>(d[name], std::string("ControlOutput.") + name, false);
-  o.qdd_est = vector_arg<6>(d["qdd_est"], "ControlOutput.qdd_est", false);
-  o.reference = d["reference"].cast<ReferenceSample>();
-  o.status = d["status"].cast<ControlStatus>();
-  o.fault = d["fault"].cast<MeasurementFault>();
-  return o;
-}
+What s, e and f_hat hold depends on the controller (see its update()).)doc";
 
 std::vector<ValueField> output_fields() {
+  using O = ControlOutput;
   return {
-      output_array<Vec2, &ControlOutput::force>("force", "Command to apply, [Fx, Fy] [N] (after the actuator limit)."),
-      output_array<Vec2, &ControlOutput::unclipped>("unclipped", "The law's command before the actuator limit [N]."),
-      output_array<Vec2, &ControlOutput::s>("s", "Sliding surface (the controller's update() says what it holds)."),
-      output_array<Vec2, &ControlOutput::e>("e", "Combined error (the controller's update() says what it holds)."),
-      output_array<Vec2, &ControlOutput::e_a>("e_a", "Tracking error q_a - q_r [m]."),
-      output_array<Vec2, &ControlOutput::f_hat>("f_hat", "Lumped-term estimate [N] (see the controller's update())."),
-      output_array<Vec6, &ControlOutput::qdd_est>("qdd_est", "Acceleration estimate of the TDE buffer, shape (6,)."),
-      output_array<Vec2, &ControlOutput::speed>("speed", "Trolley speed command [m/s]; NaN from a force-only controller."),
-      value_field<ControlOutput>("reference", "The reference sample update() was given.",
-                                 [](const ControlOutput& o) { return o.reference; }),
-      value_field<ControlOutput>("status", "OK, SATURATED, HOLDING_FORCE or FAULT.",
-                                 [](const ControlOutput& o) { return o.status; }),
-      value_field<ControlOutput>("fault", "Why the sample was rejected (NONE if it was accepted).",
-                                 [](const ControlOutput& o) { return o.fault; }),
+      member_field("force", "Command to apply, [Fx, Fy] [N] (after the actuator limit).", &O::force),
+      member_field("unclipped", "The law's command before the actuator limit [N].", &O::unclipped),
+      member_field("s", "Sliding surface (the controller's update() says what it holds).", &O::s),
+      member_field("e", "Combined error (the controller's update() says what it holds).", &O::e),
+      member_field("e_a", "Tracking error q_a - q_r [m].", &O::e_a),
+      member_field("f_hat", "Lumped-term estimate [N] (see the controller's update()).", &O::f_hat),
+      member_field("qdd_est", "Acceleration estimate of the TDE buffer, shape (6,).", &O::qdd_est),
+      member_field("speed", "Trolley speed command [m/s]; NaN from a force-only controller.", &O::speed),
+      member_field("reference", "The reference sample update() was given.", &O::reference),
+      member_field("status", "OK, SATURATED, HOLDING_FORCE or FAULT.", &O::status),
+      member_field("fault", "Why the sample was rejected (NONE if it was accepted).", &O::fault),
   };
 }
 
 void bind_tde_lqr(py::module_& m) {
   bind_controller(m, ControllerSpec<TdeLqr, TdeLqrConfig>{
-      "TdeLqr", kTdeLqrDoc, {"config"}, {TdeLqrConfig{}}, [](const TdeLqr& c) { return std::tuple(c.config()); },
+      "TdeLqr", kTdeLqrDoc, {"config"}, {"TdeLqrConfig(); the gains are computed from the nominal model at construction"},
+      "the configuration is invalid, or no stabilising LQR gain exists for it", {TdeLqrConfig{}}, [](const TdeLqr& c) { return std::tuple(c.config()); },
       update_doc("the outer loop's correction K z, logged in place of a surface [m/s^2].",
                  "the tracking error q_a - q_r, as e_a [m].", kTdeEstimate)})
       .def_property_readonly("gain", [](const TdeLqr& c) { return to_numpy(c.gain()); },
@@ -227,10 +158,12 @@ void bind_tde_lqr(py::module_& m) {
 
 void bind_builtin_controllers(py::module_& m) {
   bind_controller(m, ControllerSpec<AsmcTde, SlidingModeConfig>{
-      "AsmcTde", kAsmcTdeDoc, {"config"}, {asmc_tde_defaults()}, [](const AsmcTde& c) { return std::tuple(c.config()); },
+      "AsmcTde", kAsmcTdeDoc, {"config"}, {"Table 1's gains, SlidingModeConfig()"}, "the configuration is invalid",
+      {asmc_tde_defaults()}, [](const AsmcTde& c) { return std::tuple(c.config()); },
       update_doc(kSurface, kCombined, kTdeEstimate)});
   bind_controller(m, ControllerSpec<SmcSac, SmcSacReading, SlidingModeConfig>{
-      "SmcSac", kSmcSacDoc, {"reading", "config"}, {SmcSacReading::kModel, smc_sac_defaults()},
+      "SmcSac", kSmcSacDoc, {"reading", "config"}, {kSmcSacReadingDoc, "the baseline's gains, SlidingModeConfig.smc_sac_defaults()"},
+      "the configuration is invalid", {SmcSacReading::kModel, smc_sac_defaults()},
       [](const SmcSac& c) { return std::tuple(c.reading(), c.config()); },
       update_doc(kSurface, kCombined, "f_a as the nominal model sees it ('model'), zero ('plain') [N].")});
   bind_tde_lqr(m);
@@ -345,7 +278,7 @@ void bind_shaped_controllers(py::module_& m);
 
 void bind_control(py::module_& m) {
   bind_status_enums(m);
-  bind_value<ControlOutput>(m, "ControlOutput", kControlOutputDoc, &output_fields, &output_from_dict);
+  bind_value<ControlOutput>(m, "ControlOutput", kControlOutputDoc, &output_fields);
   bind_controller_base(m);
   bind_builtin_controllers(m);
   bind_shaped_controllers(m);

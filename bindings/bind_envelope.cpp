@@ -14,6 +14,7 @@
 #include "antisway/control/motion_blocks.hpp"
 #include "config_reader.hpp"
 #include "convert.hpp"
+#include "value_type.hpp"
 
 namespace py = pybind11;
 
@@ -27,13 +28,12 @@ using py_convert::real_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
 
-py::dict stop_dict(const StopPrediction& p) {
-  py::dict d;
-  d["rest"] = to_numpy(p.rest);
-  d["distance"] = to_numpy(p.distance);
-  d["low"] = to_numpy(p.low);
-  d["high"] = to_numpy(p.high);
-  return d;
+std::vector<ValueField> stop_fields() {
+  using P = StopPrediction;
+  return {member_field("rest", "Where each axis comes to rest [m] (NaN without finite limits).", &P::rest),
+          member_field("distance", "rest minus the position at t, signed [m].", &P::distance),
+          member_field("low", "The lowest position each axis passes on its way to rest [m].", &P::low),
+          member_field("high", "The highest position each axis passes on its way to rest [m].", &P::high)};
 }
 
 void bind_controlled_stop(py::module_& m) {
@@ -45,12 +45,12 @@ void bind_controlled_stop(py::module_& m) {
         "    Time [s].\n\nReturns\n-------\nReferenceResult\n    OK or LIMITED when the stop took effect; NO_LIMITS "
         "without finite acceleration and jerk limits.");
   m.def("predict_stop", [](const OnlineReference& ref, const Arg<double>& t) {
-    return stop_dict(predict_stop(ref, real_arg(t.obj, "predict_stop: t")));
+    return predict_stop(ref, real_arg(t.obj, "predict_stop: t"));
   }, py::arg("reference"), py::arg("t"),
         "Where a controlled stop at t would bring the reference to rest (the reference is unchanged).\n\n"
         "Parameters\n----------\nreference : OnlineReference\n    The reference generator.\nt : float\n"
-        "    Time [s].\n\nReturns\n-------\ndict\n    rest, distance (rest minus the position at t), low and high (the "
-        "span of positions passed), each a numpy array per axis [m]; NaN without finite limits.");
+        "    Time [s].\n\nReturns\n-------\nStopPrediction\n    rest, distance, and the span of positions passed (low, high), "
+        "per axis [m]; NaN without finite limits.");
 }
 
 // The envelope from a dict of EnvelopeConfig's keys ({'x': [min, max], ..., 'zones': [{'x': ...,
@@ -149,21 +149,20 @@ ConfigError
     A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
 )doc";
 
-py::dict plan_dict(const EnvelopePlan& p) {
-  py::dict d;
-  d["result"] = py::cast(p.result);
-  d["zone"] = p.zone;
-  d["rope_length"] = p.rope_length;
-  return d;
+std::vector<ValueField> plan_fields() {
+  using P = EnvelopePlan;
+  return {member_field("result", "OK, or why the move was refused (EnvelopeResult).", &P::result),
+          member_field("zone", "The zone behind a refusal, or the highest one lifted over; -1 if none.", &P::zone),
+          member_field("rope_length", "The rope length the travel runs at (for CANNOT_CLEAR the one the zone would "
+                       "need) [m].", &P::rope_length)};
 }
 
-py::dict sample_dict(const EnvelopeSample& s) {
-  py::dict d;
-  d["trolley"] = s.trolley;
-  d["hoist"] = s.hoist;
-  d["phase"] = py::cast(s.phase);
-  d["guard_stop"] = s.guard_stop;
-  return d;
+std::vector<ValueField> envelope_sample_fields() {
+  using S = EnvelopeSample;
+  return {member_field("trolley", "The trolley's reference (ReferenceSample).", &S::trolley),
+          member_field("hoist", "The rope length's reference (HoistSample).", &S::hoist),
+          member_field("phase", "What the planner is doing (EnvelopePhase).", &S::phase),
+          member_field("guard_stop", "The guard stopped the reference in this call.", &S::guard_stop)};
 }
 
 double optional_length(const py::object& v, const char* where) {
@@ -185,15 +184,14 @@ void bind_envelope_planner(py::module_& m) {
            "Returns\n-------\nEnvelopeResult\n    OK, or why it was refused (outside the ranges, non-finite).",
              py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0);
   cls.def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
-        return plan_dict(p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
+        return p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
                                    optional_length(rope_length, "EnvelopePlanner.move_to: rope_length"),
-                                   real_arg(t.obj, "EnvelopePlanner.move_to: t")));
+                         real_arg(t.obj, "EnvelopePlanner.move_to: t"));
       }, py::arg("goal"), py::arg("t"), py::arg("rope_length") = py::none(),
            "Plan the move to goal, lifting over a zone the payload would cross.\n\nParameters\n----------\n"
            "goal : array_like, shape (2,)\n    Trolley goal [m].\nt : float\n    Time [s].\nrope_length : float, optional\n"
            "    The rope length at the goal [m]; None: as it is now.\n\nReturns\n-------\n"
-           "dict\n    result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and "
-           "rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].");
+           "EnvelopePlan\n    result, zone and rope_length.");
   def_method(cls, "jog", &EnvelopePlanner::jog,
            "Follow the operator's speed under the guard.\n\nParameters\n----------\nvelocity : array_like, shape (2,)\n"
            "    [m/s].\nt : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.",
@@ -202,11 +200,11 @@ void bind_envelope_planner(py::module_& m) {
            "A controlled stop of the trolley (a lift or lowering in progress finishes).\n\nParameters\n----------\n"
            "t : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.", py::arg("t"));
   cls.def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
-        return sample_dict(p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t")));
+        return p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t"));
       }, py::arg("t"),
            "One period: the phases advance and the guard runs.\n\nParameters\n----------\nt : float\n"
-           "    Time [s], increasing by the period.\n\nReturns\n-------\ndict\n    trolley (ReferenceSample), hoist "
-           "(HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).");
+           "    Time [s], increasing by the period.\n\nReturns\n-------\nEnvelopeSample\n    trolley, hoist, phase and "
+           "guard_stop.");
   def_method(cls, "zone_at", &EnvelopePlanner::zone_at,
            "The first zone whose clearance the payload would be in.\n\nParameters\n----------\ntrolley : array_like, "
            "shape (2,)\n    Trolley position [m].\nrope_length : float\n    Hook rope length [m].\nclearance : float\n"
@@ -221,8 +219,13 @@ void bind_envelope_planner(py::module_& m) {
 }  // namespace
 
 void bind_operator_envelope(py::module_& m) {
+  bind_value<StopPrediction>(m, "StopPrediction", "Where a controlled stop would bring a reference to rest "
+                             "(predict_stop), immutable.", &stop_fields);
   bind_controlled_stop(m);
   bind_envelope_enums(m);
+  bind_value<EnvelopePlan>(m, "EnvelopePlan", "What EnvelopePlanner.move_to() planned, immutable.", &plan_fields);
+  bind_value<EnvelopeSample>(m, "EnvelopeSample", "One period of EnvelopePlanner.sample(), immutable.",
+                             &envelope_sample_fields);
   bind_envelope_planner(m);
 }
 

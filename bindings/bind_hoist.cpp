@@ -16,6 +16,7 @@
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_dynamics.hpp"
 #include "convert.hpp"
+#include "value_type.hpp"
 #include "fields.hpp"
 
 namespace py = pybind11;
@@ -290,14 +291,11 @@ void bind_hoist_reference_types(py::module_& m) {
       .value("LEAVES_RANGE", HoistReferenceResult::kLeavesRange,
              "From the current motion the plan would pass a rope-length limit on its way: refused.")
       .finalize();
-  py::class_<HoistSample>(m, "HoistSample", "The rope-length reference at one instant, immutable.")
-      .def_readonly("length", &HoistSample::length, "Rope length [m].")
-      .def_readonly("rate", &HoistSample::rate, "Rope speed [m/s] (positive lowers).")
-      .def_readonly("acc", &HoistSample::acc, "Rope acceleration [m/s^2].")
-      .def("__repr__", [](const HoistSample& r) {
-        return "HoistSample(length=" + format_value(r.length) + ", rate=" + format_value(r.rate) +
-               ", acc=" + format_value(r.acc) + ")";
-      });
+  bind_value<HoistSample>(m, "HoistSample", "The rope-length reference at one instant, immutable.", [] {
+    return std::vector<ValueField>{member_field("length", "Rope length [m].", &HoistSample::length),
+                                   member_field("rate", "Rope speed [m/s] (positive lowers).", &HoistSample::rate),
+                                   member_field("acc", "Rope acceleration [m/s^2].", &HoistSample::acc)};
+  });
 }
 
 double hoist_time(const py::object& t, const std::string& where) {

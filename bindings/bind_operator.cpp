@@ -159,26 +159,16 @@ Each update() filters the reference's operator_speed per axis (manual mode), or 
 where that is NaN (automatic mode), with the measured rope length and, closed loop, the measured
 angles; ControlOutput.speed is the filter's output. On a force drive the controller closes the
 speed loop itself: force = m_a (speed - xd) / speed_loop_time plus the nominal friction at that
-speed. A rejected sample holds the last speed, a latched fault commands zero speed.
-
-Parameters
-----------
-config : SwayFilterControllerConfig, optional
-    The filter, the speed loop's time constant, the fault policy, the actuator limit and the
-    crane (default SwayFilterControllerConfig()).
-
-Raises
-------
-ConfigError
-    If the configuration is invalid or the filter's rope range does not hold the crane's l1.
-)doc";
+speed. A rejected sample holds the last speed, a latched fault commands zero speed.)doc";
 
 void bind_sway_filter_controller(py::module_& m) {
   bind_fields<SwayFilterControllerConfig>(
       m, {[] { return SwayFilterControllerConfig{}; },
           "The filter's period is the controller's; its rope range must hold the nominal crane's l1."});
   bind_controller(m, ControllerSpec<SwayFilterController, SwayFilterControllerConfig>{
-      "SwayFilterController", kControllerDoc, {"config"}, {SwayFilterControllerConfig{}},
+      "SwayFilterController", kControllerDoc, {"config"}, {"SwayFilterControllerConfig()"},
+      "the configuration is invalid or the filter's rope range does not hold the crane's l1",
+      {SwayFilterControllerConfig{}},
       [](const SwayFilterController& c) { return std::tuple(c.config()); },
       update_doc("NaN (no sliding surface).", "the tracking error q_a - q_r, as e_a [m].", "NaN (no estimate)."),
       "its filter's buffer and ramp, held speed and latch"})

@@ -57,21 +57,10 @@ ReferenceSample sample_from(const py::handle& pos, const py::handle& vel, const 
   return r;
 }
 
-ReferenceSample sample_from_dict(const py::dict& d) {
-  for (const char* k : {"pos", "vel", "acc"})
-    if (!d.contains(k)) throw py::value_error(std::string("ReferenceSample: pickle state lacks '") + k + "'");
-  return sample_from(d["pos"], d["vel"], d["acc"]);
-}
-
-template <Vec2 ReferenceSample::*member>
-ValueField sample_array(const char* name, const char* doc) {
-  return value_field<ReferenceSample>(name, doc, [](const ReferenceSample& r) { return to_numpy(r.*member); });
-}
-
 std::vector<ValueField> sample_fields() {
-  return {sample_array<&ReferenceSample::pos>("pos", "Position [x_r, y_r] [m], shape (2,) (a copy)."),
-          sample_array<&ReferenceSample::vel>("vel", "Velocity [m/s], shape (2,) (a copy)."),
-          sample_array<&ReferenceSample::acc>("acc", "Acceleration [m/s^2], shape (2,) (a copy).")};
+  return {member_field("pos", "Position [x_r, y_r] [m], shape (2,) (a copy).", &ReferenceSample::pos),
+          member_field("vel", "Velocity [m/s], shape (2,) (a copy).", &ReferenceSample::vel),
+          member_field("acc", "Acceleration [m/s^2], shape (2,) (a copy).", &ReferenceSample::acc)};
 }
 
 std::string list2(const Vec2& v) { return py::repr(to_numpy(v).attr("tolist")()); }
@@ -296,7 +285,7 @@ void bind_reference_result(py::module_& m) {
              "A goal beyond +-1000 m (a scenario's range) or a jog speed beyond 100 m/s: refused.")
       .finalize();
 
-  bind_value<ReferenceSample>(m, "ReferenceSample", kReferenceSampleDoc, &sample_fields, &sample_from_dict)
+  bind_value<ReferenceSample>(m, "ReferenceSample", kReferenceSampleDoc, &sample_fields)
       .def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
            py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0});
 

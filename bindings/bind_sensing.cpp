@@ -14,6 +14,7 @@
 #include "antisway/model/sensors.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
+#include "value_type.hpp"
 
 namespace py = pybind11;
 
@@ -22,14 +23,12 @@ namespace {
 
 using py_convert::instance_arg;
 
-py::dict estimate_dict(const Estimate& e) {
-  py::dict d;
-  d["q"] = py_convert::to_numpy(e.q);
-  d["qd"] = py_convert::to_numpy(e.qd);
-  d["force"] = py_convert::to_numpy(e.force);
-  d["status"] = e.status;
-  d["stale"] = static_cast<int>(e.stale);
-  return d;
+std::vector<ValueField> estimate_fields() {
+  return {member_field("q", "Estimated coordinates [x, y, th1, th2, th3, th4] [m, rad].", &Estimate::q),
+          member_field("qd", "Estimated rates [m/s, rad/s].", &Estimate::qd),
+          member_field("force", "kalman: the unknown force per axis [N]; difference: NaN.", &Estimate::force),
+          member_field("status", "OK, COASTING or FAULT (EstimatorStatus).", &Estimate::status),
+          member_field("stale", "Bit i set: channel i is stale (no valid sample within max_coast).", &Estimate::stale)};
 }
 
 py::dict run_estimator(StateEstimator& est, const py::handle& readings_arg, const py::handle& fresh_arg,
@@ -144,9 +143,9 @@ force : array_like, shape (2,)
 
 Returns
 -------
-dict
-    q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
-    stale (bit mask of the stale channels).
+Estimate
+    q, qd, force (the Kalman filter's unknown force), status and stale (the bit mask of the
+    stale channels).
 )doc";
 constexpr const char* kRunDoc = R"doc(Run update() over arrays of samples (the GIL released).
 
@@ -238,6 +237,7 @@ void bind_state_estimator(py::module_& m) {
       .value("FAULT", EstimatorStatus::kFault, "A channel is stale beyond max_coast: the estimate is NaN.")
       .finalize();
 
+  bind_value<Estimate>(m, "Estimate", "What one StateEstimator.update() gives, immutable.", &estimate_fields);
   py::class_<StateEstimator>(m, "StateEstimator", kStateEstimatorDoc)
       .def(py::init([](const py::object& config, const py::object& sensors, const py_convert::Arg<double>& T) {
              return StateEstimator(instance_arg<EstimatorConfig>(config, "StateEstimator: config", "an EstimatorConfig"),
@@ -259,7 +259,7 @@ void bind_state_estimator(py::module_& m) {
              r.fresh = static_cast<std::uint8_t>(fresh);
              Estimate e;
              est.update(r, py_convert::vector_arg<2>(force, "StateEstimator.update: force"), e);
-             return estimate_dict(e);
+             return e;
            },
            py::arg("value"), py::arg("fresh"), py::arg("force"), kUpdateDoc)
       .def("run", &run_estimator, py::arg("readings"), py::arg("fresh"), py::arg("forces"),

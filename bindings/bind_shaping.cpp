@@ -29,41 +29,12 @@ constexpr const char* kShapedPdDoc = R"doc(Input-shaping baseline: the shaped re
 
 F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
 (x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
-swing modes of the nominal double pendulum (docs/input_shaping.md).
-
-Parameters
-----------
-config : ShapedPdConfig, optional
-    Gains, the shaper and options (default ShapedPdConfig()); the shaper is designed at
-    construction.
-
-Raises
-------
-ValueError
-    If config is not a ShapedPdConfig.
-ConfigError
-    If the configuration is invalid, or the nominal plant has no two under-damped swing modes.
-)doc";
+swing modes of the nominal double pendulum (docs/input_shaping.md).)doc";
 
 constexpr const char* kShapedAsmcTdeDoc = R"doc(ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
 
 The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
-the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.
-
-Parameters
-----------
-config : SlidingModeConfig, optional
-    ASMC-TDE's gains (default: Table 1's, SlidingModeConfig.asmc_tde_defaults()).
-shaper : ShaperConfig, optional
-    The shaper (default ShaperConfig(): ZVD).
-
-Raises
-------
-ValueError
-    If config is not a SlidingModeConfig or shaper not a ShaperConfig.
-ConfigError
-    If a configuration is invalid.
-)doc";
+the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.)doc";
 
 constexpr const char* kSwingModesDoc = R"doc(The two swing modes of each axis of the linearised double pendulum at rest.
 
@@ -204,12 +175,15 @@ void bind_swing_functions(py::module_& m) {
 
 void bind_shaped_controllers(py::module_& m) {
   auto pd = bind_controller(m, ControllerSpec<ShapedPd, ShapedPdConfig>{
-      "ShapedPd", kShapedPdDoc, {"config"}, {ShapedPdConfig{}}, [](const ShapedPd& c) { return std::tuple(c.config()); },
+      "ShapedPd", kShapedPdDoc, {"config"}, {"ShapedPdConfig(); the shaper is designed at construction"},
+      "the configuration is invalid, or the nominal plant has no two under-damped swing modes", {ShapedPdConfig{}}, [](const ShapedPd& c) { return std::tuple(c.config()); },
       update_doc("NaN (no sliding surface).", "the tracking error against the shaped reference, q_a - q_s [m].",
                  "NaN (no estimate).")});
   add_shaper_properties(pd);
   auto asmc = bind_controller(m, ControllerSpec<ShapedAsmcTde, SlidingModeConfig, ShaperConfig>{
-      "ShapedAsmcTde", kShapedAsmcTdeDoc, {"config", "shaper"}, {asmc_tde_defaults(), ShaperConfig{}},
+      "ShapedAsmcTde", kShapedAsmcTdeDoc, {"config", "shaper"},
+      {"Table 1's, SlidingModeConfig.asmc_tde_defaults()", "ShaperConfig(): ZVD"}, "a configuration is invalid",
+      {asmc_tde_defaults(), ShaperConfig{}},
       [](const ShapedAsmcTde& c) { return std::tuple(c.config(), c.shaper().config()); },
       update_doc(kSurface, kCombined, kTdeEstimate)});
   add_shaper_properties(asmc);

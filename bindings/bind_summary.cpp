@@ -21,45 +21,7 @@ struct RunSummary {
   double period = std::numeric_limits<double>::quiet_NaN();
 };
 
-constexpr const char* kSummaryDoc = R"doc(How one closed-loop run ended, immutable: what _simulate returns beside the log.
-
-Attributes
-----------
-samples : int
-    Rows written (fewer than the arrays hold if the run stopped early).
-status : SimulationStatus
-    How the run ended.
-reason : str
-    Why it stopped early, or which faults it had (empty when completed).
-t_end : float
-    Time of the last row [s].
-faulty_samples, saturated_samples : int
-    Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
-holding_samples, fault_latched_samples : int
-    Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
-fault_latched_at : float
-    Time of the first row whose controller status was FAULT [s] (NaN if none).
-moves_applied, moves_limited : int
-    Moves given to the reference generator; of those, derived durations that could not meet a
-    limit.
-dropped_readings : int
-    Sensor samples that read NaN (all channels).
-estimator_coasting, estimator_faults : int
-    Rows whose EstimatorStatus was COASTING, FAULT.
-actuator_limited : int
-    RK4 steps in which a drive limit (force, rate, speed) acted.
-hoist_moves_refused, hoist_limited, brake_slips : int
-    A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
-    RK4 steps in which the brake slipped.
-operator_commands_applied, commands_ignored, controller_rearms : int
-    Operator commands applied; moves and commands ignored after an emergency stop or the fault
-    reaction's stop; times a latched controller was re-armed during that stop.
-stop_at, stop_kind : float, str
-    The run's first stop: its time [s] (NaN if none) and how it came ('none', 'operator stop',
-    'emergency stop', 'fault reaction').
-period : float
-    The control period T of the run [s].
-)doc";
+constexpr const char* kSummaryDoc = R"doc(How one closed-loop run ended, immutable: what _simulate returns beside the log.)doc";
 
 using Count = std::int64_t SimulationSummary::*;
 constexpr std::pair<const char*, Count> kCounts[] = {

@@ -13,6 +13,7 @@
 
 #include "antisway/control/controller.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
 
 namespace antisway::bindings {
 
@@ -35,17 +36,46 @@ inline constexpr const char* kTdeEstimate =
 
 // What sets one controller apart: its Python name and docs, its constructor arguments (also its
 // read-only properties and its pickle state) and what a pickle would lose of a controller that
-// has run.
+// has run. `doc` is the summary and the law; the Parameters and Raises sections are generated
+// from the arguments: a configuration by its field table's doc and `arg_docs` (its default),
+// any other argument by its `arg_docs` entry alone; `refused` says when ConfigError is raised.
 template <class C, class... A>
 struct ControllerSpec {
   const char* name;
   const char* doc;
   std::array<const char*, sizeof...(A)> args;
+  std::array<const char*, sizeof...(A)> arg_docs;
+  const char* refused;
   std::tuple<A...> defaults;
   std::tuple<A...> (*state)(const C&);
   std::string update_doc;
   const char* run_state = "its TDE history and fault state";
 };
+
+// One argument's entry of the Parameters section and its clause of the ValueError entry.
+template <class A>
+std::pair<std::string, std::string> argument_doc(const char* name, const char* arg_doc) {
+  if constexpr (std::is_class_v<A>) {
+    const FieldTable<A>& t = fields<A>();
+    return {std::string(name) + " : " + t.owner + ", optional\n" +
+                wrapped(capitalised(t.doc) + " Default: " + arg_doc + ".", "    "),
+            std::string(name) + " is not a " + t.owner};
+  } else {
+    return {arg_doc, std::string(name) + " is not one of its values"};
+  }
+}
+
+template <class C, class... A, std::size_t... I>
+std::string controller_doc(const ControllerSpec<C, A...>& s, std::index_sequence<I...>) {
+  const std::pair<std::string, std::string> entries[] = {argument_doc<A>(s.args[I], s.arg_docs[I])...};
+  std::string params, clauses;
+  for (const auto& [entry, clause] : entries) {
+    params += entry;
+    clauses += (clauses.empty() ? "" : ", or ") + clause;
+  }
+  return std::string(s.doc) + "\n\nParameters\n----------\n" + params + "\nRaises\n------\nValueError\n" +
+         wrapped("If " + clauses + ".", "    ") + "ConfigError\n" + wrapped("If " + std::string(s.refused) + ".", "    ");
+}
 
 template <class C, class = void>
 struct HasPristine : std::false_type {};
@@ -72,7 +102,8 @@ py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C
   std::string names;
   for (const char* a : args) names += (names.empty() ? "" : ", ") + std::string(a);
   const std::string shape = "(" + names + (sizeof...(A) == 1 ? ",)" : ")");
-  py::class_<C, Controller> cls(m, s.name, s.doc);
+  const std::string doc = controller_doc(s, std::index_sequence<I...>{});
+  py::class_<C, Controller> cls(m, s.name, doc.c_str());
   cls.def(py::init([make](const Arg<A>&... a) { return make(a.obj...); }), py::arg_v(args[I], std::get<I>(s.defaults))...);
   (cls.def_property_readonly(args[I], [state = s.state](const C& c) { return std::get<I>(state(c)); },
                              ("The " + std::string(args[I]) + " it was built with.").c_str()), ...);

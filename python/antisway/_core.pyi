@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeZone', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterOutput', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlan', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeSample', 'EnvelopeZone', 'Estimate', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'StopPrediction', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterOutput', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -2403,6 +2403,15 @@ class ReferenceSample:
     ------
     ValueError
         If an argument does not have shape (2,) (the message names it).
+    
+    Attributes
+    ----------
+    pos : numpy.ndarray, shape (2,)
+        Position [x_r, y_r] [m], shape (2,) (a copy).
+    vel : numpy.ndarray, shape (2,)
+        Velocity [m/s], shape (2,) (a copy).
+    acc : numpy.ndarray, shape (2,)
+        Acceleration [m/s^2], shape (2,) (a copy).
     """
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, arg0: typing.Any) -> typing.Any:
@@ -2704,17 +2713,28 @@ class ControlOutput:
     
     Attributes
     ----------
-    force, unclipped, s, e, e_a, f_hat : numpy.ndarray, shape (2,)
-        The command after and before the actuator limit [N], the sliding surface, the combined
-        error, the tracking error q_a - q_r [m] and the lumped-term estimate [N].
+    force : numpy.ndarray, shape (2,)
+        Command to apply, [Fx, Fy] [N] (after the actuator limit).
+    unclipped : numpy.ndarray, shape (2,)
+        The law's command before the actuator limit [N].
+    s : numpy.ndarray, shape (2,)
+        Sliding surface (the controller's update() says what it holds).
+    e : numpy.ndarray, shape (2,)
+        Combined error (the controller's update() says what it holds).
+    e_a : numpy.ndarray, shape (2,)
+        Tracking error q_a - q_r [m].
+    f_hat : numpy.ndarray, shape (2,)
+        Lumped-term estimate [N] (see the controller's update()).
     qdd_est : numpy.ndarray, shape (6,)
-        Acceleration estimate of the TDE buffer.
+        Acceleration estimate of the TDE buffer, shape (6,).
     speed : numpy.ndarray, shape (2,)
-        Trolley speed command of a speed-commanded drive [m/s] (NaN from a force-only controller).
+        Trolley speed command [m/s]; NaN from a force-only controller.
     reference : ReferenceSample
         The reference sample update() was given.
     status : ControlStatus
+        OK, SATURATED, HOLDING_FORCE or FAULT.
     fault : MeasurementFault
+        Why the sample was rejected (NONE if it was accepted).
     """
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, arg0: typing.Any) -> typing.Any:
@@ -2882,7 +2902,8 @@ class AsmcTde(Controller):
     Parameters
     ----------
     config : SlidingModeConfig, optional
-        Gains and options (default: Table 1's gains, SlidingModeConfig()).
+        Gains of ASMC-TDE (eq. 10) and of the SMC-SAC baseline (eq. 25); the defaults are Table 1's
+        ASMC-TDE gains. Default: Table 1's gains, SlidingModeConfig().
     
     Raises
     ------
@@ -2960,12 +2981,15 @@ class SmcSac(Controller):
         'model' (the default): f_a from the nominal model, F = M_a(q) u + h_a(q, qd);
         'plain': f_a = 0, F = M_const u.
     config : SlidingModeConfig, optional
-        Gains and options (default: the baseline's, SlidingModeConfig.smc_sac_defaults()).
+        Gains of ASMC-TDE (eq. 10) and of the SMC-SAC baseline (eq. 25); the defaults are Table 1's
+        ASMC-TDE gains. Default: the baseline's gains, SlidingModeConfig.smc_sac_defaults().
     
     Raises
     ------
     ValueError
-        If reading is not 'model' or 'plain', or config is not a SlidingModeConfig.
+        If reading is not one of its values, or config is not a SlidingModeConfig.
+    ConfigError
+        If the configuration is invalid.
     """
     def __copy__(self) -> SmcSac:
         """
@@ -3038,8 +3062,8 @@ class TdeLqr(Controller):
     Parameters
     ----------
     config : TdeLqrConfig, optional
-        Weights and options (default TdeLqrConfig()); the gains are computed from the nominal
-        model at construction.
+        TDE-LQR: the TDE inner loop of ASMC-TDE under an LQR outer loop on the linearised swing.
+        Default: TdeLqrConfig(); the gains are computed from the nominal model at construction.
     
     Raises
     ------
@@ -3140,8 +3164,8 @@ class ShapedPd(Controller):
     Parameters
     ----------
     config : ShapedPdConfig, optional
-        Gains, the shaper and options (default ShapedPdConfig()); the shaper is designed at
-        construction.
+        Input-shaping baseline: the shaped reference tracked by a PID trolley loop with
+        feed-forward. Default: ShapedPdConfig(); the shaper is designed at construction.
     
     Raises
     ------
@@ -3231,14 +3255,16 @@ class ShapedAsmcTde(Controller):
     Parameters
     ----------
     config : SlidingModeConfig, optional
-        ASMC-TDE's gains (default: Table 1's, SlidingModeConfig.asmc_tde_defaults()).
+        Gains of ASMC-TDE (eq. 10) and of the SMC-SAC baseline (eq. 25); the defaults are Table 1's
+        ASMC-TDE gains. Default: Table 1's, SlidingModeConfig.asmc_tde_defaults().
     shaper : ShaperConfig, optional
-        The shaper (default ShaperConfig(): ZVD).
+        Input shaper on the reference: ZV, ZVD or EI per swing mode, the two modes convolved.
+        Default: ShaperConfig(): ZVD.
     
     Raises
     ------
     ValueError
-        If config is not a SlidingModeConfig or shaper not a ShaperConfig.
+        If config is not a SlidingModeConfig, or shaper is not a ShaperConfig.
     ConfigError
         If a configuration is invalid.
     """
@@ -4014,6 +4040,70 @@ class EstimatorStatus(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
+class Estimate:
+    """
+    What one StateEstimator.update() gives, immutable.
+    
+    Attributes
+    ----------
+    q : numpy.ndarray, shape (6,)
+        Estimated coordinates [x, y, th1, th2, th3, th4] [m, rad].
+    qd : numpy.ndarray, shape (6,)
+        Estimated rates [m/s, rad/s].
+    force : numpy.ndarray, shape (2,)
+        kalman: the unknown force per axis [N]; difference: NaN.
+    status : EstimatorStatus
+        OK, COASTING or FAULT (EstimatorStatus).
+    stale : int
+        Bit i set: channel i is stale (no valid sample within max_coast).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def force(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        kalman: the unknown force per axis [N]; difference: NaN.
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Estimated coordinates [x, y, th1, th2, th3, th4] [m, rad].
+        """
+    @property
+    def qd(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Estimated rates [m/s, rad/s].
+        """
+    @property
+    def stale(self) -> int:
+        """
+        Bit i set: channel i is stale (no valid sample within max_coast).
+        """
+    @property
+    def status(self) -> EstimatorStatus:
+        """
+        OK, COASTING or FAULT (EstimatorStatus).
+        """
 class StateEstimator:
     """
     The real-time state estimator (docs/sensing.md).
@@ -4079,7 +4169,7 @@ class StateEstimator:
         dict
             q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
         """
-    def update(self, value: typing.Any, fresh: typing.SupportsInt | typing.SupportsIndex, force: typing.Any) -> dict:
+    def update(self, value: typing.Any, fresh: typing.SupportsInt | typing.SupportsIndex, force: typing.Any) -> Estimate:
         """
         Estimate the state from one control sample.
         
@@ -4094,9 +4184,9 @@ class StateEstimator:
         
         Returns
         -------
-        dict
-            q, qd (6,), force (2,) (the Kalman filter's unknown force), status (EstimatorStatus),
-            stale (bit mask of the stale channels).
+        Estimate
+            q, qd, force (the Kalman filter's unknown force), status and stale (the bit mask of the
+            stale channels).
         """
     @property
     def period(self) -> float:
@@ -6238,37 +6328,51 @@ class SimulationSummary:
     Attributes
     ----------
     samples : int
-        Rows written (fewer than the arrays hold if the run stopped early).
+        Rows written.
     status : SimulationStatus
         How the run ended.
     reason : str
-        Why it stopped early, or which faults it had (empty when completed).
+        Why the run stopped early, or which faults it had (empty when completed).
     t_end : float
         Time of the last row [s].
-    faulty_samples, saturated_samples : int
-        Rows whose controller status was neither OK nor SATURATED; rows whose force was clipped.
-    holding_samples, fault_latched_samples : int
-        Of the faulty rows, those whose controller status was HOLDING_FORCE, FAULT.
-    fault_latched_at : float
-        Time of the first row whose controller status was FAULT [s] (NaN if none).
-    moves_applied, moves_limited : int
-        Moves given to the reference generator; of those, derived durations that could not meet a
-        limit.
+    faulty_samples : int
+        Rows whose controller status was neither OK nor SATURATED.
+    saturated_samples : int
+        Rows whose force was clipped.
+    moves_applied : int
+        Moves given to the reference generator.
+    moves_limited : int
+        Of the moves, derived durations that could not meet a limit.
     dropped_readings : int
         Sensor samples that read NaN (all channels).
-    estimator_coasting, estimator_faults : int
-        Rows whose EstimatorStatus was COASTING, FAULT.
+    estimator_coasting : int
+        Rows whose EstimatorStatus was COASTING.
+    estimator_faults : int
+        Rows whose EstimatorStatus was FAULT.
     actuator_limited : int
         RK4 steps in which a drive limit (force, rate, speed) acted.
-    hoist_moves_refused, hoist_limited, brake_slips : int
-        A run with a hoist: rope-length goals refused, RK4 steps with a hoist drive limit acting,
-        RK4 steps in which the brake slipped.
-    operator_commands_applied, commands_ignored, controller_rearms : int
-        Operator commands applied; moves and commands ignored after an emergency stop or the fault
-        reaction's stop; times a latched controller was re-armed during that stop.
-    stop_at, stop_kind : float, str
-        The run's first stop: its time [s] (NaN if none) and how it came ('none', 'operator stop',
-        'emergency stop', 'fault reaction').
+    holding_samples : int
+        Of the faulty rows, those whose controller status was HOLDING_FORCE.
+    fault_latched_samples : int
+        Of the faulty rows, those whose controller status was FAULT.
+    hoist_moves_refused : int
+        Rope-length goals the hoist reference refused (they would leave the rope range).
+    hoist_limited : int
+        RK4 steps in which a hoist drive limit (force, rate, speed) acted.
+    brake_slips : int
+        RK4 steps in which the hoist's brake slipped.
+    operator_commands_applied : int
+        Operator commands applied.
+    commands_ignored : int
+        Moves and operator commands ignored after an emergency stop or the fault reaction's stop.
+    controller_rearms : int
+        Times a latched controller was re-armed during the fault reaction's stop.
+    fault_latched_at : float
+        Time of the first row whose controller status was FAULT [s] (NaN if none).
+    stop_at : float
+        Time of the run's first stop (operator, emergency or fault reaction) [s] (NaN if none).
+    stop_kind : str
+        How the first stop came: 'none', 'operator stop', 'emergency stop' or 'fault reaction'.
     period : float
         The control period T of the run [s].
     """
@@ -6917,9 +7021,38 @@ class HoistReferenceResult(enum.IntEnum):
 class HoistSample:
     """
     The rope-length reference at one instant, immutable.
+    
+    Attributes
+    ----------
+    length : float
+        Rope length [m].
+    rate : float
+        Rope speed [m/s] (positive lowers).
+    acc : float
+        Rope acceleration [m/s^2].
     """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
     def __repr__(self) -> str:
         ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
     @property
     def acc(self) -> float:
         """
@@ -7282,6 +7415,23 @@ class SwayFilterStatus(enum.IntEnum):
 class SwayFilterOutput:
     """
     What one SwayFilter.update() gives, immutable.
+    
+    Attributes
+    ----------
+    speed : numpy.ndarray, shape (2,)
+        The speed reference for the drives [m/s], shape (2,).
+    ramped : numpy.ndarray, shape (2,)
+        The operator speed after the jog ramp [m/s], shape (2,).
+    shaped : numpy.ndarray, shape (2,)
+        The ramped speed after the shaper [m/s], shape (2,).
+    correction : numpy.ndarray, shape (2,)
+        The swing feedback [m/s], shape (2,) (zero open loop).
+    rope_length : float
+        The rope length the filter was timed for [m].
+    omega : tuple
+        The two swing frequencies at that length [rad/s], slow first.
+    status : SwayFilterStatus
+        The most severe condition of the call (SwayFilterStatus).
     """
     __hash__: typing.ClassVar[None] = None
     def __eq__(self, arg0: typing.Any) -> typing.Any:
@@ -7610,11 +7760,13 @@ class SwayFilterController(Controller):
     Parameters
     ----------
     config : SwayFilterControllerConfig, optional
-        The filter, the speed loop's time constant, the fault policy, the actuator limit and the
-        crane (default SwayFilterControllerConfig()).
+        The sway filter as a controller: operator speed (or the reference's velocity) in, speed
+        reference out. Default: SwayFilterControllerConfig().
     
     Raises
     ------
+    ValueError
+        If config is not a SwayFilterControllerConfig.
     ConfigError
         If the configuration is invalid or the filter's rope range does not hold the crane's l1.
     """
@@ -7684,6 +7836,63 @@ class SwayFilterController(Controller):
         """
         The filter's status of the last accepted sample (SwayFilterStatus).
         """
+class StopPrediction:
+    """
+    Where a controlled stop would bring a reference to rest (predict_stop), immutable.
+    
+    Attributes
+    ----------
+    rest : numpy.ndarray, shape (2,)
+        Where each axis comes to rest [m] (NaN without finite limits).
+    distance : numpy.ndarray, shape (2,)
+        rest minus the position at t, signed [m].
+    low : numpy.ndarray, shape (2,)
+        The lowest position each axis passes on its way to rest [m].
+    high : numpy.ndarray, shape (2,)
+        The highest position each axis passes on its way to rest [m].
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def distance(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        rest minus the position at t, signed [m].
+        """
+    @property
+    def high(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The highest position each axis passes on its way to rest [m].
+        """
+    @property
+    def low(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The lowest position each axis passes on its way to rest [m].
+        """
+    @property
+    def rest(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Where each axis comes to rest [m] (NaN without finite limits).
+        """
 class EnvelopeResult(enum.IntEnum):
     """
     Outcome of an EnvelopePlanner command: OK took effect, anything else was refused.
@@ -7717,6 +7926,113 @@ class EnvelopePhase(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
+class EnvelopePlan:
+    """
+    What EnvelopePlanner.move_to() planned, immutable.
+    
+    Attributes
+    ----------
+    result : EnvelopeResult
+        OK, or why the move was refused (EnvelopeResult).
+    zone : int
+        The zone behind a refusal, or the highest one lifted over; -1 if none.
+    rope_length : float
+        The rope length the travel runs at (for CANNOT_CLEAR the one the zone would need) [m].
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def result(self) -> EnvelopeResult:
+        """
+        OK, or why the move was refused (EnvelopeResult).
+        """
+    @property
+    def rope_length(self) -> float:
+        """
+        The rope length the travel runs at (for CANNOT_CLEAR the one the zone would need) [m].
+        """
+    @property
+    def zone(self) -> int:
+        """
+        The zone behind a refusal, or the highest one lifted over; -1 if none.
+        """
+class EnvelopeSample:
+    """
+    One period of EnvelopePlanner.sample(), immutable.
+    
+    Attributes
+    ----------
+    trolley : ReferenceSample
+        The trolley's reference (ReferenceSample).
+    hoist : HoistSample
+        The rope length's reference (HoistSample).
+    phase : EnvelopePhase
+        What the planner is doing (EnvelopePhase).
+    guard_stop : bool
+        The guard stopped the reference in this call.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        The field `key`, as to_dict()[key].
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return the fields as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            One entry per field, by name.
+        """
+    @property
+    def guard_stop(self) -> bool:
+        """
+        The guard stopped the reference in this call.
+        """
+    @property
+    def hoist(self) -> HoistSample:
+        """
+        The rope length's reference (HoistSample).
+        """
+    @property
+    def phase(self) -> EnvelopePhase:
+        """
+        What the planner is doing (EnvelopePhase).
+        """
+    @property
+    def trolley(self) -> ReferenceSample:
+        """
+        The trolley's reference (ReferenceSample).
+        """
 class EnvelopePlanner:
     """
     The envelope planner: the reference kept inside travel limits, a rope range and no-go zones.
@@ -7764,7 +8080,7 @@ class EnvelopePlanner:
         EnvelopeResult
             OK, or why it was refused.
         """
-    def move_to(self, goal: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.Any = None) -> dict:
+    def move_to(self, goal: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.Any = None) -> EnvelopePlan:
         """
         Plan the move to goal, lifting over a zone the payload would cross.
         
@@ -7779,8 +8095,8 @@ class EnvelopePlanner:
         
         Returns
         -------
-        dict
-            result (EnvelopeResult), zone (the zone behind a refusal, or the highest lifted over; -1) and rope_length (the travel's, or for CANNOT_CLEAR the one the zone would need) [m].
+        EnvelopePlan
+            result, zone and rope_length.
         """
     def reset(self, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], rope_length: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> EnvelopeResult:
         """
@@ -7800,7 +8116,7 @@ class EnvelopePlanner:
         EnvelopeResult
             OK, or why it was refused (outside the ranges, non-finite).
         """
-    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeSample:
         """
         One period: the phases advance and the guard runs.
         
@@ -7811,8 +8127,8 @@ class EnvelopePlanner:
         
         Returns
         -------
-        dict
-            trolley (ReferenceSample), hoist (HoistSample), phase (EnvelopePhase) and guard_stop (the guard stopped the reference this call).
+        EnvelopeSample
+            trolley, hoist, phase and guard_stop.
         """
     def stop(self, t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
         """
@@ -8775,7 +9091,7 @@ def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.Array
         If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
         message names the argument.
     """
-def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> StopPrediction:
     """
     Where a controlled stop at t would bring the reference to rest (the reference is unchanged).
     
@@ -8788,8 +9104,8 @@ def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.Su
     
     Returns
     -------
-    dict
-        rest, distance (rest minus the position at t), low and high (the span of positions passed), each a numpy array per axis [m]; NaN without finite limits.
+    StopPrediction
+        rest, distance, and the span of positions passed (low, high), per axis [m]; NaN without finite limits.
     """
 def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], amplitudes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], omega: typing.SupportsFloat | typing.SupportsIndex, zeta: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

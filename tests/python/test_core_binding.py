@@ -735,3 +735,98 @@ def test_the_sway_filter_returns_an_immutable_typed_output():
     assert repr(out).startswith("SwayFilterOutput(speed=[")
     with pytest.raises(AttributeError):
         out.speed = np.zeros(2)
+
+
+def _stop_limits():
+    return core.ReferenceLimits(max_velocity=[1.0, 1.0], max_acceleration=[0.3, 0.3], max_jerk=[0.5, 0.5])
+
+
+def _envelope_planner():
+    envelope = {"x": [-5.0, 20.0], "y": [-5.0, 5.0], "rope_length": [1.0, 10.0],
+                "zones": [{"x": [4.0, 6.0], "y": [-1000.0, 1000.0], "z_top": -3.0}]}
+    hoist = core.HoistLimits(max_hoist_velocity=0.5, max_hoist_acceleration=0.3)
+    p = core.EnvelopePlanner(envelope, 1.0, _stop_limits(), hoist, 0.002)
+    assert p.reset([0.0, 0.0], 6.0) == core.EnvelopeResult.OK
+    return p
+
+
+def _check_typed_result(out, cls, keys):
+    """A typed result: its class, its fields by attribute and by key (as the dict it replaced was
+    read), to_dict() with exactly those keys, immutable, equal to its pickle and deep copy."""
+    assert isinstance(out, cls) and list(out.to_dict()) == keys
+    for k in keys:
+        a, b = getattr(out, k), out[k]
+        assert np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b, k
+    with pytest.raises(KeyError):
+        out["no_such_field"]
+    with pytest.raises(AttributeError):
+        setattr(out, keys[0], getattr(out, keys[0]))
+    assert out == pickle.loads(pickle.dumps(out)) == copy.deepcopy(out)
+    assert repr(out).startswith(cls.__name__ + "(" + keys[0] + "=")
+
+
+def test_predict_stop_returns_a_typed_stop_prediction():
+    ref = core.OnlineReference(_stop_limits())
+    ref.set_velocity([1.0, 0.5], 0.0)
+    p = core.predict_stop(ref, 10.0)
+    _check_typed_result(p, core.StopPrediction, ["rest", "distance", "low", "high"])
+    np.testing.assert_allclose(p.distance, p.rest - ref.sample(10.0).pos, atol=1e-12)
+    assert p.distance[0] == pytest.approx(core.braking_distance(1.0, 0.3, 0.5), abs=1e-9)
+    assert (p.low <= p.rest).all() and (p.rest <= p.high).all()
+
+
+def test_the_envelope_planner_returns_a_typed_plan_and_samples():
+    p = _envelope_planner()
+    plan = p.move_to([10.0, 0.0], t=0.0)
+    _check_typed_result(plan, core.EnvelopePlan, ["result", "zone", "rope_length"])
+    assert plan.result == core.EnvelopeResult.OK and plan.zone == 0 and 1.0 < plan.rope_length < 6.0
+    s = p.sample(0.002)
+    _check_typed_result(s, core.EnvelopeSample, ["trolley", "hoist", "phase", "guard_stop"])
+    assert isinstance(s.trolley, core.ReferenceSample) and isinstance(s.hoist, core.HoistSample)
+    assert s.phase == core.EnvelopePhase.LIFT and s.guard_stop is False
+    assert s.hoist.length == pytest.approx(6.0, abs=1e-3)
+
+
+def test_the_state_estimator_returns_a_typed_estimate():
+    est = core.StateEstimator(core.EstimatorConfig(kind="kalman"), core.SensorConfig(), 0.002)
+    q = np.array([0.5, -0.2, 0.01, 0.0, 0.02, 0.0])
+    e = est.update(q, 63, [0.0, 0.0])
+    _check_typed_result(e, core.Estimate, ["q", "qd", "force", "status", "stale"])
+    assert e.q.shape == (6,) and e.qd.shape == (6,) and e.force.shape == (2,)
+    assert e.status == core.EstimatorStatus.OK and e.stale == 0
+    est.reset()
+    assert est.update(q, 63, [0.0, 0.0]) == e  # the same first sample after reset() gives the same estimate
+
+
+@pytest.mark.parametrize("cls", ["ControlOutput", "SimulationSummary", "ReferenceSample", "SwayFilterOutput",
+                                 "HoistSample", "StopPrediction", "EnvelopePlan", "EnvelopeSample", "Estimate"])
+def test_a_value_types_docstring_lists_every_field_with_its_type_and_doc(cls):
+    """The Attributes section is generated from the fields the properties come from: one entry
+    per field, its Python type (an array's shape) and the property's own docstring."""
+    c = getattr(core, cls)
+    doc = c.__doc__
+    assert "\nAttributes\n----------\n" in doc
+    attributes = doc.split("\nAttributes\n----------\n", 1)[1]
+    names = [k for k, v in vars(c).items() if isinstance(v, property)]
+    assert names
+    for name in names:
+        entry = re.search(rf"^{name} : (.+)\n    (.+)$", attributes, re.M)
+        assert entry, (cls, name)
+        assert entry.group(2) == getattr(c, name).__doc__, (cls, name)
+
+
+@pytest.mark.parametrize("cls", ["AsmcTde", "SmcSac", "TdeLqr", "ShapedPd", "ShapedAsmcTde", "SwayFilterController"])
+def test_a_controllers_parameters_are_documented_from_its_configurations_field_table(cls):
+    """Each constructor argument has its Parameters entry; a configuration's names its class and
+    carries its table's own doc (what fields() of the class is generated from)."""
+    c = getattr(core, cls)
+    params = c.__doc__.split("\nParameters\n----------\n", 1)[1].split("\nRaises\n------\n", 1)[0]
+    flat = " ".join(params.split())
+    for name in re.findall(r"^(\w+) : ", params, re.M):
+        default = getattr(c(), name)
+        if hasattr(type(default), "fields"):
+            assert re.search(rf"^{name} : {type(default).__name__}, optional$", params, re.M), (cls, name)
+            table_doc = inspect.getdoc(type(default)).split("\n\n", 1)[0]
+            assert " ".join(table_doc.split()) in flat, (cls, name)
+    args = [n for n in ("reading", "config", "shaper") if hasattr(c, n)]
+    assert re.findall(r"^(\w+) : ", params, re.M) == args
