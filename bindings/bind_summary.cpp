@@ -24,34 +24,37 @@ struct RunSummary {
 constexpr const char* kSummaryDoc = R"doc(How one closed-loop run ended, immutable: what _simulate returns beside the log.)doc";
 
 using Count = std::int64_t SimulationSummary::*;
-constexpr std::pair<const char*, Count> kCounts[] = {
-    {"faulty_samples", &SimulationSummary::faulty_samples},   {"saturated_samples", &SimulationSummary::saturated_samples},
-    {"moves_applied", &SimulationSummary::moves_applied},     {"moves_limited", &SimulationSummary::moves_limited},
-    {"dropped_readings", &SimulationSummary::dropped_readings},
-    {"estimator_coasting", &SimulationSummary::estimator_coasting},
-    {"estimator_faults", &SimulationSummary::estimator_faults}, {"actuator_limited", &SimulationSummary::actuator_limited},
-    {"holding_samples", &SimulationSummary::holding_samples},
-    {"fault_latched_samples", &SimulationSummary::fault_latched_samples},
-    {"hoist_moves_refused", &SimulationSummary::hoist_moves_refused},
-    {"hoist_limited", &SimulationSummary::hoist_limited},
-    {"brake_slips", &SimulationSummary::brake_slips},
-    {"operator_commands_applied", &SimulationSummary::operator_commands_applied},
-    {"commands_ignored", &SimulationSummary::commands_ignored},
-    {"controller_rearms", &SimulationSummary::controller_rearms},
+struct CountField {
+  const char* name;
+  Count member;
+  const char* doc;
 };
-constexpr const char* kCountDocs[] = {
-    "Rows whose controller status was neither OK nor SATURATED.", "Rows whose force was clipped.",
-    "Moves given to the reference generator.", "Of the moves, derived durations that could not meet a limit.",
-    "Sensor samples that read NaN (all channels).", "Rows whose EstimatorStatus was COASTING.",
-    "Rows whose EstimatorStatus was FAULT.", "RK4 steps in which a drive limit (force, rate, speed) acted.",
-    "Of the faulty rows, those whose controller status was HOLDING_FORCE.",
-    "Of the faulty rows, those whose controller status was FAULT.",
-    "Rope-length goals the hoist reference refused (they would leave the rope range).",
-    "RK4 steps in which a hoist drive limit (force, rate, speed) acted.",
-    "RK4 steps in which the hoist's brake slipped.",
-    "Operator commands applied.",
-    "Moves and operator commands ignored after an emergency stop or the fault reaction's stop.",
-    "Times a latched controller was re-armed during the fault reaction's stop.",
+constexpr CountField kCounts[] = {
+    {"faulty_samples", &SimulationSummary::faulty_samples,
+     "Rows whose controller status was neither OK nor SATURATED."},
+    {"saturated_samples", &SimulationSummary::saturated_samples, "Rows whose force was clipped."},
+    {"moves_applied", &SimulationSummary::moves_applied, "Moves given to the reference generator."},
+    {"moves_limited", &SimulationSummary::moves_limited,
+     "Of the moves, derived durations that could not meet a limit."},
+    {"dropped_readings", &SimulationSummary::dropped_readings, "Sensor samples that read NaN (all channels)."},
+    {"estimator_coasting", &SimulationSummary::estimator_coasting, "Rows whose EstimatorStatus was COASTING."},
+    {"estimator_faults", &SimulationSummary::estimator_faults, "Rows whose EstimatorStatus was FAULT."},
+    {"actuator_limited", &SimulationSummary::actuator_limited,
+     "RK4 steps in which a drive limit (force, rate, speed) acted."},
+    {"holding_samples", &SimulationSummary::holding_samples,
+     "Of the faulty rows, those whose controller status was HOLDING_FORCE."},
+    {"fault_latched_samples", &SimulationSummary::fault_latched_samples,
+     "Of the faulty rows, those whose controller status was FAULT."},
+    {"hoist_moves_refused", &SimulationSummary::hoist_moves_refused,
+     "Rope-length goals the hoist reference refused (they would leave the rope range)."},
+    {"hoist_limited", &SimulationSummary::hoist_limited,
+     "RK4 steps in which a hoist drive limit (force, rate, speed) acted."},
+    {"brake_slips", &SimulationSummary::brake_slips, "RK4 steps in which the hoist's brake slipped."},
+    {"operator_commands_applied", &SimulationSummary::operator_commands_applied, "Operator commands applied."},
+    {"commands_ignored", &SimulationSummary::commands_ignored,
+     "Moves and operator commands ignored after an emergency stop or the fault reaction's stop."},
+    {"controller_rearms", &SimulationSummary::controller_rearms,
+     "Times a latched controller was re-armed during the fault reaction's stop."},
 };
 
 std::vector<ValueField> summary_fields() {
@@ -62,9 +65,8 @@ std::vector<ValueField> summary_fields() {
                               [](const RunSummary& r) { return std::string(r.summary.reason); }),
       value_field<RunSummary>("t_end", "Time of the last row [s].", [](const RunSummary& r) { return r.summary.t_end; }),
   };
-  for (std::size_t k = 0; k < std::size(kCounts); ++k)
-    f.push_back(value_field<RunSummary>(kCounts[k].first, kCountDocs[k],
-                                        [c = kCounts[k].second](const RunSummary& r) { return r.summary.*c; }));
+  for (const CountField& c : kCounts)
+    f.push_back(value_field<RunSummary>(c.name, c.doc, [m = c.member](const RunSummary& r) { return r.summary.*m; }));
   f.push_back(value_field<RunSummary>("fault_latched_at", "Time of the first row whose controller status was FAULT [s] "
                                       "(NaN if none).",
                                       [](const RunSummary& r) { return r.summary.fault_latched_at; }));
@@ -107,8 +109,8 @@ RunSummary summary_from_dict(const py::dict& d) {
       std::strncpy(s.reason, py_convert::string_arg(value, name, "a str").c_str(), sizeof(s.reason) - 1);
     else {
       bool known = false;
-      for (const auto& [count, member] : kCounts)
-        if (k == count) s.*member = int_arg(value, name, 0, kMax), known = true;
+      for (const CountField& c : kCounts)
+        if (k == c.name) s.*c.member = int_arg(value, name, 0, kMax), known = true;
       if (!known) throw py::value_error("SimulationSummary: unknown key " + py_convert::repr_of(key));
     }
   }
