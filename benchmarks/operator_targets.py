@@ -17,6 +17,7 @@ given).
   5e-3 rad (<= 10 s is the target). The same for an emergency stop (the brakes, no target).
 
     python benchmarks/operator_targets.py [--cranes overhead_10t crane_3t crane_20t] [--controllers tde_lqr zvd_pd]
+    python benchmarks/operator_targets.py --cranes gantry_40t crane_5t crane_8t --controllers tde_lqr
 """
 from __future__ import annotations
 
@@ -39,6 +40,10 @@ DEFAULT_CONTROLLERS = [c for c in ("sway_filter", "zvd_pd", "tde_lqr") if c in R
 UNNAMED = {
     "crane_3t": (dict(M1=500.0, M2=2000.0, m1=50.0, m2=1500.0, l1=4.0, l2=0.5), 0.5, 0.2, 0.4),
     "crane_20t": (dict(M1=5000.0, M2=15000.0, m1=600.0, m2=12000.0, l1=14.0, l2=1.5), 0.8, 0.25, 0.6),
+    # Two more for checking a rule on cranes it was not made on (not in the default list): a short
+    # rope under a heavy hook, and a long rope with the payload far under the hook.
+    "crane_5t": (dict(M1=900.0, M2=3000.0, m1=300.0, m2=5000.0, l1=5.0, l2=1.0), 0.6, 0.3, 0.6),
+    "crane_8t": (dict(M1=2500.0, M2=7000.0, m1=150.0, m2=8000.0, l1=18.0, l2=3.0), 0.7, 0.2, 0.4),
 }
 
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/LU>
+
 #include "antisway/control/jog_shaper.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/model/crane_presets.hpp"
@@ -121,6 +123,79 @@ TEST(JogShaper, TheGeneratorContinuesFromTheShapedState) {
   OnlineReference unlimited;
   state.vel[0] = 0.0;
   EXPECT_EQ(unlimited.rebase(state, 3.0), ReferenceResult::kNoLimits);
+}
+
+// The linear double pendulum of one axis (hook, payload) under a trolley acceleration a, written
+// out here from the Lagrangian at rest (independent of pendulum_axis_model):
+//   M th'' + D th' + K th = -m_a a,  M = [[mA l1^2, m2 l1 l2], [m2 l1 l2, m2 l2^2]],
+//   K = diag(mA g l1, m2 g l2), m_a = (mA l1, m2 l2), mA = m1 + m2; RK4 with a held.
+struct Pendulum {
+  CraneParams p;
+  Vec4 x = Vec4::Zero();  // hook, payload, their rates (axis x: d_1, d_3)
+  Vec4 rate(const Vec4& s, double a) const {
+    const double mA = p.m1 + p.m2;
+    Mat2 M;
+    M << mA * p.l1 * p.l1, p.m2 * p.l1 * p.l2, p.m2 * p.l1 * p.l2, p.m2 * p.l2 * p.l2;
+    const Vec2 th = s.head<2>(), thd = s.tail<2>();
+    const Vec2 f = -Vec2(mA * p.l1, p.m2 * p.l2) * a - Vec2(mA * p.g * p.l1 * th[0], p.m2 * p.g * p.l2 * th[1]) -
+                   Vec2(p.d_1 * thd[0], p.d_3 * thd[1]);
+    Vec4 d;
+    d << thd, M.inverse() * f;
+    return d;
+  }
+  void step(double a, double T, int n) {
+    const double h = T / n;
+    for (int k = 0; k < n; ++k) {
+      const Vec4 k1 = rate(x, a), k2 = rate(x + 0.5 * h * k1, a), k3 = rate(x + 0.5 * h * k2, a), k4 = rate(x + h * k3, a);
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+};
+
+TEST(JogShaper, ItCarriesTheSwingTheShapedMotionImposes) {
+  // A law that follows the swing reference (TDE-LQR) is given the pendulum's response to the
+  // shaped motion, so that it does not fight the swing that motion must impose; the shaper
+  // cancels both damped modes, so the swing ends with the shaped motion.
+  const CranePreset p = crane_preset("overhead_10t");
+  const ReferenceLimits l = limits_of(p);
+  JogShaper s(p.params, l, kT, Vec2::Zero());
+  OnlineReference ramp(l);
+  ramp.reset(Vec2::Zero(), 0.0);
+  s.begin(ramp.sample(0.0), 0.0);
+  ramp.set_velocity(Vec2(1.0, 0.5), 0.0);
+  Pendulum pend{p.params};
+  double peak = 0.0, error = 0.0, acc = 0.0;
+  ReferenceSample r;
+  for (int k = 0; k <= 15000; ++k) {
+    const double t = k * kT;
+    if (k == 4000) ramp.set_velocity(Vec2::Zero(), t);
+    if (k > 0) pend.step(acc, kT, 20);  // the acceleration of the previous sample, held
+    r = s.shape(ramp.sample(t), t, std::numeric_limits<double>::quiet_NaN(), 0.0);
+    acc = r.acc[0];
+    peak = std::max(peak, std::abs(r.swing_angle[2]));
+    error = std::max(error, (Vec4(r.swing_angle[0], r.swing_angle[2], r.swing_rate[0], r.swing_rate[2]) - pend.x)
+                                .cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(peak, 0.25 * p.max_acceleration[0] / p.params.g);  // the shaped motion swings the payload
+  EXPECT_LT(error, 1e-6 * peak);
+  EXPECT_LT(r.swing_angle.cwiseAbs().maxCoeff(), 1e-3 * peak);  // at rest once the motion is
+  EXPECT_LT(r.swing_rate.cwiseAbs().maxCoeff(), 1e-3 * peak);
+}
+
+TEST(JogShaper, OverARopeRangeItGivesNoSwingReference) {
+  // With the hoist the pendulum changes with the rope length: the swing reference stays zero.
+  const CranePreset p = crane_preset("overhead_10t");
+  const ReferenceLimits l = limits_of(p);
+  JogShaper s(p.params, l, kT, Vec2(4.0, 12.0));
+  OnlineReference ramp(l);
+  ramp.reset(Vec2::Zero(), 0.0);
+  s.begin(ramp.sample(0.0), 0.0);
+  ramp.set_velocity(Vec2(1.0, 0.5), 0.0);
+  for (int k = 0; k <= 3000; ++k) {
+    const ReferenceSample r = s.shape(ramp.sample(k * kT), k * kT, 9.0, 0.0);
+    ASSERT_EQ(r.swing_angle, Vec4::Zero()) << k;
+    ASSERT_EQ(r.swing_rate, Vec4::Zero()) << k;
+  }
 }
 
 }  // namespace

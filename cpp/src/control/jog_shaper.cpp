@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "antisway/control/lqr.hpp"
+#include "antisway/control/tde_lqr.hpp"
+
 namespace antisway {
 namespace {
 
@@ -12,18 +15,63 @@ ShaperConfig zvd_over(const Vec2& rope_range) {
   return c;
 }
 
+// The swing part of pendulum_axis_model (angles and their rates, the trolley acceleration as
+// input) for `axis` with its own air damping, sampled with a zero-order hold at T.
+void sampled_pendulum(const CraneParams& crane, int axis, double T, Mat4& Ad, Vec4& Bd) {
+  CraneParams p = crane;
+  if (axis == 1) {
+    p.d_1 = p.d_2;
+    p.d_3 = p.d_4;
+  }
+  Mat6 A;
+  Vec6 B;
+  pendulum_axis_model(p, A, B);
+  Eigen::MatrixXd Ad_full, Bd_full;
+  zero_order_hold(A.bottomRightCorner<4, 4>(), B.tail<4>(), T, Ad_full, Bd_full);
+  Ad = Ad_full;
+  Bd = Bd_full.col(0);
+}
+
 }  // namespace
 
 JogShaper::JogShaper(const CraneParams& crane, const ReferenceLimits& limits, double period, const Vec2& rope_range)
-    : shaper_(zvd_over(rope_range), crane, period), jerk_(limits.max_jerk) {}
+    : shaper_(zvd_over(rope_range), crane, period), jerk_(limits.max_jerk), period_(period) {
+  swing_model_ = rope_range == Vec2::Zero();
+  for (int i = 0; i < 2; ++i) {
+    swing_[i].setZero();
+    swing_Ad_[i].setIdentity();
+    swing_Bd_[i].setZero();
+    if (swing_model_) sampled_pendulum(crane, i, period, swing_Ad_[i], swing_Bd_[i]);
+  }
+}
 
 void JogShaper::begin(const ReferenceSample& from, double t) noexcept {
   shaper_.reset();
   from_ = from;
   from_.operator_speed = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   out_ = from_;
+  out_.swing_angle.setZero();
+  out_.swing_rate.setZero();
   t0_ = t;
+  for (Vec4& x : swing_) x.setZero();
+  swing_acc_.setZero();
+  swing_t_ = t;
   active_ = true;
+}
+
+void JogShaper::advance_swing(const Vec2& shaped_acc, double t) noexcept {
+  if (!swing_model_) return;
+  const long steps = std::lround((t - swing_t_) / period_);
+  for (long k = 0; k < steps; ++k)
+    for (int i = 0; i < 2; ++i) swing_[i] = swing_Ad_[i] * swing_[i] + swing_Bd_[i] * swing_acc_[i];
+  if (steps > 0) swing_t_ += steps * period_;
+  swing_acc_ = shaped_acc;
+  for (int i = 0; i < 2; ++i) {
+    out_.swing_angle[i] = swing_[i][0];      // hook, axis i (q[2 + i])
+    out_.swing_angle[2 + i] = swing_[i][1];  // payload, axis i (q[4 + i])
+    out_.swing_rate[i] = swing_[i][2];
+    out_.swing_rate[2 + i] = swing_[i][3];
+  }
 }
 
 ReferenceSample JogShaper::coast(double t) const noexcept {
@@ -55,6 +103,7 @@ ReferenceSample JogShaper::shape(const ReferenceSample& ramp, double t, double r
   out_.vel = c.vel + s.vel;
   out_.acc = c.acc + s.acc;
   out_.operator_speed = ramp.operator_speed;
+  advance_swing(s.acc, t);
   return out_;
 }
 

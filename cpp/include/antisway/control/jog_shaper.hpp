@@ -20,6 +20,15 @@
 // shaper's mean delay (it changes speed later): a host that leaves manual mode re-plans from
 // output(), not from the ramp (OnlineReference::rebase).
 //
+// The output also carries the swing that the shaped part S[r - c] of the motion imposes
+// (ReferenceSample::swing_angle/swing_rate): the linear double pendulum of each axis (both
+// modes, the crane's air damping) under that acceleration, sampled with a zero-order hold at the
+// period, at rest at begin. A law that follows the swing reference (TDE-LQR) then lets the
+// payload take the swing the shaped motion needs instead of fighting it by moving the trolley
+// off the shaped path; the shaper cancels both damped modes, so this swing ends with the shaped
+// motion. Over a rope range (hoisting) the model would change with the length: no swing
+// reference there (zero, as before).
+//
 //   JogShaper shaper(crane, limits, period, rope_range);   // allocates, may throw ConfigError
 //   shaper.begin(law_reference, t);                        // entering manual mode
 //   ReferenceSample r = shaper.shape(ramp.sample(t), t, rope_length, rope_rate);  // each cycle
@@ -54,8 +63,18 @@ class ANTISWAY_API JogShaper {
  private:
   // The coast of the state at begin, at t.
   ReferenceSample coast(double t) const noexcept;
+  // The pendulum under the shaped acceleration held since the last call, advanced to t (whole
+  // periods), written into out_.
+  void advance_swing(const Vec2& shaped_acc, double t) noexcept;
 
   InputShaper shaper_;
+  // Per axis the sampled linear pendulum, state (hook, payload, hook rate, payload rate).
+  Mat4 swing_Ad_[2];
+  Vec4 swing_Bd_[2];
+  Vec4 swing_[2];
+  Vec2 swing_acc_ = Vec2::Zero();
+  double period_ = 0.0, swing_t_ = 0.0;
+  bool swing_model_ = false;
   Vec2 jerk_;
   ReferenceSample from_, out_;
   double t0_ = 0.0;
