@@ -137,9 +137,9 @@ class ANTISWAY_API Controller {
   // gives it the operator's jog as the ramp, since shaping it again would add the shaper's delay.
   virtual bool shapes_reference() const noexcept { return false; }
   // Whether the law tracks the swing of the reference (ReferenceSample::swing_angle and
-  // swing_rate) beside its position: the simulator's operator stop then plans the move back
-  // that cancels the braking's swing (control/controlled_stop.hpp), which the law follows
-  // instead of damping the swing into the travel.
+  // swing_rate) beside its position: the swing a shaped jog imposes (JogShaper), and the move
+  // back of an operator stop that cancels the braking's swing (control/controlled_stop.hpp),
+  // which the law follows instead of damping the swing into the travel.
   virtual bool follows_swing_reference() const noexcept { return false; }
 };
 

@@ -19,8 +19,8 @@ struct ANTISWAY_API ReferenceSample {
   // automatic mode. A sway filter shapes it; the other laws track pos, vel and acc.
   Vec2 operator_speed = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   // The swing the planned motion itself imposes, in the state's angle order (q[2..5], qd[2..5]):
-  // zero but during a stop's move back, where a law that tracks the swing state (TDE-LQR) follows
-  // the pendulum's response to the planned motion instead of damping it into the travel.
+  // zero but during a shaped jog and a stop's move back, where a law that tracks the swing state
+  // (TDE-LQR) follows the pendulum's response to the planned motion instead of fighting it.
   Vec4 swing_angle = Vec4::Zero();
   Vec4 swing_rate = Vec4::Zero();
 
