@@ -88,3 +88,23 @@ def test_a_bad_command_is_refused_naming_its_key():
         scenario_from_toml(JOG_AND_STOP.replace("velocity = [0.3, -0.2]", "velocity = [0.3, -0.2]\nmode = 'automatic'"))
     with pytest.raises(ScenarioFileError, match=r"operator\.reaction"):
         scenario_from_toml(JOG_AND_STOP + "[operator]\nreaction = 'coast'\n")
+
+
+def test_tde_lqr_follows_the_swing_of_the_shaped_jog_on_an_industrial_crane():
+    # The jog on overhead_10t (industrial sensors and drive, Kalman, the gains designed
+    # from the crane): regulating the swing to zero, TDE-LQR left the shaped jog by up to 0.20 m
+    # and swung the payload 0.0219 rad between 12 and 20 s; following the swing the shaped motion
+    # imposes, it stays on the path and within the 0.02 rad target.
+    sc = antisway.presets.crane_scenario("overhead_10t")
+    sc = sc.replace(**antisway.sensing_chain("industrial", crane=sc.plant))
+    jog = [dict(at=4.0, velocity=[1.0, 0.5]), dict(at=12.0, velocity=[0.0, 0.0]),
+           dict(at=20.0, velocity=[-0.5, 0.0]), dict(at=26.0, velocity=[0.0, 0.0])]
+    sc = sc.replace(operator=antisway._core.OperatorConfig.from_dict({"commands": jog}), moves=(), duration=42.0,
+                    reference_start=np.zeros(2), initial=antisway._core.State(q=np.zeros(6)))
+    r = antisway.simulate(sc, "tde_lqr")
+    assert r.success, r.message
+    t = r.time
+    between = (t >= 12.0) & (t <= 20.0)
+    assert np.max(np.abs(r.q[between, 4:6])) <= 0.02
+    assert np.max(np.abs(r.q[t >= 40.0, 4:6])) <= 1e-3
+    assert np.max(np.abs(r.q[t >= 4.0, :2] - r.reference[t >= 4.0])) <= 0.05
