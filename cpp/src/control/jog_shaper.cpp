@@ -59,9 +59,14 @@ void JogShaper::begin(const ReferenceSample& from, double t) noexcept {
   active_ = true;
 }
 
+// A bound on the periods one call advances the pendulum by, so that a call costs bounded time (a
+// host that calls shape() every period needs one); after a longer gap the model lags behind t.
+constexpr long kMaxSwingSteps = 1000;
+
 void JogShaper::advance_swing(const Vec2& shaped_acc, double t) noexcept {
-  if (!swing_model_) return;
-  const long steps = std::lround((t - swing_t_) / period_);
+  if (!swing_model_ || !std::isfinite(t)) return;
+  const double periods = (t - swing_t_) / period_;
+  const long steps = periods < 0.5 ? 0 : periods > kMaxSwingSteps ? kMaxSwingSteps : std::lround(periods);
   for (long k = 0; k < steps; ++k)
     for (int i = 0; i < 2; ++i) swing_[i] = swing_Ad_[i] * swing_[i] + swing_Bd_[i] * swing_acc_[i];
   if (steps > 0) swing_t_ += steps * period_;
