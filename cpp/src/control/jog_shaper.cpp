@@ -35,7 +35,7 @@ void sampled_pendulum(const CraneParams& crane, int axis, double T, Mat4& Ad, Ve
 }  // namespace
 
 JogShaper::JogShaper(const CraneParams& crane, const ReferenceLimits& limits, double period, const Vec2& rope_range)
-    : shaper_(zvd_over(rope_range), crane, period), jerk_(limits.max_jerk), period_(period) {
+    : shaper_(zvd_over(rope_range), crane, period), period_(period), jerk_(limits.max_jerk) {
   swing_model_ = rope_range == Vec2::Zero();
   for (int i = 0; i < 2; ++i) {
     swing_[i].setZero();
@@ -66,10 +66,10 @@ constexpr long kMaxSwingSteps = 1000;
 void JogShaper::advance_swing(const Vec2& shaped_acc, double t) noexcept {
   if (!swing_model_ || !std::isfinite(t)) return;
   const double periods = (t - swing_t_) / period_;
-  const long steps = periods < 0.5 ? 0 : periods > kMaxSwingSteps ? kMaxSwingSteps : std::lround(periods);
+  const long steps = periods < 0.5 ? 0 : periods > static_cast<double>(kMaxSwingSteps) ? kMaxSwingSteps : std::lround(periods);
   for (long k = 0; k < steps; ++k)
     for (int i = 0; i < 2; ++i) swing_[i] = swing_Ad_[i] * swing_[i] + swing_Bd_[i] * swing_acc_[i];
-  if (steps > 0) swing_t_ += steps * period_;
+  if (steps > 0) swing_t_ += static_cast<double>(steps) * period_;
   swing_acc_ = shaped_acc;
   for (int i = 0; i < 2; ++i) {
     out_.swing_angle[i] = swing_[i][0];      // hook, axis i (q[2 + i])
