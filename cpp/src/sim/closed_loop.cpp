@@ -108,7 +108,8 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
       driven_(!config.actuator.ideal()),
       held_disturbance_(config.disturbance.kind == DisturbanceKind::kWhiteNoise ||
                         config.disturbance.kind == DisturbanceKind::kNone),
-      reference_(config.reference.limits),
+      operator_(config.plant, config.reference.limits, T_, jog_rope_range(config),
+                operator_reference_options(config, controller)),
       disturbance_(config.disturbance, T_, config.substeps),
       hoisting_(config.hoists()),
       envelope_(config, T_),
@@ -120,8 +121,6 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
     estimator_.emplace(config.estimator, config.sensors, T_);
   }
   if (driven_) drive_.emplace(config.actuator, T_, config.substeps);
-  if (shapes_jogs(config) && !controller.shapes_reference())
-    jog_shaper_.emplace(config.plant, config.reference.limits, T_, jog_rope_range(config));
   if (!hoisting_) return;
   const SimulationHoist& h = config.hoist;
   hoist_reference_.emplace(h.params, HoistLimits{config.reference.limits.max_hoist_velocity,
@@ -133,23 +132,20 @@ ClosedLoop::ClosedLoop(const SimulationConfig& config, Controller& controller)
 
 void ClosedLoop::reset() noexcept {
   controller_.reset();
-  reference_.reset(config_.reference.start, 0.0);
+  operator_.reset(config_.reference.start, 0.0);
   summary_ = SimulationSummary{};
   state_ = config_.initial;
   next_move_ = next_command_ = 0;
   last_move_ = nullptr;
   operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  micro_speed_ = 1.0;
   halted_ = braking_ = rearm_ = false;
-  stop_back_ = StopBackPlan{};
-  swing_reference_.end();
   last_command_ = Vec2::Zero();
   if (sensors_) sensors_->reset(state_.q);
   if (estimator_) estimator_->reset();
   if (drive_) drive_->reset(state_.qd.head<2>());
   if (hoisting_) reset_hoist();
   envelope_.reset();
-  if (jog_shaper_) jog_shaper_->end();
+  operator_.set_rope(given_.rope_length, given_.rope_rate);
 }
 
 // The rope at rest at plant.l1, the reference there, the drive parked on its brake (if any).

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/operator_reference.hpp"
 #include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/simulation.hpp"
 
@@ -180,10 +180,16 @@ ConfigStatus check_operator(const SimulationConfig& sc) {
 
 // ---- the closed loop's operator phases -------------------------------------------------------
 
+OperatorReferenceOptions operator_reference_options(const SimulationConfig& c, const Controller& law) noexcept {
+  OperatorReferenceOptions o;
+  o.shape_jogs = shapes_jogs(c) && !law.shapes_reference();
+  o.move_back = o.shape_jogs && law.follows_swing_reference() && !c.hoists();
+  return o;
+}
+
 // Moves and operator commands in the order of their times (a move first at a tie), each at the
 // first sample at or after its time (within rounding of k T).
 void ClosedLoop::apply_due_moves(double t) noexcept {
-  apply_stop_back(t);
   const auto due = [&](double at) { return at <= t + 1e-9 * T_; };
   const std::vector<Move>& moves = config_.reference.moves;
   const std::vector<OperatorCommand>& cmds = config_.operator_input.commands;
@@ -206,83 +212,40 @@ void ClosedLoop::plan_in_envelope(const Move& mv, double t) noexcept {
 
 // A move switches to automatic mode and plans from the current motion; refused while halted.
 void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
-  stop_back_ = StopBackPlan{};
-  swing_reference_.end();
+  operator_.end_stop_back(t);
   if (halted_) {
     ++summary_.commands_ignored;
     return;
   }
   last_move_ = &mv;
   operator_speed_ = Vec2::Constant(kNaN);
-  leave_jog_shaping(t);
   if (envelope_.active()) {
     plan_in_envelope(mv, t);
     return;
   }
-  if (reference_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
+  if (operator_.set_goal(mv.goal, t, mv.duration) == ReferenceResult::kLimited) ++summary_.moves_limited;
   apply_hoist_goal(mv, t);
   ++summary_.moves_applied;
 }
 
-// The reference the law tracks at t: the envelope's or the generator's, in manual mode the jog
-// shaped on the swing modes at the measured rope length.
+// The reference the law tracks at t: the envelope's, or the operator reference's (in manual mode
+// the jog shaped on the swing modes at the measured rope length) with the operator's speed.
 ReferenceSample ClosedLoop::law_reference(double t) noexcept {
-  ReferenceSample r = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
+  ReferenceSample r = envelope_.active() ? envelope_.sample(t) : operator_.sample(t, given_.rope_length, given_.rope_rate);
   r.operator_speed = operator_speed_;
-  if (swing_reference_.active()) swing_reference_.advance(r.acc, t, r);
-  if (jog_shaper_ && jog_shaper_->active()) r = jog_shaper_->shape(r, t, given_.rope_length, given_.rope_rate);
   return r;
 }
 
-// Out of the shaped jog: the generator continues from the shaped motion the law tracked, so that
-// the next plan (a move, a stop, an inching) starts from it.
-void ClosedLoop::leave_jog_shaping(double t) noexcept {
-  if (!jog_shaper_ || !jog_shaper_->active()) return;
-  const ReferenceSample shaped = jog_shaper_->shape(reference_.sample(t), t, given_.rope_length, given_.rope_rate);
-  reference_.rebase(shaped, t);
-  jog_shaper_->end();
-}
-
-// The first stop of the run is the one the summary reports. A stop is not shaped: it brakes at
-// the limits from the motion the law tracks, and the law damps the swing the braking leaves.
+// The first stop of the run is the one the summary reports. An operator stop of a law that
+// follows the swing reference gets the move back (OperatorReference::stop).
 void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
-  leave_jog_shaping(t);
   if (envelope_.active()) envelope_.stop(t);
-  else controlled_stop(reference_, t);
+  else if (kind == StopKind::kOperator) operator_.stop(t);
+  else operator_.brake(t);
   if (hoisting_ && !envelope_.active()) hoist_reference_->set_velocity(0.0, t);
   if (summary_.stop_kind == StopKind::kNone) {
     summary_.stop_kind = kind;
     summary_.stop_at = t;
-  }
-}
-
-// After an operator stop, a law that follows the reference's swing (and gets a shaped jog) gets the
-// move back that cancels the slow swing the braking leaves, at the measured rope length, and the
-// swing that this planned motion imposes as its swing reference (until the next command).
-void ClosedLoop::plan_stop_back(double t) noexcept {
-  if (!jog_shaper_ || !controller_.follows_swing_reference() || envelope_.active() || hoisting_) return;
-  swing_reference_.begin(config_.plant, given_.rope_length, t);
-  stop_back_ = antisway::plan_stop_back(reference_, t, swing_reference_.frequency());
-  if (!stop_back_.axis[0] && !stop_back_.axis[1]) swing_reference_.end();
-}
-
-// Each axis's move back at its time; the other axis keeps its plan (at rest, or its own move
-// back re-planned to the same goal and end time from its state, the same quintic).
-void ClosedLoop::apply_stop_back(double t) noexcept {
-  for (int i = 0; i < 2; ++i) {
-    if (!stop_back_.axis[i] || t + 1e-9 * T_ < stop_back_.at[i]) continue;
-    const int j = 1 - i;
-    Vec2 goal, duration;
-    goal[i] = stop_back_.goal[i];
-    duration[i] = stop_back_.duration[i];
-    const double left = reference_.move_end(j) - t;
-    const bool moving = reference_.mode(j) == ReferenceMode::kMove && left > 0.0;
-    const ReferenceSample now = reference_.sample(t);
-    goal[j] = moving ? last_goal_back_[j] : now.pos[j];
-    duration[j] = moving ? left : 1.0;
-    reference_.set_goal(goal, t, duration);
-    last_goal_back_[i] = goal[i];
-    stop_back_.axis[i] = false;
   }
 }
 
@@ -292,65 +255,61 @@ void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noex
     return;
   }
   ++summary_.operator_commands_applied;
-  stop_back_ = StopBackPlan{};
-  swing_reference_.end();
-  if (!std::isnan(c.micro_speed)) micro_speed_ = c.micro_speed;
+  operator_.end_stop_back(t);
+  if (!std::isnan(c.micro_speed)) operator_.set_micro_speed(c.micro_speed);
+  const double micro_speed = operator_.micro_speed();
   if (c.emergency_stop) {
     begin_stop(StopKind::kEmergency, t);
     halted_ = braking_ = true;
   } else if (c.stop) {
     begin_stop(StopKind::kOperator, t);
-    plan_stop_back(t);
   } else if (given(c.inching)) {
     inch(c.inching, t);
   } else if (given(c.velocity)) {
-    jog(micro_speed_ * c.velocity, t);
+    jog(c.velocity, t);
   } else if (c.mode == OperatorMode::kManual) {
     jog(Vec2::Zero(), t);  // the joystick at rest
   } else if (c.mode == OperatorMode::kAutomatic && last_move_) {
     resume_automatic(t);
     return;
   }
-  if (!std::isnan(c.hoist_velocity) && hoisting_) hoist_reference_->set_velocity(micro_speed_ * c.hoist_velocity, t);
+  if (!std::isnan(c.hoist_velocity) && hoisting_) hoist_reference_->set_velocity(micro_speed * c.hoist_velocity, t);
   if (!switches_to_manual(c)) return;
   const bool speed = given(c.velocity) || c.stop || c.emergency_stop || c.mode == OperatorMode::kManual;
-  operator_speed_ = given(c.velocity) ? Vec2(micro_speed_ * c.velocity)
+  operator_speed_ = given(c.velocity) ? Vec2(micro_speed * c.velocity)
                                       : speed ? Vec2(Vec2::Zero()) : Vec2(Vec2::Constant(kNaN));
 }
 
-// A joystick speed: through the envelope's guard when it is in use (it stops the reference
-// short of a limit or a zone; a refused jog is counted as ignored).
+// A joystick speed (before the micro-speed scale): through the envelope's guard when it is in
+// use (it stops the reference short of a limit or a zone; a refused jog is counted as ignored).
 void ClosedLoop::jog(const Vec2& velocity, double t) noexcept {
   if (envelope_.active()) {
-    if (envelope_.jog(velocity, t) != EnvelopeResult::kOk) ++summary_.commands_ignored;
+    if (envelope_.jog(operator_.micro_speed() * velocity, t) != EnvelopeResult::kOk) ++summary_.commands_ignored;
     return;
   }
-  if (jog_shaper_ && !jog_shaper_->active()) jog_shaper_->begin(reference_.sample(t), t);
-  if (reference_.set_velocity(velocity, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+  if (operator_.jog(velocity, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
 }
 
 // Inching: a short move by `step` from where the reference is now.
 void ClosedLoop::inch(const Vec2& step, double t) noexcept {
-  leave_jog_shaping(t);
   if (envelope_.active()) {
     Move mv;
     mv.goal = envelope_.last().trolley.pos + step;
     plan_in_envelope(mv, t);
     return;
   }
-  if (reference_.set_goal(reference_.sample(t).pos + step, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+  if (operator_.inch(step, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
 }
 
 // Back to automatic: the last move's goal (and rope length), planned from the current motion
 // with the duration derived within the limits.
 void ClosedLoop::resume_automatic(double t) noexcept {
-  leave_jog_shaping(t);
   if (envelope_.active()) {
     plan_in_envelope(*last_move_, t);
     operator_speed_ = Vec2::Constant(kNaN);
     return;
   }
-  if (reference_.set_goal(last_move_->goal, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
+  if (operator_.set_goal(last_move_->goal, t) == ReferenceResult::kLimited) ++summary_.moves_limited;
   apply_hoist_goal(*last_move_, t);
   operator_speed_ = Vec2::Constant(kNaN);
 }

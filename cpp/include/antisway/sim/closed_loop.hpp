@@ -26,10 +26,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/hoist_reference.hpp"
-#include "antisway/control/jog_shaper.hpp"
+#include "antisway/control/operator_reference.hpp"
 #include "antisway/model/hoist_drive.hpp"
 #include "antisway/model/hoist_integrator.hpp"
 #include "antisway/sim/envelope_run.hpp"
@@ -92,10 +91,7 @@ class ANTISWAY_API ClosedLoop {
   void inch(const Vec2& step, double t) noexcept;
   void plan_in_envelope(const Move& mv, double t) noexcept;
   void begin_stop(StopKind kind, double t) noexcept;
-  void plan_stop_back(double t) noexcept;
-  void apply_stop_back(double t) noexcept;
   ReferenceSample law_reference(double t) noexcept;
-  void leave_jog_shaping(double t) noexcept;
   void react_to_fault(double t) noexcept;
   void rearm_if_valid() noexcept;
   Vec2 brake_force() const noexcept;
@@ -108,15 +104,15 @@ class ANTISWAY_API ClosedLoop {
   const bool estimated_, driven_;
   // White noise and no disturbance are held over the period: one value serves every RK4 stage.
   const bool held_disturbance_;
-  OnlineReference reference_;
+  // The trolley reference with the operator's commands: the shaped jog and the stop's move back
+  // for the law (control/operator_reference.hpp).
+  OperatorReference operator_;
   DisturbanceEvaluator disturbance_;
   std::optional<SensorChain> sensors_;
   std::optional<StateEstimator> estimator_;
   std::optional<Actuator> drive_;
   const bool hoisting_;
   EnvelopeRun envelope_;  // the reference through the envelope planner, when in use
-  // The operator's jogs shaped on the swing modes for the law (sim/operator_commands.cpp).
-  std::optional<JogShaper> jog_shaper_;
   std::optional<HoistReference> hoist_reference_;
   std::optional<HoistDrive> hoist_drive_;
   std::optional<HoistLoop> hoist_loop_;
@@ -134,12 +130,6 @@ class ANTISWAY_API ClosedLoop {
   const Move* last_move_ = nullptr;  // the goal 'automatic' resumes
   // The operator's speed per trolley axis after micro-speed (NaN in automatic mode).
   Vec2 operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  double micro_speed_ = 1.0;
-  // The move back after an operator stop of a tracking law (control/controlled_stop.hpp); an axis
-  // is cleared once its move starts, all by the next move or command.
-  StopBackPlan stop_back_;
-  Vec2 last_goal_back_ = Vec2::Zero();
-  SlowSwingReference swing_reference_;
   bool halted_ = false;   // an emergency stop or the fault reaction: later commands are ignored
   bool braking_ = false;  // an emergency stop: drives off, trolley brakes on
   bool rearm_ = false;    // a latched controller to re-arm once its input is valid

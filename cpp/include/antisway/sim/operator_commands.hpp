@@ -64,6 +64,8 @@ template <>
 ANTISWAY_API const FieldTable<OperatorConfig>& fields<OperatorConfig>();
 
 struct SimulationConfig;
+class Controller;
+struct OperatorReferenceOptions;
 
 // Whether the command puts the trolley axes in manual mode (its mode, or implied by what it gives).
 ANTISWAY_API bool switches_to_manual(const OperatorCommand& c) noexcept;
@@ -78,6 +80,10 @@ ANTISWAY_API bool shapes_jogs(const SimulationConfig& c) noexcept;
 // The rope lengths the jog shaper is designed over: the hoist's range in a run that hoists,
 // [0, 0] (the crane's l1) otherwise.
 ANTISWAY_API Vec2 jog_rope_range(const SimulationConfig& c) noexcept;
+// What the run's operator reference does for `law`: the jog shaped for a law that tracks the
+// reference (shapes_jogs and not Controller::shapes_reference), and an operator stop's move back
+// for one of those that follows the swing reference, in a run that does not hoist.
+ANTISWAY_API OperatorReferenceOptions operator_reference_options(const SimulationConfig& c, const Controller& law) noexcept;
 // The commands and the reaction against the rest of the run (order, what each needs of the
 // reference limits, a move for 'automatic' to resume); the first violation, naming the command.
 ANTISWAY_API ConfigStatus check_operator(const SimulationConfig& c);
