@@ -22,7 +22,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(CApiHoist, MinorVersionThreeAndTheHoistConfigurations) {
-  EXPECT_EQ(as_abi_minor_version(), 3);
+  EXPECT_GE(as_abi_minor_version(), 3);
   struct Kind {
     int32_t kind;
     size_t fields;

@@ -36,8 +36,9 @@ extern "C" {
 /* Incremented on every addition that keeps binary compatibility (a new call or struct).
  * 1: as_measurement_v2 and as_controller_update_v2 (the drive's applied-force report).
  * 2: the PLCopen motion blocks (as_motion_axis, as_mc_*: the section at the end).
- * 3: the hoist (AS_CONFIG_HOIST*, as_measurement_v3, as_hoist_*: its section at the end). */
-#define ANTISWAY_ABI_MINOR_VERSION 3
+ * 3: the hoist (AS_CONFIG_HOIST*, as_measurement_v3, as_hoist_*: its section at the end).
+ * 4: the operator's reference (as_operator_reference_*, as_controller_update_operator). */
+#define ANTISWAY_ABI_MINOR_VERSION 4
 
 typedef enum as_status {
   AS_OK = 0,
@@ -433,6 +434,71 @@ ANTISWAY_C_API as_status as_sway_filter_reset(as_sway_filter* filter, double t);
 ANTISWAY_C_API as_status as_sway_filter_delay(const as_sway_filter* filter, double l1, double* delay);
 /* Static text of an as_sway_filter_output status ("unknown" if out of range). */
 ANTISWAY_C_API const char* as_sway_filter_status_string(int32_t status);
+
+/* ---- the operator's reference (ABI minor version 4; docs/operator.md, "Interfaces") ----
+ * The reference path the simulator gives a law (OperatorReference): automatic moves, the
+ * joystick jog with micro-speed, inching and the operator stop. For a law that tracks the
+ * reference the jog is shaped on the swing modes at the measured rope length, and every switch
+ * is continuous in position, velocity and acceleration; for a law that follows the swing
+ * reference (TDE-LQR) an operator stop brakes at the limits and then moves back so that the
+ * braking's slow swing cancels, and the sample carries the swing that motion imposes. Call the
+ * commands of a cycle, then as_operator_reference_sample, then as_controller_update_operator.
+ * Only the create call allocates. Each command's `result` (may be NULL) is as for
+ * as_reference_set_goal (0 ok, 1 limited, 2 non-finite, 3 bad duration, 4 no limits, 5 out of
+ * range: refused, the plan unchanged). */
+typedef struct as_operator_reference as_operator_reference;
+
+/* What the reference does for the law (bits of `options`). */
+#define AS_OPERATOR_SHAPE_JOGS 1 /* shape the jog on the swing modes (a law that tracks the reference) */
+#define AS_OPERATOR_MOVE_BACK 2  /* an operator stop moves back to cancel the braking's swing */
+
+/* One sample: as_reference_sample with the operator's speed (NaN in automatic mode) and the
+ * swing reference in the state's angle order (th1 .. th4; zero but during a stop's move back). */
+typedef struct as_operator_sample {
+  double pos[2];            /* [m] */
+  double vel[2];            /* [m/s] */
+  double acc[2];            /* [m/s^2] */
+  double operator_speed[2]; /* [m/s] */
+  double swing_angle[4];    /* [rad] */
+  double swing_rate[4];     /* [rad/s] */
+} as_operator_sample;
+
+/* The options a controller's law needs (AS_OPERATOR_SHAPE_JOGS unless it shapes its own
+ * reference, AS_OPERATOR_MOVE_BACK when it also follows the swing reference). */
+ANTISWAY_C_API as_status as_operator_reference_options(const as_controller* controller, int32_t* options);
+/* `crane` (AS_CONFIG_CRANE, NULL: the paper's) gives the swing modes, `limits` (AS_CONFIG_REFERENCE)
+ * the ramp's limits (finite acceleration and jerk with either option); `period` [s] is the
+ * control period; rope_range[2] the rope lengths the shaper covers ([0, 0] or NULL: the crane's
+ * l1). At rest at start[2] from t0, automatic mode. AS_CONFIG_ERROR names the field. */
+ANTISWAY_C_API as_status as_operator_reference_create(const as_config* crane, const as_config* limits, double period,
+                                                      const double rope_range[2], int32_t options,
+                                                      const double start[2], double t0,
+                                                      as_operator_reference** reference, char* message,
+                                                      size_t message_size);
+ANTISWAY_C_API void as_operator_reference_destroy(as_operator_reference* reference);
+/* Automatic: a move to goal[2] from the motion the law tracks; duration[2] NULL (or NaN) derives it. */
+ANTISWAY_C_API as_status as_operator_reference_set_goal(as_operator_reference* reference, const double goal[2],
+                                                        double t, const double duration[2], int32_t* result);
+/* Manual: the joystick speed [m/s] times the micro-speed. */
+ANTISWAY_C_API as_status as_operator_reference_jog(as_operator_reference* reference, const double velocity[2],
+                                                   double t, int32_t* result);
+/* Manual: a short move by step[2] [m] from the reference's position. */
+ANTISWAY_C_API as_status as_operator_reference_inch(as_operator_reference* reference, const double step[2], double t,
+                                                    int32_t* result);
+/* The operator stop (with AS_OPERATOR_MOVE_BACK, the move back after it). */
+ANTISWAY_C_API as_status as_operator_reference_stop(as_operator_reference* reference, double t, int32_t* result);
+/* A stop without a move back (an emergency stop, a fault reaction). */
+ANTISWAY_C_API as_status as_operator_reference_brake(as_operator_reference* reference, double t, int32_t* result);
+/* The micro-speed scale of later jogs, in (0, 1] (5: outside, refused; the scale stays). */
+ANTISWAY_C_API as_status as_operator_reference_set_micro_speed(as_operator_reference* reference, double scale,
+                                                               int32_t* result);
+/* The law's reference at t with the measured rope length and rate (NaN: the crane's l1). */
+ANTISWAY_C_API as_status as_operator_reference_sample(as_operator_reference* reference, double t, double rope_length,
+                                                      double rope_rate, as_operator_sample* out);
+/* as_controller_update_v3 with an operator sample (its swing reference and operator speed). */
+ANTISWAY_C_API as_status as_controller_update_operator(as_controller* controller, const as_measurement_v3* measurement,
+                                                       const as_operator_sample* reference, double time,
+                                                       as_output* out);
 
 #ifdef __cplusplus
 }

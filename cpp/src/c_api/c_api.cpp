@@ -21,10 +21,6 @@
 using antisway::detail::AnyConfig;
 using antisway::detail::ConfigKind;
 
-struct as_controller {
-  std::unique_ptr<antisway::Controller> law;
-  antisway::ControlOutput out;  // reused every cycle
-};
 struct as_reference {
   antisway::OnlineReference value;
 };
