@@ -1,8 +1,8 @@
 // rt_host: the ASMC-TDE controller at 500 Hz against the simulated crane with a hoist, paced in
 // real time, with goals sent by an operator thread while the crane moves and the rope lowers.
 //
-//   rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--fifo PRIORITY] [--cpu N] [--mlock]
-//           [--sensors ideal|lab|industrial]
+//   rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--stop-at S] [--fifo PRIORITY] [--cpu N]
+//           [--mlock] [--sensors ideal|lab|industrial]
 //
 // An operator thread sends a first goal, (1.5, 1.0) m with the rope lowered from 1.0 m to 1.5 m,
 // at once and a second one, (0.5, 2.0) m with the rope lifted to 0.8 m, at --second-goal-at
@@ -16,7 +16,11 @@
 // trolley and hoist forces held, the paper's harmonic disturbance). With --jog-at S the operator
 // takes over at S seconds as with a joystick: a jog of (0.2, -0.1) m/s with the rope lowering at
 // 0.05 m/s, sent through the same mailbox, and 2 s later a jog of zero that stops both (the
-// reference generators take each from the current motion, within their limits). Prints what the host
+// reference generators take each from the current motion, within their limits). The trolley's
+// reference is the simulator's operator reference (OperatorReference): the jog is shaped on the
+// swing modes at the measured rope length for the controller, a tracking law, and every switch
+// is continuous. With --stop-at S the operator stops at S seconds (to rest within the limits,
+// the rope too). Prints what the host
 // granted, the wake-up latency, the controller's update time, the goals and the tracking
 // result. With --sensors lab or industrial the controller is given the estimate of the Kalman
 // state estimator (StateEstimator) from that sensor preset's readings (SensorChain) instead of
@@ -27,6 +31,7 @@
 #include <antisway/antisway.hpp>
 #include <antisway/control/hoist_loop.hpp>
 #include <antisway/control/hoist_reference.hpp>
+#include <antisway/control/operator_reference.hpp>
 #include <antisway/model/hoist_integrator.hpp>
 #include <antisway/rt/mailbox.hpp>
 
@@ -48,6 +53,7 @@ struct Options {
   double duration = 12.0;        // [s]
   double second_goal_at = 4.0;   // [s] after the start
   double jog_at = 0.0;           // [s] after the start; 0: no jog
+  double stop_at = 0.0;          // [s] after the start; 0: no operator stop
   int fifo = 0;           // SCHED_FIFO priority, 0 = normal scheduling
   int cpu = -1;           // CPU to pin to, -1 = any
   bool mlock = false;
@@ -55,11 +61,12 @@ struct Options {
 };
 
 void usage() {
-  std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--fifo PRIORITY] [--cpu N] [--mlock]\n"
-              "               [--sensors ideal|lab|industrial]\n"
+  std::printf("usage: rt_host [--duration S] [--second-goal-at S] [--jog-at S] [--stop-at S] [--fifo PRIORITY]\n"
+              "               [--cpu N] [--mlock] [--sensors ideal|lab|industrial]\n"
               "  --duration S        run for S seconds of real time (default 12)\n"
               "  --second-goal-at S  when the operator sends the second goal (default 4)\n"
               "  --jog-at S          when the operator jogs for 2 s, then stops (default: no jog)\n"
+              "  --stop-at S         when the operator presses stop (default: no stop)\n"
               "  --fifo PRIORITY  ask for SCHED_FIFO at PRIORITY in 1..99 (default 0: do not ask)\n"
               "  --cpu N          pin the loop to CPU N (default -1: do not pin)\n"
               "  --mlock          lock all memory (mlockall)\n"
@@ -84,7 +91,8 @@ bool parse(int argc, char** argv, Options& o) {
     }
     const bool is_second = std::strcmp(arg, "--second-goal-at") == 0;
     const bool is_jog = std::strcmp(arg, "--jog-at") == 0;
-    const bool is_duration = std::strcmp(arg, "--duration") == 0 || is_second || is_jog;
+    const bool is_stop = std::strcmp(arg, "--stop-at") == 0;
+    const bool is_duration = std::strcmp(arg, "--duration") == 0 || is_second || is_jog || is_stop;
     if (!is_duration && std::strcmp(arg, "--fifo") != 0 && std::strcmp(arg, "--cpu") != 0) {
       std::fprintf(stderr, "rt_host: unknown argument '%s'\n", arg);
       return usage(), false;
@@ -105,7 +113,7 @@ bool parse(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "rt_host: %s must be in (0, 86400] s\n", arg);
         return false;
       }
-      (is_jog ? o.jog_at : is_second ? o.second_goal_at : o.duration) = v;
+      (is_stop ? o.stop_at : is_jog ? o.jog_at : is_second ? o.second_goal_at : o.duration) = v;
     } else if (std::strcmp(arg, "--fifo") == 0) {
       o.fifo = static_cast<int>(std::clamp(v, -1e6, 1e6));  // range checked by RealtimeLoopConfig
     } else {
@@ -118,9 +126,10 @@ bool parse(int argc, char** argv, Options& o) {
 double deg(double rad) { return rad * 57.29577951308232; }
 
 // One operator command: a trolley goal or jog, and the hook rope length at the goal's end or the
-// rope's jog speed (NaN: no command for the rope).
+// rope's jog speed (NaN: no command for the rope); or the operator stop (trolley and rope).
 struct HostCommand {
   antisway::ReferenceCommand trolley;
+  bool stop = false;
   double rope_length = std::numeric_limits<double>::quiet_NaN();
   double rope_rate = std::numeric_limits<double>::quiet_NaN();  // [m/s], positive lowers
 };
@@ -173,11 +182,14 @@ int main(int argc, char** argv) {
     limits.max_velocity = Vec2(0.4, 0.4);
     limits.max_acceleration = Vec2(0.3, 0.3);
     limits.max_jerk = Vec2(1.0, 1.0);  // a jog's (a goal's quintic is timed by speed and acceleration)
-    OnlineReference reference(limits);
-    reference.reset(Vec2::Zero(), 0.0);
     HoistLimits hoist_limits;
     hoist_limits.max_hoist_velocity = 0.1;
     hoist_limits.max_hoist_acceleration = 0.1;
+    // The jog shaped for a law that tracks the reference, over the hoist's rope range; no move back
+    // after a stop (it is planned on a fixed rope).
+    const OperatorReferenceOptions operator_options{!controller.shapes_reference(), false};
+    OperatorReference reference(params, limits, T, Vec2(hoist.min_rope_length, hoist.max_rope_length), operator_options);
+    reference.reset(Vec2::Zero(), 0.0);
     HoistReference rope_reference(hoist, hoist_limits);
     rope_reference.reset(params.l1, 0.0);
     HoistLoop hoist_loop(HoistLoopConfig{}, params, hoist, DriveMode::kForce, T);  // no brake: always open
@@ -206,6 +218,7 @@ int main(int argc, char** argv) {
       double rope = 0.0;  // its rope length [m] (a jog: rope speed [m/s]), NaN: none
       HoistReferenceResult rope_result = HoistReferenceResult::kOk;
       double rope_ends = 0.0;  // when the rope's move ends [s]
+      bool stop = false;       // the operator stop (a jog to rest)
     };
     Received received[8];
     int num_received = 0;
@@ -244,7 +257,7 @@ int main(int argc, char** argv) {
       double at;  // [s] after the start
       HostCommand command;
     };
-    Timed plan[4];
+    Timed plan[5];
     int planned = 0;
     auto goal = [](double x, double y, double rope) {
       HostCommand c;
@@ -267,6 +280,11 @@ int main(int argc, char** argv) {
       plan[planned++] = {opt.jog_at, jog(0.2, -0.1, 0.05)};
       plan[planned++] = {opt.jog_at + 2.0, jog(0.0, 0.0, 0.0)};
     }
+    if (opt.stop_at > 0.0) {
+      HostCommand stop;
+      stop.stop = true;
+      plan[planned++] = {opt.stop_at, stop};
+    }
     std::stable_sort(plan, plan + planned, [](const Timed& a, const Timed& b) { return a.at < b.at; });
     const auto t_start = std::chrono::steady_clock::now();
     std::thread operator_thread([&] {
@@ -285,9 +303,13 @@ int main(int argc, char** argv) {
       if (!advance_plant_to(k)) return false;
       HostCommand command;
       while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
-        const ReferenceResult res = reference.apply(command.trolley, t);
-        const bool is_jog = command.trolley.kind == ReferenceCommand::Kind::kVelocity;
-        const double rope = is_jog ? command.rope_rate : command.rope_length;
+        const bool is_jog = command.trolley.kind == ReferenceCommand::Kind::kVelocity || command.stop;
+        const Vec2 value(command.trolley.value[0], command.trolley.value[1]);
+        const ReferenceResult res = command.stop ? reference.stop(t)
+                                    : is_jog     ? reference.jog(value, t)
+                                                 : reference.set_goal(value, t, Vec2(command.trolley.duration[0],
+                                                                                     command.trolley.duration[1]));
+        const double rope = command.stop ? 0.0 : is_jog ? command.rope_rate : command.rope_length;
         const HoistReferenceResult rope_res = std::isnan(rope) ? HoistReferenceResult::kOk
                                               : is_jog         ? rope_reference.set_velocity(rope, t)
                                                                : rope_reference.set_goal(rope, t);
@@ -295,14 +317,14 @@ int main(int argc, char** argv) {
           received[num_received++] = {t,
                                       res,
                                       {command.trolley.value[0], command.trolley.value[1]},
-                                      std::max(reference.move_end(0), reference.move_end(1)),
+                                      std::max(reference.ramp().move_end(0), reference.ramp().move_end(1)),
                                       is_jog,
                                       rope,
                                       rope_res,
-                                      rope_reference.move_end()};
+                                      rope_reference.move_end(),
+                                      command.stop};
         else ++refused_or_extra;
       }
-      const ReferenceSample r = reference.sample(t);
       const HoistSample rope_r = rope_reference.sample(t);
       Measurement m;
       m.q = state.q.head<6>();
@@ -320,6 +342,7 @@ int main(int argc, char** argv) {
         m.rope_length = reading.rope_length;  // NaN while the encoder drops out: the loop holds
         m.rope_rate = std::numeric_limits<double>::quiet_NaN();
       }
+      const ReferenceSample r = reference.sample(t, m.rope_length, m.rope_rate);
       const auto start = std::chrono::steady_clock::now();
       controller.update(m, r, t, out);
       update_time.record_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -355,6 +378,10 @@ int main(int argc, char** argv) {
                 update_time.percentile_us(0.99), update_time.max_us());
     for (int i = 0; i < num_received; ++i) {
       const Received& c = received[i];
+      if (c.jog && c.stop) {
+        std::printf("command %d: stop received at t = %.3f s: %s\n", i + 1, c.t, to_string(c.result));
+        continue;
+      }
       if (c.jog) {
         std::printf("command %d: jog (%.2f, %.2f) m/s received at t = %.3f s: %s\n", i + 1, c.goal[0], c.goal[1], c.t,
                     to_string(c.result));
