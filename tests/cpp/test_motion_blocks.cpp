@@ -13,6 +13,7 @@ namespace antisway {
 namespace {
 
 constexpr double kT = 0.002;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 ReferenceLimits limits() {  // overhead_10t's
   ReferenceLimits l;
@@ -156,6 +157,42 @@ TEST(McStop, AbortsAJogHoldsTheAxisAndReleasesIt) {
   EXPECT_TRUE(m.busy && !m.error);
 }
 
+// An axis built with a crane: MC_MoveVelocity's jog is the operator reference's shaped jog (as
+// the simulator gives a tracking law), InVelocity comes once the shaped speed is reached, and
+// MC_Stop brakes from the shaped motion to rest.
+TEST(McMoveVelocity, OnAShapedAxisTheJogIsTheOperatorReferences) {
+  const CraneParams crane = crane_preset("overhead_10t").params;
+  MotionAxis axis(limits(), 0, 0.0, 0.0, crane, kT, Vec2::Zero());
+  OperatorReference ref(crane, limits(), kT, Vec2::Zero(), OperatorReferenceOptions{true, false});
+  ref.reset(Vec2::Zero(), 0.0);
+  McMoveVelocity jog;
+  McStop stop;
+  McOutputs j, s;
+  double worst = 0.0, largest_gap = 0.0;
+  long in_velocity_at = -1, done_at = -1;
+  OnlineReference ramp(limits());
+  ramp.reset(Vec2::Zero(), 0.0);
+  ramp.set_velocity(Vec2(0.8, 0.0), 0.0);
+  for (long k = 0; k < 30000 && done_at < 0; ++k) {
+    const double t = k * kT;
+    if (k < 15000) j = jog.call(axis, true, 0.8, t);
+    else s = stop.call(axis, true, t);
+    if (k == 0) ref.jog(Vec2(0.8, 0.0), t);
+    if (k == 15000) ref.brake(t);
+    const MotionAxis::Sample a = axis.sample(t, kNaN, kNaN);
+    const ReferenceSample r = ref.sample(t, kNaN, kNaN);
+    worst = std::max(worst, std::abs(a.pos - r.pos[0]) + std::abs(a.vel - r.vel[0]) + std::abs(a.acc - r.acc[0]));
+    if (k < 15000) largest_gap = std::max(largest_gap, std::abs(a.vel - ramp.sample(t).vel[0]));
+    if (in_velocity_at < 0 && j.in_velocity) in_velocity_at = k;
+    if (s.done) done_at = k;
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_GT(largest_gap, 0.1);  // shaped: not the ramp
+  EXPECT_GT(in_velocity_at, 0);
+  EXPECT_GT(done_at, 15000);
+  EXPECT_EQ(axis.sample(done_at * kT).vel, 0.0);
+}
+
 // The C ABI's blocks: the same state machine behind opaque handles, errors through as_status.
 TEST(CApiMotion, ACycleOfBlocks) {
   char msg[256] = "";
@@ -186,6 +223,39 @@ TEST(CApiMotion, ACycleOfBlocks) {
   as_mc_destroy(move);
   as_mc_destroy(stop);
   as_motion_axis_destroy(axis);
+}
+
+// The C ABI's shaped axis is the C++ one.
+TEST(CApiMotion, AShapedAxisIsTheCppOne) {
+  const CraneParams crane = crane_preset("overhead_10t").params;
+  as_config* c = as_config_create(AS_CONFIG_CRANE);
+  char msg[256] = "";
+  for (const auto& field : fields<CraneParams>().fields)
+    for (int i = 0; i < field.size; ++i)
+      ASSERT_EQ(as_config_set(c, field.name, i, field.get(crane, i), msg, sizeof msg), AS_OK) << msg;
+  as_motion_axis* axis = nullptr;
+  EXPECT_EQ(as_motion_axis_create_shaped(c, 1.0, 0.3, 0.5, 0.0, 0.0, 0.0, nullptr, &axis, msg, sizeof msg), AS_CONFIG_ERROR);
+  EXPECT_NE(std::string(msg).find("period"), std::string::npos) << msg;
+  ASSERT_EQ(as_motion_axis_create_shaped(c, 1.0, 0.3, 0.5, 0.0, 0.0, kT, nullptr, &axis, msg, sizeof msg), AS_OK) << msg;
+  MotionAxis cpp(limits(), 0, 0.0, 0.0, crane, kT, Vec2::Zero());
+  as_mc_block* jog = nullptr;
+  ASSERT_EQ(as_mc_create(AS_MC_MOVE_VELOCITY, &jog), AS_OK);
+  McMoveVelocity cpp_jog;
+  as_mc_status st;
+  double worst = 0.0;
+  for (long k = 0; k < 5000; ++k) {
+    const double t = k * kT;
+    ASSERT_EQ(as_mc_move_velocity(jog, axis, 1, 0.6, t, &st), AS_OK);
+    cpp_jog.call(cpp, true, 0.6, t);
+    double pos = 0.0, vel = 0.0, acc = 0.0;
+    ASSERT_EQ(as_motion_axis_sample_rope(axis, t, kNaN, kNaN, &pos, &vel, &acc), AS_OK);
+    const MotionAxis::Sample s = cpp.sample(t, kNaN, kNaN);
+    worst = std::max(worst, std::abs(pos - s.pos) + std::abs(vel - s.vel) + std::abs(acc - s.acc));
+  }
+  EXPECT_EQ(worst, 0.0);
+  as_mc_destroy(jog);
+  as_motion_axis_destroy(axis);
+  as_config_destroy(c);
 }
 
 // The C ABI's sway filter gives what the C++ filter gives for the same crane and inputs; a bad

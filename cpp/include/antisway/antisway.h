@@ -271,6 +271,17 @@ ANTISWAY_C_API void as_motion_axis_destroy(as_motion_axis* axis);
 /* The axis' reference at t (non-decreasing): position, speed, acceleration (any may be NULL). */
 ANTISWAY_C_API as_status as_motion_axis_sample(as_motion_axis* axis, double t, double* position, double* velocity,
                                                double* acceleration);
+/* An axis whose MC_MoveVelocity jog is shaped on the swing modes of `crane` (AS_CONFIG_CRANE,
+ * NULL: the paper's) over rope_range[2] ([0, 0] or NULL: its l1) at the control period `period`
+ * [s], as the simulator shapes a tracking law's jog (ABI minor version 4). Sample it with
+ * as_motion_axis_sample_rope and the measured rope length and rate (NaN: the crane's l1). */
+ANTISWAY_C_API as_status as_motion_axis_create_shaped(const as_config* crane, double max_velocity,
+                                                      double max_acceleration, double max_jerk, double start,
+                                                      double t0, double period, const double rope_range[2],
+                                                      as_motion_axis** axis, char* message, size_t message_size);
+ANTISWAY_C_API as_status as_motion_axis_sample_rope(as_motion_axis* axis, double t, double rope_length,
+                                                    double rope_rate, double* position, double* velocity,
+                                                    double* acceleration);
 /* A block instance of `kind` (an as_mc_kind; AS_CONFIG_ERROR for another value). */
 ANTISWAY_C_API as_status as_mc_create(int32_t kind, as_mc_block** block);
 ANTISWAY_C_API void as_mc_destroy(as_mc_block* block);

@@ -10,6 +10,7 @@
 
 #include "antisway/antisway.h"
 #include "antisway/control/motion_blocks.hpp"
+#include "c_api_config.hpp"
 
 struct as_motion_axis {
   antisway::MotionAxis value;
@@ -72,7 +73,46 @@ as_status as_motion_axis_create(double max_velocity, double max_acceleration, do
   }
 }
 
+as_status as_motion_axis_create_shaped(const as_config* crane, double max_velocity, double max_acceleration,
+                                       double max_jerk, double start, double t0, double period,
+                                       const double rope_range[2], as_motion_axis** axis, char* message,
+                                       size_t message_size) {
+  if (axis != nullptr) *axis = nullptr;
+  if (axis == nullptr) return motion_message("axis must not be NULL", message, message_size, AS_NULL_ARGUMENT);
+  if (crane != nullptr && crane->value.kind() != antisway::detail::ConfigKind::kCrane)
+    return motion_message("crane must be an AS_CONFIG_CRANE configuration", message, message_size, AS_WRONG_KIND);
+  if (!(period > 0.0) || !std::isfinite(period))
+    return motion_message("period must be finite and > 0 (got " + antisway::format_value(period) + ")", message,
+                          message_size, AS_CONFIG_ERROR);
+  try {
+    antisway::ReferenceLimits l;
+    l.max_velocity = antisway::Vec2::Constant(max_velocity);
+    l.max_acceleration = antisway::Vec2::Constant(max_acceleration);
+    l.max_jerk = antisway::Vec2::Constant(max_jerk);
+    const antisway::CraneParams c = crane ? crane->value.as<antisway::CraneParams>() : antisway::CraneParams{};
+    const antisway::Vec2 range = rope_range ? antisway::Vec2(rope_range[0], rope_range[1]) : antisway::Vec2::Zero();
+    *axis = new as_motion_axis{antisway::MotionAxis(l, 0, start, t0, c, period, range)};
+    return motion_message("", message, message_size, AS_OK);
+  } catch (const antisway::ConfigError& e) {
+    return motion_message(e.what(), message, message_size, AS_CONFIG_ERROR);
+  } catch (const std::bad_alloc&) {
+    return motion_message("out of memory", message, message_size, AS_INTERNAL_ERROR);
+  } catch (...) {
+    return motion_message("unexpected failure", message, message_size, AS_INTERNAL_ERROR);
+  }
+}
+
 void as_motion_axis_destroy(as_motion_axis* axis) { delete axis; }
+
+as_status as_motion_axis_sample_rope(as_motion_axis* axis, double t, double rope_length, double rope_rate,
+                                     double* position, double* velocity, double* acceleration) {
+  if (axis == nullptr) return AS_NULL_ARGUMENT;
+  const antisway::MotionAxis::Sample s = axis->value.sample(t, rope_length, rope_rate);
+  if (position) *position = s.pos;
+  if (velocity) *velocity = s.vel;
+  if (acceleration) *acceleration = s.acc;
+  return AS_OK;
+}
 
 as_status as_motion_axis_sample(as_motion_axis* axis, double t, double* position, double* velocity,
                                 double* acceleration) {

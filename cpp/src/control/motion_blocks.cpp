@@ -47,8 +47,17 @@ const char* to_string(McError e) noexcept {
   return "none";
 }
 
+// Without shaping the crane and the period are not used (no shaper, no move back).
 MotionAxis::MotionAxis(const ReferenceLimits& limits, int component, double start, double t0)
-    : ref_(axis_limits(limits, component)),
+    : MotionAxis(limits, component, start, t0, CraneParams{}, 1.0, Vec2::Zero(), OperatorReferenceOptions{}) {}
+
+MotionAxis::MotionAxis(const ReferenceLimits& limits, int component, double start, double t0, const CraneParams& crane,
+                       double period, const Vec2& rope_range)
+    : MotionAxis(limits, component, start, t0, crane, period, rope_range, OperatorReferenceOptions{true, false}) {}
+
+MotionAxis::MotionAxis(const ReferenceLimits& limits, int component, double start, double t0, const CraneParams& crane,
+                       double period, const Vec2& rope_range, OperatorReferenceOptions options)
+    : ref_(crane, axis_limits(limits, component), period, rope_range, options),
       v_max_(limits.max_velocity[component]),
       a_max_(limits.max_acceleration[component]),
       j_max_(limits.max_jerk[component]) {
@@ -58,8 +67,14 @@ MotionAxis::MotionAxis(const ReferenceLimits& limits, int component, double star
   ref_.reset(Vec2(start, 0.0), t0);
 }
 
+MotionAxis::Sample MotionAxis::sample(double t, double rope_length, double rope_rate) noexcept {
+  rope_length_ = rope_length;
+  rope_rate_ = rope_rate;
+  return sample(t);
+}
+
 MotionAxis::Sample MotionAxis::sample(double t) noexcept {
-  const ReferenceSample r = ref_.sample(t);
+  const ReferenceSample r = ref_.sample(t, rope_length_, rope_rate_);
   return Sample{r.pos[0], r.vel[0], r.acc[0]};
 }
 
@@ -95,7 +110,7 @@ std::uint64_t MotionAxis::move_velocity(double velocity, double t, McError& erro
   else if (above(std::abs(velocity), v_max_)) error = McError::kExceedsAxisLimit;
   else if (stop_holder_ != 0) error = McError::kAxisStopping;
   if (error != McError::kNone) return 0;
-  if (ref_.set_velocity(Vec2(velocity, 0.0), t) > ReferenceResult::kLimited) {
+  if (ref_.jog(Vec2(velocity, 0.0), t) > ReferenceResult::kLimited) {
     error = McError::kRefused;
     return 0;
   }
@@ -106,7 +121,7 @@ std::uint64_t MotionAxis::move_velocity(double velocity, double t, McError& erro
 std::uint64_t MotionAxis::stop(double t, McError& error) noexcept {
   error = std::isfinite(t) ? McError::kNone : McError::kInvalidParameter;
   if (error != McError::kNone) return 0;
-  if (controlled_stop(ref_, t) > ReferenceResult::kLimited) {
+  if (ref_.brake(t) > ReferenceResult::kLimited) {
     error = McError::kRefused;
     return 0;
   }
@@ -119,10 +134,12 @@ void MotionAxis::release_stop(std::uint64_t id) noexcept {
   if (stop_holder_ == id) stop_holder_ = 0;
 }
 
-bool MotionAxis::move_done(double t) const noexcept { return ref_.mode(0) != ReferenceMode::kJog && ref_.move_end(0) <= t; }
+bool MotionAxis::move_done(double t) const noexcept {
+  return ref_.ramp().mode(0) != ReferenceMode::kJog && ref_.ramp().move_end(0) <= t;
+}
 
 bool MotionAxis::in_velocity(double t) noexcept {
-  return ref_.mode(0) == ReferenceMode::kJog && sample(t).vel == target_speed_;
+  return ref_.ramp().mode(0) == ReferenceMode::kJog && sample(t).vel == target_speed_;
 }
 
 bool MotionAxis::at_rest(double t) noexcept {

@@ -18,6 +18,9 @@
 // peaks within them: quintic_duration, and from rest its jerk 60 d / T^3 within Jerk); above the
 // axis' limits they are refused (kExceedsAxisLimit). MC_MoveVelocity and MC_Stop ramp with the
 // axis' configured acceleration and jerk (OnlineReference's jog; MC_Stop is controlled_stop).
+// An axis built with a crane shapes MC_MoveVelocity's jog on the crane's swing modes at the
+// measured rope length, as the simulator does for a tracking law (OperatorReference); its
+// InVelocity comes when the shaped speed reaches Velocity, and MC_Stop is never shaped.
 //
 // Everything after construction is noexcept and allocation-free: blocks are called from the
 // PLC's cyclic task.
@@ -27,7 +30,9 @@
 
 #include <cstdint>
 
-#include "antisway/control/online_reference.hpp"
+#include <limits>
+
+#include "antisway/control/operator_reference.hpp"
 
 namespace antisway {
 
@@ -47,12 +52,19 @@ class ANTISWAY_API MotionAxis {
   // `limits` component `component` (0: x, 1: y) gives the axis' limits; all three must be
   // finite and > 0 (throws ConfigError naming the field). At rest at `start` from t0.
   MotionAxis(const ReferenceLimits& limits, int component, double start, double t0);
+  // The same with the jog shaped on `crane`'s swing modes over rope_range ([0, 0]: its l1) at
+  // the control period `period` (throws ConfigError for a crane or period the shaper refuses).
+  MotionAxis(const ReferenceLimits& limits, int component, double start, double t0, const CraneParams& crane,
+             double period, const Vec2& rope_range);
 
   struct Sample {
     double pos = 0.0, vel = 0.0, acc = 0.0;
   };
-  // The axis at time t (t non-decreasing, once per cycle after the blocks).
+  // The axis at time t (t non-decreasing, once per cycle after the blocks), with the rope length
+  // and rate last given.
   Sample sample(double t) noexcept;
+  // The same with the measured rope length and rate (NaN: the crane's l1), for a shaped jog.
+  Sample sample(double t, double rope_length, double rope_rate) noexcept;
 
   // The commands the blocks issue; each returns the new command's id (0 when refused, `error`
   // then says why).
@@ -71,10 +83,13 @@ class ANTISWAY_API MotionAxis {
   double max_jerk() const noexcept { return j_max_; }
 
  private:
+  MotionAxis(const ReferenceLimits& limits, int component, double start, double t0, const CraneParams& crane,
+             double period, const Vec2& rope_range, OperatorReferenceOptions options);
   std::uint64_t take_over() noexcept { return owner_ = ++last_id_; }
 
-  OnlineReference ref_;  // component 0 is the axis; component 1 stays at rest
+  OperatorReference ref_;  // component 0 is the axis; component 1 stays at rest
   double v_max_, a_max_, j_max_, target_speed_ = 0.0;
+  double rope_length_ = std::numeric_limits<double>::quiet_NaN(), rope_rate_ = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t owner_ = 0, last_id_ = 0, stop_holder_ = 0;
 };
 
