@@ -22,14 +22,22 @@
 // than 0 or 1 is a warning and the mode stays. The micro_speed input scales both jogs (a
 // scenario's micro_speed); in manual mode a change of the inching input to a finite value is a
 // short move by that distance from the reference's position (a scenario's inching), after the
-// step's jog.
+// step's jog. A rising edge of the stop input is the operator stop (a scenario's stop = true);
+// while it stays true the other trolley commands are not read, and once it is false only a
+// later change of them is a new command.
+//
+// The reference is the simulator's operator reference (control/operator_reference.hpp): with
+// shape_jogs (the default) and finite jog limits the jog is shaped on the nominal crane's swing
+// modes at the measured rope length, and for TDE-LQR (a law that follows the swing reference,
+// without the hoist) an operator stop moves back to cancel the braking's swing, as simulate()
+// does; shape_jogs false gives the raw ramp (a downstream law that shapes its own reference).
 #include <cmath>
 #include <limits>
 
 #include "antisway/control/asmc_tde.hpp"
 #include "antisway/control/hoist_loop.hpp"
 #include "antisway/control/hoist_reference.hpp"
-#include "antisway/control/online_reference.hpp"
+#include "antisway/control/operator_reference.hpp"
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "model.hpp"
@@ -82,6 +90,17 @@ void add_fine_positioning_variables(Model& m) {
              std::numeric_limits<double>::quiet_NaN());
 }
 
+// The operator stop and the jog's shaping, after every other variable.
+void add_stop_variables(Model& m) {
+  add_scalar(m, "stop", VarType::kBoolean, Causality::kInput, "",
+             "a rising edge is the operator stop (to rest within reference_limits; TDE-LQR then moves back to cancel "
+             "the braking's swing); while true the velocity, goal and inching inputs are not read");
+  add_scalar(m, "shape_jogs", VarType::kBoolean, Causality::kParameter, "",
+             "shape the jog on the nominal crane's swing modes (as simulate() does for a tracking law); false: the "
+             "raw ramp",
+             1.0);
+}
+
 Model build() {
   Model m{"antisway_controller",
           "antisway controller (ASMC-TDE, SMC-SAC or TDE-LQR) with its online reference generator",
@@ -129,6 +148,7 @@ Model build() {
   add_hoist_variables(m);
   add_operator_variables(m);
   add_fine_positioning_variables(m);
+  add_stop_variables(m);
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below
   return m;
 }
@@ -155,7 +175,7 @@ class ControllerInstance final : public Instance {
     else if (kind == 1) law_ = std::make_unique<SmcSac>(SmcSacReading::kModel, fill(cfg[kSmcSac].as<SlidingModeConfig>()));
     else if (kind == 2) law_ = std::make_unique<SmcSac>(SmcSacReading::kPlain, fill(cfg[kSmcSac].as<SlidingModeConfig>()));
     else law_ = std::make_unique<TdeLqr>(fill(cfg[kTdeLqr].as<TdeLqrConfig>()));
-    reference_ = std::make_unique<OnlineReference>(cfg[kRefLimits].as<ReferenceLimits>());
+    if (std::string e = make_reference(values, cfg); !e.empty()) return e;
     const Vec2 start(values[vr_of(m, "start[0]")], values[vr_of(m, "start[1]")]);
     duration_ = Vec2(values[vr_of(m, "duration[0]")], values[vr_of(m, "duration[1]")]);
     for (int i = 0; i < 2; ++i)
@@ -179,10 +199,28 @@ class ControllerInstance final : public Instance {
     vr_hoist_velocity_ = vr_of(m, "hoist_velocity");
     vr_micro_speed_ = vr_of(m, "micro_speed");
     vr_inching_ = vr_of(m, "inching[0]");
-    manual_ = false;
+    vr_stop_ = vr_of(m, "stop");
+    manual_ = stopping_ = false;
     micro_speed_ = 1.0;
     inching_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
     return initialize_hoist(values, cfg, start_time);
+  }
+
+  // The operator reference for the law: the jog shaped with shape_jogs and finite jog limits
+  // (unless the law shapes its own reference), the stop's move back for a law that follows the
+  // swing reference on a fixed rope, as ClosedLoop does (operator_reference_options).
+  std::string make_reference(const std::vector<double>& values, const AnyConfig* cfg) {
+    const Model& m = controller_model();
+    const ReferenceLimits& limits = cfg[kRefLimits].as<ReferenceLimits>();
+    const bool hoist = values[vr_of(m, "hoist.enabled")] != 0.0;
+    const HoistParams& h = cfg[kHoist].as<HoistParams>();
+    OperatorReferenceOptions o;
+    o.shape_jogs = values[vr_of(m, "shape_jogs")] != 0.0 && limits.max_acceleration.allFinite() &&
+                   limits.max_jerk.allFinite() && !law_->shapes_reference();
+    o.move_back = o.shape_jogs && law_->follows_swing_reference() && !hoist;
+    const Vec2 rope_range = hoist ? Vec2(h.min_rope_length, h.max_rope_length) : Vec2(Vec2::Zero());
+    reference_ = std::make_unique<OperatorReference>(cfg[kNominal].as<CraneParams>(), limits, law_->period(), rope_range, o);
+    return {};
   }
 
   // With the hoist: the rope-length reference at rest at rope_start and the force-mode loop.
@@ -235,7 +273,7 @@ class ControllerInstance final : public Instance {
   // The micro_speed input: kept while it is outside (0, 1], with a warning.
   void read_micro_speed(const std::vector<double>& v, std::string& warning) {
     const double scale = v[vr_micro_speed_];
-    if (scale > 0.0 && scale <= 1.0) micro_speed_ = scale;
+    if (reference_->set_micro_speed(scale) == ReferenceResult::kOk) micro_speed_ = scale;
     else add_warning(warning, "micro_speed " + format_value(scale) + " is outside (0, 1]; the scale stays " +
                                   format_value(micro_speed_));
   }
@@ -248,7 +286,7 @@ class ControllerInstance final : public Instance {
     if (same) return;
     inching_ = step;
     if (!step.allFinite()) return;
-    const ReferenceResult r = reference_->set_goal(reference_->sample(t).pos + step, t);
+    const ReferenceResult r = reference_->inch(step, t);
     if (r != ReferenceResult::kOk && r != ReferenceResult::kLimited)
       add_warning(warning, "inching [" + format_value(step[0]) + ", " + format_value(step[1]) + "]: " + to_string(r) +
                                "; the reference keeps its plan");
@@ -256,14 +294,16 @@ class ControllerInstance final : public Instance {
 
   // Manual mode: a changed velocity input (or the velocity on a switch into manual) is a new jog.
   void jog(const std::vector<double>& v, double t, bool switched, std::string& warning) {
-    const Vec2 velocity = micro_speed_ * Vec2(v[vr_velocity_], v[vr_velocity_ + 1]);
+    const Vec2 stick(v[vr_velocity_], v[vr_velocity_ + 1]);
+    const Vec2 velocity = micro_speed_ * stick;
     if (velocity == jog_ && !switched) return;
-    const bool at_rest = reference_->mode(0) == ReferenceMode::kHold && reference_->mode(1) == ReferenceMode::kHold;
+    const OnlineReference& ramp = reference_->ramp();
+    const bool at_rest = ramp.mode(0) == ReferenceMode::kHold && ramp.mode(1) == ReferenceMode::kHold;
     if (at_rest && velocity == Vec2::Zero()) {  // a zero jog of a reference at rest: nothing to do
       jog_ = velocity;
       return;
     }
-    const ReferenceResult r = reference_->set_velocity(velocity, t);
+    const ReferenceResult r = reference_->jog(stick, t);
     if (r == ReferenceResult::kOk || r == ReferenceResult::kLimited) jog_ = velocity;
     else add_warning(warning, "velocity [" + format_value(velocity[0]) + ", " + format_value(velocity[1]) + "]: " +
                                   to_string(r) + "; the reference keeps its plan");
@@ -304,13 +344,45 @@ class ControllerInstance final : public Instance {
     }
   }
 
-  // The rope's command, the reference and the loop's force.
+  // The rope's command (none while the stop input holds), the reference and the loop's force.
   void step_hoist(std::vector<double>& v, double t, bool switched, std::string& warning) {
-    command_rope(v, t, switched, warning);
+    if (!stopping_) command_rope(v, t, switched, warning);
     const HoistSample r = hoist_ref_->sample(t);
     const HoistCommand c = hoist_loop_->update(r, v[vr_rope_], v[vr_rope_rate_], true);
     v[vr_hoist_force_] = c.value;
     v[vr_rope_ref_] = r.length;
+  }
+
+  // The stop input's rising edge stops the trolley (and the rope); while it holds, the trolley's
+  // inputs are not read; when it falls, their values become the ones seen, so that only a later
+  // change is a new command.
+  bool read_stop(const std::vector<double>& v, double t) {
+    const bool stop = v[vr_stop_] != 0.0;
+    if (stop && !stopping_) {
+      reference_->stop(t);
+      if (hoist_ref_) hoist_ref_->set_velocity(0.0, t);
+    } else if (!stop && stopping_) {
+      jog_ = micro_speed_ * Vec2(v[vr_velocity_], v[vr_velocity_ + 1]);
+      goal_ = Vec2(v[vr_goal_], v[vr_goal_ + 1]);
+      inching_ = Vec2(v[vr_inching_], v[vr_inching_ + 1]);
+      if (hoist_ref_) {
+        rope_jog_ = micro_speed_ * v[vr_hoist_velocity_];
+        rope_goal_ = v[vr_rope_goal_];
+      }
+    }
+    stopping_ = stop;
+    return stop;
+  }
+
+  // The trolley's commands of this step: the stop, else the jog and inching (manual) or the goal.
+  void command_trolley(const std::vector<double>& v, double t, bool switched, std::string& warning) {
+    if (read_stop(v, t)) return;
+    if (manual_) {
+      jog(v, t, switched, warning);
+      inch(v, t, warning);
+    } else {
+      plan_goal(v, t, switched, warning);
+    }
   }
 
   std::string do_step(std::vector<double>& v, double t, double h, std::string& warning) override {
@@ -319,13 +391,10 @@ class ControllerInstance final : public Instance {
              " s (got " + format_value(h) + ")";
     const bool switched = read_mode(v, warning);
     read_micro_speed(v, warning);
-    if (manual_) {
-      jog(v, t, switched, warning);
-      inch(v, t, warning);
-    } else {
-      plan_goal(v, t, switched, warning);
-    }
-    const ReferenceSample r = reference_->sample(t);
+    command_trolley(v, t, switched, warning);
+    const double rope = hoist_ref_ ? v[vr_rope_] : std::numeric_limits<double>::quiet_NaN();
+    const double rope_rate = hoist_ref_ ? v[vr_rope_rate_] : std::numeric_limits<double>::quiet_NaN();
+    const ReferenceSample r = reference_->sample(t, rope, rope_rate);
     Measurement m;
     for (int i = 0; i < 6; ++i) {
       m.q[i] = v[vr_q_ + i];
@@ -349,16 +418,17 @@ class ControllerInstance final : public Instance {
 
  private:
   std::unique_ptr<Controller> law_;
-  std::unique_ptr<OnlineReference> reference_;
+  std::unique_ptr<OperatorReference> reference_;
   std::unique_ptr<HoistReference> hoist_ref_;  // null without the hoist
   std::unique_ptr<HoistLoop> hoist_loop_;
   double rope_goal_ = 0.0;
   bool manual_ = false;
+  bool stopping_ = false;  // the stop input is held
   Vec2 jog_ = Vec2::Zero();  // the last jog speed commanded in manual mode
   double rope_jog_ = std::numeric_limits<double>::quiet_NaN();
   double micro_speed_ = 1.0;
   Vec2 inching_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // the last inching input seen
-  std::size_t vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0, vr_micro_speed_ = 0, vr_inching_ = 0;
+  std::size_t vr_stop_ = 0, vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0, vr_micro_speed_ = 0, vr_inching_ = 0;
   std::size_t vr_rope_ = 0, vr_rope_rate_ = 0, vr_rope_goal_ = 0, vr_hoist_force_ = 0, vr_rope_ref_ = 0;
   ControlOutput out_;
   Vec2 goal_ = Vec2::Zero(), duration_ = Vec2::Zero();

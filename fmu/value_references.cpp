@@ -141,6 +141,8 @@ const char* const kController[] = {
     "micro_speed",
     "inching[0]",
     "inching[1]",
+    "stop",
+    "shape_jogs",
 };
 
 const char* const kCrane[] = {

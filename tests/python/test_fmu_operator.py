@@ -17,12 +17,14 @@ LIMITS = dict(max_velocity=[0.5, 0.5], max_acceleration=[0.3, 0.3], max_jerk=[1.
 DURATION = (30.0, 20.0)  # the FMU's default move durations
 
 
-def _controller(tmp_path, hoist: bool = False) -> _Fmu:
+def _controller(tmp_path, hoist: bool = False, shape_jogs: bool = True, kind: int = 0) -> _Fmu:
     ctl = _Fmu("controller", tmp_path, name="op")
     ctl.slave.setupExperiment(startTime=0.0)
     ctl.slave.enterInitializationMode()
     for name, value in LIMITS.items():
         ctl.set(f"reference_limits.{name}", value)
+    ctl.slave.setBoolean([ctl.vr["shape_jogs"]], [shape_jogs])
+    ctl.slave.setInteger([ctl.vr["controller"]], [kind])
     if hoist:
         ctl.slave.setBoolean([ctl.vr["hoist.enabled"]], [True])
         ctl.set("hoist_limits.max_hoist_velocity", 0.1)
@@ -36,8 +38,9 @@ def _mode(ctl: _Fmu, mode: int) -> None:
 
 
 def test_manual_and_automatic_switches_are_the_online_references(tmp_path):
-    """Automatic move, manual jog from the middle of it, a new jog speed, back to automatic."""
-    ctl = _controller(tmp_path)
+    """Automatic move, manual jog from the middle of it, a new jog speed, back to automatic; the
+    raw ramp (shape_jogs false, as for a law downstream that shapes its own reference)."""
+    ctl = _controller(tmp_path, shape_jogs=False)
     ref = antisway.OnlineReference(antisway.ReferenceLimits(**LIMITS))
     ref.reset([0.0, 0.0], 0.0)
     goal = np.array([1.0, 0.5])
@@ -112,9 +115,9 @@ def test_a_jog_without_limits_is_refused_with_a_warning(tmp_path):
 def test_micro_speed_and_inching_are_the_simulators_operator_commands(tmp_path):
     """The same commands as a scenario's [[operator.commands]]: a jog at half micro-speed, the
     joystick released, an inching; the FMU's reference equals the simulator's, sample by sample.
-    The simulator's is the jog ramp for a law that shapes its own reference (ZVD-PD); a tracking
-    law such as TDE-LQR gets the ramp shaped on the swing modes there, which the FMU does not do."""
-    ctl = _controller(tmp_path)
+    The simulator's is the jog ramp for a law that shapes its own reference (ZVD-PD): the FMU with
+    shape_jogs false (a tracking law's shaped jog: the next test)."""
+    ctl = _controller(tmp_path, shape_jogs=False)
     cmd = antisway._core.OperatorCommand
     commands = [cmd(at=500 * T, velocity=[0.4, -0.2], micro_speed=0.5), cmd(at=2000 * T, velocity=[0.0, 0.0]),
                 cmd(at=3000 * T, inching=[0.1, 0.05])]
@@ -151,3 +154,42 @@ def test_a_micro_speed_outside_0_1_is_a_warning_and_the_scale_stays(tmp_path):
     ctl.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=T)
     assert any("micro_speed 1.5 is outside (0, 1]; the scale stays 1" in m for m in ctl.messages), ctl.messages
     ctl.close()
+
+
+def test_a_tracking_laws_jog_and_stop_are_the_simulators(tmp_path):
+    """TDE-LQR: the jog shaped on the swing modes, a release, an inching, a second jog and the
+    operator stop with its move back; the FMU's reference equals simulate()'s, sample by sample."""
+    ctl = _controller(tmp_path, kind=3)
+    cmd = antisway._core.OperatorCommand
+    commands = [cmd(at=500 * T, velocity=[0.4, -0.2], micro_speed=0.5), cmd(at=2000 * T, velocity=[0.0, 0.0]),
+                cmd(at=3000 * T, inching=[0.1, 0.05]), cmd(at=3500 * T, velocity=[0.5, 0.3]),
+                cmd(at=5000 * T, stop=True)]
+    n = 9000
+    sc = antisway.crane_scenario("lab").replace(
+        moves=[], duration=n * T, reference_limits=antisway.ReferenceLimits(**LIMITS),
+        operator=antisway._core.OperatorConfig(commands=commands))
+    sim = antisway.simulate(sc, "tde_lqr")
+    ramp = antisway.simulate(sc, "zvd_pd").reference[:n]  # the same commands unshaped
+    fmu_ref = []
+    for k in range(n):
+        if k == 500:
+            _mode(ctl, 1)
+            ctl.set("micro_speed", 0.5)
+            ctl.set("velocity", [0.4, -0.2])
+        elif k == 2000:
+            ctl.set("velocity", [0.0, 0.0])
+        elif k == 3000:
+            ctl.set("inching", [0.1, 0.05])
+        elif k == 3500:
+            ctl.set("velocity", [0.5, 0.3])
+        elif k == 5000:
+            ctl.slave.setBoolean([ctl.vr["stop"]], [True])
+        ctl.set("goal", [0.0, 0.0])
+        ctl.slave.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
+        fmu_ref.append(ctl.get("reference", 2))
+    ctl.close()
+    fmu_ref = np.asarray(fmu_ref)
+    assert np.max(np.abs(fmu_ref - sim.reference[:n])) == 0.0
+    assert np.max(np.abs(fmu_ref - ramp)) > 0.01  # shaped: not the ramp
+    after = fmu_ref[5000:, 0]
+    assert after.max() - after[-1] > 1e-3  # the move back behind the braking's rest point
