@@ -1,6 +1,6 @@
 // antisway_sway_filter.fmu: the sway filter of a speed-controlled crane (control/sway_filter.hpp)
 // as its own FMU, for a drive model whose input is a speed reference. Each doStep over one
-// filter period: the operator's speed, the rope length and the measured angles in, the speed
+// filter period: the operator's speed, the rope length, the measured angles and the stop in, the speed
 // reference for the drives out (held over the step), with the filter's status. The filter's
 // parameters are SwayFilterConfig's fields ("filter.<field>"), the crane's CraneParams' ("crane.").
 #include <cmath>
@@ -67,6 +67,9 @@ Model build() {
   for (Variable& v : m.variables)
     if (v.causality == Causality::kInput && v.name != "speed_command[0]" && v.name != "speed_command[1]")
       v.start = std::nan("");
+  add_scalar(m, "stop", VarType::kBoolean, Causality::kInput, "",
+             "the operator's stop while true: the output brakes at the limits, unshaped, then moves back to cancel "
+             "the slow swing; back to false, the filter continues from the stop's speed");
   return m;
 }
 
@@ -93,6 +96,7 @@ class SwayFilterInstance final : public Instance {
     vr_ramped_ = vr_of(m, "ramped[0]");
     vr_correction_ = vr_of(m, "correction[0]");
     vr_status_ = vr_of(m, "status");
+    vr_stop_ = vr_of(m, "stop");
     return {};
   }
 
@@ -105,6 +109,7 @@ class SwayFilterInstance final : public Instance {
     in.speed = Vec2(v[vr_in_], v[vr_in_ + 1]);
     in.rope_length = v[vr_rope_];
     for (int i = 0; i < 4; ++i) in.angles[i] = v[vr_angles_ + i];
+    in.stop = v[vr_stop_] != 0.0;
     SwayFilterOutput out;
     filter_->update(in, t, out);
     for (int i = 0; i < 2; ++i) {
@@ -119,7 +124,7 @@ class SwayFilterInstance final : public Instance {
  private:
   std::unique_ptr<SwayFilter> filter_;
   std::size_t vr_in_ = 0, vr_rope_ = 0, vr_angles_ = 0, vr_speed_ = 0, vr_ramped_ = 0, vr_correction_ = 0,
-              vr_status_ = 0;
+              vr_status_ = 0, vr_stop_ = 0;
 };
 
 }  // namespace

@@ -279,6 +279,7 @@ const char* const kSwayFilter[] = {
     "correction[0]",
     "correction[1]",
     "status",
+    "stop",
 };
 
 }  // namespace

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "antisway/antisway.h"
+#include "antisway/control/controlled_stop.hpp"
 #include "antisway/control/input_shaper.hpp"
 #include "antisway/control/sway_filter.hpp"
 #include "antisway/model/crane_presets.hpp"
@@ -101,6 +104,88 @@ TEST(SwayFilter, ReachesTheCommandOneShaperDurationAfterTheRamp) {
 
 // A rope length that changes while the speed changes re-times the impulses from the same
 // buffer: the output stays continuous (no restart), and the delay follows the new length.
+TEST(SwayFilter, AStopBrakesAtTheLimitsThenMovesBackAndCancelsTheSlowSwing) {
+  // Open loop on a crane no preset names: at full speed, a stop. The output brakes at the limits
+  // from the shaped speed (continuous, no farther than the braking distance), then moves back;
+  // the slow swing mode driven by the output's acceleration (SlowSwingReference, the linear
+  // pendulum under the imposed trolley motion) is left with less than 2 % of the braking's.
+  const CraneParams crane = workshop_crane();
+  SwayFilterConfig c;
+  c.max_velocity = Vec2(0.8, 0.5);
+  c.max_acceleration = Vec2(0.25, 0.2);
+  c.max_jerk = Vec2(0.5, 0.4);
+  SwayFilter f(c, crane);
+  SlowSwingReference slow;
+  slow.begin(crane, crane.l1, 0.0);
+  const double T = c.period;
+  SwayFilterInput in;
+  SwayFilterOutput out;
+  Vec2 v_prev = Vec2::Zero(), travel = Vec2::Zero(), furthest = Vec2::Zero();
+  double largest = 0.0, amplitude = 0.0, largest_step = 0.0;
+  const long long k_stop = 40000, k_end = 80000;
+  for (long long k = 0; k <= k_end; ++k) {
+    const double t = k * T;
+    in.speed = c.max_velocity;
+    in.stop = k >= k_stop;
+    f.update(in, t, out);
+    ReferenceSample r;
+    slow.advance((out.speed - v_prev) / T, t, r);
+    amplitude = 0.0;
+    for (int i = 0; i < 2; ++i)
+      amplitude = std::max(amplitude, std::hypot(r.swing_angle[i], r.swing_rate[i] / slow.frequency()));
+    if (k >= k_stop) {
+      largest_step = std::max(largest_step, (out.speed - v_prev).cwiseAbs().maxCoeff());
+      travel += T * out.speed;
+      furthest = furthest.cwiseMax(travel);
+      largest = std::max(largest, amplitude);
+    }
+    if (k == k_stop - 1) EXPECT_LT((out.speed - c.max_velocity).norm(), 1e-12);  // full speed at the stop
+    v_prev = out.speed;
+  }
+  EXPECT_EQ(out.speed, Vec2::Zero());
+  EXPECT_LE(largest_step, c.max_acceleration.maxCoeff() * T * (1.0 + 1e-9));
+  for (int i = 0; i < 2; ++i) {
+    const double d = braking_distance(c.max_velocity[i], c.max_acceleration[i], c.max_jerk[i]);
+    EXPECT_LE(furthest[i], d + c.max_velocity[i] * T) << i;
+    EXPECT_LT(travel[i], furthest[i]) << i;  // it moved back
+  }
+  std::printf("slow swing amplitude: largest in the stop %.3e rad, at the end %.3e rad\n", largest, amplitude);
+  EXPECT_LT(amplitude, 0.02 * largest);
+  // Released, the filter continues from rest: a new speed is ramped and shaped from zero.
+  in.stop = false;
+  in.speed = Vec2(-0.4, 0.0);
+  f.update(in, (k_end + 1) * T, out);
+  EXPECT_EQ(out.speed, Vec2::Zero());
+  for (long long k = k_end + 2; k < k_end + 40000; ++k) f.update(in, k * T, out);
+  EXPECT_NEAR(out.speed[0], -0.4, 1e-12);
+}
+
+TEST(SwayFilter, TheCAbisStopIsTheFiltersStop) {
+  // as_sway_filter_stop sets SwayFilterInput::stop for the updates that follow, until cleared.
+  as_sway_filter_config cfg;
+  as_sway_filter_config_defaults(&cfg);
+  as_sway_filter* f = nullptr;
+  ASSERT_EQ(as_sway_filter_create(&cfg, nullptr, &f, nullptr, 0), AS_OK);
+  SwayFilter reference(SwayFilterConfig{}, CraneParams{});
+  as_sway_filter_input in{{0.5, -0.3}, 1.0, {NAN, NAN, NAN, NAN}};
+  SwayFilterInput cin;
+  cin.speed = Vec2(0.5, -0.3);
+  cin.rope_length = 1.0;
+  as_sway_filter_output out;
+  SwayFilterOutput expected;
+  const double T = cfg.period;
+  for (int k = 0; k < 6000; ++k) {
+    cin.stop = k >= 2000 && k < 4000;
+    if (k == 2000 || k == 4000) ASSERT_EQ(as_sway_filter_stop(f, cin.stop ? 1 : 0), AS_OK);
+    ASSERT_EQ(as_sway_filter_update(f, &in, k * T, &out), AS_OK);
+    reference.update(cin, k * T, expected);
+    ASSERT_EQ(out.speed[0], expected.speed[0]) << k;
+    ASSERT_EQ(out.speed[1], expected.speed[1]) << k;
+  }
+  EXPECT_EQ(as_sway_filter_stop(nullptr, 1), AS_NULL_ARGUMENT);
+  as_sway_filter_destroy(f);
+}
+
 TEST(SwayFilter, ALengthChangeRetimesWithoutRestartingTheBuffer) {
   const CranePreset p = crane_preset("overhead_10t");
   SwayFilter f(limits_of(p, SwayFilterMode::kOpenLoop), p.params);

@@ -16,6 +16,7 @@
 #include "antisway/model/crane_presets.hpp"
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/simulation.hpp"
+#include "stop_outcome.hpp"
 
 namespace antisway {
 namespace {
@@ -248,6 +249,22 @@ void issue_jog_on_the_industrial_chain(const char* crane) {
     EXPECT_LE(residual, 1e-3) << crane;
     // The trolley travelled what the operator asked: 8 s at 1 m/s, then back 6 s at 0.5 m/s.
     EXPECT_NEAR(log.q[static_cast<std::size_t>(6 * (sum.samples - 1))], 5.0, 0.3) << crane;
+  }
+}
+
+TEST(SwayFilterController, AnOperatorStopBrakesAtTheLimitsAndMovesBackLeavingNoSwing) {
+  // A stop shaped like a jog trails the braking by the shaper's delay (the trolley ran 2.4x the
+  // braking distance at the limits from v_max, 3.1x from 0.6 v_max). Braking at the limits from
+  // the filter's speed and then the move back that cancels the braking's slow swing keeps the
+  // travel within 1.1x and the swing below 5e-3 rad from 10 s after the stop on.
+  const CranePreset p = crane_preset("overhead_10t");
+  for (double fraction : {1.0, 0.6}) {
+    const SimulationConfig c = test_support::industrial_stop_run(p, "industrial", fraction);
+    SwayFilterController ctl(config_for(p, SwayFilterMode::kClosedLoop));
+    const test_support::StopOutcome o = test_support::operator_stop(p, c, ctl, fraction);
+    ASSERT_TRUE(o.completed) << fraction;
+    EXPECT_LE(o.travel_ratio, 1.1) << fraction;
+    EXPECT_LT(o.swing_after, 5e-3) << fraction;
   }
 }
 

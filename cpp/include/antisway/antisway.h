@@ -431,6 +431,11 @@ ANTISWAY_C_API as_status as_sway_filter_update(as_sway_filter* filter, const as_
 ANTISWAY_C_API as_status as_sway_filter_reset(as_sway_filter* filter, double t);
 /* The shaper's duration at rope length l1 [s]: how long after its ramp the reference still moves. */
 ANTISWAY_C_API as_status as_sway_filter_delay(const as_sway_filter* filter, double l1, double* delay);
+/* The operator's stop (stop != 0) from the next update on, until called with 0: the output brakes
+ * at the limits from its speed, unshaped, then moves back to cancel the slow swing the braking
+ * leaves; the input speed is not read meanwhile. With 0 the filter continues from the stop's
+ * speed (a new command after the stop). Kept by as_sway_filter_reset. */
+ANTISWAY_C_API as_status as_sway_filter_stop(as_sway_filter* filter, int32_t stop);
 /* Static text of an as_sway_filter_output status ("unknown" if out of range). */
 ANTISWAY_C_API const char* as_sway_filter_status_string(int32_t status);
 

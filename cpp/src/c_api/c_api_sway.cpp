@@ -12,6 +12,7 @@
 
 struct as_sway_filter {
   antisway::SwayFilter value;
+  bool stop = false;  // as_sway_filter_stop
 };
 
 namespace {
@@ -121,6 +122,7 @@ as_status as_sway_filter_update(as_sway_filter* filter, const as_sway_filter_inp
   input.speed = Vec2(in->speed[0], in->speed[1]);
   input.rope_length = in->rope_length;
   for (int i = 0; i < 4; ++i) input.angles[i] = in->angles[i];
+  input.stop = filter->stop;
   antisway::SwayFilterOutput o;
   filter->value.update(input, t, o);
   copy2(o.speed, out->speed);
@@ -131,6 +133,12 @@ as_status as_sway_filter_update(as_sway_filter* filter, const as_sway_filter_inp
   out->omega[0] = o.omega[0];
   out->omega[1] = o.omega[1];
   out->status = static_cast<int32_t>(o.status);
+  return AS_OK;
+}
+
+as_status as_sway_filter_stop(as_sway_filter* filter, int32_t stop) {
+  if (filter == nullptr) return AS_NULL_ARGUMENT;
+  filter->stop = stop != 0;
   return AS_OK;
 }
 

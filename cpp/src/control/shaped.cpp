@@ -43,6 +43,18 @@ const char* shaped_name(ShaperKind k, bool pd) noexcept {
   return pd ? "zvd_pd" : "zvd_asmc_tde";
 }
 
+// The reference a shaping law tracks: the shaped one, but in an operator stop the stop itself
+// (its braking at the limits and its move back cancel the swing; shaping it would trail the
+// braking by the shaper's delay). The shaper is seeded with the stop each period, as if at rest
+// there, so that shaping resumes from where the stop is when it ends.
+ReferenceSample law_reference(InputShaper& shaper, const ReferenceSample& reference, double time,
+                              const Measurement& m) noexcept {
+  if (!reference.operator_stop) return shaper.shape(reference, time, m.rope_length, m.rope_rate);
+  shaper.reset();
+  shaper.shape(reference, time);
+  return reference;
+}
+
 const ShapedPdConfig& checked(const ShapedPdConfig& c) {
   c.throw_if_invalid();
   return c;
@@ -58,7 +70,19 @@ void ShapedPd::reset() noexcept {
   shaper_.reset();
   guard_.reset();
   integral_.setZero();
+  swing_rate_.setZero();
   started_ = false;
+}
+
+// The force the reference's planned swing needs beside m_a a, from the trolley rows of the mass
+// matrix at small angles: (m1 + m2) l1 th1'' + m2 l2 th3'' on x, th2 and th4 on y; the angular
+// accelerations from the change of the planned swing rate over the period.
+Vec2 ShapedPd::swing_force(const ReferenceSample& r) noexcept {
+  const CraneParams& p = config_.nominal;
+  const Vec4 acc = (r.swing_rate - swing_rate_) / config_.T;
+  swing_rate_ = r.swing_rate;
+  const double hook = (p.m1 + p.m2) * p.l1, payload = p.m2 * p.l2;
+  return Vec2(hook * acc[0] + payload * acc[2], hook * acc[1] + payload * acc[3]);
 }
 
 ControlStatus ShapedPd::update(const Measurement& m, const ReferenceSample& reference, double time,
@@ -67,7 +91,7 @@ ControlStatus ShapedPd::update(const Measurement& m, const ReferenceSample& refe
   // Only a finite, plausible sample enters the shaper's history; the guard rejects the others.
   const bool usable = reference.all_finite() && std::isfinite(time) &&
                       config_.faults.check(reference, config_.T) == MeasurementFault::kNone;
-  out.reference = usable ? shaper_.shape(reference, time, m.rope_length, m.rope_rate) : reference;
+  out.reference = usable ? law_reference(shaper_, reference, time, m) : reference;
   out.qdd_est = Vec6::Constant(kNotComputed);  // no acceleration estimate in this loop
   out.f_hat = out.s = Vec2::Constant(kNotComputed);
   if (!guard_.admit(m, out.reference, time, out)) {
@@ -89,6 +113,8 @@ ControlStatus ShapedPd::update(const Measurement& m, const ReferenceSample& refe
     if (c.inertia_feedforward) ff[j] += mass[j] * r.acc[j];
     if (c.friction_feedforward) ff[j] += f_r[j] * std::tanh(r.vel[j] / eps[j]) + k_r[j] * std::abs(r.vel[j]) * r.vel[j];
   }
+  if (r.operator_stop) ff += swing_force(r);
+  else swing_rate_.setZero();
   const Vec2 force = ff + c.Kp.cwiseProduct(e) + c.Kd.cwiseProduct(ed) + c.Ki.cwiseProduct(integral);
   out.e_a = out.e = -e;  // q_a - q_s: the loop's own error (against the shaped reference)
   if (guard_.accept(force, out)) {
@@ -115,7 +141,7 @@ ControlStatus ShapedAsmcTde::update(const Measurement& m, const ReferenceSample&
   // As ShapedPd: an unusable sample goes to the inner controller unshaped, which rejects it.
   const bool usable = reference.all_finite() && std::isfinite(time) &&
                       inner_.config().faults.check(reference, inner_.config().T) == MeasurementFault::kNone;
-  return inner_.update(m, usable ? shaper_.shape(reference, time, m.rope_length, m.rope_rate) : reference, time, out);
+  return inner_.update(m, usable ? law_reference(shaper_, reference, time, m) : reference, time, out);
 }
 
 }  // namespace antisway

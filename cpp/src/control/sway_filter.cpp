@@ -81,7 +81,10 @@ std::array<double, 2> pendulum_modes(double l1, double l2, double m1, double m2,
 }
 
 SwayFilter::SwayFilter(const SwayFilterConfig& config, const CraneParams& crane)
-    : config_(config), crane_(crane), jog_(ReferenceLimits{config.max_velocity, config.max_acceleration, config.max_jerk}) {
+    : config_(config),
+      crane_(crane),
+      jog_(ReferenceLimits{config.max_velocity, config.max_acceleration, config.max_jerk}),
+      stop_(ReferenceLimits{config.max_velocity, config.max_acceleration, config.max_jerk}) {
   throw_if(config_.validate());
   throw_if(crane_.validate());
   if (!(crane_.l1 >= config_.min_rope_length && crane_.l1 <= config_.max_rope_length))
@@ -131,6 +134,9 @@ void SwayFilter::reset(double t) noexcept {
   last_ = static_cast<long long>(ring_.size()) - 1;
   target_.setZero();
   jog_.reset(Vec2::Zero(), std::isfinite(t) ? t : 0.0);
+  stopping_ = false;
+  planned_swing_.setZero();
+  last_shaped_.setZero();
 }
 
 // The operator's speed held at max_velocity per axis.
@@ -193,17 +199,17 @@ Vec2 SwayFilter::feedback(const SwayFilterInput& in, double l1, double omega_slo
     status = std::max(status, SwayFilterStatus::kNoAngles);
     return Vec2::Zero();
   }
-  const Vec4& a = in.angles;
-  // The payload's horizontal offset from the trolley (model/dynamics.hpp, body_positions).
+  const Vec4 a = in.angles - planned_swing_;
+  // The payload's horizontal offset from the trolley (model/dynamics.hpp, body_positions); in a
+  // stop the offset of the swing beyond the one the stop's motion imposes.
   const Vec2 d(l1 * std::sin(a[0]) * std::cos(a[1]) + crane_.l2 * std::sin(a[2]) * std::cos(a[3]),
                l1 * std::sin(a[1]) + crane_.l2 * std::sin(a[3]));
   return 2.0 * config_.feedback_damping * omega_slow * d;
 }
 
-SwayFilterStatus SwayFilter::update(const SwayFilterInput& in, double t, SwayFilterOutput& out) noexcept {
-  SwayFilterStatus status = SwayFilterStatus::kOk;
-  const double l1 = timed_length(in.rope_length);
-  if (!std::isnan(in.rope_length) && l1 != in.rope_length) status = SwayFilterStatus::kRopeOutOfRange;
+// The ramp's speed into the ring buffer and the shaper's output from it.
+Vec2 SwayFilter::shaped_speed(const SwayFilterInput& in, double t, const std::array<double, 2>& omega,
+                              SwayFilterOutput& out, SwayFilterStatus& status) noexcept {
   const Vec2 ramped = ramp(in.speed, t, status);
   const std::size_t before = static_cast<std::size_t>(last_ % static_cast<long long>(ring_.size()));
   last_ += 1;
@@ -212,10 +218,71 @@ SwayFilterStatus SwayFilter::update(const SwayFilterInput& in, double t, SwayFil
   const Vec2 step = config_.period * ramped;
   travel_[at] = travel_[before] + Vec4(std::max(step[0], 0.0), std::max(step[1], 0.0), std::min(step[0], 0.0),
                                        std::min(step[1], 0.0));
+  out.ramped = ramped;
+  return shape(omega);
+}
+
+// The operator stop's start: the shaped speed of this cycle (so the output is continuous) and
+// the braking from it, at the acceleration the shaper had, with the move back for the slow
+// swing at this rope length.
+void SwayFilter::begin_stop(const SwayFilterInput& in, double t, double l1, SwayFilterOutput& out,
+                            SwayFilterStatus& status) noexcept {
+  ReferenceSample from;
+  from.vel = shaped_speed(in, t, out.omega, out, status);
+  from.acc = (from.vel - last_shaped_) / config_.period;
+  stop_.begin(from, t, out.omega[0]);
+  CraneParams crane = crane_;
+  crane.l1 = l1;
+  planned_.begin(crane, l1, t);
+  stopping_ = true;
+}
+
+// The operator stop's speed, and the swing its motion imposes.
+Vec2 SwayFilter::stop_speed(const SwayFilterInput& in, double t, double l1, SwayFilterOutput& out,
+                            SwayFilterStatus& status) noexcept {
+  if (!stopping_) begin_stop(in, t, l1, out, status);
+  ReferenceSample s = stop_.sample(t);
+  planned_.advance(s.acc, t, s);
+  planned_swing_ = s.swing_angle;
+  out.ramped = s.vel;
+  return s.vel;
+}
+
+// The ring buffer holding `speed` throughout, as after a long run at it (the running sums of
+// its travel rising by one period's step per entry).
+void SwayFilter::fill(const Vec2& speed) noexcept {
+  const long long n = static_cast<long long>(ring_.size());
+  const Vec2 step = config_.period * speed;
+  const Vec4 part(std::max(step[0], 0.0), std::max(step[1], 0.0), std::min(step[0], 0.0), std::min(step[1], 0.0));
+  for (long long age = 0; age < n; ++age) {
+    const std::size_t at = static_cast<std::size_t>((last_ - age + n) % n);
+    ring_[at] = speed;
+    travel_[at] = static_cast<double>(n - 1 - age) * part;
+  }
+}
+
+// Out of a stop: the ramp and the shaper continue from the stop's speed at t.
+void SwayFilter::leave_stop(double t) noexcept {
+  const ReferenceSample s = stop_.sample(t);
+  ReferenceSample from = jog_.sample(t);
+  from.vel = s.vel;
+  from.acc = s.acc;
+  jog_.rebase(from, t);
+  target_ = s.vel;
+  fill(s.vel);
+  planned_swing_.setZero();
+  stopping_ = false;
+}
+
+SwayFilterStatus SwayFilter::update(const SwayFilterInput& in, double t, SwayFilterOutput& out) noexcept {
+  SwayFilterStatus status = SwayFilterStatus::kOk;
+  const double l1 = timed_length(in.rope_length);
+  if (!std::isnan(in.rope_length) && l1 != in.rope_length) status = SwayFilterStatus::kRopeOutOfRange;
   out.omega = pendulum_modes(l1, crane_.l2, crane_.m1, crane_.m2, crane_.g);
   out.rope_length = l1;
-  out.ramped = ramped;
-  out.shaped = shape(out.omega);
+  if (stopping_ && !in.stop) leave_stop(t);
+  out.shaped = in.stop ? stop_speed(in, t, l1, out, status) : shaped_speed(in, t, out.omega, out, status);
+  last_shaped_ = out.shaped;
   out.correction = feedback(in, l1, out.omega[0], status);
   out.speed = out.shaped + out.correction;
   for (int i = 0; i < 2; ++i) {

@@ -55,6 +55,8 @@ SwayFilterInput SwayFilterController::filter_input(const Measurement& m, const R
   for (int i = 0; i < 2; ++i)
     in.speed[i] = std::isnan(reference.operator_speed[i]) ? reference.vel[i] : reference.operator_speed[i];
   in.rope_length = m.rope_length;
+  // Inside an envelope a stop stays the shaped one whose span the guard predicts.
+  in.stop = reference.operator_stop && !envelope_;
   if (config_.filter.mode == SwayFilterMode::kClosedLoop) in.angles = m.q.segment<4>(kTh1);
   return in;
 }

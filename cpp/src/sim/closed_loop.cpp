@@ -139,6 +139,7 @@ void ClosedLoop::reset() noexcept {
   next_move_ = next_command_ = 0;
   last_move_ = nullptr;
   operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  operator_stop_ = false;
   micro_speed_ = 1.0;
   halted_ = braking_ = rearm_ = false;
   stop_back_ = StopBackPlan{};

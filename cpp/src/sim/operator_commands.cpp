@@ -214,6 +214,7 @@ void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
   }
   last_move_ = &mv;
   operator_speed_ = Vec2::Constant(kNaN);
+  operator_stop_ = false;
   leave_jog_shaping(t);
   if (envelope_.active()) {
     plan_in_envelope(mv, t);
@@ -229,6 +230,7 @@ void ClosedLoop::apply_move(const Move& mv, double t) noexcept {
 ReferenceSample ClosedLoop::law_reference(double t) noexcept {
   ReferenceSample r = envelope_.active() ? envelope_.sample(t) : reference_.sample(t);
   r.operator_speed = operator_speed_;
+  r.operator_stop = operator_stop_;
   if (swing_reference_.active()) swing_reference_.advance(r.acc, t, r);
   if (jog_shaper_ && jog_shaper_->active()) r = jog_shaper_->shape(r, t, given_.rope_length, given_.rope_rate);
   return r;
@@ -259,8 +261,19 @@ void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
 // After an operator stop, a law that follows the reference's swing (and gets a shaped jog) gets the
 // move back that cancels the slow swing the braking leaves, at the measured rope length, and the
 // swing that this planned motion imposes as its swing reference (until the next command).
+// A law that shapes its own reference follows the stop unshaped (ReferenceSample::operator_stop):
+// the braking starts from the shaped motion it tracked (one period ago, carried to t).
 void ClosedLoop::plan_stop_back(double t) noexcept {
-  if (!jog_shaper_ || !controller_.follows_swing_reference() || envelope_.active() || hoisting_) return;
+  const bool shaping = controller_.shapes_reference();
+  if (!(shaping || (jog_shaper_ && controller_.follows_swing_reference())) || envelope_.active() || hoisting_) return;
+  if (shaping) {
+    const ReferenceSample& r = out_.reference;
+    ReferenceSample from = r;
+    from.pos = r.pos + T_ * r.vel + 0.5 * T_ * T_ * r.acc;
+    from.vel = r.vel + T_ * r.acc;
+    reference_.rebase(from, t);
+    controlled_stop(reference_, t);
+  }
   swing_reference_.begin(config_.plant, given_.rope_length, t);
   stop_back_ = antisway::plan_stop_back(reference_, t, swing_reference_.frequency());
   if (!stop_back_.axis[0] && !stop_back_.axis[1]) swing_reference_.end();
@@ -292,6 +305,7 @@ void ClosedLoop::apply_operator_command(const OperatorCommand& c, double t) noex
     return;
   }
   ++summary_.operator_commands_applied;
+  operator_stop_ = c.stop;
   stop_back_ = StopBackPlan{};
   swing_reference_.end();
   if (!std::isnan(c.micro_speed)) micro_speed_ = c.micro_speed;

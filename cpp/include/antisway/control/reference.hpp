@@ -23,6 +23,10 @@ struct ANTISWAY_API ReferenceSample {
   // the pendulum's response to the planned motion instead of damping it into the travel.
   Vec4 swing_angle = Vec4::Zero();
   Vec4 swing_rate = Vec4::Zero();
+  // An operator stop is in force (from the stop command to the next command). A law that shapes
+  // its own speed or reference (the sway filter, ZVD-PD) then follows the stop unshaped: the
+  // braking at the limits and the move back already cancel the swing.
+  bool operator_stop = false;
 
   bool all_finite() const noexcept { return pos.allFinite() && vel.allFinite() && acc.allFinite(); }
 };

@@ -6,6 +6,11 @@
 //                  with m_a = M + m1 + m2 (the whole crane moves with the trolley at rest swing)
 //                  and F_r the nominal friction of eq. 1; the industrial baseline.
 //   ShapedAsmcTde  the paper's ASMC-TDE fed the shaped reference instead of the raw one.
+// In an operator stop (ReferenceSample::operator_stop) both follow the reference unshaped: its
+// braking at the limits and its move back already cancel the swing, and the simulator starts
+// that braking from the shaped motion the law tracked. ShapedPd then also feeds forward the force
+// the stop's planned swing (ReferenceSample::swing_angle, swing_rate) exerts on the trolley, so
+// that its trolley follows the planned motion whose swing the move back cancels.
 // Both keep the real-time contract: update() is noexcept, allocates nothing, applies the fault
 // policy and the actuator limit through a SampleGuard (the TDE variant through AsmcTde's).
 #pragma once
@@ -62,7 +67,10 @@ class ANTISWAY_API ShapedPd final : public Controller {
   ShapedPdConfig config_;
   InputShaper shaper_;
   SampleGuard guard_;
+  Vec2 swing_force(const ReferenceSample& r) noexcept;
+
   Vec2 integral_ = Vec2::Zero();
+  Vec4 swing_rate_ = Vec4::Zero();  // the reference's swing rate of the last sample
   double t_prev_ = 0.0;
   bool started_ = false;
 };

@@ -13,6 +13,12 @@
 // swing and the feedback only acts on what the model misses (a gust, a wrong mass, a length
 // error).
 //
+// An operator stop (SwayFilterInput::stop) is not shaped: shaping the braking would trail it by
+// the shaper's delay (2.4-3x the braking distance). The output brakes at the limits from its
+// shaped speed and then moves back so as to cancel the slow swing the braking leaves
+// (StopBackMotion, the plan at the current rope length); closed loop still feeds the swing back,
+// its deviation from the swing that planned motion imposes (SlowSwingReference).
+//
 // The swing frequencies come from the current rope length l1 and the crane's hook and payload
 // masses and rigging length (the double pendulum below a trolley whose speed the drive
 // imposes, pendulum_modes()). The shaper reads a ring buffer of past ramped speeds at the
@@ -34,6 +40,7 @@
 
 #include "antisway/control/input_shaper.hpp"
 #include "antisway/control/online_reference.hpp"
+#include "antisway/control/stop_back.hpp"
 #include "antisway/core/config.hpp"
 #include "antisway/core/fields.hpp"
 #include "antisway/core/types.hpp"
@@ -85,6 +92,11 @@ struct ANTISWAY_API SwayFilterInput {
   // The measured swing angles th1 .. th4 [rad] (the order of q[2..5]); NaN where there is no
   // sway sensor (closed loop then runs open loop this cycle and says so).
   Vec4 angles = Vec4::Constant(std::numeric_limits<double>::quiet_NaN());
+  // An operator stop (held true until the next command): the output speed brakes at the limits
+  // from where it is, unshaped, then moves back so as to cancel the slow swing the braking
+  // leaves (StopBackMotion, at this cycle's rope length); the speed input is not read meanwhile.
+  // Back to false, the filter continues from the stop's speed.
+  bool stop = false;
 };
 
 // Ordered by severity; update() reports the most severe condition of the cycle.
@@ -100,8 +112,8 @@ ANTISWAY_API const char* to_string(SwayFilterStatus s) noexcept;
 
 struct ANTISWAY_API SwayFilterOutput {
   Vec2 speed = Vec2::Zero();       // the speed reference for the drives [m/s]
-  Vec2 ramped = Vec2::Zero();      // the operator speed after the jog ramp [m/s]
-  Vec2 shaped = Vec2::Zero();      // the ramped speed after the shaper [m/s]
+  Vec2 ramped = Vec2::Zero();      // the operator speed after the jog ramp (in a stop: the stop's) [m/s]
+  Vec2 shaped = Vec2::Zero();      // the ramped speed after the shaper (in a stop: the stop's) [m/s]
   Vec2 correction = Vec2::Zero();  // the swing feedback k d [m/s] (zero open loop)
   double rope_length = 0.0;        // the length the filter was timed for [m]
   std::array<double, 2> omega{};   // the swing frequencies at that length [rad/s]
@@ -156,6 +168,12 @@ class ANTISWAY_API SwayFilter {
   Vec4 waiting(double delay_periods) const noexcept;
   SwayFilterSpan ramp_stop_span(const Vec2& speed, double t) const noexcept;
   Vec2 feedback(const SwayFilterInput& in, double l1, double omega_slow, SwayFilterStatus& status) const noexcept;
+  void begin_stop(const SwayFilterInput& in, double t, double l1, SwayFilterOutput& out, SwayFilterStatus& status) noexcept;
+  Vec2 shaped_speed(const SwayFilterInput& in, double t, const std::array<double, 2>& omega, SwayFilterOutput& out,
+                    SwayFilterStatus& status) noexcept;
+  Vec2 stop_speed(const SwayFilterInput& in, double t, double l1, SwayFilterOutput& out, SwayFilterStatus& status) noexcept;
+  void leave_stop(double t) noexcept;
+  void fill(const Vec2& speed) noexcept;
 
   SwayFilterConfig config_;
   CraneParams crane_;
@@ -167,6 +185,13 @@ class ANTISWAY_API SwayFilter {
   // the ramped speeds up to it [m], so the travel still waiting in the shaper is two lookups.
   std::vector<Vec4> travel_;
   long long last_ = -1;
+  StopBackMotion stop_;
+  // The slow swing the stop's own motion imposes (zero out of a stop): closed loop feeds back
+  // only the measured swing's deviation from it, so the feedback does not undo the move back.
+  SlowSwingReference planned_;
+  Vec4 planned_swing_ = Vec4::Zero();
+  bool stopping_ = false;
+  Vec2 last_shaped_ = Vec2::Zero();  // the output's shaped speed of the last update [m/s]
 };
 
 }  // namespace antisway

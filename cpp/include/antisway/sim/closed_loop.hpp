@@ -134,6 +134,7 @@ class ANTISWAY_API ClosedLoop {
   const Move* last_move_ = nullptr;  // the goal 'automatic' resumes
   // The operator's speed per trolley axis after micro-speed (NaN in automatic mode).
   Vec2 operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool operator_stop_ = false;  // ReferenceSample::operator_stop
   double micro_speed_ = 1.0;
   // The move back after an operator stop of a tracking law (control/controlled_stop.hpp); an axis
   // is cleared once its move starts, all by the next move or command.
