@@ -77,3 +77,31 @@ def test_a_bad_parameter_is_refused_and_the_docs_list_the_variables(tmp_path):
     assert md.guid in text, "docs/fmu_variables.md is stale: run make docs-fmu"
     for v in md.modelVariables:
         assert f"| `{v.name}` | {v.causality} |" in text
+
+
+def test_the_stop_input_brakes_at_the_limits_and_moves_back(tmp_path):
+    # At full speed, stop = true: the output brakes at the limits (no farther than the braking
+    # distance, a jog shaped to zero runs about 2.5x that), then moves back and ends at rest.
+    crane = antisway.crane_preset("overhead_10t").params
+    md, vr, s = _slave(tmp_path)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for name in ("M1", "M2", "m1", "m2", "l1", "l2"):
+        s.setReal([vr[f"crane.{name}"]], [float(getattr(crane, name))])
+    s.exitInitializationMode()
+    s.setReal([vr["speed_command[0]"], vr["speed_command[1]"]], [1.0, 0.0])
+    T = 0.002
+    travel, furthest = 0.0, 0.0
+    for k in range(30000):
+        if k == 10000:
+            s.setBoolean([vr["stop"]], [True])
+        s.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
+        speed = s.getReal([vr["speed[0]"]])[0]
+        if k >= 10000:
+            travel += T * speed
+            furthest = max(furthest, travel)
+    s.freeInstance()
+    braking = operator.braking_distance(1.0, 0.3, 0.5)
+    assert furthest <= braking + T
+    assert travel < furthest - 0.1  # it moved back
+    assert speed == 0.0
