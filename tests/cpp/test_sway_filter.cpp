@@ -9,6 +9,7 @@
 #include "antisway/control/input_shaper.hpp"
 #include "antisway/control/sway_filter.hpp"
 #include "antisway/model/crane_presets.hpp"
+#include "alloc_counter.hpp"
 #include "jog_loop.hpp"
 
 namespace antisway {
@@ -123,6 +124,8 @@ TEST(SwayFilter, AStopBrakesAtTheLimitsThenMovesBackAndCancelsTheSlowSwing) {
   Vec2 v_prev = Vec2::Zero(), travel = Vec2::Zero(), furthest = Vec2::Zero();
   double largest = 0.0, amplitude = 0.0, largest_step = 0.0;
   const long long k_stop = 40000, k_end = 80000;
+  Vec2 at_stop = Vec2::Zero();
+  test_support::AllocationCounter allocations;
   for (long long k = 0; k <= k_end; ++k) {
     const double t = k * T;
     in.speed = c.max_velocity;
@@ -139,9 +142,11 @@ TEST(SwayFilter, AStopBrakesAtTheLimitsThenMovesBackAndCancelsTheSlowSwing) {
       furthest = furthest.cwiseMax(travel);
       largest = std::max(largest, amplitude);
     }
-    if (k == k_stop - 1) EXPECT_LT((out.speed - c.max_velocity).norm(), 1e-12);  // full speed at the stop
+    if (k == k_stop - 1) at_stop = out.speed;
     v_prev = out.speed;
   }
+  EXPECT_EQ(allocations.count(), 0u);  // the stop, its plan and the move back allocate nothing
+  EXPECT_LT((at_stop - c.max_velocity).norm(), 1e-12);  // at full speed when the stop came
   EXPECT_EQ(out.speed, Vec2::Zero());
   EXPECT_LE(largest_step, c.max_acceleration.maxCoeff() * T * (1.0 + 1e-9));
   for (int i = 0; i < 2; ++i) {
