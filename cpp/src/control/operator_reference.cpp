@@ -31,6 +31,7 @@ ReferenceResult OperatorReference::reset(const Vec2& position, double t) noexcep
   const ReferenceResult r = ramp_.reset(position, t);
   if (r != ReferenceResult::kOk) return r;
   clear_stop_back();
+  operator_stop_ = false;
   if (jog_shaper_) jog_shaper_->end();
   operator_speed_ = Vec2::Constant(kNaN);
   micro_speed_ = 1.0;
@@ -52,6 +53,7 @@ void OperatorReference::clear_stop_back() noexcept {
 void OperatorReference::end_stop_back(double t) noexcept {
   apply_stop_back(t);
   clear_stop_back();
+  operator_stop_ = false;
 }
 
 ReferenceResult OperatorReference::set_micro_speed(double scale) noexcept {
@@ -103,7 +105,18 @@ ReferenceResult OperatorReference::brake(double t) noexcept {
 ReferenceResult OperatorReference::stop(double t) noexcept {
   const ReferenceResult r = brake(t);
   if (options_.move_back && took_effect(r)) plan_stop_back(t);
+  operator_stop_ = true;
   return r;
+}
+
+ReferenceResult OperatorReference::stop(double t, const ReferenceSample& tracked) noexcept {
+  ReferenceSample from = tracked;
+  from.pos = tracked.pos + period_ * tracked.vel + 0.5 * period_ * period_ * tracked.acc;
+  from.vel = tracked.vel + period_ * tracked.acc;
+  end_stop_back(t);
+  leave_jog_shaping(t);
+  ramp_.rebase(from, t);
+  return stop(t);
 }
 
 // Out of the shaped jog: the generator continues from the shaped motion the law tracked, so that
@@ -148,6 +161,7 @@ ReferenceSample OperatorReference::sample(double t, double rope_length, double r
   set_rope(rope_length, rope_rate);
   ReferenceSample r = ramp_.sample(t);
   r.operator_speed = operator_speed_;
+  r.operator_stop = operator_stop_;
   if (swing_reference_.active()) swing_reference_.advance(r.acc, t, r);
   if (shaping()) r = jog_shaper_->shape(r, t, rope_length, rope_rate);
   return r;

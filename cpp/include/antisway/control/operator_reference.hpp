@@ -63,8 +63,12 @@ class ANTISWAY_API OperatorReference {
   ReferenceResult jog(const Vec2& velocity, double t) noexcept;
   // Manual: a short move by `step` [m] from the reference's position, its duration derived.
   ReferenceResult inch(const Vec2& step, double t) noexcept;
-  // The operator stop: to rest at the limits, then (move_back) the move back.
+  // The operator stop: to rest at the limits, then (move_back) the move back. The sample says
+  // so (ReferenceSample::operator_stop) until the next command.
   ReferenceResult stop(double t) noexcept;
+  // The operator stop of a law that shapes its own reference: the braking starts from the motion
+  // it tracked (`tracked`, its reference of the previous period, carried on to t).
+  ReferenceResult stop(double t, const ReferenceSample& tracked) noexcept;
   // A stop without a move back (an emergency stop, a fault reaction): to rest at the limits.
   ReferenceResult brake(double t) noexcept;
   // The scale of later jogs, in (0, 1]; refused (kOutOfRange, kNonFinite) otherwise.
@@ -103,6 +107,7 @@ class ANTISWAY_API OperatorReference {
   SlowSwingReference swing_reference_;
   Vec2 operator_speed_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   double micro_speed_ = 1.0;
+  bool operator_stop_ = false;  // from an operator stop until the next command
   double rope_length_ = std::numeric_limits<double>::quiet_NaN(), rope_rate_ = std::numeric_limits<double>::quiet_NaN();
 };
 
