@@ -5,15 +5,23 @@ The command line (:func:`antisway.cli.main`) installs :func:`raising` handlers: 
 command unwinds (staging folders and temporary files removed, worker processes ended) instead
 of dying where it stands. Inside :func:`deferred` (starting a worker process, which must be
 known to its pool before the pool can end it) the exception is raised when the block ends.
+
+A handler runs wherever the main thread is at the signal, also inside a finalizer (a
+``__del__`` or a weakref callback that the garbage collector runs), where Python swallows any
+exception (``Exception ignored in ...``): the command would go on as if no signal had come,
+waiting for its runs while the workers compute. While :func:`installed` is in force, such a
+swallowed exception is caught by ``sys.unraisablehook`` and the signal is sent to the main
+thread again, so that it is raised in the code the finalizer had interrupted.
 """
 
 from __future__ import annotations
 
 import contextlib
 import signal
+import sys
 import threading
 from types import FrameType
-from typing import Callable, Iterator, List, Optional, Type
+from typing import Any, Callable, Iterator, List, Optional, Tuple, Type
 
 __all__ = ["Terminated", "deferred", "installed", "raising"]
 
@@ -24,6 +32,16 @@ class Terminated(KeyboardInterrupt):
 
 _depth = 0
 _pending: List[Type[BaseException]] = []
+#: Seconds after a swallowed signal before it is sent again (time for the main thread to leave
+#: the finalizer and the hook).
+_RESEND_DELAY_S = 0.01
+#: The last exception a handler raised and its signal (to know it again in the unraisable hook).
+_last_raised: Optional[Tuple[BaseException, int]] = None
+#: True while installed() is in force; held with _resend_lock, so that a signal is sent again
+#: only while its handler is still the raising one (never to a default handler, which would kill).
+_active = False
+_in_hook = False
+_resend_lock = threading.Lock()
 
 
 def raising(kind: Type[BaseException]) -> Callable[[int, Optional[FrameType]], None]:
@@ -40,11 +58,17 @@ def raising(kind: Type[BaseException]) -> Callable[[int, Optional[FrameType]], N
         For :func:`signal.signal`.
     """
     def handler(signum: int, frame: Optional[FrameType]) -> None:
+        global _last_raised
         if _depth > 0:
             if not _pending:
                 _pending.append(kind)
             return
-        raise kind()
+        if _in_hook:  # raised here, the hook's own error would be printed and lost: later
+            _send_again(signum)
+            return
+        exc = kind()
+        _last_raised = (exc, signum)
+        raise exc
 
     return handler
 
@@ -90,12 +114,53 @@ def installed() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    global _active
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    previous_hook = sys.unraisablehook
+    sys.unraisablehook = _unraisable_hook(previous_hook)
     signal.signal(signal.SIGTERM, raising(Terminated))
     if previous[signal.SIGINT] is signal.default_int_handler:
         signal.signal(signal.SIGINT, raising(KeyboardInterrupt))
+    was_active, _active = _active, True
     try:
         yield
     finally:
-        for s, h in previous.items():
-            signal.signal(s, h)
+        with _resend_lock:
+            _active = was_active
+            for s, h in previous.items():
+                signal.signal(s, h)
+            sys.unraisablehook = previous_hook
+
+
+def _unraisable_hook(previous: Callable[[Any], None]) -> Callable[[Any], None]:
+    """``sys.unraisablehook`` for :func:`installed`: the exception of a :func:`raising` handler
+    that a finalizer swallowed is not printed, and its signal is sent again; anything else goes
+    to ``previous``."""
+    def hook(unraisable: Any) -> None:
+        global _in_hook
+        raised = _last_raised
+        if raised is None or unraisable.exc_value is not raised[0]:
+            previous(unraisable)
+            return
+        _in_hook = True
+        try:
+            _send_again(raised[1])
+        finally:
+            _in_hook = False
+
+    return hook
+
+
+def _send_again(signum: int) -> None:
+    """Send ``signum`` to the main thread after :data:`_RESEND_DELAY_S`, from a helper thread,
+    if the raising handlers are still installed then."""
+    main = threading.main_thread().ident
+
+    def send() -> None:
+        with _resend_lock:
+            if _active and main is not None:
+                signal.pthread_kill(main, signum)
+
+    timer = threading.Timer(_RESEND_DELAY_S, send)
+    timer.daemon = True
+    timer.start()
