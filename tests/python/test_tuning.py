@@ -120,3 +120,13 @@ def test_the_force_limit_is_the_scenario_drives_when_it_has_one():
     assert res.cost.force_limit == (9000.0, 20000.0) == force_limit_of(driven)
     with pytest.raises(ValueError, match="no force limit on overhead_10t"):
         force_limit_of(sc)  # an ideal drive and no start to take it from
+
+
+def test_the_summary_names_each_searched_parameter_with_its_bounds():
+    import json
+
+    res = tune("smc_sac_plain", ["scenario1"], budget=1, workers=1)
+    space = json.loads(json.dumps(res.to_dict()))["space"]
+    assert space == [{"param": p.label, "lo": p.lo, "hi": p.hi} for p in res.space]
+    assert [s["param"] for s in space] == [p.label for p in SPACES["smc_sac"]]
+    assert all(s["param"] in res.history[0] for s in space)  # the history's columns by the same names
