@@ -16,6 +16,7 @@ LocalCluster started here with its HTTP server on a free port) into an executor,
 from __future__ import annotations
 
 import contextlib
+import functools
 import logging
 import multiprocessing
 import os
@@ -24,7 +25,7 @@ from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPool
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator, Optional, TypeVar
 
-from antisway._interrupt import deferred
+from antisway._interrupt import deferred, on_signal
 
 __all__ = ["DaskExecutor", "SerialExecutor", "check_workers", "dask_executor", "executor_scope", "workers_of"]
 
@@ -260,6 +261,10 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
                 # the command line waits for the start to finish, then ends them below.
                 with deferred():
                     cluster = stack.enter_context(_local_cluster(n))
+                    # At a signal the workers end first: the unwinding then cancels each run
+                    # (a round trip to the scheduler each), which under load took longer than
+                    # a minute while the workers computed on beside it.
+                    stack.enter_context(on_signal(functools.partial(_interrupt_local_cluster, cluster, quiet)))
                 client = stack.enter_context(Client(cluster))
             else:
                 client = stack.enter_context(Client(scheduler))
@@ -268,8 +273,7 @@ def dask_executor(scheduler: str, workers: Optional[int] = None) -> Iterator[Das
                                f"dask.distributed scheduler {client.scheduler.address} ({n_workers} workers)")
         except BaseException as exc:
             if not isinstance(exc, Exception) and cluster is not None:  # interrupted: no graceful wait
-                quiet.setLevel(logging.CRITICAL)  # until it is closed: its connections closing are expected
-                _stop_local_cluster(cluster)
+                _interrupt_local_cluster(cluster, quiet)
             raise
 
 
@@ -279,6 +283,13 @@ def _local_cluster(n: int) -> Any:
     from dask.distributed import LocalCluster  # optional dependency (the ``cluster`` extra)
 
     return LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
+
+
+def _interrupt_local_cluster(cluster: Any, quiet: logging.Logger) -> None:
+    """An interrupt's end of a LocalCluster: dask's logs silenced until it is closed (its
+    connections closing are expected), its worker processes terminated."""
+    quiet.setLevel(logging.CRITICAL)
+    _stop_local_cluster(cluster)
 
 
 def _stop_local_cluster(cluster: Any) -> None:
@@ -292,4 +303,7 @@ def _stop_local_cluster(cluster: Any) -> None:
             nanny.close_gracefully(reason="interrupted")
         process = getattr(getattr(nanny, "process", None), "process", None)
         if process is not None and hasattr(process, "terminate"):
-            process.terminate()
+            try:
+                process.terminate()
+            except ValueError:  # closed already: this worker has ended (a second interrupt's call)
+                pass

@@ -12,6 +12,10 @@ exception (``Exception ignored in ...``): the command would go on as if no signa
 waiting for its runs while the workers compute. While :func:`installed` is in force, such a
 swallowed exception is caught by ``sys.unraisablehook`` and the signal is sent to the main
 thread again, so that it is raised in the code the finalizer had interrupted.
+
+:func:`on_signal` registers an action that a handler runs at the signal, before it raises:
+what must not wait for the unwinding (worker processes that would compute on while the
+unwinding waits, under load, for a CPU they share) is ended there.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import threading
 from types import FrameType
 from typing import Any, Callable, Iterator, List, Optional, Tuple, Type
 
-__all__ = ["Terminated", "deferred", "installed", "raising"]
+__all__ = ["Terminated", "deferred", "installed", "on_signal", "raising"]
 
 
 class Terminated(KeyboardInterrupt):
@@ -42,6 +46,8 @@ _last_raised: Optional[Tuple[BaseException, int]] = None
 _active = False
 _in_hook = False
 _resend_lock = threading.Lock()
+#: Actions run by a handler at the signal, before it raises (on_signal).
+_actions: List[Callable[[], None]] = []
 
 
 def raising(kind: Type[BaseException]) -> Callable[[int, Optional[FrameType]], None]:
@@ -66,11 +72,46 @@ def raising(kind: Type[BaseException]) -> Callable[[int, Optional[FrameType]], N
         if _in_hook:  # raised here, the hook's own error would be printed and lost: later
             _send_again(signum)
             return
+        _run_actions()
         exc = kind()
         _last_raised = (exc, signum)
         raise exc
 
     return handler
+
+
+def _run_actions() -> None:
+    """The :func:`on_signal` actions, newest first; one that fails does not stop the signal."""
+    for action in reversed(list(_actions)):
+        try:
+            action()
+        except Exception:  # noqa: BLE001 - the signal is raised whatever an action does
+            pass
+
+
+@contextlib.contextmanager
+def on_signal(action: Callable[[], None]) -> Iterator[None]:
+    """Run ``action()`` at a signal in the block, before its exception is raised.
+
+    For what must end at once rather than when the unwinding reaches it. It runs in the main
+    thread, between two steps of whatever code was running, and may run again (a signal sent
+    again, see :func:`installed`): it must be short, never block, and be harmless to repeat.
+    Inside :func:`deferred` it runs when the held-back exception is raised.
+
+    Parameters
+    ----------
+    action : callable
+        Called with no arguments; its exceptions are ignored.
+
+    Yields
+    ------
+    None
+    """
+    _actions.append(action)
+    try:
+        yield
+    finally:
+        _actions.remove(action)
 
 
 @contextlib.contextmanager
@@ -96,6 +137,7 @@ def deferred() -> Iterator[None]:
         if _depth == 0 and _pending:
             kind = _pending.pop()
             _pending.clear()
+            _run_actions()
             raise kind()
 
 

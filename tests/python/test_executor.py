@@ -81,3 +81,38 @@ def test_track_calls_the_callback_and_draws_only_when_progress_is_shown(capsys, 
         with track(2, "work", "steps") as advance:
             advance(2)
     assert "work: 2/2 steps" in capsys.readouterr().err
+
+
+def _ended(pid):
+    """The process is gone or a zombie (ended, not yet reaped)."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rsplit(")", 1)[1].split()[0] == "Z"
+    except OSError:
+        return True
+
+
+def test_a_signal_ends_a_local_clusters_workers_before_anything_unwinds(dashboard_port_taken):
+    """At SIGTERM the LocalCluster's workers are terminated by the handler, before the code that
+    unwinds runs (for a dask executor it cancels each run, one round trip to the scheduler each,
+    which under load took longer than a minute while the workers computed on)."""
+    import os
+    import signal
+    import time
+
+    from antisway._interrupt import Terminated, installed
+
+    seen = []
+    with installed(), pytest.raises(Terminated):
+        with dask_executor("local:1") as d:
+            pids = list(d.executor._client.run(os.getpid).values())  # the worker processes
+            d.executor.submit(time.sleep, 60)  # a run in flight
+            try:
+                signal.raise_signal(signal.SIGTERM)
+            except Terminated:
+                end = time.monotonic() + 20.0  # ample: the worker is ended, not waited for
+                while not all(map(_ended, pids)) and time.monotonic() < end:
+                    time.sleep(0.05)
+                seen = [p for p in pids if not _ended(p)]
+                raise
+    assert pids and pids[0] != os.getpid() and seen == []
