@@ -12,6 +12,15 @@ import pytest
 from antisway._interrupt import Terminated, deferred, installed
 
 
+@pytest.fixture(autouse=True)
+def python_default_sigint():
+    """SIGINT at Python's default handler, which installed() replaces (an earlier test, or the
+    program hosting these tests, may have left another one)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 class _SignalsWhenDropped:
     """An object whose finalizer receives the signal: the handler runs inside ``__del__``."""
 
