@@ -168,3 +168,11 @@ def test_the_files_signals_are_the_log_tables():
                                             if s["group"] == "sensing"}
     assert _result_file.HOIST_SIGNALS == {s["name"]: (s["width"], s["dtype"]) for s in table if s["group"] == "hoist"}
     assert len(_result_file.SIGNALS) + len(_result_file.SENSING_SIGNALS) + len(_result_file.HOIST_SIGNALS) == len(table)
+
+
+@pytest.mark.parametrize("samples", [-1, int(_result_file._LIMITS["max_samples"]) + 1])
+def test_a_sample_count_out_of_range_is_refused_naming_its_range(saved, tmp_path, samples):
+    meta = json.loads(str(np.load(io.BytesIO(entries_of(saved)["meta.npy"]))[()]))
+    path = with_meta(saved, tmp_path / "s.npz", log={**meta["log"], "samples": samples})
+    top = int(_result_file._LIMITS["max_samples"])
+    refused(path, rf"meta\.log\.samples must be an integer in \[0, {top}\] \(got {samples}\)")
