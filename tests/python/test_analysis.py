@@ -117,3 +117,14 @@ def test_the_measured_decay_rate_is_the_slope_of_the_log_envelope(monkeypatch):
     out = analysis.measured_swing_decay(antisway.scenario1(), "tde_lqr", window=3.0, floor=1e-5)
     assert out["completed"] and out["windows"] >= 3
     assert out["rate"] == pytest.approx(-0.2, rel=1e-3)
+
+
+def test_a_summary_row_counts_the_runs_saturated_faulty_holding_and_latched_samples():
+    r = antisway.simulate(antisway.scenario1().replace(duration=2.0), "tde_lqr")
+    row = run_summary(r)
+    counts = ("saturated_samples", "faulty_samples", "holding_samples", "fault_latched_samples")
+    assert {k: row[k] for k in counts} == {k: int(getattr(r, k)) for k in counts}
+    assert all(type(row[k]) is int for k in counts)
+    forces = [f"{m}_{ax}_{u}" for ax in "xy" for m, u in (("peak_force", "N"), ("rms_force", "N"),
+                                                       ("chattering", "N_per_s"))]
+    assert set(forces + ["max_force_step_x_N", "max_force_step_y_N"]) <= set(row)
