@@ -139,3 +139,21 @@ def test_the_view_box_holds_every_point_and_goal_with_its_margin():
     np.testing.assert_allclose(lo, [0.0 - 0.3, -2.0 - 0.3])
     np.testing.assert_allclose(hi, [3.0 + 0.3, 0.5 + 0.3])
     assert depth == pytest.approx(1.2 + 0.2)
+
+
+def test_the_top_view_draws_the_cable_from_above_through_trolley_hook_and_payload(runs):
+    scene = animation._Scene({"asmc_tde": runs["asmc_tde"]}, trail=1.0, swing_scale=1.0)
+    scene.frame(2.0)
+    r = runs["asmc_tde"]
+    i = int(np.searchsorted(r.time, 2.0, side="right")) - 1
+    tr, hk, pl = antisway.kinematics.crane_points(r.q, r.scenario.plant.l1, r.scenario.plant.l2)
+    x, y = scene.artists[0]["cable2"].get_data()
+    assert list(x) == [tr[i, 0], hk[i, 0], pl[i, 0]] and list(y) == [tr[i, 1], hk[i, 1], pl[i, 1]]
+
+
+def test_the_payload_trail_is_equally_translucent_in_both_views():
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    a = animation._moving_artists(fig.add_subplot(1, 2, 1, projection="3d"), fig.add_subplot(1, 2, 2))
+    assert a["trail3"].get_alpha() == a["trail2"].get_alpha() < 1.0  # the bodies stay visible over it
