@@ -214,10 +214,9 @@ class ControllerInstance final : public Instance {
     const ReferenceLimits& limits = cfg[kRefLimits].as<ReferenceLimits>();
     const bool hoist = values[vr_of(m, "hoist.enabled")] != 0.0;
     const HoistParams& h = cfg[kHoist].as<HoistParams>();
-    OperatorReferenceOptions o;
-    o.shape_jogs = values[vr_of(m, "shape_jogs")] != 0.0 && limits.max_acceleration.allFinite() &&
-                   limits.max_jerk.allFinite() && !law_->shapes_reference();
-    o.move_back = (o.shape_jogs && law_->follows_swing_reference() || law_->shapes_reference()) && !hoist;
+    const bool shapeable = values[vr_of(m, "shape_jogs")] != 0.0 && limits.max_acceleration.allFinite() &&
+                           limits.max_jerk.allFinite();
+    const OperatorReferenceOptions o = operator_reference_options(*law_, shapeable, !hoist, true);
     const Vec2 rope_range = hoist ? Vec2(h.min_rope_length, h.max_rope_length) : Vec2(Vec2::Zero());
     reference_ = std::make_unique<OperatorReference>(cfg[kNominal].as<CraneParams>(), limits, law_->period(), rope_range, o);
     return {};
@@ -359,8 +358,7 @@ class ControllerInstance final : public Instance {
   bool read_stop(const std::vector<double>& v, double t) {
     const bool stop = v[vr_stop_] != 0.0;
     if (stop && !stopping_) {
-      if (law_->shapes_reference()) reference_->stop(t, out_.reference);
-      else reference_->stop(t);
+      reference_->stop(t, out_.reference);
       if (hoist_ref_) hoist_ref_->set_velocity(0.0, t);
     } else if (!stop && stopping_) {
       jog_ = micro_speed_ * Vec2(v[vr_velocity_], v[vr_velocity_ + 1]);

@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
     hoist_limits.max_hoist_acceleration = 0.1;
     // The jog shaped for a law that tracks the reference, over the hoist's rope range; no move back
     // after a stop (it is planned on a fixed rope).
-    const OperatorReferenceOptions operator_options{!controller.shapes_reference(), false};
+    const OperatorReferenceOptions operator_options = operator_reference_options(controller, true, false, false);
     OperatorReference reference(params, limits, T, Vec2(hoist.min_rope_length, hoist.max_rope_length), operator_options);
     reference.reset(Vec2::Zero(), 0.0);
     HoistReference rope_reference(hoist, hoist_limits);
@@ -305,7 +305,7 @@ int main(int argc, char** argv) {
       while (mailbox.pop(command)) {  // bounded: at most the mailbox's capacity
         const bool is_jog = command.trolley.kind == ReferenceCommand::Kind::kVelocity || command.stop;
         const Vec2 value(command.trolley.value[0], command.trolley.value[1]);
-        const ReferenceResult res = command.stop ? reference.stop(t)
+        const ReferenceResult res = command.stop ? reference.stop(t, out.reference)
                                     : is_jog     ? reference.jog(value, t)
                                                  : reference.set_goal(value, t, Vec2(command.trolley.duration[0],
                                                                                      command.trolley.duration[1]));

@@ -125,7 +125,8 @@ ReferenceSample jog_then_stop(OperatorReference& ref, double t_stop, double t_en
     const double t = k * kT;
     if (k == step(t_stop)) EXPECT_EQ(ref.stop(t), ReferenceResult::kOk);
     r = ref.sample(t, kNaN, kNaN);
-    largest_swing = std::max(largest_swing, r.swing_angle.cwiseAbs().maxCoeff());
+    // from the stop on (before it, the shaped jog carries its own swing: JogShaper)
+    if (k >= step(t_stop)) largest_swing = std::max(largest_swing, r.swing_angle.cwiseAbs().maxCoeff());
   }
   return r;
 }

@@ -27,6 +27,15 @@ OperatorReference::OperatorReference(const CraneParams& crane, const ReferenceLi
   if (options.shape_jogs) jog_shaper_.emplace(crane, limits, period, rope_range);
 }
 
+OperatorReferenceOptions operator_reference_options(const Controller& law, bool shapeable, bool fixed_rope,
+                                                    bool stop_flag) noexcept {
+  OperatorReferenceOptions o;
+  o.shape_jogs = shapeable && !law.shapes_reference();
+  o.move_back = shapeable && fixed_rope && (law.shapes_reference() ? stop_flag : law.follows_swing_reference());
+  o.stop_from_tracked = o.move_back && law.shapes_reference();
+  return o;
+}
+
 ReferenceResult OperatorReference::reset(const Vec2& position, double t) noexcept {
   const ReferenceResult r = ramp_.reset(position, t);
   if (r != ReferenceResult::kOk) return r;
@@ -110,6 +119,7 @@ ReferenceResult OperatorReference::stop(double t) noexcept {
 }
 
 ReferenceResult OperatorReference::stop(double t, const ReferenceSample& tracked) noexcept {
+  if (!options_.stop_from_tracked) return stop(t);
   ReferenceSample from = tracked;
   from.pos = tracked.pos + period_ * tracked.vel + 0.5 * period_ * period_ * tracked.acc;
   from.vel = tracked.vel + period_ * tracked.acc;

@@ -181,14 +181,7 @@ ConfigStatus check_operator(const SimulationConfig& sc) {
 // ---- the closed loop's operator phases -------------------------------------------------------
 
 OperatorReferenceOptions operator_reference_options(const SimulationConfig& c, const Controller& law) noexcept {
-  OperatorReferenceOptions o;
-  o.shape_jogs = shapes_jogs(c) && !law.shapes_reference();
-  // A law that shapes its own reference follows an operator stop unshaped (its braking plus the
-  // move back cancel the swing they impose), from the shaped motion it tracked.
-  o.move_back = (o.shape_jogs && law.follows_swing_reference() ||
-                 law.shapes_reference() && !c.operator_input.commands.empty() && !envelope_in_use(c.envelope)) &&
-                !c.hoists();
-  return o;
+  return operator_reference_options(law, shapes_jogs(c), !c.hoists(), true);
 }
 
 // Moves and operator commands in the order of their times (a move first at a tie), each at the
@@ -244,8 +237,7 @@ ReferenceSample ClosedLoop::law_reference(double t) noexcept {
 // follows the swing reference gets the move back (OperatorReference::stop).
 void ClosedLoop::begin_stop(StopKind kind, double t) noexcept {
   if (envelope_.active()) envelope_.stop(t);
-  else if (kind == StopKind::kOperator && controller_.shapes_reference()) operator_.stop(t, out_.reference);
-  else if (kind == StopKind::kOperator) operator_.stop(t);
+  else if (kind == StopKind::kOperator) operator_.stop(t, out_.reference);
   else operator_.brake(t);
   if (hoisting_ && !envelope_.active()) hoist_reference_->set_velocity(0.0, t);
   if (summary_.stop_kind == StopKind::kNone) {

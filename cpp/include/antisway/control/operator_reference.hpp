@@ -30,6 +30,7 @@
 #include <optional>
 
 #include "antisway/control/controlled_stop.hpp"
+#include "antisway/control/controller.hpp"
 #include "antisway/control/jog_shaper.hpp"
 #include "antisway/control/online_reference.hpp"
 #include "antisway/model/params.hpp"
@@ -41,7 +42,19 @@ namespace antisway {
 struct ANTISWAY_API OperatorReferenceOptions {
   bool shape_jogs = false;  // shape the jog on the swing modes (needs finite acceleration and jerk limits)
   bool move_back = false;   // an operator stop moves back to cancel the braking's slow swing
+  // an operator stop brakes from the motion the law tracked, not the ramp's (a law that shapes its
+  // own reference trails the ramp by its shaper's delay)
+  bool stop_from_tracked = false;
 };
+
+// What `law` gets, the one rule every host applies. Where the host plans the operator's motion
+// (`shapeable`: finite jog limits, no envelope guarding the raw jog, shaping not switched off), a
+// law that tracks the reference gets the shaped jog and, on a fixed rope, the move back if it
+// follows the swing reference; a law that shapes its own reference gets the move back on a fixed
+// rope where its host passes the stop on (`stop_flag`: ReferenceSample::operator_stop reaches
+// it, so it follows the stop unshaped), braking from the motion it tracked.
+ANTISWAY_API OperatorReferenceOptions operator_reference_options(const Controller& law, bool shapeable, bool fixed_rope,
+                                                                 bool stop_flag) noexcept;
 
 class ANTISWAY_API OperatorReference {
  public:
@@ -66,8 +79,9 @@ class ANTISWAY_API OperatorReference {
   // The operator stop: to rest at the limits, then (move_back) the move back. The sample says
   // so (ReferenceSample::operator_stop) until the next command.
   ReferenceResult stop(double t) noexcept;
-  // The operator stop of a law that shapes its own reference: the braking starts from the motion
-  // it tracked (`tracked`, its reference of the previous period, carried on to t).
+  // The operator stop given the reference the law tracked in the previous period (its
+  // ControlOutput::reference): with stop_from_tracked the braking starts from that motion, carried
+  // on to t; otherwise as stop(t).
   ReferenceResult stop(double t, const ReferenceSample& tracked) noexcept;
   // A stop without a move back (an emergency stop, a fault reaction): to rest at the limits.
   ReferenceResult brake(double t) noexcept;
