@@ -25,11 +25,15 @@ import numpy as np
 from scipy.optimize import linprog
 
 G = 9.81
-# name: (M1, m1, m2, l1, l2, v_max, A, J); the two cranes after the first are named by no preset.
+# name: (M1, m1, m2, l1, l2, v_max, A, J); the cranes after the first are named by no preset.
 CRANES = {
     "overhead_10t": (2000.0, 200.0, 5000.0, 8.0, 1.0, 1.0, 0.3, 0.5),
     "crane_3t": (500.0, 50.0, 1500.0, 4.0, 0.5, 0.5, 0.2, 0.4),
     "crane_20t": (5000.0, 600.0, 12000.0, 14.0, 1.5, 0.8, 0.25, 0.6),
+    # operator_targets.py's two cranes for checking a rule (a short rope under a heavy hook; a long
+    # rope, slow period 9.2 s, with the payload far under the hook)
+    "crane_5t": (900.0, 300.0, 5000.0, 5.0, 1.0, 0.6, 0.3, 0.6),
+    "crane_8t": (2500.0, 150.0, 8000.0, 18.0, 3.0, 0.7, 0.2, 0.4),
 }
 
 
