@@ -64,6 +64,10 @@ rope_length : float, optional
 angles : array_like, shape (4,), optional
     The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
     loop for this call and says so in the status).
+stop : bool, optional
+    The operator stop, held while true: the output brakes at the limits unshaped from this
+    period's motion, then moves back so that the braking's slow swing cancels; when it falls, the
+    filter carries on from the stop's speed.
 
 Returns
 -------
@@ -74,8 +78,9 @@ SwayFilterOutput
 )doc";
 
 SwayFilterOutput update(SwayFilter& f, const py::object& speed, const Arg<double>& t,
-                        const std::optional<Arg<double>>& rope_length, const py::object& angles) {
+                        const std::optional<Arg<double>>& rope_length, const py::object& angles, bool stop) {
   SwayFilterInput in;
+  in.stop = stop;
   in.speed = vector_arg<2>(speed, "SwayFilter.update: speed", false);
   if (rope_length && !rope_length->obj.is_none()) in.rope_length = real_arg(rope_length->obj, "SwayFilter.update: rope_length");
   if (!angles.is_none()) in.angles = vector_arg<4>(angles, "SwayFilter.update: angles", false);
@@ -148,7 +153,7 @@ void bind_sway_filter(py::module_& m) {
                           instance_arg<CraneParams>(crane, "SwayFilter: crane", "a CraneParams"));
       }), py::arg("config"), py::arg("crane"))
       .def("update", &update, py::arg("speed"), py::arg("t"), py::arg("rope_length") = py::none(),
-           py::arg("angles") = py::none(), kUpdateDoc)
+           py::arg("angles") = py::none(), py::arg("stop").noconvert() = false, kUpdateDoc)
       .def_property_readonly("capacity", &SwayFilter::capacity, "Periods the ring buffer holds.")
       .def_property_readonly("config", &SwayFilter::config, "The configuration (SwayFilterConfig).");
 }

@@ -7536,7 +7536,7 @@ class SwayFilter:
         t : float, optional
             Time [s] (default 0).
         """
-    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None) -> SwayFilterOutput:
+    def update(self, speed: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, rope_length: typing.SupportsFloat | typing.SupportsIndex | None = None, angles: typing.Any = None, stop: bool = False) -> SwayFilterOutput:
         """
         One period of the filter at time t (called once per period, t increasing).
         
@@ -7551,6 +7551,10 @@ class SwayFilter:
         angles : array_like, shape (4,), optional
             The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
             loop for this call and says so in the status).
+        stop : bool, optional
+            The operator stop, held while true: the output brakes at the limits unshaped from this
+            period's motion, then moves back so that the braking's slow swing cancels; when it falls, the
+            filter carries on from the stop's speed.
         
         Returns
         -------

@@ -211,3 +211,25 @@ def test_the_sway_filter_is_guarded_by_the_envelope():
     assert np.max(guarded.q[:, 0]) <= limit
     assert np.max(guarded.q[:, 0]) > limit - 3.0  # it went most of the way
     assert np.max(free.q[:, 0]) > limit + 5.0
+
+
+def test_the_sway_filters_stop_brakes_at_the_limits_then_moves_back():
+    """SwayFilter.update(stop=True), held: from 1 m/s the output brakes unshaped at the limits,
+    travels at most 1.1x the braking distance, moves back (a negative speed) and ends at rest."""
+    f = operator.sway_filter_for("overhead_10t")
+    T = f.config.period
+    x, peak, x_stop, backward, t_stop = 0.0, -math.inf, None, False, 20.0
+    for k in range(int(45.0 / T)):
+        t = k * T
+        out = f.update([1.0, 0.0], t, rope_length=8.0, stop=t >= t_stop)
+        x += out["speed"][0] * T
+        if t >= t_stop:
+            x_stop = x if x_stop is None else x_stop
+            peak = max(peak, x)
+            backward = backward or out["speed"][0] < -1e-3
+    braking = operator.braking_distance(1.0, 0.3, 0.5)
+    assert backward
+    assert peak - x_stop <= 1.1 * braking
+    assert out["speed"][0] == pytest.approx(0.0, abs=1e-9)
+    with pytest.raises(TypeError):
+        f.update([0.0, 0.0], 46.0, stop="yes")

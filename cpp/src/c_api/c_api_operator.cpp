@@ -74,8 +74,8 @@ extern "C" {
 as_status as_operator_reference_options(const as_controller* controller, int32_t* options) {
   if (controller == nullptr || options == nullptr) return AS_NULL_ARGUMENT;
   const antisway::Controller& law = *controller->law;
-  // as_operator_sample carries no stop flag, so a law that shapes its own reference keeps shaping
-  // its stop here (no move back for it).
+  // Every law of the C ABI tracks the reference (none shapes its own), so none reads the stop flag
+  // and as_operator_sample carries none.
   const antisway::OperatorReferenceOptions o = antisway::operator_reference_options(law, true, true, false);
   *options = (o.shape_jogs ? AS_OPERATOR_SHAPE_JOGS : 0) | (o.move_back ? AS_OPERATOR_MOVE_BACK : 0);
   return AS_OK;
