@@ -1,8 +1,9 @@
-// The operator targets' stop from a jog, measured in the simulator for any law: overhead_10t (or
-// another preset) on the industrial sensors with the Kalman estimator, a jog at `fraction` of
-// v_max on both axes from 1 s, an operator stop at 14 s. The trolley's largest travel past the
-// stop point per axis over the braking distance at the limits (target <= 1.1), and the largest
-// angle from 10 s after the stop on (target < 5e-3 rad).
+// The operator tests' industrial set-up (industrial_run) and the operator targets' stop from a
+// jog, measured in the simulator for any law: overhead_10t (or another preset) on the industrial
+// sensors with the Kalman estimator, a jog at `fraction` of v_max on both axes from 1 s, an
+// operator stop at 14 s. The trolley's largest travel past the stop point per axis over the
+// braking distance at the limits (target <= 1.1), and the largest angle from 10 s after the stop
+// on (target < 5e-3 rad).
 #pragma once
 
 #include <algorithm>
@@ -23,22 +24,36 @@ struct StopOutcome {
   bool completed = false;
 };
 
-inline SimulationConfig industrial_stop_run(const CranePreset& p, const char* actuator, double fraction) {
+// A crane on the industrial chain (sensors, the drive `actuator`, the Kalman estimator with its
+// designed noise densities), no disturbance, within `limits`: the operator targets' set-up.
+inline SimulationConfig industrial_run(const CraneParams& plant, const ReferenceLimits& limits, double duration,
+                                       const char* actuator = "industrial") {
   SimulationConfig c;
-  c.plant = p.params;
+  c.plant = plant;
   c.disturbance = Disturbance::none();
-  c.duration = 30.0;
+  c.duration = duration;
   c.substeps = 2;
-  c.sensors = crane_sensor_preset("industrial", p.params);
-  c.actuator = crane_actuator_preset(actuator, p.params);
+  c.sensors = crane_sensor_preset("industrial", plant);
+  c.actuator = crane_actuator_preset(actuator, plant);
   EstimatorConfig e;
   e.kind = EstimatorKind::kKalman;
   e.input = c.sensors.force_measured == Vec2::Ones() ? EstimatorInput::kForce : EstimatorInput::kNone;
-  e.nominal = p.params;
+  e.nominal = plant;
   c.estimator = with_designed_noise(e);
-  c.reference.limits.max_velocity = p.max_velocity;
-  c.reference.limits.max_acceleration = p.max_acceleration;
-  c.reference.limits.max_jerk = p.max_jerk;
+  c.reference.limits = limits;
+  return c;
+}
+
+inline ReferenceLimits preset_limits(const CranePreset& p) {
+  ReferenceLimits l;
+  l.max_velocity = p.max_velocity;
+  l.max_acceleration = p.max_acceleration;
+  l.max_jerk = p.max_jerk;
+  return l;
+}
+
+inline SimulationConfig industrial_stop_run(const CranePreset& p, const char* actuator, double fraction) {
+  SimulationConfig c = industrial_run(p.params, preset_limits(p), 30.0, actuator);
   OperatorCommand jog, stop;
   jog.at = 1.0;
   jog.velocity = fraction * p.max_velocity;

@@ -20,6 +20,7 @@
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/closed_loop.hpp"
 #include "antisway/sim/simulation.hpp"
+#include "stop_outcome.hpp"
 
 namespace antisway {
 namespace {
@@ -286,25 +287,9 @@ TEST(OperatorCommands, TheDefaultReactionIsTheControlledStopForADriveThatIsNotId
   EXPECT_FALSE(stops_on_fault(c));  // no jog limits: the stop cannot be planned
 }
 
-// A crane preset on the industrial chain (sensors, drive, the Kalman estimator with its designed
-// noise densities), no disturbance: the operator targets' set-up.
+// A crane preset on the industrial chain: the operator targets' set-up (stop_outcome.hpp).
 SimulationConfig industrial_run(const CranePreset& p, double duration) {
-  SimulationConfig c;
-  c.plant = p.params;
-  c.disturbance = Disturbance::none();
-  c.duration = duration;
-  c.substeps = 2;
-  c.sensors = crane_sensor_preset("industrial", p.params);
-  c.actuator = crane_actuator_preset("industrial", p.params);
-  EstimatorConfig e;
-  e.kind = EstimatorKind::kKalman;
-  e.input = c.sensors.force_measured == Vec2::Ones() ? EstimatorInput::kForce : EstimatorInput::kNone;
-  e.nominal = p.params;
-  c.estimator = with_designed_noise(e);
-  c.reference.limits.max_velocity = p.max_velocity;
-  c.reference.limits.max_acceleration = p.max_acceleration;
-  c.reference.limits.max_jerk = p.max_jerk;
-  return c;
+  return test_support::industrial_run(p.params, test_support::preset_limits(p), duration);
 }
 
 double largest_swing(const SimulationLog& log, double from, double to, double T, int first_angle = 2) {

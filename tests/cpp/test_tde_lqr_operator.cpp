@@ -14,6 +14,7 @@
 #include "antisway/model/crane_presets.hpp"
 #include "antisway/model/sensors.hpp"
 #include "antisway/sim/simulation.hpp"
+#include "stop_outcome.hpp"
 
 namespace antisway {
 namespace {
@@ -50,20 +51,7 @@ Crane crane_20t() {
 }
 
 SimulationConfig industrial_run(const Crane& crane, double duration) {
-  SimulationConfig c;
-  c.plant = crane.params;
-  c.disturbance = Disturbance::none();
-  c.duration = duration;
-  c.substeps = 2;
-  c.sensors = crane_sensor_preset("industrial", crane.params);
-  c.actuator = crane_actuator_preset("industrial", crane.params);
-  EstimatorConfig e;
-  e.kind = EstimatorKind::kKalman;
-  e.input = c.sensors.force_measured == Vec2::Ones() ? EstimatorInput::kForce : EstimatorInput::kNone;
-  e.nominal = crane.params;
-  c.estimator = with_designed_noise(e);
-  c.reference.limits = crane.limits;
-  return c;
+  return test_support::industrial_run(crane.params, crane.limits, duration);
 }
 
 OperatorCommand jog(double at, Vec2 v) {

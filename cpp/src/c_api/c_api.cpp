@@ -258,16 +258,7 @@ as_status run_update(as_controller* controller, const antisway::Measurement& m, 
     r.vel[i] = reference->vel[i];
     r.acc[i] = reference->acc[i];
   }
-  antisway::ControlOutput& o = controller->out;
-  controller->law->update(m, r, time, o);  // noexcept
-  copy2(o.force, out->force);
-  copy2(o.unclipped, out->unclipped);
-  copy2(o.s, out->s);
-  copy2(o.e_a, out->e_a);
-  copy2(o.f_hat, out->f_hat);
-  out->status = static_cast<int32_t>(o.status);
-  out->fault = static_cast<int32_t>(o.fault);
-  return AS_OK;
+  return antisway::c_api::update_law(controller, m, r, time, out);
 }
 }  // namespace
 

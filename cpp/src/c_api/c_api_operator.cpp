@@ -177,16 +177,7 @@ as_status as_controller_update_operator(as_controller* controller, const as_meas
     r.swing_angle[i] = reference->swing_angle[i];
     r.swing_rate[i] = reference->swing_rate[i];
   }
-  antisway::ControlOutput& o = controller->out;
-  controller->law->update(m, r, time, o);  // noexcept
-  copy(o.force, out->force);
-  copy(o.unclipped, out->unclipped);
-  copy(o.s, out->s);
-  copy(o.e_a, out->e_a);
-  copy(o.f_hat, out->f_hat);
-  out->status = static_cast<int32_t>(o.status);
-  out->fault = static_cast<int32_t>(o.fault);
-  return AS_OK;
+  return antisway::c_api::update_law(controller, m, r, time, out);
 }
 
 }  // extern "C"
