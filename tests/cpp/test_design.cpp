@@ -120,18 +120,18 @@ TEST(Design, TheDriveIsEveryControllersModelOfItsDrive) {
   EXPECT_THROW(design_controllers(unnamed_crane(), 0.002, a), ConfigError);
 }
 
-TEST(Design, OnADriveTheTdeIsAtLeastAsFastAsTheSurface) {
+TEST(Design, OnADriveTheTdeIsTwiceAsFastAsTheSurface) {
   // the industrial drive (20 ms, 2,000 N/s) on the lab crane: the layer makes the surface's rate
-  // 1 / (4 lag) = 12.5 1/s on both axes; Table 1's TDE loop M / (m T) is 14 rad/s on x (kept) and
-  // 7.8 rad/s on y, which the design raises to 12.5: M_y = 45 kg x 2 ms x 12.5 1/s
+  // 1 / (4 lag) = 12.5 1/s on both axes; the TDE loop M / (m T) is raised to 2 k = 25 rad/s
+  // (Table 1's is 14 rad/s on x, 7.8 on y): M = 2 m T k, 1.25 kg on x (25 kg), 2.25 kg on y (45 kg)
   ActuatorConfig industrial;
   industrial.lag = Vec2(0.02, 0.02);
   industrial.rate_limit = Vec2(2000.0, 2000.0);
   const ControllerDesign lab = design_controllers(CraneParams{}, 0.002, industrial);
-  EXPECT_EQ(lab.asmc_tde.M_const[0], 0.7);
-  EXPECT_NEAR(lab.asmc_tde.M_const[1], 45.0 * 0.002 * 12.5, 1e-12);
+  EXPECT_NEAR(lab.asmc_tde.M_const[0], 2.0 * 25.0 * 0.002 * 12.5, 1e-12);
+  EXPECT_NEAR(lab.asmc_tde.M_const[1], 2.0 * 45.0 * 0.002 * 12.5, 1e-12);
   EXPECT_EQ(lab.smc_sac.M_const, Vec2(0.7, 0.7));  // no TDE loop in SMC-SAC
-  // an unnamed drive on an unnamed crane: g >= k on each axis, M at most the axis' moving mass
+  // an unnamed drive on an unnamed crane: g >= 2 k on each axis, M at most the axis' moving mass
   ActuatorConfig a;
   a.rate_limit = Vec2(9000.0, 21000.0);
   a.lag = Vec2(0.015, 0.025);
@@ -140,7 +140,7 @@ TEST(Design, OnADriveTheTdeIsAtLeastAsFastAsTheSurface) {
     const Vec2 k = surface_rate(d.asmc_tde);
     for (int i = 0; i < 2; ++i) {
       const double m = moving_mass(d.asmc_tde.nominal, i);
-      EXPECT_GE(d.asmc_tde.M_const[i] / (m * 0.002), std::min(k[i], 1.0 / 0.002) * (1.0 - 1e-12)) << i;
+      EXPECT_GE(d.asmc_tde.M_const[i] / (m * 0.002), std::min(2.0 * k[i], 1.0 / 0.002) * (1.0 - 1e-12)) << i;
       EXPECT_LE(d.asmc_tde.M_const[i], m) << i;
     }
   }

@@ -282,6 +282,19 @@ def test_asmc_tde_with_the_exact_state_completes_on_the_industrial_drive(name):
     assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal
 
 
+@pytest.mark.parametrize("seed", [106, 119])
+def test_asmc_tde_with_the_exact_state_completes_on_the_industrial_drive_on_seeds_nobody_named(seed):
+    """Scenario 2's disturbance drawn from seeds other than its own: with the TDE loop only as fast
+    as the surface loop (g = k, damping 0.38 behind the 20 ms lag) ASMC-TDE diverged on 4 of seeds
+    100-129 (106, 113, 115, 119 at 3.16-4.33 s); with g = 2 k (damping 0.5) every one completes
+    (benchmarks/scenario_seeds.py --chain exact)."""
+    sc = _exact_state_on_the_industrial_drive("scenario2").replace(seed=seed)
+    ideal = antisway.simulate(antisway.get_scenario("scenario2").replace(seed=seed), "asmc_tde")
+    r = antisway.simulate(sc, "asmc_tde")
+    assert r.completed, r.message
+    assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal.metrics().residual_payload_swing_rad
+
+
 @pytest.mark.parametrize("lag, rate", [(0.0, 1000.0), (0.02, 1000.0), (0.04, 4000.0), (0.06, math.inf)])
 @pytest.mark.parametrize("name", ["scenario1", "scenario2"])
 def test_asmc_tde_with_the_exact_state_completes_on_drives_nobody_named(name, lag, rate):
@@ -295,9 +308,9 @@ def test_asmc_tde_with_the_exact_state_completes_on_drives_nobody_named(name, la
 
 
 def test_scenario2_asmc_tde_on_the_industrial_chain_is_within_1_3_x_its_ideal_chain():
-    """Issue 27's target on Scenario 2's own seed (1.25x measured; 1.304x before the TDE loop was
-    designed from the drive; over seeds 1-20 the ratio is a random draw of mean 1.19, max 1.35:
-    benchmarks/tde_rate_limit.py --seeds 20)."""
+    """Issue 27's target on Scenario 2's own seed (1.224x measured with the TDE loop twice the
+    surface's, 1.252x with it as fast, 1.304x before the TDE loop was designed from the drive; over
+    seeds 100-129 the ratio is a random draw of mean 1.15, max 1.40: benchmarks/scenario_seeds.py)."""
     sc = antisway.get_scenario("scenario2")
     ideal = antisway.simulate(sc, "asmc_tde").metrics().residual_payload_swing_rad
     r = antisway.simulate(sc.replace(**antisway.sensing_chain("industrial")), "asmc_tde")

@@ -101,19 +101,24 @@ void append_rule(std::vector<DesignRule>& rules, const char* family, const char*
 
 // The TDE of eq. 12, F_k = F_{k-1} + M (u - qdd_a), corrects the fraction gamma = M / m of its
 // error per period: an inner loop of bandwidth g = M / (m T). The surface's loop s' = -k s
-// (surface_rate: its rate inside the layer the drive gives the switching) acts through it, and
-// one loop acting through a slower one rings (tau s^3 + s^2 + g s + k g behind the drive's lag
-// tau: damping 0.30 on the lab's y axis at g = 7.8, k = 12.5 rad/s), which the drive's rate limit
-// turns into a growing swing. So on an axis with a drive model the TDE is at least as fast as
-// the surface: M = max(M, m T k), at most m (gamma = 1, a whole period's error corrected in one
-// step: the fastest a one-period estimate goes).
+// (surface_rate: its rate inside the layer the drive gives the switching) acts through it behind
+// the drive's lag tau: tau s^3 + s^2 + g s + k g = 0. An inner loop only as fast as the outer
+// (g = k) leaves that loop poorly damped (0.38 at the lag rule's k = 1 / (4 tau)), and the
+// drive's rate limit, whose phase lag grows with the force amplitude, turns a disturbance large
+// enough into a growing swing. g = 2 k is the loop's most damped: at k = 1 / (4 tau) its three
+// roots all lie at |s| = 1 / (2 tau), the pair with damping 0.5 (the cubic factors as
+// (s + 1 / (2 tau)) (s^2 + s / (2 tau) + 1 / (4 tau^2))); without a lag, s^2 + g s + k g has
+// damping 1 / sqrt(2). So on an axis with a drive model M = max(M, 2 m T k), at most m (gamma =
+// 1, a whole period's error corrected in one step: the fastest a one-period estimate goes).
+constexpr double kTdeOverSurfaceRate = 2.0;
+
 void design_tde_on_drive(SlidingModeConfig& c, const char* family, std::vector<DesignRule>& rules) {
   const Vec2 k = surface_rate(c, SurfaceLoop::kThroughTde);
   bool raised = false;
   for (int i = 0; i < 2; ++i) {
     const bool drive = c.limit.lag[i] > 0.0 || std::isfinite(c.limit.rate_limit[i]);
     if (!drive || !std::isfinite(k[i])) continue;
-    const double m = moving_mass(c.nominal, i), needed = std::min(m, m * c.T * k[i]);
+    const double m = moving_mass(c.nominal, i), needed = std::min(m, kTdeOverSurfaceRate * m * c.T * k[i]);
     if (needed > c.M_const[i]) {
       c.M_const[i] = needed;
       raised = true;
@@ -121,8 +126,9 @@ void design_tde_on_drive(SlidingModeConfig& c, const char* family, std::vector<D
   }
   if (!raised) return;
   append_rule(rules, family, "M_const", c.M_const,
-              "; on the drive at least m T k (k = " + num(k[0]) + ", " + num(k[1]) +
-                  " 1/s, the surface's rate in its layer, at most m): the TDE's loop M / (m T) as fast as the surface's");
+              "; on the drive at least 2 m T k (k = " + num(k[0]) + ", " + num(k[1]) +
+                  " 1/s, the surface's rate in its layer, at most m): the TDE's loop M / (m T) twice the surface's, "
+                  "the loop behind the drive's lag at its most damped");
 }
 
 // The surface loop of a TDE law runs at most as fast as its drive lets it (drive_surface_limit:

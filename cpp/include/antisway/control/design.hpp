@@ -7,9 +7,10 @@
 //                 same g. A gain of unit kg^a s^-b scales as mu^a rho^b; then each controller
 //                 asks the same of the crane, in its own time and mass, as Table 1 of the lab's.
 //   TDE inertia   M_const = 0.7 kg mu on both axes (the TDE lag gamma = M / m per sample kept);
-//                 ASMC-TDE on a drive with a lag or rate limit: at least m T k per axis, k the
+//                 ASMC-TDE on a drive with a lag or rate limit: at least 2 m T k per axis, k the
 //                 surface's rate in the layer the drive gives (surface_rate), at most m: the
-//                 TDE's loop M / (m T) at least as fast as the surface loop acting through it
+//                 TDE's loop M / (m T) twice the surface loop acting through it (the most
+//                 damped loop behind the drive's lag)
 //   SMC surface   Gamma, K [1/s] times rho; Lambda [m/s^2] unchanged; boundary layer [m/s] / rho
 //   TDE-LQR       Q = [400 rho^4, 40 rho^2, 200, 200, 20 / rho^2, 20 / rho^2], R = 1
 //   shaped PID    the loop m_a s^2 + Kd s + Kp at 5 rho rad/s, damping 0.9; Ki = 0.8 rho Kp
