@@ -307,6 +307,18 @@ def test_asmc_tde_with_the_exact_state_completes_on_drives_nobody_named(name, la
     assert r.completed, r.message
 
 
+def test_scenario1_asmc_tde_on_the_industrial_chain_completes_on_a_seed_nobody_named():
+    """Seed 120 draws the industrial sensors' noise (Scenario 1 has no disturbance): with the TDE
+    loop only as fast as the surface ASMC-TDE diverged on it at 2.51 s (Scenario 2's seed 120 at
+    3.47 s); with it twice as fast it completes within 1.3x (1.107x on average over seeds 100-129,
+    benchmarks/scenario_seeds.py)."""
+    sc = antisway.get_scenario("scenario1")
+    ideal = antisway.simulate(sc, "asmc_tde").metrics().residual_payload_swing_rad
+    r = antisway.simulate(sc.replace(seed=120, **antisway.sensing_chain("industrial")), "asmc_tde")
+    assert r.completed, r.message
+    assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal
+
+
 def test_scenario2_asmc_tde_on_the_industrial_chain_is_within_1_3_x_its_ideal_chain():
     """Issue 27's target on Scenario 2's own seed (1.224x measured with the TDE loop twice the
     surface's, 1.252x with it as fast, 1.304x before the TDE loop was designed from the drive; over
