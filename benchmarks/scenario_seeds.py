@@ -3,7 +3,7 @@
     python benchmarks/scenario_seeds.py [--scenarios scenario1 scenario2]
                                         [--controllers asmc_tde smc_sac_model smc_sac_plain]
                                         [--seeds 100 129] [--chain industrial]
-                                        [--elements noise_std]
+                                        [--elements noise_std] [--drive 0.01 1500]
 
 A scenario's seed draws its white-noise disturbance and every sensor's noise, so the industrial
 chain's residual payload swing over the ideal chain's (issue 27's target: at most 1.3) is a
@@ -14,6 +14,9 @@ script prints each ratio and, per controller and scenario, the mean, spread, ext
 seeds exceed 1.3 or do not complete.
 
 ``--chain exact``: the exact state (ideal sensors) on the industrial drive.
+
+``--drive LAG RATE``: the chain's drive with this lag [s] and rate limit [N/s] on both axes (a
+drive nobody named).
 
 ``--elements FIELD ...``: instead of the whole chain, the exact sensors with only these fields of
 the industrial sensor preset, the Kalman filter and the ideal drive (e.g. ``noise_std``: the angle
@@ -33,8 +36,17 @@ from antisway.sensing import sensing_chain
 TARGET = 1.3
 
 
-def chain_parts(chain: str, elements) -> dict:
-    """The scenario parts of the chain under test (see the module's docstring)."""
+def chain_parts(chain: str, elements, drive=None) -> dict:
+    """The scenario parts of the chain under test (see the module's docstring); ``drive``, a
+    (lag [s], rate limit [N/s]) pair, replaces the drive's on both axes."""
+    parts = chain_sensors(chain, elements)
+    if drive is not None and "actuator" in parts:
+        lag, rate = drive
+        parts["actuator"] = parts["actuator"].replace(lag=[lag, lag], rate_limit=[rate, rate])
+    return parts
+
+
+def chain_sensors(chain: str, elements) -> dict:
     if chain == "exact":
         return {"sensors": antisway.SensorConfig(), "actuator": sensing_chain("industrial")["actuator"]}
     ind = sensing_chain(chain)
@@ -73,9 +85,11 @@ def main(argv=None) -> int:
     p.add_argument("--seeds", nargs=2, type=int, default=[100, 129], metavar=("FIRST", "LAST"))
     p.add_argument("--chain", default="industrial", help="a sensing_chain name, or exact: the exact state on the industrial drive")
     p.add_argument("--elements", nargs="*", default=[], help="industrial sensor fields alone (see above)")
+    p.add_argument("--drive", nargs=2, type=float, metavar=("LAG", "RATE"),
+                   help="the chain's drive with this lag [s] and rate limit [N/s] on both axes")
     a = p.parse_args(argv)
     seeds = range(a.seeds[0], a.seeds[1] + 1)
-    parts = chain_parts(a.chain, a.elements)
+    parts = chain_parts(a.chain, a.elements, a.drive)
     lines = []
     for controller in a.controllers:
         for name in a.scenarios:
