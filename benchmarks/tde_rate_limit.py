@@ -4,7 +4,7 @@
                                         [--chain exact|exact_lag|industrial] [--report on|off|both]
                                         [--paper-inertia]
     python benchmarks/tde_rate_limit.py --diagnose
-    python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde]
+    python benchmarks/tde_rate_limit.py --elements [--scenario scenario2] [--controller asmc_tde] [--seed N]
     python benchmarks/tde_rate_limit.py --seeds 20 [--scenario scenario2] [--controller asmc_tde]
     python benchmarks/tde_rate_limit.py --sweep [--controllers ...] [--scenarios ...] [--chains ...]
 
@@ -179,11 +179,13 @@ def _element_chains() -> dict:
     return chains
 
 
-def elements(name: str, controller: str) -> None:
-    ideal = _diagnose_run(name, {}, {}, controller)[2]
-    print(f"{name} {controller}: ideal chain residual payload swing {ideal:.4f} rad", flush=True)
+def elements(name: str, controller: str, seed=None) -> None:
+    sc = antisway.get_scenario(name)
+    sc = sc if seed is None else sc.replace(seed=seed)
+    ideal = _diagnose_run(sc, {}, {}, controller)[2]
+    print(f"{name} seed {sc.seed} {controller}: ideal chain residual payload swing {ideal:.4f} rad", flush=True)
     for label, (parts, gains) in _element_chains().items():
-        status, t_end, swing = _diagnose_run(name, parts, gains, controller)
+        status, t_end, swing = _diagnose_run(sc, parts, gains, controller)
         print(f"  {label:<62} {status:<9} t_end {t_end:6.2f} s  swing {swing:.4f} rad  ratio {swing / ideal:.3f}",
               flush=True)
 
@@ -269,6 +271,7 @@ def main(argv=None) -> int:
     p.add_argument("--report", choices=("on", "off", "both"), default="both")
     p.add_argument("--diagnose", action="store_true", help="the exact-state divergence on the industrial drive")
     p.add_argument("--elements", action="store_true", help="each element of the industrial chain alone")
+    p.add_argument("--seed", type=int, default=None, help="--elements on this seed (default: the scenario's)")
     p.add_argument("--drives", action="store_true", help="exact state on drives nobody named, before/after the rule")
     p.add_argument("--seeds", type=int, default=0, help="the industrial/ideal ratio over this many seeds")
     p.add_argument("--sweep", action="store_true",
@@ -281,7 +284,7 @@ def main(argv=None) -> int:
         sweep(a.controllers, a.scenarios, a.chains)
         return 0
     if a.elements:
-        elements(a.scenario, a.controller)
+        elements(a.scenario, a.controller, a.seed)
         return 0
     if a.drives:
         drives(a.controller)
