@@ -7,22 +7,24 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "antisway/control/controller.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "convert.hpp"
 #include "python_controller.hpp"
+#include "run_summary.hpp"
 
 namespace py = pybind11;
 
 namespace antisway::bindings {
 
-py::object summary_object(const SimulationSummary& s, double period);  // bind_summary.cpp
 
 namespace {
 
@@ -54,12 +56,12 @@ py::array_t<T> new_array(std::int64_t rows, int cols) {
 LogView allocate_log(std::int64_t n, bool sensing, bool hoisting, py::dict& arrays) {
   LogView v;
   v.capacity = n;
-#define ANTISWAY_LOG_ALLOCATE(name, type, width, group, ...)                                  \
+#define ANTISWAY_LOG_ALLOCATE(name, type, width, group, ...)                                           \
   if (LogGroup::group == LogGroup::kAlways || (LogGroup::group == LogGroup::kSensing && sensing) || \
-      (LogGroup::group == LogGroup::kHoist && hoisting)) {                                     \
-    auto a = new_array<type>(n, width);                           \
-    v.name = a.mutable_data();                                    \
-    arrays[#name] = std::move(a);                                 \
+      (LogGroup::group == LogGroup::kHoist && hoisting)) {                                         \
+    auto a = new_array<type>(n, width);                                                            \
+    v.name = a.mutable_data();                                                                     \
+    arrays[#name] = std::move(a);                                                                  \
   }
   ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_ALLOCATE)
 #undef ANTISWAY_LOG_ALLOCATE
@@ -78,6 +80,85 @@ void blank_rows(const LogView& v, std::int64_t from, std::int64_t n) {
 #define ANTISWAY_LOG_BLANK(name, type, width, ...) blank<type>(v.name, width, from, n);
   ANTISWAY_LOG_SIGNALS(ANTISWAY_LOG_BLANK)
 #undef ANTISWAY_LOG_BLANK
+}
+
+// What _simulate returns: one numpy array per logged signal (the arrays the loop wrote into) and
+// the summary. Bound as RunLog, with one property per signal of the log table.
+struct RunLog {
+  py::dict arrays;
+  RunSummary summary;
+};
+
+// A RunLog of arrays named after signals of the log table and a SimulationSummary (a result read
+// back from a file, or to_dict()'s keys).
+RunLog make_run_log(const py::dict& arrays, const RunSummary& summary) {
+  for (const auto& item : arrays) {
+    const std::string name = py::str(item.first);
+    const bool known = std::any_of(std::begin(kLogSignals), std::end(kLogSignals),
+                                   [&](const LogSignal& s) { return name == s.name; });
+    if (!known) throw py::value_error("RunLog: arrays['" + name + "'] is not a signal of log_signals()");
+    if (!py::isinstance<py::array>(item.second))
+      throw py::type_error("RunLog: arrays['" + name + "'] must be a numpy.ndarray, got " +
+                           py_convert::type_name(item.second));
+  }
+  return {arrays, summary};
+}
+
+py::dict run_log_dict(const RunLog& log) {
+  py::dict d;
+  d["arrays"] = log.arrays;
+  d["summary"] = log.summary;
+  return d;
+}
+
+// "doc [unit], shape (n, width); None when not logged" for the property of one signal.
+std::string signal_doc(const LogSignal& s) {
+  std::string d = std::string(s.doc) + (*s.unit ? std::string(" [") + s.unit + "]" : std::string()) + ", " +
+                  (s.byte ? "uint8" : "float64") + " array of shape " +
+                  (s.width == 1 ? std::string("(n,)") : "(n, " + std::to_string(s.width) + ")") + ".";
+  if (s.group == LogGroup::kSensing) d += " None without a sensing chain.";
+  if (s.group == LogGroup::kHoist) d += " None for a run without a hoist.";
+  return d;
+}
+
+constexpr const char* kRunLogDoc = R"doc(The log of one closed-loop run, as _simulate returns it, read-only.
+
+One property per signal of log_signals() (the numpy array the C++ loop wrote into, one row per
+control sample; None for a signal of a group the run did not log), the summary, and to_dict()
+with the keys arrays and summary (also as log["arrays"], log["summary"]).
+)doc";
+
+void bind_run_log(py::module_& m) {
+  py::class_<RunLog> cls(m, "RunLog", kRunLogDoc);
+  cls.def(py::init(&make_run_log), py::arg("arrays"), py::arg("summary"),
+          "Wrap arrays named after signals of log_signals() and a SimulationSummary (no copy).")
+      .def_property_readonly("arrays", [](const RunLog& l) { return l.arrays; },
+                             "dict of numpy.ndarray: every logged signal by its name (the same arrays as the properties).")
+      .def_property_readonly("summary", [](const RunLog& l) -> const RunSummary& { return l.summary; },
+                             "SimulationSummary: how the run ended (samples, status, reason, fault counts, period).")
+      .def("to_dict", &run_log_dict, "Return {'arrays': arrays, 'summary': summary} (also the pickle state).")
+      .def("__getitem__", [](const RunLog& l, const std::string& key) -> py::object {
+        if (key == "arrays") return l.arrays;
+        if (key == "summary") return py::cast(l.summary);
+        throw py::key_error(key);
+      }, py::arg("key"), "to_dict()[key]: 'arrays' or 'summary'.")
+      .def("__repr__", [](const RunLog& l) {
+        return "RunLog(signals=" + std::string(py::repr(py::list(l.arrays.attr("keys")()))) +
+               ", summary=" + std::string(py::repr(py::cast(l.summary))) + ")";
+      })
+      .def(py::pickle(&run_log_dict, [](const py::dict& d) {
+        return make_run_log(d["arrays"].cast<py::dict>(), d["summary"].cast<const RunSummary&>());
+      }));
+  static std::vector<std::string> docs;  // the properties' docstrings live as long as the module
+  docs.reserve(std::size(kLogSignals));
+  for (const LogSignal& s : kLogSignals) {
+    const std::string name = s.name;
+    docs.push_back(signal_doc(s));
+    cls.def_property_readonly(s.name, [name](const RunLog& l) -> std::optional<py::array> {
+      if (!l.arrays.contains(name)) return std::nullopt;
+      return l.arrays[py::str(name)].cast<py::array>();
+    }, docs.back().c_str());
+  }
 }
 
 // The log table as Python sees it: _core.log_signals().
@@ -139,7 +220,7 @@ RunController run_controller(const py::object& controller_arg, const py::object&
   return rc;
 }
 
-py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
+RunLog run(const py_convert::Arg<SimulationConfig>& config_arg, const py::object& controller_arg,
              const py_convert::Arg<std::optional<double>>& period) {
   const SimulationConfig& cfg =
       instance_arg<SimulationConfig>(config_arg.obj, "_simulate: config", "a SimulationConfig");
@@ -176,10 +257,7 @@ py::dict run(const py_convert::Arg<SimulationConfig>& config_arg, const py::obje
   if (law) law->rethrow_if_failed();  // the Python update's exception, which ended the run
   // Rows after a divergence were never written: NaN (status codes 0), not uninitialised memory.
   blank_rows(v, sum.samples, n);
-  py::dict out;
-  out["arrays"] = arrays;
-  out["summary"] = summary_object(sum, T);
-  return out;
+  return RunLog{arrays, RunSummary{sum, T}};
 }
 
 constexpr const char* kLogSignalsDoc = R"doc(The signals a run logs, in log order (the C++ table of sim/log_signals.hpp).
@@ -187,7 +265,7 @@ constexpr const char* kLogSignalsDoc = R"doc(The signals a run logs, in log orde
 Returns
 -------
 list of dict
-    One dict per signal: name (its key in _simulate's arrays), width (values per row),
+    One dict per signal: name (its attribute of RunLog and key of RunLog.arrays), width (values per row),
     dtype (numpy dtype string, '<f8' or '|u1'), group ('always'; 'sensing': logged only
     with a sensing chain; 'hoist': only by a run with a hoist), unit, columns (the to_pandas() column pattern: '{c}' the
     coordinate, '{i}' the 1-based index; empty: not a column) and doc.
@@ -215,15 +293,13 @@ period : float, optional
 
 Returns
 -------
-dict
-    arrays : dict of numpy.ndarray
-        One entry per signal of log_signals(), by its name: one row per control sample k,
-        shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
-        only when the sensing is not ideal (config.estimator.kind not 'truth', or
-        config.actuator not ideal), those of group 'hoist' only when the run hoists
-        (config.hoists()).
-    summary : SimulationSummary
-        How the run ended: samples written, status, reason, the fault and limit counts, period.
+RunLog
+    One array per signal of log_signals() (its attribute, and arrays[name]): one row per
+    control sample k, shape (n,) for a signal of width 1, else (n, width). The signals of
+    group 'sensing' only when the sensing is not ideal (config.estimator.kind not 'truth', or
+    config.actuator not ideal), those of group 'hoist' only when the run hoists
+    (config.hoists()); the others are None. summary: how the run ended (samples written,
+    status, reason, the fault and limit counts, period).
 
 Raises
 ------
@@ -239,6 +315,7 @@ Exception
 }  // namespace
 
 void bind_run(py::module_& m) {
+  bind_run_log(m);
   m.def("log_signals", &log_signals, kLogSignalsDoc);
   m.def("_simulate", &run, py::arg("config"), py::arg("controller"), py::arg("period") = py::none(),
         kSimulateDoc);

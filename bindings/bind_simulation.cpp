@@ -23,8 +23,6 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
-void bind_run(py::module_& m);  // bind_run.cpp: _simulate
-
 using py_convert::real_arg;
 
 constexpr const char* kCheckSensingDoc = R"doc(Check the sensing chain at control period T (the simulator checks it again).
@@ -127,7 +125,6 @@ void bind_simulation(py::module_& m) {
     for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
     return out;
   }, kDisturbanceKeysDoc);
-  bind_run(m);
 }
 
 }  // namespace antisway::bindings

@@ -8,18 +8,13 @@
 
 #include "antisway/sim/simulation.hpp"
 #include "convert.hpp"
+#include "run_summary.hpp"
 #include "value_type.hpp"
 
 namespace py = pybind11;
 
 namespace antisway::bindings {
 namespace {
-
-// The C++ summary with the control period of the run.
-struct RunSummary {
-  SimulationSummary summary;
-  double period = std::numeric_limits<double>::quiet_NaN();
-};
 
 constexpr const char* kSummaryDoc = R"doc(How one closed-loop run ended, immutable: what _simulate returns beside the log.)doc";
 
@@ -119,8 +114,6 @@ RunSummary summary_from_dict(const py::dict& d) {
 
 }  // namespace
 
-// What _simulate returns as the run's summary.
-py::object summary_object(const SimulationSummary& s, double period) { return py::cast(RunSummary{s, period}); }
 
 void bind_summary(py::module_& m) {
   bind_value<RunSummary>(m, "SimulationSummary", kSummaryDoc, &summary_fields, &summary_from_dict)

@@ -24,6 +24,7 @@ void bind_lqr(py::module_& m);
 void bind_sensing(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_summary(py::module_& m);
+void bind_run(py::module_& m);  // after bind_summary: RunLog holds a SimulationSummary
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
 void bind_hoist_records(py::module_& m);
@@ -174,6 +175,7 @@ PYBIND11_MODULE(_core, m) {
   bind_envelope_records(m);
   bind_simulation(m);
   bind_summary(m);
+  bind_run(m);
   bind_design(m);
   bind_hoist(m);
   bind_operator(m);

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlan', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeSample', 'EnvelopeZone', 'Estimate', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'StopPrediction', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterOutput', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
+__all__: list[str] = ['ActuatorConfig', 'ActuatorLimit', 'AsmcTde', 'BrakeState', 'ConfigError', 'ControlOutput', 'ControlStatus', 'Controller', 'ControllerDesign', 'CraneParams', 'CranePreset', 'DesignRule', 'Disturbance', 'DynamicsStatus', 'EnvelopeConfig', 'EnvelopePhase', 'EnvelopePlan', 'EnvelopePlanner', 'EnvelopeResult', 'EnvelopeSample', 'EnvelopeZone', 'Estimate', 'EstimatorConfig', 'EstimatorStatus', 'FaultPolicy', 'HoistDrive', 'HoistDriveConfig', 'HoistLimits', 'HoistLoopConfig', 'HoistParams', 'HoistReference', 'HoistReferenceResult', 'HoistSample', 'McError', 'McMoveAbsolute', 'McMoveVelocity', 'McOutputs', 'McStop', 'MeasurementFault', 'MotionAxis', 'Move', 'OnlineReference', 'OperatorCommand', 'OperatorConfig', 'Plant', 'QuinticReference', 'RealtimeLoopConfig', 'ReferenceConfig', 'ReferenceLimits', 'ReferenceResult', 'ReferenceSample', 'RunLog', 'SensorConfig', 'ShapedAsmcTde', 'ShapedPd', 'ShapedPdConfig', 'ShaperConfig', 'SimulationConfig', 'SimulationHoist', 'SimulationStatus', 'SimulationSummary', 'SlidingModeConfig', 'SmcSac', 'State', 'StateEstimator', 'StopPrediction', 'SwayFilter', 'SwayFilterConfig', 'SwayFilterController', 'SwayFilterControllerConfig', 'SwayFilterOutput', 'SwayFilterStatus', 'TdeLqr', 'TdeLqrConfig', 'actuator_preset', 'actuator_preset_names', 'braking_distance', 'braking_time', 'care_residual', 'controlled_stop', 'coriolis', 'crane_actuator_preset', 'crane_hoist_drive_preset', 'crane_preset', 'crane_preset_names', 'crane_sensor_preset', 'dare_residual', 'design_controllers', 'disturbance_keys', 'forward_dynamics', 'gravity', 'hoist_coriolis', 'hoist_drive_preset', 'hoist_drive_preset_names', 'hoist_forward_dynamics', 'hoist_gravity', 'hoist_mass_matrix', 'hoist_resistance', 'hoist_total_energy', 'limits', 'log_signals', 'mass_matrix', 'minimum_potential_energy', 'pendulum_axis_model', 'pendulum_modes', 'potential_energy', 'predict_stop', 'residual_vibration', 'resistance', 'sensor_preset', 'sensor_preset_names', 'slow_swing_frequency', 'solve_care', 'solve_dare', 'swing_modes', 'tde_lqr_axis_model', 'tde_lqr_period_scale', 'total_energy', 'with_designed_noise', 'with_scaled_losses', 'zero_dynamics_matrix', 'zero_order_hold']
 class ConfigError(ValueError):
     """
     A configuration value out of range, of the wrong type, or an unknown field.
@@ -6539,6 +6539,187 @@ class SimulationSummary:
         """
         Time of the last row [s].
         """
+class RunLog:
+    """
+    The log of one closed-loop run, as _simulate returns it, read-only.
+    
+    One property per signal of log_signals() (the numpy array the C++ loop wrote into, one row per
+    control sample; None for a signal of a group the run did not log), the summary, and to_dict()
+    with the keys arrays and summary (also as log["arrays"], log["summary"]).
+    """
+    def __getitem__(self, key: str) -> typing.Any:
+        """
+        to_dict()[key]: 'arrays' or 'summary'.
+        """
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, arrays: dict, summary: SimulationSummary) -> None:
+        """
+        Wrap arrays named after signals of log_signals() and a SimulationSummary (no copy).
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        Return {'arrays': arrays, 'summary': summary} (also the pickle state).
+        """
+    @property
+    def applied(self) -> numpy.ndarray | None:
+        """
+        the drive's force over the first RK4 step of period k [N], float64 array of shape (n, 2). None without a sensing chain.
+        """
+    @property
+    def applied_report(self) -> numpy.ndarray | None:
+        """
+        the drive's report of its mean force over the last period, as the controller was given it (NaN: none) [N], float64 array of shape (n, 2). None without a sensing chain.
+        """
+    @property
+    def arrays(self) -> dict:
+        """
+        dict of numpy.ndarray: every logged signal by its name (the same arrays as the properties).
+        """
+    @property
+    def brake_state(self) -> numpy.ndarray | None:
+        """
+        BrakeState code of the hoist, uint8 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def disturbance(self) -> numpy.ndarray | None:
+        """
+        disturbance D(t_k) [N, N m], float64 array of shape (n, 6).
+        """
+    @property
+    def e(self) -> numpy.ndarray | None:
+        """
+        combined error e = q_a - q_r - q_lu [m], float64 array of shape (n, 2).
+        """
+    @property
+    def estimator_status(self) -> numpy.ndarray | None:
+        """
+        EstimatorStatus code, uint8 array of shape (n,). None without a sensing chain.
+        """
+    @property
+    def f_hat(self) -> numpy.ndarray | None:
+        """
+        lumped-term estimate [N], float64 array of shape (n, 2).
+        """
+    @property
+    def fault(self) -> numpy.ndarray | None:
+        """
+        MeasurementFault code, uint8 array of shape (n,).
+        """
+    @property
+    def force(self) -> numpy.ndarray | None:
+        """
+        commanded force F_k (held until t_{k+1}) [N], float64 array of shape (n, 2).
+        """
+    @property
+    def hoist_command(self) -> numpy.ndarray | None:
+        """
+        the hoist loop's command: a force (force mode) or a rope speed (speed mode) [N, m/s], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def hoist_force(self) -> numpy.ndarray | None:
+        """
+        the hoist force over the first RK4 step (motor and brake) [N], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def q(self) -> numpy.ndarray | None:
+        """
+        true plant coordinates at t_k [m, rad], float64 array of shape (n, 6).
+        """
+    @property
+    def q_est(self) -> numpy.ndarray | None:
+        """
+        the coordinates the controller was given [m, rad], float64 array of shape (n, 6). None without a sensing chain.
+        """
+    @property
+    def q_ref(self) -> numpy.ndarray | None:
+        """
+        reference position [m], float64 array of shape (n, 2).
+        """
+    @property
+    def qd(self) -> numpy.ndarray | None:
+        """
+        true plant rates at t_k [m/s, rad/s], float64 array of shape (n, 6).
+        """
+    @property
+    def qd_est(self) -> numpy.ndarray | None:
+        """
+        the rates the controller was given [m/s, rad/s], float64 array of shape (n, 6). None without a sensing chain.
+        """
+    @property
+    def qd_ref(self) -> numpy.ndarray | None:
+        """
+        reference velocity [m/s], float64 array of shape (n, 2).
+        """
+    @property
+    def qdd(self) -> numpy.ndarray | None:
+        """
+        true plant acceleration at t_k under the applied force and D(t_k) (NaN where the dynamics could not be solved) [m/s^2, rad/s^2], float64 array of shape (n, 6).
+        """
+    @property
+    def qdd_ref(self) -> numpy.ndarray | None:
+        """
+        reference acceleration [m/s^2], float64 array of shape (n, 2).
+        """
+    @property
+    def reading(self) -> numpy.ndarray | None:
+        """
+        the sensors' readings (NaN: dropped, not measured) [m, rad], float64 array of shape (n, 6). None without a sensing chain.
+        """
+    @property
+    def rope_length(self) -> numpy.ndarray | None:
+        """
+        true hook rope length l1 [m], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def rope_length_meas(self) -> numpy.ndarray | None:
+        """
+        the rope length the controller was given (hoist encoder) [m], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def rope_length_ref(self) -> numpy.ndarray | None:
+        """
+        rope-length reference [m], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def rope_rate(self) -> numpy.ndarray | None:
+        """
+        true rope rate (positive lowers) [m/s], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def rope_rate_meas(self) -> numpy.ndarray | None:
+        """
+        the rope rate the controller was given [m/s], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def rope_rate_ref(self) -> numpy.ndarray | None:
+        """
+        rope-rate reference [m/s], float64 array of shape (n,). None for a run without a hoist.
+        """
+    @property
+    def s(self) -> numpy.ndarray | None:
+        """
+        sliding surface s = ed + Gamma e [m/s], float64 array of shape (n, 2).
+        """
+    @property
+    def status(self) -> numpy.ndarray | None:
+        """
+        ControlStatus code, uint8 array of shape (n,).
+        """
+    @property
+    def summary(self) -> SimulationSummary:
+        """
+        SimulationSummary: how the run ended (samples, status, reason, fault counts, period).
+        """
+    @property
+    def t(self) -> numpy.ndarray | None:
+        """
+        control-sample time t_k = k T [s], float64 array of shape (n,).
+        """
 class CranePreset:
     """
     A named crane with its standard move and reference limits.
@@ -8397,7 +8578,7 @@ class McStop:
         """
         The outputs of the last call (McOutputs).
         """
-def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> dict:
+def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex | None = None) -> RunLog:
     """
     Run the closed loop in C++; use antisway.simulate() instead.
     
@@ -8421,15 +8602,13 @@ def _simulate(config: SimulationConfig, controller: typing.Any, period: typing.S
     
     Returns
     -------
-    dict
-        arrays : dict of numpy.ndarray
-            One entry per signal of log_signals(), by its name: one row per control sample k,
-            shape (n,) for a signal of width 1, else (n, width). The signals of group 'sensing'
-            only when the sensing is not ideal (config.estimator.kind not 'truth', or
-            config.actuator not ideal), those of group 'hoist' only when the run hoists
-            (config.hoists()).
-        summary : SimulationSummary
-            How the run ended: samples written, status, reason, the fault and limit counts, period.
+    RunLog
+        One array per signal of log_signals() (its attribute, and arrays[name]): one row per
+        control sample k, shape (n,) for a signal of width 1, else (n, width). The signals of
+        group 'sensing' only when the sensing is not ideal (config.estimator.kind not 'truth', or
+        config.actuator not ideal), those of group 'hoist' only when the run hoists
+        (config.hoists()); the others are None. summary: how the run ended (samples written,
+        status, reason, the fault and limit counts, period).
     
     Raises
     ------
@@ -8987,7 +9166,7 @@ def log_signals() -> list:
     Returns
     -------
     list of dict
-        One dict per signal: name (its key in _simulate's arrays), width (values per row),
+        One dict per signal: name (its attribute of RunLog and key of RunLog.arrays), width (values per row),
         dtype (numpy dtype string, '<f8' or '|u1'), group ('always'; 'sensing': logged only
         with a sensing chain; 'hoist': only by a run with a hoist), unit, columns (the to_pandas() column pattern: '{c}' the
         coordinate, '{i}' the 1-based index; empty: not a column) and doc.

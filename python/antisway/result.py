@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from antisway._core import Controller, SimulationStatus, SimulationSummary, __version__
+from antisway._core import Controller, RunLog, SimulationStatus, SimulationSummary, __version__
 from antisway._result_file import LOG_SIGNALS, write_result_file
 from antisway._result_signals import LoggedSignals
 from antisway.animation import animate_results
@@ -85,29 +85,31 @@ class SimulationResult(LoggedSignals):
         The name the controller was requested by (``"smc_sac"`` stays ``"smc_sac"``).
     controller : Controller
         The controller object that ran.
-    log : dict
-        What ``antisway._core._simulate`` returned: ``arrays`` and ``summary``.
+    log : RunLog or dict
+        What ``antisway._core._simulate`` returned (a dict with the keys ``arrays`` and
+        ``summary`` is wrapped in a :class:`RunLog`).
 
     Attributes
     ----------
     scenario : Scenario
     controller_name : str
     controller : Controller
-    log : dict
-        The raw return value of ``_simulate``; ``log["arrays"]`` holds the very arrays the
-        properties below return.
+    log : RunLog
+        The return value of ``_simulate``; ``log.arrays`` (and ``log.q``, ...) hold the very
+        arrays the properties below return.
     summary : SimulationSummary
-        How the run ended (``log["summary"]``): samples, status, reason, the fault counts.
+        How the run ended (``log.summary``): samples, status, reason, the fault counts.
     """
 
-    def __init__(self, scenario: Scenario, controller_name: str, controller: Controller, log: Dict[str, Any]) -> None:
+    def __init__(self, scenario: Scenario, controller_name: str, controller: Controller,
+                 log: Union[RunLog, Dict[str, Any]]) -> None:
         self.scenario = scenario
         self.controller_name = controller_name
         self.controller = controller
-        self.log = log
-        self.summary: SimulationSummary = log["summary"]
+        self.log: RunLog = log if isinstance(log, RunLog) else RunLog(**log)
+        self.summary: SimulationSummary = self.log.summary
         n = int(self.summary.samples)
-        arrays = log["arrays"]
+        arrays = self.log.arrays
         for a in arrays.values():
             a.setflags(write=False)
         full = all(a.shape[0] == n for a in arrays.values())

@@ -830,3 +830,59 @@ def test_a_controllers_parameters_are_documented_from_its_configurations_field_t
             assert " ".join(table_doc.split()) in flat, (cls, name)
     args = [n for n in ("reading", "config", "shaper") if hasattr(c, n)]
     assert re.findall(r"^(\w+) : ", params, re.M) == args
+
+
+# -- the log of a run: a RunLog, one property per signal of log_signals() ---------------------------
+
+SENSING_MOVE = MOVE.replace(duration=0.1, estimator={"kind": "kalman"})
+
+
+def test_simulate_returns_a_run_log_whose_properties_are_the_signals_of_the_log_table():
+    """Every signal of the table is a property: the very array the loop wrote (the same object
+    as arrays[name]) for a logged group, None for a group the run did not log."""
+    log = core._simulate(MOVE.replace(duration=0.1), core.TdeLqr())
+    assert isinstance(log, core.RunLog)
+    signals = core.log_signals()
+    assert {s["name"] for s in signals} <= set(dir(core.RunLog))
+    for s in signals:
+        got = getattr(log, s["name"])
+        if s["group"] == "always":
+            assert got is log.arrays[s["name"]], s["name"]
+            assert got.dtype == np.dtype(s["dtype"]) and got.shape[1:] == (() if s["width"] == 1 else (s["width"],))
+        else:
+            assert got is None and s["name"] not in log.arrays, s["name"]
+    sensed = core._simulate(SENSING_MOVE, core.TdeLqr())
+    assert all(getattr(sensed, s["name"]) is sensed.arrays[s["name"]] for s in signals if s["group"] != "hoist")
+
+
+def test_a_run_logs_signal_properties_are_documented_from_the_log_table():
+    for s in core.log_signals():
+        doc = getattr(core.RunLog, s["name"]).__doc__
+        assert doc.startswith(s["doc"]) and (not s["unit"] or f"[{s['unit']}]" in doc), s["name"]
+        assert ("(n,)" if s["width"] == 1 else f"(n, {s['width']})") in doc, s["name"]
+
+
+def test_a_run_log_keeps_the_keys_arrays_and_summary_and_pickles():
+    log = core._simulate(MOVE.replace(duration=0.1), core.TdeLqr())
+    assert set(log.to_dict()) == {"arrays", "summary"}
+    assert log["arrays"] is log.arrays and log["summary"] == log.summary and log.to_dict()["arrays"] is log.arrays
+    assert isinstance(log.summary, core.SimulationSummary) and log.summary.samples == 51
+    with pytest.raises(KeyError):
+        log["q"]
+    back = pickle.loads(pickle.dumps(log))
+    assert back.summary == log.summary and set(back.arrays) == set(log.arrays)
+    for name, a in log.arrays.items():
+        np.testing.assert_array_equal(back.arrays[name], a)
+    assert "RunLog(signals=['t', 'q'," in repr(log)
+
+
+def test_a_run_log_is_built_from_signals_of_the_table_and_a_summary_only():
+    log = core._simulate(MOVE.replace(duration=0.1), core.TdeLqr())
+    again = core.RunLog(**log.to_dict())
+    assert again.q is log.q and again.summary == log.summary
+    with pytest.raises(ValueError, match=r"arrays\['speed'\] is not a signal of log_signals\(\)"):
+        core.RunLog(arrays={"speed": np.zeros(3)}, summary=log.summary)
+    with pytest.raises(TypeError, match=r"arrays\['q'\] must be a numpy.ndarray, got list"):
+        core.RunLog(arrays={"q": [1.0]}, summary=log.summary)
+    with pytest.raises(TypeError, match="SimulationSummary"):  # pybind11's own: the signature names the type
+        core.RunLog(arrays={}, summary=log.summary.to_dict())
