@@ -1,17 +1,17 @@
 """A scenario's records as the plain tables of a scenario file: numbers and arrays as plain
-Python data, the sensing chain's tables, the disturbance and the moves.
+Python data, the sensing chain's tables and the moves (the disturbance's table is the
+configuration tree's own, ``SimulationConfig.to_dict(deep=True)["disturbance"]``).
 
 Used by :meth:`antisway.scenario.Scenario.to_dict` (which re-exports the public names).
 """
 
 from __future__ import annotations
 
-import math
 from typing import Any, Dict, Mapping
 
 import numpy as np
 
-from antisway._core import ActuatorConfig, Disturbance, EstimatorConfig, Move, SensorConfig
+from antisway._core import ActuatorConfig, EstimatorConfig, Move, SensorConfig
 
 
 def plain(v: Any) -> Any:
@@ -67,34 +67,9 @@ def sensing_tables(sensors: SensorConfig, estimator: EstimatorConfig, actuator: 
     return out
 
 
-def disturbance_dict(d: Disturbance) -> Dict[str, Any]:
-    """A disturbance as the ``[disturbance]`` table of a scenario file.
-
-    Parameters
-    ----------
-    d : Disturbance
-        The disturbance.
-
-    Returns
-    -------
-    dict
-        ``kind`` and the keys of that kind (plain lists and floats).
-    """
-    raw = d.to_dict()
-    kind = raw["kind"]
-    if kind == "none":
-        return {"kind": "none"}
-    if kind == "harmonic":
-        return {"kind": kind, "amplitude": plain(raw["amplitude"]), "omega": plain(raw["omega"]),
-                "phase": plain(raw["phase"])}
-    if kind == "white_noise":
-        return {"kind": kind, "stddev": plain(raw["stddev"])}
-    values = np.asarray(raw["values"], dtype=float).reshape(-1, 6)
-    return {"kind": kind, "times": plain(raw["times"]), "values": [plain(r) for r in values]}
-
-
 def move_dict(m: Move) -> Dict[str, Any]:
-    """A move as a ``[[reference.moves]]`` entry of a scenario file.
+    """A move as a ``[[reference.moves]]`` entry of a scenario file: ``Move.to_dict(deep=True)``
+    without the keys left NaN (a duration derived from the limits, no hoist goal).
 
     Parameters
     ----------
@@ -107,9 +82,4 @@ def move_dict(m: Move) -> Dict[str, Any]:
         ``at``, ``goal``, unless it is derived from the limits (NaN), ``duration``, and where the
         move has a hoist goal, ``rope_length``.
     """
-    out: Dict[str, Any] = {"at": float(m.at), "goal": plain(m.goal)}
-    if not np.all(np.isnan(m.duration)):
-        out["duration"] = plain(m.duration)
-    if not math.isnan(m.rope_length):
-        out["rope_length"] = float(m.rope_length)
-    return out
+    return {k: v for k, v in m.to_dict(deep=True).items() if not np.all(np.isnan(v))}

@@ -25,7 +25,7 @@ from antisway._scenario_checks import (HALF_PI, MAX_DESCRIPTION_LENGTH, MAX_FILE
                                        MAX_NAME_LENGTH, MAX_SAMPLES, MAX_SUBSTEPS, MAX_TABLE_ROWS, NAME_RE, UINT64_MAX,
                                        _at, _checked_description, _checked_name, _checked_seed, _checked_timing,
                                        _controller_error, _error, _tname, reason_of)
-from antisway._scenario_dicts import disturbance_dict, move_dict, plain, sensing_tables
+from antisway._scenario_dicts import move_dict, plain, sensing_tables
 from antisway._scenario_gains import (_OWN_CONFIG, CONFIG_FACTORIES, DEFAULT_GAINS, GAIN_SETS,  # noqa: F401
                                       SHAPED_PD_GAINS, TABLE1_GAINS, TDE_LQR_GAINS, _given, _schedule_on_rope,
                                       merged, moved_gain_key)
@@ -44,7 +44,6 @@ __all__ = [
     "TABLE1_INITIAL_Q",
     "SHAPED_PD_GAINS",
     "TDE_LQR_GAINS",
-    "disturbance_dict",
     "sensing_tables",
     "move_dict",
     "plain",
@@ -411,7 +410,7 @@ class Scenario:
         """
         sim = self.simulation.to_dict(deep=True)
         del sim["sensors"]["seed"], sim["estimator"]["nominal"]
-        sim["disturbance"] = disturbance_dict(self.disturbance)
+        sim["disturbance"].pop("seed", None)  # white noise: the scenario's seed
         sim["reference"]["moves"] = [move_dict(m) for m in self.moves]
         own = {"name": self.name, "description": self.description, "seed": self.seed, "T": self.T}
         return {**own, **sim, "nominal": self.nominal.to_dict(deep=True),

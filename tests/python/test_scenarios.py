@@ -331,3 +331,22 @@ def test_from_dict_names_the_full_path_of_a_bad_key():
         Scenario.from_dict({"plant": {"m22": 1.0}})
     with pytest.raises(antisway.ConfigError, match=r"^sensors\.seed: unknown key in a scenario: it is the scenario's seed$"):
         Scenario.from_dict({"sensors": {"seed": 3}})
+
+
+DISTURBANCES = {"none": antisway.Disturbance.none(), "paper_harmonic": antisway.Disturbance.paper_harmonic(),
+                "harmonic": antisway.Disturbance.harmonic([1.0, 2.0, 0.0, 0.0, 0.1, 0.0], [3.0] * 6, [0.5] * 6),
+                "white_noise": antisway.Disturbance.white_noise([2.0, 1.0, 0.0, 0.0, 0.0, 0.0], 0),
+                "table": antisway.Disturbance.table([0.0, 1.5, 4.0], [[0.0] * 6, [5.0, -2.0, 0, 0, 0, 0], [0.0] * 6])}
+
+
+@pytest.mark.parametrize("kind", sorted(DISTURBANCES))
+def test_a_scenarios_disturbance_table_is_the_configuration_trees_and_reads_back_from_toml(kind):
+    """to_dict()'s [disturbance] is SimulationConfig.to_dict(deep=True)'s, less the white noise's
+    seed (the scenario's own); written to TOML and read back, the scenario is equal."""
+    sc = scenario2().replace(disturbance=DISTURBANCES[kind], seed=7)
+    tree = sc.simulation.to_dict(deep=True)["disturbance"]
+    tree.pop("seed", None)
+    assert sc.to_dict()["disturbance"] == tree
+    assert "seed" not in sc.to_dict()["disturbance"]
+    back = scenario_from_toml(sc.to_toml())
+    assert back == sc and back.disturbance == sc.disturbance
