@@ -3,7 +3,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,12 +18,30 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
+namespace {
+
+// The 6-vectors of a disturbance: its state's keys, its properties and their docstrings.
+struct VectorMember {
+  const char* name;
+  Vec6 Disturbance::*member;
+  const char* doc;
+};
+constexpr VectorMember kVectors[] = {
+    {"amplitude", &Disturbance::amplitude, "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,)."},
+    {"omega", &Disturbance::omega, "Harmonic angular frequencies [rad/s], shape (6,)."},
+    {"phase", &Disturbance::phase, "Harmonic phases [rad], shape (6,)."},
+    {"stddev", &Disturbance::stddev, "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,)."}};
+
+// The kind names, in the order of DisturbanceKind's values.
+constexpr const char* kKindNames[] = {"none", "harmonic", "white_noise", "table"};
+
+}  // namespace
+
 bool same_disturbance(const Disturbance& a, const Disturbance& b) {
   if (a.kind != b.kind || a.seed != b.seed || a.times.size() != b.times.size() || a.values.size() != b.values.size())
     return false;
-  if (!same_vector<6>(a.amplitude, b.amplitude) || !same_vector<6>(a.omega, b.omega) ||
-      !same_vector<6>(a.phase, b.phase) || !same_vector<6>(a.stddev, b.stddev))
-    return false;
+  for (const VectorMember& v : kVectors)
+    if (!same_vector<6>(a.*v.member, b.*v.member)) return false;
   for (std::size_t k = 0; k < a.times.size(); ++k)
     if (!same_value(a.times[k], b.times[k])) return false;
   for (std::size_t k = 0; k < a.values.size(); ++k)
@@ -69,15 +89,7 @@ Disturbance table_from(const py::handle& times_obj, const py::handle& values_obj
                             std::vector<double>(values.data(), values.data() + values.size()));
 }
 
-const char* kind_name(DisturbanceKind k) {
-  switch (k) {
-    case DisturbanceKind::kNone: return "none";
-    case DisturbanceKind::kHarmonic: return "harmonic";
-    case DisturbanceKind::kWhiteNoise: return "white_noise";
-    case DisturbanceKind::kTable: return "table";
-  }
-  return "unknown";
-}
+const char* kind_name(DisturbanceKind k) { return kKindNames[static_cast<int>(k)]; }
 
 Disturbance checked(Disturbance d) {
   throw_if(d.validate());  // ConfigError naming the field
@@ -87,10 +99,7 @@ Disturbance checked(Disturbance d) {
 py::dict disturbance_state(const Disturbance& d) {
   py::dict s;
   s["kind"] = kind_name(d.kind);
-  s["amplitude"] = to_numpy(d.amplitude);
-  s["omega"] = to_numpy(d.omega);
-  s["phase"] = to_numpy(d.phase);
-  s["stddev"] = to_numpy(d.stddev);
+  for (const VectorMember& v : kVectors) s[v.name] = to_numpy(d.*v.member);
   s["seed"] = d.seed;
   s["times"] = d.times;
   s["values"] = d.values;
@@ -109,15 +118,11 @@ Disturbance disturbance_from_state(const py::dict& s) {
   Disturbance d;
   const char* kinds = "'none', 'harmonic', 'white_noise' or 'table'";
   const std::string kind = string_arg(s["kind"], "Disturbance.kind", kinds);
-  if (kind == "none") d.kind = DisturbanceKind::kNone;
-  else if (kind == "harmonic") d.kind = DisturbanceKind::kHarmonic;
-  else if (kind == "white_noise") d.kind = DisturbanceKind::kWhiteNoise;
-  else if (kind == "table") d.kind = DisturbanceKind::kTable;
-  else throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
-  d.amplitude = vector_arg<6>(s["amplitude"], "Disturbance.amplitude");
-  d.omega = vector_arg<6>(s["omega"], "Disturbance.omega");
-  d.phase = vector_arg<6>(s["phase"], "Disturbance.phase");
-  d.stddev = vector_arg<6>(s["stddev"], "Disturbance.stddev");
+  const auto* const end = std::end(kKindNames);
+  const auto* const found = std::find_if(std::begin(kKindNames), end, [&](const char* k) { return kind == k; });
+  if (found == end) throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
+  d.kind = static_cast<DisturbanceKind>(found - std::begin(kKindNames));
+  for (const VectorMember& v : kVectors) d.*v.member = vector_arg<6>(s[v.name], std::string("Disturbance.") + v.name);
   d.seed = uint64_arg(s["seed"], "Disturbance.seed");
   d.times = flat_arg(s["times"], "Disturbance.times");
   d.values = flat_arg(s["values"], "Disturbance.values");
@@ -328,14 +333,6 @@ void bind_disturbance(py::module_& m) {
                              "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
       .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
                              "Seed of the white noise (0 for other kinds).")
-      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
-                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
-                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
-                             "Harmonic angular frequencies [rad/s], shape (6,).")
-      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
-                             "Harmonic phases [rad], shape (6,).")
       .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
         const double time = real_arg(t.obj, "Disturbance.at: t");
         if (!std::isfinite(time))
@@ -351,6 +348,8 @@ void bind_disturbance(py::module_& m) {
       .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
       .def(py::pickle(&disturbance_state, &disturbance_from_state));
   dist.attr("__hash__") = py::none();
+  for (const VectorMember& v : kVectors)
+    dist.def_property_readonly(v.name, [m = v.member](const Disturbance& d) { return to_numpy(d.*m); }, v.doc);
 
 }
 

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -116,6 +117,7 @@ std::string signal_doc(const LogSignal& s) {
   std::string d = std::string(s.doc) + (*s.unit ? std::string(" [") + s.unit + "]" : std::string()) + ", " +
                   (s.byte ? "uint8" : "float64") + " array of shape " +
                   (s.width == 1 ? std::string("(n,)") : "(n, " + std::to_string(s.width) + ")") + ".";
+  d[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(d[0])));
   if (s.group == LogGroup::kSensing) d += " None without a sensing chain.";
   if (s.group == LogGroup::kHoist) d += " None for a run without a hoist.";
   return d;

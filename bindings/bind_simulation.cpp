@@ -25,6 +25,17 @@ namespace antisway::bindings {
 
 using py_convert::real_arg;
 
+namespace {
+
+// The control period argument T of a method `where`: a real number > 0 and finite.
+double period_arg(const py_convert::Arg<double>& T_arg, const std::string& where) {
+  const double T = real_arg(T_arg.obj, where + ": T");
+  if (!Range::positive().contains(T)) throw py::value_error(where + ": T must be > 0 and finite");
+  return T;
+}
+
+}  // namespace
+
 constexpr const char* kCheckSensingDoc = R"doc(Check the sensing chain at control period T (the simulator checks it again).
 
 Parameters
@@ -106,18 +117,14 @@ void bind_simulation(py::module_& m) {
   bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
                                     "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
                                     "samples it at t_k = k T, k = 0 .. round(duration / T)."})
-      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
-        throw_if(check_sensing(c, T));
+      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T) {
+        throw_if(check_sensing(c, period_arg(T, "SimulationConfig.check_sensing")));
       }, py::arg("T"), kCheckSensingDoc)
       .def("check_timing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
         throw_if(check_timing(c, real_arg(T_arg.obj, "SimulationConfig.check_timing: T")));
       }, py::arg("T"), kCheckTimingDoc)
-      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.num_samples: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
-        return c.num_samples(T);
+      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T) {
+        return c.num_samples(period_arg(T, "SimulationConfig.num_samples"));
       }, py::arg("T"), kNumSamplesDoc);
 
   m.def("disturbance_keys", [] {

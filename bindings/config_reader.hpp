@@ -240,22 +240,26 @@ std::string child_type(const Child<Owner, T>&) { return ChildValue<T>::type(); }
 template <class Owner, class T>
 std::string child_type(const ChildList<Owner, T>&) { return "sequence of " + ChildValue<T>::type(); }
 
+// f(x) for every record x of a list, as a Python list.
+template <class T, class F>
+py::list listed(const std::vector<T>& records, F f) {
+  py::list l;
+  for (const T& x : records) l.append(f(x));
+  return l;
+}
+
 template <class Owner, class T>
 py::object child_get(const Child<Owner, T>& c, const Owner& o) { return py::cast(o.*(c.member)); }
 template <class Owner, class T>
 py::object child_get(const ChildList<Owner, T>& c, const Owner& o) {
-  py::list l;
-  for (const T& x : o.*(c.member)) l.append(py::cast(x));
-  return std::move(l);
+  return listed(o.*(c.member), [](const T& x) { return py::cast(x); });
 }
 
 template <class Owner, class T>
 py::object child_plain(const Child<Owner, T>& c, const Owner& o) { return ChildValue<T>::plain(o.*(c.member)); }
 template <class Owner, class T>
 py::object child_plain(const ChildList<Owner, T>& c, const Owner& o) {
-  py::list l;
-  for (const T& x : o.*(c.member)) l.append(ChildValue<T>::plain(x));
-  return std::move(l);
+  return listed(o.*(c.member), &ChildValue<T>::plain);
 }
 
 template <class Owner, class T>

@@ -88,29 +88,33 @@ inline double real_arg(const py::handle& obj, const std::string& name) {
   return v;
 }
 
-// An integer (int or a numpy integer; not bool, not a float) in [lo, hi].
+// obj as a Python int when it is one integer (an int or a numpy integer; not None, a bool or a
+// float); a null object otherwise.
+inline py::object integer_of(const py::handle& obj) {
+  if (obj.is_none() || is_boolean(obj) || PyFloat_Check(obj.ptr()) || !PyIndex_Check(obj.ptr())) return py::object();
+  py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  if (!index) PyErr_Clear();  // e.g. an array of integers: not one integer
+  return index;
+}
+
+// An integer (see integer_of) in [lo, hi].
 inline long long int_arg(const py::handle& obj, const std::string& name, long long lo, long long hi) {
-  const std::string allowed = " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got ";
-  if (obj.is_none() || is_boolean(obj) || PyFloat_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
-    throw py::value_error(name + allowed + repr_of(obj));
-  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  const py::object index = integer_of(obj);
   int overflow = 0;
   const long long v = index ? PyLong_AsLongLongAndOverflow(index.ptr(), &overflow) : -1;
-  if (PyErr_Occurred()) PyErr_Clear();  // e.g. an array of integers: not one integer
-  if (!index || overflow != 0 || v < lo || v > hi) throw py::value_error(name + allowed + repr_of(obj));
+  if (!index || overflow != 0 || v < lo || v > hi)
+    throw py::value_error(name + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                          "], got " + repr_of(obj));
   return v;
 }
 
 // An unsigned 64-bit integer, [0, 2**64).
 inline std::uint64_t uint64_arg(const py::handle& obj, const std::string& name) {
-  const std::string allowed = " must be an integer in [0, 2**64), got ";
-  if (obj.is_none() || is_boolean(obj) || PyFloat_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
-    throw py::value_error(name + allowed + repr_of(obj));
-  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  const py::object index = integer_of(obj);
   const unsigned long long v = index ? PyLong_AsUnsignedLongLong(index.ptr()) : 0;
   if (!index || PyErr_Occurred()) {
-    PyErr_Clear();  // not one integer, negative or >= 2**64
-    throw py::value_error(name + allowed + repr_of(obj));
+    PyErr_Clear();  // negative or >= 2**64
+    throw py::value_error(name + " must be an integer in [0, 2**64), got " + repr_of(obj));
   }
   return static_cast<std::uint64_t>(v);
 }

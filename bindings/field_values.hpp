@@ -79,6 +79,25 @@ inline std::string python_repr(const py::handle& v) {
   return py::repr(v);
 }
 
+// The value of an integer field: an int, a numpy integer or an integral float (5.0, as TOML or
+// JSON may give it); not a bool. An int beyond the range of a double is +-inf: out of every range.
+template <class Owner>
+double integer_value(const char* owner, const Field<Owner>& f, const py::handle& v) {
+  if (const py::object i = py_convert::integer_of(v)) {
+    const double x = PyLong_AsDouble(i.ptr());
+    if (!PyErr_Occurred()) return x;
+    PyErr_Clear();
+    return PyObject_RichCompareBool(i.ptr(), py::int_(0).ptr(), Py_GT) == 1 ? HUGE_VAL : -HUGE_VAL;
+  }
+  static const py::handle real_type = py::object(py::module_::import("numbers").attr("Real")).release();  // for life
+  if (v.is_none() || py_convert::is_boolean(v) || PyIndex_Check(v.ptr()) ||
+      (!PyFloat_Check(v.ptr()) && !py::isinstance(v, real_type)))
+    wrong_type(owner, f.name, "an integer", v);
+  const double x = py::cast<double>(v);
+  if (!(std::floor(x) == x)) wrong_type(owner, f.name, "an integer (not a fraction)", v);
+  return x;
+}
+
 // Converts and range-checks one value and stores it; ConfigError when it does not fit.
 template <class Owner>
 void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::handle& v) {
@@ -97,26 +116,7 @@ void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::han
     if (index < 0) wrong_type(owner, f.name, rule, v);
     x[0] = index;
   } else if (f.kind == FieldKind::kInteger) {
-    // An int, a numpy integer or an integral float (5.0, as TOML or JSON may give it); not bool.
-    const char* rule = "an integer";
-    if (v.is_none() || is_boolean(v)) wrong_type(owner, f.name, rule, v);
-    if (PyIndex_Check(v.ptr())) {
-      const py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
-      if (!i) {  // e.g. an array of integers: not one integer
-        PyErr_Clear();
-        wrong_type(owner, f.name, rule, v);
-      }
-      x[0] = PyLong_AsDouble(i.ptr());
-      if (PyErr_Occurred()) {  // beyond the range of a double: out of every range
-        PyErr_Clear();
-        x[0] = PyObject_RichCompareBool(i.ptr(), py::int_(0).ptr(), Py_GT) == 1 ? HUGE_VAL : -HUGE_VAL;
-      }
-    } else {
-      if (!PyFloat_Check(v.ptr()) && !py::isinstance(v, py::module_::import("numbers").attr("Real")))
-        wrong_type(owner, f.name, rule, v);
-      x[0] = py::cast<double>(v);
-      if (!(std::floor(x[0]) == x[0])) wrong_type(owner, f.name, "an integer (not a fraction)", v);
-    }
+    x[0] = integer_value(owner, f, v);
   } else if (f.size == 1) {
     if (!py_convert::real_scalar(v, x[0])) wrong_type(owner, f.name, "a real number", v);
   } else {

@@ -292,8 +292,7 @@ void bind_table_queries(py::class_<Owner>& cls) {
   cls.def_static("fields", &fields_list<Owner>, kConfigFieldsDoc)
       .def_static("field_names", []() {
         py::list out;
-        for (const auto& f : fields<Owner>().fields) out.append(f.name);
-        for_each_child<Owner>([&](const auto& c) { out.append(c.name); });
+        for (const std::string& k : known_keys<Owner>()) out.append(k);
         return out;
       }, kConfigFieldNamesDoc)
       .def_static("members", []() {
@@ -344,12 +343,8 @@ void bind_field_property(py::class_<Owner>& cls, const Field<Owner>* f, const st
                               d.c_str());
   else if (f->size == 1)
     cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0); }, d.c_str());
-  else
-    cls.def_property_readonly(f->name, [f](const Owner& o) {
-      py::array_t<double> a(f->size);
-      for (int i = 0; i < f->size; ++i) a.mutable_at(i) = f->get(o, i);
-      return a;
-    }, d.c_str());
+  else  // typed as an array in the signature; the array is field_value's
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return py::array_t<double>(field_value(*f, o)); }, d.c_str());
 }
 
 // The properties: the fields of the table, then the children.

@@ -6568,12 +6568,12 @@ class RunLog:
     @property
     def applied(self) -> numpy.ndarray | None:
         """
-        the drive's force over the first RK4 step of period k [N], float64 array of shape (n, 2). None without a sensing chain.
+        The drive's force over the first RK4 step of period k [N], float64 array of shape (n, 2). None without a sensing chain.
         """
     @property
     def applied_report(self) -> numpy.ndarray | None:
         """
-        the drive's report of its mean force over the last period, as the controller was given it (NaN: none) [N], float64 array of shape (n, 2). None without a sensing chain.
+        The drive's report of its mean force over the last period, as the controller was given it (NaN: none) [N], float64 array of shape (n, 2). None without a sensing chain.
         """
     @property
     def arrays(self) -> dict:
@@ -6588,12 +6588,12 @@ class RunLog:
     @property
     def disturbance(self) -> numpy.ndarray | None:
         """
-        disturbance D(t_k) [N, N m], float64 array of shape (n, 6).
+        Disturbance D(t_k) [N, N m], float64 array of shape (n, 6).
         """
     @property
     def e(self) -> numpy.ndarray | None:
         """
-        combined error e = q_a - q_r - q_lu [m], float64 array of shape (n, 2).
+        Combined error e = q_a - q_r - q_lu [m], float64 array of shape (n, 2).
         """
     @property
     def estimator_status(self) -> numpy.ndarray | None:
@@ -6603,7 +6603,7 @@ class RunLog:
     @property
     def f_hat(self) -> numpy.ndarray | None:
         """
-        lumped-term estimate [N], float64 array of shape (n, 2).
+        Lumped-term estimate [N], float64 array of shape (n, 2).
         """
     @property
     def fault(self) -> numpy.ndarray | None:
@@ -6613,97 +6613,97 @@ class RunLog:
     @property
     def force(self) -> numpy.ndarray | None:
         """
-        commanded force F_k (held until t_{k+1}) [N], float64 array of shape (n, 2).
+        Commanded force F_k (held until t_{k+1}) [N], float64 array of shape (n, 2).
         """
     @property
     def hoist_command(self) -> numpy.ndarray | None:
         """
-        the hoist loop's command: a force (force mode) or a rope speed (speed mode) [N, m/s], float64 array of shape (n,). None for a run without a hoist.
+        The hoist loop's command: a force (force mode) or a rope speed (speed mode) [N, m/s], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def hoist_force(self) -> numpy.ndarray | None:
         """
-        the hoist force over the first RK4 step (motor and brake) [N], float64 array of shape (n,). None for a run without a hoist.
+        The hoist force over the first RK4 step (motor and brake) [N], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def q(self) -> numpy.ndarray | None:
         """
-        true plant coordinates at t_k [m, rad], float64 array of shape (n, 6).
+        True plant coordinates at t_k [m, rad], float64 array of shape (n, 6).
         """
     @property
     def q_est(self) -> numpy.ndarray | None:
         """
-        the coordinates the controller was given [m, rad], float64 array of shape (n, 6). None without a sensing chain.
+        The coordinates the controller was given [m, rad], float64 array of shape (n, 6). None without a sensing chain.
         """
     @property
     def q_ref(self) -> numpy.ndarray | None:
         """
-        reference position [m], float64 array of shape (n, 2).
+        Reference position [m], float64 array of shape (n, 2).
         """
     @property
     def qd(self) -> numpy.ndarray | None:
         """
-        true plant rates at t_k [m/s, rad/s], float64 array of shape (n, 6).
+        True plant rates at t_k [m/s, rad/s], float64 array of shape (n, 6).
         """
     @property
     def qd_est(self) -> numpy.ndarray | None:
         """
-        the rates the controller was given [m/s, rad/s], float64 array of shape (n, 6). None without a sensing chain.
+        The rates the controller was given [m/s, rad/s], float64 array of shape (n, 6). None without a sensing chain.
         """
     @property
     def qd_ref(self) -> numpy.ndarray | None:
         """
-        reference velocity [m/s], float64 array of shape (n, 2).
+        Reference velocity [m/s], float64 array of shape (n, 2).
         """
     @property
     def qdd(self) -> numpy.ndarray | None:
         """
-        true plant acceleration at t_k under the applied force and D(t_k) (NaN where the dynamics could not be solved) [m/s^2, rad/s^2], float64 array of shape (n, 6).
+        True plant acceleration at t_k under the applied force and D(t_k) (NaN where the dynamics could not be solved) [m/s^2, rad/s^2], float64 array of shape (n, 6).
         """
     @property
     def qdd_ref(self) -> numpy.ndarray | None:
         """
-        reference acceleration [m/s^2], float64 array of shape (n, 2).
+        Reference acceleration [m/s^2], float64 array of shape (n, 2).
         """
     @property
     def reading(self) -> numpy.ndarray | None:
         """
-        the sensors' readings (NaN: dropped, not measured) [m, rad], float64 array of shape (n, 6). None without a sensing chain.
+        The sensors' readings (NaN: dropped, not measured) [m, rad], float64 array of shape (n, 6). None without a sensing chain.
         """
     @property
     def rope_length(self) -> numpy.ndarray | None:
         """
-        true hook rope length l1 [m], float64 array of shape (n,). None for a run without a hoist.
+        True hook rope length l1 [m], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def rope_length_meas(self) -> numpy.ndarray | None:
         """
-        the rope length the controller was given (hoist encoder) [m], float64 array of shape (n,). None for a run without a hoist.
+        The rope length the controller was given (hoist encoder) [m], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def rope_length_ref(self) -> numpy.ndarray | None:
         """
-        rope-length reference [m], float64 array of shape (n,). None for a run without a hoist.
+        Rope-length reference [m], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def rope_rate(self) -> numpy.ndarray | None:
         """
-        true rope rate (positive lowers) [m/s], float64 array of shape (n,). None for a run without a hoist.
+        True rope rate (positive lowers) [m/s], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def rope_rate_meas(self) -> numpy.ndarray | None:
         """
-        the rope rate the controller was given [m/s], float64 array of shape (n,). None for a run without a hoist.
+        The rope rate the controller was given [m/s], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def rope_rate_ref(self) -> numpy.ndarray | None:
         """
-        rope-rate reference [m/s], float64 array of shape (n,). None for a run without a hoist.
+        Rope-rate reference [m/s], float64 array of shape (n,). None for a run without a hoist.
         """
     @property
     def s(self) -> numpy.ndarray | None:
         """
-        sliding surface s = ed + Gamma e [m/s], float64 array of shape (n, 2).
+        Sliding surface s = ed + Gamma e [m/s], float64 array of shape (n, 2).
         """
     @property
     def status(self) -> numpy.ndarray | None:
@@ -6718,7 +6718,7 @@ class RunLog:
     @property
     def t(self) -> numpy.ndarray | None:
         """
-        control-sample time t_k = k T [s], float64 array of shape (n,).
+        Control-sample time t_k = k T [s], float64 array of shape (n,).
         """
 class CranePreset:
     """

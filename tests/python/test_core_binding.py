@@ -858,7 +858,7 @@ def test_simulate_returns_a_run_log_whose_properties_are_the_signals_of_the_log_
 def test_a_run_logs_signal_properties_are_documented_from_the_log_table():
     for s in core.log_signals():
         doc = getattr(core.RunLog, s["name"]).__doc__
-        assert doc.startswith(s["doc"]) and (not s["unit"] or f"[{s['unit']}]" in doc), s["name"]
+        assert doc.startswith(s["doc"][0].upper() + s["doc"][1:]) and (not s["unit"] or f"[{s['unit']}]" in doc), s["name"]
         assert ("(n,)" if s["width"] == 1 else f"(n, {s['width']})") in doc, s["name"]
 
 
@@ -886,3 +886,20 @@ def test_a_run_log_is_built_from_signals_of_the_table_and_a_summary_only():
         core.RunLog(arrays={"q": [1.0]}, summary=log.summary)
     with pytest.raises(TypeError, match="SimulationSummary"):  # pybind11's own: the signature names the type
         core.RunLog(arrays={}, summary=log.summary.to_dict())
+
+
+def test_a_disturbance_of_every_kind_pickles_equal_and_equality_sees_every_vector():
+    D = core.Disturbance
+    kinds = {"none": D.none(), "harmonic": D.harmonic([1.0] * 6, [2.0] * 6, [0.5] * 6),
+             "white_noise": D.white_noise([0.5] * 6, 3), "table": D.table([0.0, 1.0], np.ones((2, 6)))}
+    for kind, d in kinds.items():
+        back = pickle.loads(pickle.dumps(d))
+        assert back == d and back.kind == d.kind == kind
+        for name in ("amplitude", "omega", "phase", "stddev"):
+            np.testing.assert_array_equal(getattr(back, name), getattr(d, name))
+    base = [1.0] * 6
+    for changed in range(3):  # amplitude, omega, phase in turn
+        args = [base, base, base]
+        args[changed] = [1.0] * 5 + [2.0]
+        assert D.harmonic(*args) != D.harmonic(base, base, base), changed
+    assert D.white_noise([0.5] * 6, 3) != D.white_noise([0.5] * 5 + [0.6], 3)
