@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -129,9 +129,149 @@ Disturbance disturbance_from_state(const py::dict& s) {
   return checked(d);
 }
 
+// The keys of a disturbance table per kind, the arguments of its factory (Disturbance::harmonic,
+// white_noise, table); the first `required` of them must be given.
+struct DisturbanceKeys {
+  const char* kind;
+  std::vector<std::string> keys;
+  std::size_t required;
+};
+const std::vector<DisturbanceKeys>& disturbance_keys() {
+  static const std::vector<DisturbanceKeys> table = {{"none", {}, 0},
+                                                     {"paper_harmonic", {}, 0},
+                                                     {"harmonic", {"amplitude", "omega", "phase"}, 2},
+                                                     {"white_noise", {"stddev", "seed"}, 1},
+                                                     {"table", {"times", "values"}, 2}};
+  return table;
+}
+
+// The kind of a disturbance table ("none" when not given) and its keys.
+const DisturbanceKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
+  std::string kind = "none", names;
+  if (given.contains("kind")) {
+    if (!py::isinstance<py::str>(given["kind"]))
+      path_error(root, joined(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
+    kind = py::str(given["kind"]);
+  }
+  for (const DisturbanceKeys& k : disturbance_keys()) {
+    if (kind == k.kind) return k;
+    names += (names.empty() ? "'" : ", '") + std::string(k.kind) + "'";
+  }
+  path_error(root, joined(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
+}
+
+// Every key of the table is one of its kind, the required ones given.
+void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKeys& k,
+                            const std::string& path) {
+  std::string known = "kind";
+  for (const auto& key : k.keys) known += ", " + key;
+  for (const auto& item : given) {
+    const std::string key = py::str(item.first);
+    if (key != "kind" && std::find(k.keys.begin(), k.keys.end(), key) == k.keys.end())
+      path_error(root, joined(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
+                 std::nan(""), "a key of its kind");
+  }
+  for (std::size_t i = 0; i < k.required; ++i)
+    if (!given.contains(k.keys[i]))
+      path_error(root, joined(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
+                 std::nan(""), "given");
+}
+
+// The rows of a table disturbance (one per time, 6 numbers each) as the flat values of its state.
+py::list disturbance_rows(const std::string& root, const py::dict& given, const std::string& path) {
+  const py::handle rows = given["values"], times = given["times"];
+  const std::size_t n = py::isinstance<py::sequence>(times) ? py::len(times) : 0;
+  if (n > static_cast<std::size_t>(kMaxTableRows))  // before converting a row
+    path_error(root, joined(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
+                                                std::to_string(n), static_cast<double>(n),
+               "at most " + std::to_string(kMaxTableRows) + " rows");
+  const std::string key = joined(path, "values");
+  if (!py::isinstance<py::list>(rows) || py::len(rows) != n)
+    path_error(root, key, "must be an array of " + std::to_string(n) + " rows (one per time) of 6 numbers");
+  py::list flat;
+  for (std::size_t i = 0; i < n; ++i) {
+    const py::handle row = rows[py::int_(i)];
+    if (!py::isinstance<py::list>(row) || py::len(row) != 6)
+      path_error(root, key + "[" + std::to_string(i) + "]", "must be an array of 6 numbers, got " + py_convert::repr_of(row));
+    for (const auto& x : row) flat.append(x);
+  }
+  return flat;
+}
+
+// A refusal of the Disturbance state ("Disturbance.stddev[5] must be ...") at the table's key.
+[[noreturn]] void disturbance_error(const std::string& root, const std::string& path, const std::string& msg) {
+  const std::string head = "Disturbance.";
+  if (msg.rfind(head, 0) != 0) path_error(root, path, msg);
+  const std::size_t space = msg.find(' ', head.size());
+  path_error(root, joined(path, msg.substr(head.size(), space - head.size())),
+             space == std::string::npos ? msg : msg.substr(space + 1));
+}
+
+// Reads a disturbance from the tree: a Disturbance, its whole state (to_dict()) or a table of
+// its kind and that kind's keys (a table's values as rows of 6); every error names the key
+// below `path`.
+Disturbance read_table(const std::string& root, const py::dict& given, const std::string& path) {
+  py::dict state = disturbance_state(Disturbance{});  // the keys not given: no disturbance
+  bool whole = true;  // every key of the state: Disturbance.to_dict() as it is
+  for (const auto& item : state) whole = whole && given.contains(item.first);
+  if (!whole) {
+    const DisturbanceKeys& kind = disturbance_kind(root, given, path);
+    check_disturbance_keys(root, given, kind, path);
+    if (std::string(kind.kind) == "paper_harmonic") return Disturbance::paper_harmonic();
+  }
+  for (const auto& item : given) state[item.first] = item.second;
+  if (!whole && given.contains("values")) state["values"] = disturbance_rows(root, given, path);
+  try {
+    return disturbance_from_state(state);
+  } catch (const ConfigError& e) {
+    rethrow_at(root, path, e.status(), "");
+  } catch (const py::builtin_exception& e) {  // a value of the wrong type or shape
+    disturbance_error(root, path, e.what());
+  } catch (py::error_already_set& e) {  // raised by a value's own conversion
+    if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
+    disturbance_error(root, path, std::string(py::str(e.value())));
+  }
+}
+
 }  // namespace
 
+Disturbance read_disturbance(const std::string& root, const py::handle& v, const std::string& path) {
+  if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
+  if (!py::isinstance<py::dict>(v))
+    path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
+  return read_table(root, py::reinterpret_borrow<py::dict>(v), path);
+}
+
+// The kind and its keys (a table's values as rows of 6), as read_disturbance reads them.
+py::dict disturbance_table(const Disturbance& d) {
+  const py::dict all = disturbance_state(d);
+  const std::string kind = kind_name(d.kind);
+  py::dict out;
+  out["kind"] = kind;
+  for (const DisturbanceKeys& k : disturbance_keys()) {
+    if (kind != k.kind) continue;
+    for (const auto& key : k.keys) {
+      const py::object x = all[py::str(key)];
+      out[py::str(key)] = py::isinstance<py::array>(x) ? x.attr("tolist")() : x;
+    }
+  }
+  if (kind == "table") {
+    py::list rows, flat = out["values"];
+    for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) rows.append(flat[py::slice(i, i + 6, 1)]);
+    out["values"] = rows;
+  }
+  return out;
+}
+
 namespace {
+
+constexpr const char* kDisturbanceKeysDoc = R"doc(Return the keys of a disturbance table per kind (what from_dict reads).
+
+Returns
+-------
+dict
+    kind name -> (list of keys, number of them that are required: the first ones).
+)doc";
 
 constexpr const char* kDisturbanceDoc = R"doc(External disturbance D(t) of eq. 2, immutable.
 
@@ -350,6 +490,11 @@ void bind_disturbance(py::module_& m) {
   dist.attr("__hash__") = py::none();
   for (const VectorMember& v : kVectors)
     dist.def_property_readonly(v.name, [m = v.member](const Disturbance& d) { return to_numpy(d.*m); }, v.doc);
+  m.def("disturbance_keys", [] {
+    py::dict out;
+    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
+    return out;
+  }, kDisturbanceKeysDoc);
 
 }
 

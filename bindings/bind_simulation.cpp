@@ -67,14 +67,6 @@ ConfigError
     one log (RK4 steps, plant step, memory) are the simulator's.
 )doc";
 
-constexpr const char* kDisturbanceKeysDoc = R"doc(Return the keys of a disturbance table per kind (what from_dict reads).
-
-Returns
--------
-dict
-    kind name -> (list of keys, number of them that are required: the first ones).
-)doc";
-
 constexpr const char* kNumSamplesDoc = R"doc(Return the number of control samples of a run at period T.
 
 Parameters
@@ -126,12 +118,6 @@ void bind_simulation(py::module_& m) {
       .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T) {
         return c.num_samples(period_arg(T, "SimulationConfig.num_samples"));
       }, py::arg("T"), kNumSamplesDoc);
-
-  m.def("disturbance_keys", [] {
-    py::dict out;
-    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
-    return out;
-  }, kDisturbanceKeysDoc);
 }
 
 }  // namespace antisway::bindings

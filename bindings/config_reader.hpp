@@ -19,7 +19,11 @@ namespace antisway::bindings {
 
 namespace py = pybind11;
 
-bool same_disturbance(const Disturbance& a, const Disturbance& b);  // bind_disturbance.cpp
+// The disturbance in the tree (bind_disturbance.cpp): equality, the reader of its table (its kind
+// and that kind's keys, or every key of its state) and the table it writes (the kind's keys).
+bool same_disturbance(const Disturbance& a, const Disturbance& b);
+Disturbance read_disturbance(const std::string& root, const py::handle& v, const std::string& path);
+py::dict disturbance_table(const Disturbance& d);
 
 // "a.b" / "b" / "a[1]": the path of a key below `path`.
 inline std::string joined(const std::string& path, const std::string& key) {
@@ -104,134 +108,14 @@ struct ChildValue {
   static py::object plain(const T& o) { return tree_dict(o, true); }
 };
 
-// The keys of a disturbance table per kind, the arguments of its factory (Disturbance::harmonic,
-// white_noise, table); the first `required` of them must be given.
-struct DisturbanceKeys {
-  const char* kind;
-  std::vector<std::string> keys;
-  std::size_t required;
-};
-inline const std::vector<DisturbanceKeys>& disturbance_keys() {
-  static const std::vector<DisturbanceKeys> table = {{"none", {}, 0},
-                                                     {"paper_harmonic", {}, 0},
-                                                     {"harmonic", {"amplitude", "omega", "phase"}, 2},
-                                                     {"white_noise", {"stddev", "seed"}, 1},
-                                                     {"table", {"times", "values"}, 2}};
-  return table;
-}
-
-// The kind of a disturbance table ("none" when not given) and its keys.
-inline const DisturbanceKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
-  std::string kind = "none", names;
-  if (given.contains("kind")) {
-    if (!py::isinstance<py::str>(given["kind"]))
-      path_error(root, joined(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
-    kind = py::str(given["kind"]);
-  }
-  for (const DisturbanceKeys& k : disturbance_keys()) {
-    if (kind == k.kind) return k;
-    names += (names.empty() ? "'" : ", '") + std::string(k.kind) + "'";
-  }
-  path_error(root, joined(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
-}
-
-// Every key of the table is one of its kind, the required ones given.
-inline void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKeys& k,
-                                   const std::string& path) {
-  std::string known = "kind";
-  for (const auto& key : k.keys) known += ", " + key;
-  for (const auto& item : given) {
-    const std::string key = py::str(item.first);
-    if (key != "kind" && std::find(k.keys.begin(), k.keys.end(), key) == k.keys.end())
-      path_error(root, joined(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
-                 std::nan(""), "a key of its kind");
-  }
-  for (std::size_t i = 0; i < k.required; ++i)
-    if (!given.contains(k.keys[i]))
-      path_error(root, joined(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
-                 std::nan(""), "given");
-}
-
-// The rows of a table disturbance (one per time, 6 numbers each) as the flat values of its state.
-inline py::list disturbance_rows(const std::string& root, const py::dict& given, const std::string& path) {
-  const py::handle rows = given["values"], times = given["times"];
-  const std::size_t n = py::isinstance<py::sequence>(times) ? py::len(times) : 0;
-  if (n > static_cast<std::size_t>(kMaxTableRows))  // before converting a row
-    path_error(root, joined(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
-                                                std::to_string(n), static_cast<double>(n),
-               "at most " + std::to_string(kMaxTableRows) + " rows");
-  const std::string key = joined(path, "values");
-  if (!py::isinstance<py::list>(rows) || py::len(rows) != n)
-    path_error(root, key, "must be an array of " + std::to_string(n) + " rows (one per time) of 6 numbers");
-  py::list flat;
-  for (std::size_t i = 0; i < n; ++i) {
-    const py::handle row = rows[py::int_(i)];
-    if (!py::isinstance<py::list>(row) || py::len(row) != 6)
-      path_error(root, key + "[" + std::to_string(i) + "]", "must be an array of 6 numbers, got " + py_convert::repr_of(row));
-    for (const auto& x : row) flat.append(x);
-  }
-  return flat;
-}
-
-// A refusal of the Disturbance state ("Disturbance.stddev[5] must be ...") at the table's key.
-[[noreturn]] inline void disturbance_error(const std::string& root, const std::string& path, const std::string& msg) {
-  const std::string head = "Disturbance.";
-  if (msg.rfind(head, 0) != 0) path_error(root, path, msg);
-  const std::size_t space = msg.find(' ', head.size());
-  path_error(root, joined(path, msg.substr(head.size(), space - head.size())),
-             space == std::string::npos ? msg : msg.substr(space + 1));
-}
-
 template <>
 struct ChildValue<Disturbance> {
   static std::string type() { return "Disturbance"; }
   static bool equal(const Disturbance& a, const Disturbance& b) { return same_disturbance(a, b); }
   static Disturbance read(const std::string& root, const py::handle& v, const std::string& path) {
-    if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
-    if (!py::isinstance<py::dict>(v))
-      path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
-    const py::dict given = py::reinterpret_borrow<py::dict>(v);
-    py::dict state = py::cast(Disturbance{}).attr("__getstate__")();  // the keys not given: no disturbance
-    bool whole = true;  // every key of the state: Disturbance.to_dict() as it is
-    for (const auto& item : state) whole = whole && given.contains(item.first);
-    if (!whole) {
-      const DisturbanceKeys& kind = disturbance_kind(root, given, path);
-      check_disturbance_keys(root, given, kind, path);
-      if (std::string(kind.kind) == "paper_harmonic") return Disturbance::paper_harmonic();
-    }
-    py::object obj = py::type::of<Disturbance>().attr("__new__")(py::type::of<Disturbance>());
-    for (const auto& item : given) state[item.first] = item.second;
-    if (!whole && given.contains("values")) state["values"] = disturbance_rows(root, given, path);
-    try {
-      obj.attr("__setstate__")(state);
-    } catch (const ConfigError& e) {
-      rethrow_at(root, path, e.status(), "");
-    } catch (py::error_already_set& e) {
-      if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
-      disturbance_error(root, path, std::string(py::str(e.value())));
-    }
-    return obj.cast<Disturbance>();
+    return read_disturbance(root, v, path);
   }
-  // The kind and its keys (a table's values as rows of 6), as read().
-  static py::dict plain(const Disturbance& d) {
-    const py::dict all = py::cast(d).attr("to_dict")().cast<py::dict>();
-    const std::string kind = py::str(all["kind"]);
-    py::dict out;
-    out["kind"] = kind;
-    for (const DisturbanceKeys& k : disturbance_keys()) {
-      if (kind != k.kind) continue;
-      for (const auto& key : k.keys) {
-        const py::object x = all[py::str(key)];
-        out[py::str(key)] = py::isinstance<py::array>(x) ? x.attr("tolist")() : x;
-      }
-    }
-    if (kind == "table") {
-      py::list rows, flat = out["values"];
-      for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) rows.append(flat[py::slice(i, i + 6, 1)]);
-      out["values"] = rows;
-    }
-    return out;
-  }
+  static py::dict plain(const Disturbance& d) { return disturbance_table(d); }
 };
 
 // The operations on one child, for a nested value and for a list of records.
