@@ -903,3 +903,14 @@ def test_a_disturbance_of_every_kind_pickles_equal_and_equality_sees_every_vecto
         args[changed] = [1.0] * 5 + [2.0]
         assert D.harmonic(*args) != D.harmonic(base, base, base), changed
     assert D.white_noise([0.5] * 6, 3) != D.white_noise([0.5] * 5 + [0.6], 3)
+
+
+def test_a_disturbance_tables_refusal_by_its_own_checks_names_the_path_value_and_rule():
+    with pytest.raises(core.ConfigError) as info:
+        core.SimulationConfig.from_dict({"disturbance": {"kind": "white_noise", "stddev": [1, 1, 1, 1, 1, -1]}})
+    e = info.value
+    assert str(e) == "disturbance.stddev[5]: must be >= 0 and finite (got -1)"
+    assert (e.field, e.value, e.rule) == ("disturbance.stddev[5]", -1.0, ">= 0 and finite")
+    with pytest.raises(core.ConfigError) as info:
+        core.SimulationConfig.from_dict({"disturbance": {"kind": "table", "times": [0.0, 0.0], "values": [[0] * 6] * 2}})
+    assert (info.value.field, info.value.value) == ("disturbance.times[1]", 0.0)
