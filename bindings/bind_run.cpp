@@ -128,6 +128,28 @@ constexpr const char* kRunLogDoc = R"doc(The log of one closed-loop run, as _sim
 One property per signal of log_signals() (the numpy array the C++ loop wrote into, one row per
 control sample; None for a signal of a group the run did not log), the summary, and to_dict()
 with the keys arrays and summary (also as log["arrays"], log["summary"]).
+
+Parameters
+----------
+arrays : dict of numpy.ndarray
+    Arrays named after signals of log_signals(), taken as they are (no copy).
+summary : SimulationSummary
+    How the run ended.
+
+Raises
+------
+ValueError
+    A name that is not a signal of log_signals().
+TypeError
+    A value that is not a numpy.ndarray, or a summary that is not a SimulationSummary.
+)doc";
+
+constexpr const char* kRunLogToDictDoc = R"doc(Return the log as a dict (also the pickle state).
+
+Returns
+-------
+dict
+    arrays (dict of numpy.ndarray, the arrays themselves) and summary (SimulationSummary).
 )doc";
 
 void bind_run_log(py::module_& m) {
@@ -138,7 +160,7 @@ void bind_run_log(py::module_& m) {
                              "dict of numpy.ndarray: every logged signal by its name (the same arrays as the properties).")
       .def_property_readonly("summary", [](const RunLog& l) -> const RunSummary& { return l.summary; },
                              "SimulationSummary: how the run ended (samples, status, reason, fault counts, period).")
-      .def("to_dict", &run_log_dict, "Return {'arrays': arrays, 'summary': summary} (also the pickle state).")
+      .def("to_dict", &run_log_dict, kRunLogToDictDoc)
       .def("__getitem__", [](const RunLog& l, const std::string& key) -> py::object {
         if (key == "arrays") return l.arrays;
         if (key == "summary") return py::cast(l.summary);

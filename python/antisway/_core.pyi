@@ -6546,6 +6546,20 @@ class RunLog:
     One property per signal of log_signals() (the numpy array the C++ loop wrote into, one row per
     control sample; None for a signal of a group the run did not log), the summary, and to_dict()
     with the keys arrays and summary (also as log["arrays"], log["summary"]).
+    
+    Parameters
+    ----------
+    arrays : dict of numpy.ndarray
+        Arrays named after signals of log_signals(), taken as they are (no copy).
+    summary : SimulationSummary
+        How the run ended.
+    
+    Raises
+    ------
+    ValueError
+        A name that is not a signal of log_signals().
+    TypeError
+        A value that is not a numpy.ndarray, or a summary that is not a SimulationSummary.
     """
     def __getitem__(self, key: str) -> typing.Any:
         """
@@ -6563,7 +6577,12 @@ class RunLog:
         ...
     def to_dict(self) -> dict:
         """
-        Return {'arrays': arrays, 'summary': summary} (also the pickle state).
+        Return the log as a dict (also the pickle state).
+        
+        Returns
+        -------
+        dict
+            arrays (dict of numpy.ndarray, the arrays themselves) and summary (SimulationSummary).
         """
     @property
     def applied(self) -> numpy.ndarray | None:
