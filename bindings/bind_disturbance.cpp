@@ -3,8 +3,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -16,12 +18,30 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
+namespace {
+
+// The 6-vectors of a disturbance: its state's keys, its properties and their docstrings.
+struct VectorMember {
+  const char* name;
+  Vec6 Disturbance::*member;
+  const char* doc;
+};
+constexpr VectorMember kVectors[] = {
+    {"amplitude", &Disturbance::amplitude, "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,)."},
+    {"omega", &Disturbance::omega, "Harmonic angular frequencies [rad/s], shape (6,)."},
+    {"phase", &Disturbance::phase, "Harmonic phases [rad], shape (6,)."},
+    {"stddev", &Disturbance::stddev, "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,)."}};
+
+// The kind names, in the order of DisturbanceKind's values.
+constexpr const char* kKindNames[] = {"none", "harmonic", "white_noise", "table"};
+
+}  // namespace
+
 bool same_disturbance(const Disturbance& a, const Disturbance& b) {
   if (a.kind != b.kind || a.seed != b.seed || a.times.size() != b.times.size() || a.values.size() != b.values.size())
     return false;
-  if (!same_vector<6>(a.amplitude, b.amplitude) || !same_vector<6>(a.omega, b.omega) ||
-      !same_vector<6>(a.phase, b.phase) || !same_vector<6>(a.stddev, b.stddev))
-    return false;
+  for (const VectorMember& v : kVectors)
+    if (!same_vector<6>(a.*v.member, b.*v.member)) return false;
   for (std::size_t k = 0; k < a.times.size(); ++k)
     if (!same_value(a.times[k], b.times[k])) return false;
   for (std::size_t k = 0; k < a.values.size(); ++k)
@@ -69,15 +89,7 @@ Disturbance table_from(const py::handle& times_obj, const py::handle& values_obj
                             std::vector<double>(values.data(), values.data() + values.size()));
 }
 
-const char* kind_name(DisturbanceKind k) {
-  switch (k) {
-    case DisturbanceKind::kNone: return "none";
-    case DisturbanceKind::kHarmonic: return "harmonic";
-    case DisturbanceKind::kWhiteNoise: return "white_noise";
-    case DisturbanceKind::kTable: return "table";
-  }
-  return "unknown";
-}
+const char* kind_name(DisturbanceKind k) { return kKindNames[static_cast<int>(k)]; }
 
 Disturbance checked(Disturbance d) {
   throw_if(d.validate());  // ConfigError naming the field
@@ -87,10 +99,7 @@ Disturbance checked(Disturbance d) {
 py::dict disturbance_state(const Disturbance& d) {
   py::dict s;
   s["kind"] = kind_name(d.kind);
-  s["amplitude"] = to_numpy(d.amplitude);
-  s["omega"] = to_numpy(d.omega);
-  s["phase"] = to_numpy(d.phase);
-  s["stddev"] = to_numpy(d.stddev);
+  for (const VectorMember& v : kVectors) s[v.name] = to_numpy(d.*v.member);
   s["seed"] = d.seed;
   s["times"] = d.times;
   s["values"] = d.values;
@@ -109,24 +118,160 @@ Disturbance disturbance_from_state(const py::dict& s) {
   Disturbance d;
   const char* kinds = "'none', 'harmonic', 'white_noise' or 'table'";
   const std::string kind = string_arg(s["kind"], "Disturbance.kind", kinds);
-  if (kind == "none") d.kind = DisturbanceKind::kNone;
-  else if (kind == "harmonic") d.kind = DisturbanceKind::kHarmonic;
-  else if (kind == "white_noise") d.kind = DisturbanceKind::kWhiteNoise;
-  else if (kind == "table") d.kind = DisturbanceKind::kTable;
-  else throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
-  d.amplitude = vector_arg<6>(s["amplitude"], "Disturbance.amplitude");
-  d.omega = vector_arg<6>(s["omega"], "Disturbance.omega");
-  d.phase = vector_arg<6>(s["phase"], "Disturbance.phase");
-  d.stddev = vector_arg<6>(s["stddev"], "Disturbance.stddev");
+  const auto* const end = std::end(kKindNames);
+  const auto* const found = std::find_if(std::begin(kKindNames), end, [&](const char* k) { return kind == k; });
+  if (found == end) throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
+  d.kind = static_cast<DisturbanceKind>(found - std::begin(kKindNames));
+  for (const VectorMember& v : kVectors) d.*v.member = vector_arg<6>(s[v.name], std::string("Disturbance.") + v.name);
   d.seed = uint64_arg(s["seed"], "Disturbance.seed");
   d.times = flat_arg(s["times"], "Disturbance.times");
   d.values = flat_arg(s["values"], "Disturbance.values");
   return checked(d);
 }
 
+// The keys of a disturbance table per kind, the arguments of its factory (Disturbance::harmonic,
+// white_noise, table); the first `required` of them must be given.
+struct DisturbanceKeys {
+  const char* kind;
+  std::vector<std::string> keys;
+  std::size_t required;
+};
+const std::vector<DisturbanceKeys>& disturbance_keys() {
+  static const std::vector<DisturbanceKeys> table = {{"none", {}, 0},
+                                                     {"paper_harmonic", {}, 0},
+                                                     {"harmonic", {"amplitude", "omega", "phase"}, 2},
+                                                     {"white_noise", {"stddev", "seed"}, 1},
+                                                     {"table", {"times", "values"}, 2}};
+  return table;
+}
+
+// The kind of a disturbance table ("none" when not given) and its keys.
+const DisturbanceKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
+  std::string kind = "none", names;
+  if (given.contains("kind")) {
+    if (!py::isinstance<py::str>(given["kind"]))
+      path_error(root, joined(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
+    kind = py::str(given["kind"]);
+  }
+  for (const DisturbanceKeys& k : disturbance_keys()) {
+    if (kind == k.kind) return k;
+    names += (names.empty() ? "'" : ", '") + std::string(k.kind) + "'";
+  }
+  path_error(root, joined(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
+}
+
+// Every key of the table is one of its kind, the required ones given.
+void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKeys& k,
+                            const std::string& path) {
+  std::string known = "kind";
+  for (const auto& key : k.keys) known += ", " + key;
+  for (const auto& item : given) {
+    const std::string key = py::str(item.first);
+    if (key != "kind" && std::find(k.keys.begin(), k.keys.end(), key) == k.keys.end())
+      path_error(root, joined(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
+                 std::nan(""), "a key of its kind");
+  }
+  for (std::size_t i = 0; i < k.required; ++i)
+    if (!given.contains(k.keys[i]))
+      path_error(root, joined(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
+                 std::nan(""), "given");
+}
+
+// The rows of a table disturbance (one per time, 6 numbers each) as the flat values of its state.
+py::list disturbance_rows(const std::string& root, const py::dict& given, const std::string& path) {
+  const py::handle rows = given["values"], times = given["times"];
+  const std::size_t n = py::isinstance<py::sequence>(times) ? py::len(times) : 0;
+  if (n > static_cast<std::size_t>(kMaxTableRows))  // before converting a row
+    path_error(root, joined(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
+                                                std::to_string(n), static_cast<double>(n),
+               "at most " + std::to_string(kMaxTableRows) + " rows");
+  const std::string key = joined(path, "values");
+  if (!py::isinstance<py::list>(rows) || py::len(rows) != n)
+    path_error(root, key, "must be an array of " + std::to_string(n) + " rows (one per time) of 6 numbers");
+  py::list flat;
+  for (std::size_t i = 0; i < n; ++i) {
+    const py::handle row = rows[py::int_(i)];
+    if (!py::isinstance<py::list>(row) || py::len(row) != 6)
+      path_error(root, key + "[" + std::to_string(i) + "]", "must be an array of 6 numbers, got " + py_convert::repr_of(row));
+    for (const auto& x : row) flat.append(x);
+  }
+  return flat;
+}
+
+// A refusal of the Disturbance state ("Disturbance.stddev[5] must be ...") at the table's key.
+[[noreturn]] void disturbance_error(const std::string& root, const std::string& path, const std::string& msg) {
+  const std::string head = "Disturbance.";
+  if (msg.rfind(head, 0) != 0) path_error(root, path, msg);
+  const std::size_t space = msg.find(' ', head.size());
+  path_error(root, joined(path, msg.substr(head.size(), space - head.size())),
+             space == std::string::npos ? msg : msg.substr(space + 1));
+}
+
+// Reads a disturbance from the tree: a Disturbance, its whole state (to_dict()) or a table of
+// its kind and that kind's keys (a table's values as rows of 6); every error names the key
+// below `path`.
+Disturbance read_table(const std::string& root, const py::dict& given, const std::string& path) {
+  py::dict state = disturbance_state(Disturbance{});  // the keys not given: no disturbance
+  bool whole = true;  // every key of the state: Disturbance.to_dict() as it is
+  for (const auto& item : state) whole = whole && given.contains(item.first);
+  if (!whole) {
+    const DisturbanceKeys& kind = disturbance_kind(root, given, path);
+    check_disturbance_keys(root, given, kind, path);
+    if (std::string(kind.kind) == "paper_harmonic") return Disturbance::paper_harmonic();
+  }
+  for (const auto& item : given) state[item.first] = item.second;
+  if (!whole && given.contains("values")) state["values"] = disturbance_rows(root, given, path);
+  try {
+    return disturbance_from_state(state);
+  } catch (const ConfigError& e) {
+    rethrow_at(root, path, e.status(), "");
+  } catch (const py::builtin_exception& e) {  // a value of the wrong type or shape
+    disturbance_error(root, path, e.what());
+  } catch (py::error_already_set& e) {  // raised by a value's own conversion
+    if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError) && !e.matches(PyExc_KeyError)) throw;
+    disturbance_error(root, path, std::string(py::str(e.value())));
+  }
+}
+
 }  // namespace
 
+Disturbance read_disturbance(const std::string& root, const py::handle& v, const std::string& path) {
+  if (py::isinstance<Disturbance>(v)) return v.cast<Disturbance>();
+  if (!py::isinstance<py::dict>(v))
+    path_error(root, path, "must be a Disturbance or a table of its fields, got " + py_convert::repr_of(v));
+  return read_table(root, py::reinterpret_borrow<py::dict>(v), path);
+}
+
+// The kind and its keys (a table's values as rows of 6), as read_disturbance reads them.
+py::dict disturbance_table(const Disturbance& d) {
+  const py::dict all = disturbance_state(d);
+  const std::string kind = kind_name(d.kind);
+  py::dict out;
+  out["kind"] = kind;
+  for (const DisturbanceKeys& k : disturbance_keys()) {
+    if (kind != k.kind) continue;
+    for (const auto& key : k.keys) {
+      const py::object x = all[py::str(key)];
+      out[py::str(key)] = py::isinstance<py::array>(x) ? x.attr("tolist")() : x;
+    }
+  }
+  if (kind == "table") {
+    py::list rows, flat = out["values"];
+    for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) rows.append(flat[py::slice(i, i + 6, 1)]);
+    out["values"] = rows;
+  }
+  return out;
+}
+
 namespace {
+
+constexpr const char* kDisturbanceKeysDoc = R"doc(Return the keys of a disturbance table per kind (what from_dict reads).
+
+Returns
+-------
+dict
+    kind name -> (list of keys, number of them that are required: the first ones).
+)doc";
 
 constexpr const char* kDisturbanceDoc = R"doc(External disturbance D(t) of eq. 2, immutable.
 
@@ -328,14 +473,6 @@ void bind_disturbance(py::module_& m) {
                              "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
       .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
                              "Seed of the white noise (0 for other kinds).")
-      .def_property_readonly("stddev", [](const Disturbance& d) { return to_numpy(d.stddev); },
-                             "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("amplitude", [](const Disturbance& d) { return to_numpy(d.amplitude); },
-                             "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).")
-      .def_property_readonly("omega", [](const Disturbance& d) { return to_numpy(d.omega); },
-                             "Harmonic angular frequencies [rad/s], shape (6,).")
-      .def_property_readonly("phase", [](const Disturbance& d) { return to_numpy(d.phase); },
-                             "Harmonic phases [rad], shape (6,).")
       .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
         const double time = real_arg(t.obj, "Disturbance.at: t");
         if (!std::isfinite(time))
@@ -351,6 +488,13 @@ void bind_disturbance(py::module_& m) {
       .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
       .def(py::pickle(&disturbance_state, &disturbance_from_state));
   dist.attr("__hash__") = py::none();
+  for (const VectorMember& v : kVectors)
+    dist.def_property_readonly(v.name, [m = v.member](const Disturbance& d) { return to_numpy(d.*m); }, v.doc);
+  m.def("disturbance_keys", [] {
+    py::dict out;
+    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
+    return out;
+  }, kDisturbanceKeysDoc);
 
 }
 

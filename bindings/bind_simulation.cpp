@@ -23,9 +23,18 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
-void bind_run(py::module_& m);  // bind_run.cpp: _simulate
-
 using py_convert::real_arg;
+
+namespace {
+
+// The control period argument T of a method `where`: a real number > 0 and finite.
+double period_arg(const py_convert::Arg<double>& T_arg, const std::string& where) {
+  const double T = real_arg(T_arg.obj, where + ": T");
+  if (!Range::positive().contains(T)) throw py::value_error(where + ": T must be > 0 and finite");
+  return T;
+}
+
+}  // namespace
 
 constexpr const char* kCheckSensingDoc = R"doc(Check the sensing chain at control period T (the simulator checks it again).
 
@@ -56,14 +65,6 @@ ConfigError
     T not > 0 and finite, a duration shorter than T or longer than the sample cap (duration / T),
     or what check_sensing(T) refuses (naming the field and the rule). The budgets of one run into
     one log (RK4 steps, plant step, memory) are the simulator's.
-)doc";
-
-constexpr const char* kDisturbanceKeysDoc = R"doc(Return the keys of a disturbance table per kind (what from_dict reads).
-
-Returns
--------
-dict
-    kind name -> (list of keys, number of them that are required: the first ones).
 )doc";
 
 constexpr const char* kNumSamplesDoc = R"doc(Return the number of control samples of a run at period T.
@@ -108,26 +109,15 @@ void bind_simulation(py::module_& m) {
   bind_fields<SimulationConfig>(m, {[] { return SimulationConfig{}; },
                                     "The control period is the controller's own (controller.period): _simulate(config, controller)\n"
                                     "samples it at t_k = k T, k = 0 .. round(duration / T)."})
-      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.check_sensing: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.check_sensing: T must be > 0 and finite");
-        throw_if(check_sensing(c, T));
+      .def("check_sensing", [](const SimulationConfig& c, const py_convert::Arg<double>& T) {
+        throw_if(check_sensing(c, period_arg(T, "SimulationConfig.check_sensing")));
       }, py::arg("T"), kCheckSensingDoc)
       .def("check_timing", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
         throw_if(check_timing(c, real_arg(T_arg.obj, "SimulationConfig.check_timing: T")));
       }, py::arg("T"), kCheckTimingDoc)
-      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T_arg) {
-        const double T = real_arg(T_arg.obj, "SimulationConfig.num_samples: T");
-        if (!Range::positive().contains(T)) throw py::value_error("SimulationConfig.num_samples: T must be > 0 and finite");
-        return c.num_samples(T);
+      .def("num_samples", [](const SimulationConfig& c, const py_convert::Arg<double>& T) {
+        return c.num_samples(period_arg(T, "SimulationConfig.num_samples"));
       }, py::arg("T"), kNumSamplesDoc);
-
-  m.def("disturbance_keys", [] {
-    py::dict out;
-    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
-    return out;
-  }, kDisturbanceKeysDoc);
-  bind_run(m);
 }
 
 }  // namespace antisway::bindings
