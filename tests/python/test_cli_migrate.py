@@ -124,3 +124,28 @@ def test_the_old_reference_keys_migrate_into_the_reference_table():
     assert [(m.at, list(m.goal), list(m.duration)) for m in moved.moves] == [(0.0, [2, 1], [30, 20])]
     assert notes == ["reference.goal, reference.duration (the one-move shorthand) became a [[reference.moves]] table "
                      "at 0.0"]
+
+
+@pytest.mark.parametrize("text, message", [
+    ("T = inf\nplant_step = 0.001\n", "T = inf is not > 0 and finite"),
+    ("T = -0.002\nplant_step = 0.001\n", "T = -0.002 is not > 0 and finite"),
+    ("plant_step = true\n", "plant_step = True is not a number"),
+    ("plant_step = \"0.001\"\n", "plant_step = '0.001' is not a number"),
+    ("T = \"0.002\"\nplant_step = 0.001\n", "T = '0.002' is not a number"),
+    ("moves = 5\n", "moves is not an array of tables"),
+    ("moves = [1, 2]\n", "moves is not an array of tables"),
+    ("[gains.tde_lqr]\nmax_hold_samples = 3\nfaults = 5\n", "gains.tde_lqr.faults is not a table"),
+])
+def test_a_retired_key_of_the_wrong_kind_exits_2_with_one_line(tmp_path, capsys, text, message):
+    path = tmp_path / "old.toml"
+    path.write_text(text)
+    assert main(["migrate", str(path)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("antisway migrate: ") and message in captured.err
+    assert captured.err.count("\n") == 1
+
+
+def test_a_plant_step_far_below_T_migrates_to_the_most_substeps_and_says_so():
+    text, notes = migrate_text("plant_step = 1e-320\n")
+    assert scenario_from_toml(text).substeps == 10000
+    assert notes and "substeps = 10000" in notes[0]

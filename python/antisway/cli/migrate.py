@@ -31,13 +31,24 @@ from antisway.scenario_file import scenario_from_toml
 __all__ = ["MIGRATIONS", "add_parser", "main", "migrate_text"]
 
 
+def _real(doc: Any, key: str, default: float) -> float:
+    """``doc[key]`` as a float: a TOML integer or float (a boolean or a string is no number)."""
+    value = doc.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{key} = {value!r} is not a number: there is no substeps to write")
+    return float(value)
+
+
 def _plant_step(doc: Any, notes: List[str]) -> None:
     """``plant_step = h`` becomes ``substeps = round(T / h)``: the whole number of RK4 steps per period."""
-    h = float(doc["plant_step"])
-    T = float(doc.get("T", TABLE1_T))
+    h = _real(doc, "plant_step", math.nan)
+    T = _real(doc, "T", TABLE1_T)
     if not (math.isfinite(h) and h > 0):
         raise ValueError(f"plant_step = {h!r} is not > 0 and finite: there is no substeps to write")
-    substeps = min(max(1, round(T / h)), MAX_SUBSTEPS)
+    if not (math.isfinite(T) and T > 0):
+        raise ValueError(f"T = {T!r} is not > 0 and finite: there is no substeps to write")
+    ratio = T / h
+    substeps = min(max(1, round(ratio)), MAX_SUBSTEPS) if math.isfinite(ratio) else MAX_SUBSTEPS
     del doc["plant_step"]
     doc["substeps"] = substeps
     if not math.isclose(T / substeps, h, rel_tol=1e-12):
@@ -68,6 +79,8 @@ def _nest_gains(doc: Any, notes: List[str]) -> None:
             child, name = moved.split(".")
             if child not in table:
                 table[child] = tomlkit.table()
+            if not hasattr(table[child], "keys"):
+                raise ValueError(f"gains.{fam}.{child} is not a table: gains.{fam}.{key} cannot move into it")
             table[child][name] = table[key]
             del table[key]
             notes.append(f"gains.{fam}.{key} moved to gains.{fam}.{moved}")
@@ -121,6 +134,8 @@ def _into_reference(old: str, new: str) -> Callable[[Any, List[str]], None]:
         del doc[old]
         ref = _reference_table(doc)
         if new == "moves":
+            if not isinstance(value, list) or not all(hasattr(m, "keys") for m in value):
+                raise ValueError(f"{old} is not an array of tables ([[{old}]]): there is nothing to migrate")
             for m in value:
                 _moves_of(ref).append(m)
         else:
