@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import antisway
@@ -47,3 +49,88 @@ def test_bad_arguments_exit_2_with_the_reason(tmp_path, monkeypatch, capsys, arg
     monkeypatch.chdir(tmp_path)
     assert cli_main(argv) == 2
     assert message in capsys.readouterr().err
+
+
+def _log_frame(n: int = 200):
+    """A log of the columns the reader takes (uniform time, positions, angles, forces)."""
+    import numpy as np
+    import pandas as pd
+
+    t = np.arange(n) * 0.01
+    return pd.DataFrame({"t": t, "x": 0.1 * t, "y": 0.0 * t, "th1": 0.01 * np.sin(t), "th3": 0.02 * np.sin(t),
+                         "F_x": 10.0 + 0 * t, "F_y": 0.0 * t})
+
+
+def _with(column: str, values):
+    frame = _log_frame()
+    frame[column] = values
+    return frame
+
+
+@pytest.mark.parametrize("case, make, message", [
+    ("bool_x", lambda: _with("x", [True, False] * 100), "column x must hold numbers"),
+    ("bool_angle", lambda: _with("th1", [True] * 200), "column th1 must hold numbers"),
+    ("text_force", lambda: _with("F_x", ["abc"] * 200), "column F_x must hold numbers"),
+    ("inf_force", lambda: _with("F_x", [float("inf")] * 200), "commanded force (F_x, F_y) must be finite or NaN"),
+    ("wild_angle", lambda: _with("th3", [1e300] * 200), "swing angle (th1 .. th4) must be below pi/2"),
+    ("angle_at_pi_2", lambda: _with("th1", [1.5707963267948966] * 200), "swing angle (th1 .. th4) must be below pi/2"),
+    ("wild_position", lambda: _with("x", [5e3] * 200), "trolley position (x, y) must be within +-1000 m"),
+])
+def test_a_log_column_that_is_not_a_plausible_measurement_is_refused_naming_it(tmp_path, capsys, case, make, message):
+    from antisway.identification import LogError, read_log
+
+    path = tmp_path / f"{case}.csv"
+    make().to_csv(path, index=False)
+    with pytest.raises(LogError, match=re.escape(message)):
+        read_log(path)
+    assert cli_main(["identify", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"antisway identify: {path}: ") and message in err and err.count("\n") == 1
+
+
+def test_a_log_with_angles_not_measured_nan_is_read(tmp_path):
+    from antisway.identification import read_log
+
+    path = tmp_path / "nan_angle.csv"
+    _with("th1", [float("nan")] * 200).to_csv(path, index=False)
+    assert read_log(path).angles.shape == (200, 4)
+
+
+@pytest.mark.parametrize("content", [b"", b"\xff\xfe\x00garbage\n\x00", b"t,x\n1,2,3,4\n5\n"])
+def test_an_empty_or_unparsable_table_is_refused_naming_the_file(tmp_path, capsys, content):
+    path = tmp_path / "log.csv"
+    path.write_bytes(content)
+    assert cli_main(["identify", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"antisway identify: {path}: ") and err.count("\n") == 1
+
+
+def test_a_log_over_the_size_cap_is_refused_before_it_is_read(tmp_path):
+    from antisway.identification import LogError, read_log
+    from antisway.identification.log import MAX_LOG_FILE_BYTES
+
+    path = tmp_path / "huge.csv"
+    with open(path, "wb") as fh:  # sparse: no disk used (read whole, the base commit took 127 s and 7.7 GB)
+        fh.truncate(MAX_LOG_FILE_BYTES + 1)
+    with pytest.raises(LogError, match="over the"):
+        read_log(path)
+
+
+@pytest.mark.parametrize("g", ["nan", "inf", "-9.8", "0", "1000", "1e400"])
+def test_a_gravity_outside_the_crane_field_range_exits_2_before_any_work(tmp_path, capsys, g):
+    path = tmp_path / "log.csv"
+    _log_frame().to_csv(path, index=False)
+    assert cli_main(["identify", str(path), f"--g={g}", "--out", str(tmp_path / "crane.toml")]) == 2
+    err = capsys.readouterr().err
+    assert "g must be in (0, 100] and finite" in err and err.count("\n") == 1
+    assert not (tmp_path / "crane.toml").exists()
+
+
+@pytest.mark.parametrize("g", [True, "9.8", 9.8j])
+def test_a_gravity_that_is_not_a_real_number_is_refused(tmp_path, g):
+    from antisway.identification import LogError, read_log
+
+    path = tmp_path / "log.csv"
+    _log_frame().to_csv(path, index=False)
+    with pytest.raises(LogError, match="g must be a real number"):
+        read_log(path, g=g)

@@ -10,6 +10,8 @@ from typing import Any, Dict, Optional
 
 import numpy as np
 
+from antisway._core import CraneParams, FaultPolicy
+from antisway._result_file import MAX_RESULT_FILE_BYTES
 from antisway.io import PathLike
 from antisway.saved import load_result
 
@@ -19,6 +21,14 @@ __all__ = ["ExperimentLog", "LogError", "log_from_result", "read_log"]
 DEFAULT_G = 9.8
 _AXES = ("x", "y")
 _ANGLES = ("th1", "th2", "th3", "th4")
+#: Largest CSV or Parquet log read [bytes]: a result file's cap (the 1 GiB log budget and its text).
+MAX_LOG_FILE_BYTES = MAX_RESULT_FILE_BYTES
+_POLICY = {f["name"]: f for f in FaultPolicy.fields()}
+#: A logged trolley position beyond the plausibility bound a controller applies is no measurement [m].
+MAX_ABS_POSITION = float(_POLICY["max_abs_position"]["default"])
+#: A swing angle reaches the singular chart at pi/2 [rad] (FaultPolicy.max_abs_angle's bound).
+MAX_ABS_ANGLE = float(_POLICY["max_abs_angle"]["hi"])
+_G = next(f for f in CraneParams.fields() if f["name"] == "g")
 
 
 class LogError(ValueError):
@@ -74,6 +84,15 @@ def _check(log: ExperimentLog) -> ExperimentLog:
                        f"{dt.min():g} to {dt.max():g} s); resample the log first")
     if not np.all(np.isfinite(log.position)):
         raise LogError(f"{log.source}: the trolley position (x, y) must be finite in every sample")
+    if not np.all(np.abs(log.position) <= MAX_ABS_POSITION):
+        raise LogError(f"{log.source}: the trolley position (x, y) must be within +-{MAX_ABS_POSITION:g} m in every "
+                       f"sample (got {np.max(np.abs(log.position)):g} m)")
+    if np.any(np.abs(log.angles) >= MAX_ABS_ANGLE):  # NaN (not measured) compares False
+        raise LogError(f"{log.source}: a swing angle (th1 .. th4) must be below pi/2 in magnitude (got "
+                       f"{np.nanmax(np.abs(log.angles)):g} rad)")
+    for what, force in (("the commanded force (F_x, F_y)", log.command), ("the applied force", log.applied)):
+        if force is not None and np.isinf(force).any():
+            raise LogError(f"{log.source}: {what} must be finite or NaN (not logged) in every sample")
     return log
 
 
@@ -101,9 +120,14 @@ def log_from_result(result: Any) -> ExperimentLog:
 
 
 def _column(frame: Any, source: str, *names: str) -> Optional[np.ndarray]:
+    """The first of ``names`` that is a column, as floats; a column of booleans, text or any
+    other kind than integers and reals is refused, naming it."""
     for n in names:
         if n in frame.columns:
-            return frame[n].to_numpy(dtype=float)
+            column = frame[n]
+            if column.dtype.kind not in "iuf":
+                raise LogError(f"{source}: column {n} must hold numbers (integers or reals), not {column.dtype}")
+            return column.to_numpy(dtype=float)
     return None
 
 
@@ -182,13 +206,34 @@ def read_log(path: PathLike, g: Optional[float] = None) -> ExperimentLog:
     p = os.fspath(path)
     if not os.path.isfile(p):
         raise FileNotFoundError(f"no log file {p}")
+    if g is not None:
+        _check_g(g)
     ext = os.path.splitext(p)[1].lower()
     if ext == ".npz":
         log = log_from_result(load_result(p))
         return dataclasses.replace(log, source=p, g=log.g if g is None else float(g))
+    return log_from_frame(_read_frame(p, ext), source=p, g=DEFAULT_G if g is None else float(g))
+
+
+def _check_g(g: Any) -> None:
+    """``g`` a real number in CraneParams.g's range (its field table's)."""
+    if isinstance(g, (bool, np.bool_)) or not isinstance(g, (int, float, np.integer, np.floating)):
+        raise LogError(f"g must be a real number [m/s^2] (got {g!r})")
+    if not (float(g) > _G["lo"] and float(g) <= _G["hi"]):
+        raise LogError(f"g must be {_G['rule']} [m/s^2] (got {float(g)!r})")
+
+
+def _read_frame(p: str, ext: str) -> Any:
+    """The table of a CSV or Parquet log, its size checked before it is read."""
     import pandas as pd
 
     readers: Dict[str, Any] = {".csv": pd.read_csv, ".parquet": pd.read_parquet}
     if ext not in readers:
         raise LogError(f"{p}: unknown log format {ext or '(none)'}; give a .npz result file, a .csv or a .parquet")
-    return log_from_frame(readers[ext](p), source=p, g=DEFAULT_G if g is None else float(g))
+    size = os.path.getsize(p)
+    if size > MAX_LOG_FILE_BYTES:
+        raise LogError(f"{p}: {size} bytes, over the {MAX_LOG_FILE_BYTES} bytes a log may hold")
+    try:
+        return readers[ext](p)
+    except (ValueError, OSError, UnicodeDecodeError) as exc:  # pandas' and pyarrow's parse errors are ValueErrors
+        raise LogError(f"{p}: cannot be read as a {ext[1:]} table ({exc})") from None
