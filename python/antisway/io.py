@@ -192,12 +192,18 @@ def dumps_toml(doc: Mapping[str, Any], comments: Sequence[str] = ()) -> str:
     doc : mapping
         Plain data: str, int, float, bool, lists and nested mappings (tables).
     comments : sequence of str, optional
-        Lines written first, each as ``# line``.
+        Lines written first, each as ``# line``; a control character in one (a line break of a
+        file name) is written as its ``\\xNN`` escape, so that no comment ends early.
 
     Returns
     -------
     str
         The TOML text; :func:`parse_toml` reads it back equal to ``doc``.
     """
-    head = "".join(f"# {c}\n" for c in comments)
+    head = "".join(f"# {_comment_text(c)}\n" for c in comments)
     return head + tomli_w.dumps(dict(doc))
+
+
+def _comment_text(text: str) -> str:
+    """``text`` with every character a TOML comment may not hold (controls but the tab) escaped."""
+    return "".join(f"\\x{ord(c):02x}" if (ord(c) < 0x20 and c != "\t") or ord(c) == 0x7F else c for c in text)

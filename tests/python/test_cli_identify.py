@@ -134,3 +134,21 @@ def test_a_gravity_that_is_not_a_real_number_is_refused(tmp_path, g):
     _log_frame().to_csv(path, index=False)
     with pytest.raises(LogError, match="g must be a real number"):
         read_log(path, g=g)
+
+
+def test_an_out_that_is_the_log_itself_is_refused_and_the_log_kept(tmp_path, capsys):
+    path = tmp_path / "log.csv"
+    _log_frame().to_csv(path, index=False)
+    before = path.read_bytes()
+    assert cli_main(["identify", str(path), "--out", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"is the input {path}" in err and err.count("\n") == 1
+    assert path.read_bytes() == before
+
+
+def test_an_out_that_is_the_experiments_scenario_file_is_refused(tmp_path, capsys):
+    scenario = tmp_path / "crane.toml"
+    scenario.write_text('name = "crane"\nbase = "scenario1"\n')
+    before = scenario.read_bytes()
+    assert cli_main(["identify", "--experiment", str(scenario), "--out", str(scenario)]) == 2
+    assert "is the input" in capsys.readouterr().err and scenario.read_bytes() == before

@@ -68,3 +68,13 @@ def test_dumps_toml_writes_the_comments_first_and_reads_back_equal():
     assert text.startswith("# made by a test\n# second line\n")
     assert aio.parse_toml(text) == doc
     assert aio.dumps_toml(doc) == aio.dumps_toml(doc, comments=())  # no header without comments
+
+
+@pytest.mark.parametrize("comment", ["a\n[plant]\nm1 = 1", "a\r\nb = 2", "nul\x00 and del\x7f", "form\x0cfeed\x1b[31m"])
+def test_a_comment_with_line_breaks_or_controls_stays_one_comment(comment):
+    doc = {"T": 0.002, "plant": {"m1": 5.0}}
+    text = aio.dumps_toml(doc, comments=(comment, "tab\tkept"))
+    assert aio.parse_toml(text) == doc
+    head = text.splitlines()[:2]
+    assert all(line.startswith("# ") for line in head) and head[1] == "# tab\tkept"
+    assert "\\x" in head[0]

@@ -180,7 +180,7 @@ def writable_folder(path: str) -> None:
         pass
 
 
-def check_output_file(path: str, what: str) -> None:
+def check_output_file(path: str, what: str, inputs: Sequence[str] = ()) -> None:
     """Check, before any work, that ``path`` can be written as a new or replaced file.
 
     The file itself is written later through :func:`antisway.io.atomic_writer` (a temporary
@@ -193,13 +193,16 @@ def check_output_file(path: str, what: str) -> None:
         The file.
     what : str
         How the message names it (``"--out x.toml"``, ``"the history x.history.csv"``).
+    inputs : sequence of str, optional
+        The files the command reads: ``path`` must be none of them (by any name or hard link),
+        or the output would replace what the user gave.
 
     Raises
     ------
     OSError
         An empty name, a name too long for the file system, a path that is a folder, a link
-        or another non-regular file, a folder that does not exist or cannot be written; the
-        message names ``what`` and the reason.
+        or another non-regular file, a folder that does not exist or cannot be written, one of
+        ``inputs``; the message names ``what`` and the reason.
     """
     if not path or path.endswith(("/", os.sep)):
         raise IsADirectoryError(f"{what}: not a file name")
@@ -211,6 +214,10 @@ def check_output_file(path: str, what: str) -> None:
         raise IsADirectoryError(f"{what}: is a folder")
     if os.path.lexists(path) and not os.path.isfile(path):
         raise FileExistsError(f"{what}: exists and is not a regular file")
+    for source in inputs:
+        if os.path.isfile(path) and os.path.isfile(source) and os.path.samefile(path, source):
+            raise FileExistsError(f"{what}: is the input {source}: writing it would replace what the command reads; "
+                                  "give another file")
     if not os.path.isdir(folder):
         raise FileNotFoundError(f"{what}: the folder {folder} does not exist (create it first)")
     try:

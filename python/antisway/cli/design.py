@@ -51,7 +51,7 @@ def main(args: argparse.Namespace) -> int:
     """
     try:
         if args.out:
-            check_output_file(args.out, f"--out {args.out}")
+            check_output_file(args.out, f"--out {args.out}", inputs=(args.scenario,))
     except OSError as exc:
         return fail("design", exc)
     try:

@@ -69,7 +69,7 @@ def main(args: argparse.Namespace) -> int:
         return fail("identify", ValueError("give either a LOG or --experiment SCENARIO"))
     try:
         if args.out:
-            check_output_file(args.out, f"--out {args.out}")
+            check_output_file(args.out, f"--out {args.out}", inputs=[a for a in (args.log, args.experiment) if a])
         elif args.experiment:
             raise ValueError("--experiment needs --out FILE.toml")
     except (OSError, ValueError) as exc:
