@@ -184,6 +184,27 @@ TEST(CApiHoist, HoistLoopIsTheCppLoop) {
 }
 
 // The 7-DOF plant: hoist::rk4_step bit for bit, its initial state checked entry by entry.
+// A rope length no rope has (<= 0, beyond 1000 m, 1e300) holds the last command like a dropout,
+// and a rate beyond 100 m/s counts as none: the loop's force stays what a plausible reading gives
+// (1e300 m gave -1.8e303 N through the controller FMU's rope input).
+TEST(CApiHoist, AWildRopeLengthOrRateIsADropoutNotAForce) {
+  char msg[256];
+  as_hoist_loop* loop = nullptr;
+  ASSERT_EQ(as_hoist_loop_create(nullptr, nullptr, nullptr, AS_HOIST_FORCE, 0.002, &loop, msg, sizeof msg), AS_OK) << msg;
+  const as_hoist_sample r{1.0, 0.0, 0.0};
+  as_hoist_command good{}, out{};
+  ASSERT_EQ(as_hoist_loop_update(loop, &r, 1.0, 0.0, 1, &good), AS_OK);
+  for (const double length : {1e300, -5.0, 0.0, 1000.5, -kNaN}) {
+    ASSERT_EQ(as_hoist_loop_update(loop, &r, length, 0.0, 1, &out), AS_OK);
+    EXPECT_EQ(out.value, good.value) << length;
+  }
+  for (const double rate : {1e300, -1e300, 100.5}) {
+    ASSERT_EQ(as_hoist_loop_update(loop, &r, 1.0, rate, 1, &out), AS_OK);
+    EXPECT_LT(std::abs(out.value - good.value), 1.0) << rate;  // as with no rate reading
+  }
+  as_hoist_loop_destroy(loop);
+}
+
 TEST(CApiHoist, HoistPlantStepsAsTheCppIntegrator) {
   char msg[256];
   const double q0[7] = {0.1, -0.2, 0.05, -0.03, 0.04, 0.02, 0.8};

@@ -3,6 +3,7 @@
 // for sample; the options follow the law; bad arguments are refused with the field named.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -126,6 +127,33 @@ TEST(CApiOperator, BadArgumentsAreRefusedNamingTheField) {
   EXPECT_EQ(r, nullptr);
   EXPECT_EQ(as_operator_reference_stop(nullptr, 0.0, nullptr), AS_NULL_ARGUMENT);
   EXPECT_EQ(as_operator_reference_sample(nullptr, 0.0, kNaN, kNaN, nullptr), AS_NULL_ARGUMENT);
+}
+
+// A host's operator sample with a wild swing reference: TDE-LQR would have turned 1e300 rad into
+// a force of that order with status OK; it is a held sample with the fault named.
+TEST(CApiOperator, AWildSwingReferenceInTheOperatorSampleIsAFaultNotAForce) {
+  CLoop c;
+  char msg[256];
+  ASSERT_EQ(as_controller_create(AS_CONTROLLER_TDE_LQR, c.law, nullptr, nullptr, nullptr, &c.controller, msg, sizeof msg), AS_OK) << msg;
+  ASSERT_EQ(as_operator_reference_create(nullptr, nullptr, kT, nullptr, 0, std::array<double, 2>{0.0, 0.0}.data(), 0.0,
+                                         &c.reference, msg, sizeof msg),
+            AS_OK) << msg;
+  as_measurement_v3 m{};
+  m.rope_length = m.rope_rate = kNaN;
+  for (int i = 0; i < 2; ++i) m.applied_force[i] = kNaN;
+  as_operator_sample r;
+  as_output out;
+  ASSERT_EQ(as_operator_reference_sample(c.reference, 0.0, kNaN, kNaN, &r), AS_OK);
+  ASSERT_EQ(as_controller_update_operator(c.controller, &m, &r, 0.0, &out), AS_OK);
+  ASSERT_EQ(out.status, 0);
+  for (int k = 1; k <= 3; ++k) {
+    ASSERT_EQ(as_operator_reference_sample(c.reference, k * kT, kNaN, kNaN, &r), AS_OK);
+    r.swing_angle[k] = k == 2 ? kNaN : 1e300;
+    ASSERT_EQ(as_controller_update_operator(c.controller, &m, &r, k * kT, &out), AS_OK);
+    EXPECT_EQ(out.status, 2) << k;  // holding the last force
+    EXPECT_EQ(out.fault, k == 2 ? 7 : 2) << k;
+    EXPECT_LT(std::abs(out.force[0]) + std::abs(out.force[1]), 1e6) << k;
+  }
 }
 
 TEST(CApiOperator, TheCommandsAndSamplesAllocateNothing) {

@@ -106,6 +106,20 @@ TEST(ControlledStop, NeedsFiniteLimits) {
   EXPECT_EQ(controlled_stop(ref, 0.0), ReferenceResult::kNoLimits);
 }
 
+// A prediction at a time that is no time says so (NaN), instead of "at rest where it started"
+// while the reference moves.
+TEST(ControlledStop, APredictionAtANonFiniteTimeIsNaN) {
+  OnlineReference ref(limits(1.0, 0.3, 0.5));
+  ref.reset(Vec2::Zero(), 0.0);
+  ASSERT_EQ(ref.set_goal(Vec2(5.0, 0.0), 0.0), ReferenceResult::kOk);
+  for (const double t : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()}) {
+    const StopPrediction p = predict_stop(ref, t);
+    EXPECT_TRUE(std::isnan(p.rest[0]) && std::isnan(p.distance[1]) && std::isnan(p.low[0]) && std::isnan(p.high[1])) << t;
+  }
+  EXPECT_GT(predict_stop(ref, 2.0).rest[0], 0.0);
+}
+
 TEST(ControlledStop, TheMoveBackCancelsTheBrakingsSlowSwingBehindItsRestPoint) {
   // overhead_10t's limits and pendulum (l1 = 8 m, hook 200 kg, payload 5 t, l2 = 1 m): braking
   // from 1 m/s leaves the slow mode at (w / g) |S| = 0.059 rad; braking plus the planned move

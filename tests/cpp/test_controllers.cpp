@@ -597,6 +597,46 @@ TEST(FaultPolicy, AReferenceExactlyAtThePlausibilityBoundsIsAccepted) {
   EXPECT_EQ(p.check(r, kT), MeasurementFault::kOutOfRange);
 }
 
+// The swing reference (a shaped jog's, a stop's move back) enters TDE-LQR's error like the
+// measured swing, and the sway-filter law takes the operator speed as its command: both are
+// bounded as the measurement is, so that a host's wild sample is a fault, never a force.
+TEST(FaultPolicy, AWildSwingReferenceOrOperatorSpeedIsRejectedNotObeyed) {
+  AsmcTde asmc;
+  TdeLqr lqr;
+  Controller* all[] = {&asmc, &lqr};
+  const FaultPolicy bounds;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (Controller* c : all)
+    for (int what = 0; what < 3; ++what)
+      for (const double wild : {1e300, -kInf, nan, std::nextafter(what == 0 ? bounds.max_abs_angle : what == 1
+                                                                   ? bounds.max_abs_rate : bounds.max_abs_velocity, kInf)}) {
+        if (what == 2 && std::isnan(wild)) continue;  // NaN: no operator speed (automatic mode)
+        c->reset();
+        ControlOutput out;
+        ASSERT_EQ(c->update(valid_sample(0), paper_ref(0.0), 0.0, out), ControlStatus::kOk) << c->name();
+        const Vec2 held = out.force;
+        ReferenceSample r = paper_ref(kT);
+        if (what == 0) r.swing_angle[3] = wild;
+        if (what == 1) r.swing_rate[0] = wild;
+        if (what == 2) r.operator_speed[1] = wild;
+        EXPECT_EQ(c->update(valid_sample(1), r, kT, out), ControlStatus::kHoldingForce) << c->name() << " " << what;
+        EXPECT_EQ(out.fault, std::isfinite(wild) || what == 2 ? MeasurementFault::kOutOfRange
+                                                             : MeasurementFault::kNonFiniteReference)
+            << c->name() << " " << what << " " << wild;
+        EXPECT_EQ(out.force, held) << c->name();
+      }
+}
+
+TEST(FaultPolicy, ASwingReferenceAtTheBoundsAndNoOperatorSpeedAreAccepted) {
+  const FaultPolicy p;
+  ReferenceSample r;
+  r.swing_angle = Vec4(p.max_abs_angle, -p.max_abs_angle, 0.1, -0.1);
+  r.swing_rate = Vec4(-p.max_abs_rate, p.max_abs_rate, 0.0, 1.0);
+  EXPECT_EQ(p.check(r, kT), MeasurementFault::kNone);  // operator_speed NaN by default
+  r.operator_speed = Vec2(p.max_abs_velocity, -p.max_abs_velocity);
+  EXPECT_EQ(p.check(r, kT), MeasurementFault::kNone);
+}
+
 TEST(FaultPolicy, ZeroHoldSamplesLatchesImmediately) {
   SlidingModeConfig cfg = asmc_tde_defaults();
   cfg.faults.max_hold_samples = 0;

@@ -368,9 +368,10 @@ ANTISWAY_C_API as_status as_hoist_loop_create(const as_config* loop, const as_co
                                               int32_t mode, double T, as_hoist_loop** out_loop, char* message,
                                               size_t message_size);
 ANTISWAY_C_API void as_hoist_loop_destroy(as_hoist_loop* loop);
-/* One control period: this cycle's reference, the encoder's rope length and rate (a NaN length,
- * an encoder dropout, holds the last command; a NaN rate is taken as the reference's) and
- * whether the hoist's brake is open (no brake: 1). */
+/* One control period: this cycle's reference, the encoder's rope length and rate (a NaN length
+ * or one outside (0, 1000] m, an encoder dropout, holds the last command; a NaN rate or one
+ * beyond +-100 m/s is taken as the reference's) and whether the hoist's brake is open (no
+ * brake: 1). */
 ANTISWAY_C_API as_status as_hoist_loop_update(as_hoist_loop* loop, const as_hoist_sample* reference, double length,
                                               double rate, int32_t brake_open, as_hoist_command* out);
 ANTISWAY_C_API as_status as_hoist_loop_reset(as_hoist_loop* loop);

@@ -189,7 +189,7 @@ StopPrediction predict_stop(const OnlineReference& ref, double t) noexcept {
   StopPrediction p;
   const ReferenceLimits& l = ref.limits();
   for (int i = 0; i < 2; ++i) {
-    if (!usable(l.max_acceleration[i]) || !usable(l.max_jerk[i])) {
+    if (!usable(l.max_acceleration[i]) || !usable(l.max_jerk[i]) || !std::isfinite(t)) {
       p.rest = p.distance = p.low = p.high = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
       return p;
     }

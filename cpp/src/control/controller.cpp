@@ -65,7 +65,12 @@ MeasurementFault FaultPolicy::check(const ReferenceSample& r, double period) con
   const double max_abs_acceleration = max_abs_velocity / period;  // NaN for a NaN period: no bound
   for (int i = 0; i < 2; ++i)
     if (std::abs(r.pos[i]) > max_abs_position || std::abs(r.vel[i]) > max_abs_velocity ||
-        std::abs(r.acc[i]) > max_abs_acceleration)
+        std::abs(r.acc[i]) > max_abs_acceleration || std::abs(r.operator_speed[i]) > max_abs_velocity)
+      return MeasurementFault::kOutOfRange;  // a NaN operator speed (automatic mode) passes
+  // The swing reference enters a law's error like the measured swing: the same bounds.
+  if (!r.swing_angle.allFinite() || !r.swing_rate.allFinite()) return MeasurementFault::kNonFiniteReference;
+  for (int i = 0; i < 4; ++i)
+    if (std::abs(r.swing_angle[i]) > max_abs_angle || std::abs(r.swing_rate[i]) > max_abs_rate)
       return MeasurementFault::kOutOfRange;
   return MeasurementFault::kNone;
 }

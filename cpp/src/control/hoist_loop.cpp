@@ -33,9 +33,11 @@ HoistLoop::HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, co
 }
 
 HoistCommand HoistLoop::update(const HoistSample& r, double length, double rate, bool brake_open) noexcept {
-  if (!std::isfinite(length)) return last_;
+  // A length no rope has (<= 0 or beyond the lengths' 1000 m range) is a dropout like NaN, a
+  // rate beyond kMaxAbsRate is taken as the reference's like NaN: no wild reading becomes a force.
+  if (!(length > 0.0 && length <= kMaxAbsPosition)) return last_;
   const double e = r.length - length;
-  const double ed = std::isfinite(rate) ? r.rate - rate : 0.0;
+  const double ed = std::abs(rate) <= kMaxAbsRate ? r.rate - rate : 0.0;
   const double w = config_.bandwidth;
   HoistCommand c;
   c.intended_speed = r.rate;

@@ -106,6 +106,7 @@ CraneParams with_scaled_losses(CraneParams p, double friction_fraction_x, double
   p.d_2 = lab.d_2 * hook / kLabHookInertia * hook_rate;
   p.d_3 = lab.d_3 * payload / kLabPayloadInertia * payload_rate;
   p.d_4 = lab.d_4 * payload / kLabPayloadInertia * payload_rate;
+  p.throw_if_invalid();  // a fraction below 0, NaN or so large that the friction is not finite
   return p;
 }
 

@@ -36,7 +36,7 @@ struct ANTISWAY_API StopPrediction {
 };
 
 // Where `ref` would come to rest if stopped at t (it is copied; `ref` is unchanged). Needs the
-// finite acceleration and jerk limits a jog needs (NaN otherwise). noexcept, no allocation.
+// finite acceleration and jerk limits a jog needs and a finite t (else NaN); noexcept, no allocation.
 ANTISWAY_API StopPrediction predict_stop(const OnlineReference& ref, double t) noexcept;
 
 // Starts the stop: the reference ramps to rest from its state at t (set_velocity(0)).

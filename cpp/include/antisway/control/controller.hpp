@@ -94,10 +94,10 @@ struct ANTISWAY_API FaultPolicy {
 
   ConfigStatus validate() const;
   MeasurementFault check(const Measurement& m) const noexcept;
-  // kOutOfRange when the reference leaves the bounds a measurement has: |pos| beyond
-  // max_abs_position, |vel| beyond max_abs_velocity, or |acc| beyond max_abs_velocity / period
-  // (that speed gained within one control period), so that a wild goal or a wild reference
-  // sample cannot turn into a wild force; kNone otherwise (finiteness is checked before).
+  // kOutOfRange when the reference leaves the bounds a measurement has: |pos| or |operator_speed|
+  // beyond max_abs_position / max_abs_velocity, |acc| beyond max_abs_velocity / period (that speed
+  // gained in one period), a swing reference beyond max_abs_angle / max_abs_rate (non-finite:
+  // kNonFiniteReference), so no wild reference sample turns into a wild force; else kNone.
   MeasurementFault check(const ReferenceSample& r, double period) const noexcept;
 };
 template <>

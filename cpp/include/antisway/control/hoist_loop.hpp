@@ -49,8 +49,8 @@ class ANTISWAY_API HoistLoop {
   HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, const HoistParams& hoist, DriveMode mode,
             double T);
   void reset() noexcept { integral_ = 0.0; }
-  // `length`, `rate`: the hoist encoder's rope length and rate; a NaN length holds the last
-  // command (an encoder dropout), a NaN rate is taken as the reference's.
+  // `length`, `rate`: the hoist encoder's rope length and rate; a NaN length or one outside
+  // (0, 1000] m holds the last command (a dropout), a NaN or |rate| > 100 m/s is the reference's.
   // brake_open: the hoist's brake is open (no brake: always).
   HoistCommand update(const HoistSample& reference, double length, double rate, bool brake_open) noexcept;
   DriveMode mode() const noexcept { return mode_; }

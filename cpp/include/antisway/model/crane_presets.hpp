@@ -45,7 +45,7 @@ ANTISWAY_API const std::vector<std::string>& crane_preset_names();
 // The losses of an industrial crane from its masses and cable lengths: Coulomb friction
 // `friction_fraction` of each axis' moving weight (eps kept), quadratic friction and air damping
 // at Table 1's assumed values per kg of moving mass and, per stage, at Table 1's ratio
-// d / (I sqrt(g / l)) (I the stage's inertia, l its length): the lab's damping ratios.
+// d / (I sqrt(g / l)) (I the stage's inertia, l its length); ConfigError for an invalid result.
 ANTISWAY_API CraneParams with_scaled_losses(CraneParams p, double friction_fraction_x, double friction_fraction_y);
 
 }  // namespace antisway
