@@ -199,6 +199,7 @@ def _stop_workers(pool: Executor) -> None:
     if not isinstance(pool, ProcessPoolExecutor):
         return
     procs = list((getattr(pool, "_processes", None) or {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)  # shutdown() forgets it
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         if p.is_alive():
@@ -209,6 +210,12 @@ def _stop_workers(pool: Executor) -> None:
         if p.is_alive():
             p.kill()
             p.join(_STOP_GRACE_S)
+    # The pool's manager thread sees the workers gone and closes its wake-up pipe. Wait for it:
+    # at the interpreter's exit concurrent.futures wakes every manager thread without the lock
+    # that guards that close (CPython 3.11 process.py, _python_exit), and a wake-up that races
+    # the close writes to a closed pipe, printing "OSError: [Errno 9] Bad file descriptor".
+    if manager is not None:
+        manager.join(_STOP_GRACE_S)
 
 
 @dataclass(frozen=True)

@@ -116,3 +116,25 @@ def test_a_signal_ends_a_local_clusters_workers_before_anything_unwinds(dashboar
                 seen = [p for p in pids if not _ended(p)]
                 raise
     assert pids and pids[0] != os.getpid() and seen == []
+
+
+def test_stopping_a_process_pools_workers_waits_for_its_manager_thread_to_close_its_pipe():
+    """Interrupted, the pool's workers are ended and its manager thread has closed its wake-up
+    pipe when the scope unwinds: concurrent.futures' exit hook, which wakes every manager thread
+    without the lock that guards that close, then finds it closed (a wake-up racing the close
+    writes to a closed pipe: ``OSError: [Errno 9] Bad file descriptor`` at the command's end)."""
+    import time
+
+    from antisway import _executor
+
+    pool = _executor._new_pool(2, processes=True)
+    futures = [pool.submit(time.sleep, 30) for _ in range(2)]
+    deadline = time.monotonic() + 30
+    while len(pool._processes) < 2 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    manager = pool._executor_manager_thread
+    assert manager is not None and manager.is_alive()
+    _executor._stop_workers(pool)
+    assert not manager.is_alive()
+    assert all(not p.is_alive() for p in pool._processes.values()) if pool._processes else True
+    assert all(f.done() for f in futures)
