@@ -152,3 +152,29 @@ def test_an_out_that_is_the_experiments_scenario_file_is_refused(tmp_path, capsy
     before = scenario.read_bytes()
     assert cli_main(["identify", "--experiment", str(scenario), "--out", str(scenario)]) == 2
     assert "is the input" in capsys.readouterr().err and scenario.read_bytes() == before
+
+
+@pytest.mark.parametrize("name", ["bad name!", "", "-x", "a" * 101])
+def test_a_name_no_scenario_may_have_is_refused_before_any_work(tmp_path, capsys, name):
+    path = tmp_path / "log.csv"
+    _log_frame().to_csv(path, index=False)
+    out = tmp_path / "crane.toml"
+    assert cli_main(["identify", str(path), "--out", str(out), f"--name={name}"]) == 2
+    err = capsys.readouterr()
+    assert err.err.startswith("antisway identify: --name must be 1-100 characters") and err.out == ""
+    assert not out.exists()
+
+
+def test_an_identified_crane_that_would_not_load_is_not_written(tmp_path, monkeypatch, capsys):
+    from antisway.identification.report import Identification
+
+    monkeypatch.setattr(Identification, "scenario_toml", lambda self, name, source: 'name = "x"\n[plant]\nm1 = -1.0\n')
+    monkeypatch.setattr("antisway.cli.identify.identify", lambda log: Identification.__new__(Identification))
+    monkeypatch.setattr(Identification, "table", lambda self: "")
+    path = tmp_path / "log.csv"
+    _log_frame().to_csv(path, index=False)
+    out = tmp_path / "crane.toml"
+    assert cli_main(["identify", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "the identified crane is not a valid scenario, nothing written" in err and "plant.m1" in err
+    assert not out.exists()

@@ -8,13 +8,14 @@ from __future__ import annotations
 import argparse
 
 from antisway._core import ConfigError
+from antisway._scenario_checks import _checked_name, reason_of
 from antisway.cli._common import check_output_file, fail
 from antisway.identification import identify, read_log
 from antisway.identification.experiment import identification_experiment
 from antisway.io import atomic_write_text
 from antisway.presets import CRANE_PRESETS, crane_scenario
 from antisway.saved import ResultFileError
-from antisway.scenario_file import ScenarioFileError, get_scenario
+from antisway.scenario_file import ScenarioFileError, get_scenario, scenario_from_toml
 
 __all__ = ["add_parser", "main"]
 
@@ -52,6 +53,14 @@ def _experiment(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_name(name: str) -> None:
+    """The name of the scenario --out will hold, checked before the work."""
+    try:
+        _checked_name(name)
+    except ValueError as exc:
+        raise ValueError(f"--name {reason_of(exc)}") from None
+
+
 def main(args: argparse.Namespace) -> int:
     """Identify the crane of the log and print each estimate; with ``--out`` write the scenario.
 
@@ -70,6 +79,7 @@ def main(args: argparse.Namespace) -> int:
     try:
         if args.out:
             check_output_file(args.out, f"--out {args.out}", inputs=[a for a in (args.log, args.experiment) if a])
+            _check_name(args.name)
         elif args.experiment:
             raise ValueError("--experiment needs --out FILE.toml")
     except (OSError, ValueError) as exc:
@@ -83,8 +93,13 @@ def main(args: argparse.Namespace) -> int:
     print(f"identified from {args.log}:")
     print(idn.table())
     if args.out:
+        text = idn.scenario_toml(args.name, source=args.log)
+        try:  # what is written must load: an estimate out of its field's range is said, not saved
+            scenario_from_toml(text, source=args.out)
+        except ValueError as exc:
+            return fail("identify", f"the identified crane is not a valid scenario, nothing written: {exc}")
         try:
-            atomic_write_text(args.out, idn.scenario_toml(args.name, source=args.log))
+            atomic_write_text(args.out, text)
         except OSError as exc:
             return fail("identify", f"cannot write {args.out}: {exc.strerror or exc}")
         print(f"wrote {args.out}")
