@@ -3,6 +3,7 @@
 // for sample; the options follow the law; bad arguments are refused with the field named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -153,6 +154,42 @@ TEST(CApiOperator, AWildSwingReferenceInTheOperatorSampleIsAFaultNotAForce) {
     EXPECT_EQ(out.status, 2) << k;  // holding the last force
     EXPECT_EQ(out.fault, k == 2 ? 7 : 2) << k;
     EXPECT_LT(std::abs(out.force[0]) + std::abs(out.force[1]), 1e6) << k;
+  }
+}
+
+// A rope range no shaper can serve is refused at create; a measured rope length no rope has
+// (1e300, -5, 0) gives a shaped jog that stays finite and within the jog limits.
+TEST(CApiOperator, WildRopeRangesAreRefusedAndWildRopeLengthsGiveABoundedJog) {
+  CLoop c;
+  c.limits = reference_limits(jog_and_stop().reference.limits);
+  char msg[256];
+  const double start[2] = {0.0, 0.0};
+  for (const auto& range : {std::array<double, 2>{1e300, 1e300}, {-1.0, 5.0}, {kNaN, kNaN}, {5.0, 1.0}}) {
+    as_operator_reference* r = nullptr;
+    EXPECT_EQ(as_operator_reference_create(nullptr, c.limits, kT, range.data(), AS_OPERATOR_SHAPE_JOGS, start, 0.0, &r,
+                                           msg, sizeof msg),
+              AS_CONFIG_ERROR) << range[0] << " " << range[1];
+    EXPECT_EQ(r, nullptr);
+  }
+  const double range[2] = {0.5, 2.0}, v[2] = {0.4, 0.2};
+  for (const double rope : {1e300, -5.0, 0.0, kNaN}) {
+    as_operator_reference* r = nullptr;
+    ASSERT_EQ(as_operator_reference_create(nullptr, c.limits, kT, range, AS_OPERATOR_SHAPE_JOGS, start, 0.0, &r, msg,
+                                           sizeof msg),
+              AS_OK) << msg;
+    int32_t result = -1;
+    ASSERT_EQ(as_operator_reference_jog(r, v, 0.0, &result), AS_OK);
+    double fastest = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+      as_operator_sample out;
+      ASSERT_EQ(as_operator_reference_sample(r, k * kT, rope, 0.0, &out), AS_OK);
+      for (int i = 0; i < 2; ++i) {
+        ASSERT_TRUE(std::isfinite(out.pos[i]) && std::isfinite(out.vel[i]) && std::isfinite(out.acc[i])) << rope << " " << k;
+        fastest = std::max(fastest, std::abs(out.vel[i]));
+      }
+    }
+    EXPECT_LE(fastest, 0.5 + 1e-9) << rope;
+    as_operator_reference_destroy(r);
   }
 }
 

@@ -166,3 +166,23 @@ def test_a_rope_past_a_limit_switch_is_an_error(tmp_path):
             crane.slave.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
     assert any("left the hoist's rope range [0.2, 2] m" in m for m in crane.messages), crane.messages
     assert math.isfinite(_scalar(crane, "rope_length"))
+
+
+@pytest.mark.parametrize("length, rate", [(1e300, 0.0), (-5.0, 0.0), (0.0, 0.0), (1.0, 1e300), (1.0, -1e300)])
+def test_a_wild_rope_reading_of_the_controller_fmu_is_no_hoist_force(tmp_path, length, rate):
+    """The rope_length input 1e300 m gave a hoist force of -1.8e303 N with status 0: a reading no
+    rope has is a dropout (the last command held), a rate beyond 100 m/s counts as none."""
+    from test_fmu_operator import _controller
+
+    ctl = _controller(tmp_path, hoist=True)
+    vr = [ctl.vr["hoist_force"]]
+    for k in range(5):
+        ctl.set("rope_length", 1.0)
+        ctl.set("rope_rate", 0.0)
+        ctl.slave.doStep(k * T, T)
+    plausible = ctl.slave.getReal(vr)[0]
+    for k in range(5, 10):
+        ctl.set("rope_length", length)
+        ctl.set("rope_rate", rate)
+        ctl.slave.doStep(k * T, T)
+        assert abs(ctl.slave.getReal(vr)[0] - plausible) < 1.0, k
