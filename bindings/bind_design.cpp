@@ -165,8 +165,10 @@ void bind_crane_presets(py::module_& m) {
   using py_convert::name_arg;
   m.def("crane_preset", [](const Arg<std::string>& name) { return crane_preset(name_arg(name, "crane_preset: name")); },
         py::arg("name"), kCranePresetFunctionDoc);
-  m.def("with_scaled_losses", &with_scaled_losses, py::arg("params"), py::arg("friction_fraction_x"),
-        py::arg("friction_fraction_y"), kWithScaledLossesDoc);
+  m.def("with_scaled_losses", [](const CraneParams& p, const Arg<double>& fx, const Arg<double>& fy) {
+          return with_scaled_losses(p, py_convert::real_arg(fx.obj, "with_scaled_losses: friction_fraction_x"),
+                                    py_convert::real_arg(fy.obj, "with_scaled_losses: friction_fraction_y"));
+        }, py::arg("params"), py::arg("friction_fraction_x"), py::arg("friction_fraction_y"), kWithScaledLossesDoc);
   m.def("crane_actuator_preset", [](const Arg<std::string>& name, const CraneParams& crane) {
           return crane_actuator_preset(name_arg(name, "crane_actuator_preset: name"), crane);
         }, py::arg("name"), py::arg("crane"), kCraneActuatorPresetDoc);

@@ -364,3 +364,16 @@ def test_a_name_argument_is_a_str_only(call, where, value):
 def test_a_name_argument_still_takes_a_str():
     assert core.actuator_preset("industrial") == core.actuator_preset(name="industrial")
     assert core.Controller(name="mine").name == "mine"
+
+
+@pytest.mark.parametrize("value", [True, np.True_, np.complex128(0.01 + 1j), "0.01", np.array([0.01])])
+def test_the_scaled_losses_fractions_refuse_what_is_not_a_real_number(value):
+    with pytest.raises(ValueError, match="with_scaled_losses: friction_fraction_x must be a real number"):
+        core.with_scaled_losses(core.CraneParams(), value, 0.01)
+
+
+@pytest.mark.parametrize("value", [np.nan, -1.0, np.inf, 1e308])
+def test_scaled_losses_that_would_make_an_invalid_crane_are_refused(value):
+    with pytest.raises(core.ConfigError, match="CraneParams.f_ry"):
+        core.with_scaled_losses(core.CraneParams(), 0.01, value)
+    assert core.with_scaled_losses(core.CraneParams(), 0.0, 0.01).f_rx == 0.0
