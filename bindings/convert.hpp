@@ -143,12 +143,22 @@ inline std::string shape_of(const py::array& arr) {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// Whether a list or tuple (or one of its rows) holds a boolean: numpy makes [True, 1.0] floats.
+inline bool holds_boolean(const py::handle& obj, int depth = 0) {
+  if (!PyList_Check(obj.ptr()) && !PyTuple_Check(obj.ptr())) return false;
+  for (const py::handle item : obj) {
+    if (PyFloat_CheckExact(item.ptr()) || PyLong_CheckExact(item.ptr())) continue;
+    if (is_boolean(item) || (depth == 0 && holds_boolean(item, 1))) return true;
+  }
+  return false;
+}
+
 // The array_like as float64 when its numbers are real (integers or floats); a null handle
 // otherwise. forcecast alone would parse strings ("1.5") and drop imaginary parts of complex
-// numbers.
+// numbers, and numpy would turn a list mixing booleans and numbers into floats.
 inline DoubleArray real_array(const py::handle& obj) {
   const DoubleArray none = py::reinterpret_steal<DoubleArray>(py::handle());
-  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) return none;
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) || holds_boolean(obj)) return none;
   const py::array raw = py::array::ensure(obj);
   if (!raw) return none;
   const char kind = raw.dtype().kind();

@@ -17,6 +17,7 @@ listed by hand.
 from __future__ import annotations
 
 import math
+import re
 from typing import Any, Callable, List, Tuple
 
 import numpy as np
@@ -377,3 +378,35 @@ def test_scaled_losses_that_would_make_an_invalid_crane_are_refused(value):
     with pytest.raises(core.ConfigError, match="CraneParams.f_ry"):
         core.with_scaled_losses(core.CraneParams(), 0.01, value)
     assert core.with_scaled_losses(core.CraneParams(), 0.0, 0.01).f_rx == 0.0
+
+
+@pytest.mark.parametrize("table, line", [("gains.asmc_tde", "Gamma = [true, 1.0]"),
+                                         ("reference.limits", "max_velocity = [true, 1]"),
+                                         ("gains.tde_lqr.limit", "max_force = [true, 800]")])
+def test_a_scenario_file_vector_holding_a_boolean_is_refused(table, line):
+    from antisway.scenario_file import ScenarioFileError, scenario_from_toml
+
+    with pytest.raises(ScenarioFileError, match=re.escape(f"{table}.{line.split(' ')[0]}")):
+        scenario_from_toml(f'name = "x"\nbase = "scenario1"\n[{table}]\n{line}\n')
+
+
+_BOOLEAN_ITEM_CALLS = [
+    ("ReferenceLimits.max_velocity", lambda v: core.ReferenceLimits(max_velocity=v)),
+    ("OperatorCommand.velocity", lambda v: core.OperatorCommand(at=1.0, velocity=v)),
+    ("SlidingModeConfig.Gamma", lambda v: core.SlidingModeConfig(Gamma=v)),
+    ("SwayFilter.update: speed", lambda v: core.SwayFilter(core.SwayFilterConfig(), core.CraneParams()).update(v, 0.0)),
+]
+
+
+@pytest.mark.parametrize("value", [[True, 1.0], (1.0, np.True_), [0, False]], ids=["list", "tuple", "ints"])
+@pytest.mark.parametrize("name, call", _BOOLEAN_ITEM_CALLS, ids=[n for n, _ in _BOOLEAN_ITEM_CALLS])
+def test_a_vector_that_mixes_a_boolean_with_numbers_is_refused(name, call, value):
+    """numpy turns [True, 1.0] into floats: a boolean item was taken as 1 m/s, a gain of 1."""
+    with pytest.raises(ValueError, match=re.escape(name) + ".* real numbers"):
+        call(value)
+    call([0.5, 1.0])
+
+
+def test_a_matrix_row_holding_a_boolean_is_refused():
+    with pytest.raises(ValueError, match="solve_care: A must be"):
+        core.solve_care([[True, 0.0], [0.0, 1.0]], [[1.0], [1.0]], np.eye(2), np.eye(1))
