@@ -166,7 +166,7 @@ def test_a_name_no_scenario_may_have_is_refused_before_any_work(tmp_path, capsys
 
 
 def test_an_identified_crane_that_would_not_load_is_not_written(tmp_path, monkeypatch, capsys):
-    from antisway.identification.report import Identification
+    from antisway.identification import Identification
 
     monkeypatch.setattr(Identification, "scenario_toml", lambda self, name, source: 'name = "x"\n[plant]\nm1 = -1.0\n')
     monkeypatch.setattr("antisway.cli.identify.identify", lambda log: Identification.__new__(Identification))

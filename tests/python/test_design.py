@@ -303,3 +303,36 @@ def test_scenario2_asmc_tde_on_the_industrial_chain_is_within_1_3_x_its_ideal_ch
     r = antisway.simulate(sc.replace(**antisway.sensing_chain("industrial")), "asmc_tde")
     assert r.completed, r.message
     assert r.metrics().residual_payload_swing_rad <= 1.3 * ideal
+
+
+def _scenario_file(folder, name: str = "mine.toml"):
+    path = folder / name
+    path.write_text('name = "mine"\nbase = "scenario1"\nduration = 5.0\n')
+    return path
+
+
+@pytest.mark.parametrize("how", ["same", "dotted", "hard_link"])
+def test_design_refuses_an_out_that_is_its_scenario_file_and_keeps_the_file(tmp_path, monkeypatch, capsys, how):
+    import os
+
+    monkeypatch.chdir(tmp_path)
+    scenario = _scenario_file(tmp_path)
+    before = scenario.read_bytes()
+    out = {"same": "mine.toml", "dotted": "./mine.toml", "hard_link": "other.toml"}[how]
+    if how == "hard_link":
+        os.link(scenario, tmp_path / "other.toml")
+    assert cli_main(["design", "mine.toml", "--out", out]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"antisway design: --out {out}: is the input mine.toml") and err.count("\n") == 1
+    assert scenario.read_bytes() == before
+
+
+def test_design_keeps_a_scenario_path_with_line_breaks_in_the_header_comment(tmp_path):
+    from antisway.io import parse_toml
+
+    folder = tmp_path / "a\n[plant]\nm1 = 1"
+    folder.mkdir()
+    out = tmp_path / "gains.toml"
+    assert cli_main(["design", str(_scenario_file(folder)), "--out", str(out)]) == 0
+    doc = parse_toml(out.read_text())
+    assert doc["plant"]["m1"] != 1 and set(doc) == {"T", "plant", "nominal", "gains"}
