@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "antisway/antisway.h"
 #include "antisway/control/controlled_stop.hpp"
@@ -231,6 +232,22 @@ TEST(SwayFilter, FaultsAreReportedNotHidden) {
   EXPECT_EQ(f.update(in, 0.008, out), SwayFilterStatus::kNonFiniteSpeed);
   EXPECT_TRUE(out.speed.allFinite());
   EXPECT_EQ(out.rope_length, p.params.l1);
+}
+
+// A measured angle no swing has (1e300, pi/2) is no reading: the closed loop runs open loop and
+// says so, as for NaN, instead of feeding sin(1e300) back with status OK.
+TEST(SwayFilter, AnAngleAtOrBeyondHalfPiIsNoReading) {
+  const CranePreset p = crane_preset("overhead_10t");
+  for (const double wild : {1e300, -1e300, std::acos(0.0), std::numeric_limits<double>::infinity()}) {
+    SwayFilter f(limits_of(p, SwayFilterMode::kClosedLoop), p.params);
+    SwayFilterInput in;
+    SwayFilterOutput out;
+    in.speed = Vec2(0.5, 0.0);
+    in.angles.setZero();
+    in.angles[2] = wild;
+    EXPECT_EQ(f.update(in, 0.0, out), SwayFilterStatus::kNoAngles) << wild;
+    EXPECT_EQ(out.correction, Vec2::Zero()) << wild;
+  }
 }
 
 double swing_between(const jog::Trace& tr, double a, double b) { return jog::largest_swing(tr, a, b); }

@@ -195,7 +195,10 @@ Vec2 SwayFilter::shape(const std::array<double, 2>& omega) const noexcept {
 Vec2 SwayFilter::feedback(const SwayFilterInput& in, double l1, double omega_slow,
                           SwayFilterStatus& status) const noexcept {
   if (config_.mode != SwayFilterMode::kClosedLoop) return Vec2::Zero();
-  if (!in.angles.allFinite()) {
+  // An angle at or beyond pi/2 (where the chart is singular; 1e300 from a broken sensor) is no
+  // reading, as NaN is: sin() would turn it into a correction of any sign with status OK.
+  constexpr double kHalfPi = 1.57079632679489661923;
+  if (!(in.angles.cwiseAbs().maxCoeff() < kHalfPi)) {
     status = std::max(status, SwayFilterStatus::kNoAngles);
     return Vec2::Zero();
   }
