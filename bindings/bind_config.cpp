@@ -13,19 +13,13 @@
 #include "antisway/control/tde_lqr.hpp"
 #include "antisway/model/params.hpp"
 #include "antisway/rt/realtime_loop.hpp"
+#include "antisway_docstrings.hpp"
 #include "fields.hpp"
 
 namespace py = pybind11;
 
 namespace antisway::bindings {
 namespace {
-
-constexpr const char* kDefaultsRaises = R"doc(
-Raises
-------
-ConfigError
-    If a value is out of range or of the wrong type, or for an unknown keyword.
-)doc";
 
 // SlidingModeConfig with its two sets of published gains, asmc_tde_defaults() and
 // smc_sac_defaults().
@@ -36,34 +30,10 @@ void bind_sliding_mode_config(py::module_& m) {
   const auto smc_binding = std::make_shared<Binding<SlidingModeConfig>>();
   smc.def_static("asmc_tde_defaults", [smc_binding](const py::kwargs& kw) {
     return with_fields(*smc_binding, asmc_tde_defaults(), kw);
-  }, (std::string(R"doc(Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
-
-Parameters
-----------
-**kwargs
-    Fields to change, as for the constructor.
-
-Returns
--------
-SlidingModeConfig
-    Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
-    the overrides applied.
-)doc") + kDefaultsRaises).c_str())
+  }, doc::asmc_tde_defaults)
       .def_static("smc_sac_defaults", [smc_binding](const py::kwargs& kw) {
         return with_fields(*smc_binding, smc_sac_defaults(), kw);
-      }, (std::string(R"doc(Return the SMC-SAC baseline's gains (eq. 25), with overrides.
-
-Parameters
-----------
-**kwargs
-    Fields to change, as for the constructor.
-
-Returns
--------
-SlidingModeConfig
-    Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
-    applied.
-)doc") + kDefaultsRaises).c_str());
+      }, doc::smc_sac_defaults);
 }
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -19,6 +20,7 @@
 #include "antisway/control/smc_sac.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "controller_binding.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "python_controller.hpp"
 #include "value_type.hpp"
@@ -68,56 +70,10 @@ using py_convert::to_numpy;
 using py_convert::vector_arg;
 using ArrayArg = Arg<py_convert::DoubleArray>;
 
-constexpr const char* kControllerDoc = R"doc(Real-time controller interface; subclass it to write a controller in Python.
-
-The base class of AsmcTde, SmcSac and TdeLqr. A Python subclass defines
-update(self, q, qd, reference, t) returning the force [Fx, Fy] [N] (a length-2 sequence, or a
-dict with key "force"), optionally reset(self), and its period (here, or as a class attribute
-or property `period`); it then runs in _simulate like the built-in controllers, behind the same
-fault policy: an invalid measurement or a non-finite force holds the last force, then latches
-zero force; an exception in update stops the run and is raised by _simulate.
-
-Parameters
-----------
-period : float, optional
-    Sampling period T [s] (default None: the subclass defines `period`).
-name : str, optional
-    Name of the controller (default 'python'; a subclass may define `name` instead).
-faults : FaultPolicy, optional
-    Plausibility bounds and the hold-then-latch policy (default FaultPolicy()).
-limit : ActuatorLimit, optional
-    Actuator limit applied to the force returned by update (default ActuatorLimit(): none).
-
-Raises
-------
-ValueError
-    If an argument has the wrong type.
-)doc";
-
-constexpr const char* kAsmcTdeDoc = R"doc(ASMC-TDE controller of the paper (eq. 7-12).
-
-F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).)doc";
-
-constexpr const char* kSmcSacDoc = R"doc(SMC-SAC baseline (eq. 25) in one of its two readings.
-
-F = f_a + M_const (qdd_ac - Lambda_s sw(s) - K_s s); the paper does not say where f_a comes
-from (docs/controllers.md).)doc";
-
 constexpr const char* kSmcSacReadingDoc = R"doc(reading : {'model', 'plain'}, optional
     'model' (the default): f_a from the nominal model, F = M_a(q) u + h_a(q, qd);
     'plain': f_a = 0, F = M_const u.
 )doc";
-
-constexpr const char* kTdeLqrDoc = R"doc(TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on error and swing.
-
-F = f_hat + M_const v, v = qdd_r - K z per axis, z = [e_a, ed_a, th_hook, th_payload,
-thd_hook, thd_payload] (docs/controllers.md, "TDE-LQR").)doc";
-
-constexpr const char* kControlOutputDoc = R"doc(What one update() of a controller gives, immutable.
-
-On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
-are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
-What s, e and f_hat hold depends on the controller (see its update()).)doc";
 
 std::vector<ValueField> output_fields() {
   using O = ControlOutput;
@@ -138,7 +94,7 @@ std::vector<ValueField> output_fields() {
 
 void bind_tde_lqr(py::module_& m) {
   bind_controller(m, ControllerSpec<TdeLqr, TdeLqrConfig>{
-      "TdeLqr", kTdeLqrDoc, {"config"}, {"TdeLqrConfig(); the gains are computed from the nominal model at construction"},
+      "TdeLqr", doc::TdeLqr, {"config"}, {"TdeLqrConfig(); the gains are computed from the nominal model at construction"},
       "the configuration is invalid, or no stabilising LQR gain exists for it", {TdeLqrConfig{}}, [](const TdeLqr& c) { return std::tuple(c.config()); },
       update_doc("the outer loop's correction K z, logged in place of a surface [m/s^2].",
                  "the tracking error q_a - q_r, as e_a [m].", kTdeEstimate)})
@@ -158,11 +114,11 @@ void bind_tde_lqr(py::module_& m) {
 
 void bind_builtin_controllers(py::module_& m) {
   bind_controller(m, ControllerSpec<AsmcTde, SlidingModeConfig>{
-      "AsmcTde", kAsmcTdeDoc, {"config"}, {"Table 1's gains, SlidingModeConfig()"}, "the configuration is invalid",
+      "AsmcTde", doc::AsmcTde, {"config"}, {"Table 1's gains, SlidingModeConfig()"}, "the configuration is invalid",
       {asmc_tde_defaults()}, [](const AsmcTde& c) { return std::tuple(c.config()); },
       update_doc(kSurface, kCombined, kTdeEstimate)});
   bind_controller(m, ControllerSpec<SmcSac, SmcSacReading, SlidingModeConfig>{
-      "SmcSac", kSmcSacDoc, {"reading", "config"}, {kSmcSacReadingDoc, "the baseline's gains, SlidingModeConfig.smc_sac_defaults()"},
+      "SmcSac", doc::SmcSac, {"reading", "config"}, {kSmcSacReadingDoc, "the baseline's gains, SlidingModeConfig.smc_sac_defaults()"},
       "the configuration is invalid", {SmcSacReading::kModel, smc_sac_defaults()},
       [](const SmcSac& c) { return std::tuple(c.reading(), c.config()); },
       update_doc(kSurface, kCombined, "f_a as the nominal model sees it ('model'), zero ('plain') [N].")});
@@ -194,7 +150,7 @@ void bind_status_enums(py::module_& m) {
 }
 
 void bind_controller_base(py::module_& m) {
-  py::class_<Controller, PyController>(m, "Controller", kControllerDoc)
+  py::class_<Controller, PyController>(m, "Controller", doc::Controller)
       .def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
                        const Arg<ActuatorLimit>& limit) {
         const std::string name = py_convert::name_arg(name_obj, "Controller: name");
@@ -239,46 +195,18 @@ ControlOutput py_update(Controller& ctrl, const py::object& q, const py::object&
 }
 
 std::string update_doc(const char* s_meaning, const char* e_meaning, const char* f_hat_meaning) {
-  return std::string(R"doc(Compute the force of one control sample.
-
-Call it once every period T with the sample's time; samples that never arrive are
-accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
-a non-finite reference) is handled by the fault policy (status and fault), never raised.
-
-Parameters
-----------
-q : array_like, shape (6,)
-    Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
-qd : array_like, shape (6,)
-    Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
-reference : ReferenceSample
-    The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
-    rejected as NON_FINITE_REFERENCE.
-t : float
-    Sample time [s].
-applied_force : array_like, shape (2,), optional
-    The force the drives report they applied, per axis the mean over the last period [N]; NaN
-    (or omitted) where not reported: the TDE-based laws then use the force they commanded.
-
-Returns
--------
-ControlOutput
-    force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
-    s is )doc") + s_meaning + "\n    e is " + e_meaning + "\n    f_hat is " + f_hat_meaning + R"doc(
-
-Raises
-------
-ValueError
-    If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
-    number.
-)doc";
+  // The placeholders {s}, {e} and {f_hat} of the header's text take what this law logs there.
+  std::string text = doc::Controller_update;
+  const std::pair<const char*, const char*> meanings[] = {{"{s}", s_meaning}, {"{e}", e_meaning}, {"{f_hat}", f_hat_meaning}};
+  for (const auto& [key, meaning] : meanings) text.replace(text.find(key), std::strlen(key), meaning);
+  return text;
 }
 
 void bind_shaped_controllers(py::module_& m);
 
 void bind_control(py::module_& m) {
   bind_status_enums(m);
-  bind_value<ControlOutput>(m, "ControlOutput", kControlOutputDoc, &output_fields);
+  bind_value<ControlOutput>(m, "ControlOutput", doc::ControlOutput, &output_fields);
   bind_controller_base(m);
   bind_builtin_controllers(m);
   bind_shaped_controllers(m);

@@ -13,6 +13,7 @@
 #include "antisway/control/envelope.hpp"
 #include "antisway/control/motion_blocks.hpp"
 #include "config_reader.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "value_type.hpp"
 
@@ -39,18 +40,10 @@ std::vector<ValueField> stop_fields() {
 void bind_controlled_stop(py::module_& m) {
   m.def("controlled_stop", [](OnlineReference& ref, const Arg<double>& t) {
     return controlled_stop(ref, real_arg(t.obj, "controlled_stop: t"));
-  }, py::arg("reference"), py::arg("t"),
-        "Start the controlled stop: the reference ramps to rest from its state at t within its limits.\n\n"
-        "Parameters\n----------\nreference : OnlineReference\n    The reference generator (changed).\nt : float\n"
-        "    Time [s].\n\nReturns\n-------\nReferenceResult\n    OK or LIMITED when the stop took effect; NO_LIMITS "
-        "without finite acceleration and jerk limits.");
+  }, py::arg("reference"), py::arg("t"), doc::controlled_stop);
   m.def("predict_stop", [](const OnlineReference& ref, const Arg<double>& t) {
     return predict_stop(ref, real_arg(t.obj, "predict_stop: t"));
-  }, py::arg("reference"), py::arg("t"),
-        "Where a controlled stop at t would bring the reference to rest (the reference is unchanged).\n\n"
-        "Parameters\n----------\nreference : OnlineReference\n    The reference generator.\nt : float\n"
-        "    Time [s].\n\nReturns\n-------\nStopPrediction\n    rest, distance, and the span of positions passed (low, high), "
-        "per axis [m]; NaN without finite limits.");
+  }, py::arg("reference"), py::arg("t"), doc::predict_stop);
 }
 
 // The envelope from a dict of EnvelopeConfig's keys ({'x': [min, max], ..., 'zones': [{'x': ...,
@@ -121,34 +114,6 @@ void bind_envelope_enums(py::module_& m) {
       .finalize();
 }
 
-constexpr const char* kPlannerDoc = R"doc(The envelope planner: the reference kept inside travel limits, a rope range and no-go zones.
-
-A move lifts over a zone its payload would cross (lift, travel, lower) or is refused with the
-reason before it starts; every sample() the guard stops the reference when a controlled stop
-from one period ahead would leave the travel limits or come within a zone's margin
-(docs/operator.md, "The envelope planner").
-
-Parameters
-----------
-envelope : dict
-    EnvelopeConfig's keys: x, y, rope_length ([min, max] each), margin, swing_allowance and zones
-    (a list of {'x': [a, b], 'y': [c, d], 'z_top': h}); or an object whose to_dict(deep=True) is
-    such a dict.
-rigging : float
-    The rigging length l2 below the hook [m].
-trolley_limits : ReferenceLimits
-    Finite velocity, acceleration and jerk limits of the trolley axes.
-hoist_limits : HoistLimits
-    Finite velocity and acceleration limits of the rope length.
-period : float
-    The sample period [s].
-
-Raises
-------
-ConfigError
-    A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
-)doc";
-
 std::vector<ValueField> plan_fields() {
   using P = EnvelopePlan;
   return {member_field("result", "OK, or why the move was refused (EnvelopeResult).", &P::result),
@@ -170,7 +135,7 @@ double optional_length(const py::object& v, const char* where) {
 }
 
 void bind_envelope_planner(py::module_& m) {
-  py::class_<EnvelopePlanner> cls(m, "EnvelopePlanner", kPlannerDoc);
+  py::class_<EnvelopePlanner> cls(m, "EnvelopePlanner", doc::EnvelopePlanner);
   cls.def(py::init([](const py::object& envelope, const Arg<double>& rigging, const py::object& trolley,
                        const py::object& hoist, const Arg<double>& period) {
         return EnvelopePlanner(envelope_arg(envelope), real_arg(rigging.obj, "EnvelopePlanner: rigging"),
@@ -179,37 +144,22 @@ void bind_envelope_planner(py::module_& m) {
                                real_arg(period.obj, "EnvelopePlanner: period"));
       }), py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"));
   def_method(cls, "reset", &EnvelopePlanner::reset,
-           "At rest at position with rope_length from t.\n\nParameters\n----------\nposition : array_like, shape (2,)\n"
-           "    Trolley position [m].\nrope_length : float\n    Hook rope length l1 [m].\nt : float, optional\n    Time [s].\n\n"
-           "Returns\n-------\nEnvelopeResult\n    OK, or why it was refused (outside the ranges, non-finite).",
-             py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0);
+           doc::EnvelopePlanner_reset, py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0);
   cls.def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
         return p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
                                    optional_length(rope_length, "EnvelopePlanner.move_to: rope_length"),
                          real_arg(t.obj, "EnvelopePlanner.move_to: t"));
       }, py::arg("goal"), py::arg("t"), py::arg("rope_length") = py::none(),
-           "Plan the move to goal, lifting over a zone the payload would cross.\n\nParameters\n----------\n"
-           "goal : array_like, shape (2,)\n    Trolley goal [m].\nt : float\n    Time [s].\nrope_length : float, optional\n"
-           "    The rope length at the goal [m]; None: as it is now.\n\nReturns\n-------\n"
-           "EnvelopePlan\n    result, zone and rope_length.");
+           doc::EnvelopePlanner_move_to);
   def_method(cls, "jog", &EnvelopePlanner::jog,
-           "Follow the operator's speed under the guard.\n\nParameters\n----------\nvelocity : array_like, shape (2,)\n"
-           "    [m/s].\nt : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.",
-             py::arg("velocity"), py::arg("t"));
+           doc::EnvelopePlanner_jog, py::arg("velocity"), py::arg("t"));
   def_method(cls, "stop", &EnvelopePlanner::stop,
-           "A controlled stop of the trolley (a lift or lowering in progress finishes).\n\nParameters\n----------\n"
-           "t : float\n    Time [s].\n\nReturns\n-------\nEnvelopeResult\n    OK, or why it was refused.", py::arg("t"));
+           doc::EnvelopePlanner_stop, py::arg("t"));
   cls.def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
         return p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t"));
-      }, py::arg("t"),
-           "One period: the phases advance and the guard runs.\n\nParameters\n----------\nt : float\n"
-           "    Time [s], increasing by the period.\n\nReturns\n-------\nEnvelopeSample\n    trolley, hoist, phase and "
-           "guard_stop.");
+      }, py::arg("t"), doc::EnvelopePlanner_sample);
   def_method(cls, "zone_at", &EnvelopePlanner::zone_at,
-           "The first zone whose clearance the payload would be in.\n\nParameters\n----------\ntrolley : array_like, "
-           "shape (2,)\n    Trolley position [m].\nrope_length : float\n    Hook rope length [m].\nclearance : float\n"
-           "    [m].\n\nReturns\n-------\nint\n    The zone's index, or -1.",
-             py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"));
+           doc::EnvelopePlanner_zone_at, py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"));
   cls.def_property_readonly("phase", &EnvelopePlanner::phase, "What the planner is doing (EnvelopePhase).")
       .def_property_readonly("guard_stops", &EnvelopePlanner::guard_stops, "Stops the guard made since construction.")
       .def_property_readonly("envelope", [](const EnvelopePlanner& p) { return envelope_dict(p.envelope()); },

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "antisway/control/motion_blocks.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
@@ -18,42 +19,6 @@ using py_convert::Arg;
 using py_convert::instance_arg;
 using py_convert::int_arg;
 using py_convert::real_arg;
-
-constexpr const char* kAxisDoc = R"doc(One trolley axis of the reference, commanded by the motion blocks.
-
-Parameters
-----------
-limits : ReferenceLimits
-    Its component `component` gives the axis' velocity, acceleration and jerk limits (finite, > 0).
-component : int
-    0: x (trolley), 1: y (bridge).
-start : float, optional
-    The position it rests at from t0 [m] (default 0).
-t0 : float, optional
-    [s] (default 0).
-
-Raises
-------
-ConfigError
-    A limit that is not finite and > 0 (the message names it).
-)doc";
-
-constexpr const char* kCallDoc = R"doc(
-
-Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
-of execute, and a later block on the same axis takes over (this one then reports
-command_aborted).
-
-Returns
--------
-McOutputs
-    done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
-)doc";
-
-std::string call_doc(const char* head, const char* params) {
-  return std::string(head) + "\n\nParameters\n----------\naxis : MotionAxis\n    The axis it commands.\n"
-                             "execute : bool\n    Execute.\n" + params + "t : float\n    The cycle's time [s]." + kCallDoc;
-}
 
 void bind_outputs(py::module_& m) {
   py::native_enum<McError>(m, "McError", "enum.IntEnum", "ErrorID of a motion block.")
@@ -81,7 +46,7 @@ void bind_outputs(py::module_& m) {
 }
 
 void bind_axis(py::module_& m) {
-  py::class_<MotionAxis>(m, "MotionAxis", kAxisDoc)
+  py::class_<MotionAxis>(m, "MotionAxis", doc::MotionAxis)
       .def(py::init([](const py::object& limits, const py::object& component, const Arg<double>& start,
                        const Arg<double>& t0) {
         return MotionAxis(instance_arg<ReferenceLimits>(limits, "MotionAxis: limits", "a ReferenceLimits"),
@@ -91,10 +56,7 @@ void bind_axis(py::module_& m) {
       .def("sample", [](MotionAxis& a, const Arg<double>& t) {
         const MotionAxis::Sample s = a.sample(real_arg(t.obj, "MotionAxis.sample: t"));
         return py::make_tuple(s.pos, s.vel, s.acc);
-      }, py::arg("t"),
-           "The axis at time t, once per cycle after its blocks.\n\nParameters\n----------\nt : float\n"
-           "    [s], non-decreasing.\n\nReturns\n-------\ntuple of float\n    (position [m], velocity [m/s], "
-           "acceleration [m/s^2]).")
+      }, py::arg("t"), doc::MotionAxis_sample)
       .def_property_readonly("max_velocity", &MotionAxis::max_velocity, "The axis' velocity limit [m/s].")
       .def_property_readonly("max_acceleration", &MotionAxis::max_acceleration, "The axis' acceleration limit [m/s^2].")
       .def_property_readonly("max_jerk", &MotionAxis::max_jerk, "The axis' jerk limit [m/s^3].");
@@ -112,8 +74,7 @@ void bind_blocks(py::module_& m) {
                       real_arg(t.obj, "McMoveAbsolute: t"));
       }, py::arg("axis"), py::arg("execute"), py::arg("position"), py::arg("velocity"), py::arg("acceleration"),
            py::arg("jerk"), py::arg("t"),
-           call_doc("One cycle of MC_MoveAbsolute.", "position : float\n    [m].\nvelocity : float\n    [m/s].\n"
-                    "acceleration : float\n    [m/s^2].\njerk : float\n    [m/s^3], the peaks of the move within them.\n").c_str())
+           doc::McMoveAbsolute_call)
       .def_property_readonly("outputs", &McMoveAbsolute::outputs, "The outputs of the last call (McOutputs).");
   py::class_<McMoveVelocity>(m, "McMoveVelocity", "MC_MoveVelocity: the axis at a speed (manual assist).")
       .def(py::init<>())
@@ -121,14 +82,13 @@ void bind_blocks(py::module_& m) {
                           const Arg<double>& t) {
         return b.call(axis, execute, real_arg(velocity.obj, "McMoveVelocity: velocity"), real_arg(t.obj, "McMoveVelocity: t"));
       }, py::arg("axis"), py::arg("execute"), py::arg("velocity"), py::arg("t"),
-           call_doc("One cycle of MC_MoveVelocity (the axis' acceleration and jerk).",
-                    "velocity : float\n    [m/s], signed.\n").c_str())
+           doc::McMoveVelocity_call)
       .def_property_readonly("outputs", &McMoveVelocity::outputs, "The outputs of the last call (McOutputs).");
   py::class_<McStop>(m, "McStop", "MC_Stop: a controlled stop of the axis; it holds the axis while Execute is TRUE.")
       .def(py::init<>())
       .def("__call__", [](McStop& b, MotionAxis& axis, bool execute, const Arg<double>& t) {
         return b.call(axis, execute, real_arg(t.obj, "McStop: t"));
-      }, py::arg("axis"), py::arg("execute"), py::arg("t"), call_doc("One cycle of MC_Stop.", "").c_str())
+      }, py::arg("axis"), py::arg("execute"), py::arg("t"), doc::McStop_call)
       .def_property_readonly("outputs", &McStop::outputs, "The outputs of the last call (McOutputs).");
 }
 

@@ -16,6 +16,7 @@
 #include "antisway/control/sway_filter.hpp"
 #include "antisway/control/sway_filter_controller.hpp"
 #include "controller_binding.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
 #include "value_type.hpp"
@@ -30,52 +31,6 @@ using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
-
-constexpr const char* kSwayFilterDoc = R"doc(The sway filter: the operator's speed in, a sway-free speed reference out.
-
-The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
-current rope length (the impulses re-timed each call from the same buffer), and in closed loop
-the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
-
-Parameters
-----------
-config : SwayFilterConfig
-    Period, mode, shaper, rope range, feedback damping and the speed limits.
-crane : CraneParams
-    The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
-    its l1 is the rope length when update() is given none.
-
-Raises
-------
-ConfigError
-    If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
-)doc";
-
-constexpr const char* kUpdateDoc = R"doc(One period of the filter at time t (called once per period, t increasing).
-
-Parameters
-----------
-speed : array_like, shape (2,)
-    The operator's speed command per trolley axis [m/s].
-t : float
-    Time [s].
-rope_length : float, optional
-    The current hook rope length l1 [m]; None: the crane's l1.
-angles : array_like, shape (4,), optional
-    The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
-    loop for this call and says so in the status).
-stop : bool, optional
-    The operator stop, held while true: the output brakes at the limits unshaped from this
-    period's motion, then moves back so that the braking's slow swing cancels; when it falls, the
-    filter carries on from the stop's speed.
-
-Returns
--------
-SwayFilterOutput
-    speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
-    rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
-    status (SwayFilterStatus); out["speed"] reads a field by name, as from a dict.
-)doc";
 
 SwayFilterOutput update(SwayFilter& f, const py::object& speed, const Arg<double>& t,
                         const std::optional<Arg<double>>& rope_length, const py::object& angles, bool stop) {
@@ -138,40 +93,27 @@ void bind_sway_filter_types(py::module_& m) {
 }
 
 void bind_sway_filter(py::module_& m) {
-  py::class_<SwayFilter> cls(m, "SwayFilter", kSwayFilterDoc);
+  py::class_<SwayFilter> cls(m, "SwayFilter", doc::SwayFilter);
   py_convert::def_method(cls, "reset", &SwayFilter::reset,
-                         "At rest: the buffer filled with zero speed, the ramp at rest from time t.\n\nParameters\n"
-                         "----------\nt : float, optional\n    Time [s] (default 0).",
-                         py::arg("t") = 0.0);
+                         doc::SwayFilter_reset, py::arg("t") = 0.0);
   py_convert::def_method(cls, "delay", &SwayFilter::delay,
-                         "The shaper's duration at rope length l1, the longer axis' [s].\n\nParameters\n----------\n"
-                         "l1 : float\n    Hook rope length [m].\n\nReturns\n-------\nfloat\n    How long after its "
-                         "ramp the reference still moves [s].",
-                         py::arg("l1"));
+                         doc::SwayFilter_delay, py::arg("l1"));
   cls.def(py::init([](const py::object& config, const py::object& crane) {
         return SwayFilter(instance_arg<SwayFilterConfig>(config, "SwayFilter: config", "a SwayFilterConfig"),
                           instance_arg<CraneParams>(crane, "SwayFilter: crane", "a CraneParams"));
       }), py::arg("config"), py::arg("crane"))
       .def("update", &update, py::arg("speed"), py::arg("t"), py::arg("rope_length") = py::none(),
-           py::arg("angles") = py::none(), py::arg("stop").noconvert() = false, kUpdateDoc)
+           py::arg("angles") = py::none(), py::arg("stop").noconvert() = false, doc::SwayFilter_update)
       .def_property_readonly("capacity", &SwayFilter::capacity, "Periods the ring buffer holds.")
       .def_property_readonly("config", &SwayFilter::config, "The configuration (SwayFilterConfig).");
 }
-
-constexpr const char* kControllerDoc = R"doc(The sway filter as a controller ("sway_filter"): a speed reference for the drives.
-
-Each update() filters the reference's operator_speed per axis (manual mode), or its velocity
-where that is NaN (automatic mode), with the measured rope length and, closed loop, the measured
-angles; ControlOutput.speed is the filter's output. On a force drive the controller closes the
-speed loop itself: force = m_a (speed - xd) / speed_loop_time plus the nominal friction at that
-speed. A rejected sample holds the last speed, a latched fault commands zero speed.)doc";
 
 void bind_sway_filter_controller(py::module_& m) {
   bind_fields<SwayFilterControllerConfig>(
       m, {[] { return SwayFilterControllerConfig{}; },
           "The filter's period is the controller's; its rope range must hold the nominal crane's l1."});
   bind_controller(m, ControllerSpec<SwayFilterController, SwayFilterControllerConfig>{
-      "SwayFilterController", kControllerDoc, {"config"}, {"SwayFilterControllerConfig()"},
+      "SwayFilterController", doc::SwayFilterController, {"config"}, {"SwayFilterControllerConfig()"},
       "the configuration is invalid or the filter's rope range does not hold the crane's l1",
       {SwayFilterControllerConfig{}},
       [](const SwayFilterController& c) { return std::tuple(c.config()); },
@@ -188,21 +130,9 @@ void bind_stop(py::module_& m) {
   def_checked(m, "pendulum_modes", +[](double l1, double l2, double m1, double m2, double g) {
     const std::array<double, 2> w = pendulum_modes(l1, l2, m1, m2, g);
     return py::make_tuple(w[0], w[1]);
-  }, "The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.\n\n"
-     "Parameters\n----------\nl1, l2 : float\n    Hook rope and rigging lengths [m].\nm1, m2 : float\n"
-     "    Hook and payload masses [kg].\ng : float\n    Gravity [m/s^2].\n\nReturns\n-------\ntuple of float\n"
-     "    (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.",
-     py::arg("l1"), py::arg("l2"), py::arg("m1"), py::arg("m2"), py::arg("g"));
-  def_checked(m, "braking_distance", &braking_distance,
-              "The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.\n\n"
-              "Parameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n    [m/s^2].\n"
-              "max_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, "
-              "else |v| sqrt(|v|/J).",
-              py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
-  def_checked(m, "braking_time", &braking_time,
-              "The duration of that stop.\n\nParameters\n----------\nspeed : float\n    [m/s].\nmax_acceleration : float\n"
-              "    [m/s^2].\nmax_jerk : float\n    [m/s^3].\n\nReturns\n-------\nfloat\n    [s].",
-              py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
+  }, doc::pendulum_modes, py::arg("l1"), py::arg("l2"), py::arg("m1"), py::arg("m2"), py::arg("g"));
+  def_checked(m, "braking_distance", &braking_distance, doc::braking_distance, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
+  def_checked(m, "braking_time", &braking_time, doc::braking_time, py::arg("speed"), py::arg("max_acceleration"), py::arg("max_jerk"));
 }
 
 }  // namespace

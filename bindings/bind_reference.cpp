@@ -12,6 +12,7 @@
 
 #include "antisway/control/online_reference.hpp"
 #include "antisway/control/reference.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "value_type.hpp"
 #include "fields.hpp"
@@ -78,199 +79,6 @@ int axis_arg(const py::object& axis, const char* where) {
   return static_cast<int>(int_arg(axis, std::string(where) + ": axis", 0, 1));
 }
 
-constexpr const char* kResultDoc = R"doc(
-Returns
--------
-ReferenceResult
-    OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
-    OUT_OF_RANGE when it was refused (the plan is then unchanged).
-)doc";
-
-}  // namespace
-
-namespace {
-
-constexpr const char* kReferenceSampleDoc = R"doc(The reference of the two trolley axes at one instant, immutable.
-
-The input of every controller's update(); OnlineReference.sample() returns one.
-
-Parameters
-----------
-pos : array_like, shape (2,), optional
-    Position [x_r, y_r] [m] (default [0, 0]).
-vel : array_like, shape (2,), optional
-    Velocity [m/s] (default [0, 0]).
-acc : array_like, shape (2,), optional
-    Acceleration [m/s^2] (default [0, 0]).
-
-Non-finite entries are accepted: a controller given one rejects that sample
-(MeasurementFault.NON_FINITE_REFERENCE).
-
-Raises
-------
-ValueError
-    If an argument does not have shape (2,) (the message names it).
-)doc";
-constexpr const char* kQuinticReferenceDoc = R"doc(Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
-
-x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, with zero velocity and
-acceleration at both ends; the start is held before t = 0, the goal after t = T_x (likewise y).
-
-Parameters
-----------
-start : array_like, shape (2,), optional
-    Start position [x0, y0] [m], each in [-1000, 1000] (default [0, 0]).
-goal : array_like, shape (2,), optional
-    Goal position [m], each in [-1000, 1000] (default [3, 3]).
-duration : array_like, shape (2,), optional
-    Travel times [T_x, T_y] [s], each > 0 and finite (default [30, 20]).
-
-Raises
-------
-ValueError
-    If an argument has the wrong shape; the message names it, e.g. "QuinticReference.start".
-ConfigError
-    If a value is out of range (owner 'QuinticReference').
-)doc";
-constexpr const char* kSampleDoc = R"doc(Evaluate the reference at one time.
-
-Parameters
-----------
-t : float
-    Time [s], not NaN; before 0 the start is held, after the travel time the goal.
-
-Returns
--------
-tuple of numpy.ndarray
-    (position [m], velocity [m/s], acceleration [m/s^2]), each shape (2,).
-
-Raises
-------
-ValueError
-    If t is not a real number or is NaN.
-)doc";
-constexpr const char* kOnlineReferenceDoc = R"doc(The online reference generator of the two trolley axes.
-
-Per axis it holds a position, plans the paper's quintic move (eq. 23-24) to a goal, or follows
-a jog velocity with acceleration and jerk limits. A new command may come at any time, in the
-middle of a move or a jog: the new plan starts from the current position, velocity and
-acceleration, so all three stay continuous. A refused command leaves the plan as it was and
-says why (ReferenceResult); only a wrong argument type or shape raises.
-
-Parameters
-----------
-limits : ReferenceLimits, optional
-    Limits of the generated motion (default ReferenceLimits(): unlimited, so every move needs
-    a duration).
-
-Raises
-------
-ValueError
-    If limits is not a ReferenceLimits.
-)doc";
-constexpr const char* kResetDoc = R"doc(Hold `position` from time t on (both axes at rest).
-
-Parameters
-----------
-position : array_like, shape (2,)
-    [x, y] [m], finite, each in [-1000, 1000] (a scenario's range).
-t : float
-    Time [s], finite.
-
-Raises
-------
-ValueError
-    If position does not have shape (2,), is not finite or out of range, or t is not finite.
-)doc";
-constexpr const char* kSetGoalDoc = R"doc(Plan a quintic move to `goal` from the reference's state at time t.
-
-Parameters
-----------
-goal : array_like, shape (2,)
-    [x, y] [m], each in [-1000, 1000] (a scenario's range; beyond, OUT_OF_RANGE).
-t : float
-    Time the move starts [s] (at or after the latest sample time).
-duration : float or array_like of shape (2,), optional
-    Duration of each axis' move [s]; a float serves both axes. None (the default) or a NaN
-    entry derives the shortest duration within max_velocity and max_acceleration.
-)doc";
-constexpr const char* kSetGoalRaises = R"doc(
-Raises
-------
-ValueError
-    If goal or duration has the wrong shape, or t is not a real number.
-)doc";
-constexpr const char* kSetVelocityDoc = R"doc(Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
-
-Parameters
-----------
-velocity : array_like, shape (2,)
-    [xd, yd] [m/s]; beyond max_velocity it is commanded at max_velocity (LIMITED); beyond
-    100 m/s it is refused (OUT_OF_RANGE).
-t : float
-    Time the jog starts [s].
-)doc";
-constexpr const char* kSetVelocityRaises = R"doc(
-Raises
-------
-ValueError
-    If velocity does not have shape (2,), or t is not a real number.
-)doc";
-constexpr const char* kOnlineSampleDoc = R"doc(Return the reference at time t.
-
-Call it with non-decreasing t (once per control period); an earlier t returns the state at
-the latest time seen.
-
-Parameters
-----------
-t : float
-    Time [s], finite.
-
-Returns
--------
-ReferenceSample
-    Position, velocity and acceleration of both axes.
-
-Raises
-------
-ValueError
-    If t is not a finite real number.
-)doc";
-constexpr const char* kModeDoc = R"doc(Return what an axis is doing.
-
-Parameters
-----------
-axis : int
-    0 (x) or 1 (y).
-
-Returns
--------
-str
-    'hold', 'move' or 'jog'.
-
-Raises
-------
-ValueError
-    If axis is not 0 or 1.
-)doc";
-constexpr const char* kMoveEndDoc = R"doc(Return when the current move of an axis ends.
-
-Parameters
-----------
-axis : int
-    0 (x) or 1 (y).
-
-Returns
--------
-float
-    The time the move was planned plus its duration [s]; -inf when holding, +inf when jogging.
-
-Raises
-------
-ValueError
-    If axis is not 0 or 1.
-)doc";
-
 void bind_reference_result(py::module_& m) {
   py::native_enum<ReferenceResult>(m, "ReferenceResult", "enum.IntEnum", "Outcome of an OnlineReference command (OK and LIMITED took effect).")
       .value("OK", ReferenceResult::kOk, "Took effect.")
@@ -285,14 +93,14 @@ void bind_reference_result(py::module_& m) {
              "A goal beyond +-1000 m (a scenario's range) or a jog speed beyond 100 m/s: refused.")
       .finalize();
 
-  bind_value<ReferenceSample>(m, "ReferenceSample", kReferenceSampleDoc, &sample_fields)
+  bind_value<ReferenceSample>(m, "ReferenceSample", doc::ReferenceSample, &sample_fields)
       .def(py::init(&sample_from), py::kw_only(), py::arg("pos") = std::vector<double>{0.0, 0.0},
            py::arg("vel") = std::vector<double>{0.0, 0.0}, py::arg("acc") = std::vector<double>{0.0, 0.0});
 
 }
 
 void bind_quintic_reference(py::module_& m) {
-  py::class_<QuinticReference> quintic(m, "QuinticReference", kQuinticReferenceDoc);
+  py::class_<QuinticReference> quintic(m, "QuinticReference", doc::QuinticReference);
   quintic.def(py::init([](const py::object& start, const py::object& goal, const py::object& duration) {
         return checked_reference(start, goal, duration);
       }), py::arg("start") = std::vector<double>{0.0, 0.0}, py::arg("goal") = std::vector<double>{3.0, 3.0},
@@ -306,7 +114,7 @@ void bind_quintic_reference(py::module_& m) {
       .def("sample", [](const QuinticReference& r, const Arg<double>& t) {
         const ReferenceSample s = r.sample(time_arg(t, "QuinticReference.sample: t"));
         return py::make_tuple(to_numpy(s.pos), to_numpy(s.vel), to_numpy(s.acc));
-      }, py::arg("t"), kSampleDoc)
+      }, py::arg("t"), doc::QuinticReference_sample)
       .def("__repr__", [](const QuinticReference& r) {
         std::ostringstream os;
         os << "QuinticReference(start=[" << r.start[0] << ", " << r.start[1] << "], goal=[" << r.goal[0] << ", "
@@ -330,9 +138,9 @@ void bind_quintic_reference(py::module_& m) {
 }
 
 void bind_online_reference(py::module_& m) {
-  py::class_<OnlineReference> cls(m, "OnlineReference", kOnlineReferenceDoc);
+  py::class_<OnlineReference> cls(m, "OnlineReference", doc::OnlineReference);
   py_convert::def_method(cls, "set_velocity", &OnlineReference::set_velocity,
-                         (std::string(kSetVelocityDoc) + kResultDoc + kSetVelocityRaises).c_str(), py::arg("velocity"),
+                         doc::OnlineReference_set_velocity, py::arg("velocity"),
                          py::arg("t"));
   cls.def(py::init([](const Arg<ReferenceLimits>& limits) {
         return OnlineReference(instance_arg<ReferenceLimits>(limits.obj, "OnlineReference: limits", "a ReferenceLimits"));
@@ -343,7 +151,7 @@ void bind_online_reference(py::module_& m) {
         if (r.reset(p, time) == ReferenceResult::kOutOfRange)
           throw py::value_error("OnlineReference.reset: position must be in [-" + format_value(kMaxAbsPosition) + ", " +
                                 format_value(kMaxAbsPosition) + "] m, got " + list2(p));
-      }, py::arg("position"), py::arg("t"), kResetDoc)
+      }, py::arg("position"), py::arg("t"), doc::OnlineReference_reset)
       .def("set_goal", [](OnlineReference& r, const py::object& goal, const Arg<double>& t, const py::object& duration) {
         const Vec2 g = vector_arg<2>(goal, "OnlineReference.set_goal: goal", false);
         const double time = real_arg(t.obj, "OnlineReference.set_goal: t");
@@ -354,16 +162,16 @@ void bind_online_reference(py::module_& m) {
                            : vector_arg<2>(duration, "OnlineReference.set_goal: duration", false);
         return r.set_goal(g, time, d);
       }, py::arg("goal"), py::arg("t"), py::arg("duration") = py::none(),
-         (std::string(kSetGoalDoc) + kResultDoc + kSetGoalRaises).c_str())
+         doc::OnlineReference_set_goal)
       .def("sample", [](OnlineReference& r, const Arg<double>& t) {
         return r.sample(finite_time(t, "OnlineReference.sample: t"));
-      }, py::arg("t"), kOnlineSampleDoc)
+      }, py::arg("t"), doc::OnlineReference_sample)
       .def("mode", [](const OnlineReference& r, const py::object& axis) {
         return std::string(mode_name(r.mode(axis_arg(axis, "OnlineReference.mode"))));
-      }, py::arg("axis"), kModeDoc)
+      }, py::arg("axis"), doc::OnlineReference_mode)
       .def("move_end", [](const OnlineReference& r, const py::object& axis) {
         return r.move_end(axis_arg(axis, "OnlineReference.move_end"));
-      }, py::arg("axis"), kMoveEndDoc)
+      }, py::arg("axis"), doc::OnlineReference_move_end)
       .def_property_readonly("limits", &OnlineReference::limits, "The limits of the generated motion (ReferenceLimits).");
 }
 

@@ -12,6 +12,7 @@
 #include "antisway/control/estimator.hpp"
 #include "antisway/model/actuator.hpp"
 #include "antisway/model/sensors.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
 #include "value_type.hpp"
@@ -80,73 +81,6 @@ py::dict run_estimator(StateEstimator& est, const py::handle& readings_arg, cons
 
 namespace {
 
-constexpr const char* kSensorPresetDoc = R"doc(Return a named set of sensors.
-
-Parameters
-----------
-name : str
-    'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
-
-Returns
--------
-SensorConfig
-
-Raises
-------
-ConfigError
-    If the name is not a preset.
-)doc";
-constexpr const char* kActuatorPresetDoc = R"doc(Return a named drive.
-
-Parameters
-----------
-name : str
-    'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
-    drive commanded by speed).
-
-Returns
--------
-ActuatorConfig
-
-Raises
-------
-ConfigError
-    If the name is not a preset.
-)doc";
-constexpr const char* kStateEstimatorDoc = R"doc(The real-time state estimator (docs/sensing.md).
-
-Parameters
-----------
-config : EstimatorConfig
-    kind 'difference' or 'kalman'.
-sensors : SensorConfig
-    What is measured, how often, how late and how noisy.
-T : float
-    The control period [s].
-
-Raises
-------
-ConfigError
-    A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
-    its trolley channel or any angle (kalman), a channel not measured (difference).
-)doc";
-constexpr const char* kUpdateDoc = R"doc(Estimate the state from one control sample.
-
-Parameters
-----------
-value : array_like, shape (6,)
-    The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
-fresh : int
-    Bit i set when channel i delivers a new sample now.
-force : array_like, shape (2,)
-    The force commanded over the last period [N].
-
-Returns
--------
-Estimate
-    q, qd, force (the Kalman filter's unknown force), status and stale (the bit mask of the
-    stale channels).
-)doc";
 constexpr const char* kRunDoc = R"doc(Run update() over arrays of samples (the GIL released).
 
 Parameters
@@ -163,50 +97,7 @@ Returns
 dict
     q, qd (n, 6), force (n, 2), status (n,) uint8 EstimatorStatus codes.
 )doc";
-constexpr const char* kCovarianceDoc = R"doc(Return the Kalman filter's steady-state error covariance after an update.
 
-Parameters
-----------
-axis : int
-    0 (x, th1, th3) or 1 (y, th2, th4).
-phase : int
-    Phase in the sampling schedule, 0 .. schedule_length - 1.
-
-Returns
--------
-numpy.ndarray
-    (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
-    for kind 'difference'.
-
-Raises
-------
-ValueError
-    An axis other than 0 or 1, or a phase outside the schedule.
-)doc";
-
-constexpr const char* kCraneSensorPresetDoc = R"doc(Return a sensor preset for another crane.
-
-The applied-force report's resolution and noise are the preset's per kg of Table 1's moving
-mass of each axis times the crane's (a drive's torque estimate errs by a fraction of its
-rating, and the drive is sized with the moving mass); the other channels stay. On the lab crane
-it is sensor_preset(name) exactly (docs/sensing.md).
-
-Parameters
-----------
-name : str
-    'ideal', 'lab' or 'industrial'.
-crane : CraneParams
-    The crane.
-
-Returns
--------
-SensorConfig
-
-Raises
-------
-ConfigError
-    An unknown preset name, or a crane outside its ranges.
-)doc";
 
 // SensorConfig, ActuatorConfig, EstimatorConfig and their presets.
 void bind_sensing_configs(py::module_& m) {
@@ -222,11 +113,11 @@ void bind_sensing_configs(py::module_& m) {
           "(docs/sensing.md)."});
 
   using py_convert::def_checked;
-  def_checked(m, "sensor_preset", &sensor_preset, kSensorPresetDoc, py::arg("name"));
-  m.def("sensor_preset_names", &sensor_preset_names, "Return the names of the sensor presets.\n\nReturns\n-------\nlist of str");
-  def_checked(m, "crane_sensor_preset", &crane_sensor_preset, kCraneSensorPresetDoc, py::arg("name"), py::arg("crane"));
-  def_checked(m, "actuator_preset", &actuator_preset, kActuatorPresetDoc, py::arg("name"));
-  m.def("actuator_preset_names", &actuator_preset_names, "Return the names of the drive presets.\n\nReturns\n-------\nlist of str");
+  def_checked(m, "sensor_preset", &sensor_preset, doc::sensor_preset, py::arg("name"));
+  m.def("sensor_preset_names", &sensor_preset_names, doc::sensor_preset_names);
+  def_checked(m, "crane_sensor_preset", &crane_sensor_preset, doc::crane_sensor_preset, py::arg("name"), py::arg("crane"));
+  def_checked(m, "actuator_preset", &actuator_preset, doc::actuator_preset, py::arg("name"));
+  m.def("actuator_preset_names", &actuator_preset_names, doc::actuator_preset_names);
 }
 
 // EstimatorStatus and StateEstimator.
@@ -238,7 +129,7 @@ void bind_state_estimator(py::module_& m) {
       .finalize();
 
   bind_value<Estimate>(m, "Estimate", "What one StateEstimator.update() gives, immutable.", &estimate_fields);
-  py::class_<StateEstimator>(m, "StateEstimator", kStateEstimatorDoc)
+  py::class_<StateEstimator>(m, "StateEstimator", doc::StateEstimator)
       .def(py::init([](const py::object& config, const py::object& sensors, const py_convert::Arg<double>& T) {
              return StateEstimator(instance_arg<EstimatorConfig>(config, "StateEstimator: config", "an EstimatorConfig"),
                                    instance_arg<SensorConfig>(sensors, "StateEstimator: sensors", "a SensorConfig"),
@@ -261,7 +152,7 @@ void bind_state_estimator(py::module_& m) {
              est.update(r, py_convert::vector_arg<2>(force, "StateEstimator.update: force"), e);
              return e;
            },
-           py::arg("value"), py::arg("fresh"), py::arg("force"), kUpdateDoc)
+           py::arg("value"), py::arg("fresh"), py::arg("force"), doc::StateEstimator_update)
       .def("run", &run_estimator, py::arg("readings"), py::arg("fresh"), py::arg("forces"),
            kRunDoc)
       .def("reset", &StateEstimator::reset, "Forget the history; the next update() starts again.")
@@ -278,7 +169,7 @@ void bind_state_estimator(py::module_& m) {
              return out;
            },
            py::arg("axis"), py::arg("phase"),
-           kCovarianceDoc)
+           doc::StateEstimator_covariance)
       .def_property_readonly("schedule_length", &StateEstimator::schedule_length,
                              "Control periods of the sensors' sampling schedule (the gains' period).")
       .def_property_readonly("period", &StateEstimator::period, "The control period T [s].");

@@ -12,6 +12,7 @@
 #include "antisway/control/shaped.hpp"
 #include "antisway/control/tde_lqr.hpp"
 #include "controller_binding.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
@@ -24,86 +25,6 @@ using py_convert::def_checked;
 using py_convert::real_arg;
 using py_convert::to_numpy;
 using ArrayArg = Arg<py_convert::DoubleArray>;
-
-constexpr const char* kShapedPdDoc = R"doc(Input-shaping baseline: the shaped reference tracked by a PID trolley loop.
-
-F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
-(x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
-swing modes of the nominal double pendulum (docs/input_shaping.md).)doc";
-
-constexpr const char* kShapedAsmcTdeDoc = R"doc(ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
-
-The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
-the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.)doc";
-
-constexpr const char* kSwingModesDoc = R"doc(The two swing modes of each axis of the linearised double pendulum at rest.
-
-The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
-with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on.
-
-Parameters
-----------
-params : CraneParams
-    The (nominal) crane.
-
-Returns
--------
-numpy.ndarray, shape (2, 2, 2)
-    [axis x/y][mode slow/fast][natural frequency omega rad/s, damping ratio zeta].
-
-Raises
-------
-ValueError
-    If params is not a CraneParams.
-ConfigError
-    If the parameters give no two under-damped swing modes.
-)doc";
-
-constexpr const char* kResidualVibrationDoc = R"doc(Residual vibration of a damped mode after an impulse sequence, relative to one unit impulse.
-
-exp(-zeta omega t_N) |sum_i A_i exp(zeta omega t_i) exp(j omega_d t_i)|, omega_d =
-omega sqrt(1 - zeta^2): 0 for a ZV or ZVD shaper at its design frequency.
-
-Parameters
-----------
-times, amplitudes : array_like, shape (n,)
-    Impulse times [s] (increasing, the last t_N) and amplitudes, 1 <= n <= 9.
-omega : float
-    Natural frequency of the mode [rad/s].
-zeta : float
-    Damping ratio of the mode, in [0, 1).
-
-Returns
--------
-float
-    The residual vibration (1 for a single unit impulse).
-
-Raises
-------
-ValueError
-    If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
-)doc";
-
-constexpr const char* kPendulumAxisModelDoc = R"doc(Linearised swing of one axis at rest, driven by the trolley acceleration.
-
-zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
-trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3.
-
-Parameters
-----------
-params : CraneParams
-    The (nominal) crane.
-
-Returns
--------
-tuple of numpy.ndarray
-    (A, B), shapes (6, 6) and (6,).
-
-Raises
-------
-ValueError
-    If params is not a CraneParams.
-)doc";
 
 py::dict impulses_dict(const InputShaper& s) {
   py::dict d;
@@ -146,7 +67,7 @@ void add_shaper_properties(py::class_<C, Controller>& cls) {
 
 void bind_swing_functions(py::module_& m) {
   def_checked(m, "swing_modes", +[](const CraneParams& p) { return modes_array(swing_modes(p, 0), swing_modes(p, 1)); },
-              kSwingModesDoc, py::arg("params"));
+              doc::swing_modes, py::arg("params"));
   m.def("residual_vibration", [](const ArrayArg& times, const ArrayArg& amplitudes, const Arg<double>& omega,
                                  const Arg<double>& zeta) {
     using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -162,26 +83,26 @@ void bind_swing_functions(py::module_& m) {
     }
     return residual_vibration(s, SwingMode{real_arg(omega.obj, "residual_vibration: omega"),
                                            real_arg(zeta.obj, "residual_vibration: zeta")});
-  }, py::arg("times"), py::arg("amplitudes"), py::arg("omega"), py::arg("zeta"), kResidualVibrationDoc);
+  }, py::arg("times"), py::arg("amplitudes"), py::arg("omega"), py::arg("zeta"), doc::residual_vibration);
   def_checked(m, "pendulum_axis_model", +[](const CraneParams& p) {
     Mat6x6 A;
     Vec6 B;
     pendulum_axis_model(p, A, B);
     return py::make_tuple(to_numpy(A), to_numpy(B));
-  }, kPendulumAxisModelDoc, py::arg("params"));
+  }, doc::pendulum_axis_model, py::arg("params"));
 }
 
 }  // namespace
 
 void bind_shaped_controllers(py::module_& m) {
   auto pd = bind_controller(m, ControllerSpec<ShapedPd, ShapedPdConfig>{
-      "ShapedPd", kShapedPdDoc, {"config"}, {"ShapedPdConfig(); the shaper is designed at construction"},
+      "ShapedPd", doc::ShapedPd, {"config"}, {"ShapedPdConfig(); the shaper is designed at construction"},
       "the configuration is invalid, or the nominal plant has no two under-damped swing modes", {ShapedPdConfig{}}, [](const ShapedPd& c) { return std::tuple(c.config()); },
       update_doc("NaN (no sliding surface).", "the tracking error against the shaped reference, q_a - q_s [m].",
                  "NaN (no estimate).")});
   add_shaper_properties(pd);
   auto asmc = bind_controller(m, ControllerSpec<ShapedAsmcTde, SlidingModeConfig, ShaperConfig>{
-      "ShapedAsmcTde", kShapedAsmcTdeDoc, {"config", "shaper"},
+      "ShapedAsmcTde", doc::ShapedAsmcTde, {"config", "shaper"},
       {"Table 1's, SlidingModeConfig.asmc_tde_defaults()", "ShaperConfig(): ZVD"}, "a configuration is invalid",
       {asmc_tde_defaults(), ShaperConfig{}},
       [](const ShapedAsmcTde& c) { return std::tuple(c.config(), c.shaper().config()); },

@@ -1257,6 +1257,8 @@ class SlidingModeConfig:
         """
         Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
         
+        C++ takes no overrides: it returns the gains.
+        
         Parameters
         ----------
         **kwargs
@@ -1336,6 +1338,8 @@ class SlidingModeConfig:
     def smc_sac_defaults(**kwargs) -> SlidingModeConfig:
         """
         Return the SMC-SAC baseline's gains (eq. 25), with overrides.
+        
+        C++ takes no overrides: it returns the gains.
         
         Parameters
         ----------
@@ -2132,6 +2136,9 @@ class Plant:
         """
         Advance the state and time by one RK4 step with force and disturbance held.
         
+        A dt outside (0, kMaxPlantStep] returns kInvalidStep; on any failure the state and time are
+        unchanged.
+        
         Parameters
         ----------
         force : array_like, shape (2,)
@@ -2458,6 +2465,7 @@ class QuinticReference:
     
     x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, with zero velocity and
     acceleration at both ends; the start is held before t = 0, the goal after t = T_x (likewise y).
+    OnlineReference plans the same polynomial, and this closed form is its independent check.
     
     Parameters
     ----------
@@ -2585,6 +2593,9 @@ class OnlineReference:
         """
         Hold `position` from time t on (both axes at rest).
         
+        A non-finite position or time, or a position beyond kMaxAbsPosition, is refused
+        (NON_FINITE, OUT_OF_RANGE: the state is unchanged); Python raises ValueError instead.
+        
         Parameters
         ----------
         position : array_like, shape (2,)
@@ -2707,6 +2718,8 @@ class ControlOutput:
     """
     What one update() of a controller gives, immutable.
     
+    Caller-owned in C++, so the real-time path never allocates.
+    
     On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
     are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
     What s, e and f_hat hold depends on the controller (see its update()).
@@ -2824,6 +2837,10 @@ class Controller:
     fault policy: an invalid measurement or a non-finite force holds the last force, then latches
     zero force; an exception in update stops the run and is raised by _simulate.
     
+    update() is noexcept, allocates nothing, takes no lock and runs in bounded time; configuration
+    errors are caught at construction, never there. A C++ controller derives from it the same way
+    and runs in the simulator like the built-in ones (examples/custom_controller/).
+    
     Parameters
     ----------
     period : float, optional
@@ -2853,6 +2870,8 @@ class Controller:
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -2933,6 +2952,8 @@ class AsmcTde(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -3012,6 +3033,8 @@ class SmcSac(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -3093,6 +3116,8 @@ class TdeLqr(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -3195,6 +3220,8 @@ class ShapedPd(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -3289,6 +3316,8 @@ class ShapedAsmcTde(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -4121,13 +4150,17 @@ class StateEstimator:
     ------
     ConfigError
         A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
-        its trolley channel or any angle (kalman), a channel not measured (difference).
+        its trolley channel or any angle (kalman), a channel not measured (difference), or a
+        Riccati iteration that does not converge.
     """
     def __init__(self, config: typing.Any, sensors: typing.Any, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def covariance(self, axis: typing.SupportsInt | typing.SupportsIndex, phase: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
         Return the Kalman filter's steady-state error covariance after an update.
+        
+        The periodic steady state of the physical states of an axis after the update at schedule
+        phase `phase` (kind 'kalman').
         
         Parameters
         ----------
@@ -4180,7 +4213,8 @@ class StateEstimator:
         fresh : int
             Bit i set when channel i delivers a new sample now.
         force : array_like, shape (2,)
-            The force commanded over the last period [N].
+            The force commanded over the last period [N]: the filter's input (input 'force'; ignored
+            for 'none') where the drive's report reading.force is not finite.
         
         Returns
         -------
@@ -6781,11 +6815,14 @@ class HoistDrive:
         force : float
             Force mode: the hoist force [N] (positive lengthens the rope).
         speed : float
-            Speed mode: the rope speed reference [m/s]; force mode: the intended rope speed (0: idle).
+            Speed mode: the rope speed reference [m/s]; force mode: the intended rope speed (0: idle),
+            which only decides whether the hoist is idle.
         """
     def reset(self, rope_length: typing.SupportsFloat | typing.SupportsIndex = 0.0, hold: bool = False) -> None:
         """
         Zero force, brake open, counters cleared; with hold and a brake, the brake closed at rope_length.
+        
+        The dead-time line is filled with zero commands.
         
         Parameters
         ----------
@@ -6796,7 +6833,7 @@ class HoistDrive:
         """
     def step(self, rope_length: typing.SupportsFloat | typing.SupportsIndex, rope_speed: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
-        Return the hoist force over the next RK4 step.
+        Return the hoist force over the next RK4 step (of T / substeps).
         
         Parameters
         ----------
@@ -7150,7 +7187,8 @@ class HoistReference:
         Jog the hoist at `rate` from time t on.
         
         The speed changes as a cubic in time with the acceleration at most max_hoist_acceleration,
-        is held, and brakes to rest at the rope limit ahead. A rate beyond max_hoist_velocity is
+        so the acceleration stays continuous, is held, and brakes to rest at the rope limit ahead
+        (reached with the acceleration limit, no overshoot). A rate beyond max_hoist_velocity is
         commanded at it (LIMITED); a jog into a limit with no room to reach its speed becomes a move to
         the limit (LIMITED).
         
@@ -7540,6 +7578,8 @@ class SwayFilter:
         """
         One period of the filter at time t (called once per period, t increasing).
         
+        In C++ it writes `out` and returns its status.
+        
         Parameters
         ----------
         speed : array_like, shape (2,)
@@ -7773,6 +7813,19 @@ class SwayFilterController(Controller):
         If config is not a SwayFilterControllerConfig.
     ConfigError
         If the configuration is invalid or the filter's rope range does not hold the crane's l1.
+    
+    Parameters
+    ----------
+    config : SwayFilterControllerConfig, optional
+        The sway filter as a controller: operator speed (or the reference's velocity) in, speed
+        reference out. Default: SwayFilterControllerConfig().
+    
+    Raises
+    ------
+    ValueError
+        If config is not a SwayFilterControllerConfig.
+    ConfigError
+        If the configuration is invalid or the filter's rope range does not hold the crane's l1.
     """
     def __copy__(self) -> SwayFilterController:
         """
@@ -7795,6 +7848,8 @@ class SwayFilterController(Controller):
         Call it once every period T with the sample's time; samples that never arrive are
         accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
         a non-finite reference) is handled by the fault policy (status and fault), never raised.
+        In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+        writes `out` and returns its status.
         
         Parameters
         ----------
@@ -8263,6 +8318,8 @@ class MotionAxis:
         """
         The axis at time t, once per cycle after its blocks.
         
+        With the rope length and rate last given (a shaped jog).
+        
         Parameters
         ----------
         t : float
@@ -8472,6 +8529,11 @@ def braking_distance(speed: typing.SupportsFloat | typing.SupportsIndex, max_acc
     """
     The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.
     
+    From zero acceleration, with the acceleration at most A and the jerk at most J: for
+    |v| >= A^2 / J the jerk goes to -A, a plateau, and back to 0; otherwise the acceleration is a
+    triangle of peak sqrt(|v| J). The average speed of a profile symmetric in time is |v| / 2, times
+    its duration. +inf for a limit that is not > 0; NaN for a non-finite speed.
+    
     Parameters
     ----------
     speed : float
@@ -8490,6 +8552,8 @@ def braking_time(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceler
     """
     The duration of that stop.
     
+    |v| / A + A / J, or 2 sqrt(|v| / J).
+    
     Parameters
     ----------
     speed : float
@@ -8507,6 +8571,9 @@ def braking_time(speed: typing.SupportsFloat | typing.SupportsIndex, max_acceler
 def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], X: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
     """
     Relative residual of a CARE solution: ||res||_F over the sum of its terms' norms.
+    
+    The norms are Frobenius norms, so 1e-15 means "exact to rounding" whatever the scaling of the
+    weights.
     
     Parameters
     ----------
@@ -8529,6 +8596,8 @@ def care_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m
 def controlled_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceResult:
     """
     Start the controlled stop: the reference ramps to rest from its state at t within its limits.
+    
+    It is set_velocity(0) of the reference.
     
     Parameters
     ----------
@@ -8570,8 +8639,11 @@ def crane_actuator_preset(name: str, crane: CraneParams) -> ActuatorConfig:
     """
     Return a named drive sized for a crane (docs/cranes.md).
     
-    The rate limit of each axis is the preset's per kg of Table 1's moving mass times the crane's;
-    lag and dead time stay. On the lab crane it equals actuator_preset(name).
+    The same class of drive on another crane: the rate limit and the speed loop's gain of each axis
+    are the preset's per kg of Table 1's moving mass of that axis (25 kg x, 45 kg y) times the
+    crane's, so the drive builds the same acceleration per second and closes its speed loop at the
+    same 20 ms on every crane; lag and dead time are times and stay. On the lab crane it equals
+    actuator_preset(name) exactly.
     
     Parameters
     ----------
@@ -8593,8 +8665,12 @@ def crane_hoist_drive_preset(name: str, crane: CraneParams, hoist: HoistParams |
     """
     Return a named hoist drive sized for a crane.
     
-    Forces, the speed gain and the brake's stiffness and damping scale with the hoisted mass
-    m1 + m2 + drum_inertia (force limit 2 and brake 1.6 times the load's weight); times stay.
+    Forces (rate limit, brake force, force limit), the speed gain and the brake's stiffness and
+    damping scale with the hoisted mass m1 + m2 + drum_inertia against the lab crane's (15 kg;
+    force limit 2 and brake 1.6 times the load's weight), so the drive accelerates the load alike,
+    closes its speed loop at the same 20 ms and the brake holds it at the same frequency; times and
+    speeds stay. On the lab crane with the default HoistParams it is hoist_drive_preset(name)
+    exactly.
     
     Parameters
     ----------
@@ -8645,8 +8721,9 @@ def crane_sensor_preset(name: str, crane: CraneParams) -> SensorConfig:
     Return a sensor preset for another crane.
     
     The applied-force report's resolution and noise are the preset's per kg of Table 1's moving
-    mass of each axis times the crane's (a drive's torque estimate errs by a fraction of its
-    rating, and the drive is sized with the moving mass); the other channels stay. On the lab crane
+    mass of each axis (25 kg x, 45 kg y) times the crane's (a drive's torque estimate resolves and
+    errs by a fraction of its rating, and the drive is sized with the moving mass); the other
+    channels are lengths, angles and times and stay. On the lab crane
     it is sensor_preset(name) exactly (docs/sensing.md).
     
     Parameters
@@ -8711,7 +8788,8 @@ def design_controllers(nominal: CraneParams, T: typing.SupportsFloat | typing.Su
     Raises
     ------
     ConfigError
-        A value out of range, or a design a controller refuses.
+        A value out of range (nominal, T, max_force not > 0; inf is no limit), or a design a
+        controller refuses (e.g. TDE-LQR's Riccati check).
     """
 def disturbance_keys() -> dict:
     """
@@ -8725,6 +8803,9 @@ def disturbance_keys() -> dict:
 def forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
+    
+    Solved with a fixed-size Cholesky factorisation; on failure (a DynamicsStatus other than kOk)
+    qdd is left untouched.
     
     Parameters
     ----------
@@ -8798,7 +8879,7 @@ def hoist_coriolis(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLi
     """
 def hoist_drive_preset(name: str) -> HoistDriveConfig:
     """
-    Return a named hoist drive for the lab crane (Table 1, default HoistParams).
+    Return a named hoist drive for the lab crane (Table 1, default HoistParams; docs/hoisting.md).
     
     Parameters
     ----------
@@ -8827,6 +8908,10 @@ def hoist_drive_preset_names() -> list[str]:
 def hoist_forward_dynamics(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], disturbance: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, hoist: HoistParams | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Accelerations qdd = M^-1 (F - c - G - D - U_f) of the crane with a hoist.
+    
+    F = [Fx, Fy, Fh] is placed on rows x, y, l1. A rope length l1 <= 0 or |th2|, |th4| at pi/2
+    returns kSingularMassMatrix, a non-finite input or result kNonFinite; qdd is then left
+    untouched (Python raises ValueError).
     
     Parameters
     ----------
@@ -9038,7 +9123,8 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
     Linearised swing of one axis at rest, driven by the trolley acceleration.
     
     zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
-    trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3.
+    trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3 (at
+    rest the two axes, x with th1, th3 and y with th2, th4, have the same model).
     
     Parameters
     ----------
@@ -9058,6 +9144,10 @@ def pendulum_axis_model(params: CraneParams) -> tuple[numpy.typing.NDArray[numpy
 def pendulum_modes(l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, g: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
     The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.
+    
+    The undamped double pendulum, hook m1 on l1 and payload m2 on l2 below it:
+    w^2 = g ((m1 + m2)(l1 + l2) -+ sqrt((m1 + m2)^2 (l1 + l2)^2 - 4 m1 (m1 + m2) l1 l2)) / (2 m1 l1 l2),
+    the slow one from the product of both (g^2 (m1 + m2) / (m1 l1 l2)) to avoid cancellation.
     
     Parameters
     ----------
@@ -9098,6 +9188,8 @@ def potential_energy(params: CraneParams, q: typing.Annotated[numpy.typing.Array
 def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.SupportsIndex) -> StopPrediction:
     """
     Where a controlled stop at t would bring the reference to rest (the reference is unchanged).
+    
+    The reference is copied; no allocation.
     
     Parameters
     ----------
@@ -9188,7 +9280,7 @@ def sensor_preset_names() -> list[str]:
     """
 def slow_swing_frequency(nominal: CraneParams) -> float:
     """
-    Return the slow swing mode's natural frequency of the undamped pendulum [rad/s].
+    Return the slow swing mode's natural frequency of the undamped pendulum [rad/s] (axis x).
     
     Parameters
     ----------
@@ -9201,6 +9293,9 @@ def slow_swing_frequency(nominal: CraneParams) -> float:
 def solve_care(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Stabilising solution X of A'X + XA - X B R^-1 B'X + Q = 0 (Hamiltonian eigenvectors).
+    
+    Needs Q >= 0, R > 0, (A, B) stabilisable and (A, Q) detectable. C++ throws
+    std::invalid_argument where Python raises ValueError (also for a non-finite entry).
     
     Parameters
     ----------
@@ -9226,6 +9321,11 @@ def solve_care(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n
 def solve_dare(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q (doubling algorithm).
+    
+    The structure-preserving doubling algorithm converges quadratically and needs no inverse of A,
+    so a singular A (an augmented delay state) is fine; it fails when it does not converge to a
+    finite solution within 100 doublings. C++ throws std::invalid_argument where Python raises
+    ValueError (also for a non-finite entry).
     
     Parameters
     ----------
@@ -9253,7 +9353,8 @@ def swing_modes(params: CraneParams) -> numpy.typing.NDArray[numpy.float64]:
     The two swing modes of each axis of the linearised double pendulum at rest.
     
     The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
-    with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on.
+    with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on. In C++ one axis per
+    call (0 = x: th1, th3; 1 = y: th2, th4), slow mode first.
     
     Parameters
     ----------
@@ -9278,7 +9379,8 @@ def tde_lqr_axis_model(params: CraneParams, T: typing.SupportsFloat | typing.Sup
     
     x_{k+1} = Phi x_k + G v_k for x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]:
     pendulum_axis_model sampled with a zero-order hold at T, augmented with the inner loop's lag
-    a_k = (1 - gamma) a_{k-1} + gamma v_k. It uses the x-plane damping d_1, d_3.
+    a_k = (1 - gamma) a_{k-1} + gamma v_k. It uses the x-plane damping d_1, d_3. Configuration
+    time: allocates.
     
     Parameters
     ----------
@@ -9343,7 +9445,8 @@ def total_energy(params: CraneParams, q: typing.Annotated[numpy.typing.ArrayLike
     """
 def with_designed_noise(config: EstimatorConfig) -> EstimatorConfig:
     """
-    Return the estimator configuration with the process noise densities designed for its nominal crane.
+    Return the estimator configuration with the process noise densities designed for its nominal
+    crane (the rest kept).
     
     Parameters
     ----------
@@ -9357,8 +9460,9 @@ def with_scaled_losses(params: CraneParams, friction_fraction_x: typing.Supports
     """
     Return a crane with the losses of an industrial one, from its masses and lengths.
     
-    Coulomb friction a fraction of each axis' moving weight, the quadratic friction at Table 1's value
-    per kg of moving mass, the air damping of each stage at Table 1's ratio d / (I sqrt(g / l))
+    Coulomb friction a fraction of each axis' moving weight (eps kept), the quadratic friction at
+    Table 1's value per kg of moving mass, the air damping of each stage at Table 1's ratio
+    d / (I sqrt(g / l)) (I the stage's inertia, l its length): the lab's damping ratios
     (docs/cranes.md).
     
     Parameters
@@ -9374,6 +9478,11 @@ def with_scaled_losses(params: CraneParams, friction_fraction_x: typing.Supports
 def zero_dynamics_matrix(params: CraneParams, l1n: typing.SupportsFloat | typing.SupportsIndex | None = None, l2n: typing.SupportsFloat | typing.SupportsIndex | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
     Matrix B of eq. 16-20: swing dynamics on the sliding surface, linearised at rest.
+    
+    On s = 0 with e = 0, qdd_a = K_u qdd_u and the swing obeys
+    (M_ua K_u + M_uu) qdd_u + (C_ua K_u + C_uu + d) qd_u + K_G q_u = 0, linearised at rest
+    (C_ua = C_uu = 0 there). K_u uses the controller's nominal lengths (l1n, l2n); the rest is
+    the plant's.
     
     Parameters
     ----------
@@ -9396,6 +9505,8 @@ def zero_dynamics_matrix(params: CraneParams, l1n: typing.SupportsFloat | typing
 def zero_order_hold(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], T: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
     """
     Zero-order-hold discretisation of xdot = A x + B u.
+    
+    u is held over T; from the exponential of [[A, B], [0, 0]] T (Pade with scaling and squaring).
     
     Parameters
     ----------

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import ast
 import enum
+import importlib.util
 import inspect
 import pathlib
 import re
@@ -354,3 +355,50 @@ def test_stub_signatures_match_runtime_parameter_names():
             if declared != parsed[0]:
                 mismatches.append(f"{node.name}: stub {declared} vs runtime {parsed[0]}")
     assert not mismatches, mismatches
+
+
+# ---- One source: the headers' /// comments are the docstrings ----------------------------------
+
+def _header_docs() -> dict:
+    """Key -> text of every /// block of cpp/include (tools/gen_docstrings.py, as the build runs it)."""
+    root = pathlib.Path(__file__).resolve().parents[2]
+    spec = importlib.util.spec_from_file_location("gen_docstrings", root / "tools" / "gen_docstrings.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return {key: text for key, (_, text) in module.collect(root / "cpp" / "include").items()}
+
+
+# C++ free functions that Python binds as static methods of their configuration.
+STATIC_METHODS = {"asmc_tde_defaults": "SlidingModeConfig", "smc_sac_defaults": "SlidingModeConfig"}
+
+
+def _bound_object(key: str):
+    """The _core object a key names: a module-level name, or Class.member (call is __call__)."""
+    if key in STATIC_METHODS:
+        return getattr(getattr(core, STATIC_METHODS[key]), key)
+    if hasattr(core, key):
+        return getattr(core, key)
+    owner, _, member = key.partition("_")
+    while member:
+        cls = getattr(core, owner, None)
+        if inspect.isclass(cls):
+            return getattr(cls, "__call__" if member == "call" else member, None)
+        head, _, member = member.partition("_")
+        owner += "_" + head
+    return None
+
+
+def test_every_header_doc_comment_is_the_docstring_of_a_bound_name():
+    docs = _header_docs()
+    assert len(docs) >= 90
+    problems = []
+    for key, text in sorted(docs.items()):
+        obj = _bound_object(key)
+        if obj is None:
+            problems.append(f"{key}: no bound name")
+            continue
+        if key == "Controller_update":  # its {s}, {e}, {f_hat} take each controller's meanings
+            obj, text = core.AsmcTde.update, text.split("{s}")[0]
+        if text not in (getattr(obj, "__doc__", None) or ""):
+            problems.append(f"{key}: the docstring is not the header's text")
+    assert not problems, "\n".join(problems)

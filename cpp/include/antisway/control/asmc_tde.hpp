@@ -15,6 +15,9 @@
 
 namespace antisway {
 
+/// ASMC-TDE controller of the paper (eq. 7-12).
+///
+/// F = f_hat + M_const (qdd_ac - Lambda sw(s) - K s), f_hat = F(t - T) - M_const qdd_a(t - T).
 class ANTISWAY_API AsmcTde final : public Controller {
  public:
   // Throws ConfigError naming the field if the configuration is invalid.

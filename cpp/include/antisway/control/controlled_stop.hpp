@@ -17,14 +17,44 @@
 
 namespace antisway {
 
-// The distance [m] of the time-optimal stop from speed |v| at zero acceleration with the
-// acceleration at most A and the jerk at most J (the braking distance at the limits):
-//   |v| >= A^2 / J: |v| (|v| / A + A / J) / 2   (jerk to -A, a plateau, jerk back to 0)
-//   otherwise:      |v| sqrt(|v| / J)           (a triangle of acceleration, peak sqrt(|v| J))
-// The average speed of a profile symmetric in time is |v| / 2, times its duration. +inf for a
-// limit that is not > 0; NaN for a non-finite speed.
+/// The distance of the time-optimal stop from speed |v| at the acceleration and jerk limits.
+///
+/// From zero acceleration, with the acceleration at most A and the jerk at most J: for
+/// |v| >= A^2 / J the jerk goes to -A, a plateau, and back to 0; otherwise the acceleration is a
+/// triangle of peak sqrt(|v| J). The average speed of a profile symmetric in time is |v| / 2, times
+/// its duration. +inf for a limit that is not > 0; NaN for a non-finite speed.
+///
+/// Parameters
+/// ----------
+/// speed : float
+///     [m/s].
+/// max_acceleration : float
+///     [m/s^2].
+/// max_jerk : float
+///     [m/s^3].
+///
+/// Returns
+/// -------
+/// float
+///     [m]: |v| (|v|/A + A/J)/2 for |v| >= A^2/J, else |v| sqrt(|v|/J).
 ANTISWAY_API double braking_distance(double speed, double max_acceleration, double max_jerk) noexcept;
-// The duration [s] of that stop: |v| / A + A / J, or 2 sqrt(|v| / J).
+/// The duration of that stop.
+///
+/// |v| / A + A / J, or 2 sqrt(|v| / J).
+///
+/// Parameters
+/// ----------
+/// speed : float
+///     [m/s].
+/// max_acceleration : float
+///     [m/s^2].
+/// max_jerk : float
+///     [m/s^3].
+///
+/// Returns
+/// -------
+/// float
+///     [s].
 ANTISWAY_API double braking_time(double speed, double max_acceleration, double max_jerk) noexcept;
 
 struct ANTISWAY_API StopPrediction {
@@ -35,11 +65,38 @@ struct ANTISWAY_API StopPrediction {
   Vec2 low = Vec2::Zero(), high = Vec2::Zero();
 };
 
-// Where `ref` would come to rest if stopped at t (it is copied; `ref` is unchanged). Needs the
-// finite acceleration and jerk limits a jog needs (NaN otherwise). noexcept, no allocation.
+/// Where a controlled stop at t would bring the reference to rest (the reference is unchanged).
+///
+/// The reference is copied; no allocation.
+///
+/// Parameters
+/// ----------
+/// reference : OnlineReference
+///     The reference generator.
+/// t : float
+///     Time [s].
+///
+/// Returns
+/// -------
+/// StopPrediction
+///     rest, distance, and the span of positions passed (low, high), per axis [m]; NaN without finite limits.
 ANTISWAY_API StopPrediction predict_stop(const OnlineReference& ref, double t) noexcept;
 
-// Starts the stop: the reference ramps to rest from its state at t (set_velocity(0)).
+/// Start the controlled stop: the reference ramps to rest from its state at t within its limits.
+///
+/// It is set_velocity(0) of the reference.
+///
+/// Parameters
+/// ----------
+/// reference : OnlineReference
+///     The reference generator (changed).
+/// t : float
+///     Time [s].
+///
+/// Returns
+/// -------
+/// ReferenceResult
+///     OK or LIMITED when the stop took effect; NO_LIMITS without finite acceleration and jerk limits.
 ANTISWAY_API ReferenceResult controlled_stop(OnlineReference& ref, double t) noexcept;
 
 // The move back that cancels the swing a stop at the limits leaves. Braking at A from speed v

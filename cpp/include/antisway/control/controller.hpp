@@ -54,9 +54,13 @@ enum class MeasurementFault : std::uint8_t {
 };
 ANTISWAY_API const char* to_string(MeasurementFault f) noexcept;
 
-// What update() writes; caller-owned so the real-time path never allocates. On a rejected
-// sample (status kHoldingForce or kFault) only force, status, fault and reference are
-// meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
+/// What one update() of a controller gives, immutable.
+///
+/// Caller-owned in C++, so the real-time path never allocates.
+///
+/// On a rejected sample (status HOLDING_FORCE or FAULT) only force, status, fault and reference
+/// are meaningful: s, e, e_a, f_hat and qdd_est are NaN (not computed) and unclipped = force.
+/// What s, e and f_hat hold depends on the controller (see its update()).
 struct ANTISWAY_API ControlOutput {
   Vec2 force = Vec2::Zero();      // command to apply, [Fx, Fy] [N]
   Vec2 unclipped = Vec2::Zero();  // the law's command before the actuator limit
@@ -116,14 +120,73 @@ struct ANTISWAY_API ActuatorLimit {
 template <>
 ANTISWAY_API const FieldTable<ActuatorLimit>& fields<ActuatorLimit>();
 
-// The real-time interface. update() is noexcept, allocates nothing, takes no lock and runs in
-// bounded time; configuration errors are caught at construction, never here. A user's own
-// controller derives from it and runs in the simulator like the built-in ones
-// (examples/custom_controller/).
+/// Real-time controller interface; subclass it to write a controller in Python.
+///
+/// The base class of AsmcTde, SmcSac and TdeLqr. A Python subclass defines
+/// update(self, q, qd, reference, t) returning the force [Fx, Fy] [N] (a length-2 sequence, or a
+/// dict with key "force"), optionally reset(self), and its period (here, or as a class attribute
+/// or property `period`); it then runs in _simulate like the built-in controllers, behind the same
+/// fault policy: an invalid measurement or a non-finite force holds the last force, then latches
+/// zero force; an exception in update stops the run and is raised by _simulate.
+///
+/// update() is noexcept, allocates nothing, takes no lock and runs in bounded time; configuration
+/// errors are caught at construction, never there. A C++ controller derives from it the same way
+/// and runs in the simulator like the built-in ones (examples/custom_controller/).
+///
+/// Parameters
+/// ----------
+/// period : float, optional
+///     Sampling period T [s] (default None: the subclass defines `period`).
+/// name : str, optional
+///     Name of the controller (default 'python'; a subclass may define `name` instead).
+/// faults : FaultPolicy, optional
+///     Plausibility bounds and the hold-then-latch policy (default FaultPolicy()).
+/// limit : ActuatorLimit, optional
+///     Actuator limit applied to the force returned by update (default ActuatorLimit(): none).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If an argument has the wrong type.
 class ANTISWAY_API Controller {
  public:
   virtual ~Controller() = default;
-  // One control period: the measurement taken at `time` [s] and the reference for that instant.
+  /// Compute the force of one control sample.
+  ///
+  /// Call it once every period T with the sample's time; samples that never arrive are
+  /// accounted for from the time stamps. An invalid sample (non-finite, outside the plausibility bounds, time not increasing,
+  /// a non-finite reference) is handled by the fault policy (status and fault), never raised.
+  /// In C++ the measurement m (q, qd, the applied force) is the one taken at `time`; update()
+  /// writes `out` and returns its status.
+  ///
+  /// Parameters
+  /// ----------
+  /// q : array_like, shape (6,)
+  ///     Measured coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad].
+  /// qd : array_like, shape (6,)
+  ///     Measured rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s].
+  /// reference : ReferenceSample
+  ///     The reference of this instant (e.g. OnlineReference.sample(t)); a non-finite entry is
+  ///     rejected as NON_FINITE_REFERENCE.
+  /// t : float
+  ///     Sample time [s].
+  /// applied_force : array_like, shape (2,), optional
+  ///     The force the drives report they applied, per axis the mean over the last period [N]; NaN
+  ///     (or omitted) where not reported: the TDE-based laws then use the force they commanded.
+  ///
+  /// Returns
+  /// -------
+  /// ControlOutput
+  ///     force, unclipped, e_a, qdd_est, status and fault as ControlOutput describes them; here
+  ///     s is {s}
+  ///     e is {e}
+  ///     f_hat is {f_hat}
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If q or qd does not have shape (6,), reference is not a ReferenceSample, or t is not a real
+  ///     number.
   virtual ControlStatus update(const Measurement& m, const ReferenceSample& reference, double time,
                                ControlOutput& out) noexcept = 0;
   // Clears the history and a latched fault; the next update() is treated as the first sample.

@@ -35,8 +35,17 @@
 
 namespace antisway {
 
-// One designed gain: the configuration family and field it sets, its value (per axis or per
-// weight) and the rule it came from, as a sentence.
+/// One designed gain and the rule behind it.
+///
+/// Attributes
+/// ----------
+/// family : str
+///     'asmc_tde', 'smc_sac', 'tde_lqr', 'shaped_pd' or 'estimator'.
+/// field : str
+///     The configuration field it sets.
+/// value : list of float
+/// rule : str
+///     The rule, as a sentence with its numbers.
 struct ANTISWAY_API DesignRule {
   std::string family;  // "asmc_tde", "smc_sac", "tde_lqr", "shaped_pd", "estimator"
   std::string field;
@@ -44,6 +53,22 @@ struct ANTISWAY_API DesignRule {
   std::string rule;
 };
 
+/// Every controller's configuration designed from a nominal crane.
+///
+/// Attributes
+/// ----------
+/// frequency_ratio : float
+///     rho = w / w_lab, w the slow swing frequency of the undamped nominal pendulum.
+/// mass_ratio : float
+///     mu = min(m_x, m_y) / 25 kg.
+/// slow_frequency : float
+///     w [rad/s].
+/// asmc_tde, smc_sac : SlidingModeConfig
+/// tde_lqr : TdeLqrConfig
+/// shaped_pd : ShapedPdConfig
+/// acceleration_noise, angular_noise, force_noise : float
+///     The Kalman filter's designed process noise densities.
+/// rules : list of DesignRule
 struct ANTISWAY_API ControllerDesign {
   double frequency_ratio = 1.0;  // rho = w / w_lab, w the slow swing mode of the undamped nominal
   double mass_ratio = 1.0;       // mu = min(m_x, m_y) / 25 kg
@@ -57,11 +82,41 @@ struct ANTISWAY_API ControllerDesign {
   std::vector<DesignRule> rules;
 };
 
-// The slow swing mode's natural frequency of the undamped nominal pendulum [rad/s] (axis x).
+/// Return the slow swing mode's natural frequency of the undamped pendulum [rad/s] (axis x).
+///
+/// Parameters
+/// ----------
+/// nominal : CraneParams
+///
+/// Returns
+/// -------
+/// float
 ANTISWAY_API double slow_swing_frequency(const CraneParams& nominal);
 
-// Throws ConfigError: nominal or T out of range, max_force not > 0 (inf: no limit), or a
-// nominal whose design the controllers refuse (e.g. TDE-LQR's Riccati check).
+/// Design every controller from the nominal crane (docs/controllers.md, "Design from the crane").
+///
+/// Parameters
+/// ----------
+/// nominal : CraneParams
+///     The crane the controllers are built for.
+/// T : float, optional
+///     Control period [s].
+/// max_force : sequence of 2 floats, optional
+///     The drive's force limit per axis [N] (default: none).
+/// actuator : ActuatorConfig, optional
+///     The drive: every controller's limit is its max_force, rate_limit and lag (the model of the
+///     drive the TDE laws predict the applied force from). Not together with ``max_force``.
+///
+/// Returns
+/// -------
+/// ControllerDesign
+///     On the lab crane (CraneParams()) the configurations equal Table 1 and this project's defaults.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     A value out of range (nominal, T, max_force not > 0; inf is no limit), or a design a
+///     controller refuses (e.g. TDE-LQR's Riccati check).
 ANTISWAY_API ControllerDesign design_controllers(const CraneParams& nominal, double T,
                                                  const Vec2& max_force = Vec2::Constant(
                                                      std::numeric_limits<double>::infinity()));
@@ -74,7 +129,16 @@ ANTISWAY_API ActuatorLimit drive_limit(const ActuatorConfig& actuator) noexcept;
 // limit is drive_limit(actuator). Throws ConfigError as above, and for an invalid actuator.
 ANTISWAY_API ControllerDesign design_controllers(const CraneParams& nominal, double T, const ActuatorConfig& actuator);
 
-// `config` with the designed process noise densities of its nominal plant (the rest kept).
+/// Return the estimator configuration with the process noise densities designed for its nominal
+/// crane (the rest kept).
+///
+/// Parameters
+/// ----------
+/// config : EstimatorConfig
+///
+/// Returns
+/// -------
+/// EstimatorConfig
 ANTISWAY_API EstimatorConfig with_designed_noise(EstimatorConfig config);
 
 }  // namespace antisway

@@ -103,6 +103,32 @@ struct ANTISWAY_API EnvelopeSample {
 ANTISWAY_API bool payload_in_zone(const EnvelopeZone& z, const Vec2& trolley, double rope_length, double rigging,
                                   double swing_allowance, double clearance) noexcept;
 
+/// The envelope planner: the reference kept inside travel limits, a rope range and no-go zones.
+///
+/// A move lifts over a zone its payload would cross (lift, travel, lower) or is refused with the
+/// reason before it starts; every sample() the guard stops the reference when a controlled stop
+/// from one period ahead would leave the travel limits or come within a zone's margin
+/// (docs/operator.md, "The envelope planner").
+///
+/// Parameters
+/// ----------
+/// envelope : dict
+///     EnvelopeConfig's keys: x, y, rope_length ([min, max] each), margin, swing_allowance and zones
+///     (a list of {'x': [a, b], 'y': [c, d], 'z_top': h}); or an object whose to_dict(deep=True) is
+///     such a dict.
+/// rigging : float
+///     The rigging length l2 below the hook [m].
+/// trolley_limits : ReferenceLimits
+///     Finite velocity, acceleration and jerk limits of the trolley axes.
+/// hoist_limits : HoistLimits
+///     Finite velocity and acceleration limits of the rope length.
+/// period : float
+///     The sample period [s].
+///
+/// Raises
+/// ------
+/// ConfigError
+///     A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
 class ANTISWAY_API EnvelopePlanner {
  public:
   // `rigging`: l2 [m]; `trolley` needs finite velocity, acceleration and jerk limits (the guard
@@ -110,14 +136,75 @@ class ANTISWAY_API EnvelopePlanner {
   EnvelopePlanner(const EnvelopeConfig& envelope, double rigging, const ReferenceLimits& trolley,
                   const HoistLimits& hoist, double period);
 
-  // At rest at `position` with `rope_length` from t; refused when outside the envelope's ranges.
+  /// At rest at position with rope_length from t.
+  ///
+  /// Parameters
+  /// ----------
+  /// position : array_like, shape (2,)
+  ///     Trolley position [m].
+  /// rope_length : float
+  ///     Hook rope length l1 [m].
+  /// t : float, optional
+  ///     Time [s].
+  ///
+  /// Returns
+  /// -------
+  /// EnvelopeResult
+  ///     OK, or why it was refused (outside the ranges, non-finite).
   EnvelopeResult reset(const Vec2& position, double rope_length, double t) noexcept;
-  // Plans the move to `goal`, the rope ending at `rope_length` (NaN: as it is now).
+  /// Plan the move to goal, lifting over a zone the payload would cross.
+  ///
+  /// Parameters
+  /// ----------
+  /// goal : array_like, shape (2,)
+  ///     Trolley goal [m].
+  /// t : float
+  ///     Time [s].
+  /// rope_length : float, optional
+  ///     The rope length at the goal [m]; None: as it is now.
+  ///
+  /// Returns
+  /// -------
+  /// EnvelopePlan
+  ///     result, zone and rope_length.
   EnvelopePlan move_to(const Vec2& goal, double rope_length, double t) noexcept;
+  /// Follow the operator's speed under the guard.
+  ///
+  /// Parameters
+  /// ----------
+  /// velocity : array_like, shape (2,)
+  ///     [m/s].
+  /// t : float
+  ///     Time [s].
+  ///
+  /// Returns
+  /// -------
+  /// EnvelopeResult
+  ///     OK, or why it was refused.
   EnvelopeResult jog(const Vec2& velocity, double t) noexcept;
-  // A controlled stop of the trolley (the hoist finishes a lift or lowering in progress).
+  /// A controlled stop of the trolley (a lift or lowering in progress finishes).
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     Time [s].
+  ///
+  /// Returns
+  /// -------
+  /// EnvelopeResult
+  ///     OK, or why it was refused.
   EnvelopeResult stop(double t) noexcept;
-  // Once per period, t increasing by the period.
+  /// One period: the phases advance and the guard runs.
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     Time [s], increasing by the period.
+  ///
+  /// Returns
+  /// -------
+  /// EnvelopeSample
+  ///     trolley, hoist, phase and guard_stop.
   EnvelopeSample sample(double t) noexcept;
 
   // Whether a trolley at `from` may sweep the box [low, high] (which holds `from`): the guard's
@@ -127,7 +214,21 @@ class ANTISWAY_API EnvelopePlanner {
   // already beyond (a tracking error past the planned limit) may move anywhere that takes it no
   // further out and no closer to the zone.
   bool allows(const Vec2& from, const Vec2& low, const Vec2& high) const noexcept;
-  // The first zone whose margin the payload would be in at (trolley, rope_length), or -1.
+  /// The first zone whose clearance the payload would be in.
+  ///
+  /// Parameters
+  /// ----------
+  /// trolley : array_like, shape (2,)
+  ///     Trolley position [m].
+  /// rope_length : float
+  ///     Hook rope length [m].
+  /// clearance : float
+  ///     [m].
+  ///
+  /// Returns
+  /// -------
+  /// int
+  ///     The zone's index, or -1.
   int zone_at(const Vec2& trolley, double rope_length, double clearance) const noexcept;
   EnvelopePhase phase() const noexcept { return phase_; }
   std::int64_t guard_stops() const noexcept { return guard_stops_; }

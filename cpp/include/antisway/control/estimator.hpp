@@ -94,15 +94,44 @@ struct ANTISWAY_API AxisModel {
 };
 ANTISWAY_API AxisModel estimator_axis_model(const EstimatorConfig& config, int axis, double T);
 
+/// The real-time state estimator (docs/sensing.md).
+///
+/// Parameters
+/// ----------
+/// config : EstimatorConfig
+///     kind 'difference' or 'kalman'.
+/// sensors : SensorConfig
+///     What is measured, how often, how late and how noisy.
+/// T : float
+///     The control period [s].
+///
+/// Raises
+/// ------
+/// ConfigError
+///     A field out of range, kind 'truth', a sensor schedule that does not fit T, an axis without
+///     its trolley channel or any angle (kalman), a channel not measured (difference), or a
+///     Riccati iteration that does not converge.
 class ANTISWAY_API StateEstimator {
  public:
-  // Throws ConfigError: a field out of range, kind truth, a sensor schedule that does not fit T,
-  // an axis without its trolley channel or without any angle channel (kalman), a channel not
-  // measured (difference), or a Riccati iteration that does not converge.
   StateEstimator(const EstimatorConfig& config, const SensorConfig& sensors, double T);
 
-  // The input over the last period (EstimatorInput::kForce; ignored for kNone): per axis the
-  // drive's report reading.force where it is finite, else `force`, the force commanded.
+  /// Estimate the state from one control sample.
+  ///
+  /// Parameters
+  /// ----------
+  /// value : array_like, shape (6,)
+  ///     The held readings [x, y, th1, th2, th3, th4]; NaN where dropped or not measured.
+  /// fresh : int
+  ///     Bit i set when channel i delivers a new sample now.
+  /// force : array_like, shape (2,)
+  ///     The force commanded over the last period [N]: the filter's input (input 'force'; ignored
+  ///     for 'none') where the drive's report reading.force is not finite.
+  ///
+  /// Returns
+  /// -------
+  /// Estimate
+  ///     q, qd, force (the Kalman filter's unknown force), status and stale (the bit mask of the
+  ///     stale channels).
   EstimatorStatus update(const SensorReading& reading, const Vec2& force, Estimate& out) noexcept;
   // The same on a rope of measured length rope_length [m] (the hoist encoder's): with a rope range
   // the model and gain of that length (the last measured one while it is NaN); without one, or
@@ -112,8 +141,28 @@ class ANTISWAY_API StateEstimator {
 
   double period() const noexcept { return T_; }
   const EstimatorConfig& config() const noexcept { return config_; }
-  // kalman: the periodic steady-state error covariance of the physical states of an axis after
-  // the update at schedule phase `phase` (0 .. schedule_length() - 1), 7 x 7.
+  /// Return the Kalman filter's steady-state error covariance after an update.
+  ///
+  /// The periodic steady state of the physical states of an axis after the update at schedule
+  /// phase `phase` (kind 'kalman').
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : int
+  ///     0 (x, th1, th3) or 1 (y, th2, th4).
+  /// phase : int
+  ///     Phase in the sampling schedule, 0 .. schedule_length - 1.
+  ///
+  /// Returns
+  /// -------
+  /// numpy.ndarray
+  ///     (7, 7) over [p, th_hook, th_payload, p', th_hook', th_payload', unknown force]; (0, 0)
+  ///     for kind 'difference'.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     An axis other than 0 or 1, or a phase outside the schedule.
   Eigen::MatrixXd covariance(int axis, int phase) const;
   int schedule_length() const noexcept { return cycle_; }
   // Number of augmented states of an axis (7 plus the registers of the channels' latencies).

@@ -59,24 +59,99 @@ struct ANTISWAY_API HoistSample {
   double acc = 0.0;
 };
 
+/// The rope-length reference: the hoist's motion plan, independent of the trolley's.
+///
+/// It holds a rope length, plans a quintic from the current length, speed and acceleration to a
+/// goal length at rest (set_goal), or follows a jog speed (set_velocity) that changes with at most
+/// max_hoist_acceleration and brakes to rest at the rope limit ahead. Every command starts from
+/// the current motion, so length, speed and acceleration stay continuous; its start time and
+/// duration are its own, so hoisting may overlap the travel. A refused command leaves the plan as
+/// it was and says why (HoistReferenceResult); a goal outside [min_rope_length, max_rope_length]
+/// is refused, never clipped.
+///
+/// Parameters
+/// ----------
+/// hoist : HoistParams
+///     The hoist; its min_rope_length and max_rope_length bound every goal and jog.
+/// limits : HoistLimits, optional
+///     max_hoist_velocity and max_hoist_acceleration (default HoistLimits(): unlimited, so every
+///     move needs a duration and a jog is refused).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If hoist is not a HoistParams or limits not a HoistLimits.
+/// ConfigError
+///     If hoist is invalid.
 class ANTISWAY_API HoistReference {
  public:
   // Starts at rest at the middle of the rope range at t = 0 (call reset() to place it).
   explicit HoistReference(const HoistParams& hoist, const HoistLimits& limits = HoistLimits{});
 
-  // At rest at `length` from time t on; refused (state unchanged) when non-finite or outside
-  // the rope range.
+  /// Hold `length` [m] at rest from time t on.
+  ///
+  /// Parameters
+  /// ----------
+  /// length : float
+  ///     [m], in [min_rope_length, max_rope_length].
+  /// t : float
+  ///     Time [s], finite.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If length is outside the rope range or not finite, or t not finite.
   HoistReferenceResult reset(double length, double t) noexcept;
-  // A quintic from the reference's state at t to rest at `rope_length` in `duration` seconds;
-  // NaN derives the shortest duration within the limits.
+  /// Plan a quintic to rest at `rope_length` from the reference's state at time t.
+  ///
+  /// Parameters
+  /// ----------
+  /// rope_length : float
+  ///     Goal [m], in [min_rope_length, max_rope_length] (outside, OUT_OF_RANGE).
+  /// t : float
+  ///     Time the move starts [s] (at or after the latest sample time).
+  /// duration : float, optional
+  ///     [s], > 0; None (the default) derives the shortest within the limits.
+  ///
+  /// Returns
+  /// -------
+  /// HoistReferenceResult
+  ///     OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
+  ///     OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
   HoistReferenceResult set_goal(double rope_length, double t,
                                 double duration = std::numeric_limits<double>::quiet_NaN()) noexcept;
-  // Jog: reach `rate` [m/s] with the acceleration at most max_hoist_acceleration (a cubic in
-  // speed, so the acceleration stays continuous), hold it, and brake to rest at the rope limit
-  // ahead (reached with the acceleration limit, no overshoot).
+  /// Jog the hoist at `rate` from time t on.
+  ///
+  /// The speed changes as a cubic in time with the acceleration at most max_hoist_acceleration,
+  /// so the acceleration stays continuous, is held, and brakes to rest at the rope limit ahead
+  /// (reached with the acceleration limit, no overshoot). A rate beyond max_hoist_velocity is
+  /// commanded at it (LIMITED); a jog into a limit with no room to reach its speed becomes a move to
+  /// the limit (LIMITED).
+  ///
+  /// Parameters
+  /// ----------
+  /// rate : float
+  ///     Rope speed [m/s], positive lowers, |rate| <= 100.
+  /// t : float
+  ///     Time the jog starts [s].
+  ///
+  /// Returns
+  /// -------
+  /// HoistReferenceResult
+  ///     OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS,
+  ///     OUT_OF_RANGE or LEAVES_RANGE when it was refused (the plan is then unchanged).
   HoistReferenceResult set_velocity(double rate, double t) noexcept;
 
-  // The reference at time t; call with non-decreasing t (an earlier t returns the latest state).
+  /// Return the reference at time t (non-decreasing; an earlier t returns the latest state).
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     Time [s], finite.
+  ///
+  /// Returns
+  /// -------
+  /// HoistSample
   HoistSample sample(double t) noexcept;
 
   ReferenceMode mode() const noexcept { return mode_; }

@@ -55,10 +55,28 @@ struct ANTISWAY_API SwingMode {
   double omega = 0.0;
   double zeta = 0.0;
 };
-// The two swing modes of one axis (0 = x: th1, th3 with d_1, d_3; 1 = y: th2, th4 with d_2,
-// d_4), slow first: the eigenvalues of the linearised swing at rest with the trolley
-// acceleration as input (the pendulum part of pendulum_axis_model()). Throws ConfigError when
-// the parameters give no pair of under-damped modes.
+/// The two swing modes of each axis of the linearised double pendulum at rest.
+///
+/// The eigenvalues of the swing part of pendulum_axis_model (trolley acceleration as input), x
+/// with d_1, d_3 and y with d_2, d_4: what the input shapers are designed on. In C++ one axis per
+/// call (0 = x: th1, th3; 1 = y: th2, th4), slow mode first.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The (nominal) crane.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (2, 2, 2)
+///     [axis x/y][mode slow/fast][natural frequency omega rad/s, damping ratio zeta].
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams.
+/// ConfigError
+///     If the parameters give no two under-damped swing modes.
 ANTISWAY_API std::array<SwingMode, 2> swing_modes(const CraneParams& p, int axis);
 
 constexpr int kMaxImpulses = 9;  // 3 x 3: two convolved three-impulse shapers
@@ -77,8 +95,29 @@ struct ANTISWAY_API ImpulseSequence {
 ANTISWAY_API ImpulseSequence mode_shaper(ShaperKind kind, const SwingMode& mode, double ei_tolerance);
 // The convolution of two sequences (count a.count * b.count, at most kMaxImpulses), sorted by time.
 ANTISWAY_API ImpulseSequence convolve(const ImpulseSequence& a, const ImpulseSequence& b);
-// Percentage residual vibration of a mode after the sequence, relative to one unit impulse:
-// exp(-zeta w t_N) |sum_i A_i exp(zeta w t_i) exp(j w_d t_i)|, w_d = w sqrt(1 - zeta^2).
+/// Residual vibration of a damped mode after an impulse sequence, relative to one unit impulse.
+///
+/// exp(-zeta omega t_N) |sum_i A_i exp(zeta omega t_i) exp(j omega_d t_i)|, omega_d =
+/// omega sqrt(1 - zeta^2): 0 for a ZV or ZVD shaper at its design frequency.
+///
+/// Parameters
+/// ----------
+/// times, amplitudes : array_like, shape (n,)
+///     Impulse times [s] (increasing, the last t_N) and amplitudes, 1 <= n <= 9.
+/// omega : float
+///     Natural frequency of the mode [rad/s].
+/// zeta : float
+///     Damping ratio of the mode, in [0, 1).
+///
+/// Returns
+/// -------
+/// float
+///     The residual vibration (1 for a single unit impulse).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the arrays have different or unsupported lengths, or omega, zeta are not numbers.
 ANTISWAY_API double residual_vibration(const ImpulseSequence& s, const SwingMode& mode) noexcept;
 
 class ANTISWAY_API InputShaper {

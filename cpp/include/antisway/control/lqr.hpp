@@ -9,10 +9,31 @@
 
 namespace antisway {
 
-// Stabilising solution X of A'X + XA - X B R^-1 B' X + Q = 0 (Q >= 0, R > 0, (A, B)
-// stabilisable, (A, Q) detectable), by the Hamiltonian eigenvector method. Throws
-// std::invalid_argument when no such solution exists, and (as solve_dare) for inconsistent
-// shapes or a non-finite entry.
+/// Stabilising solution X of A'X + XA - X B R^-1 B'X + Q = 0 (Hamiltonian eigenvectors).
+///
+/// Needs Q >= 0, R > 0, (A, B) stabilisable and (A, Q) detectable. C++ throws
+/// std::invalid_argument where Python raises ValueError (also for a non-finite entry).
+///
+/// Parameters
+/// ----------
+/// A : numpy.ndarray
+///     State matrix, shape (n, n).
+/// B : numpy.ndarray
+///     Input matrix, shape (n, m).
+/// Q : numpy.ndarray
+///     State weight, shape (n, n), symmetric positive semi-definite.
+/// R : numpy.ndarray
+///     Input weight, shape (m, m), symmetric positive definite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     X, shape (n, n).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the shapes disagree or no stabilising solution exists.
 ANTISWAY_API Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R);
 
@@ -20,10 +41,33 @@ ANTISWAY_API Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A, const Eigen::M
 ANTISWAY_API Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                          const Eigen::MatrixXd& R);
 
-// Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q by the structure-preserving
-// doubling algorithm (quadratic convergence; no inverse of A needed, so a singular A, as from
-// an augmented delay state, is fine). Throws std::invalid_argument for inconsistent shapes or a
-// non-finite entry, and when it does not converge to a finite solution within 100 doublings.
+/// Stabilising solution X of X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q (doubling algorithm).
+///
+/// The structure-preserving doubling algorithm converges quadratically and needs no inverse of A,
+/// so a singular A (an augmented delay state) is fine; it fails when it does not converge to a
+/// finite solution within 100 doublings. C++ throws std::invalid_argument where Python raises
+/// ValueError (also for a non-finite entry).
+///
+/// Parameters
+/// ----------
+/// A : numpy.ndarray
+///     State matrix, shape (n, n).
+/// B : numpy.ndarray
+///     Input matrix, shape (n, m).
+/// Q : numpy.ndarray
+///     State weight, shape (n, n), symmetric positive semi-definite.
+/// R : numpy.ndarray
+///     Input weight, shape (m, m), symmetric positive definite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     X, shape (n, n).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the shapes disagree or the doubling does not converge.
 ANTISWAY_API Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                            const Eigen::MatrixXd& R);
 
@@ -31,15 +75,74 @@ ANTISWAY_API Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::M
 ANTISWAY_API Eigen::MatrixXd dlqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                           const Eigen::MatrixXd& R);
 
-// Relative residuals of a solution X: ||res||_F over the sum of the Frobenius norms of the
-// equation's terms, so 1e-15 means "exact to rounding" whatever the scaling of the weights.
+/// Relative residual of a CARE solution: ||res||_F over the sum of its terms' norms.
+///
+/// The norms are Frobenius norms, so 1e-15 means "exact to rounding" whatever the scaling of the
+/// weights.
+///
+/// Parameters
+/// ----------
+/// A : numpy.ndarray
+///     State matrix, shape (n, n).
+/// B : numpy.ndarray
+///     Input matrix, shape (n, m).
+/// Q : numpy.ndarray
+///     State weight, shape (n, n), symmetric positive semi-definite.
+/// R : numpy.ndarray
+///     Input weight, shape (m, m), symmetric positive definite.
+/// X : numpy.ndarray
+///     The solution, shape (n, n).
+///
+/// Returns
+/// -------
+/// float
+///     The relative residual.
 ANTISWAY_API double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R, const Eigen::MatrixXd& X);
+/// Relative residual of a DARE solution: ||res||_F over the sum of its terms' norms.
+///
+/// Parameters
+/// ----------
+/// A : numpy.ndarray
+///     State matrix, shape (n, n).
+/// B : numpy.ndarray
+///     Input matrix, shape (n, m).
+/// Q : numpy.ndarray
+///     State weight, shape (n, n), symmetric positive semi-definite.
+/// R : numpy.ndarray
+///     Input weight, shape (m, m), symmetric positive definite.
+/// X : numpy.ndarray
+///     The solution, shape (n, n).
+///
+/// Returns
+/// -------
+/// float
+///     The relative residual.
 ANTISWAY_API double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R, const Eigen::MatrixXd& X);
 
-// Zero-order hold: x_{k+1} = Ad x_k + Bd u_k for xdot = A x + B u with u held over T, from
-// the exponential of [[A, B], [0, 0]] T (Pade with scaling and squaring).
+/// Zero-order-hold discretisation of xdot = A x + B u.
+///
+/// u is held over T; from the exponential of [[A, B], [0, 0]] T (Pade with scaling and squaring).
+///
+/// Parameters
+/// ----------
+/// A : numpy.ndarray
+///     State matrix, shape (n, n).
+/// B : numpy.ndarray
+///     Input matrix, shape (n, m).
+/// T : float
+///     Sample period [s], > 0.
+///
+/// Returns
+/// -------
+/// tuple of numpy.ndarray
+///     (Ad, Bd) with x_{k+1} = Ad x_k + Bd u_k.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the shapes disagree or T is not positive.
 ANTISWAY_API void zero_order_hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T, Eigen::MatrixXd& Ad,
                      Eigen::MatrixXd& Bd);
 

@@ -46,7 +46,23 @@ enum class McError : std::int32_t {
 };
 ANTISWAY_API const char* to_string(McError e) noexcept;
 
-// One axis of motion: position, speed and acceleration of one trolley axis of the reference.
+/// One trolley axis of the reference, commanded by the motion blocks.
+///
+/// Parameters
+/// ----------
+/// limits : ReferenceLimits
+///     Its component `component` gives the axis' velocity, acceleration and jerk limits (finite, > 0).
+/// component : int
+///     0: x (trolley), 1: y (bridge).
+/// start : float, optional
+///     The position it rests at from t0 [m] (default 0).
+/// t0 : float, optional
+///     [s] (default 0).
+///
+/// Raises
+/// ------
+/// ConfigError
+///     A limit that is not finite and > 0 (the message names it).
 class ANTISWAY_API MotionAxis {
  public:
   // `limits` component `component` (0: x, 1: y) gives the axis' limits; all three must be
@@ -60,8 +76,19 @@ class ANTISWAY_API MotionAxis {
   struct Sample {
     double pos = 0.0, vel = 0.0, acc = 0.0;
   };
-  // The axis at time t (t non-decreasing, once per cycle after the blocks), with the rope length
-  // and rate last given.
+  /// The axis at time t, once per cycle after its blocks.
+  ///
+  /// With the rope length and rate last given (a shaped jog).
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     [s], non-decreasing.
+  ///
+  /// Returns
+  /// -------
+  /// tuple of float
+  ///     (position [m], velocity [m/s], acceleration [m/s^2]).
   Sample sample(double t) noexcept;
   // The same with the measured rope length and rate (NaN: the crane's l1), for a shaped jog.
   Sample sample(double t, double rope_length, double rope_rate) noexcept;
@@ -121,17 +148,84 @@ class ANTISWAY_API McBlock {
 
 class ANTISWAY_API McMoveAbsolute : public McBlock {
  public:
+  /// One cycle of MC_MoveAbsolute.
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : MotionAxis
+  ///     The axis it commands.
+  /// execute : bool
+  ///     Execute.
+  /// position : float
+  ///     [m].
+  /// velocity : float
+  ///     [m/s].
+  /// acceleration : float
+  ///     [m/s^2].
+  /// jerk : float
+  ///     [m/s^3], the peaks of the move within them.
+  /// t : float
+  ///     The cycle's time [s].
+  ///
+  /// Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+  /// of execute, and a later block on the same axis takes over (this one then reports
+  /// command_aborted).
+  ///
+  /// Returns
+  /// -------
+  /// McOutputs
+  ///     done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
   const McOutputs& call(MotionAxis& axis, bool execute, double position, double velocity, double acceleration,
                         double jerk, double t) noexcept;
 };
 
 class ANTISWAY_API McMoveVelocity : public McBlock {
  public:
+  /// One cycle of MC_MoveVelocity (the axis' acceleration and jerk).
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : MotionAxis
+  ///     The axis it commands.
+  /// execute : bool
+  ///     Execute.
+  /// velocity : float
+  ///     [m/s], signed.
+  /// t : float
+  ///     The cycle's time [s].
+  ///
+  /// Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+  /// of execute, and a later block on the same axis takes over (this one then reports
+  /// command_aborted).
+  ///
+  /// Returns
+  /// -------
+  /// McOutputs
+  ///     done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
   const McOutputs& call(MotionAxis& axis, bool execute, double velocity, double t) noexcept;
 };
 
 class ANTISWAY_API McStop : public McBlock {
  public:
+  /// One cycle of MC_Stop.
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : MotionAxis
+  ///     The axis it commands.
+  /// execute : bool
+  ///     Execute.
+  /// t : float
+  ///     The cycle's time [s].
+  ///
+  /// Call it once per cycle, before MotionAxis.sample(t) of that cycle; it acts on the rising edge
+  /// of execute, and a later block on the same axis takes over (this one then reports
+  /// command_aborted).
+  ///
+  /// Returns
+  /// -------
+  /// McOutputs
+  ///     done (in_velocity for MC_MoveVelocity), busy, active, command_aborted, error, error_id.
   const McOutputs& call(MotionAxis& axis, bool execute, double t) noexcept;
 };
 

@@ -64,22 +64,90 @@ struct ANTISWAY_API ReferenceCommand {
   double duration[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
+/// The online reference generator of the two trolley axes.
+///
+/// Per axis it holds a position, plans the paper's quintic move (eq. 23-24) to a goal, or follows
+/// a jog velocity with acceleration and jerk limits. A new command may come at any time, in the
+/// middle of a move or a jog: the new plan starts from the current position, velocity and
+/// acceleration, so all three stay continuous. A refused command leaves the plan as it was and
+/// says why (ReferenceResult); only a wrong argument type or shape raises.
+///
+/// Parameters
+/// ----------
+/// limits : ReferenceLimits, optional
+///     Limits of the generated motion (default ReferenceLimits(): unlimited, so every move needs
+///     a duration).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If limits is not a ReferenceLimits.
 class ANTISWAY_API OnlineReference {
  public:
   explicit OnlineReference(const ReferenceLimits& limits = ReferenceLimits{});
 
-  // At rest at `position` from time t on. Refused (kNonFinite, kOutOfRange: the state is
-  // unchanged) for a non-finite position or time or a position beyond kMaxAbsPosition.
+  /// Hold `position` from time t on (both axes at rest).
+  ///
+  /// A non-finite position or time, or a position beyond kMaxAbsPosition, is refused
+  /// (NON_FINITE, OUT_OF_RANGE: the state is unchanged); Python raises ValueError instead.
+  ///
+  /// Parameters
+  /// ----------
+  /// position : array_like, shape (2,)
+  ///     [x, y] [m], finite, each in [-1000, 1000] (a scenario's range).
+  /// t : float
+  ///     Time [s], finite.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If position does not have shape (2,), is not finite or out of range, or t is not finite.
   ReferenceResult reset(const Vec2& position, double t) noexcept;
 
-  // Plans a quintic move to `goal` starting at time t from the reference's state at t. Each
-  // axis takes duration[i] [s]; NaN derives the shortest duration that keeps that axis within
-  // max_velocity and max_acceleration. A goal beyond kMaxAbsPosition (the scenarios' range) is
-  // refused.
+  /// Plan a quintic move to `goal` from the reference's state at time t.
+  ///
+  /// Parameters
+  /// ----------
+  /// goal : array_like, shape (2,)
+  ///     [x, y] [m], each in [-1000, 1000] (a scenario's range; beyond, OUT_OF_RANGE).
+  /// t : float
+  ///     Time the move starts [s] (at or after the latest sample time).
+  /// duration : float or array_like of shape (2,), optional
+  ///     Duration of each axis' move [s]; a float serves both axes. None (the default) or a NaN
+  ///     entry derives the shortest duration within max_velocity and max_acceleration.
+  ///
+  /// Returns
+  /// -------
+  /// ReferenceResult
+  ///     OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
+  ///     OUT_OF_RANGE when it was refused (the plan is then unchanged).
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If goal or duration has the wrong shape, or t is not a real number.
   ReferenceResult set_goal(const Vec2& goal, double t, const Vec2& duration) noexcept;
   ReferenceResult set_goal(const Vec2& goal, double t) noexcept;
-  // Jog: reach `velocity` [m/s] with the acceleration and jerk limits, then hold it. A speed
-  // beyond kMaxAbsRate is refused; one beyond max_velocity is commanded at it (kLimited).
+  /// Jog: reach `velocity` with the acceleration and jerk limits, then hold it.
+  ///
+  /// Parameters
+  /// ----------
+  /// velocity : array_like, shape (2,)
+  ///     [xd, yd] [m/s]; beyond max_velocity it is commanded at max_velocity (LIMITED); beyond
+  ///     100 m/s it is refused (OUT_OF_RANGE).
+  /// t : float
+  ///     Time the jog starts [s].
+  ///
+  /// Returns
+  /// -------
+  /// ReferenceResult
+  ///     OK or LIMITED when the command took effect; NON_FINITE, BAD_DURATION, NO_LIMITS or
+  ///     OUT_OF_RANGE when it was refused (the plan is then unchanged).
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If velocity does not have shape (2,), or t is not a real number.
   ReferenceResult set_velocity(const Vec2& velocity, double t) noexcept;
   ReferenceResult apply(const ReferenceCommand& command, double t) noexcept;
   // Continues from the motion `state` at t instead of the plan (position, velocity and
@@ -89,13 +157,60 @@ class ANTISWAY_API OnlineReference {
   // hands it back. Refused as set_velocity refuses (kNonFinite, kOutOfRange, kNoLimits).
   ReferenceResult rebase(const ReferenceSample& state, double t) noexcept;
 
-  // The reference at time t. Call with non-decreasing t (once per control period); an earlier t
-  // returns the state at the latest time seen.
+  /// Return the reference at time t.
+  ///
+  /// Call it with non-decreasing t (once per control period); an earlier t returns the state at
+  /// the latest time seen.
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     Time [s], finite.
+  ///
+  /// Returns
+  /// -------
+  /// ReferenceSample
+  ///     Position, velocity and acceleration of both axes.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If t is not a finite real number.
   ReferenceSample sample(double t) noexcept;
 
+  /// Return what an axis is doing.
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : int
+  ///     0 (x) or 1 (y).
+  ///
+  /// Returns
+  /// -------
+  /// str
+  ///     'hold', 'move' or 'jog'.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If axis is not 0 or 1.
   ReferenceMode mode(int axis) const noexcept { return axes_[axis].mode; }
-  // When the current move of `axis` ends (the time it was planned plus its duration); -inf
-  // when holding, +inf when jogging.
+  /// Return when the current move of an axis ends.
+  ///
+  /// Parameters
+  /// ----------
+  /// axis : int
+  ///     0 (x) or 1 (y).
+  ///
+  /// Returns
+  /// -------
+  /// float
+  ///     The time the move was planned plus its duration [s]; -inf when holding, +inf when jogging.
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If axis is not 0 or 1.
   double move_end(int axis) const noexcept;
   const ReferenceLimits& limits() const noexcept { return limits_; }
 

@@ -10,7 +10,26 @@
 
 namespace antisway {
 
-// Reference position, velocity and acceleration of the two trolley axes at one instant.
+/// The reference of the two trolley axes at one instant, immutable.
+///
+/// The input of every controller's update(); OnlineReference.sample() returns one.
+///
+/// Parameters
+/// ----------
+/// pos : array_like, shape (2,), optional
+///     Position [x_r, y_r] [m] (default [0, 0]).
+/// vel : array_like, shape (2,), optional
+///     Velocity [m/s] (default [0, 0]).
+/// acc : array_like, shape (2,), optional
+///     Acceleration [m/s^2] (default [0, 0]).
+///
+/// Non-finite entries are accepted: a controller given one rejects that sample
+/// (MeasurementFault.NON_FINITE_REFERENCE).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If an argument does not have shape (2,) (the message names it).
 struct ANTISWAY_API ReferenceSample {
   Vec2 pos = Vec2::Zero();
   Vec2 vel = Vec2::Zero();
@@ -31,15 +50,49 @@ struct ANTISWAY_API ReferenceSample {
   bool all_finite() const noexcept { return pos.allFinite() && vel.allFinite() && acc.allFinite(); }
 };
 
-// x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, held at the ends:
-// zero velocity and acceleration at t = 0 and t = T_x, constant start before, goal after.
-// OnlineReference plans the same polynomial, and this closed form is its independent check.
+/// Quintic rest-to-rest reference per trolley axis (eq. 23-24), immutable.
+///
+/// x_r(t) = x0 + (xd - x0) (10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T_x, with zero velocity and
+/// acceleration at both ends; the start is held before t = 0, the goal after t = T_x (likewise y).
+/// OnlineReference plans the same polynomial, and this closed form is its independent check.
+///
+/// Parameters
+/// ----------
+/// start : array_like, shape (2,), optional
+///     Start position [x0, y0] [m], each in [-1000, 1000] (default [0, 0]).
+/// goal : array_like, shape (2,), optional
+///     Goal position [m], each in [-1000, 1000] (default [3, 3]).
+/// duration : array_like, shape (2,), optional
+///     Travel times [T_x, T_y] [s], each > 0 and finite (default [30, 20]).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If an argument has the wrong shape; the message names it, e.g. "QuinticReference.start".
+/// ConfigError
+///     If a value is out of range (owner 'QuinticReference').
 struct ANTISWAY_API QuinticReference {
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2(3.0, 3.0);
   Vec2 duration = Vec2(30.0, 20.0);  // T_x, T_y [s]
 
   ConfigStatus validate() const;
+  /// Evaluate the reference at one time.
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float
+  ///     Time [s], not NaN; before 0 the start is held, after the travel time the goal.
+  ///
+  /// Returns
+  /// -------
+  /// tuple of numpy.ndarray
+  ///     (position [m], velocity [m/s], acceleration [m/s^2]), each shape (2,).
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If t is not a real number or is NaN.
   ReferenceSample sample(double t) const noexcept;
 };
 

@@ -47,6 +47,11 @@ struct ANTISWAY_API ShapedPdConfig {
 template <>
 ANTISWAY_API const FieldTable<ShapedPdConfig>& fields<ShapedPdConfig>();
 
+/// Input-shaping baseline: the shaped reference tracked by a PID trolley loop.
+///
+/// F = m_a a_s + F_r(v_s) + Kp (x_s - x) + Kd (v_s - xd) + Ki int (x_s - x) dt per axis, where
+/// (x_s, v_s, a_s) is the cycle's reference through a ZV, ZVD or EI shaper designed on the two
+/// swing modes of the nominal double pendulum (docs/input_shaping.md).
 class ANTISWAY_API ShapedPd final : public Controller {
  public:
   explicit ShapedPd(const ShapedPdConfig& config = ShapedPdConfig{});
@@ -75,6 +80,10 @@ class ANTISWAY_API ShapedPd final : public Controller {
   bool started_ = false;
 };
 
+/// ASMC-TDE fed the shaped reference: input shaping into the paper's controller.
+///
+/// The cycle's reference goes through a ZV, ZVD or EI shaper designed on the two swing modes of
+/// the nominal double pendulum (docs/input_shaping.md), then into AsmcTde unchanged.
 class ANTISWAY_API ShapedAsmcTde final : public Controller {
  public:
   explicit ShapedAsmcTde(const SlidingModeConfig& config = asmc_tde_defaults(),

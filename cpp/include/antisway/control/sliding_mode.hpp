@@ -41,7 +41,45 @@ struct ANTISWAY_API SlidingModeConfig {
 // The gains, T and the choices; limit, faults and nominal have tables of their own.
 template <>
 ANTISWAY_API const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>();
+/// Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
+///
+/// C++ takes no overrides: it returns the gains.
+///
+/// Parameters
+/// ----------
+/// **kwargs
+///     Fields to change, as for the constructor.
+///
+/// Returns
+/// -------
+/// SlidingModeConfig
+///     Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
+///     the overrides applied.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If a value is out of range or of the wrong type, or for an unknown keyword.
 ANTISWAY_API SlidingModeConfig asmc_tde_defaults();
+/// Return the SMC-SAC baseline's gains (eq. 25), with overrides.
+///
+/// C++ takes no overrides: it returns the gains.
+///
+/// Parameters
+/// ----------
+/// **kwargs
+///     Fields to change, as for the constructor.
+///
+/// Returns
+/// -------
+/// SlidingModeConfig
+///     Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
+///     applied.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If a value is out of range or of the wrong type, or for an unknown keyword.
 SlidingModeConfig smc_sac_defaults();  // Lambda_s = diag(10, 13), K_s = diag(5, 10)
 
 // Errors of eq. 7-9 at one sample.

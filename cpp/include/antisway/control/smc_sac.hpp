@@ -18,6 +18,10 @@ namespace antisway {
 
 enum class SmcSacReading : int { kModel = 0, kPlain = 1 };
 
+/// SMC-SAC baseline (eq. 25) in one of its two readings.
+///
+/// F = f_a + M_const (qdd_ac - Lambda_s sw(s) - K_s s); the paper does not say where f_a comes
+/// from (docs/controllers.md).
 class ANTISWAY_API SmcSac final : public Controller {
  public:
   explicit SmcSac(SmcSacReading reading = SmcSacReading::kModel, const SlidingModeConfig& config = smc_sac_defaults());

@@ -77,11 +77,25 @@ struct ANTISWAY_API SwayFilterConfig {
 template <>
 ANTISWAY_API const FieldTable<SwayFilterConfig>& fields<SwayFilterConfig>();
 
-// The two swing frequencies [rad/s] of the undamped double pendulum (hook m1 on l1, payload m2
-// on l2 below it) under a trolley whose motion is imposed, slow first:
-//   w^2 = g ((m1 + m2)(l1 + l2) -+ sqrt((m1 + m2)^2 (l1 + l2)^2 - 4 m1 (m1 + m2) l1 l2)) / (2 m1 l1 l2),
-// the slow one from the product of both (g^2 (m1 + m2) / (m1 l1 l2)) to avoid cancellation.
-// NaN for a length, mass or g that is not > 0 and finite.
+/// The two swing frequencies of the double pendulum under an imposed trolley motion, slow first.
+///
+/// The undamped double pendulum, hook m1 on l1 and payload m2 on l2 below it:
+/// w^2 = g ((m1 + m2)(l1 + l2) -+ sqrt((m1 + m2)^2 (l1 + l2)^2 - 4 m1 (m1 + m2) l1 l2)) / (2 m1 l1 l2),
+/// the slow one from the product of both (g^2 (m1 + m2) / (m1 l1 l2)) to avoid cancellation.
+///
+/// Parameters
+/// ----------
+/// l1, l2 : float
+///     Hook rope and rigging lengths [m].
+/// m1, m2 : float
+///     Hook and payload masses [kg].
+/// g : float
+///     Gravity [m/s^2].
+///
+/// Returns
+/// -------
+/// tuple of float
+///     (slow, fast) [rad/s]; NaN for an input that is not > 0 and finite.
 ANTISWAY_API std::array<double, 2> pendulum_modes(double l1, double l2, double m1, double m2, double g) noexcept;
 
 // What the filter is given each cycle.
@@ -126,15 +140,63 @@ struct ANTISWAY_API SwayFilterSpan {
   Vec2 low = Vec2::Zero(), high = Vec2::Zero();
 };
 
+/// The sway filter: the operator's speed in, a sway-free speed reference out.
+///
+/// The speed is ramped within max_acceleration and max_jerk, shaped for both swing modes at the
+/// current rope length (the impulses re-timed each call from the same buffer), and in closed loop
+/// the payload's measured offset from the trolley is fed back as a speed (docs/operator.md).
+///
+/// Parameters
+/// ----------
+/// config : SwayFilterConfig
+///     Period, mode, shaper, rope range, feedback damping and the speed limits.
+/// crane : CraneParams
+///     The crane: its hook and payload masses, rigging length l2, g and damping set the swing modes;
+///     its l1 is the rope length when update() is given none.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
 class ANTISWAY_API SwayFilter {
  public:
   // Validates the configuration and the crane, designs the shaper amplitudes from the crane's
   // damping and sizes the ring buffer for max_rope_length (throws ConfigError).
   SwayFilter(const SwayFilterConfig& config, const CraneParams& crane);
 
-  // One period at time t (called once per period, t increasing): writes out, returns its status.
+  /// One period of the filter at time t (called once per period, t increasing).
+  ///
+  /// In C++ it writes `out` and returns its status.
+  ///
+  /// Parameters
+  /// ----------
+  /// speed : array_like, shape (2,)
+  ///     The operator's speed command per trolley axis [m/s].
+  /// t : float
+  ///     Time [s].
+  /// rope_length : float, optional
+  ///     The current hook rope length l1 [m]; None: the crane's l1.
+  /// angles : array_like, shape (4,), optional
+  ///     The measured swing angles th1 .. th4 [rad]; None: no sway sensor (closed loop then runs open
+  ///     loop for this call and says so in the status).
+  /// stop : bool, optional
+  ///     The operator stop, held while true: the output brakes at the limits unshaped from this
+  ///     period's motion, then moves back so that the braking's slow swing cancels; when it falls, the
+  ///     filter carries on from the stop's speed.
+  ///
+  /// Returns
+  /// -------
+  /// SwayFilterOutput
+  ///     speed (the reference for the drives), ramped, shaped and correction (numpy arrays [m/s]),
+  ///     rope_length (the length it was timed for [m]), omega (the two swing frequencies [rad/s]) and
+  ///     status (SwayFilterStatus); out["speed"] reads a field by name, as from a dict.
   SwayFilterStatus update(const SwayFilterInput& in, double t, SwayFilterOutput& out) noexcept;
-  // At rest: the buffer filled with zero speed, the ramp at rest at time t.
+  /// At rest: the buffer filled with zero speed, the ramp at rest from time t.
+  ///
+  /// Parameters
+  /// ----------
+  /// t : float, optional
+  ///     Time [s] (default 0).
   void reset(double t = 0.0) noexcept;
 
   // Where the shaped output would take the trolley if the operator's speed were `speed` for the
@@ -146,8 +208,17 @@ class ANTISWAY_API SwayFilter {
   SwayFilterSpan stop_span(const Vec2& speed, double rope_length, double t) const noexcept;
 
   const SwayFilterConfig& config() const noexcept { return config_; }
-  // The shaper's duration at rope length l1 [s] (the longest axis): how long after the ramp the
-  // reference still moves.
+  /// The shaper's duration at rope length l1, the longer axis' [s].
+  ///
+  /// Parameters
+  /// ----------
+  /// l1 : float
+  ///     Hook rope length [m].
+  ///
+  /// Returns
+  /// -------
+  /// float
+  ///     How long after its ramp the reference still moves [s].
   double delay(double l1) const noexcept;
   std::size_t capacity() const noexcept { return ring_.size(); }
 

@@ -72,6 +72,26 @@ struct Children<SwayFilterControllerConfig> {
   }
 };
 
+/// The sway filter as a controller ("sway_filter"): a speed reference for the drives.
+///
+/// Each update() filters the reference's operator_speed per axis (manual mode), or its velocity
+/// where that is NaN (automatic mode), with the measured rope length and, closed loop, the measured
+/// angles; ControlOutput.speed is the filter's output. On a force drive the controller closes the
+/// speed loop itself: force = m_a (speed - xd) / speed_loop_time plus the nominal friction at that
+/// speed. A rejected sample holds the last speed, a latched fault commands zero speed.
+///
+/// Parameters
+/// ----------
+/// config : SwayFilterControllerConfig, optional
+///     The sway filter as a controller: operator speed (or the reference's velocity) in, speed
+///     reference out. Default: SwayFilterControllerConfig().
+///
+/// Raises
+/// ------
+/// ValueError
+///     If config is not a SwayFilterControllerConfig.
+/// ConfigError
+///     If the configuration is invalid or the filter's rope range does not hold the crane's l1.
 class ANTISWAY_API SwayFilterController final : public Controller {
  public:
   // Validates the configuration and builds the filter (throws ConfigError).

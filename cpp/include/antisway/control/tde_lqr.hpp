@@ -67,14 +67,53 @@ struct ANTISWAY_API TdeLqrConfig {
 template <>
 ANTISWAY_API const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>();
 
-// Linearised swing of one axis at rest with the trolley acceleration as input:
-// zdot = A z + B a, z as above. axis 0 = x (th1, th3), axis 1 = y (th2, th4); at rest the two
-// axes have the same model.
+/// Linearised swing of one axis at rest, driven by the trolley acceleration.
+///
+/// zdot = A z + B a for z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and the
+/// trolley acceleration a: the design model of TDE-LQR. It uses the x-plane damping d_1, d_3 (at
+/// rest the two axes, x with th1, th3 and y with th2, th4, have the same model).
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The (nominal) crane.
+///
+/// Returns
+/// -------
+/// tuple of numpy.ndarray
+///     (A, B), shapes (6, 6) and (6,).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams.
 ANTISWAY_API void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B);
 
-// The discrete design model of one axis: x_{k+1} = Phi x_k + G v_k for the state x above,
-// pendulum_axis_model sampled with a zero-order hold at T and augmented with the inner loop's
-// lag of gain gamma (configuration time: allocates).
+/// The discrete 7-state design model of one TDE-LQR axis.
+///
+/// x_{k+1} = Phi x_k + G v_k for x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]:
+/// pendulum_axis_model sampled with a zero-order hold at T, augmented with the inner loop's lag
+/// a_k = (1 - gamma) a_{k-1} + gamma v_k. It uses the x-plane damping d_1, d_3. Configuration
+/// time: allocates.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The (nominal) crane.
+/// T : float
+///     Sample period [s].
+/// gamma : float
+///     Lag gain of the TDE inner loop, M / m_axis.
+///
+/// Returns
+/// -------
+/// tuple of numpy.ndarray
+///     (Phi, G), shapes (7, 7) and (7, 1).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams or T is not positive.
 ANTISWAY_API void tde_lqr_axis_model(const CraneParams& p, double T, double gamma, Mat7x7& Phi, Vec7& G);
 
 // The design's stiffening at period T: 1 up to kTdeLqrReferencePeriod (exactly, so that designs at
@@ -85,6 +124,10 @@ ANTISWAY_API double tde_lqr_period_scale(double T) noexcept;
 // The nominal moving mass of an axis: M1 + m1 + m2 (x), M2 + m1 + m2 (y).
 ANTISWAY_API double moving_mass(const CraneParams& p, int axis) noexcept;
 
+/// TDE-LQR: the TDE inner loop of ASMC-TDE with an LQR outer loop on error and swing.
+///
+/// F = f_hat + M_const v, v = qdd_r - K z per axis, z = [e_a, ed_a, th_hook, th_payload,
+/// thd_hook, thd_payload] (docs/controllers.md, "TDE-LQR").
 class ANTISWAY_API TdeLqr final : public Controller {
  public:
   // Computes the gains (allocates, may throw ConfigError); update() does neither.

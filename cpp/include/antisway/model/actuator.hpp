@@ -45,13 +45,52 @@ struct ANTISWAY_API ActuatorConfig {
 template <>
 ANTISWAY_API const FieldTable<ActuatorConfig>& fields<ActuatorConfig>();
 
-// "ideal" (the default) and "industrial" (docs/sensing.md).
+/// Return a named drive.
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'ideal', 'industrial' (force command, 20 ms lag, 2,000 N/s) or 'industrial_speed' (the same
+///     drive commanded by speed).
+///
+/// Returns
+/// -------
+/// ActuatorConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset.
 ANTISWAY_API ActuatorConfig actuator_preset(const std::string& name);
-// The same class of drive on another crane (docs/cranes.md): the rate limit and the speed loop's
-// gain of each axis are the preset's per kg of Table 1's moving mass of that axis (25 kg x,
-// 45 kg y) times the crane's, so the drive builds the same acceleration per second and closes
-// its speed loop at the same 20 ms on every crane; lag and dead time are times and stay. On the lab crane it is actuator_preset(name) exactly.
+/// Return a named drive sized for a crane (docs/cranes.md).
+///
+/// The same class of drive on another crane: the rate limit and the speed loop's gain of each axis
+/// are the preset's per kg of Table 1's moving mass of that axis (25 kg x, 45 kg y) times the
+/// crane's, so the drive builds the same acceleration per second and closes its speed loop at the
+/// same 20 ms on every crane; lag and dead time are times and stay. On the lab crane it equals
+/// actuator_preset(name) exactly.
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'ideal', 'industrial' or 'industrial_speed'.
+/// crane : CraneParams
+///     The crane the drive moves (the plant).
+///
+/// Returns
+/// -------
+/// ActuatorConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset.
 ANTISWAY_API ActuatorConfig crane_actuator_preset(const std::string& name, const CraneParams& crane);
+/// Return the names of the drive presets.
+///
+/// Returns
+/// -------
+/// list of str
 ANTISWAY_API const std::vector<std::string>& actuator_preset_names();
 
 class ANTISWAY_API Actuator {

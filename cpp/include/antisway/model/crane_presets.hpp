@@ -18,6 +18,27 @@
 
 namespace antisway {
 
+/// A named crane with its standard move and reference limits.
+///
+/// Attributes
+/// ----------
+/// name, description : str
+/// params : CraneParams
+///     The crane (plant and, by default, nominal).
+/// start, goal : numpy.ndarray
+///     The standard move [m], from rest at q0 at t = 0.
+/// travel_time : numpy.ndarray
+///     Its durations T_x, T_y [s]; NaN: derived from the limits.
+/// q0 : numpy.ndarray
+///     Initial coordinates of the standard experiment.
+/// duration : float
+///     Simulated time of the standard experiment [s].
+/// max_velocity, max_acceleration, max_jerk : numpy.ndarray
+///     Reference limits per axis [m/s, m/s^2, m/s^3].
+/// rated_load : float
+///     [kg].
+/// rated_force : numpy.ndarray
+///     The drive's rated force per axis, 1.5 (moving mass x max_acceleration + Coulomb friction) [N].
 struct ANTISWAY_API CranePreset {
   std::string name;
   std::string description;
@@ -38,14 +59,45 @@ struct ANTISWAY_API CranePreset {
   Vec2 rated_force = Vec2::Zero();
 };
 
-// Throws ConfigError naming the known presets for any other name.
+/// Return a named crane (docs/cranes.md).
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'lab' (Table 1), 'overhead_10t' or 'gantry_40t'.
+///
+/// Returns
+/// -------
+/// CranePreset
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset (the message lists the known ones).
 ANTISWAY_API CranePreset crane_preset(const std::string& name);
+/// Return the names of the crane presets.
+///
+/// Returns
+/// -------
+/// list of str
 ANTISWAY_API const std::vector<std::string>& crane_preset_names();
 
-// The losses of an industrial crane from its masses and cable lengths: Coulomb friction
-// `friction_fraction` of each axis' moving weight (eps kept), quadratic friction and air damping
-// at Table 1's assumed values per kg of moving mass and, per stage, at Table 1's ratio
-// d / (I sqrt(g / l)) (I the stage's inertia, l its length): the lab's damping ratios.
+/// Return a crane with the losses of an industrial one, from its masses and lengths.
+///
+/// Coulomb friction a fraction of each axis' moving weight (eps kept), the quadratic friction at
+/// Table 1's value per kg of moving mass, the air damping of each stage at Table 1's ratio
+/// d / (I sqrt(g / l)) (I the stage's inertia, l its length): the lab's damping ratios
+/// (docs/cranes.md).
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+/// friction_fraction_x, friction_fraction_y : float
+///     Coulomb friction over the moving weight per axis (0.01: steel wheels on rails).
+///
+/// Returns
+/// -------
+/// CraneParams
 ANTISWAY_API CraneParams with_scaled_losses(CraneParams p, double friction_fraction_x, double friction_fraction_y);
 
 }  // namespace antisway

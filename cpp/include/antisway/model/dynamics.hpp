@@ -32,13 +32,118 @@ ANTISWAY_API const char* to_string(DynamicsStatus s) noexcept;
 
 ANTISWAY_API void compute_terms(const CraneParams& p, const Vec6& q, const Vec6& qd, DynamicsTerms& out) noexcept;
 
+/// Inertia matrix M(q) of eq. 2.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (6, 6)
+///     M(q) [kg, kg m, kg m^2 by entry], symmetric positive definite for |th2|, |th4| < pi/2.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API Mat6 mass_matrix(const CraneParams& p, const Vec6& q) noexcept;
+/// Coriolis and centrifugal vector c = C(q, qd) qd of eq. 2.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+/// qd : array_like, shape (6,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (6,)
+///     c [N, N, N m, N m, N m, N m], quadratic in qd (the matrix C is never formed).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API Vec6 coriolis(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+/// Gravity vector G(q) = dV/dq of eq. 2.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (6,)
+///     G [N, N, N m, N m, N m, N m]; the first two entries are 0.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API Vec6 gravity(const CraneParams& p, const Vec6& q) noexcept;
+/// Friction and air resistance U_f(qd) of eq. 1-2.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// qd : array_like, shape (6,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (6,)
+///     U_f = [F_rx + d_x xd, F_ry + d_y yd, d_1 th1d, d_2 th2d, d_3 th3d, d_4 th4d]
+///     [N, N, N m, N m, N m, N m], with F_r = f_r tanh(v / eps) + k_r |v| v.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API Vec6 resistance(const CraneParams& p, const Vec6& qd) noexcept;
 
-// qdd = M^-1 (F - c - G - D - U_f), solved with a fixed-size Cholesky factorisation.
-// On failure qdd is left untouched.
+/// Accelerations qdd = M^-1 (F - c - G - D - U_f) of eq. 2.
+///
+/// Solved with a fixed-size Cholesky factorisation; on failure (a DynamicsStatus other than kOk)
+/// qdd is left untouched.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+/// qd : array_like, shape (6,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+/// force : array_like, shape (2,)
+///     Trolley forces [Fx, Fy] [N], finite.
+/// disturbance : array_like, shape (6,), optional
+///     D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (6,)
+///     qdd [m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2, rad/s^2].
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, an array has the wrong shape or a non-finite entry (the
+///     message names the argument), or M(q) is singular or the result not finite.
 ANTISWAY_API DynamicsStatus forward_dynamics(const CraneParams& p, const Vec6& q, const Vec6& qd,
                                 const Vec2& force, const Vec6& disturbance, Vec6& qdd) noexcept;
 
@@ -59,9 +164,64 @@ struct ANTISWAY_API BodyPositions {
 ANTISWAY_API BodyPositions body_positions(const CraneParams& p, const Vec6& q) noexcept;
 
 ANTISWAY_API double kinetic_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
+/// Potential energy V, zero at the trolley plane.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+///
+/// Returns
+/// -------
+/// float
+///     V = -(m1 + m2) g l1 C1 C2 - m2 g l2 C3 C4 [J], Ci = cos(th_i).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API double potential_energy(const CraneParams& p, const Vec6& q) noexcept;
+/// Kinetic plus potential energy E = T + V.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q : array_like, shape (6,)
+///     Coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite.
+/// qd : array_like, shape (6,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d] [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite.
+///
+/// Returns
+/// -------
+/// float
+///     E [J], potential energy measured from the trolley plane.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or an array has the wrong shape or a non-finite entry; the
+///     message names the argument.
 ANTISWAY_API double total_energy(const CraneParams& p, const Vec6& q, const Vec6& qd) noexcept;
-// The lowest potential energy (both pendulums hanging straight down).
+/// Potential energy with both pendulums hanging straight down.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+///
+/// Returns
+/// -------
+/// float
+///     E_min = -(m1 + m2) g l1 - m2 g l2 [J] (-107.8 J for the defaults).
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams.
 ANTISWAY_API double minimum_potential_energy(const CraneParams& p) noexcept;
 
 }  // namespace antisway

@@ -65,16 +65,57 @@ struct ANTISWAY_API HoistDriveConfig {
 template <>
 ANTISWAY_API const FieldTable<HoistDriveConfig>& fields<HoistDriveConfig>();
 
-// "ideal" (the default: no lag, limit or brake) and "industrial" (docs/hoisting.md), for the lab
-// crane of Table 1 with the default HoistParams.
+/// Return a named hoist drive for the lab crane (Table 1, default HoistParams; docs/hoisting.md).
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'ideal' (the command reaches the plant unchanged, no brake), 'industrial' (force command,
+///     20 ms lag, 1,200 N/s, 196 N force limit, 157 N holding brake) or 'industrial_speed' (the same
+///     drive commanded by rope speed).
+///
+/// Returns
+/// -------
+/// HoistDriveConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset.
 ANTISWAY_API HoistDriveConfig hoist_drive_preset(const std::string& name);
-// The same class of drive on another crane: the forces (rate limit, brake force, force limit),
-// the speed gain and the brake's stiffness and damping scale with the hoisted mass m1 + m2 +
-// drum_inertia against the lab crane's (15 kg), so the drive accelerates the load alike, closes
-// its speed loop at the same 20 ms and the brake holds it at the same frequency; times and speeds
-// stay. On the lab crane with the default HoistParams it is hoist_drive_preset(name) exactly.
+/// Return a named hoist drive sized for a crane.
+///
+/// Forces (rate limit, brake force, force limit), the speed gain and the brake's stiffness and
+/// damping scale with the hoisted mass m1 + m2 + drum_inertia against the lab crane's (15 kg;
+/// force limit 2 and brake 1.6 times the load's weight), so the drive accelerates the load alike,
+/// closes its speed loop at the same 20 ms and the brake holds it at the same frequency; times and
+/// speeds stay. On the lab crane with the default HoistParams it is hoist_drive_preset(name)
+/// exactly.
+///
+/// Parameters
+/// ----------
+/// name : str
+///     As for hoist_drive_preset.
+/// crane : CraneParams
+///     The crane.
+/// hoist : HoistParams, optional
+///     The hoist; None (the default) means HoistParams().
+///
+/// Returns
+/// -------
+/// HoistDriveConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset, or crane or hoist is invalid.
 ANTISWAY_API HoistDriveConfig crane_hoist_drive_preset(const std::string& name, const CraneParams& crane,
                                                        const HoistParams& hoist);
+/// Return the names of the hoist drive presets.
+///
+/// Returns
+/// -------
+/// list of str
 ANTISWAY_API const std::vector<std::string>& hoist_drive_preset_names();
 
 enum class BrakeState : std::uint8_t {
@@ -84,20 +125,60 @@ enum class BrakeState : std::uint8_t {
 };
 ANTISWAY_API const char* to_string(BrakeState s) noexcept;
 
+/// The hoist drive: dead time, force or speed command, lag, rate and force limits, brake.
+///
+/// Parameters
+/// ----------
+/// config : HoistDriveConfig
+///     The drive.
+/// T : float
+///     The control period [s].
+/// substeps : int
+///     RK4 steps of the plant per control period (step() is called once per RK4 step).
+///
+/// Raises
+/// ------
+/// ConfigError
+///     A field out of range, a dead time that is not whole control periods, substeps < 1.
 class ANTISWAY_API HoistDrive {
  public:
   // Throws ConfigError (config.check_period(T), substeps >= 1); allocates the dead-time line.
   HoistDrive(const HoistDriveConfig& config, double T, int substeps);
 
-  // Zero force, brake open, the dead-time line filled with zero commands, counters cleared.
-  // With a brake and hold = true the brake starts closed at rope_length (a parked hoist).
+  /// Zero force, brake open, counters cleared; with hold and a brake, the brake closed at rope_length.
+  ///
+  /// The dead-time line is filled with zero commands.
+  ///
+  /// Parameters
+  /// ----------
+  /// rope_length : float, optional
+  ///     [m] (default 0).
+  /// hold : bool, optional
+  ///     Start with the brake holding (default False).
   void reset(double rope_length = 0.0, bool hold = false) noexcept;
-  // The controller's command of this control period: a force [N] in force mode, a rope speed
-  // [m/s] in speed mode. In force mode `speed` is the rope speed the command intends (0: stand
-  // still); it only decides whether the hoist is idle.
+  /// Set this control period's command.
+  ///
+  /// Parameters
+  /// ----------
+  /// force : float
+  ///     Force mode: the hoist force [N] (positive lengthens the rope).
+  /// speed : float
+  ///     Speed mode: the rope speed reference [m/s]; force mode: the intended rope speed (0: idle),
+  ///     which only decides whether the hoist is idle.
   void command(double force, double speed) noexcept;
-  // The hoist force Fh (motor and brake) over the next RK4 step of T / substeps, given the rope
-  // length and speed at its start (the hoist encoder).
+  /// Return the hoist force over the next RK4 step (of T / substeps).
+  ///
+  /// Parameters
+  /// ----------
+  /// rope_length : float
+  ///     [m] at the step's start.
+  /// rope_speed : float
+  ///     [m/s] at the step's start.
+  ///
+  /// Returns
+  /// -------
+  /// float
+  ///     Fh = motor + brake [N].
   double step(double rope_length, double rope_speed) noexcept;
 
   double force() const noexcept { return motor_ + brake_; }

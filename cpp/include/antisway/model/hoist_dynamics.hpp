@@ -57,14 +57,125 @@ struct ANTISWAY_API Terms {
 
 ANTISWAY_API void compute_terms(const CraneParams& p, const HoistParams& h, const Vec7& q, const Vec7& qd,
                                 Terms& out) noexcept;
+/// Inertia matrix M(q) of the crane with a hoist.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane (its l1 is not read: the rope length is q[6]).
+/// q : array_like, shape (7,)
+///     Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+/// hoist : HoistParams, optional
+///     The hoist; None (the default) means HoistParams().
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (7, 7)
+///     Symmetric positive definite for l1 > 0, |th2|, |th4| < pi/2.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+///     a non-finite entry; the message names the argument.
 ANTISWAY_API Mat7 mass_matrix(const CraneParams& p, const HoistParams& h, const Vec7& q) noexcept;
+/// Coriolis and centrifugal vector c = C(q, qd) qd, with the rope-speed terms.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane (its l1 is not read: the rope length is q[6]).
+/// q : array_like, shape (7,)
+///     Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+/// qd : array_like, shape (7,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (7,)
+///     c [N, N, N m, N m, N m, N m, N].
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+///     a non-finite entry; the message names the argument.
 ANTISWAY_API Vec7 coriolis(const CraneParams& p, const Vec7& q, const Vec7& qd) noexcept;
+/// Gravity vector G(q) = dV/dq.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane (its l1 is not read: the rope length is q[6]).
+/// q : array_like, shape (7,)
+///     Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (7,)
+///     G; G[6] = -(m1 + m2) g C1 C2.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+///     a non-finite entry; the message names the argument.
 ANTISWAY_API Vec7 gravity(const CraneParams& p, const Vec7& q) noexcept;
+/// Friction and air resistance U_f(qd): the fixed-length plant's, and the hoist's on row 7.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// qd : array_like, shape (7,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+/// hoist : HoistParams, optional
+///     The hoist; None (the default) means HoistParams().
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (7,)
+///     U_f; U_f[6] = f_rh tanh(l1d / eps_h) + d_h l1d [N].
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+///     a non-finite entry; the message names the argument.
 ANTISWAY_API Vec7 resistance(const CraneParams& p, const HoistParams& h, const Vec7& qd) noexcept;
 
-// qdd = M^-1 (F - c - G - D - U_f) with F = [Fx, Fy, Fh] placed on rows x, y, l1. A rope length
-// l1 <= 0 or |th2|, |th4| at pi/2 is kSingularMassMatrix, a non-finite input or result
-// kNonFinite; qdd is then left untouched.
+/// Accelerations qdd = M^-1 (F - c - G - D - U_f) of the crane with a hoist.
+///
+/// F = [Fx, Fy, Fh] is placed on rows x, y, l1. A rope length l1 <= 0 or |th2|, |th4| at pi/2
+/// returns kSingularMassMatrix, a non-finite input or result kNonFinite; qdd is then left
+/// untouched (Python raises ValueError).
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane (its l1 is not read: the rope length is q[6]).
+/// q : array_like, shape (7,)
+///     Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+/// qd : array_like, shape (7,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+/// force : array_like, shape (3,)
+///     [Fx, Fy, Fh] [N]: the trolley forces and the hoist's force along l1 (positive lengthens
+///     the rope; the drum's pull that holds the load is negative), finite.
+/// disturbance : array_like, shape (7,), optional
+///     D [N, N, N m, N m, N m, N m, N], finite; None (the default) means zero.
+/// hoist : HoistParams, optional
+///     The hoist; None (the default) means HoistParams().
+///
+/// Returns
+/// -------
+/// numpy.ndarray, shape (7,)
+///     qdd.
+///
+/// Raises
+/// ------
+/// ValueError
+///     As the other functions, or if M(q) is singular (l1 <= 0, |th2| or |th4| at pi/2) or the
+///     result not finite.
 ANTISWAY_API DynamicsStatus forward_dynamics(const CraneParams& p, const HoistParams& h, const Vec7& q,
                                              const Vec7& qd, const Vec3& force, const Vec7& disturbance,
                                              Vec7& qdd) noexcept;
@@ -81,6 +192,29 @@ ANTISWAY_API DynamicsStatus forward_dynamics_dense(const CraneParams& p, const H
 ANTISWAY_API double kinetic_energy(const CraneParams& p, const HoistParams& h, const Vec7& q,
                                    const Vec7& qd) noexcept;
 ANTISWAY_API double potential_energy(const CraneParams& p, const Vec7& q) noexcept;
+/// Kinetic (with the drum's) plus potential energy E = T + V.
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane (its l1 is not read: the rope length is q[6]).
+/// q : array_like, shape (7,)
+///     Coordinates [x, y, th1, th2, th3, th4, l1] [m, m, rad, rad, rad, rad, m], finite.
+/// qd : array_like, shape (7,)
+///     Rates [xd, yd, th1d, th2d, th3d, th4d, l1d] (l1d > 0 lowers), finite.
+/// hoist : HoistParams, optional
+///     The hoist; None (the default) means HoistParams().
+///
+/// Returns
+/// -------
+/// float
+///     E [J], potential energy measured from the trolley plane.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, hoist not a HoistParams, or an array has the wrong shape or
+///     a non-finite entry; the message names the argument.
 ANTISWAY_API double total_energy(const CraneParams& p, const HoistParams& h, const Vec7& q,
                                  const Vec7& qd) noexcept;
 

@@ -68,20 +68,67 @@ ANTISWAY_API Range initial_coordinate_range(int i) noexcept;
 ANTISWAY_API Range initial_rate_range() noexcept;
 ANTISWAY_API ConfigStatus check_initial_state(const State& s);
 
-// The simulated crane: validated parameters plus state and time.
+/// The simulated crane: parameters, state and time, advanced by fixed-step RK4.
+///
+/// The time starts at 0 and advances with each step().
+///
+/// Parameters
+/// ----------
+/// params : CraneParams
+///     The crane.
+/// q0 : array_like, shape (6,)
+///     Initial coordinates [x, y, th1, th2, th3, th4] [m, m, rad, rad, rad, rad], finite; x, y in
+///     [-1000, 1000], the swing angles below pi/2 in magnitude (a scenario's ranges).
+/// qd0 : array_like, shape (6,)
+///     Initial rates [m/s, m/s, rad/s, rad/s, rad/s, rad/s], finite, each in [-100, 100].
+///
+/// Raises
+/// ------
+/// ValueError
+///     If params is not a CraneParams, or q0 or qd0 has the wrong shape or a non-finite entry, or
+///     a swing angle of q0 is not below pi/2 in magnitude; the message names the argument.
+/// ConfigError
+///     If x, y or a rate is out of its range (e.g. "Plant.qd0[4] must be in [-100, 100]").
+///
+/// Notes
+/// -----
+/// A Plant pickles and copies with its parameters, state and time.
 class ANTISWAY_API Plant {
  public:
   // Throws ConfigError if params are invalid, the initial state is non-finite, a swing angle
   // is not below pi/2 in magnitude (the chart is singular there), or time is not finite.
   Plant(const CraneParams& params, const State& initial, double time = 0.0);
 
-  // Advances by dt in (0, kMaxPlantStep] with force and disturbance held (kInvalidStep
-  // otherwise). The state and time are unchanged on failure.
+  /// Advance the state and time by one RK4 step with force and disturbance held.
+  ///
+  /// A dt outside (0, kMaxPlantStep] returns kInvalidStep; on any failure the state and time are
+  /// unchanged.
+  ///
+  /// Parameters
+  /// ----------
+  /// force : array_like, shape (2,)
+  ///     Trolley forces [Fx, Fy] [N], finite.
+  /// disturbance : array_like, shape (6,), optional
+  ///     D [N, N, N m, N m, N m, N m], finite; None (the default) means zero.
+  /// dt : float, optional
+  ///     Step [s], in (0, 0.01] (default 1e-4; longer steps miss the swing).
+  ///
+  /// Raises
+  /// ------
+  /// ValueError
+  ///     If an argument is invalid (the message names it) or the step fails (singular mass matrix,
+  ///     non-finite result); the state and time are then unchanged.
   DynamicsStatus step(const Vec2& force, const Vec6& disturbance, double dt) noexcept;
 
   const CraneParams& params() const noexcept { return params_; }
   const State& state() const noexcept { return state_; }
   double time() const noexcept { return t_; }
+  /// Return the total mechanical energy of the current state.
+  ///
+  /// Returns
+  /// -------
+  /// float
+  ///     E = T + V [J] (see total_energy).
   double energy() const noexcept { return total_energy(params_, state_.q, state_.qd); }
 
  private:

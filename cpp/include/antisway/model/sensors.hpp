@@ -65,15 +65,51 @@ struct ANTISWAY_API SensorConfig {
 template <>
 ANTISWAY_API const FieldTable<SensorConfig>& fields<SensorConfig>();
 
-// A named set of sensors: "ideal" (the default), "lab", "industrial" (docs/sensing.md gives each
-// number's reason). Throws ConfigError naming the preset otherwise.
+/// Return a named set of sensors.
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'ideal', 'lab' or 'industrial' (docs/sensing.md gives each number's reason).
+///
+/// Returns
+/// -------
+/// SensorConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If the name is not a preset.
 ANTISWAY_API SensorConfig sensor_preset(const std::string& name);
+/// Return the names of the sensor presets.
+///
+/// Returns
+/// -------
+/// list of str
 ANTISWAY_API const std::vector<std::string>& sensor_preset_names();
-// The same class of sensors on another crane: the applied-force channel's resolution and noise
-// are the preset's per kg of Table 1's moving mass of each axis (25 kg x, 45 kg y) times the
-// crane's (a torque estimate resolves and errs by a fraction of the drive's rating, and the
-// drive is sized with the moving mass); the other channels are lengths, angles and times and
-// stay. On the lab crane it is sensor_preset(name) exactly.
+/// Return a sensor preset for another crane.
+///
+/// The applied-force report's resolution and noise are the preset's per kg of Table 1's moving
+/// mass of each axis (25 kg x, 45 kg y) times the crane's (a drive's torque estimate resolves and
+/// errs by a fraction of its rating, and the drive is sized with the moving mass); the other
+/// channels are lengths, angles and times and stay. On the lab crane
+/// it is sensor_preset(name) exactly (docs/sensing.md).
+///
+/// Parameters
+/// ----------
+/// name : str
+///     'ideal', 'lab' or 'industrial'.
+/// crane : CraneParams
+///     The crane.
+///
+/// Returns
+/// -------
+/// SensorConfig
+///
+/// Raises
+/// ------
+/// ConfigError
+///     An unknown preset name, or a crane outside its ranges.
 ANTISWAY_API SensorConfig crane_sensor_preset(const std::string& name, const CraneParams& crane);
 
 // One control sample of the sensors, as a controller's host receives it.
