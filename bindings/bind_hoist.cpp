@@ -101,9 +101,7 @@ void bind_hoist_drive(py::module_& m) {
 }
 
 void bind_hoist_reference_types(py::module_& m) {
-  bind_fields<HoistLimits>(m, {[] { return HoistLimits{}; },
-                               "inf means unlimited. A hoist move whose duration is derived needs a finite velocity\n"
-                               "or acceleration limit; a hoist jog needs a finite acceleration limit."});
+  bind_fields<HoistLimits>(m, {[] { return HoistLimits{}; }, doc::HoistLimits});
   py::native_enum<HoistReferenceResult>(m, "HoistReferenceResult", "enum.IntEnum",
                                         "Outcome of a HoistReference command (OK and LIMITED took effect).")
       .value("OK", HoistReferenceResult::kOk, "Took effect.")
@@ -170,18 +168,10 @@ void bind_hoist_reference(py::module_& m) {
 
 // The hoist's records, before SimulationConfig (whose child `hoist` they are).
 void bind_hoist_records(py::module_& m) {
-  bind_fields<HoistParams>(m, {[] { return HoistParams{}; },
-                               "With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).\n"
-                               "The defaults are assumptions for the lab crane of Table 1."});
-  bind_fields<HoistDriveConfig>(m, {[] { return HoistDriveConfig{}; },
-                                    "The defaults are the ideal drive without a brake (docs/hoisting.md)."});
-  bind_fields<HoistLoopConfig>(m, {[] { return HoistLoopConfig{}; },
-                                   "Force mode: a PID on the rope length with the load's weight and the reference\n"
-                                   "acceleration fed forward; speed mode: the reference rate plus a proportional\n"
-                                   "correction (docs/hoisting.md)."});
-  bind_fields<SimulationHoist>(m, {[] { return SimulationHoist{}; },
-                                   "A run hoists when enabled or when a move carries a rope_length; the rope starts\n"
-                                   "at rest at plant.l1 (docs/hoisting.md)."});
+  bind_fields<HoistParams>(m, {[] { return HoistParams{}; }, doc::HoistParams});
+  bind_fields<HoistDriveConfig>(m, {[] { return HoistDriveConfig{}; }, doc::HoistDriveConfig});
+  bind_fields<HoistLoopConfig>(m, {[] { return HoistLoopConfig{}; }, doc::HoistLoopConfig});
+  bind_fields<SimulationHoist>(m, {[] { return SimulationHoist{}; }, doc::SimulationHoist});
 }
 
 void bind_hoist(py::module_& m) {

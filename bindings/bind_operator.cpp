@@ -76,8 +76,7 @@ SwayFilterOutput filter_output_from_dict(const py::dict& d) {
 }
 
 void bind_sway_filter_types(py::module_& m) {
-  bind_fields<SwayFilterConfig>(m, {[] { return SwayFilterConfig{}; },
-                                    "min_rope_length < max_rope_length, and the range holds the crane's l1."});
+  bind_fields<SwayFilterConfig>(m, {[] { return SwayFilterConfig{}; }, doc::SwayFilterConfig});
   py::native_enum<SwayFilterStatus>(m, "SwayFilterStatus", "enum.IntEnum",
                                     "Outcome of one SwayFilter.update(), the most severe condition of the call.")
       .value("OK", SwayFilterStatus::kOk, "Nothing to report.")
@@ -110,8 +109,7 @@ void bind_sway_filter(py::module_& m) {
 
 void bind_sway_filter_controller(py::module_& m) {
   bind_fields<SwayFilterControllerConfig>(
-      m, {[] { return SwayFilterControllerConfig{}; },
-          "The filter's period is the controller's; its rope range must hold the nominal crane's l1."});
+      m, {[] { return SwayFilterControllerConfig{}; }, doc::SwayFilterControllerConfig});
   bind_controller(m, ControllerSpec<SwayFilterController, SwayFilterControllerConfig>{
       "SwayFilterController", doc::SwayFilterController, {"config"}, {"SwayFilterControllerConfig()"},
       "the configuration is invalid or the filter's rope range does not hold the crane's l1",

@@ -101,16 +101,10 @@ dict
 
 // SensorConfig, ActuatorConfig, EstimatorConfig and their presets.
 void bind_sensing_configs(py::module_& m) {
-  bind_fields<SensorConfig>(m, {[] { return SensorConfig{}; },
-                                "Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults\n"
-                                "are the ideal sensors (docs/sensing.md)."});
-  bind_fields<ActuatorConfig>(m, {[] { return ActuatorConfig{}; },
-                                  "The defaults are the ideal drive: the command reaches the plant unchanged\n"
-                                  "(docs/sensing.md)."});
+  bind_fields<SensorConfig>(m, {[] { return SensorConfig{}; }, doc::SensorConfig});
+  bind_fields<ActuatorConfig>(m, {[] { return ActuatorConfig{}; }, doc::ActuatorConfig});
   bind_fields<EstimatorConfig>(
-      m, {[] { return EstimatorConfig{}; },
-          "kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator\n"
-          "(docs/sensing.md)."});
+      m, {[] { return EstimatorConfig{}; }, doc::EstimatorConfig});
 
   using py_convert::def_checked;
   def_checked(m, "sensor_preset", &sensor_preset, doc::sensor_preset, py::arg("name"));

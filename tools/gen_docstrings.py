@@ -14,7 +14,7 @@ every paragraph to 70 columns, which joins numpydoc's section headings with thei
 ("Parameters ---------- axis : int", which the docstring rule of tests/python/test_docstrings.py
 rejects); the libclang wheel ships no compiler resource headers ('stddef.h' file not found), and
 Eigen parses only with GCC's include directory and __SSE__ undefined; and a header takes 4-8 s.
-This script needs the standard library only and reads every header in well under a second.
+This script needs the standard library only and reads every header in 0.2 s of CPU time.
 
 Usage: gen_docstrings.py --include cpp/include --out build/.../antisway_docstrings.hpp
 """

@@ -481,10 +481,10 @@ class FaultPolicy:
     """
     Plausibility bounds of a measurement and of the reference, and the hold-then-latch policy for invalid samples.
     
-    An invalid sample (non-finite, out of these bounds, time not increasing, a non-finite
-    reference or law output) is bridged by holding the last valid force for up to
-    max_hold_samples samples; one more and the controller commands zero force and latches
-    a fault until reset().
+    An invalid sample (non-finite, out of these bounds, time not increasing or jumping ahead, a
+    non-finite reference or law output) does not enter the TDE history and is bridged by holding
+    the last valid force for up to max_hold_samples consecutive samples (status HOLDING_FORCE);
+    one more and the controller commands zero force and latches a fault until reset().
     
     An immutable value: replace() returns a changed copy; every field is also a read-only
     property (see there for its unit and range).
@@ -835,7 +835,7 @@ class ReferenceLimits:
     """
     Limits of the online reference generator per trolley axis and of the hoist's rope length (+inf: unlimited).
     
-    inf means unlimited. A move whose duration is derived needs a finite velocity or
+    inf means unlimited. A move whose duration is derived (not given) needs a finite velocity or
     acceleration limit; a jog needs finite acceleration and jerk limits.
     
     An immutable value: replace() returns a changed copy; every field is also a read-only

@@ -78,11 +78,10 @@ struct ANTISWAY_API ControlOutput {
 };
 
 // Plausibility bounds and the hold-then-latch policy for invalid samples.
-//   An invalid sample (non-finite, out of range, time not increasing or jumping ahead, non-finite
-//   reference or law output)
-//   does not enter the TDE history; the last valid force is held for up to max_hold_samples
-//   consecutive invalid samples (status kHoldingForce); one more and the controller commands
-//   zero force and latches kFault until reset().
+/// An invalid sample (non-finite, out of these bounds, time not increasing or jumping ahead, a
+/// non-finite reference or law output) does not enter the TDE history and is bridged by holding
+/// the last valid force for up to max_hold_samples consecutive samples (status HOLDING_FORCE);
+/// one more and the controller commands zero force and latches a fault until reset().
 struct ANTISWAY_API FaultPolicy {
   double max_abs_position = kMaxAbsPosition;  // |x|, |y| [m], also of the reference position
   double max_abs_angle = 1.5;        // |th_i| [rad]; the angle chart is singular at pi/2
@@ -107,7 +106,8 @@ struct ANTISWAY_API FaultPolicy {
 template <>
 ANTISWAY_API const FieldTable<FaultPolicy>& fields<FaultPolicy>();
 
-// Optional actuator limit per axis; +inf (the default, as in the paper) disables it.
+// Optional actuator limit per axis.
+/// inf (the default, as in the paper) disables the limit of that axis.
 struct ANTISWAY_API ActuatorLimit {
   Vec2 max_force = Vec2::Constant(std::numeric_limits<double>::infinity());
   // The drive as the controller knows it (ActuatorConfig's rate_limit and lag; defaults: an

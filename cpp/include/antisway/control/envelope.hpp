@@ -42,6 +42,8 @@ namespace antisway {
 
 inline constexpr int kMaxZones = 16;
 
+/// A no-go zone: x in [a, b], y in [c, d] and everything below z_top (z up, the
+/// trolley rail at 0); the payload stays above it with the envelope's margin.
 struct ANTISWAY_API EnvelopeZone {
   Vec2 x = Vec2(-1.0, 1.0);  // [a, b], a < b [m]
   Vec2 y = Vec2(-1.0, 1.0);  // [c, d], c < d [m]
@@ -52,6 +54,9 @@ struct ANTISWAY_API EnvelopeZone {
 template <>
 ANTISWAY_API const FieldTable<EnvelopeZone>& fields<EnvelopeZone>();
 
+/// Travel limits of the trolley, the rope range and up to 16 no-go zones. The default
+/// is not in use; with a zone or a narrower range the run's moves go through the
+/// envelope planner (docs/operator.md).
 struct ANTISWAY_API EnvelopeConfig {
   Vec2 x = Vec2(-kMaxAbsPosition, kMaxAbsPosition);  // travel limits of the trolley [min, max] [m]
   Vec2 y = Vec2(-kMaxAbsPosition, kMaxAbsPosition);

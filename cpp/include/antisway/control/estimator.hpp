@@ -44,6 +44,8 @@ enum class EstimatorKind : std::uint8_t {
 // speed-commanded drive that does not report its force).
 enum class EstimatorInput : std::uint8_t { kForce = 0, kNone = 1 };
 
+/// kind 'truth' is the simulator's exact state; 'difference' and 'kalman' are StateEstimator
+/// (docs/sensing.md).
 struct ANTISWAY_API EstimatorConfig {
   EstimatorKind kind = EstimatorKind::kTruth;
   EstimatorInput input = EstimatorInput::kForce;

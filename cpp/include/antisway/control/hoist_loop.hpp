@@ -27,6 +27,9 @@
 
 namespace antisway {
 
+/// Force mode: a PID on the rope length with the load's weight and the reference
+/// acceleration fed forward; speed mode: the reference rate plus a proportional
+/// correction (docs/hoisting.md).
 struct ANTISWAY_API HoistLoopConfig {
   double bandwidth = 10.0;  // w [rad/s]: the loop's poles; well below the hoist drive's 50 rad/s speed loop
   double damping = 1.0;     // zeta of the force mode's PD part

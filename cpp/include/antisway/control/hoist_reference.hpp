@@ -25,8 +25,9 @@
 
 namespace antisway {
 
-// Limits of the rope-length motion; +inf means unlimited. A move whose duration is derived
-// needs a finite velocity or acceleration limit; a jog needs a finite acceleration limit.
+// Limits of the rope-length motion.
+/// inf means unlimited. A hoist move whose duration is derived needs a finite velocity
+/// or acceleration limit; a hoist jog needs a finite acceleration limit.
 struct ANTISWAY_API HoistLimits {
   double max_hoist_velocity = std::numeric_limits<double>::infinity();
   double max_hoist_acceleration = std::numeric_limits<double>::infinity();

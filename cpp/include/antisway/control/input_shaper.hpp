@@ -37,6 +37,8 @@ enum class ShaperKind : int {
 };
 ANTISWAY_API const char* to_string(ShaperKind k) noexcept;
 
+/// Designed on the two swing modes of the nominal double pendulum at construction
+/// (docs/input_shaping.md).
 struct ANTISWAY_API ShaperConfig {
   ShaperKind kind = ShaperKind::kZvd;
   double ei_tolerance = 0.05;  // V of the EI shaper: the residual vibration it accepts at the nominal frequency

@@ -24,9 +24,9 @@
 
 namespace antisway {
 
-// Limits of the generated motion per axis; +inf means unlimited. A move whose duration is
-// derived (not given) needs a finite velocity or acceleration limit; a jog needs finite
-// acceleration and jerk limits.
+// Limits of the generated motion per axis.
+/// inf means unlimited. A move whose duration is derived (not given) needs a finite velocity or
+/// acceleration limit; a jog needs finite acceleration and jerk limits.
 struct ANTISWAY_API ReferenceLimits {
   Vec2 max_velocity = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 max_acceleration = Vec2::Constant(std::numeric_limits<double>::infinity());

@@ -25,6 +25,8 @@
 
 namespace antisway {
 
+/// The industrial baseline: the shaped reference tracked by a PID trolley loop with friction and
+/// inertia feed-forward (docs/input_shaping.md).
 struct ANTISWAY_API ShapedPdConfig {
   double T = 0.002;
   // PID gains per axis: the loop of each axis is m_a s^2 + Kd s + Kp with m_a = 25 kg (x) and

@@ -19,8 +19,8 @@ enum class Switching : int {
   kSaturation = 1,  // sat(s / phi): a boundary layer of width phi against chattering
 };
 
-// Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25). Defaults are Table 1's ASMC-TDE
-// gains; smc_sac_defaults() returns the baseline's.
+// Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25); the defaults are Table 1's ASMC-TDE gains.
+/// Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains.
 struct ANTISWAY_API SlidingModeConfig {
   Vec2 Gamma = Vec2(12.0, 15.0);    // sliding surface matrix
   Vec2 M_const = Vec2(0.7, 0.7);    // nominal mass matrix of the actuated subsystem

@@ -53,6 +53,7 @@ enum class SwayFilterMode : std::uint8_t {
   kClosedLoop = 1,  // shaping and the measured swing fed back
 };
 
+/// min_rope_length < max_rope_length, and the range holds the crane's l1.
 struct ANTISWAY_API SwayFilterConfig {
   double period = 0.002;  // [s]
   SwayFilterMode mode = SwayFilterMode::kOpenLoop;

@@ -39,6 +39,7 @@ namespace antisway {
 
 class EnvelopePlanner;
 
+/// The filter's period is the controller's; its rope range must hold the nominal crane's l1.
 struct ANTISWAY_API SwayFilterControllerConfig {
   // The filter; its period is the controller's.
   SwayFilterConfig filter;

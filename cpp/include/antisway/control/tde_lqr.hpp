@@ -45,6 +45,8 @@ inline constexpr double kTdeLqrReferencePeriod = 0.002;
 // "Across control periods").
 inline constexpr double kTdeLqrStiffeningExponent = 0.75;
 
+/// The TDE inner loop of ASMC-TDE with an LQR outer loop on the tracking error and the swing
+/// (docs/controllers.md, "TDE-LQR").
 struct ANTISWAY_API TdeLqrConfig {
   double T = 0.002;
   Vec2 M_const = Vec2(0.7, 0.7);

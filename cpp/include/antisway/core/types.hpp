@@ -24,6 +24,8 @@ inline constexpr double kMaxAbsPosition = 1e3;  // |x|, |y|, a goal, a reference
 inline constexpr double kMaxAbsRate = 1e2;      // an initial |rate| [m/s, rad/s], a jog |velocity| [m/s]
 
 // Position and velocity of the 6-DOF crane.
+/// The initial state of a run (SimulationConfig.initial); the simulator checks its
+/// positions and angles against the run's limits.
 struct ANTISWAY_API State {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();

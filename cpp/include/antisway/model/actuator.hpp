@@ -28,6 +28,8 @@ namespace antisway {
 
 enum class DriveMode : std::uint8_t { kForce = 0, kSpeed = 1 };
 
+/// The defaults are the ideal drive: the command reaches the plant unchanged
+/// (docs/sensing.md).
 struct ANTISWAY_API ActuatorConfig {
   DriveMode mode = DriveMode::kForce;
   Vec2 max_force = Vec2::Constant(std::numeric_limits<double>::infinity());   // [N]

@@ -41,6 +41,7 @@
 
 namespace antisway {
 
+/// The defaults are the ideal drive without a brake (docs/hoisting.md).
 struct ANTISWAY_API HoistDriveConfig {
   DriveMode mode = DriveMode::kForce;
   double max_force = std::numeric_limits<double>::infinity();   // [N]

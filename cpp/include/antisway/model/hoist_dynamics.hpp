@@ -24,6 +24,8 @@
 namespace antisway {
 
 // The hoist's own parameters (the crane's are CraneParams). Ranges: fields<HoistParams>().
+/// With CraneParams, the parameters of the crane with a hoist (docs/hoisting.md).
+/// The defaults are assumptions for the lab crane of Table 1.
 struct ANTISWAY_API HoistParams {
   double drum_inertia = 5.0;       // drum, gear and motor inertia reflected onto the rope [kg]
   double f_rh = 2.0;               // Coulomb friction of the hoist, f_rh tanh(l1d / eps_h) [N]

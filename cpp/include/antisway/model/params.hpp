@@ -11,6 +11,8 @@ namespace antisway {
 
 // Plant parameters. Defaults are Table 1 of the paper plus the values it omits
 // (friction and air damping, see docs/model.md, "Assumed values").
+/// Defaults are Table 1 of the paper plus the friction and damping values it omits
+/// (docs/model.md, "Assumed values").
 struct ANTISWAY_API CraneParams {
   double M1 = 15.0;   // trolley (x-motion) mass [kg]
   double M2 = 35.0;   // trolley + bridge (y-motion) mass [kg]

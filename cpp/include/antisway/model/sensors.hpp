@@ -31,6 +31,8 @@ namespace antisway {
 // Longest latency and sample period of a channel [s]: a crane sensor slower than this is broken.
 inline constexpr double kMaxSensorDelay = 1.0;
 
+/// Per channel [x, y, th1, th2, th3, th4]; velocities are never measured. The defaults
+/// are the ideal sensors (docs/sensing.md).
 struct ANTISWAY_API SensorConfig {
   Vec6 measured = Vec6::Ones();           // 1: the channel exists; 0: not measured
   Vec6 resolution = Vec6::Zero();         // quantisation step [m, rad]; 0: none

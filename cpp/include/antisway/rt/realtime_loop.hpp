@@ -65,6 +65,7 @@ class ANTISWAY_API LatencyHistogram {
   double sum_ns_ = 0.0;
 };
 
+/// The configuration of the fixed-rate host loop (rt/realtime_loop.hpp).
 struct ANTISWAY_API RealtimeLoopConfig {
   double period_s = 0.002;        // [1e-5, 10] s
   int fifo_priority = 0;          // 0 = do not ask; otherwise SCHED_FIFO priority in [1, 99]

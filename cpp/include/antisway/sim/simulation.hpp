@@ -75,6 +75,8 @@ ANTISWAY_API const FieldTable<ReferenceConfig>& fields<ReferenceConfig>();
 // The hoist of a run (docs/hoisting.md): its parameters, drive and position loop. A run hoists
 // (the 7-DOF plant, q[6] = l1 from plant.l1 at rest) when `enabled` is set or any move carries a
 // rope_length; otherwise the rope keeps plant.l1 and none of this is read.
+/// A run hoists when enabled or when a move carries a rope_length; the rope starts
+/// at rest at plant.l1 (docs/hoisting.md).
 struct ANTISWAY_API SimulationHoist {
   bool enabled = false;
   HoistParams params;
