@@ -19,8 +19,8 @@ enum class Switching : int {
   kSaturation = 1,  // sat(s / phi): a boundary layer of width phi against chattering
 };
 
-// Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25). Defaults are Table 1's ASMC-TDE
-// gains; smc_sac_defaults() returns the baseline's.
+// Configuration of ASMC-TDE (eq. 10) and SMC-SAC (eq. 25); the defaults are Table 1's ASMC-TDE gains.
+/// Used by AsmcTde and SmcSac; smc_sac_defaults() gives the baseline's gains.
 struct ANTISWAY_API SlidingModeConfig {
   Vec2 Gamma = Vec2(12.0, 15.0);    // sliding surface matrix
   Vec2 M_const = Vec2(0.7, 0.7);    // nominal mass matrix of the actuated subsystem
@@ -41,7 +41,45 @@ struct ANTISWAY_API SlidingModeConfig {
 // The gains, T and the choices; limit, faults and nominal have tables of their own.
 template <>
 ANTISWAY_API const FieldTable<SlidingModeConfig>& fields<SlidingModeConfig>();
+/// Return Table 1's ASMC-TDE gains, with overrides (the same as the constructor).
+///
+/// C++ takes no overrides: it returns the gains.
+///
+/// Parameters
+/// ----------
+/// **kwargs
+///     Fields to change, as for the constructor.
+///
+/// Returns
+/// -------
+/// SlidingModeConfig
+///     Gamma = (12, 15), Lambda = (1.5, 2.5), K = (5, 10), M_const = (0.7, 0.7), T = 0.002 s, with
+///     the overrides applied.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If a value is out of range or of the wrong type, or for an unknown keyword.
 ANTISWAY_API SlidingModeConfig asmc_tde_defaults();
+/// Return the SMC-SAC baseline's gains (eq. 25), with overrides.
+///
+/// C++ takes no overrides: it returns the gains.
+///
+/// Parameters
+/// ----------
+/// **kwargs
+///     Fields to change, as for the constructor.
+///
+/// Returns
+/// -------
+/// SlidingModeConfig
+///     Lambda_s = (10, 13), K_s = (5, 10), the other fields as for ASMC-TDE, with the overrides
+///     applied.
+///
+/// Raises
+/// ------
+/// ConfigError
+///     If a value is out of range or of the wrong type, or for an unknown keyword.
 SlidingModeConfig smc_sac_defaults();  // Lambda_s = diag(10, 13), K_s = diag(5, 10)
 
 // Errors of eq. 7-9 at one sample.
