@@ -244,9 +244,20 @@ def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: 
             kept: Optional[Dict[str, str]] = None, reuse: bool = False) -> Dict[str, object]:
     """Run mutmut in the scratch ``work`` over ``mutated`` (only the mutants ``names`` when given);
     ``kept``: outcomes of other mutants of the same draw, counted as they are."""
+    t0 = time.monotonic()
+    st, again, unreached = _run_mutmut(mutated, tests, work, python, names, collect, reuse, lambda name: tests)
+    return _outcome(label, mutated, tests, work, python, {**(kept or {}), **st}, again, time.monotonic() - t0,
+                    diffs_too, unreached)
+
+
+def _run_mutmut(mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, python: str,
+                names: Tuple[str, ...] | List[str], collect: bool, reuse: bool,
+                tests_at_import: Callable[[str], Tuple[str, ...]]) -> Tuple[Dict[str, str], List[str], List[str]]:
+    """mutmut over ``mutated`` in the scratch ``work`` against ``tests``: each mutant's status, the
+    mutants run a second time (suspicious) and those run by the driver (import-time code, each
+    against ``tests_at_import(name)``)."""
     env = _env()
     log_path = work.parent / f"{work.name}.log"
-    t0 = time.monotonic()
     if not collect:
         _scratch(work, mutated, tests, reuse)
         with open(log_path, "w") as log:
@@ -265,10 +276,48 @@ def run_set(label: str, mutated: Tuple[str, ...], tests: Tuple[str, ...], work: 
         st = _results(work, names)
     # "not checked" after mutmut's run: it stopped early, no test of the selection reaching any mutant
     unreached = [] if collect else sorted(k for k, s in st.items() if s in ("no tests", "not checked"))
-    if unreached:
-        st.update(_run_unreached(work, tests, python, unreached, log_path))
-    return _outcome(label, mutated, tests, work, python, {**(kept or {}), **st}, again, time.monotonic() - t0,
-                    diffs_too, unreached)
+    by_tests: Dict[Tuple[str, ...], List[str]] = {}
+    for name in unreached:
+        by_tests.setdefault(tests_at_import(name), []).append(name)
+    for its_tests, its_names in by_tests.items():
+        st.update(_run_unreached(work, its_tests, python, its_names, log_path))
+    return st, again, unreached
+
+
+def tests_together(modules_drawn: Tuple[str, ...] | List[str]) -> Tuple[str, ...]:
+    """The test files a :func:`run_together` scratch runs: every file of every drawn module
+    (:func:`tests_of`), each once, in the modules' order."""
+    return tuple(dict.fromkeys(t for m in modules_drawn for t in tests_of(m)))
+
+
+def run_together(drawn: Dict[str, List[str]], work_root: Path, python: str, collect: bool = False,
+                 diffs_too: bool = True, reuse: bool = False, own_too: bool = False) -> Dict[str, Dict[str, object]]:
+    """Every drawn mutant in ONE scratch of all the drawn modules, against the union of their
+    modules' test files (:func:`tests_of`). mutmut's statistics (one run of that union) give each
+    mutant every test of the union that calls its function, whichever module's file the test is
+    in: a module's own files miss the tests of the commands that run it (a report written by
+    ``antisway campaign``, a figure drawn by ``antisway run``). One generation of the mutants and
+    one statistics run for the whole draw instead of one per module. The parts are per module;
+    their ``seconds`` are 0 (the run's time is the report's). ``own_too``: each part also says
+    which of its kills its own module's files make (:func:`own_files_outcomes`)."""
+    modules_drawn = tuple(drawn)
+    tests = tests_together(modules_drawn)
+    names = [n for m in modules_drawn for n in drawn[m]]
+    module_of = {n: m for m in modules_drawn for n in drawn[m]}
+    work = work_root / "together"
+    st, again, unreached = _run_mutmut(modules_drawn, tests, work, python, names, collect, reuse,
+                                       lambda name: tests_of(module_of[name]))
+    own = own_files_outcomes(work, drawn, st, python, unreached) if own_too else {}
+    parts = {}
+    for m in modules_drawn:
+        part = _outcome(m.removeprefix("python/antisway/"), (m,), tests, work, python,
+                        {n: s for n, s in st.items() if module_of.get(n) == m}, [n for n in again if module_of[n] == m],
+                        0.0, diffs_too, [n for n in unreached if module_of[n] == m])
+        if own_too:
+            part["own_files_outcomes"] = {n: own.get(n, st.get(n, "not run")) for n in drawn[m]}
+            part["killed_by_own_files"] = sum(own.get(n) == "killed" for n in drawn[m])
+        parts[m.removeprefix("python/antisway/")] = part
+    return parts
 
 
 def _run_unreached(work: Path, tests: Tuple[str, ...], python: str, names: List[str], log_path: Path) -> Dict[str, str]:
@@ -302,6 +351,42 @@ def _run_unreached(work: Path, tests: Tuple[str, ...], python: str, names: List[
             # collection or a conftest that no longer imports (pytest's 1 to 4)
             out[name] = "survived" if code in (0, 5) else "killed"
             log.write(f"{name}: pytest exit {code} -> {out[name]}\n")
+    return out
+
+
+def own_files_outcomes(work: Path, drawn: Dict[str, List[str]], outcomes: Dict[str, str], python: str,
+                       ran_at_import: Tuple[str, ...] | List[str] = ()) -> Dict[str, str]:
+    """What each mutant killed in a :func:`run_together` scratch would have been against its own
+    module's files only (one scratch per module, the harness without ``--together``): the tests
+    mutmut's statistics found calling its function, kept if they are in :func:`tests_of` its
+    module, run fastest first until one fails (pytest ``-x``, the mutant active from the start).
+    None left: all of its module's files, as the harness then does. The mutants the union did not
+    kill, and those run at import (against their own files already), are not run again."""
+    stats = json.loads((work / "mutants" / "mutmut-stats.json").read_text())
+    reach, duration = stats["tests_by_mangled_function_name"], stats["duration_by_test"]
+    cwd = work / "mutants"
+    env = dict(_env(), PYTHONPATH=str(cwd / "src"))
+    out: Dict[str, str] = {}
+    with open(work.parent / f"{work.name}.own.log", "w") as log:
+        for module, names in drawn.items():
+            own = tuple(f"tests/python/{t}" for t in tests_of(module))
+            for name in names:
+                if outcomes.get(name) not in KILLED or name in ran_at_import:
+                    continue  # not killed by the union, or run against its own files already
+                tests = sorted((t for t in reach.get(name.rpartition("__mutmut_")[0], ()) if t.startswith(own)),
+                               key=lambda t: duration.get(t, 0.0))
+                if not tests:  # as the harness does then (_run_unreached): all of its files, the mutant active
+                    tests = list(own)
+                argv = [python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly",
+                        "--rootdir=.", *tests]
+                try:
+                    code = subprocess.run(argv, cwd=cwd, env=dict(env, MUTANT_UNDER_TEST=name), stdout=log,
+                                          stderr=subprocess.STDOUT, timeout=UNREACHED_TIMEOUT_S).returncode
+                except subprocess.TimeoutExpired:
+                    code = -1
+                out[name] = "survived" if code in (0, 5) else "killed"
+                log.write(f"{name}: {len(tests)} test(s) of its module's files, pytest exit {code} -> {out[name]}\n")
+                log.flush()
     return out
 
 
@@ -356,9 +441,18 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--recheck", type=Path, metavar="PYTHON_JSON",
                     help="with --sample: run again only the survivors of that earlier run of the same draw (in its "
                     "scratch copies, whose test statistics mutmut keeps) and keep its other outcomes")
+    ap.add_argument("--together", action="store_true",
+                    help="with --sample or --only: every drawn mutant in one scratch of all the drawn modules, each "
+                    "against the tests of the union of their modules' test files that call its function "
+                    "(run_together), instead of one scratch per module against that module's files")
+    ap.add_argument("--own-files-too", action="store_true",
+                    help="with --together: also run each mutant the union killed against its own module's files "
+                    "only, as the harness without --together would (own_files_outcomes)")
     args = ap.parse_args(argv)
     if args.sample is not None and args.sample < 1:
         ap.error(f"--sample must be an integer >= 1, got {args.sample}")
+    if args.together and (args.recheck or (args.sample is None and not args.only)):
+        ap.error("--together is for --sample or --only, and not with --recheck")
     args.out.mkdir(parents=True, exist_ok=True)
     args.work.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
@@ -376,10 +470,15 @@ def main(argv: Optional[List[str]] = None) -> int:
         if args.list:
             return _list(drawn)
         earlier = _earlier_outcomes(args, drawn) if args.recheck else {}
-        jobs = [(m.removeprefix("python/antisway/"),
-                 lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs,
-                                             earlier.get(m) if args.recheck else None, args.reuse))
-                for m, n in drawn.items()]
+        if args.together:
+            parts = run_together(drawn, args.work, sys.executable, args.collect, not args.no_diffs, args.reuse,
+                                 args.own_files_too)
+            jobs = [(m, lambda g=g: g) for m, g in parts.items()]
+        else:
+            jobs = [(m.removeprefix("python/antisway/"),
+                     lambda m=m, n=n: run_module(m, n, args.work, sys.executable, args.collect, not args.no_diffs,
+                                                 earlier.get(m) if args.recheck else None, args.reuse))
+                    for m, n in drawn.items()]
     parts, diffs = _run_jobs(jobs)
     report = _report(parts, time.monotonic() - t0)
     if args.sample is not None:

@@ -191,3 +191,24 @@ def test_a_cli_verb_runs_against_the_files_that_run_it():
     assert "test_design.py" in design and "test_cli.py" not in design  # test_cli.py never runs it
     assert pm.tests_of("python/antisway/cli/migrate.py") == ("test_cli_migrate.py",)
     assert "test_cli.py" in pm.tests_of("python/antisway/cli/run.py")  # it runs `antisway run`
+
+
+def test_a_draw_run_together_runs_every_test_file_of_every_drawn_module_once():
+    pm = _py_driver()
+    drawn = ["python/antisway/experiments/campaign_report.py", "python/antisway/cli/campaign.py",
+             "python/antisway/experiments/campaign.py"]
+    together = pm.tests_together(drawn)
+    assert len(together) == len(set(together))
+    for module in drawn:  # each module's own files, and those of the other drawn modules
+        assert set(pm.tests_of(module)) <= set(together)
+    assert together[:len(pm.tests_of(drawn[0]))] == pm.tests_of(drawn[0])
+
+
+def test_together_is_refused_where_it_has_no_meaning(capsys):
+    import pytest
+
+    pm = _py_driver()
+    for argv in (["--together"], ["--together", "--sample", "3", "--recheck", "x.json"]):
+        with pytest.raises(SystemExit):
+            pm.main(argv)
+        assert "--together is for --sample or --only" in capsys.readouterr().err
