@@ -132,3 +132,29 @@ def test_the_summary_states_every_target_and_the_paired_ratios_p5_p50_p95(serial
     r = serial.summary["paired"]["tde_lqr"]["residual_payload_ratio"]
     assert all(np.isfinite(r[k]) for k in ("p5", "p50", "p95"))
     assert f"| {_fmt(r['p5'])} / {_fmt(r['p50'])} / {_fmt(r['p95'])} |" in md
+
+
+def test_the_settled_swing_is_measured_after_the_settle_delay_the_targets_give():
+    from antisway.analysis import run_summary
+
+    arrival = float(antisway.scenario1().arrival_time)
+    cfg = campaign_config_from_toml(f'n = 1\ncontrollers = ["tde_lqr"]\nbase = "scenario1"\nduration = {arrival + 2.0}\n'
+                                    "[targets]\nsettle_delay_s = 0.5\n")
+    row = run_campaign(cfg, workers=1).table.iloc[0]
+    alone = run_summary(antisway.simulate(draw_scenarios(cfg)[0][1], "tde_lqr"), settle_delay=0.5)
+    assert np.isfinite(alone["settled_payload_rad"])  # 1.5 s of the run lie after arrival + 0.5 s (none after + 10 s)
+    assert row["settled_payload_rad"] == alone["settled_payload_rad"]
+    assert row["settled_hook_rad"] == alone["settled_hook_rad"]
+
+
+def test_each_box_plot_marks_its_target_with_a_dashed_line_and_one_without_a_target_has_none(serial):
+    from antisway.experiments.campaign_report import plot_boxplots
+
+    lim = serial.config.targets["transport_error_m"]
+    assert lim == 0.04 and serial.config.targets["final_error_m"] is None  # white noise: no final target
+    figs = plot_boxplots(serial, metrics=("transport_error_m", "final_error_m"))
+    for fig in (figs["transport_error_m"], figs["boxplots"]):
+        marks = [ln for ln in fig.axes[0].lines if list(ln.get_ydata()) == [lim, lim]]
+        assert [(ln.get_linestyle(), ln.get_color()) for ln in marks] == [("--", "C3")]
+    for ax in (figs["final_error_m"].axes[0], figs["boxplots"].axes[1]):
+        assert not [ln for ln in ax.lines if ln.get_linestyle() == "--"]

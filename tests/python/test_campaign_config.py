@@ -69,3 +69,13 @@ def test_a_configuration_saved_as_toml_loads_back_equal_with_its_targets(tmp_pat
     back = load_campaign_config(path)
     assert back.targets == cfg.targets and back.distributions == cfg.distributions
     assert (back.n, back.seed, back.controllers, back.base.duration) == (cfg.n, cfg.seed, cfg.controllers, 1.0)
+
+
+def test_a_campaign_without_a_name_is_named_after_its_file(tmp_path):
+    assert campaign_config_from_toml(SMALL, "night_shift.toml").name == "night_shift"
+    assert campaign_config_from_toml(SMALL, "/some/folder/night_shift.toml").name == "night_shift"
+    assert campaign_config_from_toml(SMALL).name == "campaign"  # a text with no file
+    path = tmp_path / "weekend.toml"
+    path.write_text(SMALL, encoding="utf-8")
+    assert load_campaign_config(path).name == "weekend"
+    assert campaign_config_from_toml('name = "given"\n' + SMALL, "night_shift.toml").name == "given"

@@ -118,3 +118,13 @@ def test_an_overlay_folder_that_cannot_be_written_is_refused_before_the_table(ru
                  "--quiet"]) == 2
     cap = capsys.readouterr()
     assert cap.out == "" and len(cap.err.strip().splitlines()) == 1 and "blocker" in cap.err
+
+
+def test_a_controller_that_only_one_folder_holds_is_named_with_that_folder(run_dirs, tmp_path, capsys):
+    other = tmp_path / "other"
+    assert main(["run", str(run_dirs / "short.toml"), "--controllers", "asmc_tde", "--out", str(other),
+                 "--no-figures", "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(run_dirs / "one"), str(other), "--out", str(tmp_path / "cmp"), "--quiet"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert f"tde_lqr: only in {run_dirs / 'one'}" in lines and f"asmc_tde: only in {other}" in lines

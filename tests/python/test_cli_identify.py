@@ -47,3 +47,27 @@ def test_bad_arguments_exit_2_with_the_reason(tmp_path, monkeypatch, capsys, arg
     monkeypatch.chdir(tmp_path)
     assert cli_main(argv) == 2
     assert message in capsys.readouterr().err
+
+
+def test_an_out_that_fails_when_written_is_one_line_with_the_file_and_the_reason(tmp_path, monkeypatch, capsys):
+    # the folder passed the check before the work and failed at the write (a full disk, a
+    # permission taken away meanwhile): exit 2 and the reason, no traceback
+    import antisway.cli.identify as verb
+
+    class Identified:
+        def table(self):
+            return "l1 1.0"
+
+        def scenario_toml(self, name, source):
+            return "# antisway identify\n"
+
+    def refuse(path, text):
+        raise PermissionError(13, "Permission denied", str(path))
+
+    monkeypatch.setattr(verb, "read_log", lambda path, g: object())
+    monkeypatch.setattr(verb, "identify", lambda log: Identified())
+    monkeypatch.setattr(verb, "atomic_write_text", refuse)
+    out = tmp_path / "crane.toml"
+    assert cli_main(["identify", str(tmp_path / "run.npz"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"antisway identify: cannot write {out}: Permission denied"]

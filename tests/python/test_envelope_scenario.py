@@ -100,3 +100,21 @@ def test_the_top_view_draws_the_zone_and_the_path():
     top, side = fig.axes
     assert len(top.patches) >= 3 and len(side.patches) == 1
     assert len(top.lines) == 1 and len(side.lines) == 2
+
+
+def test_the_top_view_draws_each_zone_and_its_margin_in_the_zones_colour():
+    pytest.importorskip("matplotlib")
+    from matplotlib.colors import to_rgba
+
+    from antisway.plotting_envelope import plot_envelope_path
+
+    sc = crossing()
+    envelope = sc.simulation_config().envelope
+    fig = plot_envelope_path({"tde_lqr": antisway.simulate(sc.replace(duration=2.0), "tde_lqr")}, envelope)
+    top = fig.axes[0]
+    zone = next(p for p in top.patches if p.get_label() == "zone")
+    margin = next(p for p in top.patches if p.get_label() == "margin")
+    assert margin.get_edgecolor()[:3] == zone.get_facecolor()[:3] == to_rgba("C3")[:3]
+    assert margin.get_linestyle() == ":" and not margin.get_fill()
+    m, z = float(envelope.margin), envelope.zones[0]
+    assert (margin.get_x(), margin.get_width()) == (z.x[0] - m, z.x[1] - z.x[0] + 2 * m)

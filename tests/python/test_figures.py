@@ -126,3 +126,25 @@ def test_the_swing_envelope_takes_the_largest_angle_of_each_whole_window():
     assert len(centres) == 4  # [0, 1.5), [1.5, 3), [3, 4.5), [4.5, 6)
     np.testing.assert_allclose(centres, [0.5, 2.0, 3.5, 5.0])
     np.testing.assert_allclose(peaks, [max(x[0:3]), max(x[3:6]), max(x[6:9]), max(x[9:12])])
+
+
+def test_the_path_figure_shows_each_payload_relative_to_its_trolley_in_cm_side_by_side():
+    sc = antisway.scenario1().replace(duration=5.0, name="figs")
+    r = antisway.simulate(sc, "asmc_tde")
+    fig = plot_results({"asmc_tde": r}, which=["path"])["path"]
+    assert tuple(fig.get_size_inches()) == (11.0, 5.2)  # two equal-aspect panels side by side
+    tr, _, pl = crane_points(r.q, sc.plant.l1, sc.plant.l2)
+    (line,) = fig.axes[1].lines
+    np.testing.assert_allclose(line.get_xdata(), 100.0 * (pl[:, 0] - tr[:, 0]), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(line.get_ydata(), 100.0 * (pl[:, 1] - tr[:, 1]), rtol=1e-12, atol=1e-12)
+
+
+def test_the_swing_figure_marks_a_later_goal_on_both_axes_and_names_it_on_the_first():
+    first = antisway.scenario1().moves[0]
+    sc = antisway.scenario1().replace(duration=4.0, name="later", moves=[
+        first, antisway.Move(at=2.0, goal=[1.0, 0.5], duration=[3.0, 3.0])])
+    fig = plot_results({"tde_lqr": antisway.simulate(sc, "tde_lqr")}, which=["swing"])["swing"]
+    hook, payload = fig.axes
+    assert [t.get_text() for t in hook.texts] == ["goal (1, 0.5) m\nat 2 s"] and not payload.texts
+    for ax in (hook, payload):
+        assert [list(ln.get_xdata()) for ln in ax.lines if list(ln.get_xdata()) == [2.0, 2.0]] == [[2.0, 2.0]]

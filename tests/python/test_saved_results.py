@@ -199,3 +199,11 @@ def test_a_file_that_lost_a_sensing_signal_is_refused(tmp_path):
                 zf.writestr(n, data)
     with pytest.raises(ResultFileError, match="sensing chain"):
         load_result(tmp_path / "none.npz")
+
+
+def test_a_file_of_a_newer_format_names_the_antisway_version_that_wrote_it(tmp_path, short):
+    antisway.simulate(short, "asmc_tde").save(tmp_path / "a.npz")
+    _rewrite_meta(tmp_path / "a.npz", tmp_path / "new.npz", format_version=FORMAT_VERSION + 1)
+    with pytest.raises(ResultFileError) as e:
+        load_result(tmp_path / "new.npz")
+    assert f"antisway {antisway.__version__}" in str(e.value)

@@ -258,3 +258,12 @@ def test_the_sweep_table_names_its_columns_as_the_documentation_does():
     assert [c.strip() for c in head.strip("|").split("|")] == [
         "controller", "sweep", "noise x", "latency [ms]", "status", "t_end [s]", "residual payload [rad]",
         "chattering [N/s]", "estimator RMS th3/th4 [mrad]", "latched"]
+
+
+def test_a_sweep_rows_chattering_is_the_mean_of_both_axes():
+    sweep = sensing_sweep(a.scenario1().replace(duration=5.0), ["tde_lqr"], noise_scales=(1.0,), latencies_ms=(),
+                          breakdown=False)
+    (row,) = sweep.rows
+    x, y = row["chattering_x_N_per_s"], row["chattering_y_N_per_s"]
+    assert x > 0 and y > 0
+    assert row["chattering_N_per_s"] == pytest.approx(0.5 * (x + y), rel=1e-12)

@@ -17,3 +17,20 @@ def test_each_row_of_a_gain_grid_names_the_gains_it_ran_with():
         gains = {**sc.gains["asmc_tde"], "Gamma": [r["Gamma"]] * 2, "Lambda": [r["Lambda"]] * 2, "K": [r["K"]] * 2}
         alone = summary_run(sc.replace(gains={**sc.gains, "asmc_tde": gains}), "asmc_tde")
         assert {k: r[k] for k in alone} == alone
+
+
+def test_each_parameter_sweep_scales_what_it_names_in_the_plant_and_the_nominal_alike():
+    from antisway import CraneParams
+    from antisway.experiments.study import sweep_scenario
+
+    d, sc = CraneParams(), antisway.scenario1()
+    named = {"damping": ("d_1", "d_2", "d_3", "d_4"), "trolley_damping": ("d_x", "d_y"),
+             "friction": ("f_rx", "f_ry", "k_rx", "k_ry")}
+    for kind, fields in named.items():
+        swept = sweep_scenario(kind, 2.0, sc)
+        for f in fields:
+            want = 2.0 * getattr(d, f) if kind == "friction" else 2.0  # friction scales the defaults
+            assert getattr(swept.plant, f) == getattr(swept.nominal, f) == want, (kind, f)
+    noisy = sweep_scenario("noise", 0.5, sc)
+    assert list(noisy.disturbance.amplitude) == [0.5 * a for a in sc.disturbance.amplitude]
+    assert sweep_scenario("seed", 3, antisway.scenario2()).seed == 3
