@@ -355,3 +355,42 @@ def test_a_bad_controller_list_is_refused_with_what_is_wrong(text, message, caps
         main(["run", "scenario1", "--controllers", text])
     assert e.value.code == 2
     assert message in capsys.readouterr().err
+
+
+# The options of every command as `--help` shows them: names, defaults, choices, metavars and
+# help texts (not the formatting, which depends on the terminal). A changed option or help text
+# changes the golden: regenerate it deliberately, after reading the help, with
+#   .venv/bin/python tests/python/test_cli.py --update-options
+def _options_golden_path():
+    from pathlib import Path
+
+    return Path(__file__).parent / "data" / "cli_options.json"
+
+
+def _command_options(parser, path):
+    import argparse
+
+    subcommands, options = {}, []
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            helps = {c.dest: c.help for c in a._choices_actions}
+            for name, sub in a.choices.items():
+                subcommands[name] = helps.get(name)
+                yield from _command_options(sub, path + [name])
+        elif not isinstance(a, (argparse._HelpAction, argparse._VersionAction)):
+            options.append({"option": a.option_strings or [a.dest], "default": repr(a.default), "const": repr(a.const),
+                            "nargs": a.nargs, "choices": None if a.choices is None else list(a.choices),
+                            "metavar": a.metavar, "required": a.required, "help": a.help})
+    yield " ".join(path), {"description": parser.description, "subcommands": subcommands, "options": options}
+
+
+def _options_text():
+    return json.dumps(dict(_command_options(_build_parser(), ["antisway"])), indent=1) + "\n"
+
+
+def test_every_commands_options_defaults_and_help_are_the_committed_ones():
+    assert _options_text() == _options_golden_path().read_text()
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--update-options"]:
+    _options_golden_path().write_text(_options_text())

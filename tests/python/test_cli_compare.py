@@ -128,3 +128,17 @@ def test_a_controller_that_only_one_folder_holds_is_named_with_that_folder(run_d
     assert main(["compare", str(run_dirs / "one"), str(other), "--out", str(tmp_path / "cmp"), "--quiet"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert f"tde_lqr: only in {run_dirs / 'one'}" in lines and f"asmc_tde: only in {other}" in lines
+
+
+def test_overlays_that_fail_when_written_are_one_line_naming_the_command_and_2(run_dirs, tmp_path, monkeypatch, capsys):
+    import antisway.cli.compare as verb
+
+    def full_disk(first, second, out, pairs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(verb, "write_overlays", full_disk)
+    capsys.readouterr()
+    assert main(["compare", str(run_dirs / "one"), str(run_dirs / "two"), "--out", str(tmp_path / "cmp"),
+                 "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("antisway compare: ") and "No space left on device" in err[0]
