@@ -144,13 +144,14 @@ MUTATION_SEED ?= 8484
 mutation: mutation-py mutation-cpp
 	@$(VPY) tests/mutation/summary.py $(OUT)/mutation
 
-# Python: a seeded draw of PY_MUTANTS mutants from every module of python/antisway, each run
-# against its module's tests (tests/mutation/py_mutants.py --list shows which).
+# Python: a seeded draw of PY_MUTANTS mutants from every module of python/antisway, all in one
+# scratch (--together), each run against the tests of the drawn modules' files that call its
+# function (tests/mutation/py_mutants.py --list shows each module's files).
 PY_MUTANTS ?= 300
 PY_MUTATION_SEED ?= 5151
 mutation-py: install
 	$(VPY) -m pip install -q -r requirements-mutation.txt
-	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation --sample $(PY_MUTANTS) --seed $(PY_MUTATION_SEED)
+	$(VPY) tests/mutation/py_mutants.py --out $(OUT)/mutation --sample $(PY_MUTANTS) --seed $(PY_MUTATION_SEED) --together
 
 # Two stages on the same sources: every mutant against the bounds-checked build, then the
 # survivors again against AddressSanitizer + UBSan (as make test-sanitize runs the suite in CI).
