@@ -278,3 +278,13 @@ def test_a_crane_preset_runs_from_the_command_line(tmp_path):
                  "--quiet"]) == 0
     doc = json.loads((tmp_path / "o" / "metrics.json").read_text())
     assert doc["scenario"] == "overhead_10t" and doc["controllers"]["tde_lqr"]["status"] == "completed"
+
+
+def test_a_run_under_a_sensing_chain_logs_each_controllers_estimator_figures(tmp_path, capsys):
+    argv = ["run", short_file(tmp_path, duration=1.0), "--controllers", "asmc_tde,tde_lqr", "--sensors", "industrial",
+            "--out", str(tmp_path / "o"), "--no-figures"]
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    for name in ("asmc_tde", "tde_lqr"):
+        lines = [ln for ln in err.splitlines() if f"{name}: estimator RMS error th3/th4 " in ln]
+        assert len(lines) == 1 and " dropped readings, " in lines[0] and lines[0].endswith("latched: False"), err

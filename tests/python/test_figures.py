@@ -148,3 +148,14 @@ def test_the_swing_figure_marks_a_later_goal_on_both_axes_and_names_it_on_the_fi
     assert [t.get_text() for t in hook.texts] == ["goal (1, 0.5) m\nat 2 s"] and not payload.texts
     for ax in (hook, payload):
         assert [list(ln.get_xdata()) for ln in ax.lines if list(ln.get_xdata()) == [2.0, 2.0]] == [[2.0, 2.0]]
+
+
+def test_the_loop_figure_draws_the_frequencies_given_or_a_log_grid_up_to_near_the_nyquist_frequency():
+    pytest.importorskip("control")
+    from antisway.loop import plot_loop
+
+    sc = antisway.scenario1()
+    w = plot_loop(sc).axes[0].lines[0].get_xdata()  # the magnitude of the x axis
+    assert len(w) == 3000 and w[0] == pytest.approx(1e-2) and w[-1] == pytest.approx(0.95 * math.pi / sc.T)
+    given = [0.1, 1.0, 10.0]
+    assert list(plot_loop(sc, omega=np.array(given)).axes[0].lines[0].get_xdata()) == given
