@@ -94,7 +94,11 @@ def main() -> None:
           " | TDE-LQR swing [rad] | payload error [m] | identify [s] | targets |")
     print("|---" * (len(cols) + 5) + "|")
     for name in cranes:
-        rel, (swing, err, ok), seconds = row(name)
+        try:
+            rel, (swing, err, ok), seconds = row(name)
+        except (antisway.ConfigError, ValueError) as e:  # an identified crane no CraneParams accepts
+            print(f"| {name} | " + " | ".join("" for _ in cols) + f" | | | | identification failed: {e} |", flush=True)
+            continue
         print(f"| {name} | " + " | ".join(f"{rel[c]:+.2f}" for c in cols) +
               f" | {swing:.2e} | {err:.2e}{'' if ok else ' (failed)'} | {seconds:.1f} | {misses(rel)} |", flush=True)
 

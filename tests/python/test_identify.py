@@ -14,9 +14,9 @@ import antisway
 from antisway import crane_scenario, sensing_chain
 from antisway._core import CraneParams, swing_modes, with_scaled_losses
 from antisway.identification import LogError, identify, log_from_frame, log_from_result, read_log
-from antisway.identification.experiment import identification_experiment
+from antisway.identification.experiment import BUMPS, identification_experiment
 from antisway.identification.log import ExperimentLog
-from antisway.identification.pendulum import held_modes
+from antisway.identification.pendulum import along_the_valley, held_modes
 from antisway.identification.report import Estimate
 from antisway.kinematics import crane_points
 
@@ -174,3 +174,46 @@ def test_the_log_and_the_estimates_are_plain_records(identified):
     assert isinstance(log, ExperimentLog) and log.T == pytest.approx(0.002) and log.angles.shape[1] == 4
     assert all(isinstance(e, Estimate) for e in idn.estimates.values())
     assert "l1" in idn.table() and "note:" in idn.table()
+
+
+def _train_cycles_of(sc) -> int:
+    """Back-and-forth cycles per train of a crane's identification experiment (all trains alike)."""
+    extra = len(identification_experiment(sc).moves) - len(sc.moves)
+    return (extra // BUMPS - 1) // 2
+
+
+def _short_l2(sensors: str):
+    """The 10 t bridge crane with l2 = 0.3 m: its fast mode (30 rad/s) barely moves the angles."""
+    p = with_scaled_losses(CraneParams(M1=2000.0, M2=8000.0, m1=200.0, m2=5000.0, l1=8.0, l2=0.3), 0.01, 0.01)
+    sc = crane_scenario("overhead_10t").replace(plant=p, nominal=p)
+    return sc.replace(**sensing_chain(sensors, crane=p)) if sensors != "ideal" else sc
+
+
+def test_a_fast_mode_the_angle_sensors_barely_see_gets_longer_trains():
+    # the trains are sized from the Cramer-Rao bound of the fast frequency: 2 mrad angle noise
+    # on a mode that moves the angles by a fraction of a milliradian needs many cycles; exact
+    # readings need the least; the presets' experiments keep their four
+    assert _train_cycles_of(_short_l2("industrial")) > 2 * _train_cycles_of(_short_l2("ideal"))
+    assert _train_cycles_of(_short_l2("ideal")) == 4
+    for name in ("lab", "overhead_10t", "gantry_40t"):
+        assert _train_cycles_of(crane_scenario(name).replace(**sensing_chain("industrial", crane=crane_scenario(name).plant))) == 4
+
+
+def test_train_cycles_grow_with_the_square_of_the_angle_noise():
+    sc = _short_l2("industrial")
+    noisy = sc.sensors.replace(noise_std=[0, 0, 4e-3, 4e-3, 4e-3, 4e-3], resolution=[1e-4, 1e-4, 0, 0, 0, 0])
+    quiet = sc.sensors.replace(noise_std=[0, 0, 2e-3, 2e-3, 2e-3, 2e-3], resolution=[1e-4, 1e-4, 0, 0, 0, 0])
+    ratio = _train_cycles_of(sc.replace(sensors=noisy)) / _train_cycles_of(sc.replace(sensors=quiet))
+    assert ratio == pytest.approx(4.0, rel=0.1)
+
+
+def test_a_restart_along_the_valley_keeps_both_swing_frequencies():
+    # the frequencies fix l1 + l2 and (1 - r) l1 l2; the restarts of a fit whose split is
+    # uncertain move along that curve only
+    theta = np.array([3.0, 0.5, 1000.0 / 1030.0, 0.02])
+    for factor in (0.25, 0.5, 2.0, 4.0):
+        moved = along_the_valley(theta, factor)
+        assert moved is not None and moved[1] == pytest.approx(factor * 0.5)
+        assert held_modes(*moved[:3], 9.81) == pytest.approx(held_modes(*theta[:3], 9.81), rel=1e-12)
+        assert 0.0 < moved[2] < 1.0
+    assert along_the_valley(theta, 8.0) is None  # l2 = 4 m would leave no l1

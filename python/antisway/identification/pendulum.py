@@ -25,7 +25,7 @@ from typing import List, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["PendulumFit", "Plane", "fit_pendulum", "held_modes"]
+__all__ = ["PendulumFit", "Plane", "along_the_valley", "fit_pendulum", "held_modes"]
 
 #: Readings latencies tried for the start of the fit [s].
 _LATENCY_GRID = np.arange(0.0, 0.1001, 0.002)
@@ -33,6 +33,11 @@ _LATENCY_GRID = np.arange(0.0, 0.1001, 0.002)
 _MODEL_STEP = 0.005
 #: Lengths of the test-function windows of the start [s].
 _WINDOWS = (1.0, 3.0)
+#: A fit whose l1 has a relative standard deviation above this, half the 2 % tolerance of the
+#: identification targets, is restarted along the curve of equal swing frequencies.
+_SPLIT_DOUBT = 0.01
+#: The restarts' l2 relative to the first fit's, along that curve.
+_SPLIT_RESTARTS = (0.25, 0.5, 2.0, 4.0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -320,25 +325,74 @@ def fit_pendulum(planes: Sequence[Plane], t: np.ndarray, g: float) -> PendulumFi
     """
     if not planes:
         raise ValueError("the pendulum needs both angles of at least one plane (th1 and th3, or th2 and th4)")
-    from scipy import optimize
-
     problem = _Problem(planes, t, g)
-    theta0 = _start(problem)
-    # l1 = exp(p0), l2 = exp(p1), r = 1 / (1 + exp(-p2)): an unbounded problem for MINPACK's
-    # Levenberg-Marquardt (its QR costs far less than the bounded solvers' SVD at this size)
-    p0 = theta0.copy()
-    p0[0], p0[1] = np.log(theta0[0]), np.log(theta0[1])
-    p0[2] = np.log(theta0[2] / (1.0 - theta0[2]))
-    res = optimize.least_squares(lambda p: problem.residuals(_physical(p)), p0, method="lm", x_scale="jac")
+    res = _lm(problem, _unbounded(_start(problem)))
     if not res.success:
         raise ValueError(f"the pendulum fit did not converge: {res.message}")
+    res = _best_along_the_valley(problem, res)
+    theta, cov = _covariance(res)
+    return PendulumFit(problem.names(), theta, cov, float(np.sqrt(np.mean(res.fun ** 2))), res.fun.size)
+
+
+def _lm(problem: _Problem, p0: np.ndarray):
+    """MINPACK's Levenberg-Marquardt on the unbounded parameters (its QR costs far less than the
+    bounded solvers' SVD at this size)."""
+    from scipy import optimize
+
+    return optimize.least_squares(lambda p: problem.residuals(_physical(p)), p0, method="lm", x_scale="jac")
+
+
+def _covariance(res) -> Tuple[np.ndarray, np.ndarray]:
+    """The physical parameters at the optimum and their covariance s^2 (J^T J)^-1."""
     theta = _physical(res.x)
     n, p = res.fun.size, res.x.size
     s2 = float(res.fun @ res.fun) / max(n - p, 1)
     D = np.ones(p)
     D[0], D[1], D[2] = theta[0], theta[1], theta[2] * (1.0 - theta[2])  # d theta / d p
-    cov = np.linalg.pinv(res.jac.T @ res.jac) * s2 * np.outer(D, D)
-    return PendulumFit(problem.names(), theta, cov, float(np.sqrt(np.mean(res.fun ** 2))), n)
+    return theta, np.linalg.pinv(res.jac.T @ res.jac) * s2 * np.outer(D, D)
+
+
+def along_the_valley(theta: np.ndarray, factor: float) -> "np.ndarray | None":
+    """``theta`` with l2 times ``factor`` and the same swing frequencies: ``l1 + l2`` and
+    ``(1 - r) l1 l2`` held (they fix both roots of :func:`held_modes`); None where no payload
+    share in (0, 1) gives them."""
+    l1, l2, r = theta[:3]
+    total, product = l1 + l2, (1.0 - r) * l1 * l2
+    new_l2 = factor * l2
+    new_l1 = total - new_l2
+    if not (new_l1 > 0.0 and new_l1 * new_l2 > product):
+        return None
+    out = theta.copy()
+    out[0], out[1], out[2] = new_l1, new_l2, 1.0 - product / (new_l1 * new_l2)
+    return out
+
+
+def _best_along_the_valley(problem: _Problem, res):
+    """The frequencies fix l1 + l2 and (1 - r) l1 l2; only the mode shapes split l1 from l2. Where
+    the fast mode shows weakly (a light hook, a short l2, noisy angles) the cost is almost flat
+    along the curve of equal frequencies and holds more than one minimum: when the fit's own l1
+    is less certain than :data:`_SPLIT_DOUBT`, the fit is restarted along that curve and the
+    lowest cost kept."""
+    theta, cov = _covariance(res)
+    if not np.sqrt(cov[0, 0]) / theta[0] > _SPLIT_DOUBT:
+        return res
+    best = res
+    for factor in _SPLIT_RESTARTS:
+        start = along_the_valley(theta, factor)
+        if start is None:
+            continue
+        trial = _lm(problem, _unbounded(start))
+        if trial.success and trial.cost < best.cost:
+            best = trial
+    return best
+
+
+def _unbounded(theta: np.ndarray) -> np.ndarray:
+    """l1 = exp(p0), l2 = exp(p1), r = 1 / (1 + exp(-p2)): the inverse of :func:`_physical`."""
+    p = theta.copy()
+    p[0], p[1] = np.log(theta[0]), np.log(theta[1])
+    p[2] = np.log(theta[2] / (1.0 - theta[2]))
+    return p
 
 
 def _physical(p: np.ndarray) -> np.ndarray:
