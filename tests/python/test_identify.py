@@ -17,7 +17,7 @@ from antisway.identification import LogError, identify, log_from_frame, log_from
 from antisway.identification.experiment import BUMPS, identification_experiment
 from antisway.identification.log import ExperimentLog
 from antisway.identification.pendulum import along_the_valley, held_modes
-from antisway.identification.report import Estimate
+from antisway.identification.report import Estimate, Identification
 from antisway.kinematics import crane_points
 
 
@@ -217,3 +217,16 @@ def test_a_restart_along_the_valley_keeps_both_swing_frequencies():
         assert held_modes(*moved[:3], 9.81) == pytest.approx(held_modes(*theta[:3], 9.81), rel=1e-12)
         assert 0.0 < moved[2] < 1.0
     assert along_the_valley(theta, 8.0) is None  # l2 = 4 m would leave no l1
+
+
+def test_a_mass_the_log_does_not_determine_is_refused_by_name_not_by_craneparams():
+    # a fit that lost the swing (a 30 m rope's experiment) gave a hanging mass of -552 +- 704 kg;
+    # the identified crane is refused naming the estimate and its uncertainty
+    est = {k: Estimate(v, 0.1 * abs(v), u, "test") for k, v, u in (
+        ("M1", 20000.0, "kg"), ("M2", 45000.0, "kg"), ("m1", -220.6, "kg"), ("m2", -331.7, "kg"),
+        ("l1", 6.2, "m"), ("l2", 23.4, "m"), ("f_rx", 1453.0, "N"), ("k_rx", 0.0, "N s^2/m^2"),
+        ("f_ry", 245.0, "N"), ("k_ry", 0.0, "N s^2/m^2"), ("hanging_mass", -552.3, "kg"),
+        ("d_1", 1.0, ""), ("d_2", 1.0, ""), ("d_3", 1.0, ""), ("d_4", 1.0, ""))}
+    idn = Identification(est, [], 9.81, 0.002, 100.0, np.zeros(2), np.ones(2), {}, np.zeros(2))
+    with pytest.raises(ValueError, match=r"identified m1 = -220.6 \+- 22 kg is not positive.*hanging mass -552.3"):
+        idn.crane()

@@ -150,9 +150,22 @@ class Identification:
         CraneParams
             ``eps`` and the viscous ``d_x``, ``d_y`` at their defaults; negative friction or
             damping estimates as 0.
+
+        Raises
+        ------
+        ValueError
+            A mass or a rope length identified as not positive (the log did not determine it):
+            the message names it with its standard deviation.
         """
         keys = ("M1", "M2", "m1", "m2", "l1", "l2", "f_rx", "k_rx", "f_ry", "k_ry", "d_1", "d_2", "d_3", "d_4")
         vals = {k: self.value(k) for k in keys}
+        for k in ("M1", "M2", "m1", "m2", "l1", "l2"):
+            if not vals[k] > 0.0:
+                e = self.estimates[k]
+                raise ValueError(f"the identified {k} = {e.value:.4g} +- {e.std:.2g} {e.unit} is not positive: the log "
+                                 f"does not determine it (hanging mass {self.estimates['hanging_mass'].value:.4g} +- "
+                                 f"{self.estimates['hanging_mass'].std:.2g} kg, l1 {self.value('l1'):.4g} m, "
+                                 f"l2 {self.value('l2'):.4g} m)")
         for k in ("f_rx", "k_rx", "f_ry", "k_ry", "d_1", "d_2", "d_3", "d_4"):
             vals[k] = max(vals[k], 0.0)
         return CraneParams(g=self.g, **vals)
