@@ -180,6 +180,27 @@ def test_an_identified_crane_that_would_not_load_is_not_written(tmp_path, monkey
     assert not out.exists()
 
 
+def test_a_crane_the_log_does_not_determine_is_one_line_and_nothing_written(tmp_path, monkeypatch, capsys):
+    # Identification.crane() refuses a mass or rope length that is not positive (a log that does not
+    # determine it); the scenario built from it is never written and the command says why in one line
+    import antisway.cli.identify as verb
+
+    class Undetermined:
+        def table(self):
+            return "hanging_mass -552 +- 704 kg"
+
+        def scenario_toml(self, name, source):
+            raise ValueError("the identified hanging_mass = -552 +- 7e+02 kg is not positive: the log does not determine it")
+
+    monkeypatch.setattr(verb, "read_log", lambda path, g: object())
+    monkeypatch.setattr(verb, "identify", lambda log: Undetermined())
+    out = tmp_path / "crane.toml"
+    assert cli_main(["identify", str(tmp_path / "run.npz"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("antisway identify: the identified crane is not a valid scenario")
+    assert "hanging_mass" in err[0] and not out.exists()
+
+
 def test_an_out_that_fails_when_written_is_one_line_with_the_file_and_the_reason(tmp_path, monkeypatch, capsys):
     # the folder passed the check before the work and failed at the write (a full disk, a
     # permission taken away meanwhile): exit 2 and the reason, no traceback

@@ -93,8 +93,8 @@ def main(args: argparse.Namespace) -> int:
     print(f"identified from {args.log}:")
     print(idn.table())
     if args.out:
-        text = idn.scenario_toml(args.name, source=args.log)
         try:  # what is written must load: an estimate out of its field's range is said, not saved
+            text = idn.scenario_toml(args.name, source=args.log)
             scenario_from_toml(text, source=args.out)
         except ValueError as exc:
             return fail("identify", f"the identified crane is not a valid scenario, nothing written: {exc}")
