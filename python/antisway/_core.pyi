@@ -9399,7 +9399,8 @@ def predict_stop(reference: OnlineReference, t: typing.SupportsFloat | typing.Su
     Returns
     -------
     StopPrediction
-        rest, distance, and the span of positions passed (low, high), per axis [m]; NaN without finite limits.
+        rest, distance, and the span of positions passed (low, high), per axis [m]; NaN without finite
+        acceleration and jerk limits or without a finite t.
     """
 def residual_vibration(times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], amplitudes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], omega: typing.SupportsFloat | typing.SupportsIndex, zeta: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -9672,6 +9673,11 @@ def with_scaled_losses(params: CraneParams, friction_fraction_x: typing.Supports
     Returns
     -------
     CraneParams
+    
+    Raises
+    ------
+    ConfigError
+        If the resulting crane is invalid (a fraction that is negative or not finite, say).
     """
 def zero_dynamics_matrix(params: CraneParams, l1n: typing.SupportsFloat | typing.SupportsIndex | None = None, l2n: typing.SupportsFloat | typing.SupportsIndex | None = None) -> numpy.typing.NDArray[numpy.float64]:
     """
