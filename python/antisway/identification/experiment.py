@@ -60,7 +60,22 @@ def train_cycles(scenario: Scenario, distance: np.ndarray, bumps: int) -> int:
     """Back-and-forth cycles per train: as many readings as put the Cramer-Rao bound of the fast
     frequency, ``zeta sqrt(2 / N) sigma / A``, at :data:`_FREQUENCY_TOLERANCE` over the
     ``bumps`` trains, ``A`` the angles' response to the trains' excursion ``distance`` per axis
-    (both planes read); at least :data:`_CYCLES`."""
+    (both planes read); at least :data:`_CYCLES`.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The crane's nominal model (its fast mode) and its angle sensors (their noise).
+    distance : numpy.ndarray
+        The trains' excursion per axis [m].
+    bumps : int
+        The number of trains.
+
+    Returns
+    -------
+    int
+        Back-and-forth cycles per train.
+    """
     modes = swing_modes(scenario.nominal)[0, 1]
     w, zeta = float(modes[0]), float(modes[1])
     sigma, period = _angle_noise(scenario)

@@ -354,8 +354,20 @@ def _covariance(res) -> Tuple[np.ndarray, np.ndarray]:
 
 def along_the_valley(theta: np.ndarray, factor: float) -> "np.ndarray | None":
     """``theta`` with l2 times ``factor`` and the same swing frequencies: ``l1 + l2`` and
-    ``(1 - r) l1 l2`` held (they fix both roots of :func:`held_modes`); None where no payload
-    share in (0, 1) gives them."""
+    ``(1 - r) l1 l2`` held (they fix both roots of :func:`held_modes`).
+
+    Parameters
+    ----------
+    theta : numpy.ndarray
+        The fit's parameters, l1, l2 and the payload share r first.
+    factor : float
+        What l2 is multiplied by.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        The moved parameters; None where no payload share in (0, 1) keeps both frequencies.
+    """
     l1, l2, r = theta[:3]
     total, product = l1 + l2, (1.0 - r) * l1 * l2
     new_l2 = factor * l2
