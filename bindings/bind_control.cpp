@@ -68,7 +68,6 @@ using py_convert::real_arg;
 using py_convert::repr_of;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
-using ArrayArg = Arg<py_convert::DoubleArray>;
 
 constexpr const char* kSmcSacReadingDoc = R"doc(reading : {'model', 'plain'}, optional
     'model' (the default): f_a from the nominal model, F = M_a(q) u + h_a(q, qd);
@@ -150,8 +149,8 @@ void bind_status_enums(py::module_& m) {
 }
 
 void bind_controller_base(py::module_& m) {
-  py::class_<Controller, PyController>(m, "Controller", doc::Controller)
-      .def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
+  py::class_<Controller, PyController> cls(m, "Controller", doc::Controller);
+  cls.def(py::init([](const py::object& period, const Arg<std::string>& name_obj, const Arg<FaultPolicy>& faults,
                        const Arg<ActuatorLimit>& limit) {
         const std::string name = py_convert::name_arg(name_obj, "Controller: name");
         const double T = period.is_none() ? std::numeric_limits<double>::quiet_NaN()
@@ -163,18 +162,13 @@ void bind_controller_base(py::module_& m) {
       .def_property_readonly("name", &Controller::name,
                              "Controller name: 'asmc_tde', 'smc_sac_model', 'smc_sac_plain', 'tde_lqr' or a subclass's.")
       .def_property_readonly("period", &Controller::period, "Sampling period T the controller was designed for [s].")
-      .def("update", [](Controller& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                        const Arg<double>& t, const py::object& applied_force) {
-             return py_update(c, q.obj, qd.obj, r.obj, t.obj, "Controller.update", applied_force);
-           },
-           py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
-           update_doc("NaN for a controller without a sliding surface.", "NaN if not computed.",
-                      "NaN if not computed.").c_str())
       .def("reset", [](Controller& c) {
         py_convert::ensure_not_busy(&c, "Controller.reset");
         c.reset();
         if (auto* pc = dynamic_cast<PyController*>(&c)) pc->law().rethrow_if_failed();
       }, "Clear the history and a latched fault; the next update() is treated as the first sample.");
+  def_update(cls, "Controller.update",
+             update_doc("NaN for a controller without a sliding surface.", "NaN if not computed.", "NaN if not computed."));
 }
 
 }  // namespace

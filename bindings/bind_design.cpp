@@ -15,7 +15,6 @@ namespace antisway::bindings {
 
 namespace {
 
-
 // CranePreset and the functions on the crane presets.
 void bind_crane_presets(py::module_& m) {
   using py_convert::to_numpy;
@@ -34,19 +33,13 @@ void bind_crane_presets(py::module_& m) {
       .def_readonly("rated_load", &CranePreset::rated_load, "Rated load [kg].")
       .def_property_readonly("rated_force", [](const CranePreset& c) { return to_numpy(c.rated_force); }, "The drive's rated force per axis [N]: 1.5 (moving mass x max_acceleration + Coulomb friction).")
       .def("__repr__", [](const CranePreset& c) { return "CranePreset('" + c.name + "')"; });
-  using py_convert::Arg;
-  using py_convert::name_arg;
-  m.def("crane_preset", [](const Arg<std::string>& name) { return crane_preset(name_arg(name, "crane_preset: name")); },
-        py::arg("name"), doc::crane_preset);
-  m.def("with_scaled_losses", [](const CraneParams& p, const Arg<double>& fx, const Arg<double>& fy) {
-          return with_scaled_losses(p, py_convert::real_arg(fx.obj, "with_scaled_losses: friction_fraction_x"),
-                                    py_convert::real_arg(fy.obj, "with_scaled_losses: friction_fraction_y"));
-        }, py::arg("params"), py::arg("friction_fraction_x"), py::arg("friction_fraction_y"), doc::with_scaled_losses);
-  m.def("crane_actuator_preset", [](const Arg<std::string>& name, const CraneParams& crane) {
-          return crane_actuator_preset(name_arg(name, "crane_actuator_preset: name"), crane);
-        }, py::arg("name"), py::arg("crane"), doc::crane_actuator_preset);
+  using py_convert::def_checked;
+  def_checked(m, "crane_preset", &crane_preset, doc::crane_preset, py::arg("name"));
+  def_checked(m, "with_scaled_losses", &with_scaled_losses, doc::with_scaled_losses, py::arg("params"),
+              py::arg("friction_fraction_x"), py::arg("friction_fraction_y"));
+  def_checked(m, "crane_actuator_preset", &crane_actuator_preset, doc::crane_actuator_preset, py::arg("name"),
+              py::arg("crane"));
   m.def("crane_preset_names", &crane_preset_names, doc::crane_preset_names);
-
 }
 
 // DesignRule, ControllerDesign and the design functions.

@@ -1,6 +1,7 @@
-// Bindings of the operator's envelope pieces: the controlled stop of a reference (controlled_stop,
-// predict_stop) and the envelope planner (EnvelopePlanner with its result and phase enums). The
-// Python module antisway.operator re-exports them.
+// Bindings of the operator's envelope pieces: the envelope's configuration records
+// (SimulationConfig.envelope and its zones, docs/operator.md), the controlled stop of a reference
+// (controlled_stop, predict_stop) and the envelope planner (EnvelopePlanner with its result and
+// phase enums). The Python module antisway.operator re-exports them.
 #include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -15,6 +16,7 @@
 #include "config_reader.hpp"
 #include "antisway_docstrings.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
 #include "value_type.hpp"
 
 namespace py = pybind11;
@@ -24,7 +26,6 @@ namespace {
 
 using py_convert::Arg;
 using py_convert::def_method;
-using py_convert::instance_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
 using py_convert::vector_arg;
@@ -71,6 +72,19 @@ EnvelopeConfig envelope_arg(const py::handle& obj) {
   c = read_tree<EnvelopeConfig>("envelope", c, rest, "");
   return c;
 }
+
+}  // namespace
+}  // namespace antisway::bindings
+
+// The envelope argument of EnvelopePlanner (see envelope_arg).
+template <>
+struct antisway::py_convert::FromPy<antisway::EnvelopeConfig> {
+  using Shown = py::object;
+  static EnvelopeConfig get(const py::handle& v, const std::string&) { return bindings::envelope_arg(v); }
+};
+
+namespace antisway::bindings {
+namespace {
 
 py::dict envelope_dict(const EnvelopeConfig& c) {
   py::dict d;
@@ -130,24 +144,15 @@ std::vector<ValueField> envelope_sample_fields() {
           member_field("guard_stop", "The guard stopped the reference in this call.", &S::guard_stop)};
 }
 
-double optional_length(const py::object& v, const char* where) {
-  return v.is_none() ? std::nan("") : real_arg(v, where);
-}
-
 void bind_envelope_planner(py::module_& m) {
   py::class_<EnvelopePlanner> cls(m, "EnvelopePlanner", doc::EnvelopePlanner);
-  cls.def(py::init([](const py::object& envelope, const Arg<double>& rigging, const py::object& trolley,
-                       const py::object& hoist, const Arg<double>& period) {
-        return EnvelopePlanner(envelope_arg(envelope), real_arg(rigging.obj, "EnvelopePlanner: rigging"),
-                               instance_arg<ReferenceLimits>(trolley, "EnvelopePlanner: trolley_limits", "a ReferenceLimits"),
-                               instance_arg<HoistLimits>(hoist, "EnvelopePlanner: hoist_limits", "a HoistLimits"),
-                               real_arg(period.obj, "EnvelopePlanner: period"));
-      }), py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"));
+  py_convert::def_init<const EnvelopeConfig&, double, const ReferenceLimits&, const HoistLimits&, double>(
+      cls, py::arg("envelope"), py::arg("rigging"), py::arg("trolley_limits"), py::arg("hoist_limits"), py::arg("period"));
   def_method(cls, "reset", &EnvelopePlanner::reset,
            doc::EnvelopePlanner_reset, py::arg("position"), py::arg("rope_length"), py::arg("t") = 0.0);
   cls.def("move_to", [](EnvelopePlanner& p, const py::object& goal, const Arg<double>& t, const py::object& rope_length) {
-        return p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false),
-                                   optional_length(rope_length, "EnvelopePlanner.move_to: rope_length"),
+        const double l = rope_length.is_none() ? std::nan("") : real_arg(rope_length, "EnvelopePlanner.move_to: rope_length");
+        return p.move_to(vector_arg<2>(goal, "EnvelopePlanner.move_to: goal", false), l,
                          real_arg(t.obj, "EnvelopePlanner.move_to: t"));
       }, py::arg("goal"), py::arg("t"), py::arg("rope_length") = py::none(),
            doc::EnvelopePlanner_move_to);
@@ -155,9 +160,7 @@ void bind_envelope_planner(py::module_& m) {
            doc::EnvelopePlanner_jog, py::arg("velocity"), py::arg("t"));
   def_method(cls, "stop", &EnvelopePlanner::stop,
            doc::EnvelopePlanner_stop, py::arg("t"));
-  cls.def("sample", [](EnvelopePlanner& p, const Arg<double>& t) {
-        return p.sample(real_arg(t.obj, "EnvelopePlanner.sample: t"));
-      }, py::arg("t"), doc::EnvelopePlanner_sample);
+  def_method(cls, "sample", &EnvelopePlanner::sample, doc::EnvelopePlanner_sample, py::arg("t"));
   def_method(cls, "zone_at", &EnvelopePlanner::zone_at,
            doc::EnvelopePlanner_zone_at, py::arg("trolley"), py::arg("rope_length"), py::arg("clearance"));
   cls.def_property_readonly("phase", &EnvelopePlanner::phase, "What the planner is doing (EnvelopePhase).")
@@ -167,6 +170,12 @@ void bind_envelope_planner(py::module_& m) {
 }
 
 }  // namespace
+
+// The envelope's records, bound before SimulationConfig, whose child they are.
+void bind_envelope_records(py::module_& m) {
+  bind_fields<EnvelopeZone>(m, {[] { return EnvelopeZone{}; }, doc::EnvelopeZone});
+  bind_fields<EnvelopeConfig>(m, {[] { return EnvelopeConfig{}; }, doc::EnvelopeConfig});
+}
 
 void bind_operator_envelope(py::module_& m) {
   bind_value<StopPrediction>(m, "StopPrediction", "Where a controlled stop would bring a reference to rest "

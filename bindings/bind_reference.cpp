@@ -23,7 +23,6 @@ namespace antisway::bindings {
 namespace {
 
 using py_convert::Arg;
-using py_convert::instance_arg;
 using py_convert::int_arg;
 using py_convert::real_arg;
 using py_convert::to_numpy;
@@ -142,10 +141,8 @@ void bind_online_reference(py::module_& m) {
   py_convert::def_method(cls, "set_velocity", &OnlineReference::set_velocity,
                          doc::OnlineReference_set_velocity, py::arg("velocity"),
                          py::arg("t"));
-  cls.def(py::init([](const Arg<ReferenceLimits>& limits) {
-        return OnlineReference(instance_arg<ReferenceLimits>(limits.obj, "OnlineReference: limits", "a ReferenceLimits"));
-      }), py::arg("limits") = ReferenceLimits{})
-      .def("reset", [](OnlineReference& r, const py::object& position, const Arg<double>& t) {
+  py_convert::def_init<const ReferenceLimits&>(cls, py::arg("limits") = ReferenceLimits{});
+  cls.def("reset", [](OnlineReference& r, const py::object& position, const Arg<double>& t) {
         const Vec2 p = vector_arg<2>(position, "OnlineReference.reset: position");
         const double time = finite_time(t, "OnlineReference.reset: t");
         if (r.reset(p, time) == ReferenceResult::kOutOfRange)

@@ -1,6 +1,7 @@
 // Bindings of the sensing chain: SensorConfig, ActuatorConfig, EstimatorConfig (from their field
 // tables), the presets, and StateEstimator for Python hosts: update() one sample, or run() over
 // arrays of readings with the GIL released.
+#include <pybind11/eigen.h>
 #include <pybind11/native_enum.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -22,7 +23,6 @@ namespace py = pybind11;
 namespace antisway::bindings {
 namespace {
 
-using py_convert::instance_arg;
 
 std::vector<ValueField> estimate_fields() {
   return {member_field("q", "Estimated coordinates [x, y, th1, th2, th3, th4] [m, rad].", &Estimate::q),
@@ -123,14 +123,10 @@ void bind_state_estimator(py::module_& m) {
       .finalize();
 
   bind_value<Estimate>(m, "Estimate", "What one StateEstimator.update() gives, immutable.", &estimate_fields);
-  py::class_<StateEstimator>(m, "StateEstimator", doc::StateEstimator)
-      .def(py::init([](const py::object& config, const py::object& sensors, const py_convert::Arg<double>& T) {
-             return StateEstimator(instance_arg<EstimatorConfig>(config, "StateEstimator: config", "an EstimatorConfig"),
-                                   instance_arg<SensorConfig>(sensors, "StateEstimator: sensors", "a SensorConfig"),
-                                   py_convert::real_arg(T.obj, "StateEstimator: T"));
-           }),
-           py::arg("config"), py::arg("sensors"), py::arg("T"))
-      .def("update",
+  py::class_<StateEstimator> cls(m, "StateEstimator", doc::StateEstimator);
+  py_convert::def_init<const EstimatorConfig&, const SensorConfig&, double>(cls, py::arg("config"), py::arg("sensors"),
+                                                                           py::arg("T"));
+  cls.def("update",
            [](StateEstimator& est, const py::handle& value, const py_convert::Arg<int>& fresh_arg, const py::handle& force) {
              long long fresh = 0;
              try {
@@ -155,12 +151,7 @@ void bind_state_estimator(py::module_& m) {
              const int axis = static_cast<int>(py_convert::int_arg(axis_arg.obj, "StateEstimator.covariance: axis", 0, 1));
              const int phase = static_cast<int>(
                  py_convert::int_arg(phase_arg.obj, "StateEstimator.covariance: phase", 0, est.schedule_length() - 1));
-             const Eigen::MatrixXd P = est.covariance(axis, phase);
-             py::array_t<double> out({static_cast<py::ssize_t>(P.rows()), static_cast<py::ssize_t>(P.cols())});
-             auto r = out.mutable_unchecked<2>();
-             for (Eigen::Index i = 0; i < P.rows(); ++i)
-               for (Eigen::Index j = 0; j < P.cols(); ++j) r(i, j) = P(i, j);
-             return out;
+             return est.covariance(axis, phase);  // a numpy copy (pybind11/eigen.h)
            },
            py::arg("axis"), py::arg("phase"),
            doc::StateEstimator_covariance)

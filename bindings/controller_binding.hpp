@@ -25,6 +25,17 @@ namespace py = pybind11;
 ControlOutput py_update(Controller& ctrl, const py::object& q, const py::object& qd, const py::object& reference,
                         const py::object& t, const std::string& where, const py::object& applied_force);
 
+// update() of cls, named `where` in a message (see py_update).
+template <class Cls>
+Cls& def_update(Cls& cls, const std::string& where, const std::string& doc) {
+  using py_convert::Arg;
+  return cls.def("update", [where](typename Cls::type& c, const Arg<py_convert::DoubleArray>& q,
+                                   const Arg<py_convert::DoubleArray>& qd, const Arg<ReferenceSample>& r,
+                                   const Arg<double>& t, const py::object& applied_force) {
+    return py_update(c, q.obj, qd.obj, r.obj, t.obj, where, applied_force);
+  }, py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(), doc.c_str());
+}
+
 // The docstring of update(), with what s, e and f_hat hold for this controller.
 std::string update_doc(const char* s_meaning, const char* e_meaning, const char* f_hat_meaning);
 
@@ -108,13 +119,7 @@ py::class_<C, Controller> bind_controller(py::module_& m, const ControllerSpec<C
   (cls.def_property_readonly(args[I], [state = s.state](const C& c) { return std::get<I>(state(c)); },
                              ("The " + std::string(args[I]) + " it was built with.").c_str()), ...);
   const std::string copy_doc = std::string("A copy with the full state (") + s.run_state + ").";
-  using ArrayArg = Arg<py_convert::DoubleArray>;
-  cls.def("update", [owner](C& c, const ArrayArg& q, const ArrayArg& qd, const Arg<ReferenceSample>& r,
-                            const Arg<double>& t, const py::object& applied_force) {
-            return py_update(c, q.obj, qd.obj, r.obj, t.obj, owner + ".update", applied_force);
-          },
-          py::arg("q"), py::arg("qd"), py::arg("reference"), py::arg("t"), py::arg("applied_force") = py::none(),
-          s.update_doc.c_str())
+  def_update(cls, owner + ".update", s.update_doc)
       .def("__copy__", [](const C& c) { return C(c); }, copy_doc.c_str())
       .def("__deepcopy__", [](const C& c, const py::dict&) { return C(c); }, py::arg("memo"), copy_doc.c_str())
       .def(py::pickle(

@@ -225,12 +225,12 @@ inline std::vector<std::int64_t> integer_array_arg(const py::handle& obj, const 
 }
 
 // One argument from Python by its C++ type, named in the message by the rule above: a bound
-// class (by reference), a real number, a finite fixed vector or matrix, or an optional one of
-// these (None: empty). Shown is the Python type the signature line shows for it.
+// class (by reference), a real number, a bool, a str, a finite fixed vector or matrix, or an
+// optional one of these (None: empty). Shown is the Python type the signature line shows for it.
 template <class T>
 struct FromPy {
   using Shown = T;
-  static const T& get(const py::handle& v, const std::string& name) {
+  static T& get(const py::handle& v, const std::string& name) {
     const std::string type = py::str(py::type::of<T>().attr("__name__"));
     return instance_arg<T>(v, name, (std::string("AEIOU").find(type[0]) == std::string::npos ? "a " : "an ") + type);
   }
@@ -239,6 +239,16 @@ template <>
 struct FromPy<double> {
   using Shown = double;
   static double get(const py::handle& v, const std::string& name) { return real_arg(v, name); }
+};
+// A flag, as pybind11 converts a bool (True, False, numpy.bool_, None, an object with __bool__).
+template <>
+struct FromPy<bool> {
+  using Shown = bool;
+  static bool get(const py::handle& v, const std::string& name) {
+    py::detail::make_caster<bool> c;
+    if (!c.load(v, true)) throw py::value_error(name + " must be a bool, got " + repr_of(v));
+    return static_cast<bool>(c);
+  }
 };
 // A name (of a preset): a str only, see name_arg.
 template <>
@@ -265,26 +275,6 @@ struct FromPy<std::optional<T>> {
   }
 };
 
-template <class T>
-using Plain = std::remove_cv_t<std::remove_reference_t<T>>;
-
-template <class R, class... A, std::size_t... I>
-auto checked(std::string where, std::array<const char*, sizeof...(A)> names, R (*f)(A...), std::index_sequence<I...>) {
-  return [where, names, f](const Arg<typename FromPy<Plain<A>>::Shown>&... a) -> R {
-    // Braces: converted left to right, so the first bad argument is the one named.
-    std::tuple<decltype(FromPy<Plain<A>>::get(a.obj, where))...> args{FromPy<Plain<A>>::get(a.obj, where + ": " + names[I])...};
-    return std::apply(f, std::move(args));
-  };
-}
-
-// Defines the function `name` of scope on f, whose arguments are converted by FromPy and named
-// "name: argument" in a message; args are its py::arg()s, one per parameter of f.
-template <class Scope, class R, class... A, class... Args>
-void def_checked(Scope& scope, const char* name, R (*f)(A...), const char* doc, Args... args) {
-  static_assert(sizeof...(Args) == sizeof...(A), "one py::arg per parameter");
-  scope.def(name, checked(name, {args.name...}, f, std::index_sequence_for<A...>{}), args..., doc);
-}
-
 // A method's argument: as FromPy, but a vector may hold NaN or infinity (a runtime command
 // reports a non-finite value through its result, never by raising).
 template <class T>
@@ -297,18 +287,58 @@ struct MethodArg<Eigen::Matrix<double, N, 1>> {
   }
 };
 
+template <class T>
+using Plain = std::remove_cv_t<std::remove_reference_t<T>>;
+// The parameter the binding declares for a C++ parameter of type A converted by Conv.
+template <template <class> class Conv, class A>
+using ArgOf = Arg<typename Conv<Plain<A>>::Shown>;
+
+// The arguments a of the C++ parameters A..., converted by Conv and named "where: names[I]";
+// braces: converted left to right, so the first bad argument is the one named.
+template <template <class> class Conv, class... A, std::size_t... I, class... O>
+auto convert_all(const std::string& where, const std::array<const char*, sizeof...(A)>& names,
+                 std::index_sequence<I...>, const O&... a) {
+  return std::tuple<decltype(Conv<Plain<A>>::get(a.obj, where))...>{Conv<Plain<A>>::get(a.obj, where + ": " + names[I])...};
+}
+
+template <class R, class... A>
+auto checked(std::string where, std::array<const char*, sizeof...(A)> names, R (*f)(A...)) {
+  return [where, names, f](const ArgOf<FromPy, A>&... a) -> R {
+    return std::apply(f, convert_all<FromPy, A...>(where, names, std::index_sequence_for<A...>{}, a...));
+  };
+}
+
+// Defines the function `name` of scope on f, whose arguments are converted by FromPy and named
+// "name: argument" in a message; args are its py::arg()s, one per parameter of f.
+template <class Scope, class R, class... A, class... Args>
+void def_checked(Scope& scope, const char* name, R (*f)(A...), const char* doc, Args... args) {
+  static_assert(sizeof...(Args) == sizeof...(A), "one py::arg per parameter");
+  scope.def(name, checked(name, {args.name...}, f), args..., doc);
+}
+
+// The constructor of cls's class from the arguments A... of one of its C++ constructors,
+// converted by FromPy and named "Class: argument" in a message; args are its py::arg()s.
+template <class... A, class Cls, class... Args>
+void def_init(Cls& cls, Args... args) {
+  static_assert(sizeof...(Args) == sizeof...(A), "one py::arg per parameter");
+  using T = typename Cls::type;
+  const std::string where = py::str(cls.attr("__name__"));
+  const std::array<const char*, sizeof...(A)> names{args.name...};
+  cls.def(py::init([where, names](const ArgOf<FromPy, A>&... a) {
+    return std::make_from_tuple<T>(convert_all<FromPy, A...>(where, names, std::index_sequence_for<A...>{}, a...));
+  }), args...);
+}
+
 // A member function of Self taking A..., as a Python method whose arguments are converted by
 // MethodArg and named "where: argument" in a message.
 template <class Self, class R, class... A>
 struct Method {
   static constexpr std::size_t arity = sizeof...(A);
-  template <class F, std::size_t... I>
-  static auto wrap(std::string where, std::array<const char*, arity> names, F f, std::index_sequence<I...>) {
-    return [where, names, f](Self& self, const Arg<typename MethodArg<Plain<A>>::Shown>&... a) -> R {
-      std::tuple<decltype(MethodArg<Plain<A>>::get(a.obj, where))...> args{
-          MethodArg<Plain<A>>::get(a.obj, where + ": " + names[I])...};
+  template <class F>
+  static auto wrap(std::string where, std::array<const char*, arity> names, F f) {
+    return [where, names, f](Self& self, const ArgOf<MethodArg, A>&... a) -> R {
       return std::apply([&self, f](auto&&... x) -> R { return (self.*f)(std::forward<decltype(x)>(x)...); },
-                        std::move(args));
+                        convert_all<MethodArg, A...>(where, names, std::index_sequence_for<A...>{}, a...));
     };
   }
 };
@@ -322,30 +352,24 @@ template <class C, class R, class... A>
 Method<C, R, A...> method_of(R (C::*)(A...) const noexcept);
 
 // Defines the method `name` of cls on the member function f, whose arguments are converted by
-// MethodArg and named "Class.name: argument" in a message; args are its py::arg()s.
+// MethodArg and named "where: argument" in a message (where: "Class.name" unless given);
+// args are its py::arg()s.
 template <class Cls, class F, class... Args>
-void def_method(Cls& cls, const char* name, F f, const char* doc, Args... args) {
+void def_method_as(Cls& cls, const std::string& where, const char* name, F f, const char* doc, Args... args) {
   using M = decltype(method_of(f));
   static_assert(sizeof...(Args) == M::arity, "one py::arg per parameter");
-  const std::string where = py::str(cls.attr("__name__")).template cast<std::string>() + "." + name;
-  cls.def(name, M::wrap(where, {args.name...}, f, std::make_index_sequence<M::arity>{}), args..., doc);
+  cls.def(name, M::wrap(where, {args.name...}, f), args..., doc);
+}
+template <class Cls, class F, class... Args>
+void def_method(Cls& cls, const char* name, F f, const char* doc, Args... args) {
+  def_method_as(cls, py::str(cls.attr("__name__")).template cast<std::string>() + "." + name, name, f, doc, args...);
 }
 
-// Column vector -> 1-D numpy array (a copy; these are small).
-template <int N>
-py::array_t<double> to_numpy(const Eigen::Matrix<double, N, 1>& v) {
-  py::array_t<double> out(N);
-  auto r = out.mutable_unchecked<1>();
-  for (int i = 0; i < N; ++i) r(i) = v[i];
-  return out;
-}
-
+// A fixed-size Eigen matrix as a numpy array (a copy; these are small): 1-D for a column vector.
 template <int R, int C>
 py::array_t<double> to_numpy(const Eigen::Matrix<double, R, C>& m) {
-  py::array_t<double> out({R, C});
-  auto r = out.mutable_unchecked<2>();
-  for (int i = 0; i < R; ++i)
-    for (int j = 0; j < C; ++j) r(i, j) = m(i, j);
+  py::array_t<double> out = C == 1 ? py::array_t<double>(R) : py::array_t<double>({R, C});
+  Eigen::Map<Eigen::Matrix<double, R, C, C == 1 ? Eigen::ColMajor : Eigen::RowMajor>>(out.mutable_data()) = m;
   return out;
 }
 

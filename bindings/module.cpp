@@ -6,10 +6,13 @@
 #include <pybind11/pybind11.h>
 
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "antisway/core/config.hpp"
 #include "antisway/sim/simulation.hpp"
 #include "antisway/version.hpp"
+#include "fields.hpp"
 #include "uninitialised.hpp"
 
 namespace py = pybind11;
@@ -23,8 +26,8 @@ void bind_control(py::module_& m);
 void bind_lqr(py::module_& m);
 void bind_sensing(py::module_& m);
 void bind_simulation(py::module_& m);
-void bind_summary(py::module_& m);
-void bind_run(py::module_& m);  // after bind_summary: RunLog holds a SimulationSummary
+void bind_summary(py::module_& m);  // in bind_run.cpp
+void bind_run(py::module_& m);      // after bind_summary: RunLog holds a SimulationSummary
 void bind_design(py::module_& m);
 void bind_hoist(py::module_& m);
 void bind_hoist_records(py::module_& m);
@@ -106,50 +109,46 @@ void bind_config_error(py::module_& m) {
   });
 }
 
-constexpr const char* kLimitsDoc = R"doc(Return the caps every layer shares (the C++ core, the Python package, the TOML files).
+// limits(): the caps every layer shares, each with its Returns entry.
+struct Limit {
+  const char* name;
+  py::object value;
+  const char* doc;
+};
 
-Returns
--------
-dict
-    max_samples : int
-        Control samples of one run (kMaxSamples): duration / T must stay below it.
-    max_moves : int
-        Moves of one scenario (kMaxMoves).
-    min_substeps, max_substeps : int
-        The allowed range of SimulationConfig.substeps (from its field table).
-    max_table_rows : int
-        Rows of a table disturbance (kMaxTableRows).
-    log_bytes_per_sample : int
-        Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample).
-    sensing_log_bytes_per_sample : int
-        Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample).
-    hoist_log_bytes_per_sample : int
-        Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample).
-    max_log_bytes : int
-        The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
-        the runs of one ``antisway run`` together.
-    max_plant_steps : float
-        RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
-    max_plant_step : float
-        Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep).
-)doc";
+std::vector<Limit> shared_limits() {
+  const Range substeps = fields<SimulationConfig>().find("substeps")->range;
+  return {
+      {"max_samples", py::int_(kMaxSamples), "Control samples of one run (kMaxSamples): duration / T must stay below it."},
+      {"max_moves", py::int_(kMaxMoves), "Moves of one scenario (kMaxMoves)."},
+      {"min_substeps", py::int_(static_cast<long long>(substeps.lo)), "The least SimulationConfig.substeps (its field table)."},
+      {"max_substeps", py::int_(static_cast<long long>(substeps.hi)), "The most SimulationConfig.substeps (its field table)."},
+      {"max_table_rows", py::int_(kMaxTableRows), "Rows of a table disturbance (kMaxTableRows)."},
+      {"log_bytes_per_sample", py::int_(kLogBytesPerSample),
+       "Bytes of one logged sample with every signal but the sensing ones (kLogBytesPerSample)."},
+      {"sensing_log_bytes_per_sample", py::int_(kSensingLogBytesPerSample),
+       "Bytes a sensing chain adds to a logged sample (kSensingLogBytesPerSample)."},
+      {"hoist_log_bytes_per_sample", py::int_(kHoistLogBytesPerSample),
+       "Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample)."},
+      {"max_log_bytes", py::int_(kMaxLogBytes), "The memory budget of the logs held at once (kMaxLogBytes): one run in "
+       "the simulator, the runs of one ``antisway run`` together."},
+      {"max_plant_steps", py::float_(kMaxPlantSteps), "RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps)."},
+      {"max_plant_step", py::float_(kMaxPlantStep), "Largest plant step T / substeps, also of Plant.step [s] (kMaxPlantStep)."},
+  };
+}
 
-// limits(): the caps every layer shares.
-py::dict shared_limits() {
-  const Field<SimulationConfig>* substeps = fields<SimulationConfig>().find("substeps");
-  py::dict d;
-  d["max_samples"] = kMaxSamples;
-  d["max_moves"] = kMaxMoves;
-  d["min_substeps"] = static_cast<long long>(substeps->range.lo);
-  d["max_substeps"] = static_cast<long long>(substeps->range.hi);
-  d["max_table_rows"] = kMaxTableRows;
-  d["log_bytes_per_sample"] = kLogBytesPerSample;
-  d["sensing_log_bytes_per_sample"] = kSensingLogBytesPerSample;
-  d["hoist_log_bytes_per_sample"] = kHoistLogBytesPerSample;
-  d["max_log_bytes"] = kMaxLogBytes;
-  d["max_plant_steps"] = kMaxPlantSteps;
-  d["max_plant_step"] = kMaxPlantStep;
-  return d;
+// limits() and its docstring, one entry per cap.
+void bind_limits(py::module_& m) {
+  std::string doc = "Return the caps every layer shares (the C++ core, the Python package, the TOML files).\n\n"
+                    "Returns\n-------\ndict\n";
+  for (const Limit& l : shared_limits())
+    doc += "    " + std::string(l.name) + " : " + std::string(py::str(py::type::of(l.value).attr("__name__"))) + "\n" +
+           wrapped(l.doc, "        ");
+  m.def("limits", [] {
+    py::dict d;
+    for (const Limit& l : shared_limits()) d[l.name] = l.value;
+    return d;
+  }, doc.c_str());
 }
 
 }  // namespace
@@ -162,7 +161,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = ANTISWAY_VERSION_STRING;
 
   bind_config_error(m);
-  m.def("limits", &shared_limits, kLimitsDoc);
+  bind_limits(m);
 
   bind_configs(m);
   bind_model(m);

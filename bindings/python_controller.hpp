@@ -80,25 +80,15 @@ class PythonLaw {
 
   // The force a Python law returned, when it is two real numbers: a length-2 list, tuple or
   // array of ints or floats (or a dict whose "force" is one, or the ControlOutput of a wrapped
-  // controller). Strings, bytes, booleans, complex
-  // numbers and objects are refused, never converted (numpy would parse "1e3" and drop an
-  // imaginary part).
+  // controller). Strings, bytes, booleans, complex numbers and objects are refused, never
+  // converted (real_array).
   static bool parse_force(const py::handle& result, Vec2& f) {
     py::handle v = result;
     if (py::isinstance<ControlOutput>(v)) {
       f = v.cast<const ControlOutput&>().force;
       return true;
     }
-    if (PyDict_Check(v.ptr())) {
-      PyObject* x = PyDict_GetItemString(v.ptr(), "force");  // borrowed
-      if (!x) return false;
-      v = x;
-    }
-    if (PyTuple_Check(v.ptr()) || PyList_Check(v.ptr())) {
-      if (PySequence_Fast_GET_SIZE(v.ptr()) != 2) return false;
-      for (int i = 0; i < 2; ++i)  // numpy would turn [True, 2] into integers
-        if (py_convert::is_boolean(PySequence_Fast_GET_ITEM(v.ptr(), i))) return false;
-    }
+    if (PyDict_Check(v.ptr()) && !(v = PyDict_GetItemString(v.ptr(), "force"))) return false;  // borrowed
     const py_convert::DoubleArray a = py_convert::real_array(v);
     if (!a || a.ndim() != 1 || a.shape(0) != 2) return false;
     f = Vec2(a.at(0), a.at(1));
@@ -128,6 +118,8 @@ class PythonLaw {
 // methods; period and name are its attributes (a class attribute or a property) if it defines
 // them, else the values given to Controller.__init__.
 class PyController : public Controller {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
  public:
   PyController(double period, std::string name, const FaultPolicy& faults, const ActuatorLimit& limit)
       : law_(faults, limit, period), period_(period), name_(std::move(name)) {}
@@ -157,20 +149,16 @@ class PyController : public Controller {
     }
   }
 
+  // The subclass's period; NaN (refused as not > 0) when it is not a real number or raises.
   double period() const noexcept override {
     py::gil_scoped_acquire gil;
     try {
-      if (py::object p = overridden("period")) {
-        double T = std::numeric_limits<double>::quiet_NaN();  // not a real number: refused as not > 0
-        return py_convert::real_scalar(p, T) ? T : std::numeric_limits<double>::quiet_NaN();
-      }
-    } catch (py::error_already_set&) {
-      PyErr_Clear();
-      return std::numeric_limits<double>::quiet_NaN();
-    } catch (const std::exception&) {
-      return std::numeric_limits<double>::quiet_NaN();
+      const py::object p = overridden("period");
+      double T = 0.0;
+      return !p ? period_ : py_convert::real_scalar(p, T) ? T : kNaN;
+    } catch (...) {  // error_already_set has taken the Python error
+      return kNaN;
     }
-    return period_;
   }
 
   const char* name() const noexcept override {

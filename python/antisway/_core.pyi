@@ -4153,9 +4153,9 @@ class StateEstimator:
         its trolley channel or any angle (kalman), a channel not measured (difference), or a
         Riccati iteration that does not converge.
     """
-    def __init__(self, config: typing.Any, sensors: typing.Any, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, config: EstimatorConfig, sensors: SensorConfig, T: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    def covariance(self, axis: typing.SupportsInt | typing.SupportsIndex, phase: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def covariance(self, axis: typing.SupportsInt | typing.SupportsIndex, phase: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Return the Kalman filter's steady-state error covariance after an update.
         
@@ -7749,7 +7749,7 @@ class SwayFilter:
     ConfigError
         If the configuration or the crane is invalid, or the rope range does not hold the crane's l1.
     """
-    def __init__(self, config: typing.Any, crane: typing.Any) -> None:
+    def __init__(self, config: SwayFilterConfig, crane: CraneParams) -> None:
         ...
     def delay(self, l1: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
@@ -8321,7 +8321,7 @@ class EnvelopePlanner:
     ConfigError
         A value out of range (the message names it, e.g. envelope.zones[1].x) or a limit missing.
     """
-    def __init__(self, envelope: typing.Any, rigging: typing.SupportsFloat | typing.SupportsIndex, trolley_limits: typing.Any, hoist_limits: typing.Any, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, envelope: typing.Any, rigging: typing.SupportsFloat | typing.SupportsIndex, trolley_limits: ReferenceLimits, hoist_limits: HoistLimits, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def jog(self, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.SupportsFloat | typing.SupportsIndex) -> EnvelopeResult:
         """
@@ -9245,8 +9245,10 @@ def limits() -> dict:
             Control samples of one run (kMaxSamples): duration / T must stay below it.
         max_moves : int
             Moves of one scenario (kMaxMoves).
-        min_substeps, max_substeps : int
-            The allowed range of SimulationConfig.substeps (from its field table).
+        min_substeps : int
+            The least SimulationConfig.substeps (its field table).
+        max_substeps : int
+            The most SimulationConfig.substeps (its field table).
         max_table_rows : int
             Rows of a table disturbance (kMaxTableRows).
         log_bytes_per_sample : int
@@ -9256,8 +9258,8 @@ def limits() -> dict:
         hoist_log_bytes_per_sample : int
             Bytes a hoist adds to a logged sample (kHoistLogBytesPerSample).
         max_log_bytes : int
-            The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator,
-            the runs of one ``antisway run`` together.
+            The memory budget of the logs held at once (kMaxLogBytes): one run in the simulator, the
+            runs of one ``antisway run`` together.
         max_plant_steps : float
             RK4 steps of one run, (samples - 1) x substeps (kMaxPlantSteps).
         max_plant_step : float
