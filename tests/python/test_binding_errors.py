@@ -410,3 +410,45 @@ def test_a_vector_that_mixes_a_boolean_with_numbers_is_refused(name, call, value
 def test_a_matrix_row_holding_a_boolean_is_refused():
     with pytest.raises(ValueError, match="solve_care: A must be"):
         core.solve_care([[True, 0.0], [0.0, 1.0]], [[1.0], [1.0]], np.eye(2), np.eye(1))
+
+
+# -- arguments converted from the C++ signature (def_init, def_method_as, def_checked): a bound
+# class, a flag or a name of the wrong type is a ValueError naming it, not pybind11's TypeError
+
+
+def _axis() -> Any:
+    return core.MotionAxis(core.ReferenceLimits(max_velocity=[1.0, 1.0], max_acceleration=[1.0, 1.0],
+                                                max_jerk=[5.0, 5.0]), 0)
+
+
+SIGNATURE_CASES: List[Case] = [
+    ("with_scaled_losses params=None", lambda: core.with_scaled_losses(None, 0.01, 0.01),
+     ("with_scaled_losses: params", "a CraneParams", "None")),
+    ("crane_actuator_preset crane=1", lambda: core.crane_actuator_preset("industrial", 1),
+     ("crane_actuator_preset: crane", "a CraneParams", "int")),
+    ("McMoveAbsolute axis=None", lambda: core.McMoveAbsolute()(None, True, 1.0, 1.0, 1.0, 5.0, 0.0),
+     ("McMoveAbsolute: axis", "a MotionAxis")),
+    ("McMoveVelocity execute='x'", lambda: core.McMoveVelocity()(_axis(), "x", 0.5, 0.0),
+     ("McMoveVelocity: execute", "a bool", "'x'")),
+    ("McStop t='x'", lambda: core.McStop()(_axis(), True, "x"), ("McStop: t", "real number")),
+    ("StateEstimator sensors=config", lambda: core.StateEstimator(core.EstimatorConfig(), core.EstimatorConfig(), 0.002),
+     ("StateEstimator: sensors", "a SensorConfig", "EstimatorConfig")),
+    ("EnvelopePlanner hoist_limits=None", lambda: core.EnvelopePlanner({}, 1.0, core.ReferenceLimits(), None, 0.002),
+     ("EnvelopePlanner: hoist_limits", "a HoistLimits", "None")),
+]
+
+
+@pytest.mark.parametrize("call, substrings", [c[1:] for c in SIGNATURE_CASES], ids=[c[0] for c in SIGNATURE_CASES])
+def test_an_argument_converted_from_the_signature_is_a_value_error_naming_it(call, substrings):
+    with pytest.raises(ValueError) as info:
+        call()
+    for s in substrings:
+        assert s in str(info.value), f"{s!r} not in {str(info.value)!r}"
+    assert "incompatible" not in str(info.value)
+
+
+def test_the_motion_blocks_still_take_their_flags_and_numbers():
+    axis, block = _axis(), core.McMoveAbsolute()
+    out = block(axis, True, 0.5, 1.0, 1.0, 5.0, 0.0)
+    assert out.busy and not out.error and block(axis, True, 0.5, 1.0, 1.0, 5.0, 0.002).busy
+    assert not core.McStop()(axis, False, 0.004).error
