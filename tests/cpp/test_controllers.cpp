@@ -6,12 +6,15 @@
 // scalar arithmetic and the Table 1 gains written as literals, never with the library's helpers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "antisway/control/asmc_tde.hpp"
+#include "antisway/control/design.hpp"
 #include "antisway/model/dynamics.hpp"
 #include "antisway/control/sliding_mode.hpp"
 #include "antisway/control/smc_sac.hpp"
@@ -766,6 +769,61 @@ TEST(FaultPolicy, EachCoordinateAloneIsCheckedAgainstItsBound) {
     EXPECT_EQ(p.check(q), MeasurementFault::kNone) << "q[" << i << "] at the bound";
     EXPECT_EQ(p.check(qd), MeasurementFault::kNone) << "qd[" << i << "] at the bound";
   }
+}
+
+// SMC-SAC on a rate-limited drive: the reaching term K s is held to |s| <= R / (a K k) (the
+// rate limiter's describing function, docs/controllers.md "SMC-SAC on a slow drive"). By hand,
+// plain reading, first sample (qdd_lu = 0): F = M_const (qdd_r - Gamma ed - Lambda sw - K sat(s)).
+TEST(SmcSac, OnARateLimitedDriveTheReachingTermIsHeldToTheDrivesSlew) {
+  SlidingModeConfig c = smc_sac_defaults();
+  c.M_const = Vec2(25.0, 45.0);  // a force per acceleration of the axes' masses: |s| at the bound stays small
+  c.limit.rate_limit = Vec2(400.0, 900.0);
+  const SwitchingLaw law = drive_switching(c);
+  const Vec2 k = surface_rate(c);
+  const Vec2 reach(400.0 / (c.M_const[0] * c.K[0] * k[0]), 900.0 / (c.M_const[1] * c.K[1] * k[1]));
+  SmcSac plain(SmcSacReading::kPlain, c);
+  Measurement m;
+  m.q << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  m.qd << 3.0 * reach[0], -0.5 * reach[1], 0.0, 0.0, 0.0, 0.0;  // s = ed: beyond on x, inside on y
+  const ReferenceSample r{};
+  ControlOutput out;
+  plain.update(m, r, 0.0, out);
+  const Vec2 s(3.0 * reach[0], -0.5 * reach[1]);
+  const Vec2 sw = switching_term(s, law.kind, law.boundary_layer);
+  const Vec2 held(reach[0], s[1]);
+  for (int i = 0; i < 2; ++i) {
+    const double u = -c.Gamma[i] * s[i] - c.Lambda[i] * sw[i] - c.K[i] * held[i];
+    EXPECT_NEAR(out.unclipped[i], c.M_const[i] * u, 1e-12 * std::abs(c.M_const[i] * u)) << "xy"[i];
+  }
+  // On a drive without a rate limit the term is the paper's K s, however large s.
+  SmcSac ideal(SmcSacReading::kPlain, smc_sac_defaults());
+  ideal.update(m, r, 0.0, out);
+  const SlidingModeConfig d = smc_sac_defaults();
+  EXPECT_DOUBLE_EQ(out.unclipped[0], d.M_const[0] * (-d.Gamma[0] * s[0] - d.Lambda[0] - d.K[0] * s[0]));
+}
+
+// The model reading on Scenario 1 (exact state) on drives down to 500 N/s with and without a
+// 20 ms lag, the gains designed for each drive. Before the rule it diverged at 500 N/s (the PD
+// loop on the trolley against the rate limiter's amplitude-dependent lag).
+TEST(SmcSac, ModelReadingCompletesScenario1OnSlowDrives) {
+  for (const double rate : {500.0, 1000.0, 2000.0})
+    for (const double lag : {0.0, 0.02}) {
+      SimulationConfig cfg;
+      cfg.reference.moves = {paper_move()};
+      cfg.initial.q << 0, 0, 0.052, 0.052, 0.052, 0.052;
+      cfg.disturbance = Disturbance::paper_harmonic();
+      cfg.actuator.rate_limit = Vec2::Constant(rate);
+      cfg.actuator.lag = Vec2::Constant(lag);
+      SmcSac smc(SmcSacReading::kModel, design_controllers(CraneParams{}, kPeriod, cfg.actuator).smc_sac);
+      SimulationLog log(cfg.num_samples(kPeriod));
+      const SimulationSummary sum = simulate(cfg, smc, log.view());
+      EXPECT_EQ(sum.status, SimulationStatus::kCompleted) << rate << " N/s, " << lag << " s: " << sum.reason;
+      double late = 0.0;
+      for (std::int64_t i = 0; i < sum.samples; ++i)
+        if (log.t[i] > 45.0) late = std::max({late, std::abs(log.q[i * 6 + 2]), std::abs(log.q[i * 6 + 3])});
+      std::printf("[ %5.0f N/s, %2.0f ms ] smc_sac_model swing after 45 s %.4f rad\n", rate, lag * 1e3, late);
+      EXPECT_LT(late, 0.06) << rate << " N/s, " << lag << " s";
+    }
 }
 
 }  // namespace

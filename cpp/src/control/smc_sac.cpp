@@ -1,18 +1,54 @@
 #include "antisway/control/smc_sac.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "antisway/control/rope_schedule.hpp"
+#include "antisway/control/tde_lqr.hpp"  // moving_mass
 #include "antisway/model/dynamics.hpp"
 
 namespace antisway {
+
+namespace {
+
+// The largest |s| per axis up to which the reaching term K s stays linear on a rate-limited
+// drive (docs/controllers.md, "SMC-SAC on a slow drive"). The term asks the force a K s (a the
+// law's force per unit acceleration: the axis' moving mass for the model reading, M_const for
+// the plain one), which the surface loop s' = -k s changes at a K k |s|. A rate limiter R passes
+// a signal of amplitude A at frequency w unchanged while A w <= R; beyond it its describing
+// function lags by up to 90 degrees, which a PD loop on the trolley's double integrator does not
+// survive for a large enough error. Holding K s to |s| <= R / (a K k) keeps the term within the
+// drive's slew at the loop's rate; outside, s reaches at the constant rate K s_max (a nested
+// saturation, Teel 1992). Infinite (the paper's law, bit for bit) on a drive without a rate limit.
+Vec2 linear_reach(SmcSacReading reading, const SlidingModeConfig& c) {
+  const Vec2 k = surface_rate(c, SurfaceLoop::kDirect);
+  Vec2 reach = Vec2::Constant(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < 2; ++i) {
+    const double a = reading == SmcSacReading::kModel ? moving_mass(c.nominal, i) : c.M_const[i];
+    const double rate = c.limit.rate_limit[i], demand = a * c.K[i] * k[i];
+    if (std::isfinite(rate) && std::isfinite(k[i]) && demand > 0.0) reach[i] = rate / demand;
+  }
+  return reach;
+}
+
+// s held to [-reach, reach] per axis; s itself where reach is infinite (the paper's law).
+Vec2 within(const Vec2& s, const Vec2& reach) noexcept {
+  Vec2 out = s;
+  for (int i = 0; i < 2; ++i)
+    if (std::isfinite(reach[i])) out[i] = std::clamp(s[i], -reach[i], reach[i]);
+  return out;
+}
+
+}  // namespace
 
 SmcSac::SmcSac(SmcSacReading reading, const SlidingModeConfig& config)
     : reading_(reading), config_(config), tde_(config.T, config.acceleration), guard_(config.faults, config.limit, config.T) {
   config_.throw_if_invalid();
   tde_.set_drive(config_.limit.rate_limit, config_.limit.lag);
   switching_ = drive_switching(config_);
+  reach_ = linear_reach(reading_, config_);
 }
 
 void SmcSac::reset() noexcept {
@@ -53,7 +89,7 @@ ControlStatus SmcSac::update(const Measurement& m, const ReferenceSample& refere
                           const Vec2 sw = switching_term(st.s, switching_.kind, switching_.boundary_layer);
                           // Everything of u = qdd_ac - Lambda_s sw - K_s s except qdd_lu.
                           const Vec2 w = r.acc - c.Gamma.cwiseProduct(st.ed) - c.Lambda.cwiseProduct(sw) -
-                                         c.K.cwiseProduct(st.s);
+                                         c.K.cwiseProduct(within(st.s, reach_));
                           out.s = st.s;
                           out.e = st.e;
                           out.e_a = st.e_a;

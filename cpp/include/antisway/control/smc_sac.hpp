@@ -47,6 +47,7 @@ class ANTISWAY_API SmcSac final : public Controller {
   SmcSacReading reading_;
   SlidingModeConfig config_;
   SwitchingLaw switching_;  // drive_switching(config_)
+  Vec2 reach_;              // |s| up to which K s is linear on the drive (linear_reach, smc_sac.cpp)
   SpeedCommand speed_;
   TdeBuffer tde_;
   SampleGuard guard_;
