@@ -5,6 +5,9 @@
 //           accelerations inside qdd_ac are the ones the model predicts for that F, so F solves
 //           a 2x2 linear system each sample (exactly, without allocation).
 //   kPlain: no model compensation, f_a = 0: F = M_const u, with qdd_lu from the TDE buffer.
+// On a drive with a rate limit R the reaching term K s is held to |s| <= R / (a K k) per axis (a
+// the law's force per acceleration, k the surface's rate in its layer): the rate limiter's
+// describing function (docs/controllers.md, "SMC-SAC on a slow drive"); the paper's K s without one.
 #pragma once
 
 #include "antisway/export.h"
