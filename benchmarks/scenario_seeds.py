@@ -4,7 +4,7 @@
                                         [--controllers asmc_tde smc_sac_model smc_sac_plain]
                                         [--seeds 100 129] [--chain industrial]
                                         [--elements noise_std] [--drive 0.01 1500]
-                                        [--noise-scale 0.5]
+                                        [--noise-scale 0.5] [--exact resolution latency]
 
 A scenario's seed draws its white-noise disturbance and every sensor's noise, so the industrial
 chain's residual payload swing over the ideal chain's (issue 27's target: at most 1.3) is a
@@ -21,6 +21,9 @@ drive nobody named).
 
 ``--noise-scale F``: the angle sensor's noise standard deviation of the chain under test times F
 (0: no angle noise; the rest of the chain kept), to see how the ratio depends on the noise.
+
+``--exact FIELD ...``: these sensor fields of the chain under test set to the exact sensors' (the
+rest of the chain kept), to see which element carries the ratio.
 
 ``--elements FIELD ...``: instead of the whole chain, the exact sensors with only these fields of
 the industrial sensor preset, the Kalman filter and the ideal drive (e.g. ``noise_std``: the angle
@@ -40,11 +43,14 @@ from antisway.sensing import sensing_chain
 TARGET = 1.3
 
 
-def chain_parts(chain: str, elements, drive=None, noise_scale: float = 1.0) -> dict:
+def chain_parts(chain: str, elements, drive=None, noise_scale: float = 1.0, exact=()) -> dict:
     """The scenario parts of the chain under test (see the module's docstring); ``drive``, a
     (lag [s], rate limit [N/s]) pair, replaces the drive's on both axes; ``noise_scale`` scales
-    the sensors' noise standard deviations."""
+    the sensors' noise standard deviations; the sensor fields ``exact`` are the exact sensors'."""
     parts = chain_sensors(chain, elements)
+    if exact:
+        ideal = antisway.SensorConfig()
+        parts["sensors"] = parts["sensors"].replace(**{f: getattr(ideal, f) for f in exact})
     if noise_scale != 1.0:
         noise = np.asarray(parts["sensors"].noise_std, dtype=float) * noise_scale
         parts["sensors"] = parts["sensors"].replace(noise_std=noise.tolist())
@@ -96,9 +102,10 @@ def main(argv=None) -> int:
     p.add_argument("--drive", nargs=2, type=float, metavar=("LAG", "RATE"),
                    help="the chain's drive with this lag [s] and rate limit [N/s] on both axes (inf: none)")
     p.add_argument("--noise-scale", type=float, default=1.0, help="the sensors' noise std times this factor")
+    p.add_argument("--exact", nargs="*", default=[], help="sensor fields of the chain set to the exact sensors'")
     a = p.parse_args(argv)
     seeds = range(a.seeds[0], a.seeds[1] + 1)
-    parts = chain_parts(a.chain, a.elements, a.drive, a.noise_scale)
+    parts = chain_parts(a.chain, a.elements, a.drive, a.noise_scale, a.exact)
     lines = []
     for controller in a.controllers:
         for name in a.scenarios:
