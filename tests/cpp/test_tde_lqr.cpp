@@ -526,7 +526,7 @@ TEST(TdeLqr, TdeLqrGainIsTheLimitOfTheRiccatiIteration) {
     Vec7 G;
     tde_lqr_axis_model(c.nominal, c.T, ctrl.lag_gain()[axis], Phi, G);
     Mat7x7 Q = Mat7x7::Zero(), X;
-    Q.topLeftCorner<6, 6>() = c.Q.asDiagonal();
+    Q.topLeftCorner<6, 6>() = tde_lqr_state_weights(c.Q, c.nominal);
     X = Q;
     Eigen::Matrix<double, 1, 7> K;
     for (int it = 0; it < 2'000'000; ++it) {
@@ -566,6 +566,60 @@ TEST(TdeLqr, SpeedDriveWithIndustrialSensorsRunsOnTheDrivesForceReport) {
     EXPECT_EQ(sum.status, reported ? SimulationStatus::kCompleted : SimulationStatus::kDiverged)
         << (reported ? "with" : "without") << " the report: " << sum.reason;
   }
+}
+
+// The position and speed weights are the payload's: a trolley offset that the swing cancels at the
+// payload costs nothing beyond the swing, one that moves the payload costs Q[0] per m^2.
+TEST(TdeLqr, PositionWeightsAreOnThePayload) {
+  CraneParams p;
+  p.l1 = 7.0;
+  p.l2 = 1.5;
+  const Vec6 Q = (Vec6() << 400.0, 40.0, 200.0, 300.0, 20.0, 30.0).finished();
+  const Mat6x6 W = tde_lqr_state_weights(Q, p);
+  Vec6 under;  // trolley 8.5 m ahead, both ropes at -1 rad: the payload on its reference
+  under << p.l1 + p.l2, 0.0, -1.0, -1.0, 0.0, 0.0;
+  EXPECT_NEAR(under.dot(W * under), Q[2] + Q[3], 1e-9);
+  Vec6 moving;  // the same at speed: trolley 8.5 m/s, both ropes at -1 rad/s
+  moving << 0.0, p.l1 + p.l2, 0.0, 0.0, -1.0, -1.0;
+  EXPECT_NEAR(moving.dot(W * moving), Q[4] + Q[5], 1e-9);
+  Vec6 off = Vec6::Zero();
+  off[0] = 2.0;
+  EXPECT_NEAR(off.dot(W * off), 4.0 * Q[0], 1e-9);
+  EXPECT_TRUE(W.isApprox(W.transpose()));
+}
+
+// The reference state that puts the payload on the path: under an acceleration a the ropes lean
+// at -a / g and the trolley leads by (l1 + l2) a / g; the jerk gives the rates; a planned swing is
+// followed as it is.
+TEST(TdeLqr, PayloadReferenceLeadsThePayloadByThePendulumsLean) {
+  PayloadReference ref;
+  ReferenceSample r;
+  r.pos = Vec2(3.0, 1.0);
+  r.vel = Vec2(0.5, 0.2);
+  r.acc = Vec2(0.2, -0.1);
+  const double T = 0.002, L = 9.0, g = 9.8;
+  ref.advance(r, T);  // the first sample: no jerk yet
+  Vec6 z = ref.state(r, 0, L, g);
+  EXPECT_DOUBLE_EQ(z[0], 3.0 + L * 0.2 / g);
+  EXPECT_DOUBLE_EQ(z[1], 0.5);
+  EXPECT_DOUBLE_EQ(z[2], -0.2 / g);
+  EXPECT_DOUBLE_EQ(z[3], -0.2 / g);
+  EXPECT_DOUBLE_EQ(z[4], 0.0);
+  r.acc[1] += 0.3 * T;  // a jerk of 0.3 m/s^3 on y
+  ref.advance(r, T);
+  z = ref.state(r, 1, L, g);
+  EXPECT_NEAR(z[1], 0.2 + L * 0.3 / g, 1e-9);
+  EXPECT_NEAR(z[4], -0.3 / g, 1e-9);
+  EXPECT_NEAR(z[5], -0.3 / g, 1e-9);
+  EXPECT_DOUBLE_EQ(ref.state(r, 0, L, g)[1], 0.5);  // x kept its acceleration
+  r.swing_angle[1] = 0.01;  // y's hook: a planned swing
+  z = ref.state(r, 1, L, g);
+  EXPECT_DOUBLE_EQ(z[0], 1.0);
+  EXPECT_DOUBLE_EQ(z[2], 0.01);
+  EXPECT_DOUBLE_EQ(z[4], 0.0);
+  ref.reset();
+  ref.advance(r, T);
+  EXPECT_DOUBLE_EQ(ref.state(r, 0, L, g)[1], 0.5);  // no jerk after a reset
 }
 
 }  // namespace

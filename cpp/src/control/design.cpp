@@ -53,7 +53,7 @@ void design_tde_lqr(TdeLqrConfig& c, const Scales& s, std::vector<DesignRule>& r
   c.M_const *= s.mu;
   rules.push_back({"tde_lqr", "Q", values(c.Q),
                    "[400 rho^4, 40 rho^2, 200, 200, 20 / rho^2, 20 / rho^2], rho = " + num(s.rho) +
-                       ": the lab's weights in the crane's units of length g / w^2 and time 1 / w (R = 1 on the acceleration)"});
+                       ": the lab's weights in the crane's units of length g / w^2 and time 1 / w (R = 1 on the acceleration), the first two on the payload's position and speed"});
   rules.push_back({"tde_lqr", "R", {c.R}, "1 on the commanded acceleration, the reference of the weights"});
   rules.push_back({"tde_lqr", "M_const", values(c.M_const), "0.7 kg times mu = " + num(s.mu) +
                                                              " at T = 2 ms (TDE-LQR scales it with T by its own rule)"});

@@ -24,7 +24,7 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
           real_field<&C::M_const>("M_const", "kg", Range::positive(),
                                   "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s = tde_lqr_period_scale"),
           real_field<&C::Q>("Q", "", Range::positive(),
-                            "LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T)"),
+                            "LQR weights per sample on [payload position error e_a + l1 th_hook + l2 th_payload, its rate, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T)"),
           real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
           choice_field<&C::acceleration>("acceleration", {"velocity_difference", "position_second_difference"},
                                          "how the TDE estimates the accelerations it cannot measure"),
@@ -64,6 +64,40 @@ void pendulum_axis_model(const CraneParams& p, Mat6x6& A, Vec6& B) {
 double tde_lqr_period_scale(double T) noexcept {
   const double ratio = T / kTdeLqrReferencePeriod;
   return ratio <= 1.0 ? 1.0 : std::pow(ratio, kTdeLqrStiffeningExponent);
+}
+
+Mat6x6 tde_lqr_state_weights(const Vec6& Q, const CraneParams& p) {
+  Vec6 position, speed;  // the payload's linearised position and speed error in z
+  position << 1.0, 0.0, p.l1, p.l2, 0.0, 0.0;
+  speed << 0.0, 1.0, 0.0, 0.0, p.l1, p.l2;
+  Mat6x6 W = (Vec6() << 0.0, 0.0, Q[2], Q[3], Q[4], Q[5]).finished().asDiagonal();
+  W += Q[0] * position * position.transpose() + Q[1] * speed * speed.transpose();
+  return W;
+}
+
+void PayloadReference::reset() noexcept {
+  last_acc_.setZero();
+  primed_ = false;
+}
+
+void PayloadReference::advance(const ReferenceSample& r, double T) noexcept {
+  jerk_ = primed_ ? Vec2((r.acc - last_acc_) / T) : Vec2::Zero();
+  last_acc_ = r.acc;
+  primed_ = true;
+}
+
+Vec6 PayloadReference::state(const ReferenceSample& r, int axis, double lean_length, double g) const noexcept {
+  const int hook = axis, payload = 2 + axis;
+  Vec6 ref;
+  ref << r.pos[axis], r.vel[axis], r.swing_angle[hook], r.swing_angle[payload], r.swing_rate[hook],
+      r.swing_rate[payload];
+  if (ref.tail<4>().cwiseAbs().maxCoeff() > 0.0) return ref;  // the reference plans its own swing
+  const double a = r.acc[axis], j = jerk_[axis];
+  ref[0] += lean_length * a / g;
+  ref[1] += lean_length * j / g;
+  ref.segment<2>(2).setConstant(-a / g);
+  ref.tail<2>().setConstant(-j / g);
+  return ref;
 }
 
 double moving_mass(const CraneParams& p, int axis) noexcept { return (axis == 0 ? p.M1 : p.M2) + p.m1 + p.m2; }
@@ -128,7 +162,7 @@ Eigen::Matrix<double, 1, 7> TdeLqr::design_gain(const CraneParams& nominal, int 
   Vec7 G;
   tde_lqr_axis_model(p, T, gamma_[axis], Phi, G);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(7, 7);
-  Q.topLeftCorner(6, 6) = Q_.asDiagonal();  // no weight on the delivered acceleration
+  Q.topLeftCorner(6, 6) = tde_lqr_state_weights(Q_, p);  // no weight on the delivered acceleration
   const Eigen::MatrixXd R = Eigen::MatrixXd::Constant(1, 1, config_.R);
   const Eigen::MatrixXd Phid = Phi, Gd = G;
   // A weight set for which the Riccati equation has no stabilising solution, or whose solve is
@@ -172,6 +206,7 @@ Eigen::Matrix<double, 2, 7> TdeLqr::gain_at(double l1) const noexcept {
 
 void TdeLqr::reset() noexcept {
   rope_.reset();
+  payload_.reset();
   speed_.reset();
   tde_.reset();
   guard_.reset();
@@ -184,13 +219,15 @@ ControlStatus TdeLqr::update(const Measurement& m, const ReferenceSample& refere
                           // Today's gain without a measured length (bit for bit), else the scheduled one.
                           const double l1 = rope_.length(m, config_.nominal.l1);
                           const Eigen::Matrix<double, 2, 7> K = rope_.measured() ? gain_at(l1) : K_;
+                          payload_.advance(r, config_.T);
+                          const double lean = l1 + config_.nominal.l2;
                           Vec2 v;
                           for (int axis = 0; axis < 2; ++axis) {
                             const int hook = kTh1 + axis, payload = kTh3 + axis;
+                            const Vec6 ref = payload_.state(r, axis, lean, config_.nominal.g);
                             Vec7 z;
-                            z << m.q[axis] - r.pos[axis], m.qd[axis] - r.vel[axis], m.q[hook] - r.swing_angle[hook - kTh1],
-                                m.q[payload] - r.swing_angle[payload - kTh1], m.qd[hook] - r.swing_rate[hook - kTh1],
-                                m.qd[payload] - r.swing_rate[payload - kTh1], qdd[axis] - r.acc[axis];
+                            z << m.q[axis] - ref[0], m.qd[axis] - ref[1], m.q[hook] - ref[2], m.q[payload] - ref[3],
+                                m.qd[hook] - ref[4], m.qd[payload] - ref[5], qdd[axis] - r.acc[axis];
                             const double feedback = K.row(axis).dot(z);
                             out.s[axis] = feedback;  // the outer loop's correction, logged in place of a surface
                             v[axis] = r.acc[axis] - feedback;

@@ -12,7 +12,8 @@
 //                 TDE's loop M / (m T) twice the surface loop acting through it (the most
 //                 damped loop behind the drive's lag)
 //   SMC surface   Gamma, K [1/s] times rho; Lambda [m/s^2] unchanged; boundary layer [m/s] / rho
-//   TDE-LQR       Q = [400 rho^4, 40 rho^2, 200, 200, 20 / rho^2, 20 / rho^2], R = 1
+//   TDE-LQR       Q = [400 rho^4, 40 rho^2, 200, 200, 20 / rho^2, 20 / rho^2], R = 1, the first
+//                 two on the payload's position and speed (tde_lqr_state_weights)
 //   shaped PID    the loop m_a s^2 + Kd s + Kp at 5 rho rad/s, damping 0.9; Ki = 0.8 rho Kp
 //   estimator     acceleration noise 0.01 / sqrt(rho), angular 0.02 rho^1.5, force 10 mu sqrt(rho)
 //   drive         every controller's ActuatorLimit is the drive's max_force, rate_limit and lag

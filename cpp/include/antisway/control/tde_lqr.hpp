@@ -6,8 +6,10 @@
 // qdd_a ~= v whatever the trolley mass, friction and disturbance.
 // Outer loop — per axis, state x = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload, w]
 // with w = qdd_est_a - qdd_r (the acceleration the inner loop delivered over the last period)
-// and v = qdd_r - K x. K is the discrete LQR gain (DARE) of the double pendulum linearised at
-// rest, driven by the trolley acceleration (eq. 16-17 with qdd_a as input), sampled with a
+// and v = qdd_r - K x, the errors taken from the reference state that puts the payload on the
+// path (PayloadReference: the trolley leads by the pendulum's lean). K is the discrete LQR gain
+// (DARE) of the double pendulum linearised at rest, its position and speed weights on the
+// payload's (tde_lqr_state_weights), driven by the trolley acceleration (eq. 16-17 with qdd_a as input), sampled with a
 // zero-order hold at T, and augmented with the inner loop's one-sample lag
 // a_k = (1 - gamma) a_{k-1} + gamma v_k, gamma = M / m_axis (M the TDE's nominal inertia, m_axis
 // the nominal moving mass of the axis). M follows T by a rule: M = M_const (T / 2 ms) s(T), so the
@@ -50,7 +52,8 @@ inline constexpr double kTdeLqrStiffeningExponent = 0.75;
 struct ANTISWAY_API TdeLqrConfig {
   double T = 0.002;
   Vec2 M_const = Vec2(0.7, 0.7);
-  // LQR weights on z = [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] and on v.
+  // LQR weights on the payload's position and speed errors, th_hook, th_payload, thd_hook,
+  // thd_payload (tde_lqr_state_weights) and on v.
   Vec6 Q = (Vec6() << 400.0, 40.0, 200.0, 200.0, 20.0, 20.0).finished();
   double R = 1.0;
   AccelerationEstimate acceleration = AccelerationEstimate::kVelocityDifference;
@@ -123,6 +126,29 @@ ANTISWAY_API void tde_lqr_axis_model(const CraneParams& p, double T, double gamm
 // above it.
 ANTISWAY_API double tde_lqr_period_scale(double T) noexcept;
 
+// The weights of TDE-LQR's Riccati equation on z at rope lengths p.l1, p.l2: Q[0] and Q[1] on the
+// payload's linearised position and speed errors, e_a + l1 th_hook + l2 th_payload and its rate (the
+// settle target is the payload's), Q[2..5] on the four swing entries. Configuration time.
+ANTISWAY_API Mat6x6 tde_lqr_state_weights(const Vec6& Q, const CraneParams& p);
+
+// The reference state z_r = [x_r, xd_r, th_hook, th_payload, thd_hook, thd_payload] of one axis that
+// puts the payload, not the trolley, on the planned path r: the quasi-static lean of a pendulum under
+// the acceleration a, th = -a / g on both ropes, with the trolley (l1 + l2) a / g ahead of the payload
+// and the rates from the jerk (the backward difference of r.acc over T). The trolley's acceleration
+// keeps r.acc: its lean term (l1 + l2) / g times the jerk's derivative is impulses on a jerk-limited
+// path. A reference that plans its own swing (a shaped jog, a stop's move back) is followed as planned.
+class ANTISWAY_API PayloadReference {
+ public:
+  void reset() noexcept;
+  // Once per accepted sample, before state(): the jerk from the last sample's acceleration.
+  void advance(const ReferenceSample& r, double T) noexcept;
+  Vec6 state(const ReferenceSample& r, int axis, double lean_length, double g) const noexcept;
+
+ private:
+  Vec2 last_acc_ = Vec2::Zero(), jerk_ = Vec2::Zero();
+  bool primed_ = false;
+};
+
 // The nominal moving mass of an axis: M1 + m1 + m2 (x), M2 + m1 + m2 (y).
 ANTISWAY_API double moving_mass(const CraneParams& p, int axis) noexcept;
 
@@ -172,6 +198,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
   std::vector<double> rope_nodes_;
   std::vector<double> rope_gains_;  // per node the 2 x 7 gain, column-major
   RopeLength rope_;
+  PayloadReference payload_;
   Vec6 Q_;
   Vec2 M_, gamma_, residual_;
   SpeedCommand speed_;
