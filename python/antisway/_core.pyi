@@ -1492,9 +1492,10 @@ class TdeLqrConfig:
         Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s =
         tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
     Q : array_like, shape (6,), optional
-        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2
-        ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T); range: each > 0
-        and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [payload position error e_a + l1 th_hook + l2 th_payload, its
+        rate, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights
+        are times s(T) = tde_lqr_period_scale(T); range: each > 0 and finite; default: [400.0, 40.0,
+        200.0, 200.0, 20.0, 20.0].
     R : float, optional
         LQR weight per sample on the commanded acceleration; range: > 0 and finite; default: 1.0.
     acceleration : {'velocity_difference', 'position_second_difference'}, optional
@@ -1648,7 +1649,7 @@ class TdeLqrConfig:
     @property
     def Q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        LQR weights per sample on [e_a, ed_a, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T); range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
+        LQR weights per sample on [payload position error e_a + l1 th_hook + l2 th_payload, its rate, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T); range: each > 0 and finite; default: [400.0, 40.0, 200.0, 200.0, 20.0, 20.0].
         """
     @property
     def R(self) -> float:

@@ -8,7 +8,9 @@ through the online reference generator; the numbers must not change by a single 
 Exceptions, deliberate, both for issue 11:
 
 * the ``tde_lqr`` entries were regenerated for its discrete-time design (DARE on the sampled
-  swing model with the inner loop's lag), which changes TDE-LQR's gain and so its logs;
+  swing model with the inner loop's lag), which changes TDE-LQR's gain and so its logs, and again
+  for issue 27 (the payload as the tracked output: weights on the payload's position, a reference
+  that leads the payload; their ``indices_before_angle_addition.json`` entries with them);
 * the Scenario 1 entries (harmonic disturbance) were regenerated for its item 7: the disturbance
   at the RK4 stage times comes from one libm sin/cos per control period and the angle-addition
   formula (``DisturbanceEvaluator``), which differs from ``std::sin`` at each stage time in the

@@ -82,7 +82,10 @@ def test_the_controller_holds_the_scipy_gain(T):
         p = axis_params(sc.nominal, axis)
         Phi, G = _core.tde_lqr_axis_model(p, T, float(ctrl.lag_gain[axis]))
         Q = np.zeros((7, 7))
-        Q[:6, :6] = np.diag(design_weights(np.asarray(cfg.Q), T))
+        w = design_weights(np.asarray(cfg.Q), T)
+        # the position and speed weights on the payload's: e_a + l1 th_hook + l2 th_payload, its rate
+        pos, vel = np.array([1.0, 0, p.l1, p.l2, 0, 0]), np.array([0, 1.0, 0, 0, p.l1, p.l2])
+        Q[:6, :6] = np.diag([0.0, 0.0, *w[2:]]) + w[0] * np.outer(pos, pos) + w[1] * np.outer(vel, vel)
         R = np.array([[float(cfg.R)]])
         X = scipy_linalg.solve_discrete_are(Phi, G, Q, R)
         K = np.linalg.solve(R + G.T @ X @ G, G.T @ X @ Phi)[0]
