@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "antisway/model/disturbance.hpp"
+#include "antisway_docstrings.hpp"
 #include "convert.hpp"
 #include "fields.hpp"
 
@@ -18,30 +18,8 @@ namespace py = pybind11;
 
 namespace antisway::bindings {
 
-namespace {
-
-// The 6-vectors of a disturbance: its state's keys, its properties and their docstrings.
-struct VectorMember {
-  const char* name;
-  Vec6 Disturbance::*member;
-  const char* doc;
-};
-constexpr VectorMember kVectors[] = {
-    {"amplitude", &Disturbance::amplitude, "Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,)."},
-    {"omega", &Disturbance::omega, "Harmonic angular frequencies [rad/s], shape (6,)."},
-    {"phase", &Disturbance::phase, "Harmonic phases [rad], shape (6,)."},
-    {"stddev", &Disturbance::stddev, "Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,)."}};
-
-// The kind names, in the order of DisturbanceKind's values.
-constexpr const char* kKindNames[] = {"none", "harmonic", "white_noise", "table"};
-
-}  // namespace
-
 bool same_disturbance(const Disturbance& a, const Disturbance& b) {
-  if (a.kind != b.kind || a.seed != b.seed || a.times.size() != b.times.size() || a.values.size() != b.values.size())
-    return false;
-  for (const VectorMember& v : kVectors)
-    if (!same_vector<6>(a.*v.member, b.*v.member)) return false;
+  if (!same_fields(a, b) || a.times.size() != b.times.size() || a.values.size() != b.values.size()) return false;
   for (std::size_t k = 0; k < a.times.size(); ++k)
     if (!same_value(a.times[k], b.times[k])) return false;
   for (std::size_t k = 0; k < a.values.size(); ++k)
@@ -56,9 +34,7 @@ using py_convert::array_arg;
 using py_convert::DoubleArray;
 using py_convert::int_arg;
 using py_convert::real_arg;
-using py_convert::repr_of;
 using py_convert::shape_of;
-using py_convert::string_arg;
 using py_convert::to_numpy;
 using py_convert::uint64_arg;
 using py_convert::vector_arg;
@@ -89,18 +65,15 @@ Disturbance table_from(const py::handle& times_obj, const py::handle& values_obj
                             std::vector<double>(values.data(), values.data() + values.size()));
 }
 
-const char* kind_name(DisturbanceKind k) { return kKindNames[static_cast<int>(k)]; }
-
 Disturbance checked(Disturbance d) {
   throw_if(d.validate());  // ConfigError naming the field
   return d;
 }
 
+// The fields of the table, then the columns times and values.
 py::dict disturbance_state(const Disturbance& d) {
   py::dict s;
-  s["kind"] = kind_name(d.kind);
-  for (const VectorMember& v : kVectors) s[v.name] = to_numpy(d.*v.member);
-  s["seed"] = d.seed;
+  for (const auto& f : fields<Disturbance>().fields) s[f.name] = field_value(f, d);
   s["times"] = d.times;
   s["values"] = d.values;
   return s;
@@ -113,67 +86,53 @@ std::vector<double> flat_arg(const py::handle& obj, const std::string& name) {
 }
 
 Disturbance disturbance_from_state(const py::dict& s) {
-  for (const char* k : {"kind", "amplitude", "omega", "phase", "stddev", "seed", "times", "values"})
-    if (!s.contains(k)) throw py::value_error(std::string("Disturbance: pickle state lacks '") + k + "'");
+  const FieldTable<Disturbance>& t = fields<Disturbance>();
+  for (const auto& k : disturbance_state(Disturbance{}))
+    if (!s.contains(k.first))
+      throw py::value_error("Disturbance: pickle state lacks '" + std::string(py::str(k.first)) + "'");
   Disturbance d;
-  const char* kinds = "'none', 'harmonic', 'white_noise' or 'table'";
-  const std::string kind = string_arg(s["kind"], "Disturbance.kind", kinds);
-  const auto* const end = std::end(kKindNames);
-  const auto* const found = std::find_if(std::begin(kKindNames), end, [&](const char* k) { return kind == k; });
-  if (found == end) throw py::value_error(std::string("Disturbance.kind must be ") + kinds + ", got " + repr_of(s["kind"]));
-  d.kind = static_cast<DisturbanceKind>(found - std::begin(kKindNames));
-  for (const VectorMember& v : kVectors) d.*v.member = vector_arg<6>(s[v.name], std::string("Disturbance.") + v.name);
-  d.seed = uint64_arg(s["seed"], "Disturbance.seed");
+  for (const auto& f : t.fields) {
+    if (f.kind != FieldKind::kReal) {
+      set_field(t.owner, f, d, s[f.name]);
+      continue;
+    }
+    const Vec6 v = vector_arg<6>(s[f.name], std::string("Disturbance.") + f.name);  // its kind's ranges: validate()
+    for (int i = 0; i < 6; ++i) f.set(d, i, v[i]);
+  }
   d.times = flat_arg(s["times"], "Disturbance.times");
   d.values = flat_arg(s["values"], "Disturbance.values");
   return checked(d);
 }
 
-// The keys of a disturbance table per kind, the arguments of its factory (Disturbance::harmonic,
-// white_noise, table); the first `required` of them must be given.
-struct DisturbanceKeys {
-  const char* kind;
-  std::vector<std::string> keys;
-  std::size_t required;
-};
-const std::vector<DisturbanceKeys>& disturbance_keys() {
-  static const std::vector<DisturbanceKeys> table = {{"none", {}, 0},
-                                                     {"paper_harmonic", {}, 0},
-                                                     {"harmonic", {"amplitude", "omega", "phase"}, 2},
-                                                     {"white_noise", {"stddev", "seed"}, 1},
-                                                     {"table", {"times", "values"}, 2}};
-  return table;
-}
-
 // The kind of a disturbance table ("none" when not given) and its keys.
-const DisturbanceKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
+const DisturbanceKindKeys& disturbance_kind(const std::string& root, const py::dict& given, const std::string& path) {
   std::string kind = "none", names;
   if (given.contains("kind")) {
     if (!py::isinstance<py::str>(given["kind"]))
-      path_error(root, joined(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
+      path_error(root, joined_path(path, "kind"), "must be a string, got " + py_convert::repr_of(given["kind"]));
     kind = py::str(given["kind"]);
   }
-  for (const DisturbanceKeys& k : disturbance_keys()) {
+  for (const DisturbanceKindKeys& k : disturbance_kind_keys()) {
     if (kind == k.kind) return k;
     names += (names.empty() ? "'" : ", '") + std::string(k.kind) + "'";
   }
-  path_error(root, joined(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
+  path_error(root, joined_path(path, "kind"), "must be one of " + names + " (got '" + kind + "')");
 }
 
 // Every key of the table is one of its kind, the required ones given.
-void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKeys& k,
+void check_disturbance_keys(const std::string& root, const py::dict& given, const DisturbanceKindKeys& k,
                             const std::string& path) {
   std::string known = "kind";
-  for (const auto& key : k.keys) known += ", " + key;
+  for (const char* key : k.keys) known += std::string(", ") + key;
   for (const auto& item : given) {
     const std::string key = py::str(item.first);
-    if (key != "kind" && std::find(k.keys.begin(), k.keys.end(), key) == k.keys.end())
-      path_error(root, joined(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
+    if (key != "kind" && std::none_of(k.keys.begin(), k.keys.end(), [&](const char* x) { return key == x; }))
+      path_error(root, joined_path(path, key), "unknown key for kind '" + std::string(k.kind) + "' (known: " + known + ")",
                  std::nan(""), "a key of its kind");
   }
   for (std::size_t i = 0; i < k.required; ++i)
     if (!given.contains(k.keys[i]))
-      path_error(root, joined(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
+      path_error(root, joined_path(path, k.keys[i]), "missing (required for kind '" + std::string(k.kind) + "')",
                  std::nan(""), "given");
 }
 
@@ -182,10 +141,10 @@ py::list disturbance_rows(const std::string& root, const py::dict& given, const 
   const py::handle rows = given["values"], times = given["times"];
   const std::size_t n = py::isinstance<py::sequence>(times) ? py::len(times) : 0;
   if (n > static_cast<std::size_t>(kMaxTableRows))  // before converting a row
-    path_error(root, joined(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
+    path_error(root, joined_path(path, "times"), "at most " + std::to_string(kMaxTableRows) + " times (rows), got " +
                                                 std::to_string(n), static_cast<double>(n),
                "at most " + std::to_string(kMaxTableRows) + " rows");
-  const std::string key = joined(path, "values");
+  const std::string key = joined_path(path, "values");
   if (!py::isinstance<py::list>(rows) || py::len(rows) != n)
     path_error(root, key, "must be an array of " + std::to_string(n) + " rows (one per time) of 6 numbers");
   py::list flat;
@@ -203,7 +162,7 @@ py::list disturbance_rows(const std::string& root, const py::dict& given, const 
   const std::string head = "Disturbance.";
   if (msg.rfind(head, 0) != 0) path_error(root, path, msg);
   const std::size_t space = msg.find(' ', head.size());
-  path_error(root, joined(path, msg.substr(head.size(), space - head.size())),
+  path_error(root, joined_path(path, msg.substr(head.size(), space - head.size())),
              space == std::string::npos ? msg : msg.substr(space + 1));
 }
 
@@ -215,7 +174,7 @@ Disturbance read_table(const std::string& root, const py::dict& given, const std
   bool whole = true;  // every key of the state: Disturbance.to_dict() as it is
   for (const auto& item : state) whole = whole && given.contains(item.first);
   if (!whole) {
-    const DisturbanceKeys& kind = disturbance_kind(root, given, path);
+    const DisturbanceKindKeys& kind = disturbance_kind(root, given, path);
     check_disturbance_keys(root, given, kind, path);
     if (std::string(kind.kind) == "paper_harmonic") return Disturbance::paper_harmonic();
   }
@@ -245,12 +204,12 @@ Disturbance read_disturbance(const std::string& root, const py::handle& v, const
 // The kind and its keys (a table's values as rows of 6), as read_disturbance reads them.
 py::dict disturbance_table(const Disturbance& d) {
   const py::dict all = disturbance_state(d);
-  const std::string kind = kind_name(d.kind);
+  const std::string kind = py::str(all["kind"]);
   py::dict out;
   out["kind"] = kind;
-  for (const DisturbanceKeys& k : disturbance_keys()) {
+  for (const DisturbanceKindKeys& k : disturbance_kind_keys()) {
     if (kind != k.kind) continue;
-    for (const auto& key : k.keys) {
+    for (const char* key : k.keys) {
       const py::object x = all[py::str(key)];
       out[py::str(key)] = py::isinstance<py::array>(x) ? x.attr("tolist")() : x;
     }
@@ -273,115 +232,6 @@ dict
     kind name -> (list of keys, number of them that are required: the first ones).
 )doc";
 
-constexpr const char* kDisturbanceDoc = R"doc(External disturbance D(t) of eq. 2, immutable.
-
-D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
-one with the static constructors none(), harmonic(), white_noise(), table() or
-paper_harmonic() (Table 1); there is no public constructor.
-)doc";
-constexpr const char* kNoneDoc = R"doc(Return the zero disturbance.
-
-Returns
--------
-Disturbance
-    D(t) = 0, kind 'none'.
-)doc";
-constexpr const char* kHarmonicDoc = R"doc(Return a harmonic disturbance D_i = amplitude_i sin(omega_i t + phase_i).
-
-Parameters
-----------
-amplitude : array_like, shape (6,)
-    Amplitudes [N, N, N m, N m, N m, N m], finite.
-omega : array_like, shape (6,)
-    Angular frequencies [rad/s], finite.
-phase : array_like, shape (6,)
-    Phases [rad], finite.
-
-Returns
--------
-Disturbance
-    Kind 'harmonic'.
-
-Raises
-------
-ValueError
-    If an argument does not have shape (6,) or has a non-finite entry (the message names it).
-)doc";
-constexpr const char* kWhiteNoiseDoc = R"doc(Return Gaussian white noise, one value per control period.
-
-The value of control period k (the simulator's sample index: t in [k T, (k + 1) T)) is
-N(0, stddev_i^2) from a seeded counter-based generator: the same seed gives the same numbers
-on every platform, whatever T. Evaluate it with at(t, interval) or sample(times, intervals).
-
-Parameters
-----------
-stddev : array_like, shape (6,)
-    Standard deviation per coordinate [N, N, N m, N m, N m, N m], each >= 0 and finite.
-seed : int
-    Seed of the generator, in [0, 2**64).
-
-Returns
--------
-Disturbance
-    Kind 'white_noise'.
-
-Raises
-------
-ValueError
-    If an argument has the wrong type or shape (the message names it).
-ConfigError
-    If a standard deviation is negative or not finite.
-)doc";
-constexpr const char* kTableDoc = R"doc(Return a sampled disturbance, linearly interpolated and held beyond the ends.
-
-Parameters
-----------
-times : sequence of float, shape (n,)
-    Sample times [s], strictly increasing and finite, n >= 1.
-values : array_like, shape (n, 6)
-    D at those times [N, N, N m, N m, N m, N m], finite.
-
-Returns
--------
-Disturbance
-    Kind 'table'.
-
-Raises
-------
-ValueError
-    If times is not 1-D, values does not have shape (len(times), 6), times is empty or not
-    increasing, or an entry is not finite (the message names the argument).
-)doc";
-constexpr const char* kPaperHarmonicDoc = R"doc(Return the harmonic disturbance of Table 1 of the paper.
-
-Returns
--------
-Disturbance
-    D = [8 sin(105 pi t + pi/6), 8 sin(85 pi t + 2 pi/3), 0.4 sin(85 pi t), 0.4 sin(85 pi t),
-    0.4 sin(100 pi t), 0.4 sin(100 pi t)] [N, N, N m, N m, N m, N m].
-)doc";
-constexpr const char* kAtDoc = R"doc(Evaluate D at one time.
-
-Parameters
-----------
-t : float
-    Time [s].
-interval : int, optional
-    The control period the time falls in (the simulator's sample index k, t in
-    [k T, (k + 1) T)), in [0, 2**62]. Required for white noise, which is a function of it
-    only; the other kinds ignore it (default None).
-
-Returns
--------
-numpy.ndarray, shape (6,)
-    D [N, N, N m, N m, N m, N m].
-
-Raises
-------
-ValueError
-    If t is not a finite real number, or interval is missing (white noise) or not an integer in
-    range.
-)doc";
 constexpr const char* kDisturbanceSampleDoc = R"doc(Evaluate D at many times.
 
 Parameters
@@ -453,32 +303,28 @@ py::array_t<double> sample_many(const Disturbance& d, const Arg<DoubleArray>& ti
 }  // namespace
 
 void bind_disturbance(py::module_& m) {
-  py::class_<Disturbance> dist(m, "Disturbance", kDisturbanceDoc);
-  dist.def_static("none", &Disturbance::none, kNoneDoc)
+  py::class_<Disturbance> dist(m, "Disturbance", doc::Disturbance);
+  dist.def_static("none", &Disturbance::none, doc::Disturbance_none)
       .def_static("harmonic", [](const py::object& a, const py::object& w, const py::object& ph) {
         return checked(Disturbance::harmonic(vector_arg<6>(a, "Disturbance.harmonic: amplitude"),
                                              vector_arg<6>(w, "Disturbance.harmonic: omega"),
                                              vector_arg<6>(ph, "Disturbance.harmonic: phase")));
-      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), kHarmonicDoc)
+      }, py::arg("amplitude"), py::arg("omega"), py::arg("phase"), doc::Disturbance_harmonic)
       .def_static("white_noise", [](const py::object& sd, const Arg<std::uint64_t>& seed) {
         return checked(Disturbance::white_noise(vector_arg<6>(sd, "Disturbance.white_noise: stddev", false),
                                                 uint64_arg(seed.obj, "Disturbance.white_noise: seed")));
       }, py::arg("stddev"), py::arg("seed"),
-         kWhiteNoiseDoc)
+         doc::Disturbance_white_noise)
       .def_static("table", [](const Arg<std::vector<double>>& times, const Arg<DoubleArray>& values) {
         return checked(table_from(times.obj, values.obj, "Disturbance.table: "));
-      }, py::arg("times"), py::arg("values"), kTableDoc)
-      .def_static("paper_harmonic", &Disturbance::paper_harmonic, kPaperHarmonicDoc)
-      .def_property_readonly("kind", [](const Disturbance& d) { return kind_name(d.kind); },
-                             "Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.")
-      .def_property_readonly("seed", [](const Disturbance& d) { return d.seed; },
-                             "Seed of the white noise (0 for other kinds).")
+      }, py::arg("times"), py::arg("values"), doc::Disturbance_table)
+      .def_static("paper_harmonic", &Disturbance::paper_harmonic, doc::Disturbance_paper_harmonic)
       .def("at", [](const Disturbance& d, const Arg<double>& t, const py::object& interval) {
         const double time = real_arg(t.obj, "Disturbance.at: t");
         if (!std::isfinite(time))
           throw py::value_error("Disturbance.at: t must be finite, got " + std::string(py::repr(py::float_(time))));
         return to_numpy(d.at(time, interval_arg(d, interval, "Disturbance.at: interval")));
-      }, py::arg("t"), py::arg("interval") = py::none(), kAtDoc)
+      }, py::arg("t"), py::arg("interval") = py::none(), doc::Disturbance_at)
       .def("sample", &sample_many, py::arg("times"), py::arg("intervals") = py::none(), kDisturbanceSampleDoc)
       .def("__eq__", [](const Disturbance& a, const py::object& other) -> py::object {
         if (!py::isinstance<Disturbance>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
@@ -488,11 +334,13 @@ void bind_disturbance(py::module_& m) {
       .def("__repr__", [](const Disturbance& d) { return "Disturbance(" + std::string(py::str(disturbance_state(d))) + ")"; })
       .def(py::pickle(&disturbance_state, &disturbance_from_state));
   dist.attr("__hash__") = py::none();
-  for (const VectorMember& v : kVectors)
-    dist.def_property_readonly(v.name, [m = v.member](const Disturbance& d) { return to_numpy(d.*m); }, v.doc);
+  const FieldTable<Disturbance>& t = fields<Disturbance>();
+  for (const auto& f : t.fields) bind_field_property(dist, &f, field_doc(f, Disturbance{}));
+  dist.def_static("fields", &fields_list<Disturbance>, kConfigFieldsDoc);
   m.def("disturbance_keys", [] {
     py::dict out;
-    for (const DisturbanceKeys& k : disturbance_keys()) out[k.kind] = py::make_tuple(k.keys, k.required);
+    for (const DisturbanceKindKeys& k : disturbance_kind_keys())
+      out[k.kind] = py::make_tuple(std::vector<std::string>(k.keys.begin(), k.keys.end()), k.required);
     return out;
   }, kDisturbanceKeysDoc);
 

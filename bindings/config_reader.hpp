@@ -25,50 +25,28 @@ bool same_disturbance(const Disturbance& a, const Disturbance& b);
 Disturbance read_disturbance(const std::string& root, const py::handle& v, const std::string& path);
 py::dict disturbance_table(const Disturbance& d);
 
-// "a.b" / "b" / "a[1]": the path of a key below `path`.
-inline std::string joined(const std::string& path, const std::string& key) {
-  if (path.empty() || key.empty()) return path + key;
-  return key.rfind('[', 0) == 0 ? path + key : path + "." + key;
-}
-
-// A ConfigError naming the full path of the bad value: "reference.moves[1].duration[0]: must be > 0 and
-// finite (got 0)". `reason` starts with the verb ("must be ...", "unknown key ...").
+// A ConfigError naming the full path of the bad value (path_status); `reason` starts with the
+// verb ("must be ...", "unknown key ...").
 [[noreturn]] inline void path_error(const std::string& root, const std::string& path, const std::string& reason,
                                     double value = std::nan(""), const std::string& rule = "") {
-  ConfigStatus s;
-  s.owner = root;
-  s.field = path;
-  s.value = value;
-  s.rule = rule.empty() ? reason : rule;
-  s.message = path + ": " + reason;
-  throw ConfigError(s);
+  throw ConfigError(path_status(root, path, reason, value, rule));
 }
 
-// A refusal of Owner (its own field, or a cross-field check of validate()) moved to `path`:
-// the message's "Owner.field " prefix becomes "path.field: ".
+// A refusal of Owner moved below `path` (and its child `child`, if any): moved_status.
 [[noreturn]] inline void rethrow_at(const std::string& root, const std::string& path, const ConfigStatus& s,
                                     const std::string& child) {
-  const std::string head = s.owner + "." + s.field + " ";
-  const std::string reason = s.message.rfind(head, 0) == 0 ? s.message.substr(head.size()) : s.message;
-  path_error(root, joined(joined(path, child), s.field), reason, s.value, s.rule);
+  throw ConfigError(moved_status(root, joined_path(path, child), s));
 }
 
-// "plant.m22: unknown key; did you mean m2?" (difflib's closest known key), or the list of the
-// known keys when none is close.
+// "plant.m22: unknown key; did you mean m2?" (the closest known key), or the list of the known
+// keys when none is close.
 [[noreturn]] inline void unknown_key(const std::string& root, const std::string& path, const std::string& key,
                                      const std::vector<std::string>& known) {
-  py::list names;
-  for (const auto& k : known) names.append(k);
-  const py::list close = py::module_::import("difflib").attr("get_close_matches")(key, names, 1, 0.6);
-  std::string reason = "unknown key";
-  if (!close.empty()) {
-    reason += "; did you mean " + std::string(py::str(close[0])) + "?";
-  } else {
-    std::string all;
-    for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
-    reason += " (known: " + all + ")";
-  }
-  path_error(root, joined(path, key), reason, std::nan(""), "a known key");
+  const std::string close = closest_key(key, known);
+  std::string all;
+  for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+  const std::string reason = close.empty() ? "unknown key (known: " + all + ")" : "unknown key; did you mean " + close + "?";
+  path_error(root, joined_path(path, key), reason, std::nan(""), "a known key");
 }
 
 template <class Owner>
@@ -102,7 +80,7 @@ struct ChildValue {
     for (const auto& k : required) all += (all.empty() ? "" : ", ") + k;
     for (const auto& k : required)
       if (!py::reinterpret_borrow<py::dict>(v).contains(k))
-        path_error(root, joined(path, k), "missing (required: " + all + ")", std::nan(""), "given");
+        path_error(root, joined_path(path, k), "missing (required: " + all + ")", std::nan(""), "given");
     return out;
   }
   static py::object plain(const T& o) { return tree_dict(o, true); }
@@ -259,7 +237,7 @@ bool read_key(const std::string& root, Owner& o, const std::string& key, const p
   bool found = false;
   for_each_child<Owner>([&](const auto& c) {
     if (!found && key == c.name) {
-      child_read(c, o, root, v, joined(path, key));
+      child_read(c, o, root, v, joined_path(path, key));
       found = true;
     }
   });

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -42,16 +43,6 @@ bool same_vector(const Eigen::Matrix<double, N, 1>& a, const Eigen::Matrix<doubl
   throw ConfigError(s);
 }
 
-inline const char* kind_name(FieldKind k) {
-  switch (k) {
-    case FieldKind::kReal: return "real";
-    case FieldKind::kInteger: return "integer";
-    case FieldKind::kChoice: return "choice";
-    case FieldKind::kFlag: return "flag";
-  }
-  return "real";
-}
-
 // The rule of a field as Python sees it: choices by name, flags as booleans.
 template <class Owner>
 std::string field_rule(const Field<Owner>& f) {
@@ -62,7 +53,11 @@ std::string field_rule(const Field<Owner>& f) {
 template <class Owner>
 py::object field_value(const Field<Owner>& f, const Owner& o) {
   switch (f.kind) {
-    case FieldKind::kInteger: return py::int_(static_cast<long long>(f.get(o, 0)));
+    case FieldKind::kInteger: {
+      const std::uint64_t bits = f.get_integer(o);
+      return f.is_signed ? py::int_(static_cast<long long>(static_cast<std::int64_t>(bits)))
+                         : py::int_(static_cast<unsigned long long>(bits));
+    }
     case FieldKind::kChoice: return py::str(f.choices[static_cast<std::size_t>(f.get(o, 0))]);
     case FieldKind::kFlag: return py::bool_(f.get(o, 0) != 0.0);
     case FieldKind::kReal: break;
@@ -79,23 +74,33 @@ inline std::string python_repr(const py::handle& v) {
   return py::repr(v);
 }
 
-// The value of an integer field: an int, a numpy integer or an integral float (5.0, as TOML or
-// JSON may give it); not a bool. An int beyond the range of a double is +-inf: out of every range.
+// The value of an integer field, exact: an int, a numpy integer or an integral float (5.0, as
+// TOML or JSON may give it); not a bool. Out of the field's range (compared exactly, as Python
+// ints): ConfigError with the value as the nearest double.
 template <class Owner>
-double integer_value(const char* owner, const Field<Owner>& f, const py::handle& v) {
-  if (const py::object i = py_convert::integer_of(v)) {
-    const double x = PyLong_AsDouble(i.ptr());
-    if (!PyErr_Occurred()) return x;
-    PyErr_Clear();
-    return PyObject_RichCompareBool(i.ptr(), py::int_(0).ptr(), Py_GT) == 1 ? HUGE_VAL : -HUGE_VAL;
+std::uint64_t integer_value(const char* owner, const Field<Owner>& f, const py::handle& v) {
+  py::object i = py_convert::integer_of(v);
+  if (!i) {
+    static const py::handle real_type = py::object(py::module_::import("numbers").attr("Real")).release();  // for life
+    if (v.is_none() || py_convert::is_boolean(v) || PyIndex_Check(v.ptr()) ||
+        (!PyFloat_Check(v.ptr()) && !py::isinstance(v, real_type)))
+      wrong_type(owner, f.name, "an integer", v);
+    const double x = py::cast<double>(v);
+    if (!(std::floor(x) == x)) wrong_type(owner, f.name, "an integer (not a fraction)", v);
+    i = py::reinterpret_steal<py::object>(PyLong_FromDouble(x));
   }
-  static const py::handle real_type = py::object(py::module_::import("numbers").attr("Real")).release();  // for life
-  if (v.is_none() || py_convert::is_boolean(v) || PyIndex_Check(v.ptr()) ||
-      (!PyFloat_Check(v.ptr()) && !py::isinstance(v, real_type)))
-    wrong_type(owner, f.name, "an integer", v);
-  const double x = py::cast<double>(v);
-  if (!(std::floor(x) == x)) wrong_type(owner, f.name, "an integer (not a fraction)", v);
-  return x;
+  const py::int_ lo(static_cast<long long>(f.integer_lo)), hi(static_cast<unsigned long long>(f.integer_hi));
+  if (PyObject_RichCompareBool(i.ptr(), lo.ptr(), Py_LT) == 1 || PyObject_RichCompareBool(i.ptr(), hi.ptr(), Py_GT) == 1) {
+    double x = PyLong_AsDouble(i.ptr());
+    if (PyErr_Occurred()) {  // beyond the range of a double
+      PyErr_Clear();
+      x = PyObject_RichCompareBool(i.ptr(), lo.ptr(), Py_LT) == 1 ? -HUGE_VAL : HUGE_VAL;
+    }
+    ConfigStatus s = ConfigStatus::violation(owner, f.name, x, rule_of(f));
+    s.message = std::string(owner) + "." + f.name + " must be " + s.rule + " (got " + std::string(py::str(i)) + ")";
+    throw ConfigError(s);  // the exact value, not its double
+  }
+  return f.is_signed ? static_cast<std::uint64_t>(PyLong_AsLongLong(i.ptr())) : PyLong_AsUnsignedLongLong(i.ptr());
 }
 
 // Converts and range-checks one value and stores it; ConfigError when it does not fit.
@@ -116,7 +121,8 @@ void set_field(const char* owner, const Field<Owner>& f, Owner& o, const py::han
     if (index < 0) wrong_type(owner, f.name, rule, v);
     x[0] = index;
   } else if (f.kind == FieldKind::kInteger) {
-    x[0] = integer_value(owner, f, v);
+    f.set_integer(o, integer_value(owner, f, v));
+    return;
   } else if (f.size == 1) {
     if (!py_convert::real_scalar(v, x[0])) wrong_type(owner, f.name, "a real number", v);
   } else {
@@ -153,9 +159,11 @@ ConfigStatus validate_of(const Owner& o) {
 
 template <class Owner>
 bool same_fields(const Owner& a, const Owner& b) {
-  for (const auto& f : fields<Owner>().fields)
+  for (const auto& f : fields<Owner>().fields) {
+    if (f.kind == FieldKind::kInteger && f.get_integer(a) != f.get_integer(b)) return false;
     for (int i = 0; i < f.size; ++i)
       if (!same_value(f.get(a, i), f.get(b, i))) return false;
+  }
   return true;
 }
 

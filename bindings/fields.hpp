@@ -69,7 +69,7 @@ py::list fields_list() {
     d["name"] = f.name;
     d["unit"] = f.unit;
     d["doc"] = f.doc;
-    d["kind"] = kind_name(f.kind);
+    d["kind"] = field_kind_name(f.kind);
     d["size"] = f.size;
     py::object def = field_value(f, o);
     d["default"] = py::isinstance<py::array>(def) ? def.attr("tolist")() : def;
@@ -335,7 +335,7 @@ void bind_value_semantics(py::class_<Owner>& cls, const std::shared_ptr<const Bi
 template <class Owner>
 void bind_field_property(py::class_<Owner>& cls, const Field<Owner>* f, const std::string& d) {
   if (f->kind == FieldKind::kInteger)
-    cls.def_property_readonly(f->name, [f](const Owner& o) { return static_cast<long long>(f->get(o, 0)); }, d.c_str());
+    cls.def_property_readonly(f->name, [f](const Owner& o) { return py::int_(field_value(*f, o)); }, d.c_str());
   else if (f->kind == FieldKind::kFlag)
     cls.def_property_readonly(f->name, [f](const Owner& o) { return f->get(o, 0) != 0.0; }, d.c_str());
   else if (f->kind == FieldKind::kChoice)

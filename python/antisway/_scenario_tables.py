@@ -11,7 +11,7 @@ from antisway import _core
 from antisway._core import CraneParams, SimulationConfig, disturbance_keys
 from antisway.scenario import _OWN_CONFIG, GAIN_SETS, OWN_FILE_KEYS, reason_of
 
-__all__ = ["DISTURBANCE_KEYS", "FILE_TABLES", "RETIRED", "ScenarioFileError", "reason_of"]
+__all__ = ["FILE_TABLES", "RETIRED", "ScenarioFileError", "reason_of"]
 
 
 class ScenarioFileError(ValueError):
@@ -47,11 +47,6 @@ RETIRED = {"plant_step": "replaced by substeps, the whole number of RK4 steps pe
                                  f"goal and duration ({_MIGRATE})"}
 
 
-#: The keys of ``[disturbance]`` per kind, and how many of them are required (the C++ reader's).
-DISTURBANCE_KEYS: Dict[str, Tuple[Tuple[str, ...], int]] = {k: (tuple(v[0]), int(v[1])) for k, v in
-                                                             disturbance_keys().items()}
-
-
 def _tree(cls: Any, path: str, skip: Tuple[str, ...] = ()) -> Iterator[Tuple[str, Tuple[str, ...]]]:
     """Every table below ``cls`` by dotted path (``reference.moves[]`` each table of a list), with its keys."""
     members = [m for m in cls.members() if m["name"] not in skip]
@@ -71,7 +66,7 @@ def _file_tables() -> Dict[str, Tuple[str, ...]]:
         tables[table] = ("preset",) + tables[table]
     tables["sensors"] = tuple(k for k in tables["sensors"] if k != "seed")
     tables["estimator"] = tuple(k for k in tables["estimator"] if k != "nominal")
-    tables["disturbance"] = ("kind",) + tuple(dict.fromkeys(k for keys, _ in DISTURBANCE_KEYS.values() for k in keys
+    tables["disturbance"] = ("kind",) + tuple(dict.fromkeys(k for keys, _ in disturbance_keys().values() for k in keys
                                                           if k != "seed"))
     tables.pop("estimator.nominal", None)
     tables["gains"] = GAIN_SETS

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "antisway/model/disturbance.hpp"
@@ -48,6 +50,68 @@ TEST(Disturbance, TableDisturbanceRowsAreCapped) {
   times.pop_back();
   values.resize(6 * times.size());
   EXPECT_TRUE(Disturbance::table(times, values).validate().ok());
+}
+
+// The disturbance's field table: its 64-bit seed is an integer field, exact beyond 2^53 where a
+// double is not, and checked exactly against its range.
+TEST(Disturbance, SeedIsAnExactIntegerField) {
+  const Field<Disturbance>* seed = fields<Disturbance>().find("seed");
+  ASSERT_NE(seed, nullptr);
+  EXPECT_EQ(seed->kind, FieldKind::kInteger);
+  EXPECT_FALSE(seed->is_signed);
+  EXPECT_EQ(rule_of(*seed), "an integer in [0, 18446744073709551615]");
+  Disturbance d = Disturbance::white_noise(Vec6::Ones(), 0);
+  const std::uint64_t big = (std::uint64_t{1} << 53) + 1;  // not a double
+  seed->set_integer(d, big);
+  EXPECT_EQ(d.seed, big);
+  EXPECT_EQ(seed->get_integer(d), big);
+  EXPECT_NE(static_cast<std::uint64_t>(seed->get(d, 0)), big);  // what the double path would give
+  seed->set_integer(d, UINT64_MAX);
+  EXPECT_EQ(d.seed, UINT64_MAX);
+  EXPECT_TRUE(integer_in_range(*seed, UINT64_MAX));
+  EXPECT_TRUE(check_fields(d).ok());
+  EXPECT_EQ(integer_text(*seed, UINT64_MAX), "18446744073709551615");
+}
+
+struct Box {
+  std::int64_t n = 0;
+  std::uint32_t u = 1;
+};
+
+// An integer field's range is compared exactly, signed or unsigned.
+TEST(Disturbance, IntegerFieldRangesAreExact) {
+  const Field<Box> n = integer_field<&Box::n>("n", "", -1, 9'007'199'254'740'993ull, "signed, past 2^53");
+  const Field<Box> u = integer_field<&Box::u>("u", "", Range::closed(1.0, 4294967295.0), "unsigned 32-bit");
+  Box b;
+  EXPECT_TRUE(integer_in_range(n, n.get_integer(b)));
+  b.n = -1;
+  EXPECT_TRUE(integer_in_range(n, n.get_integer(b)));
+  b.n = -2;
+  EXPECT_FALSE(integer_in_range(n, n.get_integer(b)));
+  b.n = 9'007'199'254'740'993;  // the top of the range: a double would round it to 2^53
+  EXPECT_TRUE(integer_in_range(n, n.get_integer(b)));
+  b.n = 9'007'199'254'740'994;
+  EXPECT_FALSE(integer_in_range(n, n.get_integer(b)));
+  EXPECT_EQ(integer_text(n, n.get_integer(b)), "9007199254740994");
+  b.n = -5;
+  EXPECT_EQ(integer_text(n, n.get_integer(b)), "-5");
+  EXPECT_EQ(rule_of(u), "an integer in [1, 4294967295]");
+  b.u = 0;
+  EXPECT_FALSE(integer_in_range(u, u.get_integer(b)));
+  u.set_integer(b, 4294967295u);
+  EXPECT_EQ(b.u, 4294967295u);
+  EXPECT_TRUE(integer_in_range(u, u.get_integer(b)));
+}
+
+// The keys of a disturbance table per kind: each a field of the table or one of its columns.
+TEST(Disturbance, KindKeysAreFieldsOrColumns) {
+  for (const DisturbanceKindKeys& k : disturbance_kind_keys()) {
+    EXPECT_LE(k.required, k.keys.size()) << k.kind;
+    for (const char* key : k.keys)
+      EXPECT_TRUE(fields<Disturbance>().find(key) != nullptr || std::string(key) == "times" ||
+                  std::string(key) == "values")
+          << k.kind << "." << key;
+  }
 }
 
 }  // namespace

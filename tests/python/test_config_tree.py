@@ -112,3 +112,42 @@ def test_the_initial_state_is_a_configuration_of_its_own():
     assert [m["name"] for m in core.SimulationConfig.members()] == [
         "plant", "initial", "disturbance", "reference", "sensors", "estimator", "actuator", "hoist",
         "operator", "envelope"]
+
+
+def test_the_disturbance_has_a_field_table_with_an_exact_64_bit_seed():
+    table = {f["name"]: f for f in core.Disturbance.fields()}
+    assert list(table) == ["kind", "amplitude", "omega", "phase", "stddev", "seed"]
+    assert table["kind"]["choices"] == ["none", "harmonic", "white_noise", "table"]
+    assert (table["seed"]["kind"], table["seed"]["rule"]) == ("integer", "an integer in [0, 18446744073709551615]")
+    assert table["stddev"]["rule"] == "each >= 0 and finite" and table["omega"]["unit"] == "rad/s"
+    top = 2**64 - 1
+    cfg = core.SimulationConfig.from_dict({"disturbance": {"kind": "white_noise", "stddev": [1.0] * 6, "seed": top}})
+    assert cfg.disturbance.seed == top and type(cfg.disturbance.seed) is int
+    assert cfg.to_dict(deep=True)["disturbance"]["seed"] == top
+    assert pickle.loads(pickle.dumps(cfg.disturbance)).seed == top
+    near = core.Disturbance.white_noise([1.0] * 6, 2**53 + 1)  # not a double: a double path would give 2**53
+    assert pickle.loads(pickle.dumps(near)).seed == 2**53 + 1 and near != core.Disturbance.white_noise([1.0] * 6, 2**53)
+
+
+@pytest.mark.parametrize("seed, message", [
+    (2**64, "disturbance.seed: must be an integer in [0, 18446744073709551615] (got 18446744073709551616)"),
+    (-1, "disturbance.seed: must be an integer in [0, 18446744073709551615] (got -1)"),
+    (1.5, "disturbance.seed: must be an integer (not a fraction), got 1.5"),
+    ("7", "disturbance.seed: must be an integer, got '7'"),
+    (True, "disturbance.seed: must be an integer, got True")])
+def test_the_disturbance_seed_is_refused_at_the_door_naming_its_path(seed, message):
+    with pytest.raises(core.ConfigError) as info:
+        core.SimulationConfig.from_dict({"disturbance": {"kind": "white_noise", "stddev": [1.0] * 6, "seed": seed}})
+    assert str(info.value) == message
+    assert info.value.field == "disturbance.seed"
+
+
+def test_a_disturbance_state_is_read_through_its_field_table():
+    state = core.Disturbance.white_noise([1.0] * 6, 5).to_dict()
+    with pytest.raises(core.ConfigError, match=r"^Disturbance\.seed must be an integer in \[0, 18446744073709551615\] "
+                                               r"\(got 18446744073709551616\)$"):
+        core.Disturbance.__new__(core.Disturbance).__setstate__(dict(state, seed=2**64))
+    with pytest.raises(core.ConfigError, match=r"^Disturbance\.kind must be one of 'none', 'harmonic', 'white_noise', "
+                                               r"'table', got 'wind'$"):
+        core.Disturbance.__new__(core.Disturbance).__setstate__(dict(state, kind="wind"))
+    assert core.Disturbance.harmonic([1.0] * 6, [2.0] * 6, [0.0] * 6).amplitude.tolist() == [1.0] * 6

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from antisway._scenario_tables import DISTURBANCE_KEYS, FILE_TABLES
+from antisway._core import disturbance_keys
+from antisway._scenario_tables import FILE_TABLES
 from antisway.io import parse_toml
 from antisway.scenario_file import ScenarioFileError, scenario_from_toml
 
@@ -52,9 +53,9 @@ def test_every_table_refuses_an_unknown_key(path):
     assert "unknown key" in info.value.reason
 
 
-@pytest.mark.parametrize("kind", sorted(DISTURBANCE_KEYS))
+@pytest.mark.parametrize("kind", sorted(disturbance_keys()))
 def test_disturbance_refuses_a_key_of_another_kind_or_none(kind):
-    keys = {k: v[0] for k, v in DISTURBANCE_KEYS.items()}
+    keys = {k: v[0] for k, v in disturbance_keys().items()}
     for key in [UNKNOWN] + sorted({k for ks in keys.values() for k in ks} - set(keys[kind])):
         with pytest.raises(ScenarioFileError) as info:
             _load({"disturbance": {"kind": kind, key: 1}})

@@ -1,6 +1,7 @@
 #include "antisway/model/disturbance.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -52,6 +53,31 @@ Disturbance Disturbance::paper_harmonic() {
   w << 105.0 * pi, 85.0 * pi, 85.0 * pi, 85.0 * pi, 100.0 * pi, 100.0 * pi;
   ph << pi / 6.0, 2.0 * pi / 3.0, 0.0, 0.0, 0.0, 0.0;
   return harmonic(a, w, ph);
+}
+
+template <>
+const FieldTable<Disturbance>& fields<Disturbance>() {
+  using D = Disturbance;
+  static const char* const kForces = "N, N, N m, N m, N m, N m";
+  static const FieldTable<D> t{
+      "Disturbance",
+      "external disturbance D(t) of eq. 2: none, harmonic, white noise or a sampled table",
+      {choice_field<&D::kind>("kind", {"none", "harmonic", "white_noise", "table"}, "which constructor built it"),
+       real_field<&D::amplitude>("amplitude", kForces, Range::finite(), "harmonic amplitudes"),
+       real_field<&D::omega>("omega", "rad/s", Range::finite(), "harmonic angular frequencies"),
+       real_field<&D::phase>("phase", "rad", Range::finite(), "harmonic phases"),
+       real_field<&D::stddev>("stddev", kForces, Range::non_negative(), "standard deviations of the white noise"),
+       integer_field<&D::seed>("seed", "", 0, UINT64_MAX, "seed of the white noise's generator (0 for other kinds)")}};
+  return t;
+}
+
+const std::vector<DisturbanceKindKeys>& disturbance_kind_keys() {
+  static const std::vector<DisturbanceKindKeys> table = {{"none", {}, 0},
+                                                         {"paper_harmonic", {}, 0},
+                                                         {"harmonic", {"amplitude", "omega", "phase"}, 2},
+                                                         {"white_noise", {"stddev", "seed"}, 1},
+                                                         {"table", {"times", "values"}, 2}};
+  return table;
 }
 
 ConfigStatus Disturbance::validate() const {

@@ -22,10 +22,16 @@ namespace antisway {
 
 enum class FieldKind : std::uint8_t {
   kReal = 0,     // double, or a fixed-size Eigen vector of doubles (size components)
-  kInteger = 1,  // int / int64 (exact in a double up to 2^53)
+  kInteger = 1,  // an integer member, exact through get_integer / set_integer (a 64-bit seed too)
   kChoice = 2,   // an enum; its names are `choices`, in the order of the enum's values 0, 1, ...
   kFlag = 3,     // bool (0 or 1)
 };
+
+// "real", "integer", "choice", "flag": the kind as the field tables are listed to Python and the docs.
+inline const char* field_kind_name(FieldKind k) noexcept {
+  constexpr const char* names[] = {"real", "integer", "choice", "flag"};
+  return names[static_cast<int>(k)];
+}
 
 template <class Owner>
 struct Field {
@@ -38,7 +44,31 @@ struct Field {
   std::vector<const char*> choices;
   double (*get)(const Owner&, int component);
   void (*set)(Owner&, int component, double value);
+  // kInteger: the value as the two's-complement bits of a 64-bit integer (a double is exact only
+  // to 2^53, a white noise's seed is any 64-bit number), signed or not, and its exact range.
+  std::uint64_t (*get_integer)(const Owner&) = nullptr;
+  void (*set_integer)(Owner&, std::uint64_t bits) = nullptr;
+  bool is_signed = true;
+  std::int64_t integer_lo = 0;
+  std::uint64_t integer_hi = 0;
 };
+
+// The integer value of a field in its range (kInteger), compared exactly as signed or unsigned.
+template <class Owner>
+bool integer_in_range(const Field<Owner>& f, std::uint64_t bits) noexcept {
+  if (f.is_signed) {
+    const auto v = static_cast<std::int64_t>(bits);
+    return v >= f.integer_lo && (v < 0 || static_cast<std::uint64_t>(v) <= f.integer_hi);
+  }
+  return (f.integer_lo <= 0 || bits >= static_cast<std::uint64_t>(f.integer_lo)) && bits <= f.integer_hi;
+}
+
+// The decimal text of an integer value of f.
+template <class Owner>
+std::string integer_text(const Field<Owner>& f, std::uint64_t bits) {
+  return f.is_signed ? std::to_string(static_cast<long long>(static_cast<std::int64_t>(bits)))
+                     : std::to_string(static_cast<unsigned long long>(bits));
+}
 
 template <class Owner>
 struct FieldTable {
@@ -62,6 +92,27 @@ const FieldTable<Owner>& fields();
 template <>
 ANTISWAY_API const FieldTable<State>& fields<State>();
 
+// The closest of `known` to `key`, as Python's difflib.get_close_matches(key, known, 1, 0.6)
+// picks it (the ratio of matching characters, ties to the greater name), or "" when none is
+// that close: the "did you mean" of an unknown key, the same in every layer.
+ANTISWAY_API std::string closest_key(const std::string& key, const std::vector<std::string>& known);
+
+// "a.b" / "b" / "a[1]": the path of `key` below `path` in the configuration tree.
+inline std::string joined_path(const std::string& path, const std::string& key) {
+  if (path.empty() || key.empty()) return path + key;
+  return key.rfind('[', 0) == 0 ? path + key : path + "." + key;
+}
+
+// A refusal at `path` in the tree below the configuration `root`: its message is "path: reason"
+// ("reference.moves[1].duration[0]: must be > 0 and finite (got 0)"), its rule `rule` or, when
+// empty, the reason.
+ANTISWAY_API ConfigStatus path_status(const std::string& root, const std::string& path, const std::string& reason,
+                                      double value, const std::string& rule);
+
+// A refusal of a configuration (its own field, or a cross-field check) moved below `path`: the
+// message's "Owner.field " prefix becomes "path.field: ".
+ANTISWAY_API ConfigStatus moved_status(const std::string& root, const std::string& path, const ConfigStatus& s);
+
 // The rule a field's values obey, as an error states it: "> 0 and finite", "an integer in
 // [1, 10000]", "one of 'sign', 'saturation'", "true or false".
 template <class Owner>
@@ -74,8 +125,8 @@ std::string rule_of(const Field<Owner>& f) {
       return s;
     }
     case FieldKind::kInteger:
-      return "an integer in [" + std::to_string(static_cast<long long>(f.range.lo)) + ", " +
-             std::to_string(static_cast<long long>(f.range.hi)) + "]";
+      return "an integer in [" + std::to_string(static_cast<long long>(f.integer_lo)) + ", " +
+             std::to_string(static_cast<unsigned long long>(f.integer_hi)) + "]";
     case FieldKind::kReal: break;
   }
   return f.range.describe();
@@ -85,7 +136,12 @@ std::string rule_of(const Field<Owner>& f) {
 template <class Owner>
 ConfigStatus check_fields(const Owner& value) {
   const FieldTable<Owner>& t = fields<Owner>();
-  for (const auto& f : t.fields)
+  for (const auto& f : t.fields) {
+    if (f.kind == FieldKind::kInteger) {
+      if (!integer_in_range(f, f.get_integer(value)))
+        return ConfigStatus::violation(t.owner, f.name, f.get(value, 0), rule_of(f));
+      continue;
+    }
     for (int i = 0; i < f.size; ++i) {
       const double v = f.get(value, i);
       if (!f.range.contains(v)) {
@@ -94,6 +150,7 @@ ConfigStatus check_fields(const Owner& value) {
         return ConfigStatus::violation(t.owner, name, v, rule_of(f));
       }
     }
+  }
   return {};
 }
 
@@ -132,6 +189,20 @@ void set_member(typename MemberOf<decltype(M)>::Owner& o, int i, double v) {
   else (o.*M)[i] = v;
 }
 
+template <auto M>
+std::uint64_t get_integer(const typename MemberOf<decltype(M)>::Owner& o) {
+  using T = typename MemberOf<decltype(M)>::Type;
+  if constexpr (std::is_signed_v<T>) return static_cast<std::uint64_t>(static_cast<std::int64_t>(o.*M));
+  else return static_cast<std::uint64_t>(o.*M);
+}
+
+template <auto M>
+void set_integer(typename MemberOf<decltype(M)>::Owner& o, std::uint64_t bits) {
+  using T = typename MemberOf<decltype(M)>::Type;
+  if constexpr (std::is_signed_v<T>) o.*M = static_cast<T>(static_cast<std::int64_t>(bits));
+  else o.*M = static_cast<T>(bits);
+}
+
 }  // namespace detail
 
 // A real field (double or a vector of doubles) of member M.
@@ -143,12 +214,29 @@ Field<typename detail::MemberOf<decltype(M)>::Owner> real_field(const char* name
           &detail::get_member<M>, &detail::set_member<M>};
 }
 
+// An integer field of member M (any integer type), exact over [lo, hi] (the range's bounds, or
+// every value of a 64-bit member with integer_field<M>(name, unit, lo, hi, doc)).
+template <auto M>
+Field<typename detail::MemberOf<decltype(M)>::Owner> integer_field(const char* name, const char* unit, std::int64_t lo,
+                                                                  std::uint64_t hi, const char* doc) {
+  using T = typename detail::MemberOf<decltype(M)>::Type;
+  static_assert(std::is_integral_v<T>, "an integer field needs an integer member");
+  Field<typename detail::MemberOf<decltype(M)>::Owner> f{
+      name, unit, doc, FieldKind::kInteger, 1, Range::closed(static_cast<double>(lo), static_cast<double>(hi)), {},
+      &detail::get_member<M>, &detail::set_member<M>};
+  f.get_integer = &detail::get_integer<M>;
+  f.set_integer = &detail::set_integer<M>;
+  f.is_signed = std::is_signed_v<T>;
+  f.integer_lo = lo;
+  f.integer_hi = hi;
+  return f;
+}
+
 template <auto M>
 Field<typename detail::MemberOf<decltype(M)>::Owner> integer_field(const char* name, const char* unit, Range range,
                                                                   const char* doc) {
-  return {name, unit, doc, FieldKind::kInteger, 1, range, {}, &detail::get_member<M>, &detail::set_member<M>};
+  return integer_field<M>(name, unit, static_cast<std::int64_t>(range.lo), static_cast<std::uint64_t>(range.hi), doc);
 }
-
 template <auto M>
 Field<typename detail::MemberOf<decltype(M)>::Owner> choice_field(const char* name, std::vector<const char*> choices,
                                                                  const char* doc) {

@@ -1,0 +1,200 @@
+// Configuration errors (core/config.cpp): the closest known key of an unknown one, as Python's
+// difflib picks it, and the path of a key in the tree.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "antisway/core/fields.hpp"
+
+namespace antisway {
+namespace {
+
+struct Case {
+  std::string key;
+  std::vector<std::string> known;
+  std::string expected;  // difflib.get_close_matches(key, known, 1, 0.6), or ""
+};
+
+// The expected names were computed with CPython 3.11's difflib (ties, no match, non-ASCII keys,
+// keys of 200 characters and more where difflib's autojunk applies, random short keys).
+TEST(Config, ClosestKeyIsDifflibsClosestMatch) {
+  const std::vector<Case> cases = {
+      {"m22", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, "m2"},
+      {"m", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, "m2"},
+      {"amplitud", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"omegaa", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"ba", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"ab", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"abx", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"xyz", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"sub_steps", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"durration", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"zetq", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"T", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"tt", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"ÄmplitudeÜ", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"κind", {"m1", "m2", "l1", "l2", "g", "d_1", "d_2"}, ""},
+      {"m22", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"m", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"amplitud", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, "amplitude"},
+      {"omegaa", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, "omega"},
+      {"ba", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"ab", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"abx", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"xyz", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"sub_steps", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"durration", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"zetq", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"T", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"tt", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, ""},
+      {"ÄmplitudeÜ", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, "amplitude"},
+      {"κind", {"amplitude", "omega", "phase", "stddev", "seed", "kind", "times", "values"}, "kind"},
+      {"m22", {"ab", "ba"}, ""},
+      {"m", {"ab", "ba"}, ""},
+      {"amplitud", {"ab", "ba"}, ""},
+      {"omegaa", {"ab", "ba"}, ""},
+      {"ba", {"ab", "ba"}, "ba"},
+      {"ab", {"ab", "ba"}, "ab"},
+      {"abx", {"ab", "ba"}, "ab"},
+      {"xyz", {"ab", "ba"}, ""},
+      {"sub_steps", {"ab", "ba"}, ""},
+      {"durration", {"ab", "ba"}, ""},
+      {"zetq", {"ab", "ba"}, ""},
+      {"", {"ab", "ba"}, ""},
+      {"T", {"ab", "ba"}, ""},
+      {"tt", {"ab", "ba"}, ""},
+      {"ÄmplitudeÜ", {"ab", "ba"}, ""},
+      {"κind", {"ab", "ba"}, ""},
+      {"m22", {"abc", "abd", "abe"}, ""},
+      {"m", {"abc", "abd", "abe"}, ""},
+      {"amplitud", {"abc", "abd", "abe"}, ""},
+      {"omegaa", {"abc", "abd", "abe"}, ""},
+      {"ba", {"abc", "abd", "abe"}, ""},
+      {"ab", {"abc", "abd", "abe"}, "abe"},
+      {"abx", {"abc", "abd", "abe"}, "abe"},
+      {"xyz", {"abc", "abd", "abe"}, ""},
+      {"sub_steps", {"abc", "abd", "abe"}, ""},
+      {"durration", {"abc", "abd", "abe"}, ""},
+      {"zetq", {"abc", "abd", "abe"}, ""},
+      {"", {"abc", "abd", "abe"}, ""},
+      {"T", {"abc", "abd", "abe"}, ""},
+      {"tt", {"abc", "abd", "abe"}, ""},
+      {"ÄmplitudeÜ", {"abc", "abd", "abe"}, ""},
+      {"κind", {"abc", "abd", "abe"}, ""},
+      {"m22", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"m", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"amplitud", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"omegaa", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"ba", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"ab", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"abx", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"xyz", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"sub_steps", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, "substeps"},
+      {"durration", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, "duration"},
+      {"zetq", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"T", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, "T"},
+      {"tt", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"ÄmplitudeÜ", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"κind", {"substeps", "duration", "T", "initial", "disturbance", "reference"}, ""},
+      {"m22", {"zeta", "mu"}, ""},
+      {"m", {"zeta", "mu"}, "mu"},
+      {"amplitud", {"zeta", "mu"}, ""},
+      {"omegaa", {"zeta", "mu"}, ""},
+      {"ba", {"zeta", "mu"}, ""},
+      {"ab", {"zeta", "mu"}, ""},
+      {"abx", {"zeta", "mu"}, ""},
+      {"xyz", {"zeta", "mu"}, ""},
+      {"sub_steps", {"zeta", "mu"}, ""},
+      {"durration", {"zeta", "mu"}, ""},
+      {"zetq", {"zeta", "mu"}, "zeta"},
+      {"", {"zeta", "mu"}, ""},
+      {"T", {"zeta", "mu"}, ""},
+      {"tt", {"zeta", "mu"}, ""},
+      {"ÄmplitudeÜ", {"zeta", "mu"}, ""},
+      {"κind", {"zeta", "mu"}, ""},
+      {"aa ccaa acca a aaaaaac  bacaabccacaa ccbb  aabac  ccaaaaaccaa abcacba a  caabaaaabbc bc c aaacacac acacaa ab aabaaacaa cab bc aaaa abaacc  cbacaaaaa abaabb  a aacaaaaaaacaaccaacaa  ca abaaacabb ac c ", {"bbbc ab aacbacbaacbc cacba baacaaaccaa aba   a bcba ab abaabcacba acc a  ba   aaabacacaaabac aabc   cabaacac b a ccabacb cbcbcab aababbacacaccb caaaacc  aacca  bab cb c caa baaaabcabc caabbb  bb b  b", "cb b  bbcab cbaaca aaacbaa ba bacb aca aacabbab  cbaaabbca cabacbab bb b bbbabb cacbaabaaa a ac a accca b abcaaaaabacacbbaacaacb caacacbaacaa caa babcba cba cbcabab   baaab ccbaaaaacccabc ccaacacbcb", "aabc abaaba  ccba bcaaa bcaccacba babaacaba bacb b a bcc abb aacaca b cababaaaaab  cca   cb abb aa caca caaaaaaa  c bc accabaaac acc a  aba bbcbaba c aa ac aacbacaa    baac cabca c ababbaa  bbb b  ba c cbac b cbb  a bc", " cac   bbbba a  caaabca abcaab  ca bbac ccaaacc ca  aca a aa cbc abaa cbac  caacacbbaabcaccaaaacc accaaaa acab aaaaaababaaabb acabcbcbbaaaab  aab b c a  aa acac aac cbccacaac acaa baaa"}, ""},
+      {" c bcbaa a c a bacba aa  a a cc  bcc a  cccacacbaccac cacabcb c baa  aaabaa caa bbb acacac caacacb  c  bbcaccabcbaca accacaca babbcabba ca aacacbbc c aab a bb aaba aaaa bcb  baababacaabacac aa bccbb b", {"c aaca bac ac b   bacaccabaaacbbaacccbaa aacaba cab  aaacab bcaacb baaaa ccc aaaaaccbc aaaaaaaba b ccbbab abaccabbbabccbaacaa abbcba c  aaab  bc ccacaca abc abacaacac a aa acbcaa aacaabcb cb bbbabaabbbcacaaaa ", "a ca ccaabacac caba bbcaaacca  abc bcaaaccaac aaabccb aabc cacba  cc cbacabaacb ab bca  c accaab bc aaacb a abcb  accaaaaca bacaaabbcbbbacccccc  a b baac ba aabaaacbaaa c aacbcabba aaaabc ", "caaa ab bb cabaac bcaacaaabbcb ba bcbc ab bcccc caa aaaaa abbaacbc caccb bcaba bab  bab ccaabca  b a aab caab ac cb a  a aaa aabbbbbaacaacbacabbbbcccaaccac caaa cacca c b aabbbac aacb b aabcacaaac b a", "ac aacbabbaac caa baccb b  a aac b c ab acacc a  ccaccc bababaaab aabbcb bababcaacbc bcc c cac abaabcab  abaaabbaba  abcacccbaaa   a c c aca aaa aaccb aaaab ac aa baabbaaaaccacacabccaaababa caacb"}, ""},
+      {"aac ac a acbacacacaaaaca aacbacaaaaacccccabaaaabbaaabcc abcacacacba bac acaa  aaba  abaaba  ccbc aacc a aba babba ba aaaaababaaaba ab b aaaaa bbcabbbacaaaabccc abacabab a aa bba  ca caaaab  ca b  abcaaba caabcbccbaaab ab aabcbba  ab  cacab   aaaaaaaa", {"  aaa b acb aaa aaacacabaabcc aaaac ca caa  abbcc cc a b  aaaaa c a ba  caca bacbaa ccacabc ba aca c caba ac caccca  aaacb bcaac a aa baabaaaaaaabaaaaabbacab abaa abc  cac cb cc bacb b aabacaaaacccaba ab aaaabcaa aa bc aacccaa caa bcbbbcbc cab b", "a a ccbcabaabaaab c  aabccacaaa c b babab a acc   cbabaaabaaba  aaaaacaccabb cacaacbbbabacaccaac aaaaacaacaacbb cab aabcabaabcbcabaa accacccaaccca  aaaacaa abaaabbc  accc  b bbcaacabbccbaa cbaca cbaacac a aaca   abc ca ba bbabaa  abcabbabcc a  b  ", "ca  cbabbccbabaaaaacabcacaaba aabac abb bbaa  abbbbbcaabbbaaca bbbac abccbb  b c aacacabaca ccbabbabb b cc abbbabcaacbbba aabaacab aa b aaa caaa babaabcb  aa a bc aabc bbaacbaca aba bb abaa cc caaaaccb ba ccbabacacbaabaabb a ba  abb bacab  ac aaac b bcccaaa a abaca bb", "cac baa ab cab ba a   baaaa cc  b abcaaaabbacaaac  bbaaacaa ccaababbaab ba acaaa ac  aca bab  cbca aaaa abbbcabcbbaacaaaccaacacabcaa bb cba ca  aabcaab abbab aab ba  b  c ab cbabaabbabc  acccb a b cb aabbbcb aaaaacbaaacaccacc bbabaa caaba  b"}, ""},
+      {"bcbabcac ba acbcacab cbaaa cbccaabaaaaacc cc aababab aaaa abaacbaaca aaaabcccbb  baa  aacc ca aacaacaa bb cb  acaa  ac aaaaaaabca cbaccc acaba bbbaa aaaa  aaacbcbc ccbabcababbaac ab a caac    caacab  ba aa bb bbacaaa a babcacabcaaabc cbcc cbaaccabacaaacbab cbbca  abbbbc bbb  cbca bccbaa abbcacabcbb  bac ba aacbbcbbbcabbaac ab ba bcb aacbc cbb aabaa b cca  acacaa a cbaabaabacaa  caaacaa cbabcbca  c", {"cba acab ac abacaa abcac acbcbbaaa ababc a  caabaa ba  cacabac caaab    acaccc aba      a a acbab  ccaccccbacaaaa aa  a aab b cacbabcaaba acacaabac ba a  c   bbaa  ccbcbbbcc  cc bacaaaabbabcababcabccaaabaaaaacaaacac cc a aac  baaaa acaca aacabbaaaabaab b b aabcbbca aaa bbaa  a cbaabaacacc acc a  b bcaaab aaaababcaaabcbaacaaa a a bbc  bba baaaa bbaaa abb aab aaacabb acccaab  aaa", "a cb aaaacc acaabab cacbaab aaacaaaaabcababacaacc aaaabb   b b   baacc bcaccc bc aba  baa  bbbaabaccacbbccabaaabacabaa baa ccabab cbaaca  cabacc aaca babccaa   ac bccaaab  caac baabb  baacaa cabaacbbbc aaaccbaa abaabacaccabaa  ab abc aca cbba aa acca acbb a ca a aabaaa abaaac ccb a  baaacba cbabacacb b bcbccabccaab ac abcaaab accbca ba  cca b aacab acabaaacbbbbbbacaca baca aabaacab aacc bbaaaaa b aacaa ", "ab  aaca  aacbaacbabc cbaccb  aa bccaacbaabcbaaac  caaac c acaabb acac caacabaacbaaaab  baaa cabcaba b aacbaaa ccaaaababa ab aaaaaaaaabacababa c  babbab  aacaabcabca ca aabccccaaaacccabbccaaacbb aacaccbc c aaabaaabccaccbcaababbc aa aba  a baacababaacaaa  a cbaa a  cabacacab aab a  bcaacaacccbaaabaaaccb acbbaaaa aaacbcbbaaaaaa aabbcaaaccb  abaaaccacaccbbba baca bbb bbbaa c aabaabacb cbbcaabca", "acaaabbcc ab c b bab cba acaacbaaa ccaab cccac bbc acb cacaccbcba  ccaaa cc ab caca  ba aaabbaacbacaa acaaccba c a acaacb b cccabb ab a  aabcaa bcab abbaacaaaaabcbabbcaabac cbbbbaba  aaacbabcbbca  b ac b cbacaaacbaacbacacb c c bacaabba abaa acbab  acaaac aaaabcc a  c aabaa aacaaaaabc    aac cab ab a  caaaab cab c aba ccaac bcbaab cbbacaabaaaa aacabb cb bbaaabbbbbabbaca c cc c c a  accc bcaabcab a bacaab bb"}, ""},
+      {"d_b_ed", {"dd", "e_", "ee_aecc", "_", "d_"}, ""},
+      {"ececdbb", {"adcbeba_", "e", "ccbedc_", "caedbce", "_cacdc_bb"}, "_cacdc_bb"},
+      {"aacbadce", {"_eabadba", "caeab_bb", "cb", "acb", "_"}, ""},
+      {"dbaddbec", {"dddabb", "b_cacd_de", "dabbb", "dcc_aea", "dab_b_"}, ""},
+      {"c", {"ec", "cadab", "adddb_ec", "__d_d_bc", "a_eddebb"}, "ec"},
+      {"b_c", {"bcbbcdb", "cae", "c_a_a_c_c", "aecabd_", "ee_"}, ""},
+      {"b_cc__", {"a__c", "ecb_", "ae_d", "_edbbed_", "edd"}, ""},
+      {"db", {"ddb", "b_d", "aac", "b_be", "aedb_"}, "ddb"},
+      {"__", {"e_ddbaac", "bcddaa", "de", "ceadec", "a_c__ae_e"}, ""},
+      {"_", {"ee_ecacbb", "b_bcbd_", "dbeb_", "e_d___", "d_d"}, ""},
+      {"", {"bead", "a__ba", "_dbcc", "caeabaac", "c_ead_ceb"}, ""},
+      {"ebb", {"ebb", "eccbdbdb", "bdcddbab_", "cdebad", "d"}, "ebb"},
+      {"cdecc", {"ec_dbddde", "a_dbcbe", "_abdedd", "bddcada", "edae"}, ""},
+      {"cab", {"dce_ee", "dbdd", "_d", "eeb_b", "b"}, ""},
+      {"_", {"ca_ede__", "c_cc", "bbe_", "cd", "ccddaecc"}, ""},
+      {"d", {"bc_b", "d_db", "cca_", "d_bdaece_", "b_a_"}, ""},
+      {"acd", {"bbcbbc_", "_da___ac_", "_b", "d_d_beae", "eca"}, ""},
+      {"a_dee_c", {"abd", "_de_db", "ccaeba", "ebdcaed", "ebcdabb"}, "_de_db"},
+      {"a", {"de_d__", "a_", "d", "_caaea", "aad__dae_"}, "a_"},
+      {"cbaee", {"aacc", "_de_c_", "dbad_bbcb", "eeeac", "_db"}, ""},
+      {"cc", {"__b_ec", "baeb", "dcaea", "ecc_cedb", "ee"}, ""},
+      {"_eedc_ebb", {"_dad", "cec_", "e_b", "_ece_cceb", "b__"}, "_ece_cceb"},
+      {"__ba_aad", {"d__a", "_cedceba_", "e__aacc", "_", "__d_ec"}, ""},
+      {"___", {"_abc", "ccaaebcbd", "becedaca", "__bac", "_a_"}, "_a_"},
+      {"_de__a", {"cd_eade", "_", "dd_babb", "bee", "bdbdedc"}, ""},
+      {"abbd_", {"dacba_c", "_dcb", "dceb_", "cecacc", "eaced"}, ""},
+      {"dba_ce", {"_ccdec", "_ddceacab", "d_", "_", "ccdddab_c"}, ""},
+      {"bdede_c", {"ead_", "ad", "_c_", "bd_aab", "eadce"}, ""},
+      {"bbc", {"cbbd", "bcda", "b_ccabb", "badde_", "ecbccab_c"}, ""},
+      {"ddeeece", {"eba", "eae", "ed_ecce_", "dbbccdda_", "d"}, ""},
+      {"", {"deddbe", "_bcbeac", "_a_ddbb", "eacc", "eada_"}, ""},
+      {"cbdc_edda", {"dc__ea_", "_bc_edba_", "d__d", "_dcb", "dbeddadbd"}, "_bc_edba_"},
+      {"ebcb_db", {"aa", "deab", "a_ccecbaa", "cdee", "caabb"}, ""},
+      {"bd", {"d", "cdccce_c", "dc", "e", "d_d__e_"}, "d"},
+      {"a", {"ba_", "eabcdd", "addacca__", "be_", "cdd_bbdae"}, ""},
+      {"__eebd", {"c", "ded", "acd_ead_", "cd", "aaee_c"}, ""},
+      {"aacc", {"b", "ce", "ddedcee_b", "ad", "c"}, ""},
+      {"cee_dd", {"eeeadcc", "edee_b", "dd", "cbacbca", "dbcdab"}, ""},
+      {"_becda", {"_acadad_c", "_aeaadcd_", "dd", "b", "dc"}, ""},
+      {"_edbadde_", {"__ecc__b", "adecee", "cd", "____acda", "aaaaccbd"}, ""},
+      {"bcabe", {"c", "ede", "ac", "dc_b_d", "eea_e_c_b"}, ""},
+      {"d_a", {"bdaaee", "_", "ddeb__bac", "b_c", "__eb"}, ""},
+      {"_", {"__e_b_cea", "acc", "b", "badcdd", "edbd_a"}, ""},
+      {"_bc", {"ba", "c_eddb_c_", "ce", "acb", "ccccad_bc"}, ""},
+      {"ccbe_d", {"c_", "adbbed", "cbdea", "_", "__bb_eb"}, ""},
+      {"bc", {"eacdd", "ebbcbc", "edbbabdb", "cebde_", "_dbbc_cdb"}, ""},
+      {"dddab", {"cb", "_dccdab_a", "eae__", "bbcaee", "eecad"}, ""},
+      {"_b_ec", {"bad", "c", "aec___cd", "_b", "d"}, ""},
+      {"_", {"acecaec", "ed_", "ecbecad_a", "_aacaec", "aadbdb"}, ""},
+      {"", {"cab", "_d", "ade", "ecced__cd", "_b"}, ""},
+      {"", {"_", "_becebee", "_edaada", "ead_", "adedead"}, ""},
+      {"eabaccabb", {"cdaebc", "b_cc", "e", "bbe_e", "ea"}, ""},
+      {"bcccbeeee", {"cb_", "bcae", "daedbd_a", "_bccb_", "_a"}, ""},
+      {"", {"cccbe_eae", "cdabdce", "abdd", "_", "c_a_beec"}, ""},
+      {"dcdabdea", {"cdc", "adceac_d", "ae_cabaa", "ccbc", "be"}, ""},
+      {"d_", {"_", "__abbca", "edcbee", "c", "bbbcc_aa"}, "_"},
+      {"cd_bb", {"eedec_c_", "_e_db_aa_", "cdccd", "caaa__db", "bbbebed"}, ""},
+      {"b_bcdc", {"dcabeac", "de_ec_bde", "d", "dbeddabde", "c"}, ""},
+      {"_", {"_ba___a", "b", "ebaa", "eeeecdae", "_ed_dcb_"}, ""},
+      {"eebb_", {"_", "ed_eb__da", "cb_ebba", "db_", "bad_ecddc"}, ""},
+  };
+  int checked = 0;
+  for (const Case& c : cases) {
+    EXPECT_EQ(closest_key(c.key, c.known), c.expected) << "key '" << c.key << "'";
+    checked += !c.expected.empty();
+  }
+  EXPECT_GT(checked, 20);  // the cases are not all "no match"
+}
+
+TEST(Config, JoinedPathNamesAKeyBelowItsParent) {
+  EXPECT_EQ(joined_path("", "plant"), "plant");
+  EXPECT_EQ(joined_path("plant", "m2"), "plant.m2");
+  EXPECT_EQ(joined_path("reference.moves", "[1]"), "reference.moves[1]");
+  EXPECT_EQ(joined_path("plant", ""), "plant");
+}
+
+}  // namespace
+}  // namespace antisway
