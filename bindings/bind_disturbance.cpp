@@ -252,6 +252,14 @@ ValueError
     If times is not an array of numbers, or intervals is missing (white noise), of another
     length or not integers in [0, 2**62].
 )doc";
+constexpr const char* kDisturbanceFieldsDoc = R"doc(Return the field table of a disturbance: its fixed fields.
+
+Returns
+-------
+list of dict
+    One dict per field (kind, amplitude, omega, phase, stddev, seed), as
+    CraneParams.fields() lists them; a table's times and values are columns beside them.
+)doc";
 constexpr const char* kToDictDoc = R"doc(Return all fields as a dict (also the pickle state).
 
 Returns
@@ -336,7 +344,7 @@ void bind_disturbance(py::module_& m) {
   dist.attr("__hash__") = py::none();
   const FieldTable<Disturbance>& t = fields<Disturbance>();
   for (const auto& f : t.fields) bind_field_property(dist, &f, field_doc(f, Disturbance{}));
-  dist.def_static("fields", &fields_list<Disturbance>, kConfigFieldsDoc);
+  dist.def_static("fields", &fields_list<Disturbance>, kDisturbanceFieldsDoc);
   m.def("disturbance_keys", [] {
     py::dict out;
     for (const DisturbanceKindKeys& k : disturbance_kind_keys())

@@ -2180,9 +2180,20 @@ class Disturbance:
     
     D has 6 entries, like q: forces on x, y [N] and generalised torques on th1 .. th4 [N m]. Build
     one with the static constructors none(), harmonic(), white_noise(), table() or
-    paper_harmonic() (Table 1); there is no public constructor.
+    paper_harmonic() (Table 1); Python has no public constructor.
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def fields() -> list:
+        """
+        Return the field table of a disturbance: its fixed fields.
+        
+        Returns
+        -------
+        list of dict
+            One dict per field (kind, amplitude, omega, phase, stddev, seed), as
+            CraneParams.fields() lists them; a table's times and values are columns beside them.
+        """
     @staticmethod
     def harmonic(amplitude: typing.Any, omega: typing.Any, phase: typing.Any) -> Disturbance:
         """
@@ -2298,7 +2309,8 @@ class Disturbance:
         interval : int, optional
             The control period the time falls in (the simulator's sample index k, t in
             [k T, (k + 1) T)), in [0, 2**62]. Required for white noise, which is a function of it
-            only; the other kinds ignore it (default None).
+            only, so every RK4 stage of one control period sees that period's value; the other
+            kinds are functions of t only and ignore it (default None).
         
         Returns
         -------
@@ -2346,32 +2358,32 @@ class Disturbance:
     @property
     def amplitude(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Harmonic amplitudes [N, N, N m, N m, N m, N m], shape (6,).
+        Harmonic amplitudes [N, N, N m, N m, N m, N m]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
     def kind(self) -> str:
         """
-        Which constructor built it: 'none', 'harmonic', 'white_noise' or 'table'.
+        Which constructor built it; range: one of 'none', 'harmonic', 'white_noise', 'table'; default: 'none'.
         """
     @property
     def omega(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Harmonic angular frequencies [rad/s], shape (6,).
+        Harmonic angular frequencies [rad/s]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
     def phase(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Harmonic phases [rad], shape (6,).
+        Harmonic phases [rad]; range: each finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
     @property
     def seed(self) -> int:
         """
-        Seed of the white noise (0 for other kinds).
+        Seed of the white noise's generator (0 for other kinds); range: an integer in [0, 18446744073709551615]; default: 0.
         """
     @property
     def stddev(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Standard deviations of the white noise [N, N, N m, N m, N m, N m], shape (6,).
+        Standard deviations of the white noise [N, N, N m, N m, N m, N m]; range: each >= 0 and finite; default: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0].
         """
 class ReferenceResult(enum.IntEnum):
     """
