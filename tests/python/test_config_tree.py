@@ -151,3 +151,25 @@ def test_a_disturbance_state_is_read_through_its_field_table():
                                                r"'table', got 'wind'$"):
         core.Disturbance.__new__(core.Disturbance).__setstate__(dict(state, kind="wind"))
     assert core.Disturbance.harmonic([1.0] * 6, [2.0] * 6, [0.0] * 6).amplitude.tolist() == [1.0] * 6
+
+
+def test_did_you_mean_is_difflibs_closest_match_for_any_key():
+    import difflib
+    import random
+
+    rng = random.Random(26)
+    known = core.CraneParams.field_names()
+    keys = ["m22", "l_1", "Ml", "d__4", "ÿm1", "m1" * 120, "x" * 250] + [
+        "".join(rng.choice("mld_12g") for _ in range(rng.randint(1, 6))) for _ in range(200)]
+    picked = 0
+    for key in keys:
+        if key in known:
+            continue
+        with pytest.raises(core.ConfigError) as info:
+            core.CraneParams.from_dict({key: 1.0})
+        close = difflib.get_close_matches(key, known, 1, 0.6)
+        expected = f"{key}: unknown key; did you mean {close[0]}?" if close else \
+            f"{key}: unknown key (known: {', '.join(known)})"
+        assert str(info.value) == expected
+        picked += bool(close)
+    assert picked > 50
