@@ -154,7 +154,7 @@ ANTISWAY_API const FieldTable<Disturbance>& fields<Disturbance>();
 
 // The keys of a disturbance table per kind, the arguments of its factory ("paper_harmonic":
 // Table 1's harmonic, no keys); the first `required` of them must be given.
-struct DisturbanceKindKeys {
+struct ANTISWAY_API DisturbanceKindKeys {
   const char* kind;
   std::vector<const char*> keys;
   std::size_t required;
