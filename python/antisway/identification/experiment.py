@@ -18,10 +18,10 @@ import math
 import numpy as np
 
 from antisway._core import CraneParams, Move, swing_modes
-from antisway.identification.pendulum import _system
+from antisway.identification.pendulum import _SPLIT_DOUBT, _system
 from antisway.scenario import Scenario
 
-__all__ = ["BUMPS", "identification_experiment", "train_cycles"]
+__all__ = ["BUMPS", "SPLIT_TOLERANCE", "identification_experiment", "split_doubt", "train_cycles"]
 
 #: Back-and-forth moves of the experiment.
 BUMPS = 6
@@ -36,6 +36,11 @@ _QUINTIC_PEAK = 10.0 / math.sqrt(3.0)
 #: The fast frequency's relative standard deviation the trains are sized for: the 1 %
 #: tolerance of the identification targets (docs/commissioning.md).
 _FREQUENCY_TOLERANCE = 0.01
+#: The Cramer-Rao bound on l1's relative error the trains are sized for: half the 2 % tolerance
+#: of the identification targets, the pendulum fit's own threshold for a doubtful split.
+SPLIT_TOLERANCE = _SPLIT_DOUBT
+#: Most cycles per train
+_MAX_CYCLES = 400
 
 
 def _fast_response(p: CraneParams, w: float) -> float:
@@ -86,36 +91,14 @@ def train_cycles(scenario: Scenario, distance: np.ndarray, bumps: int) -> int:
     return max(_CYCLES, int(math.ceil(readings * period * w / (2 * math.pi * bumps))))
 
 
-def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenario:
-    """The scenario's move followed by ``bumps`` short moves away from its goal and back.
-
-    Each bump is a train of back-and-forth cycles at the period of the fast swing mode of the
-    scenario's nominal crane (the data sheet's, before identification), at least four, more where
-    the angle sensors see the mode weakly (:func:`train_cycles`); each peaks at twice the
-    crane's acceleration limit (0.5 m/s^2 when unlimited). They start once the move has arrived
-    and a slow period has passed, at least two slow periods (and the train and eight fast
-    periods) apart; the record ends two slow periods after the last.
-
-    Parameters
-    ----------
-    scenario : Scenario
-        The crane, its drive and sensors, and its move (run it with the ``pd`` controller: the
-        trolley loop leaves the swing free).
-    bumps : int, optional
-        How many short moves (default :data:`BUMPS`).
-
-    Returns
-    -------
-    Scenario
-        Named ``<name>_identification``.
-    """
+def _trains(scenario: Scenario, cycles: int, bumps: int) -> Scenario:
+    """The scenario's move followed by ``bumps`` trains of ``cycles`` back-and-forth moves each."""
     modes = swing_modes(scenario.nominal)[0, :, 0]
     slow, fast = 2 * math.pi / modes[0], 2 * math.pi / modes[1]
     acc = np.asarray(scenario.reference_limits.max_acceleration, dtype=float)
     acc = np.where(np.isfinite(acc), acc, 0.5) * _BUMP_ACCELERATION
     goal = np.asarray(scenario.goal, dtype=float)
     first = scenario.arrival_time + slow
-    cycles = train_cycles(scenario, 0.5 * acc * (0.5 * fast) ** 2 / _QUINTIC_PEAK, bumps)
     spacing = max(2 * slow, (cycles + 8) * fast / _SPREAD[0])
     moves = list(scenario.moves)
     for i, factor in enumerate(np.geomspace(*_SPREAD, bumps) if bumps > 1 else [1.0]):
@@ -131,3 +114,95 @@ def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenari
     end = first + (bumps - 1) * spacing + 2 * slow + (cycles + 3) * fast / _SPREAD[0]
     return scenario.replace(name=f"{scenario.name}_identification", moves=tuple(moves),
                             duration=max(float(scenario.duration), end))
+
+
+def split_doubt(experiment: Scenario) -> float:
+    """The relative standard deviation of l1 the pendulum fit would have on this experiment: the
+    Cramer-Rao bound ``sigma^2 (J^T J)^-1`` at the data sheet's crane, ``J`` the Jacobian of the
+    fit's model angles at the readings' times over its parameters (pendulum.py; all of them
+    fitted together, so what the experiment cannot tell apart counts), ``sigma`` the angle
+    readings' noise and quantisation. The trolley's motion is the experiment run on the data
+    sheet's crane with the ``pd`` loop.
+
+    Parameters
+    ----------
+    experiment : Scenario
+        An identification experiment (its nominal crane and its angle sensors).
+
+    Returns
+    -------
+    float
+        The bound on std(l1) / l1 (inf where the readings carry no swing).
+    """
+    from antisway import simulate
+    from antisway.identification import _planes, log_from_result
+    from antisway.identification.pendulum import _Problem, _unbounded, _physical
+
+    p = experiment.nominal
+    sigma, _ = _angle_noise(experiment)
+    run = simulate(experiment.replace(plant=p), "pd")
+    log = log_from_result(run)
+    planes = _planes(log)
+    if not planes or sigma == 0.0:
+        return 0.0 if planes else math.inf
+    problem = _Problem(planes, log.t, log.g)
+    q, qd = np.asarray(run.q)[0], np.asarray(run.arrays["qd"])[0] if "qd" in run.arrays else np.zeros(6)
+    theta = [p.l1, p.l2, p.m2 / (p.m1 + p.m2), 0.0]
+    for plane in planes:
+        k = 0 if plane.name == "x" else 1
+        d_hook, d_payload = (p.d_1, p.d_3) if k == 0 else (p.d_2, p.d_4)
+        theta += [d_hook / ((p.m1 + p.m2) * p.l1 ** 2), d_payload / (p.m2 * p.l2 ** 2), q[2 + k], q[4 + k],
+                  qd[2 + k], qd[4 + k]]
+    x0 = _unbounded(np.array(theta, dtype=float))
+    f0 = problem.residuals(_physical(x0))
+    J = np.empty((f0.size, x0.size))
+    for i in range(x0.size):
+        step = 1e-6 * max(abs(x0[i]), 1e-3)
+        e = np.zeros(x0.size)
+        e[i] = step
+        J[:, i] = (problem.residuals(_physical(x0 + e)) - f0) / step
+    return float(np.sqrt(np.linalg.pinv(J.T @ J)[0, 0]) * sigma)  # p0 = log l1
+
+
+def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenario:
+    """The scenario's move followed by ``bumps`` short moves away from its goal and back.
+
+    Each bump is a train of back-and-forth cycles at the period of the fast swing mode of the
+    scenario's nominal crane (the data sheet's, before identification); each peaks at twice the
+    crane's acceleration limit (0.5 m/s^2 when unlimited). They start once the move has arrived
+    and a slow period has passed, at least two slow periods (and the train and eight fast
+    periods) apart; the record ends two slow periods after the last. The trains get at least
+    four cycles, more where the angle sensors see the fast mode weakly (:func:`train_cycles`),
+    and more again until the Cramer-Rao bound on l1 (:func:`split_doubt`) is at most half the
+    2 % tolerance (:data:`SPLIT_TOLERANCE`): the information of the trains grows with their
+    cycles, so two bounds, at ``c`` and ``2 c`` cycles, give the count that reaches it.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The crane, its drive and sensors, and its move (run it with the ``pd`` controller: the
+        trolley loop leaves the swing free).
+    bumps : int, optional
+        How many short moves (default :data:`BUMPS`).
+
+    Returns
+    -------
+    Scenario
+        Named ``<name>_identification``.
+    """
+    modes = swing_modes(scenario.nominal)[0, :, 0]
+    fast = 2 * math.pi / modes[1]
+    acc = np.asarray(scenario.reference_limits.max_acceleration, dtype=float)
+    acc = np.where(np.isfinite(acc), acc, 0.5) * _BUMP_ACCELERATION
+    cycles = train_cycles(scenario, 0.5 * acc * (0.5 * fast) ** 2 / _QUINTIC_PEAK, bumps)
+    first = _trains(scenario, cycles, bumps)
+    doubt = split_doubt(first)
+    if not doubt > SPLIT_TOLERANCE:
+        return first
+    # information 1 / doubt^2 = a + b cycles: the move's share a and the trains' b per cycle
+    info, info2 = doubt ** -2, split_doubt(_trains(scenario, 2 * cycles, bumps)) ** -2
+    per_cycle = (info2 - info) / cycles
+    if not per_cycle > 0.0:
+        return first
+    more = int(math.ceil(cycles + (SPLIT_TOLERANCE ** -2 - info) / per_cycle))
+    return _trains(scenario, min(more, _MAX_CYCLES), bumps)

@@ -25,14 +25,16 @@ from typing import List, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["PendulumFit", "Plane", "along_the_valley", "fit_pendulum", "held_modes"]
+__all__ = ["PendulumFit", "Plane", "along_the_valley", "fit_pendulum", "held_modes", "slow_period"]
 
 #: Readings latencies tried for the start of the fit [s].
 _LATENCY_GRID = np.arange(0.0, 0.1001, 0.002)
 #: Step of the model's simulation grid [s].
 _MODEL_STEP = 0.005
-#: Lengths of the test-function windows of the start [s].
-_WINDOWS = (1.0, 3.0)
+#: Lengths of the test-function windows of the start, in slow swing periods read from the data: the
+#: weighted equations resolve a swing whose period is comparable to the window (half and one and a
+#: half periods; 1.07 s and 3.2 s on the lab crane, whose slow period is 2.13 s).
+_WINDOW_PERIODS = (0.5, 1.5)
 #: A fit whose l1 has a relative standard deviation above this, half the 2 % tolerance of the
 #: identification targets, is restarted along the curve of equal swing frequencies.
 _SPLIT_DOUBT = 0.01
@@ -189,6 +191,34 @@ def _readings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     return ok & fresh
 
 
+def slow_period(t: np.ndarray, angles: Sequence[np.ndarray]) -> float:
+    """The slow swing period of the readings: the peak of the summed power spectra of the hook
+    angles (mean removed, Hann window, zero-padded eight times), among the periods of which the
+    record holds at least two. The slow mode carries most of the swing a move leaves.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Uniform sample times [s].
+    angles : sequence of numpy.ndarray
+        Hook angle readings per plane [rad] (NaN: none; filled by interpolation).
+
+    Returns
+    -------
+    float
+        The period [s].
+    """
+    h, n = float(t[1] - t[0]), t.size
+    power = np.zeros(8 * n // 2 + 1)
+    for y in angles:
+        ok = np.isfinite(y)
+        y = np.interp(t, t[ok], y[ok]) - np.mean(y[ok])
+        power += np.abs(np.fft.rfft(y * np.hanning(n), 8 * n)) ** 2
+    f = np.fft.rfftfreq(8 * n, h)
+    usable = f >= 2.0 / (t[-1] - t[0])
+    return float(1.0 / f[usable][np.argmax(power[usable])])
+
+
 class _Problem:
     """The residuals of the output-error fit over every plane with readings."""
 
@@ -205,6 +235,8 @@ class _Problem:
             y = np.column_stack([p.hook, p.payload])
             keep = _readings(t, y)
             self.meas.append((t[keep], y[keep]))
+        self.slow = slow_period(t, [np.where(_readings(t, np.column_stack([p.hook, p.payload])), p.hook, np.nan)
+                                    for p in planes])
 
     def names(self) -> Tuple[str, ...]:
         per = [f"{k}_{p.name}" for p in self.planes for k in ("b1", "b3", "th_hook0", "th_payload0", "w_hook0",
@@ -224,17 +256,54 @@ class _Problem:
 
     def residuals(self, theta: np.ndarray) -> np.ndarray:
         """Model minus readings; a trial parameter set whose model blows up gets large residuals."""
-        with np.errstate(over="ignore", invalid="ignore"):
-            r = self._residuals(theta)
-        return np.where(np.isfinite(r), r, 1e3)
+        return np.concatenate([self.plane_residuals(theta, k) for k in range(len(self.meas))])
 
-    def _residuals(self, theta: np.ndarray) -> np.ndarray:
-        out: List[np.ndarray] = []
-        for k, (tm, ym) in enumerate(self.meas):
+    def plane_residuals(self, theta: np.ndarray, k: int) -> np.ndarray:
+        """The residuals of plane k (its readings of both angles)."""
+        tm, ym = self.meas[k]
+        with np.errstate(over="ignore", invalid="ignore"):
             model = self.angles(theta, k)
             at = tm - theta[3]
-            out.append(np.concatenate([np.interp(at, self.grid, model[:, j]) - ym[:, j] for j in range(2)]))
-        return np.concatenate(out)
+            r = np.concatenate([np.interp(at, self.grid, model[:, j]) - ym[:, j] for j in range(2)])
+        return np.where(np.isfinite(r), r, 1e3)
+
+
+class _Objective:
+    """The fit's residuals over the unbounded parameters and their forward-difference Jacobian,
+    the one scipy's least_squares forms (step sqrt(eps) max(1, |p|)), built plane by plane: a
+    plane's own damping and initial values move only its residuals, so their columns simulate
+    that plane alone (20 plane simulations per Jacobian instead of 32 with both planes read;
+    the Jacobian, and so the fit, is the same to the bit)."""
+
+    def __init__(self, problem: _Problem) -> None:
+        self.problem = problem
+        self.last: "Tuple[np.ndarray, List[np.ndarray]] | None" = None
+
+    def _parts(self, p: np.ndarray) -> List[np.ndarray]:
+        if self.last is None or not np.array_equal(self.last[0], p):
+            theta = _physical(p)
+            self.last = (p.copy(), [self.problem.plane_residuals(theta, k) for k in range(len(self.problem.meas))])
+        return self.last[1]
+
+    def __call__(self, p: np.ndarray) -> np.ndarray:
+        return np.concatenate(self._parts(p))
+
+    def jac(self, p: np.ndarray) -> np.ndarray:
+        """d residuals / d p by forward differences."""
+        f0 = self._parts(p)
+        sizes = [f.size for f in f0]
+        edges = np.concatenate([[0], np.cumsum(sizes)])
+        J = np.zeros((edges[-1], p.size))
+        h = np.sqrt(np.finfo(float).eps) * np.where(p >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(p))
+        for i in range(p.size):
+            x1 = p.copy()
+            x1[i] = p[i] + h[i]
+            dx = x1[i] - p[i]
+            theta = _physical(x1)
+            planes = range(len(f0)) if i < 4 else [(i - 4) // 6]
+            for k in planes:
+                J[edges[k]:edges[k + 1], i] = (self.problem.plane_residuals(theta, k) - f0[k]) / dx
+        return J
 
 
 def _test_functions(window: float, h: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -263,7 +332,7 @@ def _equation_rows(problem: _Problem, latency: float) -> Tuple[np.ndarray, np.nd
     for k, (tm, ym) in enumerate(problem.meas):
         x = problem.inputs[k][:, 0]
         th = [np.interp(t + latency, tm, ym[:, j]) for j in range(2)]
-        for window in _WINDOWS:
+        for window in (f * problem.slow for f in _WINDOW_PERIODS):
             phi, d1, d2 = _test_functions(window, h)
             if phi.size >= t.size:
                 continue
@@ -339,7 +408,8 @@ def _lm(problem: _Problem, p0: np.ndarray):
     bounded solvers' SVD at this size)."""
     from scipy import optimize
 
-    return optimize.least_squares(lambda p: problem.residuals(_physical(p)), p0, method="lm", x_scale="jac")
+    objective = _Objective(problem)
+    return optimize.least_squares(objective, p0, jac=lambda p: objective.jac(p), method="lm", x_scale="jac")
 
 
 def _covariance(res) -> Tuple[np.ndarray, np.ndarray]:
