@@ -14,7 +14,7 @@ import antisway
 from antisway import crane_scenario, sensing_chain
 from antisway._core import CraneParams, swing_modes, with_scaled_losses
 from antisway.identification import LogError, identify, log_from_frame, log_from_result, read_log
-from antisway.identification.experiment import BUMPS, identification_experiment
+from antisway.identification.experiment import BUMPS, frequency_cycles, identification_experiment
 from antisway.identification.log import ExperimentLog
 from antisway.identification.pendulum import along_the_valley, held_modes
 from antisway.identification.report import Estimate, Identification
@@ -177,9 +177,8 @@ def test_the_log_and_the_estimates_are_plain_records(identified):
 
 
 def _train_cycles_of(sc) -> int:
-    """Back-and-forth cycles per train of a crane's identification experiment (all trains alike)."""
-    extra = len(identification_experiment(sc).moves) - len(sc.moves)
-    return (extra // BUMPS - 1) // 2
+    """Back-and-forth cycles per train the fast frequency's bound asks of a crane's experiment."""
+    return frequency_cycles(sc, BUMPS)
 
 
 def _short_l2(sensors: str):
@@ -230,3 +229,59 @@ def test_a_mass_the_log_does_not_determine_is_refused_by_name_not_by_craneparams
     idn = Identification(est, [], 9.81, 0.002, 100.0, np.zeros(2), np.ones(2), {}, np.zeros(2))
     with pytest.raises(ValueError, match=r"identified m1 = -220.6 \+- 22 kg is not positive.*hanging mass -552.3"):
         idn.crane()
+
+
+def _lab_problem(duration: float = 12.0):
+    from antisway.identification import _planes
+    from antisway.identification.pendulum import _Problem
+
+    sc = crane_scenario("lab")
+    sc = sc.replace(**sensing_chain("industrial", crane=sc.plant), duration=duration)
+    log = log_from_result(antisway.simulate(sc, "pd"))
+    return _Problem(_planes(log), log.t, log.g)
+
+
+def test_the_fits_jacobian_is_scipys_forward_difference_from_fewer_plane_simulations(monkeypatch):
+    # a plane's own damping and initial values move only its residuals: their columns simulate
+    # that plane alone (4 shared parameters x 2 planes + 12 own = 20 plane simulations, not 32)
+    from scipy.optimize._numdiff import approx_derivative
+
+    from antisway.identification.pendulum import _Objective, _physical, _start, _unbounded
+
+    problem = _lab_problem()
+    p0 = _unbounded(_start(problem))
+    want = approx_derivative(lambda p: problem.residuals(_physical(p)), p0, method="2-point")
+    objective = _Objective(problem)
+    objective(p0)
+    calls = []
+    angles = problem.angles
+    monkeypatch.setattr(problem, "angles", lambda theta, k: calls.append(k) or angles(theta, k))
+    assert np.array_equal(objective.jac(p0), want)
+    assert len(calls) == 20
+
+
+def test_the_slow_period_is_read_from_the_hook_angles():
+    # the start's windows are half and one and a half of it: a 30 m rope's 11.3 s period, not
+    # the lab's 2 s, sets them
+    from antisway.identification.pendulum import slow_period
+
+    t = np.arange(0.0, 150.0, 0.01)
+    rng = np.random.default_rng(3)
+    hook = 0.02 * np.sin(2 * np.pi * t / 11.3) + 1e-3 * np.sin(2 * np.pi * t / 0.7) + rng.normal(0, 2e-3, t.size)
+    hook[::7] = np.nan
+    assert slow_period(t, [hook, 0.5 * hook]) == pytest.approx(11.3, rel=0.01)
+    problem = _lab_problem()
+    assert problem.slow == pytest.approx(2 * np.pi / swing_modes(crane_scenario("lab").plant)[0, 0, 0], rel=0.05)
+
+
+def test_the_experiment_is_sized_until_the_bound_on_l1_is_half_the_tolerance(identified):
+    # the Cramer-Rao bound of the experiment predicts the fit's own uncertainty of l1, and the
+    # trains get the cycles that put it at 1 %: overhead_10t's four cycles carried 2.5 % (21 cycles now)
+    from antisway.identification.experiment import SPLIT_TOLERANCE, split_doubt
+
+    sc, _, idn = identified["overhead_10t"]
+    bound = split_doubt(sc)
+    assert bound <= 1.05 * SPLIT_TOLERANCE
+    assert (len(sc.moves) - len(crane_scenario("overhead_10t").moves)) // BUMPS > 2 * 4 + 1
+    own = idn.estimates["l1"].std / idn.value("l1")
+    assert 0.5 < own / bound < 2.0, (own, bound)

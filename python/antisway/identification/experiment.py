@@ -21,7 +21,7 @@ from antisway._core import CraneParams, Move, swing_modes
 from antisway.identification.pendulum import _SPLIT_DOUBT, _system
 from antisway.scenario import Scenario
 
-__all__ = ["BUMPS", "SPLIT_TOLERANCE", "identification_experiment", "split_doubt", "train_cycles"]
+__all__ = ["BUMPS", "SPLIT_TOLERANCE", "frequency_cycles", "identification_experiment", "split_doubt", "train_cycles"]
 
 #: Back-and-forth moves of the experiment.
 BUMPS = 6
@@ -39,8 +39,12 @@ _FREQUENCY_TOLERANCE = 0.01
 #: The Cramer-Rao bound on l1's relative error the trains are sized for: half the 2 % tolerance
 #: of the identification targets, the pendulum fit's own threshold for a doubtful split.
 SPLIT_TOLERANCE = _SPLIT_DOUBT
-#: Most cycles per train
-_MAX_CYCLES = 400
+#: Longest time of all trains together [s]: a quarter of an hour of back-and-forth moves, a rule
+#: of thumb for what a commissioning slot spares; a crane whose split needs more gets this much
+#: and :func:`split_doubt` of its experiment says what it carries.
+_MAX_TRAIN_TIME = 900.0
+#: Bounds evaluated after the first when sizing the trains (each simulates the experiment once).
+_DESIGN_STEPS = 3
 
 
 def _fast_response(p: CraneParams, w: float) -> float:
@@ -164,6 +168,32 @@ def split_doubt(experiment: Scenario) -> float:
     return float(np.sqrt(np.linalg.pinv(J.T @ J)[0, 0]) * sigma)  # p0 = log l1
 
 
+def frequency_cycles(scenario: Scenario, bumps: int = BUMPS) -> int:
+    """The cycles per train :func:`train_cycles` gives for the experiment's own trains.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The crane's nominal model, its limits and its angle sensors.
+    bumps : int, optional
+        The number of trains.
+
+    Returns
+    -------
+    int
+    """
+    fast = 2 * math.pi / swing_modes(scenario.nominal)[0, 1, 0]
+    acc = np.asarray(scenario.reference_limits.max_acceleration, dtype=float)
+    acc = np.where(np.isfinite(acc), acc, 0.5) * _BUMP_ACCELERATION
+    return train_cycles(scenario, 0.5 * acc * (0.5 * fast) ** 2 / _QUINTIC_PEAK, bumps)
+
+
+def _information(experiment: Scenario) -> float:
+    """1 / split_doubt^2: what the experiment tells of log l1, in units of the noise."""
+    doubt = split_doubt(experiment)
+    return math.inf if doubt == 0.0 else doubt ** -2
+
+
 def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenario:
     """The scenario's move followed by ``bumps`` short moves away from its goal and back.
 
@@ -175,7 +205,8 @@ def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenari
     four cycles, more where the angle sensors see the fast mode weakly (:func:`train_cycles`),
     and more again until the Cramer-Rao bound on l1 (:func:`split_doubt`) is at most half the
     2 % tolerance (:data:`SPLIT_TOLERANCE`): the information of the trains grows with their
-    cycles, so two bounds, at ``c`` and ``2 c`` cycles, give the count that reaches it.
+    cycles: bounds at ``c`` and ``2 c`` cycles, then secant steps, give the count that reaches
+    it (at most :data:`_DESIGN_STEPS` more bounds and :data:`_MAX_TRAIN_TIME` of trains).
 
     Parameters
     ----------
@@ -190,19 +221,20 @@ def identification_experiment(scenario: Scenario, bumps: int = BUMPS) -> Scenari
     Scenario
         Named ``<name>_identification``.
     """
-    modes = swing_modes(scenario.nominal)[0, :, 0]
-    fast = 2 * math.pi / modes[1]
-    acc = np.asarray(scenario.reference_limits.max_acceleration, dtype=float)
-    acc = np.where(np.isfinite(acc), acc, 0.5) * _BUMP_ACCELERATION
-    cycles = train_cycles(scenario, 0.5 * acc * (0.5 * fast) ** 2 / _QUINTIC_PEAK, bumps)
-    first = _trains(scenario, cycles, bumps)
-    doubt = split_doubt(first)
-    if not doubt > SPLIT_TOLERANCE:
-        return first
-    # information 1 / doubt^2 = a + b cycles: the move's share a and the trains' b per cycle
-    info, info2 = doubt ** -2, split_doubt(_trains(scenario, 2 * cycles, bumps)) ** -2
-    per_cycle = (info2 - info) / cycles
-    if not per_cycle > 0.0:
-        return first
-    more = int(math.ceil(cycles + (SPLIT_TOLERANCE ** -2 - info) / per_cycle))
-    return _trains(scenario, min(more, _MAX_CYCLES), bumps)
+    fast = 2 * math.pi / swing_modes(scenario.nominal)[0, 1, 0]
+    cycles = frequency_cycles(scenario, bumps)
+    most = max(cycles, int(_MAX_TRAIN_TIME / (bumps * fast)))
+    # information 1 / doubt^2 grows with the cycles: secant steps from c and 2 c to the count
+    # whose bound meets the tolerance (it grows a little less than linearly)
+    points = [(cycles, _information(_trains(scenario, cycles, bumps)))]
+    while points[-1][1] < SPLIT_TOLERANCE ** -2 and points[-1][0] < most and len(points) <= _DESIGN_STEPS:
+        if len(points) == 1:
+            nxt = min(2 * cycles, most)
+        else:
+            (ca, ia), (cb, ib) = points[-2:]
+            slope = (ib - ia) / (cb - ca)
+            if not slope > 0.0:
+                break
+            nxt = min(most, int(math.ceil(cb + (SPLIT_TOLERANCE ** -2 - ib) / slope)))
+        points.append((nxt, _information(_trains(scenario, nxt, bumps))))
+    return _trains(scenario, points[-1][0], bumps)
