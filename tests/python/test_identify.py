@@ -267,9 +267,13 @@ def test_the_slow_period_is_read_from_the_hook_angles():
 
     t = np.arange(0.0, 150.0, 0.01)
     rng = np.random.default_rng(3)
-    hook = 0.02 * np.sin(2 * np.pi * t / 11.3) + 1e-3 * np.sin(2 * np.pi * t / 0.7) + rng.normal(0, 2e-3, t.size)
+    # the trains drive the fast mode, hook and payload against each other, harder than the slow
+    # swing that moves them together (a spectrum of the hook alone peaks at the trains' 0.22 s)
+    slow, fast = 0.01 * np.sin(2 * np.pi * t / 11.3), 0.03 * np.sin(2 * np.pi * t / 0.22)
+    hook = slow + fast + rng.normal(0, 2e-3, t.size)
+    payload = slow - 6.0 * fast + rng.normal(0, 2e-3, t.size)
     hook[::7] = np.nan
-    assert slow_period(t, [hook, 0.5 * hook]) == pytest.approx(11.3, rel=0.01)
+    assert slow_period(t, [(hook, payload), (0.5 * hook, 0.5 * payload)]) == pytest.approx(11.3, rel=0.01)
     problem = _lab_problem()
     assert problem.slow == pytest.approx(2 * np.pi / swing_modes(crane_scenario("lab").plant)[0, 0, 0], rel=0.05)
 
@@ -285,3 +289,28 @@ def test_the_experiment_is_sized_until_the_bound_on_l1_is_half_the_tolerance(ide
     assert (len(sc.moves) - len(crane_scenario("overhead_10t").moves)) // BUMPS > 2 * 4 + 1
     own = idn.estimates["l1"].std / idn.value("l1")
     assert 0.5 < own / bound < 2.0, (own, bound)
+
+
+def _fit_with_l1_doubt(doubt: float):
+    """A least-squares result whose covariance gives l1 the relative standard deviation ``doubt``."""
+    from types import SimpleNamespace
+
+    from antisway.identification.pendulum import _unbounded
+
+    x = _unbounded(np.array([3.0, 0.5, 0.97, 0.02]))
+    fun = np.full(1004, 1e-3)
+    s2 = float(fun @ fun) / (fun.size - x.size)
+    jac = np.diag(np.sqrt(s2) / np.array([doubt, 0.1, 0.1, 0.01]))
+    return SimpleNamespace(x=x, fun=fun, jac=jac, cost=0.5 * float(fun @ fun), success=True)
+
+
+def test_a_fit_that_claims_the_tolerance_is_not_restarted(monkeypatch):
+    # the restarts (four more fits, 5x the time) run only where the fit's own l1 doubt is above
+    # the 2 % tolerance; a designed experiment carries 1 %
+    from antisway.identification import pendulum
+
+    monkeypatch.setattr(pendulum, "_lm", lambda problem, p0: (_ for _ in ()).throw(AssertionError("restarted")))
+    calm = _fit_with_l1_doubt(0.015)
+    assert pendulum._best_along_the_valley(None, calm) is calm
+    with pytest.raises(AssertionError, match="restarted"):
+        pendulum._best_along_the_valley(None, _fit_with_l1_doubt(0.03))

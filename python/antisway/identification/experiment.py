@@ -9,7 +9,13 @@ Cramer-Rao bound of a sinusoid's phase from N readings of noise sigma, its slope
 at resonance; ``A`` the angles' response, ``zeta`` the mode's damping ratio). A crane whose
 fast mode couples weakly to the trolley (a light hook under a heavy payload, a short l2) or a
 noisy sensor needs more readings; the trains get as many cycles as put that bound at the 1 %
-tolerance of the fast frequency (docs/commissioning.md), at least :data:`_CYCLES`."""
+tolerance of the fast frequency (docs/commissioning.md), at least :data:`_CYCLES`.
+
+The frequencies fix ``l1 + l2`` and ``(1 - r) l1 l2``; only the mode shapes split l1 from l2, and
+that information grows with the readings without the resonance's ``1 / zeta`` gain. So the trains
+then get the cycles that put the Cramer-Rao bound on l1 of the whole fit (:func:`split_doubt`:
+the pendulum fit's Jacobian on the experiment run on the data sheet's crane, every parameter
+fitted together) at half the 2 % tolerance."""
 
 from __future__ import annotations
 
@@ -37,8 +43,8 @@ _QUINTIC_PEAK = 10.0 / math.sqrt(3.0)
 #: tolerance of the identification targets (docs/commissioning.md).
 _FREQUENCY_TOLERANCE = 0.01
 #: The Cramer-Rao bound on l1's relative error the trains are sized for: half the 2 % tolerance
-#: of the identification targets, the pendulum fit's own threshold for a doubtful split.
-SPLIT_TOLERANCE = _SPLIT_DOUBT
+#: of the identification targets (the pendulum fit restarts above the whole of it).
+SPLIT_TOLERANCE = 0.5 * _SPLIT_DOUBT
 #: Longest time of all trains together [s]: a quarter of an hour of back-and-forth moves, a rule
 #: of thumb for what a commissioning slot spares; a crane whose split needs more gets this much
 #: and :func:`split_doubt` of its experiment says what it carries.

@@ -35,9 +35,11 @@ _MODEL_STEP = 0.005
 #: weighted equations resolve a swing whose period is comparable to the window (half and one and a
 #: half periods; 1.07 s and 3.2 s on the lab crane, whose slow period is 2.13 s).
 _WINDOW_PERIODS = (0.5, 1.5)
-#: A fit whose l1 has a relative standard deviation above this, half the 2 % tolerance of the
-#: identification targets, is restarted along the curve of equal swing frequencies.
-_SPLIT_DOUBT = 0.01
+#: A fit whose l1 has a relative standard deviation above this, the 2 % tolerance of the
+#: identification targets (the fit itself cannot claim it), is restarted along the curve of equal
+#: swing frequencies. The identification experiment is sized for half of it
+#: (experiment.SPLIT_TOLERANCE), so a fit of a designed experiment is not restarted.
+_SPLIT_DOUBT = 0.02
 #: The restarts' l2 relative to the first fit's, along that curve.
 _SPLIT_RESTARTS = (0.25, 0.5, 2.0, 4.0)
 
@@ -191,17 +193,19 @@ def _readings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     return ok & fresh
 
 
-def slow_period(t: np.ndarray, angles: Sequence[np.ndarray]) -> float:
-    """The slow swing period of the readings: the peak of the summed power spectra of the hook
-    angles (mean removed, Hann window, zero-padded eight times), among the periods of which the
-    record holds at least two. The slow mode carries most of the swing a move leaves.
+def slow_period(t: np.ndarray, planes: Sequence[Tuple[np.ndarray, np.ndarray]]) -> float:
+    """The slow swing period of the readings: the peak of the real part of the hook's and the
+    payload's cross spectrum, summed over the planes (mean removed, Hann window, zero-padded
+    eight times), among the periods of which the record holds at least two. In the slow mode
+    the two angles swing in phase; in the fast mode, and in the response to trains that drive
+    it, against each other (negative real part), and their noise is independent (no part).
 
     Parameters
     ----------
     t : numpy.ndarray
         Uniform sample times [s].
-    angles : sequence of numpy.ndarray
-        Hook angle readings per plane [rad] (NaN: none; filled by interpolation).
+    planes : sequence of (numpy.ndarray, numpy.ndarray)
+        Hook and payload angle readings per plane [rad] (NaN: none; filled by interpolation).
 
     Returns
     -------
@@ -209,14 +213,17 @@ def slow_period(t: np.ndarray, angles: Sequence[np.ndarray]) -> float:
         The period [s].
     """
     h, n = float(t[1] - t[0]), t.size
-    power = np.zeros(8 * n // 2 + 1)
-    for y in angles:
-        ok = np.isfinite(y)
-        y = np.interp(t, t[ok], y[ok]) - np.mean(y[ok])
-        power += np.abs(np.fft.rfft(y * np.hanning(n), 8 * n)) ** 2
+    cross = np.zeros(8 * n // 2 + 1)
+    for pair in planes:
+        spectra = []
+        for y in pair:
+            ok = np.isfinite(y)
+            y = np.interp(t, t[ok], y[ok]) - np.mean(y[ok])
+            spectra.append(np.fft.rfft(y * np.hanning(n), 8 * n))
+        cross += (spectra[0] * np.conj(spectra[1])).real
     f = np.fft.rfftfreq(8 * n, h)
     usable = f >= 2.0 / (t[-1] - t[0])
-    return float(1.0 / f[usable][np.argmax(power[usable])])
+    return float(1.0 / f[usable][np.argmax(cross[usable])])
 
 
 class _Problem:
@@ -235,8 +242,9 @@ class _Problem:
             y = np.column_stack([p.hook, p.payload])
             keep = _readings(t, y)
             self.meas.append((t[keep], y[keep]))
-        self.slow = slow_period(t, [np.where(_readings(t, np.column_stack([p.hook, p.payload])), p.hook, np.nan)
-                                    for p in planes])
+        fresh = [_readings(t, np.column_stack([p.hook, p.payload])) for p in planes]
+        self.slow = slow_period(t, [(np.where(k, p.hook, np.nan), np.where(k, p.payload, np.nan))
+                                    for p, k in zip(planes, fresh)])
 
     def names(self) -> Tuple[str, ...]:
         per = [f"{k}_{p.name}" for p in self.planes for k in ("b1", "b3", "th_hook0", "th_payload0", "w_hook0",
