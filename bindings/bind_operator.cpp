@@ -82,7 +82,7 @@ void bind_sway_filter_types(py::module_& m) {
       .value("OK", SwayFilterStatus::kOk, "Nothing to report.")
       .value("SPEED_LIMITED", SwayFilterStatus::kSpeedLimited,
              "The operator speed or the output beyond max_velocity: held at it.")
-      .value("NO_ANGLES", SwayFilterStatus::kNoAngles, "Closed loop without finite angles: open loop for this call.")
+      .value("NO_ANGLES", SwayFilterStatus::kNoAngles, doc::SwayFilterStatus_kNoAngles)
       .value("ROPE_OUT_OF_RANGE", SwayFilterStatus::kRopeOutOfRange,
              "The rope length outside the rope range: timed for the nearest end of it.")
       .value("NON_FINITE_SPEED", SwayFilterStatus::kNonFiniteSpeed, "NaN or infinity in the speed: the last one kept.")

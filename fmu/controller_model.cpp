@@ -31,7 +31,9 @@
 // modes at the measured rope length, and for TDE-LQR (a law that follows the swing reference,
 // without the hoist) an operator stop moves back to cancel the braking's swing, as simulate()
 // does; shape_jogs false gives the raw ramp (a downstream law that shapes its own reference).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "antisway/control/asmc_tde.hpp"
@@ -101,6 +103,15 @@ void add_stop_variables(Model& m) {
              1.0);
 }
 
+// The hoist loop's report of the rope_length input, after every other variable.
+void add_hoist_status_variables(Model& m) {
+  add_scalar(m, "hoist_status", VarType::kInteger, Causality::kOutput, "",
+             "0 ok, 1 the rope_length input a dropout (NaN, infinite or outside (0, 1000] m): hoist_force held; "
+             "0 without the hoist");
+  add_scalar(m, "hoist_dropouts", VarType::kInteger, Causality::kOutput, "",
+             "the steps since initialization whose rope_length input was a dropout");
+}
+
 Model build() {
   Model m{"antisway_controller",
           "antisway controller (ASMC-TDE, SMC-SAC or TDE-LQR) with its online reference generator",
@@ -149,6 +160,7 @@ Model build() {
   add_operator_variables(m);
   add_fine_positioning_variables(m);
   add_stop_variables(m);
+  add_hoist_status_variables(m);
   m.make = []() -> std::unique_ptr<Instance> { return nullptr; };  // set below
   return m;
 }
@@ -232,6 +244,8 @@ class ControllerInstance final : public Instance {
     vr_rope_goal_ = vr_of(m, "rope_goal");
     vr_hoist_force_ = vr_of(m, "hoist_force");
     vr_rope_ref_ = vr_of(m, "rope_length_reference");
+    vr_hoist_status_ = vr_of(m, "hoist_status");
+    vr_hoist_dropouts_ = vr_of(m, "hoist_dropouts");
     if (values[vr_of(m, "hoist.enabled")] == 0.0) return {};
     const HoistParams& hoist = cfg[kHoist].as<HoistParams>();
     hoist_ref_ = std::make_unique<HoistReference>(hoist, cfg[kHoistLimits].as<HoistLimits>());
@@ -350,6 +364,9 @@ class ControllerInstance final : public Instance {
     const HoistCommand c = hoist_loop_->update(r, v[vr_rope_], v[vr_rope_rate_], true);
     v[vr_hoist_force_] = c.value;
     v[vr_rope_ref_] = r.length;
+    v[vr_hoist_status_] = static_cast<double>(c.status);
+    // an FMI Integer is 32 bits: the count stops at its largest value (2^31 - 1 steps, 49 days at 2 ms)
+    v[vr_hoist_dropouts_] = static_cast<double>(std::min<std::uint64_t>(hoist_loop_->dropouts(), 2147483647u));
   }
 
   // The stop input's rising edge stops the trolley (and the rope); while it holds, the trolley's
@@ -429,6 +446,7 @@ class ControllerInstance final : public Instance {
   Vec2 inching_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // the last inching input seen
   std::size_t vr_stop_ = 0, vr_mode_ = 0, vr_velocity_ = 0, vr_hoist_velocity_ = 0, vr_micro_speed_ = 0, vr_inching_ = 0;
   std::size_t vr_rope_ = 0, vr_rope_rate_ = 0, vr_rope_goal_ = 0, vr_hoist_force_ = 0, vr_rope_ref_ = 0;
+  std::size_t vr_hoist_status_ = 0, vr_hoist_dropouts_ = 0;
   ControlOutput out_;
   Vec2 goal_ = Vec2::Zero(), duration_ = Vec2::Zero();
   std::size_t vr_q_ = 0, vr_qd_ = 0, vr_goal_ = 0, vr_force_ = 0, vr_ref_ = 0, vr_err_ = 0, vr_status_ = 0,

@@ -143,6 +143,8 @@ const char* const kController[] = {
     "inching[1]",
     "stop",
     "shape_jogs",
+    "hoist_status",
+    "hoist_dropouts",
 };
 
 const char* const kCrane[] = {

@@ -186,3 +186,26 @@ def test_a_wild_rope_reading_of_the_controller_fmu_is_no_hoist_force(tmp_path, l
         ctl.set("rope_rate", rate)
         ctl.slave.doStep(k * T, T)
         assert abs(ctl.slave.getReal(vr)[0] - plausible) < 1.0, k
+
+
+def test_a_rope_dropout_of_the_controller_fmu_is_reported_and_counted(tmp_path):
+    """A rope_length input no rope has held hoist_force without a word (status 0, nothing
+    counted): hoist_status says which step's force is a held one, hoist_dropouts how many."""
+    from test_fmu_operator import _controller
+
+    ctl = _controller(tmp_path, hoist=True)
+    status, count = ctl.vr["hoist_status"], ctl.vr["hoist_dropouts"]
+    seen = []
+    for k, length in enumerate([1.0, 1.0, float("nan"), 1e300, 1.0, -5.0, float("inf"), 1.0]):
+        ctl.set("rope_length", length)
+        ctl.set("rope_rate", 0.0)
+        ctl.slave.doStep(k * T, T)
+        seen.append((ctl.slave.getInteger([status])[0], ctl.slave.getInteger([count])[0]))
+    assert seen == [(0, 0), (0, 0), (1, 1), (1, 2), (0, 2), (1, 3), (1, 4), (0, 4)]
+    ctl.close()
+    plain = _controller(tmp_path / "plain")  # without the hoist the rope inputs are not read
+    plain.set("rope_length", float("nan"))
+    plain.slave.doStep(0.0, T)
+    assert (plain.slave.getInteger([plain.vr["hoist_status"]])[0],
+            plain.slave.getInteger([plain.vr["hoist_dropouts"]])[0]) == (0, 0)
+    plain.close()

@@ -233,3 +233,15 @@ def test_the_sway_filters_stop_brakes_at_the_limits_then_moves_back():
     assert out["speed"][0] == pytest.approx(0.0, abs=1e-9)
     with pytest.raises(TypeError):
         f.update([0.0, 0.0], 46.0, stop="yes")
+
+
+def test_the_no_angles_status_says_an_angle_of_half_pi_or_beyond_is_no_reading():
+    """Since the hostile round, an angle of magnitude pi/2 or more is no reading, as NaN is; the
+    status's docstring said only "without finite angles"."""
+    doc = operator.SwayFilterStatus.NO_ANGLES.__doc__
+    assert "pi/2 or beyond" in doc and "NaN" in doc, doc
+    f = operator.sway_filter_for("overhead_10t", mode="closed_loop")
+    for k, wild in enumerate([math.pi / 2, -math.pi / 2, 1e300, math.inf]):
+        out = f.update([0.0, 0.0], 0.002 * k, angles=[wild, 0.0, 0.0, 0.0])
+        assert out["status"] == operator.SwayFilterStatus.NO_ANGLES, wild
+        assert list(out["correction"]) == [0.0, 0.0]

@@ -38,8 +38,9 @@ extern "C" {
  * 2: the PLCopen motion blocks (as_motion_axis, as_mc_*: the section at the end).
  * 3: the hoist (AS_CONFIG_HOIST*, as_measurement_v3, as_hoist_*: its section at the end).
  * 4: the operator's reference (as_operator_reference_*, as_controller_update_operator) and
- *    as_sway_filter_stop. */
-#define ANTISWAY_ABI_MINOR_VERSION 4
+ *    as_sway_filter_stop.
+ * 5: as_hoist_loop_dropouts (the rope readings the hoist loop held the last command for). */
+#define ANTISWAY_ABI_MINOR_VERSION 5
 
 typedef enum as_status {
   AS_OK = 0,
@@ -375,6 +376,9 @@ ANTISWAY_C_API void as_hoist_loop_destroy(as_hoist_loop* loop);
 ANTISWAY_C_API as_status as_hoist_loop_update(as_hoist_loop* loop, const as_hoist_sample* reference, double length,
                                               double rate, int32_t brake_open, as_hoist_command* out);
 ANTISWAY_C_API as_status as_hoist_loop_reset(as_hoist_loop* loop);
+/* The updates since create or reset whose length was a dropout and held the last command (ABI
+ * minor version 5): a count that grows across an update says that update's force is held. */
+ANTISWAY_C_API as_status as_hoist_loop_dropouts(const as_hoist_loop* loop, uint64_t* count);
 
 /* The 7-DOF plant, q = [x, y, th1..th4, l1] (RK4). `crane` (AS_CONFIG_CRANE; its l1 is not
  * read: the length is q0[6]) and `hoist` (AS_CONFIG_HOIST) may be NULL for the defaults. The

@@ -189,6 +189,12 @@ as_status as_hoist_loop_reset(as_hoist_loop* loop) {
   return AS_OK;
 }
 
+as_status as_hoist_loop_dropouts(const as_hoist_loop* loop, uint64_t* count) {
+  if (loop == nullptr || count == nullptr) return AS_NULL_ARGUMENT;
+  *count = loop->value.dropouts();
+  return AS_OK;
+}
+
 as_status as_hoist_plant_create(const as_config* crane, const as_config* hoist, const double q0[7],
                                 const double qd0[7], as_hoist_plant** plant, char* message, size_t message_size) {
   if (plant != nullptr) *plant = nullptr;

@@ -35,7 +35,14 @@ HoistLoop::HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, co
 HoistCommand HoistLoop::update(const HoistSample& r, double length, double rate, bool brake_open) noexcept {
   // A length no rope has (<= 0 or beyond the lengths' 1000 m range) is a dropout like NaN, a
   // rate beyond kMaxAbsRate is taken as the reference's like NaN: no wild reading becomes a force.
-  if (!(length > 0.0 && length <= kMaxAbsPosition)) return last_;
+  // The held command says so (status, count): a caller that sees only the force could not tell
+  // a hold from a loop at rest.
+  if (!(length > 0.0 && length <= kMaxAbsPosition)) {
+    ++dropouts_;
+    HoistCommand held = last_;
+    held.status = HoistLoopStatus::kLengthDropout;
+    return held;
+  }
   const double e = r.length - length;
   const double ed = std::abs(rate) <= kMaxAbsRate ? r.rate - rate : 0.0;
   const double w = config_.bandwidth;

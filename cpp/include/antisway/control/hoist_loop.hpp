@@ -16,6 +16,8 @@
 // Real time: update() is noexcept and allocates nothing.
 #pragma once
 
+#include <cstdint>
+
 #include "antisway/export.h"
 
 #include "antisway/control/hoist_reference.hpp"
@@ -38,12 +40,20 @@ struct ANTISWAY_API HoistLoopConfig {
 template <>
 ANTISWAY_API const FieldTable<HoistLoopConfig>& fields<HoistLoopConfig>();
 
+// What one HoistLoop update did with the encoder's rope length.
+enum class HoistLoopStatus : std::uint8_t {
+  kOk = 0,
+  // The length NaN, infinite or outside (0, 1000] m (an encoder dropout): the last command is held.
+  kLengthDropout = 1,
+};
+
 // One control period's command of the hoist drive: a force [N] (force mode) or a rope speed
-// [m/s] (speed mode), and the rope speed it intends (the reference's; the drive's brake reads
-// it to tell an idle hoist).
+// [m/s] (speed mode), the rope speed it intends (the reference's; the drive's brake reads it to
+// tell an idle hoist), and whether the rope reading was used or the last command held.
 struct ANTISWAY_API HoistCommand {
   double value = 0.0;
   double intended_speed = 0.0;
+  HoistLoopStatus status = HoistLoopStatus::kOk;
 };
 
 class ANTISWAY_API HoistLoop {
@@ -51,12 +61,19 @@ class ANTISWAY_API HoistLoop {
   // Throws ConfigError on a bad config or crane (the hoisted mass and weight come from them).
   HoistLoop(const HoistLoopConfig& config, const CraneParams& crane, const HoistParams& hoist, DriveMode mode,
             double T);
-  void reset() noexcept { integral_ = 0.0; }
+  // Back to the state after construction: no integral, no command to hold, no dropouts counted.
+  void reset() noexcept {
+    integral_ = 0.0;
+    last_ = HoistCommand{};
+    dropouts_ = 0;
+  }
   // `length`, `rate`: the hoist encoder's rope length and rate; a NaN length or one outside
-  // (0, 1000] m holds the last command (a dropout), a NaN or |rate| > 100 m/s is the reference's.
-  // brake_open: the hoist's brake is open (no brake: always).
+  // (0, 1000] m holds the last command (a dropout: status kLengthDropout, counted), a NaN or
+  // |rate| > 100 m/s is the reference's. brake_open: the hoist's brake is open (no brake: always).
   HoistCommand update(const HoistSample& reference, double length, double rate, bool brake_open) noexcept;
   DriveMode mode() const noexcept { return mode_; }
+  // The updates since construction or reset() whose length was a dropout (kLengthDropout).
+  std::uint64_t dropouts() const noexcept { return dropouts_; }
 
  private:
   HoistLoopConfig config_;
@@ -64,6 +81,7 @@ class ANTISWAY_API HoistLoop {
   double T_, mass_, weight_;
   double integral_ = 0.0;
   HoistCommand last_;
+  std::uint64_t dropouts_ = 0;
 };
 
 }  // namespace antisway

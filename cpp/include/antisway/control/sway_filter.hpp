@@ -118,7 +118,10 @@ struct ANTISWAY_API SwayFilterInput {
 enum class SwayFilterStatus : std::uint8_t {
   kOk = 0,
   kSpeedLimited = 1,       // the operator speed or the output beyond max_velocity: held at it
-  kNoAngles = 2,           // closed loop without finite angles: this cycle is open loop
+  /// Closed loop without a reading of the four angles: one that is NaN or infinite, or of
+  /// magnitude pi/2 or beyond (where the chart is singular), counts as no reading; this call
+  /// is open loop (no correction).
+  kNoAngles = 2,
   kRopeOutOfRange = 3,     // rope length outside [min, max]_rope_length or not finite (NaN is not
                            // this): the filter is timed for the nearest end of the range
   kNonFiniteSpeed = 4,     // NaN or Inf operator speed: the last valid command is kept
