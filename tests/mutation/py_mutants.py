@@ -174,8 +174,61 @@ _DIFFS = ("import json, sys\nfrom mutmut.mutation.diff_apply import get_diff_for
           "print(json.dumps({k: get_diff_for_mutant(k) for k in sys.argv[1:]}))")
 
 
-def _mutmut(python: str) -> str:
-    return str(Path(python).parent / "mutmut")
+def _mutmut(python: str) -> List[str]:
+    """``mutmut`` as its console script runs it (``mutmut.__main__.cli``, imported: the trampolines
+    import mutmut.__main__, which must be the module already running, else it sets the start
+    method twice), with :data:`_RUN`'s change."""
+    return [python, "-c", _RUN]
+
+
+#: mutmut's console script, with its clean run skipped after a full statistics run in the same
+#: process. mutmut runs every test of the selection without a mutant for its statistics and stops
+#: on any failure (``run_stats_collection``: exit 1), then runs the tests that reach the drawn
+#: mutants once more without a mutant, only to gate the run (``run_clean_tests``): on the same
+#: sources a second pass that cannot fail where the first passed. It was 21 of the 69 minutes of
+#: the 50-mutant ``--together`` run of 25 Dec, session 9 (docs/mutation.md). When the statistics
+#: are loaded (``--reuse``, ``--recheck``: only changed tests re-run) the clean run runs as before.
+#: Each phase's time goes to the run's log.
+_RUN = """import sys, time
+import mutmut.__main__ as mm
+
+full_stats = []
+stats_collection, make_runner = mm.run_stats_collection, mm.get_mutant_runner
+
+
+def timed_stats(runner, tests=None):
+    t0 = time.monotonic()
+    stats_collection(runner, tests)
+    print(f"py_mutants: statistics run of {len(tests) if tests else 'all'} tests: "
+          f"{time.monotonic() - t0:.0f} s", file=sys.__stderr__, flush=True)
+    if not tests:
+        full_stats.append(True)
+
+
+def gated_runner(*args, **kwargs):
+    runner = make_runner(*args, **kwargs)
+    clean_tests = runner.run_clean_tests
+
+    def gated_clean_tests(tests):
+        tests = list(tests)
+        if full_stats:
+            took = sum(mm.state().duration_by_test.get(t, 0.0) for t in tests)
+            print(f"py_mutants: clean run of {len(tests)} tests skipped (passed in this run's statistics run, "
+                  f"{took:.0f} s there)", file=sys.__stderr__, flush=True)
+            return 0
+        t0 = time.monotonic()
+        code = clean_tests(tests=tests)
+        print(f"py_mutants: clean run of {len(tests)} tests: {time.monotonic() - t0:.0f} s",
+              file=sys.__stderr__, flush=True)
+        return code
+
+    runner.run_clean_tests = gated_clean_tests
+    return runner
+
+
+mm.run_stats_collection, mm.get_mutant_runner = timed_stats, gated_runner
+sys.exit(mm.cli())
+"""
 
 
 _GENERATE = ("import os\nfrom mutmut.__main__ import create_mutants\n"
@@ -261,9 +314,7 @@ def _run_mutmut(mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, py
     if not collect:
         _scratch(work, mutated, tests, reuse)
         with open(log_path, "w") as log:
-            # the console script, not ``python -m mutmut``: the trampolines import mutmut.__main__,
-            # which must be the module already running (else it sets the start method twice)
-            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *names], cwd=work,
+            subprocess.run([*_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *names], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
     st = _results(work, names)
     again = [] if collect else sorted(k for k, s in st.items() if s == "suspicious")
@@ -271,7 +322,7 @@ def _run_mutmut(mutated: Tuple[str, ...], tests: Tuple[str, ...], work: Path, py
         # "suspicious": mutmut's worker raised outside the tests (seen under load, 6 of 1299 once,
         # each killed when run again): neither a kill nor a survivor, so run those once more
         with open(log_path, "a") as log:
-            subprocess.run([_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
+            subprocess.run([*_mutmut(python), "run", "--max-children", str(os.cpu_count() or 2), *again], cwd=work,
                            env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
         st = _results(work, names)
     # "not checked" after mutmut's run: it stopped early, no test of the selection reaching any mutant

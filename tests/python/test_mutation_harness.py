@@ -212,3 +212,41 @@ def test_together_is_refused_where_it_has_no_meaning(capsys):
         with pytest.raises(SystemExit):
             pm.main(argv)
         assert "--together is for --sample or --only" in capsys.readouterr().err
+
+
+def test_mutmut_runs_its_clean_run_only_where_its_statistics_did_not_just_run_those_tests(monkeypatch, capfd):
+    """The driver's mutmut (_RUN) skips the clean run after a full statistics run in the same
+    process (every test of the selection just passed there without a mutant), and runs it after
+    an incremental one (statistics loaded from an earlier run: the tests may not have run)."""
+    import types
+
+    import pytest
+
+    pm = _py_driver()
+    calls = []
+
+    class Runner:
+        def run_clean_tests(self, tests):
+            calls.append(list(tests))
+            return 3
+
+    def load(full: bool):
+        fake = types.ModuleType("mutmut.__main__")
+        fake.run_stats_collection = lambda runner, tests=None: calls.append(("stats", tests))
+        fake.get_mutant_runner = lambda *a, **k: Runner()
+        fake.state = lambda: types.SimpleNamespace(duration_by_test={"t1": 1.5, "t2": 2.0})
+        fake.cli = lambda: 0
+        monkeypatch.setitem(sys.modules, "mutmut.__main__", fake)
+        monkeypatch.setitem(sys.modules, "mutmut", types.ModuleType("mutmut"))
+        sys.modules["mutmut"].__main__ = fake
+        with pytest.raises(SystemExit):
+            exec(pm._RUN, {"__name__": "driver"})
+        fake.run_stats_collection(None, None if full else ["t2"])
+        return fake.get_mutant_runner(2).run_clean_tests(tests=["t1", "t2"])
+
+    assert load(full=True) == 0
+    assert calls == [("stats", None)]  # the clean run did not run
+    assert "clean run of 2 tests skipped" in capfd.readouterr().err
+    calls.clear()
+    assert load(full=False) == 3  # the clean run's own exit code
+    assert calls == [("stats", ["t2"]), ["t1", "t2"]]
