@@ -128,3 +128,19 @@ def test_a_summary_row_counts_the_runs_saturated_faulty_holding_and_latched_samp
     forces = [f"{m}_{ax}_{u}" for ax in "xy" for m, u in (("peak_force", "N"), ("rms_force", "N"),
                                                        ("chattering", "N_per_s"))]
     assert set(forces + ["max_force_step_x_N", "max_force_step_y_N"]) <= set(row)
+
+
+def test_a_change_against_a_controller_whose_index_is_zero_is_nan_not_an_error():
+    """compare()'s "% change" rows divide by the other controller's index: where that is 0 (no
+    swing at all: a crane at rest, no move, no disturbance), the change is NaN, and the table is
+    still made (a division by zero stopped it)."""
+    from antisway.analysis import compare
+
+    sc = antisway.scenario1()
+    sc = sc.replace(moves=[], disturbance=antisway.Disturbance.none(), duration=1.0,
+                    initial=sc.initial.replace(q=[0.0] * 6, qd=[0.0] * 6))
+    runs = {c: antisway.simulate(sc, c) for c in ("asmc_tde", "tde_lqr")}
+    table = compare(runs)
+    assert (table.loc[("Hook swing angle", "tde_lqr")] == 0.0).all()
+    swing = table.loc[("Hook swing angle", "asmc_tde vs tde_lqr [%]")]
+    assert all(math.isnan(v) for v in swing), swing

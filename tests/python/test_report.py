@@ -60,3 +60,16 @@ def test_the_hoisting_section_gives_the_rope_and_payload_errors_in_mm():
     assert "| tde_lqr | 0.6 -> 1.4 | 1.398 | 2 | 12.5 | 3.5 | 4.25 |" in text
     assert "flat" not in text
     assert _hoist_section({"flat": SimpleNamespace(hoisting=False)}, {}) == []
+
+
+def test_the_measured_decay_is_given_beside_each_controllers_prediction():
+    """The beyond section's measured swing decay names, for TDE-LQR and for ASMC-TDE, the rate
+    the eigenvalues predict beside the one measured (a reader compares the two there)."""
+    import dataclasses
+
+    sc = antisway.scenario1(duration=3.0)
+    res = {c: antisway.simulate(sc, c) for c in ("asmc_tde", "tde_lqr")}
+    cl = dataclasses.replace(closed_loop_analysis(sc), measured_decay={"tde_lqr": -1.25, "asmc_tde": -0.0123})
+    text = render_report(sc, res, [], {}, "x", [], cl)
+    assert f"tde_lqr measured -1.25 1/s, predicted {cl.tde_lqr_slowest:.3g} 1/s" in text
+    assert f"asmc_tde measured -0.0123 1/s, predicted {cl.zero_dynamics_slowest:.3g} 1/s" in text
