@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 
 import antisway
 from antisway import crane_scenario, sensing_chain
@@ -32,3 +33,18 @@ def test_a_log_without_the_applied_force_takes_the_command_through_the_drives_fi
     err = np.sqrt(np.mean((rebuilt - applied) ** 2))
     assert err < 0.05 * np.sqrt(np.mean(applied ** 2)) and err < 0.2 * off, (err, off)
     assert _axis_force(dataclasses.replace(log, applied=None, command=None), 0, hook, latency) is None
+
+
+def test_a_derived_estimates_uncertainty_is_the_fits_covariance_propagated_to_first_order():
+    """The standard deviations identify() gives for what it derives from the pendulum fit (the
+    rope lengths and masses from the mode frequencies) are the delta method's: sqrt(g' C g) with
+    g the gradient at the estimate. A product's, a ratio's and a linear function's are exact."""
+    from antisway.identification import _delta
+
+    x = np.array([2.0, 3.0])
+    cov = np.array([[0.01, 0.002], [0.002, 0.04]])
+    for f, grad in ((lambda v: v[0] * v[1], [3.0, 2.0]), (lambda v: v[0] / v[1], [1 / 3.0, -2.0 / 9.0]),
+                    (lambda v: 5.0 * v[0] - v[1] + 7.0, [5.0, -1.0])):
+        g = np.array(grad)
+        assert _delta(f, x, cov) == pytest.approx(np.sqrt(g @ cov @ g), rel=1e-6)
+    assert _delta(lambda v: v[0] * v[1], x, np.zeros((2, 2))) == 0.0
