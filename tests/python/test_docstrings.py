@@ -382,6 +382,8 @@ def _bound_object(key: str):
     while member:
         cls = getattr(core, owner, None)
         if inspect.isclass(cls):
+            if issubclass(cls, enum.Enum) and re.fullmatch(r"k[A-Z]\w*", member):  # kNoAngles: NO_ANGLES
+                member = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", member[1:]).upper()
             return getattr(cls, "__call__" if member == "call" else member, None)
         head, _, member = member.partition("_")
         owner += "_" + head
