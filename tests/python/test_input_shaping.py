@@ -164,3 +164,21 @@ def test_shaped_pd_config_comes_from_the_scenario_gains():
     assert c.config.shaper.kind == "ei"
     assert c.config.T == sc.T and c.config.nominal == sc.nominal
     assert "zvd_pd" in antisway.DEFAULT_CONTROLLERS
+
+
+def test_each_shaping_table_row_is_its_runs_metrics_at_the_larger_axis():
+    """A row of the shaping study (docs/input_shaping.md's table) is the run of its scenario with
+    the true hook cable off the nominal by the row's error, and its controller: the peak, rms force and chattering of the larger axis, the
+    tracking errors of the larger axis and the residual payload swing, as its metrics give."""
+    from antisway.experiments.shaping import shaping_table
+
+    rows = shaping_table(controllers=["zvd_pd"], errors=[0.0])
+    assert [(r.scenario, r.cable_error, r.controller) for r in rows] == [("scenario1", 0.0, "zvd_pd"),
+                                                                           ("scenario2", 0.0, "zvd_pd")]
+    for r, sc in zip(rows, (antisway.scenario1(), antisway.scenario2())):
+        sc = sc.replace(plant=sc.plant.replace(l1=sc.nominal.l1))  # error 0: the true cable the nominal 1 m
+        m = antisway.simulate(sc, "zvd_pd").metrics()
+        assert (r.force_peak_N, r.force_rms_N, r.chattering_N_per_s) == (
+            max(m.force_peak_N), max(m.force_rms_N), max(m.chattering_N_per_s))
+        assert (r.max_tracking_error_m, r.residual_tracking_error_m, r.residual_payload_swing_rad) == (
+            max(m.max_tracking_error_m), max(m.residual_tracking_error_m), m.residual_payload_swing_rad)
