@@ -38,8 +38,10 @@ extern "C" {
  * 2: the PLCopen motion blocks (as_motion_axis, as_mc_*: antisway_operator.h).
  * 3: the hoist (AS_CONFIG_HOIST*, as_measurement_v3, as_hoist_*: antisway_hoist.h).
  * 4: the operator's reference (as_operator_reference_*, as_controller_update_operator) and
- *    as_sway_filter_stop (antisway_operator.h). */
-#define ANTISWAY_ABI_MINOR_VERSION 4
+ *    as_sway_filter_stop (antisway_operator.h).
+ * 5: as_hoist_loop_dropouts (the rope readings the hoist loop held the last command for;
+ *    antisway_hoist.h). */
+#define ANTISWAY_ABI_MINOR_VERSION 5
 
 typedef enum as_status {
   AS_OK = 0,
