@@ -228,7 +228,7 @@ TEST(Lqr, DareOnTheAugmentedModelsAcrossPeriods) {
         EXPECT_LT(closed.eigenvalues().cwiseAbs().maxCoeff(), 1.0) << "T = " << T;
       }
       const double s = T <= 0.002 ? 1.0 : std::pow(T / 0.002, 0.75);  // the rule in T
-      EXPECT_NEAR(lqr.inertia()[axis], 0.7 * T / 0.002 * s, 1e-14);
+      EXPECT_NEAR(lqr.inertia()[axis], 0.7 * T / 0.002 * std::sqrt(s), 1e-14);
       EXPECT_NEAR(lqr.lag_gain()[axis], lqr.inertia()[axis] / moving_mass(c.nominal, axis), 1e-15);
     }
   }
@@ -350,9 +350,9 @@ TEST(TdeLqr, Scenario1MeetsTheSwingTargets) {
 
 TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
   // The targets of issue 11 at T = 1 ... 10 ms, plant step T/4, the same weights, stiffened by
-  // the rule above 2 ms: measured transport error 0.022-0.026 m, swing after 40 s <= 5e-5 rad,
-  // end error <= 6e-6 m, peak force (8.5-32.1, 12.2-46.1) N; ASMC-TDE at 2 ms peaks at
-  // (22.6, 119) N, so the 10 ms x peak is 5 % inside its bound.
+  // the rule above 2 ms (the inner loop by sqrt(s(T))): ASMC-TDE at 2 ms peaks at (22.6, 119) N;
+  // TDE-LQR's x peak at 10 ms is 27.4 N (Python sweep), inside the 33.9 N bound (38.0 N when the
+  // inner loop stiffened by s(T) itself).
   AsmcTde asmc;
   const RunStats a = run_scenario1(asmc);
   for (double T : {0.001, 0.002, 0.004, 0.006, 0.008, 0.010}) {
@@ -369,7 +369,7 @@ TEST(TdeLqr, Scenario1MeetsTheTargetsAtEveryPeriod) {
 }
 
 TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
-  // s(T) = max(1, T / 2 ms)^0.75 scales the inner loop's inertia and the four swing weights;
+  // s(T) = max(1, T / 2 ms)^0.75 scales the four swing weights and sqrt(s(T)) the inner loop's inertia;
   // at 1-2 ms the design is that of the weights as given, bit for bit.
   for (double T : {0.001, 0.0015, 0.002, 0.0025, 0.003, 0.004, 0.006, 0.008, 0.010}) {
     TdeLqrConfig c;
@@ -380,7 +380,8 @@ TEST(TdeLqr, DesignStiffensAboveTheReferencePeriodOnly) {
     EXPECT_NEAR(tde_lqr_period_scale(T), s, 1e-15 * s) << "T = " << T;
     for (int i = 0; i < 2; ++i) EXPECT_EQ(lqr.design_weights()[i], c.Q[i]) << "T = " << T;
     for (int i = 2; i < 6; ++i) EXPECT_NEAR(lqr.design_weights()[i], c.Q[i] * s, 1e-13 * c.Q[i] * s) << "T = " << T;
-    for (int a = 0; a < 2; ++a) EXPECT_NEAR(lqr.inertia()[a], c.M_const[a] * T / 0.002 * s, 1e-14 * s) << "T = " << T;
+    for (int a = 0; a < 2; ++a)
+      EXPECT_NEAR(lqr.inertia()[a], c.M_const[a] * T / 0.002 * std::sqrt(s), 1e-14 * s) << "T = " << T;
   }
   TdeLqrConfig at2;
   EXPECT_EQ(TdeLqr(at2).inertia(), at2.M_const);

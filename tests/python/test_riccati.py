@@ -92,7 +92,8 @@ def test_the_controller_holds_the_scipy_gain(T):
         assert rel(np.asarray(ctrl.gain)[axis], K) < REL
         assert float(ctrl.lag_gain[axis]) == pytest.approx(float(ctrl.inertia[axis]) / moving_mass(sc.nominal, axis),
                                                            rel=1e-15)
-    assert np.asarray(ctrl.inertia) == pytest.approx(np.asarray(cfg.M_const) * T / 0.002 * stiffening(T), rel=1e-15)
+    assert np.asarray(ctrl.inertia) == pytest.approx(np.asarray(cfg.M_const) * T / 0.002 * stiffening(T) ** 0.5,
+                                                         rel=1e-15)
     assert np.asarray(ctrl.design_weights) == pytest.approx(design_weights(np.asarray(cfg.Q), T), rel=1e-15)
 
 

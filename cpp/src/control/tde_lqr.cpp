@@ -22,7 +22,7 @@ const FieldTable<TdeLqrConfig>& fields<TdeLqrConfig>() {
           real_field<&C::T>("T", "s", Range::closed(kTdeLqrMinPeriod, kTdeLqrMaxPeriod),
                             "control period the controller is designed for (DARE at this T)"),
           real_field<&C::M_const>("M_const", "kg", Range::positive(),
-                                  "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s = tde_lqr_period_scale"),
+                                  "nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) sqrt(s(T)), s = tde_lqr_period_scale"),
           real_field<&C::Q>("Q", "", Range::positive(),
                             "LQR weights per sample on [payload position error e_a + l1 th_hook + l2 th_payload, its rate, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights are times s(T) = tde_lqr_period_scale(T)"),
           real_field<&C::R>("R", "", Range::positive(), "LQR weight per sample on the commanded acceleration"),
@@ -122,7 +122,11 @@ TdeLqr::TdeLqr(const TdeLqrConfig& config)
   config_.throw_if_invalid();
   const double T = config_.T;
   const double stiffening = tde_lqr_period_scale(T);
-  M_ = config_.M_const * (T / kTdeLqrReferencePeriod * stiffening);
+  // The LQR's gains grow as the square root of its weights (K ~ sqrt(Q / R)), so the outer loop
+  // stiffened by s(T) in its weights is sqrt(s(T)) faster; the inner loop keeps pace with it by
+  // the same factor. Stiffening it by s(T) itself overdrives it: Scenario 1's 10 ms peak force
+  // 38.0 N against 27.4 N (bound 33.9 N; docs/controllers.md, "TDE-LQR").
+  M_ = config_.M_const * (T / kTdeLqrReferencePeriod * std::sqrt(stiffening));
   Q_ = config_.Q;
   Q_.tail<4>() *= stiffening;
   for (int axis = 0; axis < 2; ++axis) K_.row(axis) = design_gain(config_.nominal, axis);
@@ -152,8 +156,8 @@ Eigen::Matrix<double, 1, 7> TdeLqr::design_gain(const CraneParams& nominal, int 
   if (!(gamma_[axis] < 2.0)) {
     char rule[160];
     std::snprintf(rule, sizeof rule,
-                  "< %.6g kg so that M_const (T / 2 ms) s(T) stays below twice the moving mass %.6g kg",
-                  2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / (T * tde_lqr_period_scale(T)),
+                  "< %.6g kg so that M_const (T / 2 ms) sqrt(s(T)) stays below twice the moving mass %.6g kg",
+                  2.0 * moving_mass(p, axis) * kTdeLqrReferencePeriod / (T * std::sqrt(tde_lqr_period_scale(T))),
                   moving_mass(p, axis));
     throw ConfigError(ConfigStatus::violation("TdeLqrConfig", "M_const[" + std::to_string(axis) + "]",
                                               config_.M_const[axis], rule));

@@ -12,9 +12,10 @@
 // payload's (tde_lqr_state_weights), driven by the trolley acceleration (eq. 16-17 with qdd_a as input), sampled with a
 // zero-order hold at T, and augmented with the inner loop's one-sample lag
 // a_k = (1 - gamma) a_{k-1} + gamma v_k, gamma = M / m_axis (M the TDE's nominal inertia, m_axis
-// the nominal moving mass of the axis). M follows T by a rule: M = M_const (T / 2 ms) s(T), so the
-// inner loop keeps at least its time constant T m_axis / M whatever the period, and above 2 ms the
-// design stiffens by s(T) = (T / 2 ms)^0.75, which also multiplies the swing weights
+// the nominal moving mass of the axis). M follows T by a rule: M = M_const (T / 2 ms) sqrt(s(T)),
+// so the inner loop keeps at least its time constant T m_axis / M whatever the period; above 2 ms
+// the swing weights stiffen by s(T) = (T / 2 ms)^0.75 and the inner loop by sqrt(s(T)), the
+// factor by which the outer loop's gains (~ sqrt(Q / R)) grow
 // (docs/controllers.md; docs/beyond.md, "Across control periods", for the search behind it).
 #pragma once
 
@@ -38,7 +39,7 @@ using Row6 = Eigen::Matrix<double, 1, 6>;
 // The period TDE-LQR is designed for must lie in [kTdeLqrMinPeriod, kTdeLqrMaxPeriod].
 inline constexpr double kTdeLqrMinPeriod = 0.001, kTdeLqrMaxPeriod = 0.010;
 // M_const and Q are given for this period; at T the TDE's nominal inertia is
-// M_const (T / kTdeLqrReferencePeriod) tde_lqr_period_scale(T) and the swing weights (Q[2..5])
+// M_const (T / kTdeLqrReferencePeriod) sqrt(tde_lqr_period_scale(T)) and the swing weights (Q[2..5])
 // are Q tde_lqr_period_scale(T).
 inline constexpr double kTdeLqrReferencePeriod = 0.002;
 // Exponent of the stiffening above the reference period: s(T) = max(1, T / 2 ms)^this. Stiff
@@ -183,7 +184,7 @@ class ANTISWAY_API TdeLqr final : public Controller {
   // The weights on z the DARE was solved with at T: Q with its swing entries times
   // tde_lqr_period_scale(T).
   const Vec6& design_weights() const noexcept { return Q_; }
-  // The TDE's nominal inertia at T (M_const (T / 2 ms) s(T)) and the lag gain gamma of the design.
+  // The TDE's nominal inertia at T (M_const (T / 2 ms) sqrt(s(T))) and the lag gain gamma of the design.
   const Vec2& inertia() const noexcept { return M_; }
   const Vec2& lag_gain() const noexcept { return gamma_; }
   // The relative DARE residual of each axis' solve (checked at construction against 1e-9).
