@@ -17,7 +17,7 @@ namespace {
 
 constexpr const char* kPeriodScaleTail = R"doc(.
 
-At T the TDE's nominal inertia is M_const (T / 2 ms) s(T) and the four swing weights of
+At T the TDE's nominal inertia is M_const (T / 2 ms) sqrt(s(T)) and the four swing weights of
 TdeLqrConfig.Q are multiplied by s(T); at 1-2 ms s is exactly 1 (docs/beyond.md, "Across
 control periods").
 

@@ -1489,8 +1489,8 @@ class TdeLqrConfig:
         Control period the controller is designed for (DARE at this T) [s]; range: in [0.001, 0.01]
         and finite; default: 0.002.
     M_const : array_like, shape (2,), optional
-        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s =
-        tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) sqrt(s(T)),
+        s = tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
     Q : array_like, shape (6,), optional
         LQR weights per sample on [payload position error e_a + l1 th_hook + l2 th_payload, its
         rate, th_hook, th_payload, thd_hook, thd_payload] at T = 2 ms; at T the four swing weights
@@ -1644,7 +1644,7 @@ class TdeLqrConfig:
     @property
     def M_const(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) s(T), s = tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
+        Nominal inertia of the TDE inner loop at T = 2 ms; at T it is M_const (T / 2 ms) sqrt(s(T)), s = tde_lqr_period_scale [kg]; range: each > 0 and finite; default: [0.7, 0.7].
         """
     @property
     def Q(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -9605,7 +9605,7 @@ def tde_lqr_period_scale(T: typing.SupportsFloat | typing.SupportsIndex) -> floa
     """
     TDE-LQR's stiffening at period T: s(T) = max(1, T / 2 ms)^0.75.
     
-    At T the TDE's nominal inertia is M_const (T / 2 ms) s(T) and the four swing weights of
+    At T the TDE's nominal inertia is M_const (T / 2 ms) sqrt(s(T)) and the four swing weights of
     TdeLqrConfig.Q are multiplied by s(T); at 1-2 ms s is exactly 1 (docs/beyond.md, "Across
     control periods").
     

@@ -44,9 +44,10 @@ def test_asmc_tde_with_the_papers_gains_is_told_as_measured(sweep1):
 
 
 def test_scenario2_completes_everywhere_and_meets_the_residual_target_at_every_period():
-    # Measured (noise scaled to the same spectral density at every T; the design stiffened by
-    # tde_lqr_period_scale above 2 ms): residual payload swing 0.0202, 0.0245, 0.0209, 0.0273,
-    # 0.0293, 0.0191 rad at 1, 2, 4, 6, 8, 10 ms against the target 0.5 x 0.0597 = 0.0298 rad
+    # Measured (noise scaled to the same spectral density at every T; the swing weights stiffened
+    # by tde_lqr_period_scale above 2 ms, the inner loop by its square root): residual payload
+    # swing 0.0196, 0.0244, 0.0217, 0.0283, 0.0296, 0.0202 rad at 1, 2, 4, 6, 8, 10 ms against
+    # the target 0.5 x 0.0597 = 0.0298 rad
     # (docs/beyond.md, "Across control periods").
     sw = cycle_time_sweep("scenario2", ("tde_lqr",), (1, 2, 4, 6, 8, 10))
     assert sw.kind == "noise"
