@@ -416,20 +416,20 @@ TEST(TdeLqr, TheYAxisIsDesignedOnTheYPlanesDamping) {
 }
 
 TEST(TdeLqr, InertiaBoundNamesTheStiffenedRule) {
-  // At 10 ms the inertia is M_const x 5 x 3.34: M_const = 3.5 kg puts it past twice the 25 kg
+  // At 10 ms the inertia is M_const x 5 x sqrt(3.34): M_const = 6 kg puts it past twice the 25 kg
   // moving mass, which is refused with the bound on M_const that the rule implies.
   TdeLqrConfig c;
   c.T = 0.010;
-  c.M_const = Vec2(3.5, 0.7);
+  c.M_const = Vec2(6.0, 0.7);
   try {
     TdeLqr lqr(c);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("M_const[0]"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("s(T)"), std::string::npos) << e.what();
-    // The bound: 2 x 25 kg x (2 ms / 10 ms) / 5^0.75, written out here.
+    // The bound: 2 x 25 kg x (2 ms / 10 ms) / 5^0.375, written out here.
     char bound[64];
-    std::snprintf(bound, sizeof bound, "< %.6g kg", 2.0 * 25.0 * 0.2 / std::pow(5.0, 0.75));
+    std::snprintf(bound, sizeof bound, "< %.6g kg", 2.0 * 25.0 * 0.2 / std::pow(5.0, 0.375));
     EXPECT_NE(std::string(e.what()).find(bound), std::string::npos) << e.what() << " / " << bound;
   }
 }
