@@ -314,3 +314,18 @@ def test_a_fit_that_claims_the_tolerance_is_not_restarted(monkeypatch):
     assert pendulum._best_along_the_valley(None, calm) is calm
     with pytest.raises(AssertionError, match="restarted"):
         pendulum._best_along_the_valley(None, _fit_with_l1_doubt(0.03))
+
+
+def test_the_slow_period_holds_on_a_long_noisy_log():
+    # a long experiment: the slow swing rung once by the move and decaying, the trains' fast
+    # line against it, independent noise on both angles; in one periodogram of the whole 700 s a
+    # bin of noise outgrows the slow peak (0.027 s read), the segments' average does not
+    from antisway.identification.pendulum import slow_period
+
+    t = np.arange(0.0, 700.0, 0.01)
+    rng = np.random.default_rng(1)
+    slow = 0.01 * np.exp(-t / 40.0) * np.sin(2 * np.pi * t / 3.75)
+    fast = 0.002 * np.sin(2 * np.pi * t / 0.225) * (t > 20.0)
+    hook = slow + fast + rng.normal(0, 6e-3, t.size)
+    payload = slow - 6.0 * fast + rng.normal(0, 6e-3, t.size)
+    assert slow_period(t, [(hook, payload)]) == pytest.approx(3.75, rel=0.01)

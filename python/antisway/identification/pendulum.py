@@ -195,10 +195,15 @@ def _readings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 def slow_period(t: np.ndarray, planes: Sequence[Tuple[np.ndarray, np.ndarray]]) -> float:
     """The slow swing period of the readings: the peak of the real part of the hook's and the
-    payload's cross spectrum, summed over the planes (mean removed, Hann window, zero-padded
-    eight times), among the periods of which the record holds at least two. In the slow mode
-    the two angles swing in phase; in the fast mode, and in the response to trains that drive
-    it, against each other (negative real part), and their noise is independent (no part).
+    payload's cross spectrum, summed over the planes, among the periods of which a segment
+    holds at least two. In the slow mode the two angles swing in phase; in the fast mode, and
+    in the response to trains that drive it, against each other (negative real part), and their
+    noise is independent (no part on average). The spectrum is Welch's average over three
+    half-overlapping Hann segments of half the record each (mean removed, zero-padded eight
+    times): the independent noise's cross periodogram has zero mean but a spread that grows
+    with the record's length while a damped swing's peak does not, so on a long log one bin of
+    noise in thousands outgrows the slow peak (workshop_2t's 716 s experiment: 0.042 s read
+    for 3.75 s, docs/commissioning.md); the average shrinks that spread and halves the bins.
 
     Parameters
     ----------
@@ -212,17 +217,20 @@ def slow_period(t: np.ndarray, planes: Sequence[Tuple[np.ndarray, np.ndarray]]) 
     float
         The period [s].
     """
+    from scipy import signal
+
     h, n = float(t[1] - t[0]), t.size
-    cross = np.zeros(8 * n // 2 + 1)
+    segment = max(8, n // 2)
+    cross = 0.0
     for pair in planes:
-        spectra = []
+        filled = []
         for y in pair:
             ok = np.isfinite(y)
-            y = np.interp(t, t[ok], y[ok]) - np.mean(y[ok])
-            spectra.append(np.fft.rfft(y * np.hanning(n), 8 * n))
-        cross += (spectra[0] * np.conj(spectra[1])).real
-    f = np.fft.rfftfreq(8 * n, h)
-    usable = f >= 2.0 / (t[-1] - t[0])
+            filled.append(np.interp(t, t[ok], y[ok]))
+        f, spectrum = signal.csd(filled[0], filled[1], fs=1.0 / h, window="hann", nperseg=segment,
+                                 noverlap=segment // 2, nfft=8 * segment, detrend="constant")
+        cross = cross + spectrum.real
+    usable = f >= 2.0 / (segment * h)
     return float(1.0 / f[usable][np.argmax(cross[usable])])
 
 
