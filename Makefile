@@ -250,7 +250,7 @@ CROSS_TRIPLES     := aarch64-linux-gnu arm-linux-gnueabihf
 CROSS_ARMHF_TESTS ?= NoAlloc|EigenNoMalloc|FlushToZero|CApi
 # The files that hold those tests: the armhf build compiles only them (the aarch64 one every file);
 # .ci/cross_test.sh fails if the native suite has a test of the subset in another file.
-CROSS_TEST_FILES_arm-linux-gnueabihf ?= test_no_alloc.cpp;test_eigen_no_malloc.cpp;test_fp_mode.cpp;test_c_api.cpp;test_sensing.cpp;test_motion_blocks.cpp;test_c_api_hoist.cpp;test_rope_schedule.cpp;test_operator_no_alloc.cpp;test_operator_reference.cpp;test_c_api_operator.cpp
+CROSS_TEST_FILES_arm-linux-gnueabihf ?= test_no_alloc.cpp;test_eigen_no_malloc.cpp;test_fp_mode.cpp;test_c_api.cpp;test_sensing.cpp;test_motion_blocks.cpp;test_c_api_hoist.cpp;test_rope_schedule.cpp;test_operator_no_alloc.cpp;test_operator_reference.cpp;test_c_api_operator.cpp;test_hoist_loop.cpp
 
 .PHONY: cross-deps cross-build test-cross golden-cases deb test-deb
 cross-deps: deps
