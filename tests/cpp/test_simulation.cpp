@@ -362,12 +362,12 @@ TEST(Simulation, IndustrialChainRunIsBitIdenticalToItsRecordedState) {
   SimulationLog log(n);
   TdeLqr ctrl;
   ASSERT_EQ(simulate(cfg, ctrl, log.view()).status, SimulationStatus::kCompleted);
-  // Regenerated for the drive's force report (the industrial sensors report it; the TDE and the
-  // Kalman filter take it) and for TDE-LQR's model of its drive (here the default: ideal).
-  const double want[12] = {0x1.e08f0d3126597p-13,  0x1.514bb30c6600cp-11, -0x1.4797bd801eccp-12,
-                           -0x1.d24da2d43c03dp-12, -0x1.548bfd1f3857ep-12, -0x1.ba9589806c13ep-12,
-                           0x1.2ec53c561cda2p-10,  0x1.94ee33547c1a8p-9,  -0x1.779459a5e0a96p-11,
-                           -0x1.0bb509109e0c8p-9,  -0x1.94c89b844e161p-10, -0x1.aff4f7bc08eb7p-11};  // q, then qd
+  // Regenerated for TDE-LQR's weights on the payload's position and its payload-leading
+  // reference state (docs/controllers.md), the run that moved these bits on purpose.
+  const double want[12] = {0x1.0d9a91276d377p-12,  0x1.494a946e4899dp-9,  -0x1.4afa05c1b77c1p-11,
+                           -0x1.5bb636923d6d3p-10, -0x1.5c3a77ff5542dp-11, -0x1.541f9b9029021p-10,
+                           0x1.2c1351e39361ap-9,   0x1.e78b1397db488p-8,  -0x1.065e807c19b54p-9,
+                           -0x1.7af560b77ee0dp-9,  -0x1.1cb17d3bbb548p-9, -0x1.c5e717b0efa8ep-10};  // q, then qd
   for (int i = 0; i < 12; ++i) {
     const double got = i < 6 ? log.q[static_cast<std::size_t>((n - 1) * 6 + i)]
                              : log.qd[static_cast<std::size_t>((n - 1) * 6 + i - 6)];
