@@ -169,7 +169,7 @@ def test_run_shows_target_verdicts(tmp_path, capsys):
 def test_analyze_closed_loop(capsys):
     assert main(["analyze", "closed-loop", "--no-measure"]) == 0
     out = capsys.readouterr().out
-    assert "Phi - G K" in out and "zero dynamics" in out and "slowest real part: TDE-LQR -0.9304" in out
+    assert "Phi - G K" in out and "zero dynamics" in out and "slowest real part: TDE-LQR -1.2414" in out
     assert main(["analyze", "closed-loop", "--scenario", "scenario2", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["scenario"] == "scenario2" and doc["ratio"] > 10

@@ -24,8 +24,11 @@ import math
 import numpy as np
 
 from antisway._core import CraneParams, Move, swing_modes
-from antisway.identification.pendulum import _SPLIT_DOUBT, _system
+from antisway.identification import _planes
+from antisway.identification.log import log_from_result
+from antisway.identification.pendulum import _SPLIT_DOUBT, _Problem, _physical, _system, _unbounded
 from antisway.scenario import Scenario
+from antisway.simulation import simulate
 
 __all__ = ["BUMPS", "SPLIT_TOLERANCE", "frequency_cycles", "identification_experiment", "split_doubt", "train_cycles"]
 
@@ -144,10 +147,6 @@ def split_doubt(experiment: Scenario) -> float:
     float
         The bound on std(l1) / l1 (inf where the readings carry no swing).
     """
-    from antisway import simulate
-    from antisway.identification import _planes, log_from_result
-    from antisway.identification.pendulum import _Problem, _unbounded, _physical
-
     p = experiment.nominal
     sigma, _ = _angle_noise(experiment)
     run = simulate(experiment.replace(plant=p), "pd")
